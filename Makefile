@@ -1,0 +1,29 @@
+# The suite's commands. Each one does its own set-up on a fresh Debian 12 machine.
+.PHONY: setup build test demo bench fuzz clean format
+
+JOBS ?= 2
+export PDR_JOBS := $(JOBS)
+
+setup:
+	@scripts/setup.sh
+
+build: setup
+	@scripts/build.sh
+
+test: build
+	@scripts/test.sh
+
+demo: build
+	@scripts/demo.sh
+
+bench: build
+	@scripts/bench.sh
+
+fuzz: setup
+	@scripts/fuzz.sh
+
+format:
+	@find pdr_* -name '*.cpp' -o -name '*.h' | xargs clang-format -i
+
+clean:
+	rm -rf .ws

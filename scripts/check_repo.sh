@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Repository checks that no compiler enforces, written as a JUnit result file in $1:
+# - core sources (src/core, include/<pkg>/ except ros/) include no ROS header. Debian installs
+#   the ROS headers under /usr/include, so the include path alone cannot keep them out.
+# - every package.xml is format 3.
+set -uo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+out="${1:?usage: check_repo.sh OUTDIR}"
+mkdir -p "$out"
+cases=""
+add_case() {  # name, failure message ('' = pass)
+  local msg
+  msg=$(printf '%s' "$2" | sed -e 's/&/\&amp;/g' -e 's/</\&lt;/g' -e 's/>/\&gt;/g' -e 's/"/\&quot;/g')
+  if [ -z "$2" ]; then
+    cases+="  <testcase classname=\"repo\" name=\"$1\"/>"$'\n'
+  else
+    cases+="  <testcase classname=\"repo\" name=\"$1\"><failure message=\"$msg\"/></testcase>"$'\n'
+    echo "check_repo: $1: $2" >&2
+  fi
+}
+
+ros_pattern='#include *[<"](ros/|tf2_ros/|rosbag/|sensor_msgs/|nav_msgs/|geometry_msgs/|pdr_msgs/|diagnostic_updater/|nodelet/|pluginlib/)'
+for pkg in "$root"/pdr_*/; do
+  name=$(basename "$pkg")
+  [ -f "$pkg/package.xml" ] || continue
+  grep -q '<package format="3">' "$pkg/package.xml" && add_case "${name}_package_format_3" "" \
+    || add_case "${name}_package_format_3" "$name/package.xml is not format 3"
+  core_files=$(find "$pkg/src/core" "$pkg/include" -path '*/ros' -prune -o \
+    \( -name '*.cpp' -o -name '*.h' -o -name '*.hpp' \) -print 2>/dev/null)
+  [ -z "$core_files" ] && continue
+  hits=$(grep -n -E "$ros_pattern" $core_files 2>/dev/null | sed "s|$root/||")
+  add_case "${name}_core_is_ros_free" "${hits:+ROS include in core: $hits}"
+done
+
+n=$(printf '%s' "$cases" | grep -c '<testcase' || true)
+f=$(printf '%s' "$cases" | grep -c '<failure' || true)
+{
+  echo '<?xml version="1.0" encoding="UTF-8"?>'
+  echo "<testsuite name=\"repo\" tests=\"$n\" failures=\"$f\" errors=\"0\">"
+  printf '%s' "$cases"
+  echo '</testsuite>'
+} > "$out/repo_checks.xml"
+[ "$f" -eq 0 ]

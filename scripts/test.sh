@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Runs every gtest and rostest of the workspace and the repository checks, then prints
+# 'N passed, N failed' counted from the JUnit result files. Exits non-zero on any failure.
+set -uo pipefail
+source "$(dirname "$0")/env.sh"
+results="$PDR_WS/build/test_results"
+rm -rf "$results"
+mkdir -p "$results"
+
+# ROS_HOME/log in the workspace so rostest never writes into the user's home.
+mkdir -p "$ROS_LOG_DIR"
+# rostest starts its own master on a free port; keep them off any user's master.
+unset ROS_MASTER_URI
+
+status=0
+catkin_make -C "$PDR_WS" -j"${PDR_JOBS:-2}" run_tests > "$PDR_WS/run_tests.log" 2>&1 || status=$?
+if [ $status -ne 0 ]; then
+  echo "test: catkin_make run_tests exited with $status; last lines of $PDR_WS/run_tests.log:" >&2
+  tail -n 40 "$PDR_WS/run_tests.log" >&2
+fi
+# Printed figures (dataset tests print theirs) stay readable in the log.
+grep -E '^\[ *(FIGURE|SKIP) *\]' "$PDR_WS/run_tests.log" || true
+
+"$PDR_ROOT/scripts/check_repo.sh" "$results/repo" || true
+
+summary=$(/usr/bin/python3 "$PDR_ROOT/scripts/count_results.py" "$results")
+count_status=$?
+echo "$summary"
+[ $status -ne 0 ] && exit $status
+exit $count_status
