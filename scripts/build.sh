@@ -13,4 +13,5 @@ for link in "$PDR_WS"/src/*; do
 done
 jobs="${PDR_JOBS:-2}"
 catkin_make -C "$PDR_WS" -j"$jobs" -DPYTHON_EXECUTABLE=/usr/bin/python3 \
-  -DCMAKE_BUILD_TYPE="${PDR_BUILD_TYPE:-RelWithDebInfo}" -DCMAKE_EXPORT_COMPILE_COMMANDS=ON "$@"
+  -DCMAKE_BUILD_TYPE="${PDR_BUILD_TYPE:-RelWithDebInfo}" -DCMAKE_EXPORT_COMPILE_COMMANDS=ON \
+  -DPDR_BUILD_BENCH=OFF "$@"

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Counts test cases in JUnit XML result files and prints 'N passed, N failed[, N skipped]'.
+"""Counts test cases in JUnit XML result files (gtest, rostest, the repository checks) and prints 'N passed, N failed[, N skipped]'.
 
 Usage: count_results.py DIR...   Exit status 1 when anything failed or errored, or no test ran.
 A result file that cannot be parsed counts as one failure (named on stderr), never as a pass.
@@ -20,11 +20,17 @@ def count(paths):
                 failed += 1
                 failures.append(f"{f}: unreadable result file ({e})")
                 continue
+            # rostest writes a wrapper file (rostest-*.xml) with one case for the whole launch
+            # beside the test node's own results: it counts only when it reports a failure
+            # (the node crashed, or wrote no results), so no test is counted twice.
+            wrapper = f.name.startswith("rostest-")
             for case in tree.iter("testcase"):
                 name = f"{case.get('classname', '')}.{case.get('name', '')}"
                 if case.find("failure") is not None or case.find("error") is not None:
                     failed += 1
                     failures.append(f"{f.name}: {name}")
+                elif wrapper:
+                    continue
                 elif case.find("skipped") is not None or case.get("status") == "notrun":
                     skipped += 1
                 else:

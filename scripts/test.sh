@@ -16,7 +16,14 @@ status=0
 catkin_make -C "$PDR_WS" -j"${PDR_JOBS:-2}" run_tests > "$PDR_WS/run_tests.log" 2>&1 || status=$?
 if [ $status -ne 0 ]; then
   echo "test: catkin_make run_tests exited with $status; last lines of $PDR_WS/run_tests.log:" >&2
-  tail -n 40 "$PDR_WS/run_tests.log" >&2
+  grep -E 'error:|Error [0-9]|FAILED' "$PDR_WS/run_tests.log" | head -n 20 >&2
+  tail -n 20 "$PDR_WS/run_tests.log" >&2
+  # A build that fails counts as a failed test, so the summary line cannot look green.
+  mkdir -p "$results/build"
+  cat > "$results/build/build.xml" <<XML
+<?xml version="1.0" encoding="UTF-8"?>
+<testsuite name="build" tests="1" failures="1"><testcase classname="build" name="catkin_make_run_tests"><failure message="catkin_make run_tests exited with $status (see .ws/run_tests.log)"/></testcase></testsuite>
+XML
 fi
 # Printed figures (dataset tests print theirs) stay readable in the log.
 grep -E '^\[ *(FIGURE|SKIP) *\]' "$PDR_WS/run_tests.log" || true

@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.10)
+project(pdr_sim)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(catkin REQUIRED COMPONENTS roscpp rosbag sensor_msgs geometry_msgs std_msgs pdr_msgs
+  pdr_fusion)
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES pdr_sim_core pdr_sim_io
+  CATKIN_DEPENDS roscpp rosbag sensor_msgs geometry_msgs std_msgs pdr_msgs pdr_fusion
+  DEPENDS EIGEN3)
+
+get_filename_component(PDR_SIM_DIR "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
+
+# ROS-free core: std + Eigen (+ the sensor error model of pdr_fusion's core).
+add_library(pdr_sim_core
+  src/core/route.cpp
+  src/core/scenario.cpp
+  src/core/trajectory.cpp
+  src/core/walk_trajectory.cpp
+  src/core/pose_sequence.cpp
+  src/core/imu_simulator.cpp
+  src/core/simulation.cpp)
+target_include_directories(pdr_sim_core PUBLIC include ${pdr_fusion_INCLUDE_DIRS})
+target_link_libraries(pdr_sim_core PUBLIC Eigen3::Eigen ${pdr_fusion_LIBRARIES})
+
+# Scenario files (YAML), still ROS-free.
+add_library(pdr_sim_io src/io/scenario_yaml.cpp src/io/truth_csv.cpp)
+target_include_directories(pdr_sim_io PUBLIC include)
+target_link_libraries(pdr_sim_io PUBLIC pdr_sim_core yaml-cpp)
+target_compile_definitions(pdr_sim_io PRIVATE PDR_SIM_SCENARIO_DIR="${PDR_SIM_DIR}/scenarios")
+
+# The simulate tool: scenario -> bag + truth CSV.
+add_executable(pdr_simulate src/tools/simulate_main.cpp src/ros/bag_writer.cpp)
+target_include_directories(pdr_simulate PRIVATE include ${catkin_INCLUDE_DIRS})
+target_link_libraries(pdr_simulate pdr_sim_io ${catkin_LIBRARIES})
+add_dependencies(pdr_simulate ${catkin_EXPORTED_TARGETS})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  foreach(t route walk_trajectory imu_simulator pose_sequence scenario_yaml loop_in_building)
+    catkin_add_gtest(test_${t} test/test_${t}.cpp)
+    target_link_libraries(test_${t} pdr_sim_io gtest_main)
+  endforeach()
+  target_compile_definitions(test_loop_in_building PRIVATE PDR_MAPS_DIR="${PDR_SIM_DIR}/../maps")
+
+  # A simulated bag played through a ROS master: topics, types and rates.
+  add_rostest_gtest(test_bag_playback test/bag_playback.test test/test_bag_playback.cpp)
+  target_include_directories(test_bag_playback PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_bag_playback ${catkin_LIBRARIES})
+  target_compile_definitions(test_bag_playback PRIVATE PDR_SIMULATE="$<TARGET_FILE:pdr_simulate>")
+  add_dependencies(test_bag_playback pdr_simulate ${catkin_EXPORTED_TARGETS})
+endif()
+
+option(PDR_BUILD_BENCH "Build the Google Benchmark programs (make bench)" OFF)
+if(PDR_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_simulation bench/bench_simulation.cpp)
+  target_link_libraries(bench_simulation pdr_sim_io benchmark::benchmark)
+  set_target_properties(bench_simulation PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/lib/pdr_sim)
+endif()

@@ -1,0 +1,98 @@
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "pdr_sim/scenario_yaml.h"
+
+namespace pdr_sim {
+namespace {
+
+std::string writeTemp(const std::string& text) {
+  char name[] = "/tmp/pdr_scenario_XXXXXX.yaml";
+  const int fd = mkstemps(name, 5);
+  EXPECT_GE(fd, 0);
+  close(fd);
+  std::ofstream(name) << text;
+  return name;
+}
+
+std::string errorOf(const std::string& text) {
+  const std::string path = writeTemp(text);
+  try {
+    loadScenarioFile(path);
+  } catch (const ScenarioError& e) {
+    std::remove(path.c_str());
+    return e.what();
+  }
+  std::remove(path.c_str());
+  return "";
+}
+
+TEST(ScenarioYaml, EveryShippedScenarioLoadsAndValidates) {
+  const std::vector<std::string> names = shippedScenarios();
+  for (const char* expected :
+       {"straight_30cm", "straight_60cm", "straight_90cm", "loop", "calibration_static"}) {
+    EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected;
+  }
+  for (const std::string& n : names) {
+    const Scenario sc = loadScenario(n);
+    EXPECT_EQ(sc.name, n);
+    EXPECT_EQ(validate(sc), "");
+  }
+}
+
+TEST(ScenarioYaml, StraightShorthandMakesOneLegOfNSteps) {
+  const Scenario sc = loadScenario("straight_90cm");
+  ASSERT_EQ(sc.route.size(), 1u);
+  EXPECT_NEAR((sc.route[0].to - sc.start).norm(), 45.0, 1e-9);
+  EXPECT_DOUBLE_EQ(sc.step_length, 0.90);
+}
+
+TEST(ScenarioYaml, UnknownKeyIsNamedWithItsLine) {
+  const std::string e = errorOf("name: x\nstart: [0, 0]\nroute:\n  - {to: [5, 0]}\nstpe_length: 0.7\n");
+  EXPECT_NE(e.find(":5: stpe_length: unknown key"), std::string::npos) << e;
+}
+
+TEST(ScenarioYaml, WrongTypeNamesTheField) {
+  const std::string e =
+      errorOf("name: x\nwalker: {height: tall}\nstart: [0, 0]\nroute:\n  - {to: [5, 0]}\n");
+  EXPECT_NE(e.find("walker.height: cannot read 'tall' as a number"), std::string::npos) << e;
+}
+
+TEST(ScenarioYaml, OutOfRangeValueNamesFieldAndRange) {
+  const std::string e = errorOf("name: x\ncadence: 9\nstart: [0, 0]\nroute:\n  - {to: [5, 0]}\n");
+  EXPECT_NE(e.find("cadence = 9 is out of range"), std::string::npos) << e;
+}
+
+TEST(ScenarioYaml, RepeatNeedsAClosedRoute) {
+  const std::string e = errorOf("name: x\nrepeat: true\nstart: [0, 0]\nroute:\n  - {to: [5, 0]}\n");
+  EXPECT_NE(e.find("closed route"), std::string::npos) << e;
+}
+
+TEST(ScenarioYaml, BadPlacementAndMissingFile) {
+  EXPECT_NE(errorOf("name: x\nplacement: pocket\nstart: [0, 0]\nroute:\n  - {to: [5, 0]}\n")
+                .find("'pocket' is not one of: waist, handheld"),
+            std::string::npos);
+  try {
+    loadScenario("/nonexistent/dir/walk.yaml");
+    FAIL() << "no error for a missing file";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/walk.yaml: cannot open"),
+              std::string::npos);
+  }
+  try {
+    loadScenario("no_such_scenario");
+    FAIL() << "no error for an unknown name";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown scenario 'no_such_scenario'"), std::string::npos);
+  }
+}
+
+TEST(ScenarioYaml, InvalidYamlGivesTheLine) {
+  const std::string e = errorOf("name: x\nroute: [\n");
+  EXPECT_NE(e.find("not valid YAML"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace pdr_sim
