@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.10)
+project(pdr_driver C CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(catkin REQUIRED COMPONENTS roscpp sensor_msgs std_msgs diagnostic_updater
+  diagnostic_msgs rosbag pdr_msgs)
+find_package(Eigen3 REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES pdr_driver_core
+  CATKIN_DEPENDS roscpp sensor_msgs std_msgs diagnostic_updater diagnostic_msgs rosbag pdr_msgs
+  DEPENDS EIGEN3)
+
+# The datasets folder beside the repository (the package is reached through a symlink).
+get_filename_component(PDR_DRIVER_REAL_DIR "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
+get_filename_component(PDR_DATASETS_DIR "${PDR_DRIVER_REAL_DIR}/../../shared/datasets" ABSOLUTE)
+
+# ROS-free core: std + Eigen (+ POSIX and libbluetooth for the transports).
+add_library(pdr_driver_core
+  src/core/sequence_tracker.cpp
+  src/core/witmotion.cpp
+  src/core/pdr_parser.cpp
+  src/core/csv_stream_parser.cpp
+  src/core/time_mapper.cpp)
+target_include_directories(pdr_driver_core PUBLIC include)
+target_link_libraries(pdr_driver_core PUBLIC Eigen3::Eigen)
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_witmotion_parser test/test_witmotion_parser.cpp)
+  target_link_libraries(test_witmotion_parser pdr_driver_core gtest_main)
+  # The firmware encoder is C99: compile one user of it as strict C99.
+  add_library(pdr_protocol_c99_user STATIC test/pdr_protocol_c99_user.c)
+  target_include_directories(pdr_protocol_c99_user PRIVATE include)
+  set_target_properties(pdr_protocol_c99_user PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
+    C_EXTENSIONS OFF)
+  catkin_add_gtest(test_pdr_parser test/test_pdr_parser.cpp)
+  target_link_libraries(test_pdr_parser pdr_driver_core pdr_protocol_c99_user gtest_main)
+  catkin_add_gtest(test_csv_stream_parser test/test_csv_stream_parser.cpp)
+  target_link_libraries(test_csv_stream_parser pdr_driver_core gtest_main)
+  catkin_add_gtest(test_time_mapper test/test_time_mapper.cpp)
+  target_link_libraries(test_time_mapper pdr_driver_core gtest_main)
+endif()
