@@ -24,9 +24,11 @@ add_library(pdr_driver_core
   src/core/witmotion.cpp
   src/core/pdr_parser.cpp
   src/core/csv_stream_parser.cpp
-  src/core/time_mapper.cpp)
+  src/core/time_mapper.cpp
+  src/core/port_url.cpp
+  src/core/transport.cpp)
 target_include_directories(pdr_driver_core PUBLIC include)
-target_link_libraries(pdr_driver_core PUBLIC Eigen3::Eigen)
+target_link_libraries(pdr_driver_core PUBLIC Eigen3::Eigen PRIVATE bluetooth)
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_witmotion_parser test/test_witmotion_parser.cpp)
@@ -42,4 +44,6 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_csv_stream_parser pdr_driver_core gtest_main)
   catkin_add_gtest(test_time_mapper test/test_time_mapper.cpp)
   target_link_libraries(test_time_mapper pdr_driver_core gtest_main)
+  catkin_add_gtest(test_transport test/test_transport.cpp)
+  target_link_libraries(test_transport pdr_driver_core gtest_main)
 endif()

@@ -1,0 +1,96 @@
+// Byte transports of the driver (POSIX, no ROS): a tty (serial adapter, /dev/rfcomm*, a
+// pseudo-terminal), a direct Bluetooth RFCOMM socket, or a TCP connection.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace pdr_driver {
+
+struct PortSpec {
+  enum class Kind { kTty, kRfcomm, kTcp };
+  Kind kind = Kind::kTty;
+  std::string path;     // tty: device path
+  int baud = 115200;    // tty: line speed [bit/s]
+  std::string address;  // rfcomm: AA:BB:CC:DD:EE:FF
+  int channel = 1;      // rfcomm: 1..30
+  std::string host;     // tcp
+  int tcp_port = 0;     // tcp: 1..65535
+  std::string describe() const;
+};
+
+// Accepted forms: `/dev/ttyUSB0` (any absolute path), `serial:///dev/rfcomm0?baud=115200`,
+// `rfcomm://AA:BB:CC:DD:EE:FF/1`, `tcp://host:port` (`tcp://[::1]:port` for IPv6).
+// Returns false with a message naming the URL and what is wrong.
+bool parsePortUrl(const std::string& url, PortSpec& spec, std::string& error);
+
+// Baud rates the tty transport supports.
+bool isSupportedBaud(int baud);
+
+class Transport {
+ public:
+  virtual ~Transport() = default;
+  // Opens (connects); false with the reason in error. Settings a device refuses that are not
+  // needed to read (an rfcomm tty refusing the line speed) are reported in warnings(), not errors.
+  virtual bool open(std::string& error) = 0;
+  virtual void close();
+  bool isOpen() const { return fd_ >= 0; }
+  // Waits up to timeout [s] for bytes. Returns the count read (> 0), 0 on timeout, or -1 when the
+  // link failed or closed (the transport is then closed and error says why).
+  long read(uint8_t* buffer, std::size_t size, double timeout, std::string& error);
+  // Writes all bytes (used for module commands); false on failure.
+  bool write(const uint8_t* data, std::size_t size, std::string& error);
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  virtual std::string describe() const = 0;
+
+ protected:
+  int fd_ = -1;
+  std::vector<std::string> warnings_;
+};
+
+class TtyTransport : public Transport {
+ public:
+  TtyTransport(std::string path, int baud) : path_(std::move(path)), baud_(baud) {}
+  ~TtyTransport() override { close(); }
+  bool open(std::string& error) override;
+  std::string describe() const override { return "tty " + path_; }
+
+ private:
+  std::string path_;
+  int baud_;
+};
+
+class RfcommTransport : public Transport {
+ public:
+  RfcommTransport(std::string address, int channel, double connect_timeout = 10.0)
+      : address_(std::move(address)), channel_(channel), connect_timeout_(connect_timeout) {}
+  ~RfcommTransport() override { close(); }
+  bool open(std::string& error) override;
+  std::string describe() const override;
+
+ private:
+  std::string address_;
+  int channel_;
+  double connect_timeout_;
+};
+
+class TcpTransport : public Transport {
+ public:
+  TcpTransport(std::string host, int port, double connect_timeout = 5.0)
+      : host_(std::move(host)), port_(port), connect_timeout_(connect_timeout) {}
+  ~TcpTransport() override { close(); }
+  bool open(std::string& error) override;
+  std::string describe() const override;
+
+ private:
+  std::string host_;
+  int port_;
+  double connect_timeout_;
+};
+
+std::unique_ptr<Transport> makeTransport(const PortSpec& spec);
+
+}  // namespace pdr_driver

@@ -1,0 +1,155 @@
+#include <cctype>
+#include <cstdlib>
+
+#include "pdr_driver/transport.h"
+
+namespace pdr_driver {
+namespace {
+
+bool parseInt(const std::string& s, int& out) {
+  if (s.empty() || s.size() > 9) return false;
+  for (char c : s)
+    if (!std::isdigit(static_cast<unsigned char>(c))) return false;
+  out = std::atoi(s.c_str());
+  return true;
+}
+
+bool isMac(const std::string& s) {
+  if (s.size() != 17) return false;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (i % 3 == 2) {
+      if (s[i] != ':') return false;
+    } else if (!std::isxdigit(static_cast<unsigned char>(s[i]))) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+bool isSupportedBaud(int baud) {
+  static const int kRates[] = {1200,   2400,   4800,   9600,   19200,  38400,   57600,   115200,
+                               230400, 460800, 500000, 576000, 921600, 1000000, 1500000, 2000000};
+  for (int r : kRates)
+    if (r == baud) return true;
+  return false;
+}
+
+std::string PortSpec::describe() const {
+  switch (kind) {
+    case Kind::kTty:
+      return "serial://" + path + "?baud=" + std::to_string(baud);
+    case Kind::kRfcomm:
+      return "rfcomm://" + address + "/" + std::to_string(channel);
+    case Kind::kTcp:
+      return "tcp://" + host + ":" + std::to_string(tcp_port);
+  }
+  return "?";
+}
+
+bool parsePortUrl(const std::string& url, PortSpec& spec, std::string& error) {
+  const std::string where = "port '" + url + "': ";
+  spec = PortSpec();
+  if (url.empty()) {
+    error = "port is empty (give a device path, serial://, rfcomm:// or tcp:// URL)";
+    return false;
+  }
+  if (url[0] == '/') {
+    spec.kind = PortSpec::Kind::kTty;
+    spec.path = url;
+    return true;
+  }
+  const auto sep = url.find("://");
+  if (sep == std::string::npos) {
+    error = where + "neither an absolute device path nor a URL (serial://, rfcomm://, tcp://)";
+    return false;
+  }
+  const std::string scheme = url.substr(0, sep), rest = url.substr(sep + 3);
+  if (scheme == "serial") {
+    spec.kind = PortSpec::Kind::kTty;
+    const auto q = rest.find('?');
+    spec.path = rest.substr(0, q);
+    if (spec.path.empty() || spec.path[0] != '/') {
+      error = where + "serial:// needs an absolute device path, e.g. serial:///dev/rfcomm0";
+      return false;
+    }
+    if (q != std::string::npos) {
+      std::string query = rest.substr(q + 1);
+      while (!query.empty()) {
+        const auto amp = query.find('&');
+        const std::string item = query.substr(0, amp);
+        query = amp == std::string::npos ? "" : query.substr(amp + 1);
+        const auto eq = item.find('=');
+        const std::string key = item.substr(0, eq);
+        const std::string value = eq == std::string::npos ? "" : item.substr(eq + 1);
+        if (key != "baud") {
+          error = where + "unknown option '" + key + "' (only baud=...)";
+          return false;
+        }
+        if (!parseInt(value, spec.baud) || !isSupportedBaud(spec.baud)) {
+          error = where + "baud '" + value +
+                  "' is not a supported rate (1200..2000000, e.g. 9600, 115200, 921600)";
+          return false;
+        }
+      }
+    }
+    return true;
+  }
+  if (scheme == "rfcomm") {
+    spec.kind = PortSpec::Kind::kRfcomm;
+    const auto slash = rest.find('/');
+    spec.address = rest.substr(0, slash);
+    if (!isMac(spec.address)) {
+      error = where + "'" + spec.address + "' is not a Bluetooth address AA:BB:CC:DD:EE:FF";
+      return false;
+    }
+    if (slash == std::string::npos) {
+      error = where + "missing RFCOMM channel: add /<channel> (serial modules use /1)";
+      return false;
+    }
+    const std::string ch = rest.substr(slash + 1);
+    if (!parseInt(ch, spec.channel) || spec.channel < 1 || spec.channel > 30) {
+      error = where + "RFCOMM channel '" + ch + "' is not in 1..30";
+      return false;
+    }
+    return true;
+  }
+  if (scheme == "tcp") {
+    spec.kind = PortSpec::Kind::kTcp;
+    std::string host, port;
+    if (!rest.empty() && rest[0] == '[') {
+      const auto close = rest.find(']');
+      if (close == std::string::npos || close + 1 >= rest.size() || rest[close + 1] != ':') {
+        error = where + "IPv6 form is tcp://[address]:port";
+        return false;
+      }
+      host = rest.substr(1, close - 1);
+      port = rest.substr(close + 2);
+    } else {
+      const auto colon = rest.rfind(':');
+      if (colon == std::string::npos) {
+        error = where + "missing port: tcp://host:port";
+        return false;
+      }
+      host = rest.substr(0, colon);
+      port = rest.substr(colon + 1);
+    }
+    if (!port.empty() && port.back() == '/') port.pop_back();
+    if (host.empty()) {
+      error = where + "missing host: tcp://host:port";
+      return false;
+    }
+    if (!parseInt(port, spec.tcp_port) || spec.tcp_port < 1 || spec.tcp_port > 65535) {
+      error = where + "TCP port '" + port + "' is not in 1..65535";
+      return false;
+    }
+    spec.host = host;
+    return true;
+  }
+  error =
+      where + "unknown scheme '" + scheme + "' (use a device path, serial://, rfcomm:// or tcp://)";
+  return false;
+}
+
+}  // namespace pdr_driver
