@@ -26,9 +26,19 @@ add_library(pdr_driver_core
   src/core/csv_stream_parser.cpp
   src/core/time_mapper.cpp
   src/core/port_url.cpp
-  src/core/transport.cpp)
+  src/core/transport.cpp
+  src/core/driver_config.cpp)
 target_include_directories(pdr_driver_core PUBLIC include)
 target_link_libraries(pdr_driver_core PUBLIC Eigen3::Eigen PRIVATE bluetooth)
+
+# Thin ROS layer.
+add_library(pdr_driver_ros src/ros/imu_driver.cpp)
+target_include_directories(pdr_driver_ros PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(pdr_driver_ros PUBLIC pdr_driver_core ${catkin_LIBRARIES})
+add_dependencies(pdr_driver_ros ${catkin_EXPORTED_TARGETS})
+
+add_executable(imu_driver src/ros/imu_driver_node.cpp)
+target_link_libraries(imu_driver pdr_driver_ros)
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_witmotion_parser test/test_witmotion_parser.cpp)
@@ -44,6 +54,18 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_csv_stream_parser pdr_driver_core gtest_main)
   catkin_add_gtest(test_time_mapper test/test_time_mapper.cpp)
   target_link_libraries(test_time_mapper pdr_driver_core gtest_main)
+  catkin_add_gtest(test_driver_config test/test_driver_config.cpp)
+  target_link_libraries(test_driver_config pdr_driver_core gtest_main)
+  find_package(rostest REQUIRED)
+  add_executable(imu_driver_feed_test EXCLUDE_FROM_ALL test/imu_driver_feed_test.cpp)
+  target_include_directories(imu_driver_feed_test PRIVATE include ${catkin_INCLUDE_DIRS})
+  target_link_libraries(imu_driver_feed_test pdr_driver_core ${catkin_LIBRARIES} gtest)
+  add_dependencies(imu_driver_feed_test ${catkin_EXPORTED_TARGETS})
+  add_dependencies(tests imu_driver_feed_test)
+  foreach(scenario witmotion pdr link_cut corrupt)
+    add_rostest(test/imu_driver_${scenario}.test DEPENDENCIES imu_driver imu_driver_feed_test)
+  endforeach()
+  add_rostest(test/imu_driver_bad_parameters.test DEPENDENCIES imu_driver)
   catkin_add_gtest(test_transport test/test_transport.cpp)
   target_link_libraries(test_transport pdr_driver_core gtest_main)
 endif()

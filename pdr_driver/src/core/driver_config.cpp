@@ -1,0 +1,106 @@
+#include "pdr_driver/driver_config.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "pdr_driver/csv_stream_parser.h"
+#include "pdr_driver/pdr_parser.h"
+
+namespace pdr_driver {
+namespace {
+
+std::string num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+bool inRange(const char* name, double v, double lo, double hi, bool lo_open, std::string& error,
+             const char* unit) {
+  const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi;
+  if (!ok) {
+    error = std::string("parameter ~") + name + " = " + num(v) +
+            ": out of range (allowed: " + (lo_open ? "(" : "[") + num(lo) + ", " + num(hi) + "] " +
+            unit + ")";
+  }
+  return ok;
+}
+
+bool oneOf(const char* name, double v, std::initializer_list<double> allowed, std::string& error,
+           const char* unit) {
+  for (double a : allowed)
+    if (v == a) return true;
+  std::string list;
+  for (double a : allowed) list += (list.empty() ? "" : ", ") + num(a);
+  error = std::string("parameter ~") + name + " = " + num(v) + ": not a range the modules offer " +
+          "(allowed: " + list + " " + unit + ")";
+  return false;
+}
+
+}  // namespace
+
+bool validateConfig(DriverConfig& c, std::string& error) {
+  if (c.port.empty()) {
+    error =
+        "parameter ~port is not set (e.g. /dev/rfcomm0, rfcomm://AA:BB:CC:DD:EE:FF/1, "
+        "tcp://192.168.4.1:8899)";
+    return false;
+  }
+  std::string why;
+  if (!parsePortUrl(c.port, c.port_spec, why)) {
+    error = "parameter ~port = '" + c.port + "': " + why;
+    return false;
+  }
+  if (c.protocol != "witmotion" && c.protocol != "pdr" && c.protocol != "csv") {
+    error = "parameter ~protocol = '" + c.protocol + "': unknown (allowed: witmotion, pdr, csv)";
+    return false;
+  }
+  if (c.witmotion_variant != "auto" && c.witmotion_variant != "standard" &&
+      c.witmotion_variant != "ble") {
+    error = "parameter ~witmotion_variant = '" + c.witmotion_variant +
+            "': unknown (allowed: auto, standard, ble)";
+    return false;
+  }
+  if (c.frame_id.empty()) {
+    error = "parameter ~frame_id is empty (allowed: a non-empty tf frame name)";
+    return false;
+  }
+  return oneOf("accel_range_g", c.accel_range_g, {2, 4, 8, 16}, error, "g") &&
+         oneOf("gyro_range_dps", c.gyro_range_dps, {250, 500, 1000, 2000}, error, "deg/s") &&
+         inRange("angle_range_deg", c.angle_range_deg, 0, 360, true, error, "deg") &&
+         inRange("mag_tesla_per_lsb", c.mag_tesla_per_lsb, 0, 1e-3, true, error, "T/LSB") &&
+         inRange("linear_acceleration_stddev", c.linear_acceleration_stddev, 0, 100, false, error,
+                 "m/s^2") &&
+         inRange("angular_velocity_stddev", c.angular_velocity_stddev, 0, 10, false, error,
+                 "rad/s") &&
+         inRange("magnetic_field_stddev", c.magnetic_field_stddev, 0, 1e-3, false, error, "T") &&
+         inRange("timeout", c.timeout, 0, 60, true, error, "s") &&
+         inRange("expected_rate", c.expected_rate, 0, 2000, true, error, "Hz") &&
+         inRange("rate_tolerance", c.rate_tolerance, 0, 1, true, error, "") &&
+         inRange("reconnect_min_delay", c.reconnect_min_delay, 0.01, 10, false, error, "s") &&
+         inRange("reconnect_max_delay", c.reconnect_max_delay, c.reconnect_min_delay, 60, false,
+                 error, "s (from ~reconnect_min_delay)") &&
+         inRange("diagnostic_period", c.diagnostic_period, 0, 60, true, error, "s");
+}
+
+std::unique_ptr<StreamParser> makeParser(const DriverConfig& c) {
+  if (c.protocol == "pdr") return std::make_unique<PdrParser>();
+  if (c.protocol == "csv") return std::make_unique<CsvStreamParser>();
+  WitmotionRanges r;
+  r.accel_g = c.accel_range_g;
+  r.gyro_dps = c.gyro_range_dps;
+  r.angle_deg = c.angle_range_deg;
+  r.mag_tesla_per_lsb = c.mag_tesla_per_lsb;
+  const WitmotionVariant v = c.witmotion_variant == "standard" ? WitmotionVariant::kStandard
+                             : c.witmotion_variant == "ble"    ? WitmotionVariant::kBle
+                                                               : WitmotionVariant::kAuto;
+  return std::make_unique<WitmotionParser>(r, v);
+}
+
+double ReconnectBackoff::next() {
+  current_ = current_ <= 0.0 ? min_ : std::min(max_, current_ * 2.0);
+  return current_;
+}
+
+}  // namespace pdr_driver

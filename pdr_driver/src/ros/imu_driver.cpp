@@ -1,0 +1,260 @@
+#include "pdr_driver/ros/imu_driver.h"
+
+#include <pdr_msgs/StepEvent.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/MagneticField.h>
+
+#include <algorithm>
+#include <variant>
+
+namespace pdr_driver {
+namespace {
+constexpr double kMinStampStep = 1e-6;  // [s]
+constexpr double kGapPeriods = 3.0;     // a time gap is more than this many expected periods
+
+double nowSec() { return ros::Time::now().toSec(); }
+}  // namespace
+
+DriverConfig readDriverConfig(const ros::NodeHandle& pnh) {
+  DriverConfig c;
+  pnh.param("port", c.port, c.port);
+  pnh.param("protocol", c.protocol, c.protocol);
+  pnh.param("frame_id", c.frame_id, c.frame_id);
+  pnh.param("witmotion_variant", c.witmotion_variant, c.witmotion_variant);
+  pnh.param("accel_range_g", c.accel_range_g, c.accel_range_g);
+  pnh.param("gyro_range_dps", c.gyro_range_dps, c.gyro_range_dps);
+  pnh.param("angle_range_deg", c.angle_range_deg, c.angle_range_deg);
+  pnh.param("mag_tesla_per_lsb", c.mag_tesla_per_lsb, c.mag_tesla_per_lsb);
+  pnh.param("linear_acceleration_stddev", c.linear_acceleration_stddev,
+            c.linear_acceleration_stddev);
+  pnh.param("angular_velocity_stddev", c.angular_velocity_stddev, c.angular_velocity_stddev);
+  pnh.param("magnetic_field_stddev", c.magnetic_field_stddev, c.magnetic_field_stddev);
+  pnh.param("timeout", c.timeout, c.timeout);
+  pnh.param("expected_rate", c.expected_rate, c.expected_rate);
+  pnh.param("rate_tolerance", c.rate_tolerance, c.rate_tolerance);
+  pnh.param("reconnect_min_delay", c.reconnect_min_delay, c.reconnect_min_delay);
+  pnh.param("reconnect_max_delay", c.reconnect_max_delay, c.reconnect_max_delay);
+  pnh.param("diagnostic_period", c.diagnostic_period, c.diagnostic_period);
+  return c;
+}
+
+ImuDriver::ImuDriver(ros::NodeHandle& nh, const DriverConfig& config)
+    : config_(config),
+      transport_(makeTransport(config.port_spec)),
+      parser_(makeParser(config)),
+      burst_(1.0 / config.expected_rate),
+      backoff_(config.reconnect_min_delay, config.reconnect_max_delay) {
+  imu_pub_ = nh.advertise<sensor_msgs::Imu>("imu/data_raw", 200);
+  mag_pub_ = nh.advertise<sensor_msgs::MagneticField>("imu/mag", 200);
+  step_pub_ = nh.advertise<pdr_msgs::StepEvent>("pdr/step_events", 50);
+  updater_.setHardwareID(config_.port_spec.describe());
+  updater_.add("connection and stream", this, &ImuDriver::diagnose);
+  ros::NodeHandle pnh("~");
+  pnh.setParam("diagnostic_period", config_.diagnostic_period);
+  rate_since_ = nowSec();
+}
+
+void ImuDriver::tryConnect(double now) {
+  std::string error;
+  if (!transport_->open(error)) {
+    last_error_ = error;
+    const double delay = backoff_.next();
+    next_attempt_ = now + delay;
+    ROS_WARN_THROTTLE(5.0, "imu_driver: cannot open %s: %s (retrying, next in %.2f s)",
+                      config_.port_spec.describe().c_str(), error.c_str(), delay);
+    return;
+  }
+  for (const auto& w : transport_->warnings()) ROS_WARN("imu_driver: %s", w.c_str());
+  parser_->reset();
+  burst_.reset();
+  state_ = LinkState::kConnected;
+  last_data_ = now;
+  ++connects_;
+  ROS_INFO("imu_driver: connected to %s (%s protocol)", transport_->describe().c_str(),
+           config_.protocol.c_str());
+}
+
+void ImuDriver::linkLost(const std::string& why, double now) {
+  transport_->close();
+  state_ = LinkState::kWaiting;
+  last_error_ = why;
+  ++link_losses_;
+  backoff_.reset();
+  next_attempt_ = now + backoff_.next();
+  ROS_WARN_THROTTLE(5.0, "imu_driver: link to %s lost: %s; reconnecting",
+                    config_.port_spec.describe().c_str(), why.c_str());
+}
+
+void ImuDriver::spin() {
+  std::vector<uint8_t> buf(4096);
+  while (ros::ok()) {
+    const double now = nowSec();
+    if (state_ == LinkState::kWaiting) {
+      if (now >= next_attempt_) {
+        tryConnect(now);
+      } else {
+        ros::WallDuration(std::min(0.02, next_attempt_ - now)).sleep();
+      }
+    } else {
+      std::string error;
+      const long n = transport_->read(buf.data(), buf.size(), 0.02, error);
+      const double host = nowSec();
+      if (n > 0) {
+        last_data_ = host;
+        handleBytes(buf.data(), static_cast<std::size_t>(n), host);
+      } else if (n < 0) {
+        linkLost(error, host);
+      } else if (host - last_data_ > config_.timeout) {
+        linkLost("no data for " + std::to_string(host - last_data_) + " s (~timeout " +
+                     std::to_string(config_.timeout) + " s)",
+                 host);
+      }
+    }
+    ros::spinOnce();
+    updater_.update();
+  }
+  transport_->close();
+}
+
+double ImuDriver::stampFor(double device_t, bool has_device_time, std::size_t index,
+                           std::size_t count, double host_time) {
+  double t =
+      has_device_time ? mapper_.map(device_t, host_time) : burst_.stamp(host_time, index, count);
+  if (t <= last_stamp_) t = last_stamp_ + kMinStampStep;  // never backwards, across sources too
+  last_stamp_ = t;
+  return t;
+}
+
+void ImuDriver::handleBytes(const uint8_t* data, std::size_t size, double host_time) {
+  std::vector<Message> msgs;
+  parser_->feed(data, size, msgs);
+  std::size_t count = 0;
+  for (const auto& m : msgs) count += std::holds_alternative<ImuSample>(m) ? 1 : 0;
+  std::size_t index = 0;
+  for (const auto& m : msgs) {
+    if (const auto* s = std::get_if<ImuSample>(&m)) {
+      const double stamp = stampFor(s->t, s->has_device_time, index++, count, host_time);
+      if (have_sample_) {
+        const double gap = stamp - last_sample_stamp_;
+        if (gap > kGapPeriods / config_.expected_rate) {
+          ++time_gaps_;
+          longest_gap_ = std::max(longest_gap_, gap);
+        }
+      }
+      have_sample_ = true;
+      last_sample_stamp_ = stamp;
+      publish(*s, stamp);
+    } else if (const auto* mag = std::get_if<MagSample>(&m)) {
+      // WitMotion sends the field after the rate of the same period: it shares that stamp.
+      publishMag(mag->mag, have_sample_ ? last_sample_stamp_ : host_time);
+    } else if (const auto* e = std::get_if<OnboardStep>(&m)) {
+      publishStep(*e, e->has_device_time ? mapper_.map(e->t, host_time) : host_time);
+    } else if (const auto* d = std::get_if<DeviceInfo>(&m)) {
+      const std::string desc = d->model + " firmware " + d->firmware + " serial " +
+                               std::to_string(d->serial_number) + " rate " +
+                               std::to_string(d->sample_rate) + " Hz";
+      if (desc != device_) ROS_INFO("imu_driver: device %s", desc.c_str());
+      device_ = desc;
+    }
+  }
+}
+
+void ImuDriver::publish(const ImuSample& s, double stamp) {
+  sensor_msgs::Imu msg;
+  msg.header.stamp = ros::Time(stamp);
+  msg.header.frame_id = config_.frame_id;
+  msg.orientation_covariance[0] = -1.0;  // no orientation in data_raw (REP-145)
+  msg.linear_acceleration.x = s.accel.x();
+  msg.linear_acceleration.y = s.accel.y();
+  msg.linear_acceleration.z = s.accel.z();
+  const double va = config_.linear_acceleration_stddev * config_.linear_acceleration_stddev;
+  msg.linear_acceleration_covariance = {va, 0, 0, 0, va, 0, 0, 0, va};
+  if (s.has_gyro) {
+    msg.angular_velocity.x = s.gyro.x();
+    msg.angular_velocity.y = s.gyro.y();
+    msg.angular_velocity.z = s.gyro.z();
+    const double vw = config_.angular_velocity_stddev * config_.angular_velocity_stddev;
+    msg.angular_velocity_covariance = {vw, 0, 0, 0, vw, 0, 0, 0, vw};
+  } else {
+    msg.angular_velocity_covariance[0] = -1.0;
+  }
+  imu_pub_.publish(msg);
+  ++published_;
+  ++rate_count_;
+  if (s.has_mag) publishMag(s.mag, stamp);
+}
+
+void ImuDriver::publishMag(const Eigen::Vector3d& mag, double stamp) {
+  sensor_msgs::MagneticField msg;
+  msg.header.stamp = ros::Time(stamp);
+  msg.header.frame_id = config_.frame_id;
+  msg.magnetic_field.x = mag.x();
+  msg.magnetic_field.y = mag.y();
+  msg.magnetic_field.z = mag.z();
+  const double v = config_.magnetic_field_stddev * config_.magnetic_field_stddev;
+  msg.magnetic_field_covariance = {v, 0, 0, 0, v, 0, 0, 0, v};
+  mag_pub_.publish(msg);
+  ++mags_;
+}
+
+void ImuDriver::publishStep(const OnboardStep& e, double stamp) {
+  pdr_msgs::StepEvent msg;
+  msg.header.stamp = ros::Time(stamp);
+  msg.header.frame_id = config_.frame_id;
+  msg.index = e.index;
+  msg.period = e.period;
+  msg.frequency = e.period > 0 ? 1.0 / e.period : 0.0;
+  msg.heading = e.heading;
+  msg.heading_valid = true;
+  msg.length_onboard = e.length;
+  step_pub_.publish(msg);
+  ++steps_;
+}
+
+void ImuDriver::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
+  const double now = nowSec();
+  const double span = now - rate_since_;
+  const double rate = span > 0 ? rate_count_ / span : 0.0;
+  rate_count_ = 0;
+  rate_since_ = now;
+  const ParserCounters& c = parser_->counters();
+  const bool connected = state_ == LinkState::kConnected;
+  const bool rate_ok =
+      std::abs(rate - config_.expected_rate) <= config_.rate_tolerance * config_.expected_rate;
+  if (!connected) {
+    stat.summaryf(diagnostic_msgs::DiagnosticStatus::ERROR, "disconnected: %s",
+                  last_error_.c_str());
+  } else if (!rate_ok) {
+    stat.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "rate %.1f Hz, expected %.1f Hz", rate,
+                  config_.expected_rate);
+  } else {
+    stat.summaryf(diagnostic_msgs::DiagnosticStatus::OK, "streaming at %.1f Hz", rate);
+  }
+  stat.add("connection state", connected ? "connected" : "waiting");
+  stat.add("port", config_.port_spec.describe());
+  stat.add("protocol", config_.protocol);
+  stat.add("device", device_.empty() ? "unknown" : device_);
+  stat.addf("rate [Hz]", "%.2f", rate);
+  stat.addf("expected rate [Hz]", "%.2f", config_.expected_rate);
+  stat.add("samples published", published_);
+  stat.add("mag published", mags_);
+  stat.add("steps published", steps_);
+  stat.add("bytes", c.bytes);
+  stat.add("frames", c.frames);
+  stat.add("checksum errors", c.checksum_errors);
+  stat.add("resyncs", c.resyncs);
+  stat.add("bytes skipped", c.bytes_skipped);
+  stat.add("sequence gaps", c.sequence_gaps);
+  stat.add("frames lost", c.frames_lost);
+  stat.add("unpaired frames", c.unpaired);
+  stat.add("unknown frames", c.unknown_frames);
+  stat.add("time gaps", time_gaps_);
+  stat.addf("longest gap [s]", "%.3f", longest_gap_);
+  stat.add("connects", connects_);
+  stat.add("link losses", link_losses_);
+  stat.add("clock mapping resets", mapper_.resets());
+  stat.addf("clock skew [ppm]", "%.1f", (mapper_.skew() - 1.0) * 1e6);
+  stat.add("last error", last_error_);
+}
+
+}  // namespace pdr_driver

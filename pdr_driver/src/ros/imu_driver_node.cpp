@@ -1,0 +1,18 @@
+// rosrun pdr_driver imu_driver _port:=/dev/rfcomm0 _protocol:=witmotion
+#include <ros/ros.h>
+
+#include "pdr_driver/ros/imu_driver.h"
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "imu_driver");
+  ros::NodeHandle nh, pnh("~");
+  pdr_driver::DriverConfig config = pdr_driver::readDriverConfig(pnh);
+  std::string error;
+  if (!pdr_driver::validateConfig(config, error)) {
+    ROS_FATAL("imu_driver: %s", error.c_str());
+    return 1;
+  }
+  pdr_driver::ImuDriver driver(nh, config);
+  driver.spin();
+  return 0;
+}

@@ -1,0 +1,375 @@
+// rostest: this program plays a device on a real pseudo-terminal (symlinked at ~port_link) and
+// checks what the imu_driver node publishes. ~scenario: witmotion | pdr | link_cut | corrupt.
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <pdr_msgs/StepEvent.h>
+#include <ros/ros.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/MagneticField.h>
+#include <stdlib.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <mutex>
+#include <random>
+#include <set>
+#include <thread>
+
+#include "pdr_driver/pdr_protocol_encode.h"
+#include "pdr_driver/witmotion.h"
+
+using namespace pdr_driver;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+constexpr double g = 9.80665;
+const double kAccelLsb = 16.0 * g / 32768.0;
+const double kGyroLsb = 2000.0 * M_PI / 180.0 / 32768.0;
+
+// The device end of a pseudo-terminal, reachable by the node at a fixed symlink.
+class PtyDevice {
+ public:
+  explicit PtyDevice(std::string link) : link_(std::move(link)) {}
+  ~PtyDevice() { cut(); }
+  bool plugIn() {
+    master_ = posix_openpt(O_RDWR | O_NOCTTY | O_NONBLOCK);
+    if (master_ < 0 || grantpt(master_) != 0 || unlockpt(master_) != 0) return false;
+    const std::string slave = ptsname(master_);
+    // Raw from the start so nothing is echoed or translated before the node opens it.
+    const int s = ::open(slave.c_str(), O_RDWR | O_NOCTTY);
+    if (s >= 0) {
+      termios t{};
+      tcgetattr(s, &t);
+      cfmakeraw(&t);
+      tcsetattr(s, TCSANOW, &t);
+      ::close(s);
+    }
+    const std::string tmp = link_ + ".tmp";
+    ::unlink(tmp.c_str());
+    if (::symlink(slave.c_str(), tmp.c_str()) != 0) return false;
+    return ::rename(tmp.c_str(), link_.c_str()) == 0;
+  }
+  // The link cut: the device vanishes (master closed, link removed).
+  void cut() {
+    if (master_ >= 0) ::close(master_);
+    master_ = -1;
+    ::unlink(link_.c_str());
+  }
+  void write(const uint8_t* data, std::size_t n) {
+    if (master_ < 0) return;
+    uint8_t drain[256];
+    while (::read(master_, drain, sizeof drain) > 0) {
+    }
+    std::size_t done = 0;
+    for (int tries = 0; done < n && tries < 100; ++tries) {
+      const ssize_t w = ::write(master_, data + done, n - done);
+      if (w > 0) {
+        done += static_cast<std::size_t>(w);
+      } else {
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      }
+    }
+  }
+  void write(const std::vector<uint8_t>& b) { write(b.data(), b.size()); }
+
+ private:
+  std::string link_;
+  int master_ = -1;
+};
+
+struct Received {
+  std::mutex mutex;
+  std::vector<sensor_msgs::Imu> imu;
+  std::vector<double> imu_wall;  // steady-clock seconds at reception
+  std::vector<sensor_msgs::MagneticField> mag;
+  std::vector<pdr_msgs::StepEvent> steps;
+  std::map<std::string, std::string> diag;
+  std::string diag_message;
+  int diag_level = -1;
+  int diag_count = 0;
+};
+
+double wallNow() { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); }
+
+class DriverFeedTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ros::NodeHandle pnh("~");
+    pnh.getParam("port_link", link_);
+    pnh.getParam("scenario", scenario_);
+    imu_sub_ = nh_.subscribe<sensor_msgs::Imu>("imu/data_raw", 1000, [this](const auto& m) {
+      std::lock_guard<std::mutex> l(r_.mutex);
+      r_.imu.push_back(*m);
+      r_.imu_wall.push_back(wallNow());
+    });
+    mag_sub_ = nh_.subscribe<sensor_msgs::MagneticField>("imu/mag", 1000, [this](const auto& m) {
+      std::lock_guard<std::mutex> l(r_.mutex);
+      r_.mag.push_back(*m);
+    });
+    step_sub_ = nh_.subscribe<pdr_msgs::StepEvent>("pdr/step_events", 100, [this](const auto& m) {
+      std::lock_guard<std::mutex> l(r_.mutex);
+      r_.steps.push_back(*m);
+    });
+    diag_sub_ =
+        nh_.subscribe<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10, [this](const auto& m) {
+          for (const auto& s : m->status) {
+            if (s.name.find("imu_driver") == std::string::npos) continue;
+            std::lock_guard<std::mutex> l(r_.mutex);
+            r_.diag.clear();
+            for (const auto& kv : s.values) r_.diag[kv.key] = kv.value;
+            r_.diag_message = s.message;
+            r_.diag_level = s.level;
+            ++r_.diag_count;
+          }
+        });
+    spinner_.start();
+  }
+
+  // Writes `frames(i)` for i in [begin, end) at `rate` Hz in real time.
+  template <typename F>
+  void stream(PtyDevice& dev, int begin, int end, double rate, F frames) {
+    auto next = Clock::now();
+    const auto period =
+        std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / rate));
+    for (int i = begin; i < end; ++i) {
+      dev.write(frames(i));
+      next += period;
+      std::this_thread::sleep_until(next);
+    }
+  }
+
+  // Waits until the node reports itself connected (or the timeout passes).
+  bool waitConnected(double timeout) {
+    const double until = wallNow() + timeout;
+    while (wallNow() < until) {
+      {
+        std::lock_guard<std::mutex> l(r_.mutex);
+        if (r_.diag["connection state"] == "connected") return true;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    return false;
+  }
+
+  uint64_t diagCount(const std::string& key) {
+    std::lock_guard<std::mutex> l(r_.mutex);
+    return std::strtoull(r_.diag[key].c_str(), nullptr, 10);
+  }
+
+  ros::NodeHandle nh_;
+  ros::AsyncSpinner spinner_{2};
+  ros::Subscriber imu_sub_, mag_sub_, step_sub_, diag_sub_;
+  std::string link_, scenario_;
+  Received r_;
+};
+
+std::vector<uint8_t> witmotionPeriod(int i) {
+  std::vector<uint8_t> b;
+  const auto a = encodeWitmotionFrame(0x51, static_cast<int16_t>(i % 30000), 0, 2048, 2500);
+  const auto w = encodeWitmotionFrame(0x52, static_cast<int16_t>(-(i % 30000)), 100, 0, 0);
+  const auto m = encodeWitmotionFrame(0x54, 100, 200, 300, 0);
+  b.insert(b.end(), a.begin(), a.end());
+  b.insert(b.end(), w.begin(), w.end());
+  b.insert(b.end(), m.begin(), m.end());
+  return b;
+}
+
+std::vector<uint8_t> pdrFrames(int i) {
+  uint8_t buf[3 * PDR_MAX_FRAME_SIZE];
+  std::size_t n = 0;
+  const uint32_t ts = static_cast<uint32_t>(i) * 10000u;  // 100 Hz device clock [us]
+  // The frame counter counts every frame; here each period has one raw frame and, every 50th,
+  // a step event, so the counter is 2 per step period.
+  const uint16_t seq = static_cast<uint16_t>(i + i / 50 + (i % 50 == 0 ? 0 : 1));
+  pdr_raw_sample_t s;
+  std::memset(&s, 0, sizeof s);
+  s.flags = PDR_FLAG_GYRO | PDR_FLAG_MAG;
+  s.accel_fs_g = 16;
+  s.gyro_fs_dps = 2000;
+  s.mag_fs_ut = 4900;
+  s.accel[0] = static_cast<int16_t>(i % 30000);
+  s.accel[2] = 2048;
+  s.gyro[0] = static_cast<int16_t>(-(i % 30000));
+  s.mag[0] = 1000;
+  n += pdr_encode_raw_sample(buf + n, sizeof buf - n, seq, ts, &s);
+  if (i % 50 == 0) {
+    pdr_step_event_t e{static_cast<uint32_t>(i / 50), 700, 7854, 1000};
+    n += pdr_encode_step_event(buf + n, sizeof buf - n, static_cast<uint16_t>(seq + 1), ts, &e);
+  }
+  return std::vector<uint8_t>(buf, buf + n);
+}
+
+int indexOf(const sensor_msgs::Imu& m) {
+  return static_cast<int>(std::lround(m.linear_acceleration.x / kAccelLsb));
+}
+
+}  // namespace
+
+TEST_F(DriverFeedTest, Scenario) {
+  ASSERT_FALSE(link_.empty());
+  PtyDevice dev(link_);
+  ASSERT_TRUE(dev.plugIn());
+  ASSERT_TRUE(waitConnected(15.0)) << "the node never reported a connection on " << link_;
+
+  if (scenario_ == "witmotion") {
+    stream(dev, 0, 1200, 200.0, witmotionPeriod);  // 6 s at 200 Hz
+    std::this_thread::sleep_for(std::chrono::milliseconds(700));
+    std::lock_guard<std::mutex> l(r_.mutex);
+    ASSERT_GT(r_.imu.size(), 1000u);
+    const int first = indexOf(r_.imu.front());
+    for (std::size_t k = 0; k < r_.imu.size(); ++k) {
+      const auto& m = r_.imu[k];
+      ASSERT_EQ(indexOf(m), first + static_cast<int>(k)) << "sample lost or reordered at " << k;
+      EXPECT_NEAR(m.angular_velocity.x, -indexOf(m) * kGyroLsb, 1e-9);
+      EXPECT_NEAR(m.angular_velocity.y, 100 * kGyroLsb, 1e-9);
+      EXPECT_NEAR(m.linear_acceleration.z, g, 1e-9);
+      EXPECT_EQ(m.orientation_covariance[0], -1.0);
+      EXPECT_NEAR(m.linear_acceleration_covariance[0], 0.01, 1e-12);  // stddev 0.1 in the launch
+      EXPECT_EQ(m.header.frame_id, "test_imu");
+      if (k > 0) {
+        EXPECT_GT(m.header.stamp, r_.imu[k - 1].header.stamp);
+      }
+    }
+    EXPECT_EQ(first + static_cast<int>(r_.imu.size()), 1200) << "tail not published";
+    ASSERT_FALSE(r_.mag.empty());
+    EXPECT_NEAR(r_.mag.back().magnetic_field.z, 300e-7, 1e-12);
+    const double span = (r_.imu.back().header.stamp - r_.imu.front().header.stamp).toSec();
+    std::printf("[ FIGURE ] witmotion 200 Hz via pty: %zu samples, stamp rate %.1f Hz\n",
+                r_.imu.size(), (r_.imu.size() - 1) / span);
+  } else if (scenario_ == "pdr") {
+    stream(dev, 0, 500, 100.0, pdrFrames);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    std::lock_guard<std::mutex> l(r_.mutex);
+    ASSERT_GT(r_.imu.size(), 400u);
+    const int first = indexOf(r_.imu.front());
+    double worst = 0.0;
+    const double t0 = r_.imu.front().header.stamp.toSec();
+    for (std::size_t k = 0; k < r_.imu.size(); ++k) {
+      const auto& m = r_.imu[k];
+      ASSERT_EQ(indexOf(m), first + static_cast<int>(k));
+      EXPECT_NEAR(m.angular_velocity.x, -indexOf(m) * kGyroLsb, 1e-9);
+      if (k > 0) {
+        EXPECT_GT(m.header.stamp, r_.imu[k - 1].header.stamp);
+      }
+      // Device clock spacing 10 ms: the mapped stamps follow it despite the pty/scheduler jitter.
+      worst = std::max(worst, std::fabs(m.header.stamp.toSec() - t0 - k * 0.01));
+    }
+    EXPECT_LT(worst, 0.015);
+    EXPECT_NEAR(r_.mag.back().magnetic_field.x, 1000 / 32768.0 * 4900e-6, 1e-12);
+    ASSERT_GE(r_.steps.size(), 8u);
+    EXPECT_NEAR(r_.steps.back().length_onboard, 0.7, 1e-12);
+    EXPECT_NEAR(r_.steps.back().heading, 0.7854, 1e-12);
+    EXPECT_NEAR(r_.steps.back().period, 1.0, 1e-12);
+    EXPECT_EQ(r_.steps.back().index, 9u);
+    std::printf(
+        "[ FIGURE ] pdr 100 Hz via pty: %zu samples, worst stamp deviation from the device "
+        "clock %.2f ms\n",
+        r_.imu.size(), worst * 1e3);
+  } else if (scenario_ == "link_cut") {
+    stream(dev, 0, 200, 100.0, pdrFrames);
+    dev.cut();
+    // The module keeps sampling (and counting) during the 2 s cut: 200 frames never arrive.
+    std::this_thread::sleep_for(std::chrono::seconds(2));
+    std::size_t before;
+    {
+      std::lock_guard<std::mutex> l(r_.mutex);
+      before = r_.imu.size();
+    }
+    ASSERT_TRUE(dev.plugIn());
+    const double back = wallNow();
+    stream(dev, 400, 800, 100.0, pdrFrames);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    double first_after = -1;
+    int first_index_after = -1;
+    {
+      std::lock_guard<std::mutex> l(r_.mutex);
+      ASSERT_GT(r_.imu.size(), before + 50);
+      first_after = r_.imu_wall[before];
+      first_index_after = indexOf(r_.imu[before]);
+      for (std::size_t k = 1; k < r_.imu.size(); ++k)
+        ASSERT_GT(r_.imu[k].header.stamp, r_.imu[k - 1].header.stamp);
+    }
+    EXPECT_GE(first_index_after, 400);
+    EXPECT_LT(first_after - back, 3.0) << "data did not flow again within 3 s";
+    EXPECT_GE(diagCount("frames lost"), 150u);
+    EXPECT_GE(diagCount("sequence gaps"), 1u);
+    EXPECT_GE(diagCount("link losses"), 1u);
+    EXPECT_GE(diagCount("time gaps"), 1u);
+    std::printf("[ FIGURE ] link cut 2 s: data again %.2f s after the return, frames lost %lu\n",
+                first_after - back, static_cast<unsigned long>(diagCount("frames lost")));
+    // The node lives: diagnostics keep coming.
+    int count0;
+    {
+      std::lock_guard<std::mutex> l(r_.mutex);
+      count0 = r_.diag_count;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2500));
+    std::lock_guard<std::mutex> l(r_.mutex);
+    EXPECT_GT(r_.diag_count, count0);
+  } else if (scenario_ == "corrupt") {
+    // 2000 periods at 200 Hz, 1% of the bytes replaced by another random value.
+    std::mt19937 rng(2015);
+    std::bernoulli_distribution corrupt(0.01);
+    std::uniform_int_distribution<int> delta(1, 255);
+    const int n = 2000;
+    std::vector<std::vector<uint8_t>> periods(n);
+    std::vector<bool> intact(n, true);
+    long corrupted_bytes = 0;
+    for (int i = 0; i < n; ++i) {
+      periods[i] = witmotionPeriod(i);
+      for (std::size_t b = 0; b < periods[i].size(); ++b) {
+        if (corrupt(rng)) {
+          periods[i][b] = static_cast<uint8_t>(periods[i][b] + delta(rng));
+          ++corrupted_bytes;
+          if (b < 22) intact[i] = false;  // the 0x51 and 0x52 frames
+        }
+      }
+    }
+    stream(dev, 0, n, 200.0, [&](int i) { return periods[i]; });
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    std::lock_guard<std::mutex> l(r_.mutex);
+    ASSERT_FALSE(r_.imu.empty());
+    std::set<int> got;
+    for (const auto& m : r_.imu) {
+      const int i = indexOf(m);
+      ASSERT_GE(i, 0);
+      ASSERT_LT(i, n);
+      EXPECT_NEAR(m.angular_velocity.x, -i * kGyroLsb, 1e-9) << "mismatched pair published";
+      EXPECT_NEAR(m.linear_acceleration.z, g, 1e-9);
+      got.insert(i);
+    }
+    // Intact periods after the first one the node could see (it connected before we streamed).
+    const int first = *got.begin();
+    int intact_count = 0, intact_got = 0;
+    for (int i = first; i < n; ++i) {
+      if (!intact[i]) continue;
+      ++intact_count;
+      intact_got += got.count(i) ? 1 : 0;
+    }
+    const double share = static_cast<double>(intact_got) / intact_count;
+    EXPECT_GE(share, 0.98);
+    r_.diag.size();
+    const uint64_t errors = std::strtoull(r_.diag["checksum errors"].c_str(), nullptr, 10);
+    EXPECT_GT(errors, 0u);
+    std::printf(
+        "[ FIGURE ] 1%% corrupted bytes (%ld) at 200 Hz: %d of %d intact samples "
+        "published (%.2f%%), %zu published in all, checksum errors %lu\n",
+        corrupted_bytes, intact_got, intact_count, 100.0 * share, r_.imu.size(),
+        static_cast<unsigned long>(errors));
+  } else {
+    FAIL() << "unknown ~scenario '" << scenario_ << "'";
+  }
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "imu_driver_feed_test");
+  return RUN_ALL_TESTS();
+}

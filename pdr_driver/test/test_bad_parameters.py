@@ -1,0 +1,47 @@
+#!/usr/bin/python3
+"""rostest: an invalid parameter stops imu_driver at start with a message naming it."""
+import os
+import subprocess
+import unittest
+
+import rosunit
+
+
+RUNS = [0]
+
+
+def run_driver(*args):
+    # A fresh node name each run: private parameters of an earlier run stay on the server.
+    RUNS[0] += 1
+    exe = os.path.join(os.environ.get("PDR_DRIVER_BIN", ""), "imu_driver")
+    if not os.path.exists(exe):
+        exe = subprocess.check_output(["catkin_find", "pdr_driver", "imu_driver"], text=True).split()[0]
+    return subprocess.run([exe, "__name:=bad_param_driver_%d" % RUNS[0]] + list(args), capture_output=True,
+                          text=True, timeout=30)
+
+
+class BadParameters(unittest.TestCase):
+    def check(self, args, expected):
+        r = run_driver(*args)
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        self.assertIn(expected, r.stdout + r.stderr)
+
+    def test_range(self):
+        self.check(["_port:=/dev/null", "_accel_range_g:=12"],
+                   "parameter ~accel_range_g = 12: not a range the modules offer (allowed: 2, 4, 8, 16 g)")
+
+    def test_protocol(self):
+        self.check(["_port:=/dev/null", "_protocol:=nmea"],
+                   "parameter ~protocol = 'nmea': unknown (allowed: witmotion, pdr, csv)")
+
+    def test_port(self):
+        self.check(["_port:=bt://x"], "parameter ~port = 'bt://x'")
+        self.check([], "parameter ~port is not set")
+
+    def test_timeout(self):
+        self.check(["_port:=/dev/null", "_timeout:=-1.0"],
+                   "parameter ~timeout = -1: out of range (allowed: (0, 60] s)")
+
+
+if __name__ == "__main__":
+    rosunit.unitrun("pdr_driver", "bad_parameters", BadParameters)
