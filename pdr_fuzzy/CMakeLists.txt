@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.10)
+project(pdr_fuzzy)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(catkin REQUIRED COMPONENTS roscpp pdr_msgs diagnostic_updater)
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES pdr_fuzzy_core
+  CATKIN_DEPENDS roscpp pdr_msgs diagnostic_updater
+  DEPENDS EIGEN3)
+
+# ROS-free core: std + Eigen + yaml-cpp only.
+add_library(pdr_fuzzy_core
+  src/core/membership_function.cpp
+  src/core/rule_base.cpp
+  src/core/mamdani_engine.cpp)
+target_include_directories(pdr_fuzzy_core PUBLIC include)
+target_link_libraries(pdr_fuzzy_core PUBLIC Eigen3::Eigen yaml-cpp)
+
+get_filename_component(PDR_FUZZY_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_membership_function test/test_membership_function.cpp)
+  target_link_libraries(test_membership_function pdr_fuzzy_core gtest_main)
+  catkin_add_gtest(test_mamdani_engine test/test_mamdani_engine.cpp)
+  target_link_libraries(test_mamdani_engine pdr_fuzzy_core gtest_main)
+endif()
