@@ -18,7 +18,8 @@ catkin_package(
 add_library(pdr_fuzzy_core
   src/core/membership_function.cpp
   src/core/rule_base.cpp
-  src/core/mamdani_engine.cpp)
+  src/core/mamdani_engine.cpp
+  src/core/rule_base_io.cpp)
 target_include_directories(pdr_fuzzy_core PUBLIC include)
 target_link_libraries(pdr_fuzzy_core PUBLIC Eigen3::Eigen yaml-cpp)
 
@@ -29,4 +30,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_membership_function pdr_fuzzy_core gtest_main)
   catkin_add_gtest(test_mamdani_engine test/test_mamdani_engine.cpp)
   target_link_libraries(test_mamdani_engine pdr_fuzzy_core gtest_main)
+  catkin_add_gtest(test_rule_base_io test/test_rule_base_io.cpp)
+  target_link_libraries(test_rule_base_io pdr_fuzzy_core gtest_main)
+  target_compile_definitions(test_rule_base_io PRIVATE
+    PDR_FUZZY_CONFIG_DIR="${PDR_FUZZY_SOURCE_DIR}/config")
 endif()
