@@ -34,4 +34,9 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_rule_base_io pdr_fuzzy_core gtest_main)
   target_compile_definitions(test_rule_base_io PRIVATE
     PDR_FUZZY_CONFIG_DIR="${PDR_FUZZY_SOURCE_DIR}/config")
+  # Runs /usr/bin/fuzzylite (Debian package fuzzylite) as an oracle; skips when it is absent.
+  catkin_add_gtest(test_fuzzylite_conformance test/test_fuzzylite_conformance.cpp)
+  target_link_libraries(test_fuzzylite_conformance pdr_fuzzy_core gtest_main)
+  target_compile_definitions(test_fuzzylite_conformance PRIVATE
+    PDR_FUZZY_CONFIG_DIR="${PDR_FUZZY_SOURCE_DIR}/config")
 endif()
