@@ -19,7 +19,8 @@ add_library(pdr_fuzzy_core
   src/core/membership_function.cpp
   src/core/rule_base.cpp
   src/core/mamdani_engine.cpp
-  src/core/rule_base_io.cpp)
+  src/core/rule_base_io.cpp
+  src/core/step_length_estimator.cpp)
 target_include_directories(pdr_fuzzy_core PUBLIC include)
 target_link_libraries(pdr_fuzzy_core PUBLIC Eigen3::Eigen yaml-cpp)
 
@@ -33,6 +34,10 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_rule_base_io test/test_rule_base_io.cpp)
   target_link_libraries(test_rule_base_io pdr_fuzzy_core gtest_main)
   target_compile_definitions(test_rule_base_io PRIVATE
+    PDR_FUZZY_CONFIG_DIR="${PDR_FUZZY_SOURCE_DIR}/config")
+  catkin_add_gtest(test_step_length_estimator test/test_step_length_estimator.cpp)
+  target_link_libraries(test_step_length_estimator pdr_fuzzy_core gtest_main)
+  target_compile_definitions(test_step_length_estimator PRIVATE
     PDR_FUZZY_CONFIG_DIR="${PDR_FUZZY_SOURCE_DIR}/config")
   # Runs /usr/bin/fuzzylite (Debian package fuzzylite) as an oracle; skips when it is absent.
   catkin_add_gtest(test_fuzzylite_conformance test/test_fuzzylite_conformance.cpp)
