@@ -20,11 +20,20 @@ add_library(pdr_fuzzy_core
   src/core/rule_base.cpp
   src/core/mamdani_engine.cpp
   src/core/rule_base_io.cpp
-  src/core/step_length_estimator.cpp)
+  src/core/step_length_estimator.cpp
+  src/core/step_length_tuning.cpp)
 target_include_directories(pdr_fuzzy_core PUBLIC include)
 target_link_libraries(pdr_fuzzy_core PUBLIC Eigen3::Eigen yaml-cpp)
 
 get_filename_component(PDR_FUZZY_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
+
+# Tools (./pdr tune-step-length finds them in devel/lib/pdr_fuzzy).
+add_executable(pdr_tune_step_length src/tools/tune_step_length.cpp)
+target_link_libraries(pdr_tune_step_length pdr_fuzzy_core)
+target_compile_definitions(pdr_tune_step_length PRIVATE
+  PDR_FUZZY_DEFAULT_BASE="${PDR_FUZZY_SOURCE_DIR}/config/default_adult.yaml")
+set_target_properties(pdr_tune_step_length PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_membership_function test/test_membership_function.cpp)
@@ -39,6 +48,16 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_step_length_estimator pdr_fuzzy_core gtest_main)
   target_compile_definitions(test_step_length_estimator PRIVATE
     PDR_FUZZY_CONFIG_DIR="${PDR_FUZZY_SOURCE_DIR}/config")
+  catkin_add_gtest(test_step_length_tuning test/test_step_length_tuning.cpp)
+  target_link_libraries(test_step_length_tuning pdr_fuzzy_core gtest_main)
+  target_compile_definitions(test_step_length_tuning PRIVATE
+    PDR_FUZZY_CONFIG_DIR="${PDR_FUZZY_SOURCE_DIR}/config")
+  catkin_add_gtest(test_tune_tool test/test_tune_tool.cpp)
+  target_link_libraries(test_tune_tool pdr_fuzzy_core gtest_main)
+  add_dependencies(test_tune_tool pdr_tune_step_length)
+  target_compile_definitions(test_tune_tool PRIVATE
+    PDR_TUNE_TOOL="$<TARGET_FILE:pdr_tune_step_length>"
+    PDR_FUZZY_DEFAULT_BASE="${PDR_FUZZY_SOURCE_DIR}/config/default_adult.yaml")
   # Runs /usr/bin/fuzzylite (Debian package fuzzylite) as an oracle; skips when it is absent.
   catkin_add_gtest(test_fuzzylite_conformance test/test_fuzzylite_conformance.cpp)
   target_link_libraries(test_fuzzylite_conformance pdr_fuzzy_core gtest_main)

@@ -1,0 +1,275 @@
+#include "pdr_fuzzy/step_length_tuning.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "pdr_fuzzy/mamdani_engine.h"
+
+namespace pdr_fuzzy {
+
+namespace {
+
+// The tunable parameters: one translation per selected term.
+struct Parameter {
+  Variable RuleBase::*variable;
+  size_t term;
+};
+
+void shiftTerm(const Variable& v, Term* t, double dx, bool keep_bounds) {
+  auto& p = t->mf.mutableParameters();
+  const int n = t->mf.shape() == Shape::kGaussian ? 1 : t->mf.parameterCount();
+  for (int i = 0; i < n; ++i) {
+    if (keep_bounds && (p[i] == v.min || p[i] == v.max)) continue;
+    p[i] += dx;
+  }
+}
+
+RuleBase applyShifts(const RuleBase& base, const std::vector<Parameter>& params,
+                     const Eigen::VectorXd& x) {
+  RuleBase b = base;
+  for (size_t i = 0; i < params.size(); ++i) {
+    Variable& v = b.*(params[i].variable);
+    const bool input = params[i].variable != &RuleBase::length;
+    shiftTerm(base.*(params[i].variable), &v.terms[params[i].term], x[i], input);
+  }
+  return b;
+}
+
+// Distance residuals (estimated - true) of the walks, then the prior residuals. Returns false
+// when the shifted base is invalid (e.g. a coverage hole).
+bool residuals(const RuleBase& base, const std::vector<Parameter>& params,
+               const std::vector<Walk>& walks, double prior, const Eigen::VectorXd& x,
+               Eigen::VectorXd* r) {
+  r->resize(walks.size() + params.size());
+  try {
+    MamdaniEngine e(applyShifts(base, params, x));
+    for (size_t w = 0; w < walks.size(); ++w) {
+      double sum = 0.0;
+      for (const StepFeatures& s : walks[w].steps) {
+        const FuzzyOutput o = e.evaluate(s.frequency, s.strength);
+        if (o.fired) sum += o.value;
+      }
+      (*r)[w] = sum - walks[w].distance;
+    }
+  } catch (const std::invalid_argument&) {
+    return false;
+  }
+  for (size_t i = 0; i < params.size(); ++i) (*r)[walks.size() + i] = prior * x[i];
+  return true;
+}
+
+double rms(const std::vector<WalkResult>& w) {
+  double s = 0.0;
+  for (const WalkResult& x : w) s += x.error() * x.error();
+  return w.empty() ? 0.0 : std::sqrt(s / w.size());
+}
+
+}  // namespace
+
+RuleBase splitCells(const RuleBase& base) {
+  RuleBase b = base;
+  b.length.terms.clear();
+  for (size_t i = 0; i < base.rules.size(); ++i) {
+    for (size_t j = 0; j < base.rules[i].size(); ++j) {
+      const int k = base.rules[i][j];
+      if (k == RuleBase::kNoRule) continue;
+      b.length.terms.push_back({base.frequency.terms[i].name + "_" + base.strength.terms[j].name,
+                                base.length.terms[k].mf});
+      b.rules[i][j] = static_cast<int>(b.length.terms.size()) - 1;
+    }
+  }
+  return b;
+}
+
+std::vector<WalkResult> evaluateWalks(const RuleBase& base, const std::vector<Walk>& walks) {
+  FuzzyStepLength est(base);
+  std::vector<WalkResult> out;
+  for (const Walk& w : walks) {
+    WalkResult r;
+    r.name = w.name;
+    r.steps = w.steps.size();
+    r.distance = w.distance;
+    for (const StepFeatures& s : w.steps) {
+      const StepLengthEstimate e = est.estimate(s);
+      if (e.valid) r.estimated += e.length;
+    }
+    out.push_back(r);
+  }
+  return out;
+}
+
+RuleBase tuneRuleBase(const RuleBase& start, const std::vector<Walk>& walks,
+                      const TuningOptions& opt, TuningReport* report) {
+  if (walks.empty()) throw std::invalid_argument("tuning needs at least one walk");
+  for (const Walk& w : walks) {
+    if (w.steps.empty()) throw std::invalid_argument("walk '" + w.name + "' has no steps");
+    if (!(w.distance > 0.0) || !std::isfinite(w.distance)) {
+      throw std::invalid_argument("walk '" + w.name + "': distance must be > 0 m");
+    }
+  }
+  if (!(opt.prior_weight >= 0.0) || opt.max_iterations < 1) {
+    throw std::invalid_argument("tuning: prior_weight must be >= 0 and max_iterations >= 1");
+  }
+  if (!opt.fit_output_centres && !opt.fit_input_centres) {
+    throw std::invalid_argument("tuning: nothing to fit (output and input centres both off)");
+  }
+  MamdaniEngine check(start);  // validates the starting base
+  const RuleBase initial = opt.split_cells ? splitCells(start) : start;
+
+  std::vector<Parameter> params;
+  if (opt.fit_output_centres) {
+    for (size_t k = 0; k < initial.length.terms.size(); ++k)
+      params.push_back({&RuleBase::length, k});
+  }
+  if (opt.fit_input_centres) {
+    for (size_t k = 0; k < initial.frequency.terms.size(); ++k) {
+      params.push_back({&RuleBase::frequency, k});
+    }
+    for (size_t k = 0; k < initial.strength.terms.size(); ++k) {
+      params.push_back({&RuleBase::strength, k});
+    }
+  }
+  const int n = static_cast<int>(params.size());
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n), r, r_try, r_h;
+  residuals(initial, params, walks, opt.prior_weight, x, &r);
+  double cost = r.squaredNorm();
+  double lambda = 1e-3;
+  int it = 0;
+  bool converged = false;
+  for (; it < opt.max_iterations && !converged; ++it) {
+    // Forward-difference Jacobian; a step that breaks the base is taken backwards instead.
+    Eigen::MatrixXd J(r.size(), n);
+    for (int j = 0; j < n; ++j) {
+      const double h = 1e-6;
+      Eigen::VectorXd xh = x;
+      xh[j] += h;
+      double sign = 1.0;
+      if (!residuals(initial, params, walks, opt.prior_weight, xh, &r_h)) {
+        xh[j] = x[j] - h;
+        sign = -1.0;
+        if (!residuals(initial, params, walks, opt.prior_weight, xh, &r_h)) {
+          r_h = r;
+        }
+      }
+      J.col(j) = sign * (r_h - r) / h;
+    }
+    const Eigen::MatrixXd JtJ = J.transpose() * J;
+    const Eigen::VectorXd g = J.transpose() * r;
+    bool improved = false;
+    while (lambda < 1e12) {
+      Eigen::MatrixXd A = JtJ;
+      A.diagonal().array() += lambda * (JtJ.diagonal().array() + 1e-9);
+      const Eigen::VectorXd dx = A.ldlt().solve(-g);
+      const Eigen::VectorXd xt = x + dx;
+      if (residuals(initial, params, walks, opt.prior_weight, xt, &r_try) &&
+          r_try.squaredNorm() < cost) {
+        const double gain = cost - r_try.squaredNorm();
+        x = xt;
+        r = r_try;
+        cost = r.squaredNorm();
+        lambda = std::max(lambda * 0.3, 1e-9);
+        improved = true;
+        converged = gain < 1e-12 * (1.0 + cost);
+        break;
+      }
+      lambda *= 10.0;
+    }
+    if (!improved) break;
+  }
+
+  RuleBase tuned = applyShifts(initial, params, x);
+  tuned.name = start.name + "_tuned";
+  std::ostringstream d;
+  d << "Tuned from '" << start.name << "'" << (opt.split_cells ? " (one term per cell)" : "")
+    << " on " << walks.size() << " walk(s) of known distance";
+  tuned.description = d.str();
+
+  TuningReport rep;
+  rep.before = evaluateWalks(start, walks);
+  rep.after = evaluateWalks(tuned, walks);
+  rep.rms_before = rms(rep.before);
+  rep.rms_after = rms(rep.after);
+  rep.iterations = it;
+  rep.parameters = n;
+  // Per-step error if the walks' distance errors came from independent step errors.
+  double v = 0.0;
+  for (const WalkResult& w : rep.after) v += w.error() * w.error() / w.steps;
+  tuned.model_std = std::max(opt.min_model_std, std::sqrt(v / rep.after.size()));
+  rep.model_std = tuned.model_std;
+  if (report) *report = rep;
+  return tuned;
+}
+
+Walk readStepsCsv(const std::string& path, double distance) {
+  std::ifstream in(path);
+  if (!in) throw RuleBaseError(path + ": cannot open the steps file");
+  Walk walk;
+  walk.name = path;
+  walk.distance = distance;
+  std::string line;
+  int line_no = 0;
+  std::map<std::string, int> col;
+  auto split = [](const std::string& s) {
+    std::vector<std::string> out;
+    std::string cell;
+    std::istringstream ss(s);
+    while (std::getline(ss, cell, ',')) {
+      cell.erase(0, cell.find_first_not_of(" \t\r"));
+      cell.erase(cell.find_last_not_of(" \t\r") + 1);
+      out.push_back(cell);
+    }
+    return out;
+  };
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
+    const std::vector<std::string> cells = split(line);
+    if (col.empty()) {
+      for (size_t i = 0; i < cells.size(); ++i) col[cells[i]] = static_cast<int>(i);
+      for (const char* need : {"t", "frequency", "strength"}) {
+        if (!col.count(need)) {
+          throw RuleBaseError(path + ":" + std::to_string(line_no) + ": header: column '" + need +
+                              "' missing (need t,frequency,strength[,vertical_p2p])");
+        }
+      }
+      continue;
+    }
+    auto value = [&](const std::string& name) {
+      const int i = col.at(name);
+      const std::string where = path + ":" + std::to_string(line_no) + ": column '" + name + "'";
+      if (i >= static_cast<int>(cells.size())) throw RuleBaseError(where + ": missing value");
+      try {
+        size_t used = 0;
+        const double v = std::stod(cells[i], &used);
+        if (used != cells[i].size() || !std::isfinite(v)) throw std::invalid_argument(cells[i]);
+        return v;
+      } catch (const std::logic_error&) {
+        throw RuleBaseError(where + ": expected a finite number, got '" + cells[i] + "'");
+      }
+    };
+    StepFeatures s;
+    value("t");
+    s.frequency = value("frequency");
+    s.strength = value("strength");
+    if (col.count("vertical_p2p")) s.vertical_p2p = value("vertical_p2p");
+    if (!(s.frequency > 0.0)) {
+      throw RuleBaseError(path + ":" + std::to_string(line_no) +
+                          ": column 'frequency': must be > 0 Hz");
+    }
+    if (s.strength < 0.0) {
+      throw RuleBaseError(path + ":" + std::to_string(line_no) +
+                          ": column 'strength': must be >= 0 m/s");
+    }
+    s.period = 1.0 / s.frequency;
+    walk.steps.push_back(s);
+  }
+  if (col.empty()) throw RuleBaseError(path + ": empty file (expected a header line)");
+  if (walk.steps.empty()) throw RuleBaseError(path + ": no steps after the header");
+  return walk;
+}
+
+}  // namespace pdr_fuzzy

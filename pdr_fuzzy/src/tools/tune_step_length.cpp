@@ -1,0 +1,138 @@
+// pdr_tune_step_length: fits a walker's rule base from walks of known distance.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "pdr_fuzzy/rule_base_io.h"
+#include "pdr_fuzzy/step_length_tuning.h"
+
+namespace {
+
+const char* kUsage =
+    "usage: pdr_tune_step_length --walk FILE:DISTANCE [--walk FILE:DISTANCE ...] --out BASE\n"
+    "                            [--rule-base START] [--walker-height METRES] [--fit-inputs]\n"
+    "                            [--per-cell] [--prior-weight W]\n"
+    "\n"
+    "Fits the output term centres of a Mamdani step-length rule base (and with --fit-inputs the\n"
+    "input term centres) by least squares so that each walk's summed step lengths match its\n"
+    "true distance, prints the distance errors before and after, and writes the tuned base.\n"
+    "\n"
+    "  --walk FILE:DISTANCE  steps of one walk and its true distance [m]. FILE is a CSV with a\n"
+    "                        header naming the columns t,frequency,strength[,vertical_p2p]\n"
+    "                        (as the offline runner writes steps.csv). Repeat for each walk.\n"
+    "  --out BASE            tuned base to write (.yaml, or .fll for fuzzylite)\n"
+    "  --rule-base START     base to start from (.yaml or .fll); default: the package's\n"
+    "                        config/default_adult.yaml\n"
+    "  --walker-height M     scale the start base's output by M / its reference height first\n"
+    "  --fit-inputs          also translate the input terms\n"
+    "  --per-cell            give every rule-table cell its own output term before fitting\n"
+    "  --prior-weight W      weight of the shifts' prior [m per m], default 1\n";
+
+[[noreturn]] void usageError(const std::string& what) {
+  std::fprintf(stderr, "pdr_tune_step_length: %s (see --help)\n", what.c_str());
+  std::exit(2);
+}
+
+double parseNumber(const std::string& text, const std::string& what) {
+  try {
+    size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used == text.size() && std::isfinite(v)) return v;
+  } catch (const std::logic_error&) {
+  }
+  usageError(what + ": '" + text + "' is not a number");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace pdr_fuzzy;
+  std::vector<std::pair<std::string, double>> walk_args;
+  std::string out, start = PDR_FUZZY_DEFAULT_BASE;
+  double height = 0.0;
+  TuningOptions options;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) usageError(a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    } else if (a == "--walk") {
+      const std::string w = value();
+      const size_t colon = w.rfind(':');
+      if (colon == std::string::npos || colon == 0 || colon + 1 == w.size()) {
+        usageError("--walk '" + w + "' is not FILE:DISTANCE");
+      }
+      const double d = parseNumber(w.substr(colon + 1), "--walk distance");
+      if (!(d > 0.0)) usageError("--walk distance must be > 0 m, got " + w.substr(colon + 1));
+      walk_args.emplace_back(w.substr(0, colon), d);
+    } else if (a == "--out") {
+      out = value();
+    } else if (a == "--rule-base") {
+      start = value();
+    } else if (a == "--walker-height") {
+      height = parseNumber(value(), "--walker-height");
+      if (!(height >= 0.5 && height <= 2.5)) usageError("--walker-height must be in [0.5, 2.5] m");
+    } else if (a == "--fit-inputs") {
+      options.fit_input_centres = true;
+    } else if (a == "--per-cell") {
+      options.split_cells = true;
+    } else if (a == "--prior-weight") {
+      options.prior_weight = parseNumber(value(), "--prior-weight");
+      if (!(options.prior_weight >= 0.0)) usageError("--prior-weight must be >= 0");
+    } else {
+      usageError("unknown argument '" + a + "'");
+    }
+  }
+  if (walk_args.empty()) usageError("at least one --walk FILE:DISTANCE is needed");
+  if (out.empty()) usageError("--out BASE is needed");
+  for (const auto& [file, d] : walk_args) {
+    if (file.size() > 4 && file.compare(file.size() - 4, 4, ".bag") == 0) {
+      usageError("--walk " + file +
+                 ": bag input is not supported yet; run the offline runner "
+                 "to write the walk's steps.csv and pass that");
+    }
+  }
+  try {
+    RuleBase base = loadRuleBase(start);
+    if (height > 0.0) {
+      if (base.reference_height <= 0.0) {
+        throw std::invalid_argument(start + " has no reference_height to scale from");
+      }
+      scaleOutput(&base, height / base.reference_height);
+      base.reference_height = height;
+    }
+    std::vector<Walk> walks;
+    for (const auto& [file, d] : walk_args) walks.push_back(readStepsCsv(file, d));
+    TuningReport r;
+    RuleBase tuned = tuneRuleBase(base, walks, options, &r);
+    if (height > 0.0) tuned.reference_height = height;
+    std::printf("start base: %s; %d parameters, %d iterations\n", start.c_str(), r.parameters,
+                r.iterations);
+    std::printf("%-40s %6s %10s %12s %8s %12s %8s\n", "walk", "steps", "true [m]", "before [m]",
+                "err %", "after [m]", "err %");
+    for (size_t i = 0; i < walks.size(); ++i) {
+      const WalkResult& b = r.before[i];
+      const WalkResult& a = r.after[i];
+      std::printf("%-40s %6zu %10.3f %12.3f %8.2f %12.3f %8.2f\n", b.name.c_str(), b.steps,
+                  b.distance, b.estimated, 100.0 * b.error() / b.distance, a.estimated,
+                  100.0 * a.error() / a.distance);
+    }
+    std::printf("RMS distance error: before %.3f m, after %.3f m; per-step model_std %.3f m\n",
+                r.rms_before, r.rms_after, r.model_std);
+    saveRuleBase(tuned, out);
+    // Read back what was written, so a base that would not load is never left unnoticed.
+    loadRuleBase(out);
+    std::printf("wrote %s\n", out.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "pdr_tune_step_length: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

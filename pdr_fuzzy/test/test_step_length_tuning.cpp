@@ -1,0 +1,163 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <random>
+
+#include "pdr_fuzzy/rule_base_io.h"
+#include "pdr_fuzzy/step_length_tuning.h"
+
+using namespace pdr_fuzzy;
+
+namespace {
+
+const std::string kDefaultBase = std::string(PDR_FUZZY_CONFIG_DIR) + "/default_adult.yaml";
+
+// The synthetic walker's true step length: shorter than the default adult and with its own
+// dependence on frequency and strength.
+double trueLength(double f, double s) { return 0.30 + 0.12 * f + 0.10 * s; }
+
+// A walk of n steps around an operating point (f0 Hz, s0 m/s) with step-to-step scatter.
+Walk syntheticWalk(const std::string& name, double f0, double s0, int n, std::mt19937* rng) {
+  std::normal_distribution<double> df(0.0, 0.06), ds(0.0, 0.08);
+  Walk w;
+  w.name = name;
+  for (int i = 0; i < n; ++i) {
+    StepFeatures s;
+    s.frequency = f0 + df(*rng);
+    s.strength = std::max(0.05, s0 + ds(*rng));
+    s.period = 1.0 / s.frequency;
+    w.steps.push_back(s);
+    w.distance += trueLength(s.frequency, s.strength);
+  }
+  return w;
+}
+
+double worstRelativeError(const std::vector<WalkResult>& r) {
+  double worst = 0.0;
+  for (const WalkResult& w : r) worst = std::max(worst, std::abs(w.error()) / w.distance);
+  return worst;
+}
+
+}  // namespace
+
+TEST(StepLengthTuning, OutputCentresFitAWalkerAndGeneraliseToHeldOutWalks) {
+  std::mt19937 rng(7);
+  const RuleBase base = loadRuleBase(kDefaultBase);
+  std::vector<Walk> train, test;
+  const double points[][2] = {{1.3, 0.4}, {1.5, 0.6}, {1.7, 0.8}, {1.9, 1.0},
+                              {2.1, 1.2}, {2.3, 1.4}, {1.6, 1.1}, {2.0, 0.7}};
+  int i = 0;
+  for (const auto& p : points)
+    train.push_back(syntheticWalk("train" + std::to_string(i++), p[0], p[1], 40, &rng));
+  for (const auto& p : {std::array<double, 2>{1.4, 0.5}, {1.8, 0.9}, {2.2, 1.3}}) {
+    test.push_back(syntheticWalk("test", p[0], p[1], 50, &rng));
+  }
+  TuningReport report;
+  const RuleBase tuned = tuneRuleBase(base, train, TuningOptions(), &report);
+  const double before = worstRelativeError(evaluateWalks(base, test));
+  const double after = worstRelativeError(evaluateWalks(tuned, test));
+  std::printf(
+      "[ FIGURE ] tuning (output centres, 8 training walks): train RMS %.3f -> %.3f m; "
+      "held-out worst distance error %.1f%% -> %.1f%%\n",
+      report.rms_before, report.rms_after, 100 * before, 100 * after);
+  EXPECT_GT(before, 0.10);  // the default adult is the wrong walker
+  EXPECT_LT(report.rms_after, 0.2 * report.rms_before);
+  // Cells sharing a term limit what 7 centres can fit: a few percent remain.
+  EXPECT_LT(after, 0.05);
+
+  TuningOptions split;
+  split.split_cells = true;
+  TuningReport split_report;
+  const RuleBase per_cell = tuneRuleBase(base, train, split, &split_report);
+  const double after_split = worstRelativeError(evaluateWalks(per_cell, test));
+  std::printf(
+      "[ FIGURE ] tuning (one term per cell, 8 training walks): train RMS %.3f -> %.3f m; "
+      "held-out worst distance error %.1f%% -> %.1f%%\n",
+      split_report.rms_before, split_report.rms_after, 100 * before, 100 * after_split);
+  EXPECT_EQ(split_report.parameters, 25);
+  EXPECT_DOUBLE_EQ(split_report.rms_before, report.rms_before);
+  EXPECT_LT(split_report.rms_after, report.rms_after);
+  EXPECT_LT(after_split, 0.02);
+  EXPECT_EQ(report.parameters, 7);
+  // VERY_SHORT and VERY_LONG appear in no cell: nothing pulls them, the prior keeps them.
+  EXPECT_NEAR(tuned.length.terms[0].mf.centre(), base.length.terms[0].mf.centre(), 1e-9);
+  EXPECT_NEAR(tuned.length.terms[6].mf.centre(), base.length.terms[6].mf.centre(), 1e-9);
+  EXPECT_GE(tuned.model_std, 0.02);
+  // The tuned base survives a file round trip.
+  const std::string path = ::testing::TempDir() + "/tuned.yaml";
+  saveRuleBase(tuned, path);
+  const std::vector<WalkResult> reloaded = evaluateWalks(loadRuleBase(path), test);
+  EXPECT_NEAR(worstRelativeError(reloaded), after, 1e-6);
+  std::remove(path.c_str());
+}
+
+TEST(StepLengthTuning, InputCentresCanBeFittedToo) {
+  std::mt19937 rng(11);
+  const RuleBase base = loadRuleBase(kDefaultBase);
+  std::vector<Walk> train;
+  for (double f = 1.3; f < 2.35; f += 0.15) {
+    train.push_back(syntheticWalk("w", f, 0.3 + 0.5 * (f - 1.2), 40, &rng));
+  }
+  TuningOptions outputs_only;
+  TuningOptions with_inputs;
+  with_inputs.fit_input_centres = true;
+  TuningReport a, b;
+  tuneRuleBase(base, train, outputs_only, &a);
+  const RuleBase tuned = tuneRuleBase(base, train, with_inputs, &b);
+  std::printf("[ FIGURE ] tuning train RMS: outputs only %.4f m, outputs + inputs %.4f m\n",
+              a.rms_after, b.rms_after);
+  EXPECT_EQ(b.parameters, 17);
+  EXPECT_LE(b.rms_after, a.rms_after + 1e-6);
+  // Shoulder vertices on the universe bounds did not move.
+  EXPECT_DOUBLE_EQ(tuned.frequency.terms[0].mf.parameters()[0], base.frequency.min);
+  EXPECT_DOUBLE_EQ(tuned.strength.terms.back().mf.parameters()[3], base.strength.max);
+}
+
+TEST(StepLengthTuning, RejectsBadWalks) {
+  const RuleBase base = loadRuleBase(kDefaultBase);
+  Walk empty;
+  empty.name = "empty";
+  empty.distance = 10.0;
+  EXPECT_THROW(tuneRuleBase(base, {empty}, TuningOptions(), nullptr), std::invalid_argument);
+  std::mt19937 rng(1);
+  Walk w = syntheticWalk("w", 1.8, 0.9, 10, &rng);
+  w.distance = -1.0;
+  EXPECT_THROW(tuneRuleBase(base, {w}, TuningOptions(), nullptr), std::invalid_argument);
+  EXPECT_THROW(tuneRuleBase(base, {}, TuningOptions(), nullptr), std::invalid_argument);
+}
+
+TEST(StepsCsv, ReadsColumnsByNameAndNamesBadCells) {
+  const std::string path = ::testing::TempDir() + "/steps.csv";
+  {
+    std::ofstream o(path);
+    o << "t,strength,frequency,vertical_p2p,extra\n0.5,0.8,1.9,4.5,x\n1.0,0.9,2.0,5.0,y\n";
+  }
+  const Walk w = readStepsCsv(path, 1.4);
+  ASSERT_EQ(w.steps.size(), 2u);
+  EXPECT_DOUBLE_EQ(w.steps[1].frequency, 2.0);
+  EXPECT_DOUBLE_EQ(w.steps[1].strength, 0.9);
+  EXPECT_DOUBLE_EQ(w.steps[0].vertical_p2p, 4.5);
+  EXPECT_DOUBLE_EQ(w.steps[0].period, 1.0 / 1.9);
+  EXPECT_DOUBLE_EQ(w.distance, 1.4);
+  auto errorOf = [&path](const std::string& text) {
+    std::ofstream(path) << text;
+    try {
+      readStepsCsv(path, 1.0);
+    } catch (const RuleBaseError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(errorOf("t,frequency\n0,1\n").find(":1: header: column 'strength' missing"),
+            std::string::npos);
+  EXPECT_NE(errorOf("t,frequency,strength\n0,1.8,0.5\n0.5,fast,0.5\n")
+                .find(":3: column 'frequency': expected a finite number, got 'fast'"),
+            std::string::npos);
+  EXPECT_NE(errorOf("t,frequency,strength\n0,1.8\n").find(":2: column 'strength': missing value"),
+            std::string::npos);
+  EXPECT_NE(errorOf("t,frequency,strength\n").find("no steps"), std::string::npos);
+  std::remove(path.c_str());
+  EXPECT_THROW(readStepsCsv("/nonexistent.csv", 1.0), RuleBaseError);
+}
