@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.10)
+project(pdr_driver C CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(catkin REQUIRED COMPONENTS roscpp sensor_msgs std_msgs diagnostic_updater
+  diagnostic_msgs rosbag pdr_msgs)
+find_package(Eigen3 REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES pdr_driver_core
+  CATKIN_DEPENDS roscpp sensor_msgs std_msgs diagnostic_updater diagnostic_msgs rosbag pdr_msgs
+  DEPENDS EIGEN3)
+
+# The datasets folder beside the repository (the package is reached through a symlink).
+get_filename_component(PDR_DRIVER_REAL_DIR "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
+get_filename_component(PDR_DATASETS_DIR "${PDR_DRIVER_REAL_DIR}/../../shared/datasets" ABSOLUTE)
+
+# ROS-free core: std + Eigen (+ POSIX and libbluetooth for the transports).
+add_library(pdr_driver_core
+  src/core/sequence_tracker.cpp
+  src/core/witmotion.cpp
+  src/core/pdr_parser.cpp
+  src/core/csv_stream_parser.cpp
+  src/core/time_mapper.cpp
+  src/core/port_url.cpp
+  src/core/transport.cpp
+  src/core/driver_config.cpp)
+target_include_directories(pdr_driver_core PUBLIC include)
+target_link_libraries(pdr_driver_core PUBLIC Eigen3::Eigen PRIVATE bluetooth)
+
+# Thin ROS layer.
+add_library(pdr_driver_ros src/ros/imu_driver.cpp)
+target_include_directories(pdr_driver_ros PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(pdr_driver_ros PUBLIC pdr_driver_core ${catkin_LIBRARIES})
+add_dependencies(pdr_driver_ros ${catkin_EXPORTED_TARGETS})
+
+add_executable(imu_driver src/ros/imu_driver_node.cpp)
+target_link_libraries(imu_driver pdr_driver_ros)
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_witmotion_parser test/test_witmotion_parser.cpp)
+  target_link_libraries(test_witmotion_parser pdr_driver_core gtest_main)
+  # The firmware encoder is C99: compile one user of it as strict C99.
+  add_library(pdr_protocol_c99_user STATIC test/pdr_protocol_c99_user.c)
+  target_include_directories(pdr_protocol_c99_user PRIVATE include)
+  set_target_properties(pdr_protocol_c99_user PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
+    C_EXTENSIONS OFF)
+  catkin_add_gtest(test_pdr_parser test/test_pdr_parser.cpp)
+  target_link_libraries(test_pdr_parser pdr_driver_core pdr_protocol_c99_user gtest_main)
+  catkin_add_gtest(test_csv_stream_parser test/test_csv_stream_parser.cpp)
+  target_link_libraries(test_csv_stream_parser pdr_driver_core gtest_main)
+  catkin_add_gtest(test_time_mapper test/test_time_mapper.cpp)
+  target_link_libraries(test_time_mapper pdr_driver_core gtest_main)
+  catkin_add_gtest(test_driver_config test/test_driver_config.cpp)
+  target_link_libraries(test_driver_config pdr_driver_core gtest_main)
+  find_package(rostest REQUIRED)
+  add_executable(imu_driver_feed_test EXCLUDE_FROM_ALL test/imu_driver_feed_test.cpp)
+  target_include_directories(imu_driver_feed_test PRIVATE include ${catkin_INCLUDE_DIRS})
+  target_link_libraries(imu_driver_feed_test pdr_driver_core ${catkin_LIBRARIES} gtest)
+  add_dependencies(imu_driver_feed_test ${catkin_EXPORTED_TARGETS})
+  add_dependencies(tests imu_driver_feed_test)
+  foreach(scenario witmotion pdr link_cut corrupt)
+    add_rostest(test/imu_driver_${scenario}.test DEPENDENCIES imu_driver imu_driver_feed_test)
+  endforeach()
+  add_rostest(test/imu_driver_bad_parameters.test DEPENDENCIES imu_driver)
+  catkin_add_gtest(test_transport test/test_transport.cpp)
+  target_link_libraries(test_transport pdr_driver_core gtest_main)
+endif()

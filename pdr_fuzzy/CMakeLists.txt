@@ -1,0 +1,66 @@
+cmake_minimum_required(VERSION 3.10)
+project(pdr_fuzzy)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(catkin REQUIRED COMPONENTS roscpp pdr_msgs diagnostic_updater)
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES pdr_fuzzy_core
+  CATKIN_DEPENDS roscpp pdr_msgs diagnostic_updater
+  DEPENDS EIGEN3)
+
+# ROS-free core: std + Eigen + yaml-cpp only.
+add_library(pdr_fuzzy_core
+  src/core/membership_function.cpp
+  src/core/rule_base.cpp
+  src/core/mamdani_engine.cpp
+  src/core/rule_base_io.cpp
+  src/core/step_length_estimator.cpp
+  src/core/step_length_tuning.cpp)
+target_include_directories(pdr_fuzzy_core PUBLIC include)
+target_link_libraries(pdr_fuzzy_core PUBLIC Eigen3::Eigen yaml-cpp)
+
+get_filename_component(PDR_FUZZY_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
+
+# Tools (./pdr tune-step-length finds them in devel/lib/pdr_fuzzy).
+add_executable(pdr_tune_step_length src/tools/tune_step_length.cpp)
+target_link_libraries(pdr_tune_step_length pdr_fuzzy_core)
+target_compile_definitions(pdr_tune_step_length PRIVATE
+  PDR_FUZZY_DEFAULT_BASE="${PDR_FUZZY_SOURCE_DIR}/config/default_adult.yaml")
+set_target_properties(pdr_tune_step_length PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_membership_function test/test_membership_function.cpp)
+  target_link_libraries(test_membership_function pdr_fuzzy_core gtest_main)
+  catkin_add_gtest(test_mamdani_engine test/test_mamdani_engine.cpp)
+  target_link_libraries(test_mamdani_engine pdr_fuzzy_core gtest_main)
+  catkin_add_gtest(test_rule_base_io test/test_rule_base_io.cpp)
+  target_link_libraries(test_rule_base_io pdr_fuzzy_core gtest_main)
+  target_compile_definitions(test_rule_base_io PRIVATE
+    PDR_FUZZY_CONFIG_DIR="${PDR_FUZZY_SOURCE_DIR}/config")
+  catkin_add_gtest(test_step_length_estimator test/test_step_length_estimator.cpp)
+  target_link_libraries(test_step_length_estimator pdr_fuzzy_core gtest_main)
+  target_compile_definitions(test_step_length_estimator PRIVATE
+    PDR_FUZZY_CONFIG_DIR="${PDR_FUZZY_SOURCE_DIR}/config")
+  catkin_add_gtest(test_step_length_tuning test/test_step_length_tuning.cpp)
+  target_link_libraries(test_step_length_tuning pdr_fuzzy_core gtest_main)
+  target_compile_definitions(test_step_length_tuning PRIVATE
+    PDR_FUZZY_CONFIG_DIR="${PDR_FUZZY_SOURCE_DIR}/config")
+  catkin_add_gtest(test_tune_tool test/test_tune_tool.cpp)
+  target_link_libraries(test_tune_tool pdr_fuzzy_core gtest_main)
+  add_dependencies(test_tune_tool pdr_tune_step_length)
+  target_compile_definitions(test_tune_tool PRIVATE
+    PDR_TUNE_TOOL="$<TARGET_FILE:pdr_tune_step_length>"
+    PDR_FUZZY_DEFAULT_BASE="${PDR_FUZZY_SOURCE_DIR}/config/default_adult.yaml")
+  # Runs /usr/bin/fuzzylite (Debian package fuzzylite) as an oracle; skips when it is absent.
+  catkin_add_gtest(test_fuzzylite_conformance test/test_fuzzylite_conformance.cpp)
+  target_link_libraries(test_fuzzylite_conformance pdr_fuzzy_core gtest_main)
+  target_compile_definitions(test_fuzzylite_conformance PRIVATE
+    PDR_FUZZY_CONFIG_DIR="${PDR_FUZZY_SOURCE_DIR}/config")
+endif()
