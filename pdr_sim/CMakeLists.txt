@@ -5,14 +5,14 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(catkin REQUIRED COMPONENTS roscpp rosbag sensor_msgs geometry_msgs std_msgs pdr_msgs
-  pdr_fusion)
+  pdr_fusion pdr_driver)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES pdr_sim_core pdr_sim_io
-  CATKIN_DEPENDS roscpp rosbag sensor_msgs geometry_msgs std_msgs pdr_msgs pdr_fusion
+  LIBRARIES pdr_sim_core pdr_sim_io pdr_sim_emulator
+  CATKIN_DEPENDS roscpp rosbag sensor_msgs geometry_msgs std_msgs pdr_msgs pdr_fusion pdr_driver
   DEPENDS EIGEN3)
 
 get_filename_component(PDR_SIM_DIR "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
@@ -35,6 +35,19 @@ target_include_directories(pdr_sim_io PUBLIC include)
 target_link_libraries(pdr_sim_io PUBLIC pdr_sim_core yaml-cpp)
 target_compile_definitions(pdr_sim_io PRIVATE PDR_SIM_SCENARIO_DIR="${PDR_SIM_DIR}/scenarios")
 
+# The device emulator's core: encoders (pdr_driver's), fault injection, pty and TCP links.
+add_library(pdr_sim_emulator
+  src/emulator/sample_encoder.cpp
+  src/emulator/fault_injector.cpp
+  src/emulator/emulator_link.cpp)
+target_include_directories(pdr_sim_emulator PUBLIC include ${pdr_driver_INCLUDE_DIRS})
+target_link_libraries(pdr_sim_emulator PUBLIC pdr_sim_core ${pdr_driver_LIBRARIES})
+
+# imu_emulator: a simulated walk or a bag streamed like a module over a pty or TCP.
+add_executable(imu_emulator src/tools/imu_emulator_main.cpp)
+target_include_directories(imu_emulator PRIVATE include ${catkin_INCLUDE_DIRS})
+target_link_libraries(imu_emulator pdr_sim_emulator pdr_sim_io ${catkin_LIBRARIES})
+
 # The simulate tool: scenario -> bag + truth CSV.
 add_executable(pdr_simulate src/tools/simulate_main.cpp src/ros/bag_writer.cpp)
 target_include_directories(pdr_simulate PRIVATE include ${catkin_INCLUDE_DIRS})
@@ -48,6 +61,8 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(test_${t} pdr_sim_io gtest_main)
   endforeach()
   target_compile_definitions(test_loop_in_building PRIVATE PDR_MAPS_DIR="${PDR_SIM_DIR}/../maps")
+  catkin_add_gtest(test_emulator test/test_emulator.cpp)
+  target_link_libraries(test_emulator pdr_sim_emulator pdr_sim_io gtest_main)
 
   # A simulated bag played through a ROS master: topics, types and rates.
   add_rostest_gtest(test_bag_playback test/bag_playback.test test/test_bag_playback.cpp)

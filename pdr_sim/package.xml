@@ -14,6 +14,7 @@
   <depend>std_msgs</depend>
   <depend>pdr_msgs</depend>
   <depend>pdr_fusion</depend>
+  <depend>pdr_driver</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <test_depend>rostest</test_depend>

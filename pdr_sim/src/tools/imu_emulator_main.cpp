@@ -1,0 +1,242 @@
+// imu_emulator: stands in for a Bluetooth IMU module. Streams a simulated walk (or a recorded
+// bag) at real-time pace in one of the driver's protocols over a pseudo-terminal or TCP, with
+// the faults of a real link injected on request.
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/MagneticField.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "pdr_sim/emulator/emulator_link.h"
+#include "pdr_sim/emulator/fault_injector.h"
+#include "pdr_sim/emulator/sample_encoder.h"
+#include "pdr_sim/scenario_yaml.h"
+#include "pdr_sim/simulation.h"
+
+namespace {
+
+const char* kUsage =
+    "usage: imu_emulator (--scenario NAME|FILE.yaml [--duration S] [--seed N] | --bag FILE)\n"
+    "                    [--protocol witmotion|pdr|csv] (--pty [--link PATH] | --tcp [HOST:]PORT)\n"
+    "                    [--speed X] [--start-delay S] [--repeat]\n"
+    "                    [--corrupt F] [--drop F] [--cut-at T --cut-for S] [--jitter S]\n"
+    "                    [--fault-seed N]\n"
+    "Streams IMU samples as a module would: WitMotion frames, pdr frames or CSV text, at the\n"
+    "samples' own pace (times --speed). --pty creates a pseudo-terminal (its path is printed;\n"
+    "--link makes a symbolic link to it); --tcp serves one client at a time.\n"
+    "Faults: --corrupt F flips a fraction F of the bytes, --drop F drops a fraction F of the\n"
+    "sample periods, --cut-at T --cut-for S takes the link down for S seconds at stream time T\n"
+    "(a pseudo-terminal comes back under a new path, the link follows), --jitter S delays each\n"
+    "write by |N(0, S)|.\n";
+
+volatile std::sig_atomic_t g_stop = 0;
+void onSignal(int) { g_stop = 1; }
+
+[[noreturn]] void usageError(const std::string& message) {
+  std::cerr << "imu_emulator: " << message << " (see --help)\n";
+  std::exit(2);
+}
+
+double number(const std::string& flag, const std::string& value) {
+  char* end = nullptr;
+  const double v = std::strtod(value.c_str(), &end);
+  if (value.empty() || *end != '\0') usageError(flag + " needs a number, got '" + value + "'");
+  return v;
+}
+
+std::vector<pdr_sim::ImuSample> readBag(const std::string& path) {
+  rosbag::Bag bag;
+  try {
+    bag.open(path, rosbag::bagmode::Read);
+  } catch (const rosbag::BagException& e) {
+    throw std::runtime_error(path + ": cannot read the bag: " + e.what());
+  }
+  std::vector<pdr_sim::ImuSample> out;
+  Eigen::Vector3d last_mag = Eigen::Vector3d::Zero();
+  double t0 = -1.0;
+  for (const rosbag::MessageInstance& m :
+       rosbag::View(bag, rosbag::TopicQuery(std::vector<std::string>{"imu/data_raw", "imu/mag"}))) {
+    if (auto mag = m.instantiate<sensor_msgs::MagneticField>()) {
+      last_mag = {mag->magnetic_field.x, mag->magnetic_field.y, mag->magnetic_field.z};
+    } else if (auto imu = m.instantiate<sensor_msgs::Imu>()) {
+      const double t = imu->header.stamp.toSec();
+      if (t0 < 0.0) t0 = t;
+      pdr_sim::ImuSample s;
+      s.t = t - t0;
+      s.accel = {imu->linear_acceleration.x, imu->linear_acceleration.y,
+                 imu->linear_acceleration.z};
+      s.gyro = {imu->angular_velocity.x, imu->angular_velocity.y, imu->angular_velocity.z};
+      s.mag = last_mag;
+      out.push_back(s);
+    }
+  }
+  if (out.empty()) throw std::runtime_error(path + ": no sensor_msgs/Imu on imu/data_raw");
+  return out;
+}
+
+void sleepUntil(const timespec& start, double seconds) {
+  timespec when = start;
+  const auto whole = static_cast<time_t>(seconds);
+  when.tv_sec += whole;
+  when.tv_nsec += static_cast<long>((seconds - static_cast<double>(whole)) * 1e9);
+  if (when.tv_nsec >= 1000000000L) {
+    when.tv_sec += 1;
+    when.tv_nsec -= 1000000000L;
+  }
+  while (!g_stop && clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &when, nullptr) == EINTR) {
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string scenario, bag, protocol_name = "witmotion", link_path, tcp;
+  bool pty = false, repeat = false;
+  double duration = -1.0, speed = 1.0, start_delay = 0.0;
+  unsigned long long seed = 1, fault_seed = 7;
+  pdr_sim::FaultConfig faults;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a.rfind("__", 0) == 0 && a.find(":=") != std::string::npos) continue;  // roslaunch's
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) usageError(a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      return 0;
+    } else if (a == "--scenario") {
+      scenario = value();
+    } else if (a == "--bag") {
+      bag = value();
+    } else if (a == "--duration") {
+      duration = number(a, value());
+    } else if (a == "--seed") {
+      seed = static_cast<unsigned long long>(number(a, value()));
+    } else if (a == "--protocol") {
+      protocol_name = value();
+    } else if (a == "--pty") {
+      pty = true;
+    } else if (a == "--link") {
+      link_path = value();
+    } else if (a == "--tcp") {
+      tcp = value();
+    } else if (a == "--speed") {
+      speed = number(a, value());
+      if (!(speed > 0.0 && speed <= 1000.0)) usageError("--speed must be in (0, 1000]");
+    } else if (a == "--start-delay") {
+      start_delay = number(a, value());
+    } else if (a == "--repeat") {
+      repeat = true;
+    } else if (a == "--corrupt") {
+      faults.corrupt_fraction = number(a, value());
+    } else if (a == "--drop") {
+      faults.drop_fraction = number(a, value());
+    } else if (a == "--cut-at") {
+      faults.cut_at = number(a, value());
+    } else if (a == "--cut-for") {
+      faults.cut_for = number(a, value());
+    } else if (a == "--jitter") {
+      faults.jitter = number(a, value());
+    } else if (a == "--fault-seed") {
+      fault_seed = static_cast<unsigned long long>(number(a, value()));
+    } else {
+      usageError("unknown argument '" + a + "'");
+    }
+  }
+  if (scenario.empty() == bag.empty()) usageError("give one of --scenario or --bag");
+  if (pty == !tcp.empty()) usageError("give one of --pty or --tcp");
+  if (!link_path.empty() && !pty) usageError("--link goes with --pty");
+  if (const std::string e = faults.validate(); !e.empty()) usageError(e);
+
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  try {
+    const pdr_sim::Protocol protocol = pdr_sim::parseProtocol(protocol_name);
+    std::vector<pdr_sim::ImuSample> samples;
+    double rate = 100.0;
+    if (!scenario.empty()) {
+      pdr_sim::Scenario sc = pdr_sim::loadScenario(scenario);
+      if (duration > 0.0) sc.duration = duration;
+      rate = sc.sensor.rate;
+      samples = pdr_sim::simulate(sc, seed).samples;
+    } else {
+      samples = readBag(bag);
+      if (samples.size() > 1) rate = (samples.size() - 1) / (samples.back().t - samples.front().t);
+    }
+
+    std::unique_ptr<pdr_sim::EmulatorLink> link;
+    if (pty) {
+      link = std::make_unique<pdr_sim::PtyLink>(link_path);
+    } else {
+      const auto colon = tcp.rfind(':');
+      const std::string host = colon == std::string::npos ? "127.0.0.1" : tcp.substr(0, colon);
+      const int port = static_cast<int>(number("--tcp", tcp.substr(colon + 1)));
+      link = std::make_unique<pdr_sim::TcpLink>(host, port);
+    }
+    pdr_sim::SampleEncoder encoder(protocol, rate);
+    pdr_sim::FaultInjector injector(faults, fault_seed);
+    auto bringUp = [&]() {
+      const std::string where = link->open();
+      std::printf("imu_emulator: %s on %s%s%s\n", protocol_name.c_str(), where.c_str(),
+                  link_path.empty() ? "" : ", linked at ", link_path.c_str());
+      std::fflush(stdout);
+      const std::vector<uint8_t> hello = encoder.greeting();
+      if (!hello.empty()) link->write(hello.data(), hello.size());
+    };
+    bringUp();
+
+    timespec start{};
+    clock_gettime(CLOCK_MONOTONIC, &start);
+    const double period = samples.size() > 1 ? samples[1].t - samples[0].t : 0.01;
+    const double lap = samples.back().t - samples.front().t + period;
+    double offset = start_delay;  // stream time of the current lap's first sample
+    double next_greeting = 5.0;
+    do {
+      for (const pdr_sim::ImuSample& s : samples) {
+        if (g_stop) break;
+        const double t = offset + s.t - samples.front().t;
+        sleepUntil(start, t / speed + injector.nextDelay());
+        if (injector.linkDown(t)) {
+          if (link->isOpen()) {
+            link->close();
+            std::printf("imu_emulator: link cut at %.2f s\n", t);
+            std::fflush(stdout);
+          }
+          continue;  // samples during a cut are lost, as on a real link
+        }
+        if (!link->isOpen()) bringUp();
+        if (t >= next_greeting) {  // a driver that connects late still learns the device
+          const std::vector<uint8_t> hello = encoder.greeting();
+          if (!hello.empty()) link->write(hello.data(), hello.size());
+          next_greeting += 5.0;
+        }
+        std::vector<uint8_t> bytes = encoder.encode(s, t);
+        if (injector.apply(bytes)) link->write(bytes.data(), bytes.size());
+      }
+      offset += lap;
+    } while (repeat && !g_stop);
+
+    const pdr_sim::FaultCounters& c = injector.counters();
+    std::printf("imu_emulator: done: %llu periods sent, %llu dropped, %llu bytes (%llu corrupted "
+                "in %llu periods), %llu bytes lost unread\n",
+                static_cast<unsigned long long>(c.frames_sent),
+                static_cast<unsigned long long>(c.frames_dropped),
+                static_cast<unsigned long long>(c.bytes_sent),
+                static_cast<unsigned long long>(c.bytes_corrupted),
+                static_cast<unsigned long long>(c.frames_corrupted),
+                static_cast<unsigned long long>(link->bytesLost()));
+  } catch (const std::exception& e) {
+    std::cerr << "imu_emulator: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
