@@ -12,6 +12,23 @@ mkdir -p "$ROS_LOG_DIR"
 # rostest starts its own master on a free port; keep them off any user's master.
 unset ROS_MASTER_URI
 
+# An X server for the rviz test: a private Xvfb on the first free display number.
+xvfb_pid=""
+cleanup() { [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null; true; }
+trap cleanup EXIT
+for n in $(seq 90 130); do
+  [ -e "/tmp/.X$n-lock" ] || [ -e "/tmp/.X11-unix/X$n" ] && continue
+  Xvfb ":$n" -screen 0 1280x1024x24 -nolisten tcp > "$PDR_WS/xvfb.log" 2>&1 &
+  xvfb_pid=$!
+  sleep 1
+  if kill -0 "$xvfb_pid" 2>/dev/null; then
+    export DISPLAY=":$n"
+    break
+  fi
+  xvfb_pid=""
+done
+[ -n "$xvfb_pid" ] || echo "test: could not start Xvfb (see $PDR_WS/xvfb.log); the rviz test will fail" >&2
+
 status=0
 catkin_make -C "$PDR_WS" -j"${PDR_JOBS:-2}" run_tests > "$PDR_WS/run_tests.log" 2>&1 || status=$?
 if [ $status -ne 0 ]; then

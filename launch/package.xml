@@ -1,0 +1,24 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>pdr_launch</name>
+  <version>0.1.0</version>
+  <description>System launch files of the PDR suite (live module, demo on the emulator, headless
+    recording, replay), the rviz configuration, the mounting transform node and the system tests
+    (headless rviz, end to end).</description>
+  <maintainer email="pdr@example.org">PDR suite developers</maintainer>
+  <license>BSD-3-Clause</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>roscpp</depend>
+  <depend>tf2_ros</depend>
+  <depend>geometry_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>pdr_sim</depend>
+  <exec_depend>pdr_driver</exec_depend>
+  <exec_depend>pdr_fusion</exec_depend>
+  <exec_depend>pdr_fuzzy</exec_depend>
+  <exec_depend>pdr_localization</exec_depend>
+  <exec_depend>rviz</exec_depend>
+  <exec_depend>rosbag</exec_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>roslaunch</test_depend>
+</package>
