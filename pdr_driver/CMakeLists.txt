@@ -16,7 +16,17 @@ catkin_package(
 
 # The datasets folder beside the repository (the package is reached through a symlink).
 get_filename_component(PDR_DRIVER_REAL_DIR "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
+# ../shared/datasets relative to the repository root; a git worktree may sit one level deeper, so
+# the nearest ancestor holding shared/datasets is used (tests skip when there is none).
 get_filename_component(PDR_DATASETS_DIR "${PDR_DRIVER_REAL_DIR}/../../shared/datasets" ABSOLUTE)
+set(_dir "${PDR_DRIVER_REAL_DIR}/..")
+foreach(_up RANGE 3)
+  get_filename_component(_dir "${_dir}/.." ABSOLUTE)
+  if(EXISTS "${_dir}/shared/datasets")
+    set(PDR_DATASETS_DIR "${_dir}/shared/datasets")
+    break()
+  endif()
+endforeach()
 
 # ROS-free core: std + Eigen (+ POSIX and libbluetooth for the transports).
 add_library(pdr_driver_core
@@ -27,7 +37,8 @@ add_library(pdr_driver_core
   src/core/time_mapper.cpp
   src/core/port_url.cpp
   src/core/transport.cpp
-  src/core/driver_config.cpp)
+  src/core/driver_config.cpp
+  src/core/recording_readers.cpp)
 target_include_directories(pdr_driver_core PUBLIC include)
 target_link_libraries(pdr_driver_core PUBLIC Eigen3::Eigen PRIVATE bluetooth)
 
@@ -39,6 +50,11 @@ add_dependencies(pdr_driver_ros ${catkin_EXPORTED_TARGETS})
 
 add_executable(imu_driver src/ros/imu_driver_node.cpp)
 target_link_libraries(imu_driver pdr_driver_ros)
+
+add_executable(pdr_import src/ros/pdr_import_main.cpp)
+target_include_directories(pdr_import PRIVATE include ${catkin_INCLUDE_DIRS})
+target_link_libraries(pdr_import pdr_driver_core ${catkin_LIBRARIES})
+add_dependencies(pdr_import ${catkin_EXPORTED_TARGETS})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_witmotion_parser test/test_witmotion_parser.cpp)
@@ -66,6 +82,15 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/imu_driver_${scenario}.test DEPENDENCIES imu_driver imu_driver_feed_test)
   endforeach()
   add_rostest(test/imu_driver_bad_parameters.test DEPENDENCIES imu_driver)
+  catkin_add_gtest(test_recording_readers test/test_recording_readers.cpp)
+  target_link_libraries(test_recording_readers pdr_driver_core gtest_main)
+  target_compile_definitions(test_recording_readers PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}")
+  catkin_add_gtest(test_pdr_import test/test_pdr_import.cpp)
+  target_include_directories(test_pdr_import PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_pdr_import ${catkin_LIBRARIES} gtest_main)
+  target_compile_definitions(test_pdr_import PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}"
+    PDR_IMPORT_EXE="$<TARGET_FILE:pdr_import>")
+  add_dependencies(test_pdr_import pdr_import)
   catkin_add_gtest(test_transport test/test_transport.cpp)
   target_link_libraries(test_transport pdr_driver_core gtest_main)
 endif()

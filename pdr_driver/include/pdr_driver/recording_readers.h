@@ -1,0 +1,59 @@
+// Readers of recorded IMU data (CSV with a header, Xsens MT text exports, raw byte logs of the
+// device protocols) into ImuSample lists. ROS-free, so other packages' tools reuse them.
+// Output units: accel [m/s^2], gyro [rad/s], mag [T], t [s].
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "pdr_driver/messages.h"
+#include "pdr_driver/stream_parser.h"
+
+namespace pdr_driver {
+
+struct ReadResult {
+  bool ok = false;
+  std::string error;  // "<file>:<line>: <reason>" when !ok
+  std::vector<ImuSample> samples;
+  bool has_gyro = false;  // false: an accelerometer-only recording
+  bool has_mag = false;
+  std::size_t lines = 0;            // lines read, header included
+  std::size_t blank_lines = 0;      // empty lines ignored (counted)
+  std::size_t gaps = 0;             // places where samples are missing (Xsens counter, byte logs)
+  std::size_t missing_samples = 0;  // samples missing in those gaps
+  double rate = 0.0;                // [Hz] nominal rate when the format gives one
+  std::vector<std::string> notes;   // things the caller should tell the user (ignored columns...)
+  ParserCounters counters;          // byte logs: the parser's counters
+};
+
+struct CsvImportOptions {
+  enum class AccelUnit { kMps2, kG };
+  enum class GyroUnit { kRadPerSec, kDegPerSec };
+  enum class MagUnit { kMicroTesla, kTesla, kGauss };
+  AccelUnit accel = AccelUnit::kMps2;
+  GyroUnit gyro = GyroUnit::kRadPerSec;
+  MagUnit mag = MagUnit::kMicroTesla;
+};
+
+// CSV with a header row naming the columns: t (seconds, strictly increasing), ax ay az,
+// optional gx gy gz (all three or none), optional mx my mz. Separator: comma, or tabs/spaces when
+// the header has no comma. Unknown columns are ignored and listed in notes.
+ReadResult readImuCsv(const std::string& path, const CsvImportOptions& options = {});
+
+struct XsensImportOptions {
+  // Xsens exports a normalised magnetic field (1 = the field at calibration). With a local field
+  // strength [T] > 0 it is scaled to tesla; with 0 the magnetometer is not imported (noted).
+  double mag_field_tesla = 0.0;
+};
+
+// Xsens MT text export: line 1 `Acquisition frequency: <f> Hz`, then a tab-separated header with
+// PacketCounter, Acc_X/Y/Z [m/s^2], Gyr_X/Y/Z [rad/s], optional Mag_X/Y/Z [normalised]. Sample n
+// (PacketCounter, 16-bit, wrap handled) is at t = n / f; missing packets are kept as gaps and
+// counted, never interpolated.
+ReadResult readXsensText(const std::string& path, const XsensImportOptions& options = {});
+
+// Raw byte log of a device stream, decoded by `parser`. Samples with a device time keep it
+// (relative to the first sample); others are placed at index / rate (rate > 0 required then).
+ReadResult readByteLog(const std::string& path, StreamParser& parser, double rate);
+
+}  // namespace pdr_driver

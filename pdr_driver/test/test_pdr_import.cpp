@@ -1,0 +1,151 @@
+// Runs the pdr_import executable and reads the bag it wrote.
+#include <gtest/gtest.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/MagneticField.h>
+#include <std_msgs/String.h>
+#include <stdlib.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+namespace {
+
+struct ToolRun {
+  int status;
+  std::string output;
+};
+
+ToolRun run(const std::string& args) {
+  const std::string cmd = std::string(PDR_IMPORT_EXE) + " " + args + " 2>&1";
+  ToolRun r{-1, ""};
+  FILE* p = popen(cmd.c_str(), "r");
+  if (p == nullptr) return r;
+  char buf[512];
+  while (fgets(buf, sizeof buf, p)) r.output += buf;
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+std::string tempPath(const char* suffix) {
+  char name[] = "/tmp/pdr_importXXXXXX";
+  const int fd = mkstemp(name);
+  ::close(fd);
+  std::remove(name);
+  return std::string(name) + suffix;
+}
+
+}  // namespace
+
+TEST(PdrImport, CsvStampsEqualTAndAccelOnlyFlagged) {
+  const std::string in = tempPath(".csv"), out = tempPath(".bag");
+  std::ofstream(in) << "t,ax,ay,az\n100.25,0.1,0.2,9.8\n100.5,0.1,0.2,9.7\n101.125,0,0,1\n";
+  const ToolRun r = run("--format csv --accel-unit g " + in + " " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  rosbag::Bag bag(out, rosbag::bagmode::Read);
+  std::vector<double> stamps;
+  std::string info;
+  for (const auto& m : rosbag::View(bag)) {
+    if (auto imu = m.instantiate<sensor_msgs::Imu>()) {
+      EXPECT_EQ(m.getTopic(), "imu/data_raw");
+      EXPECT_EQ(m.getTime(), imu->header.stamp);
+      EXPECT_EQ(imu->angular_velocity_covariance[0], -1.0);
+      EXPECT_EQ(imu->orientation_covariance[0], -1.0);
+      stamps.push_back(imu->header.stamp.toSec());
+      if (stamps.size() == 3) {
+        EXPECT_NEAR(imu->linear_acceleration.z, 9.80665, 1e-9);
+      }
+    } else if (auto s = m.instantiate<std_msgs::String>()) {
+      EXPECT_EQ(m.getTopic(), "import/info");
+      info = s->data;
+    }
+  }
+  ASSERT_EQ(stamps.size(), 3u);
+  EXPECT_DOUBLE_EQ(stamps[0], 100.25);
+  EXPECT_DOUBLE_EQ(stamps[1], 100.5);
+  EXPECT_DOUBLE_EQ(stamps[2], 101.125);
+  EXPECT_NE(info.find("accel_only=true"), std::string::npos) << info;
+  bag.close();
+  std::remove(in.c_str());
+  std::remove(out.c_str());
+}
+
+TEST(PdrImport, XsensWithGapsAndMag) {
+  const std::string in = tempPath(".txt"), out = tempPath(".bag");
+  std::ofstream(in)
+      << "Acquisition frequency: 100 Hz\n"
+         "PacketCounter\tAcc_X\tAcc_Y\tAcc_Z\tGyr_X\tGyr_Y\tGyr_Z\tMag_X\tMag_Y\tMag_Z\n"
+         "0.0\t8.2\t0.1\t5.9\t0.01\t0\t0\t-0.29\t0.07\t-0.8\n"
+         "1.0\t8.2\t0.1\t5.9\t0.01\t0\t0\t-0.29\t0.07\t-0.8\n"
+         "4.0\t8.2\t0.1\t5.9\t0.01\t0\t0\t-0.29\t0.07\t-0.8\n";
+  const ToolRun r = run("--format xsens --xsens-mag-field-ut 50 " + in + " " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  rosbag::Bag bag(out, rosbag::bagmode::Read);
+  std::vector<double> stamps;
+  int mags = 0;
+  std::string info;
+  for (const auto& m : rosbag::View(bag)) {
+    if (auto imu = m.instantiate<sensor_msgs::Imu>()) stamps.push_back(imu->header.stamp.toSec());
+    if (auto f = m.instantiate<sensor_msgs::MagneticField>()) {
+      ++mags;
+      EXPECT_NEAR(f->magnetic_field.z, -0.8 * 50e-6, 1e-12);
+    }
+    if (auto s = m.instantiate<std_msgs::String>()) info = s->data;
+  }
+  ASSERT_EQ(stamps.size(), 3u);
+  EXPECT_EQ(mags, 3);
+  EXPECT_NEAR(stamps[0], 1.00, 1e-9);  // default --time-offset 1 s for xsens
+  EXPECT_NEAR(stamps[2], 1.04, 1e-9);  // the gap is kept
+  EXPECT_NE(info.find("missing_samples=2"), std::string::npos) << info;
+  EXPECT_NE(info.find("accel_only=false"), std::string::npos) << info;
+  bag.close();
+  std::remove(in.c_str());
+  std::remove(out.c_str());
+}
+
+TEST(PdrImport, ErrorsAndExitCodes) {
+  EXPECT_EQ(run("--help").status, 0);
+  ToolRun r = run("--format csv only_one_arg");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("expected INPUT and OUTPUT.bag"), std::string::npos) << r.output;
+  r = run("--format bvh a b");
+  EXPECT_EQ(r.status, 2);
+  r = run("--format csv --gyro-unit rpm a b");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--gyro-unit 'rpm'"), std::string::npos) << r.output;
+  const std::string in = tempPath(".csv"), out = tempPath(".bag");
+  std::ofstream(in) << "t,ax,ay,az\n1,0,0,9.8\n2,0,0\n";
+  r = run("--format csv " + in + " " + out);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find(in + ":3: expected 4 fields"), std::string::npos) << r.output;
+  std::remove(in.c_str());
+  std::remove(out.c_str());
+}
+
+TEST(PdrImport, RealIpolTrial) {
+  const std::string path = std::string(PDR_DATASETS_DIR) + "/ipol-gait-dev/2-1_lb.txt";
+  if (!std::ifstream(path).good()) GTEST_SKIP() << "dataset absent: " << path;
+  const std::string out = tempPath(".bag");
+  const ToolRun r = run("--format xsens " + path + " " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  rosbag::Bag bag(out, rosbag::bagmode::Read);
+  rosbag::View imu(bag, rosbag::TopicQuery("imu/data_raw"));
+  const std::size_t n = imu.size();
+  EXPECT_GT(n, 1000u);
+  double last = 0.0;
+  bool increasing = true;
+  for (const auto& m : imu) {
+    const double t = m.getTime().toSec();
+    increasing = increasing && t > last;
+    last = t;
+  }
+  EXPECT_TRUE(increasing);
+  std::printf("[ FIGURE ] pdr_import xsens 2-1_lb: %zu imu messages; %s", n, r.output.c_str());
+  bag.close();
+  std::remove(out.c_str());
+}

@@ -1,0 +1,256 @@
+#include <dirent.h>
+#include <gtest/gtest.h>
+#include <stdlib.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "pdr_driver/pdr_parser.h"
+#include "pdr_driver/pdr_protocol_encode.h"
+#include "pdr_driver/recording_readers.h"
+#include "pdr_driver/witmotion.h"
+
+using namespace pdr_driver;
+
+namespace {
+
+constexpr double g = 9.80665;
+
+class TempFile {
+ public:
+  explicit TempFile(const std::string& content) {
+    char name[] = "/tmp/pdr_driver_readerXXXXXX";
+    const int fd = mkstemp(name);
+    path_ = name;
+    ::close(fd);
+    std::ofstream(path_, std::ios::binary) << content;
+  }
+  ~TempFile() { std::remove(path_.c_str()); }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+bool exists(const std::string& p) { return std::ifstream(p).good(); }
+
+}  // namespace
+
+TEST(ReadImuCsv, UnitsConvertedByHand) {
+  TempFile f(
+      "t,ax,ay,az,gx,gy,gz,mx,my,mz\n0.5,1,0,-0.5,90,0,-180,0.5,0,-1\n0.51,0,0,1,0,0,0,0,0,0\n");
+  CsvImportOptions o;
+  o.accel = CsvImportOptions::AccelUnit::kG;
+  o.gyro = CsvImportOptions::GyroUnit::kDegPerSec;
+  o.mag = CsvImportOptions::MagUnit::kGauss;
+  const ReadResult r = readImuCsv(f.path(), o);
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(r.samples.size(), 2u);
+  EXPECT_TRUE(r.has_gyro);
+  EXPECT_TRUE(r.has_mag);
+  const ImuSample& s = r.samples[0];
+  EXPECT_DOUBLE_EQ(s.t, 0.5);
+  EXPECT_NEAR(s.accel.x(), g, 1e-12);
+  EXPECT_NEAR(s.accel.z(), -0.5 * g, 1e-12);
+  EXPECT_NEAR(s.gyro.x(), M_PI / 2, 1e-12);
+  EXPECT_NEAR(s.gyro.z(), -M_PI, 1e-12);
+  EXPECT_NEAR(s.mag.x(), 50e-6, 1e-18);  // 0.5 gauss = 50 uT
+  EXPECT_NEAR(s.mag.z(), -100e-6, 1e-18);
+}
+
+TEST(ReadImuCsv, AccelerometerOnlyAnyColumnOrderAndNotes) {
+  TempFile f("az, t, ax, ay, pressure\n9.8,1.0,0.1,0.2,1013\n\n9.7,1.01,0.1,0.2,1013\n");
+  const ReadResult r = readImuCsv(f.path());
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_FALSE(r.has_gyro);
+  EXPECT_FALSE(r.samples[0].has_gyro);
+  EXPECT_DOUBLE_EQ(r.samples[1].accel.z(), 9.7);
+  EXPECT_DOUBLE_EQ(r.samples[1].t, 1.01);
+  EXPECT_EQ(r.blank_lines, 1u);
+  ASSERT_EQ(r.notes.size(), 2u);
+  EXPECT_EQ(r.notes[0], "column 'pressure' ignored");
+  EXPECT_EQ(r.notes[1], "no gyro columns: accelerometer-only recording");
+}
+
+TEST(ReadImuCsv, MalformedInputNamesLineAndReason) {
+  struct Case {
+    const char* content;
+    const char* expect;
+  } cases[] = {
+      {"", "empty file"},
+      {"t,ax,ay\n", ":1: header has no column 'az'"},
+      {"t,ax,ay,az,gx,gy\n", ":1: columns gx gy gz must all be present or all absent"},
+      {"t,ax,ay,az\n0,1,2,3\n0.1,1,2\n", ":3: expected 4 fields as in the header, got 3"},
+      {"t,ax,ay,az\n0,1,2,3\n0.1,1,nan,3\n", ":3: column ay: 'nan' is not a finite number"},
+      {"t,ax,ay,az\n0,1,2,3\n0.2,1,2,3\n0.1,1,2,3\n", ":4: t = 0.1 does not increase"},
+      {"t,ax,ay,az\n", "no samples after the header"},
+  };
+  for (const auto& c : cases) {
+    TempFile f(c.content);
+    const ReadResult r = readImuCsv(f.path());
+    EXPECT_FALSE(r.ok) << c.content;
+    EXPECT_NE(r.error.find(c.expect), std::string::npos) << r.error;
+    EXPECT_EQ(r.error.rfind(f.path(), 0), 0u) << "error must start with the file name";
+  }
+  const ReadResult missing = readImuCsv("/nonexistent/x.csv");
+  EXPECT_NE(missing.error.find("/nonexistent/x.csv: cannot open"), std::string::npos);
+}
+
+TEST(ReadXsensText, GapsKeptAndCounted) {
+  TempFile f(
+      "Acquisition frequency: 100 Hz\n"
+      "PacketCounter\tAcc_X\tAcc_Y\tAcc_Z\tGyr_X\tGyr_Y\tGyr_Z\tMag_X\tMag_Y\tMag_Z\n"
+      "65534.0\t0\t0\t9.8\t0\t0\t0.1\t0.5\t0\t-0.8\n"
+      "65535.0\t0\t0\t9.8\t0\t0\t0.1\t0.5\t0\t-0.8\n"
+      "2.0\t0\t0\t9.8\t0\t0\t0.1\t0.5\t0\t-0.8\n"  // 0 and 1 missing, across the wrap
+      "3.0\t0\t0\t9.8\t0\t0\t0.1\t0.5\t0\t-0.8\n"
+      "7.0\t1\t0\t9.8\t0\t0\t0.1\t0.5\t0\t-0.8\n");
+  XsensImportOptions o;
+  o.mag_field_tesla = 50e-6;
+  const ReadResult r = readXsensText(f.path(), o);
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(r.samples.size(), 5u);
+  EXPECT_DOUBLE_EQ(r.rate, 100.0);
+  EXPECT_EQ(r.gaps, 2u);
+  EXPECT_EQ(r.missing_samples, 2u + 3u);
+  EXPECT_NEAR(r.samples[0].t, 655.34, 1e-9);
+  EXPECT_NEAR(r.samples[2].t, 655.38, 1e-9);  // 65538 / 100
+  EXPECT_NEAR(r.samples[4].t, 655.43, 1e-9);
+  EXPECT_NEAR(r.samples[0].mag.z(), -40e-6, 1e-15);
+  // Without a field strength the normalised field is not imported, and that is said.
+  const ReadResult nomag = readXsensText(f.path());
+  ASSERT_TRUE(nomag.ok);
+  EXPECT_FALSE(nomag.has_mag);
+  EXPECT_FALSE(nomag.notes.empty());
+}
+
+TEST(ReadXsensText, MalformedInput) {
+  struct Case {
+    const char* content;
+    const char* expect;
+  } cases[] = {
+      {"Frequency 100\n", ":1: expected 'Acquisition frequency: <f> Hz'"},
+      {"Acquisition frequency: 100 Hz\nPacketCounter\tAcc_X\n", ":2: header has no column 'Acc_Y'"},
+      {"Acquisition frequency: 100 Hz\nPacketCounter\tAcc_X\tAcc_Y\tAcc_Z\tGyr_X\tGyr_Y\tGyr_Z\n"
+       "5\t0\t0\t0\t0\t0\t0\n5\t0\t0\t0\t0\t0\t0\n",
+       ":4: PacketCounter 5 does not advance"},
+      {"Acquisition frequency: 100 Hz\nPacketCounter\tAcc_X\tAcc_Y\tAcc_Z\tGyr_X\tGyr_Y\tGyr_Z\n"
+       "5.5\t0\t0\t0\t0\t0\t0\n",
+       ":3: PacketCounter '5.5' is not an integer"},
+      {"Acquisition frequency: 100 Hz\nPacketCounter\tAcc_X\tAcc_Y\tAcc_Z\tGyr_X\tGyr_Y\tGyr_Z\n"
+       "5\t0\t0\t0\t0\tx\t0\n",
+       ":3: column Gyr_Y: 'x' is not a finite number"},
+  };
+  for (const auto& c : cases) {
+    TempFile f(c.content);
+    const ReadResult r = readXsensText(f.path());
+    EXPECT_FALSE(r.ok);
+    EXPECT_NE(r.error.find(c.expect), std::string::npos) << r.error;
+  }
+}
+
+TEST(ReadXsensText, RealIpolTrial) {
+  const std::string path = std::string(PDR_DATASETS_DIR) + "/ipol-gait-dev/1-1_lb.txt";
+  if (!exists(path)) GTEST_SKIP() << "dataset absent: " << path;
+  const ReadResult r = readXsensText(path);
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_GT(r.samples.size(), 1000u);
+  // Every counter value is either a sample or a counted missing packet.
+  const double span_samples = (r.samples.back().t - r.samples.front().t) * r.rate + 1.0;
+  EXPECT_NEAR(span_samples, static_cast<double>(r.samples.size() + r.missing_samples), 1e-6);
+  // Physics: still at the start (the walk starts at sample 459): |a| = g, |w| ~ 0.
+  double na = 0.0, nw = 0.0;
+  for (int i = 0; i < 300; ++i) {
+    na += r.samples[i].accel.norm() / 300;
+    nw += r.samples[i].gyro.norm() / 300;
+  }
+  // This unit reads about 3% high at rest (README: Acc_X 8.2, Acc_Z 5.9): within 5% of g.
+  EXPECT_NEAR(na, g, 0.05 * g);
+  EXPECT_LT(nw, 0.05);
+  std::printf(
+      "[ FIGURE ] ipol 1-1_lb: %zu samples at %.0f Hz over %.2f s, %zu missing packets in "
+      "%zu gaps, still |a| %.3f m/s^2, |w| %.4f rad/s\n",
+      r.samples.size(), r.rate, r.samples.back().t - r.samples.front().t, r.missing_samples, r.gaps,
+      na, nw);
+}
+
+TEST(ReadImuCsv, RealIndoorLocationTrace) {
+  const std::string dir = std::string(PDR_DATASETS_DIR) + "/indoor-location-site1-f1/traces";
+  DIR* d = opendir(dir.c_str());
+  if (d == nullptr) GTEST_SKIP() << "dataset absent: " << dir;
+  std::string file;
+  while (dirent* e = readdir(d)) {
+    const std::string n = e->d_name;
+    if (n.size() > 8 && n.compare(n.size() - 8, 8, ".imu.csv") == 0 && (file.empty() || n < file))
+      file = n;
+  }
+  closedir(d);
+  ASSERT_FALSE(file.empty());
+  const ReadResult r = readImuCsv(dir + "/" + file);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_TRUE(r.has_gyro);
+  EXPECT_TRUE(r.has_mag);
+  double na = 0.0, nm = 0.0;
+  for (const auto& s : r.samples) {
+    na += s.accel.norm() / r.samples.size();
+    nm += s.mag.norm() / r.samples.size();
+  }
+  EXPECT_NEAR(na, g, 1.0);  // walking: the mean of |a| stays near g
+  EXPECT_GT(nm, 15e-6);     // the Earth's field (indoors, disturbed) is tens of uT
+  EXPECT_LT(nm, 120e-6);
+  std::printf(
+      "[ FIGURE ] indoor trace %s: %zu samples, %.1f s, mean |a| %.2f m/s^2, mean |B| "
+      "%.1f uT\n",
+      file.c_str(), r.samples.size(), r.samples.back().t - r.samples.front().t, na, nm * 1e6);
+}
+
+TEST(ReadByteLog, PdrLogKeepsDeviceTimeAndCountsLostFrames) {
+  std::string bytes = "garbage";
+  for (int i = 0; i < 20; ++i) {
+    if (i == 7 || i == 8) continue;  // lost
+    pdr_raw_sample_t s{};
+    s.flags = PDR_FLAG_GYRO;
+    s.accel_fs_g = 16;
+    s.gyro_fs_dps = 2000;
+    s.accel[2] = 2048;
+    uint8_t buf[PDR_MAX_FRAME_SIZE];
+    const size_t n = pdr_encode_raw_sample(buf, sizeof buf, static_cast<uint16_t>(i),
+                                           5000000u + static_cast<uint32_t>(i) * 10000u, &s);
+    bytes.append(reinterpret_cast<char*>(buf), n);
+  }
+  TempFile f(bytes);
+  PdrParser p;
+  const ReadResult r = readByteLog(f.path(), p, 0.0);
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(r.samples.size(), 18u);
+  EXPECT_DOUBLE_EQ(r.samples[0].t, 0.0);
+  EXPECT_NEAR(r.samples[7].t, 0.09, 1e-9);  // frame 9: the gap stays in the time line
+  EXPECT_EQ(r.gaps, 1u);
+  EXPECT_EQ(r.missing_samples, 2u);
+  EXPECT_NEAR(r.samples[3].accel.z(), g, 1e-12);
+}
+
+TEST(ReadByteLog, WitmotionLogNeedsARateWithoutTimeFrames) {
+  std::string bytes;
+  for (int i = 0; i < 10; ++i) {
+    ImuSample s;
+    s.accel = {0, 0, g};
+    s.has_mag = true;
+    s.mag = {20e-6, 0, -40e-6};
+    const auto b = encodeWitmotionSample(s, WitmotionRanges{});
+    bytes.append(b.begin(), b.end());
+  }
+  TempFile f(bytes);
+  WitmotionParser p0;
+  EXPECT_FALSE(readByteLog(f.path(), p0, 0.0).ok);
+  WitmotionParser p;
+  const ReadResult r = readByteLog(f.path(), p, 50.0);
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(r.samples.size(), 10u);
+  EXPECT_NEAR(r.samples[9].t, 9 / 50.0, 1e-12);
+  EXPECT_TRUE(r.samples[9].has_mag);
+  EXPECT_NEAR(r.samples[9].mag.z(), -40e-6, 1e-7);
+}
