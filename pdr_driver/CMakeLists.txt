@@ -56,6 +56,13 @@ target_include_directories(pdr_import PRIVATE include ${catkin_INCLUDE_DIRS})
 target_link_libraries(pdr_import pdr_driver_core ${catkin_LIBRARIES})
 add_dependencies(pdr_import ${catkin_EXPORTED_TARGETS})
 
+option(PDR_BUILD_BENCH "Build the Google Benchmark programs" OFF)
+if(PDR_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_pdr_driver_parsers bench/bench_parsers.cpp)
+  target_link_libraries(bench_pdr_driver_parsers pdr_driver_core benchmark::benchmark)
+endif()
+
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_witmotion_parser test/test_witmotion_parser.cpp)
   target_link_libraries(test_witmotion_parser pdr_driver_core gtest_main)

@@ -56,36 +56,42 @@ void CsvStreamParser::reset() {
 
 void CsvStreamParser::feed(const uint8_t* data, std::size_t size, std::vector<Message>& out) {
   counters_.bytes += size;
-  for (std::size_t i = 0; i < size; ++i) {
-    const char c = static_cast<char>(data[i]);
-    if (c == '\n' || c == '\r') {
-      if (overflow_) {
-        overflow_ = false;
-        line_.clear();
-      } else if (!line_.empty()) {
-        finishLine(out);
-      }
-      continue;
-    }
+  const char* p = reinterpret_cast<const char*>(data);
+  const char* const end = p + size;
+  while (p < end) {
+    // The next line end (either CR or LF ends a line; the empty line between CR and LF is
+    // ignored).
+    const char* nl = p;
+    while (nl < end && *nl != '\n' && *nl != '\r') ++nl;
+    const std::size_t n = static_cast<std::size_t>(nl - p);
     if (overflow_) {
-      ++counters_.bytes_skipped;
-      continue;
-    }
-    if (line_.size() >= kMaxLine) {
+      counters_.bytes_skipped += n;
+    } else if (line_.size() + n > kMaxLine) {
       // No newline for too long: binary garbage or the wrong protocol. Drop until the next one.
       overflow_ = true;
       ++counters_.resyncs;
-      counters_.bytes_skipped += line_.size() + 1;
+      counters_.bytes_skipped += line_.size() + n;
       line_.clear();
-      continue;
+    } else {
+      line_.append(p, n);
     }
-    line_.push_back(c);
+    if (nl == end) break;
+    if (overflow_) {
+      overflow_ = false;
+      line_.clear();
+    } else if (!line_.empty()) {
+      finishLine(out);
+    }
+    p = nl + 1;
   }
 }
 
 void CsvStreamParser::finishLine(std::vector<Message>& out) {
-  std::string line;
-  line.swap(line_);
+  std::string& line = line_;
+  struct Clear {
+    std::string& s;
+    ~Clear() { s.clear(); }
+  } clear{line_};
   const auto first = line.find_first_not_of(" \t");
   if (first == std::string::npos) return;
   const char c0 = line[first];

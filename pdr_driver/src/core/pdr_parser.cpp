@@ -29,6 +29,29 @@ std::size_t expectedPayload(uint8_t type) {
   }
 }
 
+// Table-driven CRC-16/CCITT-FALSE (same result as the header's bitwise pdr_crc16_update, which
+// firmware keeps for its size; the tests check both on the same frames).
+struct CrcTable {
+  uint16_t v[256];
+  constexpr CrcTable() : v() {
+    for (int i = 0; i < 256; ++i) {
+      uint16_t c = static_cast<uint16_t>(i << 8);
+      for (int b = 0; b < 8; ++b)
+        c = (c & 0x8000u) ? static_cast<uint16_t>((c << 1) ^ 0x1021u)
+                          : static_cast<uint16_t>(c << 1);
+      v[i] = c;
+    }
+  }
+};
+constexpr CrcTable kCrcTable;
+
+uint16_t crc16(const uint8_t* p, std::size_t n) {
+  uint16_t crc = 0xFFFF;
+  for (std::size_t i = 0; i < n; ++i)
+    crc = static_cast<uint16_t>((crc << 8) ^ kCrcTable.v[((crc >> 8) ^ p[i]) & 0xFF]);
+  return crc;
+}
+
 std::string fixedString(const uint8_t* p, std::size_t n) {
   std::size_t len = 0;
   while (len < n && p[len] != 0) ++len;
@@ -104,7 +127,7 @@ void PdrParser::feed(const uint8_t* data, std::size_t size, std::vector<Message>
     }
     const std::size_t total = 3 + len + PDR_CRC_SIZE;
     if (avail < total) break;
-    const uint16_t crc = pdr_crc16_update(0xFFFFu, f + 2, 1 + len);
+    const uint16_t crc = crc16(f + 2, 1 + len);
     if (crc != leu16(f + 3 + len)) {
       ++counters_.checksum_errors;
       skipByte(pos);

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer harnesses of pdr_driver with clang (ASan + UBSan) and runs each for the
+# given number of seconds (default 60). Prints one '[ FIGURE ]' line per target.
+#   pdr_driver/fuzz/run_fuzz.sh [SECONDS_PER_TARGET]
+set -euo pipefail
+seconds="${1:-60}"
+here=$(cd "$(dirname "$0")" && pwd)
+pkg=$(dirname "$here")
+out="${PDR_FUZZ_DIR:-$pkg/../.ws/fuzz/pdr_driver}"
+mkdir -p "$out"
+core=(sequence_tracker witmotion pdr_parser csv_stream_parser time_mapper port_url)
+flags=(-std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+       -I"$pkg/include" -I/usr/include/eigen3)
+srcs=()
+for c in "${core[@]}"; do srcs+=("$pkg/src/core/$c.cpp"); done
+status=0
+for target in witmotion pdr csv; do
+  exe="$out/fuzz_$target"
+  clang++ "${flags[@]}" "$pkg/fuzz/fuzz_$target.cpp" "${srcs[@]}" -o "$exe"
+  corpus="$out/corpus_$target"
+  mkdir -p "$corpus"
+  log="$out/fuzz_$target.log"
+  if (cd "$out" && "$exe" -max_total_time="$seconds" -max_len=4096 -print_final_stats=1 \
+        "$corpus" >"$log" 2>&1); then
+    runs=$(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -oE '[0-9]+$' || echo '?')
+    echo "[ FIGURE ] fuzz_$target: ${seconds} s, ${runs} inputs, no crash"
+  else
+    echo "[ FIGURE ] fuzz_$target: CRASH after less than ${seconds} s, see $log" >&2
+    status=1
+  fi
+done
+exit $status
