@@ -38,7 +38,8 @@ add_library(pdr_driver_core
   src/core/port_url.cpp
   src/core/transport.cpp
   src/core/driver_config.cpp
-  src/core/recording_readers.cpp)
+  src/core/recording_readers.cpp
+  src/core/device_encoders.cpp)
 target_include_directories(pdr_driver_core PUBLIC include)
 target_link_libraries(pdr_driver_core PUBLIC Eigen3::Eigen PRIVATE bluetooth)
 
@@ -98,6 +99,8 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_pdr_import PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}"
     PDR_IMPORT_EXE="$<TARGET_FILE:pdr_import>")
   add_dependencies(test_pdr_import pdr_import)
+  catkin_add_gtest(test_device_encoders test/test_device_encoders.cpp)
+  target_link_libraries(test_device_encoders pdr_driver_core gtest_main)
   catkin_add_gtest(test_transport test/test_transport.cpp)
   target_link_libraries(test_transport pdr_driver_core gtest_main)
 endif()
