@@ -11,6 +11,7 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -139,7 +140,9 @@ class DriverFeedTest : public ::testing::Test {
     const auto period =
         std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / rate));
     for (int i = begin; i < end; ++i) {
-      dev.write(frames(i));
+      const auto bytes = frames(i);
+      written_at_[i] = wallNow();
+      dev.write(bytes);
       next += period;
       std::this_thread::sleep_until(next);
     }
@@ -168,6 +171,7 @@ class DriverFeedTest : public ::testing::Test {
   ros::Subscriber imu_sub_, mag_sub_, step_sub_, diag_sub_;
   std::string link_, scenario_;
   Received r_;
+  std::map<int, double> written_at_;  // steady-clock time each period was written
 };
 
 std::vector<uint8_t> witmotionPeriod(int i) {
@@ -241,8 +245,17 @@ TEST_F(DriverFeedTest, Scenario) {
     ASSERT_FALSE(r_.mag.empty());
     EXPECT_NEAR(r_.mag.back().magnetic_field.z, 300e-7, 1e-12);
     const double span = (r_.imu.back().header.stamp - r_.imu.front().header.stamp).toSec();
-    std::printf("[ FIGURE ] witmotion 200 Hz via pty: %zu samples, stamp rate %.1f Hz\n",
-                r_.imu.size(), (r_.imu.size() - 1) / span);
+    // Measured, not asserted (tests do not check timing): bytes written -> message received by
+    // this subscriber, through the pty, the node and ROS transport.
+    std::vector<double> latency;
+    for (std::size_t k = 0; k < r_.imu.size(); ++k)
+      latency.push_back(r_.imu_wall[k] - written_at_[indexOf(r_.imu[k])]);
+    std::sort(latency.begin(), latency.end());
+    std::printf(
+        "[ FIGURE ] witmotion 200 Hz via pty: %zu samples, stamp rate %.1f Hz, write-to-"
+        "subscriber latency median %.2f ms, 95th percentile %.2f ms\n",
+        r_.imu.size(), (r_.imu.size() - 1) / span, latency[latency.size() / 2] * 1e3,
+        latency[latency.size() * 95 / 100] * 1e3);
   } else if (scenario_ == "pdr") {
     stream(dev, 0, 500, 100.0, pdrFrames);
     std::this_thread::sleep_for(std::chrono::milliseconds(1500));
@@ -268,6 +281,13 @@ TEST_F(DriverFeedTest, Scenario) {
     EXPECT_NEAR(r_.steps.back().heading, 0.7854, 1e-12);
     EXPECT_NEAR(r_.steps.back().period, 1.0, 1e-12);
     EXPECT_EQ(r_.steps.back().index, 9u);
+    // Steps share the device clock with the samples: the step of frame i is stamped as sample i.
+    for (const auto& st : r_.steps) {
+      const int i = static_cast<int>(st.index) * 50;
+      if (i < first) continue;
+      EXPECT_NEAR((st.header.stamp - r_.imu[i - first].header.stamp).toSec(), 0.0, 1e-3);
+    }
+    EXPECT_EQ(r_.diag["clock mapping resets"], "0");
     std::printf(
         "[ FIGURE ] pdr 100 Hz via pty: %zu samples, worst stamp deviation from the device "
         "clock %.2f ms\n",

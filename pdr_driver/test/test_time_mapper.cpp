@@ -52,6 +52,9 @@ TEST(DeviceTimeMapper, AbsorbsJitterAndEstimatesDrift) {
   EXPECT_LT(worst_late, 0.010);
   EXPECT_NEAR(m.skew(), 1.0 - drift, 20e-6);
   EXPECT_EQ(m.resets(), 0u);
+  // convert() gives the same mapping without feeding the fit.
+  EXPECT_NEAR(m.convert(5.0 + 6000 / rate), host0 + (5.0 + 6000 / rate) * (1.0 - drift), 0.010);
+  EXPECT_EQ(m.resets(), 0u);
 }
 
 TEST(DeviceTimeMapper, DeviceRestartResetsWithoutGoingBackwards) {

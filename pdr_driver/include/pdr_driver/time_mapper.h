@@ -25,6 +25,9 @@ class DeviceTimeMapper {
   // at which the sample was taken.
   double map(double device_t, double host_t);
   void reset();
+  // The current mapping of a device time without updating the fit (events stamped by the device
+  // clock between samples, e.g. on-board steps). Before the first map() it returns device_t.
+  double convert(double device_t) const { return started_ ? offset_ + skew_ * device_t : device_t; }
   double skew() const { return skew_; }      // host seconds per device second
   double offset() const { return offset_; }  // [s]
   uint64_t resets() const { return resets_; }

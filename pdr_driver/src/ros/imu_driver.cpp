@@ -148,7 +148,7 @@ void ImuDriver::handleBytes(const uint8_t* data, std::size_t size, double host_t
       // WitMotion sends the field after the rate of the same period: it shares that stamp.
       publishMag(mag->mag, have_sample_ ? last_sample_stamp_ : host_time);
     } else if (const auto* e = std::get_if<OnboardStep>(&m)) {
-      publishStep(*e, e->has_device_time ? mapper_.map(e->t, host_time) : host_time);
+      publishStep(*e, e->has_device_time ? std::min(mapper_.convert(e->t), host_time) : host_time);
     } else if (const auto* d = std::get_if<DeviceInfo>(&m)) {
       const std::string desc = d->model + " firmware " + d->firmware + " serial " +
                                std::to_string(d->serial_number) + " rate " +
