@@ -4,14 +4,14 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 
-find_package(catkin REQUIRED COMPONENTS roscpp pdr_msgs diagnostic_updater)
+find_package(catkin REQUIRED COMPONENTS roscpp roslib pdr_msgs diagnostic_updater diagnostic_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES pdr_fuzzy_core
-  CATKIN_DEPENDS roscpp pdr_msgs diagnostic_updater
+  CATKIN_DEPENDS roscpp roslib pdr_msgs diagnostic_updater diagnostic_msgs
   DEPENDS EIGEN3)
 
 # ROS-free core: std + Eigen + yaml-cpp only.
@@ -26,6 +26,14 @@ target_include_directories(pdr_fuzzy_core PUBLIC include)
 target_link_libraries(pdr_fuzzy_core PUBLIC Eigen3::Eigen yaml-cpp)
 
 get_filename_component(PDR_FUZZY_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
+
+# Thin ROS layer and the node.
+add_library(pdr_fuzzy_ros src/ros/step_length_ros.cpp)
+target_include_directories(pdr_fuzzy_ros PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(pdr_fuzzy_ros PUBLIC pdr_fuzzy_core ${catkin_LIBRARIES})
+add_dependencies(pdr_fuzzy_ros ${catkin_EXPORTED_TARGETS})
+add_executable(step_length_node src/step_length_node.cpp)
+target_link_libraries(step_length_node pdr_fuzzy_ros)
 
 # Tools (./pdr tune-step-length finds them in devel/lib/pdr_fuzzy).
 add_executable(pdr_tune_step_length src/tools/tune_step_length.cpp)
@@ -58,6 +66,14 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_tune_tool PRIVATE
     PDR_TUNE_TOOL="$<TARGET_FILE:pdr_tune_step_length>"
     PDR_FUZZY_DEFAULT_BASE="${PDR_FUZZY_SOURCE_DIR}/config/default_adult.yaml")
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(test_step_length_node test/step_length_node.test test/test_step_length_node.cpp)
+  target_include_directories(test_step_length_node PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_step_length_node ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+  add_dependencies(test_step_length_node step_length_node ${catkin_EXPORTED_TARGETS})
+  target_compile_definitions(test_step_length_node PRIVATE
+    STEP_LENGTH_NODE="$<TARGET_FILE:step_length_node>")
+  add_rostest(test/step_length_node_weinberg.test DEPENDENCIES test_step_length_node)
   # Runs /usr/bin/fuzzylite (Debian package fuzzylite) as an oracle; skips when it is absent.
   catkin_add_gtest(test_fuzzylite_conformance test/test_fuzzylite_conformance.cpp)
   target_link_libraries(test_fuzzylite_conformance pdr_fuzzy_core gtest_main)

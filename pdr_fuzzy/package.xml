@@ -10,7 +10,9 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>roscpp</depend>
   <depend>pdr_msgs</depend>
+  <depend>roslib</depend>
   <depend>diagnostic_updater</depend>
+  <depend>diagnostic_msgs</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <test_depend>rosunit</test_depend>

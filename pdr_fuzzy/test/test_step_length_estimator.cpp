@@ -137,9 +137,10 @@ TEST(StepLengthEstimator, ConfigErrorsNameTheField) {
   c.model = "height";
   EXPECT_NE(errorOf(c).find("needs walker_height"), std::string::npos);
   c.walker_height = 4.0;
-  EXPECT_NE(errorOf(c).find("walker_height [m] = 4.0"), std::string::npos) << errorOf(c);
+  EXPECT_NE(errorOf(c).find("walker_height [m] = 4 is outside [0.5, 2.5]"), std::string::npos)
+      << errorOf(c);
   c.walker_height = 0.0;
   c.model = "weinberg";
   c.weinberg_k = -1.0;
-  EXPECT_NE(errorOf(c).find("weinberg_k = -1.0"), std::string::npos) << errorOf(c);
+  EXPECT_NE(errorOf(c).find("weinberg_k = -1 is outside"), std::string::npos) << errorOf(c);
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "pdr_fuzzy/rule_base_io.h"
@@ -131,8 +132,9 @@ const std::vector<std::string>& stepLengthModelNames() {
 std::unique_ptr<StepLengthEstimator> makeStepLengthEstimator(const StepLengthConfig& c) {
   auto positive = [](const char* field, double v, double lo, double hi) {
     if (!(std::isfinite(v) && v >= lo && v <= hi)) {
-      throw std::invalid_argument(std::string(field) + " = " + std::to_string(v) + " is outside [" +
-                                  std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      std::ostringstream m;
+      m << field << " = " << v << " is outside [" << lo << ", " << hi << "]";
+      throw std::invalid_argument(m.str());
     }
   };
   if (c.walker_height != 0.0) positive("walker_height [m]", c.walker_height, 0.5, 2.5);

@@ -1,0 +1,40 @@
+// ROS wrapper of the step-length estimator: pdr/step_events (pdr_msgs/StepEvent) in,
+// pdr/steps (pdr_msgs/Step) out, diagnostics with the estimator's counters.
+#pragma once
+
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <pdr_msgs/StepEvent.h>
+#include <ros/ros.h>
+
+#include <memory>
+#include <string>
+
+#include "pdr_fuzzy/step_length_estimator.h"
+
+namespace pdr_fuzzy {
+
+// Reads ~model, ~rule_base, ~walker_height, ~weinberg_k, ~kim_k, ~constant_length, ~model_std.
+// Throws std::invalid_argument naming the parameter, its value and the allowed range.
+StepLengthConfig readStepLengthConfig(const ros::NodeHandle& pnh);
+
+class StepLengthRos {
+ public:
+  // Throws std::invalid_argument (bad parameter) or RuleBaseError (bad rule-base file).
+  StepLengthRos(ros::NodeHandle nh, ros::NodeHandle pnh);
+
+ private:
+  void onStepEvent(const pdr_msgs::StepEvent::ConstPtr& msg);
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
+  void onWaitTimer(const ros::TimerEvent&);
+
+  StepLengthConfig config_;
+  std::unique_ptr<StepLengthEstimator> estimator_;
+  ros::Subscriber sub_;
+  ros::Publisher pub_;
+  diagnostic_updater::Updater updater_;
+  ros::Timer diag_timer_, wait_timer_;
+  std::uint64_t published_ = 0;
+  std::uint64_t received_ = 0;
+};
+
+}  // namespace pdr_fuzzy

@@ -1,0 +1,97 @@
+#include "pdr_fuzzy/ros/step_length_ros.h"
+
+#include <pdr_msgs/Step.h>
+#include <ros/package.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "pdr_fuzzy/ros/conversions.h"
+
+namespace pdr_fuzzy {
+
+StepLengthConfig readStepLengthConfig(const ros::NodeHandle& pnh) {
+  StepLengthConfig c;
+  pnh.param<std::string>("model", c.model, c.model);
+  const std::string default_base =
+      ros::package::getPath("pdr_fuzzy") + "/config/default_adult.yaml";
+  pnh.param<std::string>("rule_base", c.rule_base, default_base);
+  pnh.param("walker_height", c.walker_height, c.walker_height);
+  pnh.param("weinberg_k", c.weinberg_k, c.weinberg_k);
+  pnh.param("kim_k", c.kim_k, c.kim_k);
+  pnh.param("constant_length", c.constant_length, c.constant_length);
+  pnh.param("model_std", c.model_std, c.model_std);
+  return c;
+}
+
+StepLengthRos::StepLengthRos(ros::NodeHandle nh, ros::NodeHandle pnh)
+    : config_(readStepLengthConfig(pnh)) {
+  try {
+    estimator_ = makeStepLengthEstimator(config_);
+  } catch (const RuleBaseError& e) {
+    throw RuleBaseError("parameter ~rule_base: " + std::string(e.what()));
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("parameter ~" + std::string(e.what()));
+  }
+  pub_ = nh.advertise<pdr_msgs::Step>("pdr/steps", 50);
+  sub_ = nh.subscribe("pdr/step_events", 50, &StepLengthRos::onStepEvent, this);
+  updater_.setHardwareID("none");
+  updater_.add("step length", this, &StepLengthRos::diagnose);
+  diag_timer_ = nh.createTimer(ros::Duration(1.0),
+                               [this](const ros::TimerEvent&) { updater_.force_update(); });
+  wait_timer_ = nh.createTimer(ros::Duration(10.0), &StepLengthRos::onWaitTimer, this);
+  ROS_INFO("step_length: model %s%s%s", config_.model.c_str(),
+           config_.model == "fuzzy" ? (", rule base " + config_.rule_base).c_str() : "",
+           config_.walker_height > 0.0
+               ? (", walker height " + std::to_string(config_.walker_height) + " m").c_str()
+               : "");
+}
+
+void StepLengthRos::onWaitTimer(const ros::TimerEvent&) {
+  if (received_ == 0) {
+    ROS_WARN("step_length: still waiting for data on %s", sub_.getTopic().c_str());
+  }
+}
+
+void StepLengthRos::onStepEvent(const pdr_msgs::StepEvent::ConstPtr& msg) {
+  ++received_;
+  const StepLengthEstimate est = estimator_->estimate(fromMsg(*msg));
+  if (!est.valid) {
+    ROS_WARN_THROTTLE(5.0,
+                      "step_length: step %u not estimated (frequency %g Hz, strength %g m/s, "
+                      "p2p %g m/s^2): invalid features or no rule fired; counted in diagnostics",
+                      msg->index, msg->frequency, msg->strength, msg->vertical_p2p);
+    return;
+  }
+  if (est.out_of_range) {
+    ROS_WARN_THROTTLE(10.0,
+                      "step_length: step %u outside the model's input range (frequency %g Hz, "
+                      "strength %g m/s), clamped",
+                      msg->index, msg->frequency, msg->strength);
+  }
+  pub_.publish(toMsg(*msg, est));
+  ++published_;
+}
+
+void StepLengthRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
+  const EstimatorCounters& c = estimator_->counters();
+  if (c.invalid_inputs > 0 || c.no_rule_fired > 0) {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::WARN,
+                 "steps dropped: invalid features or no rule fired");
+  } else if (c.out_of_range > 0) {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::WARN,
+                 "inputs outside the model's range were clamped");
+  } else {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::OK, "ok");
+  }
+  stat.add("model", config_.model);
+  if (config_.model == "fuzzy") stat.add("rule_base", config_.rule_base);
+  stat.add("walker_height [m]", config_.walker_height);
+  stat.add("steps", c.steps);
+  stat.add("published", published_);
+  stat.add("out_of_universe", c.out_of_range);
+  stat.add("no_rule_fired", c.no_rule_fired);
+  stat.add("invalid_inputs", c.invalid_inputs);
+}
+
+}  // namespace pdr_fuzzy
