@@ -80,3 +80,15 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_fuzzylite_conformance PRIVATE
     PDR_FUZZY_CONFIG_DIR="${PDR_FUZZY_SOURCE_DIR}/config")
 endif()
+
+# Benchmarks (make bench / -DPDR_BUILD_BENCH=ON); they measure, tests never assert timing.
+option(PDR_BUILD_BENCH "Build the Google Benchmark programs" OFF)
+if(PDR_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_step_length bench/bench_step_length.cpp)
+  target_link_libraries(bench_step_length pdr_fuzzy_core benchmark::benchmark)
+  target_compile_definitions(bench_step_length PRIVATE
+    PDR_FUZZY_CONFIG_DIR="${PDR_FUZZY_SOURCE_DIR}/config")
+  set_target_properties(bench_step_length PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+endif()
