@@ -52,6 +52,10 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_rule_base_io pdr_fuzzy_core gtest_main)
   target_compile_definitions(test_rule_base_io PRIVATE
     PDR_FUZZY_CONFIG_DIR="${PDR_FUZZY_SOURCE_DIR}/config")
+  catkin_add_gtest(test_rule_base_corruption test/test_rule_base_corruption.cpp)
+  target_link_libraries(test_rule_base_corruption pdr_fuzzy_core gtest_main)
+  target_compile_definitions(test_rule_base_corruption PRIVATE
+    PDR_FUZZY_CONFIG_DIR="${PDR_FUZZY_SOURCE_DIR}/config")
   catkin_add_gtest(test_step_length_estimator test/test_step_length_estimator.cpp)
   target_link_libraries(test_step_length_estimator pdr_fuzzy_core gtest_main)
   target_compile_definitions(test_step_length_estimator PRIVATE

@@ -251,6 +251,12 @@ std::vector<std::string> splitWords(const std::string& s) {
   return w;
 }
 
+std::string trimmed(const std::string& s) {
+  const size_t a = s.find_first_not_of(" \t\r");
+  if (a == std::string::npos) return "";
+  return s.substr(a, s.find_last_not_of(" \t\r") - a + 1);
+}
+
 bool isIdentifier(const std::string& s) {
   if (s.empty()) return false;
   for (char c : s) {
@@ -474,7 +480,7 @@ class FllReader {
       fail(line, f,
            "expected 'if <input> is <term> and <input> is <term> then <output> is <term>' "
            "(no hedges, 'or' or weights), got '" +
-               text.substr(text.find_first_not_of(' ')) + "'");
+               trimmed(text) + "'");
     }
     int fi = -1, sj = -1;
     for (int a : {1, 5}) {
@@ -541,7 +547,12 @@ void writeYamlVariable(std::ostream& out, const Variable& v, const char* indent)
 }  // namespace
 
 RuleBase parseRuleBaseYaml(const std::string& text, const std::string& source) {
-  return YamlReader(source).read(text);
+  try {
+    return YamlReader(source).read(text);
+  } catch (const YAML::Exception& e) {
+    // A node of the wrong kind where the reader converts (e.g. a list used as a key).
+    throw RuleBaseError(source + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
 }
 
 RuleBase parseRuleBaseFll(const std::string& text, const std::string& source) {
