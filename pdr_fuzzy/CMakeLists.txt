@@ -70,6 +70,8 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_tune_tool PRIVATE
     PDR_TUNE_TOOL="$<TARGET_FILE:pdr_tune_step_length>"
     PDR_FUZZY_DEFAULT_BASE="${PDR_FUZZY_SOURCE_DIR}/config/default_adult.yaml")
+  catkin_add_gtest(test_conversions test/test_conversions.cpp)
+  target_link_libraries(test_conversions pdr_fuzzy_ros gtest_main)
   find_package(rostest REQUIRED)
   add_rostest_gtest(test_step_length_node test/step_length_node.test test/test_step_length_node.cpp)
   target_include_directories(test_step_length_node PRIVATE ${catkin_INCLUDE_DIRS})
