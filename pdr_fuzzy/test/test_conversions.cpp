@@ -1,6 +1,6 @@
-#include "pdr_fuzzy/ros/conversions.h"
-
 #include <gtest/gtest.h>
+
+#include "pdr_fuzzy/ros/conversions.h"
 
 TEST(Conversions, StepEventToFeaturesAndBack) {
   pdr_msgs::StepEvent e;

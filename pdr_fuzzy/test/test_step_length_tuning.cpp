@@ -161,3 +161,51 @@ TEST(StepsCsv, ReadsColumnsByNameAndNamesBadCells) {
   std::remove(path.c_str());
   EXPECT_THROW(readStepsCsv("/nonexistent.csv", 1.0), RuleBaseError);
 }
+
+TEST(BaselineFit, WeinbergConstantIsRecovered) {
+  // Steps whose true length is exactly 0.40 (p2p)^(1/4): the fit must return K = 0.40 from any
+  // start and make the distances exact.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> p2p(2.0, 9.0);
+  std::vector<Walk> walks(3);
+  for (Walk& w : walks) {
+    w.name = "w";
+    for (int i = 0; i < 30; ++i) {
+      StepFeatures s;
+      s.frequency = 1.8;
+      s.strength = 0.8;
+      s.vertical_p2p = p2p(rng);
+      w.steps.push_back(s);
+      w.distance += 0.40 * std::pow(s.vertical_p2p, 0.25);
+    }
+  }
+  StepLengthConfig c;
+  c.model = "weinberg";
+  c.walker_height = 1.87;  // the start scales K by 1.1; the fit absorbs it
+  const BaselineFit fit = fitBaseline(c, walks);
+  EXPECT_NEAR(fit.value, 0.40, 1e-12);
+  EXPECT_NEAR(fit.fitted.weinberg_k, 0.40, 1e-12);
+  EXPECT_EQ(fit.fitted.walker_height, 0.0);
+  EXPECT_NEAR(fit.rms_after, 0.0, 1e-9);
+  EXPECT_GT(fit.rms_before, 1.0);
+}
+
+TEST(BaselineFit, HeightModelFitsAnEffectiveHeight) {
+  // True steps 0.415 * 1.62 m at 1.85 Hz: from a 1.80 m start the fit finds 1.62 m.
+  Walk w;
+  w.name = "w";
+  for (int i = 0; i < 20; ++i) {
+    StepFeatures s;
+    s.frequency = 1.85;
+    s.strength = 0.9;
+    w.steps.push_back(s);
+    w.distance += 0.415 * 1.62;
+  }
+  StepLengthConfig c;
+  c.model = "height";
+  c.walker_height = 1.80;
+  const BaselineFit fit = fitBaseline(c, {w});
+  EXPECT_NEAR(fit.fitted.walker_height, 1.62, 1e-12);
+  c.model = "fuzzy";
+  EXPECT_THROW(fitBaseline(c, {w}), std::invalid_argument);
+}

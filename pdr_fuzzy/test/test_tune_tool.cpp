@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <random>
 
 #include "pdr_fuzzy/rule_base_io.h"
@@ -83,6 +84,15 @@ TEST(TuneTool, TunesAndWritesALoadableBase) {
   const double before = evaluateWalks(loadRuleBase(PDR_FUZZY_DEFAULT_BASE), walks)[0].estimated;
   const double after = evaluateWalks(tuned, walks)[0].estimated;
   EXPECT_NE(before, after);
+  // A baseline: Weinberg's K fitted and written as node parameters.
+  ASSERT_EQ(run(args + " --model weinberg --out " + dir + "/weinberg.yaml", &out), 0) << out;
+  EXPECT_NE(out.find("fitted weinberg_k = "), std::string::npos) << out;
+  std::ifstream params(dir + "/weinberg.yaml");
+  std::string text((std::istreambuf_iterator<char>(params)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("model: weinberg\nweinberg_k: "), std::string::npos) << text;
+  EXPECT_EQ(run(args + " --model weinberg --per-cell --out x.yaml", &out), 2);
+  EXPECT_EQ(run(args + " --model height --out x.yaml", &out), 2);
+  EXPECT_NE(out.find("needs --walker-height"), std::string::npos) << out;
   // FLL output too.
   ASSERT_EQ(run(args + " --per-cell --out " + dir + "/me.fll", &out), 0) << out;
   EXPECT_NO_THROW(loadRuleBase(dir + "/me.fll"));

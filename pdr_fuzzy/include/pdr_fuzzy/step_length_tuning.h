@@ -62,6 +62,19 @@ std::vector<WalkResult> evaluateWalks(const RuleBase& base, const std::vector<Wa
 RuleBase tuneRuleBase(const RuleBase& initial, const std::vector<Walk>& walks,
                       const TuningOptions& options, TuningReport* report);
 
+// Fit of a baseline model's single constant (weinberg_k, kim_k, constant_length, or for the
+// height model the walker height): every baseline is proportional to its constant, so the fit is
+// the linear least squares D_w ~ c G_w over the walks.
+struct BaselineFit {
+  StepLengthConfig fitted;  // the start config with the constant replaced (walker_height 0 for
+                            // weinberg, kim and constant: the constant absorbs the height)
+  double value = 0.0;       // the fitted constant
+  std::vector<WalkResult> before, after;
+  double rms_before = 0.0, rms_after = 0.0;
+};
+// Throws std::invalid_argument for the fuzzy model (use tuneRuleBase) or bad walks/config.
+BaselineFit fitBaseline(const StepLengthConfig& start, const std::vector<Walk>& walks);
+
 // Reads one walk's step features from a CSV file with a header line naming the columns
 // t,frequency,strength and optionally vertical_p2p (any order, extra columns ignored).
 // Throws RuleBaseError naming the file, line and column.

@@ -204,6 +204,65 @@ RuleBase tuneRuleBase(const RuleBase& start, const std::vector<Walk>& walks,
   return tuned;
 }
 
+namespace {
+
+std::vector<WalkResult> evaluateWith(const StepLengthConfig& c, const std::vector<Walk>& walks) {
+  auto est = makeStepLengthEstimator(c);
+  std::vector<WalkResult> out;
+  for (const Walk& w : walks) {
+    WalkResult r;
+    r.name = w.name;
+    r.steps = w.steps.size();
+    r.distance = w.distance;
+    for (const StepFeatures& s : w.steps) {
+      const StepLengthEstimate e = est->estimate(s);
+      if (e.valid) r.estimated += e.length;
+    }
+    out.push_back(r);
+  }
+  return out;
+}
+
+}  // namespace
+
+BaselineFit fitBaseline(const StepLengthConfig& start, const std::vector<Walk>& walks) {
+  if (start.model == "fuzzy") {
+    throw std::invalid_argument("fitBaseline: the fuzzy model is tuned with tuneRuleBase");
+  }
+  if (walks.empty()) throw std::invalid_argument("fitting needs at least one walk");
+  for (const Walk& w : walks) {
+    if (w.steps.empty()) throw std::invalid_argument("walk '" + w.name + "' has no steps");
+    if (!(w.distance > 0.0)) throw std::invalid_argument("walk '" + w.name + "': distance <= 0");
+  }
+  BaselineFit fit;
+  fit.before = evaluateWith(start, walks);
+  double gd = 0.0, gg = 0.0;
+  for (const WalkResult& r : fit.before) {
+    gd += r.estimated * r.distance;
+    gg += r.estimated * r.estimated;
+  }
+  if (!(gg > 0.0)) throw std::invalid_argument("fitBaseline: the model gives zero distance");
+  const double ratio = gd / gg;
+  fit.fitted = start;
+  const double height_scale = start.walker_height > 0.0 && start.model != "height"
+                                  ? start.walker_height / StepLengthConfig::kReferenceHeight
+                                  : 1.0;
+  if (start.model == "weinberg") {
+    fit.value = fit.fitted.weinberg_k = start.weinberg_k * height_scale * ratio;
+  } else if (start.model == "kim") {
+    fit.value = fit.fitted.kim_k = start.kim_k * height_scale * ratio;
+  } else if (start.model == "constant") {
+    fit.value = fit.fitted.constant_length = start.constant_length * height_scale * ratio;
+  } else if (start.model == "height") {
+    fit.value = fit.fitted.walker_height = start.walker_height * ratio;
+  }
+  if (start.model != "height") fit.fitted.walker_height = 0.0;
+  fit.after = evaluateWith(fit.fitted, walks);
+  fit.rms_before = rms(fit.before);
+  fit.rms_after = rms(fit.after);
+  return fit;
+}
+
 Walk readStepsCsv(const std::string& path, double distance) {
   std::ifstream in(path);
   if (!in) throw RuleBaseError(path + ": cannot open the steps file");

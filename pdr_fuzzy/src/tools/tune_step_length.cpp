@@ -14,7 +14,7 @@ namespace {
 const char* kUsage =
     "usage: pdr_tune_step_length --walk FILE:DISTANCE [--walk FILE:DISTANCE ...] --out BASE\n"
     "                            [--rule-base START] [--walker-height METRES] [--fit-inputs]\n"
-    "                            [--per-cell] [--prior-weight W]\n"
+    "                            [--per-cell] [--prior-weight W] [--model NAME]\n"
     "\n"
     "Fits the output term centres of a Mamdani step-length rule base (and with --fit-inputs the\n"
     "input term centres) by least squares so that each walk's summed step lengths match its\n"
@@ -29,7 +29,11 @@ const char* kUsage =
     "  --walker-height M     scale the start base's output by M / its reference height first\n"
     "  --fit-inputs          also translate the input terms\n"
     "  --per-cell            give every rule-table cell its own output term before fitting\n"
-    "  --prior-weight W      weight of the shifts' prior [m per m], default 1\n";
+    "  --prior-weight W      weight of the shifts' prior [m per m], default 1\n"
+    "  --model NAME          fuzzy (default) or a baseline: weinberg, kim, constant, height.\n"
+    "                        A baseline's one constant (K, the length, or for height the\n"
+    "                        walker height) is fitted by linear least squares and BASE is\n"
+    "                        written as step_length_node parameters (rosparam YAML)\n";
 
 [[noreturn]] void usageError(const std::string& what) {
   std::fprintf(stderr, "pdr_tune_step_length: %s (see --help)\n", what.c_str());
@@ -46,6 +50,52 @@ double parseNumber(const std::string& text, const std::string& what) {
   usageError(what + ": '" + text + "' is not a number");
 }
 
+void printWalks(const std::vector<pdr_fuzzy::WalkResult>& before,
+                const std::vector<pdr_fuzzy::WalkResult>& after) {
+  std::printf("%-40s %6s %10s %12s %8s %12s %8s\n", "walk", "steps", "true [m]", "before [m]",
+              "err %", "after [m]", "err %");
+  for (size_t i = 0; i < before.size(); ++i) {
+    const pdr_fuzzy::WalkResult& b = before[i];
+    const pdr_fuzzy::WalkResult& a = after[i];
+    std::printf("%-40s %6zu %10.3f %12.3f %8.2f %12.3f %8.2f\n", b.name.c_str(), b.steps,
+                b.distance, b.estimated, 100.0 * b.error() / b.distance, a.estimated,
+                100.0 * a.error() / a.distance);
+  }
+}
+
+int fitBaselineMain(const std::string& model, double height,
+                    const std::vector<std::pair<std::string, double>>& walk_args,
+                    const std::string& out) {
+  using namespace pdr_fuzzy;
+  try {
+    StepLengthConfig c;
+    c.model = model;
+    c.walker_height = height;
+    std::vector<Walk> walks;
+    for (const auto& [file, d] : walk_args) walks.push_back(readStepsCsv(file, d));
+    const BaselineFit fit = fitBaseline(c, walks);
+    printWalks(fit.before, fit.after);
+    std::printf("RMS distance error: before %.3f m, after %.3f m\n", fit.rms_before, fit.rms_after);
+    const char* key = model == "weinberg"   ? "weinberg_k"
+                      : model == "kim"      ? "kim_k"
+                      : model == "constant" ? "constant_length"
+                                            : "walker_height";
+    std::printf("fitted %s = %.6g\n", key, fit.value);
+    FILE* f = std::fopen(out.c_str(), "w");
+    if (!f) throw std::runtime_error(out + ": cannot write");
+    std::fprintf(f,
+                 "# step_length_node parameters fitted by pdr_tune_step_length on %zu walk(s)\n"
+                 "model: %s\n%s: %.9g\n",
+                 walks.size(), model.c_str(), key, fit.value);
+    if (std::fclose(f) != 0) throw std::runtime_error(out + ": write failed");
+    std::printf("wrote %s\n", out.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "pdr_tune_step_length: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -54,6 +104,8 @@ int main(int argc, char** argv) {
   std::string out, start = PDR_FUZZY_DEFAULT_BASE;
   double height = 0.0;
   TuningOptions options;
+  std::string model = "fuzzy";
+  bool fuzzy_only_option = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -76,22 +128,36 @@ int main(int argc, char** argv) {
       out = value();
     } else if (a == "--rule-base") {
       start = value();
+      fuzzy_only_option = true;
     } else if (a == "--walker-height") {
       height = parseNumber(value(), "--walker-height");
       if (!(height >= 0.5 && height <= 2.5)) usageError("--walker-height must be in [0.5, 2.5] m");
     } else if (a == "--fit-inputs") {
       options.fit_input_centres = true;
+      fuzzy_only_option = true;
     } else if (a == "--per-cell") {
       options.split_cells = true;
+      fuzzy_only_option = true;
     } else if (a == "--prior-weight") {
       options.prior_weight = parseNumber(value(), "--prior-weight");
       if (!(options.prior_weight >= 0.0)) usageError("--prior-weight must be >= 0");
+      fuzzy_only_option = true;
+    } else if (a == "--model") {
+      model = value();
+      bool known = false;
+      for (const std::string& m : stepLengthModelNames()) known = known || m == model;
+      if (!known)
+        usageError("--model '" + model + "' is not fuzzy, weinberg, kim, constant or height");
     } else {
       usageError("unknown argument '" + a + "'");
     }
   }
   if (walk_args.empty()) usageError("at least one --walk FILE:DISTANCE is needed");
   if (out.empty()) usageError("--out BASE is needed");
+  if (model != "fuzzy" && fuzzy_only_option) {
+    usageError("--rule-base, --fit-inputs, --per-cell and --prior-weight apply to --model fuzzy");
+  }
+  if (model == "height" && height <= 0.0) usageError("--model height needs --walker-height");
   for (const auto& [file, d] : walk_args) {
     if (file.size() > 4 && file.compare(file.size() - 4, 4, ".bag") == 0) {
       usageError("--walk " + file +
@@ -99,6 +165,7 @@ int main(int argc, char** argv) {
                  "to write the walk's steps.csv and pass that");
     }
   }
+  if (model != "fuzzy") return fitBaselineMain(model, height, walk_args, out);
   try {
     RuleBase base = loadRuleBase(start);
     if (height > 0.0) {
@@ -115,15 +182,7 @@ int main(int argc, char** argv) {
     if (height > 0.0) tuned.reference_height = height;
     std::printf("start base: %s; %d parameters, %d iterations\n", start.c_str(), r.parameters,
                 r.iterations);
-    std::printf("%-40s %6s %10s %12s %8s %12s %8s\n", "walk", "steps", "true [m]", "before [m]",
-                "err %", "after [m]", "err %");
-    for (size_t i = 0; i < walks.size(); ++i) {
-      const WalkResult& b = r.before[i];
-      const WalkResult& a = r.after[i];
-      std::printf("%-40s %6zu %10.3f %12.3f %8.2f %12.3f %8.2f\n", b.name.c_str(), b.steps,
-                  b.distance, b.estimated, 100.0 * b.error() / b.distance, a.estimated,
-                  100.0 * a.error() / a.distance);
-    }
+    printWalks(r.before, r.after);
     std::printf("RMS distance error: before %.3f m, after %.3f m; per-step model_std %.3f m\n",
                 r.rms_before, r.rms_after, r.model_std);
     saveRuleBase(tuned, out);
