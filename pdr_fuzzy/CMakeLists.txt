@@ -70,6 +70,13 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_tune_tool PRIVATE
     PDR_TUNE_TOOL="$<TARGET_FILE:pdr_tune_step_length>"
     PDR_FUZZY_DEFAULT_BASE="${PDR_FUZZY_SOURCE_DIR}/config/default_adult.yaml")
+  # Real walks (skips, saying so, without ../shared/datasets).
+  get_filename_component(PDR_DATASETS_DIR "${PDR_FUZZY_SOURCE_DIR}/../../shared/datasets" ABSOLUTE)
+  catkin_add_gtest(test_ipol_walks test/test_ipol_walks.cpp)
+  target_link_libraries(test_ipol_walks pdr_fuzzy_core gtest_main)
+  target_compile_definitions(test_ipol_walks PRIVATE
+    PDR_FUZZY_CONFIG_DIR="${PDR_FUZZY_SOURCE_DIR}/config"
+    PDR_DATASETS_DIR="${PDR_DATASETS_DIR}")
   catkin_add_gtest(test_conversions test/test_conversions.cpp)
   target_link_libraries(test_conversions pdr_fuzzy_ros gtest_main)
   find_package(rostest REQUIRED)

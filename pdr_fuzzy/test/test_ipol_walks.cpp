@@ -1,0 +1,214 @@
+// Real walks: ../shared/datasets/ipol-gait-dev (waist IMU, 20 m per trial, hand-checked
+// footsteps). The steps here come from the data set's footstep annotations, not from the suite's
+// step detector, so the figures show what the step-length estimators and the tuning can do with
+// ideal step segmentation. Features per step (between consecutive foot strikes):
+//   frequency = 1 / duration;  strength = sum | |a| - g | dt, g = mean |a| while standing before
+//   the walk;  vertical_p2p = max - min of a . g_hat (g_hat: the standing gravity direction).
+// Truth: the trial's 20 m cover all annotated steps; the n - 1 strike-to-strike intervals cover
+// 20 (n - 1) / n m.
+#include <dirent.h>
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "pdr_fuzzy/rule_base_io.h"
+#include "pdr_fuzzy/step_length_estimator.h"
+#include "pdr_fuzzy/step_length_tuning.h"
+
+using namespace pdr_fuzzy;
+
+namespace {
+
+// PDR_DATASETS_DIR in the environment overrides the compiled path (for worktrees that do not
+// sit next to ../shared).
+const std::string kData =
+    std::string(std::getenv("PDR_DATASETS_DIR") ? std::getenv("PDR_DATASETS_DIR")
+                                                : PDR_DATASETS_DIR) +
+    "/ipol-gait-dev";
+const std::string kBase = std::string(PDR_FUZZY_CONFIG_DIR) + "/default_adult.yaml";
+
+struct Trial {
+  std::string name;
+  int subject = 0;
+  double height = 0.0;  // [m]
+  Walk walk;
+};
+
+bool readTrial(const std::string& name, Trial* t) {
+  YAML::Node meta = YAML::LoadFile(kData + "/" + name + ".json");  // JSON is YAML
+  t->name = name;
+  t->subject = meta["Subject"].as<int>();
+  t->height = meta["Height"].as<double>() / 100.0;
+  std::map<long, Eigen::Vector3d> acc;
+  std::ifstream in(kData + "/" + name + "_lb.txt");
+  std::string line;
+  std::getline(in, line);
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    double n, ax, ay, az;
+    if (ls >> n >> ax >> ay >> az) acc[static_cast<long>(n)] = Eigen::Vector3d(ax, ay, az);
+  }
+  std::vector<long> strikes;
+  for (const char* foot : {"LeftFootEvents", "RightFootEvents"}) {
+    for (const auto& ev : meta[foot]) strikes.push_back(ev[0].as<long>());
+  }
+  std::sort(strikes.begin(), strikes.end());
+  const long start = meta["TrialBoundaries"][0].as<long>();
+  Eigen::Vector3d g_mean = Eigen::Vector3d::Zero();
+  double g_norm = 0.0;
+  int still = 0;
+  for (const auto& [n, a] : acc) {
+    if (n >= start - 10) break;
+    g_mean += a;
+    g_norm += a.norm();
+    ++still;
+  }
+  if (still < 20 || strikes.size() < 4) return false;
+  g_norm /= still;
+  const Eigen::Vector3d up = g_mean.normalized();
+  t->walk.name = name;
+  for (size_t i = 0; i + 1 < strikes.size(); ++i) {
+    StepFeatures s;
+    s.period = (strikes[i + 1] - strikes[i]) / 100.0;
+    s.frequency = 1.0 / s.period;
+    double vmin = 1e9, vmax = -1e9;
+    for (auto it = acc.lower_bound(strikes[i]); it != acc.end() && it->first < strikes[i + 1];
+         ++it) {
+      s.strength += std::abs(it->second.norm() - g_norm) * 0.01;
+      const double v = it->second.dot(up);
+      vmin = std::min(vmin, v);
+      vmax = std::max(vmax, v);
+    }
+    s.vertical_p2p = vmax - vmin;
+    t->walk.steps.push_back(s);
+  }
+  t->walk.distance = 20.0 * (strikes.size() - 1) / strikes.size();
+  return true;
+}
+
+std::vector<Trial> readTrials() {
+  std::vector<std::string> names;
+  if (DIR* d = opendir(kData.c_str())) {
+    while (dirent* e = readdir(d)) {
+      const std::string f = e->d_name;
+      if (f.size() > 5 && f.compare(f.size() - 5, 5, ".json") == 0)
+        names.push_back(f.substr(0, f.size() - 5));
+    }
+    closedir(d);
+  }
+  std::sort(names.begin(), names.end());
+  std::vector<Trial> trials;
+  for (const std::string& n : names) {
+    Trial t;
+    if (readTrial(n, &t)) trials.push_back(t);
+  }
+  return trials;
+}
+
+double distanceOf(StepLengthEstimator* est, const Walk& w) {
+  double d = 0.0;
+  for (const StepFeatures& s : w.steps) {
+    const StepLengthEstimate e = est->estimate(s);
+    if (e.valid) d += e.length;
+  }
+  return d;
+}
+
+struct Summary {
+  double median = 0.0, p90 = 0.0;
+};
+
+Summary summarise(std::vector<double> abs_percent) {
+  std::sort(abs_percent.begin(), abs_percent.end());
+  Summary s;
+  const size_t n = abs_percent.size();
+  s.median = n % 2 ? abs_percent[n / 2] : 0.5 * (abs_percent[n / 2 - 1] + abs_percent[n / 2]);
+  s.p90 = abs_percent[std::min(n - 1, static_cast<size_t>(std::ceil(0.9 * n)) - 1)];
+  return s;
+}
+
+}  // namespace
+
+TEST(IpolWalks, HeightOnlyAndLeaveOneOutTuning) {
+  if (opendir(kData.c_str()) == nullptr) {
+    std::printf("[ SKIP ] ipol walks: %s not found\n", kData.c_str());
+    GTEST_SKIP() << kData << " not found";
+  }
+  const std::vector<Trial> trials = readTrials();
+  ASSERT_GE(trials.size(), 40u);
+  std::map<std::string, std::vector<double>> errors;  // |error| [%] per method
+  size_t steps = 0, out_of_universe = 0;
+  std::map<std::string, double> predicted;  // height-scaled default fuzzy distance per trial
+  for (const Trial& t : trials) {
+    steps += t.walk.steps.size();
+    for (const char* model : {"fuzzy", "height", "weinberg", "kim"}) {
+      StepLengthConfig c;
+      c.model = model;
+      c.rule_base = kBase;
+      c.walker_height = t.height;
+      auto est = makeStepLengthEstimator(c);
+      const double d = distanceOf(est.get(), t.walk);
+      errors[std::string(model) + " (height only)"].push_back(
+          100.0 * std::abs(d - t.walk.distance) / t.walk.distance);
+      if (std::string(model) == "fuzzy") out_of_universe += est->counters().out_of_range;
+      if (std::string(model) == "fuzzy") predicted[t.name] = d;
+    }
+    // Leave-one-out: tune on the subject's other trials.
+    std::vector<Walk> train;
+    for (const Trial& o : trials) {
+      if (o.subject == t.subject && o.name != t.name) train.push_back(o.walk);
+    }
+    ASSERT_FALSE(train.empty()) << t.name;
+    RuleBase start = loadRuleBase(kBase);
+    scaleOutput(&start, t.height / start.reference_height);
+    const RuleBase tuned = tuneRuleBase(start, train, TuningOptions(), nullptr);
+    FuzzyStepLength fuzzy(tuned);
+    const double d = distanceOf(&fuzzy, t.walk);
+    errors["fuzzy (leave-one-out tuned)"].push_back(100.0 * std::abs(d - t.walk.distance) /
+                                                    t.walk.distance);
+    StepLengthConfig w;
+    w.model = "weinberg";
+    const BaselineFit fit = fitBaseline(w, train);
+    auto weinberg = makeStepLengthEstimator(fit.fitted);
+    const double dw = distanceOf(weinberg.get(), t.walk);
+    errors["weinberg (leave-one-out K)"].push_back(100.0 * std::abs(dw - t.walk.distance) /
+                                                   t.walk.distance);
+  }
+  // A population scale of the height-scaled default, fitted on the other subjects' trials
+  // (leave-one-subject-out): what a default recalibrated on walkers like these would score.
+  for (const Trial& t : trials) {
+    double pd = 0.0, pp = 0.0;
+    for (const Trial& o : trials) {
+      if (o.subject == t.subject) continue;
+      pd += predicted[o.name] * o.walk.distance;
+      pp += predicted[o.name] * predicted[o.name];
+    }
+    const double d = pd / pp * predicted[t.name];
+    errors["fuzzy (height, population scale)"].push_back(100.0 * std::abs(d - t.walk.distance) /
+                                                         t.walk.distance);
+  }
+  std::printf(
+      "[ FIGURE ] ipol-gait-dev, %zu trials, %zu steps from the hand-checked footsteps "
+      "(not the step detector); fuzzy inputs outside the universes: %zu\n",
+      trials.size(), steps, out_of_universe);
+  for (const auto& [method, e] : errors) {
+    const Summary s = summarise(e);
+    std::printf("[ FIGURE ]   %-34s distance error median %5.1f%%  90th percentile %5.1f%%\n",
+                method.c_str(), s.median, s.p90);
+  }
+  // Tuning on the walker's own walks must beat the untuned, height-scaled default.
+  EXPECT_LT(summarise(errors["fuzzy (leave-one-out tuned)"]).median,
+            summarise(errors["fuzzy (height only)"]).median);
+  // Strike-to-strike intervals around annotation gaps (0.09-0.5 Hz, or > 4 Hz) fall outside the
+  // universes: clamped and counted, a small share of the steps.
+  EXPECT_LT(out_of_universe, steps / 20);
+}
