@@ -195,6 +195,16 @@ TEST(IpolWalks, HeightOnlyAndLeaveOneOutTuning) {
     const double d = pd / pp * predicted[t.name];
     errors["fuzzy (height, population scale)"].push_back(100.0 * std::abs(d - t.walk.distance) /
                                                          t.walk.distance);
+    // One scale of the default base per walker, from the walker's other trials.
+    double sd = 0.0, sp = 0.0;
+    for (const Trial& o : trials) {
+      if (o.subject != t.subject || o.name == t.name) continue;
+      sd += predicted[o.name] * o.walk.distance;
+      sp += predicted[o.name] * predicted[o.name];
+    }
+    const double ds = sd / sp * predicted[t.name];
+    errors["fuzzy (leave-one-out scale)"].push_back(100.0 * std::abs(ds - t.walk.distance) /
+                                                    t.walk.distance);
   }
   std::printf(
       "[ FIGURE ] ipol-gait-dev, %zu trials, %zu steps from the hand-checked footsteps "
