@@ -1,0 +1,103 @@
+cmake_minimum_required(VERSION 3.10)
+project(pdr_localization)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(catkin REQUIRED COMPONENTS roscpp std_msgs std_srvs geometry_msgs nav_msgs tf2
+  tf2_ros diagnostic_updater diagnostic_msgs pdr_msgs)
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(octomap REQUIRED)
+find_package(PNG REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES pdr_localization_core pdr_localization_io pdr_localization_ros
+  CATKIN_DEPENDS roscpp std_msgs std_srvs geometry_msgs nav_msgs tf2 tf2_ros diagnostic_updater
+    diagnostic_msgs pdr_msgs
+  DEPENDS EIGEN3)
+
+# ROS-free core: std + Eigen only.
+add_library(pdr_localization_core
+  src/core/occupancy_grid.cpp
+  src/core/map_image.cpp
+  src/core/wall_map.cpp
+  src/core/motion_model.cpp
+  src/core/particle_filter.cpp
+  src/core/dead_reckoning.cpp
+  src/core/trace_evaluation.cpp)
+target_include_directories(pdr_localization_core PUBLIC include)
+target_link_libraries(pdr_localization_core PUBLIC Eigen3::Eigen)
+
+# ROS-free file I/O: map_server YAML (yaml-cpp), PNG (libpng), PGM, OctoMap, CSV.
+add_library(pdr_localization_io
+  src/io/image_io.cpp
+  src/io/map_yaml.cpp
+  src/io/octomap_io.cpp
+  src/io/csv_io.cpp)
+target_include_directories(pdr_localization_io PUBLIC include PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(pdr_localization_io PUBLIC pdr_localization_core
+  PRIVATE yaml-cpp PNG::PNG ${OCTOMAP_LIBRARIES})
+
+# Thin ROS layer.
+add_library(pdr_localization_ros
+  src/ros/conversions.cpp
+  src/ros/map_loader_ros.cpp
+  src/ros/dead_reckoning_ros.cpp
+  src/ros/particle_filter_ros.cpp)
+target_include_directories(pdr_localization_ros PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(pdr_localization_ros PUBLIC pdr_localization_io pdr_localization_core
+  ${catkin_LIBRARIES})
+add_dependencies(pdr_localization_ros ${catkin_EXPORTED_TARGETS})
+
+add_executable(map_loader src/map_loader_node.cpp)
+target_link_libraries(map_loader pdr_localization_ros)
+add_executable(dead_reckoning src/dead_reckoning_node.cpp)
+target_link_libraries(dead_reckoning pdr_localization_ros)
+add_executable(particle_filter src/particle_filter_node.cpp)
+target_link_libraries(particle_filter pdr_localization_ros)
+
+# Command-line tools.
+add_executable(pdr_make_map src/tools/pdr_make_map.cpp)
+target_link_libraries(pdr_make_map pdr_localization_io)
+add_executable(pdr_localize_trace src/tools/pdr_localize_trace.cpp)
+target_link_libraries(pdr_localize_trace pdr_localization_io)
+
+install(TARGETS pdr_localization_core pdr_localization_io pdr_localization_ros map_loader
+  dead_reckoning particle_filter pdr_make_map pdr_localize_trace
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  get_filename_component(PDR_PKG_REAL "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
+  get_filename_component(PDR_DATASETS_DIR "${PDR_PKG_REAL}/../../shared/datasets" ABSOLUTE)
+  foreach(t map_loading grid_traversal wall_map particle_filter dead_reckoning octomap_io
+      real_floor_plan)
+    catkin_add_gtest(test_${t} test/test_${t}.cpp)
+    target_link_libraries(test_${t} pdr_localization_io pdr_localization_core gtest_main)
+    target_compile_definitions(test_${t} PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}"
+      PDR_MAKE_MAP_EXE="${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}/pdr_make_map")
+  endforeach()
+  add_dependencies(test_octomap_io pdr_make_map)
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(test_particle_filter_node test/particle_filter_node.test
+    test/test_particle_filter_node.cpp)
+  target_link_libraries(test_particle_filter_node ${catkin_LIBRARIES} gtest_main)
+  target_include_directories(test_particle_filter_node PRIVATE ${catkin_INCLUDE_DIRS})
+  add_dependencies(test_particle_filter_node particle_filter map_loader dead_reckoning
+    ${catkin_EXPORTED_TARGETS})
+endif()
+
+option(PDR_BUILD_BENCH "Build the Google Benchmark programs" OFF)
+if(PDR_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_particle_filter bench/bench_particle_filter.cpp)
+  target_link_libraries(bench_particle_filter pdr_localization_io pdr_localization_core
+    benchmark::benchmark)
+  target_compile_definitions(bench_particle_filter PRIVATE
+    PDR_DATASETS_DIR="${PDR_DATASETS_DIR_BENCH}")
+endif()

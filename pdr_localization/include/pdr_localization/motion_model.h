@@ -1,0 +1,104 @@
+// Motion model and map constraint of the step-driven particle filter, kept apart and swappable as
+// amcl's pf / sensor split does. Units: metres, radians (ENU yaw, 0 = +x, counter-clockwise).
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <random>
+#include <string>
+
+#include "pdr_localization/wall_map.h"
+
+namespace pdr_localization {
+
+using RandomEngine = std::mt19937_64;
+
+// One step as the step detector and step-length estimator report it.
+struct StepInput {
+  double t = 0.0;                 // [s] end of the step
+  double length = 0.0;            // [m]
+  double length_variance = 0.0;   // [m^2]
+  double heading = 0.0;           // [rad] walking direction in the heading source's frame
+  double heading_variance = 0.0;  // [rad^2]
+};
+
+// A hypothesis: position in the map frame, the offset between the heading source's frame and the
+// map frame (map yaw = step heading + heading_offset), and a step-length scale (true length = scale
+// * reported length).
+struct Particle {
+  double x = 0.0;               // [m]
+  double y = 0.0;               // [m]
+  double heading_offset = 0.0;  // [rad] in [-pi, pi)
+  double scale = 1.0;           // [-]
+  double weight = 0.0;
+};
+
+double wrapAngle(double a);  // to [-pi, pi)
+
+class MotionModel {
+ public:
+  virtual ~MotionModel() = default;
+  // Moves one particle by one step, drawing its noise from `rng`.
+  virtual void propagate(const StepInput& step, Particle& p, RandomEngine& rng) const = 0;
+};
+
+struct StepMotionConfig {
+  double length_sigma_min = 0.05;    // [m] > 0, added in quadrature to the step's own length sigma
+  double heading_sigma_min = 0.035;  // [rad] > 0, added in quadrature to the step's heading sigma
+  double scale_walk_sigma = 0.005;   // [-/step] >= 0, random walk of each particle's scale
+  double offset_walk_sigma = 0.005;  // [rad/step] >= 0, random walk of each particle's offset
+  double scale_min = 0.5;            // [-] > 0, clamp of the scale
+  double scale_max = 1.5;            // [-] > scale_min
+  std::string validate() const;      // empty when valid, else field, value and range
+};
+
+// x += s L' cos(h + b + e_h), y += s L' sin(h + b + e_h) with L' = L + e_L.
+class StepMotionModel : public MotionModel {
+ public:
+  explicit StepMotionModel(const StepMotionConfig& config);  // throws std::invalid_argument
+  void propagate(const StepInput& step, Particle& p, RandomEngine& rng) const override;
+  const StepMotionConfig& config() const { return config_; }
+
+ private:
+  StepMotionConfig config_;
+};
+
+class MapConstraint {
+ public:
+  virtual ~MapConstraint() = default;
+  // Likelihood factor of the move before -> after: 0 = impossible, 1 = no information.
+  virtual double weight(const Particle& before, const Particle& after) const = 0;
+  virtual bool isFree(const Eigen::Vector2d& xy) const = 0;
+  // A position drawn uniformly over free space.
+  virtual Eigen::Vector2d sampleFree(RandomEngine& rng) const = 0;
+  virtual bool hasFreeSpace() const = 0;
+};
+
+// Kills a particle whose step segment touches a wall cell.
+class WallConstraint : public MapConstraint {
+ public:
+  explicit WallConstraint(std::shared_ptr<const WallMap> map);
+  double weight(const Particle& before, const Particle& after) const override;
+  bool isFree(const Eigen::Vector2d& xy) const override { return map_->isFree(xy); }
+  Eigen::Vector2d sampleFree(RandomEngine& rng) const override;
+  bool hasFreeSpace() const override { return !map_->freeCells().empty(); }
+  const WallMap& map() const { return *map_; }
+
+ private:
+  std::shared_ptr<const WallMap> map_;
+};
+
+// No map: every move is possible; free space is the given rectangle.
+class NoConstraint : public MapConstraint {
+ public:
+  NoConstraint(const Eigen::Vector2d& min, const Eigen::Vector2d& max) : min_(min), max_(max) {}
+  double weight(const Particle&, const Particle&) const override { return 1.0; }
+  bool isFree(const Eigen::Vector2d&) const override { return true; }
+  Eigen::Vector2d sampleFree(RandomEngine& rng) const override;
+  bool hasFreeSpace() const override { return true; }
+
+ private:
+  Eigen::Vector2d min_, max_;
+};
+
+}  // namespace pdr_localization

@@ -1,0 +1,117 @@
+// Step-driven particle filter on a floor plan (map frame, metres, radians).
+//
+// Each step moves every particle through the motion model, the map constraint weighs the move
+// (0 when the step segment touches a wall), weights are normalised, and the set is resampled
+// (systematic) when the effective sample size falls below resample_ess_ratio * N. The number drawn
+// at a resampling is the KLD-sampling bound (Fox 2003) for the number k of occupied histogram bins
+// (x, y, heading offset) of the weighted set, clamped to [min_particles, max_particles].
+// When every particle dies, the filter goes back revival_backtrack_steps steps, spreads particles
+// around the estimate it had then and replays those steps (a revival); if none survive it injects
+// particles uniformly over free space with uniform heading offsets (a global injection).
+// The estimate is the weighted mean of the main cluster (8-connected cells of cluster_cell_size
+// holding particles, the cluster of largest weight).
+#pragma once
+
+#include <Eigen/Core>
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pdr_localization/motion_model.h"
+
+namespace pdr_localization {
+
+struct ParticleFilterConfig {
+  int min_particles = 500;   // [1, max_particles]
+  int max_particles = 5000;  // [min_particles, 10^7]; also the count after (re)initialisation
+  double resample_ess_ratio = 0.5;      // (0, 1]
+  double kld_error = 0.01;              // (0, 1) bound on the KL divergence
+  double kld_z = 2.326;                 // (0, inf) upper standard normal quantile (0.99 -> 2.326)
+  double kld_bin_xy = 0.5;              // [m] > 0
+  double kld_bin_heading = 0.1745;      // [rad] > 0 (10 degrees)
+  double cluster_cell_size = 1.0;       // [m] > 0
+  double initial_scale_sigma = 0.1;     // [-] >= 0, spread of the step-length scale at start
+  int revival_backtrack_steps = 10;     // [0, 1000]
+  double revival_position_sigma = 1.0;  // [m] > 0
+  double revival_heading_sigma = 0.35;  // [rad] > 0
+  std::string validate() const;         // empty when valid, else field, value and range
+};
+
+struct PoseEstimate {
+  double x = 0.0, y = 0.0;  // [m]
+  double yaw = 0.0;         // [rad] map-frame walking direction: reference heading + offset
+  double heading_offset = 0.0;
+  double scale = 1.0;
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // of (x, y, yaw)
+  double cluster_weight = 0.0;                           // weight share of the main cluster, (0, 1]
+  int clusters = 0;
+};
+
+struct FilterStats {
+  long steps = 0;
+  long resamples = 0;
+  long deaths = 0;             // steps at which every particle died
+  long revivals = 0;           // deaths recovered by back-tracking
+  long global_injections = 0;  // deaths (or requests) answered by uniform injection
+  long init_in_wall = 0;       // initial draws that fell into walls and were redrawn
+  double ess = 0.0;            // effective sample size after the last step
+  double spread = 0.0;         // [m] sqrt of the trace of the position covariance (all particles)
+};
+
+class ParticleFilter {
+ public:
+  // Throws std::invalid_argument on an invalid config or null models.
+  ParticleFilter(const ParticleFilterConfig& config, std::shared_ptr<const MotionModel> motion,
+                 std::shared_ptr<const MapConstraint> constraint, RandomEngine engine);
+
+  // Gaussian pose (x, y, yaw in the map frame) with covariance of (x, y, yaw). reference_heading is
+  // the heading source's current heading, so that offset = yaw - reference_heading.
+  void initGaussian(const Eigen::Vector3d& pose, const Eigen::Matrix3d& covariance,
+                    double reference_heading);
+  // Known position (covariance of x, y), heading unknown: offsets uniform over the circle.
+  void initKnownPosition(const Eigen::Vector2d& xy, const Eigen::Matrix2d& covariance,
+                         double reference_heading);
+  // Uniform over free space, offsets uniform over the circle.
+  void initGlobal(double reference_heading);
+
+  bool initialized() const { return initialized_; }
+  void update(const StepInput& step);  // throws std::logic_error before initialisation
+
+  const PoseEstimate& estimate() const { return estimate_; }
+  const std::vector<Particle>& particles() const { return particles_; }
+  const FilterStats& stats() const { return stats_; }
+  const ParticleFilterConfig& config() const { return config_; }
+  double referenceHeading() const { return reference_heading_; }
+  // KLD-sampling bound for k occupied bins, clamped to [min_particles, max_particles].
+  int kldParticleCount(int occupied_bins) const;
+  double effectiveSampleSize() const;
+
+ private:
+  struct History {
+    PoseEstimate before;  // estimate before the step
+    StepInput step;
+  };
+  void drawAround(const PoseEstimate& centre, double position_sigma, double heading_sigma,
+                  int count);
+  bool applyStep(const StepInput& step);  // false when every particle died
+  void normalize();
+  void resample();
+  int occupiedBins() const;
+  void computeEstimate();
+  void revive();
+  void injectGlobal();
+
+  ParticleFilterConfig config_;
+  std::shared_ptr<const MotionModel> motion_;
+  std::shared_ptr<const MapConstraint> constraint_;
+  RandomEngine rng_;
+  std::vector<Particle> particles_;
+  std::deque<History> history_;
+  PoseEstimate estimate_;
+  FilterStats stats_;
+  double reference_heading_ = 0.0;
+  bool initialized_ = false;
+};
+
+}  // namespace pdr_localization

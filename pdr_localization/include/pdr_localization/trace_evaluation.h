@@ -1,0 +1,54 @@
+// Evaluation of the filter on a recorded walk with surveyed waypoints (map frame, metres).
+// The filter starts at the first waypoint with an unknown heading; dead reckoning is given the
+// best constant start heading (an oracle that knows the waypoints). Errors are measured at the
+// later waypoints, at their times (positions interpolated linearly between step ends).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "pdr_localization/dead_reckoning.h"
+#include "pdr_localization/particle_filter.h"
+
+namespace pdr_localization {
+
+struct Waypoint {
+  double t = 0.0;  // [s]
+  double x = 0.0;  // [m]
+  double y = 0.0;  // [m]
+};
+
+struct TrackPoint {
+  double t = 0.0;
+  double x = 0.0;
+  double y = 0.0;
+};
+
+struct TraceEvaluation {
+  std::vector<double> filter_errors;          // [m] one per waypoint after the first
+  std::vector<double> dead_reckoning_errors;  // [m] with the oracle start heading
+  double oracle_rotation = 0.0;               // [rad] rotation applied to the dead-reckoning track
+  std::vector<TrackPoint> filter_track;       // estimate after each step (first = start)
+  FilterStats stats;
+};
+
+// Position at time t on a track sorted by time (clamped to its ends).
+Eigen::Vector2d interpolateTrack(const std::vector<TrackPoint>& track, double t);
+
+// The rotation (about the first waypoint, 0.5 degree grid) of the dead-reckoning track that
+// minimises the summed squared error at the waypoints, and the errors it gives.
+std::vector<double> oracleDeadReckoningErrors(const std::vector<StepInput>& steps,
+                                              const std::vector<Waypoint>& waypoints,
+                                              double* best_rotation);
+
+TraceEvaluation evaluateTrace(const std::vector<StepInput>& steps,
+                              const std::vector<Waypoint>& waypoints,
+                              std::shared_ptr<const MapConstraint> constraint,
+                              const ParticleFilterConfig& filter_config,
+                              const StepMotionConfig& motion_config, uint64_t seed,
+                              double start_sigma = 1.0);
+
+double percentile(std::vector<double> values, double q);  // q in [0, 1], linear interpolation
+
+}  // namespace pdr_localization

@@ -1,0 +1,48 @@
+// Which cells a walker cannot enter, and whether a step segment crosses one.
+// World coordinates in metres (map frame).
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "pdr_localization/occupancy_grid.h"
+
+namespace pdr_localization {
+
+struct WallMapConfig {
+  int occupied_threshold = 50;  // a cell with value in [occupied_threshold, 100] is a wall; 1..100
+  bool unknown_is_wall = true;  // cells with value -1 (or outside 0..100) are walls
+  double inflation_radius = 0.0;  // [m] >= 0: cells whose centre is within this distance of a
+                                  // wall cell's centre become walls too
+  // Empty when valid, else a message naming the field, its value and the allowed range.
+  std::string validate() const;
+};
+
+class WallMap {
+ public:
+  // Throws std::invalid_argument when config.validate() fails.
+  WallMap(const OccupancyGrid& grid, const WallMapConfig& config);
+
+  const OccupancyGrid& grid() const { return grid_; }
+  const WallMapConfig& config() const { return config_; }
+  // Cells outside the grid are walls.
+  bool isWallCell(int i, int j) const {
+    return !grid_.contains(i, j) || wall_[grid_.index(i, j)] != 0;
+  }
+  bool isFree(const Eigen::Vector2d& world) const;
+  // True when the closed segment a-b touches a wall cell (exact traversal, see grid_traversal.h).
+  bool segmentCrossesWall(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
+  // Free cells (i, j), for sampling uniformly over free space.
+  const std::vector<Eigen::Vector2i>& freeCells() const { return free_cells_; }
+  std::size_t wallCellCount() const { return wall_count_; }
+
+ private:
+  OccupancyGrid grid_;
+  WallMapConfig config_;
+  std::vector<uint8_t> wall_;
+  std::vector<Eigen::Vector2i> free_cells_;
+  std::size_t wall_count_ = 0;
+};
+
+}  // namespace pdr_localization

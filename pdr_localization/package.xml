@@ -1,0 +1,27 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>pdr_localization</name>
+  <version>0.1.0</version>
+  <description>Occupancy maps (map_server YAML with PGM/PNG, OctoMap floor slices, floor-plan
+    images), the map loader node, dead reckoning from steps and the map-constrained particle
+    filter node of the PDR suite.</description>
+  <maintainer email="pdr@example.org">PDR suite developers</maintainer>
+  <license>BSD-3-Clause</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>roscpp</depend>
+  <depend>std_msgs</depend>
+  <depend>std_srvs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
+  <depend>diagnostic_updater</depend>
+  <depend>diagnostic_msgs</depend>
+  <depend>pdr_msgs</depend>
+  <depend>eigen</depend>
+  <depend>yaml-cpp</depend>
+  <depend>octomap</depend>
+  <depend>libpng-dev</depend>
+  <test_depend>rosunit</test_depend>
+  <test_depend>rostest</test_depend>
+</package>

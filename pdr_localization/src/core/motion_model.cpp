@@ -1,0 +1,83 @@
+#include "pdr_localization/motion_model.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace pdr_localization {
+
+double wrapAngle(double a) {
+  const double two_pi = 2.0 * M_PI;
+  double r = std::fmod(a + M_PI, two_pi);
+  if (r < 0.0) r += two_pi;
+  r -= M_PI;
+  return r >= M_PI ? r - two_pi : r;
+}
+
+std::string StepMotionConfig::validate() const {
+  std::ostringstream e;
+  auto bad = [](double v) { return !std::isfinite(v); };
+  if (bad(length_sigma_min) || length_sigma_min <= 0.0) {
+    e << "length_sigma_min = " << length_sigma_min << " m is outside (0, inf)";
+  } else if (bad(heading_sigma_min) || heading_sigma_min <= 0.0) {
+    e << "heading_sigma_min = " << heading_sigma_min << " rad is outside (0, inf)";
+  } else if (bad(scale_walk_sigma) || scale_walk_sigma < 0.0) {
+    e << "scale_walk_sigma = " << scale_walk_sigma << " is outside [0, inf)";
+  } else if (bad(offset_walk_sigma) || offset_walk_sigma < 0.0) {
+    e << "offset_walk_sigma = " << offset_walk_sigma << " rad is outside [0, inf)";
+  } else if (bad(scale_min) || scale_min <= 0.0) {
+    e << "scale_min = " << scale_min << " is outside (0, inf)";
+  } else if (bad(scale_max) || scale_max <= scale_min) {
+    e << "scale_max = " << scale_max << " is outside (scale_min = " << scale_min << ", inf)";
+  }
+  return e.str();
+}
+
+StepMotionModel::StepMotionModel(const StepMotionConfig& config) : config_(config) {
+  const std::string error = config.validate();
+  if (!error.empty()) throw std::invalid_argument("StepMotionConfig: " + error);
+}
+
+void StepMotionModel::propagate(const StepInput& step, Particle& p, RandomEngine& rng) const {
+  std::normal_distribution<double> n01(0.0, 1.0);
+  p.scale += config_.scale_walk_sigma * n01(rng);
+  p.scale = std::fmin(config_.scale_max, std::fmax(config_.scale_min, p.scale));
+  p.heading_offset = wrapAngle(p.heading_offset + config_.offset_walk_sigma * n01(rng));
+  const double sl = std::sqrt(std::fmax(step.length_variance, 0.0) +
+                              config_.length_sigma_min * config_.length_sigma_min);
+  const double sh = std::sqrt(std::fmax(step.heading_variance, 0.0) +
+                              config_.heading_sigma_min * config_.heading_sigma_min);
+  const double length = std::fmax(0.0, p.scale * (step.length + sl * n01(rng)));
+  const double heading = step.heading + p.heading_offset + sh * n01(rng);
+  p.x += length * std::cos(heading);
+  p.y += length * std::sin(heading);
+}
+
+WallConstraint::WallConstraint(std::shared_ptr<const WallMap> map) : map_(std::move(map)) {
+  if (!map_) throw std::invalid_argument("WallConstraint: null map");
+}
+
+double WallConstraint::weight(const Particle& before, const Particle& after) const {
+  return map_->segmentCrossesWall(Eigen::Vector2d(before.x, before.y),
+                                  Eigen::Vector2d(after.x, after.y))
+             ? 0.0
+             : 1.0;
+}
+
+Eigen::Vector2d WallConstraint::sampleFree(RandomEngine& rng) const {
+  const auto& cells = map_->freeCells();
+  if (cells.empty()) throw std::logic_error("WallConstraint::sampleFree: the map has no free cell");
+  std::uniform_int_distribution<std::size_t> pick(0, cells.size() - 1);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const Eigen::Vector2i c = cells[pick(rng)];
+  const double gx = c.x() + u01(rng), gy = c.y() + u01(rng);
+  return map_->grid().gridToWorld(Eigen::Vector2d(gx, gy));
+}
+
+Eigen::Vector2d NoConstraint::sampleFree(RandomEngine& rng) const {
+  std::uniform_real_distribution<double> ux(min_.x(), max_.x()), uy(min_.y(), max_.y());
+  const double x = ux(rng);
+  return Eigen::Vector2d(x, uy(rng));
+}
+
+}  // namespace pdr_localization

@@ -1,0 +1,370 @@
+#include "pdr_localization/particle_filter.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace pdr_localization {
+namespace {
+
+bool finitePositive(double v) { return std::isfinite(v) && v > 0.0; }
+
+// A square root S of a symmetric positive semi-definite matrix (S S^T = C); negative eigenvalues
+// from rounding are clipped to 0.
+template <int N>
+Eigen::Matrix<double, N, N> sqrtPsd(const Eigen::Matrix<double, N, N>& c) {
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>> es(0.5 * (c + c.transpose()));
+  Eigen::Matrix<double, N, 1> ev = es.eigenvalues().cwiseMax(0.0).cwiseSqrt();
+  return es.eigenvectors() * ev.asDiagonal();
+}
+
+struct KeyHash {
+  std::size_t operator()(const std::tuple<long, long, long>& k) const {
+    const std::size_t a = std::hash<long>()(std::get<0>(k));
+    const std::size_t b = std::hash<long>()(std::get<1>(k));
+    const std::size_t c = std::hash<long>()(std::get<2>(k));
+    return a * 1000003u ^ b * 9176u ^ c;
+  }
+};
+
+}  // namespace
+
+std::string ParticleFilterConfig::validate() const {
+  std::ostringstream e;
+  if (max_particles < 1 || max_particles > 10000000) {
+    e << "max_particles = " << max_particles << " is outside [1, 10000000]";
+  } else if (min_particles < 1 || min_particles > max_particles) {
+    e << "min_particles = " << min_particles << " is outside [1, max_particles = " << max_particles
+      << "]";
+  } else if (!(resample_ess_ratio > 0.0 && resample_ess_ratio <= 1.0)) {
+    e << "resample_ess_ratio = " << resample_ess_ratio << " is outside (0, 1]";
+  } else if (!(kld_error > 0.0 && kld_error < 1.0)) {
+    e << "kld_error = " << kld_error << " is outside (0, 1)";
+  } else if (!finitePositive(kld_z)) {
+    e << "kld_z = " << kld_z << " is outside (0, inf)";
+  } else if (!finitePositive(kld_bin_xy)) {
+    e << "kld_bin_xy = " << kld_bin_xy << " m is outside (0, inf)";
+  } else if (!finitePositive(kld_bin_heading)) {
+    e << "kld_bin_heading = " << kld_bin_heading << " rad is outside (0, inf)";
+  } else if (!finitePositive(cluster_cell_size)) {
+    e << "cluster_cell_size = " << cluster_cell_size << " m is outside (0, inf)";
+  } else if (!(std::isfinite(initial_scale_sigma) && initial_scale_sigma >= 0.0)) {
+    e << "initial_scale_sigma = " << initial_scale_sigma << " is outside [0, inf)";
+  } else if (revival_backtrack_steps < 0 || revival_backtrack_steps > 1000) {
+    e << "revival_backtrack_steps = " << revival_backtrack_steps << " is outside [0, 1000]";
+  } else if (!finitePositive(revival_position_sigma)) {
+    e << "revival_position_sigma = " << revival_position_sigma << " m is outside (0, inf)";
+  } else if (!finitePositive(revival_heading_sigma)) {
+    e << "revival_heading_sigma = " << revival_heading_sigma << " rad is outside (0, inf)";
+  }
+  return e.str();
+}
+
+ParticleFilter::ParticleFilter(const ParticleFilterConfig& config,
+                               std::shared_ptr<const MotionModel> motion,
+                               std::shared_ptr<const MapConstraint> constraint, RandomEngine engine)
+    : config_(config),
+      motion_(std::move(motion)),
+      constraint_(std::move(constraint)),
+      rng_(std::move(engine)) {
+  const std::string error = config.validate();
+  if (!error.empty()) throw std::invalid_argument("ParticleFilterConfig: " + error);
+  if (!motion_ || !constraint_) throw std::invalid_argument("ParticleFilter: null model");
+}
+
+void ParticleFilter::initGaussian(const Eigen::Vector3d& pose, const Eigen::Matrix3d& covariance,
+                                  double reference_heading) {
+  reference_heading_ = reference_heading;
+  const Eigen::Matrix3d s = sqrtPsd<3>(covariance);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  const int n = config_.max_particles;
+  particles_.assign(n, Particle());
+  for (auto& p : particles_) {
+    Eigen::Vector3d d;
+    for (int tries = 0;; ++tries) {
+      const Eigen::Vector3d z(n01(rng_), n01(rng_), n01(rng_));
+      d = pose + s * z;
+      if (constraint_->isFree(d.head<2>()) || tries >= 100) break;
+      ++stats_.init_in_wall;
+    }
+    p.x = d.x();
+    p.y = d.y();
+    p.heading_offset = wrapAngle(d.z() - reference_heading);
+    p.scale = 1.0 + config_.initial_scale_sigma * n01(rng_);
+    p.weight = 1.0 / n;
+  }
+  history_.clear();
+  initialized_ = true;
+  computeEstimate();
+}
+
+void ParticleFilter::initKnownPosition(const Eigen::Vector2d& xy, const Eigen::Matrix2d& covariance,
+                                       double reference_heading) {
+  reference_heading_ = reference_heading;
+  const Eigen::Matrix2d s = sqrtPsd<2>(covariance);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  std::uniform_real_distribution<double> circle(-M_PI, M_PI);
+  const int n = config_.max_particles;
+  particles_.assign(n, Particle());
+  for (auto& p : particles_) {
+    Eigen::Vector2d d;
+    for (int tries = 0;; ++tries) {
+      const Eigen::Vector2d z(n01(rng_), n01(rng_));
+      d = xy + s * z;
+      if (constraint_->isFree(d) || tries >= 100) break;
+      ++stats_.init_in_wall;
+    }
+    p.x = d.x();
+    p.y = d.y();
+    p.heading_offset = circle(rng_);
+    p.scale = 1.0 + config_.initial_scale_sigma * n01(rng_);
+    p.weight = 1.0 / n;
+  }
+  history_.clear();
+  initialized_ = true;
+  computeEstimate();
+}
+
+void ParticleFilter::initGlobal(double reference_heading) {
+  reference_heading_ = reference_heading;
+  history_.clear();
+  injectGlobal();
+  initialized_ = true;
+  computeEstimate();
+}
+
+void ParticleFilter::injectGlobal() {
+  if (!constraint_->hasFreeSpace()) {
+    throw std::logic_error("ParticleFilter: the map has no free space to place particles in");
+  }
+  std::normal_distribution<double> n01(0.0, 1.0);
+  std::uniform_real_distribution<double> circle(-M_PI, M_PI);
+  const int n = config_.max_particles;
+  particles_.assign(n, Particle());
+  for (auto& p : particles_) {
+    const Eigen::Vector2d xy = constraint_->sampleFree(rng_);
+    p.x = xy.x();
+    p.y = xy.y();
+    p.heading_offset = circle(rng_);
+    p.scale = 1.0 + config_.initial_scale_sigma * n01(rng_);
+    p.weight = 1.0 / n;
+  }
+}
+
+void ParticleFilter::drawAround(const PoseEstimate& c, double position_sigma, double heading_sigma,
+                                int count) {
+  std::normal_distribution<double> n01(0.0, 1.0);
+  particles_.assign(count, Particle());
+  for (auto& p : particles_) {
+    p.x = c.x + position_sigma * n01(rng_);
+    p.y = c.y + position_sigma * n01(rng_);
+    p.heading_offset = wrapAngle(c.heading_offset + heading_sigma * n01(rng_));
+    p.scale = c.scale + config_.initial_scale_sigma * n01(rng_);
+    p.weight = 1.0 / count;
+  }
+}
+
+bool ParticleFilter::applyStep(const StepInput& step) {
+  double total = 0.0;
+  for (auto& p : particles_) {
+    const Particle before = p;
+    motion_->propagate(step, p, rng_);
+    p.weight *= constraint_->weight(before, p);
+    total += p.weight;
+  }
+  if (!(total > 0.0)) return false;
+  for (auto& p : particles_) p.weight /= total;
+  return true;
+}
+
+void ParticleFilter::update(const StepInput& step) {
+  if (!initialized_) throw std::logic_error("ParticleFilter::update before initialisation");
+  ++stats_.steps;
+  if (config_.revival_backtrack_steps > 0) {
+    history_.push_back({estimate_, step});
+    while (static_cast<int>(history_.size()) > config_.revival_backtrack_steps)
+      history_.pop_front();
+  }
+  reference_heading_ = step.heading;
+  if (!applyStep(step)) {
+    ++stats_.deaths;
+    revive();
+  }
+  stats_.ess = effectiveSampleSize();
+  if (stats_.ess < config_.resample_ess_ratio * static_cast<double>(particles_.size())) resample();
+  computeEstimate();
+}
+
+void ParticleFilter::revive() {
+  if (!history_.empty()) {
+    // Back-track: particles around the estimate of revival_backtrack_steps steps ago, widened by
+    // its own spread, replayed through the steps since (the current one included).
+    const PoseEstimate& then = history_.front().before;
+    const double spread = std::sqrt(std::fmax(0.0, then.covariance(0, 0) + then.covariance(1, 1)));
+    const double sigma = std::fmax(config_.revival_position_sigma, spread);
+    const double heading_sigma =
+        std::fmax(config_.revival_heading_sigma, std::sqrt(std::fmax(0.0, then.covariance(2, 2))));
+    drawAround(then, sigma, heading_sigma, config_.max_particles);
+    bool alive = true;
+    for (const auto& h : history_) {
+      if (!applyStep(h.step)) {
+        alive = false;
+        break;
+      }
+    }
+    if (alive) {
+      ++stats_.revivals;
+      return;
+    }
+  }
+  ++stats_.global_injections;
+  injectGlobal();
+}
+
+double ParticleFilter::effectiveSampleSize() const {
+  double s2 = 0.0;
+  for (const auto& p : particles_) s2 += p.weight * p.weight;
+  return s2 > 0.0 ? 1.0 / s2 : 0.0;
+}
+
+int ParticleFilter::occupiedBins() const {
+  std::unordered_set<std::tuple<long, long, long>, KeyHash> bins;
+  for (const auto& p : particles_) {
+    if (p.weight <= 0.0) continue;
+    bins.insert(
+        {static_cast<long>(std::floor(p.x / config_.kld_bin_xy)),
+         static_cast<long>(std::floor(p.y / config_.kld_bin_xy)),
+         static_cast<long>(std::floor((p.heading_offset + M_PI) / config_.kld_bin_heading))});
+  }
+  return static_cast<int>(bins.size());
+}
+
+int ParticleFilter::kldParticleCount(int k) const {
+  double n = config_.min_particles;
+  if (k > 1) {
+    const double b = 2.0 / (9.0 * (k - 1));
+    const double x = 1.0 - b + std::sqrt(b) * config_.kld_z;
+    n = std::ceil((k - 1) / (2.0 * config_.kld_error) * x * x * x);
+  }
+  n = std::fmin(std::fmax(n, config_.min_particles), config_.max_particles);
+  return static_cast<int>(n);
+}
+
+void ParticleFilter::resample() {
+  const int n = kldParticleCount(occupiedBins());
+  std::vector<Particle> out;
+  out.reserve(n);
+  std::uniform_real_distribution<double> u01(0.0, 1.0 / n);
+  const double u0 = u01(rng_);
+  double cumulative = particles_.front().weight;
+  std::size_t k = 0;
+  for (int m = 0; m < n; ++m) {
+    const double u = u0 + static_cast<double>(m) / n;
+    while (u > cumulative && k + 1 < particles_.size()) cumulative += particles_[++k].weight;
+    out.push_back(particles_[k]);
+    out.back().weight = 1.0 / n;
+  }
+  particles_.swap(out);
+  ++stats_.resamples;
+}
+
+void ParticleFilter::computeEstimate() {
+  // Spread of the whole set.
+  double sw = 0.0, mx = 0.0, my = 0.0;
+  for (const auto& p : particles_) {
+    sw += p.weight;
+    mx += p.weight * p.x;
+    my += p.weight * p.y;
+  }
+  if (!(sw > 0.0)) return;
+  mx /= sw;
+  my /= sw;
+  double vxy = 0.0;
+  for (const auto& p : particles_) {
+    vxy += p.weight * ((p.x - mx) * (p.x - mx) + (p.y - my) * (p.y - my));
+  }
+  stats_.spread = std::sqrt(vxy / sw);
+
+  // Clusters: 8-connected occupied cells.
+  using Cell = std::pair<long, long>;
+  struct CellHash {
+    std::size_t operator()(const Cell& c) const {
+      return std::hash<long>()(c.first) * 1000003u ^ std::hash<long>()(c.second);
+    }
+  };
+  std::unordered_map<Cell, int, CellHash> label;  // cell -> cluster (-1 unlabelled)
+  std::vector<Cell> cell_of(particles_.size());
+  for (std::size_t k = 0; k < particles_.size(); ++k) {
+    const auto& p = particles_[k];
+    cell_of[k] = {static_cast<long>(std::floor(p.x / config_.cluster_cell_size)),
+                  static_cast<long>(std::floor(p.y / config_.cluster_cell_size))};
+    if (p.weight > 0.0) label.emplace(cell_of[k], -1);
+  }
+  int clusters = 0;
+  std::vector<Cell> stack;
+  for (auto& entry : label) {
+    if (entry.second >= 0) continue;
+    entry.second = clusters;
+    stack.assign(1, entry.first);
+    while (!stack.empty()) {
+      const Cell c = stack.back();
+      stack.pop_back();
+      for (long dy = -1; dy <= 1; ++dy) {
+        for (long dx = -1; dx <= 1; ++dx) {
+          auto it = label.find({c.first + dx, c.second + dy});
+          if (it != label.end() && it->second < 0) {
+            it->second = clusters;
+            stack.push_back(it->first);
+          }
+        }
+      }
+    }
+    ++clusters;
+  }
+  std::vector<double> cluster_weight(clusters, 0.0);
+  for (std::size_t k = 0; k < particles_.size(); ++k) {
+    if (particles_[k].weight > 0.0) cluster_weight[label[cell_of[k]]] += particles_[k].weight;
+  }
+  // Deterministic choice: the largest weight, ties to the smallest label is not stable across hash
+  // orders, so ties go to the cluster whose first particle comes first.
+  int best = -1;
+  for (std::size_t k = 0; k < particles_.size(); ++k) {
+    if (particles_[k].weight <= 0.0) continue;
+    const int c = label[cell_of[k]];
+    if (best < 0 || cluster_weight[c] > cluster_weight[best]) best = c;
+  }
+  double w = 0.0, x = 0.0, y = 0.0, sc = 0.0, cs = 0.0, sn = 0.0;
+  for (std::size_t k = 0; k < particles_.size(); ++k) {
+    const auto& p = particles_[k];
+    if (p.weight <= 0.0 || label[cell_of[k]] != best) continue;
+    w += p.weight;
+    x += p.weight * p.x;
+    y += p.weight * p.y;
+    sc += p.weight * p.scale;
+    cs += p.weight * std::cos(p.heading_offset);
+    sn += p.weight * std::sin(p.heading_offset);
+  }
+  PoseEstimate e;
+  e.x = x / w;
+  e.y = y / w;
+  e.scale = sc / w;
+  e.heading_offset = std::atan2(sn, cs);
+  e.yaw = wrapAngle(reference_heading_ + e.heading_offset);
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (std::size_t k = 0; k < particles_.size(); ++k) {
+    const auto& p = particles_[k];
+    if (p.weight <= 0.0 || label[cell_of[k]] != best) continue;
+    const Eigen::Vector3d d(p.x - e.x, p.y - e.y, wrapAngle(p.heading_offset - e.heading_offset));
+    cov += p.weight * d * d.transpose();
+  }
+  e.covariance = cov / w;
+  e.cluster_weight = w / sw;
+  e.clusters = clusters;
+  estimate_ = e;
+}
+
+}  // namespace pdr_localization

@@ -1,0 +1,95 @@
+#include "pdr_localization/trace_evaluation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace pdr_localization {
+
+Eigen::Vector2d interpolateTrack(const std::vector<TrackPoint>& track, double t) {
+  if (track.empty()) throw std::invalid_argument("interpolateTrack: empty track");
+  if (t <= track.front().t) return Eigen::Vector2d(track.front().x, track.front().y);
+  if (t >= track.back().t) return Eigen::Vector2d(track.back().x, track.back().y);
+  const auto it = std::upper_bound(track.begin(), track.end(), t,
+                                   [](double v, const TrackPoint& p) { return v < p.t; });
+  const TrackPoint& b = *it;
+  const TrackPoint& a = *(it - 1);
+  const double f = b.t > a.t ? (t - a.t) / (b.t - a.t) : 1.0;
+  return Eigen::Vector2d(a.x + f * (b.x - a.x), a.y + f * (b.y - a.y));
+}
+
+std::vector<double> oracleDeadReckoningErrors(const std::vector<StepInput>& steps,
+                                              const std::vector<Waypoint>& wps,
+                                              double* best_rotation) {
+  if (wps.size() < 2) throw std::invalid_argument("oracleDeadReckoningErrors: < 2 waypoints");
+  std::vector<TrackPoint> track{{wps.front().t, 0.0, 0.0}};
+  DeadReckoning dr;
+  for (const auto& s : steps) {
+    if (s.t < wps.front().t) continue;
+    dr.update(s.length, 0.0, s.heading, 0.0);
+    track.push_back({s.t, dr.x(), dr.y()});
+  }
+  std::vector<Eigen::Vector2d> local;
+  for (std::size_t k = 1; k < wps.size(); ++k) local.push_back(interpolateTrack(track, wps[k].t));
+  double best_cost = INFINITY, best = 0.0;
+  for (int d = 0; d < 720; ++d) {
+    const double r = d * M_PI / 360.0;
+    const double c = std::cos(r), s = std::sin(r);
+    double cost = 0.0;
+    for (std::size_t k = 1; k < wps.size(); ++k) {
+      const Eigen::Vector2d& p = local[k - 1];
+      const double ex = wps.front().x + c * p.x() - s * p.y() - wps[k].x;
+      const double ey = wps.front().y + s * p.x() + c * p.y() - wps[k].y;
+      cost += ex * ex + ey * ey;
+    }
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = r;
+    }
+  }
+  if (best_rotation) *best_rotation = best;
+  std::vector<double> errors;
+  const double c = std::cos(best), s = std::sin(best);
+  for (std::size_t k = 1; k < wps.size(); ++k) {
+    const Eigen::Vector2d& p = local[k - 1];
+    errors.push_back(std::hypot(wps.front().x + c * p.x() - s * p.y() - wps[k].x,
+                                wps.front().y + s * p.x() + c * p.y() - wps[k].y));
+  }
+  return errors;
+}
+
+TraceEvaluation evaluateTrace(const std::vector<StepInput>& steps, const std::vector<Waypoint>& wps,
+                              std::shared_ptr<const MapConstraint> constraint,
+                              const ParticleFilterConfig& filter_config,
+                              const StepMotionConfig& motion_config, uint64_t seed,
+                              double start_sigma) {
+  TraceEvaluation out;
+  out.dead_reckoning_errors = oracleDeadReckoningErrors(steps, wps, &out.oracle_rotation);
+  ParticleFilter pf(filter_config, std::make_shared<StepMotionModel>(motion_config),
+                    std::move(constraint), RandomEngine(seed));
+  pf.initKnownPosition(Eigen::Vector2d(wps.front().x, wps.front().y),
+                       Eigen::Matrix2d::Identity() * start_sigma * start_sigma, 0.0);
+  out.filter_track.push_back({wps.front().t, wps.front().x, wps.front().y});
+  for (const auto& s : steps) {
+    if (s.t < wps.front().t) continue;
+    pf.update(s);
+    out.filter_track.push_back({s.t, pf.estimate().x, pf.estimate().y});
+  }
+  for (std::size_t k = 1; k < wps.size(); ++k) {
+    const Eigen::Vector2d p = interpolateTrack(out.filter_track, wps[k].t);
+    out.filter_errors.push_back(std::hypot(p.x() - wps[k].x, p.y() - wps[k].y));
+  }
+  out.stats = pf.stats();
+  return out;
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const double pos = q * (v.size() - 1);
+  const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (pos - lo) * (v[hi] - v[lo]);
+}
+
+}  // namespace pdr_localization

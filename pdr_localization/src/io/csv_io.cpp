@@ -1,0 +1,107 @@
+#include "pdr_localization/io/csv_io.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "pdr_localization/io/map_io.h"
+
+namespace pdr_localization {
+namespace io {
+namespace {
+
+std::vector<std::string> splitCsv(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cell;
+  std::stringstream ss(line);
+  while (std::getline(ss, cell, ',')) {
+    while (!cell.empty() && (cell.back() == '\r' || cell.back() == ' ')) cell.pop_back();
+    while (!cell.empty() && cell.front() == ' ') cell.erase(cell.begin());
+    out.push_back(cell);
+  }
+  return out;
+}
+
+// Rows of the named columns as numbers; optional columns absent from the header give 0.
+std::vector<std::vector<double>> readColumns(const std::string& path,
+                                             const std::vector<std::string>& required,
+                                             const std::vector<std::string>& optional) {
+  std::ifstream in(path);
+  if (!in) throw MapError(path + ": cannot open file");
+  std::string line;
+  if (!std::getline(in, line)) throw MapError(path + ": empty file (no header)");
+  const auto header = splitCsv(line);
+  std::map<std::string, int> index;
+  for (std::size_t k = 0; k < header.size(); ++k) index[header[k]] = static_cast<int>(k);
+  std::vector<int> cols;
+  for (const auto& name : required) {
+    const auto it = index.find(name);
+    if (it == index.end()) throw MapError(path + ": line 1: missing column '" + name + "'");
+    cols.push_back(it->second);
+  }
+  for (const auto& name : optional) {
+    const auto it = index.find(name);
+    cols.push_back(it == index.end() ? -1 : it->second);
+  }
+  std::vector<std::string> names = required;
+  names.insert(names.end(), optional.begin(), optional.end());
+  std::vector<std::vector<double>> rows;
+  int line_no = 1;
+  double last_t = -INFINITY;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty() || line == "\r") continue;
+    const auto cells = splitCsv(line);
+    std::vector<double> row;
+    for (std::size_t c = 0; c < cols.size(); ++c) {
+      if (cols[c] < 0) {
+        row.push_back(0.0);
+        continue;
+      }
+      const std::string where =
+          path + ": line " + std::to_string(line_no) + ", column '" + names[c] + "'";
+      if (cols[c] >= static_cast<int>(cells.size())) throw MapError(where + ": missing value");
+      char* end = nullptr;
+      const double v = std::strtod(cells[cols[c]].c_str(), &end);
+      if (cells[cols[c]].empty() || *end != '\0' || !std::isfinite(v)) {
+        throw MapError(where + ": '" + cells[cols[c]] + "' is not a finite number");
+      }
+      row.push_back(v);
+    }
+    if (row[0] < last_t) {
+      throw MapError(path + ": line " + std::to_string(line_no) + ": t goes backwards");
+    }
+    last_t = row[0];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+}  // namespace
+
+std::vector<StepInput> readStepCsv(const std::string& path) {
+  std::vector<StepInput> steps;
+  for (const auto& r :
+       readColumns(path, {"t", "length", "heading"}, {"length_variance", "heading_variance"})) {
+    StepInput s;
+    s.t = r[0];
+    s.length = r[1];
+    s.heading = r[2];
+    s.length_variance = r[3];
+    s.heading_variance = r[4];
+    steps.push_back(s);
+  }
+  return steps;
+}
+
+std::vector<Waypoint> readWaypointCsv(const std::string& path) {
+  std::vector<Waypoint> wps;
+  for (const auto& r : readColumns(path, {"t", "x", "y"}, {})) wps.push_back({r[0], r[1], r[2]});
+  return wps;
+}
+
+}  // namespace io
+}  // namespace pdr_localization

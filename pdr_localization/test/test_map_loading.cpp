@@ -1,0 +1,278 @@
+// map_server semantics: pixel rule, thresholds, negate, modes, alpha, row order, origin, errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fixtures.h"
+#include "pdr_localization/io/map_io.h"
+
+namespace pdr_localization {
+namespace {
+
+using testing::mapYaml;
+using testing::TempDir;
+using testing::writeTestPgm;
+using testing::writeTestPng;
+using testing::writeText;
+
+// One row of grey pixels as a map with the standard thresholds.
+OccupancyGrid greyRow(const TempDir& dir, const std::vector<int>& px, int negate,
+                      const std::string& mode = "") {
+  writeTestPgm(dir.file("row.pgm"), static_cast<int>(px.size()), 1, px);
+  writeText(dir.file("row.yaml"), mapYaml("row.pgm", 0.5, "[0, 0, 0]", negate, 0.65, 0.196, mode));
+  return io::loadMap(dir.file("row.yaml")).grid;
+}
+
+TEST(MapLoading, TrinaryThresholdsFollowMapServer) {
+  TempDir dir;
+  // p = (255 - x) / 255: 0 -> 1.0, 89 -> 0.651 (> 0.65), 90 -> 0.647, 205 -> 0.19608 (> 0.196, the
+  // map_saver unknown grey), 206 -> 0.192, 254 -> 0.004, 255 -> 0.
+  const OccupancyGrid g = greyRow(dir, {0, 89, 90, 205, 206, 254, 255}, 0);
+  const std::vector<int> expected{100, 100, -1, -1, 0, 0, 0};
+  ASSERT_EQ(g.width(), 7);
+  for (int i = 0; i < 7; ++i) EXPECT_EQ(g.at(i, 0), expected[i]) << "pixel " << i;
+}
+
+TEST(MapLoading, NegateSwapsBlackAndWhite) {
+  TempDir dir;
+  // negate: p = x / 255: 0 -> free, 255 -> occupied, 166 -> 0.651 occupied, 50 -> 0.196 unknown.
+  const OccupancyGrid g = greyRow(dir, {0, 255, 166, 50, 49}, 1);
+  const std::vector<int> expected{0, 100, 100, -1, 0};
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(g.at(i, 0), expected[i]) << "pixel " << i;
+}
+
+TEST(MapLoading, ScaleModeInterpolatesBetweenThresholds) {
+  TempDir dir;
+  // x = 128: p = 0.49804, 1 + 98 (p - 0.196) / 0.454 = 66.198 -> 66; x = 150 -> 47.57 -> 47;
+  // x = 100 -> 89.9 -> 89. Outside the thresholds as trinary.
+  const OccupancyGrid g = greyRow(dir, {128, 150, 100, 0, 255}, 0, "scale");
+  const std::vector<int> expected{66, 47, 89, 100, 0};
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(g.at(i, 0), expected[i]) << "pixel " << i;
+}
+
+TEST(MapLoading, RawModeStoresTheValueAsASignedByte) {
+  TempDir dir;
+  const OccupancyGrid g = greyRow(dir, {0, 100, 127, 200, 255}, 0, "raw");
+  const std::vector<int> expected{0, 100, 127, 200 - 256, -1};
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(g.at(i, 0), expected[i]) << "pixel " << i;
+  const OccupancyGrid n = greyRow(dir, {255, 155, 55}, 1, "raw");  // 255 - x: 0, 100, 200
+  EXPECT_EQ(n.at(0, 0), 0);
+  EXPECT_EQ(n.at(1, 0), 100);
+  EXPECT_EQ(n.at(2, 0), 200 - 256);
+}
+
+TEST(MapLoading, AlphaIsAveragedInTrinaryAndMeansUnknownInScale) {
+  TempDir dir;
+  // RGBA pixels: white opaque, white transparent, grey 128 opaque, grey 128 transparent, black
+  // transparent.
+  const std::vector<unsigned char> px{255, 255, 255, 255, 255, 255, 255, 0, 128, 128,
+                                      128, 255, 128, 128, 128, 0,   0,   0, 0,   0};
+  writeTestPng(dir.file("a.png"), 5, 1, PNG_COLOR_TYPE_RGBA, px);
+  writeText(dir.file("t.yaml"), mapYaml("a.png", 1.0, "[0, 0, 0]", 0, 0.65, 0.196, "trinary"));
+  writeText(dir.file("s.yaml"), mapYaml("a.png", 1.0, "[0, 0, 0]", 0, 0.65, 0.196, "scale"));
+  const OccupancyGrid t = io::loadMap(dir.file("t.yaml")).grid;
+  // Trinary averages 4 channels: white transparent -> 191.25 -> p = 0.25 -> unknown;
+  // grey 128 opaque -> 159.75 -> p = 0.374 -> unknown; grey transparent -> 96 -> p = 0.624
+  // unknown; black transparent -> 0 -> occupied.
+  EXPECT_EQ(t.at(0, 0), 0);
+  EXPECT_EQ(t.at(1, 0), -1);
+  EXPECT_EQ(t.at(2, 0), -1);
+  EXPECT_EQ(t.at(3, 0), -1);
+  EXPECT_EQ(t.at(4, 0), 100);
+  const OccupancyGrid s = io::loadMap(dir.file("s.yaml")).grid;
+  // Scale averages RGB only; thresholds first, then alpha == 0 -> unknown, else interpolate.
+  EXPECT_EQ(s.at(0, 0), 0);
+  EXPECT_EQ(s.at(1, 0), 0);
+  EXPECT_EQ(s.at(2, 0), 66);
+  EXPECT_EQ(s.at(3, 0), -1);
+  EXPECT_EQ(s.at(4, 0), 100);
+}
+
+TEST(MapLoading, ColourIsAveragedAndPaletteAndGreyAlphaAreExpanded) {
+  TempDir dir;
+  // RGB (255, 0, 0): mean 85 -> p = 0.667 -> occupied; (255, 255, 0): 170 -> p = 0.333 unknown.
+  writeTestPng(dir.file("rgb.png"), 2, 1, PNG_COLOR_TYPE_RGB, {255, 0, 0, 255, 255, 0});
+  writeText(dir.file("rgb.yaml"), mapYaml("rgb.png", 1.0, "[0, 0, 0]", 0, 0.65, 0.196));
+  const OccupancyGrid rgb = io::loadMap(dir.file("rgb.yaml")).grid;
+  EXPECT_EQ(rgb.at(0, 0), 100);
+  EXPECT_EQ(rgb.at(1, 0), -1);
+  // Palette: index 0 = white, 1 = black; the colours count, not the indices.
+  writeTestPng(dir.file("pal.png"), 2, 1, PNG_COLOR_TYPE_PALETTE, {1, 0}, {255, 255, 255, 0, 0, 0});
+  writeText(dir.file("pal.yaml"), mapYaml("pal.png", 1.0, "[0, 0, 0]", 0, 0.65, 0.196));
+  const OccupancyGrid pal = io::loadMap(dir.file("pal.yaml")).grid;
+  EXPECT_EQ(pal.at(0, 0), 100);
+  EXPECT_EQ(pal.at(1, 0), 0);
+  // Grey + alpha: expanded to RGBA (g, g, g, a); trinary white transparent -> unknown.
+  writeTestPng(dir.file("ga.png"), 2, 1, PNG_COLOR_TYPE_GRAY_ALPHA, {255, 255, 255, 0});
+  writeText(dir.file("ga.yaml"), mapYaml("ga.png", 1.0, "[0, 0, 0]", 0, 0.65, 0.196));
+  const OccupancyGrid ga = io::loadMap(dir.file("ga.yaml")).grid;
+  EXPECT_EQ(ga.at(0, 0), 0);
+  EXPECT_EQ(ga.at(1, 0), -1);
+  // Grey PNG = grey PGM.
+  writeTestPng(dir.file("g.png"), 3, 1, PNG_COLOR_TYPE_GRAY, {0, 205, 255});
+  writeText(dir.file("g.yaml"), mapYaml("g.png", 1.0, "[0, 0, 0]", 0, 0.65, 0.196));
+  const OccupancyGrid g = io::loadMap(dir.file("g.yaml")).grid;
+  EXPECT_EQ(g.at(0, 0), 100);
+  EXPECT_EQ(g.at(1, 0), -1);
+  EXPECT_EQ(g.at(2, 0), 0);
+}
+
+TEST(MapLoading, TopImageRowIsTheHighestGridRow) {
+  TempDir dir;
+  // 2 x 3 image: top row black, middle grey 205, bottom white.
+  writeTestPgm(dir.file("m.pgm"), 2, 3, {0, 0, 205, 205, 255, 255});
+  writeText(dir.file("m.yaml"), mapYaml("m.pgm", 0.25, "[-1.0, 2.0, 0.0]", 0, 0.65, 0.196));
+  const io::LoadedMap m = io::loadMap(dir.file("m.yaml"));
+  EXPECT_EQ(m.grid.width(), 2);
+  EXPECT_EQ(m.grid.height(), 3);
+  EXPECT_EQ(m.grid.at(1, 2), 100);
+  EXPECT_EQ(m.grid.at(1, 1), -1);
+  EXPECT_EQ(m.grid.at(1, 0), 0);
+  EXPECT_EQ(m.grid.data()[0], 0);    // data row 0 = bottom, as OccupancyGrid
+  EXPECT_EQ(m.grid.data()[5], 100);  // last = top right
+  // Origin = lower-left corner of cell (0, 0).
+  const Eigen::Vector2d c = m.grid.cellCenter(1, 2);
+  EXPECT_DOUBLE_EQ(c.x(), -1.0 + 1.5 * 0.25);
+  EXPECT_DOUBLE_EQ(c.y(), 2.0 + 2.5 * 0.25);
+  EXPECT_EQ(m.grid.cellOf(Eigen::Vector2d(-0.76, 2.74)), Eigen::Vector2i(0, 2));
+}
+
+TEST(MapLoading, OriginYawRotatesTheGrid) {
+  TempDir dir;
+  writeTestPgm(dir.file("m.pgm"), 2, 1, {0, 255});
+  writeText(dir.file("m.yaml"),
+            mapYaml("m.pgm", 1.0, "[3.0, 4.0, 1.5707963267948966]", 0, 0.65, 0.196));
+  const io::LoadedMap m = io::loadMap(dir.file("m.yaml"));
+  EXPECT_DOUBLE_EQ(m.meta.origin_yaw, M_PI / 2);
+  // Grid x runs along world +y: cell (1, 0) centre is (3 - 0.5, 4 + 1.5).
+  const Eigen::Vector2d c = m.grid.cellCenter(1, 0);
+  EXPECT_NEAR(c.x(), 2.5, 1e-12);
+  EXPECT_NEAR(c.y(), 5.5, 1e-12);
+  EXPECT_EQ(m.grid.cellOf(Eigen::Vector2d(2.9, 4.2)), Eigen::Vector2i(0, 0));
+}
+
+TEST(MapLoading, ImagePathIsRelativeToTheYamlOrAbsolute) {
+  TempDir dir;
+  ASSERT_EQ(system(("mkdir -p " + dir.file("sub/img")).c_str()), 0);
+  writeTestPgm(dir.file("sub/img/m.pgm"), 1, 1, {0});
+  writeText(dir.file("sub/rel.yaml"), mapYaml("img/m.pgm", 1.0, "[0, 0, 0]", 0, 0.65, 0.196));
+  EXPECT_EQ(io::readMapYaml(dir.file("sub/rel.yaml")).image_path, dir.file("sub/img/m.pgm"));
+  EXPECT_EQ(io::loadMap(dir.file("sub/rel.yaml")).grid.at(0, 0), 100);
+  writeText(dir.file("abs.yaml"),
+            mapYaml(dir.file("sub/img/m.pgm"), 1.0, "[0, 0, 0]", 0, 0.65, 0.196));
+  EXPECT_EQ(io::loadMap(dir.file("abs.yaml")).grid.at(0, 0), 100);
+}
+
+TEST(MapLoading, PgmMaxvalIsScaledAndAsciiIsRead) {
+  TempDir dir;
+  writeTestPgm(dir.file("m15.pgm"), 2, 1, {0, 15}, 15);  // 15 -> 255
+  const RasterImage a = io::readImage(dir.file("m15.pgm"));
+  EXPECT_EQ(a.pixels[1], 255);
+  writeTestPgm(dir.file("m16.pgm"), 2, 1, {65535, 32768}, 65535);  // 16-bit big-endian
+  const RasterImage b = io::readImage(dir.file("m16.pgm"));
+  EXPECT_EQ(b.pixels[0], 255);
+  EXPECT_EQ(b.pixels[1], 127);  // 32768 * 255 / 65535 = 127.5 -> 127
+  writeText(dir.file("a.pgm"), "P2\n# ascii\n3 1\n255\n0 128\n255\n");
+  const RasterImage c = io::readImage(dir.file("a.pgm"));
+  ASSERT_EQ(c.width, 3);
+  EXPECT_EQ(c.pixels[1], 128);
+  EXPECT_EQ(c.pixels[2], 255);
+}
+
+// The message of the MapError thrown by f(), or "" when none is thrown.
+template <typename F>
+std::string errorOf(F f) {
+  try {
+    f();
+  } catch (const io::MapError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(MapLoading, ErrorsNameTheFileAndTheField) {
+  TempDir dir;
+  writeTestPgm(dir.file("m.pgm"), 1, 1, {0});
+  const auto load = [&](const std::string& name) {
+    return errorOf([&] { io::loadMap(dir.file(name)); });
+  };
+  EXPECT_NE(load("absent.yaml").find(dir.file("absent.yaml")), std::string::npos);
+
+  writeText(dir.file("bad.yaml"), "image: [m.pgm\nresolution: 0.1\n");
+  std::string e = load("bad.yaml");
+  EXPECT_NE(e.find("bad.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("bad YAML"), std::string::npos) << e;
+
+  writeText(
+      dir.file("nores.yaml"),
+      "image: m.pgm\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.2\n");
+  e = load("nores.yaml");
+  EXPECT_NE(e.find("nores.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("'resolution' is missing"), std::string::npos) << e;
+
+  writeText(dir.file("zero.yaml"), mapYaml("m.pgm", 0.0, "[0, 0, 0]", 0, 0.65, 0.196));
+  e = load("zero.yaml");
+  EXPECT_NE(e.find("zero.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("'resolution' must be > 0"), std::string::npos) << e;
+
+  writeText(dir.file("noimg.yaml"), mapYaml("nothere.pgm", 0.1, "[0, 0, 0]", 0, 0.65, 0.196));
+  e = load("noimg.yaml");
+  EXPECT_NE(e.find("noimg.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("'image'"), std::string::npos) << e;
+  EXPECT_NE(e.find("nothere.pgm"), std::string::npos) << e;
+
+  writeText(dir.file("junk.png"), "\x89PNG\r\n\x1a\n this is not a png");
+  writeText(dir.file("junk.yaml"), mapYaml("junk.png", 0.1, "[0, 0, 0]", 0, 0.65, 0.196));
+  e = load("junk.yaml");
+  EXPECT_NE(e.find("junk.png"), std::string::npos) << e;
+  EXPECT_NE(e.find("unreadable PNG"), std::string::npos) << e;
+
+  writeText(dir.file("txt.pgm"), "hello");
+  writeText(dir.file("txt.yaml"), mapYaml("txt.pgm", 0.1, "[0, 0, 0]", 0, 0.65, 0.196));
+  EXPECT_NE(load("txt.yaml").find("unsupported image format"), std::string::npos);
+
+  writeTestPgm(dir.file("short.pgm"), 4, 4, {0, 0});
+  writeText(dir.file("short.yaml"), mapYaml("short.pgm", 0.1, "[0, 0, 0]", 0, 0.65, 0.196));
+  EXPECT_NE(load("short.yaml").find("truncated PGM"), std::string::npos);
+
+  writeText(dir.file("mode.yaml"), mapYaml("m.pgm", 0.1, "[0, 0, 0]", 0, 0.65, 0.196, "fancy"));
+  EXPECT_NE(load("mode.yaml").find("'mode'"), std::string::npos);
+
+  writeText(dir.file("origin.yaml"), mapYaml("m.pgm", 0.1, "[0, 0]", 0, 0.65, 0.196));
+  EXPECT_NE(load("origin.yaml").find("'origin'"), std::string::npos);
+
+  writeText(dir.file("neg.yaml"), mapYaml("m.pgm", 0.1, "[0, 0, 0]", 2, 0.65, 0.196));
+  EXPECT_NE(load("neg.yaml").find("'negate'"), std::string::npos);
+
+  writeText(dir.file("th.yaml"), mapYaml("m.pgm", 0.1, "[0, 0, 0]", 0, 0.3, 0.5));
+  EXPECT_NE(load("th.yaml").find("'free_thresh'"), std::string::npos);
+
+  writeText(dir.file("str.yaml"),
+            "image: m.pgm\nresolution: fine\norigin: [0, 0, 0]\nnegate: 0\n"
+            "occupied_thresh: 0.65\nfree_thresh: 0.2\n");
+  EXPECT_NE(load("str.yaml").find("'resolution' is not a number"), std::string::npos);
+}
+
+TEST(MapLoading, WrittenMapReadsBackTheSame) {
+  TempDir dir;
+  GridInfo info;
+  info.width = 3;
+  info.height = 2;
+  info.resolution = 0.5;
+  info.origin_x = 1.0;
+  OccupancyGrid g(info, OccupancyGrid::kFree);
+  g.set(0, 1, OccupancyGrid::kOccupied);
+  g.set(2, 0, OccupancyGrid::kUnknown);
+  io::writePgm(dir.file("w.pgm"), io::gridToImage(g));
+  MapMetadata meta;
+  meta.image = "w.pgm";
+  meta.resolution = 0.5;
+  meta.origin_x = 1.0;
+  io::writeMapYaml(dir.file("w.yaml"), meta);
+  const io::LoadedMap back = io::loadMap(dir.file("w.yaml"));
+  EXPECT_EQ(back.grid.data(), g.data());
+  EXPECT_DOUBLE_EQ(back.grid.info().origin_x, 1.0);
+}
+
+}  // namespace
+}  // namespace pdr_localization
