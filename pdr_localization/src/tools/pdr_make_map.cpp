@@ -1,0 +1,142 @@
+// pdr_make_map: floor plan image(s) + scale -> map_server YAML/PGM or a multi-floor OctoMap.
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "pdr_localization/io/map_io.h"
+
+namespace {
+
+const char* kUsage =
+    "usage: pdr_make_map --image PLAN.png|.pgm [--image PLAN2 ...] --width-m W\n"
+    "                    [--floor-height H ...] [--negate] [--occupied-thresh P]\n"
+    "                    [--free-thresh P] [--origin X,Y] --out BUILDING.yaml|.bt|.ot\n"
+    "\n"
+    "A floor plan image (white = free, black = walls, map_server trinary rule) whose width spans "
+    "W\n"
+    "metres becomes a map. One image with a .yaml output writes BUILDING.yaml and BUILDING.pgm;\n"
+    "with a .bt/.ot output the images are stacked bottom-up into an OctoMap, floor k being\n"
+    "--floor-height H_k metres high (default 3.0 for every floor; give one per image or none).\n"
+    "Options:\n"
+    "  --width-m W          width of the images in metres (> 0)\n"
+    "  --negate             black = free (map_server negate: 1)\n"
+    "  --occupied-thresh P  default 0.65, in [0, 1]\n"
+    "  --free-thresh P      default 0.196, in [0, occupied-thresh]\n"
+    "  --origin X,Y         world position of the lower-left corner [m], default 0,0\n";
+
+[[noreturn]] void badArgs(const std::string& msg) {
+  std::cerr << "pdr_make_map: " << msg << " (see --help)\n";
+  std::exit(2);
+}
+
+double number(const std::string& opt, const std::string& v) {
+  char* end = nullptr;
+  const double d = std::strtod(v.c_str(), &end);
+  if (v.empty() || *end != '\0' || !std::isfinite(d))
+    badArgs(opt + ": '" + v + "' is not a number");
+  return d;
+}
+
+bool endsWith(const std::string& s, const std::string& e) {
+  return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace pdr_localization;
+  std::vector<std::string> images;
+  std::vector<double> heights;
+  double width_m = 0.0;
+  std::string out;
+  MapMetadata meta;
+  for (int k = 1; k < argc; ++k) {
+    const std::string a = argv[k];
+    auto value = [&]() -> std::string {
+      if (k + 1 >= argc) badArgs(a + " needs a value");
+      return argv[++k];
+    };
+    if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      return 0;
+    } else if (a == "--image") {
+      images.push_back(value());
+    } else if (a == "--width-m") {
+      width_m = number(a, value());
+    } else if (a == "--floor-height") {
+      heights.push_back(number(a, value()));
+    } else if (a == "--out") {
+      out = value();
+    } else if (a == "--negate") {
+      meta.negate = true;
+    } else if (a == "--occupied-thresh") {
+      meta.occupied_thresh = number(a, value());
+    } else if (a == "--free-thresh") {
+      meta.free_thresh = number(a, value());
+    } else if (a == "--origin") {
+      const std::string v = value();
+      const std::size_t comma = v.find(',');
+      if (comma == std::string::npos) badArgs("--origin: expected X,Y, got '" + v + "'");
+      meta.origin_x = number(a, v.substr(0, comma));
+      meta.origin_y = number(a, v.substr(comma + 1));
+    } else {
+      badArgs("unknown argument '" + a + "'");
+    }
+  }
+  if (images.empty()) badArgs("--image is required");
+  if (out.empty()) badArgs("--out is required");
+  if (!(width_m > 0.0)) badArgs("--width-m must be > 0, got " + std::to_string(width_m));
+  if (meta.occupied_thresh < 0.0 || meta.occupied_thresh > 1.0) {
+    badArgs("--occupied-thresh must be in [0, 1]");
+  }
+  if (meta.free_thresh < 0.0 || meta.free_thresh > meta.occupied_thresh) {
+    badArgs("--free-thresh must be in [0, occupied-thresh]");
+  }
+  const bool yaml = endsWith(out, ".yaml") || endsWith(out, ".yml");
+  const bool octo = endsWith(out, ".bt") || endsWith(out, ".ot");
+  if (!yaml && !octo) badArgs("--out must end in .yaml, .yml, .bt or .ot");
+  if (yaml && images.size() > 1) badArgs("several images need an OctoMap output (.bt or .ot)");
+  if (!heights.empty() && heights.size() != images.size()) {
+    badArgs("give one --floor-height per --image (" + std::to_string(images.size()) + " images, " +
+            std::to_string(heights.size()) + " heights) or none");
+  }
+  for (double h : heights) {
+    if (!(h > 0.0)) badArgs("--floor-height must be > 0");
+  }
+  if (heights.empty()) heights.assign(images.size(), 3.0);
+  try {
+    std::vector<OccupancyGrid> floors;
+    for (const auto& path : images) {
+      const RasterImage img = io::readImage(path);
+      if (!floors.empty() &&
+          (img.width != floors.front().width() || img.height != floors.front().height())) {
+        throw io::MapError(path + ": size " + std::to_string(img.width) + " x " +
+                           std::to_string(img.height) + " differs from the first image's");
+      }
+      meta.resolution = width_m / img.width;
+      floors.push_back(occupancyFromImage(img, meta));
+    }
+    if (yaml) {
+      const std::string stem = out.substr(0, out.find_last_of('.'));
+      const std::string pgm = stem + ".pgm";
+      io::writePgm(pgm, io::gridToImage(floors.front()));
+      const std::size_t slash = pgm.find_last_of('/');
+      meta.image = slash == std::string::npos ? pgm : pgm.substr(slash + 1);
+      meta.mode = MapMode::kTrinary;
+      io::writeMapYaml(out, meta);
+      std::cout << "wrote " << out << " and " << pgm << ": " << floors.front().width() << " x "
+                << floors.front().height() << " cells at " << meta.resolution << " m\n";
+    } else {
+      io::writeOctomapBuilding(out, floors, heights);
+      std::cout << "wrote " << out << ": " << floors.size() << " floors of "
+                << floors.front().width() << " x " << floors.front().height() << " cells at "
+                << meta.resolution << " m\n";
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "pdr_make_map: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

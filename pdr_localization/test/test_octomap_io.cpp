@@ -1,0 +1,110 @@
+// OctoMap buildings: floors written, sliced back; pdr_make_map end to end.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "fixtures.h"
+#include "pdr_localization/io/map_io.h"
+#include "synthetic_maps.h"
+
+namespace pdr_localization {
+namespace {
+
+using testing::TempDir;
+
+OccupancyGrid floorPlan(int variant) {
+  // 4 x 3 m at 0.25 m: walls around, an inner wall that differs per floor, one unknown cell.
+  OccupancyGrid g = testing::rectangles(4.0, 3.0, 0.25, {{0.25, 0.25, 3.75, 2.75}});
+  for (int j = 1; j < 8; ++j) g.set(4 + 6 * variant, j, OccupancyGrid::kOccupied);
+  g.set(2, 9, OccupancyGrid::kUnknown);
+  return g;
+}
+
+void expectSameCells(const OccupancyGrid& got, const OccupancyGrid& want) {
+  ASSERT_EQ(got.width(), want.width());
+  ASSERT_EQ(got.height(), want.height());
+  EXPECT_NEAR(got.resolution(), want.resolution(), 1e-9);
+  EXPECT_NEAR(got.info().origin_x, want.info().origin_x, 1e-9);
+  EXPECT_NEAR(got.info().origin_y, want.info().origin_y, 1e-9);
+  int mismatches = 0;
+  for (int j = 0; j < want.height(); ++j) {
+    for (int i = 0; i < want.width(); ++i) mismatches += got.at(i, j) != want.at(i, j);
+  }
+  EXPECT_EQ(mismatches, 0);
+}
+
+TEST(OctomapIo, TwoFloorsRoundTripThroughBtAndOt) {
+  TempDir dir;
+  const std::vector<OccupancyGrid> floors{floorPlan(0), floorPlan(1)};
+  for (const std::string ext : {".bt", ".ot"}) {
+    const std::string path = dir.file("building" + ext);
+    io::writeOctomapBuilding(path, floors, {2.5, 3.0});
+    expectSameCells(io::sliceOctomap(path, 0.0, 2.5), floors[0]);
+    expectSameCells(io::sliceOctomap(path, 2.5, 5.5), floors[1]);
+    expectSameCells(io::loadAnyMap(path, 2.5, 5.5), floors[1]);
+    // A slab straddling both floors sees both floors' walls.
+    const OccupancyGrid both = io::sliceOctomap(path, 1.0, 3.0);
+    EXPECT_EQ(both.at(4, 3), OccupancyGrid::kOccupied);
+    EXPECT_EQ(both.at(10, 3), OccupancyGrid::kOccupied);
+  }
+}
+
+TEST(OctomapIo, ErrorsNameTheFile) {
+  TempDir dir;
+  const std::string path = dir.file("b.bt");
+  io::writeOctomapBuilding(path, {floorPlan(0)}, {2.5});
+  try {
+    io::sliceOctomap(path, 10.0, 12.0);
+    FAIL() << "no error for an empty slab";
+  } catch (const io::MapError& e) {
+    EXPECT_NE(std::string(e.what()).find("no voxel between"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(io::sliceOctomap(path, 2.0, 1.0), io::MapError);
+  EXPECT_THROW(io::sliceOctomap(dir.file("absent.bt"), 0.0, 1.0), io::MapError);
+  testing::writeText(dir.file("junk.bt"), "not an octree");
+  EXPECT_THROW(io::sliceOctomap(dir.file("junk.bt"), 0.0, 1.0), io::MapError);
+  EXPECT_THROW(io::writeOctomapBuilding(path, {floorPlan(0)}, {2.5, 3.0}), io::MapError);
+}
+
+int run(const std::string& args) {
+  const int status = std::system((std::string(PDR_MAKE_MAP_EXE) + " " + args).c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(MakeMapTool, ImageBecomesAYamlMapAndStacksIntoAnOctomap) {
+  TempDir dir;
+  // 8 x 4 px plan: black border, white inside; 4 m wide -> 0.5 m per pixel.
+  std::vector<int> px(32, 255);
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 8; ++c) {
+      if (r == 0 || r == 3 || c == 0 || c == 7) px[r * 8 + c] = 0;
+    }
+  }
+  testing::writeTestPgm(dir.file("plan.pgm"), 8, 4, px);
+  px[1 * 8 + 3] = 0;  // upper floor: one more wall pixel at image row 1 -> grid row 2
+  testing::writeTestPgm(dir.file("plan2.pgm"), 8, 4, px);
+  ASSERT_EQ(run("--image " + dir.file("plan.pgm") + " --width-m 4 --out " + dir.file("b.yaml") +
+                " > /dev/null"),
+            0);
+  const io::LoadedMap m = io::loadMap(dir.file("b.yaml"));
+  EXPECT_DOUBLE_EQ(m.grid.resolution(), 0.5);
+  EXPECT_EQ(m.grid.at(0, 0), OccupancyGrid::kOccupied);
+  EXPECT_EQ(m.grid.at(3, 2), OccupancyGrid::kFree);
+  ASSERT_EQ(run("--image " + dir.file("plan.pgm") + " --image " + dir.file("plan2.pgm") +
+                " --width-m 4 --floor-height 2.5 --floor-height 3 --out " + dir.file("b.bt") +
+                " > /dev/null"),
+            0);
+  EXPECT_EQ(io::sliceOctomap(dir.file("b.bt"), 0.0, 2.5).at(3, 2), OccupancyGrid::kFree);
+  EXPECT_EQ(io::sliceOctomap(dir.file("b.bt"), 2.5, 5.5).at(3, 2), OccupancyGrid::kOccupied);
+  // Bad arguments exit 2; an unreadable image exits 1.
+  EXPECT_EQ(run("--width-m 4 --out x.yaml 2> /dev/null"), 2);
+  EXPECT_EQ(run("--image a.png --width-m 0 --out x.yaml 2> /dev/null"), 2);
+  EXPECT_EQ(run("--image a.png --image b.png --width-m 3 --out x.yaml 2> /dev/null"), 2);
+  EXPECT_EQ(run("--image " + dir.file("absent.png") + " --width-m 3 --out " + dir.file("x.yaml") +
+                " 2> /dev/null"),
+            1);
+  EXPECT_EQ(run("--help > /dev/null"), 0);
+}
+
+}  // namespace
+}  // namespace pdr_localization

@@ -1,0 +1,234 @@
+// The step-driven particle filter on synthetic floor plans.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "pdr_localization/particle_filter.h"
+#include "synthetic_maps.h"
+
+namespace pdr_localization {
+namespace {
+
+using testing::Rect;
+using testing::rectangles;
+using testing::wallMap;
+
+ParticleFilter makeFilter(const OccupancyGrid& g, uint64_t seed, int n = 2000,
+                          ParticleFilterConfig c = ParticleFilterConfig()) {
+  c.max_particles = n;
+  c.min_particles = std::min(c.min_particles, n);
+  return ParticleFilter(c, std::make_shared<StepMotionModel>(StepMotionConfig()),
+                        std::make_shared<WallConstraint>(wallMap(g)), RandomEngine(seed));
+}
+
+StepInput step(double t, double length, double heading) {
+  StepInput s;
+  s.t = t;
+  s.length = length;
+  s.heading = heading;
+  s.length_variance = 0.05 * 0.05;
+  s.heading_variance = 0.05 * 0.05;
+  return s;
+}
+
+// Corridor along x: y in [0, 2], x in [0, 40].
+OccupancyGrid corridor() { return rectangles(40.0, 4.0, 0.1, {{0.0, 0.0, 40.0, 2.0}}); }
+
+TEST(ParticleFilter, ConfigValidationNamesTheField) {
+  ParticleFilterConfig c;
+  c.min_particles = 10;
+  c.max_particles = 5;
+  EXPECT_NE(c.validate().find("min_particles = 10"), std::string::npos);
+  c = ParticleFilterConfig();
+  c.resample_ess_ratio = 1.5;
+  EXPECT_NE(c.validate().find("resample_ess_ratio"), std::string::npos);
+  EXPECT_THROW(makeFilter(corridor(), 1, 100, c), std::invalid_argument);
+  StepMotionConfig m;
+  m.scale_max = 0.4;
+  EXPECT_NE(m.validate().find("scale_max"), std::string::npos);
+}
+
+TEST(ParticleFilter, KldBoundMatchesTheFormula) {
+  ParticleFilterConfig c;
+  c.min_particles = 1;
+  c.max_particles = 100000;
+  const ParticleFilter pf(
+      c, std::make_shared<StepMotionModel>(StepMotionConfig()),
+      std::make_shared<NoConstraint>(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1)),
+      RandomEngine(1));
+  // n = (k-1)/(2 eps) (1 - 2/(9(k-1)) + sqrt(2/(9(k-1))) z)^3 with eps 0.01, z 2.326:
+  // k = 2 -> 329.20, k = 10 -> 1084.70, k = 100 -> 6732.45.
+  EXPECT_EQ(pf.kldParticleCount(2), 330);
+  EXPECT_EQ(pf.kldParticleCount(10), 1085);
+  EXPECT_EQ(pf.kldParticleCount(100), 6733);
+  EXPECT_EQ(pf.kldParticleCount(1), 1);
+  EXPECT_EQ(pf.kldParticleCount(100000), 100000);  // clamped to max
+}
+
+TEST(ParticleFilter, GaussianInitialisationHasTheRequestedMoments) {
+  ParticleFilter pf = makeFilter(rectangles(20, 20, 0.1, {{0, 0, 20, 20}}), 3, 20000);
+  Eigen::Matrix3d cov;
+  cov << 0.25, 0.1, 0.0, 0.1, 0.5, 0.0, 0.0, 0.0, 0.04;
+  pf.initGaussian(Eigen::Vector3d(10.0, 8.0, 1.0), cov, 0.3);
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& p : pf.particles()) mean += Eigen::Vector3d(p.x, p.y, p.heading_offset);
+  mean /= pf.particles().size();
+  EXPECT_NEAR(mean.x(), 10.0, 0.02);
+  EXPECT_NEAR(mean.y(), 8.0, 0.02);
+  EXPECT_NEAR(mean.z(), 0.7, 0.01);  // offset = yaw - reference heading
+  const PoseEstimate& e = pf.estimate();
+  EXPECT_NEAR(e.yaw, 1.0, 0.01);
+  EXPECT_NEAR(e.covariance(0, 0), 0.25, 0.02);
+  EXPECT_NEAR(e.covariance(0, 1), 0.1, 0.02);
+  EXPECT_NEAR(e.covariance(1, 1), 0.5, 0.03);
+  EXPECT_NEAR(e.covariance(2, 2), 0.04, 0.004);
+}
+
+TEST(ParticleFilter, GlobalInitialisationFillsFreeSpaceOnly) {
+  const OccupancyGrid g = rectangles(10, 10, 0.1, {{1, 1, 4, 9}, {6, 1, 9, 4}});
+  ParticleFilter pf = makeFilter(g, 5, 5000);
+  pf.initGlobal(0.0);
+  const WallMap m(g, WallMapConfig());
+  int in_small = 0;
+  double c = 0.0, s = 0.0;
+  for (const auto& p : pf.particles()) {
+    ASSERT_TRUE(m.isFree({p.x, p.y}));
+    in_small += p.x > 5.0;
+    c += std::cos(p.heading_offset);
+    s += std::sin(p.heading_offset);
+  }
+  // The rooms have 3 x 8 and 3 x 3 m of free space: 9 / 33 of the particles in the small one.
+  EXPECT_NEAR(in_small / 5000.0, 9.0 / 33.0, 0.03);
+  EXPECT_LT(std::hypot(c, s) / 5000.0, 0.05);  // headings uniform over the circle
+}
+
+TEST(ParticleFilter, SameSeedGivesIdenticalResultsAndAnotherSeedDoesNot) {
+  const OccupancyGrid g = corridor();
+  auto run = [&](uint64_t seed) {
+    ParticleFilter pf = makeFilter(g, seed, 1000);
+    pf.initKnownPosition({2.0, 1.0}, Eigen::Matrix2d::Identity() * 0.1, 0.0);
+    for (int k = 0; k < 30; ++k) pf.update(step(k * 0.6, 0.7, 0.02 * std::sin(k)));
+    return pf;
+  };
+  const ParticleFilter a = run(42), b = run(42), c = run(43);
+  ASSERT_EQ(a.particles().size(), b.particles().size());
+  for (std::size_t k = 0; k < a.particles().size(); ++k) {
+    ASSERT_EQ(a.particles()[k].x, b.particles()[k].x);
+    ASSERT_EQ(a.particles()[k].heading_offset, b.particles()[k].heading_offset);
+    ASSERT_EQ(a.particles()[k].weight, b.particles()[k].weight);
+  }
+  EXPECT_EQ(a.estimate().x, b.estimate().x);
+  EXPECT_EQ(a.stats().resamples, b.stats().resamples);
+  EXPECT_NE(a.estimate().x, c.estimate().x);
+}
+
+TEST(ParticleFilter, CorridorKeepsTheEstimateInsideDespiteAHeadingBias) {
+  // The walker goes straight along the corridor centre; the reported heading is biased by 6
+  // degrees, so dead reckoning leaves the 2 m corridor after about 10 m.
+  const OccupancyGrid g = corridor();
+  ParticleFilter pf = makeFilter(g, 7, 2000);
+  pf.initGaussian(Eigen::Vector3d(1.0, 1.0, 0.0), Eigen::Vector3d(0.04, 0.04, 0.01).asDiagonal(),
+                  0.0);
+  const double bias = 6.0 * M_PI / 180.0;
+  double dr_y = 1.0, truth_x = 1.0;
+  for (int k = 0; k < 50; ++k) {
+    pf.update(step(k * 0.6, 0.7, bias));
+    truth_x += 0.7;
+    dr_y += 0.7 * std::sin(bias);
+    const PoseEstimate& e = pf.estimate();
+    ASSERT_GT(e.y, 0.0) << "step " << k;
+    ASSERT_LT(e.y, 2.0) << "step " << k;
+  }
+  EXPECT_GT(dr_y, 3.0);  // dead reckoning alone is outside
+  EXPECT_NEAR(pf.estimate().x, truth_x, 1.5);
+  EXPECT_NEAR(pf.estimate().heading_offset, -bias, 0.05);  // the bias was learnt
+}
+
+TEST(ParticleFilter, RevivesByBacktrackingWhenEveryParticleDies) {
+  // Corridor y in [0, 2] along x to 30, a side corridor x in [20, 22] going up to y = 20. The
+  // filter starts 3.5 m behind the walker with a tight cloud, so it turns into the wall: every
+  // particle dies at the first steps north; back-tracking with a 2 m spread finds the turn. The
+  // step-length scale is known here (tiny spread), so no particle can catch up by scaling.
+  const OccupancyGrid g = rectangles(30, 22, 0.1, {{0, 0, 30, 2}, {20, 0, 22, 22}});
+  ParticleFilterConfig c;
+  c.revival_position_sigma = 2.0;
+  c.revival_backtrack_steps = 10;
+  c.initial_scale_sigma = 0.005;
+  ParticleFilter pf = makeFilter(g, 11, 3000, c);
+  double x = 6.0, y = 1.0;
+  pf.initGaussian(Eigen::Vector3d(x - 3.5, y, 0.0),
+                  Eigen::Vector3d(0.01, 0.01, 0.0004).asDiagonal(), 0.0);
+  int k = 0;
+  for (; x < 20.9; ++k) {
+    pf.update(step(k * 0.6, 0.75, 0.0));
+    x += 0.75;
+  }
+  ASSERT_EQ(pf.stats().deaths, 0);
+  for (int n = 0; n < 12; ++n, ++k) {
+    pf.update(step(k * 0.6, 0.75, M_PI / 2));
+    y += 0.75;
+  }
+  EXPECT_EQ(pf.stats().deaths, 1);
+  EXPECT_EQ(pf.stats().revivals, 1);
+  EXPECT_EQ(pf.stats().global_injections, 0);
+  EXPECT_NEAR(pf.estimate().x, x, 1.0);
+  EXPECT_NEAR(pf.estimate().y, y, 1.5);
+}
+
+TEST(ParticleFilter, InjectsGloballyWhenBacktrackingFails) {
+  // A closed 4 x 4 m room: a 6 m step cannot be made from anywhere in it.
+  const OccupancyGrid g = rectangles(6, 6, 0.1, {{1, 1, 5, 5}});
+  ParticleFilter pf = makeFilter(g, 13, 1000);
+  pf.initGaussian(Eigen::Vector3d(3, 3, 0), Eigen::Matrix3d::Identity() * 0.01, 0.0);
+  pf.update(step(0.0, 0.5, 0.0));
+  pf.update(step(0.6, 6.0, 0.0));
+  EXPECT_EQ(pf.stats().deaths, 1);
+  EXPECT_EQ(pf.stats().revivals, 0);
+  EXPECT_EQ(pf.stats().global_injections, 1);
+  const WallMap m(g, WallMapConfig());
+  double total = 0.0;
+  for (const auto& p : pf.particles()) {
+    EXPECT_TRUE(m.isFree({p.x, p.y}));
+    total += p.weight;
+  }
+  EXPECT_NEAR(total, 1.0, 1e-9);
+  EXPECT_EQ(pf.particles().size(), 1000u);
+}
+
+TEST(ParticleFilter, UnknownHeadingConvergesInAnLShapedCorridor) {
+  // L: east corridor y in [0, 2], x in [0, 30]; north corridor x in [28, 30] up to y = 30.
+  // The heading source's frame is rotated by -1.2 rad from the map (reported = true - 1.2).
+  const OccupancyGrid g = rectangles(31, 31, 0.1, {{0, 0, 30, 2}, {28, 0, 30, 30}});
+  for (uint64_t seed : {1u, 2u, 3u}) {
+    ParticleFilter pf = makeFilter(g, seed, 5000);
+    double x = 2.0, y = 1.0;
+    pf.initKnownPosition({x, y}, Eigen::Matrix2d::Identity() * 0.09, 0.0);
+    const double rot = -1.2;
+    std::mt19937_64 noise(100 + seed);
+    std::normal_distribution<double> n(0.0, 0.03);
+    int k = 0;
+    for (; x < 28.7; ++k) {
+      pf.update(step(k * 0.6, 0.7 + n(noise), 0.0 + rot + n(noise)));
+      x += 0.7;
+    }
+    for (int m = 0; m < 25; ++m, ++k) {
+      pf.update(step(k * 0.6, 0.7 + n(noise), M_PI / 2 + rot + n(noise)));
+      y += 0.7;
+    }
+    const PoseEstimate& e = pf.estimate();
+    EXPECT_NEAR(e.x, x, 1.0) << "seed " << seed;
+    EXPECT_NEAR(e.y, y, 1.5) << "seed " << seed;
+    EXPECT_NEAR(wrapAngle(e.yaw - M_PI / 2), 0.0, 0.1) << "seed " << seed;
+    EXPECT_GT(e.cluster_weight, 0.9) << "seed " << seed;
+    EXPECT_GT(pf.stats().resamples, 0) << "seed " << seed;
+    EXPECT_GE(static_cast<int>(pf.particles().size()), pf.config().min_particles);
+  }
+}
+
+TEST(ParticleFilter, UpdateBeforeInitialisationThrows) {
+  ParticleFilter pf = makeFilter(corridor(), 1, 100);
+  EXPECT_THROW(pf.update(step(0, 1, 0)), std::logic_error);
+}
+
+}  // namespace
+}  // namespace pdr_localization
