@@ -78,7 +78,7 @@ if(CATKIN_ENABLE_TESTING)
   foreach(t map_loading grid_traversal wall_map particle_filter dead_reckoning octomap_io
       real_floor_plan)
     catkin_add_gtest(test_${t} test/test_${t}.cpp)
-    target_link_libraries(test_${t} pdr_localization_io pdr_localization_core gtest_main)
+    target_link_libraries(test_${t} pdr_localization_io pdr_localization_core PNG::PNG gtest_main)
     target_compile_definitions(test_${t} PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}"
       PDR_MAKE_MAP_EXE="${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}/pdr_make_map")
   endforeach()
@@ -86,7 +86,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   add_rostest_gtest(test_particle_filter_node test/particle_filter_node.test
     test/test_particle_filter_node.cpp)
-  target_link_libraries(test_particle_filter_node ${catkin_LIBRARIES} gtest_main)
+  target_link_libraries(test_particle_filter_node ${catkin_LIBRARIES})
   target_include_directories(test_particle_filter_node PRIVATE ${catkin_INCLUDE_DIRS})
   add_dependencies(test_particle_filter_node particle_filter map_loader dead_reckoning
     ${catkin_EXPORTED_TARGETS})

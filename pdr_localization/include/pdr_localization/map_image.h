@@ -57,6 +57,12 @@ struct RasterImage {
   }
 };
 
+// Composites an image with alpha over an opaque grey background (out = a c + (1 - a) bg, rounded)
+// and drops the alpha channel; images without alpha are returned unchanged. NOT map_server's rule
+// (which averages alpha in, trinary, or marks transparent pixels unknown, scale): for floor-plan
+// images whose transparent pixels mean "nothing drawn here" (see the README's maps section).
+RasterImage flattenAlpha(const RasterImage& image, uint8_t background = 255);
+
 // The occupancy value map_server gives a pixel (see the rule above).
 int8_t pixelOccupancy(const uint8_t* pixel, int channels, bool has_alpha, const MapMetadata& meta);
 

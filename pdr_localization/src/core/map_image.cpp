@@ -48,6 +48,26 @@ int8_t pixelOccupancy(const uint8_t* pixel, int channels, bool has_alpha, const 
   return static_cast<int8_t>(static_cast<int>(1.0 + 98.0 * ratio));
 }
 
+RasterImage flattenAlpha(const RasterImage& image, uint8_t background) {
+  if (!image.has_alpha) return image;
+  RasterImage out;
+  out.width = image.width;
+  out.height = image.height;
+  out.channels = image.channels - 1;
+  out.has_alpha = false;
+  const std::size_t n = static_cast<std::size_t>(image.width) * image.height;
+  out.pixels.resize(n * out.channels);
+  for (std::size_t k = 0; k < n; ++k) {
+    const uint8_t* px = &image.pixels[k * image.channels];
+    const int a = px[image.channels - 1];
+    for (int c = 0; c < out.channels; ++c) {
+      out.pixels[k * out.channels + c] =
+          static_cast<uint8_t>((a * px[c] + (255 - a) * background + 127) / 255);
+    }
+  }
+  return out;
+}
+
 OccupancyGrid occupancyFromImage(const RasterImage& image, const MapMetadata& meta) {
   if (image.width <= 0 || image.height <= 0) {
     throw std::invalid_argument("occupancyFromImage: empty image");

@@ -117,7 +117,7 @@ void writeMapYaml(const std::string& path, const MapMetadata& meta) {
   if (!out) fail(path, "write failed");
 }
 
-LoadedMap loadMap(const std::string& yaml_path) {
+LoadedMap loadMap(const std::string& yaml_path, const LoadOptions& options) {
   const MapMetadata meta = readMapYaml(yaml_path);
   RasterImage image;
   try {
@@ -125,6 +125,7 @@ LoadedMap loadMap(const std::string& yaml_path) {
   } catch (const MapError& e) {
     fail(yaml_path, std::string("field 'image': ") + e.what());
   }
+  if (options.flatten_alpha) image = flattenAlpha(image);
   return LoadedMap{meta, occupancyFromImage(image, meta)};
 }
 

@@ -143,9 +143,10 @@ void writeOctomapBuilding(const std::string& path, const std::vector<OccupancyGr
   if (!ok) fail(path, "cannot write the OctoMap");
 }
 
-OccupancyGrid loadAnyMap(const std::string& path, double z_min, double z_max) {
+OccupancyGrid loadAnyMap(const std::string& path, double z_min, double z_max,
+                         const LoadOptions& options) {
   if (endsWith(path, ".bt") || endsWith(path, ".ot")) return sliceOctomap(path, z_min, z_max);
-  if (endsWith(path, ".yaml") || endsWith(path, ".yml")) return loadMap(path).grid;
+  if (endsWith(path, ".yaml") || endsWith(path, ".yml")) return loadMap(path, options).grid;
   fail(path, "unknown map type (expected .yaml, .yml, .bt or .ot)");
 }
 

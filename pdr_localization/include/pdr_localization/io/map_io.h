@@ -35,7 +35,12 @@ struct LoadedMap {
   MapMetadata meta;
   OccupancyGrid grid;
 };
-LoadedMap loadMap(const std::string& yaml_path);
+struct LoadOptions {
+  // Composite transparent pixels over white before applying the map_server rule (see
+  // flattenAlpha); false = map_server's exact behaviour.
+  bool flatten_alpha = false;
+};
+LoadedMap loadMap(const std::string& yaml_path, const LoadOptions& options = LoadOptions());
 
 // A grid as map_saver writes it: free 254, occupied 0, unknown 205 (grey, one channel).
 RasterImage gridToImage(const OccupancyGrid& grid);
@@ -54,7 +59,8 @@ void writeOctomapBuilding(const std::string& path, const std::vector<OccupancyGr
                           const std::vector<double>& floor_heights);
 
 // Either a map_server YAML (.yaml/.yml) or an OctoMap (.bt/.ot) slice [z_min, z_max).
-OccupancyGrid loadAnyMap(const std::string& path, double z_min = 0.0, double z_max = 2.0);
+OccupancyGrid loadAnyMap(const std::string& path, double z_min = 0.0, double z_max = 2.0,
+                         const LoadOptions& options = LoadOptions());
 
 }  // namespace io
 }  // namespace pdr_localization

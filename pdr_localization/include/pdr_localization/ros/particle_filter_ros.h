@@ -1,0 +1,75 @@
+// particle_filter node: the map-constrained step particle filter with amcl's interface.
+#pragma once
+
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Path.h>
+#include <pdr_msgs/Step.h>
+#include <ros/ros.h>
+#include <std_srvs/Empty.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include <memory>
+#include <string>
+
+#include "pdr_localization/dead_reckoning.h"
+#include "pdr_localization/particle_filter.h"
+
+namespace pdr_localization {
+
+// Everything the node reads from its private parameters, validated once.
+struct ParticleFilterNodeConfig {
+  ParticleFilterConfig filter;
+  StepMotionConfig motion;
+  WallMapConfig walls;
+  std::string map_file;  // empty: subscribe to `map`
+  std::vector<double> floor_bounds{0.0, 2.0};
+  int floor = 0;
+  std::string global_frame = "map", odom_frame = "odom", base_frame = "base_link";
+  double transform_tolerance = 0.1;   // [s]
+  double tf_rate = 10.0;              // [Hz], 0 = only at steps
+  bool unknown_heading = false;       // initialpose: ignore its yaw, spread headings
+  std::string initial_mode = "wait";  // wait | pose | position | global
+  double initial_x = 0.0, initial_y = 0.0, initial_yaw = 0.0;                  // [m], [rad]
+  double initial_cov_xx = 0.25, initial_cov_yy = 0.25, initial_cov_aa = 0.07;  // amcl's defaults
+  int seed = 0;
+  int max_path_length = 100000;                                            // poses kept in pdr/path
+  static ParticleFilterNodeConfig fromParams(const ros::NodeHandle& pnh);  // throws ParamError
+};
+
+class ParticleFilterRos {
+ public:
+  ParticleFilterRos(ros::NodeHandle nh, ros::NodeHandle pnh);  // throws on bad params / map
+
+ private:
+  void setMap(const OccupancyGrid& grid);
+  void mapCallback(const nav_msgs::OccupancyGrid& msg);
+  void stepCallback(const pdr_msgs::Step& msg);
+  void initialPoseCallback(const geometry_msgs::PoseWithCovarianceStamped& msg);
+  bool globalLocalization(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
+  void applyInitialMode();
+  void publishEstimate(const ros::Time& stamp);
+  void publishTransform(const ros::Time& stamp);
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
+
+  ros::NodeHandle nh_, pnh_;
+  ParticleFilterNodeConfig config_;
+  ros::Subscriber step_sub_, map_sub_, initialpose_sub_;
+  ros::Publisher pose_pub_, cloud_pub_, path_pub_;
+  ros::ServiceServer global_srv_;
+  ros::Timer tf_timer_, diag_timer_;
+  tf2_ros::TransformBroadcaster tf_;
+  std::unique_ptr<diagnostic_updater::Updater> updater_;
+  std::unique_ptr<ParticleFilter> filter_;
+  DeadReckoning odom_;  // base_link in odom, as the dead_reckoning node integrates it
+  nav_msgs::Path path_;
+  bool have_transform_ = false;
+  double map_odom_x_ = 0.0, map_odom_y_ = 0.0, map_odom_yaw_ = 0.0;
+  ros::Time last_stamp_;
+  long steps_ignored_ = 0;  // steps before a map or an initial pose
+  long initialpose_rejected_ = 0;
+  long time_resets_ = 0;
+};
+
+}  // namespace pdr_localization

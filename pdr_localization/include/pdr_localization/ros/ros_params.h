@@ -1,0 +1,45 @@
+// Reading node parameters with range checks: an invalid value throws ParamError naming the
+// parameter, its value and the allowed range (the node then stops).
+#pragma once
+
+#include <ros/ros.h>
+
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace pdr_localization {
+
+class ParamError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+template <typename T>
+T paramInRange(const ros::NodeHandle& nh, const std::string& name, T fallback, T lo, T hi) {
+  T v = fallback;
+  if (nh.hasParam(name) && !nh.getParam(name, v)) {
+    throw ParamError("parameter " + nh.resolveName(name) + " has the wrong type");
+  }
+  if (!(v >= lo && v <= hi)) {
+    std::ostringstream msg;
+    msg << "parameter " << nh.resolveName(name) << " = " << v << " is outside [" << lo << ", " << hi
+        << "]";
+    throw ParamError(msg.str());
+  }
+  return v;
+}
+
+template <typename T>
+T param(const ros::NodeHandle& nh, const std::string& name, T fallback) {
+  T v = fallback;
+  if (nh.hasParam(name) && !nh.getParam(name, v)) {
+    throw ParamError("parameter " + nh.resolveName(name) + " has the wrong type");
+  }
+  return v;
+}
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+}  // namespace pdr_localization

@@ -1,0 +1,74 @@
+#include "pdr_localization/ros/map_loader_ros.h"
+
+#include <nav_msgs/MapMetaData.h>
+
+#include "pdr_localization/io/map_io.h"
+#include "pdr_localization/ros/conversions.h"
+#include "pdr_localization/ros/ros_params.h"
+
+namespace pdr_localization {
+
+std::vector<double> readFloorBounds(const ros::NodeHandle& pnh) {
+  std::vector<double> bounds{0.0, 2.0};
+  if (pnh.hasParam("floor_bounds") && !pnh.getParam("floor_bounds", bounds)) {
+    throw ParamError("parameter " + pnh.resolveName("floor_bounds") +
+                     " must be a list of heights [m]");
+  }
+  if (bounds.size() < 2) {
+    throw ParamError("parameter " + pnh.resolveName("floor_bounds") +
+                     " needs at least 2 heights (one floor)");
+  }
+  for (std::size_t k = 1; k < bounds.size(); ++k) {
+    if (!(bounds[k] > bounds[k - 1])) {
+      throw ParamError("parameter " + pnh.resolveName("floor_bounds") + "[" + std::to_string(k) +
+                       "] = " + std::to_string(bounds[k]) + " must exceed the previous height");
+    }
+  }
+  return bounds;
+}
+
+OccupancyGrid loadMapForRos(const std::string& map_file, const std::vector<double>& bounds,
+                            int floor) {
+  if (floor < 0 || floor + 1 >= static_cast<int>(bounds.size())) {
+    throw ParamError("floor " + std::to_string(floor) + " is outside [0, " +
+                     std::to_string(bounds.size() - 2) + "] (floor_bounds has " +
+                     std::to_string(bounds.size()) + " heights)");
+  }
+  return io::loadAnyMap(map_file, bounds[floor], bounds[floor + 1]);
+}
+
+MapLoaderRos::MapLoaderRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
+  map_file_ = param<std::string>(pnh_, "map_file", "");
+  if (map_file_.empty())
+    throw ParamError("parameter " + pnh_.resolveName("map_file") + " is required");
+  frame_id_ = param<std::string>(pnh_, "frame_id", "map");
+  floor_bounds_ = readFloorBounds(pnh_);
+  floor_ = paramInRange<int>(pnh_, "floor", 0, 0, static_cast<int>(floor_bounds_.size()) - 2);
+  grid_ = loadMapForRos(map_file_, floor_bounds_, floor_);
+  map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
+  metadata_pub_ = nh_.advertise<nav_msgs::MapMetaData>("map_metadata", 1, true);
+  floor_sub_ = nh_.subscribe("floor", 1, &MapLoaderRos::floorCallback, this);
+  publish();
+  ROS_INFO("map_loader: %s floor %d: %d x %d cells at %.3f m", map_file_.c_str(), floor_,
+           grid_.width(), grid_.height(), grid_.resolution());
+}
+
+void MapLoaderRos::publish() {
+  const nav_msgs::OccupancyGrid msg = ros_conv::toMsg(grid_, frame_id_, ros::Time::now());
+  metadata_pub_.publish(msg.info);
+  map_pub_.publish(msg);
+}
+
+void MapLoaderRos::floorCallback(const std_msgs::Int32& msg) {
+  if (msg.data == floor_) return;
+  try {
+    grid_ = loadMapForRos(map_file_, floor_bounds_, msg.data);
+    floor_ = msg.data;
+    publish();
+    ROS_INFO("map_loader: switched to floor %d", floor_);
+  } catch (const std::exception& e) {
+    ROS_ERROR("map_loader: cannot switch to floor %d: %s", msg.data, e.what());
+  }
+}
+
+}  // namespace pdr_localization

@@ -1,0 +1,298 @@
+#include "pdr_localization/ros/particle_filter_ros.h"
+
+#include <geometry_msgs/PoseArray.h>
+#include <geometry_msgs/TransformStamped.h>
+
+#include <cmath>
+
+#include "pdr_localization/io/map_io.h"
+#include "pdr_localization/ros/conversions.h"
+#include "pdr_localization/ros/map_loader_ros.h"
+#include "pdr_localization/ros/ros_params.h"
+
+namespace pdr_localization {
+
+ParticleFilterNodeConfig ParticleFilterNodeConfig::fromParams(const ros::NodeHandle& p) {
+  ParticleFilterNodeConfig c;
+  auto& f = c.filter;
+  f.max_particles = paramInRange<int>(p, "max_particles", f.max_particles, 1, 10000000);
+  f.min_particles = paramInRange<int>(p, "min_particles", f.min_particles, 1, f.max_particles);
+  f.resample_ess_ratio = paramInRange(p, "resample_ess_ratio", f.resample_ess_ratio, 1e-9, 1.0);
+  f.kld_error = paramInRange(p, "kld_err", f.kld_error, 1e-9, 0.999999);
+  f.kld_z = paramInRange(p, "kld_z", f.kld_z, 1e-9, kInf);
+  f.kld_bin_xy = paramInRange(p, "kld_bin_xy", f.kld_bin_xy, 1e-6, kInf);
+  f.kld_bin_heading = paramInRange(p, "kld_bin_heading", f.kld_bin_heading, 1e-6, kInf);
+  f.cluster_cell_size = paramInRange(p, "cluster_cell_size", f.cluster_cell_size, 1e-6, kInf);
+  f.initial_scale_sigma = paramInRange(p, "initial_scale_sigma", f.initial_scale_sigma, 0.0, 1.0);
+  f.revival_backtrack_steps =
+      paramInRange<int>(p, "revival_backtrack_steps", f.revival_backtrack_steps, 0, 1000);
+  f.revival_position_sigma =
+      paramInRange(p, "revival_position_sigma", f.revival_position_sigma, 1e-6, kInf);
+  f.revival_heading_sigma =
+      paramInRange(p, "revival_heading_sigma", f.revival_heading_sigma, 1e-6, 2.0 * M_PI);
+  auto& m = c.motion;
+  m.length_sigma_min = paramInRange(p, "length_sigma_min", m.length_sigma_min, 1e-9, kInf);
+  m.heading_sigma_min = paramInRange(p, "heading_sigma_min", m.heading_sigma_min, 1e-9, kInf);
+  m.scale_walk_sigma = paramInRange(p, "scale_walk_sigma", m.scale_walk_sigma, 0.0, kInf);
+  m.offset_walk_sigma = paramInRange(p, "offset_walk_sigma", m.offset_walk_sigma, 0.0, kInf);
+  m.scale_min = paramInRange(p, "scale_min", m.scale_min, 1e-6, kInf);
+  m.scale_max = paramInRange(p, "scale_max", m.scale_max, m.scale_min + 1e-9, kInf);
+  auto& w = c.walls;
+  w.occupied_threshold = paramInRange<int>(p, "occupied_threshold", w.occupied_threshold, 1, 100);
+  w.unknown_is_wall = param<bool>(p, "unknown_is_wall", w.unknown_is_wall);
+  w.inflation_radius = paramInRange(p, "inflation_radius", w.inflation_radius, 0.0, kInf);
+  c.map_file = param<std::string>(p, "map_file", "");
+  c.floor_bounds = readFloorBounds(p);
+  c.floor = paramInRange<int>(p, "floor", 0, 0, static_cast<int>(c.floor_bounds.size()) - 2);
+  c.global_frame = param<std::string>(p, "global_frame_id", c.global_frame);
+  c.odom_frame = param<std::string>(p, "odom_frame_id", c.odom_frame);
+  c.base_frame = param<std::string>(p, "base_frame_id", c.base_frame);
+  c.transform_tolerance = paramInRange(p, "transform_tolerance", c.transform_tolerance, 0.0, 10.0);
+  c.tf_rate = paramInRange(p, "tf_rate", c.tf_rate, 0.0, 1000.0);
+  c.unknown_heading = param<bool>(p, "unknown_heading", c.unknown_heading);
+  c.initial_mode = param<std::string>(p, "initial_mode", c.initial_mode);
+  if (c.initial_mode != "wait" && c.initial_mode != "pose" && c.initial_mode != "position" &&
+      c.initial_mode != "global") {
+    throw ParamError("parameter " + p.resolveName("initial_mode") + " = '" + c.initial_mode +
+                     "' is not one of wait, pose, position, global");
+  }
+  c.initial_x = paramInRange(p, "initial_pose_x", c.initial_x, -kInf, kInf);
+  c.initial_y = paramInRange(p, "initial_pose_y", c.initial_y, -kInf, kInf);
+  c.initial_yaw = paramInRange(p, "initial_pose_a", c.initial_yaw, -kInf, kInf);
+  c.initial_cov_xx = paramInRange(p, "initial_cov_xx", c.initial_cov_xx, 0.0, kInf);
+  c.initial_cov_yy = paramInRange(p, "initial_cov_yy", c.initial_cov_yy, 0.0, kInf);
+  c.initial_cov_aa = paramInRange(p, "initial_cov_aa", c.initial_cov_aa, 0.0, kInf);
+  c.seed = paramInRange<int>(p, "seed", c.seed, 0, 2147483647);
+  c.max_path_length = paramInRange<int>(p, "max_path_length", c.max_path_length, 1, 100000000);
+  // The cores' own checks (cross-field rules) as a last word.
+  for (const std::string& e : {f.validate(), m.validate(), w.validate()}) {
+    if (!e.empty()) throw ParamError("parameter ~" + e);
+  }
+  return c;
+}
+
+ParticleFilterRos::ParticleFilterRos(ros::NodeHandle nh, ros::NodeHandle pnh)
+    : nh_(nh), pnh_(pnh), config_(ParticleFilterNodeConfig::fromParams(pnh)) {
+  pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("pdr/pose", 2, true);
+  cloud_pub_ = nh_.advertise<geometry_msgs::PoseArray>("particlecloud", 2, true);
+  path_pub_ = nh_.advertise<nav_msgs::Path>("pdr/path", 2, true);
+  path_.header.frame_id = config_.global_frame;
+  updater_ = std::make_unique<diagnostic_updater::Updater>(nh_, pnh_);
+  updater_->setHardwareID("none");
+  updater_->add("particle filter", this, &ParticleFilterRos::diagnose);
+  if (!config_.map_file.empty()) {
+    setMap(loadMapForRos(config_.map_file, config_.floor_bounds, config_.floor));
+  } else {
+    map_sub_ = nh_.subscribe("map", 1, &ParticleFilterRos::mapCallback, this);
+  }
+  step_sub_ = nh_.subscribe("pdr/steps", 100, &ParticleFilterRos::stepCallback, this);
+  initialpose_sub_ = nh_.subscribe("initialpose", 2, &ParticleFilterRos::initialPoseCallback, this);
+  global_srv_ =
+      nh_.advertiseService("global_localization", &ParticleFilterRos::globalLocalization, this);
+  if (config_.tf_rate > 0.0) {
+    tf_timer_ =
+        nh_.createTimer(ros::Duration(1.0 / config_.tf_rate), [this](const ros::TimerEvent&) {
+          if (have_transform_) publishTransform(ros::Time::now());
+        });
+  }
+  diag_timer_ =
+      nh_.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { updater_->update(); });
+}
+
+void ParticleFilterRos::setMap(const OccupancyGrid& grid) {
+  auto walls = std::make_shared<WallMap>(grid, config_.walls);
+  if (walls->freeCells().empty()) {
+    throw io::MapError("the map has no free cell (check occupied_threshold / unknown_is_wall)");
+  }
+  filter_ = std::make_unique<ParticleFilter>(
+      config_.filter, std::make_shared<StepMotionModel>(config_.motion),
+      std::make_shared<WallConstraint>(walls), RandomEngine(static_cast<uint64_t>(config_.seed)));
+  ROS_INFO("particle_filter: map %d x %d cells at %.3f m, %zu free", grid.width(), grid.height(),
+           grid.resolution(), walls->freeCells().size());
+  applyInitialMode();
+}
+
+void ParticleFilterRos::applyInitialMode() {
+  const double ref = odom_.heading();
+  if (config_.initial_mode == "pose") {
+    filter_->initGaussian(
+        Eigen::Vector3d(config_.initial_x, config_.initial_y, config_.initial_yaw),
+        Eigen::Vector3d(config_.initial_cov_xx, config_.initial_cov_yy, config_.initial_cov_aa)
+            .asDiagonal(),
+        ref);
+  } else if (config_.initial_mode == "position") {
+    filter_->initKnownPosition(
+        Eigen::Vector2d(config_.initial_x, config_.initial_y),
+        Eigen::Vector2d(config_.initial_cov_xx, config_.initial_cov_yy).asDiagonal(), ref);
+  } else if (config_.initial_mode == "global") {
+    filter_->initGlobal(ref);
+  }
+  if (filter_->initialized())
+    publishEstimate(last_stamp_.isZero() ? ros::Time::now() : last_stamp_);
+}
+
+void ParticleFilterRos::mapCallback(const nav_msgs::OccupancyGrid& msg) {
+  try {
+    setMap(ros_conv::fromMsg(msg));
+  } catch (const std::exception& e) {
+    ROS_ERROR("particle_filter: map rejected: %s", e.what());
+  }
+}
+
+void ParticleFilterRos::stepCallback(const pdr_msgs::Step& msg) {
+  const ros::Time stamp = msg.event.header.stamp;
+  if (!last_stamp_.isZero() && stamp < last_stamp_) {
+    ROS_WARN("particle_filter: step stamp went back %.3f s (bag loop?): odometry and path reset",
+             (last_stamp_ - stamp).toSec());
+    odom_.reset();
+    path_.poses.clear();
+    have_transform_ = false;
+    ++time_resets_;
+  }
+  last_stamp_ = stamp;
+  const StepInput step = ros_conv::stepFromMsg(msg);
+  odom_.update(step.length, step.length_variance, step.heading, step.heading_variance);
+  if (!filter_ || !filter_->initialized()) {
+    ++steps_ignored_;
+    ROS_WARN_THROTTLE(5.0, "particle_filter: %s; %ld steps ignored",
+                      filter_ ? "waiting for initialpose or global_localization"
+                              : "still waiting for a map on 'map'",
+                      steps_ignored_);
+    return;
+  }
+  const long deaths = filter_->stats().deaths;
+  filter_->update(step);
+  if (filter_->stats().deaths != deaths) {
+    ROS_WARN(
+        "particle_filter: every particle died at step %ld (revivals %ld, global injections %ld)",
+        filter_->stats().steps, filter_->stats().revivals, filter_->stats().global_injections);
+  }
+  publishEstimate(stamp);
+}
+
+void ParticleFilterRos::initialPoseCallback(const geometry_msgs::PoseWithCovarianceStamped& msg) {
+  if (!filter_) {
+    ++initialpose_rejected_;
+    ROS_WARN("particle_filter: initialpose ignored: no map yet");
+    return;
+  }
+  if (!msg.header.frame_id.empty() && msg.header.frame_id != config_.global_frame) {
+    ++initialpose_rejected_;
+    ROS_ERROR("particle_filter: initialpose in frame '%s' ignored: expected '%s'",
+              msg.header.frame_id.c_str(), config_.global_frame.c_str());
+    return;
+  }
+  const auto& p = msg.pose.pose;
+  const auto& c = msg.pose.covariance;
+  const double yaw = ros_conv::quaternionToYaw(p.orientation);
+  if (config_.unknown_heading) {
+    Eigen::Matrix2d cov;
+    cov << c[0], c[1], c[6], c[7];
+    filter_->initKnownPosition(Eigen::Vector2d(p.position.x, p.position.y), cov, odom_.heading());
+    ROS_INFO("particle_filter: initialised at (%.2f, %.2f), heading unknown", p.position.x,
+             p.position.y);
+  } else {
+    Eigen::Matrix3d cov;
+    cov << c[0], c[1], c[5], c[6], c[7], c[11], c[30], c[31], c[35];
+    filter_->initGaussian(Eigen::Vector3d(p.position.x, p.position.y, yaw), cov, odom_.heading());
+    ROS_INFO("particle_filter: initialised at (%.2f, %.2f, %.2f rad)", p.position.x, p.position.y,
+             yaw);
+  }
+  path_.poses.clear();
+  publishEstimate(msg.header.stamp.isZero() ? ros::Time::now() : msg.header.stamp);
+}
+
+bool ParticleFilterRos::globalLocalization(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+  if (!filter_) {
+    ROS_WARN("particle_filter: global_localization refused: no map yet");
+    return false;
+  }
+  filter_->initGlobal(odom_.heading());
+  path_.poses.clear();
+  ROS_INFO("particle_filter: global localization, %zu particles", filter_->particles().size());
+  publishEstimate(last_stamp_.isZero() ? ros::Time::now() : last_stamp_);
+  return true;
+}
+
+void ParticleFilterRos::publishEstimate(const ros::Time& stamp) {
+  const PoseEstimate& e = filter_->estimate();
+  geometry_msgs::PoseWithCovarianceStamped pose;
+  pose.header.stamp = stamp;
+  pose.header.frame_id = config_.global_frame;
+  pose.pose.pose = ros_conv::pose2d(e.x, e.y, e.yaw);
+  const int idx[3] = {0, 1, 5};
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) pose.pose.covariance[idx[r] * 6 + idx[c]] = e.covariance(r, c);
+  }
+  pose_pub_.publish(pose);
+
+  geometry_msgs::PoseArray cloud;
+  cloud.header = pose.header;
+  const double ref = filter_->referenceHeading();
+  cloud.poses.reserve(filter_->particles().size());
+  for (const auto& p : filter_->particles()) {
+    cloud.poses.push_back(ros_conv::pose2d(p.x, p.y, ref + p.heading_offset));
+  }
+  cloud_pub_.publish(cloud);
+
+  geometry_msgs::PoseStamped ps;
+  ps.header = pose.header;
+  ps.pose = pose.pose.pose;
+  path_.header.stamp = stamp;
+  path_.poses.push_back(ps);
+  if (static_cast<int>(path_.poses.size()) > config_.max_path_length) {
+    path_.poses.erase(path_.poses.begin());
+  }
+  path_pub_.publish(path_);
+
+  // map -> odom = map -> base * (odom -> base)^-1, with odom -> base as dead reckoning has it.
+  const double dyaw = e.yaw - odom_.heading();
+  const double c = std::cos(dyaw), s = std::sin(dyaw);
+  map_odom_yaw_ = dyaw;
+  map_odom_x_ = e.x - (c * odom_.x() - s * odom_.y());
+  map_odom_y_ = e.y - (s * odom_.x() + c * odom_.y());
+  have_transform_ = true;
+  publishTransform(stamp);
+}
+
+void ParticleFilterRos::publishTransform(const ros::Time& stamp) {
+  geometry_msgs::TransformStamped t;
+  t.header.stamp = stamp + ros::Duration(config_.transform_tolerance);
+  t.header.frame_id = config_.global_frame;
+  t.child_frame_id = config_.odom_frame;
+  t.transform.translation.x = map_odom_x_;
+  t.transform.translation.y = map_odom_y_;
+  t.transform.rotation = ros_conv::yawToQuaternion(map_odom_yaw_);
+  tf_.sendTransform(t);
+}
+
+void ParticleFilterRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
+  if (!filter_) {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "still waiting for a map on 'map'");
+  } else if (!filter_->initialized()) {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::WARN,
+                 "waiting for initialpose or global_localization");
+  } else if (filter_->stats().steps == 0) {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::OK,
+                 "initialised, still waiting for data on pdr/steps");
+  } else {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::OK, "tracking");
+  }
+  if (filter_) {
+    const FilterStats& s = filter_->stats();
+    stat.add("particles", filter_->particles().size());
+    stat.add("effective sample size", s.ess);
+    stat.add("spread [m]", s.spread);
+    stat.add("steps", s.steps);
+    stat.add("resamples", s.resamples);
+    stat.add("deaths", s.deaths);
+    stat.add("revivals", s.revivals);
+    stat.add("global injections", s.global_injections);
+    stat.add("main cluster weight", filter_->estimate().cluster_weight);
+  }
+  stat.add("steps ignored", steps_ignored_);
+  stat.add("initialpose rejected", initialpose_rejected_);
+  stat.add("time resets", time_resets_);
+}
+
+}  // namespace pdr_localization

@@ -1,0 +1,188 @@
+// pdr_localize_trace: the filter over recorded step events on a map, scored at surveyed waypoints.
+#include <dirent.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "pdr_localization/io/csv_io.h"
+#include "pdr_localization/io/map_io.h"
+#include "pdr_localization/trace_evaluation.h"
+
+namespace {
+
+const char* kUsage =
+    "usage: pdr_localize_trace --map MAP.yaml|.bt [--floor-z ZMIN,ZMAX]\n"
+    "         (--steps STEPS.csv --waypoints WAYPOINTS.csv [--out POSES.csv]\n"
+    "          | --dataset DIR --steps-dir DIR)\n"
+    "         [--particles N] [--seed S] [--inflation R] [--unknown-free]\n"
+    "\n"
+    "Runs the particle filter over step events (CSV columns t,length,heading[,length_variance,\n"
+    "heading_variance]; t in s, length in m, heading in rad ENU yaw) from the first waypoint with "
+    "an\n"
+    "unknown heading, and prints the position error at the later waypoints (CSV t,x,y) beside "
+    "dead\n"
+    "reckoning given the best start heading (oracle). With --dataset, every trace\n"
+    "DIR/traces/<id>.waypoints.csv that has STEPS_DIR/<id>.steps.csv is run.\n";
+
+[[noreturn]] void badArgs(const std::string& msg) {
+  std::cerr << "pdr_localize_trace: " << msg << " (see --help)\n";
+  std::exit(2);
+}
+
+long integer(const std::string& opt, const std::string& v, long lo, long hi) {
+  char* end = nullptr;
+  const long n = std::strtol(v.c_str(), &end, 10);
+  if (v.empty() || *end != '\0' || n < lo || n > hi) {
+    badArgs(opt + ": '" + v + "' is not an integer in [" + std::to_string(lo) + ", " +
+            std::to_string(hi) + "]");
+  }
+  return n;
+}
+
+double number(const std::string& opt, const std::string& v) {
+  char* end = nullptr;
+  const double d = std::strtod(v.c_str(), &end);
+  if (v.empty() || *end != '\0' || !std::isfinite(d))
+    badArgs(opt + ": '" + v + "' is not a number");
+  return d;
+}
+
+bool exists(const std::string& p) { return std::ifstream(p).good(); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace pdr_localization;
+  std::string map, steps, waypoints, out, dataset, steps_dir;
+  double z_min = 0.0, z_max = 2.0, inflation = 0.0;
+  long particles = 5000, seed = 1;
+  bool unknown_free = false;
+  for (int k = 1; k < argc; ++k) {
+    const std::string a = argv[k];
+    auto value = [&]() -> std::string {
+      if (k + 1 >= argc) badArgs(a + " needs a value");
+      return argv[++k];
+    };
+    if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      return 0;
+    } else if (a == "--map") {
+      map = value();
+    } else if (a == "--steps") {
+      steps = value();
+    } else if (a == "--waypoints") {
+      waypoints = value();
+    } else if (a == "--out") {
+      out = value();
+    } else if (a == "--dataset") {
+      dataset = value();
+    } else if (a == "--steps-dir") {
+      steps_dir = value();
+    } else if (a == "--particles") {
+      particles = integer(a, value(), 1, 10000000);
+    } else if (a == "--seed") {
+      seed = integer(a, value(), 0, 2147483647);
+    } else if (a == "--inflation") {
+      inflation = number(a, value());
+      if (inflation < 0.0) badArgs("--inflation must be >= 0");
+    } else if (a == "--unknown-free") {
+      unknown_free = true;
+    } else if (a == "--floor-z") {
+      const std::string v = value();
+      const std::size_t c = v.find(',');
+      if (c == std::string::npos) badArgs("--floor-z: expected ZMIN,ZMAX");
+      z_min = number(a, v.substr(0, c));
+      z_max = number(a, v.substr(c + 1));
+    } else {
+      badArgs("unknown argument '" + a + "'");
+    }
+  }
+  if (map.empty()) badArgs("--map is required");
+  const bool single = !steps.empty() || !waypoints.empty();
+  if (single == !dataset.empty()) badArgs("give either --steps and --waypoints, or --dataset");
+  if (single && (steps.empty() || waypoints.empty()))
+    badArgs("--steps and --waypoints go together");
+  if (!single && steps_dir.empty()) badArgs("--dataset needs --steps-dir");
+  try {
+    WallMapConfig walls;
+    walls.inflation_radius = inflation;
+    walls.unknown_is_wall = !unknown_free;
+    auto constraint = std::make_shared<WallConstraint>(
+        std::make_shared<WallMap>(io::loadAnyMap(map, z_min, z_max), walls));
+    ParticleFilterConfig fc;
+    fc.max_particles = static_cast<int>(particles);
+    fc.min_particles = std::min<int>(fc.min_particles, fc.max_particles);
+    std::vector<std::pair<std::string, std::string>> runs;  // steps, waypoints
+    if (single) {
+      runs.emplace_back(steps, waypoints);
+    } else {
+      DIR* d = opendir((dataset + "/traces").c_str());
+      if (!d) throw io::MapError(dataset + "/traces: cannot open folder");
+      std::vector<std::string> ids;
+      while (dirent* e = readdir(d)) {
+        const std::string n = e->d_name;
+        const std::string suffix = ".waypoints.csv";
+        if (n.size() > suffix.size() &&
+            n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0) {
+          ids.push_back(n.substr(0, n.size() - suffix.size()));
+        }
+      }
+      closedir(d);
+      std::sort(ids.begin(), ids.end());
+      long missing = 0;
+      for (const auto& id : ids) {
+        const std::string s = steps_dir + "/" + id + ".steps.csv";
+        if (exists(s)) {
+          runs.emplace_back(s, dataset + "/traces/" + id + ".waypoints.csv");
+        } else {
+          ++missing;
+        }
+      }
+      std::cout << ids.size() << " traces, " << runs.size() << " with steps, " << missing
+                << " without (skipped)\n";
+    }
+    std::vector<double> all_pf, all_dr;
+    for (const auto& r : runs) {
+      const auto st = io::readStepCsv(r.first);
+      const auto wp = io::readWaypointCsv(r.second);
+      if (wp.size() < 2) {
+        std::cout << r.second << ": fewer than 2 waypoints, skipped\n";
+        continue;
+      }
+      const TraceEvaluation ev =
+          evaluateTrace(st, wp, constraint, fc, StepMotionConfig(), static_cast<uint64_t>(seed));
+      all_pf.insert(all_pf.end(), ev.filter_errors.begin(), ev.filter_errors.end());
+      all_dr.insert(all_dr.end(), ev.dead_reckoning_errors.begin(), ev.dead_reckoning_errors.end());
+      std::printf(
+          "%s: %zu steps, filter median %.2f m, dead reckoning (oracle) median %.2f m, "
+          "deaths %ld, revivals %ld, injections %ld\n",
+          r.first.c_str(), st.size(), percentile(ev.filter_errors, 0.5),
+          percentile(ev.dead_reckoning_errors, 0.5), ev.stats.deaths, ev.stats.revivals,
+          ev.stats.global_injections);
+      if (single && !out.empty()) {
+        std::ofstream f(out);
+        if (!f) throw io::MapError(out + ": cannot create file");
+        f << "t,x,y\n";
+        f.precision(12);
+        for (const auto& p : ev.filter_track) f << p.t << "," << p.x << "," << p.y << "\n";
+      }
+    }
+    if (!all_pf.empty()) {
+      std::printf(
+          "all: %zu waypoints, filter median %.2f m p90 %.2f m; dead reckoning (oracle "
+          "heading) median %.2f m p90 %.2f m\n",
+          all_pf.size(), percentile(all_pf, 0.5), percentile(all_pf, 0.9), percentile(all_dr, 0.5),
+          percentile(all_dr, 0.9));
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "pdr_localize_trace: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

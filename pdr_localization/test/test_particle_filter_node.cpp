@@ -1,0 +1,154 @@
+// Node interface: map_loader -> map, initialpose and steps in, pdr/pose, particlecloud, pdr/path,
+// pdr/odom and tf map -> odom -> base_link out, global_localization.
+#include <geometry_msgs/PoseArray.h>
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <gtest/gtest.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Odometry.h>
+#include <nav_msgs/Path.h>
+#include <pdr_msgs/Step.h>
+#include <ros/ros.h>
+#include <std_srvs/Empty.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <cmath>
+
+namespace {
+
+template <typename M>
+struct Latest {
+  boost::shared_ptr<const M> msg;
+  int count = 0;
+  void cb(const boost::shared_ptr<const M>& m) {
+    msg = m;
+    ++count;
+  }
+};
+
+bool waitFor(const std::function<bool()>& cond, double seconds) {
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds);
+  while (ros::ok() && ros::WallTime::now() < end) {
+    ros::spinOnce();
+    if (cond()) return true;
+    ros::WallDuration(0.01).sleep();
+  }
+  return cond();
+}
+
+TEST(ParticleFilterNode, InitialPoseAndStepsGivePoseAndTf) {
+  ros::NodeHandle nh;
+  const auto map =
+      ros::topic::waitForMessage<nav_msgs::OccupancyGrid>("map", nh, ros::Duration(20));
+  ASSERT_TRUE(map) << "no latched map from map_loader";
+  EXPECT_EQ(map->info.width, 200u);
+  EXPECT_EQ(map->info.height, 40u);
+  EXPECT_NEAR(map->info.resolution, 0.1, 1e-6);
+
+  Latest<geometry_msgs::PoseWithCovarianceStamped> pose;
+  Latest<geometry_msgs::PoseArray> cloud;
+  Latest<nav_msgs::Path> path;
+  Latest<nav_msgs::Odometry> odom;
+  auto s1 = nh.subscribe("pdr/pose", 10, &decltype(pose)::cb, &pose);
+  auto s2 = nh.subscribe("particlecloud", 10, &decltype(cloud)::cb, &cloud);
+  auto s3 = nh.subscribe("pdr/path", 10, &decltype(path)::cb, &path);
+  auto s4 = nh.subscribe("pdr/odom", 10, &decltype(odom)::cb, &odom);
+  tf2_ros::Buffer buffer;
+  tf2_ros::TransformListener listener(buffer);
+  auto init_pub = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("initialpose", 1, true);
+  auto step_pub = nh.advertise<pdr_msgs::Step>("pdr/steps", 100);
+  ASSERT_TRUE(waitFor(
+      [&] { return init_pub.getNumSubscribers() > 0 && step_pub.getNumSubscribers() >= 2; }, 20));
+  ros::WallDuration(1.0).sleep();  // the filter has had time to receive the latched map
+
+  geometry_msgs::PoseWithCovarianceStamped init;
+  init.header.frame_id = "map";
+  init.header.stamp = ros::Time::now();
+  init.pose.pose.position.x = 2.0;
+  init.pose.pose.position.y = 2.0;
+  init.pose.pose.orientation.w = 1.0;
+  init.pose.covariance[0] = init.pose.covariance[7] = 0.01;
+  init.pose.covariance[35] = 0.001;
+  init_pub.publish(init);
+  ASSERT_TRUE(waitFor([&] { return pose.msg != nullptr; }, 10)) << "no pdr/pose after initialpose";
+  EXPECT_NEAR(pose.msg->pose.pose.position.x, 2.0, 0.1);
+  EXPECT_EQ(pose.msg->header.frame_id, "map");
+  ASSERT_TRUE(cloud.msg);
+  EXPECT_EQ(cloud.msg->poses.size(), 2000u);
+
+  const ros::Time t0 = ros::Time::now();
+  ros::Time last;
+  for (int k = 0; k < 10; ++k) {
+    pdr_msgs::Step s;
+    s.event.header.stamp = last = t0 + ros::Duration(0.5 * (k + 1));
+    s.event.index = k;
+    s.event.period = 0.5;
+    s.event.heading = 0.0;
+    s.event.heading_variance = 0.001;
+    s.event.heading_valid = true;
+    s.length = 0.5;
+    s.length_variance = 0.0025;
+    step_pub.publish(s);
+    ros::WallDuration(0.02).sleep();
+  }
+  ASSERT_TRUE(waitFor([&] { return path.msg && path.msg->poses.size() == 11; }, 10))
+      << "pdr/path has " << (path.msg ? path.msg->poses.size() : 0) << " poses";
+  ASSERT_TRUE(waitFor([&] { return odom.count == 10; }, 10));
+  EXPECT_NEAR(odom.msg->pose.pose.position.x, 5.0, 1e-9);
+  EXPECT_EQ(odom.msg->header.frame_id, "odom");
+  EXPECT_EQ(odom.msg->child_frame_id, "base_link");
+  EXPECT_NEAR(pose.msg->pose.pose.position.x, 7.0, 0.6);
+  EXPECT_NEAR(pose.msg->pose.pose.position.y, 2.0, 0.4);
+  EXPECT_EQ(pose.msg->header.stamp, last);
+  EXPECT_GT(pose.msg->pose.covariance[0], 0.0);
+
+  // tf: map -> odom dated ahead by transform_tolerance, and map -> base_link = the estimate.
+  geometry_msgs::TransformStamped map_odom, odom_base;
+  ASSERT_TRUE(waitFor(
+      [&] {
+        try {
+          map_odom = buffer.lookupTransform("map", "odom", ros::Time(0));
+          odom_base = buffer.lookupTransform("odom", "base_link", last);
+          return map_odom.header.stamp >= last;
+        } catch (const tf2::TransformException&) {
+          return false;
+        }
+      },
+      10))
+      << "no tf map -> odom -> base_link";
+  EXPECT_NEAR((map_odom.header.stamp - last).toSec(), 0.25, 1e-6);
+  // The latest map -> odom composed with odom -> base_link at the step is the published estimate
+  // (a lookup of map -> base_link at the step time would interpolate between two map -> odom).
+  const auto& q = map_odom.transform.rotation;
+  const double yaw = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+  const double bx = odom_base.transform.translation.x, by = odom_base.transform.translation.y;
+  EXPECT_NEAR(map_odom.transform.translation.x + std::cos(yaw) * bx - std::sin(yaw) * by,
+              pose.msg->pose.pose.position.x, 1e-6);
+  EXPECT_NEAR(map_odom.transform.translation.y + std::sin(yaw) * bx + std::cos(yaw) * by,
+              pose.msg->pose.pose.position.y, 1e-6);
+  EXPECT_NEAR(odom_base.transform.translation.x, 5.0, 1e-9);
+  EXPECT_NEAR(map_odom.transform.translation.x, 2.0, 0.6);
+
+  // global_localization spreads the particles over the corridor.
+  std_srvs::Empty srv;
+  ASSERT_TRUE(ros::service::waitForService("global_localization", 5000));
+  const int clouds = cloud.count;
+  ASSERT_TRUE(ros::service::call("global_localization", srv));
+  ASSERT_TRUE(waitFor([&] { return cloud.count > clouds; }, 10));
+  double min_x = 1e9, max_x = -1e9;
+  for (const auto& p : cloud.msg->poses) {
+    min_x = std::min(min_x, p.position.x);
+    max_x = std::max(max_x, p.position.x);
+    EXPECT_GT(p.position.y, 1.0);
+    EXPECT_LT(p.position.y, 3.0);
+  }
+  EXPECT_LT(min_x, 2.0);
+  EXPECT_GT(max_x, 18.0);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_particle_filter_node");
+  return RUN_ALL_TESTS();
+}

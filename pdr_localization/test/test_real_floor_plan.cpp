@@ -1,0 +1,143 @@
+// The real floor plan of ../shared/datasets/indoor-location-site1-f1 (skipped when absent): the map
+// loads with the size the dataset documents and the surveyed waypoints lie in free space. When step
+// CSVs exist (PDR_STEPS_DIR/<id>.steps.csv), the filter is scored at the waypoints.
+#include <dirent.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+
+#include "pdr_localization/io/csv_io.h"
+#include "pdr_localization/io/map_io.h"
+#include "pdr_localization/trace_evaluation.h"
+
+namespace pdr_localization {
+namespace {
+
+// The datasets folder: $PDR_DATASETS_DIR when set (a worktree outside the main checkout), else
+// ../shared/datasets from the repository root, fixed at compile time.
+std::string datasetsDir() {
+  const char* env = std::getenv("PDR_DATASETS_DIR");
+  return env && *env ? env : PDR_DATASETS_DIR;
+}
+const std::string kSite = datasetsDir() + "/indoor-location-site1-f1";
+
+std::vector<std::string> traceIds() {
+  std::vector<std::string> ids;
+  DIR* d = opendir((kSite + "/traces").c_str());
+  if (!d) return ids;
+  while (dirent* e = readdir(d)) {
+    const std::string n = e->d_name;
+    const std::string suffix = ".waypoints.csv";
+    if (n.size() > suffix.size() &&
+        n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0) {
+      ids.push_back(n.substr(0, n.size() - suffix.size()));
+    }
+  }
+  closedir(d);
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+// Share of the surveyed waypoints lying in free cells of the map.
+double waypointsInFree(const OccupancyGrid& grid, long* total_out) {
+  const WallMap walls(grid, WallMapConfig());
+  long total = 0, in_free = 0, inside = 0;
+  for (const auto& id : traceIds()) {
+    for (const auto& w : io::readWaypointCsv(kSite + "/traces/" + id + ".waypoints.csv")) {
+      ++total;
+      const Eigen::Vector2i c = grid.cellOf({w.x, w.y});
+      inside += grid.contains(c.x(), c.y());
+      in_free += walls.isFree({w.x, w.y});
+    }
+  }
+  EXPECT_EQ(inside, total);
+  *total_out = total;
+  return static_cast<double>(in_free) / total;
+}
+
+TEST(RealFloorPlan, ExactMapServerSemanticsMakeTheTransparentWalkwaysWalls) {
+  // floor_image.png is RGBA and its walkways are transparent black (0, 0, 0, 0): map_server's
+  // trinary rule averages alpha in (mean 0 -> p = 1 -> occupied). This documents that fact.
+  if (!std::ifstream(kSite + "/map.yaml").good()) GTEST_SKIP() << "dataset absent: " << kSite;
+  const io::LoadedMap m = io::loadMap(kSite + "/map.yaml");
+  long total = 0;
+  const double share = waypointsInFree(m.grid, &total);
+  std::printf(
+      "[ FIGURE ] site1 F1, map_server exact semantics: %.1f %% of %ld waypoints in free "
+      "cells\n",
+      100.0 * share, total);
+  EXPECT_LT(share, 0.05);
+}
+
+TEST(RealFloorPlan, MapLoadsAndWaypointsAreInFreeSpace) {
+  if (!std::ifstream(kSite + "/map.yaml").good()) {
+    GTEST_SKIP() << "dataset absent: " << kSite << "/map.yaml";
+  }
+  io::LoadOptions flat;
+  flat.flatten_alpha = true;
+  const io::LoadedMap m = io::loadMap(kSite + "/map.yaml", flat);
+  // 800 x 588 px; the width spans 239.82 m (floor_info.json), the height 176.3 m.
+  EXPECT_EQ(m.grid.width(), 800);
+  EXPECT_EQ(m.grid.height(), 588);
+  EXPECT_NEAR(m.grid.width() * m.grid.resolution(), 239.82, 0.01);
+  EXPECT_NEAR(m.grid.height() * m.grid.resolution(), 176.3, 0.1);
+  long free = 0, occupied = 0, unknown = 0;
+  for (int8_t v : m.grid.data()) {
+    free += v == 0;
+    occupied += v == 100;
+    unknown += v == -1;
+  }
+  std::printf(
+      "[ FIGURE ] site1 F1 map: %d x %d cells at %.5f m; free %.1f %%, occupied %.1f %%, "
+      "unknown %.1f %%\n",
+      m.grid.width(), m.grid.height(), m.grid.resolution(), 100.0 * free / m.grid.data().size(),
+      100.0 * occupied / m.grid.data().size(), 100.0 * unknown / m.grid.data().size());
+  ASSERT_EQ(traceIds().size(), 106u);
+  long total = 0;
+  const double share = waypointsInFree(m.grid, &total);
+  std::printf(
+      "[ FIGURE ] site1 F1, alpha flattened on white: %ld surveyed waypoints in 106 "
+      "traces, %.1f %% in free cells\n",
+      total, 100.0 * share);
+  EXPECT_GT(share, 0.95);
+}
+
+TEST(RealFloorPlan, FilterOnRecordedStepsWhenAvailable) {
+  const char* steps_dir = std::getenv("PDR_STEPS_DIR");
+  if (!std::ifstream(kSite + "/map.yaml").good()) GTEST_SKIP() << "dataset absent: " << kSite;
+  if (!steps_dir) {
+    GTEST_SKIP() << "no step events yet: set PDR_STEPS_DIR to a folder of <id>.steps.csv "
+                    "(columns t,length,heading) made by the step detector";
+  }
+  io::LoadOptions flat;
+  flat.flatten_alpha = true;
+  auto walls =
+      std::make_shared<WallMap>(io::loadMap(kSite + "/map.yaml", flat).grid, WallMapConfig());
+  auto constraint = std::make_shared<WallConstraint>(walls);
+  ParticleFilterConfig fc;
+  std::vector<double> pf, dr;
+  long runs = 0;
+  for (const auto& id : traceIds()) {
+    const std::string path = std::string(steps_dir) + "/" + id + ".steps.csv";
+    if (!std::ifstream(path).good()) continue;
+    const auto ev = evaluateTrace(io::readStepCsv(path),
+                                  io::readWaypointCsv(kSite + "/traces/" + id + ".waypoints.csv"),
+                                  constraint, fc, StepMotionConfig(), 1);
+    pf.insert(pf.end(), ev.filter_errors.begin(), ev.filter_errors.end());
+    dr.insert(dr.end(), ev.dead_reckoning_errors.begin(), ev.dead_reckoning_errors.end());
+    ++runs;
+  }
+  if (runs == 0) GTEST_SKIP() << "no <id>.steps.csv in " << steps_dir;
+  std::printf(
+      "[ FIGURE ] site1 F1, %ld traces: filter (unknown heading) median %.2f m p90 %.2f m; "
+      "dead reckoning (oracle heading) median %.2f m p90 %.2f m\n",
+      runs, percentile(pf, 0.5), percentile(pf, 0.9), percentile(dr, 0.5), percentile(dr, 0.9));
+  EXPECT_LT(percentile(pf, 0.5), percentile(dr, 0.5) * 2.0) << "the filter is far off";
+}
+
+}  // namespace
+}  // namespace pdr_localization
