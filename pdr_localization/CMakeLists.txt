@@ -72,9 +72,12 @@ install(TARGETS pdr_localization_core pdr_localization_io pdr_localization_ros m
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
+# Real recordings: ../shared/datasets from the repository root (the package dir is reached through
+# a symlink in .ws/src, hence REALPATH).
+get_filename_component(PDR_PKG_REAL "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
+get_filename_component(PDR_DATASETS_DIR "${PDR_PKG_REAL}/../../shared/datasets" ABSOLUTE)
+
 if(CATKIN_ENABLE_TESTING)
-  get_filename_component(PDR_PKG_REAL "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
-  get_filename_component(PDR_DATASETS_DIR "${PDR_PKG_REAL}/../../shared/datasets" ABSOLUTE)
   foreach(t map_loading grid_traversal wall_map particle_filter dead_reckoning octomap_io
       real_floor_plan)
     catkin_add_gtest(test_${t} test/test_${t}.cpp)
@@ -99,5 +102,5 @@ if(PDR_BUILD_BENCH)
   target_link_libraries(bench_particle_filter pdr_localization_io pdr_localization_core
     benchmark::benchmark)
   target_compile_definitions(bench_particle_filter PRIVATE
-    PDR_DATASETS_DIR="${PDR_DATASETS_DIR_BENCH}")
+    PDR_DATASETS_DIR="${PDR_DATASETS_DIR}")
 endif()

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
-#include <unordered_map>
 #include <unordered_set>
 
 namespace pdr_localization {
@@ -289,58 +288,73 @@ void ParticleFilter::computeEstimate() {
   }
   stats_.spread = std::sqrt(vxy / sw);
 
-  // Clusters: 8-connected occupied cells.
-  using Cell = std::pair<long, long>;
-  struct CellHash {
-    std::size_t operator()(const Cell& c) const {
-      return std::hash<long>()(c.first) * 1000003u ^ std::hash<long>()(c.second);
-    }
-  };
-  std::unordered_map<Cell, int, CellHash> label;  // cell -> cluster (-1 unlabelled)
-  std::vector<Cell> cell_of(particles_.size());
+  // Clusters: 8-connected occupied cells of a dense grid over the particles' bounding box (the
+  // cell size doubles until the box has at most 2^22 cells).
+  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  for (const auto& p : particles_) {
+    if (p.weight <= 0.0) continue;
+    x0 = std::fmin(x0, p.x);
+    y0 = std::fmin(y0, p.y);
+    x1 = std::fmax(x1, p.x);
+    y1 = std::fmax(y1, p.y);
+  }
+  double cell = config_.cluster_cell_size;
+  long nx = 0, ny = 0;
+  for (;;) {
+    nx = static_cast<long>(std::floor((x1 - x0) / cell)) + 1;
+    ny = static_cast<long>(std::floor((y1 - y0) / cell)) + 1;
+    if (nx * ny <= (1L << 22)) break;
+    cell *= 2.0;
+  }
+  std::vector<int> label(static_cast<std::size_t>(nx * ny), -2);  // -2 empty, -1 unlabelled
+  std::vector<long> cell_of(particles_.size(), -1);
   for (std::size_t k = 0; k < particles_.size(); ++k) {
     const auto& p = particles_[k];
-    cell_of[k] = {static_cast<long>(std::floor(p.x / config_.cluster_cell_size)),
-                  static_cast<long>(std::floor(p.y / config_.cluster_cell_size))};
-    if (p.weight > 0.0) label.emplace(cell_of[k], -1);
+    if (p.weight <= 0.0) continue;
+    const long cx = std::min(nx - 1, static_cast<long>(std::floor((p.x - x0) / cell)));
+    const long cy = std::min(ny - 1, static_cast<long>(std::floor((p.y - y0) / cell)));
+    cell_of[k] = cy * nx + cx;
+    label[cell_of[k]] = -1;
   }
   int clusters = 0;
-  std::vector<Cell> stack;
-  for (auto& entry : label) {
-    if (entry.second >= 0) continue;
-    entry.second = clusters;
-    stack.assign(1, entry.first);
-    while (!stack.empty()) {
-      const Cell c = stack.back();
-      stack.pop_back();
-      for (long dy = -1; dy <= 1; ++dy) {
-        for (long dx = -1; dx <= 1; ++dx) {
-          auto it = label.find({c.first + dx, c.second + dy});
-          if (it != label.end() && it->second < 0) {
-            it->second = clusters;
-            stack.push_back(it->first);
+  std::vector<long> stack;
+  std::vector<double> cluster_weight;
+  for (std::size_t k = 0; k < particles_.size(); ++k) {
+    const long start = cell_of[k];
+    if (start < 0) continue;
+    if (label[start] == -1) {
+      label[start] = clusters;
+      stack.assign(1, start);
+      while (!stack.empty()) {
+        const long c = stack.back();
+        stack.pop_back();
+        const long cx = c % nx, cy = c / nx;
+        for (long dy = -1; dy <= 1; ++dy) {
+          for (long dx = -1; dx <= 1; ++dx) {
+            const long ux = cx + dx, uy = cy + dy;
+            if (ux < 0 || uy < 0 || ux >= nx || uy >= ny) continue;
+            const long u = uy * nx + ux;
+            if (label[u] == -1) {
+              label[u] = clusters;
+              stack.push_back(u);
+            }
           }
         }
       }
+      ++clusters;
+      cluster_weight.push_back(0.0);
     }
-    ++clusters;
+    cluster_weight[label[start]] += particles_[k].weight;
   }
-  std::vector<double> cluster_weight(clusters, 0.0);
-  for (std::size_t k = 0; k < particles_.size(); ++k) {
-    if (particles_[k].weight > 0.0) cluster_weight[label[cell_of[k]]] += particles_[k].weight;
-  }
-  // Deterministic choice: the largest weight, ties to the smallest label is not stable across hash
-  // orders, so ties go to the cluster whose first particle comes first.
-  int best = -1;
-  for (std::size_t k = 0; k < particles_.size(); ++k) {
-    if (particles_[k].weight <= 0.0) continue;
-    const int c = label[cell_of[k]];
-    if (best < 0 || cluster_weight[c] > cluster_weight[best]) best = c;
+  // The largest weight; labels follow particle order, so ties go to the earliest particle.
+  int best = 0;
+  for (int c = 1; c < clusters; ++c) {
+    if (cluster_weight[c] > cluster_weight[best]) best = c;
   }
   double w = 0.0, x = 0.0, y = 0.0, sc = 0.0, cs = 0.0, sn = 0.0;
   for (std::size_t k = 0; k < particles_.size(); ++k) {
     const auto& p = particles_[k];
-    if (p.weight <= 0.0 || label[cell_of[k]] != best) continue;
+    if (cell_of[k] < 0 || label[cell_of[k]] != best) continue;
     w += p.weight;
     x += p.weight * p.x;
     y += p.weight * p.y;
@@ -357,7 +371,7 @@ void ParticleFilter::computeEstimate() {
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
   for (std::size_t k = 0; k < particles_.size(); ++k) {
     const auto& p = particles_[k];
-    if (p.weight <= 0.0 || label[cell_of[k]] != best) continue;
+    if (cell_of[k] < 0 || label[cell_of[k]] != best) continue;
     const Eigen::Vector3d d(p.x - e.x, p.y - e.y, wrapAngle(p.heading_offset - e.heading_offset));
     cov += p.weight * d * d.transpose();
   }
