@@ -13,6 +13,7 @@
 #include "pdr_localization/io/csv_io.h"
 #include "pdr_localization/io/map_io.h"
 #include "pdr_localization/trace_evaluation.h"
+#include "synthetic_walk.h"
 
 namespace pdr_localization {
 namespace {
@@ -104,6 +105,55 @@ TEST(RealFloorPlan, MapLoadsAndWaypointsAreInFreeSpace) {
       "traces, %.1f %% in free cells\n",
       total, 100.0 * share);
   EXPECT_GT(share, 0.95);
+}
+
+TEST(RealFloorPlan, FilterOnSimulatedWalksAlongTheSurveyedWaypoints) {
+  // Until the step detector's output exists: each trace's waypoints walked in straight legs, the
+  // heading source rotated by an unknown angle, a drifting heading bias, noisy lengths.
+  if (!std::ifstream(kSite + "/map.yaml").good()) GTEST_SKIP() << "dataset absent: " << kSite;
+  io::LoadOptions flat;
+  flat.flatten_alpha = true;
+  auto walls =
+      std::make_shared<WallMap>(io::loadMap(kSite + "/map.yaml", flat).grid, WallMapConfig());
+  auto constraint = std::make_shared<WallConstraint>(walls);
+  ParticleFilterConfig fc;
+  fc.max_particles = 3000;
+  std::vector<double> pf, pf_known, dr;
+  long legs = 0, legs_through_walls = 0, deaths = 0, runs = 0;
+  std::mt19937_64 rng(2024);
+  std::uniform_real_distribution<double> circle(-M_PI, M_PI);
+  const auto ids = traceIds();
+  for (std::size_t k = 0; k < ids.size(); k += 3) {  // every third trace keeps the test short
+    const auto wps = io::readWaypointCsv(kSite + "/traces/" + ids[k] + ".waypoints.csv");
+    for (std::size_t w = 1; w < wps.size(); ++w) {
+      ++legs;
+      legs_through_walls +=
+          walls->segmentCrossesWall({wps[w - 1].x, wps[w - 1].y}, {wps[w].x, wps[w].y});
+    }
+    testing::WalkNoise noise;
+    noise.rotation = circle(rng);
+    const auto steps = testing::walkAlong(wps, noise, rng);
+    const auto ev = evaluateTrace(steps, wps, constraint, fc, StepMotionConfig(), k + 1);
+    const double first_leg = std::atan2(wps[1].y - wps[0].y, wps[1].x - wps[0].x);
+    const auto known =
+        evaluateTrace(steps, wps, constraint, fc, StepMotionConfig(), k + 1, 1.0, first_leg);
+    pf_known.insert(pf_known.end(), known.filter_errors.begin(), known.filter_errors.end());
+    pf.insert(pf.end(), ev.filter_errors.begin(), ev.filter_errors.end());
+    dr.insert(dr.end(), ev.dead_reckoning_errors.begin(), ev.dead_reckoning_errors.end());
+    deaths += ev.stats.deaths;
+    ++runs;
+  }
+  std::printf(
+      "[ FIGURE ] site1 F1 simulated walks along the waypoints (%ld traces, %ld of %ld legs "
+      "cross a wall cell): filter (heading unknown) median %.2f m p90 %.2f m; dead "
+      "reckoning (oracle heading) median %.2f m p90 %.2f m; %ld deaths\n",
+      runs, legs_through_walls, legs, percentile(pf, 0.5), percentile(pf, 0.9), percentile(dr, 0.5),
+      percentile(dr, 0.9), deaths);
+  std::printf(
+      "[ FIGURE ] site1 F1 simulated walks, filter told the start heading: median %.2f m "
+      "p90 %.2f m\n",
+      percentile(pf_known, 0.5), percentile(pf_known, 0.9));
+  EXPECT_LT(percentile(pf_known, 0.5), 3.0);
 }
 
 TEST(RealFloorPlan, FilterOnRecordedStepsWhenAvailable) {

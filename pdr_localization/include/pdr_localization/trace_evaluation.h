@@ -4,6 +4,7 @@
 // later waypoints, at their times (positions interpolated linearly between step ends).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -42,12 +43,14 @@ std::vector<double> oracleDeadReckoningErrors(const std::vector<StepInput>& step
                                               const std::vector<Waypoint>& waypoints,
                                               double* best_rotation);
 
+// start_yaw: NaN = heading unknown (offsets spread over the circle); else the map-frame walking
+// direction at the start, taken to hold at the first step (sigma 0.1 rad).
 TraceEvaluation evaluateTrace(const std::vector<StepInput>& steps,
                               const std::vector<Waypoint>& waypoints,
                               std::shared_ptr<const MapConstraint> constraint,
                               const ParticleFilterConfig& filter_config,
                               const StepMotionConfig& motion_config, uint64_t seed,
-                              double start_sigma = 1.0);
+                              double start_sigma = 1.0, double start_yaw = NAN);
 
 double percentile(std::vector<double> values, double q);  // q in [0, 1], linear interpolation
 

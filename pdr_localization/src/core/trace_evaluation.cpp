@@ -62,13 +62,26 @@ TraceEvaluation evaluateTrace(const std::vector<StepInput>& steps, const std::ve
                               std::shared_ptr<const MapConstraint> constraint,
                               const ParticleFilterConfig& filter_config,
                               const StepMotionConfig& motion_config, uint64_t seed,
-                              double start_sigma) {
+                              double start_sigma, double start_yaw) {
   TraceEvaluation out;
   out.dead_reckoning_errors = oracleDeadReckoningErrors(steps, wps, &out.oracle_rotation);
   ParticleFilter pf(filter_config, std::make_shared<StepMotionModel>(motion_config),
                     std::move(constraint), RandomEngine(seed));
-  pf.initKnownPosition(Eigen::Vector2d(wps.front().x, wps.front().y),
-                       Eigen::Matrix2d::Identity() * start_sigma * start_sigma, 0.0);
+  if (std::isnan(start_yaw)) {
+    pf.initKnownPosition(Eigen::Vector2d(wps.front().x, wps.front().y),
+                         Eigen::Matrix2d::Identity() * start_sigma * start_sigma, 0.0);
+  } else {
+    double first_heading = 0.0;
+    for (const auto& s : steps) {
+      if (s.t >= wps.front().t) {
+        first_heading = s.heading;
+        break;
+      }
+    }
+    const double v = start_sigma * start_sigma;
+    pf.initGaussian(Eigen::Vector3d(wps.front().x, wps.front().y, start_yaw),
+                    Eigen::Vector3d(v, v, 0.01).asDiagonal(), first_heading);
+  }
   out.filter_track.push_back({wps.front().t, wps.front().x, wps.front().y});
   for (const auto& s : steps) {
     if (s.t < wps.front().t) continue;
