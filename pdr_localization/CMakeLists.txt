@@ -70,7 +70,7 @@ install(TARGETS pdr_localization_core pdr_localization_io pdr_localization_ros m
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # Real recordings: ../shared/datasets from the repository root (the package dir is reached through
 # a symlink in .ws/src, hence REALPATH).
@@ -86,6 +86,8 @@ if(CATKIN_ENABLE_TESTING)
       PDR_MAKE_MAP_EXE="${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}/pdr_make_map")
   endforeach()
   add_dependencies(test_octomap_io pdr_make_map)
+  find_package(roslaunch REQUIRED)
+  roslaunch_add_file_check(launch/localization.launch IGNORE_UNSET_ARGS)
   find_package(rostest REQUIRED)
   add_rostest_gtest(test_particle_filter_node test/particle_filter_node.test
     test/test_particle_filter_node.cpp)

@@ -24,4 +24,5 @@
   <depend>libpng-dev</depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>roslaunch</test_depend>
 </package>

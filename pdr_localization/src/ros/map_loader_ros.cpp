@@ -28,13 +28,15 @@ std::vector<double> readFloorBounds(const ros::NodeHandle& pnh) {
 }
 
 OccupancyGrid loadMapForRos(const std::string& map_file, const std::vector<double>& bounds,
-                            int floor) {
+                            int floor, bool flatten_alpha) {
   if (floor < 0 || floor + 1 >= static_cast<int>(bounds.size())) {
     throw ParamError("floor " + std::to_string(floor) + " is outside [0, " +
                      std::to_string(bounds.size() - 2) + "] (floor_bounds has " +
                      std::to_string(bounds.size()) + " heights)");
   }
-  return io::loadAnyMap(map_file, bounds[floor], bounds[floor + 1]);
+  io::LoadOptions options;
+  options.flatten_alpha = flatten_alpha;
+  return io::loadAnyMap(map_file, bounds[floor], bounds[floor + 1], options);
 }
 
 MapLoaderRos::MapLoaderRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
@@ -44,7 +46,8 @@ MapLoaderRos::MapLoaderRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   frame_id_ = param<std::string>(pnh_, "frame_id", "map");
   floor_bounds_ = readFloorBounds(pnh_);
   floor_ = paramInRange<int>(pnh_, "floor", 0, 0, static_cast<int>(floor_bounds_.size()) - 2);
-  grid_ = loadMapForRos(map_file_, floor_bounds_, floor_);
+  flatten_alpha_ = param<bool>(pnh_, "flatten_alpha", false);
+  grid_ = loadMapForRos(map_file_, floor_bounds_, floor_, flatten_alpha_);
   map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
   metadata_pub_ = nh_.advertise<nav_msgs::MapMetaData>("map_metadata", 1, true);
   floor_sub_ = nh_.subscribe("floor", 1, &MapLoaderRos::floorCallback, this);
@@ -62,7 +65,7 @@ void MapLoaderRos::publish() {
 void MapLoaderRos::floorCallback(const std_msgs::Int32& msg) {
   if (msg.data == floor_) return;
   try {
-    grid_ = loadMapForRos(map_file_, floor_bounds_, msg.data);
+    grid_ = loadMapForRos(map_file_, floor_bounds_, msg.data, flatten_alpha_);
     floor_ = msg.data;
     publish();
     ROS_INFO("map_loader: switched to floor %d", floor_);

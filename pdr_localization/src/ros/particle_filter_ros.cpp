@@ -44,6 +44,7 @@ ParticleFilterNodeConfig ParticleFilterNodeConfig::fromParams(const ros::NodeHan
   c.map_file = param<std::string>(p, "map_file", "");
   c.floor_bounds = readFloorBounds(p);
   c.floor = paramInRange<int>(p, "floor", 0, 0, static_cast<int>(c.floor_bounds.size()) - 2);
+  c.flatten_alpha = param<bool>(p, "flatten_alpha", c.flatten_alpha);
   c.global_frame = param<std::string>(p, "global_frame_id", c.global_frame);
   c.odom_frame = param<std::string>(p, "odom_frame_id", c.odom_frame);
   c.base_frame = param<std::string>(p, "base_frame_id", c.base_frame);
@@ -81,7 +82,8 @@ ParticleFilterRos::ParticleFilterRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   updater_->setHardwareID("none");
   updater_->add("particle filter", this, &ParticleFilterRos::diagnose);
   if (!config_.map_file.empty()) {
-    setMap(loadMapForRos(config_.map_file, config_.floor_bounds, config_.floor));
+    setMap(loadMapForRos(config_.map_file, config_.floor_bounds, config_.floor,
+                         config_.flatten_alpha));
   } else {
     map_sub_ = nh_.subscribe("map", 1, &ParticleFilterRos::mapCallback, this);
   }
@@ -104,12 +106,26 @@ void ParticleFilterRos::setMap(const OccupancyGrid& grid) {
   if (walls->freeCells().empty()) {
     throw io::MapError("the map has no free cell (check occupied_threshold / unknown_is_wall)");
   }
+  // A new map (another floor from map_loader) keeps a running estimate: the new filter starts as
+  // a Gaussian around it instead of the initial mode.
+  const bool carry = filter_ && filter_->initialized();
+  const PoseEstimate previous = carry ? filter_->estimate() : PoseEstimate();
   filter_ = std::make_unique<ParticleFilter>(
       config_.filter, std::make_shared<StepMotionModel>(config_.motion),
       std::make_shared<WallConstraint>(walls), RandomEngine(static_cast<uint64_t>(config_.seed)));
   ROS_INFO("particle_filter: map %d x %d cells at %.3f m, %zu free", grid.width(), grid.height(),
            grid.resolution(), walls->freeCells().size());
-  applyInitialMode();
+  if (carry) {
+    const Eigen::Matrix3d cov =
+        previous.covariance + Eigen::Vector3d(0.04, 0.04, 0.01).asDiagonal().toDenseMatrix();
+    filter_->initGaussian(Eigen::Vector3d(previous.x, previous.y, previous.yaw), cov,
+                          odom_.heading());
+    ROS_INFO("particle_filter: new map, estimate (%.2f, %.2f) carried over", previous.x,
+             previous.y);
+    publishEstimate(last_stamp_.isZero() ? ros::Time::now() : last_stamp_);
+  } else {
+    applyInitialMode();
+  }
 }
 
 void ParticleFilterRos::applyInitialMode() {

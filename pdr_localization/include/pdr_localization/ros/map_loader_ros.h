@@ -14,8 +14,9 @@ namespace pdr_localization {
 
 // Loads a map file for ROS: a map_server YAML, or floor `floor` of an OctoMap whose floors are
 // [bounds[k], bounds[k+1]). Throws ParamError / io::MapError with the parameter or file named.
+// flatten_alpha: composite transparent pixels over white first (io::LoadOptions).
 OccupancyGrid loadMapForRos(const std::string& map_file, const std::vector<double>& floor_bounds,
-                            int floor);
+                            int floor, bool flatten_alpha);
 // Reads ~floor_bounds (list of heights [m], ascending, >= 2 entries; default [0, 2]).
 std::vector<double> readFloorBounds(const ros::NodeHandle& pnh);
 
@@ -33,6 +34,7 @@ class MapLoaderRos {
   std::string map_file_, frame_id_;
   std::vector<double> floor_bounds_;
   int floor_ = 0;
+  bool flatten_alpha_ = false;
   OccupancyGrid grid_;
 };
 

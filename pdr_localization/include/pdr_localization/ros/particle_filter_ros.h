@@ -26,6 +26,7 @@ struct ParticleFilterNodeConfig {
   std::string map_file;  // empty: subscribe to `map`
   std::vector<double> floor_bounds{0.0, 2.0};
   int floor = 0;
+  bool flatten_alpha = false;
   std::string global_frame = "map", odom_frame = "odom", base_frame = "base_link";
   double transform_tolerance = 0.1;   // [s]
   double tf_rate = 10.0;              // [Hz], 0 = only at steps
