@@ -23,3 +23,25 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_sensor_error_model test/test_sensor_error_model.cpp)
   target_link_libraries(test_sensor_error_model pdr_fusion_core gtest_main)
 endif()
+
+# --- calibration ---
+# Static-interval detection, accelerometer and gyroscope calibration fits (ROS-free, in the core).
+target_sources(pdr_fusion_core PRIVATE
+  src/core/calibration/calibration_types.cpp
+  src/core/calibration/robust_least_squares.cpp
+  src/core/calibration/static_detector.cpp
+  src/core/calibration/accel_calibration.cpp
+  src/core/calibration/gyro_calibration.cpp)
+
+if(CATKIN_ENABLE_TESTING)
+  # Real recordings live beside the repository; resolve the .ws/src symlink first.
+  get_filename_component(PDR_FUSION_REAL_DIR "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
+  set(PDR_DATASETS_DIR "${PDR_FUSION_REAL_DIR}/../../shared/datasets")
+  foreach(t static_detector accel gyro real_data)
+    catkin_add_gtest(test_calibration_${t} test/test_calibration_${t}.cpp)
+    target_link_libraries(test_calibration_${t} pdr_fusion_core gtest_main)
+    target_include_directories(test_calibration_${t} PRIVATE test)
+    target_compile_definitions(test_calibration_${t} PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}")
+  endforeach()
+endif()
+# --- end calibration ---
