@@ -9,7 +9,7 @@ find_package(Eigen3 REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES pdr_fusion_core
+  LIBRARIES pdr_fusion_core pdr_fusion_io
   CATKIN_DEPENDS roscpp sensor_msgs pdr_msgs
   DEPENDS EIGEN3)
 
@@ -43,5 +43,39 @@ if(CATKIN_ENABLE_TESTING)
     target_include_directories(test_calibration_${t} PRIVATE test)
     target_compile_definitions(test_calibration_${t} PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}")
   endforeach()
+endif()
+
+# pdr_fusion_io: calibration files (recordings in, YAML out and back, PNG plot); std + yaml-cpp +
+# libpng, no ROS. Linked by pdr_calibrate, the attitude node and the offline runner.
+find_package(yaml-cpp REQUIRED)
+find_package(PNG REQUIRED)
+add_library(pdr_fusion_io
+  src/io/calibration_io.cpp
+  src/io/norm_error_plot.cpp)
+target_include_directories(pdr_fusion_io PUBLIC include)
+target_link_libraries(pdr_fusion_io PUBLIC pdr_fusion_core yaml-cpp PRIVATE PNG::PNG)
+
+# The calibration tool (reads bags through the rosbag C++ API).
+find_package(rosbag REQUIRED)
+add_executable(pdr_calibrate src/tools/calibrate_main.cpp)
+target_include_directories(pdr_calibrate PRIVATE ${rosbag_INCLUDE_DIRS} ${catkin_INCLUDE_DIRS})
+target_link_libraries(pdr_calibrate pdr_fusion_io ${rosbag_LIBRARIES} ${catkin_LIBRARIES})
+install(TARGETS pdr_calibrate RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_calibration_io test/test_calibration_io.cpp)
+  target_link_libraries(test_calibration_io pdr_fusion_io gtest_main)
+  target_include_directories(test_calibration_io PRIVATE test)
+  target_compile_definitions(test_calibration_io PRIVATE
+    PDR_CALIBRATE_EXE="${CATKIN_DEVEL_PREFIX}/lib/pdr_fusion/pdr_calibrate"
+    PDR_DATASETS_DIR="${PDR_DATASETS_DIR}")
+  add_dependencies(test_calibration_io pdr_calibrate)
+endif()
+
+if(PDR_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_calibration bench/bench_calibration.cpp)
+  target_link_libraries(bench_calibration pdr_fusion_core benchmark::benchmark)
+  target_include_directories(bench_calibration PRIVATE test)
 endif()
 # --- end calibration ---

@@ -12,6 +12,8 @@
   <depend>pdr_msgs</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
+  <depend>rosbag</depend>
+  <depend>libpng-dev</depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
 </package>

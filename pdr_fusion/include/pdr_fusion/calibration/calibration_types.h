@@ -48,6 +48,7 @@ enum class CalibrationErrorCode {
   kSaturated,           // too many intervals rejected for saturation
   kMismatchedSeries,    // accelerometer and gyroscope series do not share time stamps
   kNotConverged,        // the solver did not reach a usable minimum
+  kBadFile,             // a recording or calibration file is missing, unreadable or malformed
 };
 
 struct CalibrationError {

@@ -1,0 +1,60 @@
+// Files of the calibration: recordings in (IMU-TK text, CSV) and the calibration YAML out and
+// back into SensorErrorModel. Library pdr_fusion_io (std + yaml-cpp, no ROS), used by the
+// pdr_calibrate tool, the attitude node and the offline runner. Every error names the file and
+// the line or field.
+//
+// Calibration YAML (one section per triad, "accelerometer" and "gyroscope"):
+//   accelerometer:
+//     scale: [kx, ky, kz]                 # y units per SI unit
+//     bias: [bx, by, bz]                  # y units
+//     nonorthogonality: [ax, ay, az]      # rad; T = [[1,0,0],[az,1,0],[-ay,ax,1]]
+//     scale_stddev, bias_stddev, nonorthogonality_stddev: [...]   # from the Jacobian
+//     residual_rms_before, residual_rms_after: ...   # SI (m/s^2, rad/s; rad for gyro poses)
+//     intervals_used: N
+//     (and informative fields: method, reference, residual_unit, residual_before_reference,
+//      intervals_rejected, frame_rotation [rad] when fitted)
+// Applied as u = T^-1 K^-1 (y - b) (SensorErrorModel::correct).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "pdr_fusion/calibration/accel_calibration.h"
+
+namespace pdr_fusion {
+namespace calibration {
+
+// IMU-TK text: "time x y z" per line, whitespace separated. Blank lines and lines starting with
+// '#' are skipped; any other unparsable line is an error naming the file and line.
+Outcome<TriadSeries> readImuTkFile(const std::string& path);
+
+struct ImuRecording {
+  TriadSeries accel;  // raw, sensor units
+  TriadSeries gyro;
+};
+// CSV with columns t,ax,ay,az,gx,gy,gz (an optional header line with these names).
+Outcome<ImuRecording> readImuCsvFile(const std::string& path);
+
+// What the YAML section says besides the model.
+struct CalibrationFileInfo {
+  std::string method;         // "static poses", "turntable", "turntable-free (poses)"
+  std::string residual_unit;  // "m/s^2", "rad/s", "rad"
+};
+
+// Writes (or replaces) one section ("accelerometer" or "gyroscope") of path, keeping the others
+// when the file exists. Errors: kBadFile (unreadable existing file, cannot write).
+Outcome<bool> writeCalibrationSection(const std::string& path, const std::string& section,
+                                      const TriadCalibration& calibration,
+                                      const CalibrationFileInfo& info);
+
+// Loads one section into a SensorErrorModel. Errors (kBadFile) name the file and the field, e.g.
+// "calib.yaml: accelerometer.scale: expected a list of 3 numbers".
+Outcome<SensorErrorModel> loadCalibrationSection(const std::string& path,
+                                                 const std::string& section);
+
+// The fitted gyro frame rotation of a section, when the file has one.
+Outcome<std::optional<Eigen::Vector3d>> loadFrameRotation(const std::string& path,
+                                                          const std::string& section);
+
+}  // namespace calibration
+}  // namespace pdr_fusion

@@ -1,0 +1,281 @@
+#include "pdr_fusion/calibration/calibration_io.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+namespace pdr_fusion {
+namespace calibration {
+namespace {
+
+CalibrationError fileError(const std::string& path, const std::string& what) {
+  return makeError(CalibrationErrorCode::kBadFile, path + ": " + what);
+}
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t\r\n");
+  return s.substr(b, e - b + 1);
+}
+
+// Parses a full number (no trailing characters); false otherwise.
+bool parseNumber(const std::string& field, double* v) {
+  const std::string f = trim(field);
+  if (f.empty()) return false;
+  try {
+    std::size_t used = 0;
+    *v = std::stod(f, &used);
+    return used == f.size();
+  } catch (...) {
+    return false;
+  }
+}
+
+void emitVector(YAML::Emitter& out, const char* key, const Eigen::Vector3d& v) {
+  out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq << v.x() << v.y() << v.z()
+      << YAML::EndSeq;
+}
+
+}  // namespace
+
+Outcome<TriadSeries> readImuTkFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return fileError(path, "cannot open for reading");
+  TriadSeries out;
+  std::string line;
+  std::size_t lineno = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    const std::string t = trim(line);
+    if (t.empty() || t[0] == '#') continue;
+    std::istringstream s(t);
+    std::vector<std::string> fields;
+    std::string f;
+    while (s >> f) fields.push_back(f);
+    if (fields.size() != 4) {
+      return fileError(path, "line " + std::to_string(lineno) +
+                                 ": expected 4 fields (time x y z), got " +
+                                 std::to_string(fields.size()));
+    }
+    TriadSample v;
+    double vals[4];
+    static const char* kNames[] = {"time", "x", "y", "z"};
+    for (int k = 0; k < 4; ++k) {
+      if (!parseNumber(fields[k], &vals[k])) {
+        return fileError(path, "line " + std::to_string(lineno) + ": field " + kNames[k] +
+                                   " is not a number: '" + fields[k] + "'");
+      }
+    }
+    v.t = vals[0];
+    v.y = Eigen::Vector3d(vals[1], vals[2], vals[3]);
+    out.push_back(v);
+  }
+  if (out.empty()) return fileError(path, "no samples");
+  return out;
+}
+
+Outcome<ImuRecording> readImuCsvFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return fileError(path, "cannot open for reading");
+  static const char* kNames[] = {"t", "ax", "ay", "az", "gx", "gy", "gz"};
+  ImuRecording rec;
+  std::string line;
+  std::size_t lineno = 0;
+  bool first = true;
+  while (std::getline(in, line)) {
+    ++lineno;
+    const std::string t = trim(line);
+    if (t.empty() || t[0] == '#') continue;
+    std::vector<std::string> fields;
+    std::stringstream s(t);
+    std::string f;
+    while (std::getline(s, f, ',')) fields.push_back(trim(f));
+    if (first) {
+      first = false;
+      double dummy;
+      if (!fields.empty() && !parseNumber(fields[0], &dummy)) {
+        // Header: the columns must be the expected ones, in order.
+        for (std::size_t k = 0; k < 7; ++k) {
+          if (fields.size() != 7 || fields[k] != kNames[k]) {
+            return fileError(path, "line " + std::to_string(lineno) +
+                                       ": header must be t,ax,ay,az,gx,gy,gz, got '" + t + "'");
+          }
+        }
+        continue;
+      }
+    }
+    if (fields.size() != 7) {
+      return fileError(path, "line " + std::to_string(lineno) + ": expected 7 columns " +
+                                 "(t,ax,ay,az,gx,gy,gz), got " + std::to_string(fields.size()));
+    }
+    double v[7];
+    for (int k = 0; k < 7; ++k) {
+      if (!parseNumber(fields[k], &v[k])) {
+        return fileError(path, "line " + std::to_string(lineno) + ": column " + kNames[k] +
+                                   " is not a number: '" + fields[k] + "'");
+      }
+    }
+    rec.accel.push_back({v[0], Eigen::Vector3d(v[1], v[2], v[3])});
+    rec.gyro.push_back({v[0], Eigen::Vector3d(v[4], v[5], v[6])});
+  }
+  if (rec.accel.empty()) return fileError(path, "no samples");
+  return rec;
+}
+
+Outcome<bool> writeCalibrationSection(const std::string& path, const std::string& section,
+                                      const TriadCalibration& c, const CalibrationFileInfo& info) {
+  YAML::Node root;
+  {
+    std::ifstream probe(path);
+    if (probe) {
+      try {
+        root = YAML::LoadFile(path);
+      } catch (const YAML::Exception& e) {
+        return fileError(path, std::string("exists but is not valid YAML (") + e.what() +
+                                   "); not overwriting it");
+      }
+      if (!root.IsNull() && !root.IsMap())
+        return fileError(path, "exists but is not a YAML map; not overwriting it");
+    }
+  }
+  YAML::Emitter out;
+  out.SetDoublePrecision(12);
+  out << YAML::Comment(
+             "Sensor calibration (pdr_calibrate): y = K T u + b, applied as u = T^-1 K^-1 (y - b)")
+      << YAML::Newline
+      << YAML::Comment(
+             "K = diag(scale), T = [[1,0,0],[az,1,0],[-ay,ax,1]] with "
+             "nonorthogonality = [ax, ay, az] rad");
+  out << YAML::BeginMap;
+  bool written = false;
+  auto emitSection = [&]() {
+    out << YAML::Key << section << YAML::Value << YAML::BeginMap;
+    emitVector(out, "scale", c.model.scale);
+    emitVector(out, "bias", c.model.bias);
+    emitVector(out, "nonorthogonality", c.model.nonorthogonality);
+    emitVector(out, "scale_stddev", c.scale_stddev);
+    emitVector(out, "bias_stddev", c.bias_stddev);
+    emitVector(out, "nonorthogonality_stddev", c.nonorthogonality_stddev);
+    out << YAML::Key << "residual_rms_before" << YAML::Value << c.residual_rms_before;
+    out << YAML::Key << "residual_rms_after" << YAML::Value << c.residual_rms_after;
+    out << YAML::Key << "intervals_used" << YAML::Value << c.intervals_used;
+    out << YAML::Key << "intervals_rejected" << YAML::Value << c.intervals_rejected;
+    out << YAML::Key << "method" << YAML::Value << info.method;
+    out << YAML::Key << "reference" << YAML::Value << c.reference;
+    out << YAML::Key << "residual_unit" << YAML::Value << info.residual_unit;
+    out << YAML::Key << "residual_before_reference" << YAML::Value << c.before_reference;
+    if (c.frame_rotation.squaredNorm() > 0.0) {
+      emitVector(out, "frame_rotation", c.frame_rotation);
+      emitVector(out, "frame_rotation_stddev", c.frame_rotation_stddev);
+    }
+    out << YAML::EndMap;
+    written = true;
+  };
+  if (root.IsMap()) {
+    for (const auto& kv : root) {
+      const std::string key = kv.first.as<std::string>();
+      if (key == section) {
+        emitSection();
+      } else {
+        out << YAML::Key << key << YAML::Value << kv.second;
+      }
+    }
+  }
+  if (!written) emitSection();
+  out << YAML::EndMap;
+  if (!out.good()) return fileError(path, std::string("YAML emitter: ") + out.GetLastError());
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp);
+    if (!f) return fileError(path, "cannot write " + tmp);
+    f << out.c_str() << "\n";
+    if (!f) return fileError(path, "write to " + tmp + " failed");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    return fileError(path, "cannot replace the file");
+  return true;
+}
+
+namespace {
+
+Outcome<YAML::Node> loadSectionNode(const std::string& path, const std::string& section) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    return fileError(path, "cannot open for reading");
+  } catch (const YAML::Exception& e) {
+    return fileError(path, std::string("not valid YAML: ") + e.what());
+  }
+  if (!root.IsMap()) return fileError(path, "expected a map with an '" + section + "' section");
+  const YAML::Node node = root[section];
+  if (!node) return fileError(path, "no '" + section + "' section");
+  if (!node.IsMap()) return fileError(path, section + ": expected a map");
+  return node;
+}
+
+Outcome<Eigen::Vector3d> vectorField(const std::string& path, const std::string& section,
+                                     const YAML::Node& node, const char* key) {
+  const std::string where = section + "." + key;
+  const YAML::Node v = node[key];
+  if (!v) return fileError(path, where + ": missing");
+  if (!v.IsSequence() || v.size() != 3)
+    return fileError(path, where + ": expected a list of 3 numbers");
+  Eigen::Vector3d out;
+  for (int k = 0; k < 3; ++k) {
+    try {
+      out[k] = v[k].as<double>();
+    } catch (const YAML::Exception&) {
+      return fileError(path, where + "[" + std::to_string(k) + "]: not a number ('" +
+                                 v[k].as<std::string>("?") + "')");
+    }
+    if (!std::isfinite(out[k]))
+      return fileError(path, where + "[" + std::to_string(k) + "]: not finite");
+  }
+  return out;
+}
+
+}  // namespace
+
+Outcome<SensorErrorModel> loadCalibrationSection(const std::string& path,
+                                                 const std::string& section) {
+  const Outcome<YAML::Node> node = loadSectionNode(path, section);
+  if (!node.ok()) return node.error();
+  SensorErrorModel m;
+  const auto scale = vectorField(path, section, node.value(), "scale");
+  if (!scale.ok()) return scale.error();
+  const auto bias = vectorField(path, section, node.value(), "bias");
+  if (!bias.ok()) return bias.error();
+  const auto angles = vectorField(path, section, node.value(), "nonorthogonality");
+  if (!angles.ok()) return angles.error();
+  for (int k = 0; k < 3; ++k) {
+    if (scale.value()[k] == 0.0)
+      return fileError(path,
+                       section + ".scale[" + std::to_string(k) + "]: zero (K must be invertible)");
+    if (std::abs(angles.value()[k]) >= 0.5)
+      return fileError(path, section + ".nonorthogonality[" + std::to_string(k) +
+                                 "]: " + std::to_string(angles.value()[k]) +
+                                 " rad; small angles (|alpha| < 0.5 rad) expected");
+  }
+  m.scale = scale.value();
+  m.bias = bias.value();
+  m.nonorthogonality = angles.value();
+  return m;
+}
+
+Outcome<std::optional<Eigen::Vector3d>> loadFrameRotation(const std::string& path,
+                                                          const std::string& section) {
+  const Outcome<YAML::Node> node = loadSectionNode(path, section);
+  if (!node.ok()) return node.error();
+  if (!node.value()["frame_rotation"]) return std::optional<Eigen::Vector3d>();
+  const auto v = vectorField(path, section, node.value(), "frame_rotation");
+  if (!v.ok()) return v.error();
+  return std::optional<Eigen::Vector3d>(v.value());
+}
+
+}  // namespace calibration
+}  // namespace pdr_fusion

@@ -1,0 +1,278 @@
+// The calibration YAML and the pdr_calibrate tool: written files load back, merge, fail with
+// messages naming file and field, and the tool's YAML applied independently (u = T^-1 K^-1 (y-b)
+// computed here from the raw YAML fields) reproduces the residual it states.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/LU>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "calibration_synthetic.h"
+#include "pdr_fusion/calibration/calibration_io.h"
+
+namespace pdr_fusion {
+namespace calibration {
+namespace {
+
+std::string tmpPath(const std::string& name) {
+  return (::testing::TempDir().empty() ? std::string("/tmp/") : ::testing::TempDir()) +
+         "pdr_calib_" + std::to_string(::getpid()) + "_" + name;
+}
+
+TriadCalibration sampleCalibration() {
+  TriadCalibration c;
+  c.model = testing::table1();
+  c.scale_stddev = {1e-4, 2e-4, 3e-4};
+  c.bias_stddev = {1e-3, 2e-3, 3e-3};
+  c.nonorthogonality_stddev = {1e-5, 2e-5, 3e-5};
+  c.residual_rms_before = 0.12345678901;
+  c.residual_rms_after = 0.0012345678901;
+  c.intervals_used = 17;
+  c.reference = testing::kG;
+  c.before_reference = "identity";
+  return c;
+}
+
+void writeText(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+TEST(CalibrationIo, WrittenSectionLoadsBackAndMerges) {
+  const std::string path = tmpPath("merge.yaml");
+  writeText(path, "other_tool:\n  keep: 5\n");
+  const TriadCalibration c = sampleCalibration();
+  ASSERT_TRUE(writeCalibrationSection(path, "accelerometer", c, {"static poses", "m/s^2"}).ok());
+  TriadCalibration g = c;
+  g.model = testing::table2();
+  ASSERT_TRUE(writeCalibrationSection(path, "gyroscope", g, {"turntable", "rad/s"}).ok());
+  // Rewriting the accelerometer keeps the gyroscope and the foreign section.
+  ASSERT_TRUE(writeCalibrationSection(path, "accelerometer", c, {"static poses", "m/s^2"}).ok());
+  const auto a = loadCalibrationSection(path, "accelerometer");
+  const auto b = loadCalibrationSection(path, "gyroscope");
+  ASSERT_TRUE(a.ok()) << a.error().message;
+  ASSERT_TRUE(b.ok()) << b.error().message;
+  EXPECT_LT((a.value().scale - c.model.scale).norm(), 1e-11);
+  EXPECT_LT((a.value().bias - c.model.bias).norm(), 1e-11);
+  EXPECT_LT((a.value().nonorthogonality - c.model.nonorthogonality).norm(), 1e-11);
+  EXPECT_LT((b.value().scale - g.model.scale).norm(), 1e-11);
+  const YAML::Node root = YAML::LoadFile(path);
+  EXPECT_EQ(root["other_tool"]["keep"].as<int>(), 5);
+  EXPECT_EQ(root["accelerometer"]["intervals_used"].as<int>(), 17);
+  EXPECT_NEAR(root["accelerometer"]["residual_rms_after"].as<double>(), 0.0012345678901, 1e-14);
+  EXPECT_EQ(root["accelerometer"]["scale_stddev"].size(), 3u);
+  std::remove(path.c_str());
+}
+
+TEST(CalibrationIo, LoaderErrorsNameFileAndField) {
+  const std::string path = tmpPath("bad.yaml");
+  auto expectError = [&](const std::string& text, const std::string& needle) {
+    writeText(path, text);
+    const auto r = loadCalibrationSection(path, "accelerometer");
+    ASSERT_FALSE(r.ok()) << text;
+    EXPECT_EQ(r.error().code, CalibrationErrorCode::kBadFile);
+    EXPECT_NE(r.error().message.find(path), std::string::npos) << r.error().message;
+    EXPECT_NE(r.error().message.find(needle), std::string::npos) << r.error().message;
+  };
+  expectError("gyroscope: {}\n", "no 'accelerometer' section");
+  expectError("accelerometer:\n  bias: [0, 0, 0]\n  nonorthogonality: [0, 0, 0]\n",
+              "accelerometer.scale: missing");
+  expectError("accelerometer:\n  scale: [1, 1]\n  bias: [0, 0, 0]\n  nonorthogonality: [0, 0, 0]\n",
+              "accelerometer.scale: expected a list of 3 numbers");
+  expectError(
+      "accelerometer:\n  scale: [1, 1, 1]\n  bias: [0, abc, 0]\n  nonorthogonality: [0, 0, 0]\n",
+      "accelerometer.bias[1]: not a number");
+  expectError(
+      "accelerometer:\n  scale: [1, 0, 1]\n  bias: [0, 0, 0]\n  nonorthogonality: [0, 0, 0]\n",
+      "accelerometer.scale[1]: zero");
+  expectError("accelerometer: [1, 2\n", "not valid YAML");
+  std::remove(path.c_str());
+  const auto missing = loadCalibrationSection(tmpPath("does_not_exist.yaml"), "accelerometer");
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.error().message.find("cannot open"), std::string::npos);
+}
+
+TEST(CalibrationIo, RecordingReadersReportTheLine) {
+  const std::string p = tmpPath("rec.txt");
+  writeText(p, "0.00 1 2 3\n0.01 1 2 3\n0.02 1 x 3\n");
+  auto r = readImuTkFile(p);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("line 3: field y is not a number"), std::string::npos)
+      << r.error().message;
+  const std::string c = tmpPath("rec.csv");
+  writeText(c, "t,ax,ay,az,gx,gy,gz\n0,1,2,3,4,5,6\n0.01,1,2,3,4,5\n");
+  auto rc = readImuCsvFile(c);
+  ASSERT_FALSE(rc.ok());
+  EXPECT_NE(rc.error().message.find("line 3: expected 7 columns"), std::string::npos)
+      << rc.error().message;
+  writeText(c, "t,ax,ay,az,gx,gy,gz\n0,1,2,3,4,5,6\n0.01,1,2,3,4,5,7\n");
+  rc = readImuCsvFile(c);
+  ASSERT_TRUE(rc.ok());
+  EXPECT_EQ(rc.value().gyro[1].y.z(), 7.0);
+  std::remove(p.c_str());
+  std::remove(c.c_str());
+}
+
+// Runs the tool, returns its exit code and stdout.
+int runTool(const std::string& args, std::string* out) {
+  FILE* p = ::popen((std::string(PDR_CALIBRATE_EXE) + " " + args + " 2>&1").c_str(), "r");
+  if (!p) return -1;
+  char buf[4096];
+  out->clear();
+  while (std::fgets(buf, sizeof buf, p)) *out += buf;
+  const int st = ::pclose(p);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+// The residual of the tool's YAML on the intervals it printed, computed here from scratch.
+void checkStatedResidual(const std::string& tool_out, const std::string& yaml,
+                         const TriadSeries& raw, double g, double* residual) {
+  const YAML::Node a = YAML::LoadFile(yaml)["accelerometer"];
+  ASSERT_TRUE(a);
+  Eigen::Matrix3d k = Eigen::Matrix3d::Zero(), t = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d b;
+  for (int i = 0; i < 3; ++i) {
+    k(i, i) = a["scale"][i].as<double>();
+    b[i] = a["bias"][i].as<double>();
+  }
+  const double ax = a["nonorthogonality"][0].as<double>(),
+               ay = a["nonorthogonality"][1].as<double>(),
+               az = a["nonorthogonality"][2].as<double>();
+  t(1, 0) = az;
+  t(2, 0) = -ay;
+  t(2, 1) = ax;
+  const Eigen::Matrix3d inv = t.inverse() * k.inverse();
+  std::istringstream lines(tool_out);
+  std::string line;
+  double ss = 0.0;
+  int n = 0;
+  while (std::getline(lines, line)) {
+    double t0, t1;
+    std::size_t idx, samples;
+    if (std::sscanf(line.c_str(), " %zu t = %lf .. %lf s (%zu samples)", &idx, &t0, &t1,
+                    &samples) != 4)
+      continue;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    std::size_t m = 0;
+    for (const TriadSample& s : raw)
+      if (s.t >= t0 - 5e-4 && s.t <= t1 + 5e-4) sum += s.y, ++m;
+    ASSERT_EQ(m, samples) << line;
+    ss += std::pow((inv * (sum / m - b)).norm() - g, 2);
+    ++n;
+  }
+  ASSERT_EQ(n, a["intervals_used"].as<int>());
+  *residual = std::sqrt(ss / n);
+  EXPECT_NEAR(*residual, a["residual_rms_after"].as<double>(),
+              1e-6 * a["residual_rms_after"].as<double>());
+}
+
+TEST(CalibrateTool, AccelYamlReproducesTheStatedResidual) {
+  // A 16-bit sensor in counts with the Table 1 errors, in IMU-TK's text format.
+  SensorErrorModel counts = testing::table1();
+  counts.scale *= 400.0;
+  counts.bias = Eigen::Vector3d(33000, 32500, 33300) + 400.0 * counts.bias;
+  const auto rec = testing::multiPoseRecording(testing::sphereDirections(16), counts,
+                                               SensorErrorModel::identity(), 0.03 * 400, 0.0, 3);
+  const std::string in = tmpPath("acc.txt"), yaml = tmpPath("calib.yaml"),
+                    png = tmpPath("fig4.png");
+  {
+    std::ofstream f(in);
+    f.precision(10);
+    for (const TriadSample& s : rec.accel)
+      f << s.t << ' ' << std::lround(s.y.x()) << ' ' << std::lround(s.y.y()) << ' '
+        << std::lround(s.y.z()) << '\n';
+  }
+  std::remove(yaml.c_str());
+  std::string out;
+  const int code = runTool(
+      "accel --input " + in + " --format imu_tk --output " + yaml + " --still 15 --plot " + png,
+      &out);
+  ASSERT_EQ(code, 0) << out;
+  double residual = 0.0;
+  TriadSeries rounded = rec.accel;
+  for (TriadSample& s : rounded) s.y = s.y.array().round().matrix();
+  checkStatedResidual(out, yaml, rounded, testing::kG, &residual);
+  EXPECT_LT(residual / testing::kG, 0.003);  // below 0.3% of g
+  const auto model = loadCalibrationSection(yaml, "accelerometer");
+  ASSERT_TRUE(model.ok()) << model.error().message;
+  EXPECT_LT(((model.value().scale - counts.scale).array() / counts.scale.array()).abs().maxCoeff(),
+            1e-3);
+  struct stat st;
+  EXPECT_EQ(::stat(png.c_str(), &st), 0);
+  EXPECT_GT(st.st_size, 1000);
+  std::remove(in.c_str());
+  std::remove(yaml.c_str());
+  std::remove(png.c_str());
+}
+
+TEST(CalibrateTool, ArgumentAndDataErrors) {
+  std::string out;
+  EXPECT_EQ(runTool("--help", &out), 0);
+  EXPECT_NE(out.find("usage: pdr_calibrate"), std::string::npos);
+  EXPECT_EQ(runTool("magnetometer --input x --format csv --output y", &out), 2);
+  EXPECT_EQ(runTool("accel --input x --format xml --output y", &out), 2);
+  EXPECT_EQ(runTool("accel --input x --format csv", &out), 2);
+  EXPECT_EQ(runTool("gyro --input x --format csv --output y --rate -5", &out), 2);
+  // A CSV of one orientation: exit 1 with the plain reason.
+  const std::string csv = tmpPath("one.csv"), yaml = tmpPath("one.yaml");
+  {
+    std::ofstream f(csv);
+    f << "t,ax,ay,az,gx,gy,gz\n";
+    for (int i = 0; i < 8000; ++i)
+      f << i * 0.01 << ",0.01,-0.02," << 9.81 + 0.01 * ((i * 7919) % 13 - 6) << ",0,0,0\n";
+  }
+  EXPECT_EQ(
+      runTool("accel --input " + csv + " --format csv --output " + yaml + " --still 20", &out), 1);
+  // One still period: a single interval, said plainly.
+  EXPECT_NE(out.find("1 usable static intervals; need 9"), std::string::npos) << out;
+  EXPECT_EQ(runTool("accel --input /nonexistent.csv --format csv --output " + yaml, &out), 1);
+  EXPECT_NE(out.find("/nonexistent.csv: cannot open"), std::string::npos) << out;
+  std::remove(csv.c_str());
+}
+
+TEST(CalibrateTool, XsensRecordingThroughTheTool) {
+  const char* env = std::getenv("PDR_DATASETS_DIR");
+  const std::string dir = std::string(env ? env : PDR_DATASETS_DIR) + "/imu_tk-xsens";
+  struct stat st;
+  if (::stat((dir + "/xsens_acc.txt").c_str(), &st) != 0) {
+    std::printf("[ SKIP ] calibrate tool on real data: %s is absent\n", dir.c_str());
+    GTEST_SKIP() << dir << " is absent";
+  }
+  const std::string yaml = tmpPath("xsens.yaml"), png_a = tmpPath("xsens_acc.png");
+  std::remove(yaml.c_str());
+  std::string out;
+  ASSERT_EQ(runTool("accel --input " + dir + "/xsens_acc.txt --format imu_tk --output " + yaml +
+                        " --plot " + png_a,
+                    &out),
+            0)
+      << out;
+  const auto raw = readImuTkFile(dir + "/xsens_acc.txt");
+  ASSERT_TRUE(raw.ok());
+  double residual = 0.0;
+  checkStatedResidual(out, yaml, raw.value(), 9.80665, &residual);
+  std::printf(
+      "[ FIGURE ] pdr_calibrate accel xsens_acc.txt: YAML applied independently gives "
+      "norm error rms %.4f%% of g\n",
+      100 * residual / 9.80665);
+  EXPECT_LT(residual / 9.80665, 0.0005);
+  ASSERT_EQ(runTool("gyro --method poses --input " + dir + "/xsens_gyro.txt --accel-input " + dir +
+                        "/xsens_acc.txt --format imu_tk --output " + yaml,
+                    &out),
+            0)
+      << out;
+  const YAML::Node root = YAML::LoadFile(yaml);
+  ASSERT_TRUE(root["accelerometer"]) << "accelerometer section kept";
+  ASSERT_TRUE(root["gyroscope"]);
+  std::printf(
+      "[ FIGURE ] pdr_calibrate gyro --method poses xsens_gyro.txt: gravity direction "
+      "error rms %.3f deg after (%.3f before)\n",
+      root["gyroscope"]["residual_rms_after"].as<double>() * 180 / M_PI,
+      root["gyroscope"]["residual_rms_before"].as<double>() * 180 / M_PI);
+  std::remove(yaml.c_str());
+  std::remove(png_a.c_str());
+}
+
+}  // namespace
+}  // namespace calibration
+}  // namespace pdr_fusion
