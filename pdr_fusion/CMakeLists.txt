@@ -70,6 +70,14 @@ if(CATKIN_ENABLE_TESTING)
     PDR_CALIBRATE_EXE="${CATKIN_DEVEL_PREFIX}/lib/pdr_fusion/pdr_calibrate"
     PDR_DATASETS_DIR="${PDR_DATASETS_DIR}")
   add_dependencies(test_calibration_io pdr_calibrate)
+  catkin_add_gtest(test_calibration_tool_bag test/test_calibration_tool_bag.cpp)
+  target_include_directories(test_calibration_tool_bag PRIVATE test ${rosbag_INCLUDE_DIRS}
+    ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_calibration_tool_bag pdr_fusion_core yaml-cpp ${rosbag_LIBRARIES}
+    ${catkin_LIBRARIES} gtest_main)
+  target_compile_definitions(test_calibration_tool_bag PRIVATE
+    PDR_CALIBRATE_EXE="${CATKIN_DEVEL_PREFIX}/lib/pdr_fusion/pdr_calibrate")
+  add_dependencies(test_calibration_tool_bag pdr_calibrate)
 endif()
 
 if(PDR_BUILD_BENCH)

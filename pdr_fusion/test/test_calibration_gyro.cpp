@@ -136,6 +136,44 @@ TEST(GyroCalibration, TurntableFreeRecoversTable2) {
   EXPECT_LT(fit.value().residual_rms_after, fit.value().residual_rms_before);
 }
 
+TEST(GyroCalibration, TurntableFreeRecoversAGyroFrameRotatedAgainstTheAccelerometer) {
+  // The gyro chip is turned by rho against the accelerometer: correct(y) = C omega_body.
+  const Eigen::Vector3d rho(0.02, -0.015, 0.01);
+  const Eigen::Matrix3d c = Eigen::AngleAxisd(rho.norm(), rho.normalized()).toRotationMatrix();
+  const SensorErrorModel gyro_truth = testing::table2();
+  auto rec = testing::multiPoseRecording(testing::sphereDirections(30), testing::table1(),
+                                         SensorErrorModel::identity(), 0.03, kGyroNoise, 12);
+  for (TriadSample& s : rec.gyro) s.y = gyro_truth.distort(c * s.y);
+  StaticDetectorConfig dc;
+  dc.initial_still_duration = 15.0;
+  StaticDetection det;
+  const auto acc =
+      calibrateAccelerometerFromRecording(rec.accel, dc, AccelCalibrationConfig{}, &det);
+  ASSERT_TRUE(acc.ok()) << acc.error().message;
+  const auto bias = estimateGyroBias(rec.gyro, det.intervals.front());
+  ASSERT_TRUE(bias.ok());
+  GyroPosesConfig cfg;
+  const auto plain = calibrateGyroFromPoses(rec.gyro, rec.accel, det.intervals, acc.value().model,
+                                            bias.value(), cfg);
+  cfg.fit_frame_rotation = true;
+  const auto fit = calibrateGyroFromPoses(rec.gyro, rec.accel, det.intervals, acc.value().model,
+                                          bias.value(), cfg);
+  ASSERT_TRUE(plain.ok()) << plain.error().message;
+  ASSERT_TRUE(fit.ok()) << fit.error().message;
+  EXPECT_LT((fit.value().frame_rotation - rho).cwiseAbs().maxCoeff(), 0.002);
+  EXPECT_LT((fit.value().model.scale - gyro_truth.scale).cwiseAbs().maxCoeff(), 0.001);
+  EXPECT_LT(
+      (fit.value().model.nonorthogonality - gyro_truth.nonorthogonality).cwiseAbs().maxCoeff(),
+      0.002);
+  std::printf(
+      "[ FIGURE ] gyro frame rotated by [%.3f %.3f %.3f] rad: fitted [%.4f %.4f %.4f]; "
+      "gravity direction error rms %.3f deg without the rotation, %.4f deg with it\n",
+      rho.x(), rho.y(), rho.z(), fit.value().frame_rotation.x(), fit.value().frame_rotation.y(),
+      fit.value().frame_rotation.z(), plain.value().residual_rms_after * 180 / M_PI,
+      fit.value().residual_rms_after * 180 / M_PI);
+  EXPECT_LT(fit.value().residual_rms_after, 0.5 * plain.value().residual_rms_after);
+}
+
 TEST(GyroCalibration, TurntableFreeRefusesMismatchedSeries) {
   const auto rec = testing::multiPoseRecording(testing::sphereDirections(9), testing::table1(),
                                                testing::table2(), 0.03, kGyroNoise, 10);
