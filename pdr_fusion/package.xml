@@ -10,6 +10,9 @@
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>
   <depend>pdr_msgs</depend>
+  <depend>std_msgs</depend>
+  <depend>diagnostic_updater</depend>
+  <depend>rosbag</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <test_depend>rosunit</test_depend>

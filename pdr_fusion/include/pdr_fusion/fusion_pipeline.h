@@ -1,0 +1,150 @@
+// The fusion pipeline shared by the nodes and the offline runner:
+//   calibration (SensorErrorModel::correct) -> attitude (second-order complementary filter)
+//   -> heading (Euler kinematics, stationary bias learning, optional magnetometer)
+//   -> moving index -> step detector (features).
+// Input: time t [s] (any monotonic time base), accelerometer [m/s^2, with gravity, sensor axes],
+// optional gyro [rad/s] and magnetometer [any unit]. Output per sample: orientation (body to ENU
+// world), heading and its variance, moving index, forward velocity, and a StepEvent when a step
+// ends.
+// Mounting frame: at initialisation the body's tilt q_mount (body -> "level" frame, no yaw) is
+// frozen; heading is integrated for the level frame (q = q_level * q_mount), whose roll and pitch
+// stay small while walking, so the Euler kinematics are well conditioned for any mounting tilt
+// (a waist sensor with its x axis near vertical would be in gimbal lock otherwise).
+// The walker's heading frame: forward = the body axis `forward_axis` (waist: the paper's module
+// has +x forward; handheld, phone flat in front: +y) projected on the horizontal at
+// initialisation and carried by the level frame. Walking heading = ENU yaw of that direction.
+// Without a gyroscope the yaw is not observable: the tilt alone is used, yaw stays 0 and every
+// heading is flagged invalid (steps are still counted). Robustness: samples with NaN/inf accel/gyro
+// (or t) are skipped and counted (a bad magnetometer reading only drops the magnetometer); dt == 0
+// or dt > max_gap resets the integrators (step velocity, moving window) instead of producing a jump
+// (steps inside a gap while walking are inferred from the cadence, see StepDetector::bridgeGap);
+// time going backwards resets all filters. ROS-free.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pdr_fusion/attitude_filter.h"
+#include "pdr_fusion/heading_estimator.h"
+#include "pdr_fusion/moving_detector.h"
+#include "pdr_fusion/sensor_error_model.h"
+#include "pdr_fusion/step_detector.h"
+
+namespace pdr_fusion {
+
+enum class Placement { Waist, Handheld };
+
+// "waist" / "handheld"; throws ConfigError naming `parameter` otherwise.
+Placement placementFromString(const std::string& s, const std::string& parameter = "placement");
+StepMethod stepMethodFromString(const std::string& s, const std::string& parameter = "method");
+const char* toString(Placement p);
+const char* toString(StepMethod m);
+
+struct PipelineConfig {
+  AttitudeConfig attitude;
+  HeadingConfig heading;
+  MovingDetectorConfig moving;
+  StepDetectorConfig steps;
+  Placement placement = Placement::Waist;
+  // Body axis whose horizontal projection is the walking direction; zero = the placement's
+  // default (waist +x, handheld +y). Must not be vertical while walking.
+  Eigen::Vector3d forward_axis = Eigen::Vector3d::Zero();
+  SensorErrorModel accel_calibration = SensorErrorModel::identity();  // raw -> m/s^2
+  SensorErrorModel gyro_calibration = SensorErrorModel::identity();   // raw -> rad/s
+  double max_gap = 0.5;      // [s] (0, 60]: longer gaps reset the integrators
+  double tilt_sigma = 0.02;  // [rad] (0, 1]: roll/pitch standard deviation reported
+};
+
+struct ImuSample {
+  double t = 0.0;
+  Eigen::Vector3d accel = Eigen::Vector3d::Zero();
+  std::optional<Eigen::Vector3d> gyro;
+  std::optional<Eigen::Vector3d> mag;
+};
+
+// An already oriented sample (imu/data): orientation body to ENU world.
+struct OrientedSample {
+  double t = 0.0;
+  Eigen::Vector3d accel = Eigen::Vector3d::Zero();  // [m/s^2] calibrated, body
+  Eigen::Vector3d gyro = Eigen::Vector3d::Zero();   // [rad/s] calibrated, body
+  bool has_gyro = true;
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+  double yaw_variance = 0.0;  // [rad^2]
+  bool heading_valid = true;
+};
+
+struct PipelineOutput {
+  bool initialised = false;  // false until the attitude has its first still samples
+  double t = 0.0;
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();   // body to ENU
+  double roll = 0.0, pitch = 0.0, yaw = 0.0;                         // [rad] ZYX
+  double unwrapped_yaw = 0.0;                                        // [rad]
+  Eigen::Matrix3d orientation_covariance = Eigen::Matrix3d::Zero();  // [rad^2] roll,pitch,yaw
+  double walking_heading = 0.0;  // [rad] ENU yaw of the forward axis
+  bool heading_valid = false;
+  double moving_index = -1.0;
+  double forward_velocity = 0.0;  // [m/s] band-limited (or LP vertical accel for that method)
+  bool stationary = false;        // bias learning active
+  Eigen::Vector3d accel = Eigen::Vector3d::Zero();  // calibrated
+  Eigen::Vector3d gyro = Eigen::Vector3d::Zero();   // calibrated, bias removed
+  std::vector<StepEvent> steps;  // usually none or one; several when a data gap was bridged
+};
+
+struct PipelineCounters {
+  std::uint64_t samples = 0;         // accepted
+  std::uint64_t non_finite = 0;      // skipped: NaN/inf in t, accel or gyro
+  std::uint64_t non_finite_mag = 0;  // magnetometer dropped
+  std::uint64_t zero_dt = 0;         // duplicate stamps (integrators reset)
+  std::uint64_t gaps = 0;            // dt > max_gap (integrators reset)
+  std::uint64_t time_backwards = 0;  // full resets
+  std::uint64_t steps = 0;
+  std::uint64_t bridged_steps = 0;  // inferred inside data gaps
+};
+
+class FusionPipeline {
+ public:
+  explicit FusionPipeline(const PipelineConfig& config);  // throws ConfigError
+  // Raw sample through the whole chain. Returns nullopt for a skipped sample.
+  std::optional<PipelineOutput> process(const ImuSample& sample);
+  // Oriented sample (the step node's input): moving index and steps only.
+  std::optional<PipelineOutput> processOriented(const OrientedSample& sample);
+  void reset();
+
+  const PipelineCounters& counters() const { return counters_; }
+  const PipelineConfig& config() const { return config_; }
+  const AttitudeFilter& attitude() const { return attitude_; }
+  const HeadingEstimator& heading() const { return heading_; }
+  const Eigen::Vector3d& forwardAxis() const { return forward_axis_; }
+  // True when the forward axis was (nearly) vertical at initialisation: walking heading unusable.
+  bool forwardAxisDegenerate() const { return forward_degenerate_; }
+
+ private:
+  // Returns dt to use (0 for a reset sample), or nullopt to drop the sample. Steps inferred in a
+  // bridged gap go to `bridged`.
+  std::optional<double> advanceTime(double t, std::vector<StepEvent>& bridged);
+  void stepStage(double t, double dt, const Eigen::Vector3d& accel, const Eigen::Vector3d& gyro,
+                 bool has_gyro, const Eigen::Quaterniond& q, double yaw_var, bool heading_valid,
+                 bool level_forward, PipelineOutput& out);
+
+  PipelineConfig config_;
+  Eigen::Vector3d forward_axis_;
+  AttitudeFilter attitude_;
+  HeadingEstimator heading_;
+  MovingDetector moving_;
+  StepDetector steps_;
+  PipelineCounters counters_;
+  bool have_t_ = false;
+  double last_t_ = 0.0;
+  double still_time_ = 0.0;
+  Eigen::Vector3d last_forward_ = Eigen::Vector3d::UnitX();
+  bool have_mount_ = false;
+  bool forward_degenerate_ = false;
+  Eigen::Quaterniond q_mount_ = Eigen::Quaterniond::Identity();  // body -> level frame
+  Eigen::Vector3d forward_level_ = Eigen::Vector3d::UnitX();     // horizontal, level frame
+};
+
+}  // namespace pdr_fusion

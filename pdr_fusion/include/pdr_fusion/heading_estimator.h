@@ -1,0 +1,74 @@
+// Heading (ENU yaw, 0 = east, counter-clockwise positive) by integrating the body rates through
+// the ZYX Euler kinematics with the estimated roll and pitch:
+//   yaw_dot = (sin(roll) * wy + cos(roll) * wz) / cos(pitch),   w = gyro - bias,
+// not gyro z alone (the sensor may be mounted tilted). The gyro bias (all three axes) is learned
+// while stationary: the caller says when (moving index below zero for `stationary_hold` seconds,
+// no step recently, and the rate itself below `bias_rate_threshold`, so a slow steady turn is not
+// taken for bias). A scalar Kalman filter per axis averages the bias; its variance feeds the
+// heading variance:
+//   var_yaw grows by gyro_noise_density^2 * dt (angle random walk) and by the bias uncertainty
+//   (coupled 2-state covariance of [yaw, bias_z_equivalent]); var_bias by bias_random_walk^2 * dt.
+// Optional magnetometer aiding (off by default: indoor fields are disturbed): a tilt-compensated
+// magnetic heading pulls the yaw with gain mag_gain [1/s] only while |m| and the dip angle stay
+// within tolerance of the reference learned at the first accepted sample.
+// ROS-free; SI units.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+
+namespace pdr_fusion {
+
+struct HeadingConfig {
+  double initial_yaw = 0.0;              // [rad] [-pi, pi]: heading at start (no absolute ref.)
+  double gyro_noise_density = 0.002;     // [rad/s/sqrt(Hz)] [0, 1]: angle random walk
+  double bias_random_walk = 1e-5;        // [rad/s^2/sqrt(Hz)] [0, 1]: bias drift
+  double initial_bias_sigma = 0.01;      // [rad/s] (0, 1]: bias uncertainty before learning
+  double bias_rate_threshold = 0.05;     // [rad/s] (0, 1]: |gyro - bias| above this: no learning
+  double bias_measurement_sigma = 0.01;  // [rad/s] (0, 1]: one stationary sample's noise
+  double stationary_hold = 1.0;          // [s] [0, 60]: moving index <= 0 this long first
+  double step_quiet_time = 1.5;          // [s] [0, 60]: and no step for this long
+  bool use_magnetometer = false;
+  double mag_gain = 0.05;           // [1/s] (0, 10]: pull towards the magnetic heading
+  double mag_norm_tolerance = 0.1;  // [-] (0, 1]: relative | |m| - reference | allowed
+  double mag_dip_tolerance = 0.1;   // [rad] (0, 1]: dip angle deviation allowed
+  double mag_declination = 0.0;     // [rad] [-pi, pi]: true = magnetic + declination
+};
+
+class HeadingEstimator {
+ public:
+  explicit HeadingEstimator(const HeadingConfig& config);  // throws ConfigError
+
+  // One sample: dt [s], bias-uncorrected gyro [rad/s, body], the current roll and pitch [rad],
+  // `stationary` as decided by the caller (see above). Returns the yaw [rad, wrapped to (-pi,pi]].
+  double update(double dt, const Eigen::Vector3d& gyro, double roll, double pitch, bool stationary);
+  // Magnetometer sample [any unit, body axes] taken at the same roll and pitch. Returns whether
+  // it was accepted (false when aiding is off or the field is disturbed).
+  bool updateMagnetometer(double dt, const Eigen::Vector3d& mag, double roll, double pitch);
+  // Restart the yaw integral (keeps the learned bias).
+  void reset();
+
+  double yaw() const;                           // [rad] wrapped
+  double unwrappedYaw() const { return yaw_; }  // [rad] continuous since start
+  double yawVariance() const { return p_yy_; }  // [rad^2]
+  const Eigen::Vector3d& gyroBias() const { return bias_; }
+  double biasVariance() const { return p_bb_; }  // [rad^2/s^2], per axis
+  bool learning() const { return learning_; }
+  std::uint64_t magAccepted() const { return mag_accepted_; }
+  std::uint64_t magRejected() const { return mag_rejected_; }
+  std::uint64_t gimbalLockSamples() const { return gimbal_lock_; }
+
+ private:
+  HeadingConfig config_;
+  double yaw_;
+  double p_yy_ = 0.0, p_yb_ = 0.0, p_bb_;
+  Eigen::Vector3d bias_ = Eigen::Vector3d::Zero();
+  bool learning_ = false;
+  bool have_mag_ref_ = false;
+  double mag_ref_norm_ = 0.0, mag_ref_dip_ = 0.0;
+  std::uint64_t mag_accepted_ = 0, mag_rejected_ = 0, gimbal_lock_ = 0;
+};
+
+double wrapAngle(double a);  // to (-pi, pi]
+
+}  // namespace pdr_fusion

@@ -1,0 +1,48 @@
+// attitude_node: imu/data_raw [+ imu/mag] -> imu/data (orientation body -> ENU with covariance,
+// calibrated acceleration, bias-corrected rates), imu/heading (std_msgs/Float64, ENU yaw [rad]
+// of the walker's forward direction), diagnostics. Runs the whole FusionPipeline (its step
+// detector gates the gyro-bias learning). Header stamps only, never wall time.
+#pragma once
+
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <diagnostic_updater/publisher.h>
+#include <ros/ros.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/MagneticField.h>
+
+#include <memory>
+#include <optional>
+
+#include "pdr_fusion/fusion_pipeline.h"
+
+namespace pdr_fusion {
+namespace ros_layer {
+
+class AttitudeRos {
+ public:
+  // Throws ConfigError on an invalid parameter.
+  AttitudeRos(ros::NodeHandle nh, ros::NodeHandle pnh);
+
+ private:
+  void onImu(const sensor_msgs::Imu::ConstPtr& msg);
+  void onMag(const sensor_msgs::MagneticField::ConstPtr& msg);
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
+  void waitingCheck(const ros::WallTimerEvent&);
+
+  ros::NodeHandle nh_, pnh_;
+  PipelineConfig config_;
+  std::unique_ptr<FusionPipeline> pipeline_;
+  ros::Subscriber imu_sub_, mag_sub_;
+  ros::Publisher heading_pub_;
+  diagnostic_updater::Updater updater_;
+  double min_freq_ = 50.0, max_freq_ = 1000.0;
+  std::unique_ptr<diagnostic_updater::DiagnosedPublisher<sensor_msgs::Imu>> imu_pub_;
+  std::optional<sensor_msgs::MagneticField> last_mag_;
+  double mag_max_age_ = 0.1;
+  bool any_gyro_ = false;
+  std::uint64_t received_ = 0, no_gyro_ = 0;
+  ros::WallTimer waiting_timer_;  // only for the "still waiting for data" message
+};
+
+}  // namespace ros_layer
+}  // namespace pdr_fusion

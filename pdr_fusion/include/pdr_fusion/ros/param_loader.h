@@ -1,0 +1,21 @@
+// Reads the fusion configuration from the private parameters of a node, once, and validates it
+// (validation in pdr_fusion/config_validation.cpp). Parameter names mirror the Config fields:
+// ~attitude/crossover_hz, ~heading/use_magnetometer, ~moving/window, ~steps/method, ~placement,
+// ~forward_axis ([x, y, z]), ~max_gap, ~tilt_sigma, and the calibration as loaded from a
+// calibration YAML into ~calibration: ~calibration/accel/{scale,bias,nonorthogonality} and
+// ~calibration/gyro/{...} (lists of 3; absent = identity). Throws ConfigError naming the
+// parameter (with its ~ prefix), its value and the allowed range, or a wrong type.
+#pragma once
+
+#include <ros/node_handle.h>
+
+#include "pdr_fusion/fusion_pipeline.h"
+
+namespace pdr_fusion {
+namespace ros_layer {
+
+PipelineConfig loadPipelineConfig(const ros::NodeHandle& pnh);
+SensorErrorModel loadSensorErrorModel(const ros::NodeHandle& pnh, const std::string& ns);
+
+}  // namespace ros_layer
+}  // namespace pdr_fusion

@@ -1,0 +1,46 @@
+// step_node: imu/data (oriented: orientation body -> ENU) -> pdr/step_events (pdr_msgs/StepEvent),
+// debug topics pdr/moving_index and pdr/forward_velocity (std_msgs/Float64), diagnostics.
+// Uses FusionPipeline::processOriented (moving index + step detector). A yaw variance at or
+// above ~heading_invalid_variance (attitude_node reports 1e6 without a gyroscope) flags the
+// steps' heading invalid. Header stamps only, never wall time.
+#pragma once
+
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <diagnostic_updater/publisher.h>
+#include <pdr_msgs/StepEvent.h>
+#include <ros/ros.h>
+#include <sensor_msgs/Imu.h>
+
+#include <memory>
+
+#include "pdr_fusion/fusion_pipeline.h"
+
+namespace pdr_fusion {
+namespace ros_layer {
+
+pdr_msgs::StepEvent toMsg(const StepEvent& e, const std::string& frame_id);
+
+class StepRos {
+ public:
+  StepRos(ros::NodeHandle nh, ros::NodeHandle pnh);  // throws ConfigError
+
+ private:
+  void onImu(const sensor_msgs::Imu::ConstPtr& msg);
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
+  void waitingCheck(const ros::WallTimerEvent&);
+
+  ros::NodeHandle nh_, pnh_;
+  std::unique_ptr<FusionPipeline> pipeline_;
+  ros::Subscriber sub_;
+  ros::Publisher moving_pub_, velocity_pub_;
+  diagnostic_updater::Updater updater_;
+  double min_freq_ = 0.0, max_freq_ = 5.0;  // steps per second
+  std::unique_ptr<diagnostic_updater::HeaderlessTopicDiagnostic> step_freq_;
+  ros::Publisher step_pub_;
+  double heading_invalid_variance_ = 1e5;
+  std::uint64_t received_ = 0, no_orientation_ = 0;
+  ros::WallTimer waiting_timer_;
+};
+
+}  // namespace ros_layer
+}  // namespace pdr_fusion

@@ -1,0 +1,129 @@
+// Step detection and step features (Lai et al. 2015, section 3.1, Figure 10).
+//
+// Input per sample, already in the walker's heading frame (x forward along the walking
+// direction, z up; gravity removed): forward and vertical acceleration, the specific-force norm,
+// the walking heading and the moving index.
+//
+// Detectors (selectable):
+// - ForwardVelocity (the paper's): v = integral of the forward acceleration, band-limited against
+//   drift: the acceleration passes a first-order high-pass at velocity_highpass_hz and the
+//   integral leaks with the same corner (H(s) = s / (s + wc)^2 from acceleration to velocity).
+//   The pelvis' forward velocity oscillates once per step.
+// - VerticalAcceleration: the vertical acceleration low-passed at vertical_lowpass_hz, one
+//   oscillation per step too.
+// Oscillations are found by a hysteresis peak/trough tracker; a peak is a step when
+//   - its peak-to-peak amplitude from the preceding trough is at least
+//     max(min_amplitude, relative_amplitude * median of the last accepted amplitudes),
+//   - the moving index is > 0 at the peak or at its confirmation,
+//   - the time since the last step is at least max(min_step_interval, cadence_fraction *
+//     median of the last periods) (the limit follows the running cadence).
+// Features of a step (accumulated from the previous detection to this one):
+//   period [s] since the previous step (a first step after standing: since the motion began,
+//     capped to max_step_interval); frequency = 1 / period [Hz];
+//   strength [m/s] = integral over the step of | |f| - g | dt (the magnitude of the specific force
+//     minus gravity, i.e. gravity removed, rectified; orientation-free);
+//   vertical_p2p [m/s^2] = max - min of the vertical acceleration (gravity removed) over the step;
+//   heading [rad] = circular mean of the walking heading over the step.
+// ROS-free; SI units; time in seconds.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <vector>
+
+namespace pdr_fusion {
+
+enum class StepMethod { ForwardVelocity, VerticalAcceleration };
+
+struct StepDetectorConfig {
+  StepMethod method = StepMethod::ForwardVelocity;
+  double velocity_highpass_hz = 0.5;     // [Hz] (0, 5]
+  double vertical_lowpass_hz = 3.0;      // [Hz] (0, 20]
+  double min_amplitude_velocity = 0.04;  // [m/s] (0, 5]: forward-velocity peak-to-peak floor
+  double min_amplitude_vertical = 1.0;   // [m/s^2] (0, 50]: vertical-acceleration floor
+  double relative_amplitude = 0.25;      // [-] [0, 1]: of the median recent amplitude
+  double hysteresis_fraction = 0.5;      // [-] (0, 1]: of the amplitude floor, for peak picking
+  double min_step_interval = 0.25;       // [s] (0, 5]
+  double max_step_interval = 2.0;        // [s] (min_step_interval, 10]
+  double cadence_fraction = 0.6;         // [-] [0, 1): of the median recent period
+  double gravity = 9.80665;              // [m/s^2] [9.7, 9.9]
+  // Data gaps while walking (dropped packets): the steps inside a gap of at most this long are
+  // inferred from the running cadence (0 disables). Needs >= 3 known periods.
+  double bridge_max_gap = 3.0;  // [s] [0, 10]
+};
+
+struct StepInput {
+  double t = 0.0;                    // [s]
+  double dt = 0.0;                   // [s] since the previous sample
+  double forward_accel = 0.0;        // [m/s^2] gravity removed
+  double vertical_accel = 0.0;       // [m/s^2] gravity removed
+  double specific_force_norm = 0.0;  // [m/s^2] |f|, with gravity
+  double heading = 0.0;              // [rad] walking heading (ENU yaw)
+  double heading_variance = 0.0;     // [rad^2]
+  bool heading_valid = true;
+  double moving_index = 0.0;
+};
+
+struct StepEvent {
+  double t = 0.0;  // [s] time of the detected oscillation peak
+  std::uint32_t index = 0;
+  double period = 0.0;        // [s]
+  double frequency = 0.0;     // [Hz]
+  double strength = 0.0;      // [m/s]
+  double vertical_p2p = 0.0;  // [m/s^2]
+  double heading = 0.0;       // [rad]
+  double heading_variance = 0.0;
+  bool heading_valid = true;
+};
+
+class StepDetector {
+ public:
+  explicit StepDetector(const StepDetectorConfig& config);  // throws ConfigError
+  std::optional<StepEvent> update(const StepInput& in);
+  // Forget the integrators and the running oscillation (gap in the data); keeps the cadence.
+  void resetIntegrators();
+  // A gap from t_last_sample to t_resume: returns the steps inferred inside it from the running
+  // cadence (when walking before it and the gap is within bridge_max_gap), then resets the
+  // integrators. Inferred steps repeat the last step's features at the cadence period.
+  std::vector<StepEvent> bridgeGap(double t_last_sample, double t_resume);
+  std::uint32_t bridgedCount() const { return bridged_; }
+  // Forget everything (time went backwards).
+  void reset();
+
+  double signal() const { return signal_; }  // forward velocity [m/s] or LP vertical accel
+  double lastStepTime() const { return last_step_t_; }  // -inf before the first step
+  std::uint32_t count() const { return count_; }
+
+ private:
+  bool accept(double t_peak, double amplitude, double index_at_peak, double index_now);
+  double medianOf(const std::deque<double>& d) const;
+  void resetFeatures(double t);
+
+  StepDetectorConfig config_;
+  // Filters.
+  double hp_prev_in_ = 0.0, hp_out_ = 0.0, vel_ = 0.0, lp_ = 0.0;
+  bool filt_init_ = false;
+  double signal_ = 0.0;
+  // Peak tracker.
+  bool seeking_peak_ = true;
+  double ext_val_ = 0.0, ext_t_ = 0.0, ext_index_ = 0.0;
+  double last_trough_ = 0.0;
+  bool have_trough_ = false;
+  bool tracker_init_ = false;
+  // Cadence.
+  std::deque<double> amplitudes_, periods_;
+  double last_step_t_;
+  std::uint32_t count_ = 0;
+  std::uint32_t bridged_ = 0;
+  std::optional<StepEvent> last_event_;
+  // Features.
+  double feat_start_t_ = 0.0;
+  bool feat_started_ = false;
+  double strength_ = 0.0, vmin_ = 0.0, vmax_ = 0.0, hsin_ = 0.0, hcos_ = 0.0, hvar_ = 0.0;
+  bool hvalid_ = true;
+  double motion_onset_t_ = 0.0;
+  bool was_moving_ = false;
+};
+
+}  // namespace pdr_fusion

@@ -1,0 +1,106 @@
+// Every Config of the fusion components is validated here, and only here.
+#include <cmath>
+#include <sstream>
+
+#include "pdr_fusion/attitude_filter.h"
+#include "pdr_fusion/config_error.h"
+#include "pdr_fusion/fusion_pipeline.h"
+#include "pdr_fusion/heading_estimator.h"
+#include "pdr_fusion/moving_detector.h"
+#include "pdr_fusion/step_detector.h"
+#include "pdr_fusion/step_length_model.h"
+
+namespace pdr_fusion {
+namespace {
+
+// lo_open / hi_open: whether the bound itself is excluded.
+void check(const std::string& name, double v, double lo, double hi, bool lo_open, bool hi_open) {
+  const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+  if (!ok) {
+    std::ostringstream s;
+    s << name << " = " << v << " is out of range " << (lo_open ? '(' : '[') << lo << ", " << hi
+      << (hi_open ? ')' : ']');
+    throw ConfigError(s.str());
+  }
+}
+void openClosed(const std::string& n, double v, double lo, double hi) {
+  check(n, v, lo, hi, true, false);
+}
+void closed(const std::string& n, double v, double lo, double hi) {
+  check(n, v, lo, hi, false, false);
+}
+
+}  // namespace
+
+void validate(const AttitudeConfig& c, const std::string& p) {
+  openClosed(p + "crossover_hz", c.crossover_hz, 0.0, 10.0);
+  openClosed(p + "damping", c.damping, 0.0, 5.0);
+  openClosed(p + "accel_tolerance", c.accel_tolerance, 0.0, 50.0);
+  closed(p + "gravity", c.gravity, 9.7, 9.9);
+  closed(p + "init_samples", c.init_samples, 1, 10000);
+  openClosed(p + "init_accel_tolerance", c.init_accel_tolerance, 0.0, 5.0);
+  openClosed(p + "init_gyro_tolerance", c.init_gyro_tolerance, 0.0, 5.0);
+  openClosed(p + "init_timeout", c.init_timeout, 0.0, 600.0);
+}
+
+void validate(const HeadingConfig& c, const std::string& p) {
+  closed(p + "initial_yaw", c.initial_yaw, -M_PI, M_PI);
+  closed(p + "gyro_noise_density", c.gyro_noise_density, 0.0, 1.0);
+  closed(p + "bias_random_walk", c.bias_random_walk, 0.0, 1.0);
+  openClosed(p + "initial_bias_sigma", c.initial_bias_sigma, 0.0, 1.0);
+  openClosed(p + "bias_rate_threshold", c.bias_rate_threshold, 0.0, 1.0);
+  openClosed(p + "bias_measurement_sigma", c.bias_measurement_sigma, 0.0, 1.0);
+  closed(p + "stationary_hold", c.stationary_hold, 0.0, 60.0);
+  closed(p + "step_quiet_time", c.step_quiet_time, 0.0, 60.0);
+  openClosed(p + "mag_gain", c.mag_gain, 0.0, 10.0);
+  openClosed(p + "mag_norm_tolerance", c.mag_norm_tolerance, 0.0, 1.0);
+  openClosed(p + "mag_dip_tolerance", c.mag_dip_tolerance, 0.0, 1.0);
+  closed(p + "mag_declination", c.mag_declination, -M_PI, M_PI);
+}
+
+void validate(const MovingDetectorConfig& c, const std::string& p) {
+  openClosed(p + "window", c.window, 0.0, 10.0);
+  openClosed(p + "accel_std_threshold", c.accel_std_threshold, 0.0, 20.0);
+  openClosed(p + "gyro_std_threshold", c.gyro_std_threshold, 0.0, 10.0);
+}
+
+void validate(const StepDetectorConfig& c, const std::string& p) {
+  openClosed(p + "velocity_highpass_hz", c.velocity_highpass_hz, 0.0, 5.0);
+  openClosed(p + "vertical_lowpass_hz", c.vertical_lowpass_hz, 0.0, 20.0);
+  openClosed(p + "min_amplitude_velocity", c.min_amplitude_velocity, 0.0, 5.0);
+  openClosed(p + "min_amplitude_vertical", c.min_amplitude_vertical, 0.0, 50.0);
+  closed(p + "relative_amplitude", c.relative_amplitude, 0.0, 1.0);
+  openClosed(p + "hysteresis_fraction", c.hysteresis_fraction, 0.0, 1.0);
+  openClosed(p + "min_step_interval", c.min_step_interval, 0.0, 5.0);
+  check(p + "max_step_interval", c.max_step_interval, c.min_step_interval, 10.0, true, false);
+  check(p + "cadence_fraction", c.cadence_fraction, 0.0, 1.0, false, true);
+  closed(p + "gravity", c.gravity, 9.7, 9.9);
+  closed(p + "bridge_max_gap", c.bridge_max_gap, 0.0, 10.0);
+}
+
+void validate(const StepLengthConfig& c, const std::string& p) {
+  closed(p + "walker_height", c.walker_height, 0.5, 2.5);
+  openClosed(p + "ratio", c.ratio, 0.0, 1.0);
+  openClosed(p + "reference_frequency", c.reference_frequency, 0.0, 5.0);
+  openClosed(p + "min_ratio", c.min_ratio, 0.0, c.ratio);
+  closed(p + "max_ratio", c.max_ratio, c.ratio, 1.5);
+  closed(p + "relative_sigma", c.relative_sigma, 0.0, 1.0);
+}
+
+void validate(const PipelineConfig& c) {
+  validate(c.attitude);
+  validate(c.heading);
+  validate(c.moving);
+  validate(c.steps);
+  openClosed("max_gap", c.max_gap, 0.0, 60.0);
+  openClosed("tilt_sigma", c.tilt_sigma, 0.0, 1.0);
+  if (!c.forward_axis.allFinite()) throw ConfigError("forward_axis is not finite");
+  if (!c.accel_calibration.isValid()) {
+    throw ConfigError("accel_calibration is invalid (non-finite value or zero scale factor)");
+  }
+  if (!c.gyro_calibration.isValid()) {
+    throw ConfigError("gyro_calibration is invalid (non-finite value or zero scale factor)");
+  }
+}
+
+}  // namespace pdr_fusion

@@ -1,0 +1,97 @@
+#include "pdr_fusion/heading_estimator.h"
+
+#include <cmath>
+
+#include "pdr_fusion/attitude_filter.h"
+#include "pdr_fusion/config_error.h"
+
+namespace pdr_fusion {
+
+double wrapAngle(double a) {
+  a = std::fmod(a + M_PI, 2.0 * M_PI);
+  if (a < 0.0) a += 2.0 * M_PI;
+  return a - M_PI;
+}
+
+HeadingEstimator::HeadingEstimator(const HeadingConfig& config)
+    : config_(config), yaw_(config.initial_yaw) {
+  validate(config_);
+  p_bb_ = config_.initial_bias_sigma * config_.initial_bias_sigma;
+}
+
+void HeadingEstimator::reset() {
+  yaw_ = config_.initial_yaw;
+  p_yy_ = 0.0;
+  p_yb_ = 0.0;
+  learning_ = false;
+}
+
+double HeadingEstimator::yaw() const { return wrapAngle(yaw_); }
+
+double HeadingEstimator::update(double dt, const Eigen::Vector3d& gyro, double roll, double pitch,
+                                bool stationary) {
+  if (!(dt > 0.0)) return yaw();
+  const Eigen::Vector3d w = gyro - bias_;
+  learning_ = stationary && w.norm() < config_.bias_rate_threshold;
+  if (learning_) {
+    // Scalar Kalman update of each bias axis with the raw rate as measurement.
+    const double r = config_.bias_measurement_sigma * config_.bias_measurement_sigma;
+    const double k = p_bb_ / (p_bb_ + r);
+    bias_ += k * (gyro - bias_);
+    // The yaw error correlated with the old bias error is not observable here; drop the
+    // correlation in proportion (the bias error it came from shrinks).
+    p_yb_ *= (1.0 - k);
+    p_bb_ *= (1.0 - k);
+  }
+  const Eigen::Vector3d wc = gyro - bias_;
+  const double cp = std::cos(pitch);
+  double rate = 0.0;
+  if (std::abs(cp) > 1e-3) {
+    rate = (std::sin(roll) * wc.y() + std::cos(roll) * wc.z()) / cp;
+  } else {
+    ++gimbal_lock_;  // heading undefined at pitch +-90 degrees: hold it
+  }
+  if (!learning_) yaw_ += rate * dt;  // standing still: the yaw does not change
+
+  // Covariance of [yaw, b] with yaw_dot = rate - b_err: F = [[1, -dt], [0, 1]].
+  const double gain = std::abs(cp) > 1e-3 ? 1.0 / std::abs(cp) : 1.0;
+  const double arw = config_.gyro_noise_density * config_.gyro_noise_density * gain * gain;
+  const double brw = config_.bias_random_walk * config_.bias_random_walk;
+  if (!learning_) {
+    p_yy_ += dt * (-2.0 * gain * p_yb_) + dt * dt * gain * gain * p_bb_ + arw * dt;
+    p_yb_ -= dt * gain * p_bb_;
+  }
+  p_bb_ += brw * dt;
+  return yaw();
+}
+
+bool HeadingEstimator::updateMagnetometer(double dt, const Eigen::Vector3d& mag, double roll,
+                                          double pitch) {
+  if (!config_.use_magnetometer || !(dt > 0.0) || !mag.allFinite() || mag.norm() <= 0.0) {
+    return false;
+  }
+  // Field in the yaw-free tilted frame.
+  const Eigen::Vector3d m = quaternionFromEuler(roll, pitch, 0.0) * mag;
+  const double norm = m.norm();
+  const double dip = std::atan2(-m.z(), std::hypot(m.x(), m.y()));
+  if (!have_mag_ref_) {
+    mag_ref_norm_ = norm;
+    mag_ref_dip_ = dip;
+    have_mag_ref_ = true;
+  }
+  if (std::abs(norm - mag_ref_norm_) > config_.mag_norm_tolerance * mag_ref_norm_ ||
+      std::abs(dip - mag_ref_dip_) > config_.mag_dip_tolerance) {
+    ++mag_rejected_;
+    return false;
+  }
+  // Rz(yaw) * m_horizontal points north (+y): yaw = pi/2 - atan2(my, mx).
+  const double mag_yaw = M_PI / 2.0 - std::atan2(m.y(), m.x()) + config_.mag_declination;
+  const double innovation = wrapAngle(mag_yaw - yaw_);
+  const double k = std::min(1.0, config_.mag_gain * dt);
+  yaw_ += k * innovation;
+  p_yy_ *= (1.0 - k) * (1.0 - k);
+  ++mag_accepted_;
+  return true;
+}
+
+}  // namespace pdr_fusion

@@ -1,0 +1,53 @@
+#include "pdr_fusion/moving_detector.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "pdr_fusion/config_error.h"
+
+namespace pdr_fusion {
+
+MovingDetector::MovingDetector(const MovingDetectorConfig& config) : config_(config) {
+  validate(config_);
+}
+
+void MovingDetector::reset() {
+  window_.clear();
+  sa_ = saa_ = sw_ = sww_ = 0.0;
+  have_offset_ = false;
+  index_ = -1.0;
+}
+
+double MovingDetector::update(double t, const Eigen::Vector3d& accel, const Eigen::Vector3d& gyro,
+                              bool has_gyro) {
+  const double a = accel.norm();
+  const double w = has_gyro ? gyro.norm() : 0.0;
+  if (!have_offset_) {
+    a0_ = a;
+    w0_ = w;
+    have_offset_ = true;
+  }
+  const Entry e{t, a - a0_, w - w0_};
+  window_.push_back(e);
+  sa_ += e.a;
+  saa_ += e.a * e.a;
+  sw_ += e.w;
+  sww_ += e.w * e.w;
+  while (!window_.empty() && window_.front().t <= t - config_.window) {
+    const Entry& o = window_.front();
+    sa_ -= o.a;
+    saa_ -= o.a * o.a;
+    sw_ -= o.w;
+    sww_ -= o.w * o.w;
+    window_.pop_front();
+  }
+  const double n = static_cast<double>(window_.size());
+  const double var_a = std::max(0.0, saa_ / n - (sa_ / n) * (sa_ / n));
+  const double var_w = std::max(0.0, sww_ / n - (sw_ / n) * (sw_ / n));
+  double ratio = std::sqrt(var_a) / config_.accel_std_threshold;
+  if (has_gyro) ratio = std::max(ratio, std::sqrt(var_w) / config_.gyro_std_threshold);
+  index_ = ratio - 1.0;
+  return index_;
+}
+
+}  // namespace pdr_fusion

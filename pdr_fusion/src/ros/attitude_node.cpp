@@ -1,0 +1,17 @@
+#include <ros/ros.h>
+
+#include "pdr_fusion/config_error.h"
+#include "pdr_fusion/ros/attitude_ros.h"
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "attitude_node");
+  ros::NodeHandle nh, pnh("~");
+  try {
+    pdr_fusion::ros_layer::AttitudeRos node(nh, pnh);
+    ros::spin();
+  } catch (const pdr_fusion::ConfigError& e) {
+    ROS_FATAL("attitude_node: invalid parameter: %s", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,137 @@
+#include "pdr_fusion/ros/attitude_ros.h"
+
+#include <std_msgs/Float64.h>
+
+#include "pdr_fusion/config_error.h"
+#include "pdr_fusion/ros/param_loader.h"
+
+namespace pdr_fusion {
+namespace ros_layer {
+
+namespace {
+// Yaw variance reported when the yaw is not observable (no gyroscope).
+constexpr double kUnknownYawVariance = 1e6;
+}  // namespace
+
+AttitudeRos::AttitudeRos(ros::NodeHandle nh, ros::NodeHandle pnh)
+    : nh_(nh), pnh_(pnh), config_(loadPipelineConfig(pnh)), updater_(nh, pnh) {
+  pipeline_ = std::make_unique<FusionPipeline>(config_);
+  if (pnh_.hasParam("expected_rate_min") && !pnh_.getParam("expected_rate_min", min_freq_)) {
+    throw ConfigError("~expected_rate_min has the wrong type");
+  }
+  if (pnh_.hasParam("expected_rate_max") && !pnh_.getParam("expected_rate_max", max_freq_)) {
+    throw ConfigError("~expected_rate_max has the wrong type");
+  }
+  if (!(min_freq_ > 0.0 && max_freq_ >= min_freq_)) {
+    throw ConfigError("~expected_rate_min/max = " + std::to_string(min_freq_) + "/" +
+                      std::to_string(max_freq_) + " must satisfy 0 < min <= max");
+  }
+  updater_.setHardwareID(pnh_.param<std::string>("hardware_id", "imu"));
+  imu_pub_ = std::make_unique<diagnostic_updater::DiagnosedPublisher<sensor_msgs::Imu>>(
+      nh_.advertise<sensor_msgs::Imu>("imu/data", 50), updater_,
+      diagnostic_updater::FrequencyStatusParam(&min_freq_, &max_freq_, 0.1, 10),
+      diagnostic_updater::TimeStampStatusParam(-1.0, 1.0));
+  heading_pub_ = nh_.advertise<std_msgs::Float64>("imu/heading", 50);
+  updater_.add("attitude", this, &AttitudeRos::diagnose);
+  imu_sub_ = nh_.subscribe("imu/data_raw", 200, &AttitudeRos::onImu, this);
+  if (config_.heading.use_magnetometer) {
+    mag_sub_ = nh_.subscribe("imu/mag", 200, &AttitudeRos::onMag, this);
+  }
+  waiting_timer_ = nh_.createWallTimer(ros::WallDuration(5.0), &AttitudeRos::waitingCheck, this);
+}
+
+void AttitudeRos::waitingCheck(const ros::WallTimerEvent&) {
+  if (received_ == 0) {
+    ROS_WARN_THROTTLE(30, "attitude_node: still waiting for data on %s",
+                      imu_sub_.getTopic().c_str());
+  }
+}
+
+void AttitudeRos::onMag(const sensor_msgs::MagneticField::ConstPtr& msg) { last_mag_ = *msg; }
+
+void AttitudeRos::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
+  ++received_;
+  ImuSample s;
+  s.t = msg->header.stamp.toSec();
+  s.accel = Eigen::Vector3d(msg->linear_acceleration.x, msg->linear_acceleration.y,
+                            msg->linear_acceleration.z);
+  // REP-145 / sensor_msgs: a covariance starting with -1 means "this field is not provided".
+  if (msg->angular_velocity_covariance[0] != -1.0) {
+    s.gyro =
+        Eigen::Vector3d(msg->angular_velocity.x, msg->angular_velocity.y, msg->angular_velocity.z);
+    any_gyro_ = true;
+  } else {
+    ++no_gyro_;
+  }
+  if (last_mag_ &&
+      std::abs((last_mag_->header.stamp - msg->header.stamp).toSec()) <= mag_max_age_) {
+    s.mag = Eigen::Vector3d(last_mag_->magnetic_field.x, last_mag_->magnetic_field.y,
+                            last_mag_->magnetic_field.z);
+  }
+  const auto out = pipeline_->process(s);
+  updater_.update();
+  if (!out || !out->initialised) return;
+
+  sensor_msgs::Imu imu;
+  imu.header = msg->header;
+  imu.orientation.w = out->orientation.w();
+  imu.orientation.x = out->orientation.x();
+  imu.orientation.y = out->orientation.y();
+  imu.orientation.z = out->orientation.z();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c)
+      imu.orientation_covariance[3 * r + c] = out->orientation_covariance(r, c);
+  }
+  if (!out->heading_valid) imu.orientation_covariance[8] = kUnknownYawVariance;
+  imu.angular_velocity.x = out->gyro.x();
+  imu.angular_velocity.y = out->gyro.y();
+  imu.angular_velocity.z = out->gyro.z();
+  imu.angular_velocity_covariance = msg->angular_velocity_covariance;
+  imu.linear_acceleration.x = out->accel.x();
+  imu.linear_acceleration.y = out->accel.y();
+  imu.linear_acceleration.z = out->accel.z();
+  imu.linear_acceleration_covariance = msg->linear_acceleration_covariance;
+  imu_pub_->publish(imu);
+  if (out->heading_valid) {
+    std_msgs::Float64 h;
+    h.data = out->walking_heading;
+    heading_pub_.publish(h);
+  }
+}
+
+void AttitudeRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
+  const PipelineCounters& c = pipeline_->counters();
+  using diagnostic_msgs::DiagnosticStatus;
+  if (received_ == 0) {
+    stat.summary(DiagnosticStatus::WARN, "no data on imu/data_raw yet");
+  } else if (!pipeline_->attitude().initialised()) {
+    stat.summary(DiagnosticStatus::WARN, "waiting for still samples to initialise the tilt");
+  } else if (pipeline_->forwardAxisDegenerate()) {
+    stat.summary(DiagnosticStatus::ERROR,
+                 "forward_axis was vertical at start: walking heading unusable");
+  } else if (!any_gyro_) {
+    stat.summary(DiagnosticStatus::WARN, "no gyroscope in the input: heading unavailable");
+  } else {
+    stat.summary(DiagnosticStatus::OK, "tracking");
+  }
+  stat.add("samples received", received_);
+  stat.add("samples used", c.samples);
+  stat.add("non-finite samples skipped", c.non_finite);
+  stat.add("non-finite magnetometer samples", c.non_finite_mag);
+  stat.add("duplicate stamps", c.zero_dt);
+  stat.add("gaps (integrators reset)", c.gaps);
+  stat.add("time jumps backwards (filters reset)", c.time_backwards);
+  stat.add("samples without gyroscope", no_gyro_);
+  stat.add("initialised while moving", pipeline_->attitude().initialisedWhileMoving());
+  stat.add("accelerometer weight", pipeline_->attitude().accelWeight());
+  const Eigen::Vector3d b = pipeline_->heading().gyroBias();
+  stat.addf("gyro bias [rad/s]", "%.5f %.5f %.5f", b.x(), b.y(), b.z());
+  stat.add("gyro bias learning", pipeline_->heading().learning());
+  stat.add("yaw standard deviation [rad]", std::sqrt(pipeline_->heading().yawVariance()));
+  stat.add("magnetometer accepted", pipeline_->heading().magAccepted());
+  stat.add("magnetometer rejected (disturbed)", pipeline_->heading().magRejected());
+  stat.add("steps (gating bias learning)", c.steps);
+}
+
+}  // namespace ros_layer
+}  // namespace pdr_fusion

@@ -1,0 +1,108 @@
+#include "pdr_fusion/ros/param_loader.h"
+
+#include <vector>
+
+#include "pdr_fusion/config_error.h"
+
+namespace pdr_fusion {
+namespace ros_layer {
+namespace {
+
+template <typename T>
+void read(const ros::NodeHandle& pnh, const std::string& name, T& value) {
+  if (!pnh.hasParam(name)) return;  // documented default
+  if (!pnh.getParam(name, value)) {
+    throw ConfigError("~" + name + " has the wrong type");
+  }
+}
+
+void readInt(const ros::NodeHandle& pnh, const std::string& name, int& value) {
+  read(pnh, name, value);
+}
+
+void readVector(const ros::NodeHandle& pnh, const std::string& name, Eigen::Vector3d& v) {
+  if (!pnh.hasParam(name)) return;
+  std::vector<double> x;
+  if (!pnh.getParam(name, x) || x.size() != 3) {
+    throw ConfigError("~" + name + " must be a list of 3 numbers");
+  }
+  v = Eigen::Vector3d(x[0], x[1], x[2]);
+}
+
+}  // namespace
+
+SensorErrorModel loadSensorErrorModel(const ros::NodeHandle& pnh, const std::string& ns) {
+  SensorErrorModel m;
+  readVector(pnh, ns + "/scale", m.scale);
+  readVector(pnh, ns + "/bias", m.bias);
+  readVector(pnh, ns + "/nonorthogonality", m.nonorthogonality);
+  if (!m.isValid()) {
+    throw ConfigError("~" + ns +
+                      " is not a valid sensor error model (non-finite value or a zero "
+                      "scale factor)");
+  }
+  return m;
+}
+
+PipelineConfig loadPipelineConfig(const ros::NodeHandle& pnh) {
+  PipelineConfig c;
+  AttitudeConfig& a = c.attitude;
+  read(pnh, "attitude/crossover_hz", a.crossover_hz);
+  read(pnh, "attitude/damping", a.damping);
+  read(pnh, "attitude/accel_tolerance", a.accel_tolerance);
+  read(pnh, "attitude/gravity", a.gravity);
+  readInt(pnh, "attitude/init_samples", a.init_samples);
+  read(pnh, "attitude/init_accel_tolerance", a.init_accel_tolerance);
+  read(pnh, "attitude/init_gyro_tolerance", a.init_gyro_tolerance);
+  read(pnh, "attitude/init_timeout", a.init_timeout);
+  HeadingConfig& h = c.heading;
+  read(pnh, "heading/initial_yaw", h.initial_yaw);
+  read(pnh, "heading/gyro_noise_density", h.gyro_noise_density);
+  read(pnh, "heading/bias_random_walk", h.bias_random_walk);
+  read(pnh, "heading/initial_bias_sigma", h.initial_bias_sigma);
+  read(pnh, "heading/bias_rate_threshold", h.bias_rate_threshold);
+  read(pnh, "heading/bias_measurement_sigma", h.bias_measurement_sigma);
+  read(pnh, "heading/stationary_hold", h.stationary_hold);
+  read(pnh, "heading/step_quiet_time", h.step_quiet_time);
+  read(pnh, "heading/use_magnetometer", h.use_magnetometer);
+  read(pnh, "heading/mag_gain", h.mag_gain);
+  read(pnh, "heading/mag_norm_tolerance", h.mag_norm_tolerance);
+  read(pnh, "heading/mag_dip_tolerance", h.mag_dip_tolerance);
+  read(pnh, "heading/mag_declination", h.mag_declination);
+  MovingDetectorConfig& m = c.moving;
+  read(pnh, "moving/window", m.window);
+  read(pnh, "moving/accel_std_threshold", m.accel_std_threshold);
+  read(pnh, "moving/gyro_std_threshold", m.gyro_std_threshold);
+  StepDetectorConfig& s = c.steps;
+  std::string method = toString(s.method);
+  read(pnh, "steps/method", method);
+  s.method = stepMethodFromString(method, "~steps/method");
+  read(pnh, "steps/velocity_highpass_hz", s.velocity_highpass_hz);
+  read(pnh, "steps/vertical_lowpass_hz", s.vertical_lowpass_hz);
+  read(pnh, "steps/min_amplitude_velocity", s.min_amplitude_velocity);
+  read(pnh, "steps/min_amplitude_vertical", s.min_amplitude_vertical);
+  read(pnh, "steps/relative_amplitude", s.relative_amplitude);
+  read(pnh, "steps/hysteresis_fraction", s.hysteresis_fraction);
+  read(pnh, "steps/min_step_interval", s.min_step_interval);
+  read(pnh, "steps/max_step_interval", s.max_step_interval);
+  read(pnh, "steps/cadence_fraction", s.cadence_fraction);
+  read(pnh, "steps/bridge_max_gap", s.bridge_max_gap);
+  s.gravity = a.gravity;
+  std::string placement = toString(c.placement);
+  read(pnh, "placement", placement);
+  c.placement = placementFromString(placement, "~placement");
+  readVector(pnh, "forward_axis", c.forward_axis);
+  read(pnh, "max_gap", c.max_gap);
+  read(pnh, "tilt_sigma", c.tilt_sigma);
+  c.accel_calibration = loadSensorErrorModel(pnh, "calibration/accel");
+  c.gyro_calibration = loadSensorErrorModel(pnh, "calibration/gyro");
+  validate(c.attitude, "~attitude/");
+  validate(c.heading, "~heading/");
+  validate(c.moving, "~moving/");
+  validate(c.steps, "~steps/");
+  validate(c);
+  return c;
+}
+
+}  // namespace ros_layer
+}  // namespace pdr_fusion

@@ -1,0 +1,116 @@
+#include "pdr_fusion/ros/step_ros.h"
+
+#include <std_msgs/Float64.h>
+
+#include "pdr_fusion/config_error.h"
+#include "pdr_fusion/ros/param_loader.h"
+
+namespace pdr_fusion {
+namespace ros_layer {
+
+pdr_msgs::StepEvent toMsg(const StepEvent& e, const std::string& frame_id) {
+  pdr_msgs::StepEvent m;
+  m.header.stamp = ros::Time(e.t);
+  m.header.frame_id = frame_id;
+  m.index = e.index;
+  m.period = e.period;
+  m.frequency = e.frequency;
+  // Frequency of one step from its period, timed to one sample (10 ms at 100 Hz).
+  const double dp = 0.01;
+  m.frequency_variance = std::pow(dp / (e.period * e.period), 2);
+  m.strength = e.strength;
+  m.strength_variance = std::pow(0.1 * e.strength, 2);
+  m.vertical_p2p = e.vertical_p2p;
+  m.heading = e.heading;
+  m.heading_variance = e.heading_variance;
+  m.heading_valid = e.heading_valid;
+  m.length_onboard = 0.0;
+  return m;
+}
+
+StepRos::StepRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), updater_(nh, pnh) {
+  pipeline_ = std::make_unique<FusionPipeline>(loadPipelineConfig(pnh));
+  if (pnh_.hasParam("heading_invalid_variance") &&
+      !pnh_.getParam("heading_invalid_variance", heading_invalid_variance_)) {
+    throw ConfigError("~heading_invalid_variance has the wrong type");
+  }
+  if (!(heading_invalid_variance_ > 0.0)) {
+    throw ConfigError("~heading_invalid_variance = " + std::to_string(heading_invalid_variance_) +
+                      " is out of range (0, inf)");
+  }
+  updater_.setHardwareID(pnh_.param<std::string>("hardware_id", "imu"));
+  step_pub_ = nh_.advertise<pdr_msgs::StepEvent>("pdr/step_events", 50);
+  moving_pub_ = nh_.advertise<std_msgs::Float64>("pdr/moving_index", 50);
+  velocity_pub_ = nh_.advertise<std_msgs::Float64>("pdr/forward_velocity", 50);
+  step_freq_ = std::make_unique<diagnostic_updater::HeaderlessTopicDiagnostic>(
+      "pdr/step_events", updater_,
+      diagnostic_updater::FrequencyStatusParam(&min_freq_, &max_freq_, 0.0, 10));
+  updater_.add("steps", this, &StepRos::diagnose);
+  sub_ = nh_.subscribe("imu/data", 200, &StepRos::onImu, this);
+  waiting_timer_ = nh_.createWallTimer(ros::WallDuration(5.0), &StepRos::waitingCheck, this);
+}
+
+void StepRos::waitingCheck(const ros::WallTimerEvent&) {
+  if (received_ == 0) {
+    ROS_WARN_THROTTLE(30, "step_node: still waiting for data on %s", sub_.getTopic().c_str());
+  }
+}
+
+void StepRos::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
+  ++received_;
+  if (msg->orientation_covariance[0] == -1.0) {
+    ++no_orientation_;  // raw data on imu/data: nothing to use
+    updater_.update();
+    return;
+  }
+  OrientedSample s;
+  s.t = msg->header.stamp.toSec();
+  s.accel = Eigen::Vector3d(msg->linear_acceleration.x, msg->linear_acceleration.y,
+                            msg->linear_acceleration.z);
+  s.has_gyro = msg->angular_velocity_covariance[0] != -1.0;
+  s.gyro = s.has_gyro ? Eigen::Vector3d(msg->angular_velocity.x, msg->angular_velocity.y,
+                                        msg->angular_velocity.z)
+                      : Eigen::Vector3d::Zero();
+  s.orientation = Eigen::Quaterniond(msg->orientation.w, msg->orientation.x, msg->orientation.y,
+                                     msg->orientation.z);
+  s.yaw_variance = msg->orientation_covariance[8];
+  s.heading_valid = s.yaw_variance < heading_invalid_variance_;
+  const auto out = pipeline_->processOriented(s);
+  if (out) {
+    for (const auto& e : out->steps) {
+      step_pub_.publish(toMsg(e, msg->header.frame_id));
+      step_freq_->tick();
+    }
+    std_msgs::Float64 m;
+    m.data = out->moving_index;
+    moving_pub_.publish(m);
+    m.data = out->forward_velocity;
+    velocity_pub_.publish(m);
+  }
+  updater_.update();
+}
+
+void StepRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
+  const PipelineCounters& c = pipeline_->counters();
+  using diagnostic_msgs::DiagnosticStatus;
+  if (received_ == 0) {
+    stat.summary(DiagnosticStatus::WARN, "no data on imu/data yet");
+  } else if (no_orientation_ == received_) {
+    stat.summary(DiagnosticStatus::ERROR, "imu/data carries no orientation (is attitude_node up?)");
+  } else {
+    stat.summary(DiagnosticStatus::OK, "detecting");
+  }
+  stat.add("samples received", received_);
+  stat.add("samples without orientation", no_orientation_);
+  stat.add("non-finite samples skipped", c.non_finite);
+  stat.add("duplicate stamps", c.zero_dt);
+  stat.add("gaps (integrators reset)", c.gaps);
+  stat.add("steps inferred inside gaps", c.bridged_steps);
+  stat.add("time jumps backwards (filters reset)", c.time_backwards);
+  stat.add("steps", c.steps);
+  stat.add("method", toString(pipeline_->config().steps.method));
+  stat.add("placement", toString(pipeline_->config().placement));
+}
+
+}  // namespace ros_layer
+}  // namespace pdr_fusion

@@ -1,0 +1,54 @@
+#include <gtest/gtest.h>
+
+#include "pdr_fusion/config_error.h"
+#include "pdr_fusion/fusion_pipeline.h"
+#include "pdr_fusion/step_length_model.h"
+
+namespace pdr_fusion {
+namespace {
+
+std::string errorOf(const PipelineConfig& c) {
+  try {
+    validate(c);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ConfigValidation, DefaultsAreValid) {
+  EXPECT_EQ(errorOf(PipelineConfig{}), "");
+  EXPECT_NO_THROW(validate(StepLengthConfig{}));
+}
+
+TEST(ConfigValidation, MessagesNameParameterValueAndRange) {
+  PipelineConfig c;
+  c.attitude.crossover_hz = -1;
+  EXPECT_EQ(errorOf(c), "attitude.crossover_hz = -1 is out of range (0, 10]");
+  c = PipelineConfig{};
+  c.moving.window = 0;
+  EXPECT_EQ(errorOf(c), "moving.window = 0 is out of range (0, 10]");
+  c = PipelineConfig{};
+  c.steps.max_step_interval = 0.1;  // below min_step_interval 0.25
+  EXPECT_EQ(errorOf(c), "steps.max_step_interval = 0.1 is out of range (0.25, 10]");
+  c = PipelineConfig{};
+  c.heading.bias_rate_threshold = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(errorOf(c).find("heading.bias_rate_threshold = nan"), std::string::npos);
+  c = PipelineConfig{};
+  c.steps.cadence_fraction = 1.0;
+  EXPECT_EQ(errorOf(c), "steps.cadence_fraction = 1 is out of range [0, 1)");
+}
+
+TEST(ConfigValidation, PrefixNamesTheRosParameter) {
+  AttitudeConfig a;
+  a.gravity = 3.0;
+  try {
+    validate(a, "~attitude/");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), "~attitude/gravity = 3 is out of range [9.7, 9.9]");
+  }
+}
+
+}  // namespace
+}  // namespace pdr_fusion

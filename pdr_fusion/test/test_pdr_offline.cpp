@@ -1,0 +1,77 @@
+// Runs the pdr_offline executable on a synthetic CSV walk and checks its outputs and its
+// argument errors.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "synthetic_walk.h"
+
+namespace {
+
+std::vector<std::string> lines(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> out;
+  std::string l;
+  while (std::getline(in, l)) out.push_back(l);
+  return out;
+}
+
+int run(const std::string& args) {
+  const std::string cmd = std::string(PDR_OFFLINE_EXE) + " " + args + " 2>/dev/null";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(PdrOffline, CsvWalkGivesStepsAndDeadReckonedPoses) {
+  pdr_fusion::test::WalkSpec s;
+  int expected = 0;
+  const auto samples = pdr_fusion::test::makeWalk(s, &expected);
+  const std::string dir = ::testing::TempDir() + "pdr_offline_test";
+  const std::string csv = ::testing::TempDir() + "walk.csv";
+  {
+    std::ofstream out(csv);
+    out.precision(12);
+    out << "t,ax,ay,az,gx,gy,gz\n";
+    for (const auto& x : samples) {
+      out << x.t << ',' << x.accel.x() << ',' << x.accel.y() << ',' << x.accel.z() << ','
+          << x.gyro->x() << ',' << x.gyro->y() << ',' << x.gyro->z() << '\n';
+    }
+  }
+  const Eigen::Vector3d fwd = s.mount.conjugate() * Eigen::Vector3d::UnitX();
+  std::ostringstream axis;
+  axis << fwd.x() << ',' << fwd.y() << ',' << fwd.z();
+  ASSERT_EQ(run("--input " + csv + " --format csv --out " + dir + " --walker-height 1.8" +
+                " --forward-axis " + axis.str()),
+            0);
+  const auto steps = lines(dir + "/steps.csv");
+  const auto poses = lines(dir + "/poses.csv");
+  ASSERT_FALSE(steps.empty());
+  EXPECT_EQ(steps[0], "t,length,frequency,strength,heading,vertical_p2p");
+  EXPECT_EQ(poses[0], "t,x,y,yaw,var_x,var_y,var_yaw");
+  EXPECT_NEAR(static_cast<int>(steps.size()) - 1, expected, 1);
+  EXPECT_EQ(poses.size(), steps.size() + 1);  // + the start pose
+  // Straight walk along x at 1.8 Hz: each step 0.415 * 1.8 m; the last pose is n steps east.
+  double t, x, y, yaw, vx, vy, vyaw;
+  char c;
+  std::istringstream last(poses.back());
+  last >> t >> c >> x >> c >> y >> c >> yaw >> c >> vx >> c >> vy >> c >> vyaw;
+  const double n = static_cast<double>(steps.size() - 1);
+  EXPECT_NEAR(x, n * 0.415 * 1.8, 0.03 * n * 0.415 * 1.8);
+  EXPECT_NEAR(y, 0.0, 0.05 * x);
+  EXPECT_GT(vx, 0.0);
+}
+
+TEST(PdrOffline, BadArgumentsExitWithTwo) {
+  EXPECT_EQ(run("--help"), 0);
+  EXPECT_EQ(run("--format csv"), 2);
+  EXPECT_EQ(run("--input a.csv --format xml --out /tmp/x"), 2);
+  EXPECT_EQ(run("--input a.csv --out /tmp/x --walker-height 7"), 2);
+  EXPECT_EQ(run("--input a.csv --out /tmp/x --placement pocket"), 2);
+  EXPECT_EQ(run("--input /nonexistent.csv --out " + ::testing::TempDir() + "x"), 1);
+}
+
+}  // namespace
