@@ -4,17 +4,28 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 
-find_package(catkin REQUIRED COMPONENTS roscpp tf2_ros geometry_msgs nav_msgs pdr_sim)
+find_package(catkin REQUIRED COMPONENTS roscpp rosbag tf2_ros geometry_msgs nav_msgs pdr_msgs pdr_sim
+  pdr_localization roslaunch)
 catkin_package(CATKIN_DEPENDS roscpp tf2_ros geometry_msgs nav_msgs)
 
 add_executable(static_transform src/static_transform_node.cpp)
 target_include_directories(static_transform PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(static_transform ${catkin_LIBRARIES})
 
+# pdr_demo_summary: the demo's result bag against the simulator's truth (summary, CSVs, PNG).
+add_executable(pdr_demo_summary src/demo_summary_main.cpp)
+target_include_directories(pdr_demo_summary PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(pdr_demo_summary ${catkin_LIBRARIES})
+add_dependencies(pdr_demo_summary ${catkin_EXPORTED_TARGETS})
+
 get_filename_component(PDR_LAUNCH_DIR "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
+  # Every launch file loads (arguments, included files, packages and node types exist).
+  foreach(f pipeline.launch demo.launch)
+    roslaunch_add_file_check(${f})
+  endforeach()
   # rviz with launch/pdr.rviz under Xvfb (scripts/test.sh starts it and sets DISPLAY): the map
   # and a path are drawn.
   add_rostest_gtest(test_rviz_screenshot test/rviz_screenshot.test test/test_rviz_screenshot.cpp)

@@ -12,13 +12,14 @@
   <depend>tf2_ros</depend>
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>
+  <depend>rosbag</depend>
+  <depend>pdr_msgs</depend>
   <depend>pdr_sim</depend>
+  <depend>pdr_localization</depend>
   <exec_depend>pdr_driver</exec_depend>
   <exec_depend>pdr_fusion</exec_depend>
   <exec_depend>pdr_fuzzy</exec_depend>
-  <exec_depend>pdr_localization</exec_depend>
   <exec_depend>rviz</exec_depend>
-  <exec_depend>rosbag</exec_depend>
   <test_depend>rostest</test_depend>
-  <test_depend>roslaunch</test_depend>
+  <build_depend>roslaunch</build_depend>
 </package>

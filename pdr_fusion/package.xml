@@ -15,7 +15,6 @@
   <depend>rosbag</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
-  <depend>rosbag</depend>
   <depend>libpng-dev</depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>

@@ -35,7 +35,8 @@ add_library(pdr_localization_io
   src/io/image_io.cpp
   src/io/map_yaml.cpp
   src/io/octomap_io.cpp
-  src/io/csv_io.cpp)
+  src/io/csv_io.cpp
+  src/io/trajectory_plot.cpp)
 target_include_directories(pdr_localization_io PUBLIC include PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(pdr_localization_io PUBLIC pdr_localization_core
   PRIVATE yaml-cpp PNG::PNG ${OCTOMAP_LIBRARIES})

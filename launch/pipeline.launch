@@ -1,0 +1,70 @@
+<launch>
+  <!-- The processing chain behind a device port: driver, attitude, steps, step length, dead
+       reckoning, map and particle filter, and the mounting transform. Included by pdr.launch
+       (a live module) and demo.launch (the emulator). All names are relative: push a namespace
+       around it for several walkers on one master. -->
+  <arg name="port"/>
+  <arg name="protocol" default="witmotion"/>
+  <arg name="placement" default="waist"/>
+  <arg name="walker_height" default="1.75"/>
+  <arg name="step_model" default="fuzzy"/>
+  <arg name="rule_base" default=""/>
+  <arg name="map" default="$(dirname)/../maps/exhibition_hall.yaml"/>
+  <arg name="initial_mode" default="wait"/>   <!-- wait (rviz 2D Pose Estimate) | pose | position | global -->
+  <arg name="initial_x" default="0.0"/>
+  <arg name="initial_y" default="0.0"/>
+  <arg name="initial_yaw" default="0.0"/>
+  <arg name="max_particles" default="2000"/>
+  <arg name="seed" default="1"/>
+  <!-- The IMU's pose on the walker (base_link -> imu_link). -->
+  <arg name="mount_x" default="0.0"/>
+  <arg name="mount_y" default="0.0"/>
+  <arg name="mount_z" default="0.0"/>
+  <arg name="mount_roll" default="0.0"/>
+  <arg name="mount_pitch" default="0.0"/>
+  <arg name="mount_yaw" default="0.0"/>
+
+  <node pkg="pdr_driver" type="imu_driver" name="imu_driver" respawn="true">
+    <param name="port" value="$(arg port)"/>
+    <param name="protocol" value="$(arg protocol)"/>
+    <param name="frame_id" value="imu_link"/>
+    <param name="expected_rate" value="100.0"/>
+  </node>
+
+  <node pkg="pdr_fusion" type="attitude_node" name="attitude">
+    <param name="placement" value="$(arg placement)"/>
+  </node>
+  <node pkg="pdr_fusion" type="step_node" name="steps">
+    <param name="placement" value="$(arg placement)"/>
+  </node>
+
+  <node pkg="pdr_fuzzy" type="step_length_node" name="step_length">
+    <param name="model" value="$(arg step_model)"/>
+    <param name="walker_height" value="$(arg walker_height)"/>
+    <param name="rule_base" value="$(arg rule_base)" unless="$(eval rule_base == '')"/>
+  </node>
+
+  <node pkg="pdr_localization" type="dead_reckoning" name="dead_reckoning"/>
+  <node pkg="pdr_localization" type="map_loader" name="map_loader">
+    <param name="map_file" value="$(arg map)"/>
+  </node>
+  <node pkg="pdr_localization" type="particle_filter" name="particle_filter">
+    <param name="initial_mode" value="$(arg initial_mode)"/>
+    <param name="initial_x" value="$(arg initial_x)"/>
+    <param name="initial_y" value="$(arg initial_y)"/>
+    <param name="initial_yaw" value="$(arg initial_yaw)"/>
+    <param name="max_particles" value="$(arg max_particles)"/>
+    <param name="seed" value="$(arg seed)"/>
+  </node>
+
+  <node pkg="pdr_launch" type="static_transform" name="imu_mount">
+    <param name="parent_frame" value="base_link"/>
+    <param name="child_frame" value="imu_link"/>
+    <param name="x" value="$(arg mount_x)"/>
+    <param name="y" value="$(arg mount_y)"/>
+    <param name="z" value="$(arg mount_z)"/>
+    <param name="roll" value="$(arg mount_roll)"/>
+    <param name="pitch" value="$(arg mount_pitch)"/>
+    <param name="yaw" value="$(arg mount_yaw)"/>
+  </node>
+</launch>
