@@ -95,6 +95,7 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_particle_filter_node PRIVATE ${catkin_INCLUDE_DIRS})
   add_dependencies(test_particle_filter_node particle_filter map_loader dead_reckoning
     ${catkin_EXPORTED_TARGETS})
+  add_rostest(test/particle_filter_node_unknown_heading.test DEPENDENCIES test_particle_filter_node)
 endif()
 
 option(PDR_BUILD_BENCH "Build the Google Benchmark programs" OFF)

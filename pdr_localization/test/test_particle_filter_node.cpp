@@ -68,12 +68,30 @@ TEST(ParticleFilterNode, InitialPoseAndStepsGivePoseAndTf) {
   init.pose.pose.orientation.w = 1.0;
   init.pose.covariance[0] = init.pose.covariance[7] = 0.01;
   init.pose.covariance[35] = 0.001;
+  // With ~unknown_heading the filter ignores the yaw: give a wrong one (west) to show it.
+  const bool unknown_heading = ros::NodeHandle("~").param("unknown_heading", false);
+  if (unknown_heading) init.pose.pose.orientation.z = 1.0, init.pose.pose.orientation.w = 0.0;
   init_pub.publish(init);
   ASSERT_TRUE(waitFor([&] { return pose.msg != nullptr; }, 10)) << "no pdr/pose after initialpose";
   EXPECT_NEAR(pose.msg->pose.pose.position.x, 2.0, 0.1);
   EXPECT_EQ(pose.msg->header.frame_id, "map");
   ASSERT_TRUE(cloud.msg);
   EXPECT_EQ(cloud.msg->poses.size(), 2000u);
+  {
+    // Heading spread of the cloud: mean resultant length of the particle yaws.
+    double c = 0.0, s = 0.0;
+    for (const auto& p : cloud.msg->poses) {
+      const double yaw = 2.0 * std::atan2(p.orientation.z, p.orientation.w);
+      c += std::cos(yaw);
+      s += std::sin(yaw);
+    }
+    const double r = std::hypot(c, s) / cloud.msg->poses.size();
+    if (unknown_heading) {
+      EXPECT_LT(r, 0.1) << "headings should be spread over the circle";
+    } else {
+      EXPECT_GT(r, 0.99);
+    }
+  }
 
   const ros::Time t0 = ros::Time::now();
   ros::Time last;
@@ -98,6 +116,11 @@ TEST(ParticleFilterNode, InitialPoseAndStepsGivePoseAndTf) {
   EXPECT_EQ(odom.msg->child_frame_id, "base_link");
   EXPECT_NEAR(pose.msg->pose.pose.position.x, 7.0, 0.6);
   EXPECT_NEAR(pose.msg->pose.pose.position.y, 2.0, 0.4);
+  {
+    // Walking east in the corridor: the estimate heads east (the west hypotheses hit x = 0).
+    const auto& q = pose.msg->pose.pose.orientation;
+    EXPECT_NEAR(2.0 * std::atan2(q.z, q.w), 0.0, 0.15);
+  }
   EXPECT_EQ(pose.msg->header.stamp, last);
   EXPECT_GT(pose.msg->pose.covariance[0], 0.0);
 

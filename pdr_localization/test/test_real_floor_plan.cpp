@@ -107,14 +107,10 @@ TEST(RealFloorPlan, MapLoadsAndWaypointsAreInFreeSpace) {
   EXPECT_GT(share, 0.95);
 }
 
-TEST(RealFloorPlan, FilterOnSimulatedWalksAlongTheSurveyedWaypoints) {
-  // Until the step detector's output exists: each trace's waypoints walked in straight legs, the
-  // heading source rotated by an unknown angle, a drifting heading bias, noisy lengths.
-  if (!std::ifstream(kSite + "/map.yaml").good()) GTEST_SKIP() << "dataset absent: " << kSite;
-  io::LoadOptions flat;
-  flat.flatten_alpha = true;
-  auto walls =
-      std::make_shared<WallMap>(io::loadMap(kSite + "/map.yaml", flat).grid, WallMapConfig());
+// Simulated walks on a map: each trace's waypoints walked in straight legs, the heading source
+// rotated by an unknown angle, a drifting heading bias, noisy lengths.
+void simulatedWalks(const OccupancyGrid& grid, const char* label) {
+  auto walls = std::make_shared<WallMap>(grid, WallMapConfig());
   auto constraint = std::make_shared<WallConstraint>(walls);
   ParticleFilterConfig fc;
   fc.max_particles = 3000;
@@ -144,16 +140,38 @@ TEST(RealFloorPlan, FilterOnSimulatedWalksAlongTheSurveyedWaypoints) {
     ++runs;
   }
   std::printf(
-      "[ FIGURE ] site1 F1 simulated walks along the waypoints (%ld traces, %ld of %ld legs "
-      "cross a wall cell): filter (heading unknown) median %.2f m p90 %.2f m; dead "
+      "[ FIGURE ] site1 F1 %s, simulated walks along the waypoints (%ld traces, %ld of %ld "
+      "legs cross a wall cell): filter (heading unknown) median %.2f m p90 %.2f m; dead "
       "reckoning (oracle heading) median %.2f m p90 %.2f m; %ld deaths\n",
-      runs, legs_through_walls, legs, percentile(pf, 0.5), percentile(pf, 0.9), percentile(dr, 0.5),
-      percentile(dr, 0.9), deaths);
+      label, runs, legs_through_walls, legs, percentile(pf, 0.5), percentile(pf, 0.9),
+      percentile(dr, 0.5), percentile(dr, 0.9), deaths);
   std::printf(
-      "[ FIGURE ] site1 F1 simulated walks, filter told the start heading: median %.2f m "
-      "p90 %.2f m\n",
-      percentile(pf_known, 0.5), percentile(pf_known, 0.9));
+      "[ FIGURE ] site1 F1 %s, simulated walks, filter told the start heading: median "
+      "%.2f m p90 %.2f m\n",
+      label, percentile(pf_known, 0.5), percentile(pf_known, 0.9));
   EXPECT_LT(percentile(pf_known, 0.5), 3.0);
+}
+
+TEST(RealFloorPlan, FilterOnSimulatedWalksAlongTheSurveyedWaypoints) {
+  if (!std::ifstream(kSite + "/map.yaml").good()) GTEST_SKIP() << "dataset absent: " << kSite;
+  io::LoadOptions flat;
+  flat.flatten_alpha = true;
+  simulatedWalks(io::loadMap(kSite + "/map.yaml", flat).grid, "shops free");
+}
+
+TEST(RealFloorPlan, WalkwaysOnlyReadingKeepsTheWaypointsFree) {
+  // The walkways-only reading of the plan: free_thresh 0.05 makes the pale blue shop interiors
+  // (p about 0.1 - 0.15) unknown, hence walls. (Simulated walks on it gave about the same errors
+  // as with the shops free: 6.9 m median with the heading unknown, so they are not repeated here.)
+  if (!std::ifstream(kSite + "/map.yaml").good()) GTEST_SKIP() << "dataset absent: " << kSite;
+  MapMetadata meta = io::readMapYaml(kSite + "/map.yaml");
+  meta.free_thresh = 0.05;
+  const OccupancyGrid grid = occupancyFromImage(flattenAlpha(io::readImage(meta.image_path)), meta);
+  long total = 0;
+  const double share = waypointsInFree(grid, &total);
+  std::printf("[ FIGURE ] site1 F1 walkways only: %.1f %% of %ld waypoints in free cells\n",
+              100.0 * share, total);
+  EXPECT_GT(share, 0.9);
 }
 
 TEST(RealFloorPlan, FilterOnRecordedStepsWhenAvailable) {
