@@ -84,6 +84,7 @@ ParticleFilterRos::ParticleFilterRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   if (!config_.map_file.empty()) {
     setMap(loadMapForRos(config_.map_file, config_.floor_bounds, config_.floor,
                          config_.flatten_alpha));
+    floor_sub_ = nh_.subscribe("floor", 1, &ParticleFilterRos::floorCallback, this);
   } else {
     map_sub_ = nh_.subscribe("map", 1, &ParticleFilterRos::mapCallback, this);
   }
@@ -152,6 +153,17 @@ void ParticleFilterRos::mapCallback(const nav_msgs::OccupancyGrid& msg) {
     setMap(ros_conv::fromMsg(msg));
   } catch (const std::exception& e) {
     ROS_ERROR("particle_filter: map rejected: %s", e.what());
+  }
+}
+
+void ParticleFilterRos::floorCallback(const std_msgs::Int32& msg) {
+  if (msg.data == config_.floor) return;
+  try {
+    setMap(loadMapForRos(config_.map_file, config_.floor_bounds, msg.data, config_.flatten_alpha));
+    config_.floor = msg.data;
+    ROS_INFO("particle_filter: switched to floor %d", config_.floor);
+  } catch (const std::exception& e) {
+    ROS_ERROR("particle_filter: cannot switch to floor %d: %s", msg.data, e.what());
   }
 }
 

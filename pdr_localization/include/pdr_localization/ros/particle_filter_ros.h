@@ -7,6 +7,7 @@
 #include <nav_msgs/Path.h>
 #include <pdr_msgs/Step.h>
 #include <ros/ros.h>
+#include <std_msgs/Int32.h>
 #include <std_srvs/Empty.h>
 #include <tf2_ros/transform_broadcaster.h>
 
@@ -46,6 +47,7 @@ class ParticleFilterRos {
  private:
   void setMap(const OccupancyGrid& grid);
   void mapCallback(const nav_msgs::OccupancyGrid& msg);
+  void floorCallback(const std_msgs::Int32& msg);
   void stepCallback(const pdr_msgs::Step& msg);
   void initialPoseCallback(const geometry_msgs::PoseWithCovarianceStamped& msg);
   bool globalLocalization(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
@@ -56,7 +58,7 @@ class ParticleFilterRos {
 
   ros::NodeHandle nh_, pnh_;
   ParticleFilterNodeConfig config_;
-  ros::Subscriber step_sub_, map_sub_, initialpose_sub_;
+  ros::Subscriber step_sub_, map_sub_, initialpose_sub_, floor_sub_;
   ros::Publisher pose_pub_, cloud_pub_, path_pub_;
   ros::ServiceServer global_srv_;
   ros::Timer tf_timer_, diag_timer_;
