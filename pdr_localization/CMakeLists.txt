@@ -79,13 +79,15 @@ get_filename_component(PDR_DATASETS_DIR "${PDR_PKG_REAL}/../../shared/datasets" 
 
 if(CATKIN_ENABLE_TESTING)
   foreach(t map_loading grid_traversal wall_map particle_filter dead_reckoning octomap_io
-      real_floor_plan)
+      real_floor_plan trace_evaluation)
     catkin_add_gtest(test_${t} test/test_${t}.cpp)
     target_link_libraries(test_${t} pdr_localization_io pdr_localization_core PNG::PNG gtest_main)
     target_compile_definitions(test_${t} PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}"
-      PDR_MAKE_MAP_EXE="${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}/pdr_make_map")
+      PDR_MAKE_MAP_EXE="${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}/pdr_make_map"
+      PDR_LOCALIZE_TRACE_EXE="${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}/pdr_localize_trace")
   endforeach()
   add_dependencies(test_octomap_io pdr_make_map)
+  add_dependencies(test_trace_evaluation pdr_localize_trace)
   find_package(roslaunch REQUIRED)
   roslaunch_add_file_check(launch/localization.launch IGNORE_UNSET_ARGS)
   find_package(rostest REQUIRED)

@@ -1,0 +1,121 @@
+// The evaluation harness: CSV readers, track interpolation, the oracle dead reckoning, percentiles,
+// and pdr_localize_trace end to end on a synthetic corridor.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "fixtures.h"
+#include "pdr_localization/io/csv_io.h"
+#include "pdr_localization/io/map_io.h"
+#include "pdr_localization/trace_evaluation.h"
+#include "synthetic_maps.h"
+
+namespace pdr_localization {
+namespace {
+
+using testing::TempDir;
+using testing::writeText;
+
+template <typename F>
+std::string errorOf(F f) {
+  try {
+    f();
+  } catch (const io::MapError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(TraceEvaluation, StepCsvColumnsByNameAndErrorsWithLineAndColumn) {
+  TempDir dir;
+  writeText(dir.file("s.csv"),
+            "heading,t,length,heading_variance\n0.5,1.0,0.7,0.01\n-1,2.0,0.6,0\n");
+  const auto steps = io::readStepCsv(dir.file("s.csv"));
+  ASSERT_EQ(steps.size(), 2u);
+  EXPECT_DOUBLE_EQ(steps[0].t, 1.0);
+  EXPECT_DOUBLE_EQ(steps[0].length, 0.7);
+  EXPECT_DOUBLE_EQ(steps[0].heading, 0.5);
+  EXPECT_DOUBLE_EQ(steps[0].heading_variance, 0.01);
+  EXPECT_DOUBLE_EQ(steps[0].length_variance, 0.0);  // absent column
+  writeText(dir.file("bad.csv"), "t,length,heading\n1,0.7,0\n2,x,0\n");
+  std::string e = errorOf([&] { io::readStepCsv(dir.file("bad.csv")); });
+  EXPECT_NE(e.find("bad.csv: line 3, column 'length'"), std::string::npos) << e;
+  writeText(dir.file("miss.csv"), "t,length\n1,0.7\n");
+  e = errorOf([&] { io::readStepCsv(dir.file("miss.csv")); });
+  EXPECT_NE(e.find("missing column 'heading'"), std::string::npos) << e;
+  writeText(dir.file("back.csv"), "t,length,heading\n2,0.7,0\n1,0.7,0\n");
+  e = errorOf([&] { io::readStepCsv(dir.file("back.csv")); });
+  EXPECT_NE(e.find("line 3: t goes backwards"), std::string::npos) << e;
+  EXPECT_NE(errorOf([&] { io::readWaypointCsv(dir.file("absent.csv")); }).find("absent.csv"),
+            std::string::npos);
+}
+
+TEST(TraceEvaluation, InterpolationAndPercentiles) {
+  const std::vector<TrackPoint> track{{0.0, 0.0, 0.0}, {2.0, 4.0, 2.0}, {3.0, 4.0, 3.0}};
+  EXPECT_TRUE(interpolateTrack(track, 1.0).isApprox(Eigen::Vector2d(2.0, 1.0)));
+  EXPECT_TRUE(interpolateTrack(track, 2.5).isApprox(Eigen::Vector2d(4.0, 2.5)));
+  EXPECT_TRUE(interpolateTrack(track, -1.0).isApprox(Eigen::Vector2d(0.0, 0.0)));
+  EXPECT_TRUE(interpolateTrack(track, 9.0).isApprox(Eigen::Vector2d(4.0, 3.0)));
+  EXPECT_DOUBLE_EQ(percentile({3.0, 1.0, 2.0, 4.0}, 0.5), 2.5);
+  EXPECT_DOUBLE_EQ(percentile({3.0, 1.0, 2.0, 4.0}, 1.0), 4.0);
+  EXPECT_DOUBLE_EQ(percentile({5.0}, 0.9), 5.0);
+}
+
+TEST(TraceEvaluation, OracleFindsTheRotationOfTheHeadingFrame) {
+  // An L walk reported in a frame rotated by -0.7 rad: the oracle rotates it back.
+  std::vector<Waypoint> wps{{0.0, 1.0, 1.0}, {10.0, 11.0, 1.0}, {15.0, 11.0, 6.0}};
+  std::vector<StepInput> steps;
+  for (int k = 1; k <= 20; ++k) steps.push_back({0.5 * k, 0.5, 0.0, -0.7, 0.0});
+  for (int k = 1; k <= 10; ++k) steps.push_back({10.0 + 0.5 * k, 0.5, 0.0, M_PI / 2 - 0.7, 0.0});
+  double rotation = 0.0;
+  const auto errors = oracleDeadReckoningErrors(steps, wps, &rotation);
+  EXPECT_NEAR(rotation, 0.7, M_PI / 720 + 1e-9);
+  ASSERT_EQ(errors.size(), 2u);
+  EXPECT_LT(errors[0], 0.05);
+  EXPECT_LT(errors[1], 0.1);
+}
+
+TEST(TraceEvaluation, LocalizeTraceToolRunsOnACorridor) {
+  TempDir dir;
+  // 30 x 4 m corridor free for y in [1, 3].
+  const OccupancyGrid g = testing::rectangles(30.0, 4.0, 0.1, {{0.0, 1.0, 30.0, 3.0}});
+  io::writePgm(dir.file("c.pgm"), io::gridToImage(g));
+  MapMetadata meta;
+  meta.image = "c.pgm";
+  meta.resolution = 0.1;
+  io::writeMapYaml(dir.file("c.yaml"), meta);
+  std::ostringstream steps;
+  steps << "t,length,heading\n";
+  for (int k = 1; k <= 30; ++k) steps << 0.5 * k << ",0.7,1.0\n";  // frame rotated by +1 rad
+  writeText(dir.file("s.csv"), steps.str());
+  writeText(dir.file("w.csv"), "t,x,y\n0,2,2\n7.5,12.5,2\n15,23,2\n");
+  const std::string exe = std::string(PDR_LOCALIZE_TRACE_EXE);
+  const std::string cmd = exe + " --map " + dir.file("c.yaml") + " --steps " + dir.file("s.csv") +
+                          " --waypoints " + dir.file("w.csv") + " --particles 2000 --out " +
+                          dir.file("poses.csv") + " > " + dir.file("out.txt");
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  std::ifstream out(dir.file("out.txt"));
+  const std::string text((std::istreambuf_iterator<char>(out)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("all: 2 waypoints"), std::string::npos) << text;
+  std::ifstream poses(dir.file("poses.csv"));
+  std::string line;
+  int rows = 0;
+  double x = 0.0, y = 0.0;
+  std::getline(poses, line);
+  while (std::getline(poses, line)) {
+    ++rows;
+    std::sscanf(line.c_str(), "%*f,%lf,%lf", &x, &y);
+  }
+  EXPECT_EQ(rows, 31);
+  EXPECT_NEAR(x, 23.0, 1.5);  // the heading was learnt: east along the corridor
+  EXPECT_NEAR(y, 2.0, 1.0);
+  EXPECT_NE(std::system((exe + " --map x.yaml 2> /dev/null").c_str()), 0);
+  const int status = std::system((exe + " --bogus 2> /dev/null").c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+}
+
+}  // namespace
+}  // namespace pdr_localization
