@@ -106,7 +106,7 @@ TEST_F(StepLengthNode, EstimatesStepsAndCountsBadOnes) {
 
 // Invalid parameters stop the node with a message naming the parameter, value and range.
 TEST(StepLengthNodeParameters, InvalidParametersStopTheNode) {
-  if (g_model != "fuzzy") GTEST_SKIP() << "run once, in the fuzzy variant";
+  // Run in the fuzzy variant only (the weinberg launch filters it out).
   int run_count = 0;
   // A fresh node name per run: private parameters given as _x:=v stay on the server.
   auto run = [&run_count](const std::string& args, std::string* out) {
