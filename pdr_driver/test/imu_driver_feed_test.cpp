@@ -262,8 +262,6 @@ TEST_F(DriverFeedTest, Scenario) {
     std::lock_guard<std::mutex> l(r_.mutex);
     ASSERT_GT(r_.imu.size(), 400u);
     const int first = indexOf(r_.imu.front());
-    double worst = 0.0;
-    const double t0 = r_.imu.front().header.stamp.toSec();
     for (std::size_t k = 0; k < r_.imu.size(); ++k) {
       const auto& m = r_.imu[k];
       ASSERT_EQ(indexOf(m), first + static_cast<int>(k));
@@ -271,9 +269,18 @@ TEST_F(DriverFeedTest, Scenario) {
       if (k > 0) {
         EXPECT_GT(m.header.stamp, r_.imu[k - 1].header.stamp);
       }
-      // Device clock spacing 10 ms: the mapped stamps follow it despite the pty/scheduler jitter.
-      worst = std::max(worst, std::fabs(m.header.stamp.toSec() - t0 - k * 0.01));
     }
+    // Device clock spacing 10 ms: once the mapping has seen 1 s of data, the stamps follow it
+    // despite pty and scheduler jitter (offsets from the median offset).
+    std::vector<double> offsets;
+    for (std::size_t k = 0; k < r_.imu.size(); ++k)
+      offsets.push_back(r_.imu[k].header.stamp.toSec() - k * 0.01);
+    std::vector<double> sorted(offsets.begin() + 100, offsets.end());
+    std::sort(sorted.begin(), sorted.end());
+    const double median = sorted[sorted.size() / 2];
+    double worst = 0.0;
+    for (std::size_t k = 100; k < offsets.size(); ++k)
+      worst = std::max(worst, std::fabs(offsets[k] - median));
     EXPECT_LT(worst, 0.015);
     EXPECT_NEAR(r_.mag.back().magnetic_field.x, 1000 / 32768.0 * 4900e-6, 1e-12);
     ASSERT_GE(r_.steps.size(), 8u);

@@ -73,6 +73,25 @@ TEST(DeviceTimeMapper, DeviceRestartResetsWithoutGoingBackwards) {
   EXPECT_NEAR(t, 50.0 + 599 * 0.01, 0.004);
 }
 
+// The link stalls for 3 s and then delivers the backlog at once: the backlog keeps the device
+// clock's spacing and the mapping is not restarted.
+TEST(DeviceTimeMapper, BacklogAfterAStallKeepsDeviceSpacing) {
+  DeviceTimeMapper m;
+  const double host0 = 500.0;
+  for (int i = 0; i < 1000; ++i) m.map(i * 0.01, host0 + i * 0.01 + 0.004);
+  const double burst_at = host0 + 13.0;  // frames 1000..1299 were sampled during the stall
+  double prev = 0.0;
+  for (int i = 1000; i < 1300; ++i) {
+    const double out = m.map(i * 0.01, burst_at);
+    EXPECT_NEAR(out, host0 + i * 0.01 + 0.004, 0.002) << i;
+    if (i > 1000) {
+      EXPECT_NEAR(out - prev, 0.01, 1e-6);
+    }
+    prev = out;
+  }
+  EXPECT_EQ(m.resets(), 0u);
+}
+
 TEST(BurstStamper, SpreadsABurstBackAtThePeriod) {
   BurstStamper b(0.01);
   EXPECT_DOUBLE_EQ(b.stamp(10.0, 0, 3), 9.98);

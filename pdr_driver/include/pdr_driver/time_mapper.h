@@ -1,13 +1,15 @@
 // Device-to-host time mapping. A module's clock (timestamp or counter x period) runs at a slightly
 // different rate than the host's, and Bluetooth delivers frames late by a variable delay (tens of
 // ms, in bursts) but never early. The mapper fits host = offset + skew * device on the lower
-// envelope of the (device, host-receive) pairs over a sliding window (minimum-delay estimate: the
-// least-delayed frames tell the true relation), so the output follows the device clock's spacing
-// and absorbs the jitter. The output never goes backwards and never lies after the receive time.
+// convex hull of the (device, host-receive) pairs over a sliding window (minimum-delay estimate:
+// the least-delayed frames tell the true relation), so the output follows the device clock's
+// spacing and absorbs the jitter. The output never goes backwards and never lies after the receive
+// time.
 #pragma once
 
 #include <cstdint>
 #include <deque>
+#include <vector>
 
 namespace pdr_driver {
 
@@ -15,7 +17,11 @@ struct TimeMapperConfig {
   double window = 20.0;          // [s] device time kept for the fit
   double min_drift_span = 4.0;   // [s] span needed before the skew is estimated (else skew = 1)
   double max_drift = 2e-3;       // [-] |skew - 1| limit (2000 ppm); crystals are within 100 ppm
-  double reset_threshold = 1.0;  // [s] |host - mapped| beyond this restarts the mapping
+  double reset_threshold = 1.0;  // [s] a frame received this much before its mapped time
+                                 // (impossible unless the device clock jumped) restarts the mapping
+  double max_latency = 10.0;     // [s] a frame received this much after its mapped time restarts
+                                 // it too; below that, late frames are a delivered backlog whose
+                                 // device times stay right
 };
 
 class DeviceTimeMapper {
@@ -39,6 +45,10 @@ class DeviceTimeMapper {
   };
   TimeMapperConfig config_;
   std::deque<Pair> pairs_;
+  struct Point {
+    double x, y;
+  };
+  std::vector<Point> hull_;  // scratch for refit()
   double skew_ = 1.0;
   double offset_ = 0.0;
   bool started_ = false;

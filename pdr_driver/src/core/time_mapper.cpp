@@ -25,27 +25,34 @@ void DeviceTimeMapper::refit() {
   const double span = pairs_.back().device - pairs_.front().device;
   double skew = 1.0;
   if (span >= config_.min_drift_span) {
-    // Lower envelope: the least-delayed pair of each of kSegments slices of the window, then a
-    // least-squares line through those minima (their small positive bias is common to all).
-    constexpr int kSegments = 8;
-    double best[kSegments], at[kSegments];
-    for (int k = 0; k < kSegments; ++k) best[k] = std::numeric_limits<double>::infinity();
+    // Skew from the lower convex hull of (device time, host - device): the line below every pair
+    // that is closest to them on average is the hull edge above the window's mean device time
+    // (the one-way-delay skew estimator of Moon, Skelly and Towsley, 1999). Late pairs (jitter,
+    // a delivered backlog) lie above the hull and do not tilt it.
     const double d0 = pairs_.front().device;
-    for (const Pair& p : pairs_) {
-      const int k = std::min(kSegments - 1, static_cast<int>((p.device - d0) / span * kSegments));
-      const double r = p.host - p.device;
-      if (r < best[k]) best[k] = r, at[k] = p.device;
+    hull_.clear();
+    double mean = 0.0;
+    for (std::size_t i = 0; i < pairs_.size(); ++i) {
+      const double x = pairs_[i].device - d0, y = pairs_[i].host - pairs_[i].device;
+      mean += x;
+      while (hull_.size() >= 2) {
+        const Point& o = hull_[hull_.size() - 2];
+        const Point& a = hull_.back();
+        if ((a.x - o.x) * (y - o.y) - (a.y - o.y) * (x - o.x) > 0) break;
+        hull_.pop_back();
+      }
+      hull_.push_back({x, y});
     }
-    double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
-    for (int k = 0; k < kSegments; ++k) {
-      if (!std::isfinite(best[k])) continue;
-      const double x = at[k] - d0;
-      n += 1, sx += x, sy += best[k], sxx += x * x, sxy += x * best[k];
-    }
-    const double den = n * sxx - sx * sx;
-    if (n >= 3 && den > 0) {
-      const double slope = (n * sxy - sx * sy) / den;
-      skew = 1.0 + std::clamp(slope, -config_.max_drift, config_.max_drift);
+    mean /= static_cast<double>(pairs_.size());
+    for (std::size_t k = 0; k + 1 < hull_.size(); ++k) {
+      if (hull_[k + 1].x >= mean) {
+        const double dx = hull_[k + 1].x - hull_[k].x;
+        if (dx > 0) {
+          const double slope = (hull_[k + 1].y - hull_[k].y) / dx;
+          skew = 1.0 + std::clamp(slope, -config_.max_drift, config_.max_drift);
+        }
+        break;
+      }
     }
   }
   skew_ = skew;
@@ -57,7 +64,8 @@ void DeviceTimeMapper::refit() {
 double DeviceTimeMapper::map(double device_t, double host_t) {
   if (started_) {
     const double predicted = offset_ + skew_ * device_t;
-    if (device_t <= last_device_ || std::fabs(host_t - predicted) > config_.reset_threshold) {
+    const double late = host_t - predicted;
+    if (device_t <= last_device_ || late < -config_.reset_threshold || late > config_.max_latency) {
       ++resets_;
       reset();
     }
