@@ -19,4 +19,5 @@
   <depend>libbluetooth-dev</depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>roslaunch</test_depend>
 </package>
