@@ -244,6 +244,19 @@ TEST_F(DriverFeedTest, Scenario) {
     EXPECT_EQ(first + static_cast<int>(r_.imu.size()), 1200) << "tail not published";
     ASSERT_FALSE(r_.mag.empty());
     EXPECT_NEAR(r_.mag.back().magnetic_field.z, 300e-7, 1e-12);
+    // No counter in WitMotion frames: the node's byte clock keeps the 5 ms spacing once learned
+    // (offsets from the median offset, after the first 2 s).
+    std::vector<double> offsets;
+    for (std::size_t k = 0; k < r_.imu.size(); ++k)
+      offsets.push_back(r_.imu[k].header.stamp.toSec() - k * 0.005);
+    std::vector<double> sorted(offsets.begin() + 400, offsets.end());
+    std::sort(sorted.begin(), sorted.end());
+    double worst = 0.0;
+    for (std::size_t k = 400; k < offsets.size(); ++k)
+      worst = std::max(worst, std::fabs(offsets[k] - sorted[sorted.size() / 2]));
+    EXPECT_LT(worst, 0.015);
+    EXPECT_EQ(r_.diag["bytes per period"], "33");
+    EXPECT_EQ(r_.diag["clock mapping resets"], "0");
     const double span = (r_.imu.back().header.stamp - r_.imu.front().header.stamp).toSec();
     // Measured, not asserted (tests do not check timing): bytes written -> message received by
     // this subscriber, through the pty, the node and ROS transport.
@@ -253,9 +266,10 @@ TEST_F(DriverFeedTest, Scenario) {
     std::sort(latency.begin(), latency.end());
     std::printf(
         "[ FIGURE ] witmotion 200 Hz via pty: %zu samples, stamp rate %.1f Hz, write-to-"
-        "subscriber latency median %.2f ms, 95th percentile %.2f ms\n",
+        "subscriber latency median %.2f ms, 95th percentile %.2f ms, worst stamp deviation "
+        "from a 5 ms grid %.2f ms\n",
         r_.imu.size(), (r_.imu.size() - 1) / span, latency[latency.size() / 2] * 1e3,
-        latency[latency.size() * 95 / 100] * 1e3);
+        latency[latency.size() * 95 / 100] * 1e3, worst * 1e3);
   } else if (scenario_ == "pdr") {
     stream(dev, 0, 500, 100.0, pdrFrames);
     std::this_thread::sleep_for(std::chrono::milliseconds(1500));

@@ -15,6 +15,9 @@ struct ImuSample {
   bool has_device_time = false;
   bool has_sequence = false;
   uint32_t sequence = 0;  // raw frame counter as sent (pdr protocol)
+  bool has_stream_offset = false;
+  uint64_t stream_offset =
+      0;  // position of the sample's first frame in the byte stream (WitMotion)
   Eigen::Vector3d accel = Eigen::Vector3d::Zero();
   bool has_gyro = false;
   Eigen::Vector3d gyro = Eigen::Vector3d::Zero();

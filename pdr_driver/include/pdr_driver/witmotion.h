@@ -69,6 +69,8 @@ class WitmotionParser : public StreamParser {
   int streak_ = 0;
   WitmotionState state_;
   std::vector<uint8_t> buf_;
+  uint64_t base_ = 0;          // stream offset of buf_[0]
+  uint64_t frame_offset_ = 0;  // stream offset of the frame being handled
   bool skipping_ = false;
   // Pairing: an acceleration frame waits for the rate frame that must follow it directly in the
   // byte stream (the module sends its frames in ascending type order each period). Anything in
@@ -80,6 +82,7 @@ class WitmotionParser : public StreamParser {
   double accel_temperature_ = 0.0;
   bool accel_has_time_ = false;
   double accel_time_ = 0.0;
+  uint64_t accel_offset_ = 0;
   bool time_valid_for_next_ = false;  // a 0x50 frame directly precedes
 };
 

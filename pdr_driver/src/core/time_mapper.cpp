@@ -86,6 +86,40 @@ double DeviceTimeMapper::map(double device_t, double host_t) {
   return out;
 }
 
+void ByteClock::reset() {
+  have_last_ = false;
+  votes_ = 0;
+  bytes_per_period_ = 0;
+}
+
+bool ByteClock::deviceTime(uint64_t offset, double& t) {
+  if (bytes_per_period_ == 0) {
+    if (have_last_ && offset > last_) {
+      const uint64_t d = offset - last_;
+      if (d == candidate_) {
+        if (++votes_ >= kVotes) {
+          bytes_per_period_ = d;
+          origin_ = offset;
+        }
+      } else if (votes_ <= 1) {
+        candidate_ = d;
+        votes_ = 1;
+      } else {
+        --votes_;  // a distance across a dropped sample: the candidate stays, weakened
+      }
+    }
+    have_last_ = true;
+    last_ = offset;
+    if (bytes_per_period_ == 0) return false;
+  }
+  // Offsets before the origin cannot come (the stream only advances), but be safe.
+  const double periods = offset >= origin_
+                             ? static_cast<double>(offset - origin_) / bytes_per_period_
+                             : -static_cast<double>(origin_ - offset) / bytes_per_period_;
+  t = std::round(periods) * period_;
+  return true;
+}
+
 double BurstStamper::stamp(double host_t, std::size_t index, std::size_t count) {
   double t = host_t - static_cast<double>(count - 1 - std::min(index, count - 1)) * period_;
   if (have_last_ && t <= last_) t = last_ + kMinStep;

@@ -35,6 +35,7 @@ WitmotionParser::WitmotionParser(const WitmotionRanges& ranges, WitmotionVariant
     : ranges_(ranges), wanted_(variant), locked_(variant) {}
 
 void WitmotionParser::reset() {
+  base_ += buf_.size();
   buf_.clear();
   skipping_ = false;
   pending_accel_ = false;
@@ -92,6 +93,7 @@ void WitmotionParser::feed(const uint8_t* data, std::size_t size, std::vector<Me
         continue;
       }
       skipping_ = false;
+      frame_offset_ = base_ + pos;
       handleStandard(f, out);
       noteVariant(WitmotionVariant::kStandard);
       pos += kStandardSize;
@@ -106,6 +108,7 @@ void WitmotionParser::feed(const uint8_t* data, std::size_t size, std::vector<Me
         continue;
       }
       skipping_ = false;
+      frame_offset_ = base_ + pos;
       handleBle(f, out);
       noteVariant(WitmotionVariant::kBle);
       pos += kBleSize;
@@ -115,6 +118,7 @@ void WitmotionParser::feed(const uint8_t* data, std::size_t size, std::vector<Me
     }
   }
   buf_.erase(buf_.begin(), buf_.begin() + static_cast<std::ptrdiff_t>(pos));
+  base_ += pos;
 }
 
 void WitmotionParser::handleStandard(const uint8_t* f, std::vector<Message>& out) {
@@ -147,6 +151,7 @@ void WitmotionParser::handleStandard(const uint8_t* f, std::vector<Message>& out
       accel_temperature_ = v3 / 100.0;
       state_.temperature = accel_temperature_;
       accel_has_time_ = time_before;
+      accel_offset_ = frame_offset_;
       accel_time_ = state_.chip_time;
       pending_accel_ = true;
       break;
@@ -168,6 +173,8 @@ void WitmotionParser::handleStandard(const uint8_t* f, std::vector<Message>& out
       s.temperature = accel_temperature_;
       s.has_device_time = accel_has_time_;
       s.t = accel_has_time_ ? accel_time_ : 0.0;
+      s.has_stream_offset = true;
+      s.stream_offset = accel_offset_;
       ++counters_.samples;
       out.emplace_back(s);
       break;
@@ -232,6 +239,8 @@ void WitmotionParser::handleBle(const uint8_t* f, std::vector<Message>& out) {
   int16_t v[9];
   for (int i = 0; i < 9; ++i) v[i] = le16(f + 2 + 2 * i);
   ImuSample s;
+  s.has_stream_offset = true;
+  s.stream_offset = frame_offset_;
   s.accel = Eigen::Vector3d(scaled(v[0], ranges_.accel_g), scaled(v[1], ranges_.accel_g),
                             scaled(v[2], ranges_.accel_g)) *
             kStandardGravity;

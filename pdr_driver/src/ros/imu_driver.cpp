@@ -13,6 +13,15 @@ constexpr double kMinStampStep = 1e-6;  // [s]
 constexpr double kGapPeriods = 3.0;     // a time gap is more than this many expected periods
 
 double nowSec() { return ros::Time::now().toSec(); }
+
+// The byte clock ticks at the nominal ~expected_rate, which may be off by a few percent: a wide
+// skew range, estimated only over a long span (a short one would tilt with the jitter).
+TimeMapperConfig byteClockMapping() {
+  TimeMapperConfig c;
+  c.max_drift = 0.05;
+  c.min_drift_span = 10.0;
+  return c;
+}
 }  // namespace
 
 DriverConfig readDriverConfig(const ros::NodeHandle& pnh) {
@@ -42,6 +51,8 @@ ImuDriver::ImuDriver(ros::NodeHandle& nh, const DriverConfig& config)
     : config_(config),
       transport_(makeTransport(config.port_spec)),
       parser_(makeParser(config)),
+      byte_clock_(1.0 / config.expected_rate),
+      byte_mapper_(byteClockMapping()),
       burst_(1.0 / config.expected_rate),
       backoff_(config.reconnect_min_delay, config.reconnect_max_delay) {
   imu_pub_ = nh.advertise<sensor_msgs::Imu>("imu/data_raw", 200);
@@ -67,6 +78,9 @@ void ImuDriver::tryConnect(double now) {
   for (const auto& w : transport_->warnings()) ROS_WARN("imu_driver: %s", w.c_str());
   parser_->reset();
   burst_.reset();
+  byte_clock_.reset();  // bytes were lost while the link was down
+  byte_mapper_.reset();
+  have_byte_t_ = false;
   state_ = LinkState::kConnected;
   last_data_ = now;
   ++connects_;
@@ -116,10 +130,20 @@ void ImuDriver::spin() {
   transport_->close();
 }
 
-double ImuDriver::stampFor(double device_t, bool has_device_time, std::size_t index,
-                           std::size_t count, double host_time) {
-  double t =
-      has_device_time ? mapper_.map(device_t, host_time) : burst_.stamp(host_time, index, count);
+double ImuDriver::stampFor(const ImuSample& s, std::size_t index, std::size_t count,
+                           double host_time) {
+  double t;
+  double byte_t = 0.0;
+  if (s.has_device_time) {
+    t = mapper_.map(s.t, host_time);
+  } else if (s.has_stream_offset && byte_clock_.deviceTime(s.stream_offset, byte_t) &&
+             (!have_byte_t_ || byte_t > last_byte_t_)) {
+    have_byte_t_ = true;
+    last_byte_t_ = byte_t;
+    t = byte_mapper_.map(byte_t, host_time);
+  } else {
+    t = burst_.stamp(host_time, index, count);
+  }
   if (t <= last_stamp_) t = last_stamp_ + kMinStampStep;  // never backwards, across sources too
   last_stamp_ = t;
   return t;
@@ -133,7 +157,7 @@ void ImuDriver::handleBytes(const uint8_t* data, std::size_t size, double host_t
   std::size_t index = 0;
   for (const auto& m : msgs) {
     if (const auto* s = std::get_if<ImuSample>(&m)) {
-      const double stamp = stampFor(s->t, s->has_device_time, index++, count, host_time);
+      const double stamp = stampFor(*s, index++, count, host_time);
       if (have_sample_) {
         const double gap = stamp - last_sample_stamp_;
         if (gap > kGapPeriods / config_.expected_rate) {
@@ -252,8 +276,10 @@ void ImuDriver::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   stat.addf("longest gap [s]", "%.3f", longest_gap_);
   stat.add("connects", connects_);
   stat.add("link losses", link_losses_);
-  stat.add("clock mapping resets", mapper_.resets());
+  stat.add("clock mapping resets", mapper_.resets() + byte_mapper_.resets());
   stat.addf("clock skew [ppm]", "%.1f", (mapper_.skew() - 1.0) * 1e6);
+  stat.add("bytes per period", byte_clock_.bytesPerPeriod());
+  stat.addf("byte clock skew [ppm]", "%.1f", (byte_mapper_.skew() - 1.0) * 1e6);
   stat.add("last error", last_error_);
 }
 

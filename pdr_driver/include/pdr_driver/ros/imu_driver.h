@@ -27,8 +27,7 @@ class ImuDriver {
   void tryConnect(double now);
   void linkLost(const std::string& why, double now);
   void handleBytes(const uint8_t* data, std::size_t size, double host_time);
-  double stampFor(double device_t, bool has_device_time, std::size_t index, std::size_t count,
-                  double host_time);
+  double stampFor(const ImuSample& s, std::size_t index, std::size_t count, double host_time);
   void publish(const ImuSample& s, double stamp);
   void publishMag(const Eigen::Vector3d& mag, double stamp);
   void publishStep(const OnboardStep& e, double stamp);
@@ -40,6 +39,12 @@ class ImuDriver {
   std::unique_ptr<Transport> transport_;
   std::unique_ptr<StreamParser> parser_;
   DeviceTimeMapper mapper_;
+  // WitMotion without time frames: the byte stream position as device clock, with its own
+  // mapping (the nominal rate may be off by more than a crystal's drift).
+  ByteClock byte_clock_;
+  DeviceTimeMapper byte_mapper_;
+  bool have_byte_t_ = false;
+  double last_byte_t_ = 0.0;
   BurstStamper burst_;
   ReconnectBackoff backoff_;
 
