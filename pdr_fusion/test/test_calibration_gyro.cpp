@@ -174,6 +174,34 @@ TEST(GyroCalibration, TurntableFreeRecoversAGyroFrameRotatedAgainstTheAccelerome
   EXPECT_LT(fit.value().residual_rms_after, 0.5 * plain.value().residual_rms_after);
 }
 
+TEST(GyroCalibration, TurntableFreeLeavesOutSaturatedMoves) {
+  const auto rec = testing::multiPoseRecording(testing::sphereDirections(12), testing::table1(),
+                                               testing::table2(), 0.03, kGyroNoise, 13);
+  StaticDetectorConfig dc;
+  dc.initial_still_duration = 15.0;
+  StaticDetection det;
+  const auto acc =
+      calibrateAccelerometerFromRecording(rec.accel, dc, AccelCalibrationConfig{}, &det);
+  ASSERT_TRUE(acc.ok()) << acc.error().message;
+  const auto bias = estimateGyroBias(rec.gyro, det.intervals.front());
+  ASSERT_TRUE(bias.ok());
+  // The peak rate of the moves is about 1-2 rad/s: a +-0.5 rad/s range clips every move.
+  GyroPosesConfig cfg;
+  cfg.saturation_low = -0.5;
+  cfg.saturation_high = 0.5;
+  auto fit = calibrateGyroFromPoses(rec.gyro, rec.accel, det.intervals, acc.value().model,
+                                    bias.value(), cfg);
+  ASSERT_FALSE(fit.ok());
+  EXPECT_EQ(fit.error().code, CalibrationErrorCode::kSaturated) << fit.error().message;
+  // A range the moves stay within changes nothing.
+  cfg.saturation_low = -50.0;
+  cfg.saturation_high = 50.0;
+  fit = calibrateGyroFromPoses(rec.gyro, rec.accel, det.intervals, acc.value().model, bias.value(),
+                               cfg);
+  ASSERT_TRUE(fit.ok()) << fit.error().message;
+  EXPECT_EQ(fit.value().intervals_rejected, 0u);
+}
+
 TEST(GyroCalibration, TurntableFreeRefusesMismatchedSeries) {
   const auto rec = testing::multiPoseRecording(testing::sphereDirections(9), testing::table1(),
                                                testing::table2(), 0.03, kGyroNoise, 10);

@@ -267,6 +267,8 @@ int main(int argc, char** argv) {
       pc::GyroPosesConfig gc;
       gc.fit = fit;
       gc.fit_frame_rotation = fit_rotation;
+      gc.saturation_low = sat_lo;
+      gc.saturation_high = sat_hi;
       auto g =
           pc::calibrateGyroFromPoses(gyro, accel, det.intervals, a.value().model, bias.value(), gc);
       endProgress();

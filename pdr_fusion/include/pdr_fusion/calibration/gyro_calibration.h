@@ -74,6 +74,10 @@ struct GyroPosesConfig {
   // frame (3 more parameters; the model's T fixes the gyro's x axis, a real gyro chip is also
   // slightly rotated against the accelerometer). Reported in TriadCalibration::frame_rotation.
   bool fit_frame_rotation = false;
+  // Raw gyro readings at or beyond these limits are saturated: a pose pair whose rotation reaches
+  // them cannot be integrated and is left out (counted in intervals_rejected, named in notes).
+  std::optional<double> saturation_low;
+  std::optional<double> saturation_high;
   RobustFitConfig fit;
 };
 

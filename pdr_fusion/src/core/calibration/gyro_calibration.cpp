@@ -304,6 +304,7 @@ Outcome<TriadCalibration> calibrateGyroFromPoses(const TriadSeries& gyro, const 
                      "turntable-free gyroscope calibration: invalid accelerometer model or bias");
   }
   std::vector<PosePair> pairs;
+  std::vector<std::string> rejected_notes;
   for (std::size_t i = 0; i + 1 < intervals.size(); ++i) {
     const StaticInterval& a = intervals[i];
     const StaticInterval& b = intervals[i + 1];
@@ -316,13 +317,29 @@ Outcome<TriadCalibration> calibrateGyroFromPoses(const TriadSeries& gyro, const 
                a.t_end,
                b.t_begin};
     if (angleBetween(p.g_from, p.g_to) * 180.0 / M_PI < c.min_rotation_deg) continue;
+    bool saturated = false;
+    for (std::size_t k = p.begin; k < p.end && !saturated; ++k) {
+      saturated = (c.saturation_high && (gyro[k].y.array() >= *c.saturation_high).any()) ||
+                  (c.saturation_low && (gyro[k].y.array() <= *c.saturation_low).any());
+    }
+    if (saturated) {
+      rejected_notes.push_back("pose pair " + std::to_string(i) + " (t=" + fmt(p.t_begin, 6) + "-" +
+                               fmt(p.t_end, 6) +
+                               " s) left out: the gyroscope saturates during the move");
+      continue;
+    }
     pairs.push_back(p);
   }
   if (pairs.size() < c.min_pose_pairs) {
-    return makeError(Code::kTooFewIntervals,
-                     std::to_string(pairs.size()) + " pairs of consecutive still poses; need " +
-                         std::to_string(c.min_pose_pairs) +
-                         " (turn the sensor about different axes between poses)");
+    const std::string msg =
+        std::to_string(pairs.size()) + " pairs of consecutive still poses; need " +
+        std::to_string(c.min_pose_pairs) + " (turn the sensor about different axes between poses)";
+    if (!rejected_notes.empty()) {
+      return makeError(Code::kSaturated,
+                       msg + "; " + std::to_string(rejected_notes.size()) +
+                           " saturated pair(s) left out: " + rejected_notes.front());
+    }
+    return makeError(Code::kTooFewIntervals, msg);
   }
 
   auto isotropic = [&](double k) {
@@ -410,6 +427,8 @@ Outcome<TriadCalibration> calibrateGyroFromPoses(const TriadSeries& gyro, const 
   }
   TriadCalibration out;
   out.model = modelOf(sol.x);
+  out.intervals_rejected = rejected_notes.size();
+  out.notes = rejected_notes;
   const Eigen::VectorXd sd = sol.covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
   out.scale_stddev = k0 * sd.head<3>();
   out.nonorthogonality_stddev = sd.segment<3>(3);
