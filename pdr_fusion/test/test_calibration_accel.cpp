@@ -164,6 +164,20 @@ TEST(AccelCalibration, RobustLossResistsPosesThatWereNotStill) {
   for (int k : {3, 10, 17}) EXPECT_LT(fit.value().per_interval[k].weight, 0.1) << k;
 }
 
+TEST(AccelCalibration, ProgressIsReportedAndTheCostFalls) {
+  const auto iv = poses(testing::sphereDirections(20), testing::table1(), kNoise, 31);
+  std::vector<FitProgress> seen;
+  AccelCalibrationConfig cfg;
+  cfg.fit.progress = [&](const FitProgress& p) { seen.push_back(p); };
+  ASSERT_TRUE(calibrateAccelerometer(iv, cfg).ok());
+  ASSERT_GE(seen.size(), 2u);
+  EXPECT_EQ(seen.front().irls_round, 1);
+  EXPECT_EQ(seen.front().iteration, 1);
+  // Within the first round LM never accepts a step that raises the cost.
+  for (std::size_t i = 1; i < seen.size() && seen[i].irls_round == 1; ++i)
+    EXPECT_LE(seen[i].cost, seen[i - 1].cost * (1 + 1e-12)) << i;
+}
+
 TEST(AccelCalibration, OneOrientationIsRefusedPlainly) {
   const auto iv = poses(std::vector<Eigen::Vector3d>(12, Eigen::Vector3d::UnitZ()),
                         testing::table1(), kNoise, 1);

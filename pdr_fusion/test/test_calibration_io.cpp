@@ -206,6 +206,40 @@ TEST(CalibrateTool, AccelYamlReproducesTheStatedResidual) {
   std::remove(png.c_str());
 }
 
+TEST(CalibrateTool, TurntableFreeGyroFromACsv) {
+  const auto rec = testing::multiPoseRecording(testing::sphereDirections(20), testing::table1(),
+                                               testing::table2(), 0.03, 0.003, 17);
+  const std::string csv = tmpPath("poses.csv"), yaml = tmpPath("poses.yaml");
+  {
+    std::ofstream f(csv);
+    f.precision(12);
+    f << "t,ax,ay,az,gx,gy,gz\n";
+    for (std::size_t i = 0; i < rec.accel.size(); ++i) {
+      const auto& a = rec.accel[i].y;
+      const auto& g = rec.gyro[i].y;
+      f << rec.accel[i].t << ',' << a.x() << ',' << a.y() << ',' << a.z() << ',' << g.x() << ','
+        << g.y() << ',' << g.z() << '\n';
+    }
+  }
+  std::remove(yaml.c_str());
+  std::string out;
+  ASSERT_EQ(runTool("gyro --method poses --input " + csv + " --format csv --output " + yaml +
+                        " --still 15",
+                    &out),
+            0)
+      << out;
+  const auto g = loadCalibrationSection(yaml, "gyroscope");
+  ASSERT_TRUE(g.ok()) << g.error().message;
+  const SensorErrorModel t = testing::table2();
+  EXPECT_LT((g.value().scale - t.scale).cwiseAbs().maxCoeff(), 0.001);
+  EXPECT_LT((g.value().bias - t.bias).cwiseAbs().maxCoeff(), 0.005);
+  EXPECT_LT((g.value().nonorthogonality - t.nonorthogonality).cwiseAbs().maxCoeff(), 0.002);
+  EXPECT_EQ(YAML::LoadFile(yaml)["gyroscope"]["method"].as<std::string>(),
+            "turntable-free (poses)");
+  std::remove(csv.c_str());
+  std::remove(yaml.c_str());
+}
+
 TEST(CalibrateTool, ArgumentAndDataErrors) {
   std::string out;
   EXPECT_EQ(runTool("--help", &out), 0);
