@@ -93,6 +93,30 @@ TEST(CalibrationIo, LoaderErrorsNameFileAndField) {
   EXPECT_NE(missing.error().message.find("cannot open"), std::string::npos);
 }
 
+TEST(CalibrationIo, WholeFileLoadsBothSectionsOrNamesTheBadOne) {
+  const std::string path = tmpPath("both.yaml");
+  std::remove(path.c_str());
+  ASSERT_TRUE(
+      writeCalibrationSection(path, "gyroscope", sampleCalibration(), {"turntable", "rad/s"}).ok());
+  auto f = loadCalibrationFile(path);
+  ASSERT_TRUE(f.ok()) << f.error().message;
+  EXPECT_FALSE(f.value().accelerometer.has_value());
+  ASSERT_TRUE(f.value().gyroscope.has_value());
+  EXPECT_LT((f.value().gyroscope->bias - testing::table1().bias).norm(), 1e-11);
+  writeText(path,
+            "gyroscope:\n  scale: [1, 1, 1]\n  bias: [0, 0]\n  nonorthogonality: [0, 0, 0]\n");
+  f = loadCalibrationFile(path);
+  ASSERT_FALSE(f.ok());
+  EXPECT_NE(f.error().message.find("gyroscope.bias: expected a list of 3 numbers"),
+            std::string::npos)
+      << f.error().message;
+  writeText(path, "magnetometer: {}\n");
+  f = loadCalibrationFile(path);
+  ASSERT_FALSE(f.ok());
+  EXPECT_NE(f.error().message.find("neither"), std::string::npos);
+  std::remove(path.c_str());
+}
+
 TEST(CalibrationIo, RecordingReadersReportTheLine) {
   const std::string p = tmpPath("rec.txt");
   writeText(p, "0.00 1 2 3\n0.01 1 2 3\n0.02 1 x 3\n");

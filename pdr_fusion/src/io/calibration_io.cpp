@@ -267,6 +267,31 @@ Outcome<SensorErrorModel> loadCalibrationSection(const std::string& path,
   return m;
 }
 
+Outcome<ImuCalibration> loadCalibrationFile(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    return fileError(path, "cannot open for reading");
+  } catch (const YAML::Exception& e) {
+    return fileError(path, std::string("not valid YAML: ") + e.what());
+  }
+  if (!root.IsMap() || (!root["accelerometer"] && !root["gyroscope"]))
+    return fileError(path, "neither an 'accelerometer' nor a 'gyroscope' section");
+  ImuCalibration out;
+  if (root["accelerometer"]) {
+    auto a = loadCalibrationSection(path, "accelerometer");
+    if (!a.ok()) return a.error();
+    out.accelerometer = a.value();
+  }
+  if (root["gyroscope"]) {
+    auto g = loadCalibrationSection(path, "gyroscope");
+    if (!g.ok()) return g.error();
+    out.gyroscope = g.value();
+  }
+  return out;
+}
+
 Outcome<std::optional<Eigen::Vector3d>> loadFrameRotation(const std::string& path,
                                                           const std::string& section) {
   const Outcome<YAML::Node> node = loadSectionNode(path, section);

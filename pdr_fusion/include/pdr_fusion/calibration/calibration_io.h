@@ -52,6 +52,15 @@ Outcome<bool> writeCalibrationSection(const std::string& path, const std::string
 Outcome<SensorErrorModel> loadCalibrationSection(const std::string& path,
                                                  const std::string& section);
 
+// Both triads of a calibration file, as the attitude node and the offline runner load it
+// (~calibration_file): a section that is absent stays empty (the caller decides whether that is
+// allowed; nothing falls back silently), a section that is present but malformed is an error.
+struct ImuCalibration {
+  std::optional<SensorErrorModel> accelerometer;
+  std::optional<SensorErrorModel> gyroscope;
+};
+Outcome<ImuCalibration> loadCalibrationFile(const std::string& path);
+
 // The fitted gyro frame rotation of a section, when the file has one.
 Outcome<std::optional<Eigen::Vector3d>> loadFrameRotation(const std::string& path,
                                                           const std::string& section);
