@@ -39,6 +39,19 @@ TEST(ConfigValidation, MessagesNameParameterValueAndRange) {
   EXPECT_EQ(errorOf(c), "steps.cadence_fraction = 1 is out of range [0, 1)");
 }
 
+TEST(ConfigValidation, EnumNamesAreChecked) {
+  EXPECT_EQ(stepMethodFromString("combined"), StepMethod::Combined);
+  EXPECT_EQ(std::string(toString(StepMethod::VerticalAcceleration)), "vertical_acceleration");
+  try {
+    stepMethodFromString("peaks", "~steps/method");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "~steps/method = 'peaks' is not one of: forward_velocity, vertical_acceleration, "
+              "combined");
+  }
+}
+
 TEST(ConfigValidation, PrefixNamesTheRosParameter) {
   AttitudeConfig a;
   a.gravity = 3.0;

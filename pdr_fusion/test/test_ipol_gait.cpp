@@ -38,7 +38,8 @@ struct Trial {
   double uturn_deg = 0.0;
 };
 
-Trial runTrial(const fs::path& dir, const std::string& name, const PipelineConfig& config) {
+Trial runTrial(const fs::path& dir, const std::string& name, const PipelineConfig& config,
+               bool use_gyro = true) {
   Trial r;
   r.name = name;
   const std::string json_path = (dir / (name + ".json")).string();
@@ -56,7 +57,7 @@ Trial runTrial(const fs::path& dir, const std::string& name, const PipelineConfi
     ImuSample s;
     s.t = row.t;
     s.accel = row.acc;
-    s.gyro = row.gyr;
+    if (use_gyro) s.gyro = row.gyr;
     const auto o = p.process(s);
     if (!o) continue;
     r.detected += o->steps.size();
@@ -70,48 +71,78 @@ Trial runTrial(const fs::path& dir, const std::string& name, const PipelineConfi
       ++na;
     }
   }
-  if (nb == 0 || na == 0) throw std::runtime_error(name + ": no samples around the U-turn");
+  if (use_gyro && (nb == 0 || na == 0))
+    throw std::runtime_error(name + ": no samples around the U-turn");
   r.uturn_deg = std::abs(after / na - before / nb) * 180.0 / M_PI;
   return r;
 }
 
-TEST(IpolGait, StepCountAndUTurnHeadingOnAllTrials) {
+struct CountFigures {
+  double median = 0, p90 = 0, total = 0, uturn_median = 0, uturn_p90 = 0;
+  long detected = 0, truth = 0;
+};
+
+// Empty when the data set is absent.
+std::vector<std::string> trialNames(fs::path& dir) {
   // The environment variable PDR_DATASETS_DIR overrides the compiled-in location (worktrees).
   const char* env = std::getenv("PDR_DATASETS_DIR");
-  const fs::path dir = fs::path(env && *env ? env : PDR_DATASETS_DIR) / "ipol-gait-dev";
-  if (!fs::is_directory(dir)) {
-    std::printf("[ SKIP ] %s is absent: real-walk figures not measured\n", dir.c_str());
-    GTEST_SKIP() << dir << " is absent";
-  }
+  dir = fs::path(env && *env ? env : PDR_DATASETS_DIR) / "ipol-gait-dev";
   std::vector<std::string> names;
+  if (!fs::is_directory(dir)) return names;
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string f = e.path().filename().string();
-    if (f.size() > 5 && f.substr(f.size() - 5) == ".json")
+    if (f.size() > 5 && f.substr(f.size() - 5) == ".json") {
       names.push_back(f.substr(0, f.size() - 5));
+    }
   }
   std::sort(names.begin(), names.end());
-  ASSERT_EQ(names.size(), 46u);
+  return names;
+}
 
-  PipelineConfig config;
-  config.placement = Placement::Waist;
-  config.forward_axis = Eigen::Vector3d(0, 0, -1);
-
+CountFigures runAll(const fs::path& dir, const std::vector<std::string>& names,
+                    const PipelineConfig& config, bool use_gyro, bool print) {
   std::vector<double> count_err, uturn_err;
-  long truth_total = 0, detected_total = 0;
+  CountFigures f;
   for (const auto& name : names) {
-    const Trial t = runTrial(dir, name, config);
+    const Trial t = runTrial(dir, name, config, use_gyro);
     const double e = 100.0 * std::abs(static_cast<double>(t.detected) - t.truth) / t.truth;
     count_err.push_back(e);
     uturn_err.push_back(std::abs(t.uturn_deg - 180.0));
-    truth_total += t.truth;
-    detected_total += t.detected;
-    std::printf("trial %s: %zu steps of %zu (%.1f%%), U-turn %.1f deg\n", name.c_str(), t.detected,
-                t.truth, e, t.uturn_deg);
+    f.truth += t.truth;
+    f.detected += t.detected;
+    if (print) {
+      std::printf("trial %s: %zu steps of %zu (%.1f%%), U-turn %.1f deg\n", name.c_str(),
+                  t.detected, t.truth, e, t.uturn_deg);
+    }
   }
-  const double median = percentile(count_err, 0.5);
-  const double p90 = percentile(count_err, 0.9);
-  const double total = 100.0 * (detected_total - truth_total) / truth_total;
-  const double uturn_median = percentile(uturn_err, 0.5);
+  f.median = percentile(count_err, 0.5);
+  f.p90 = percentile(count_err, 0.9);
+  f.total = 100.0 * (f.detected - f.truth) / f.truth;
+  f.uturn_median = percentile(uturn_err, 0.5);
+  f.uturn_p90 = percentile(uturn_err, 0.9);
+  return f;
+}
+
+PipelineConfig lowerBackConfig() {
+  PipelineConfig config;
+  config.placement = Placement::Waist;
+  config.forward_axis = Eigen::Vector3d(0, 0, -1);
+  return config;
+}
+
+#define SKIP_WITHOUT_DATA(names, dir)                                                    \
+  if (names.empty()) {                                                                   \
+    std::printf("[ SKIP ] %s is absent: real-walk figures not measured\n", dir.c_str()); \
+    GTEST_SKIP() << dir << " is absent";                                                 \
+  }
+
+TEST(IpolGait, StepCountAndUTurnHeadingOnAllTrials) {
+  fs::path dir;
+  const auto names = trialNames(dir);
+  SKIP_WITHOUT_DATA(names, dir);
+  ASSERT_EQ(names.size(), 46u);
+  const CountFigures f = runAll(dir, names, lowerBackConfig(), true, true);
+  const double median = f.median, p90 = f.p90, total = f.total, uturn_median = f.uturn_median;
   std::printf(
       "[ FIGURE ] ipol-gait-dev step count error per trial: median %.2f %%, "
       "90th percentile %.2f %% (46 trials; goal <= 1 %% / <= 3 %%)\n",
@@ -119,17 +150,41 @@ TEST(IpolGait, StepCountAndUTurnHeadingOnAllTrials) {
   std::printf(
       "[ FIGURE ] ipol-gait-dev step count total: %ld detected of %ld (%+.2f %%; goal "
       "within 1 %%)\n",
-      detected_total, truth_total, total);
+      f.detected, f.truth, total);
   std::printf(
       "[ FIGURE ] ipol-gait-dev U-turn heading change error: median %.2f deg, 90th "
       "percentile %.2f deg (goal: median <= 5 deg)\n",
-      uturn_median, percentile(uturn_err, 0.9));
+      uturn_median, f.uturn_p90);
   // Goals reached: total and U-turn. The per-trial median and 90th percentile are short of
   // the goals (1 % / 3 %); assert what is reached, with margin, so a regression shows.
   EXPECT_LE(std::abs(total), 1.0);
   EXPECT_LE(uturn_median, 5.0);
   EXPECT_LE(median, 3.5);
   EXPECT_LE(p90, 8.0);
+}
+
+TEST(IpolGait, VerticalDetectorAndAccelerometerOnly) {
+  fs::path dir;
+  const auto names = trialNames(dir);
+  SKIP_WITHOUT_DATA(names, dir);
+  PipelineConfig vertical = lowerBackConfig();
+  vertical.steps.method = StepMethod::VerticalAcceleration;
+  const CountFigures v = runAll(dir, names, vertical, true, false);
+  std::printf(
+      "[ FIGURE ] ipol-gait-dev vertical-acceleration detector: median %.2f %%, 90th "
+      "percentile %.2f %%, total %+.2f %%\n",
+      v.median, v.p90, v.total);
+  // Accelerometer only: the tilt from the accelerometer alone, no heading; steps still counted.
+  const CountFigures a = runAll(dir, names, lowerBackConfig(), false, false);
+  std::printf(
+      "[ FIGURE ] ipol-gait-dev accelerometer only (forward velocity): median %.2f %%, "
+      "90th percentile %.2f %%, total %+.2f %%\n",
+      a.median, a.p90, a.total);
+  // For scale: a naive acceleration-norm peak counter scores 3.0 % / 12.3 %.
+  EXPECT_LE(v.median, 5.0);
+  EXPECT_LE(std::abs(v.total), 3.0);
+  EXPECT_LE(a.median, 5.0);
+  EXPECT_LE(std::abs(a.total), 3.0);
 }
 
 }  // namespace

@@ -58,6 +58,16 @@ TEST(StepDetector, VerticalAccelerationDetectorCountsTheSame) {
   EXPECT_LE(steps.size(), 30u);
 }
 
+TEST(StepDetector, CombinedDetectorDoesNotDoubleCount) {
+  // Both signals peak once per step; the cadence limit keeps one event per step.
+  StepDetectorConfig c;
+  c.method = StepMethod::Combined;
+  StepDetector d{c};
+  const auto steps = run(d, 2.0, 15.0);
+  EXPECT_GE(steps.size(), 29u);
+  EXPECT_LE(steps.size(), 30u);
+}
+
 TEST(StepDetector, NoStepsWhileTheMovingIndexSaysStill) {
   StepDetector d{StepDetectorConfig{}};
   EXPECT_TRUE(run(d, 1.8, 10.0, -0.5).empty());

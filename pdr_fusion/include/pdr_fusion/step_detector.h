@@ -11,9 +11,12 @@
 //   The pelvis' forward velocity oscillates once per step.
 // - VerticalAcceleration: the vertical acceleration low-passed at vertical_lowpass_hz, one
 //   oscillation per step too.
+// - Combined: both trackers run; a peak of either is a step candidate and the cadence-following
+//   minimum interval keeps one per step (the vertical peaks fill the steps the forward velocity
+//   misses, e.g. pivot steps in turns).
 // Oscillations are found by a hysteresis peak/trough tracker; a peak is a step when
 //   - its peak-to-peak amplitude from the preceding trough is at least
-//     max(min_amplitude, relative_amplitude * median of the last accepted amplitudes),
+//     max(min_amplitude, relative_amplitude * median of that signal's last amplitudes),
 //   - the moving index is > 0 at the peak or at its confirmation,
 //   - the time since the last step is at least max(min_step_interval, cadence_fraction *
 //     median of the last periods) (the limit follows the running cadence).
@@ -34,7 +37,7 @@
 
 namespace pdr_fusion {
 
-enum class StepMethod { ForwardVelocity, VerticalAcceleration };
+enum class StepMethod { ForwardVelocity, VerticalAcceleration, Combined };
 
 struct StepDetectorConfig {
   StepMethod method = StepMethod::ForwardVelocity;
@@ -75,6 +78,7 @@ struct StepEvent {
   double heading = 0.0;       // [rad]
   double heading_variance = 0.0;
   bool heading_valid = true;
+  double amplitude = 0.0;  // detector signal peak-to-peak ([m/s] or [m/s^2] by method)
 };
 
 class StepDetector {
@@ -96,7 +100,21 @@ class StepDetector {
   std::uint32_t count() const { return count_; }
 
  private:
-  bool accept(double t_peak, double amplitude, double index_at_peak, double index_now);
+  struct PeakCandidate {
+    double t, amplitude, index_at_peak;
+  };
+  // Hysteresis peak/trough tracker of one signal with its own amplitude history.
+  struct PeakTracker {
+    double min_amplitude = 0.0, relative_amplitude = 0.0, hysteresis_fraction = 0.5;
+    bool init = false, seeking_peak = true, have_trough = false;
+    double ext_val = 0.0, ext_t = 0.0, ext_index = 0.0, last_trough = 0.0;
+    std::deque<double> amplitudes;
+    std::optional<PeakCandidate> update(double t, double s, double index);
+    double median() const;
+    void remember(double amplitude);
+    void resetOscillation();
+  };
+  bool accept(double t_peak, double index_now, const PeakCandidate& c);
   double medianOf(const std::deque<double>& d) const;
   void resetFeatures(double t);
 
@@ -105,14 +123,9 @@ class StepDetector {
   double hp_prev_in_ = 0.0, hp_out_ = 0.0, vel_ = 0.0, lp_ = 0.0;
   bool filt_init_ = false;
   double signal_ = 0.0;
-  // Peak tracker.
-  bool seeking_peak_ = true;
-  double ext_val_ = 0.0, ext_t_ = 0.0, ext_index_ = 0.0;
-  double last_trough_ = 0.0;
-  bool have_trough_ = false;
-  bool tracker_init_ = false;
+  PeakTracker vel_tracker_, vert_tracker_;
   // Cadence.
-  std::deque<double> amplitudes_, periods_;
+  std::deque<double> periods_;
   double last_step_t_;
   std::uint32_t count_ = 0;
   std::uint32_t bridged_ = 0;

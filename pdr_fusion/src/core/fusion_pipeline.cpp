@@ -16,13 +16,22 @@ Placement placementFromString(const std::string& s, const std::string& parameter
 StepMethod stepMethodFromString(const std::string& s, const std::string& parameter) {
   if (s == "forward_velocity") return StepMethod::ForwardVelocity;
   if (s == "vertical_acceleration") return StepMethod::VerticalAcceleration;
+  if (s == "combined") return StepMethod::Combined;
   throw ConfigError(parameter + " = '" + s +
-                    "' is not one of: forward_velocity, vertical_acceleration");
+                    "' is not one of: forward_velocity, vertical_acceleration, combined");
 }
 
 const char* toString(Placement p) { return p == Placement::Waist ? "waist" : "handheld"; }
 const char* toString(StepMethod m) {
-  return m == StepMethod::ForwardVelocity ? "forward_velocity" : "vertical_acceleration";
+  switch (m) {
+    case StepMethod::ForwardVelocity:
+      return "forward_velocity";
+    case StepMethod::VerticalAcceleration:
+      return "vertical_acceleration";
+    case StepMethod::Combined:
+      return "combined";
+  }
+  return "?";
 }
 
 namespace {

@@ -16,15 +16,20 @@ constexpr std::size_t kHistory = 7;
 StepDetector::StepDetector(const StepDetectorConfig& config)
     : config_(config), last_step_t_(-std::numeric_limits<double>::infinity()) {
   validate(config_);
+  vel_tracker_.min_amplitude = config_.min_amplitude_velocity;
+  vert_tracker_.min_amplitude = config_.min_amplitude_vertical;
+  for (PeakTracker* t : {&vel_tracker_, &vert_tracker_}) {
+    t->relative_amplitude = config_.relative_amplitude;
+    t->hysteresis_fraction = config_.hysteresis_fraction;
+  }
 }
 
 void StepDetector::resetIntegrators() {
   hp_prev_in_ = hp_out_ = vel_ = lp_ = 0.0;
   filt_init_ = false;
   signal_ = 0.0;
-  seeking_peak_ = true;
-  have_trough_ = false;
-  tracker_init_ = false;
+  vel_tracker_.resetOscillation();
+  vert_tracker_.resetOscillation();
   feat_started_ = false;
   was_moving_ = false;
 }
@@ -58,7 +63,8 @@ std::vector<StepEvent> StepDetector::bridgeGap(double t_last_sample, double t_re
 
 void StepDetector::reset() {
   resetIntegrators();
-  amplitudes_.clear();
+  vel_tracker_.amplitudes.clear();
+  vert_tracker_.amplitudes.clear();
   periods_.clear();
   last_step_t_ = -std::numeric_limits<double>::infinity();
   count_ = 0;
@@ -81,20 +87,13 @@ void StepDetector::resetFeatures(double t) {
   hvalid_ = true;
 }
 
-bool StepDetector::accept(double t_peak, double amplitude, double index_at_peak, double index_now) {
-  const bool vel = config_.method == StepMethod::ForwardVelocity;
-  double floor = vel ? config_.min_amplitude_velocity : config_.min_amplitude_vertical;
-  if (!amplitudes_.empty()) {
-    floor = std::max(floor, config_.relative_amplitude * medianOf(amplitudes_));
-  }
-  if (amplitude < floor) return false;
-  if (!(index_at_peak > 0.0 || index_now > 0.0)) return false;
+bool StepDetector::accept(double t_peak, double index_now, const PeakCandidate& c) {
+  if (!(c.index_at_peak > 0.0 || index_now > 0.0)) return false;
   double min_interval = config_.min_step_interval;
   if (periods_.size() >= 3) {
     min_interval = std::max(min_interval, config_.cadence_fraction * medianOf(periods_));
   }
-  if (t_peak - last_step_t_ < min_interval) return false;
-  return true;
+  return t_peak - last_step_t_ >= min_interval;
 }
 
 std::optional<StepEvent> StepDetector::update(const StepInput& in) {
@@ -107,18 +106,17 @@ std::optional<StepEvent> StepDetector::update(const StepInput& in) {
     vel_ = 0.0;
     lp_ = in.vertical_accel;
     filt_init_ = true;
-  } else if (config_.method == StepMethod::ForwardVelocity) {
+  } else {
     const double wc = 2.0 * M_PI * config_.velocity_highpass_hz;
     const double alpha = 1.0 / (1.0 + wc * dt);  // first-order high-pass, backward Euler
     hp_out_ = alpha * (hp_out_ + in.forward_accel - hp_prev_in_);
     hp_prev_in_ = in.forward_accel;
     vel_ = alpha * (vel_ + hp_out_ * dt);  // leaky integral, same corner
-  } else {
-    const double wc = 2.0 * M_PI * config_.vertical_lowpass_hz;
-    const double beta = wc * dt / (1.0 + wc * dt);
+    const double wl = 2.0 * M_PI * config_.vertical_lowpass_hz;
+    const double beta = wl * dt / (1.0 + wl * dt);
     lp_ += beta * (in.vertical_accel - lp_);
   }
-  signal_ = config_.method == StepMethod::ForwardVelocity ? vel_ : lp_;
+  signal_ = config_.method == StepMethod::VerticalAcceleration ? lp_ : vel_;
 
   // Motion onset and features.
   const bool moving = in.moving_index > 0.0;
@@ -136,78 +134,113 @@ std::optional<StepEvent> StepDetector::update(const StepInput& in) {
   hvar_ = in.heading_variance;
   hvalid_ = hvalid_ && in.heading_valid;
 
-  // Peak tracker with hysteresis.
-  const bool vel = config_.method == StepMethod::ForwardVelocity;
-  double hyst = config_.hysteresis_fraction *
-                (vel ? config_.min_amplitude_velocity : config_.min_amplitude_vertical);
-  if (!amplitudes_.empty()) {
-    hyst = std::max(
-        hyst, config_.hysteresis_fraction * config_.relative_amplitude * medianOf(amplitudes_));
+  std::optional<StepEvent> out;
+  const bool use_vel = config_.method != StepMethod::VerticalAcceleration;
+  const bool use_vert = config_.method != StepMethod::ForwardVelocity;
+  std::optional<PeakCandidate> cands[2];
+  if (use_vel) cands[0] = vel_tracker_.update(in.t, vel_, in.moving_index);
+  if (use_vert) cands[1] = vert_tracker_.update(in.t, lp_, in.moving_index);
+  PeakTracker* trackers[2] = {&vel_tracker_, &vert_tracker_};
+  for (int k = 0; k < 2; ++k) {
+    const auto& c = cands[k];
+    if (!c) continue;
+    const bool moving_now = c->index_at_peak > 0.0 || in.moving_index > 0.0;
+    const bool accepted = !out && accept(c->t, in.moving_index, *c);
+    // The amplitude history learns from accepted steps and, when both signals run, from a
+    // signal's peaks that merely duplicate an accepted step of the other.
+    if (accepted || (config_.method == StepMethod::Combined && moving_now)) {
+      trackers[k]->remember(c->amplitude);
+    }
+    if (!accepted) continue;
+    StepEvent e;
+    e.t = c->t;
+    e.index = count_++;
+    double period = c->t - last_step_t_;
+    if (!(period <= config_.max_step_interval)) {
+      period =
+          std::clamp(c->t - motion_onset_t_, config_.min_step_interval, config_.max_step_interval);
+    } else {
+      periods_.push_back(period);
+      if (periods_.size() > kHistory) periods_.pop_front();
+    }
+    e.period = period;
+    e.frequency = 1.0 / period;
+    e.strength = strength_;
+    e.vertical_p2p = std::isfinite(vmax_ - vmin_) ? vmax_ - vmin_ : 0.0;
+    e.heading = std::atan2(hsin_, hcos_);
+    e.heading_variance = hvar_;
+    e.heading_valid = hvalid_;
+    e.amplitude = c->amplitude;
+    last_step_t_ = c->t;
+    resetFeatures(in.t);
+    last_event_ = e;
+    out = e;
   }
-  const double s = signal_;
-  if (!tracker_init_) {
-    ext_val_ = s;
-    ext_t_ = in.t;
-    ext_index_ = in.moving_index;
-    seeking_peak_ = true;
-    tracker_init_ = true;
+  return out;
+}
+
+std::optional<StepDetector::PeakCandidate> StepDetector::PeakTracker::update(double t, double s,
+                                                                             double index) {
+  double hyst = hysteresis_fraction * min_amplitude;
+  if (!amplitudes.empty()) {
+    hyst = std::max(hyst, hysteresis_fraction * relative_amplitude * median());
+  }
+  if (!init) {
+    ext_val = s;
+    ext_t = t;
+    ext_index = index;
+    seeking_peak = true;
+    init = true;
     return std::nullopt;
   }
-  std::optional<StepEvent> out;
-  if (seeking_peak_) {
-    if (s > ext_val_) {
-      ext_val_ = s;
-      ext_t_ = in.t;
-      ext_index_ = in.moving_index;
-    } else if (s < ext_val_ - hyst) {
-      // Peak confirmed.
-      if (have_trough_) {
-        const double amplitude = ext_val_ - last_trough_;
-        if (accept(ext_t_, amplitude, ext_index_, in.moving_index)) {
-          StepEvent e;
-          e.t = ext_t_;
-          e.index = count_++;
-          double period = ext_t_ - last_step_t_;
-          if (!(period <= config_.max_step_interval)) {
-            period = std::clamp(ext_t_ - motion_onset_t_, config_.min_step_interval,
-                                config_.max_step_interval);
-          } else {
-            periods_.push_back(period);
-            if (periods_.size() > kHistory) periods_.pop_front();
-          }
-          e.period = period;
-          e.frequency = 1.0 / period;
-          e.strength = strength_;
-          e.vertical_p2p = std::isfinite(vmax_ - vmin_) ? vmax_ - vmin_ : 0.0;
-          e.heading = std::atan2(hsin_, hcos_);
-          e.heading_variance = hvar_;
-          e.heading_valid = hvalid_;
-          amplitudes_.push_back(amplitude);
-          if (amplitudes_.size() > kHistory) amplitudes_.pop_front();
-          last_step_t_ = ext_t_;
-          resetFeatures(in.t);
-          last_event_ = e;
-          out = e;
-        }
+  std::optional<PeakCandidate> out;
+  if (seeking_peak) {
+    if (s > ext_val) {
+      ext_val = s;
+      ext_t = t;
+      ext_index = index;
+    } else if (s < ext_val - hyst) {
+      if (have_trough) {
+        const double amplitude = ext_val - last_trough;
+        double floor = min_amplitude;
+        if (!amplitudes.empty()) floor = std::max(floor, relative_amplitude * median());
+        if (amplitude >= floor) out = PeakCandidate{ext_t, amplitude, ext_index};
       }
-      seeking_peak_ = false;
-      ext_val_ = s;
-      ext_t_ = in.t;
+      seeking_peak = false;
+      ext_val = s;
+      ext_t = t;
     }
   } else {
-    if (s < ext_val_) {
-      ext_val_ = s;
-      ext_t_ = in.t;
-    } else if (s > ext_val_ + hyst) {
-      last_trough_ = ext_val_;
-      have_trough_ = true;
-      seeking_peak_ = true;
-      ext_val_ = s;
-      ext_t_ = in.t;
-      ext_index_ = in.moving_index;
+    if (s < ext_val) {
+      ext_val = s;
+      ext_t = t;
+    } else if (s > ext_val + hyst) {
+      last_trough = ext_val;
+      have_trough = true;
+      seeking_peak = true;
+      ext_val = s;
+      ext_t = t;
+      ext_index = index;
     }
   }
   return out;
+}
+
+void StepDetector::PeakTracker::remember(double amplitude) {
+  amplitudes.push_back(amplitude);
+  if (amplitudes.size() > kHistory) amplitudes.pop_front();
+}
+
+double StepDetector::PeakTracker::median() const {
+  std::vector<double> v(amplitudes.begin(), amplitudes.end());
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+void StepDetector::PeakTracker::resetOscillation() {
+  init = false;
+  have_trough = false;
+  seeking_peak = true;
 }
 
 }  // namespace pdr_fusion
