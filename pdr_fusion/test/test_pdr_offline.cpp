@@ -1,6 +1,8 @@
 // Runs the pdr_offline executable on a synthetic CSV walk and checks its outputs and its
 // argument errors.
 #include <gtest/gtest.h>
+#include <rosbag/bag.h>
+#include <sensor_msgs/Imu.h>
 
 #include <cstdlib>
 #include <fstream>
@@ -63,6 +65,37 @@ TEST(PdrOffline, CsvWalkGivesStepsAndDeadReckonedPoses) {
   EXPECT_NEAR(x, n * 0.415 * 1.8, 0.03 * n * 0.415 * 1.8);
   EXPECT_NEAR(y, 0.0, 0.05 * x);
   EXPECT_GT(vx, 0.0);
+}
+
+TEST(PdrOffline, BagWalkGivesTheSameSteps) {
+  pdr_fusion::test::WalkSpec s;
+  s.mount = Eigen::Quaterniond::Identity();  // level, x forward: the waist default
+  int expected = 0;
+  const auto samples = pdr_fusion::test::makeWalk(s, &expected);
+  const std::string bag_path = ::testing::TempDir() + "walk.bag";
+  {
+    rosbag::Bag bag(bag_path, rosbag::bagmode::Write);
+    for (const auto& x : samples) {
+      sensor_msgs::Imu m;
+      m.header.stamp = ros::Time(500.0 + x.t);
+      m.orientation_covariance[0] = -1.0;
+      m.linear_acceleration.x = x.accel.x();
+      m.linear_acceleration.y = x.accel.y();
+      m.linear_acceleration.z = x.accel.z();
+      m.angular_velocity.x = x.gyro->x();
+      m.angular_velocity.y = x.gyro->y();
+      m.angular_velocity.z = x.gyro->z();
+      bag.write("imu/data_raw", m.header.stamp, m);
+    }
+  }
+  const std::string dir = ::testing::TempDir() + "pdr_offline_bag";
+  ASSERT_EQ(run("--input " + bag_path + " --format bag --out " + dir), 0);
+  const auto steps = lines(dir + "/steps.csv");
+  EXPECT_NEAR(static_cast<int>(steps.size()) - 1, expected, 1);
+  // t in the bag's own time base.
+  ASSERT_GE(steps.size(), 2u);
+  EXPECT_GT(std::stod(steps[1]), 500.0 + s.stand);
+  EXPECT_LT(std::stod(steps.back()), 500.0 + s.stand + s.walk + 0.5);
 }
 
 TEST(PdrOffline, BadArgumentsExitWithTwo) {

@@ -109,6 +109,7 @@ class StepDetector {
     bool init = false, seeking_peak = true, have_trough = false;
     double ext_val = 0.0, ext_t = 0.0, ext_index = 0.0, last_trough = 0.0;
     std::deque<double> amplitudes;
+    double median_ = 0.0;
     std::optional<PeakCandidate> update(double t, double s, double index);
     double median() const;
     void remember(double amplitude);

@@ -229,13 +229,12 @@ std::optional<StepDetector::PeakCandidate> StepDetector::PeakTracker::update(dou
 void StepDetector::PeakTracker::remember(double amplitude) {
   amplitudes.push_back(amplitude);
   if (amplitudes.size() > kHistory) amplitudes.pop_front();
-}
-
-double StepDetector::PeakTracker::median() const {
   std::vector<double> v(amplitudes.begin(), amplitudes.end());
   std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
+  median_ = v[v.size() / 2];  // cached: read every sample, changes once per step
 }
+
+double StepDetector::PeakTracker::median() const { return median_; }
 
 void StepDetector::PeakTracker::resetOscillation() {
   init = false;
