@@ -93,6 +93,30 @@ TEST(CalibrationIo, LoaderErrorsNameFileAndField) {
   EXPECT_NE(missing.error().message.find("cannot open"), std::string::npos);
 }
 
+TEST(CalibrationIo, WholeFileLoadsBothSectionsOrNamesTheBadOne) {
+  const std::string path = tmpPath("both.yaml");
+  std::remove(path.c_str());
+  ASSERT_TRUE(
+      writeCalibrationSection(path, "gyroscope", sampleCalibration(), {"turntable", "rad/s"}).ok());
+  auto f = loadCalibrationFile(path);
+  ASSERT_TRUE(f.ok()) << f.error().message;
+  EXPECT_FALSE(f.value().accelerometer.has_value());
+  ASSERT_TRUE(f.value().gyroscope.has_value());
+  EXPECT_LT((f.value().gyroscope->bias - testing::table1().bias).norm(), 1e-11);
+  writeText(path,
+            "gyroscope:\n  scale: [1, 1, 1]\n  bias: [0, 0]\n  nonorthogonality: [0, 0, 0]\n");
+  f = loadCalibrationFile(path);
+  ASSERT_FALSE(f.ok());
+  EXPECT_NE(f.error().message.find("gyroscope.bias: expected a list of 3 numbers"),
+            std::string::npos)
+      << f.error().message;
+  writeText(path, "magnetometer: {}\n");
+  f = loadCalibrationFile(path);
+  ASSERT_FALSE(f.ok());
+  EXPECT_NE(f.error().message.find("neither"), std::string::npos);
+  std::remove(path.c_str());
+}
+
 TEST(CalibrationIo, RecordingReadersReportTheLine) {
   const std::string p = tmpPath("rec.txt");
   writeText(p, "0.00 1 2 3\n0.01 1 2 3\n0.02 1 x 3\n");
@@ -204,6 +228,40 @@ TEST(CalibrateTool, AccelYamlReproducesTheStatedResidual) {
   std::remove(in.c_str());
   std::remove(yaml.c_str());
   std::remove(png.c_str());
+}
+
+TEST(CalibrateTool, TurntableFreeGyroFromACsv) {
+  const auto rec = testing::multiPoseRecording(testing::sphereDirections(20), testing::table1(),
+                                               testing::table2(), 0.03, 0.003, 17);
+  const std::string csv = tmpPath("poses.csv"), yaml = tmpPath("poses.yaml");
+  {
+    std::ofstream f(csv);
+    f.precision(12);
+    f << "t,ax,ay,az,gx,gy,gz\n";
+    for (std::size_t i = 0; i < rec.accel.size(); ++i) {
+      const auto& a = rec.accel[i].y;
+      const auto& g = rec.gyro[i].y;
+      f << rec.accel[i].t << ',' << a.x() << ',' << a.y() << ',' << a.z() << ',' << g.x() << ','
+        << g.y() << ',' << g.z() << '\n';
+    }
+  }
+  std::remove(yaml.c_str());
+  std::string out;
+  ASSERT_EQ(runTool("gyro --method poses --input " + csv + " --format csv --output " + yaml +
+                        " --still 15",
+                    &out),
+            0)
+      << out;
+  const auto g = loadCalibrationSection(yaml, "gyroscope");
+  ASSERT_TRUE(g.ok()) << g.error().message;
+  const SensorErrorModel t = testing::table2();
+  EXPECT_LT((g.value().scale - t.scale).cwiseAbs().maxCoeff(), 0.001);
+  EXPECT_LT((g.value().bias - t.bias).cwiseAbs().maxCoeff(), 0.005);
+  EXPECT_LT((g.value().nonorthogonality - t.nonorthogonality).cwiseAbs().maxCoeff(), 0.002);
+  EXPECT_EQ(YAML::LoadFile(yaml)["gyroscope"]["method"].as<std::string>(),
+            "turntable-free (poses)");
+  std::remove(csv.c_str());
+  std::remove(yaml.c_str());
 }
 
 TEST(CalibrateTool, ArgumentAndDataErrors) {

@@ -1,13 +1,15 @@
 // Device-to-host time mapping. A module's clock (timestamp or counter x period) runs at a slightly
 // different rate than the host's, and Bluetooth delivers frames late by a variable delay (tens of
 // ms, in bursts) but never early. The mapper fits host = offset + skew * device on the lower
-// envelope of the (device, host-receive) pairs over a sliding window (minimum-delay estimate: the
-// least-delayed frames tell the true relation), so the output follows the device clock's spacing
-// and absorbs the jitter. The output never goes backwards and never lies after the receive time.
+// convex hull of the (device, host-receive) pairs over a sliding window (minimum-delay estimate:
+// the least-delayed frames tell the true relation), so the output follows the device clock's
+// spacing and absorbs the jitter. The output never goes backwards and never lies after the receive
+// time.
 #pragma once
 
 #include <cstdint>
 #include <deque>
+#include <vector>
 
 namespace pdr_driver {
 
@@ -15,7 +17,11 @@ struct TimeMapperConfig {
   double window = 20.0;          // [s] device time kept for the fit
   double min_drift_span = 4.0;   // [s] span needed before the skew is estimated (else skew = 1)
   double max_drift = 2e-3;       // [-] |skew - 1| limit (2000 ppm); crystals are within 100 ppm
-  double reset_threshold = 1.0;  // [s] |host - mapped| beyond this restarts the mapping
+  double reset_threshold = 1.0;  // [s] a frame received this much before its mapped time
+                                 // (impossible unless the device clock jumped) restarts the mapping
+  double max_latency = 10.0;     // [s] a frame received this much after its mapped time restarts
+                                 // it too; below that, late frames are a delivered backlog whose
+                                 // device times stay right
 };
 
 class DeviceTimeMapper {
@@ -39,6 +45,10 @@ class DeviceTimeMapper {
   };
   TimeMapperConfig config_;
   std::deque<Pair> pairs_;
+  struct Point {
+    double x, y;
+  };
+  std::vector<Point> hull_;  // scratch for refit()
   double skew_ = 1.0;
   double offset_ = 0.0;
   bool started_ = false;
@@ -47,6 +57,30 @@ class DeviceTimeMapper {
   bool have_out_ = false;
   uint64_t resets_ = 0;
   unsigned since_fit_ = 0;
+};
+
+// A device clock for streams that carry none (WitMotion without its time frame): the module sends
+// the same bytes every period, so a sample's position in the byte stream, divided by the bytes
+// per period, counts periods, and keeps counting through corrupt or dropped frames (their bytes
+// still arrive). The bytes per period are learned as the distance between consecutive samples
+// seen kVotes times. Restart it when the link is reopened (bytes are lost in between).
+class ByteClock {
+ public:
+  static constexpr int kVotes = 8;
+  explicit ByteClock(double period) : period_(period) {}
+  // Device time [s] of the sample at stream offset `offset`; false while still learning.
+  bool deviceTime(uint64_t offset, double& t);
+  uint64_t bytesPerPeriod() const { return bytes_per_period_; }
+  void reset();
+
+ private:
+  double period_;
+  bool have_last_ = false;
+  uint64_t last_ = 0;
+  uint64_t candidate_ = 0;
+  int votes_ = 0;
+  uint64_t bytes_per_period_ = 0;
+  uint64_t origin_ = 0;
 };
 
 // Stamps for samples that carry no device time (WitMotion without its time frame): a burst of
