@@ -50,9 +50,9 @@
   </node>
   <node pkg="pdr_localization" type="particle_filter" name="particle_filter">
     <param name="initial_mode" value="$(arg initial_mode)"/>
-    <param name="initial_x" value="$(arg initial_x)"/>
-    <param name="initial_y" value="$(arg initial_y)"/>
-    <param name="initial_yaw" value="$(arg initial_yaw)"/>
+    <param name="initial_pose_x" value="$(arg initial_x)"/>
+    <param name="initial_pose_y" value="$(arg initial_y)"/>
+    <param name="initial_pose_a" value="$(arg initial_yaw)"/>
     <param name="max_particles" value="$(arg max_particles)"/>
     <param name="seed" value="$(arg seed)"/>
   </node>

@@ -10,7 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <map>
+#include <Eigen/Geometry>
 #include <string>
 
 #include "pdr_localization/io/map_io.h"
@@ -120,6 +120,13 @@ int main(int argc, char** argv) {
     for (const auto& s : true_steps) true_distance += s.length;
     const Stamped& last = estimate.back();
     const double final_error = (last.p - truth.back().p).norm();
+    // Dead reckoning's final error from the true start pose, for comparison.
+    double dr_error = -1.0;
+    if (odom.size() > 1) {
+      const Eigen::Rotation2Dd r(truth.front().yaw);
+      const Eigen::Vector2d end = truth.front().p + r * odom.back().p;
+      dr_error = (end - truth.back().p).norm();
+    }
 
     std::FILE* f = std::fopen((out + "/poses.csv").c_str(), "w");
     if (!f) throw std::runtime_error(out + "/poses.csv: cannot open for writing");
@@ -146,10 +153,12 @@ int main(int argc, char** argv) {
       for (const Stamped& s : truth) t_pts.push_back(s.p);
       for (const Stamped& s : estimate) e_pts.push_back(s.p);
       plot.drawPath(t_pts, {0, 170, 0}, 3);
-      if (!odom.empty() && !estimate.empty()) {
-        // Dead reckoning in the odom frame, started at the filter's first estimate.
-        const Eigen::Vector2d shift = estimate.front().p - odom.front().p;
-        for (const Stamped& s : odom) o_pts.push_back(s.p + shift);
+      if (!odom.empty()) {
+        // Dead reckoning (the odom frame starts at the origin with heading 0) placed at the true
+        // start pose: where the walker would be without the map.
+        const Eigen::Rotation2Dd r(truth.front().yaw);
+        o_pts.push_back(truth.front().p);
+        for (const Stamped& s : odom) o_pts.push_back(truth.front().p + r * s.p);
         plot.drawPath(o_pts, {120, 120, 255}, 2);
       }
       plot.drawPath(e_pts, {220, 20, 60}, 3);
@@ -160,6 +169,10 @@ int main(int argc, char** argv) {
 
     std::printf("steps: %zu detected (%zu true)\n", steps.size(), true_steps.size());
     std::printf("distance: %.2f m estimated (%.2f m true)\n", distance, true_distance);
+    if (dr_error >= 0.0) {
+      std::printf("dead reckoning alone (from the true start pose): %.2f m final error\n",
+                  dr_error);
+    }
     std::printf("final error: %.2f m\n", final_error);
     std::printf("wrote %s/poses.csv, %s/steps.csv%s\n", out.c_str(), out.c_str(),
                 map_path.empty() ? "" : (", " + out + "/trajectory.png").c_str());
