@@ -5,7 +5,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(catkin REQUIRED COMPONENTS roscpp rosbag tf2_ros geometry_msgs nav_msgs pdr_msgs pdr_sim
-  pdr_localization roslaunch)
+  pdr_localization pdr_fusion pdr_fuzzy roslaunch)
 catkin_package(CATKIN_DEPENDS roscpp tf2_ros geometry_msgs nav_msgs)
 
 add_executable(static_transform src/static_transform_node.cpp)
@@ -23,9 +23,12 @@ get_filename_component(PDR_LAUNCH_DIR "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   # Every launch file loads (arguments, included files, packages and node types exist).
-  foreach(f pipeline.launch demo.launch)
-    roslaunch_add_file_check(${f})
-  endforeach()
+  roslaunch_add_file_check(pipeline.launch)
+  roslaunch_add_file_check(pdr.launch)
+  roslaunch_add_file_check(demo.launch bag:=walk.bag)
+  roslaunch_add_file_check(record.launch bag:=walk.bag)
+  roslaunch_add_file_check(replay.launch bag:=walk.bag)
+  roslaunch_add_file_check(replay.launch bag:=walk.bag rerun:=true)
   # rviz with launch/pdr.rviz under Xvfb (scripts/test.sh starts it and sets DISPLAY): the map
   # and a path are drawn.
   add_rostest_gtest(test_rviz_screenshot test/rviz_screenshot.test test/test_rviz_screenshot.cpp)
@@ -33,4 +36,13 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_rviz_screenshot ${catkin_LIBRARIES})
   target_compile_definitions(test_rviz_screenshot PRIVATE
     PDR_RESULTS_DIR="${CATKIN_TEST_RESULTS_DIR}/pdr_launch")
+
+  # The paper's Table 3 in simulation: simulator -> fusion pipeline -> tuned fuzzy base.
+  catkin_add_gtest(test_table3 test/test_table3.cpp TIMEOUT 300)
+  target_include_directories(test_table3 PRIVATE ${pdr_sim_INCLUDE_DIRS} ${pdr_fusion_INCLUDE_DIRS}
+    ${pdr_fuzzy_INCLUDE_DIRS})
+  target_link_libraries(test_table3 ${pdr_sim_LIBRARIES} ${pdr_fusion_LIBRARIES}
+    ${pdr_fuzzy_LIBRARIES} gtest_main)
+  target_compile_definitions(test_table3 PRIVATE
+    PDR_DEFAULT_RULE_BASE="${PDR_LAUNCH_DIR}/../pdr_fuzzy/config/default_adult.yaml")
 endif()

@@ -17,8 +17,8 @@
   <depend>pdr_sim</depend>
   <depend>pdr_localization</depend>
   <exec_depend>pdr_driver</exec_depend>
-  <exec_depend>pdr_fusion</exec_depend>
-  <exec_depend>pdr_fuzzy</exec_depend>
+  <depend>pdr_fusion</depend>
+  <depend>pdr_fuzzy</depend>
   <exec_depend>rviz</exec_depend>
   <test_depend>rostest</test_depend>
   <build_depend>roslaunch</build_depend>

@@ -3,7 +3,8 @@
        reckoning, map and particle filter, and the mounting transform. Included by pdr.launch
        (a live module) and demo.launch (the emulator). All names are relative: push a namespace
        around it for several walkers on one master. -->
-  <arg name="port"/>
+  <arg name="driver" default="true"/>              <!-- false: imu/data_raw comes from a bag -->
+  <arg name="port" default="/dev/rfcomm0"/>
   <arg name="protocol" default="witmotion"/>
   <arg name="placement" default="waist"/>
   <arg name="walker_height" default="1.75"/>
@@ -16,6 +17,8 @@
   <arg name="initial_yaw" default="0.0"/>
   <arg name="max_particles" default="2000"/>
   <arg name="seed" default="1"/>
+  <!-- Frame names: several walkers on one master share `map` and prefix their own frames. -->
+  <arg name="frame_prefix" default=""/>
   <!-- The IMU's pose on the walker (base_link -> imu_link). -->
   <arg name="mount_x" default="0.0"/>
   <arg name="mount_y" default="0.0"/>
@@ -24,10 +27,10 @@
   <arg name="mount_pitch" default="0.0"/>
   <arg name="mount_yaw" default="0.0"/>
 
-  <node pkg="pdr_driver" type="imu_driver" name="imu_driver" respawn="true">
+  <node pkg="pdr_driver" type="imu_driver" name="imu_driver" respawn="true" if="$(arg driver)">
     <param name="port" value="$(arg port)"/>
     <param name="protocol" value="$(arg protocol)"/>
-    <param name="frame_id" value="imu_link"/>
+    <param name="frame_id" value="$(arg frame_prefix)imu_link"/>
     <param name="expected_rate" value="100.0"/>
   </node>
 
@@ -44,7 +47,10 @@
     <param name="rule_base" value="$(arg rule_base)" unless="$(eval rule_base == '')"/>
   </node>
 
-  <node pkg="pdr_localization" type="dead_reckoning" name="dead_reckoning"/>
+  <node pkg="pdr_localization" type="dead_reckoning" name="dead_reckoning">
+    <param name="odom_frame" value="$(arg frame_prefix)odom"/>
+    <param name="base_frame" value="$(arg frame_prefix)base_link"/>
+  </node>
   <node pkg="pdr_localization" type="map_loader" name="map_loader">
     <param name="map_file" value="$(arg map)"/>
   </node>
@@ -55,11 +61,13 @@
     <param name="initial_pose_a" value="$(arg initial_yaw)"/>
     <param name="max_particles" value="$(arg max_particles)"/>
     <param name="seed" value="$(arg seed)"/>
+    <param name="odom_frame_id" value="$(arg frame_prefix)odom"/>
+    <param name="base_frame_id" value="$(arg frame_prefix)base_link"/>
   </node>
 
   <node pkg="pdr_launch" type="static_transform" name="imu_mount">
-    <param name="parent_frame" value="base_link"/>
-    <param name="child_frame" value="imu_link"/>
+    <param name="parent_frame" value="$(arg frame_prefix)base_link"/>
+    <param name="child_frame" value="$(arg frame_prefix)imu_link"/>
     <param name="x" value="$(arg mount_x)"/>
     <param name="y" value="$(arg mount_y)"/>
     <param name="z" value="$(arg mount_z)"/>

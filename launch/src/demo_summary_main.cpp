@@ -7,10 +7,10 @@
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <Eigen/Geometry>
 #include <string>
 
 #include "pdr_localization/io/map_io.h"
@@ -95,7 +95,8 @@ int main(int argc, char** argv) {
         } else if (auto o = m.instantiate<nav_msgs::Odometry>()) {
           odom.push_back({o->header.stamp.toSec(),
                           {o->pose.pose.position.x, o->pose.pose.position.y},
-                          yawOf(o->pose.pose.orientation), Eigen::Vector3d::Zero()});
+                          yawOf(o->pose.pose.orientation),
+                          Eigen::Vector3d::Zero()});
         } else if (auto s = m.instantiate<pdr_msgs::Step>()) {
           if (m.getTopic().find("pdr/steps") != std::string::npos) steps.push_back(*s);
         }
@@ -105,8 +106,10 @@ int main(int argc, char** argv) {
       rosbag::Bag bag(truth_path);
       for (const rosbag::MessageInstance& m : rosbag::View(bag)) {
         if (auto p = m.instantiate<geometry_msgs::PoseStamped>()) {
-          truth.push_back({p->header.stamp.toSec(), {p->pose.position.x, p->pose.position.y},
-                           yawOf(p->pose.orientation), Eigen::Vector3d::Zero()});
+          truth.push_back({p->header.stamp.toSec(),
+                           {p->pose.position.x, p->pose.position.y},
+                           yawOf(p->pose.orientation),
+                           Eigen::Vector3d::Zero()});
         } else if (auto s = m.instantiate<pdr_msgs::Step>()) {
           true_steps.push_back(*s);
         }

@@ -16,11 +16,25 @@ namespace {
 struct Image {
   int width = 0, height = 0;
   std::vector<unsigned char> rgb;
-  bool load(const std::string& path) {  // binary PPM (P6, maxval 255)
+  bool load(const std::string& path) {  // binary PPM (P6, maxval 255), comment lines allowed
     std::ifstream in(path, std::ios::binary);
+    auto next = [&in]() {
+      in >> std::ws;
+      while (in.peek() == '#') {
+        std::string comment;
+        std::getline(in, comment);
+        in >> std::ws;
+      }
+    };
     std::string magic;
     int maxval = 0;
-    in >> magic >> width >> height >> maxval;
+    in >> magic;
+    next();
+    in >> width;
+    next();
+    in >> height;
+    next();
+    in >> maxval;
     in.get();
     if (magic != "P6" || maxval != 255 || width <= 0 || height <= 0) return false;
     rgb.resize(static_cast<size_t>(width) * height * 3);
@@ -75,16 +89,18 @@ TEST(Rviz, DrawsTheMapAndThePath) {
     pub.publish(path);
     ASSERT_TRUE(screenshot(ppm)) << "xwd or convert failed on display " << display;
     ASSERT_TRUE(image.load(ppm)) << "unreadable screenshot " << ppm;
-    path_pixels = image.count(220, 20, 60, 40);  // pdr.rviz: Path colour 220; 20; 60
+    path_pixels = image.count(220, 20, 60, 40);   // pdr.rviz: Path colour 220; 20; 60
     free_pixels = image.count(254, 254, 254, 6);  // map scheme: free cells near white
     wall_pixels = image.count(0, 0, 0, 10);       // occupied cells black
     if (path_pixels > 2000 && free_pixels > 20000) break;
   }
   std::system(("convert ppm:" + ppm + " " + std::string(PDR_RESULTS_DIR) +
-               "/rviz_screenshot.png && rm -f " + ppm).c_str());
-  std::printf("[ FIGURE ] rviz screenshot (%dx%d): %zu path pixels, %zu free-map pixels, %zu "
-              "dark pixels; kept as %s/rviz_screenshot.png\n",
-              image.width, image.height, path_pixels, free_pixels, wall_pixels, PDR_RESULTS_DIR);
+               "/rviz_screenshot.png && rm -f " + ppm)
+                  .c_str());
+  std::printf(
+      "[ FIGURE ] rviz screenshot (%dx%d): %zu path pixels, %zu free-map pixels, %zu "
+      "dark pixels; kept as %s/rviz_screenshot.png\n",
+      image.width, image.height, path_pixels, free_pixels, wall_pixels, PDR_RESULTS_DIR);
   // The path is 97.5 m of 0.15 m line at 22 px/m: about 97.5 * 22 * 3 = 6400 pixels.
   EXPECT_GT(path_pixels, 2000u);
   // The hall is 40 m x 30 m at 22 px/m, mostly free.

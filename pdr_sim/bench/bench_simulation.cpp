@@ -15,8 +15,8 @@ void BM_SimulateLoopOneMinute(benchmark::State& state) {
     samples += r.samples.size();
     benchmark::DoNotOptimize(r.samples.back().accel);
   }
-  state.counters["samples/s"] = benchmark::Counter(static_cast<double>(samples),
-                                                   benchmark::Counter::kIsRate);
+  state.counters["samples/s"] =
+      benchmark::Counter(static_cast<double>(samples), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_SimulateLoopOneMinute)->Unit(benchmark::kMillisecond);
 

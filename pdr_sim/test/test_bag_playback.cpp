@@ -1,7 +1,7 @@
 // pdr_simulate writes a bag; `rosbag play` publishes it through the master; the topics arrive
 // with their types, frames, stamps at the sensor rate, and every message.
-#include <gtest/gtest.h>
 #include <geometry_msgs/PoseStamped.h>
+#include <gtest/gtest.h>
 #include <pdr_msgs/Step.h>
 #include <ros/ros.h>
 #include <rosbag/bag.h>
@@ -9,11 +9,11 @@
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/MagneticField.h>
 #include <std_msgs/String.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <fstream>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace {
 
@@ -60,16 +60,16 @@ TEST(BagPlayback, SimulatedWalkPlaysWithAllTopicsAtOneHundredHertz) {
       "imu/mag", 100000, [&](const sensor_msgs::MagneticField::ConstPtr&) { ++mags; });
   auto pose_sub = nh.subscribe<geometry_msgs::PoseStamped>(
       "truth/pose", 100000, [&](const geometry_msgs::PoseStamped::ConstPtr&) { ++poses; });
-  auto step_sub = nh.subscribe<pdr_msgs::Step>(
-      "truth/steps", 1000, [&](const pdr_msgs::Step::ConstPtr&) { ++steps; });
+  auto step_sub = nh.subscribe<pdr_msgs::Step>("truth/steps", 1000,
+                                               [&](const pdr_msgs::Step::ConstPtr&) { ++steps; });
   auto model_sub = nh.subscribe<std_msgs::String>(
       "truth/sensor_model", 10, [&](const std_msgs::String::ConstPtr&) { ++models; });
 
   const pid_t player = fork();
   ASSERT_GE(player, 0);
   if (player == 0) {
-    execlp("rosbag", "rosbag", "play", "-q", "--wait-for-subscribers", "-r", "10",
-           bag_path.c_str(), static_cast<char*>(nullptr));
+    execlp("rosbag", "rosbag", "play", "-q", "--wait-for-subscribers", "-r", "10", bag_path.c_str(),
+           static_cast<char*>(nullptr));
     _exit(127);
   }
   int status = 0;

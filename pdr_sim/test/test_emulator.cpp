@@ -1,8 +1,7 @@
 // The emulator's byte streams decode, with the driver's own parsers, to the simulated samples;
 // the fault injector does what it says; a pseudo-terminal carries the bytes to a reader.
-#include <gtest/gtest.h>
-
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -20,9 +19,7 @@
 namespace pdr_sim {
 namespace {
 
-std::vector<ImuSample> walkSamples() {
-  return simulate(loadScenario("straight_30cm"), 5).samples;
-}
+std::vector<ImuSample> walkSamples() { return simulate(loadScenario("straight_30cm"), 5).samples; }
 
 std::vector<pdr_driver::ImuSample> decode(pdr_driver::StreamParser& parser, Protocol protocol,
                                           const std::vector<ImuSample>& samples) {
@@ -69,15 +66,15 @@ TEST_P(EmulatorRoundTrip, DriverParsersRecoverEverySample) {
   EXPECT_LE(max_gyro, 0.5 * c.gyro_lsb + 1e-9);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Protocols, EmulatorRoundTrip,
-    ::testing::Values(
-        // WitMotion standard frames: +-16 g and +-2000 deg/s over int16.
-        Case{Protocol::kWitmotion, 16 * 9.80665 / 32768, 2000 * M_PI / 180 / 32768},
-        // pdr frames: the emulated module's +-16 g and +-2000 deg/s.
-        Case{Protocol::kPdr, 16 * 9.80665 / 32768, 2000 * M_PI / 180 / 32768},
-        // CSV text: 5 and 6 decimals.
-        Case{Protocol::kCsv, 2e-5, 2e-6}));
+INSTANTIATE_TEST_SUITE_P(Protocols, EmulatorRoundTrip,
+                         ::testing::Values(
+                             // WitMotion standard frames: +-16 g and +-2000 deg/s over int16.
+                             Case{Protocol::kWitmotion, 16 * 9.80665 / 32768,
+                                  2000 * M_PI / 180 / 32768},
+                             // pdr frames: the emulated module's +-16 g and +-2000 deg/s.
+                             Case{Protocol::kPdr, 16 * 9.80665 / 32768, 2000 * M_PI / 180 / 32768},
+                             // CSV text: 5 and 6 decimals.
+                             Case{Protocol::kCsv, 2e-5, 2e-6}));
 
 TEST(SampleEncoder, PdrStreamStartsWithDeviceInfoAndCountsFrames) {
   SampleEncoder encoder(Protocol::kPdr, 100.0);

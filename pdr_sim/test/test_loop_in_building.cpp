@@ -68,8 +68,8 @@ TEST(LoopScenario, StaysAtLeastThirtyCentimetresFromEveryWall) {
       for (int dc = -r; dc <= r; ++dc) {
         if (dr * dr + dc * dc > r * r) continue;
         ASSERT_FALSE(occupied(c0 + dc, r0 + dr))
-            << "at t = " << t << " s the walker at (" << p.x() << ", " << p.y()
-            << ") is within " << clearance << " m of an occupied cell";
+            << "at t = " << t << " s the walker at (" << p.x() << ", " << p.y() << ") is within "
+            << clearance << " m of an occupied cell";
       }
     }
   }

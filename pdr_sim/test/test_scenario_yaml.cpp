@@ -50,7 +50,8 @@ TEST(ScenarioYaml, StraightShorthandMakesOneLegOfNSteps) {
 }
 
 TEST(ScenarioYaml, UnknownKeyIsNamedWithItsLine) {
-  const std::string e = errorOf("name: x\nstart: [0, 0]\nroute:\n  - {to: [5, 0]}\nstpe_length: 0.7\n");
+  const std::string e =
+      errorOf("name: x\nstart: [0, 0]\nroute:\n  - {to: [5, 0]}\nstpe_length: 0.7\n");
   EXPECT_NE(e.find(":5: stpe_length: unknown key"), std::string::npos) << e;
 }
 

@@ -139,9 +139,10 @@ TEST(WalkTrajectory, IdealImuIntegratedBackReproducesTheTrajectory) {
   // 36 s of walking, 30 m: at 1 kHz, second-order integration stays within a centimetre.
   EXPECT_LT(max_angle, 1e-3);
   EXPECT_LT(max_error, 0.01);
-  std::printf("[ FIGURE ] strapdown of the ideal simulated IMU over %.1f m: max position error "
-              "%.4f m, max attitude error %.5f rad\n",
-              30.0, max_error, max_angle);
+  std::printf(
+      "[ FIGURE ] strapdown of the ideal simulated IMU over %.1f m: max position error "
+      "%.4f m, max attitude error %.5f rad\n",
+      30.0, max_error, max_angle);
 }
 
 }  // namespace

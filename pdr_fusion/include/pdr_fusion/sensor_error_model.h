@@ -15,9 +15,9 @@
 namespace pdr_fusion {
 
 struct SensorErrorModel {
-  Eigen::Vector3d scale = Eigen::Vector3d::Ones();               // kx, ky, kz
-  Eigen::Vector3d bias = Eigen::Vector3d::Zero();                // bx, by, bz [y units]
-  Eigen::Vector3d nonorthogonality = Eigen::Vector3d::Zero();    // alpha_x, alpha_y, alpha_z [rad]
+  Eigen::Vector3d scale = Eigen::Vector3d::Ones();             // kx, ky, kz
+  Eigen::Vector3d bias = Eigen::Vector3d::Zero();              // bx, by, bz [y units]
+  Eigen::Vector3d nonorthogonality = Eigen::Vector3d::Zero();  // alpha_x, alpha_y, alpha_z [rad]
 
   // The identity model: y = u.
   static SensorErrorModel identity() { return SensorErrorModel{}; }

@@ -8,7 +8,7 @@ namespace pdr_fusion {
 Eigen::Matrix3d SensorErrorModel::misalignmentMatrix() const {
   const Eigen::Vector3d& a = nonorthogonality;
   Eigen::Matrix3d t;
-  t << 1.0, 0.0, 0.0,  //
+  t << 1.0, 0.0, 0.0,   //
       a.z(), 1.0, 0.0,  //
       -a.y(), a.x(), 1.0;
   return t;

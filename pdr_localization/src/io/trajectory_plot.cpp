@@ -29,8 +29,10 @@ Eigen::Vector2d TrajectoryPlot::toPixel(const Eigen::Vector2d& world) const {
 }
 
 void TrajectoryPlot::disc(double px, double py, double radius, const Rgb& colour) {
-  const int x0 = static_cast<int>(std::floor(px - radius)), x1 = static_cast<int>(std::ceil(px + radius));
-  const int y0 = static_cast<int>(std::floor(py - radius)), y1 = static_cast<int>(std::ceil(py + radius));
+  const int x0 = static_cast<int>(std::floor(px - radius)),
+            x1 = static_cast<int>(std::ceil(px + radius));
+  const int y0 = static_cast<int>(std::floor(py - radius)),
+            y1 = static_cast<int>(std::ceil(py + radius));
   for (int y = std::max(y0, 0); y <= std::min(y1, image_.height - 1); ++y) {
     for (int x = std::max(x0, 0); x <= std::min(x1, image_.width - 1); ++x) {
       const double dx = x + 0.5 - px, dy = y + 0.5 - py;

@@ -13,7 +13,7 @@
 namespace pdr_sim {
 
 struct ImuSample {
-  double t = 0.0;                                 // [s] since the simulation start
+  double t = 0.0;                                   // [s] since the simulation start
   Eigen::Vector3d accel = Eigen::Vector3d::Zero();  // [m/s^2] specific force, gravity included
   Eigen::Vector3d gyro = Eigen::Vector3d::Zero();   // [rad/s]
   Eigen::Vector3d mag = Eigen::Vector3d::Zero();    // [T]
@@ -38,8 +38,8 @@ class ImuSimulator {
   std::vector<ImuSample> sampleAll(const Trajectory& trajectory);
 
  private:
-  Eigen::Vector3d applyErrors(const TriadErrors& e, const Eigen::Vector3d& u,
-                              Eigen::Vector3d& walk, double dt);
+  Eigen::Vector3d applyErrors(const TriadErrors& e, const Eigen::Vector3d& u, Eigen::Vector3d& walk,
+                              double dt);
 
   SensorParams sensor_;
   std::mt19937_64 rng_;

@@ -13,17 +13,17 @@ namespace pdr_sim {
 
 // The walker's body and gait.
 struct WalkerParams {
-  double height = 1.75;          // [m]
-  double leg_length = 0.0;       // [m] hip height; 0 = 0.53 x height (anthropometric average)
-  double length_sd = 0.0;        // relative step-to-step sd of step length (0.03 = 3 %)
-  double cadence_sd = 0.02;      // relative step-to-step sd of step duration
+  double height = 1.75;             // [m]
+  double leg_length = 0.0;          // [m] hip height; 0 = 0.53 x height (anthropometric average)
+  double length_sd = 0.0;           // relative step-to-step sd of step length (0.03 = 3 %)
+  double cadence_sd = 0.02;         // relative step-to-step sd of step duration
   double speed_oscillation = 0.25;  // forward speed swings by +-25 % of its mean within a step
-  double vertical_gain = 0.8;    // fraction of the inverted-pendulum drop the pelvis really makes
-  double lateral_sway = 0.025;   // [m] amplitude of the side-to-side sway (stride frequency)
-  double trunk_yaw = 0.06;       // [rad] amplitude of pelvis yaw oscillation (stride frequency)
-  double trunk_roll = 0.03;      // [rad] amplitude of pelvis roll oscillation (stride frequency)
-  double trunk_pitch = 0.02;     // [rad] amplitude of pelvis pitch oscillation (step frequency)
-  double turn_rate = 1.5;        // [rad/s] mean yaw rate when turning in place
+  double vertical_gain = 0.8;   // fraction of the inverted-pendulum drop the pelvis really makes
+  double lateral_sway = 0.025;  // [m] amplitude of the side-to-side sway (stride frequency)
+  double trunk_yaw = 0.06;      // [rad] amplitude of pelvis yaw oscillation (stride frequency)
+  double trunk_roll = 0.03;     // [rad] amplitude of pelvis roll oscillation (stride frequency)
+  double trunk_pitch = 0.02;    // [rad] amplitude of pelvis pitch oscillation (step frequency)
+  double turn_rate = 1.5;       // [rad/s] mean yaw rate when turning in place
 
   double legLength() const { return leg_length > 0.0 ? leg_length : 0.53 * height; }
 };
@@ -34,7 +34,7 @@ enum class Placement { kWaist, kHandheld };
 // forward, y left, z up; the sensor frame is rotated from it by yaw-pitch-roll (Z-Y-X) angles.
 struct Mounting {
   Placement placement = Placement::kWaist;
-  double roll = 0.0, pitch = 0.0, yaw = 0.0;          // [rad]
+  double roll = 0.0, pitch = 0.0, yaw = 0.0;            // [rad]
   Eigen::Vector3d lever_arm = Eigen::Vector3d::Zero();  // [m] sensor position in the body frame
 
   // The two documented placements. Handheld: a phone held flat in front of the chest, its y axis
@@ -47,20 +47,20 @@ struct Mounting {
 // walk, quantisation and saturation. Output units are SI (what a driver publishes).
 struct TriadErrors {
   pdr_fusion::SensorErrorModel model;
-  double noise_sd = 0.0;         // white noise per sample, output units
-  double bias_walk = 0.0;        // bias random walk [output units / sqrt(s)]
-  double resolution = 0.0;       // quantisation step (LSB), 0 = none
-  double range = 0.0;            // saturation, +-range, 0 = none
+  double noise_sd = 0.0;    // white noise per sample, output units
+  double bias_walk = 0.0;   // bias random walk [output units / sqrt(s)]
+  double resolution = 0.0;  // quantisation step (LSB), 0 = none
+  double range = 0.0;       // saturation, +-range, 0 = none
 };
 
 struct SensorParams {
-  double rate = 100.0;           // [Hz]
-  TriadErrors accel;             // m/s^2
-  TriadErrors gyro;              // rad/s
+  double rate = 100.0;  // [Hz]
+  TriadErrors accel;    // m/s^2
+  TriadErrors gyro;     // rad/s
   bool magnetometer = true;
   Eigen::Vector3d earth_field = Eigen::Vector3d(0.0, 22e-6, -42e-6);  // [T] ENU, mid-latitude
-  double mag_noise_sd = 0.2e-6;  // [T]
-  double gravity = 9.80665;      // [m/s^2]
+  double mag_noise_sd = 0.2e-6;                                       // [T]
+  double gravity = 9.80665;                                           // [m/s^2]
 
   // The paper's Table 1 (accelerometer) and Table 2 (gyroscope) as the model, MPU-6050-like
   // noise, +-4 g / +-500 deg/s ranges, 16-bit. The tables give no units: bias is read as m/s^2
@@ -73,9 +73,9 @@ struct SensorParams {
 // A leg of a route: walk to `to`, then stand still for `stop` seconds.
 struct Waypoint {
   Eigen::Vector2d to = Eigen::Vector2d::Zero();  // [m] map frame
-  double step_length = 0.0;      // [m] for the leg ending here; 0 = scenario default
-  double cadence = 0.0;          // [steps/s] for the leg ending here; 0 = scenario default
-  double stop = 0.0;             // [s] standing still on arrival
+  double step_length = 0.0;  // [m] for the leg ending here; 0 = scenario default
+  double cadence = 0.0;      // [steps/s] for the leg ending here; 0 = scenario default
+  double stop = 0.0;         // [s] standing still on arrival
 };
 
 // A static pose for the calibration scenario: held still, then turned to the next one.
@@ -93,21 +93,21 @@ struct Scenario {
   // A walk: start point and heading, then waypoints. Empty for a pose sequence.
   Eigen::Vector2d start = Eigen::Vector2d::Zero();  // [m]
   std::vector<Waypoint> route;
-  double step_length = 0.7;      // [m] default per leg
-  double cadence = 1.8;          // [steps/s] default per leg
-  double fillet_radius = 0.5;    // [m] corners are rounded with this radius...
-  double turn_in_place = 1.75;   // [rad] ...unless sharper than this: stop and turn on the spot
-  bool repeat = false;           // walk the (closed) route again until `duration`
-  double duration = 0.0;         // [s] with repeat: total time; 0 = one lap
+  double step_length = 0.7;     // [m] default per leg
+  double cadence = 1.8;         // [steps/s] default per leg
+  double fillet_radius = 0.5;   // [m] corners are rounded with this radius...
+  double turn_in_place = 1.75;  // [rad] ...unless sharper than this: stop and turn on the spot
+  bool repeat = false;          // walk the (closed) route again until `duration`
+  double duration = 0.0;        // [s] with repeat: total time; 0 = one lap
 
   // A pose sequence (calibration): used instead of a route when not empty.
   std::vector<StaticPose> poses;
-  double hold = 4.0;             // [s] each pose held still
-  double move = 2.0;             // [s] turning between poses
+  double hold = 4.0;  // [s] each pose held still
+  double move = 2.0;  // [s] turning between poses
 
-  double still_before = 5.0;     // [s] standing still at the start (attitude and bias settle)
-  double still_after = 3.0;      // [s] standing still at the end
-  double start_time = 100.0;     // [s] time stamp of the first sample (ROS time 0 is "unset")
+  double still_before = 5.0;  // [s] standing still at the start (attitude and bias settle)
+  double still_after = 3.0;   // [s] standing still at the end
+  double start_time = 100.0;  // [s] time stamp of the first sample (ROS time 0 is "unset")
 };
 
 // Returns an empty string when valid, else a message naming the first bad field and its value.

@@ -13,11 +13,11 @@
 namespace pdr_sim {
 
 struct SimulationResult {
-  Scenario scenario;                 // as simulated (after overrides)
-  std::vector<ImuSample> samples;    // t since start; stamp = scenario.start_time + t
-  std::vector<Pose> body_truth;      // the walker's body pose at each sample time
-  std::vector<Pose> sensor_truth;    // the sensor's pose at each sample time
-  std::vector<TruthStep> steps;      // empty for a pose sequence
+  Scenario scenario;               // as simulated (after overrides)
+  std::vector<ImuSample> samples;  // t since start; stamp = scenario.start_time + t
+  std::vector<Pose> body_truth;    // the walker's body pose at each sample time
+  std::vector<Pose> sensor_truth;  // the sensor's pose at each sample time
+  std::vector<TruthStep> steps;    // empty for a pose sequence
   std::vector<std::pair<double, double>> still_intervals;  // pose sequence only [s]
   std::shared_ptr<const Trajectory> trajectory;
 };

@@ -24,13 +24,13 @@
 namespace pdr_sim {
 
 struct PlannedStep {
-  int index = 0;            // step number from 0 over the whole walk
-  int section = 0;          // the route section walked
-  int in_section = 0;       // step number within its section
-  double t0 = 0.0;          // [s] start (heel strike)
-  double duration = 0.0;    // [s]
-  double s0 = 0.0;          // [m] arc length at the start, within the section
-  double length = 0.0;      // [m] along the route
+  int index = 0;                      // step number from 0 over the whole walk
+  int section = 0;                    // the route section walked
+  int in_section = 0;                 // step number within its section
+  double t0 = 0.0;                    // [s] start (heel strike)
+  double duration = 0.0;              // [s]
+  double s0 = 0.0;                    // [m] arc length at the start, within the section
+  double length = 0.0;                // [m] along the route
   double v0 = 0.0, v1 = 0.0;          // [m/s] forward speed at the start and end boundaries
   double depth0 = 0.0, depth1 = 0.0;  // [m] pendulum drop at the start and end boundaries
   bool first = false, last = false;   // first / last step of its section
@@ -39,11 +39,11 @@ struct PlannedStep {
 struct Phase {
   enum class Kind { kStill, kTurn, kWalk };
   Kind kind = Kind::kStill;
-  double t0 = 0.0, t1 = 0.0;            // [s]
+  double t0 = 0.0, t1 = 0.0;                           // [s]
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // still and turn
   double heading0 = 0.0, heading1 = 0.0;               // [rad] still and turn
-  int section = -1;                     // walk
-  int first_step = 0, step_count = 0;   // walk: range into steps
+  int section = -1;                                    // walk
+  int first_step = 0, step_count = 0;                  // walk: range into steps
 };
 
 // A true step: where and when the walker's pelvis was at the end of each step.

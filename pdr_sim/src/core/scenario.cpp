@@ -26,7 +26,7 @@ Mounting Mounting::waist(double pitch_tilt) {
 Mounting Mounting::handheld() {
   Mounting m;
   m.placement = Placement::kHandheld;
-  m.yaw = -M_PI / 2.0;  // device y forward, x to the right
+  m.yaw = -M_PI / 2.0;                             // device y forward, x to the right
   m.lever_arm = Eigen::Vector3d(0.30, 0.0, 0.35);  // in front of the chest
   return m;
 }
@@ -36,7 +36,7 @@ SensorParams SensorParams::paperDefaults() {
   p.accel.model.scale = {0.9968, 0.9991, 1.0025};
   p.accel.model.bias = {0.0506, 0.0006, 0.0019};
   p.accel.model.nonorthogonality = {-0.0207, 0.0004, -0.0505};
-  p.accel.noise_sd = 0.03;                    // MPU-6050: 400 ug/sqrt(Hz) over 50 Hz
+  p.accel.noise_sd = 0.03;  // MPU-6050: 400 ug/sqrt(Hz) over 50 Hz
   p.accel.bias_walk = 2e-4;
   p.accel.range = 4.0 * 9.80665;
   p.accel.resolution = 2.0 * p.accel.range / 65536.0;
@@ -44,8 +44,8 @@ SensorParams SensorParams::paperDefaults() {
   p.gyro.model.scale = {1.0139, 0.9704, 1.0025};
   p.gyro.model.bias = Eigen::Vector3d(0.0506, 0.0021, 0.0006) * kDeg;
   p.gyro.model.nonorthogonality = {-0.0050, 0.0007, 0.0054};
-  p.gyro.noise_sd = 0.035 * kDeg;             // 0.005 deg/s/sqrt(Hz) over 50 Hz
-  p.gyro.bias_walk = 2e-5;                    // rad/s/sqrt(s)
+  p.gyro.noise_sd = 0.035 * kDeg;  // 0.005 deg/s/sqrt(Hz) over 50 Hz
+  p.gyro.bias_walk = 2e-5;         // rad/s/sqrt(s)
   p.gyro.range = 500.0 * kDeg;
   p.gyro.resolution = 2.0 * p.gyro.range / 65536.0;
   return p;
@@ -63,7 +63,8 @@ std::string validate(const Scenario& sc) {
   if (!(w.leg_length >= 0.0 && w.leg_length < w.height)) {
     return bad("walker.leg_length", w.leg_length, "0 (from height) or less than the height");
   }
-  if (!(w.length_sd >= 0.0 && w.length_sd <= 0.3)) return bad("walker.length_sd", w.length_sd, "0-0.3");
+  if (!(w.length_sd >= 0.0 && w.length_sd <= 0.3))
+    return bad("walker.length_sd", w.length_sd, "0-0.3");
   if (!(w.cadence_sd >= 0.0 && w.cadence_sd <= 0.3)) {
     return bad("walker.cadence_sd", w.cadence_sd, "0-0.3");
   }
@@ -73,7 +74,8 @@ std::string validate(const Scenario& sc) {
   if (!(w.vertical_gain >= 0.0 && w.vertical_gain <= 1.5)) {
     return bad("walker.vertical_gain", w.vertical_gain, "0-1.5");
   }
-  if (!(w.turn_rate > 0.1 && w.turn_rate < 10.0)) return bad("walker.turn_rate", w.turn_rate, "0.1-10 rad/s");
+  if (!(w.turn_rate > 0.1 && w.turn_rate < 10.0))
+    return bad("walker.turn_rate", w.turn_rate, "0.1-10 rad/s");
   if (!(sc.sensor.rate >= 10.0 && sc.sensor.rate <= 2000.0)) {
     return bad("sensor.rate", sc.sensor.rate, "10-2000 Hz");
   }

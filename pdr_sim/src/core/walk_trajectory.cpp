@@ -43,8 +43,7 @@ WalkTrajectory::WalkTrajectory(const Scenario& scenario, std::mt19937_64& rng)
       }
       if (plan.turn != 0.0) {
         const double dt = std::max(1.0, std::abs(plan.turn) / walker_.turn_rate);
-        phases_.push_back(
-            {Phase::Kind::kTurn, t, t + dt, route.end(), h, h + plan.turn, -1, 0, 0});
+        phases_.push_back({Phase::Kind::kTurn, t, t + dt, route.end(), h, h + plan.turn, -1, 0, 0});
         t += dt;
       }
     }
@@ -114,8 +113,8 @@ std::vector<WalkTrajectory::SectionPlan> WalkTrajectory::buildSections(
     // Round the corner: the fillet's tangent points stay within 45 % of either leg.
     const double tan_half = std::tan(0.5 * std::abs(turn));
     const double next_length = (route[i + 1].to - b).norm();
-    const double d = std::min(scenario.fillet_radius * tan_half,
-                              0.45 * std::min((b - a).norm(), next_length));
+    const double d =
+        std::min(scenario.fillet_radius * tan_half, 0.45 * std::min((b - a).norm(), next_length));
     current.route.addLine(line_start, b - d * dir);
     current.zones.push_back({current.route.length(), length, cadence});
     current.route.addArc(d / tan_half, turn);
@@ -126,8 +125,7 @@ std::vector<WalkTrajectory::SectionPlan> WalkTrajectory::buildSections(
   return plans;
 }
 
-double WalkTrajectory::planSection(const Section& section, double t_start,
-                                   std::mt19937_64& rng) {
+double WalkTrajectory::planSection(const Section& section, double t_start, std::mt19937_64& rng) {
   const double total = section.route.length();
   auto zoneAt = [&](double s) -> const GaitZone& {
     for (const GaitZone& z : section.zones) {
@@ -252,8 +250,8 @@ WalkTrajectory::BodyState WalkTrajectory::walkState(const PlannedStep& step, dou
   const double stride_phase = M_PI * (step.in_section + tau);
   const double sway = walker_.lateral_sway * std::sin(stride_phase) * envelope;
   const double w = t2 * (3.0 - 2.0 * tau);
-  const double drop = (step.depth0 * (1.0 - w) + step.depth1 * w) *
-                      0.5 * (1.0 + std::cos(2.0 * M_PI * tau));
+  const double drop =
+      (step.depth0 * (1.0 - w) + step.depth1 * w) * 0.5 * (1.0 + std::cos(2.0 * M_PI * tau));
 
   BodyState b;
   b.xy = route.position(s) + sway * Eigen::Vector2d(-std::sin(h), std::cos(h));

@@ -76,10 +76,10 @@ std::vector<uint8_t> SampleEncoder::encode(const ImuSample& s, double device_tim
     }
     case Protocol::kCsv: {
       char line[256];
-      const int n = std::snprintf(line, sizeof line,
-                                  "%.4f,%.5f,%.5f,%.5f,%.6f,%.6f,%.6f,%.4g,%.4g,%.4g\n",
-                                  device_time, s.accel.x(), s.accel.y(), s.accel.z(), s.gyro.x(),
-                                  s.gyro.y(), s.gyro.z(), s.mag.x(), s.mag.y(), s.mag.z());
+      const int n =
+          std::snprintf(line, sizeof line, "%.4f,%.5f,%.5f,%.5f,%.6f,%.6f,%.6f,%.4g,%.4g,%.4g\n",
+                        device_time, s.accel.x(), s.accel.y(), s.accel.z(), s.gyro.x(), s.gyro.y(),
+                        s.gyro.z(), s.mag.x(), s.mag.y(), s.mag.z());
       return std::vector<uint8_t>(line, line + n);
     }
   }

@@ -1,10 +1,10 @@
 #include "pdr_sim/scenario_yaml.h"
 
+#include <dirent.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
-#include <dirent.h>
 #include <set>
 
 namespace pdr_sim {
@@ -134,7 +134,8 @@ void readMounting(Fields& f, Mounting& m) {
   f.readAngle("yaw_deg", m.yaw);
   if (f.has("lever_arm")) {
     const YAML::Node v = f.raw("lever_arm");
-    if (!v.IsSequence() || v.size() != 3) f.fail(f.name("lever_arm"), "must be [x, y, z] in metres");
+    if (!v.IsSequence() || v.size() != 3)
+      f.fail(f.name("lever_arm"), "must be [x, y, z] in metres");
     for (int i = 0; i < 3; ++i) m.lever_arm[i] = v[i].as<double>();
   }
   f.rejectUnknown();
@@ -170,7 +171,8 @@ Scenario loadScenarioFile(const std::string& path) {
   } catch (const YAML::BadFile&) {
     throw ScenarioError(path + ": cannot open the scenario file");
   } catch (const YAML::ParserException& e) {
-    throw ScenarioError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+    throw ScenarioError(path + ":" + std::to_string(e.mark.line + 1) +
+                        ": not valid YAML: " + e.msg);
   }
   Fields f(doc, path, "");
   Scenario sc;
@@ -240,7 +242,8 @@ Scenario loadScenarioFile(const std::string& path) {
     if (steps < 1 || steps > 100000) s.fail("straight.steps", "must be 1-100000");
     s.rejectUnknown();
     Waypoint wp;
-    wp.to = sc.start + steps * sc.step_length * Eigen::Vector2d(std::cos(heading), std::sin(heading));
+    wp.to =
+        sc.start + steps * sc.step_length * Eigen::Vector2d(std::cos(heading), std::sin(heading));
     sc.route.push_back(wp);
   }
   if (f.has("poses")) {
@@ -276,9 +279,9 @@ Scenario loadScenarioFile(const std::string& path) {
 std::string scenarioDirectory() { return PDR_SIM_SCENARIO_DIR; }
 
 Scenario loadScenario(const std::string& name_or_path) {
-  const bool is_path = name_or_path.find('/') != std::string::npos ||
-                       (name_or_path.size() > 5 &&
-                        name_or_path.compare(name_or_path.size() - 5, 5, ".yaml") == 0);
+  const bool is_path =
+      name_or_path.find('/') != std::string::npos ||
+      (name_or_path.size() > 5 && name_or_path.compare(name_or_path.size() - 5, 5, ".yaml") == 0);
   if (is_path) return loadScenarioFile(name_or_path);
   const std::vector<std::string> names = shippedScenarios();
   if (std::find(names.begin(), names.end(), name_or_path) == names.end()) {
@@ -295,7 +298,8 @@ std::vector<std::string> shippedScenarios() {
   if (DIR* dir = opendir(scenarioDirectory().c_str())) {
     while (dirent* e = readdir(dir)) {
       const std::string f = e->d_name;
-      if (f.size() > 5 && f.compare(f.size() - 5, 5, ".yaml") == 0) names.push_back(f.substr(0, f.size() - 5));
+      if (f.size() > 5 && f.compare(f.size() - 5, 5, ".yaml") == 0)
+        names.push_back(f.substr(0, f.size() - 5));
     }
     closedir(dir);
   }

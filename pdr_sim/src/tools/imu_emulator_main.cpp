@@ -226,14 +226,15 @@ int main(int argc, char** argv) {
     } while (repeat && !g_stop);
 
     const pdr_sim::FaultCounters& c = injector.counters();
-    std::printf("imu_emulator: done: %llu periods sent, %llu dropped, %llu bytes (%llu corrupted "
-                "in %llu periods), %llu bytes lost unread\n",
-                static_cast<unsigned long long>(c.frames_sent),
-                static_cast<unsigned long long>(c.frames_dropped),
-                static_cast<unsigned long long>(c.bytes_sent),
-                static_cast<unsigned long long>(c.bytes_corrupted),
-                static_cast<unsigned long long>(c.frames_corrupted),
-                static_cast<unsigned long long>(link->bytesLost()));
+    std::printf(
+        "imu_emulator: done: %llu periods sent, %llu dropped, %llu bytes (%llu corrupted "
+        "in %llu periods), %llu bytes lost unread\n",
+        static_cast<unsigned long long>(c.frames_sent),
+        static_cast<unsigned long long>(c.frames_dropped),
+        static_cast<unsigned long long>(c.bytes_sent),
+        static_cast<unsigned long long>(c.bytes_corrupted),
+        static_cast<unsigned long long>(c.frames_corrupted),
+        static_cast<unsigned long long>(link->bytesLost()));
   } catch (const std::exception& e) {
     std::cerr << "imu_emulator: " << e.what() << "\n";
     return 1;

@@ -1,0 +1,32 @@
+<launch>
+  <!-- The live system: a real IMU module on a serial port (Bluetooth rfcomm tty, USB serial,
+       RFCOMM socket or TCP bridge) through the whole pipeline.
+       roslaunch launch/pdr.launch port:=/dev/rfcomm0 protocol:=witmotion rviz:=true
+       Several walkers on one master: one include each with its own ns and frame_prefix. -->
+  <arg name="ns" default="/"/>
+  <arg name="frame_prefix" default=""/>
+  <arg name="port" default="/dev/rfcomm0"/>          <!-- or serial://, rfcomm://MAC/1, tcp://host:port -->
+  <arg name="protocol" default="witmotion"/>         <!-- witmotion | pdr | csv -->
+  <arg name="placement" default="waist"/>            <!-- waist | handheld -->
+  <arg name="walker_height" default="1.75"/>         <!-- [m] -->
+  <arg name="step_model" default="fuzzy"/>           <!-- fuzzy | weinberg | kim | constant | height -->
+  <arg name="rule_base" default=""/>                 <!-- your tuned base (pdr tune-step-length) -->
+  <arg name="map" default="$(dirname)/../maps/exhibition_hall.yaml"/>
+  <arg name="initial_mode" default="wait"/>          <!-- wait: set it with rviz's 2D Pose Estimate -->
+  <arg name="initial_x" default="0.0"/>
+  <arg name="initial_y" default="0.0"/>
+  <arg name="initial_yaw" default="0.0"/>
+  <arg name="max_particles" default="2000"/>
+  <arg name="mount_x" default="0.0"/>
+  <arg name="mount_y" default="0.0"/>
+  <arg name="mount_z" default="1.0"/>                <!-- [m] a belt IMU sits about 1 m high -->
+  <arg name="mount_roll" default="0.0"/>
+  <arg name="mount_pitch" default="0.0"/>
+  <arg name="mount_yaw" default="0.0"/>
+  <arg name="rviz" default="false"/>
+
+  <group ns="$(arg ns)">
+    <include file="$(dirname)/pipeline.launch" pass_all_args="true"/>
+  </group>
+  <node pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/pdr.rviz" if="$(arg rviz)"/>
+</launch>

@@ -1,0 +1,35 @@
+<launch>
+  <!-- Headless recording on the walker's small computer: the driver and, unless pipeline:=false,
+       the whole pipeline, everything into one bag to replay and view in rviz later
+       (replay.launch). roslaunch launch/record.launch port:=/dev/rfcomm0 bag:=walk.bag -->
+  <arg name="bag"/>
+  <arg name="port" default="/dev/rfcomm0"/>
+  <arg name="protocol" default="witmotion"/>
+  <arg name="placement" default="waist"/>
+  <arg name="walker_height" default="1.75"/>
+  <arg name="pipeline" default="true"/>
+  <arg name="map" default="$(dirname)/../maps/exhibition_hall.yaml"/>
+  <arg name="initial_mode" default="wait"/>
+  <arg name="initial_x" default="0.0"/>
+  <arg name="initial_y" default="0.0"/>
+  <arg name="initial_yaw" default="0.0"/>
+
+  <include file="$(dirname)/pipeline.launch" if="$(arg pipeline)">
+    <arg name="port" value="$(arg port)"/>
+    <arg name="protocol" value="$(arg protocol)"/>
+    <arg name="placement" value="$(arg placement)"/>
+    <arg name="walker_height" value="$(arg walker_height)"/>
+    <arg name="map" value="$(arg map)"/>
+    <arg name="initial_mode" value="$(arg initial_mode)"/>
+    <arg name="initial_x" value="$(arg initial_x)"/>
+    <arg name="initial_y" value="$(arg initial_y)"/>
+    <arg name="initial_yaw" value="$(arg initial_yaw)"/>
+  </include>
+  <node pkg="pdr_driver" type="imu_driver" name="imu_driver" respawn="true"
+        unless="$(arg pipeline)">
+    <param name="port" value="$(arg port)"/>
+    <param name="protocol" value="$(arg protocol)"/>
+  </node>
+  <node pkg="rosbag" type="record" name="record"
+        args="-O $(arg bag) imu/data_raw imu/mag imu/data pdr/step_events pdr/steps pdr/odom pdr/pose pdr/path particlecloud tf tf_static map diagnostics"/>
+</launch>

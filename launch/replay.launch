@@ -1,0 +1,39 @@
+<launch>
+  <!-- Replay of a recording with simulated time (rosbag play publishing the clock) and, with
+       rerun:=true, the pipeline again from imu/data_raw (the recorded outputs are then left
+       out of the playback); rviz shows it.
+       roslaunch launch/replay.launch bag:=walk.bag [rerun:=true] [rviz:=true] -->
+  <arg name="bag"/>
+  <arg name="rerun" default="false"/>
+  <arg name="rate" default="1.0"/>
+  <arg name="rviz" default="true"/>
+  <arg name="placement" default="waist"/>
+  <arg name="walker_height" default="1.75"/>
+  <arg name="map" default="$(dirname)/../maps/exhibition_hall.yaml"/>
+  <arg name="initial_mode" default="wait"/>
+  <arg name="initial_x" default="0.0"/>
+  <arg name="initial_y" default="0.0"/>
+  <arg name="initial_yaw" default="0.0"/>
+
+  <param name="use_sim_time" value="true"/>
+
+  <!-- Showing recorded outputs: play everything. -->
+  <node pkg="rosbag" type="play" name="play" required="true" unless="$(arg rerun)"
+        args="--clock -r $(arg rate) $(arg bag)"/>
+  <!-- Re-running: play only the raw sensor data and compute the rest again. -->
+  <group if="$(arg rerun)">
+    <node pkg="rosbag" type="play" name="play" required="true"
+          args="--clock -r $(arg rate) --topics imu/data_raw imu/mag --bags $(arg bag)"/>
+    <include file="$(dirname)/pipeline.launch">
+      <arg name="driver" value="false"/>
+      <arg name="placement" value="$(arg placement)"/>
+      <arg name="walker_height" value="$(arg walker_height)"/>
+      <arg name="map" value="$(arg map)"/>
+      <arg name="initial_mode" value="$(arg initial_mode)"/>
+      <arg name="initial_x" value="$(arg initial_x)"/>
+      <arg name="initial_y" value="$(arg initial_y)"/>
+      <arg name="initial_yaw" value="$(arg initial_yaw)"/>
+    </include>
+  </group>
+  <node pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/pdr.rviz" if="$(arg rviz)"/>
+</launch>

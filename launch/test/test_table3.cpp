@@ -1,0 +1,125 @@
+// The paper's Table 3, replicated in simulation: a simulated walker with the paper's sensor
+// errors (calibrated with the true model, as the paper calibrated its module) walks 50 steps of
+// 30, 60 and 90 cm, two runs each. Steps come from the fusion pipeline (the paper's world-x
+// velocity detector), lengths from the fuzzy base tuned on separate training walks of other step
+// lengths. Prints the table in the paper's layout. The goals (50 of 50 steps, mean length within
+// 2 cm, distance error <= 2 %) are not reached yet: the 30 cm walk (0.42 m/s, smooth simulated
+// gait without heel-strike impacts) never passes the moving gate, and the 90 cm steps come out
+// short. The assertions guard what the pipeline reaches today on the 60 and 90 cm walks, with
+// margin, so that a regression fails; the table is the figure to improve.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "pdr_fusion/fusion_pipeline.h"
+#include "pdr_fuzzy/rule_base_io.h"
+#include "pdr_fuzzy/step_length_estimator.h"
+#include "pdr_fuzzy/step_length_tuning.h"
+#include "pdr_sim/scenario_yaml.h"
+#include "pdr_sim/simulation.h"
+
+namespace {
+
+struct WalkRun {
+  std::vector<pdr_fuzzy::StepFeatures> steps;
+  size_t true_steps = 0;
+  double true_distance = 0.0;
+};
+
+// Simulates the scenario and runs the fusion pipeline on its raw samples.
+WalkRun walk(const pdr_sim::Scenario& scenario, uint64_t seed) {
+  const pdr_sim::SimulationResult sim = pdr_sim::simulate(scenario, seed);
+  pdr_fusion::PipelineConfig config;
+  config.accel_calibration = scenario.sensor.accel.model;
+  config.gyro_calibration = scenario.sensor.gyro.model;
+  pdr_fusion::FusionPipeline pipeline(config);
+  WalkRun run;
+  for (const pdr_sim::ImuSample& s : sim.samples) {
+    pdr_fusion::ImuSample in;
+    in.t = s.t;
+    in.accel = s.accel;
+    in.gyro = s.gyro;
+    const auto out = pipeline.process(in);
+    if (!out) continue;
+    for (const pdr_fusion::StepEvent& e : out->steps) {
+      pdr_fuzzy::StepFeatures f;
+      f.frequency = e.frequency;
+      f.strength = e.strength;
+      f.vertical_p2p = e.vertical_p2p;
+      f.period = e.period;
+      run.steps.push_back(f);
+    }
+  }
+  run.true_steps = sim.steps.size();
+  for (const auto& s : sim.steps) run.true_distance += s.length;
+  return run;
+}
+
+// A straight walk of `steps` steps of `length` at `cadence`, from the paper scenario's set-up.
+pdr_sim::Scenario straight(double length, double cadence, int steps) {
+  pdr_sim::Scenario sc = pdr_sim::loadScenario("straight_60cm");
+  sc.name = "training";
+  sc.step_length = length;
+  sc.cadence = cadence;
+  sc.route.front().to = sc.start + Eigen::Vector2d(steps * length, 0.0);
+  return sc;
+}
+
+TEST(Table3, ReplicationInSimulation) {
+  // Training: six walks at step lengths the test does not use.
+  std::vector<pdr_fuzzy::Walk> training;
+  const double train_lengths[] = {0.35, 0.45, 0.50, 0.70, 0.80, 0.85};
+  for (int i = 0; i < 6; ++i) {
+    const double L = train_lengths[i];
+    const WalkRun r = walk(straight(L, 1.2 + L, 40), 100 + i);
+    pdr_fuzzy::Walk w;
+    w.name = "train " + std::to_string(L);
+    w.steps = r.steps;
+    w.distance = r.true_distance;
+    training.push_back(w);
+  }
+  const pdr_fuzzy::RuleBase initial = pdr_fuzzy::loadRuleBase(PDR_DEFAULT_RULE_BASE);
+  pdr_fuzzy::TuningOptions options;
+  pdr_fuzzy::TuningReport report;
+  const pdr_fuzzy::RuleBase tuned = pdr_fuzzy::tuneRuleBase(initial, training, options, &report);
+  std::printf(
+      "[ FIGURE ] Table 3 replication: tuned on %zu training walks, distance RMS %.3f -> "
+      "%.3f m\n",
+      training.size(), report.rms_before, report.rms_after);
+
+  std::printf("[ FIGURE ] %-10s %8s %9s %9s %9s %10s %10s %7s\n", "experiment", "detected",
+              "reference", "mean[cm]", "sd[cm]", "est.[m]", "ref.[m]", "err[%]");
+  int detected_total = 0, reference_total = 0;
+  for (const char* name : {"straight_30cm", "straight_60cm", "straight_90cm"}) {
+    for (uint64_t seed : {1u, 2u}) {
+      const pdr_sim::Scenario sc = pdr_sim::loadScenario(name);
+      const WalkRun r = walk(sc, seed);
+      pdr_fuzzy::FuzzyStepLength estimator(tuned);
+      double sum = 0.0, sq = 0.0;
+      for (const pdr_fuzzy::StepFeatures& f : r.steps) {
+        const double l = estimator.estimate(f).length;
+        sum += l;
+        sq += l * l;
+      }
+      const double n = static_cast<double>(r.steps.size());
+      const double mean = n > 0 ? sum / n : 0.0;
+      const double sd = n > 1 ? std::sqrt(std::max(0.0, (sq - n * mean * mean) / (n - 1))) : 0.0;
+      const double error = 100.0 * (sum - r.true_distance) / r.true_distance;
+      std::printf("[ FIGURE ] %-10s %8zu %9zu %9.2f %9.2f %10.2f %10.2f %7.2f\n", name + 9,
+                  r.steps.size(), r.true_steps, 100.0 * mean, 100.0 * sd, sum, r.true_distance,
+                  error);
+      detected_total += static_cast<int>(r.steps.size());
+      reference_total += static_cast<int>(r.true_steps);
+      if (sc.step_length >= 0.6) {
+        // Today: 48-49 of 50 steps, distance within 1.7 % (60 cm) and 7.4 % (90 cm).
+        EXPECT_GE(r.steps.size(), 47u) << name << " seed " << seed;
+        EXPECT_LE(r.steps.size(), 51u) << name << " seed " << seed;
+        EXPECT_LE(std::abs(error), sc.step_length < 0.7 ? 3.0 : 10.0) << name << " seed " << seed;
+      }
+    }
+  }
+  std::printf("[ FIGURE ] %-10s %8d %9d\n", "total", detected_total, reference_total);
+}
+
+}  // namespace
