@@ -5,7 +5,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(catkin REQUIRED COMPONENTS roscpp rosbag tf2_ros geometry_msgs nav_msgs pdr_msgs pdr_sim
-  pdr_localization pdr_fusion pdr_fuzzy roslaunch)
+  pdr_localization pdr_fusion pdr_fuzzy roslaunch diagnostic_msgs)
 catkin_package(CATKIN_DEPENDS roscpp tf2_ros geometry_msgs nav_msgs)
 
 add_executable(static_transform src/static_transform_node.cpp)
@@ -36,6 +36,12 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_rviz_screenshot ${catkin_LIBRARIES})
   target_compile_definitions(test_rviz_screenshot PRIVATE
     PDR_RESULTS_DIR="${CATKIN_TEST_RESULTS_DIR}/pdr_launch")
+
+  # The demo end to end: emulator on a pty -> whole pipeline -> pose against the truth.
+  add_rostest_gtest(test_demo_end_to_end test/demo_end_to_end.test test/test_demo_end_to_end.cpp)
+  target_include_directories(test_demo_end_to_end PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_demo_end_to_end ${catkin_LIBRARIES})
+  add_dependencies(test_demo_end_to_end ${catkin_EXPORTED_TARGETS})
 
   # The paper's Table 3 in simulation: simulator -> fusion pipeline -> tuned fuzzy base.
   catkin_add_gtest(test_table3 test/test_table3.cpp TIMEOUT 300)

@@ -14,6 +14,7 @@
   <depend>nav_msgs</depend>
   <depend>rosbag</depend>
   <depend>pdr_msgs</depend>
+  <depend>diagnostic_msgs</depend>
   <depend>pdr_sim</depend>
   <depend>pdr_localization</depend>
   <exec_depend>pdr_driver</exec_depend>

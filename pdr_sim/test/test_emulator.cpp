@@ -57,13 +57,18 @@ TEST_P(EmulatorRoundTrip, DriverParsersRecoverEverySample) {
   ASSERT_EQ(decoded.size(), samples.size());
   EXPECT_EQ(parser->counters().checksum_errors, 0u);
   EXPECT_EQ(parser->counters().resyncs, 0u);
-  double max_accel = 0.0, max_gyro = 0.0;
+  double max_accel = 0.0, max_gyro = 0.0, max_mag = 0.0;
   for (size_t i = 0; i < samples.size(); ++i) {
     max_accel = std::max(max_accel, (decoded[i].accel - samples[i].accel).cwiseAbs().maxCoeff());
     max_gyro = std::max(max_gyro, (decoded[i].gyro - samples[i].gyro).cwiseAbs().maxCoeff());
+    if (decoded[i].has_mag) {
+      max_mag = std::max(max_mag, (decoded[i].mag - samples[i].mag).cwiseAbs().maxCoeff());
+    }
   }
   EXPECT_LE(max_accel, 0.5 * c.accel_lsb + 1e-9);
   EXPECT_LE(max_gyro, 0.5 * c.gyro_lsb + 1e-9);
+  // The field is about 50 uT; every protocol carries it to better than 0.5 uT (in tesla).
+  EXPECT_LT(max_mag, 0.5e-6);
 }
 
 INSTANTIATE_TEST_SUITE_P(Protocols, EmulatorRoundTrip,
