@@ -54,7 +54,7 @@ target_link_libraries(step_node pdr_fusion_ros)
 # Offline runner (moves to pdr_localization with the particle filter).
 add_executable(pdr_offline src/tools/pdr_offline.cpp src/tools/recording_reader.cpp)
 target_include_directories(pdr_offline PRIVATE src/tools ${catkin_INCLUDE_DIRS})
-target_link_libraries(pdr_offline pdr_fusion_core yaml-cpp ${catkin_LIBRARIES})
+target_link_libraries(pdr_offline pdr_fusion_core pdr_fusion_io ${catkin_LIBRARIES})
 add_dependencies(pdr_offline ${catkin_EXPORTED_TARGETS})
 
 install(TARGETS attitude_node step_node pdr_offline

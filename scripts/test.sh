@@ -12,22 +12,25 @@ mkdir -p "$ROS_LOG_DIR"
 # rostest starts its own master on a free port; keep them off any user's master.
 unset ROS_MASTER_URI
 
-# An X server for the rviz test: a private Xvfb on the first free display number.
+# An X server for the rviz test: a private Xvfb that picks a free display itself (-displayfd),
+# so that two test runs on one machine never share a display.
 xvfb_pid=""
 cleanup() { [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null; true; }
 trap cleanup EXIT
-for n in $(seq 90 130); do
-  [ -e "/tmp/.X$n-lock" ] || [ -e "/tmp/.X11-unix/X$n" ] && continue
-  Xvfb ":$n" -screen 0 1280x1024x24 -nolisten tcp > "$PDR_WS/xvfb.log" 2>&1 &
-  xvfb_pid=$!
-  sleep 1
-  if kill -0 "$xvfb_pid" 2>/dev/null; then
-    export DISPLAY=":$n"
-    break
-  fi
-  xvfb_pid=""
+display_file="$PDR_WS/xvfb.display"
+rm -f "$display_file"
+Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp 3> "$display_file" > "$PDR_WS/xvfb.log" 2>&1 &
+xvfb_pid=$!
+for _ in $(seq 50); do
+  [ -s "$display_file" ] && break
+  sleep 0.1
 done
-[ -n "$xvfb_pid" ] || echo "test: could not start Xvfb (see $PDR_WS/xvfb.log); the rviz test will fail" >&2
+if [ -s "$display_file" ] && kill -0 "$xvfb_pid" 2>/dev/null; then
+  export DISPLAY=":$(tr -d '[:space:]' < "$display_file")"
+else
+  echo "test: could not start Xvfb (see $PDR_WS/xvfb.log); the rviz test will fail" >&2
+  xvfb_pid=""
+fi
 
 status=0
 catkin_make -C "$PDR_WS" -j"${PDR_JOBS:-2}" run_tests > "$PDR_WS/run_tests.log" 2>&1 || status=$?

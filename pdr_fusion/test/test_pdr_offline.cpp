@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "pdr_fusion/sensor_error_model.h"
 #include "synthetic_walk.h"
 
 namespace {
@@ -108,3 +109,70 @@ TEST(PdrOffline, BadArgumentsExitWithTwo) {
 }
 
 }  // namespace
+
+// Heading [rad] of the last step in a steps.csv (column 5).
+double lastHeading(const std::string& path) {
+  const auto l = lines(path);
+  std::istringstream in(l.back());
+  std::string field;
+  for (int i = 0; i < 5; ++i) std::getline(in, field, ',');
+  return std::stod(field);
+}
+
+// The calibration file is the one pdr_calibrate writes (accelerometer: / gyroscope: sections,
+// see CALIBRATION.md): a walk with a 90 degree left turn, recorded by a gyro whose z scale is
+// 1.2, turns by 90 degrees with the file applied and by about 108 without.
+TEST(PdrOffline, AppliesTheCalibrateToolsYaml) {
+  pdr_fusion::test::WalkSpec s;
+  s.mount = Eigen::Quaterniond::Identity();
+  s.turn_start = 8.0;
+  s.turn_angle = M_PI / 2.0;
+  int expected = 0;
+  const auto samples = pdr_fusion::test::makeWalk(s, &expected);
+  pdr_fusion::SensorErrorModel accel, gyro;
+  accel.scale = {0.9968, 0.9991, 1.0025};
+  accel.bias = {0.0506, 0.0006, 0.0019};
+  accel.nonorthogonality = {-0.0207, 0.0004, -0.0505};
+  gyro.scale = {1.0139, 0.9704, 1.2};
+  gyro.nonorthogonality = {-0.0050, 0.0007, 0.0054};
+  const std::string csv = ::testing::TempDir() + "raw_walk.csv";
+  {
+    std::ofstream out(csv);
+    out.precision(12);
+    out << "t,ax,ay,az,gx,gy,gz\n";
+    for (const auto& x : samples) {
+      const Eigen::Vector3d a = accel.distort(x.accel), g = gyro.distort(*x.gyro);
+      out << x.t << ',' << a.x() << ',' << a.y() << ',' << a.z() << ',' << g.x() << ',' << g.y()
+          << ',' << g.z() << '\n';
+    }
+  }
+  auto vec = [](const Eigen::Vector3d& v) {
+    std::ostringstream o;
+    o.precision(10);
+    o << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
+    return o.str();
+  };
+  const std::string yaml = ::testing::TempDir() + "calib.yaml";
+  std::ofstream(yaml) << "accelerometer:\n  scale: " << vec(accel.scale)
+                      << "\n  bias: " << vec(accel.bias)
+                      << "\n  nonorthogonality: " << vec(accel.nonorthogonality)
+                      << "\ngyroscope:\n  scale: " << vec(gyro.scale)
+                      << "\n  bias: " << vec(gyro.bias)
+                      << "\n  nonorthogonality: " << vec(gyro.nonorthogonality) << "\n";
+  const std::string dir = ::testing::TempDir() + "pdr_offline_calibrated";
+  ASSERT_EQ(run("--input " + csv + " --format csv --out " + dir + " --calibration " + yaml), 0);
+  EXPECT_NEAR(static_cast<int>(lines(dir + "/steps.csv").size()) - 1, expected, 1);
+  EXPECT_NEAR(lastHeading(dir + "/steps.csv"), M_PI / 2.0, 3.0 * M_PI / 180.0);
+  const std::string raw_dir = ::testing::TempDir() + "pdr_offline_uncalibrated";
+  ASSERT_EQ(run("--input " + csv + " --format csv --out " + raw_dir), 0);
+  EXPECT_NEAR(lastHeading(raw_dir + "/steps.csv"), 1.2 * M_PI / 2.0, 3.0 * M_PI / 180.0);
+
+  // A file in another layout is refused, naming it; a malformed field is refused too.
+  const std::string old_layout = ::testing::TempDir() + "old_calib.yaml";
+  std::ofstream(old_layout) << "accel:\n  scale: [1, 1, 1]\n";
+  EXPECT_EQ(run("--input " + csv + " --format csv --out " + dir + " --calibration " + old_layout),
+            2);
+  const std::string broken = ::testing::TempDir() + "broken_calib.yaml";
+  std::ofstream(broken) << "accelerometer:\n  scale: [1, 1]\n";
+  EXPECT_EQ(run("--input " + csv + " --format csv --out " + dir + " --calibration " + broken), 2);
+}

@@ -15,6 +15,7 @@
 #include <sstream>
 #include <string>
 
+#include "pdr_fusion/calibration/calibration_io.h"
 #include "pdr_fusion/config_error.h"
 #include "pdr_fusion/dead_reckoning.h"
 #include "pdr_fusion/fusion_pipeline.h"
@@ -34,8 +35,8 @@ const char* kUsage =
     "  --out DIR           output folder (created), gets steps.csv and poses.csv\n"
     "  --placement         waist (default; forward = body +x) or handheld (forward = +y)\n"
     "  --forward-axis      body axis whose horizontal projection is forward (overrides placement)\n"
-    "  --calibration       YAML with accel/gyro {scale, bias, nonorthogonality} (identity if "
-    "absent)\n"
+    "  --calibration       pdr_calibrate's YAML (accelerometer:/gyroscope: sections; a missing "
+    "section leaves that triad as it is, said on stderr)\n"
     "  --walker-height M   body height for the step-length model, [0.5, 2.5], default 1.70\n"
     "  --magnetometer      use magnetometer aiding (off by default)\n";
 
@@ -119,7 +120,24 @@ int main(int argc, char** argv) {
     length_config.walker_height = height;
     validate(length_config, "--walker-height (step_length.)");
     if (!calibration.empty()) {
-      tools::readCalibrationYaml(calibration, config.accel_calibration, config.gyro_calibration);
+      // The file pdr_calibrate writes (accelerometer: / gyroscope: sections).
+      const auto loaded = calibration::loadCalibrationFile(calibration);
+      if (!loaded) throw std::runtime_error(loaded.error().message);
+      const calibration::ImuCalibration& c = loaded.value();
+      if (!c.accelerometer && !c.gyroscope) {
+        throw std::runtime_error(calibration +
+                                 ": has neither an accelerometer nor a gyroscope "
+                                 "section");
+      }
+      if (c.accelerometer) config.accel_calibration = *c.accelerometer;
+      if (c.gyroscope) config.gyro_calibration = *c.gyroscope;
+      for (const char* missing :
+           {c.accelerometer ? "" : "accelerometer", c.gyroscope ? "" : "gyroscope"}) {
+        if (*missing) {
+          std::fprintf(stderr, "pdr_offline: %s has no %s section: that triad is used as it is\n",
+                       calibration.c_str(), missing);
+        }
+      }
     }
     validate(config);
   } catch (const ConfigError& e) {

@@ -4,7 +4,6 @@
 #include <rosbag/view.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/MagneticField.h>
-#include <yaml-cpp/yaml.h>
 
 #include <cstdlib>
 #include <fstream>
@@ -112,36 +111,6 @@ std::size_t readBag(const std::string& path, const std::string& imu_topic,
   }
   if (n == 0) throw std::runtime_error(path + ": no sensor_msgs/Imu on " + imu_topic);
   return n;
-}
-
-namespace {
-void readModel(const YAML::Node& node, const std::string& path, const std::string& name,
-               SensorErrorModel& m) {
-  if (!node) return;
-  auto vec = [&](const char* key, Eigen::Vector3d& v) {
-    const YAML::Node n = node[key];
-    if (!n) return;
-    if (!n.IsSequence() || n.size() != 3) {
-      throw std::runtime_error(path + ": " + name + "." + key + " must be a list of 3 numbers");
-    }
-    for (int i = 0; i < 3; ++i) v[i] = n[i].as<double>();
-  };
-  vec("scale", m.scale);
-  vec("bias", m.bias);
-  vec("nonorthogonality", m.nonorthogonality);
-  if (!m.isValid()) throw std::runtime_error(path + ": " + name + " is not a valid model");
-}
-}  // namespace
-
-void readCalibrationYaml(const std::string& path, SensorErrorModel& accel, SensorErrorModel& gyro) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-    readModel(root["accel"], path, "accel", accel);
-    readModel(root["gyro"], path, "gyro", gyro);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(path + ": " + e.what());
-  }
 }
 
 }  // namespace tools

@@ -18,11 +18,5 @@ std::size_t readBag(const std::string& path, const std::string& imu_topic,
                     const std::string& mag_topic, const std::function<void(const ImuSample&)>& sink,
                     const std::function<void(double fraction)>& progress);
 
-// Interim reader of a calibration YAML (until pdr_fusion_io lands):
-//   accel: {scale: [kx, ky, kz], bias: [bx, by, bz], nonorthogonality: [ax, ay, az]}
-//   gyro:  {...}
-// Missing sections = identity.
-void readCalibrationYaml(const std::string& path, SensorErrorModel& accel, SensorErrorModel& gyro);
-
 }  // namespace tools
 }  // namespace pdr_fusion
