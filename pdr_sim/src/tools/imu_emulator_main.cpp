@@ -15,6 +15,7 @@
 #include <memory>
 #include <string>
 
+#include "cli_args.h"
 #include "pdr_sim/emulator/emulator_link.h"
 #include "pdr_sim/emulator/fault_injector.h"
 #include "pdr_sim/emulator/sample_encoder.h"
@@ -40,16 +41,14 @@ const char* kUsage =
 volatile std::sig_atomic_t g_stop = 0;
 void onSignal(int) { g_stop = 1; }
 
+constexpr const char* kTool = "imu_emulator";
+
 [[noreturn]] void usageError(const std::string& message) {
-  std::cerr << "imu_emulator: " << message << " (see --help)\n";
-  std::exit(2);
+  pdr_sim::cli::usageError(kTool, message);
 }
 
 double number(const std::string& flag, const std::string& value) {
-  char* end = nullptr;
-  const double v = std::strtod(value.c_str(), &end);
-  if (value.empty() || *end != '\0') usageError(flag + " needs a number, got '" + value + "'");
-  return v;
+  return pdr_sim::cli::number(kTool, flag, value);
 }
 
 std::vector<pdr_sim::ImuSample> readBag(const std::string& path) {

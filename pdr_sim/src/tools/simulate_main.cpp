@@ -4,6 +4,7 @@
 #include <iostream>
 #include <string>
 
+#include "cli_args.h"
 #include "pdr_sim/ros/bag_writer.h"
 #include "pdr_sim/scenario_yaml.h"
 #include "pdr_sim/simulation.h"
@@ -23,16 +24,14 @@ const char* kUsage =
     "  --seed N       random seed of gait variability and sensor noise (default 1)\n"
     "  --errors       paper: Table 1/2 errors, noise, quantisation (default); none: ideal sensor\n";
 
+constexpr const char* kTool = "pdr simulate";
+
 [[noreturn]] void usageError(const std::string& message) {
-  std::cerr << "pdr simulate: " << message << " (see --help)\n";
-  std::exit(2);
+  pdr_sim::cli::usageError(kTool, message);
 }
 
 double parseNumber(const std::string& flag, const std::string& value) {
-  char* end = nullptr;
-  const double v = std::strtod(value.c_str(), &end);
-  if (value.empty() || *end != '\0') usageError(flag + " needs a number, got '" + value + "'");
-  return v;
+  return pdr_sim::cli::number(kTool, flag, value);
 }
 
 }  // namespace
