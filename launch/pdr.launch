@@ -8,6 +8,7 @@
   <arg name="port" default="/dev/rfcomm0"/>          <!-- or serial://, rfcomm://MAC/1, tcp://host:port -->
   <arg name="protocol" default="witmotion"/>         <!-- witmotion | pdr | csv -->
   <arg name="placement" default="waist"/>            <!-- waist | handheld -->
+  <arg name="calibration" default=""/>               <!-- pdr calibrate's YAML (accel + gyro) -->
   <arg name="walker_height" default="1.75"/>         <!-- [m] -->
   <arg name="step_model" default="fuzzy"/>           <!-- fuzzy | weinberg | kim | constant | height -->
   <arg name="rule_base" default=""/>                 <!-- your tuned base (pdr tune-step-length) -->

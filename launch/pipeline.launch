@@ -7,6 +7,7 @@
   <arg name="port" default="/dev/rfcomm0"/>
   <arg name="protocol" default="witmotion"/>
   <arg name="placement" default="waist"/>
+  <arg name="calibration" default=""/>            <!-- pdr_calibrate's YAML; empty: none -->
   <arg name="walker_height" default="1.75"/>
   <arg name="step_model" default="fuzzy"/>
   <arg name="rule_base" default=""/>
@@ -36,6 +37,7 @@
 
   <node pkg="pdr_fusion" type="attitude_node" name="attitude">
     <param name="placement" value="$(arg placement)"/>
+    <param name="calibration_file" value="$(arg calibration)" unless="$(eval calibration == '')"/>
   </node>
   <node pkg="pdr_fusion" type="step_node" name="steps">
     <param name="placement" value="$(arg placement)"/>

@@ -8,6 +8,7 @@
   <arg name="rate" default="1.0"/>
   <arg name="rviz" default="true"/>
   <arg name="placement" default="waist"/>
+  <arg name="calibration" default=""/>
   <arg name="walker_height" default="1.75"/>
   <arg name="map" default="$(dirname)/../maps/exhibition_hall.yaml"/>
   <arg name="initial_mode" default="wait"/>
@@ -27,6 +28,7 @@
     <include file="$(dirname)/pipeline.launch">
       <arg name="driver" value="false"/>
       <arg name="placement" value="$(arg placement)"/>
+      <arg name="calibration" value="$(arg calibration)"/>
       <arg name="walker_height" value="$(arg walker_height)"/>
       <arg name="map" value="$(arg map)"/>
       <arg name="initial_mode" value="$(arg initial_mode)"/>

@@ -43,7 +43,7 @@ add_library(pdr_fusion_ros
   src/ros/attitude_ros.cpp
   src/ros/step_ros.cpp)
 target_include_directories(pdr_fusion_ros PUBLIC include ${catkin_INCLUDE_DIRS})
-target_link_libraries(pdr_fusion_ros PUBLIC pdr_fusion_core ${catkin_LIBRARIES})
+target_link_libraries(pdr_fusion_ros PUBLIC pdr_fusion_core pdr_fusion_io ${catkin_LIBRARIES})
 add_dependencies(pdr_fusion_ros ${catkin_EXPORTED_TARGETS})
 
 add_executable(attitude_node src/ros/attitude_node.cpp)
@@ -92,6 +92,12 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_fusion_nodes PRIVATE test ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_fusion_nodes pdr_fusion_core ${catkin_LIBRARIES})
   add_dependencies(test_fusion_nodes attitude_node step_node)
+  add_rostest_gtest(test_attitude_calibration test/attitude_calibration.test
+                    test/test_attitude_calibration.cpp)
+  target_include_directories(test_attitude_calibration PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_attitude_calibration pdr_fusion_core ${catkin_LIBRARIES})
+  add_dependencies(test_attitude_calibration attitude_node ${catkin_EXPORTED_TARGETS})
+  add_rostest(test/attitude_bad_calibration.test DEPENDENCIES attitude_node)
   # --- end attitude and steps ---
 endif()
 
@@ -148,6 +154,13 @@ if(CATKIN_ENABLE_TESTING)
     PDR_CALIBRATE_EXE="${CATKIN_DEVEL_PREFIX}/lib/pdr_fusion/pdr_calibrate"
     PDR_DATASETS_DIR="${PDR_DATASETS_DIR}")
   add_dependencies(test_calibration_io pdr_calibrate)
+  catkin_add_gtest(test_calibration_independent test/test_calibration_independent.cpp)
+  target_link_libraries(test_calibration_independent yaml-cpp gtest_main)
+  target_compile_definitions(test_calibration_independent PRIVATE
+    PDR_CALIBRATE_EXE="${CATKIN_DEVEL_PREFIX}/lib/pdr_fusion/pdr_calibrate"
+    PDR_TEST_DIR="${PDR_FUSION_REAL_DIR}/test"
+    PDR_DATASETS_DIR="${PDR_DATASETS_DIR}")
+  add_dependencies(test_calibration_independent pdr_calibrate)
   catkin_add_gtest(test_calibration_tool_bag test/test_calibration_tool_bag.cpp)
   target_include_directories(test_calibration_tool_bag PRIVATE test ${rosbag_INCLUDE_DIRS}
     ${catkin_INCLUDE_DIRS})

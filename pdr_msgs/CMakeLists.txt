@@ -1,6 +1,6 @@
 cmake_minimum_required(VERSION 3.10)
 project(pdr_msgs)
 find_package(catkin REQUIRED COMPONENTS message_generation std_msgs)
-add_message_files(FILES StepEvent.msg Step.msg)
+add_message_files(FILES StepEvent.msg Step.msg ImuCalibration.msg)
 generate_messages(DEPENDENCIES std_msgs)
 catkin_package(CATKIN_DEPENDS message_runtime std_msgs)

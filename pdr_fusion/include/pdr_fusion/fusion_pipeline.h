@@ -55,6 +55,9 @@ struct PipelineConfig {
   Eigen::Vector3d forward_axis = Eigen::Vector3d::Zero();
   SensorErrorModel accel_calibration = SensorErrorModel::identity();  // raw -> m/s^2
   SensorErrorModel gyro_calibration = SensorErrorModel::identity();   // raw -> rad/s
+  // Rotation vector [rad] from the accelerometer's frame to the gyro's (pdr_calibrate's
+  // frame_rotation): the corrected rate w_g is used as C^T w_g in the accelerometer's frame.
+  Eigen::Vector3d gyro_frame_rotation = Eigen::Vector3d::Zero();
   double max_gap = 0.5;      // [s] (0, 60]: longer gaps reset the integrators
   double tilt_sigma = 0.02;  // [rad] (0, 1]: roll/pitch standard deviation reported
 };
@@ -131,6 +134,7 @@ class FusionPipeline {
                  bool level_forward, PipelineOutput& out);
 
   PipelineConfig config_;
+  Eigen::Matrix3d gyro_to_accel_frame_;  // C^T of gyro_frame_rotation
   Eigen::Vector3d forward_axis_;
   AttitudeFilter attitude_;
   HeadingEstimator heading_;

@@ -98,6 +98,10 @@ void validate(const PipelineConfig& c) {
   if (!c.accel_calibration.isValid()) {
     throw ConfigError("accel_calibration is invalid (non-finite value or zero scale factor)");
   }
+  if (!c.gyro_frame_rotation.allFinite() || c.gyro_frame_rotation.norm() > 0.5) {
+    throw ConfigError("gyro_frame_rotation must be a finite rotation vector below 0.5 rad (a fitted "
+                      "chip misalignment, not a mounting)");
+  }
   if (!c.gyro_calibration.isValid()) {
     throw ConfigError("gyro_calibration is invalid (non-finite value or zero scale factor)");
   }

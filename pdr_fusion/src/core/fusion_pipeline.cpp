@@ -1,5 +1,6 @@
 #include "pdr_fusion/fusion_pipeline.h"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <utility>
 
@@ -47,6 +48,12 @@ FusionPipeline::FusionPipeline(const PipelineConfig& config)
       heading_(config.heading),
       moving_(config.moving),
       steps_(config.steps) {
+  gyro_to_accel_frame_.setIdentity();
+  const double angle = config_.gyro_frame_rotation.norm();
+  if (angle > 0.0) {
+    gyro_to_accel_frame_ =
+        Eigen::AngleAxisd(angle, config_.gyro_frame_rotation / angle).toRotationMatrix().transpose();
+  }
   if (config_.forward_axis.norm() > 0.0) {
     forward_axis_ = config_.forward_axis.normalized();
   } else {
@@ -111,7 +118,8 @@ std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
 
   const Eigen::Vector3d accel = config_.accel_calibration.correct(s.accel);
   const Eigen::Vector3d gyro =
-      has_gyro ? config_.gyro_calibration.correct(*s.gyro) : Eigen::Vector3d::Zero().eval();
+      has_gyro ? (gyro_to_accel_frame_ * config_.gyro_calibration.correct(*s.gyro)).eval()
+               : Eigen::Vector3d::Zero().eval();
   PipelineOutput out;
   out.t = s.t;
   out.steps = std::move(bridged);

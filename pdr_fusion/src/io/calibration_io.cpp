@@ -168,6 +168,15 @@ Outcome<bool> writeCalibrationSection(const std::string& path, const std::string
     out << YAML::Key << "reference" << YAML::Value << c.reference;
     out << YAML::Key << "residual_unit" << YAML::Value << info.residual_unit;
     out << YAML::Key << "residual_before_reference" << YAML::Value << c.before_reference;
+    if (!c.per_interval.empty()) {
+      // [t_begin, t_end] of every interval used, in the recording's time base [s], so that any
+      // program can apply the model to the same samples and find residual_rms_after again.
+      out << YAML::Key << "intervals" << YAML::Value << YAML::BeginSeq;
+      for (const IntervalResidual& r : c.per_interval) {
+        out << YAML::Flow << YAML::BeginSeq << r.t_begin << r.t_end << YAML::EndSeq;
+      }
+      out << YAML::EndSeq;
+    }
     if (c.frame_rotation.squaredNorm() > 0.0) {
       emitVector(out, "frame_rotation", c.frame_rotation);
       emitVector(out, "frame_rotation_stddev", c.frame_rotation_stddev);
@@ -288,8 +297,29 @@ Outcome<ImuCalibration> loadCalibrationFile(const std::string& path) {
     auto g = loadCalibrationSection(path, "gyroscope");
     if (!g.ok()) return g.error();
     out.gyroscope = g.value();
+    auto r = loadFrameRotation(path, "gyroscope");
+    if (!r.ok()) return r.error();
+    out.gyro_frame_rotation = r.value();
   }
   return out;
+}
+
+std::vector<std::string> applyCalibration(const ImuCalibration& calibration,
+                                          PipelineConfig& config) {
+  std::vector<std::string> missing;
+  if (calibration.accelerometer) {
+    config.accel_calibration = *calibration.accelerometer;
+  } else {
+    missing.push_back("accelerometer");
+  }
+  if (calibration.gyroscope) {
+    config.gyro_calibration = *calibration.gyroscope;
+    config.gyro_frame_rotation =
+        calibration.gyro_frame_rotation.value_or(Eigen::Vector3d::Zero().eval());
+  } else {
+    missing.push_back("gyroscope");
+  }
+  return missing;
 }
 
 Outcome<std::optional<Eigen::Vector3d>> loadFrameRotation(const std::string& path,

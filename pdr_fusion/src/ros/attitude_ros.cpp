@@ -1,9 +1,9 @@
 #include "pdr_fusion/ros/attitude_ros.h"
 
+#include <pdr_msgs/ImuCalibration.h>
 #include <std_msgs/Float64.h>
 
 #include "pdr_fusion/config_error.h"
-#include "pdr_fusion/ros/param_loader.h"
 
 namespace pdr_fusion {
 namespace ros_layer {
@@ -14,7 +14,14 @@ constexpr double kUnknownYawVariance = 1e6;
 }  // namespace
 
 AttitudeRos::AttitudeRos(ros::NodeHandle nh, ros::NodeHandle pnh)
-    : nh_(nh), pnh_(pnh), config_(loadPipelineConfig(pnh)), updater_(nh, pnh) {
+    : nh_(nh),
+      pnh_(pnh),
+      config_(loadPipelineConfig(pnh, &calibration_source_)),
+      updater_(nh, pnh) {
+  for (const std::string& section : calibration_source_.missing_sections) {
+    ROS_WARN("attitude_node: %s has no %s section: that triad is used uncalibrated",
+             calibration_source_.source.c_str(), section.c_str());
+  }
   pipeline_ = std::make_unique<FusionPipeline>(config_);
   if (pnh_.hasParam("expected_rate_min") && !pnh_.getParam("expected_rate_min", min_freq_)) {
     throw ConfigError("~expected_rate_min has the wrong type");
@@ -32,12 +39,34 @@ AttitudeRos::AttitudeRos(ros::NodeHandle nh, ros::NodeHandle pnh)
       diagnostic_updater::FrequencyStatusParam(&min_freq_, &max_freq_, 0.1, 10),
       diagnostic_updater::TimeStampStatusParam(-1.0, 1.0));
   heading_pub_ = nh_.advertise<std_msgs::Float64>("imu/heading", 50);
+  calibration_pub_ = nh_.advertise<pdr_msgs::ImuCalibration>("imu/calibration", 1, true);
+  publishCalibration();
   updater_.add("attitude", this, &AttitudeRos::diagnose);
   imu_sub_ = nh_.subscribe("imu/data_raw", 200, &AttitudeRos::onImu, this);
   if (config_.heading.use_magnetometer) {
     mag_sub_ = nh_.subscribe("imu/mag", 200, &AttitudeRos::onMag, this);
   }
   waiting_timer_ = nh_.createWallTimer(ros::WallDuration(5.0), &AttitudeRos::waitingCheck, this);
+}
+
+void AttitudeRos::publishCalibration() {
+  pdr_msgs::ImuCalibration m;
+  m.header.stamp = ros::Time::now();
+  m.source = calibration_source_.source;
+  for (const std::string& section : calibration_source_.missing_sections) {
+    m.source += " (no " + section + " section)";
+  }
+  const auto copy = [](const Eigen::Vector3d& v, boost::array<double, 3>& out) {
+    for (int k = 0; k < 3; ++k) out[k] = v[k];
+  };
+  copy(config_.accel_calibration.scale, m.accel_scale);
+  copy(config_.accel_calibration.bias, m.accel_bias);
+  copy(config_.accel_calibration.nonorthogonality, m.accel_nonorthogonality);
+  copy(config_.gyro_calibration.scale, m.gyro_scale);
+  copy(config_.gyro_calibration.bias, m.gyro_bias);
+  copy(config_.gyro_calibration.nonorthogonality, m.gyro_nonorthogonality);
+  copy(config_.gyro_frame_rotation, m.gyro_frame_rotation);
+  calibration_pub_.publish(m);
 }
 
 void AttitudeRos::waitingCheck(const ros::WallTimerEvent&) {
@@ -114,6 +143,7 @@ void AttitudeRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   } else {
     stat.summary(DiagnosticStatus::OK, "tracking");
   }
+  stat.add("calibration", calibration_source_.source);
   stat.add("samples received", received_);
   stat.add("samples used", c.samples);
   stat.add("non-finite samples skipped", c.non_finite);

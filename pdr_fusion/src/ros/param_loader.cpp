@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "pdr_fusion/calibration/calibration_io.h"
 #include "pdr_fusion/config_error.h"
 
 namespace pdr_fusion {
@@ -44,7 +45,35 @@ SensorErrorModel loadSensorErrorModel(const ros::NodeHandle& pnh, const std::str
   return m;
 }
 
-PipelineConfig loadPipelineConfig(const ros::NodeHandle& pnh) {
+namespace {
+
+// ~calibration_file or ~calibration/{accel,gyro}/*, never both.
+CalibrationSource loadCalibration(const ros::NodeHandle& pnh, PipelineConfig& c) {
+  CalibrationSource src;
+  const bool inline_params = pnh.hasParam("calibration");
+  if (!pnh.hasParam("calibration_file")) {
+    c.accel_calibration = loadSensorErrorModel(pnh, "calibration/accel");
+    c.gyro_calibration = loadSensorErrorModel(pnh, "calibration/gyro");
+    if (inline_params) src.source = "parameters";
+    return src;
+  }
+  std::string path;
+  read(pnh, "calibration_file", path);
+  if (inline_params) {
+    throw ConfigError("~calibration_file (" + path +
+                      ") and ~calibration/* are both set: give the calibration one way");
+  }
+  if (path.empty()) throw ConfigError("~calibration_file is empty (omit it for no calibration)");
+  const auto loaded = calibration::loadCalibrationFile(path);
+  if (!loaded) throw ConfigError("~calibration_file: " + loaded.error().message);
+  src.source = path;
+  src.missing_sections = calibration::applyCalibration(loaded.value(), c);
+  return src;
+}
+
+}  // namespace
+
+PipelineConfig loadPipelineConfig(const ros::NodeHandle& pnh, CalibrationSource* source) {
   PipelineConfig c;
   AttitudeConfig& a = c.attitude;
   read(pnh, "attitude/crossover_hz", a.crossover_hz);
@@ -94,8 +123,8 @@ PipelineConfig loadPipelineConfig(const ros::NodeHandle& pnh) {
   readVector(pnh, "forward_axis", c.forward_axis);
   read(pnh, "max_gap", c.max_gap);
   read(pnh, "tilt_sigma", c.tilt_sigma);
-  c.accel_calibration = loadSensorErrorModel(pnh, "calibration/accel");
-  c.gyro_calibration = loadSensorErrorModel(pnh, "calibration/gyro");
+  const CalibrationSource calibration_source = loadCalibration(pnh, c);
+  if (source) *source = calibration_source;
   validate(c.attitude, "~attitude/");
   validate(c.heading, "~heading/");
   validate(c.moving, "~moving/");

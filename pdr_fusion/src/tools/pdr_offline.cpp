@@ -123,20 +123,9 @@ int main(int argc, char** argv) {
       // The file pdr_calibrate writes (accelerometer: / gyroscope: sections).
       const auto loaded = calibration::loadCalibrationFile(calibration);
       if (!loaded) throw std::runtime_error(loaded.error().message);
-      const calibration::ImuCalibration& c = loaded.value();
-      if (!c.accelerometer && !c.gyroscope) {
-        throw std::runtime_error(calibration +
-                                 ": has neither an accelerometer nor a gyroscope "
-                                 "section");
-      }
-      if (c.accelerometer) config.accel_calibration = *c.accelerometer;
-      if (c.gyroscope) config.gyro_calibration = *c.gyroscope;
-      for (const char* missing :
-           {c.accelerometer ? "" : "accelerometer", c.gyroscope ? "" : "gyroscope"}) {
-        if (*missing) {
-          std::fprintf(stderr, "pdr_offline: %s has no %s section: that triad is used as it is\n",
-                       calibration.c_str(), missing);
-        }
+      for (const std::string& missing : calibration::applyCalibration(loaded.value(), config)) {
+        std::fprintf(stderr, "pdr_offline: %s has no %s section: that triad is used as it is\n",
+                     calibration.c_str(), missing.c_str());
       }
     }
     validate(config);

@@ -18,8 +18,10 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "pdr_fusion/calibration/accel_calibration.h"
+#include "pdr_fusion/fusion_pipeline.h"
 
 namespace pdr_fusion {
 namespace calibration {
@@ -58,8 +60,15 @@ Outcome<SensorErrorModel> loadCalibrationSection(const std::string& path,
 struct ImuCalibration {
   std::optional<SensorErrorModel> accelerometer;
   std::optional<SensorErrorModel> gyroscope;
+  std::optional<Eigen::Vector3d> gyro_frame_rotation;  // gyroscope.frame_rotation [rad], if fitted
 };
 Outcome<ImuCalibration> loadCalibrationFile(const std::string& path);
+
+// Puts a loaded calibration into the pipeline's configuration (both models and the gyro frame
+// rotation) and returns the sections the file lacks ("accelerometer", "gyroscope"): those triads
+// are used as they are, which the caller reports.
+std::vector<std::string> applyCalibration(const ImuCalibration& calibration,
+                                          PipelineConfig& config);
 
 // The fitted gyro frame rotation of a section, when the file has one.
 Outcome<std::optional<Eigen::Vector3d>> loadFrameRotation(const std::string& path,

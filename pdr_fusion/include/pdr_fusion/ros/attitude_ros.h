@@ -1,6 +1,7 @@
 // attitude_node: imu/data_raw [+ imu/mag] -> imu/data (orientation body -> ENU with covariance,
 // calibrated acceleration, bias-corrected rates), imu/heading (std_msgs/Float64, ENU yaw [rad]
-// of the walker's forward direction), diagnostics. Runs the whole FusionPipeline (its step
+// of the walker's forward direction), imu/calibration (pdr_msgs/ImuCalibration, latched: the
+// sensor error model applied to every sample and where it came from), diagnostics. Runs the whole FusionPipeline (its step
 // detector gates the gyro-bias learning). Header stamps only, never wall time.
 #pragma once
 
@@ -14,6 +15,7 @@
 #include <optional>
 
 #include "pdr_fusion/fusion_pipeline.h"
+#include "pdr_fusion/ros/param_loader.h"
 
 namespace pdr_fusion {
 namespace ros_layer {
@@ -29,11 +31,14 @@ class AttitudeRos {
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
   void waitingCheck(const ros::WallTimerEvent&);
 
+  void publishCalibration();
+
   ros::NodeHandle nh_, pnh_;
+  CalibrationSource calibration_source_;  // before config_: filled while config_ is loaded
   PipelineConfig config_;
   std::unique_ptr<FusionPipeline> pipeline_;
   ros::Subscriber imu_sub_, mag_sub_;
-  ros::Publisher heading_pub_;
+  ros::Publisher heading_pub_, calibration_pub_;
   diagnostic_updater::Updater updater_;
   double min_freq_ = 50.0, max_freq_ = 1000.0;
   std::unique_ptr<diagnostic_updater::DiagnosedPublisher<sensor_msgs::Imu>> imu_pub_;

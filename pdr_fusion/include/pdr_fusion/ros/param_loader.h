@@ -3,18 +3,31 @@
 // ~attitude/crossover_hz, ~heading/use_magnetometer, ~moving/window, ~steps/method, ~placement,
 // ~forward_axis ([x, y, z]), ~max_gap, ~tilt_sigma, and the calibration as loaded from a
 // calibration YAML into ~calibration: ~calibration/accel/{scale,bias,nonorthogonality} and
-// ~calibration/gyro/{...} (lists of 3; absent = identity). Throws ConfigError naming the
-// parameter (with its ~ prefix), its value and the allowed range, or a wrong type.
+// ~calibration/gyro/{...} (lists of 3; absent = identity), or ~calibration_file: the YAML that
+// pdr_calibrate writes (accelerometer: / gyroscope: sections, the gyro frame rotation when fitted;
+// giving both forms is an error). Throws ConfigError naming the parameter (with its ~ prefix),
+// its value and the allowed range, or a wrong type, or the file and field.
 #pragma once
 
 #include <ros/node_handle.h>
+
+#include <string>
+#include <vector>
 
 #include "pdr_fusion/fusion_pipeline.h"
 
 namespace pdr_fusion {
 namespace ros_layer {
 
-PipelineConfig loadPipelineConfig(const ros::NodeHandle& pnh);
+// Where the calibration in use came from: the file's path, "parameters" or "none"; and the
+// sections a calibration file lacked (those triads are used uncalibrated).
+struct CalibrationSource {
+  std::string source = "none";
+  std::vector<std::string> missing_sections;
+};
+
+PipelineConfig loadPipelineConfig(const ros::NodeHandle& pnh,
+                                  CalibrationSource* calibration_source = nullptr);
 SensorErrorModel loadSensorErrorModel(const ros::NodeHandle& pnh, const std::string& ns);
 
 }  // namespace ros_layer
