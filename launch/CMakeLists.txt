@@ -4,7 +4,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 
-find_package(catkin REQUIRED COMPONENTS roscpp rosbag tf2_ros geometry_msgs nav_msgs pdr_msgs pdr_sim
+find_package(catkin REQUIRED COMPONENTS roscpp rosbag tf2_ros geometry_msgs nav_msgs sensor_msgs std_msgs pdr_msgs pdr_sim
   pdr_localization pdr_fusion pdr_fuzzy roslaunch diagnostic_msgs)
 catkin_package(CATKIN_DEPENDS roscpp tf2_ros geometry_msgs nav_msgs)
 
@@ -18,6 +18,17 @@ target_include_directories(pdr_demo_summary PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(pdr_demo_summary ${catkin_LIBRARIES})
 add_dependencies(pdr_demo_summary ${catkin_EXPORTED_TARGETS})
 
+# pdr_report: figures and a Markdown summary of a result bag. pdr_launch_core is ROS-free (the
+# figures and the summary); the bag reader is the ROS side.
+find_package(Eigen3 REQUIRED)
+add_library(pdr_launch_core src/core/bitmap_font.cpp src/core/chart.cpp src/core/report.cpp)
+target_include_directories(pdr_launch_core PUBLIC include ${pdr_localization_INCLUDE_DIRS})
+target_link_libraries(pdr_launch_core PUBLIC Eigen3::Eigen ${pdr_localization_LIBRARIES})
+add_executable(pdr_report src/report_main.cpp src/ros/report_bag_reader.cpp)
+target_include_directories(pdr_report PRIVATE include ${catkin_INCLUDE_DIRS})
+target_link_libraries(pdr_report pdr_launch_core ${catkin_LIBRARIES})
+add_dependencies(pdr_report ${catkin_EXPORTED_TARGETS})
+
 get_filename_component(PDR_LAUNCH_DIR "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
 
 if(CATKIN_ENABLE_TESTING)
@@ -25,6 +36,7 @@ if(CATKIN_ENABLE_TESTING)
   # Every launch file loads (arguments, included files, packages and node types exist).
   roslaunch_add_file_check(pipeline.launch)
   roslaunch_add_file_check(pdr.launch)
+  roslaunch_add_file_check(split.launch walker:=127.0.0.1)
   roslaunch_add_file_check(demo.launch bag:=walk.bag)
   roslaunch_add_file_check(record.launch bag:=walk.bag)
   roslaunch_add_file_check(replay.launch bag:=walk.bag)
@@ -42,6 +54,18 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_demo_end_to_end PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_demo_end_to_end ${catkin_LIBRARIES})
   add_dependencies(test_demo_end_to_end ${catkin_EXPORTED_TARGETS})
+  # Two walkers side by side on one master (namespaces, frame prefixes, two emulators).
+  add_rostest(test/two_walkers.test DEPENDENCIES test_demo_end_to_end)
+  # The driver and the pipeline advertising distinct addresses (ROS_IP), as on two machines.
+  add_rostest(test/split_machines.test)
+
+  # ./pdr report on bags written by the test.
+  catkin_add_gtest(test_report test/test_report.cpp src/ros/report_bag_reader.cpp)
+  target_include_directories(test_report PRIVATE include ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_report pdr_launch_core ${catkin_LIBRARIES} gtest_main)
+  target_compile_definitions(test_report PRIVATE
+    PDR_REPORT_EXE="${CATKIN_DEVEL_PREFIX}/lib/pdr_launch/pdr_report")
+  add_dependencies(test_report pdr_report)
 
   # The paper's Table 3 in simulation: simulator -> fusion pipeline -> tuned fuzzy base.
   catkin_add_gtest(test_table3 test/test_table3.cpp TIMEOUT 300)

@@ -25,6 +25,6 @@
   </include>
 
   <node pkg="rosbag" type="record" name="record" if="$(eval record != '')"
-        args="-O $(arg record) pdr/pose pdr/steps pdr/step_events pdr/odom pdr/path particlecloud imu/data tf tf_static map"/>
+        args="-O $(arg record) pdr/pose pdr/steps pdr/step_events pdr/odom pdr/path particlecloud imu/data imu/heading imu/calibration pdr/forward_velocity pdr/moving_index tf tf_static map"/>
   <node pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/pdr.rviz" if="$(arg rviz)"/>
 </launch>

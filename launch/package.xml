@@ -12,6 +12,9 @@
   <depend>tf2_ros</depend>
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>std_msgs</depend>
+  <depend>eigen</depend>
   <depend>rosbag</depend>
   <depend>pdr_msgs</depend>
   <depend>diagnostic_msgs</depend>

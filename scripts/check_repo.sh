@@ -20,7 +20,7 @@ add_case() {  # name, failure message ('' = pass)
 }
 
 ros_pattern='#include *[<"](ros/|tf2_ros/|rosbag/|sensor_msgs/|nav_msgs/|geometry_msgs/|pdr_msgs/|diagnostic_updater/|nodelet/|pluginlib/)'
-for pkg in "$root"/pdr_*/; do
+for pkg in "$root"/pdr_*/ "$root"/launch/; do
   name=$(basename "$pkg")
   [ -f "$pkg/package.xml" ] || continue
   grep -q '<package format="3">' "$pkg/package.xml" && add_case "${name}_package_format_3" "" \

@@ -28,3 +28,4 @@ roslaunch -p "$port" "$PDR_ROOT/launch/demo.launch" bag:="$out/walk.bag" \
 [ -f "$out/result.bag" ] || { echo "demo: no result bag was recorded" >&2; exit 1; }
 "$PDR_ROOT/pdr" demo-summary --result "$out/result.bag" --truth "$out/walk.bag" \
   --map "$PDR_ROOT/maps/exhibition_hall.yaml" --out "$out"
+"$PDR_ROOT/pdr" report "$out/result.bag" --out "$out/report"

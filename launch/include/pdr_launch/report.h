@@ -1,0 +1,66 @@
+// `./pdr report`: what a recording of the pipeline says, as figures a person reads at a glance
+// (like the paper's Figures 9-13) and a Markdown summary linking them. ReportData is filled from a
+// result bag (ros/report_bag_reader.h) or by hand in tests; writeReport is ROS-free.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pdr_localization/occupancy_grid.h"
+
+namespace pdr_launch {
+
+struct AttitudeSample {
+  double t;           // [s]
+  double roll, pitch;  // [rad], ENU, from imu/data
+};
+struct StepSample {
+  double t;          // [s]
+  double length;     // [m]
+  double frequency;  // [Hz]
+  double strength;   // [m/s] (pdr_msgs/StepEvent.strength)
+  double heading;    // [rad] ENU yaw of the walking direction
+  bool heading_valid;
+};
+struct PoseSample {
+  double t;
+  Eigen::Vector2d p;  // [m] map (or odom) frame
+  double yaw;         // [rad]
+  double var_x = 0.0, var_y = 0.0;
+};
+struct ValueSample {
+  double t, value;
+};
+
+struct ReportData {
+  std::string source;  // the file the data came from
+  std::vector<AttitudeSample> attitude;
+  std::vector<StepSample> steps;
+  std::vector<PoseSample> poses;     // pdr/pose (the filter's estimate)
+  std::vector<PoseSample> odometry;  // pdr/odom (dead reckoning, odom frame)
+  std::vector<ValueSample> forward_velocity, moving_index;
+  std::optional<pdr_localization::OccupancyGrid> map;
+  std::vector<std::string> notes;  // what was missing or skipped, with counts
+};
+
+struct ReportSummary {
+  std::size_t steps = 0;
+  double distance = 0.0;  // [m] sum of step lengths
+  double duration = 0.0;  // [s] first to last stamp of any series
+  double mean_length = 0.0, sd_length = 0.0;  // [m]
+  double cadence = 0.0;   // [steps/min] over the walking time (first to last step)
+  double mean_frequency = 0.0;  // [Hz] of the steps' own frequency feature
+  std::optional<PoseSample> first_pose, last_pose;
+  std::vector<std::string> figures;  // file names written, in order
+};
+
+ReportSummary summarize(const ReportData& data);
+
+// Writes into out_dir (created if needed): trajectory.png, attitude.png, steps.png,
+// step_length.png, heading.png (each only when its data is there; report.md says which were left
+// out and why) and report.md. Throws std::runtime_error naming the file it cannot write.
+ReportSummary writeReport(const ReportData& data, const std::string& out_dir);
+
+}  // namespace pdr_launch

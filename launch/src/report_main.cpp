@@ -1,0 +1,73 @@
+// pdr_report: figures and a Markdown summary of a recorded walk (see pdr_launch/report.h).
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include "pdr_launch/report.h"
+#include "pdr_launch/ros/report_bag_reader.h"
+
+namespace {
+
+const char* kUsage =
+    "usage: pdr_report RESULT.bag|DIR --out REPORT_DIR [--ns WALKER_NS]\n"
+    "Reads a result bag (demo.launch record:=..., record.launch, or DIR/result.bag of\n"
+    "./pdr offline) and writes REPORT_DIR/report.md with trajectory.png (over the map when the bag\n"
+    "has one), attitude.png (roll, pitch), steps.png (forward velocity with the detected steps),\n"
+    "step_length.png (length, frequency, strength per step) and heading.png.\n"
+    "  --ns   the walker's namespace when the bag holds several (e.g. --ns alice)\n";
+
+[[noreturn]] void badArgs(const std::string& message) {
+  std::cerr << "pdr_report: " << message << " (see --help)\n";
+  std::exit(2);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string input, out, ns;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) badArgs(a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      return 0;
+    } else if (a == "--out") {
+      out = value();
+    } else if (a == "--ns") {
+      ns = value();
+    } else if (!a.empty() && a[0] == '-') {
+      badArgs("unknown option '" + a + "'");
+    } else if (input.empty()) {
+      input = a;
+    } else {
+      badArgs("more than one input ('" + input + "', '" + a + "')");
+    }
+  }
+  if (input.empty() || out.empty()) badArgs("an input and --out are required");
+  try {
+    std::string bag = input;
+    if (std::filesystem::is_directory(input)) {
+      bag = (std::filesystem::path(input) / "result.bag").string();
+      if (!std::filesystem::exists(bag)) {
+        std::cerr << "pdr_report: " << input << " is a folder without result.bag\n";
+        return 1;
+      }
+    }
+    const pdr_launch::ReportData data = pdr_launch::readReportBag(bag, ns);
+    const pdr_launch::ReportSummary s = pdr_launch::writeReport(data, out);
+    std::printf("steps: %zu, distance: %.2f m, duration: %.1f s\n", s.steps, s.distance,
+                s.duration);
+    std::printf("wrote %s/report.md", out.c_str());
+    for (const std::string& f : s.figures) std::printf(", %s", f.c_str());
+    std::printf("\n");
+    for (const std::string& n : data.notes) std::printf("note: %s\n", n.c_str());
+  } catch (const std::exception& e) {
+    std::cerr << "pdr_report: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

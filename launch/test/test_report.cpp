@@ -1,0 +1,244 @@
+// ./pdr report on result bags written here with known content: the summary's figures, the bag
+// reader's angles and namespaces, the figures written, and the errors for bad input.
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <gtest/gtest.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <pdr_msgs/Step.h>
+#include <rosbag/bag.h>
+#include <sensor_msgs/Imu.h>
+#include <std_msgs/Float64.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "pdr_launch/report.h"
+#include "pdr_launch/ros/report_bag_reader.h"
+#include "pdr_localization/io/map_io.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kRoll = 5.0 * M_PI / 180.0, kPitch = -3.0 * M_PI / 180.0;
+constexpr int kSteps = 12;
+
+struct ToolRun {
+  int status;
+  std::string output;
+};
+
+ToolRun runTool(const std::string& args) {
+  ToolRun r{-1, ""};
+  std::unique_ptr<FILE, int (*)(FILE*)> p(popen((std::string(PDR_REPORT_EXE) + " " + args + " 2>&1").c_str(), "r"),
+                                          pclose);
+  char buf[512];
+  while (fgets(buf, sizeof buf, p.get())) r.output += buf;
+  const int raw = pclose(p.release());
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return r;
+}
+
+fs::path tmpDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("pdr_report_test_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// Steps every 0.5 s from t0 + 1 s, lengths 0.60, 0.61, ..., heading turning to 90 degrees.
+void writeWalk(rosbag::Bag& bag, const std::string& ns, bool with_imu) {
+  const double t0 = 100.0;
+  if (with_imu) {
+    const Eigen::Quaterniond q(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(kPitch, Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(kRoll, Eigen::Vector3d::UnitX()));
+    for (int i = 0; i < 800; ++i) {
+      sensor_msgs::Imu m;
+      m.header.stamp = ros::Time(t0 + 0.01 * i);
+      m.orientation.w = q.w();
+      m.orientation.x = q.x();
+      m.orientation.y = q.y();
+      m.orientation.z = q.z();
+      bag.write(ns + "/imu/data", m.header.stamp, m);
+      std_msgs::Float64 v;
+      v.data = std::sin(2.0 * M_PI * 2.0 * 0.01 * i);
+      bag.write(ns + "/pdr/forward_velocity", m.header.stamp, v);
+    }
+  }
+  Eigen::Vector2d p(1.0, 1.0);
+  for (int i = 0; i < kSteps; ++i) {
+    pdr_msgs::Step s;
+    s.event.header.stamp = ros::Time(t0 + 1.0 + 0.5 * i);
+    s.event.frequency = 2.0;
+    s.event.strength = 1.2;
+    s.event.heading = 0.5 * M_PI * i / (kSteps - 1);
+    s.event.heading_valid = true;
+    s.length = 0.60 + 0.01 * i;
+    bag.write(ns + "/pdr/steps", s.event.header.stamp, s);
+    p += s.length * Eigen::Vector2d(std::cos(s.event.heading), std::sin(s.event.heading));
+    geometry_msgs::PoseWithCovarianceStamped pose;
+    pose.header.stamp = s.event.header.stamp;
+    pose.pose.pose.position.x = p.x();
+    pose.pose.pose.position.y = p.y();
+    pose.pose.pose.orientation.z = std::sin(0.5 * s.event.heading);
+    pose.pose.pose.orientation.w = std::cos(0.5 * s.event.heading);
+    pose.pose.covariance[0] = pose.pose.covariance[7] = 0.01;
+    bag.write(ns + "/pdr/pose", pose.header.stamp, pose);
+  }
+}
+
+void writeMap(rosbag::Bag& bag) {
+  nav_msgs::OccupancyGrid g;
+  g.header.stamp = ros::Time(100.0);
+  g.info.resolution = 0.1;
+  g.info.width = 100;
+  g.info.height = 100;
+  g.info.origin.orientation.w = 1.0;
+  g.data.assign(100 * 100, 0);
+  for (int k = 0; k < 100; ++k) g.data[k] = g.data[k * 100] = 100;  // two walls
+  bag.write("/map", g.header.stamp, g);
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+int countColour(const pdr_localization::RasterImage& im, int r, int g, int b) {
+  int n = 0;
+  for (int y = 0; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x)
+      if (im.at(x, y, 0) == r && im.at(x, y, 1) == g && im.at(x, y, 2) == b) ++n;
+  return n;
+}
+
+TEST(Report, ReaderRecoversWhatWasRecorded) {
+  const fs::path dir = tmpDir("reader");
+  const std::string path = (dir / "result.bag").string();
+  {
+    rosbag::Bag bag(path, rosbag::bagmode::Write);
+    writeWalk(bag, "", true);
+    writeMap(bag);
+  }
+  const pdr_launch::ReportData d = pdr_launch::readReportBag(path);
+  ASSERT_EQ(d.attitude.size(), 800u);
+  EXPECT_NEAR(d.attitude[10].roll, kRoll, 1e-9);
+  EXPECT_NEAR(d.attitude[10].pitch, kPitch, 1e-9);
+  ASSERT_EQ(d.steps.size(), static_cast<std::size_t>(kSteps));
+  EXPECT_EQ(d.poses.size(), static_cast<std::size_t>(kSteps));
+  EXPECT_EQ(d.forward_velocity.size(), 800u);
+  ASSERT_TRUE(d.map.has_value());
+  EXPECT_EQ(d.map->width(), 100);
+
+  const pdr_launch::ReportSummary s = pdr_launch::summarize(d);
+  double distance = 0.0;
+  for (int i = 0; i < kSteps; ++i) distance += 0.60 + 0.01 * i;
+  EXPECT_EQ(s.steps, static_cast<std::size_t>(kSteps));
+  EXPECT_NEAR(s.distance, distance, 1e-12);
+  EXPECT_NEAR(s.mean_length, distance / kSteps, 1e-12);
+  // 12 steps 0.5 s apart: 11 intervals in 5.5 s = 120 steps per minute.
+  EXPECT_NEAR(s.cadence, 120.0, 1e-9);
+  EXPECT_NEAR(s.duration, 7.99, 1e-6);
+}
+
+TEST(Report, ToolWritesTheFiguresAndTheSummary) {
+  const fs::path dir = tmpDir("tool");
+  {
+    rosbag::Bag bag((dir / "result.bag").string(), rosbag::bagmode::Write);
+    writeWalk(bag, "", true);
+    writeMap(bag);
+  }
+  // A folder with result.bag in it (the offline runner's layout) works like the bag itself.
+  const ToolRun r = runTool(dir.string() + " --out " + (dir / "report").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("steps: 12, distance: 7.86 m"), std::string::npos) << r.output;
+  const std::string md = slurp(dir / "report" / "report.md");
+  EXPECT_NE(md.find("| steps | 12 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| distance (sum of step lengths) | 7.86 m |"), std::string::npos) << md;
+  EXPECT_NE(md.find("120.0 steps/min"), std::string::npos) << md;
+  EXPECT_EQ(md.find("Not shown"), std::string::npos) << md;
+  for (const char* f : {"trajectory.png", "attitude.png", "steps.png", "step_length.png",
+                        "heading.png"}) {
+    EXPECT_NE(md.find(std::string("](") + f + ")"), std::string::npos) << f;
+    EXPECT_TRUE(fs::exists(dir / "report" / f)) << f;
+  }
+  // Roll (red, +5 deg) is drawn above pitch (blue, -3 deg) in the attitude figure.
+  const auto att = pdr_localization::io::readPng((dir / "report" / "attitude.png").string());
+  long red_y = 0, blue_y = 0;
+  int red = 0, blue = 0;
+  for (int y = 0; y < att.height; ++y) {
+    for (int x = 100; x < att.width - 30; ++x) {
+      if (att.at(x, y, 0) == 220 && att.at(x, y, 1) == 20 && att.at(x, y, 2) == 60) red_y += y, ++red;
+      if (att.at(x, y, 0) == 30 && att.at(x, y, 1) == 90 && att.at(x, y, 2) == 220) blue_y += y, ++blue;
+    }
+  }
+  ASSERT_GT(red, 500);
+  ASSERT_GT(blue, 500);
+  EXPECT_LT(red_y / red, blue_y / blue);
+  // The trajectory is drawn over the map: occupied (black) wall cells and the path colour.
+  const auto traj = pdr_localization::io::readPng((dir / "report" / "trajectory.png").string());
+  EXPECT_GT(countColour(traj, 220, 20, 60), 100);
+  EXPECT_GT(countColour(traj, 0, 0, 0), 100);
+  std::printf("[ FIGURE ] pdr_report on a 12-step bag: %s", r.output.c_str());
+}
+
+TEST(Report, SaysWhatIsMissing) {
+  const fs::path dir = tmpDir("missing");
+  const std::string path = (dir / "steps_only.bag").string();
+  {
+    rosbag::Bag bag(path, rosbag::bagmode::Write);
+    writeWalk(bag, "", false);
+  }
+  const ToolRun r = runTool(path + " --out " + (dir / "report").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string md = slurp(dir / "report" / "report.md");
+  EXPECT_NE(md.find("attitude.png: no imu/data in the recording"), std::string::npos) << md;
+  EXPECT_NE(md.find("no pdr/forward_velocity"), std::string::npos) << md;
+  EXPECT_FALSE(fs::exists(dir / "report" / "attitude.png"));
+}
+
+TEST(Report, SeveralWalkersNeedANamespace) {
+  const fs::path dir = tmpDir("walkers");
+  const std::string path = (dir / "two.bag").string();
+  {
+    rosbag::Bag bag(path, rosbag::bagmode::Write);
+    writeWalk(bag, "/alice", true);
+    writeWalk(bag, "/bob", false);
+  }
+  ToolRun r = runTool(path + " --out " + (dir / "r").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find(path + ": several walkers in the bag (/alice, /bob): choose one with --ns"),
+            std::string::npos)
+      << r.output;
+  r = runTool(path + " --ns bob --out " + (dir / "bob").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("steps: 12"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "bob" / "attitude.png"));  // bob has no imu/data
+  r = runTool(path + " --ns carol --out " + (dir / "c").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("no walker under the namespace 'carol'"), std::string::npos) << r.output;
+}
+
+TEST(Report, BadInput) {
+  ToolRun r = runTool("/nonexistent/walk.bag --out /tmp/x");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("/nonexistent/walk.bag: cannot read the bag"), std::string::npos)
+      << r.output;
+  r = runTool("--out /tmp/x");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("an input and --out are required"), std::string::npos);
+  const fs::path dir = tmpDir("empty");
+  r = runTool(dir.string() + " --out /tmp/x");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("is a folder without result.bag"), std::string::npos) << r.output;
+}
+
+}  // namespace
