@@ -67,6 +67,12 @@ if(CATKIN_ENABLE_TESTING)
     PDR_REPORT_EXE="${CATKIN_DEVEL_PREFIX}/lib/pdr_launch/pdr_report")
   add_dependencies(test_report pdr_report)
 
+  # The shipped maps: the two-floor OctoMap's slices are its floor images.
+  catkin_add_gtest(test_shipped_maps test/test_shipped_maps.cpp)
+  target_include_directories(test_shipped_maps PRIVATE ${pdr_localization_INCLUDE_DIRS})
+  target_link_libraries(test_shipped_maps ${pdr_localization_LIBRARIES} gtest_main)
+  target_compile_definitions(test_shipped_maps PRIVATE PDR_MAPS_DIR="${PDR_LAUNCH_DIR}/../maps")
+
   # The paper's Table 3 in simulation: simulator -> fusion pipeline -> tuned fuzzy base.
   catkin_add_gtest(test_table3 test/test_table3.cpp TIMEOUT 300)
   target_include_directories(test_table3 PRIVATE ${pdr_sim_INCLUDE_DIRS} ${pdr_fusion_INCLUDE_DIRS}

@@ -1,13 +1,22 @@
 #!/usr/bin/env python3
-"""Draws maps/exhibition_hall.pgm, the suite's default building, from the plan below.
+"""Draws the suite's default building from the plans below.
 
-An exhibition hall of 40 m x 30 m (walls 0.2 m thick): a 4 m east-west corridor across the
-middle, three exhibition rooms to the north joined by side doors, two rooms and the entrance
-lobby to the south, exhibit stands in the rooms. 0.05 m cells, map_server conventions: 0 =
-occupied (black), 254 = free (white), 205 = unknown (outside the building). Map frame: x east,
-y north, metres, the building's south-west corner at (0, 0); the image has a 1 m margin.
+maps/exhibition_hall.pgm, the ground floor: an exhibition hall of 40 m x 30 m (walls 0.2 m thick):
+a 4 m east-west corridor across the middle, three exhibition rooms to the north joined by side
+doors, two rooms and the entrance lobby to the south, exhibit stands in the rooms.
+maps/exhibition_hall_upper.pgm, the upper floor: the same outer walls and corridor (a gallery),
+four smaller rooms to the north, two to the south, and the void over the two-storey lobby
+(unknown: no floor there) behind a railing. The stairs are the corridor's west end (x < 3 m),
+free on both floors.
+0.05 m cells, map_server conventions: 0 = occupied (black), 254 = free (white), 205 = unknown
+(outside the building, the void). Map frame: x east, y north, metres, the building's south-west
+corner at (0, 0); the images have a 1 m margin.
 
-Run it again after changing the plan: python3 maps/generate_exhibition_hall.py
+Run it again after changing a plan: python3 maps/generate_exhibition_hall.py
+Then rebuild the two-floor OctoMap from both images (4 m storeys):
+  ./pdr make-map --image maps/exhibition_hall.pgm --image maps/exhibition_hall_upper.pgm \
+    --width-m 42 --origin -1,-1 --floor-height 4 --floor-height 4 \
+    --out maps/exhibition_hall_2floors.bt
 """
 import pathlib
 
@@ -49,7 +58,30 @@ stands = [
 ]
 
 
-def main():
+# The upper floor.
+upper_walls = [
+    (0, 0, WIDTH_M, WALL), (0, HEIGHT_M - WALL, WIDTH_M, HEIGHT_M),
+    (0, 0, WALL, HEIGHT_M), (WIDTH_M - WALL, 0, WIDTH_M, HEIGHT_M),
+    (0, 13.0 - WALL / 2, WIDTH_M, 13.0 + WALL / 2),
+    (0, 17.0 - WALL / 2, WIDTH_M, 17.0 + WALL / 2),
+    (10.0 - WALL / 2, 17.0, 10.0 + WALL / 2, HEIGHT_M),                # north rooms' partitions
+    (20.0 - WALL / 2, 17.0, 20.0 + WALL / 2, HEIGHT_M),
+    (30.0 - WALL / 2, 17.0, 30.0 + WALL / 2, HEIGHT_M),
+    (18.0 - WALL / 2, 0, 18.0 + WALL / 2, 13.0),                       # railing around the void
+    (22.0 - WALL / 2, 0, 22.0 + WALL / 2, 13.0),
+]
+upper_doors = [
+    (4.25, 17.0 - WALL, 5.75, 17.0 + WALL), (14.25, 17.0 - WALL, 15.75, 17.0 + WALL),
+    (24.25, 17.0 - WALL, 25.75, 17.0 + WALL), (34.25, 17.0 - WALL, 35.75, 17.0 + WALL),
+    (8.25, 13.0 - WALL, 9.75, 13.0 + WALL), (30.25, 13.0 - WALL, 31.75, 13.0 + WALL),
+]
+upper_stands = [(2.0, 20.0, 3.0, 27.0), (36.5, 20.0, 37.5, 27.0), (5.0, 4.0, 12.0, 5.0),
+                (28.0, 4.0, 35.0, 5.0)]
+# No floor over the lobby: the void, inside the railing and the south wall.
+upper_void = [(18.0 + WALL / 2, WALL, 22.0 - WALL / 2, 13.0 - WALL / 2)]
+
+
+def draw(walls, doors, stands, voids):
     cols = int(round((WIDTH_M + 2 * MARGIN) / RES))
     rows = int(round((HEIGHT_M + 2 * MARGIN) / RES))
     grid = [[205] * cols for _ in range(rows)]
@@ -72,19 +104,31 @@ def main():
         fill(d, 254)
     for s in stands:
         fill(s, 0)
+    for v in voids:
+        fill(v, 205)
+    return cols, rows, grid
 
+
+def write(name, title, plan):
+    cols, rows, grid = draw(*plan)
     here = pathlib.Path(__file__).resolve().parent
-    with open(here / "exhibition_hall.pgm", "wb") as f:
-        f.write(b"P5\n# exhibition_hall: maps/generate_exhibition_hall.py\n%d %d\n255\n" % (cols, rows))
+    with open(here / (name + ".pgm"), "wb") as f:
+        f.write(b"P5\n# %s: maps/generate_exhibition_hall.py\n%d %d\n255\n" % (name.encode(), cols, rows))
         f.write(bytes(v for row in grid for v in row))
-    (here / "exhibition_hall.yaml").write_text(
-        "# The suite's default building (maps/generate_exhibition_hall.py): 40 m x 30 m.\n"
-        "image: exhibition_hall.pgm\n"
+    (here / (name + ".yaml")).write_text(
+        f"# {title} (maps/generate_exhibition_hall.py): 40 m x 30 m.\n"
+        f"image: {name}.pgm\n"
         f"resolution: {RES}\n"
         f"origin: [{-MARGIN}, {-MARGIN}, 0.0]\n"
         "negate: 0\n"
         "occupied_thresh: 0.65\n"
         "free_thresh: 0.196\n")
+
+
+def main():
+    write("exhibition_hall", "The suite's default building", (walls, doors, stands, []))
+    write("exhibition_hall_upper", "The default building's upper floor",
+          (upper_walls, upper_doors, upper_stands, upper_void))
 
 
 if __name__ == "__main__":

@@ -135,7 +135,7 @@ RasterImage Chart::render() const {
     for (const Series& s : p.series)
       for (double v : s.y) yr.add(v);
     yr.settle(0.08);
-    const double ystep = niceTickStep(yr.hi - yr.lo, 4);
+    const double ystep = niceTickStep(yr.hi - yr.lo, 5);
     auto py = [&](double y) {
       return bottom - static_cast<int>(std::lround((y - yr.lo) / (yr.hi - yr.lo) * (bottom - top)));
     };
