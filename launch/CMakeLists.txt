@@ -4,13 +4,19 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 
-find_package(catkin REQUIRED COMPONENTS roscpp rosbag tf2_ros geometry_msgs nav_msgs sensor_msgs std_msgs pdr_msgs pdr_sim
+find_package(catkin REQUIRED COMPONENTS roscpp rosbag tf2_ros geometry_msgs nav_msgs sensor_msgs std_msgs visualization_msgs pdr_msgs pdr_sim
   pdr_localization pdr_fusion pdr_fuzzy roslaunch diagnostic_msgs)
 catkin_package(CATKIN_DEPENDS roscpp tf2_ros geometry_msgs nav_msgs)
 
 add_executable(static_transform src/static_transform_node.cpp)
 target_include_directories(static_transform PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(static_transform ${catkin_LIBRARIES})
+
+# rviz_markers: step markers with their lengths and the IMU's tilt for pdr.rviz.
+add_executable(rviz_markers src/rviz_markers_node.cpp)
+target_include_directories(rviz_markers PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(rviz_markers ${catkin_LIBRARIES})
+add_dependencies(rviz_markers ${catkin_EXPORTED_TARGETS})
 
 # pdr_demo_summary: the demo's result bag against the simulator's truth (summary, CSVs, PNG).
 add_executable(pdr_demo_summary src/demo_summary_main.cpp)
@@ -58,6 +64,11 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/two_walkers.test DEPENDENCIES test_demo_end_to_end)
   # The driver and the pipeline advertising distinct addresses (ROS_IP), as on two machines.
   add_rostest(test/split_machines.test)
+
+  add_rostest_gtest(test_rviz_markers test/rviz_markers.test test/test_rviz_markers.cpp)
+  target_include_directories(test_rviz_markers PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_rviz_markers ${catkin_LIBRARIES})
+  add_dependencies(test_rviz_markers rviz_markers ${catkin_EXPORTED_TARGETS})
 
   # ./pdr report on bags written by the test.
   catkin_add_gtest(test_report test/test_report.cpp src/ros/report_bag_reader.cpp)

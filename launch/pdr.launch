@@ -28,6 +28,10 @@
 
   <group ns="$(arg ns)">
     <include file="$(dirname)/pipeline.launch" pass_all_args="true"/>
+    <!-- Step markers with their lengths and the IMU's tilt, for pdr.rviz. -->
+    <node pkg="pdr_launch" type="rviz_markers" name="rviz_markers" if="$(arg rviz)">
+      <param name="base_frame" value="$(arg frame_prefix)base_link"/>
+    </node>
   </group>
   <node pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/pdr.rviz" if="$(arg rviz)"/>
 </launch>

@@ -37,5 +37,7 @@
       <arg name="initial_yaw" value="$(arg initial_yaw)"/>
     </include>
   </group>
+  <!-- Step markers with their lengths and the IMU's tilt, for pdr.rviz. -->
+  <node pkg="pdr_launch" type="rviz_markers" name="rviz_markers" if="$(arg rviz)"/>
   <node pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/pdr.rviz" if="$(arg rviz)"/>
 </launch>
