@@ -4,7 +4,8 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 
-find_package(catkin REQUIRED COMPONENTS roscpp roslib pdr_msgs diagnostic_updater diagnostic_msgs)
+find_package(catkin REQUIRED COMPONENTS roscpp roslib pdr_msgs diagnostic_updater diagnostic_msgs
+  rosbag sensor_msgs pdr_fusion)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
@@ -36,8 +37,11 @@ add_executable(step_length_node src/step_length_node.cpp)
 target_link_libraries(step_length_node pdr_fuzzy_ros)
 
 # Tools (./pdr tune-step-length finds them in devel/lib/pdr_fuzzy).
-add_executable(pdr_tune_step_length src/tools/tune_step_length.cpp)
-target_link_libraries(pdr_tune_step_length pdr_fuzzy_core)
+# Reads steps.csv, raw IMU CSV and bags (step events, or imu/data_raw through pdr_fusion's pipeline).
+add_executable(pdr_tune_step_length src/tools/tune_step_length.cpp src/tools/walk_recording.cpp)
+target_include_directories(pdr_tune_step_length PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(pdr_tune_step_length pdr_fuzzy_core ${catkin_LIBRARIES})
+add_dependencies(pdr_tune_step_length ${catkin_EXPORTED_TARGETS})
 target_compile_definitions(pdr_tune_step_length PRIVATE
   PDR_FUZZY_DEFAULT_BASE="${PDR_FUZZY_SOURCE_DIR}/config/default_adult.yaml")
 set_target_properties(pdr_tune_step_length PROPERTIES
@@ -65,10 +69,14 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_step_length_tuning PRIVATE
     PDR_FUZZY_CONFIG_DIR="${PDR_FUZZY_SOURCE_DIR}/config")
   catkin_add_gtest(test_tune_tool test/test_tune_tool.cpp)
-  target_link_libraries(test_tune_tool pdr_fuzzy_core gtest_main)
-  add_dependencies(test_tune_tool pdr_tune_step_length)
+  target_include_directories(test_tune_tool PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_tune_tool pdr_fuzzy_core ${catkin_LIBRARIES} gtest_main)
+  add_dependencies(test_tune_tool pdr_tune_step_length ${catkin_EXPORTED_TARGETS})
+  # The simulator's tool makes the bags the test tunes from (run, not linked: pdr_sim is only
+  # needed at test time).
   target_compile_definitions(test_tune_tool PRIVATE
     PDR_TUNE_TOOL="$<TARGET_FILE:pdr_tune_step_length>"
+    PDR_SIMULATE="${CATKIN_DEVEL_PREFIX}/lib/pdr_sim/pdr_simulate"
     PDR_FUZZY_DEFAULT_BASE="${PDR_FUZZY_SOURCE_DIR}/config/default_adult.yaml")
   # Real walks (skips, saying so, without ../shared/datasets).
   get_filename_component(PDR_DATASETS_DIR "${PDR_FUZZY_SOURCE_DIR}/../../shared/datasets" ABSOLUTE)

@@ -13,9 +13,13 @@
   <depend>roslib</depend>
   <depend>diagnostic_updater</depend>
   <depend>diagnostic_msgs</depend>
+  <depend>rosbag</depend>
+  <depend>sensor_msgs</depend>
+  <depend>pdr_fusion</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>fuzzylite</test_depend>
+  <test_depend>pdr_sim</test_depend>
 </package>

@@ -2,11 +2,13 @@
 // errors (calibrated with the true model, as the paper calibrated its module) walks 50 steps of
 // 30, 60 and 90 cm, two runs each. Steps come from the fusion pipeline (the paper's world-x
 // velocity detector), lengths from the fuzzy base tuned on separate training walks of other step
-// lengths. Prints the table in the paper's layout. The goals (50 of 50 steps, mean length within
-// 2 cm, distance error <= 2 %) are not reached yet: the 30 cm walk (0.42 m/s, smooth simulated
-// gait without heel-strike impacts) never passes the moving gate, and the 90 cm steps come out
-// short. The assertions guard what the pipeline reaches today on the 60 and 90 cm walks, with
-// margin, so that a regression fails; the table is the figure to improve.
+// lengths, starting from the default base rescaled to the walker's height. Prints the table in
+// the paper's layout. Goals: 50 of 50 steps, mean length within 2 cm, distance error <= 2 %.
+// Asserted on the 60 and 90 cm walks: the distance within 2 %, the mean within 2 cm whenever
+// every step was detected (with steps missed, a right distance makes the mean longer: 30 m over
+// 48 steps is 62.5 cm). Not reached yet: the 30 cm walk (0.42 m/s, smooth simulated gait without
+// heel-strike impacts) never passes the moving gate, and the detector misses a step or two of
+// the others (pdr_fusion's step detection).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -79,19 +81,25 @@ TEST(Table3, ReplicationInSimulation) {
     w.distance = r.true_distance;
     training.push_back(w);
   }
-  const pdr_fuzzy::RuleBase initial = pdr_fuzzy::loadRuleBase(PDR_DEFAULT_RULE_BASE);
+  // The subject's base: the default rescaled to the simulated walker's height, then tuned.
+  pdr_fuzzy::RuleBase initial = pdr_fuzzy::loadRuleBase(PDR_DEFAULT_RULE_BASE);
+  const double height = pdr_sim::loadScenario("straight_60cm").walker.height;
+  pdr_fuzzy::scaleForHeight(&initial, height);
   pdr_fuzzy::TuningOptions options;
   pdr_fuzzy::TuningReport report;
   const pdr_fuzzy::RuleBase tuned = pdr_fuzzy::tuneRuleBase(initial, training, options, &report);
   std::printf(
-      "[ FIGURE ] Table 3 replication: tuned on %zu training walks, distance RMS %.3f -> "
-      "%.3f m\n",
-      training.size(), report.rms_before, report.rms_after);
+      "[ FIGURE ] Table 3 replication: default base for a %.2f m walker tuned on %zu training "
+      "walks, distance RMS %.3f -> %.3f m\n",
+      height, training.size(), report.rms_before, report.rms_after);
 
-  std::printf("[ FIGURE ] %-10s %8s %9s %9s %9s %10s %10s %7s\n", "experiment", "detected",
-              "reference", "mean[cm]", "sd[cm]", "est.[m]", "ref.[m]", "err[%]");
+  // The paper's layout, with the distance error added.
+  std::printf("[ FIGURE ] %-10s | %-18s | %-23s | %-21s |\n", "", "step counting",
+              "estimated length (cm)", "walking distance (m)");
+  std::printf("[ FIGURE ] %-10s | %8s %9s | %9s %13s | %9s %11s | %7s\n", "experiment", "detected",
+              "reference", "mean", "standard dev.", "estimated", "reference", "err [%]");
   int detected_total = 0, reference_total = 0;
-  for (const char* name : {"straight_30cm", "straight_60cm", "straight_90cm"}) {
+  for (const char* name : {"straight_30cm", "straight_90cm", "straight_60cm"}) {
     for (uint64_t seed : {1u, 2u}) {
       const pdr_sim::Scenario sc = pdr_sim::loadScenario(name);
       const WalkRun r = walk(sc, seed);
@@ -106,20 +114,22 @@ TEST(Table3, ReplicationInSimulation) {
       const double mean = n > 0 ? sum / n : 0.0;
       const double sd = n > 1 ? std::sqrt(std::max(0.0, (sq - n * mean * mean) / (n - 1))) : 0.0;
       const double error = 100.0 * (sum - r.true_distance) / r.true_distance;
-      std::printf("[ FIGURE ] %-10s %8zu %9zu %9.2f %9.2f %10.2f %10.2f %7.2f\n", name + 9,
+      std::printf("[ FIGURE ] %-10s | %8zu %9zu | %9.2f %13.2f | %9.2f %11.2f | %7.2f\n", name + 9,
                   r.steps.size(), r.true_steps, 100.0 * mean, 100.0 * sd, sum, r.true_distance,
                   error);
       detected_total += static_cast<int>(r.steps.size());
       reference_total += static_cast<int>(r.true_steps);
       if (sc.step_length >= 0.6) {
-        // Today: 48-49 of 50 steps, distance within 1.7 % (60 cm) and 7.4 % (90 cm).
         EXPECT_GE(r.steps.size(), 47u) << name << " seed " << seed;
         EXPECT_LE(r.steps.size(), 51u) << name << " seed " << seed;
-        EXPECT_LE(std::abs(error), sc.step_length < 0.7 ? 3.0 : 10.0) << name << " seed " << seed;
+        EXPECT_LE(std::abs(error), 2.0) << name << " seed " << seed;
+        if (r.steps.size() == r.true_steps) {
+          EXPECT_NEAR(mean, sc.step_length, 0.02) << name << " seed " << seed;
+        }
       }
     }
   }
-  std::printf("[ FIGURE ] %-10s %8d %9d\n", "total", detected_total, reference_total);
+  std::printf("[ FIGURE ] %-10s | %8d %9d |\n", "total", detected_total, reference_total);
 }
 
 }  // namespace

@@ -1,37 +1,49 @@
 #!/usr/bin/env python3
 """Writes config/default_adult.yaml and config/default_adult.fll: the default rule base for an
-average adult (design procedure in pdr_fuzzy/README.md, "The default base").
+average adult (design procedure in pdr_fuzzy/README.md, "The default base"). No data is fitted:
+the relation comes from gait mechanics and published constants.
 
-Reference relation the base encodes (no data fitted):
-  * A waist IMU's dynamic acceleration over a step is close to a sinusoid at the step frequency,
-    so the mean of | |f| - g | is p2p / pi and the strength S = p2p / (pi f)  [m/s];
-    hence p2p ~= pi f S.
-  * Weinberg's relation L = K p2p^(1/4), with K set so that a 1.70 m adult at normal cadence
-    (f = 1.85 Hz, p2p = 5 m/s^2) makes 0.415 * 1.70 = 0.706 m steps.
-Each cell of the Figure-12 table is the output term nearest to L at the centres of its input
-terms. Run from the package directory: python3 scripts/design_default_adult.py
+Reference relation the base encodes, the inverted pendulum of walking (Zijlstra & Hof 2003):
+  * During single support the pelvis vaults over the stance leg of length l, rising and falling by
+    h_v per step; with the feet a step L apart, (L / 2)^2 = l^2 - (l - h_v)^2, so
+        L = 2 K sqrt(2 l h_v - h_v^2),
+    K = 1.25 the published correction for the double-support part of the step.
+  * Leg length l = 0.53 x height (hip height, anthropometric average).
+  * The waist's vertical motion over a step is close to a sinusoid at the step frequency f with
+    peak-to-peak excursion h_v: acceleration amplitude (h_v / 2)(2 pi f)^2, mean |a| over the step
+    4 pi f^2 h_v, so the strength S (integral of | |f| - g | over the step, period 1/f) is
+    S = 4 pi f h_v, i.e. h_v = S / (4 pi f).
+The reference walker is 1.70 m tall; the estimator scales a base to another height by dynamic
+similarity (frequency x sqrt(1.70 / h), strength x sqrt(h / 1.70), length x h / 1.70), under which
+this relation holds for every height with l = 0.53 h.
+Each cell of the Figure-12 table gets the output term (a 5 cm grid) nearest to L at the centres of
+its row and column terms. Run from anywhere: python3 scripts/design_default_adult.py
 """
 import math
 import os
 
-HEIGHT = 1.70          # [m] reference walker
-L_NORMAL = 0.415 * HEIGHT
-P2P_NORMAL = 5.0       # [m/s^2] waist vertical peak-to-peak at normal cadence
-K = L_NORMAL / P2P_NORMAL ** 0.25
+HEIGHT = 1.70                 # [m] reference walker
+LEG = 0.53 * HEIGHT           # [m] hip height
+K = 1.25                      # Zijlstra & Hof (2003) correction factor
+
+
+def excursion(f, s):
+    return s / (4.0 * math.pi * f)
 
 
 def reference_length(f, s):
-    return K * (math.pi * f * s) ** 0.25
+    hv = excursion(f, s)
+    return 2.0 * K * math.sqrt(max(0.0, 2.0 * LEG * hv - hv * hv))
 
 
 FREQ_RANGE = (0.5, 3.5)
-FREQ = [("VERY_SLOW", 1.2), ("SLOW", 1.5), ("NORMAL", 1.8), ("FAST", 2.1), ("VERY_FAST", 2.4)]
-STR_RANGE = (0.0, 4.0)
-STR = [("VERY_WEAK", 0.3), ("WEAK", 0.6), ("MEDIUM", 0.9), ("STRONG", 1.2), ("VERY_STRONG", 1.5)]
-LEN_RANGE = (0.1, 1.5)
-LEN = [("VERY_SHORT", 0.35), ("SHORT", 0.45), ("RATHER_SHORT", 0.55), ("MEDIUM", 0.65),
-       ("RATHER_LONG", 0.75), ("LONG", 0.85), ("VERY_LONG", 0.95)]
-LEN_HALF_WIDTH = 0.10
+FREQ = [("VERY_SLOW", 1.0), ("SLOW", 1.3), ("RATHER_SLOW", 1.6), ("NORMAL", 1.9),
+        ("FAST", 2.2), ("VERY_FAST", 2.6)]
+STR_RANGE = (0.0, 5.0)
+STR = [("FAINT", 0.15), ("VERY_WEAK", 0.3), ("WEAK", 0.5), ("RATHER_WEAK", 0.75), ("MEDIUM", 1.05),
+       ("RATHER_STRONG", 1.4), ("STRONG", 1.8), ("VERY_STRONG", 2.3), ("EXTREME", 3.0)]
+LEN_RANGE = (0.1, 1.6)
+LEN_STEP = 0.05               # [m] spacing of the output terms (and their half width)
 
 
 def input_terms(terms, rng):
@@ -49,14 +61,21 @@ def input_terms(terms, rng):
     return out
 
 
+def output_grid():
+    lo = LEN_RANGE[0] + LEN_STEP
+    n = int(round((LEN_RANGE[1] - LEN_STEP - lo) / LEN_STEP)) + 1
+    return [round(lo + i * LEN_STEP, 4) for i in range(n)]
+
+
+def term_name(centre):
+    return "L%03d" % int(round(100 * centre))   # L065: designed around 0.65 m
+
+
 def table():
+    grid = output_grid()
     rows = []
     for _, f in FREQ:
-        row = []
-        for _, s in STR:
-            l = reference_length(f, s)
-            row.append(min(LEN, key=lambda t: abs(t[1] - l))[0])
-        rows.append(row)
+        rows.append([min(grid, key=lambda c: abs(c - reference_length(f, s))) for _, s in STR])
     return rows
 
 
@@ -71,9 +90,11 @@ def write_yaml(path, fterms, sterms, lterms, rows):
         o.write("# Default step-length rule base for an average adult (1.70 m), waist IMU.\n")
         o.write("# Written by scripts/design_default_adult.py; design: README.md, \"The default base\".\n")
         o.write("name: default_adult\n")
-        o.write("description: >\n  Mamdani max-min base encoding L = %.4f (pi f S)^(1/4) m at the term\n"
-                "  centres (Weinberg with p2p = pi f S; 0.415 h at normal cadence for h = 1.70 m).\n" % K)
-        o.write("reference_height: %s  # [m] the estimator scales the output by height / 1.70\n" % num(HEIGHT))
+        o.write("description: >\n"
+                "  Mamdani max-min base encoding the inverted pendulum L = 2 K sqrt(2 l h - h^2),\n"
+                "  h = S / (4 pi f) the waist's vertical excursion, l = 0.53 x 1.70 m, K = %s\n"
+                "  (Zijlstra and Hof 2003), at the term centres; output terms on a 5 cm grid.\n" % num(K))
+        o.write("reference_height: %s  # [m] other heights: dynamic similarity (README)\n" % num(HEIGHT))
         o.write("model_std: 0.05        # [m] per-step length error of an untuned base\n")
         o.write("inputs:\n")
         o.write("  frequency:  # step frequency = 1 / step period\n    unit: Hz\n")
@@ -82,7 +103,7 @@ def write_yaml(path, fterms, sterms, lterms, rows):
         o.write("  strength:  # integral over the step of | |specific force| - g |\n    unit: m/s\n")
         o.write("    range: [%s, %s]\n    terms:\n" % (num(STR_RANGE[0]), num(STR_RANGE[1])))
         for t in sterms: o.write(w(*t))
-        o.write("output:\n  length:  # step length\n    unit: m\n")
+        o.write("output:\n  length:  # step length; term LNNN is designed around NNN cm\n    unit: m\n")
         o.write("    range: [%s, %s]\n" % (num(LEN_RANGE[0]), num(LEN_RANGE[1])))
         o.write("    centroid_resolution: 10000  # used only if a term is gaussian\n    terms:\n")
         for t in lterms: o.write(w(*t))
@@ -90,7 +111,7 @@ def write_yaml(path, fterms, sterms, lterms, rows):
         o.write("  columns: [%s]\n  rows:\n" % ", ".join(n for n, _ in STR))
         width = max(len(n) for n, _ in FREQ)
         for (fname, _), row in zip(FREQ, rows):
-            o.write("    %s [%s]\n" % ((fname + ":").ljust(width + 1), ", ".join(c.ljust(12) for c in row).rstrip()))
+            o.write("    %s [%s]\n" % ((fname + ":").ljust(width + 1), ", ".join(term_name(c) for c in row)))
 
 
 def write_fll(path, fterms, sterms, lterms, rows):
@@ -111,7 +132,7 @@ def write_fll(path, fterms, sterms, lterms, rows):
                 "  implication: Minimum\n  activation: General\n")
         for (fname, _), row in zip(FREQ, rows):
             for (sname, _), cell in zip(STR, row):
-                o.write("  rule: if frequency is %s and strength is %s then length is %s\n" % (fname, sname, cell))
+                o.write("  rule: if frequency is %s and strength is %s then length is %s\n" % (fname, sname, term_name(cell)))
 
 
 def main():
@@ -119,13 +140,14 @@ def main():
     cfg = os.path.join(here, "..", "config")
     fterms = input_terms(FREQ, FREQ_RANGE)
     sterms = input_terms(STR, STR_RANGE)
-    lterms = [(n, "triangle", [c - LEN_HALF_WIDTH, c, c + LEN_HALF_WIDTH]) for n, c in LEN]
     rows = table()
+    used = sorted({c for row in rows for c in row})
+    lterms = [(term_name(c), "triangle", [c - LEN_STEP, c, c + LEN_STEP]) for c in used]
     write_yaml(os.path.join(cfg, "default_adult.yaml"), fterms, sterms, lterms, rows)
     write_fll(os.path.join(cfg, "default_adult.fll"), fterms, sterms, lterms, rows)
-    print("K = %.4f; reference lengths at the term centres [m]:" % K)
+    print("reference lengths at the term centres [m] (rows: frequency, columns: strength):")
     for (fname, f), row in zip(FREQ, rows):
-        print("  %-9s " % fname + " ".join("%.3f" % reference_length(f, s) for _, s in STR))
+        print("  %-11s " % fname + " ".join("%.3f" % reference_length(f, s) for _, s in STR))
 
 
 if __name__ == "__main__":

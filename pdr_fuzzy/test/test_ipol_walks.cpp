@@ -5,7 +5,8 @@
 //   frequency = 1 / duration;  strength = sum | |a| - g | dt, g = mean |a| while standing before
 //   the walk;  vertical_p2p = max - min of a . g_hat (g_hat: the standing gravity direction).
 // Truth: the trial's 20 m cover all annotated steps; the n - 1 strike-to-strike intervals cover
-// 20 (n - 1) / n m.
+// 20 (n - 1) / n m. (The annotations' first sample of each footstep is used as its "strike"; any
+// fixed point of the gait cycle gives the same step durations.)
 #include <dirent.h>
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
@@ -114,6 +115,11 @@ std::vector<Trial> readTrials() {
   return trials;
 }
 
+double percentile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<size_t>(q * (v.size() - 1) + 0.5))];
+}
+
 double distanceOf(StepLengthEstimator* est, const Walk& w) {
   double d = 0.0;
   for (const StepFeatures& s : w.steps) {
@@ -146,10 +152,20 @@ TEST(IpolWalks, HeightOnlyAndLeaveOneOutTuning) {
   const std::vector<Trial> trials = readTrials();
   ASSERT_GE(trials.size(), 40u);
   std::map<std::string, std::vector<double>> errors;  // |error| [%] per method
+  auto record = [&errors](const std::string& method, double d, const Walk& w) {
+    errors[method].push_back(100.0 * std::abs(d - w.distance) / w.distance);
+  };
   size_t steps = 0, out_of_universe = 0;
-  std::map<std::string, double> predicted;  // height-scaled default fuzzy distance per trial
+  std::map<std::string, double> predicted;  // height-only fuzzy distance per trial
+  std::vector<double> true_ratio, predicted_ratio, frequencies, strengths;
   for (const Trial& t : trials) {
     steps += t.walk.steps.size();
+    for (const StepFeatures& f : t.walk.steps) {
+      frequencies.push_back(f.frequency);
+      strengths.push_back(f.strength);
+    }
+    // Height only: the shipped default base (gait mechanics and published constants, no data
+    // fitted) rescaled to the walker's height, and the height-scaled baselines.
     for (const char* model : {"fuzzy", "height", "weinberg", "kim"}) {
       StepLengthConfig c;
       c.model = model;
@@ -157,10 +173,21 @@ TEST(IpolWalks, HeightOnlyAndLeaveOneOutTuning) {
       c.walker_height = t.height;
       auto est = makeStepLengthEstimator(c);
       const double d = distanceOf(est.get(), t.walk);
-      errors[std::string(model) + " (height only)"].push_back(
-          100.0 * std::abs(d - t.walk.distance) / t.walk.distance);
-      if (std::string(model) == "fuzzy") out_of_universe += est->counters().out_of_range;
-      if (std::string(model) == "fuzzy") predicted[t.name] = d;
+      record(std::string(model) + " (height only)", d, t.walk);
+      if (std::string(model) == "fuzzy") {
+        out_of_universe += est->counters().out_of_range;
+        predicted[t.name] = d;
+        const double n = static_cast<double>(t.walk.steps.size());
+        true_ratio.push_back(t.walk.distance / n / t.height);
+        predicted_ratio.push_back(d / n / t.height);
+      }
+    }
+    // The previous way of adapting a base to a height: output terms only, inputs unchanged.
+    {
+      RuleBase b = loadRuleBase(kBase);
+      scaleOutput(&b, t.height / b.reference_height);
+      FuzzyStepLength fuzzy(b);
+      record("fuzzy (height only, output scaled)", distanceOf(&fuzzy, t.walk), t.walk);
     }
     // Leave-one-out: tune on the subject's other trials.
     std::vector<Walk> train;
@@ -169,22 +196,19 @@ TEST(IpolWalks, HeightOnlyAndLeaveOneOutTuning) {
     }
     ASSERT_FALSE(train.empty()) << t.name;
     RuleBase start = loadRuleBase(kBase);
-    scaleOutput(&start, t.height / start.reference_height);
+    scaleForHeight(&start, t.height);
     const RuleBase tuned = tuneRuleBase(start, train, TuningOptions(), nullptr);
     FuzzyStepLength fuzzy(tuned);
-    const double d = distanceOf(&fuzzy, t.walk);
-    errors["fuzzy (leave-one-out tuned)"].push_back(100.0 * std::abs(d - t.walk.distance) /
-                                                    t.walk.distance);
+    record("fuzzy (leave-one-out tuned)", distanceOf(&fuzzy, t.walk), t.walk);
     StepLengthConfig w;
     w.model = "weinberg";
     const BaselineFit fit = fitBaseline(w, train);
     auto weinberg = makeStepLengthEstimator(fit.fitted);
-    const double dw = distanceOf(weinberg.get(), t.walk);
-    errors["weinberg (leave-one-out K)"].push_back(100.0 * std::abs(dw - t.walk.distance) /
-                                                   t.walk.distance);
+    record("weinberg (leave-one-out K)", distanceOf(weinberg.get(), t.walk), t.walk);
   }
-  // A population scale of the height-scaled default, fitted on the other subjects' trials
-  // (leave-one-subject-out): what a default recalibrated on walkers like these would score.
+  // One population level of the height-scaled default, fitted on the other subjects' trials
+  // only (leave-one-subject-out): a height-only estimate calibrated on walkers like these, never
+  // on the walker measured.
   for (const Trial& t : trials) {
     double pd = 0.0, pp = 0.0;
     for (const Trial& o : trials) {
@@ -192,9 +216,7 @@ TEST(IpolWalks, HeightOnlyAndLeaveOneOutTuning) {
       pd += predicted[o.name] * o.walk.distance;
       pp += predicted[o.name] * predicted[o.name];
     }
-    const double d = pd / pp * predicted[t.name];
-    errors["fuzzy (height, population scale)"].push_back(100.0 * std::abs(d - t.walk.distance) /
-                                                         t.walk.distance);
+    record("fuzzy (height, level leave-subject-out)", pd / pp * predicted[t.name], t.walk);
     // One scale of the default base per walker, from the walker's other trials.
     double sd = 0.0, sp = 0.0;
     for (const Trial& o : trials) {
@@ -202,22 +224,42 @@ TEST(IpolWalks, HeightOnlyAndLeaveOneOutTuning) {
       sd += predicted[o.name] * o.walk.distance;
       sp += predicted[o.name] * predicted[o.name];
     }
-    const double ds = sd / sp * predicted[t.name];
-    errors["fuzzy (leave-one-out scale)"].push_back(100.0 * std::abs(ds - t.walk.distance) /
-                                                    t.walk.distance);
+    record("fuzzy (leave-one-out scale)", sd / sp * predicted[t.name], t.walk);
   }
   std::printf(
       "[ FIGURE ] ipol-gait-dev, %zu trials, %zu steps from the hand-checked footsteps "
       "(not the step detector); fuzzy inputs outside the universes: %zu\n",
       trials.size(), steps, out_of_universe);
+  std::printf(
+      "[ FIGURE ]   inputs 5/50/95th percentile: frequency %.2f/%.2f/%.2f Hz, strength "
+      "%.2f/%.2f/%.2f m/s\n",
+      percentile(frequencies, 0.05), percentile(frequencies, 0.5), percentile(frequencies, 0.95),
+      percentile(strengths, 0.05), percentile(strengths, 0.5), percentile(strengths, 0.95));
+  std::printf(
+      "[ FIGURE ]   mean step length / height per trial, median: true %.3f, height-only fuzzy "
+      "%.3f (the 0.415 h rule of thumb: 0.415)\n",
+      percentile(true_ratio, 0.5), percentile(predicted_ratio, 0.5));
   for (const auto& [method, e] : errors) {
     const Summary s = summarise(e);
-    std::printf("[ FIGURE ]   %-34s distance error median %5.1f%%  90th percentile %5.1f%%\n",
+    std::printf("[ FIGURE ]   %-40s distance error median %5.1f%%  90th percentile %5.1f%%\n",
                 method.c_str(), s.median, s.p90);
   }
+  const Summary height_only = summarise(errors["fuzzy (height only)"]);
+  const Summary population = summarise(errors["fuzzy (height, level leave-subject-out)"]);
+  const Summary tuned = summarise(errors["fuzzy (leave-one-out tuned)"]);
+  // Measured: 21.1 % / 32.5 % height only (28.2 % / 44.4 % with the earlier Weinberg-shaped
+  // base), 5.2 % / 16.4 % with the leave-subject-out level, 4.2 % / 14.7 % tuned per walker
+  // (4.2 % / 9.5 % from the earlier base: within one walker, step length grows with strength
+  // less steeply than the pendulum's square root). The guards sit a little above, so that a
+  // regression fails.
+  EXPECT_LT(height_only.median, 23.0);
+  EXPECT_LT(height_only.p90, 35.0);
+  EXPECT_LT(population.median, 6.5);
+  EXPECT_LT(population.p90, 18.0);
+  EXPECT_LT(tuned.median, 5.0);
+  EXPECT_LT(tuned.p90, 16.5);
   // Tuning on the walker's own walks must beat the untuned, height-scaled default.
-  EXPECT_LT(summarise(errors["fuzzy (leave-one-out tuned)"]).median,
-            summarise(errors["fuzzy (height only)"]).median);
+  EXPECT_LT(tuned.median, height_only.median);
   // Strike-to-strike intervals around annotation gaps (0.09-0.5 Hz, or > 4 Hz) fall outside the
   // universes: clamped and counted, a small share of the steps.
   EXPECT_LT(out_of_universe, steps / 20);

@@ -222,49 +222,87 @@ TEST(DefaultAdultBase, YamlAndFllAreTheSameBase) {
   const RuleBase f = loadRuleBase(kConfig + "/default_adult.fll");
   expectSameBase(y, f);
   EXPECT_DOUBLE_EQ(y.reference_height, 1.70);
-  EXPECT_EQ(y.rules.size(), 5u);
-  EXPECT_EQ(y.rules[0].size(), 5u);
+  EXPECT_EQ(y.rules.size(), 6u);
+  EXPECT_EQ(y.rules[0].size(), 9u);
+}
+
+// The design relation (README, "The default base"): the inverted pendulum of leg length
+// l = 0.53 h, L = 2 K sqrt(2 l e - e^2) with K = 1.25 and the vertical excursion of a sinusoidal
+// waist motion e = S / (4 pi f).
+static double pendulumLength(double height, double f, double s) {
+  const double leg = 0.53 * height, e = s / (4.0 * M_PI * f);
+  return 2.0 * 1.25 * std::sqrt(2.0 * leg * e - e * e);
+}
+
+// The vertex where a Ruspini term of the design peaks alone: a triangle's apex, a shoulder's inner
+// vertex.
+static double peak(const Variable& v, size_t i) {
+  const auto& p = v.terms[i].mf.parameters();
+  return i == 0 && v.terms[i].mf.shape() == Shape::kTrapezoid ? p[2] : p[1];
 }
 
 TEST(DefaultAdultBase, TracksItsDesignRelationOverTypicalWalking) {
-  // Design relation (README, "The default base"): L = K (pi f S)^(1/4), K such that a 1.70 m
-  // walker at 1.85 Hz and 5 m/s^2 peak-to-peak makes 0.415 * 1.70 m steps.
-  const double k = 0.415 * 1.70 / std::pow(5.0, 0.25);
   MamdaniEngine e(loadRuleBase(kConfig + "/default_adult.yaml"));
   double worst = 0.0, worst_dip = 0.0;
-  for (double f = 1.2; f <= 2.4001; f += 0.05) {
+  for (double f = 1.3; f <= 2.4001; f += 0.05) {
     double previous = 0.0;
-    for (double s = 0.3; s <= 1.5001; s += 0.05) {
+    for (double s = 0.3; s <= 2.0001; s += 0.05) {
       const FuzzyOutput o = e.evaluate(f, s);
       ASSERT_TRUE(o.fired);
-      const double reference = k * std::pow(M_PI * f * s, 0.25);
-      worst = std::max(worst, std::abs(o.value - reference));
+      worst = std::max(worst, std::abs(o.value - pendulumLength(1.70, f, s)));
       worst_dip = std::max(worst_dip, previous - o.value);
       previous = o.value;
     }
   }
   std::printf(
       "[ FIGURE ] default_adult: worst |fuzzy - design relation| = %.4f m, worst dip with "
-      "growing strength = %.4f m over f 1.2-2.4 Hz, S 0.3-1.5 m/s\n",
+      "growing strength = %.4f m over f 1.3-2.4 Hz, S 0.3-2.0 m/s\n",
       worst, worst_dip);
-  EXPECT_LT(worst, 0.05);
-  // Max-min centroids ripple where neighbouring cells share a term; the ripple stays small.
+  EXPECT_LT(worst, 0.045);
+  // Max-min centroids ripple between term centres; the ripple stays small.
   EXPECT_LT(worst_dip, 0.01);
-  // At the term centres a single rule fires fully: the output is that cell's term centre, so it
-  // grows with strength and with frequency as the table does.
+  // At the term centres a single rule fires fully: the output is that cell's term centre, within
+  // half the 5 cm output grid of the relation; it grows with strength and, at a given strength,
+  // shrinks with frequency (a faster step of the same strength moves the waist less).
   const RuleBase& b = e.ruleBase();
   for (size_t i = 0; i < b.frequency.terms.size(); ++i) {
     for (size_t j = 0; j < b.strength.terms.size(); ++j) {
-      const double v =
-          e.evaluate(b.frequency.terms[i].mf.centre(), b.strength.terms[j].mf.centre()).value;
-      EXPECT_NEAR(v, b.length.terms[b.rules[i][j]].mf.centre(), 1e-12);
+      const double fc = peak(b.frequency, i), sc = peak(b.strength, j);
+      const double v = e.evaluate(fc, sc).value;
+      const double centre = b.length.terms[b.rules[i][j]].mf.centre();
+      EXPECT_NEAR(v, centre, 1e-12);
+      EXPECT_NEAR(v, pendulumLength(1.70, fc, sc), 0.025 + 1e-9) << fc << " Hz " << sc << " m/s";
       if (j > 0) {
-        EXPECT_GE(b.rules[i][j], b.rules[i][j - 1]);
+        EXPECT_GT(centre, b.length.terms[b.rules[i][j - 1]].mf.centre());
       }
       if (i > 0) {
-        EXPECT_GE(b.rules[i][j], b.rules[i - 1][j]);
+        EXPECT_LE(centre, b.length.terms[b.rules[i - 1][j]].mf.centre());
       }
     }
   }
   EXPECT_EQ(e.counters().frequency_clamped + e.counters().strength_clamped, 0u);
+}
+
+TEST(DefaultAdultBase, DynamicSimilarityCarriesTheRelationToOtherHeights) {
+  // Scaled to 1.50 m and 1.95 m walkers, the base tracks the pendulum of their own leg length as
+  // closely as the 1.70 m base tracks its own (inputs mapped by the same similarity).
+  for (double height : {1.50, 1.95}) {
+    RuleBase scaled = loadRuleBase(kConfig + "/default_adult.yaml");
+    scaleForHeight(&scaled, height);
+    EXPECT_DOUBLE_EQ(scaled.reference_height, height);
+    MamdaniEngine e(scaled);
+    const double r = height / 1.70;
+    double worst = 0.0;
+    for (double f = 1.3; f <= 2.4001; f += 0.05) {
+      for (double s = 0.3; s <= 2.0001; s += 0.05) {
+        const double fh = f / std::sqrt(r), sh = s * std::sqrt(r);
+        worst =
+            std::max(worst, std::abs(e.evaluate(fh, sh).value - pendulumLength(height, fh, sh)));
+      }
+    }
+    EXPECT_LT(worst, 0.045 * r) << height;
+  }
+  RuleBase no_height = loadRuleBase(kConfig + "/default_adult.yaml");
+  no_height.reference_height = 0.0;
+  EXPECT_THROW(scaleForHeight(&no_height, 1.8), std::invalid_argument);
 }

@@ -40,8 +40,15 @@ TEST(StepLengthEstimator, EveryModelIsSelectableByName) {
     EXPECT_EQ(e->name(), name);
     const StepLengthEstimate est = e->estimate(step(1.85, 0.86, 5.0));
     EXPECT_TRUE(est.valid) << name;
-    // Every model is calibrated to 0.415 h at a normal step (within the fuzzy base's grain).
-    EXPECT_NEAR(est.length, 0.415 * 1.75, 0.05) << name;
+    if (name == "fuzzy") {
+      // The default base is the inverted pendulum (leg 0.53 h, K = 1.25, excursion
+      // S / (4 pi f) = 0.0370 m): 2.5 sqrt(2 * 0.9275 * 0.0370 - 0.0370^2) = 0.6467 m, within
+      // the base's 5 cm output grain.
+      EXPECT_NEAR(est.length, 0.6467, 0.03) << name;
+    } else {
+      // The baselines are calibrated to 0.415 h at a normal step.
+      EXPECT_NEAR(est.length, 0.415 * 1.75, 1e-3) << name;
+    }
   }
 }
 
@@ -85,24 +92,30 @@ TEST(StepLengthEstimator, FuzzyDefaultBaseAndHeightScaling) {
   c.model = "fuzzy";
   c.rule_base = kDefaultBase;
   auto plain = makeStepLengthEstimator(c);
-  // NORMAL (1.8 Hz) x MEDIUM (0.9 m/s) -> RATHER_LONG, centred on 0.75 m.
-  EXPECT_NEAR(plain->estimate(step(1.8, 0.9)).length, 0.75, 1e-12);
-  EXPECT_NEAR(plain->estimate(step(1.8, 0.9)).variance, 0.05 * 0.05, 1e-15);
-  c.walker_height = 1.87;  // 1.1 x the base's 1.70 m
+  // At the centres of NORMAL (1.9 Hz) and MEDIUM (1.05 m/s) only that cell fires: L070, 0.70 m.
+  EXPECT_NEAR(plain->estimate(step(1.9, 1.05)).length, 0.70, 1e-12);
+  EXPECT_NEAR(plain->estimate(step(1.9, 1.05)).variance, 0.05 * 0.05, 1e-15);
+  c.walker_height = 1.87;  // r = 1.1 x the base's 1.70 m
   auto tall = makeStepLengthEstimator(c);
-  EXPECT_NEAR(tall->estimate(step(1.8, 0.9)).length, 0.825, 1e-12);
-  EXPECT_NEAR(tall->estimate(step(1.8, 0.9)).variance, 0.055 * 0.055, 1e-12);
+  // Dynamic similarity: the same cell sits at 1.9 / sqrt(1.1) Hz and 1.05 sqrt(1.1) m/s and
+  // concludes 1.1 x 0.70 m, with 1.1 x the model sd.
+  const StepFeatures similar = step(1.9 / std::sqrt(1.1), 1.05 * std::sqrt(1.1));
+  EXPECT_NEAR(tall->estimate(similar).length, 0.77, 1e-9);
+  EXPECT_NEAR(tall->estimate(similar).variance, 0.055 * 0.055, 1e-12);
+  // Output-only scaling would have read the unscaled cell at the unscaled point.
+  EXPECT_GT(std::abs(tall->estimate(step(1.9, 1.05)).length - 0.77), 0.005);
 }
 
 TEST(StepLengthEstimator, FuzzyPropagatesInputVariance) {
   StepLengthConfig c;
   c.rule_base = kDefaultBase;
   auto e = makeStepLengthEstimator(c);
-  // At f = 1.8 Hz, s = 0.75 m/s (between WEAK -> MEDIUM and MEDIUM -> RATHER_LONG) the output
-  // grows with strength: var = model var + slope^2 var_s, slope from a wider difference.
-  StepFeatures s = step(1.8, 0.75);
+  // At f = 1.75 Hz, s = 0.62 m/s (between the centres of WEAK and RATHER_WEAK, away from any
+  // vertex) the output grows with strength: var = model var + slope^2 var_s, slope from a wider
+  // difference.
+  StepFeatures s = step(1.75, 0.62);
   const double base_var = e->estimate(s).variance;
-  const double l0 = e->estimate(step(1.8, 0.74)).length, l1 = e->estimate(step(1.8, 0.76)).length;
+  const double l0 = e->estimate(step(1.75, 0.61)).length, l1 = e->estimate(step(1.75, 0.63)).length;
   const double slope = (l1 - l0) / 0.02;
   ASSERT_GT(std::abs(slope), 0.01);
   s.strength_variance = 0.01;

@@ -70,10 +70,14 @@ class StepLengthNode : public ::testing::Test {
 };
 
 TEST_F(StepLengthNode, EstimatesStepsAndCountsBadOnes) {
-  pub_.publish(event(0, 1.8, 0.9, 16.0));
-  pub_.publish(event(1, 1.8, 9.0, 16.0));  // strength outside the fuzzy universe: clamped
-  pub_.publish(event(2, NAN, 0.9, 16.0));  // invalid: no Step
-  pub_.publish(event(3, 2.1, 1.2, 81.0));
+  // Launched with walker_height 1.87 = 1.1 x the default base's 1.70 m: the base's inputs are
+  // rescaled by dynamic similarity (frequency / sqrt(1.1), strength x sqrt(1.1)); these events sit
+  // on the rescaled term centres, where a single cell fires.
+  const double r = std::sqrt(1.1);
+  pub_.publish(event(0, 1.9 / r, 1.05 * r, 16.0));  // NORMAL x MEDIUM
+  pub_.publish(event(1, 1.9 / r, 9.0, 16.0));       // strength outside the fuzzy universe: clamped
+  pub_.publish(event(2, NAN, 0.9, 16.0));           // invalid: no Step
+  pub_.publish(event(3, 2.2 / r, 1.4 * r, 81.0));   // FAST x RATHER_STRONG
   ASSERT_TRUE(waitFor([this] { return steps_.size() >= 3; })) << steps_.size() << " steps";
   ASSERT_TRUE(waitFor([this] { return last_diag_["steps"] == "4"; })) << last_diag_["steps"];
   EXPECT_EQ(steps_.size(), 3u);
@@ -83,13 +87,12 @@ TEST_F(StepLengthNode, EstimatesStepsAndCountsBadOnes) {
   EXPECT_EQ(steps_[0].event.header.frame_id, "imu_link");
   EXPECT_DOUBLE_EQ(steps_[0].event.heading, 0.3);
   if (g_model == "fuzzy") {
-    // Launched with walker_height 1.87 = 1.1 x the default base's 1.70 m: NORMAL x MEDIUM ->
-    // RATHER_LONG (0.75 m) x 1.1; FAST x STRONG -> RATHER_LONG too.
-    EXPECT_NEAR(steps_[0].length, 0.825, 1e-9);
+    // NORMAL x MEDIUM -> L070 (0.70 m) x 1.1; FAST x RATHER_STRONG -> L075 (0.75 m) x 1.1.
+    EXPECT_NEAR(steps_[0].length, 0.77, 1e-9);
     EXPECT_NEAR(steps_[0].length_variance, 0.055 * 0.055, 1e-12);
     EXPECT_NEAR(steps_[2].length, 0.825, 1e-9);
-    // Clamped to strength 4 m/s: NORMAL x VERY_STRONG -> LONG (0.85 m) x 1.1.
-    EXPECT_NEAR(steps_[1].length, 0.935, 1e-9);
+    // Clamped to strength 5 sqrt(1.1) m/s: NORMAL x EXTREME -> L115 (1.15 m) x 1.1.
+    EXPECT_NEAR(steps_[1].length, 1.265, 1e-9);
     EXPECT_EQ(last_diag_["out_of_universe"], "1");
   } else {
     // Weinberg with the default K = 0.4718: 0.4718 * 16^(1/4) and 0.4718 * 81^(1/4).

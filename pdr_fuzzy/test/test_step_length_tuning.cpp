@@ -16,7 +16,7 @@ const std::string kDefaultBase = std::string(PDR_FUZZY_CONFIG_DIR) + "/default_a
 
 // The synthetic walker's true step length: shorter than the default adult and with its own
 // dependence on frequency and strength.
-double trueLength(double f, double s) { return 0.30 + 0.12 * f + 0.10 * s; }
+double trueLength(double f, double s) { return 0.20 + 0.12 * f + 0.10 * s; }
 
 // A walk of n steps around an operating point (f0 Hz, s0 m/s) with step-to-step scatter.
 Walk syntheticWalk(const std::string& name, double f0, double s0, int n, std::mt19937* rng) {
@@ -76,14 +76,19 @@ TEST(StepLengthTuning, OutputCentresFitAWalkerAndGeneraliseToHeldOutWalks) {
       "[ FIGURE ] tuning (one term per cell, 8 training walks): train RMS %.3f -> %.3f m; "
       "held-out worst distance error %.1f%% -> %.1f%%\n",
       split_report.rms_before, split_report.rms_after, 100 * before, 100 * after_split);
-  EXPECT_EQ(split_report.parameters, 25);
+  const size_t cells = base.rules.size() * base.rules[0].size();
+  EXPECT_EQ(split_report.parameters, static_cast<int>(1 + cells));  // common scale + one per cell
   EXPECT_DOUBLE_EQ(split_report.rms_before, report.rms_before);
   EXPECT_LT(split_report.rms_after, report.rms_after);
   EXPECT_LT(after_split, 0.02);
-  EXPECT_EQ(report.parameters, 7);
-  // VERY_SHORT and VERY_LONG appear in no cell: nothing pulls them, the prior keeps them.
-  EXPECT_NEAR(tuned.length.terms[0].mf.centre(), base.length.terms[0].mf.centre(), 1e-9);
-  EXPECT_NEAR(tuned.length.terms[6].mf.centre(), base.length.terms[6].mf.centre(), 1e-9);
+  EXPECT_EQ(report.parameters, static_cast<int>(1 + base.length.terms.size()));
+  // The shortest and the longest output terms sit in cells no walk reaches (strength below
+  // 0.3 m/s or above 2.3 m/s): nothing pulls them apart, they only follow the common scale.
+  const size_t last = base.length.terms.size() - 1;
+  const double scale = tuned.length.terms[0].mf.centre() / base.length.terms[0].mf.centre();
+  EXPECT_NEAR(tuned.length.terms[last].mf.centre(), scale * base.length.terms[last].mf.centre(),
+              1e-6);
+  EXPECT_LT(scale, 0.95);  // the synthetic walker's steps are shorter
   EXPECT_GE(tuned.model_std, 0.02);
   // The tuned base survives a file round trip.
   const std::string path = ::testing::TempDir() + "/tuned.yaml";
@@ -108,7 +113,9 @@ TEST(StepLengthTuning, InputCentresCanBeFittedToo) {
   const RuleBase tuned = tuneRuleBase(base, train, with_inputs, &b);
   std::printf("[ FIGURE ] tuning train RMS: outputs only %.4f m, outputs + inputs %.4f m\n",
               a.rms_after, b.rms_after);
-  EXPECT_EQ(b.parameters, 17);
+  EXPECT_EQ(b.parameters,
+            static_cast<int>(1 + base.length.terms.size() + base.frequency.terms.size() +
+                             base.strength.terms.size()));
   EXPECT_LE(b.rms_after, a.rms_after + 1e-6);
   // Shoulder vertices on the universe bounds did not move.
   EXPECT_DOUBLE_EQ(tuned.frequency.terms[0].mf.parameters()[0], base.frequency.min);

@@ -1,5 +1,11 @@
-// Runs the pdr_tune_step_length executable on synthetic steps.csv walks.
+// Runs the pdr_tune_step_length executable on synthetic steps.csv walks, on bags of step events,
+// and on simulated raw IMU walks (bag and CSV) made by pdr_simulate.
 #include <gtest/gtest.h>
+#include <pdr_msgs/StepEvent.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <sensor_msgs/Imu.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <cmath>
@@ -7,6 +13,7 @@
 #include <fstream>
 #include <iterator>
 #include <random>
+#include <sstream>
 
 #include "pdr_fuzzy/rule_base_io.h"
 #include "pdr_fuzzy/step_length_tuning.h"
@@ -40,6 +47,65 @@ double writeWalk(const std::string& path, double f0, double s0, int n, std::mt19
   return distance;
 }
 
+// Lines of the tool's table: "walk steps true before err% after err%" for `file`.
+struct Row {
+  int steps = 0;
+  double truth = 0, before = 0, before_pct = 0, after = 0, after_pct = 0;
+};
+Row rowOf(const std::string& out, const std::string& file) {
+  Row r;
+  std::istringstream in(out);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.compare(0, file.size(), file) != 0 || line.find(':') == file.size()) continue;
+    std::istringstream ls(line.substr(file.size()));
+    ls >> r.steps >> r.truth >> r.before >> r.before_pct >> r.after >> r.after_pct;
+  }
+  return r;
+}
+
+bool exists(const std::string& path) {
+  struct stat st;
+  return stat(path.c_str(), &st) == 0;
+}
+
+// Simulates `scenario` (ideal sensor) into a bag; returns the true distance from the truth CSV.
+double simulate(const std::string& scenario, int seed, const std::string& bag) {
+  const std::string truth = bag + ".truth.csv";
+  const std::string cmd = std::string(PDR_SIMULATE) + " --scenario " + scenario + " --errors none" +
+                          " --seed " + std::to_string(seed) + " --out " + bag + " --truth " +
+                          truth + " > /dev/null 2>&1";
+  if (std::system(cmd.c_str()) != 0) return -1.0;
+  std::ifstream in(truth);
+  std::string line;
+  std::getline(in, line);  // t,length,heading,x,y
+  double d = 0.0;
+  while (std::getline(in, line)) {
+    const size_t a = line.find(',');
+    d += std::stod(line.substr(a + 1));
+  }
+  return d;
+}
+
+// Copies the bag's imu/data_raw into a raw IMU CSV (t,ax,ay,az,gx,gy,gz).
+size_t bagToCsv(const std::string& bag_path, const std::string& csv) {
+  rosbag::Bag bag(bag_path, rosbag::bagmode::Read);
+  rosbag::View view(bag, rosbag::TopicQuery("imu/data_raw"));
+  std::ofstream o(csv);
+  o.precision(12);
+  o << "t,ax,ay,az,gx,gy,gz\n";
+  size_t n = 0;
+  for (const rosbag::MessageInstance& m : view) {
+    const auto imu = m.instantiate<sensor_msgs::Imu>();
+    o << imu->header.stamp.toSec() << ',' << imu->linear_acceleration.x << ','
+      << imu->linear_acceleration.y << ',' << imu->linear_acceleration.z << ','
+      << imu->angular_velocity.x << ',' << imu->angular_velocity.y << ',' << imu->angular_velocity.z
+      << '\n';
+    ++n;
+  }
+  return n;
+}
+
 }  // namespace
 
 TEST(TuneTool, HelpAndBadArguments) {
@@ -51,8 +117,10 @@ TEST(TuneTool, HelpAndBadArguments) {
   EXPECT_EQ(run("--walk a.csv --out x.yaml", &out), 2);
   EXPECT_NE(out.find("is not FILE:DISTANCE"), std::string::npos) << out;
   EXPECT_EQ(run("--walk a.csv:-3 --out x.yaml", &out), 2);
-  EXPECT_EQ(run("--walk rec.bag:15 --out x.yaml", &out), 2);
-  EXPECT_NE(out.find("bag input is not supported yet"), std::string::npos) << out;
+  EXPECT_EQ(run("--walk /nonexistent.bag:15 --out x.yaml", &out), 1);
+  EXPECT_NE(out.find("/nonexistent.bag: cannot open as a bag"), std::string::npos) << out;
+  EXPECT_EQ(run("--walk a.csv:10 --out x.yaml --placement belt", &out), 2);
+  EXPECT_NE(out.find("--placement 'belt' is not waist or handheld"), std::string::npos) << out;
   EXPECT_EQ(run("--walk a.csv:10 --out x.yaml --frobnicate", &out), 2);
   EXPECT_EQ(run("--walk /nonexistent.csv:10 --out x.yaml", &out), 1);
   EXPECT_NE(out.find("/nonexistent.csv: cannot open"), std::string::npos) << out;
@@ -96,4 +164,109 @@ TEST(TuneTool, TunesAndWritesALoadableBase) {
   // FLL output too.
   ASSERT_EQ(run(args + " --per-cell --out " + dir + "/me.fll", &out), 0) << out;
   EXPECT_NO_THROW(loadRuleBase(dir + "/me.fll"));
+}
+
+TEST(TuneTool, ReadsStepEventsFromABag) {
+  // A bag as record.launch writes it: pdr/step_events of a walker with true length
+  // 0.28 + 0.1 f + 0.12 s; the tool must see the same steps as from the CSV of the same walk.
+  std::mt19937 rng(5);
+  const std::string dir = ::testing::TempDir();
+  std::string bag_args, csv_args;
+  const double points[][2] = {{1.5, 0.6}, {1.9, 1.0}, {2.2, 1.4}};
+  for (int k = 0; k < 3; ++k) {
+    const std::string csv = dir + "/events" + std::to_string(k) + ".csv";
+    const double d = writeWalk(csv, points[k][0], points[k][1], 30, &rng);
+    const Walk w = readStepsCsv(csv, d);
+    const std::string bag_path = dir + "/events" + std::to_string(k) + ".bag";
+    {
+      rosbag::Bag bag(bag_path, rosbag::bagmode::Write);
+      double t = 10.0;
+      uint32_t index = 0;
+      for (const StepFeatures& f : w.steps) {
+        pdr_msgs::StepEvent e;
+        t += 1.0 / f.frequency;
+        e.header.stamp = ros::Time(t);
+        e.index = index++;
+        e.frequency = f.frequency;
+        e.period = 1.0 / f.frequency;
+        e.strength = f.strength;
+        e.vertical_p2p = f.vertical_p2p;
+        bag.write("pdr/step_events", e.header.stamp, e);
+      }
+    }
+    bag_args += " --walk " + bag_path + ":" + std::to_string(d);
+    csv_args += " --walk " + csv + ":" + std::to_string(d);
+  }
+  std::string from_bag, from_csv;
+  ASSERT_EQ(run(bag_args + " --out " + dir + "/bag.yaml", &from_bag), 0) << from_bag;
+  ASSERT_EQ(run(csv_args + " --out " + dir + "/csv.yaml", &from_csv), 0) << from_csv;
+  EXPECT_NE(from_bag.find("events0.bag: bag, 30 step events on pdr/step_events"), std::string::npos)
+      << from_bag;
+  for (int k = 0; k < 3; ++k) {
+    const Row b = rowOf(from_bag, dir + "/events" + std::to_string(k) + ".bag");
+    const Row c = rowOf(from_csv, dir + "/events" + std::to_string(k) + ".csv");
+    EXPECT_EQ(b.steps, 30);
+    EXPECT_NEAR(b.before, c.before, 2e-3);  // the CSV rounds the features to 6 digits
+    EXPECT_NEAR(b.after, c.after, 2e-3);
+  }
+  std::string out;
+  EXPECT_EQ(run(" --walk " + dir + "/events0.bag:10 --steps-topic other --imu-topic none --out " +
+                    dir + "/x.yaml",
+                &out),
+            1);
+  EXPECT_NE(out.find("no messages on other nor on none"), std::string::npos) << out;
+}
+
+TEST(TuneTool, TunesFromSimulatedRawImuBagsAndCsv) {
+  if (!exists(PDR_SIMULATE)) {
+    std::printf("[ SKIP ] %s not built\n", PDR_SIMULATE);
+    GTEST_SKIP() << PDR_SIMULATE << " not built";
+  }
+  // Two walks recorded as raw IMU (imu/data_raw at 100 Hz): 50 steps of 60 cm and of 90 cm.
+  const std::string dir = ::testing::TempDir();
+  const std::string walks[] = {dir + "/sim60.bag", dir + "/sim90.bag"};
+  const double d60 = simulate("straight_60cm", 1, walks[0]);
+  const double d90 = simulate("straight_90cm", 1, walks[1]);
+  ASSERT_GT(d60, 0.0) << "pdr_simulate failed";
+  ASSERT_GT(d90, 0.0) << "pdr_simulate failed";
+  EXPECT_NEAR(d60, 30.0, 0.5);
+  EXPECT_NEAR(d90, 45.0, 0.5);
+  const std::string args = " --walk " + walks[0] + ":" + std::to_string(d60) + " --walk " +
+                           walks[1] + ":" + std::to_string(d90) + " --walker-height 1.75";
+  std::string out;
+  ASSERT_EQ(run(args + " --out " + dir + "/sim.yaml", &out), 0) << out;
+  std::printf("%s", out.c_str());
+  EXPECT_NE(out.find("sim60.bag: bag, imu/data_raw: "), std::string::npos) << out;
+  const Row r60 = rowOf(out, walks[0]), r90 = rowOf(out, walks[1]);
+  // The pipeline finds (nearly) all 50 steps; tuning brings both distances within 2 %.
+  EXPECT_GE(r60.steps, 47);
+  EXPECT_GE(r90.steps, 47);
+  EXPECT_LT(std::abs(r60.after_pct), 2.0) << out;
+  EXPECT_LT(std::abs(r90.after_pct), 2.0) << out;
+  EXPECT_LE(std::abs(r60.after_pct) + std::abs(r90.after_pct),
+            std::abs(r60.before_pct) + std::abs(r90.before_pct));
+  // The same walks as raw IMU CSV files: the same steps, the same tuned base.
+  const std::string csvs[] = {dir + "/sim60.csv", dir + "/sim90.csv"};
+  ASSERT_GT(bagToCsv(walks[0], csvs[0]), 1000u);
+  ASSERT_GT(bagToCsv(walks[1], csvs[1]), 1000u);
+  std::string csv_out;
+  ASSERT_EQ(run(" --walk " + csvs[0] + ":" + std::to_string(d60) + " --walk " + csvs[1] + ":" +
+                    std::to_string(d90) + " --walker-height 1.75 --out " + dir + "/sim_csv.yaml",
+                &csv_out),
+            0)
+      << csv_out;
+  EXPECT_NE(csv_out.find("sim60.csv: CSV of raw IMU samples, "), std::string::npos) << csv_out;
+  const Row c60 = rowOf(csv_out, csvs[0]), c90 = rowOf(csv_out, csvs[1]);
+  EXPECT_EQ(c60.steps, r60.steps);
+  EXPECT_EQ(c90.steps, r90.steps);
+  EXPECT_NEAR(c60.after, r60.after, 0.01);
+  EXPECT_NEAR(c90.after, r90.after, 0.01);
+  // A raw IMU CSV with a bad number names the file, line and column.
+  {
+    std::ofstream bad(dir + "/bad_imu.csv");
+    bad << "t,ax,ay,az\n0.00,0,0,9.81\n0.01,0,zero,9.81\n";
+  }
+  EXPECT_EQ(run(" --walk " + dir + "/bad_imu.csv:10 --out " + dir + "/x.yaml", &out), 1);
+  EXPECT_NE(out.find("bad_imu.csv:3: column 'ay': 'zero' is not a number"), std::string::npos)
+      << out;
 }

@@ -41,8 +41,8 @@ struct RuleBase {
   int centroid_resolution = 1000;
   // [m] standard deviation of one step's length error (the estimator's variance floor).
   double model_std = 0.05;
-  // [m] body height of the walker the base is designed or tuned for; 0 when unknown. The
-  // estimator scales the output terms by walker_height / reference_height when given a height.
+  // [m] body height of the walker the base is designed or tuned for; 0 when unknown. Given a
+  // walker height, the estimator rescales the base to it by dynamic similarity (scaleForHeight).
   double reference_height = 0.0;
 
   static constexpr int kNoRule = -1;
@@ -54,6 +54,19 @@ void validateRuleBase(const RuleBase& base);
 
 // Multiplies every output term's parameters and the output universe by `factor` (> 0).
 void scaleOutput(RuleBase* base, double factor);
+
+// Multiplies every input term's parameters and the input's universe by `factor` (> 0).
+void scaleInput(Variable* input, double factor);
+
+// Rescales a base made for a walker of height `base->reference_height` to a walker of height
+// `height` [m] by dynamic similarity (geometrically similar walkers walking at the same Froude
+// number, v^2 / (g l), make the same motion in units of their leg length l and of sqrt(l / g)):
+// with r = height / reference_height, lengths scale by r, step frequencies by 1 / sqrt(r) and the
+// strength (an acceleration, which scales as g, times a step duration) by sqrt(r). A base that
+// encodes the inverted pendulum for one leg length then encodes it for every leg length.
+// Sets reference_height = height and scales model_std by r. Throws std::invalid_argument when the
+// base has no reference height or `height` is not > 0.
+void scaleForHeight(RuleBase* base, double height);
 
 // An error in a rule-base file: the message names the file, line and field.
 class RuleBaseError : public std::runtime_error {

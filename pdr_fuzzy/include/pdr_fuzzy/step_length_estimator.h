@@ -52,7 +52,7 @@ class StepLengthEstimator {
   EstimatorCounters counters_;
 };
 
-// Mamdani base; the output is scaled by `output_scale` (walker height / reference height).
+// Mamdani base (makeStepLengthEstimator rescales it to a walker height by scaleForHeight).
 class FuzzyStepLength : public StepLengthEstimator {
  public:
   explicit FuzzyStepLength(RuleBase base);
@@ -127,8 +127,9 @@ class HeightStepLength : public StepLengthEstimator {
 struct StepLengthConfig {
   std::string model = "fuzzy";  // fuzzy | weinberg | kim | constant | height
   std::string rule_base;        // fuzzy: path of a .yaml or .fll rule base (required)
-  // [m] walker height, 0 = not given. fuzzy: output scaled by height / the base's
-  // reference_height; weinberg, kim, constant: K or the length scaled by height / 1.70 m;
+  // [m] walker height, 0 = not given. fuzzy: the base rescaled from its reference_height by
+  // dynamic similarity (scaleForHeight); weinberg, kim, constant: K or the length scaled by
+  // height / 1.70 m;
   // height: required.
   double walker_height = 0.0;
   double weinberg_k = 0.4718;      // 1.70 m walker: 0.706 m at 5 m/s^2 peak-to-peak

@@ -19,6 +19,9 @@ struct Walk {
 };
 
 struct TuningOptions {
+  // One common factor of every output term (the walker's overall step scale, what a few walks
+  // determine best); no prior on it.
+  bool fit_output_scale = true;
   bool fit_output_centres = true;  // translate each output term
   bool fit_input_centres = false;  // translate each input term (vertices on a universe bound stay)
   // Before fitting, give every non-empty cell its own output term (a copy of the cell's term,

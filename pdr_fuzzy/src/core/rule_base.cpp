@@ -87,4 +87,31 @@ void scaleOutput(RuleBase* base, double factor) {
   base->model_std *= factor;
 }
 
+void scaleInput(Variable* input, double factor) {
+  if (!(factor > 0.0) || !std::isfinite(factor)) {
+    throw std::invalid_argument("input scale factor must be finite and > 0");
+  }
+  input->min *= factor;
+  input->max *= factor;
+  for (Term& t : input->terms) {
+    auto& p = t.mf.mutableParameters();
+    for (int i = 0; i < t.mf.parameterCount(); ++i) p[i] *= factor;
+  }
+}
+
+void scaleForHeight(RuleBase* base, double height) {
+  if (!(base->reference_height > 0.0)) {
+    throw std::invalid_argument("rule base '" + base->name +
+                                "' has no reference_height to scale from");
+  }
+  if (!(height > 0.0) || !std::isfinite(height)) {
+    throw std::invalid_argument("walker height must be finite and > 0 m");
+  }
+  const double r = height / base->reference_height;
+  scaleOutput(base, r);
+  scaleInput(&base->frequency, 1.0 / std::sqrt(r));
+  scaleInput(&base->strength, std::sqrt(r));
+  base->reference_height = height;
+}
+
 }  // namespace pdr_fuzzy

@@ -152,7 +152,7 @@ std::unique_ptr<StepLengthEstimator> makeStepLengthEstimator(const StepLengthCon
                                     " given but rule base '" + c.rule_base +
                                     "' has no reference_height to scale from");
       }
-      scaleOutput(&base, c.walker_height / base.reference_height);
+      scaleForHeight(&base, c.walker_height);
     }
     return std::make_unique<FuzzyStepLength>(std::move(base));
   }

@@ -13,7 +13,8 @@ namespace pdr_fuzzy {
 
 namespace {
 
-// The tunable parameters: one translation per selected term.
+// The tunable parameters: one translation per selected term, or (variable == nullptr) the
+// relative change of a common scale of every output term.
 struct Parameter {
   Variable RuleBase::*variable;
   size_t term;
@@ -32,6 +33,10 @@ RuleBase applyShifts(const RuleBase& base, const std::vector<Parameter>& params,
                      const Eigen::VectorXd& x) {
   RuleBase b = base;
   for (size_t i = 0; i < params.size(); ++i) {
+    if (params[i].variable == nullptr) scaleOutput(&b, 1.0 + x[i]);
+  }
+  for (size_t i = 0; i < params.size(); ++i) {
+    if (params[i].variable == nullptr) continue;
     Variable& v = b.*(params[i].variable);
     const bool input = params[i].variable != &RuleBase::length;
     shiftTerm(base.*(params[i].variable), &v.terms[params[i].term], x[i], input);
@@ -58,7 +63,10 @@ bool residuals(const RuleBase& base, const std::vector<Parameter>& params,
   } catch (const std::invalid_argument&) {
     return false;
   }
-  for (size_t i = 0; i < params.size(); ++i) (*r)[walks.size() + i] = prior * x[i];
+  // The common scale has no prior: it is what the walks determine best.
+  for (size_t i = 0; i < params.size(); ++i) {
+    (*r)[walks.size() + i] = params[i].variable == nullptr ? 0.0 : prior * x[i];
+  }
   return true;
 }
 
@@ -114,13 +122,15 @@ RuleBase tuneRuleBase(const RuleBase& start, const std::vector<Walk>& walks,
   if (!(opt.prior_weight >= 0.0) || opt.max_iterations < 1) {
     throw std::invalid_argument("tuning: prior_weight must be >= 0 and max_iterations >= 1");
   }
-  if (!opt.fit_output_centres && !opt.fit_input_centres) {
-    throw std::invalid_argument("tuning: nothing to fit (output and input centres both off)");
+  if (!opt.fit_output_centres && !opt.fit_input_centres && !opt.fit_output_scale) {
+    throw std::invalid_argument(
+        "tuning: nothing to fit (output scale, output and input centres all off)");
   }
   MamdaniEngine check(start);  // validates the starting base
   const RuleBase initial = opt.split_cells ? splitCells(start) : start;
 
   std::vector<Parameter> params;
+  if (opt.fit_output_scale) params.push_back({nullptr, 0});
   if (opt.fit_output_centres) {
     for (size_t k = 0; k < initial.length.terms.size(); ++k)
       params.push_back({&RuleBase::length, k});

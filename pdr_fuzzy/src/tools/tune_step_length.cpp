@@ -6,8 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "pdr_fusion/calibration/calibration_io.h"
 #include "pdr_fuzzy/rule_base_io.h"
 #include "pdr_fuzzy/step_length_tuning.h"
+#include "walk_recording.h"
 
 namespace {
 
@@ -15,25 +17,38 @@ const char* kUsage =
     "usage: pdr_tune_step_length --walk FILE:DISTANCE [--walk FILE:DISTANCE ...] --out BASE\n"
     "                            [--rule-base START] [--walker-height METRES] [--fit-inputs]\n"
     "                            [--per-cell] [--prior-weight W] [--model NAME]\n"
+    "                            [--steps-topic T] [--imu-topic T] [--placement P]\n"
+    "                            [--calibration FILE]\n"
     "\n"
     "Fits the output term centres of a Mamdani step-length rule base (and with --fit-inputs the\n"
     "input term centres) by least squares so that each walk's summed step lengths match its\n"
     "true distance, prints the distance errors before and after, and writes the tuned base.\n"
     "\n"
-    "  --walk FILE:DISTANCE  steps of one walk and its true distance [m]. FILE is a CSV with a\n"
-    "                        header naming the columns t,frequency,strength[,vertical_p2p]\n"
-    "                        (as the offline runner writes steps.csv). Repeat for each walk.\n"
+    "  --walk FILE:DISTANCE  one walk and its true distance [m]; repeat for each walk. FILE:\n"
+    "                        * a CSV of steps, header t,frequency,strength[,vertical_p2p]\n"
+    "                          (the offline runner's steps.csv);\n"
+    "                        * a CSV of raw IMU samples, header t,ax,ay,az[,gx,gy,gz]\n"
+    "                          (s, m/s^2, rad/s): steps detected by pdr_fusion's pipeline;\n"
+    "                        * a .bag: the pdr_msgs/StepEvent on the steps topic, or when there\n"
+    "                          are none the sensor_msgs/Imu on the IMU topic, through the\n"
+    "                          pipeline\n"
     "  --out BASE            tuned base to write (.yaml, or .fll for fuzzylite)\n"
     "  --rule-base START     base to start from (.yaml or .fll); default: the package's\n"
     "                        config/default_adult.yaml\n"
-    "  --walker-height M     scale the start base's output by M / its reference height first\n"
+    "  --walker-height M     rescale the start base to a walker of M metres first (dynamic\n"
+    "                        similarity from its reference height)\n"
     "  --fit-inputs          also translate the input terms\n"
     "  --per-cell            give every rule-table cell its own output term before fitting\n"
     "  --prior-weight W      weight of the shifts' prior [m per m], default 1\n"
     "  --model NAME          fuzzy (default) or a baseline: weinberg, kim, constant, height.\n"
     "                        A baseline's one constant (K, the length, or for height the\n"
     "                        walker height) is fitted by linear least squares and BASE is\n"
-    "                        written as step_length_node parameters (rosparam YAML)\n";
+    "                        written as step_length_node parameters (rosparam YAML)\n"
+    "  --steps-topic T       bag topic of step events, default pdr/step_events\n"
+    "  --imu-topic T         bag topic of raw IMU samples, default imu/data_raw\n"
+    "  --placement P         raw IMU recordings: waist (default) or handheld\n"
+    "  --calibration FILE    raw IMU recordings: pdr_calibrate's YAML, applied before the\n"
+    "                        pipeline (default: the samples are used as they are)\n";
 
 [[noreturn]] void usageError(const std::string& what) {
   std::fprintf(stderr, "pdr_tune_step_length: %s (see --help)\n", what.c_str());
@@ -63,16 +78,26 @@ void printWalks(const std::vector<pdr_fuzzy::WalkResult>& before,
   }
 }
 
+std::vector<pdr_fuzzy::Walk> readWalks(const std::vector<std::pair<std::string, double>>& walk_args,
+                                       const pdr_fuzzy::tools::RecordingOptions& options) {
+  std::vector<pdr_fuzzy::Walk> walks;
+  for (const auto& [file, d] : walk_args) {
+    pdr_fuzzy::tools::Recording r = pdr_fuzzy::tools::readWalkRecording(file, d, options);
+    std::printf("%s: %s\n", file.c_str(), r.source.c_str());
+    walks.push_back(std::move(r.walk));
+  }
+  return walks;
+}
+
 int fitBaselineMain(const std::string& model, double height,
                     const std::vector<std::pair<std::string, double>>& walk_args,
-                    const std::string& out) {
+                    const pdr_fuzzy::tools::RecordingOptions& recording, const std::string& out) {
   using namespace pdr_fuzzy;
   try {
     StepLengthConfig c;
     c.model = model;
     c.walker_height = height;
-    std::vector<Walk> walks;
-    for (const auto& [file, d] : walk_args) walks.push_back(readStepsCsv(file, d));
+    const std::vector<Walk> walks = readWalks(walk_args, recording);
     const BaselineFit fit = fitBaseline(c, walks);
     printWalks(fit.before, fit.after);
     std::printf("RMS distance error: before %.3f m, after %.3f m\n", fit.rms_before, fit.rms_after);
@@ -106,6 +131,8 @@ int main(int argc, char** argv) {
   TuningOptions options;
   std::string model = "fuzzy";
   bool fuzzy_only_option = false;
+  tools::RecordingOptions recording;
+  std::string calibration;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -142,6 +169,21 @@ int main(int argc, char** argv) {
       options.prior_weight = parseNumber(value(), "--prior-weight");
       if (!(options.prior_weight >= 0.0)) usageError("--prior-weight must be >= 0");
       fuzzy_only_option = true;
+    } else if (a == "--steps-topic") {
+      recording.steps_topic = value();
+    } else if (a == "--imu-topic") {
+      recording.imu_topic = value();
+    } else if (a == "--placement") {
+      const std::string p = value();
+      if (p == "waist") {
+        recording.pipeline.placement = pdr_fusion::Placement::Waist;
+      } else if (p == "handheld") {
+        recording.pipeline.placement = pdr_fusion::Placement::Handheld;
+      } else {
+        usageError("--placement '" + p + "' is not waist or handheld");
+      }
+    } else if (a == "--calibration") {
+      calibration = value();
     } else if (a == "--model") {
       model = value();
       bool known = false;
@@ -158,25 +200,33 @@ int main(int argc, char** argv) {
     usageError("--rule-base, --fit-inputs, --per-cell and --prior-weight apply to --model fuzzy");
   }
   if (model == "height" && height <= 0.0) usageError("--model height needs --walker-height");
-  for (const auto& [file, d] : walk_args) {
-    if (file.size() > 4 && file.compare(file.size() - 4, 4, ".bag") == 0) {
-      usageError("--walk " + file +
-                 ": bag input is not supported yet; run the offline runner "
-                 "to write the walk's steps.csv and pass that");
+  if (!calibration.empty()) {
+    const auto loaded = pdr_fusion::calibration::loadCalibrationFile(calibration);
+    if (!loaded) {
+      std::fprintf(stderr, "pdr_tune_step_length: %s\n", loaded.error().message.c_str());
+      return 1;
     }
+    const pdr_fusion::calibration::ImuCalibration& c = loaded.value();
+    if (!c.accelerometer && !c.gyroscope) {
+      std::fprintf(stderr,
+                   "pdr_tune_step_length: %s has neither an accelerometer nor a gyroscope "
+                   "section\n",
+                   calibration.c_str());
+      return 1;
+    }
+    if (c.accelerometer) recording.pipeline.accel_calibration = *c.accelerometer;
+    if (c.gyroscope) recording.pipeline.gyro_calibration = *c.gyroscope;
   }
-  if (model != "fuzzy") return fitBaselineMain(model, height, walk_args, out);
+  if (model != "fuzzy") return fitBaselineMain(model, height, walk_args, recording, out);
   try {
     RuleBase base = loadRuleBase(start);
     if (height > 0.0) {
       if (base.reference_height <= 0.0) {
         throw std::invalid_argument(start + " has no reference_height to scale from");
       }
-      scaleOutput(&base, height / base.reference_height);
-      base.reference_height = height;
+      scaleForHeight(&base, height);
     }
-    std::vector<Walk> walks;
-    for (const auto& [file, d] : walk_args) walks.push_back(readStepsCsv(file, d));
+    const std::vector<Walk> walks = readWalks(walk_args, recording);
     TuningReport r;
     RuleBase tuned = tuneRuleBase(base, walks, options, &r);
     if (height > 0.0) tuned.reference_height = height;

@@ -1,0 +1,211 @@
+#include "walk_recording.h"
+
+#include <pdr_msgs/StepEvent.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <sensor_msgs/Imu.h>
+
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace pdr_fuzzy {
+namespace tools {
+namespace {
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::vector<std::string> splitCsv(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) {
+    const size_t a = cell.find_first_not_of(" \t\r"), b = cell.find_last_not_of(" \t\r");
+    cells.push_back(a == std::string::npos ? "" : cell.substr(a, b - a + 1));
+  }
+  return cells;
+}
+
+StepFeatures featuresOf(const pdr_fusion::StepEvent& e) {
+  StepFeatures f;
+  f.frequency = e.frequency;
+  f.strength = e.strength;
+  f.vertical_p2p = e.vertical_p2p;
+  f.period = e.period;
+  return f;
+}
+
+// Feeds raw samples through the fusion pipeline and collects the steps.
+class StepCollector {
+ public:
+  explicit StepCollector(const pdr_fusion::PipelineConfig& config) : pipeline_(config) {}
+  void add(const pdr_fusion::ImuSample& s) {
+    const auto out = pipeline_.process(s);
+    if (!out) return;
+    for (const pdr_fusion::StepEvent& e : out->steps) steps_.push_back(featuresOf(e));
+  }
+  std::vector<StepFeatures>& steps() { return steps_; }
+  const pdr_fusion::PipelineCounters& counters() const { return pipeline_.counters(); }
+
+ private:
+  pdr_fusion::FusionPipeline pipeline_;
+  std::vector<StepFeatures> steps_;
+};
+
+std::string pipelineSummary(const StepCollector& c) {
+  std::ostringstream m;
+  m << c.counters().samples << " IMU samples";
+  if (c.counters().non_finite) m << " (" << c.counters().non_finite << " non-finite skipped)";
+  m << " through the step detector: " << c.counters().steps << " steps";
+  return m.str();
+}
+
+Recording readImuCsv(const std::string& path, double distance, const RecordingOptions& options,
+                     const std::map<std::string, size_t>& column, std::ifstream& in) {
+  const bool gyro = column.count("gx") && column.count("gy") && column.count("gz");
+  StepCollector collector(options.pipeline);
+  std::string line;
+  size_t line_no = 1;
+  auto number = [&](const std::vector<std::string>& cells, const char* name) {
+    const size_t i = column.at(name);
+    if (i >= cells.size()) {
+      throw std::runtime_error(path + ":" + std::to_string(line_no) + ": column '" + name +
+                               "' is missing");
+    }
+    try {
+      size_t used = 0;
+      const double v = std::stod(cells[i], &used);
+      if (used == cells[i].size()) return v;
+    } catch (const std::logic_error&) {
+    }
+    throw std::runtime_error(path + ":" + std::to_string(line_no) + ": column '" + name + "': '" +
+                             cells[i] + "' is not a number");
+  };
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const std::vector<std::string> cells = splitCsv(line);
+    pdr_fusion::ImuSample s;
+    s.t = number(cells, "t");
+    s.accel = Eigen::Vector3d(number(cells, "ax"), number(cells, "ay"), number(cells, "az"));
+    if (gyro)
+      s.gyro = Eigen::Vector3d(number(cells, "gx"), number(cells, "gy"), number(cells, "gz"));
+    collector.add(s);
+  }
+  Recording r;
+  r.walk.name = path;
+  r.walk.distance = distance;
+  r.walk.steps = std::move(collector.steps());
+  r.source = "CSV of raw IMU samples, " + pipelineSummary(collector);
+  return r;
+}
+
+Recording readCsv(const std::string& path, double distance, const RecordingOptions& options) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  std::string header;
+  if (!std::getline(in, header)) throw std::runtime_error(path + ":1: empty file (no header)");
+  std::map<std::string, size_t> column;
+  const std::vector<std::string> names = splitCsv(header);
+  for (size_t i = 0; i < names.size(); ++i) column[names[i]] = i;
+  if (column.count("frequency") && column.count("strength")) {
+    Recording r;
+    r.walk = readStepsCsv(path, distance);
+    r.source = "CSV of " + std::to_string(r.walk.steps.size()) + " steps";
+    return r;
+  }
+  if (column.count("t") && column.count("ax") && column.count("ay") && column.count("az")) {
+    return readImuCsv(path, distance, options, column, in);
+  }
+  throw std::runtime_error(path + ":1: header '" + header +
+                           "' names neither steps (t,frequency,strength) nor IMU samples "
+                           "(t,ax,ay,az[,gx,gy,gz])");
+}
+
+Recording readBag(const std::string& path, double distance, const RecordingOptions& options) {
+  rosbag::Bag bag;
+  try {
+    bag.open(path, rosbag::bagmode::Read);
+  } catch (const rosbag::BagException& e) {
+    throw std::runtime_error(path + ": cannot open as a bag: " + e.what());
+  }
+  Recording r;
+  r.walk.name = path;
+  r.walk.distance = distance;
+  size_t events = 0, other = 0;
+  {
+    rosbag::View view(bag, rosbag::TopicQuery(options.steps_topic));
+    for (const rosbag::MessageInstance& m : view) {
+      const pdr_msgs::StepEvent::ConstPtr e = m.instantiate<pdr_msgs::StepEvent>();
+      if (!e) {
+        ++other;
+        continue;
+      }
+      ++events;
+      StepFeatures f;
+      f.frequency = e->frequency;
+      f.strength = e->strength;
+      f.vertical_p2p = e->vertical_p2p;
+      f.period = e->period;
+      f.frequency_variance = e->frequency_variance;
+      f.strength_variance = e->strength_variance;
+      r.walk.steps.push_back(f);
+    }
+  }
+  if (other > 0) {
+    throw std::runtime_error(path + ": topic " + options.steps_topic + " has " +
+                             std::to_string(other) + " messages that are not pdr_msgs/StepEvent");
+  }
+  if (events > 0) {
+    r.source = "bag, " + std::to_string(events) + " step events on " + options.steps_topic;
+    return r;
+  }
+  StepCollector collector(options.pipeline);
+  size_t imu = 0;
+  rosbag::View view(bag, rosbag::TopicQuery(options.imu_topic));
+  for (const rosbag::MessageInstance& m : view) {
+    const sensor_msgs::Imu::ConstPtr msg = m.instantiate<sensor_msgs::Imu>();
+    if (!msg) {
+      throw std::runtime_error(path + ": topic " + options.imu_topic +
+                               " has a message that is not sensor_msgs/Imu (" + m.getDataType() +
+                               ")");
+    }
+    ++imu;
+    pdr_fusion::ImuSample s;
+    s.t = msg->header.stamp.toSec();
+    s.accel = Eigen::Vector3d(msg->linear_acceleration.x, msg->linear_acceleration.y,
+                              msg->linear_acceleration.z);
+    // REP-145: a covariance[0] of -1 says the field is not provided.
+    if (msg->angular_velocity_covariance[0] != -1.0) {
+      s.gyro = Eigen::Vector3d(msg->angular_velocity.x, msg->angular_velocity.y,
+                               msg->angular_velocity.z);
+    }
+    collector.add(s);
+  }
+  if (imu == 0) {
+    throw std::runtime_error(path + ": no messages on " + options.steps_topic + " nor on " +
+                             options.imu_topic);
+  }
+  r.walk.steps = std::move(collector.steps());
+  r.source = "bag, " + options.imu_topic + ": " + pipelineSummary(collector);
+  return r;
+}
+
+}  // namespace
+
+Recording readWalkRecording(const std::string& path, double distance,
+                            const RecordingOptions& options) {
+  Recording r =
+      endsWith(path, ".bag") ? readBag(path, distance, options) : readCsv(path, distance, options);
+  if (r.walk.steps.empty()) throw std::runtime_error(path + ": no steps (" + r.source + ")");
+  return r;
+}
+
+}  // namespace tools
+}  // namespace pdr_fuzzy
