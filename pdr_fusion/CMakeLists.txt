@@ -51,13 +51,8 @@ target_link_libraries(attitude_node pdr_fusion_ros)
 add_executable(step_node src/ros/step_node.cpp)
 target_link_libraries(step_node pdr_fusion_ros)
 
-# Offline runner (moves to pdr_localization with the particle filter).
-add_executable(pdr_offline src/tools/pdr_offline.cpp src/tools/recording_reader.cpp)
-target_include_directories(pdr_offline PRIVATE src/tools ${catkin_INCLUDE_DIRS})
-target_link_libraries(pdr_offline pdr_fusion_core pdr_fusion_io ${catkin_LIBRARIES})
-add_dependencies(pdr_offline ${catkin_EXPORTED_TARGETS})
-
-install(TARGETS attitude_node step_node pdr_offline
+# The offline runner (pdr_offline) is in pdr_localization, with the particle filter.
+install(TARGETS attitude_node step_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 # --- end attitude and steps ---
 
@@ -80,12 +75,6 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_ipol_gait test/test_ipol_gait.cpp TIMEOUT 300)
   target_link_libraries(test_ipol_gait pdr_fusion_core pdr_fusion_test_support gtest_main)
   target_compile_definitions(test_ipol_gait PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}")
-  catkin_add_gtest(test_pdr_offline test/test_pdr_offline.cpp)
-  target_include_directories(test_pdr_offline PRIVATE test ${catkin_INCLUDE_DIRS})
-  target_link_libraries(test_pdr_offline pdr_fusion_core ${catkin_LIBRARIES} gtest_main)
-  target_compile_definitions(test_pdr_offline PRIVATE
-    PDR_OFFLINE_EXE="${CATKIN_DEVEL_PREFIX}/lib/pdr_fusion/pdr_offline")
-  add_dependencies(test_pdr_offline pdr_offline)
 
   find_package(rostest REQUIRED)
   add_rostest_gtest(test_fusion_nodes test/fusion_nodes.test test/test_fusion_nodes.cpp)

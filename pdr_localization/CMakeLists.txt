@@ -4,8 +4,11 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# rosbag, roslib, sensor_msgs, tf2_msgs and the other pdr packages: the offline runner (it chains
+# the other packages' cores and reads and writes bags).
 find_package(catkin REQUIRED COMPONENTS roscpp std_msgs std_srvs geometry_msgs nav_msgs tf2
-  tf2_ros diagnostic_updater diagnostic_msgs pdr_msgs)
+  tf2_ros diagnostic_updater diagnostic_msgs pdr_msgs rosbag roslib sensor_msgs tf2_msgs
+  pdr_fusion pdr_fuzzy pdr_driver)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(octomap REQUIRED)
@@ -13,9 +16,9 @@ find_package(PNG REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES pdr_localization_core pdr_localization_io pdr_localization_ros
+  LIBRARIES pdr_localization_core pdr_localization_io pdr_localization_ros pdr_localization_offline
   CATKIN_DEPENDS roscpp std_msgs std_srvs geometry_msgs nav_msgs tf2 tf2_ros diagnostic_updater
-    diagnostic_msgs pdr_msgs
+    diagnostic_msgs pdr_msgs pdr_fusion pdr_fuzzy
   DEPENDS EIGEN3)
 
 # ROS-free core: std + Eigen only.
@@ -59,14 +62,31 @@ target_link_libraries(dead_reckoning pdr_localization_ros)
 add_executable(particle_filter src/particle_filter_node.cpp)
 target_link_libraries(particle_filter pdr_localization_ros)
 
+# The offline runner's processing: the nodes' cores chained as their topics chain them (ROS-free;
+# the one library of this package that links the other packages' cores).
+add_library(pdr_localization_offline src/offline/offline_runner.cpp)
+target_include_directories(pdr_localization_offline PUBLIC include ${pdr_fusion_INCLUDE_DIRS}
+  ${pdr_fuzzy_INCLUDE_DIRS})
+target_link_libraries(pdr_localization_offline PUBLIC pdr_localization_core ${pdr_fusion_LIBRARIES}
+  ${pdr_fuzzy_LIBRARIES})
+
 # Command-line tools.
+get_filename_component(PDR_PKG_REAL "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
+add_executable(pdr_offline src/tools/pdr_offline.cpp)
+target_include_directories(pdr_offline PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(pdr_offline pdr_localization_offline pdr_localization_ros
+  ${pdr_driver_LIBRARIES} ${catkin_LIBRARIES})
+target_compile_definitions(pdr_offline PRIVATE
+  PDR_FUZZY_DEFAULT_BASE="${PDR_PKG_REAL}/../pdr_fuzzy/config/default_adult.yaml")
+add_dependencies(pdr_offline ${catkin_EXPORTED_TARGETS})
 add_executable(pdr_make_map src/tools/pdr_make_map.cpp)
 target_link_libraries(pdr_make_map pdr_localization_io)
 add_executable(pdr_localize_trace src/tools/pdr_localize_trace.cpp)
 target_link_libraries(pdr_localize_trace pdr_localization_io)
 
-install(TARGETS pdr_localization_core pdr_localization_io pdr_localization_ros map_loader
-  dead_reckoning particle_filter pdr_make_map pdr_localize_trace
+install(TARGETS pdr_localization_core pdr_localization_io pdr_localization_ros
+  pdr_localization_offline map_loader dead_reckoning particle_filter pdr_make_map pdr_localize_trace
+  pdr_offline
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -75,12 +95,21 @@ install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # Real recordings: ../shared/datasets from the repository root (the package dir is reached through
 # a symlink in .ws/src, hence REALPATH).
-get_filename_component(PDR_PKG_REAL "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
 get_filename_component(PDR_DATASETS_DIR "${PDR_PKG_REAL}/../../shared/datasets" ABSOLUTE)
+# A git worktree may sit deeper than the main checkout: the nearest ancestor holding
+# shared/datasets wins (tests skip when there is none).
+set(_dir "${PDR_PKG_REAL}/..")
+foreach(_up RANGE 3)
+  get_filename_component(_dir "${_dir}/.." ABSOLUTE)
+  if(EXISTS "${_dir}/shared/datasets")
+    set(PDR_DATASETS_DIR "${_dir}/shared/datasets")
+    break()
+  endif()
+endforeach()
 
 if(CATKIN_ENABLE_TESTING)
   foreach(t map_loading grid_traversal wall_map particle_filter dead_reckoning octomap_io
-      real_floor_plan trace_evaluation)
+      real_floor_plan trace_evaluation normal_sampler)
     catkin_add_gtest(test_${t} test/test_${t}.cpp)
     target_link_libraries(test_${t} pdr_localization_io pdr_localization_core PNG::PNG gtest_main)
     target_compile_definitions(test_${t} PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}"
@@ -99,6 +128,45 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_particle_filter_node particle_filter map_loader dead_reckoning
     ${catkin_EXPORTED_TARGETS})
   add_rostest(test/particle_filter_node_unknown_heading.test DEPENDENCIES test_particle_filter_node)
+
+  # The offline runner: the tool on CSV and bag walks (moved from pdr_fusion).
+  catkin_add_gtest(test_pdr_offline test/test_pdr_offline.cpp)
+  target_include_directories(test_pdr_offline PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_pdr_offline pdr_localization_io ${pdr_fusion_LIBRARIES}
+    ${catkin_LIBRARIES} gtest_main)
+  target_compile_definitions(test_pdr_offline PRIVATE
+    PDR_OFFLINE_EXE="${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}/pdr_offline"
+    PDR_LOCALIZATION_TEST_DIR="${PDR_PKG_REAL}/test")
+  add_dependencies(test_pdr_offline pdr_offline)
+
+  # Accuracy of the offline runner's code on the simulated loop (10 seeds).
+  find_package(pdr_sim REQUIRED)  # test only; not through catkin's components (keeps catkin_*)
+  catkin_add_gtest(test_offline_accuracy test/test_offline_accuracy.cpp TIMEOUT 600)
+  target_include_directories(test_offline_accuracy PRIVATE ${pdr_sim_INCLUDE_DIRS})
+  target_link_libraries(test_offline_accuracy pdr_localization_offline pdr_localization_io
+    ${pdr_sim_LIBRARIES} gtest_main)
+  target_compile_definitions(test_offline_accuracy PRIVATE PDR_MAPS_DIR="${PDR_PKG_REAL}/../maps"
+    PDR_FUZZY_DEFAULT_BASE="${PDR_PKG_REAL}/../pdr_fuzzy/config/default_adult.yaml")
+
+  # Site-1 with our own steps from the handheld traces (skips without the dataset).
+  catkin_add_gtest(test_site1_own_steps test/test_site1_own_steps.cpp TIMEOUT 900)
+  target_link_libraries(test_site1_own_steps pdr_localization_offline pdr_localization_io
+    ${pdr_driver_LIBRARIES} gtest_main)
+  target_include_directories(test_site1_own_steps PRIVATE ${pdr_driver_INCLUDE_DIRS})
+  target_compile_definitions(test_site1_own_steps PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}"
+    PDR_FUZZY_DEFAULT_BASE="${PDR_PKG_REAL}/../pdr_fuzzy/config/default_adult.yaml")
+
+  # Offline equals live: the live nodes (rostest) and pdr_offline on one simulated lap.
+  add_rostest_gtest(test_offline_equals_live test/offline_equals_live.test
+    test/test_offline_equals_live.cpp)
+  target_include_directories(test_offline_equals_live PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_offline_equals_live ${catkin_LIBRARIES})
+  target_compile_definitions(test_offline_equals_live PRIVATE
+    PDR_OFFLINE_EXE="${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}/pdr_offline"
+    PDR_SIMULATE_EXE="${CATKIN_DEVEL_PREFIX}/lib/pdr_sim/pdr_simulate"
+    PDR_MAPS_DIR="${PDR_PKG_REAL}/../maps")
+  add_dependencies(test_offline_equals_live pdr_offline particle_filter pdr_simulate attitude_node
+    step_node step_length_node ${catkin_EXPORTED_TARGETS})
 endif()
 
 option(PDR_BUILD_BENCH "Build the Google Benchmark programs" OFF)
@@ -109,4 +177,11 @@ if(PDR_BUILD_BENCH)
     benchmark::benchmark)
   target_compile_definitions(bench_particle_filter PRIVATE
     PDR_DATASETS_DIR="${PDR_DATASETS_DIR}")
+  find_package(pdr_sim REQUIRED)
+  add_executable(bench_offline bench/bench_offline.cpp)
+  target_include_directories(bench_offline PRIVATE ${pdr_sim_INCLUDE_DIRS})
+  target_link_libraries(bench_offline pdr_localization_offline pdr_localization_io
+    ${pdr_sim_LIBRARIES} benchmark::benchmark)
+  target_compile_definitions(bench_offline PRIVATE PDR_MAPS_DIR="${PDR_PKG_REAL}/../maps"
+    PDR_FUZZY_DEFAULT_BASE="${PDR_PKG_REAL}/../pdr_fuzzy/config/default_adult.yaml")
 endif()

@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
+#include "pdr_localization/grid_traversal.h"
 #include "pdr_localization/wall_map.h"
 #include "synthetic_maps.h"
 
@@ -82,6 +86,55 @@ TEST(WallMap, DiagonalGapBetweenCornerTouchingWallsIsClosed) {
   const WallMap m(g, WallMapConfig());
   EXPECT_TRUE(m.segmentCrossesWall({1.5, 1.5}, {2.5, 2.5}));
   EXPECT_FALSE(m.segmentCrossesWall({0.5, 0.5}, {1.5, 1.5}));
+}
+
+// Clearance by hand on a 7 x 5 grid with one wall cell at (2, 2): Chebyshev distance to it or to
+// the outside (one cell beyond the border).
+TEST(WallMap, ClearanceIsTheChebyshevDistanceToWallsAndOutside) {
+  OccupancyGrid g = emptyGrid(7, 5, 1.0);
+  g.set(2, 2, OccupancyGrid::kOccupied);
+  const WallMap m(g, WallMapConfig());
+  EXPECT_EQ(m.clearance(2, 2), 0);
+  EXPECT_EQ(m.clearance(3, 3), 1);
+  EXPECT_EQ(m.clearance(0, 0), 1);  // next to the outside
+  EXPECT_EQ(m.clearance(4, 2), 2);  // wall 2 cells west, outside 3 cells east
+  EXPECT_EQ(m.clearance(5, 2), 2);  // outside 2 cells east
+  EXPECT_EQ(m.clearance(3, 2), 1);
+  EXPECT_EQ(m.clearance(-1, 0), 0);
+}
+
+// The clearance shortcut answers exactly as the full traversal: random segments of up to 3 cells
+// (and a few long ones) on a random map, rotated origin included.
+TEST(WallMap, ClearanceShortcutAgreesWithTraversal) {
+  std::mt19937_64 rng(11);
+  GridInfo info;
+  info.width = 60;
+  info.height = 40;
+  info.resolution = 0.25;
+  info.origin_x = -3.0;
+  info.origin_y = 2.0;
+  info.origin_yaw = 0.3;
+  OccupancyGrid g(info, OccupancyGrid::kFree);
+  std::uniform_int_distribution<int> ui(0, 59), uj(0, 39);
+  for (int k = 0; k < 40; ++k) g.set(ui(rng), uj(rng), OccupancyGrid::kOccupied);
+  const WallMap m(g, WallMapConfig());
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int checked = 0, crossing = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const Eigen::Vector2d a =
+        g.gridToWorld(Eigen::Vector2d(62.0 * u(rng) - 1.0, 42.0 * u(rng) - 1.0));
+    const double len = (k % 100 == 0 ? 10.0 : 0.75) * u(rng), dir = 2.0 * M_PI * u(rng);
+    const Eigen::Vector2d b = a + len * Eigen::Vector2d(std::cos(dir), std::sin(dir));
+    const bool traversal = !traverseSegment(g.worldToGrid(a), g.worldToGrid(b),
+                                            [&](int i, int j) { return !m.isWallCell(i, j); });
+    ASSERT_EQ(m.segmentCrossesWall(a, b), traversal) << "segment " << k;
+    ++checked;
+    crossing += traversal;
+  }
+  EXPECT_GT(crossing, 100);
+  EXPECT_GT(checked - crossing, 100);
+  const Eigen::Vector2d nan(NAN, 0.0);
+  EXPECT_TRUE(m.segmentCrossesWall(nan, Eigen::Vector2d(0.0, 3.0)));
 }
 
 }  // namespace

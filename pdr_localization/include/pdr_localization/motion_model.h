@@ -7,6 +7,7 @@
 #include <random>
 #include <string>
 
+#include "pdr_localization/normal_sampler.h"
 #include "pdr_localization/wall_map.h"
 
 namespace pdr_localization {
@@ -52,7 +53,8 @@ struct StepMotionConfig {
   std::string validate() const;      // empty when valid, else field, value and range
 };
 
-// x += s L' cos(h + b + e_h), y += s L' sin(h + b + e_h) with L' = L + e_L.
+// x += s L' cos(h + b + e_h), y += s L' sin(h + b + e_h) with L' = L + e_L. Normal draws by the
+// ziggurat (NormalSampler).
 class StepMotionModel : public MotionModel {
  public:
   explicit StepMotionModel(const StepMotionConfig& config);  // throws std::invalid_argument
@@ -61,6 +63,7 @@ class StepMotionModel : public MotionModel {
 
  private:
   StepMotionConfig config_;
+  NormalSampler n01_;
 };
 
 class MapConstraint {

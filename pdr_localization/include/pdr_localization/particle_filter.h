@@ -13,6 +13,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <deque>
 #include <memory>
 #include <string>
@@ -112,6 +113,12 @@ class ParticleFilter {
   FilterStats stats_;
   double reference_heading_ = 0.0;
   bool initialized_ = false;
+  // Scratch space reused from step to step (occupiedBins, resample, computeEstimate).
+  mutable std::vector<std::uint64_t> bin_table_;
+  std::vector<Particle> resample_buffer_;
+  std::vector<int> label_;
+  std::vector<long> cell_of_, stack_;
+  std::vector<double> cluster_weight_;
 };
 
 }  // namespace pdr_localization

@@ -32,7 +32,14 @@ class WallMap {
   }
   bool isFree(const Eigen::Vector2d& world) const;
   // True when the closed segment a-b touches a wall cell (exact traversal, see grid_traversal.h).
+  // Shortcut with the same answer: a segment starting in a cell whose clearance exceeds its own
+  // extent (in cells, infinity norm) plus one cannot reach a wall, so it is not traversed.
   bool segmentCrossesWall(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
+  // Chebyshev distance [cells] from cell (i, j) to the nearest wall cell, cells outside the grid
+  // counting as walls (0 on a wall; saturates at 65535). Precomputed.
+  int clearance(int i, int j) const {
+    return grid_.contains(i, j) ? clearance_[grid_.index(i, j)] : 0;
+  }
   // Free cells (i, j), for sampling uniformly over free space.
   const std::vector<Eigen::Vector2i>& freeCells() const { return free_cells_; }
   std::size_t wallCellCount() const { return wall_count_; }
@@ -40,7 +47,10 @@ class WallMap {
  private:
   OccupancyGrid grid_;
   WallMapConfig config_;
+  void computeClearance();
+
   std::vector<uint8_t> wall_;
+  std::vector<uint16_t> clearance_;
   std::vector<Eigen::Vector2i> free_cells_;
   std::size_t wall_count_ = 0;
 };

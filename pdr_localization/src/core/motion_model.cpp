@@ -7,6 +7,7 @@
 namespace pdr_localization {
 
 double wrapAngle(double a) {
+  if (a >= -M_PI && a < M_PI) return a;  // the common case, exactly as given
   const double two_pi = 2.0 * M_PI;
   double r = std::fmod(a + M_PI, two_pi);
   if (r < 0.0) r += two_pi;
@@ -39,7 +40,7 @@ StepMotionModel::StepMotionModel(const StepMotionConfig& config) : config_(confi
 }
 
 void StepMotionModel::propagate(const StepInput& step, Particle& p, RandomEngine& rng) const {
-  std::normal_distribution<double> n01(0.0, 1.0);
+  const NormalSampler& n01 = n01_;
   p.scale += config_.scale_walk_sigma * n01(rng);
   p.scale = std::fmin(config_.scale_max, std::fmax(config_.scale_min, p.scale));
   p.heading_offset = wrapAngle(p.heading_offset + config_.offset_walk_sigma * n01(rng));

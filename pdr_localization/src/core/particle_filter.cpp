@@ -5,7 +5,6 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
-#include <unordered_set>
 
 namespace pdr_localization {
 namespace {
@@ -20,15 +19,6 @@ Eigen::Matrix<double, N, N> sqrtPsd(const Eigen::Matrix<double, N, N>& c) {
   Eigen::Matrix<double, N, 1> ev = es.eigenvalues().cwiseMax(0.0).cwiseSqrt();
   return es.eigenvectors() * ev.asDiagonal();
 }
-
-struct KeyHash {
-  std::size_t operator()(const std::tuple<long, long, long>& k) const {
-    const std::size_t a = std::hash<long>()(std::get<0>(k));
-    const std::size_t b = std::hash<long>()(std::get<1>(k));
-    const std::size_t c = std::hash<long>()(std::get<2>(k));
-    return a * 1000003u ^ b * 9176u ^ c;
-  }
-};
 
 }  // namespace
 
@@ -231,15 +221,36 @@ double ParticleFilter::effectiveSampleSize() const {
 }
 
 int ParticleFilter::occupiedBins() const {
-  std::unordered_set<std::tuple<long, long, long>, KeyHash> bins;
+  // Open addressing over a table reused from step to step (no allocation per particle). A key
+  // packs the three bin indices (21 + 21 + 20 bits, two's complement wrap: bins 2^20 bins apart
+  // alias, i.e. 500 km at 0.5 m) and a used flag in bit 63.
+  std::size_t size = 64;
+  while (size < 2 * particles_.size()) size *= 2;
+  bin_table_.assign(size, 0);
+  const std::size_t mask = size - 1;
+  int count = 0;
   for (const auto& p : particles_) {
     if (p.weight <= 0.0) continue;
-    bins.insert(
-        {static_cast<long>(std::floor(p.x / config_.kld_bin_xy)),
-         static_cast<long>(std::floor(p.y / config_.kld_bin_xy)),
-         static_cast<long>(std::floor((p.heading_offset + M_PI) / config_.kld_bin_heading))});
+    const auto bx =
+        static_cast<std::uint64_t>(static_cast<long>(std::floor(p.x / config_.kld_bin_xy)));
+    const auto by =
+        static_cast<std::uint64_t>(static_cast<long>(std::floor(p.y / config_.kld_bin_xy)));
+    const auto bh = static_cast<std::uint64_t>(
+        static_cast<long>(std::floor((p.heading_offset + M_PI) / config_.kld_bin_heading)));
+    const std::uint64_t key =
+        (bx & 0x1FFFFF) | (by & 0x1FFFFF) << 21 | (bh & 0xFFFFF) << 42 | (1ULL << 63);
+    std::size_t h = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> 20) & mask;
+    for (;;) {
+      if (bin_table_[h] == key) break;
+      if (bin_table_[h] == 0) {
+        bin_table_[h] = key;
+        ++count;
+        break;
+      }
+      h = (h + 1) & mask;
+    }
   }
-  return static_cast<int>(bins.size());
+  return count;
 }
 
 int ParticleFilter::kldParticleCount(int k) const {
@@ -255,7 +266,8 @@ int ParticleFilter::kldParticleCount(int k) const {
 
 void ParticleFilter::resample() {
   const int n = kldParticleCount(occupiedBins());
-  std::vector<Particle> out;
+  std::vector<Particle>& out = resample_buffer_;
+  out.clear();
   out.reserve(n);
   std::uniform_real_distribution<double> u01(0.0, 1.0 / n);
   const double u0 = u01(rng_);
@@ -306,8 +318,11 @@ void ParticleFilter::computeEstimate() {
     if (nx * ny <= (1L << 22)) break;
     cell *= 2.0;
   }
-  std::vector<int> label(static_cast<std::size_t>(nx * ny), -2);  // -2 empty, -1 unlabelled
-  std::vector<long> cell_of(particles_.size(), -1);
+  // Scratch buffers kept from step to step (no allocation per step once grown).
+  std::vector<int>& label = label_;
+  std::vector<long>& cell_of = cell_of_;
+  label.assign(static_cast<std::size_t>(nx * ny), -2);  // -2 empty, -1 unlabelled
+  cell_of.assign(particles_.size(), -1);
   for (std::size_t k = 0; k < particles_.size(); ++k) {
     const auto& p = particles_[k];
     if (p.weight <= 0.0) continue;
@@ -317,8 +332,9 @@ void ParticleFilter::computeEstimate() {
     label[cell_of[k]] = -1;
   }
   int clusters = 0;
-  std::vector<long> stack;
-  std::vector<double> cluster_weight;
+  std::vector<long>& stack = stack_;
+  std::vector<double>& cluster_weight = cluster_weight_;
+  cluster_weight.clear();
   for (std::size_t k = 0; k < particles_.size(); ++k) {
     const long start = cell_of[k];
     if (start < 0) continue;

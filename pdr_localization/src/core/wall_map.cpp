@@ -1,5 +1,6 @@
 #include "pdr_localization/wall_map.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -68,6 +69,45 @@ WallMap::WallMap(const OccupancyGrid& grid, const WallMapConfig& config)
       }
     }
   }
+  computeClearance();
+}
+
+void WallMap::computeClearance() {
+  // Two-pass chamfer transform with unit weights over the 8 neighbours: exact for the Chebyshev
+  // distance. The border term makes the cells outside the grid walls.
+  const int w = grid_.width(), h = grid_.height();
+  std::vector<int> d(wall_.size());
+  for (int j = 0; j < h; ++j) {
+    for (int i = 0; i < w; ++i) {
+      const std::size_t k = grid_.index(i, j);
+      d[k] = wall_[k] ? 0 : std::min(std::min(i + 1, w - i), std::min(j + 1, h - j));
+    }
+  }
+  auto relax = [&](int i, int j, int di, int dj) {
+    const int ni = i + di, nj = j + dj;
+    if (ni < 0 || nj < 0 || ni >= w || nj >= h) return;
+    int& v = d[grid_.index(i, j)];
+    v = std::min(v, d[grid_.index(ni, nj)] + 1);
+  };
+  for (int j = 0; j < h; ++j) {
+    for (int i = 0; i < w; ++i) {
+      relax(i, j, -1, 0);
+      relax(i, j, -1, -1);
+      relax(i, j, 0, -1);
+      relax(i, j, 1, -1);
+    }
+  }
+  for (int j = h - 1; j >= 0; --j) {
+    for (int i = w - 1; i >= 0; --i) {
+      relax(i, j, 1, 0);
+      relax(i, j, 1, 1);
+      relax(i, j, 0, 1);
+      relax(i, j, -1, 1);
+    }
+  }
+  clearance_.resize(d.size());
+  for (std::size_t k = 0; k < d.size(); ++k)
+    clearance_[k] = static_cast<uint16_t>(std::min(d[k], 65535));
 }
 
 bool WallMap::isFree(const Eigen::Vector2d& world) const {
@@ -76,8 +116,19 @@ bool WallMap::isFree(const Eigen::Vector2d& world) const {
 }
 
 bool WallMap::segmentCrossesWall(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
-  const bool all_free = traverseSegment(grid_.worldToGrid(a), grid_.worldToGrid(b),
-                                        [this](int i, int j) { return !isWallCell(i, j); });
+  const Eigen::Vector2d ga = grid_.worldToGrid(a), gb = grid_.worldToGrid(b);
+  // Every point of the segment lies within L = |gb - ga|_inf of ga, so every cell it touches lies
+  // within ceil(L) + 1 cells (Chebyshev) of ga's cell: a larger clearance there means no wall.
+  const double extent = (gb - ga).cwiseAbs().maxCoeff();
+  if (extent < 60000.0 && ga.x() >= 0.0 && ga.y() >= 0.0 && ga.x() < grid_.width() &&
+      ga.y() < grid_.height()) {  // false for NaN: the traversal refuses those
+    const int i = static_cast<int>(std::floor(ga.x())), j = static_cast<int>(std::floor(ga.y()));
+    if (grid_.contains(i, j) &&
+        clearance_[grid_.index(i, j)] >= static_cast<int>(std::ceil(extent)) + 2) {
+      return false;
+    }
+  }
+  const bool all_free = traverseSegment(ga, gb, [this](int i, int j) { return !isWallCell(i, j); });
   return !all_free;
 }
 

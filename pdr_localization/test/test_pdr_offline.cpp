@@ -1,17 +1,21 @@
-// Runs the pdr_offline executable on a synthetic CSV walk and checks its outputs and its
-// argument errors.
+// Runs the pdr_offline executable on synthetic CSV and bag walks and checks its outputs and its
+// argument errors (moved here from pdr_fusion with the runner).
 #include <gtest/gtest.h>
 #include <rosbag/bag.h>
+#include <rosbag/view.h>
 #include <sensor_msgs/Imu.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "pdr_fusion/sensor_error_model.h"
-#include "synthetic_walk.h"
+// The synthetic walks of pdr_fusion's tests (the runner's tests came from there).
+#include "../../pdr_fusion/test/synthetic_walk.h"
 
 namespace {
 
@@ -47,8 +51,8 @@ TEST(PdrOffline, CsvWalkGivesStepsAndDeadReckonedPoses) {
   const Eigen::Vector3d fwd = s.mount.conjugate() * Eigen::Vector3d::UnitX();
   std::ostringstream axis;
   axis << fwd.x() << ',' << fwd.y() << ',' << fwd.z();
-  ASSERT_EQ(run("--input " + csv + " --format csv --out " + dir + " --walker-height 1.8" +
-                " --forward-axis " + axis.str()),
+  ASSERT_EQ(run("--input " + csv + " --format csv --out " + dir +
+                " --step-model height --walker-height 1.8 --forward-axis " + axis.str()),
             0);
   const auto steps = lines(dir + "/steps.csv");
   const auto poses = lines(dir + "/poses.csv");
@@ -57,13 +61,15 @@ TEST(PdrOffline, CsvWalkGivesStepsAndDeadReckonedPoses) {
   EXPECT_EQ(poses[0], "t,x,y,yaw,var_x,var_y,var_yaw");
   EXPECT_NEAR(static_cast<int>(steps.size()) - 1, expected, 1);
   EXPECT_EQ(poses.size(), steps.size() + 1);  // + the start pose
-  // Straight walk along x at 1.8 Hz: each step 0.415 * 1.8 m; the last pose is n steps east.
+  // Straight walk along x at 1.8 Hz; pdr_fuzzy's height model (its README): L = 0.415 h
+  // (f / 1.85 Hz)^0.72 for h = 1.8 m. The last pose is n such steps east.
+  const double step = 0.415 * 1.8 * std::pow(1.8 / 1.85, 0.72);
   double t, x, y, yaw, vx, vy, vyaw;
   char c;
   std::istringstream last(poses.back());
   last >> t >> c >> x >> c >> y >> c >> yaw >> c >> vx >> c >> vy >> c >> vyaw;
   const double n = static_cast<double>(steps.size() - 1);
-  EXPECT_NEAR(x, n * 0.415 * 1.8, 0.03 * n * 0.415 * 1.8);
+  EXPECT_NEAR(x, n * step, 0.03 * n * step);
   EXPECT_NEAR(y, 0.0, 0.05 * x);
   EXPECT_GT(vx, 0.0);
 }
@@ -176,3 +182,140 @@ TEST(PdrOffline, AppliesTheCalibrateToolsYaml) {
   std::ofstream(broken) << "accelerometer:\n  scale: [1, 1]\n";
   EXPECT_EQ(run("--input " + csv + " --format csv --out " + dir + " --calibration " + broken), 2);
 }
+
+namespace {
+
+std::vector<double> lastRow(const std::string& path) {
+  const auto l = lines(path);
+  std::vector<double> v;
+  std::istringstream in(l.back());
+  std::string f;
+  while (std::getline(in, f, ',')) v.push_back(std::stod(f));
+  return v;
+}
+
+// A level waist walk east for 10 s (18 steps of about 0.73 m), as CSV.
+std::string corridorWalkCsv(int* expected) {
+  pdr_fusion::test::WalkSpec s;
+  s.mount = Eigen::Quaterniond::Identity();
+  s.walk = 10.0;
+  const auto samples = pdr_fusion::test::makeWalk(s, expected);
+  const std::string csv = ::testing::TempDir() + "corridor_walk.csv";
+  std::ofstream out(csv);
+  out.precision(12);
+  out << "t,ax,ay,az,gx,gy,gz\n";
+  for (const auto& x : samples) {
+    out << x.t + 100.0 << ',' << x.accel.x() << ',' << x.accel.y() << ',' << x.accel.z() << ','
+        << x.gyro->x() << ',' << x.gyro->y() << ',' << x.gyro->z() << '\n';
+  }
+  return csv;
+}
+
+const std::string kCorridor = std::string(PDR_LOCALIZATION_TEST_DIR) + "/data/corridor.yaml";
+
+// The 20 x 4 m corridor (free for y in [1, 3], closed at x = 0 and x = 20): with the start pose
+// the filter follows the walk east; the outputs for rviz are all there.
+TEST(PdrOffline, MapRunWritesFilterPosesBagAndPlot) {
+  int expected = 0;
+  const std::string csv = corridorWalkCsv(&expected);
+  const std::string dir = ::testing::TempDir() + "pdr_offline_map";
+  ASSERT_EQ(run("--input " + csv + " --out " + dir + " --map " + kCorridor +
+                " --initial-pose 2,2,0 --particles 1000 --seed 3 --step-model height"
+                " --walker-height 1.8"),
+            0);
+  const auto steps = lines(dir + "/steps.csv");
+  const auto poses = lines(dir + "/poses.csv");
+  const int n = static_cast<int>(steps.size()) - 1;
+  EXPECT_NEAR(n, expected, 1);
+  ASSERT_EQ(poses.size(), steps.size() + 1);
+  const auto fin = lastRow(dir + "/poses.csv");
+  const double step = 0.415 * 1.8 * std::pow(1.8 / 1.85, 0.72);
+  EXPECT_NEAR(fin[1], 2.0 + n * step, 0.05 * n * step);
+  EXPECT_GT(fin[2], 1.0);
+  EXPECT_LT(fin[2], 3.0);
+  EXPECT_GT(fin[4], 0.0);  // a covariance from the particles
+
+  rosbag::Bag bag(dir + "/result.bag", rosbag::bagmode::Read);
+  std::map<std::string, int> count;
+  for (const rosbag::MessageInstance& m : rosbag::View(bag)) ++count[m.getTopic()];
+  EXPECT_EQ(count["map"], 1);
+  EXPECT_GT(count["imu/data_raw"], 1000);
+  EXPECT_EQ(count["pdr/steps"], n);
+  EXPECT_EQ(count["pdr/pose"], n);
+  EXPECT_EQ(count["particlecloud"], n);
+  EXPECT_EQ(count["/tf"], n);
+  EXPECT_GE(count["pdr/path"], 1);
+  std::ifstream png(dir + "/trajectory.png", std::ios::binary);
+  char magic[4] = {};
+  png.read(magic, 4);
+  EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+}
+
+// Start 2 m from the corridor's closed west end with the heading unknown: the particles heading
+// west, north or south meet a wall within 3 steps, those heading east survive: the estimate ends
+// east of the start by about the distance walked.
+TEST(PdrOffline, UnknownStartHeadingResolvedByTheWalls) {
+  int expected = 0;
+  const std::string csv = corridorWalkCsv(&expected);
+  const std::string dir = ::testing::TempDir() + "pdr_offline_unknown_heading";
+  ASSERT_EQ(run("--input " + csv + " --out " + dir + " --map " + kCorridor +
+                " --initial-pose 2,2 --particles 3000 --seed 5 --step-model height"
+                " --walker-height 1.8 --no-bag"),
+            0);
+  const auto fin = lastRow(dir + "/poses.csv");
+  const int n = static_cast<int>(lines(dir + "/steps.csv").size()) - 1;
+  const double step = 0.415 * 1.8 * std::pow(1.8 / 1.85, 0.72);
+  EXPECT_NEAR(fin[1], 2.0 + n * step, 0.1 * n * step);
+  EXPECT_NEAR(std::remainder(fin[3], 2.0 * M_PI), 0.0, 0.2);  // facing east
+  EXPECT_FALSE(std::ifstream(dir + "/result.bag").good());
+}
+
+TEST(PdrOffline, NewOptionsRejectBadValues) {
+  int expected = 0;
+  const std::string csv = corridorWalkCsv(&expected);
+  const std::string out = " --out " + ::testing::TempDir() + "pdr_offline_bad";
+  EXPECT_EQ(run("--input " + csv + out + " --step-model magic"), 2);
+  EXPECT_EQ(run("--input " + csv + out + " --initial-pose 1"), 2);
+  EXPECT_EQ(run("--input " + csv + out + " --initial-pose 1,2,x"), 2);
+  EXPECT_EQ(run("--input " + csv + out + " --particles 0 --map " + kCorridor), 2);
+  EXPECT_EQ(run("--input " + csv + out + " --particles 100"), 2);  // needs --map
+  EXPECT_EQ(run("--input " + csv + out + " --accel-unit furlong"), 2);
+  EXPECT_EQ(run("--input x.bag --format bag" + out + " --gyro-unit degs"), 2);
+  EXPECT_EQ(run("--input " + csv + out + " --map /nonexistent/map.yaml"), 1);
+  EXPECT_EQ(run("--input " + csv + out + " --step-length /nonexistent/base.yaml"), 1);
+  EXPECT_EQ(run("--input " + csv + out + " --map " + kCorridor + " --floor 1"), 2);
+}
+
+// CSV units as ./pdr import reads them: the same walk in g and deg/s gives the same steps.
+TEST(PdrOffline, CsvUnitsAsImport) {
+  int expected = 0;
+  const std::string csv = corridorWalkCsv(&expected);
+  const std::string g_csv = ::testing::TempDir() + "corridor_walk_g.csv";
+  {
+    std::ifstream in(csv);
+    std::ofstream out(g_csv);
+    out.precision(12);
+    std::string line;
+    std::getline(in, line);
+    out << line << '\n';
+    while (std::getline(in, line)) {
+      std::stringstream ss(line);
+      std::string f;
+      std::vector<double> v;
+      while (std::getline(ss, f, ',')) v.push_back(std::stod(f));
+      out << v[0];
+      for (int k = 1; k <= 3; ++k) out << ',' << v[k] / 9.80665;
+      for (int k = 4; k <= 6; ++k) out << ',' << v[k] * 180.0 / M_PI;
+      out << '\n';
+    }
+  }
+  const std::string a = ::testing::TempDir() + "pdr_offline_units_a";
+  const std::string b = ::testing::TempDir() + "pdr_offline_units_b";
+  ASSERT_EQ(run("--input " + csv + " --out " + a + " --no-bag"), 0);
+  ASSERT_EQ(run("--input " + g_csv + " --out " + b + " --no-bag --accel-unit g --gyro-unit degs"),
+            0);
+  EXPECT_EQ(lines(a + "/steps.csv").size(), lines(b + "/steps.csv").size());
+  EXPECT_NEAR(lastRow(a + "/poses.csv")[1], lastRow(b + "/poses.csv")[1], 0.01);
+}
+
+}  // namespace

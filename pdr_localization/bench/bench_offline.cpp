@@ -1,0 +1,77 @@
+// A 1 h simulated walk (the loop scenario repeated, 100 Hz, the paper's sensor errors) through the
+// offline runner's processing (OfflineRunner: attitude, steps, fuzzy step length, particle filter
+// with 5000 particles on the default building). Reports the real-time factor (goal >= 1000).
+// The simulation itself is done once, outside the timing; the output files are not written (the
+// processing is what is timed; pdr_offline adds its CSV/bag writing on top).
+// Built only with -DPDR_BUILD_BENCH=ON.
+#include <benchmark/benchmark.h>
+
+#include "pdr_localization/io/map_io.h"
+#include "pdr_localization/offline/offline_runner.h"
+#include "pdr_sim/scenario_yaml.h"
+#include "pdr_sim/simulation.h"
+
+namespace {
+
+using namespace pdr_localization;
+
+struct Walk {
+  std::vector<pdr_fusion::ImuSample> samples;
+  double duration = 0.0;
+  Eigen::Vector2d start;
+  double start_yaw = 0.0;
+};
+
+const Walk& hourWalk() {
+  static const Walk walk = [] {
+    pdr_sim::Scenario sc = pdr_sim::loadScenario("loop");
+    sc.duration = 3600.0;
+    const pdr_sim::SimulationResult sim = pdr_sim::simulate(sc, 1);
+    Walk w;
+    w.samples.reserve(sim.samples.size());
+    for (const auto& s : sim.samples) {
+      pdr_fusion::ImuSample x;
+      x.t = sc.start_time + s.t;
+      x.accel = s.accel;
+      x.gyro = s.gyro;
+      w.samples.push_back(x);
+    }
+    w.duration = sim.samples.back().t - sim.samples.front().t;
+    w.start = sc.start;
+    const Eigen::Vector2d leg = sc.route.front().to - sc.start;
+    w.start_yaw = std::atan2(leg.y(), leg.x());
+    return w;
+  }();
+  return walk;
+}
+
+void BM_OfflineHourWalk(benchmark::State& state) {
+  const Walk& walk = hourWalk();
+  const auto grid =
+      std::make_shared<OccupancyGrid>(io::loadMap(PDR_MAPS_DIR "/exhibition_hall.yaml").grid);
+  offline::OfflineConfig config;
+  config.step_length.rule_base = PDR_FUZZY_DEFAULT_BASE;
+  config.filter.max_particles = static_cast<int>(state.range(0));
+  config.initial.has_position = config.initial.has_yaw = true;
+  config.initial.x = walk.start.x();
+  config.initial.y = walk.start.y();
+  config.initial.yaw = walk.start_yaw;
+  config.seed = 1;
+  std::size_t steps = 0;
+  for (auto _ : state) {
+    offline::OfflineRunner runner(config, grid);
+    for (const auto& s : walk.samples) runner.addSample(s);
+    steps = runner.steps().size();
+    benchmark::DoNotOptimize(runner.pose());
+  }
+  state.counters["walk_s"] = walk.duration;
+  state.counters["steps"] = static_cast<double>(steps);
+  // Seconds of walk per second of processing.
+  state.counters["realtime_x"] =
+      benchmark::Counter(walk.duration * state.iterations(), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_OfflineHourWalk)->Arg(5000)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,166 @@
+// Offline equals live: one simulated lap of the loop (the paper's sensor errors) goes through the
+// live nodes (attitude_node, step_node, step_length_node, particle_filter with seed 7, started by
+// offline_equals_live.test) and through pdr_offline with the same parameters and seed. Both chain
+// the same cores (OfflineRunner reproduces each message hop), so the steps must be the same ones
+// (count, stamps, lengths, headings) and the final pose the same.
+// Tolerances: every message field is float64 and the cores are deterministic, so live and
+// offline agree bit for bit; what is left is the CSV's 12 significant digits (1e-10 m on this
+// 40 m floor, 1e-9 s on 10^2 s stamps, 1e-12 m on a step length): 1e-8 m / 1e-8 s / 1e-10 m leave
+// a margin over that rounding and nothing else.
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <gtest/gtest.h>
+#include <pdr_msgs/Step.h>
+#include <ros/ros.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <sensor_msgs/Imu.h>
+#include <tf2/utils.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+std::vector<std::vector<double>> readCsv(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::stringstream ss(line);
+    std::string f;
+    while (std::getline(ss, f, ',')) row.push_back(std::strtod(f.c_str(), nullptr));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+int run(const std::string& cmd) {
+  const int status = std::system((cmd + " > /dev/null 2>&1").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+bool waitFor(const std::function<bool()>& cond, double seconds) {
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds);
+  while (ros::ok() && ros::WallTime::now() < end) {
+    ros::spinOnce();
+    if (cond()) return true;
+    ros::WallDuration(0.01).sleep();
+  }
+  return cond();
+}
+
+// The node names subscribed to `topic` according to the master.
+int subscriberCount(const std::string& topic) {
+  XmlRpc::XmlRpcValue req, res, payload;
+  req[0] = ros::this_node::getName();
+  if (!ros::master::execute("getSystemState", req, res, payload, true)) return 0;
+  const std::string resolved = ros::names::resolve(topic);
+  XmlRpc::XmlRpcValue& subs = payload[1];
+  for (int k = 0; k < subs.size(); ++k) {
+    if (static_cast<std::string>(subs[k][0]) == resolved) return subs[k][1].size();
+  }
+  return 0;
+}
+
+TEST(OfflineEqualsLive, SameStepsAndFinalPose) {
+  const std::string dir = ::testing::TempDir() + "offline_equals_live";
+  ASSERT_EQ(run("mkdir -p " + dir), 0);
+  const std::string bag_path = dir + "/loop.bag";
+  ASSERT_EQ(run(std::string(PDR_SIMULATE_EXE) + " --scenario loop --seed 3 --out " + bag_path), 0);
+  ASSERT_EQ(run(std::string(PDR_OFFLINE_EXE) + " --input " + bag_path + " --format bag --out " +
+                dir + "/offline --map " + PDR_MAPS_DIR +
+                "/exhibition_hall.yaml --initial-pose 20,3,1.5708 --particles 2000 --seed 7"
+                " --no-bag"),
+            0);
+  const auto off_steps = readCsv(dir + "/offline/steps.csv");
+  const auto off_poses = readCsv(dir + "/offline/poses.csv");
+  ASSERT_GT(off_steps.size(), 100u) << "the lap has about 139 steps";
+  ASSERT_EQ(off_poses.size(), off_steps.size() + 1);
+
+  ros::NodeHandle nh;
+  std::vector<pdr_msgs::Step> live_steps;
+  geometry_msgs::PoseWithCovarianceStamped last_pose;
+  int poses = 0, oriented = 0;
+  auto step_sub = nh.subscribe<pdr_msgs::Step>(
+      "pdr/steps", 1000, [&](const pdr_msgs::Step::ConstPtr& m) { live_steps.push_back(*m); });
+  auto pose_sub = nh.subscribe<geometry_msgs::PoseWithCovarianceStamped>(
+      "pdr/pose", 1000, [&](const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& m) {
+        last_pose = *m;
+        ++poses;
+      });
+  auto imu_sub = nh.subscribe<sensor_msgs::Imu>(
+      "imu/data", 20000, [&](const sensor_msgs::Imu::ConstPtr&) { ++oriented; });
+  auto pub = nh.advertise<sensor_msgs::Imu>("imu/data_raw", 20000);
+  // The whole chain connected: attitude_node, step_node (+ us) on imu/data, step_length_node on
+  // pdr/step_events, particle_filter (+ us) on pdr/steps.
+  ASSERT_TRUE(waitFor(
+      [&] {
+        return pub.getNumSubscribers() >= 1 && subscriberCount("imu/data") >= 2 &&
+               subscriberCount("pdr/step_events") >= 1 && subscriberCount("pdr/steps") >= 2;
+      },
+      60))
+      << "the live nodes did not come up";
+  ASSERT_TRUE(waitFor([&] { return poses >= 1; }, 20)) << "no initial pdr/pose (latched)";
+  ros::WallDuration(1.0).sleep();  // the subscriber links of the nodes among themselves
+  const int initial_poses = poses;
+
+  rosbag::Bag bag(bag_path, rosbag::bagmode::Read);
+  int published = 0;
+  for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery("imu/data_raw"))) {
+    auto imu = m.instantiate<sensor_msgs::Imu>();
+    if (!imu) continue;
+    pub.publish(*imu);
+    ++published;
+    // About 5x real time: far below what the nodes handle, so no queue ever overflows.
+    if (published % 10 == 0) {
+      ros::spinOnce();
+      ros::WallDuration(0.02).sleep();
+    }
+  }
+  ASSERT_TRUE(waitFor(
+      [&] {
+        return live_steps.size() >= off_steps.size() &&
+               poses - initial_poses >= static_cast<int>(off_steps.size());
+      },
+      30))
+      << "live: " << live_steps.size() << " steps, offline: " << off_steps.size();
+  waitFor([] { return false; }, 1.0);  // anything late would be an extra step
+  ASSERT_GT(oriented, published - 200) << "imu/data lost messages: not a fair comparison";
+
+  ASSERT_EQ(live_steps.size(), off_steps.size());
+  for (std::size_t k = 0; k < off_steps.size(); ++k) {
+    const auto& l = live_steps[k];
+    EXPECT_NEAR(l.event.header.stamp.toSec(), off_steps[k][0], 1e-8) << "step " << k;
+    EXPECT_NEAR(l.length, off_steps[k][1], 1e-10) << "step " << k;
+    EXPECT_NEAR(l.event.frequency, off_steps[k][2], 1e-10) << "step " << k;
+    if (l.event.heading_valid) {
+      EXPECT_NEAR(l.event.heading, off_steps[k][4], 1e-10) << "step " << k;
+    }
+  }
+  const auto& fin = off_poses.back();
+  const double yaw = tf2::getYaw(last_pose.pose.pose.orientation);
+  std::printf(
+      "[ FIGURE ] offline vs live, loop lap seed 3, 2000 particles seed 7: %zu steps "
+      "each, final pose live (%.6f, %.6f) offline (%.6f, %.6f), difference %.3g m\n",
+      live_steps.size(), last_pose.pose.pose.position.x, last_pose.pose.pose.position.y, fin[1],
+      fin[2],
+      std::hypot(last_pose.pose.pose.position.x - fin[1], last_pose.pose.pose.position.y - fin[2]));
+  EXPECT_NEAR(last_pose.pose.pose.position.x, fin[1], 1e-8);
+  EXPECT_NEAR(last_pose.pose.pose.position.y, fin[2], 1e-8);
+  EXPECT_NEAR(std::remainder(yaw - fin[3], 2.0 * M_PI), 0.0, 1e-8);
+  EXPECT_NEAR(last_pose.pose.covariance[0], fin[4], 1e-8);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_offline_equals_live");
+  ros::NodeHandle nh;
+  return RUN_ALL_TESTS();
+}

@@ -1,0 +1,125 @@
+// Site-1 F1 of ../shared/datasets/indoor-location-site1-f1 (106 handheld phone walks in a mall;
+// skipped when absent) with steps detected by our own pipeline (the offline runner's code:
+// attitude, forward-velocity steps in handheld placement, fuzzy step length) from each trace's
+// IMU recording, not simulated steps. The filter starts at the first surveyed point with the
+// heading unknown; our dead reckoning gets the best constant start rotation (an oracle). Errors
+// at the later surveyed points. Goal (issue 7): filter median <= 2 m and below the oracle dead
+// reckoning; for scale, a naive step counter with Weinberg lengths and the oracle scores 2.1 m
+// median, 5.2 m p90.
+#include <dirent.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+
+#include "pdr_driver/recording_readers.h"
+#include "pdr_localization/io/csv_io.h"
+#include "pdr_localization/io/map_io.h"
+#include "pdr_localization/offline/offline_runner.h"
+#include "pdr_localization/trace_evaluation.h"
+
+namespace pdr_localization {
+namespace {
+
+std::string datasetsDir() {
+  const char* env = std::getenv("PDR_DATASETS_DIR");
+  return env && *env ? env : PDR_DATASETS_DIR;
+}
+
+std::vector<std::string> traceIds(const std::string& site) {
+  std::vector<std::string> ids;
+  DIR* d = opendir((site + "/traces").c_str());
+  if (!d) return ids;
+  while (dirent* e = readdir(d)) {
+    const std::string n = e->d_name, suffix = ".imu.csv";
+    if (n.size() > suffix.size() && n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0)
+      ids.push_back(n.substr(0, n.size() - suffix.size()));
+  }
+  closedir(d);
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+// Our steps from the recording: OfflineRunner without a map, handheld placement.
+std::vector<StepInput> ownSteps(const std::string& imu_csv, std::string* error) {
+  const pdr_driver::ReadResult r = pdr_driver::readImuCsv(imu_csv);
+  if (!r.ok) {
+    *error = r.error;
+    return {};
+  }
+  offline::OfflineConfig config;
+  config.pipeline.placement = pdr_fusion::Placement::Handheld;
+  config.step_length.rule_base = PDR_FUZZY_DEFAULT_BASE;
+  offline::OfflineRunner runner(config, nullptr);
+  for (const auto& x : r.samples) {
+    pdr_fusion::ImuSample s;
+    s.t = x.t;
+    s.accel = x.accel;
+    if (x.has_gyro) s.gyro = x.gyro;
+    runner.addSample(s);
+  }
+  std::vector<StepInput> steps;
+  for (const auto& st : runner.steps()) {
+    StepInput in;
+    in.t = st.t;
+    in.length = st.length;
+    in.length_variance = st.length_variance;
+    in.heading = st.heading;
+    in.heading_variance = st.heading_variance;
+    steps.push_back(in);
+  }
+  return steps;
+}
+
+TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
+  const std::string site = datasetsDir() + "/indoor-location-site1-f1";
+  if (!std::ifstream(site + "/map.yaml").good()) GTEST_SKIP() << "dataset absent: " << site;
+  io::LoadOptions flat;
+  flat.flatten_alpha = true;  // the walkways are transparent in floor_image.png
+  auto walls =
+      std::make_shared<WallMap>(io::loadMap(site + "/map.yaml", flat).grid, WallMapConfig());
+  auto constraint = std::make_shared<WallConstraint>(walls);
+  const ParticleFilterConfig fc;
+  std::vector<double> pf, dr;
+  long traces = 0, steps = 0, failed = 0;
+  double walked = 0.0, estimated = 0.0;
+  for (const std::string& id : traceIds(site)) {
+    std::string error;
+    const auto own = ownSteps(site + "/traces/" + id + ".imu.csv", &error);
+    if (!error.empty()) {
+      ADD_FAILURE() << error;
+      ++failed;
+      continue;
+    }
+    const auto waypoints = io::readWaypointCsv(site + "/traces/" + id + ".waypoints.csv");
+    if (own.size() < 2 || waypoints.size() < 2) continue;
+    const auto ev = evaluateTrace(own, waypoints, constraint, fc, StepMotionConfig(), 1);
+    pf.insert(pf.end(), ev.filter_errors.begin(), ev.filter_errors.end());
+    dr.insert(dr.end(), ev.dead_reckoning_errors.begin(), ev.dead_reckoning_errors.end());
+    for (std::size_t k = 1; k < waypoints.size(); ++k)
+      walked +=
+          std::hypot(waypoints[k].x - waypoints[k - 1].x, waypoints[k].y - waypoints[k - 1].y);
+    for (const auto& s : own)
+      if (s.t >= waypoints.front().t && s.t <= waypoints.back().t) estimated += s.length;
+    steps += static_cast<long>(own.size());
+    ++traces;
+  }
+  ASSERT_GT(traces, 0);
+  std::printf(
+      "[ FIGURE ] site1 F1, %ld handheld traces, our own steps (%ld, fuzzy lengths, %.0f m "
+      "between the first and last surveyed points for %.0f m of straight legs): filter (heading "
+      "unknown) median %.2f m p90 %.2f m; our dead reckoning (oracle start heading) median %.2f m "
+      "p90 %.2f m (goal: filter median <= 2 m and below dead reckoning)\n",
+      traces, steps, estimated, walked, percentile(pf, 0.5), percentile(pf, 0.9),
+      percentile(dr, 0.5), percentile(dr, 0.9));
+  EXPECT_EQ(failed, 0);
+  // The straight legs between surveyed points are a lower bound of the distance walked; our
+  // steps must cover at least most of it (a detector that misses the walking fails here).
+  EXPECT_GT(estimated, 0.8 * walked);
+}
+
+}  // namespace
+}  // namespace pdr_localization
