@@ -140,7 +140,13 @@ TEST(ParticleFilter, CorridorKeepsTheEstimateInsideDespiteAHeadingBias) {
     ASSERT_LT(e.y, 2.0) << "step " << k;
   }
   EXPECT_GT(dr_y, 3.0);  // dead reckoning alone is outside
-  EXPECT_NEAR(pf.estimate().x, truth_x, 1.5);
+  // Along a straight corridor the step-length scale is unobservable: the along-track spread is
+  // the initial scale spread (initial_scale_sigma 0.1) times the 35 m walked, 3.5 m. The estimate
+  // must report about that, and the truth must lie within two of its standard deviations.
+  const double sd_x = std::sqrt(pf.estimate().covariance(0, 0));
+  EXPECT_GT(sd_x, 0.5 * 0.1 * 35.0);
+  EXPECT_LT(sd_x, 1.5 * 0.1 * 35.0);
+  EXPECT_NEAR(pf.estimate().x, truth_x, 2.0 * sd_x);
   EXPECT_NEAR(pf.estimate().heading_offset, -bias, 0.05);  // the bias was learnt
 }
 

@@ -53,7 +53,12 @@ class OccupancyGrid {
   std::vector<int8_t>& data() { return data_; }
 
   // World [m] -> continuous grid coordinates [cells]; the cell is the floor of each component.
-  Eigen::Vector2d worldToGrid(const Eigen::Vector2d& world) const;
+  Eigen::Vector2d worldToGrid(const Eigen::Vector2d& world) const {
+    const double dx = world.x() - info_.origin_x;
+    const double dy = world.y() - info_.origin_y;
+    return Eigen::Vector2d((cos_yaw_ * dx + sin_yaw_ * dy) / info_.resolution,
+                           (-sin_yaw_ * dx + cos_yaw_ * dy) / info_.resolution);
+  }
   // Continuous grid coordinates [cells] -> world [m].
   Eigen::Vector2d gridToWorld(const Eigen::Vector2d& grid) const;
   // World position of the centre of cell (i, j).

@@ -36,7 +36,7 @@ class WallMap {
   // extent (in cells, infinity norm) plus one cannot reach a wall, so it is not traversed.
   bool segmentCrossesWall(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
   // Chebyshev distance [cells] from cell (i, j) to the nearest wall cell, cells outside the grid
-  // counting as walls (0 on a wall; saturates at 65535). Precomputed.
+  // counting as walls (0 on a wall; saturates at 255). Precomputed, one byte a cell (cache).
   int clearance(int i, int j) const {
     return grid_.contains(i, j) ? clearance_[grid_.index(i, j)] : 0;
   }
@@ -48,9 +48,15 @@ class WallMap {
   OccupancyGrid grid_;
   WallMapConfig config_;
   void computeClearance();
+  // World -> grid with the inverse resolution precomputed (the step test's hot path).
+  Eigen::Vector2d toGrid(const Eigen::Vector2d& w) const {
+    const double dx = w.x() - ox_, dy = w.y() - oy_;
+    return Eigen::Vector2d((cos_ * dx + sin_ * dy) * inv_res_, (-sin_ * dx + cos_ * dy) * inv_res_);
+  }
+  double ox_ = 0.0, oy_ = 0.0, cos_ = 1.0, sin_ = 0.0, inv_res_ = 1.0;
 
   std::vector<uint8_t> wall_;
-  std::vector<uint16_t> clearance_;
+  std::vector<uint8_t> clearance_;
   std::vector<Eigen::Vector2i> free_cells_;
   std::size_t wall_count_ = 0;
 };

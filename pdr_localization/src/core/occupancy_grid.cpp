@@ -24,13 +24,6 @@ OccupancyGrid::OccupancyGrid(const GridInfo& info, int8_t fill) : info_(info) {
   }
 }
 
-Eigen::Vector2d OccupancyGrid::worldToGrid(const Eigen::Vector2d& world) const {
-  const double dx = world.x() - info_.origin_x;
-  const double dy = world.y() - info_.origin_y;
-  return Eigen::Vector2d((cos_yaw_ * dx + sin_yaw_ * dy) / info_.resolution,
-                         (-sin_yaw_ * dx + cos_yaw_ * dy) / info_.resolution);
-}
-
 Eigen::Vector2d OccupancyGrid::gridToWorld(const Eigen::Vector2d& grid) const {
   const double gx = grid.x() * info_.resolution;
   const double gy = grid.y() * info_.resolution;

@@ -284,32 +284,28 @@ void ParticleFilter::resample() {
 }
 
 void ParticleFilter::computeEstimate() {
-  // Spread of the whole set.
-  double sw = 0.0, mx = 0.0, my = 0.0;
+  // One pass: total weight, moments (spread of the whole set) and the bounding box of the living.
+  double sw = 0.0, mx = 0.0, my = 0.0, mxx = 0.0, myy = 0.0;
+  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
   for (const auto& p : particles_) {
+    if (p.weight <= 0.0) continue;
     sw += p.weight;
     mx += p.weight * p.x;
     my += p.weight * p.y;
+    mxx += p.weight * p.x * p.x;
+    myy += p.weight * p.y * p.y;
+    x0 = std::min(x0, p.x);  // inline, unlike fmin / fmax (libm calls)
+    y0 = std::min(y0, p.y);
+    x1 = std::max(x1, p.x);
+    y1 = std::max(y1, p.y);
   }
   if (!(sw > 0.0)) return;
   mx /= sw;
   my /= sw;
-  double vxy = 0.0;
-  for (const auto& p : particles_) {
-    vxy += p.weight * ((p.x - mx) * (p.x - mx) + (p.y - my) * (p.y - my));
-  }
-  stats_.spread = std::sqrt(vxy / sw);
+  stats_.spread = std::sqrt(std::fmax(0.0, mxx / sw - mx * mx + myy / sw - my * my));
 
   // Clusters: 8-connected occupied cells of a dense grid over the particles' bounding box (the
   // cell size doubles until the box has at most 2^22 cells).
-  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
-  for (const auto& p : particles_) {
-    if (p.weight <= 0.0) continue;
-    x0 = std::fmin(x0, p.x);
-    y0 = std::fmin(y0, p.y);
-    x1 = std::fmax(x1, p.x);
-    y1 = std::fmax(y1, p.y);
-  }
   double cell = config_.cluster_cell_size;
   long nx = 0, ny = 0;
   for (;;) {
@@ -318,16 +314,20 @@ void ParticleFilter::computeEstimate() {
     if (nx * ny <= (1L << 22)) break;
     cell *= 2.0;
   }
+  const double inv_cell = 1.0 / cell;
   // Scratch buffers kept from step to step (no allocation per step once grown).
   std::vector<int>& label = label_;
   std::vector<long>& cell_of = cell_of_;
   label.assign(static_cast<std::size_t>(nx * ny), -2);  // -2 empty, -1 unlabelled
-  cell_of.assign(particles_.size(), -1);
+  cell_of.resize(particles_.size());
   for (std::size_t k = 0; k < particles_.size(); ++k) {
     const auto& p = particles_[k];
-    if (p.weight <= 0.0) continue;
-    const long cx = std::min(nx - 1, static_cast<long>(std::floor((p.x - x0) / cell)));
-    const long cy = std::min(ny - 1, static_cast<long>(std::floor((p.y - y0) / cell)));
+    if (p.weight <= 0.0) {
+      cell_of[k] = -1;
+      continue;
+    }
+    const long cx = std::min(nx - 1, static_cast<long>((p.x - x0) * inv_cell));
+    const long cy = std::min(ny - 1, static_cast<long>((p.y - y0) * inv_cell));
     cell_of[k] = cy * nx + cx;
     label[cell_of[k]] = -1;
   }
@@ -367,31 +367,36 @@ void ParticleFilter::computeEstimate() {
   for (int c = 1; c < clusters; ++c) {
     if (cluster_weight[c] > cluster_weight[best]) best = c;
   }
-  double w = 0.0, x = 0.0, y = 0.0, sc = 0.0, cs = 0.0, sn = 0.0;
-  for (std::size_t k = 0; k < particles_.size(); ++k) {
+  // Weighted mean and covariance of the main cluster in one pass (moments about a reference:
+  // its first particle for x, y, and for the heading offset, whose mean is taken on the circle's
+  // tangent at that reference: the offsets d = wrap(b - b_ref) averaged, exact for a cluster
+  // narrower than a half turn, and no sine or cosine per particle).
+  std::size_t first = 0;
+  while (cell_of[first] < 0 || label[cell_of[first]] != best) ++first;
+  const double rx = particles_[first].x, ry = particles_[first].y;
+  const double rb = particles_[first].heading_offset;
+  double w = 0.0, sc = 0.0;
+  Eigen::Vector3d m = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d mm = Eigen::Matrix3d::Zero();
+  for (std::size_t k = first; k < particles_.size(); ++k) {
     const auto& p = particles_[k];
     if (cell_of[k] < 0 || label[cell_of[k]] != best) continue;
+    const Eigen::Vector3d d(p.x - rx, p.y - ry, wrapAngle(p.heading_offset - rb));
     w += p.weight;
-    x += p.weight * p.x;
-    y += p.weight * p.y;
     sc += p.weight * p.scale;
-    cs += p.weight * std::cos(p.heading_offset);
-    sn += p.weight * std::sin(p.heading_offset);
+    m += p.weight * d;
+    mm.noalias() += p.weight * d * d.transpose();
   }
+  m /= w;
   PoseEstimate e;
-  e.x = x / w;
-  e.y = y / w;
+  e.x = rx + m.x();
+  e.y = ry + m.y();
   e.scale = sc / w;
-  e.heading_offset = std::atan2(sn, cs);
+  e.heading_offset = wrapAngle(rb + m.z());
   e.yaw = wrapAngle(reference_heading_ + e.heading_offset);
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (std::size_t k = 0; k < particles_.size(); ++k) {
-    const auto& p = particles_[k];
-    if (cell_of[k] < 0 || label[cell_of[k]] != best) continue;
-    const Eigen::Vector3d d(p.x - e.x, p.y - e.y, wrapAngle(p.heading_offset - e.heading_offset));
-    cov += p.weight * d * d.transpose();
-  }
-  e.covariance = cov / w;
+  e.covariance = mm / w - m * m.transpose();
+  e.covariance = 0.5 * (e.covariance + e.covariance.transpose()).eval();
+  for (int r = 0; r < 3; ++r) e.covariance(r, r) = std::fmax(0.0, e.covariance(r, r));
   e.cluster_weight = w / sw;
   e.clusters = clusters;
   estimate_ = e;

@@ -70,6 +70,11 @@ WallMap::WallMap(const OccupancyGrid& grid, const WallMapConfig& config)
     }
   }
   computeClearance();
+  ox_ = grid.info().origin_x;
+  oy_ = grid.info().origin_y;
+  cos_ = std::cos(grid.info().origin_yaw);
+  sin_ = std::sin(grid.info().origin_yaw);
+  inv_res_ = 1.0 / grid.resolution();
 }
 
 void WallMap::computeClearance() {
@@ -107,7 +112,7 @@ void WallMap::computeClearance() {
   }
   clearance_.resize(d.size());
   for (std::size_t k = 0; k < d.size(); ++k)
-    clearance_[k] = static_cast<uint16_t>(std::min(d[k], 65535));
+    clearance_[k] = static_cast<uint8_t>(std::min(d[k], 255));
 }
 
 bool WallMap::isFree(const Eigen::Vector2d& world) const {
@@ -116,11 +121,11 @@ bool WallMap::isFree(const Eigen::Vector2d& world) const {
 }
 
 bool WallMap::segmentCrossesWall(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
-  const Eigen::Vector2d ga = grid_.worldToGrid(a), gb = grid_.worldToGrid(b);
+  const Eigen::Vector2d ga = toGrid(a), gb = toGrid(b);
   // Every point of the segment lies within L = |gb - ga|_inf of ga, so every cell it touches lies
   // within ceil(L) + 1 cells (Chebyshev) of ga's cell: a larger clearance there means no wall.
   const double extent = (gb - ga).cwiseAbs().maxCoeff();
-  if (extent < 60000.0 && ga.x() >= 0.0 && ga.y() >= 0.0 && ga.x() < grid_.width() &&
+  if (extent < 250.0 && ga.x() >= 0.0 && ga.y() >= 0.0 && ga.x() < grid_.width() &&
       ga.y() < grid_.height()) {  // false for NaN: the traversal refuses those
     const int i = static_cast<int>(std::floor(ga.x())), j = static_cast<int>(std::floor(ga.y()));
     if (grid_.contains(i, j) &&
