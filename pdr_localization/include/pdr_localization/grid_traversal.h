@@ -62,7 +62,7 @@ bool traverseSegment(const Eigen::Vector2d& a, const Eigen::Vector2d& b, Visit&&
     // start point (no accumulated rounding).
     const double tx = ((sx > 0 ? i + 1 : i) - a.x()) / du;
     const double ty = ((sy > 0 ? j + 1 : j) - a.y()) / dv;
-    const double t = std::fmin(tx, ty);
+    const double t = tx < ty ? tx : ty;  // finite here; inline unlike fmin
     if (t > 1.0) return true;
     if (std::fabs(tx - ty) <= tie) {  // through a corner: the two side cells, then the diagonal
       if (!visit(i + sx, j) || !visit(i, j + sy)) return false;

@@ -32,8 +32,8 @@ class WallMap {
   }
   bool isFree(const Eigen::Vector2d& world) const;
   // True when the closed segment a-b touches a wall cell (exact traversal, see grid_traversal.h).
-  // Shortcut with the same answer: a segment starting in a cell whose clearance exceeds its own
-  // extent (in cells, infinity norm) plus one cannot reach a wall, so it is not traversed.
+  // Shortcuts with the same answer: a segment whose start (or start, middle and end) lie in cells
+  // of enough clearance for its extent cannot reach a wall, so it is not traversed.
   bool segmentCrossesWall(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
   // Chebyshev distance [cells] from cell (i, j) to the nearest wall cell, cells outside the grid
   // counting as walls (0 on a wall; saturates at 255). Precomputed, one byte a cell (cache).

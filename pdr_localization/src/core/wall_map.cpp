@@ -122,16 +122,22 @@ bool WallMap::isFree(const Eigen::Vector2d& world) const {
 
 bool WallMap::segmentCrossesWall(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
   const Eigen::Vector2d ga = toGrid(a), gb = toGrid(b);
-  // Every point of the segment lies within L = |gb - ga|_inf of ga, so every cell it touches lies
-  // within ceil(L) + 1 cells (Chebyshev) of ga's cell: a larger clearance there means no wall.
+  // Shortcuts with the traversal's answer. Every point p of the segment lies within g (infinity
+  // norm, grid cells) of one of the sample points q_k chosen below, and a closed cell touched by p
+  // lies within ceil(g) + 1 cells (Chebyshev) of q_k's cell; so when every q_k's cell has a
+  // clearance >= ceil(g) + 2, no touched cell is a wall. Samples: the start alone (g = extent),
+  // then start, middle and end (g = extent / 4).
   const double extent = (gb - ga).cwiseAbs().maxCoeff();
-  if (extent < 250.0 && ga.x() >= 0.0 && ga.y() >= 0.0 && ga.x() < grid_.width() &&
-      ga.y() < grid_.height()) {  // false for NaN: the traversal refuses those
-    const int i = static_cast<int>(std::floor(ga.x())), j = static_cast<int>(std::floor(ga.y()));
-    if (grid_.contains(i, j) &&
-        clearance_[grid_.index(i, j)] >= static_cast<int>(std::ceil(extent)) + 2) {
-      return false;
-    }
+  if (extent < 250.0) {  // false for NaN: the traversal refuses those
+    auto clear = [this](const Eigen::Vector2d& q, int need) {
+      if (!(q.x() >= 0.0 && q.y() >= 0.0 && q.x() < grid_.width() && q.y() < grid_.height()))
+        return false;
+      const int i = static_cast<int>(q.x()), j = static_cast<int>(q.y());
+      return clearance_[grid_.index(i, j)] >= need;
+    };
+    if (clear(ga, static_cast<int>(std::ceil(extent)) + 2)) return false;
+    const int need = static_cast<int>(std::ceil(0.25 * extent)) + 2;
+    if (clear(ga, need) && clear(gb, need) && clear(0.5 * (ga + gb), need)) return false;
   }
   const bool all_free = traverseSegment(ga, gb, [this](int i, int j) { return !isWallCell(i, j); });
   return !all_free;
