@@ -372,13 +372,10 @@ int main(int argc, char** argv) {
       if (!c.accelerometer && !c.gyroscope)
         throw std::runtime_error(calibration +
                                  ": has neither an accelerometer nor a gyroscope section");
-      if (c.accelerometer) pc.accel_calibration = *c.accelerometer;
-      if (c.gyroscope) pc.gyro_calibration = *c.gyroscope;
-      for (const char* missing :
-           {c.accelerometer ? "" : "accelerometer", c.gyroscope ? "" : "gyroscope"}) {
-        if (*missing)
-          std::fprintf(stderr, "pdr_offline: %s has no %s section: that triad is used as it is\n",
-                       calibration.c_str(), missing);
+      // The attitude node's loader: both models and the fitted gyro frame rotation.
+      for (const std::string& missing : pdr_fusion::calibration::applyCalibration(c, pc)) {
+        std::fprintf(stderr, "pdr_offline: %s has no %s section: that triad is used as it is\n",
+                     calibration.c_str(), missing.c_str());
       }
     }
     pdr_fusion::validate(pc);
