@@ -166,12 +166,13 @@ class ResultBag {
     bag_.write("pdr/pose", stamp, pose);
 
     if (filter) {
-      // At most kCloudPoints particles (evenly strided) per step keep the bag small.
+      // At most kCloudPoints living particles (evenly strided) per step keep the bag small.
       geometry_msgs::PoseArray cloud;
       cloud.header = pose.header;
       const auto& ps = filter->particles();
       const std::size_t stride = std::max<std::size_t>(1, ps.size() / kCloudPoints);
       for (std::size_t k = 0; k < ps.size(); k += stride) {
+        if (!(ps[k].weight > 0.0)) continue;  // killed by a wall at this step
         cloud.poses.push_back(
             ros_conv::pose2d(ps[k].x, ps[k].y, filter->referenceHeading() + ps[k].heading_offset));
       }
@@ -451,7 +452,9 @@ int main(int argc, char** argv) {
     std::vector<Eigen::Vector2d> pts;
     const auto& ps = runner->filter()->particles();
     const std::size_t stride = std::max<std::size_t>(1, ps.size() / 2000);
-    for (std::size_t k = 0; k < ps.size(); k += stride) pts.emplace_back(ps[k].x, ps[k].y);
+    for (std::size_t k = 0; k < ps.size(); k += stride) {
+      if (ps[k].weight > 0.0) pts.emplace_back(ps[k].x, ps[k].y);  // the living (not in walls)
+    }
     snapshots.push_back(std::move(pts));
   };
   snapshot();
