@@ -136,7 +136,7 @@ if(CATKIN_ENABLE_TESTING)
     ${catkin_LIBRARIES} gtest_main)
   target_compile_definitions(test_pdr_offline PRIVATE
     PDR_OFFLINE_EXE="${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}/pdr_offline"
-    PDR_LOCALIZATION_TEST_DIR="${PDR_PKG_REAL}/test")
+    PDR_LOCALIZATION_TEST_DIR="${PDR_PKG_REAL}/test" PDR_MAPS_DIR="${PDR_PKG_REAL}/../maps")
   add_dependencies(test_pdr_offline pdr_offline)
 
   # Accuracy of the offline runner's code on the simulated loop (10 seeds).

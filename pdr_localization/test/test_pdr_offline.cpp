@@ -319,3 +319,25 @@ TEST(PdrOffline, CsvUnitsAsImport) {
 }
 
 }  // namespace
+
+namespace {
+
+// The shipped two-floor OctoMap (maps/exhibition_hall_2floors.bt, floors 4 m high): the runner
+// slices the floor asked for; a floor beyond --floor-bounds is refused.
+TEST(PdrOffline, OctomapFloorOfTheShippedBuilding) {
+  const std::string bt = std::string(PDR_MAPS_DIR) + "/exhibition_hall_2floors.bt";
+  if (!std::ifstream(bt).good()) GTEST_SKIP() << "no " << bt;
+  int expected = 0;
+  const std::string csv = corridorWalkCsv(&expected);
+  const std::string dir = ::testing::TempDir() + "pdr_offline_bt";
+  ASSERT_EQ(run("--input " + csv + " --out " + dir + " --map " + bt +
+                " --floor 1 --floor-bounds 0,4,8 --initial-pose 20,3,1.5708 --particles 500"
+                " --no-bag"),
+            0);
+  EXPECT_EQ(lines(dir + "/poses.csv").size(), lines(dir + "/steps.csv").size() + 1);
+  EXPECT_EQ(run("--input " + csv + " --out " + dir + " --map " + bt +
+                " --floor 2 --floor-bounds 0,4,8 --no-bag"),
+            2);
+}
+
+}  // namespace
