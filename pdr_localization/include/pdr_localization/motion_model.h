@@ -7,11 +7,14 @@
 #include <random>
 #include <string>
 
+#include "pdr_localization/normal_sampler.h"
+#include "pdr_localization/random_engine.h"
 #include "pdr_localization/wall_map.h"
 
 namespace pdr_localization {
 
-using RandomEngine = std::mt19937_64;
+// Injected into the filter: one seed, identical results.
+using RandomEngine = Xoshiro256pp;
 
 // One step as the step detector and step-length estimator report it.
 struct StepInput {
@@ -34,6 +37,10 @@ struct Particle {
 };
 
 double wrapAngle(double a);  // to [-pi, pi)
+// sin and cos of a together (|a| < 1e6): reduction to [-pi/4, pi/4] by multiples of pi/2 and
+// degree-13/14 Taylor polynomials, within 3e-14 of std::sin / std::cos there (tested); about
+// twice as fast as libm's sincos, which was the largest cost of a particle's move.
+void sinCos(double a, double& s, double& c);
 
 class MotionModel {
  public:
@@ -52,7 +59,8 @@ struct StepMotionConfig {
   std::string validate() const;      // empty when valid, else field, value and range
 };
 
-// x += s L' cos(h + b + e_h), y += s L' sin(h + b + e_h) with L' = L + e_L.
+// x += s L' cos(h + b + e_h), y += s L' sin(h + b + e_h) with L' = L + e_L. Normal draws by the
+// ziggurat (NormalSampler).
 class StepMotionModel : public MotionModel {
  public:
   explicit StepMotionModel(const StepMotionConfig& config);  // throws std::invalid_argument
@@ -61,6 +69,7 @@ class StepMotionModel : public MotionModel {
 
  private:
   StepMotionConfig config_;
+  NormalSampler n01_;
 };
 
 class MapConstraint {
