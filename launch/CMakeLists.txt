@@ -53,7 +53,11 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_rviz_screenshot PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_rviz_screenshot ${catkin_LIBRARIES})
   target_compile_definitions(test_rviz_screenshot PRIVATE
-    PDR_RESULTS_DIR="${CATKIN_TEST_RESULTS_DIR}/pdr_launch")
+    PDR_RESULTS_DIR="${CATKIN_TEST_RESULTS_DIR}/pdr_launch"
+    PDR_SIMULATE_EXE="${CATKIN_DEVEL_PREFIX}/lib/pdr_sim/pdr_simulate"
+    PDR_OFFLINE_EXE="${CATKIN_DEVEL_PREFIX}/lib/pdr_localization/pdr_offline"
+    PDR_MAPS_DIR="${PDR_LAUNCH_DIR}/../maps")
+  add_dependencies(test_rviz_screenshot rviz_markers)
 
   # The demo end to end: emulator on a pty -> whole pipeline -> pose against the truth.
   add_rostest_gtest(test_demo_end_to_end test/demo_end_to_end.test test/test_demo_end_to_end.cpp)

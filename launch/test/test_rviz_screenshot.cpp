@@ -1,15 +1,15 @@
-// rviz draws the map and the path: publishes the path of a simulated loop through the default
-// building, takes screenshots of the X display until rviz has drawn it (bounded), and counts the
+// rviz over a recording made headless: simulates a lap of the loop, runs it through the offline
+// runner with the particle filter (no master: the walker's computer), replays the runner's
+// result.bag with `rosbag play --clock` into rviz with pdr.rviz (use_sim_time, as replay.launch
+// does), takes screenshots of the X display until rviz has drawn it (bounded), and counts the
 // pixels of the path's colour and of the map. The last screenshot is kept with the results.
 #include <gtest/gtest.h>
-#include <nav_msgs/Path.h>
 #include <ros/ros.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
-
-#include "pdr_sim/scenario_yaml.h"
-#include "pdr_sim/simulation.h"
 
 namespace {
 
@@ -41,11 +41,15 @@ struct Image {
     in.read(reinterpret_cast<char*>(rgb.data()), rgb.size());
     return static_cast<bool>(in);
   }
-  size_t count(int r, int g, int b, int tolerance) const {
+  // Pixels of a colour inside the rectangle [x0, x1) x [y0, y1).
+  size_t count(int r, int g, int b, int tolerance, int x0, int y0, int x1, int y1) const {
     size_t n = 0;
-    for (size_t i = 0; i + 2 < rgb.size(); i += 3) {
-      n += std::abs(rgb[i] - r) <= tolerance && std::abs(rgb[i + 1] - g) <= tolerance &&
-           std::abs(rgb[i + 2] - b) <= tolerance;
+    for (int y = std::max(0, y0); y < std::min(height, y1); ++y) {
+      for (int x = std::max(0, x0); x < std::min(width, x1); ++x) {
+        const unsigned char* p = &rgb[(static_cast<size_t>(y) * width + x) * 3];
+        n += std::abs(p[0] - r) <= tolerance && std::abs(p[1] - g) <= tolerance &&
+             std::abs(p[2] - b) <= tolerance;
+      }
     }
     return n;
   }
@@ -61,22 +65,28 @@ TEST(Rviz, DrawsTheMapAndThePath) {
   ASSERT_TRUE(display != nullptr && *display) << "no DISPLAY: scripts/test.sh starts Xvfb for "
                                                  "this test; run it through make test";
   ros::NodeHandle nh;
-  ros::Publisher pub = nh.advertise<nav_msgs::Path>("pdr/path", 1, true);
-  pdr_sim::Scenario sc = pdr_sim::loadScenario("loop");
-  sc.sensor = pdr_sim::SensorParams::ideal();
-  const pdr_sim::SimulationResult sim = pdr_sim::simulate(sc, 1);
-  nav_msgs::Path path;
-  path.header.frame_id = "map";
-  path.header.stamp = ros::Time::now();
-  for (size_t i = 0; i < sim.body_truth.size(); i += 20) {
-    geometry_msgs::PoseStamped p;
-    p.header = path.header;
-    p.pose.position.x = sim.body_truth[i].position.x();
-    p.pose.position.y = sim.body_truth[i].position.y();
-    p.pose.orientation.w = 1.0;
-    path.poses.push_back(p);
-  }
-  pub.publish(path);
+  // The recording, made headless.
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "pdr_rviz_replay";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string walk = (dir / "walk.bag").string(), out = (dir / "offline").string();
+  ASSERT_EQ(std::system((std::string(PDR_SIMULATE_EXE) + " --scenario loop --seed 1 --out " + walk +
+                         " > " + (dir / "simulate.log").string() + " 2>&1")
+                            .c_str()),
+            0);
+  ASSERT_EQ(std::system((std::string(PDR_OFFLINE_EXE) + " --input " + walk +
+                         " --format bag --map " + PDR_MAPS_DIR +
+                         "/exhibition_hall.yaml --initial-pose 20,3,1.5708 --seed 1 --out " + out +
+                         " > " + (dir / "offline.log").string() + " 2>&1")
+                            .c_str()),
+            0)
+      << "see " << (dir / "offline.log").string();
+  // Replayed fast and looped (rviz subscribes when it is up); the test's master is the one
+  // rostest started.
+  const std::string play = "rosbag play --clock -l -r 10 -q " + out + "/result.bag > " +
+                           (dir / "play.log").string() + " 2>&1 & echo $! > " +
+                           (dir / "play.pid").string();
+  ASSERT_EQ(std::system(play.c_str()), 0);
 
   const std::string ppm = std::string(PDR_RESULTS_DIR) + "/rviz_screenshot.ppm";
   std::system((std::string("mkdir -p ") + PDR_RESULTS_DIR).c_str());
@@ -85,15 +95,17 @@ TEST(Rviz, DrawsTheMapAndThePath) {
   // rviz needs a few seconds to start and receive the latched map; wait up to 90 s.
   for (int attempt = 0; attempt < 45 && ros::ok(); ++attempt) {
     ros::WallDuration(2.0).sleep();
-    ros::spinOnce();
-    pub.publish(path);
     ASSERT_TRUE(screenshot(ppm)) << "xwd or convert failed on display " << display;
     ASSERT_TRUE(image.load(ppm)) << "unreadable screenshot " << ppm;
-    path_pixels = image.count(220, 20, 60, 40);   // pdr.rviz: Path colour 220; 20; 60
-    free_pixels = image.count(254, 254, 254, 6);  // map scheme: free cells near white
-    wall_pixels = image.count(0, 0, 0, 10);       // occupied cells black
-    if (path_pixels > 2000 && free_pixels > 20000) break;
+    // Only rviz's 3D view counts (pdr.rviz's window geometry puts it at about x 366-1085,
+    // y 63-770 on the 1280 x 1024 screen): the white panels around it are not the map.
+    const int x0 = 380, y0 = 80, x1 = 1070, y1 = 760;
+    path_pixels = image.count(220, 20, 60, 40, x0, y0, x1, y1);   // pdr.rviz: Path 220; 20; 60
+    free_pixels = image.count(254, 254, 254, 6, x0, y0, x1, y1);  // map: free cells near white
+    wall_pixels = image.count(0, 0, 0, 10, x0, y0, x1, y1);       // occupied cells black
+    if (path_pixels > 2000 && free_pixels > 150000) break;
   }
+  std::system(("kill $(cat " + (dir / "play.pid").string() + ") 2>/dev/null").c_str());
   std::system(("convert ppm:" + ppm + " " + std::string(PDR_RESULTS_DIR) +
                "/rviz_screenshot.png && rm -f " + ppm)
                   .c_str());
@@ -101,10 +113,11 @@ TEST(Rviz, DrawsTheMapAndThePath) {
       "[ FIGURE ] rviz screenshot (%dx%d): %zu path pixels, %zu free-map pixels, %zu "
       "dark pixels; kept as %s/rviz_screenshot.png\n",
       image.width, image.height, path_pixels, free_pixels, wall_pixels, PDR_RESULTS_DIR);
-  // The path is 97.5 m of 0.15 m line at 22 px/m: about 97.5 * 22 * 3 = 6400 pixels.
+  // The estimated path is about 97.5 m of 0.15 m line at 22 px/m: about 6400 pixels.
   EXPECT_GT(path_pixels, 2000u);
-  // The hall is 40 m x 30 m at 22 px/m, mostly free.
-  EXPECT_GT(free_pixels, 100000u);
+  // The hall (40 m x 30 m at about 22 px/m) fills most of the 690 x 680 px view, mostly free.
+  EXPECT_GT(free_pixels, 150000u);
+  EXPECT_GT(wall_pixels, 2000u);
 }
 
 }  // namespace

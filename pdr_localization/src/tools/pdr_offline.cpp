@@ -128,6 +128,12 @@ class ResultBag {
     const ros::Time stamp = stampOf(t);
     auto msg = ros_conv::toMsg(grid, "map", stamp);
     auto header = boost::make_shared<ros::M_string>();
+    // A connection header of our own (for latching) must also carry what rosbag would have
+    // written: without type, md5sum and definition, rosbag play and rosbag info reject the bag.
+    using Grid = nav_msgs::OccupancyGrid;
+    (*header)["type"] = ros::message_traits::datatype<Grid>();
+    (*header)["md5sum"] = ros::message_traits::md5sum<Grid>();
+    (*header)["message_definition"] = ros::message_traits::definition<Grid>();
     (*header)["latching"] = "1";
     (*header)["callerid"] = "/pdr_offline";
     bag_.write("map", stamp, msg, header);
