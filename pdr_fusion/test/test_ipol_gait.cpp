@@ -71,6 +71,7 @@ Trial runTrial(const fs::path& dir, const std::string& name, const PipelineConfi
       ++na;
     }
   }
+  r.detected += p.finish().size();  // steps still held at a bout start
   if (use_gyro && (nb == 0 || na == 0))
     throw std::runtime_error(name + ": no samples around the U-turn");
   r.uturn_deg = std::abs(after / na - before / nb) * 180.0 / M_PI;
@@ -159,8 +160,8 @@ TEST(IpolGait, StepCountAndUTurnHeadingOnAllTrials) {
   // the goals (1 % / 3 %); assert what is reached, with margin, so a regression shows.
   EXPECT_LE(std::abs(total), 1.0);
   EXPECT_LE(uturn_median, 5.0);
-  EXPECT_LE(median, 3.5);
-  EXPECT_LE(p90, 8.0);
+  EXPECT_LE(median, 3.0);
+  EXPECT_LE(p90, 6.5);
 }
 
 TEST(IpolGait, VerticalDetectorAndAccelerometerOnly) {

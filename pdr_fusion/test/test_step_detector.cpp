@@ -27,7 +27,7 @@ std::vector<StepEvent> run(StepDetector& d, double f, double seconds, double mov
     in.specific_force_norm = kG + b * s;
     in.heading = 0.7;
     in.moving_index = moving_index;
-    if (auto e = d.update(in)) out.push_back(*e);
+    d.update(in, out);
   }
   return out;
 }
@@ -87,10 +87,71 @@ TEST(StepDetector, CadenceLimitRejectsADoubleOscillation) {
     in.forward_accel = 1.5 * std::sin(w * t) + 2.2 * std::sin(3 * w * t);
     in.specific_force_norm = kG;
     in.moving_index = 1.0;
-    if (auto e = d.update(in)) out.push_back(*e);
+    d.update(in, out);
   }
   EXPECT_GE(out.size(), 34u);
   EXPECT_LE(out.size(), 37u);
+}
+
+TEST(StepDetector, GaitInitiationShufflesBeforeTheFirstHeelStrikeAreNotSteps) {
+  // Standing, then a forward sway just before the walk proper starts at 1.8 Hz (a weight shift
+  // before toe-off): two quick velocity bumps, the second of which ends 0.1 s before the walk's
+  // first peak would be 0.38 s later, too close for the walker's cadence (0.56 s); the start
+  // check drops it.
+  auto runWithSway = [](const StepDetectorConfig& c) {
+    StepDetector d{c};
+    std::vector<StepEvent> out;
+    const double f = 1.8, t_walk = 3.0, t_sway = t_walk - 0.4;
+    for (int i = 0; i <= 1500; ++i) {
+      const double t = i * 0.01;
+      StepInput in;
+      in.t = t;
+      in.dt = i == 0 ? 0.0 : 0.01;
+      in.specific_force_norm = kG;
+      in.moving_index = t > t_sway - 0.2 ? 1.0 : -1.0;
+      if (t >= t_sway && t < t_walk)
+        in.forward_accel = 4.0 * std::sin(2 * M_PI * 5.0 * (t - t_sway));
+      if (t >= t_walk) in.forward_accel = 1.5 * std::sin(2 * M_PI * f * (t - t_walk));
+      d.update(in, out);
+    }
+    d.finish(out);
+    return std::make_pair(out, d.rejectedAtStart());
+  };
+  StepDetectorConfig off;
+  off.start_cadence_fraction = 0.0;
+  const auto [without, rejected_off] = runWithSway(off);
+  const auto [with, rejected] = runWithSway(StepDetectorConfig{});
+  EXPECT_EQ(rejected_off, 0u);
+  // Without the check the sway is one extra step; with it, one step fewer, and the first step
+  // kept is on the walk (its heel strike is after t_walk).
+  ASSERT_FALSE(without.empty());
+  ASSERT_FALSE(with.empty());
+  EXPECT_LT(without.front().t, 3.0);
+  EXPECT_EQ(rejected, 1u);
+  EXPECT_EQ(with.size() + 1, without.size());
+  EXPECT_GT(with.front().t, 3.0);
+  for (std::size_t i = 0; i < with.size(); ++i) EXPECT_EQ(with[i].index, i);
+}
+
+TEST(StepDetector, AShortBoutIsEmittedWhenItEndsOrAtTheEndOfInput) {
+  // Two steps, then standing: fewer than kStartSteps, the bout's cadence is never known; the
+  // steps come out when the bout times out (here: at finish()).
+  StepDetector d{StepDetectorConfig{}};
+  std::vector<StepEvent> out;
+  for (int i = 0; i <= 150; ++i) {
+    const double t = i * 0.01;
+    StepInput in;
+    in.t = t;
+    in.dt = i == 0 ? 0.0 : 0.01;
+    in.specific_force_norm = kG;
+    in.moving_index = 1.0;
+    in.forward_accel = t < 1.2 ? 1.5 * std::sin(2 * M_PI * 1.8 * t) : 0.0;
+    d.update(in, out);
+  }
+  EXPECT_TRUE(out.empty());  // held
+  d.finish(out);
+  EXPECT_GE(out.size(), 1u);
+  EXPECT_LE(out.size(), 2u);
 }
 
 TEST(StepDetector, BridgesAGapWhileWalkingFromTheCadence) {

@@ -112,6 +112,9 @@ class FusionPipeline {
   std::optional<PipelineOutput> process(const ImuSample& sample);
   // Oriented sample (the step node's input): moving index and steps only.
   std::optional<PipelineOutput> processOriented(const OrientedSample& sample);
+  // End of the input (offline runs): the steps still held at the start of a walking bout (see
+  // StepDetector) are returned and counted.
+  std::vector<StepEvent> finish();
   void reset();
 
   const PipelineCounters& counters() const { return counters_; }

@@ -20,6 +20,14 @@
 //   - the moving index is > 0 at the peak or at its confirmation,
 //   - the time since the last step is at least max(min_step_interval, cadence_fraction *
 //     median of the last periods) (the limit follows the running cadence).
+// Gait initiation: the first steps of a bout (after max_step_interval without a step) are held
+// until the bout has kStartSteps steps, i.e. its cadence is known, and then checked backwards: a
+// leading step whose period to the next is shorter than start_cadence_fraction x the bout's
+// median period is a postural adjustment before the first toe-off (weight shift, heel rise), not
+// a heel strike (the first steps from rest are never faster than the walker's cadence), and is
+// merged into the next step. The held steps are emitted together, with their own stamps, once
+// checked (or when the bout ends before reaching kStartSteps steps): the first steps of a bout
+// come out up to kStartSteps - 1 periods late.
 // Features of a step (accumulated from the previous detection to this one):
 //   period [s] since the previous step (a first step after standing: since the motion began,
 //     capped to max_step_interval); frequency = 1 / period [Hz];
@@ -54,6 +62,8 @@ struct StepDetectorConfig {
   // Data gaps while walking (dropped packets): the steps inside a gap of at most this long are
   // inferred from the running cadence (0 disables). Needs >= 3 known periods.
   double bridge_max_gap = 3.0;  // [s] [0, 10]
+  // Gait initiation check (see above); 0 = off (every step emitted when detected).
+  double start_cadence_fraction = 0.75;  // [-] [0, 1)
 };
 
 struct StepInput {
@@ -83,21 +93,30 @@ struct StepEvent {
 
 class StepDetector {
  public:
+  // Steps held at the start of a bout until its cadence is known (see above).
+  static constexpr std::size_t kStartSteps = 4;
+
   explicit StepDetector(const StepDetectorConfig& config);  // throws ConfigError
-  std::optional<StepEvent> update(const StepInput& in);
+  // One sample; the steps it completes (usually none or one; the checked start of a bout at
+  // once) are appended to `out`.
+  void update(const StepInput& in, std::vector<StepEvent>& out);
   // Forget the integrators and the running oscillation (gap in the data); keeps the cadence.
   void resetIntegrators();
   // A gap from t_last_sample to t_resume: returns the steps inferred inside it from the running
   // cadence (when walking before it and the gap is within bridge_max_gap), then resets the
-  // integrators. Inferred steps repeat the last step's features at the cadence period.
+  // integrators. Inferred steps repeat the last step's features at the cadence period. Steps held
+  // at a bout start are emitted first.
   std::vector<StepEvent> bridgeGap(double t_last_sample, double t_resume);
   std::uint32_t bridgedCount() const { return bridged_; }
+  // End of the input: the steps still held at a bout start are appended to `out` unchecked.
+  void finish(std::vector<StepEvent>& out) { flushStart(out); }
   // Forget everything (time went backwards).
   void reset();
 
   double signal() const { return signal_; }  // forward velocity [m/s] or LP vertical accel
   double lastStepTime() const { return last_step_t_; }  // -inf before the first step
-  std::uint32_t count() const { return count_; }
+  std::uint32_t count() const { return count_; }        // steps emitted
+  std::uint32_t rejectedAtStart() const { return rejected_start_; }
 
  private:
   struct PeakCandidate {
@@ -118,6 +137,9 @@ class StepDetector {
   bool accept(double t_peak, double index_now, const PeakCandidate& c);
   double medianOf(const std::deque<double>& d) const;
   void resetFeatures(double t);
+  void emit(StepEvent e, std::vector<StepEvent>& out);
+  void flushStart(std::vector<StepEvent>& out);    // emit the held steps unchecked
+  void confirmStart(std::vector<StepEvent>& out);  // check the held steps, then emit
 
   StepDetectorConfig config_;
   // Filters.
@@ -131,6 +153,9 @@ class StepDetector {
   std::uint32_t count_ = 0;
   std::uint32_t bridged_ = 0;
   std::optional<StepEvent> last_event_;
+  std::vector<StepEvent> held_;  // the start of the current bout, not yet checked
+  bool in_start_ = false;
+  std::uint32_t rejected_start_ = 0;
   // Features.
   double feat_start_t_ = 0.0;
   bool feat_started_ = false;

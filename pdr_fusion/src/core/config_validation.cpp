@@ -76,6 +76,7 @@ void validate(const StepDetectorConfig& c, const std::string& p) {
   check(p + "cadence_fraction", c.cadence_fraction, 0.0, 1.0, false, true);
   closed(p + "gravity", c.gravity, 9.7, 9.9);
   closed(p + "bridge_max_gap", c.bridge_max_gap, 0.0, 10.0);
+  check(p + "start_cadence_fraction", c.start_cadence_fraction, 0.0, 1.0, false, true);
 }
 
 void validate(const StepLengthConfig& c, const std::string& p) {

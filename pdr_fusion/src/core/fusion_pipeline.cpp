@@ -55,6 +55,13 @@ FusionPipeline::FusionPipeline(const PipelineConfig& config)
   }
 }
 
+std::vector<StepEvent> FusionPipeline::finish() {
+  std::vector<StepEvent> out;
+  steps_.finish(out);
+  counters_.steps += out.size();
+  return out;
+}
+
 void FusionPipeline::reset() {
   attitude_.reset();
   heading_.reset();
@@ -74,6 +81,10 @@ std::optional<double> FusionPipeline::advanceTime(double t, std::vector<StepEven
   const double dt = t - last_t_;
   if (dt < 0.0) {
     ++counters_.time_backwards;
+    // Steps held at a bout start belong to the old time line: out with this sample.
+    const std::size_t held = bridged.size();
+    steps_.finish(bridged);
+    counters_.steps += bridged.size() - held;
     reset();
     have_t_ = true;
     last_t_ = t;
@@ -225,10 +236,9 @@ void FusionPipeline::stepStage(double t, double dt, const Eigen::Vector3d& accel
   in.heading_variance = yaw_var;
   in.heading_valid = heading_valid;
   in.moving_index = out.moving_index;
-  if (auto step = steps_.update(in)) {
-    out.steps.push_back(*step);
-    ++counters_.steps;
-  }
+  const std::size_t before = out.steps.size();
+  steps_.update(in, out.steps);
+  counters_.steps += out.steps.size() - before;
   out.forward_velocity = steps_.signal();
 }
 

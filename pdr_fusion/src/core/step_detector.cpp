@@ -34,8 +34,48 @@ void StepDetector::resetIntegrators() {
   was_moving_ = false;
 }
 
+void StepDetector::emit(StepEvent e, std::vector<StepEvent>& out) {
+  e.index = count_++;
+  last_event_ = e;
+  out.push_back(e);
+}
+
+void StepDetector::flushStart(std::vector<StepEvent>& out) {
+  for (const StepEvent& e : held_) emit(e, out);
+  held_.clear();
+  in_start_ = false;
+}
+
+void StepDetector::confirmStart(std::vector<StepEvent>& out) {
+  std::deque<double> bout_periods;
+  for (std::size_t i = 1; i < held_.size(); ++i) bout_periods.push_back(held_[i].period);
+  const double cadence_period = medianOf(bout_periods);
+  // The held steps' periods are the newest entries of periods_ (the first step of a bout has
+  // none); they are rebuilt from the steps kept.
+  for (std::size_t i = 1; i < held_.size() && !periods_.empty(); ++i) periods_.pop_back();
+  while (held_.size() > 2 &&
+         held_[1].t - held_[0].t < config_.start_cadence_fraction * cadence_period) {
+    // held_[0] was no heel strike: its interval belongs to the next step, which now opens the
+    // bout (period since the motion began, as a first step's).
+    StepEvent& next = held_[1];
+    next.period = std::clamp(held_[0].period + next.period, config_.min_step_interval,
+                             config_.max_step_interval);
+    next.frequency = 1.0 / next.period;
+    next.strength += held_[0].strength;
+    next.vertical_p2p = std::max(next.vertical_p2p, held_[0].vertical_p2p);
+    held_.erase(held_.begin());
+    ++rejected_start_;
+  }
+  for (std::size_t i = 1; i < held_.size(); ++i) {
+    periods_.push_back(held_[i].period);
+    if (periods_.size() > kHistory) periods_.pop_front();
+  }
+  flushStart(out);
+}
+
 std::vector<StepEvent> StepDetector::bridgeGap(double t_last_sample, double t_resume) {
   std::vector<StepEvent> out;
+  flushStart(out);
   const double gap = t_resume - t_last_sample;
   const bool walking = was_moving_ && last_event_ && periods_.size() >= 3 &&
                        t_last_sample - last_step_t_ <= config_.max_step_interval;
@@ -48,13 +88,11 @@ std::vector<StepEvent> StepDetector::bridgeGap(double t_last_sample, double t_re
     for (long k = 1; k <= n; ++k) {
       StepEvent e = *last_event_;
       e.t = last_step_t_ + period;
-      e.index = count_++;
       e.period = period;
       e.frequency = 1.0 / period;
       last_step_t_ = e.t;
-      last_event_ = e;
       ++bridged_;
-      out.push_back(e);
+      emit(e, out);
     }
   }
   resetIntegrators();
@@ -69,6 +107,8 @@ void StepDetector::reset() {
   last_step_t_ = -std::numeric_limits<double>::infinity();
   count_ = 0;
   last_event_.reset();
+  held_.clear();
+  in_start_ = false;
 }
 
 double StepDetector::medianOf(const std::deque<double>& d) const {
@@ -96,7 +136,7 @@ bool StepDetector::accept(double t_peak, double index_now, const PeakCandidate& 
   return t_peak - last_step_t_ >= min_interval;
 }
 
-std::optional<StepEvent> StepDetector::update(const StepInput& in) {
+void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) {
   const double g = config_.gravity;
   const double dt = in.dt;
   // Signal.
@@ -134,7 +174,11 @@ std::optional<StepEvent> StepDetector::update(const StepInput& in) {
   hvar_ = in.heading_variance;
   hvalid_ = hvalid_ && in.heading_valid;
 
+  // A bout that ended before its cadence was known: its steps go out unchecked.
+  if (in_start_ && in.t - last_step_t_ > config_.max_step_interval) flushStart(emitted);
+
   std::optional<StepEvent> out;
+  bool bout_start = false;
   const bool use_vel = config_.method != StepMethod::VerticalAcceleration;
   const bool use_vert = config_.method != StepMethod::ForwardVelocity;
   std::optional<PeakCandidate> cands[2];
@@ -154,9 +198,9 @@ std::optional<StepEvent> StepDetector::update(const StepInput& in) {
     if (!accepted) continue;
     StepEvent e;
     e.t = c->t;
-    e.index = count_++;
     double period = c->t - last_step_t_;
     if (!(period <= config_.max_step_interval)) {
+      bout_start = true;
       period =
           std::clamp(c->t - motion_onset_t_, config_.min_step_interval, config_.max_step_interval);
     } else {
@@ -173,10 +217,23 @@ std::optional<StepEvent> StepDetector::update(const StepInput& in) {
     e.amplitude = c->amplitude;
     last_step_t_ = c->t;
     resetFeatures(in.t);
-    last_event_ = e;
     out = e;
   }
-  return out;
+  if (!out) return;
+  if (config_.start_cadence_fraction <= 0.0) {
+    emit(*out, emitted);
+    return;
+  }
+  if (bout_start) {
+    flushStart(emitted);  // (a previous bout's held steps; normally flushed on time already)
+    in_start_ = true;
+  }
+  if (!in_start_) {
+    emit(*out, emitted);
+    return;
+  }
+  held_.push_back(*out);
+  if (held_.size() >= kStartSteps) confirmStart(emitted);
 }
 
 std::optional<StepDetector::PeakCandidate> StepDetector::PeakTracker::update(double t, double s,
