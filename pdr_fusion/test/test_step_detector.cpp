@@ -95,13 +95,13 @@ TEST(StepDetector, CadenceLimitRejectsADoubleOscillation) {
 
 TEST(StepDetector, GaitInitiationShufflesBeforeTheFirstHeelStrikeAreNotSteps) {
   // Standing, then a forward sway just before the walk proper starts at 1.8 Hz (a weight shift
-  // before toe-off): two quick velocity bumps, the second of which ends 0.1 s before the walk's
-  // first peak would be 0.38 s later, too close for the walker's cadence (0.56 s); the start
+  // before toe-off): one quick velocity bump from rest, peaking 0.1 s before the walk starts,
+  // 0.38 s before the walk's first peak: too close for the walker's cadence (0.56 s); the start
   // check drops it.
   auto runWithSway = [](const StepDetectorConfig& c) {
     StepDetector d{c};
     std::vector<StepEvent> out;
-    const double f = 1.8, t_walk = 3.0, t_sway = t_walk - 0.4;
+    const double f = 1.8, t_walk = 3.0, t_sway = t_walk - 0.2;
     for (int i = 0; i <= 1500; ++i) {
       const double t = i * 0.01;
       StepInput in;

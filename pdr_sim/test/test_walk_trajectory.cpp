@@ -78,8 +78,11 @@ TEST(WalkTrajectory, BodyMotionIsContinuousAndPlausible) {
   EXPECT_GT(max_speed, 1.08 * 1.25 * 0.9);
   EXPECT_LT(max_jump, 1.5 * dt * 1.08 * 1.25);
   // Pelvis drop of an inverted pendulum with 0.9275 m legs (0.53 x 1.75 m) and 0.6 m steps,
-  // times the vertical gain 0.8.
-  EXPECT_NEAR(max_z - min_z, 0.8 * (0.9275 - std::sqrt(0.9275 * 0.9275 - 0.3 * 0.3)), 1e-3);
+  // times the vertical gain 0.8, plus the heel-strike dip at double support: A w^2 with
+  // A = 1.5 + 2.5 x 1.08 m/s^2 and w = 0.025 s (WalkerParams defaults).
+  const double impact_dip = (1.5 + 2.5 * 1.08) * 0.025 * 0.025;
+  EXPECT_NEAR(max_z - min_z, 0.8 * (0.9275 - std::sqrt(0.9275 * 0.9275 - 0.3 * 0.3)) + impact_dip,
+              1e-3);
 }
 
 TEST(WalkTrajectory, StandsStillBeforeAndAfter) {
@@ -88,7 +91,9 @@ TEST(WalkTrajectory, StandsStillBeforeAndAfter) {
   const WalkTrajectory walk(sc, rng);
   const Pose a = walk.bodyPose(0.0), b = walk.bodyPose(sc.still_before - 0.01);
   EXPECT_LT((a.position - b.position).norm(), 1e-12);
-  const Pose c = walk.bodyPose(walk.duration() - sc.still_after + 0.01);
+  // (after the final heel strike's transient, which lasts 6 widths)
+  const Pose c =
+      walk.bodyPose(walk.duration() - sc.still_after + 6.0 * sc.walker.heel_strike_width + 0.01);
   const Pose d = walk.bodyPose(walk.duration());
   EXPECT_LT((c.position - d.position).norm(), 1e-12);
 }

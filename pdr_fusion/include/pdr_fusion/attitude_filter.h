@@ -17,6 +17,13 @@
 // Linearised per tilt axis this is theta = s^2/(s^2+kp s+ki) * (gyro/s) + (kp s+ki)/(s^2+kp s+ki)
 // * theta_acc: second order, with kp = 2 zeta wn, ki = wn^2, wn = 2 pi crossover_hz. The integral
 // term makes the steady tilt error zero for a constant gyro bias.
+// Bias learning only while still: while the walker moves, e is dominated by linear acceleration
+// (one starting step adds a velocity of ~1 m/s, an apparent tilt of ~0.1 rad for a second) and the
+// integral would wind up to a false bias of degrees per second within a step. The caller says
+// whether the sample is still (the pipeline: moving index <= 0); learning is held while moving,
+// and because a motion detector needs a moment to notice a start, the integral's increments are
+// kept provisional for bias_confirm_time and dropped when motion is reported within that time
+// (they act on the estimate meanwhile, so the filter's dynamics at rest are unchanged).
 // Initialised from the mean of the first `init_samples` consecutive still accelerometer samples.
 // ROS-free; SI units; time in seconds.
 #pragma once
@@ -37,6 +44,10 @@ struct AttitudeConfig {
   double init_accel_tolerance = 0.5;  // [m/s^2] (0, 5]: still = | |f| - g | below this ...
   double init_gyro_tolerance = 0.2;   // [rad/s] (0, 5]: ... and |gyro| below this
   double init_timeout = 3.0;          // [s] (0, 600]: initialise from whatever came after this long
+  double bias_confirm_time = 1.0;     // [s] [0, 60]: see above (0 = increments final at once)
+  // Accelerometer weight factor while moving (still = false): walking accelerations are tilt
+  // errors to the accelerometer, the calibrated gyro carries the tilt between stops.
+  double moving_accel_weight = 1.0;  // [-] [0, 1]
 };
 
 class AttitudeFilter {
@@ -46,7 +57,10 @@ class AttitudeFilter {
   // One sample: dt [s] since the previous one (ignored for the first), accel [m/s^2] specific
   // force in body axes, gyro [rad/s] (pass zero for an accelerometer-only device).
   // Returns true once initialised.
-  bool update(double dt, const Eigen::Vector3d& accel, const Eigen::Vector3d& gyro);
+  // still = false: the walker is moving; the bias integral is held and its increments of the
+  // last bias_confirm_time are dropped (see above).
+  bool update(double dt, const Eigen::Vector3d& accel, const Eigen::Vector3d& gyro,
+              bool still = true);
   void reset();
 
   bool initialised() const { return initialised_; }
@@ -68,7 +82,12 @@ class AttitudeFilter {
   AttitudeConfig config_;
   double kp_, ki_;
   Eigen::Quaterniond q_ = Eigen::Quaterniond::Identity();
-  Eigen::Vector3d bias_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d bias_ = Eigen::Vector3d::Zero();  // in use: confirmed + provisional
+  Eigen::Vector3d bias_confirmed_ = Eigen::Vector3d::Zero();
+  // Provisional increments in two batches of bias_confirm_time: the older batch is confirmed
+  // when the newer one completes while still.
+  Eigen::Vector3d batch_old_ = Eigen::Vector3d::Zero(), batch_new_ = Eigen::Vector3d::Zero();
+  double batch_age_ = 0.0;
   bool initialised_ = false;
   bool init_while_moving_ = false;
   Eigen::Vector3d init_sum_ = Eigen::Vector3d::Zero();

@@ -27,7 +27,10 @@
 // a heel strike (the first steps from rest are never faster than the walker's cadence), and is
 // merged into the next step. The held steps are emitted together, with their own stamps, once
 // checked (or when the bout ends before reaching kStartSteps steps): the first steps of a bout
-// come out up to kStartSteps - 1 periods late.
+// come out up to kStartSteps - 1 periods late. Conversely, when the forward motion began (the
+// velocity left its amplitude floor after a quiet second) more than two but at most three
+// periods before the first heel strike found, a first step from standing was too smooth to be
+// seen (its moving index rose only at the heel strike): it is inferred one period earlier.
 // Features of a step (accumulated from the previous detection to this one):
 //   period [s] since the previous step (a first step after standing: since the motion began,
 //     capped to max_step_interval); frequency = 1 / period [Hz];
@@ -40,6 +43,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -117,6 +121,7 @@ class StepDetector {
   double lastStepTime() const { return last_step_t_; }  // -inf before the first step
   std::uint32_t count() const { return count_; }        // steps emitted
   std::uint32_t rejectedAtStart() const { return rejected_start_; }
+  std::uint32_t inferredFirstSteps() const { return inferred_first_; }
 
  private:
   struct PeakCandidate {
@@ -134,7 +139,7 @@ class StepDetector {
     void remember(double amplitude);
     void resetOscillation();
   };
-  bool accept(double t_peak, double index_now, const PeakCandidate& c);
+  bool intervalAllows(double t_peak) const;
   double medianOf(const std::deque<double>& d) const;
   void resetFeatures(double t);
   void emit(StepEvent e, std::vector<StepEvent>& out);
@@ -156,6 +161,9 @@ class StepDetector {
   std::vector<StepEvent> held_;  // the start of the current bout, not yet checked
   bool in_start_ = false;
   std::uint32_t rejected_start_ = 0;
+  std::uint32_t inferred_first_ = 0;
+  double vel_onset_t_ = std::numeric_limits<double>::infinity();  // forward motion began
+  double last_loud_t_ = -std::numeric_limits<double>::infinity();
   // Features.
   double feat_start_t_ = 0.0;
   bool feat_started_ = false;

@@ -31,6 +31,10 @@ AttitudeFilter::AttitudeFilter(const AttitudeConfig& config) : config_(config) {
 void AttitudeFilter::reset() {
   q_ = Eigen::Quaterniond::Identity();
   bias_.setZero();
+  bias_confirmed_.setZero();
+  batch_old_.setZero();
+  batch_new_.setZero();
+  batch_age_ = 0.0;
   initialised_ = false;
   init_while_moving_ = false;
   init_sum_.setZero();
@@ -50,7 +54,8 @@ void AttitudeFilter::initialiseFrom(const Eigen::Vector3d& mean_accel) {
   initialised_ = true;
 }
 
-bool AttitudeFilter::update(double dt, const Eigen::Vector3d& accel, const Eigen::Vector3d& gyro) {
+bool AttitudeFilter::update(double dt, const Eigen::Vector3d& accel, const Eigen::Vector3d& gyro,
+                            bool still) {
   const double g = config_.gravity;
   if (!initialised_) {
     const bool still = std::abs(accel.norm() - g) < config_.init_accel_tolerance &&
@@ -89,10 +94,25 @@ bool AttitudeFilter::update(double dt, const Eigen::Vector3d& accel, const Eigen
   last_weight_ = 0.0;
   if (norm > 1e-6) {
     last_weight_ = std::max(0.0, 1.0 - std::abs(norm - g) / config_.accel_tolerance);
+    if (!still) last_weight_ *= config_.moving_accel_weight;
     const Eigen::Vector3d f_hat = accel / norm;
     const Eigen::Vector3d v_hat = q_.conjugate() * Eigen::Vector3d::UnitZ();
     const Eigen::Vector3d e = f_hat.cross(v_hat);
-    bias_ -= ki_ * last_weight_ * e * dt;
+    if (still) {
+      batch_new_ -= ki_ * last_weight_ * e * dt;
+      batch_age_ += dt;
+      if (batch_age_ >= config_.bias_confirm_time) {
+        bias_confirmed_ += batch_old_;
+        batch_old_ = batch_new_;
+        batch_new_.setZero();
+        batch_age_ = 0.0;
+      }
+    } else {
+      batch_old_.setZero();
+      batch_new_.setZero();
+      batch_age_ = 0.0;
+    }
+    bias_ = bias_confirmed_ + batch_old_ + batch_new_;
     rotate(kp_ * last_weight_ * e * dt);
   }
   return true;

@@ -127,7 +127,9 @@ std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
   out.t = s.t;
   out.steps = std::move(bridged);
   out.accel = accel;
-  out.initialised = attitude_.update(dt, accel, gyro);
+  // The tilt filter's bias integral learns only while not walking (moving index of the previous
+  // sample; see AttitudeFilter::update).
+  out.initialised = attitude_.update(dt, accel, gyro, !(moving_.index() > 0.0));
   if (!out.initialised) return out;
 
   if (!have_mount_) {

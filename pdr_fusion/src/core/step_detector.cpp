@@ -11,7 +11,8 @@ namespace pdr_fusion {
 
 namespace {
 constexpr std::size_t kHistory = 7;
-}
+constexpr double kQuietTime = 1.0;  // [s] of velocity below the floor that make a motion onset
+}  // namespace
 
 StepDetector::StepDetector(const StepDetectorConfig& config)
     : config_(config), last_step_t_(-std::numeric_limits<double>::infinity()) {
@@ -66,6 +67,24 @@ void StepDetector::confirmStart(std::vector<StepEvent>& out) {
     held_.erase(held_.begin());
     ++rejected_start_;
   }
+  // The first step from standing can be too smooth for the velocity peak (a slow start whose
+  // moving index rises only at the first heel strike): forward motion that began more than two
+  // cadence periods before the first heel strike found (APA and swing of a first step take
+  // 1.3-1.8 periods), but not more than three, means one first step went unseen: inferred one
+  // period before it, with its features.
+  const double lead = held_.front().t - vel_onset_t_;
+  if (config_.method != StepMethod::VerticalAcceleration && lead > 2.0 * cadence_period &&
+      lead <= 3.0 * cadence_period) {
+    StepEvent first = held_.front();
+    first.t -= cadence_period;
+    first.period =
+        std::clamp(lead - cadence_period, config_.min_step_interval, config_.max_step_interval);
+    first.frequency = 1.0 / first.period;
+    held_.front().period = cadence_period;
+    held_.front().frequency = 1.0 / cadence_period;
+    held_.insert(held_.begin(), first);
+    ++inferred_first_;
+  }
   for (std::size_t i = 1; i < held_.size(); ++i) {
     periods_.push_back(held_[i].period);
     if (periods_.size() > kHistory) periods_.pop_front();
@@ -109,6 +128,8 @@ void StepDetector::reset() {
   last_event_.reset();
   held_.clear();
   in_start_ = false;
+  vel_onset_t_ = std::numeric_limits<double>::infinity();
+  last_loud_t_ = -std::numeric_limits<double>::infinity();
 }
 
 double StepDetector::medianOf(const std::deque<double>& d) const {
@@ -127,8 +148,7 @@ void StepDetector::resetFeatures(double t) {
   hvalid_ = true;
 }
 
-bool StepDetector::accept(double t_peak, double index_now, const PeakCandidate& c) {
-  if (!(c.index_at_peak > 0.0 || index_now > 0.0)) return false;
+bool StepDetector::intervalAllows(double t_peak) const {
   double min_interval = config_.min_step_interval;
   if (periods_.size() >= 3) {
     min_interval = std::max(min_interval, config_.cadence_fraction * medianOf(periods_));
@@ -157,6 +177,11 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
     lp_ += beta * (in.vertical_accel - lp_);
   }
   signal_ = config_.method == StepMethod::VerticalAcceleration ? lp_ : vel_;
+  // Onset of forward motion: the velocity leaves the amplitude floor after a quiet second.
+  if (std::abs(vel_) >= config_.min_amplitude_velocity) {
+    if (in.t - last_loud_t_ > kQuietTime) vel_onset_t_ = in.t;
+    last_loud_t_ = in.t;
+  }
 
   // Motion onset and features.
   const bool moving = in.moving_index > 0.0;
@@ -185,24 +210,15 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
   if (use_vel) cands[0] = vel_tracker_.update(in.t, vel_, in.moving_index);
   if (use_vert) cands[1] = vert_tracker_.update(in.t, lp_, in.moving_index);
   PeakTracker* trackers[2] = {&vel_tracker_, &vert_tracker_};
-  for (int k = 0; k < 2; ++k) {
-    const auto& c = cands[k];
-    if (!c) continue;
-    const bool moving_now = c->index_at_peak > 0.0 || in.moving_index > 0.0;
-    const bool accepted = !out && accept(c->t, in.moving_index, *c);
-    // The amplitude history learns from accepted steps and, when both signals run, from a
-    // signal's peaks that merely duplicate an accepted step of the other.
-    if (accepted || (config_.method == StepMethod::Combined && moving_now)) {
-      trackers[k]->remember(c->amplitude);
-    }
-    if (!accepted) continue;
+  auto take = [&](const PeakCandidate& c, int k) {
+    trackers[k]->remember(c.amplitude);
     StepEvent e;
-    e.t = c->t;
-    double period = c->t - last_step_t_;
+    e.t = c.t;
+    double period = c.t - last_step_t_;
     if (!(period <= config_.max_step_interval)) {
       bout_start = true;
       period =
-          std::clamp(c->t - motion_onset_t_, config_.min_step_interval, config_.max_step_interval);
+          std::clamp(c.t - motion_onset_t_, config_.min_step_interval, config_.max_step_interval);
     } else {
       periods_.push_back(period);
       if (periods_.size() > kHistory) periods_.pop_front();
@@ -214,10 +230,23 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
     e.heading = std::atan2(hsin_, hcos_);
     e.heading_variance = hvar_;
     e.heading_valid = hvalid_;
-    e.amplitude = c->amplitude;
-    last_step_t_ = c->t;
+    e.amplitude = c.amplitude;
+    last_step_t_ = c.t;
     resetFeatures(in.t);
     out = e;
+  };
+  for (int k = 0; k < 2; ++k) {
+    const auto& c = cands[k];
+    if (!c) continue;
+    const bool moving_now = c->index_at_peak > 0.0 || in.moving_index > 0.0;
+    const bool interval_ok = intervalAllows(c->t);
+    if (!out && interval_ok && moving_now) {
+      take(*c, k);
+      continue;
+    }
+    // The amplitude history also learns, when both signals run, from a signal's peaks that
+    // merely duplicate an accepted step of the other.
+    if (config_.method == StepMethod::Combined && moving_now) trackers[k]->remember(c->amplitude);
   }
   if (!out) return;
   if (config_.start_cadence_fraction <= 0.0) {
@@ -248,6 +277,10 @@ std::optional<StepDetector::PeakCandidate> StepDetector::PeakTracker::update(dou
     ext_index = index;
     seeking_peak = true;
     init = true;
+    // The level the signal starts from (at rest: zero velocity) is the trough of the first half
+    // oscillation: the first step from standing is a rise from rest to the first heel strike.
+    last_trough = s;
+    have_trough = true;
     return std::nullopt;
   }
   std::optional<PeakCandidate> out;

@@ -24,6 +24,18 @@ struct WalkerParams {
   double trunk_roll = 0.03;     // [rad] amplitude of pelvis roll oscillation (stride frequency)
   double trunk_pitch = 0.02;    // [rad] amplitude of pelvis pitch oscillation (step frequency)
   double turn_rate = 1.5;       // [rad/s] mean yaw rate when turning in place
+  // Heel strike: at each foot contact the ground reaction force's impact transient shakes the
+  // pelvis (what makes real waist-IMU steps sharp, even slow short ones). Modelled as a smooth
+  // impulse (second derivative of a Gaussian of sd heel_strike_width, zero net velocity and
+  // displacement change) in the vertical acceleration, peak heel_strike_accel +
+  // heel_strike_accel_per_speed x the step's mean speed, and a braking one along the walking
+  // direction, heel_strike_braking x that peak. Published lower-back figures (Zijlstra and Hof
+  // 2003; Menz et al. 2003) and the real walks of ipol-gait-dev (peak vertical acceleration at
+  // heel strike 3-8 m/s^2 above g at 0.7-1.4 m/s) set the defaults; 0 = the smooth gait.
+  double heel_strike_accel = 1.5;            // [m/s^2] [0, 30]
+  double heel_strike_accel_per_speed = 2.5;  // [m/s^2 per m/s] [0, 30]
+  double heel_strike_width = 0.025;          // [s] (0.005, 0.2]
+  double heel_strike_braking = 0.5;          // [-] [0, 2]
 
   double legLength() const { return leg_length > 0.0 ? leg_length : 0.53 * height; }
 };

@@ -8,10 +8,15 @@
 // - vertical: the inverted pendulum's drop D = g_v (l - sqrt(l^2 - (L/2)^2)) at double support
 //   (l = leg length, g_v = vertical_gain), highest at mid-stance;
 // - lateral sway and pelvis yaw and roll at stride frequency (half the step frequency), pelvis
-//   pitch at step frequency, faded in over the first step and out over the last.
+//   pitch at step frequency, faded in over the first step and out over the last;
+// - a heel-strike impact at the end of every step (WalkerParams::heel_strike_*): displacements
+//   -A w^2 exp(-u^2/2) vertically and +B w^2 exp(-u^2/2) along the walking direction,
+//   u = (t - t_contact) / w, i.e. accelerations A (1 - u^2) exp(-u^2/2) upwards and the same
+//   shape braking: a push of peak A at contact with zero net change of velocity and position.
 // Boundary speeds and drops are shared by neighbouring steps, so position and velocity are
-// continuous; standing still, speed and drop are zero. The first and last steps of a walk ramp
-// the speed linearly from or to rest without oscillation, and so take 2 / (1 + c) of the time.
+// continuous; standing still, speed and drop are zero. The first and last steps of a walk take
+// the speed from or to rest without oscillation (a quartic in the phase: zero speed and
+// acceleration at rest, zero acceleration at the other end), and so take 2 / (1 + c) of the time.
 #pragma once
 
 #include <random>
@@ -34,6 +39,8 @@ struct PlannedStep {
   double v0 = 0.0, v1 = 0.0;          // [m/s] forward speed at the start and end boundaries
   double depth0 = 0.0, depth1 = 0.0;  // [m] pendulum drop at the start and end boundaries
   bool first = false, last = false;   // first / last step of its section
+  double impact = 0.0;                // [m/s^2] heel-strike peak at the end of the step
+  double impact_heading = 0.0;        // [rad] walking direction at that contact
 };
 
 struct Phase {
@@ -98,6 +105,9 @@ class WalkTrajectory : public Trajectory {
   void truncateAt(double t_end);
   BodyState bodyState(double t) const;
   BodyState walkState(const PlannedStep& step, double t) const;
+  // Heel-strike displacements at t (vertical, and along the walking direction), summed over the
+  // contacts within 6 widths.
+  void addImpacts(double t, BodyState& b) const;
 
   WalkerParams walker_;
   Mounting mounting_;

@@ -74,6 +74,19 @@ std::string validate(const Scenario& sc) {
   if (!(w.vertical_gain >= 0.0 && w.vertical_gain <= 1.5)) {
     return bad("walker.vertical_gain", w.vertical_gain, "0-1.5");
   }
+  if (!(w.heel_strike_accel >= 0.0 && w.heel_strike_accel <= 30.0)) {
+    return bad("walker.heel_strike_accel", w.heel_strike_accel, "0-30 m/s^2");
+  }
+  if (!(w.heel_strike_accel_per_speed >= 0.0 && w.heel_strike_accel_per_speed <= 30.0)) {
+    return bad("walker.heel_strike_accel_per_speed", w.heel_strike_accel_per_speed,
+               "0-30 m/s^2 per m/s");
+  }
+  if (!(w.heel_strike_width > 0.005 && w.heel_strike_width <= 0.2)) {
+    return bad("walker.heel_strike_width", w.heel_strike_width, "0.005-0.2 s");
+  }
+  if (!(w.heel_strike_braking >= 0.0 && w.heel_strike_braking <= 2.0)) {
+    return bad("walker.heel_strike_braking", w.heel_strike_braking, "0-2");
+  }
   if (!(w.turn_rate > 0.1 && w.turn_rate < 10.0))
     return bad("walker.turn_rate", w.turn_rate, "0.1-10 rad/s");
   if (!(sc.sensor.rate >= 10.0 && sc.sensor.rate <= 2000.0)) {

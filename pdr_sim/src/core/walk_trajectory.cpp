@@ -188,6 +188,9 @@ double WalkTrajectory::planSection(const Section& section, double t_start, std::
     step.depth1 = boundaryDrop(k + 1);
     step.first = k == 0;
     step.last = k == n - 1;
+    step.impact = walker_.heel_strike_accel +
+                  walker_.heel_strike_accel_per_speed * step.length / step.duration;
+    step.impact_heading = section.route.heading(std::min(s + step.length, total));
     steps_.push_back(step);
     t += durations[k];
     s += lengths[k];
@@ -240,8 +243,18 @@ WalkTrajectory::BodyState WalkTrajectory::walkState(const PlannedStep& step, dou
   const double m0 = step.v0 * T - c * L;
   const double m1 = step.v1 * T - c * L;
   const double t2 = tau * tau, t3 = t2 * tau;
-  const double hermite = (t3 - 2.0 * t2 + tau) * m0 + (-2.0 * t3 + 3.0 * t2) * L + (t3 - t2) * m1;
-  const double s = step.s0 + hermite + c * L / (2.0 * M_PI) * std::sin(2.0 * M_PI * tau);
+  double progress = (t3 - 2.0 * t2 + tau) * m0 + (-2.0 * t3 + 3.0 * t2) * L + (t3 - t2) * m1;
+  // Starting from (or stopping to) rest: a quartic a tau^3 + b tau^4 with zero speed and zero
+  // acceleration at rest, so the walker's forward acceleration builds up smoothly (no jump of
+  // jerk at the start) and, with the planned duration (v T = 2 L), is zero again at the heel
+  // strike: gait initiation accelerates the body mostly in the middle of the first step.
+  if (step.first && !step.last && step.v0 == 0.0) {
+    progress = (4.0 * L - m1) * t3 + (m1 - 3.0 * L) * t3 * tau;
+  } else if (step.last && !step.first && step.v1 == 0.0) {
+    const double u = 1.0 - tau, u3 = u * u * u;
+    progress = L - ((4.0 * L - m0) * u3 + (m0 - 3.0 * L) * u3 * u);
+  }
+  const double s = step.s0 + progress + c * L / (2.0 * M_PI) * std::sin(2.0 * M_PI * tau);
 
   const Route& route = sections_[step.section];
   const double h = route.heading(s);
@@ -260,6 +273,22 @@ WalkTrajectory::BodyState WalkTrajectory::walkState(const PlannedStep& step, dou
   b.roll = walker_.trunk_roll * std::cos(stride_phase) * envelope;
   b.pitch = walker_.trunk_pitch * std::sin(2.0 * M_PI * tau) * envelope;
   return b;
+}
+
+void WalkTrajectory::addImpacts(double t, BodyState& b) const {
+  const double w = walker_.heel_strike_width;
+  if (!(walker_.heel_strike_accel > 0.0 || walker_.heel_strike_accel_per_speed > 0.0)) return;
+  // Contacts (step ends) are in time order: the first one that ends after t - 6 w.
+  auto it =
+      std::lower_bound(steps_.begin(), steps_.end(), t - 6.0 * w,
+                       [](const PlannedStep& st, double v) { return st.t0 + st.duration < v; });
+  for (; it != steps_.end() && it->t0 + it->duration <= t + 6.0 * w; ++it) {
+    const double u = (t - (it->t0 + it->duration)) / w;
+    const double shape = w * w * std::exp(-0.5 * u * u);
+    b.dz -= it->impact * shape;
+    const double along = walker_.heel_strike_braking * it->impact * shape;
+    b.xy += along * Eigen::Vector2d(std::cos(it->impact_heading), std::sin(it->impact_heading));
+  }
 }
 
 WalkTrajectory::BodyState WalkTrajectory::bodyState(double t) const {
@@ -285,7 +314,8 @@ WalkTrajectory::BodyState WalkTrajectory::bodyState(double t) const {
 }
 
 Pose WalkTrajectory::bodyPose(double t) const {
-  const BodyState b = bodyState(t);
+  BodyState b = bodyState(t);
+  addImpacts(t, b);
   Pose pose;
   pose.position = Eigen::Vector3d(b.xy.x(), b.xy.y(), hip_height_ + b.dz);
   pose.orientation = fromYawPitchRoll(b.yaw, b.pitch, b.roll);
