@@ -45,9 +45,6 @@ struct AttitudeConfig {
   double init_gyro_tolerance = 0.2;   // [rad/s] (0, 5]: ... and |gyro| below this
   double init_timeout = 3.0;          // [s] (0, 600]: initialise from whatever came after this long
   double bias_confirm_time = 1.0;     // [s] [0, 60]: see above (0 = increments final at once)
-  // Accelerometer weight factor while moving (still = false): walking accelerations are tilt
-  // errors to the accelerometer, the calibrated gyro carries the tilt between stops.
-  double moving_accel_weight = 1.0;  // [-] [0, 1]
 };
 
 class AttitudeFilter {
@@ -102,5 +99,7 @@ class AttitudeFilter {
 Eigen::Quaterniond quaternionFromEuler(double roll, double pitch, double yaw);
 // ZYX Euler angles (roll, pitch, yaw) of a body-to-world quaternion.
 Eigen::Vector3d eulerFromQuaternion(const Eigen::Quaterniond& q);
+// Roll and pitch only (the same values as eulerFromQuaternion's x and y).
+Eigen::Vector2d tiltFromQuaternion(const Eigen::Quaterniond& q);
 
 }  // namespace pdr_fusion

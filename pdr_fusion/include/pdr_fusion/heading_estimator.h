@@ -42,6 +42,9 @@ class HeadingEstimator {
   // One sample: dt [s], bias-uncorrected gyro [rad/s, body], the current roll and pitch [rad],
   // `stationary` as decided by the caller (see above). Returns the yaw [rad, wrapped to (-pi,pi]].
   double update(double dt, const Eigen::Vector3d& gyro, double roll, double pitch, bool stationary);
+  // The same with the tilt given as sin(roll), cos(roll), cos(pitch) (saves the trigonometry).
+  double update(double dt, const Eigen::Vector3d& gyro, double sin_roll, double cos_roll,
+                double cos_pitch, bool stationary);
   // Magnetometer sample [any unit, body axes] taken at the same roll and pitch. Returns whether
   // it was accepted (false when aiding is off or the field is disturbed).
   bool updateMagnetometer(double dt, const Eigen::Vector3d& mag, double roll, double pitch);

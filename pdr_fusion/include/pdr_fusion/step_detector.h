@@ -77,7 +77,10 @@ struct StepInput {
   double vertical_accel = 0.0;       // [m/s^2] gravity removed
   double specific_force_norm = 0.0;  // [m/s^2] |f|, with gravity
   double heading = 0.0;              // [rad] walking heading (ENU yaw)
-  double heading_variance = 0.0;     // [rad^2]
+  // Optional: (cos, sin) of `heading` when the caller has them (saves the trigonometry); both 0
+  // = compute them from `heading`.
+  double heading_cos = 0.0, heading_sin = 0.0;
+  double heading_variance = 0.0;  // [rad^2]
   bool heading_valid = true;
   double moving_index = 0.0;
 };

@@ -8,17 +8,36 @@
 namespace pdr_fusion {
 
 Eigen::Quaterniond quaternionFromEuler(double roll, double pitch, double yaw) {
-  return Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-                            Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
-                            Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()));
+  // Rz(yaw) Ry(pitch) Rx(roll) from the half angles (the product of the three axis rotations).
+  const double cr = std::cos(0.5 * roll), sr = std::sin(0.5 * roll);
+  const double cp = std::cos(0.5 * pitch), sp = std::sin(0.5 * pitch);
+  const double cy = std::cos(0.5 * yaw), sy = std::sin(0.5 * yaw);
+  return Eigen::Quaterniond(cy * cp * cr + sy * sp * sr, cy * cp * sr - sy * sp * cr,
+                            cy * sp * cr + sy * cp * sr, sy * cp * cr - cy * sp * sr);
 }
 
-Eigen::Vector3d eulerFromQuaternion(const Eigen::Quaterniond& q) {
-  const Eigen::Matrix3d r = q.normalized().toRotationMatrix();
-  const double pitch = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
-  const double roll = std::atan2(r(2, 1), r(2, 2));
-  const double yaw = std::atan2(r(1, 0), r(0, 0));
+Eigen::Vector3d eulerFromQuaternion(const Eigen::Quaterniond& q_in) {
+  // The rotation matrix entries that the ZYX angles need, straight from the unit quaternion.
+  const Eigen::Quaterniond q = q_in.normalized();
+  const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
+  const double r20 = 2.0 * (x * z - w * y);
+  const double r21 = 2.0 * (y * z + w * x);
+  const double r22 = 1.0 - 2.0 * (x * x + y * y);
+  const double r10 = 2.0 * (x * y + w * z);
+  const double r00 = 1.0 - 2.0 * (y * y + z * z);
+  const double pitch = std::asin(std::clamp(-r20, -1.0, 1.0));
+  const double roll = std::atan2(r21, r22);
+  const double yaw = std::atan2(r10, r00);
   return {roll, pitch, yaw};
+}
+
+Eigen::Vector2d tiltFromQuaternion(const Eigen::Quaterniond& q_in) {
+  const Eigen::Quaterniond q = q_in.normalized();
+  const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
+  const double r20 = 2.0 * (x * z - w * y);
+  const double r21 = 2.0 * (y * z + w * x);
+  const double r22 = 1.0 - 2.0 * (x * x + y * y);
+  return {std::atan2(r21, r22), std::asin(std::clamp(-r20, -1.0, 1.0))};
 }
 
 AttitudeFilter::AttitudeFilter(const AttitudeConfig& config) : config_(config) {
@@ -80,12 +99,25 @@ bool AttitudeFilter::update(double dt, const Eigen::Vector3d& accel, const Eigen
   }
   if (!(dt > 0.0)) return true;
 
+  // Rotations by (nearly) unit quaternions; q is renormalised once per sample, at the end.
   auto rotate = [this](const Eigen::Vector3d& rotation_vector) {
-    const double angle = rotation_vector.norm();
-    if (angle > 0.0) {
-      q_ = q_ * Eigen::Quaterniond(Eigen::AngleAxisd(angle, rotation_vector / angle));
-      q_.normalize();
+    // q <- q * exp(rotation_vector / 2). Per sample the angle is small: cos(h) and sin(h) / h of
+    // the half angle h by their series (truncation below 1e-13 for h < 0.1), else exactly.
+    const double h2 = 0.25 * rotation_vector.squaredNorm();
+    if (!(h2 > 0.0)) return;
+    double c, s_over_h;
+    if (h2 < 0.01) {
+      // Horner forms of the Taylor series; coefficients 1/2!, 1/4!, ... and 1/3!, 1/5!, ...
+      c = 1.0 + h2 * (-1.0 / 2 + h2 * (1.0 / 24 + h2 * (-1.0 / 720 + h2 * (1.0 / 40320))));
+      s_over_h =
+          1.0 + h2 * (-1.0 / 6 + h2 * (1.0 / 120 + h2 * (-1.0 / 5040 + h2 * (1.0 / 362880))));
+    } else {
+      const double h = std::sqrt(h2);
+      c = std::cos(h);
+      s_over_h = std::sin(h) / h;
     }
+    const Eigen::Vector3d v = (0.5 * s_over_h) * rotation_vector;
+    q_ = q_ * Eigen::Quaterniond(c, v.x(), v.y(), v.z());
   };
   // Predict with the gyro, then correct with the accelerometer sample of the same instant (no
   // one-sample lag between the two).
@@ -94,7 +126,6 @@ bool AttitudeFilter::update(double dt, const Eigen::Vector3d& accel, const Eigen
   last_weight_ = 0.0;
   if (norm > 1e-6) {
     last_weight_ = std::max(0.0, 1.0 - std::abs(norm - g) / config_.accel_tolerance);
-    if (!still) last_weight_ *= config_.moving_accel_weight;
     const Eigen::Vector3d f_hat = accel / norm;
     const Eigen::Vector3d v_hat = q_.conjugate() * Eigen::Vector3d::UnitZ();
     const Eigen::Vector3d e = f_hat.cross(v_hat);
@@ -115,6 +146,7 @@ bool AttitudeFilter::update(double dt, const Eigen::Vector3d& accel, const Eigen
     bias_ = bias_confirmed_ + batch_old_ + batch_new_;
     rotate(kp_ * last_weight_ * e * dt);
   }
+  q_.coeffs() *= 1.0 / std::sqrt(q_.coeffs().squaredNorm());
   return true;
 }
 

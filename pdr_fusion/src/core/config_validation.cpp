@@ -42,7 +42,6 @@ void validate(const AttitudeConfig& c, const std::string& p) {
   openClosed(p + "init_gyro_tolerance", c.init_gyro_tolerance, 0.0, 5.0);
   openClosed(p + "init_timeout", c.init_timeout, 0.0, 600.0);
   closed(p + "bias_confirm_time", c.bias_confirm_time, 0.0, 60.0);
-  closed(p + "moving_accel_weight", c.moving_accel_weight, 0.0, 1.0);
 }
 
 void validate(const HeadingConfig& c, const std::string& p) {
@@ -102,8 +101,9 @@ void validate(const PipelineConfig& c) {
     throw ConfigError("accel_calibration is invalid (non-finite value or zero scale factor)");
   }
   if (!c.gyro_frame_rotation.allFinite() || c.gyro_frame_rotation.norm() > 0.5) {
-    throw ConfigError("gyro_frame_rotation must be a finite rotation vector below 0.5 rad (a fitted "
-                      "chip misalignment, not a mounting)");
+    throw ConfigError(
+        "gyro_frame_rotation must be a finite rotation vector below 0.5 rad (a fitted "
+        "chip misalignment, not a mounting)");
   }
   if (!c.gyro_calibration.isValid()) {
     throw ConfigError("gyro_calibration is invalid (non-finite value or zero scale factor)");

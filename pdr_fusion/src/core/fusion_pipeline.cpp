@@ -1,6 +1,7 @@
 #include "pdr_fusion/fusion_pipeline.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -51,8 +52,9 @@ FusionPipeline::FusionPipeline(const PipelineConfig& config)
   gyro_to_accel_frame_.setIdentity();
   const double angle = config_.gyro_frame_rotation.norm();
   if (angle > 0.0) {
-    gyro_to_accel_frame_ =
-        Eigen::AngleAxisd(angle, config_.gyro_frame_rotation / angle).toRotationMatrix().transpose();
+    gyro_to_accel_frame_ = Eigen::AngleAxisd(angle, config_.gyro_frame_rotation / angle)
+                               .toRotationMatrix()
+                               .transpose();
   }
   if (config_.forward_axis.norm() > 0.0) {
     forward_axis_ = config_.forward_axis.normalized();
@@ -151,10 +153,17 @@ std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
     forward_level_ = f.normalized();
     have_mount_ = true;
   }
-  const Eigen::Quaterniond q_level = attitude_.quaternion() * q_mount_.conjugate();
-  const Eigen::Vector3d tilt = eulerFromQuaternion(q_level);
-  const double roll = tilt.x();
-  const double pitch = tilt.y();
+  const Eigen::Quaterniond q_level = (attitude_.quaternion() * q_mount_.conjugate()).normalized();
+  // ZYX tilt of the level frame as sines and cosines (R = Rz Ry Rx: R20 = -sin(pitch),
+  // R21 = cos(pitch) sin(roll), R22 = cos(pitch) cos(roll)), without inverse trigonometry.
+  const double qw = q_level.w(), qx = q_level.x(), qy = q_level.y(), qz = q_level.z();
+  const double r20 = 2.0 * (qx * qz - qw * qy);
+  const double r21 = 2.0 * (qy * qz + qw * qx);
+  const double r22 = 1.0 - 2.0 * (qx * qx + qy * qy);
+  const double cos_pitch = std::sqrt(std::max(0.0, 1.0 - r20 * r20));
+  const double rn = std::sqrt(r21 * r21 + r22 * r22);
+  const double sin_roll = rn > 0.0 ? r21 / rn : 0.0;
+  const double cos_roll = rn > 0.0 ? r22 / rn : 1.0;
   const Eigen::Vector3d gyro_level = q_mount_ * gyro;
   double yaw = 0.0, yaw_var = 0.0;
   if (has_gyro) {
@@ -166,10 +175,12 @@ std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
     }
     const bool stationary = still_time_ >= config_.heading.stationary_hold &&
                             s.t - steps_.lastStepTime() >= config_.heading.step_quiet_time;
-    heading_.update(dt, gyro_level, roll, pitch, stationary);
+    heading_.update(dt, gyro_level, sin_roll, cos_roll, cos_pitch, stationary);
     out.stationary = heading_.learning();
     if (s.mag) {
       if (s.mag->allFinite()) {
+        const double roll = std::atan2(r21, r22);
+        const double pitch = std::asin(std::clamp(-r20, -1.0, 1.0));
         heading_.updateMagnetometer(dt, q_mount_ * *s.mag, roll, pitch);
       } else {
         ++counters_.non_finite_mag;
@@ -180,7 +191,11 @@ std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
     out.unwrapped_yaw = heading_.unwrappedYaw();
   }
   out.gyro = gyro - q_mount_.conjugate() * heading_.gyroBias();
-  const Eigen::Quaterniond q_level_yawed = quaternionFromEuler(roll, pitch, yaw);
+  // Rz(yaw) Ry(pitch) Rx(roll) = Rz(yaw - yaw_level) q_level.
+  const double half =
+      0.5 * (yaw - std::atan2(2.0 * (qx * qy + qw * qz), 1.0 - 2.0 * (qy * qy + qz * qz)));
+  const Eigen::Quaterniond q_level_yawed =
+      Eigen::Quaterniond(std::cos(half), 0.0, 0.0, std::sin(half)) * q_level;
   const Eigen::Quaterniond q = q_level_yawed * q_mount_;
   Eigen::Vector3d fwd = q_level_yawed * forward_level_;
   fwd.z() = 0.0;
@@ -243,6 +258,8 @@ void FusionPipeline::stepStage(double t, double dt, const Eigen::Vector3d& accel
   in.vertical_accel = a_world.z();
   in.specific_force_norm = accel.norm();
   in.heading = out.walking_heading;
+  in.heading_cos = last_forward_.x();  // unit horizontal vector of that heading
+  in.heading_sin = last_forward_.y();
   in.heading_variance = yaw_var;
   in.heading_valid = heading_valid;
   in.moving_index = out.moving_index;

@@ -8,9 +8,11 @@
 namespace pdr_fusion {
 
 double wrapAngle(double a) {
-  a = std::fmod(a + M_PI, 2.0 * M_PI);
-  if (a < 0.0) a += 2.0 * M_PI;
-  return a - M_PI;
+  if (a >= -M_PI && a < M_PI) return a;  // the usual case
+  // [-pi, pi): subtract whole turns (floor instead of fmod: the unwrapped yaw of a long walk
+  // with many turns is wrapped at every sample).
+  a -= 2.0 * M_PI * std::floor((a + M_PI) / (2.0 * M_PI));
+  return a >= M_PI ? a - 2.0 * M_PI : a;
 }
 
 HeadingEstimator::HeadingEstimator(const HeadingConfig& config)
@@ -30,6 +32,11 @@ double HeadingEstimator::yaw() const { return wrapAngle(yaw_); }
 
 double HeadingEstimator::update(double dt, const Eigen::Vector3d& gyro, double roll, double pitch,
                                 bool stationary) {
+  return update(dt, gyro, std::sin(roll), std::cos(roll), std::cos(pitch), stationary);
+}
+
+double HeadingEstimator::update(double dt, const Eigen::Vector3d& gyro, double sin_roll,
+                                double cos_roll, double cos_pitch, bool stationary) {
   if (!(dt > 0.0)) return yaw();
   const Eigen::Vector3d w = gyro - bias_;
   learning_ = stationary && w.norm() < config_.bias_rate_threshold;
@@ -44,10 +51,10 @@ double HeadingEstimator::update(double dt, const Eigen::Vector3d& gyro, double r
     p_bb_ *= (1.0 - k);
   }
   const Eigen::Vector3d wc = gyro - bias_;
-  const double cp = std::cos(pitch);
+  const double cp = cos_pitch;
   double rate = 0.0;
   if (std::abs(cp) > 1e-3) {
-    rate = (std::sin(roll) * wc.y() + std::cos(roll) * wc.z()) / cp;
+    rate = (sin_roll * wc.y() + cos_roll * wc.z()) / cp;
   } else {
     ++gimbal_lock_;  // heading undefined at pitch +-90 degrees: hold it
   }

@@ -194,8 +194,13 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
   if (dt > 0.0) strength_ += std::abs(in.specific_force_norm - g) * dt;
   vmin_ = std::min(vmin_, in.vertical_accel);
   vmax_ = std::max(vmax_, in.vertical_accel);
-  hsin_ += std::sin(in.heading);
-  hcos_ += std::cos(in.heading);
+  if (in.heading_cos != 0.0 || in.heading_sin != 0.0) {
+    hsin_ += in.heading_sin;
+    hcos_ += in.heading_cos;
+  } else {
+    hsin_ += std::sin(in.heading);
+    hcos_ += std::cos(in.heading);
+  }
   hvar_ = in.heading_variance;
   hvalid_ = hvalid_ && in.heading_valid;
 
