@@ -222,8 +222,13 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
     double period = c.t - last_step_t_;
     if (!(period <= config_.max_step_interval)) {
       bout_start = true;
-      period =
-          std::clamp(c.t - motion_onset_t_, config_.min_step_interval, config_.max_step_interval);
+      // First step of a bout: since the motion began, by the moving index or, when the forward
+      // velocity rose earlier (the index notices a start late), by the velocity.
+      double onset = motion_onset_t_;
+      if (vel_onset_t_ < onset && c.t - vel_onset_t_ <= config_.max_step_interval) {
+        onset = vel_onset_t_;
+      }
+      period = std::clamp(c.t - onset, config_.min_step_interval, config_.max_step_interval);
     } else {
       periods_.push_back(period);
       if (periods_.size() > kHistory) periods_.pop_front();
