@@ -32,7 +32,14 @@ class WallMap {
   }
   bool isFree(const Eigen::Vector2d& world) const;
   // True when the closed segment a-b touches a wall cell (exact traversal, see grid_traversal.h).
+  // Shortcuts with the same answer: a segment whose start (or start, middle and end) lie in cells
+  // of enough clearance for its extent cannot reach a wall, so it is not traversed.
   bool segmentCrossesWall(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
+  // Chebyshev distance [cells] from cell (i, j) to the nearest wall cell, cells outside the grid
+  // counting as walls (0 on a wall; saturates at 255). Precomputed, one byte a cell (cache).
+  int clearance(int i, int j) const {
+    return grid_.contains(i, j) ? clearance_[grid_.index(i, j)] : 0;
+  }
   // Free cells (i, j), for sampling uniformly over free space.
   const std::vector<Eigen::Vector2i>& freeCells() const { return free_cells_; }
   std::size_t wallCellCount() const { return wall_count_; }
@@ -40,7 +47,16 @@ class WallMap {
  private:
   OccupancyGrid grid_;
   WallMapConfig config_;
+  void computeClearance();
+  // World -> grid with the inverse resolution precomputed (the step test's hot path).
+  Eigen::Vector2d toGrid(const Eigen::Vector2d& w) const {
+    const double dx = w.x() - ox_, dy = w.y() - oy_;
+    return Eigen::Vector2d((cos_ * dx + sin_ * dy) * inv_res_, (-sin_ * dx + cos_ * dy) * inv_res_);
+  }
+  double ox_ = 0.0, oy_ = 0.0, cos_ = 1.0, sin_ = 0.0, inv_res_ = 1.0;
+
   std::vector<uint8_t> wall_;
+  std::vector<uint8_t> clearance_;
   std::vector<Eigen::Vector2i> free_cells_;
   std::size_t wall_count_ = 0;
 };
