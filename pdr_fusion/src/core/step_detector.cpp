@@ -11,7 +11,8 @@ namespace pdr_fusion {
 
 namespace {
 constexpr std::size_t kHistory = 7;
-}
+constexpr double kQuietTime = 1.0;  // [s] of velocity below the floor that make a motion onset
+}  // namespace
 
 StepDetector::StepDetector(const StepDetectorConfig& config)
     : config_(config), last_step_t_(-std::numeric_limits<double>::infinity()) {
@@ -34,8 +35,66 @@ void StepDetector::resetIntegrators() {
   was_moving_ = false;
 }
 
+void StepDetector::emit(StepEvent e, std::vector<StepEvent>& out) {
+  e.index = count_++;
+  last_event_ = e;
+  out.push_back(e);
+}
+
+void StepDetector::flushStart(std::vector<StepEvent>& out) {
+  for (const StepEvent& e : held_) emit(e, out);
+  held_.clear();
+  in_start_ = false;
+}
+
+void StepDetector::confirmStart(std::vector<StepEvent>& out) {
+  std::deque<double> bout_periods;
+  for (std::size_t i = 1; i < held_.size(); ++i) bout_periods.push_back(held_[i].period);
+  const double cadence_period = medianOf(bout_periods);
+  // The held steps' periods are the newest entries of periods_ (the first step of a bout has
+  // none); they are rebuilt from the steps kept.
+  for (std::size_t i = 1; i < held_.size() && !periods_.empty(); ++i) periods_.pop_back();
+  while (held_.size() > 2 &&
+         held_[1].t - held_[0].t < config_.start_cadence_fraction * cadence_period) {
+    // held_[0] was no heel strike: its interval belongs to the next step, which now opens the
+    // bout (period since the motion began, as a first step's).
+    StepEvent& next = held_[1];
+    next.period = std::clamp(held_[0].period + next.period, config_.min_step_interval,
+                             config_.max_step_interval);
+    next.frequency = 1.0 / next.period;
+    next.strength += held_[0].strength;
+    next.vertical_p2p = std::max(next.vertical_p2p, held_[0].vertical_p2p);
+    held_.erase(held_.begin());
+    ++rejected_start_;
+  }
+  // The first step from standing can be too smooth for the velocity peak (a slow start whose
+  // moving index rises only at the first heel strike): forward motion that began more than two
+  // cadence periods before the first heel strike found (APA and swing of a first step take
+  // 1.3-1.8 periods), but not more than three, means one first step went unseen: inferred one
+  // period before it, with its features.
+  const double lead = held_.front().t - vel_onset_t_;
+  if (config_.method != StepMethod::VerticalAcceleration && lead > 2.0 * cadence_period &&
+      lead <= 3.0 * cadence_period) {
+    StepEvent first = held_.front();
+    first.t -= cadence_period;
+    first.period =
+        std::clamp(lead - cadence_period, config_.min_step_interval, config_.max_step_interval);
+    first.frequency = 1.0 / first.period;
+    held_.front().period = cadence_period;
+    held_.front().frequency = 1.0 / cadence_period;
+    held_.insert(held_.begin(), first);
+    ++inferred_first_;
+  }
+  for (std::size_t i = 1; i < held_.size(); ++i) {
+    periods_.push_back(held_[i].period);
+    if (periods_.size() > kHistory) periods_.pop_front();
+  }
+  flushStart(out);
+}
+
 std::vector<StepEvent> StepDetector::bridgeGap(double t_last_sample, double t_resume) {
   std::vector<StepEvent> out;
+  flushStart(out);
   const double gap = t_resume - t_last_sample;
   const bool walking = was_moving_ && last_event_ && periods_.size() >= 3 &&
                        t_last_sample - last_step_t_ <= config_.max_step_interval;
@@ -48,13 +107,11 @@ std::vector<StepEvent> StepDetector::bridgeGap(double t_last_sample, double t_re
     for (long k = 1; k <= n; ++k) {
       StepEvent e = *last_event_;
       e.t = last_step_t_ + period;
-      e.index = count_++;
       e.period = period;
       e.frequency = 1.0 / period;
       last_step_t_ = e.t;
-      last_event_ = e;
       ++bridged_;
-      out.push_back(e);
+      emit(e, out);
     }
   }
   resetIntegrators();
@@ -69,6 +126,10 @@ void StepDetector::reset() {
   last_step_t_ = -std::numeric_limits<double>::infinity();
   count_ = 0;
   last_event_.reset();
+  held_.clear();
+  in_start_ = false;
+  vel_onset_t_ = std::numeric_limits<double>::infinity();
+  last_loud_t_ = -std::numeric_limits<double>::infinity();
 }
 
 double StepDetector::medianOf(const std::deque<double>& d) const {
@@ -87,8 +148,7 @@ void StepDetector::resetFeatures(double t) {
   hvalid_ = true;
 }
 
-bool StepDetector::accept(double t_peak, double index_now, const PeakCandidate& c) {
-  if (!(c.index_at_peak > 0.0 || index_now > 0.0)) return false;
+bool StepDetector::intervalAllows(double t_peak) const {
   double min_interval = config_.min_step_interval;
   if (periods_.size() >= 3) {
     min_interval = std::max(min_interval, config_.cadence_fraction * medianOf(periods_));
@@ -96,7 +156,7 @@ bool StepDetector::accept(double t_peak, double index_now, const PeakCandidate& 
   return t_peak - last_step_t_ >= min_interval;
 }
 
-std::optional<StepEvent> StepDetector::update(const StepInput& in) {
+void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) {
   const double g = config_.gravity;
   const double dt = in.dt;
   // Signal.
@@ -117,6 +177,11 @@ std::optional<StepEvent> StepDetector::update(const StepInput& in) {
     lp_ += beta * (in.vertical_accel - lp_);
   }
   signal_ = config_.method == StepMethod::VerticalAcceleration ? lp_ : vel_;
+  // Onset of forward motion: the velocity leaves the amplitude floor after a quiet second.
+  if (std::abs(vel_) >= config_.min_amplitude_velocity) {
+    if (in.t - last_loud_t_ > kQuietTime) vel_onset_t_ = in.t;
+    last_loud_t_ = in.t;
+  }
 
   // Motion onset and features.
   const bool moving = in.moving_index > 0.0;
@@ -129,36 +194,41 @@ std::optional<StepEvent> StepDetector::update(const StepInput& in) {
   if (dt > 0.0) strength_ += std::abs(in.specific_force_norm - g) * dt;
   vmin_ = std::min(vmin_, in.vertical_accel);
   vmax_ = std::max(vmax_, in.vertical_accel);
-  hsin_ += std::sin(in.heading);
-  hcos_ += std::cos(in.heading);
+  if (in.heading_cos != 0.0 || in.heading_sin != 0.0) {
+    hsin_ += in.heading_sin;
+    hcos_ += in.heading_cos;
+  } else {
+    hsin_ += std::sin(in.heading);
+    hcos_ += std::cos(in.heading);
+  }
   hvar_ = in.heading_variance;
   hvalid_ = hvalid_ && in.heading_valid;
 
+  // A bout that ended before its cadence was known: its steps go out unchecked.
+  if (in_start_ && in.t - last_step_t_ > config_.max_step_interval) flushStart(emitted);
+
   std::optional<StepEvent> out;
+  bool bout_start = false;
   const bool use_vel = config_.method != StepMethod::VerticalAcceleration;
   const bool use_vert = config_.method != StepMethod::ForwardVelocity;
   std::optional<PeakCandidate> cands[2];
   if (use_vel) cands[0] = vel_tracker_.update(in.t, vel_, in.moving_index);
   if (use_vert) cands[1] = vert_tracker_.update(in.t, lp_, in.moving_index);
   PeakTracker* trackers[2] = {&vel_tracker_, &vert_tracker_};
-  for (int k = 0; k < 2; ++k) {
-    const auto& c = cands[k];
-    if (!c) continue;
-    const bool moving_now = c->index_at_peak > 0.0 || in.moving_index > 0.0;
-    const bool accepted = !out && accept(c->t, in.moving_index, *c);
-    // The amplitude history learns from accepted steps and, when both signals run, from a
-    // signal's peaks that merely duplicate an accepted step of the other.
-    if (accepted || (config_.method == StepMethod::Combined && moving_now)) {
-      trackers[k]->remember(c->amplitude);
-    }
-    if (!accepted) continue;
+  auto take = [&](const PeakCandidate& c, int k) {
+    trackers[k]->remember(c.amplitude);
     StepEvent e;
-    e.t = c->t;
-    e.index = count_++;
-    double period = c->t - last_step_t_;
+    e.t = c.t;
+    double period = c.t - last_step_t_;
     if (!(period <= config_.max_step_interval)) {
-      period =
-          std::clamp(c->t - motion_onset_t_, config_.min_step_interval, config_.max_step_interval);
+      bout_start = true;
+      // First step of a bout: since the motion began, by the moving index or, when the forward
+      // velocity rose earlier (the index notices a start late), by the velocity.
+      double onset = motion_onset_t_;
+      if (vel_onset_t_ < onset && c.t - vel_onset_t_ <= config_.max_step_interval) {
+        onset = vel_onset_t_;
+      }
+      period = std::clamp(c.t - onset, config_.min_step_interval, config_.max_step_interval);
     } else {
       periods_.push_back(period);
       if (periods_.size() > kHistory) periods_.pop_front();
@@ -170,13 +240,39 @@ std::optional<StepEvent> StepDetector::update(const StepInput& in) {
     e.heading = std::atan2(hsin_, hcos_);
     e.heading_variance = hvar_;
     e.heading_valid = hvalid_;
-    e.amplitude = c->amplitude;
-    last_step_t_ = c->t;
+    e.amplitude = c.amplitude;
+    last_step_t_ = c.t;
     resetFeatures(in.t);
-    last_event_ = e;
     out = e;
+  };
+  for (int k = 0; k < 2; ++k) {
+    const auto& c = cands[k];
+    if (!c) continue;
+    const bool moving_now = c->index_at_peak > 0.0 || in.moving_index > 0.0;
+    const bool interval_ok = intervalAllows(c->t);
+    if (!out && interval_ok && moving_now) {
+      take(*c, k);
+      continue;
+    }
+    // The amplitude history also learns, when both signals run, from a signal's peaks that
+    // merely duplicate an accepted step of the other.
+    if (config_.method == StepMethod::Combined && moving_now) trackers[k]->remember(c->amplitude);
   }
-  return out;
+  if (!out) return;
+  if (config_.start_cadence_fraction <= 0.0) {
+    emit(*out, emitted);
+    return;
+  }
+  if (bout_start) {
+    flushStart(emitted);  // (a previous bout's held steps; normally flushed on time already)
+    in_start_ = true;
+  }
+  if (!in_start_) {
+    emit(*out, emitted);
+    return;
+  }
+  held_.push_back(*out);
+  if (held_.size() >= kStartSteps) confirmStart(emitted);
 }
 
 std::optional<StepDetector::PeakCandidate> StepDetector::PeakTracker::update(double t, double s,
@@ -191,6 +287,10 @@ std::optional<StepDetector::PeakCandidate> StepDetector::PeakTracker::update(dou
     ext_index = index;
     seeking_peak = true;
     init = true;
+    // The level the signal starts from (at rest: zero velocity) is the trough of the first half
+    // oscillation: the first step from standing is a rise from rest to the first heel strike.
+    last_trough = s;
+    have_trough = true;
     return std::nullopt;
   }
   std::optional<PeakCandidate> out;
