@@ -47,6 +47,7 @@ LapResult runLap(const OccupancyGrid& grid, std::uint64_t seed, bool known_headi
     x.gyro = s.gyro;
     runner.addSample(x);
   }
+  runner.finish();
   const Eigen::Vector2d end = sim.steps.back().position;
   LapResult r;
   r.filter_error = std::hypot(runner.pose().x - end.x(), runner.pose().y - end.y());

@@ -61,6 +61,7 @@ std::vector<StepInput> ownSteps(const std::string& imu_csv, std::string* error) 
     if (x.has_gyro) s.gyro = x.gyro;
     runner.addSample(s);
   }
+  runner.finish();
   std::vector<StepInput> steps;
   for (const auto& st : runner.steps()) {
     StepInput in;

@@ -50,6 +50,10 @@ class StepCollector {
     if (!out) return;
     for (const pdr_fusion::StepEvent& e : out->steps) steps_.push_back(featuresOf(e));
   }
+  // End of the recording: the steps the pipeline still holds (a bout that began just before it).
+  void finish() {
+    for (const pdr_fusion::StepEvent& e : pipeline_.finish()) steps_.push_back(featuresOf(e));
+  }
   std::vector<StepFeatures>& steps() { return steps_; }
   const pdr_fusion::PipelineCounters& counters() const { return pipeline_.counters(); }
 
@@ -101,6 +105,7 @@ Recording readImuCsv(const std::string& path, double distance, const RecordingOp
   Recording r;
   r.walk.name = path;
   r.walk.distance = distance;
+  collector.finish();
   r.walk.steps = std::move(collector.steps());
   r.source = "CSV of raw IMU samples, " + pipelineSummary(collector);
   return r;
@@ -192,6 +197,7 @@ Recording readBag(const std::string& path, double distance, const RecordingOptio
     throw std::runtime_error(path + ": no messages on " + options.steps_topic + " nor on " +
                              options.imu_topic);
   }
+  collector.finish();
   r.walk.steps = std::move(collector.steps());
   r.source = "bag, " + options.imu_topic + ": " + pipelineSummary(collector);
   return r;

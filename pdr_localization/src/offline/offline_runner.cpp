@@ -95,6 +95,10 @@ void OfflineRunner::addSample(const pdr_fusion::ImuSample& raw) {
   for (const pdr_fusion::StepEvent& e : stepped->steps) onStepEvent(e);
 }
 
+void OfflineRunner::finish() {
+  for (const pdr_fusion::StepEvent& e : step_stage_.finish()) onStepEvent(e);
+}
+
 void OfflineRunner::onStepEvent(const pdr_fusion::StepEvent& e) {
   ++counters_.step_events;
   // pdr_msgs/StepEvent as step_node fills it.

@@ -574,6 +574,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "pdr_offline: %s\n", e.what());
     return 1;
   }
+  runner->finish();  // steps still held at the end of the input
   if (tty) std::fprintf(stderr, "\r%60s\r", "");
   if (!runner->steps().empty()) snapshot();  // the particles at the end
   try {

@@ -90,6 +90,9 @@ class OfflineRunner {
 
   // One raw sample (imu/data_raw). Called for each step published: `on_step`.
   void addSample(const pdr_fusion::ImuSample& sample);
+  // End of the input: the steps the step stage still holds (the first steps of a walking bout
+  // that began just before the end) go through as well. A live node has no end of input.
+  void finish();
   // One oriented sample as the attitude stage produced it (for callers who want imu/data).
   std::function<void(const pdr_fusion::PipelineOutput&)> on_oriented;
   std::function<void(const OfflineStep&, const OfflinePose&)> on_step;
