@@ -11,6 +11,7 @@
   <arg name="initial_y" default="3.0"/>
   <arg name="initial_yaw" default="1.5708"/>
   <arg name="start_delay" default="4.0"/>            <!-- [s] before the emulator streams -->
+  <arg name="nodelets" default="true"/>              <!-- false: one process per component -->
 
   <node pkg="pdr_sim" type="imu_emulator" name="imu_emulator" required="true" output="screen"
         args="--bag $(arg bag) --pty --link $(arg link) --protocol $(arg protocol) --start-delay $(arg start_delay)"/>
@@ -18,6 +19,7 @@
   <include file="$(dirname)/pipeline.launch">
     <arg name="port" value="$(arg link)"/>
     <arg name="protocol" value="$(arg protocol)"/>
+    <arg name="nodelets" value="$(arg nodelets)"/>
     <arg name="initial_mode" value="pose"/>
     <arg name="initial_x" value="$(arg initial_x)"/>
     <arg name="initial_y" value="$(arg initial_y)"/>

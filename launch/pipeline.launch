@@ -27,34 +27,60 @@
   <arg name="mount_pitch" default="0.0"/>
   <arg name="mount_yaw" default="0.0"/>
 
-  <node pkg="pdr_driver" type="imu_driver" name="imu_driver" respawn="true" if="$(arg driver)">
-    <param name="port" value="$(arg port)"/>
-    <param name="protocol" value="$(arg protocol)"/>
-    <param name="frame_id" value="$(arg frame_prefix)imu_link"/>
-    <param name="expected_rate" value="100.0"/>
+  <!-- nodelets:=true (default): every component is a nodelet in one manager, samples handed over
+       as shared pointers without serialisation; nodelets:=false: one process per component (the
+       same classes as standalone nodes). Either way the names, topics and parameters are the same:
+       the parameters are set here under each component's name, outside its node element. -->
+  <arg name="nodelets" default="true"/>
+  <arg name="manager" default="pdr_manager"/>
+  <arg name="num_worker_threads" default="2"/>
+  <arg name="_load" value="load --no-bond"/>
+
+  <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" if="$(arg nodelets)">
+    <param name="num_worker_threads" value="$(arg num_worker_threads)"/>
   </node>
 
-  <node pkg="pdr_fusion" type="attitude_node" name="attitude">
-    <param name="placement" value="$(arg placement)"/>
-  </node>
-  <node pkg="pdr_fusion" type="step_node" name="steps">
-    <param name="placement" value="$(arg placement)"/>
-  </node>
+  <group if="$(arg driver)">
+    <param name="imu_driver/port" value="$(arg port)"/>
+    <param name="imu_driver/protocol" value="$(arg protocol)"/>
+    <param name="imu_driver/frame_id" value="$(arg frame_prefix)imu_link"/>
+    <param name="imu_driver/expected_rate" value="100.0"/>
+    <node pkg="nodelet" type="nodelet" name="imu_driver" respawn="true" if="$(arg nodelets)"
+          args="$(arg _load) pdr_driver/ImuDriverNodelet $(arg manager)"/>
+    <node pkg="pdr_driver" type="imu_driver" name="imu_driver" respawn="true"
+          unless="$(arg nodelets)"/>
+  </group>
 
-  <node pkg="pdr_fuzzy" type="step_length_node" name="step_length">
-    <param name="model" value="$(arg step_model)"/>
-    <param name="walker_height" value="$(arg walker_height)"/>
-    <param name="rule_base" value="$(arg rule_base)" unless="$(eval rule_base == '')"/>
-  </node>
+  <param name="attitude/placement" value="$(arg placement)"/>
+  <node pkg="nodelet" type="nodelet" name="attitude" if="$(arg nodelets)"
+        args="$(arg _load) pdr_fusion/AttitudeNodelet $(arg manager)"/>
+  <node pkg="pdr_fusion" type="attitude_node" name="attitude" unless="$(arg nodelets)"/>
 
-  <node pkg="pdr_localization" type="dead_reckoning" name="dead_reckoning">
-    <param name="odom_frame" value="$(arg frame_prefix)odom"/>
-    <param name="base_frame" value="$(arg frame_prefix)base_link"/>
-  </node>
-  <node pkg="pdr_localization" type="map_loader" name="map_loader">
-    <param name="map_file" value="$(arg map)"/>
-  </node>
-  <node pkg="pdr_localization" type="particle_filter" name="particle_filter">
+  <param name="steps/placement" value="$(arg placement)"/>
+  <node pkg="nodelet" type="nodelet" name="steps" if="$(arg nodelets)"
+        args="$(arg _load) pdr_fusion/StepNodelet $(arg manager)"/>
+  <node pkg="pdr_fusion" type="step_node" name="steps" unless="$(arg nodelets)"/>
+
+  <param name="step_length/model" value="$(arg step_model)"/>
+  <param name="step_length/walker_height" value="$(arg walker_height)"/>
+  <param name="step_length/rule_base" value="$(arg rule_base)" unless="$(eval rule_base == '')"/>
+  <node pkg="nodelet" type="nodelet" name="step_length" if="$(arg nodelets)"
+        args="$(arg _load) pdr_fuzzy/StepLengthNodelet $(arg manager)"/>
+  <node pkg="pdr_fuzzy" type="step_length_node" name="step_length" unless="$(arg nodelets)"/>
+
+  <param name="dead_reckoning/odom_frame" value="$(arg frame_prefix)odom"/>
+  <param name="dead_reckoning/base_frame" value="$(arg frame_prefix)base_link"/>
+  <node pkg="nodelet" type="nodelet" name="dead_reckoning" if="$(arg nodelets)"
+        args="$(arg _load) pdr_localization/DeadReckoningNodelet $(arg manager)"/>
+  <node pkg="pdr_localization" type="dead_reckoning" name="dead_reckoning"
+        unless="$(arg nodelets)"/>
+
+  <param name="map_loader/map_file" value="$(arg map)"/>
+  <node pkg="nodelet" type="nodelet" name="map_loader" if="$(arg nodelets)"
+        args="$(arg _load) pdr_localization/MapLoaderNodelet $(arg manager)"/>
+  <node pkg="pdr_localization" type="map_loader" name="map_loader" unless="$(arg nodelets)"/>
+
+  <group ns="particle_filter">
     <param name="initial_mode" value="$(arg initial_mode)"/>
     <param name="initial_pose_x" value="$(arg initial_x)"/>
     <param name="initial_pose_y" value="$(arg initial_y)"/>
@@ -63,7 +89,11 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="odom_frame_id" value="$(arg frame_prefix)odom"/>
     <param name="base_frame_id" value="$(arg frame_prefix)base_link"/>
-  </node>
+  </group>
+  <node pkg="nodelet" type="nodelet" name="particle_filter" if="$(arg nodelets)"
+        args="$(arg _load) pdr_localization/ParticleFilterNodelet $(arg manager)"/>
+  <node pkg="pdr_localization" type="particle_filter" name="particle_filter"
+        unless="$(arg nodelets)"/>
 
   <node pkg="pdr_launch" type="static_transform" name="imu_mount">
     <param name="parent_frame" value="$(arg frame_prefix)base_link"/>

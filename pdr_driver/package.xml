@@ -17,7 +17,12 @@
   <depend>pdr_msgs</depend>
   <depend>eigen</depend>
   <depend>libbluetooth-dev</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>roslaunch</test_depend>
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

@@ -61,6 +61,21 @@ install(TARGETS attitude_node step_node pdr_offline
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 # --- end attitude and steps ---
 
+# --- nodelets ---
+# attitude and steps as nodelets (pdr_fusion/AttitudeNodelet, pdr_fusion/StepNodelet, declared
+# in nodelet_plugins.xml): the same classes as the nodes above, loaded into a manager.
+find_package(nodelet REQUIRED)
+find_package(pluginlib REQUIRED)
+add_library(pdr_fusion_nodelets src/ros/fusion_nodelets.cpp)
+target_include_directories(pdr_fusion_nodelets PRIVATE ${nodelet_INCLUDE_DIRS}
+  ${pluginlib_INCLUDE_DIRS})
+target_compile_definitions(pdr_fusion_nodelets PRIVATE BOOST_BIND_GLOBAL_PLACEHOLDERS)
+target_link_libraries(pdr_fusion_nodelets pdr_fusion_ros ${nodelet_LIBRARIES}
+  ${pluginlib_LIBRARIES})
+install(TARGETS pdr_fusion_nodelets LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# --- end nodelets ---
+
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_sensor_error_model test/test_sensor_error_model.cpp)
   target_link_libraries(test_sensor_error_model pdr_fusion_core gtest_main)

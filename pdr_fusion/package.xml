@@ -16,6 +16,11 @@
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>libpng-dev</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

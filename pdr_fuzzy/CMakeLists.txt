@@ -35,6 +35,20 @@ add_dependencies(pdr_fuzzy_ros ${catkin_EXPORTED_TARGETS})
 add_executable(step_length_node src/step_length_node.cpp)
 target_link_libraries(step_length_node pdr_fuzzy_ros)
 
+# --- nodelets ---
+# step_length_node as a nodelet (pdr_fuzzy/StepLengthNodelet, nodelet_plugins.xml).
+find_package(nodelet REQUIRED)
+find_package(pluginlib REQUIRED)
+add_library(pdr_fuzzy_nodelets src/ros/step_length_nodelet.cpp)
+target_include_directories(pdr_fuzzy_nodelets PRIVATE ${nodelet_INCLUDE_DIRS}
+  ${pluginlib_INCLUDE_DIRS})
+target_compile_definitions(pdr_fuzzy_nodelets PRIVATE BOOST_BIND_GLOBAL_PLACEHOLDERS)
+target_link_libraries(pdr_fuzzy_nodelets pdr_fuzzy_ros ${nodelet_LIBRARIES}
+  ${pluginlib_LIBRARIES})
+install(TARGETS pdr_fuzzy_nodelets LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# --- end nodelets ---
+
 # Tools (./pdr tune-step-length finds them in devel/lib/pdr_fuzzy).
 add_executable(pdr_tune_step_length src/tools/tune_step_length.cpp)
 target_link_libraries(pdr_tune_step_length pdr_fuzzy_core)

@@ -15,7 +15,12 @@
   <depend>diagnostic_msgs</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>fuzzylite</test_depend>
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

@@ -59,6 +59,20 @@ target_link_libraries(dead_reckoning pdr_localization_ros)
 add_executable(particle_filter src/particle_filter_node.cpp)
 target_link_libraries(particle_filter pdr_localization_ros)
 
+# --- nodelets ---
+# map_loader, dead_reckoning and particle_filter as nodelets (nodelet_plugins.xml).
+find_package(nodelet REQUIRED)
+find_package(pluginlib REQUIRED)
+add_library(pdr_localization_nodelets src/ros/localization_nodelets.cpp)
+target_include_directories(pdr_localization_nodelets PRIVATE ${nodelet_INCLUDE_DIRS}
+  ${pluginlib_INCLUDE_DIRS})
+target_compile_definitions(pdr_localization_nodelets PRIVATE BOOST_BIND_GLOBAL_PLACEHOLDERS)
+target_link_libraries(pdr_localization_nodelets pdr_localization_ros ${nodelet_LIBRARIES}
+  ${pluginlib_LIBRARIES})
+install(TARGETS pdr_localization_nodelets LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# --- end nodelets ---
+
 # Command-line tools.
 add_executable(pdr_make_map src/tools/pdr_make_map.cpp)
 target_link_libraries(pdr_make_map pdr_localization_io)

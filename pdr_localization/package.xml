@@ -22,7 +22,12 @@
   <depend>yaml-cpp</depend>
   <depend>octomap</depend>
   <depend>libpng-dev</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>roslaunch</test_depend>
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

@@ -1,8 +1,7 @@
 #include "pdr_driver/ros/imu_driver.h"
 
 #include <pdr_msgs/StepEvent.h>
-#include <sensor_msgs/Imu.h>
-#include <sensor_msgs/MagneticField.h>
+#include <boost/make_shared.hpp>
 
 #include <algorithm>
 #include <variant>
@@ -47,8 +46,9 @@ DriverConfig readDriverConfig(const ros::NodeHandle& pnh) {
   return c;
 }
 
-ImuDriver::ImuDriver(ros::NodeHandle& nh, const DriverConfig& config)
+ImuDriver::ImuDriver(ros::NodeHandle nh, ros::NodeHandle pnh, const DriverConfig& config)
     : config_(config),
+      updater_(nh, pnh, pnh.getNamespace()),
       transport_(makeTransport(config.port_spec)),
       parser_(makeParser(config)),
       byte_clock_(1.0 / config.expected_rate),
@@ -60,7 +60,6 @@ ImuDriver::ImuDriver(ros::NodeHandle& nh, const DriverConfig& config)
   step_pub_ = nh.advertise<pdr_msgs::StepEvent>("pdr/step_events", 50);
   updater_.setHardwareID(config_.port_spec.describe());
   updater_.add("connection and stream", this, &ImuDriver::diagnose);
-  ros::NodeHandle pnh("~");
   pnh.setParam("diagnostic_period", config_.diagnostic_period);
   rate_since_ = nowSec();
 }
@@ -99,9 +98,14 @@ void ImuDriver::linkLost(const std::string& why, double now) {
                     config_.port_spec.describe().c_str(), why.c_str());
 }
 
-void ImuDriver::spin() {
+void ImuDriver::spin() { loop(nullptr, true); }
+
+void ImuDriver::run(const std::atomic<bool>& stop) { loop(&stop, false); }
+
+void ImuDriver::loop(const std::atomic<bool>* stop, bool spin_global_queue) {
   std::vector<uint8_t> buf(4096);
-  while (ros::ok()) {
+  messages_.reserve(64);
+  while (ros::ok() && !(stop && stop->load())) {
     const double now = nowSec();
     if (state_ == LinkState::kWaiting) {
       if (now >= next_attempt_) {
@@ -124,7 +128,7 @@ void ImuDriver::spin() {
                  host);
       }
     }
-    ros::spinOnce();
+    if (spin_global_queue) ros::spinOnce();
     updater_.update();
   }
   transport_->close();
@@ -150,7 +154,8 @@ double ImuDriver::stampFor(const ImuSample& s, std::size_t index, std::size_t co
 }
 
 void ImuDriver::handleBytes(const uint8_t* data, std::size_t size, double host_time) {
-  std::vector<Message> msgs;
+  std::vector<Message>& msgs = messages_;
+  msgs.clear();
   parser_->feed(data, size, msgs);
   std::size_t count = 0;
   for (const auto& m : msgs) count += std::holds_alternative<ImuSample>(m) ? 1 : 0;
@@ -184,15 +189,20 @@ void ImuDriver::handleBytes(const uint8_t* data, std::size_t size, double host_t
 }
 
 void ImuDriver::publish(const ImuSample& s, double stamp) {
-  sensor_msgs::Imu msg;
+  const sensor_msgs::Imu::Ptr out = imu_pool_.acquire();
+  sensor_msgs::Imu& msg = *out;  // a reused message: every field is written
   msg.header.stamp = ros::Time(stamp);
   msg.header.frame_id = config_.frame_id;
+  msg.orientation = geometry_msgs::Quaternion();
+  msg.orientation_covariance.fill(0.0);
   msg.orientation_covariance[0] = -1.0;  // no orientation in data_raw (REP-145)
   msg.linear_acceleration.x = s.accel.x();
   msg.linear_acceleration.y = s.accel.y();
   msg.linear_acceleration.z = s.accel.z();
   const double va = config_.linear_acceleration_stddev * config_.linear_acceleration_stddev;
   msg.linear_acceleration_covariance = {va, 0, 0, 0, va, 0, 0, 0, va};
+  msg.angular_velocity = geometry_msgs::Vector3();
+  msg.angular_velocity_covariance.fill(0.0);
   if (s.has_gyro) {
     msg.angular_velocity.x = s.gyro.x();
     msg.angular_velocity.y = s.gyro.y();
@@ -202,14 +212,15 @@ void ImuDriver::publish(const ImuSample& s, double stamp) {
   } else {
     msg.angular_velocity_covariance[0] = -1.0;
   }
-  imu_pub_.publish(msg);
+  imu_pub_.publish(out);
   ++published_;
   ++rate_count_;
   if (s.has_mag) publishMag(s.mag, stamp);
 }
 
 void ImuDriver::publishMag(const Eigen::Vector3d& mag, double stamp) {
-  sensor_msgs::MagneticField msg;
+  const sensor_msgs::MagneticField::Ptr out = mag_pool_.acquire();
+  sensor_msgs::MagneticField& msg = *out;
   msg.header.stamp = ros::Time(stamp);
   msg.header.frame_id = config_.frame_id;
   msg.magnetic_field.x = mag.x();
@@ -217,12 +228,13 @@ void ImuDriver::publishMag(const Eigen::Vector3d& mag, double stamp) {
   msg.magnetic_field.z = mag.z();
   const double v = config_.magnetic_field_stddev * config_.magnetic_field_stddev;
   msg.magnetic_field_covariance = {v, 0, 0, 0, v, 0, 0, 0, v};
-  mag_pub_.publish(msg);
+  mag_pub_.publish(out);
   ++mags_;
 }
 
 void ImuDriver::publishStep(const OnboardStep& e, double stamp) {
-  pdr_msgs::StepEvent msg;
+  const pdr_msgs::StepEvent::Ptr out = boost::make_shared<pdr_msgs::StepEvent>();  // rare
+  pdr_msgs::StepEvent& msg = *out;
   msg.header.stamp = ros::Time(stamp);
   msg.header.frame_id = config_.frame_id;
   msg.index = e.index;
@@ -231,7 +243,7 @@ void ImuDriver::publishStep(const OnboardStep& e, double stamp) {
   msg.heading = e.heading;
   msg.heading_valid = true;
   msg.length_onboard = e.length;
-  step_pub_.publish(msg);
+  step_pub_.publish(out);
   ++steps_;
 }
 
@@ -281,6 +293,7 @@ void ImuDriver::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   stat.add("bytes per period", byte_clock_.bytesPerPeriod());
   stat.addf("byte clock skew [ppm]", "%.1f", (byte_mapper_.skew() - 1.0) * 1e6);
   stat.add("last error", last_error_);
+  stat.add("message pool misses", imu_pool_.misses() + mag_pool_.misses());
 }
 
 }  // namespace pdr_driver

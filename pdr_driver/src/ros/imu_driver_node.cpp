@@ -1,4 +1,5 @@
 // rosrun pdr_driver imu_driver _port:=/dev/rfcomm0 _protocol:=witmotion
+// The standalone node; the same ImuDriver runs as the nodelet pdr_driver/ImuDriverNodelet.
 #include <ros/ros.h>
 
 #include "pdr_driver/ros/imu_driver.h"
@@ -12,7 +13,7 @@ int main(int argc, char** argv) {
     ROS_FATAL("imu_driver: %s", error.c_str());
     return 1;
   }
-  pdr_driver::ImuDriver driver(nh, config);
+  pdr_driver::ImuDriver driver(nh, pnh, config);
   driver.spin();
   return 0;
 }

@@ -14,7 +14,7 @@ constexpr double kUnknownYawVariance = 1e6;
 }  // namespace
 
 AttitudeRos::AttitudeRos(ros::NodeHandle nh, ros::NodeHandle pnh)
-    : nh_(nh), pnh_(pnh), config_(loadPipelineConfig(pnh)), updater_(nh, pnh) {
+    : nh_(nh), pnh_(pnh), config_(loadPipelineConfig(pnh)), updater_(nh, pnh, pnh.getNamespace()) {
   pipeline_ = std::make_unique<FusionPipeline>(config_);
   if (pnh_.hasParam("expected_rate_min") && !pnh_.getParam("expected_rate_min", min_freq_)) {
     throw ConfigError("~expected_rate_min has the wrong type");
@@ -47,7 +47,7 @@ void AttitudeRos::waitingCheck(const ros::WallTimerEvent&) {
   }
 }
 
-void AttitudeRos::onMag(const sensor_msgs::MagneticField::ConstPtr& msg) { last_mag_ = *msg; }
+void AttitudeRos::onMag(const sensor_msgs::MagneticField::ConstPtr& msg) { last_mag_ = msg; }
 
 void AttitudeRos::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
   ++received_;
@@ -72,7 +72,8 @@ void AttitudeRos::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
   updater_.update();
   if (!out || !out->initialised) return;
 
-  sensor_msgs::Imu imu;
+  const sensor_msgs::Imu::Ptr out_msg = imu_pool_.acquire();
+  sensor_msgs::Imu& imu = *out_msg;
   imu.header = msg->header;
   imu.orientation.w = out->orientation.w();
   imu.orientation.x = out->orientation.x();
@@ -91,10 +92,10 @@ void AttitudeRos::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
   imu.linear_acceleration.y = out->accel.y();
   imu.linear_acceleration.z = out->accel.z();
   imu.linear_acceleration_covariance = msg->linear_acceleration_covariance;
-  imu_pub_->publish(imu);
-  if (out->heading_valid) {
-    std_msgs::Float64 h;
-    h.data = out->walking_heading;
+  imu_pub_->publish(out_msg);
+  if (out->heading_valid && heading_pub_.getNumSubscribers() > 0) {
+    const std_msgs::Float64::Ptr h = heading_pool_.acquire();
+    h->data = out->walking_heading;
     heading_pub_.publish(h);
   }
 }
@@ -131,6 +132,7 @@ void AttitudeRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   stat.add("magnetometer accepted", pipeline_->heading().magAccepted());
   stat.add("magnetometer rejected (disturbed)", pipeline_->heading().magRejected());
   stat.add("steps (gating bias learning)", c.steps);
+  stat.add("message pool misses", imu_pool_.misses() + heading_pool_.misses());
 }
 
 }  // namespace ros_layer

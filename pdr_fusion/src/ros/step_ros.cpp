@@ -2,6 +2,8 @@
 
 #include <std_msgs/Float64.h>
 
+#include <boost/make_shared.hpp>
+
 #include "pdr_fusion/config_error.h"
 #include "pdr_fusion/ros/param_loader.h"
 
@@ -28,7 +30,7 @@ pdr_msgs::StepEvent toMsg(const StepEvent& e, const std::string& frame_id) {
   return m;
 }
 
-StepRos::StepRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), updater_(nh, pnh) {
+StepRos::StepRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), updater_(nh, pnh, pnh.getNamespace()) {
   pipeline_ = std::make_unique<FusionPipeline>(loadPipelineConfig(pnh));
   if (pnh_.hasParam("heading_invalid_variance") &&
       !pnh_.getParam("heading_invalid_variance", heading_invalid_variance_)) {
@@ -78,14 +80,20 @@ void StepRos::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
   const auto out = pipeline_->processOriented(s);
   if (out) {
     for (const auto& e : out->steps) {
-      step_pub_.publish(toMsg(e, msg->header.frame_id));
+      // A few per second: a fresh message each, shared with the subscribers.
+      step_pub_.publish(boost::make_shared<pdr_msgs::StepEvent>(toMsg(e, msg->header.frame_id)));
       step_freq_->tick();
     }
-    std_msgs::Float64 m;
-    m.data = out->moving_index;
-    moving_pub_.publish(m);
-    m.data = out->forward_velocity;
-    velocity_pub_.publish(m);
+    if (moving_pub_.getNumSubscribers() > 0) {
+      const std_msgs::Float64::Ptr m = float_pool_.acquire();
+      m->data = out->moving_index;
+      moving_pub_.publish(m);
+    }
+    if (velocity_pub_.getNumSubscribers() > 0) {
+      const std_msgs::Float64::Ptr m = float_pool_.acquire();
+      m->data = out->forward_velocity;
+      velocity_pub_.publish(m);
+    }
   }
   updater_.update();
 }
@@ -110,6 +118,7 @@ void StepRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   stat.add("steps", c.steps);
   stat.add("method", toString(pipeline_->config().steps.method));
   stat.add("placement", toString(pipeline_->config().placement));
+  stat.add("message pool misses", float_pool_.misses());
 }
 
 }  // namespace ros_layer

@@ -3,6 +3,8 @@
 #include <pdr_msgs/Step.h>
 #include <ros/package.h>
 
+#include <boost/make_shared.hpp>
+
 #include <cmath>
 #include <sstream>
 
@@ -25,7 +27,7 @@ StepLengthConfig readStepLengthConfig(const ros::NodeHandle& pnh) {
 }
 
 StepLengthRos::StepLengthRos(ros::NodeHandle nh, ros::NodeHandle pnh)
-    : config_(readStepLengthConfig(pnh)) {
+    : config_(readStepLengthConfig(pnh)), updater_(nh, pnh, pnh.getNamespace()) {
   try {
     estimator_ = makeStepLengthEstimator(config_);
   } catch (const RuleBaseError& e) {
@@ -69,7 +71,7 @@ void StepLengthRos::onStepEvent(const pdr_msgs::StepEvent::ConstPtr& msg) {
                       "strength %g m/s), clamped",
                       msg->index, msg->frequency, msg->strength);
   }
-  pub_.publish(toMsg(*msg, est));
+  pub_.publish(boost::make_shared<pdr_msgs::Step>(toMsg(*msg, est)));  // shared, not copied
   ++published_;
 }
 

@@ -3,6 +3,8 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
 
+#include <boost/make_shared.hpp>
+
 #include "pdr_localization/ros/conversions.h"
 #include "pdr_localization/ros/ros_params.h"
 
@@ -14,7 +16,7 @@ DeadReckoningRos::DeadReckoningRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh
   publish_tf_ = param<bool>(pnh_, "publish_tf", true);
   odom_pub_ = nh_.advertise<nav_msgs::Odometry>("pdr/odom", 10);
   step_sub_ = nh_.subscribe("pdr/steps", 100, &DeadReckoningRos::stepCallback, this);
-  updater_ = std::make_unique<diagnostic_updater::Updater>(nh_, pnh_);
+  updater_ = std::make_unique<diagnostic_updater::Updater>(nh_, pnh_, pnh_.getNamespace());
   updater_->setHardwareID("none");
   updater_->add("dead reckoning", this, &DeadReckoningRos::diagnose);
   diag_timer_ =
@@ -31,7 +33,8 @@ void DeadReckoningRos::stepCallback(const pdr_msgs::Step& msg) {
   }
   last_stamp_ = stamp;
   dr_.update(msg.length, msg.length_variance, msg.event.heading, msg.event.heading_variance);
-  nav_msgs::Odometry odom;
+  const nav_msgs::Odometry::Ptr odom_msg = boost::make_shared<nav_msgs::Odometry>();  // per step
+  nav_msgs::Odometry& odom = *odom_msg;
   odom.header.stamp = stamp;
   odom.header.frame_id = odom_frame_;
   odom.child_frame_id = base_frame_;
@@ -41,7 +44,7 @@ void DeadReckoningRos::stepCallback(const pdr_msgs::Step& msg) {
   odom.pose.covariance[7] = dr_.covariance()(1, 1);
   odom.pose.covariance[35] = msg.event.heading_variance;
   if (msg.event.period > 0.0) odom.twist.twist.linear.x = msg.length / msg.event.period;
-  odom_pub_.publish(odom);
+  odom_pub_.publish(odom_msg);
   if (publish_tf_) {
     geometry_msgs::TransformStamped t;
     t.header = odom.header;

@@ -2,6 +2,8 @@
 
 #include <nav_msgs/MapMetaData.h>
 
+#include <boost/make_shared.hpp>
+
 #include "pdr_localization/io/map_io.h"
 #include "pdr_localization/ros/conversions.h"
 #include "pdr_localization/ros/ros_params.h"
@@ -57,9 +59,10 @@ MapLoaderRos::MapLoaderRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
 }
 
 void MapLoaderRos::publish() {
-  const nav_msgs::OccupancyGrid msg = ros_conv::toMsg(grid_, frame_id_, ros::Time::now());
-  metadata_pub_.publish(msg.info);
-  map_pub_.publish(msg);
+  const auto msg =
+      boost::make_shared<nav_msgs::OccupancyGrid>(ros_conv::toMsg(grid_, frame_id_, ros::Time::now()));
+  metadata_pub_.publish(msg->info);
+  map_pub_.publish(msg);  // a particle filter nodelet in the same manager gets it without a copy
 }
 
 void MapLoaderRos::floorCallback(const std_msgs::Int32& msg) {

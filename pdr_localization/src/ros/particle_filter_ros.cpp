@@ -3,6 +3,8 @@
 #include <geometry_msgs/PoseArray.h>
 #include <geometry_msgs/TransformStamped.h>
 
+#include <boost/make_shared.hpp>
+
 #include <cmath>
 
 #include "pdr_localization/io/map_io.h"
@@ -78,7 +80,7 @@ ParticleFilterRos::ParticleFilterRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   cloud_pub_ = nh_.advertise<geometry_msgs::PoseArray>("particlecloud", 2, true);
   path_pub_ = nh_.advertise<nav_msgs::Path>("pdr/path", 2, true);
   path_.header.frame_id = config_.global_frame;
-  updater_ = std::make_unique<diagnostic_updater::Updater>(nh_, pnh_);
+  updater_ = std::make_unique<diagnostic_updater::Updater>(nh_, pnh_, pnh_.getNamespace());
   updater_->setHardwareID("none");
   updater_->add("particle filter", this, &ParticleFilterRos::diagnose);
   if (!config_.map_file.empty()) {
@@ -244,7 +246,9 @@ bool ParticleFilterRos::globalLocalization(std_srvs::Empty::Request&, std_srvs::
 
 void ParticleFilterRos::publishEstimate(const ros::Time& stamp) {
   const PoseEstimate& e = filter_->estimate();
-  geometry_msgs::PoseWithCovarianceStamped pose;
+  // Per step (not per sample): fresh messages, shared with the subscribers instead of copied.
+  const auto pose_msg = boost::make_shared<geometry_msgs::PoseWithCovarianceStamped>();
+  geometry_msgs::PoseWithCovarianceStamped& pose = *pose_msg;
   pose.header.stamp = stamp;
   pose.header.frame_id = config_.global_frame;
   pose.pose.pose = ros_conv::pose2d(e.x, e.y, e.yaw);
@@ -252,16 +256,17 @@ void ParticleFilterRos::publishEstimate(const ros::Time& stamp) {
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) pose.pose.covariance[idx[r] * 6 + idx[c]] = e.covariance(r, c);
   }
-  pose_pub_.publish(pose);
+  pose_pub_.publish(pose_msg);
 
-  geometry_msgs::PoseArray cloud;
+  const auto cloud_msg = boost::make_shared<geometry_msgs::PoseArray>();
+  geometry_msgs::PoseArray& cloud = *cloud_msg;
   cloud.header = pose.header;
   const double ref = filter_->referenceHeading();
   cloud.poses.reserve(filter_->particles().size());
   for (const auto& p : filter_->particles()) {
     cloud.poses.push_back(ros_conv::pose2d(p.x, p.y, ref + p.heading_offset));
   }
-  cloud_pub_.publish(cloud);
+  cloud_pub_.publish(cloud_msg);
 
   geometry_msgs::PoseStamped ps;
   ps.header = pose.header;
@@ -271,7 +276,7 @@ void ParticleFilterRos::publishEstimate(const ros::Time& stamp) {
   if (static_cast<int>(path_.poses.size()) > config_.max_path_length) {
     path_.poses.erase(path_.poses.begin());
   }
-  path_pub_.publish(path_);
+  path_pub_.publish(boost::make_shared<nav_msgs::Path>(path_));  // path_ keeps growing
 
   // map -> odom = map -> base * (odom -> base)^-1, with odom -> base as dead reckoning has it.
   const double dyaw = e.yaw - odom_.heading();

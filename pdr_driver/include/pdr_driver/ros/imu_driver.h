@@ -1,14 +1,23 @@
 // The imu_driver node's ROS layer: reads the port, runs the parser, maps device time to ROS
 // time, publishes imu/data_raw, imu/mag, pdr/step_events, reconnects and reports diagnostics.
+// One class for the imu_driver node (spin() on the main thread) and the pdr_driver/ImuDriverNodelet
+// (run() on a thread of its own). Samples are published as shared pointers from a message pool:
+// handed over without serialisation inside a nodelet manager, no allocation per sample.
 #pragma once
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <ros/ros.h>
 
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/MagneticField.h>
+
+#include <atomic>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "pdr_driver/driver_config.h"
+#include "pdr_driver/ros/message_pool.h"
 #include "pdr_driver/time_mapper.h"
 
 namespace pdr_driver {
@@ -18,9 +27,13 @@ DriverConfig readDriverConfig(const ros::NodeHandle& pnh);
 
 class ImuDriver {
  public:
-  ImuDriver(ros::NodeHandle& nh, const DriverConfig& config);
-  // Runs until ros::ok() is false. Never throws on I/O problems.
+  // nh: topics; pnh: the node's (or nodelet's) private namespace, also its diagnostics name.
+  ImuDriver(ros::NodeHandle nh, ros::NodeHandle pnh, const DriverConfig& config);
+  // Runs until ros::ok() is false, serving the global callback queue too (standalone node).
+  // Never throws on I/O problems.
   void spin();
+  // Runs until ros::ok() is false or `stop` is set; leaves the callback queues alone (nodelet).
+  void run(const std::atomic<bool>& stop);
 
  private:
   enum class LinkState { kWaiting, kConnected };
@@ -32,6 +45,7 @@ class ImuDriver {
   void publishMag(const Eigen::Vector3d& mag, double stamp);
   void publishStep(const OnboardStep& e, double stamp);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
+  void loop(const std::atomic<bool>* stop, bool spin_global_queue);
 
   DriverConfig config_;
   ros::Publisher imu_pub_, mag_pub_, step_pub_;
@@ -61,6 +75,9 @@ class ImuDriver {
   uint64_t rate_count_ = 0;
   double rate_since_ = 0.0;
   std::string device_;
+  std::vector<Message> messages_;  // parser output, reused for every read
+  MessagePool<sensor_msgs::Imu> imu_pool_;
+  MessagePool<sensor_msgs::MagneticField> mag_pool_;
 };
 
 }  // namespace pdr_driver

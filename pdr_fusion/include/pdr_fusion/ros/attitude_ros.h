@@ -2,6 +2,9 @@
 // calibrated acceleration, bias-corrected rates), imu/heading (std_msgs/Float64, ENU yaw [rad]
 // of the walker's forward direction), diagnostics. Runs the whole FusionPipeline (its step
 // detector gates the gyro-bias learning). Header stamps only, never wall time.
+// The same class runs in attitude_node and in the nodelet pdr_fusion/AttitudeNodelet: outputs
+// are published as shared pointers from a message pool (no copy inside a nodelet manager, no
+// allocation per sample); imu/heading is only filled while someone subscribes.
 #pragma once
 
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -9,11 +12,12 @@
 #include <ros/ros.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/MagneticField.h>
+#include <std_msgs/Float64.h>
 
 #include <memory>
-#include <optional>
 
 #include "pdr_fusion/fusion_pipeline.h"
+#include "pdr_fusion/ros/message_pool.h"
 
 namespace pdr_fusion {
 namespace ros_layer {
@@ -37,7 +41,9 @@ class AttitudeRos {
   diagnostic_updater::Updater updater_;
   double min_freq_ = 50.0, max_freq_ = 1000.0;
   std::unique_ptr<diagnostic_updater::DiagnosedPublisher<sensor_msgs::Imu>> imu_pub_;
-  std::optional<sensor_msgs::MagneticField> last_mag_;
+  MessagePool<sensor_msgs::Imu> imu_pool_;
+  MessagePool<std_msgs::Float64> heading_pool_;
+  sensor_msgs::MagneticField::ConstPtr last_mag_;
   double mag_max_age_ = 0.1;
   bool any_gyro_ = false;
   std::uint64_t received_ = 0, no_gyro_ = 0;

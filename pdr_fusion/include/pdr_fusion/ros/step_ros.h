@@ -3,6 +3,9 @@
 // Uses FusionPipeline::processOriented (moving index + step detector). A yaw variance at or
 // above ~heading_invalid_variance (attitude_node reports 1e6 without a gyroscope) flags the
 // steps' heading invalid. Header stamps only, never wall time.
+// The same class runs in step_node and in the nodelet pdr_fusion/StepNodelet; messages go out as
+// shared pointers (no copy inside a nodelet manager); the per-sample debug topics come from a
+// message pool and are only filled while someone subscribes.
 #pragma once
 
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -10,10 +13,12 @@
 #include <pdr_msgs/StepEvent.h>
 #include <ros/ros.h>
 #include <sensor_msgs/Imu.h>
+#include <std_msgs/Float64.h>
 
 #include <memory>
 
 #include "pdr_fusion/fusion_pipeline.h"
+#include "pdr_fusion/ros/message_pool.h"
 
 namespace pdr_fusion {
 namespace ros_layer {
@@ -37,6 +42,7 @@ class StepRos {
   double min_freq_ = 0.0, max_freq_ = 5.0;  // steps per second
   std::unique_ptr<diagnostic_updater::HeaderlessTopicDiagnostic> step_freq_;
   ros::Publisher step_pub_;
+  MessagePool<std_msgs::Float64> float_pool_;
   double heading_invalid_variance_ = 1e5;
   std::uint64_t received_ = 0, no_orientation_ = 0;
   ros::WallTimer waiting_timer_;

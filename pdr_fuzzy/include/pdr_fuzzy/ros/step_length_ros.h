@@ -1,5 +1,6 @@
 // ROS wrapper of the step-length estimator: pdr/step_events (pdr_msgs/StepEvent) in,
-// pdr/steps (pdr_msgs/Step) out, diagnostics with the estimator's counters.
+// pdr/steps (pdr_msgs/Step) out, diagnostics with the estimator's counters. The same class runs
+// in step_length_node and in the nodelet pdr_fuzzy/StepLengthNodelet.
 #pragma once
 
 #include <diagnostic_updater/diagnostic_updater.h>
