@@ -34,7 +34,11 @@
   <arg name="nodelets" default="true"/>
   <arg name="manager" default="pdr_manager"/>
   <arg name="num_worker_threads" default="2"/>
-  <arg name="_load" value="load --no-bond"/>
+  <!-- bond:=true keeps nodelet's bond heartbeats between each loader process and the manager
+       (the loader exits when the manager dies); off by default: they cost CPU all the time and
+       roslaunch stops the manager and the loaders together anyway. -->
+  <arg name="bond" default="false"/>
+  <arg name="_no_bond" value="$(eval '' if bond else '--no-bond')"/>
 
   <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" if="$(arg nodelets)">
     <param name="num_worker_threads" value="$(arg num_worker_threads)"/>
@@ -46,38 +50,38 @@
     <param name="imu_driver/frame_id" value="$(arg frame_prefix)imu_link"/>
     <param name="imu_driver/expected_rate" value="100.0"/>
     <node pkg="nodelet" type="nodelet" name="imu_driver" respawn="true" if="$(arg nodelets)"
-          args="$(arg _load) pdr_driver/ImuDriverNodelet $(arg manager)"/>
+          args="load pdr_driver/ImuDriverNodelet $(arg manager) $(arg _no_bond)"/>
     <node pkg="pdr_driver" type="imu_driver" name="imu_driver" respawn="true"
           unless="$(arg nodelets)"/>
   </group>
 
   <param name="attitude/placement" value="$(arg placement)"/>
   <node pkg="nodelet" type="nodelet" name="attitude" if="$(arg nodelets)"
-        args="$(arg _load) pdr_fusion/AttitudeNodelet $(arg manager)"/>
+        args="load pdr_fusion/AttitudeNodelet $(arg manager) $(arg _no_bond)"/>
   <node pkg="pdr_fusion" type="attitude_node" name="attitude" unless="$(arg nodelets)"/>
 
   <param name="steps/placement" value="$(arg placement)"/>
   <node pkg="nodelet" type="nodelet" name="steps" if="$(arg nodelets)"
-        args="$(arg _load) pdr_fusion/StepNodelet $(arg manager)"/>
+        args="load pdr_fusion/StepNodelet $(arg manager) $(arg _no_bond)"/>
   <node pkg="pdr_fusion" type="step_node" name="steps" unless="$(arg nodelets)"/>
 
   <param name="step_length/model" value="$(arg step_model)"/>
   <param name="step_length/walker_height" value="$(arg walker_height)"/>
   <param name="step_length/rule_base" value="$(arg rule_base)" unless="$(eval rule_base == '')"/>
   <node pkg="nodelet" type="nodelet" name="step_length" if="$(arg nodelets)"
-        args="$(arg _load) pdr_fuzzy/StepLengthNodelet $(arg manager)"/>
+        args="load pdr_fuzzy/StepLengthNodelet $(arg manager) $(arg _no_bond)"/>
   <node pkg="pdr_fuzzy" type="step_length_node" name="step_length" unless="$(arg nodelets)"/>
 
   <param name="dead_reckoning/odom_frame" value="$(arg frame_prefix)odom"/>
   <param name="dead_reckoning/base_frame" value="$(arg frame_prefix)base_link"/>
   <node pkg="nodelet" type="nodelet" name="dead_reckoning" if="$(arg nodelets)"
-        args="$(arg _load) pdr_localization/DeadReckoningNodelet $(arg manager)"/>
+        args="load pdr_localization/DeadReckoningNodelet $(arg manager) $(arg _no_bond)"/>
   <node pkg="pdr_localization" type="dead_reckoning" name="dead_reckoning"
         unless="$(arg nodelets)"/>
 
   <param name="map_loader/map_file" value="$(arg map)"/>
   <node pkg="nodelet" type="nodelet" name="map_loader" if="$(arg nodelets)"
-        args="$(arg _load) pdr_localization/MapLoaderNodelet $(arg manager)"/>
+        args="load pdr_localization/MapLoaderNodelet $(arg manager) $(arg _no_bond)"/>
   <node pkg="pdr_localization" type="map_loader" name="map_loader" unless="$(arg nodelets)"/>
 
   <group ns="particle_filter">
@@ -91,7 +95,7 @@
     <param name="base_frame_id" value="$(arg frame_prefix)base_link"/>
   </group>
   <node pkg="nodelet" type="nodelet" name="particle_filter" if="$(arg nodelets)"
-        args="$(arg _load) pdr_localization/ParticleFilterNodelet $(arg manager)"/>
+        args="load pdr_localization/ParticleFilterNodelet $(arg manager) $(arg _no_bond)"/>
   <node pkg="pdr_localization" type="particle_filter" name="particle_filter"
         unless="$(arg nodelets)"/>
 
