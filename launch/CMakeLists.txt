@@ -43,6 +43,21 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_demo_end_to_end ${catkin_LIBRARIES})
   add_dependencies(test_demo_end_to_end ${catkin_EXPORTED_TARGETS})
 
+  # --- nodelets ---
+  # The end-to-end test again with one process per component (the file above: one manager).
+  add_rostest(test/demo_end_to_end_separate.test DEPENDENCIES test_demo_end_to_end)
+  roslaunch_add_file_check(pipeline.launch nodelets:=false)
+  roslaunch_add_file_check(demo.launch bag:=walk.bag nodelets:=false)
+  # Nodelets and nodes give identical outputs on the same simulated bag.
+  add_rostest_gtest(test_nodelet_equivalence test/nodelet_equivalence.test
+    test/test_nodelet_equivalence.cpp)
+  target_include_directories(test_nodelet_equivalence PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_nodelet_equivalence ${catkin_LIBRARIES})
+  add_dependencies(test_nodelet_equivalence ${catkin_EXPORTED_TARGETS})
+  target_compile_definitions(test_nodelet_equivalence PRIVATE
+    PDR_SIMULATE_EXE="${CATKIN_DEVEL_PREFIX}/lib/pdr_sim/pdr_simulate")
+  # --- end nodelets ---
+
   # The paper's Table 3 in simulation: simulator -> fusion pipeline -> tuned fuzzy base.
   catkin_add_gtest(test_table3 test/test_table3.cpp TIMEOUT 300)
   target_include_directories(test_table3 PRIVATE ${pdr_sim_INCLUDE_DIRS} ${pdr_fusion_INCLUDE_DIRS}
