@@ -18,6 +18,15 @@ target_include_directories(pdr_demo_summary PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(pdr_demo_summary ${catkin_LIBRARIES})
 add_dependencies(pdr_demo_summary ${catkin_EXPORTED_TARGETS})
 
+# --- nodelets ---
+# nodelet_pipeline: a nodelet manager that loads the pipeline's nodelets itself (one process).
+find_package(nodelet REQUIRED)
+add_executable(nodelet_pipeline src/nodelet_pipeline_node.cpp)
+target_include_directories(nodelet_pipeline PRIVATE ${catkin_INCLUDE_DIRS} ${nodelet_INCLUDE_DIRS})
+target_compile_definitions(nodelet_pipeline PRIVATE BOOST_BIND_GLOBAL_PLACEHOLDERS)
+target_link_libraries(nodelet_pipeline ${catkin_LIBRARIES} ${nodelet_LIBRARIES})
+# --- end nodelets ---
+
 get_filename_component(PDR_LAUNCH_DIR "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
 
 if(CATKIN_ENABLE_TESTING)

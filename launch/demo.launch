@@ -12,7 +12,6 @@
   <arg name="initial_yaw" default="1.5708"/>
   <arg name="start_delay" default="4.0"/>            <!-- [s] before the emulator streams -->
   <arg name="nodelets" default="true"/>              <!-- false: one process per component -->
-  <arg name="bond" default="false"/>                 <!-- nodelet loaders' bond heartbeats -->
 
   <node pkg="pdr_sim" type="imu_emulator" name="imu_emulator" required="true" output="screen"
         args="--bag $(arg bag) --pty --link $(arg link) --protocol $(arg protocol) --start-delay $(arg start_delay)"/>
@@ -21,7 +20,6 @@
     <arg name="port" value="$(arg link)"/>
     <arg name="protocol" value="$(arg protocol)"/>
     <arg name="nodelets" value="$(arg nodelets)"/>
-    <arg name="bond" value="$(arg bond)"/>
     <arg name="initial_mode" value="pose"/>
     <arg name="initial_x" value="$(arg initial_x)"/>
     <arg name="initial_y" value="$(arg initial_y)"/>

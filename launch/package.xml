@@ -18,7 +18,7 @@
   <depend>pdr_sim</depend>
   <depend>pdr_localization</depend>
   <exec_depend>pdr_driver</exec_depend>
-  <exec_depend>nodelet</exec_depend>
+  <depend>nodelet</depend>
   <depend>pdr_fusion</depend>
   <depend>pdr_fuzzy</depend>
   <exec_depend>rviz</exec_depend>

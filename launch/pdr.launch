@@ -25,7 +25,6 @@
   <arg name="mount_yaw" default="0.0"/>
   <arg name="rviz" default="false"/>
   <arg name="nodelets" default="true"/>              <!-- false: one process per component -->
-  <arg name="bond" default="false"/>                 <!-- nodelet loaders' bond heartbeats -->
 
   <group ns="$(arg ns)">
     <include file="$(dirname)/pipeline.launch" pass_all_args="true"/>

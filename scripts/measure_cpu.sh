@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# ./pdr measure-cpu [--seconds N] [--separate] [--bond]
+# ./pdr measure-cpu [--seconds N] [--separate]
 # Runs the demo (a simulated loop walk streamed by imu_emulator at 100 Hz over a pseudo-terminal
 # through the whole live pipeline, particle filter with up to 2000 particles; nothing recorded,
 # no rviz) on a private master and prints the CPU time (user + sys, from /proc/<pid>/stat) that
@@ -10,12 +10,10 @@
 set -euo pipefail
 seconds=30
 mode=nodelets
-bond=false
 usage() {
-  echo "usage: ./pdr measure-cpu [--seconds N] [--separate] [--bond]"
+  echo "usage: ./pdr measure-cpu [--seconds N] [--separate]"
   echo "  --seconds N  length of the measured window of streaming (default 30, 5..600)"
-  echo "  --separate   one process per component (nodelets:=false) instead of one nodelet manager"
-  echo "  --bond       keep the nodelet loaders' bond heartbeats (pipeline.launch default: off)"
+  echo "  --separate   one process per component (nodelets:=false) instead of one nodelet process"
 }
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -24,7 +22,6 @@ while [ $# -gt 0 ]; do
       [ $# -ge 2 ] || { echo "measure-cpu: --seconds needs a value" >&2; exit 2; }
       seconds="$2"; shift 2 ;;
     --separate) mode=separate; shift ;;
-    --bond) bond=true; shift ;;
     *) echo "measure-cpu: unknown argument '$1' (--help lists them)" >&2; exit 2 ;;
   esac
 done
@@ -61,11 +58,9 @@ port=$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1
 export ROS_MASTER_URI="http://127.0.0.1:$port"
 nodelets=true
 [ "$mode" = separate ] && nodelets=false
-load_arg=()
-[ "$bond" = true ] && load_arg=(bond:=true)
 echo "measure-cpu: demo.launch nodelets:=$nodelets on a private master (port $port)"
 roslaunch -p "$port" "$PDR_ROOT/launch/demo.launch" bag:="$tmp/walk.bag" record:="" \
-  link:="$tmp/imu" nodelets:="$nodelets" "${load_arg[@]}" >"$tmp/launch.log" 2>&1 &
+  link:="$tmp/imu" nodelets:="$nodelets" >"$tmp/launch.log" 2>&1 &
 launch_pid=$!
 
 # Wait for the master (rospy would complain while it is not up yet).
