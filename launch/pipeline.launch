@@ -7,6 +7,7 @@
   <arg name="port" default="/dev/rfcomm0"/>
   <arg name="protocol" default="witmotion"/>
   <arg name="placement" default="waist"/>
+  <arg name="calibration" default=""/>            <!-- pdr_calibrate's YAML; empty: none -->
   <arg name="walker_height" default="1.75"/>
   <arg name="step_model" default="fuzzy"/>
   <arg name="rule_base" default=""/>
@@ -67,6 +68,8 @@
     <param name="expected_rate" value="100.0"/>
   </group>
   <param name="attitude/placement" value="$(arg placement)"/>
+  <param name="attitude/calibration_file" value="$(arg calibration)"
+         unless="$(eval calibration == '')"/>
   <param name="steps/placement" value="$(arg placement)"/>
   <group ns="step_length">
     <param name="model" value="$(arg step_model)"/>
