@@ -13,6 +13,7 @@
 #include <rosbag/view.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/MagneticField.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <cmath>
@@ -20,7 +21,6 @@
 #include <cstdlib>
 #include <mutex>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 namespace {
@@ -144,8 +144,9 @@ TEST(NodeletEquivalence, SameStepsAndFinalPoseAsSeparateNodes) {
       << " (nodelet)";
 
   std::lock_guard<std::mutex> l1(node.mutex), l2(nodelet.mutex);
-  std::printf("[ FIGURE ] nodelet equivalence (40 s of the loop, seed 5): %zu steps each (%zu true)\n",
-              node.steps.size(), true_steps);
+  std::printf(
+      "[ FIGURE ] nodelet equivalence (40 s of the loop, seed 5): %zu steps each (%zu true)\n",
+      node.steps.size(), true_steps);
   EXPECT_NEAR(static_cast<double>(node.steps.size()), static_cast<double>(true_steps), 5.0);
   ASSERT_EQ(node.steps.size(), nodelet.steps.size());
   for (std::size_t k = 0; k < node.steps.size(); ++k) {

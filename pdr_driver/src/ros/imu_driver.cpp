@@ -1,9 +1,9 @@
 #include "pdr_driver/ros/imu_driver.h"
 
 #include <pdr_msgs/StepEvent.h>
-#include <boost/make_shared.hpp>
 
 #include <algorithm>
+#include <boost/make_shared.hpp>
 #include <variant>
 
 namespace pdr_driver {

@@ -2,10 +2,10 @@
 // read loop on a thread of its own (the port is polled, not a callback), publishing on the
 // nodelet's handles so that the samples reach the attitude nodelet as shared pointers.
 #include <nodelet/nodelet.h>
-#include <pluginlib/class_list_macros.hpp>
 
 #include <atomic>
 #include <memory>
+#include <pluginlib/class_list_macros.hpp>
 #include <stdexcept>
 #include <thread>
 

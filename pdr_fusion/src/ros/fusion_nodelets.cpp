@@ -2,9 +2,9 @@
 // (attitude_node.cpp, step_node.cpp), on the nodelet's single-threaded handles, so inside one
 // manager the samples are handed over as shared pointers without serialisation.
 #include <nodelet/nodelet.h>
-#include <pluginlib/class_list_macros.hpp>
 
 #include <memory>
+#include <pluginlib/class_list_macros.hpp>
 
 #include "pdr_fusion/config_error.h"
 #include "pdr_fusion/ros/attitude_ros.h"

@@ -30,7 +30,8 @@ pdr_msgs::StepEvent toMsg(const StepEvent& e, const std::string& frame_id) {
   return m;
 }
 
-StepRos::StepRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), updater_(nh, pnh, pnh.getNamespace()) {
+StepRos::StepRos(ros::NodeHandle nh, ros::NodeHandle pnh)
+    : nh_(nh), pnh_(pnh), updater_(nh, pnh, pnh.getNamespace()) {
   pipeline_ = std::make_unique<FusionPipeline>(loadPipelineConfig(pnh));
   if (pnh_.hasParam("heading_invalid_variance") &&
       !pnh_.getParam("heading_invalid_variance", heading_invalid_variance_)) {

@@ -1,10 +1,10 @@
 // step_length_node as a nodelet: the same StepLengthRos as the standalone node
 // (step_length_node.cpp), on the nodelet's single-threaded handles.
 #include <nodelet/nodelet.h>
-#include <pluginlib/class_list_macros.hpp>
 
 #include <exception>
 #include <memory>
+#include <pluginlib/class_list_macros.hpp>
 
 #include "pdr_fuzzy/ros/step_length_ros.h"
 

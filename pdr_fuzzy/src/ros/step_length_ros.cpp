@@ -4,7 +4,6 @@
 #include <ros/package.h>
 
 #include <boost/make_shared.hpp>
-
 #include <cmath>
 #include <sstream>
 

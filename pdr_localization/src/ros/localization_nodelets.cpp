@@ -1,10 +1,10 @@
 // map_loader, dead_reckoning and particle_filter as nodelets: each wraps the same ROS class as its
 // standalone node (src/*_node.cpp), on the nodelet's single-threaded handles.
 #include <nodelet/nodelet.h>
-#include <pluginlib/class_list_macros.hpp>
 
 #include <exception>
 #include <memory>
+#include <pluginlib/class_list_macros.hpp>
 
 #include "pdr_localization/ros/dead_reckoning_ros.h"
 #include "pdr_localization/ros/map_loader_ros.h"

@@ -59,8 +59,8 @@ MapLoaderRos::MapLoaderRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
 }
 
 void MapLoaderRos::publish() {
-  const auto msg =
-      boost::make_shared<nav_msgs::OccupancyGrid>(ros_conv::toMsg(grid_, frame_id_, ros::Time::now()));
+  const auto msg = boost::make_shared<nav_msgs::OccupancyGrid>(
+      ros_conv::toMsg(grid_, frame_id_, ros::Time::now()));
   metadata_pub_.publish(msg->info);
   map_pub_.publish(msg);  // a particle filter nodelet in the same manager gets it without a copy
 }

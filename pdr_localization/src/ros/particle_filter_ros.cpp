@@ -4,7 +4,6 @@
 #include <geometry_msgs/TransformStamped.h>
 
 #include <boost/make_shared.hpp>
-
 #include <cmath>
 
 #include "pdr_localization/io/map_io.h"

@@ -7,7 +7,6 @@
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <ros/ros.h>
-
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/MagneticField.h>
 

@@ -1,9 +1,9 @@
 // attitude_node: imu/data_raw [+ imu/mag] -> imu/data (orientation body -> ENU with covariance,
 // calibrated acceleration, bias-corrected rates), imu/heading (std_msgs/Float64, ENU yaw [rad]
 // of the walker's forward direction), imu/calibration (pdr_msgs/ImuCalibration, latched: the
-// sensor error model applied to every sample and where it came from), diagnostics. Runs the whole FusionPipeline (its step
-// detector gates the gyro-bias learning). Header stamps only, never wall time.
-// The same class runs in attitude_node and in the nodelet pdr_fusion/AttitudeNodelet: outputs
+// sensor error model applied to every sample and where it came from), diagnostics. Runs the whole
+// FusionPipeline (its step detector gates the gyro-bias learning). Header stamps only, never wall
+// time. The same class runs in attitude_node and in the nodelet pdr_fusion/AttitudeNodelet: outputs
 // are published as shared pointers from a message pool (no copy inside a nodelet manager, no
 // allocation per sample); imu/heading is only filled while someone subscribes.
 #pragma once

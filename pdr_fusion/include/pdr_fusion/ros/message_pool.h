@@ -9,7 +9,6 @@
 
 #include <boost/make_shared.hpp>
 #include <boost/shared_ptr.hpp>
-
 #include <cstddef>
 #include <cstdint>
 #include <vector>
