@@ -149,9 +149,14 @@ void ParticleFilterRos::applyInitialMode() {
     publishEstimate(last_stamp_.isZero() ? ros::Time::now() : last_stamp_);
 }
 
-void ParticleFilterRos::mapCallback(const nav_msgs::OccupancyGrid& msg) {
+void ParticleFilterRos::mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
+  if (map_msg_ && (map_msg_ == msg || *map_msg_ == *msg)) {
+    ++duplicate_maps_;
+    return;
+  }
   try {
-    setMap(ros_conv::fromMsg(msg));
+    setMap(ros_conv::fromMsg(*msg));
+    map_msg_ = msg;
   } catch (const std::exception& e) {
     ROS_ERROR("particle_filter: map rejected: %s", e.what());
   }
@@ -325,6 +330,7 @@ void ParticleFilterRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& st
   stat.add("steps ignored", steps_ignored_);
   stat.add("initialpose rejected", initialpose_rejected_);
   stat.add("time resets", time_resets_);
+  stat.add("same map received again (ignored)", duplicate_maps_);
 }
 
 }  // namespace pdr_localization

@@ -46,7 +46,7 @@ class ParticleFilterRos {
 
  private:
   void setMap(const OccupancyGrid& grid);
-  void mapCallback(const nav_msgs::OccupancyGrid& msg);
+  void mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& msg);
   void floorCallback(const std_msgs::Int32& msg);
   void stepCallback(const pdr_msgs::Step& msg);
   void initialPoseCallback(const geometry_msgs::PoseWithCovarianceStamped& msg);
@@ -73,6 +73,11 @@ class ParticleFilterRos {
   long steps_ignored_ = 0;  // steps before a map or an initial pose
   long initialpose_rejected_ = 0;
   long time_resets_ = 0;
+  // The map in use as received: the same map delivered again (a latched topic can arrive twice,
+  // e.g. locally and through the master's update inside a nodelet manager) is ignored, instead
+  // of restarting the filter around its estimate.
+  nav_msgs::OccupancyGrid::ConstPtr map_msg_;
+  long duplicate_maps_ = 0;
 };
 
 }  // namespace pdr_localization
