@@ -94,15 +94,15 @@ class SplitMachines(unittest.TestCase):
         deadline = time.time() + 90.0
         hosts = {}
         while time.time() < deadline and len(steps) < 15:
-            for node in ("/walker_driver", "/attitude", "/steps", "/step_length"):
+            # The pipeline runs as nodelets in one process (pipeline.launch's default).
+            for node in ("/walker_driver", "/pdr_manager"):
                 try:
                     hosts[node] = urlparse(master.lookupNode(node)).hostname
                 except rosgraph.MasterError:
                     pass
             time.sleep(0.2)
         self.assertEqual(hosts.get("/walker_driver"), WALKER, hosts)
-        for node in ("/attitude", "/steps", "/step_length"):
-            self.assertEqual(hosts.get(node), HERE, hosts)
+        self.assertEqual(hosts.get("/pdr_manager"), HERE, hosts)
         # The samples crossed from the walker to this machine, the steps from here to the test.
         pubs = dict(master.getSystemState()[0])
         self.assertIn("/walker_driver", pubs.get("/imu/data_raw", []))
