@@ -13,6 +13,9 @@
   <depend>roslib</depend>
   <depend>diagnostic_updater</depend>
   <depend>diagnostic_msgs</depend>
+  <depend>rosbag</depend>
+  <depend>sensor_msgs</depend>
+  <depend>pdr_fusion</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>nodelet</depend>
@@ -20,6 +23,7 @@
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>fuzzylite</test_depend>
+  <test_depend>pdr_sim</test_depend>
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
   </export>

@@ -1,5 +1,6 @@
 #include "pdr_localization/wall_map.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -68,6 +69,50 @@ WallMap::WallMap(const OccupancyGrid& grid, const WallMapConfig& config)
       }
     }
   }
+  computeClearance();
+  ox_ = grid.info().origin_x;
+  oy_ = grid.info().origin_y;
+  cos_ = std::cos(grid.info().origin_yaw);
+  sin_ = std::sin(grid.info().origin_yaw);
+  inv_res_ = 1.0 / grid.resolution();
+}
+
+void WallMap::computeClearance() {
+  // Two-pass chamfer transform with unit weights over the 8 neighbours: exact for the Chebyshev
+  // distance. The border term makes the cells outside the grid walls.
+  const int w = grid_.width(), h = grid_.height();
+  std::vector<int> d(wall_.size());
+  for (int j = 0; j < h; ++j) {
+    for (int i = 0; i < w; ++i) {
+      const std::size_t k = grid_.index(i, j);
+      d[k] = wall_[k] ? 0 : std::min(std::min(i + 1, w - i), std::min(j + 1, h - j));
+    }
+  }
+  auto relax = [&](int i, int j, int di, int dj) {
+    const int ni = i + di, nj = j + dj;
+    if (ni < 0 || nj < 0 || ni >= w || nj >= h) return;
+    int& v = d[grid_.index(i, j)];
+    v = std::min(v, d[grid_.index(ni, nj)] + 1);
+  };
+  for (int j = 0; j < h; ++j) {
+    for (int i = 0; i < w; ++i) {
+      relax(i, j, -1, 0);
+      relax(i, j, -1, -1);
+      relax(i, j, 0, -1);
+      relax(i, j, 1, -1);
+    }
+  }
+  for (int j = h - 1; j >= 0; --j) {
+    for (int i = w - 1; i >= 0; --i) {
+      relax(i, j, 1, 0);
+      relax(i, j, 1, 1);
+      relax(i, j, 0, 1);
+      relax(i, j, -1, 1);
+    }
+  }
+  clearance_.resize(d.size());
+  for (std::size_t k = 0; k < d.size(); ++k)
+    clearance_[k] = static_cast<uint8_t>(std::min(d[k], 255));
 }
 
 bool WallMap::isFree(const Eigen::Vector2d& world) const {
@@ -76,8 +121,25 @@ bool WallMap::isFree(const Eigen::Vector2d& world) const {
 }
 
 bool WallMap::segmentCrossesWall(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
-  const bool all_free = traverseSegment(grid_.worldToGrid(a), grid_.worldToGrid(b),
-                                        [this](int i, int j) { return !isWallCell(i, j); });
+  const Eigen::Vector2d ga = toGrid(a), gb = toGrid(b);
+  // Shortcuts with the traversal's answer. Every point p of the segment lies within g (infinity
+  // norm, grid cells) of one of the sample points q_k chosen below, and a closed cell touched by p
+  // lies within ceil(g) + 1 cells (Chebyshev) of q_k's cell; so when every q_k's cell has a
+  // clearance >= ceil(g) + 2, no touched cell is a wall. Samples: the start alone (g = extent),
+  // then start, middle and end (g = extent / 4).
+  const double extent = (gb - ga).cwiseAbs().maxCoeff();
+  if (extent < 250.0) {  // false for NaN: the traversal refuses those
+    auto clear = [this](const Eigen::Vector2d& q, int need) {
+      if (!(q.x() >= 0.0 && q.y() >= 0.0 && q.x() < grid_.width() && q.y() < grid_.height()))
+        return false;
+      const int i = static_cast<int>(q.x()), j = static_cast<int>(q.y());
+      return clearance_[grid_.index(i, j)] >= need;
+    };
+    if (clear(ga, static_cast<int>(std::ceil(extent)) + 2)) return false;
+    const int need = static_cast<int>(std::ceil(0.25 * extent)) + 2;
+    if (clear(ga, need) && clear(gb, need) && clear(0.5 * (ga + gb), need)) return false;
+  }
+  const bool all_free = traverseSegment(ga, gb, [this](int i, int j) { return !isWallCell(i, j); });
   return !all_free;
 }
 
