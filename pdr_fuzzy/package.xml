@@ -18,8 +18,13 @@
   <depend>pdr_fusion</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>fuzzylite</test_depend>
   <test_depend>pdr_sim</test_depend>
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

@@ -62,6 +62,20 @@ target_link_libraries(dead_reckoning pdr_localization_ros)
 add_executable(particle_filter src/particle_filter_node.cpp)
 target_link_libraries(particle_filter pdr_localization_ros)
 
+# --- nodelets ---
+# map_loader, dead_reckoning and particle_filter as nodelets (nodelet_plugins.xml).
+find_package(nodelet REQUIRED)
+find_package(pluginlib REQUIRED)
+add_library(pdr_localization_nodelets src/ros/localization_nodelets.cpp)
+target_include_directories(pdr_localization_nodelets PRIVATE ${nodelet_INCLUDE_DIRS}
+  ${pluginlib_INCLUDE_DIRS})
+target_compile_definitions(pdr_localization_nodelets PRIVATE BOOST_BIND_GLOBAL_PLACEHOLDERS)
+target_link_libraries(pdr_localization_nodelets pdr_localization_ros ${nodelet_LIBRARIES}
+  ${pluginlib_LIBRARIES})
+install(TARGETS pdr_localization_nodelets LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# --- end nodelets ---
+
 # The offline runner's processing: the nodes' cores chained as their topics chain them (ROS-free;
 # the one library of this package that links the other packages' cores).
 add_library(pdr_localization_offline src/offline/offline_runner.cpp)
