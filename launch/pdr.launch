@@ -13,6 +13,8 @@
   <arg name="step_model" default="fuzzy"/>           <!-- fuzzy | weinberg | kim | constant | height -->
   <arg name="rule_base" default=""/>                 <!-- your tuned base (pdr tune-step-length) -->
   <arg name="map" default="$(dirname)/../maps/exhibition_hall.yaml"/>
+  <arg name="floor_bounds" default="[0.0, 2.0]"/>       <!-- OctoMap maps: floor heights [m] -->
+  <arg name="floor" default="0"/>
   <arg name="initial_mode" default="wait"/>          <!-- wait: set it with rviz's 2D Pose Estimate -->
   <arg name="initial_x" default="0.0"/>
   <arg name="initial_y" default="0.0"/>

@@ -12,6 +12,10 @@
   <arg name="step_model" default="fuzzy"/>
   <arg name="rule_base" default=""/>
   <arg name="map" default="$(dirname)/../maps/exhibition_hall.yaml"/>
+  <!-- OctoMap buildings (.bt/.ot): the floors' height bounds [m] and the floor to start on (the
+       `floor` topic switches); e.g. maps/exhibition_hall_2floors.bt floor_bounds:="[0, 4, 8]". -->
+  <arg name="floor_bounds" default="[0.0, 2.0]"/>
+  <arg name="floor" default="0"/>
   <arg name="initial_mode" default="wait"/>   <!-- wait (rviz 2D Pose Estimate) | pose | position | global -->
   <arg name="initial_x" default="0.0"/>
   <arg name="initial_y" default="0.0"/>
@@ -81,6 +85,8 @@
     <param name="base_frame" value="$(arg frame_prefix)base_link"/>
   </group>
   <param name="map_loader/map_file" value="$(arg map)"/>
+  <rosparam param="map_loader/floor_bounds" subst_value="true">$(arg floor_bounds)</rosparam>
+  <param name="map_loader/floor" value="$(arg floor)"/>
   <group ns="particle_filter">
     <param name="initial_mode" value="$(arg initial_mode)"/>
     <param name="initial_pose_x" value="$(arg initial_x)"/>

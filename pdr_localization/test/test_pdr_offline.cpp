@@ -240,6 +240,9 @@ TEST(PdrOffline, MapRunWritesFilterPosesBagAndPlot) {
   for (const rosbag::MessageInstance& m : rosbag::View(bag)) ++count[m.getTopic()];
   EXPECT_EQ(count["map"], 1);
   EXPECT_GT(count["imu/data_raw"], 1000);
+  // imu/data for every sample after the attitude's initialisation (0.5 s of still samples).
+  EXPECT_GT(count["imu/data"], count["imu/data_raw"] - 100);
+  EXPECT_LE(count["imu/data"], count["imu/data_raw"]);
   EXPECT_EQ(count["pdr/steps"], n);
   EXPECT_EQ(count["pdr/pose"], n);
   EXPECT_EQ(count["particlecloud"], n);

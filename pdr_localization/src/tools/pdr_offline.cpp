@@ -141,6 +141,27 @@ class ResultBag {
   void writeImu(const sensor_msgs::Imu& m) {
     if (enabled_) bag_.write("imu/data_raw", m.header.stamp, m);
   }
+  // imu/data as attitude_node publishes it (orientation body -> ENU, calibrated rates and
+  // acceleration), so replays and ./pdr report show the attitude too.
+  void writeOriented(const pdr_fusion::PipelineOutput& o) {
+    if (!enabled_) return;
+    sensor_msgs::Imu m;
+    m.header.stamp = stampOf(o.t);
+    m.header.frame_id = "imu_link";
+    m.orientation.w = o.orientation.w();
+    m.orientation.x = o.orientation.x();
+    m.orientation.y = o.orientation.y();
+    m.orientation.z = o.orientation.z();
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) m.orientation_covariance[3 * r + c] = o.orientation_covariance(r, c);
+    m.angular_velocity.x = o.gyro.x();
+    m.angular_velocity.y = o.gyro.y();
+    m.angular_velocity.z = o.gyro.z();
+    m.linear_acceleration.x = o.accel.x();
+    m.linear_acceleration.y = o.accel.y();
+    m.linear_acceleration.z = o.accel.z();
+    bag_.write("imu/data", m.header.stamp, m);
+  }
   void writeStep(const offline::OfflineStep& s, const offline::OfflinePose& p,
                  const DeadReckoning& odom, const ParticleFilter* filter, bool last) {
     if (!enabled_) return;
@@ -473,6 +494,7 @@ int main(int argc, char** argv) {
     estimate_path.emplace_back(p.x, p.y);
     dr_path.push_back(runner->deadReckoningInMap());
   };
+  runner->on_oriented = [&](const pdr_fusion::PipelineOutput& o) { bag->writeOriented(o); };
   runner->on_step = [&](const offline::OfflineStep& s, const offline::OfflinePose& p) {
     steps_csv << s.t << ',' << s.length << ',' << s.frequency << ',' << s.strength << ',';
     if (s.heading_valid) {
