@@ -87,6 +87,11 @@ TEST(Rviz, DrawsTheMapAndThePath) {
                            (dir / "play.log").string() + " 2>&1 & echo $! > " +
                            (dir / "play.pid").string();
   ASSERT_EQ(std::system(play.c_str()), 0);
+  // Stopped however the test ends (a failed assertion returns early).
+  struct StopPlay {
+    std::string pid_file;
+    ~StopPlay() { std::system(("kill $(cat " + pid_file + ") 2>/dev/null").c_str()); }
+  } stop_play{(dir / "play.pid").string()};
 
   const std::string ppm = std::string(PDR_RESULTS_DIR) + "/rviz_screenshot.ppm";
   std::system((std::string("mkdir -p ") + PDR_RESULTS_DIR).c_str());
@@ -105,7 +110,6 @@ TEST(Rviz, DrawsTheMapAndThePath) {
     wall_pixels = image.count(0, 0, 0, 10, x0, y0, x1, y1);       // occupied cells black
     if (path_pixels > 2000 && free_pixels > 150000) break;
   }
-  std::system(("kill $(cat " + (dir / "play.pid").string() + ") 2>/dev/null").c_str());
   std::system(("convert ppm:" + ppm + " " + std::string(PDR_RESULTS_DIR) +
                "/rviz_screenshot.png && rm -f " + ppm)
                   .c_str());
