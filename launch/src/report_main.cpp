@@ -12,7 +12,8 @@ namespace {
 const char* kUsage =
     "usage: pdr_report RESULT.bag|DIR --out REPORT_DIR [--ns WALKER_NS]\n"
     "Reads a result bag (demo.launch record:=..., record.launch, or DIR/result.bag of\n"
-    "./pdr offline) and writes REPORT_DIR/report.md with trajectory.png (over the map when the bag\n"
+    "./pdr offline) and writes REPORT_DIR/report.md with trajectory.png (over the map when the "
+    "bag\n"
     "has one), attitude.png (roll, pitch), steps.png (forward velocity with the detected steps),\n"
     "step_length.png (length, frequency, strength per step) and heading.png.\n"
     "  --ns   the walker's namespace when the bag holds several (e.g. --ns alice)\n";

@@ -9,7 +9,6 @@
 #include <gtest/gtest.h>
 #include <pdr_msgs/Step.h>
 #include <ros/ros.h>
-
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
@@ -108,9 +107,10 @@ TEST(DemoEndToEnd, FinalPoseWithinOneAndAHalfMetresAndDiagnosticsOk) {
     ASSERT_GT(w.poses, 0u) << name << ": no pdr/pose received";
     const double error = std::hypot(w.last_pose.pose.pose.position.x - w.true_end.x(),
                                     w.last_pose.pose.pose.position.y - w.true_end.y());
-    std::printf("[ FIGURE ] end to end, %s (60 s of the loop, seed %d): %zu steps (%zu true), "
-                "final error %.2f m\n",
-                name.c_str(), w.seed, w.steps, w.true_steps, error);
+    std::printf(
+        "[ FIGURE ] end to end, %s (60 s of the loop, seed %d): %zu steps (%zu true), "
+        "final error %.2f m\n",
+        name.c_str(), w.seed, w.steps, w.true_steps, error);
     EXPECT_LT(error, 1.5) << name;
     EXPECT_NEAR(static_cast<double>(w.steps), static_cast<double>(w.true_steps), 3.0) << name;
     const std::string base = w.ns.empty() ? "base_link" : w.ns + "/base_link";

@@ -35,8 +35,8 @@ struct ToolRun {
 
 ToolRun runTool(const std::string& args) {
   ToolRun r{-1, ""};
-  std::unique_ptr<FILE, int (*)(FILE*)> p(popen((std::string(PDR_REPORT_EXE) + " " + args + " 2>&1").c_str(), "r"),
-                                          pclose);
+  std::unique_ptr<FILE, int (*)(FILE*)> p(
+      popen((std::string(PDR_REPORT_EXE) + " " + args + " 2>&1").c_str(), "r"), pclose);
   char buf[512];
   while (fgets(buf, sizeof buf, p.get())) r.output += buf;
   const int raw = pclose(p.release());
@@ -165,8 +165,8 @@ TEST(Report, ToolWritesTheFiguresAndTheSummary) {
   EXPECT_NE(md.find("| distance (sum of step lengths) | 7.86 m |"), std::string::npos) << md;
   EXPECT_NE(md.find("120.0 steps/min"), std::string::npos) << md;
   EXPECT_EQ(md.find("Not shown"), std::string::npos) << md;
-  for (const char* f : {"trajectory.png", "attitude.png", "steps.png", "step_length.png",
-                        "heading.png"}) {
+  for (const char* f :
+       {"trajectory.png", "attitude.png", "steps.png", "step_length.png", "heading.png"}) {
     EXPECT_NE(md.find(std::string("](") + f + ")"), std::string::npos) << f;
     EXPECT_TRUE(fs::exists(dir / "report" / f)) << f;
   }
@@ -176,8 +176,10 @@ TEST(Report, ToolWritesTheFiguresAndTheSummary) {
   int red = 0, blue = 0;
   for (int y = 0; y < att.height; ++y) {
     for (int x = 100; x < att.width - 30; ++x) {
-      if (att.at(x, y, 0) == 220 && att.at(x, y, 1) == 20 && att.at(x, y, 2) == 60) red_y += y, ++red;
-      if (att.at(x, y, 0) == 30 && att.at(x, y, 1) == 90 && att.at(x, y, 2) == 220) blue_y += y, ++blue;
+      if (att.at(x, y, 0) == 220 && att.at(x, y, 1) == 20 && att.at(x, y, 2) == 60)
+        red_y += y, ++red;
+      if (att.at(x, y, 0) == 30 && att.at(x, y, 1) == 90 && att.at(x, y, 2) == 220)
+        blue_y += y, ++blue;
     }
   }
   ASSERT_GT(red, 500);
@@ -215,8 +217,9 @@ TEST(Report, SeveralWalkersNeedANamespace) {
   }
   ToolRun r = runTool(path + " --out " + (dir / "r").string());
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.output.find(path + ": several walkers in the bag (/alice, /bob): choose one with --ns"),
-            std::string::npos)
+  EXPECT_NE(
+      r.output.find(path + ": several walkers in the bag (/alice, /bob): choose one with --ns"),
+      std::string::npos)
       << r.output;
   r = runTool(path + " --ns bob --out " + (dir / "bob").string());
   ASSERT_EQ(r.status, 0) << r.output;

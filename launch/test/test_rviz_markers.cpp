@@ -30,14 +30,17 @@ TEST(RvizMarkers, StepsAtThePoseAndTiltWithoutYaw) {
       "pdr/step_markers", 10,
       [&](const visualization_msgs::MarkerArray::ConstPtr& m) { arrays.push_back(*m); });
   auto s2 = nh.subscribe<geometry_msgs::PoseStamped>(
-      "pdr/imu_tilt", 10, [&](const geometry_msgs::PoseStamped::ConstPtr& m) { tilts.push_back(*m); });
+      "pdr/imu_tilt", 10,
+      [&](const geometry_msgs::PoseStamped::ConstPtr& m) { tilts.push_back(*m); });
   auto steps = nh.advertise<pdr_msgs::Step>("pdr/steps", 10);
   auto poses = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("pdr/pose", 10);
   auto imu = nh.advertise<sensor_msgs::Imu>("imu/data", 10);
-  spinUntil([&] {
-    return steps.getNumSubscribers() && poses.getNumSubscribers() && imu.getNumSubscribers() &&
-           s1.getNumPublishers() && s2.getNumPublishers();
-  }, 20.0);
+  spinUntil(
+      [&] {
+        return steps.getNumSubscribers() && poses.getNumSubscribers() && imu.getNumSubscribers() &&
+               s1.getNumPublishers() && s2.getNumPublishers();
+      },
+      20.0);
   ASSERT_GT(poses.getNumSubscribers(), 0u);
 
   const double lengths[] = {0.72, 0.65, 0.81};
@@ -86,9 +89,9 @@ TEST(RvizMarkers, StepsAtThePoseAndTiltWithoutYaw) {
   const auto& o = tilts[0].pose.orientation;
   const Eigen::Matrix3d r = Eigen::Quaterniond(o.w, o.x, o.y, o.z).toRotationMatrix();
   EXPECT_EQ(tilts[0].header.frame_id, "base_link");
-  EXPECT_NEAR(std::atan2(r(1, 0), r(0, 0)), 0.0, 1e-9);       // yaw removed
-  EXPECT_NEAR(std::atan2(r(2, 1), r(2, 2)), roll, 1e-9);      // roll kept
-  EXPECT_NEAR(std::asin(-r(2, 0)), pitch, 1e-9);              // pitch kept
+  EXPECT_NEAR(std::atan2(r(1, 0), r(0, 0)), 0.0, 1e-9);   // yaw removed
+  EXPECT_NEAR(std::atan2(r(2, 1), r(2, 2)), roll, 1e-9);  // roll kept
+  EXPECT_NEAR(std::asin(-r(2, 0)), pitch, 1e-9);          // pitch kept
 }
 
 }  // namespace

@@ -48,9 +48,10 @@ TEST(ShippedMaps, TwoFloorOctomapSlicesAreTheFloorImages) {
     // Storeys of 4 m: floor k is the slab [4k, 4k + 4).
     const OccupancyGrid slice = pdr_localization::io::sliceOctomap(bt, 4.0 * k, 4.0 * k + 4.0);
     const Agreement a = compare(image, slice);
-    std::printf("[ FIGURE ] maps/exhibition_hall_2floors.bt floor %d vs %s: %ld of %ld cells "
-                "differ (%ld outside the slice)\n",
-                k, floors[k], a.differ, a.compared, a.outside);
+    std::printf(
+        "[ FIGURE ] maps/exhibition_hall_2floors.bt floor %d vs %s: %ld of %ld cells "
+        "differ (%ld outside the slice)\n",
+        k, floors[k], a.differ, a.compared, a.outside);
     EXPECT_EQ(a.differ, 0) << floors[k];
     // The stairs: free on both floors at the corridor's west end.
     const Eigen::Vector2d stairs = slice.worldToGrid(Eigen::Vector2d(1.5, 15.0));
@@ -62,7 +63,8 @@ TEST(ShippedMaps, TwoFloorOctomapSlicesAreTheFloorImages) {
   const OccupancyGrid g1 = pdr_localization::io::sliceOctomap(bt, 4.0, 8.0);
   const Eigen::Vector2d lobby = g1.worldToGrid(Eigen::Vector2d(20.0, 6.0));
   EXPECT_EQ(g0.at(static_cast<int>(lobby.x()), static_cast<int>(lobby.y())), OccupancyGrid::kFree);
-  EXPECT_EQ(g1.at(static_cast<int>(lobby.x()), static_cast<int>(lobby.y())), OccupancyGrid::kUnknown);
+  EXPECT_EQ(g1.at(static_cast<int>(lobby.x()), static_cast<int>(lobby.y())),
+            OccupancyGrid::kUnknown);
 }
 
 }  // namespace

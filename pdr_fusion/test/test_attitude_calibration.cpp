@@ -151,9 +151,10 @@ TEST(AttitudeCalibration, AppliesTheFileAndPublishesIt) {
   // Calibrated rate in the accelerometer's frame; the bias learnt while still is zero here, so
   // the node's bias correction must not move it either.
   EXPECT_LT(max_rate_err, 1e-3);
-  std::printf("[ FIGURE ] attitude_node with calibration_file: accel error %.2e m/s^2, tilt %.4f "
-              "deg, rate error %.2e rad/s over %zu samples\n",
-              max_accel_err, max_tilt_err * 180.0 / M_PI, max_rate_err, out.size());
+  std::printf(
+      "[ FIGURE ] attitude_node with calibration_file: accel error %.2e m/s^2, tilt %.4f "
+      "deg, rate error %.2e rad/s over %zu samples\n",
+      max_accel_err, max_tilt_err * 180.0 / M_PI, max_rate_err, out.size());
 }
 
 }  // namespace

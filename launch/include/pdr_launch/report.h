@@ -13,7 +13,7 @@
 namespace pdr_launch {
 
 struct AttitudeSample {
-  double t;           // [s]
+  double t;            // [s]
   double roll, pitch;  // [rad], ENU, from imu/data
 };
 struct StepSample {
@@ -47,10 +47,10 @@ struct ReportData {
 
 struct ReportSummary {
   std::size_t steps = 0;
-  double distance = 0.0;  // [m] sum of step lengths
-  double duration = 0.0;  // [s] first to last stamp of any series
+  double distance = 0.0;                      // [m] sum of step lengths
+  double duration = 0.0;                      // [s] first to last stamp of any series
   double mean_length = 0.0, sd_length = 0.0;  // [m]
-  double cadence = 0.0;   // [steps/min] over the walking time (first to last step)
+  double cadence = 0.0;         // [steps/min] over the walking time (first to last step)
   double mean_frequency = 0.0;  // [Hz] of the steps' own frequency feature
   std::optional<PoseSample> first_pose, last_pose;
   std::vector<std::string> figures;  // file names written, in order

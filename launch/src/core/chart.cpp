@@ -98,7 +98,8 @@ void drawText(RasterImage& image, int x, int y, const std::string& text, const R
       for (int c = 0; c < kGlyphWidth; ++c) {
         if (!(g[r] & (1u << (4 - c)))) continue;
         for (int sy = 0; sy < scale; ++sy)
-          for (int sx = 0; sx < scale; ++sx) put(image, gx + c * scale + sx, y + r * scale + sy, colour);
+          for (int sx = 0; sx < scale; ++sx)
+            put(image, gx + c * scale + sx, y + r * scale + sy, colour);
       }
     }
   }

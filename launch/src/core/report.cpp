@@ -101,9 +101,9 @@ ReportSummary summarize(const ReportData& d) {
   if (!d.steps.empty()) {
     const double n = static_cast<double>(d.steps.size());
     s.mean_length = s.distance / n;
-    s.sd_length = n > 1 ? std::sqrt(std::max(0.0, (sum_l2 - n * s.mean_length * s.mean_length) /
-                                                      (n - 1)))
-                        : 0.0;
+    s.sd_length =
+        n > 1 ? std::sqrt(std::max(0.0, (sum_l2 - n * s.mean_length * s.mean_length) / (n - 1)))
+              : 0.0;
     s.mean_frequency = sum_f / n;
     const double walking = d.steps.back().t - d.steps.front().t;
     // n steps span n - 1 intervals.
@@ -141,7 +141,8 @@ ReportSummary writeReport(const ReportData& d, const std::string& out_dir) {
     std::vector<Eigen::Vector2d> all = est;
     all.insert(all.end(), dr.begin(), dr.end());
     const pdr_localization::OccupancyGrid grid = d.map ? *d.map : canvasAround(all);
-    const int scale = std::clamp(static_cast<int>(1200 / std::max(grid.width(), grid.height())), 1, 8);
+    const int scale =
+        std::clamp(static_cast<int>(1200 / std::max(grid.width(), grid.height())), 1, 8);
     pdr_localization::io::TrajectoryPlot plot(grid, scale);
     if (!dr.empty()) plot.drawPath(dr, {120, 120, 255}, 2);
     if (!est.empty()) {
@@ -204,7 +205,8 @@ ReportSummary writeReport(const ReportData& d, const std::string& out_dir) {
 
   // Length, frequency and strength per step (Figure 12's inputs and output), and heading.
   if (!d.steps.empty()) {
-    Series len{"", kRed, {}, {}, true}, freq{"", kBlue, {}, {}, true}, str{"", kGreen, {}, {}, true};
+    Series len{"", kRed, {}, {}, true}, freq{"", kBlue, {}, {}, true},
+        str{"", kGreen, {}, {}, true};
     Series head{"AT EACH STEP (OWN FRAME)", kRed, {}, {}, true};
     std::vector<double> h_rad;
     for (std::size_t i = 0; i < d.steps.size(); ++i) {
@@ -260,8 +262,9 @@ ReportSummary writeReport(const ReportData& d, const std::string& out_dir) {
     std::snprintf(buf, sizeof buf, "| step length | %.1f cm mean, %.1f cm standard deviation |\n",
                   100.0 * s.mean_length, 100.0 * s.sd_length);
     f << buf;
-    std::snprintf(buf, sizeof buf, "| cadence | %.1f steps/min (step frequency feature %.2f Hz) |\n",
-                  s.cadence, s.mean_frequency);
+    std::snprintf(buf, sizeof buf,
+                  "| cadence | %.1f steps/min (step frequency feature %.2f Hz) |\n", s.cadence,
+                  s.mean_frequency);
     f << buf;
   }
   if (s.first_pose && s.last_pose) {
@@ -276,14 +279,18 @@ ReportSummary writeReport(const ReportData& d, const std::string& out_dir) {
   }
   f << "\n";
   const std::pair<const char*, const char*> captions[] = {
-      {"trajectory.png", "Trajectory over the map: filter estimate (red, start green), dead "
-                         "reckoning from the same start (light blue)"},
+      {"trajectory.png",
+       "Trajectory over the map: filter estimate (red, start green), dead "
+       "reckoning from the same start (light blue)"},
       {"attitude.png", "Roll and pitch from the complementary filter (paper Figure 9)"},
-      {"steps.png", "Forward velocity in the heading frame with the detected steps (Figures 10-11)"},
-      {"step_length.png", "Per step: fuzzy step length, and its inputs frequency and strength "
-                          "(Figure 12)"},
-      {"heading.png", "Heading at each step (the fusion stage's own frame, which starts at the "
-                      "device's first heading) and the filter's yaw in the map frame"},
+      {"steps.png",
+       "Forward velocity in the heading frame with the detected steps (Figures 10-11)"},
+      {"step_length.png",
+       "Per step: fuzzy step length, and its inputs frequency and strength "
+       "(Figure 12)"},
+      {"heading.png",
+       "Heading at each step (the fusion stage's own frame, which starts at the "
+       "device's first heading) and the filter's yaw in the map frame"},
   };
   for (const auto& [file, caption] : captions) {
     if (std::find(s.figures.begin(), s.figures.end(), file) == s.figures.end()) continue;

@@ -19,8 +19,9 @@
 namespace pdr_launch {
 namespace {
 
-const char* const kSuffixes[] = {"imu/data",           "pdr/steps",        "pdr/pose", "pdr/odom",
-                                 "pdr/forward_velocity", "pdr/moving_index", "map"};
+const char* const kSuffixes[] = {
+    "imu/data",         "pdr/steps", "pdr/pose", "pdr/odom", "pdr/forward_velocity",
+    "pdr/moving_index", "map"};
 
 double yawOf(const geometry_msgs::Quaternion& q) {
   return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
@@ -69,7 +70,8 @@ ReportData readReportBag(const std::string& path, const std::string& ns_wanted) 
   }
   if (ns_wanted.empty() && namespaces.size() > 1) {
     std::string list;
-    for (const std::string& n : namespaces) list += (list.empty() ? "" : ", ") + (n.empty() ? "/" : n);
+    for (const std::string& n : namespaces)
+      list += (list.empty() ? "" : ", ") + (n.empty() ? "/" : n);
     throw ReportInputError(path + ": several walkers in the bag (" + list +
                            "): choose one with --ns");
   }
@@ -112,7 +114,8 @@ ReportData readReportBag(const std::string& path, const std::string& ns_wanted) 
       if (auto p = m.instantiate<geometry_msgs::PoseWithCovarianceStamped>()) {
         d.poses.push_back({p->header.stamp.toSec(),
                            {p->pose.pose.position.x, p->pose.pose.position.y},
-                           yawOf(p->pose.pose.orientation), p->pose.covariance[0],
+                           yawOf(p->pose.pose.orientation),
+                           p->pose.covariance[0],
                            p->pose.covariance[7]});
         used = true;
       }
