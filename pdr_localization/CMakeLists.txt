@@ -170,6 +170,14 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_site1_own_steps PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}"
     PDR_FUZZY_DEFAULT_BASE="${PDR_PKG_REAL}/../pdr_fuzzy/config/default_adult.yaml")
 
+  # Developer tool: per-walk breakdown of the handheld dead reckoning on a site-1 style dataset.
+  add_executable(site1_breakdown test/site1_breakdown.cpp)
+  target_link_libraries(site1_breakdown pdr_localization_offline pdr_localization_io
+    ${pdr_driver_LIBRARIES})
+  target_include_directories(site1_breakdown PRIVATE ${pdr_driver_INCLUDE_DIRS})
+  target_compile_definitions(site1_breakdown PRIVATE
+    PDR_FUZZY_DEFAULT_BASE="${PDR_PKG_REAL}/../pdr_fuzzy/config/default_adult.yaml")
+
   # Offline equals live: the live nodes (rostest) and pdr_offline on one simulated lap.
   add_rostest_gtest(test_offline_equals_live test/offline_equals_live.test
     test/test_offline_equals_live.cpp)

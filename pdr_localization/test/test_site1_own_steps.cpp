@@ -1,11 +1,11 @@
 // Site-1 F1 of ../shared/datasets/indoor-location-site1-f1 (106 handheld phone walks in a mall;
 // skipped when absent) with steps detected by our own pipeline (the offline runner's code:
-// attitude, forward-velocity steps in handheld placement, fuzzy step length) from each trace's
-// IMU recording, not simulated steps. The filter starts at the first surveyed point with the
-// heading unknown; our dead reckoning gets the best constant start rotation (an oracle). Errors
-// at the later surveyed points. Goal (issue 7): filter median <= 2 m and below the oracle dead
-// reckoning; for scale, a naive step counter with Weinberg lengths and the oracle scores 2.1 m
-// median, 5.2 m p90.
+// attitude, vertical-acceleration steps in handheld placement, height-model step length; see
+// ownSteps for why) from each trace's IMU recording, not simulated steps. The filter starts at
+// the first surveyed point with the heading unknown; our dead reckoning gets the best constant
+// start rotation (an oracle). Errors at the later surveyed points. Goal (issue 7): filter median <=
+// 2 m and below the oracle dead reckoning; for scale, a naive step counter with Weinberg lengths
+// and the oracle scores 2.1 m median, 5.2 m p90.
 #include <dirent.h>
 #include <gtest/gtest.h>
 
@@ -52,6 +52,24 @@ std::vector<StepInput> ownSteps(const std::string& imu_csv, std::string* error) 
   }
   offline::OfflineConfig config;
   config.pipeline.placement = pdr_fusion::Placement::Handheld;
+  // The phone is held flat in front and the hand moves: its forward velocity follows the arm, not
+  // the pelvis, and the forward-velocity detector finds 1.31 steps/s over the 4018 s between the
+  // first and last surveyed points (5255 steps), a cadence far below walking's 1.6-2.0 Hz, while
+  // the body's vertical bounce reaches the flat phone whole: the vertical-acceleration detector
+  // finds 1.63 steps/s (6532 steps; an acceleration-norm peak counter 1.72 steps/s).
+  config.pipeline.steps.method = pdr_fusion::StepMethod::VerticalAcceleration;
+  // Every recording begins walking at the first surveyed point: the attitude never sees the
+  // still second it initialises from and waited its 3 s timeout, losing the first 3 s of steps
+  // (every trace: first step 3.3-3.6 s after the start). The mean specific force over one second
+  // (about two steps) is gravity's direction to a few degrees for a flat phone, and the
+  // complementary filter corrects the rest.
+  config.pipeline.attitude.init_timeout = 1.0;
+  // Step length: the fuzzy base reads the step strength of a pelvis sensor, which a hand-held
+  // phone does not measure (with it our tracks come out 14 % long against the surveyed points);
+  // the cadence is placement-independent, so the height model (0.415 h (f / 1.85 Hz)^0.72) at
+  // the walker height the baselines are scaled for (1.70 m: the walkers' heights are unknown).
+  config.step_length.model = "height";
+  config.step_length.walker_height = pdr_fuzzy::StepLengthConfig::kReferenceHeight;
   config.step_length.rule_base = PDR_FUZZY_DEFAULT_BASE;
   offline::OfflineRunner runner(config, nullptr);
   for (const auto& x : r.samples) {
@@ -110,7 +128,7 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
   }
   ASSERT_GT(traces, 0);
   std::printf(
-      "[ FIGURE ] site1 F1, %ld handheld traces, our own steps (%ld, fuzzy lengths, %.0f m "
+      "[ FIGURE ] site1 F1, %ld handheld traces, our own steps (%ld, height-model lengths, %.0f m "
       "between the first and last surveyed points for %.0f m of straight legs): filter (heading "
       "unknown) median %.2f m p90 %.2f m; our dead reckoning (oracle start heading) median %.2f m "
       "p90 %.2f m (goal: filter median <= 2 m and below dead reckoning)\n",

@@ -26,13 +26,17 @@ namespace pdr_localization {
 struct ParticleFilterConfig {
   int min_particles = 500;   // [1, max_particles]
   int max_particles = 5000;  // [min_particles, 10^7]; also the count after (re)initialisation
-  double resample_ess_ratio = 0.5;      // (0, 1]
-  double kld_error = 0.01;              // (0, 1) bound on the KL divergence
-  double kld_z = 2.326;                 // (0, inf) upper standard normal quantile (0.99 -> 2.326)
-  double kld_bin_xy = 0.5;              // [m] > 0
-  double kld_bin_heading = 0.1745;      // [rad] > 0 (10 degrees)
-  double cluster_cell_size = 1.0;       // [m] > 0
-  double initial_scale_sigma = 0.1;     // [-] >= 0, spread of the step-length scale at start
+  double resample_ess_ratio = 0.5;   // (0, 1]
+  double kld_error = 0.01;           // (0, 1) bound on the KL divergence
+  double kld_z = 2.326;              // (0, inf) upper standard normal quantile (0.99 -> 2.326)
+  double kld_bin_xy = 0.5;           // [m] > 0
+  double kld_bin_heading = 0.1745;   // [rad] > 0 (10 degrees)
+  double cluster_cell_size = 1.0;    // [m] > 0
+  double initial_scale_sigma = 0.1;  // [-] >= 0, spread of the step-length scale at start
+  // true: a step's heading_variance is taken as the absolute (accumulated) variance of the
+  // heading source, and each step is moved with the part added since the previous step (see
+  // ParticleFilter::update); false: as given, drawn independently at every step.
+  bool heading_variance_increments = true;
   int revival_backtrack_steps = 10;     // [0, 1000]
   double revival_position_sigma = 1.0;  // [m] > 0
   double revival_heading_sigma = 0.35;  // [rad] > 0
@@ -55,7 +59,8 @@ struct FilterStats {
   long deaths = 0;             // steps at which every particle died
   long revivals = 0;           // deaths recovered by back-tracking
   long global_injections = 0;  // deaths (or requests) answered by uniform injection
-  long init_in_wall = 0;       // initial draws that fell into walls and were redrawn
+  long init_in_wall = 0;       // initial draws in a wall or behind one (seen from the centre),
+                               // redrawn
   double ess = 0.0;            // effective sample size after the last step
   double spread = 0.0;         // [m] sqrt of the trace of the position covariance (all particles)
 };
@@ -66,6 +71,8 @@ class ParticleFilter {
   ParticleFilter(const ParticleFilterConfig& config, std::shared_ptr<const MotionModel> motion,
                  std::shared_ptr<const MapConstraint> constraint, RandomEngine engine);
 
+  // Draws of the initialisations below are redrawn (up to 100 times) when they fall in a wall or
+  // when the straight line from the given position to them touches one (a free centre only).
   // Gaussian pose (x, y, yaw in the map frame) with covariance of (x, y, yaw). reference_heading is
   // the heading source's current heading, so that offset = yaw - reference_heading.
   void initGaussian(const Eigen::Vector3d& pose, const Eigen::Matrix3d& covariance,
@@ -100,6 +107,8 @@ class ParticleFilter {
   void resample();
   int occupiedBins() const;
   void computeEstimate();
+  // Free and reachable from centre in a straight line (see the initialisations).
+  bool reachableDraw(const Eigen::Vector2d& centre, const Eigen::Vector2d& draw) const;
   void revive();
   void injectGlobal();
 
@@ -113,6 +122,8 @@ class ParticleFilter {
   FilterStats stats_;
   double reference_heading_ = 0.0;
   bool initialized_ = false;
+  bool have_last_heading_variance_ = false;
+  double last_heading_variance_ = 0.0;
   // Scratch space reused from step to step (occupiedBins, resample, computeEstimate).
   mutable std::vector<std::uint64_t> bin_table_;
   std::vector<Particle> resample_buffer_;

@@ -22,6 +22,20 @@ Eigen::Matrix<double, N, N> sqrtPsd(const Eigen::Matrix<double, N, N>& c) {
 
 }  // namespace
 
+bool ParticleFilter::reachableDraw(const Eigen::Vector2d& centre, const Eigen::Vector2d& d) const {
+  // A draw is kept when it is free and, if the centre is free, reachable from the centre in a
+  // straight line without touching a wall: the walker stands on the centre's side of every wall
+  // (a start beside a shop front must not put particles inside the shop).
+  if (!constraint_->isFree(d)) return false;
+  if (!constraint_->isFree(centre)) return true;
+  Particle a, b;
+  a.x = centre.x();
+  a.y = centre.y();
+  b.x = d.x();
+  b.y = d.y();
+  return constraint_->weight(a, b) > 0.0;
+}
+
 std::string ParticleFilterConfig::validate() const {
   std::ostringstream e;
   if (max_particles < 1 || max_particles > 10000000) {
@@ -77,7 +91,7 @@ void ParticleFilter::initGaussian(const Eigen::Vector3d& pose, const Eigen::Matr
     for (int tries = 0;; ++tries) {
       const Eigen::Vector3d z(n01(rng_), n01(rng_), n01(rng_));
       d = pose + s * z;
-      if (constraint_->isFree(d.head<2>()) || tries >= 100) break;
+      if (reachableDraw(pose.head<2>(), d.head<2>()) || tries >= 100) break;
       ++stats_.init_in_wall;
     }
     p.x = d.x();
@@ -87,6 +101,7 @@ void ParticleFilter::initGaussian(const Eigen::Vector3d& pose, const Eigen::Matr
     p.weight = 1.0 / n;
   }
   history_.clear();
+  have_last_heading_variance_ = false;
   initialized_ = true;
   computeEstimate();
 }
@@ -104,7 +119,7 @@ void ParticleFilter::initKnownPosition(const Eigen::Vector2d& xy, const Eigen::M
     for (int tries = 0;; ++tries) {
       const Eigen::Vector2d z(n01(rng_), n01(rng_));
       d = xy + s * z;
-      if (constraint_->isFree(d) || tries >= 100) break;
+      if (reachableDraw(xy, d) || tries >= 100) break;
       ++stats_.init_in_wall;
     }
     p.x = d.x();
@@ -114,6 +129,7 @@ void ParticleFilter::initKnownPosition(const Eigen::Vector2d& xy, const Eigen::M
     p.weight = 1.0 / n;
   }
   history_.clear();
+  have_last_heading_variance_ = false;
   initialized_ = true;
   computeEstimate();
 }
@@ -121,6 +137,7 @@ void ParticleFilter::initKnownPosition(const Eigen::Vector2d& xy, const Eigen::M
 void ParticleFilter::initGlobal(double reference_heading) {
   reference_heading_ = reference_heading;
   history_.clear();
+  have_last_heading_variance_ = false;
   injectGlobal();
   initialized_ = true;
   computeEstimate();
@@ -170,9 +187,23 @@ bool ParticleFilter::applyStep(const StepInput& step) {
   return true;
 }
 
-void ParticleFilter::update(const StepInput& step) {
+void ParticleFilter::update(const StepInput& input) {
   if (!initialized_) throw std::logic_error("ParticleFilter::update before initialisation");
   ++stats_.steps;
+  // A heading source's variance is that of its absolute heading: it accumulates (gyro bias and
+  // angle random walk integrated since the start), i.e. it is correlated from step to step, and
+  // the particles' heading offset already carries the accumulated part. Drawn afresh at every
+  // step it would turn a slow drift into a wide per-step scatter (0.6 rad per step after a minute
+  // with a 0.01 rad/s bias uncertainty). Each step gets the variance added since the previous
+  // step (none when it went down: a magnetometer fix or a reset).
+  StepInput step = input;
+  if (config_.heading_variance_increments) {
+    const double v = std::max(0.0, input.heading_variance);
+    step.heading_variance =
+        have_last_heading_variance_ ? std::max(0.0, v - last_heading_variance_) : 0.0;
+    last_heading_variance_ = v;
+    have_last_heading_variance_ = true;
+  }
   if (config_.revival_backtrack_steps > 0) {
     history_.push_back({estimate_, step});
     while (static_cast<int>(history_.size()) > config_.revival_backtrack_steps)

@@ -1,0 +1,302 @@
+// Developer tool (not a test): per-walk breakdown of our own handheld dead reckoning on a
+// dataset laid out as indoor-location-site1-f1 (traces/<id>.imu.csv + <id>.waypoints.csv), beside
+// a naive step counter (acceleration-norm peaks, Weinberg lengths on the norm, yaw rate about the
+// low-passed gravity direction). For each walk: steps, the time of the first step after the first
+// waypoint, the least-squares scale and rotation of the track onto the waypoints, and the oracle
+// (rotation only) errors. Usage: site1_breakdown DATASET_DIR [--model weinberg|fuzzy|...]
+#include <dirent.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "pdr_driver/recording_readers.h"
+#include "pdr_localization/io/csv_io.h"
+#include "pdr_localization/io/map_io.h"
+#include "pdr_localization/offline/offline_runner.h"
+#include "pdr_localization/trace_evaluation.h"
+
+using namespace pdr_localization;
+
+namespace {
+
+std::vector<std::string> traceIds(const std::string& site) {
+  std::vector<std::string> ids;
+  DIR* d = opendir((site + "/traces").c_str());
+  if (!d) return ids;
+  while (dirent* e = readdir(d)) {
+    const std::string n = e->d_name, suffix = ".imu.csv";
+    if (n.size() > suffix.size() && n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0)
+      ids.push_back(n.substr(0, n.size() - suffix.size()));
+  }
+  closedir(d);
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+// Track positions (relative to start) at the later waypoints.
+std::vector<Eigen::Vector2d> atWaypoints(const std::vector<StepInput>& steps,
+                                         const std::vector<Waypoint>& wps) {
+  std::vector<TrackPoint> track{{wps.front().t, 0.0, 0.0}};
+  double x = 0, y = 0;
+  for (const auto& s : steps) {
+    if (s.t < wps.front().t) continue;
+    x += s.length * std::cos(s.heading);
+    y += s.length * std::sin(s.heading);
+    track.push_back({s.t, x, y});
+  }
+  std::vector<Eigen::Vector2d> out;
+  for (std::size_t k = 1; k < wps.size(); ++k) out.push_back(interpolateTrack(track, wps[k].t));
+  return out;
+}
+
+// Least-squares similarity (complex z -> a z) of the track onto the waypoint offsets.
+void similarity(const std::vector<Eigen::Vector2d>& p, const std::vector<Waypoint>& wps,
+                double* scale, double* rot) {
+  double re = 0, im = 0, nn = 0;
+  for (std::size_t k = 1; k < wps.size(); ++k) {
+    const double qx = wps[k].x - wps[0].x, qy = wps[k].y - wps[0].y;
+    const Eigen::Vector2d& z = p[k - 1];
+    // conj(z) * q
+    re += z.x() * qx + z.y() * qy;
+    im += z.x() * qy - z.y() * qx;
+    nn += z.squaredNorm();
+  }
+  *scale = nn > 0 ? std::hypot(re, im) / nn : NAN;
+  *rot = std::atan2(im, re);
+}
+
+std::vector<StepInput> naiveSteps(const std::vector<pdr_driver::ImuSample>& samples, double k) {
+  std::vector<StepInput> steps;
+  if (samples.size() < 10) return steps;
+  Eigen::Vector3d g = samples.front().accel;
+  double lp = samples.front().accel.norm(), yaw = 0.0;
+  double t_prev = samples.front().t, last_step = -1e9;
+  double amin = 1e9, amax = -1e9, prev = lp, prev2 = lp;
+  bool have_trough = false;
+  double trough = 1e9;
+  for (std::size_t i = 1; i < samples.size(); ++i) {
+    const auto& s = samples[i];
+    const double dt = s.t - t_prev;
+    t_prev = s.t;
+    if (!(dt > 0)) continue;
+    const double ag = 1.0 - std::exp(-dt / 1.0);  // gravity low-pass, 1 s
+    g += ag * (s.accel - g);
+    if (s.has_gyro) yaw += s.gyro.dot(g.normalized()) * dt;
+    const double al = 1.0 - std::exp(-dt * 2 * M_PI * 3.0);  // 3 Hz low-pass of the norm
+    lp += al * (s.accel.norm() - lp);
+    amin = std::min(amin, lp);
+    amax = std::max(amax, lp);
+    // local max of lp
+    if (prev > prev2 && prev >= lp) {
+      if (have_trough && prev - trough > 1.0 && s.t - last_step > 0.3) {
+        StepInput st;
+        st.t = s.t;
+        st.length = k * std::pow(std::max(0.0, amax - amin), 0.25);
+        st.heading = yaw;
+        steps.push_back(st);
+        last_step = s.t;
+        amin = 1e9;
+        amax = -1e9;
+        have_trough = false;
+      }
+    }
+    if (prev < prev2 && prev <= lp) {
+      trough = prev;
+      have_trough = true;
+    }
+    prev2 = prev;
+    prev = lp;
+  }
+  return steps;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: site1_breakdown DATASET_DIR [--model M] [--k K] [--quiet]\n");
+    return 2;
+  }
+  const std::string site = argv[1];
+  std::string model = "fuzzy";
+  double naive_k = 0.45;
+  bool quiet = false;
+  double init_timeout = -1.0;
+  bool filter = false;
+  double height = 0.0;
+  std::string method;
+  int particles = 5000;
+  unsigned seed = 1;
+  for (int i = 2; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--model") && i + 1 < argc)
+      model = argv[++i];
+    else if (!std::strcmp(argv[i], "--k") && i + 1 < argc)
+      naive_k = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--quiet"))
+      quiet = true;
+    else if (!std::strcmp(argv[i], "--filter"))
+      filter = true;
+    else if (!std::strcmp(argv[i], "--height") && i + 1 < argc)
+      height = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--method") && i + 1 < argc)
+      method = argv[++i];
+    else if (!std::strcmp(argv[i], "--particles") && i + 1 < argc)
+      particles = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc)
+      seed = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--init-timeout") && i + 1 < argc)
+      init_timeout = std::atof(argv[++i]);
+  }
+  std::vector<double> own_err, naive_err, own_scales, naive_scales, pf_err;
+  std::shared_ptr<WallConstraint> constraint;
+  if (filter) {
+    io::LoadOptions flat;
+    flat.flatten_alpha = true;
+    auto walls =
+        std::make_shared<WallMap>(io::loadMap(site + "/map.yaml", flat).grid, WallMapConfig());
+    constraint = std::make_shared<WallConstraint>(walls);
+  }
+  ParticleFilterConfig fc;
+  fc.max_particles = particles;
+  for (int i = 2; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--absolute-variance")) fc.heading_variance_increments = false;
+  std::printf(
+      "id steps naive first_step_delay init_t own_scale own_rot_err naive_scale own_med naive_med "
+      "own_sim_med naive_sim_med\n");
+  for (const std::string& id : traceIds(site)) {
+    const auto r = pdr_driver::readImuCsv(site + "/traces/" + id + ".imu.csv");
+    if (!r.ok) {
+      std::fprintf(stderr, "%s\n", r.error.c_str());
+      continue;
+    }
+    const auto wps = io::readWaypointCsv(site + "/traces/" + id + ".waypoints.csv");
+    offline::OfflineConfig config;
+    config.pipeline.placement = pdr_fusion::Placement::Handheld;
+    config.step_length.rule_base = PDR_FUZZY_DEFAULT_BASE;
+    config.step_length.model = model;
+    config.step_length.walker_height = height;
+    if (init_timeout > 0) config.pipeline.attitude.init_timeout = init_timeout;
+    if (!method.empty()) config.pipeline.steps.method = pdr_fusion::stepMethodFromString(method);
+    offline::OfflineRunner runner(config, nullptr);
+    double init_t = NAN;
+    runner.on_oriented = [&](const pdr_fusion::PipelineOutput& o) {
+      if (std::isnan(init_t)) init_t = o.t - r.samples.front().t;
+    };
+    for (const auto& x : r.samples) {
+      pdr_fusion::ImuSample s;
+      s.t = x.t;
+      s.accel = x.accel;
+      if (x.has_gyro) s.gyro = x.gyro;
+      runner.addSample(s);
+    }
+    runner.finish();
+    std::vector<StepInput> own;
+    for (const auto& st : runner.steps()) {
+      StepInput in;
+      in.t = st.t;
+      in.length = st.length;
+      in.heading = st.heading;
+      in.length_variance = st.length_variance;
+      in.heading_variance = st.heading_variance;
+      own.push_back(in);
+    }
+    const auto naive = naiveSteps(r.samples, naive_k);
+    if (own.size() < 2 || wps.size() < 2) continue;
+    double rot_o = 0, rot_n = 0;
+    const auto eo = oracleDeadReckoningErrors(own, wps, &rot_o);
+    const auto en = oracleDeadReckoningErrors(naive, wps, &rot_n);
+    double so, ro, sn, rn;
+    const auto po = atWaypoints(own, wps), pn = atWaypoints(naive, wps);
+    similarity(po, wps, &so, &ro);
+    similarity(pn, wps, &sn, &rn);
+    // errors after the similarity fit (shape only)
+    auto simErr = [&](const std::vector<Eigen::Vector2d>& p, double s, double rr) {
+      std::vector<double> e;
+      const double c = std::cos(rr), sn2 = std::sin(rr);
+      for (std::size_t k = 1; k < wps.size(); ++k) {
+        const Eigen::Vector2d& z = p[k - 1];
+        e.push_back(std::hypot(wps[0].x + s * (c * z.x() - sn2 * z.y()) - wps[k].x,
+                               wps[0].y + s * (sn2 * z.x() + c * z.y()) - wps[k].y));
+      }
+      return e;
+    };
+    double first = NAN;
+    for (const auto& s : own)
+      if (s.t >= wps.front().t) {
+        first = s.t - wps.front().t;
+        break;
+      }
+    long n_own = 0, n_naive = 0;
+    for (const auto& s : own) n_own += s.t >= wps.front().t && s.t <= wps.back().t;
+    for (const auto& s : naive) n_naive += s.t >= wps.front().t && s.t <= wps.back().t;
+    own_err.insert(own_err.end(), eo.begin(), eo.end());
+    naive_err.insert(naive_err.end(), en.begin(), en.end());
+    own_scales.push_back(so);
+    naive_scales.push_back(sn);
+    if (filter) {
+      StepMotionConfig mc;
+      for (int i = 2; i < argc; ++i) {
+        if (!std::strcmp(argv[i], "--offset-walk") && i + 1 < argc)
+          mc.offset_walk_sigma = std::atof(argv[i + 1]);
+        if (!std::strcmp(argv[i], "--scale-walk") && i + 1 < argc)
+          mc.scale_walk_sigma = std::atof(argv[i + 1]);
+        if (!std::strcmp(argv[i], "--heading-min") && i + 1 < argc)
+          mc.heading_sigma_min = std::atof(argv[i + 1]);
+        if (!std::strcmp(argv[i], "--scale-sigma") && i + 1 < argc)
+          fc.initial_scale_sigma = std::atof(argv[i + 1]);
+      }
+      const auto ev = evaluateTrace(own, wps, constraint, fc, mc, seed);
+      {
+        // Truth support: share of weight within 3 m of the waypoint, nearest particle.
+        ParticleFilter pf(fc, std::make_shared<StepMotionModel>(StepMotionConfig()), constraint,
+                          RandomEngine(seed));
+        pf.initKnownPosition(Eigen::Vector2d(wps[0].x, wps[0].y), Eigen::Matrix2d::Identity(), 0.0);
+        std::size_t k = 1;
+        if (!quiet) std::printf("SUP %s", id.c_str());
+        for (const auto& st : own) {
+          if (st.t < wps.front().t) continue;
+          while (k < wps.size() && wps[k].t <= st.t) {
+            double near = 1e9, share = 0;
+            for (const auto& q : pf.particles()) {
+              const double d = std::hypot(q.x - wps[k].x, q.y - wps[k].y);
+              near = std::min(near, d);
+              if (d < 3.0) share += q.weight;
+            }
+            if (!quiet)
+              std::printf(" [%.1f %.2f n%zu c%d]", near, share, pf.particles().size(),
+                          pf.estimate().clusters);
+            ++k;
+          }
+          pf.update(st);
+        }
+        if (!quiet) std::printf("\n");
+      }
+      pf_err.insert(pf_err.end(), ev.filter_errors.begin(), ev.filter_errors.end());
+      if (!quiet) {
+        std::printf("PF %s med %.2f max %.2f deaths %ld rev %ld glob %ld errs", id.c_str(),
+                    percentile(ev.filter_errors, 0.5), percentile(ev.filter_errors, 1.0),
+                    ev.stats.deaths, ev.stats.revivals, ev.stats.global_injections);
+        for (double e : ev.filter_errors) std::printf(" %.1f", e);
+        std::printf("\n");
+      }
+    }
+    if (!quiet)
+      std::printf("%s %ld %ld %.2f %.2f %.3f %.1f %.3f %.2f %.2f %.2f %.2f\n", id.c_str(), n_own,
+                  n_naive, first, init_t, so, 0.0, sn, percentile(eo, 0.5), percentile(en, 0.5),
+                  percentile(simErr(po, so, ro), 0.5), percentile(simErr(pn, sn, rn), 0.5));
+  }
+  std::printf(
+      "own: median %.2f p90 %.2f, scale median %.3f p10 %.3f p90 %.3f | naive (K %.2f): median "
+      "%.2f p90 %.2f scale median %.3f\n",
+      percentile(own_err, 0.5), percentile(own_err, 0.9), percentile(own_scales, 0.5),
+      percentile(own_scales, 0.1), percentile(own_scales, 0.9), naive_k, percentile(naive_err, 0.5),
+      percentile(naive_err, 0.9), percentile(naive_scales, 0.5));
+  if (filter)
+    std::printf("filter: median %.2f p90 %.2f\n", percentile(pf_err, 0.5), percentile(pf_err, 0.9));
+  return 0;
+}
