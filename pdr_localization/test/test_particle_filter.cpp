@@ -231,6 +231,53 @@ TEST(ParticleFilter, UnknownHeadingConvergesInAnLShapedCorridor) {
   }
 }
 
+TEST(ParticleFilter, InitialDrawsStayOnTheStartsSideOfAWall) {
+  // Two rooms x in [0, 10] and [10.2, 20] (y in [0, 10]) split by a 0.2 m wall; the start is
+  // 0.5 m from the wall with a 1 m position sigma: a third of a Gaussian lies beyond the wall.
+  const OccupancyGrid g = rectangles(20.0, 10.0, 0.1, {{0, 0, 10, 10}, {10.2, 0, 20, 10}});
+  for (bool known_heading : {false, true}) {
+    ParticleFilter pf = makeFilter(g, 4, 3000);
+    if (known_heading) {
+      pf.initGaussian({9.5, 5.0, 0.0}, Eigen::Vector3d(1.0, 1.0, 0.01).asDiagonal(), 0.0);
+    } else {
+      pf.initKnownPosition({9.5, 5.0}, Eigen::Matrix2d::Identity(), 0.0);
+    }
+    for (const auto& p : pf.particles()) ASSERT_LT(p.x, 10.0) << "known heading " << known_heading;
+    // P(x > 10) = P(z > 0.5) = 0.3085 of the draws were redrawn at least once.
+    EXPECT_GT(pf.stats().init_in_wall, 0.25 * 3000);
+  }
+}
+
+TEST(ParticleFilter, HeadingVarianceIsTakenAsAccumulatedByDefault) {
+  // A heading source whose variance grows by dv per step (v_k = k dv, as a gyro's integrated
+  // noise): by default each step is moved with dv (the first with none), exactly as a filter
+  // told to take the variances as given with the stream 0, dv, dv, ...
+  const double dv = 0.02 * 0.02;
+  const NoConstraint free_space(Eigen::Vector2d(-100, -100), Eigen::Vector2d(100, 100));
+  auto run = [&](bool increments) {
+    ParticleFilterConfig c;
+    c.max_particles = 500;
+    c.min_particles = 500;
+    c.heading_variance_increments = increments;
+    ParticleFilter pf(c, std::make_shared<StepMotionModel>(StepMotionConfig()),
+                      std::make_shared<NoConstraint>(free_space), RandomEngine(9));
+    pf.initGaussian({0, 0, 0}, Eigen::Vector3d(0.01, 0.01, 0.01).asDiagonal(), 0.0);
+    for (int k = 0; k < 50; ++k) {
+      StepInput s = step(k * 0.5, 0.7, 0.0);
+      s.heading_variance = increments ? k * dv : (k == 0 ? 0.0 : dv);
+      pf.update(s);
+    }
+    return pf.particles();
+  };
+  const auto a = run(true), b = run(false);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    // k dv - (k - 1) dv differs from dv by rounding only.
+    EXPECT_NEAR(a[i].x, b[i].x, 1e-9);
+    EXPECT_NEAR(a[i].y, b[i].y, 1e-9);
+  }
+}
+
 TEST(ParticleFilter, UpdateBeforeInitialisationThrows) {
   ParticleFilter pf = makeFilter(corridor(), 1, 100);
   EXPECT_THROW(pf.update(step(0, 1, 0)), std::logic_error);

@@ -26,21 +26,23 @@ namespace pdr_localization {
 struct ParticleFilterConfig {
   int min_particles = 500;   // [1, max_particles]
   int max_particles = 5000;  // [min_particles, 10^7]; also the count after (re)initialisation
-  double resample_ess_ratio = 0.5;   // (0, 1]
-  double kld_error = 0.01;           // (0, 1) bound on the KL divergence
-  double kld_z = 2.326;              // (0, inf) upper standard normal quantile (0.99 -> 2.326)
-  double kld_bin_xy = 0.5;           // [m] > 0
-  double kld_bin_heading = 0.1745;   // [rad] > 0 (10 degrees)
-  double cluster_cell_size = 1.0;    // [m] > 0
-  double initial_scale_sigma = 0.1;  // [-] >= 0, spread of the step-length scale at start
+  double resample_ess_ratio = 0.5;      // (0, 1]
+  double kld_error = 0.01;              // (0, 1) bound on the KL divergence
+  double kld_z = 2.326;                 // (0, inf) upper standard normal quantile (0.99 -> 2.326)
+  double kld_bin_xy = 0.5;              // [m] > 0
+  double kld_bin_heading = 0.1745;      // [rad] > 0 (10 degrees)
+  double cluster_cell_size = 1.0;       // [m] > 0
+  double initial_scale_sigma = 0.1;     // [-] >= 0, spread of the step-length scale at start
+  int revival_backtrack_steps = 10;     // [0, 1000]
+  double revival_position_sigma = 1.0;  // [m] > 0
+  double revival_heading_sigma = 0.35;  // [rad] > 0
+
   // true: a step's heading_variance is taken as the absolute (accumulated) variance of the
   // heading source, and each step is moved with the part added since the previous step (see
   // ParticleFilter::update); false: as given, drawn independently at every step.
   bool heading_variance_increments = true;
-  int revival_backtrack_steps = 10;     // [0, 1000]
-  double revival_position_sigma = 1.0;  // [m] > 0
-  double revival_heading_sigma = 0.35;  // [rad] > 0
-  std::string validate() const;         // empty when valid, else field, value and range
+
+  std::string validate() const;  // empty when valid, else field, value and range
 };
 
 struct PoseEstimate {
@@ -59,8 +61,7 @@ struct FilterStats {
   long deaths = 0;             // steps at which every particle died
   long revivals = 0;           // deaths recovered by back-tracking
   long global_injections = 0;  // deaths (or requests) answered by uniform injection
-  long init_in_wall = 0;       // initial draws in a wall or behind one (seen from the centre),
-                               // redrawn
+  long init_in_wall = 0;       // initial draws in a wall or behind one (redrawn)
   double ess = 0.0;            // effective sample size after the last step
   double spread = 0.0;         // [m] sqrt of the trace of the position covariance (all particles)
 };
