@@ -5,8 +5,9 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 # --- attitude and steps ---
-find_package(catkin REQUIRED COMPONENTS roscpp sensor_msgs std_msgs pdr_msgs diagnostic_updater
-  rosbag)
+# pdr_driver: its ROS layer's MessagePool, shared by the fusion nodes.
+find_package(catkin REQUIRED COMPONENTS roscpp sensor_msgs std_msgs pdr_msgs pdr_driver
+  diagnostic_updater rosbag)
 # --- end attitude and steps ---
 find_package(Eigen3 REQUIRED)
 # --- attitude and steps ---
@@ -16,7 +17,7 @@ find_package(yaml-cpp REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES pdr_fusion_core pdr_fusion_io
-  CATKIN_DEPENDS roscpp sensor_msgs pdr_msgs
+  CATKIN_DEPENDS roscpp sensor_msgs pdr_msgs pdr_driver
   DEPENDS EIGEN3)
 
 # ROS-free core: std + Eigen only.

@@ -10,6 +10,7 @@
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>
   <depend>pdr_msgs</depend>
+  <depend>pdr_driver</depend>
   <depend>std_msgs</depend>
   <depend>diagnostic_updater</depend>
   <depend>rosbag</depend>

@@ -54,6 +54,60 @@ std::string where(const std::string& path, std::size_t line) {
   return path + ":" + std::to_string(line) + ": ";
 }
 
+// The data rows of a table below its header: blank lines are counted and skipped, every row
+// must have the header's width, and fields are read by column name. Every error names the
+// file, the line and the column, and is left in the ReadResult.
+class DataRows {
+ public:
+  DataRows(std::istream& in, const std::string& path, const std::vector<std::string>& header,
+           const std::map<std::string, std::size_t>& columns, bool comma, ReadResult& result)
+      : in_(in), path_(path), header_(header), columns_(columns), comma_(comma), r_(result) {}
+
+  // The next row; false at the end of the file or on a row of the wrong width (r.error set).
+  bool next() {
+    std::string line;
+    while (std::getline(in_, line)) {
+      ++r_.lines;
+      const std::string t = trim(line);
+      if (t.empty()) {
+        ++r_.blank_lines;
+        continue;
+      }
+      fields_ = split(t, comma_);
+      if (fields_.size() == header_.size()) return true;
+      return fail("expected " + std::to_string(header_.size()) + " fields as in the header, got " +
+                  std::to_string(fields_.size()));
+    }
+    return false;
+  }
+
+  const std::string& field(const std::string& column) const { return fields_[columns_.at(column)]; }
+
+  bool get(const std::string& column, double& v) {
+    const std::size_t i = columns_.at(column);
+    if (toDouble(fields_[i], v)) return true;
+    return fail("column " + header_[i] + ": '" + fields_[i] + "' is not a finite number");
+  }
+
+  bool getVector(const char* x, const char* y, const char* z, Eigen::Vector3d& v) {
+    return get(x, v.x()) && get(y, v.y()) && get(z, v.z());
+  }
+
+  bool fail(const std::string& message) {
+    r_.error = where(path_, r_.lines) + message;
+    return false;
+  }
+
+ private:
+  std::istream& in_;
+  const std::string& path_;
+  const std::vector<std::string>& header_;
+  const std::map<std::string, std::size_t>& columns_;
+  const bool comma_;
+  ReadResult& r_;
+  std::vector<std::string> fields_;
+};
+
 }  // namespace
 
 ReadResult readImuCsv(const std::string& path, const CsvImportOptions& o) {
@@ -115,54 +169,31 @@ ReadResult readImuCsv(const std::string& path, const CsvImportOptions& o) {
   const double km = o.mag == CsvImportOptions::MagUnit::kMicroTesla ? 1e-6
                     : o.mag == CsvImportOptions::MagUnit::kGauss    ? 1e-4
                                                                     : 1.0;
-  std::vector<std::string> names(header.size());
-  for (std::size_t i = 0; i < header.size(); ++i) names[i] = header[i];
-  while (std::getline(in, line)) {
-    ++r.lines;
-    const std::string t = trim(line);
-    if (t.empty()) {
-      ++r.blank_lines;
-      continue;
-    }
-    const std::vector<std::string> f = split(t, comma);
-    if (f.size() != header.size()) {
-      r.error = where(path, r.lines) + "expected " + std::to_string(header.size()) +
-                " fields as in the header, got " + std::to_string(f.size());
-      return r;
-    }
-    auto get = [&](const char* name, double& v) {
-      const std::size_t i = col.at(name);
-      if (!toDouble(f[i], v)) {
-        r.error =
-            where(path, r.lines) + "column " + names[i] + ": '" + f[i] + "' is not a finite number";
-        return false;
-      }
-      return true;
-    };
+  DataRows rows(in, path, header, col, comma, r);
+  while (rows.next()) {
     ImuSample s;
     s.has_device_time = true;
-    double v[3];
-    if (!get("t", s.t)) return r;
+    if (!rows.get("t", s.t)) return r;
     if (!r.samples.empty() && s.t <= r.samples.back().t) {
-      r.error = where(path, r.lines) + "t = " + f[col.at("t")] +
-                " does not increase (previous sample at " + std::to_string(r.samples.back().t) +
-                ")";
+      rows.fail("t = " + rows.field("t") + " does not increase (previous sample at " +
+                std::to_string(r.samples.back().t) + ")");
       return r;
     }
-    if (!get("ax", v[0]) || !get("ay", v[1]) || !get("az", v[2])) return r;
-    s.accel = Eigen::Vector3d(v[0], v[1], v[2]) * ka;
+    if (!rows.getVector("ax", "ay", "az", s.accel)) return r;
+    s.accel *= ka;
     if (r.has_gyro) {
-      if (!get("gx", v[0]) || !get("gy", v[1]) || !get("gz", v[2])) return r;
+      if (!rows.getVector("gx", "gy", "gz", s.gyro)) return r;
       s.has_gyro = true;
-      s.gyro = Eigen::Vector3d(v[0], v[1], v[2]) * kg;
+      s.gyro *= kg;
     }
     if (r.has_mag) {
-      if (!get("mx", v[0]) || !get("my", v[1]) || !get("mz", v[2])) return r;
+      if (!rows.getVector("mx", "my", "mz", s.mag)) return r;
       s.has_mag = true;
-      s.mag = Eigen::Vector3d(v[0], v[1], v[2]) * km;
+      s.mag *= km;
     }
     r.samples.push_back(s);
   }
+  if (!r.error.empty()) return r;
   if (r.samples.empty()) {
     r.error = path + ": no samples after the header";
     return r;
@@ -221,33 +252,13 @@ ReadResult readXsensText(const std::string& path, const XsensImportOptions& o) {
   bool started = false;
   uint64_t last_unwrapped = 0;
   uint32_t last_raw = 0;
-  while (std::getline(in, line)) {
-    ++r.lines;
-    const std::string t = trim(line);
-    if (t.empty()) {
-      ++r.blank_lines;
-      continue;
-    }
-    const std::vector<std::string> f = split(t, false);
-    if (f.size() != header.size()) {
-      r.error = where(path, r.lines) + "expected " + std::to_string(header.size()) +
-                " fields as in the header, got " + std::to_string(f.size());
-      return r;
-    }
-    auto get = [&](const char* name, double& v) {
-      const std::size_t i = col.at(name);
-      if (!toDouble(f[i], v)) {
-        r.error =
-            where(path, r.lines) + "column " + name + ": '" + f[i] + "' is not a finite number";
-        return false;
-      }
-      return true;
-    };
+  DataRows rows(in, path, header, col, false, r);
+  while (rows.next()) {
     double counter;
-    if (!get("PacketCounter", counter)) return r;
+    if (!rows.get("PacketCounter", counter)) return r;
     if (counter < 0 || counter > 65535 || counter != std::floor(counter)) {
-      r.error = where(path, r.lines) + "PacketCounter '" + f[col.at("PacketCounter")] +
-                "' is not an integer in 0..65535";
+      rows.fail("PacketCounter '" + rows.field("PacketCounter") +
+                "' is not an integer in 0..65535");
       return r;
     }
     const auto raw = static_cast<uint32_t>(counter);
@@ -255,8 +266,8 @@ ReadResult readXsensText(const std::string& path, const XsensImportOptions& o) {
     if (started) {
       const uint32_t step = (raw - last_raw) & 0xFFFFu;
       if (step == 0 || step > 0x8000u) {
-        r.error = where(path, r.lines) + "PacketCounter " + std::to_string(raw) +
-                  " does not advance (previous " + std::to_string(last_raw) + ")";
+        rows.fail("PacketCounter " + std::to_string(raw) + " does not advance (previous " +
+                  std::to_string(last_raw) + ")");
         return r;
       }
       unwrapped = last_unwrapped + step;
@@ -273,19 +284,17 @@ ReadResult readXsensText(const std::string& path, const XsensImportOptions& o) {
     s.has_sequence = true;
     s.sequence = raw;
     s.t = static_cast<double>(unwrapped) / r.rate;
-    double v[3];
-    if (!get("Acc_X", v[0]) || !get("Acc_Y", v[1]) || !get("Acc_Z", v[2])) return r;
-    s.accel = Eigen::Vector3d(v[0], v[1], v[2]);
-    if (!get("Gyr_X", v[0]) || !get("Gyr_Y", v[1]) || !get("Gyr_Z", v[2])) return r;
+    if (!rows.getVector("Acc_X", "Acc_Y", "Acc_Z", s.accel)) return r;
+    if (!rows.getVector("Gyr_X", "Gyr_Y", "Gyr_Z", s.gyro)) return r;
     s.has_gyro = true;
-    s.gyro = Eigen::Vector3d(v[0], v[1], v[2]);
     if (r.has_mag) {
-      if (!get("Mag_X", v[0]) || !get("Mag_Y", v[1]) || !get("Mag_Z", v[2])) return r;
+      if (!rows.getVector("Mag_X", "Mag_Y", "Mag_Z", s.mag)) return r;
       s.has_mag = true;
-      s.mag = Eigen::Vector3d(v[0], v[1], v[2]) * o.mag_field_tesla;
+      s.mag *= o.mag_field_tesla;
     }
     r.samples.push_back(s);
   }
+  if (!r.error.empty()) return r;
   if (r.samples.empty()) {
     r.error = path + ": no samples after the header";
     return r;

@@ -211,15 +211,20 @@ Outcome<bool> writeCalibrationSection(const std::string& path, const std::string
 
 namespace {
 
-Outcome<YAML::Node> loadSectionNode(const std::string& path, const std::string& section) {
-  YAML::Node root;
+Outcome<YAML::Node> loadYamlFile(const std::string& path) {
   try {
-    root = YAML::LoadFile(path);
+    return YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
     return fileError(path, "cannot open for reading");
   } catch (const YAML::Exception& e) {
     return fileError(path, std::string("not valid YAML: ") + e.what());
   }
+}
+
+Outcome<YAML::Node> loadSectionNode(const std::string& path, const std::string& section) {
+  const Outcome<YAML::Node> loaded = loadYamlFile(path);
+  if (!loaded) return loaded;
+  const YAML::Node& root = loaded.value();
   if (!root.IsMap()) return fileError(path, "expected a map with an '" + section + "' section");
   const YAML::Node node = root[section];
   if (!node) return fileError(path, "no '" + section + "' section");
@@ -277,14 +282,9 @@ Outcome<SensorErrorModel> loadCalibrationSection(const std::string& path,
 }
 
 Outcome<ImuCalibration> loadCalibrationFile(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    return fileError(path, "cannot open for reading");
-  } catch (const YAML::Exception& e) {
-    return fileError(path, std::string("not valid YAML: ") + e.what());
-  }
+  const Outcome<YAML::Node> loaded = loadYamlFile(path);
+  if (!loaded) return loaded.error();
+  const YAML::Node& root = loaded.value();
   if (!root.IsMap() || (!root["accelerometer"] && !root["gyroscope"]))
     return fileError(path, "neither an 'accelerometer' nor a 'gyroscope' section");
   ImuCalibration out;

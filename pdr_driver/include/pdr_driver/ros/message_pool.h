@@ -1,6 +1,7 @@
 // A small ring of messages reused once no subscriber holds them any more, so a node can publish
 // shared pointers (handed over without serialisation inside a nodelet manager) without a heap
-// allocation per sample. One producer per pool (the callback or thread that owns it).
+// allocation per sample. One producer per pool (the callback or thread that owns it). Used by the
+// driver and by pdr_fusion's nodes.
 //
 // Safe across threads: a subscriber only ever releases its reference (boost::shared_ptr's
 // decrement is acquire-release and use_count() an acquire load), so a message seen with

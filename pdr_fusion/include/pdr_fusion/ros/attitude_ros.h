@@ -17,8 +17,8 @@
 
 #include <memory>
 
+#include "pdr_driver/ros/message_pool.h"
 #include "pdr_fusion/fusion_pipeline.h"
-#include "pdr_fusion/ros/message_pool.h"
 #include "pdr_fusion/ros/param_loader.h"
 
 namespace pdr_fusion {
@@ -46,8 +46,8 @@ class AttitudeRos {
   diagnostic_updater::Updater updater_;
   double min_freq_ = 50.0, max_freq_ = 1000.0;
   std::unique_ptr<diagnostic_updater::DiagnosedPublisher<sensor_msgs::Imu>> imu_pub_;
-  MessagePool<sensor_msgs::Imu> imu_pool_;
-  MessagePool<std_msgs::Float64> heading_pool_;
+  pdr_driver::MessagePool<sensor_msgs::Imu> imu_pool_;
+  pdr_driver::MessagePool<std_msgs::Float64> heading_pool_;
   sensor_msgs::MagneticField::ConstPtr last_mag_;
   double mag_max_age_ = 0.1;
   bool any_gyro_ = false;

@@ -17,8 +17,8 @@
 
 #include <memory>
 
+#include "pdr_driver/ros/message_pool.h"
 #include "pdr_fusion/fusion_pipeline.h"
-#include "pdr_fusion/ros/message_pool.h"
 
 namespace pdr_fusion {
 namespace ros_layer {
@@ -42,7 +42,7 @@ class StepRos {
   double min_freq_ = 0.0, max_freq_ = 5.0;  // steps per second
   std::unique_ptr<diagnostic_updater::HeaderlessTopicDiagnostic> step_freq_;
   ros::Publisher step_pub_;
-  MessagePool<std_msgs::Float64> float_pool_;
+  pdr_driver::MessagePool<std_msgs::Float64> float_pool_;
   double heading_invalid_variance_ = 1e5;
   std::uint64_t received_ = 0, no_orientation_ = 0;
   ros::WallTimer waiting_timer_;
