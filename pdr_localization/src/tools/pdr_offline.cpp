@@ -81,11 +81,27 @@ const char* kUsage =
   std::exit(2);
 }
 
+// A value as typed, with invisible characters shown (a '\r' from a CRLF file, a tab).
+std::string quoted(const std::string& v) {
+  std::string out = "'";
+  for (const char c : v) {
+    if (c == '\r')
+      out += "\\r";
+    else if (c == '\t')
+      out += "\\t";
+    else if (static_cast<unsigned char>(c) < 0x20)
+      out += "\\x" + std::to_string(int(c));
+    else
+      out += c;
+  }
+  return out + "'";
+}
+
 double parseDouble(const std::string& flag, const std::string& v) {
   char* end = nullptr;
   const double x = std::strtod(v.c_str(), &end);
   if (v.empty() || end != v.c_str() + v.size() || !std::isfinite(x))
-    badArgs(flag + " '" + v + "' is not a number");
+    badArgs(flag + " " + quoted(v) + " is not a number");
   return x;
 }
 
@@ -101,15 +117,21 @@ long parseInt(const std::string& flag, const std::string& v, long lo, long hi) {
   char* end = nullptr;
   const long x = std::strtol(v.c_str(), &end, 10);
   if (v.empty() || end != v.c_str() + v.size() || x < lo || x > hi)
-    badArgs(flag + " '" + v + "' is not an integer in [" + std::to_string(lo) + ", " +
+    badArgs(flag + " " + quoted(v) + " is not an integer in [" + std::to_string(lo) + ", " +
             std::to_string(hi) + "]");
   return x;
 }
 
+// The source tree's default base when it is there (a build tree: no ROS environment needed, so
+// no rospack error when the tool runs without one), else the installed package's.
 std::string defaultRuleBase() {
+  if (std::filesystem::exists(PDR_FUZZY_DEFAULT_BASE)) return PDR_FUZZY_DEFAULT_BASE;
   const std::string pkg = ros::package::getPath("pdr_fuzzy");
-  if (!pkg.empty()) return pkg + "/config/default_adult.yaml";
-  return PDR_FUZZY_DEFAULT_BASE;
+  if (pkg.empty())
+    throw std::runtime_error(std::string("the default rule base is neither at ") +
+                             PDR_FUZZY_DEFAULT_BASE +
+                             " nor in a package pdr_fuzzy on ROS_PACKAGE_PATH: give --step-length");
+  return pkg + "/config/default_adult.yaml";
 }
 
 // Writes the outputs for rviz as the live nodes publish them.
@@ -153,7 +175,8 @@ class ResultBag {
     m.orientation.y = o.orientation.y();
     m.orientation.z = o.orientation.z();
     for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) m.orientation_covariance[3 * r + c] = o.orientation_covariance(r, c);
+      for (int c = 0; c < 3; ++c)
+        m.orientation_covariance[3 * r + c] = o.orientation_covariance(r, c);
     m.angular_velocity.x = o.gyro.x();
     m.angular_velocity.y = o.gyro.y();
     m.angular_velocity.z = o.gyro.z();
@@ -408,7 +431,8 @@ int main(int argc, char** argv) {
     }
     pdr_fusion::validate(pc);
     config.step_length.model = step_model;
-    config.step_length.rule_base = rule_base.empty() ? defaultRuleBase() : rule_base;
+    config.step_length.rule_base =
+        rule_base.empty() && step_model == "fuzzy" ? defaultRuleBase() : rule_base;
     config.step_length.walker_height = height;
     if (!initial.empty()) {
       config.initial.has_position = true;
