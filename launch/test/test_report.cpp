@@ -149,6 +149,21 @@ TEST(Report, ReaderRecoversWhatWasRecorded) {
   EXPECT_NEAR(s.duration, 7.99, 1e-6);
 }
 
+TEST(Report, CadenceLeavesOutPauses) {
+  // Two bouts of 11 steps 0.5 s apart (10 intervals each, 120 steps/min) with a 10 s stop
+  // between them, then one step 1.9 s later (the slowest interval still counted).
+  pdr_launch::ReportData d;
+  double t = 0.0;
+  for (int bout = 0; bout < 2; ++bout) {
+    for (int k = 0; k < 11; ++k, t += 0.5) d.steps.push_back({t, 0.6, 2.0, 1.0, 0.0, true});
+    t += 10.0;
+  }
+  d.steps.push_back({d.steps.back().t + 1.9, 0.6, 0.5, 1.0, 0.0, true});
+  const pdr_launch::ReportSummary s = pdr_launch::summarize(d);
+  // 21 intervals in 20 x 0.5 + 1.9 s; the 10.5 s gap is not walking.
+  EXPECT_NEAR(s.cadence, 60.0 * 21 / (20 * 0.5 + 1.9), 1e-9);
+}
+
 TEST(Report, ToolWritesTheFiguresAndTheSummary) {
   const fs::path dir = tmpDir("tool");
   {

@@ -45,12 +45,16 @@ struct ReportData {
   std::vector<std::string> notes;  // what was missing or skipped, with counts
 };
 
+// The longest interval between two steps that still counts as walking [s] (30 steps/min).
+constexpr double kMaxStepInterval = 2.0;
+
 struct ReportSummary {
   std::size_t steps = 0;
   double distance = 0.0;                      // [m] sum of step lengths
   double duration = 0.0;                      // [s] first to last stamp of any series
   double mean_length = 0.0, sd_length = 0.0;  // [m]
-  double cadence = 0.0;         // [steps/min] over the walking time (first to last step)
+  double cadence = 0.0;         // [steps/min] over the walking time: step intervals up to
+                                // kMaxStepInterval (longer ones are pauses)
   double mean_frequency = 0.0;  // [Hz] of the steps' own frequency feature
   std::optional<PoseSample> first_pose, last_pose;
   std::vector<std::string> figures;  // file names written, in order

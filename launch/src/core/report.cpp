@@ -105,9 +105,18 @@ ReportSummary summarize(const ReportData& d) {
         n > 1 ? std::sqrt(std::max(0.0, (sum_l2 - n * s.mean_length * s.mean_length) / (n - 1)))
               : 0.0;
     s.mean_frequency = sum_f / n;
-    const double walking = d.steps.back().t - d.steps.front().t;
-    // n steps span n - 1 intervals.
-    if (d.steps.size() > 1 && walking > 0.0) s.cadence = 60.0 * (n - 1) / walking;
+    // Walking time: the intervals between consecutive steps, without the pauses (an interval
+    // longer than kMaxStepInterval is standing, not a step: no one walks at under 30 steps/min).
+    double walking = 0.0;
+    std::size_t intervals = 0;
+    for (std::size_t k = 1; k < d.steps.size(); ++k) {
+      const double dt = d.steps[k].t - d.steps[k - 1].t;
+      if (dt > 0.0 && dt <= kMaxStepInterval) {
+        walking += dt;
+        ++intervals;
+      }
+    }
+    if (intervals > 0) s.cadence = 60.0 * static_cast<double>(intervals) / walking;
   }
   if (!d.poses.empty()) {
     s.first_pose = d.poses.front();
