@@ -75,6 +75,65 @@ TEST(ReadImuCsv, AccelerometerOnlyAnyColumnOrderAndNotes) {
   EXPECT_EQ(r.notes[1], "no gyro columns: accelerometer-only recording");
 }
 
+TEST(ReadImuCsv, OtherHeaderNamesQuotedFieldsAndMilliseconds) {
+  // A phone app's layout: quoted headers with commas and units inside, time in milliseconds,
+  // gyro in deg/s; our names are mapped onto its columns with --column (case does not matter).
+  TempFile f(
+      "\"Time (ms)\",\"Acc x (m/s^2)\",\"Acc y (m/s^2)\",\"Acc z (m/s^2)\","
+      "\"Gyr x, deg/s\",\"Gyr y, deg/s\",\"Gyr z, deg/s\",\"note \"\"A\"\"\"\n"
+      "1000,0.5,-0.25,9.75,90,0,-45,\"x, y\"\n"
+      "1020, 0.5 ,-0.25,9.75,0,0,0,\n");
+  CsvImportOptions o;
+  std::string error;
+  for (const char* spec :
+       {"t=time (ms)", "ax=Acc x (m/s^2)", "ay=Acc y (m/s^2)", "AZ = acc z (m/s^2)",
+        "gx=Gyr x, deg/s", "gy=Gyr y, deg/s", "gz=Gyr z, deg/s"}) {
+    ASSERT_TRUE(applyCsvOption("--column", spec, o, &error)) << spec;
+    ASSERT_TRUE(error.empty()) << error;
+  }
+  ASSERT_TRUE(applyCsvOption("--time-unit", "ms", o, &error));
+  ASSERT_TRUE(applyCsvOption("--gyro-unit", "degs", o, &error));
+  ASSERT_TRUE(error.empty()) << error;
+  const ReadResult r = readImuCsv(f.path(), o);
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(r.samples.size(), 2u);
+  EXPECT_DOUBLE_EQ(r.samples[0].t, 1.0);
+  EXPECT_DOUBLE_EQ(r.samples[1].t, 1.02);
+  EXPECT_DOUBLE_EQ(r.samples[1].accel.x(), 0.5);
+  EXPECT_DOUBLE_EQ(r.samples[0].accel.y(), -0.25);
+  EXPECT_NEAR(r.samples[0].gyro.x(), M_PI / 2, 1e-12);
+  EXPECT_NEAR(r.samples[0].gyro.z(), -M_PI / 4, 1e-12);
+  ASSERT_EQ(r.notes.size(), 1u);
+  EXPECT_EQ(r.notes[0], "column 'note \"A\"' ignored");
+}
+
+TEST(ReadImuCsv, BadCsvOptionsAndMappingsAreNamed) {
+  CsvImportOptions o;
+  std::string error;
+  EXPECT_FALSE(applyCsvOption("--rate", "100", o, &error));
+  EXPECT_FALSE(isCsvOption("--rate"));
+  for (const char* flag : {"--time-unit", "--accel-unit", "--gyro-unit", "--mag-unit", "--column"})
+    EXPECT_TRUE(isCsvOption(flag)) << flag;
+  EXPECT_TRUE(applyCsvOption("--time-unit", "min", o, &error));
+  EXPECT_EQ(error, "--time-unit 'min' unknown (ms, ns, s, us)");
+  EXPECT_TRUE(applyCsvOption("--column", "ax", o, &error));
+  EXPECT_NE(error.find("expected NAME=HEADER"), std::string::npos) << error;
+  EXPECT_TRUE(applyCsvOption("--column", "qx=Quat x", o, &error));
+  EXPECT_NE(error.find("'qx' is not a column name"), std::string::npos) << error;
+  EXPECT_TRUE(applyCsvOption("--column", "ax=A", o, &error));
+  EXPECT_TRUE(error.empty()) << error;
+  EXPECT_TRUE(applyCsvOption("--column", "ax=B", o, &error));
+  EXPECT_NE(error.find("ax is given twice"), std::string::npos) << error;
+  // A mapped header that is not in the file is named with the column it was given for.
+  TempFile f("t,A,ay,az\n0,1,2,3\n");
+  CsvImportOptions m;
+  ASSERT_TRUE(applyCsvOption("--column", "ay=Acc y", m, &error));
+  const ReadResult r = readImuCsv(f.path(), m);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.error.find(":1: header has no column 'Acc y' (given for ay)"), std::string::npos)
+      << r.error;
+}
+
 TEST(ReadImuCsv, MalformedInputNamesLineAndReason) {
   struct Case {
     const char* content;

@@ -3,6 +3,7 @@
 // Output units: accel [m/s^2], gyro [rad/s], mag [T], t [s].
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -27,17 +28,38 @@ struct ReadResult {
 };
 
 struct CsvImportOptions {
+  enum class TimeUnit { kSeconds, kMilliseconds, kMicroseconds, kNanoseconds };
   enum class AccelUnit { kMps2, kG };
   enum class GyroUnit { kRadPerSec, kDegPerSec };
   enum class MagUnit { kMicroTesla, kTesla, kGauss };
+  TimeUnit time = TimeUnit::kSeconds;
   AccelUnit accel = AccelUnit::kMps2;
   GyroUnit gyro = GyroUnit::kRadPerSec;
   MagUnit mag = MagUnit::kMicroTesla;
+  // The file's own header name of a column, for files whose header does not say t, ax, ...
+  // (a phone app's export: {"ax", "Acceleration x (m/s^2)"}); matched without regard to case.
+  // Keys are the names of kCsvColumns.
+  std::map<std::string, std::string> columns;
 };
 
-// CSV with a header row naming the columns: t (seconds, strictly increasing), ax ay az,
-// optional gx gy gz (all three or none), optional mx my mz. Separator: comma, or tabs/spaces when
-// the header has no comma. Unknown columns are ignored and listed in notes.
+// The command-line options of a CSV import, one place for pdr_import and pdr_offline:
+// --time-unit s|ms|us|ns, --accel-unit mps2|g, --gyro-unit rads|degs, --mag-unit uT|T|gauss and
+// --column NAME=HEADER (repeatable; NAME one of t, ax ay az, gx gy gz, mx my mz). False when
+// `flag` is none of them; a bad value sets *error (naming the flag and the value).
+bool applyCsvOption(const std::string& flag, const std::string& value, CsvImportOptions& options,
+                    std::string* error);
+
+// Whether `flag` is one of those options.
+bool isCsvOption(const std::string& flag);
+
+// Their --help lines, indented by four.
+extern const char* const kCsvOptionsHelp;
+
+// CSV with a header row naming the columns: t (strictly increasing; seconds unless
+// options.time says otherwise), ax ay az, optional gx gy gz (all three or none), optional
+// mx my mz, under these names or those of options.columns. Separator: comma (fields may be
+// quoted, "" inside quotes is a quote), or tabs/spaces when the header has no comma. Unknown
+// columns are ignored and listed in notes.
 ReadResult readImuCsv(const std::string& path, const CsvImportOptions& options = {});
 
 struct XsensImportOptions {

@@ -27,13 +27,42 @@ std::string trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
+// Comma-separated fields, each trimmed; a field may be quoted ("Time (s)", with "" for a quote
+// inside), as spreadsheet and phone-app exports write them.
+std::vector<std::string> splitComma(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  bool quoted = false, was_quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cur += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        cur += c;
+      }
+    } else if (c == '"' && trim(cur).empty()) {
+      quoted = was_quoted = true;
+      cur.clear();
+    } else if (c == ',') {
+      out.push_back(was_quoted ? cur : trim(cur));
+      cur.clear();
+      was_quoted = false;
+    } else if (!was_quoted || (c != ' ' && c != '\t' && c != '\r')) {
+      cur += c;
+    }
+  }
+  out.push_back(was_quoted ? cur : trim(cur));
+  return out;
+}
+
 std::vector<std::string> split(const std::string& line, bool comma) {
   std::vector<std::string> out;
   if (comma) {
-    std::string cur;
-    std::istringstream in(line);
-    while (std::getline(in, cur, ',')) out.push_back(trim(cur));
-    if (!line.empty() && line.back() == ',') out.push_back("");
+    out = splitComma(line);
   } else {
     std::istringstream in(line);
     std::string cur;
@@ -108,7 +137,93 @@ class DataRows {
   std::vector<std::string> fields_;
 };
 
+// The columns of readImuCsv.
+const char* const kColumns[] = {"t", "ax", "ay", "az", "gx", "gy", "gz", "mx", "my", "mz"};
+
+// Time units per second; t is divided by it (a correctly rounded division gives the same double
+// as the decimal seconds would: 1574559495401 ms -> 1574559495.401 s).
+double unitsPerSecond(CsvImportOptions::TimeUnit unit) {
+  switch (unit) {
+    case CsvImportOptions::TimeUnit::kMilliseconds:
+      return 1e3;
+    case CsvImportOptions::TimeUnit::kMicroseconds:
+      return 1e6;
+    case CsvImportOptions::TimeUnit::kNanoseconds:
+      return 1e9;
+    case CsvImportOptions::TimeUnit::kSeconds:
+      break;
+  }
+  return 1.0;
+}
+
 }  // namespace
+
+const char* const kCsvOptionsHelp =
+    "    --time-unit s|ms|us|ns     unit of the t column (default s)\n"
+    "    --accel-unit mps2|g        (default mps2)\n"
+    "    --gyro-unit rads|degs      (default rads)\n"
+    "    --mag-unit uT|T|gauss      (default uT)\n"
+    "    --column NAME=HEADER       read column NAME (t, ax ay az, gx gy gz, mx my mz) from the\n"
+    "                               file's column HEADER, e.g. --column 'ax=Acceleration x\n"
+    "                               (m/s^2)'; repeat for each (case does not matter)\n";
+
+bool isCsvOption(const std::string& flag) {
+  return flag == "--time-unit" || flag == "--accel-unit" || flag == "--gyro-unit" ||
+         flag == "--mag-unit" || flag == "--column";
+}
+
+bool applyCsvOption(const std::string& flag, const std::string& value, CsvImportOptions& options,
+                    std::string* error) {
+  using O = CsvImportOptions;
+  auto choose = [&](const auto& table, auto& field) {
+    const auto it = table.find(value);
+    if (it != table.end()) {
+      field = it->second;
+      return true;
+    }
+    std::string allowed;
+    for (const auto& kv : table) allowed += (allowed.empty() ? "" : ", ") + kv.first;
+    *error = flag + " '" + value + "' unknown (" + allowed + ")";
+    return true;
+  };
+  error->clear();
+  if (flag == "--time-unit") {
+    static const std::map<std::string, O::TimeUnit> t = {{"s", O::TimeUnit::kSeconds},
+                                                         {"ms", O::TimeUnit::kMilliseconds},
+                                                         {"us", O::TimeUnit::kMicroseconds},
+                                                         {"ns", O::TimeUnit::kNanoseconds}};
+    return choose(t, options.time);
+  }
+  if (flag == "--accel-unit") {
+    static const std::map<std::string, O::AccelUnit> t = {{"mps2", O::AccelUnit::kMps2},
+                                                          {"g", O::AccelUnit::kG}};
+    return choose(t, options.accel);
+  }
+  if (flag == "--gyro-unit") {
+    static const std::map<std::string, O::GyroUnit> t = {{"rads", O::GyroUnit::kRadPerSec},
+                                                         {"degs", O::GyroUnit::kDegPerSec}};
+    return choose(t, options.gyro);
+  }
+  if (flag == "--mag-unit") {
+    static const std::map<std::string, O::MagUnit> t = {
+        {"uT", O::MagUnit::kMicroTesla}, {"T", O::MagUnit::kTesla}, {"gauss", O::MagUnit::kGauss}};
+    return choose(t, options.mag);
+  }
+  if (flag != "--column") return false;  // isCsvOption's list, kept in step with this one
+  const auto eq = value.find('=');
+  const std::string name = eq == std::string::npos ? value : lower(trim(value.substr(0, eq)));
+  const std::string header = eq == std::string::npos ? "" : trim(value.substr(eq + 1));
+  if (eq == std::string::npos || header.empty())
+    *error = "--column '" + value + "': expected NAME=HEADER (e.g. ax=Acceleration x (m/s^2))";
+  else if (std::find(std::begin(kColumns), std::end(kColumns), name) == std::end(kColumns))
+    *error = "--column '" + value + "': '" + name +
+             "' is not a column name (t, ax ay az, gx gy gz, mx my mz)";
+  else if (options.columns.count(name))
+    *error = "--column '" + value + "': " + name + " is given twice";
+  else
+    options.columns[name] = header;
+  return true;
+}
 
 ReadResult readImuCsv(const std::string& path, const CsvImportOptions& o) {
   ReadResult r;
@@ -130,19 +245,34 @@ ReadResult readImuCsv(const std::string& path, const CsvImportOptions& o) {
   }
   const bool comma = line.find(',') != std::string::npos;
   const std::vector<std::string> header = split(trim(line), comma);
-  std::map<std::string, std::size_t> col;
+  std::map<std::string, std::size_t> in_file;  // lower-case header name -> index
   for (std::size_t i = 0; i < header.size(); ++i) {
     const std::string name = lower(header[i]);
-    if (col.count(name)) {
+    if (in_file.count(name)) {
       r.error = where(path, r.lines) + "column '" + header[i] + "' appears twice";
       return r;
     }
-    col[name] = i;
+    in_file[name] = i;
+  }
+  // Our column name -> index, through the caller's header names where given.
+  std::map<std::string, std::size_t> col;
+  for (const char* name : kColumns) {
+    const auto mapped = o.columns.find(name);
+    const std::string wanted = mapped == o.columns.end() ? name : lower(mapped->second);
+    const auto it = in_file.find(wanted);
+    if (it != in_file.end()) {
+      col[name] = it->second;
+    } else if (mapped != o.columns.end()) {
+      r.error = where(path, r.lines) + "header has no column '" + mapped->second + "' (given for " +
+                name + ")";
+      return r;
+    }
   }
   for (const char* need : {"t", "ax", "ay", "az"}) {
     if (!col.count(need)) {
       r.error = where(path, r.lines) + "header has no column '" + need +
-                "' (needs t, ax, ay, az; optional gx gy gz, mx my mz)";
+                "' (needs t, ax, ay, az; optional gx gy gz, mx my mz; other header names are "
+                "given as NAME=HEADER)";
       return r;
     }
   }
@@ -157,13 +287,13 @@ ReadResult readImuCsv(const std::string& path, const CsvImportOptions& o) {
     return true;
   };
   if (!group("gx", "gy", "gz", r.has_gyro) || !group("mx", "my", "mz", r.has_mag)) return r;
-  for (const auto& h : header) {
-    static const char* known[] = {"t", "ax", "ay", "az", "gx", "gy", "gz", "mx", "my", "mz"};
-    if (std::find_if(std::begin(known), std::end(known),
-                     [&](const char* k) { return lower(h) == k; }) == std::end(known))
-      r.notes.push_back("column '" + h + "' ignored");
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    const bool used =
+        std::any_of(col.begin(), col.end(), [&](const auto& c) { return c.second == i; });
+    if (!used) r.notes.push_back("column '" + header[i] + "' ignored");
   }
   if (!r.has_gyro) r.notes.push_back("no gyro columns: accelerometer-only recording");
+  const double kt = unitsPerSecond(o.time);
   const double ka = o.accel == CsvImportOptions::AccelUnit::kG ? kStandardGravity : 1.0;
   const double kg = o.gyro == CsvImportOptions::GyroUnit::kDegPerSec ? M_PI / 180.0 : 1.0;
   const double km = o.mag == CsvImportOptions::MagUnit::kMicroTesla ? 1e-6
@@ -174,6 +304,7 @@ ReadResult readImuCsv(const std::string& path, const CsvImportOptions& o) {
     ImuSample s;
     s.has_device_time = true;
     if (!rows.get("t", s.t)) return r;
+    s.t /= kt;
     if (!r.samples.empty() && s.t <= r.samples.back().t) {
       rows.fail("t = " + rows.field("t") + " does not increase (previous sample at " +
                 std::to_string(r.samples.back().t) + ")");

@@ -22,10 +22,9 @@ namespace {
 
 const char* kUsage =
     "usage: pdr_import --format csv|xsens|witmotion-log|pdr-log INPUT OUTPUT.bag [options]\n"
-    "  csv:            header row naming t, ax ay az, optional gx gy gz, mx my mz\n"
-    "    --accel-unit mps2|g        (default mps2)\n"
-    "    --gyro-unit rads|degs      (default rads)\n"
-    "    --mag-unit uT|T|gauss      (default uT)\n"
+    "  csv:            header row naming t, ax ay az, optional gx gy gz, mx my mz (or other\n"
+    "                  names, given with --column); fields may be quoted\n"
+    "%s"
     "  xsens:          Xsens MT text export (PacketCounter, Acc_*, Gyr_*, Mag_*)\n"
     "    --xsens-mag-field-ut F     local field strength [uT] to scale the normalised Mag_*;\n"
     "                               without it the magnetometer is not imported\n"
@@ -56,20 +55,30 @@ int main(int argc, char** argv) {
   std::map<std::string, std::string> opt;
   std::vector<std::string> pos;
   const std::map<std::string, bool> known = {
-      {"--format", true},        {"--accel-unit", true},         {"--gyro-unit", true},
-      {"--mag-unit", true},      {"--xsens-mag-field-ut", true}, {"--rate", true},
+      {"--format", true},        {"--xsens-mag-field-ut", true}, {"--rate", true},
       {"--accel-range-g", true}, {"--gyro-range-dps", true},     {"--mag-tesla-per-lsb", true},
       {"--frame-id", true},      {"--time-offset", true}};
+  pdr_driver::CsvImportOptions csv;
+  std::string first_csv_option;  // for the error when the format is not csv
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") {
-      std::cout << kUsage;
+      std::printf(kUsage, pdr_driver::kCsvOptionsHelp);
       return 0;
     }
     if (a.rfind("--", 0) == 0) {
-      if (!known.count(a)) return badArgs("unknown option " + a);
+      const bool csv_option = pdr_driver::isCsvOption(a);
+      if (!csv_option && !known.count(a)) return badArgs("unknown option " + a);
       if (i + 1 >= argc) return badArgs(a + " needs a value");
-      opt[a] = argv[++i];
+      const std::string v = argv[++i];
+      std::string error;
+      if (!csv_option) {
+        opt[a] = v;
+      } else if (pdr_driver::applyCsvOption(a, v, csv, &error) && !error.empty()) {
+        return badArgs(error);
+      } else if (first_csv_option.empty()) {
+        first_csv_option = a;
+      }
     } else {
       pos.push_back(a);
     }
@@ -101,28 +110,9 @@ int main(int argc, char** argv) {
 
   pdr_driver::ReadResult r;
   if (format == "csv") {
-    pdr_driver::CsvImportOptions o;
-    const std::string au = opt.count("--accel-unit") ? opt["--accel-unit"] : "mps2";
-    const std::string gu = opt.count("--gyro-unit") ? opt["--gyro-unit"] : "rads";
-    const std::string mu = opt.count("--mag-unit") ? opt["--mag-unit"] : "uT";
-    if (au == "g")
-      o.accel = pdr_driver::CsvImportOptions::AccelUnit::kG;
-    else if (au != "mps2")
-      return badArgs("--accel-unit '" + au + "' unknown (mps2, g)");
-    if (gu == "degs")
-      o.gyro = pdr_driver::CsvImportOptions::GyroUnit::kDegPerSec;
-    else if (gu != "rads")
-      return badArgs("--gyro-unit '" + gu + "' unknown (rads, degs)");
-    if (mu == "T")
-      o.mag = pdr_driver::CsvImportOptions::MagUnit::kTesla;
-    else if (mu == "gauss")
-      o.mag = pdr_driver::CsvImportOptions::MagUnit::kGauss;
-    else if (mu != "uT")
-      return badArgs("--mag-unit '" + mu + "' unknown (uT, T, gauss)");
-    r = pdr_driver::readImuCsv(input, o);
+    r = pdr_driver::readImuCsv(input, csv);
   } else {
-    for (const char* csv_only : {"--accel-unit", "--gyro-unit", "--mag-unit"})
-      if (opt.count(csv_only)) return badArgs(std::string(csv_only) + " applies to --format csv");
+    if (!first_csv_option.empty()) return badArgs(first_csv_option + " applies to --format csv");
     if (format == "xsens") {
       pdr_driver::XsensImportOptions o;
       o.mag_field_tesla = mag_ut * 1e-6;

@@ -51,9 +51,8 @@ const char* kUsage =
     "  --input REC            a ROS bag (sensor_msgs/Imu on imu/data_raw) or a CSV file with a\n"
     "                         header naming t, ax ay az, optional gx gy gz, mx my mz\n"
     "  --format bag|csv       (default: from the file extension)\n"
-    "  --accel-unit mps2|g    CSV units, as ./pdr import (defaults mps2, rads, uT)\n"
-    "  --gyro-unit rads|degs\n"
-    "  --mag-unit uT|T|gauss\n"
+    "  CSV options, as ./pdr import:\n"
+    "%s"
     "  --out DIR              output folder (created): steps.csv, poses.csv, result.bag,\n"
     "                         trajectory.png\n"
     "  --placement waist|handheld   (default waist: forward = body +x; handheld: +y)\n"
@@ -301,10 +300,11 @@ int main(int argc, char** argv) {
   using pdr_localization::offline::OfflineConfig;
   std::string input, format, out_dir, placement = "waist", calibration, method, map_path;
   std::string imu_topic = "imu/data_raw", mag_topic = "imu/mag";
-  std::string accel_unit = "mps2", gyro_unit = "rads", mag_unit = "uT";
+  pdr_driver::CsvImportOptions csv_options;
+  std::string first_csv_option;  // for the error when the input is not a CSV
   std::string step_model = "fuzzy", rule_base;
   double height = 0.0;
-  bool use_mag = false, write_bag = true, csv_units_given = false;
+  bool use_mag = false, write_bag = true;
   long floor = 0, particles = -1, seed = 0;
   std::vector<double> floor_bounds{0.0, 2.0}, initial;
   Eigen::Vector3d forward = Eigen::Vector3d::Zero();
@@ -315,7 +315,7 @@ int main(int argc, char** argv) {
       return argv[++i];
     };
     if (a == "--help" || a == "-h") {
-      std::fputs(kUsage, stdout);
+      std::printf(kUsage, pdr_driver::kCsvOptionsHelp);
       return 0;
     } else if (a == "--input") {
       input = value();
@@ -323,15 +323,11 @@ int main(int argc, char** argv) {
       format = value();
     } else if (a == "--out") {
       out_dir = value();
-    } else if (a == "--accel-unit") {
-      accel_unit = value();
-      csv_units_given = true;
-    } else if (a == "--gyro-unit") {
-      gyro_unit = value();
-      csv_units_given = true;
-    } else if (a == "--mag-unit") {
-      mag_unit = value();
-      csv_units_given = true;
+    } else if (pdr_driver::isCsvOption(a)) {
+      std::string error;
+      pdr_driver::applyCsvOption(a, value(), csv_options, &error);
+      if (!error.empty()) badArgs(error);
+      if (first_csv_option.empty()) first_csv_option = a;
     } else if (a == "--placement") {
       placement = value();
     } else if (a == "--calibration") {
@@ -383,26 +379,8 @@ int main(int argc, char** argv) {
     if (format.empty()) badArgs("--format is required for '" + input + "'");
   }
   if (format != "bag" && format != "csv") badArgs("--format '" + format + "' is not bag or csv");
-  if (format != "csv" && csv_units_given)
-    badArgs("--accel-unit / --gyro-unit / --mag-unit apply to --format csv");
-  pdr_driver::CsvImportOptions csv_options;
-  if (accel_unit == "g") {
-    csv_options.accel = pdr_driver::CsvImportOptions::AccelUnit::kG;
-  } else if (accel_unit != "mps2") {
-    badArgs("--accel-unit '" + accel_unit + "' unknown (mps2, g)");
-  }
-  if (gyro_unit == "degs") {
-    csv_options.gyro = pdr_driver::CsvImportOptions::GyroUnit::kDegPerSec;
-  } else if (gyro_unit != "rads") {
-    badArgs("--gyro-unit '" + gyro_unit + "' unknown (rads, degs)");
-  }
-  if (mag_unit == "T") {
-    csv_options.mag = pdr_driver::CsvImportOptions::MagUnit::kTesla;
-  } else if (mag_unit == "gauss") {
-    csv_options.mag = pdr_driver::CsvImportOptions::MagUnit::kGauss;
-  } else if (mag_unit != "uT") {
-    badArgs("--mag-unit '" + mag_unit + "' unknown (uT, T, gauss)");
-  }
+  if (format != "csv" && !first_csv_option.empty())
+    badArgs(first_csv_option + " applies to --format csv");
   if (!rule_base.empty() && step_model != "fuzzy")
     badArgs("--step-length applies to --step-model fuzzy");
   if (map_path.empty() && (floor != 0 || particles > 0))
