@@ -107,6 +107,77 @@ TEST(ReadImuCsv, OtherHeaderNamesQuotedFieldsAndMilliseconds) {
   EXPECT_EQ(r.notes[0], "column 'note \"A\"' ignored");
 }
 
+TEST(ReadImuCsv, SensorsInFilesOfTheirOwnAreInterpolatedOntoTheAccelerometer) {
+  // Accelerometer at 100 Hz for 0..1 s; gyro at 40 Hz from 0.1 to 0.9 s with a gap from 0.5 to
+  // 0.75 s (longer than 5 median intervals of 25 ms); magnetometer at 10 Hz from 0 to 0.5 s.
+  // Every value is linear in t, so linear interpolation is exact.
+  std::string acc = "t,ax,ay,az\n", gyr = "time,gx,gy,gz\n", mag = "time,mx,my,mz\n";
+  char row[128];
+  for (int k = 0; k <= 100; ++k) {
+    std::snprintf(row, sizeof row, "%.2f,0,0,9.8\n", k * 0.01);
+    acc += row;
+  }
+  for (int k = 4; k <= 36; ++k) {
+    const double t = k * 0.025;
+    if (t > 0.5 && t < 0.75) continue;
+    std::snprintf(row, sizeof row, "%.3f,%.6f,%.6f,0\n", t, 2.0 * t, 1.0 - t);
+    gyr += row;
+  }
+  for (int k = 0; k <= 5; ++k) {
+    std::snprintf(row, sizeof row, "%.1f,%.3f,0,-40\n", k * 0.1, 10.0 * k * 0.1);
+    mag += row;
+  }
+  TempFile fa(acc), fg(gyr), fm(mag);
+  CsvImportOptions o;
+  std::string error;
+  ASSERT_TRUE(applyCsvOption("--gyro-file", fg.path(), o, &error));
+  ASSERT_TRUE(applyCsvOption("--mag-file", fm.path(), o, &error));
+  ASSERT_TRUE(applyCsvOption("--column", "t=Time", o, &error));
+  ASSERT_TRUE(error.empty()) << error;
+  EXPECT_FALSE(readImuCsv(fa.path(), o).ok) << "the accelerometer file's 't' is not 'Time'";
+  o.columns.clear();
+  ASSERT_TRUE(applyCsvOption("--column", "gx=GX", o, &error));
+  TempFile fa2("time" + acc.substr(1));  // one time column name for all three files
+  ASSERT_TRUE(applyCsvOption("--column", "t=TIME", o, &error));
+  const ReadResult r = readImuCsv(fa2.path(), o);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_TRUE(r.has_gyro);
+  EXPECT_TRUE(r.has_mag);
+  // Kept: 0.10..0.50 (41 samples) and 0.75..0.90 (16); dropped: 10 + 10 outside the gyro's span,
+  // 24 in its gap (0.51..0.74).
+  ASSERT_EQ(r.samples.size(), 41u + 16u);
+  std::size_t with_mag = 0;
+  for (const ImuSample& s : r.samples) {
+    ASSERT_TRUE(s.has_gyro);
+    EXPECT_NEAR(s.gyro.x(), 2.0 * s.t, 1e-9) << s.t;
+    EXPECT_NEAR(s.gyro.y(), 1.0 - s.t, 1e-9) << s.t;
+    EXPECT_FALSE(s.t > 0.505 && s.t < 0.745) << s.t;
+    if (s.has_mag) {
+      ++with_mag;
+      EXPECT_NEAR(s.mag.x(), 10.0 * s.t * 1e-6, 1e-15) << s.t;
+      EXPECT_NEAR(s.mag.z(), -40e-6, 1e-15);
+    }
+  }
+  EXPECT_EQ(with_mag, 41u);  // 0.10..0.50
+  auto has_note = [&](const std::string& text) {
+    for (const std::string& n : r.notes)
+      if (n.find(text) != std::string::npos) return true;
+    return false;
+  };
+  EXPECT_TRUE(has_note(fg.path() + ": 20 samples dropped outside its time span"));
+  EXPECT_TRUE(has_note(fg.path() + ": 24 samples dropped in its gaps"));
+  EXPECT_TRUE(has_note(fm.path() + ": 16 samples without it outside its time span"));
+  // A gyro file without its columns is named.
+  TempFile bad("time,x,y,z\n0,1,2,3\n");
+  CsvImportOptions ob;
+  ASSERT_TRUE(applyCsvOption("--gyro-file", bad.path(), ob, &error));
+  ASSERT_TRUE(applyCsvOption("--column", "t=time", ob, &error));
+  const ReadResult rb = readImuCsv(fa2.path(), ob);
+  EXPECT_FALSE(rb.ok);
+  EXPECT_EQ(rb.error.rfind(bad.path() + ":1: header has no column 'gx' (needs t, gx gy gz", 0), 0u)
+      << rb.error;
+}
+
 TEST(ReadImuCsv, BadCsvOptionsAndMappingsAreNamed) {
   CsvImportOptions o;
   std::string error;

@@ -38,13 +38,20 @@ struct CsvImportOptions {
   MagUnit mag = MagUnit::kMicroTesla;
   // The file's own header name of a column, for files whose header does not say t, ax, ...
   // (a phone app's export: {"ax", "Acceleration x (m/s^2)"}); matched without regard to case.
-  // Keys are the names of kCsvColumns.
+  // Keys: t, ax ay az, gx gy gz, mx my mz.
   std::map<std::string, std::string> columns;
+  // Exports with one file per sensor (most phone apps): the gyro and the magnetometer in files of
+  // their own (t and gx gy gz / mx my mz, the same names, mapping and units), put onto the
+  // accelerometer's stamps by linear interpolation. Accelerometer samples with no gyro around
+  // them (outside the gyro file's span, or in one of its gaps) are dropped; without a
+  // magnetometer around them they have none. Both are counted in notes.
+  std::string gyro_file, mag_file;
 };
 
 // The command-line options of a CSV import, one place for pdr_import and pdr_offline:
 // --time-unit s|ms|us|ns, --accel-unit mps2|g, --gyro-unit rads|degs, --mag-unit uT|T|gauss and
-// --column NAME=HEADER (repeatable; NAME one of t, ax ay az, gx gy gz, mx my mz). False when
+// --column NAME=HEADER (repeatable; NAME one of t, ax ay az, gx gy gz, mx my mz), --gyro-file F,
+// --mag-file F. False when
 // `flag` is none of them; a bad value sets *error (naming the flag and the value).
 bool applyCsvOption(const std::string& flag, const std::string& value, CsvImportOptions& options,
                     std::string* error);

@@ -165,11 +165,15 @@ const char* const kCsvOptionsHelp =
     "    --mag-unit uT|T|gauss      (default uT)\n"
     "    --column NAME=HEADER       read column NAME (t, ax ay az, gx gy gz, mx my mz) from the\n"
     "                               file's column HEADER, e.g. --column 'ax=Acceleration x\n"
-    "                               (m/s^2)'; repeat for each (case does not matter)\n";
+    "                               (m/s^2)'; repeat for each (case does not matter)\n"
+    "    --gyro-file F, --mag-file F  the gyro / magnetometer in files of their own (t and\n"
+    "                               gx gy gz / mx my mz), interpolated onto the accelerometer's\n"
+    "                               stamps (one file per sensor, as phone apps export)\n";
 
 bool isCsvOption(const std::string& flag) {
   return flag == "--time-unit" || flag == "--accel-unit" || flag == "--gyro-unit" ||
-         flag == "--mag-unit" || flag == "--column";
+         flag == "--mag-unit" || flag == "--column" || flag == "--gyro-file" ||
+         flag == "--mag-file";
 }
 
 bool applyCsvOption(const std::string& flag, const std::string& value, CsvImportOptions& options,
@@ -209,6 +213,16 @@ bool applyCsvOption(const std::string& flag, const std::string& value, CsvImport
         {"uT", O::MagUnit::kMicroTesla}, {"T", O::MagUnit::kTesla}, {"gauss", O::MagUnit::kGauss}};
     return choose(t, options.mag);
   }
+  if (flag == "--gyro-file" || flag == "--mag-file") {
+    std::string& file = flag == "--gyro-file" ? options.gyro_file : options.mag_file;
+    if (value.empty())
+      *error = flag + " needs a file name";
+    else if (!file.empty())
+      *error = flag + " is given twice";
+    else
+      file = value;
+    return true;
+  }
   if (flag != "--column") return false;  // isCsvOption's list, kept in step with this one
   const auto eq = value.find('=');
   const std::string name = eq == std::string::npos ? value : lower(trim(value.substr(0, eq)));
@@ -225,7 +239,12 @@ bool applyCsvOption(const std::string& flag, const std::string& value, CsvImport
   return true;
 }
 
-ReadResult readImuCsv(const std::string& path, const CsvImportOptions& o) {
+namespace {
+
+// One CSV table with the columns `own` (of kColumns; the file's names through o.columns), of which
+// t and the first triad are required, the other triads read where the file has them.
+ReadResult readCsvTable(const std::string& path, const CsvImportOptions& o,
+                        const std::vector<std::string>& own) {
   ReadResult r;
   std::ifstream in(path);
   if (!in) {
@@ -254,9 +273,10 @@ ReadResult readImuCsv(const std::string& path, const CsvImportOptions& o) {
     }
     in_file[name] = i;
   }
-  // Our column name -> index, through the caller's header names where given.
+  // Our column name -> index, through the caller's header names where given (a mapped name
+  // must be there).
   std::map<std::string, std::size_t> col;
-  for (const char* name : kColumns) {
+  for (const std::string& name : own) {
     const auto mapped = o.columns.find(name);
     const std::string wanted = mapped == o.columns.end() ? name : lower(mapped->second);
     const auto it = in_file.find(wanted);
@@ -268,14 +288,21 @@ ReadResult readImuCsv(const std::string& path, const CsvImportOptions& o) {
       return r;
     }
   }
-  for (const char* need : {"t", "ax", "ay", "az"}) {
-    if (!col.count(need)) {
-      r.error = where(path, r.lines) + "header has no column '" + need +
-                "' (needs t, ax, ay, az; optional gx gy gz, mx my mz; other header names are "
-                "given as NAME=HEADER)";
+  // own = t, then triads: "t, ax ay az" needed, "gx gy gz, mx my mz" optional.
+  auto triad = [&](std::size_t k) { return own[k] + " " + own[k + 1] + " " + own[k + 2]; };
+  const std::string needs = own[0] + ", " + triad(1);
+  std::string optional;
+  for (std::size_t k = 4; k + 2 < own.size(); k += 3)
+    optional += (optional.empty() ? "" : ", ") + triad(k);
+  for (std::size_t k = 0; k < 4; ++k) {
+    if (!col.count(own[k])) {
+      r.error = where(path, r.lines) + "header has no column '" + own[k] + "' (needs " + needs +
+                (optional.empty() ? "" : "; optional " + optional) +
+                "; other header names are given as NAME=HEADER)";
       return r;
     }
   }
+  bool has_accel = false;
   auto group = [&](const char* a, const char* b, const char* c, bool& present) {
     const int n = static_cast<int>(col.count(a) + col.count(b) + col.count(c));
     present = n == 3;
@@ -286,13 +313,14 @@ ReadResult readImuCsv(const std::string& path, const CsvImportOptions& o) {
     }
     return true;
   };
-  if (!group("gx", "gy", "gz", r.has_gyro) || !group("mx", "my", "mz", r.has_mag)) return r;
+  if (!group("ax", "ay", "az", has_accel) || !group("gx", "gy", "gz", r.has_gyro) ||
+      !group("mx", "my", "mz", r.has_mag))
+    return r;
   for (std::size_t i = 0; i < header.size(); ++i) {
     const bool used =
         std::any_of(col.begin(), col.end(), [&](const auto& c) { return c.second == i; });
     if (!used) r.notes.push_back("column '" + header[i] + "' ignored");
   }
-  if (!r.has_gyro) r.notes.push_back("no gyro columns: accelerometer-only recording");
   const double kt = unitsPerSecond(o.time);
   const double ka = o.accel == CsvImportOptions::AccelUnit::kG ? kStandardGravity : 1.0;
   const double kg = o.gyro == CsvImportOptions::GyroUnit::kDegPerSec ? M_PI / 180.0 : 1.0;
@@ -310,8 +338,10 @@ ReadResult readImuCsv(const std::string& path, const CsvImportOptions& o) {
                 std::to_string(r.samples.back().t) + ")");
       return r;
     }
-    if (!rows.getVector("ax", "ay", "az", s.accel)) return r;
-    s.accel *= ka;
+    if (has_accel) {
+      if (!rows.getVector("ax", "ay", "az", s.accel)) return r;
+      s.accel *= ka;
+    }
     if (r.has_gyro) {
       if (!rows.getVector("gx", "gy", "gz", s.gyro)) return r;
       s.has_gyro = true;
@@ -330,6 +360,89 @@ ReadResult readImuCsv(const std::string& path, const CsvImportOptions& o) {
     return r;
   }
   r.ok = true;
+  return r;
+}
+
+// Puts the triad `field` of a separately sampled file onto the main samples' stamps by linear
+// interpolation between the two samples around each stamp. A stamp outside the file's span, or
+// between two of its samples further apart than 5 median intervals (a gap, not a rate), gets
+// none: `drop` removes such main samples (the gyro: the rows would be accelerometer-only in the
+// middle of a recording), otherwise the triad is marked absent there. Both are counted in notes.
+void mergeTriad(ReadResult& main, const ReadResult& other, const std::string& other_path,
+                Eigen::Vector3d ImuSample::*field, bool ImuSample::*present, bool drop) {
+  const std::vector<ImuSample>& o = other.samples;
+  std::vector<double> dts;
+  for (std::size_t k = 1; k < o.size(); ++k) dts.push_back(o[k].t - o[k - 1].t);
+  double max_gap = 0.0;
+  if (!dts.empty()) {
+    std::nth_element(dts.begin(), dts.begin() + dts.size() / 2, dts.end());
+    max_gap = 5.0 * dts[dts.size() / 2];
+  }
+  std::vector<ImuSample> kept;
+  kept.reserve(main.samples.size());
+  std::size_t outside = 0, in_gaps = 0, j = 0;
+  for (ImuSample s : main.samples) {
+    // j: the last sample at or before s.t.
+    while (j + 1 < o.size() && o[j + 1].t <= s.t) ++j;
+    bool ok = false;
+    if (s.t < o.front().t || s.t > o.back().t) {
+      ++outside;
+    } else if (o[j].t == s.t) {
+      s.*field = o[j].*field;
+      ok = true;
+    } else if (o[j + 1].t - o[j].t <= max_gap) {
+      const double w = (s.t - o[j].t) / (o[j + 1].t - o[j].t);
+      s.*field = (1.0 - w) * (o[j].*field) + w * (o[j + 1].*field);
+      ok = true;
+    } else {
+      ++in_gaps;
+    }
+    s.*present = ok;
+    if (ok || !drop) kept.push_back(s);
+  }
+  const std::string what = drop ? " samples dropped" : " samples without it";
+  if (outside > 0)
+    main.notes.push_back(other_path + ": " + std::to_string(outside) + what +
+                         " outside its time span");
+  if (in_gaps > 0)
+    main.notes.push_back(other_path + ": " + std::to_string(in_gaps) + what +
+                         " in its gaps (longer than 5 median intervals)");
+  main.samples.swap(kept);
+}
+
+}  // namespace
+
+ReadResult readImuCsv(const std::string& path, const CsvImportOptions& o) {
+  std::vector<std::string> own = {"t", "ax", "ay", "az"};
+  if (o.gyro_file.empty()) own.insert(own.end(), {"gx", "gy", "gz"});
+  if (o.mag_file.empty()) own.insert(own.end(), {"mx", "my", "mz"});
+  ReadResult r = readCsvTable(path, o, own);
+  if (!r.ok) return r;
+  auto merge = [&](const std::string& file, const std::vector<std::string>& columns, bool& has,
+                   Eigen::Vector3d ImuSample::*field, bool ImuSample::*present, bool drop) {
+    if (file.empty()) return true;
+    const ReadResult other = readCsvTable(file, o, columns);
+    if (!other.ok) {
+      r.ok = false;
+      r.error = other.error;
+      return false;
+    }
+    for (const std::string& note : other.notes) r.notes.push_back(file + ": " + note);
+    mergeTriad(r, other, file, field, present, drop);
+    has = true;
+    return true;
+  };
+  if (!merge(o.gyro_file, {"t", "gx", "gy", "gz"}, r.has_gyro, &ImuSample::gyro,
+             &ImuSample::has_gyro, true) ||
+      !merge(o.mag_file, {"t", "mx", "my", "mz"}, r.has_mag, &ImuSample::mag, &ImuSample::has_mag,
+             false))
+    return r;
+  if (r.samples.empty()) {
+    r.ok = false;
+    r.error = path + ": no sample inside the time span of " + o.gyro_file;
+    return r;
+  }
+  if (!r.has_gyro) r.notes.push_back("no gyro columns: accelerometer-only recording");
   return r;
 }
 
