@@ -20,6 +20,7 @@
 #include <rosbag/view.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/MagneticField.h>
+#include <std_msgs/Float64.h>
 #include <tf2_msgs/TFMessage.h>
 #include <unistd.h>
 
@@ -163,7 +164,8 @@ class ResultBag {
     if (enabled_) bag_.write("imu/data_raw", m.header.stamp, m);
   }
   // imu/data as attitude_node publishes it (orientation body -> ENU, calibrated rates and
-  // acceleration), so replays and ./pdr report show the attitude too.
+  // acceleration) and step_node's moving index and forward velocity, so replays and
+  // ./pdr report show the attitude and the step detection too.
   void writeOriented(const pdr_fusion::PipelineOutput& o) {
     if (!enabled_) return;
     sensor_msgs::Imu m;
@@ -183,6 +185,12 @@ class ResultBag {
     m.linear_acceleration.y = o.accel.y();
     m.linear_acceleration.z = o.accel.z();
     bag_.write("imu/data", m.header.stamp, m);
+    // step_node's debug topics (the report's step figure draws them).
+    std_msgs::Float64 v;
+    v.data = o.moving_index;
+    bag_.write("pdr/moving_index", m.header.stamp, v);
+    v.data = o.forward_velocity;
+    bag_.write("pdr/forward_velocity", m.header.stamp, v);
   }
   void writeStep(const offline::OfflineStep& s, const offline::OfflinePose& p,
                  const DeadReckoning& odom, const ParticleFilter* filter, bool last) {
