@@ -37,6 +37,24 @@ TEST(ConfigValidation, MessagesNameParameterValueAndRange) {
   c = PipelineConfig{};
   c.steps.cadence_fraction = 1.0;
   EXPECT_EQ(errorOf(c), "steps.cadence_fraction = 1 is out of range [0, 1)");
+  c = PipelineConfig{};
+  c.steps.start_onset_fraction = 1.0;
+  EXPECT_EQ(errorOf(c), "steps.start_onset_fraction = 1 is out of range [0, 1)");
+  c = PipelineConfig{};
+  c.steps.turn_fill_ratio = 0.5;
+  EXPECT_EQ(errorOf(c), "steps.turn_fill_ratio = 0.5 is out of range [1, 5) (or 0 = off)");
+  c = PipelineConfig{};
+  c.steps.turn_fill_ratio = 0.0;  // off
+  EXPECT_EQ(errorOf(c), "");
+  c = PipelineConfig{};
+  c.steps.turn_fill_max_ratio = 1.5;  // not above turn_fill_ratio 1.75
+  EXPECT_EQ(errorOf(c), "steps.turn_fill_max_ratio = 1.5 is out of range (1.75, 5]");
+  c = PipelineConfig{};
+  c.steps.turn_steady_ratio = 0.9;
+  EXPECT_EQ(errorOf(c), "steps.turn_steady_ratio = 0.9 is out of range [1, 3]");
+  c = PipelineConfig{};
+  c.steps.turn_min_rate = 0.0;
+  EXPECT_EQ(errorOf(c), "steps.turn_min_rate = 0 is out of range (0, 10]");
 }
 
 TEST(ConfigValidation, EnumNamesAreChecked) {

@@ -36,7 +36,30 @@ struct Trial {
   std::size_t truth = 0;
   std::size_t detected = 0;
   double uturn_deg = 0.0;
+  // Detections matched one to one to the hand-checked footsteps' ends (heel strikes, the second
+  // sample of each pair), nearest first within kMatchWindow: the footsteps left unmatched are
+  // missed, the detections left unmatched are extra (false) steps.
+  std::size_t missed = 0, extra = 0;
 };
+
+constexpr double kMatchWindow = 0.35;  // [s] of a heel strike (a fraction of a step period)
+
+void matchSteps(std::vector<double> truth, std::vector<double> det, Trial& r) {
+  std::vector<bool> used(det.size(), false);
+  for (double h : truth) {
+    int best = -1;
+    for (std::size_t j = 0; j < det.size(); ++j) {
+      if (used[j] || std::abs(det[j] - h) > kMatchWindow) continue;
+      if (best < 0 || std::abs(det[j] - h) < std::abs(det[best] - h)) best = static_cast<int>(j);
+    }
+    if (best >= 0) {
+      used[best] = true;
+    } else {
+      ++r.missed;
+    }
+  }
+  r.extra = static_cast<std::size_t>(std::count(used.begin(), used.end(), false));
+}
 
 Trial runTrial(const fs::path& dir, const std::string& name, const PipelineConfig& config,
                bool use_gyro = true) {
@@ -47,6 +70,12 @@ Trial runTrial(const fs::path& dir, const std::string& name, const PipelineConfi
   r.truth = test::jsonPairCount(js, "LeftFootEvents", json_path) +
             test::jsonPairCount(js, "RightFootEvents", json_path);
   const std::vector<double> uturn = test::jsonNumberList(js, "UTurnBoundaries", json_path);
+  std::vector<double> heel_strikes;  // [sample]
+  for (const char* foot : {"LeftFootEvents", "RightFootEvents"}) {
+    const std::vector<double> ev = test::jsonNumberList(js, foot, json_path);
+    for (std::size_t i = 1; i < ev.size(); i += 2) heel_strikes.push_back(ev[i]);
+  }
+  std::vector<double> step_times;
   if (uturn.size() != 2) throw std::runtime_error(json_path + ": UTurnBoundaries is not a pair");
   const auto rec = test::readXsensText((dir / (name + "_lb.txt")).string());
   FusionPipeline p{config};
@@ -61,6 +90,7 @@ Trial runTrial(const fs::path& dir, const std::string& name, const PipelineConfi
     const auto o = p.process(s);
     if (!o) continue;
     r.detected += o->steps.size();
+    for (const StepEvent& e : o->steps) step_times.push_back(e.t);
     const double n = static_cast<double>(row.counter);
     if (n >= uturn[0] - rec.rate_hz && n < uturn[0]) {
       before += o->unwrapped_yaw;
@@ -71,7 +101,12 @@ Trial runTrial(const fs::path& dir, const std::string& name, const PipelineConfi
       ++na;
     }
   }
-  r.detected += p.finish().size();  // steps still held at a bout start
+  for (const StepEvent& e : p.finish()) {  // steps still held at a bout start
+    ++r.detected;
+    step_times.push_back(e.t);
+  }
+  for (double& h : heel_strikes) h /= rec.rate_hz;  // sample counter -> the rows' time base
+  matchSteps(heel_strikes, step_times, r);
   if (use_gyro && (nb == 0 || na == 0))
     throw std::runtime_error(name + ": no samples around the U-turn");
   r.uturn_deg = std::abs(after / na - before / nb) * 180.0 / M_PI;
@@ -80,7 +115,7 @@ Trial runTrial(const fs::path& dir, const std::string& name, const PipelineConfi
 
 struct CountFigures {
   double median = 0, p90 = 0, total = 0, uturn_median = 0, uturn_p90 = 0;
-  long detected = 0, truth = 0;
+  long detected = 0, truth = 0, missed = 0, extra = 0;
 };
 
 // Empty when the data set is absent.
@@ -111,9 +146,11 @@ CountFigures runAll(const fs::path& dir, const std::vector<std::string>& names,
     uturn_err.push_back(std::abs(t.uturn_deg - 180.0));
     f.truth += t.truth;
     f.detected += t.detected;
+    f.missed += t.missed;
+    f.extra += t.extra;
     if (print) {
-      std::printf("trial %s: %zu steps of %zu (%.1f%%), U-turn %.1f deg\n", name.c_str(),
-                  t.detected, t.truth, e, t.uturn_deg);
+      std::printf("trial %s: %zu steps of %zu (%.1f%%; %zu missed, %zu extra), U-turn %.1f deg\n",
+                  name.c_str(), t.detected, t.truth, e, t.missed, t.extra, t.uturn_deg);
     }
   }
   f.median = percentile(count_err, 0.5);
@@ -153,6 +190,10 @@ TEST(IpolGait, StepCountAndUTurnHeadingOnAllTrials) {
       "within 1 %%)\n",
       f.detected, f.truth, total);
   std::printf(
+      "[ FIGURE ] ipol-gait-dev steps matched to the hand-checked heel strikes (within %.2f s): "
+      "%ld missed, %ld extra (false) of %ld\n",
+      kMatchWindow, f.missed, f.extra, f.truth);
+  std::printf(
       "[ FIGURE ] ipol-gait-dev U-turn heading change error: median %.2f deg, 90th "
       "percentile %.2f deg (goal: median <= 5 deg)\n",
       uturn_median, f.uturn_p90);
@@ -160,8 +201,11 @@ TEST(IpolGait, StepCountAndUTurnHeadingOnAllTrials) {
   // the goals (1 % / 3 %); assert what is reached, with margin, so a regression shows.
   EXPECT_LE(std::abs(total), 1.0);
   EXPECT_LE(uturn_median, 5.0);
-  EXPECT_LE(median, 3.0);
-  EXPECT_LE(p90, 6.5);
+  EXPECT_LE(median, 2.75);
+  EXPECT_LE(p90, 4.0);
+  // Mismatches (a step found more than kMatchWindow from its heel strike counts once as missed
+  // and once as extra): a regression in where steps are found shows here.
+  EXPECT_LE(f.missed + f.extra, static_cast<long>(0.1 * f.truth));
 }
 
 TEST(IpolGait, VerticalDetectorAndAccelerometerOnly) {

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -170,6 +171,101 @@ TEST(StepDetector, BridgesAGapWhileWalkingFromTheCadence) {
   StepDetector still{StepDetectorConfig{}};
   run(still, 2.0, 5.0, -1.0);
   EXPECT_TRUE(still.bridgeGap(5.0, 6.0).empty());
+}
+
+TEST(StepDetector, APeakRightAfterTheMotionOnsetIsNoHeelStrike) {
+  // The moving index rises at 2.8 s with a quick forward push (the anticipatory postural
+  // adjustment) whose velocity peaks 0.1 s later; the walk at 1.8 Hz (period 0.556 s) starts at
+  // 3.2 s, its first velocity peak 0.58 s after the push's: far enough for the interval check
+  // (0.75 x 0.556 = 0.42 s), but the push came 0.1 s after the onset, less than half a period
+  // (the swing of a first step alone takes longer): not a heel strike.
+  auto runWithPush = [](const StepDetectorConfig& c) {
+    StepDetector d{c};
+    std::vector<StepEvent> out;
+    const double f = 1.8, t_on = 2.8, t_walk = 3.2;
+    for (int i = 0; i <= 1500; ++i) {
+      const double t = i * 0.01;
+      StepInput in;
+      in.t = t;
+      in.dt = i == 0 ? 0.0 : 0.01;
+      in.specific_force_norm = kG;
+      in.moving_index = t >= t_on ? 1.0 : -1.0;
+      if (t >= t_on && t < t_on + 0.2)
+        in.forward_accel = 4.0 * std::sin(2 * M_PI * 5.0 * (t - t_on));
+      if (t >= t_walk) in.forward_accel = 1.5 * std::sin(2 * M_PI * f * (t - t_walk));
+      d.update(in, out);
+    }
+    d.finish(out);
+    return std::make_pair(out, d.rejectedAtStart());
+  };
+  StepDetectorConfig off;
+  off.start_onset_fraction = 0.0;
+  const auto [without, rejected_off] = runWithPush(off);
+  const auto [with, rejected] = runWithPush(StepDetectorConfig{});
+  ASSERT_FALSE(without.empty());
+  ASSERT_FALSE(with.empty());
+  EXPECT_EQ(rejected_off, 0u);
+  EXPECT_LT(without.front().t, 3.2);  // the push counted as a step
+  EXPECT_EQ(rejected, 1u);
+  EXPECT_EQ(with.size() + 1, without.size());
+  EXPECT_GT(with.front().t, 3.2);
+  for (std::size_t i = 0; i < with.size(); ++i) EXPECT_EQ(with[i].index, i);
+}
+
+// Walking at 1.8 Hz with the pelvis' lateral sway (one sign change of the lateral velocity per
+// step); from t_pivot the forward oscillation pauses for one period (a pivot step that leaves
+// no forward-velocity peak) while the walker turns at `yaw_rate` from 0.5 s before to 1 s after.
+std::vector<StepEvent> runPivot(StepDetector& d, double yaw_rate, bool sway = true) {
+  std::vector<StepEvent> out;
+  const double f = 1.8, period = 1.0 / f, t_pivot = 10.0 * period;
+  for (int i = 0; i <= 1000; ++i) {
+    const double t = i * 0.01;
+    StepInput in;
+    in.t = t;
+    in.dt = i == 0 ? 0.0 : 0.01;
+    const bool pivot = t >= t_pivot && t < t_pivot + period;
+    in.forward_accel = pivot ? 0.0 : 1.5 * std::sin(2 * M_PI * f * t);
+    in.lateral_accel = sway ? 0.5 * std::sin(M_PI * f * t) : 0.0;
+    in.specific_force_norm = kG + 2.0 * std::sin(2 * M_PI * f * t);
+    in.yaw_rate = t >= t_pivot - 0.5 && t < t_pivot + 1.0 ? yaw_rate : 0.0;
+    in.moving_index = 1.0;
+    d.update(in, out);
+  }
+  d.finish(out);
+  return out;
+}
+
+TEST(StepDetector, APivotStepInATurnIsInferredFromTheCadenceAndTheLateralSway) {
+  StepDetector straight{StepDetectorConfig{}};
+  const auto base = runPivot(straight, 0.0);  // no turn: the pause is no pivot, nothing inferred
+  EXPECT_EQ(straight.turnFilledSteps(), 0u);
+  StepDetector turning{StepDetectorConfig{}};
+  const auto filled = runPivot(turning, 1.5);  // 86 deg/s
+  EXPECT_EQ(turning.turnFilledSteps(), 1u);
+  ASSERT_EQ(filled.size(), base.size() + 1);
+  // The inferred step lies half-way in the two-period interval, the interval split in two.
+  const double period = 1.0 / 1.8;
+  int found = 0;
+  for (std::size_t i = 1; i + 1 < filled.size(); ++i) {
+    EXPECT_EQ(filled[i].index, i);
+    double nearest = 1e9;
+    for (const StepEvent& b : base) nearest = std::min(nearest, std::abs(b.t - filled[i].t));
+    if (nearest < 0.05) continue;  // a detected step, as without the turn
+    ++found;
+    EXPECT_NEAR(filled[i].t - filled[i - 1].t, filled[i + 1].t - filled[i].t, 1e-9);
+    EXPECT_NEAR(filled[i].period, period, 0.1 * period);
+    EXPECT_NEAR(filled[i + 1].period, period, 0.1 * period);
+    EXPECT_NEAR(filled[i].t, 10.5 * period, 0.5 * period);  // in the pivot's period
+  }
+  EXPECT_EQ(found, 1);
+  // Without the lateral sway (no second swing in the interval) or with the option off: nothing.
+  StepDetector no_sway{StepDetectorConfig{}};
+  EXPECT_EQ(runPivot(no_sway, 1.5, false).size(), base.size());
+  EXPECT_EQ(no_sway.turnFilledSteps(), 0u);
+  StepDetectorConfig off;
+  off.turn_fill_ratio = 0.0;
+  StepDetector d_off{off};
+  EXPECT_EQ(runPivot(d_off, 1.5).size(), base.size());
 }
 
 }  // namespace

@@ -25,12 +25,30 @@
 // leading step whose period to the next is shorter than start_cadence_fraction x the bout's
 // median period is a postural adjustment before the first toe-off (weight shift, heel rise), not
 // a heel strike (the first steps from rest are never faster than the walker's cadence), and is
-// merged into the next step. The held steps are emitted together, with their own stamps, once
-// checked (or when the bout ends before reaching kStartSteps steps): the first steps of a bout
-// come out up to kStartSteps - 1 periods late. Conversely, when the forward motion began (the
-// velocity left its amplitude floor after a quiet second) more than two but at most three
-// periods before the first heel strike found, a first step from standing was too smooth to be
-// seen (its moving index rose only at the heel strike): it is inferred one period earlier.
+// merged into the next step; so is a leading peak less than start_onset_fraction x that period
+// after the motion began (by the moving index or the forward velocity): the swing of a first
+// step, from toe-off (the latest a start is noticed) to heel strike, takes about as long as a
+// walking swing, 0.7-0.8 of a step period, so such a peak is the forward push of the
+// anticipatory postural adjustment, not a heel strike. The bout's period is the median of the
+// held periods after the first two (those may hold the adjustments themselves). The held steps are
+// emitted together, with their own stamps, once checked (or when the bout ends before reaching
+// kStartSteps steps): the first steps of a bout come out up to kStartSteps - 1 periods late.
+// Conversely, when the forward motion began (the velocity left its amplitude floor after a quiet
+// second) more than two but at most three periods before the first heel strike found, a first step
+// from standing was too smooth to be seen (its moving index rose only at the heel strike): it is
+// inferred one period earlier. Pivot steps in turns: the pelvis' forward velocity in the heading
+// frame loses its oscillation while the walker turns on the spot, so a pivot step can leave no
+// peak. Its trace is in the lateral velocity (world y of the heading frame, band-limited as the
+// forward one): the pelvis sways towards the stance foot once per step, so the lateral velocity
+// changes sign once per step. When a step closes an interval that
+//   - lasted turn_fill_ratio to turn_fill_max_ratio x the running period (median of the last
+//     periods; about two periods: one step unseen),
+//   - saw at least two lateral swings (sign changes beyond +-min_amplitude_velocity / 2),
+//   - was turning: mean |yaw rate| >= turn_min_rate,
+//   - followed steady walking: the period before was at most turn_steady_ratio x the running
+//     period (not the scattered steps of someone standing about),
+// one step is inferred half-way (its stamp; period half the interval; the two share the
+// interval's strength). Needs the yaw rate (no filling without a gyroscope) and >= 3 periods.
 // Features of a step (accumulated from the previous detection to this one):
 //   period [s] since the previous step (a first step after standing: since the motion began,
 //     capped to max_step_interval); frequency = 1 / period [Hz];
@@ -68,12 +86,21 @@ struct StepDetectorConfig {
   double bridge_max_gap = 3.0;  // [s] [0, 10]
   // Gait initiation check (see above); 0 = off (every step emitted when detected).
   double start_cadence_fraction = 0.75;  // [-] [0, 1)
+  // Gait initiation: a bout's first peak less than this fraction of the bout's period after the
+  // motion began is no heel strike (see above); 0 = off.
+  double start_onset_fraction = 0.5;  // [-] [0, 1)
+  // Pivot steps in turns (see above); turn_fill_ratio 0 = off.
+  double turn_fill_ratio = 1.75;     // [-] 0 or [1, turn_fill_max_ratio): of the running period
+  double turn_fill_max_ratio = 3.0;  // [-] (turn_fill_ratio, 5]
+  double turn_steady_ratio = 1.25;   // [-] [1, 3]: the period before, of the running period
+  double turn_min_rate = 0.7;        // [rad/s] (0, 10]: mean |yaw rate| over the interval
 };
 
 struct StepInput {
   double t = 0.0;                    // [s]
   double dt = 0.0;                   // [s] since the previous sample
   double forward_accel = 0.0;        // [m/s^2] gravity removed
+  double lateral_accel = 0.0;        // [m/s^2] along the heading frame's y (left), gravity removed
   double vertical_accel = 0.0;       // [m/s^2] gravity removed
   double specific_force_norm = 0.0;  // [m/s^2] |f|, with gravity
   double heading = 0.0;              // [rad] walking heading (ENU yaw)
@@ -83,6 +110,7 @@ struct StepInput {
   double heading_variance = 0.0;  // [rad^2]
   bool heading_valid = true;
   double moving_index = 0.0;
+  double yaw_rate = 0.0;  // [rad/s] world z rate (0 without a gyroscope: no turn filling)
 };
 
 struct StepEvent {
@@ -101,7 +129,7 @@ struct StepEvent {
 class StepDetector {
  public:
   // Steps held at the start of a bout until its cadence is known (see above).
-  static constexpr std::size_t kStartSteps = 4;
+  static constexpr std::size_t kStartSteps = 5;
 
   explicit StepDetector(const StepDetectorConfig& config);  // throws ConfigError
   // One sample; the steps it completes (usually none or one; the checked start of a bout at
@@ -125,6 +153,7 @@ class StepDetector {
   std::uint32_t count() const { return count_; }        // steps emitted
   std::uint32_t rejectedAtStart() const { return rejected_start_; }
   std::uint32_t inferredFirstSteps() const { return inferred_first_; }
+  std::uint32_t turnFilledSteps() const { return turn_filled_; }  // pivot steps inferred
 
  private:
   struct PeakCandidate {
@@ -146,6 +175,8 @@ class StepDetector {
   double medianOf(const std::deque<double>& d) const;
   void resetFeatures(double t);
   void emit(StepEvent e, std::vector<StepEvent>& out);
+  // A detected (or inferred) step to the output, through the bout-start hold when one is open.
+  void dispatch(const StepEvent& e, bool bout_start, std::vector<StepEvent>& out);
   void flushStart(std::vector<StepEvent>& out);    // emit the held steps unchecked
   void confirmStart(std::vector<StepEvent>& out);  // check the held steps, then emit
 
@@ -165,12 +196,19 @@ class StepDetector {
   bool in_start_ = false;
   std::uint32_t rejected_start_ = 0;
   std::uint32_t inferred_first_ = 0;
+  std::uint32_t turn_filled_ = 0;
+  std::optional<StepEvent> filled_;  // a pivot step inferred before the step being taken
   double vel_onset_t_ = std::numeric_limits<double>::infinity();  // forward motion began
+  double bout_onset_t_ = 0.0;  // motion onset of the current bout (first step's period start)
   double last_loud_t_ = -std::numeric_limits<double>::infinity();
   // Features.
   double feat_start_t_ = 0.0;
   bool feat_started_ = false;
   double strength_ = 0.0, vmin_ = 0.0, vmax_ = 0.0, hsin_ = 0.0, hcos_ = 0.0, hvar_ = 0.0;
+  double turn_angle_ = 0.0;  // [rad] integral of |yaw rate| since the last step
+  double lat_prev_in_ = 0.0, lat_hp_ = 0.0, lat_vel_ = 0.0;  // lateral velocity, as vel_
+  int lateral_side_ = 0;    // sign of the last lateral swing beyond the hysteresis
+  int lateral_swings_ = 0;  // sign changes since the last step
   bool hvalid_ = true;
   double motion_onset_t_ = 0.0;
   bool was_moving_ = false;

@@ -1,4 +1,5 @@
 // Every Config of the fusion components is validated here, and only here.
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -78,6 +79,18 @@ void validate(const StepDetectorConfig& c, const std::string& p) {
   closed(p + "gravity", c.gravity, 9.7, 9.9);
   closed(p + "bridge_max_gap", c.bridge_max_gap, 0.0, 10.0);
   check(p + "start_cadence_fraction", c.start_cadence_fraction, 0.0, 1.0, false, true);
+  check(p + "start_onset_fraction", c.start_onset_fraction, 0.0, 1.0, false, true);
+  if (c.turn_fill_ratio != 0.0) {  // 0 = off
+    try {
+      check(p + "turn_fill_ratio", c.turn_fill_ratio, 1.0, 5.0, false, true);
+    } catch (const ConfigError& e) {
+      throw ConfigError(std::string(e.what()) + " (or 0 = off)");
+    }
+  }
+  check(p + "turn_fill_max_ratio", c.turn_fill_max_ratio, std::max(1.0, c.turn_fill_ratio), 5.0,
+        true, false);
+  closed(p + "turn_steady_ratio", c.turn_steady_ratio, 1.0, 3.0);
+  openClosed(p + "turn_min_rate", c.turn_min_rate, 0.0, 10.0);
 }
 
 void validate(const StepLengthConfig& c, const std::string& p) {

@@ -255,6 +255,7 @@ void FusionPipeline::stepStage(double t, double dt, const Eigen::Vector3d& accel
   in.t = t;
   in.dt = dt;
   in.forward_accel = a_world.dot(last_forward_);
+  in.lateral_accel = a_world.y() * last_forward_.x() - a_world.x() * last_forward_.y();
   in.vertical_accel = a_world.z();
   in.specific_force_norm = accel.norm();
   in.heading = out.walking_heading;
@@ -263,6 +264,7 @@ void FusionPipeline::stepStage(double t, double dt, const Eigen::Vector3d& accel
   in.heading_variance = yaw_var;
   in.heading_valid = heading_valid;
   in.moving_index = out.moving_index;
+  in.yaw_rate = has_gyro ? (q * gyro).z() : 0.0;
   const std::size_t before = out.steps.size();
   steps_.update(in, out.steps);
   counters_.steps += out.steps.size() - before;

@@ -48,14 +48,18 @@ void StepDetector::flushStart(std::vector<StepEvent>& out) {
 }
 
 void StepDetector::confirmStart(std::vector<StepEvent>& out) {
+  // The bout's cadence from its later steps (the first two periods may hold postural
+  // adjustments themselves).
   std::deque<double> bout_periods;
-  for (std::size_t i = 1; i < held_.size(); ++i) bout_periods.push_back(held_[i].period);
+  for (std::size_t i = 2; i < held_.size(); ++i) bout_periods.push_back(held_[i].period);
   const double cadence_period = medianOf(bout_periods);
+  const double min_start_interval = config_.start_cadence_fraction * cadence_period;
+  const double min_onset_lead = config_.start_onset_fraction * cadence_period;
   // The held steps' periods are the newest entries of periods_ (the first step of a bout has
   // none); they are rebuilt from the steps kept.
   for (std::size_t i = 1; i < held_.size() && !periods_.empty(); ++i) periods_.pop_back();
-  while (held_.size() > 2 &&
-         held_[1].t - held_[0].t < config_.start_cadence_fraction * cadence_period) {
+  while (held_.size() > 2 && (held_[1].t - held_[0].t < min_start_interval ||
+                              held_[0].t - bout_onset_t_ < min_onset_lead)) {
     // held_[0] was no heel strike: its interval belongs to the next step, which now opens the
     // bout (period since the motion began, as a first step's).
     StepEvent& next = held_[1];
@@ -145,6 +149,8 @@ void StepDetector::resetFeatures(double t) {
   vmin_ = std::numeric_limits<double>::infinity();
   vmax_ = -std::numeric_limits<double>::infinity();
   hsin_ = hcos_ = hvar_ = 0.0;
+  turn_angle_ = 0.0;
+  lateral_swings_ = 0;
   hvalid_ = true;
 }
 
@@ -164,6 +170,8 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
     hp_prev_in_ = in.forward_accel;
     hp_out_ = 0.0;
     vel_ = 0.0;
+    lat_prev_in_ = in.lateral_accel;
+    lat_hp_ = lat_vel_ = 0.0;
     lp_ = in.vertical_accel;
     filt_init_ = true;
   } else {
@@ -172,6 +180,9 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
     hp_out_ = alpha * (hp_out_ + in.forward_accel - hp_prev_in_);
     hp_prev_in_ = in.forward_accel;
     vel_ = alpha * (vel_ + hp_out_ * dt);  // leaky integral, same corner
+    lat_hp_ = alpha * (lat_hp_ + in.lateral_accel - lat_prev_in_);
+    lat_prev_in_ = in.lateral_accel;
+    lat_vel_ = alpha * (lat_vel_ + lat_hp_ * dt);
     const double wl = 2.0 * M_PI * config_.vertical_lowpass_hz;
     const double beta = wl * dt / (1.0 + wl * dt);
     lp_ += beta * (in.vertical_accel - lp_);
@@ -201,6 +212,16 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
     hsin_ += std::sin(in.heading);
     hcos_ += std::cos(in.heading);
   }
+  if (dt > 0.0) turn_angle_ += std::abs(in.yaw_rate) * dt;
+  // Lateral sway: one swing (a sign change of the lateral velocity beyond the hysteresis) per step.
+  {
+    const double h = 0.5 * config_.min_amplitude_velocity;
+    const int side = lat_vel_ > h ? 1 : (lat_vel_ < -h ? -1 : 0);
+    if (side != 0 && side != lateral_side_) {
+      if (lateral_side_ != 0) ++lateral_swings_;
+      lateral_side_ = side;
+    }
+  }
   hvar_ = in.heading_variance;
   hvalid_ = hvalid_ && in.heading_valid;
 
@@ -228,8 +249,26 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
       if (vel_onset_t_ < onset && c.t - vel_onset_t_ <= config_.max_step_interval) {
         onset = vel_onset_t_;
       }
+      bout_onset_t_ = onset;
       period = std::clamp(c.t - onset, config_.min_step_interval, config_.max_step_interval);
     } else {
+      // A pivot step in a turn that left no peak: an interval of about two running periods
+      // while turning holds one unseen step, inferred half-way (see the header).
+      const double span = in.t - feat_start_t_;
+      const bool turning = span > 0.0 && turn_angle_ / span >= config_.turn_min_rate;
+      const double running = periods_.size() >= 3 ? medianOf(periods_) : 0.0;
+      if (config_.turn_fill_ratio > 0.0 && turning && running > 0.0 && lateral_swings_ >= 2 &&
+          period >= config_.turn_fill_ratio * running &&
+          period <= config_.turn_fill_max_ratio * running &&
+          periods_.back() <= config_.turn_steady_ratio * running) {
+        period *= 0.5;
+        StepEvent m;
+        m.t = last_step_t_ + period;
+        filled_ = m;
+        periods_.push_back(period);
+        if (periods_.size() > kHistory) periods_.pop_front();
+        ++turn_filled_;
+      }
       periods_.push_back(period);
       if (periods_.size() > kHistory) periods_.pop_front();
     }
@@ -241,6 +280,13 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
     e.heading_variance = hvar_;
     e.heading_valid = hvalid_;
     e.amplitude = c.amplitude;
+    if (filled_) {
+      // The two steps share the interval's features: each gets half the strength.
+      e.strength *= 0.5;
+      const double t_mid = filled_->t;
+      filled_ = e;
+      filled_->t = t_mid;
+    }
     last_step_t_ = c.t;
     resetFeatures(in.t);
     out = e;
@@ -259,8 +305,17 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
     if (config_.method == StepMethod::Combined && moving_now) trackers[k]->remember(c->amplitude);
   }
   if (!out) return;
+  if (filled_) {
+    StepEvent m = *filled_;
+    filled_.reset();
+    dispatch(m, false, emitted);
+  }
+  dispatch(*out, bout_start, emitted);
+}
+
+void StepDetector::dispatch(const StepEvent& e, bool bout_start, std::vector<StepEvent>& emitted) {
   if (config_.start_cadence_fraction <= 0.0) {
-    emit(*out, emitted);
+    emit(e, emitted);
     return;
   }
   if (bout_start) {
@@ -268,10 +323,10 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
     in_start_ = true;
   }
   if (!in_start_) {
-    emit(*out, emitted);
+    emit(e, emitted);
     return;
   }
-  held_.push_back(*out);
+  held_.push_back(e);
   if (held_.size() >= kStartSteps) confirmStart(emitted);
 }
 

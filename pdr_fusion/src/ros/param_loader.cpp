@@ -84,6 +84,7 @@ PipelineConfig loadPipelineConfig(const ros::NodeHandle& pnh, CalibrationSource*
   read(pnh, "attitude/init_accel_tolerance", a.init_accel_tolerance);
   read(pnh, "attitude/init_gyro_tolerance", a.init_gyro_tolerance);
   read(pnh, "attitude/init_timeout", a.init_timeout);
+  read(pnh, "attitude/bias_confirm_time", a.bias_confirm_time);
   HeadingConfig& h = c.heading;
   read(pnh, "heading/initial_yaw", h.initial_yaw);
   read(pnh, "heading/gyro_noise_density", h.gyro_noise_density);
@@ -116,6 +117,12 @@ PipelineConfig loadPipelineConfig(const ros::NodeHandle& pnh, CalibrationSource*
   read(pnh, "steps/max_step_interval", s.max_step_interval);
   read(pnh, "steps/cadence_fraction", s.cadence_fraction);
   read(pnh, "steps/bridge_max_gap", s.bridge_max_gap);
+  read(pnh, "steps/start_cadence_fraction", s.start_cadence_fraction);
+  read(pnh, "steps/start_onset_fraction", s.start_onset_fraction);
+  read(pnh, "steps/turn_fill_ratio", s.turn_fill_ratio);
+  read(pnh, "steps/turn_fill_max_ratio", s.turn_fill_max_ratio);
+  read(pnh, "steps/turn_steady_ratio", s.turn_steady_ratio);
+  read(pnh, "steps/turn_min_rate", s.turn_min_rate);
   s.gravity = a.gravity;
   std::string placement = toString(c.placement);
   read(pnh, "placement", placement);
