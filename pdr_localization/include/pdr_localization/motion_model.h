@@ -3,15 +3,19 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <memory>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "pdr_localization/normal_sampler.h"
 #include "pdr_localization/random_engine.h"
 #include "pdr_localization/wall_map.h"
 
 namespace pdr_localization {
+
+class WallConstraint;
 
 // Injected into the filter: one seed, identical results.
 using RandomEngine = Xoshiro256pp;
@@ -36,7 +40,10 @@ struct Particle {
   double weight = 0.0;
 };
 
-double wrapAngle(double a);  // to [-pi, pi)
+// To [-pi, pi). Inline for the common case (a already in range, returned as given); the reduction
+// of other values is out of line.
+double wrapAngleReduce(double a);
+inline double wrapAngle(double a) { return a >= -M_PI && a < M_PI ? a : wrapAngleReduce(a); }
 // sin and cos of a together (|a| < 1e6): reduction to [-pi/4, pi/4] by multiples of pi/2 and
 // degree-13/14 Taylor polynomials, within 3e-14 of std::sin / std::cos there (tested); about
 // twice as fast as libm's sincos, which was the largest cost of a particle's move.
@@ -47,6 +54,10 @@ class MotionModel {
   virtual ~MotionModel() = default;
   // Moves one particle by one step, drawing its noise from `rng`.
   virtual void propagate(const StepInput& step, Particle& p, RandomEngine& rng) const = 0;
+  // Moves every particle by the step, in order: the same as propagate on each in turn (same draws,
+  // same results); a model may override it with a faster loop.
+  virtual void propagateAll(const StepInput& step, std::vector<Particle>& particles,
+                            RandomEngine& rng) const;
 };
 
 struct StepMotionConfig {
@@ -65,6 +76,15 @@ class StepMotionModel : public MotionModel {
  public:
   explicit StepMotionModel(const StepMotionConfig& config);  // throws std::invalid_argument
   void propagate(const StepInput& step, Particle& p, RandomEngine& rng) const override;
+  void propagateAll(const StepInput& step, std::vector<Particle>& particles,
+                    RandomEngine& rng) const override;
+  // propagateAll and, for each particle of non-zero weight, weight *= walls.weight(before, after)
+  // in the same loop (the particle still in cache); particles of weight 0 move (the same draws)
+  // but skip the wall test, whose factor could not change their weight. Returns the sum of the
+  // weights after the step (summed in particle order). Identical to propagate then weight per
+  // particle.
+  double propagateAndWeigh(const StepInput& step, std::vector<Particle>& particles,
+                           const WallConstraint& walls, RandomEngine& rng) const;
   const StepMotionConfig& config() const { return config_; }
 
  private:

@@ -14,22 +14,17 @@ namespace pdr_localization {
 
 class NormalSampler {
  public:
+  // The rectangle test inline (99 % of the draws); the wedges and the tail out of line, continuing
+  // the same loop (the same engine draws and results as one loop).
   template <typename Engine>
   double operator()(Engine& rng) const {
     static_assert(Engine::max() - Engine::min() == 0xFFFFFFFFFFFFFFFFULL,
                   "NormalSampler needs a 64-bit engine");
-    const Tables& t = tables_;
-    for (;;) {
-      const std::uint64_t r = rng() - Engine::min();
-      const int i = static_cast<int>(r & 0xFF);
-      const double u = 2.0 * (static_cast<double>(r >> 11) * 0x1.0p-53) - 1.0;  // [-1, 1)
-      if (std::fabs(u) < t.ratio[i]) return u * t.x[i];  // inside the layer's rectangle
-      if (i == 0) return tail(rng, u < 0.0);
-      const double x = u * t.x[i];
-      const double f0 = std::exp(-0.5 * (t.x[i] * t.x[i] - x * x));
-      const double f1 = std::exp(-0.5 * (t.x[i + 1] * t.x[i + 1] - x * x));
-      if (f1 + uniform(rng) * (f0 - f1) < 1.0) return x;
-    }
+    const std::uint64_t r = rng() - Engine::min();
+    const int i = static_cast<int>(r & 0xFF);
+    const double u = 2.0 * (static_cast<double>(r >> 11) * 0x1.0p-53) - 1.0;  // [-1, 1)
+    if (std::fabs(u) < tables_.ratio[i]) return u * tables_.x[i];  // inside the layer's rectangle
+    return outside(rng, i, u);
   }
 
  private:
@@ -51,6 +46,22 @@ class NormalSampler {
     }
   };
   Tables tables_;  // 4 KiB, built once per sampler
+  // Draw (i, u) fell outside layer i's rectangle: the wedge or tail test, then further draws.
+  template <typename Engine>
+  [[gnu::noinline]] double outside(Engine& rng, int i, double u) const {
+    const Tables& t = tables_;
+    for (;;) {
+      if (i == 0) return tail(rng, u < 0.0);
+      const double x = u * t.x[i];
+      const double f0 = std::exp(-0.5 * (t.x[i] * t.x[i] - x * x));
+      const double f1 = std::exp(-0.5 * (t.x[i + 1] * t.x[i + 1] - x * x));
+      if (f1 + uniform(rng) * (f0 - f1) < 1.0) return x;
+      const std::uint64_t r = rng() - Engine::min();
+      i = static_cast<int>(r & 0xFF);
+      u = 2.0 * (static_cast<double>(r >> 11) * 0x1.0p-53) - 1.0;
+      if (std::fabs(u) < t.ratio[i]) return u * t.x[i];
+    }
+  }
   template <typename Engine>
   static double uniform(Engine& rng) {  // (0, 1]
     return (static_cast<double>((rng() - Engine::min()) >> 11) + 1.0) * 0x1.0p-53;

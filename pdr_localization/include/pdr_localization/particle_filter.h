@@ -106,6 +106,9 @@ class ParticleFilter {
   ParticleFilterConfig config_;
   std::shared_ptr<const MotionModel> motion_;
   std::shared_ptr<const MapConstraint> constraint_;
+  // Set when motion_ / constraint_ are exactly these classes (applyStep's fused loop).
+  const StepMotionModel* step_motion_ = nullptr;
+  const WallConstraint* walls_ = nullptr;
   RandomEngine rng_;
   std::vector<Particle> particles_;
   std::deque<History> history_;

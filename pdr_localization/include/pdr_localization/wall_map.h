@@ -3,6 +3,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -34,7 +36,22 @@ class WallMap {
   // True when the closed segment a-b touches a wall cell (exact traversal, see grid_traversal.h).
   // Shortcuts with the same answer: a segment whose start (or start, middle and end) lie in cells
   // of enough clearance for its extent cannot reach a wall, so it is not traversed.
-  bool segmentCrossesWall(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
+  // Inline (the particle filter's inner loop); the traversal itself is out of line.
+  bool segmentCrossesWall(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
+    const Eigen::Vector2d ga = toGrid(a), gb = toGrid(b);
+    // Shortcuts with the traversal's answer. Every point p of the segment lies within g (infinity
+    // norm, grid cells) of one of the sample points q_k chosen below, and a closed cell touched by
+    // p lies within ceil(g) + 1 cells (Chebyshev) of q_k's cell; so when every q_k's cell has a
+    // clearance >= ceil(g) + 2, no touched cell is a wall. Samples: the start alone (g = extent),
+    // then start, middle and end (g = extent / 4).
+    const double extent = (gb - ga).cwiseAbs().maxCoeff();
+    if (extent < 250.0) {  // false for NaN: the traversal refuses those
+      if (clearAt(ga, static_cast<int>(std::ceil(extent)) + 2)) return false;
+      const int need = static_cast<int>(std::ceil(0.25 * extent)) + 2;
+      if (clearAt(ga, need) && clearAt(gb, need) && clearAt(0.5 * (ga + gb), need)) return false;
+    }
+    return traversalTouchesWall(ga, gb);
+  }
   // Chebyshev distance [cells] from cell (i, j) to the nearest wall cell, cells outside the grid
   // counting as walls (0 on a wall; saturates at 255). Precomputed, one byte a cell (cache).
   int clearance(int i, int j) const {
@@ -54,6 +71,15 @@ class WallMap {
     return Eigen::Vector2d((cos_ * dx + sin_ * dy) * inv_res_, (-sin_ * dx + cos_ * dy) * inv_res_);
   }
   double ox_ = 0.0, oy_ = 0.0, cos_ = 1.0, sin_ = 0.0, inv_res_ = 1.0;
+  // Whether grid point q (grid units) lies in a cell of clearance >= need.
+  bool clearAt(const Eigen::Vector2d& q, int need) const {
+    if (!(q.x() >= 0.0 && q.y() >= 0.0 && q.x() < width_ && q.y() < height_)) return false;
+    const int i = static_cast<int>(q.x()), j = static_cast<int>(q.y());
+    return clearance_[static_cast<std::size_t>(j) * width_ + static_cast<std::size_t>(i)] >= need;
+  }
+  // The exact traversal of grid segment ga-gb: true when a touched cell is a wall.
+  bool traversalTouchesWall(const Eigen::Vector2d& ga, const Eigen::Vector2d& gb) const;
+  int width_ = 0, height_ = 0;
 
   std::vector<uint8_t> wall_;
   std::vector<uint8_t> clearance_;

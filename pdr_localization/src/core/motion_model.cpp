@@ -6,17 +6,10 @@
 #include <stdexcept>
 
 namespace pdr_localization {
+namespace {
 
-double wrapAngle(double a) {
-  if (a >= -M_PI && a < M_PI) return a;  // the common case, exactly as given
-  const double two_pi = 2.0 * M_PI;
-  double r = std::fmod(a + M_PI, two_pi);
-  if (r < 0.0) r += two_pi;
-  r -= M_PI;
-  return r >= M_PI ? r - two_pi : r;
-}
-
-void sinCos(double a, double& s, double& c) {
+// sinCos, inlined into the particle loop (an exported function is called through the PLT).
+inline void sinCosInline(double a, double& s, double& c) {
   // pi/2 split in three parts (Cody-Waite) so that r = a - k pi/2 keeps full precision.
   constexpr double kTwoOverPi = 0.63661977236758134308;
   constexpr double kP1 = 1.5707963267341256e+00;
@@ -60,6 +53,19 @@ void sinCos(double a, double& s, double& c) {
   }
 }
 
+}  // namespace
+
+double wrapAngleReduce(double a) {
+  if (a >= -M_PI && a < M_PI) return a;  // the common case, exactly as given
+  const double two_pi = 2.0 * M_PI;
+  double r = std::fmod(a + M_PI, two_pi);
+  if (r < 0.0) r += two_pi;
+  r -= M_PI;
+  return r >= M_PI ? r - two_pi : r;
+}
+
+void sinCos(double a, double& s, double& c) { sinCosInline(a, s, c); }
+
 std::string StepMotionConfig::validate() const {
   std::ostringstream e;
   auto bad = [](double v) { return !std::isfinite(v); };
@@ -84,22 +90,68 @@ StepMotionModel::StepMotionModel(const StepMotionConfig& config) : config_(confi
   if (!error.empty()) throw std::invalid_argument("StepMotionConfig: " + error);
 }
 
-void StepMotionModel::propagate(const StepInput& step, Particle& p, RandomEngine& rng) const {
-  const NormalSampler& n01 = n01_;
-  p.scale += config_.scale_walk_sigma * n01(rng);
+namespace {
+
+// The step's noise sigmas, the same for every particle.
+struct StepSigmas {
+  double length, heading;
+};
+inline StepSigmas stepSigmas(const StepMotionConfig& config, const StepInput& step) {
+  return {std::sqrt(std::max(step.length_variance, 0.0) +
+                    config.length_sigma_min * config.length_sigma_min),
+          std::sqrt(std::max(step.heading_variance, 0.0) +
+                    config.heading_sigma_min * config.heading_sigma_min)};
+}
+
+// One particle's move (the model's definition; propagate, propagateAll and propagateAndWeigh all
+// run this).
+inline void moveParticle(const StepMotionConfig& config, const NormalSampler& n01,
+                         const StepInput& step, const StepSigmas& sigma, Particle& p,
+                         RandomEngine& rng) {
+  p.scale += config.scale_walk_sigma * n01(rng);
   // std::min / max inline (fmin / fmax are libm calls); same results, NaN included.
-  p.scale = std::min(config_.scale_max, std::max(config_.scale_min, p.scale));
-  p.heading_offset = wrapAngle(p.heading_offset + config_.offset_walk_sigma * n01(rng));
-  const double sl = std::sqrt(std::max(step.length_variance, 0.0) +
-                              config_.length_sigma_min * config_.length_sigma_min);
-  const double sh = std::sqrt(std::max(step.heading_variance, 0.0) +
-                              config_.heading_sigma_min * config_.heading_sigma_min);
-  const double length = std::max(0.0, p.scale * (step.length + sl * n01(rng)));
-  const double heading = step.heading + p.heading_offset + sh * n01(rng);
+  p.scale = std::min(config.scale_max, std::max(config.scale_min, p.scale));
+  p.heading_offset = wrapAngle(p.heading_offset + config.offset_walk_sigma * n01(rng));
+  const double length = std::max(0.0, p.scale * (step.length + sigma.length * n01(rng)));
+  const double heading = step.heading + p.heading_offset + sigma.heading * n01(rng);
   double sn, cs;
-  sinCos(heading, sn, cs);
+  sinCosInline(heading, sn, cs);
   p.x += length * cs;
   p.y += length * sn;
+}
+
+}  // namespace
+
+void MotionModel::propagateAll(const StepInput& step, std::vector<Particle>& particles,
+                               RandomEngine& rng) const {
+  for (auto& p : particles) propagate(step, p, rng);
+}
+
+void StepMotionModel::propagate(const StepInput& step, Particle& p, RandomEngine& rng) const {
+  moveParticle(config_, n01_, step, stepSigmas(config_, step), p, rng);
+}
+
+void StepMotionModel::propagateAll(const StepInput& step, std::vector<Particle>& particles,
+                                   RandomEngine& rng) const {
+  const StepSigmas sigma = stepSigmas(config_, step);
+  for (auto& p : particles) moveParticle(config_, n01_, step, sigma, p, rng);
+}
+
+double StepMotionModel::propagateAndWeigh(const StepInput& step, std::vector<Particle>& particles,
+                                          const WallConstraint& walls, RandomEngine& rng) const {
+  const StepSigmas sigma = stepSigmas(config_, step);
+  const WallMap& map = walls.map();
+  double total = 0.0;
+  for (auto& p : particles) {
+    const double x0 = p.x, y0 = p.y;
+    moveParticle(config_, n01_, step, sigma, p, rng);
+    if (p.weight == 0.0) continue;  // 0 * factor = 0: no test needed, total += 0
+    if (map.segmentCrossesWall(Eigen::Vector2d(x0, y0), Eigen::Vector2d(p.x, p.y))) {
+      p.weight *= 0.0;  // as weight(before, after) = 0 (keeps the sign of a negative zero)
+    }
+    total += p.weight;
+  }
+  return total;
 }
 
 WallConstraint::WallConstraint(std::shared_ptr<const WallMap> map) : map_(std::move(map)) {

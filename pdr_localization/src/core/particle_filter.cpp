@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <typeinfo>
 
 namespace pdr_localization {
 namespace {
@@ -63,6 +64,12 @@ ParticleFilter::ParticleFilter(const ParticleFilterConfig& config,
   const std::string error = config.validate();
   if (!error.empty()) throw std::invalid_argument("ParticleFilterConfig: " + error);
   if (!motion_ || !constraint_) throw std::invalid_argument("ParticleFilter: null model");
+  // The usual pair (exactly these classes, not subclasses): one fused loop without virtual calls.
+  if (typeid(*motion_) == typeid(StepMotionModel) &&
+      typeid(*constraint_) == typeid(WallConstraint)) {
+    step_motion_ = static_cast<const StepMotionModel*>(motion_.get());
+    walls_ = static_cast<const WallConstraint*>(constraint_.get());
+  }
 }
 
 void ParticleFilter::initGaussian(const Eigen::Vector3d& pose, const Eigen::Matrix3d& covariance,
@@ -159,11 +166,15 @@ void ParticleFilter::drawAround(const PoseEstimate& c, double position_sigma, do
 
 bool ParticleFilter::applyStep(const StepInput& step) {
   double total = 0.0;
-  for (auto& p : particles_) {
-    const Particle before = p;
-    motion_->propagate(step, p, rng_);
-    p.weight *= constraint_->weight(before, p);
-    total += p.weight;
+  if (step_motion_ && walls_) {
+    total = step_motion_->propagateAndWeigh(step, particles_, *walls_, rng_);
+  } else {
+    for (auto& p : particles_) {
+      const Particle before = p;
+      motion_->propagate(step, p, rng_);
+      p.weight *= constraint_->weight(before, p);
+      total += p.weight;
+    }
   }
   if (!(total > 0.0)) return false;
   for (auto& p : particles_) p.weight /= total;

@@ -75,6 +75,8 @@ WallMap::WallMap(const OccupancyGrid& grid, const WallMapConfig& config)
   cos_ = std::cos(grid.info().origin_yaw);
   sin_ = std::sin(grid.info().origin_yaw);
   inv_res_ = 1.0 / grid.resolution();
+  width_ = w;
+  height_ = h;
 }
 
 void WallMap::computeClearance() {
@@ -120,26 +122,13 @@ bool WallMap::isFree(const Eigen::Vector2d& world) const {
   return !isWallCell(c.x(), c.y());
 }
 
-bool WallMap::segmentCrossesWall(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
-  const Eigen::Vector2d ga = toGrid(a), gb = toGrid(b);
-  // Shortcuts with the traversal's answer. Every point p of the segment lies within g (infinity
-  // norm, grid cells) of one of the sample points q_k chosen below, and a closed cell touched by p
-  // lies within ceil(g) + 1 cells (Chebyshev) of q_k's cell; so when every q_k's cell has a
-  // clearance >= ceil(g) + 2, no touched cell is a wall. Samples: the start alone (g = extent),
-  // then start, middle and end (g = extent / 4).
-  const double extent = (gb - ga).cwiseAbs().maxCoeff();
-  if (extent < 250.0) {  // false for NaN: the traversal refuses those
-    auto clear = [this](const Eigen::Vector2d& q, int need) {
-      if (!(q.x() >= 0.0 && q.y() >= 0.0 && q.x() < grid_.width() && q.y() < grid_.height()))
-        return false;
-      const int i = static_cast<int>(q.x()), j = static_cast<int>(q.y());
-      return clearance_[grid_.index(i, j)] >= need;
-    };
-    if (clear(ga, static_cast<int>(std::ceil(extent)) + 2)) return false;
-    const int need = static_cast<int>(std::ceil(0.25 * extent)) + 2;
-    if (clear(ga, need) && clear(gb, need) && clear(0.5 * (ga + gb), need)) return false;
-  }
-  const bool all_free = traverseSegment(ga, gb, [this](int i, int j) { return !isWallCell(i, j); });
+bool WallMap::traversalTouchesWall(const Eigen::Vector2d& ga, const Eigen::Vector2d& gb) const {
+  // A cell inside the grid is a wall exactly when its clearance is 0 (one array for the shortcuts
+  // and the traversal: fewer cache lines).
+  const bool all_free = traverseSegment(ga, gb, [this](int i, int j) {
+    return i >= 0 && j >= 0 && i < width_ && j < height_ &&
+           clearance_[static_cast<std::size_t>(j) * width_ + static_cast<std::size_t>(i)] != 0;
+  });
   return !all_free;
 }
 
