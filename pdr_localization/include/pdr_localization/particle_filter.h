@@ -119,8 +119,7 @@ class ParticleFilter {
   // Scratch space reused from step to step (occupiedBins, resample, computeEstimate).
   mutable std::vector<std::uint64_t> bin_table_;
   std::vector<Particle> resample_buffer_;
-  std::vector<int> label_;
-  std::vector<long> cell_of_, stack_;
+  std::vector<int> label_, cell_of_, stack_;
   std::vector<double> cluster_weight_;
 };
 

@@ -37,7 +37,8 @@ class WallMap {
   // Shortcuts with the same answer: a segment whose start (or start, middle and end) lie in cells
   // of enough clearance for its extent cannot reach a wall, so it is not traversed.
   // Inline (the particle filter's inner loop); the traversal itself is out of line.
-  bool segmentCrossesWall(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
+  [[gnu::always_inline]] bool segmentCrossesWall(const Eigen::Vector2d& a,
+                                                 const Eigen::Vector2d& b) const {
     const Eigen::Vector2d ga = toGrid(a), gb = toGrid(b);
     // Shortcuts with the traversal's answer. Every point p of the segment lies within g (infinity
     // norm, grid cells) of one of the sample points q_k chosen below, and a closed cell touched by
@@ -72,7 +73,7 @@ class WallMap {
   }
   double ox_ = 0.0, oy_ = 0.0, cos_ = 1.0, sin_ = 0.0, inv_res_ = 1.0;
   // Whether grid point q (grid units) lies in a cell of clearance >= need.
-  bool clearAt(const Eigen::Vector2d& q, int need) const {
+  [[gnu::always_inline]] bool clearAt(const Eigen::Vector2d& q, int need) const {
     if (!(q.x() >= 0.0 && q.y() >= 0.0 && q.x() < width_ && q.y() < height_)) return false;
     const int i = static_cast<int>(q.x()), j = static_cast<int>(q.y());
     return clearance_[static_cast<std::size_t>(j) * width_ + static_cast<std::size_t>(i)] >= need;

@@ -327,9 +327,13 @@ void ParticleFilter::computeEstimate() {
   }
   const double inv_cell = 1.0 / cell;
   // Scratch buffers kept from step to step (no allocation per step once grown).
+  // The grid has a border of empty cells (no bounds test in the flood fill); labels are the same
+  // whatever the fill's order, cluster numbers follow particle order.
+  const int stride = static_cast<int>(nx) + 2;
   std::vector<int>& label = label_;
-  std::vector<long>& cell_of = cell_of_;
-  label.assign(static_cast<std::size_t>(nx * ny), -2);  // -2 empty, -1 unlabelled
+  std::vector<int>& cell_of = cell_of_;  // padded cell, then (after labelling) cluster; -1 dead
+  label.assign(static_cast<std::size_t>(stride) * static_cast<std::size_t>(ny + 2),
+               -2);  // -2 empty, -1 unlabelled
   cell_of.resize(particles_.size());
   for (std::size_t k = 0; k < particles_.size(); ++k) {
     const auto& p = particles_[k];
@@ -339,39 +343,37 @@ void ParticleFilter::computeEstimate() {
     }
     const long cx = std::min(nx - 1, static_cast<long>((p.x - x0) * inv_cell));
     const long cy = std::min(ny - 1, static_cast<long>((p.y - y0) * inv_cell));
-    cell_of[k] = cy * nx + cx;
+    cell_of[k] = static_cast<int>(cy + 1) * stride + static_cast<int>(cx + 1);
     label[cell_of[k]] = -1;
   }
+  const int neighbours[8] = {-stride - 1, -stride,    -stride + 1, -1,
+                             1,           stride - 1, stride,      stride + 1};
   int clusters = 0;
-  std::vector<long>& stack = stack_;
+  std::vector<int>& stack = stack_;
   std::vector<double>& cluster_weight = cluster_weight_;
   cluster_weight.clear();
   for (std::size_t k = 0; k < particles_.size(); ++k) {
-    const long start = cell_of[k];
+    const int start = cell_of[k];
     if (start < 0) continue;
     if (label[start] == -1) {
       label[start] = clusters;
       stack.assign(1, start);
       while (!stack.empty()) {
-        const long c = stack.back();
+        const int c = stack.back();
         stack.pop_back();
-        const long cx = c % nx, cy = c / nx;
-        for (long dy = -1; dy <= 1; ++dy) {
-          for (long dx = -1; dx <= 1; ++dx) {
-            const long ux = cx + dx, uy = cy + dy;
-            if (ux < 0 || uy < 0 || ux >= nx || uy >= ny) continue;
-            const long u = uy * nx + ux;
-            if (label[u] == -1) {
-              label[u] = clusters;
-              stack.push_back(u);
-            }
+        for (const int d : neighbours) {
+          const int u = c + d;
+          if (label[u] == -1) {
+            label[u] = clusters;
+            stack.push_back(u);
           }
         }
       }
       ++clusters;
       cluster_weight.push_back(0.0);
     }
-    cluster_weight[label[start]] += particles_[k].weight;
+    cell_of[k] = label[start];
+    cluster_weight[cell_of[k]] += particles_[k].weight;
   }
   // The largest weight; labels follow particle order, so ties go to the earliest particle.
   int best = 0;
@@ -383,7 +385,7 @@ void ParticleFilter::computeEstimate() {
   // tangent at that reference: the offsets d = wrap(b - b_ref) averaged, exact for a cluster
   // narrower than a half turn, and no sine or cosine per particle).
   std::size_t first = 0;
-  while (cell_of[first] < 0 || label[cell_of[first]] != best) ++first;
+  while (cell_of[first] != best) ++first;
   const double rx = particles_[first].x, ry = particles_[first].y;
   const double rb = particles_[first].heading_offset;
   double w = 0.0, sc = 0.0;
@@ -391,7 +393,7 @@ void ParticleFilter::computeEstimate() {
   Eigen::Matrix3d mm = Eigen::Matrix3d::Zero();
   for (std::size_t k = first; k < particles_.size(); ++k) {
     const auto& p = particles_[k];
-    if (cell_of[k] < 0 || label[cell_of[k]] != best) continue;
+    if (cell_of[k] != best) continue;
     const Eigen::Vector3d d(p.x - rx, p.y - ry, wrapAngle(p.heading_offset - rb));
     w += p.weight;
     sc += p.weight * p.scale;
