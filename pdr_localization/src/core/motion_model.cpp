@@ -9,7 +9,7 @@ namespace pdr_localization {
 namespace {
 
 // sinCos, inlined into the particle loop (an exported function is called through the PLT).
-inline void sinCosInline(double a, double& s, double& c) {
+[[gnu::always_inline]] inline void sinCosInline(double a, double& s, double& c) {
   // pi/2 split in three parts (Cody-Waite) so that r = a - k pi/2 keeps full precision.
   constexpr double kTwoOverPi = 0.63661977236758134308;
   constexpr double kP1 = 1.5707963267341256e+00;
@@ -105,9 +105,10 @@ inline StepSigmas stepSigmas(const StepMotionConfig& config, const StepInput& st
 
 // One particle's move (the model's definition; propagate, propagateAll and propagateAndWeigh all
 // run this).
-inline void moveParticle(const StepMotionConfig& config, const NormalSampler& n01,
-                         const StepInput& step, const StepSigmas& sigma, Particle& p,
-                         RandomEngine& rng) {
+[[gnu::always_inline]] inline void moveParticle(const StepMotionConfig& config,
+                                                const NormalSampler& n01, const StepInput& step,
+                                                const StepSigmas& sigma, Particle& p,
+                                                RandomEngine& rng) {
   p.scale += config.scale_walk_sigma * n01(rng);
   // std::min / max inline (fmin / fmax are libm calls); same results, NaN included.
   p.scale = std::min(config.scale_max, std::max(config.scale_min, p.scale));

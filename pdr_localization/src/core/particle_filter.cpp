@@ -349,7 +349,9 @@ void ParticleFilter::computeEstimate() {
   const int neighbours[8] = {-stride - 1, -stride,    -stride + 1, -1,
                              1,           stride - 1, stride,      stride + 1};
   int clusters = 0;
+  // Each cell is pushed at most once: a stack of one slot per living particle suffices.
   std::vector<int>& stack = stack_;
+  if (stack.size() < particles_.size()) stack.resize(particles_.size());
   std::vector<double>& cluster_weight = cluster_weight_;
   cluster_weight.clear();
   for (std::size_t k = 0; k < particles_.size(); ++k) {
@@ -357,15 +359,16 @@ void ParticleFilter::computeEstimate() {
     if (start < 0) continue;
     if (label[start] == -1) {
       label[start] = clusters;
-      stack.assign(1, start);
-      while (!stack.empty()) {
-        const int c = stack.back();
-        stack.pop_back();
+      int* const base = stack.data();
+      int* top = base;
+      *top++ = start;
+      while (top != base) {
+        const int c = *--top;
         for (const int d : neighbours) {
           const int u = c + d;
           if (label[u] == -1) {
             label[u] = clusters;
-            stack.push_back(u);
+            *top++ = u;
           }
         }
       }
