@@ -116,6 +116,9 @@ class ParticleFilter {
   ParticleFilterConfig config_;
   std::shared_ptr<const MotionModel> motion_;
   std::shared_ptr<const MapConstraint> constraint_;
+  // Set when motion_ / constraint_ are exactly these classes (applyStep's fused loop).
+  const StepMotionModel* step_motion_ = nullptr;
+  const WallConstraint* walls_ = nullptr;
   RandomEngine rng_;
   std::vector<Particle> particles_;
   std::deque<History> history_;
@@ -128,8 +131,7 @@ class ParticleFilter {
   // Scratch space reused from step to step (occupiedBins, resample, computeEstimate).
   mutable std::vector<std::uint64_t> bin_table_;
   std::vector<Particle> resample_buffer_;
-  std::vector<int> label_;
-  std::vector<long> cell_of_, stack_;
+  std::vector<int> label_, cell_of_, stack_;
   std::vector<double> cluster_weight_;
 };
 
