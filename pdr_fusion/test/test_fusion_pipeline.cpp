@@ -42,12 +42,15 @@ TEST(FusionPipeline, TiltedSensorWalkCountsStepsAndTracksTheUTurn) {
   WalkSpec s;
   s.turn_start = 9.0;
   s.gyro_bias = Eigen::Vector3d(0.003, -0.002, 0.004);
+  // Learning needs stationary_hold (1 s) after the attitude's start, and a sample counts once
+  // bias_confirm_time (2 s) old: a 5 s stand.
+  s.stand = 5.0;
   int expected = 0;
   const auto samples = makeWalk(s, &expected);
   FusionPipeline p{configFor(s)};
   const WalkRun r = runAll(p, samples);
   EXPECT_NEAR(r.steps, expected, 1);
-  // Bias learned during the 3 s stand.
+  // Bias learned during the stand.
   EXPECT_LT((p.heading().gyroBias() - s.mount * s.gyro_bias).norm(), 5e-4);
   // Walking heading before and after the turn.
   const StepEvent& first = r.events.at(3);

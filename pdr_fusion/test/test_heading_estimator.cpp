@@ -24,9 +24,11 @@ TEST(HeadingEstimator, LearnsTheBiasWhileStationaryAndThenHoldsHeading) {
   const Eigen::Vector3d bias(0.004, -0.003, 0.006);
   HeadingEstimator h{HeadingConfig{}};
   // Noise-free samples: the Kalman average converges as p / (p + r) with p0 = r = 1e-4:
-  // after n samples the error is bias / (n + 1).
-  for (int i = 0; i < 500; ++i) h.update(0.01, bias, 0.0, 0.0, true);
-  EXPECT_LT((h.gyroBias() - bias).norm(), bias.norm() / 500);
+  // after n samples the error is bias / (n + 1). Of 7 s, the last bias_confirm_time (2 s) is
+  // still provisional: n = 500 (give or take one, by the rounding of the summed time steps).
+  for (int i = 0; i < 700; ++i) h.update(0.01, bias, 0.0, 0.0, true);
+  EXPECT_LT((h.gyroBias() - bias).norm(), bias.norm() / 495);
+  EXPECT_GT((h.gyroBias() - bias).norm(), bias.norm() / 505);
   // Walking straight for 60 s with the same bias: no drift left.
   for (int i = 0; i < 6000; ++i) h.update(0.01, bias, 0.0, 0.0, false);
   EXPECT_NEAR(h.unwrappedYaw(), 0.0, 60 * bias.norm() / 500);
@@ -34,6 +36,34 @@ TEST(HeadingEstimator, LearnsTheBiasWhileStationaryAndThenHoldsHeading) {
   HeadingEstimator raw{HeadingConfig{}};
   for (int i = 0; i < 6000; ++i) raw.update(0.01, bias, 0.0, 0.0, false);
   EXPECT_NEAR(raw.unwrappedYaw(), 0.36, 1e-6);
+}
+
+TEST(HeadingEstimator, AMotionStartReportedLateIsNeitherLearnedNorLost) {
+  // 4 s still, then a slow turn at 0.03 rad/s (below bias_rate_threshold) that the caller
+  // reports as motion only 0.5 s late, as a motion detector's window does.
+  const Eigen::Vector3d bias(0.002, 0.0, 0.003), turn(0.0, 0.0, 0.03);
+  auto run = [&](HeadingEstimator& h) {
+    for (int i = 0; i < 400; ++i) h.update(0.01, bias, 0.0, 0.0, true);
+    for (int i = 0; i < 50; ++i) h.update(0.01, bias + turn, 0.0, 0.0, true);
+    for (int i = 0; i < 200; ++i) h.update(0.01, bias + turn, 0.0, 0.0, false);
+  };
+  HeadingEstimator h{HeadingConfig{}};
+  run(h);
+  // 200 still samples used (the last 2 s were provisional): bias error bias / 201; the turn's
+  // 50 reported late are dropped.
+  EXPECT_LT((h.gyroBias() - bias).norm(), bias.norm() / 195);
+  // The whole turn is in the yaw: 0.03 rad/s for 2.5 s, less the bias error's share (the
+  // rolled-back samples carry the estimate of their time, bias / (k + 1) after k samples: at most
+  // 0.01 s * 0.003 rad/s * sum 1 / (k + 1) over 450 samples = 2e-4 rad).
+  EXPECT_NEAR(h.unwrappedYaw(), 0.075, 3e-4);
+  // Learning at once (bias_confirm_time 0) takes the start of the turn for bias: after 400
+  // samples a further 50 pull it by about 50 / 451 of the 0.03 rad/s, and the yaw loses it.
+  HeadingConfig at_once;
+  at_once.bias_confirm_time = 0.0;
+  HeadingEstimator g{at_once};
+  run(g);
+  EXPECT_GT(g.gyroBias().z() - bias.z(), 0.0025);
+  EXPECT_LT(g.unwrappedYaw(), 0.075 - 0.01);
 }
 
 TEST(HeadingEstimator, ASlowTurnIsNotTakenForBias) {

@@ -6,6 +6,7 @@
 // printed as [ FIGURE ] lines.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -138,20 +139,40 @@ TEST(FusionOnSimulation, WalkingAccelerationIsAsStrongAsOnRealWalks) {
 }
 
 TEST(FusionOnSimulation, HeadingDriftWithTheDefaultSensorErrors) {
-  // Three minutes of the loop (turns in both directions, rooms, corridor).
+  // Three minutes of the loop (turns in both directions, rooms, corridor), on several walks: one
+  // walk's drift is one draw of the gyro's bias random walk (2e-5 rad/s/sqrt(s): about 1.6 deg
+  // in 3 min, 1 sigma) and of the simulator's 100 Hz sampling of the body rate, whose jumps where
+  // a corner's arc meets a straight cannot be integrated exactly (about 0.6 deg per corner,
+  // 1 sigma; at 1000 Hz this vanishes). The median over the walks is the figure.
   pdr_sim::Scenario sc = pdr_sim::loadScenario("loop");
   sc.duration = 190.0;
-  for (const bool calibrated : {true, false}) {
-    const WalkFigures r = runPipeline(sc, 4, calibrated);
+  std::vector<double> calibrated, uncalibrated;
+  double minutes = 0.0;
+  for (std::uint64_t seed = 1; seed <= 7; ++seed) {
+    const WalkFigures c = runPipeline(sc, seed, true);
+    const WalkFigures u = runPipeline(sc, seed, false);
+    calibrated.push_back(c.drift_deg_per_min);
+    uncalibrated.push_back(u.drift_deg_per_min);
+    minutes = c.walk_minutes;
     std::printf(
-        "[ FIGURE ] loop %.1f min walking, %s: heading drift %.3f deg/min (goal <= 1 "
-        "deg/min)\n",
-        r.walk_minutes, calibrated ? "calibrated with the true model" : "uncalibrated",
-        r.drift_deg_per_min);
-    // Short of the goal (about 2.5 deg/min even with an error-free sensor: the heading's Euler
-    // kinematics take the tilt errors above); guarded at what is reached, with margin.
-    if (calibrated) EXPECT_LE(r.drift_deg_per_min, 3.0);
+        "[ FIGURE ] loop seed %d: heading drift %.3f deg/min calibrated, %.3f uncalibrated\n",
+        static_cast<int>(seed), c.drift_deg_per_min, u.drift_deg_per_min);
   }
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  std::printf(
+      "[ FIGURE ] loop %.1f min walking, median of 7 walks: heading drift %.3f deg/min "
+      "calibrated with the true model, %.3f uncalibrated (goal <= 1 deg/min)\n",
+      minutes, median(calibrated), median(uncalibrated));
+  EXPECT_LE(median(calibrated), 1.0);
+  // An error-free sensor leaves only the sampling of the corners.
+  sc.sensor = pdr_sim::SensorParams::ideal();
+  const WalkFigures ideal = runPipeline(sc, 4, false);
+  std::printf("[ FIGURE ] loop seed 4, error-free sensor: heading drift %.3f deg/min\n",
+              ideal.drift_deg_per_min);
+  EXPECT_LE(ideal.drift_deg_per_min, 1.0);
 }
 
 }  // namespace

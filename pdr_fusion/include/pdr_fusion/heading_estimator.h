@@ -5,7 +5,13 @@
 // while stationary: the caller says when (moving index below zero for `stationary_hold` seconds,
 // no step recently, and the rate itself below `bias_rate_threshold`, so a slow steady turn is not
 // taken for bias). A scalar Kalman filter per axis averages the bias; its variance feeds the
-// heading variance:
+// heading variance. A motion detector needs a moment to notice a start (a gait initiation turns
+// the pelvis slowly at first), so a stationary sample is provisional for bias_confirm_time: it
+// updates the bias only once it is that old with learning uninterrupted since; when learning stops
+// first, the provisional samples are dropped and the yaw increments held meanwhile are added back
+// (the start of the motion is not lost). While learning the yaw is held: standing still it does
+// not change.
+//
 //   var_yaw grows by gyro_noise_density^2 * dt (angle random walk) and by the bias uncertainty
 //   (coupled 2-state covariance of [yaw, bias_z_equivalent]); var_bias by bias_random_walk^2 * dt.
 // Optional magnetometer aiding (off by default: indoor fields are disturbed): a tilt-compensated
@@ -16,6 +22,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <deque>
 
 namespace pdr_fusion {
 
@@ -28,6 +35,9 @@ struct HeadingConfig {
   double bias_measurement_sigma = 0.01;  // [rad/s] (0, 1]: one stationary sample's noise
   double stationary_hold = 1.0;          // [s] [0, 60]: moving index <= 0 this long first
   double step_quiet_time = 1.5;          // [s] [0, 60]: and no step for this long
+  double bias_confirm_time = 2.0;        // [s] [0, 60]: provisional learning (0 = at once); two
+                                         //  moving-detector windows: its index lags a slow
+                                         //  start by up to one window
   bool use_magnetometer = false;
   double mag_gain = 0.05;           // [1/s] (0, 10]: pull towards the magnetic heading
   double mag_norm_tolerance = 0.1;  // [-] (0, 1]: relative | |m| - reference | allowed
@@ -62,7 +72,21 @@ class HeadingEstimator {
   std::uint64_t gimbalLockSamples() const { return gimbal_lock_; }
 
  private:
+  // A stationary sample not yet used for the bias (see above).
+  struct Provisional {
+    Eigen::Vector3d gyro;  // [rad/s] raw rate
+    double t;              // [s] since the estimator started
+    double dt;             // [s]
+    double held_yaw;       // [rad] yaw increment held
+  };
+  void learnFrom(const Eigen::Vector3d& gyro);  // one Kalman update of the bias
+  void dropProvisional(double gain);
+  // Propagation of the [yaw, bias] covariance over dt at the rate gain 1 / |cos(pitch)|.
+  void propagate(double dt, double gain);
+
   HeadingConfig config_;
+  std::deque<Provisional> provisional_;
+  double clock_ = 0.0;  // [s] sum of the dt seen
   double yaw_;
   double p_yy_ = 0.0, p_yb_ = 0.0, p_bb_;
   Eigen::Vector3d bias_ = Eigen::Vector3d::Zero();

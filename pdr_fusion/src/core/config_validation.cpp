@@ -53,6 +53,7 @@ void validate(const HeadingConfig& c, const std::string& p) {
   openClosed(p + "bias_measurement_sigma", c.bias_measurement_sigma, 0.0, 1.0);
   closed(p + "stationary_hold", c.stationary_hold, 0.0, 60.0);
   closed(p + "step_quiet_time", c.step_quiet_time, 0.0, 60.0);
+  closed(p + "bias_confirm_time", c.bias_confirm_time, 0.0, 60.0);
   openClosed(p + "mag_gain", c.mag_gain, 0.0, 10.0);
   openClosed(p + "mag_norm_tolerance", c.mag_norm_tolerance, 0.0, 1.0);
   openClosed(p + "mag_dip_tolerance", c.mag_dip_tolerance, 0.0, 1.0);

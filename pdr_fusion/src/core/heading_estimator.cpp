@@ -26,6 +26,7 @@ void HeadingEstimator::reset() {
   p_yy_ = 0.0;
   p_yb_ = 0.0;
   learning_ = false;
+  provisional_.clear();
 }
 
 double HeadingEstimator::yaw() const { return wrapAngle(yaw_); }
@@ -35,22 +36,39 @@ double HeadingEstimator::update(double dt, const Eigen::Vector3d& gyro, double r
   return update(dt, gyro, std::sin(roll), std::cos(roll), std::cos(pitch), stationary);
 }
 
+void HeadingEstimator::propagate(double dt, double gain) {
+  // Covariance of [yaw, b] with yaw_dot = rate - b_err: F = [[1, -dt], [0, 1]].
+  const double arw = config_.gyro_noise_density * config_.gyro_noise_density * gain * gain;
+  p_yy_ += dt * (-2.0 * gain * p_yb_) + dt * dt * gain * gain * p_bb_ + arw * dt;
+  p_yb_ -= dt * gain * p_bb_;
+}
+
+void HeadingEstimator::learnFrom(const Eigen::Vector3d& gyro) {
+  // Scalar Kalman update of each bias axis with the raw rate as measurement.
+  const double r = config_.bias_measurement_sigma * config_.bias_measurement_sigma;
+  const double k = p_bb_ / (p_bb_ + r);
+  bias_ += k * (gyro - bias_);
+  // The yaw error correlated with the old bias error is not observable here; drop the
+  // correlation in proportion (the bias error it came from shrinks).
+  p_yb_ *= (1.0 - k);
+  p_bb_ *= (1.0 - k);
+}
+
+void HeadingEstimator::dropProvisional(double gain) {
+  // Not stationary after all: the held yaw increments and the variance growth are restored.
+  for (const Provisional& s : provisional_) {
+    yaw_ += s.held_yaw;
+    propagate(s.dt, gain);
+  }
+  provisional_.clear();
+}
+
 double HeadingEstimator::update(double dt, const Eigen::Vector3d& gyro, double sin_roll,
                                 double cos_roll, double cos_pitch, bool stationary) {
   if (!(dt > 0.0)) return yaw();
-  const Eigen::Vector3d w = gyro - bias_;
-  learning_ = stationary && w.norm() < config_.bias_rate_threshold;
-  if (learning_) {
-    // Scalar Kalman update of each bias axis with the raw rate as measurement.
-    const double r = config_.bias_measurement_sigma * config_.bias_measurement_sigma;
-    const double k = p_bb_ / (p_bb_ + r);
-    bias_ += k * (gyro - bias_);
-    // The yaw error correlated with the old bias error is not observable here; drop the
-    // correlation in proportion (the bias error it came from shrinks).
-    p_yb_ *= (1.0 - k);
-    p_bb_ *= (1.0 - k);
-  }
+  clock_ += dt;
   const Eigen::Vector3d wc = gyro - bias_;
+  learning_ = stationary && wc.norm() < config_.bias_rate_threshold;
   const double cp = cos_pitch;
   double rate = 0.0;
   if (std::abs(cp) > 1e-3) {
@@ -58,16 +76,20 @@ double HeadingEstimator::update(double dt, const Eigen::Vector3d& gyro, double s
   } else {
     ++gimbal_lock_;  // heading undefined at pitch +-90 degrees: hold it
   }
-  if (!learning_) yaw_ += rate * dt;  // standing still: the yaw does not change
-
-  // Covariance of [yaw, b] with yaw_dot = rate - b_err: F = [[1, -dt], [0, 1]].
   const double gain = std::abs(cp) > 1e-3 ? 1.0 / std::abs(cp) : 1.0;
-  const double arw = config_.gyro_noise_density * config_.gyro_noise_density * gain * gain;
-  const double brw = config_.bias_random_walk * config_.bias_random_walk;
-  if (!learning_) {
-    p_yy_ += dt * (-2.0 * gain * p_yb_) + dt * dt * gain * gain * p_bb_ + arw * dt;
-    p_yb_ -= dt * gain * p_bb_;
+  if (learning_) {
+    // Provisional: the yaw is held and the sample waits until it is bias_confirm_time old.
+    provisional_.push_back({gyro, clock_, dt, rate * dt});
+    while (!provisional_.empty() && clock_ - provisional_.front().t >= config_.bias_confirm_time) {
+      learnFrom(provisional_.front().gyro);
+      provisional_.pop_front();
+    }
+  } else {
+    if (!provisional_.empty()) dropProvisional(gain);
+    yaw_ += rate * dt;
+    propagate(dt, gain);
   }
+  const double brw = config_.bias_random_walk * config_.bias_random_walk;
   p_bb_ += brw * dt;
   return yaw();
 }
