@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "pdr_fusion/attitude_filter.h"
 #include "pdr_fusion/config_error.h"
 
@@ -97,6 +99,7 @@ TEST(AttitudeFilter, CrossoverSetsTheAccelerometerTimeScale) {
   auto errorAfter = [](double fc) {
     AttitudeConfig c;
     c.crossover_hz = fc;
+    c.innovation_floor = 1.0;  // the crossover alone (the gate would take the step for motion)
     AttitudeFilter f{c};
     for (int i = 0; i < 50; ++i) {
       f.update(0.01, Eigen::Vector3d(0, 0, kG), Eigen::Vector3d::Zero());
@@ -107,6 +110,42 @@ TEST(AttitudeFilter, CrossoverSetsTheAccelerometerTimeScale) {
   };
   EXPECT_LT(errorAfter(0.5), 0.2 * kDeg);
   EXPECT_GT(errorAfter(0.05), 2 * kDeg);
+}
+
+TEST(AttitudeFilter, TheInnovationGateTakesAStartingWalkersAccelerationForMotion) {
+  // Standing level, then a forward acceleration of 1 m/s^2 for 0.5 s without any rotation (a
+  // gait initiation before the trunk moves): |f| grows by a^2 / 2g = 0.05 m/s^2 only, so the
+  // |f| weight stays near 1. Without the gate the filter takes kp * dv / g = 0.89 * 0.5 / 9.81
+  // = 0.045 rad (2.6 deg) of it as tilt; with it, the weight drops to its floor (|e| = 0.1 rad is
+  // beyond innovation_tolerance), about a tenth of that.
+  auto pitchErrorAfterPulse = [](double floor) {
+    AttitudeConfig c;
+    c.innovation_floor = floor;
+    AttitudeFilter f{c};
+    for (int i = 0; i < 100; ++i)
+      f.update(0.01, Eigen::Vector3d(0, 0, kG), Eigen::Vector3d::Zero());
+    double worst = 0.0;
+    for (int i = 0; i < 50; ++i) {
+      f.update(0.01, Eigen::Vector3d(1.0, 0, kG), Eigen::Vector3d::Zero(), true);
+      worst = std::max(worst, std::abs(f.pitch()));
+    }
+    return worst;
+  };
+  EXPECT_GT(pitchErrorAfterPulse(1.0), 1.5 * kDeg);
+  EXPECT_LT(pitchErrorAfterPulse(0.1), 0.4 * kDeg);
+}
+
+TEST(AttitudeFilter, ALargeTiltErrorStillConvergesThroughTheGate) {
+  // Initialised level, then held still at 10 degrees of roll: the gate holds the weight at its
+  // floor until the error is below innovation_tolerance (about ln(0.17 / 0.05) / (0.1 kp) = 14 s),
+  // then converges at the full rate.
+  AttitudeFilter f{AttitudeConfig{}};
+  for (int i = 0; i < 50; ++i) f.update(0.01, Eigen::Vector3d(0, 0, kG), Eigen::Vector3d::Zero());
+  const Eigen::Quaterniond q = quaternionFromEuler(10 * kDeg, 0, 0);
+  for (int i = 0; i < 200; ++i) f.update(0.01, stillAccel(q), Eigen::Vector3d::Zero());
+  EXPECT_GT(std::abs(f.roll() - 10 * kDeg), 5 * kDeg);  // slow at first
+  for (int i = 0; i < 4000; ++i) f.update(0.01, stillAccel(q), Eigen::Vector3d::Zero());
+  EXPECT_LT(std::abs(f.roll() - 10 * kDeg), 0.2 * kDeg);
 }
 
 TEST(AttitudeFilter, InvalidConfigNamesTheParameter) {

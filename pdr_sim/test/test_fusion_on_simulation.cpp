@@ -98,12 +98,14 @@ TEST(FusionOnSimulation, TiltErrorWhileWalking) {
         "[ FIGURE ] %s: roll RMS error %.3f deg, pitch RMS error %.3f deg while walking (goal "
         "<= 0.5 deg)\n",
         name, r.roll_rms_deg, r.pitch_rms_deg);
-    // Roll meets the goal. Pitch does not yet: the start of a walk accelerates the body by
-    // ~1-2 m/s within a step, which the accelerometer cannot tell from a forward tilt; the
-    // complementary filter takes kp * dv / g of it (about 3 degrees at 90 cm) and sheds it only
-    // slowly while walking. Guarded at what is reached, with margin.
+    // Roll meets the goal. Pitch meets it on the slow walk and the loop, not yet on the 60 and
+    // 90 cm walks (about 0.65 deg): the forward speed's oscillation within a step (+-25 % of
+    // the speed, 3-5 m/s^2 at the step frequency) still leaks through the filter's low-pass.
+    // The start of a walk no longer costs degrees: the innovation gate takes the starting
+    // walker's acceleration, which |f| and the moving index do not see, for motion. Guarded
+    // at what is reached, with margin.
     EXPECT_LE(r.roll_rms_deg, 0.5) << name;
-    EXPECT_LE(r.pitch_rms_deg, 3.5) << name;
+    EXPECT_LE(r.pitch_rms_deg, 1.0) << name;
   }
 }
 

@@ -9,7 +9,11 @@
 // one (complementary). Written in the feedback form on the gravity direction (so it works at any
 // mounting tilt, e.g. a sensor pitched 60 degrees):
 //   e      = f_hat x v_hat          (tilt error, body frame; |e| ~ angle for small errors)
-//   w      = accelerometer trust in [0, 1], 1 at |f| = g, 0 at | |f| - g | >= accel_tolerance
+//   w      = accelerometer trust in [0, 1], 1 at |f| = g, 0 at | |f| - g | >= accel_tolerance,
+//            times the innovation gate max(innovation_floor, 1 - |e| / innovation_tolerance):
+//            the walker's own horizontal acceleration (a gait initiation, a stop, a turn) turns
+//            f away from the gyro-carried gravity at once, a tilt error builds up only slowly;
+//            the floor lets a large error (initialised while moving) still converge, slower
 //   b_dot  = -ki * w * e            (integral term: learns a constant gyro bias)
 //   omega  = gyro - b + kp * w * e  (proportional term)
 //   q_dot  = 1/2 q (0, omega)
@@ -45,6 +49,8 @@ struct AttitudeConfig {
   double init_gyro_tolerance = 0.2;   // [rad/s] (0, 5]: ... and |gyro| below this
   double init_timeout = 3.0;          // [s] (0, 600]: initialise from whatever came after this long
   double bias_confirm_time = 1.0;     // [s] [0, 60]: see above (0 = increments final at once)
+  double innovation_tolerance = 0.05;  // [rad] (0, 3.2]: |e| at which the gate reaches its floor
+  double innovation_floor = 0.1;       // [-] (0, 1]: weight left beyond it (1 = no gate)
 };
 
 class AttitudeFilter {
@@ -56,8 +62,10 @@ class AttitudeFilter {
   // Returns true once initialised.
   // still = false: the walker is moving; the bias integral is held and its increments of the
   // last bias_confirm_time are dropped (see above).
+  // has_gyro = false (accelerometer-only device, gyro zero): no innovation gate (nothing
+  // carries gravity between samples but the accelerometer itself).
   bool update(double dt, const Eigen::Vector3d& accel, const Eigen::Vector3d& gyro,
-              bool still = true);
+              bool still = true, bool has_gyro = true);
   void reset();
 
   bool initialised() const { return initialised_; }

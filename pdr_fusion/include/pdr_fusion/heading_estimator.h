@@ -21,6 +21,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 #include <deque>
 
@@ -96,6 +97,9 @@ class HeadingEstimator {
   std::uint64_t mag_accepted_ = 0, mag_rejected_ = 0, gimbal_lock_ = 0;
 };
 
-double wrapAngle(double a);  // to (-pi, pi]
+double wrapAngleSlow(double a);      // wrapAngle outside [-pi, pi)
+inline double wrapAngle(double a) {  // to [-pi, pi)
+  return (a >= -M_PI && a < M_PI) ? a : wrapAngleSlow(a);
+}
 
 }  // namespace pdr_fusion

@@ -6,7 +6,8 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <deque>
+#include <cstddef>
+#include <vector>
 
 namespace pdr_fusion {
 
@@ -29,8 +30,11 @@ class MovingDetector {
   struct Entry {
     double t, a, w;
   };
+  void push(const Entry& e);
   MovingDetectorConfig config_;
-  std::deque<Entry> window_;
+  // The window's samples, oldest first, in a ring buffer that grows when full.
+  std::vector<Entry> ring_;
+  std::size_t head_ = 0, size_ = 0;
   double sa_ = 0, saa_ = 0, sw_ = 0, sww_ = 0;  // running sums (offset by the first sample)
   double a0_ = 0, w0_ = 0;
   bool have_offset_ = false;

@@ -74,7 +74,7 @@ void AttitudeFilter::initialiseFrom(const Eigen::Vector3d& mean_accel) {
 }
 
 bool AttitudeFilter::update(double dt, const Eigen::Vector3d& accel, const Eigen::Vector3d& gyro,
-                            bool still) {
+                            bool still, bool has_gyro) {
   const double g = config_.gravity;
   if (!initialised_) {
     const bool still = std::abs(accel.norm() - g) < config_.init_accel_tolerance &&
@@ -127,8 +127,19 @@ bool AttitudeFilter::update(double dt, const Eigen::Vector3d& accel, const Eigen
   if (norm > 1e-6) {
     last_weight_ = std::max(0.0, 1.0 - std::abs(norm - g) / config_.accel_tolerance);
     const Eigen::Vector3d f_hat = accel / norm;
-    const Eigen::Vector3d v_hat = q_.conjugate() * Eigen::Vector3d::UnitZ();
+    // World z in body axes: the third row of R(q), straight from the quaternion.
+    const double qw = q_.w(), qx = q_.x(), qy = q_.y(), qz = q_.z();
+    const Eigen::Vector3d v_hat(2.0 * (qx * qz - qw * qy), 2.0 * (qy * qz + qw * qx),
+                                1.0 - 2.0 * (qx * qx + qy * qy));
     const Eigen::Vector3d e = f_hat.cross(v_hat);
+    // Innovation gate: a tilt error only builds up slowly (gyro bias, the filter's own
+    // dynamics), while the walker's own horizontal acceleration turns the measured specific
+    // force away from the gravity the gyro carried at once (0.1 rad per 1 m/s^2), before |f|
+    // or a variance-based motion index notice (a gait initiation changes |f| by a^2 / 2g only).
+    if (has_gyro) {
+      last_weight_ *=
+          std::max(config_.innovation_floor, 1.0 - e.norm() / config_.innovation_tolerance);
+    }
     if (still) {
       batch_new_ -= ki_ * last_weight_ * e * dt;
       batch_age_ += dt;

@@ -42,6 +42,8 @@ void validate(const AttitudeConfig& c, const std::string& p) {
   openClosed(p + "init_gyro_tolerance", c.init_gyro_tolerance, 0.0, 5.0);
   openClosed(p + "init_timeout", c.init_timeout, 0.0, 600.0);
   closed(p + "bias_confirm_time", c.bias_confirm_time, 0.0, 60.0);
+  openClosed(p + "innovation_tolerance", c.innovation_tolerance, 0.0, 3.2);
+  openClosed(p + "innovation_floor", c.innovation_floor, 0.0, 1.0);
 }
 
 void validate(const HeadingConfig& c, const std::string& p) {

@@ -37,6 +37,24 @@ const char* toString(StepMethod m) {
 }
 
 namespace {
+// Ry(pitch) Rx(roll) from the sines and cosines of the angles (pitch in [-pi/2, pi/2], so
+// cos_pitch >= 0): half angles by cos(a/2) = sqrt((1 + cos a) / 2), sin(a/2) = sin a / (2
+// cos(a/2)), or from the sine's side when cos(a/2) is small (roll beyond +-90 degrees).
+Eigen::Quaterniond tiltQuaternion(double sin_roll, double cos_roll, double sin_pitch,
+                                  double cos_pitch) {
+  double cr, sr;
+  if (cos_roll >= 0.0) {
+    cr = std::sqrt(0.5 * (1.0 + cos_roll));
+    sr = sin_roll / (2.0 * cr);
+  } else {
+    sr = std::copysign(std::sqrt(0.5 * (1.0 - cos_roll)), sin_roll);
+    cr = sin_roll / (2.0 * sr);
+  }
+  const double cp = std::sqrt(0.5 * (1.0 + cos_pitch));
+  const double sp = sin_pitch / (2.0 * cp);
+  return Eigen::Quaterniond(cp * cr, cp * sr, sp * cr, -sp * sr);
+}
+
 const PipelineConfig& validated(const PipelineConfig& c) {
   validate(c);
   return c;
@@ -139,7 +157,7 @@ std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
   out.accel = accel;
   // The tilt filter's bias integral learns only while not walking (moving index of the previous
   // sample; see AttitudeFilter::update).
-  out.initialised = attitude_.update(dt, accel, gyro, !(moving_.index() > 0.0));
+  out.initialised = attitude_.update(dt, accel, gyro, !(moving_.index() > 0.0), has_gyro);
   if (!out.initialised) return out;
 
   if (!have_mount_) {
@@ -151,6 +169,8 @@ std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
     forward_degenerate_ = f.norm() < 0.1;
     if (forward_degenerate_) f = Eigen::Vector3d::UnitX();
     forward_level_ = f.normalized();
+    bias_level_ = heading_.gyroBias();
+    bias_body_ = q_mount_.conjugate() * bias_level_;
     have_mount_ = true;
   }
   const Eigen::Quaterniond q_level = (attitude_.quaternion() * q_mount_.conjugate()).normalized();
@@ -160,7 +180,8 @@ std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
   const double r20 = 2.0 * (qx * qz - qw * qy);
   const double r21 = 2.0 * (qy * qz + qw * qx);
   const double r22 = 1.0 - 2.0 * (qx * qx + qy * qy);
-  const double cos_pitch = std::sqrt(std::max(0.0, 1.0 - r20 * r20));
+  const double sin_pitch = std::clamp(-r20, -1.0, 1.0);
+  const double cos_pitch = std::sqrt(1.0 - sin_pitch * sin_pitch);
   const double rn = std::sqrt(r21 * r21 + r22 * r22);
   const double sin_roll = rn > 0.0 ? r21 / rn : 0.0;
   const double cos_roll = rn > 0.0 ? r22 / rn : 1.0;
@@ -175,31 +196,36 @@ std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
     }
     const bool stationary = still_time_ >= config_.heading.stationary_hold &&
                             s.t - steps_.lastStepTime() >= config_.heading.step_quiet_time;
-    heading_.update(dt, gyro_level, sin_roll, cos_roll, cos_pitch, stationary);
+    yaw = heading_.update(dt, gyro_level, sin_roll, cos_roll, cos_pitch, stationary);
     out.stationary = heading_.learning();
     if (s.mag) {
       if (s.mag->allFinite()) {
         const double roll = std::atan2(r21, r22);
         const double pitch = std::asin(std::clamp(-r20, -1.0, 1.0));
-        heading_.updateMagnetometer(dt, q_mount_ * *s.mag, roll, pitch);
+        if (heading_.updateMagnetometer(dt, q_mount_ * *s.mag, roll, pitch)) yaw = heading_.yaw();
       } else {
         ++counters_.non_finite_mag;
       }
     }
-    yaw = heading_.yaw();
     yaw_var = heading_.yawVariance();
     out.unwrapped_yaw = heading_.unwrappedYaw();
   }
-  out.gyro = gyro - q_mount_.conjugate() * heading_.gyroBias();
-  // Rz(yaw) Ry(pitch) Rx(roll) = Rz(yaw - yaw_level) q_level.
-  const double half =
-      0.5 * (yaw - std::atan2(2.0 * (qx * qy + qw * qz), 1.0 - 2.0 * (qy * qy + qz * qz)));
+  if (heading_.gyroBias() != bias_level_) {  // changes only while learning
+    bias_level_ = heading_.gyroBias();
+    bias_body_ = q_mount_.conjugate() * bias_level_;
+  }
+  out.gyro = gyro - bias_body_;
+  // q_level = Rz(yaw_level) T with T = Ry(pitch) Rx(roll): the estimated heading replaces
+  // yaw_level, Rz(yaw) T. T from the half angles of the sines and cosines above.
+  const double half = 0.5 * yaw;
   const Eigen::Quaterniond q_level_yawed =
-      Eigen::Quaterniond(std::cos(half), 0.0, 0.0, std::sin(half)) * q_level;
+      Eigen::Quaterniond(std::cos(half), 0.0, 0.0, std::sin(half)) *
+      tiltQuaternion(sin_roll, cos_roll, sin_pitch, cos_pitch);
   const Eigen::Quaterniond q = q_level_yawed * q_mount_;
   Eigen::Vector3d fwd = q_level_yawed * forward_level_;
   fwd.z() = 0.0;
-  if (fwd.norm() > 0.1) last_forward_ = fwd.normalized();
+  const double fwd_norm = fwd.norm();
+  if (fwd_norm > 0.1) last_forward_ = fwd / fwd_norm;
   stepStage(s.t, dt, accel, out.gyro, has_gyro, q, yaw_var, has_gyro, true, out);
   return out;
 }
@@ -232,11 +258,14 @@ void FusionPipeline::stepStage(double t, double dt, const Eigen::Vector3d& accel
                                const Eigen::Vector3d& gyro, bool has_gyro,
                                const Eigen::Quaterniond& q, double yaw_var, bool heading_valid,
                                bool level_forward, PipelineOutput& out) {
-  const Eigen::Vector3d e = eulerFromQuaternion(q);
+  {
+    // ZYX angles of the unit quaternion q (eulerFromQuaternion without its normalisation).
+    const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
+    out.pitch = std::asin(std::clamp(-2.0 * (x * z - w * y), -1.0, 1.0));
+    out.roll = std::atan2(2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * y));
+    out.yaw = std::atan2(2.0 * (x * y + w * z), 1.0 - 2.0 * (y * y + z * z));
+  }
   out.orientation = q;
-  out.roll = e.x();
-  out.pitch = e.y();
-  out.yaw = e.z();
   out.heading_valid = heading_valid;
   const double tilt_var = config_.tilt_sigma * config_.tilt_sigma;
   out.orientation_covariance = Eigen::Vector3d(tilt_var, tilt_var, yaw_var).asDiagonal();

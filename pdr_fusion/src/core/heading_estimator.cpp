@@ -7,11 +7,10 @@
 
 namespace pdr_fusion {
 
-double wrapAngle(double a) {
-  if (a >= -M_PI && a < M_PI) return a;  // the usual case
+double wrapAngleSlow(double a) {
   // [-pi, pi): subtract whole turns (floor instead of fmod: the unwrapped yaw of a long walk
   // with many turns is wrapped at every sample).
-  a -= 2.0 * M_PI * std::floor((a + M_PI) / (2.0 * M_PI));
+  a -= 2.0 * M_PI * std::floor((a + M_PI) * (0.5 / M_PI));
   return a >= M_PI ? a - 2.0 * M_PI : a;
 }
 
