@@ -75,6 +75,136 @@ TEST(ReadImuCsv, AccelerometerOnlyAnyColumnOrderAndNotes) {
   EXPECT_EQ(r.notes[1], "no gyro columns: accelerometer-only recording");
 }
 
+TEST(ReadImuCsv, OtherHeaderNamesQuotedFieldsAndMilliseconds) {
+  // A phone app's layout: quoted headers with commas and units inside, time in milliseconds,
+  // gyro in deg/s; our names are mapped onto its columns with --column (case does not matter).
+  TempFile f(
+      "\"Time (ms)\",\"Acc x (m/s^2)\",\"Acc y (m/s^2)\",\"Acc z (m/s^2)\","
+      "\"Gyr x, deg/s\",\"Gyr y, deg/s\",\"Gyr z, deg/s\",\"note \"\"A\"\"\"\n"
+      "1000,0.5,-0.25,9.75,90,0,-45,\"x, y\"\n"
+      "1020, 0.5 ,-0.25,9.75,0,0,0,\n");
+  CsvImportOptions o;
+  std::string error;
+  for (const char* spec :
+       {"t=time (ms)", "ax=Acc x (m/s^2)", "ay=Acc y (m/s^2)", "AZ = acc z (m/s^2)",
+        "gx=Gyr x, deg/s", "gy=Gyr y, deg/s", "gz=Gyr z, deg/s"}) {
+    ASSERT_TRUE(applyCsvOption("--column", spec, o, &error)) << spec;
+    ASSERT_TRUE(error.empty()) << error;
+  }
+  ASSERT_TRUE(applyCsvOption("--time-unit", "ms", o, &error));
+  ASSERT_TRUE(applyCsvOption("--gyro-unit", "degs", o, &error));
+  ASSERT_TRUE(error.empty()) << error;
+  const ReadResult r = readImuCsv(f.path(), o);
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(r.samples.size(), 2u);
+  EXPECT_DOUBLE_EQ(r.samples[0].t, 1.0);
+  EXPECT_DOUBLE_EQ(r.samples[1].t, 1.02);
+  EXPECT_DOUBLE_EQ(r.samples[1].accel.x(), 0.5);
+  EXPECT_DOUBLE_EQ(r.samples[0].accel.y(), -0.25);
+  EXPECT_NEAR(r.samples[0].gyro.x(), M_PI / 2, 1e-12);
+  EXPECT_NEAR(r.samples[0].gyro.z(), -M_PI / 4, 1e-12);
+  ASSERT_EQ(r.notes.size(), 1u);
+  EXPECT_EQ(r.notes[0], "column 'note \"A\"' ignored");
+}
+
+TEST(ReadImuCsv, SensorsInFilesOfTheirOwnAreInterpolatedOntoTheAccelerometer) {
+  // Accelerometer at 100 Hz for 0..1 s; gyro at 40 Hz from 0.1 to 0.9 s with a gap from 0.5 to
+  // 0.75 s (longer than 5 median intervals of 25 ms); magnetometer at 10 Hz from 0 to 0.5 s.
+  // Every value is linear in t, so linear interpolation is exact.
+  std::string acc = "t,ax,ay,az\n", gyr = "time,gx,gy,gz\n", mag = "time,mx,my,mz\n";
+  char row[128];
+  for (int k = 0; k <= 100; ++k) {
+    std::snprintf(row, sizeof row, "%.2f,0,0,9.8\n", k * 0.01);
+    acc += row;
+  }
+  for (int k = 4; k <= 36; ++k) {
+    const double t = k * 0.025;
+    if (t > 0.5 && t < 0.75) continue;
+    std::snprintf(row, sizeof row, "%.3f,%.6f,%.6f,0\n", t, 2.0 * t, 1.0 - t);
+    gyr += row;
+  }
+  for (int k = 0; k <= 5; ++k) {
+    std::snprintf(row, sizeof row, "%.1f,%.3f,0,-40\n", k * 0.1, 10.0 * k * 0.1);
+    mag += row;
+  }
+  TempFile fa(acc), fg(gyr), fm(mag);
+  CsvImportOptions o;
+  std::string error;
+  ASSERT_TRUE(applyCsvOption("--gyro-file", fg.path(), o, &error));
+  ASSERT_TRUE(applyCsvOption("--mag-file", fm.path(), o, &error));
+  ASSERT_TRUE(applyCsvOption("--column", "t=Time", o, &error));
+  ASSERT_TRUE(error.empty()) << error;
+  EXPECT_FALSE(readImuCsv(fa.path(), o).ok) << "the accelerometer file's 't' is not 'Time'";
+  o.columns.clear();
+  ASSERT_TRUE(applyCsvOption("--column", "gx=GX", o, &error));
+  TempFile fa2("time" + acc.substr(1));  // one time column name for all three files
+  ASSERT_TRUE(applyCsvOption("--column", "t=TIME", o, &error));
+  const ReadResult r = readImuCsv(fa2.path(), o);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_TRUE(r.has_gyro);
+  EXPECT_TRUE(r.has_mag);
+  // Kept: 0.10..0.50 (41 samples) and 0.75..0.90 (16); dropped: 10 + 10 outside the gyro's span,
+  // 24 in its gap (0.51..0.74).
+  ASSERT_EQ(r.samples.size(), 41u + 16u);
+  std::size_t with_mag = 0;
+  for (const ImuSample& s : r.samples) {
+    ASSERT_TRUE(s.has_gyro);
+    EXPECT_NEAR(s.gyro.x(), 2.0 * s.t, 1e-9) << s.t;
+    EXPECT_NEAR(s.gyro.y(), 1.0 - s.t, 1e-9) << s.t;
+    EXPECT_FALSE(s.t > 0.505 && s.t < 0.745) << s.t;
+    if (s.has_mag) {
+      ++with_mag;
+      EXPECT_NEAR(s.mag.x(), 10.0 * s.t * 1e-6, 1e-15) << s.t;
+      EXPECT_NEAR(s.mag.z(), -40e-6, 1e-15);
+    }
+  }
+  EXPECT_EQ(with_mag, 41u);  // 0.10..0.50
+  auto has_note = [&](const std::string& text) {
+    for (const std::string& n : r.notes)
+      if (n.find(text) != std::string::npos) return true;
+    return false;
+  };
+  EXPECT_TRUE(has_note(fg.path() + ": 20 samples dropped outside its time span"));
+  EXPECT_TRUE(has_note(fg.path() + ": 24 samples dropped in its gaps"));
+  EXPECT_TRUE(has_note(fm.path() + ": 16 samples without it outside its time span"));
+  // A gyro file without its columns is named.
+  TempFile bad("time,x,y,z\n0,1,2,3\n");
+  CsvImportOptions ob;
+  ASSERT_TRUE(applyCsvOption("--gyro-file", bad.path(), ob, &error));
+  ASSERT_TRUE(applyCsvOption("--column", "t=time", ob, &error));
+  const ReadResult rb = readImuCsv(fa2.path(), ob);
+  EXPECT_FALSE(rb.ok);
+  EXPECT_EQ(rb.error.rfind(bad.path() + ":1: header has no column 'gx' (needs t, gx gy gz", 0), 0u)
+      << rb.error;
+}
+
+TEST(ReadImuCsv, BadCsvOptionsAndMappingsAreNamed) {
+  CsvImportOptions o;
+  std::string error;
+  EXPECT_FALSE(applyCsvOption("--rate", "100", o, &error));
+  EXPECT_FALSE(isCsvOption("--rate"));
+  for (const char* flag : {"--time-unit", "--accel-unit", "--gyro-unit", "--mag-unit", "--column"})
+    EXPECT_TRUE(isCsvOption(flag)) << flag;
+  EXPECT_TRUE(applyCsvOption("--time-unit", "min", o, &error));
+  EXPECT_EQ(error, "--time-unit 'min' unknown (ms, ns, s, us)");
+  EXPECT_TRUE(applyCsvOption("--column", "ax", o, &error));
+  EXPECT_NE(error.find("expected NAME=HEADER"), std::string::npos) << error;
+  EXPECT_TRUE(applyCsvOption("--column", "qx=Quat x", o, &error));
+  EXPECT_NE(error.find("'qx' is not a column name"), std::string::npos) << error;
+  EXPECT_TRUE(applyCsvOption("--column", "ax=A", o, &error));
+  EXPECT_TRUE(error.empty()) << error;
+  EXPECT_TRUE(applyCsvOption("--column", "ax=B", o, &error));
+  EXPECT_NE(error.find("ax is given twice"), std::string::npos) << error;
+  // A mapped header that is not in the file is named with the column it was given for.
+  TempFile f("t,A,ay,az\n0,1,2,3\n");
+  CsvImportOptions m;
+  ASSERT_TRUE(applyCsvOption("--column", "ay=Acc y", m, &error));
+  const ReadResult r = readImuCsv(f.path(), m);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.error.find(":1: header has no column 'Acc y' (given for ay)"), std::string::npos)
+      << r.error;
+}
+
 TEST(ReadImuCsv, MalformedInputNamesLineAndReason) {
   struct Case {
     const char* content;

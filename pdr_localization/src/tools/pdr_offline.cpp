@@ -51,9 +51,8 @@ const char* kUsage =
     "  --input REC            a ROS bag (sensor_msgs/Imu on imu/data_raw) or a CSV file with a\n"
     "                         header naming t, ax ay az, optional gx gy gz, mx my mz\n"
     "  --format bag|csv       (default: from the file extension)\n"
-    "  --accel-unit mps2|g    CSV units, as ./pdr import (defaults mps2, rads, uT)\n"
-    "  --gyro-unit rads|degs\n"
-    "  --mag-unit uT|T|gauss\n"
+    "  CSV options, as ./pdr import:\n"
+    "%s"
     "  --out DIR              output folder (created): steps.csv, poses.csv, result.bag,\n"
     "                         trajectory.png\n"
     "  --placement waist|handheld   (default waist: forward = body +x; handheld: +y)\n"
@@ -81,11 +80,27 @@ const char* kUsage =
   std::exit(2);
 }
 
+// A value as typed, with invisible characters shown (a '\r' from a CRLF file, a tab).
+std::string quoted(const std::string& v) {
+  std::string out = "'";
+  for (const char c : v) {
+    if (c == '\r')
+      out += "\\r";
+    else if (c == '\t')
+      out += "\\t";
+    else if (static_cast<unsigned char>(c) < 0x20)
+      out += "\\x" + std::to_string(int(c));
+    else
+      out += c;
+  }
+  return out + "'";
+}
+
 double parseDouble(const std::string& flag, const std::string& v) {
   char* end = nullptr;
   const double x = std::strtod(v.c_str(), &end);
   if (v.empty() || end != v.c_str() + v.size() || !std::isfinite(x))
-    badArgs(flag + " '" + v + "' is not a number");
+    badArgs(flag + " " + quoted(v) + " is not a number");
   return x;
 }
 
@@ -101,15 +116,21 @@ long parseInt(const std::string& flag, const std::string& v, long lo, long hi) {
   char* end = nullptr;
   const long x = std::strtol(v.c_str(), &end, 10);
   if (v.empty() || end != v.c_str() + v.size() || x < lo || x > hi)
-    badArgs(flag + " '" + v + "' is not an integer in [" + std::to_string(lo) + ", " +
+    badArgs(flag + " " + quoted(v) + " is not an integer in [" + std::to_string(lo) + ", " +
             std::to_string(hi) + "]");
   return x;
 }
 
+// The source tree's default base when it is there (a build tree: no ROS environment needed, so
+// no rospack error when the tool runs without one), else the installed package's.
 std::string defaultRuleBase() {
+  if (std::filesystem::exists(PDR_FUZZY_DEFAULT_BASE)) return PDR_FUZZY_DEFAULT_BASE;
   const std::string pkg = ros::package::getPath("pdr_fuzzy");
-  if (!pkg.empty()) return pkg + "/config/default_adult.yaml";
-  return PDR_FUZZY_DEFAULT_BASE;
+  if (pkg.empty())
+    throw std::runtime_error(std::string("the default rule base is neither at ") +
+                             PDR_FUZZY_DEFAULT_BASE +
+                             " nor in a package pdr_fuzzy on ROS_PACKAGE_PATH: give --step-length");
+  return pkg + "/config/default_adult.yaml";
 }
 
 // Writes the outputs for rviz as the live nodes publish them.
@@ -153,7 +174,8 @@ class ResultBag {
     m.orientation.y = o.orientation.y();
     m.orientation.z = o.orientation.z();
     for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) m.orientation_covariance[3 * r + c] = o.orientation_covariance(r, c);
+      for (int c = 0; c < 3; ++c)
+        m.orientation_covariance[3 * r + c] = o.orientation_covariance(r, c);
     m.angular_velocity.x = o.gyro.x();
     m.angular_velocity.y = o.gyro.y();
     m.angular_velocity.z = o.gyro.z();
@@ -278,10 +300,11 @@ int main(int argc, char** argv) {
   using pdr_localization::offline::OfflineConfig;
   std::string input, format, out_dir, placement = "waist", calibration, method, map_path;
   std::string imu_topic = "imu/data_raw", mag_topic = "imu/mag";
-  std::string accel_unit = "mps2", gyro_unit = "rads", mag_unit = "uT";
+  pdr_driver::CsvImportOptions csv_options;
+  std::string first_csv_option;  // for the error when the input is not a CSV
   std::string step_model = "fuzzy", rule_base;
   double height = 0.0;
-  bool use_mag = false, write_bag = true, csv_units_given = false;
+  bool use_mag = false, write_bag = true;
   long floor = 0, particles = -1, seed = 0;
   std::vector<double> floor_bounds{0.0, 2.0}, initial;
   Eigen::Vector3d forward = Eigen::Vector3d::Zero();
@@ -292,7 +315,7 @@ int main(int argc, char** argv) {
       return argv[++i];
     };
     if (a == "--help" || a == "-h") {
-      std::fputs(kUsage, stdout);
+      std::printf(kUsage, pdr_driver::kCsvOptionsHelp);
       return 0;
     } else if (a == "--input") {
       input = value();
@@ -300,15 +323,11 @@ int main(int argc, char** argv) {
       format = value();
     } else if (a == "--out") {
       out_dir = value();
-    } else if (a == "--accel-unit") {
-      accel_unit = value();
-      csv_units_given = true;
-    } else if (a == "--gyro-unit") {
-      gyro_unit = value();
-      csv_units_given = true;
-    } else if (a == "--mag-unit") {
-      mag_unit = value();
-      csv_units_given = true;
+    } else if (pdr_driver::isCsvOption(a)) {
+      std::string error;
+      pdr_driver::applyCsvOption(a, value(), csv_options, &error);
+      if (!error.empty()) badArgs(error);
+      if (first_csv_option.empty()) first_csv_option = a;
     } else if (a == "--placement") {
       placement = value();
     } else if (a == "--calibration") {
@@ -360,26 +379,8 @@ int main(int argc, char** argv) {
     if (format.empty()) badArgs("--format is required for '" + input + "'");
   }
   if (format != "bag" && format != "csv") badArgs("--format '" + format + "' is not bag or csv");
-  if (format != "csv" && csv_units_given)
-    badArgs("--accel-unit / --gyro-unit / --mag-unit apply to --format csv");
-  pdr_driver::CsvImportOptions csv_options;
-  if (accel_unit == "g") {
-    csv_options.accel = pdr_driver::CsvImportOptions::AccelUnit::kG;
-  } else if (accel_unit != "mps2") {
-    badArgs("--accel-unit '" + accel_unit + "' unknown (mps2, g)");
-  }
-  if (gyro_unit == "degs") {
-    csv_options.gyro = pdr_driver::CsvImportOptions::GyroUnit::kDegPerSec;
-  } else if (gyro_unit != "rads") {
-    badArgs("--gyro-unit '" + gyro_unit + "' unknown (rads, degs)");
-  }
-  if (mag_unit == "T") {
-    csv_options.mag = pdr_driver::CsvImportOptions::MagUnit::kTesla;
-  } else if (mag_unit == "gauss") {
-    csv_options.mag = pdr_driver::CsvImportOptions::MagUnit::kGauss;
-  } else if (mag_unit != "uT") {
-    badArgs("--mag-unit '" + mag_unit + "' unknown (uT, T, gauss)");
-  }
+  if (format != "csv" && !first_csv_option.empty())
+    badArgs(first_csv_option + " applies to --format csv");
   if (!rule_base.empty() && step_model != "fuzzy")
     badArgs("--step-length applies to --step-model fuzzy");
   if (map_path.empty() && (floor != 0 || particles > 0))
@@ -408,7 +409,8 @@ int main(int argc, char** argv) {
     }
     pdr_fusion::validate(pc);
     config.step_length.model = step_model;
-    config.step_length.rule_base = rule_base.empty() ? defaultRuleBase() : rule_base;
+    config.step_length.rule_base =
+        rule_base.empty() && step_model == "fuzzy" ? defaultRuleBase() : rule_base;
     config.step_length.walker_height = height;
     if (!initial.empty()) {
       config.initial.has_position = true;
