@@ -85,6 +85,8 @@ PipelineConfig loadPipelineConfig(const ros::NodeHandle& pnh, CalibrationSource*
   read(pnh, "attitude/init_gyro_tolerance", a.init_gyro_tolerance);
   read(pnh, "attitude/init_timeout", a.init_timeout);
   read(pnh, "attitude/bias_confirm_time", a.bias_confirm_time);
+  read(pnh, "attitude/innovation_tolerance", a.innovation_tolerance);
+  read(pnh, "attitude/innovation_floor", a.innovation_floor);
   HeadingConfig& h = c.heading;
   read(pnh, "heading/initial_yaw", h.initial_yaw);
   read(pnh, "heading/gyro_noise_density", h.gyro_noise_density);
@@ -94,6 +96,7 @@ PipelineConfig loadPipelineConfig(const ros::NodeHandle& pnh, CalibrationSource*
   read(pnh, "heading/bias_measurement_sigma", h.bias_measurement_sigma);
   read(pnh, "heading/stationary_hold", h.stationary_hold);
   read(pnh, "heading/step_quiet_time", h.step_quiet_time);
+  read(pnh, "heading/bias_confirm_time", h.bias_confirm_time);
   read(pnh, "heading/use_magnetometer", h.use_magnetometer);
   read(pnh, "heading/mag_gain", h.mag_gain);
   read(pnh, "heading/mag_norm_tolerance", h.mag_norm_tolerance);
