@@ -6,13 +6,19 @@
 // the paper's layout. Goals: 50 of 50 steps, mean length within 2 cm, distance error <= 2 %.
 // Asserted on the 60 and 90 cm walks: the distance within 2 %, the mean within 2 cm whenever
 // every step was detected (with steps missed, a right distance makes the mean longer: 30 m over
-// 48 steps is 62.5 cm). Not reached yet: the 30 cm walk (0.42 m/s, smooth simulated gait without
-// heel-strike impacts) never passes the moving gate, and the detector misses a step or two of
-// the others (pdr_fusion's step detection).
+// 48 steps is 62.5 cm). Not reached: the 30 cm walk reads about 2 cm (7 %) long. Its steps
+// (1.39 Hz, strength 0.25 m/s) lie below the training walks' (35-85 cm at 1.54-2.01 Hz), and at
+// such short steps the simulated strength is mostly not the pendulum's: L / sqrt(S / f) is
+// 0.71 m/sqrt(s) at 30 cm, 0.76 at 35 cm and 0.85 at 60-90 cm (the heel-strike push, whose peak
+// does not vanish with the speed, and the sensor noise make a floor under the strength). The
+// base tuned to the longer walks scales the 30 cm cells like theirs. The figure lines "features"
+// print that ratio and the untuned base's mean per walk.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "pdr_fusion/fusion_pipeline.h"
 #include "pdr_fuzzy/rule_base_io.h"
@@ -99,16 +105,20 @@ TEST(Table3, ReplicationInSimulation) {
   std::printf("[ FIGURE ] %-10s | %8s %9s | %9s %13s | %9s %11s | %7s\n", "experiment", "detected",
               "reference", "mean", "standard dev.", "estimated", "reference", "err [%]");
   int detected_total = 0, reference_total = 0;
+  std::vector<std::string> features;
   for (const char* name : {"straight_30cm", "straight_90cm", "straight_60cm"}) {
     for (uint64_t seed : {1u, 2u}) {
       const pdr_sim::Scenario sc = pdr_sim::loadScenario(name);
       const WalkRun r = walk(sc, seed);
-      pdr_fuzzy::FuzzyStepLength estimator(tuned);
-      double sum = 0.0, sq = 0.0;
+      pdr_fuzzy::FuzzyStepLength estimator(tuned), untuned(initial);
+      double sum = 0.0, sq = 0.0, sum_untuned = 0.0, sum_f = 0.0, sum_s = 0.0;
       for (const pdr_fuzzy::StepFeatures& f : r.steps) {
         const double l = estimator.estimate(f).length;
         sum += l;
         sq += l * l;
+        sum_untuned += untuned.estimate(f).length;
+        sum_f += f.frequency;
+        sum_s += f.strength;
       }
       const double n = static_cast<double>(r.steps.size());
       const double mean = n > 0 ? sum / n : 0.0;
@@ -117,6 +127,14 @@ TEST(Table3, ReplicationInSimulation) {
       std::printf("[ FIGURE ] %-10s | %8zu %9zu | %9.2f %13.2f | %9.2f %11.2f | %7.2f\n", name + 9,
                   r.steps.size(), r.true_steps, 100.0 * mean, 100.0 * sd, sum, r.true_distance,
                   error);
+      if (n > 0) {
+        features.push_back(std::string(name + 9) + ": mean f " +
+                           std::to_string(sum_f / n).substr(0, 4) + " Hz, S " +
+                           std::to_string(sum_s / n).substr(0, 4) + " m/s, L / sqrt(S / f) " +
+                           std::to_string(sc.step_length / std::sqrt(sum_s / sum_f)).substr(0, 4) +
+                           ", untuned default base mean " +
+                           std::to_string(100.0 * sum_untuned / n).substr(0, 5) + " cm");
+      }
       detected_total += static_cast<int>(r.steps.size());
       reference_total += static_cast<int>(r.true_steps);
       if (sc.step_length >= 0.6) {
@@ -130,6 +148,7 @@ TEST(Table3, ReplicationInSimulation) {
     }
   }
   std::printf("[ FIGURE ] %-10s | %8d %9d |\n", "total", detected_total, reference_total);
+  for (const std::string& line : features) std::printf("[ FIGURE ] features %s\n", line.c_str());
 }
 
 }  // namespace

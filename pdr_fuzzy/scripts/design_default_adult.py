@@ -3,21 +3,28 @@
 average adult (design procedure in pdr_fuzzy/README.md, "The default base"). No data is fitted:
 the relation comes from gait mechanics and published constants.
 
-Reference relation the base encodes, the inverted pendulum of walking (Zijlstra & Hof 2003):
-  * During single support the pelvis vaults over the stance leg of length l, rising and falling by
-    h_v per step; with the feet a step L apart, (L / 2)^2 = l^2 - (l - h_v)^2, so
-        L = 2 K sqrt(2 l h_v - h_v^2),
-    K = 1.25 the published correction for the double-support part of the step.
+Reference relation the base encodes, the inverted pendulum of walking (Zijlstra & Hof 2003)
+with its step-to-step transition (Donelan, Kram & Kuo 2002):
+  * During single support the waist vaults over the stance leg of length l on an arc that spans
+    L / K of the step L (K = 1.25, Zijlstra & Hof's published correction for the double-support
+    part of the step); at the arc's ends the leg is at sin(theta) = L / (2 K l) from the vertical.
   * Leg length l = 0.53 x height (hip height, anthropometric average).
-  * The waist's vertical motion over a step is close to a sinusoid at the step frequency f with
-    peak-to-peak excursion h_v: acceleration amplitude (h_v / 2)(2 pi f)^2, mean |a| over the step
-    4 pi f^2 h_v, so the strength S (integral of | |f| - g | over the step, period 1/f) is
-    S = 4 pi f h_v, i.e. h_v = S / (4 pi f).
+  * Moving at the walking speed v = L f, the waist's vertical velocity goes from +v sin(theta) to
+    -v sin(theta) over the arc (centripetal acceleration, downward) and is turned back up at the
+    transition to the next leg (upward): one lobe of each sign per step, each a velocity change of
+    v L / (K l). The strength S (integral over the step of | |f| - g |, i.e. of the rectified
+    vertical acceleration, the horizontal parts being of second order) is their sum:
+        S = 2 v L / (K l) = 2 f L^2 / (K l),   so   L = sqrt(K l S / (2 f)).
+  * The earlier design took the waist's vertical motion for a sinusoid at the step frequency
+    (S = 4 pi f e for an excursion e) and put e into L = 2 K sqrt(2 l e - e^2). For the same
+    excursion the pendulum's arc-and-transition acceleration has 4 K / pi = 1.59 times the
+    sinusoid's strength (e = L^2 / (8 K^2 l), S = 16 K f e): the sinusoid read every strength as a
+    too large excursion and gave too long steps.
 The reference walker is 1.70 m tall; the estimator scales a base to another height by dynamic
 similarity (frequency x sqrt(1.70 / h), strength x sqrt(h / 1.70), length x h / 1.70), under which
 this relation holds for every height with l = 0.53 h.
-Each cell of the Figure-12 table gets the output term (a 5 cm grid) nearest to L at the centres of
-its row and column terms. Run from anywhere: python3 scripts/design_default_adult.py
+Each cell of the Figure-12 table gets the output term (centres on a 2.5 cm grid, 5 cm half width)
+nearest to L at the centres of its row and column terms. Run from anywhere: python3 scripts/design_default_adult.py
 """
 import math
 import os
@@ -27,13 +34,8 @@ LEG = 0.53 * HEIGHT           # [m] hip height
 K = 1.25                      # Zijlstra & Hof (2003) correction factor
 
 
-def excursion(f, s):
-    return s / (4.0 * math.pi * f)
-
-
 def reference_length(f, s):
-    hv = excursion(f, s)
-    return 2.0 * K * math.sqrt(max(0.0, 2.0 * LEG * hv - hv * hv))
+    return math.sqrt(K * LEG * s / (2.0 * f))
 
 
 FREQ_RANGE = (0.5, 3.5)
@@ -43,7 +45,8 @@ STR_RANGE = (0.0, 5.0)
 STR = [("FAINT", 0.15), ("VERY_WEAK", 0.3), ("WEAK", 0.5), ("RATHER_WEAK", 0.75), ("MEDIUM", 1.05),
        ("RATHER_STRONG", 1.4), ("STRONG", 1.8), ("VERY_STRONG", 2.3), ("EXTREME", 3.0)]
 LEN_RANGE = (0.1, 1.6)
-LEN_STEP = 0.05               # [m] spacing of the output terms (and their half width)
+LEN_STEP = 0.025               # [m] spacing of the output terms' centres
+LEN_HALF = 0.05               # [m] half width of the output terms
 
 
 def input_terms(terms, rng):
@@ -62,13 +65,13 @@ def input_terms(terms, rng):
 
 
 def output_grid():
-    lo = LEN_RANGE[0] + LEN_STEP
-    n = int(round((LEN_RANGE[1] - LEN_STEP - lo) / LEN_STEP)) + 1
+    lo = LEN_RANGE[0] + LEN_HALF
+    n = int(round((LEN_RANGE[1] - LEN_HALF - lo) / LEN_STEP)) + 1
     return [round(lo + i * LEN_STEP, 4) for i in range(n)]
 
 
 def term_name(centre):
-    return "L%03d" % int(round(100 * centre))   # L065: designed around 0.65 m
+    return "L%04d" % int(round(1000 * centre))   # L0675: designed around 0.675 m
 
 
 def table():
@@ -91,9 +94,10 @@ def write_yaml(path, fterms, sterms, lterms, rows):
         o.write("# Written by scripts/design_default_adult.py; design: README.md, \"The default base\".\n")
         o.write("name: default_adult\n")
         o.write("description: >\n"
-                "  Mamdani max-min base encoding the inverted pendulum L = 2 K sqrt(2 l h - h^2),\n"
-                "  h = S / (4 pi f) the waist's vertical excursion, l = 0.53 x 1.70 m, K = %s\n"
-                "  (Zijlstra and Hof 2003), at the term centres; output terms on a 5 cm grid.\n" % num(K))
+                "  Mamdani max-min base encoding the inverted pendulum with its step-to-step\n"
+                "  transition, L = sqrt(K l S / (2 f)) (the strength S is twice the vertical\n"
+                "  velocity change v L / (K l) of the arc), l = 0.53 x 1.70 m, K = %s\n"
+                "  (Zijlstra and Hof 2003), at the term centres; output terms on a 2.5 cm grid.\n" % num(K))
         o.write("reference_height: %s  # [m] other heights: dynamic similarity (README)\n" % num(HEIGHT))
         o.write("model_std: 0.05        # [m] per-step length error of an untuned base\n")
         o.write("inputs:\n")
@@ -103,7 +107,7 @@ def write_yaml(path, fterms, sterms, lterms, rows):
         o.write("  strength:  # integral over the step of | |specific force| - g |\n    unit: m/s\n")
         o.write("    range: [%s, %s]\n    terms:\n" % (num(STR_RANGE[0]), num(STR_RANGE[1])))
         for t in sterms: o.write(w(*t))
-        o.write("output:\n  length:  # step length; term LNNN is designed around NNN cm\n    unit: m\n")
+        o.write("output:\n  length:  # step length; term LNNNN is designed around NNNN mm\n    unit: m\n")
         o.write("    range: [%s, %s]\n" % (num(LEN_RANGE[0]), num(LEN_RANGE[1])))
         o.write("    centroid_resolution: 10000  # used only if a term is gaussian\n    terms:\n")
         for t in lterms: o.write(w(*t))
@@ -142,7 +146,7 @@ def main():
     sterms = input_terms(STR, STR_RANGE)
     rows = table()
     used = sorted({c for row in rows for c in row})
-    lterms = [(term_name(c), "triangle", [c - LEN_STEP, c, c + LEN_STEP]) for c in used]
+    lterms = [(term_name(c), "triangle", [c - LEN_HALF, c, c + LEN_HALF]) for c in used]
     write_yaml(os.path.join(cfg, "default_adult.yaml"), fterms, sterms, lterms, rows)
     write_fll(os.path.join(cfg, "default_adult.fll"), fterms, sterms, lterms, rows)
     print("reference lengths at the term centres [m] (rows: frequency, columns: strength):")

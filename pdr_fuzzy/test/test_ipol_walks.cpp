@@ -4,9 +4,12 @@
 // ideal step segmentation. Features per step (between consecutive foot strikes):
 //   frequency = 1 / duration;  strength = sum | |a| - g | dt, g = mean |a| while standing before
 //   the walk;  vertical_p2p = max - min of a . g_hat (g_hat: the standing gravity direction).
-// Truth: the trial's 20 m cover all annotated steps; the n - 1 strike-to-strike intervals cover
-// 20 (n - 1) / n m. (The annotations' first sample of each footstep is used as its "strike"; any
-// fixed point of the gait cycle gives the same step durations.)
+// Truth: the trial's 20 m cover the n annotated steps inside the trial (its TrialBoundaries);
+// the n - 1 strike-to-strike intervals cover 20 (n - 1) / n m. 19 trials also annotate a few
+// footsteps after the trial's end (63 in all, up to 13 s after the trial ended, off the 20 m):
+// they are left out and counted (counting them made steps of 0.1 Hz and n too large). (The
+// annotations' first sample of each footstep is used as its "strike"; any fixed point of the gait
+// cycle gives the same step durations.)
 #include <dirent.h>
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
@@ -41,6 +44,7 @@ struct Trial {
   int subject = 0;
   double height = 0.0;  // [m]
   Walk walk;
+  int outside = 0;  // annotated footsteps outside the trial's boundaries (left out)
 };
 
 bool readTrial(const std::string& name, Trial* t) {
@@ -58,12 +62,20 @@ bool readTrial(const std::string& name, Trial* t) {
     double n, ax, ay, az;
     if (ls >> n >> ax >> ay >> az) acc[static_cast<long>(n)] = Eigen::Vector3d(ax, ay, az);
   }
+  const long start = meta["TrialBoundaries"][0].as<long>();
+  const long end = meta["TrialBoundaries"][1].as<long>();
   std::vector<long> strikes;
   for (const char* foot : {"LeftFootEvents", "RightFootEvents"}) {
-    for (const auto& ev : meta[foot]) strikes.push_back(ev[0].as<long>());
+    for (const auto& ev : meta[foot]) {
+      const long n = ev[0].as<long>();
+      if (n >= start && n <= end) {
+        strikes.push_back(n);
+      } else {
+        ++t->outside;
+      }
+    }
   }
   std::sort(strikes.begin(), strikes.end());
-  const long start = meta["TrialBoundaries"][0].as<long>();
   Eigen::Vector3d g_mean = Eigen::Vector3d::Zero();
   double g_norm = 0.0;
   int still = 0;
@@ -155,11 +167,13 @@ TEST(IpolWalks, HeightOnlyAndLeaveOneOutTuning) {
   auto record = [&errors](const std::string& method, double d, const Walk& w) {
     errors[method].push_back(100.0 * std::abs(d - w.distance) / w.distance);
   };
-  size_t steps = 0, out_of_universe = 0;
+  size_t steps = 0, out_of_universe = 0, outside = 0, trials_outside = 0;
   std::map<std::string, double> predicted;  // height-only fuzzy distance per trial
   std::vector<double> true_ratio, predicted_ratio, frequencies, strengths;
   for (const Trial& t : trials) {
     steps += t.walk.steps.size();
+    outside += t.outside;
+    trials_outside += t.outside > 0;
     for (const StepFeatures& f : t.walk.steps) {
       frequencies.push_back(f.frequency);
       strengths.push_back(f.strength);
@@ -226,10 +240,28 @@ TEST(IpolWalks, HeightOnlyAndLeaveOneOutTuning) {
     }
     record("fuzzy (leave-one-out scale)", sd / sp * predicted[t.name], t.walk);
   }
+  // Not a method: the floor of the base's shape on these trials. One scale of the height-only
+  // estimate fitted on all trials at once (the walker measured included): no height-only model of
+  // this shape, whatever its level, does better than this on these inputs.
+  double floor_scale = 0.0;
+  {
+    double pd = 0.0, pp = 0.0;
+    for (const Trial& t : trials) {
+      pd += predicted[t.name] * t.walk.distance;
+      pp += predicted[t.name] * predicted[t.name];
+    }
+    for (const Trial& t : trials) {
+      record("floor (one scale fitted on all trials)", pd / pp * predicted[t.name], t.walk);
+    }
+    floor_scale = pd / pp;
+  }
   std::printf(
       "[ FIGURE ] ipol-gait-dev, %zu trials, %zu steps from the hand-checked footsteps "
       "(not the step detector); fuzzy inputs outside the universes: %zu\n",
       trials.size(), steps, out_of_universe);
+  std::printf(
+      "[ FIGURE ]   annotated footsteps after the trial's end, left out: %zu in %zu trials\n",
+      outside, trials_outside);
   std::printf(
       "[ FIGURE ]   inputs 5/50/95th percentile: frequency %.2f/%.2f/%.2f Hz, strength "
       "%.2f/%.2f/%.2f m/s\n",
@@ -239,6 +271,15 @@ TEST(IpolWalks, HeightOnlyAndLeaveOneOutTuning) {
       "[ FIGURE ]   mean step length / height per trial, median: true %.3f, height-only fuzzy "
       "%.3f (the 0.415 h rule of thumb: 0.415)\n",
       percentile(true_ratio, 0.5), percentile(predicted_ratio, 0.5));
+  // Sign and spread of the height-only error (estimated / true distance per trial).
+  std::vector<double> ratio;
+  for (const Trial& t : trials) ratio.push_back(predicted[t.name] / t.walk.distance);
+  std::printf(
+      "[ FIGURE ]   height-only fuzzy, estimated / true distance per trial: 10/50/90th "
+      "percentile %.3f/%.3f/%.3f\n",
+      percentile(ratio, 0.1), percentile(ratio, 0.5), percentile(ratio, 0.9));
+  std::printf("[ FIGURE ]   the floor's scale (one scale fitted on all trials): %.3f\n",
+              floor_scale);
   for (const auto& [method, e] : errors) {
     const Summary s = summarise(e);
     std::printf("[ FIGURE ]   %-40s distance error median %5.1f%%  90th percentile %5.1f%%\n",
@@ -247,20 +288,19 @@ TEST(IpolWalks, HeightOnlyAndLeaveOneOutTuning) {
   const Summary height_only = summarise(errors["fuzzy (height only)"]);
   const Summary population = summarise(errors["fuzzy (height, level leave-subject-out)"]);
   const Summary tuned = summarise(errors["fuzzy (leave-one-out tuned)"]);
-  // Measured: 21.1 % / 32.5 % height only (28.2 % / 44.4 % with the earlier Weinberg-shaped
-  // base), 5.2 % / 16.4 % with the leave-subject-out level, 4.2 % / 14.7 % tuned per walker
-  // (4.2 % / 9.5 % from the earlier base: within one walker, step length grows with strength
-  // less steeply than the pendulum's square root). The guards sit a little above, so that a
-  // regression fails.
-  EXPECT_LT(height_only.median, 23.0);
-  EXPECT_LT(height_only.p90, 35.0);
-  EXPECT_LT(population.median, 6.5);
-  EXPECT_LT(population.p90, 18.0);
-  EXPECT_LT(tuned.median, 5.0);
-  EXPECT_LT(tuned.p90, 16.5);
+  // Measured: 5.7 % / 16.3 % height only (the earlier base, whose strength was read as a
+  // sinusoid's: 18.0 % / 24.4 %, every trial long), 4.0 % / 12.0 % with the leave-subject-out
+  // level, 1.9 % / 12.2 % tuned per walker; the floor of the base's shape (one scale fitted on
+  // all trials) 3.8 % / 11.2 %. The guards sit a little above, so that a regression fails.
+  EXPECT_LT(height_only.median, 7.0);
+  EXPECT_LT(height_only.p90, 18.0);
+  EXPECT_LT(population.median, 5.0);
+  EXPECT_LT(population.p90, 14.0);
+  EXPECT_LT(tuned.median, 3.0);
+  EXPECT_LT(tuned.p90, 14.0);
   // Tuning on the walker's own walks must beat the untuned, height-scaled default.
   EXPECT_LT(tuned.median, height_only.median);
-  // Strike-to-strike intervals around annotation gaps (0.09-0.5 Hz, or > 4 Hz) fall outside the
+  // Strike-to-strike intervals across gaps in the annotation (in the U-turns) fall outside the
   // universes: clamped and counted, a small share of the steps.
   EXPECT_LT(out_of_universe, steps / 20);
 }

@@ -227,11 +227,12 @@ TEST(DefaultAdultBase, YamlAndFllAreTheSameBase) {
 }
 
 // The design relation (README, "The default base"): the inverted pendulum of leg length
-// l = 0.53 h, L = 2 K sqrt(2 l e - e^2) with K = 1.25 and the vertical excursion of a sinusoidal
-// waist motion e = S / (4 pi f).
+// l = 0.53 h whose arc spans L / K of the step (K = 1.25), with its step-to-step transition: the
+// strength is twice the vertical velocity change v L / (K l) at v = L f, S = 2 f L^2 / (K l), so
+// L = sqrt(K l S / (2 f)).
 static double pendulumLength(double height, double f, double s) {
-  const double leg = 0.53 * height, e = s / (4.0 * M_PI * f);
-  return 2.0 * 1.25 * std::sqrt(2.0 * leg * e - e * e);
+  const double leg = 0.53 * height;
+  return std::sqrt(1.25 * leg * s / (2.0 * f));
 }
 
 // The vertex where a Ruspini term of the design peaks alone: a triangle's apex, a shoulder's inner
@@ -258,11 +259,11 @@ TEST(DefaultAdultBase, TracksItsDesignRelationOverTypicalWalking) {
       "[ FIGURE ] default_adult: worst |fuzzy - design relation| = %.4f m, worst dip with "
       "growing strength = %.4f m over f 1.3-2.4 Hz, S 0.3-2.0 m/s\n",
       worst, worst_dip);
-  EXPECT_LT(worst, 0.045);
+  EXPECT_LT(worst, 0.035);
   // Max-min centroids ripple between term centres; the ripple stays small.
   EXPECT_LT(worst_dip, 0.01);
   // At the term centres a single rule fires fully: the output is that cell's term centre, within
-  // half the 5 cm output grid of the relation; it grows with strength and, at a given strength,
+  // half the 2.5 cm output grid of the relation; it grows with strength and, at a given strength,
   // shrinks with frequency (a faster step of the same strength moves the waist less).
   const RuleBase& b = e.ruleBase();
   for (size_t i = 0; i < b.frequency.terms.size(); ++i) {
@@ -271,7 +272,7 @@ TEST(DefaultAdultBase, TracksItsDesignRelationOverTypicalWalking) {
       const double v = e.evaluate(fc, sc).value;
       const double centre = b.length.terms[b.rules[i][j]].mf.centre();
       EXPECT_NEAR(v, centre, 1e-12);
-      EXPECT_NEAR(v, pendulumLength(1.70, fc, sc), 0.025 + 1e-9) << fc << " Hz " << sc << " m/s";
+      EXPECT_NEAR(v, pendulumLength(1.70, fc, sc), 0.0125 + 1e-9) << fc << " Hz " << sc << " m/s";
       if (j > 0) {
         EXPECT_GT(centre, b.length.terms[b.rules[i][j - 1]].mf.centre());
       }
@@ -300,7 +301,7 @@ TEST(DefaultAdultBase, DynamicSimilarityCarriesTheRelationToOtherHeights) {
             std::max(worst, std::abs(e.evaluate(fh, sh).value - pendulumLength(height, fh, sh)));
       }
     }
-    EXPECT_LT(worst, 0.045 * r) << height;
+    EXPECT_LT(worst, 0.035 * r) << height;
   }
   RuleBase no_height = loadRuleBase(kConfig + "/default_adult.yaml");
   no_height.reference_height = 0.0;

@@ -41,10 +41,10 @@ TEST(StepLengthEstimator, EveryModelIsSelectableByName) {
     const StepLengthEstimate est = e->estimate(step(1.85, 0.86, 5.0));
     EXPECT_TRUE(est.valid) << name;
     if (name == "fuzzy") {
-      // The default base is the inverted pendulum (leg 0.53 h, K = 1.25, excursion
-      // S / (4 pi f) = 0.0370 m): 2.5 sqrt(2 * 0.9275 * 0.0370 - 0.0370^2) = 0.6467 m, within
-      // the base's 5 cm output grain.
-      EXPECT_NEAR(est.length, 0.6467, 0.03) << name;
+      // The default base is the inverted pendulum with its step-to-step transition (leg
+      // l = 0.53 h = 0.9275 m, K = 1.25): sqrt(1.25 * 0.9275 * 0.86 / (2 * 1.85)) = 0.5191 m,
+      // within the base's output grain.
+      EXPECT_NEAR(est.length, 0.5191, 0.03) << name;
     } else {
       // The baselines are calibrated to 0.415 h at a normal step.
       EXPECT_NEAR(est.length, 0.415 * 1.75, 1e-3) << name;
@@ -92,18 +92,19 @@ TEST(StepLengthEstimator, FuzzyDefaultBaseAndHeightScaling) {
   c.model = "fuzzy";
   c.rule_base = kDefaultBase;
   auto plain = makeStepLengthEstimator(c);
-  // At the centres of NORMAL (1.9 Hz) and MEDIUM (1.05 m/s) only that cell fires: L070, 0.70 m.
-  EXPECT_NEAR(plain->estimate(step(1.9, 1.05)).length, 0.70, 1e-12);
+  // At the centres of NORMAL (1.9 Hz) and MEDIUM (1.05 m/s) only that cell fires: L0550,
+  // 0.55 m (the design relation's sqrt(1.25 * 0.901 * 1.05 / 3.8) = 0.558 m on the 2.5 cm grid).
+  EXPECT_NEAR(plain->estimate(step(1.9, 1.05)).length, 0.55, 1e-12);
   EXPECT_NEAR(plain->estimate(step(1.9, 1.05)).variance, 0.05 * 0.05, 1e-15);
   c.walker_height = 1.87;  // r = 1.1 x the base's 1.70 m
   auto tall = makeStepLengthEstimator(c);
   // Dynamic similarity: the same cell sits at 1.9 / sqrt(1.1) Hz and 1.05 sqrt(1.1) m/s and
-  // concludes 1.1 x 0.70 m, with 1.1 x the model sd.
+  // concludes 1.1 x 0.55 m, with 1.1 x the model sd.
   const StepFeatures similar = step(1.9 / std::sqrt(1.1), 1.05 * std::sqrt(1.1));
-  EXPECT_NEAR(tall->estimate(similar).length, 0.77, 1e-9);
+  EXPECT_NEAR(tall->estimate(similar).length, 0.605, 1e-9);
   EXPECT_NEAR(tall->estimate(similar).variance, 0.055 * 0.055, 1e-12);
   // Output-only scaling would have read the unscaled cell at the unscaled point.
-  EXPECT_GT(std::abs(tall->estimate(step(1.9, 1.05)).length - 0.77), 0.005);
+  EXPECT_GT(std::abs(tall->estimate(step(1.9, 1.05)).length - 0.605), 0.005);
 }
 
 TEST(StepLengthEstimator, FuzzyPropagatesInputVariance) {

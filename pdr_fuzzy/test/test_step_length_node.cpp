@@ -87,12 +87,12 @@ TEST_F(StepLengthNode, EstimatesStepsAndCountsBadOnes) {
   EXPECT_EQ(steps_[0].event.header.frame_id, "imu_link");
   EXPECT_DOUBLE_EQ(steps_[0].event.heading, 0.3);
   if (g_model == "fuzzy") {
-    // NORMAL x MEDIUM -> L070 (0.70 m) x 1.1; FAST x RATHER_STRONG -> L075 (0.75 m) x 1.1.
-    EXPECT_NEAR(steps_[0].length, 0.77, 1e-9);
+    // NORMAL x MEDIUM -> L0550 (0.55 m) x 1.1; FAST x RATHER_STRONG -> L0600 (0.60 m) x 1.1.
+    EXPECT_NEAR(steps_[0].length, 0.605, 1e-9);
     EXPECT_NEAR(steps_[0].length_variance, 0.055 * 0.055, 1e-12);
-    EXPECT_NEAR(steps_[2].length, 0.825, 1e-9);
-    // Clamped to strength 5 sqrt(1.1) m/s: NORMAL x EXTREME -> L115 (1.15 m) x 1.1.
-    EXPECT_NEAR(steps_[1].length, 1.265, 1e-9);
+    EXPECT_NEAR(steps_[2].length, 0.66, 1e-9);
+    // Clamped to strength 5 sqrt(1.1) m/s: NORMAL x EXTREME -> L0950 (0.95 m) x 1.1.
+    EXPECT_NEAR(steps_[1].length, 1.045, 1e-9);
     EXPECT_EQ(last_diag_["out_of_universe"], "1");
   } else {
     // Weinberg with the default K = 0.4718: 0.4718 * 16^(1/4) and 0.4718 * 81^(1/4).

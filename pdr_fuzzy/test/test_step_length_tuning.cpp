@@ -16,7 +16,7 @@ const std::string kDefaultBase = std::string(PDR_FUZZY_CONFIG_DIR) + "/default_a
 
 // The synthetic walker's true step length: shorter than the default adult and with its own
 // dependence on frequency and strength.
-double trueLength(double f, double s) { return 0.20 + 0.12 * f + 0.10 * s; }
+double trueLength(double f, double s) { return 0.25 - 0.04 * f + 0.22 * s; }
 
 // A walk of n steps around an operating point (f0 Hz, s0 m/s) with step-to-step scatter.
 Walk syntheticWalk(const std::string& name, double f0, double s0, int n, std::mt19937* rng) {
@@ -77,18 +77,22 @@ TEST(StepLengthTuning, OutputCentresFitAWalkerAndGeneraliseToHeldOutWalks) {
       "held-out worst distance error %.1f%% -> %.1f%%\n",
       split_report.rms_before, split_report.rms_after, 100 * before, 100 * after_split);
   const size_t cells = base.rules.size() * base.rules[0].size();
-  EXPECT_EQ(split_report.parameters, static_cast<int>(1 + cells));  // common scale + one per cell
+  // Common scale and offset, one shift per cell.
+  EXPECT_EQ(split_report.parameters, static_cast<int>(2 + cells));
   EXPECT_DOUBLE_EQ(split_report.rms_before, report.rms_before);
   EXPECT_LT(split_report.rms_after, report.rms_after);
   EXPECT_LT(after_split, 0.02);
-  EXPECT_EQ(report.parameters, static_cast<int>(1 + base.length.terms.size()));
-  // The shortest and the longest output terms sit in cells no walk reaches (strength below
-  // 0.3 m/s or above 2.3 m/s): nothing pulls them apart, they only follow the common scale.
+  EXPECT_EQ(report.parameters, static_cast<int>(2 + base.length.terms.size()));
+  // The three longest output terms sit only in cells no walk reaches (strength above 2.3 m/s or
+  // 1.8-2.3 m/s at 1.0 Hz): nothing pulls them apart, they only follow the common scale and
+  // offset, i.e. one affine map carries all three.
   const size_t last = base.length.terms.size() - 1;
-  const double scale = tuned.length.terms[0].mf.centre() / base.length.terms[0].mf.centre();
-  EXPECT_NEAR(tuned.length.terms[last].mf.centre(), scale * base.length.terms[last].mf.centre(),
-              1e-6);
-  EXPECT_LT(scale, 0.95);  // the synthetic walker's steps are shorter
+  auto c0 = [&](size_t k) { return base.length.terms[k].mf.centre(); };
+  auto c1 = [&](size_t k) { return tuned.length.terms[k].mf.centre(); };
+  const double scale = (c1(last) - c1(last - 2)) / (c0(last) - c0(last - 2));
+  const double offset = c1(last) - scale * c0(last);
+  EXPECT_NEAR(c1(last - 1), scale * c0(last - 1) + offset, 1e-6);
+  EXPECT_LT(c1(last), 0.9 * c0(last));  // the synthetic walker's steps are shorter
   EXPECT_GE(tuned.model_std, 0.02);
   // The tuned base survives a file round trip.
   const std::string path = ::testing::TempDir() + "/tuned.yaml";
@@ -114,7 +118,7 @@ TEST(StepLengthTuning, InputCentresCanBeFittedToo) {
   std::printf("[ FIGURE ] tuning train RMS: outputs only %.4f m, outputs + inputs %.4f m\n",
               a.rms_after, b.rms_after);
   EXPECT_EQ(b.parameters,
-            static_cast<int>(1 + base.length.terms.size() + base.frequency.terms.size() +
+            static_cast<int>(2 + base.length.terms.size() + base.frequency.terms.size() +
                              base.strength.terms.size()));
   EXPECT_LE(b.rms_after, a.rms_after + 1e-6);
   // Shoulder vertices on the universe bounds did not move.

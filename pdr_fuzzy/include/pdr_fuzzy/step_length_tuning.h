@@ -22,6 +22,12 @@ struct TuningOptions {
   // One common factor of every output term (the walker's overall step scale, what a few walks
   // determine best); no prior on it.
   bool fit_output_scale = true;
+  // One common translation of every output term (and of the output universe), held near 0 by
+  // the prior like the term shifts: with the scale, an affine correction L' = (1 + s) L + o of
+  // the base. The scale alone carries a correction measured on long steps proportionally to
+  // short ones; where the strength has a part that does not grow with the step (heel-strike
+  // impacts, sensor noise), short steps need less of it.
+  bool fit_output_offset = true;
   bool fit_output_centres = true;  // translate each output term
   bool fit_input_centres = false;  // translate each input term (vertices on a universe bound stay)
   // Before fitting, give every non-empty cell its own output term (a copy of the cell's term,

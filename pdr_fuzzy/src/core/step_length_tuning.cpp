@@ -13,12 +13,24 @@ namespace pdr_fuzzy {
 
 namespace {
 
-// The tunable parameters: one translation per selected term, or (variable == nullptr) the
-// relative change of a common scale of every output term.
+// The tunable parameters: one translation per selected term, or (variable == nullptr) a common
+// map of every output term: term kScale the relative change of their scale, term kOffset their
+// common translation (with the output universe, so the output moves by exactly that much).
 struct Parameter {
   Variable RuleBase::*variable;
   size_t term;
 };
+constexpr size_t kScale = 0, kOffset = 1;
+
+void translateOutput(RuleBase* b, double dx) {
+  b->length.min += dx;
+  b->length.max += dx;
+  for (Term& t : b->length.terms) {
+    auto& p = t.mf.mutableParameters();
+    const int n = t.mf.shape() == Shape::kGaussian ? 1 : t.mf.parameterCount();
+    for (int i = 0; i < n; ++i) p[i] += dx;
+  }
+}
 
 void shiftTerm(const Variable& v, Term* t, double dx, bool keep_bounds) {
   auto& p = t->mf.mutableParameters();
@@ -33,7 +45,10 @@ RuleBase applyShifts(const RuleBase& base, const std::vector<Parameter>& params,
                      const Eigen::VectorXd& x) {
   RuleBase b = base;
   for (size_t i = 0; i < params.size(); ++i) {
-    if (params[i].variable == nullptr) scaleOutput(&b, 1.0 + x[i]);
+    if (params[i].variable == nullptr && params[i].term == kScale) scaleOutput(&b, 1.0 + x[i]);
+  }
+  for (size_t i = 0; i < params.size(); ++i) {
+    if (params[i].variable == nullptr && params[i].term == kOffset) translateOutput(&b, x[i]);
   }
   for (size_t i = 0; i < params.size(); ++i) {
     if (params[i].variable == nullptr) continue;
@@ -63,9 +78,11 @@ bool residuals(const RuleBase& base, const std::vector<Parameter>& params,
   } catch (const std::invalid_argument&) {
     return false;
   }
-  // The common scale has no prior: it is what the walks determine best.
+  // The common scale has no prior: it is what the walks determine best. The common offset and
+  // the term shifts are translations, held near 0 by the prior.
   for (size_t i = 0; i < params.size(); ++i) {
-    (*r)[walks.size() + i] = params[i].variable == nullptr ? 0.0 : prior * x[i];
+    const bool scale = params[i].variable == nullptr && params[i].term == kScale;
+    (*r)[walks.size() + i] = scale ? 0.0 : prior * x[i];
   }
   return true;
 }
@@ -122,15 +139,17 @@ RuleBase tuneRuleBase(const RuleBase& start, const std::vector<Walk>& walks,
   if (!(opt.prior_weight >= 0.0) || opt.max_iterations < 1) {
     throw std::invalid_argument("tuning: prior_weight must be >= 0 and max_iterations >= 1");
   }
-  if (!opt.fit_output_centres && !opt.fit_input_centres && !opt.fit_output_scale) {
+  if (!opt.fit_output_centres && !opt.fit_input_centres && !opt.fit_output_scale &&
+      !opt.fit_output_offset) {
     throw std::invalid_argument(
-        "tuning: nothing to fit (output scale, output and input centres all off)");
+        "tuning: nothing to fit (output scale and offset, output and input centres all off)");
   }
   MamdaniEngine check(start);  // validates the starting base
   const RuleBase initial = opt.split_cells ? splitCells(start) : start;
 
   std::vector<Parameter> params;
-  if (opt.fit_output_scale) params.push_back({nullptr, 0});
+  if (opt.fit_output_scale) params.push_back({nullptr, kScale});
+  if (opt.fit_output_offset) params.push_back({nullptr, kOffset});
   if (opt.fit_output_centres) {
     for (size_t k = 0; k < initial.length.terms.size(); ++k)
       params.push_back({&RuleBase::length, k});
