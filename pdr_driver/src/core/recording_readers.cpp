@@ -27,13 +27,42 @@ std::string trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
+// Comma-separated fields, each trimmed; a field may be quoted ("Time (s)", with "" for a quote
+// inside), as spreadsheet and phone-app exports write them.
+std::vector<std::string> splitComma(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  bool quoted = false, was_quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cur += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        cur += c;
+      }
+    } else if (c == '"' && trim(cur).empty()) {
+      quoted = was_quoted = true;
+      cur.clear();
+    } else if (c == ',') {
+      out.push_back(was_quoted ? cur : trim(cur));
+      cur.clear();
+      was_quoted = false;
+    } else if (!was_quoted || (c != ' ' && c != '\t' && c != '\r')) {
+      cur += c;
+    }
+  }
+  out.push_back(was_quoted ? cur : trim(cur));
+  return out;
+}
+
 std::vector<std::string> split(const std::string& line, bool comma) {
   std::vector<std::string> out;
   if (comma) {
-    std::string cur;
-    std::istringstream in(line);
-    while (std::getline(in, cur, ',')) out.push_back(trim(cur));
-    if (!line.empty() && line.back() == ',') out.push_back("");
+    out = splitComma(line);
   } else {
     std::istringstream in(line);
     std::string cur;
@@ -54,7 +83,147 @@ std::string where(const std::string& path, std::size_t line) {
   return path + ":" + std::to_string(line) + ": ";
 }
 
+// The data rows of a table below its header: blank lines are counted and skipped, every row
+// must have the header's width, and fields are read by column name. Every error names the
+// file, the line and the column, and is left in the ReadResult.
+class DataRows {
+ public:
+  DataRows(std::istream& in, const std::string& path, const std::vector<std::string>& header,
+           const std::map<std::string, std::size_t>& columns, bool comma, ReadResult& result)
+      : in_(in), path_(path), header_(header), columns_(columns), comma_(comma), r_(result) {}
+
+  // The next row; false at the end of the file or on a row of the wrong width (r.error set).
+  bool next() {
+    std::string line;
+    while (std::getline(in_, line)) {
+      ++r_.lines;
+      const std::string t = trim(line);
+      if (t.empty()) {
+        ++r_.blank_lines;
+        continue;
+      }
+      fields_ = split(t, comma_);
+      if (fields_.size() == header_.size()) return true;
+      return fail("expected " + std::to_string(header_.size()) + " fields as in the header, got " +
+                  std::to_string(fields_.size()));
+    }
+    return false;
+  }
+
+  const std::string& field(const std::string& column) const { return fields_[columns_.at(column)]; }
+
+  bool get(const std::string& column, double& v) {
+    const std::size_t i = columns_.at(column);
+    if (toDouble(fields_[i], v)) return true;
+    return fail("column " + header_[i] + ": '" + fields_[i] + "' is not a finite number");
+  }
+
+  bool getVector(const char* x, const char* y, const char* z, Eigen::Vector3d& v) {
+    return get(x, v.x()) && get(y, v.y()) && get(z, v.z());
+  }
+
+  bool fail(const std::string& message) {
+    r_.error = where(path_, r_.lines) + message;
+    return false;
+  }
+
+ private:
+  std::istream& in_;
+  const std::string& path_;
+  const std::vector<std::string>& header_;
+  const std::map<std::string, std::size_t>& columns_;
+  const bool comma_;
+  ReadResult& r_;
+  std::vector<std::string> fields_;
+};
+
+// The columns of readImuCsv.
+const char* const kColumns[] = {"t", "ax", "ay", "az", "gx", "gy", "gz", "mx", "my", "mz"};
+
+// Time units per second; t is divided by it (a correctly rounded division gives the same double
+// as the decimal seconds would: 1574559495401 ms -> 1574559495.401 s).
+double unitsPerSecond(CsvImportOptions::TimeUnit unit) {
+  switch (unit) {
+    case CsvImportOptions::TimeUnit::kMilliseconds:
+      return 1e3;
+    case CsvImportOptions::TimeUnit::kMicroseconds:
+      return 1e6;
+    case CsvImportOptions::TimeUnit::kNanoseconds:
+      return 1e9;
+    case CsvImportOptions::TimeUnit::kSeconds:
+      break;
+  }
+  return 1.0;
+}
+
 }  // namespace
+
+const char* const kCsvOptionsHelp =
+    "    --time-unit s|ms|us|ns     unit of the t column (default s)\n"
+    "    --accel-unit mps2|g        (default mps2)\n"
+    "    --gyro-unit rads|degs      (default rads)\n"
+    "    --mag-unit uT|T|gauss      (default uT)\n"
+    "    --column NAME=HEADER       read column NAME (t, ax ay az, gx gy gz, mx my mz) from the\n"
+    "                               file's column HEADER, e.g. --column 'ax=Acceleration x\n"
+    "                               (m/s^2)'; repeat for each (case does not matter)\n";
+
+bool isCsvOption(const std::string& flag) {
+  return flag == "--time-unit" || flag == "--accel-unit" || flag == "--gyro-unit" ||
+         flag == "--mag-unit" || flag == "--column";
+}
+
+bool applyCsvOption(const std::string& flag, const std::string& value, CsvImportOptions& options,
+                    std::string* error) {
+  using O = CsvImportOptions;
+  auto choose = [&](const auto& table, auto& field) {
+    const auto it = table.find(value);
+    if (it != table.end()) {
+      field = it->second;
+      return true;
+    }
+    std::string allowed;
+    for (const auto& kv : table) allowed += (allowed.empty() ? "" : ", ") + kv.first;
+    *error = flag + " '" + value + "' unknown (" + allowed + ")";
+    return true;
+  };
+  error->clear();
+  if (flag == "--time-unit") {
+    static const std::map<std::string, O::TimeUnit> t = {{"s", O::TimeUnit::kSeconds},
+                                                         {"ms", O::TimeUnit::kMilliseconds},
+                                                         {"us", O::TimeUnit::kMicroseconds},
+                                                         {"ns", O::TimeUnit::kNanoseconds}};
+    return choose(t, options.time);
+  }
+  if (flag == "--accel-unit") {
+    static const std::map<std::string, O::AccelUnit> t = {{"mps2", O::AccelUnit::kMps2},
+                                                          {"g", O::AccelUnit::kG}};
+    return choose(t, options.accel);
+  }
+  if (flag == "--gyro-unit") {
+    static const std::map<std::string, O::GyroUnit> t = {{"rads", O::GyroUnit::kRadPerSec},
+                                                         {"degs", O::GyroUnit::kDegPerSec}};
+    return choose(t, options.gyro);
+  }
+  if (flag == "--mag-unit") {
+    static const std::map<std::string, O::MagUnit> t = {
+        {"uT", O::MagUnit::kMicroTesla}, {"T", O::MagUnit::kTesla}, {"gauss", O::MagUnit::kGauss}};
+    return choose(t, options.mag);
+  }
+  if (flag != "--column") return false;  // isCsvOption's list, kept in step with this one
+  const auto eq = value.find('=');
+  const std::string name = eq == std::string::npos ? value : lower(trim(value.substr(0, eq)));
+  const std::string header = eq == std::string::npos ? "" : trim(value.substr(eq + 1));
+  if (eq == std::string::npos || header.empty())
+    *error = "--column '" + value + "': expected NAME=HEADER (e.g. ax=Acceleration x (m/s^2))";
+  else if (std::find(std::begin(kColumns), std::end(kColumns), name) == std::end(kColumns))
+    *error = "--column '" + value + "': '" + name +
+             "' is not a column name (t, ax ay az, gx gy gz, mx my mz)";
+  else if (options.columns.count(name))
+    *error = "--column '" + value + "': " + name + " is given twice";
+  else
+    options.columns[name] = header;
+  return true;
+}
 
 ReadResult readImuCsv(const std::string& path, const CsvImportOptions& o) {
   ReadResult r;
@@ -76,19 +245,34 @@ ReadResult readImuCsv(const std::string& path, const CsvImportOptions& o) {
   }
   const bool comma = line.find(',') != std::string::npos;
   const std::vector<std::string> header = split(trim(line), comma);
-  std::map<std::string, std::size_t> col;
+  std::map<std::string, std::size_t> in_file;  // lower-case header name -> index
   for (std::size_t i = 0; i < header.size(); ++i) {
     const std::string name = lower(header[i]);
-    if (col.count(name)) {
+    if (in_file.count(name)) {
       r.error = where(path, r.lines) + "column '" + header[i] + "' appears twice";
       return r;
     }
-    col[name] = i;
+    in_file[name] = i;
+  }
+  // Our column name -> index, through the caller's header names where given.
+  std::map<std::string, std::size_t> col;
+  for (const char* name : kColumns) {
+    const auto mapped = o.columns.find(name);
+    const std::string wanted = mapped == o.columns.end() ? name : lower(mapped->second);
+    const auto it = in_file.find(wanted);
+    if (it != in_file.end()) {
+      col[name] = it->second;
+    } else if (mapped != o.columns.end()) {
+      r.error = where(path, r.lines) + "header has no column '" + mapped->second + "' (given for " +
+                name + ")";
+      return r;
+    }
   }
   for (const char* need : {"t", "ax", "ay", "az"}) {
     if (!col.count(need)) {
       r.error = where(path, r.lines) + "header has no column '" + need +
-                "' (needs t, ax, ay, az; optional gx gy gz, mx my mz)";
+                "' (needs t, ax, ay, az; optional gx gy gz, mx my mz; other header names are "
+                "given as NAME=HEADER)";
       return r;
     }
   }
@@ -103,66 +287,44 @@ ReadResult readImuCsv(const std::string& path, const CsvImportOptions& o) {
     return true;
   };
   if (!group("gx", "gy", "gz", r.has_gyro) || !group("mx", "my", "mz", r.has_mag)) return r;
-  for (const auto& h : header) {
-    static const char* known[] = {"t", "ax", "ay", "az", "gx", "gy", "gz", "mx", "my", "mz"};
-    if (std::find_if(std::begin(known), std::end(known),
-                     [&](const char* k) { return lower(h) == k; }) == std::end(known))
-      r.notes.push_back("column '" + h + "' ignored");
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    const bool used =
+        std::any_of(col.begin(), col.end(), [&](const auto& c) { return c.second == i; });
+    if (!used) r.notes.push_back("column '" + header[i] + "' ignored");
   }
   if (!r.has_gyro) r.notes.push_back("no gyro columns: accelerometer-only recording");
+  const double kt = unitsPerSecond(o.time);
   const double ka = o.accel == CsvImportOptions::AccelUnit::kG ? kStandardGravity : 1.0;
   const double kg = o.gyro == CsvImportOptions::GyroUnit::kDegPerSec ? M_PI / 180.0 : 1.0;
   const double km = o.mag == CsvImportOptions::MagUnit::kMicroTesla ? 1e-6
                     : o.mag == CsvImportOptions::MagUnit::kGauss    ? 1e-4
                                                                     : 1.0;
-  std::vector<std::string> names(header.size());
-  for (std::size_t i = 0; i < header.size(); ++i) names[i] = header[i];
-  while (std::getline(in, line)) {
-    ++r.lines;
-    const std::string t = trim(line);
-    if (t.empty()) {
-      ++r.blank_lines;
-      continue;
-    }
-    const std::vector<std::string> f = split(t, comma);
-    if (f.size() != header.size()) {
-      r.error = where(path, r.lines) + "expected " + std::to_string(header.size()) +
-                " fields as in the header, got " + std::to_string(f.size());
-      return r;
-    }
-    auto get = [&](const char* name, double& v) {
-      const std::size_t i = col.at(name);
-      if (!toDouble(f[i], v)) {
-        r.error =
-            where(path, r.lines) + "column " + names[i] + ": '" + f[i] + "' is not a finite number";
-        return false;
-      }
-      return true;
-    };
+  DataRows rows(in, path, header, col, comma, r);
+  while (rows.next()) {
     ImuSample s;
     s.has_device_time = true;
-    double v[3];
-    if (!get("t", s.t)) return r;
+    if (!rows.get("t", s.t)) return r;
+    s.t /= kt;
     if (!r.samples.empty() && s.t <= r.samples.back().t) {
-      r.error = where(path, r.lines) + "t = " + f[col.at("t")] +
-                " does not increase (previous sample at " + std::to_string(r.samples.back().t) +
-                ")";
+      rows.fail("t = " + rows.field("t") + " does not increase (previous sample at " +
+                std::to_string(r.samples.back().t) + ")");
       return r;
     }
-    if (!get("ax", v[0]) || !get("ay", v[1]) || !get("az", v[2])) return r;
-    s.accel = Eigen::Vector3d(v[0], v[1], v[2]) * ka;
+    if (!rows.getVector("ax", "ay", "az", s.accel)) return r;
+    s.accel *= ka;
     if (r.has_gyro) {
-      if (!get("gx", v[0]) || !get("gy", v[1]) || !get("gz", v[2])) return r;
+      if (!rows.getVector("gx", "gy", "gz", s.gyro)) return r;
       s.has_gyro = true;
-      s.gyro = Eigen::Vector3d(v[0], v[1], v[2]) * kg;
+      s.gyro *= kg;
     }
     if (r.has_mag) {
-      if (!get("mx", v[0]) || !get("my", v[1]) || !get("mz", v[2])) return r;
+      if (!rows.getVector("mx", "my", "mz", s.mag)) return r;
       s.has_mag = true;
-      s.mag = Eigen::Vector3d(v[0], v[1], v[2]) * km;
+      s.mag *= km;
     }
     r.samples.push_back(s);
   }
+  if (!r.error.empty()) return r;
   if (r.samples.empty()) {
     r.error = path + ": no samples after the header";
     return r;
@@ -221,33 +383,13 @@ ReadResult readXsensText(const std::string& path, const XsensImportOptions& o) {
   bool started = false;
   uint64_t last_unwrapped = 0;
   uint32_t last_raw = 0;
-  while (std::getline(in, line)) {
-    ++r.lines;
-    const std::string t = trim(line);
-    if (t.empty()) {
-      ++r.blank_lines;
-      continue;
-    }
-    const std::vector<std::string> f = split(t, false);
-    if (f.size() != header.size()) {
-      r.error = where(path, r.lines) + "expected " + std::to_string(header.size()) +
-                " fields as in the header, got " + std::to_string(f.size());
-      return r;
-    }
-    auto get = [&](const char* name, double& v) {
-      const std::size_t i = col.at(name);
-      if (!toDouble(f[i], v)) {
-        r.error =
-            where(path, r.lines) + "column " + name + ": '" + f[i] + "' is not a finite number";
-        return false;
-      }
-      return true;
-    };
+  DataRows rows(in, path, header, col, false, r);
+  while (rows.next()) {
     double counter;
-    if (!get("PacketCounter", counter)) return r;
+    if (!rows.get("PacketCounter", counter)) return r;
     if (counter < 0 || counter > 65535 || counter != std::floor(counter)) {
-      r.error = where(path, r.lines) + "PacketCounter '" + f[col.at("PacketCounter")] +
-                "' is not an integer in 0..65535";
+      rows.fail("PacketCounter '" + rows.field("PacketCounter") +
+                "' is not an integer in 0..65535");
       return r;
     }
     const auto raw = static_cast<uint32_t>(counter);
@@ -255,8 +397,8 @@ ReadResult readXsensText(const std::string& path, const XsensImportOptions& o) {
     if (started) {
       const uint32_t step = (raw - last_raw) & 0xFFFFu;
       if (step == 0 || step > 0x8000u) {
-        r.error = where(path, r.lines) + "PacketCounter " + std::to_string(raw) +
-                  " does not advance (previous " + std::to_string(last_raw) + ")";
+        rows.fail("PacketCounter " + std::to_string(raw) + " does not advance (previous " +
+                  std::to_string(last_raw) + ")");
         return r;
       }
       unwrapped = last_unwrapped + step;
@@ -273,19 +415,17 @@ ReadResult readXsensText(const std::string& path, const XsensImportOptions& o) {
     s.has_sequence = true;
     s.sequence = raw;
     s.t = static_cast<double>(unwrapped) / r.rate;
-    double v[3];
-    if (!get("Acc_X", v[0]) || !get("Acc_Y", v[1]) || !get("Acc_Z", v[2])) return r;
-    s.accel = Eigen::Vector3d(v[0], v[1], v[2]);
-    if (!get("Gyr_X", v[0]) || !get("Gyr_Y", v[1]) || !get("Gyr_Z", v[2])) return r;
+    if (!rows.getVector("Acc_X", "Acc_Y", "Acc_Z", s.accel)) return r;
+    if (!rows.getVector("Gyr_X", "Gyr_Y", "Gyr_Z", s.gyro)) return r;
     s.has_gyro = true;
-    s.gyro = Eigen::Vector3d(v[0], v[1], v[2]);
     if (r.has_mag) {
-      if (!get("Mag_X", v[0]) || !get("Mag_Y", v[1]) || !get("Mag_Z", v[2])) return r;
+      if (!rows.getVector("Mag_X", "Mag_Y", "Mag_Z", s.mag)) return r;
       s.has_mag = true;
-      s.mag = Eigen::Vector3d(v[0], v[1], v[2]) * o.mag_field_tesla;
+      s.mag *= o.mag_field_tesla;
     }
     r.samples.push_back(s);
   }
+  if (!r.error.empty()) return r;
   if (r.samples.empty()) {
     r.error = path + ": no samples after the header";
     return r;
