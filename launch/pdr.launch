@@ -10,7 +10,8 @@
   <arg name="placement" default="waist"/>            <!-- waist | handheld -->
   <arg name="calibration" default=""/>               <!-- pdr calibrate's YAML (accel + gyro) -->
   <arg name="walker_height" default="1.75"/>         <!-- [m] -->
-  <arg name="step_model" default="fuzzy"/>           <!-- fuzzy | weinberg | kim | constant | height -->
+  <!-- fuzzy | weinberg | kim | constant | height; handheld: height (the fuzzy base reads a pelvis sensor) -->
+  <arg name="step_model" default="$(eval 'height' if placement == 'handheld' else 'fuzzy')"/>
   <arg name="rule_base" default=""/>                 <!-- your tuned base (pdr tune-step-length) -->
   <arg name="map" default="$(dirname)/../maps/exhibition_hall.yaml"/>
   <arg name="floor_bounds" default="[0.0, 2.0]"/>       <!-- OctoMap maps: floor heights [m] -->

@@ -9,7 +9,7 @@
   <arg name="placement" default="waist"/>
   <arg name="calibration" default=""/>            <!-- pdr_calibrate's YAML; empty: none -->
   <arg name="walker_height" default="1.75"/>
-  <arg name="step_model" default="fuzzy"/>
+  <arg name="step_model" default="$(eval 'height' if placement == 'handheld' else 'fuzzy')"/>
   <arg name="rule_base" default=""/>
   <arg name="map" default="$(dirname)/../maps/exhibition_hall.yaml"/>
   <!-- OctoMap buildings (.bt/.ot): the floors' height bounds [m] and the floor to start on (the

@@ -51,19 +51,14 @@ std::vector<StepInput> ownSteps(const std::string& imu_csv, std::string* error) 
     return {};
   }
   offline::OfflineConfig config;
-  config.pipeline.placement = pdr_fusion::Placement::Handheld;
-  // The phone is held flat in front and the hand moves: its forward velocity follows the arm, not
-  // the pelvis, and the forward-velocity detector finds 1.31 steps/s over the 4018 s between the
-  // first and last surveyed points (5255 steps), a cadence far below walking's 1.6-2.0 Hz, while
-  // the body's vertical bounce reaches the flat phone whole: the vertical-acceleration detector
-  // finds 1.63 steps/s (6532 steps; an acceleration-norm peak counter 1.72 steps/s).
-  config.pipeline.steps.method = pdr_fusion::StepMethod::VerticalAcceleration;
-  // Every recording begins walking at the first surveyed point: the attitude never sees the
-  // still second it initialises from and waited its 3 s timeout, losing the first 3 s of steps
-  // (every trace: first step 3.3-3.6 s after the start). The mean specific force over one second
-  // (about two steps) is gravity's direction to a few degrees for a flat phone, and the
-  // complementary filter corrects the rest.
-  config.pipeline.attitude.init_timeout = 1.0;
+  // The handheld placement's defaults, as ./pdr offline --placement handheld and the nodes with
+  // placement:=handheld use them: vertical-acceleration steps (the phone's forward velocity
+  // follows the hand: 1.31 steps/s over the 4018 s between the first and last surveyed points,
+  // far below walking's 1.6-2.0 Hz, against 1.63 from the vertical bounce) and a 1 s attitude
+  // start (every recording begins walking at the first surveyed point: with the 3 s timeout the
+  // first step came 3.3-3.6 s after it). See pdr_fusion::pipelineDefaults.
+  config.pipeline = pdr_fusion::pipelineDefaults(pdr_fusion::Placement::Handheld);
+  EXPECT_EQ(config.pipeline.steps.method, pdr_fusion::StepMethod::VerticalAcceleration);
   // Step length: the fuzzy base reads the step strength of a pelvis sensor, which a hand-held
   // phone does not measure (with it our tracks come out 14 % long against the surveyed points);
   // the cadence is placement-independent, so the height model (0.415 h (f / 1.85 Hz)^0.72) at

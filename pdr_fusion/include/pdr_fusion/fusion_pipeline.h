@@ -62,6 +62,15 @@ struct PipelineConfig {
   double tilt_sigma = 0.02;  // [rad] (0, 1]: roll/pitch standard deviation reported
 };
 
+// The defaults for a placement; settings given explicitly go on top of them. Waist: the
+// paper's (forward-velocity steps). Handheld (a phone held flat in front): steps from the
+// vertical acceleration, since the phone's forward velocity follows the hand and arm (1.31
+// steps/s over the site-1 phone walks against 1.63 from the body's vertical bounce, which
+// reaches a flat phone whole), and the attitude starts after 1 s instead of 3 s (phone
+// recordings start walking, and the mean specific force over about two steps is gravity's
+// direction to a few degrees for a flat phone).
+PipelineConfig pipelineDefaults(Placement placement);
+
 struct ImuSample {
   double t = 0.0;
   Eigen::Vector3d accel = Eigen::Vector3d::Zero();

@@ -24,6 +24,16 @@ StepMethod stepMethodFromString(const std::string& s, const std::string& paramet
 }
 
 const char* toString(Placement p) { return p == Placement::Waist ? "waist" : "handheld"; }
+
+PipelineConfig pipelineDefaults(Placement placement) {
+  PipelineConfig c;
+  c.placement = placement;
+  if (placement == Placement::Handheld) {
+    c.steps.method = StepMethod::VerticalAcceleration;
+    c.attitude.init_timeout = 1.0;
+  }
+  return c;
+}
 const char* toString(StepMethod m) {
   switch (m) {
     case StepMethod::ForwardVelocity:

@@ -74,7 +74,10 @@ CalibrationSource loadCalibration(const ros::NodeHandle& pnh, PipelineConfig& c)
 }  // namespace
 
 PipelineConfig loadPipelineConfig(const ros::NodeHandle& pnh, CalibrationSource* source) {
-  PipelineConfig c;
+  // The placement first: its defaults are what the other parameters override.
+  std::string placement = toString(Placement::Waist);
+  read(pnh, "placement", placement);
+  PipelineConfig c = pipelineDefaults(placementFromString(placement, "~placement"));
   AttitudeConfig& a = c.attitude;
   read(pnh, "attitude/crossover_hz", a.crossover_hz);
   read(pnh, "attitude/damping", a.damping);
@@ -127,9 +130,6 @@ PipelineConfig loadPipelineConfig(const ros::NodeHandle& pnh, CalibrationSource*
   read(pnh, "steps/turn_steady_ratio", s.turn_steady_ratio);
   read(pnh, "steps/turn_min_rate", s.turn_min_rate);
   s.gravity = a.gravity;
-  std::string placement = toString(c.placement);
-  read(pnh, "placement", placement);
-  c.placement = placementFromString(placement, "~placement");
   readVector(pnh, "forward_axis", c.forward_axis);
   read(pnh, "max_gap", c.max_gap);
   read(pnh, "tilt_sigma", c.tilt_sigma);

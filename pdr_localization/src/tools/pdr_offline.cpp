@@ -56,13 +56,14 @@ const char* kUsage =
     "%s"
     "  --out DIR              output folder (created): steps.csv, poses.csv, result.bag,\n"
     "                         trajectory.png\n"
-    "  --placement waist|handheld   (default waist: forward = body +x; handheld: +y)\n"
+    "  --placement waist|handheld   (default waist: forward = body +x, forward-velocity steps;\n"
+    "                         handheld: +y, vertical-acceleration steps, 1 s attitude start)\n"
     "  --forward-axis X,Y,Z   body axis whose horizontal projection is forward (overrides it)\n"
     "  --method forward_velocity|vertical_acceleration|combined   step detector\n"
     "  --calibration FILE     pdr_calibrate's YAML (accelerometer: / gyroscope: sections)\n"
     "  --magnetometer         magnetometer aiding (off by default, as the attitude node)\n"
     "  --imu-topic T, --mag-topic T   bag topics (default imu/data_raw, imu/mag)\n"
-    "  --step-model fuzzy|weinberg|kim|constant|height   (default fuzzy)\n"
+    "  --step-model fuzzy|weinberg|kim|constant|height   (default fuzzy; handheld: height)\n"
     "  --step-length BASE     fuzzy rule base (.yaml or .fll; default pdr_fuzzy's default_adult)\n"
     "  --walker-height M      walker height [0.5, 2.5] m scaling the model (default: not given)\n"
     "  --map MAP              map_server YAML or OctoMap .bt/.ot: runs the particle filter\n"
@@ -309,8 +310,8 @@ int main(int argc, char** argv) {
   std::string input, format, out_dir, placement = "waist", calibration, method, map_path;
   std::string imu_topic = "imu/data_raw", mag_topic = "imu/mag";
   pdr_driver::CsvImportOptions csv_options;
-  std::string first_csv_option;  // for the error when the input is not a CSV
-  std::string step_model = "fuzzy", rule_base;
+  std::string first_csv_option;       // for the error when the input is not a CSV
+  std::string step_model, rule_base;  // model: default by placement (below)
   double height = 0.0;
   bool use_mag = false, write_bag = true;
   long floor = 0, particles = -1, seed = 0;
@@ -389,6 +390,19 @@ int main(int argc, char** argv) {
   if (format != "bag" && format != "csv") badArgs("--format '" + format + "' is not bag or csv");
   if (format != "csv" && !first_csv_option.empty())
     badArgs(first_csv_option + " applies to --format csv");
+  // The fuzzy base reads the strength of a sensor on the pelvis, which a phone in the hand does
+  // not measure (site-1 phone walks come out 14 % long with it); the cadence is
+  // placement-independent, so a phone's steps take the height model.
+  if (step_model.empty()) {
+    step_model = placement == "handheld" ? "height" : "fuzzy";
+    if (step_model == "height" && height == 0.0) {
+      height = pdr_fuzzy::StepLengthConfig::kReferenceHeight;
+      std::fprintf(stderr,
+                   "pdr_offline: handheld: step lengths from the height model for a %.2f m walker "
+                   "(give --walker-height, or --step-model)\n",
+                   height);
+    }
+  }
   if (!rule_base.empty() && step_model != "fuzzy")
     badArgs("--step-length applies to --step-model fuzzy");
   if (map_path.empty() && (floor != 0 || particles > 0))
@@ -398,7 +412,7 @@ int main(int argc, char** argv) {
   std::shared_ptr<const OccupancyGrid> map;
   try {
     auto& pc = config.pipeline;
-    pc.placement = pdr_fusion::placementFromString(placement, "--placement");
+    pc = pdr_fusion::pipelineDefaults(pdr_fusion::placementFromString(placement, "--placement"));
     if (!method.empty()) pc.steps.method = pdr_fusion::stepMethodFromString(method, "--method");
     pc.forward_axis = forward;
     pc.heading.use_magnetometer = use_mag;
