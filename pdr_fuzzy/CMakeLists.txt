@@ -5,7 +5,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(catkin REQUIRED COMPONENTS roscpp roslib pdr_msgs diagnostic_updater diagnostic_msgs
-  rosbag sensor_msgs pdr_fusion)
+  rosbag sensor_msgs pdr_fusion pdr_driver)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 

@@ -16,6 +16,7 @@
   <depend>rosbag</depend>
   <depend>sensor_msgs</depend>
   <depend>pdr_fusion</depend>
+  <depend>pdr_driver</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>nodelet</depend>

@@ -267,6 +267,6 @@ TEST(TuneTool, TunesFromSimulatedRawImuBagsAndCsv) {
     bad << "t,ax,ay,az\n0.00,0,0,9.81\n0.01,0,zero,9.81\n";
   }
   EXPECT_EQ(run(" --walk " + dir + "/bad_imu.csv:10 --out " + dir + "/x.yaml", &out), 1);
-  EXPECT_NE(out.find("bad_imu.csv:3: column 'ay': 'zero' is not a number"), std::string::npos)
+  EXPECT_NE(out.find("bad_imu.csv:3: column ay: 'zero' is not a finite number"), std::string::npos)
       << out;
 }

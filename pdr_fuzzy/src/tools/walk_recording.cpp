@@ -12,6 +12,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "pdr_driver/recording_readers.h"
+
 namespace pdr_fuzzy {
 namespace tools {
 namespace {
@@ -70,36 +72,16 @@ std::string pipelineSummary(const StepCollector& c) {
   return m.str();
 }
 
-Recording readImuCsv(const std::string& path, double distance, const RecordingOptions& options,
-                     const std::map<std::string, size_t>& column, std::ifstream& in) {
-  const bool gyro = column.count("gx") && column.count("gy") && column.count("gz");
+// A raw IMU CSV through the importers' reader (./pdr import's csv format: SI units, t in s).
+Recording readImuCsv(const std::string& path, double distance, const RecordingOptions& options) {
+  const pdr_driver::ReadResult read = pdr_driver::readImuCsv(path);
+  if (!read.ok) throw std::runtime_error(read.error);
   StepCollector collector(options.pipeline);
-  std::string line;
-  size_t line_no = 1;
-  auto number = [&](const std::vector<std::string>& cells, const char* name) {
-    const size_t i = column.at(name);
-    if (i >= cells.size()) {
-      throw std::runtime_error(path + ":" + std::to_string(line_no) + ": column '" + name +
-                               "' is missing");
-    }
-    try {
-      size_t used = 0;
-      const double v = std::stod(cells[i], &used);
-      if (used == cells[i].size()) return v;
-    } catch (const std::logic_error&) {
-    }
-    throw std::runtime_error(path + ":" + std::to_string(line_no) + ": column '" + name + "': '" +
-                             cells[i] + "' is not a number");
-  };
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const std::vector<std::string> cells = splitCsv(line);
+  for (const pdr_driver::ImuSample& x : read.samples) {
     pdr_fusion::ImuSample s;
-    s.t = number(cells, "t");
-    s.accel = Eigen::Vector3d(number(cells, "ax"), number(cells, "ay"), number(cells, "az"));
-    if (gyro)
-      s.gyro = Eigen::Vector3d(number(cells, "gx"), number(cells, "gy"), number(cells, "gz"));
+    s.t = x.t;
+    s.accel = x.accel;
+    if (x.has_gyro) s.gyro = x.gyro;
     collector.add(s);
   }
   Recording r;
@@ -108,6 +90,7 @@ Recording readImuCsv(const std::string& path, double distance, const RecordingOp
   collector.finish();
   r.walk.steps = std::move(collector.steps());
   r.source = "CSV of raw IMU samples, " + pipelineSummary(collector);
+  for (const std::string& note : read.notes) r.source += "; " + note;
   return r;
 }
 
@@ -126,7 +109,7 @@ Recording readCsv(const std::string& path, double distance, const RecordingOptio
     return r;
   }
   if (column.count("t") && column.count("ax") && column.count("ay") && column.count("az")) {
-    return readImuCsv(path, distance, options, column, in);
+    return readImuCsv(path, distance, options);
   }
   throw std::runtime_error(path + ":1: header '" + header +
                            "' names neither steps (t,frequency,strength) nor IMU samples "
