@@ -196,15 +196,7 @@ int main(int argc, char** argv) {
     }
     runner.finish();
     std::vector<StepInput> own;
-    for (const auto& st : runner.steps()) {
-      StepInput in;
-      in.t = st.t;
-      in.length = st.length;
-      in.heading = st.heading;
-      in.length_variance = st.length_variance;
-      in.heading_variance = st.heading_variance;
-      own.push_back(in);
-    }
+    for (const auto& st : runner.steps()) own.push_back(st.filterInput());
     const auto naive = naiveSteps(r.samples, naive_k);
     if (own.size() < 2 || wps.size() < 2) continue;
     double rot_o = 0, rot_n = 0;

@@ -76,15 +76,7 @@ std::vector<StepInput> ownSteps(const std::string& imu_csv, std::string* error) 
   }
   runner.finish();
   std::vector<StepInput> steps;
-  for (const auto& st : runner.steps()) {
-    StepInput in;
-    in.t = st.t;
-    in.length = st.length;
-    in.length_variance = st.length_variance;
-    in.heading = st.heading;
-    in.heading_variance = st.heading_variance;
-    steps.push_back(in);
-  }
+  for (const auto& st : runner.steps()) steps.push_back(st.filterInput());
   return steps;
 }
 

@@ -130,13 +130,7 @@ void OfflineRunner::onStepEvent(const pdr_fusion::StepEvent& e) {
   st.length = est.length;
   st.length_variance = est.variance;
   ++counters_.steps;
-  // particle_filter::stepCallback
-  StepInput in;
-  in.t = st.t;
-  in.length = st.length;
-  in.length_variance = st.length_variance;
-  in.heading = st.heading;
-  in.heading_variance = st.heading_variance;
+  const StepInput in = st.filterInput();
   odom_.update(in.length, in.length_variance, in.heading, in.heading_variance);
   pose_.t = st.t;
   if (filter_) {

@@ -61,6 +61,17 @@ struct OfflineStep {
   double heading = 0.0, heading_variance = 0.0;
   bool heading_valid = false;
   double length = 0.0, length_variance = 0.0;
+
+  // What the particle filter and dead reckoning take of it (particle_filter's step callback).
+  StepInput filterInput() const {
+    StepInput in;
+    in.t = t;
+    in.length = length;
+    in.length_variance = length_variance;
+    in.heading = heading;
+    in.heading_variance = heading_variance;
+    return in;
+  }
 };
 
 // The estimate after a step (the filter's with a map, dead reckoning without).
