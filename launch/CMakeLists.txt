@@ -4,7 +4,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 
-find_package(catkin REQUIRED COMPONENTS roscpp rosbag tf2_ros geometry_msgs nav_msgs sensor_msgs std_msgs visualization_msgs pdr_msgs pdr_sim
+find_package(catkin REQUIRED COMPONENTS roscpp rosbag tf2_ros geometry_msgs nav_msgs sensor_msgs std_msgs visualization_msgs pdr_msgs pdr_sim pdr_driver
   pdr_localization pdr_fusion pdr_fuzzy roslaunch diagnostic_msgs)
 catkin_package(CATKIN_DEPENDS roscpp tf2_ros geometry_msgs nav_msgs)
 

@@ -21,7 +21,7 @@
   <depend>diagnostic_msgs</depend>
   <depend>pdr_sim</depend>
   <depend>pdr_localization</depend>
-  <exec_depend>pdr_driver</exec_depend>
+  <depend>pdr_driver</depend>
   <depend>nodelet</depend>
   <depend>pdr_fusion</depend>
   <depend>pdr_fuzzy</depend>

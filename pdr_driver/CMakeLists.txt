@@ -39,7 +39,8 @@ add_library(pdr_driver_core
   src/core/transport.cpp
   src/core/driver_config.cpp
   src/core/recording_readers.cpp
-  src/core/device_encoders.cpp)
+  src/core/device_encoders.cpp
+  src/core/command_line.cpp)
 target_include_directories(pdr_driver_core PUBLIC include)
 target_link_libraries(pdr_driver_core PUBLIC Eigen3::Eigen PRIVATE bluetooth)
 
@@ -79,6 +80,8 @@ if(PDR_BUILD_BENCH)
 endif()
 
 if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_command_line test/test_command_line.cpp)
+  target_link_libraries(test_command_line pdr_driver_core gtest_main)
   catkin_add_gtest(test_witmotion_parser test/test_witmotion_parser.cpp)
   target_link_libraries(test_witmotion_parser pdr_driver_core gtest_main)
   # The firmware encoder is C99: compile one user of it as strict C99.

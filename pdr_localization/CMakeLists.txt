@@ -94,7 +94,8 @@ target_compile_definitions(pdr_offline PRIVATE
   PDR_FUZZY_DEFAULT_BASE="${PDR_PKG_REAL}/../pdr_fuzzy/config/default_adult.yaml")
 add_dependencies(pdr_offline ${catkin_EXPORTED_TARGETS})
 add_executable(pdr_make_map src/tools/pdr_make_map.cpp)
-target_link_libraries(pdr_make_map pdr_localization_io)
+target_include_directories(pdr_make_map PRIVATE ${pdr_driver_INCLUDE_DIRS})
+target_link_libraries(pdr_make_map pdr_localization_io ${pdr_driver_LIBRARIES})
 add_executable(pdr_localize_trace src/tools/pdr_localize_trace.cpp)
 target_link_libraries(pdr_localize_trace pdr_localization_io)
 

@@ -13,6 +13,7 @@
 #include <iostream>
 #include <string>
 
+#include "pdr_driver/command_line.h"
 #include "pdr_localization/io/map_io.h"
 #include "pdr_localization/io/trajectory_plot.h"
 
@@ -50,34 +51,22 @@ Eigen::Vector2d truthAt(const std::vector<Stamped>& truth, double t) {
 
 int main(int argc, char** argv) {
   std::string result_path, truth_path, map_path, out;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::cerr << "pdr_demo_summary: " << a << " needs a value\n";
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      std::cout << kUsage;
-      return 0;
-    } else if (a == "--result") {
-      result_path = value();
-    } else if (a == "--truth") {
-      truth_path = value();
-    } else if (a == "--map") {
-      map_path = value();
-    } else if (a == "--out") {
-      out = value();
+  pdr_driver::CommandLine cli("pdr_demo_summary", argc, argv, kUsage);
+  while (cli.next()) {
+    if (cli.is("--result")) {
+      result_path = cli.value();
+    } else if (cli.is("--truth")) {
+      truth_path = cli.value();
+    } else if (cli.is("--map")) {
+      map_path = cli.value();
+    } else if (cli.is("--out")) {
+      out = cli.value();
     } else {
-      std::cerr << "pdr_demo_summary: unknown argument '" << a << "' (see --help)\n";
-      return 2;
+      cli.unknown();
     }
   }
   if (result_path.empty() || truth_path.empty() || out.empty()) {
-    std::cerr << "pdr_demo_summary: --result, --truth and --out are required (see --help)\n";
-    return 2;
+    cli.fail("--result, --truth and --out are required");
   }
   try {
     std::vector<Stamped> estimate, odom, truth;

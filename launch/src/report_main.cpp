@@ -4,6 +4,7 @@
 #include <iostream>
 #include <string>
 
+#include "pdr_driver/command_line.h"
 #include "pdr_launch/report.h"
 #include "pdr_launch/ros/report_bag_reader.h"
 
@@ -18,37 +19,25 @@ const char* kUsage =
     "step_length.png (length, frequency, strength per step) and heading.png.\n"
     "  --ns   the walker's namespace when the bag holds several (e.g. --ns alice)\n";
 
-[[noreturn]] void badArgs(const std::string& message) {
-  std::cerr << "pdr_report: " << message << " (see --help)\n";
-  std::exit(2);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string input, out, ns;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) badArgs(a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      std::cout << kUsage;
-      return 0;
-    } else if (a == "--out") {
-      out = value();
-    } else if (a == "--ns") {
-      ns = value();
-    } else if (!a.empty() && a[0] == '-') {
-      badArgs("unknown option '" + a + "'");
+  pdr_driver::CommandLine cli("pdr_report", argc, argv, kUsage);
+  while (cli.next()) {
+    if (cli.is("--out")) {
+      out = cli.value();
+    } else if (cli.is("--ns")) {
+      ns = cli.value();
+    } else if (cli.isOption()) {
+      cli.unknown();
     } else if (input.empty()) {
-      input = a;
+      input = cli.arg();
     } else {
-      badArgs("more than one input ('" + input + "', '" + a + "')");
+      cli.fail("more than one input ('" + input + "', '" + cli.arg() + "')");
     }
   }
-  if (input.empty() || out.empty()) badArgs("an input and --out are required");
+  if (input.empty() || out.empty()) cli.fail("an input and --out are required");
   try {
     std::string bag = input;
     if (std::filesystem::is_directory(input)) {

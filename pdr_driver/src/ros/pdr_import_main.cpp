@@ -10,10 +10,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
-#include <map>
 #include <sstream>
 #include <string>
 
+#include "pdr_driver/command_line.h"
 #include "pdr_driver/pdr_parser.h"
 #include "pdr_driver/recording_readers.h"
 #include "pdr_driver/witmotion.h"
@@ -38,81 +38,59 @@ const char* kUsage =
     "                               1 for the others, whose time starts at 0)\n"
     "Exit status: 0 done, 1 input error (file:line: reason), 2 bad arguments.\n";
 
-int badArgs(const std::string& msg) {
-  std::cerr << "pdr_import: " << msg << " (see --help)\n";
-  return 2;
-}
-
-bool number(const std::string& s, double& v) {
-  char* end = nullptr;
-  v = std::strtod(s.c_str(), &end);
-  return !s.empty() && end == s.c_str() + s.size() && std::isfinite(v);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::map<std::string, std::string> opt;
+  std::string usage = kUsage;
+  usage.replace(usage.find("%s"), 2, pdr_driver::kCsvOptionsHelp);
+  pdr_driver::CommandLine cli("pdr_import", argc, argv, usage);
+  std::string format, frame_id = "imu_link";
   std::vector<std::string> pos;
-  const std::map<std::string, bool> known = {
-      {"--format", true},        {"--xsens-mag-field-ut", true}, {"--rate", true},
-      {"--accel-range-g", true}, {"--gyro-range-dps", true},     {"--mag-tesla-per-lsb", true},
-      {"--frame-id", true},      {"--time-offset", true}};
+  double offset = -1.0;  // -1: the format's default
+  double rate = 0.0, mag_ut = 0.0, accel_range = 16.0, gyro_range = 2000.0, mag_lsb = 1e-7;
   pdr_driver::CsvImportOptions csv;
   std::string first_csv_option;  // for the error when the format is not csv
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
-      std::printf(kUsage, pdr_driver::kCsvOptionsHelp);
-      return 0;
-    }
-    if (a.rfind("--", 0) == 0) {
-      const bool csv_option = pdr_driver::isCsvOption(a);
-      if (!csv_option && !known.count(a)) return badArgs("unknown option " + a);
-      if (i + 1 >= argc) return badArgs(a + " needs a value");
-      const std::string v = argv[++i];
+  while (cli.next()) {
+    if (cli.is("--format")) {
+      format = cli.value();
+    } else if (cli.is("--time-offset")) {
+      offset = cli.number(0.0, 4e9);
+    } else if (cli.is("--rate")) {
+      rate = cli.number(0.0, 10000.0);
+    } else if (cli.is("--xsens-mag-field-ut")) {
+      mag_ut = cli.number(0.0, 1e4);
+    } else if (cli.is("--accel-range-g")) {
+      accel_range = cli.number(1.0, 1000.0);
+    } else if (cli.is("--gyro-range-dps")) {
+      gyro_range = cli.number(1.0, 1e5);
+    } else if (cli.is("--mag-tesla-per-lsb")) {
+      mag_lsb = cli.number(1e-12, 1e-3);
+    } else if (cli.is("--frame-id")) {
+      frame_id = cli.value();
+    } else if (pdr_driver::isCsvOption(cli.arg())) {
+      const std::string option = cli.arg();
       std::string error;
-      if (!csv_option) {
-        opt[a] = v;
-      } else if (pdr_driver::applyCsvOption(a, v, csv, &error) && !error.empty()) {
-        return badArgs(error);
-      } else if (first_csv_option.empty()) {
-        first_csv_option = a;
-      }
+      pdr_driver::applyCsvOption(option, cli.value(), csv, &error);
+      if (!error.empty()) cli.fail(error);
+      if (first_csv_option.empty()) first_csv_option = option;
+    } else if (!cli.isOption()) {
+      pos.push_back(cli.arg());
     } else {
-      pos.push_back(a);
+      cli.unknown();
     }
   }
-  if (!opt.count("--format")) return badArgs("--format is required");
-  if (pos.size() != 2) return badArgs("expected INPUT and OUTPUT.bag");
-  const std::string format = opt["--format"], input = pos[0], output = pos[1];
+  if (format.empty()) cli.fail("--format is required");
+  if (pos.size() != 2) cli.fail("expected INPUT and OUTPUT.bag");
+  const std::string input = pos[0], output = pos[1];
   if (format != "csv" && format != "xsens" && format != "witmotion-log" && format != "pdr-log")
-    return badArgs("--format '" + format + "' unknown (csv, xsens, witmotion-log, pdr-log)");
-  auto numberOpt = [&](const char* name, double def, double lo, double hi, double& out) {
-    out = def;
-    if (!opt.count(name)) return true;
-    if (!number(opt[name], out) || out < lo || out > hi) {
-      std::cerr << "pdr_import: " << name << " '" << opt[name] << "' is not a number in [" << lo
-                << ", " << hi << "] (see --help)\n";
-      return false;
-    }
-    return true;
-  };
-  double offset, rate, mag_ut, accel_range, gyro_range, mag_lsb;
-  if (!numberOpt("--time-offset", format == "csv" ? 0.0 : 1.0, 0.0, 4e9, offset) ||
-      !numberOpt("--rate", 0.0, 0.0, 10000.0, rate) ||
-      !numberOpt("--xsens-mag-field-ut", 0.0, 0.0, 1e4, mag_ut) ||
-      !numberOpt("--accel-range-g", 16.0, 1.0, 1000.0, accel_range) ||
-      !numberOpt("--gyro-range-dps", 2000.0, 1.0, 1e5, gyro_range) ||
-      !numberOpt("--mag-tesla-per-lsb", 1e-7, 1e-12, 1e-3, mag_lsb))
-    return 2;
-  const std::string frame_id = opt.count("--frame-id") ? opt["--frame-id"] : "imu_link";
+    cli.fail("--format '" + format + "' unknown (csv, xsens, witmotion-log, pdr-log)");
+  if (offset < 0.0) offset = format == "csv" ? 0.0 : 1.0;
 
   pdr_driver::ReadResult r;
   if (format == "csv") {
     r = pdr_driver::readImuCsv(input, csv);
   } else {
-    if (!first_csv_option.empty()) return badArgs(first_csv_option + " applies to --format csv");
+    if (!first_csv_option.empty()) cli.fail(first_csv_option + " applies to --format csv");
     if (format == "xsens") {
       pdr_driver::XsensImportOptions o;
       o.mag_field_tesla = mag_ut * 1e-6;

@@ -9,10 +9,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
-#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "pdr_driver/command_line.h"
 #include "pdr_fusion/calibration/calibration_io.h"
 #include "pdr_fusion/calibration/gyro_calibration.h"
 #include "pdr_fusion/calibration/norm_error_plot.h"
@@ -44,24 +45,9 @@ const char* kUsage =
     "  --plot         PNG of the norm error per interval before and after (paper Fig. 4 / 6)\n"
     "Exit: 0 done, 1 the data do not allow a calibration (message says why), 2 bad arguments.\n";
 
-int badArgs(const std::string& msg) {
-  std::cerr << "pdr_calibrate: " << msg << " (see --help)\n";
-  return 2;
-}
-
 int fail(const pc::CalibrationError& e) {
   std::cerr << "pdr_calibrate: " << e.message << "\n";
   return 1;
-}
-
-bool parseDouble(const std::string& s, double* v) {
-  try {
-    std::size_t used = 0;
-    *v = std::stod(s, &used);
-    return used == s.size() && std::isfinite(*v);
-  } catch (...) {
-    return false;
-  }
 }
 
 pc::Outcome<pc::ImuRecording> readBag(const std::string& path) {
@@ -139,83 +125,75 @@ void printResult(const char* name, const pc::TriadCalibration& c, const std::str
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<std::string> args(argv + 1, argv + argc);
-  for (const std::string& a : args) {
-    if (a == "--help" || a == "-h") {
-      std::cout << kUsage;
-      return 0;
-    }
-  }
-  if (args.empty()) return badArgs("missing accel|gyro");
-  const std::string sensor = args[0];
-  if (sensor != "accel" && sensor != "gyro")
-    return badArgs("first argument must be accel or gyro, got '" + sensor + "'");
-  std::map<std::string, std::string> opt;
-  bool fit_rotation = false;
-  static const std::vector<std::string> kValued = {
-      "--input",       "--format", "--output", "--gravity", "--rate", "--method",
-      "--accel-input", "--still",  "--loss",   "--range",   "--plot"};
-  for (std::size_t i = 1; i < args.size(); ++i) {
-    if (args[i] == "--fit-frame-rotation") {
-      fit_rotation = true;
-      continue;
-    }
-    if (std::find(kValued.begin(), kValued.end(), args[i]) == kValued.end())
-      return badArgs("unknown argument '" + args[i] + "'");
-    if (i + 1 >= args.size()) return badArgs(args[i] + " needs a value");
-    opt[args[i]] = args[i + 1];
-    ++i;
-  }
-  for (const char* req : {"--input", "--format", "--output"})
-    if (!opt.count(req)) return badArgs(std::string("missing ") + req);
-  const std::string format = opt["--format"];
-  if (format != "csv" && format != "imu_tk" && format != "bag")
-    return badArgs("--format must be csv, imu_tk or bag, got '" + format + "'");
+  pdr_driver::CommandLine cli("pdr_calibrate", argc, argv, kUsage);
+  std::string sensor, input, format, output, method, accel_input, plot;
   double gravity = 9.80665, rate_deg = 300.0;
-  if (opt.count("--gravity") &&
-      (!parseDouble(opt["--gravity"], &gravity) || gravity < 9.7 || gravity > 9.9))
-    return badArgs("--gravity must be a number in [9.7, 9.9] m/s^2, got '" + opt["--gravity"] +
-                   "'");
-  if (opt.count("--rate") &&
-      (!parseDouble(opt["--rate"], &rate_deg) || rate_deg <= 0.0 || rate_deg > 10000.0))
-    return badArgs("--rate must be a number in (0, 10000] deg/s, got '" + opt["--rate"] + "'");
-  const std::string method = opt.count("--method") ? opt["--method"] : "turntable";
-  if (method != "turntable" && method != "poses")
-    return badArgs("--method must be turntable or poses, got '" + method + "'");
-  if (sensor == "accel" && opt.count("--method")) return badArgs("--method is for gyro only");
-  double still = (sensor == "gyro" && method == "turntable") ? 10.0 : 50.0;
-  if (opt.count("--still") &&
-      (!parseDouble(opt["--still"], &still) || still <= 0.0 || still > 3600.0))
-    return badArgs("--still must be a number in (0, 3600] s, got '" + opt["--still"] + "'");
+  std::optional<double> still;
+  bool fit_rotation = false;
   pc::RobustFitConfig fit;
   fit.progress = progressPrinter();
-  if (opt.count("--loss")) {
-    const std::string l = opt["--loss"];
-    if (l == "huber") {
-      fit.loss = pc::RobustLoss::kHuber, fit.tuning = 1.345;
-    } else if (l == "cauchy") {
-      fit.loss = pc::RobustLoss::kCauchy, fit.tuning = 2.385;
-    } else if (l == "none") {
-      fit.loss = pc::RobustLoss::kNone;
+  std::optional<double> sat_lo, sat_hi;
+  bool range_given = false;
+  while (cli.next()) {
+    if (cli.is("--input")) {
+      input = cli.value();
+    } else if (cli.is("--format")) {
+      format = cli.value();
+    } else if (cli.is("--output")) {
+      output = cli.value();
+    } else if (cli.is("--gravity")) {
+      gravity = cli.number(9.7, 9.9);
+    } else if (cli.is("--rate")) {
+      rate_deg = cli.number(1e-3, 10000.0);
+    } else if (cli.is("--method")) {
+      method = cli.value();
+      if (method != "turntable" && method != "poses")
+        cli.fail("--method must be turntable or poses, got '" + method + "'");
+    } else if (cli.is("--accel-input")) {
+      accel_input = cli.value();
+    } else if (cli.is("--still")) {
+      still = cli.number(1e-3, 3600.0);
+    } else if (cli.is("--loss")) {
+      const std::string l = cli.value();
+      if (l == "huber") {
+        fit.loss = pc::RobustLoss::kHuber, fit.tuning = 1.345;
+      } else if (l == "cauchy") {
+        fit.loss = pc::RobustLoss::kCauchy, fit.tuning = 2.385;
+      } else if (l == "none") {
+        fit.loss = pc::RobustLoss::kNone;
+      } else {
+        cli.fail("--loss must be huber, cauchy or none, got '" + l + "'");
+      }
+    } else if (cli.is("--range")) {
+      const std::vector<double> r = cli.numbers(2);
+      if (!(r[0] < r[1])) cli.fail("--range must be LO,HI with LO < HI");
+      sat_lo = r[0], sat_hi = r[1];
+      range_given = true;
+    } else if (cli.is("--plot")) {
+      plot = cli.value();
+    } else if (cli.is("--fit-frame-rotation")) {
+      fit_rotation = true;
+    } else if (!cli.isOption() && sensor.empty()) {
+      sensor = cli.arg();
+      if (sensor != "accel" && sensor != "gyro")
+        cli.fail("first argument must be accel or gyro, got '" + sensor + "'");
     } else {
-      return badArgs("--loss must be huber, cauchy or none, got '" + l + "'");
+      cli.unknown();
     }
   }
-  std::optional<double> sat_lo, sat_hi;
-  if (format == "imu_tk") sat_lo = 0.0, sat_hi = 65535.0;
-  if (opt.count("--range")) {
-    const std::string r = opt["--range"];
-    const auto comma = r.find(',');
-    double lo, hi;
-    if (comma == std::string::npos || !parseDouble(r.substr(0, comma), &lo) ||
-        !parseDouble(r.substr(comma + 1), &hi) || !(lo < hi))
-      return badArgs("--range must be LO,HI with LO < HI, got '" + r + "'");
-    sat_lo = lo, sat_hi = hi;
-  }
+  if (sensor.empty()) cli.fail("missing accel|gyro");
+  if (input.empty()) cli.fail("missing --input");
+  if (format.empty()) cli.fail("missing --format");
+  if (output.empty()) cli.fail("missing --output");
+  if (format != "csv" && format != "imu_tk" && format != "bag")
+    cli.fail("--format must be csv, imu_tk or bag, got '" + format + "'");
+  if (sensor == "accel" && !method.empty()) cli.fail("--method is for gyro only");
+  if (method.empty()) method = "turntable";
+  if (!still) still = (sensor == "gyro" && method == "turntable") ? 10.0 : 50.0;
+  if (format == "imu_tk" && !range_given) sat_lo = 0.0, sat_hi = 65535.0;
 
   // Read.
   pc::TriadSeries accel, gyro;
-  const std::string input = opt["--input"];
   if (format == "imu_tk") {
     const bool need_accel = sensor == "accel" || method == "poses";
     if (sensor == "gyro") {
@@ -224,9 +202,8 @@ int main(int argc, char** argv) {
       gyro = g.value();
     }
     if (need_accel) {
-      const std::string apath = sensor == "accel" ? input : opt["--accel-input"];
-      if (apath.empty())
-        return badArgs("gyro --method poses with --format imu_tk needs --accel-input");
+      const std::string apath = sensor == "accel" ? input : accel_input;
+      if (apath.empty()) cli.fail("gyro --method poses with --format imu_tk needs --accel-input");
       auto a = pc::readImuTkFile(apath);
       if (!a.ok()) return fail(a.error());
       accel = a.value();
@@ -239,7 +216,7 @@ int main(int argc, char** argv) {
   }
 
   pc::StaticDetectorConfig dc;
-  dc.initial_still_duration = still;
+  dc.initial_still_duration = *still;
   pc::AccelCalibrationConfig ac;
   ac.gravity = gravity;
   ac.saturation_low = sat_lo;
@@ -282,7 +259,7 @@ int main(int argc, char** argv) {
   } else {
     pc::GyroTurntableConfig tc;
     tc.rate = rate_deg * M_PI / 180.0;
-    tc.initial_still_duration = still;
+    tc.initial_still_duration = *still;
     tc.fit = fit;
     std::vector<pc::StaticInterval> segments;
     auto g = pc::calibrateGyroTurntableFromRecording(gyro, tc, &segments);
@@ -295,13 +272,13 @@ int main(int argc, char** argv) {
     percent_of = tc.rate;
     printResult("gyroscope (turntable)", result, "rad/s", percent_of);
   }
-  const auto w = pc::writeCalibrationSection(opt["--output"], section, result, info);
+  const auto w = pc::writeCalibrationSection(output, section, result, info);
   if (!w.ok()) return fail(w.error());
-  std::printf("wrote %s: section %s\n", opt["--output"].c_str(), section.c_str());
-  if (opt.count("--plot")) {
-    const auto p = pc::writeNormErrorPlot(opt["--plot"], result, percent_of > 0 ? percent_of : 0.0);
+  std::printf("wrote %s: section %s\n", output.c_str(), section.c_str());
+  if (!plot.empty()) {
+    const auto p = pc::writeNormErrorPlot(plot, result, percent_of > 0 ? percent_of : 0.0);
     if (!p.ok()) return fail(p.error());
-    std::printf("wrote %s\n", opt["--plot"].c_str());
+    std::printf("wrote %s\n", plot.c_str());
   }
   return 0;
 }

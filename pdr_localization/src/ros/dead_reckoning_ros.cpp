@@ -14,7 +14,7 @@ DeadReckoningRos::DeadReckoningRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh
   odom_frame_ = param<std::string>(pnh_, "odom_frame", "odom");
   base_frame_ = param<std::string>(pnh_, "base_frame", "base_link");
   publish_tf_ = param<bool>(pnh_, "publish_tf", true);
-  odom_pub_ = nh_.advertise<nav_msgs::Odometry>("pdr/odom", 10);
+  odom_pub_ = nh_.advertise<nav_msgs::Odometry>("pdr/odom", 100);
   step_sub_ = nh_.subscribe("pdr/steps", 100, &DeadReckoningRos::stepCallback, this);
   updater_ = std::make_unique<diagnostic_updater::Updater>(nh_, pnh_, pnh_.getNamespace());
   updater_->setHardwareID("none");

@@ -75,7 +75,10 @@ ParticleFilterNodeConfig ParticleFilterNodeConfig::fromParams(const ros::NodeHan
 
 ParticleFilterRos::ParticleFilterRos(ros::NodeHandle nh, ros::NodeHandle pnh)
     : nh_(nh), pnh_(pnh), config_(ParticleFilterNodeConfig::fromParams(pnh)) {
-  pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("pdr/pose", 2, true);
+  // One pose per step: a burst of steps (the step node releases a bout's first steps together)
+  // must not overflow the outgoing queue of a slow subscriber link and drop poses. The cloud and
+  // the path are snapshots; only the newest matters.
+  pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("pdr/pose", 100, true);
   cloud_pub_ = nh_.advertise<geometry_msgs::PoseArray>("particlecloud", 2, true);
   path_pub_ = nh_.advertise<nav_msgs::Path>("pdr/path", 2, true);
   path_.header.frame_id = config_.global_frame;

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "pdr_driver/command_line.h"
 #include "pdr_localization/io/map_io.h"
 
 namespace {
@@ -26,19 +27,6 @@ const char* kUsage =
     "  --free-thresh P      default 0.196, in [0, occupied-thresh]\n"
     "  --origin X,Y         world position of the lower-left corner [m], default 0,0\n";
 
-[[noreturn]] void badArgs(const std::string& msg) {
-  std::cerr << "pdr_make_map: " << msg << " (see --help)\n";
-  std::exit(2);
-}
-
-double number(const std::string& opt, const std::string& v) {
-  char* end = nullptr;
-  const double d = std::strtod(v.c_str(), &end);
-  if (v.empty() || *end != '\0' || !std::isfinite(d))
-    badArgs(opt + ": '" + v + "' is not a number");
-  return d;
-}
-
 bool endsWith(const std::string& s, const std::string& e) {
   return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
 }
@@ -52,58 +40,46 @@ int main(int argc, char** argv) {
   double width_m = 0.0;
   std::string out;
   MapMetadata meta;
-  for (int k = 1; k < argc; ++k) {
-    const std::string a = argv[k];
-    auto value = [&]() -> std::string {
-      if (k + 1 >= argc) badArgs(a + " needs a value");
-      return argv[++k];
-    };
-    if (a == "--help" || a == "-h") {
-      std::cout << kUsage;
-      return 0;
-    } else if (a == "--image") {
-      images.push_back(value());
-    } else if (a == "--width-m") {
-      width_m = number(a, value());
-    } else if (a == "--floor-height") {
-      heights.push_back(number(a, value()));
-    } else if (a == "--out") {
-      out = value();
-    } else if (a == "--negate") {
+  pdr_driver::CommandLine cli("pdr_make_map", argc, argv, kUsage);
+  while (cli.next()) {
+    if (cli.is("--image")) {
+      images.push_back(cli.value());
+    } else if (cli.is("--width-m")) {
+      width_m = cli.number();
+    } else if (cli.is("--floor-height")) {
+      heights.push_back(cli.number());
+    } else if (cli.is("--out")) {
+      out = cli.value();
+    } else if (cli.is("--negate")) {
       meta.negate = true;
-    } else if (a == "--occupied-thresh") {
-      meta.occupied_thresh = number(a, value());
-    } else if (a == "--free-thresh") {
-      meta.free_thresh = number(a, value());
-    } else if (a == "--origin") {
-      const std::string v = value();
-      const std::size_t comma = v.find(',');
-      if (comma == std::string::npos) badArgs("--origin: expected X,Y, got '" + v + "'");
-      meta.origin_x = number(a, v.substr(0, comma));
-      meta.origin_y = number(a, v.substr(comma + 1));
+    } else if (cli.is("--occupied-thresh")) {
+      meta.occupied_thresh = cli.number(0.0, 1.0);
+    } else if (cli.is("--free-thresh")) {
+      meta.free_thresh = cli.number(0.0, 1.0);
+    } else if (cli.is("--origin")) {
+      const std::vector<double> xy = cli.numbers(2);
+      meta.origin_x = xy[0];
+      meta.origin_y = xy[1];
     } else {
-      badArgs("unknown argument '" + a + "'");
+      cli.unknown();
     }
   }
-  if (images.empty()) badArgs("--image is required");
-  if (out.empty()) badArgs("--out is required");
-  if (!(width_m > 0.0)) badArgs("--width-m must be > 0, got " + std::to_string(width_m));
-  if (meta.occupied_thresh < 0.0 || meta.occupied_thresh > 1.0) {
-    badArgs("--occupied-thresh must be in [0, 1]");
-  }
-  if (meta.free_thresh < 0.0 || meta.free_thresh > meta.occupied_thresh) {
-    badArgs("--free-thresh must be in [0, occupied-thresh]");
+  if (images.empty()) cli.fail("--image is required");
+  if (out.empty()) cli.fail("--out is required");
+  if (!(width_m > 0.0)) cli.fail("--width-m must be > 0, got " + std::to_string(width_m));
+  if (meta.free_thresh > meta.occupied_thresh) {
+    cli.fail("--free-thresh must be in [0, occupied-thresh]");
   }
   const bool yaml = endsWith(out, ".yaml") || endsWith(out, ".yml");
   const bool octo = endsWith(out, ".bt") || endsWith(out, ".ot");
-  if (!yaml && !octo) badArgs("--out must end in .yaml, .yml, .bt or .ot");
-  if (yaml && images.size() > 1) badArgs("several images need an OctoMap output (.bt or .ot)");
+  if (!yaml && !octo) cli.fail("--out must end in .yaml, .yml, .bt or .ot");
+  if (yaml && images.size() > 1) cli.fail("several images need an OctoMap output (.bt or .ot)");
   if (!heights.empty() && heights.size() != images.size()) {
-    badArgs("give one --floor-height per --image (" + std::to_string(images.size()) + " images, " +
-            std::to_string(heights.size()) + " heights) or none");
+    cli.fail("give one --floor-height per --image (" + std::to_string(images.size()) + " images, " +
+             std::to_string(heights.size()) + " heights) or none");
   }
   for (double h : heights) {
-    if (!(h > 0.0)) badArgs("--floor-height must be > 0");
+    if (!(h > 0.0)) cli.fail("--floor-height must be > 0");
   }
   if (heights.empty()) heights.assign(images.size(), 3.0);
   try {

@@ -15,7 +15,7 @@
 #include <memory>
 #include <string>
 
-#include "cli_args.h"
+#include "pdr_driver/command_line.h"
 #include "pdr_sim/emulator/emulator_link.h"
 #include "pdr_sim/emulator/fault_injector.h"
 #include "pdr_sim/emulator/sample_encoder.h"
@@ -40,16 +40,6 @@ const char* kUsage =
 
 volatile std::sig_atomic_t g_stop = 0;
 void onSignal(int) { g_stop = 1; }
-
-constexpr const char* kTool = "imu_emulator";
-
-[[noreturn]] void usageError(const std::string& message) {
-  pdr_sim::cli::usageError(kTool, message);
-}
-
-double number(const std::string& flag, const std::string& value) {
-  return pdr_sim::cli::number(kTool, flag, value);
-}
 
 std::vector<pdr_sim::ImuSample> readBag(const std::string& path) {
   rosbag::Bag bag;
@@ -102,59 +92,63 @@ int main(int argc, char** argv) {
   double duration = -1.0, speed = 1.0, start_delay = 0.0;
   unsigned long long seed = 1, fault_seed = 7;
   pdr_sim::FaultConfig faults;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a.rfind("__", 0) == 0 && a.find(":=") != std::string::npos) continue;  // roslaunch's
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) usageError(a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      std::cout << kUsage;
-      return 0;
-    } else if (a == "--scenario") {
-      scenario = value();
-    } else if (a == "--bag") {
-      bag = value();
-    } else if (a == "--duration") {
-      duration = number(a, value());
-    } else if (a == "--seed") {
-      seed = static_cast<unsigned long long>(number(a, value()));
-    } else if (a == "--protocol") {
-      protocol_name = value();
-    } else if (a == "--pty") {
+  pdr_driver::CommandLine cli("imu_emulator", argc, argv, kUsage);
+  while (cli.next()) {
+    if (cli.is("--scenario")) {
+      scenario = cli.value();
+    } else if (cli.is("--bag")) {
+      bag = cli.value();
+    } else if (cli.is("--duration")) {
+      duration = cli.number(1e-3, 1e7);
+    } else if (cli.is("--seed")) {
+      seed = static_cast<unsigned long long>(cli.integer(0, 2147483647));
+    } else if (cli.is("--protocol")) {
+      protocol_name = cli.value();
+    } else if (cli.is("--pty")) {
       pty = true;
-    } else if (a == "--link") {
-      link_path = value();
-    } else if (a == "--tcp") {
-      tcp = value();
-    } else if (a == "--speed") {
-      speed = number(a, value());
-      if (!(speed > 0.0 && speed <= 1000.0)) usageError("--speed must be in (0, 1000]");
-    } else if (a == "--start-delay") {
-      start_delay = number(a, value());
-    } else if (a == "--repeat") {
+    } else if (cli.is("--link")) {
+      link_path = cli.value();
+    } else if (cli.is("--tcp")) {
+      tcp = cli.value();
+    } else if (cli.is("--speed")) {
+      speed = cli.number(1e-3, 1000.0);
+    } else if (cli.is("--start-delay")) {
+      start_delay = cli.number(0.0, 1e6);
+    } else if (cli.is("--repeat")) {
       repeat = true;
-    } else if (a == "--corrupt") {
-      faults.corrupt_fraction = number(a, value());
-    } else if (a == "--drop") {
-      faults.drop_fraction = number(a, value());
-    } else if (a == "--cut-at") {
-      faults.cut_at = number(a, value());
-    } else if (a == "--cut-for") {
-      faults.cut_for = number(a, value());
-    } else if (a == "--jitter") {
-      faults.jitter = number(a, value());
-    } else if (a == "--fault-seed") {
-      fault_seed = static_cast<unsigned long long>(number(a, value()));
+    } else if (cli.is("--corrupt")) {
+      faults.corrupt_fraction = cli.number();
+    } else if (cli.is("--drop")) {
+      faults.drop_fraction = cli.number();
+    } else if (cli.is("--cut-at")) {
+      faults.cut_at = cli.number();
+    } else if (cli.is("--cut-for")) {
+      faults.cut_for = cli.number();
+    } else if (cli.is("--jitter")) {
+      faults.jitter = cli.number();
+    } else if (cli.is("--fault-seed")) {
+      fault_seed = static_cast<unsigned long long>(cli.integer(0, 2147483647));
     } else {
-      usageError("unknown argument '" + a + "'");
+      cli.unknown();
     }
   }
-  if (scenario.empty() == bag.empty()) usageError("give one of --scenario or --bag");
-  if (pty == !tcp.empty()) usageError("give one of --pty or --tcp");
-  if (!link_path.empty() && !pty) usageError("--link goes with --pty");
-  if (const std::string e = faults.validate(); !e.empty()) usageError(e);
+  if (scenario.empty() == bag.empty()) cli.fail("give one of --scenario or --bag");
+  if (pty == !tcp.empty()) cli.fail("give one of --pty or --tcp");
+  if (!link_path.empty() && !pty) cli.fail("--link goes with --pty");
+  if (const std::string e = faults.validate(); !e.empty()) cli.fail(e);
+  std::string host = "127.0.0.1";
+  int port = 0;
+  if (!tcp.empty()) {
+    const auto colon = tcp.rfind(':');
+    if (colon != std::string::npos) host = tcp.substr(0, colon);
+    const std::string digits = colon == std::string::npos ? tcp : tcp.substr(colon + 1);
+    char* end = nullptr;
+    const long p = std::strtol(digits.c_str(), &end, 10);
+    if (digits.empty() || *end != '\0' || p < 1 || p > 65535 || host.empty()) {
+      cli.fail("--tcp: '" + tcp + "' is not [HOST:]PORT with PORT in [1, 65535]");
+    }
+    port = static_cast<int>(p);
+  }
 
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
@@ -176,9 +170,6 @@ int main(int argc, char** argv) {
     if (pty) {
       link = std::make_unique<pdr_sim::PtyLink>(link_path);
     } else {
-      const auto colon = tcp.rfind(':');
-      const std::string host = colon == std::string::npos ? "127.0.0.1" : tcp.substr(0, colon);
-      const int port = static_cast<int>(number("--tcp", tcp.substr(colon + 1)));
       link = std::make_unique<pdr_sim::TcpLink>(host, port);
     }
     pdr_sim::SampleEncoder encoder(protocol, rate);

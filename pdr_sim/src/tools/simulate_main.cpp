@@ -4,7 +4,7 @@
 #include <iostream>
 #include <string>
 
-#include "cli_args.h"
+#include "pdr_driver/command_line.h"
 #include "pdr_sim/ros/bag_writer.h"
 #include "pdr_sim/scenario_yaml.h"
 #include "pdr_sim/simulation.h"
@@ -24,70 +24,48 @@ const char* kUsage =
     "  --seed N       random seed of gait variability and sensor noise (default 1)\n"
     "  --errors       paper: Table 1/2 errors, noise, quantisation (default); none: ideal sensor\n";
 
-constexpr const char* kTool = "pdr simulate";
-
-[[noreturn]] void usageError(const std::string& message) {
-  pdr_sim::cli::usageError(kTool, message);
-}
-
-double parseNumber(const std::string& flag, const std::string& value) {
-  return pdr_sim::cli::number(kTool, flag, value);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string scenario_name, out, truth, placement, errors;
   double duration = -1.0;
   unsigned long long seed = 1;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) usageError(a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      std::cout << kUsage;
-      return 0;
-    } else if (a == "--list") {
+  pdr_driver::CommandLine cli("pdr simulate", argc, argv, kUsage);
+  while (cli.next()) {
+    if (cli.is("--list")) {
       for (const std::string& n : pdr_sim::shippedScenarios()) std::cout << n << "\n";
       return 0;
-    } else if (a == "--scenario") {
-      scenario_name = value();
-    } else if (a == "--out") {
-      out = value();
-    } else if (a == "--truth") {
-      truth = value();
-    } else if (a == "--duration") {
-      duration = parseNumber(a, value());
-      if (!(duration > 0.0)) usageError("--duration must be > 0 s");
-    } else if (a == "--seed") {
-      const double s = parseNumber(a, value());
-      if (s < 0 || s != static_cast<double>(static_cast<unsigned long long>(s))) {
-        usageError("--seed must be a whole number >= 0");
-      }
-      seed = static_cast<unsigned long long>(s);
-    } else if (a == "--placement") {
-      placement = value();
+    } else if (cli.is("--scenario")) {
+      scenario_name = cli.value();
+    } else if (cli.is("--out")) {
+      out = cli.value();
+    } else if (cli.is("--truth")) {
+      truth = cli.value();
+    } else if (cli.is("--duration")) {
+      duration = cli.number(1e-3, 1e7);
+    } else if (cli.is("--seed")) {
+      seed = static_cast<unsigned long long>(cli.integer(0, 2147483647));
+    } else if (cli.is("--placement")) {
+      placement = cli.value();
       if (placement != "waist" && placement != "handheld") {
-        usageError("--placement must be waist or handheld, got '" + placement + "'");
+        cli.fail("--placement must be waist or handheld, got '" + placement + "'");
       }
-    } else if (a == "--errors") {
-      errors = value();
+    } else if (cli.is("--errors")) {
+      errors = cli.value();
       if (errors != "paper" && errors != "none") {
-        usageError("--errors must be paper or none, got '" + errors + "'");
+        cli.fail("--errors must be paper or none, got '" + errors + "'");
       }
     } else {
-      usageError("unknown argument '" + a + "'");
+      cli.unknown();
     }
   }
-  if (scenario_name.empty()) usageError("--scenario is required");
-  if (out.empty()) usageError("--out is required");
+  if (scenario_name.empty()) cli.fail("--scenario is required");
+  if (out.empty()) cli.fail("--out is required");
 
   try {
     pdr_sim::Scenario sc = pdr_sim::loadScenario(scenario_name);
     if (duration > 0.0) {
-      if (!sc.repeat) usageError("--duration needs a repeating scenario (e.g. loop)");
+      if (!sc.repeat) cli.fail("--duration needs a repeating scenario (e.g. loop)");
       sc.duration = duration;
     }
     if (placement == "handheld") sc.mounting = pdr_sim::Mounting::handheld();

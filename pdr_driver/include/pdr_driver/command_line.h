@@ -1,0 +1,57 @@
+// The command-line reader the suite's tools share (pdr_import, pdr_calibrate, pdr_simulate,
+// pdr_offline, ...), so that every tool treats its arguments alike: --help / -h print the usage
+// and exit 0; a bad argument exits 2 with one line "<tool>: <what> (see --help)" naming the
+// option and the value; numbers are read whole (no "12abc"), finite, and within their range;
+// roslaunch's remappings (__name:=..., __log:=...) are passed over.
+//
+//   pdr_driver::CommandLine cli("pdr_report", argc, argv, kUsage);
+//   while (cli.next()) {
+//     if (cli.is("--out")) out = cli.value();
+//     else if (cli.is("--particles")) particles = cli.integer(1, 10000000);
+//     else if (!cli.isOption()) inputs.push_back(cli.arg());
+//     else cli.unknown();
+//   }
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace pdr_driver {
+
+class CommandLine {
+ public:
+  CommandLine(std::string tool, int argc, const char* const* argv, std::string usage);
+
+  // Moves to the next argument; false after the last. Prints the usage and exits 0 on --help.
+  bool next();
+  const std::string& arg() const { return arg_; }
+  bool is(const char* option) const { return arg_ == option; }
+  // "-x" or "--x" (a lone "-" is a positional: standard input by convention).
+  bool isOption() const { return arg_.size() > 1 && arg_[0] == '-'; }
+
+  // The current option's value: the next argument, which must exist.
+  std::string value();
+  // The value as a finite number, optionally within [lo, hi].
+  double number();
+  double number(double lo, double hi);
+  // The value as a whole number within [lo, hi].
+  long integer(long lo, long hi);
+  // The value as exactly `count` comma-separated finite numbers ("X,Y").
+  std::vector<double> numbers(std::size_t count);
+
+  const std::string& tool() const { return tool_; }
+  // "<tool>: <message> (see --help)" on stderr, exit status 2.
+  [[noreturn]] void fail(const std::string& message) const;
+  // fail() for an argument the tool does not know.
+  [[noreturn]] void unknown() const;
+
+ private:
+  double parseNumber(const std::string& text, const std::string& what) const;
+
+  std::string tool_, usage_;
+  std::vector<std::string> args_;
+  std::size_t next_ = 0;
+  std::string arg_;
+};
+
+}  // namespace pdr_driver
