@@ -88,6 +88,36 @@ TEST(MapLoading, AlphaIsAveragedInTrinaryAndMeansUnknownInScale) {
   EXPECT_EQ(s.at(4, 0), 100);
 }
 
+// A plan whose walkways are stored as transparent black (0, 0, 0, 0) loads as walls by
+// map_server's rule: the loader says so, with the shares, unless the image is flattened.
+TEST(MapLoading, MostlyTransparentImageIsNotedUnlessFlattened) {
+  TempDir dir;
+  // 4 pixels: 3 transparent black, 1 opaque white.
+  const std::vector<unsigned char> px{0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 255, 255, 255, 255};
+  writeTestPng(dir.file("a.png"), 4, 1, PNG_COLOR_TYPE_RGBA, px);
+  writeText(dir.file("t.yaml"), mapYaml("a.png", 1.0, "[0, 0, 0]", 0, 0.65, 0.196, "trinary"));
+  const io::LoadedMap plain = io::loadMap(dir.file("t.yaml"));
+  ASSERT_EQ(plain.notes.size(), 1u);
+  EXPECT_NE(plain.notes[0].find("a.png: 75.0 % of the image's pixels are fully transparent"),
+            std::string::npos)
+      << plain.notes[0];
+  EXPECT_NE(plain.notes[0].find("(the grid is 75.0 % occupied)"), std::string::npos)
+      << plain.notes[0];
+  std::vector<std::string> notes;
+  io::loadAnyMap(dir.file("t.yaml"), 0.0, 2.0, io::LoadOptions(), &notes);
+  EXPECT_EQ(notes, plain.notes);
+
+  io::LoadOptions flat;
+  flat.flatten_alpha = true;
+  const io::LoadedMap flattened = io::loadMap(dir.file("t.yaml"), flat);
+  EXPECT_TRUE(flattened.notes.empty());
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(flattened.grid.at(i, 0), 0) << "pixel " << i;
+  // An image without alpha has nothing to note.
+  writeTestPgm(dir.file("g.pgm"), 2, 1, {0, 255});
+  writeText(dir.file("g.yaml"), mapYaml("g.pgm", 1.0, "[0, 0, 0]", 0, 0.65, 0.196, ""));
+  EXPECT_TRUE(io::loadMap(dir.file("g.yaml")).notes.empty());
+}
+
 TEST(MapLoading, ColourIsAveragedAndPaletteAndGreyAlphaAreExpanded) {
   TempDir dir;
   // RGB (255, 0, 0): mean 85 -> p = 0.667 -> occupied; (255, 255, 0): 170 -> p = 0.333 unknown.

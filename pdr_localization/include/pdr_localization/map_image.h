@@ -63,6 +63,9 @@ struct RasterImage {
 // images whose transparent pixels mean "nothing drawn here" (see the README's maps section).
 RasterImage flattenAlpha(const RasterImage& image, uint8_t background = 255);
 
+// How many pixels have alpha 0 (none without an alpha channel).
+std::size_t countTransparent(const RasterImage& image);
+
 // The occupancy value map_server gives a pixel (see the rule above).
 int8_t pixelOccupancy(const uint8_t* pixel, int channels, bool has_alpha, const MapMetadata& meta);
 

@@ -48,6 +48,15 @@ int8_t pixelOccupancy(const uint8_t* pixel, int channels, bool has_alpha, const 
   return static_cast<int8_t>(static_cast<int>(1.0 + 98.0 * ratio));
 }
 
+std::size_t countTransparent(const RasterImage& image) {
+  if (!image.has_alpha) return 0;
+  const std::size_t n = static_cast<std::size_t>(image.width) * image.height;
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < n; ++k)
+    count += image.pixels[k * image.channels + image.channels - 1] == 0;
+  return count;
+}
+
 RasterImage flattenAlpha(const RasterImage& image, uint8_t background) {
   if (!image.has_alpha) return image;
   RasterImage out;

@@ -1,6 +1,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -9,6 +10,13 @@
 namespace pdr_localization {
 namespace io {
 namespace {
+
+// The share of the grid's cells that are walls (100).
+double occupiedShare(const OccupancyGrid& grid) {
+  std::size_t n = 0;
+  for (const int8_t v : grid.data()) n += v == OccupancyGrid::kOccupied;
+  return grid.data().empty() ? 0.0 : static_cast<double>(n) / grid.data().size();
+}
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
   throw MapError(path + ": " + what);
@@ -125,8 +133,23 @@ LoadedMap loadMap(const std::string& yaml_path, const LoadOptions& options) {
   } catch (const MapError& e) {
     fail(yaml_path, std::string("field 'image': ") + e.what());
   }
+  const std::size_t transparent = countTransparent(image);
   if (options.flatten_alpha) image = flattenAlpha(image);
-  return LoadedMap{meta, occupancyFromImage(image, meta)};
+  LoadedMap loaded{meta, occupancyFromImage(image, meta), {}};
+  const double share = static_cast<double>(transparent) /
+                       (static_cast<double>(image.width) * static_cast<double>(image.height));
+  // map_server reads a transparent pixel by its colour, which is often black ("nothing drawn"
+  // stored as 0,0,0,0): the walkways of such a plan become walls without a word.
+  if (!options.flatten_alpha && share >= 0.01) {
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "%.1f %% of the image's pixels are fully transparent and were read by their "
+                  "colour alone, as map_server does (the grid is %.1f %% occupied); if they mean "
+                  "\"nothing drawn\", composite them over white (flatten_alpha)",
+                  100.0 * share, 100.0 * occupiedShare(loaded.grid));
+    loaded.notes.push_back(meta.image_path + ": " + text);
+  }
+  return loaded;
 }
 
 RasterImage gridToImage(const OccupancyGrid& grid) {

@@ -144,9 +144,13 @@ void writeOctomapBuilding(const std::string& path, const std::vector<OccupancyGr
 }
 
 OccupancyGrid loadAnyMap(const std::string& path, double z_min, double z_max,
-                         const LoadOptions& options) {
+                         const LoadOptions& options, std::vector<std::string>* notes) {
   if (endsWith(path, ".bt") || endsWith(path, ".ot")) return sliceOctomap(path, z_min, z_max);
-  if (endsWith(path, ".yaml") || endsWith(path, ".yml")) return loadMap(path, options).grid;
+  if (endsWith(path, ".yaml") || endsWith(path, ".yml")) {
+    LoadedMap loaded = loadMap(path, options);
+    if (notes) notes->insert(notes->end(), loaded.notes.begin(), loaded.notes.end());
+    return std::move(loaded.grid);
+  }
   fail(path, "unknown map type (expected .yaml, .yml, .bt or .ot)");
 }
 

@@ -38,7 +38,10 @@ OccupancyGrid loadMapForRos(const std::string& map_file, const std::vector<doubl
   }
   io::LoadOptions options;
   options.flatten_alpha = flatten_alpha;
-  return io::loadAnyMap(map_file, bounds[floor], bounds[floor + 1], options);
+  std::vector<std::string> notes;
+  OccupancyGrid grid = io::loadAnyMap(map_file, bounds[floor], bounds[floor + 1], options, &notes);
+  for (const std::string& n : notes) ROS_WARN("%s", n.c_str());
+  return grid;
 }
 
 MapLoaderRos::MapLoaderRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {

@@ -69,6 +69,8 @@ const char* kUsage =
     "  --map MAP              map_server YAML or OctoMap .bt/.ot: runs the particle filter\n"
     "  --floor N              floor of an OctoMap (default 0)\n"
     "  --floor-bounds Z0,Z1,...   floor heights [m] of an OctoMap (default 0,2)\n"
+    "  --flatten-alpha        composite the map image's transparent pixels over white first\n"
+    "                         (map_server reads them by their colour, often black: walls)\n"
     "  --initial-pose X,Y[,YAW]   start [m, m, rad] in the map frame; without YAW the start\n"
     "                         heading is unknown; without the option the filter starts\n"
     "                         uniformly over free space (dead reckoning starts at 0,0,0)\n"
@@ -313,7 +315,7 @@ int main(int argc, char** argv) {
   std::string first_csv_option;       // for the error when the input is not a CSV
   std::string step_model, rule_base;  // model: default by placement (below)
   double height = 0.0;
-  bool use_mag = false, write_bag = true;
+  bool use_mag = false, write_bag = true, flatten_alpha = false;
   long floor = 0, particles = -1, seed = 0;
   std::vector<double> floor_bounds{0.0, 2.0}, initial;
   Eigen::Vector3d forward = Eigen::Vector3d::Zero();
@@ -367,6 +369,8 @@ int main(int argc, char** argv) {
       floor = parseInt(a, value(), 0, 1000);
     } else if (a == "--floor-bounds") {
       floor_bounds = parseList(a, value());
+    } else if (a == "--flatten-alpha") {
+      flatten_alpha = true;
     } else if (a == "--initial-pose") {
       initial = parseList(a, value());
       if (initial.size() != 2 && initial.size() != 3) badArgs("--initial-pose needs X,Y[,YAW]");
@@ -454,8 +458,12 @@ int main(int argc, char** argv) {
       if (floor + 1 >= static_cast<long>(floor_bounds.size()))
         badArgs("--floor " + std::to_string(floor) + " is outside [0, " +
                 std::to_string(floor_bounds.size() - 2) + "] (--floor-bounds)");
-      map = std::make_shared<OccupancyGrid>(
-          io::loadAnyMap(map_path, floor_bounds[floor], floor_bounds[floor + 1]));
+      io::LoadOptions map_options;
+      map_options.flatten_alpha = flatten_alpha;
+      std::vector<std::string> notes;
+      map = std::make_shared<OccupancyGrid>(io::loadAnyMap(
+          map_path, floor_bounds[floor], floor_bounds[floor + 1], map_options, &notes));
+      for (const std::string& n : notes) std::fprintf(stderr, "pdr_offline: note: %s\n", n.c_str());
     }
   } catch (const pdr_fusion::ConfigError& e) {
     badArgs(e.what());

@@ -34,6 +34,9 @@ void writeMapYaml(const std::string& yaml_path, const MapMetadata& meta);
 struct LoadedMap {
   MapMetadata meta;
   OccupancyGrid grid;
+  // What a user should know about the result, e.g. that most of the image is transparent and
+  // map_server's rule made those pixels walls (see LoadOptions::flatten_alpha).
+  std::vector<std::string> notes;
 };
 struct LoadOptions {
   // Composite transparent pixels over white before applying the map_server rule (see
@@ -58,9 +61,11 @@ OccupancyGrid sliceOctomap(const std::string& path, double z_min, double z_max);
 void writeOctomapBuilding(const std::string& path, const std::vector<OccupancyGrid>& floors,
                           const std::vector<double>& floor_heights);
 
-// Either a map_server YAML (.yaml/.yml) or an OctoMap (.bt/.ot) slice [z_min, z_max).
+// Either a map_server YAML (.yaml/.yml) or an OctoMap (.bt/.ot) slice [z_min, z_max). The
+// YAML's notes (LoadedMap::notes) are appended to *notes when given.
 OccupancyGrid loadAnyMap(const std::string& path, double z_min = 0.0, double z_max = 2.0,
-                         const LoadOptions& options = LoadOptions());
+                         const LoadOptions& options = LoadOptions(),
+                         std::vector<std::string>* notes = nullptr);
 
 }  // namespace io
 }  // namespace pdr_localization
