@@ -94,10 +94,14 @@ target_compile_definitions(pdr_offline PRIVATE
   PDR_FUZZY_DEFAULT_BASE="${PDR_PKG_REAL}/../pdr_fuzzy/config/default_adult.yaml")
 add_dependencies(pdr_offline ${catkin_EXPORTED_TARGETS})
 add_executable(pdr_make_map src/tools/pdr_make_map.cpp)
-target_include_directories(pdr_make_map PRIVATE ${pdr_driver_INCLUDE_DIRS})
-target_link_libraries(pdr_make_map pdr_localization_io ${pdr_driver_LIBRARIES})
+target_link_libraries(pdr_make_map pdr_localization_io)
 add_executable(pdr_localize_trace src/tools/pdr_localize_trace.cpp)
 target_link_libraries(pdr_localize_trace pdr_localization_io)
+# The command-line tools read their arguments with pdr_driver::CommandLine.
+foreach(tool pdr_make_map pdr_localize_trace)
+  target_include_directories(${tool} PRIVATE ${pdr_driver_INCLUDE_DIRS})
+  target_link_libraries(${tool} ${pdr_driver_LIBRARIES})
+endforeach()
 
 install(TARGETS pdr_localization_core pdr_localization_io pdr_localization_ros
   pdr_localization_offline map_loader dead_reckoning particle_filter pdr_make_map pdr_localize_trace

@@ -80,13 +80,17 @@ TEST(CommandLineDeathTest, BadArgumentsExitTwoWithAMessageNamingOptionAndValue) 
   EXPECT_EXIT(readFirst({"--rate", "1e999"}, [](CommandLine& c) { c.number(); }), ExitedWithCode(2),
               "--rate: '1e999' is not a number");
   EXPECT_EXIT(readFirst({"--rate", "10.5"}, [](CommandLine& c) { c.number(0.0, 10.0); }),
-              ExitedWithCode(2), "--rate: 10.5 is outside \\[0, 10\\]");
+              ExitedWithCode(2), "--rate: '10.5' is outside \\[0, 10\\]");
+  EXPECT_EXIT(readFirst({"--rate", "1.5\r"}, [](CommandLine& c) { c.number(); }), ExitedWithCode(2),
+              "--rate: '1.5\\\\r' is not a number");
   EXPECT_EXIT(readFirst({"--n", "2.0"}, [](CommandLine& c) { c.integer(0, 9); }), ExitedWithCode(2),
               "--n: '2.0' is not a whole number in \\[0, 9\\]");
   EXPECT_EXIT(readFirst({"--n", "-1"}, [](CommandLine& c) { c.integer(0, 9); }), ExitedWithCode(2),
               "--n: '-1' is not a whole number in \\[0, 9\\]");
   EXPECT_EXIT(readFirst({"--origin", "1,2,3"}, [](CommandLine& c) { c.numbers(2); }),
               ExitedWithCode(2), "--origin: expected 2 comma-separated numbers, got '1,2,3'");
+  EXPECT_EXIT(readFirst({"--pose", "1"}, [](CommandLine& c) { c.numbers(2, 3); }),
+              ExitedWithCode(2), "--pose: expected 2 to 3 comma-separated numbers, got '1'");
   EXPECT_EXIT(readFirst({"--origin", "1,"}, [](CommandLine& c) { c.numbers(2); }),
               ExitedWithCode(2), "--origin: '' is not a number");
   EXPECT_EXIT(readFirst({"--bogus"}, [](CommandLine& c) { c.unknown(); }), ExitedWithCode(2),

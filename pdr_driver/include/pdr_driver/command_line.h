@@ -1,8 +1,8 @@
 // The command-line reader the suite's tools share (pdr_import, pdr_calibrate, pdr_simulate,
 // pdr_offline, ...), so that every tool treats its arguments alike: --help / -h print the usage
 // and exit 0; a bad argument exits 2 with one line "<tool>: <what> (see --help)" naming the
-// option and the value; numbers are read whole (no "12abc"), finite, and within their range;
-// roslaunch's remappings (__name:=..., __log:=...) are passed over.
+// option and the value (invisible characters shown: '1.5\r'); numbers are read whole (no "12abc"),
+// finite, and within their range; roslaunch's remappings (__name:=..., __log:=...) are passed over.
 //
 //   pdr_driver::CommandLine cli("pdr_report", argc, argv, kUsage);
 //   while (cli.next()) {
@@ -36,8 +36,11 @@ class CommandLine {
   double number(double lo, double hi);
   // The value as a whole number within [lo, hi].
   long integer(long lo, long hi);
-  // The value as exactly `count` comma-separated finite numbers ("X,Y").
-  std::vector<double> numbers(std::size_t count);
+  // The value as comma-separated finite numbers ("X,Y"): exactly `count`, or from min_count to
+  // max_count of them (kNoLimit: any number from min_count on).
+  static constexpr std::size_t kNoLimit = static_cast<std::size_t>(-1);
+  std::vector<double> numbers(std::size_t count) { return numbers(count, count); }
+  std::vector<double> numbers(std::size_t min_count, std::size_t max_count);
 
   const std::string& tool() const { return tool_; }
   // "<tool>: <message> (see --help)" on stderr, exit status 2.

@@ -11,6 +11,24 @@ namespace pdr_driver {
 
 namespace {
 
+// A value as typed between quotes, with invisible characters shown (the '\r' of a value cut
+// from a CRLF file, a tab).
+std::string quoted(const std::string& v) {
+  std::string out = "'";
+  for (const char c : v) {
+    if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      out += "\\x" + std::to_string(static_cast<int>(c));
+    } else {
+      out += c;
+    }
+  }
+  return out + "'";
+}
+
 std::string formatNumber(double v) {
   std::ostringstream s;
   s << v;
@@ -48,7 +66,7 @@ double CommandLine::parseNumber(const std::string& text, const std::string& what
   errno = 0;
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v)) {
-    fail(what + ": '" + text + "' is not a number");
+    fail(what + ": " + quoted(text) + " is not a number");
   }
   return v;
 }
@@ -63,7 +81,8 @@ double CommandLine::number(double lo, double hi) {
   const std::string text = value();
   const double v = parseNumber(text, option);
   if (v < lo || v > hi) {
-    fail(option + ": " + text + " is outside [" + formatNumber(lo) + ", " + formatNumber(hi) + "]");
+    fail(option + ": " + quoted(text) + " is outside [" + formatNumber(lo) + ", " +
+         formatNumber(hi) + "]");
   }
   return v;
 }
@@ -75,13 +94,13 @@ long CommandLine::integer(long lo, long hi) {
   errno = 0;
   const long v = std::strtol(text.c_str(), &end, 10);
   if (text.empty() || *end != '\0' || errno == ERANGE || v < lo || v > hi) {
-    fail(option + ": '" + text + "' is not a whole number in [" + std::to_string(lo) + ", " +
+    fail(option + ": " + quoted(text) + " is not a whole number in [" + std::to_string(lo) + ", " +
          std::to_string(hi) + "]");
   }
   return v;
 }
 
-std::vector<double> CommandLine::numbers(std::size_t count) {
+std::vector<double> CommandLine::numbers(std::size_t min_count, std::size_t max_count) {
   const std::string option = arg_;
   const std::string text = value();
   std::vector<double> out;
@@ -92,9 +111,14 @@ std::vector<double> CommandLine::numbers(std::size_t count) {
     if (comma == std::string::npos) break;
     begin = comma + 1;
   }
-  if (out.size() != count) {
-    fail(option + ": expected " + std::to_string(count) + " comma-separated numbers, got '" + text +
-         "'");
+  if (out.size() < min_count || out.size() > max_count) {
+    std::string expected = std::to_string(min_count);
+    if (max_count == kNoLimit) {
+      expected += " or more";
+    } else if (max_count != min_count) {
+      expected += " to " + std::to_string(max_count);
+    }
+    fail(option + ": expected " + expected + " comma-separated numbers, got " + quoted(text));
   }
   return out;
 }
@@ -105,7 +129,7 @@ void CommandLine::fail(const std::string& message) const {
 }
 
 void CommandLine::unknown() const {
-  fail((isOption() ? "unknown option '" : "unexpected argument '") + arg_ + "'");
+  fail((isOption() ? "unknown option " : "unexpected argument ") + quoted(arg_));
 }
 
 }  // namespace pdr_driver

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "pdr_driver/command_line.h"
 #include "pdr_localization/io/csv_io.h"
 #include "pdr_localization/io/map_io.h"
 #include "pdr_localization/trace_evaluation.h"
@@ -30,29 +31,6 @@ const char* kUsage =
     "reckoning given the best start heading (oracle). With --dataset, every trace\n"
     "DIR/traces/<id>.waypoints.csv that has STEPS_DIR/<id>.steps.csv is run.\n";
 
-[[noreturn]] void badArgs(const std::string& msg) {
-  std::cerr << "pdr_localize_trace: " << msg << " (see --help)\n";
-  std::exit(2);
-}
-
-long integer(const std::string& opt, const std::string& v, long lo, long hi) {
-  char* end = nullptr;
-  const long n = std::strtol(v.c_str(), &end, 10);
-  if (v.empty() || *end != '\0' || n < lo || n > hi) {
-    badArgs(opt + ": '" + v + "' is not an integer in [" + std::to_string(lo) + ", " +
-            std::to_string(hi) + "]");
-  }
-  return n;
-}
-
-double number(const std::string& opt, const std::string& v) {
-  char* end = nullptr;
-  const double d = std::strtod(v.c_str(), &end);
-  if (v.empty() || *end != '\0' || !std::isfinite(d))
-    badArgs(opt + ": '" + v + "' is not a number");
-  return d;
-}
-
 bool exists(const std::string& p) { return std::ifstream(p).good(); }
 
 }  // namespace
@@ -63,52 +41,42 @@ int main(int argc, char** argv) {
   double z_min = 0.0, z_max = 2.0, inflation = 0.0;
   long particles = 5000, seed = 1;
   bool unknown_free = false;
-  for (int k = 1; k < argc; ++k) {
-    const std::string a = argv[k];
-    auto value = [&]() -> std::string {
-      if (k + 1 >= argc) badArgs(a + " needs a value");
-      return argv[++k];
-    };
-    if (a == "--help" || a == "-h") {
-      std::cout << kUsage;
-      return 0;
-    } else if (a == "--map") {
-      map = value();
-    } else if (a == "--steps") {
-      steps = value();
-    } else if (a == "--waypoints") {
-      waypoints = value();
-    } else if (a == "--out") {
-      out = value();
-    } else if (a == "--dataset") {
-      dataset = value();
-    } else if (a == "--steps-dir") {
-      steps_dir = value();
-    } else if (a == "--particles") {
-      particles = integer(a, value(), 1, 10000000);
-    } else if (a == "--seed") {
-      seed = integer(a, value(), 0, 2147483647);
-    } else if (a == "--inflation") {
-      inflation = number(a, value());
-      if (inflation < 0.0) badArgs("--inflation must be >= 0");
-    } else if (a == "--unknown-free") {
+  pdr_driver::CommandLine cli("pdr_localize_trace", argc, argv, kUsage);
+  while (cli.next()) {
+    if (cli.is("--map")) {
+      map = cli.value();
+    } else if (cli.is("--steps")) {
+      steps = cli.value();
+    } else if (cli.is("--waypoints")) {
+      waypoints = cli.value();
+    } else if (cli.is("--out")) {
+      out = cli.value();
+    } else if (cli.is("--dataset")) {
+      dataset = cli.value();
+    } else if (cli.is("--steps-dir")) {
+      steps_dir = cli.value();
+    } else if (cli.is("--particles")) {
+      particles = cli.integer(1, 10000000);
+    } else if (cli.is("--seed")) {
+      seed = cli.integer(0, 2147483647);
+    } else if (cli.is("--inflation")) {
+      inflation = cli.number(0.0, 100.0);
+    } else if (cli.is("--unknown-free")) {
       unknown_free = true;
-    } else if (a == "--floor-z") {
-      const std::string v = value();
-      const std::size_t c = v.find(',');
-      if (c == std::string::npos) badArgs("--floor-z: expected ZMIN,ZMAX");
-      z_min = number(a, v.substr(0, c));
-      z_max = number(a, v.substr(c + 1));
+    } else if (cli.is("--floor-z")) {
+      const std::vector<double> z = cli.numbers(2);
+      z_min = z[0];
+      z_max = z[1];
     } else {
-      badArgs("unknown argument '" + a + "'");
+      cli.unknown();
     }
   }
-  if (map.empty()) badArgs("--map is required");
+  if (map.empty()) cli.fail("--map is required");
   const bool single = !steps.empty() || !waypoints.empty();
-  if (single == !dataset.empty()) badArgs("give either --steps and --waypoints, or --dataset");
+  if (single == !dataset.empty()) cli.fail("give either --steps and --waypoints, or --dataset");
   if (single && (steps.empty() || waypoints.empty()))
-    badArgs("--steps and --waypoints go together");
-  if (!single && steps_dir.empty()) badArgs("--dataset needs --steps-dir");
+    cli.fail("--steps and --waypoints go together");
+  if (!single && steps_dir.empty()) cli.fail("--dataset needs --steps-dir");
   try {
     WallMapConfig walls;
     walls.inflation_radius = inflation;
