@@ -16,6 +16,7 @@
   <arg name="map" default="$(dirname)/../maps/exhibition_hall.yaml"/>
   <arg name="floor_bounds" default="[0.0, 2.0]"/>       <!-- OctoMap maps: floor heights [m] -->
   <arg name="floor" default="0"/>
+  <arg name="flatten_alpha" default="false"/>        <!-- true: transparent map pixels are white -->
   <arg name="initial_mode" default="wait"/>          <!-- wait: set it with rviz's 2D Pose Estimate -->
   <arg name="initial_x" default="0.0"/>
   <arg name="initial_y" default="0.0"/>

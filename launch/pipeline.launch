@@ -16,6 +16,9 @@
        `floor` topic switches); e.g. maps/exhibition_hall_2floors.bt floor_bounds:="[0, 4, 8]". -->
   <arg name="floor_bounds" default="[0.0, 2.0]"/>
   <arg name="floor" default="0"/>
+  <!-- true: composite the map image's transparent pixels over white (plans whose walkways are
+       transparent, which map_server's rule reads as walls; map_loader warns when it sees one). -->
+  <arg name="flatten_alpha" default="false"/>
   <arg name="initial_mode" default="wait"/>   <!-- wait (rviz 2D Pose Estimate) | pose | position | global -->
   <arg name="initial_x" default="0.0"/>
   <arg name="initial_y" default="0.0"/>
@@ -87,6 +90,7 @@
   <param name="map_loader/map_file" value="$(arg map)"/>
   <rosparam param="map_loader/floor_bounds" subst_value="true">$(arg floor_bounds)</rosparam>
   <param name="map_loader/floor" value="$(arg floor)"/>
+  <param name="map_loader/flatten_alpha" value="$(arg flatten_alpha)"/>
   <group ns="particle_filter">
     <param name="initial_mode" value="$(arg initial_mode)"/>
     <param name="initial_pose_x" value="$(arg initial_x)"/>
