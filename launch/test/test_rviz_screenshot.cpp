@@ -1,9 +1,13 @@
 // rviz over a recording made headless: simulates a lap of the loop, runs it through the offline
 // runner with the particle filter (no master: the walker's computer), replays the runner's
 // result.bag with `rosbag play --clock` into rviz with pdr.rviz (use_sim_time, as replay.launch
-// does), takes screenshots of the X display until rviz has drawn it (bounded), and counts the
-// pixels of the path's colour and of the map. The last screenshot is kept with the results.
+// does) once rviz subscribes to the map and the path, takes screenshots of the X display until
+// rviz has drawn it (bounded), and counts the pixels of the path's colour and of the map. The
+// bag plays once and its publishers stay (-k): a looped replay would make rviz reset at every
+// jump back of the clock and show a short path, a slow machine catching only those moments. The
+// last screenshot is kept with the results.
 #include <gtest/gtest.h>
+#include <ros/master.h>
 #include <ros/ros.h>
 
 #include <algorithm>
@@ -60,6 +64,21 @@ bool screenshot(const std::string& ppm) {
   return std::system(cmd.c_str()) == 0;
 }
 
+// Whether `node` subscribes to `topic`, by the master's system state.
+bool subscribes(const std::string& node, const std::string& topic) {
+  XmlRpc::XmlRpcValue args, result, payload;
+  args[0] = ros::this_node::getName();
+  if (!ros::master::execute("getSystemState", args, result, payload, true)) return false;
+  XmlRpc::XmlRpcValue& subscribers = payload[1];
+  for (int i = 0; i < subscribers.size(); ++i) {
+    if (static_cast<std::string>(subscribers[i][0]) != topic) continue;
+    for (int j = 0; j < subscribers[i][1].size(); ++j) {
+      if (static_cast<std::string>(subscribers[i][1][j]) == node) return true;
+    }
+  }
+  return false;
+}
+
 TEST(Rviz, DrawsTheMapAndThePath) {
   const char* display = std::getenv("DISPLAY");
   ASSERT_TRUE(display != nullptr && *display) << "no DISPLAY: scripts/test.sh starts Xvfb for "
@@ -81,9 +100,16 @@ TEST(Rviz, DrawsTheMapAndThePath) {
                             .c_str()),
             0)
       << "see " << (dir / "offline.log").string();
-  // Replayed fast and looped (rviz subscribes when it is up); the test's master is the one
-  // rostest started.
-  const std::string play = "rosbag play --clock -l -r 10 -q " + out + "/result.bag > " +
+  // rviz needs a few seconds to start: wait (up to 90 s) until it listens, then replay once,
+  // fast, on the master rostest started.
+  const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(90.0);
+  while (ros::ok() && ros::WallTime::now() < give_up &&
+         !(subscribes("/rviz", "/map") && subscribes("/rviz", "/pdr/path"))) {
+    ros::WallDuration(0.5).sleep();
+  }
+  ASSERT_TRUE(subscribes("/rviz", "/map") && subscribes("/rviz", "/pdr/path"))
+      << "rviz did not subscribe to /map and /pdr/path within 90 s";
+  const std::string play = "rosbag play --clock -k -r 10 -q " + out + "/result.bag > " +
                            (dir / "play.log").string() + " 2>&1 & echo $! > " +
                            (dir / "play.pid").string();
   ASSERT_EQ(std::system(play.c_str()), 0);
@@ -96,8 +122,8 @@ TEST(Rviz, DrawsTheMapAndThePath) {
   const std::string ppm = std::string(PDR_RESULTS_DIR) + "/rviz_screenshot.ppm";
   std::system((std::string("mkdir -p ") + PDR_RESULTS_DIR).c_str());
   Image image;
-  size_t path_pixels = 0, free_pixels = 0, wall_pixels = 0;
-  // rviz needs a few seconds to start and receive the latched map; wait up to 90 s.
+  size_t path_pixels = 0, free_pixels = 0, wall_pixels = 0, previous_path_pixels = 0;
+  // The replay takes about 9 s; rviz draws what it has received: wait up to 90 s.
   for (int attempt = 0; attempt < 45 && ros::ok(); ++attempt) {
     ros::WallDuration(2.0).sleep();
     ASSERT_TRUE(screenshot(ppm)) << "xwd or convert failed on display " << display;
@@ -108,7 +134,9 @@ TEST(Rviz, DrawsTheMapAndThePath) {
     path_pixels = image.count(220, 20, 60, 40, x0, y0, x1, y1);   // pdr.rviz: Path 220; 20; 60
     free_pixels = image.count(254, 254, 254, 6, x0, y0, x1, y1);  // map: free cells near white
     wall_pixels = image.count(0, 0, 0, 10, x0, y0, x1, y1);       // occupied cells black
-    if (path_pixels > 2000 && free_pixels > 150000) break;
+    // Done when drawn and the path stopped growing (the replay is over).
+    if (path_pixels > 2000 && free_pixels > 150000 && path_pixels == previous_path_pixels) break;
+    previous_path_pixels = path_pixels;
   }
   std::system(("convert ppm:" + ppm + " " + std::string(PDR_RESULTS_DIR) +
                "/rviz_screenshot.png && rm -f " + ppm)
@@ -117,7 +145,8 @@ TEST(Rviz, DrawsTheMapAndThePath) {
       "[ FIGURE ] rviz screenshot (%dx%d): %zu path pixels, %zu free-map pixels, %zu "
       "dark pixels; kept as %s/rviz_screenshot.png\n",
       image.width, image.height, path_pixels, free_pixels, wall_pixels, PDR_RESULTS_DIR);
-  // The estimated path is about 97.5 m of 0.15 m line at 22 px/m: about 6400 pixels.
+  // The estimated path is about 97.5 m at 22 px/m, a line 1-2 px wide: 3100-3200 pixels were measured
+  // for the whole lap; more than 2000 means most of it is drawn.
   EXPECT_GT(path_pixels, 2000u);
   // The hall (40 m x 30 m at about 22 px/m) fills most of the 690 x 680 px view, mostly free.
   EXPECT_GT(free_pixels, 150000u);
