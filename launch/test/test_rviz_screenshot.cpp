@@ -145,8 +145,8 @@ TEST(Rviz, DrawsTheMapAndThePath) {
       "[ FIGURE ] rviz screenshot (%dx%d): %zu path pixels, %zu free-map pixels, %zu "
       "dark pixels; kept as %s/rviz_screenshot.png\n",
       image.width, image.height, path_pixels, free_pixels, wall_pixels, PDR_RESULTS_DIR);
-  // The estimated path is about 97.5 m at 22 px/m, a line 1-2 px wide: 3100-3200 pixels were measured
-  // for the whole lap; more than 2000 means most of it is drawn.
+  // The estimated path is about 97.5 m at 22 px/m, a line 1-2 px wide: 3100-3200 pixels were
+  // measured for the whole lap; more than 2000 means most of it is drawn.
   EXPECT_GT(path_pixels, 2000u);
   // The hall (40 m x 30 m at about 22 px/m) fills most of the 690 x 680 px view, mostly free.
   EXPECT_GT(free_pixels, 150000u);
