@@ -40,12 +40,31 @@ struct Trial {
   // sample of each pair), nearest first within kMatchWindow: the footsteps left unmatched are
   // missed, the detections left unmatched are extra (false) steps.
   std::size_t missed = 0, extra = 0;
+  // The same by where in the walk they fall (Phase).
+  std::size_t missed_at[4] = {0, 0, 0, 0}, extra_at[4] = {0, 0, 0, 0};
 };
 
 constexpr double kMatchWindow = 0.35;  // [s] of a heel strike (a fraction of a step period)
 
-void matchSteps(std::vector<double> truth, std::vector<double> det, Trial& r) {
+// Where a missed heel strike or an extra detection falls, from the truth alone: the start (up to
+// the second heel strike), the end (from the second-to-last one), the U-turn (UTurnBoundaries),
+// each widened by kMatchWindow, else mid-walk. In this order of precedence.
+enum Phase { kStart = 0, kUTurn = 1, kEnd = 2, kMid = 3 };
+const char* const kPhaseNames[4] = {"start", "U-turn", "end", "mid-walk"};
+
+struct Phases {
+  double start_end = 0, end_begin = 0, turn_begin = 0, turn_end = 0;  // [s]
+  Phase of(double t) const {
+    if (t <= start_end) return kStart;
+    if (t >= end_begin) return kEnd;
+    if (t >= turn_begin && t <= turn_end) return kUTurn;
+    return kMid;
+  }
+};
+
+void matchSteps(std::vector<double> truth, std::vector<double> det, const Phases& ph, Trial& r) {
   std::vector<bool> used(det.size(), false);
+  const bool debug = std::getenv("PDR_IPOL_DEBUG") != nullptr;
   for (double h : truth) {
     int best = -1;
     for (std::size_t j = 0; j < det.size(); ++j) {
@@ -56,9 +75,18 @@ void matchSteps(std::vector<double> truth, std::vector<double> det, Trial& r) {
       used[best] = true;
     } else {
       ++r.missed;
+      ++r.missed_at[ph.of(h)];
+      if (debug) std::printf("  %s missed %.2f (%s)\n", r.name.c_str(), h, kPhaseNames[ph.of(h)]);
     }
   }
-  r.extra = static_cast<std::size_t>(std::count(used.begin(), used.end(), false));
+  for (std::size_t j = 0; j < det.size(); ++j) {
+    if (used[j]) continue;
+    ++r.extra;
+    ++r.extra_at[ph.of(det[j])];
+    if (debug) {
+      std::printf("  %s extra %.2f (%s)\n", r.name.c_str(), det[j], kPhaseNames[ph.of(det[j])]);
+    }
+  }
 }
 
 Trial runTrial(const fs::path& dir, const std::string& name, const PipelineConfig& config,
@@ -106,7 +134,22 @@ Trial runTrial(const fs::path& dir, const std::string& name, const PipelineConfi
     step_times.push_back(e.t);
   }
   for (double& h : heel_strikes) h /= rec.rate_hz;  // sample counter -> the rows' time base
-  matchSteps(heel_strikes, step_times, r);
+  std::sort(heel_strikes.begin(), heel_strikes.end());
+  if (heel_strikes.size() < 4) throw std::runtime_error(json_path + ": fewer than 4 footsteps");
+  Phases ph;
+  ph.start_end = heel_strikes[1] + kMatchWindow;
+  ph.end_begin = heel_strikes[heel_strikes.size() - 2] - kMatchWindow;
+  ph.turn_begin = uturn[0] / rec.rate_hz - kMatchWindow;
+  ph.turn_end = uturn[1] / rec.rate_hz + kMatchWindow;
+  if (std::getenv("PDR_IPOL_DEBUG")) {
+    std::printf("  %s truth:", name.c_str());
+    for (double h : heel_strikes) std::printf(" %.2f", h);
+    std::printf("\n  %s steps:", name.c_str());
+    for (double h : step_times) std::printf(" %.2f", h);
+    std::printf("\n  %s U-turn %.2f-%.2f\n", name.c_str(), uturn[0] / rec.rate_hz,
+                uturn[1] / rec.rate_hz);
+  }
+  matchSteps(heel_strikes, step_times, ph, r);
   if (use_gyro && (nb == 0 || na == 0))
     throw std::runtime_error(name + ": no samples around the U-turn");
   r.uturn_deg = std::abs(after / na - before / nb) * 180.0 / M_PI;
@@ -116,6 +159,7 @@ Trial runTrial(const fs::path& dir, const std::string& name, const PipelineConfi
 struct CountFigures {
   double median = 0, p90 = 0, total = 0, uturn_median = 0, uturn_p90 = 0;
   long detected = 0, truth = 0, missed = 0, extra = 0;
+  long missed_at[4] = {0, 0, 0, 0}, extra_at[4] = {0, 0, 0, 0};
 };
 
 // Empty when the data set is absent.
@@ -148,6 +192,10 @@ CountFigures runAll(const fs::path& dir, const std::vector<std::string>& names,
     f.detected += t.detected;
     f.missed += t.missed;
     f.extra += t.extra;
+    for (int k = 0; k < 4; ++k) {
+      f.missed_at[k] += static_cast<long>(t.missed_at[k]);
+      f.extra_at[k] += static_cast<long>(t.extra_at[k]);
+    }
     if (print) {
       std::printf("trial %s: %zu steps of %zu (%.1f%%; %zu missed, %zu extra), U-turn %.1f deg\n",
                   name.c_str(), t.detected, t.truth, e, t.missed, t.extra, t.uturn_deg);
@@ -193,6 +241,12 @@ TEST(IpolGait, StepCountAndUTurnHeadingOnAllTrials) {
       "[ FIGURE ] ipol-gait-dev steps matched to the hand-checked heel strikes (within %.2f s): "
       "%ld missed, %ld extra (false) of %ld\n",
       kMatchWindow, f.missed, f.extra, f.truth);
+  // Where they are: start = up to the second heel strike, end = from the second-to-last one,
+  // U-turn = within UTurnBoundaries (each widened by the match window), the rest mid-walk.
+  for (int k = 0; k < 4; ++k) {
+    std::printf("[ FIGURE ] ipol-gait-dev missed / extra steps at the %s: %ld / %ld\n",
+                kPhaseNames[k], f.missed_at[k], f.extra_at[k]);
+  }
   std::printf(
       "[ FIGURE ] ipol-gait-dev U-turn heading change error: median %.2f deg, 90th "
       "percentile %.2f deg (goal: median <= 5 deg)\n",
@@ -207,8 +261,9 @@ TEST(IpolGait, StepCountAndUTurnHeadingOnAllTrials) {
   // attitude's innovation gate changed two of those trials by a step (missed + extra the same).
   EXPECT_LE(p90, 6.0);
   // Mismatches (a step found more than kMatchWindow from its heel strike counts once as missed
-  // and once as extra): a regression in where steps are found shows here.
-  EXPECT_LE(f.missed + f.extra, static_cast<long>(0.1 * f.truth));
+  // and once as extra): a regression in where steps are found shows here. 124 of 1663 before the
+  // end-of-walk rules (steps/stop_*), 83 with them.
+  EXPECT_LE(f.missed + f.extra, static_cast<long>(0.06 * f.truth));
 }
 
 TEST(IpolGait, VerticalDetectorAndAccelerometerOnly) {

@@ -268,5 +268,62 @@ TEST(StepDetector, APivotStepInATurnIsInferredFromTheCadenceAndTheLateralSway) {
   EXPECT_EQ(runPivot(d_off, 1.5).size(), base.size());
 }
 
+// A walk at `f` Hz whose pelvis moves at a mean 1.2 m/s with a +-0.15 m/s oscillation per step,
+// then (stop = true) decelerates to rest over one step period from t_stop on (the closing step)
+// and stands still; or (stop = false) the oscillation just ends at the same speed.
+std::vector<StepEvent> runStop(StepDetector& d, bool stop, double f = 1.8, double t_stop = 10.0) {
+  std::vector<StepEvent> out;
+  const double dt = 0.01, period = 1.0 / f, speed = 1.2;
+  for (int i = 0; i <= static_cast<int>((t_stop + 5.0) / dt); ++i) {
+    const double t = i * dt;
+    StepInput in;
+    in.t = t;
+    in.dt = i == 0 ? 0.0 : dt;
+    double a = 0.0;
+    if (t < t_stop) {
+      a = 0.15 * 2 * M_PI * f * std::cos(2 * M_PI * f * t);
+    } else if (stop && t < t_stop + period) {
+      a = -speed / period;
+    }
+    in.forward_accel = a;
+    in.vertical_accel = a;
+    in.specific_force_norm = kG + a;
+    in.moving_index = t < t_stop + 2.0 ? 1.0 : -1.0;
+    d.update(in, out);
+  }
+  d.finish(out);
+  return out;
+}
+
+TEST(StepDetector, TheFiltersReturnToRestAfterAStopIsNoStepButTheClosingStepIsCounted) {
+  const double f = 1.8, period = 1.0 / f, t_stop = 10.0;
+  StepDetector plain{StepDetectorConfig{}};
+  const auto base = runStop(plain, false, f, t_stop);  // no deceleration: nothing added
+  EXPECT_EQ(plain.closingSteps(), 0u);
+  ASSERT_GE(base.size(), 15u);
+  // The high-passed velocity's overshoot after a stop: with both rules off a peak comes more
+  // than one period after the stop (no heel strike: the pelvis is at rest by then).
+  StepDetectorConfig off;
+  off.stop_slow_fraction = 0.0;
+  off.stop_trough_fraction = 0.0;
+  StepDetector d_off{off};
+  const auto raw = runStop(d_off, true, f, t_stop);
+  ASSERT_FALSE(raw.empty());
+  EXPECT_GT(raw.back().t, t_stop + period + 0.3);
+  // With the rules: the walk's steps and one closing step during the deceleration, no later one.
+  // (This ideal stop's return falls by the hysteresis 0.3 s after its top, faster than on the
+  // real walks' 0.4-0.8 s: the test takes half a period as the limit.)
+  StepDetectorConfig on;
+  on.stop_slow_fraction = 0.5;
+  StepDetector d{on};
+  const auto steps = runStop(d, true, f, t_stop);
+  EXPECT_EQ(steps.size(), base.size() + 1);
+  EXPECT_EQ(d.closingSteps(), 1u);
+  ASSERT_FALSE(steps.empty());
+  EXPECT_GT(steps.back().t, t_stop - 0.25 * period);
+  EXPECT_LT(steps.back().t, t_stop + 1.25 * period);
+  for (std::size_t i = 1; i < steps.size(); ++i) EXPECT_EQ(steps[i].index, i);
+}
+
 }  // namespace
 }  // namespace pdr_fusion

@@ -49,6 +49,25 @@
 //     period (not the scattered steps of someone standing about),
 // one step is inferred half-way (its stamp; period half the interval; the two share the
 // interval's strength). Needs the yaw rate (no filling without a gyroscope) and >= 3 periods.
+// End of a walk: the last step brings the trailing foot beside the leading one (the closing
+// step) while the pelvis decelerates to rest, so it often leaves no forward-velocity peak, and
+// the band-limited velocity, which had the walking speed removed as its mean, returns from the
+// deceleration trough to zero late and slowly: a step response of the two-pole high-pass
+// (s / (s + wc))^2 overshoots by e^-2 of the speed 2 / wc after the stop (0.64 s at 0.5 Hz),
+// a peak as tall as a step's that is no heel strike. Two rules:
+//   - a peak that took longer than stop_slow_fraction x the running period to fall by the
+//     hysteresis is rejected: after a heel strike the loading response brakes the pelvis within
+//     about a fifth of a step, while the filter's return to rest drifts for a second; unless it
+//     comes later than one running period plus 2 / wc after the last step: a step was taken
+//     unseen in between (the closing step), and the peak is moved to one running period after
+//     the last step (no turn filling then);
+//   - the stop's deceleration is a velocity trough about as deep as the walking troughs or
+//     deeper (stop_trough_fraction x their median: the walking speed itself is removed, not
+//     only its oscillation). When it followed the last step of steady walking and no step
+//     follows within max_step_interval, that step was the last full one and the closing step,
+//     which ends the deceleration, left no peak: it is inferred one running period after it
+//     (its strength and vertical range from the samples since). A closing step that was seen
+//     took the deceleration before it, the trough after it is shallow. Needs >= 3 periods.
 // Features of a step (accumulated from the previous detection to this one):
 //   period [s] since the previous step (a first step after standing: since the motion began,
 //     capped to max_step_interval); frequency = 1 / period [Hz];
@@ -94,6 +113,12 @@ struct StepDetectorConfig {
   double turn_fill_max_ratio = 3.0;  // [-] (turn_fill_ratio, 5]
   double turn_steady_ratio = 1.25;   // [-] [1, 3]: the period before, of the running period
   double turn_min_rate = 0.7;        // [rad/s] (0, 10]: mean |yaw rate| over the interval
+  // End of a walk (see above; forward velocity only). A peak confirmed (fallen by the hysteresis)
+  // more than stop_slow_fraction x the running period after its top is no heel strike; 0 = off.
+  double stop_slow_fraction = 0.75;  // [-] 0 or [0.3, 3]
+  // The stop's deceleration: the velocity's lowest value since the last step at or below
+  // stop_trough_fraction x the median trough of the walking steps; 0 = no closing steps.
+  double stop_trough_fraction = 0.9;  // [-] 0 or (0, 3]
 };
 
 struct StepInput {
@@ -153,7 +178,9 @@ class StepDetector {
   std::uint32_t count() const { return count_; }        // steps emitted
   std::uint32_t rejectedAtStart() const { return rejected_start_; }
   std::uint32_t inferredFirstSteps() const { return inferred_first_; }
-  std::uint32_t turnFilledSteps() const { return turn_filled_; }  // pivot steps inferred
+  std::uint32_t turnFilledSteps() const { return turn_filled_; }      // pivot steps inferred
+  std::uint32_t slowPeaksRejected() const { return slow_rejected_; }  // returns to rest
+  std::uint32_t closingSteps() const { return closing_steps_; }       // inferred or moved at a stop
 
  private:
   struct PeakCandidate {
@@ -172,6 +199,8 @@ class StepDetector {
     void resetOscillation();
   };
   bool intervalAllows(double t_peak) const;
+  // The velocity fell, since the last step, deeper than the walking troughs (see above).
+  bool stopDeceleration() const;
   double medianOf(const std::deque<double>& d) const;
   void resetFeatures(double t);
   void emit(StepEvent e, std::vector<StepEvent>& out);
@@ -201,6 +230,14 @@ class StepDetector {
   double vel_onset_t_ = std::numeric_limits<double>::infinity();  // forward motion began
   double bout_onset_t_ = 0.0;  // motion onset of the current bout (first step's period start)
   double last_loud_t_ = -std::numeric_limits<double>::infinity();
+  // End of a walk.
+  std::deque<double> troughs_;  // forward-velocity troughs before the last walking steps [m/s]
+  double vel_min_since_step_ = 0.0;
+  bool closing_check_ = false;  // a step of steady walking not yet followed by another
+  bool closing_done_ = false;   // a closing step inferred after the last step
+  std::optional<StepEvent> last_taken_;
+  std::uint32_t slow_rejected_ = 0;
+  std::uint32_t closing_steps_ = 0;
   // Features.
   double feat_start_t_ = 0.0;
   bool feat_started_ = false;

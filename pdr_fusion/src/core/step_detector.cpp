@@ -33,6 +33,7 @@ void StepDetector::resetIntegrators() {
   vert_tracker_.resetOscillation();
   feat_started_ = false;
   was_moving_ = false;
+  closing_check_ = false;
 }
 
 void StepDetector::emit(StepEvent e, std::vector<StepEvent>& out) {
@@ -134,6 +135,8 @@ void StepDetector::reset() {
   in_start_ = false;
   vel_onset_t_ = std::numeric_limits<double>::infinity();
   last_loud_t_ = -std::numeric_limits<double>::infinity();
+  troughs_.clear();
+  last_taken_.reset();
 }
 
 double StepDetector::medianOf(const std::deque<double>& d) const {
@@ -162,6 +165,15 @@ bool StepDetector::intervalAllows(double t_peak) const {
   return t_peak - last_step_t_ >= min_interval;
 }
 
+bool StepDetector::stopDeceleration() const {
+  if (config_.stop_trough_fraction <= 0.0 || config_.method == StepMethod::VerticalAcceleration ||
+      troughs_.size() < 3) {
+    return false;
+  }
+  const double walking = medianOf(troughs_);
+  return walking < 0.0 && vel_min_since_step_ <= config_.stop_trough_fraction * walking;
+}
+
 void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) {
   const double g = config_.gravity;
   const double dt = in.dt;
@@ -188,6 +200,7 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
     lp_ += beta * (in.vertical_accel - lp_);
   }
   signal_ = config_.method == StepMethod::VerticalAcceleration ? lp_ : vel_;
+  vel_min_since_step_ = std::min(vel_min_since_step_, vel_);
   // Onset of forward motion: the velocity leaves the amplitude floor after a quiet second.
   if (std::abs(vel_) >= config_.min_amplitude_velocity) {
     if (in.t - last_loud_t_ > kQuietTime) vel_onset_t_ = in.t;
@@ -225,6 +238,23 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
   hvar_ = in.heading_variance;
   hvalid_ = hvalid_ && in.heading_valid;
 
+  // The walk ended after a step of steady walking: the closing step, when the stop's
+  // deceleration followed that step without a peak (see the header).
+  if (closing_check_ && in.t - last_step_t_ > config_.max_step_interval) {
+    closing_check_ = false;
+    if (stopDeceleration() && last_taken_ && periods_.size() >= 3) {
+      const double running = medianOf(periods_);
+      StepEvent e = *last_taken_;
+      e.t = last_step_t_ + running;
+      e.period = running;
+      e.frequency = 1.0 / running;
+      e.strength = strength_;
+      e.vertical_p2p = std::isfinite(vmax_ - vmin_) ? vmax_ - vmin_ : 0.0;
+      ++closing_steps_;
+      closing_done_ = true;
+      dispatch(e, false, emitted);
+    }
+  }
   // A bout that ended before its cadence was known: its steps go out unchecked.
   if (in_start_ && in.t - last_step_t_ > config_.max_step_interval) flushStart(emitted);
 
@@ -236,11 +266,13 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
   if (use_vel) cands[0] = vel_tracker_.update(in.t, vel_, in.moving_index);
   if (use_vert) cands[1] = vert_tracker_.update(in.t, lp_, in.moving_index);
   PeakTracker* trackers[2] = {&vel_tracker_, &vert_tracker_};
+  bool relocate = false;  // a return to rest moved to the closing step (see the header)
   auto take = [&](const PeakCandidate& c, int k) {
     trackers[k]->remember(c.amplitude);
     StepEvent e;
     e.t = c.t;
     double period = c.t - last_step_t_;
+    bool steady = false;
     if (!(period <= config_.max_step_interval)) {
       bout_start = true;
       // First step of a bout: since the motion began, by the moving index or, when the forward
@@ -257,10 +289,14 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
       const double span = in.t - feat_start_t_;
       const bool turning = span > 0.0 && turn_angle_ / span >= config_.turn_min_rate;
       const double running = periods_.size() >= 3 ? medianOf(periods_) : 0.0;
-      if (config_.turn_fill_ratio > 0.0 && turning && running > 0.0 && lateral_swings_ >= 2 &&
-          period >= config_.turn_fill_ratio * running &&
-          period <= config_.turn_fill_max_ratio * running &&
-          periods_.back() <= config_.turn_steady_ratio * running) {
+      if (relocate) {
+        e.t = last_step_t_ + running;
+        period = running;
+        ++closing_steps_;
+      } else if (config_.turn_fill_ratio > 0.0 && turning && running > 0.0 &&
+                 lateral_swings_ >= 2 && period >= config_.turn_fill_ratio * running &&
+                 period <= config_.turn_fill_max_ratio * running &&
+                 periods_.back() <= config_.turn_steady_ratio * running) {
         period *= 0.5;
         StepEvent m;
         m.t = last_step_t_ + period;
@@ -268,6 +304,11 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
         periods_.push_back(period);
         if (periods_.size() > kHistory) periods_.pop_front();
         ++turn_filled_;
+      }
+      steady = periods_.size() >= 3;
+      if (k == 0 && steady) {
+        troughs_.push_back(trackers[k]->last_trough);
+        if (troughs_.size() > kHistory) troughs_.pop_front();
       }
       periods_.push_back(period);
       if (periods_.size() > kHistory) periods_.pop_front();
@@ -288,6 +329,10 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
       filled_->t = t_mid;
     }
     last_step_t_ = c.t;
+    vel_min_since_step_ = vel_;
+    closing_check_ = steady && !relocate;
+    closing_done_ = false;
+    last_taken_ = e;
     resetFeatures(in.t);
     out = e;
   };
@@ -296,6 +341,23 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
     if (!c) continue;
     const bool moving_now = c->index_at_peak > 0.0 || in.moving_index > 0.0;
     const bool interval_ok = intervalAllows(c->t);
+    // A peak that fell slowly is the filter's return to rest after a stop, not a heel strike.
+    if (k == 0 && config_.stop_slow_fraction > 0.0 && periods_.size() >= 3 && moving_now &&
+        interval_ok && !out && in.t - c->t > config_.stop_slow_fraction * medianOf(periods_)) {
+      // It comes about 2 / wc after the pelvis stopped (the high-pass step response's overshoot,
+      // see the header): later than one running period and that after the last step, a step
+      // (the closing one) was taken unseen in between and the peak is moved to it; otherwise it
+      // would count the stop a second time.
+      const double return_time = 2.0 / (2.0 * M_PI * config_.velocity_highpass_hz);
+      const double since = c->t - last_step_t_;
+      if (!closing_done_ && since > medianOf(periods_) + return_time &&
+          since <= config_.max_step_interval) {
+        relocate = true;
+      } else {
+        ++slow_rejected_;
+        continue;
+      }
+    }
     if (!out && interval_ok && moving_now) {
       take(*c, k);
       continue;
