@@ -55,6 +55,18 @@ TEST(ConfigValidation, MessagesNameParameterValueAndRange) {
   c = PipelineConfig{};
   c.steps.turn_min_rate = 0.0;
   EXPECT_EQ(errorOf(c), "steps.turn_min_rate = 0 is out of range (0, 10]");
+  c = PipelineConfig{};
+  c.steps.stop_slow_fraction = 0.2;
+  EXPECT_EQ(errorOf(c), "steps.stop_slow_fraction = 0.2 is out of range [0.3, 3] (or 0 = off)");
+  c = PipelineConfig{};
+  c.steps.stop_slow_fraction = 0.0;  // off
+  EXPECT_EQ(errorOf(c), "");
+  c = PipelineConfig{};
+  c.steps.stop_trough_fraction = -0.5;
+  EXPECT_EQ(errorOf(c), "steps.stop_trough_fraction = -0.5 is out of range (0, 3] (or 0 = off)");
+  c = PipelineConfig{};
+  c.steps.stop_trough_fraction = 0.0;  // off
+  EXPECT_EQ(errorOf(c), "");
 }
 
 TEST(ConfigValidation, EnumNamesAreChecked) {
