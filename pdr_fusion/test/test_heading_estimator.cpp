@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "pdr_fusion/attitude_filter.h"
+#include "pdr_fusion/config_error.h"
 #include "pdr_fusion/heading_estimator.h"
 
 namespace pdr_fusion {
@@ -107,6 +108,37 @@ TEST(HeadingEstimator, MagnetometerAidingIsOffByDefaultAndRejectsDisturbances) {
   // A field twice as strong (a steel door) is rejected.
   EXPECT_FALSE(on.updateMagnetometer(0.01, 2.0 * m_world, 0, 0));
   EXPECT_EQ(on.magRejected(), 1u);
+}
+
+TEST(HeadingEstimator, MagInitialYawStartsAtTheMagneticHeading) {
+  // Level sensor facing north-east (yaw pi/4): the field (north, down) reads in the body frame
+  // as Rz(-pi/4) (0, 0.2, -0.4). The first accepted sample sets the yaw there; with mag_gain 0
+  // the field is not used afterwards and the gyro carries the yaw on.
+  const double a = M_PI / 4.0;
+  const Eigen::Vector3d m_body(0.2 * std::sin(a), 0.2 * std::cos(a), -0.4);
+  HeadingConfig c;
+  c.use_magnetometer = true;
+  c.mag_initial_yaw = true;
+  c.mag_gain = 0.0;
+  HeadingEstimator h{c};
+  EXPECT_FALSE(h.magAligned());
+  EXPECT_TRUE(h.updateMagnetometer(0.01, m_body, 0, 0));
+  EXPECT_TRUE(h.magAligned());
+  EXPECT_NEAR(h.yaw(), a, 1e-12);
+  // A turn of 0.5 rad at 0.5 rad/s; the field (now read at the old yaw) does not pull it back.
+  for (int i = 0; i < 100; ++i) {
+    h.update(0.01, Eigen::Vector3d(0, 0, 0.5), 0.0, 0.0, false);
+    h.updateMagnetometer(0.01, m_body, 0, 0);
+  }
+  EXPECT_NEAR(h.yaw(), a + 0.5, 1e-9);
+  // reset() aligns again at the next sample.
+  h.reset();
+  EXPECT_FALSE(h.magAligned());
+  h.updateMagnetometer(0.01, m_body, 0, 0);
+  EXPECT_NEAR(h.yaw(), a, 1e-12);
+  // It needs the magnetometer switched on.
+  c.use_magnetometer = false;
+  EXPECT_THROW(HeadingEstimator{c}, ConfigError);
 }
 
 TEST(WrapAngle, Range) {

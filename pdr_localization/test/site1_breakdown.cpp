@@ -152,6 +152,30 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--init-timeout") && i + 1 < argc)
       init_timeout = std::atof(argv[++i]);
   }
+  bool mag_mode = false;
+  double mag_window = 2.0;
+  for (int i = 2; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--mag")) mag_mode = true;
+    if (!std::strcmp(argv[i], "--mag-window") && i + 1 < argc) mag_window = std::atof(argv[i + 1]);
+  }
+  std::vector<double> mag_c;
+  bool magnetic = false, loo_prior = false;
+  double mag_gain = 0.0, prior_sigma_scale = 1.0;
+  for (int i = 2; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--magnetic")) magnetic = true;
+    if (!std::strcmp(argv[i], "--loo-prior")) loo_prior = true;
+    if (!std::strcmp(argv[i], "--mag-gain") && i + 1 < argc) mag_gain = std::atof(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--prior-sigma-scale") && i + 1 < argc)
+      prior_sigma_scale = std::atof(argv[i + 1]);
+  }
+  struct Job {
+    std::string id;
+    std::vector<StepInput> steps;
+    std::vector<Waypoint> wps;
+    double rotation;
+  };
+  std::vector<Job> jobs;
+  std::vector<std::string> mag_ids;
   std::vector<double> own_err, naive_err, own_scales, naive_scales, pf_err;
   std::shared_ptr<WallConstraint> constraint;
   if (filter) {
@@ -176,22 +200,35 @@ int main(int argc, char** argv) {
     }
     const auto wps = io::readWaypointCsv(site + "/traces/" + id + ".waypoints.csv");
     offline::OfflineConfig config;
-    config.pipeline.placement = pdr_fusion::Placement::Handheld;
+    config.pipeline = pdr_fusion::pipelineDefaults(pdr_fusion::Placement::Handheld);
     config.step_length.rule_base = PDR_FUZZY_DEFAULT_BASE;
     config.step_length.model = model;
     config.step_length.walker_height = height;
     if (init_timeout > 0) config.pipeline.attitude.init_timeout = init_timeout;
+    if (magnetic) {
+      config.pipeline.heading.use_magnetometer = true;
+      config.pipeline.heading.mag_initial_yaw = true;
+      config.pipeline.heading.mag_gain = mag_gain;
+    }
     if (!method.empty()) config.pipeline.steps.method = pdr_fusion::stepMethodFromString(method);
     offline::OfflineRunner runner(config, nullptr);
     double init_t = NAN;
+    // Magnetic field in the heading source's frame (orientation * body field), per sample.
+    Eigen::Vector3d cur_mag = Eigen::Vector3d::Zero();
+    bool cur_has_mag = false;
+    std::vector<std::pair<double, Eigen::Vector3d>> field;
     runner.on_oriented = [&](const pdr_fusion::PipelineOutput& o) {
       if (std::isnan(init_t)) init_t = o.t - r.samples.front().t;
+      if (cur_has_mag) field.emplace_back(o.t, o.orientation * cur_mag);
     };
     for (const auto& x : r.samples) {
+      cur_mag = x.mag;
+      cur_has_mag = x.has_mag;
       pdr_fusion::ImuSample s;
       s.t = x.t;
       s.accel = x.accel;
       if (x.has_gyro) s.gyro = x.gyro;
+      if (magnetic && x.has_mag) s.mag = x.mag;
       runner.addSample(s);
     }
     runner.finish();
@@ -226,26 +263,94 @@ int main(int argc, char** argv) {
     long n_own = 0, n_naive = 0;
     for (const auto& s : own) n_own += s.t >= wps.front().t && s.t <= wps.back().t;
     for (const auto& s : naive) n_naive += s.t >= wps.front().t && s.t <= wps.back().t;
+    if (mag_mode) {
+      // Horizontal field direction in the heading frame over the first mag_window seconds
+      // after the first waypoint (circular mean), and the map yaw of that direction under the
+      // oracle rotation: a building constant if the magnetometer tells the heading.
+      double sx = 0, sy = 0, nn = 0, dd = 0;
+      int n = 0;
+      std::vector<double> along;  // c(t) through the walk, sampled every second
+      double next_t = wps.front().t;
+      for (const auto& f : field) {
+        if (f.first < wps.front().t) continue;
+        const Eigen::Vector3d& m = f.second;
+        const double psi = std::atan2(m.y(), m.x());
+        if (f.first <= wps.front().t + mag_window) {
+          sx += std::cos(psi);
+          sy += std::sin(psi);
+          nn += m.norm();
+          dd += std::atan2(-m.z(), std::hypot(m.x(), m.y()));
+          ++n;
+        }
+        if (f.first >= next_t && f.first <= wps.back().t) {
+          along.push_back(wrapAngle(psi + rot_o));
+          next_t += 1.0;
+        }
+      }
+      if (n > 0) {
+        const double psi0 = std::atan2(sy, sx);
+        const double c = wrapAngle(psi0 + rot_o);
+        mag_c.push_back(c);
+        mag_ids.push_back(id);
+        double ax = 0, ay = 0;
+        for (double a : along) {
+          ax += std::cos(a);
+          ay += std::sin(a);
+        }
+        const double am = std::atan2(ay, ax);
+        std::vector<double> dev;
+        for (double a : along) dev.push_back(std::abs(wrapAngle(a - c)));
+        std::printf(
+            "MAG %s oracle_rot %.1f psiN0 %.1f c %.1f R %.2f norm %.1f dip %.1f walk_mean_c %.1f "
+            "walk_dev_med %.1f p90 %.1f deg\n",
+            id.c_str(), rot_o * 180 / M_PI, psi0 * 180 / M_PI, c * 180 / M_PI,
+            std::hypot(sx, sy) / n, 1e6 * nn / n, dd / n * 180 / M_PI, am * 180 / M_PI,
+            percentile(dev, 0.5) * 180 / M_PI, percentile(dev, 0.9) * 180 / M_PI);
+      }
+    }
     own_err.insert(own_err.end(), eo.begin(), eo.end());
     naive_err.insert(naive_err.end(), en.begin(), en.end());
     own_scales.push_back(so);
     naive_scales.push_back(sn);
-    if (filter) {
-      StepMotionConfig mc;
-      for (int i = 2; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--offset-walk") && i + 1 < argc)
-          mc.offset_walk_sigma = std::atof(argv[i + 1]);
-        if (!std::strcmp(argv[i], "--scale-walk") && i + 1 < argc)
-          mc.scale_walk_sigma = std::atof(argv[i + 1]);
-        if (!std::strcmp(argv[i], "--heading-min") && i + 1 < argc)
-          mc.heading_sigma_min = std::atof(argv[i + 1]);
-        if (!std::strcmp(argv[i], "--scale-sigma") && i + 1 < argc)
-          fc.initial_scale_sigma = std::atof(argv[i + 1]);
+    if (filter) jobs.push_back({id, own, wps, rot_o});
+    if (!quiet)
+      std::printf("%s %ld %ld %.2f %.2f %.3f %.1f %.3f %.2f %.2f %.2f %.2f\n", id.c_str(), n_own,
+                  n_naive, first, init_t, so, 0.0, sn, percentile(eo, 0.5), percentile(en, 0.5),
+                  percentile(simErr(po, so, ro), 0.5), percentile(simErr(pn, sn, rn), 0.5));
+  }
+  if (filter) {
+    StepMotionConfig mc;
+    for (int i = 2; i < argc; ++i) {
+      if (!std::strcmp(argv[i], "--offset-walk") && i + 1 < argc)
+        mc.offset_walk_sigma = std::atof(argv[i + 1]);
+      if (!std::strcmp(argv[i], "--scale-walk") && i + 1 < argc)
+        mc.scale_walk_sigma = std::atof(argv[i + 1]);
+      if (!std::strcmp(argv[i], "--heading-min") && i + 1 < argc)
+        mc.heading_sigma_min = std::atof(argv[i + 1]);
+      if (!std::strcmp(argv[i], "--scale-sigma") && i + 1 < argc)
+        fc.initial_scale_sigma = std::atof(argv[i + 1]);
+    }
+    for (std::size_t ji = 0; ji < jobs.size(); ++ji) {
+      const std::string& id = jobs[ji].id;
+      const std::vector<StepInput>& own = jobs[ji].steps;
+      const std::vector<Waypoint>& wps = jobs[ji].wps;
+      if (loo_prior) {
+        // The other walks' oracle rotations (magnetic steps: the map's rotation from the field).
+        double cx = 0, cy = 0;
+        for (std::size_t j = 0; j < jobs.size(); ++j) {
+          if (j == ji) continue;
+          cx += std::cos(jobs[j].rotation);
+          cy += std::sin(jobs[j].rotation);
+        }
+        const double r = std::hypot(cx, cy) / (jobs.size() - 1);
+        fc.heading_offset_prior = true;
+        fc.heading_offset_mean = std::atan2(cy, cx);
+        fc.heading_offset_sigma = std::min(M_PI, prior_sigma_scale * std::sqrt(-2.0 * std::log(r)));
       }
       const auto ev = evaluateTrace(own, wps, constraint, fc, mc, seed);
-      {
+      if (!quiet) {
         // Truth support: share of weight within 3 m of the waypoint, nearest particle.
-        ParticleFilter pf(fc, std::make_shared<StepMotionModel>(StepMotionConfig()), constraint,
+        ParticleFilter pf(fc, std::make_shared<StepMotionModel>(mc), constraint,
                           RandomEngine(seed));
         pf.initKnownPosition(Eigen::Vector2d(wps[0].x, wps[0].y), Eigen::Matrix2d::Identity(), 0.0);
         std::size_t k = 1;
@@ -277,10 +382,6 @@ int main(int argc, char** argv) {
         std::printf("\n");
       }
     }
-    if (!quiet)
-      std::printf("%s %ld %ld %.2f %.2f %.3f %.1f %.3f %.2f %.2f %.2f %.2f\n", id.c_str(), n_own,
-                  n_naive, first, init_t, so, 0.0, sn, percentile(eo, 0.5), percentile(en, 0.5),
-                  percentile(simErr(po, so, ro), 0.5), percentile(simErr(pn, sn, rn), 0.5));
   }
   std::printf(
       "own: median %.2f p90 %.2f, scale median %.3f p10 %.3f p90 %.3f | naive (K %.2f): median "
@@ -288,6 +389,22 @@ int main(int argc, char** argv) {
       percentile(own_err, 0.5), percentile(own_err, 0.9), percentile(own_scales, 0.5),
       percentile(own_scales, 0.1), percentile(own_scales, 0.9), naive_k, percentile(naive_err, 0.5),
       percentile(naive_err, 0.9), percentile(naive_scales, 0.5));
+  if (mag_mode && !mag_c.empty()) {
+    double ax = 0, ay = 0;
+    for (double a : mag_c) {
+      ax += std::cos(a);
+      ay += std::sin(a);
+    }
+    const double mean = std::atan2(ay, ax);
+    std::vector<double> dev;
+    for (double a : mag_c) dev.push_back(std::abs(wrapAngle(a - mean)));
+    std::printf(
+        "magnetic: %zu traces, map yaw of the horizontal field: circular mean %.1f deg, R %.3f, "
+        "|deviation| median %.1f p90 %.1f max %.1f deg\n",
+        mag_c.size(), mean * 180 / M_PI, std::hypot(ax, ay) / mag_c.size(),
+        percentile(dev, 0.5) * 180 / M_PI, percentile(dev, 0.9) * 180 / M_PI,
+        percentile(dev, 1.0) * 180 / M_PI);
+  }
   if (filter)
     std::printf("filter: median %.2f p90 %.2f\n", percentile(pf_err, 0.5), percentile(pf_err, 0.9));
   return 0;

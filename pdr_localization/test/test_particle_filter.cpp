@@ -102,6 +102,47 @@ TEST(ParticleFilter, GlobalInitialisationFillsFreeSpaceOnly) {
   EXPECT_LT(std::hypot(c, s) / 5000.0, 0.05);  // headings uniform over the circle
 }
 
+TEST(ParticleFilter, HeadingOffsetPriorReplacesTheUniformOffsets) {
+  // An absolute (magnetic) heading source: the offsets of a start with the heading unknown are
+  // drawn around the map's rotation from it, with its sigma, near the wrap of the circle too.
+  ParticleFilterConfig c;
+  c.heading_offset_prior = true;
+  c.heading_offset_mean = 3.0;   // [rad] close to pi: the draws wrap
+  c.heading_offset_sigma = 0.2;  // [rad]
+  for (int mode = 0; mode < 2; ++mode) {
+    ParticleFilter pf = makeFilter(rectangles(20, 20, 0.1, {{0, 0, 20, 20}}), 9, 20000, c);
+    if (mode == 0)
+      pf.initKnownPosition({10.0, 10.0}, Eigen::Matrix2d::Identity() * 0.25, 1.0);
+    else
+      pf.initGlobal(1.0);
+    double sc = 0.0, ss = 0.0, m2 = 0.0;
+    for (const auto& p : pf.particles()) {
+      sc += std::cos(p.heading_offset);
+      ss += std::sin(p.heading_offset);
+      const double d = wrapAngle(p.heading_offset - 3.0);
+      m2 += d * d;
+    }
+    const double n = pf.particles().size();
+    // The offset does not depend on the reference heading (1.0): offset = map yaw - heading.
+    EXPECT_NEAR(std::atan2(ss, sc), 3.0, 0.01) << mode;
+    EXPECT_NEAR(std::sqrt(m2 / n), 0.2, 0.005) << mode;
+  }
+  c.heading_offset_sigma = 0.0;
+  EXPECT_NE(c.validate().find("heading_offset_sigma = 0"), std::string::npos);
+  c.heading_offset_sigma = 0.2;
+  c.heading_offset_mean = 4.0;
+  EXPECT_NE(c.validate().find("heading_offset_mean = 4"), std::string::npos);
+  // Off (the default): uniform, as before.
+  ParticleFilter pf = makeFilter(rectangles(20, 20, 0.1, {{0, 0, 20, 20}}), 9, 20000);
+  pf.initKnownPosition({10.0, 10.0}, Eigen::Matrix2d::Identity() * 0.25, 1.0);
+  double sc = 0.0, ss = 0.0;
+  for (const auto& p : pf.particles()) {
+    sc += std::cos(p.heading_offset);
+    ss += std::sin(p.heading_offset);
+  }
+  EXPECT_LT(std::hypot(sc, ss) / pf.particles().size(), 0.03);
+}
+
 TEST(ParticleFilter, SameSeedGivesIdenticalResultsAndAnotherSeedDoesNot) {
   const OccupancyGrid g = corridor();
   auto run = [&](uint64_t seed) {

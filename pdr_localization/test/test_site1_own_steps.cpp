@@ -43,7 +43,8 @@ std::vector<std::string> traceIds(const std::string& site) {
   return ids;
 }
 
-// Our steps from the recording: OfflineRunner without a map, handheld placement.
+// Our steps from the recording: OfflineRunner without a map, handheld placement, the heading
+// referenced to the magnetic field at the start (see the test).
 std::vector<StepInput> ownSteps(const std::string& imu_csv, std::string* error) {
   const pdr_driver::ReadResult r = pdr_driver::readImuCsv(imu_csv);
   if (!r.ok) {
@@ -66,14 +67,23 @@ std::vector<StepInput> ownSteps(const std::string& imu_csv, std::string* error) 
   config.step_length.model = "height";
   config.step_length.walker_height = pdr_fuzzy::StepLengthConfig::kReferenceHeight;
   config.step_length.rule_base = PDR_FUZZY_DEFAULT_BASE;
+  // The heading starts at the tilt-compensated magnetic heading of the first sample
+  // (mag_initial_yaw) and is carried on by the gyro alone (mag_gain 0): the steps' headings are
+  // then magnetic, and the map's rotation from them is the building's (see the test). Relative
+  // to the previous start at yaw 0 this rotates each walk's steps by a constant, nothing else.
+  config.pipeline.heading.use_magnetometer = true;
+  config.pipeline.heading.mag_initial_yaw = true;
+  config.pipeline.heading.mag_gain = 0.0;
   offline::OfflineRunner runner(config, nullptr);
   for (const auto& x : r.samples) {
     pdr_fusion::ImuSample s;
     s.t = x.t;
     s.accel = x.accel;
     if (x.has_gyro) s.gyro = x.gyro;
+    if (x.has_mag) s.mag = x.mag;
     runner.addSample(s);
   }
+  EXPECT_TRUE(runner.attitudeStage().heading().magAligned()) << imu_csv;
   runner.finish();
   std::vector<StepInput> steps;
   for (const auto& st : runner.steps()) steps.push_back(st.filterInput());
@@ -88,39 +98,93 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
   auto walls =
       std::make_shared<WallMap>(io::loadMap(site + "/map.yaml", flat).grid, WallMapConfig());
   auto constraint = std::make_shared<WallConstraint>(walls);
-  const ParticleFilterConfig fc;
-  std::vector<double> pf, dr;
+  struct Walk {
+    std::vector<StepInput> steps;
+    std::vector<Waypoint> waypoints;
+    double rotation = 0.0;  // [rad] oracle: map yaw - magnetic heading
+  };
+  std::vector<Walk> walks;
   long traces = 0, steps = 0, failed = 0;
   double walked = 0.0, estimated = 0.0;
   for (const std::string& id : traceIds(site)) {
     std::string error;
-    const auto own = ownSteps(site + "/traces/" + id + ".imu.csv", &error);
+    Walk w;
+    w.steps = ownSteps(site + "/traces/" + id + ".imu.csv", &error);
     if (!error.empty()) {
       ADD_FAILURE() << error;
       ++failed;
       continue;
     }
-    const auto waypoints = io::readWaypointCsv(site + "/traces/" + id + ".waypoints.csv");
-    if (own.size() < 2 || waypoints.size() < 2) continue;
-    const auto ev = evaluateTrace(own, waypoints, constraint, fc, StepMotionConfig(), 1);
-    pf.insert(pf.end(), ev.filter_errors.begin(), ev.filter_errors.end());
-    dr.insert(dr.end(), ev.dead_reckoning_errors.begin(), ev.dead_reckoning_errors.end());
-    for (std::size_t k = 1; k < waypoints.size(); ++k)
-      walked +=
-          std::hypot(waypoints[k].x - waypoints[k - 1].x, waypoints[k].y - waypoints[k - 1].y);
-    for (const auto& s : own)
-      if (s.t >= waypoints.front().t && s.t <= waypoints.back().t) estimated += s.length;
-    steps += static_cast<long>(own.size());
+    w.waypoints = io::readWaypointCsv(site + "/traces/" + id + ".waypoints.csv");
+    if (w.steps.size() < 2 || w.waypoints.size() < 2) continue;
+    oracleDeadReckoningErrors(w.steps, w.waypoints, &w.rotation);
+    for (std::size_t k = 1; k < w.waypoints.size(); ++k)
+      walked += std::hypot(w.waypoints[k].x - w.waypoints[k - 1].x,
+                           w.waypoints[k].y - w.waypoints[k - 1].y);
+    for (const auto& s : w.steps)
+      if (s.t >= w.waypoints.front().t && s.t <= w.waypoints.back().t) estimated += s.length;
+    steps += static_cast<long>(w.steps.size());
     ++traces;
+    walks.push_back(std::move(w));
   }
-  ASSERT_GT(traces, 0);
+  ASSERT_GT(traces, 2);
+  // The map's rotation from the magnetic heading is the building's (its floor plan's north
+  // arrow and the local declination), so it must cluster across walks; for each walk it is
+  // estimated leave-one-out, from the other walks' oracle rotations only (circular mean, and
+  // their circular standard deviation as the prior's sigma).
+  std::vector<double> all_dev, loo_sigma, loo_error;
+  {
+    double cx = 0.0, cy = 0.0;
+    for (const Walk& w : walks) {
+      cx += std::cos(w.rotation);
+      cy += std::sin(w.rotation);
+    }
+    const double mean = std::atan2(cy, cx);
+    for (const Walk& w : walks) all_dev.push_back(std::abs(wrapAngle(w.rotation - mean)));
+  }
+  std::vector<double> pf, pf_prior, dr;
+  for (std::size_t i = 0; i < walks.size(); ++i) {
+    double cx = 0.0, cy = 0.0;
+    for (std::size_t j = 0; j < walks.size(); ++j) {
+      if (j == i) continue;
+      cx += std::cos(walks[j].rotation);
+      cy += std::sin(walks[j].rotation);
+    }
+    const double n = static_cast<double>(walks.size() - 1);
+    const double r = std::hypot(cx, cy) / n;
+    ParticleFilterConfig prior;
+    prior.heading_offset_prior = true;
+    prior.heading_offset_mean = std::atan2(cy, cx);
+    prior.heading_offset_sigma = std::min(M_PI, std::sqrt(-2.0 * std::log(r)));
+    loo_sigma.push_back(prior.heading_offset_sigma);
+    loo_error.push_back(std::abs(wrapAngle(walks[i].rotation - prior.heading_offset_mean)));
+    const Walk& w = walks[i];
+    const auto ev = evaluateTrace(w.steps, w.waypoints, constraint, ParticleFilterConfig(),
+                                  StepMotionConfig(), 1);
+    const auto evp = evaluateTrace(w.steps, w.waypoints, constraint, prior, StepMotionConfig(), 1);
+    pf.insert(pf.end(), ev.filter_errors.begin(), ev.filter_errors.end());
+    pf_prior.insert(pf_prior.end(), evp.filter_errors.begin(), evp.filter_errors.end());
+    dr.insert(dr.end(), ev.dead_reckoning_errors.begin(), ev.dead_reckoning_errors.end());
+  }
+  const double deg = 180.0 / M_PI;
+  std::printf(
+      "[ FIGURE ] site1 F1 magnetic heading: map yaw - magnetic start heading (oracle) over %zu "
+      "walks: |deviation from the circular mean| median %.1f deg p90 %.1f deg; leave-one-out "
+      "estimate: error median %.1f deg p90 %.1f deg, sigma %.1f-%.1f deg\n",
+      walks.size(), percentile(all_dev, 0.5) * deg, percentile(all_dev, 0.9) * deg,
+      percentile(loo_error, 0.5) * deg, percentile(loo_error, 0.9) * deg,
+      percentile(loo_sigma, 0.0) * deg, percentile(loo_sigma, 1.0) * deg);
   std::printf(
       "[ FIGURE ] site1 F1, %ld handheld traces, our own steps (%ld, height-model lengths, %.0f m "
-      "between the first and last surveyed points for %.0f m of straight legs): filter (heading "
-      "unknown) median %.2f m p90 %.2f m; our dead reckoning (oracle start heading) median %.2f m "
-      "p90 %.2f m (goal: filter median <= 2 m and below dead reckoning)\n",
-      traces, steps, estimated, walked, percentile(pf, 0.5), percentile(pf, 0.9),
-      percentile(dr, 0.5), percentile(dr, 0.9));
+      "between the first and last surveyed points for %.0f m of straight legs): filter with the "
+      "magnetic heading prior (leave-one-out) median %.2f m p90 %.2f m; filter with the heading "
+      "unknown (uniform) median %.2f m p90 %.2f m; our dead reckoning (oracle start heading) "
+      "median %.2f m p90 %.2f m (goal: filter median <= 2 m and below dead reckoning)\n",
+      traces, steps, estimated, walked, percentile(pf_prior, 0.5), percentile(pf_prior, 0.9),
+      percentile(pf, 0.5), percentile(pf, 0.9), percentile(dr, 0.5), percentile(dr, 0.9));
+  // The prior comes from other walks only; a building constant that holds must still beat
+  // knowing nothing about the heading.
+  EXPECT_LT(percentile(pf_prior, 0.5), percentile(pf, 0.5));
   EXPECT_EQ(failed, 0);
   // The straight legs between surveyed points are a lower bound of the distance walked; our
   // steps must cover at least most of it (a detector that misses the walking fails here).

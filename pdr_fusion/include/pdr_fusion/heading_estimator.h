@@ -16,7 +16,8 @@
 //   (coupled 2-state covariance of [yaw, bias_z_equivalent]); var_bias by bias_random_walk^2 * dt.
 // Optional magnetometer aiding (off by default: indoor fields are disturbed): a tilt-compensated
 // magnetic heading pulls the yaw with gain mag_gain [1/s] only while |m| and the dip angle stay
-// within tolerance of the reference learned at the first accepted sample.
+// within tolerance of the reference learned at the first accepted sample. With mag_initial_yaw
+// the first accepted sample sets the yaw (an absolute heading from the start).
 // ROS-free; SI units.
 #pragma once
 
@@ -40,10 +41,15 @@ struct HeadingConfig {
                                          //  moving-detector windows: its index lags a slow
                                          //  start by up to one window
   bool use_magnetometer = false;
-  double mag_gain = 0.05;           // [1/s] (0, 10]: pull towards the magnetic heading
+  double mag_gain = 0.05;           // [1/s] [0, 10]: pull towards the magnetic heading (0 = none,
+                                    //  with mag_initial_yaw: the field sets the start only)
   double mag_norm_tolerance = 0.1;  // [-] (0, 1]: relative | |m| - reference | allowed
   double mag_dip_tolerance = 0.1;   // [rad] (0, 1]: dip angle deviation allowed
   double mag_declination = 0.0;     // [rad] [-pi, pi]: true = magnetic + declination
+  // The yaw starts at the first accepted magnetic heading instead of initial_yaw (and again
+  // after reset()): the heading is then absolute (ENU yaw from magnetic north plus declination)
+  // from the first sample on, rather than relative to the start. Needs use_magnetometer.
+  bool mag_initial_yaw = false;
 };
 
 class HeadingEstimator {
@@ -69,6 +75,7 @@ class HeadingEstimator {
   double biasVariance() const { return p_bb_; }  // [rad^2/s^2], per axis
   bool learning() const { return learning_; }
   std::uint64_t magAccepted() const { return mag_accepted_; }
+  bool magAligned() const { return mag_aligned_; }  // the yaw was set by the field
   std::uint64_t magRejected() const { return mag_rejected_; }
   std::uint64_t gimbalLockSamples() const { return gimbal_lock_; }
 
@@ -93,6 +100,7 @@ class HeadingEstimator {
   Eigen::Vector3d bias_ = Eigen::Vector3d::Zero();
   bool learning_ = false;
   bool have_mag_ref_ = false;
+  bool mag_aligned_ = false;  // mag_initial_yaw done
   double mag_ref_norm_ = 0.0, mag_ref_dip_ = 0.0;
   std::uint64_t mag_accepted_ = 0, mag_rejected_ = 0, gimbal_lock_ = 0;
 };

@@ -57,7 +57,11 @@ void validate(const HeadingConfig& c, const std::string& p) {
   closed(p + "stationary_hold", c.stationary_hold, 0.0, 60.0);
   closed(p + "step_quiet_time", c.step_quiet_time, 0.0, 60.0);
   closed(p + "bias_confirm_time", c.bias_confirm_time, 0.0, 60.0);
-  openClosed(p + "mag_gain", c.mag_gain, 0.0, 10.0);
+  closed(p + "mag_gain", c.mag_gain, 0.0, 10.0);
+  if (c.mag_initial_yaw && !c.use_magnetometer) {
+    throw ConfigError(p + "mag_initial_yaw = true needs " + p +
+                      "use_magnetometer = true (the field is read only then)");
+  }
   openClosed(p + "mag_norm_tolerance", c.mag_norm_tolerance, 0.0, 1.0);
   openClosed(p + "mag_dip_tolerance", c.mag_dip_tolerance, 0.0, 1.0);
   closed(p + "mag_declination", c.mag_declination, -M_PI, M_PI);

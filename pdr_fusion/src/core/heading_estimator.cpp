@@ -25,6 +25,7 @@ void HeadingEstimator::reset() {
   p_yy_ = 0.0;
   p_yb_ = 0.0;
   learning_ = false;
+  mag_aligned_ = false;
   provisional_.clear();
 }
 
@@ -114,6 +115,17 @@ bool HeadingEstimator::updateMagnetometer(double dt, const Eigen::Vector3d& mag,
   }
   // Rz(yaw) * m_horizontal points north (+y): yaw = pi/2 - atan2(my, mx).
   const double mag_yaw = M_PI / 2.0 - std::atan2(m.y(), m.x()) + config_.mag_declination;
+  if (config_.mag_initial_yaw && !mag_aligned_) {
+    // The start heading from the field (the yaw integral restarts there; the gyro carries it on).
+    yaw_ = wrapAngle(mag_yaw);
+    mag_aligned_ = true;
+    ++mag_accepted_;
+    return true;
+  }
+  if (!(config_.mag_gain > 0.0)) {
+    ++mag_accepted_;
+    return true;
+  }
   const double innovation = wrapAngle(mag_yaw - yaw_);
   const double k = std::min(1.0, config_.mag_gain * dt);
   yaw_ += k * innovation;

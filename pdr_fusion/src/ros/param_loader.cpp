@@ -105,6 +105,7 @@ PipelineConfig loadPipelineConfig(const ros::NodeHandle& pnh, CalibrationSource*
   read(pnh, "heading/mag_norm_tolerance", h.mag_norm_tolerance);
   read(pnh, "heading/mag_dip_tolerance", h.mag_dip_tolerance);
   read(pnh, "heading/mag_declination", h.mag_declination);
+  read(pnh, "heading/mag_initial_yaw", h.mag_initial_yaw);
   MovingDetectorConfig& m = c.moving;
   read(pnh, "moving/window", m.window);
   read(pnh, "moving/accel_std_threshold", m.accel_std_threshold);

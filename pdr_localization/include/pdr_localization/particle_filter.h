@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <deque>
 #include <memory>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,16 @@ struct ParticleFilterConfig {
   // heading source, and each step is moved with the part added since the previous step (see
   // ParticleFilter::update); false: as given, drawn independently at every step.
   bool heading_variance_increments = true;
+
+  // Prior on the heading offset where the heading is otherwise unknown (initialisation at a known
+  // position without a heading, global initialisation, global injection): offsets drawn from
+  // N(heading_offset_mean, heading_offset_sigma^2) instead of uniformly over the circle. Meant for
+  // an absolute heading source (a magnetometer-referenced heading: the offset is then the map
+  // frame's rotation from the heading source's frame, a property of the building, e.g. the floor
+  // plan's north arrow corrected by the local declination), never a per-walk answer.
+  bool heading_offset_prior = false;
+  double heading_offset_mean = 0.0;   // [rad] [-pi, pi]
+  double heading_offset_sigma = 0.5;  // [rad] (0, pi]
 
   std::string validate() const;  // empty when valid, else field, value and range
 };
@@ -78,7 +89,8 @@ class ParticleFilter {
   // the heading source's current heading, so that offset = yaw - reference_heading.
   void initGaussian(const Eigen::Vector3d& pose, const Eigen::Matrix3d& covariance,
                     double reference_heading);
-  // Known position (covariance of x, y), heading unknown: offsets uniform over the circle.
+  // Known position (covariance of x, y), heading unknown: offsets uniform over the circle (or
+  // from the heading_offset_prior).
   void initKnownPosition(const Eigen::Vector2d& xy, const Eigen::Matrix2d& covariance,
                          double reference_heading);
   // Uniform over free space, offsets uniform over the circle.
@@ -112,6 +124,9 @@ class ParticleFilter {
   bool reachableDraw(const Eigen::Vector2d& centre, const Eigen::Vector2d& draw) const;
   void revive();
   void injectGlobal();
+  // An offset where the heading is unknown: uniform, or from the prior when configured.
+  double unknownOffset(std::uniform_real_distribution<double>& circle,
+                       std::normal_distribution<double>& n01);
 
   ParticleFilterConfig config_;
   std::shared_ptr<const MotionModel> motion_;

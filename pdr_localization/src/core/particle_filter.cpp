@@ -64,6 +64,11 @@ std::string ParticleFilterConfig::validate() const {
     e << "revival_position_sigma = " << revival_position_sigma << " m is outside (0, inf)";
   } else if (!finitePositive(revival_heading_sigma)) {
     e << "revival_heading_sigma = " << revival_heading_sigma << " rad is outside (0, inf)";
+  } else if (!(std::isfinite(heading_offset_mean) && heading_offset_mean >= -M_PI &&
+               heading_offset_mean <= M_PI)) {
+    e << "heading_offset_mean = " << heading_offset_mean << " rad is outside [-pi, pi]";
+  } else if (!(heading_offset_sigma > 0.0 && heading_offset_sigma <= M_PI)) {
+    e << "heading_offset_sigma = " << heading_offset_sigma << " rad is outside (0, pi]";
   }
   return e.str();
 }
@@ -131,7 +136,7 @@ void ParticleFilter::initKnownPosition(const Eigen::Vector2d& xy, const Eigen::M
     }
     p.x = d.x();
     p.y = d.y();
-    p.heading_offset = circle(rng_);
+    p.heading_offset = unknownOffset(circle, n01);
     p.scale = 1.0 + config_.initial_scale_sigma * n01(rng_);
     p.weight = 1.0 / n;
   }
@@ -139,6 +144,12 @@ void ParticleFilter::initKnownPosition(const Eigen::Vector2d& xy, const Eigen::M
   have_last_heading_variance_ = false;
   initialized_ = true;
   computeEstimate();
+}
+
+double ParticleFilter::unknownOffset(std::uniform_real_distribution<double>& circle,
+                                     std::normal_distribution<double>& n01) {
+  if (!config_.heading_offset_prior) return circle(rng_);
+  return wrapAngle(config_.heading_offset_mean + config_.heading_offset_sigma * n01(rng_));
 }
 
 void ParticleFilter::initGlobal(double reference_heading) {
@@ -162,7 +173,7 @@ void ParticleFilter::injectGlobal() {
     const Eigen::Vector2d xy = constraint_->sampleFree(rng_);
     p.x = xy.x();
     p.y = xy.y();
-    p.heading_offset = circle(rng_);
+    p.heading_offset = unknownOffset(circle, n01);
     p.scale = 1.0 + config_.initial_scale_sigma * n01(rng_);
     p.weight = 1.0 / n;
   }

@@ -31,6 +31,11 @@ ParticleFilterNodeConfig ParticleFilterNodeConfig::fromParams(const ros::NodeHan
       paramInRange(p, "revival_position_sigma", f.revival_position_sigma, 1e-6, kInf);
   f.revival_heading_sigma =
       paramInRange(p, "revival_heading_sigma", f.revival_heading_sigma, 1e-6, 2.0 * M_PI);
+  f.heading_offset_prior = param<bool>(p, "heading_offset_prior", f.heading_offset_prior);
+  f.heading_offset_mean =
+      paramInRange(p, "heading_offset_mean", f.heading_offset_mean, -M_PI, M_PI);
+  f.heading_offset_sigma =
+      paramInRange(p, "heading_offset_sigma", f.heading_offset_sigma, 1e-9, M_PI);
   auto& m = c.motion;
   m.length_sigma_min = paramInRange(p, "length_sigma_min", m.length_sigma_min, 1e-9, kInf);
   m.heading_sigma_min = paramInRange(p, "heading_sigma_min", m.heading_sigma_min, 1e-9, kInf);

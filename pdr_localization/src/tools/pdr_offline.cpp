@@ -62,6 +62,10 @@ const char* kUsage =
     "  --method forward_velocity|vertical_acceleration|combined   step detector\n"
     "  --calibration FILE     pdr_calibrate's YAML (accelerometer: / gyroscope: sections)\n"
     "  --magnetometer         magnetometer aiding (off by default, as the attitude node)\n"
+    "  --mag-initial-yaw      (with --magnetometer) the start heading from the field: the\n"
+    "                         steps' headings are magnetic (attitude ~heading/mag_initial_yaw)\n"
+    "  --mag-gain G           (with --magnetometer) pull towards the magnetic heading [1/s],\n"
+    "                         [0, 10] (default 0.05; 0 = none)\n"
     "  --imu-topic T, --mag-topic T   bag topics (default imu/data_raw, imu/mag)\n"
     "  --step-model fuzzy|weinberg|kim|constant|height   (default fuzzy; handheld: height)\n"
     "  --step-length BASE     fuzzy rule base (.yaml or .fll; default pdr_fuzzy's default_adult)\n"
@@ -74,6 +78,9 @@ const char* kUsage =
     "                         uniformly over free space (dead reckoning starts at 0,0,0)\n"
     "  --particles N          maximum particle count (default 5000; minimum min(500, N))\n"
     "  --seed S               random seed of the filter (default 0)\n"
+    "  --heading-prior MEAN,SIGMA   [rad] offsets drawn N(MEAN, SIGMA^2) where the heading is\n"
+    "                         unknown (particle_filter ~heading_offset_prior, _mean, _sigma):\n"
+    "                         the map's rotation from a magnetic heading (--mag-initial-yaw)\n"
     "  --no-bag               do not write result.bag\n"
     "Exit status: 0 done, 1 input error, 2 bad arguments.\n";
 
@@ -313,7 +320,9 @@ int main(int argc, char** argv) {
   std::string first_csv_option;       // for the error when the input is not a CSV
   std::string step_model, rule_base;  // model: default by placement (below)
   double height = 0.0;
-  bool use_mag = false, write_bag = true;
+  bool use_mag = false, write_bag = true, mag_initial_yaw = false;
+  double mag_gain = -1.0;
+  std::vector<double> heading_prior;
   long floor = 0, particles = -1, seed = 0;
   std::vector<double> floor_bounds{0.0, 2.0}, initial;
   Eigen::Vector3d forward = Eigen::Vector3d::Zero();
@@ -353,6 +362,21 @@ int main(int argc, char** argv) {
       mag_topic = value();
     } else if (a == "--magnetometer") {
       use_mag = true;
+    } else if (a == "--mag-initial-yaw") {
+      mag_initial_yaw = true;
+    } else if (a == "--mag-gain") {
+      mag_gain = parseDouble(a, value());
+      if (mag_gain < 0.0 || mag_gain > 10.0)
+        badArgs("--mag-gain " + std::to_string(mag_gain) + " 1/s is outside [0, 10]");
+    } else if (a == "--heading-prior") {
+      heading_prior = parseList(a, value());
+      if (heading_prior.size() != 2) badArgs("--heading-prior needs MEAN,SIGMA");
+      if (heading_prior[0] < -M_PI || heading_prior[0] > M_PI)
+        badArgs("--heading-prior mean " + std::to_string(heading_prior[0]) +
+                " rad is outside [-pi, pi]");
+      if (!(heading_prior[1] > 0.0 && heading_prior[1] <= M_PI))
+        badArgs("--heading-prior sigma " + std::to_string(heading_prior[1]) +
+                " rad is outside (0, pi]");
     } else if (a == "--forward-axis") {
       const auto v = parseList(a, value());
       if (v.size() != 3) badArgs("--forward-axis needs X,Y,Z");
@@ -405,8 +429,10 @@ int main(int argc, char** argv) {
   }
   if (!rule_base.empty() && step_model != "fuzzy")
     badArgs("--step-length applies to --step-model fuzzy");
-  if (map_path.empty() && (floor != 0 || particles > 0))
-    badArgs("--floor and --particles need --map");
+  if (map_path.empty() && (floor != 0 || particles > 0 || !heading_prior.empty()))
+    badArgs("--floor, --particles and --heading-prior need --map");
+  if (!use_mag && (mag_initial_yaw || mag_gain >= 0.0))
+    badArgs("--mag-initial-yaw and --mag-gain need --magnetometer");
 
   OfflineConfig config;
   std::shared_ptr<const OccupancyGrid> map;
@@ -416,6 +442,13 @@ int main(int argc, char** argv) {
     if (!method.empty()) pc.steps.method = pdr_fusion::stepMethodFromString(method, "--method");
     pc.forward_axis = forward;
     pc.heading.use_magnetometer = use_mag;
+    pc.heading.mag_initial_yaw = mag_initial_yaw;
+    if (mag_gain >= 0.0) pc.heading.mag_gain = mag_gain;
+    if (!heading_prior.empty()) {
+      config.filter.heading_offset_prior = true;
+      config.filter.heading_offset_mean = heading_prior[0];
+      config.filter.heading_offset_sigma = heading_prior[1];
+    }
     if (!calibration.empty()) {
       const auto loaded = pdr_fusion::calibration::loadCalibrationFile(calibration);
       if (!loaded) throw std::runtime_error(loaded.error().message);
