@@ -159,11 +159,17 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--mag-window") && i + 1 < argc) mag_window = std::atof(argv[i + 1]);
   }
   std::vector<double> mag_c;
-  bool magnetic = false, loo_prior = false;
+  bool magnetic = false, loo_prior = false, oracle_start = false, no_map = false;
+  double start_sigma = 1.0, ess_ratio = 0.5;
   double mag_gain = 0.0, prior_sigma_scale = 1.0;
   for (int i = 2; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--magnetic")) magnetic = true;
     if (!std::strcmp(argv[i], "--loo-prior")) loo_prior = true;
+    if (!std::strcmp(argv[i], "--oracle-start")) oracle_start = true;
+    if (!std::strcmp(argv[i], "--no-map")) no_map = true;
+    if (!std::strcmp(argv[i], "--start-sigma") && i + 1 < argc)
+      start_sigma = std::atof(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--ess") && i + 1 < argc) ess_ratio = std::atof(argv[i + 1]);
     if (!std::strcmp(argv[i], "--mag-gain") && i + 1 < argc) mag_gain = std::atof(argv[i + 1]);
     if (!std::strcmp(argv[i], "--prior-sigma-scale") && i + 1 < argc)
       prior_sigma_scale = std::atof(argv[i + 1]);
@@ -181,8 +187,14 @@ int main(int argc, char** argv) {
   if (filter) {
     io::LoadOptions flat;
     flat.flatten_alpha = true;
-    auto walls =
-        std::make_shared<WallMap>(io::loadMap(site + "/map.yaml", flat).grid, WallMapConfig());
+    WallMapConfig wc;
+    for (int i = 2; i < argc; ++i) {
+      if (!std::strcmp(argv[i], "--crossing-weight") && i + 1 < argc)
+        wc.crossing_weight = std::atof(argv[i + 1]);
+      if (!std::strcmp(argv[i], "--inflation") && i + 1 < argc)
+        wc.inflation_radius = std::atof(argv[i + 1]);
+    }
+    auto walls = std::make_shared<WallMap>(io::loadMap(site + "/map.yaml", flat).grid, wc);
     constraint = std::make_shared<WallConstraint>(walls);
   }
   ParticleFilterConfig fc;
@@ -330,6 +342,7 @@ int main(int argc, char** argv) {
       if (!std::strcmp(argv[i], "--scale-sigma") && i + 1 < argc)
         fc.initial_scale_sigma = std::atof(argv[i + 1]);
     }
+    fc.resample_ess_ratio = ess_ratio;
     for (std::size_t ji = 0; ji < jobs.size(); ++ji) {
       const std::string& id = jobs[ji].id;
       const std::vector<StepInput>& own = jobs[ji].steps;
@@ -347,7 +360,19 @@ int main(int argc, char** argv) {
         fc.heading_offset_mean = std::atan2(cy, cx);
         fc.heading_offset_sigma = std::min(M_PI, prior_sigma_scale * std::sqrt(-2.0 * std::log(r)));
       }
-      const auto ev = evaluateTrace(own, wps, constraint, fc, mc, seed);
+      double start_yaw = NAN;
+      if (oracle_start) {
+        for (const auto& st : own)
+          if (st.t >= wps.front().t) {
+            start_yaw = wrapAngle(jobs[ji].rotation + st.heading);
+            break;
+          }
+      }
+      std::shared_ptr<const MapConstraint> used = constraint;
+      if (no_map)
+        used =
+            std::make_shared<NoConstraint>(Eigen::Vector2d(-1e4, -1e4), Eigen::Vector2d(1e4, 1e4));
+      const auto ev = evaluateTrace(own, wps, used, fc, mc, seed, start_sigma, start_yaw);
       if (!quiet) {
         // Truth support: share of weight within 3 m of the waypoint, nearest particle.
         ParticleFilter pf(fc, std::make_shared<StepMotionModel>(mc), constraint,

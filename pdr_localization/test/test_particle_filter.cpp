@@ -143,6 +143,40 @@ TEST(ParticleFilter, HeadingOffsetPriorReplacesTheUniformOffsets) {
   EXPECT_LT(std::hypot(sc, ss) / pf.particles().size(), 0.03);
 }
 
+TEST(ParticleFilter, WallCrossingWeightSoftensTheWalls) {
+  // Corridor y in [0, 2]: a step from (5, 1) to (5, 3) leaves it through the wall at y = 2.
+  const OccupancyGrid g = corridor();
+  Particle a, b, c;
+  a.x = 5.0;
+  a.y = 1.0;
+  b.x = 5.0;
+  b.y = 3.0;
+  c.x = 6.0;
+  c.y = 1.5;
+  WallMapConfig wc;
+  EXPECT_EQ(WallConstraint(std::make_shared<WallMap>(g, wc)).weight(a, b), 0.0);
+  wc.crossing_weight = 0.25;
+  const WallConstraint soft(std::make_shared<WallMap>(g, wc));
+  EXPECT_EQ(soft.weight(a, b), 0.25);
+  EXPECT_EQ(soft.weight(a, c), 1.0);
+  // The fused loop of the filter gives the same factor: one particle moved 2 m along +y, no noise
+  // worth speaking of, from the corridor's middle line.
+  StepMotionConfig mc;
+  mc.length_sigma_min = 1e-9;
+  mc.heading_sigma_min = 1e-9;
+  mc.scale_walk_sigma = 0.0;
+  mc.offset_walk_sigma = 0.0;
+  std::vector<Particle> ps(1, a);
+  ps[0].weight = 1.0;
+  StepInput st;
+  st.length = 2.0;
+  st.heading = M_PI / 2;
+  RandomEngine rng(3);
+  EXPECT_NEAR(StepMotionModel(mc).propagateAndWeigh(st, ps, soft, rng), 0.25, 1e-12);
+  wc.crossing_weight = 1.0;
+  EXPECT_NE(wc.validate().find("crossing_weight = 1"), std::string::npos);
+}
+
 TEST(ParticleFilter, SameSeedGivesIdenticalResultsAndAnotherSeedDoesNot) {
   const OccupancyGrid g = corridor();
   auto run = [&](uint64_t seed) {

@@ -17,6 +17,10 @@ struct WallMapConfig {
   bool unknown_is_wall = true;  // cells with value -1 (or outside 0..100) are walls
   double inflation_radius = 0.0;  // [m] >= 0: cells whose centre is within this distance of a
                                   // wall cell's centre become walls too
+  // [0, 1): likelihood factor of a step whose segment touches a wall (WallConstraint). 0 = walls
+  // are impassable (the particle dies); above 0 the floor plan is trusted less than fully (a
+  // shop front drawn as a line the walker may cross, an open door drawn closed).
+  double crossing_weight = 0.0;
   // Empty when valid, else a message naming the field, its value and the allowed range.
   std::string validate() const;
 };

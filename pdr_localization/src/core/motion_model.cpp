@@ -142,13 +142,14 @@ double StepMotionModel::propagateAndWeigh(const StepInput& step, std::vector<Par
                                           const WallConstraint& walls, RandomEngine& rng) const {
   const StepSigmas sigma = stepSigmas(config_, step);
   const WallMap& map = walls.map();
+  const double crossing = map.config().crossing_weight;
   double total = 0.0;
   for (auto& p : particles) {
     const double x0 = p.x, y0 = p.y;
     moveParticle(config_, n01_, step, sigma, p, rng);
     if (p.weight == 0.0) continue;  // 0 * factor = 0: no test needed, total += 0
     if (map.segmentCrossesWall(Eigen::Vector2d(x0, y0), Eigen::Vector2d(p.x, p.y))) {
-      p.weight *= 0.0;  // as weight(before, after) = 0 (keeps the sign of a negative zero)
+      p.weight *= crossing;  // as weight(before, after) (keeps the sign of a negative zero)
     }
     total += p.weight;
   }
@@ -162,7 +163,7 @@ WallConstraint::WallConstraint(std::shared_ptr<const WallMap> map) : map_(std::m
 double WallConstraint::weight(const Particle& before, const Particle& after) const {
   return map_->segmentCrossesWall(Eigen::Vector2d(before.x, before.y),
                                   Eigen::Vector2d(after.x, after.y))
-             ? 0.0
+             ? map_->config().crossing_weight
              : 1.0;
 }
 

@@ -34,7 +34,7 @@ bool ParticleFilter::reachableDraw(const Eigen::Vector2d& centre, const Eigen::V
   a.y = centre.y();
   b.x = d.x();
   b.y = d.y();
-  return constraint_->weight(a, b) > 0.0;
+  return constraint_->weight(a, b) >= 1.0;  // no wall on the way (soft walls included)
 }
 
 std::string ParticleFilterConfig::validate() const {

@@ -15,6 +15,8 @@ std::string WallMapConfig::validate() const {
     err << "occupied_threshold = " << occupied_threshold << " is outside [1, 100]";
   } else if (!(inflation_radius >= 0.0) || !std::isfinite(inflation_radius)) {
     err << "inflation_radius = " << inflation_radius << " m is outside [0, inf)";
+  } else if (!(crossing_weight >= 0.0 && crossing_weight < 1.0)) {
+    err << "crossing_weight = " << crossing_weight << " is outside [0, 1)";
   }
   return err.str();
 }

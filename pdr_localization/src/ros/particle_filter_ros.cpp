@@ -47,6 +47,11 @@ ParticleFilterNodeConfig ParticleFilterNodeConfig::fromParams(const ros::NodeHan
   w.occupied_threshold = paramInRange<int>(p, "occupied_threshold", w.occupied_threshold, 1, 100);
   w.unknown_is_wall = param<bool>(p, "unknown_is_wall", w.unknown_is_wall);
   w.inflation_radius = paramInRange(p, "inflation_radius", w.inflation_radius, 0.0, kInf);
+  w.crossing_weight = param<double>(p, "wall_crossing_weight", w.crossing_weight);
+  if (!(w.crossing_weight >= 0.0 && w.crossing_weight < 1.0)) {
+    throw ParamError("parameter " + p.resolveName("wall_crossing_weight") + " = " +
+                     std::to_string(w.crossing_weight) + " is outside [0, 1)");
+  }
   c.map_file = param<std::string>(p, "map_file", "");
   c.floor_bounds = readFloorBounds(p);
   c.floor = paramInRange<int>(p, "floor", 0, 0, static_cast<int>(c.floor_bounds.size()) - 2);

@@ -81,6 +81,8 @@ const char* kUsage =
     "  --heading-prior MEAN,SIGMA   [rad] offsets drawn N(MEAN, SIGMA^2) where the heading is\n"
     "                         unknown (particle_filter ~heading_offset_prior, _mean, _sigma):\n"
     "                         the map's rotation from a magnetic heading (--mag-initial-yaw)\n"
+    "  --wall-crossing-weight W   [0, 1) weight factor of a step through a wall (default 0:\n"
+    "                         walls are impassable; particle_filter ~wall_crossing_weight)\n"
     "  --no-bag               do not write result.bag\n"
     "Exit status: 0 done, 1 input error, 2 bad arguments.\n";
 
@@ -323,6 +325,7 @@ int main(int argc, char** argv) {
   bool use_mag = false, write_bag = true, mag_initial_yaw = false;
   double mag_gain = -1.0;
   std::vector<double> heading_prior;
+  double wall_crossing = 0.0;
   long floor = 0, particles = -1, seed = 0;
   std::vector<double> floor_bounds{0.0, 2.0}, initial;
   Eigen::Vector3d forward = Eigen::Vector3d::Zero();
@@ -368,6 +371,10 @@ int main(int argc, char** argv) {
       mag_gain = parseDouble(a, value());
       if (mag_gain < 0.0 || mag_gain > 10.0)
         badArgs("--mag-gain " + std::to_string(mag_gain) + " 1/s is outside [0, 10]");
+    } else if (a == "--wall-crossing-weight") {
+      wall_crossing = parseDouble(a, value());
+      if (!(wall_crossing >= 0.0 && wall_crossing < 1.0))
+        badArgs("--wall-crossing-weight " + std::to_string(wall_crossing) + " is outside [0, 1)");
     } else if (a == "--heading-prior") {
       heading_prior = parseList(a, value());
       if (heading_prior.size() != 2) badArgs("--heading-prior needs MEAN,SIGMA");
@@ -444,6 +451,7 @@ int main(int argc, char** argv) {
     pc.heading.use_magnetometer = use_mag;
     pc.heading.mag_initial_yaw = mag_initial_yaw;
     if (mag_gain >= 0.0) pc.heading.mag_gain = mag_gain;
+    config.walls.crossing_weight = wall_crossing;
     if (!heading_prior.empty()) {
       config.filter.heading_offset_prior = true;
       config.filter.heading_offset_mean = heading_prior[0];
