@@ -181,6 +181,7 @@ int main(int argc, char** argv) {
     double rotation;
   };
   std::vector<Job> jobs;
+  std::vector<double> all_mean_err;  // the weighted mean of all particles as the estimate
   std::vector<std::string> mag_ids;
   std::vector<double> own_err, naive_err, own_scales, naive_scales, pf_err;
   std::shared_ptr<WallConstraint> constraint;
@@ -379,6 +380,7 @@ int main(int argc, char** argv) {
                           RandomEngine(seed));
         pf.initKnownPosition(Eigen::Vector2d(wps[0].x, wps[0].y), Eigen::Matrix2d::Identity(), 0.0);
         std::size_t k = 1;
+        std::vector<TrackPoint> all_track{{wps.front().t, wps.front().x, wps.front().y}};
         if (!quiet) std::printf("SUP %s", id.c_str());
         for (const auto& st : own) {
           if (st.t < wps.front().t) continue;
@@ -395,6 +397,16 @@ int main(int argc, char** argv) {
             ++k;
           }
           pf.update(st);
+          double mx = 0, my = 0;
+          for (const auto& q : pf.particles()) {
+            mx += q.weight * q.x;
+            my += q.weight * q.y;
+          }
+          all_track.push_back({st.t, mx, my});
+        }
+        for (std::size_t k2 = 1; k2 < wps.size(); ++k2) {
+          const Eigen::Vector2d p = interpolateTrack(all_track, wps[k2].t);
+          all_mean_err.push_back(std::hypot(p.x() - wps[k2].x, p.y() - wps[k2].y));
         }
         if (!quiet) std::printf("\n");
       }
@@ -431,6 +443,8 @@ int main(int argc, char** argv) {
         percentile(dev, 1.0) * 180 / M_PI);
   }
   if (filter)
-    std::printf("filter: median %.2f p90 %.2f\n", percentile(pf_err, 0.5), percentile(pf_err, 0.9));
+    std::printf("filter: median %.2f p90 %.2f (mean of all particles: median %.2f p90 %.2f)\n",
+                percentile(pf_err, 0.5), percentile(pf_err, 0.9), percentile(all_mean_err, 0.5),
+                percentile(all_mean_err, 0.9));
   return 0;
 }

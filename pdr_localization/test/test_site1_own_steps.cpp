@@ -1,9 +1,12 @@
 // Site-1 F1 of ../shared/datasets/indoor-location-site1-f1 (106 handheld phone walks in a mall;
 // skipped when absent) with steps detected by our own pipeline (the offline runner's code:
 // attitude, vertical-acceleration steps in handheld placement, height-model step length; see
-// ownSteps for why) from each trace's IMU recording, not simulated steps. The filter starts at
-// the first surveyed point with the heading unknown; our dead reckoning gets the best constant
-// start rotation (an oracle). Errors at the later surveyed points. Goal (issue 7): filter median <=
+// ownSteps for why) from each trace's IMU recording, not simulated steps, the heading taken from
+// the magnetometer at the first sample. The filter starts at the first surveyed point, not told
+// the heading: once with the offsets uniform over the circle, once with the magnetic heading
+// prior, whose mean (the map's rotation from magnetic north, a building constant) and sigma come
+// from the OTHER walks only (leave-one-out); our dead reckoning gets the best constant start
+// rotation (an oracle). Errors at the later surveyed points. Goal (issue 7): filter median <=
 // 2 m and below the oracle dead reckoning; for scale, a naive step counter with Weinberg lengths
 // and the oracle scores 2.1 m median, 5.2 m p90.
 #include <dirent.h>
