@@ -102,6 +102,81 @@ TEST(ParticleFilter, GlobalInitialisationFillsFreeSpaceOnly) {
   EXPECT_LT(std::hypot(c, s) / 5000.0, 0.05);  // headings uniform over the circle
 }
 
+TEST(ParticleFilter, HeadingOffsetPriorReplacesTheUniformOffsets) {
+  // An absolute (magnetic) heading source: the offsets of a start with the heading unknown are
+  // drawn around the map's rotation from it, with its sigma, near the wrap of the circle too.
+  ParticleFilterConfig c;
+  c.heading_offset_prior = true;
+  c.heading_offset_mean = 3.0;   // [rad] close to pi: the draws wrap
+  c.heading_offset_sigma = 0.2;  // [rad]
+  for (int mode = 0; mode < 2; ++mode) {
+    ParticleFilter pf = makeFilter(rectangles(20, 20, 0.1, {{0, 0, 20, 20}}), 9, 20000, c);
+    if (mode == 0)
+      pf.initKnownPosition({10.0, 10.0}, Eigen::Matrix2d::Identity() * 0.25, 1.0);
+    else
+      pf.initGlobal(1.0);
+    double sc = 0.0, ss = 0.0, m2 = 0.0;
+    for (const auto& p : pf.particles()) {
+      sc += std::cos(p.heading_offset);
+      ss += std::sin(p.heading_offset);
+      const double d = wrapAngle(p.heading_offset - 3.0);
+      m2 += d * d;
+    }
+    const double n = pf.particles().size();
+    // The offset does not depend on the reference heading (1.0): offset = map yaw - heading.
+    EXPECT_NEAR(std::atan2(ss, sc), 3.0, 0.01) << mode;
+    EXPECT_NEAR(std::sqrt(m2 / n), 0.2, 0.005) << mode;
+  }
+  c.heading_offset_sigma = 0.0;
+  EXPECT_NE(c.validate().find("heading_offset_sigma = 0"), std::string::npos);
+  c.heading_offset_sigma = 0.2;
+  c.heading_offset_mean = 4.0;
+  EXPECT_NE(c.validate().find("heading_offset_mean = 4"), std::string::npos);
+  // Off (the default): uniform, as before.
+  ParticleFilter pf = makeFilter(rectangles(20, 20, 0.1, {{0, 0, 20, 20}}), 9, 20000);
+  pf.initKnownPosition({10.0, 10.0}, Eigen::Matrix2d::Identity() * 0.25, 1.0);
+  double sc = 0.0, ss = 0.0;
+  for (const auto& p : pf.particles()) {
+    sc += std::cos(p.heading_offset);
+    ss += std::sin(p.heading_offset);
+  }
+  EXPECT_LT(std::hypot(sc, ss) / pf.particles().size(), 0.03);
+}
+
+TEST(ParticleFilter, WallCrossingWeightSoftensTheWalls) {
+  // Corridor y in [0, 2]: a step from (5, 1) to (5, 3) leaves it through the wall at y = 2.
+  const OccupancyGrid g = corridor();
+  Particle a, b, c;
+  a.x = 5.0;
+  a.y = 1.0;
+  b.x = 5.0;
+  b.y = 3.0;
+  c.x = 6.0;
+  c.y = 1.5;
+  WallMapConfig wc;
+  EXPECT_EQ(WallConstraint(std::make_shared<WallMap>(g, wc)).weight(a, b), 0.0);
+  wc.crossing_weight = 0.25;
+  const WallConstraint soft(std::make_shared<WallMap>(g, wc));
+  EXPECT_EQ(soft.weight(a, b), 0.25);
+  EXPECT_EQ(soft.weight(a, c), 1.0);
+  // The fused loop of the filter gives the same factor: one particle moved 2 m along +y, no noise
+  // worth speaking of, from the corridor's middle line.
+  StepMotionConfig mc;
+  mc.length_sigma_min = 1e-9;
+  mc.heading_sigma_min = 1e-9;
+  mc.scale_walk_sigma = 0.0;
+  mc.offset_walk_sigma = 0.0;
+  std::vector<Particle> ps(1, a);
+  ps[0].weight = 1.0;
+  StepInput st;
+  st.length = 2.0;
+  st.heading = M_PI / 2;
+  RandomEngine rng(3);
+  EXPECT_NEAR(StepMotionModel(mc).propagateAndWeigh(st, ps, soft, rng), 0.25, 1e-12);
+  wc.crossing_weight = 1.0;
+  EXPECT_NE(wc.validate().find("crossing_weight = 1"), std::string::npos);
+}
+
 TEST(ParticleFilter, SameSeedGivesIdenticalResultsAndAnotherSeedDoesNot) {
   const OccupancyGrid g = corridor();
   auto run = [&](uint64_t seed) {

@@ -31,6 +31,11 @@ ParticleFilterNodeConfig ParticleFilterNodeConfig::fromParams(const ros::NodeHan
       paramInRange(p, "revival_position_sigma", f.revival_position_sigma, 1e-6, kInf);
   f.revival_heading_sigma =
       paramInRange(p, "revival_heading_sigma", f.revival_heading_sigma, 1e-6, 2.0 * M_PI);
+  f.heading_offset_prior = param<bool>(p, "heading_offset_prior", f.heading_offset_prior);
+  f.heading_offset_mean =
+      paramInRange(p, "heading_offset_mean", f.heading_offset_mean, -M_PI, M_PI);
+  f.heading_offset_sigma =
+      paramInRange(p, "heading_offset_sigma", f.heading_offset_sigma, 1e-9, M_PI);
   auto& m = c.motion;
   m.length_sigma_min = paramInRange(p, "length_sigma_min", m.length_sigma_min, 1e-9, kInf);
   m.heading_sigma_min = paramInRange(p, "heading_sigma_min", m.heading_sigma_min, 1e-9, kInf);
@@ -42,6 +47,11 @@ ParticleFilterNodeConfig ParticleFilterNodeConfig::fromParams(const ros::NodeHan
   w.occupied_threshold = paramInRange<int>(p, "occupied_threshold", w.occupied_threshold, 1, 100);
   w.unknown_is_wall = param<bool>(p, "unknown_is_wall", w.unknown_is_wall);
   w.inflation_radius = paramInRange(p, "inflation_radius", w.inflation_radius, 0.0, kInf);
+  w.crossing_weight = param<double>(p, "wall_crossing_weight", w.crossing_weight);
+  if (!(w.crossing_weight >= 0.0 && w.crossing_weight < 1.0)) {
+    throw ParamError("parameter " + p.resolveName("wall_crossing_weight") + " = " +
+                     std::to_string(w.crossing_weight) + " is outside [0, 1)");
+  }
   c.map_file = param<std::string>(p, "map_file", "");
   c.floor_bounds = readFloorBounds(p);
   c.floor = paramInRange<int>(p, "floor", 0, 0, static_cast<int>(c.floor_bounds.size()) - 2);
