@@ -30,10 +30,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "pdr_driver/command_line.h"
 #include "pdr_driver/recording_readers.h"
 #include "pdr_fusion/calibration/calibration_io.h"
 #include "pdr_fusion/config_error.h"
@@ -87,52 +87,6 @@ const char* kUsage =
     "                         walls are impassable; particle_filter ~wall_crossing_weight)\n"
     "  --no-bag               do not write result.bag\n"
     "Exit status: 0 done, 1 input error, 2 bad arguments.\n";
-
-[[noreturn]] void badArgs(const std::string& msg) {
-  std::fprintf(stderr, "pdr_offline: %s (see --help)\n", msg.c_str());
-  std::exit(2);
-}
-
-// A value as typed, with invisible characters shown (a '\r' from a CRLF file, a tab).
-std::string quoted(const std::string& v) {
-  std::string out = "'";
-  for (const char c : v) {
-    if (c == '\r')
-      out += "\\r";
-    else if (c == '\t')
-      out += "\\t";
-    else if (static_cast<unsigned char>(c) < 0x20)
-      out += "\\x" + std::to_string(int(c));
-    else
-      out += c;
-  }
-  return out + "'";
-}
-
-double parseDouble(const std::string& flag, const std::string& v) {
-  char* end = nullptr;
-  const double x = std::strtod(v.c_str(), &end);
-  if (v.empty() || end != v.c_str() + v.size() || !std::isfinite(x))
-    badArgs(flag + " " + quoted(v) + " is not a number");
-  return x;
-}
-
-std::vector<double> parseList(const std::string& flag, const std::string& v) {
-  std::vector<double> out;
-  std::stringstream ss(v);
-  std::string f;
-  while (std::getline(ss, f, ',')) out.push_back(parseDouble(flag, f));
-  return out;
-}
-
-long parseInt(const std::string& flag, const std::string& v, long lo, long hi) {
-  char* end = nullptr;
-  const long x = std::strtol(v.c_str(), &end, 10);
-  if (v.empty() || end != v.c_str() + v.size() || x < lo || x > hi)
-    badArgs(flag + " " + quoted(v) + " is not an integer in [" + std::to_string(lo) + ", " +
-            std::to_string(hi) + "]");
-  return x;
-}
 
 // The source tree's default base when it is there (a build tree: no ROS environment needed, so
 // no rospack error when the tool runs without one), else the installed package's.
@@ -331,100 +285,88 @@ int main(int argc, char** argv) {
   long floor = 0, particles = -1, seed = 0;
   std::vector<double> floor_bounds{0.0, 2.0}, initial;
   Eigen::Vector3d forward = Eigen::Vector3d::Zero();
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) badArgs(a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      std::printf(kUsage, pdr_driver::kCsvOptionsHelp);
-      return 0;
-    } else if (a == "--input") {
-      input = value();
-    } else if (a == "--format") {
-      format = value();
-    } else if (a == "--out") {
-      out_dir = value();
-    } else if (pdr_driver::isCsvOption(a)) {
+  std::string usage = kUsage;
+  usage.replace(usage.find("%s"), 2, pdr_driver::kCsvOptionsHelp);
+  pdr_driver::CommandLine cli("pdr_offline", argc, argv, usage);
+  while (cli.next()) {
+    if (cli.is("--input")) {
+      input = cli.value();
+    } else if (cli.is("--format")) {
+      format = cli.value();
+    } else if (cli.is("--out")) {
+      out_dir = cli.value();
+    } else if (pdr_driver::isCsvOption(cli.arg())) {
+      const std::string option = cli.arg();
       std::string error;
-      pdr_driver::applyCsvOption(a, value(), csv_options, &error);
-      if (!error.empty()) badArgs(error);
-      if (first_csv_option.empty()) first_csv_option = a;
-    } else if (a == "--placement") {
-      placement = value();
-    } else if (a == "--calibration") {
-      calibration = value();
-    } else if (a == "--walker-height") {
-      height = parseDouble(a, value());
-      if (height < 0.5 || height > 2.5)
-        badArgs("--walker-height " + std::to_string(height) + " m is outside [0.5, 2.5]");
-    } else if (a == "--method") {
-      method = value();
-    } else if (a == "--imu-topic") {
-      imu_topic = value();
-    } else if (a == "--mag-topic") {
-      mag_topic = value();
-    } else if (a == "--magnetometer") {
+      pdr_driver::applyCsvOption(option, cli.value(), csv_options, &error);
+      if (!error.empty()) cli.fail(error);
+      if (first_csv_option.empty()) first_csv_option = option;
+    } else if (cli.is("--placement")) {
+      placement = cli.value();
+    } else if (cli.is("--calibration")) {
+      calibration = cli.value();
+    } else if (cli.is("--walker-height")) {
+      height = cli.number(0.5, 2.5);
+    } else if (cli.is("--method")) {
+      method = cli.value();
+    } else if (cli.is("--imu-topic")) {
+      imu_topic = cli.value();
+    } else if (cli.is("--mag-topic")) {
+      mag_topic = cli.value();
+    } else if (cli.is("--magnetometer")) {
       use_mag = true;
-    } else if (a == "--mag-initial-yaw") {
+    } else if (cli.is("--mag-initial-yaw")) {
       mag_initial_yaw = true;
-    } else if (a == "--mag-gain") {
-      mag_gain = parseDouble(a, value());
-      if (mag_gain < 0.0 || mag_gain > 10.0)
-        badArgs("--mag-gain " + std::to_string(mag_gain) + " 1/s is outside [0, 10]");
-    } else if (a == "--wall-crossing-weight") {
-      wall_crossing = parseDouble(a, value());
-      if (!(wall_crossing >= 0.0 && wall_crossing < 1.0))
-        badArgs("--wall-crossing-weight " + std::to_string(wall_crossing) + " is outside [0, 1)");
-    } else if (a == "--heading-prior") {
-      heading_prior = parseList(a, value());
-      if (heading_prior.size() != 2) badArgs("--heading-prior needs MEAN,SIGMA");
+    } else if (cli.is("--mag-gain")) {
+      mag_gain = cli.number(0.0, 10.0);
+    } else if (cli.is("--wall-crossing-weight")) {
+      wall_crossing = cli.number(0.0, 1.0);
+      if (wall_crossing == 1.0) cli.fail("--wall-crossing-weight must be below 1 (1: no walls)");
+    } else if (cli.is("--heading-prior")) {
+      heading_prior = cli.numbers(2);
       if (heading_prior[0] < -M_PI || heading_prior[0] > M_PI)
-        badArgs("--heading-prior mean " + std::to_string(heading_prior[0]) +
-                " rad is outside [-pi, pi]");
+        cli.fail("--heading-prior mean " + std::to_string(heading_prior[0]) +
+                 " rad is outside [-pi, pi]");
       if (!(heading_prior[1] > 0.0 && heading_prior[1] <= M_PI))
-        badArgs("--heading-prior sigma " + std::to_string(heading_prior[1]) +
-                " rad is outside (0, pi]");
-    } else if (a == "--forward-axis") {
-      const auto v = parseList(a, value());
-      if (v.size() != 3) badArgs("--forward-axis needs X,Y,Z");
+        cli.fail("--heading-prior sigma " + std::to_string(heading_prior[1]) +
+                 " rad is outside (0, pi]");
+    } else if (cli.is("--forward-axis")) {
+      const std::vector<double> v = cli.numbers(3);
       forward = Eigen::Vector3d(v[0], v[1], v[2]);
-    } else if (a == "--step-model") {
-      step_model = value();
-    } else if (a == "--step-length") {
-      rule_base = value();
-    } else if (a == "--map") {
-      map_path = value();
-    } else if (a == "--floor") {
-      floor = parseInt(a, value(), 0, 1000);
-    } else if (a == "--floor-bounds") {
-      floor_bounds = parseList(a, value());
-    } else if (a == "--flatten-alpha") {
+    } else if (cli.is("--step-model")) {
+      step_model = cli.value();
+    } else if (cli.is("--step-length")) {
+      rule_base = cli.value();
+    } else if (cli.is("--map")) {
+      map_path = cli.value();
+    } else if (cli.is("--floor")) {
+      floor = cli.integer(0, 1000);
+    } else if (cli.is("--floor-bounds")) {
+      floor_bounds = cli.numbers(2, pdr_driver::CommandLine::kNoLimit);
+    } else if (cli.is("--flatten-alpha")) {
       flatten_alpha = true;
-    } else if (a == "--initial-pose") {
-      initial = parseList(a, value());
-      if (initial.size() != 2 && initial.size() != 3) badArgs("--initial-pose needs X,Y[,YAW]");
-    } else if (a == "--particles") {
-      particles = parseInt(a, value(), 1, 10000000);
-    } else if (a == "--seed") {
-      seed = parseInt(a, value(), 0, 2147483647);
-    } else if (a == "--no-bag") {
+    } else if (cli.is("--initial-pose")) {
+      initial = cli.numbers(2, 3);
+    } else if (cli.is("--particles")) {
+      particles = cli.integer(1, 10000000);
+    } else if (cli.is("--seed")) {
+      seed = cli.integer(0, 2147483647);
+    } else if (cli.is("--no-bag")) {
       write_bag = false;
     } else {
-      badArgs("unknown argument '" + a + "'");
+      cli.unknown();
     }
   }
-  if (input.empty()) badArgs("--input is required");
-  if (out_dir.empty()) badArgs("--out is required");
+  if (input.empty()) cli.fail("--input is required");
+  if (out_dir.empty()) cli.fail("--out is required");
   if (format.empty()) {
     const std::string ext = std::filesystem::path(input).extension().string();
     format = ext == ".bag" ? "bag" : ext == ".csv" ? "csv" : "";
-    if (format.empty()) badArgs("--format is required for '" + input + "'");
+    if (format.empty()) cli.fail("--format is required for '" + input + "'");
   }
-  if (format != "bag" && format != "csv") badArgs("--format '" + format + "' is not bag or csv");
+  if (format != "bag" && format != "csv") cli.fail("--format '" + format + "' is not bag or csv");
   if (format != "csv" && !first_csv_option.empty())
-    badArgs(first_csv_option + " applies to --format csv");
+    cli.fail(first_csv_option + " applies to --format csv");
   // The fuzzy base reads the strength of a sensor on the pelvis, which a phone in the hand does
   // not measure (site-1 phone walks come out 14 % long with it); the cadence is
   // placement-independent, so a phone's steps take the height model.
@@ -439,11 +381,11 @@ int main(int argc, char** argv) {
     }
   }
   if (!rule_base.empty() && step_model != "fuzzy")
-    badArgs("--step-length applies to --step-model fuzzy");
+    cli.fail("--step-length applies to --step-model fuzzy");
   if (map_path.empty() && (floor != 0 || particles > 0 || !heading_prior.empty()))
-    badArgs("--floor, --particles and --heading-prior need --map");
+    cli.fail("--floor, --particles and --heading-prior need --map");
   if (!use_mag && (mag_initial_yaw || mag_gain >= 0.0))
-    badArgs("--mag-initial-yaw and --mag-gain need --magnetometer");
+    cli.fail("--mag-initial-yaw and --mag-gain need --magnetometer");
 
   OfflineConfig config;
   std::shared_ptr<const OccupancyGrid> map;
@@ -493,12 +435,11 @@ int main(int argc, char** argv) {
     }
     config.seed = static_cast<std::uint64_t>(seed);
     if (!map_path.empty()) {
-      if (floor_bounds.size() < 2) badArgs("--floor-bounds needs at least 2 heights");
       for (std::size_t k = 1; k < floor_bounds.size(); ++k)
-        if (!(floor_bounds[k] > floor_bounds[k - 1])) badArgs("--floor-bounds must be ascending");
+        if (!(floor_bounds[k] > floor_bounds[k - 1])) cli.fail("--floor-bounds must be ascending");
       if (floor + 1 >= static_cast<long>(floor_bounds.size()))
-        badArgs("--floor " + std::to_string(floor) + " is outside [0, " +
-                std::to_string(floor_bounds.size() - 2) + "] (--floor-bounds)");
+        cli.fail("--floor " + std::to_string(floor) + " is outside [0, " +
+                 std::to_string(floor_bounds.size() - 2) + "] (--floor-bounds)");
       io::LoadOptions map_options;
       map_options.flatten_alpha = flatten_alpha;
       std::vector<std::string> notes;
@@ -507,12 +448,12 @@ int main(int argc, char** argv) {
       for (const std::string& n : notes) std::fprintf(stderr, "pdr_offline: note: %s\n", n.c_str());
     }
   } catch (const pdr_fusion::ConfigError& e) {
-    badArgs(e.what());
+    cli.fail(e.what());
   } catch (const io::MapError& e) {
     std::fprintf(stderr, "pdr_offline: --map: %s\n", e.what());
     return 1;
   } catch (const std::runtime_error& e) {
-    badArgs(e.what());
+    cli.fail(e.what());
   }
   std::unique_ptr<offline::OfflineRunner> runner;
   try {
@@ -521,7 +462,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "pdr_offline: --step-length: %s\n", e.what());
     return 1;
   } catch (const std::exception& e) {
-    badArgs(e.what());
+    cli.fail(e.what());
   }
 
   std::error_code ec;
