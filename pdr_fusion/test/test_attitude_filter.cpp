@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "pdr_fusion/attitude_filter.h"
 #include "pdr_fusion/config_error.h"
@@ -77,7 +78,9 @@ TEST(AttitudeFilter, FollowsAGyroRotationWithoutLag) {
 }
 
 TEST(AttitudeFilter, RejectsAccelerometerFarFromGravity) {
-  AttitudeFilter f{AttitudeConfig{}};  // accel_tolerance 3 m/s^2
+  AttitudeConfig c;          // accel_tolerance 3 m/s^2
+  c.reference_window = 0.0;  // each sample's own |f| (the window's mean: below)
+  AttitudeFilter f{c};
   for (int i = 0; i < 50; ++i) f.update(0.01, Eigen::Vector3d(0, 0, kG), Eigen::Vector3d::Zero());
   f.update(0.01, Eigen::Vector3d(0, 0, kG), Eigen::Vector3d::Zero());
   EXPECT_NEAR(f.accelWeight(), 1.0, 1e-12);
@@ -100,6 +103,7 @@ TEST(AttitudeFilter, CrossoverSetsTheAccelerometerTimeScale) {
     AttitudeConfig c;
     c.crossover_hz = fc;
     c.innovation_floor = 1.0;  // the crossover alone (the gate would take the step for motion)
+    c.reference_window = 0.0;  // (the window would spread the step over 2 s)
     AttitudeFilter f{c};
     for (int i = 0; i < 50; ++i) {
       f.update(0.01, Eigen::Vector3d(0, 0, kG), Eigen::Vector3d::Zero());
@@ -121,6 +125,7 @@ TEST(AttitudeFilter, TheInnovationGateTakesAStartingWalkersAccelerationForMotion
   auto pitchErrorAfterPulse = [](double floor) {
     AttitudeConfig c;
     c.innovation_floor = floor;
+    c.reference_window = 0.0;  // the gate on each sample (on the window's mean: below)
     AttitudeFilter f{c};
     for (int i = 0; i < 100; ++i)
       f.update(0.01, Eigen::Vector3d(0, 0, kG), Eigen::Vector3d::Zero());
@@ -146,6 +151,91 @@ TEST(AttitudeFilter, ALargeTiltErrorStillConvergesThroughTheGate) {
   EXPECT_GT(std::abs(f.roll() - 10 * kDeg), 5 * kDeg);  // slow at first
   for (int i = 0; i < 4000; ++i) f.update(0.01, stillAccel(q), Eigen::Vector3d::Zero());
   EXPECT_LT(std::abs(f.roll() - 10 * kDeg), 0.2 * kDeg);
+}
+
+// A walker's pelvis without rotation: forward acceleration A sin(w t) (the speed's swing within a
+// step) plus a heel strike at every step end, a push up of peak P with the braking 0.5 P along,
+// both P (1 - u^2) exp(-u^2 / 2), u = (t - t_contact) / 0.025 s: zero net change of velocity.
+// Returns the worst and the mean pitch error over the last `measure` seconds of `duration`.
+struct PitchError {
+  double worst = 0.0, mean = 0.0;
+};
+PitchError walkWithoutRotation(const AttitudeConfig& c, double duration, double measure) {
+  const double a = 3.0, freq = 1.8, w = 2 * M_PI * freq, peak = 4.0, width = 0.025;
+  AttitudeFilter f{c};
+  for (int i = 0; i < 100; ++i) f.update(0.01, Eigen::Vector3d(0, 0, kG), Eigen::Vector3d::Zero());
+  PitchError r;
+  int n = 0;
+  for (int i = 1; i <= static_cast<int>(duration * 100); ++i) {
+    const double t = 0.01 * i;
+    const double contact = std::round(t * freq) / freq;
+    const double u = (t - contact) / width;
+    const double impulse = peak * (1.0 - u * u) * std::exp(-0.5 * u * u);
+    const Eigen::Vector3d accel(a * std::sin(w * t) - 0.5 * impulse, 0.0, kG + impulse);
+    f.update(0.01, accel, Eigen::Vector3d::Zero(), false);
+    if (t > duration - measure) {
+      r.worst = std::max(r.worst, std::abs(f.pitch()));
+      r.mean += f.pitch();
+      ++n;
+    }
+  }
+  r.mean /= n;
+  return r;
+}
+
+TEST(AttitudeFilter, TheReferenceWindowAveragesTheStepCycleOut) {
+  // The window's mean acceleration is (v(t) - v(t - W)) / W: the speed swings by A / w around
+  // its mean and the heel strike leaves the velocity unchanged (its velocity excursion is below
+  // 0.5 P * 0.025 s * 1.3 = 0.07 m/s), so the reference leans by at most
+  // (2 A / w + 2 * 0.07) / (W g) = 0.034 rad, at the step frequency and its harmonics. The filter
+  // passes at most kp / w of that (0.89 / 11.3), 0.15 degrees. Each sample on its own, the
+  // weight (|f| and the gate) is smallest at the heel strike's push, where the braking is: the
+  // weighted mean of the forward acceleration is not zero and becomes a steady tilt.
+  AttitudeConfig c;
+  const double kp = 2.0 * c.damping * 2.0 * M_PI * c.crossover_hz;
+  const double lean = (2.0 * 3.0 / (2 * M_PI * 1.8) + 2.0 * 0.07) / (c.reference_window * kG);
+  const double bound = lean * kp / (2 * M_PI * 1.8);
+  const PitchError windowed = walkWithoutRotation(c, 60.0, 30.0);
+  EXPECT_LT(windowed.worst, bound);
+  c.reference_window = 0.0;
+  const PitchError per_sample = walkWithoutRotation(c, 60.0, 30.0);
+  EXPECT_GT(std::abs(per_sample.mean), 2.0 * bound);  // a steady error, not an oscillation
+}
+
+TEST(AttitudeFilter, ATurnOrAStartWithinTheWindowHoldsTheCorrection) {
+  // Level, walking at 1.2 m/s, then a 90-degree turn at 1.5 rad/s: the centripetal
+  // acceleration v r = 1.8 m/s^2 (body +y, to the left) is real and lasts 1 s, a lean of
+  // 0.18 rad; the window's mean carries it for W seconds after. With the turn gate the weight is
+  // zero once the window holds reference_turn_tolerance of turn (0.2 s into the turn) and until
+  // the turn has left it, so the roll error stays below kp times the lean accumulated before:
+  // 0.89 * 0.18 * 0.2 s / 2 (a ramp) = 0.016 rad; without the gate it takes several times more.
+  auto worstRoll = [](double turn_tolerance) {
+    AttitudeConfig c;
+    c.reference_turn_tolerance = turn_tolerance;
+    AttitudeFilter f{c};
+    for (int i = 0; i < 100; ++i) {
+      f.update(0.01, Eigen::Vector3d(0, 0, kG), Eigen::Vector3d::Zero(), true);
+    }
+    // The start: weight zero for the window's length after `still` changes.
+    f.update(0.01, Eigen::Vector3d(0, 0, kG), Eigen::Vector3d::Zero(), false);
+    EXPECT_EQ(f.accelWeight(), 0.0);
+    for (int i = 0; i < 300; ++i) {
+      f.update(0.01, Eigen::Vector3d(0, 0, kG), Eigen::Vector3d::Zero(), false);
+    }
+    EXPECT_GT(f.accelWeight(), 0.9);
+    const double rate = 1.5, v = 1.2;
+    double worst = 0.0;
+    for (int i = 0; i < 500; ++i) {
+      const bool turning = i < 105;  // 1.05 s: 90 degrees
+      const Eigen::Vector3d accel(0, turning ? v * rate : 0.0, kG);
+      f.update(0.01, accel, Eigen::Vector3d(0, 0, turning ? rate : 0.0), false);
+      worst = std::max(worst, std::abs(f.roll()));
+    }
+    return worst;
+  };
+  const double gated = worstRoll(AttitudeConfig{}.reference_turn_tolerance);
+  EXPECT_LT(gated, 0.016);
+  EXPECT_GT(worstRoll(6.3), 2.0 * gated);
 }
 
 TEST(AttitudeFilter, InvalidConfigNamesTheParameter) {

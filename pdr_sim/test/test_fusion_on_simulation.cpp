@@ -60,11 +60,11 @@ WalkFigures runPipeline(const pdr_sim::Scenario& scenario, std::uint64_t seed, b
     r.detected += out->steps.size();
     if (!out->initialised || s.t < walk_start || s.t > walk_end) continue;
     const Eigen::Vector3d truth = pdr_fusion::eulerFromQuaternion(sim.sensor_truth[i].orientation);
-    sr += std::pow(wrap(out->roll - truth.x()), 2);
-    sp += std::pow(wrap(out->pitch - truth.y()), 2);
+    sr += std::pow(wrap(out->roll() - truth.x()), 2);
+    sp += std::pow(wrap(out->pitch() - truth.y()), 2);
     ++n;
     // Heading error of the level frame: estimated yaw against the sensor's true yaw.
-    const double yaw_err = wrap(out->yaw - truth.z());
+    const double yaw_err = wrap(out->yaw() - truth.z());
     if (std::isnan(yaw_err_start)) yaw_err_start = yaw_err;
     yaw_err_end = yaw_err;
   }
@@ -98,14 +98,13 @@ TEST(FusionOnSimulation, TiltErrorWhileWalking) {
         "[ FIGURE ] %s: roll RMS error %.3f deg, pitch RMS error %.3f deg while walking (goal "
         "<= 0.5 deg)\n",
         name, r.roll_rms_deg, r.pitch_rms_deg);
-    // Roll meets the goal. Pitch meets it on the slow walk and the loop, not yet on the 60 and
-    // 90 cm walks (about 0.65 deg): the forward speed's oscillation within a step (+-25 % of
-    // the speed, 3-5 m/s^2 at the step frequency) still leaks through the filter's low-pass.
-    // The start of a walk no longer costs degrees: the innovation gate takes the starting
-    // walker's acceleration, which |f| and the moving index do not see, for motion. Guarded
-    // at what is reached, with margin.
+    // Both meet the goal. Pitch used to stay at about 0.65 deg on the 60 and 90 cm walks: each
+    // sample's accelerometer trust (|f|, the innovation gate) was smallest at the heel strike's
+    // push, where its braking is, and rectified the forward acceleration into a steady tilt; the
+    // gravity reference is now the world-frame specific force averaged over 2 s (see
+    // pdr_fusion's attitude_filter.h).
     EXPECT_LE(r.roll_rms_deg, 0.5) << name;
-    EXPECT_LE(r.pitch_rms_deg, 1.0) << name;
+    EXPECT_LE(r.pitch_rms_deg, 0.5) << name;
   }
 }
 

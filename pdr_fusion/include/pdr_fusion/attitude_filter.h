@@ -21,6 +21,27 @@
 // Linearised per tilt axis this is theta = s^2/(s^2+kp s+ki) * (gyro/s) + (kp s+ki)/(s^2+kp s+ki)
 // * theta_acc: second order, with kp = 2 zeta wn, ki = wn^2, wn = 2 pi crossover_hz. The integral
 // term makes the steady tilt error zero for a constant gyro bias.
+// The gravity reference while walking (reference_window > 0, a gyro, `still` false): f above is
+// not the sample's own specific force but the world-frame specific force averaged over the last
+// reference_window seconds, mean(q_i f_i), as the current estimate sees those samples. The mean
+// of the world acceleration over a window is (v(t) - v(t - W)) / W: in steady walking the
+// pelvis' velocity is periodic (the forward speed swings by +-25 % within every step, the heel
+// strike brakes and pushes with zero net change of velocity), so the mean is gravity to within
+// the velocity swing over W, whereas each sample's f leans by 0.1 rad per 1 m/s^2. A
+// sample-by-sample trust (|f|, the gate) is correlated with that acceleration (the heel strike's
+// braking comes with its vertical push, where |f| is largest and the weight smallest) and
+// rectifies it into a steady tilt error (half a degree of pitch on the simulator's 60 and 90 cm
+// walks); the mean has no such correlation. Its weight is the |f| trust of the mean (|mean|
+// against g; no innovation gate: a real tilt error, e.g. after a turn with a slightly misaligned
+// gyro, is corrected at the full rate), zero while the window's two ends are not the same steady
+// state: from a start (`still` became false) until W later, and across a turn (the gyro's
+// world-z angle changed by reference_turn_tolerance or more within the window; linear ramp): a
+// walker turning a 90-degree corner changes the velocity by 1.4 times the speed. While still,
+// the sample itself is the reference, with the innovation gate (a start the motion index has
+// not noticed yet). The samples are stored as Q_i f_i dt with Q the gyro integral alone and
+// q = C Q (C the corrections so far), so a correction applies at once to the whole window (no
+// feedback delay); a gyro error shows in the mean with a delay of W / 2. Without a gyro, or with
+// reference_window = 0, each sample is used on its own (with the gate, as while still).
 // Bias learning only while still: while the walker moves, e is dominated by linear acceleration
 // (one starting step adds a velocity of ~1 m/s, an apparent tilt of ~0.1 rad for a second) and the
 // integral would wind up to a false bias of degrees per second within a step. The caller says
@@ -35,6 +56,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstddef>
+#include <vector>
 
 namespace pdr_fusion {
 
@@ -49,8 +71,12 @@ struct AttitudeConfig {
   double init_gyro_tolerance = 0.2;   // [rad/s] (0, 5]: ... and |gyro| below this
   double init_timeout = 3.0;          // [s] (0, 600]: initialise from whatever came after this long
   double bias_confirm_time = 1.0;     // [s] [0, 60]: see above (0 = increments final at once)
-  double innovation_tolerance = 0.05;  // [rad] (0, 3.2]: |e| at which the gate reaches its floor
-  double innovation_floor = 0.1;       // [-] (0, 1]: weight left beyond it (1 = no gate)
+  double innovation_tolerance = 0.05;     // [rad] (0, 3.2]: |e| at which the gate reaches its floor
+  double innovation_floor = 0.1;          // [-] (0, 1]: weight left beyond it (1 = no gate)
+  double reference_window = 2.0;          // [s] [0, 10]: gravity reference averaged over this
+                                          //  long (see above; 0 = each sample on its own)
+  double reference_turn_tolerance = 0.3;  // [rad] (0, 6.3]: turn within the window at which
+                                          //  the window gets no weight (linear ramp)
 };
 
 class AttitudeFilter {
@@ -83,6 +109,19 @@ class AttitudeFilter {
 
  private:
   void initialiseFrom(const Eigen::Vector3d& mean_accel);
+  // Adds the sample to the reference window and returns the window's mean specific force in the
+  // frame of the gyro integral Q (see above; the world frame is C times it).
+  Eigen::Vector3d windowedReference(const Eigen::Vector3d& f_q, double dt);
+  // q <- exp(world_rotation / 2) * q (a correction about a world axis).
+  // Per-sample tilt error e (body axes) of the unit specific force, setting last_weight_.
+  Eigen::Vector3d correction(const Eigen::Vector3d& f_hat, double norm, bool has_gyro);
+  // The bias integral's step with the body-axes tilt error e (see above).
+  void updateBias(const Eigen::Vector3d& e, double dt, bool still);
+  struct WindowEntry {
+    double t, dt;       // [s] filter clock at the end of the sample, its length
+    double yaw;         // [rad] integral of the world-z rate up to the sample
+    Eigen::Vector3d y;  // [m/s] specific force times dt in the gyro integral's frame
+  };
 
   AttitudeConfig config_;
   double kp_, ki_;
@@ -101,6 +140,17 @@ class AttitudeFilter {
   int any_count_ = 0;
   double waited_ = 0.0;
   double last_weight_ = 0.0;
+  // Reference window: q = C * Q with Q the gyro integral alone and C the corrections, so the
+  // window's samples are stored as Q f dt (unchanged by later corrections) and seen through C.
+  Eigen::Quaterniond q_gyro_ = Eigen::Quaterniond::Identity();  // Q
+  Eigen::Quaterniond q_corr_ = Eigen::Quaterniond::Identity();  // C
+  std::vector<WindowEntry> ring_;
+  std::size_t head_ = 0, size_ = 0;
+  Eigen::Vector3d window_sum_ = Eigen::Vector3d::Zero();  // sum of y, gyro frame
+  double clock_ = 0.0, window_time_ = 0.0;
+  double yaw_integral_ = 0.0;  // [rad] of the world-z rate (the window's turn)
+  bool was_still_ = true;
+  double start_ = -1e300;  // [s] clock when `still` last became false
 };
 
 // Tilt-only quaternion Ry(pitch) Rx(roll) (yaw 0), and ZYX composition Rz(yaw) Ry(pitch) Rx(roll).

@@ -92,11 +92,19 @@ struct OrientedSample {
 struct PipelineOutput {
   bool initialised = false;  // false until the attitude has its first still samples
   double t = 0.0;
-  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();   // body to ENU
-  double roll = 0.0, pitch = 0.0, yaw = 0.0;                         // [rad] ZYX
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  // body to ENU (unit)
+  // ZYX Euler angles of `orientation` [rad], computed when asked (inverse trigonometry is a
+  // good part of a sample's cost, and the nodes publish the quaternion).
+  Eigen::Vector3d euler() const;  // (roll, pitch, yaw)
+  double roll() const;
+  double pitch() const;
+  double yaw() const;
   double unwrapped_yaw = 0.0;                                        // [rad]
   Eigen::Matrix3d orientation_covariance = Eigen::Matrix3d::Zero();  // [rad^2] roll,pitch,yaw
-  double walking_heading = 0.0;  // [rad] ENU yaw of the forward axis
+  // Walking heading: ENU yaw of the forward axis [rad] (computed when asked) and its unit
+  // vector (cos, sin).
+  double walkingHeading() const;
+  Eigen::Vector2d walking_direction = Eigen::Vector2d::UnitX();
   bool heading_valid = false;
   double moving_index = -1.0;
   double forward_velocity = 0.0;  // [m/s] band-limited (or LP vertical accel for that method)

@@ -62,6 +62,13 @@ void AttitudeFilter::reset() {
   any_count_ = 0;
   waited_ = 0.0;
   last_weight_ = 0.0;
+  q_gyro_ = q_corr_ = Eigen::Quaterniond::Identity();
+  head_ = size_ = 0;
+  window_sum_.setZero();
+  clock_ = window_time_ = 0.0;
+  yaw_integral_ = 0.0;
+  was_still_ = true;
+  start_ = -1e300;
 }
 
 void AttitudeFilter::initialiseFrom(const Eigen::Vector3d& mean_accel) {
@@ -70,7 +77,64 @@ void AttitudeFilter::initialiseFrom(const Eigen::Vector3d& mean_accel) {
   const double roll = std::atan2(up.y(), up.z());
   const double pitch = std::atan2(-up.x(), std::hypot(up.y(), up.z()));
   q_ = quaternionFromEuler(roll, pitch, 0.0);
+  q_gyro_ = q_;
+  q_corr_ = Eigen::Quaterniond::Identity();
   initialised_ = true;
+}
+
+namespace {
+// exp(rotation_vector / 2) as a unit quaternion. Per sample the angle is small: cos(h) and
+// sin(h) / h of the half angle h by their series (truncation below 1e-13 for h < 0.1), else
+// exactly.
+Eigen::Quaterniond expRotation(const Eigen::Vector3d& rotation_vector) {
+  const double h2 = 0.25 * rotation_vector.squaredNorm();
+  double c, s_over_h;
+  if (h2 < 0.01) {
+    // Horner forms of the Taylor series; coefficients 1/2!, 1/4!, ... and 1/3!, 1/5!, ...
+    c = 1.0 + h2 * (-1.0 / 2 + h2 * (1.0 / 24 + h2 * (-1.0 / 720 + h2 * (1.0 / 40320))));
+    s_over_h = 1.0 + h2 * (-1.0 / 6 + h2 * (1.0 / 120 + h2 * (-1.0 / 5040 + h2 * (1.0 / 362880))));
+  } else {
+    const double h = std::sqrt(h2);
+    c = std::cos(h);
+    s_over_h = std::sin(h) / h;
+  }
+  const Eigen::Vector3d v = (0.5 * s_over_h) * rotation_vector;
+  return Eigen::Quaterniond(c, v.x(), v.y(), v.z());
+}
+
+void normalise(Eigen::Quaterniond& q) { q.coeffs() *= 1.0 / std::sqrt(q.coeffs().squaredNorm()); }
+}  // namespace
+
+Eigen::Vector3d AttitudeFilter::windowedReference(const Eigen::Vector3d& f_q, double dt) {
+  clock_ += dt;
+  if (size_ == ring_.size()) {
+    // Full: unroll into a buffer twice as large (amortised O(1); the window's sample count).
+    std::vector<WindowEntry> bigger;
+    bigger.reserve(std::max<std::size_t>(64, 2 * ring_.size()));
+    for (std::size_t i = 0; i < size_; ++i) bigger.push_back(ring_[(head_ + i) % ring_.size()]);
+    bigger.resize(bigger.capacity());
+    ring_.swap(bigger);
+    head_ = 0;
+  }
+  std::size_t tail = head_ + size_;
+  if (tail >= ring_.size()) tail -= ring_.size();
+  WindowEntry& e = ring_[tail];
+  e.t = clock_;
+  e.dt = dt;
+  e.y = f_q * dt;
+  e.yaw = yaw_integral_;
+  ++size_;
+  window_sum_ += e.y;
+  window_time_ += dt;
+  // Samples that ended before the window leave it (the newest always stays).
+  while (size_ > 1 && ring_[head_].t <= clock_ - config_.reference_window) {
+    const WindowEntry& o = ring_[head_];
+    window_sum_ -= o.y;
+    window_time_ -= o.dt;
+    if (++head_ == ring_.size()) head_ = 0;
+    --size_;
+  }
+  return window_sum_ * (1.0 / window_time_);
 }
 
 bool AttitudeFilter::update(double dt, const Eigen::Vector3d& accel, const Eigen::Vector3d& gyro,
@@ -99,66 +163,112 @@ bool AttitudeFilter::update(double dt, const Eigen::Vector3d& accel, const Eigen
   }
   if (!(dt > 0.0)) return true;
 
-  // Rotations by (nearly) unit quaternions; q is renormalised once per sample, at the end.
-  auto rotate = [this](const Eigen::Vector3d& rotation_vector) {
-    // q <- q * exp(rotation_vector / 2). Per sample the angle is small: cos(h) and sin(h) / h of
-    // the half angle h by their series (truncation below 1e-13 for h < 0.1), else exactly.
-    const double h2 = 0.25 * rotation_vector.squaredNorm();
-    if (!(h2 > 0.0)) return;
-    double c, s_over_h;
-    if (h2 < 0.01) {
-      // Horner forms of the Taylor series; coefficients 1/2!, 1/4!, ... and 1/3!, 1/5!, ...
-      c = 1.0 + h2 * (-1.0 / 2 + h2 * (1.0 / 24 + h2 * (-1.0 / 720 + h2 * (1.0 / 40320))));
-      s_over_h =
-          1.0 + h2 * (-1.0 / 6 + h2 * (1.0 / 120 + h2 * (-1.0 / 5040 + h2 * (1.0 / 362880))));
-    } else {
-      const double h = std::sqrt(h2);
-      c = std::cos(h);
-      s_over_h = std::sin(h) / h;
+  const double norm_now = accel.norm();
+  const bool windowed = config_.reference_window > 0.0 && has_gyro;
+  if (!windowed) {
+    // Each sample on its own: q <- q * exp(...) for the gyro and the correction (no window).
+    q_ = q_ * expRotation((gyro - bias_) * dt);
+    last_weight_ = 0.0;
+    if (norm_now > 1e-6) {
+      const Eigen::Vector3d e = correction(accel / norm_now, norm_now, has_gyro);
+      updateBias(e, dt, still);
+      q_ = q_ * expRotation(kp_ * last_weight_ * e * dt);
     }
-    const Eigen::Vector3d v = (0.5 * s_over_h) * rotation_vector;
-    q_ = q_ * Eigen::Quaterniond(c, v.x(), v.y(), v.z());
-  };
-  // Predict with the gyro, then correct with the accelerometer sample of the same instant (no
-  // one-sample lag between the two).
-  rotate((gyro - bias_) * dt);
-  const double norm = accel.norm();
+    normalise(q_);
+    q_gyro_ = q_;
+    q_corr_ = Eigen::Quaterniond::Identity();
+    head_ = size_ = 0;
+    window_sum_.setZero();
+    window_time_ = 0.0;
+    return true;
+  }
+  // Predict with the gyro (Q, and so q = C Q), then correct with the window that ends with the
+  // accelerometer sample of the same instant.
+  const Eigen::Vector3d rate = gyro - bias_;
+  {
+    // World-z rate (for the window's turn): world z in body axes (the third row of R(q), of the
+    // previous sample's q: a 0.01 s old tilt) times the body rate.
+    const double qw = q_.w(), qx = q_.x(), qy = q_.y(), qz = q_.z();
+    yaw_integral_ += (2.0 * (qx * qz - qw * qy) * rate.x() + 2.0 * (qy * qz + qw * qx) * rate.y() +
+                      (1.0 - 2.0 * (qx * qx + qy * qy)) * rate.z()) *
+                     dt;
+  }
+  q_gyro_ = q_gyro_ * expRotation(rate * dt);
+  normalise(q_gyro_);
+  if (still != was_still_) {
+    if (!still) start_ = clock_ + dt;
+    was_still_ = still;
+  }
+  const Eigen::Vector3d f_q = q_gyro_ * accel;  // in the frame of Q
+  const Eigen::Vector3d mean = windowedReference(f_q, dt);
+  // Still: the sample itself is the reference (gravity alone), with the innovation gate for the
+  // start the motion index has not noticed yet; walking: the window's mean.
+  const Eigen::Vector3d& ref = still ? f_q : mean;
+  const double norm = ref.norm();
   last_weight_ = 0.0;
   if (norm > 1e-6) {
-    last_weight_ = std::max(0.0, 1.0 - std::abs(norm - g) / config_.accel_tolerance);
-    const Eigen::Vector3d f_hat = accel / norm;
-    // World z in body axes: the third row of R(q), straight from the quaternion.
-    const double qw = q_.w(), qx = q_.x(), qy = q_.y(), qz = q_.z();
-    const Eigen::Vector3d v_hat(2.0 * (qx * qz - qw * qy), 2.0 * (qy * qz + qw * qx),
-                                1.0 - 2.0 * (qx * qx + qy * qy));
-    const Eigen::Vector3d e = f_hat.cross(v_hat);
-    // Innovation gate: a tilt error only builds up slowly (gyro bias, the filter's own
-    // dynamics), while the walker's own horizontal acceleration turns the measured specific
-    // force away from the gravity the gyro carried at once (0.1 rad per 1 m/s^2), before |f|
-    // or a variance-based motion index notice (a gait initiation changes |f| by a^2 / 2g only).
-    if (has_gyro) {
+    // Tilt error f_hat x z, in the frame of Q: world z there is C^-1 z (the third row of R(C)),
+    // and C (f x C^-1 z) = (C f) x z is the world-frame error.
+    const double cw = q_corr_.w(), cx = q_corr_.x(), cy = q_corr_.y(), cz = q_corr_.z();
+    const Eigen::Vector3d z_q(2.0 * (cx * cz - cw * cy), 2.0 * (cy * cz + cw * cx),
+                              1.0 - 2.0 * (cx * cx + cy * cy));
+    const Eigen::Vector3d e = (ref * (1.0 / norm)).cross(z_q);
+    last_weight_ = std::max(0.0, 1.0 - std::abs(norm - config_.gravity) / config_.accel_tolerance);
+    if (still) {
       last_weight_ *=
           std::max(config_.innovation_floor, 1.0 - e.norm() / config_.innovation_tolerance);
-    }
-    if (still) {
-      batch_new_ -= ki_ * last_weight_ * e * dt;
-      batch_age_ += dt;
-      if (batch_age_ >= config_.bias_confirm_time) {
-        bias_confirmed_ += batch_old_;
-        batch_old_ = batch_new_;
-        batch_new_.setZero();
-        batch_age_ = 0.0;
-      }
     } else {
-      batch_old_.setZero();
+      // The window's mean is gravity when the velocity at its two ends is the same: not across
+      // a start (the walker began to move within the window), nor across a turn.
+      const double turn = std::abs(yaw_integral_ - ring_[head_].yaw);
+      last_weight_ *= std::max(0.0, 1.0 - turn / config_.reference_turn_tolerance);
+      if (clock_ - start_ < config_.reference_window) last_weight_ = 0.0;
+    }
+    // Body-axes error for the bias integral: Q^-1 e.
+    updateBias(still ? (q_gyro_.conjugate() * e).eval() : Eigen::Vector3d::Zero().eval(), dt,
+               still);
+    // C <- exp(C kp w e dt) C = C exp(kp w e dt).
+    q_corr_ = q_corr_ * expRotation(kp_ * last_weight_ * dt * e);
+    normalise(q_corr_);
+  }
+  q_ = q_corr_ * q_gyro_;
+  normalise(q_);
+  return true;
+}
+
+Eigen::Vector3d AttitudeFilter::correction(const Eigen::Vector3d& f_hat, double norm,
+                                           bool has_gyro) {
+  last_weight_ = std::max(0.0, 1.0 - std::abs(norm - config_.gravity) / config_.accel_tolerance);
+  // World z in body axes: the third row of R(q), straight from the quaternion.
+  const double qw = q_.w(), qx = q_.x(), qy = q_.y(), qz = q_.z();
+  const Eigen::Vector3d v_hat(2.0 * (qx * qz - qw * qy), 2.0 * (qy * qz + qw * qx),
+                              1.0 - 2.0 * (qx * qx + qy * qy));
+  const Eigen::Vector3d e = f_hat.cross(v_hat);
+  // Innovation gate (see the header); not without a gyro (nothing carries gravity between
+  // samples but the accelerometer itself).
+  if (has_gyro) {
+    last_weight_ *=
+        std::max(config_.innovation_floor, 1.0 - e.norm() / config_.innovation_tolerance);
+  }
+  return e;
+}
+
+void AttitudeFilter::updateBias(const Eigen::Vector3d& e, double dt, bool still) {
+  if (still) {
+    batch_new_ -= ki_ * last_weight_ * e * dt;
+    batch_age_ += dt;
+    if (batch_age_ >= config_.bias_confirm_time) {
+      bias_confirmed_ += batch_old_;
+      batch_old_ = batch_new_;
       batch_new_.setZero();
       batch_age_ = 0.0;
     }
-    bias_ = bias_confirmed_ + batch_old_ + batch_new_;
-    rotate(kp_ * last_weight_ * e * dt);
+  } else {
+    batch_old_.setZero();
+    batch_new_.setZero();
+    batch_age_ = 0.0;
   }
-  q_.coeffs() *= 1.0 / std::sqrt(q_.coeffs().squaredNorm());
-  return true;
+  bias_ = bias_confirmed_ + batch_old_ + batch_new_;
 }
 
 double AttitudeFilter::roll() const { return eulerFromQuaternion(q_).x(); }

@@ -45,6 +45,8 @@ void validate(const AttitudeConfig& c, const std::string& p) {
   closed(p + "bias_confirm_time", c.bias_confirm_time, 0.0, 60.0);
   openClosed(p + "innovation_tolerance", c.innovation_tolerance, 0.0, 3.2);
   openClosed(p + "innovation_floor", c.innovation_floor, 0.0, 1.0);
+  closed(p + "reference_window", c.reference_window, 0.0, 10.0);
+  openClosed(p + "reference_turn_tolerance", c.reference_turn_tolerance, 0.0, 6.3);
 }
 
 void validate(const HeadingConfig& c, const std::string& p) {

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "pdr_fusion/config_error.h"
@@ -257,24 +258,40 @@ std::optional<PipelineOutput> FusionPipeline::processOriented(const OrientedSamp
   out.accel = s.accel;
   out.gyro = s.gyro;
   const Eigen::Quaterniond q = s.orientation.normalized();
-  const Eigen::Vector3d e = eulerFromQuaternion(q);
-  out.unwrapped_yaw = e.z();
+  out.unwrapped_yaw = std::atan2(2.0 * (q.x() * q.y() + q.w() * q.z()),
+                                 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
   stepStage(s.t, *dt_opt, s.accel, s.gyro, s.has_gyro, q, s.yaw_variance, s.heading_valid, false,
             out);
   return out;
+}
+
+Eigen::Vector3d PipelineOutput::euler() const {
+  // ZYX angles of the unit quaternion (eulerFromQuaternion without its normalisation).
+  const double w = orientation.w(), x = orientation.x(), y = orientation.y(), z = orientation.z();
+  return {std::atan2(2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * y)),
+          std::asin(std::clamp(-2.0 * (x * z - w * y), -1.0, 1.0)),
+          std::atan2(2.0 * (x * y + w * z), 1.0 - 2.0 * (y * y + z * z))};
+}
+double PipelineOutput::roll() const {
+  const double w = orientation.w(), x = orientation.x(), y = orientation.y(), z = orientation.z();
+  return std::atan2(2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * y));
+}
+double PipelineOutput::pitch() const {
+  const double w = orientation.w(), x = orientation.x(), y = orientation.y(), z = orientation.z();
+  return std::asin(std::clamp(-2.0 * (x * z - w * y), -1.0, 1.0));
+}
+double PipelineOutput::yaw() const {
+  const double w = orientation.w(), x = orientation.x(), y = orientation.y(), z = orientation.z();
+  return std::atan2(2.0 * (x * y + w * z), 1.0 - 2.0 * (y * y + z * z));
+}
+double PipelineOutput::walkingHeading() const {
+  return std::atan2(walking_direction.y(), walking_direction.x());
 }
 
 void FusionPipeline::stepStage(double t, double dt, const Eigen::Vector3d& accel,
                                const Eigen::Vector3d& gyro, bool has_gyro,
                                const Eigen::Quaterniond& q, double yaw_var, bool heading_valid,
                                bool level_forward, PipelineOutput& out) {
-  {
-    // ZYX angles of the unit quaternion q (eulerFromQuaternion without its normalisation).
-    const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
-    out.pitch = std::asin(std::clamp(-2.0 * (x * z - w * y), -1.0, 1.0));
-    out.roll = std::atan2(2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * y));
-    out.yaw = std::atan2(2.0 * (x * y + w * z), 1.0 - 2.0 * (y * y + z * z));
-  }
   out.orientation = q;
   out.heading_valid = heading_valid;
   const double tilt_var = config_.tilt_sigma * config_.tilt_sigma;
@@ -288,7 +305,7 @@ void FusionPipeline::stepStage(double t, double dt, const Eigen::Vector3d& accel
     fwd.z() = 0.0;
     if (fwd.norm() > 0.1) last_forward_ = fwd.normalized();
   }
-  out.walking_heading = std::atan2(last_forward_.y(), last_forward_.x());
+  out.walking_direction = last_forward_.head<2>();
 
   StepInput in;
   in.t = t;
@@ -297,13 +314,19 @@ void FusionPipeline::stepStage(double t, double dt, const Eigen::Vector3d& accel
   in.lateral_accel = a_world.y() * last_forward_.x() - a_world.x() * last_forward_.y();
   in.vertical_accel = a_world.z();
   in.specific_force_norm = accel.norm();
-  in.heading = out.walking_heading;
-  in.heading_cos = last_forward_.x();  // unit horizontal vector of that heading
+  // The heading as its unit vector only (the detector takes (cos, sin) when given; the angle
+  // itself is not computed here: NaN).
+  in.heading = std::numeric_limits<double>::quiet_NaN();
+  in.heading_cos = last_forward_.x();
   in.heading_sin = last_forward_.y();
   in.heading_variance = yaw_var;
   in.heading_valid = heading_valid;
   in.moving_index = out.moving_index;
-  in.yaw_rate = has_gyro ? (q * gyro).z() : 0.0;
+  // World-z rate: the third row of R(q) times the body rate.
+  in.yaw_rate = has_gyro ? 2.0 * (q.x() * q.z() - q.w() * q.y()) * gyro.x() +
+                               2.0 * (q.y() * q.z() + q.w() * q.x()) * gyro.y() +
+                               (1.0 - 2.0 * (q.x() * q.x() + q.y() * q.y())) * gyro.z()
+                         : 0.0;
   const std::size_t before = out.steps.size();
   steps_.update(in, out.steps);
   counters_.steps += out.steps.size() - before;

@@ -124,7 +124,7 @@ void AttitudeRos::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
   imu_pub_->publish(out_msg);
   if (out->heading_valid && heading_pub_.getNumSubscribers() > 0) {
     const std_msgs::Float64::Ptr h = heading_pool_.acquire();
-    h->data = out->walking_heading;
+    h->data = out->walkingHeading();
     heading_pub_.publish(h);
   }
 }

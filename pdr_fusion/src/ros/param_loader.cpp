@@ -90,6 +90,8 @@ PipelineConfig loadPipelineConfig(const ros::NodeHandle& pnh, CalibrationSource*
   read(pnh, "attitude/bias_confirm_time", a.bias_confirm_time);
   read(pnh, "attitude/innovation_tolerance", a.innovation_tolerance);
   read(pnh, "attitude/innovation_floor", a.innovation_floor);
+  read(pnh, "attitude/reference_window", a.reference_window);
+  read(pnh, "attitude/reference_turn_tolerance", a.reference_turn_tolerance);
   HeadingConfig& h = c.heading;
   read(pnh, "heading/initial_yaw", h.initial_yaw);
   read(pnh, "heading/gyro_noise_density", h.gyro_noise_density);
