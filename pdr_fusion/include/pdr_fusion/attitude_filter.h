@@ -109,9 +109,9 @@ class AttitudeFilter {
 
  private:
   void initialiseFrom(const Eigen::Vector3d& mean_accel);
-  // Adds the sample to the reference window and returns the window's mean specific force in the
-  // frame of the gyro integral Q (see above; the world frame is C times it).
-  Eigen::Vector3d windowedReference(const Eigen::Vector3d& f_q, double dt);
+  // Adds the sample's specific force in the frame of the gyro integral Q (see above; the world
+  // frame is C times it) to the reference window and drops the samples older than the window.
+  void pushToWindow(const Eigen::Vector3d& f_q, double dt);
   // q <- exp(world_rotation / 2) * q (a correction about a world axis).
   // Per-sample tilt error e (body axes) of the unit specific force, setting last_weight_.
   Eigen::Vector3d correction(const Eigen::Vector3d& f_hat, double norm, bool has_gyro);
@@ -125,6 +125,7 @@ class AttitudeFilter {
 
   AttitudeConfig config_;
   double kp_, ki_;
+  double inv_accel_tolerance_, inv_turn_tolerance_;
   Eigen::Quaterniond q_ = Eigen::Quaterniond::Identity();
   Eigen::Vector3d bias_ = Eigen::Vector3d::Zero();  // in use: confirmed + provisional
   Eigen::Vector3d bias_confirmed_ = Eigen::Vector3d::Zero();

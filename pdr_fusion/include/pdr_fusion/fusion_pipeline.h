@@ -168,6 +168,7 @@ class FusionPipeline {
   bool have_mount_ = false;
   bool forward_degenerate_ = false;
   Eigen::Quaterniond q_mount_ = Eigen::Quaterniond::Identity();  // body -> level frame
+  Eigen::Matrix3d mount_matrix_ = Eigen::Matrix3d::Identity();   // the same as a matrix
   Eigen::Vector3d forward_level_ = Eigen::Vector3d::UnitX();     // horizontal, level frame
   // The heading's gyro bias (level frame) and the same in body axes, recomputed when it changes.
   Eigen::Vector3d bias_level_ = Eigen::Vector3d::Zero(), bias_body_ = Eigen::Vector3d::Zero();

@@ -24,6 +24,7 @@ class MovingDetector {
   double update(double t, const Eigen::Vector3d& accel, const Eigen::Vector3d& gyro, bool has_gyro);
   void reset();
   double index() const { return index_; }
+  double lastAccelNorm() const { return last_a_; }  // |accel| of the last update [m/s^2]
   bool moving() const { return index_ > 0.0; }
 
  private:
@@ -37,6 +38,7 @@ class MovingDetector {
   std::size_t head_ = 0, size_ = 0;
   double sa_ = 0, saa_ = 0, sw_ = 0, sww_ = 0;  // running sums (offset by the first sample)
   double a0_ = 0, w0_ = 0;
+  double last_a_ = 0.0;
   bool have_offset_ = false;
   double index_ = -1.0;
 };

@@ -45,6 +45,8 @@ AttitudeFilter::AttitudeFilter(const AttitudeConfig& config) : config_(config) {
   const double wn = 2.0 * M_PI * config_.crossover_hz;
   kp_ = 2.0 * config_.damping * wn;
   ki_ = wn * wn;
+  inv_accel_tolerance_ = 1.0 / config_.accel_tolerance;
+  inv_turn_tolerance_ = 1.0 / config_.reference_turn_tolerance;
 }
 
 void AttitudeFilter::reset() {
@@ -86,7 +88,7 @@ namespace {
 // exp(rotation_vector / 2) as a unit quaternion. Per sample the angle is small: cos(h) and
 // sin(h) / h of the half angle h by their series (truncation below 1e-13 for h < 0.1), else
 // exactly.
-Eigen::Quaterniond expRotation(const Eigen::Vector3d& rotation_vector) {
+inline Eigen::Quaterniond expRotation(const Eigen::Vector3d& rotation_vector) {
   const double h2 = 0.25 * rotation_vector.squaredNorm();
   double c, s_over_h;
   if (h2 < 0.01) {
@@ -103,9 +105,16 @@ Eigen::Quaterniond expRotation(const Eigen::Vector3d& rotation_vector) {
 }
 
 void normalise(Eigen::Quaterniond& q) { q.coeffs() *= 1.0 / std::sqrt(q.coeffs().squaredNorm()); }
+
+// The same for a quaternion within 1e-6 of unit length (a product of unit quaternions, the
+// series above): one Newton step for 1 / sqrt(n) at n = 1, (3 - n) / 2, leaves an error of the
+// order of the square of the deviation (no square root, no division).
+inline void renormalise(Eigen::Quaterniond& q) {
+  q.coeffs() *= 0.5 * (3.0 - q.coeffs().squaredNorm());
+}
 }  // namespace
 
-Eigen::Vector3d AttitudeFilter::windowedReference(const Eigen::Vector3d& f_q, double dt) {
+void AttitudeFilter::pushToWindow(const Eigen::Vector3d& f_q, double dt) {
   clock_ += dt;
   if (size_ == ring_.size()) {
     // Full: unroll into a buffer twice as large (amortised O(1); the window's sample count).
@@ -134,7 +143,6 @@ Eigen::Vector3d AttitudeFilter::windowedReference(const Eigen::Vector3d& f_q, do
     if (++head_ == ring_.size()) head_ = 0;
     --size_;
   }
-  return window_sum_ * (1.0 / window_time_);
 }
 
 bool AttitudeFilter::update(double dt, const Eigen::Vector3d& accel, const Eigen::Vector3d& gyro,
@@ -194,16 +202,16 @@ bool AttitudeFilter::update(double dt, const Eigen::Vector3d& accel, const Eigen
                      dt;
   }
   q_gyro_ = q_gyro_ * expRotation(rate * dt);
-  normalise(q_gyro_);
+  renormalise(q_gyro_);
   if (still != was_still_) {
     if (!still) start_ = clock_ + dt;
     was_still_ = still;
   }
   const Eigen::Vector3d f_q = q_gyro_ * accel;  // in the frame of Q
-  const Eigen::Vector3d mean = windowedReference(f_q, dt);
+  pushToWindow(f_q, dt);
   // Still: the sample itself is the reference (gravity alone), with the innovation gate for the
   // start the motion index has not noticed yet; walking: the window's mean.
-  const Eigen::Vector3d& ref = still ? f_q : mean;
+  const Eigen::Vector3d ref = still ? f_q : (window_sum_ * (1.0 / window_time_)).eval();
   const double norm = ref.norm();
   last_weight_ = 0.0;
   if (norm > 1e-6) {
@@ -213,7 +221,7 @@ bool AttitudeFilter::update(double dt, const Eigen::Vector3d& accel, const Eigen
     const Eigen::Vector3d z_q(2.0 * (cx * cz - cw * cy), 2.0 * (cy * cz + cw * cx),
                               1.0 - 2.0 * (cx * cx + cy * cy));
     const Eigen::Vector3d e = (ref * (1.0 / norm)).cross(z_q);
-    last_weight_ = std::max(0.0, 1.0 - std::abs(norm - config_.gravity) / config_.accel_tolerance);
+    last_weight_ = std::max(0.0, 1.0 - std::abs(norm - config_.gravity) * inv_accel_tolerance_);
     if (still) {
       last_weight_ *=
           std::max(config_.innovation_floor, 1.0 - e.norm() / config_.innovation_tolerance);
@@ -221,18 +229,20 @@ bool AttitudeFilter::update(double dt, const Eigen::Vector3d& accel, const Eigen
       // The window's mean is gravity when the velocity at its two ends is the same: not across
       // a start (the walker began to move within the window), nor across a turn.
       const double turn = std::abs(yaw_integral_ - ring_[head_].yaw);
-      last_weight_ *= std::max(0.0, 1.0 - turn / config_.reference_turn_tolerance);
+      last_weight_ *= std::max(0.0, 1.0 - turn * inv_turn_tolerance_);
       if (clock_ - start_ < config_.reference_window) last_weight_ = 0.0;
     }
     // Body-axes error for the bias integral: Q^-1 e.
     updateBias(still ? (q_gyro_.conjugate() * e).eval() : Eigen::Vector3d::Zero().eval(), dt,
                still);
     // C <- exp(C kp w e dt) C = C exp(kp w e dt).
-    q_corr_ = q_corr_ * expRotation(kp_ * last_weight_ * dt * e);
-    normalise(q_corr_);
+    if (last_weight_ > 0.0) {
+      q_corr_ = q_corr_ * expRotation(kp_ * last_weight_ * dt * e);
+      renormalise(q_corr_);
+    }
   }
   q_ = q_corr_ * q_gyro_;
-  normalise(q_);
+  renormalise(q_);
   return true;
 }
 

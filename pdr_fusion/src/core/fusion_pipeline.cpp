@@ -173,6 +173,7 @@ std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
 
   if (!have_mount_) {
     q_mount_ = attitude_.quaternion();
+    mount_matrix_ = q_mount_.toRotationMatrix();
     Eigen::Vector3d f = q_mount_ * forward_axis_;
     f.z() = 0.0;
     // A forward axis that is vertical at start has no heading: fall back to the horizontal axis
@@ -184,19 +185,22 @@ std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
     bias_body_ = q_mount_.conjugate() * bias_level_;
     have_mount_ = true;
   }
-  const Eigen::Quaterniond q_level = (attitude_.quaternion() * q_mount_.conjugate()).normalized();
+  // Both unit quaternions (the filter renormalises its own every sample): the product is unit
+  // to rounding.
+  const Eigen::Quaterniond q_level = attitude_.quaternion() * q_mount_.conjugate();
   // ZYX tilt of the level frame as sines and cosines (R = Rz Ry Rx: R20 = -sin(pitch),
   // R21 = cos(pitch) sin(roll), R22 = cos(pitch) cos(roll)), without inverse trigonometry.
   const double qw = q_level.w(), qx = q_level.x(), qy = q_level.y(), qz = q_level.z();
   const double r20 = 2.0 * (qx * qz - qw * qy);
   const double r21 = 2.0 * (qy * qz + qw * qx);
   const double r22 = 1.0 - 2.0 * (qx * qx + qy * qy);
+  // cos(pitch) = |(R21, R22)| (also accurate near +-90 degrees, where 1 - sin^2 is not).
   const double sin_pitch = std::clamp(-r20, -1.0, 1.0);
-  const double cos_pitch = std::sqrt(1.0 - sin_pitch * sin_pitch);
-  const double rn = std::sqrt(r21 * r21 + r22 * r22);
-  const double sin_roll = rn > 0.0 ? r21 / rn : 0.0;
-  const double cos_roll = rn > 0.0 ? r22 / rn : 1.0;
-  const Eigen::Vector3d gyro_level = q_mount_ * gyro;
+  const double cos_pitch = std::sqrt(r21 * r21 + r22 * r22);
+  const double inv_cp = cos_pitch > 0.0 ? 1.0 / cos_pitch : 0.0;
+  const double sin_roll = cos_pitch > 0.0 ? r21 * inv_cp : 0.0;
+  const double cos_roll = cos_pitch > 0.0 ? r22 * inv_cp : 1.0;
+  const Eigen::Vector3d gyro_level = mount_matrix_ * gyro;
   double yaw = 0.0, yaw_var = 0.0;
   if (has_gyro) {
     // Stationary for bias learning: still for a while and no step recently.
@@ -228,10 +232,12 @@ std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
   out.gyro = gyro - bias_body_;
   // q_level = Rz(yaw_level) T with T = Ry(pitch) Rx(roll): the estimated heading replaces
   // yaw_level, Rz(yaw) T. T from the half angles of the sines and cosines above.
+  // (cos h, 0, 0, sin h) * T written out: the product with a z rotation takes 8 products.
   const double half = 0.5 * yaw;
-  const Eigen::Quaterniond q_level_yawed =
-      Eigen::Quaterniond(std::cos(half), 0.0, 0.0, std::sin(half)) *
-      tiltQuaternion(sin_roll, cos_roll, sin_pitch, cos_pitch);
+  const double ch = std::cos(half), sh = std::sin(half);
+  const Eigen::Quaterniond t = tiltQuaternion(sin_roll, cos_roll, sin_pitch, cos_pitch);
+  const Eigen::Quaterniond q_level_yawed(ch * t.w() - sh * t.z(), ch * t.x() - sh * t.y(),
+                                         ch * t.y() + sh * t.x(), ch * t.z() + sh * t.w());
   const Eigen::Quaterniond q = q_level_yawed * q_mount_;
   Eigen::Vector3d fwd = q_level_yawed * forward_level_;
   fwd.z() = 0.0;
@@ -313,7 +319,7 @@ void FusionPipeline::stepStage(double t, double dt, const Eigen::Vector3d& accel
   in.forward_accel = a_world.dot(last_forward_);
   in.lateral_accel = a_world.y() * last_forward_.x() - a_world.x() * last_forward_.y();
   in.vertical_accel = a_world.z();
-  in.specific_force_norm = accel.norm();
+  in.specific_force_norm = moving_.lastAccelNorm();  // |accel|, computed there
   // The heading as its unit vector only (the detector takes (cos, sin) when given; the angle
   // itself is not computed here: NaN).
   in.heading = std::numeric_limits<double>::quiet_NaN();

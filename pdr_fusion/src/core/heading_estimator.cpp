@@ -67,15 +67,17 @@ double HeadingEstimator::update(double dt, const Eigen::Vector3d& gyro, double s
   if (!(dt > 0.0)) return yaw();
   clock_ += dt;
   const Eigen::Vector3d wc = gyro - bias_;
-  learning_ = stationary && wc.norm() < config_.bias_rate_threshold;
+  learning_ =
+      stationary && wc.squaredNorm() < config_.bias_rate_threshold * config_.bias_rate_threshold;
   const double cp = cos_pitch;
-  double rate = 0.0;
+  double rate = 0.0, gain = 1.0;
   if (std::abs(cp) > 1e-3) {
-    rate = (sin_roll * wc.y() + cos_roll * wc.z()) / cp;
+    const double inv_cp = 1.0 / cp;
+    rate = (sin_roll * wc.y() + cos_roll * wc.z()) * inv_cp;
+    gain = std::abs(inv_cp);
   } else {
     ++gimbal_lock_;  // heading undefined at pitch +-90 degrees: hold it
   }
-  const double gain = std::abs(cp) > 1e-3 ? 1.0 / std::abs(cp) : 1.0;
   if (learning_) {
     // Provisional: the yaw is held and the sample waits until it is bias_confirm_time old.
     provisional_.push_back({gyro, clock_, dt, rate * dt});

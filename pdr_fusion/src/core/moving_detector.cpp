@@ -37,6 +37,7 @@ void MovingDetector::push(const Entry& e) {
 double MovingDetector::update(double t, const Eigen::Vector3d& accel, const Eigen::Vector3d& gyro,
                               bool has_gyro) {
   const double a = accel.norm();
+  last_a_ = a;
   const double w = has_gyro ? gyro.norm() : 0.0;
   if (!have_offset_) {
     a0_ = a;
