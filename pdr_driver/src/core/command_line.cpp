@@ -1,0 +1,135 @@
+#include "pdr_driver/command_line.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+#include <utility>
+
+namespace pdr_driver {
+
+namespace {
+
+// A value as typed between quotes, with invisible characters shown (the '\r' of a value cut
+// from a CRLF file, a tab).
+std::string quoted(const std::string& v) {
+  std::string out = "'";
+  for (const char c : v) {
+    if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      out += "\\x" + std::to_string(static_cast<int>(c));
+    } else {
+      out += c;
+    }
+  }
+  return out + "'";
+}
+
+std::string formatNumber(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+CommandLine::CommandLine(std::string tool, int argc, const char* const* argv, std::string usage)
+    : tool_(std::move(tool)), usage_(std::move(usage)) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a.rfind("__", 0) == 0 && a.find(":=") != std::string::npos) continue;  // roslaunch's
+    args_.push_back(a);
+  }
+}
+
+bool CommandLine::next() {
+  if (next_ >= args_.size()) return false;
+  arg_ = args_[next_++];
+  if (arg_ == "--help" || arg_ == "-h") {
+    std::cout << usage_;
+    std::exit(0);
+  }
+  return true;
+}
+
+std::string CommandLine::value() {
+  if (next_ >= args_.size()) fail(arg_ + " needs a value");
+  return args_[next_++];
+}
+
+double CommandLine::parseNumber(const std::string& text, const std::string& what) const {
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v)) {
+    fail(what + ": " + quoted(text) + " is not a number");
+  }
+  return v;
+}
+
+double CommandLine::number() {
+  const std::string option = arg_;
+  return parseNumber(value(), option);
+}
+
+double CommandLine::number(double lo, double hi) {
+  const std::string option = arg_;
+  const std::string text = value();
+  const double v = parseNumber(text, option);
+  if (v < lo || v > hi) {
+    fail(option + ": " + quoted(text) + " is outside [" + formatNumber(lo) + ", " +
+         formatNumber(hi) + "]");
+  }
+  return v;
+}
+
+long CommandLine::integer(long lo, long hi) {
+  const std::string option = arg_;
+  const std::string text = value();
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || errno == ERANGE || v < lo || v > hi) {
+    fail(option + ": " + quoted(text) + " is not a whole number in [" + std::to_string(lo) + ", " +
+         std::to_string(hi) + "]");
+  }
+  return v;
+}
+
+std::vector<double> CommandLine::numbers(std::size_t min_count, std::size_t max_count) {
+  const std::string option = arg_;
+  const std::string text = value();
+  std::vector<double> out;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', begin);
+    out.push_back(parseNumber(text.substr(begin, comma - begin), option));
+    if (comma == std::string::npos) break;
+    begin = comma + 1;
+  }
+  if (out.size() < min_count || out.size() > max_count) {
+    std::string expected = std::to_string(min_count);
+    if (max_count == kNoLimit) {
+      expected += " or more";
+    } else if (max_count != min_count) {
+      expected += " to " + std::to_string(max_count);
+    }
+    fail(option + ": expected " + expected + " comma-separated numbers, got " + quoted(text));
+  }
+  return out;
+}
+
+void CommandLine::fail(const std::string& message) const {
+  std::cerr << tool_ << ": " << message << " (see --help)\n";
+  std::exit(2);
+}
+
+void CommandLine::unknown() const {
+  fail((isOption() ? "unknown option " : "unexpected argument ") + quoted(arg_));
+}
+
+}  // namespace pdr_driver
