@@ -43,6 +43,7 @@ struct Trial {
   std::string name;
   int subject = 0;
   double height = 0.0;  // [m]
+  int age = 0;          // [years]
   Walk walk;
   int outside = 0;  // annotated footsteps outside the trial's boundaries (left out)
 };
@@ -52,6 +53,7 @@ bool readTrial(const std::string& name, Trial* t) {
   t->name = name;
   t->subject = meta["Subject"].as<int>();
   t->height = meta["Height"].as<double>() / 100.0;
+  t->age = meta["Age"] ? meta["Age"].as<int>() : 0;
   std::map<long, Eigen::Vector3d> acc;
   std::ifstream in(kData + "/" + name + "_lb.txt");
   std::string line;
@@ -284,6 +286,77 @@ TEST(IpolWalks, HeightOnlyAndLeaveOneOutTuning) {
     const Summary s = summarise(e);
     std::printf("[ FIGURE ]   %-40s distance error median %5.1f%%  90th percentile %5.1f%%\n",
                 method.c_str(), s.median, s.p90);
+  }
+  // Per-trial distribution of the height-only error, one line per walker, and the trials at or
+  // above the 90th percentile (what dominates it).
+  std::map<int, std::vector<const Trial*>> by_subject;
+  for (const Trial& t : trials) by_subject[t.subject].push_back(&t);
+  for (const auto& [subject, list] : by_subject) {
+    std::string line;
+    for (const Trial* t : list) {
+      const double e = 100.0 * (predicted[t->name] - t->walk.distance) / t->walk.distance;
+      char cell[32];
+      std::snprintf(cell, sizeof cell, " %s %+.1f", t->name.c_str(), e);
+      line += cell;
+    }
+    std::printf("[ FIGURE ]   height-only error per trial [%%], subject %d (%.2f m, %d y):%s\n",
+                subject, list.front()->height, list.front()->age, line.c_str());
+  }
+  const double p90_height_only = summarise(errors["fuzzy (height only)"]).p90;
+  for (const Trial& t : trials) {
+    const double e = 100.0 * (predicted[t.name] - t.walk.distance) / t.walk.distance;
+    if (std::abs(e) < p90_height_only) continue;
+    double f = 0.0, s = 0.0;
+    for (const StepFeatures& st : t.walk.steps) {
+      f += st.frequency;
+      s += st.strength;
+    }
+    const double n = static_cast<double>(t.walk.steps.size());
+    std::printf(
+        "[ FIGURE ]   at/above the 90th percentile: %s (subject %d) %+.1f %%: %zu footsteps, steps "
+        "of "
+        "%.3f h, mean f %.2f Hz, S %.2f m/s\n",
+        t.name.c_str(), t.subject, e, t.walk.steps.size() + 1, t.walk.distance / n / t.height,
+        f / n, s / n);
+  }
+  // Not a method: how far any relation of this kind can go on these inputs. Power laws
+  // L = c h^a S^b f^d on a grid of exponents (the pendulum relation is a = b = 1/2, d = -1/2), each
+  // with its scale c fitted on all trials (in-sample: no height-only model of this family does
+  // better); the best 90th percentile and the median that goes with it.
+  {
+    double best_p90 = 1e9, best_median = 0.0, best_a = 0.0, best_b = 0.0, best_d = 0.0;
+    for (double a : {0.5, 1.0, 1.5}) {
+      for (double b : {0.2, 0.25, 1.0 / 3.0, 0.4, 0.5, 0.6, 0.75}) {
+        for (double d : {-1.0, -0.75, -0.5, -0.25, 0.0, 0.25, 0.5}) {
+          std::vector<double> p;
+          double pd = 0.0, pp = 0.0;
+          for (const Trial& t : trials) {
+            double sum = 0.0;
+            for (const StepFeatures& st : t.walk.steps)
+              sum += std::pow(t.height, a) * std::pow(st.strength, b) * std::pow(st.frequency, d);
+            p.push_back(sum);
+            pd += sum * t.walk.distance;
+            pp += sum * sum;
+          }
+          std::vector<double> e;
+          for (size_t i = 0; i < trials.size(); ++i)
+            e.push_back(100.0 * std::abs(pd / pp * p[i] - trials[i].walk.distance) /
+                        trials[i].walk.distance);
+          const Summary s = summarise(e);
+          if (s.p90 < best_p90) {
+            best_p90 = s.p90;
+            best_median = s.median;
+            best_a = a;
+            best_b = b;
+            best_d = d;
+          }
+        }
+      }
+    }
+    std::printf(
+        "[ FIGURE ]   best power law L = c h^a S^b f^d, exponents and c fitted on all trials "
+        "(not a method): a %.2f b %.2f d %.2f, median %.1f%%, 90th percentile %.1f%%\n",
+        best_a, best_b, best_d, best_median, best_p90);
   }
   const Summary height_only = summarise(errors["fuzzy (height only)"]);
   const Summary population = summarise(errors["fuzzy (height, level leave-subject-out)"]);
