@@ -62,6 +62,7 @@ class MamdaniEngine {
   // Scratch buffers (sized at load).
   std::vector<double> mu_frequency_, mu_strength_, activation_;
   std::vector<double> breakpoints_, line_value_, line_slope_;
+  std::vector<int> active_;  // output terms with a non-zero activation (centroidExact)
 };
 
 }  // namespace pdr_fuzzy

@@ -71,6 +71,7 @@ MamdaniEngine::MamdaniEngine(RuleBase base) : base_(std::move(base)) {
   mu_frequency_.assign(base_.frequency.terms.size(), 0.0);
   mu_strength_.assign(base_.strength.terms.size(), 0.0);
   activation_.assign(n_out, 0.0);
+  active_.assign(n_out, 0);
   breakpoints_.assign(2 + 6 * n_out, 0.0);
   line_value_.assign(n_out + 1, 0.0);
   line_slope_.assign(n_out + 1, 0.0);
@@ -159,9 +160,14 @@ double MamdaniEngine::centroidExact(bool* nonzero) {
   size_t nb = 0;
   breakpoints_[nb++] = lo;
   breakpoints_[nb++] = hi;
-  double tmp[6];
+  // The active terms once (with Ruspini inputs at most four of them), not every term per piece.
+  size_t na = 0;
   for (size_t k = 0; k < n_out; ++k) {
-    if (activation_[k] <= 0.0) continue;
+    if (activation_[k] > 0.0) active_[na++] = static_cast<int>(k);
+  }
+  double tmp[6];
+  for (size_t a = 0; a < na; ++a) {
+    const size_t k = static_cast<size_t>(active_[a]);
     const int n = ov.terms[k].mf.clippedBreakpoints(activation_[k], tmp);
     for (int i = 0; i < n; ++i) {
       if (tmp[i] > lo && tmp[i] < hi) breakpoints_[nb++] = tmp[i];
@@ -185,8 +191,8 @@ double MamdaniEngine::centroidExact(bool* nonzero) {
     line_value_[nl] = 0.0;
     line_slope_[nl] = 0.0;
     ++nl;
-    for (size_t k = 0; k < n_out; ++k) {
-      if (activation_[k] <= 0.0) continue;
+    for (size_t a = 0; a < na; ++a) {
+      const size_t k = static_cast<size_t>(active_[a]);
       double v, s;
       ov.terms[k].mf.clippedPiece(xm, activation_[k], &v, &s);
       if (v <= 0.0 && s == 0.0) continue;
