@@ -1,7 +1,8 @@
 # The suite's commands. Each one does its own set-up on a fresh Debian 12 machine.
 .PHONY: setup build test demo bench fuzz clean format
 
-JOBS ?= 2
+# Build parallelism: make JOBS=1, or PDR_JOBS=1 in the environment (default 2).
+JOBS ?= $(or $(PDR_JOBS),2)
 export PDR_JOBS := $(JOBS)
 
 setup:

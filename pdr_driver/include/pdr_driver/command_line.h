@@ -42,6 +42,10 @@ class CommandLine {
   std::vector<double> numbers(std::size_t count) { return numbers(count, count); }
   std::vector<double> numbers(std::size_t min_count, std::size_t max_count);
 
+  // `text` (a part of a value, e.g. the distance of FILE:DISTANCE) as a finite number, else
+  // fail() naming `what`.
+  double toNumber(const std::string& text, const std::string& what) const;
+
   const std::string& tool() const { return tool_; }
   // "<tool>: <message> (see --help)" on stderr, exit status 2.
   [[noreturn]] void fail(const std::string& message) const;
@@ -49,8 +53,6 @@ class CommandLine {
   [[noreturn]] void unknown() const;
 
  private:
-  double parseNumber(const std::string& text, const std::string& what) const;
-
   std::string tool_, usage_;
   std::vector<std::string> args_;
   std::size_t next_ = 0;

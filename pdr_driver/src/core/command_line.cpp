@@ -61,7 +61,7 @@ std::string CommandLine::value() {
   return args_[next_++];
 }
 
-double CommandLine::parseNumber(const std::string& text, const std::string& what) const {
+double CommandLine::toNumber(const std::string& text, const std::string& what) const {
   char* end = nullptr;
   errno = 0;
   const double v = std::strtod(text.c_str(), &end);
@@ -73,13 +73,13 @@ double CommandLine::parseNumber(const std::string& text, const std::string& what
 
 double CommandLine::number() {
   const std::string option = arg_;
-  return parseNumber(value(), option);
+  return toNumber(value(), option);
 }
 
 double CommandLine::number(double lo, double hi) {
   const std::string option = arg_;
   const std::string text = value();
-  const double v = parseNumber(text, option);
+  const double v = toNumber(text, option);
   if (v < lo || v > hi) {
     fail(option + ": " + quoted(text) + " is outside [" + formatNumber(lo) + ", " +
          formatNumber(hi) + "]");
@@ -107,7 +107,7 @@ std::vector<double> CommandLine::numbers(std::size_t min_count, std::size_t max_
   std::size_t begin = 0;
   while (true) {
     const std::size_t comma = text.find(',', begin);
-    out.push_back(parseNumber(text.substr(begin, comma - begin), option));
+    out.push_back(toNumber(text.substr(begin, comma - begin), option));
     if (comma == std::string::npos) break;
     begin = comma + 1;
   }

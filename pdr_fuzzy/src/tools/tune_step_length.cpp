@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "pdr_driver/command_line.h"
 #include "pdr_fusion/calibration/calibration_io.h"
 #include "pdr_fuzzy/rule_base_io.h"
 #include "pdr_fuzzy/step_length_tuning.h"
@@ -49,21 +50,6 @@ const char* kUsage =
     "  --placement P         raw IMU recordings: waist (default) or handheld\n"
     "  --calibration FILE    raw IMU recordings: pdr_calibrate's YAML, applied before the\n"
     "                        pipeline (default: the samples are used as they are)\n";
-
-[[noreturn]] void usageError(const std::string& what) {
-  std::fprintf(stderr, "pdr_tune_step_length: %s (see --help)\n", what.c_str());
-  std::exit(2);
-}
-
-double parseNumber(const std::string& text, const std::string& what) {
-  try {
-    size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (used == text.size() && std::isfinite(v)) return v;
-  } catch (const std::logic_error&) {
-  }
-  usageError(what + ": '" + text + "' is not a number");
-}
 
 void printWalks(const std::vector<pdr_fuzzy::WalkResult>& before,
                 const std::vector<pdr_fuzzy::WalkResult>& after) {
@@ -133,73 +119,64 @@ int main(int argc, char** argv) {
   bool fuzzy_only_option = false;
   tools::RecordingOptions recording;
   std::string calibration;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) usageError(a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      std::fputs(kUsage, stdout);
-      return 0;
-    } else if (a == "--walk") {
-      const std::string w = value();
+  pdr_driver::CommandLine cli("pdr_tune_step_length", argc, argv, kUsage);
+  while (cli.next()) {
+    if (cli.is("--walk")) {
+      const std::string w = cli.value();
       const size_t colon = w.rfind(':');
       if (colon == std::string::npos || colon == 0 || colon + 1 == w.size()) {
-        usageError("--walk '" + w + "' is not FILE:DISTANCE");
+        cli.fail("--walk '" + w + "' is not FILE:DISTANCE");
       }
-      const double d = parseNumber(w.substr(colon + 1), "--walk distance");
-      if (!(d > 0.0)) usageError("--walk distance must be > 0 m, got " + w.substr(colon + 1));
+      const double d = cli.toNumber(w.substr(colon + 1), "--walk distance");
+      if (!(d > 0.0)) cli.fail("--walk distance must be > 0 m, got " + w.substr(colon + 1));
       walk_args.emplace_back(w.substr(0, colon), d);
-    } else if (a == "--out") {
-      out = value();
-    } else if (a == "--rule-base") {
-      start = value();
+    } else if (cli.is("--out")) {
+      out = cli.value();
+    } else if (cli.is("--rule-base")) {
+      start = cli.value();
       fuzzy_only_option = true;
-    } else if (a == "--walker-height") {
-      height = parseNumber(value(), "--walker-height");
-      if (!(height >= 0.5 && height <= 2.5)) usageError("--walker-height must be in [0.5, 2.5] m");
-    } else if (a == "--fit-inputs") {
+    } else if (cli.is("--walker-height")) {
+      height = cli.number(0.5, 2.5);
+    } else if (cli.is("--fit-inputs")) {
       options.fit_input_centres = true;
       fuzzy_only_option = true;
-    } else if (a == "--per-cell") {
+    } else if (cli.is("--per-cell")) {
       options.split_cells = true;
       fuzzy_only_option = true;
-    } else if (a == "--prior-weight") {
-      options.prior_weight = parseNumber(value(), "--prior-weight");
-      if (!(options.prior_weight >= 0.0)) usageError("--prior-weight must be >= 0");
+    } else if (cli.is("--prior-weight")) {
+      options.prior_weight = cli.number(0.0, 1e9);
       fuzzy_only_option = true;
-    } else if (a == "--steps-topic") {
-      recording.steps_topic = value();
-    } else if (a == "--imu-topic") {
-      recording.imu_topic = value();
-    } else if (a == "--placement") {
-      const std::string p = value();
+    } else if (cli.is("--steps-topic")) {
+      recording.steps_topic = cli.value();
+    } else if (cli.is("--imu-topic")) {
+      recording.imu_topic = cli.value();
+    } else if (cli.is("--placement")) {
+      const std::string p = cli.value();
       if (p == "waist") {
         recording.pipeline.placement = pdr_fusion::Placement::Waist;
       } else if (p == "handheld") {
         recording.pipeline.placement = pdr_fusion::Placement::Handheld;
       } else {
-        usageError("--placement '" + p + "' is not waist or handheld");
+        cli.fail("--placement '" + p + "' is not waist or handheld");
       }
-    } else if (a == "--calibration") {
-      calibration = value();
-    } else if (a == "--model") {
-      model = value();
+    } else if (cli.is("--calibration")) {
+      calibration = cli.value();
+    } else if (cli.is("--model")) {
+      model = cli.value();
       bool known = false;
       for (const std::string& m : stepLengthModelNames()) known = known || m == model;
       if (!known)
-        usageError("--model '" + model + "' is not fuzzy, weinberg, kim, constant or height");
+        cli.fail("--model '" + model + "' is not fuzzy, weinberg, kim, constant or height");
     } else {
-      usageError("unknown argument '" + a + "'");
+      cli.unknown();
     }
   }
-  if (walk_args.empty()) usageError("at least one --walk FILE:DISTANCE is needed");
-  if (out.empty()) usageError("--out BASE is needed");
+  if (walk_args.empty()) cli.fail("at least one --walk FILE:DISTANCE is needed");
+  if (out.empty()) cli.fail("--out BASE is needed");
   if (model != "fuzzy" && fuzzy_only_option) {
-    usageError("--rule-base, --fit-inputs, --per-cell and --prior-weight apply to --model fuzzy");
+    cli.fail("--rule-base, --fit-inputs, --per-cell and --prior-weight apply to --model fuzzy");
   }
-  if (model == "height" && height <= 0.0) usageError("--model height needs --walker-height");
+  if (model == "height" && height <= 0.0) cli.fail("--model height needs --walker-height");
   if (!calibration.empty()) {
     const auto loaded = pdr_fusion::calibration::loadCalibrationFile(calibration);
     if (!loaded) {
