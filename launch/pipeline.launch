@@ -19,6 +19,14 @@
   <!-- true: composite the map image's transparent pixels over white (plans whose walkways are
        transparent, which map_server's rule reads as walls; map_loader warns when it sees one). -->
   <arg name="flatten_alpha" default="false"/>
+  <!-- Magnetic start heading (a phone in a building whose plan's rotation from magnetic north is
+       known, pdr_localization/README.md "Site 1"): the steps' headings start from the
+       magnetometer, and the filter draws its particles' headings around map_magnetic_offset
+       instead of uniformly. The offset is the map yaw of magnetic east [rad] (0 when the plan's
+       x axis points to magnetic east; site 1: about 0.05), its sigma the uncertainty [rad]. -->
+  <arg name="magnetic_heading" default="false"/>
+  <arg name="map_magnetic_offset" default="0.0"/>
+  <arg name="map_magnetic_offset_sigma" default="0.3"/>
   <arg name="initial_mode" default="wait"/>   <!-- wait (rviz 2D Pose Estimate) | pose | position | global -->
   <arg name="initial_x" default="0.0"/>
   <arg name="initial_y" default="0.0"/>
@@ -77,6 +85,11 @@
   <param name="attitude/placement" value="$(arg placement)"/>
   <param name="attitude/calibration_file" value="$(arg calibration)"
          unless="$(eval calibration == '')"/>
+  <group ns="attitude/heading" if="$(arg magnetic_heading)">
+    <param name="use_magnetometer" value="true"/>
+    <param name="mag_initial_yaw" value="true"/>
+    <param name="mag_gain" value="0.0"/>  <!-- the start only: pulling along the walk did not help -->
+  </group>
   <param name="steps/placement" value="$(arg placement)"/>
   <group ns="step_length">
     <param name="model" value="$(arg step_model)"/>
@@ -98,6 +111,11 @@
     <param name="initial_pose_a" value="$(arg initial_yaw)"/>
     <param name="max_particles" value="$(arg max_particles)"/>
     <param name="seed" value="$(arg seed)"/>
+    <group if="$(arg magnetic_heading)">
+      <param name="heading_offset_prior" value="true"/>
+      <param name="heading_offset_mean" value="$(arg map_magnetic_offset)"/>
+      <param name="heading_offset_sigma" value="$(arg map_magnetic_offset_sigma)"/>
+    </group>
     <param name="odom_frame_id" value="$(arg frame_prefix)odom"/>
     <param name="base_frame_id" value="$(arg frame_prefix)base_link"/>
   </group>
