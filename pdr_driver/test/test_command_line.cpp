@@ -83,6 +83,8 @@ TEST(CommandLineDeathTest, BadArgumentsExitTwoWithAMessageNamingOptionAndValue) 
               ExitedWithCode(2), "--rate: '10.5' is outside \\[0, 10\\]");
   EXPECT_EXIT(readFirst({"--rate", "1.5\r"}, [](CommandLine& c) { c.number(); }), ExitedWithCode(2),
               "--rate: '1.5\\\\r' is not a number");
+  EXPECT_EXIT(readFirst({"--rate", "1\x01"}, [](CommandLine& c) { c.number(); }), ExitedWithCode(2),
+              "--rate: '1\\\\x01' is not a number");
   EXPECT_EXIT(readFirst({"--n", "2.0"}, [](CommandLine& c) { c.integer(0, 9); }), ExitedWithCode(2),
               "--n: '2.0' is not a whole number in \\[0, 9\\]");
   EXPECT_EXIT(readFirst({"--n", "-1"}, [](CommandLine& c) { c.integer(0, 9); }), ExitedWithCode(2),
