@@ -56,7 +56,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstddef>
-#include <vector>
+
+#include "pdr_fusion/sliding_window.h"
 
 namespace pdr_fusion {
 
@@ -145,8 +146,7 @@ class AttitudeFilter {
   // window's samples are stored as Q f dt (unchanged by later corrections) and seen through C.
   Eigen::Quaterniond q_gyro_ = Eigen::Quaterniond::Identity();  // Q
   Eigen::Quaterniond q_corr_ = Eigen::Quaterniond::Identity();  // C
-  std::vector<WindowEntry> ring_;
-  std::size_t head_ = 0, size_ = 0;
+  SlidingWindow<WindowEntry> window_;
   Eigen::Vector3d window_sum_ = Eigen::Vector3d::Zero();  // sum of y, gyro frame
   double clock_ = 0.0, window_time_ = 0.0;
   double yaw_integral_ = 0.0;  // [rad] of the world-z rate (the window's turn)

@@ -7,7 +7,8 @@
 
 #include <Eigen/Core>
 #include <cstddef>
-#include <vector>
+
+#include "pdr_fusion/sliding_window.h"
 
 namespace pdr_fusion {
 
@@ -31,11 +32,8 @@ class MovingDetector {
   struct Entry {
     double t, a, w;
   };
-  void push(const Entry& e);
   MovingDetectorConfig config_;
-  // The window's samples, oldest first, in a ring buffer that grows when full.
-  std::vector<Entry> ring_;
-  std::size_t head_ = 0, size_ = 0;
+  SlidingWindow<Entry> window_;                 // the window's samples, oldest first
   double sa_ = 0, saa_ = 0, sw_ = 0, sww_ = 0;  // running sums (offset by the first sample)
   double a0_ = 0, w0_ = 0;
   double last_a_ = 0.0;

@@ -65,7 +65,7 @@ void AttitudeFilter::reset() {
   waited_ = 0.0;
   last_weight_ = 0.0;
   q_gyro_ = q_corr_ = Eigen::Quaterniond::Identity();
-  head_ = size_ = 0;
+  window_.clear();
   window_sum_.setZero();
   clock_ = window_time_ = 0.0;
   yaw_integral_ = 0.0;
@@ -116,32 +116,15 @@ inline void renormalise(Eigen::Quaterniond& q) {
 
 void AttitudeFilter::pushToWindow(const Eigen::Vector3d& f_q, double dt) {
   clock_ += dt;
-  if (size_ == ring_.size()) {
-    // Full: unroll into a buffer twice as large (amortised O(1); the window's sample count).
-    std::vector<WindowEntry> bigger;
-    bigger.reserve(std::max<std::size_t>(64, 2 * ring_.size()));
-    for (std::size_t i = 0; i < size_; ++i) bigger.push_back(ring_[(head_ + i) % ring_.size()]);
-    bigger.resize(bigger.capacity());
-    ring_.swap(bigger);
-    head_ = 0;
-  }
-  std::size_t tail = head_ + size_;
-  if (tail >= ring_.size()) tail -= ring_.size();
-  WindowEntry& e = ring_[tail];
-  e.t = clock_;
-  e.dt = dt;
-  e.y = f_q * dt;
-  e.yaw = yaw_integral_;
-  ++size_;
+  const WindowEntry e{clock_, dt, yaw_integral_, f_q * dt};
+  window_.pushBack(e);
   window_sum_ += e.y;
   window_time_ += dt;
   // Samples that ended before the window leave it (the newest always stays).
-  while (size_ > 1 && ring_[head_].t <= clock_ - config_.reference_window) {
-    const WindowEntry& o = ring_[head_];
-    window_sum_ -= o.y;
-    window_time_ -= o.dt;
-    if (++head_ == ring_.size()) head_ = 0;
-    --size_;
+  while (window_.size() > 1 && window_.front().t <= clock_ - config_.reference_window) {
+    window_sum_ -= window_.front().y;
+    window_time_ -= window_.front().dt;
+    window_.popFront();
   }
 }
 
@@ -185,7 +168,7 @@ bool AttitudeFilter::update(double dt, const Eigen::Vector3d& accel, const Eigen
     normalise(q_);
     q_gyro_ = q_;
     q_corr_ = Eigen::Quaterniond::Identity();
-    head_ = size_ = 0;
+    window_.clear();
     window_sum_.setZero();
     window_time_ = 0.0;
     return true;
@@ -228,7 +211,7 @@ bool AttitudeFilter::update(double dt, const Eigen::Vector3d& accel, const Eigen
     } else {
       // The window's mean is gravity when the velocity at its two ends is the same: not across
       // a start (the walker began to move within the window), nor across a turn.
-      const double turn = std::abs(yaw_integral_ - ring_[head_].yaw);
+      const double turn = std::abs(yaw_integral_ - window_.front().yaw);
       last_weight_ *= std::max(0.0, 1.0 - turn * inv_turn_tolerance_);
       if (clock_ - start_ < config_.reference_window) last_weight_ = 0.0;
     }

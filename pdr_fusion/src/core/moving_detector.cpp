@@ -12,26 +12,10 @@ MovingDetector::MovingDetector(const MovingDetectorConfig& config) : config_(con
 }
 
 void MovingDetector::reset() {
-  head_ = size_ = 0;
+  window_.clear();
   sa_ = saa_ = sw_ = sww_ = 0.0;
   have_offset_ = false;
   index_ = -1.0;
-}
-
-void MovingDetector::push(const Entry& e) {
-  if (size_ == ring_.size()) {
-    // Full: unroll into a buffer twice as large (amortised O(1)).
-    std::vector<Entry> bigger;
-    bigger.reserve(std::max<std::size_t>(64, 2 * ring_.size()));
-    for (std::size_t i = 0; i < size_; ++i) bigger.push_back(ring_[(head_ + i) % ring_.size()]);
-    bigger.resize(bigger.capacity());
-    ring_.swap(bigger);
-    head_ = 0;
-  }
-  std::size_t tail = head_ + size_;
-  if (tail >= ring_.size()) tail -= ring_.size();
-  ring_[tail] = e;
-  ++size_;
 }
 
 double MovingDetector::update(double t, const Eigen::Vector3d& accel, const Eigen::Vector3d& gyro,
@@ -45,21 +29,20 @@ double MovingDetector::update(double t, const Eigen::Vector3d& accel, const Eige
     have_offset_ = true;
   }
   const Entry e{t, a - a0_, w - w0_};
-  push(e);
+  window_.pushBack(e);
   sa_ += e.a;
   saa_ += e.a * e.a;
   sw_ += e.w;
   sww_ += e.w * e.w;
-  while (size_ > 0 && ring_[head_].t <= t - config_.window) {
-    const Entry& o = ring_[head_];
+  while (!window_.empty() && window_.front().t <= t - config_.window) {
+    const Entry& o = window_.front();
     sa_ -= o.a;
     saa_ -= o.a * o.a;
     sw_ -= o.w;
     sww_ -= o.w * o.w;
-    if (++head_ == ring_.size()) head_ = 0;
-    --size_;
+    window_.popFront();
   }
-  const double n = static_cast<double>(size_);
+  const double n = static_cast<double>(window_.size());
   const double var_a = std::max(0.0, saa_ / n - (sa_ / n) * (sa_ / n));
   const double var_w = std::max(0.0, sww_ / n - (sw_ / n) * (sw_ / n));
   // max(std_a / ta, std_w / tw) with one square root.
