@@ -62,6 +62,10 @@ class HeadingEstimator {
   // The same with the tilt given as sin(roll), cos(roll), cos(pitch) (saves the trigonometry).
   double update(double dt, const Eigen::Vector3d& gyro, double sin_roll, double cos_roll,
                 double cos_pitch, bool stationary);
+  // The same with 1 / cos(pitch) given as well (the pipeline has it already: no second
+  // division); inv_cos_pitch must be 1.0 / cos_pitch wherever |cos_pitch| > 1e-3.
+  double update(double dt, const Eigen::Vector3d& gyro, double sin_roll, double cos_roll,
+                double cos_pitch, double inv_cos_pitch, bool stationary);
   // Magnetometer sample [any unit, body axes] taken at the same roll and pitch. Returns whether
   // it was accepted (false when aiding is off or the field is disturbed).
   bool updateMagnetometer(double dt, const Eigen::Vector3d& mag, double roll, double pitch);
@@ -93,6 +97,9 @@ class HeadingEstimator {
   void propagate(double dt, double gain);
 
   HeadingConfig config_;
+  // Squares of the noise densities (products with them are evaluated in the same order as
+  // when written out with the config's values).
+  double noise_density2_, bias_random_walk2_;
   std::deque<Provisional> provisional_;
   double clock_ = 0.0;  // [s] sum of the dt seen
   double yaw_;
@@ -107,7 +114,15 @@ class HeadingEstimator {
 
 double wrapAngleSlow(double a);      // wrapAngle outside [-pi, pi)
 inline double wrapAngle(double a) {  // to [-pi, pi)
-  return (a >= -M_PI && a < M_PI) ? a : wrapAngleSlow(a);
+  if (a >= -M_PI && a < M_PI) return a;
+  // One turn off (the unwrapped yaw after a U-turn: every sample from then on): the same
+  // operations as wrapAngleSlow's with its whole number of turns 1 or -1, without its floor (a
+  // libm call on baseline x86-64). Bit for bit the same result.
+  if (a >= -2.0 * M_PI && a <= 2.0 * M_PI) {
+    a += a > 0.0 ? -2.0 * M_PI : 2.0 * M_PI;
+    return a >= M_PI ? a - 2.0 * M_PI : a;
+  }
+  return wrapAngleSlow(a);
 }
 
 }  // namespace pdr_fusion

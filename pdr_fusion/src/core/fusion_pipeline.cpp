@@ -70,6 +70,12 @@ const PipelineConfig& validated(const PipelineConfig& c) {
   validate(c);
   return c;
 }
+
+// The identity model's correct() returns its input unchanged (y - 0, / 1, - 0 * u: exact for
+// finite y): skipped per sample when no calibration is set.
+bool isIdentity(const SensorErrorModel& m) {
+  return m.scale == Eigen::Vector3d::Ones() && m.bias.isZero(0.0) && m.nonorthogonality.isZero(0.0);
+}
 }  // namespace
 
 FusionPipeline::FusionPipeline(const PipelineConfig& config)
@@ -78,8 +84,11 @@ FusionPipeline::FusionPipeline(const PipelineConfig& config)
       heading_(config.heading),
       moving_(config.moving),
       steps_(config.steps) {
+  accel_identity_ = isIdentity(config_.accel_calibration);
+  gyro_identity_ = isIdentity(config_.gyro_calibration);
   gyro_to_accel_frame_.setIdentity();
   const double angle = config_.gyro_frame_rotation.norm();
+  gyro_frame_identity_ = !(angle > 0.0);
   if (angle > 0.0) {
     gyro_to_accel_frame_ = Eigen::AngleAxisd(angle, config_.gyro_frame_rotation / angle)
                                .toRotationMatrix()
@@ -152,24 +161,27 @@ std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
     ++counters_.non_finite;
     return std::nullopt;
   }
-  std::vector<StepEvent> bridged;
-  const auto dt_opt = advanceTime(s.t, bridged);
+  // The output is built in place (it is some 250 bytes: no copy into the optional at return).
+  std::optional<PipelineOutput> result(std::in_place);
+  PipelineOutput& out = *result;
+  const auto dt_opt = advanceTime(s.t, out.steps);
   if (!dt_opt) return std::nullopt;
   const double dt = *dt_opt;
   ++counters_.samples;
 
-  const Eigen::Vector3d accel = config_.accel_calibration.correct(s.accel);
-  const Eigen::Vector3d gyro =
-      has_gyro ? (gyro_to_accel_frame_ * config_.gyro_calibration.correct(*s.gyro)).eval()
-               : Eigen::Vector3d::Zero().eval();
-  PipelineOutput out;
+  const Eigen::Vector3d accel =
+      accel_identity_ ? s.accel : config_.accel_calibration.correct(s.accel);
+  Eigen::Vector3d gyro = Eigen::Vector3d::Zero();
+  if (has_gyro) {
+    gyro = gyro_identity_ ? *s.gyro : config_.gyro_calibration.correct(*s.gyro);
+    if (!gyro_frame_identity_) gyro = gyro_to_accel_frame_ * gyro;
+  }
   out.t = s.t;
-  out.steps = std::move(bridged);
   out.accel = accel;
   // The tilt filter's bias integral learns only while not walking (moving index of the previous
   // sample; see AttitudeFilter::update).
   out.initialised = attitude_.update(dt, accel, gyro, !(moving_.index() > 0.0), has_gyro);
-  if (!out.initialised) return out;
+  if (!out.initialised) return result;
 
   if (!have_mount_) {
     q_mount_ = attitude_.quaternion();
@@ -211,7 +223,7 @@ std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
     }
     const bool stationary = still_time_ >= config_.heading.stationary_hold &&
                             s.t - steps_.lastStepTime() >= config_.heading.step_quiet_time;
-    yaw = heading_.update(dt, gyro_level, sin_roll, cos_roll, cos_pitch, stationary);
+    yaw = heading_.update(dt, gyro_level, sin_roll, cos_roll, cos_pitch, inv_cp, stationary);
     out.stationary = heading_.learning();
     if (s.mag) {
       if (s.mag->allFinite()) {
@@ -244,7 +256,7 @@ std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
   const double fwd_norm = fwd.norm();
   if (fwd_norm > 0.1) last_forward_ = fwd / fwd_norm;
   stepStage(s.t, dt, accel, out.gyro, has_gyro, q, yaw_var, has_gyro, true, out);
-  return out;
+  return result;
 }
 
 std::optional<PipelineOutput> FusionPipeline::processOriented(const OrientedSample& s) {
@@ -253,13 +265,12 @@ std::optional<PipelineOutput> FusionPipeline::processOriented(const OrientedSamp
     ++counters_.non_finite;
     return std::nullopt;
   }
-  std::vector<StepEvent> bridged;
-  const auto dt_opt = advanceTime(s.t, bridged);
+  std::optional<PipelineOutput> result(std::in_place);
+  PipelineOutput& out = *result;
+  const auto dt_opt = advanceTime(s.t, out.steps);
   if (!dt_opt) return std::nullopt;
   ++counters_.samples;
-  PipelineOutput out;
   out.t = s.t;
-  out.steps = std::move(bridged);
   out.initialised = true;
   out.accel = s.accel;
   out.gyro = s.gyro;
@@ -268,7 +279,7 @@ std::optional<PipelineOutput> FusionPipeline::processOriented(const OrientedSamp
                                  1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
   stepStage(s.t, *dt_opt, s.accel, s.gyro, s.has_gyro, q, s.yaw_variance, s.heading_valid, false,
             out);
-  return out;
+  return result;
 }
 
 Eigen::Vector3d PipelineOutput::euler() const {

@@ -18,6 +18,8 @@ HeadingEstimator::HeadingEstimator(const HeadingConfig& config)
     : config_(config), yaw_(config.initial_yaw) {
   validate(config_);
   p_bb_ = config_.initial_bias_sigma * config_.initial_bias_sigma;
+  noise_density2_ = config_.gyro_noise_density * config_.gyro_noise_density;
+  bias_random_walk2_ = config_.bias_random_walk * config_.bias_random_walk;
 }
 
 void HeadingEstimator::reset() {
@@ -38,7 +40,7 @@ double HeadingEstimator::update(double dt, const Eigen::Vector3d& gyro, double r
 
 void HeadingEstimator::propagate(double dt, double gain) {
   // Covariance of [yaw, b] with yaw_dot = rate - b_err: F = [[1, -dt], [0, 1]].
-  const double arw = config_.gyro_noise_density * config_.gyro_noise_density * gain * gain;
+  const double arw = noise_density2_ * gain * gain;
   p_yy_ += dt * (-2.0 * gain * p_yb_) + dt * dt * gain * gain * p_bb_ + arw * dt;
   p_yb_ -= dt * gain * p_bb_;
 }
@@ -65,15 +67,21 @@ void HeadingEstimator::dropProvisional(double gain) {
 
 double HeadingEstimator::update(double dt, const Eigen::Vector3d& gyro, double sin_roll,
                                 double cos_roll, double cos_pitch, bool stationary) {
+  return update(dt, gyro, sin_roll, cos_roll, cos_pitch,
+                std::abs(cos_pitch) > 1e-3 ? 1.0 / cos_pitch : 0.0, stationary);
+}
+
+double HeadingEstimator::update(double dt, const Eigen::Vector3d& gyro, double sin_roll,
+                                double cos_roll, double cos_pitch, double inv_cos_pitch,
+                                bool stationary) {
   if (!(dt > 0.0)) return yaw();
   clock_ += dt;
   const Eigen::Vector3d wc = gyro - bias_;
   learning_ =
       stationary && wc.squaredNorm() < config_.bias_rate_threshold * config_.bias_rate_threshold;
-  const double cp = cos_pitch;
   double rate = 0.0, gain = 1.0;
-  if (std::abs(cp) > 1e-3) {
-    const double inv_cp = 1.0 / cp;
+  if (std::abs(cos_pitch) > 1e-3) {
+    const double inv_cp = inv_cos_pitch;
     rate = (sin_roll * wc.y() + cos_roll * wc.z()) * inv_cp;
     gain = std::abs(inv_cp);
   } else {
@@ -91,8 +99,7 @@ double HeadingEstimator::update(double dt, const Eigen::Vector3d& gyro, double s
     yaw_ += rate * dt;
     propagate(dt, gain);
   }
-  const double brw = config_.bias_random_walk * config_.bias_random_walk;
-  p_bb_ += brw * dt;
+  p_bb_ += bias_random_walk2_ * dt;
   return yaw();
 }
 

@@ -9,6 +9,8 @@ namespace pdr_fusion {
 
 MovingDetector::MovingDetector(const MovingDetectorConfig& config) : config_(config) {
   validate(config_);
+  accel_threshold2_ = config_.accel_std_threshold * config_.accel_std_threshold;
+  gyro_threshold2_ = config_.gyro_std_threshold * config_.gyro_std_threshold;
 }
 
 void MovingDetector::reset() {
@@ -46,10 +48,8 @@ double MovingDetector::update(double t, const Eigen::Vector3d& accel, const Eige
   const double var_a = std::max(0.0, saa_ / n - (sa_ / n) * (sa_ / n));
   const double var_w = std::max(0.0, sww_ / n - (sw_ / n) * (sw_ / n));
   // max(std_a / ta, std_w / tw) with one square root.
-  double ratio2 = var_a / (config_.accel_std_threshold * config_.accel_std_threshold);
-  if (has_gyro) {
-    ratio2 = std::max(ratio2, var_w / (config_.gyro_std_threshold * config_.gyro_std_threshold));
-  }
+  double ratio2 = var_a / accel_threshold2_;
+  if (has_gyro) ratio2 = std::max(ratio2, var_w / gyro_threshold2_);
   index_ = std::sqrt(ratio2) - 1.0;
   return index_;
 }
