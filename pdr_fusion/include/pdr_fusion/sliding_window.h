@@ -3,7 +3,6 @@
 // slides). Used by the moving detector's variance window and the attitude's gravity window.
 #pragma once
 
-#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -19,29 +18,29 @@ class SlidingWindow {
 
   // Appends `value` as the newest sample (amortised O(1)).
   void pushBack(const T& value) {
-    if (size_ == ring_.size()) grow();
-    std::size_t tail = head_ + size_;
-    if (tail >= ring_.size()) tail -= ring_.size();
-    ring_[tail] = value;
+    if (size_ == capacity_) grow();
+    // The capacity is a power of two: wrapping is a mask (every sample, twice per window).
+    ring_[(head_ + size_) & (capacity_ - 1)] = value;
     ++size_;
   }
   // Drops the oldest sample; the window must not be empty.
   void popFront() {
-    if (++head_ == ring_.size()) head_ = 0;
+    head_ = (head_ + 1) & (capacity_ - 1);
     --size_;
   }
 
  private:
   void grow() {
-    std::vector<T> bigger;
-    bigger.reserve(std::max<std::size_t>(64, 2 * ring_.size()));
-    for (std::size_t i = 0; i < size_; ++i) bigger.push_back(ring_[(head_ + i) % ring_.size()]);
-    bigger.resize(bigger.capacity());
+    const std::size_t bigger_capacity = capacity_ == 0 ? 64 : 2 * capacity_;
+    std::vector<T> bigger(bigger_capacity);
+    for (std::size_t i = 0; i < size_; ++i) bigger[i] = ring_[(head_ + i) & (capacity_ - 1)];
     ring_.swap(bigger);
+    capacity_ = bigger_capacity;
     head_ = 0;
   }
 
   std::vector<T> ring_;
+  std::size_t capacity_ = 0;  // ring_.size(), a power of two (or 0)
   std::size_t head_ = 0, size_ = 0;
 };
 
