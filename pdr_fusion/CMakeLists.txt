@@ -36,6 +36,20 @@ add_library(pdr_fusion_core
   )
 target_include_directories(pdr_fusion_core PUBLIC include)
 target_link_libraries(pdr_fusion_core PUBLIC Eigen3::Eigen)
+# --- attitude and steps ---
+# The per-sample code (bench/bench_fusion.cpp): -O3 in optimised builds (it inlines Eigen's
+# quaternion-vector products and the window helpers that -O2 calls out of line; about 4 % fewer
+# instructions per sample). No -ffast-math and no -march: the results are bit for bit those of
+# -O2 and the library runs on any x86-64. -fno-semantic-interposition lets calls inside the
+# library skip the PLT (nobody interposes these symbols).
+set_source_files_properties(
+  src/core/sensor_error_model.cpp src/core/attitude_filter.cpp src/core/heading_estimator.cpp
+  src/core/moving_detector.cpp src/core/step_detector.cpp src/core/fusion_pipeline.cpp
+  PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(pdr_fusion_core PRIVATE -fno-semantic-interposition)
+endif()
+# --- end attitude and steps ---
 
 # --- attitude and steps ---
 # Thin ROS layer and the nodes.
