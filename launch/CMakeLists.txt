@@ -4,8 +4,9 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 
-find_package(catkin REQUIRED COMPONENTS roscpp rosbag tf2_ros geometry_msgs nav_msgs sensor_msgs std_msgs visualization_msgs pdr_msgs pdr_sim pdr_driver
-  pdr_localization pdr_fusion pdr_fuzzy roslaunch diagnostic_msgs)
+find_package(catkin REQUIRED COMPONENTS roscpp rosbag tf2_ros geometry_msgs nav_msgs sensor_msgs
+  std_msgs visualization_msgs diagnostic_msgs roslaunch nodelet pdr_msgs pdr_sim pdr_driver
+  pdr_localization pdr_fusion pdr_fuzzy)
 catkin_package(CATKIN_DEPENDS roscpp tf2_ros geometry_msgs nav_msgs)
 
 add_executable(static_transform src/static_transform_node.cpp)
@@ -35,14 +36,11 @@ target_include_directories(pdr_report PRIVATE include ${catkin_INCLUDE_DIRS})
 target_link_libraries(pdr_report pdr_launch_core ${catkin_LIBRARIES})
 add_dependencies(pdr_report ${catkin_EXPORTED_TARGETS})
 
-# --- nodelets ---
 # nodelet_pipeline: a nodelet manager that loads the pipeline's nodelets itself (one process).
-find_package(nodelet REQUIRED)
 add_executable(nodelet_pipeline src/nodelet_pipeline_node.cpp)
-target_include_directories(nodelet_pipeline PRIVATE ${catkin_INCLUDE_DIRS} ${nodelet_INCLUDE_DIRS})
+target_include_directories(nodelet_pipeline PRIVATE ${catkin_INCLUDE_DIRS})
 target_compile_definitions(nodelet_pipeline PRIVATE BOOST_BIND_GLOBAL_PLACEHOLDERS)
-target_link_libraries(nodelet_pipeline ${catkin_LIBRARIES} ${nodelet_LIBRARIES})
-# --- end nodelets ---
+target_link_libraries(nodelet_pipeline ${catkin_LIBRARIES})
 
 get_filename_component(PDR_LAUNCH_DIR "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
 
@@ -97,7 +95,6 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_shipped_maps ${pdr_localization_LIBRARIES} gtest_main)
   target_compile_definitions(test_shipped_maps PRIVATE PDR_MAPS_DIR="${PDR_LAUNCH_DIR}/../maps")
 
-  # --- nodelets ---
   # The end-to-end test again with one process per component (the file above: one manager).
   add_rostest(test/demo_end_to_end_separate.test DEPENDENCIES test_demo_end_to_end)
   roslaunch_add_file_check(pipeline.launch nodelets:=false)
@@ -110,7 +107,6 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_nodelet_equivalence ${catkin_EXPORTED_TARGETS})
   target_compile_definitions(test_nodelet_equivalence PRIVATE
     PDR_SIMULATE_EXE="${CATKIN_DEVEL_PREFIX}/lib/pdr_sim/pdr_simulate")
-  # --- end nodelets ---
 
   # The paper's Table 3 in simulation: simulator -> fusion pipeline -> tuned fuzzy base.
   catkin_add_gtest(test_table3 test/test_table3.cpp TIMEOUT 300)

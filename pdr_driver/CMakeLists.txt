@@ -5,7 +5,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(catkin REQUIRED COMPONENTS roscpp sensor_msgs std_msgs diagnostic_updater
-  diagnostic_msgs rosbag pdr_msgs)
+  diagnostic_msgs rosbag pdr_msgs nodelet pluginlib)
 find_package(Eigen3 REQUIRED)
 
 catkin_package(
@@ -53,19 +53,13 @@ add_dependencies(pdr_driver_ros ${catkin_EXPORTED_TARGETS})
 add_executable(imu_driver src/ros/imu_driver_node.cpp)
 target_link_libraries(imu_driver pdr_driver_ros)
 
-# --- nodelets ---
-# imu_driver as a nodelet (pdr_driver/ImuDriverNodelet, nodelet_plugins.xml): the same class.
-find_package(nodelet REQUIRED)
-find_package(pluginlib REQUIRED)
+# imu_driver as a nodelet (pdr_driver/ImuDriverNodelet in nodelet_plugins.xml): the same class.
 add_library(pdr_driver_nodelets src/ros/imu_driver_nodelet.cpp)
-target_include_directories(pdr_driver_nodelets PRIVATE ${nodelet_INCLUDE_DIRS}
-  ${pluginlib_INCLUDE_DIRS})
+# pluginlib's headers include boost/bind.hpp, which warns unless told where the placeholders live.
 target_compile_definitions(pdr_driver_nodelets PRIVATE BOOST_BIND_GLOBAL_PLACEHOLDERS)
-target_link_libraries(pdr_driver_nodelets pdr_driver_ros ${nodelet_LIBRARIES}
-  ${pluginlib_LIBRARIES})
+target_link_libraries(pdr_driver_nodelets pdr_driver_ros)
 install(TARGETS pdr_driver_nodelets LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-# --- end nodelets ---
 
 add_executable(pdr_import src/ros/pdr_import_main.cpp)
 target_include_directories(pdr_import PRIVATE include ${catkin_INCLUDE_DIRS})

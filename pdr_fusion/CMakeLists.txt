@@ -4,15 +4,12 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 
-# --- attitude and steps ---
 # pdr_driver: its ROS layer's MessagePool, shared by the fusion nodes.
 find_package(catkin REQUIRED COMPONENTS roscpp sensor_msgs std_msgs pdr_msgs pdr_driver
-  diagnostic_updater rosbag)
-# --- end attitude and steps ---
+  diagnostic_updater rosbag nodelet pluginlib)
 find_package(Eigen3 REQUIRED)
-# --- attitude and steps ---
 find_package(yaml-cpp REQUIRED)
-# --- end attitude and steps ---
+find_package(PNG REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -20,25 +17,35 @@ catkin_package(
   CATKIN_DEPENDS roscpp sensor_msgs pdr_msgs pdr_driver
   DEPENDS EIGEN3)
 
-# ROS-free core: std + Eigen only.
+# ROS-free core: std + Eigen only. The sensor error model, attitude, heading, moving detection,
+# steps and the pipeline that chains them; static-interval detection and the calibration fits.
 add_library(pdr_fusion_core
   src/core/sensor_error_model.cpp
-# --- attitude and steps ---
   src/core/attitude_filter.cpp
   src/core/heading_estimator.cpp
   src/core/moving_detector.cpp
   src/core/step_detector.cpp
   src/core/fusion_pipeline.cpp
   src/core/config_validation.cpp
-  src/core/step_length_model.cpp
-  src/core/dead_reckoning.cpp
-# --- end attitude and steps ---
-  )
+  src/core/calibration/calibration_types.cpp
+  src/core/calibration/robust_least_squares.cpp
+  src/core/calibration/static_detector.cpp
+  src/core/calibration/accel_calibration.cpp
+  src/core/calibration/gyro_calibration.cpp)
 target_include_directories(pdr_fusion_core PUBLIC include)
 target_link_libraries(pdr_fusion_core PUBLIC Eigen3::Eigen)
 
-# --- attitude and steps ---
-# Thin ROS layer and the nodes.
+# pdr_fusion_io: calibration files (recordings in, YAML out and back, PNG plot); std + yaml-cpp +
+# libpng, no ROS. Linked by pdr_calibrate, the attitude node and the offline runner.
+add_library(pdr_fusion_io
+  src/io/calibration_io.cpp
+  src/io/norm_error_plot.cpp)
+target_include_directories(pdr_fusion_io PUBLIC include)
+target_link_libraries(pdr_fusion_io PUBLIC pdr_fusion_core yaml-cpp PRIVATE PNG::PNG)
+
+# Thin ROS layer, the nodes, and the same classes as nodelets (pdr_fusion/AttitudeNodelet,
+# pdr_fusion/StepNodelet in nodelet_plugins.xml). The offline runner (pdr_offline) is in
+# pdr_localization, with the particle filter.
 add_library(pdr_fusion_ros
   src/ros/param_loader.cpp
   src/ros/attitude_ros.cpp
@@ -51,39 +58,34 @@ add_executable(attitude_node src/ros/attitude_node.cpp)
 target_link_libraries(attitude_node pdr_fusion_ros)
 add_executable(step_node src/ros/step_node.cpp)
 target_link_libraries(step_node pdr_fusion_ros)
-
-# The offline runner (pdr_offline) is in pdr_localization, with the particle filter.
-install(TARGETS attitude_node step_node
-  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-# --- end attitude and steps ---
-
-# --- nodelets ---
-# attitude and steps as nodelets (pdr_fusion/AttitudeNodelet, pdr_fusion/StepNodelet, declared
-# in nodelet_plugins.xml): the same classes as the nodes above, loaded into a manager.
-find_package(nodelet REQUIRED)
-find_package(pluginlib REQUIRED)
 add_library(pdr_fusion_nodelets src/ros/fusion_nodelets.cpp)
-target_include_directories(pdr_fusion_nodelets PRIVATE ${nodelet_INCLUDE_DIRS}
-  ${pluginlib_INCLUDE_DIRS})
+# pluginlib's headers include boost/bind.hpp, which warns unless told where the placeholders live.
 target_compile_definitions(pdr_fusion_nodelets PRIVATE BOOST_BIND_GLOBAL_PLACEHOLDERS)
-target_link_libraries(pdr_fusion_nodelets pdr_fusion_ros ${nodelet_LIBRARIES}
-  ${pluginlib_LIBRARIES})
+target_link_libraries(pdr_fusion_nodelets pdr_fusion_ros)
+
+# The calibration tool (reads bags through the rosbag C++ API).
+add_executable(pdr_calibrate src/tools/calibrate_main.cpp)
+target_include_directories(pdr_calibrate PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(pdr_calibrate pdr_fusion_io ${catkin_LIBRARIES})
+
+install(TARGETS attitude_node step_node pdr_calibrate
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS pdr_fusion_nodelets LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-# --- end nodelets ---
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(test_sensor_error_model test/test_sensor_error_model.cpp)
-  target_link_libraries(test_sensor_error_model pdr_fusion_core gtest_main)
-
-  # --- attitude and steps ---
+  # Real recordings beside the repository (the package is reached through a symlink); tests that
+  # need them skip with a message when the folder is absent.
   get_filename_component(PDR_FUSION_REAL_DIR "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
   set(PDR_DATASETS_DIR "${PDR_FUSION_REAL_DIR}/../../shared/datasets")
   add_library(pdr_fusion_test_support test/support/xsens_reader.cpp)
   target_include_directories(pdr_fusion_test_support PUBLIC test/support)
   target_link_libraries(pdr_fusion_test_support PUBLIC Eigen3::Eigen)
+
+  catkin_add_gtest(test_sensor_error_model test/test_sensor_error_model.cpp)
+  target_link_libraries(test_sensor_error_model pdr_fusion_core gtest_main)
   foreach(t attitude_filter heading_estimator moving_detector step_detector fusion_pipeline
-      config_validation step_length_model xsens_reader)
+      config_validation xsens_reader)
     catkin_add_gtest(test_${t} test/test_${t}.cpp)
     target_include_directories(test_${t} PRIVATE test)
     target_link_libraries(test_${t} pdr_fusion_core pdr_fusion_test_support gtest_main)
@@ -92,6 +94,36 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_ipol_gait pdr_fusion_core pdr_fusion_test_support gtest_main)
   target_compile_definitions(test_ipol_gait PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}")
 
+  foreach(t static_detector accel gyro real_data)
+    catkin_add_gtest(test_calibration_${t} test/test_calibration_${t}.cpp)
+    target_link_libraries(test_calibration_${t} pdr_fusion_core gtest_main)
+    target_include_directories(test_calibration_${t} PRIVATE test)
+    target_compile_definitions(test_calibration_${t} PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}")
+  endforeach()
+
+  # The calibration tool as a user runs it.
+  set(PDR_CALIBRATE_EXE "${CATKIN_DEVEL_PREFIX}/lib/pdr_fusion/pdr_calibrate")
+  catkin_add_gtest(test_calibration_io test/test_calibration_io.cpp)
+  target_link_libraries(test_calibration_io pdr_fusion_io gtest_main)
+  target_include_directories(test_calibration_io PRIVATE test)
+  target_compile_definitions(test_calibration_io PRIVATE PDR_CALIBRATE_EXE="${PDR_CALIBRATE_EXE}"
+    PDR_DATASETS_DIR="${PDR_DATASETS_DIR}")
+  add_dependencies(test_calibration_io pdr_calibrate)
+  catkin_add_gtest(test_calibration_independent test/test_calibration_independent.cpp)
+  target_link_libraries(test_calibration_independent yaml-cpp gtest_main)
+  target_compile_definitions(test_calibration_independent PRIVATE
+    PDR_CALIBRATE_EXE="${PDR_CALIBRATE_EXE}" PDR_TEST_DIR="${PDR_FUSION_REAL_DIR}/test"
+    PDR_DATASETS_DIR="${PDR_DATASETS_DIR}")
+  add_dependencies(test_calibration_independent pdr_calibrate)
+  catkin_add_gtest(test_calibration_tool_bag test/test_calibration_tool_bag.cpp)
+  target_include_directories(test_calibration_tool_bag PRIVATE test ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_calibration_tool_bag pdr_fusion_core yaml-cpp ${catkin_LIBRARIES}
+    gtest_main)
+  target_compile_definitions(test_calibration_tool_bag PRIVATE
+    PDR_CALIBRATE_EXE="${PDR_CALIBRATE_EXE}")
+  add_dependencies(test_calibration_tool_bag pdr_calibrate)
+
+  # The nodes under a master.
   find_package(rostest REQUIRED)
   add_rostest_gtest(test_fusion_nodes test/fusion_nodes.test test/test_fusion_nodes.cpp)
   target_include_directories(test_fusion_nodes PRIVATE test ${catkin_INCLUDE_DIRS})
@@ -103,83 +135,14 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_attitude_calibration pdr_fusion_core ${catkin_LIBRARIES})
   add_dependencies(test_attitude_calibration attitude_node ${catkin_EXPORTED_TARGETS})
   add_rostest(test/attitude_bad_calibration.test DEPENDENCIES attitude_node)
-  # --- end attitude and steps ---
 endif()
 
-# --- attitude and steps ---
 option(PDR_BUILD_BENCH "Build the Google Benchmark programs (make bench)" OFF)
 if(PDR_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_executable(bench_fusion bench/bench_fusion.cpp)
   target_link_libraries(bench_fusion pdr_fusion_core benchmark::benchmark)
-endif()
-# --- end attitude and steps ---
-
-# --- calibration ---
-# Static-interval detection, accelerometer and gyroscope calibration fits (ROS-free, in the core).
-target_sources(pdr_fusion_core PRIVATE
-  src/core/calibration/calibration_types.cpp
-  src/core/calibration/robust_least_squares.cpp
-  src/core/calibration/static_detector.cpp
-  src/core/calibration/accel_calibration.cpp
-  src/core/calibration/gyro_calibration.cpp)
-
-if(CATKIN_ENABLE_TESTING)
-  # PDR_DATASETS_DIR: set above (real recordings beside the repository).
-  foreach(t static_detector accel gyro real_data)
-    catkin_add_gtest(test_calibration_${t} test/test_calibration_${t}.cpp)
-    target_link_libraries(test_calibration_${t} pdr_fusion_core gtest_main)
-    target_include_directories(test_calibration_${t} PRIVATE test)
-    target_compile_definitions(test_calibration_${t} PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}")
-  endforeach()
-endif()
-
-# pdr_fusion_io: calibration files (recordings in, YAML out and back, PNG plot); std + yaml-cpp +
-# libpng, no ROS. Linked by pdr_calibrate, the attitude node and the offline runner.
-find_package(yaml-cpp REQUIRED)
-find_package(PNG REQUIRED)
-add_library(pdr_fusion_io
-  src/io/calibration_io.cpp
-  src/io/norm_error_plot.cpp)
-target_include_directories(pdr_fusion_io PUBLIC include)
-target_link_libraries(pdr_fusion_io PUBLIC pdr_fusion_core yaml-cpp PRIVATE PNG::PNG)
-
-# The calibration tool (reads bags through the rosbag C++ API).
-find_package(rosbag REQUIRED)
-add_executable(pdr_calibrate src/tools/calibrate_main.cpp)
-target_include_directories(pdr_calibrate PRIVATE ${rosbag_INCLUDE_DIRS} ${catkin_INCLUDE_DIRS})
-target_link_libraries(pdr_calibrate pdr_fusion_io ${rosbag_LIBRARIES} ${catkin_LIBRARIES})
-install(TARGETS pdr_calibrate RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-
-if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(test_calibration_io test/test_calibration_io.cpp)
-  target_link_libraries(test_calibration_io pdr_fusion_io gtest_main)
-  target_include_directories(test_calibration_io PRIVATE test)
-  target_compile_definitions(test_calibration_io PRIVATE
-    PDR_CALIBRATE_EXE="${CATKIN_DEVEL_PREFIX}/lib/pdr_fusion/pdr_calibrate"
-    PDR_DATASETS_DIR="${PDR_DATASETS_DIR}")
-  add_dependencies(test_calibration_io pdr_calibrate)
-  catkin_add_gtest(test_calibration_independent test/test_calibration_independent.cpp)
-  target_link_libraries(test_calibration_independent yaml-cpp gtest_main)
-  target_compile_definitions(test_calibration_independent PRIVATE
-    PDR_CALIBRATE_EXE="${CATKIN_DEVEL_PREFIX}/lib/pdr_fusion/pdr_calibrate"
-    PDR_TEST_DIR="${PDR_FUSION_REAL_DIR}/test"
-    PDR_DATASETS_DIR="${PDR_DATASETS_DIR}")
-  add_dependencies(test_calibration_independent pdr_calibrate)
-  catkin_add_gtest(test_calibration_tool_bag test/test_calibration_tool_bag.cpp)
-  target_include_directories(test_calibration_tool_bag PRIVATE test ${rosbag_INCLUDE_DIRS}
-    ${catkin_INCLUDE_DIRS})
-  target_link_libraries(test_calibration_tool_bag pdr_fusion_core yaml-cpp ${rosbag_LIBRARIES}
-    ${catkin_LIBRARIES} gtest_main)
-  target_compile_definitions(test_calibration_tool_bag PRIVATE
-    PDR_CALIBRATE_EXE="${CATKIN_DEVEL_PREFIX}/lib/pdr_fusion/pdr_calibrate")
-  add_dependencies(test_calibration_tool_bag pdr_calibrate)
-endif()
-
-if(PDR_BUILD_BENCH)
-  find_package(benchmark REQUIRED)
   add_executable(bench_calibration bench/bench_calibration.cpp)
   target_link_libraries(bench_calibration pdr_fusion_core benchmark::benchmark)
   target_include_directories(bench_calibration PRIVATE test)
 endif()
-# --- end calibration ---

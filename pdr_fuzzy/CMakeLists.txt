@@ -5,7 +5,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(catkin REQUIRED COMPONENTS roscpp roslib pdr_msgs diagnostic_updater diagnostic_msgs
-  rosbag sensor_msgs pdr_fusion pdr_driver)
+  rosbag sensor_msgs pdr_fusion pdr_driver nodelet pluginlib)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
@@ -36,19 +36,13 @@ add_dependencies(pdr_fuzzy_ros ${catkin_EXPORTED_TARGETS})
 add_executable(step_length_node src/step_length_node.cpp)
 target_link_libraries(step_length_node pdr_fuzzy_ros)
 
-# --- nodelets ---
-# step_length_node as a nodelet (pdr_fuzzy/StepLengthNodelet, nodelet_plugins.xml).
-find_package(nodelet REQUIRED)
-find_package(pluginlib REQUIRED)
+# step_length_node as a nodelet (pdr_fuzzy/StepLengthNodelet in nodelet_plugins.xml).
 add_library(pdr_fuzzy_nodelets src/ros/step_length_nodelet.cpp)
-target_include_directories(pdr_fuzzy_nodelets PRIVATE ${nodelet_INCLUDE_DIRS}
-  ${pluginlib_INCLUDE_DIRS})
+# pluginlib's headers include boost/bind.hpp, which warns unless told where the placeholders live.
 target_compile_definitions(pdr_fuzzy_nodelets PRIVATE BOOST_BIND_GLOBAL_PLACEHOLDERS)
-target_link_libraries(pdr_fuzzy_nodelets pdr_fuzzy_ros ${nodelet_LIBRARIES}
-  ${pluginlib_LIBRARIES})
+target_link_libraries(pdr_fuzzy_nodelets pdr_fuzzy_ros)
 install(TARGETS pdr_fuzzy_nodelets LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-# --- end nodelets ---
 
 # Tools (./pdr tune-step-length finds them in devel/lib/pdr_fuzzy).
 # Reads steps.csv, raw IMU CSV and bags (step events, or imu/data_raw through pdr_fusion's pipeline).

@@ -8,7 +8,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # the other packages' cores and reads and writes bags).
 find_package(catkin REQUIRED COMPONENTS roscpp std_msgs std_srvs geometry_msgs nav_msgs tf2
   tf2_ros diagnostic_updater diagnostic_msgs pdr_msgs rosbag roslib sensor_msgs tf2_msgs
-  pdr_fusion pdr_fuzzy pdr_driver)
+  pdr_fusion pdr_fuzzy pdr_driver nodelet pluginlib)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(octomap REQUIRED)
@@ -62,19 +62,13 @@ target_link_libraries(dead_reckoning pdr_localization_ros)
 add_executable(particle_filter src/particle_filter_node.cpp)
 target_link_libraries(particle_filter pdr_localization_ros)
 
-# --- nodelets ---
 # map_loader, dead_reckoning and particle_filter as nodelets (nodelet_plugins.xml).
-find_package(nodelet REQUIRED)
-find_package(pluginlib REQUIRED)
 add_library(pdr_localization_nodelets src/ros/localization_nodelets.cpp)
-target_include_directories(pdr_localization_nodelets PRIVATE ${nodelet_INCLUDE_DIRS}
-  ${pluginlib_INCLUDE_DIRS})
+# pluginlib's headers include boost/bind.hpp, which warns unless told where the placeholders live.
 target_compile_definitions(pdr_localization_nodelets PRIVATE BOOST_BIND_GLOBAL_PLACEHOLDERS)
-target_link_libraries(pdr_localization_nodelets pdr_localization_ros ${nodelet_LIBRARIES}
-  ${pluginlib_LIBRARIES})
+target_link_libraries(pdr_localization_nodelets pdr_localization_ros)
 install(TARGETS pdr_localization_nodelets LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-# --- end nodelets ---
 
 # The offline runner's processing: the nodes' cores chained as their topics chain them (ROS-free;
 # the one library of this package that links the other packages' cores).

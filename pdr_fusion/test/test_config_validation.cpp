@@ -2,7 +2,6 @@
 
 #include "pdr_fusion/config_error.h"
 #include "pdr_fusion/fusion_pipeline.h"
-#include "pdr_fusion/step_length_model.h"
 
 namespace pdr_fusion {
 namespace {
@@ -16,10 +15,7 @@ std::string errorOf(const PipelineConfig& c) {
   return "";
 }
 
-TEST(ConfigValidation, DefaultsAreValid) {
-  EXPECT_EQ(errorOf(PipelineConfig{}), "");
-  EXPECT_NO_THROW(validate(StepLengthConfig{}));
-}
+TEST(ConfigValidation, DefaultsAreValid) { EXPECT_EQ(errorOf(PipelineConfig{}), ""); }
 
 TEST(ConfigValidation, MessagesNameParameterValueAndRange) {
   PipelineConfig c;

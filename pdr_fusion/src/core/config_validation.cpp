@@ -9,7 +9,6 @@
 #include "pdr_fusion/heading_estimator.h"
 #include "pdr_fusion/moving_detector.h"
 #include "pdr_fusion/step_detector.h"
-#include "pdr_fusion/step_length_model.h"
 
 namespace pdr_fusion {
 namespace {
@@ -115,15 +114,6 @@ void validate(const StepDetectorConfig& c, const std::string& p) {
       throw ConfigError(std::string(e.what()) + " (or 0 = off)");
     }
   }
-}
-
-void validate(const StepLengthConfig& c, const std::string& p) {
-  closed(p + "walker_height", c.walker_height, 0.5, 2.5);
-  openClosed(p + "ratio", c.ratio, 0.0, 1.0);
-  openClosed(p + "reference_frequency", c.reference_frequency, 0.0, 5.0);
-  openClosed(p + "min_ratio", c.min_ratio, 0.0, c.ratio);
-  closed(p + "max_ratio", c.max_ratio, c.ratio, 1.5);
-  closed(p + "relative_sigma", c.relative_sigma, 0.0, 1.0);
 }
 
 void validate(const PipelineConfig& c) {

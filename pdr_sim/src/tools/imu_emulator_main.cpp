@@ -9,13 +9,13 @@
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
-#include <cstdlib>
 #include <ctime>
 #include <iostream>
 #include <memory>
 #include <string>
 
 #include "pdr_driver/command_line.h"
+#include "pdr_driver/transport.h"
 #include "pdr_sim/emulator/emulator_link.h"
 #include "pdr_sim/emulator/fault_injector.h"
 #include "pdr_sim/emulator/sample_encoder.h"
@@ -136,18 +136,15 @@ int main(int argc, char** argv) {
   if (pty == !tcp.empty()) cli.fail("give one of --pty or --tcp");
   if (!link_path.empty() && !pty) cli.fail("--link goes with --pty");
   if (const std::string e = faults.validate(); !e.empty()) cli.fail(e);
-  std::string host = "127.0.0.1";
-  int port = 0;
+  // --tcp [HOST:]PORT is the driver's tcp:// URL without the scheme (host 127.0.0.1 by default).
+  pdr_driver::PortSpec listen;
   if (!tcp.empty()) {
-    const auto colon = tcp.rfind(':');
-    if (colon != std::string::npos) host = tcp.substr(0, colon);
-    const std::string digits = colon == std::string::npos ? tcp : tcp.substr(colon + 1);
-    char* end = nullptr;
-    const long p = std::strtol(digits.c_str(), &end, 10);
-    if (digits.empty() || *end != '\0' || p < 1 || p > 65535 || host.empty()) {
-      cli.fail("--tcp: '" + tcp + "' is not [HOST:]PORT with PORT in [1, 65535]");
+    const bool has_host = tcp.find(':') != std::string::npos;
+    std::string error;
+    if (!pdr_driver::parsePortUrl("tcp://" + (has_host ? tcp : "127.0.0.1:" + tcp), listen,
+                                  error)) {
+      cli.fail("--tcp: '" + tcp + "' is not [HOST:]PORT with PORT in [1, 65535] (" + error + ")");
     }
-    port = static_cast<int>(p);
   }
 
   std::signal(SIGINT, onSignal);
@@ -170,7 +167,7 @@ int main(int argc, char** argv) {
     if (pty) {
       link = std::make_unique<pdr_sim::PtyLink>(link_path);
     } else {
-      link = std::make_unique<pdr_sim::TcpLink>(host, port);
+      link = std::make_unique<pdr_sim::TcpLink>(listen.host, listen.tcp_port);
     }
     pdr_sim::SampleEncoder encoder(protocol, rate);
     pdr_sim::FaultInjector injector(faults, fault_seed);
