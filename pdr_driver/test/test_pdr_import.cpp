@@ -108,6 +108,48 @@ TEST(PdrImport, XsensWithGapsAndMag) {
   std::remove(out.c_str());
 }
 
+TEST(PdrImport, IndoorLocationTraceWithWaypoints) {
+  const std::string in = tempPath(".txt"), out = tempPath(".bag"), wp = tempPath(".csv");
+  std::ofstream(in) << "#\tSiteName:Mall\tFloorName:F1\n"
+                       "1574572522291\tTYPE_WAYPOINT\t208.5\t216.25\n"
+                       "1574572522400\tTYPE_ACCELEROMETER\t0.5\t-0.25\t9.75\t2\n"
+                       "1574572522400\tTYPE_GYROSCOPE\t0.1\t0.2\t-0.3\t3\n"
+                       "1574572522400\tTYPE_MAGNETIC_FIELD\t-31.0\t-5.0\t-24.0\t3\n"
+                       "1574572522420\tTYPE_ACCELEROMETER\t1.5\t0.75\t8.75\t2\n"
+                       "1574572522420\tTYPE_GYROSCOPE\t0.3\t0.4\t-0.1\t3\n"
+                       "1574572522420\tTYPE_MAGNETIC_FIELD\t-33.0\t-7.0\t-22.0\t3\n"
+                       "1574572522420\tTYPE_WIFI\tssid\tbssid\t-80\t2412\t1574572522000\n";
+  const ToolRun r = run("--format indoor-location --waypoints-out " + wp + " " + in + " " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("TYPE_WIFI: 1 lines not imported"), std::string::npos) << r.output;
+  rosbag::Bag bag(out, rosbag::bagmode::Read);
+  std::vector<double> stamps;
+  int mags = 0;
+  for (const auto& m : rosbag::View(bag)) {
+    if (auto imu = m.instantiate<sensor_msgs::Imu>()) {
+      stamps.push_back(imu->header.stamp.toSec());
+      EXPECT_NE(imu->angular_velocity_covariance[0], -1.0);  // it has a gyro
+    }
+    if (auto f = m.instantiate<sensor_msgs::MagneticField>()) {
+      if (++mags == 2) {
+        EXPECT_NEAR(f->magnetic_field.y, -7e-6, 1e-15);
+      }
+    }
+  }
+  ASSERT_EQ(stamps.size(), 2u);
+  EXPECT_EQ(mags, 2);
+  EXPECT_NEAR(stamps[0], 1574572522.400, 1e-6);  // Unix stamps kept (time offset 0)
+  bag.close();
+  std::ifstream w(wp);
+  std::string header, row;
+  std::getline(w, header);
+  std::getline(w, row);
+  EXPECT_EQ(header, "t,x,y");
+  EXPECT_EQ(row, "1574572522.291,208.5,216.25");
+  EXPECT_EQ(run("--format csv --waypoints-out " + wp + " " + in + " " + out).status, 2);
+  for (const std::string& p : {in, out, wp}) std::remove(p.c_str());
+}
+
 TEST(PdrImport, ErrorsAndExitCodes) {
   EXPECT_EQ(run("--help").status, 0);
   ToolRun r = run("--format csv only_one_arg");

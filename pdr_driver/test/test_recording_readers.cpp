@@ -3,9 +3,11 @@
 #include <stdlib.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "pdr_driver/pdr_parser.h"
@@ -335,6 +337,197 @@ TEST(ReadImuCsv, RealIndoorLocationTrace) {
       "[ FIGURE ] indoor trace %s: %zu samples, %.1f s, mean |a| %.2f m/s^2, mean |B| "
       "%.1f uT\n",
       file.c_str(), r.samples.size(), r.samples.back().t - r.samples.front().t, na, nm * 1e6);
+}
+
+// A trace in the competition's layout, values chosen by hand: the gyro is logged between the
+// accelerometer's stamps (linear interpolation checked), one line runs into the next, Wi-Fi and
+// rotation-vector lines are counted, a repeated millisecond is left out and counted.
+TEST(ReadIndoorLocationTrace, SyntheticTraceByHand) {
+  TempFile f(
+      "#\tstartTime:1574572522274\n"
+      "#\tSiteID:abc\tSiteName:Mall\tFloorId:f1\tFloorName:F1\n"
+      "#\tBrand:OPPO\tModel:PBCM10\tAndroidName:8.1.0\tAPILevel:27\t\n"
+      "1574572522291\tTYPE_WAYPOINT\t208.5\t216.25\n"
+      "1574572522400\tTYPE_ACCELEROMETER\t0.5\t-0.25\t9.75\t2\n"
+      "1574572522400\tTYPE_MAGNETIC_FIELD\t-31.0\t-5.0\t-24.0\t3\n"
+      "1574572522400\tTYPE_ROTATION_VECTOR\t0.05\t0.03\t-0.74\t3\n"
+      "1574572522410\tTYPE_GYROSCOPE\t0.1\t0.2\t-0.3\t3\n"
+      "1574572522420\tTYPE_ACCELEROMETER\t1.5\t0.75\t8.75\t21574572522430\tTYPE_GYROSCOPE\t0.3"
+      "\t0.4\t-0.1\t3\n"
+      "1574572522420\tTYPE_WIFI\tssid\tbssid\t-80\t2412\t1574572522000\n"
+      "1574572522420\tTYPE_MAGNETIC_FIELD\t-33.0\t-7.0\t-22.0\t3\n"
+      "1574572522420\tTYPE_MAGNETIC_FIELD\t-99.0\t-99.0\t-99.0\t3\n"
+      "\n"
+      "1574572522440\tTYPE_ACCELEROMETER\t2.5\t1.75\t7.75\t2\n"
+      "1574572529000\tTYPE_WAYPOINT\t210\t220.5\n");
+  std::vector<Waypoint> waypoints;
+  const ReadResult r = readIndoorLocationTrace(f.path(), &waypoints);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_TRUE(r.has_gyro);
+  EXPECT_TRUE(r.has_mag);
+  EXPECT_EQ(r.blank_lines, 1u);
+  // Accelerometer stamps 0.400 / 0.420 / 0.440; the gyro spans 0.410-0.430, so only 0.420 has
+  // one: halfway between (0.1, 0.2, -0.3) and (0.3, 0.4, -0.1). The others are dropped.
+  ASSERT_EQ(r.samples.size(), 1u);
+  const ImuSample& s = r.samples[0];
+  EXPECT_NEAR(s.t, 1574572522.420, 1e-6);
+  EXPECT_NEAR(s.accel.x(), 1.5, 1e-12);
+  EXPECT_NEAR(s.accel.y(), 0.75, 1e-12);
+  EXPECT_NEAR(s.accel.z(), 8.75, 1e-12);
+  EXPECT_NEAR(s.gyro.x(), 0.2, 1e-12);
+  EXPECT_NEAR(s.gyro.y(), 0.3, 1e-12);
+  EXPECT_NEAR(s.gyro.z(), -0.2, 1e-12);
+  ASSERT_TRUE(s.has_mag);  // the first reading at 0.420 (the repeated millisecond left out)
+  EXPECT_NEAR(s.mag.x(), -33e-6, 1e-15);
+  EXPECT_NEAR(s.mag.z(), -22e-6, 1e-15);
+  ASSERT_EQ(waypoints.size(), 2u);
+  EXPECT_NEAR(waypoints[0].t, 1574572522.291, 1e-6);
+  EXPECT_DOUBLE_EQ(waypoints[0].x, 208.5);
+  EXPECT_DOUBLE_EQ(waypoints[0].y, 216.25);
+  EXPECT_DOUBLE_EQ(waypoints[1].y, 220.5);
+  std::string notes;
+  for (const std::string& n : r.notes) notes += n + "\n";
+  EXPECT_NE(notes.find("SiteName Mall, SiteID abc, FloorName F1, Brand OPPO, Model PBCM10"),
+            std::string::npos)
+      << notes;
+  EXPECT_NE(notes.find("1 lines ran into the next one and were split (first: line 9)"),
+            std::string::npos)
+      << notes;
+  EXPECT_NE(notes.find("TYPE_WIFI: 1 lines not imported"), std::string::npos) << notes;
+  EXPECT_NE(notes.find("TYPE_ROTATION_VECTOR: 1 lines not imported"), std::string::npos) << notes;
+  EXPECT_NE(notes.find("1 readings at the same millisecond"), std::string::npos) << notes;
+  EXPECT_NE(notes.find("2 samples dropped outside its time span"), std::string::npos) << notes;
+}
+
+TEST(ReadIndoorLocationTrace, UncalibratedStreamsAndAccelerometerOnly) {
+  TempFile f(
+      "1000000000000\tTYPE_ACCELEROMETER\t0\t0\t9.8\t2\n"
+      "1000000000000\tTYPE_ACCELEROMETER_UNCALIBRATED\t0.25\t0\t9.5\t0.0\t0.0\t0.0\t3\n"
+      "1000000000020\tTYPE_ACCELEROMETER\t0\t0\t9.8\t2\n"
+      "1000000000020\tTYPE_ACCELEROMETER_UNCALIBRATED\t0.5\t0\t9.5\t0.0\t0.0\t0.0\t3\n");
+  ReadResult r = readIndoorLocationTrace(f.path(), nullptr);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_FALSE(r.has_gyro);
+  ASSERT_EQ(r.samples.size(), 2u);
+  EXPECT_DOUBLE_EQ(r.samples[1].accel.x(), 0.0);
+  IndoorLocationOptions o;
+  o.uncalibrated = true;
+  r = readIndoorLocationTrace(f.path(), nullptr, o);
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(r.samples.size(), 2u);
+  EXPECT_DOUBLE_EQ(r.samples[1].accel.x(), 0.5);
+  EXPECT_NEAR(r.samples[1].t - r.samples[0].t, 0.020, 1e-6);  // Unix seconds: ulp 1.2e-7
+  bool accel_only_noted = false;
+  for (const std::string& n : r.notes)
+    accel_only_noted |= n.find("no TYPE_GYROSCOPE_UNCALIBRATED lines") != std::string::npos;
+  EXPECT_TRUE(accel_only_noted);
+}
+
+TEST(ReadIndoorLocationTrace, MalformedInputNamesLineAndReason) {
+  const auto errorOf = [](const std::string& content, std::string* path) {
+    TempFile f(content);
+    *path = f.path();
+    return readIndoorLocationTrace(f.path(), nullptr).error;
+  };
+  std::string p;
+  std::string e = errorOf(
+      "#\tstartTime:1\n1000000000000\tTYPE_ACCELEROMETER\t0\t0\t9.8\t2\n"
+      "1000000000010\tTYPE_GYROSCOPE\t0\tx\t0\t3\n",
+      &p);
+  EXPECT_EQ(e, p + ":3: TYPE_GYROSCOPE value 2: 'x' is not a finite number");
+  e = errorOf(
+      "1000000000020\tTYPE_ACCELEROMETER\t0\t0\t9.8\t2\n"
+      "1000000000010\tTYPE_ACCELEROMETER\t0\t0\t9.8\t2\n",
+      &p);
+  EXPECT_EQ(e, p + ":2: TYPE_ACCELEROMETER at 1000000000010 ms is earlier than the one before it");
+  e = errorOf("1000000000020\tTYPE_ACCELEROMETER\t0\t9.8\n", &p);
+  EXPECT_EQ(e, p + ":1: TYPE_ACCELEROMETER: expected 3 values, got 2");
+  e = errorOf("12:00:01\tTYPE_ACCELEROMETER\t0\t0\t9.8\n", &p);
+  EXPECT_EQ(e, p + ":1: expected <Unix time ms> TYPE_<KIND> <values>, got '12:00:01'");
+  e = errorOf("1000000000020\tTYPE_ACCELEROMETER\t0\t0\t9.8\tTYPE_GYROSCOPE\t0\t0\t0\n", &p);
+  EXPECT_EQ(e,
+            p + ":1: 'TYPE_GYROSCOPE' in the middle of the line, without a record time before it");
+  e = errorOf("1000000000020\tTYPE_WIFI\ta\tb\n", &p);
+  EXPECT_EQ(e, p + ": no TYPE_ACCELEROMETER lines");
+  EXPECT_EQ(readIndoorLocationTrace("/nonexistent/trace.txt", nullptr).error,
+            "/nonexistent/trace.txt: cannot open");
+}
+
+// A real site-1 walk (converted to CSV in the data set) written back in the competition's
+// layout, one record per sensor and stamp plus lines of other kinds, reads back as readImuCsv
+// reads the CSV.
+TEST(ReadIndoorLocationTrace, RealWalkInTheCompetitionLayout) {
+  const std::string dir = std::string(PDR_DATASETS_DIR) + "/indoor-location-site1-f1/traces";
+  DIR* d = opendir(dir.c_str());
+  if (d == nullptr) GTEST_SKIP() << "dataset absent: " << dir;
+  std::string id;
+  while (dirent* e = readdir(d)) {
+    const std::string n = e->d_name;
+    if (n.size() > 8 && n.compare(n.size() - 8, 8, ".imu.csv") == 0 &&
+        (id.empty() || n.substr(0, n.size() - 8) < id))
+      id = n.substr(0, n.size() - 8);
+  }
+  closedir(d);
+  ASSERT_FALSE(id.empty());
+  const ReadResult csv = readImuCsv(dir + "/" + id + ".imu.csv");
+  ASSERT_TRUE(csv.ok) << csv.error;
+  std::ifstream wp_in(dir + "/" + id + ".waypoints.csv");
+  std::vector<Waypoint> truth;
+  std::string line;
+  std::getline(wp_in, line);
+  while (std::getline(wp_in, line)) {
+    Waypoint w;
+    if (std::sscanf(line.c_str(), "%lf,%lf,%lf", &w.t, &w.x, &w.y) == 3) truth.push_back(w);
+  }
+  ASSERT_FALSE(truth.empty());
+  std::ostringstream txt;
+  txt.precision(10);
+  txt << "#\tstartTime:" << std::llround(csv.samples.front().t * 1e3) << "\n";
+  std::size_t next_wp = 0;
+  for (const ImuSample& s : csv.samples) {
+    const long long ms = std::llround(s.t * 1e3);
+    while (next_wp < truth.size() && truth[next_wp].t <= s.t) {
+      txt << std::llround(truth[next_wp].t * 1e3) << "\tTYPE_WAYPOINT\t" << truth[next_wp].x << "\t"
+          << truth[next_wp].y << "\n";
+      ++next_wp;
+    }
+    txt << ms << "\tTYPE_ACCELEROMETER\t" << s.accel.x() << "\t" << s.accel.y() << "\t"
+        << s.accel.z() << "\t3\n";
+    txt << ms << "\tTYPE_MAGNETIC_FIELD\t" << s.mag.x() * 1e6 << "\t" << s.mag.y() * 1e6 << "\t"
+        << s.mag.z() * 1e6 << "\t3\n";
+    txt << ms << "\tTYPE_GYROSCOPE\t" << s.gyro.x() << "\t" << s.gyro.y() << "\t" << s.gyro.z()
+        << "\t3\n";
+    txt << ms << "\tTYPE_ROTATION_VECTOR\t0.05\t0.03\t-0.74\t3\n";
+  }
+  for (; next_wp < truth.size(); ++next_wp)
+    txt << std::llround(truth[next_wp].t * 1e3) << "\tTYPE_WAYPOINT\t" << truth[next_wp].x << "\t"
+        << truth[next_wp].y << "\n";
+  TempFile f(txt.str());
+  std::vector<Waypoint> waypoints;
+  const ReadResult r = readIndoorLocationTrace(f.path(), &waypoints);
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(r.samples.size(), csv.samples.size());
+  double worst_a = 0.0, worst_g = 0.0, worst_m = 0.0, worst_t = 0.0;
+  for (std::size_t k = 0; k < r.samples.size(); ++k) {
+    const ImuSample &a = r.samples[k], &b = csv.samples[k];
+    worst_t = std::max(worst_t, std::abs(a.t - b.t));
+    worst_a = std::max(worst_a, (a.accel - b.accel).norm());
+    worst_g = std::max(worst_g, (a.gyro - b.gyro).norm());
+    worst_m = std::max(worst_m, (a.mag - b.mag).norm());
+  }
+  EXPECT_LT(worst_t, 0.6e-3);  // the CSV's stamps rounded to the millisecond
+  EXPECT_LT(worst_a, 1e-6);
+  EXPECT_LT(worst_g, 1e-6);
+  EXPECT_LT(worst_m, 1e-11);
+  ASSERT_EQ(waypoints.size(), truth.size());
+  for (std::size_t k = 0; k < truth.size(); ++k) {
+    EXPECT_NEAR(waypoints[k].x, truth[k].x, 1e-6);
+    EXPECT_NEAR(waypoints[k].y, truth[k].y, 1e-6);
+  }
+  std::printf(
+      "[ FIGURE ] indoor trace %s in the competition layout: %zu samples, %zu waypoints read "
+      "back; worst differences to the CSV: t %.2g s, accel %.2g m/s^2, gyro %.2g rad/s\n",
+      id.c_str(), r.samples.size(), waypoints.size(), worst_t, worst_a, worst_g);
 }
 
 TEST(ReadByteLog, PdrLogKeepsDeviceTimeAndCountsLostFrames) {

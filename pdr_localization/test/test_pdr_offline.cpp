@@ -6,6 +6,7 @@
 #include <sensor_msgs/Imu.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -103,6 +104,45 @@ TEST(PdrOffline, BagWalkGivesTheSameSteps) {
   ASSERT_GE(steps.size(), 2u);
   EXPECT_GT(std::stod(steps[1]), 500.0 + s.stand);
   EXPECT_LT(std::stod(steps.back()), 500.0 + s.stand + s.walk + 0.5);
+}
+
+// The same walk as a CSV and as an Indoor Location Competition trace (Unix milliseconds, one
+// line per sensor, other kinds between) gives the same steps, byte for byte.
+TEST(PdrOffline, IndoorLocationTraceGivesTheCsvsSteps) {
+  pdr_fusion::test::WalkSpec s;
+  s.mount = Eigen::Quaterniond::Identity();
+  int expected = 0;
+  const auto samples = pdr_fusion::test::makeWalk(s, &expected);
+  const std::string csv = ::testing::TempDir() + "walk_unix.csv";
+  const std::string txt = ::testing::TempDir() + "walk_trace.txt";
+  {
+    std::ofstream c(csv), t(txt);
+    c.precision(12);
+    t.precision(12);
+    c << "t,ax,ay,az,gx,gy,gz\n";
+    t << "#\tstartTime:1574572522000\n#\tSiteName:test\tFloorName:F1\n";
+    for (const auto& x : samples) {
+      const long long ms = 1574572522000LL + std::llround(x.t * 1000.0);
+      char stamp[32];
+      std::snprintf(stamp, sizeof stamp, "%lld.%03lld", ms / 1000, ms % 1000);
+      c << stamp << ',' << x.accel.x() << ',' << x.accel.y() << ',' << x.accel.z() << ','
+        << x.gyro->x() << ',' << x.gyro->y() << ',' << x.gyro->z() << '\n';
+      t << ms << "\tTYPE_ACCELEROMETER\t" << x.accel.x() << '\t' << x.accel.y() << '\t'
+        << x.accel.z() << "\t3\n"
+        << ms << "\tTYPE_GYROSCOPE\t" << x.gyro->x() << '\t' << x.gyro->y() << '\t' << x.gyro->z()
+        << "\t3\n"
+        << ms << "\tTYPE_WIFI\tssid\t0a:1b:2c:3d:4e:5f\t-70\t2412\t" << ms << '\n';
+    }
+  }
+  const std::string a = ::testing::TempDir() + "pdr_offline_unix_csv";
+  const std::string b = ::testing::TempDir() + "pdr_offline_trace";
+  ASSERT_EQ(run("--input " + csv + " --out " + a + " --no-bag"), 0);
+  ASSERT_EQ(run("--input " + txt + " --format indoor-location --out " + b + " --no-bag"), 0);
+  const auto steps_csv = lines(a + "/steps.csv");
+  EXPECT_NEAR(static_cast<int>(steps_csv.size()) - 1, expected, 1);
+  EXPECT_EQ(lines(b + "/steps.csv"), steps_csv);
+  EXPECT_EQ(lines(b + "/poses.csv"), lines(a + "/poses.csv"));
+  EXPECT_EQ(run("--input " + txt + " --format trace --out " + b), 2);
 }
 
 TEST(PdrOffline, BadArgumentsExitWithTwo) {

@@ -1,6 +1,6 @@
-// Readers of recorded IMU data (CSV with a header, Xsens MT text exports, raw byte logs of the
-// device protocols) into ImuSample lists. ROS-free, so other packages' tools reuse them.
-// Output units: accel [m/s^2], gyro [rad/s], mag [T], t [s].
+// Readers of recorded IMU data (CSV with a header, Xsens MT text exports, Indoor Location
+// Competition phone traces, raw byte logs of the device protocols) into ImuSample lists. ROS-free,
+// so other packages' tools reuse them. Output units: accel [m/s^2], gyro [rad/s], mag [T], t [s].
 #pragma once
 
 #include <map>
@@ -80,6 +80,33 @@ struct XsensImportOptions {
 // (PacketCounter, 16-bit, wrap handled) is at t = n / f; missing packets are kept as gaps and
 // counted, never interpolated.
 ReadResult readXsensText(const std::string& path, const XsensImportOptions& options = {});
+
+// A position a surveyor marked while walking (Indoor Location Competition traces): t [s],
+// x y [m] in the floor plan's frame.
+struct Waypoint {
+  double t = 0.0;
+  double x = 0.0;
+  double y = 0.0;
+};
+
+struct IndoorLocationOptions {
+  // Read the phone's TYPE_*_UNCALIBRATED streams (raw readings, bias not removed; the bias
+  // estimates the phone logged beside them are ignored) instead of the calibrated ones.
+  bool uncalibrated = false;
+};
+
+// A trace of the Microsoft Indoor Location Competition 2.0 (`path_data_files/*.txt`, about
+// 30 000 phone walks in over 200 buildings): tab-separated lines `<Unix time ms> TYPE_<KIND>
+// <values>`, metadata lines starting with '#'. TYPE_ACCELEROMETER [m/s^2] gives the samples;
+// TYPE_GYROSCOPE [rad/s] and TYPE_MAGNETIC_FIELD [uT] are put onto its stamps as readImuCsv puts
+// a gyro_file / mag_file; TYPE_WAYPOINT x y [m] goes to *waypoints (may be null). Every other
+// kind (Wi-Fi, beacons, rotation vector...) is counted per kind in notes, as are the site,
+// floor and phone of the header. A line that runs into the next one (a missing newline, a known
+// defect of the competition's training files) is split where the next record's 13-digit time
+// and TYPE_ begin, and counted in notes. A sample earlier than the one before it, or a field
+// that is not a number, is an error naming the line.
+ReadResult readIndoorLocationTrace(const std::string& path, std::vector<Waypoint>* waypoints,
+                                   const IndoorLocationOptions& options = {});
 
 // Raw byte log of a device stream, decoded by `parser`. Samples with a device time keep it
 // (relative to the first sample); others are placed at index / rate (rate > 0 required then).

@@ -1,6 +1,7 @@
-// pdr_import: converts recordings (CSV, Xsens MT text, WitMotion / pdr raw byte logs) to a bag
-// with imu/data_raw (sensor_msgs/Imu), imu/mag (sensor_msgs/MagneticField) and import/info
-// (std_msgs/String describing the import, e.g. accel_only=true).
+// pdr_import: converts recordings (CSV, Xsens MT text, Indoor Location Competition traces,
+// WitMotion / pdr raw byte logs) to a bag with imu/data_raw (sensor_msgs/Imu), imu/mag
+// (sensor_msgs/MagneticField) and import/info (std_msgs/String describing the import, e.g.
+// accel_only=true).
 #include <rosbag/bag.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/MagneticField.h>
@@ -9,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -21,21 +23,27 @@
 namespace {
 
 const char* kUsage =
-    "usage: pdr_import --format csv|xsens|witmotion-log|pdr-log INPUT OUTPUT.bag [options]\n"
+    "usage: pdr_import --format csv|xsens|indoor-location|witmotion-log|pdr-log INPUT OUTPUT.bag\n"
+    "       [options]\n"
     "  csv:            header row naming t, ax ay az, optional gx gy gz, mx my mz (or other\n"
     "                  names, given with --column); fields may be quoted\n"
     "%s"
     "  xsens:          Xsens MT text export (PacketCounter, Acc_*, Gyr_*, Mag_*)\n"
     "    --xsens-mag-field-ut F     local field strength [uT] to scale the normalised Mag_*;\n"
     "                               without it the magnetometer is not imported\n"
+    "  indoor-location: a Microsoft Indoor Location Competition 2.0 trace (path_data_files/*.txt:\n"
+    "                  TYPE_ACCELEROMETER, TYPE_GYROSCOPE, TYPE_MAGNETIC_FIELD, TYPE_WAYPOINT)\n"
+    "    --uncalibrated             the TYPE_*_UNCALIBRATED streams instead\n"
+    "    --waypoints-out FILE.csv   write the surveyed waypoints (t,x,y; map frame, metres)\n"
     "  witmotion-log:  raw bytes of a WitMotion stream\n"
     "    --rate HZ                  sample rate (needed unless the log has 0x50 time frames)\n"
     "    --accel-range-g G --gyro-range-dps D --mag-tesla-per-lsb S  (defaults 16, 2000, 1e-7)\n"
     "  pdr-log:        raw bytes of a pdr-protocol stream (device timestamps)\n"
     "  common:\n"
     "    --frame-id ID              header frame_id (default imu_link)\n"
-    "    --time-offset S            added to every stamp [s] (default 0 for csv: stamps equal t;\n"
-    "                               1 for the others, whose time starts at 0)\n"
+    "    --time-offset S            added to every stamp [s] (default 0 for csv and\n"
+    "                               indoor-location: stamps equal t; 1 for the others, whose\n"
+    "                               time starts at 0)\n"
     "Exit status: 0 done, 1 input error (file:line: reason), 2 bad arguments.\n";
 
 }  // namespace
@@ -49,6 +57,8 @@ int main(int argc, char** argv) {
   double offset = -1.0;  // -1: the format's default
   double rate = 0.0, mag_ut = 0.0, accel_range = 16.0, gyro_range = 2000.0, mag_lsb = 1e-7;
   pdr_driver::CsvImportOptions csv;
+  pdr_driver::IndoorLocationOptions indoor;
+  std::string waypoints_out;
   std::string first_csv_option;  // for the error when the format is not csv
   while (cli.next()) {
     if (cli.is("--format")) {
@@ -65,6 +75,10 @@ int main(int argc, char** argv) {
       gyro_range = cli.number(1.0, 1e5);
     } else if (cli.is("--mag-tesla-per-lsb")) {
       mag_lsb = cli.number(1e-12, 1e-3);
+    } else if (cli.is("--uncalibrated")) {
+      indoor.uncalibrated = true;
+    } else if (cli.is("--waypoints-out")) {
+      waypoints_out = cli.value();
     } else if (cli.is("--frame-id")) {
       frame_id = cli.value();
     } else if (pdr_driver::isCsvOption(cli.arg())) {
@@ -82,16 +96,36 @@ int main(int argc, char** argv) {
   if (format.empty()) cli.fail("--format is required");
   if (pos.size() != 2) cli.fail("expected INPUT and OUTPUT.bag");
   const std::string input = pos[0], output = pos[1];
-  if (format != "csv" && format != "xsens" && format != "witmotion-log" && format != "pdr-log")
-    cli.fail("--format '" + format + "' unknown (csv, xsens, witmotion-log, pdr-log)");
-  if (offset < 0.0) offset = format == "csv" ? 0.0 : 1.0;
+  if (format != "csv" && format != "xsens" && format != "indoor-location" &&
+      format != "witmotion-log" && format != "pdr-log")
+    cli.fail("--format '" + format +
+             "' unknown (csv, xsens, indoor-location, witmotion-log, pdr-log)");
+  if (format != "indoor-location" && (indoor.uncalibrated || !waypoints_out.empty()))
+    cli.fail(std::string(indoor.uncalibrated ? "--uncalibrated" : "--waypoints-out") +
+             " applies to --format indoor-location");
+  if (offset < 0.0) offset = format == "csv" || format == "indoor-location" ? 0.0 : 1.0;
 
   pdr_driver::ReadResult r;
   if (format == "csv") {
     r = pdr_driver::readImuCsv(input, csv);
   } else {
     if (!first_csv_option.empty()) cli.fail(first_csv_option + " applies to --format csv");
-    if (format == "xsens") {
+    if (format == "indoor-location") {
+      std::vector<pdr_driver::Waypoint> waypoints;
+      r = pdr_driver::readIndoorLocationTrace(input, &waypoints, indoor);
+      if (r.ok && !waypoints_out.empty()) {
+        std::ofstream w(waypoints_out);
+        w.precision(15);
+        w << "t,x,y\n";
+        for (const auto& p : waypoints) w << p.t << "," << p.x << "," << p.y << "\n";
+        if (!w) {
+          std::cerr << "pdr_import: " << waypoints_out << ": cannot write\n";
+          return 1;
+        }
+        r.notes.push_back(std::to_string(waypoints.size()) + " waypoints written to " +
+                          waypoints_out);
+      }
+    } else if (format == "xsens") {
       pdr_driver::XsensImportOptions o;
       o.mag_field_tesla = mag_ut * 1e-6;
       r = pdr_driver::readXsensText(input, o);

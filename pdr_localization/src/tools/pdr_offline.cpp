@@ -48,10 +48,12 @@ namespace {
 using namespace pdr_localization;
 
 const char* kUsage =
-    "usage: pdr_offline --input REC --format bag|csv --out DIR [options]\n"
+    "usage: pdr_offline --input REC --format bag|csv|indoor-location --out DIR [options]\n"
     "  --input REC            a ROS bag (sensor_msgs/Imu on imu/data_raw) or a CSV file with a\n"
     "                         header naming t, ax ay az, optional gx gy gz, mx my mz\n"
-    "  --format bag|csv       (default: from the file extension)\n"
+    "  --format bag|csv|indoor-location  (default: from the file extension, .bag or .csv;\n"
+    "                         indoor-location: a Microsoft Indoor Location Competition trace,\n"
+    "                         as ./pdr import reads it)\n"
     "  CSV options, as ./pdr import:\n"
     "%s"
     "  --out DIR              output folder (created): steps.csv, poses.csv, result.bag,\n"
@@ -364,7 +366,8 @@ int main(int argc, char** argv) {
     format = ext == ".bag" ? "bag" : ext == ".csv" ? "csv" : "";
     if (format.empty()) cli.fail("--format is required for '" + input + "'");
   }
-  if (format != "bag" && format != "csv") cli.fail("--format '" + format + "' is not bag or csv");
+  if (format != "bag" && format != "csv" && format != "indoor-location")
+    cli.fail("--format '" + format + "' is not bag, csv or indoor-location");
   if (format != "csv" && !first_csv_option.empty())
     cli.fail(first_csv_option + " applies to --format csv");
   // The fuzzy base reads the strength of a sensor on the pelvis, which a phone in the hand does
@@ -551,8 +554,10 @@ int main(int argc, char** argv) {
 
   std::size_t n = 0;
   try {
-    if (format == "csv") {
-      const pdr_driver::ReadResult r = pdr_driver::readImuCsv(input, csv_options);
+    if (format != "bag") {
+      const pdr_driver::ReadResult r = format == "csv"
+                                           ? pdr_driver::readImuCsv(input, csv_options)
+                                           : pdr_driver::readIndoorLocationTrace(input, nullptr);
       if (!r.ok) throw std::runtime_error(r.error);
       for (const auto& note : r.notes) std::fprintf(stderr, "pdr_offline: %s\n", note.c_str());
       if (!r.samples.empty()) {
