@@ -34,7 +34,6 @@ add_library(pdr_fusion_core
   src/core/calibration/gyro_calibration.cpp)
 target_include_directories(pdr_fusion_core PUBLIC include)
 target_link_libraries(pdr_fusion_core PUBLIC Eigen3::Eigen)
-# --- attitude and steps ---
 # The per-sample code (bench/bench_fusion.cpp): -O3 in optimised builds (it inlines Eigen's
 # quaternion-vector products and the window helpers that -O2 calls out of line; about 4 % fewer
 # instructions per sample). No -ffast-math and no -march: the results are bit for bit those of
@@ -47,7 +46,6 @@ set_source_files_properties(
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(pdr_fusion_core PRIVATE -fno-semantic-interposition)
 endif()
-# --- end attitude and steps ---
 
 # pdr_fusion_io: calibration files (recordings in, YAML out and back, PNG plot); std + yaml-cpp +
 # libpng, no ROS. Linked by pdr_calibrate, the attitude node and the offline runner.
