@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <vector>
+
 #include "pdr_fusion/attitude_filter.h"
 #include "pdr_fusion/config_error.h"
 #include "pdr_fusion/heading_estimator.h"
@@ -145,6 +148,29 @@ TEST(WrapAngle, Range) {
   EXPECT_NEAR(wrapAngle(3 * M_PI / 2), -M_PI / 2, 1e-12);
   EXPECT_NEAR(wrapAngle(-3 * M_PI / 2), M_PI / 2, 1e-12);
   EXPECT_NEAR(wrapAngle(0.5), 0.5, 1e-12);
+}
+
+TEST(WrapAngle, OneTurnShortcutGivesTheGeneralResultBitForBit) {
+  // wrapAngle handles angles up to 2 pi outside [-pi, pi) without floor(); the result must be
+  // exactly the general path's (wrapAngleSlow, which wrapAngle used for every angle outside the
+  // range before), also at the ends of the ranges, and always in [-pi, pi) and a whole number
+  // of turns from a.
+  std::vector<double> angles = {M_PI, -M_PI, 2 * M_PI, -2 * M_PI, 3 * M_PI, -3 * M_PI};
+  for (double a : {M_PI, -M_PI, 2 * M_PI, -2 * M_PI}) {
+    angles.push_back(std::nextafter(a, 0.0));
+    angles.push_back(std::nextafter(a, 2 * a));
+  }
+  for (int i = -2000; i <= 2000; ++i) angles.push_back(i * 0.0031);  // +-6.2 rad
+  for (double a : angles) {
+    const double w = wrapAngle(a);
+    if (!(a >= -M_PI && a < M_PI)) {
+      EXPECT_EQ(w, wrapAngleSlow(a)) << a;
+    }
+    EXPECT_GE(w, -M_PI) << a;
+    EXPECT_LT(w, M_PI) << a;
+    const double turns = (a - w) / (2 * M_PI);
+    EXPECT_NEAR(turns, std::round(turns), 1e-12) << a;
+  }
 }
 
 }  // namespace
