@@ -24,7 +24,8 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
-#include <deque>
+
+#include "pdr_fusion/sliding_window.h"
 
 namespace pdr_fusion {
 
@@ -100,8 +101,8 @@ class HeadingEstimator {
   // Squares of the noise densities (products with them are evaluated in the same order as
   // when written out with the config's values).
   double noise_density2_, bias_random_walk2_;
-  std::deque<Provisional> provisional_;
-  double clock_ = 0.0;  // [s] sum of the dt seen
+  SlidingWindow<Provisional> provisional_;  // oldest first
+  double clock_ = 0.0;                      // [s] sum of the dt seen
   double yaw_;
   double p_yy_ = 0.0, p_yb_ = 0.0, p_bb_;
   Eigen::Vector3d bias_ = Eigen::Vector3d::Zero();

@@ -1,6 +1,7 @@
 // The samples of a sliding time window, oldest first: a ring buffer that doubles when full, so
 // that after the first seconds no sample allocates (std::deque allocates and frees blocks as it
-// slides). Used by the moving detector's variance window and the attitude's gravity window.
+// slides). Used by the moving detector's variance window, the attitude's gravity window and the
+// heading's provisional stationary samples.
 #pragma once
 
 #include <cstddef>
@@ -14,6 +15,8 @@ class SlidingWindow {
   std::size_t size() const { return size_; }
   bool empty() const { return size_ == 0; }
   const T& front() const { return ring_[head_]; }
+  // The i-th oldest sample, i < size().
+  const T& operator[](std::size_t i) const { return ring_[(head_ + i) & (capacity_ - 1)]; }
   void clear() { head_ = size_ = 0; }
 
   // Appends `value` as the newest sample (amortised O(1)).

@@ -58,9 +58,9 @@ void HeadingEstimator::learnFrom(const Eigen::Vector3d& gyro) {
 
 void HeadingEstimator::dropProvisional(double gain) {
   // Not stationary after all: the held yaw increments and the variance growth are restored.
-  for (const Provisional& s : provisional_) {
-    yaw_ += s.held_yaw;
-    propagate(s.dt, gain);
+  for (std::size_t i = 0; i < provisional_.size(); ++i) {
+    yaw_ += provisional_[i].held_yaw;
+    propagate(provisional_[i].dt, gain);
   }
   provisional_.clear();
 }
@@ -89,10 +89,10 @@ double HeadingEstimator::update(double dt, const Eigen::Vector3d& gyro, double s
   }
   if (learning_) {
     // Provisional: the yaw is held and the sample waits until it is bias_confirm_time old.
-    provisional_.push_back({gyro, clock_, dt, rate * dt});
+    provisional_.pushBack({gyro, clock_, dt, rate * dt});
     while (!provisional_.empty() && clock_ - provisional_.front().t >= config_.bias_confirm_time) {
       learnFrom(provisional_.front().gyro);
-      provisional_.pop_front();
+      provisional_.popFront();
     }
   } else {
     if (!provisional_.empty()) dropProvisional(gain);
