@@ -28,7 +28,8 @@ add_dependencies(pdr_demo_summary ${catkin_EXPORTED_TARGETS})
 # pdr_report: figures and a Markdown summary of a result bag. pdr_launch_core is ROS-free (the
 # figures and the summary); the bag reader is the ROS side.
 find_package(Eigen3 REQUIRED)
-add_library(pdr_launch_core src/core/bitmap_font.cpp src/core/chart.cpp src/core/report.cpp)
+add_library(pdr_launch_core src/core/bitmap_font.cpp src/core/chart.cpp src/core/report.cpp
+  src/core/reference_points.cpp)
 target_include_directories(pdr_launch_core PUBLIC include ${pdr_localization_INCLUDE_DIRS})
 target_link_libraries(pdr_launch_core PUBLIC Eigen3::Eigen ${pdr_localization_LIBRARIES})
 add_executable(pdr_report src/report_main.cpp src/ros/report_bag_reader.cpp)

@@ -11,24 +11,29 @@
 namespace {
 
 const char* kUsage =
-    "usage: pdr_report RESULT.bag|DIR --out REPORT_DIR [--ns WALKER_NS]\n"
+    "usage: pdr_report RESULT.bag|DIR --out REPORT_DIR [--ns WALKER_NS] [--reference REF.csv]\n"
     "Reads a result bag (demo.launch record:=..., record.launch, or DIR/result.bag of\n"
     "./pdr offline) and writes REPORT_DIR/report.md with trajectory.png (over the map when the "
     "bag\n"
     "has one), attitude.png (roll, pitch), steps.png (forward velocity with the detected steps),\n"
     "step_length.png (length, frequency, strength per step) and heading.png.\n"
-    "  --ns   the walker's namespace when the bag holds several (e.g. --ns alice)\n";
+    "  --ns         the walker's namespace when the bag holds several (e.g. --ns alice)\n"
+    "  --reference  known positions (CSV with t, x, y in the map frame: ./pdr import\n"
+    "               --waypoints-out, ./pdr simulate --truth): the estimate's error at their\n"
+    "               times, in report.md and on trajectory.png\n";
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string input, out, ns;
+  std::string input, out, ns, reference;
   pdr_driver::CommandLine cli("pdr_report", argc, argv, kUsage);
   while (cli.next()) {
     if (cli.is("--out")) {
       out = cli.value();
     } else if (cli.is("--ns")) {
       ns = cli.value();
+    } else if (cli.is("--reference")) {
+      reference = cli.value();
     } else if (cli.isOption()) {
       cli.unknown();
     } else if (input.empty()) {
@@ -47,10 +52,18 @@ int main(int argc, char** argv) {
         return 1;
       }
     }
-    const pdr_launch::ReportData data = pdr_launch::readReportBag(bag, ns);
+    pdr_launch::ReportData data = pdr_launch::readReportBag(bag, ns);
+    if (!reference.empty()) data.reference = pdr_launch::readReferencePoints(reference);
     const pdr_launch::ReportSummary s = pdr_launch::writeReport(data, out);
     std::printf("steps: %zu, distance: %.2f m, duration: %.1f s\n", s.steps, s.distance,
                 s.duration);
+    if (s.reference) {
+      std::printf(
+          "error at %zu reference points: median %.2f m, 90th percentile %.2f m, max %.2f m "
+          "(%zu before the first estimate, not compared)\n",
+          s.reference->errors.size(), s.reference->median, s.reference->p90, s.reference->max,
+          s.reference->before_track);
+    }
     std::printf("wrote %s/report.md", out.c_str());
     for (const std::string& f : s.figures) std::printf(", %s", f.c_str());
     std::printf("\n");

@@ -245,6 +245,80 @@ TEST(Report, SeveralWalkersNeedANamespace) {
   EXPECT_NE(r.output.find("no walker under the namespace 'carol'"), std::string::npos) << r.output;
 }
 
+TEST(Report, ReferenceErrorsByHand) {
+  // Track: (0,0) at t=10, (2,0) at t=12, (2,2) at t=14. References: t=9 (before the track),
+  // t=11 at (1,1) -> estimate (1,0), error 1; t=13 at (2,1) -> estimate (2,1), error 0;
+  // t=20 at (5,6) -> the track holds (2,2): error 5.
+  const std::vector<double> t{10.0, 12.0, 14.0};
+  const std::vector<Eigen::Vector2d> p{{0, 0}, {2, 0}, {2, 2}};
+  const std::vector<pdr_launch::ReferencePoint> ref{
+      {9.0, {0, 0}}, {11.0, {1, 1}}, {13.0, {2, 1}}, {20.0, {5, 6}}};
+  const pdr_launch::ReferenceComparison c = pdr_launch::compareWithReference(t, p, ref);
+  EXPECT_EQ(c.before_track, 1u);
+  ASSERT_EQ(c.errors.size(), 3u);
+  EXPECT_NEAR(c.errors[0].estimate.x(), 1.0, 1e-12);
+  EXPECT_NEAR(c.errors[0].error, 1.0, 1e-12);
+  EXPECT_NEAR(c.errors[1].error, 0.0, 1e-12);
+  EXPECT_NEAR(c.errors[2].error, 5.0, 1e-12);
+  EXPECT_NEAR(c.median, 1.0, 1e-12);
+  EXPECT_NEAR(c.p90, 1.0 + 0.8 * 4.0, 1e-12);  // linear between the 2nd and 3rd of 3
+  EXPECT_NEAR(c.max, 5.0, 1e-12);
+}
+
+TEST(Report, ReferenceCsvLayoutsAndErrors) {
+  const fs::path dir = tmpDir("reference_csv");
+  const auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream((dir / name).string()) << text;
+    return (dir / name).string();
+  };
+  // The simulator's truth layout: other columns, another order.
+  auto pts = pdr_launch::readReferencePoints(
+      write("truth.csv", "t,length,heading,x,y\n1.5,0.6,0,0.6,0\n\n2.0,0.6,0,1.2,0.25\n"));
+  ASSERT_EQ(pts.size(), 2u);
+  EXPECT_DOUBLE_EQ(pts[1].t, 2.0);
+  EXPECT_DOUBLE_EQ(pts[1].p.y(), 0.25);
+  const auto errorOf = [&](const std::string& text) {
+    const std::string path = write("bad.csv", text);
+    try {
+      pdr_launch::readReferencePoints(path);
+    } catch (const std::runtime_error& e) {
+      const std::string m = e.what();
+      return m.substr(0, path.size()) == path ? m.substr(path.size()) : m;
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(errorOf("t,x\n1,2\n"), ":1: the header has no column 'y' (needs t, x, y)");
+  EXPECT_EQ(errorOf("t,x,y\n1,2,abc\n"), ":2: column y: 'abc' is not a finite number");
+  EXPECT_EQ(errorOf("t,x,y\n1,2\n"), ":2: expected 3 fields as in the header, got 2");
+  EXPECT_EQ(errorOf("t,x,y\n2,0,0\n1,0,0\n"), ":3: t goes backwards");
+  EXPECT_EQ(errorOf("t,x,y\n"), ": no rows below the header");
+}
+
+TEST(Report, ToolComparesWithReferencePoints) {
+  const fs::path dir = tmpDir("reference_tool");
+  {
+    rosbag::Bag bag((dir / "result.bag").string(), rosbag::bagmode::Write);
+    writeWalk(bag, "", false);
+  }
+  // writeWalk's first pose: (1.6, 1.0) at t = 101. A reference there 0.3 m off, and one at
+  // t = 90 (before the walk).
+  std::ofstream((dir / "ref.csv").string()) << "t,x,y\n90,1,1\n101,1.6,1.3\n";
+  const ToolRun r = runTool(dir.string() + " --out " + (dir / "report").string() + " --reference " +
+                            (dir / "ref.csv").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("error at 1 reference points: median 0.30 m"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("(1 before the first estimate, not compared)"), std::string::npos);
+  const std::string md = slurp(dir / "report" / "report.md");
+  EXPECT_NE(md.find("| 101.000 | 1.60, 1.30 | 1.60, 1.00 | 0.30 |"), std::string::npos) << md;
+  const auto traj = pdr_localization::io::readPng((dir / "report" / "trajectory.png").string());
+  EXPECT_GT(countColour(traj, 230, 130, 0), 20);  // the reference marker
+  const ToolRun bad = runTool(dir.string() + " --out " + (dir / "r2").string() + " --reference " +
+                              (dir / "missing.csv").string());
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.output.find("missing.csv: cannot open"), std::string::npos) << bad.output;
+}
+
 TEST(Report, BadInput) {
   ToolRun r = runTool("/nonexistent/walk.bag --out /tmp/x");
   EXPECT_EQ(r.status, 1);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "pdr_launch/reference_points.h"
 #include "pdr_localization/occupancy_grid.h"
 
 namespace pdr_launch {
@@ -42,7 +43,8 @@ struct ReportData {
   std::vector<PoseSample> odometry;  // pdr/odom (dead reckoning, odom frame)
   std::vector<ValueSample> forward_velocity, moving_index;
   std::optional<pdr_localization::OccupancyGrid> map;
-  std::vector<std::string> notes;  // what was missing or skipped, with counts
+  std::vector<ReferencePoint> reference;  // known positions (--reference), map frame
+  std::vector<std::string> notes;         // what was missing or skipped, with counts
 };
 
 // The longest interval between two steps that still counts as walking [s] (30 steps/min).
@@ -57,12 +59,14 @@ struct ReportSummary {
                                 // kMaxStepInterval (longer ones are pauses)
   double mean_frequency = 0.0;  // [Hz] of the steps' own frequency feature
   std::optional<PoseSample> first_pose, last_pose;
-  std::vector<std::string> figures;  // file names written, in order
+  std::optional<ReferenceComparison> reference;  // the poses against data.reference, if given
+  std::vector<std::string> figures;              // file names written, in order
 };
 
 ReportSummary summarize(const ReportData& data);
 
-// Writes into out_dir (created if needed): trajectory.png, attitude.png, steps.png,
+// Writes into out_dir (created if needed): trajectory.png (with the reference points),
+// attitude.png, steps.png,
 // step_length.png, heading.png (each only when its data is there; report.md says which were left
 // out and why) and report.md. Throws std::runtime_error naming the file it cannot write.
 ReportSummary writeReport(const ReportData& data, const std::string& out_dir);

@@ -122,6 +122,15 @@ ReportSummary summarize(const ReportData& d) {
     s.first_pose = d.poses.front();
     s.last_pose = d.poses.back();
   }
+  if (!d.reference.empty()) {
+    std::vector<double> t;
+    std::vector<Eigen::Vector2d> p;
+    for (const PoseSample& x : d.poses) {
+      t.push_back(x.t);
+      p.push_back(x.p);
+    }
+    s.reference = compareWithReference(t, p, d.reference);
+  }
   return s;
 }
 
@@ -149,6 +158,7 @@ ReportSummary writeReport(const ReportData& d, const std::string& out_dir) {
   if (!est.empty() || !dr.empty()) {
     std::vector<Eigen::Vector2d> all = est;
     all.insert(all.end(), dr.begin(), dr.end());
+    for (const ReferencePoint& r : d.reference) all.push_back(r.p);
     const pdr_localization::OccupancyGrid grid = d.map ? *d.map : canvasAround(all);
     const int scale =
         std::clamp(static_cast<int>(1200 / std::max(grid.width(), grid.height())), 1, 8);
@@ -158,6 +168,12 @@ ReportSummary writeReport(const ReportData& d, const std::string& out_dir) {
       plot.drawPath(est, kRed, 3);
       plot.drawMarker(est.front(), kGreen, 8);
       plot.drawMarker(est.back(), kRed, 8);
+    }
+    if (s.reference) {
+      for (const ReferenceError& e : s.reference->errors) {
+        plot.drawPath({e.estimate, e.reference.p}, kOrange, 1);  // estimate -> where it was
+        plot.drawMarker(e.reference.p, kOrange, 6);
+      }
     }
     pdr_localization::io::writePng(out_dir + "/trajectory.png", plot.image());
     s.figures.push_back("trajectory.png");
@@ -287,10 +303,27 @@ ReportSummary writeReport(const ReportData& d, const std::string& out_dir) {
     f << buf;
   }
   f << "\n";
+  if (s.reference) {
+    const ReferenceComparison& c = *s.reference;
+    f << "## Error at the reference points\n\n";
+    std::snprintf(buf, sizeof buf, "%zu points: median %.2f m, 90th percentile %.2f m, max %.2f m",
+                  c.errors.size(), c.median, c.p90, c.max);
+    f << buf;
+    if (c.before_track > 0)
+      f << " (" << c.before_track << " before the first estimate, not compared)";
+    f << ".\n\n| t [s] | reference x, y [m] | estimate x, y [m] | error [m] |\n|---|---|---|---|\n";
+    for (const ReferenceError& e : c.errors) {
+      std::snprintf(buf, sizeof buf, "| %.3f | %.2f, %.2f | %.2f, %.2f | %.2f |\n", e.reference.t,
+                    e.reference.p.x(), e.reference.p.y(), e.estimate.x(), e.estimate.y(), e.error);
+      f << buf;
+    }
+    f << "\n";
+  }
   const std::pair<const char*, const char*> captions[] = {
       {"trajectory.png",
        "Trajectory over the map: filter estimate (red, start green), dead "
-       "reckoning from the same start (light blue)"},
+       "reckoning from the same start (light blue), reference points (orange, each joined to "
+       "the estimate at its time)"},
       {"attitude.png", "Roll and pitch from the complementary filter (paper Figure 9)"},
       {"steps.png",
        "Forward velocity in the heading frame with the detected steps (Figures 10-11)"},

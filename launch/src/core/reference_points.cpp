@@ -1,0 +1,110 @@
+#include "pdr_launch/reference_points.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "pdr_localization/trace_evaluation.h"
+
+namespace pdr_launch {
+namespace {
+
+std::string trimLower(std::string s) {
+  const auto b = s.find_first_not_of(" \t\r\"");
+  const auto e = s.find_last_not_of(" \t\r\"");
+  s = b == std::string::npos ? "" : s.substr(b, e - b + 1);
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::vector<std::string> fields(const std::string& line) {
+  std::vector<std::string> out;
+  std::istringstream in(line);
+  for (std::string f; std::getline(in, f, ',');) out.push_back(trimLower(f));
+  return out;
+}
+
+}  // namespace
+
+std::vector<ReferencePoint> readReferencePoints(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  std::string line;
+  if (!std::getline(in, line)) throw std::runtime_error(path + ": empty (expected a header)");
+  const std::vector<std::string> header = fields(line);
+  std::size_t col[3];
+  const char* names[3] = {"t", "x", "y"};
+  for (int k = 0; k < 3; ++k) {
+    const auto it = std::find(header.begin(), header.end(), names[k]);
+    if (it == header.end())
+      throw std::runtime_error(path + ":1: the header has no column '" + names[k] +
+                               "' (needs t, x, y)");
+    col[k] = static_cast<std::size_t>(it - header.begin());
+  }
+  std::vector<ReferencePoint> out;
+  for (std::size_t n = 2; std::getline(in, line); ++n) {
+    if (trimLower(line).empty()) continue;
+    const std::vector<std::string> f = fields(line);
+    if (f.size() != header.size())
+      throw std::runtime_error(path + ":" + std::to_string(n) + ": expected " +
+                               std::to_string(header.size()) + " fields as in the header, got " +
+                               std::to_string(f.size()));
+    double v[3];
+    for (int k = 0; k < 3; ++k) {
+      char* end = nullptr;
+      errno = 0;
+      const std::string& s = f[col[k]];
+      v[k] = std::strtod(s.c_str(), &end);
+      if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v[k]))
+        throw std::runtime_error(path + ":" + std::to_string(n) + ": column " + names[k] + ": '" +
+                                 s + "' is not a finite number");
+    }
+    if (!out.empty() && v[0] < out.back().t)
+      throw std::runtime_error(path + ":" + std::to_string(n) + ": t goes backwards");
+    out.push_back({v[0], Eigen::Vector2d(v[1], v[2])});
+  }
+  if (out.empty()) throw std::runtime_error(path + ": no rows below the header");
+  return out;
+}
+
+ReferenceComparison compareWithReference(const std::vector<double>& track_t,
+                                         const std::vector<Eigen::Vector2d>& track_p,
+                                         const std::vector<ReferencePoint>& reference) {
+  ReferenceComparison c;
+  if (track_t.empty()) {
+    c.before_track = reference.size();
+    return c;
+  }
+  std::vector<double> errors;
+  for (const ReferencePoint& r : reference) {
+    if (r.t < track_t.front()) {
+      ++c.before_track;
+      continue;
+    }
+    const auto hi = std::upper_bound(track_t.begin(), track_t.end(), r.t);
+    Eigen::Vector2d est;
+    if (hi == track_t.end()) {
+      est = track_p.back();
+    } else {
+      const std::size_t j = static_cast<std::size_t>(hi - track_t.begin());  // >= 1
+      const double w = (r.t - track_t[j - 1]) / (track_t[j] - track_t[j - 1]);
+      est = (1.0 - w) * track_p[j - 1] + w * track_p[j];
+    }
+    const double e = (est - r.p).norm();
+    c.errors.push_back({r, est, e});
+    errors.push_back(e);
+  }
+  if (!errors.empty()) {
+    c.median = pdr_localization::percentile(errors, 0.5);
+    c.p90 = pdr_localization::percentile(errors, 0.9);
+    c.max = *std::max_element(errors.begin(), errors.end());
+  }
+  return c;
+}
+
+}  // namespace pdr_launch
