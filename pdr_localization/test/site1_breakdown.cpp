@@ -115,6 +115,25 @@ std::vector<StepInput> naiveSteps(const std::vector<pdr_driver::ImuSample>& samp
   return steps;
 }
 
+// Yaw about the low-passed gravity direction (as naiveSteps), at every sample.
+std::vector<std::pair<double, double>> naiveYaw(const std::vector<pdr_driver::ImuSample>& samples,
+                                                double tau) {
+  std::vector<std::pair<double, double>> out;
+  if (samples.empty()) return out;
+  Eigen::Vector3d g = samples.front().accel;
+  double yaw = 0.0, t_prev = samples.front().t;
+  for (const auto& s : samples) {
+    const double dt = s.t - t_prev;
+    t_prev = s.t;
+    if (dt > 0) {
+      g += (1.0 - std::exp(-dt / tau)) * (s.accel - g);
+      if (s.has_gyro) yaw += s.gyro.dot(g.normalized()) * dt;
+    }
+    out.emplace_back(s.t, yaw);
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -152,6 +171,12 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--init-timeout") && i + 1 < argc)
       init_timeout = std::atof(argv[++i]);
   }
+  double naive_heading_tau = 0.0;  // --naive-heading TAU: steps' headings from naiveYaw
+  for (int i = 2; i + 1 < argc; ++i)
+    if (!std::strcmp(argv[i], "--naive-heading")) naive_heading_tau = std::atof(argv[i + 1]);
+  std::string track_dir;  // --track-dir DIR: the filter's track per walk as DIR/<id>.track.csv
+  for (int i = 2; i + 1 < argc; ++i)
+    if (!std::strcmp(argv[i], "--track-dir")) track_dir = argv[i + 1];
   bool mag_mode = false;
   double mag_window = 2.0;
   for (int i = 2; i < argc; ++i) {
@@ -179,6 +204,7 @@ int main(int argc, char** argv) {
     std::vector<StepInput> steps;
     std::vector<Waypoint> wps;
     double rotation;
+    double scale;  // least-squares scale of the track onto the waypoints
   };
   std::vector<Job> jobs;
   std::vector<double> all_mean_err;  // the weighted mean of all particles as the estimate
@@ -186,16 +212,25 @@ int main(int argc, char** argv) {
   std::vector<double> own_err, naive_err, own_scales, naive_scales, pf_err;
   std::shared_ptr<WallConstraint> constraint;
   if (filter) {
-    io::LoadOptions flat;
-    flat.flatten_alpha = true;
     WallMapConfig wc;
     for (int i = 2; i < argc; ++i) {
       if (!std::strcmp(argv[i], "--crossing-weight") && i + 1 < argc)
         wc.crossing_weight = std::atof(argv[i + 1]);
       if (!std::strcmp(argv[i], "--inflation") && i + 1 < argc)
         wc.inflation_radius = std::atof(argv[i + 1]);
+      if (!std::strcmp(argv[i], "--depth-sigma") && i + 1 < argc)
+        wc.unknown_depth_sigma = std::atof(argv[i + 1]);
+      if (!std::strcmp(argv[i], "--unknown-free")) wc.unknown_is_wall = false;
     }
-    auto walls = std::make_shared<WallMap>(io::loadMap(site + "/map.yaml", flat).grid, wc);
+    // --free-thresh P: the map's free_thresh as a user's own YAML would set it (the pale shop
+    // interiors, p = 0.12, become unknown below 0.12).
+    MapMetadata meta = io::readMapYaml(site + "/map.yaml");
+    for (int i = 2; i < argc; ++i)
+      if (!std::strcmp(argv[i], "--free-thresh") && i + 1 < argc)
+        meta.free_thresh = std::atof(argv[i + 1]);
+    const OccupancyGrid grid =
+        occupancyFromImage(flattenAlpha(io::readImage(meta.image_path)), meta);
+    auto walls = std::make_shared<WallMap>(grid, wc);
     constraint = std::make_shared<WallConstraint>(walls);
   }
   ParticleFilterConfig fc;
@@ -247,6 +282,17 @@ int main(int argc, char** argv) {
     runner.finish();
     std::vector<StepInput> own;
     for (const auto& st : runner.steps()) own.push_back(st.filterInput());
+    if (naive_heading_tau > 0.0) {
+      // The steps' headings replaced by the naive yaw at their times, keeping the start heading.
+      const auto yaw = naiveYaw(r.samples, naive_heading_tau);
+      std::size_t k = 0;
+      double offset = NAN;
+      for (auto& st : own) {
+        while (k + 1 < yaw.size() && yaw[k + 1].first <= st.t) ++k;
+        if (std::isnan(offset)) offset = st.heading - yaw[k].second;
+        st.heading = wrapAngle(yaw[k].second + offset);
+      }
+    }
     const auto naive = naiveSteps(r.samples, naive_k);
     if (own.size() < 2 || wps.size() < 2) continue;
     double rot_o = 0, rot_n = 0;
@@ -325,7 +371,7 @@ int main(int argc, char** argv) {
     naive_err.insert(naive_err.end(), en.begin(), en.end());
     own_scales.push_back(so);
     naive_scales.push_back(sn);
-    if (filter) jobs.push_back({id, own, wps, rot_o});
+    if (filter) jobs.push_back({id, own, wps, rot_o, so});
     if (!quiet)
       std::printf("%s %ld %ld %.2f %.2f %.3f %.1f %.3f %.2f %.2f %.2f %.2f\n", id.c_str(), n_own,
                   n_naive, first, init_t, so, 0.0, sn, percentile(eo, 0.5), percentile(en, 0.5),
@@ -344,6 +390,33 @@ int main(int argc, char** argv) {
         fc.initial_scale_sigma = std::atof(argv[i + 1]);
     }
     fc.resample_ess_ratio = ess_ratio;
+    bool loo_scale = false;
+    for (int i = 2; i < argc; ++i)
+      if (!std::strcmp(argv[i], "--loo-scale")) loo_scale = true;
+    std::vector<double> scaled_dr;
+    if (loo_scale) {
+      // Each walk's lengths times the median scale of the OTHER walks (a placement constant).
+      std::vector<std::vector<StepInput>> scaled(jobs.size());
+      for (std::size_t ji = 0; ji < jobs.size(); ++ji) {
+        std::vector<double> others;
+        for (std::size_t j = 0; j < jobs.size(); ++j)
+          if (j != ji) others.push_back(jobs[j].scale);
+        const double k = percentile(others, 0.5);
+        scaled[ji] = jobs[ji].steps;
+        for (auto& st : scaled[ji]) {
+          st.length *= k;
+          st.length_variance *= k * k;
+        }
+      }
+      for (std::size_t ji = 0; ji < jobs.size(); ++ji) {
+        jobs[ji].steps = scaled[ji];
+        double rot = 0;
+        const auto e = oracleDeadReckoningErrors(jobs[ji].steps, jobs[ji].wps, &rot);
+        scaled_dr.insert(scaled_dr.end(), e.begin(), e.end());
+      }
+      std::printf("loo-scale: oracle dead reckoning median %.2f p90 %.2f\n",
+                  percentile(scaled_dr, 0.5), percentile(scaled_dr, 0.9));
+    }
     for (std::size_t ji = 0; ji < jobs.size(); ++ji) {
       const std::string& id = jobs[ji].id;
       const std::vector<StepInput>& own = jobs[ji].steps;
@@ -410,11 +483,20 @@ int main(int argc, char** argv) {
         }
         if (!quiet) std::printf("\n");
       }
+      if (!track_dir.empty()) {
+        FILE* f = std::fopen((track_dir + "/" + id + ".track.csv").c_str(), "w");
+        if (f) {
+          for (const auto& p : ev.filter_track) std::fprintf(f, "%.3f,%.3f,%.3f\n", p.t, p.x, p.y);
+          std::fclose(f);
+        }
+      }
       pf_err.insert(pf_err.end(), ev.filter_errors.begin(), ev.filter_errors.end());
       if (!quiet) {
-        std::printf("PF %s med %.2f max %.2f deaths %ld rev %ld glob %ld errs", id.c_str(),
-                    percentile(ev.filter_errors, 0.5), percentile(ev.filter_errors, 1.0),
-                    ev.stats.deaths, ev.stats.revivals, ev.stats.global_injections);
+        std::printf("PF %s med %.2f max %.2f deaths %ld rev %ld glob %ld prior_err %.1f deg errs",
+                    id.c_str(), percentile(ev.filter_errors, 0.5),
+                    percentile(ev.filter_errors, 1.0), ev.stats.deaths, ev.stats.revivals,
+                    ev.stats.global_injections,
+                    wrapAngle(jobs[ji].rotation - fc.heading_offset_mean) * 180 / M_PI);
         for (double e : ev.filter_errors) std::printf(" %.1f", e);
         std::printf("\n");
       }

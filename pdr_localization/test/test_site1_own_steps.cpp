@@ -1,8 +1,10 @@
 // Site-1 F1 of ../shared/datasets/indoor-location-site1-f1 (106 handheld phone walks in a mall;
 // skipped when absent) with steps detected by our own pipeline (the offline runner's code:
 // attitude, vertical-acceleration steps in handheld placement, height-model step length; see
-// ownSteps for why) from each trace's IMU recording, not simulated steps, the heading taken from
-// the magnetometer at the first sample. The filter starts at the first surveyed point, not told
+// ownSteps for why; Kim lengths with a hand-held K from the other walks) from each trace's IMU
+// recording, not simulated steps, the heading taken from the magnetometer at the first sample.
+// The map is read as walkways (see the test: shops and drawn lines soft walls costed by depth;
+// the plan as drawn is measured beside it). The filter starts at the first surveyed point, not told
 // the heading: once with the offsets uniform over the circle, once with the magnetic heading
 // prior, whose mean (the map's rotation from magnetic north, a building constant) and sigma come
 // from the OTHER walks only (leave-one-out); our dead reckoning gets the best constant start
@@ -48,7 +50,8 @@ std::vector<std::string> traceIds(const std::string& site) {
 
 // Our steps from the recording: OfflineRunner without a map, handheld placement, the heading
 // referenced to the magnetic field at the start (see the test).
-std::vector<StepInput> ownSteps(const std::string& imu_csv, std::string* error) {
+std::vector<StepInput> ownSteps(const std::string& imu_csv, const std::string& model, double kim_k,
+                                std::string* error) {
   const pdr_driver::ReadResult r = pdr_driver::readImuCsv(imu_csv);
   if (!r.ok) {
     *error = r.error;
@@ -64,11 +67,14 @@ std::vector<StepInput> ownSteps(const std::string& imu_csv, std::string* error) 
   config.pipeline = pdr_fusion::pipelineDefaults(pdr_fusion::Placement::Handheld);
   EXPECT_EQ(config.pipeline.steps.method, pdr_fusion::StepMethod::VerticalAcceleration);
   // Step length: the fuzzy base reads the step strength of a pelvis sensor, which a hand-held
-  // phone does not measure (with it our tracks come out 14 % long against the surveyed points);
-  // the cadence is placement-independent, so the height model (0.415 h (f / 1.85 Hz)^0.72) at
-  // the walker height the baselines are scaled for (1.70 m: the walkers' heights are unknown).
-  config.step_length.model = "height";
+  // phone does not measure (with it our tracks come out 14 % long against the surveyed points).
+  // "height": the cadence-only height model (0.415 h (f / 1.85 Hz)^0.72) at the walker height
+  // the baselines are scaled for (1.70 m: the walkers' heights are unknown). "kim": Kim's
+  // K cbrt(mean |a|) on the phone's own acceleration, K given (see the test: the handheld
+  // constant from the other walks).
+  config.step_length.model = model;
   config.step_length.walker_height = pdr_fuzzy::StepLengthConfig::kReferenceHeight;
+  if (kim_k > 0.0) config.step_length.kim_k = kim_k;
   config.step_length.rule_base = PDR_FUZZY_DEFAULT_BASE;
   // The heading starts at the tilt-compensated magnetic heading of the first sample
   // (mag_initial_yaw) and is carried on by the gyro alone (mag_gain 0): the steps' headings are
@@ -98,39 +104,94 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
   if (!std::ifstream(site + "/map.yaml").good()) GTEST_SKIP() << "dataset absent: " << site;
   io::LoadOptions flat;
   flat.flatten_alpha = true;  // the walkways are transparent in floor_image.png
-  auto walls =
+  // The plan as drawn: every grey line (shop fronts, labels) an impassable wall, the pale shop
+  // interiors free.
+  auto drawn =
       std::make_shared<WallMap>(io::loadMap(site + "/map.yaml", flat).grid, WallMapConfig());
-  auto constraint = std::make_shared<WallConstraint>(walls);
+  // The walkways: the same image read with free_thresh 0.05 (a user's own map.yaml with
+  // `free_thresh: 0.05`: only the near-white walkways are free, the pale blue shops, p = 0.12,
+  // and the grey outlines unknown) and the unknown cells soft, costed by their depth
+  // (unknown_depth_sigma 1 m: crossing a drawn line or the edge of a shop costs little, walking
+  // deep into one much; the black outer walls stay walls). 95 % of the surveyed points lie on
+  // the walkways, 1.1 % in shop interiors (printed below).
+  MapMetadata walkway_meta = io::readMapYaml(site + "/map.yaml");
+  walkway_meta.free_thresh = 0.05;
+  const OccupancyGrid walkway_grid =
+      occupancyFromImage(flattenAlpha(io::readImage(walkway_meta.image_path)), walkway_meta);
+  WallMapConfig soft;
+  soft.unknown_depth_sigma = 1.0;
+  auto walkways = std::make_shared<WallMap>(walkway_grid, soft);
+  auto drawn_constraint = std::make_shared<WallConstraint>(drawn);
+  auto constraint = std::make_shared<WallConstraint>(walkways);
   struct Walk {
+    std::string csv;
     std::vector<StepInput> steps;
     std::vector<Waypoint> waypoints;
+    double scale = 1.0;     // least-squares scale of the track with Kim's default K
     double rotation = 0.0;  // [rad] oracle: map yaw - magnetic heading
   };
   std::vector<Walk> walks;
-  long traces = 0, steps = 0, failed = 0;
-  double walked = 0.0, estimated = 0.0;
+  long traces = 0, failed = 0;
+  std::vector<double> dr_height;  // the height model's oracle dead reckoning (the former bar)
+  long waypoints_total = 0, on_walkways = 0, in_shops = 0;
   for (const std::string& id : traceIds(site)) {
     std::string error;
     Walk w;
-    w.steps = ownSteps(site + "/traces/" + id + ".imu.csv", &error);
+    w.csv = site + "/traces/" + id + ".imu.csv";
+    w.waypoints = io::readWaypointCsv(site + "/traces/" + id + ".waypoints.csv");
+    const auto height_steps = ownSteps(w.csv, "height", 0.0, &error);
+    if (error.empty()) w.steps = ownSteps(w.csv, "kim", 0.0, &error);
     if (!error.empty()) {
       ADD_FAILURE() << error;
       ++failed;
       continue;
     }
-    w.waypoints = io::readWaypointCsv(site + "/traces/" + id + ".waypoints.csv");
     if (w.steps.size() < 2 || w.waypoints.size() < 2) continue;
-    oracleDeadReckoningErrors(w.steps, w.waypoints, &w.rotation);
-    for (std::size_t k = 1; k < w.waypoints.size(); ++k)
-      walked += std::hypot(w.waypoints[k].x - w.waypoints[k - 1].x,
-                           w.waypoints[k].y - w.waypoints[k - 1].y);
-    for (const auto& s : w.steps)
-      if (s.t >= w.waypoints.front().t && s.t <= w.waypoints.back().t) estimated += s.length;
-    steps += static_cast<long>(w.steps.size());
+    const auto e = oracleDeadReckoningErrors(height_steps, w.waypoints, nullptr);
+    dr_height.insert(dr_height.end(), e.begin(), e.end());
+    w.scale = trackScale(w.steps, w.waypoints);
+    for (const Waypoint& p : w.waypoints) {
+      const Eigen::Vector2i c = walkway_grid.cellOf(Eigen::Vector2d(p.x, p.y));
+      ++waypoints_total;
+      on_walkways += walkway_grid.contains(c.x(), c.y()) &&
+                     walkway_grid.at(c.x(), c.y()) == OccupancyGrid::kFree;
+      in_shops += drawn->grid().contains(c.x(), c.y()) &&
+                  drawn->grid().at(c.x(), c.y()) == OccupancyGrid::kFree &&
+                  walkway_grid.at(c.x(), c.y()) != OccupancyGrid::kFree;
+    }
     ++traces;
     walks.push_back(std::move(w));
   }
   ASSERT_GT(traces, 2);
+  // Kim's K for a hand-held phone: the default (0.604, a waist sensor's at 1.70 m) times the
+  // median scale of the OTHER walks (leave-one-out: a placement constant, never this walk's).
+  long steps = 0;
+  double walked = 0.0, estimated = 0.0;
+  std::vector<double> loo_k;
+  {
+    std::vector<std::vector<StepInput>> rescaled(walks.size());
+    for (std::size_t i = 0; i < walks.size(); ++i) {
+      std::vector<double> others;
+      for (std::size_t j = 0; j < walks.size(); ++j)
+        if (j != i && std::isfinite(walks[j].scale)) others.push_back(walks[j].scale);
+      const double k = pdr_fuzzy::StepLengthConfig().kim_k * percentile(others, 0.5);
+      loo_k.push_back(k);
+      std::string error;
+      rescaled[i] = ownSteps(walks[i].csv, "kim", k, &error);
+      EXPECT_TRUE(error.empty()) << error;
+    }
+    for (std::size_t i = 0; i < walks.size(); ++i) {
+      Walk& w = walks[i];
+      w.steps = std::move(rescaled[i]);
+      oracleDeadReckoningErrors(w.steps, w.waypoints, &w.rotation);
+      for (std::size_t k = 1; k < w.waypoints.size(); ++k)
+        walked += std::hypot(w.waypoints[k].x - w.waypoints[k - 1].x,
+                             w.waypoints[k].y - w.waypoints[k - 1].y);
+      for (const auto& s : w.steps)
+        if (s.t >= w.waypoints.front().t && s.t <= w.waypoints.back().t) estimated += s.length;
+      steps += static_cast<long>(w.steps.size());
+    }
+  }
   // The map's rotation from the magnetic heading is the building's (its floor plan's north
   // arrow and the local declination), so it must cluster across walks; for each walk it is
   // estimated leave-one-out, from the other walks' oracle rotations only (circular mean, and
@@ -145,7 +206,7 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
     const double mean = std::atan2(cy, cx);
     for (const Walk& w : walks) all_dev.push_back(std::abs(wrapAngle(w.rotation - mean)));
   }
-  std::vector<double> pf, pf_prior, dr;
+  std::vector<double> pf, pf_prior, pf_drawn, pf_oracle, dr;
   for (std::size_t i = 0; i < walks.size(); ++i) {
     double cx = 0.0, cy = 0.0;
     for (std::size_t j = 0; j < walks.size(); ++j) {
@@ -165,8 +226,21 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
     const auto ev = evaluateTrace(w.steps, w.waypoints, constraint, ParticleFilterConfig(),
                                   StepMotionConfig(), 1);
     const auto evp = evaluateTrace(w.steps, w.waypoints, constraint, prior, StepMotionConfig(), 1);
+    const auto evd =
+        evaluateTrace(w.steps, w.waypoints, drawn_constraint, prior, StepMotionConfig(), 1);
+    // The oracle's start heading (the map yaw of the first step), as a yardstick of the map.
+    double start_yaw = NAN;
+    for (const auto& st : w.steps)
+      if (st.t >= w.waypoints.front().t) {
+        start_yaw = wrapAngle(w.rotation + st.heading);
+        break;
+      }
+    const auto evo = evaluateTrace(w.steps, w.waypoints, constraint, ParticleFilterConfig(),
+                                   StepMotionConfig(), 1, 1.0, start_yaw);
     pf.insert(pf.end(), ev.filter_errors.begin(), ev.filter_errors.end());
     pf_prior.insert(pf_prior.end(), evp.filter_errors.begin(), evp.filter_errors.end());
+    pf_drawn.insert(pf_drawn.end(), evd.filter_errors.begin(), evd.filter_errors.end());
+    pf_oracle.insert(pf_oracle.end(), evo.filter_errors.begin(), evo.filter_errors.end());
     dr.insert(dr.end(), ev.dead_reckoning_errors.begin(), ev.dead_reckoning_errors.end());
   }
   const double deg = 180.0 / M_PI;
@@ -178,16 +252,30 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
       percentile(loo_error, 0.5) * deg, percentile(loo_error, 0.9) * deg,
       percentile(loo_sigma, 0.0) * deg, percentile(loo_sigma, 1.0) * deg);
   std::printf(
-      "[ FIGURE ] site1 F1, %ld handheld traces, our own steps (%ld, height-model lengths, %.0f m "
-      "between the first and last surveyed points for %.0f m of straight legs): filter with the "
-      "magnetic heading prior (leave-one-out) median %.2f m p90 %.2f m; filter with the heading "
-      "unknown (uniform) median %.2f m p90 %.2f m; our dead reckoning (oracle start heading) "
-      "median %.2f m p90 %.2f m (goal: filter median <= 2 m and below dead reckoning)\n",
+      "[ FIGURE ] site1 F1 maps and steps: %ld surveyed points, %.1f %% on the walkways, %.1f %% "
+      "in shop interiors; Kim's K leave-one-out %.3f-%.3f (default 0.604); our dead reckoning "
+      "with the height model at 1.70 m (the former steps) median %.2f m p90 %.2f m; filter with "
+      "the magnetic prior on the plan as drawn (grey lines walls) median %.2f m p90 %.2f m; "
+      "filter told the oracle start heading on the walkways median %.2f m p90 %.2f m\n",
+      waypoints_total, 100.0 * on_walkways / waypoints_total, 100.0 * in_shops / waypoints_total,
+      percentile(loo_k, 0.0), percentile(loo_k, 1.0), percentile(dr_height, 0.5),
+      percentile(dr_height, 0.9), percentile(pf_drawn, 0.5), percentile(pf_drawn, 0.9),
+      percentile(pf_oracle, 0.5), percentile(pf_oracle, 0.9));
+  std::printf(
+      "[ FIGURE ] site1 F1, %ld handheld traces, our own steps (%ld, Kim lengths with the "
+      "leave-one-out K, %.0f m between the first and last surveyed points for %.0f m of straight "
+      "legs), walkways map (soft unknown cells): filter with the magnetic heading prior "
+      "(leave-one-out) median %.2f m p90 %.2f m; filter with the heading unknown (uniform) median "
+      "%.2f m p90 %.2f m; our dead reckoning (oracle start heading) median %.2f m p90 %.2f m "
+      "(goal: filter median <= 2 m and below dead reckoning)\n",
       traces, steps, estimated, walked, percentile(pf_prior, 0.5), percentile(pf_prior, 0.9),
       percentile(pf, 0.5), percentile(pf, 0.9), percentile(dr, 0.5), percentile(dr, 0.9));
   // The prior comes from other walks only; a building constant that holds must still beat
   // knowing nothing about the heading.
   EXPECT_LT(percentile(pf_prior, 0.5), percentile(pf, 0.5));
+  // The walkways reading keeps the filter nearer the truth than the plan's every line as a wall
+  // (the surveyed walks cross drawn lines: particles die there).
+  EXPECT_LT(percentile(pf_prior, 0.9), percentile(pf_drawn, 0.9));
   EXPECT_EQ(failed, 0);
   // The straight legs between surveyed points are a lower bound of the distance walked; our
   // steps must cover at least most of it (a detector that misses the walking fails here).

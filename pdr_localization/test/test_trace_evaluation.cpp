@@ -64,6 +64,23 @@ TEST(TraceEvaluation, InterpolationAndPercentiles) {
   EXPECT_DOUBLE_EQ(percentile({5.0}, 0.9), 5.0);
 }
 
+TEST(TraceEvaluation, TrackScaleIsTheLeastSquaresSimilarityScale) {
+  // The L walk of 15 m (10 east, 5 north) reported as 0.8 of its length in a frame rotated by
+  // 0.4 rad: the scale is 1 / 0.8 whatever the rotation.
+  std::vector<Waypoint> wps{{0.0, 1.0, 1.0}, {10.0, 11.0, 1.0}, {15.0, 11.0, 6.0}};
+  std::vector<StepInput> steps;
+  for (int k = 1; k <= 20; ++k) steps.push_back({0.5 * k, 0.4, 0.0, 0.4, 0.0});
+  for (int k = 1; k <= 10; ++k) steps.push_back({10.0 + 0.5 * k, 0.4, 0.0, M_PI / 2 + 0.4, 0.0});
+  EXPECT_NEAR(trackScale(steps, wps), 1.25, 1e-9);
+  // Hand-checked uneven case: the track reaches (4, 0) and (8, 0) where the waypoints are (5, 0)
+  // and (10, 2): (4 * 5 + 8 * 10, 8 * 2) / (16 + 64) -> |(100, 16)| / 80.
+  std::vector<Waypoint> w2{{0.0, 0.0, 0.0}, {4.0, 5.0, 0.0}, {8.0, 10.0, 2.0}};
+  std::vector<StepInput> s2;
+  for (int k = 1; k <= 8; ++k) s2.push_back({1.0 * k, 1.0, 0.0, 0.0, 0.0});
+  EXPECT_NEAR(trackScale(s2, w2), std::hypot(100.0, 16.0) / 80.0, 1e-12);
+  EXPECT_TRUE(std::isnan(trackScale({}, w2)));
+}
+
 TEST(TraceEvaluation, OracleFindsTheRotationOfTheHeadingFrame) {
   // An L walk reported in a frame rotated by -0.7 rad: the oracle rotates it back.
   std::vector<Waypoint> wps{{0.0, 1.0, 1.0}, {10.0, 11.0, 1.0}, {15.0, 11.0, 6.0}};

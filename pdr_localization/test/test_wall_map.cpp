@@ -1,9 +1,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <random>
 
 #include "pdr_localization/grid_traversal.h"
+#include "pdr_localization/motion_model.h"
 #include "pdr_localization/wall_map.h"
 #include "synthetic_maps.h"
 
@@ -135,6 +137,78 @@ TEST(WallMap, ClearanceShortcutAgreesWithTraversal) {
   EXPECT_GT(checked - crossing, 100);
   const Eigen::Vector2d nan(NAN, 0.0);
   EXPECT_TRUE(m.segmentCrossesWall(nan, Eigen::Vector2d(0.0, 3.0)));
+}
+
+// Soft unknown cells: the factor of a step falls with the greatest depth it reaches into unknown
+// space (distance from the cell's centre to the nearest free cell's centre less half a cell);
+// occupied cells and the outside stay walls (crossing_weight). Hand-checked layout, 0.5 m cells:
+// i = 5 a one-cell unknown line, i = 10..16 a seven-cell unknown block, i = 18 an occupied wall.
+TEST(WallMap, SoftUnknownCellsCostByDepth) {
+  OccupancyGrid g = emptyGrid(20, 10, 0.5);
+  for (int j = 0; j < 10; ++j) {
+    g.set(5, j, OccupancyGrid::kUnknown);
+    for (int i = 10; i <= 16; ++i) g.set(i, j, OccupancyGrid::kUnknown);
+    g.set(18, j, OccupancyGrid::kOccupied);
+  }
+  WallMapConfig c;
+  c.unknown_depth_sigma = 0.5;
+  const WallMap m(g, c);
+  EXPECT_TRUE(m.isWallCell(5, 3));  // not free space (sampling, the start's side)
+  EXPECT_EQ(m.freeCells().size(), 200u - 10u * 9u);
+  EXPECT_DOUBLE_EQ(m.softDepth(0, 0), 0.0);
+  EXPECT_NEAR(m.softDepth(5, 3), 0.25, 1e-6);   // half a cell
+  EXPECT_NEAR(m.softDepth(10, 3), 0.25, 1e-6);  // the block's edge
+  EXPECT_NEAR(m.softDepth(11, 3), 0.75, 1e-6);
+  EXPECT_NEAR(m.softDepth(13, 3), 1.75, 1e-6);  // its middle: 4 cells from cells 9 and 17
+  EXPECT_DOUBLE_EQ(m.softDepth(18, 3), -1.0);   // hard
+  EXPECT_DOUBLE_EQ(m.softDepth(-1, 3), -1.0);
+  auto at = [](double x) { return Eigen::Vector2d(x, 2.25); };
+  const auto f = [](double d) { return std::exp(-0.5 * (d / 0.5) * (d / 0.5)); };
+  EXPECT_DOUBLE_EQ(m.segmentFactor(at(0.25), at(2.25)), 1.0);       // free
+  EXPECT_NEAR(m.segmentFactor(at(1.25), at(3.75)), f(0.25), 1e-6);  // across the line
+  EXPECT_NEAR(m.segmentFactor(at(4.25), at(6.75)), f(1.75), 1e-6);  // into the middle
+  EXPECT_NEAR(m.segmentFactor(at(4.75), at(5.75)), f(0.75), 1e-6);  // two cells in
+  EXPECT_DOUBLE_EQ(m.segmentFactor(at(8.75), at(9.75)), 0.0);       // the occupied wall
+  EXPECT_DOUBLE_EQ(m.segmentFactor(at(9.75), at(10.5)), 0.0);       // leaving the grid
+  const WallConstraint wc(std::make_shared<WallMap>(m));
+  Particle a, b;
+  a.x = 1.25;
+  b.x = 3.75;
+  a.y = b.y = 2.25;
+  EXPECT_NEAR(wc.weight(a, b), f(0.25), 1e-6);
+  c.crossing_weight = 0.2;
+  const WallMap soft_walls(g, c);
+  EXPECT_DOUBLE_EQ(soft_walls.segmentFactor(at(8.75), at(9.75)), 0.2);
+  EXPECT_NEAR(soft_walls.segmentFactor(at(4.25), at(6.75)), f(1.75), 1e-6);  // below 0.2
+  // Invalid combinations name the field.
+  WallMapConfig bad;
+  bad.unknown_depth_sigma = -1.0;
+  EXPECT_NE(bad.validate().find("unknown_depth_sigma"), std::string::npos);
+  bad.unknown_depth_sigma = 0.5;
+  bad.unknown_is_wall = false;
+  EXPECT_NE(bad.validate().find("unknown_is_wall"), std::string::npos);
+  bad.unknown_is_wall = true;
+  bad.inflation_radius = 0.2;
+  EXPECT_NE(bad.validate().find("inflation_radius"), std::string::npos);
+  EXPECT_THROW(WallMap(g, bad), std::invalid_argument);
+}
+
+// Without soft cells the factor is crossing_weight exactly when the segment crosses a wall.
+TEST(WallMap, SegmentFactorWithoutSoftCellsIsTheCrossingTest) {
+  std::mt19937_64 rng(5);
+  OccupancyGrid g = emptyGrid(30, 20, 0.25);
+  std::uniform_int_distribution<int> ui(0, 29), uj(0, 19);
+  for (int k = 0; k < 60; ++k)
+    g.set(ui(rng), uj(rng), k % 2 ? OccupancyGrid::kOccupied : OccupancyGrid::kUnknown);
+  WallMapConfig c;
+  c.crossing_weight = 0.3;
+  const WallMap m(g, c);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int k = 0; k < 5000; ++k) {
+    const Eigen::Vector2d a(8.0 * u(rng) - 0.25, 5.5 * u(rng) - 0.25);
+    const Eigen::Vector2d b = a + Eigen::Vector2d(u(rng) - 0.5, u(rng) - 0.5);
+    ASSERT_EQ(m.segmentFactor(a, b), m.segmentCrossesWall(a, b) ? 0.3 : 1.0) << k;
+  }
 }
 
 }  // namespace

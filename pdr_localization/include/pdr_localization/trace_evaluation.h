@@ -43,6 +43,12 @@ std::vector<double> oracleDeadReckoningErrors(const std::vector<StepInput>& step
                                               const std::vector<Waypoint>& waypoints,
                                               double* best_rotation);
 
+// The least-squares scale a (with a free rotation: the similarity z -> a e^{i r} z about the first
+// waypoint) of the dead-reckoning track onto the waypoints, |sum conj(z_k) q_k| / sum |z_k|^2 with
+// z_k the track and q_k the waypoint offsets at the later waypoints' times: how much longer the
+// walk was than the steps say. NaN when the track does not move.
+double trackScale(const std::vector<StepInput>& steps, const std::vector<Waypoint>& waypoints);
+
 // start_yaw: NaN = heading unknown (offsets spread over the circle); else the map-frame walking
 // direction at the start, taken to hold at the first step (sigma 0.1 rad).
 TraceEvaluation evaluateTrace(const std::vector<StepInput>& steps,

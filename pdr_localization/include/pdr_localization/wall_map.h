@@ -21,6 +21,13 @@ struct WallMapConfig {
   // are impassable (the particle dies); above 0 the floor plan is trusted less than fully (a
   // shop front drawn as a line the walker may cross, an open door drawn closed).
   double crossing_weight = 0.0;
+  // [m] >= 0. 0: unknown cells are walls or free as unknown_is_wall says. Above 0 (needs
+  // unknown_is_wall, no inflation), unknown cells are *soft* walls: a step whose segment touches
+  // some has the likelihood factor exp(-d^2 / (2 sigma^2)), d the greatest depth of the unknown
+  // cells it touches (distance from the cell's centre to the nearest free cell's centre, less half
+  // a cell). A thin line (a shop front drawn in grey, a label) costs little, walking deep into a
+  // region costs much; occupied cells and the outside of the grid stay walls (crossing_weight).
+  double unknown_depth_sigma = 0.0;
   // Empty when valid, else a message naming the field, its value and the allowed range.
   std::string validate() const;
 };
@@ -57,6 +64,25 @@ class WallMap {
     }
     return traversalTouchesWall(ga, gb);
   }
+  // Likelihood factor of the step a-b: 1 when it touches no wall cell, else crossing_weight for a
+  // (hard) wall, and with unknown_depth_sigma the least factor of the soft cells touched (see
+  // WallMapConfig). Equals segmentCrossesWall ? crossing_weight : 1 without soft walls.
+  [[gnu::always_inline]] double segmentFactor(const Eigen::Vector2d& a,
+                                              const Eigen::Vector2d& b) const {
+    if (soft_factor_.empty()) return segmentCrossesWall(a, b) ? config_.crossing_weight : 1.0;
+    const Eigen::Vector2d ga = toGrid(a), gb = toGrid(b);
+    const double extent = (gb - ga).cwiseAbs().maxCoeff();
+    if (extent < 250.0) {
+      if (clearAt(ga, static_cast<int>(std::ceil(extent)) + 2)) return 1.0;
+      const int need = static_cast<int>(std::ceil(0.25 * extent)) + 2;
+      if (clearAt(ga, need) && clearAt(gb, need) && clearAt(0.5 * (ga + gb), need)) return 1.0;
+    }
+    return traversalFactor(ga, gb);
+  }
+  // Depth [m] of a soft (unknown) cell into its region, as the factor uses it; 0 for a free cell,
+  // -1 for a hard wall or a cell outside the grid. Only with unknown_depth_sigma > 0 (else -1 for
+  // every wall cell).
+  double softDepth(int i, int j) const;
   // Chebyshev distance [cells] from cell (i, j) to the nearest wall cell, cells outside the grid
   // counting as walls (0 on a wall; saturates at 255). Precomputed, one byte a cell (cache).
   int clearance(int i, int j) const {
@@ -84,10 +110,16 @@ class WallMap {
   }
   // The exact traversal of grid segment ga-gb: true when a touched cell is a wall.
   bool traversalTouchesWall(const Eigen::Vector2d& ga, const Eigen::Vector2d& gb) const;
+  double traversalFactor(const Eigen::Vector2d& ga, const Eigen::Vector2d& gb) const;
+  void computeSoftDepth(const std::vector<uint8_t>& soft);
   int width_ = 0, height_ = 0;
 
   std::vector<uint8_t> wall_;
   std::vector<uint8_t> clearance_;
+  // With soft walls: per cell, the factor of touching it (1 free, -1 hard: crossing_weight, the
+  // depth factor soft) and the soft depth [m] (-1 hard).
+  std::vector<float> soft_factor_;
+  std::vector<float> soft_depth_;
   std::vector<Eigen::Vector2i> free_cells_;
   std::size_t wall_count_ = 0;
 };

@@ -144,6 +144,16 @@ double StepMotionModel::propagateAndWeigh(const StepInput& step, std::vector<Par
   const WallMap& map = walls.map();
   const double crossing = map.config().crossing_weight;
   double total = 0.0;
+  if (map.config().unknown_depth_sigma > 0.0) {
+    for (auto& p : particles) {
+      const double x0 = p.x, y0 = p.y;
+      moveParticle(config_, n01_, step, sigma, p, rng);
+      if (p.weight == 0.0) continue;
+      p.weight *= map.segmentFactor(Eigen::Vector2d(x0, y0), Eigen::Vector2d(p.x, p.y));
+      total += p.weight;
+    }
+    return total;
+  }
   for (auto& p : particles) {
     const double x0 = p.x, y0 = p.y;
     moveParticle(config_, n01_, step, sigma, p, rng);
@@ -161,10 +171,8 @@ WallConstraint::WallConstraint(std::shared_ptr<const WallMap> map) : map_(std::m
 }
 
 double WallConstraint::weight(const Particle& before, const Particle& after) const {
-  return map_->segmentCrossesWall(Eigen::Vector2d(before.x, before.y),
-                                  Eigen::Vector2d(after.x, after.y))
-             ? map_->config().crossing_weight
-             : 1.0;
+  return map_->segmentFactor(Eigen::Vector2d(before.x, before.y),
+                             Eigen::Vector2d(after.x, after.y));
 }
 
 Eigen::Vector2d WallConstraint::sampleFree(RandomEngine& rng) const {

@@ -18,6 +18,26 @@ Eigen::Vector2d interpolateTrack(const std::vector<TrackPoint>& track, double t)
   return Eigen::Vector2d(a.x + f * (b.x - a.x), a.y + f * (b.y - a.y));
 }
 
+double trackScale(const std::vector<StepInput>& steps, const std::vector<Waypoint>& wps) {
+  if (wps.size() < 2) throw std::invalid_argument("trackScale: < 2 waypoints");
+  std::vector<TrackPoint> track{{wps.front().t, 0.0, 0.0}};
+  DeadReckoning dr;
+  for (const auto& s : steps) {
+    if (s.t < wps.front().t) continue;
+    dr.update(s.length, 0.0, s.heading, 0.0);
+    track.push_back({s.t, dr.x(), dr.y()});
+  }
+  double re = 0.0, im = 0.0, nn = 0.0;
+  for (std::size_t k = 1; k < wps.size(); ++k) {
+    const Eigen::Vector2d z = interpolateTrack(track, wps[k].t);
+    const double qx = wps[k].x - wps.front().x, qy = wps[k].y - wps.front().y;
+    re += z.x() * qx + z.y() * qy;  // conj(z) q
+    im += z.x() * qy - z.y() * qx;
+    nn += z.squaredNorm();
+  }
+  return nn > 0.0 ? std::hypot(re, im) / nn : NAN;
+}
+
 std::vector<double> oracleDeadReckoningErrors(const std::vector<StepInput>& steps,
                                               const std::vector<Waypoint>& wps,
                                               double* best_rotation) {

@@ -17,6 +17,14 @@ std::string WallMapConfig::validate() const {
     err << "inflation_radius = " << inflation_radius << " m is outside [0, inf)";
   } else if (!(crossing_weight >= 0.0 && crossing_weight < 1.0)) {
     err << "crossing_weight = " << crossing_weight << " is outside [0, 1)";
+  } else if (!(unknown_depth_sigma >= 0.0) || !std::isfinite(unknown_depth_sigma)) {
+    err << "unknown_depth_sigma = " << unknown_depth_sigma << " m is outside [0, inf)";
+  } else if (unknown_depth_sigma > 0.0 && !unknown_is_wall) {
+    err << "unknown_depth_sigma = " << unknown_depth_sigma
+        << " m needs unknown_is_wall (unknown cells are then soft walls)";
+  } else if (unknown_depth_sigma > 0.0 && inflation_radius > 0.0) {
+    err << "unknown_depth_sigma = " << unknown_depth_sigma
+        << " m cannot be combined with inflation_radius = " << inflation_radius << " m";
   }
   return err.str();
 }
@@ -26,11 +34,13 @@ WallMap::WallMap(const OccupancyGrid& grid, const WallMapConfig& config)
   const std::string error = config.validate();
   if (!error.empty()) throw std::invalid_argument("WallMapConfig: " + error);
   const int w = grid.width(), h = grid.height();
-  std::vector<uint8_t> raw(grid.data().size(), 0);
+  std::vector<uint8_t> raw(grid.data().size(), 0), soft;
+  if (config.unknown_depth_sigma > 0.0) soft.assign(raw.size(), 0);
   for (std::size_t k = 0; k < raw.size(); ++k) {
     const int v = grid.data()[k];
     const bool unknown = v < 0 || v > 100;
     raw[k] = unknown ? config.unknown_is_wall : v >= config.occupied_threshold;
+    if (!soft.empty()) soft[k] = unknown;
   }
   wall_ = raw;
   const double r = config.inflation_radius / grid.resolution();
@@ -72,6 +82,7 @@ WallMap::WallMap(const OccupancyGrid& grid, const WallMapConfig& config)
     }
   }
   computeClearance();
+  if (!soft.empty()) computeSoftDepth(soft);
   ox_ = grid.info().origin_x;
   oy_ = grid.info().origin_y;
   cos_ = std::cos(grid.info().origin_yaw);
@@ -117,6 +128,77 @@ void WallMap::computeClearance() {
   clearance_.resize(d.size());
   for (std::size_t k = 0; k < d.size(); ++k)
     clearance_[k] = static_cast<uint8_t>(std::min(d[k], 255));
+}
+
+void WallMap::computeSoftDepth(const std::vector<uint8_t>& soft) {
+  // Distance to the nearest free cell by a two-pass chamfer transform with weights 3 (edge) and 4
+  // (diagonal), in thirds of a cell (within 6 % of the Euclidean distance).
+  const int w = grid_.width(), h = grid_.height();
+  const int big = 1 << 28;
+  std::vector<int> d(wall_.size());
+  for (std::size_t k = 0; k < d.size(); ++k) d[k] = wall_[k] ? big : 0;
+  auto relax = [&](int i, int j, int di, int dj, int cost) {
+    const int ni = i + di, nj = j + dj;
+    if (ni < 0 || nj < 0 || ni >= w || nj >= h) return;
+    int& v = d[grid_.index(i, j)];
+    v = std::min(v, d[grid_.index(ni, nj)] + cost);
+  };
+  for (int j = 0; j < h; ++j) {
+    for (int i = 0; i < w; ++i) {
+      relax(i, j, -1, 0, 3);
+      relax(i, j, -1, -1, 4);
+      relax(i, j, 0, -1, 3);
+      relax(i, j, 1, -1, 4);
+    }
+  }
+  for (int j = h - 1; j >= 0; --j) {
+    for (int i = w - 1; i >= 0; --i) {
+      relax(i, j, 1, 0, 3);
+      relax(i, j, 1, 1, 4);
+      relax(i, j, 0, 1, 3);
+      relax(i, j, -1, 1, 4);
+    }
+  }
+  const double sigma = config_.unknown_depth_sigma, res = grid_.resolution();
+  soft_factor_.assign(d.size(), 1.0f);
+  soft_depth_.assign(d.size(), 0.0f);
+  for (std::size_t k = 0; k < d.size(); ++k) {
+    if (!wall_[k]) continue;
+    if (!soft[k]) {
+      soft_factor_[k] = -1.0f;  // hard: crossing_weight (kept exact, not as a float)
+      soft_depth_[k] = -1.0f;
+      continue;
+    }
+    // No free cell anywhere: the whole grid is unknown; depth infinite.
+    const double depth = d[k] >= big ? INFINITY : std::max(0.0, (d[k] / 3.0 - 0.5) * res);
+    soft_depth_[k] = static_cast<float>(depth);
+    soft_factor_[k] = static_cast<float>(std::exp(-0.5 * (depth / sigma) * (depth / sigma)));
+  }
+}
+
+double WallMap::softDepth(int i, int j) const {
+  if (!grid_.contains(i, j)) return -1.0;
+  const std::size_t k = grid_.index(i, j);
+  if (soft_depth_.empty()) return wall_[k] ? -1.0 : 0.0;
+  return soft_depth_[k];
+}
+
+double WallMap::traversalFactor(const Eigen::Vector2d& ga, const Eigen::Vector2d& gb) const {
+  // The least factor of the cells touched; a hard wall (or leaving the grid) with factor 0 ends it.
+  double factor = 1.0;
+  const bool finite = traverseSegment(ga, gb, [&](int i, int j) {
+    const float f =
+        i < 0 || j < 0 || i >= width_ || j >= height_
+            ? -1.0f
+            : soft_factor_[static_cast<std::size_t>(j) * width_ + static_cast<std::size_t>(i)];
+    factor = std::min(factor, f < 0.0f ? config_.crossing_weight : static_cast<double>(f));
+    return factor > 0.0;
+  });
+  (void)finite;  // a non-finite segment visits nothing: treated as a wall below
+  if (!(std::isfinite(ga.x()) && std::isfinite(ga.y()) && std::isfinite(gb.x()) &&
+        std::isfinite(gb.y())))
+    return config_.crossing_weight;
+  return factor;
 }
 
 bool WallMap::isFree(const Eigen::Vector2d& world) const {

@@ -52,6 +52,7 @@ ParticleFilterNodeConfig ParticleFilterNodeConfig::fromParams(const ros::NodeHan
     throw ParamError("parameter " + p.resolveName("wall_crossing_weight") + " = " +
                      std::to_string(w.crossing_weight) + " is outside [0, 1)");
   }
+  w.unknown_depth_sigma = paramInRange(p, "unknown_depth_sigma", w.unknown_depth_sigma, 0.0, kInf);
   c.map_file = param<std::string>(p, "map_file", "");
   c.floor_bounds = readFloorBounds(p);
   c.floor = paramInRange<int>(p, "floor", 0, 0, static_cast<int>(c.floor_bounds.size()) - 2);

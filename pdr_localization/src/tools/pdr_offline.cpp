@@ -85,6 +85,9 @@ const char* kUsage =
     "                         the map's rotation from a magnetic heading (--mag-initial-yaw)\n"
     "  --wall-crossing-weight W   [0, 1) weight factor of a step through a wall (default 0:\n"
     "                         walls are impassable; particle_filter ~wall_crossing_weight)\n"
+    "  --unknown-depth-sigma S   [m] > 0: the map's unknown cells are soft walls, a step into\n"
+    "                         them weighted exp(-d^2 / 2 S^2) by its depth d (particle_filter\n"
+    "                         ~unknown_depth_sigma; default 0: unknown cells are walls)\n"
     "  --no-bag               do not write result.bag\n"
     "Exit status: 0 done, 1 input error, 2 bad arguments.\n";
 
@@ -281,7 +284,7 @@ int main(int argc, char** argv) {
   bool use_mag = false, write_bag = true, flatten_alpha = false, mag_initial_yaw = false;
   double mag_gain = -1.0;
   std::vector<double> heading_prior;
-  double wall_crossing = 0.0;
+  double wall_crossing = 0.0, unknown_depth_sigma = 0.0;
   long floor = 0, particles = -1, seed = 0;
   std::vector<double> floor_bounds{0.0, 2.0}, initial;
   Eigen::Vector3d forward = Eigen::Vector3d::Zero();
@@ -322,6 +325,8 @@ int main(int argc, char** argv) {
     } else if (cli.is("--wall-crossing-weight")) {
       wall_crossing = cli.number(0.0, 1.0);
       if (wall_crossing == 1.0) cli.fail("--wall-crossing-weight must be below 1 (1: no walls)");
+    } else if (cli.is("--unknown-depth-sigma")) {
+      unknown_depth_sigma = cli.number(0.0, 1e3);
     } else if (cli.is("--heading-prior")) {
       heading_prior = cli.numbers(2);
       if (heading_prior[0] < -M_PI || heading_prior[0] > M_PI)
@@ -398,6 +403,7 @@ int main(int argc, char** argv) {
     pc.heading.mag_initial_yaw = mag_initial_yaw;
     if (mag_gain >= 0.0) pc.heading.mag_gain = mag_gain;
     config.walls.crossing_weight = wall_crossing;
+    config.walls.unknown_depth_sigma = unknown_depth_sigma;
     if (!heading_prior.empty()) {
       config.filter.heading_offset_prior = true;
       config.filter.heading_offset_mean = heading_prior[0];
