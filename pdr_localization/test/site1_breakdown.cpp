@@ -204,10 +204,12 @@ int main(int argc, char** argv) {
     std::vector<StepInput> steps;
     std::vector<Waypoint> wps;
     double rotation;
-    double scale;  // least-squares scale of the track onto the waypoints
+    double scale;                   // least-squares scale of the track onto the waypoints
+    std::vector<double> norm, dip;  // field per step
   };
   std::vector<Job> jobs;
-  std::vector<double> all_mean_err;  // the weighted mean of all particles as the estimate
+  long gated_total = 0, steps_total = 0;  // steps whose field the gate refused
+  std::vector<double> all_mean_err;       // the weighted mean of all particles as the estimate
   std::vector<std::string> mag_ids;
   std::vector<double> own_err, naive_err, own_scales, naive_scales, pf_err;
   std::shared_ptr<WallConstraint> constraint;
@@ -281,7 +283,35 @@ int main(int argc, char** argv) {
     }
     runner.finish();
     std::vector<StepInput> own;
+    std::vector<double> step_norm, step_dip;
     for (const auto& st : runner.steps()) own.push_back(st.filterInput());
+    {
+      // Per step: the circular mean yaw of the horizontal field (heading source's frame) over the
+      // samples since the previous step.
+      std::size_t k = 0;
+      for (auto& st : own) {
+        double sx = 0, sy = 0;
+        while (k < field.size() && field[k].first <= st.t) {
+          const Eigen::Vector3d& m = field[k].second;
+          const double h = std::hypot(m.x(), m.y());
+          if (h > 0) {
+            sx += m.x() / h;
+            sy += m.y() / h;
+          }
+          ++k;
+        }
+        st.mag_yaw = sx != 0 || sy != 0 ? std::atan2(sy, sx) : NAN;
+        // norm and dip of the field at the step's end (for gating)
+        if (k > 0) {
+          const Eigen::Vector3d& m = field[k - 1].second;
+          step_norm.push_back(m.norm());
+          step_dip.push_back(std::atan2(-m.z(), std::hypot(m.x(), m.y())));
+        } else {
+          step_norm.push_back(NAN);
+          step_dip.push_back(NAN);
+        }
+      }
+    }
     if (naive_heading_tau > 0.0) {
       // The steps' headings replaced by the naive yaw at their times, keeping the start heading.
       const auto yaw = naiveYaw(r.samples, naive_heading_tau);
@@ -371,7 +401,7 @@ int main(int argc, char** argv) {
     naive_err.insert(naive_err.end(), en.begin(), en.end());
     own_scales.push_back(so);
     naive_scales.push_back(sn);
-    if (filter) jobs.push_back({id, own, wps, rot_o, so});
+    if (filter) jobs.push_back({id, own, wps, rot_o, so, step_norm, step_dip});
     if (!quiet)
       std::printf("%s %ld %ld %.2f %.2f %.3f %.1f %.3f %.2f %.2f %.2f %.2f\n", id.c_str(), n_own,
                   n_naive, first, init_t, so, 0.0, sn, percentile(eo, 0.5), percentile(en, 0.5),
@@ -390,6 +420,14 @@ int main(int argc, char** argv) {
         fc.initial_scale_sigma = std::atof(argv[i + 1]);
     }
     fc.resample_ess_ratio = ess_ratio;
+    double gate_norm = 0.0, gate_dip = 0.0;  // --gate-norm UT, --gate-dip DEG
+    for (int i = 2; i + 1 < argc; ++i) {
+      if (!std::strcmp(argv[i], "--gate-norm")) gate_norm = std::atof(argv[i + 1]);
+      if (!std::strcmp(argv[i], "--gate-dip")) gate_dip = std::atof(argv[i + 1]);
+    }
+    double mag_obs_sigma = 0.0;  // --mag-obs SIGMA: the field through the walk observed
+    for (int i = 2; i + 1 < argc; ++i)
+      if (!std::strcmp(argv[i], "--mag-obs")) mag_obs_sigma = std::atof(argv[i + 1]);
     bool loo_scale = false;
     for (int i = 2; i < argc; ++i)
       if (!std::strcmp(argv[i], "--loo-scale")) loo_scale = true;
@@ -434,6 +472,50 @@ int main(int argc, char** argv) {
         fc.heading_offset_mean = std::atan2(cy, cx);
         fc.heading_offset_sigma = std::min(M_PI, prior_sigma_scale * std::sqrt(-2.0 * std::log(r)));
       }
+      std::vector<StepInput> gated_steps = jobs[ji].steps;
+      if (mag_obs_sigma > 0.0) {
+        // The map yaw of the field from the OTHER walks: each walk's circular mean of
+        // mag_yaw + its oracle rotation, averaged on the circle.
+        double cx = 0, cy = 0;
+        for (std::size_t j = 0; j < jobs.size(); ++j) {
+          if (j == ji) continue;
+          double ax = 0, ay = 0;
+          for (const auto& st : jobs[j].steps)
+            if (std::isfinite(st.mag_yaw) && st.t >= jobs[j].wps.front().t &&
+                st.t <= jobs[j].wps.back().t) {
+              ax += std::cos(st.mag_yaw + jobs[j].rotation);
+              ay += std::sin(st.mag_yaw + jobs[j].rotation);
+            }
+          const double a = std::atan2(ay, ax);
+          cx += std::cos(a);
+          cy += std::sin(a);
+        }
+        if (gate_norm > 0.0 || gate_dip > 0.0) {
+          std::vector<double> ns, ds;
+          for (std::size_t j = 0; j < jobs.size(); ++j) {
+            if (j == ji) continue;
+            for (double v : jobs[j].norm)
+              if (std::isfinite(v)) ns.push_back(v);
+            for (double v : jobs[j].dip)
+              if (std::isfinite(v)) ds.push_back(v);
+          }
+          const double rn = percentile(ns, 0.5), rd = percentile(ds, 0.5);
+          long gated = 0;
+          for (std::size_t k = 0; k < gated_steps.size(); ++k) {
+            const double n = jobs[ji].norm[k], d = jobs[ji].dip[k];
+            if ((gate_norm > 0.0 && !(std::abs(n - rn) <= gate_norm * 1e-6)) ||
+                (gate_dip > 0.0 && !(std::abs(d - rd) <= gate_dip * M_PI / 180))) {
+              gated_steps[k].mag_yaw = NAN;
+              ++gated;
+            }
+          }
+          gated_total += gated;
+          steps_total += static_cast<long>(gated_steps.size());
+        }
+        fc.mag_observation = true;
+        fc.mag_north_yaw = std::atan2(cy, cx);
+        fc.mag_sigma = mag_obs_sigma;
+      }
       double start_yaw = NAN;
       if (oracle_start) {
         for (const auto& st : own)
@@ -446,7 +528,7 @@ int main(int argc, char** argv) {
       if (no_map)
         used =
             std::make_shared<NoConstraint>(Eigen::Vector2d(-1e4, -1e4), Eigen::Vector2d(1e4, 1e4));
-      const auto ev = evaluateTrace(own, wps, used, fc, mc, seed, start_sigma, start_yaw);
+      const auto ev = evaluateTrace(gated_steps, wps, used, fc, mc, seed, start_sigma, start_yaw);
       if (!quiet) {
         // Truth support: share of weight within 3 m of the waypoint, nearest particle.
         ParticleFilter pf(fc, std::make_shared<StepMotionModel>(mc), constraint,
@@ -524,6 +606,8 @@ int main(int argc, char** argv) {
         percentile(dev, 0.5) * 180 / M_PI, percentile(dev, 0.9) * 180 / M_PI,
         percentile(dev, 1.0) * 180 / M_PI);
   }
+  if (steps_total > 0)
+    std::printf("gate: %ld of %ld steps' field refused\n", gated_total, steps_total);
   if (filter)
     std::printf("filter: median %.2f p90 %.2f (mean of all particles: median %.2f p90 %.2f)\n",
                 percentile(pf_err, 0.5), percentile(pf_err, 0.9), percentile(all_mean_err, 0.5),

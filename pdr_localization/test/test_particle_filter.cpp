@@ -177,6 +177,52 @@ TEST(ParticleFilter, WallCrossingWeightSoftensTheWalls) {
   EXPECT_NE(wc.validate().find("crossing_weight = 1"), std::string::npos);
 }
 
+// The field through the walk observes the offset: map yaw of the field (mag_north_yaw) minus the
+// field's yaw in the heading source's frame. From offsets uniform over the circle, 40 steps at a
+// per-step sigma of 0.5 rad (0.08 rad over 40) gather the cloud around 2.0 - 1.2 = 0.8 rad; a
+// step without a field (NaN) leaves the filter exactly as without the observation.
+TEST(ParticleFilter, MagneticObservationGathersTheHeadingOffset) {
+  ParticleFilterConfig c;
+  c.mag_observation = true;
+  c.mag_north_yaw = 2.0;
+  c.mag_sigma = 0.5;
+  const OccupancyGrid room = rectangles(200, 200, 1.0, {{0, 0, 200, 200}});
+  ParticleFilter pf = makeFilter(room, 4, 5000, c);
+  pf.initKnownPosition({100.0, 100.0}, Eigen::Matrix2d::Identity() * 0.25, 0.0);
+  for (int k = 0; k < 40; ++k) {
+    StepInput s = step(0.5 * k, 0.7, 0.0);
+    s.mag_yaw = 1.2;
+    pf.update(s);
+  }
+  double sc = 0.0, ss = 0.0, m2 = 0.0;
+  for (const auto& p : pf.particles()) {
+    sc += p.weight * std::cos(p.heading_offset);
+    ss += p.weight * std::sin(p.heading_offset);
+    m2 += p.weight * std::pow(wrapAngle(p.heading_offset - 0.8), 2);
+  }
+  EXPECT_NEAR(std::atan2(ss, sc), 0.8, 0.05);
+  EXPECT_LT(std::sqrt(m2), 0.2);
+  // No field: identical to the filter without the observation.
+  ParticleFilterConfig off;
+  ParticleFilter a = makeFilter(room, 4, 2000, c), b = makeFilter(room, 4, 2000, off);
+  a.initKnownPosition({100.0, 100.0}, Eigen::Matrix2d::Identity() * 0.25, 0.0);
+  b.initKnownPosition({100.0, 100.0}, Eigen::Matrix2d::Identity() * 0.25, 0.0);
+  for (int k = 0; k < 20; ++k) {
+    a.update(step(0.5 * k, 0.7, 0.1 * k));
+    b.update(step(0.5 * k, 0.7, 0.1 * k));
+  }
+  ASSERT_EQ(a.particles().size(), b.particles().size());
+  for (std::size_t k = 0; k < a.particles().size(); ++k) {
+    ASSERT_EQ(a.particles()[k].x, b.particles()[k].x);
+    ASSERT_EQ(a.particles()[k].weight, b.particles()[k].weight);
+  }
+  c.mag_sigma = 0.0;
+  EXPECT_NE(c.validate().find("mag_sigma = 0"), std::string::npos);
+  c.mag_sigma = 0.5;
+  c.mag_north_yaw = -4.0;
+  EXPECT_NE(c.validate().find("mag_north_yaw = -4"), std::string::npos);
+}
+
 TEST(ParticleFilter, SameSeedGivesIdenticalResultsAndAnotherSeedDoesNot) {
   const OccupancyGrid g = corridor();
   auto run = [&](uint64_t seed) {

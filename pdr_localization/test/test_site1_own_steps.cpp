@@ -84,7 +84,19 @@ std::vector<StepInput> ownSteps(const std::string& imu_csv, const std::string& m
   config.pipeline.heading.mag_initial_yaw = true;
   config.pipeline.heading.mag_gain = 0.0;
   offline::OfflineRunner runner(config, nullptr);
+  // The horizontal field's direction in the heading source's frame (orientation * body field) at
+  // every sample, for the steps' mag_yaw (the filter's optional field observation).
+  std::vector<std::pair<double, Eigen::Vector2d>> field;
+  Eigen::Vector3d mag = Eigen::Vector3d::Zero();
+  bool has_mag = false;
+  runner.on_oriented = [&](const pdr_fusion::PipelineOutput& o) {
+    const Eigen::Vector3d m = o.orientation * mag;
+    const double h = std::hypot(m.x(), m.y());
+    if (has_mag && h > 0.0) field.emplace_back(o.t, Eigen::Vector2d(m.x() / h, m.y() / h));
+  };
   for (const auto& x : r.samples) {
+    mag = x.mag;
+    has_mag = x.has_mag;
     pdr_fusion::ImuSample s;
     s.t = x.t;
     s.accel = x.accel;
@@ -95,7 +107,14 @@ std::vector<StepInput> ownSteps(const std::string& imu_csv, const std::string& m
   EXPECT_TRUE(runner.attitudeStage().heading().magAligned()) << imu_csv;
   runner.finish();
   std::vector<StepInput> steps;
-  for (const auto& st : runner.steps()) steps.push_back(st.filterInput());
+  std::size_t k = 0;
+  for (const auto& st : runner.steps()) {
+    steps.push_back(st.filterInput());
+    // mag_yaw: the circular mean of the field's direction over the samples since the last step.
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    for (; k < field.size() && field[k].first <= st.t; ++k) sum += field[k].second;
+    steps.back().mag_yaw = sum.norm() > 0.0 ? std::atan2(sum.y(), sum.x()) : NAN;
+  }
   return steps;
 }
 
@@ -206,7 +225,20 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
     const double mean = std::atan2(cy, cx);
     for (const Walk& w : walks) all_dev.push_back(std::abs(wrapAngle(w.rotation - mean)));
   }
-  std::vector<double> pf, pf_prior, pf_drawn, pf_oracle, dr;
+  // The map yaw of the horizontal field through each walk (circular mean over its surveyed span
+  // of mag_yaw + its oracle rotation): a building constant, taken leave-one-out below.
+  std::vector<double> walk_north;
+  for (const Walk& w : walks) {
+    double ax = 0.0, ay = 0.0;
+    for (const auto& st : w.steps)
+      if (std::isfinite(st.mag_yaw) && st.t >= w.waypoints.front().t &&
+          st.t <= w.waypoints.back().t) {
+        ax += std::cos(st.mag_yaw + w.rotation);
+        ay += std::sin(st.mag_yaw + w.rotation);
+      }
+    walk_north.push_back(std::atan2(ay, ax));
+  }
+  std::vector<double> pf, pf_prior, pf_drawn, pf_oracle, pf_field, pf_field_uniform, dr;
   for (std::size_t i = 0; i < walks.size(); ++i) {
     double cx = 0.0, cy = 0.0;
     for (std::size_t j = 0; j < walks.size(); ++j) {
@@ -237,6 +269,24 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
       }
     const auto evo = evaluateTrace(w.steps, w.waypoints, constraint, ParticleFilterConfig(),
                                    StepMotionConfig(), 1, 1.0, start_yaw);
+    // The field through the walk observed at each step (per-step sigma 0.5 rad), the map yaw of
+    // the field from the other walks.
+    double nx = 0.0, ny = 0.0;
+    for (std::size_t j = 0; j < walks.size(); ++j)
+      if (j != i) {
+        nx += std::cos(walk_north[j]);
+        ny += std::sin(walk_north[j]);
+      }
+    ParticleFilterConfig field = prior, field_uniform;
+    field.mag_observation = field_uniform.mag_observation = true;
+    field.mag_north_yaw = field_uniform.mag_north_yaw = std::atan2(ny, nx);
+    field.mag_sigma = field_uniform.mag_sigma = 0.5;
+    const auto evf = evaluateTrace(w.steps, w.waypoints, constraint, field, StepMotionConfig(), 1);
+    const auto evfu =
+        evaluateTrace(w.steps, w.waypoints, constraint, field_uniform, StepMotionConfig(), 1);
+    pf_field.insert(pf_field.end(), evf.filter_errors.begin(), evf.filter_errors.end());
+    pf_field_uniform.insert(pf_field_uniform.end(), evfu.filter_errors.begin(),
+                            evfu.filter_errors.end());
     pf.insert(pf.end(), ev.filter_errors.begin(), ev.filter_errors.end());
     pf_prior.insert(pf_prior.end(), evp.filter_errors.begin(), evp.filter_errors.end());
     pf_drawn.insert(pf_drawn.end(), evd.filter_errors.begin(), evd.filter_errors.end());
@@ -264,15 +314,22 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
   std::printf(
       "[ FIGURE ] site1 F1, %ld handheld traces, our own steps (%ld, Kim lengths with the "
       "leave-one-out K, %.0f m between the first and last surveyed points for %.0f m of straight "
-      "legs), walkways map (soft unknown cells): filter with the magnetic heading prior "
-      "(leave-one-out) median %.2f m p90 %.2f m; filter with the heading unknown (uniform) median "
-      "%.2f m p90 %.2f m; our dead reckoning (oracle start heading) median %.2f m p90 %.2f m "
-      "(goal: filter median <= 2 m and below dead reckoning)\n",
-      traces, steps, estimated, walked, percentile(pf_prior, 0.5), percentile(pf_prior, 0.9),
-      percentile(pf, 0.5), percentile(pf, 0.9), percentile(dr, 0.5), percentile(dr, 0.9));
+      "legs), walkways map (soft unknown cells): filter with the magnetic heading prior and the "
+      "field observed through the walk (leave-one-out constants) median %.2f m p90 %.2f m; "
+      "with the prior only median %.2f m p90 %.2f m; field observed, start heading uniform "
+      "median %.2f m p90 %.2f m; heading unknown (uniform), no field median %.2f m p90 %.2f m; "
+      "our dead reckoning (oracle start heading) median %.2f m p90 %.2f m (goal: filter median "
+      "<= 2 m and below dead reckoning)\n",
+      traces, steps, estimated, walked, percentile(pf_field, 0.5), percentile(pf_field, 0.9),
+      percentile(pf_prior, 0.5), percentile(pf_prior, 0.9), percentile(pf_field_uniform, 0.5),
+      percentile(pf_field_uniform, 0.9), percentile(pf, 0.5), percentile(pf, 0.9),
+      percentile(dr, 0.5), percentile(dr, 0.9));
   // The prior comes from other walks only; a building constant that holds must still beat
   // knowing nothing about the heading.
   EXPECT_LT(percentile(pf_prior, 0.5), percentile(pf, 0.5));
+  // The field through the walk, a building constant from the other walks, must tell the heading
+  // better than no field at all.
+  EXPECT_LT(percentile(pf_field_uniform, 0.5), percentile(pf, 0.5));
   // The walkways reading keeps the filter nearer the truth than the plan's every line as a wall
   // (the surveyed walks cross drawn lines: particles die there).
   EXPECT_LT(percentile(pf_prior, 0.9), percentile(pf_drawn, 0.9));

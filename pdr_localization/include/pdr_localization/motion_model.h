@@ -27,6 +27,9 @@ struct StepInput {
   double length_variance = 0.0;   // [m^2]
   double heading = 0.0;           // [rad] walking direction in the heading source's frame
   double heading_variance = 0.0;  // [rad^2]
+  // [rad] yaw of the horizontal magnetic field in the heading source's frame over the step (NaN =
+  // none): with ParticleFilterConfig::mag_observation, an observation of the heading offset.
+  double mag_yaw = NAN;
 };
 
 // A hypothesis: position in the map frame, the offset between the heading source's frame and the

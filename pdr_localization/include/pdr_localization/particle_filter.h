@@ -52,6 +52,15 @@ struct ParticleFilterConfig {
   bool heading_offset_prior = false;
   double heading_offset_mean = 0.0;   // [rad] [-pi, pi]
   double heading_offset_sigma = 0.5;  // [rad] (0, pi]
+  // The magnetic field through the walk as a weak observation of the heading offset: a step with
+  // a finite StepInput::mag_yaw multiplies each particle's weight by
+  // exp(-wrap(b - (mag_north_yaw - mag_yaw))^2 / (2 mag_sigma^2)), b its offset. mag_north_yaw
+  // is the map yaw of the horizontal field (a building constant, as heading_offset_mean is for
+  // a heading that starts magnetic); mag_sigma is per step and must be wide: the field's
+  // disturbances (steel) are correlated from step to step, and N steps act as sigma / sqrt(N).
+  bool mag_observation = false;
+  double mag_north_yaw = 0.0;  // [rad] [-pi, pi]
+  double mag_sigma = 1.0;      // [rad] (0, inf)
 
   std::string validate() const;  // empty when valid, else field, value and range
 };

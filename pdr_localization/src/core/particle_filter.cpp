@@ -56,6 +56,10 @@ std::string ParticleFilterConfig::validate() const {
     e << "kld_bin_heading = " << kld_bin_heading << " rad is outside (0, inf)";
   } else if (!finitePositive(cluster_cell_size)) {
     e << "cluster_cell_size = " << cluster_cell_size << " m is outside (0, inf)";
+  } else if (!(mag_north_yaw >= -M_PI && mag_north_yaw <= M_PI)) {
+    e << "mag_north_yaw = " << mag_north_yaw << " rad is outside [-pi, pi]";
+  } else if (!finitePositive(mag_sigma)) {
+    e << "mag_sigma = " << mag_sigma << " rad is outside (0, inf)";
   } else if (!(std::isfinite(initial_scale_sigma) && initial_scale_sigma >= 0.0)) {
     e << "initial_scale_sigma = " << initial_scale_sigma << " is outside [0, inf)";
   } else if (revival_backtrack_steps < 0 || revival_backtrack_steps > 1000) {
@@ -201,6 +205,17 @@ bool ParticleFilter::applyStep(const StepInput& step) {
       const Particle before = p;
       motion_->propagate(step, p, rng_);
       p.weight *= constraint_->weight(before, p);
+      total += p.weight;
+    }
+  }
+  if (config_.mag_observation && std::isfinite(step.mag_yaw) && total > 0.0) {
+    const double expected = config_.mag_north_yaw - step.mag_yaw;
+    const double k = -0.5 / (config_.mag_sigma * config_.mag_sigma);
+    total = 0.0;
+    for (auto& p : particles_) {
+      if (p.weight == 0.0) continue;
+      const double d = wrapAngle(p.heading_offset - expected);
+      p.weight *= std::exp(k * d * d);
       total += p.weight;
     }
   }
