@@ -58,11 +58,16 @@ int main(int argc, char** argv) {
     std::printf("steps: %zu, distance: %.2f m, duration: %.1f s\n", s.steps, s.distance,
                 s.duration);
     if (s.reference) {
+      const pdr_launch::ReferenceComparison& c = *s.reference;
       std::printf(
           "error at %zu reference points: median %.2f m, 90th percentile %.2f m, max %.2f m "
-          "(%zu before the first estimate, not compared)\n",
-          s.reference->errors.size(), s.reference->median, s.reference->p90, s.reference->max,
-          s.reference->before_track);
+          "(%zu before the first estimate, not compared; %zu after the last)\n",
+          c.errors.size(), c.median, c.p90, c.max, c.before_track, c.after_track);
+      if (c.errors.size() == c.after_track && !data.poses.empty())
+        std::printf(
+            "note: no reference time falls within the estimate's span [%.3f, %.3f] s: are the "
+            "reference and the recording in the same time base?\n",
+            data.poses.front().t, data.poses.back().t);
     }
     std::printf("wrote %s/report.md", out.c_str());
     for (const std::string& f : s.figures) std::printf(", %s", f.c_str());

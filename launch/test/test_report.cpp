@@ -255,6 +255,7 @@ TEST(Report, ReferenceErrorsByHand) {
       {9.0, {0, 0}}, {11.0, {1, 1}}, {13.0, {2, 1}}, {20.0, {5, 6}}};
   const pdr_launch::ReferenceComparison c = pdr_launch::compareWithReference(t, p, ref);
   EXPECT_EQ(c.before_track, 1u);
+  EXPECT_EQ(c.after_track, 1u);
   ASSERT_EQ(c.errors.size(), 3u);
   EXPECT_NEAR(c.errors[0].estimate.x(), 1.0, 1e-12);
   EXPECT_NEAR(c.errors[0].error, 1.0, 1e-12);
@@ -308,7 +309,21 @@ TEST(Report, ToolComparesWithReferencePoints) {
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("error at 1 reference points: median 0.30 m"), std::string::npos)
       << r.output;
-  EXPECT_NE(r.output.find("(1 before the first estimate, not compared)"), std::string::npos);
+  EXPECT_NE(r.output.find("(1 before the first estimate, not compared; 0 after the last)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("same time base"), std::string::npos) << r.output;
+  // The same points a day later (another time base): all after the walk, said so.
+  std::ofstream((dir / "late.csv").string()) << "t,x,y\n86500,1,1\n86501,1.6,1.3\n";
+  const ToolRun late = runTool(dir.string() + " --out " + (dir / "late").string() +
+                               " --reference " + (dir / "late.csv").string());
+  ASSERT_EQ(late.status, 0) << late.output;
+  EXPECT_NE(late.output.find("0 before the first estimate, not compared; 2 after the last"),
+            std::string::npos)
+      << late.output;
+  EXPECT_NE(late.output.find("are the reference and the recording in the same time base?"),
+            std::string::npos)
+      << late.output;
   const std::string md = slurp(dir / "report" / "report.md");
   EXPECT_NE(md.find("| 101.000 | 1.60, 1.30 | 1.60, 1.00 | 0.30 |"), std::string::npos) << md;
   const auto traj = pdr_localization::io::readPng((dir / "report" / "trajectory.png").string());

@@ -27,6 +27,7 @@ struct ReferenceError {
 struct ReferenceComparison {
   std::vector<ReferenceError> errors;  // one per point from the first estimate on
   std::size_t before_track = 0;        // points earlier than the first estimate (not compared)
+  std::size_t after_track = 0;         // points later than the last estimate (compared with it)
   double median = 0.0, p90 = 0.0, max = 0.0;  // [m] of errors (0 when there are none)
 };
 

@@ -90,6 +90,7 @@ ReferenceComparison compareWithReference(const std::vector<double>& track_t,
     Eigen::Vector2d est;
     if (hi == track_t.end()) {
       est = track_p.back();
+      if (r.t > track_t.back()) ++c.after_track;
     } else {
       const std::size_t j = static_cast<std::size_t>(hi - track_t.begin());  // >= 1
       const double w = (r.t - track_t[j - 1]) / (track_t[j] - track_t[j - 1]);

@@ -311,6 +311,8 @@ ReportSummary writeReport(const ReportData& d, const std::string& out_dir) {
     f << buf;
     if (c.before_track > 0)
       f << " (" << c.before_track << " before the first estimate, not compared)";
+    if (c.after_track > 0)
+      f << " (" << c.after_track << " after the last estimate, compared with it)";
     f << ".\n\n| t [s] | reference x, y [m] | estimate x, y [m] | error [m] |\n|---|---|---|---|\n";
     for (const ReferenceError& e : c.errors) {
       std::snprintf(buf, sizeof buf, "| %.3f | %.2f, %.2f | %.2f, %.2f | %.2f |\n", e.reference.t,
