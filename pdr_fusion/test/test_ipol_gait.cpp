@@ -31,6 +31,35 @@ double percentile(std::vector<double> v, double q) {
   return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
 }
 
+// Where a missed heel strike or an extra detection falls, from the truth alone: the start (up to
+// the second heel strike), the stop of the walk (from the second-to-last heel strike of the trial,
+// TrialBoundaries, to its end), after the trial (the footsteps some walkers take after it, hand
+// labelled too, and any detection there), the U-turn (UTurnBoundaries), each widened by
+// kMatchWindow, else mid-walk. In this order of precedence. (Until this version "end" was the
+// last two heel strikes of the whole file: in the 24 trials with footsteps after the trial, the
+// stop of the walk was counted as mid-walk.)
+enum Phase { kStart = 0, kUTurn = 1, kStop = 2, kAfter = 3, kMid = 4, kPhaseCount = 5 };
+const char* const kPhaseNames[kPhaseCount] = {"start", "U-turn", "stop", "after-trial", "mid-walk"};
+
+struct Phases {
+  double start_end = 0, stop_begin = 0, trial_end = 0, turn_begin = 0, turn_end = 0;  // [s]
+  Phase of(double t) const {
+    if (t <= start_end) return kStart;
+    if (t > trial_end) return kAfter;
+    if (t >= stop_begin) return kStop;
+    if (t >= turn_begin && t <= turn_end) return kUTurn;
+    return kMid;
+  }
+};
+
+// Segments for the count: out (before the U-turn), the U-turn (UTurnBoundaries widened by
+// kMatchWindow), back to the stop (up to the end of TrialBoundaries plus a second, the latest a
+// closing step or the filter's return to rest shows, or half-way to the first footstep after
+// the trial when that comes earlier), after the trial.
+enum Segment { kOut = 0, kTurn = 1, kBack = 2, kAfterTrial = 3, kSegmentCount = 4 };
+const char* const kSegmentNames[kSegmentCount] = {"out", "U-turn", "back to the stop",
+                                                  "after the trial"};
+
 struct Trial {
   std::string name;
   std::size_t truth = 0;
@@ -40,27 +69,14 @@ struct Trial {
   // sample of each pair), nearest first within kMatchWindow: the footsteps left unmatched are
   // missed, the detections left unmatched are extra (false) steps.
   std::size_t missed = 0, extra = 0;
+  // Detections minus footsteps per segment of the walk (Segment): what the per-trial count error
+  // is made of, independent of the matching (a late closing step is no error here).
+  long count_diff[kSegmentCount] = {};
   // The same by where in the walk they fall (Phase).
-  std::size_t missed_at[4] = {0, 0, 0, 0}, extra_at[4] = {0, 0, 0, 0};
+  std::size_t missed_at[kPhaseCount] = {}, extra_at[kPhaseCount] = {};
 };
 
 constexpr double kMatchWindow = 0.35;  // [s] of a heel strike (a fraction of a step period)
-
-// Where a missed heel strike or an extra detection falls, from the truth alone: the start (up to
-// the second heel strike), the end (from the second-to-last one), the U-turn (UTurnBoundaries),
-// each widened by kMatchWindow, else mid-walk. In this order of precedence.
-enum Phase { kStart = 0, kUTurn = 1, kEnd = 2, kMid = 3 };
-const char* const kPhaseNames[4] = {"start", "U-turn", "end", "mid-walk"};
-
-struct Phases {
-  double start_end = 0, end_begin = 0, turn_begin = 0, turn_end = 0;  // [s]
-  Phase of(double t) const {
-    if (t <= start_end) return kStart;
-    if (t >= end_begin) return kEnd;
-    if (t >= turn_begin && t <= turn_end) return kUTurn;
-    return kMid;
-  }
-};
 
 void matchSteps(std::vector<double> truth, std::vector<double> det, const Phases& ph, Trial& r) {
   std::vector<bool> used(det.size(), false);
@@ -98,6 +114,8 @@ Trial runTrial(const fs::path& dir, const std::string& name, const PipelineConfi
   r.truth = test::jsonPairCount(js, "LeftFootEvents", json_path) +
             test::jsonPairCount(js, "RightFootEvents", json_path);
   const std::vector<double> uturn = test::jsonNumberList(js, "UTurnBoundaries", json_path);
+  const std::vector<double> bounds = test::jsonNumberList(js, "TrialBoundaries", json_path);
+  if (bounds.size() != 2) throw std::runtime_error(json_path + ": TrialBoundaries is not a pair");
   std::vector<double> heel_strikes;  // [sample]
   for (const char* foot : {"LeftFootEvents", "RightFootEvents"}) {
     const std::vector<double> ev = test::jsonNumberList(js, foot, json_path);
@@ -138,7 +156,15 @@ Trial runTrial(const fs::path& dir, const std::string& name, const PipelineConfi
   if (heel_strikes.size() < 4) throw std::runtime_error(json_path + ": fewer than 4 footsteps");
   Phases ph;
   ph.start_end = heel_strikes[1] + kMatchWindow;
-  ph.end_begin = heel_strikes[heel_strikes.size() - 2] - kMatchWindow;
+  ph.trial_end = bounds[1] / rec.rate_hz + kMatchWindow;
+  // The second-to-last heel strike of the trial (its last footstep ends at TrialBoundaries' end).
+  std::vector<double> in_trial;
+  for (double h : heel_strikes) {
+    if (h <= bounds[1] / rec.rate_hz + 1e-9) in_trial.push_back(h);
+  }
+  if (in_trial.size() < 4)
+    throw std::runtime_error(json_path + ": fewer than 4 footsteps in the trial");
+  ph.stop_begin = in_trial[in_trial.size() - 2] - kMatchWindow;
   ph.turn_begin = uturn[0] / rec.rate_hz - kMatchWindow;
   ph.turn_end = uturn[1] / rec.rate_hz + kMatchWindow;
   if (std::getenv("PDR_IPOL_DEBUG")) {
@@ -150,6 +176,24 @@ Trial runTrial(const fs::path& dir, const std::string& name, const PipelineConfi
                 uturn[1] / rec.rate_hz);
   }
   matchSteps(heel_strikes, step_times, ph, r);
+  {
+    const double trial_end = bounds[1] / rec.rate_hz;
+    double back_end = trial_end + 1.0;
+    for (double h : heel_strikes) {
+      if (h > trial_end + 1e-9) {
+        back_end = std::min(back_end, 0.5 * (trial_end + h));
+        break;
+      }
+    }
+    auto segment = [&](double t) {
+      if (t < ph.turn_begin) return kOut;
+      if (t <= ph.turn_end) return kTurn;
+      if (t <= back_end) return kBack;
+      return kAfterTrial;
+    };
+    for (double t : step_times) ++r.count_diff[segment(t)];
+    for (double h : heel_strikes) --r.count_diff[segment(h)];
+  }
   if (use_gyro && (nb == 0 || na == 0))
     throw std::runtime_error(name + ": no samples around the U-turn");
   r.uturn_deg = std::abs(after / na - before / nb) * 180.0 / M_PI;
@@ -159,7 +203,9 @@ Trial runTrial(const fs::path& dir, const std::string& name, const PipelineConfi
 struct CountFigures {
   double median = 0, p90 = 0, total = 0, uturn_median = 0, uturn_p90 = 0;
   long detected = 0, truth = 0, missed = 0, extra = 0;
-  long missed_at[4] = {0, 0, 0, 0}, extra_at[4] = {0, 0, 0, 0};
+  long missed_at[kPhaseCount] = {}, extra_at[kPhaseCount] = {};
+  long segment_abs[kSegmentCount] = {}, segment_net[kSegmentCount] = {};
+  long segment_exact[kSegmentCount] = {};
 };
 
 // Empty when the data set is absent.
@@ -192,7 +238,12 @@ CountFigures runAll(const fs::path& dir, const std::vector<std::string>& names,
     f.detected += t.detected;
     f.missed += t.missed;
     f.extra += t.extra;
-    for (int k = 0; k < 4; ++k) {
+    for (int k = 0; k < kSegmentCount; ++k) {
+      f.segment_abs[k] += std::labs(t.count_diff[k]);
+      f.segment_net[k] += t.count_diff[k];
+      if (t.count_diff[k] == 0) ++f.segment_exact[k];
+    }
+    for (int k = 0; k < kPhaseCount; ++k) {
       f.missed_at[k] += static_cast<long>(t.missed_at[k]);
       f.extra_at[k] += static_cast<long>(t.extra_at[k]);
     }
@@ -241,11 +292,19 @@ TEST(IpolGait, StepCountAndUTurnHeadingOnAllTrials) {
       "[ FIGURE ] ipol-gait-dev steps matched to the hand-checked heel strikes (within %.2f s): "
       "%ld missed, %ld extra (false) of %ld\n",
       kMatchWindow, f.missed, f.extra, f.truth);
-  // Where they are: start = up to the second heel strike, end = from the second-to-last one,
-  // U-turn = within UTurnBoundaries (each widened by the match window), the rest mid-walk.
-  for (int k = 0; k < 4; ++k) {
-    std::printf("[ FIGURE ] ipol-gait-dev missed / extra steps at the %s: %ld / %ld\n",
+  // Where they are: start = up to the second heel strike, stop = from the trial's second-to-last
+  // heel strike to its end, after the trial, U-turn = within UTurnBoundaries (each widened by
+  // the match window), the rest mid-walk.
+  for (int k = 0; k < kPhaseCount; ++k) {
+    std::printf("[ FIGURE ] ipol-gait-dev missed / extra steps, phase %s: %ld / %ld\n",
                 kPhaseNames[k], f.missed_at[k], f.extra_at[k]);
+  }
+  // The count by segment (detections minus footsteps per trial): where the per-trial errors are.
+  for (int k = 0; k < kSegmentCount; ++k) {
+    std::printf(
+        "[ FIGURE ] ipol-gait-dev step count by segment, %s: %ld of 46 trials exact, "
+        "sum of |detected - footsteps| %ld, net %+ld\n",
+        kSegmentNames[k], f.segment_exact[k], f.segment_abs[k], f.segment_net[k]);
   }
   std::printf(
       "[ FIGURE ] ipol-gait-dev U-turn heading change error: median %.2f deg, 90th "
