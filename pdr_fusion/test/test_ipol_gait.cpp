@@ -36,7 +36,7 @@ double percentile(std::vector<double> v, double q) {
 // TrialBoundaries, to its end), after the trial (the footsteps some walkers take after it, hand
 // labelled too, and any detection there), the U-turn (UTurnBoundaries), each widened by
 // kMatchWindow, else mid-walk. In this order of precedence. (Until this version "end" was the
-// last two heel strikes of the whole file: in the 24 trials with footsteps after the trial, the
+// last two heel strikes of the whole file: in the 19 trials with footsteps after the trial, the
 // stop of the walk was counted as mid-walk.)
 enum Phase { kStart = 0, kUTurn = 1, kStop = 2, kAfter = 3, kMid = 4, kPhaseCount = 5 };
 const char* const kPhaseNames[kPhaseCount] = {"start", "U-turn", "stop", "after-trial", "mid-walk"};
