@@ -67,6 +67,15 @@ TEST(ConfigValidation, MessagesNameParameterValueAndRange) {
   c = PipelineConfig{};
   c.steps.stop_trough_fraction = 0.0;  // off
   EXPECT_EQ(errorOf(c), "");
+  c = PipelineConfig{};
+  c.steps.stop_sway_fraction = 3.5;
+  EXPECT_EQ(errorOf(c), "steps.stop_sway_fraction = 3.5 is out of range (0, 3] (or 0 = off)");
+  c = PipelineConfig{};
+  c.steps.stop_sway_fraction = -0.1;
+  EXPECT_EQ(errorOf(c), "steps.stop_sway_fraction = -0.1 is out of range (0, 3] (or 0 = off)");
+  c = PipelineConfig{};
+  c.steps.stop_sway_fraction = 0.0;  // off
+  EXPECT_EQ(errorOf(c), "");
 }
 
 TEST(ConfigValidation, EnumNamesAreChecked) {

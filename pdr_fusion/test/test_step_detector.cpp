@@ -325,5 +325,73 @@ TEST(StepDetector, TheFiltersReturnToRestAfterAStopIsNoStepButTheClosingStepIsCo
   for (std::size_t i = 1; i < steps.size(); ++i) EXPECT_EQ(steps[i].index, i);
 }
 
+// runStop's walk and stop (the pelvis decelerates to rest over one period from t_stop, the
+// closing step) with the lateral velocity: +- 0.15 m/s per stride with its extremes at the
+// forward peaks (one swing per step, towards the new stance foot). After the last step's peak
+// it either swings on to the other side once more and back to zero (`swing`: the closing
+// step's weight shift, the extreme at t_stop + period / 4) or stays at zero from its next zero
+// crossing (the pelvis centred over both feet, no weight shift). Velocity given, its derivative
+// to the detector.
+std::vector<StepEvent> runSwayStop(StepDetector& d, bool swing, double f = 1.8,
+                                   double t_stop = 10.0) {
+  std::vector<StepEvent> out;
+  const double dt = 0.01, period = 1.0 / f, speed = 1.2, sway = 0.15;
+  // Zero crossings of the lateral velocity: half a period before t_stop and half a period after.
+  const double lateral_end = swing ? t_stop + 0.75 * period : t_stop - 0.25 * period;
+  auto lateral = [&](double t) {
+    return t < lateral_end ? sway * std::sin(M_PI * f * t + M_PI / 4) : 0.0;
+  };
+  double prev_l = lateral(0.0);
+  for (int i = 0; i <= static_cast<int>((t_stop + 5.0) / dt); ++i) {
+    const double t = i * dt;
+    StepInput in;
+    in.t = t;
+    in.dt = i == 0 ? 0.0 : dt;
+    double a = 0.0;
+    if (t < t_stop) {
+      a = 0.15 * 2 * M_PI * f * std::cos(2 * M_PI * f * t);
+    } else if (t < t_stop + period) {
+      a = -speed / period;
+    }
+    const double vl = lateral(t);
+    in.forward_accel = a;
+    in.lateral_accel = i == 0 ? 0.0 : (vl - prev_l) / dt;
+    prev_l = vl;
+    in.vertical_accel = a;
+    in.specific_force_norm = kG + a;
+    in.moving_index = t < t_stop + 2.0 ? 1.0 : -1.0;
+    d.update(in, out);
+  }
+  d.finish(out);
+  return out;
+}
+
+TEST(StepDetector, AClosingStepIsInferredFromThePelvisSwayingToTheOtherFoot) {
+  const double f = 1.8, period = 1.0 / f, t_stop = 10.0;
+  // Only the sway rule (the deceleration trough and the slow-peak rules off).
+  StepDetectorConfig cfg;
+  cfg.stop_trough_fraction = 0.0;
+  cfg.stop_slow_fraction = 0.5;
+  StepDetector recentred{cfg};
+  const auto base =
+      runSwayStop(recentred, false, f, t_stop);  // no swing after the last step: no step
+  EXPECT_EQ(recentred.closingSteps(), 0u);
+  ASSERT_GE(base.size(), 15u);
+  EXPECT_LT(base.back().t, t_stop + 0.25 * period);  // the last walking step is the last one
+  StepDetector swinging{cfg};
+  const auto steps = runSwayStop(swinging, true, f, t_stop);
+  EXPECT_EQ(swinging.closingSteps(), 1u);
+  ASSERT_EQ(steps.size(), base.size() + 1);
+  // One running period after the last step, and numbered on.
+  EXPECT_NEAR(steps.back().t, steps[steps.size() - 2].t + period, 0.1 * period);
+  EXPECT_NEAR(steps.back().period, period, 0.1 * period);
+  for (std::size_t i = 1; i < steps.size(); ++i) EXPECT_EQ(steps[i].index, i);
+  // The rule off: the swing alone adds nothing.
+  cfg.stop_sway_fraction = 0.0;
+  StepDetector off{cfg};
+  EXPECT_EQ(runSwayStop(off, true, f, t_stop).size(), base.size());
+  EXPECT_EQ(off.closingSteps(), 0u);
+}
+
 }  // namespace
 }  // namespace pdr_fusion

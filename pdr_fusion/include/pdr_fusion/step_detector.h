@@ -54,7 +54,7 @@
 // the band-limited velocity, which had the walking speed removed as its mean, returns from the
 // deceleration trough to zero late and slowly: a step response of the two-pole high-pass
 // (s / (s + wc))^2 overshoots by e^-2 of the speed 2 / wc after the stop (0.64 s at 0.5 Hz),
-// a peak as tall as a step's that is no heel strike. Two rules:
+// a peak as tall as a step's that is no heel strike. Three rules:
 //   - a peak that took longer than stop_slow_fraction x the running period to fall by the
 //     hysteresis is rejected: after a heel strike the loading response brakes the pelvis within
 //     about a fifth of a step, while the filter's return to rest drifts for a second; unless it
@@ -68,6 +68,18 @@
 //     which ends the deceleration, left no peak: it is inferred one running period after it
 //     (its strength and vertical range from the samples since). A closing step that was seen
 //     took the deceleration before it, the trough after it is shallow. Needs >= 3 periods.
+//   - a walker who slows over the last two steps leaves no deep trough, and the closing step's
+//     small forward peak stays under the hysteresis; but the step moves the weight onto the
+//     other foot, so the pelvis sways to the other side as in a walking step. When, after that
+//     last step of steady walking (and no step within max_step_interval), the lateral velocity
+//     swung against the side of that step's sway by at least stop_sway_fraction x the walking
+//     steps' sway (the median of their largest |lateral velocity|) within 1.5 running periods,
+//     while the forward velocity rose by at least min_amplitude_velocity from its lowest value
+//     since the step (the closing step's forward motion), the closing step is inferred in the
+//     same way. A walker standing after a seen closing step re-centres the pelvis, mostly a swing
+//     of 0.1-0.5 of the walking sway. Forward velocity only.
+// A peak whose top came before a closing step was inferred, but that was confirmed only after it
+// (a slow closing step's own late peak), is that closing step and is not counted again.
 // Features of a step (accumulated from the previous detection to this one):
 //   period [s] since the previous step (a first step after standing: since the motion began,
 //     capped to max_step_interval); frequency = 1 / period [Hz];
@@ -117,8 +129,13 @@ struct StepDetectorConfig {
   // more than stop_slow_fraction x the running period after its top is no heel strike; 0 = off.
   double stop_slow_fraction = 0.75;  // [-] 0 or [0.3, 3]
   // The stop's deceleration: the velocity's lowest value since the last step at or below
-  // stop_trough_fraction x the median trough of the walking steps; 0 = no closing steps.
+  // stop_trough_fraction x the median trough of the walking steps; 0 = off.
   double stop_trough_fraction = 0.9;  // [-] 0 or (0, 3]
+  // The closing step's weight shift: the lateral velocity swung to the other side after the last
+  // step by at least this fraction of the walking steps' sway (median largest |lateral velocity|
+  // per step), within 1.5 running periods, while the forward velocity rose by at least
+  // min_amplitude_velocity after its trough; 0 = off.
+  double stop_sway_fraction = 0.6;  // [-] 0 or (0, 3]
 };
 
 struct StepInput {
@@ -178,9 +195,11 @@ class StepDetector {
   std::uint32_t count() const { return count_; }        // steps emitted
   std::uint32_t rejectedAtStart() const { return rejected_start_; }
   std::uint32_t inferredFirstSteps() const { return inferred_first_; }
-  std::uint32_t turnFilledSteps() const { return turn_filled_; }      // pivot steps inferred
-  std::uint32_t slowPeaksRejected() const { return slow_rejected_; }  // returns to rest
-  std::uint32_t closingSteps() const { return closing_steps_; }       // inferred or moved at a stop
+  std::uint32_t turnFilledSteps() const { return turn_filled_; }  // pivot steps inferred
+  // Peaks rejected at a stop: returns to rest, and a closing step's own peak confirmed after the
+  // closing step was inferred.
+  std::uint32_t slowPeaksRejected() const { return slow_rejected_; }
+  std::uint32_t closingSteps() const { return closing_steps_; }  // inferred or moved at a stop
 
  private:
   struct PeakCandidate {
@@ -233,8 +252,9 @@ class StepDetector {
   // End of a walk.
   std::deque<double> troughs_;  // forward-velocity troughs before the last walking steps [m/s]
   double vel_min_since_step_ = 0.0;
-  bool closing_check_ = false;  // a step of steady walking not yet followed by another
-  bool closing_done_ = false;   // a closing step inferred after the last step
+  bool closing_check_ = false;       // a step of steady walking not yet followed by another
+  bool closing_done_ = false;        // a closing step inferred after the last step
+  double closing_inferred_t_ = 0.0;  // when it was inferred
   std::optional<StepEvent> last_taken_;
   std::uint32_t slow_rejected_ = 0;
   std::uint32_t closing_steps_ = 0;
@@ -246,6 +266,13 @@ class StepDetector {
   double lat_prev_in_ = 0.0, lat_hp_ = 0.0, lat_vel_ = 0.0;  // lateral velocity, as vel_
   int lateral_side_ = 0;    // sign of the last lateral swing beyond the hysteresis
   int lateral_swings_ = 0;  // sign changes since the last step
+  // Sway of the step being taken (largest |lateral velocity| since the last step, its sign), the
+  // walking steps' sway, and the swing and forward rise after the last step (closing step).
+  double sway_abs_ = 0.0;
+  double sway_sign_ = 0.0, step_side_ = 0.0;  // -1, +1 (0: none yet)
+  std::deque<double> sways_;
+  double sway_median_ = 0.0;
+  double after_opposite_ = 0.0, after_vel_min_ = 0.0, after_rise_ = 0.0, after_until_ = 0.0;
   bool hvalid_ = true;
   double motion_onset_t_ = 0.0;
   bool was_moving_ = false;

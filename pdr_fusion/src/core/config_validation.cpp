@@ -100,7 +100,7 @@ void validate(const StepDetectorConfig& c, const std::string& p) {
         true, false);
   closed(p + "turn_steady_ratio", c.turn_steady_ratio, 1.0, 3.0);
   openClosed(p + "turn_min_rate", c.turn_min_rate, 0.0, 10.0);
-  // 0 = off for the first two.
+  // 0 = off for the stop rules.
   if (c.stop_slow_fraction != 0.0) {
     try {
       closed(p + "stop_slow_fraction", c.stop_slow_fraction, 0.3, 3.0);
@@ -111,6 +111,13 @@ void validate(const StepDetectorConfig& c, const std::string& p) {
   if (c.stop_trough_fraction != 0.0) {
     try {
       openClosed(p + "stop_trough_fraction", c.stop_trough_fraction, 0.0, 3.0);
+    } catch (const ConfigError& e) {
+      throw ConfigError(std::string(e.what()) + " (or 0 = off)");
+    }
+  }
+  if (c.stop_sway_fraction != 0.0) {
+    try {
+      openClosed(p + "stop_sway_fraction", c.stop_sway_fraction, 0.0, 3.0);
     } catch (const ConfigError& e) {
       throw ConfigError(std::string(e.what()) + " (or 0 = off)");
     }

@@ -136,6 +136,12 @@ void StepDetector::reset() {
   vel_onset_t_ = std::numeric_limits<double>::infinity();
   last_loud_t_ = -std::numeric_limits<double>::infinity();
   troughs_.clear();
+  sways_.clear();
+  sway_median_ = 0.0;
+  step_side_ = 0.0;
+  after_until_ = 0.0;
+  closing_check_ = closing_done_ = false;
+  closing_inferred_t_ = 0.0;
   last_taken_.reset();
 }
 
@@ -154,6 +160,8 @@ void StepDetector::resetFeatures(double t) {
   hsin_ = hcos_ = hvar_ = 0.0;
   turn_angle_ = 0.0;
   lateral_swings_ = 0;
+  sway_abs_ = 0.0;
+  sway_sign_ = 0.0;
   hvalid_ = true;
 }
 
@@ -234,6 +242,16 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
       if (lateral_side_ != 0) ++lateral_swings_;
       lateral_side_ = side;
     }
+    // The sway of the step being taken, and after a step the closing step's swing and rise.
+    if (std::abs(lat_vel_) > sway_abs_) {
+      sway_abs_ = std::abs(lat_vel_);
+      sway_sign_ = lat_vel_ > 0.0 ? 1.0 : -1.0;
+    }
+    if (in.t <= after_until_) {
+      after_opposite_ = std::max(after_opposite_, -step_side_ * lat_vel_);
+      after_vel_min_ = std::min(after_vel_min_, vel_);
+      after_rise_ = std::max(after_rise_, vel_ - after_vel_min_);
+    }
   }
   hvar_ = in.heading_variance;
   hvalid_ = hvalid_ && in.heading_valid;
@@ -242,7 +260,13 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
   // deceleration followed that step without a peak (see the header).
   if (closing_check_ && in.t - last_step_t_ > config_.max_step_interval) {
     closing_check_ = false;
-    if (stopDeceleration() && last_taken_ && periods_.size() >= 3) {
+    // The closing step's weight shift without a deep deceleration (see the header).
+    const bool sway = config_.stop_sway_fraction > 0.0 &&
+                      config_.method != StepMethod::VerticalAcceleration && sways_.size() >= 3 &&
+                      step_side_ != 0.0 &&
+                      after_opposite_ >= config_.stop_sway_fraction * sway_median_ &&
+                      after_rise_ >= config_.min_amplitude_velocity;
+    if ((stopDeceleration() || sway) && last_taken_ && periods_.size() >= 3) {
       const double running = medianOf(periods_);
       StepEvent e = *last_taken_;
       e.t = last_step_t_ + running;
@@ -252,6 +276,7 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
       e.vertical_p2p = std::isfinite(vmax_ - vmin_) ? vmax_ - vmin_ : 0.0;
       ++closing_steps_;
       closing_done_ = true;
+      closing_inferred_t_ = in.t;
       dispatch(e, false, emitted);
     }
   }
@@ -331,6 +356,17 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
     last_step_t_ = c.t;
     vel_min_since_step_ = vel_;
     closing_check_ = steady && !relocate;
+    // The closing step's sway (see the header): the side of this step's sway, the walking sway.
+    step_side_ = sway_sign_;
+    if (steady) {
+      sways_.push_back(sway_abs_);
+      if (sways_.size() > kHistory) sways_.pop_front();
+      sway_median_ = medianOf(sways_);
+    }
+    after_opposite_ = 0.0;
+    after_vel_min_ = vel_;
+    after_rise_ = 0.0;
+    after_until_ = steady ? in.t + 1.5 * medianOf(periods_) : in.t;
     closing_done_ = false;
     last_taken_ = e;
     resetFeatures(in.t);
@@ -341,6 +377,12 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
     if (!c) continue;
     const bool moving_now = c->index_at_peak > 0.0 || in.moving_index > 0.0;
     const bool interval_ok = intervalAllows(c->t);
+    // A peak whose top came before a closing step was inferred (confirmed only later, more than
+    // max_step_interval after the last step) is that closing step, counted already.
+    if (k == 0 && closing_done_ && c->t <= closing_inferred_t_) {
+      ++slow_rejected_;
+      continue;
+    }
     // A peak that fell slowly is the filter's return to rest after a stop, not a heel strike.
     if (k == 0 && config_.stop_slow_fraction > 0.0 && periods_.size() >= 3 && moving_now &&
         interval_ok && !out && in.t - c->t > config_.stop_slow_fraction * medianOf(periods_)) {
