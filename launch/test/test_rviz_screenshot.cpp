@@ -109,6 +109,23 @@ TEST(Rviz, DrawsTheMapAndThePath) {
   }
   ASSERT_TRUE(subscribes("/rviz", "/map") && subscribes("/rviz", "/pdr/path"))
       << "rviz did not subscribe to /map and /pdr/path within 90 s";
+  // rviz maps and paints its window some time after it subscribes (software OpenGL on a loaded
+  // machine: once a black screen for the whole wait): wait up to 120 s until the screen is no
+  // longer black, so the replay starts when rviz can draw it.
+  const std::string ppm = std::string(PDR_RESULTS_DIR) + "/rviz_screenshot.ppm";
+  std::system((std::string("mkdir -p ") + PDR_RESULTS_DIR).c_str());
+  Image image;
+  size_t painted = 0;
+  const ros::WallTime window_deadline = ros::WallTime::now() + ros::WallDuration(120.0);
+  while (ros::ok() && ros::WallTime::now() < window_deadline) {
+    ASSERT_TRUE(screenshot(ppm)) << "xwd or convert failed on display " << display;
+    ASSERT_TRUE(image.load(ppm)) << "unreadable screenshot " << ppm;
+    painted = static_cast<size_t>(image.width) * image.height -
+              image.count(0, 0, 0, 0, 0, 0, image.width, image.height);
+    if (painted > 100000) break;  // rviz's panels and view: most of the 1280 x 1024 screen
+    ros::WallDuration(1.0).sleep();
+  }
+  ASSERT_GT(painted, 100000u) << "rviz's window did not appear on " << display << " in 120 s";
   const std::string play = "rosbag play --clock -k -r 10 -q " + out + "/result.bag > " +
                            (dir / "play.log").string() + " 2>&1 & echo $! > " +
                            (dir / "play.pid").string();
@@ -119,9 +136,6 @@ TEST(Rviz, DrawsTheMapAndThePath) {
     ~StopPlay() { std::system(("kill $(cat " + pid_file + ") 2>/dev/null").c_str()); }
   } stop_play{(dir / "play.pid").string()};
 
-  const std::string ppm = std::string(PDR_RESULTS_DIR) + "/rviz_screenshot.ppm";
-  std::system((std::string("mkdir -p ") + PDR_RESULTS_DIR).c_str());
-  Image image;
   size_t path_pixels = 0, free_pixels = 0, wall_pixels = 0, previous_path_pixels = 0;
   // The replay takes about 9 s; rviz draws what it has received: wait up to 90 s.
   for (int attempt = 0; attempt < 45 && ros::ok(); ++attempt) {
