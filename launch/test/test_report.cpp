@@ -249,11 +249,10 @@ TEST(Report, ReferenceErrorsByHand) {
   // Track: (0,0) at t=10, (2,0) at t=12, (2,2) at t=14. References: t=9 (before the track),
   // t=11 at (1,1) -> estimate (1,0), error 1; t=13 at (2,1) -> estimate (2,1), error 0;
   // t=20 at (5,6) -> the track holds (2,2): error 5.
-  const std::vector<double> t{10.0, 12.0, 14.0};
-  const std::vector<Eigen::Vector2d> p{{0, 0}, {2, 0}, {2, 2}};
+  const std::vector<pdr_localization::TrackPoint> track{{10.0, 0, 0}, {12.0, 2, 0}, {14.0, 2, 2}};
   const std::vector<pdr_launch::ReferencePoint> ref{
       {9.0, {0, 0}}, {11.0, {1, 1}}, {13.0, {2, 1}}, {20.0, {5, 6}}};
-  const pdr_launch::ReferenceComparison c = pdr_launch::compareWithReference(t, p, ref);
+  const pdr_launch::ReferenceComparison c = pdr_launch::compareWithReference(track, ref);
   EXPECT_EQ(c.before_track, 1u);
   EXPECT_EQ(c.after_track, 1u);
   ASSERT_EQ(c.errors.size(), 3u);

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "pdr_localization/trace_evaluation.h"
+
 namespace pdr_launch {
 
 struct ReferencePoint {
@@ -32,9 +34,8 @@ struct ReferenceComparison {
 };
 
 // The track (times ascending) is linear between its points and holds its last point after its
-// end (a pose changes only at a step).
-ReferenceComparison compareWithReference(const std::vector<double>& track_t,
-                                         const std::vector<Eigen::Vector2d>& track_p,
+// end (a pose changes only at a step): pdr_localization::interpolateTrack.
+ReferenceComparison compareWithReference(const std::vector<pdr_localization::TrackPoint>& track,
                                          const std::vector<ReferencePoint>& reference);
 
 }  // namespace pdr_launch

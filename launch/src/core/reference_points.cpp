@@ -9,8 +9,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "pdr_localization/trace_evaluation.h"
-
 namespace pdr_launch {
 namespace {
 
@@ -72,30 +70,21 @@ std::vector<ReferencePoint> readReferencePoints(const std::string& path) {
   return out;
 }
 
-ReferenceComparison compareWithReference(const std::vector<double>& track_t,
-                                         const std::vector<Eigen::Vector2d>& track_p,
+ReferenceComparison compareWithReference(const std::vector<pdr_localization::TrackPoint>& track,
                                          const std::vector<ReferencePoint>& reference) {
   ReferenceComparison c;
-  if (track_t.empty()) {
+  if (track.empty()) {
     c.before_track = reference.size();
     return c;
   }
   std::vector<double> errors;
   for (const ReferencePoint& r : reference) {
-    if (r.t < track_t.front()) {
+    if (r.t < track.front().t) {
       ++c.before_track;
       continue;
     }
-    const auto hi = std::upper_bound(track_t.begin(), track_t.end(), r.t);
-    Eigen::Vector2d est;
-    if (hi == track_t.end()) {
-      est = track_p.back();
-      if (r.t > track_t.back()) ++c.after_track;
-    } else {
-      const std::size_t j = static_cast<std::size_t>(hi - track_t.begin());  // >= 1
-      const double w = (r.t - track_t[j - 1]) / (track_t[j] - track_t[j - 1]);
-      est = (1.0 - w) * track_p[j - 1] + w * track_p[j];
-    }
+    if (r.t > track.back().t) ++c.after_track;
+    const Eigen::Vector2d est = pdr_localization::interpolateTrack(track, r.t);
     const double e = (est - r.p).norm();
     c.errors.push_back({r, est, e});
     errors.push_back(e);

@@ -123,13 +123,9 @@ ReportSummary summarize(const ReportData& d) {
     s.last_pose = d.poses.back();
   }
   if (!d.reference.empty()) {
-    std::vector<double> t;
-    std::vector<Eigen::Vector2d> p;
-    for (const PoseSample& x : d.poses) {
-      t.push_back(x.t);
-      p.push_back(x.p);
-    }
-    s.reference = compareWithReference(t, p, d.reference);
+    std::vector<pdr_localization::TrackPoint> track;
+    for (const PoseSample& x : d.poses) track.push_back({x.t, x.p.x(), x.p.y()});
+    s.reference = compareWithReference(track, d.reference);
   }
   return s;
 }

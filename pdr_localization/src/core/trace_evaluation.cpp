@@ -18,15 +18,25 @@ Eigen::Vector2d interpolateTrack(const std::vector<TrackPoint>& track, double t)
   return Eigen::Vector2d(a.x + f * (b.x - a.x), a.y + f * (b.y - a.y));
 }
 
-double trackScale(const std::vector<StepInput>& steps, const std::vector<Waypoint>& wps) {
-  if (wps.size() < 2) throw std::invalid_argument("trackScale: < 2 waypoints");
-  std::vector<TrackPoint> track{{wps.front().t, 0.0, 0.0}};
+namespace {
+
+// The steps from t0 on dead-reckoned from the origin at t0 (headings as they are).
+std::vector<TrackPoint> deadReckonedTrack(const std::vector<StepInput>& steps, double t0) {
+  std::vector<TrackPoint> track{{t0, 0.0, 0.0}};
   DeadReckoning dr;
   for (const auto& s : steps) {
-    if (s.t < wps.front().t) continue;
+    if (s.t < t0) continue;
     dr.update(s.length, 0.0, s.heading, 0.0);
     track.push_back({s.t, dr.x(), dr.y()});
   }
+  return track;
+}
+
+}  // namespace
+
+double trackScale(const std::vector<StepInput>& steps, const std::vector<Waypoint>& wps) {
+  if (wps.size() < 2) throw std::invalid_argument("trackScale: < 2 waypoints");
+  const std::vector<TrackPoint> track = deadReckonedTrack(steps, wps.front().t);
   double re = 0.0, im = 0.0, nn = 0.0;
   for (std::size_t k = 1; k < wps.size(); ++k) {
     const Eigen::Vector2d z = interpolateTrack(track, wps[k].t);
@@ -42,13 +52,7 @@ std::vector<double> oracleDeadReckoningErrors(const std::vector<StepInput>& step
                                               const std::vector<Waypoint>& wps,
                                               double* best_rotation) {
   if (wps.size() < 2) throw std::invalid_argument("oracleDeadReckoningErrors: < 2 waypoints");
-  std::vector<TrackPoint> track{{wps.front().t, 0.0, 0.0}};
-  DeadReckoning dr;
-  for (const auto& s : steps) {
-    if (s.t < wps.front().t) continue;
-    dr.update(s.length, 0.0, s.heading, 0.0);
-    track.push_back({s.t, dr.x(), dr.y()});
-  }
+  const std::vector<TrackPoint> track = deadReckonedTrack(steps, wps.front().t);
   std::vector<Eigen::Vector2d> local;
   for (std::size_t k = 1; k < wps.size(); ++k) local.push_back(interpolateTrack(track, wps[k].t));
   double best_cost = INFINITY, best = 0.0;
