@@ -184,7 +184,8 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--mag-window") && i + 1 < argc) mag_window = std::atof(argv[i + 1]);
   }
   std::vector<double> mag_c;
-  bool magnetic = false, loo_prior = false, oracle_start = false, no_map = false;
+  bool magnetic = false, loo_prior = false, oracle_start = false, no_map = false, why = false,
+       smooth = false;
   double start_sigma = 1.0, ess_ratio = 0.5;
   double mag_gain = 0.0, prior_sigma_scale = 1.0;
   for (int i = 2; i < argc; ++i) {
@@ -192,6 +193,8 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--loo-prior")) loo_prior = true;
     if (!std::strcmp(argv[i], "--oracle-start")) oracle_start = true;
     if (!std::strcmp(argv[i], "--no-map")) no_map = true;
+    if (!std::strcmp(argv[i], "--why")) why = true;
+    if (!std::strcmp(argv[i], "--smooth")) smooth = true;
     if (!std::strcmp(argv[i], "--start-sigma") && i + 1 < argc)
       start_sigma = std::atof(argv[i + 1]);
     if (!std::strcmp(argv[i], "--ess") && i + 1 < argc) ess_ratio = std::atof(argv[i + 1]);
@@ -237,6 +240,8 @@ int main(int argc, char** argv) {
   }
   ParticleFilterConfig fc;
   fc.max_particles = particles;
+  fc.keep_lineage = smooth;
+  std::vector<double> sm_err, dr_scaled_err;
   for (int i = 2; i < argc; ++i)
     if (!std::strcmp(argv[i], "--absolute-variance")) fc.heading_variance_increments = false;
   std::printf(
@@ -565,6 +570,75 @@ int main(int argc, char** argv) {
         }
         if (!quiet) std::printf("\n");
       }
+      if (why) {
+        // Where the error comes from, against the oracle (rotation of these scaled steps).
+        double rot = 0.0;
+        const auto dre = oracleDeadReckoningErrors(own, wps, &rot);
+        const double true_scale = trackScale(own, wps);
+        // The same filter run again (same seed and initialisation as evaluateTrace): offset error
+        // of the estimate after k steps, its scale at the end, the main cluster's weight share.
+        ParticleFilter pf(fc, std::make_shared<StepMotionModel>(mc), used, RandomEngine(seed));
+        if (std::isnan(start_yaw)) {
+          pf.initKnownPosition(Eigen::Vector2d(wps[0].x, wps[0].y),
+                               Eigen::Matrix2d::Identity() * start_sigma * start_sigma, 0.0);
+        } else {
+          double h0 = 0.0;
+          for (const auto& st : own)
+            if (st.t >= wps.front().t) {
+              h0 = st.heading;
+              break;
+            }
+          const double v = start_sigma * start_sigma;
+          pf.initGaussian(Eigen::Vector3d(wps[0].x, wps[0].y, start_yaw),
+                          Eigen::Vector3d(v, v, 0.01).asDiagonal(), h0);
+        }
+        std::vector<double> off_err;
+        double cw_sum = 0.0;
+        long n = 0;
+        for (const auto& st : own) {
+          if (st.t < wps.front().t) continue;
+          pf.update(st);
+          off_err.push_back(std::abs(wrapAngle(pf.estimate().heading_offset - rot)) * 180 / M_PI);
+          cw_sum += pf.estimate().cluster_weight;
+          ++n;
+        }
+        auto at = [&](std::size_t k) {
+          return off_err.empty() ? NAN : off_err[std::min(k, off_err.size() - 1)];
+        };
+        // The map's factor along the oracle dead-reckoned track and along the surveyed legs.
+        double dr_log = 0.0, legs_log = 0.0;
+        long dr_hit = 0, legs_hit = 0;
+        if (constraint) {
+          const WallMap& wm = constraint->map();
+          double x = wps[0].x, y = wps[0].y;
+          for (const auto& st : own) {
+            if (st.t < wps.front().t || st.t > wps.back().t) continue;
+            const double nx = x + st.length * std::cos(st.heading + rot);
+            const double ny = y + st.length * std::sin(st.heading + rot);
+            const double f = wm.segmentFactor(Eigen::Vector2d(x, y), Eigen::Vector2d(nx, ny));
+            dr_log += std::log(std::max(f, 1e-300));
+            dr_hit += f < 0.5;
+            x = nx;
+            y = ny;
+          }
+          for (std::size_t k = 1; k < wps.size(); ++k) {
+            const double f = wm.segmentFactor(Eigen::Vector2d(wps[k - 1].x, wps[k - 1].y),
+                                              Eigen::Vector2d(wps[k].x, wps[k].y));
+            legs_log += std::log(std::max(f, 1e-300));
+            legs_hit += f < 0.5;
+          }
+        }
+        std::printf(
+            "WHY %s wps %zu steps %ld dr_med %.2f pf_med %.2f gap %.2f off_err_deg 1:%.1f 5:%.1f "
+            "10:%.1f 20:%.1f 40:%.1f end:%.1f scale_est %.3f scale_true %.3f cluster_w %.2f "
+            "dr_track_log %.1f dr_steps_below_half %ld legs_log %.1f legs_below_half %ld "
+            "deaths %ld sm_med %.2f\n",
+            id.c_str(), wps.size(), n, percentile(dre, 0.5), percentile(ev.filter_errors, 0.5),
+            percentile(ev.filter_errors, 0.5) - percentile(dre, 0.5), at(0), at(4), at(9), at(19),
+            at(39), off_err.empty() ? NAN : off_err.back(), pf.estimate().scale, true_scale,
+            n ? cw_sum / n : NAN, dr_log, dr_hit, legs_log, legs_hit, ev.stats.deaths,
+            percentile(ev.smoothed_errors, 0.5));
+      }
       if (!track_dir.empty()) {
         FILE* f = std::fopen((track_dir + "/" + id + ".track.csv").c_str(), "w");
         if (f) {
@@ -573,6 +647,9 @@ int main(int argc, char** argv) {
         }
       }
       pf_err.insert(pf_err.end(), ev.filter_errors.begin(), ev.filter_errors.end());
+      sm_err.insert(sm_err.end(), ev.smoothed_errors.begin(), ev.smoothed_errors.end());
+      dr_scaled_err.insert(dr_scaled_err.end(), ev.dead_reckoning_errors.begin(),
+                           ev.dead_reckoning_errors.end());
       if (!quiet) {
         std::printf("PF %s med %.2f max %.2f deaths %ld rev %ld glob %ld prior_err %.1f deg errs",
                     id.c_str(), percentile(ev.filter_errors, 0.5),
@@ -608,6 +685,10 @@ int main(int argc, char** argv) {
   }
   if (steps_total > 0)
     std::printf("gate: %ld of %ld steps' field refused\n", gated_total, steps_total);
+  if (filter && smooth)
+    std::printf("smoothed: median %.2f p90 %.2f; oracle dead reckoning median %.2f p90 %.2f\n",
+                percentile(sm_err, 0.5), percentile(sm_err, 0.9), percentile(dr_scaled_err, 0.5),
+                percentile(dr_scaled_err, 0.9));
   if (filter)
     std::printf("filter: median %.2f p90 %.2f (mean of all particles: median %.2f p90 %.2f)\n",
                 percentile(pf_err, 0.5), percentile(pf_err, 0.9), percentile(all_mean_err, 0.5),

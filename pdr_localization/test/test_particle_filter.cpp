@@ -399,6 +399,134 @@ TEST(ParticleFilter, HeadingVarianceIsTakenAsAccumulatedByDefault) {
   }
 }
 
+TEST(ParticleFilter, LineageChangesNothingAndWithoutResamplingGivesEachStepsMean) {
+  // keep_lineage only records: the same seed gives the same particles, estimates and counters
+  // with it on and off (a corridor walk with a heading bias: resamples happen).
+  const OccupancyGrid g = corridor();
+  auto run = [&](bool lineage) {
+    ParticleFilterConfig c;
+    c.keep_lineage = lineage;
+    ParticleFilter pf = makeFilter(g, 5, 1500, c);
+    pf.initKnownPosition({2.0, 1.0}, Eigen::Matrix2d::Identity() * 0.1, 0.0);
+    for (int k = 0; k < 40; ++k) pf.update(step(k * 0.6, 0.7, 0.1));
+    return pf;
+  };
+  const ParticleFilter a = run(false), b = run(true);
+  ASSERT_GT(b.stats().resamples, 0);
+  ASSERT_EQ(a.particles().size(), b.particles().size());
+  for (std::size_t k = 0; k < a.particles().size(); ++k) {
+    ASSERT_EQ(a.particles()[k].x, b.particles()[k].x);
+    ASSERT_EQ(a.particles()[k].weight, b.particles()[k].weight);
+  }
+  EXPECT_EQ(a.estimate().x, b.estimate().x);
+  EXPECT_EQ(a.stats().resamples, b.stats().resamples);
+  EXPECT_TRUE(a.smoothedTrack().empty());
+  const std::vector<SmoothedPoint> track = b.smoothedTrack();
+  ASSERT_EQ(track.size(), 41u);
+  for (std::size_t k = 0; k < track.size(); ++k) EXPECT_EQ(track[k].step, static_cast<long>(k));
+  // The last point is today's weighted mean of every particle.
+  double sx = 0.0, sw = 0.0;
+  for (const auto& p : b.particles()) {
+    sx += p.weight * p.x;
+    sw += p.weight;
+  }
+  EXPECT_NEAR(track.back().x, sx / sw, 1e-5);
+
+  // No map and no resampling (the weights stay uniform, ESS = N): each particle is its own
+  // ancestor, so the smoothed point of step k is the plain mean of the particles after step k.
+  ParticleFilterConfig c;
+  c.keep_lineage = true;
+  c.max_particles = 500;
+  ParticleFilter free_pf(
+      c, std::make_shared<StepMotionModel>(StepMotionConfig()),
+      std::make_shared<NoConstraint>(Eigen::Vector2d(-100, -100), Eigen::Vector2d(100, 100)),
+      RandomEngine(9));
+  free_pf.initKnownPosition({0.0, 0.0}, Eigen::Matrix2d::Identity(), 0.0);
+  std::vector<Eigen::Vector2d> means;
+  auto mean = [&]() {
+    Eigen::Vector2d m = Eigen::Vector2d::Zero();
+    for (const auto& p : free_pf.particles()) m += Eigen::Vector2d(p.x, p.y);
+    return Eigen::Vector2d(m / static_cast<double>(free_pf.particles().size()));
+  };
+  means.push_back(mean());
+  for (int k = 0; k < 20; ++k) {
+    free_pf.update(step(k * 0.6, 0.7, 0.3 * k));
+    means.push_back(mean());
+  }
+  ASSERT_EQ(free_pf.stats().resamples, 0);
+  const std::vector<SmoothedPoint> free_track = free_pf.smoothedTrack();
+  ASSERT_EQ(free_track.size(), means.size());
+  for (std::size_t k = 0; k < means.size(); ++k) {
+    EXPECT_NEAR(free_track[k].x, means[k].x(), 1e-4) << "step " << k;  // float storage
+    EXPECT_NEAR(free_track[k].y, means[k].y(), 1e-4) << "step " << k;
+  }
+}
+
+TEST(ParticleFilter, SmoothedTrackResolvesAnAmbiguityTheMapSettlesLater) {
+  // Corridor y in [0, 2], x in [0, 40], closed at both ends, and one branch north at its east end
+  // (x in [36, 40]). The walker starts in the middle (20, 1) with the heading unknown and walks
+  // 17.5 m east, then 10 m north. Along the first leg east and west are equally possible (the
+  // corridor is symmetric), so the filter holds two clusters; at the turn the western hypothesis
+  // (which turns south into the wall at x = 2.5) dies. The smoothed track then places the first
+  // leg in the east, within 0.5 m of the truth, where the causal estimate could not know it.
+  const OccupancyGrid g = rectangles(41, 21, 0.1, {{0, 0, 40, 2}, {36, 0, 40, 20}});
+  for (uint64_t seed : {1u, 2u, 3u}) {
+    ParticleFilterConfig c;
+    c.keep_lineage = true;
+    c.initial_scale_sigma = 0.03;
+    ParticleFilter pf = makeFilter(g, seed, 4000, c);
+    pf.initKnownPosition({20.0, 1.0}, Eigen::Matrix2d::Identity() * 0.04, 0.0);
+    const double rot = 0.8;  // reported heading = map yaw - rot
+    std::vector<Eigen::Vector2d> truth{{20.0, 1.0}};
+    double min_cluster_weight = 1.0;
+    int k = 0;
+    for (; k < 25; ++k) {
+      pf.update(step(k * 0.6, 0.7, 0.0 - rot));
+      truth.push_back(truth.back() + Eigen::Vector2d(0.7, 0.0));
+      if (k >= 10) min_cluster_weight = std::min(min_cluster_weight, pf.estimate().cluster_weight);
+    }
+    for (int m = 0; m < 14; ++m, ++k) {
+      pf.update(step(k * 0.6, 0.7, M_PI / 2 - rot));
+      truth.push_back(truth.back() + Eigen::Vector2d(0.0, 0.7));
+    }
+    EXPECT_LT(min_cluster_weight, 0.8) << "seed " << seed << ": the first leg was not ambiguous";
+    EXPECT_GT(pf.estimate().cluster_weight, 0.95) << "seed " << seed;
+    const std::vector<SmoothedPoint> track = pf.smoothedTrack();
+    ASSERT_EQ(track.size(), truth.size());
+    for (std::size_t i = 5; i < truth.size(); ++i) {
+      // Tolerance: two sigmas of the scale (0.03) over the 17.5 m of the leg, and half a metre.
+      EXPECT_NEAR(track[i].x, truth[i].x(), 0.5 + 2 * 0.03 * 17.5)
+          << "seed " << seed << " step " << i;
+      EXPECT_NEAR(track[i].y, truth[i].y(), 0.5 + 2 * 0.03 * 10)
+          << "seed " << seed << " step " << i;
+    }
+  }
+}
+
+TEST(ParticleFilter, SmoothedTrackSpansARevival) {
+  // As RevivesByBacktrackingWhenEveryParticleDies: every particle dies once; the smoothed track
+  // still has one finite point per step (the part before the cut frozen with the last weights).
+  const OccupancyGrid g = rectangles(30, 22, 0.1, {{0, 0, 30, 2}, {20, 0, 22, 22}});
+  ParticleFilterConfig c;
+  c.revival_position_sigma = 2.0;
+  c.initial_scale_sigma = 0.005;
+  c.keep_lineage = true;
+  ParticleFilter pf = makeFilter(g, 11, 3000, c);
+  pf.initGaussian(Eigen::Vector3d(2.5, 1.0, 0.0), Eigen::Vector3d(0.01, 0.01, 0.0004).asDiagonal(),
+                  0.0);
+  int k = 0;
+  for (double x = 6.0; x < 20.9; ++k, x += 0.75) pf.update(step(k * 0.6, 0.75, 0.0));
+  for (int n = 0; n < 12; ++n, ++k) pf.update(step(k * 0.6, 0.75, M_PI / 2));
+  ASSERT_EQ(pf.stats().deaths, 1);
+  const std::vector<SmoothedPoint> track = pf.smoothedTrack();
+  ASSERT_EQ(track.size(), static_cast<std::size_t>(k + 1));
+  for (std::size_t i = 0; i < track.size(); ++i) {
+    EXPECT_EQ(track[i].step, static_cast<long>(i));
+    EXPECT_TRUE(std::isfinite(track[i].x) && std::isfinite(track[i].y)) << "step " << i;
+  }
+  EXPECT_NEAR(track.back().x, pf.estimate().x, 1.0);
+}
+
 TEST(ParticleFilter, UpdateBeforeInitialisationThrows) {
   ParticleFilter pf = makeFilter(corridor(), 1, 100);
   EXPECT_THROW(pf.update(step(0, 1, 0)), std::logic_error);

@@ -239,6 +239,7 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
     walk_north.push_back(std::atan2(ay, ax));
   }
   std::vector<double> pf, pf_prior, pf_drawn, pf_oracle, pf_field, pf_field_uniform, dr;
+  std::vector<double> pf_smoothed;  // the field run's smoothed track (whole walk, offline)
   for (std::size_t i = 0; i < walks.size(); ++i) {
     double cx = 0.0, cy = 0.0;
     for (std::size_t j = 0; j < walks.size(); ++j) {
@@ -281,10 +282,13 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
     field.mag_observation = field_uniform.mag_observation = true;
     field.mag_north_yaw = field_uniform.mag_north_yaw = std::atan2(ny, nx);
     field.mag_sigma = field_uniform.mag_sigma = 0.5;
+    // The same run also smooths (keep_lineage: the filter's own draws and estimates unchanged).
+    field.keep_lineage = true;
     const auto evf = evaluateTrace(w.steps, w.waypoints, constraint, field, StepMotionConfig(), 1);
     const auto evfu =
         evaluateTrace(w.steps, w.waypoints, constraint, field_uniform, StepMotionConfig(), 1);
     pf_field.insert(pf_field.end(), evf.filter_errors.begin(), evf.filter_errors.end());
+    pf_smoothed.insert(pf_smoothed.end(), evf.smoothed_errors.begin(), evf.smoothed_errors.end());
     pf_field_uniform.insert(pf_field_uniform.end(), evfu.filter_errors.begin(),
                             evfu.filter_errors.end());
     pf.insert(pf.end(), ev.filter_errors.begin(), ev.filter_errors.end());

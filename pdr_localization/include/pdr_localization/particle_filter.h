@@ -62,7 +62,19 @@ struct ParticleFilterConfig {
   double mag_north_yaw = 0.0;  // [rad] [-pi, pi]
   double mag_sigma = 1.0;      // [rad] (0, inf)
 
+  // Keep each particle's line of ancestors (its position after every step and the particle it was
+  // resampled from) for smoothedTrack(): a fixed-interval smoother by genealogy (Kitagawa 1996),
+  // for offline use (evaluation, an offline run); 12 bytes per particle per step. Off by default;
+  // it changes no draw and no estimate of the filter itself.
+  bool keep_lineage = false;
+
   std::string validate() const;  // empty when valid, else field, value and range
+};
+
+// One point of a smoothed track: the state after step `step` (0 = the initialisation).
+struct SmoothedPoint {
+  long step = 0;
+  double x = 0.0, y = 0.0;  // [m] map frame
 };
 
 struct PoseEstimate {
@@ -116,6 +128,12 @@ class ParticleFilter {
   // KLD-sampling bound for k occupied bins, clamped to [min_particles, max_particles].
   int kldParticleCount(int occupied_bins) const;
   double effectiveSampleSize() const;
+  // With keep_lineage: for the initialisation and every step since, the weighted mean position of
+  // the ancestors of today's particles (weights of today: what the whole walk so far, map and
+  // field, says about where the walker was then), one point per step, oldest first. Where every
+  // particle died (a revival or global injection cut the lines), the steps before the cut are
+  // smoothed with the weights of the last step before it. Empty without keep_lineage.
+  std::vector<SmoothedPoint> smoothedTrack() const;
 
  private:
   struct History {
@@ -157,6 +175,22 @@ class ParticleFilter {
   std::vector<Particle> resample_buffer_;
   std::vector<int> label_, cell_of_, stack_;
   std::vector<double> cluster_weight_;
+  // Lineage (keep_lineage): per step since the last cut, each particle's position and parent
+  // index in the previous step's array (-1 at the first step after a cut).
+  struct LineageNode {
+    float x, y;  // [m] relative to lineage_origin_ (float: 16 bytes a node, mm at km)
+    int parent;
+  };
+  void startLineage();
+  void recordLineage(bool cut);
+  std::vector<SmoothedPoint> smoothLineage(const std::vector<double>& weights) const;
+  std::vector<std::vector<LineageNode>> lineage_;
+  long lineage_first_step_ = 0;                 // step number of lineage_.front()
+  std::vector<SmoothedPoint> smoothed_before_;  // steps before the last cut, frozen
+  std::vector<int> resample_parent_;            // index each particle was drawn from
+  std::vector<double> lineage_weights_;         // weights at lineage_.back()
+  bool resampled_ = false;
+  double lineage_origin_x_ = 0.0, lineage_origin_y_ = 0.0;
 };
 
 }  // namespace pdr_localization

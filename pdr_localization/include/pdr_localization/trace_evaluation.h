@@ -31,6 +31,11 @@ struct TraceEvaluation {
   std::vector<double> dead_reckoning_errors;  // [m] with the oracle start heading
   double oracle_rotation = 0.0;               // [rad] rotation applied to the dead-reckoning track
   std::vector<TrackPoint> filter_track;       // estimate after each step (first = start)
+  // With ParticleFilterConfig::keep_lineage: the filter's smoothed track at the end of the walk
+  // (ParticleFilter::smoothedTrack, the same run) and its errors at the later waypoints; empty
+  // otherwise.
+  std::vector<TrackPoint> smoothed_track;
+  std::vector<double> smoothed_errors;
   FilterStats stats;
 };
 

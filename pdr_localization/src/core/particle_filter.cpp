@@ -120,6 +120,7 @@ void ParticleFilter::initGaussian(const Eigen::Vector3d& pose, const Eigen::Matr
   have_last_heading_variance_ = false;
   initialized_ = true;
   computeEstimate();
+  startLineage();
 }
 
 void ParticleFilter::initKnownPosition(const Eigen::Vector2d& xy, const Eigen::Matrix2d& covariance,
@@ -148,6 +149,7 @@ void ParticleFilter::initKnownPosition(const Eigen::Vector2d& xy, const Eigen::M
   have_last_heading_variance_ = false;
   initialized_ = true;
   computeEstimate();
+  startLineage();
 }
 
 double ParticleFilter::unknownOffset(std::uniform_real_distribution<double>& circle,
@@ -163,6 +165,7 @@ void ParticleFilter::initGlobal(double reference_heading) {
   injectGlobal();
   initialized_ = true;
   computeEstimate();
+  startLineage();
 }
 
 void ParticleFilter::injectGlobal() {
@@ -247,13 +250,85 @@ void ParticleFilter::update(const StepInput& input) {
       history_.pop_front();
   }
   reference_heading_ = step.heading;
+  resampled_ = false;
+  bool cut = false;
   if (!applyStep(step)) {
     ++stats_.deaths;
+    if (config_.keep_lineage) {
+      // Every line dies here: the steps so far are smoothed with the last living weights.
+      const std::vector<SmoothedPoint> before = smoothLineage(lineage_weights_);
+      smoothed_before_.insert(smoothed_before_.end(), before.begin(), before.end());
+      cut = true;
+    }
     revive();
   }
   stats_.ess = effectiveSampleSize();
   if (stats_.ess < config_.resample_ess_ratio * static_cast<double>(particles_.size())) resample();
   computeEstimate();
+  if (config_.keep_lineage) recordLineage(cut);
+}
+
+void ParticleFilter::startLineage() {
+  lineage_.clear();
+  smoothed_before_.clear();
+  lineage_weights_.clear();
+  if (!config_.keep_lineage || particles_.empty()) return;
+  lineage_origin_x_ = estimate_.x;
+  lineage_origin_y_ = estimate_.y;
+  resampled_ = false;
+  recordLineage(true);
+}
+
+void ParticleFilter::recordLineage(bool cut) {
+  if (cut) {
+    lineage_.clear();
+    lineage_first_step_ = stats_.steps;
+  }
+  std::vector<LineageNode> nodes(particles_.size());
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    nodes[i].x = static_cast<float>(particles_[i].x - lineage_origin_x_);
+    nodes[i].y = static_cast<float>(particles_[i].y - lineage_origin_y_);
+    nodes[i].parent = cut ? -1 : resampled_ ? resample_parent_[i] : static_cast<int>(i);
+  }
+  lineage_.push_back(std::move(nodes));
+  lineage_weights_.resize(particles_.size());
+  for (std::size_t i = 0; i < particles_.size(); ++i) lineage_weights_[i] = particles_[i].weight;
+}
+
+std::vector<SmoothedPoint> ParticleFilter::smoothLineage(const std::vector<double>& weights) const {
+  // Backwards through the lineage: the weight of a particle at step s is the summed weight of its
+  // descendants today; the smoothed position at s is the weighted mean under those weights.
+  std::vector<SmoothedPoint> out(lineage_.size());
+  if (lineage_.empty() || weights.size() != lineage_.back().size()) return {};
+  std::vector<double> w = weights, w_prev;
+  for (std::size_t k = lineage_.size(); k-- > 0;) {
+    const std::vector<LineageNode>& nodes = lineage_[k];
+    double sw = 0.0, sx = 0.0, sy = 0.0;
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      sw += w[i];
+      sx += w[i] * nodes[i].x;
+      sy += w[i] * nodes[i].y;
+    }
+    out[k].step = lineage_first_step_ + static_cast<long>(k);
+    out[k].x = sw > 0.0 ? lineage_origin_x_ + sx / sw : NAN;
+    out[k].y = sw > 0.0 ? lineage_origin_y_ + sy / sw : NAN;
+    if (k == 0) break;
+    w_prev.assign(lineage_[k - 1].size(), 0.0);
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+      if (nodes[i].parent >= 0) w_prev[static_cast<std::size_t>(nodes[i].parent)] += w[i];
+    w.swap(w_prev);
+  }
+  return out;
+}
+
+std::vector<SmoothedPoint> ParticleFilter::smoothedTrack() const {
+  if (!config_.keep_lineage) return {};
+  std::vector<double> w(particles_.size());
+  for (std::size_t i = 0; i < particles_.size(); ++i) w[i] = particles_[i].weight;
+  std::vector<SmoothedPoint> out = smoothed_before_;
+  const std::vector<SmoothedPoint> now = smoothLineage(w);
+  out.insert(out.end(), now.begin(), now.end());
+  return out;
 }
 
 void ParticleFilter::revive() {
@@ -337,6 +412,7 @@ void ParticleFilter::resample() {
   std::vector<Particle>& out = resample_buffer_;
   out.clear();
   out.reserve(n);
+  if (config_.keep_lineage) resample_parent_.resize(static_cast<std::size_t>(n));
   std::uniform_real_distribution<double> u01(0.0, 1.0 / n);
   const double u0 = u01(rng_);
   double cumulative = particles_.front().weight;
@@ -346,7 +422,9 @@ void ParticleFilter::resample() {
     while (u > cumulative && k + 1 < particles_.size()) cumulative += particles_[++k].weight;
     out.push_back(particles_[k]);
     out.back().weight = 1.0 / n;
+    if (config_.keep_lineage) resample_parent_[static_cast<std::size_t>(m)] = static_cast<int>(k);
   }
+  resampled_ = config_.keep_lineage;
   particles_.swap(out);
   ++stats_.resamples;
 }

@@ -107,14 +107,27 @@ TraceEvaluation evaluateTrace(const std::vector<StepInput>& steps, const std::ve
                     Eigen::Vector3d(v, v, 0.01).asDiagonal(), first_heading);
   }
   out.filter_track.push_back({wps.front().t, wps.front().x, wps.front().y});
+  std::vector<double> step_times{wps.front().t};  // time of the filter's step k (0 = start)
   for (const auto& s : steps) {
     if (s.t < wps.front().t) continue;
     pf.update(s);
     out.filter_track.push_back({s.t, pf.estimate().x, pf.estimate().y});
+    step_times.push_back(s.t);
   }
   for (std::size_t k = 1; k < wps.size(); ++k) {
     const Eigen::Vector2d p = interpolateTrack(out.filter_track, wps[k].t);
     out.filter_errors.push_back(std::hypot(p.x() - wps[k].x, p.y() - wps[k].y));
+  }
+  if (filter_config.keep_lineage) {
+    for (const SmoothedPoint& q : pf.smoothedTrack()) {
+      if (q.step < 0 || q.step >= static_cast<long>(step_times.size()))
+        throw std::logic_error("evaluateTrace: smoothed step out of range");
+      out.smoothed_track.push_back({step_times[static_cast<std::size_t>(q.step)], q.x, q.y});
+    }
+    for (std::size_t k = 1; k < wps.size(); ++k) {
+      const Eigen::Vector2d p = interpolateTrack(out.smoothed_track, wps[k].t);
+      out.smoothed_errors.push_back(std::hypot(p.x() - wps[k].x, p.y() - wps[k].y));
+    }
   }
   out.stats = pf.stats();
   return out;
