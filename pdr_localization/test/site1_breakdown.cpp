@@ -628,6 +628,16 @@ int main(int argc, char** argv) {
             legs_hit += f < 0.5;
           }
         }
+        // The start prior's and the walk's field's errors against the oracle rotation.
+        double fx = 0.0, fy = 0.0;
+        for (const auto& st : own)
+          if (std::isfinite(st.mag_yaw) && st.t >= wps.front().t && st.t <= wps.back().t) {
+            fx += std::cos(fc.mag_north_yaw - st.mag_yaw);
+            fy += std::sin(fc.mag_north_yaw - st.mag_yaw);
+          }
+        std::printf("WHYMAG %s prior_err %.1f field_err %.1f\n", id.c_str(),
+                    wrapAngle(fc.heading_offset_mean - rot) * 180 / M_PI,
+                    wrapAngle(std::atan2(fy, fx) - rot) * 180 / M_PI);
         std::printf(
             "WHY %s wps %zu steps %ld dr_med %.2f pf_med %.2f gap %.2f off_err_deg 1:%.1f 5:%.1f "
             "10:%.1f 20:%.1f 40:%.1f end:%.1f scale_est %.3f scale_true %.3f cluster_w %.2f "

@@ -328,6 +328,17 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
       percentile(pf_prior, 0.5), percentile(pf_prior, 0.9), percentile(pf_field_uniform, 0.5),
       percentile(pf_field_uniform, 0.9), percentile(pf, 0.5), percentile(pf, 0.9),
       percentile(dr, 0.5), percentile(dr, 0.9));
+  std::printf(
+      "[ FIGURE ] site1 F1 smoothed (the same filter run, magnetic prior and field observed, its "
+      "track smoothed over the whole walk by the particles' lineage: offline): median %.2f m p90 "
+      "%.2f m against the filter's causal estimate median %.2f m p90 %.2f m and our dead "
+      "reckoning with the oracle start heading median %.2f m p90 %.2f m\n",
+      percentile(pf_smoothed, 0.5), percentile(pf_smoothed, 0.9), percentile(pf_field, 0.5),
+      percentile(pf_field, 0.9), percentile(dr, 0.5), percentile(dr, 0.9));
+  // What the walk tells later about where the walker was earlier (the start heading settled by
+  // the field and the walkways after the start) must improve the estimate at the surveyed points.
+  EXPECT_EQ(pf_smoothed.size(), pf_field.size());
+  EXPECT_LT(percentile(pf_smoothed, 0.5), percentile(pf_field, 0.5));
   // The prior comes from other walks only; a building constant that holds must still beat
   // knowing nothing about the heading.
   EXPECT_LT(percentile(pf_prior, 0.5), percentile(pf, 0.5));
