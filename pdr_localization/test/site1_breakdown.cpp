@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -145,6 +146,7 @@ int main(int argc, char** argv) {
   std::string model = "fuzzy";
   double naive_k = 0.45;
   bool quiet = false;
+  bool quiet_hi = true;
   double init_timeout = -1.0;
   bool filter = false;
   double height = 0.0;
@@ -272,9 +274,15 @@ int main(int argc, char** argv) {
     Eigen::Vector3d cur_mag = Eigen::Vector3d::Zero();
     bool cur_has_mag = false;
     std::vector<std::pair<double, Eigen::Vector3d>> field;
+    std::vector<Eigen::Quaterniond> field_q;  // orientation at each field sample
+    std::vector<Eigen::Vector3d> field_body;  // body-frame field at each sample
     runner.on_oriented = [&](const pdr_fusion::PipelineOutput& o) {
       if (std::isnan(init_t)) init_t = o.t - r.samples.front().t;
-      if (cur_has_mag) field.emplace_back(o.t, o.orientation * cur_mag);
+      if (cur_has_mag) {
+        field.emplace_back(o.t, o.orientation * cur_mag);
+        field_q.push_back(o.orientation);
+        field_body.push_back(cur_mag);
+      }
     };
     for (const auto& x : r.samples) {
       cur_mag = x.mag;
@@ -287,6 +295,29 @@ int main(int argc, char** argv) {
       runner.addSample(s);
     }
     runner.finish();
+    bool hard_iron = false;
+    for (int i = 2; i < argc; ++i)
+      if (!std::strcmp(argv[i], "--hard-iron")) hard_iron = true;
+    if (hard_iron && field.size() > 100) {
+      // The walk's own hard-iron offset h (body frame) and world field B: R m = B + R h in least
+      // squares over the whole recording; the field then corrected to R (m - h).
+      Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
+      Eigen::Matrix<double, 6, 1> b = Eigen::Matrix<double, 6, 1>::Zero();
+      for (std::size_t k = 0; k < field.size(); ++k) {
+        Eigen::Matrix<double, 3, 6> J;
+        const Eigen::Matrix3d R = field_q[k].toRotationMatrix();
+        J << Eigen::Matrix3d::Identity(), R;
+        A += J.transpose() * J;
+        b += J.transpose() * (R * field_body[k]);
+      }
+      const Eigen::Matrix<double, 6, 1> x = A.ldlt().solve(b);
+      const Eigen::Vector3d h = x.tail<3>();
+      if (!quiet_hi)
+        std::printf("HI %s |h| %.1f uT |B| %.1f uT\n", id.c_str(), 1e6 * h.norm(),
+                    1e6 * x.head<3>().norm());
+      for (std::size_t k = 0; k < field.size(); ++k)
+        field[k].second = field_q[k] * (field_body[k] - h);
+    }
     std::vector<StepInput> own;
     std::vector<double> step_norm, step_dip;
     for (const auto& st : runner.steps()) own.push_back(st.filterInput());
@@ -459,6 +490,71 @@ int main(int argc, char** argv) {
       }
       std::printf("loo-scale: oracle dead reckoning median %.2f p90 %.2f\n",
                   percentile(scaled_dr, 0.5), percentile(scaled_dr, 0.9));
+    }
+    double field_cell = 0.0;  // --field-map CELL: feasibility of a field direction map (LOO)
+    for (int i = 2; i + 1 < argc; ++i)
+      if (!std::strcmp(argv[i], "--field-map")) field_cell = std::atof(argv[i + 1]);
+    if (field_cell > 0.0) {
+      // Each walk's steps at their surveyed positions (waypoints interpolated in time), the map
+      // yaw of the field there (mag_yaw + the walk's oracle rotation).
+      struct Obs {
+        std::size_t walk;
+        double x, y, yaw, mag_yaw;
+      };
+      std::vector<Obs> obs;
+      std::vector<double> rots(jobs.size());
+      for (std::size_t j = 0; j < jobs.size(); ++j) {
+        double rot = 0.0;
+        oracleDeadReckoningErrors(jobs[j].steps, jobs[j].wps, &rot);
+        rots[j] = rot;
+        std::vector<TrackPoint> wt;
+        for (const auto& w : jobs[j].wps) wt.push_back({w.t, w.x, w.y});
+        for (const auto& st : jobs[j].steps) {
+          if (!std::isfinite(st.mag_yaw) || st.t < wt.front().t || st.t > wt.back().t) continue;
+          const Eigen::Vector2d p = interpolateTrack(wt, st.t);
+          obs.push_back({j, p.x(), p.y(), st.mag_yaw + rot, st.mag_yaw});
+        }
+      }
+      std::vector<double> err_const, err_map;
+      long covered = 0, total = 0;
+      for (std::size_t i = 0; i < jobs.size(); ++i) {
+        std::map<std::pair<long, long>, Eigen::Vector2d> cells;
+        double nx = 0, ny = 0;
+        for (const Obs& o : obs) {
+          if (o.walk == i) continue;
+          const auto key = std::make_pair(std::lround(std::floor(o.x / field_cell)),
+                                          std::lround(std::floor(o.y / field_cell)));
+          auto it = cells.emplace(key, Eigen::Vector2d::Zero()).first;
+          it->second += Eigen::Vector2d(std::cos(o.yaw), std::sin(o.yaw));
+          nx += std::cos(o.yaw);
+          ny += std::sin(o.yaw);
+        }
+        const double north = std::atan2(ny, nx);
+        double cx = 0, cy = 0, mx = 0, my = 0;
+        for (const Obs& o : obs) {
+          if (o.walk != i) continue;
+          ++total;
+          cx += std::cos(north - o.mag_yaw);
+          cy += std::sin(north - o.mag_yaw);
+          const auto it = cells.find({std::lround(std::floor(o.x / field_cell)),
+                                      std::lround(std::floor(o.y / field_cell))});
+          double local = north;
+          if (it != cells.end() && it->second.norm() > 2.0) {
+            local = std::atan2(it->second.y(), it->second.x());
+            ++covered;
+          }
+          mx += std::cos(local - o.mag_yaw);
+          my += std::sin(local - o.mag_yaw);
+        }
+        err_const.push_back(std::abs(wrapAngle(std::atan2(cy, cx) - rots[i])) * 180 / M_PI);
+        err_map.push_back(std::abs(wrapAngle(std::atan2(my, mx) - rots[i])) * 180 / M_PI);
+      }
+      std::printf(
+          "field map %.1f m: offset error from the walk's field, constant north median %.1f p90 "
+          "%.1f deg; "
+          "field map median %.1f p90 %.1f deg; %ld of %ld steps in covered cells\n",
+          field_cell, percentile(err_const, 0.5), percentile(err_const, 0.9),
+          percentile(err_map, 0.5), percentile(err_map, 0.9), covered, total);
     }
     for (std::size_t ji = 0; ji < jobs.size(); ++ji) {
       const std::string& id = jobs[ji].id;
