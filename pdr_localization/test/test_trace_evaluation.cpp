@@ -95,6 +95,41 @@ TEST(TraceEvaluation, OracleFindsTheRotationOfTheHeadingFrame) {
   EXPECT_LT(errors[1], 0.1);
 }
 
+TEST(TraceEvaluation, SmoothedTrackIsDatedByTheStepsAndLeavesTheFilterUnchanged) {
+  // An L corridor (east y in [0, 2] to x = 12, then north x in [10, 12]) walked from (1, 1) with
+  // the heading unknown, the reported frame rotated by -0.7 rad; waypoints at the corner and the
+  // end. keep_lineage adds the smoothed track (one point per step, at the steps' times) without
+  // changing the filter's own errors.
+  const OccupancyGrid g = testing::rectangles(13, 13, 0.1, {{0, 0, 12, 2}, {10, 0, 12, 12}});
+  auto constraint = std::make_shared<WallConstraint>(testing::wallMap(g));
+  std::vector<Waypoint> wps{{0.0, 1.0, 1.0}, {7.0, 10.8, 1.0}, {12.0, 10.8, 8.0}};
+  std::vector<StepInput> steps;
+  for (int k = 1; k <= 14; ++k) steps.push_back({0.5 * k, 0.7, 0.0025, -0.7, 0.0025});
+  for (int k = 1; k <= 10; ++k)
+    steps.push_back({7.0 + 0.5 * k, 0.7, 0.0025, M_PI / 2 - 0.7, 0.0025});
+  ParticleFilterConfig plain;
+  plain.max_particles = 3000;
+  plain.initial_scale_sigma = 0.03;
+  ParticleFilterConfig lineage = plain;
+  lineage.keep_lineage = true;
+  const auto a = evaluateTrace(steps, wps, constraint, plain, StepMotionConfig(), 3, 0.2);
+  const auto b = evaluateTrace(steps, wps, constraint, lineage, StepMotionConfig(), 3, 0.2);
+  EXPECT_TRUE(a.smoothed_track.empty());
+  EXPECT_TRUE(a.smoothed_errors.empty());
+  ASSERT_EQ(a.filter_errors.size(), b.filter_errors.size());
+  for (std::size_t k = 0; k < a.filter_errors.size(); ++k)
+    EXPECT_EQ(a.filter_errors[k], b.filter_errors[k]);
+  ASSERT_EQ(b.smoothed_track.size(), b.filter_track.size());
+  for (std::size_t k = 0; k < b.smoothed_track.size(); ++k)
+    EXPECT_EQ(b.smoothed_track[k].t, b.filter_track[k].t);
+  EXPECT_EQ(b.smoothed_track.front().t, wps.front().t);
+  ASSERT_EQ(b.smoothed_errors.size(), 2u);
+  // The turn settles the heading: within 1 m of the corner and the end (3 % scale spread over
+  // 17 m walked, the corridors 2 m wide).
+  EXPECT_LT(b.smoothed_errors[0], 1.0);
+  EXPECT_LT(b.smoothed_errors[1], 1.0);
+}
+
 TEST(TraceEvaluation, LocalizeTraceToolRunsOnACorridor) {
   TempDir dir;
   // 30 x 4 m corridor free for y in [1, 3].
