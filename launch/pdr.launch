@@ -16,10 +16,12 @@
   <arg name="map" default="$(dirname)/../maps/exhibition_hall.yaml"/>
   <arg name="floor_bounds" default="[0.0, 2.0]"/>       <!-- OctoMap maps: floor heights [m] -->
   <arg name="floor" default="0"/>
-  <arg name="flatten_alpha" default="false"/>
+  <arg name="flatten_alpha" default="false"/>        <!-- true: transparent map pixels are white -->
   <arg name="magnetic_heading" default="false"/>     <!-- phones: start heading from the field -->
   <arg name="map_magnetic_offset" default="0.0"/>    <!-- [rad] map yaw of magnetic east -->
-  <arg name="map_magnetic_offset_sigma" default="0.3"/>        <!-- true: transparent map pixels are white -->
+  <arg name="map_magnetic_offset_sigma" default="0.3"/>
+  <arg name="field_observation" default="false"/>    <!-- the field through the walk observed -->
+  <arg name="field_sigma" default="0.5"/>            <!-- [rad] per step -->
   <arg name="initial_mode" default="wait"/>          <!-- wait: set it with rviz's 2D Pose Estimate -->
   <arg name="initial_x" default="0.0"/>
   <arg name="initial_y" default="0.0"/>

@@ -27,6 +27,11 @@
   <arg name="magnetic_heading" default="false"/>
   <arg name="map_magnetic_offset" default="0.0"/>
   <arg name="map_magnetic_offset_sigma" default="0.3"/>
+  <!-- The field through the walk as a weak observation of the filter's heading offset (each
+       step's field direction, step_node from imu/mag): the field's map yaw is north,
+       pi/2 + map_magnetic_offset; field_sigma per step [rad]. -->
+  <arg name="field_observation" default="false"/>
+  <arg name="field_sigma" default="0.5"/>
   <arg name="initial_mode" default="wait"/>   <!-- wait (rviz 2D Pose Estimate) | pose | position | global -->
   <arg name="initial_x" default="0.0"/>
   <arg name="initial_y" default="0.0"/>
@@ -115,6 +120,11 @@
       <param name="heading_offset_prior" value="true"/>
       <param name="heading_offset_mean" value="$(arg map_magnetic_offset)"/>
       <param name="heading_offset_sigma" value="$(arg map_magnetic_offset_sigma)"/>
+    </group>
+    <group if="$(arg field_observation)">
+      <param name="mag_observation" value="true"/>
+      <param name="mag_north_yaw" value="$(eval (pi / 2 + map_magnetic_offset + pi) % (2 * pi) - pi)"/>
+      <param name="mag_sigma" value="$(arg field_sigma)"/>
     </group>
     <param name="odom_frame_id" value="$(arg frame_prefix)odom"/>
     <param name="base_frame_id" value="$(arg frame_prefix)base_link"/>

@@ -25,6 +25,7 @@ add_library(pdr_fusion_core
   src/core/heading_estimator.cpp
   src/core/moving_detector.cpp
   src/core/step_detector.cpp
+  src/core/step_field.cpp
   src/core/fusion_pipeline.cpp
   src/core/config_validation.cpp
   src/core/calibration/calibration_types.cpp
@@ -41,8 +42,8 @@ target_link_libraries(pdr_fusion_core PUBLIC Eigen3::Eigen)
 # library skip the PLT (nobody interposes these symbols).
 set_source_files_properties(
   src/core/sensor_error_model.cpp src/core/attitude_filter.cpp src/core/heading_estimator.cpp
-  src/core/moving_detector.cpp src/core/step_detector.cpp src/core/fusion_pipeline.cpp
-  PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
+  src/core/moving_detector.cpp src/core/step_detector.cpp src/core/step_field.cpp
+  src/core/fusion_pipeline.cpp PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(pdr_fusion_core PRIVATE -fno-semantic-interposition)
 endif()
@@ -96,8 +97,8 @@ if(CATKIN_ENABLE_TESTING)
 
   catkin_add_gtest(test_sensor_error_model test/test_sensor_error_model.cpp)
   target_link_libraries(test_sensor_error_model pdr_fusion_core gtest_main)
-  foreach(t attitude_filter heading_estimator moving_detector step_detector fusion_pipeline
-      config_validation xsens_reader sliding_window)
+  foreach(t attitude_filter heading_estimator moving_detector step_detector step_field
+      fusion_pipeline config_validation xsens_reader sliding_window)
     catkin_add_gtest(test_${t} test/test_${t}.cpp)
     target_include_directories(test_${t} PRIVATE test)
     target_link_libraries(test_${t} pdr_fusion_core pdr_fusion_test_support gtest_main)
@@ -137,6 +138,9 @@ if(CATKIN_ENABLE_TESTING)
 
   # The nodes under a master.
   find_package(rostest REQUIRED)
+  catkin_add_gtest(test_imu_mag_sync test/test_imu_mag_sync.cpp)
+  target_include_directories(test_imu_mag_sync PRIVATE include ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_imu_mag_sync Eigen3::Eigen ${catkin_LIBRARIES} gtest_main)
   add_rostest_gtest(test_fusion_nodes test/fusion_nodes.test test/test_fusion_nodes.cpp)
   target_include_directories(test_fusion_nodes PRIVATE test ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_fusion_nodes pdr_fusion_core ${catkin_LIBRARIES})

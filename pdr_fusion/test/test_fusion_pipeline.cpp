@@ -163,6 +163,35 @@ TEST(FusionPipeline, OrientedInputGivesTheSameSteps) {
   EXPECT_NEAR(b, expected, 1);
 }
 
+TEST(FusionPipeline, StepsCarryTheFieldDirectionOfTheHeadingFrame) {
+  // A field fixed in the world (yaw 0.6435 rad, dipping), read in the tilted body through a
+  // U-turn: every step's field_yaw is the world field's yaw in the pipeline's heading frame,
+  // which starts at the true heading (0): equal up to the heading's drift. No magnetometer: NaN.
+  WalkSpec s;
+  s.turn_start = 8.0;
+  const Eigen::Vector3d m_world(0.2, 0.15, -0.4);
+  const double field_yaw = std::atan2(m_world.y(), m_world.x());
+  std::vector<ImuSample> samples = makeWalk(s);
+  std::vector<ImuSample> without = samples;
+  for (auto& x : samples) {
+    const double psi = test::headingAt(s, x.t - s.stand);
+    const Eigen::Quaterniond q =
+        Eigen::Quaterniond(Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ())) * s.mount;
+    x.mag = q.conjugate() * m_world;
+  }
+  FusionPipeline p{configFor(s)};
+  const WalkRun r = runAll(p, samples);
+  std::vector<StepEvent> events = r.events;
+  for (const auto& e : p.finish()) events.push_back(e);
+  ASSERT_GT(events.size(), 30u);
+  for (const auto& e : events) {
+    ASSERT_TRUE(std::isfinite(e.field_yaw)) << "step at " << e.t;
+    EXPECT_NEAR(wrapAngle(e.field_yaw - field_yaw), 0.0, 3.0 * M_PI / 180) << "step at " << e.t;
+  }
+  FusionPipeline q{configFor(s)};
+  for (const auto& e : runAll(q, without).events) EXPECT_TRUE(std::isnan(e.field_yaw));
+}
+
 TEST(FusionPipeline, CalibrationIsApplied) {
   // The sensor reports y = K u + b; the pipeline corrects it back before the attitude.
   WalkSpec s;

@@ -2,7 +2,10 @@
 // live nodes (attitude_node, step_node, step_length_node, particle_filter with seed 7, started by
 // offline_equals_live.test) and through pdr_offline with the same parameters and seed. Both chain
 // the same cores (OfflineRunner reproduces each message hop), so the steps must be the same ones
-// (count, stamps, lengths, headings) and the final pose the same.
+// (count, stamps, lengths, headings) and the final pose the same. The filter takes the magnetic
+// field as a heading observation on both sides: imu/mag reaches step_node beside imu/data (which
+// comes later, through attitude_node), so the pose agrees only if each step's field direction is
+// the same as offline.
 // Tolerances: every message field is float64 and the cores are deterministic, so live and
 // offline agree bit for bit; what is left is the CSV's 12 significant digits (1e-10 m on this
 // 40 m floor, 1e-9 s on 10^2 s stamps, 1e-12 m on a step length): 1e-8 m / 1e-8 s / 1e-10 m leave
@@ -14,6 +17,7 @@
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sensor_msgs/Imu.h>
+#include <sensor_msgs/MagneticField.h>
 #include <tf2/utils.h>
 
 #include <cstdlib>
@@ -75,8 +79,16 @@ TEST(OfflineEqualsLive, SameStepsAndFinalPose) {
   ASSERT_EQ(run(std::string(PDR_OFFLINE_EXE) + " --input " + bag_path + " --format bag --out " +
                 dir + "/offline --map " + PDR_MAPS_DIR +
                 "/exhibition_hall.yaml --initial-pose 20,3,1.5708 --particles 2000 --seed 7"
-                " --no-bag"),
+                " --mag-observation 1.5708,0.5"),
             0);
+  // The field direction of each offline step (steps.csv has no column for it): result.bag.
+  std::vector<pdr_msgs::Step> off_bag_steps;
+  {
+    rosbag::Bag result(dir + "/offline/result.bag", rosbag::bagmode::Read);
+    for (const auto& m : rosbag::View(result, rosbag::TopicQuery("pdr/steps"))) {
+      if (auto s = m.instantiate<pdr_msgs::Step>()) off_bag_steps.push_back(*s);
+    }
+  }
   const auto off_steps = readCsv(dir + "/offline/steps.csv");
   const auto off_poses = readCsv(dir + "/offline/poses.csv");
   ASSERT_GT(off_steps.size(), 100u) << "the lap has about 139 steps";
@@ -96,12 +108,14 @@ TEST(OfflineEqualsLive, SameStepsAndFinalPose) {
   auto imu_sub = nh.subscribe<sensor_msgs::Imu>(
       "imu/data", 20000, [&](const sensor_msgs::Imu::ConstPtr&) { ++oriented; });
   auto pub = nh.advertise<sensor_msgs::Imu>("imu/data_raw", 20000);
+  auto mag_pub = nh.advertise<sensor_msgs::MagneticField>("imu/mag", 20000);
   // The whole chain connected: attitude_node, step_node (+ us) on imu/data, step_length_node on
   // pdr/step_events, particle_filter (+ us) on pdr/steps.
   ASSERT_TRUE(waitFor(
       [&] {
-        return pub.getNumSubscribers() >= 1 && subscriberCount("imu/data") >= 2 &&
-               subscriberCount("pdr/step_events") >= 1 && subscriberCount("pdr/steps") >= 2;
+        return pub.getNumSubscribers() >= 1 && mag_pub.getNumSubscribers() >= 1 &&
+               subscriberCount("imu/data") >= 2 && subscriberCount("pdr/step_events") >= 1 &&
+               subscriberCount("pdr/steps") >= 2;
       },
       60))
       << "the live nodes did not come up";
@@ -111,7 +125,14 @@ TEST(OfflineEqualsLive, SameStepsAndFinalPose) {
 
   rosbag::Bag bag(bag_path, rosbag::bagmode::Read);
   int published = 0;
-  for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery("imu/data_raw"))) {
+  const std::vector<std::string> topics = {"imu/data_raw", "imu/mag"};
+  int mags = 0;
+  for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery(topics))) {
+    if (auto field = m.instantiate<sensor_msgs::MagneticField>()) {
+      mag_pub.publish(*field);
+      ++mags;
+      continue;
+    }
     auto imu = m.instantiate<sensor_msgs::Imu>();
     if (!imu) continue;
     pub.publish(*imu);
@@ -132,9 +153,19 @@ TEST(OfflineEqualsLive, SameStepsAndFinalPose) {
   waitFor([] { return false; }, 1.0);  // anything late would be an extra step
   ASSERT_GT(oriented, published - 200) << "imu/data lost messages: not a fair comparison";
 
+  ASSERT_GT(mags, published - 10) << "the simulated bag has a magnetometer";
+
   ASSERT_EQ(live_steps.size(), off_steps.size());
+  ASSERT_EQ(off_bag_steps.size(), off_steps.size());
   for (std::size_t k = 0; k < off_steps.size(); ++k) {
     const auto& l = live_steps[k];
+    // The field points north, the walker's start heading (pi/2 in the map): 0 in the heading
+    // frame, which starts at 0, up to the gyro's drift and the field noise.
+    EXPECT_TRUE(l.event.field_valid) << "step " << k;
+    EXPECT_NEAR(std::remainder(l.event.field_yaw, 2.0 * M_PI), 0.0, 0.2) << "step " << k;
+    if (k < off_bag_steps.size()) {
+      EXPECT_NEAR(l.event.field_yaw, off_bag_steps[k].event.field_yaw, 1e-10) << "step " << k;
+    }
     EXPECT_NEAR(l.event.header.stamp.toSec(), off_steps[k][0], 1e-8) << "step " << k;
     EXPECT_NEAR(l.length, off_steps[k][1], 1e-10) << "step " << k;
     EXPECT_NEAR(l.event.frequency, off_steps[k][2], 1e-10) << "step " << k;

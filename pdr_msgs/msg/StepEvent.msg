@@ -14,3 +14,6 @@ float64 heading              # [rad] ENU yaw of the walking direction: 0 = east 
 float64 heading_variance     # [rad^2]
 bool heading_valid           # false when the input had no gyroscope (accelerometer-only recording)
 float64 length_onboard       # [m] length computed by the module itself; 0 when not given
+float64 field_yaw            # [rad] yaw of the horizontal magnetic field over the step, in the
+                             # frame of `heading` (a map filter's heading observation)
+bool field_valid             # false without a magnetometer (field_yaw is then 0)

@@ -33,6 +33,7 @@
 #include "pdr_fusion/moving_detector.h"
 #include "pdr_fusion/sensor_error_model.h"
 #include "pdr_fusion/step_detector.h"
+#include "pdr_fusion/step_field.h"
 
 namespace pdr_fusion {
 
@@ -87,6 +88,7 @@ struct OrientedSample {
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
   double yaw_variance = 0.0;  // [rad^2]
   bool heading_valid = true;
+  std::optional<Eigen::Vector3d> mag;  // body frame, any unit: only the steps' field_yaw uses it
 };
 
 struct PipelineOutput {
@@ -151,7 +153,10 @@ class FusionPipeline {
   std::optional<double> advanceTime(double t, std::vector<StepEvent>& bridged);
   void stepStage(double t, double dt, const Eigen::Vector3d& accel, const Eigen::Vector3d& gyro,
                  bool has_gyro, const Eigen::Quaterniond& q, double yaw_var, bool heading_valid,
-                 bool level_forward, PipelineOutput& out);
+                 bool level_forward, const std::optional<Eigen::Vector3d>& mag,
+                 PipelineOutput& out);
+  // field_yaw of steps[from...] (StepField over each step's period).
+  void labelField(std::vector<StepEvent>& steps, std::size_t from) const;
 
   PipelineConfig config_;
   Eigen::Matrix3d gyro_to_accel_frame_;  // C^T of gyro_frame_rotation
@@ -163,6 +168,7 @@ class FusionPipeline {
   HeadingEstimator heading_;
   MovingDetector moving_;
   StepDetector steps_;
+  StepField field_;
   PipelineCounters counters_;
   bool have_t_ = false;
   double last_t_ = 0.0;

@@ -166,6 +166,9 @@ struct StepEvent {
   double heading_variance = 0.0;
   bool heading_valid = true;
   double amplitude = 0.0;  // detector signal peak-to-peak ([m/s] or [m/s^2] by method)
+  // [rad] yaw of the horizontal magnetic field over the step, in the heading's frame (StepField;
+  // set by FusionPipeline); NaN without a magnetometer.
+  double field_yaw = std::numeric_limits<double>::quiet_NaN();
 };
 
 class StepDetector {

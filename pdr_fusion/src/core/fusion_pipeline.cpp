@@ -105,6 +105,7 @@ FusionPipeline::FusionPipeline(const PipelineConfig& config)
 std::vector<StepEvent> FusionPipeline::finish() {
   std::vector<StepEvent> out;
   steps_.finish(out);
+  labelField(out, 0);
   counters_.steps += out.size();
   return out;
 }
@@ -115,6 +116,7 @@ void FusionPipeline::reset() {
   have_mount_ = false;
   moving_.reset();
   steps_.reset();
+  field_.reset();
   have_t_ = false;
   still_time_ = 0.0;
 }
@@ -131,6 +133,7 @@ std::optional<double> FusionPipeline::advanceTime(double t, std::vector<StepEven
     // Steps held at a bout start belong to the old time line: out with this sample.
     const std::size_t held = bridged.size();
     steps_.finish(bridged);
+    labelField(bridged, held);
     counters_.steps += bridged.size() - held;
     reset();
     have_t_ = true;
@@ -255,7 +258,7 @@ std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
   fwd.z() = 0.0;
   const double fwd_norm = fwd.norm();
   if (fwd_norm > 0.1) last_forward_ = fwd / fwd_norm;
-  stepStage(s.t, dt, accel, out.gyro, has_gyro, q, yaw_var, has_gyro, true, out);
+  stepStage(s.t, dt, accel, out.gyro, has_gyro, q, yaw_var, has_gyro, true, s.mag, out);
   return result;
 }
 
@@ -278,7 +281,7 @@ std::optional<PipelineOutput> FusionPipeline::processOriented(const OrientedSamp
   out.unwrapped_yaw = std::atan2(2.0 * (q.x() * q.y() + q.w() * q.z()),
                                  1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
   stepStage(s.t, *dt_opt, s.accel, s.gyro, s.has_gyro, q, s.yaw_variance, s.heading_valid, false,
-            out);
+            s.mag, out);
   return result;
 }
 
@@ -308,8 +311,10 @@ double PipelineOutput::walkingHeading() const {
 void FusionPipeline::stepStage(double t, double dt, const Eigen::Vector3d& accel,
                                const Eigen::Vector3d& gyro, bool has_gyro,
                                const Eigen::Quaterniond& q, double yaw_var, bool heading_valid,
-                               bool level_forward, PipelineOutput& out) {
+                               bool level_forward, const std::optional<Eigen::Vector3d>& mag,
+                               PipelineOutput& out) {
   out.orientation = q;
+  if (mag && mag->allFinite()) field_.add(t, q, *mag);
   out.heading_valid = heading_valid;
   const double tilt_var = config_.tilt_sigma * config_.tilt_sigma;
   out.orientation_covariance = Eigen::Vector3d(tilt_var, tilt_var, yaw_var).asDiagonal();
@@ -346,8 +351,15 @@ void FusionPipeline::stepStage(double t, double dt, const Eigen::Vector3d& accel
                          : 0.0;
   const std::size_t before = out.steps.size();
   steps_.update(in, out.steps);
+  labelField(out.steps, before);
   counters_.steps += out.steps.size() - before;
   out.forward_velocity = steps_.signal();
+}
+
+void FusionPipeline::labelField(std::vector<StepEvent>& steps, std::size_t from) const {
+  for (std::size_t i = from; i < steps.size(); ++i) {
+    steps[i].field_yaw = field_.yawBetween(steps[i].t - steps[i].period, steps[i].t);
+  }
 }
 
 }  // namespace pdr_fusion

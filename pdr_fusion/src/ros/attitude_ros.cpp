@@ -42,9 +42,9 @@ AttitudeRos::AttitudeRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   calibration_pub_ = nh_.advertise<pdr_msgs::ImuCalibration>("imu/calibration", 1, true);
   publishCalibration();
   updater_.add("attitude", this, &AttitudeRos::diagnose);
-  imu_sub_ = nh_.subscribe("imu/data_raw", 200, &AttitudeRos::onImu, this);
+  imu_sub_ = nh_.subscribe("imu/data_raw", 200, &ImuMagSync::addImu, &sync_);
   if (config_.heading.use_magnetometer) {
-    mag_sub_ = nh_.subscribe("imu/mag", 200, &AttitudeRos::onMag, this);
+    mag_sub_ = nh_.subscribe("imu/mag", 200, &ImuMagSync::addMag, &sync_);
   }
   waiting_timer_ = nh_.createWallTimer(ros::WallDuration(5.0), &AttitudeRos::waitingCheck, this);
 }
@@ -76,9 +76,8 @@ void AttitudeRos::waitingCheck(const ros::WallTimerEvent&) {
   }
 }
 
-void AttitudeRos::onMag(const sensor_msgs::MagneticField::ConstPtr& msg) { last_mag_ = msg; }
-
-void AttitudeRos::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
+void AttitudeRos::onImu(const sensor_msgs::Imu::ConstPtr& msg,
+                        const std::optional<Eigen::Vector3d>& mag) {
   ++received_;
   ImuSample s;
   s.t = msg->header.stamp.toSec();
@@ -92,11 +91,7 @@ void AttitudeRos::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
   } else {
     ++no_gyro_;
   }
-  if (last_mag_ &&
-      std::abs((last_mag_->header.stamp - msg->header.stamp).toSec()) <= mag_max_age_) {
-    s.mag = Eigen::Vector3d(last_mag_->magnetic_field.x, last_mag_->magnetic_field.y,
-                            last_mag_->magnetic_field.z);
-  }
+  s.mag = mag;
   const auto out = pipeline_->process(s);
   updater_.update();
   if (!out || !out->initialised) return;

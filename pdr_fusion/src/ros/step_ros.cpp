@@ -3,6 +3,7 @@
 #include <std_msgs/Float64.h>
 
 #include <boost/make_shared.hpp>
+#include <cmath>
 
 #include "pdr_fusion/config_error.h"
 #include "pdr_fusion/ros/param_loader.h"
@@ -27,6 +28,8 @@ pdr_msgs::StepEvent toMsg(const StepEvent& e, const std::string& frame_id) {
   m.heading_variance = e.heading_variance;
   m.heading_valid = e.heading_valid;
   m.length_onboard = 0.0;
+  m.field_valid = std::isfinite(e.field_yaw);
+  m.field_yaw = m.field_valid ? e.field_yaw : 0.0;
   return m;
 }
 
@@ -49,7 +52,8 @@ StepRos::StepRos(ros::NodeHandle nh, ros::NodeHandle pnh)
       "pdr/step_events", updater_,
       diagnostic_updater::FrequencyStatusParam(&min_freq_, &max_freq_, 0.0, 10));
   updater_.add("steps", this, &StepRos::diagnose);
-  sub_ = nh_.subscribe("imu/data", 200, &StepRos::onImu, this);
+  sub_ = nh_.subscribe("imu/data", 200, &ImuMagSync::addImu, &sync_);
+  mag_sub_ = nh_.subscribe("imu/mag", 200, &ImuMagSync::addMag, &sync_);
   waiting_timer_ = nh_.createWallTimer(ros::WallDuration(5.0), &StepRos::waitingCheck, this);
 }
 
@@ -59,7 +63,8 @@ void StepRos::waitingCheck(const ros::WallTimerEvent&) {
   }
 }
 
-void StepRos::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
+void StepRos::onImu(const sensor_msgs::Imu::ConstPtr& msg,
+                    const std::optional<Eigen::Vector3d>& mag) {
   ++received_;
   if (msg->orientation_covariance[0] == -1.0) {
     ++no_orientation_;  // raw data on imu/data: nothing to use
@@ -78,9 +83,11 @@ void StepRos::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
                                      msg->orientation.z);
   s.yaw_variance = msg->orientation_covariance[8];
   s.heading_valid = s.yaw_variance < heading_invalid_variance_;
+  s.mag = mag;
   const auto out = pipeline_->processOriented(s);
   if (out) {
     for (const auto& e : out->steps) {
+      if (std::isfinite(e.field_yaw)) ++steps_with_field_;
       // A few per second: a fresh message each, shared with the subscribers.
       step_pub_.publish(boost::make_shared<pdr_msgs::StepEvent>(toMsg(e, msg->header.frame_id)));
       step_freq_->tick();
@@ -117,6 +124,7 @@ void StepRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   stat.add("steps inferred inside gaps", c.bridged_steps);
   stat.add("time jumps backwards (filters reset)", c.time_backwards);
   stat.add("steps", c.steps);
+  stat.add("steps with the field direction (imu/mag)", steps_with_field_);
   stat.add("method", toString(pipeline_->config().steps.method));
   stat.add("placement", toString(pipeline_->config().placement));
   stat.add("message pool misses", float_pool_.misses());

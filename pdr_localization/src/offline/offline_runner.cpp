@@ -90,6 +90,7 @@ void OfflineRunner::addSample(const pdr_fusion::ImuSample& raw) {
   s.orientation = out->orientation;
   s.yaw_variance = out->heading_valid ? out->orientation_covariance(2, 2) : kUnknownYawVariance;
   s.heading_valid = s.yaw_variance < config_.heading_invalid_variance;
+  s.mag = raw.mag;  // imu/mag beside imu/data (step_node takes the field of the same sample)
   const auto stepped = step_stage_.processOriented(s);
   if (!stepped) return;
   for (const pdr_fusion::StepEvent& e : stepped->steps) onStepEvent(e);
@@ -114,6 +115,7 @@ void OfflineRunner::onStepEvent(const pdr_fusion::StepEvent& e) {
   st.heading = e.heading;
   st.heading_variance = e.heading_variance;
   st.heading_valid = e.heading_valid;
+  st.field_yaw = e.field_yaw;
   // step_length_node::onStepEvent
   pdr_fuzzy::StepFeatures f;
   f.frequency = st.frequency;

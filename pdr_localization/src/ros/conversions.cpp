@@ -66,6 +66,7 @@ StepInput stepFromMsg(const pdr_msgs::Step& msg) {
   s.length_variance = msg.length_variance;
   s.heading = msg.event.heading;
   s.heading_variance = msg.event.heading_variance;
+  if (msg.event.field_valid) s.mag_yaw = msg.event.field_yaw;
   return s;
 }
 

@@ -36,6 +36,9 @@ ParticleFilterNodeConfig ParticleFilterNodeConfig::fromParams(const ros::NodeHan
       paramInRange(p, "heading_offset_mean", f.heading_offset_mean, -M_PI, M_PI);
   f.heading_offset_sigma =
       paramInRange(p, "heading_offset_sigma", f.heading_offset_sigma, 1e-9, M_PI);
+  f.mag_observation = param<bool>(p, "mag_observation", f.mag_observation);
+  f.mag_north_yaw = paramInRange(p, "mag_north_yaw", f.mag_north_yaw, -M_PI, M_PI);
+  f.mag_sigma = paramInRange(p, "mag_sigma", f.mag_sigma, 1e-9, kInf);
   auto& m = c.motion;
   m.length_sigma_min = paramInRange(p, "length_sigma_min", m.length_sigma_min, 1e-9, kInf);
   m.heading_sigma_min = paramInRange(p, "heading_sigma_min", m.heading_sigma_min, 1e-9, kInf);

@@ -39,6 +39,7 @@
 #include "pdr_driver/recording_readers.h"
 #include "pdr_fusion/calibration/calibration_io.h"
 #include "pdr_fusion/config_error.h"
+#include "pdr_fusion/ros/imu_mag_sync.h"
 #include "pdr_fuzzy/rule_base_io.h"
 #include "pdr_localization/io/map_io.h"
 #include "pdr_localization/io/trajectory_plot.h"
@@ -88,6 +89,10 @@ const char* kUsage =
     "  --heading-prior MEAN,SIGMA   [rad] offsets drawn N(MEAN, SIGMA^2) where the heading is\n"
     "                         unknown (particle_filter ~heading_offset_prior, _mean, _sigma):\n"
     "                         the map's rotation from a magnetic heading (--mag-initial-yaw)\n"
+    "  --mag-observation NORTH,SIGMA   [rad] the field over each step observes the heading\n"
+    "                         offset: NORTH the map yaw of the horizontal field (a building\n"
+    "                         constant), SIGMA per step (particle_filter ~mag_observation,\n"
+    "                         ~mag_north_yaw, ~mag_sigma); needs a magnetometer in the input\n"
     "  --wall-crossing-weight W   [0, 1) weight factor of a step through a wall (default 0:\n"
     "                         walls are impassable; particle_filter ~wall_crossing_weight)\n"
     "  --unknown-depth-sigma S   [m] > 0: the map's unknown cells are soft walls, a step into\n"
@@ -119,6 +124,7 @@ struct Options {
   bool use_mag = false, write_bag = true, flatten_alpha = false, mag_initial_yaw = false;
   double mag_gain = -1.0;
   std::vector<double> heading_prior;
+  std::vector<double> mag_observation;  // north yaw, sigma
   double wall_crossing = 0.0, unknown_depth_sigma = 0.0;
   long floor = 0, particles = -1, seed = 0;
   std::vector<double> floor_bounds{0.0, 2.0}, initial;
@@ -172,6 +178,14 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
       if (!(o.heading_prior[1] > 0.0 && o.heading_prior[1] <= M_PI))
         cli.fail("--heading-prior sigma " + std::to_string(o.heading_prior[1]) +
                  " rad is outside (0, pi]");
+    } else if (cli.is("--mag-observation")) {
+      o.mag_observation = cli.numbers(2);
+      if (o.mag_observation[0] < -M_PI || o.mag_observation[0] > M_PI)
+        cli.fail("--mag-observation north yaw " + std::to_string(o.mag_observation[0]) +
+                 " rad is outside [-pi, pi]");
+      if (!(o.mag_observation[1] > 0.0))
+        cli.fail("--mag-observation sigma " + std::to_string(o.mag_observation[1]) +
+                 " rad is not positive");
     } else if (cli.is("--forward-axis")) {
       const std::vector<double> v = cli.numbers(3);
       o.forward = Eigen::Vector3d(v[0], v[1], v[2]);
@@ -225,8 +239,9 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
   }
   if (!o.rule_base.empty() && o.step_model != "fuzzy")
     cli.fail("--step-length applies to --step-model fuzzy");
-  if (o.map_path.empty() && (o.floor != 0 || o.particles > 0 || !o.heading_prior.empty()))
-    cli.fail("--floor, --particles and --heading-prior need --map");
+  if (o.map_path.empty() &&
+      (o.floor != 0 || o.particles > 0 || !o.heading_prior.empty() || !o.mag_observation.empty()))
+    cli.fail("--floor, --particles, --heading-prior and --mag-observation need --map");
   if (!o.use_mag && (o.mag_initial_yaw || o.mag_gain >= 0.0))
     cli.fail("--mag-initial-yaw and --mag-gain need --magnetometer");
 
@@ -252,6 +267,11 @@ offline::OfflineConfig configure(const Options& o, pdr_driver::CommandLine& cli,
       config.filter.heading_offset_prior = true;
       config.filter.heading_offset_mean = o.heading_prior[0];
       config.filter.heading_offset_sigma = o.heading_prior[1];
+    }
+    if (!o.mag_observation.empty()) {
+      config.filter.mag_observation = true;
+      config.filter.mag_north_yaw = o.mag_observation[0];
+      config.filter.mag_sigma = o.mag_observation[1];
     }
     if (!o.calibration.empty()) {
       const auto loaded = pdr_fusion::calibration::loadCalibrationFile(o.calibration);
@@ -329,7 +349,7 @@ std::size_t readInput(
       s.t = x.t;
       s.accel = x.accel;
       if (x.has_gyro) s.gyro = x.gyro;
-      if (x.has_mag && o.use_mag) s.mag = x.mag;
+      if (x.has_mag) s.mag = x.mag;  // heading aiding only with --magnetometer
       feed(s, nullptr);
       if (++n % 1000 == 0) progress(static_cast<double>(n) / r.samples.size());
     }
@@ -340,19 +360,17 @@ std::size_t readInput(
     } catch (const rosbag::BagException& e) {
       throw std::runtime_error(o.input + ": " + e.what());
     }
-    std::vector<std::string> topics{o.imu_topic};
-    if (o.use_mag) topics.push_back(o.mag_topic);
-    rosbag::View view(in, rosbag::TopicQuery(topics));
+    // The field read ahead and paired with the IMU samples by stamp, as the nodes pair them.
+    pdr_fusion::ros_layer::MagBuffer mags(0.1, 0);
+    for (const rosbag::MessageInstance& m : rosbag::View(in, rosbag::TopicQuery(o.mag_topic))) {
+      if (auto mag = m.instantiate<sensor_msgs::MagneticField>()) mags.add(mag);
+    }
+    rosbag::View view(in, rosbag::TopicQuery(o.imu_topic));
     const double t_begin = view.getBeginTime().toSec(), t_end = view.getEndTime().toSec();
     span(t_begin, t_end);
     const double duration = std::max(1e-9, t_end - t_begin);
     std::size_t not_imu = 0;
-    std::optional<sensor_msgs::MagneticField> last_mag;
     for (const rosbag::MessageInstance& m : view) {
-      if (auto mag = m.instantiate<sensor_msgs::MagneticField>()) {
-        last_mag = *mag;
-        continue;
-      }
       auto imu = m.instantiate<sensor_msgs::Imu>();
       if (!imu) {
         ++not_imu;
@@ -366,9 +384,7 @@ std::size_t readInput(
       if (imu->angular_velocity_covariance[0] != -1.0)
         s.gyro = Eigen::Vector3d(imu->angular_velocity.x, imu->angular_velocity.y,
                                  imu->angular_velocity.z);
-      if (last_mag && std::abs((last_mag->header.stamp - imu->header.stamp).toSec()) <= 0.1)
-        s.mag = Eigen::Vector3d(last_mag->magnetic_field.x, last_mag->magnetic_field.y,
-                                last_mag->magnetic_field.z);
+      s.mag = mags.at(imu->header.stamp);  // heading aiding only with --magnetometer
       feed(s, imu.get());
       if (++n % 1000 == 0) progress((m.getTime().toSec() - t_begin) / duration);
     }
@@ -438,6 +454,13 @@ void printSummary(const offline::OfflineRunner& runner, std::size_t n, const std
                  "pdr_offline: filter: %ld resamples, %ld deaths, %ld revivals, %ld global "
                  "injections\n",
                  fs.resamples, fs.deaths, fs.revivals, fs.global_injections);
+    if (runner.config().filter.mag_observation) {
+      std::size_t with_field = 0;
+      for (const auto& s : runner.steps()) with_field += std::isfinite(s.field_yaw) ? 1 : 0;
+      std::fprintf(stderr, "pdr_offline: %s%zu of %zu steps carried the field direction\n",
+                   with_field == 0 ? "warning: --mag-observation: " : "", with_field,
+                   runner.steps().size());
+    }
   }
   if (runner.attitudeStage().forwardAxisDegenerate()) {
     std::fprintf(stderr,

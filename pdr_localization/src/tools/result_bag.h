@@ -101,6 +101,8 @@ class ResultBag {
     step.event.heading = s.heading;
     step.event.heading_variance = s.heading_variance;
     step.event.heading_valid = s.heading_valid;
+    step.event.field_valid = std::isfinite(s.field_yaw);
+    step.event.field_yaw = step.event.field_valid ? s.field_yaw : 0.0;
     step.length = s.length;
     step.length_variance = s.length_variance;
     bag_.write("pdr/steps", stamp, step);

@@ -19,6 +19,7 @@
 
 #include "pdr_driver/ros/message_pool.h"
 #include "pdr_fusion/fusion_pipeline.h"
+#include "pdr_fusion/ros/imu_mag_sync.h"
 #include "pdr_fusion/ros/param_loader.h"
 
 namespace pdr_fusion {
@@ -30,8 +31,8 @@ class AttitudeRos {
   AttitudeRos(ros::NodeHandle nh, ros::NodeHandle pnh);
 
  private:
-  void onImu(const sensor_msgs::Imu::ConstPtr& msg);
-  void onMag(const sensor_msgs::MagneticField::ConstPtr& msg);
+  // A sample with its field (ImuMagSync pairs them).
+  void onImu(const sensor_msgs::Imu::ConstPtr& msg, const std::optional<Eigen::Vector3d>& mag);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
   void waitingCheck(const ros::WallTimerEvent&);
 
@@ -48,8 +49,8 @@ class AttitudeRos {
   std::unique_ptr<diagnostic_updater::DiagnosedPublisher<sensor_msgs::Imu>> imu_pub_;
   pdr_driver::MessagePool<sensor_msgs::Imu> imu_pool_;
   pdr_driver::MessagePool<std_msgs::Float64> heading_pool_;
-  sensor_msgs::MagneticField::ConstPtr last_mag_;
-  double mag_max_age_ = 0.1;
+  ImuMagSync sync_{[this](const sensor_msgs::Imu::ConstPtr& m,
+                          const std::optional<Eigen::Vector3d>& mag) { onImu(m, mag); }};
   bool any_gyro_ = false;
   std::uint64_t received_ = 0, no_gyro_ = 0;
   ros::WallTimer waiting_timer_;  // only for the "still waiting for data" message

@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -60,6 +61,7 @@ struct OfflineStep {
   double strength = 0.0, strength_variance = 0.0, vertical_p2p = 0.0;
   double heading = 0.0, heading_variance = 0.0;
   bool heading_valid = false;
+  double field_yaw = std::numeric_limits<double>::quiet_NaN();  // [rad] NaN: field_valid false
   double length = 0.0, length_variance = 0.0;
 
   // What the particle filter and dead reckoning take of it (particle_filter's step callback).
@@ -70,6 +72,7 @@ struct OfflineStep {
     in.length_variance = length_variance;
     in.heading = heading;
     in.heading_variance = heading_variance;
+    in.mag_yaw = field_yaw;
     return in;
   }
 };
