@@ -155,6 +155,7 @@ class FusionPipeline {
 
   PipelineConfig config_;
   Eigen::Matrix3d gyro_to_accel_frame_;  // C^T of gyro_frame_rotation
+  double tilt_variance_;                 // tilt_sigma^2 [rad^2]
   // No calibration or frame rotation configured: those steps are skipped (they are exact
   // identities then).
   bool accel_identity_ = false, gyro_identity_ = false, gyro_frame_identity_ = false;

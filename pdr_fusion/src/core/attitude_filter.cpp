@@ -154,9 +154,9 @@ bool AttitudeFilter::update(double dt, const Eigen::Vector3d& accel, const Eigen
   }
   if (!(dt > 0.0)) return true;
 
-  const double norm_now = accel.norm();
   const bool windowed = config_.reference_window > 0.0 && has_gyro;
   if (!windowed) {
+    const double norm_now = accel.norm();
     // Each sample on its own: q <- q * exp(...) for the gyro and the correction (no window).
     q_ = q_ * expRotation((gyro - bias_) * dt);
     last_weight_ = 0.0;

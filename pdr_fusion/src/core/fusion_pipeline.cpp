@@ -84,6 +84,7 @@ FusionPipeline::FusionPipeline(const PipelineConfig& config)
       heading_(config.heading),
       moving_(config.moving),
       steps_(config.steps) {
+  tilt_variance_ = config_.tilt_sigma * config_.tilt_sigma;
   accel_identity_ = isIdentity(config_.accel_calibration);
   gyro_identity_ = isIdentity(config_.gyro_calibration);
   gyro_to_accel_frame_.setIdentity();
@@ -156,16 +157,20 @@ std::optional<double> FusionPipeline::advanceTime(double t, std::vector<StepEven
 }
 
 std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
+  // Every return returns `result`, so it is constructed in the caller's slot (named return
+  // value optimisation): the output, some 250 bytes, is built in place and never moved.
+  std::optional<PipelineOutput> result;
   const bool has_gyro = s.gyro.has_value();
   if (!std::isfinite(s.t) || !s.accel.allFinite() || (has_gyro && !s.gyro->allFinite())) {
     ++counters_.non_finite;
-    return std::nullopt;
+    return result;
   }
-  // The output is built in place (it is some 250 bytes: no copy into the optional at return).
-  std::optional<PipelineOutput> result(std::in_place);
-  PipelineOutput& out = *result;
+  PipelineOutput& out = result.emplace();
   const auto dt_opt = advanceTime(s.t, out.steps);
-  if (!dt_opt) return std::nullopt;
+  if (!dt_opt) {
+    result.reset();
+    return result;
+  }
   const double dt = *dt_opt;
   ++counters_.samples;
 
@@ -260,15 +265,18 @@ std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
 }
 
 std::optional<PipelineOutput> FusionPipeline::processOriented(const OrientedSample& s) {
+  std::optional<PipelineOutput> result;  // the only return value (see process())
   if (!std::isfinite(s.t) || !s.accel.allFinite() || !s.gyro.allFinite() ||
       !s.orientation.coeffs().allFinite() || s.orientation.norm() < 1e-6) {
     ++counters_.non_finite;
-    return std::nullopt;
+    return result;
   }
-  std::optional<PipelineOutput> result(std::in_place);
-  PipelineOutput& out = *result;
+  PipelineOutput& out = result.emplace();
   const auto dt_opt = advanceTime(s.t, out.steps);
-  if (!dt_opt) return std::nullopt;
+  if (!dt_opt) {
+    result.reset();
+    return result;
+  }
   ++counters_.samples;
   out.t = s.t;
   out.initialised = true;
@@ -311,8 +319,8 @@ void FusionPipeline::stepStage(double t, double dt, const Eigen::Vector3d& accel
                                bool level_forward, PipelineOutput& out) {
   out.orientation = q;
   out.heading_valid = heading_valid;
-  const double tilt_var = config_.tilt_sigma * config_.tilt_sigma;
-  out.orientation_covariance = Eigen::Vector3d(tilt_var, tilt_var, yaw_var).asDiagonal();
+  // The output's covariance starts at zero: only its diagonal is set.
+  out.orientation_covariance.diagonal() << tilt_variance_, tilt_variance_, yaw_var;
 
   out.moving_index = moving_.update(t, accel, gyro, has_gyro);
 
