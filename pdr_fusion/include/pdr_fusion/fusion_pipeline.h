@@ -90,6 +90,10 @@ struct OrientedSample {
 };
 
 struct PipelineOutput {
+  // Every member has its initialiser below. The constructor is user-provided (defaulted after
+  // this declaration) so that a value-initialised output (std::optional::emplace()) is not
+  // zero-filled first and then initialised again.
+  PipelineOutput();
   bool initialised = false;  // false until the attitude has its first still samples
   double t = 0.0;
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  // body to ENU (unit)
@@ -113,6 +117,8 @@ struct PipelineOutput {
   Eigen::Vector3d gyro = Eigen::Vector3d::Zero();   // calibrated, bias removed
   std::vector<StepEvent> steps;  // usually none or one; several when a data gap was bridged
 };
+
+inline PipelineOutput::PipelineOutput() = default;
 
 struct PipelineCounters {
   std::uint64_t samples = 0;         // accepted

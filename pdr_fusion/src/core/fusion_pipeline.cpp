@@ -158,14 +158,16 @@ std::optional<double> FusionPipeline::advanceTime(double t, std::vector<StepEven
 
 std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
   // Every return returns `result`, so it is constructed in the caller's slot (named return
-  // value optimisation): the output, some 250 bytes, is built in place and never moved.
-  std::optional<PipelineOutput> result;
+  // value optimisation): the output, some 250 bytes, is built in place and never moved. A
+  // skipped sample empties it.
+  std::optional<PipelineOutput> result(std::in_place);
+  PipelineOutput& out = *result;
   const bool has_gyro = s.gyro.has_value();
   if (!std::isfinite(s.t) || !s.accel.allFinite() || (has_gyro && !s.gyro->allFinite())) {
     ++counters_.non_finite;
+    result.reset();
     return result;
   }
-  PipelineOutput& out = result.emplace();
   const auto dt_opt = advanceTime(s.t, out.steps);
   if (!dt_opt) {
     result.reset();
@@ -265,13 +267,14 @@ std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
 }
 
 std::optional<PipelineOutput> FusionPipeline::processOriented(const OrientedSample& s) {
-  std::optional<PipelineOutput> result;  // the only return value (see process())
+  std::optional<PipelineOutput> result(std::in_place);  // the only return value (see process())
+  PipelineOutput& out = *result;
   if (!std::isfinite(s.t) || !s.accel.allFinite() || !s.gyro.allFinite() ||
       !s.orientation.coeffs().allFinite() || s.orientation.norm() < 1e-6) {
     ++counters_.non_finite;
+    result.reset();
     return result;
   }
-  PipelineOutput& out = result.emplace();
   const auto dt_opt = advanceTime(s.t, out.steps);
   if (!dt_opt) {
     result.reset();
