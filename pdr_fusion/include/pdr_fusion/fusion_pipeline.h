@@ -152,9 +152,10 @@ class FusionPipeline {
   bool forwardAxisDegenerate() const { return forward_degenerate_; }
 
  private:
-  // Returns dt to use (0 for a reset sample), or nullopt to drop the sample. Steps inferred in a
-  // bridged gap go to `bridged`.
-  std::optional<double> advanceTime(double t, std::vector<StepEvent>& bridged);
+  // Sets dt to use (0 for a reset sample); returns false to drop the sample. Steps inferred in a
+  // bridged gap go to `bridged`. (No std::optional<double> return: it came back through memory
+  // as two narrow stores read by one wide load, a stall on every sample.)
+  bool advanceTime(double t, double& dt, std::vector<StepEvent>& bridged);
   void stepStage(double t, double dt, const Eigen::Vector3d& accel, const Eigen::Vector3d& gyro,
                  bool has_gyro, const Eigen::Quaterniond& q, double yaw_var, bool heading_valid,
                  bool level_forward, PipelineOutput& out);

@@ -120,13 +120,14 @@ void FusionPipeline::reset() {
   still_time_ = 0.0;
 }
 
-std::optional<double> FusionPipeline::advanceTime(double t, std::vector<StepEvent>& bridged) {
+bool FusionPipeline::advanceTime(double t, double& dt, std::vector<StepEvent>& bridged) {
   if (!have_t_) {
     have_t_ = true;
     last_t_ = t;
-    return 0.0;
+    dt = 0.0;
+    return true;
   }
-  const double dt = t - last_t_;
+  dt = t - last_t_;
   if (dt < 0.0) {
     ++counters_.time_backwards;
     // Steps held at a bout start belong to the old time line: out with this sample.
@@ -136,13 +137,14 @@ std::optional<double> FusionPipeline::advanceTime(double t, std::vector<StepEven
     reset();
     have_t_ = true;
     last_t_ = t;
-    return 0.0;
+    dt = 0.0;
+    return true;
   }
   last_t_ = t;
   if (dt == 0.0) {
     ++counters_.zero_dt;
     steps_.resetIntegrators();
-    return std::nullopt;  // a duplicate stamp carries no new time: drop it
+    return false;  // a duplicate stamp carries no new time: drop it
   }
   if (dt > config_.max_gap) {
     ++counters_.gaps;
@@ -151,9 +153,9 @@ std::optional<double> FusionPipeline::advanceTime(double t, std::vector<StepEven
     counters_.steps += bridged.size();
     moving_.reset();
     still_time_ = 0.0;
-    return 0.0;
+    dt = 0.0;
   }
-  return dt;
+  return true;
 }
 
 std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
@@ -168,12 +170,11 @@ std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
     result.reset();
     return result;
   }
-  const auto dt_opt = advanceTime(s.t, out.steps);
-  if (!dt_opt) {
+  double dt;
+  if (!advanceTime(s.t, dt, out.steps)) {
     result.reset();
     return result;
   }
-  const double dt = *dt_opt;
   ++counters_.samples;
 
   const Eigen::Vector3d accel =
@@ -275,8 +276,8 @@ std::optional<PipelineOutput> FusionPipeline::processOriented(const OrientedSamp
     result.reset();
     return result;
   }
-  const auto dt_opt = advanceTime(s.t, out.steps);
-  if (!dt_opt) {
+  double dt;
+  if (!advanceTime(s.t, dt, out.steps)) {
     result.reset();
     return result;
   }
@@ -288,8 +289,7 @@ std::optional<PipelineOutput> FusionPipeline::processOriented(const OrientedSamp
   const Eigen::Quaterniond q = s.orientation.normalized();
   out.unwrapped_yaw = std::atan2(2.0 * (q.x() * q.y() + q.w() * q.z()),
                                  1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
-  stepStage(s.t, *dt_opt, s.accel, s.gyro, s.has_gyro, q, s.yaw_variance, s.heading_valid, false,
-            out);
+  stepStage(s.t, dt, s.accel, s.gyro, s.has_gyro, q, s.yaw_variance, s.heading_valid, false, out);
   return result;
 }
 
