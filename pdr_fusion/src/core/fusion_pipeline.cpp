@@ -106,6 +106,7 @@ FusionPipeline::FusionPipeline(const PipelineConfig& config)
 std::vector<StepEvent> FusionPipeline::finish() {
   std::vector<StepEvent> out;
   steps_.finish(out);
+  labelField(out, 0);
   counters_.steps += out.size();
   return out;
 }
@@ -116,6 +117,7 @@ void FusionPipeline::reset() {
   have_mount_ = false;
   moving_.reset();
   steps_.reset();
+  field_.reset();
   have_t_ = false;
   still_time_ = 0.0;
 }
@@ -133,6 +135,7 @@ bool FusionPipeline::advanceTime(double t, double& dt, std::vector<StepEvent>& b
     // Steps held at a bout start belong to the old time line: out with this sample.
     const std::size_t held = bridged.size();
     steps_.finish(bridged);
+    labelField(bridged, held);
     counters_.steps += bridged.size() - held;
     reset();
     have_t_ = true;
@@ -263,7 +266,7 @@ std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
   fwd.z() = 0.0;
   const double fwd_norm = fwd.norm();
   if (fwd_norm > 0.1) last_forward_ = fwd / fwd_norm;
-  stepStage(s.t, dt, accel, out.gyro, has_gyro, q, yaw_var, has_gyro, true, out);
+  stepStage(s.t, dt, accel, out.gyro, has_gyro, q, yaw_var, has_gyro, true, s.mag, out);
   return result;
 }
 
@@ -289,7 +292,8 @@ std::optional<PipelineOutput> FusionPipeline::processOriented(const OrientedSamp
   const Eigen::Quaterniond q = s.orientation.normalized();
   out.unwrapped_yaw = std::atan2(2.0 * (q.x() * q.y() + q.w() * q.z()),
                                  1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
-  stepStage(s.t, dt, s.accel, s.gyro, s.has_gyro, q, s.yaw_variance, s.heading_valid, false, out);
+  stepStage(s.t, dt, s.accel, s.gyro, s.has_gyro, q, s.yaw_variance, s.heading_valid, false, s.mag,
+            out);
   return result;
 }
 
@@ -319,8 +323,10 @@ double PipelineOutput::walkingHeading() const {
 void FusionPipeline::stepStage(double t, double dt, const Eigen::Vector3d& accel,
                                const Eigen::Vector3d& gyro, bool has_gyro,
                                const Eigen::Quaterniond& q, double yaw_var, bool heading_valid,
-                               bool level_forward, PipelineOutput& out) {
+                               bool level_forward, const std::optional<Eigen::Vector3d>& mag,
+                               PipelineOutput& out) {
   out.orientation = q;
+  if (mag && mag->allFinite()) field_.add(t, q, *mag);
   out.heading_valid = heading_valid;
   // The output's covariance starts at zero: only its diagonal is set.
   out.orientation_covariance.diagonal() << tilt_variance_, tilt_variance_, yaw_var;
@@ -357,8 +363,15 @@ void FusionPipeline::stepStage(double t, double dt, const Eigen::Vector3d& accel
                          : 0.0;
   const std::size_t before = out.steps.size();
   steps_.update(in, out.steps);
+  labelField(out.steps, before);
   counters_.steps += out.steps.size() - before;
   out.forward_velocity = steps_.signal();
+}
+
+void FusionPipeline::labelField(std::vector<StepEvent>& steps, std::size_t from) const {
+  for (std::size_t i = from; i < steps.size(); ++i) {
+    steps[i].field_yaw = field_.yawBetween(steps[i].t - steps[i].period, steps[i].t);
+  }
 }
 
 }  // namespace pdr_fusion
