@@ -92,6 +92,10 @@ struct OrientedSample {
 };
 
 struct PipelineOutput {
+  // Every member has its initialiser below. The constructor is user-provided (defaulted after
+  // this declaration) so that a value-initialised output (std::optional::emplace()) is not
+  // zero-filled first and then initialised again.
+  PipelineOutput();
   bool initialised = false;  // false until the attitude has its first still samples
   double t = 0.0;
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  // body to ENU (unit)
@@ -115,6 +119,8 @@ struct PipelineOutput {
   Eigen::Vector3d gyro = Eigen::Vector3d::Zero();   // calibrated, bias removed
   std::vector<StepEvent> steps;  // usually none or one; several when a data gap was bridged
 };
+
+inline PipelineOutput::PipelineOutput() = default;
 
 struct PipelineCounters {
   std::uint64_t samples = 0;         // accepted
@@ -148,9 +154,10 @@ class FusionPipeline {
   bool forwardAxisDegenerate() const { return forward_degenerate_; }
 
  private:
-  // Returns dt to use (0 for a reset sample), or nullopt to drop the sample. Steps inferred in a
-  // bridged gap go to `bridged`.
-  std::optional<double> advanceTime(double t, std::vector<StepEvent>& bridged);
+  // Sets dt to use (0 for a reset sample); returns false to drop the sample. Steps inferred in a
+  // bridged gap go to `bridged`. (No std::optional<double> return: it came back through memory
+  // as two narrow stores read by one wide load, a stall on every sample.)
+  bool advanceTime(double t, double& dt, std::vector<StepEvent>& bridged);
   void stepStage(double t, double dt, const Eigen::Vector3d& accel, const Eigen::Vector3d& gyro,
                  bool has_gyro, const Eigen::Quaterniond& q, double yaw_var, bool heading_valid,
                  bool level_forward, const std::optional<Eigen::Vector3d>& mag,
@@ -160,6 +167,7 @@ class FusionPipeline {
 
   PipelineConfig config_;
   Eigen::Matrix3d gyro_to_accel_frame_;  // C^T of gyro_frame_rotation
+  double tilt_variance_;                 // tilt_sigma^2 [rad^2]
   // No calibration or frame rotation configured: those steps are skipped (they are exact
   // identities then).
   bool accel_identity_ = false, gyro_identity_ = false, gyro_frame_identity_ = false;

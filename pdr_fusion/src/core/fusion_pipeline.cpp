@@ -84,6 +84,7 @@ FusionPipeline::FusionPipeline(const PipelineConfig& config)
       heading_(config.heading),
       moving_(config.moving),
       steps_(config.steps) {
+  tilt_variance_ = config_.tilt_sigma * config_.tilt_sigma;
   accel_identity_ = isIdentity(config_.accel_calibration);
   gyro_identity_ = isIdentity(config_.gyro_calibration);
   gyro_to_accel_frame_.setIdentity();
@@ -121,13 +122,14 @@ void FusionPipeline::reset() {
   still_time_ = 0.0;
 }
 
-std::optional<double> FusionPipeline::advanceTime(double t, std::vector<StepEvent>& bridged) {
+bool FusionPipeline::advanceTime(double t, double& dt, std::vector<StepEvent>& bridged) {
   if (!have_t_) {
     have_t_ = true;
     last_t_ = t;
-    return 0.0;
+    dt = 0.0;
+    return true;
   }
-  const double dt = t - last_t_;
+  dt = t - last_t_;
   if (dt < 0.0) {
     ++counters_.time_backwards;
     // Steps held at a bout start belong to the old time line: out with this sample.
@@ -138,13 +140,14 @@ std::optional<double> FusionPipeline::advanceTime(double t, std::vector<StepEven
     reset();
     have_t_ = true;
     last_t_ = t;
-    return 0.0;
+    dt = 0.0;
+    return true;
   }
   last_t_ = t;
   if (dt == 0.0) {
     ++counters_.zero_dt;
     steps_.resetIntegrators();
-    return std::nullopt;  // a duplicate stamp carries no new time: drop it
+    return false;  // a duplicate stamp carries no new time: drop it
   }
   if (dt > config_.max_gap) {
     ++counters_.gaps;
@@ -153,23 +156,28 @@ std::optional<double> FusionPipeline::advanceTime(double t, std::vector<StepEven
     counters_.steps += bridged.size();
     moving_.reset();
     still_time_ = 0.0;
-    return 0.0;
+    dt = 0.0;
   }
-  return dt;
+  return true;
 }
 
 std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
+  // Every return returns `result`, so it is constructed in the caller's slot (named return
+  // value optimisation): the output, some 250 bytes, is built in place and never moved. A
+  // skipped sample empties it.
+  std::optional<PipelineOutput> result(std::in_place);
+  PipelineOutput& out = *result;
   const bool has_gyro = s.gyro.has_value();
   if (!std::isfinite(s.t) || !s.accel.allFinite() || (has_gyro && !s.gyro->allFinite())) {
     ++counters_.non_finite;
-    return std::nullopt;
+    result.reset();
+    return result;
   }
-  // The output is built in place (it is some 250 bytes: no copy into the optional at return).
-  std::optional<PipelineOutput> result(std::in_place);
-  PipelineOutput& out = *result;
-  const auto dt_opt = advanceTime(s.t, out.steps);
-  if (!dt_opt) return std::nullopt;
-  const double dt = *dt_opt;
+  double dt;
+  if (!advanceTime(s.t, dt, out.steps)) {
+    result.reset();
+    return result;
+  }
   ++counters_.samples;
 
   const Eigen::Vector3d accel =
@@ -263,15 +271,19 @@ std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
 }
 
 std::optional<PipelineOutput> FusionPipeline::processOriented(const OrientedSample& s) {
+  std::optional<PipelineOutput> result(std::in_place);  // the only return value (see process())
+  PipelineOutput& out = *result;
   if (!std::isfinite(s.t) || !s.accel.allFinite() || !s.gyro.allFinite() ||
       !s.orientation.coeffs().allFinite() || s.orientation.norm() < 1e-6) {
     ++counters_.non_finite;
-    return std::nullopt;
+    result.reset();
+    return result;
   }
-  std::optional<PipelineOutput> result(std::in_place);
-  PipelineOutput& out = *result;
-  const auto dt_opt = advanceTime(s.t, out.steps);
-  if (!dt_opt) return std::nullopt;
+  double dt;
+  if (!advanceTime(s.t, dt, out.steps)) {
+    result.reset();
+    return result;
+  }
   ++counters_.samples;
   out.t = s.t;
   out.initialised = true;
@@ -280,8 +292,8 @@ std::optional<PipelineOutput> FusionPipeline::processOriented(const OrientedSamp
   const Eigen::Quaterniond q = s.orientation.normalized();
   out.unwrapped_yaw = std::atan2(2.0 * (q.x() * q.y() + q.w() * q.z()),
                                  1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
-  stepStage(s.t, *dt_opt, s.accel, s.gyro, s.has_gyro, q, s.yaw_variance, s.heading_valid, false,
-            s.mag, out);
+  stepStage(s.t, dt, s.accel, s.gyro, s.has_gyro, q, s.yaw_variance, s.heading_valid, false, s.mag,
+            out);
   return result;
 }
 
@@ -316,8 +328,8 @@ void FusionPipeline::stepStage(double t, double dt, const Eigen::Vector3d& accel
   out.orientation = q;
   if (mag && mag->allFinite()) field_.add(t, q, *mag);
   out.heading_valid = heading_valid;
-  const double tilt_var = config_.tilt_sigma * config_.tilt_sigma;
-  out.orientation_covariance = Eigen::Vector3d(tilt_var, tilt_var, yaw_var).asDiagonal();
+  // The output's covariance starts at zero: only its diagonal is set.
+  out.orientation_covariance.diagonal() << tilt_variance_, tilt_variance_, yaw_var;
 
   out.moving_index = moving_.update(t, accel, gyro, has_gyro);
 
