@@ -72,6 +72,15 @@ TEST(ConfigValidation, MessagesNameParameterValueAndRange) {
   c = PipelineConfig{};
   c.steps.stop_sway_fraction = 0.0;  // off
   EXPECT_EQ(errorOf(c), "");
+  c = PipelineConfig{};
+  c.steps.rest_activity_fraction = 1.5;
+  EXPECT_EQ(errorOf(c), "steps.rest_activity_fraction = 1.5 is out of range (0, 1] (or 0 = off)");
+  c = PipelineConfig{};
+  c.steps.rest_activity_fraction = -0.05;
+  EXPECT_EQ(errorOf(c), "steps.rest_activity_fraction = -0.05 is out of range (0, 1] (or 0 = off)");
+  c = PipelineConfig{};
+  c.steps.rest_activity_fraction = 0.0;  // off
+  EXPECT_EQ(errorOf(c), "");
 }
 
 TEST(ConfigValidation, EnumNamesAreChecked) {

@@ -306,6 +306,7 @@ TEST(StepDetector, TheFiltersReturnToRestAfterAStopIsNoStepButTheClosingStepIsCo
   StepDetectorConfig off;
   off.stop_slow_fraction = 0.0;
   off.stop_trough_fraction = 0.0;
+  off.rest_activity_fraction = 0.0;
   StepDetector d_off{off};
   const auto raw = runStop(d_off, true, f, t_stop);
   ASSERT_FALSE(raw.empty());
@@ -391,6 +392,90 @@ TEST(StepDetector, AClosingStepIsInferredFromThePelvisSwayingToTheOtherFoot) {
   StepDetector off{cfg};
   EXPECT_EQ(runSwayStop(off, true, f, t_stop).size(), base.size());
   EXPECT_EQ(off.closingSteps(), 0u);
+}
+
+// A walk at 1.8 Hz (forward +-1.5 m/s^2, vertical +-2 m/s^2: the pelvis' bounce), standing still
+// from t = 10 s, and 3 s later one forward push of the pelvis over 0.6 s (one sine cycle of
+// 1 m/s^2): a weight shift while standing (`bounce` false: no vertical motion) or one step
+// (`bounce` true: the same push with a step's vertical bounce, whose heel strike loads the
+// pelvis). |f| from the components, as a sensor measures it. The moving index says moving
+// throughout (as its 1 s window does right after a stop).
+std::vector<StepEvent> runStandingPush(StepDetector& d, bool bounce) {
+  std::vector<StepEvent> out;
+  const double dt = 0.01, f = 1.8, t_stop = 10.0, t_push = 13.0, push = 0.6;
+  for (int i = 0; i <= 1600; ++i) {
+    const double t = i * dt;
+    StepInput in;
+    in.t = t;
+    in.dt = i == 0 ? 0.0 : dt;
+    if (t < t_stop) {
+      const double s = std::sin(2 * M_PI * f * t);
+      in.forward_accel = 1.5 * s;
+      in.vertical_accel = 2.0 * s;
+    } else if (t >= t_push && t < t_push + push) {
+      const double s = std::sin(2 * M_PI * (t - t_push) / push);
+      in.forward_accel = s;
+      if (bounce) in.vertical_accel = 2.0 * std::sin(4 * M_PI * (t - t_push) / push);
+    }
+    in.specific_force_norm = std::hypot(in.forward_accel, kG + in.vertical_accel);
+    in.heading = 0.0;
+    in.moving_index = 1.0;
+    d.update(in, out);
+  }
+  d.finish(out);
+  return out;
+}
+
+TEST(StepDetector, AForwardPushWhileStandingIsNoStep) {
+  // Without the standing check the weight shift's velocity peak is a step (a bout of one).
+  StepDetectorConfig off;
+  off.rest_activity_fraction = 0.0;
+  StepDetector d_off{off};
+  const auto raw = runStandingPush(d_off, false);
+  ASSERT_GE(raw.size(), 16u);
+  EXPECT_GT(raw.back().t, 13.0);
+  const std::size_t walk = raw.size() - 1;
+  // With it (default): |f| varied by about 0.005 m/s^2 over the push against about 1.4 m/s^2
+  // over the walking steps: not counted.
+  StepDetector d{StepDetectorConfig{}};
+  const auto steps = runStandingPush(d, false);
+  EXPECT_EQ(steps.size(), walk);
+  EXPECT_EQ(d.restPeaksRejected(), 1u);
+  ASSERT_FALSE(steps.empty());
+  EXPECT_EQ(steps.back().t, raw[walk - 1].t);
+  // The same push with a step's vertical bounce is a step, with or without the check.
+  StepDetector bounce{StepDetectorConfig{}};
+  const auto stepped = runStandingPush(bounce, true);
+  EXPECT_EQ(stepped.size(), walk + 1);
+  EXPECT_EQ(bounce.restPeaksRejected(), 0u);
+  EXPECT_GT(stepped.back().t, 13.0);
+  EXPECT_LT(stepped.back().t, 13.6);
+}
+
+TEST(StepDetector, TheReturnToRestIsRecognisedWhileStandingWithoutTheSlowPeakRule) {
+  // runStop's stop with the slow-peak rule off: the filter's overshoot after the stop is a peak
+  // about one period after the closing step (see the test above), counted as a step without a
+  // further rule. Over its last half period the walker stands (|f| constant): the standing
+  // check alone rejects it, and the deceleration trough's rule counts the closing step once.
+  const double f = 1.8, period = 1.0 / f, t_stop = 10.0;
+  StepDetectorConfig off;
+  off.stop_slow_fraction = 0.0;
+  off.rest_activity_fraction = 0.0;
+  StepDetector d_off{off};
+  const auto raw = runStop(d_off, true, f, t_stop);
+  ASSERT_GE(raw.size(), 16u);
+  ASSERT_GT(raw.back().t, t_stop + period + 0.3);
+  StepDetector plain{StepDetectorConfig{}};
+  const auto base = runStop(plain, false, f, t_stop);  // no deceleration: no closing step
+  StepDetectorConfig on = off;
+  on.rest_activity_fraction = 0.05;
+  StepDetector d{on};
+  const auto steps = runStop(d, true, f, t_stop);
+  EXPECT_EQ(d.restPeaksRejected(), 1u);
+  EXPECT_EQ(d.closingSteps(), 1u);
+  ASSERT_EQ(steps.size(), base.size() + 1);
+  EXPECT_NEAR(steps.back().t, steps[steps.size() - 2].t + period, 0.1 * period);
+  for (std::size_t i = 1; i < steps.size(); ++i) EXPECT_EQ(steps[i].index, i);
 }
 
 }  // namespace

@@ -80,6 +80,14 @@
 //     of 0.1-0.5 of the walking sway. Forward velocity only.
 // A peak whose top came before a closing step was inferred, but that was confirmed only after it
 // (a slow closing step's own late peak), is that closing step and is not counted again.
+// Standing still: the return to rest does not always fall slowly (the hysteresis is small
+// against a tall overshoot: it falls by it within 0.1-0.2 s), but the walker stands: no push-off,
+// no heel strike, so the specific-force magnitude hardly varies. A peak over whose last half
+// running period (from half a period before its top to its confirmation) the standard deviation
+// of |f| is below rest_activity_fraction x the median of the same over the last steady walking
+// steps is treated as a slow peak (rejected, or moved to the closing step when it comes later
+// than one period plus 2 / wc after the last step). The deviation, not the level: the sensor's
+// scale error leaves |f| - g off zero at rest. Forward velocity only.
 // Features of a step (accumulated from the previous detection to this one):
 //   period [s] since the previous step (a first step after standing: since the motion began,
 //     capped to max_step_interval); frequency = 1 / period [Hz];
@@ -94,7 +102,10 @@
 #include <deque>
 #include <limits>
 #include <optional>
+#include <utility>
 #include <vector>
+
+#include "pdr_fusion/sliding_window.h"
 
 namespace pdr_fusion {
 
@@ -136,6 +147,10 @@ struct StepDetectorConfig {
   // per step), within 1.5 running periods, while the forward velocity rose by at least
   // min_amplitude_velocity after its trough; 0 = off.
   double stop_sway_fraction = 0.6;  // [-] 0 or (0, 3]
+  // Standing still (see above; forward velocity only): a peak is the filter's return to rest
+  // when the standard deviation of |f| from half a running period before its top to its
+  // confirmation is below this fraction of the walking steps' median of the same; 0 = off.
+  double rest_activity_fraction = 0.05;  // [-] 0 or (0, 1]
 };
 
 struct StepInput {
@@ -199,7 +214,8 @@ class StepDetector {
   // Peaks rejected at a stop: returns to rest, and a closing step's own peak confirmed after the
   // closing step was inferred.
   std::uint32_t slowPeaksRejected() const { return slow_rejected_; }
-  std::uint32_t closingSteps() const { return closing_steps_; }  // inferred or moved at a stop
+  std::uint32_t closingSteps() const { return closing_steps_; }       // inferred or moved at a stop
+  std::uint32_t restPeaksRejected() const { return rest_rejected_; }  // peaks while standing
 
  private:
   struct PeakCandidate {
@@ -273,6 +289,12 @@ class StepDetector {
   std::deque<double> sways_;
   double sway_median_ = 0.0;
   double after_opposite_ = 0.0, after_vel_min_ = 0.0, after_rise_ = 0.0, after_until_ = 0.0;
+  // Standing still: the recent |f| samples (t, |f|), the walking steps' |f| deviation.
+  SlidingWindow<std::pair<double, double>> force_window_;
+  std::deque<double> activities_;
+  double activity_median_ = 0.0;
+  std::uint32_t rest_rejected_ = 0;
+  double activityOver(double t_from) const;
   bool hvalid_ = true;
   double motion_onset_t_ = 0.0;
   bool was_moving_ = false;

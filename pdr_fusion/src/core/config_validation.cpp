@@ -121,6 +121,13 @@ void validate(const StepDetectorConfig& c, const std::string& p) {
       throw ConfigError(std::string(e.what()) + " (or 0 = off)");
     }
   }
+  if (c.rest_activity_fraction != 0.0) {
+    try {
+      openClosed(p + "rest_activity_fraction", c.rest_activity_fraction, 0.0, 1.0);
+    } catch (const ConfigError& e) {
+      throw ConfigError(std::string(e.what()) + " (or 0 = off)");
+    }
+  }
 }
 
 void validate(const PipelineConfig& c) {

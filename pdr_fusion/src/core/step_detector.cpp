@@ -11,7 +11,8 @@ namespace pdr_fusion {
 
 namespace {
 constexpr std::size_t kHistory = 7;
-constexpr double kQuietTime = 1.0;  // [s] of velocity below the floor that make a motion onset
+constexpr double kQuietTime = 1.0;    // [s] of velocity below the floor that make a motion onset
+constexpr double kForceWindow = 2.0;  // [s] of |f| kept for the standing check
 }  // namespace
 
 StepDetector::StepDetector(const StepDetectorConfig& config)
@@ -34,6 +35,7 @@ void StepDetector::resetIntegrators() {
   feat_started_ = false;
   was_moving_ = false;
   closing_check_ = false;
+  force_window_.clear();
 }
 
 void StepDetector::emit(StepEvent e, std::vector<StepEvent>& out) {
@@ -143,6 +145,22 @@ void StepDetector::reset() {
   closing_check_ = closing_done_ = false;
   closing_inferred_t_ = 0.0;
   last_taken_.reset();
+  activities_.clear();
+  activity_median_ = 0.0;
+}
+
+double StepDetector::activityOver(double t_from) const {
+  double n = 0.0, sum = 0.0, sum2 = 0.0;
+  for (std::size_t i = force_window_.size(); i-- > 0;) {
+    const auto& [t, f] = force_window_[i];
+    if (t < t_from) break;
+    n += 1.0;
+    sum += f;
+    sum2 += f * f;
+  }
+  if (n < 2.0) return 0.0;
+  const double mean = sum / n;
+  return std::sqrt(std::max(0.0, sum2 / n - mean * mean));
 }
 
 double StepDetector::medianOf(const std::deque<double>& d) const {
@@ -224,6 +242,8 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
   was_moving_ = moving;
   if (!feat_started_) resetFeatures(in.t);
   if (dt > 0.0) strength_ += std::abs(in.specific_force_norm - g) * dt;
+  force_window_.pushBack({in.t, in.specific_force_norm - g});
+  while (force_window_.front().first < in.t - kForceWindow) force_window_.popFront();
   vmin_ = std::min(vmin_, in.vertical_accel);
   vmax_ = std::max(vmax_, in.vertical_accel);
   if (in.heading_cos != 0.0 || in.heading_sin != 0.0) {
@@ -383,9 +403,19 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
       ++slow_rejected_;
       continue;
     }
+    // Standing still (see the header): the specific force hardly varied over the peak's last
+    // half period, no push-off or heel strike: the filter's return to rest, as a slow peak.
+    double activity = -1.0;
+    bool resting = false;
+    if (k == 0 && config_.rest_activity_fraction > 0.0 && periods_.size() >= 3) {
+      activity = activityOver(c->t - 0.5 * medianOf(periods_));
+      resting =
+          activities_.size() >= 3 && activity < config_.rest_activity_fraction * activity_median_;
+    }
     // A peak that fell slowly is the filter's return to rest after a stop, not a heel strike.
-    if (k == 0 && config_.stop_slow_fraction > 0.0 && periods_.size() >= 3 && moving_now &&
-        interval_ok && !out && in.t - c->t > config_.stop_slow_fraction * medianOf(periods_)) {
+    const bool slow = k == 0 && config_.stop_slow_fraction > 0.0 && periods_.size() >= 3 &&
+                      in.t - c->t > config_.stop_slow_fraction * medianOf(periods_);
+    if ((slow || resting) && periods_.size() >= 3 && moving_now && interval_ok && !out) {
       // It comes about 2 / wc after the pelvis stopped (the high-pass step response's overshoot,
       // see the header): later than one running period and that after the last step, a step
       // (the closing one) was taken unseen in between and the peak is moved to it; otherwise it
@@ -396,12 +426,17 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
           since <= config_.max_step_interval) {
         relocate = true;
       } else {
-        ++slow_rejected_;
+        ++(slow ? slow_rejected_ : rest_rejected_);
         continue;
       }
     }
     if (!out && interval_ok && moving_now) {
       take(*c, k);
+      if (activity >= 0.0 && periods_.size() >= 4 && !relocate) {
+        activities_.push_back(activity);
+        if (activities_.size() > kHistory) activities_.pop_front();
+        activity_median_ = medianOf(activities_);
+      }
       continue;
     }
     // The amplitude history also learns, when both signals run, from a signal's peaks that

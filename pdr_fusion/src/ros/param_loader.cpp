@@ -135,6 +135,7 @@ PipelineConfig loadPipelineConfig(const ros::NodeHandle& pnh, CalibrationSource*
   read(pnh, "steps/stop_slow_fraction", s.stop_slow_fraction);
   read(pnh, "steps/stop_trough_fraction", s.stop_trough_fraction);
   read(pnh, "steps/stop_sway_fraction", s.stop_sway_fraction);
+  read(pnh, "steps/rest_activity_fraction", s.rest_activity_fraction);
   s.gravity = a.gravity;
   readVector(pnh, "forward_axis", c.forward_axis);
   read(pnh, "max_gap", c.max_gap);
