@@ -110,7 +110,7 @@ if(CATKIN_ENABLE_TESTING)
     PDR_SIMULATE_EXE="${CATKIN_DEVEL_PREFIX}/lib/pdr_sim/pdr_simulate")
 
   # The paper's Table 3 in simulation: simulator -> fusion pipeline -> tuned fuzzy base.
-  catkin_add_gtest(test_table3 test/test_table3.cpp TIMEOUT 300)
+  catkin_add_gtest(test_table3 test/test_table3.cpp)
   target_include_directories(test_table3 PRIVATE ${pdr_sim_INCLUDE_DIRS} ${pdr_fusion_INCLUDE_DIRS}
     ${pdr_fuzzy_INCLUDE_DIRS})
   target_link_libraries(test_table3 ${pdr_sim_LIBRARIES} ${pdr_fusion_LIBRARIES}

@@ -103,7 +103,7 @@ if(CATKIN_ENABLE_TESTING)
     target_include_directories(test_${t} PRIVATE test)
     target_link_libraries(test_${t} pdr_fusion_core pdr_fusion_test_support gtest_main)
   endforeach()
-  catkin_add_gtest(test_ipol_gait test/test_ipol_gait.cpp TIMEOUT 300)
+  catkin_add_gtest(test_ipol_gait test/test_ipol_gait.cpp)
   target_link_libraries(test_ipol_gait pdr_fusion_core pdr_fusion_test_support gtest_main)
   target_compile_definitions(test_ipol_gait PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}")
 

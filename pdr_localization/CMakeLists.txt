@@ -154,7 +154,7 @@ if(CATKIN_ENABLE_TESTING)
 
   # Accuracy of the offline runner's code on the simulated loop (10 seeds).
   find_package(pdr_sim REQUIRED)  # test only; not through catkin's components (keeps catkin_*)
-  catkin_add_gtest(test_offline_accuracy test/test_offline_accuracy.cpp TIMEOUT 600)
+  catkin_add_gtest(test_offline_accuracy test/test_offline_accuracy.cpp)
   target_include_directories(test_offline_accuracy PRIVATE ${pdr_sim_INCLUDE_DIRS})
   target_link_libraries(test_offline_accuracy pdr_localization_offline pdr_localization_io
     ${pdr_sim_LIBRARIES} gtest_main)
@@ -162,7 +162,7 @@ if(CATKIN_ENABLE_TESTING)
     PDR_FUZZY_DEFAULT_BASE="${PDR_PKG_REAL}/../pdr_fuzzy/config/default_adult.yaml")
 
   # Site-1 with our own steps from the handheld traces (skips without the dataset).
-  catkin_add_gtest(test_site1_own_steps test/test_site1_own_steps.cpp TIMEOUT 900)
+  catkin_add_gtest(test_site1_own_steps test/test_site1_own_steps.cpp)
   target_link_libraries(test_site1_own_steps pdr_localization_offline pdr_localization_io
     ${pdr_driver_LIBRARIES} gtest_main)
   target_include_directories(test_site1_own_steps PRIVATE ${pdr_driver_INCLUDE_DIRS})

@@ -62,7 +62,7 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   target_compile_definitions(test_loop_in_building PRIVATE PDR_MAPS_DIR="${PDR_SIM_DIR}/../maps")
   # The fusion pipeline's accuracy on simulated walks (attitude, heading drift, step counts).
-  catkin_add_gtest(test_fusion_on_simulation test/test_fusion_on_simulation.cpp TIMEOUT 300)
+  catkin_add_gtest(test_fusion_on_simulation test/test_fusion_on_simulation.cpp)
   target_link_libraries(test_fusion_on_simulation pdr_sim_io gtest_main)
   catkin_add_gtest(test_emulator test/test_emulator.cpp)
   target_link_libraries(test_emulator pdr_sim_emulator pdr_sim_io gtest_main)
