@@ -59,8 +59,11 @@ struct Image {
   }
 };
 
-bool screenshot(const std::string& ppm) {
-  const std::string cmd = "xwd -root -silent -display \"$DISPLAY\" | convert xwd:- ppm:" + ppm;
+// The screen as a PPM; the tools' messages go to `log` (a failure is retried by the callers,
+// which poll: once, under load, the first xwd of a run failed while rviz was up).
+bool screenshot(const std::string& ppm, const std::string& log) {
+  const std::string cmd =
+      "(xwd -root -silent -display \"$DISPLAY\" | convert xwd:- ppm:" + ppm + ") 2>> " + log;
   return std::system(cmd.c_str()) == 0;
 }
 
@@ -84,8 +87,9 @@ TEST(Rviz, DrawsTheMapAndThePath) {
   ASSERT_TRUE(display != nullptr && *display) << "no DISPLAY: scripts/test.sh starts Xvfb for "
                                                  "this test; run it through make test";
   ros::NodeHandle nh;
-  // The recording, made headless.
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "pdr_rviz_replay";
+  // The recording, made headless (in this workspace's results: two test runs at once must not
+  // share the folder).
+  const std::filesystem::path dir = std::filesystem::path(PDR_RESULTS_DIR) / "rviz_replay";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const std::string walk = (dir / "walk.bag").string(), out = (dir / "offline").string();
@@ -117,15 +121,21 @@ TEST(Rviz, DrawsTheMapAndThePath) {
   Image image;
   size_t painted = 0;
   const ros::WallTime window_deadline = ros::WallTime::now() + ros::WallDuration(120.0);
+  const std::string shot_log = (dir / "screenshot.log").string();
+  int failed_shots = 0;
   while (ros::ok() && ros::WallTime::now() < window_deadline) {
-    ASSERT_TRUE(screenshot(ppm)) << "xwd or convert failed on display " << display;
-    ASSERT_TRUE(image.load(ppm)) << "unreadable screenshot " << ppm;
+    if (!screenshot(ppm, shot_log) || !image.load(ppm)) {
+      ++failed_shots;
+      ros::WallDuration(1.0).sleep();
+      continue;
+    }
     painted = static_cast<size_t>(image.width) * image.height -
               image.count(0, 0, 0, 0, 0, 0, image.width, image.height);
     if (painted > 100000) break;  // rviz's panels and view: most of the 1280 x 1024 screen
     ros::WallDuration(1.0).sleep();
   }
-  ASSERT_GT(painted, 100000u) << "rviz's window did not appear on " << display << " in 120 s";
+  ASSERT_GT(painted, 100000u) << "rviz's window did not appear on " << display << " in 120 s ("
+                              << failed_shots << " screenshots failed, see " << shot_log << ")";
   const std::string play = "rosbag play --clock -k -r 10 -q " + out + "/result.bag > " +
                            (dir / "play.log").string() + " 2>&1 & echo $! > " +
                            (dir / "play.pid").string();
@@ -140,8 +150,10 @@ TEST(Rviz, DrawsTheMapAndThePath) {
   // The replay takes about 9 s; rviz draws what it has received: wait up to 90 s.
   for (int attempt = 0; attempt < 45 && ros::ok(); ++attempt) {
     ros::WallDuration(2.0).sleep();
-    ASSERT_TRUE(screenshot(ppm)) << "xwd or convert failed on display " << display;
-    ASSERT_TRUE(image.load(ppm)) << "unreadable screenshot " << ppm;
+    if (!screenshot(ppm, shot_log) || !image.load(ppm)) {
+      ++failed_shots;
+      continue;
+    }
     // Only rviz's 3D view counts (pdr.rviz's window geometry puts it at about x 366-1085,
     // y 63-770 on the 1280 x 1024 screen): the white panels around it are not the map.
     const int x0 = 380, y0 = 80, x1 = 1070, y1 = 760;
@@ -157,8 +169,9 @@ TEST(Rviz, DrawsTheMapAndThePath) {
                   .c_str());
   std::printf(
       "[ FIGURE ] rviz screenshot (%dx%d): %zu path pixels, %zu free-map pixels, %zu "
-      "dark pixels; kept as %s/rviz_screenshot.png\n",
-      image.width, image.height, path_pixels, free_pixels, wall_pixels, PDR_RESULTS_DIR);
+      "dark pixels; kept as %s/rviz_screenshot.png (%d screenshots failed and were retaken)\n",
+      image.width, image.height, path_pixels, free_pixels, wall_pixels, PDR_RESULTS_DIR,
+      failed_shots);
   // The estimated path is about 97.5 m at 22 px/m, a line 1-2 px wide: 3100-3200 pixels were
   // measured for the whole lap; more than 2000 means most of it is drawn.
   EXPECT_GT(path_pixels, 2000u);
