@@ -84,19 +84,7 @@ std::vector<StepInput> ownSteps(const std::string& imu_csv, const std::string& m
   config.pipeline.heading.mag_initial_yaw = true;
   config.pipeline.heading.mag_gain = 0.0;
   offline::OfflineRunner runner(config, nullptr);
-  // The horizontal field's direction in the heading source's frame (orientation * body field) at
-  // every sample, for the steps' mag_yaw (the filter's optional field observation).
-  std::vector<std::pair<double, Eigen::Vector2d>> field;
-  Eigen::Vector3d mag = Eigen::Vector3d::Zero();
-  bool has_mag = false;
-  runner.on_oriented = [&](const pdr_fusion::PipelineOutput& o) {
-    const Eigen::Vector3d m = o.orientation * mag;
-    const double h = std::hypot(m.x(), m.y());
-    if (has_mag && h > 0.0) field.emplace_back(o.t, Eigen::Vector2d(m.x() / h, m.y() / h));
-  };
   for (const auto& x : r.samples) {
-    mag = x.mag;
-    has_mag = x.has_mag;
     pdr_fusion::ImuSample s;
     s.t = x.t;
     s.accel = x.accel;
@@ -106,15 +94,10 @@ std::vector<StepInput> ownSteps(const std::string& imu_csv, const std::string& m
   }
   EXPECT_TRUE(runner.attitudeStage().heading().magAligned()) << imu_csv;
   runner.finish();
+  // Each step's mag_yaw (the filter's optional field observation) is the step's field_yaw: the
+  // circular mean of the horizontal field's direction over the step, in the heading's frame.
   std::vector<StepInput> steps;
-  std::size_t k = 0;
-  for (const auto& st : runner.steps()) {
-    steps.push_back(st.filterInput());
-    // mag_yaw: the circular mean of the field's direction over the samples since the last step.
-    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-    for (; k < field.size() && field[k].first <= st.t; ++k) sum += field[k].second;
-    steps.back().mag_yaw = sum.norm() > 0.0 ? std::atan2(sum.y(), sum.x()) : NAN;
-  }
+  for (const auto& st : runner.steps()) steps.push_back(st.filterInput());
   return steps;
 }
 

@@ -29,6 +29,16 @@ void openClosed(const std::string& n, double v, double lo, double hi) {
 void closed(const std::string& n, double v, double lo, double hi) {
   check(n, v, lo, hi, false, false);
 }
+// A rule that 0 turns off: 0, or within the range (the message says both).
+void offOrCheck(const std::string& name, double v, double lo, double hi, bool lo_open,
+                bool hi_open) {
+  if (v == 0.0) return;
+  try {
+    check(name, v, lo, hi, lo_open, hi_open);
+  } catch (const ConfigError& e) {
+    throw ConfigError(std::string(e.what()) + " (or 0 = off)");
+  }
+}
 
 }  // namespace
 
@@ -88,46 +98,15 @@ void validate(const StepDetectorConfig& c, const std::string& p) {
   closed(p + "bridge_max_gap", c.bridge_max_gap, 0.0, 10.0);
   check(p + "start_cadence_fraction", c.start_cadence_fraction, 0.0, 1.0, false, true);
   check(p + "start_onset_fraction", c.start_onset_fraction, 0.0, 1.0, false, true);
-  if (c.turn_fill_ratio != 0.0) {  // 0 = off
-    try {
-      check(p + "turn_fill_ratio", c.turn_fill_ratio, 1.0, 5.0, false, true);
-    } catch (const ConfigError& e) {
-      throw ConfigError(std::string(e.what()) + " (or 0 = off)");
-    }
-  }
+  offOrCheck(p + "turn_fill_ratio", c.turn_fill_ratio, 1.0, 5.0, false, true);
   check(p + "turn_fill_max_ratio", c.turn_fill_max_ratio, std::max(1.0, c.turn_fill_ratio), 5.0,
         true, false);
   closed(p + "turn_steady_ratio", c.turn_steady_ratio, 1.0, 3.0);
   openClosed(p + "turn_min_rate", c.turn_min_rate, 0.0, 10.0);
-  // 0 = off for the stop rules.
-  if (c.stop_slow_fraction != 0.0) {
-    try {
-      closed(p + "stop_slow_fraction", c.stop_slow_fraction, 0.3, 3.0);
-    } catch (const ConfigError& e) {
-      throw ConfigError(std::string(e.what()) + " (or 0 = off)");
-    }
-  }
-  if (c.stop_trough_fraction != 0.0) {
-    try {
-      openClosed(p + "stop_trough_fraction", c.stop_trough_fraction, 0.0, 3.0);
-    } catch (const ConfigError& e) {
-      throw ConfigError(std::string(e.what()) + " (or 0 = off)");
-    }
-  }
-  if (c.stop_sway_fraction != 0.0) {
-    try {
-      openClosed(p + "stop_sway_fraction", c.stop_sway_fraction, 0.0, 3.0);
-    } catch (const ConfigError& e) {
-      throw ConfigError(std::string(e.what()) + " (or 0 = off)");
-    }
-  }
-  if (c.rest_activity_fraction != 0.0) {
-    try {
-      openClosed(p + "rest_activity_fraction", c.rest_activity_fraction, 0.0, 1.0);
-    } catch (const ConfigError& e) {
-      throw ConfigError(std::string(e.what()) + " (or 0 = off)");
-    }
-  }
+  offOrCheck(p + "stop_slow_fraction", c.stop_slow_fraction, 0.3, 3.0, false, false);
+  offOrCheck(p + "stop_trough_fraction", c.stop_trough_fraction, 0.0, 3.0, true, false);
+  offOrCheck(p + "stop_sway_fraction", c.stop_sway_fraction, 0.0, 3.0, true, false);
+  offOrCheck(p + "rest_activity_fraction", c.rest_activity_fraction, 0.0, 1.0, true, false);
 }
 
 void validate(const PipelineConfig& c) {
