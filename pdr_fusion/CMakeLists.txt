@@ -39,13 +39,15 @@ target_link_libraries(pdr_fusion_core PUBLIC Eigen3::Eigen)
 # quaternion-vector products and the window helpers that -O2 calls out of line; about 4 % fewer
 # instructions per sample). No -ffast-math and no -march: the results are bit for bit those of
 # -O2 and the library runs on any x86-64. -fno-semantic-interposition lets calls inside the
-# library skip the PLT (nobody interposes these symbols).
+# library skip the PLT (nobody interposes these symbols). -fno-math-errno: a square root is the
+# instruction alone, without the test for a negative argument and the call that would set errno
+# (nothing here reads errno; the results are the same).
 set_source_files_properties(
   src/core/sensor_error_model.cpp src/core/attitude_filter.cpp src/core/heading_estimator.cpp
   src/core/moving_detector.cpp src/core/step_detector.cpp src/core/step_field.cpp
   src/core/fusion_pipeline.cpp PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(pdr_fusion_core PRIVATE -fno-semantic-interposition)
+  target_compile_options(pdr_fusion_core PRIVATE -fno-semantic-interposition -fno-math-errno)
 endif()
 
 # pdr_fusion_io: calibration files (recordings in, YAML out and back, PNG plot); std + yaml-cpp +
@@ -98,7 +100,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_sensor_error_model test/test_sensor_error_model.cpp)
   target_link_libraries(test_sensor_error_model pdr_fusion_core gtest_main)
   foreach(t attitude_filter heading_estimator moving_detector step_detector step_field
-      fusion_pipeline config_validation xsens_reader sliding_window)
+      fusion_pipeline config_validation xsens_reader sliding_window sin_cos)
     catkin_add_gtest(test_${t} test/test_${t}.cpp)
     target_include_directories(test_${t} PRIVATE test)
     target_link_libraries(test_${t} pdr_fusion_core pdr_fusion_test_support gtest_main)

@@ -134,6 +134,7 @@ class AttitudeFilter {
   // when the newer one completes while still.
   Eigen::Vector3d batch_old_ = Eigen::Vector3d::Zero(), batch_new_ = Eigen::Vector3d::Zero();
   double batch_age_ = 0.0;
+  bool provisional_dropped_ = false;  // moving, the batches zero and bias_ = bias_confirmed_
   bool initialised_ = false;
   bool init_while_moving_ = false;
   Eigen::Vector3d init_sum_ = Eigen::Vector3d::Zero();

@@ -158,6 +158,8 @@ class FusionPipeline {
   // bridged gap go to `bridged`. (No std::optional<double> return: it came back through memory
   // as two narrow stores read by one wide load, a stall on every sample.)
   bool advanceTime(double t, double& dt, std::vector<StepEvent>& bridged);
+  // The cases but the common one: the first sample, time backwards, a duplicate stamp, a gap.
+  bool advanceTimeIrregular(double t, double& dt, std::vector<StepEvent>& bridged);
   void stepStage(double t, double dt, const Eigen::Vector3d& accel, const Eigen::Vector3d& gyro,
                  bool has_gyro, const Eigen::Quaterniond& q, double yaw_var, bool heading_valid,
                  bool level_forward, const std::optional<Eigen::Vector3d>& mag,

@@ -33,9 +33,9 @@ class MovingDetector {
     double t, a, w;
   };
   MovingDetectorConfig config_;
-  double accel_threshold2_, gyro_threshold2_;   // squares of the std thresholds
-  SlidingWindow<Entry> window_;                 // the window's samples, oldest first
-  double sa_ = 0, saa_ = 0, sw_ = 0, sww_ = 0;  // running sums (offset by the first sample)
+  double inv_accel_threshold2_, inv_gyro_threshold2_;  // 1 / the squares of the std thresholds
+  SlidingWindow<Entry> window_;                        // the window's samples, oldest first
+  double sa_ = 0, saa_ = 0, sw_ = 0, sww_ = 0;         // running sums (offset by the first sample)
   double a0_ = 0, w0_ = 0;
   double last_a_ = 0.0;
   bool have_offset_ = false;

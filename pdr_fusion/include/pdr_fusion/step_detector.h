@@ -251,6 +251,7 @@ class StepDetector {
   // Filters.
   double hp_prev_in_ = 0.0, hp_out_ = 0.0, vel_ = 0.0, lp_ = 0.0;
   bool filt_init_ = false;
+  double filter_dt_ = 0.0, alpha_ = 0.0, beta_ = 0.0;  // the constants for the last dt (0: none)
   double signal_ = 0.0;
   PeakTracker vel_tracker_, vert_tracker_;
   // Cadence.

@@ -56,6 +56,7 @@ void AttitudeFilter::reset() {
   batch_old_.setZero();
   batch_new_.setZero();
   batch_age_ = 0.0;
+  provisional_dropped_ = false;
   initialised_ = false;
   init_while_moving_ = false;
   init_sum_.setZero();
@@ -86,13 +87,24 @@ void AttitudeFilter::initialiseFrom(const Eigen::Vector3d& mean_accel) {
 
 namespace {
 // exp(rotation_vector / 2) as a unit quaternion. Per sample the angle is small: cos(h) and
-// sin(h) / h of the half angle h by their series (truncation below 1e-13 for h < 0.1), else
-// exactly.
+// sin(h) / h of the half angle h by their Taylor series in h^2, as few terms as leave the first
+// term left out below 3e-17 (a quarter of the rounding step of 1), else exactly. The tilt
+// correction's angle is tiny (kp w |e| dt, |h| mostly below 1e-4: one term), the gyro's within
+// a sample |h| < 0.03 up to 6 rad/s at 100 Hz.
 inline Eigen::Quaterniond expRotation(const Eigen::Vector3d& rotation_vector) {
   const double h2 = 0.25 * rotation_vector.squaredNorm();
   double c, s_over_h;
-  if (h2 < 0.01) {
-    // Horner forms of the Taylor series; coefficients 1/2!, 1/4!, ... and 1/3!, 1/5!, ...
+  if (h2 < 1e-8) {
+    // Left out: h^4 / 24 < 4.2e-18 and h^4 / 120.
+    c = 1.0 - 0.5 * h2;
+    s_over_h = 1.0 - h2 * (1.0 / 6);
+  } else if (h2 < 1e-3) {
+    // Horner forms; coefficients 1/2!, 1/4!, 1/6! and 1/3!, 1/5!, 1/7!; left out: h^8 / 8! <
+    // 2.5e-17 and h^8 / 9!.
+    c = 1.0 + h2 * (-1.0 / 2 + h2 * (1.0 / 24 + h2 * (-1.0 / 720)));
+    s_over_h = 1.0 + h2 * (-1.0 / 6 + h2 * (1.0 / 120 + h2 * (-1.0 / 5040)));
+  } else if (h2 < 0.01) {
+    // Left out: h^10 / 10! < 2.8e-17 and h^10 / 11!.
     c = 1.0 + h2 * (-1.0 / 2 + h2 * (1.0 / 24 + h2 * (-1.0 / 720 + h2 * (1.0 / 40320))));
     s_over_h = 1.0 + h2 * (-1.0 / 6 + h2 * (1.0 / 120 + h2 * (-1.0 / 5040 + h2 * (1.0 / 362880))));
   } else {
@@ -224,8 +236,9 @@ bool AttitudeFilter::update(double dt, const Eigen::Vector3d& accel, const Eigen
       renormalise(q_corr_);
     }
   }
+  // C and Q are unit to rounding (renormalised above): so is their product, which is not carried
+  // from sample to sample (no drift to remove).
   q_ = q_corr_ * q_gyro_;
-  renormalise(q_);
   return true;
 }
 
@@ -257,10 +270,14 @@ void AttitudeFilter::updateBias(const Eigen::Vector3d& e, double dt, bool still)
       batch_age_ = 0.0;
     }
   } else {
+    // Moving: the provisional increments are dropped once; after that nothing changes until the
+    // walker is still again.
+    if (provisional_dropped_) return;
     batch_old_.setZero();
     batch_new_.setZero();
     batch_age_ = 0.0;
   }
+  provisional_dropped_ = !still;
   bias_ = bias_confirmed_ + batch_old_ + batch_new_;
 }
 

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "pdr_fusion/config_error.h"
+#include "pdr_fusion/sin_cos.h"
 
 namespace pdr_fusion {
 
@@ -76,6 +77,10 @@ const PipelineConfig& validated(const PipelineConfig& c) {
 bool isIdentity(const SensorErrorModel& m) {
   return m.scale == Eigen::Vector3d::Ones() && m.bias.isZero(0.0) && m.nonorthogonality.isZero(0.0);
 }
+
+// All components finite: x - x is 0 for a finite x and NaN for an infinite or NaN one, and a NaN
+// carries through the sum (one comparison; Eigen's allFinite tests and branches per component).
+bool allFinite3(const Eigen::Vector3d& v) { return (v - v).sum() == 0.0; }
 }  // namespace
 
 FusionPipeline::FusionPipeline(const PipelineConfig& config)
@@ -122,7 +127,18 @@ void FusionPipeline::reset() {
   still_time_ = 0.0;
 }
 
-bool FusionPipeline::advanceTime(double t, double& dt, std::vector<StepEvent>& bridged) {
+// Every sample: the common case (time moved on by at most max_gap) here, inline, the rest out of
+// line.
+inline bool FusionPipeline::advanceTime(double t, double& dt, std::vector<StepEvent>& bridged) {
+  if (have_t_ && t - last_t_ > 0.0 && t - last_t_ <= config_.max_gap) {
+    dt = t - last_t_;
+    last_t_ = t;
+    return true;
+  }
+  return advanceTimeIrregular(t, dt, bridged);
+}
+
+bool FusionPipeline::advanceTimeIrregular(double t, double& dt, std::vector<StepEvent>& bridged) {
   if (!have_t_) {
     have_t_ = true;
     last_t_ = t;
@@ -168,7 +184,7 @@ std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
   std::optional<PipelineOutput> result(std::in_place);
   PipelineOutput& out = *result;
   const bool has_gyro = s.gyro.has_value();
-  if (!std::isfinite(s.t) || !s.accel.allFinite() || (has_gyro && !s.gyro->allFinite())) {
+  if (!std::isfinite(s.t) || !allFinite3(s.accel) || (has_gyro && !allFinite3(*s.gyro))) {
     ++counters_.non_finite;
     result.reset();
     return result;
@@ -256,8 +272,8 @@ std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
   // q_level = Rz(yaw_level) T with T = Ry(pitch) Rx(roll): the estimated heading replaces
   // yaw_level, Rz(yaw) T. T from the half angles of the sines and cosines above.
   // (cos h, 0, 0, sin h) * T written out: the product with a z rotation takes 8 products.
-  const double half = 0.5 * yaw;
-  const double ch = std::cos(half), sh = std::sin(half);
+  double ch, sh;
+  sinCos(0.5 * yaw, sh, ch);  // yaw in [-pi, pi): the polynomial's range
   const Eigen::Quaterniond t = tiltQuaternion(sin_roll, cos_roll, sin_pitch, cos_pitch);
   const Eigen::Quaterniond q_level_yawed(ch * t.w() - sh * t.z(), ch * t.x() - sh * t.y(),
                                          ch * t.y() + sh * t.x(), ch * t.z() + sh * t.w());
@@ -265,7 +281,7 @@ std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
   Eigen::Vector3d fwd = q_level_yawed * forward_level_;
   fwd.z() = 0.0;
   const double fwd_norm = fwd.norm();
-  if (fwd_norm > 0.1) last_forward_ = fwd / fwd_norm;
+  if (fwd_norm > 0.1) last_forward_ = fwd * (1.0 / fwd_norm);  // one division, not three
   stepStage(s.t, dt, accel, out.gyro, has_gyro, q, yaw_var, has_gyro, true, s.mag, out);
   return result;
 }

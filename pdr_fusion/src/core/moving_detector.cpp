@@ -9,8 +9,8 @@ namespace pdr_fusion {
 
 MovingDetector::MovingDetector(const MovingDetectorConfig& config) : config_(config) {
   validate(config_);
-  accel_threshold2_ = config_.accel_std_threshold * config_.accel_std_threshold;
-  gyro_threshold2_ = config_.gyro_std_threshold * config_.gyro_std_threshold;
+  inv_accel_threshold2_ = 1.0 / (config_.accel_std_threshold * config_.accel_std_threshold);
+  inv_gyro_threshold2_ = 1.0 / (config_.gyro_std_threshold * config_.gyro_std_threshold);
 }
 
 void MovingDetector::reset() {
@@ -44,12 +44,14 @@ double MovingDetector::update(double t, const Eigen::Vector3d& accel, const Eige
     sww_ -= o.w * o.w;
     window_.popFront();
   }
-  const double n = static_cast<double>(window_.size());
-  const double var_a = std::max(0.0, saa_ / n - (sa_ / n) * (sa_ / n));
-  const double var_w = std::max(0.0, sww_ / n - (sw_ / n) * (sw_ / n));
+  // Means by one reciprocal of the count (multiplications instead of four divisions).
+  const double inv_n = 1.0 / static_cast<double>(window_.size());
+  const double mean_a = sa_ * inv_n, mean_w = sw_ * inv_n;
+  const double var_a = std::max(0.0, saa_ * inv_n - mean_a * mean_a);
+  const double var_w = std::max(0.0, sww_ * inv_n - mean_w * mean_w);
   // max(std_a / ta, std_w / tw) with one square root.
-  double ratio2 = var_a / accel_threshold2_;
-  if (has_gyro) ratio2 = std::max(ratio2, var_w / gyro_threshold2_);
+  double ratio2 = var_a * inv_accel_threshold2_;
+  if (has_gyro) ratio2 = std::max(ratio2, var_w * inv_gyro_threshold2_);
   index_ = std::sqrt(ratio2) - 1.0;
   return index_;
 }

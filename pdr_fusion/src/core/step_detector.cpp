@@ -1,6 +1,7 @@
 #include "pdr_fusion/step_detector.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -13,6 +14,24 @@ namespace {
 constexpr std::size_t kHistory = 7;
 constexpr double kQuietTime = 1.0;    // [s] of velocity below the floor that make a motion onset
 constexpr double kForceWindow = 2.0;  // [s] of |f| kept for the standing check
+
+// The median (upper median for an even count) of a short history. The histories hold at most
+// kHistory values: they are sorted partially in a buffer on the stack, not in a new std::vector
+// (a malloc and a free per peak candidate). The same element as nth_element over a vector.
+double medianOfValues(const std::deque<double>& d) {
+  constexpr std::size_t kBuffer = 16;
+  if (d.size() > kBuffer) {
+    std::vector<double> v(d.begin(), d.end());
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  }
+  std::array<double, kBuffer> buffer;
+  double* const begin = buffer.data();
+  double* const end = std::copy(d.begin(), d.end(), begin);
+  double* const middle = begin + d.size() / 2;
+  std::nth_element(begin, middle, end);
+  return *middle;
+}
 }  // namespace
 
 StepDetector::StepDetector(const StepDetectorConfig& config)
@@ -163,11 +182,7 @@ double StepDetector::activityOver(double t_from) const {
   return std::sqrt(std::max(0.0, sum2 / n - mean * mean));
 }
 
-double StepDetector::medianOf(const std::deque<double>& d) const {
-  std::vector<double> v(d.begin(), d.end());
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
+double StepDetector::medianOf(const std::deque<double>& d) const { return medianOfValues(d); }
 
 void StepDetector::resetFeatures(double t) {
   feat_start_t_ = t;
@@ -213,17 +228,22 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
     lp_ = in.vertical_accel;
     filt_init_ = true;
   } else {
-    const double wc = 2.0 * M_PI * config_.velocity_highpass_hz;
-    const double alpha = 1.0 / (1.0 + wc * dt);  // first-order high-pass, backward Euler
+    if (dt != filter_dt_) {
+      // The filter constants for this dt (the same dt sample after sample: two divisions saved).
+      filter_dt_ = dt;
+      const double wc = 2.0 * M_PI * config_.velocity_highpass_hz;
+      alpha_ = 1.0 / (1.0 + wc * dt);  // first-order high-pass, backward Euler
+      const double wl = 2.0 * M_PI * config_.vertical_lowpass_hz;
+      beta_ = wl * dt / (1.0 + wl * dt);
+    }
+    const double alpha = alpha_;
     hp_out_ = alpha * (hp_out_ + in.forward_accel - hp_prev_in_);
     hp_prev_in_ = in.forward_accel;
     vel_ = alpha * (vel_ + hp_out_ * dt);  // leaky integral, same corner
     lat_hp_ = alpha * (lat_hp_ + in.lateral_accel - lat_prev_in_);
     lat_prev_in_ = in.lateral_accel;
     lat_vel_ = alpha * (lat_vel_ + lat_hp_ * dt);
-    const double wl = 2.0 * M_PI * config_.vertical_lowpass_hz;
-    const double beta = wl * dt / (1.0 + wl * dt);
-    lp_ += beta * (in.vertical_accel - lp_);
+    lp_ += beta_ * (in.vertical_accel - lp_);
   }
   signal_ = config_.method == StepMethod::VerticalAcceleration ? lp_ : vel_;
   vel_min_since_step_ = std::min(vel_min_since_step_, vel_);
@@ -523,9 +543,7 @@ std::optional<StepDetector::PeakCandidate> StepDetector::PeakTracker::update(dou
 void StepDetector::PeakTracker::remember(double amplitude) {
   amplitudes.push_back(amplitude);
   if (amplitudes.size() > kHistory) amplitudes.pop_front();
-  std::vector<double> v(amplitudes.begin(), amplitudes.end());
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  median_ = v[v.size() / 2];  // cached: read every sample, changes once per step
+  median_ = medianOfValues(amplitudes);  // cached: read every sample, changes once per step
 }
 
 double StepDetector::PeakTracker::median() const { return median_; }
