@@ -7,8 +7,8 @@
 
 namespace pdr_fusion {
 
-// Within |x| <= pi/2 the error is below 4e-16 (two rounding steps at 1; libm's: one), tested
-// against std::sin and std::cos in test_sin_cos.
+// Within |x| <= pi/2 the error is below 4e-16 (under two rounding steps of 1, 2.2e-16 each;
+// libm's: 6e-17), tested against extended precision in test_sin_cos.
 inline void sinCos(double x, double& s, double& c) {
   if (!(std::abs(x) <= 0.5 * M_PI)) {
     s = std::sin(x);
