@@ -88,9 +88,9 @@ void AttitudeFilter::initialiseFrom(const Eigen::Vector3d& mean_accel) {
 namespace {
 // exp(rotation_vector / 2) as a unit quaternion. Per sample the angle is small: cos(h) and
 // sin(h) / h of the half angle h by their Taylor series in h^2, as few terms as leave the first
-// term left out below 3e-17 (a quarter of the rounding step of 1), else exactly. The tilt
-// correction's angle is tiny (kp w |e| dt, |h| mostly below 1e-4: one term), the gyro's within
-// a sample |h| < 0.03 up to 6 rad/s at 100 Hz.
+// term left out below 3e-17 (an eighth of the rounding step of 1, 2.2e-16), else exactly. The
+// tilt correction's angle is tiny (kp w |e| dt, |h| mostly below 1e-4: to h^2), the gyro's within
+// a sample |h| < 0.03 up to 6 rad/s at 100 Hz (to h^6).
 inline Eigen::Quaterniond expRotation(const Eigen::Vector3d& rotation_vector) {
   const double h2 = 0.25 * rotation_vector.squaredNorm();
   double c, s_over_h;
