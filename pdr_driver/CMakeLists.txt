@@ -38,10 +38,15 @@ add_library(pdr_driver_core
   src/core/port_url.cpp
   src/core/transport.cpp
   src/core/driver_config.cpp
-  src/core/recording_readers.cpp
+  src/core/recordings/text_table.cpp
+  src/core/recordings/triad_merge.cpp
+  src/core/recordings/csv_recording.cpp
+  src/core/recordings/xsens_recording.cpp
+  src/core/recordings/indoor_location_trace.cpp
+  src/core/recordings/byte_log.cpp
   src/core/device_encoders.cpp
   src/core/command_line.cpp)
-target_include_directories(pdr_driver_core PUBLIC include)
+target_include_directories(pdr_driver_core PUBLIC include PRIVATE src/core)
 target_link_libraries(pdr_driver_core PUBLIC Eigen3::Eigen PRIVATE bluetooth)
 
 # Thin ROS layer.

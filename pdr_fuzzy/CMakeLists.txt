@@ -21,9 +21,11 @@ add_library(pdr_fuzzy_core
   src/core/rule_base.cpp
   src/core/mamdani_engine.cpp
   src/core/rule_base_io.cpp
+  src/core/rule_base_yaml.cpp
+  src/core/rule_base_fll.cpp
   src/core/step_length_estimator.cpp
   src/core/step_length_tuning.cpp)
-target_include_directories(pdr_fuzzy_core PUBLIC include)
+target_include_directories(pdr_fuzzy_core PUBLIC include PRIVATE src/core)
 target_link_libraries(pdr_fuzzy_core PUBLIC Eigen3::Eigen yaml-cpp)
 
 get_filename_component(PDR_FUZZY_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
@@ -126,8 +128,9 @@ endif()
 option(PDR_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 if(PDR_BUILD_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   add_executable(fuzz_rule_base fuzz/fuzz_rule_base.cpp src/core/membership_function.cpp
-    src/core/rule_base.cpp src/core/mamdani_engine.cpp src/core/rule_base_io.cpp)
-  target_include_directories(fuzz_rule_base PRIVATE include)
+    src/core/rule_base.cpp src/core/mamdani_engine.cpp src/core/rule_base_io.cpp
+    src/core/rule_base_yaml.cpp src/core/rule_base_fll.cpp)
+  target_include_directories(fuzz_rule_base PRIVATE include src/core)
   target_compile_options(fuzz_rule_base PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(fuzz_rule_base PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(fuzz_rule_base yaml-cpp)

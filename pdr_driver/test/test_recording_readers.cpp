@@ -450,7 +450,7 @@ TEST(ReadIndoorLocationTrace, MalformedInputNamesLineAndReason) {
   e = errorOf("1000000000020\tTYPE_WIFI\ta\tb\n", &p);
   EXPECT_EQ(e, p + ": no TYPE_ACCELEROMETER lines");
   EXPECT_EQ(readIndoorLocationTrace("/nonexistent/trace.txt", nullptr).error,
-            "/nonexistent/trace.txt: cannot open");
+            "/nonexistent/trace.txt: cannot open (No such file or directory)");
 }
 
 // A real site-1 walk (converted to CSV in the data set) written back in the competition's

@@ -1,0 +1,77 @@
+// Raw byte logs of the device protocols (readByteLog).
+#include <fstream>
+#include <variant>
+
+#include "pdr_driver/recording_readers.h"
+#include "recordings/text_table.h"
+
+namespace pdr_driver {
+
+ReadResult readByteLog(const std::string& path, StreamParser& parser, double rate) {
+  ReadResult r;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    r.error = text::cannotOpen(path);
+    return r;
+  }
+  std::vector<Message> msgs;
+  std::vector<uint8_t> buf(1 << 16);
+  while (in) {
+    in.read(reinterpret_cast<char*>(buf.data()), static_cast<std::streamsize>(buf.size()));
+    const std::streamsize n = in.gcount();
+    if (n > 0) parser.feed(buf.data(), static_cast<std::size_t>(n), msgs);
+  }
+  r.counters = parser.counters();
+  r.gaps = r.counters.sequence_gaps;
+  r.missing_samples = r.counters.frames_lost;
+  r.rate = rate;
+  bool first = true;
+  double t0 = 0.0;
+  std::size_t index = 0;
+  for (const auto& m : msgs) {
+    if (const auto* mag = std::get_if<MagSample>(&m)) {
+      // WitMotion: the field of the period whose sample came last.
+      if (!r.samples.empty()) {
+        r.samples.back().has_mag = true;
+        r.samples.back().mag = mag->mag;
+        r.has_mag = true;
+      }
+      continue;
+    }
+    const auto* s = std::get_if<ImuSample>(&m);
+    if (s == nullptr) continue;
+    ImuSample x = *s;
+    if (x.has_device_time) {
+      if (first) t0 = x.t;
+      x.t -= t0;
+    } else {
+      if (!(rate > 0.0)) {
+        r.error = path + ": the samples carry no device time; a rate is needed to place them";
+        return r;
+      }
+      x.t = static_cast<double>(index) / rate;
+      x.has_device_time = true;
+    }
+    if (!r.samples.empty() && x.t <= r.samples.back().t) {
+      r.error = path + ": sample " + std::to_string(index) + " goes back in device time";
+      return r;
+    }
+    first = false;
+    ++index;
+    r.has_gyro = r.has_gyro || x.has_gyro;
+    r.has_mag = r.has_mag || x.has_mag;
+    r.samples.push_back(x);
+  }
+  if (r.samples.empty()) {
+    r.error = path + ": no valid frame found (" + std::to_string(r.counters.bytes) + " bytes, " +
+              std::to_string(r.counters.checksum_errors) + " checksum errors)";
+    return r;
+  }
+  if (r.counters.checksum_errors > 0 || r.counters.bytes_skipped > 0)
+    r.notes.push_back(std::to_string(r.counters.checksum_errors) + " checksum errors, " +
+                      std::to_string(r.counters.bytes_skipped) + " bytes skipped");
+  r.ok = true;
+  return r;
+}
+
+}  // namespace pdr_driver
