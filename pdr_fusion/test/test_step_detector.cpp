@@ -268,6 +268,61 @@ TEST(StepDetector, APivotStepInATurnIsInferredFromTheCadenceAndTheLateralSway) {
   EXPECT_EQ(runPivot(d_off, 1.5).size(), base.size());
 }
 
+// runPivot with the sway given as the lateral velocity 0.1 sin(pi f t / steps_per_change +
+// phase) [m/s]: one sign change per step (steps_per_change = 1), wherever the changes fall
+// against the heel strikes, or one per two steps (2: the same foot stands through two steps,
+// as when the other one turns on the spot and steps twice).
+std::vector<StepEvent> runPivotSway(StepDetector& d, double phase, double steps_per_change) {
+  std::vector<StepEvent> out;
+  const double f = 1.8, period = 1.0 / f, t_pivot = 10.0 * period, dt = 0.01;
+  auto lateral = [&](double t) { return 0.1 * std::sin(M_PI * f * t / steps_per_change + phase); };
+  for (int i = 0; i <= 1000; ++i) {
+    const double t = i * dt;
+    StepInput in;
+    in.t = t;
+    in.dt = i == 0 ? 0.0 : dt;
+    const bool pivot = t >= t_pivot && t < t_pivot + period;
+    in.forward_accel = pivot ? 0.0 : 1.5 * std::sin(2 * M_PI * f * t);
+    in.lateral_accel = i == 0 ? 0.0 : (lateral(t) - lateral(t - dt)) / dt;
+    in.specific_force_norm = kG + 2.0 * std::sin(2 * M_PI * f * t);
+    in.yaw_rate = t >= t_pivot - 0.5 && t < t_pivot + 1.0 ? 1.5 : 0.0;
+    in.moving_index = 1.0;
+    d.update(in, out);
+  }
+  d.finish(out);
+  return out;
+}
+
+TEST(StepDetector, APivotStepsSwingsAreCountedFromHeelStrikeToHeelStrike) {
+  // The two periods between two detected heel strikes hold two of the sway's sign changes, one
+  // per period: the pivot step is inferred wherever they fall, also just after a peak and
+  // before its confirmation (the hysteresis' fall, ~0.06 s later here), where a count from the
+  // confirmation on missed one. Where the changes fall (the band-pass s^2 / (s + wc)^2 of the
+  // velocity leads by 2 atan(wc / w): 58 deg at the sway's 0.9 Hz, 31 deg at the step's
+  // 1.8 Hz), in periods after the forward-velocity peaks: frac(-(phase + 0.75) / pi - 0.41),
+  // 0.10 for phase = pi / 4 (between the peak and its confirmation). Phases 3 pi / 8 and
+  // 11 pi / 8 are left out: their changes come 0.03 periods before a peak, a tie that either
+  // interval may take.
+  for (int k = 0; k < 16; ++k) {
+    if (k % 8 == 3) continue;
+    const double phase = k * M_PI / 8;
+    StepDetector d{StepDetectorConfig{}};
+    const auto steps = runPivotSway(d, phase, 1.0);
+    EXPECT_EQ(d.turnFilledSteps(), 1u) << "phase " << phase;
+    // One step per period of the 10 s walk, the pivot step included (the first from rest may
+    // be held back by the start check: at least 16 of 18).
+    EXPECT_GE(steps.size(), 16u) << "phase " << phase;
+  }
+  // One sign change per two steps: a two-period interval holds one, whatever the phase, so no
+  // pivot step is inferred (the interval is one slow step, not two).
+  for (int k = 0; k < 16; ++k) {
+    const double phase = k * M_PI / 8;
+    StepDetector d{StepDetectorConfig{}};
+    runPivotSway(d, phase, 2.0);
+    EXPECT_EQ(d.turnFilledSteps(), 0u) << "phase " << phase;
+  }
+}
+
 // A walk at `f` Hz whose pelvis moves at a mean 1.2 m/s with a +-0.15 m/s oscillation per step,
 // then (stop = true) decelerates to rest over one step period from t_stop on (the closing step)
 // and stands still; or (stop = false) the oscillation just ends at the same speed.

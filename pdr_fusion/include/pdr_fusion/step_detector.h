@@ -43,7 +43,10 @@
 // changes sign once per step. When a step closes an interval that
 //   - lasted turn_fill_ratio to turn_fill_max_ratio x the running period (median of the last
 //     periods; about two periods: one step unseen),
-//   - saw at least two lateral swings (sign changes beyond +-min_amplitude_velocity / 2),
+//   - saw at least two lateral swings (sign changes beyond +-min_amplitude_velocity / 2) from
+//     the last step's peak to this one's (heel strike to heel strike: a swing between a peak
+//     and its confirmation, the hysteresis' fall just after it, belongs to the interval it
+//     closes),
 //   - was turning: mean |yaw rate| >= turn_min_rate,
 //   - followed steady walking: the period before was at most turn_steady_ratio x the running
 //     period (not the scattered steps of someone standing about),
@@ -283,8 +286,12 @@ class StepDetector {
   double strength_ = 0.0, vmin_ = 0.0, vmax_ = 0.0, hsin_ = 0.0, hcos_ = 0.0, hvar_ = 0.0;
   double turn_angle_ = 0.0;  // [rad] integral of |yaw rate| since the last step
   double lat_prev_in_ = 0.0, lat_hp_ = 0.0, lat_vel_ = 0.0;  // lateral velocity, as vel_
-  int lateral_side_ = 0;    // sign of the last lateral swing beyond the hysteresis
-  int lateral_swings_ = 0;  // sign changes since the last step
+  int lateral_side_ = 0;  // sign of the last lateral swing beyond the hysteresis
+  // Times of the lateral velocity's sign changes (beyond the hysteresis) after the last step's
+  // peak: a pivot step's swings are counted from heel strike to heel strike (see above).
+  std::deque<double> lateral_changes_;
+  // Sign changes after the last step's peak and at or before t_peak.
+  int lateralSwingsUntil(double t_peak) const;
   // Sway of the step being taken (largest |lateral velocity| since the last step, its sign), the
   // walking steps' sway, and the swing and forward rise after the last step (closing step).
   double sway_abs_ = 0.0;

@@ -36,6 +36,7 @@ void StepDetector::resetIntegrators() {
   was_moving_ = false;
   closing_check_ = false;
   force_window_.clear();
+  lateral_changes_.clear();
 }
 
 void StepDetector::emit(StepEvent e, std::vector<StepEvent>& out) {
@@ -163,6 +164,12 @@ double StepDetector::activityOver(double t_from) const {
   return std::sqrt(std::max(0.0, sum2 / n - mean * mean));
 }
 
+int StepDetector::lateralSwingsUntil(double t_peak) const {
+  int n = 0;
+  for (double t : lateral_changes_) n += t > last_step_t_ && t <= t_peak;
+  return n;
+}
+
 double StepDetector::medianOf(const std::deque<double>& d) const {
   std::vector<double> v(d.begin(), d.end());
   std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
@@ -177,7 +184,6 @@ void StepDetector::resetFeatures(double t) {
   vmax_ = -std::numeric_limits<double>::infinity();
   hsin_ = hcos_ = hvar_ = 0.0;
   turn_angle_ = 0.0;
-  lateral_swings_ = 0;
   sway_abs_ = 0.0;
   sway_sign_ = 0.0;
   hvalid_ = true;
@@ -259,8 +265,14 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
     const double h = 0.5 * config_.min_amplitude_velocity;
     const int side = lat_vel_ > h ? 1 : (lat_vel_ < -h ? -1 : 0);
     if (side != 0 && side != lateral_side_) {
-      if (lateral_side_ != 0) ++lateral_swings_;
+      if (lateral_side_ != 0) lateral_changes_.push_back(in.t);
       lateral_side_ = side;
+    }
+    // Only the changes after the last step's peak are counted; the rest bounded while standing.
+    while (!lateral_changes_.empty() &&
+           (lateral_changes_.front() <= last_step_t_ ||
+            lateral_changes_.front() < in.t - 2.0 * config_.max_step_interval)) {
+      lateral_changes_.pop_front();
     }
     // The sway of the step being taken, and after a step the closing step's swing and rise.
     if (std::abs(lat_vel_) > sway_abs_) {
@@ -339,7 +351,7 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
         period = running;
         ++closing_steps_;
       } else if (config_.turn_fill_ratio > 0.0 && turning && running > 0.0 &&
-                 lateral_swings_ >= 2 && period >= config_.turn_fill_ratio * running &&
+                 lateralSwingsUntil(c.t) >= 2 && period >= config_.turn_fill_ratio * running &&
                  period <= config_.turn_fill_max_ratio * running &&
                  periods_.back() <= config_.turn_steady_ratio * running) {
         period *= 0.5;
