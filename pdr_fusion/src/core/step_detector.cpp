@@ -351,9 +351,10 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
         period = running;
         ++closing_steps_;
       } else if (config_.turn_fill_ratio > 0.0 && turning && running > 0.0 &&
-                 lateralSwingsUntil(c.t) >= 2 && period >= config_.turn_fill_ratio * running &&
+                 period >= config_.turn_fill_ratio * running &&
                  period <= config_.turn_fill_max_ratio * running &&
-                 periods_.back() <= config_.turn_steady_ratio * running) {
+                 periods_.back() <= config_.turn_steady_ratio * running &&
+                 lateralSwingsUntil(c.t) >= 2) {
         period *= 0.5;
         StepEvent m;
         m.t = last_step_t_ + period;
