@@ -3,6 +3,10 @@
 // with 5000 particles on the default building). Reports the real-time factor (goal >= 1000).
 // The simulation itself is done once, outside the timing; the output files are not written (the
 // processing is what is timed; pdr_offline adds its CSV/bag writing on top).
+// Second argument: 0 the filter alone, 1 with the smoother of pdr_offline --smooth (the lineage
+// kept, pruned, and the smoothed track computed at the end), 2 the same with every node kept
+// (prune_lineage off: the memory bound of 16 bytes per particle per step). Counters lineage_MB
+// (peak) and lineage_end_MB.
 // Built only with -DPDR_BUILD_BENCH=ON.
 #include <benchmark/benchmark.h>
 
@@ -57,12 +61,27 @@ void BM_OfflineHourWalk(benchmark::State& state) {
   config.initial.y = walk.start.y();
   config.initial.yaw = walk.start_yaw;
   config.seed = 1;
-  std::size_t steps = 0;
+  config.filter.keep_lineage = state.range(1) > 0;
+  config.filter.prune_lineage = state.range(1) == 1;
+  std::size_t steps = 0, smoothed = 0;
+  double peak = 0.0, end = 0.0;
   for (auto _ : state) {
     offline::OfflineRunner runner(config, grid);
     for (const auto& s : walk.samples) runner.addSample(s);
     steps = runner.steps().size();
     benchmark::DoNotOptimize(runner.pose());
+    if (config.filter.keep_lineage) {
+      const auto track = runner.smoothedPoses();
+      smoothed = track.size();
+      benchmark::DoNotOptimize(track.back());
+      peak = runner.filter()->lineagePeakBytes() / 1e6;
+      end = runner.filter()->lineageBytes() / 1e6;
+    }
+  }
+  if (config.filter.keep_lineage) {
+    state.counters["smoothed"] = static_cast<double>(smoothed);
+    state.counters["lineage_MB"] = peak;
+    state.counters["lineage_end_MB"] = end;
   }
   state.counters["walk_s"] = walk.duration;
   state.counters["steps"] = static_cast<double>(steps);
@@ -70,7 +89,12 @@ void BM_OfflineHourWalk(benchmark::State& state) {
   state.counters["realtime_x"] =
       benchmark::Counter(walk.duration * state.iterations(), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_OfflineHourWalk)->Arg(5000)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_OfflineHourWalk)
+    ->Args({5000, 0})
+    ->Args({5000, 1})
+    ->Args({5000, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 }  // namespace
 

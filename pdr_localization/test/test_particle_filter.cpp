@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 #include "pdr_localization/particle_filter.h"
 #include "synthetic_maps.h"
@@ -460,6 +461,15 @@ TEST(ParticleFilter, LineageChangesNothingAndWithoutResamplingGivesEachStepsMean
     EXPECT_NEAR(free_track[k].x, means[k].x(), 1e-4) << "step " << k;  // float storage
     EXPECT_NEAR(free_track[k].y, means[k].y(), 1e-4) << "step " << k;
   }
+  // The smoothed yaw of the last step: its reference heading plus the circular mean of the
+  // offsets (uniform weights).
+  double ss = 0.0, sc = 0.0;
+  for (const auto& p : free_pf.particles()) {
+    ss += std::sin(p.heading_offset);
+    sc += std::cos(p.heading_offset);
+  }
+  EXPECT_NEAR(std::remainder(free_track.back().yaw - (0.3 * 19 + std::atan2(ss, sc)), 2 * M_PI),
+              0.0, 1e-5);
 }
 
 TEST(ParticleFilter, SmoothedTrackResolvesAnAmbiguityTheMapSettlesLater) {
@@ -499,6 +509,82 @@ TEST(ParticleFilter, SmoothedTrackResolvesAnAmbiguityTheMapSettlesLater) {
           << "seed " << seed << " step " << i;
       EXPECT_NEAR(track[i].y, truth[i].y(), 0.5 + 2 * 0.03 * 10)
           << "seed " << seed << " step " << i;
+      // The walking direction: east on the first leg, north on the second (the step's reported
+      // heading + rot), within 0.2 rad.
+      const double yaw = i <= 25 ? 0.0 : M_PI / 2;
+      EXPECT_NEAR(std::remainder(track[i].yaw - yaw, 2 * M_PI), 0.0, 0.2)
+          << "seed " << seed << " step " << i;
+    }
+  }
+}
+
+TEST(ParticleFilter, LineagePruningKeepsTheSmoothedTrackAndHoldsLess) {
+  // The ambiguity walk above (resampling, two clusters, one dying at the turn) and the revival
+  // walk below (a cut): dropping the nodes without a descendant leaves the smoothed track the
+  // same bit for bit. Kept whole, the lineage holds 16 bytes per particle per step (and 32 per
+  // step); pruned, less.
+  struct Run {
+    std::vector<SmoothedPoint> track;
+    std::size_t peak = 0, end = 0, nodes = 0, steps = 0;
+    long deaths = 0;
+  };
+  auto ambiguity = [](bool prune) {
+    const OccupancyGrid g = rectangles(41, 21, 0.1, {{0, 0, 40, 2}, {36, 0, 40, 20}});
+    ParticleFilterConfig c;
+    c.keep_lineage = true;
+    c.prune_lineage = prune;
+    c.initial_scale_sigma = 0.03;
+    ParticleFilter pf = makeFilter(g, 2, 4000, c);
+    pf.initKnownPosition({20.0, 1.0}, Eigen::Matrix2d::Identity() * 0.04, 0.0);
+    Run r;
+    r.nodes = pf.particles().size();
+    for (int k = 0; k < 39; ++k) {
+      pf.update(step(k * 0.6, 0.7, (k < 25 ? 0.0 : M_PI / 2) - 0.8));
+      r.nodes += pf.particles().size();
+    }
+    r.track = pf.smoothedTrack();
+    r.peak = pf.lineagePeakBytes();
+    r.end = pf.lineageBytes();
+    r.steps = 40;
+    return r;
+  };
+  auto revival = [](bool prune) {
+    const OccupancyGrid g = rectangles(30, 22, 0.1, {{0, 0, 30, 2}, {20, 0, 22, 22}});
+    ParticleFilterConfig c;
+    c.revival_position_sigma = 2.0;
+    c.initial_scale_sigma = 0.005;
+    c.keep_lineage = true;
+    c.prune_lineage = prune;
+    ParticleFilter pf = makeFilter(g, 11, 3000, c);
+    pf.initGaussian(Eigen::Vector3d(2.5, 1.0, 0.0),
+                    Eigen::Vector3d(0.01, 0.01, 0.0004).asDiagonal(), 0.0);
+    int k = 0;
+    for (double x = 6.0; x < 20.9; ++k, x += 0.75) pf.update(step(k * 0.6, 0.75, 0.0));
+    for (int n = 0; n < 12; ++n, ++k) pf.update(step(k * 0.6, 0.75, M_PI / 2));
+    Run r;
+    r.track = pf.smoothedTrack();
+    r.deaths = pf.stats().deaths;
+    return r;
+  };
+  for (const auto& walk :
+       {std::function<Run(bool)>(ambiguity), std::function<Run(bool)>(revival)}) {
+    const Run kept = walk(false), pruned = walk(true);
+    ASSERT_EQ(kept.track.size(), pruned.track.size());
+    for (std::size_t i = 0; i < kept.track.size(); ++i) {
+      EXPECT_EQ(kept.track[i].step, pruned.track[i].step);
+      EXPECT_EQ(kept.track[i].x, pruned.track[i].x) << "step " << i;
+      EXPECT_EQ(kept.track[i].y, pruned.track[i].y) << "step " << i;
+      EXPECT_EQ(kept.track[i].yaw, pruned.track[i].yaw) << "step " << i;
+    }
+    if (kept.steps > 0) {
+      EXPECT_EQ(kept.peak, 16 * kept.nodes + 32 * kept.steps);
+      EXPECT_EQ(kept.end, kept.peak);
+      std::printf("lineage: kept whole %zu bytes, pruned %zu at the end (%zu at most)\n", kept.end,
+                  pruned.end, pruned.peak);
+      EXPECT_LE(pruned.peak, kept.peak);
+      EXPECT_LT(pruned.end, kept.end);
+    } else {
+      EXPECT_EQ(kept.deaths, 1);
     }
   }
 }

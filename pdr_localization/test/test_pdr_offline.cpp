@@ -1,6 +1,7 @@
 // Runs the pdr_offline executable on synthetic CSV and bag walks and checks its outputs and its
 // argument errors (moved here from pdr_fusion with the runner).
 #include <gtest/gtest.h>
+#include <nav_msgs/Path.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sensor_msgs/Imu.h>
@@ -8,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -32,6 +34,32 @@ int run(const std::string& args) {
   const std::string cmd = std::string(PDR_OFFLINE_EXE) + " " + args + " 2>/dev/null";
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// As run, with what the tool wrote on stderr in *err.
+int runCapturingErrors(const std::string& args, std::string* err) {
+  const std::string path = ::testing::TempDir() + "pdr_offline_stderr.txt";
+  const std::string cmd = std::string(PDR_OFFLINE_EXE) + " " + args + " 2>" + path;
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  *err = text.str();
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// The rows of a CSV with a header, as numbers.
+std::vector<std::vector<double>> table(const std::string& path) {
+  std::vector<std::vector<double>> rows;
+  const auto l = lines(path);
+  for (std::size_t k = 1; k < l.size(); ++k) {
+    std::vector<double> v;
+    std::istringstream in(l[k]);
+    std::string f;
+    while (std::getline(in, f, ',')) v.push_back(std::stod(f));
+    rows.push_back(v);
+  }
+  return rows;
 }
 
 TEST(PdrOffline, CsvWalkGivesStepsAndDeadReckonedPoses) {
@@ -310,6 +338,90 @@ TEST(PdrOffline, UnknownStartHeadingResolvedByTheWalls) {
   const double step = 0.415 * 1.8 * std::pow(1.8 / 1.85, 0.72);
   EXPECT_NEAR(fin[1], 2.0 + n * step, 0.1 * n * step);
   EXPECT_NEAR(std::remainder(fin[3], 2.0 * M_PI), 0.0, 0.2);  // facing east
+  EXPECT_FALSE(std::ifstream(dir + "/result.bag").good());
+}
+
+// --smooth on the corridor walk (due east along y = 2 from x = 2) started with a wrong heading:
+// the start pose says 0.5 rad (north-east; the prior's sigma is sqrt(0.07) = 0.26 rad), so the
+// causal estimate first drifts north until the wall at y = 3 ends those particles; the smoothed
+// track gives the first steps the heading the walls settled on. Both are scored against the
+// walk's truth (the line y = 2, walking direction 0) over the first 6 steps.
+TEST(PdrOffline, SmoothedTrackCorrectsAWrongStartHeading) {
+  int expected = 0;
+  const std::string csv = corridorWalkCsv(&expected);
+  for (int seed : {3, 4, 5}) {
+    const std::string dir = ::testing::TempDir() + "pdr_offline_smooth_" + std::to_string(seed);
+    std::string err;
+    ASSERT_EQ(runCapturingErrors("--input " + csv + " --out " + dir + " --map " + kCorridor +
+                                     " --initial-pose 2,2,0.5 --particles 3000 --seed " +
+                                     std::to_string(seed) +
+                                     " --step-model height --walker-height 1.8 --smooth",
+                                 &err),
+              0)
+        << err;
+    EXPECT_NE(err.find("--smooth: "), std::string::npos) << err;  // the lineage's memory
+    EXPECT_EQ(lines(dir + "/smoothed.csv").front(), "t,x,y,yaw");
+    const auto poses = table(dir + "/poses.csv"), smoothed = table(dir + "/smoothed.csv");
+    ASSERT_EQ(smoothed.size(), poses.size());  // the start, then one row per step
+    ASSERT_GE(poses.size(), 8u);
+    double causal_cross = 0.0, smooth_cross = 0.0, causal_yaw = 0.0, smooth_yaw = 0.0;
+    for (std::size_t k = 0; k < poses.size(); ++k) {
+      ASSERT_EQ(smoothed[k].size(), 4u);
+      EXPECT_EQ(smoothed[k][0], poses[k][0]) << "row " << k;  // the same stamps
+      if (k < 1 || k > 6) continue;
+      causal_cross += std::fabs(poses[k][2] - 2.0);
+      smooth_cross += std::fabs(smoothed[k][2] - 2.0);
+      causal_yaw += std::fabs(std::remainder(poses[k][3], 2 * M_PI));
+      smooth_yaw += std::fabs(std::remainder(smoothed[k][3], 2 * M_PI));
+    }
+    std::printf(
+        "seed %d: first 6 steps, cross-track error causal %.3f m, smoothed %.3f m; "
+        "|yaw| causal %.3f rad, smoothed %.3f rad (means)\n",
+        seed, causal_cross / 6, smooth_cross / 6, causal_yaw / 6, smooth_yaw / 6);
+    EXPECT_LT(smooth_cross, 0.5 * causal_cross) << "seed " << seed;
+    EXPECT_LT(smooth_yaw, 0.5 * causal_yaw) << "seed " << seed;
+    // At the last step the smoothed point is today's mean: it is where the estimate is.
+    EXPECT_NEAR(smoothed.back()[1], poses.back()[1], 0.3);
+    EXPECT_NEAR(smoothed.back()[2], poses.back()[2], 0.3);
+
+    // result.bag: the smoothed track once, as a nav_msgs/Path with one pose per row.
+    rosbag::Bag bag(dir + "/result.bag", rosbag::bagmode::Read);
+    int paths = 0;
+    for (const rosbag::MessageInstance& m :
+         rosbag::View(bag, rosbag::TopicQuery("pdr/smoothed_path"))) {
+      auto path = m.instantiate<nav_msgs::Path>();
+      ASSERT_TRUE(path);
+      ++paths;
+      ASSERT_EQ(path->poses.size(), smoothed.size());
+      EXPECT_EQ(path->header.frame_id, "map");
+      EXPECT_NEAR(path->poses[3].pose.position.y, smoothed[3][2], 1e-6);
+    }
+    EXPECT_EQ(paths, 1);
+  }
+}
+
+// --smooth where it cannot apply: no map (no filter) is refused, naming the option; it takes no
+// value; without --smooth there is no smoothed.csv, and with --no-bag it is still written.
+TEST(PdrOffline, SmoothOptionErrors) {
+  int expected = 0;
+  const std::string csv = corridorWalkCsv(&expected);
+  const std::string dir = ::testing::TempDir() + "pdr_offline_smooth_errors";
+  std::filesystem::remove_all(dir);
+  std::string err;
+  EXPECT_EQ(runCapturingErrors("--input " + csv + " --out " + dir + " --smooth", &err), 2);
+  EXPECT_NE(err.find("--smooth needs --map"), std::string::npos) << err;
+  EXPECT_EQ(err.find('\n'), err.size() - 1) << err;        // one line
+  EXPECT_FALSE(std::ifstream(dir + "/poses.csv").good());  // refused before any output
+  EXPECT_EQ(run("--input " + csv + " --out " + dir + " --map " + kCorridor + " --smooth=1"), 2);
+  EXPECT_EQ(run("--input " + csv + " --out " + dir + " --map " + kCorridor + " --smooth yes"), 2);
+  EXPECT_EQ(run("--input " + csv + " --out " + dir + " --map " + kCorridor +
+                " --initial-pose 2,2 --particles 500 --no-bag"),
+            0);
+  EXPECT_FALSE(std::ifstream(dir + "/smoothed.csv").good());
+  EXPECT_EQ(run("--input " + csv + " --out " + dir + " --map " + kCorridor +
+                " --initial-pose 2,2 --particles 500 --no-bag --smooth"),
+            0);
+  EXPECT_EQ(table(dir + "/smoothed.csv").size(), table(dir + "/poses.csv").size());
   EXPECT_FALSE(std::ifstream(dir + "/result.bag").good());
 }
 

@@ -62,11 +62,16 @@ struct ParticleFilterConfig {
   double mag_north_yaw = 0.0;  // [rad] [-pi, pi]
   double mag_sigma = 1.0;      // [rad] (0, inf)
 
-  // Keep each particle's line of ancestors (its position after every step and the particle it was
-  // resampled from) for smoothedTrack(): a fixed-interval smoother by genealogy (Kitagawa 1996),
-  // for offline use (evaluation, an offline run); 12 bytes per particle per step. Off by default;
+  // Keep each particle's line of ancestors (its position and heading offset after every step and
+  // the particle it was resampled from) for smoothedTrack(): a fixed-interval smoother by genealogy
+  // (Kitagawa 1996), for offline use (evaluation, an offline run). 16 bytes per particle per step
+  // at most; nodes without a descendant among today's particles are dropped (they cannot weigh in
+  // the smoothed track), so with resampling far less is kept (see lineageBytes()). Off by default;
   // it changes no draw and no estimate of the filter itself.
   bool keep_lineage = false;
+  // With keep_lineage: drop the nodes without a descendant among today's particles (the smoothed
+  // track is the same, bit for bit: such nodes weigh 0). false keeps every node (for tests).
+  bool prune_lineage = true;
 
   std::string validate() const;  // empty when valid, else field, value and range
 };
@@ -75,6 +80,9 @@ struct ParticleFilterConfig {
 struct SmoothedPoint {
   long step = 0;
   double x = 0.0, y = 0.0;  // [m] map frame
+  // [rad] map-frame walking direction: the step's reference heading + the weighted circular mean
+  // of the ancestors' heading offsets (as PoseEstimate::yaw).
+  double yaw = 0.0;
 };
 
 struct PoseEstimate {
@@ -128,12 +136,17 @@ class ParticleFilter {
   // KLD-sampling bound for k occupied bins, clamped to [min_particles, max_particles].
   int kldParticleCount(int occupied_bins) const;
   double effectiveSampleSize() const;
-  // With keep_lineage: for the initialisation and every step since, the weighted mean position of
-  // the ancestors of today's particles (weights of today: what the whole walk so far, map and
-  // field, says about where the walker was then), one point per step, oldest first. Where every
-  // particle died (a revival or global injection cut the lines), the steps before the cut are
-  // smoothed with the weights of the last step before it. Empty without keep_lineage.
+  // With keep_lineage: for the initialisation and every step since, the weighted mean position
+  // (and circular mean heading offset, as yaw) of the ancestors of today's particles (weights of
+  // today: what the whole walk so far, map and field, says about where the walker was then), one
+  // point per step, oldest first. Where every particle died (a revival or global injection cut the
+  // lines), the steps before the cut are smoothed with the weights of the last step before it.
+  // Empty without keep_lineage.
   std::vector<SmoothedPoint> smoothedTrack() const;
+  // Memory held by the lineage [bytes] now and at most so far (nodes and per-step overhead; 0
+  // without keep_lineage).
+  std::size_t lineageBytes() const;
+  std::size_t lineagePeakBytes() const { return lineage_peak_bytes_; }
 
  private:
   struct History {
@@ -175,16 +188,24 @@ class ParticleFilter {
   std::vector<Particle> resample_buffer_;
   std::vector<int> label_, cell_of_, stack_;
   std::vector<double> cluster_weight_;
-  // Lineage (keep_lineage): per step since the last cut, each particle's position and parent
-  // index in the previous step's array (-1 at the first step after a cut).
+  // Lineage (keep_lineage): per step since the last cut, each particle's position, heading offset
+  // and parent index in the previous step's array (-1 at the first step after a cut).
   struct LineageNode {
-    float x, y;  // [m] relative to lineage_origin_ (float: 16 bytes a node, mm at km)
+    float x, y;    // [m] relative to lineage_origin_ (float: mm at km)
+    float offset;  // [rad] heading offset
     int parent;
   };
   void startLineage();
   void recordLineage(bool cut);
+  // Drops the nodes of the older steps that have no descendant among today's particles.
+  void pruneLineage();
   std::vector<SmoothedPoint> smoothLineage(const std::vector<double>& weights) const;
   std::vector<std::vector<LineageNode>> lineage_;
+  std::vector<double> lineage_reference_;  // reference heading at each of lineage_'s steps
+  std::size_t lineage_nodes_ = 0;          // nodes held in lineage_
+  std::size_t lineage_nodes_pruned_ = 0;   // nodes held after the last pruning
+  std::size_t lineage_steps_pruned_ = 0;   // lineage_.size() at the last pruning
+  std::size_t lineage_peak_bytes_ = 0;
   long lineage_first_step_ = 0;                 // step number of lineage_.front()
   std::vector<SmoothedPoint> smoothed_before_;  // steps before the last cut, frozen
   std::vector<int> resample_parent_;            // index each particle was drawn from

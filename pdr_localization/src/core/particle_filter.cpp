@@ -269,9 +269,12 @@ void ParticleFilter::update(const StepInput& input) {
 }
 
 void ParticleFilter::startLineage() {
+  lineage_peak_bytes_ = 0;
   lineage_.clear();
+  lineage_reference_.clear();
   smoothed_before_.clear();
   lineage_weights_.clear();
+  lineage_nodes_ = lineage_nodes_pruned_ = lineage_steps_pruned_ = 0;
   if (!config_.keep_lineage || particles_.empty()) return;
   lineage_origin_x_ = estimate_.x;
   lineage_origin_y_ = estimate_.y;
@@ -282,36 +285,90 @@ void ParticleFilter::startLineage() {
 void ParticleFilter::recordLineage(bool cut) {
   if (cut) {
     lineage_.clear();
+    lineage_reference_.clear();
+    lineage_nodes_ = lineage_nodes_pruned_ = lineage_steps_pruned_ = 0;
     lineage_first_step_ = stats_.steps;
   }
   std::vector<LineageNode> nodes(particles_.size());
   for (std::size_t i = 0; i < particles_.size(); ++i) {
     nodes[i].x = static_cast<float>(particles_[i].x - lineage_origin_x_);
     nodes[i].y = static_cast<float>(particles_[i].y - lineage_origin_y_);
+    nodes[i].offset = static_cast<float>(particles_[i].heading_offset);
     nodes[i].parent = cut ? -1 : resampled_ ? resample_parent_[i] : static_cast<int>(i);
   }
   lineage_.push_back(std::move(nodes));
+  lineage_reference_.push_back(reference_heading_);
+  lineage_nodes_ += particles_.size();
   lineage_weights_.resize(particles_.size());
   for (std::size_t i = 0; i < particles_.size(); ++i) lineage_weights_[i] = particles_[i].weight;
+  lineage_peak_bytes_ = std::max(lineage_peak_bytes_, lineageBytes());
+  // Pruned when the nodes held have doubled since the last pruning (and at most every 8 steps):
+  // each node is visited a bounded number of times on average.
+  if (config_.prune_lineage && lineage_nodes_ >= 2 * lineage_nodes_pruned_ + 8 * particles_.size())
+    pruneLineage();
+}
+
+void ParticleFilter::pruneLineage() {
+  // Backwards from today's particles: a node of step k - 1 is kept when a node of step k (all of
+  // which are kept by then) names it as parent; step k's parents are renumbered to the kept ones.
+  // Below the last step of the previous pruning every node had a descendant then, so once a step
+  // there loses no node, no earlier step can lose one either.
+  const std::size_t steps = lineage_.size();
+  std::vector<int> renumber;
+  for (std::size_t k = steps - 1; k >= 1; --k) {
+    std::vector<LineageNode>& older = lineage_[k - 1];
+    renumber.assign(older.size(), -1);
+    for (const LineageNode& n : lineage_[k])
+      if (n.parent >= 0) renumber[static_cast<std::size_t>(n.parent)] = 0;
+    int kept = 0;
+    for (int& r : renumber)
+      if (r == 0) r = kept++;
+    if (static_cast<std::size_t>(kept) == older.size() && k - 1 < lineage_steps_pruned_) break;
+    for (LineageNode& n : lineage_[k])
+      if (n.parent >= 0) n.parent = renumber[static_cast<std::size_t>(n.parent)];
+    if (static_cast<std::size_t>(kept) < older.size()) {
+      std::size_t j = 0;
+      for (std::size_t i = 0; i < older.size(); ++i)
+        if (renumber[i] >= 0) older[j++] = older[i];
+      lineage_nodes_ -= older.size() - j;
+      older.resize(j);
+      older.shrink_to_fit();
+    }
+  }
+  lineage_nodes_pruned_ = lineage_nodes_;
+  lineage_steps_pruned_ = steps;
+}
+
+std::size_t ParticleFilter::lineageBytes() const {
+  return lineage_nodes_ * sizeof(LineageNode) +
+         lineage_.size() * (sizeof(std::vector<LineageNode>) + sizeof(double)) +
+         smoothed_before_.size() * sizeof(SmoothedPoint);
 }
 
 std::vector<SmoothedPoint> ParticleFilter::smoothLineage(const std::vector<double>& weights) const {
   // Backwards through the lineage: the weight of a particle at step s is the summed weight of its
-  // descendants today; the smoothed position at s is the weighted mean under those weights.
+  // descendants today; the smoothed position at s is the weighted mean under those weights, the
+  // smoothed offset their weighted circular mean.
   std::vector<SmoothedPoint> out(lineage_.size());
   if (lineage_.empty() || weights.size() != lineage_.back().size()) return {};
   std::vector<double> w = weights, w_prev;
   for (std::size_t k = lineage_.size(); k-- > 0;) {
     const std::vector<LineageNode>& nodes = lineage_[k];
-    double sw = 0.0, sx = 0.0, sy = 0.0;
+    double sw = 0.0, sx = 0.0, sy = 0.0, ss = 0.0, sc = 0.0;
     for (std::size_t i = 0; i < nodes.size(); ++i) {
+      if (w[i] == 0.0) continue;
+      double s, c;
+      sinCos(nodes[i].offset, s, c);
       sw += w[i];
       sx += w[i] * nodes[i].x;
       sy += w[i] * nodes[i].y;
+      ss += w[i] * s;
+      sc += w[i] * c;
     }
     out[k].step = lineage_first_step_ + static_cast<long>(k);
     out[k].x = sw > 0.0 ? lineage_origin_x_ + sx / sw : NAN;
     out[k].y = sw > 0.0 ? lineage_origin_y_ + sy / sw : NAN;
+    out[k].yaw = sw > 0.0 ? wrapAngle(lineage_reference_[k] + std::atan2(ss, sc)) : NAN;
     if (k == 0) break;
     w_prev.assign(lineage_[k - 1].size(), 0.0);
     for (std::size_t i = 0; i < nodes.size(); ++i)

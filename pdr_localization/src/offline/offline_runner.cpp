@@ -75,6 +75,7 @@ Eigen::Vector2d OfflineRunner::deadReckoningInMap() const {
 }
 
 void OfflineRunner::addSample(const pdr_fusion::ImuSample& raw) {
+  if (counters_.samples == 0) first_sample_t_ = raw.t;
   ++counters_.samples;
   // attitude_node::onImu
   const auto out = attitude_.process(raw);
@@ -94,6 +95,23 @@ void OfflineRunner::addSample(const pdr_fusion::ImuSample& raw) {
   const auto stepped = step_stage_.processOriented(s);
   if (!stepped) return;
   for (const pdr_fusion::StepEvent& e : stepped->steps) onStepEvent(e);
+}
+
+std::vector<OfflinePose> OfflineRunner::smoothedPoses() const {
+  std::vector<OfflinePose> out;
+  if (!filter_ || !config_.filter.keep_lineage) return out;
+  for (const SmoothedPoint& q : filter_->smoothedTrack()) {
+    // Step k of the filter is steps_[k - 1] (only steps with a length reach it).
+    if (q.step < 0 || q.step > static_cast<long>(steps_.size()))
+      throw std::logic_error("OfflineRunner: smoothed step out of range");
+    OfflinePose p;
+    p.t = q.step == 0 ? first_sample_t_ : steps_[static_cast<std::size_t>(q.step - 1)].t;
+    p.x = q.x;
+    p.y = q.y;
+    p.yaw = q.yaw;
+    out.push_back(p);
+  }
+  return out;
 }
 
 void OfflineRunner::finish() {

@@ -10,6 +10,8 @@
 //   result.bag      imu/data_raw, pdr/steps, pdr/pose, particlecloud, pdr/path, /tf (map -> odom
 //                   -> base_link) and the latched map, for rviz (rosbag play --clock)
 //   trajectory.png  the map, the estimate, dead reckoning and the particles at a few moments
+//   smoothed.csv    t,x,y,yaw  (--smooth: the filter's track smoothed over the whole input, the
+//                   rows of poses.csv; also pdr/smoothed_path in result.bag, violet in the plot)
 #include <geometry_msgs/PoseArray.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <nav_msgs/OccupancyGrid.h>
@@ -98,6 +100,14 @@ const char* kUsage =
     "  --unknown-depth-sigma S   [m] > 0: the map's unknown cells are soft walls, a step into\n"
     "                         them weighted exp(-d^2 / 2 S^2) by its depth d (particle_filter\n"
     "                         ~unknown_depth_sigma; default 0: unknown cells are walls)\n"
+    "  --smooth               (with --map) also the filter's track smoothed over the whole\n"
+    "                         input, from the particles' lines of ancestors (what the walk\n"
+    "                         told later corrects where the walker was earlier; offline only):\n"
+    "                         smoothed.csv (t,x,y,yaw, the rows of poses.csv), the violet line\n"
+    "                         in trajectory.png, pdr/smoothed_path in result.bag. Memory: at\n"
+    "                         most 16 bytes per particle per step (5000 particles over a 1 h\n"
+    "                         walk of 6300 steps: 500 MB); lines that die at resampling are\n"
+    "                         dropped, so far less is held (%LINEAGE%); the summary prints it\n"
     "  --no-bag               do not write result.bag\n"
     "Exit status: 0 done, 1 input error, 2 bad arguments.\n";
 
@@ -122,6 +132,7 @@ struct Options {
   std::string step_model, rule_base;  // model: default by placement (below)
   double height = 0.0;
   bool use_mag = false, write_bag = true, flatten_alpha = false, mag_initial_yaw = false;
+  bool smooth = false;
   double mag_gain = -1.0;
   std::vector<double> heading_prior;
   std::vector<double> mag_observation;  // north yaw, sigma
@@ -209,6 +220,8 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
       o.seed = cli.integer(0, 2147483647);
     } else if (cli.is("--no-bag")) {
       o.write_bag = false;
+    } else if (cli.is("--smooth")) {
+      o.smooth = true;
     } else {
       cli.unknown();
     }
@@ -242,6 +255,10 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
   if (o.map_path.empty() &&
       (o.floor != 0 || o.particles > 0 || !o.heading_prior.empty() || !o.mag_observation.empty()))
     cli.fail("--floor, --particles, --heading-prior and --mag-observation need --map");
+  if (o.map_path.empty() && o.smooth)
+    cli.fail(
+        "--smooth needs --map: it smooths the particle filter's track, and without a map there is "
+        "no filter (poses.csv is dead reckoning)");
   if (!o.use_mag && (o.mag_initial_yaw || o.mag_gain >= 0.0))
     cli.fail("--mag-initial-yaw and --mag-gain need --magnetometer");
 
@@ -304,6 +321,7 @@ offline::OfflineConfig configure(const Options& o, pdr_driver::CommandLine& cli,
           std::min(config.filter.min_particles, config.filter.max_particles);
     }
     config.seed = static_cast<std::uint64_t>(o.seed);
+    config.filter.keep_lineage = o.smooth;
     if (!o.map_path.empty()) {
       for (std::size_t k = 1; k < o.floor_bounds.size(); ++k)
         if (!(o.floor_bounds[k] > o.floor_bounds[k - 1]))
@@ -397,11 +415,13 @@ std::size_t readInput(
 }
 
 // trajectory.png: over the map, or over a blank grid around the paths without one; the
-// particles at the snapshots in darkening shades, dead reckoning (blue), the estimate (red).
+// particles at the snapshots in darkening shades, dead reckoning (blue), the estimate (red), the
+// smoothed track (violet, --smooth).
 void writeTrajectoryPng(const std::string& path, const OccupancyGrid* map,
                         const std::vector<Eigen::Vector2d>& estimate_path,
                         const std::vector<Eigen::Vector2d>& dr_path,
-                        const std::vector<std::vector<Eigen::Vector2d>>& snapshots) {
+                        const std::vector<std::vector<Eigen::Vector2d>>& snapshots,
+                        const std::vector<Eigen::Vector2d>& smoothed_path) {
   OccupancyGrid grid;
   if (map) {
     grid = *map;
@@ -427,6 +447,7 @@ void writeTrajectoryPng(const std::string& path, const OccupancyGrid* map,
     plot.drawPoints(snapshots[k], shades[std::min<std::size_t>(k, 3)], 1);
   plot.drawPath(dr_path, {120, 120, 255}, 2);
   plot.drawPath(estimate_path, {220, 20, 60}, 3);
+  plot.drawPath(smoothed_path, {150, 0, 210}, 2);
   if (!estimate_path.empty()) {
     plot.drawMarker(estimate_path.front(), {0, 120, 0}, 8);
     plot.drawMarker(estimate_path.back(), {220, 20, 60}, 8);
@@ -454,6 +475,12 @@ void printSummary(const offline::OfflineRunner& runner, std::size_t n, const std
                  "pdr_offline: filter: %ld resamples, %ld deaths, %ld revivals, %ld global "
                  "injections\n",
                  fs.resamples, fs.deaths, fs.revivals, fs.global_injections);
+    if (runner.config().filter.keep_lineage)
+      std::fprintf(stderr,
+                   "pdr_offline: --smooth: %zu smoothed poses; lineage held %.1f MB at most "
+                   "(%.1f MB at the end)\n",
+                   runner.smoothedPoses().size(), runner.filter()->lineagePeakBytes() / 1e6,
+                   runner.filter()->lineageBytes() / 1e6);
     if (runner.config().filter.mag_observation) {
       std::size_t with_field = 0;
       for (const auto& s : runner.steps()) with_field += std::isfinite(s.field_yaw) ? 1 : 0;
@@ -589,6 +616,27 @@ int main(int argc, char** argv) {
   runner->finish();  // steps still held at the end of the input
   if (tty) std::fprintf(stderr, "\r%60s\r", "");
   if (!runner->steps().empty()) snapshot();  // the particles at the end
+  std::vector<Eigen::Vector2d> smoothed_path;
+  if (o.smooth) {
+    const std::vector<offline::OfflinePose> smoothed = runner->smoothedPoses();
+    std::ofstream smoothed_csv(o.out_dir + "/smoothed.csv");
+    smoothed_csv.precision(12);
+    smoothed_csv << "t,x,y,yaw\n";
+    for (const offline::OfflinePose& p : smoothed) {
+      smoothed_csv << p.t << ',' << p.x << ',' << p.y << ',' << p.yaw << '\n';
+      if (std::isfinite(p.x) && std::isfinite(p.y)) smoothed_path.emplace_back(p.x, p.y);
+    }
+    if (!smoothed_csv) {
+      std::fprintf(stderr, "pdr_offline: cannot write %s/smoothed.csv\n", o.out_dir.c_str());
+      return 1;
+    }
+    try {
+      bag->writeSmoothedPath(smoothed);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "pdr_offline: %s/result.bag: %s\n", o.out_dir.c_str(), e.what());
+      return 1;
+    }
+  }
   try {
     bag->finish();
   } catch (const std::exception& e) {
@@ -597,7 +645,8 @@ int main(int argc, char** argv) {
   }
 
   try {
-    writeTrajectoryPng(o.out_dir + "/trajectory.png", map.get(), estimate_path, dr_path, snapshots);
+    writeTrajectoryPng(o.out_dir + "/trajectory.png", map.get(), estimate_path, dr_path, snapshots,
+                       smoothed_path);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "pdr_offline: %s/trajectory.png: %s\n", o.out_dir.c_str(), e.what());
     return 1;

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "pdr_fusion/fusion_pipeline.h"
 #include "pdr_localization/dead_reckoning.h"
@@ -160,6 +161,23 @@ class ResultBag {
     ob.transform.rotation = ros_conv::yawToQuaternion(odom.heading());
     tf.transforms.push_back(ob);
     bag_.write("/tf", stamp, tf);
+  }
+  // The smoothed track (pdr_offline --smooth) as one nav_msgs/Path on pdr/smoothed_path, written
+  // once at the end (dated by its last pose): it exists only once the whole input is seen.
+  void writeSmoothedPath(const std::vector<offline::OfflinePose>& track) {
+    if (!enabled_ || track.empty()) return;
+    nav_msgs::Path path;
+    path.header.frame_id = "map";
+    path.header.stamp = stampOf(track.back().t);
+    for (const offline::OfflinePose& p : track) {
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.yaw)) continue;
+      geometry_msgs::PoseStamped ps;
+      ps.header.frame_id = "map";
+      ps.header.stamp = stampOf(p.t);
+      ps.pose = ros_conv::pose2d(p.x, p.y, p.yaw);
+      path.poses.push_back(ps);
+    }
+    bag_.write("pdr/smoothed_path", path.header.stamp, path);
   }
   void finish() {
     if (!enabled_) return;

@@ -126,6 +126,12 @@ class OfflineRunner {
   const pdr_fusion::FusionPipeline& stepStage() const { return step_stage_; }
   const pdr_fuzzy::StepLengthEstimator& stepLength() const { return *length_; }
   const OfflineConfig& config() const { return config_; }
+  // With a filter and config.filter.keep_lineage: the filter's track smoothed over the input so
+  // far (ParticleFilter::smoothedTrack), as poses.csv's rows: the start (t of the first sample),
+  // then one pose per step at its stamp; x, y, yaw only (covariance zero: the ancestors' spread
+  // collapses far back, where every particle shares one ancestor, so it is no uncertainty).
+  // Empty otherwise.
+  std::vector<OfflinePose> smoothedPoses() const;
 
  private:
   void onStepEvent(const pdr_fusion::StepEvent& e);
@@ -139,6 +145,7 @@ class OfflineRunner {
   OfflinePose pose_;
   std::vector<OfflineStep> steps_;
   OfflineCounters counters_;
+  double first_sample_t_ = 0.0;  // [s] of the first sample fed
 };
 
 }  // namespace offline
