@@ -418,9 +418,11 @@ TEST(PdrOffline, SmoothOptionErrors) {
                 " --initial-pose 2,2 --particles 500 --no-bag"),
             0);
   EXPECT_FALSE(std::ifstream(dir + "/smoothed.csv").good());
+  const auto poses = lines(dir + "/poses.csv");
   EXPECT_EQ(run("--input " + csv + " --out " + dir + " --map " + kCorridor +
                 " --initial-pose 2,2 --particles 500 --no-bag --smooth"),
             0);
+  EXPECT_EQ(lines(dir + "/poses.csv"), poses);  // the filter's own output unchanged
   EXPECT_EQ(table(dir + "/smoothed.csv").size(), table(dir + "/poses.csv").size());
   EXPECT_FALSE(std::ifstream(dir + "/result.bag").good());
 }

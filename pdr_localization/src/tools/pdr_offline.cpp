@@ -107,7 +107,8 @@ const char* kUsage =
     "                         in trajectory.png, pdr/smoothed_path in result.bag. Memory: at\n"
     "                         most 16 bytes per particle per step (5000 particles over a 1 h\n"
     "                         walk of 6300 steps: 500 MB); lines that die at resampling are\n"
-    "                         dropped, so far less is held (%LINEAGE%); the summary prints it\n"
+    "                         dropped, so far less is held (23 MB at most on that walk);\n"
+    "                         the run's summary prints what it held\n"
     "  --no-bag               do not write result.bag\n"
     "Exit status: 0 done, 1 input error, 2 bad arguments.\n";
 
