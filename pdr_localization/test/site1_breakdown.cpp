@@ -135,6 +135,9 @@ std::vector<std::pair<double, double>> naiveYaw(const std::vector<pdr_driver::Im
   return out;
 }
 
+// Factors on the oracle track's lengths for the map's view of the scale (--why).
+const std::vector<double> kScaleFactors{0.8, 0.85, 0.9, 0.95, 1.0, 1.05, 1.1, 1.15, 1.2};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -244,6 +247,7 @@ int main(int argc, char** argv) {
   fc.max_particles = particles;
   fc.keep_lineage = smooth;
   std::vector<double> sm_err, dr_scaled_err;
+  std::vector<std::vector<double>> scale_logs;  // per walk, per kScaleFactors (--why)
   for (int i = 2; i < argc; ++i)
     if (!std::strcmp(argv[i], "--absolute-variance")) fc.heading_variance_increments = false;
   std::printf(
@@ -452,6 +456,8 @@ int main(int argc, char** argv) {
         mc.scale_walk_sigma = std::atof(argv[i + 1]);
       if (!std::strcmp(argv[i], "--heading-min") && i + 1 < argc)
         mc.heading_sigma_min = std::atof(argv[i + 1]);
+      if (!std::strcmp(argv[i], "--length-min") && i + 1 < argc)
+        mc.length_sigma_min = std::atof(argv[i + 1]);
       if (!std::strcmp(argv[i], "--scale-sigma") && i + 1 < argc)
         fc.initial_scale_sigma = std::atof(argv[i + 1]);
     }
@@ -724,6 +730,30 @@ int main(int argc, char** argv) {
             legs_hit += f < 0.5;
           }
         }
+        // The map's log factor along the oracle track (the walk's least-squares scale and
+        // rotation) with its lengths multiplied by m: does the map prefer a shorter track?
+        if (constraint) {
+          const WallMap& wm = constraint->map();
+          std::printf("WHYSCALE %s", id.c_str());
+          std::vector<double> row;
+          for (double m : kScaleFactors) {
+            double x = wps[0].x, y = wps[0].y, lg = 0.0;
+            for (const auto& st : own) {
+              if (st.t < wps.front().t || st.t > wps.back().t) continue;
+              const double l = m * true_scale * st.length;
+              const double nx = x + l * std::cos(st.heading + rot);
+              const double ny = y + l * std::sin(st.heading + rot);
+              lg += std::log(std::max(
+                  wm.segmentFactor(Eigen::Vector2d(x, y), Eigen::Vector2d(nx, ny)), 1e-300));
+              x = nx;
+              y = ny;
+            }
+            std::printf(" %.2f:%.2f", m, lg);
+            row.push_back(lg);
+          }
+          std::printf("\n");
+          scale_logs.push_back(row);
+        }
         // The start prior's and the walk's field's errors against the oracle rotation.
         double fx = 0.0, fy = 0.0;
         for (const auto& st : own)
@@ -791,6 +821,24 @@ int main(int argc, char** argv) {
   }
   if (steps_total > 0)
     std::printf("gate: %ld of %ld steps' field refused\n", gated_total, steps_total);
+  if (!scale_logs.empty()) {
+    // Per factor m: the median over walks of the map's log factor along the oracle track with
+    // its lengths times m, and in how many walks it is above / below that of m = 1.
+    std::printf(
+        "map along the oracle track, lengths x m (median log factor; walks above / below m = 1):");
+    const std::size_t one = 4;  // kScaleFactors[4] == 1
+    for (std::size_t k = 0; k < kScaleFactors.size(); ++k) {
+      std::vector<double> v;
+      int above = 0, below = 0;
+      for (const auto& r : scale_logs) {
+        v.push_back(r[k]);
+        above += r[k] > r[one] + 1e-9;
+        below += r[k] < r[one] - 1e-9;
+      }
+      std::printf(" %.2f: %.2f (%d/%d)", kScaleFactors[k], percentile(v, 0.5), above, below);
+    }
+    std::printf("\n");
+  }
   if (filter && smooth)
     std::printf("smoothed: median %.2f p90 %.2f; oracle dead reckoning median %.2f p90 %.2f\n",
                 percentile(sm_err, 0.5), percentile(sm_err, 0.9), percentile(dr_scaled_err, 0.5),
