@@ -425,6 +425,21 @@ TEST(PdrOffline, SmoothOptionErrors) {
   EXPECT_EQ(lines(dir + "/poses.csv"), poses);  // the filter's own output unchanged
   EXPECT_EQ(table(dir + "/smoothed.csv").size(), table(dir + "/poses.csv").size());
   EXPECT_FALSE(std::ifstream(dir + "/result.bag").good());
+  // A later run into the same folder without --smooth, or with --no-bag, leaves no smoothed.csv
+  // or result.bag of the earlier run behind to be taken for its own, and says so.
+  ASSERT_EQ(run("--input " + csv + " --out " + dir + " --map " + kCorridor +
+                " --initial-pose 2,2 --particles 500 --smooth"),
+            0);
+  ASSERT_TRUE(std::ifstream(dir + "/result.bag").good());
+  EXPECT_EQ(runCapturingErrors("--input " + csv + " --out " + dir + " --map " + kCorridor +
+                                   " --initial-pose 2,2 --particles 500 --no-bag",
+                               &err),
+            0);
+  EXPECT_FALSE(std::ifstream(dir + "/smoothed.csv").good());
+  EXPECT_FALSE(std::ifstream(dir + "/result.bag").good());
+  EXPECT_NE(err.find("removed " + dir + "/smoothed.csv of an earlier run"), std::string::npos)
+      << err;
+  EXPECT_NE(err.find("removed " + dir + "/result.bag of an earlier run"), std::string::npos) << err;
 }
 
 TEST(PdrOffline, NewOptionsRejectBadValues) {

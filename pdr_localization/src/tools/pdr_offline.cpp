@@ -518,6 +518,21 @@ int main(int argc, char** argv) {
 
   std::error_code ec;
   std::filesystem::create_directories(o.out_dir, ec);
+  // An output of an earlier run into the same folder that this run does not write would be
+  // taken for this run's: remove it, and say so.
+  for (const auto& [file, written] : {std::pair<const char*, bool>{"result.bag", o.write_bag},
+                                      std::pair<const char*, bool>{"smoothed.csv", o.smooth}}) {
+    const std::string path = o.out_dir + "/" + file;
+    if (written || !std::filesystem::exists(path, ec)) continue;
+    if (std::filesystem::remove(path, ec)) {
+      std::fprintf(stderr, "pdr_offline: removed %s of an earlier run (this run writes none)\n",
+                   path.c_str());
+    } else {
+      std::fprintf(stderr, "pdr_offline: %s of an earlier run cannot be removed (%s)\n",
+                   path.c_str(), ec.message().c_str());
+      return 1;
+    }
+  }
   std::ofstream steps_csv(o.out_dir + "/steps.csv"), poses_csv(o.out_dir + "/poses.csv");
   if (!steps_csv || !poses_csv) {
     std::fprintf(stderr, "pdr_offline: cannot write into %s\n", o.out_dir.c_str());
