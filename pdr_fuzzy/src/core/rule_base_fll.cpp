@@ -191,11 +191,7 @@ class FllReader {
                    std::vector<int>(b.strength.terms.size(), RuleBase::kNoRule));
     if (rule_lines.empty()) fail(line, "RuleBlock.rule", "no rules");
     for (const RuleLine& r : rule_lines) rule(r.line, r.text, &b);
-    try {
-      validateRuleBase(b);
-    } catch (const std::invalid_argument& e) {
-      throw RuleBaseError(source_ + ": " + e.what());
-    }
+    validateRead(b, source_);
     return b;
   }
 

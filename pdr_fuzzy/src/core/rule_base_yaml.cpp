@@ -214,11 +214,7 @@ class YamlReader {
            "must have one row for each of the " + std::to_string(b.frequency.terms.size()) +
                " frequency terms");
     }
-    try {
-      validateRuleBase(b);
-    } catch (const std::invalid_argument& e) {
-      throw RuleBaseError(source_ + ": " + e.what());
-    }
+    validateRead(b, source_);
     return b;
   }
 
