@@ -100,7 +100,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_sensor_error_model test/test_sensor_error_model.cpp)
   target_link_libraries(test_sensor_error_model pdr_fusion_core gtest_main)
   foreach(t attitude_filter heading_estimator moving_detector step_detector step_field
-      fusion_pipeline config_validation xsens_reader sliding_window sin_cos)
+      fusion_pipeline config_validation xsens_reader sliding_window bounded_history sin_cos)
     catkin_add_gtest(test_${t} test/test_${t}.cpp)
     target_include_directories(test_${t} PRIVATE test)
     target_link_libraries(test_${t} pdr_fusion_core pdr_fusion_test_support gtest_main)

@@ -160,6 +160,9 @@ class FusionPipeline {
   bool advanceTime(double t, double& dt, std::vector<StepEvent>& bridged);
   // The cases but the common one: the first sample, time backwards, a duplicate stamp, a gap.
   bool advanceTimeIrregular(double t, double& dt, std::vector<StepEvent>& bridged);
+  // The start of process() and processOriented(): false (drop the sample) for a non-finite one
+  // (counted) or one that advanceTime drops; otherwise the sample is counted and dt set.
+  bool admitSample(bool finite, double t, double& dt, std::vector<StepEvent>& bridged);
   void stepStage(double t, double dt, const Eigen::Vector3d& accel, const Eigen::Vector3d& gyro,
                  bool has_gyro, const Eigen::Quaterniond& q, double yaw_var, bool heading_valid,
                  bool level_forward, const std::optional<Eigen::Vector3d>& mag,

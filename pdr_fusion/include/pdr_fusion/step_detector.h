@@ -102,12 +102,12 @@
 #pragma once
 
 #include <cstdint>
-#include <deque>
 #include <limits>
 #include <optional>
 #include <utility>
 #include <vector>
 
+#include "pdr_fusion/bounded_history.h"
 #include "pdr_fusion/sliding_window.h"
 
 namespace pdr_fusion {
@@ -224,6 +224,10 @@ class StepDetector {
   std::uint32_t restPeaksRejected() const { return rest_rejected_; }  // peaks while standing
 
  private:
+  // Steps the running medians (period, amplitude, trough, sway, activity) look back over.
+  static constexpr std::size_t kHistory = 7;
+  using History = BoundedHistory<kHistory>;
+
   struct PeakCandidate {
     double t, amplitude, index_at_peak;
   };
@@ -232,17 +236,16 @@ class StepDetector {
     double min_amplitude = 0.0, relative_amplitude = 0.0, hysteresis_fraction = 0.5;
     bool init = false, seeking_peak = true, have_trough = false;
     double ext_val = 0.0, ext_t = 0.0, ext_index = 0.0, last_trough = 0.0;
-    std::deque<double> amplitudes;
-    double median_ = 0.0;
+    History amplitudes;
     std::optional<PeakCandidate> update(double t, double s, double index);
-    double median() const;
-    void remember(double amplitude);
+    void remember(double amplitude) { amplitudes.push(amplitude); }
     void resetOscillation();
+    // A trough at `trough` is known: the rise to the next peak starts at this sample.
+    void beginRise(double trough, double t, double s, double index);
   };
   bool intervalAllows(double t_peak) const;
   // The velocity fell, since the last step, deeper than the walking troughs (see above).
   bool stopDeceleration() const;
-  double medianOf(const std::deque<double>& d) const;
   void resetFeatures(double t);
   void emit(StepEvent e, std::vector<StepEvent>& out);
   // A detected (or inferred) step to the output, through the bout-start hold when one is open.
@@ -258,7 +261,7 @@ class StepDetector {
   double signal_ = 0.0;
   PeakTracker vel_tracker_, vert_tracker_;
   // Cadence.
-  std::deque<double> periods_;
+  History periods_;
   double last_step_t_;
   std::uint32_t count_ = 0;
   std::uint32_t bridged_ = 0;
@@ -273,7 +276,7 @@ class StepDetector {
   double bout_onset_t_ = 0.0;  // motion onset of the current bout (first step's period start)
   double last_loud_t_ = -std::numeric_limits<double>::infinity();
   // End of a walk.
-  std::deque<double> troughs_;  // forward-velocity troughs before the last walking steps [m/s]
+  History troughs_;  // forward-velocity troughs before the last walking steps [m/s]
   double vel_min_since_step_ = 0.0;
   bool closing_check_ = false;       // a step of steady walking not yet followed by another
   bool closing_done_ = false;        // a closing step inferred after the last step
@@ -290,20 +293,18 @@ class StepDetector {
   int lateral_side_ = 0;  // sign of the last lateral swing beyond the hysteresis
   // Times of the lateral velocity's sign changes (beyond the hysteresis) after the last step's
   // peak: a pivot step's swings are counted from heel strike to heel strike (see above).
-  std::deque<double> lateral_changes_;
+  SlidingWindow<double> lateral_changes_;
   // Sign changes after the last step's peak and at or before t_peak.
   int lateralSwingsUntil(double t_peak) const;
   // Sway of the step being taken (largest |lateral velocity| since the last step, its sign), the
   // walking steps' sway, and the swing and forward rise after the last step (closing step).
   double sway_abs_ = 0.0;
   double sway_sign_ = 0.0, step_side_ = 0.0;  // -1, +1 (0: none yet)
-  std::deque<double> sways_;
-  double sway_median_ = 0.0;
+  History sways_;
   double after_opposite_ = 0.0, after_vel_min_ = 0.0, after_rise_ = 0.0, after_until_ = 0.0;
   // Standing still: the recent |f| samples (t, |f|), the walking steps' |f| deviation.
   SlidingWindow<std::pair<double, double>> force_window_;
-  std::deque<double> activities_;
-  double activity_median_ = 0.0;
+  History activities_;
   std::uint32_t rest_rejected_ = 0;
   double activityOver(double t_from) const;
   bool hvalid_ = true;

@@ -138,6 +138,17 @@ inline bool FusionPipeline::advanceTime(double t, double& dt, std::vector<StepEv
   return advanceTimeIrregular(t, dt, bridged);
 }
 
+inline bool FusionPipeline::admitSample(bool finite, double t, double& dt,
+                                        std::vector<StepEvent>& bridged) {
+  if (!finite) {
+    ++counters_.non_finite;
+    return false;
+  }
+  if (!advanceTime(t, dt, bridged)) return false;
+  ++counters_.samples;
+  return true;
+}
+
 bool FusionPipeline::advanceTimeIrregular(double t, double& dt, std::vector<StepEvent>& bridged) {
   if (!have_t_) {
     have_t_ = true;
@@ -184,17 +195,13 @@ std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
   std::optional<PipelineOutput> result(std::in_place);
   PipelineOutput& out = *result;
   const bool has_gyro = s.gyro.has_value();
-  if (!std::isfinite(s.t) || !allFinite3(s.accel) || (has_gyro && !allFinite3(*s.gyro))) {
-    ++counters_.non_finite;
-    result.reset();
-    return result;
-  }
+  const bool finite =
+      std::isfinite(s.t) && allFinite3(s.accel) && (!has_gyro || allFinite3(*s.gyro));
   double dt;
-  if (!advanceTime(s.t, dt, out.steps)) {
+  if (!admitSample(finite, s.t, dt, out.steps)) {
     result.reset();
     return result;
   }
-  ++counters_.samples;
 
   const Eigen::Vector3d accel =
       accel_identity_ ? s.accel : config_.accel_calibration.correct(s.accel);
@@ -289,18 +296,13 @@ std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
 std::optional<PipelineOutput> FusionPipeline::processOriented(const OrientedSample& s) {
   std::optional<PipelineOutput> result(std::in_place);  // the only return value (see process())
   PipelineOutput& out = *result;
-  if (!std::isfinite(s.t) || !s.accel.allFinite() || !s.gyro.allFinite() ||
-      !s.orientation.coeffs().allFinite() || s.orientation.norm() < 1e-6) {
-    ++counters_.non_finite;
-    result.reset();
-    return result;
-  }
+  const bool finite = std::isfinite(s.t) && s.accel.allFinite() && s.gyro.allFinite() &&
+                      s.orientation.coeffs().allFinite() && s.orientation.norm() >= 1e-6;
   double dt;
-  if (!advanceTime(s.t, dt, out.steps)) {
+  if (!admitSample(finite, s.t, dt, out.steps)) {
     result.reset();
     return result;
   }
-  ++counters_.samples;
   out.t = s.t;
   out.initialised = true;
   out.accel = s.accel;

@@ -1,7 +1,6 @@
 #include "pdr_fusion/step_detector.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -11,27 +10,8 @@
 namespace pdr_fusion {
 
 namespace {
-constexpr std::size_t kHistory = 7;
 constexpr double kQuietTime = 1.0;    // [s] of velocity below the floor that make a motion onset
 constexpr double kForceWindow = 2.0;  // [s] of |f| kept for the standing check
-
-// The median (upper median for an even count) of a short history. The histories hold at most
-// kHistory values: they are sorted partially in a buffer on the stack, not in a new std::vector
-// (a malloc and a free per peak candidate). The same element as nth_element over a vector.
-double medianOfValues(const std::deque<double>& d) {
-  constexpr std::size_t kBuffer = 16;
-  if (d.size() > kBuffer) {
-    std::vector<double> v(d.begin(), d.end());
-    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-    return v[v.size() / 2];
-  }
-  std::array<double, kBuffer> buffer;
-  double* const begin = buffer.data();
-  double* const end = std::copy(d.begin(), d.end(), begin);
-  double* const middle = begin + d.size() / 2;
-  std::nth_element(begin, middle, end);
-  return *middle;
-}
 }  // namespace
 
 StepDetector::StepDetector(const StepDetectorConfig& config)
@@ -73,14 +53,14 @@ void StepDetector::flushStart(std::vector<StepEvent>& out) {
 void StepDetector::confirmStart(std::vector<StepEvent>& out) {
   // The bout's cadence from its later steps (the first two periods may hold postural
   // adjustments themselves).
-  std::deque<double> bout_periods;
-  for (std::size_t i = 2; i < held_.size(); ++i) bout_periods.push_back(held_[i].period);
-  const double cadence_period = medianOf(bout_periods);
+  BoundedHistory<kStartSteps> bout_periods;
+  for (std::size_t i = 2; i < held_.size(); ++i) bout_periods.push(held_[i].period);
+  const double cadence_period = bout_periods.median();
   const double min_start_interval = config_.start_cadence_fraction * cadence_period;
   const double min_onset_lead = config_.start_onset_fraction * cadence_period;
   // The held steps' periods are the newest entries of periods_ (the first step of a bout has
   // none); they are rebuilt from the steps kept.
-  for (std::size_t i = 1; i < held_.size() && !periods_.empty(); ++i) periods_.pop_back();
+  for (std::size_t i = 1; i < held_.size() && !periods_.empty(); ++i) periods_.popNewest();
   while (held_.size() > 2 && (held_[1].t - held_[0].t < min_start_interval ||
                               held_[0].t - bout_onset_t_ < min_onset_lead)) {
     // held_[0] was no heel strike: its interval belongs to the next step, which now opens the
@@ -112,10 +92,7 @@ void StepDetector::confirmStart(std::vector<StepEvent>& out) {
     held_.insert(held_.begin(), first);
     ++inferred_first_;
   }
-  for (std::size_t i = 1; i < held_.size(); ++i) {
-    periods_.push_back(held_[i].period);
-    if (periods_.size() > kHistory) periods_.pop_front();
-  }
+  for (std::size_t i = 1; i < held_.size(); ++i) periods_.push(held_[i].period);
   flushStart(out);
 }
 
@@ -126,7 +103,7 @@ std::vector<StepEvent> StepDetector::bridgeGap(double t_last_sample, double t_re
   const bool walking = was_moving_ && last_event_ && periods_.size() >= 3 &&
                        t_last_sample - last_step_t_ <= config_.max_step_interval;
   if (walking && gap <= config_.bridge_max_gap) {
-    const double period = medianOf(periods_);
+    const double period = periods_.median();
     // Heel strikes expected at last + k * period that fell before the data resumed.
     // Heel strikes expected at last + k * period before the data resumed; one due within half a
     // period after resuming is counted too (the tracker needs a trough first to see it).
@@ -159,14 +136,12 @@ void StepDetector::reset() {
   last_loud_t_ = -std::numeric_limits<double>::infinity();
   troughs_.clear();
   sways_.clear();
-  sway_median_ = 0.0;
   step_side_ = 0.0;
   after_until_ = 0.0;
   closing_check_ = closing_done_ = false;
   closing_inferred_t_ = 0.0;
   last_taken_.reset();
   activities_.clear();
-  activity_median_ = 0.0;
 }
 
 double StepDetector::activityOver(double t_from) const {
@@ -185,11 +160,12 @@ double StepDetector::activityOver(double t_from) const {
 
 int StepDetector::lateralSwingsUntil(double t_peak) const {
   int n = 0;
-  for (double t : lateral_changes_) n += t > last_step_t_ && t <= t_peak;
+  for (std::size_t i = 0; i < lateral_changes_.size(); ++i) {
+    const double t = lateral_changes_[i];
+    n += t > last_step_t_ && t <= t_peak;
+  }
   return n;
 }
-
-double StepDetector::medianOf(const std::deque<double>& d) const { return medianOfValues(d); }
 
 void StepDetector::resetFeatures(double t) {
   feat_start_t_ = t;
@@ -207,7 +183,7 @@ void StepDetector::resetFeatures(double t) {
 bool StepDetector::intervalAllows(double t_peak) const {
   double min_interval = config_.min_step_interval;
   if (periods_.size() >= 3) {
-    min_interval = std::max(min_interval, config_.cadence_fraction * medianOf(periods_));
+    min_interval = std::max(min_interval, config_.cadence_fraction * periods_.median());
   }
   return t_peak - last_step_t_ >= min_interval;
 }
@@ -217,7 +193,7 @@ bool StepDetector::stopDeceleration() const {
       troughs_.size() < 3) {
     return false;
   }
-  const double walking = medianOf(troughs_);
+  const double walking = troughs_.median();
   return walking < 0.0 && vel_min_since_step_ <= config_.stop_trough_fraction * walking;
 }
 
@@ -285,14 +261,14 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
     const double h = 0.5 * config_.min_amplitude_velocity;
     const int side = lat_vel_ > h ? 1 : (lat_vel_ < -h ? -1 : 0);
     if (side != 0 && side != lateral_side_) {
-      if (lateral_side_ != 0) lateral_changes_.push_back(in.t);
+      if (lateral_side_ != 0) lateral_changes_.pushBack(in.t);
       lateral_side_ = side;
     }
     // Only the changes after the last step's peak are counted; the rest bounded while standing.
     while (!lateral_changes_.empty() &&
            (lateral_changes_.front() <= last_step_t_ ||
             lateral_changes_.front() < in.t - 2.0 * config_.max_step_interval)) {
-      lateral_changes_.pop_front();
+      lateral_changes_.popFront();
     }
     // The sway of the step being taken, and after a step the closing step's swing and rise.
     if (std::abs(lat_vel_) > sway_abs_) {
@@ -316,10 +292,10 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
     const bool sway = config_.stop_sway_fraction > 0.0 &&
                       config_.method != StepMethod::VerticalAcceleration && sways_.size() >= 3 &&
                       step_side_ != 0.0 &&
-                      after_opposite_ >= config_.stop_sway_fraction * sway_median_ &&
+                      after_opposite_ >= config_.stop_sway_fraction * sways_.median() &&
                       after_rise_ >= config_.min_amplitude_velocity;
     if ((stopDeceleration() || sway) && last_taken_ && periods_.size() >= 3) {
-      const double running = medianOf(periods_);
+      const double running = periods_.median();
       StepEvent e = *last_taken_;
       e.t = last_step_t_ + running;
       e.period = running;
@@ -365,7 +341,7 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
       // while turning holds one unseen step, inferred half-way (see the header).
       const double span = in.t - feat_start_t_;
       const bool turning = span > 0.0 && turn_angle_ / span >= config_.turn_min_rate;
-      const double running = periods_.size() >= 3 ? medianOf(periods_) : 0.0;
+      const double running = periods_.size() >= 3 ? periods_.median() : 0.0;
       if (relocate) {
         e.t = last_step_t_ + running;
         period = running;
@@ -373,23 +349,18 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
       } else if (config_.turn_fill_ratio > 0.0 && turning && running > 0.0 &&
                  period >= config_.turn_fill_ratio * running &&
                  period <= config_.turn_fill_max_ratio * running &&
-                 periods_.back() <= config_.turn_steady_ratio * running &&
+                 periods_.newest() <= config_.turn_steady_ratio * running &&
                  lateralSwingsUntil(c.t) >= 2) {
         period *= 0.5;
         StepEvent m;
         m.t = last_step_t_ + period;
         filled_ = m;
-        periods_.push_back(period);
-        if (periods_.size() > kHistory) periods_.pop_front();
+        periods_.push(period);
         ++turn_filled_;
       }
       steady = periods_.size() >= 3;
-      if (k == 0 && steady) {
-        troughs_.push_back(trackers[k]->last_trough);
-        if (troughs_.size() > kHistory) troughs_.pop_front();
-      }
-      periods_.push_back(period);
-      if (periods_.size() > kHistory) periods_.pop_front();
+      if (k == 0 && steady) troughs_.push(trackers[k]->last_trough);
+      periods_.push(period);
     }
     e.period = period;
     e.frequency = 1.0 / period;
@@ -411,15 +382,11 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
     closing_check_ = steady && !relocate;
     // The closing step's sway (see the header): the side of this step's sway, the walking sway.
     step_side_ = sway_sign_;
-    if (steady) {
-      sways_.push_back(sway_abs_);
-      if (sways_.size() > kHistory) sways_.pop_front();
-      sway_median_ = medianOf(sways_);
-    }
+    if (steady) sways_.push(sway_abs_);
     after_opposite_ = 0.0;
     after_vel_min_ = vel_;
     after_rise_ = 0.0;
-    after_until_ = steady ? in.t + 1.5 * medianOf(periods_) : in.t;
+    after_until_ = steady ? in.t + 1.5 * periods_.median() : in.t;
     closing_done_ = false;
     last_taken_ = e;
     resetFeatures(in.t);
@@ -441,13 +408,13 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
     double activity = -1.0;
     bool resting = false;
     if (k == 0 && config_.rest_activity_fraction > 0.0 && periods_.size() >= 3) {
-      activity = activityOver(c->t - 0.5 * medianOf(periods_));
-      resting =
-          activities_.size() >= 3 && activity < config_.rest_activity_fraction * activity_median_;
+      activity = activityOver(c->t - 0.5 * periods_.median());
+      resting = activities_.size() >= 3 &&
+                activity < config_.rest_activity_fraction * activities_.median();
     }
     // A peak that fell slowly is the filter's return to rest after a stop, not a heel strike.
     const bool slow = k == 0 && config_.stop_slow_fraction > 0.0 && periods_.size() >= 3 &&
-                      in.t - c->t > config_.stop_slow_fraction * medianOf(periods_);
+                      in.t - c->t > config_.stop_slow_fraction * periods_.median();
     if ((slow || resting) && periods_.size() >= 3 && moving_now && interval_ok && !out) {
       // It comes about 2 / wc after the pelvis stopped (the high-pass step response's overshoot,
       // see the header): later than one running period and that after the last step, a step
@@ -455,7 +422,7 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
       // would count the stop a second time.
       const double return_time = 2.0 / (2.0 * M_PI * config_.velocity_highpass_hz);
       const double since = c->t - last_step_t_;
-      if (!closing_done_ && since > medianOf(periods_) + return_time &&
+      if (!closing_done_ && since > periods_.median() + return_time &&
           since <= config_.max_step_interval) {
         relocate = true;
       } else {
@@ -465,11 +432,7 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
     }
     if (!out && interval_ok && moving_now) {
       take(*c, k);
-      if (activity >= 0.0 && periods_.size() >= 4 && !relocate) {
-        activities_.push_back(activity);
-        if (activities_.size() > kHistory) activities_.pop_front();
-        activity_median_ = medianOf(activities_);
-      }
+      if (activity >= 0.0 && periods_.size() >= 4 && !relocate) activities_.push(activity);
       continue;
     }
     // The amplitude history also learns, when both signals run, from a signal's peaks that
@@ -506,18 +469,13 @@ std::optional<StepDetector::PeakCandidate> StepDetector::PeakTracker::update(dou
                                                                              double index) {
   double hyst = hysteresis_fraction * min_amplitude;
   if (!amplitudes.empty()) {
-    hyst = std::max(hyst, hysteresis_fraction * relative_amplitude * median());
+    hyst = std::max(hyst, hysteresis_fraction * relative_amplitude * amplitudes.median());
   }
   if (!init) {
-    ext_val = s;
-    ext_t = t;
-    ext_index = index;
-    seeking_peak = true;
     init = true;
     // The level the signal starts from (at rest: zero velocity) is the trough of the first half
     // oscillation: the first step from standing is a rise from rest to the first heel strike.
-    last_trough = s;
-    have_trough = true;
+    beginRise(s, t, s, index);
     return std::nullopt;
   }
   std::optional<PeakCandidate> out;
@@ -530,7 +488,7 @@ std::optional<StepDetector::PeakCandidate> StepDetector::PeakTracker::update(dou
       if (have_trough) {
         const double amplitude = ext_val - last_trough;
         double floor = min_amplitude;
-        if (!amplitudes.empty()) floor = std::max(floor, relative_amplitude * median());
+        if (!amplitudes.empty()) floor = std::max(floor, relative_amplitude * amplitudes.median());
         if (amplitude >= floor) out = PeakCandidate{ext_t, amplitude, ext_index};
       }
       seeking_peak = false;
@@ -542,24 +500,20 @@ std::optional<StepDetector::PeakCandidate> StepDetector::PeakTracker::update(dou
       ext_val = s;
       ext_t = t;
     } else if (s > ext_val + hyst) {
-      last_trough = ext_val;
-      have_trough = true;
-      seeking_peak = true;
-      ext_val = s;
-      ext_t = t;
-      ext_index = index;
+      beginRise(ext_val, t, s, index);
     }
   }
   return out;
 }
 
-void StepDetector::PeakTracker::remember(double amplitude) {
-  amplitudes.push_back(amplitude);
-  if (amplitudes.size() > kHistory) amplitudes.pop_front();
-  median_ = medianOfValues(amplitudes);  // cached: read every sample, changes once per step
+void StepDetector::PeakTracker::beginRise(double trough, double t, double s, double index) {
+  last_trough = trough;
+  have_trough = true;
+  seeking_peak = true;
+  ext_val = s;
+  ext_t = t;
+  ext_index = index;
 }
-
-double StepDetector::PeakTracker::median() const { return median_; }
 
 void StepDetector::PeakTracker::resetOscillation() {
   init = false;

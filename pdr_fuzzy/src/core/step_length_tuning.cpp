@@ -87,6 +87,23 @@ bool residuals(const RuleBase& base, const std::vector<Parameter>& params,
   return true;
 }
 
+// Distance of each walk under `est` (invalid steps count 0).
+std::vector<WalkResult> walkDistances(StepLengthEstimator& est, const std::vector<Walk>& walks) {
+  std::vector<WalkResult> out;
+  for (const Walk& w : walks) {
+    WalkResult r;
+    r.name = w.name;
+    r.steps = w.steps.size();
+    r.distance = w.distance;
+    for (const StepFeatures& s : w.steps) {
+      const StepLengthEstimate e = est.estimate(s);
+      if (e.valid) r.estimated += e.length;
+    }
+    out.push_back(r);
+  }
+  return out;
+}
+
 double rms(const std::vector<WalkResult>& w) {
   double s = 0.0;
   for (const WalkResult& x : w) s += x.error() * x.error();
@@ -112,19 +129,7 @@ RuleBase splitCells(const RuleBase& base) {
 
 std::vector<WalkResult> evaluateWalks(const RuleBase& base, const std::vector<Walk>& walks) {
   FuzzyStepLength est(base);
-  std::vector<WalkResult> out;
-  for (const Walk& w : walks) {
-    WalkResult r;
-    r.name = w.name;
-    r.steps = w.steps.size();
-    r.distance = w.distance;
-    for (const StepFeatures& s : w.steps) {
-      const StepLengthEstimate e = est.estimate(s);
-      if (e.valid) r.estimated += e.length;
-    }
-    out.push_back(r);
-  }
-  return out;
+  return walkDistances(est, walks);
 }
 
 RuleBase tuneRuleBase(const RuleBase& start, const std::vector<Walk>& walks,
@@ -236,20 +241,7 @@ RuleBase tuneRuleBase(const RuleBase& start, const std::vector<Walk>& walks,
 namespace {
 
 std::vector<WalkResult> evaluateWith(const StepLengthConfig& c, const std::vector<Walk>& walks) {
-  auto est = makeStepLengthEstimator(c);
-  std::vector<WalkResult> out;
-  for (const Walk& w : walks) {
-    WalkResult r;
-    r.name = w.name;
-    r.steps = w.steps.size();
-    r.distance = w.distance;
-    for (const StepFeatures& s : w.steps) {
-      const StepLengthEstimate e = est->estimate(s);
-      if (e.valid) r.estimated += e.length;
-    }
-    out.push_back(r);
-  }
-  return out;
+  return walkDistances(*makeStepLengthEstimator(c), walks);
 }
 
 }  // namespace

@@ -153,6 +153,10 @@ class ParticleFilter {
     PoseEstimate before;  // estimate before the step
     StepInput step;
   };
+  // The three initialisations: a new belief forgets the steps before it (beginBelief), and once
+  // its particles are drawn it is initialised with its estimate and a new lineage (endBelief).
+  void beginBelief(double reference_heading);
+  void endBelief();
   void drawAround(const PoseEstimate& centre, double position_sigma, double heading_sigma,
                   int count);
   bool applyStep(const StepInput& step);  // false when every particle died

@@ -95,9 +95,21 @@ ParticleFilter::ParticleFilter(const ParticleFilterConfig& config,
   }
 }
 
+void ParticleFilter::beginBelief(double reference_heading) {
+  reference_heading_ = reference_heading;
+  history_.clear();
+  have_last_heading_variance_ = false;
+}
+
+void ParticleFilter::endBelief() {
+  initialized_ = true;
+  computeEstimate();
+  startLineage();
+}
+
 void ParticleFilter::initGaussian(const Eigen::Vector3d& pose, const Eigen::Matrix3d& covariance,
                                   double reference_heading) {
-  reference_heading_ = reference_heading;
+  beginBelief(reference_heading);
   const Eigen::Matrix3d s = sqrtPsd<3>(covariance);
   std::normal_distribution<double> n01(0.0, 1.0);
   const int n = config_.max_particles;
@@ -116,16 +128,12 @@ void ParticleFilter::initGaussian(const Eigen::Vector3d& pose, const Eigen::Matr
     p.scale = 1.0 + config_.initial_scale_sigma * n01(rng_);
     p.weight = 1.0 / n;
   }
-  history_.clear();
-  have_last_heading_variance_ = false;
-  initialized_ = true;
-  computeEstimate();
-  startLineage();
+  endBelief();
 }
 
 void ParticleFilter::initKnownPosition(const Eigen::Vector2d& xy, const Eigen::Matrix2d& covariance,
                                        double reference_heading) {
-  reference_heading_ = reference_heading;
+  beginBelief(reference_heading);
   const Eigen::Matrix2d s = sqrtPsd<2>(covariance);
   std::normal_distribution<double> n01(0.0, 1.0);
   std::uniform_real_distribution<double> circle(-M_PI, M_PI);
@@ -145,11 +153,7 @@ void ParticleFilter::initKnownPosition(const Eigen::Vector2d& xy, const Eigen::M
     p.scale = 1.0 + config_.initial_scale_sigma * n01(rng_);
     p.weight = 1.0 / n;
   }
-  history_.clear();
-  have_last_heading_variance_ = false;
-  initialized_ = true;
-  computeEstimate();
-  startLineage();
+  endBelief();
 }
 
 double ParticleFilter::unknownOffset(std::uniform_real_distribution<double>& circle,
@@ -159,13 +163,9 @@ double ParticleFilter::unknownOffset(std::uniform_real_distribution<double>& cir
 }
 
 void ParticleFilter::initGlobal(double reference_heading) {
-  reference_heading_ = reference_heading;
-  history_.clear();
-  have_last_heading_variance_ = false;
+  beginBelief(reference_heading);
   injectGlobal();
-  initialized_ = true;
-  computeEstimate();
-  startLineage();
+  endBelief();
 }
 
 void ParticleFilter::injectGlobal() {
