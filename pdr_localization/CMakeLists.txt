@@ -30,7 +30,8 @@ add_library(pdr_localization_core
   src/core/particle_filter.cpp
   src/core/dead_reckoning.cpp
   src/core/trace_evaluation.cpp)
-target_include_directories(pdr_localization_core PUBLIC include)
+# pdr_fusion: its sinCos (sin_cos.h, header only) for every particle's move.
+target_include_directories(pdr_localization_core PUBLIC include ${pdr_fusion_INCLUDE_DIRS})
 target_link_libraries(pdr_localization_core PUBLIC Eigen3::Eigen)
 
 # ROS-free file I/O: map_server YAML (yaml-cpp), PNG (libpng), PGM, OctoMap, CSV.

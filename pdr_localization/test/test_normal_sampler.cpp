@@ -62,20 +62,5 @@ TEST(WrapAngle, FastPathKeepsInRangeValuesAndWrapsOthers) {
   EXPECT_NEAR(wrapAngle(-7.0), -7.0 + 2.0 * M_PI, 1e-12);
 }
 
-TEST(SinCos, AgreesWithLibm) {
-  double worst = 0.0;
-  for (int k = -200000; k <= 200000; ++k) {
-    const double a = k * 1.7e-4 + 1e-9 * (k % 7);  // [-34, 34] rad: headings plus offsets
-    double s, c;
-    sinCos(a, s, c);
-    worst = std::max(worst, std::max(std::fabs(s - std::sin(a)), std::fabs(c - std::cos(a))));
-  }
-  EXPECT_LT(worst, 3e-14);  // the polynomials' truncation bound 2.1e-14, plus rounding
-  double s, c;
-  sinCos(M_PI / 2.0, s, c);
-  EXPECT_NEAR(s, 1.0, 1e-16);
-  EXPECT_NEAR(c, 6.123233995736766e-17, 1e-20);  // the double pi/2 is short by this
-}
-
 }  // namespace
 }  // namespace pdr_localization

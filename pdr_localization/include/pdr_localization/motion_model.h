@@ -47,10 +47,6 @@ struct Particle {
 // of other values is out of line.
 double wrapAngleReduce(double a);
 inline double wrapAngle(double a) { return a >= -M_PI && a < M_PI ? a : wrapAngleReduce(a); }
-// sin and cos of a together (|a| < 1e6): reduction to [-pi/4, pi/4] by multiples of pi/2 and
-// degree-13/14 Taylor polynomials, within 3e-14 of std::sin / std::cos there (tested); about
-// twice as fast as libm's sincos, which was the largest cost of a particle's move.
-void sinCos(double a, double& s, double& c);
 
 class MotionModel {
  public:

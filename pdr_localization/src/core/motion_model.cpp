@@ -5,55 +5,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "pdr_fusion/sin_cos.h"
+
 namespace pdr_localization {
-namespace {
-
-// sinCos, inlined into the particle loop (an exported function is called through the PLT).
-[[gnu::always_inline]] inline void sinCosInline(double a, double& s, double& c) {
-  // pi/2 split in three parts (Cody-Waite) so that r = a - k pi/2 keeps full precision.
-  constexpr double kTwoOverPi = 0.63661977236758134308;
-  constexpr double kP1 = 1.5707963267341256e+00;
-  constexpr double kP2 = 6.0771005065061922e-11;
-  constexpr double kP3 = 2.0222662487959506e-21;
-  const double k = std::floor(a * kTwoOverPi + 0.5);  // nearest multiple (ties up)
-  const double r = ((a - k * kP1) - k * kP2) - k * kP3;
-  const double r2 = r * r;
-  // Taylor series to r^13 and r^14: the first omitted terms are below (pi/4)^15 / 15! = 2.1e-14
-  // and (pi/4)^16 / 16! = 1.0e-15 (a 1e-14 relative error on a step is 1e-14 m).
-  const double sr =
-      r * (1.0 +
-           r2 * (-1.0 / 6 +
-                 r2 * (1.0 / 120 + r2 * (-1.0 / 5040 +
-                                         r2 * (1.0 / 362880 + r2 * (-1.0 / 39916800 +
-                                                                    r2 * (1.0 / 6227020800.0)))))));
-  const double cr =
-      1.0 +
-      r2 * (-0.5 + r2 * (1.0 / 24 +
-                         r2 * (-1.0 / 720 +
-                               r2 * (1.0 / 40320 +
-                                     r2 * (-1.0 / 3628800 + r2 * (1.0 / 479001600 +
-                                                                  r2 * (-1.0 / 87178291200.0)))))));
-  switch (static_cast<long long>(k) & 3) {
-    case 0:
-      s = sr;
-      c = cr;
-      break;
-    case 1:
-      s = cr;
-      c = -sr;
-      break;
-    case 2:
-      s = -sr;
-      c = -cr;
-      break;
-    default:
-      s = -cr;
-      c = sr;
-      break;
-  }
-}
-
-}  // namespace
 
 double wrapAngleReduce(double a) {
   if (a >= -M_PI && a < M_PI) return a;  // the common case, exactly as given
@@ -63,8 +17,6 @@ double wrapAngleReduce(double a) {
   r -= M_PI;
   return r >= M_PI ? r - two_pi : r;
 }
-
-void sinCos(double a, double& s, double& c) { sinCosInline(a, s, c); }
 
 std::string StepMotionConfig::validate() const {
   std::ostringstream e;
@@ -116,7 +68,7 @@ inline StepSigmas stepSigmas(const StepMotionConfig& config, const StepInput& st
   const double length = std::max(0.0, p.scale * (step.length + sigma.length * n01(rng)));
   const double heading = step.heading + p.heading_offset + sigma.heading * n01(rng);
   double sn, cs;
-  sinCosInline(heading, sn, cs);
+  pdr_fusion::sinCos(heading, sn, cs);
   p.x += length * cs;
   p.y += length * sn;
 }

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <typeinfo>
 
+#include "pdr_fusion/sin_cos.h"
+
 namespace pdr_localization {
 namespace {
 
@@ -358,7 +360,7 @@ std::vector<SmoothedPoint> ParticleFilter::smoothLineage(const std::vector<doubl
     for (std::size_t i = 0; i < nodes.size(); ++i) {
       if (w[i] == 0.0) continue;
       double s, c;
-      sinCos(nodes[i].offset, s, c);
+      pdr_fusion::sinCos(nodes[i].offset, s, c);
       sw += w[i];
       sx += w[i] * nodes[i].x;
       sy += w[i] * nodes[i].y;
