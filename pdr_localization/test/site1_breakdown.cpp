@@ -4,7 +4,6 @@
 // low-passed gravity direction). For each walk: steps, the time of the first step after the first
 // waypoint, the least-squares scale and rotation of the track onto the waypoints, and the oracle
 // (rotation only) errors. Usage: site1_breakdown DATASET_DIR [--model weinberg|fuzzy|...]
-#include <dirent.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -24,20 +23,6 @@
 using namespace pdr_localization;
 
 namespace {
-
-std::vector<std::string> traceIds(const std::string& site) {
-  std::vector<std::string> ids;
-  DIR* d = opendir((site + "/traces").c_str());
-  if (!d) return ids;
-  while (dirent* e = readdir(d)) {
-    const std::string n = e->d_name, suffix = ".imu.csv";
-    if (n.size() > suffix.size() && n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0)
-      ids.push_back(n.substr(0, n.size() - suffix.size()));
-  }
-  closedir(d);
-  std::sort(ids.begin(), ids.end());
-  return ids;
-}
 
 // Track positions (relative to start) at the later waypoints.
 std::vector<Eigen::Vector2d> atWaypoints(const std::vector<StepInput>& steps,
@@ -253,7 +238,7 @@ int main(int argc, char** argv) {
   std::printf(
       "id steps naive first_step_delay init_t own_scale own_rot_err naive_scale own_med naive_med "
       "own_sim_med naive_sim_med\n");
-  for (const std::string& id : traceIds(site)) {
+  for (const std::string& id : io::listTraceIds(site + "/traces", ".imu.csv")) {
     const auto r = pdr_driver::readImuCsv(site + "/traces/" + id + ".imu.csv");
     if (!r.ok) {
       std::fprintf(stderr, "%s\n", r.error.c_str());

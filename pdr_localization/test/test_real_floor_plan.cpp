@@ -1,7 +1,6 @@
 // The real floor plan of ../shared/datasets/indoor-location-site1-f1 (skipped when absent): the map
 // loads with the size the dataset documents and the surveyed waypoints lie in free space. When step
 // CSVs exist (PDR_STEPS_DIR/<id>.steps.csv), the filter is scored at the waypoints.
-#include <dirent.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -27,20 +26,7 @@ std::string datasetsDir() {
 const std::string kSite = datasetsDir() + "/indoor-location-site1-f1";
 
 std::vector<std::string> traceIds() {
-  std::vector<std::string> ids;
-  DIR* d = opendir((kSite + "/traces").c_str());
-  if (!d) return ids;
-  while (dirent* e = readdir(d)) {
-    const std::string n = e->d_name;
-    const std::string suffix = ".waypoints.csv";
-    if (n.size() > suffix.size() &&
-        n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0) {
-      ids.push_back(n.substr(0, n.size() - suffix.size()));
-    }
-  }
-  closedir(d);
-  std::sort(ids.begin(), ids.end());
-  return ids;
+  return io::listTraceIds(kSite + "/traces", ".waypoints.csv");
 }
 
 // Share of the surveyed waypoints lying in free cells of the map.

@@ -11,7 +11,6 @@
 // rotation (an oracle). Errors at the later surveyed points. Goal (issue 7): filter median <=
 // 2 m and below the oracle dead reckoning; for scale, a naive step counter with Weinberg lengths
 // and the oracle scores 2.1 m median, 5.2 m p90.
-#include <dirent.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -32,20 +31,6 @@ namespace {
 std::string datasetsDir() {
   const char* env = std::getenv("PDR_DATASETS_DIR");
   return env && *env ? env : PDR_DATASETS_DIR;
-}
-
-std::vector<std::string> traceIds(const std::string& site) {
-  std::vector<std::string> ids;
-  DIR* d = opendir((site + "/traces").c_str());
-  if (!d) return ids;
-  while (dirent* e = readdir(d)) {
-    const std::string n = e->d_name, suffix = ".imu.csv";
-    if (n.size() > suffix.size() && n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0)
-      ids.push_back(n.substr(0, n.size() - suffix.size()));
-  }
-  closedir(d);
-  std::sort(ids.begin(), ids.end());
-  return ids;
 }
 
 // Our steps from the recording: OfflineRunner without a map, handheld placement, the heading
@@ -136,7 +121,7 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
   long traces = 0, failed = 0;
   std::vector<double> dr_height;  // the height model's oracle dead reckoning (the former bar)
   long waypoints_total = 0, on_walkways = 0, in_shops = 0;
-  for (const std::string& id : traceIds(site)) {
+  for (const std::string& id : io::listTraceIds(site + "/traces", ".imu.csv")) {
     std::string error;
     Walk w;
     w.csv = site + "/traces/" + id + ".imu.csv";

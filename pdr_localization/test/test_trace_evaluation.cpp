@@ -53,6 +53,18 @@ TEST(TraceEvaluation, StepCsvColumnsByNameAndErrorsWithLineAndColumn) {
             std::string::npos);
 }
 
+TEST(TraceEvaluation, TraceIdsAreTheSortedStemsOfTheFilesWithTheSuffix) {
+  TempDir dir;
+  for (const char* name : {"b2.waypoints.csv", "a1.waypoints.csv", "a1.imu.csv", "notes.txt",
+                           ".waypoints.csv", "c3.waypoints.csv.bak"})
+    writeText(dir.file(name), "t,x,y\n");
+  EXPECT_EQ(io::listTraceIds(dir.path(), ".waypoints.csv"),
+            (std::vector<std::string>{"a1", "b2"}));
+  EXPECT_EQ(io::listTraceIds(dir.path(), ".imu.csv"), std::vector<std::string>{"a1"});
+  const std::string e = errorOf([&] { io::listTraceIds(dir.file("absent"), ".imu.csv"); });
+  EXPECT_NE(e.find(dir.file("absent") + ": cannot open folder"), std::string::npos) << e;
+}
+
 TEST(TraceEvaluation, InterpolationAndPercentiles) {
   const std::vector<TrackPoint> track{{0.0, 0.0, 0.0}, {2.0, 4.0, 2.0}, {3.0, 4.0, 3.0}};
   EXPECT_TRUE(interpolateTrack(track, 1.0).isApprox(Eigen::Vector2d(2.0, 1.0)));

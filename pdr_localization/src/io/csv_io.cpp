@@ -1,7 +1,9 @@
 #include "pdr_localization/io/csv_io.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -101,6 +103,23 @@ std::vector<Waypoint> readWaypointCsv(const std::string& path) {
   std::vector<Waypoint> wps;
   for (const auto& r : readColumns(path, {"t", "x", "y"}, {})) wps.push_back({r[0], r[1], r[2]});
   return wps;
+}
+
+std::vector<std::string> listTraceIds(const std::string& folder, const std::string& suffix) {
+  std::error_code ec;
+  std::filesystem::directory_iterator it(folder, ec);
+  if (ec) throw MapError(folder + ": cannot open folder (" + ec.message() + ")");
+  std::vector<std::string> ids;
+  for (; it != std::filesystem::directory_iterator(); it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() > suffix.size() &&
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
+      ids.push_back(name.substr(0, name.size() - suffix.size()));
+    }
+  }
+  if (ec) throw MapError(folder + ": cannot read folder (" + ec.message() + ")");
+  std::sort(ids.begin(), ids.end());
+  return ids;
 }
 
 }  // namespace io

@@ -1,5 +1,4 @@
 // pdr_localize_trace: the filter over recorded step events on a map, scored at surveyed waypoints.
-#include <dirent.h>
 
 #include <algorithm>
 #include <cmath>
@@ -90,19 +89,7 @@ int main(int argc, char** argv) {
     if (single) {
       runs.emplace_back(steps, waypoints);
     } else {
-      DIR* d = opendir((dataset + "/traces").c_str());
-      if (!d) throw io::MapError(dataset + "/traces: cannot open folder");
-      std::vector<std::string> ids;
-      while (dirent* e = readdir(d)) {
-        const std::string n = e->d_name;
-        const std::string suffix = ".waypoints.csv";
-        if (n.size() > suffix.size() &&
-            n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0) {
-          ids.push_back(n.substr(0, n.size() - suffix.size()));
-        }
-      }
-      closedir(d);
-      std::sort(ids.begin(), ids.end());
+      const std::vector<std::string> ids = io::listTraceIds(dataset + "/traces", ".waypoints.csv");
       long missing = 0;
       for (const auto& id : ids) {
         const std::string s = steps_dir + "/" + id + ".steps.csv";

@@ -16,6 +16,10 @@ namespace io {
 std::vector<StepInput> readStepCsv(const std::string& path);
 // Surveyed waypoints: columns t [s], x [m], y [m].
 std::vector<Waypoint> readWaypointCsv(const std::string& path);
+// The traces of a recorded data set: the names of the files in `folder` that end in `suffix`
+// (e.g. ".waypoints.csv"), the suffix removed, sorted. Throws MapError naming the folder when it
+// cannot be read.
+std::vector<std::string> listTraceIds(const std::string& folder, const std::string& suffix);
 
 }  // namespace io
 }  // namespace pdr_localization
