@@ -325,10 +325,15 @@ TEST(StepDetector, APivotStepsSwingsAreCountedFromHeelStrikeToHeelStrike) {
 
 // A walk at `f` Hz whose pelvis moves at a mean 1.2 m/s with a +-0.15 m/s oscillation per step,
 // then (stop = true) decelerates to rest over one step period from t_stop on (the closing step)
-// and stands still; or (stop = false) the oscillation just ends at the same speed.
-std::vector<StepEvent> runStop(StepDetector& d, bool stop, double f = 1.8, double t_stop = 10.0) {
+// and stands still; or (stop = false) the oscillation just ends at the same speed. The walk is
+// along the world x axis; with `yaw_rate` the walker turns on the spot at that rate from t_stop
+// on for 2 s (a pause in a U-turn): the world acceleration a reaches the detector in the
+// turning heading frame, forward a cos(psi) and lateral -a sin(psi).
+std::vector<StepEvent> runStop(StepDetector& d, bool stop, double f = 1.8, double t_stop = 10.0,
+                               double yaw_rate = 0.0) {
   std::vector<StepEvent> out;
   const double dt = 0.01, period = 1.0 / f, speed = 1.2;
+  double psi = 0.0;
   for (int i = 0; i <= static_cast<int>((t_stop + 5.0) / dt); ++i) {
     const double t = i * dt;
     StepInput in;
@@ -340,9 +345,13 @@ std::vector<StepEvent> runStop(StepDetector& d, bool stop, double f = 1.8, doubl
     } else if (stop && t < t_stop + period) {
       a = -speed / period;
     }
-    in.forward_accel = a;
+    in.yaw_rate = t >= t_stop && t < t_stop + 2.0 ? yaw_rate : 0.0;
+    if (i > 0) psi += in.yaw_rate * dt;
+    in.forward_accel = a * std::cos(psi);
+    in.lateral_accel = -a * std::sin(psi);
     in.vertical_accel = a;
     in.specific_force_norm = kG + a;
+    in.heading = psi;
     in.moving_index = t < t_stop + 2.0 ? 1.0 : -1.0;
     d.update(in, out);
   }
@@ -531,6 +540,32 @@ TEST(StepDetector, TheReturnToRestIsRecognisedWhileStandingWithoutTheSlowPeakRul
   ASSERT_EQ(steps.size(), base.size() + 1);
   EXPECT_NEAR(steps.back().t, steps[steps.size() - 2].t + period, 0.1 * period);
   for (std::size_t i = 1; i < steps.size(); ++i) EXPECT_EQ(steps[i].index, i);
+}
+
+TEST(StepDetector, NoClosingStepIsInferredWhileTurningOnTheSpot) {
+  // The stop rules read the heading frame's velocities; while the walker turns on the spot the
+  // forward one falls as the heading turns away from the motion and the lateral one swings with
+  // the rotation, with no closing step (the real walks: pauses of 2 s in U-turns with no
+  // footstep, where the stop's trough and sway were seen). The trough rule, as in
+  // TheFiltersReturnToRestAfterAStopIsNoStepButTheClosingStepIsCounted (slow peaks at half a
+  // period).
+  StepDetectorConfig cfg;
+  cfg.stop_slow_fraction = 0.5;
+  StepDetector straight{cfg};
+  const auto stopped = runStop(straight, true);
+  EXPECT_EQ(straight.closingSteps(), 1u);  // a straight stop: its closing step is inferred
+  ASSERT_GE(stopped.size(), 16u);
+  // Turning at 1.5 rad/s (86 deg/s, above turn_min_rate; a U-turn averages about 2 rad/s)
+  // through the closing step's window: the same deceleration, no closing step; the walking
+  // steps are the same.
+  StepDetector turning{cfg};
+  const auto turned = runStop(turning, true, 1.8, 10.0, 1.5);
+  EXPECT_EQ(turning.closingSteps(), 0u);
+  EXPECT_EQ(turned.size() + 1, stopped.size());
+  // Turning slower than turn_min_rate (0.7 rad/s): a stop as any other.
+  StepDetector slow{cfg};
+  runStop(slow, true, 1.8, 10.0, 0.5);
+  EXPECT_EQ(slow.closingSteps(), 1u);
 }
 
 }  // namespace

@@ -300,6 +300,7 @@ class StepDetector {
   std::deque<double> sways_;
   double sway_median_ = 0.0;
   double after_opposite_ = 0.0, after_vel_min_ = 0.0, after_rise_ = 0.0, after_until_ = 0.0;
+  double after_turn_ = 0.0, after_span_ = 0.0;  // |yaw| integral [rad] and time over that window
   // Standing still: the recent |f| samples (t, |f|), the walking steps' |f| deviation.
   SlidingWindow<std::pair<double, double>> force_window_;
   std::deque<double> activities_;

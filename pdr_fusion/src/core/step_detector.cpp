@@ -162,6 +162,7 @@ void StepDetector::reset() {
   sway_median_ = 0.0;
   step_side_ = 0.0;
   after_until_ = 0.0;
+  after_turn_ = after_span_ = 0.0;
   closing_check_ = closing_done_ = false;
   closing_inferred_t_ = 0.0;
   last_taken_.reset();
@@ -303,6 +304,10 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
       after_opposite_ = std::max(after_opposite_, -step_side_ * lat_vel_);
       after_vel_min_ = std::min(after_vel_min_, vel_);
       after_rise_ = std::max(after_rise_, vel_ - after_vel_min_);
+      if (dt > 0.0) {
+        after_turn_ += std::abs(in.yaw_rate) * dt;
+        after_span_ += dt;
+      }
     }
   }
   hvar_ = in.heading_variance;
@@ -312,13 +317,18 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
   // deceleration followed that step without a peak (see the header).
   if (closing_check_ && in.t - last_step_t_ > config_.max_step_interval) {
     closing_check_ = false;
+    // Not while turning on the spot (see the header): the heading frame's forward velocity then
+    // falls as the heading turns away from the motion, and its lateral velocity swings with the
+    // rotation, with no closing step. Turning as for the pivot steps: the mean |yaw rate| over
+    // the closing step's window at least turn_min_rate.
+    const bool turning = after_span_ > 0.0 && after_turn_ / after_span_ >= config_.turn_min_rate;
     // The closing step's weight shift without a deep deceleration (see the header).
     const bool sway = config_.stop_sway_fraction > 0.0 &&
                       config_.method != StepMethod::VerticalAcceleration && sways_.size() >= 3 &&
                       step_side_ != 0.0 &&
                       after_opposite_ >= config_.stop_sway_fraction * sway_median_ &&
                       after_rise_ >= config_.min_amplitude_velocity;
-    if ((stopDeceleration() || sway) && last_taken_ && periods_.size() >= 3) {
+    if ((stopDeceleration() || sway) && !turning && last_taken_ && periods_.size() >= 3) {
       const double running = medianOf(periods_);
       StepEvent e = *last_taken_;
       e.t = last_step_t_ + running;
@@ -419,6 +429,7 @@ void StepDetector::update(const StepInput& in, std::vector<StepEvent>& emitted) 
     after_opposite_ = 0.0;
     after_vel_min_ = vel_;
     after_rise_ = 0.0;
+    after_turn_ = after_span_ = 0.0;
     after_until_ = steady ? in.t + 1.5 * medianOf(periods_) : in.t;
     closing_done_ = false;
     last_taken_ = e;
