@@ -81,6 +81,11 @@
 //     since the step (the closing step's forward motion), the closing step is inferred in the
 //     same way. A walker standing after a seen closing step re-centres the pelvis, mostly a swing
 //     of 0.1-0.5 of the walking sway. Forward velocity only.
+// Neither closing-step rule applies when the walker turned through the closing step's window
+// (the 1.5 running periods after the last step): mean |yaw rate| there at least turn_min_rate,
+// as for the pivot steps. Both read the heading frame's velocities, and while the walker turns
+// on the spot (a pause in a U-turn) the forward one falls as the heading turns away from the
+// motion and the lateral one swings with the rotation, with no closing step taken.
 // A peak whose top came before a closing step was inferred, but that was confirmed only after it
 // (a slow closing step's own late peak), is that closing step and is not counted again.
 // Standing still: the return to rest does not always fall slowly (the hysteresis is small
@@ -138,7 +143,8 @@ struct StepDetectorConfig {
   double turn_fill_ratio = 1.75;     // [-] 0 or [1, turn_fill_max_ratio): of the running period
   double turn_fill_max_ratio = 3.0;  // [-] (turn_fill_ratio, 5]
   double turn_steady_ratio = 1.25;   // [-] [1, 3]: the period before, of the running period
-  double turn_min_rate = 0.7;        // [rad/s] (0, 10]: mean |yaw rate| over the interval
+  double turn_min_rate = 0.7;        // [rad/s] (0, 10]: mean |yaw rate| over the interval (and
+                                     // over a closing step's window: no closing step in turns)
   // End of a walk (see above; forward velocity only). A peak confirmed (fallen by the hysteresis)
   // more than stop_slow_fraction x the running period after its top is no heel strike; 0 = off.
   double stop_slow_fraction = 0.75;  // [-] 0 or [0.3, 3]
