@@ -147,8 +147,9 @@ TEST(Rviz, DrawsTheMapAndThePath) {
   } stop_play{(dir / "play.pid").string()};
 
   size_t path_pixels = 0, free_pixels = 0, wall_pixels = 0, previous_path_pixels = 0;
-  // The replay takes about 9 s; rviz draws what it has received: wait up to 90 s.
-  for (int attempt = 0; attempt < 45 && ros::ok(); ++attempt) {
+  // The replay takes about 9 s; rviz draws what it has received: wait up to 180 s (software
+  // OpenGL on a machine loaded by parallel builds once had the map still undrawn after 90 s).
+  for (int attempt = 0; attempt < 90 && ros::ok(); ++attempt) {
     ros::WallDuration(2.0).sleep();
     if (!screenshot(ppm, shot_log) || !image.load(ppm)) {
       ++failed_shots;
