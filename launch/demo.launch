@@ -27,7 +27,7 @@
   </include>
 
   <node pkg="rosbag" type="record" name="record" if="$(eval record != '')"
-        args="-O $(arg record) pdr/pose pdr/steps pdr/step_events pdr/odom pdr/path particlecloud imu/data imu/heading imu/calibration pdr/forward_velocity pdr/moving_index tf tf_static map"/>
+        args="-O $(arg record) pdr/pose pdr/steps pdr/step_events pdr/odom pdr/path pdr/smoothed_path particlecloud imu/data imu/heading imu/calibration pdr/forward_velocity pdr/moving_index tf tf_static map"/>
   <!-- Step markers with their lengths and the IMU's tilt, for pdr.rviz. -->
   <node pkg="pdr_launch" type="rviz_markers" name="rviz_markers" if="$(arg rviz)"/>
   <node pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/pdr.rviz" if="$(arg rviz)"/>

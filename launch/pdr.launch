@@ -27,6 +27,8 @@
   <arg name="initial_y" default="0.0"/>
   <arg name="initial_yaw" default="0.0"/>
   <arg name="max_particles" default="2000"/>
+  <arg name="smooth" default="false"/>               <!-- true: pdr/smoothed_path in rviz too -->
+  <arg name="smooth_period" default="5.0"/>          <!-- [s] of walk between its recomputations -->
   <arg name="mount_x" default="0.0"/>
   <arg name="mount_y" default="0.0"/>
   <arg name="mount_z" default="1.0"/>                <!-- [m] a belt IMU sits about 1 m high -->

@@ -38,6 +38,8 @@
   <arg name="initial_yaw" default="0.0"/>
   <arg name="max_particles" default="2000"/>
   <arg name="seed" default="1"/>
+  <arg name="smooth" default="false"/>        <!-- true: pdr/smoothed_path (the track smoothed over the walk) -->
+  <arg name="smooth_period" default="5.0"/>   <!-- [s] of walk between its recomputations -->
   <!-- Frame names: several walkers on one master share `map` and prefix their own frames. -->
   <arg name="frame_prefix" default=""/>
   <!-- The IMU's pose on the walker (base_link -> imu_link). -->
@@ -116,6 +118,8 @@
     <param name="initial_pose_a" value="$(arg initial_yaw)"/>
     <param name="max_particles" value="$(arg max_particles)"/>
     <param name="seed" value="$(arg seed)"/>
+    <param name="smooth" value="$(arg smooth)"/>
+    <param name="smooth_period" value="$(arg smooth_period)"/>
     <group if="$(arg magnetic_heading)">
       <param name="heading_offset_prior" value="true"/>
       <param name="heading_offset_mean" value="$(arg map_magnetic_offset)"/>

@@ -15,6 +15,7 @@
   <arg name="initial_x" default="0.0"/>
   <arg name="initial_y" default="0.0"/>
   <arg name="initial_yaw" default="0.0"/>
+  <arg name="smooth" default="false"/>  <!-- rerun: also pdr/smoothed_path (complete once the bag ends) -->
 
   <param name="use_sim_time" value="true"/>
 
@@ -35,6 +36,7 @@
       <arg name="initial_x" value="$(arg initial_x)"/>
       <arg name="initial_y" value="$(arg initial_y)"/>
       <arg name="initial_yaw" value="$(arg initial_yaw)"/>
+      <arg name="smooth" value="$(arg smooth)"/>
     </include>
   </group>
   <!-- Step markers with their lengths and the IMU's tilt, for pdr.rviz. -->

@@ -29,7 +29,8 @@ add_library(pdr_localization_core
   src/core/motion_model.cpp
   src/core/particle_filter.cpp
   src/core/dead_reckoning.cpp
-  src/core/trace_evaluation.cpp)
+  src/core/trace_evaluation.cpp
+  src/core/smoothed_track.cpp)
 target_include_directories(pdr_localization_core PUBLIC include)
 target_link_libraries(pdr_localization_core PUBLIC Eigen3::Eigen)
 
@@ -49,7 +50,8 @@ add_library(pdr_localization_ros
   src/ros/conversions.cpp
   src/ros/map_loader_ros.cpp
   src/ros/dead_reckoning_ros.cpp
-  src/ros/particle_filter_ros.cpp)
+  src/ros/particle_filter_ros.cpp
+  src/ros/smoothed_path_ros.cpp)
 target_include_directories(pdr_localization_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(pdr_localization_ros PUBLIC pdr_localization_io pdr_localization_core
   ${catkin_LIBRARIES})
@@ -122,7 +124,7 @@ endforeach()
 
 if(CATKIN_ENABLE_TESTING)
   foreach(t map_loading grid_traversal wall_map particle_filter dead_reckoning octomap_io
-      real_floor_plan trace_evaluation normal_sampler)
+      real_floor_plan trace_evaluation normal_sampler smoothed_track)
     catkin_add_gtest(test_${t} test/test_${t}.cpp)
     target_link_libraries(test_${t} pdr_localization_io pdr_localization_core PNG::PNG gtest_main)
     target_compile_definitions(test_${t} PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}"
@@ -188,6 +190,8 @@ if(CATKIN_ENABLE_TESTING)
     PDR_MAPS_DIR="${PDR_PKG_REAL}/../maps")
   add_dependencies(test_offline_equals_live pdr_offline particle_filter pdr_simulate attitude_node
     step_node step_length_node ${catkin_EXPORTED_TARGETS})
+  # The same with the particle filter's ~smooth: pdr/smoothed_path against smoothed.csv.
+  add_rostest(test/offline_equals_live_smooth.test DEPENDENCIES test_offline_equals_live)
 endif()
 
 option(PDR_BUILD_BENCH "Build the Google Benchmark programs" OFF)

@@ -7,6 +7,9 @@
 // kept, pruned, and the smoothed track computed at the end), 2 the same with every node kept
 // (prune_lineage off: the memory bound of 16 bytes per particle per step). Counters lineage_MB
 // (peak) and lineage_end_MB.
+// BM_SmoothedTrack: one smoothedTrack() call, dated by the steps' stamps (what the node's ~smooth
+// does at each recomputation before building the message), after the first `steps` steps of the
+// same walk with `particles` particles (the run up to there is outside the timing).
 // Built only with -DPDR_BUILD_BENCH=ON.
 #include <benchmark/benchmark.h>
 
@@ -95,6 +98,45 @@ BENCHMARK(BM_OfflineHourWalk)
     ->Args({5000, 2})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
+
+void BM_SmoothedTrack(benchmark::State& state) {
+  const Walk& walk = hourWalk();
+  const auto grid =
+      std::make_shared<OccupancyGrid>(io::loadMap(PDR_MAPS_DIR "/exhibition_hall.yaml").grid);
+  offline::OfflineConfig config;
+  config.step_length.rule_base = PDR_FUZZY_DEFAULT_BASE;
+  config.filter.max_particles = static_cast<int>(state.range(0));
+  config.initial.has_position = config.initial.has_yaw = true;
+  config.initial.x = walk.start.x();
+  config.initial.y = walk.start.y();
+  config.initial.yaw = walk.start_yaw;
+  config.seed = 1;
+  config.filter.keep_lineage = true;
+  offline::OfflineRunner runner(config, grid);
+  const std::size_t steps = static_cast<std::size_t>(state.range(1));
+  for (const auto& s : walk.samples) {
+    if (runner.steps().size() >= steps) break;
+    runner.addSample(s);
+  }
+  std::size_t points = 0;
+  for (auto _ : state) {
+    const auto track = runner.smoothedPoses();
+    points = track.size();
+    benchmark::DoNotOptimize(track.back());
+  }
+  state.counters["steps"] = static_cast<double>(runner.steps().size());
+  state.counters["points"] = static_cast<double>(points);
+  state.counters["particles"] = static_cast<double>(runner.filter()->particles().size());
+  state.counters["lineage_MB"] = runner.filter()->lineageBytes() / 1e6;
+}
+BENCHMARK(BM_SmoothedTrack)
+    ->Args({2000, 300})
+    ->Args({2000, 1000})
+    ->Args({2000, 5000})
+    ->Args({5000, 300})
+    ->Args({5000, 1000})
+    ->Args({5000, 5000})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

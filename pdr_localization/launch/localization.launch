@@ -8,6 +8,8 @@
   <arg name="unknown_heading" default="false" doc="initialpose gives the position only"/>
   <arg name="particles" default="5000"/>
   <arg name="seed" default="0"/>
+  <arg name="smooth" default="false" doc="also pdr/smoothed_path: the track smoothed over the walk so far"/>
+  <arg name="smooth_period" default="5.0" doc="[s] of walk between the smoothed track's recomputations"/>
 
   <node pkg="pdr_localization" type="map_loader" name="map_loader">
     <param name="map_file" value="$(arg map)"/>
@@ -20,5 +22,7 @@
     <param name="max_particles" value="$(arg particles)"/>
     <param name="unknown_heading" value="$(arg unknown_heading)"/>
     <param name="seed" value="$(arg seed)"/>
+    <param name="smooth" value="$(arg smooth)"/>
+    <param name="smooth_period" value="$(arg smooth_period)"/>
   </node>
 </launch>

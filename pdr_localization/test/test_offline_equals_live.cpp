@@ -10,16 +10,25 @@
 // offline agree bit for bit; what is left is the CSV's 12 significant digits (1e-10 m on this
 // 40 m floor, 1e-9 s on 10^2 s stamps, 1e-12 m on a step length): 1e-8 m / 1e-8 s / 1e-10 m leave
 // a margin over that rounding and nothing else.
+// With the test's ~smooth (offline_equals_live_smooth.test: the node's ~smooth on, pdr_offline
+// --smooth): also the live pdr/smoothed_path once the input has stopped equals smoothed.csv (same
+// tolerances; its stamps are the steps' through double seconds, to 1 us), the paths published
+// during the walk are the dated track so far and come at most once per ~smooth_period of step
+// time, and the service publish_smoothed_path publishes it again.
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <gtest/gtest.h>
+#include <nav_msgs/Path.h>
 #include <pdr_msgs/Step.h>
 #include <ros/ros.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/MagneticField.h>
+#include <std_srvs/Trigger.h>
 #include <tf2/utils.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -74,12 +83,14 @@ int subscriberCount(const std::string& topic) {
 TEST(OfflineEqualsLive, SameStepsAndFinalPose) {
   const std::string dir = ::testing::TempDir() + "offline_equals_live";
   ASSERT_EQ(run("mkdir -p " + dir), 0);
+  const bool smooth = ros::NodeHandle("~").param("smooth", false);
   const std::string bag_path = dir + "/loop.bag";
   ASSERT_EQ(run(std::string(PDR_SIMULATE_EXE) + " --scenario loop --seed 3 --out " + bag_path), 0);
   ASSERT_EQ(run(std::string(PDR_OFFLINE_EXE) + " --input " + bag_path + " --format bag --out " +
                 dir + "/offline --map " + PDR_MAPS_DIR +
                 "/exhibition_hall.yaml --initial-pose 20,3,1.5708 --particles 2000 --seed 7"
-                " --mag-observation 1.5708,0.5"),
+                " --mag-observation 1.5708,0.5" +
+                (smooth ? " --smooth" : "")),
             0);
   // The field direction of each offline step (steps.csv has no column for it): result.bag.
   std::vector<pdr_msgs::Step> off_bag_steps;
@@ -95,6 +106,10 @@ TEST(OfflineEqualsLive, SameStepsAndFinalPose) {
   ASSERT_EQ(off_poses.size(), off_steps.size() + 1);
 
   ros::NodeHandle nh;
+  std::vector<nav_msgs::Path> smoothed_paths;
+  auto smoothed_sub = nh.subscribe<nav_msgs::Path>(
+      "pdr/smoothed_path", 100,
+      [&](const nav_msgs::Path::ConstPtr& m) { smoothed_paths.push_back(*m); });
   std::vector<pdr_msgs::Step> live_steps;
   geometry_msgs::PoseWithCovarianceStamped last_pose;
   int poses = 0, oriented = 0;
@@ -185,6 +200,92 @@ TEST(OfflineEqualsLive, SameStepsAndFinalPose) {
   EXPECT_NEAR(last_pose.pose.pose.position.y, fin[2], 1e-8);
   EXPECT_NEAR(std::remainder(yaw - fin[3], 2.0 * M_PI), 0.0, 1e-8);
   EXPECT_NEAR(last_pose.pose.covariance[0], fin[4], 1e-8);
+  if (!smooth) {
+    EXPECT_TRUE(smoothed_paths.empty()) << "pdr/smoothed_path published without ~smooth";
+    return;
+  }
+
+  // The input has stopped: within ~smooth_idle (+ the idle timer's quarter period) the node
+  // publishes the whole walk's smoothed track.
+  const auto off_smoothed = readCsv(dir + "/offline/smoothed.csv");
+  ASSERT_EQ(off_smoothed.size(), off_steps.size() + 1);
+  ASSERT_TRUE(waitFor(
+      [&] {
+        return !smoothed_paths.empty() && smoothed_paths.back().poses.size() == off_smoothed.size();
+      },
+      20))
+      << "no pdr/smoothed_path of " << off_smoothed.size() << " poses after the input stopped";
+  const nav_msgs::Path fin_smoothed = smoothed_paths.back();
+  EXPECT_EQ(fin_smoothed.header.frame_id, "map");
+  double max_from_causal = 0.0;
+  for (std::size_t k = 0; k < off_smoothed.size(); ++k) {
+    const auto& p = fin_smoothed.poses[k];
+    EXPECT_NEAR(p.pose.position.x, off_smoothed[k][1], 1e-8) << "pose " << k;
+    EXPECT_NEAR(p.pose.position.y, off_smoothed[k][2], 1e-8) << "pose " << k;
+    EXPECT_NEAR(std::remainder(tf2::getYaw(p.pose.orientation) - off_smoothed[k][3], 2.0 * M_PI),
+                0.0, 1e-8)
+        << "pose " << k;
+    // Pose 0 is the initialisation: dated when the node started, offline by the first sample.
+    if (k > 0) {
+      EXPECT_NEAR(p.header.stamp.toSec(), off_smoothed[k][0], 1e-6) << "pose " << k;
+      EXPECT_NEAR((p.header.stamp - live_steps[k - 1].event.header.stamp).toSec(), 0.0, 1e-6)
+          << "pose " << k;
+    }
+    max_from_causal = std::max(max_from_causal, std::hypot(off_smoothed[k][1] - off_poses[k][1],
+                                                           off_smoothed[k][2] - off_poses[k][2]));
+  }
+  // Not the causal track under another name.
+  EXPECT_GT(max_from_causal, 1e-3);
+
+  // During the walk: each path is the dated track up to a step (one pose per step so far), and
+  // a recomputation came at the first step at least ~smooth_period of step time after the one
+  // before (or earlier: when no step came for ~smooth_idle wall seconds, rare at this rate).
+  const double period = ros::NodeHandle("~").param("smooth_period", 10.0);
+  const double walk =
+      (live_steps.back().event.header.stamp - live_steps.front().event.header.stamp).toSec();
+  int during = 0;
+  bool have_previous = false;
+  ros::Time previous;
+  for (const nav_msgs::Path& path : smoothed_paths) {
+    ASSERT_FALSE(path.poses.empty());
+    const std::size_t n = path.poses.size();
+    ASSERT_LE(n, off_smoothed.size());
+    if (n == 1) continue;  // the initialisation's
+    ++during;
+    const ros::Time at = live_steps[n - 2].event.header.stamp;
+    EXPECT_NEAR((path.poses.back().header.stamp - at).toSec(), 0.0, 1e-6) << "path " << during;
+    EXPECT_EQ(path.header.stamp, path.poses.back().header.stamp);
+    if (have_previous) {
+      // No step between the two was due (one period after the previous) without triggering.
+      for (const auto& st : live_steps) {
+        const ros::Time t = st.event.header.stamp;
+        if (t > previous && t < at) {
+          EXPECT_LT((t - previous).toSec(), period + 1e-6)
+              << "a step at " << t << " was due but no path came until " << at;
+        }
+      }
+    }
+    previous = at;
+    have_previous = true;
+  }
+  std::printf(
+      "[ FIGURE ] smoothed path, %zu poses, equal to smoothed.csv; up to %.2f m from the causal "
+      "track; %d publications during a %.1f s walk of %zu steps (period %.1f s)\n",
+      fin_smoothed.poses.size(), max_from_causal, during, walk, live_steps.size(), period);
+  EXPECT_LT(during, static_cast<int>(off_steps.size()) / 5) << "recomputed far too often";
+
+  // The service publishes it again (no step since: the same track).
+  ASSERT_TRUE(ros::service::waitForService("publish_smoothed_path", 5000));
+  std_srvs::Trigger trigger;
+  const std::size_t before = smoothed_paths.size();
+  ASSERT_TRUE(ros::service::call("publish_smoothed_path", trigger));
+  EXPECT_TRUE(trigger.response.success) << trigger.response.message;
+  ASSERT_TRUE(waitFor([&] { return smoothed_paths.size() > before; }, 10));
+  ASSERT_EQ(smoothed_paths.back().poses.size(), fin_smoothed.poses.size());
+  for (std::size_t k = 0; k < fin_smoothed.poses.size(); ++k) {
+    EXPECT_EQ(smoothed_paths.back().poses[k].pose.position.x,
+              fin_smoothed.poses[k].pose.position.x);
+  }
 }
 
 }  // namespace

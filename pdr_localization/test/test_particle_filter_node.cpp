@@ -1,5 +1,7 @@
 // Node interface: map_loader -> map, initialpose and steps in, pdr/pose, particlecloud, pdr/path,
-// pdr/odom and tf map -> odom -> base_link out, global_localization.
+// pdr/odom and tf map -> odom -> base_link out, global_localization. Without ~smooth (these
+// launch files leave it at its default, false) nothing on pdr/smoothed_path and no
+// publish_smoothed_path service.
 #include <geometry_msgs/PoseArray.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <gtest/gtest.h>
@@ -52,6 +54,8 @@ TEST(ParticleFilterNode, InitialPoseAndStepsGivePoseAndTf) {
   auto s2 = nh.subscribe("particlecloud", 10, &decltype(cloud)::cb, &cloud);
   auto s3 = nh.subscribe("pdr/path", 10, &decltype(path)::cb, &path);
   auto s4 = nh.subscribe("pdr/odom", 10, &decltype(odom)::cb, &odom);
+  Latest<nav_msgs::Path> smoothed;
+  auto s5 = nh.subscribe("pdr/smoothed_path", 10, &decltype(smoothed)::cb, &smoothed);
   tf2_ros::Buffer buffer;
   tf2_ros::TransformListener listener(buffer);
   auto init_pub = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("initialpose", 1, true);
@@ -166,6 +170,13 @@ TEST(ParticleFilterNode, InitialPoseAndStepsGivePoseAndTf) {
   }
   EXPECT_LT(min_x, 2.0);
   EXPECT_GT(max_x, 18.0);
+
+  // ~smooth off: no smoothed track, neither at the steps nor when they stopped (the idle
+  // publication would come within ~smooth_idle = 1 s), and no service to ask for one.
+  waitFor([] { return false; }, 2.0);
+  EXPECT_EQ(smoothed.count, 0) << "pdr/smoothed_path published without ~smooth";
+  EXPECT_EQ(s5.getNumPublishers(), 0u);
+  EXPECT_FALSE(ros::service::exists("publish_smoothed_path", false));
 }
 
 }  // namespace

@@ -64,7 +64,8 @@ struct ParticleFilterConfig {
 
   // Keep each particle's line of ancestors (its position and heading offset after every step and
   // the particle it was resampled from) for smoothedTrack(): a fixed-interval smoother by genealogy
-  // (Kitagawa 1996), for offline use (evaluation, an offline run). 16 bytes per particle per step
+  // (Kitagawa 1996), for evaluation, an offline run (pdr_offline --smooth) and the node's ~smooth
+  // (pdr/smoothed_path, recomputed as SmoothingSchedule says). 16 bytes per particle per step
   // at most; nodes without a descendant among today's particles are dropped (they cannot weigh in
   // the smoothed track), so with resampling far less is kept (see lineageBytes()). Off by default;
   // it changes no draw and no estimate of the filter itself.

@@ -65,6 +65,7 @@ OfflineRunner::OfflineRunner(const OfflineConfig& config, std::shared_ptr<const 
   pose_.y = e.y;
   pose_.yaw = e.yaw;
   pose_.covariance = e.covariance;
+  stamps_.start(filter_->stats().steps, 0.0);  // dated by the first sample when it comes
 }
 
 Eigen::Vector2d OfflineRunner::deadReckoningInMap() const {
@@ -75,7 +76,7 @@ Eigen::Vector2d OfflineRunner::deadReckoningInMap() const {
 }
 
 void OfflineRunner::addSample(const pdr_fusion::ImuSample& raw) {
-  if (counters_.samples == 0) first_sample_t_ = raw.t;
+  if (counters_.samples == 0 && filter_) stamps_.start(filter_->stats().steps, raw.t);
   ++counters_.samples;
   // attitude_node::onImu
   const auto out = attitude_.process(raw);
@@ -97,21 +98,9 @@ void OfflineRunner::addSample(const pdr_fusion::ImuSample& raw) {
   for (const pdr_fusion::StepEvent& e : stepped->steps) onStepEvent(e);
 }
 
-std::vector<OfflinePose> OfflineRunner::smoothedPoses() const {
-  std::vector<OfflinePose> out;
-  if (!filter_ || !config_.filter.keep_lineage) return out;
-  for (const SmoothedPoint& q : filter_->smoothedTrack()) {
-    // Step k of the filter is steps_[k - 1] (only steps with a length reach it).
-    if (q.step < 0 || q.step > static_cast<long>(steps_.size()))
-      throw std::logic_error("OfflineRunner: smoothed step out of range");
-    OfflinePose p;
-    p.t = q.step == 0 ? first_sample_t_ : steps_[static_cast<std::size_t>(q.step - 1)].t;
-    p.x = q.x;
-    p.y = q.y;
-    p.yaw = q.yaw;
-    out.push_back(p);
-  }
-  return out;
+std::vector<StampedPose2d> OfflineRunner::smoothedPoses() const {
+  if (!filter_ || !config_.filter.keep_lineage) return {};
+  return stamps_.date(filter_->smoothedTrack());
 }
 
 void OfflineRunner::finish() {
@@ -155,6 +144,7 @@ void OfflineRunner::onStepEvent(const pdr_fusion::StepEvent& e) {
   pose_.t = st.t;
   if (filter_) {
     filter_->update(in);
+    stamps_.add(st.t);
     const PoseEstimate& pe = filter_->estimate();
     pose_.x = pe.x;
     pose_.y = pe.y;

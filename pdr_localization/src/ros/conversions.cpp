@@ -59,6 +59,24 @@ OccupancyGrid fromMsg(const nav_msgs::OccupancyGrid& msg) {
   return grid;
 }
 
+nav_msgs::Path toPathMsg(const std::vector<StampedPose2d>& track, const std::string& frame_id,
+                         double time_offset) {
+  nav_msgs::Path path;
+  path.header.frame_id = frame_id;
+  if (track.empty()) return path;
+  path.header.stamp = ros::Time(track.back().t + time_offset);
+  path.poses.reserve(track.size());
+  for (const StampedPose2d& p : track) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.yaw)) continue;
+    geometry_msgs::PoseStamped ps;
+    ps.header.frame_id = frame_id;
+    ps.header.stamp = ros::Time(p.t + time_offset);
+    ps.pose = pose2d(p.x, p.y, p.yaw);
+    path.poses.push_back(ps);
+  }
+  return path;
+}
+
 StepInput stepFromMsg(const pdr_msgs::Step& msg) {
   StepInput s;
   s.t = msg.event.header.stamp.toSec();

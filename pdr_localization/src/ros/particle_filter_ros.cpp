@@ -80,6 +80,10 @@ ParticleFilterNodeConfig ParticleFilterNodeConfig::fromParams(const ros::NodeHan
   c.initial_cov_aa = paramInRange(p, "initial_cov_aa", c.initial_cov_aa, 0.0, kInf);
   c.seed = paramInRange<int>(p, "seed", c.seed, 0, 2147483647);
   c.max_path_length = paramInRange<int>(p, "max_path_length", c.max_path_length, 1, 100000000);
+  c.smooth = param<bool>(p, "smooth", c.smooth);
+  f.keep_lineage = c.smooth;
+  c.smooth_period = paramInRange(p, "smooth_period", c.smooth_period, 0.0, 86400.0);
+  c.smooth_idle = paramInRange(p, "smooth_idle", c.smooth_idle, 0.0, 3600.0);
   // The cores' own checks (cross-field rules) as a last word.
   for (const std::string& e : {f.validate(), m.validate(), w.validate()}) {
     if (!e.empty()) throw ParamError("parameter ~" + e);
@@ -96,6 +100,14 @@ ParticleFilterRos::ParticleFilterRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   cloud_pub_ = nh_.advertise<geometry_msgs::PoseArray>("particlecloud", 2, true);
   path_pub_ = nh_.advertise<nav_msgs::Path>("pdr/path", 2, true);
   path_.header.frame_id = config_.global_frame;
+  if (config_.smooth) {
+    SmoothedPathConfig sc;
+    sc.period = config_.smooth_period;
+    sc.idle = config_.smooth_idle;
+    sc.max_length = config_.max_path_length;
+    sc.frame = config_.global_frame;
+    smoothed_ = std::make_unique<SmoothedPathRos>(nh_, sc, [this] { return filter_.get(); });
+  }
   updater_ = std::make_unique<diagnostic_updater::Updater>(nh_, pnh_, pnh_.getNamespace());
   updater_->setHardwareID("none");
   updater_->add("particle filter", this, &ParticleFilterRos::diagnose);
@@ -141,7 +153,7 @@ void ParticleFilterRos::setMap(const OccupancyGrid& grid) {
                           odom_.heading());
     ROS_INFO("particle_filter: new map, estimate (%.2f, %.2f) carried over", previous.x,
              previous.y);
-    publishEstimate(last_stamp_.isZero() ? ros::Time::now() : last_stamp_);
+    publishInitialised(last_stamp_.isZero() ? ros::Time::now() : last_stamp_);
   } else {
     applyInitialMode();
   }
@@ -163,7 +175,7 @@ void ParticleFilterRos::applyInitialMode() {
     filter_->initGlobal(ref);
   }
   if (filter_->initialized())
-    publishEstimate(last_stamp_.isZero() ? ros::Time::now() : last_stamp_);
+    publishInitialised(last_stamp_.isZero() ? ros::Time::now() : last_stamp_);
 }
 
 void ParticleFilterRos::mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
@@ -219,6 +231,7 @@ void ParticleFilterRos::stepCallback(const pdr_msgs::Step& msg) {
         filter_->stats().steps, filter_->stats().revivals, filter_->stats().global_injections);
   }
   publishEstimate(stamp);
+  if (smoothed_) smoothed_->step(stamp.toSec());
 }
 
 void ParticleFilterRos::initialPoseCallback(const geometry_msgs::PoseWithCovarianceStamped& msg) {
@@ -250,7 +263,7 @@ void ParticleFilterRos::initialPoseCallback(const geometry_msgs::PoseWithCovaria
              yaw);
   }
   path_.poses.clear();
-  publishEstimate(msg.header.stamp.isZero() ? ros::Time::now() : msg.header.stamp);
+  publishInitialised(msg.header.stamp.isZero() ? ros::Time::now() : msg.header.stamp);
 }
 
 bool ParticleFilterRos::globalLocalization(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
@@ -261,8 +274,13 @@ bool ParticleFilterRos::globalLocalization(std_srvs::Empty::Request&, std_srvs::
   filter_->initGlobal(odom_.heading());
   path_.poses.clear();
   ROS_INFO("particle_filter: global localization, %zu particles", filter_->particles().size());
-  publishEstimate(last_stamp_.isZero() ? ros::Time::now() : last_stamp_);
+  publishInitialised(last_stamp_.isZero() ? ros::Time::now() : last_stamp_);
   return true;
+}
+
+void ParticleFilterRos::publishInitialised(const ros::Time& stamp) {
+  publishEstimate(stamp);
+  if (smoothed_) smoothed_->restart(stamp.toSec());
 }
 
 void ParticleFilterRos::publishEstimate(const ros::Time& stamp) {
@@ -344,6 +362,7 @@ void ParticleFilterRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& st
     stat.add("global injections", s.global_injections);
     stat.add("main cluster weight", filter_->estimate().cluster_weight);
   }
+  if (smoothed_) smoothed_->diagnose(stat);
   stat.add("steps ignored", steps_ignored_);
   stat.add("initialpose rejected", initialpose_rejected_);
   stat.add("time resets", time_resets_);

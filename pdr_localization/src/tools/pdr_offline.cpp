@@ -634,11 +634,11 @@ int main(int argc, char** argv) {
   if (!runner->steps().empty()) snapshot();  // the particles at the end
   std::vector<Eigen::Vector2d> smoothed_path;
   if (o.smooth) {
-    const std::vector<offline::OfflinePose> smoothed = runner->smoothedPoses();
+    const std::vector<StampedPose2d> smoothed = runner->smoothedPoses();
     std::ofstream smoothed_csv(o.out_dir + "/smoothed.csv");
     smoothed_csv.precision(12);
     smoothed_csv << "t,x,y,yaw\n";
-    for (const offline::OfflinePose& p : smoothed) {
+    for (const StampedPose2d& p : smoothed) {
       smoothed_csv << p.t << ',' << p.x << ',' << p.y << ',' << p.yaw << '\n';
       if (std::isfinite(p.x) && std::isfinite(p.y)) smoothed_path.emplace_back(p.x, p.y);
     }

@@ -164,19 +164,9 @@ class ResultBag {
   }
   // The smoothed track (pdr_offline --smooth) as one nav_msgs/Path on pdr/smoothed_path, written
   // once at the end (dated by its last pose): it exists only once the whole input is seen.
-  void writeSmoothedPath(const std::vector<offline::OfflinePose>& track) {
+  void writeSmoothedPath(const std::vector<StampedPose2d>& track) {
     if (!enabled_ || track.empty()) return;
-    nav_msgs::Path path;
-    path.header.frame_id = "map";
-    path.header.stamp = stampOf(track.back().t);
-    for (const offline::OfflinePose& p : track) {
-      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.yaw)) continue;
-      geometry_msgs::PoseStamped ps;
-      ps.header.frame_id = "map";
-      ps.header.stamp = stampOf(p.t);
-      ps.pose = ros_conv::pose2d(p.x, p.y, p.yaw);
-      path.poses.push_back(ps);
-    }
+    const nav_msgs::Path path = ros_conv::toPathMsg(track, "map", offset_);
     bag_.write("pdr/smoothed_path", path.header.stamp, path);
   }
   void finish() {

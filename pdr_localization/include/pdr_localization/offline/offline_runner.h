@@ -27,6 +27,7 @@
 #include "pdr_localization/dead_reckoning.h"
 #include "pdr_localization/occupancy_grid.h"
 #include "pdr_localization/particle_filter.h"
+#include "pdr_localization/smoothed_track.h"
 #include "pdr_localization/wall_map.h"
 
 namespace pdr_localization {
@@ -128,10 +129,10 @@ class OfflineRunner {
   const OfflineConfig& config() const { return config_; }
   // With a filter and config.filter.keep_lineage: the filter's track smoothed over the input so
   // far (ParticleFilter::smoothedTrack), as poses.csv's rows: the start (t of the first sample),
-  // then one pose per step at its stamp; x, y, yaw only (covariance zero: the ancestors' spread
+  // then one pose per step at its stamp; x, y, yaw only (no covariance: the ancestors' spread
   // collapses far back, where every particle shares one ancestor, so it is no uncertainty).
   // Empty otherwise.
-  std::vector<OfflinePose> smoothedPoses() const;
+  std::vector<StampedPose2d> smoothedPoses() const;
 
  private:
   void onStepEvent(const pdr_fusion::StepEvent& e);
@@ -145,7 +146,7 @@ class OfflineRunner {
   OfflinePose pose_;
   std::vector<OfflineStep> steps_;
   OfflineCounters counters_;
-  double first_sample_t_ = 0.0;  // [s] of the first sample fed
+  StepStamps stamps_;  // the filter's steps' stamps (the start: the first sample's)
 };
 
 }  // namespace offline

@@ -16,6 +16,7 @@
 
 #include "pdr_localization/dead_reckoning.h"
 #include "pdr_localization/particle_filter.h"
+#include "pdr_localization/ros/smoothed_path_ros.h"
 
 namespace pdr_localization {
 
@@ -36,7 +37,11 @@ struct ParticleFilterNodeConfig {
   double initial_x = 0.0, initial_y = 0.0, initial_yaw = 0.0;                  // [m], [rad]
   double initial_cov_xx = 0.25, initial_cov_yy = 0.25, initial_cov_aa = 0.07;  // amcl's defaults
   int seed = 0;
-  int max_path_length = 100000;                                            // poses kept in pdr/path
+  int max_path_length = 100000;  // poses kept in pdr/path (and pdr/smoothed_path)
+  // ~smooth: the lineage kept (filter.keep_lineage) and pdr/smoothed_path published.
+  bool smooth = false;
+  double smooth_period = 5.0;  // [s] of step time, [0, 86400]
+  double smooth_idle = 1.0;    // [s] wall time, [0, 3600]
   static ParticleFilterNodeConfig fromParams(const ros::NodeHandle& pnh);  // throws ParamError
 };
 
@@ -53,6 +58,8 @@ class ParticleFilterRos {
   bool globalLocalization(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
   void applyInitialMode();
   void publishEstimate(const ros::Time& stamp);
+  // After a (re)initialisation: the estimate, and the smoothed track restarted.
+  void publishInitialised(const ros::Time& stamp);
   void publishTransform(const ros::Time& stamp);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
 
@@ -65,6 +72,7 @@ class ParticleFilterRos {
   tf2_ros::TransformBroadcaster tf_;
   std::unique_ptr<diagnostic_updater::Updater> updater_;
   std::unique_ptr<ParticleFilter> filter_;
+  std::unique_ptr<SmoothedPathRos> smoothed_;  // with ~smooth
   DeadReckoning odom_;  // base_link in odom, as the dead_reckoning node integrates it
   nav_msgs::Path path_;
   bool have_transform_ = false;

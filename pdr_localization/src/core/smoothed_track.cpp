@@ -1,0 +1,58 @@
+#include "pdr_localization/smoothed_track.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace pdr_localization {
+
+void StepStamps::start(long steps, double t) {
+  first_step_ = steps;
+  t_.assign(1, t);
+}
+
+void StepStamps::add(double t) {
+  if (t_.empty()) throw std::logic_error("StepStamps::add before start");
+  t_.push_back(t);
+}
+
+std::vector<StampedPose2d> StepStamps::date(const std::vector<SmoothedPoint>& track) const {
+  std::vector<StampedPose2d> out;
+  out.reserve(track.size());
+  for (const SmoothedPoint& p : track) {
+    const long k = p.step - first_step_;
+    if (k < 0 || k >= static_cast<long>(t_.size())) {
+      throw std::logic_error("StepStamps: smoothed point of step " + std::to_string(p.step) +
+                             " outside the steps recorded (" + std::to_string(first_step_) +
+                             " to " + std::to_string(first_step_ + static_cast<long>(t_.size())) +
+                             ")");
+    }
+    out.push_back({t_[static_cast<std::size_t>(k)], p.x, p.y, p.yaw});
+  }
+  return out;
+}
+
+SmoothingSchedule::SmoothingSchedule(double period) : period_(period) {
+  if (!(period >= 0.0 && std::isfinite(period))) {
+    throw std::invalid_argument("smoothing period = " + std::to_string(period) +
+                                " is outside [0, inf)");
+  }
+}
+
+void SmoothingSchedule::restart() {
+  have_computed_ = false;
+  stale_ = false;
+}
+
+bool SmoothingSchedule::stepDue(double t) {
+  stale_ = true;
+  // Written so that a step stamped before the last computation is due as well.
+  return !have_computed_ || !(t - last_computed_ < period_);
+}
+
+void SmoothingSchedule::computed(double t) {
+  have_computed_ = true;
+  last_computed_ = t;
+  stale_ = false;
+}
+
+}  // namespace pdr_localization

@@ -1,0 +1,115 @@
+// StepStamps (the smoothed track dated by the steps) and SmoothingSchedule (when the live node
+// recomputes it).
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <stdexcept>
+
+#include "pdr_localization/smoothed_track.h"
+#include "synthetic_maps.h"
+
+namespace pdr_localization {
+namespace {
+
+StepInput step(double t, double heading) {
+  StepInput s;
+  s.t = t;
+  s.length = 0.7;
+  s.heading = heading;
+  s.length_variance = 0.05 * 0.05;
+  s.heading_variance = 0.05 * 0.05;
+  return s;
+}
+
+TEST(StepStamps, DatesEachSmoothedPointByItsStepAcrossAReinitialisation) {
+  const OccupancyGrid g = testing::rectangles(40.0, 4.0, 0.1, {{0.0, 0.0, 40.0, 2.0}});
+  ParticleFilterConfig c;
+  c.keep_lineage = true;
+  c.max_particles = 500;
+  c.min_particles = 100;
+  ParticleFilter pf(c, std::make_shared<StepMotionModel>(StepMotionConfig()),
+                    std::make_shared<WallConstraint>(testing::wallMap(g)), RandomEngine(2));
+  StepStamps stamps;
+  pf.initKnownPosition({2.0, 1.0}, Eigen::Matrix2d::Identity() * 0.1, 0.0);
+  stamps.start(pf.stats().steps, 100.0);
+  for (int k = 1; k <= 5; ++k) {
+    pf.update(step(100.0 + 0.5 * k, 0.0));
+    stamps.add(100.0 + 0.5 * k);
+  }
+  std::vector<StampedPose2d> dated = stamps.date(pf.smoothedTrack());
+  ASSERT_EQ(dated.size(), 6u);
+  for (int k = 0; k <= 5; ++k) EXPECT_DOUBLE_EQ(dated[k].t, 100.0 + 0.5 * k) << k;
+
+  // A re-initialisation keeps FilterStats::steps counting (5): the new track's points are steps
+  // 5, 6, 7, dated from the new start.
+  pf.initGaussian({10.0, 1.0, 0.0}, Eigen::Vector3d(0.01, 0.01, 0.001).asDiagonal(), 0.0);
+  ASSERT_EQ(pf.stats().steps, 5);
+  stamps.start(pf.stats().steps, 200.0);
+  pf.update(step(201.0, 0.0));
+  stamps.add(201.0);
+  pf.update(step(202.0, 0.0));
+  stamps.add(202.0);
+  const std::vector<SmoothedPoint> track = pf.smoothedTrack();
+  dated = stamps.date(track);
+  ASSERT_EQ(dated.size(), 3u);
+  EXPECT_EQ(track.front().step, 5);
+  EXPECT_DOUBLE_EQ(dated[0].t, 200.0);
+  EXPECT_DOUBLE_EQ(dated[1].t, 201.0);
+  EXPECT_DOUBLE_EQ(dated[2].t, 202.0);
+  for (std::size_t k = 0; k < track.size(); ++k) {
+    EXPECT_EQ(dated[k].x, track[k].x);
+    EXPECT_EQ(dated[k].y, track[k].y);
+    EXPECT_EQ(dated[k].yaw, track[k].yaw);
+  }
+  // Walking east from (10, 1) two 0.7 m steps: the last smoothed point about 1.4 m on.
+  EXPECT_NEAR(dated[2].x, 11.4, 0.3);
+
+  // A point outside what was recorded is an error, not a guess.
+  SmoothedPoint late;
+  late.step = 8;
+  EXPECT_THROW(stamps.date({late}), std::logic_error);
+  SmoothedPoint early;
+  early.step = 4;
+  EXPECT_THROW(stamps.date({early}), std::logic_error);
+  StepStamps none;
+  EXPECT_THROW(none.add(1.0), std::logic_error);
+}
+
+TEST(SmoothingSchedule, AtMostOncePerPeriodOfStepTime) {
+  SmoothingSchedule s(5.0);
+  EXPECT_FALSE(s.stale());
+  EXPECT_TRUE(s.stepDue(10.0));  // nothing computed since the start
+  EXPECT_TRUE(s.stale());
+  s.computed(10.0);
+  EXPECT_FALSE(s.stale());
+  EXPECT_FALSE(s.stepDue(12.0));
+  EXPECT_FALSE(s.stepDue(14.99));
+  EXPECT_TRUE(s.stale());  // steps came: an idle timer or a request would compute
+  EXPECT_TRUE(s.stepDue(15.0));
+  s.computed(15.0);
+  EXPECT_FALSE(s.stepDue(16.0));
+  // A request (or the idle timer) computed at 16: the period counts from there.
+  s.computed(16.0);
+  EXPECT_FALSE(s.stepDue(20.5));
+  EXPECT_TRUE(s.stepDue(21.0));
+  s.computed(21.0);
+  // Time went back (a bag loop): due at once.
+  EXPECT_TRUE(s.stepDue(3.0));
+  s.computed(3.0);
+  // A restart (re-initialisation): the first step is due whatever its stamp.
+  s.restart();
+  EXPECT_FALSE(s.stale());
+  EXPECT_TRUE(s.stepDue(3.5));
+
+  SmoothingSchedule every(0.0);
+  every.computed(1.0);
+  EXPECT_TRUE(every.stepDue(1.0));
+  EXPECT_TRUE(every.stepDue(1.5));
+
+  EXPECT_THROW(SmoothingSchedule(-1.0), std::invalid_argument);
+  EXPECT_THROW(SmoothingSchedule(std::numeric_limits<double>::infinity()), std::invalid_argument);
+  EXPECT_THROW(SmoothingSchedule(std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace pdr_localization
