@@ -52,18 +52,24 @@ const Walk& hourWalk() {
   return walk;
 }
 
-void BM_OfflineHourWalk(benchmark::State& state) {
-  const Walk& walk = hourWalk();
-  const auto grid =
-      std::make_shared<OccupancyGrid>(io::loadMap(PDR_MAPS_DIR "/exhibition_hall.yaml").grid);
+// The runner's configuration for the walk: the default building's start, `particles`, seed 1.
+offline::OfflineConfig walkConfig(const Walk& walk, int particles) {
   offline::OfflineConfig config;
   config.step_length.rule_base = PDR_FUZZY_DEFAULT_BASE;
-  config.filter.max_particles = static_cast<int>(state.range(0));
+  config.filter.max_particles = particles;
   config.initial.has_position = config.initial.has_yaw = true;
   config.initial.x = walk.start.x();
   config.initial.y = walk.start.y();
   config.initial.yaw = walk.start_yaw;
   config.seed = 1;
+  return config;
+}
+
+void BM_OfflineHourWalk(benchmark::State& state) {
+  const Walk& walk = hourWalk();
+  const auto grid =
+      std::make_shared<OccupancyGrid>(io::loadMap(PDR_MAPS_DIR "/exhibition_hall.yaml").grid);
+  offline::OfflineConfig config = walkConfig(walk, static_cast<int>(state.range(0)));
   config.filter.keep_lineage = state.range(1) > 0;
   config.filter.prune_lineage = state.range(1) == 1;
   std::size_t steps = 0, smoothed = 0;
@@ -103,14 +109,7 @@ void BM_SmoothedTrack(benchmark::State& state) {
   const Walk& walk = hourWalk();
   const auto grid =
       std::make_shared<OccupancyGrid>(io::loadMap(PDR_MAPS_DIR "/exhibition_hall.yaml").grid);
-  offline::OfflineConfig config;
-  config.step_length.rule_base = PDR_FUZZY_DEFAULT_BASE;
-  config.filter.max_particles = static_cast<int>(state.range(0));
-  config.initial.has_position = config.initial.has_yaw = true;
-  config.initial.x = walk.start.x();
-  config.initial.y = walk.start.y();
-  config.initial.yaw = walk.start_yaw;
-  config.seed = 1;
+  offline::OfflineConfig config = walkConfig(walk, static_cast<int>(state.range(0)));
   config.filter.keep_lineage = true;
   offline::OfflineRunner runner(config, grid);
   const std::size_t steps = static_cast<std::size_t>(state.range(1));

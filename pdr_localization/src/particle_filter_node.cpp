@@ -4,8 +4,11 @@
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "particle_filter");
+  // The handles outlive the try: the last one's destruction shuts roscpp down, after which
+  // ROS_FATAL prints nothing (a bad parameter would stop the node without a word).
+  ros::NodeHandle nh, pnh("~");
   try {
-    pdr_localization::ParticleFilterRos node(ros::NodeHandle(), ros::NodeHandle("~"));
+    pdr_localization::ParticleFilterRos node(nh, pnh);
     ros::spin();
   } catch (const std::exception& e) {
     ROS_FATAL("particle_filter: %s", e.what());

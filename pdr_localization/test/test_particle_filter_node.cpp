@@ -14,6 +14,8 @@
 #include <tf2_ros/transform_listener.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 namespace {
 
@@ -177,6 +179,33 @@ TEST(ParticleFilterNode, InitialPoseAndStepsGivePoseAndTf) {
   EXPECT_EQ(smoothed.count, 0) << "pdr/smoothed_path published without ~smooth";
   EXPECT_EQ(s5.getNumPublishers(), 0u);
   EXPECT_FALSE(ros::service::exists("publish_smoothed_path", false));
+}
+
+// The node started by itself (its own name, so its private parameters are its own) with a bad
+// ~smooth parameter: it exits 1 naming the parameter, its value and the range.
+TEST(ParticleFilterNode, BadSmoothParametersStopTheNodeNamingThem) {
+  struct Case {
+    std::string args, expect;
+  };
+  const Case cases[] = {
+      {"__name:=bad_pf1 _smooth:=1", "parameter /bad_pf1/smooth has the wrong type"},
+      {"__name:=bad_pf2 _smooth:=true _smooth_period:=-1",
+       "parameter /bad_pf2/smooth_period = -1 is outside [0, 86400]"},
+      {"__name:=bad_pf3 _smooth:=true _smooth_idle:=4000",
+       "parameter /bad_pf3/smooth_idle = 4000 is outside [0, 3600]"},
+      {"__name:=bad_pf4 _smooth_idle:=soon", "parameter /bad_pf4/smooth_idle has the wrong type"},
+  };
+  for (const Case& c : cases) {
+    const std::string cmd = "timeout 30 " PDR_PARTICLE_FILTER_EXE " " + c.args + " 2>&1";
+    FILE* pipe = popen(cmd.c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    std::string out;
+    char buf[512];
+    while (std::fgets(buf, sizeof buf, pipe)) out += buf;
+    const int status = pclose(pipe);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << c.args << ": " << out;
+    EXPECT_NE(out.find(c.expect), std::string::npos) << c.args << ": " << out;
+  }
 }
 
 }  // namespace

@@ -45,8 +45,8 @@ void SmoothingSchedule::restart() {
 
 bool SmoothingSchedule::stepDue(double t) {
   stale_ = true;
-  // Written so that a step stamped before the last computation is due as well.
-  return !have_computed_ || !(t - last_computed_ < period_);
+  // A step stamped before the last computation (time went back) is due as well.
+  return !have_computed_ || t < last_computed_ || t - last_computed_ >= period_;
 }
 
 void SmoothingSchedule::computed(double t) {
