@@ -4,6 +4,7 @@
 
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "pdr_localization/smoothed_track.h"
 #include "synthetic_maps.h"
@@ -67,7 +68,14 @@ TEST(StepStamps, DatesEachSmoothedPointByItsStepAcrossAReinitialisation) {
   // A point outside what was recorded is an error, not a guess.
   SmoothedPoint late;
   late.step = 8;
-  EXPECT_THROW(stamps.date({late}), std::logic_error);
+  try {
+    stamps.date({late});
+    ADD_FAILURE() << "step 8 was dated";
+  } catch (const std::logic_error& e) {
+    EXPECT_NE(std::string(e.what()).find("step 8 outside the steps recorded (5 to 7)"),
+              std::string::npos)
+        << e.what();
+  }
   SmoothedPoint early;
   early.step = 4;
   EXPECT_THROW(stamps.date({early}), std::logic_error);

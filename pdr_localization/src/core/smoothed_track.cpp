@@ -23,8 +23,8 @@ std::vector<StampedPose2d> StepStamps::date(const std::vector<SmoothedPoint>& tr
     if (k < 0 || k >= static_cast<long>(t_.size())) {
       throw std::logic_error("StepStamps: smoothed point of step " + std::to_string(p.step) +
                              " outside the steps recorded (" + std::to_string(first_step_) +
-                             " to " + std::to_string(first_step_ + static_cast<long>(t_.size())) +
-                             ")");
+                             " to " +
+                             std::to_string(first_step_ + static_cast<long>(t_.size()) - 1) + ")");
     }
     out.push_back({t_[static_cast<std::size_t>(k)], p.x, p.y, p.yaw});
   }
