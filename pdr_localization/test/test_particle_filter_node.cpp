@@ -1,5 +1,7 @@
 // Node interface: map_loader -> map, initialpose and steps in, pdr/pose, particlecloud, pdr/path,
-// pdr/odom and tf map -> odom -> base_link out, global_localization.
+// pdr/odom and tf map -> odom -> base_link out, global_localization. Without ~smooth (these
+// launch files leave it at its default, false) nothing on pdr/smoothed_path and no
+// publish_smoothed_path service.
 #include <geometry_msgs/PoseArray.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <gtest/gtest.h>
@@ -12,6 +14,8 @@
 #include <tf2_ros/transform_listener.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 namespace {
 
@@ -52,6 +56,8 @@ TEST(ParticleFilterNode, InitialPoseAndStepsGivePoseAndTf) {
   auto s2 = nh.subscribe("particlecloud", 10, &decltype(cloud)::cb, &cloud);
   auto s3 = nh.subscribe("pdr/path", 10, &decltype(path)::cb, &path);
   auto s4 = nh.subscribe("pdr/odom", 10, &decltype(odom)::cb, &odom);
+  Latest<nav_msgs::Path> smoothed;
+  auto s5 = nh.subscribe("pdr/smoothed_path", 10, &decltype(smoothed)::cb, &smoothed);
   tf2_ros::Buffer buffer;
   tf2_ros::TransformListener listener(buffer);
   auto init_pub = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("initialpose", 1, true);
@@ -166,6 +172,40 @@ TEST(ParticleFilterNode, InitialPoseAndStepsGivePoseAndTf) {
   }
   EXPECT_LT(min_x, 2.0);
   EXPECT_GT(max_x, 18.0);
+
+  // ~smooth off: no smoothed track, neither at the steps nor when they stopped (the idle
+  // publication would come within ~smooth_idle = 1 s), and no service to ask for one.
+  waitFor([] { return false; }, 2.0);
+  EXPECT_EQ(smoothed.count, 0) << "pdr/smoothed_path published without ~smooth";
+  EXPECT_EQ(s5.getNumPublishers(), 0u);
+  EXPECT_FALSE(ros::service::exists("publish_smoothed_path", false));
+}
+
+// The node started by itself (its own name, so its private parameters are its own) with a bad
+// ~smooth parameter: it exits 1 naming the parameter, its value and the range.
+TEST(ParticleFilterNode, BadSmoothParametersStopTheNodeNamingThem) {
+  struct Case {
+    std::string args, expect;
+  };
+  const Case cases[] = {
+      {"__name:=bad_pf1 _smooth:=1", "parameter /bad_pf1/smooth has the wrong type"},
+      {"__name:=bad_pf2 _smooth:=true _smooth_period:=-1",
+       "parameter /bad_pf2/smooth_period = -1 is outside [0, 86400]"},
+      {"__name:=bad_pf3 _smooth:=true _smooth_idle:=4000",
+       "parameter /bad_pf3/smooth_idle = 4000 is outside [0, 3600]"},
+      {"__name:=bad_pf4 _smooth_idle:=soon", "parameter /bad_pf4/smooth_idle has the wrong type"},
+  };
+  for (const Case& c : cases) {
+    const std::string cmd = "timeout 30 " PDR_PARTICLE_FILTER_EXE " " + c.args + " 2>&1";
+    FILE* pipe = popen(cmd.c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    std::string out;
+    char buf[512];
+    while (std::fgets(buf, sizeof buf, pipe)) out += buf;
+    const int status = pclose(pipe);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << c.args << ": " << out;
+    EXPECT_NE(out.find(c.expect), std::string::npos) << c.args << ": " << out;
+  }
 }
 
 }  // namespace
