@@ -7,8 +7,11 @@
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "step_length");
+  // The handles outlive the try: the last one's destruction shuts roscpp down, after which
+  // ROS_FATAL prints nothing (as in pdr_localization's node mains).
+  ros::NodeHandle nh, pnh("~");
   try {
-    pdr_fuzzy::StepLengthRos node(ros::NodeHandle(), ros::NodeHandle("~"));
+    pdr_fuzzy::StepLengthRos node(nh, pnh);
     ros::spin();
   } catch (const std::exception& e) {
     // Also on stderr: the node stops before rosconsole would flush a fatal line.
