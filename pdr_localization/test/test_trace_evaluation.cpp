@@ -58,8 +58,7 @@ TEST(TraceEvaluation, TraceIdsAreTheSortedStemsOfTheFilesWithTheSuffix) {
   for (const char* name : {"b2.waypoints.csv", "a1.waypoints.csv", "a1.imu.csv", "notes.txt",
                            ".waypoints.csv", "c3.waypoints.csv.bak"})
     writeText(dir.file(name), "t,x,y\n");
-  EXPECT_EQ(io::listTraceIds(dir.path(), ".waypoints.csv"),
-            (std::vector<std::string>{"a1", "b2"}));
+  EXPECT_EQ(io::listTraceIds(dir.path(), ".waypoints.csv"), (std::vector<std::string>{"a1", "b2"}));
   EXPECT_EQ(io::listTraceIds(dir.path(), ".imu.csv"), std::vector<std::string>{"a1"});
   const std::string e = errorOf([&] { io::listTraceIds(dir.file("absent"), ".imu.csv"); });
   EXPECT_NE(e.find(dir.file("absent") + ": cannot open folder"), std::string::npos) << e;
