@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 
 #include "pdr_driver/command_line.h"
@@ -47,6 +48,13 @@ Eigen::Vector2d truthAt(const std::vector<Stamped>& truth, double t) {
   return a.p + u * (b.p - a.p);
 }
 
+// rosbag's messages name no file ("Error reading version line"): which of the two bags it is.
+std::runtime_error bagError(const char* option, const std::string& path,
+                            const rosbag::BagException& e) {
+  return std::runtime_error(std::string(option) + " " + path +
+                            ": cannot read the bag: " + e.what());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -71,7 +79,7 @@ int main(int argc, char** argv) {
   try {
     std::vector<Stamped> estimate, odom, truth;
     std::vector<pdr_msgs::Step> steps, true_steps;
-    {
+    try {
       rosbag::Bag bag(result_path);
       for (const rosbag::MessageInstance& m : rosbag::View(bag)) {
         if (auto p = m.instantiate<geometry_msgs::PoseWithCovarianceStamped>()) {
@@ -90,8 +98,10 @@ int main(int argc, char** argv) {
           if (m.getTopic().find("pdr/steps") != std::string::npos) steps.push_back(*s);
         }
       }
+    } catch (const rosbag::BagException& e) {
+      throw bagError("--result", result_path, e);
     }
-    {
+    try {
       rosbag::Bag bag(truth_path);
       for (const rosbag::MessageInstance& m : rosbag::View(bag)) {
         if (auto p = m.instantiate<geometry_msgs::PoseStamped>()) {
@@ -103,6 +113,8 @@ int main(int argc, char** argv) {
           true_steps.push_back(*s);
         }
       }
+    } catch (const rosbag::BagException& e) {
+      throw bagError("--truth", truth_path, e);
     }
     if (truth.empty()) throw std::runtime_error(truth_path + ": no truth/pose messages");
     if (estimate.empty()) throw std::runtime_error(result_path + ": no pdr/pose messages");

@@ -312,6 +312,19 @@ TEST(Report, ReferenceCsvLayoutsAndErrors) {
   EXPECT_EQ(errorOf("t,x,y\n1,2\n"), ":2: expected 3 fields as in the header, got 2");
   EXPECT_EQ(errorOf("t,x,y\n2,0,0\n1,0,0\n"), ":3: t goes backwards");
   EXPECT_EQ(errorOf("t,x,y\n"), ": no rows below the header");
+  // A column named twice is refused (the first one was taken); a byte-order mark (a
+  // spreadsheet's "CSV UTF-8") before the header is not part of the name t.
+  EXPECT_EQ(errorOf("t,x,y,X\n1,2,3,4\n"), ":1: column 'x' appears twice");
+  try {
+    pdr_launch::readReferencePoints(dir.string());
+    ADD_FAILURE() << "no error for a folder";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), dir.string() + ": is a folder, not a file");
+  }
+  pts = pdr_launch::readReferencePoints(write("bom.csv", "\xEF\xBB\xBFt,x,y\r\n1,2,3\r\n"));
+  ASSERT_EQ(pts.size(), 1u);
+  EXPECT_DOUBLE_EQ(pts[0].t, 1.0);
+  EXPECT_DOUBLE_EQ(pts[0].p.y(), 3.0);
 }
 
 TEST(Report, ToolComparesWithReferencePoints) {

@@ -101,6 +101,32 @@ TEST(CommandLineDeathTest, BadArgumentsExitTwoWithAMessageNamingOptionAndValue) 
               "pdr_test: unexpected argument 'extra'");
 }
 
+// Reads every argument as the tools do: --out and --rate once, --image as often as given.
+void readAll(const std::vector<std::string>& args) {
+  const Args a(args);
+  CommandLine cli = a.cli();
+  cli.repeatable({"--image"});
+  while (cli.next()) {
+    if (cli.is("--rate")) {
+      cli.number();
+    } else if (cli.isOption()) {
+      cli.value();
+    }
+  }
+  std::exit(0);
+}
+
+TEST(CommandLineDeathTest, AnOptionGivenTwiceExitsTwoNamingBothValues) {
+  using testing::ExitedWithCode;
+  EXPECT_EXIT(readAll({"--out", "a", "--rate", "2", "--out", "b"}), ExitedWithCode(2),
+              "^pdr_test: --out is given twice \\('a', then 'b'\\) \\(see --help\\)\n$");
+  EXPECT_EXIT(readAll({"--rate", "1", "--rate", "1"}), ExitedWithCode(2),
+              "--rate is given twice \\('1', then '1'\\)");
+  // A repeatable option, and two different options, are fine.
+  EXPECT_EXIT(readAll({"--image", "a.png", "--image", "b.png", "--out", "x", "--rate", "1"}),
+              ExitedWithCode(0), "");
+}
+
 TEST(CommandLineDeathTest, HelpPrintsTheUsageAndExitsZero) {
   EXPECT_EXIT(readFirst({"--help"}, [](CommandLine&) { std::exit(1); }), testing::ExitedWithCode(0),
               "");

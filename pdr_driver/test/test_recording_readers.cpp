@@ -231,6 +231,28 @@ TEST(ReadImuCsv, MalformedInputNamesLineAndReason) {
   EXPECT_NE(missing.error.find("/nonexistent/x.csv: cannot open"), std::string::npos);
 }
 
+// A spreadsheet's "CSV UTF-8" export starts with a byte-order mark (and has CRLF line ends): the
+// first column is still t. A folder given as the recording is named as one, by every reader
+// (it opens as an empty stream, which read as "empty file" or "no valid frame, 0 bytes").
+TEST(ReadImuCsv, ByteOrderMarkAndFolders) {
+  TempFile bom("\xEF\xBB\xBFt,ax,ay,az\r\n0,1,2,3\r\n0.1,4,5,6\r\n");
+  const ReadResult r = readImuCsv(bom.path());
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(r.samples.size(), 2u);
+  EXPECT_DOUBLE_EQ(r.samples[1].t, 0.1);
+  EXPECT_DOUBLE_EQ(r.samples[1].accel.z(), 6.0);
+  char name[] = "/tmp/pdr_driver_folderXXXXXX";
+  const std::string dir = ::mkdtemp(name);
+  PdrParser pdr;
+  for (const ReadResult& f :
+       {readImuCsv(dir), readXsensText(dir), readIndoorLocationTrace(dir, nullptr),
+        readByteLog(dir, pdr, 100.0)}) {
+    EXPECT_FALSE(f.ok);
+    EXPECT_EQ(f.error, dir + ": is a folder, not a file");
+  }
+  ::rmdir(dir.c_str());
+}
+
 TEST(ReadXsensText, GapsKeptAndCounted) {
   TempFile f(
       "Acquisition frequency: 100 Hz\n"
@@ -554,6 +576,19 @@ TEST(ReadByteLog, PdrLogKeepsDeviceTimeAndCountsLostFrames) {
   EXPECT_EQ(r.gaps, 1u);
   EXPECT_EQ(r.missing_samples, 2u);
   EXPECT_NEAR(r.samples[3].accel.z(), g, 1e-12);
+  EXPECT_TRUE(r.notes.size() == 1 && r.notes[0].find("bytes skipped") != std::string::npos)
+      << r.notes.size();  // the garbage prefix; the log ends on a whole frame
+  // The log cut inside its last frame (head -c): that frame is left out, and said so.
+  TempFile cut(bytes.substr(0, bytes.size() - 5));
+  PdrParser pc;
+  const ReadResult rc = readByteLog(cut.path(), pc, 0.0);
+  ASSERT_TRUE(rc.ok) << rc.error;
+  EXPECT_EQ(rc.samples.size(), 17u);
+  const std::size_t frame = (bytes.size() - 7) / 18;  // the encoded frames are all one size
+  const std::string note = "the log ends inside a frame: its last " + std::to_string(frame - 5) +
+                           " bytes are not imported";
+  EXPECT_NE(std::find(rc.notes.begin(), rc.notes.end(), note), rc.notes.end())
+      << (rc.notes.empty() ? "no notes" : rc.notes.back());
 }
 
 TEST(ReadByteLog, WitmotionLogNeedsARateWithoutTimeFrames) {

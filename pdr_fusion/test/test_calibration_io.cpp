@@ -9,6 +9,7 @@
 
 #include <Eigen/LU>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -113,10 +114,38 @@ TEST(CalibrationIo, LoaderErrorsNameFileAndField) {
       "accelerometer:\n  scale: [1, 0, 1]\n  bias: [0, 0, 0]\n  nonorthogonality: [0, 0, 0]\n",
       "accelerometer.scale[1]: zero");
   expectError("accelerometer: [1, 2\n", "not valid YAML");
+  // A repeated key: yaml-cpp would answer with the first and ignore the second.
+  expectError(
+      "accelerometer:\n  scale: [1, 1, 1]\n  bias: [0, 0, 0]\n  nonorthogonality: [0, 0, 0]\n"
+      "  bias: [1, 1, 1]\n",
+      "accelerometer.bias: given twice (again at line 5)");
+  expectError(
+      "accelerometer:\n  scale: [1, 1, 1]\n  bias: [0, 0, 0]\n  nonorthogonality: [0, 0, 0]\n"
+      "accelerometer:\n  scale: [2, 2, 2]\n  bias: [0, 0, 0]\n  nonorthogonality: [0, 0, 0]\n",
+      "accelerometer: given twice (again at line 5)");
   std::remove(path.c_str());
   const auto missing = loadCalibrationSection(tmpPath("does_not_exist.yaml"), "accelerometer");
   ASSERT_FALSE(missing.ok());
   EXPECT_NE(missing.error().message.find("cannot open"), std::string::npos);
+}
+
+// A folder where the calibration file should be: named, for reading and for writing (yaml-cpp
+// reads it through a stream that throws std::ios_base::failure, which stopped pdr_calibrate
+// --output DIR and pdr_tune_step_length --calibration DIR with an abort).
+TEST(CalibrationIo, AFolderIsNamedNotThrown) {
+  const std::string folder = tmpPath("calibration_folder");
+  std::filesystem::create_directories(folder);
+  const auto loaded = loadCalibrationFile(folder);
+  ASSERT_FALSE(loaded.ok());
+  EXPECT_EQ(loaded.error().message, folder + ": is a folder, not a file");
+  const auto section = loadCalibrationSection(folder, "accelerometer");
+  ASSERT_FALSE(section.ok());
+  EXPECT_EQ(section.error().message, folder + ": is a folder, not a file");
+  const auto written =
+      writeCalibrationSection(folder, "gyroscope", sampleCalibration(), {"turntable", "rad/s"});
+  ASSERT_FALSE(written.ok());
+  EXPECT_EQ(written.error().message, folder + ": is a folder, not a file");
+  std::filesystem::remove_all(folder);
 }
 
 TEST(CalibrationIo, WholeFileLoadsBothSectionsOrNamesTheBadOne) {
@@ -148,7 +177,7 @@ TEST(CalibrationIo, RecordingReadersReportTheLine) {
   writeText(p, "0.00 1 2 3\n0.01 1 2 3\n0.02 1 x 3\n");
   auto r = readImuTkFile(p);
   ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.error().message.find("line 3: field y is not a number"), std::string::npos)
+  EXPECT_NE(r.error().message.find("line 3: field y is not a finite number"), std::string::npos)
       << r.error().message;
   const std::string c = tmpPath("rec.csv");
   writeText(c, "t,ax,ay,az,gx,gy,gz\n0,1,2,3,4,5,6\n0.01,1,2,3,4,5\n");
@@ -160,6 +189,42 @@ TEST(CalibrationIo, RecordingReadersReportTheLine) {
   rc = readImuCsvFile(c);
   ASSERT_TRUE(rc.ok());
   EXPECT_EQ(rc.value().gyro[1].y.z(), 7.0);
+  std::remove(p.c_str());
+  std::remove(c.c_str());
+}
+
+// nan, inf or an overflowing number in a recording is refused with its line and column: a sample
+// holding one would enter the static detection and the fit. A byte-order mark before the CSV
+// header (a spreadsheet's "CSV UTF-8") is not part of the first column's name.
+TEST(CalibrationIo, RecordingReadersRefuseNonFiniteValuesAndReadABom) {
+  const std::string p = tmpPath("nonfinite.txt");
+  const std::string c = tmpPath("nonfinite.csv");
+  for (const std::string bad : {"nan", "inf", "-inf", "1e999"}) {
+    writeText(p, "0.00 1 2 3\n0.01 1 " + bad + " 3\n");
+    const auto r = readImuTkFile(p);
+    ASSERT_FALSE(r.ok()) << bad;
+    EXPECT_NE(r.error().message.find(p + ": line 2: field y is not a finite number: '" + bad + "'"),
+              std::string::npos)
+        << r.error().message;
+    writeText(c, "t,ax,ay,az,gx,gy,gz\n0,1,2,3,4,5,6\n0.01,1,2,3,4," + bad + ",6\n");
+    const auto rc = readImuCsvFile(c);
+    ASSERT_FALSE(rc.ok()) << bad;
+    EXPECT_NE(
+        rc.error().message.find(c + ": line 3: column gy is not a finite number: '" + bad + "'"),
+        std::string::npos)
+        << rc.error().message;
+  }
+  writeText(c, "\xEF\xBB\xBFt,ax,ay,az,gx,gy,gz\r\n0,1,2,3,4,5,6\r\n0.01,1,2,3,4,5,7\r\n");
+  const auto bom = readImuCsvFile(c);
+  ASSERT_TRUE(bom.ok()) << bom.error().message;
+  ASSERT_EQ(bom.value().gyro.size(), 2u);
+  EXPECT_EQ(bom.value().gyro[1].y.z(), 7.0);
+  // A folder named as the recording is said to be one (it opens as an empty stream).
+  const std::string folder = ::testing::TempDir();
+  for (const auto& error :
+       {readImuTkFile(folder).error().message, readImuCsvFile(folder).error().message}) {
+    EXPECT_EQ(error, folder + ": is a folder, not a file");
+  }
   std::remove(p.c_str());
   std::remove(c.c_str());
 }

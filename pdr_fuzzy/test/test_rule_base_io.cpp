@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 #include "pdr_fuzzy/mamdani_engine.h"
@@ -228,6 +229,19 @@ TEST(RuleBaseFiles, LoadReportsCoverageHolesWithTheFileName) {
   std::remove(path.c_str());
   EXPECT_THROW(loadRuleBase("/nonexistent/base.yaml"), RuleBaseError);
   EXPECT_THROW(loadRuleBase(kConfig + "/default_adult.txt"), RuleBaseError);
+  // A folder named like a base (it opened as an empty stream: "the file is not a YAML mapping",
+  // or for .fll "found 0 input variables").
+  for (const char* name : {"/folder_base.yaml", "/folder_base.fll"}) {
+    const std::string folder = ::testing::TempDir() + name;
+    std::filesystem::create_directories(folder);
+    try {
+      loadRuleBase(folder);
+      ADD_FAILURE() << "no error for " << folder;
+    } catch (const RuleBaseError& err) {
+      EXPECT_EQ(std::string(err.what()), folder + ": is a folder, not a rule-base file");
+    }
+    std::filesystem::remove_all(folder);
+  }
 }
 
 TEST(DefaultAdultBase, YamlAndFllAreTheSameBase) {

@@ -169,6 +169,15 @@ TEST(StepsCsv, ReadsColumnsByNameAndNamesBadCells) {
   EXPECT_NE(errorOf("t,frequency,strength\n0,1.8\n").find(":2: column 'strength': missing value"),
             std::string::npos);
   EXPECT_NE(errorOf("t,frequency,strength\n").find("no steps"), std::string::npos);
+  // A column named twice: which one holds the values? Refused, not the last one taken.
+  EXPECT_NE(errorOf("t,frequency,strength,frequency\n0,1.8,0.5,1.9\n")
+                .find(":1: header: column 'frequency' appears twice"),
+            std::string::npos);
+  // A byte-order mark (a spreadsheet's "CSV UTF-8") and CRLF line ends are read through.
+  std::ofstream(path) << "\xEF\xBB\xBFt,frequency,strength\r\n0,1.8,0.5\r\n0.5,1.9,0.6\r\n";
+  const Walk bom = readStepsCsv(path, 1.0);
+  ASSERT_EQ(bom.steps.size(), 2u);
+  EXPECT_DOUBLE_EQ(bom.steps[1].frequency, 1.9);
   std::remove(path.c_str());
   EXPECT_THROW(readStepsCsv("/nonexistent.csv", 1.0), RuleBaseError);
 }

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <random>
@@ -124,6 +125,18 @@ TEST(TuneTool, HelpAndBadArguments) {
   EXPECT_EQ(run("--walk a.csv:10 --out x.yaml --frobnicate", &out), 2);
   EXPECT_EQ(run("--walk /nonexistent.csv:10 --out x.yaml", &out), 1);
   EXPECT_NE(out.find("/nonexistent.csv: cannot open"), std::string::npos) << out;
+  // --out given twice: refused, not the second one written.
+  EXPECT_EQ(run("--walk a.csv:10 --out x.yaml --out y.yaml", &out), 2);
+  EXPECT_NE(out.find("--out is given twice ('x.yaml', then 'y.yaml')"), std::string::npos) << out;
+  // A folder as the walk (read as an empty CSV, "empty file"), or as the calibration file (an
+  // uncaught std::ios_base::failure stopped the tool with an abort).
+  const std::string folder = ::testing::TempDir() + "tune_tool_folder.bag";
+  std::filesystem::create_directories(folder);
+  EXPECT_EQ(run("--walk " + folder + ":10 --out x.yaml", &out), 1);
+  EXPECT_NE(out.find(folder + ": is a folder, not a recording"), std::string::npos) << out;
+  EXPECT_EQ(run("--walk a.csv:10 --out x.yaml --calibration " + folder, &out), 1);
+  EXPECT_NE(out.find(folder + ": is a folder, not a file"), std::string::npos) << out;
+  std::filesystem::remove_all(folder);
 }
 
 TEST(TuneTool, TunesAndWritesALoadableBase) {

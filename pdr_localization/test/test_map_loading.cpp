@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 
@@ -262,6 +263,16 @@ TEST(MapLoading, ErrorsNameTheFileAndTheField) {
   writeText(dir.file("txt.pgm"), "hello");
   writeText(dir.file("txt.yaml"), mapYaml("txt.pgm", 0.1, "[0, 0, 0]", 0, 0.65, 0.196));
   EXPECT_NE(load("txt.yaml").find("unsupported image format"), std::string::npos);
+  // Nothing to read is said as such: an empty image file, or a folder named as the image.
+  writeText(dir.file("empty.pgm"), "");
+  e = errorOf([&] { io::readImage(dir.file("empty.pgm")); });
+  EXPECT_EQ(e, dir.file("empty.pgm") + ": empty file");
+  e = errorOf([&] { io::readImage(dir.path()); });
+  EXPECT_EQ(e, dir.path() + ": is a folder, not a file");
+  // A folder named like a map YAML (yaml-cpp's stream threw std::ios_base::failure, naming no
+  // file, and pdr_offline took it for a bad argument).
+  std::filesystem::create_directories(dir.file("folder.yaml"));
+  EXPECT_EQ(load("folder.yaml"), dir.file("folder.yaml") + ": is a folder, not a map file");
 
   writeTestPgm(dir.file("short.pgm"), 4, 4, {0, 0});
   writeText(dir.file("short.yaml"), mapYaml("short.pgm", 0.1, "[0, 0, 0]", 0, 0.65, 0.196));
@@ -283,6 +294,14 @@ TEST(MapLoading, ErrorsNameTheFileAndTheField) {
             "image: m.pgm\nresolution: fine\norigin: [0, 0, 0]\nnegate: 0\n"
             "occupied_thresh: 0.65\nfree_thresh: 0.2\n");
   EXPECT_NE(load("str.yaml").find("'resolution' is not a number"), std::string::npos);
+
+  // A repeated field: yaml-cpp answers with the first, the second would be ignored.
+  writeText(dir.file("twice.yaml"),
+            mapYaml("m.pgm", 0.1, "[0, 0, 0]", 0, 0.65, 0.196) + "resolution: 0.5\n");
+  e = load("twice.yaml");
+  EXPECT_NE(e.find(dir.file("twice.yaml") + ": field 'resolution' is given twice (again at line"),
+            std::string::npos)
+      << e;
 }
 
 TEST(MapLoading, WrittenMapReadsBackTheSame) {

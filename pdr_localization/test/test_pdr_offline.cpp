@@ -241,14 +241,29 @@ TEST(PdrOffline, AppliesTheCalibrateToolsYaml) {
   ASSERT_EQ(run("--input " + csv + " --format csv --out " + raw_dir), 0);
   EXPECT_NEAR(lastHeading(raw_dir + "/steps.csv"), 1.2 * M_PI / 2.0, 3.0 * M_PI / 180.0);
 
-  // A file in another layout is refused, naming it; a malformed field is refused too.
+  // A file in another layout is refused, naming it; a malformed field is refused too. Both are
+  // bad input files (exit 1, as a bad --map), not bad arguments (2).
+  std::string err;
   const std::string old_layout = ::testing::TempDir() + "old_calib.yaml";
   std::ofstream(old_layout) << "accel:\n  scale: [1, 1, 1]\n";
-  EXPECT_EQ(run("--input " + csv + " --format csv --out " + dir + " --calibration " + old_layout),
-            2);
+  EXPECT_EQ(
+      runCapturingErrors(
+          "--input " + csv + " --format csv --out " + dir + " --calibration " + old_layout, &err),
+      1);
+  EXPECT_NE(err.find("--calibration: " + old_layout + ": neither"), std::string::npos) << err;
   const std::string broken = ::testing::TempDir() + "broken_calib.yaml";
   std::ofstream(broken) << "accelerometer:\n  scale: [1, 1]\n";
-  EXPECT_EQ(run("--input " + csv + " --format csv --out " + dir + " --calibration " + broken), 2);
+  EXPECT_EQ(runCapturingErrors(
+                "--input " + csv + " --format csv --out " + dir + " --calibration " + broken, &err),
+            1);
+  EXPECT_NE(err.find(broken + ": accelerometer.scale: expected a list of 3 numbers"),
+            std::string::npos)
+      << err;
+  EXPECT_EQ(runCapturingErrors("--input " + csv + " --format csv --out " + dir +
+                                   " --calibration /nonexistent/calib.yaml",
+                               &err),
+            1);
+  EXPECT_NE(err.find("/nonexistent/calib.yaml: cannot open"), std::string::npos) << err;
 }
 
 namespace {
@@ -449,6 +464,8 @@ TEST(PdrOffline, NewOptionsRejectBadValues) {
   EXPECT_EQ(run("--input " + csv + out + " --step-model magic"), 2);
   EXPECT_EQ(run("--input " + csv + out + " --initial-pose 1"), 2);
   EXPECT_EQ(run("--input " + csv + out + " --initial-pose 1,2,x"), 2);
+  EXPECT_EQ(run("--input " + csv + out + " --forward-axis 0,0,0"), 2);  // not "the default"
+  EXPECT_EQ(run("--input " + csv + out + " --seed 1 --seed 2"), 2);     // which one?
   EXPECT_EQ(run("--input " + csv + out + " --particles 0 --map " + kCorridor), 2);
   EXPECT_EQ(run("--input " + csv + out + " --particles 100"), 2);  // needs --map
   EXPECT_EQ(run("--input " + csv + out + " --accel-unit furlong"), 2);

@@ -53,6 +53,22 @@ TEST(TraceEvaluation, StepCsvColumnsByNameAndErrorsWithLineAndColumn) {
             std::string::npos);
 }
 
+// A column named twice is refused (which one holds the values?); a byte-order mark before the
+// header (a spreadsheet's "CSV UTF-8") is not part of the first name; a folder is named as one.
+TEST(TraceEvaluation, CsvHeaderWithARepeatedColumnABomOrAFolder) {
+  TempDir dir;
+  writeText(dir.file("twice.csv"), "t,length,heading,length\n1,0.7,0,0.8\n");
+  std::string e = errorOf([&] { io::readStepCsv(dir.file("twice.csv")); });
+  EXPECT_NE(e.find("twice.csv: line 1: column 'length' appears twice"), std::string::npos) << e;
+  writeText(dir.file("bom.csv"), "\xEF\xBB\xBFt,x,y\r\n0,1,2\r\n1,3,4\r\n");
+  const auto wps = io::readWaypointCsv(dir.file("bom.csv"));
+  ASSERT_EQ(wps.size(), 2u);
+  EXPECT_DOUBLE_EQ(wps[1].t, 1.0);
+  EXPECT_DOUBLE_EQ(wps[1].y, 4.0);
+  e = errorOf([&] { io::readWaypointCsv(dir.path()); });
+  EXPECT_NE(e.find(dir.path() + ": is a folder, not a file"), std::string::npos) << e;
+}
+
 TEST(TraceEvaluation, TraceIdsAreTheSortedStemsOfTheFilesWithTheSuffix) {
   TempDir dir;
   for (const char* name : {"b2.waypoints.csv", "a1.waypoints.csv", "a1.imu.csv", "notes.txt",
@@ -175,6 +191,18 @@ TEST(TraceEvaluation, LocalizeTraceToolRunsOnACorridor) {
   EXPECT_EQ(rows, 31);
   EXPECT_NEAR(x, 23.0, 1.5);  // the heading was learnt: east along the corridor
   EXPECT_NEAR(y, 2.0, 1.0);
+  // One trace with a single waypoint has nothing to score: an input error, not a run that
+  // skips it and exits 0.
+  writeText(dir.file("w1.csv"), "t,x,y\n0,2,2\n");
+  const int one = std::system((exe + " --map " + dir.file("c.yaml") + " --steps " +
+                               dir.file("s.csv") + " --waypoints " + dir.file("w1.csv") + " 2> " +
+                               dir.file("err.txt") + " > /dev/null")
+                                  .c_str());
+  EXPECT_EQ(WEXITSTATUS(one), 1);
+  std::ifstream err(dir.file("err.txt"));
+  const std::string err_text((std::istreambuf_iterator<char>(err)),
+                             std::istreambuf_iterator<char>());
+  EXPECT_NE(err_text.find("w1.csv: fewer than 2 waypoints"), std::string::npos) << err_text;
   EXPECT_NE(std::system((exe + " --map x.yaml 2> /dev/null").c_str()), 0);
   const int status = std::system((exe + " --bogus 2> /dev/null").c_str());
   EXPECT_EQ(WEXITSTATUS(status), 2);

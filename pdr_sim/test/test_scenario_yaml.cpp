@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 #include "pdr_sim/scenario_yaml.h"
@@ -88,6 +89,20 @@ TEST(ScenarioYaml, BadPlacementAndMissingFile) {
   } catch (const ScenarioError& e) {
     EXPECT_NE(std::string(e.what()).find("unknown scenario 'no_such_scenario'"), std::string::npos);
   }
+}
+
+// A folder named like a scenario file: named (yaml-cpp's stream threw std::ios_base::failure,
+// "basic_filebuf::underflow error reading the file", naming no file).
+TEST(ScenarioYaml, AFolderIsNamed) {
+  const std::string folder = ::testing::TempDir() + "pdr_sim_scenario_folder.yaml";
+  std::filesystem::create_directories(folder);
+  try {
+    loadScenario(folder);
+    FAIL() << "no error for a folder";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()), folder + ": is a folder, not a scenario file");
+  }
+  std::filesystem::remove_all(folder);
 }
 
 TEST(ScenarioYaml, InvalidYamlGivesTheLine) {

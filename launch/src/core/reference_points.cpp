@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -32,9 +33,17 @@ std::vector<std::string> fields(const std::string& line) {
 std::vector<ReferencePoint> readReferencePoints(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open");
+  std::error_code ec;  // a folder opens as an empty stream, which would read as an empty file
+  if (std::filesystem::is_directory(path, ec))
+    throw std::runtime_error(path + ": is a folder, not a file");
   std::string line;
   if (!std::getline(in, line)) throw std::runtime_error(path + ": empty (expected a header)");
+  if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // a "CSV UTF-8" export's mark
   const std::vector<std::string> header = fields(line);
+  for (std::size_t k = 0; k < header.size(); ++k) {
+    if (std::find(header.begin(), header.begin() + k, header[k]) != header.begin() + k)
+      throw std::runtime_error(path + ":1: column '" + header[k] + "' appears twice");
+  }
   std::size_t col[3];
   const char* names[3] = {"t", "x", "y"};
   for (int k = 0; k < 3; ++k) {

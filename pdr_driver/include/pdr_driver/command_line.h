@@ -2,9 +2,12 @@
 // pdr_offline, ...), so that every tool treats its arguments alike: --help / -h print the usage
 // and exit 0; a bad argument exits 2 with one line "<tool>: <what> (see --help)" naming the
 // option and the value (invisible characters shown: '1.5\r'); numbers are read whole (no "12abc"),
-// finite, and within their range; roslaunch's remappings (__name:=..., __log:=...) are passed over.
+// finite, and within their range; an option that takes a value may be given once unless it is
+// declared repeatable (a second --out is refused, not silently taken over the first); roslaunch's
+// remappings (__name:=..., __log:=...) are passed over.
 //
 //   pdr_driver::CommandLine cli("pdr_report", argc, argv, kUsage);
+//   cli.repeatable({"--input"});
 //   while (cli.next()) {
 //     if (cli.is("--out")) out = cli.value();
 //     else if (cli.is("--particles")) particles = cli.integer(1, 10000000);
@@ -13,6 +16,9 @@
 //   }
 #pragma once
 
+#include <initializer_list>
+#include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -22,6 +28,10 @@ class CommandLine {
  public:
   CommandLine(std::string tool, int argc, const char* const* argv, std::string usage);
 
+  // Options whose value may be given more than once (each value is taken: --image A --image B).
+  // Any other option's value is read once; a second one exits 2 naming both.
+  void repeatable(std::initializer_list<const char*> options);
+
   // Moves to the next argument; false after the last. Prints the usage and exits 0 on --help.
   bool next();
   const std::string& arg() const { return arg_; }
@@ -29,7 +39,8 @@ class CommandLine {
   // "-x" or "--x" (a lone "-" is a positional: standard input by convention).
   bool isOption() const { return arg_.size() > 1 && arg_[0] == '-'; }
 
-  // The current option's value: the next argument, which must exist.
+  // The current option's value: the next argument, which must exist (and the option not given
+  // before, unless repeatable).
   std::string value();
   // The value as a finite number, optionally within [lo, hi].
   double number();
@@ -57,6 +68,8 @@ class CommandLine {
   std::vector<std::string> args_;
   std::size_t next_ = 0;
   std::string arg_;
+  std::set<std::string> repeatable_;
+  std::map<std::string, std::string> given_;  // option -> its value, for the "given twice" error
 };
 
 }  // namespace pdr_driver

@@ -42,6 +42,7 @@ class CsvStreamParser : public StreamParser {
   static constexpr std::size_t kMaxLine = 512;
   void feed(const uint8_t* data, std::size_t size, std::vector<Message>& out) override;
   void reset() override;
+  std::size_t pendingBytes() const override { return line_.size(); }
   const std::string& lastError() const { return last_error_; }
 
  private:

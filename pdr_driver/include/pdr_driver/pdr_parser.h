@@ -14,6 +14,7 @@ class PdrParser : public StreamParser {
   PdrParser();
   void feed(const uint8_t* data, std::size_t size, std::vector<Message>& out) override;
   void reset() override;
+  std::size_t pendingBytes() const override { return buf_.size(); }
   // Times the device timestamp went backwards by more than half its range (module restart).
   uint64_t clockResets() const { return clock_resets_; }
   uint64_t malformedFrames() const { return malformed_; }

@@ -53,6 +53,7 @@ class WitmotionParser : public StreamParser {
                            WitmotionVariant variant = WitmotionVariant::kAuto);
   void feed(const uint8_t* data, std::size_t size, std::vector<Message>& out) override;
   void reset() override;
+  std::size_t pendingBytes() const override { return buf_.size(); }
   const WitmotionState& state() const { return state_; }
   WitmotionVariant lockedVariant() const { return locked_; }
 

@@ -59,9 +59,21 @@ bool CommandLine::next() {
   return true;
 }
 
+void CommandLine::repeatable(std::initializer_list<const char*> options) {
+  for (const char* o : options) repeatable_.insert(o);
+}
+
 std::string CommandLine::value() {
   if (next_ >= args_.size()) fail(arg_ + " needs a value");
-  return args_[next_++];
+  const std::string& v = args_[next_++];
+  if (isOption() && !repeatable_.count(arg_)) {
+    const auto earlier = given_.find(arg_);
+    if (earlier != given_.end()) {
+      fail(arg_ + " is given twice (" + quoted(earlier->second) + ", then " + quoted(v) + ")");
+    }
+    given_[arg_] = v;
+  }
+  return v;
 }
 
 double CommandLine::toNumber(const std::string& text, const std::string& what) const {

@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
   std::string usage = kUsage;
   usage.replace(usage.find("%s"), 2, pdr_driver::kCsvOptionsHelp);
   pdr_driver::CommandLine cli("pdr_import", argc, argv, usage);
+  cli.repeatable({"--column"});
   std::string format, frame_id = "imu_link";
   std::vector<std::string> pos;
   double offset = -1.0;  // -1: the format's default

@@ -4,7 +4,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -16,6 +18,12 @@ CalibrationError fileError(const std::string& path, const std::string& what) {
   return makeError(CalibrationErrorCode::kBadFile, path + ": " + what);
 }
 
+// A folder opens as an empty stream, which would read as a file without samples.
+bool isFolder(const std::string& path) {
+  std::error_code ec;
+  return std::filesystem::is_directory(path, ec);
+}
+
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r\n");
   if (b == std::string::npos) return "";
@@ -23,14 +31,15 @@ std::string trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
-// Parses a full number (no trailing characters); false otherwise.
+// Parses a full finite number (no trailing characters; nan, inf and overflow refused: a sample
+// holding one would enter the fit); false otherwise.
 bool parseNumber(const std::string& field, double* v) {
   const std::string f = trim(field);
   if (f.empty()) return false;
   try {
     std::size_t used = 0;
     *v = std::stod(f, &used);
-    return used == f.size();
+    return used == f.size() && std::isfinite(*v);
   } catch (...) {
     return false;
   }
@@ -46,6 +55,7 @@ void emitVector(YAML::Emitter& out, const char* key, const Eigen::Vector3d& v) {
 Outcome<TriadSeries> readImuTkFile(const std::string& path) {
   std::ifstream in(path);
   if (!in) return fileError(path, "cannot open for reading");
+  if (isFolder(path)) return fileError(path, "is a folder, not a file");
   TriadSeries out;
   std::string line;
   std::size_t lineno = 0;
@@ -68,7 +78,7 @@ Outcome<TriadSeries> readImuTkFile(const std::string& path) {
     for (int k = 0; k < 4; ++k) {
       if (!parseNumber(fields[k], &vals[k])) {
         return fileError(path, "line " + std::to_string(lineno) + ": field " + kNames[k] +
-                                   " is not a number: '" + fields[k] + "'");
+                                   " is not a finite number: '" + fields[k] + "'");
       }
     }
     v.t = vals[0];
@@ -82,6 +92,7 @@ Outcome<TriadSeries> readImuTkFile(const std::string& path) {
 Outcome<ImuRecording> readImuCsvFile(const std::string& path) {
   std::ifstream in(path);
   if (!in) return fileError(path, "cannot open for reading");
+  if (isFolder(path)) return fileError(path, "is a folder, not a file");
   static const char* kNames[] = {"t", "ax", "ay", "az", "gx", "gy", "gz"};
   ImuRecording rec;
   std::string line;
@@ -89,6 +100,8 @@ Outcome<ImuRecording> readImuCsvFile(const std::string& path) {
   bool first = true;
   while (std::getline(in, line)) {
     ++lineno;
+    // A spreadsheet's "CSV UTF-8" starts with a byte-order mark: not part of the first name.
+    if (lineno == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
     const std::string t = trim(line);
     if (t.empty() || t[0] == '#') continue;
     std::vector<std::string> fields;
@@ -117,7 +130,7 @@ Outcome<ImuRecording> readImuCsvFile(const std::string& path) {
     for (int k = 0; k < 7; ++k) {
       if (!parseNumber(fields[k], &v[k])) {
         return fileError(path, "line " + std::to_string(lineno) + ": column " + kNames[k] +
-                                   " is not a number: '" + fields[k] + "'");
+                                   " is not a finite number: '" + fields[k] + "'");
       }
     }
     rec.accel.push_back({v[0], Eigen::Vector3d(v[1], v[2], v[3])});
@@ -130,6 +143,7 @@ Outcome<ImuRecording> readImuCsvFile(const std::string& path) {
 Outcome<bool> writeCalibrationSection(const std::string& path, const std::string& section,
                                       const TriadCalibration& c, const CalibrationFileInfo& info) {
   YAML::Node root;
+  if (isFolder(path)) return fileError(path, "is a folder, not a file");
   {
     std::ifstream probe(path);
     if (probe) {
@@ -216,9 +230,31 @@ Outcome<bool> writeCalibrationSection(const std::string& path, const std::string
 
 namespace {
 
+// The first key of `node` (or of a map inside it) given a second time, as "section.key: given
+// twice (again at line N)"; "" when none is. yaml-cpp keeps both and answers with the first: the
+// later value would be ignored.
+std::string repeatedKey(const YAML::Node& node, const std::string& prefix) {
+  if (!node.IsMap()) return "";
+  std::set<std::string> seen;
+  for (const auto& kv : node) {
+    const std::string key = prefix + kv.first.Scalar();
+    if (!seen.insert(key).second)
+      return key + ": given twice (again at line " + std::to_string(kv.first.Mark().line + 1) + ")";
+    const std::string inner = repeatedKey(kv.second, key + ".");
+    if (!inner.empty()) return inner;
+  }
+  return "";
+}
+
 Outcome<YAML::Node> loadYamlFile(const std::string& path) {
+  // yaml-cpp reads a folder through a stream that throws std::ios_base::failure, not its own
+  // exception: the file would stop the program instead of being named.
+  if (isFolder(path)) return fileError(path, "is a folder, not a file");
   try {
-    return YAML::LoadFile(path);
+    const YAML::Node root = YAML::LoadFile(path);
+    const std::string repeated = repeatedKey(root, "");
+    if (!repeated.empty()) return fileError(path, repeated);
+    return root;
   } catch (const YAML::BadFile&) {
     return fileError(path, "cannot open for reading");
   } catch (const YAML::Exception& e) {

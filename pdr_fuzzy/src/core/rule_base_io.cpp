@@ -2,6 +2,7 @@
 // engine's coverage check at load.
 #include "pdr_fuzzy/rule_base_io.h"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -21,6 +22,9 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 RuleBase loadRuleBase(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw RuleBaseError(path + ": cannot open the rule-base file");
+  std::error_code ec;  // a folder opens as an empty stream, which would read as an empty base
+  if (std::filesystem::is_directory(path, ec))
+    throw RuleBaseError(path + ": is a folder, not a rule-base file");
   std::stringstream ss;
   ss << in.rdbuf();
   RuleBase b;

@@ -306,10 +306,17 @@ Walk readStepsCsv(const std::string& path, double distance) {
   };
   while (std::getline(in, line)) {
     ++line_no;
+    // A spreadsheet's "CSV UTF-8" starts with a byte-order mark: not part of the first name.
+    if (line_no == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
     if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
     const std::vector<std::string> cells = split(line);
     if (col.empty()) {
-      for (size_t i = 0; i < cells.size(); ++i) col[cells[i]] = static_cast<int>(i);
+      for (size_t i = 0; i < cells.size(); ++i) {
+        if (!col.emplace(cells[i], static_cast<int>(i)).second) {
+          throw RuleBaseError(path + ":" + std::to_string(line_no) + ": header: column '" +
+                              cells[i] + "' appears twice");
+        }
+      }
       for (const char* need : {"t", "frequency", "strength"}) {
         if (!col.count(need)) {
           throw RuleBaseError(path + ":" + std::to_string(line_no) + ": header: column '" + need +

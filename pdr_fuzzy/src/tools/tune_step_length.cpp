@@ -120,6 +120,7 @@ int main(int argc, char** argv) {
   tools::RecordingOptions recording;
   std::string calibration;
   pdr_driver::CommandLine cli("pdr_tune_step_length", argc, argv, kUsage);
+  cli.repeatable({"--walk"});
   while (cli.next()) {
     if (cli.is("--walk")) {
       const std::string w = cli.value();

@@ -5,6 +5,7 @@
 #include <rosbag/view.h>
 #include <sensor_msgs/Imu.h>
 
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -99,6 +100,7 @@ Recording readCsv(const std::string& path, double distance, const RecordingOptio
   if (!in) throw std::runtime_error(path + ": cannot open");
   std::string header;
   if (!std::getline(in, header)) throw std::runtime_error(path + ":1: empty file (no header)");
+  if (header.rfind("\xEF\xBB\xBF", 0) == 0) header.erase(0, 3);  // a "CSV UTF-8" export's mark
   std::map<std::string, size_t> column;
   const std::vector<std::string> names = splitCsv(header);
   for (size_t i = 0; i < names.size(); ++i) column[names[i]] = i;
@@ -190,6 +192,9 @@ Recording readBag(const std::string& path, double distance, const RecordingOptio
 
 Recording readWalkRecording(const std::string& path, double distance,
                             const RecordingOptions& options) {
+  std::error_code ec;  // a folder opens as an empty stream ("empty file") or a broken bag
+  if (std::filesystem::is_directory(path, ec))
+    throw std::runtime_error(path + ": is a folder, not a recording");
   Recording r =
       endsWith(path, ".bag") ? readBag(path, distance, options) : readCsv(path, distance, options);
   if (r.walk.steps.empty()) throw std::runtime_error(path + ": no steps (" + r.source + ")");

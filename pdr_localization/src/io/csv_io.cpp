@@ -34,10 +34,19 @@ std::vector<std::vector<double>> readColumns(const std::string& path,
   std::ifstream in(path);
   if (!in) throw MapError(path + ": cannot open file");
   std::string line;
-  if (!std::getline(in, line)) throw MapError(path + ": empty file (no header)");
+  if (!std::getline(in, line)) {
+    if (std::filesystem::is_directory(path)) throw MapError(path + ": is a folder, not a file");
+    throw MapError(path + ": empty file (no header)");
+  }
+  // A spreadsheet's "CSV UTF-8" starts with a byte-order mark: not part of the first name.
+  if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
   const auto header = splitCsv(line);
   std::map<std::string, int> index;
-  for (std::size_t k = 0; k < header.size(); ++k) index[header[k]] = static_cast<int>(k);
+  for (std::size_t k = 0; k < header.size(); ++k) {
+    if (!index.emplace(header[k], static_cast<int>(k)).second) {
+      throw MapError(path + ": line 1: column '" + header[k] + "' appears twice");
+    }
+  }
   std::vector<int> cols;
   for (const auto& name : required) {
     const auto it = index.find(name);

@@ -4,6 +4,7 @@
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -169,6 +170,10 @@ RasterImage readImage(const std::string& path) {
   if (in.gcount() >= 2 && magic[0] == 'P' && (magic[1] == '5' || magic[1] == '2')) {
     return readPgm(path);
   }
+  // Nothing read: a folder (which opens as an empty stream) or an empty file, not a format.
+  std::error_code ec;
+  if (in.gcount() == 0)
+    fail(path, std::filesystem::is_directory(path, ec) ? "is a folder, not a file" : "empty file");
   fail(path, "unsupported image format (PGM P2/P5 and PNG are read)");
 }
 

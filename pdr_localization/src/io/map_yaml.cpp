@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "pdr_localization/io/map_io.h"
@@ -51,6 +53,9 @@ std::string dirName(const std::string& path) {
 MapMetadata readMapYaml(const std::string& path) {
   std::ifstream in(path);
   if (!in) fail(path, "cannot open map file");
+  // yaml-cpp reads a folder through a stream that throws std::ios_base::failure, naming no file.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) fail(path, "is a folder, not a map file");
   YAML::Node doc;
   try {
     doc = YAML::Load(in);
@@ -58,6 +63,13 @@ MapMetadata readMapYaml(const std::string& path) {
     fail(path, "bad YAML at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
   if (!doc.IsMap()) fail(path, "bad YAML: the document is not a mapping of fields");
+  // yaml-cpp keeps a repeated key and answers with the first: the later value would be ignored.
+  std::set<std::string> seen;
+  for (const auto& kv : doc) {
+    if (!seen.insert(kv.first.Scalar()).second)
+      fail(path, "field '" + kv.first.Scalar() + "' is given twice (again at line " +
+                     std::to_string(kv.first.Mark().line + 1) + ")");
+  }
   MapMetadata meta;
   const YAML::Node image = required(doc, path, "image");
   try {

@@ -107,6 +107,9 @@ int main(int argc, char** argv) {
       const auto st = io::readStepCsv(r.first);
       const auto wp = io::readWaypointCsv(r.second);
       if (wp.size() < 2) {
+        // The first waypoint is the start, the later ones are scored: nothing to run on. One
+        // named trace is an input error; in a dataset the trace is left out, said so.
+        if (single) throw io::MapError(r.second + ": fewer than 2 waypoints (t,x,y rows)");
         std::cout << r.second << ": fewer than 2 waypoints, skipped\n";
         continue;
       }

@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   std::string out;
   MapMetadata meta;
   pdr_driver::CommandLine cli("pdr_make_map", argc, argv, kUsage);
+  cli.repeatable({"--image", "--floor-height"});
   while (cli.next()) {
     if (cli.is("--image")) {
       images.push_back(cli.value());

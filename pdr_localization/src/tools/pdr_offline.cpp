@@ -204,6 +204,8 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
     } else if (cli.is("--forward-axis")) {
       const std::vector<double> v = cli.numbers(3);
       o.forward = Eigen::Vector3d(v[0], v[1], v[2]);
+      // A zero axis is the pipeline's "from the placement": given, it would be dropped silently.
+      if (o.forward.isZero(0.0)) cli.fail("--forward-axis 0,0,0 has no direction");
     } else if (cli.is("--step-model")) {
       o.step_model = cli.value();
     } else if (cli.is("--step-length")) {
@@ -295,12 +297,13 @@ offline::OfflineConfig configure(const Options& o, pdr_driver::CommandLine& cli,
       config.filter.mag_sigma = o.mag_observation[1];
     }
     if (!o.calibration.empty()) {
+      // The file is an input: one that cannot be read or is malformed exits 1, as --map does.
       const auto loaded = pdr_fusion::calibration::loadCalibrationFile(o.calibration);
-      if (!loaded) throw std::runtime_error(loaded.error().message);
+      if (!loaded) {
+        std::fprintf(stderr, "pdr_offline: --calibration: %s\n", loaded.error().message.c_str());
+        std::exit(1);
+      }
       const auto& c = loaded.value();
-      if (!c.accelerometer && !c.gyroscope)
-        throw std::runtime_error(o.calibration +
-                                 ": has neither an accelerometer nor a gyroscope section");
       // The attitude node's loader: both models and the fitted gyro frame rotation.
       for (const std::string& missing : pdr_fusion::calibration::applyCalibration(c, pc)) {
         std::fprintf(stderr, "pdr_offline: %s has no %s section: that triad is used as it is\n",
@@ -626,6 +629,7 @@ int main(int argc, char** argv) {
   std::string usage = kUsage;
   usage.replace(usage.find("%s"), 2, pdr_driver::kCsvOptionsHelp);
   pdr_driver::CommandLine cli("pdr_offline", argc, argv, usage);
+  cli.repeatable({"--column"});
   const Options o = parseOptions(cli);
   std::shared_ptr<const OccupancyGrid> map;
   const offline::OfflineConfig config = configure(o, cli, &map);

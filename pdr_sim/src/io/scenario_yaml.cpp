@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <set>
 
 namespace pdr_sim {
@@ -165,6 +166,11 @@ std::vector<StaticPose> spherePoses(int count) {
 }  // namespace
 
 Scenario loadScenarioFile(const std::string& path) {
+  // yaml-cpp reads a folder through a stream that throws std::ios_base::failure, which names
+  // no file.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw ScenarioError(path + ": is a folder, not a scenario file");
   YAML::Node doc;
   try {
     doc = YAML::LoadFile(path);

@@ -10,10 +10,8 @@ namespace pdr_driver {
 ReadResult readByteLog(const std::string& path, StreamParser& parser, double rate) {
   ReadResult r;
   std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    r.error = text::cannotOpen(path);
-    return r;
-  }
+  r.error = text::openError(path, in);
+  if (!r.error.empty()) return r;
   std::vector<Message> msgs;
   std::vector<uint8_t> buf(1 << 16);
   while (in) {
@@ -70,6 +68,9 @@ ReadResult readByteLog(const std::string& path, StreamParser& parser, double rat
   if (r.counters.checksum_errors > 0 || r.counters.bytes_skipped > 0)
     r.notes.push_back(std::to_string(r.counters.checksum_errors) + " checksum errors, " +
                       std::to_string(r.counters.bytes_skipped) + " bytes skipped");
+  if (parser.pendingBytes() > 0)
+    r.notes.push_back("the log ends inside a frame: its last " +
+                      std::to_string(parser.pendingBytes()) + " bytes are not imported");
   r.ok = true;
   return r;
 }

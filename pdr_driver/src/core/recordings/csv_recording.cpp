@@ -151,14 +151,13 @@ ReadResult readCsvTable(const std::string& path, const CsvImportOptions& o,
                         const std::vector<std::string>& own) {
   ReadResult r;
   std::ifstream in(path);
-  if (!in) {
-    r.error = cannotOpen(path);
-    return r;
-  }
+  r.error = openError(path, in);
+  if (!r.error.empty()) return r;
   std::string line;
   // Header: the first non-empty line.
   while (std::getline(in, line)) {
     ++r.lines;
+    if (r.lines == 1) line = withoutBom(line);
     if (!trim(line).empty()) break;
     ++r.blank_lines;
   }

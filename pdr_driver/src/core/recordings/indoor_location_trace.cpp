@@ -57,10 +57,8 @@ ReadResult readIndoorLocationTrace(const std::string& path, std::vector<Waypoint
                                    const IndoorLocationOptions& o) {
   ReadResult r;
   std::ifstream in(path);
-  if (!in) {
-    r.error = cannotOpen(path);
-    return r;
-  }
+  r.error = openError(path, in);
+  if (!r.error.empty()) return r;
   const std::string suffix = o.uncalibrated ? "_UNCALIBRATED" : "";
   const std::string accel_kind = "TYPE_ACCELEROMETER" + suffix;
   const std::string gyro_kind = "TYPE_GYROSCOPE" + suffix;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <sstream>
 
 namespace pdr_driver {
@@ -81,8 +82,15 @@ std::string where(const std::string& path, std::size_t line) {
   return path + ":" + std::to_string(line) + ": ";
 }
 
-std::string cannotOpen(const std::string& path) {
-  return path + ": cannot open (" + std::string(std::strerror(errno)) + ")";
+std::string openError(const std::string& path, const std::istream& in) {
+  if (!in) return path + ": cannot open (" + std::string(std::strerror(errno)) + ")";
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return path + ": is a folder, not a file";
+  return "";
+}
+
+std::string withoutBom(const std::string& line) {
+  return line.rfind("\xEF\xBB\xBF", 0) == 0 ? line.substr(3) : line;
 }
 
 bool DataRows::next() {

@@ -27,8 +27,14 @@ bool toDouble(const std::string& s, double& v);
 // "<path>:<line>: ", the prefix of an error about that line.
 std::string where(const std::string& path, std::size_t line);
 
-// "<path>: cannot open (<reason>)", errno's reason.
-std::string cannotOpen(const std::string& path);
+// "" when `in` has opened `path` for reading; else "<path>: cannot open (<reason>)", errno's
+// reason, or "<path>: is a folder, not a file" (a folder opens as an empty stream, which would
+// read as an empty file).
+std::string openError(const std::string& path, const std::istream& in);
+
+// The line without a leading UTF-8 byte-order mark (the start of a spreadsheet's "CSV UTF-8"
+// export; not part of the first column's name).
+std::string withoutBom(const std::string& line);
 
 // The data rows of a table below its header: blank lines are counted and skipped, every row
 // must have the header's width, and fields are read by column name. Every error names the

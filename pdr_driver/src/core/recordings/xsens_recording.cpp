@@ -14,10 +14,8 @@ using namespace text;
 ReadResult readXsensText(const std::string& path, const XsensImportOptions& o) {
   ReadResult r;
   std::ifstream in(path);
-  if (!in) {
-    r.error = cannotOpen(path);
-    return r;
-  }
+  r.error = openError(path, in);
+  if (!r.error.empty()) return r;
   std::string line;
   if (!std::getline(in, line)) {
     r.error = path + ": empty file";
