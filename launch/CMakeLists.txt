@@ -89,15 +89,11 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_report test/test_report.cpp src/ros/report_bag_reader.cpp)
   target_include_directories(test_report PRIVATE include ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_report pdr_launch_core ${catkin_LIBRARIES} gtest_main)
+  # ... and ./pdr demo-summary on bags it cannot read.
   target_compile_definitions(test_report PRIVATE
-    PDR_REPORT_EXE="${CATKIN_DEVEL_PREFIX}/lib/pdr_launch/pdr_report")
-  add_dependencies(test_report pdr_report)
-  catkin_add_gtest(test_demo_summary test/test_demo_summary.cpp)
-  target_include_directories(test_demo_summary PRIVATE ${catkin_INCLUDE_DIRS})
-  target_link_libraries(test_demo_summary ${catkin_LIBRARIES} gtest_main)
-  target_compile_definitions(test_demo_summary PRIVATE
+    PDR_REPORT_EXE="${CATKIN_DEVEL_PREFIX}/lib/pdr_launch/pdr_report"
     PDR_DEMO_SUMMARY_EXE="${CATKIN_DEVEL_PREFIX}/lib/pdr_launch/pdr_demo_summary")
-  add_dependencies(test_demo_summary pdr_demo_summary)
+  add_dependencies(test_report pdr_report pdr_demo_summary)
 
   # The shipped maps: the two-floor OctoMap's slices are its floor images.
   catkin_add_gtest(test_shipped_maps test/test_shipped_maps.cpp)

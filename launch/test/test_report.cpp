@@ -33,16 +33,17 @@ struct ToolRun {
   std::string output;
 };
 
-ToolRun runTool(const std::string& args) {
+ToolRun runExe(const std::string& exe, const std::string& args) {
   ToolRun r{-1, ""};
-  std::unique_ptr<FILE, int (*)(FILE*)> p(
-      popen((std::string(PDR_REPORT_EXE) + " " + args + " 2>&1").c_str(), "r"), pclose);
+  std::unique_ptr<FILE, int (*)(FILE*)> p(popen((exe + " " + args + " 2>&1").c_str(), "r"), pclose);
   char buf[512];
   while (fgets(buf, sizeof buf, p.get())) r.output += buf;
   const int raw = pclose(p.release());
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   return r;
 }
+
+ToolRun runTool(const std::string& args) { return runExe(PDR_REPORT_EXE, args); }
 
 fs::path tmpDir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("pdr_report_test_" + name);
@@ -378,6 +379,35 @@ TEST(Report, BadInput) {
   r = runTool(dir.string() + " --out /tmp/x");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("is a folder without result.bag"), std::string::npos) << r.output;
+}
+
+// pdr_demo_summary on bags it cannot read: exit 1 with the option and the file named (rosbag's
+// own messages, "Error reading version line", name neither).
+TEST(DemoSummary, AnUnreadableBagIsNamedWithItsOption) {
+  const fs::path dir = fs::temp_directory_path() / "pdr_demo_summary_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string empty = (dir / "empty.bag").string();
+  const std::string cut = (dir / "cut.bag").string();
+  std::ofstream(empty).close();
+  std::ofstream(cut) << "#ROSBAG V2.0\n";  // the version line, then nothing
+  const std::string out = " --out " + dir.string();
+  ToolRun r = runExe(PDR_DEMO_SUMMARY_EXE, "--result " + empty + " --truth " + cut + out);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("--result " + empty + ": cannot read the bag"), std::string::npos)
+      << r.output;
+  r = runExe(PDR_DEMO_SUMMARY_EXE, "--result " + cut + " --truth " + empty + out);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("--result " + cut + ": cannot read the bag"), std::string::npos)
+      << r.output;
+  // A readable result bag (with no messages): the truth bag is the one named.
+  const std::string valid = (dir / "valid.bag").string();
+  rosbag::Bag(valid, rosbag::bagmode::Write).close();
+  r = runExe(PDR_DEMO_SUMMARY_EXE, "--result " + valid + " --truth " + cut + out);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("--truth " + cut + ": cannot read the bag"), std::string::npos)
+      << r.output;
+  fs::remove_all(dir);
 }
 
 }  // namespace

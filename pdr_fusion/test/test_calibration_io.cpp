@@ -363,6 +363,19 @@ TEST(CalibrateTool, ArgumentAndDataErrors) {
   EXPECT_EQ(runTool("accel --input x --format xml --output y", &out), 2);
   EXPECT_EQ(runTool("accel --input x --format csv", &out), 2);
   EXPECT_EQ(runTool("gyro --input x --format csv --output y --rate -5", &out), 2);
+  // Options the chosen fit does not read are refused, not ignored; so is an option given twice.
+  EXPECT_EQ(runTool("accel --input x --format csv --output y --rate 100", &out), 2);
+  EXPECT_NE(out.find("--rate applies to gyro --method turntable"), std::string::npos) << out;
+  EXPECT_EQ(runTool("gyro --input x --format csv --output y --fit-frame-rotation", &out), 2);
+  EXPECT_NE(out.find("--fit-frame-rotation applies to gyro --method poses"), std::string::npos)
+      << out;
+  EXPECT_EQ(runTool("gyro --method poses --input x --format csv --output y --accel-input z", &out),
+            2);
+  EXPECT_NE(out.find("--accel-input applies to gyro --method poses --format imu_tk"),
+            std::string::npos)
+      << out;
+  EXPECT_EQ(runTool("accel --input x --input z --format csv --output y", &out), 2);
+  EXPECT_NE(out.find("--input is given twice ('x', then 'z')"), std::string::npos) << out;
   // A CSV of one orientation: exit 1 with the plain reason.
   const std::string csv = tmpPath("one.csv"), yaml = tmpPath("one.yaml");
   {

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <fstream>
+#include <string>
 
 #include "fixtures.h"
 #include "pdr_localization/io/map_io.h"
@@ -100,6 +102,17 @@ TEST(MakeMapTool, ImageBecomesAYamlMapAndStacksIntoAnOctomap) {
   EXPECT_EQ(run("--width-m 4 --out x.yaml 2> /dev/null"), 2);
   EXPECT_EQ(run("--image a.png --width-m 0 --out x.yaml 2> /dev/null"), 2);
   EXPECT_EQ(run("--image a.png --image b.png --width-m 3 --out x.yaml 2> /dev/null"), 2);
+  // A single-valued option given twice is refused (--image and --floor-height repeat); a bad
+  // height is named with its value.
+  EXPECT_EQ(run("--image a.png --width-m 3 --width-m 4 --out x.yaml 2> /dev/null"), 2);
+  EXPECT_EQ(run("--image a.png --image b.png --floor-height 3 --floor-height -2.5 --width-m 3 "
+                "--out x.bt 2> " +
+                dir.file("err.txt")),
+            2);
+  std::ifstream err(dir.file("err.txt"));
+  std::string line;
+  std::getline(err, line);
+  EXPECT_EQ(line, "pdr_make_map: --floor-height must be > 0 m, got -2.5 (see --help)");
   EXPECT_EQ(run("--image " + dir.file("absent.png") + " --width-m 3 --out " + dir.file("x.yaml") +
                 " 2> /dev/null"),
             1);

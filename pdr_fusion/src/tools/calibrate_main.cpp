@@ -133,7 +133,7 @@ int main(int argc, char** argv) {
   pc::RobustFitConfig fit;
   fit.progress = progressPrinter();
   std::optional<double> sat_lo, sat_hi;
-  bool range_given = false;
+  bool range_given = false, rate_given = false;
   while (cli.next()) {
     if (cli.is("--input")) {
       input = cli.value();
@@ -145,6 +145,7 @@ int main(int argc, char** argv) {
       gravity = cli.number(9.7, 9.9);
     } else if (cli.is("--rate")) {
       rate_deg = cli.number(1e-3, 10000.0);
+      rate_given = true;
     } else if (cli.is("--method")) {
       method = cli.value();
       if (method != "turntable" && method != "poses")
@@ -189,6 +190,13 @@ int main(int argc, char** argv) {
     cli.fail("--format must be csv, imu_tk or bag, got '" + format + "'");
   if (sensor == "accel" && !method.empty()) cli.fail("--method is for gyro only");
   if (method.empty()) method = "turntable";
+  // An option the chosen fit does not read would be ignored without a word.
+  const bool poses = sensor == "gyro" && method == "poses";
+  if (rate_given && !(sensor == "gyro" && method == "turntable"))
+    cli.fail("--rate applies to gyro --method turntable");
+  if (fit_rotation && !poses) cli.fail("--fit-frame-rotation applies to gyro --method poses");
+  if (!accel_input.empty() && !(poses && format == "imu_tk"))
+    cli.fail("--accel-input applies to gyro --method poses --format imu_tk");
   if (!still) still = (sensor == "gyro" && method == "turntable") ? 10.0 : 50.0;
   if (format == "imu_tk" && !range_given) sat_lo = 0.0, sat_hi = 65535.0;
 

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -80,7 +81,9 @@ int main(int argc, char** argv) {
              std::to_string(heights.size()) + " heights) or none");
   }
   for (double h : heights) {
-    if (!(h > 0.0)) cli.fail("--floor-height must be > 0");
+    std::ostringstream v;
+    v << h;
+    if (!(h > 0.0)) cli.fail("--floor-height must be > 0 m, got " + v.str());
   }
   if (heights.empty()) heights.assign(images.size(), 3.0);
   try {
