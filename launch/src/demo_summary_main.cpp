@@ -8,8 +8,12 @@
 #include <rosbag/view.h>
 
 #include <Eigen/Geometry>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <functional>
 #include <iostream>
 #include <stdexcept>
 #include <string>
@@ -53,6 +57,19 @@ std::runtime_error bagError(const char* option, const std::string& path,
                             const rosbag::BagException& e) {
   return std::runtime_error(std::string(option) + " " + path +
                             ": cannot read the bag: " + e.what());
+}
+
+// One CSV table: the header line, then what `rows` prints. A write error (a full disk) shows at
+// the close, which flushes, so it is checked there and names the file.
+void writeTable(const std::string& path, const char* header,
+                const std::function<void(std::FILE*)>& rows) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f)
+    throw std::runtime_error(path + ": cannot open for writing (" + std::strerror(errno) + ")");
+  std::fprintf(f, "%s\n", header);
+  rows(f);
+  const bool failed = std::ferror(f) != 0;
+  if (std::fclose(f) != 0 || failed) throw std::runtime_error(path + ": write failed");
 }
 
 }  // namespace
@@ -132,23 +149,22 @@ int main(int argc, char** argv) {
       dr_error = (end - truth.back().p).norm();
     }
 
-    std::FILE* f = std::fopen((out + "/poses.csv").c_str(), "w");
-    if (!f) throw std::runtime_error(out + "/poses.csv: cannot open for writing");
-    std::fprintf(f, "t,x,y,yaw,var_x,var_y,var_yaw,truth_x,truth_y\n");
-    for (const Stamped& e : estimate) {
-      const Eigen::Vector2d tr = truthAt(truth, e.t);
-      std::fprintf(f, "%.3f,%.3f,%.3f,%.4f,%.4g,%.4g,%.4g,%.3f,%.3f\n", e.t, e.p.x(), e.p.y(),
-                   e.yaw, e.var.x(), e.var.y(), e.var.z(), tr.x(), tr.y());
-    }
-    std::fclose(f);
-    f = std::fopen((out + "/steps.csv").c_str(), "w");
-    if (!f) throw std::runtime_error(out + "/steps.csv: cannot open for writing");
-    std::fprintf(f, "t,length,frequency,strength,heading\n");
-    for (const auto& s : steps) {
-      std::fprintf(f, "%.3f,%.4f,%.4f,%.4f,%.5f\n", s.event.header.stamp.toSec(), s.length,
-                   s.event.frequency, s.event.strength, s.event.heading);
-    }
-    std::fclose(f);
+    std::error_code made;
+    std::filesystem::create_directories(out, made);
+    if (made) throw std::runtime_error(out + ": cannot create the folder (" + made.message() + ")");
+    writeTable(out + "/poses.csv", "t,x,y,yaw,var_x,var_y,var_yaw,truth_x,truth_y", [&](FILE* f) {
+      for (const Stamped& e : estimate) {
+        const Eigen::Vector2d tr = truthAt(truth, e.t);
+        std::fprintf(f, "%.3f,%.3f,%.3f,%.4f,%.4g,%.4g,%.4g,%.3f,%.3f\n", e.t, e.p.x(), e.p.y(),
+                     e.yaw, e.var.x(), e.var.y(), e.var.z(), tr.x(), tr.y());
+      }
+    });
+    writeTable(out + "/steps.csv", "t,length,frequency,strength,heading", [&](FILE* f) {
+      for (const auto& s : steps) {
+        std::fprintf(f, "%.3f,%.4f,%.4f,%.4f,%.5f\n", s.event.header.stamp.toSec(), s.length,
+                     s.event.frequency, s.event.strength, s.event.heading);
+      }
+    });
 
     if (!map_path.empty()) {
       const pdr_localization::OccupancyGrid grid = pdr_localization::io::loadAnyMap(map_path);

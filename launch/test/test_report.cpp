@@ -1,5 +1,6 @@
 // ./pdr report on result bags written here with known content: the summary's figures, the bag
 // reader's angles and namespaces, the figures written, and the errors for bad input.
+#include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/OccupancyGrid.h>
@@ -9,6 +10,7 @@
 #include <std_msgs/Float64.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -406,6 +408,52 @@ TEST(DemoSummary, AnUnreadableBagIsNamedWithItsOption) {
   r = runExe(PDR_DEMO_SUMMARY_EXE, "--result " + valid + " --truth " + cut + out);
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("--truth " + cut + ": cannot read the bag"), std::string::npos)
+      << r.output;
+  fs::remove_all(dir);
+}
+
+// pdr_demo_summary creates --out (nested) and reports a failed write naming the file: the
+// tables are small, so a full disk shows only when the file is closed (flushed).
+TEST(DemoSummary, CreatesTheOutputFolderAndReportsAFailedWrite) {
+  const fs::path dir = tmpDir("demo_summary_out");
+  const std::string result = (dir / "result.bag").string();
+  const std::string truth = (dir / "truth.bag").string();
+  {
+    rosbag::Bag bag(result, rosbag::bagmode::Write);
+    writeWalk(bag, "", false);
+  }
+  {
+    rosbag::Bag bag(truth, rosbag::bagmode::Write);
+    for (int i = 0; i <= 10; ++i) {
+      geometry_msgs::PoseStamped p;
+      p.header.stamp = ros::Time(100.0 + i);
+      p.pose.position.x = 1.0 + 0.5 * i;
+      p.pose.orientation.w = 1.0;
+      bag.write("truth/pose", p.header.stamp, p);
+    }
+  }
+  const fs::path out = dir / "a" / "b";
+  ToolRun r = runExe(PDR_DEMO_SUMMARY_EXE,
+                     "--result " + result + " --truth " + truth + " --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string poses = slurp(out / "poses.csv");
+  EXPECT_EQ(std::count(poses.begin(), poses.end(), '\n'), kSteps + 1) << poses;  // header + steps
+  EXPECT_TRUE(fs::is_regular_file(out / "steps.csv"));
+
+  const fs::path full = dir / "full";
+  fs::create_directories(full);
+  fs::create_symlink("/dev/full", full / "steps.csv");
+  r = runExe(PDR_DEMO_SUMMARY_EXE,
+             "--result " + result + " --truth " + truth + " --out " + full.string());
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find((full / "steps.csv").string() + ": write failed"), std::string::npos)
+      << r.output;
+
+  const fs::path through_file = dir / "result.bag" / "out";  // a folder under a regular file
+  r = runExe(PDR_DEMO_SUMMARY_EXE,
+             "--result " + result + " --truth " + truth + " --out " + through_file.string());
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find(through_file.string() + ": cannot create the folder"), std::string::npos)
       << r.output;
   fs::remove_all(dir);
 }

@@ -130,6 +130,8 @@ TEST(RuleBaseYaml, ErrorsNameFileLineAndField) {
   EXPECT_NE(e.find("x.yaml:11: inputs.strength.range: needs min < max"), std::string::npos) << e;
   e = errorOf(replaced(kSmallYaml, "name: small", "name: small\nmodel_sd: 1"), false);
   EXPECT_NE(e.find("x.yaml:2: root.model_sd: unknown key"), std::string::npos) << e;
+  e = errorOf(replaced(kSmallYaml, "name: small", "name: small\nname: other"), false);
+  EXPECT_NE(e.find("x.yaml:2: root.name: given twice"), std::string::npos) << e;
   e = errorOf(replaced(kSmallYaml, "[0, 0.25, 0.5]", "[0, 0.25, x]"), false);
   EXPECT_NE(e.find("output.length.terms[0].params[2]: expected a number, got 'x'"),
             std::string::npos)

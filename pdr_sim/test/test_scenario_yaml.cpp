@@ -56,6 +56,13 @@ TEST(ScenarioYaml, UnknownKeyIsNamedWithItsLine) {
   EXPECT_NE(e.find(":5: stpe_length: unknown key"), std::string::npos) << e;
 }
 
+// yaml-cpp answers a repeated key with its first value: the second would be ignored unseen.
+TEST(ScenarioYaml, RepeatedKeyIsNamedWithItsLine) {
+  const std::string e =
+      errorOf("name: x\nstart: [0, 0]\nroute:\n  - {to: [5, 0]}\nstart: [1, 0]\n");
+  EXPECT_NE(e.find(":5: start: given twice"), std::string::npos) << e;
+}
+
 TEST(ScenarioYaml, WrongTypeNamesTheField) {
   const std::string e =
       errorOf("name: x\nwalker: {height: tall}\nstart: [0, 0]\nroute:\n  - {to: [5, 0]}\n");

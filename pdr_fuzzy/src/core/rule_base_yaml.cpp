@@ -36,9 +36,11 @@ class YamlReader {
   void onlyKeys(const YAML::Node& map, const std::string& field,
                 const std::set<std::string>& allowed) const {
     if (!map.IsMap()) fail(map, field, "expected a mapping");
+    std::set<std::string> seen;  // yaml-cpp answers a repeated key with its first value
     for (const auto& kv : map) {
       const std::string k = kv.first.as<std::string>();
       if (!allowed.count(k)) fail(kv.first, field + "." + k, "unknown key");
+      if (!seen.insert(k).second) fail(kv.first, field + "." + k, "given twice");
     }
   }
 

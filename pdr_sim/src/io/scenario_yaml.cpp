@@ -72,12 +72,17 @@ class Fields {
     }
   }
   // Call after reading: any key not asked for is a typo or an unsupported option.
+  // A key given twice is refused too: yaml-cpp answers it with the first value.
   void rejectUnknown() const {
+    std::set<std::string> seen;
     for (const auto& kv : node_) {
       const std::string key = kv.first.as<std::string>();
-      if (!used_.count(key)) {
+      const char* problem = !used_.count(key)          ? "unknown key"
+                            : !seen.insert(key).second ? "given twice"
+                                                       : nullptr;
+      if (problem) {
         throw ScenarioError(file_ + ":" + std::to_string(kv.first.Mark().line + 1) + ": " +
-                            name(key) + ": unknown key");
+                            name(key) + ": " + problem);
       }
     }
   }
