@@ -85,6 +85,13 @@ if(CATKIN_ENABLE_TESTING)
     RVIZ_MARKERS_EXE="$<TARGET_FILE:rviz_markers>"
     STATIC_TRANSFORM_EXE="$<TARGET_FILE:static_transform>")
 
+  # With use_sim_time, the clock going back: every node's diagnostics go on.
+  add_rostest_gtest(test_diagnostics_time_jump test/diagnostics_time_jump.test
+    test/test_diagnostics_time_jump.cpp)
+  target_include_directories(test_diagnostics_time_jump PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_diagnostics_time_jump ${catkin_LIBRARIES})
+  add_dependencies(test_diagnostics_time_jump ${catkin_EXPORTED_TARGETS})
+
   # ./pdr report on bags written by the test.
   catkin_add_gtest(test_report test/test_report.cpp src/ros/report_bag_reader.cpp)
   target_include_directories(test_report PRIVATE include ${catkin_INCLUDE_DIRS})

@@ -131,7 +131,6 @@
       <param name="mag_sigma" value="$(arg field_sigma)"/>
     </group>
     <param name="odom_frame_id" value="$(arg frame_prefix)odom"/>
-    <param name="base_frame_id" value="$(arg frame_prefix)base_link"/>
   </group>
 
   <node pkg="pdr_launch" type="static_transform" name="imu_mount">

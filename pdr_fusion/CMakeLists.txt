@@ -152,7 +152,7 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_attitude_calibration PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_attitude_calibration pdr_fusion_core ${catkin_LIBRARIES})
   add_dependencies(test_attitude_calibration attitude_node ${catkin_EXPORTED_TARGETS})
-  add_rostest(test/attitude_bad_calibration.test DEPENDENCIES attitude_node)
+  add_rostest(test/fusion_bad_parameters.test DEPENDENCIES attitude_node step_node)
 endif()
 
 option(PDR_BUILD_BENCH "Build the Google Benchmark programs (make bench)" OFF)

@@ -1,6 +1,8 @@
 // rostest: this program plays a device on a real pseudo-terminal (symlinked at ~port_link), or a
-// phone sending datagrams to the node's UDP port ~udp_port, and checks what the imu_driver node
-// publishes. ~scenario: witmotion | pdr | link_cut | corrupt | udp_csv.
+// phone sending datagrams to the node's UDP port, and checks what the imu_driver node publishes.
+// ~scenario: witmotion | pdr | link_cut | corrupt | udp_csv. For udp_csv the program starts the
+// node itself, on a UDP port the kernel has just handed out as free (no fixed port: two runs at
+// once do not collide).
 #include <arpa/inet.h>
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <fcntl.h>
@@ -10,8 +12,11 @@
 #include <ros/ros.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/MagneticField.h>
+#include <signal.h>
+#include <spawn.h>
 #include <stdlib.h>
 #include <sys/socket.h>
+#include <sys/wait.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -89,6 +94,67 @@ class PtyDevice {
   int master_ = -1;
 };
 
+// A UDP port free on every local address right now (as the node binds: IPv6 taking IPv4 too, or
+// IPv4 alone); 0 when none could be had. Another program could take it in the moment before the
+// node binds it, only by binding that very port (the kernel draws free ports at random).
+int freeUdpPort() {
+  int fd = ::socket(AF_INET6, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  int port = 0;
+  if (fd >= 0) {
+    const int v6only = 0;
+    ::setsockopt(fd, IPPROTO_IPV6, IPV6_V6ONLY, &v6only, sizeof v6only);
+    sockaddr_in6 a{};
+    a.sin6_family = AF_INET6;
+    a.sin6_addr = in6addr_any;
+    socklen_t len = sizeof a;
+    if (::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 &&
+        ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len) == 0) {
+      port = ntohs(a.sin6_port);
+    }
+    ::close(fd);
+    if (port > 0) return port;
+  }
+  fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  if (fd < 0) return 0;
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_ANY);
+  socklen_t len = sizeof a;
+  if (::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 &&
+      ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len) == 0) {
+    port = ntohs(a.sin_port);
+  }
+  ::close(fd);
+  return port;
+}
+
+// A node run as a child process (`rosrun <args>`, the master of this test's environment);
+// stopped with SIGINT (then SIGKILL after 5 s) when the object goes.
+class ChildNode {
+ public:
+  explicit ChildNode(std::vector<std::string> args) {
+    args.insert(args.begin(), "rosrun");
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    if (posix_spawnp(&pid_, "rosrun", nullptr, nullptr, argv.data(), environ) != 0) pid_ = -1;
+  }
+  ~ChildNode() {
+    if (pid_ <= 0) return;
+    ::kill(pid_, SIGINT);
+    for (int i = 0; i < 100; ++i) {
+      if (::waitpid(pid_, nullptr, WNOHANG) == pid_) return;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    ::kill(pid_, SIGKILL);
+    ::waitpid(pid_, nullptr, 0);
+  }
+  bool started() const { return pid_ > 0; }
+
+ private:
+  pid_t pid_ = -1;
+};
+
 struct Received {
   std::mutex mutex;
   std::vector<sensor_msgs::Imu> imu;
@@ -109,7 +175,6 @@ class DriverFeedTest : public ::testing::Test {
     ros::NodeHandle pnh("~");
     pnh.getParam("port_link", link_);
     pnh.getParam("scenario", scenario_);
-    pnh.getParam("udp_port", udp_port_);
     imu_sub_ = nh_.subscribe<sensor_msgs::Imu>("imu/data_raw", 1000, [this](const auto& m) {
       std::lock_guard<std::mutex> l(r_.mutex);
       r_.imu.push_back(*m);
@@ -320,6 +385,11 @@ void DriverFeedTest::udpCsv() {
 
 TEST_F(DriverFeedTest, Scenario) {
   if (scenario_ == "udp_csv") {
+    udp_port_ = freeUdpPort();
+    ASSERT_GT(udp_port_, 0) << "no free UDP port";
+    const ChildNode node({"pdr_driver", "imu_driver", "__name:=imu_driver",
+                          "_port:=udp://:" + std::to_string(udp_port_)});
+    ASSERT_TRUE(node.started()) << "rosrun pdr_driver imu_driver did not start";
     ASSERT_TRUE(waitConnected(15.0)) << "the node never reported listening on " << udp_port_;
     udpCsv();
     return;

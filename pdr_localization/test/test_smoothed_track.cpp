@@ -64,6 +64,23 @@ TEST(StepStamps, DatesEachSmoothedPointByItsStepAcrossAReinitialisation) {
   }
   // Walking east from (10, 1) two 0.7 m steps: the last smoothed point about 1.4 m on.
   EXPECT_NEAR(dated[2].x, 11.4, 0.3);
+  // Only the newest points (pdr/smoothed_path's ~max_path_length): the tail of the whole.
+  const std::vector<StampedPose2d> newest = stamps.date(track, 2);
+  ASSERT_EQ(newest.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(newest[k].t, dated[k + 1].t) << k;
+    EXPECT_EQ(newest[k].x, dated[k + 1].x) << k;
+    EXPECT_EQ(newest[k].yaw, dated[k + 1].yaw) << k;
+  }
+  EXPECT_EQ(stamps.date(track, 3).size(), 3u);
+  EXPECT_EQ(stamps.date(track, 10).size(), 3u);
+  // The older points are not dated: one outside the record is no error there.
+  SmoothedPoint before_start;
+  before_start.step = 1;
+  std::vector<SmoothedPoint> with_old = track;
+  with_old.insert(with_old.begin(), before_start);
+  EXPECT_EQ(stamps.date(with_old, 3).front().t, 200.0);
+  EXPECT_THROW(stamps.date(with_old, 4), std::logic_error);
 
   // A point outside what was recorded is an error, not a guess.
   SmoothedPoint late;

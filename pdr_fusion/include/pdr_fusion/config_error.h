@@ -1,6 +1,6 @@
 // Validation of the fusion components' Config structs, all in one place (config_validation.cpp).
 // An invalid value throws ConfigError whose message names the parameter, its value and the allowed
-// range, e.g. "attitude.crossover_hz = -1 is out of range (0, 10]". ROS-free.
+// range, e.g. "attitude.crossover_hz = -1 is outside (0, 10]". ROS-free.
 #pragma once
 
 #include <stdexcept>
@@ -25,6 +25,10 @@ void validate(const AttitudeConfig& c, const std::string& prefix = "attitude.");
 void validate(const HeadingConfig& c, const std::string& prefix = "heading.");
 void validate(const MovingDetectorConfig& c, const std::string& prefix = "moving.");
 void validate(const StepDetectorConfig& c, const std::string& prefix = "steps.");
-void validate(const PipelineConfig& c);
+// The whole pipeline: the components' fields as prefix + "attitude" + separator + field (and
+// heading, moving, steps), the pipeline's own as prefix + field; the nodes pass
+// ("parameter /node/", "/"), giving "parameter /node/attitude/gravity = 3 is outside [9.7, 9.9]".
+void validate(const PipelineConfig& c, const std::string& prefix = "",
+              const std::string& separator = ".");
 
 }  // namespace pdr_fusion

@@ -18,7 +18,7 @@ void check(const std::string& name, double v, double lo, double hi, bool lo_open
   const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
   if (!ok) {
     std::ostringstream s;
-    s << name << " = " << v << " is out of range " << (lo_open ? '(' : '[') << lo << ", " << hi
+    s << name << " = " << v << " is outside " << (lo_open ? '(' : '[') << lo << ", " << hi
       << (hi_open ? ')' : ']');
     throw ConfigError(s.str());
   }
@@ -109,14 +109,15 @@ void validate(const StepDetectorConfig& c, const std::string& p) {
   offOrCheck(p + "rest_activity_fraction", c.rest_activity_fraction, 0.0, 1.0, true, false);
 }
 
-void validate(const PipelineConfig& c) {
-  validate(c.attitude);
-  validate(c.heading);
-  validate(c.moving);
-  validate(c.steps);
-  openClosed("max_gap", c.max_gap, 0.0, 60.0);
-  openClosed("tilt_sigma", c.tilt_sigma, 0.0, 1.0);
-  if (!c.forward_axis.allFinite()) throw ConfigError("forward_axis is not finite");
+void validate(const PipelineConfig& c, const std::string& p, const std::string& separator) {
+  validate(c.attitude, p + "attitude" + separator);
+  validate(c.heading, p + "heading" + separator);
+  validate(c.moving, p + "moving" + separator);
+  validate(c.steps, p + "steps" + separator);
+  openClosed(p + "max_gap", c.max_gap, 0.0, 60.0);
+  openClosed(p + "tilt_sigma", c.tilt_sigma, 0.0, 1.0);
+  if (!c.forward_axis.allFinite()) throw ConfigError(p + "forward_axis is not finite");
+  // The calibration comes from its own parameters or file, which name themselves when loaded.
   if (!c.accel_calibration.isValid()) {
     throw ConfigError("accel_calibration is invalid (non-finite value or zero scale factor)");
   }

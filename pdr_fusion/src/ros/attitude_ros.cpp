@@ -3,7 +3,7 @@
 #include <pdr_msgs/ImuCalibration.h>
 #include <std_msgs/Float64.h>
 
-#include "pdr_fusion/config_error.h"
+#include "pdr_driver/ros/params.h"
 
 namespace pdr_fusion {
 namespace ros_layer {
@@ -23,17 +23,12 @@ AttitudeRos::AttitudeRos(ros::NodeHandle nh, ros::NodeHandle pnh)
              calibration_source_.source.c_str(), section.c_str());
   }
   pipeline_ = std::make_unique<FusionPipeline>(config_);
-  if (pnh_.hasParam("expected_rate_min") && !pnh_.getParam("expected_rate_min", min_freq_)) {
-    throw ConfigError("~expected_rate_min has the wrong type");
-  }
-  if (pnh_.hasParam("expected_rate_max") && !pnh_.getParam("expected_rate_max", max_freq_)) {
-    throw ConfigError("~expected_rate_max has the wrong type");
-  }
-  if (!(min_freq_ > 0.0 && max_freq_ >= min_freq_)) {
-    throw ConfigError("~expected_rate_min/max = " + std::to_string(min_freq_) + "/" +
-                      std::to_string(max_freq_) + " must satisfy 0 < min <= max");
-  }
-  updater_.setHardwareID(pnh_.param<std::string>("hardware_id", "imu"));
+  using pdr_driver::Interval;
+  using pdr_driver::kInf;
+  using pdr_driver::paramInRange;
+  min_freq_ = paramInRange(pnh_, "expected_rate_min", min_freq_, 0.0, kInf, Interval::LowOpen);
+  max_freq_ = paramInRange(pnh_, "expected_rate_max", max_freq_, min_freq_, kInf);
+  updater_.setHardwareID(pdr_driver::param<std::string>(pnh_, "hardware_id", "imu"));
   imu_pub_ = std::make_unique<diagnostic_updater::DiagnosedPublisher<sensor_msgs::Imu>>(
       nh_.advertise<sensor_msgs::Imu>("imu/data", 50), updater_,
       diagnostic_updater::FrequencyStatusParam(&min_freq_, &max_freq_, 0.1, 10),

@@ -3,10 +3,10 @@
 // manager the samples are handed over as shared pointers without serialisation.
 #include <nodelet/nodelet.h>
 
+#include <exception>
 #include <memory>
 #include <pluginlib/class_list_macros.hpp>
 
-#include "pdr_fusion/config_error.h"
 #include "pdr_fusion/ros/attitude_ros.h"
 #include "pdr_fusion/ros/step_ros.h"
 
@@ -17,9 +17,9 @@ class AttitudeNodelet : public nodelet::Nodelet {
   void onInit() override {
     try {
       impl_ = std::make_unique<ros_layer::AttitudeRos>(getNodeHandle(), getPrivateNodeHandle());
-    } catch (const ConfigError& e) {
+    } catch (const std::exception& e) {  // ConfigError, pdr_driver::ParamError
       // The manager refuses the nodelet (nodelet load then fails) instead of running without it.
-      NODELET_FATAL("attitude: invalid parameter: %s", e.what());
+      NODELET_FATAL("attitude: %s", e.what());
       throw;
     }
   }
@@ -31,8 +31,8 @@ class StepNodelet : public nodelet::Nodelet {
   void onInit() override {
     try {
       impl_ = std::make_unique<ros_layer::StepRos>(getNodeHandle(), getPrivateNodeHandle());
-    } catch (const ConfigError& e) {
-      NODELET_FATAL("steps: invalid parameter: %s", e.what());
+    } catch (const std::exception& e) {  // ConfigError, pdr_driver::ParamError
+      NODELET_FATAL("steps: %s", e.what());
       throw;
     }
   }

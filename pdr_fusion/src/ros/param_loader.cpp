@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "pdr_driver/ros/params.h"
 #include "pdr_fusion/calibration/calibration_io.h"
 #include "pdr_fusion/config_error.h"
 
@@ -9,24 +10,23 @@ namespace pdr_fusion {
 namespace ros_layer {
 namespace {
 
+using pdr_driver::ParamError;
+
+// The documented default stays when the parameter is absent; a wrong type throws ParamError.
 template <typename T>
 void read(const ros::NodeHandle& pnh, const std::string& name, T& value) {
-  if (!pnh.hasParam(name)) return;  // documented default
-  if (!pnh.getParam(name, value)) {
-    throw ConfigError("~" + name + " has the wrong type");
-  }
+  value = pdr_driver::param(pnh, name, value);
 }
 
-void readInt(const ros::NodeHandle& pnh, const std::string& name, int& value) {
-  read(pnh, name, value);
+// "parameter /node/<name>", as pdr_driver's helpers name it.
+std::string named(const ros::NodeHandle& pnh, const std::string& name) {
+  return "parameter " + pnh.resolveName(name);
 }
 
 void readVector(const ros::NodeHandle& pnh, const std::string& name, Eigen::Vector3d& v) {
   if (!pnh.hasParam(name)) return;
-  std::vector<double> x;
-  if (!pnh.getParam(name, x) || x.size() != 3) {
-    throw ConfigError("~" + name + " must be a list of 3 numbers");
-  }
+  const auto x = pdr_driver::param(pnh, name, std::vector<double>{});
+  if (x.size() != 3) throw ParamError(named(pnh, name) + " must be a list of 3 numbers");
   v = Eigen::Vector3d(x[0], x[1], x[2]);
 }
 
@@ -38,9 +38,9 @@ SensorErrorModel loadSensorErrorModel(const ros::NodeHandle& pnh, const std::str
   readVector(pnh, ns + "/bias", m.bias);
   readVector(pnh, ns + "/nonorthogonality", m.nonorthogonality);
   if (!m.isValid()) {
-    throw ConfigError("~" + ns +
-                      " is not a valid sensor error model (non-finite value or a zero "
-                      "scale factor)");
+    throw ParamError(named(pnh, ns) +
+                     " is not a valid sensor error model (non-finite value or a zero scale "
+                     "factor)");
   }
   return m;
 }
@@ -60,12 +60,15 @@ CalibrationSource loadCalibration(const ros::NodeHandle& pnh, PipelineConfig& c)
   std::string path;
   read(pnh, "calibration_file", path);
   if (inline_params) {
-    throw ConfigError("~calibration_file (" + path +
-                      ") and ~calibration/* are both set: give the calibration one way");
+    throw ParamError(named(pnh, "calibration_file") + " (" + path + ") and " +
+                     pnh.resolveName("calibration") +
+                     "/* are both set: give the calibration one way");
   }
-  if (path.empty()) throw ConfigError("~calibration_file is empty (omit it for no calibration)");
+  if (path.empty()) {
+    throw ParamError(named(pnh, "calibration_file") + " is empty (omit it for no calibration)");
+  }
   const auto loaded = calibration::loadCalibrationFile(path);
-  if (!loaded) throw ConfigError("~calibration_file: " + loaded.error().message);
+  if (!loaded) throw ParamError(named(pnh, "calibration_file") + ": " + loaded.error().message);
   src.source = path;
   src.missing_sections = calibration::applyCalibration(loaded.value(), c);
   return src;
@@ -77,13 +80,13 @@ PipelineConfig loadPipelineConfig(const ros::NodeHandle& pnh, CalibrationSource*
   // The placement first: its defaults are what the other parameters override.
   std::string placement = toString(Placement::Waist);
   read(pnh, "placement", placement);
-  PipelineConfig c = pipelineDefaults(placementFromString(placement, "~placement"));
+  PipelineConfig c = pipelineDefaults(placementFromString(placement, named(pnh, "placement")));
   AttitudeConfig& a = c.attitude;
   read(pnh, "attitude/crossover_hz", a.crossover_hz);
   read(pnh, "attitude/damping", a.damping);
   read(pnh, "attitude/accel_tolerance", a.accel_tolerance);
   read(pnh, "attitude/gravity", a.gravity);
-  readInt(pnh, "attitude/init_samples", a.init_samples);
+  read(pnh, "attitude/init_samples", a.init_samples);
   read(pnh, "attitude/init_accel_tolerance", a.init_accel_tolerance);
   read(pnh, "attitude/init_gyro_tolerance", a.init_gyro_tolerance);
   read(pnh, "attitude/init_timeout", a.init_timeout);
@@ -115,7 +118,7 @@ PipelineConfig loadPipelineConfig(const ros::NodeHandle& pnh, CalibrationSource*
   StepDetectorConfig& s = c.steps;
   std::string method = toString(s.method);
   read(pnh, "steps/method", method);
-  s.method = stepMethodFromString(method, "~steps/method");
+  s.method = stepMethodFromString(method, named(pnh, "steps/method"));
   read(pnh, "steps/velocity_highpass_hz", s.velocity_highpass_hz);
   read(pnh, "steps/vertical_lowpass_hz", s.vertical_lowpass_hz);
   read(pnh, "steps/min_amplitude_velocity", s.min_amplitude_velocity);
@@ -142,11 +145,7 @@ PipelineConfig loadPipelineConfig(const ros::NodeHandle& pnh, CalibrationSource*
   read(pnh, "tilt_sigma", c.tilt_sigma);
   const CalibrationSource calibration_source = loadCalibration(pnh, c);
   if (source) *source = calibration_source;
-  validate(c.attitude, "~attitude/");
-  validate(c.heading, "~heading/");
-  validate(c.moving, "~moving/");
-  validate(c.steps, "~steps/");
-  validate(c);
+  validate(c, "parameter " + pnh.getNamespace() + "/", "/");
   return c;
 }
 

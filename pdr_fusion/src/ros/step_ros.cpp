@@ -5,7 +5,7 @@
 #include <boost/make_shared.hpp>
 #include <cmath>
 
-#include "pdr_fusion/config_error.h"
+#include "pdr_driver/ros/params.h"
 #include "pdr_fusion/ros/param_loader.h"
 
 namespace pdr_fusion {
@@ -36,15 +36,10 @@ pdr_msgs::StepEvent toMsg(const StepEvent& e, const std::string& frame_id) {
 StepRos::StepRos(ros::NodeHandle nh, ros::NodeHandle pnh)
     : nh_(nh), pnh_(pnh), updater_(nh, pnh, pnh.getNamespace()) {
   pipeline_ = std::make_unique<FusionPipeline>(loadPipelineConfig(pnh));
-  if (pnh_.hasParam("heading_invalid_variance") &&
-      !pnh_.getParam("heading_invalid_variance", heading_invalid_variance_)) {
-    throw ConfigError("~heading_invalid_variance has the wrong type");
-  }
-  if (!(heading_invalid_variance_ > 0.0)) {
-    throw ConfigError("~heading_invalid_variance = " + std::to_string(heading_invalid_variance_) +
-                      " is out of range (0, inf)");
-  }
-  updater_.setHardwareID(pnh_.param<std::string>("hardware_id", "imu"));
+  heading_invalid_variance_ =
+      pdr_driver::paramInRange(pnh_, "heading_invalid_variance", heading_invalid_variance_, 0.0,
+                               pdr_driver::kInf, pdr_driver::Interval::LowOpen);
+  updater_.setHardwareID(pdr_driver::param<std::string>(pnh_, "hardware_id", "imu"));
   step_pub_ = nh_.advertise<pdr_msgs::StepEvent>("pdr/step_events", 50);
   moving_pub_ = nh_.advertise<std_msgs::Float64>("pdr/moving_index", 50);
   velocity_pub_ = nh_.advertise<std_msgs::Float64>("pdr/forward_velocity", 50);

@@ -3,6 +3,8 @@
 // [m], yaw [rad].
 #pragma once
 
+#include <cstddef>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -28,9 +30,12 @@ class StepStamps {
   // The filter took its next step, stamped t [s].
   void add(double t);
   bool started() const { return !t_.empty(); }
-  // The points of `track` with their times. Throws std::logic_error for a point whose step was
-  // not recorded (before start() or after the last add()).
-  std::vector<StampedPose2d> date(const std::vector<SmoothedPoint>& track) const;
+  // The newest `newest` points of `track` (all by default) with their times, oldest first; the
+  // older ones are neither dated nor copied. Throws std::logic_error for a dated point whose
+  // step was not recorded (before start() or after the last add()).
+  std::vector<StampedPose2d> date(
+      const std::vector<SmoothedPoint>& track,
+      std::size_t newest = std::numeric_limits<std::size_t>::max()) const;
 
  private:
   long first_step_ = 0;

@@ -15,10 +15,13 @@ void StepStamps::add(double t) {
   t_.push_back(t);
 }
 
-std::vector<StampedPose2d> StepStamps::date(const std::vector<SmoothedPoint>& track) const {
+std::vector<StampedPose2d> StepStamps::date(const std::vector<SmoothedPoint>& track,
+                                            std::size_t newest) const {
+  const std::size_t first = track.size() > newest ? track.size() - newest : 0;
   std::vector<StampedPose2d> out;
-  out.reserve(track.size());
-  for (const SmoothedPoint& p : track) {
+  out.reserve(track.size() - first);
+  for (auto it = track.begin() + static_cast<std::ptrdiff_t>(first); it != track.end(); ++it) {
+    const SmoothedPoint& p = *it;
     const long k = p.step - first_step_;
     if (k < 0 || k >= static_cast<long>(t_.size())) {
       throw std::logic_error("StepStamps: smoothed point of step " + std::to_string(p.step) +

@@ -18,7 +18,7 @@ DeadReckoningRos::DeadReckoningRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh
   publish_tf_ = param<bool>(pnh_, "publish_tf", true);
   odom_pub_ = nh_.advertise<nav_msgs::Odometry>("pdr/odom", 100);
   step_sub_ = nh_.subscribe("pdr/steps", 100, &DeadReckoningRos::stepCallback, this);
-  updater_ = std::make_unique<diagnostic_updater::Updater>(nh_, pnh_, pnh_.getNamespace());
+  updater_ = std::make_unique<pdr_driver::DiagnosticsUpdater>(nh_, pnh_, pnh_.getNamespace());
   updater_->setHardwareID("none");
   updater_->add("dead reckoning", this, &DeadReckoningRos::diagnose);
   diag_timer_ =

@@ -67,7 +67,6 @@ ParticleFilterNodeConfig ParticleFilterNodeConfig::fromParams(const ros::NodeHan
   c.flatten_alpha = param<bool>(p, "flatten_alpha", c.flatten_alpha);
   c.global_frame = param<std::string>(p, "global_frame_id", c.global_frame);
   c.odom_frame = param<std::string>(p, "odom_frame_id", c.odom_frame);
-  c.base_frame = param<std::string>(p, "base_frame_id", c.base_frame);
   c.transform_tolerance = paramInRange(p, "transform_tolerance", c.transform_tolerance, 0.0, 10.0);
   c.tf_rate = paramInRange(p, "tf_rate", c.tf_rate, 0.0, 1000.0);
   c.unknown_heading = param<bool>(p, "unknown_heading", c.unknown_heading);
@@ -113,7 +112,7 @@ ParticleFilterRos::ParticleFilterRos(ros::NodeHandle nh, ros::NodeHandle pnh)
     sc.frame = config_.global_frame;
     smoothed_ = std::make_unique<SmoothedPathRos>(nh_, sc, [this] { return filter_.get(); });
   }
-  updater_ = std::make_unique<diagnostic_updater::Updater>(nh_, pnh_, pnh_.getNamespace());
+  updater_ = std::make_unique<pdr_driver::DiagnosticsUpdater>(nh_, pnh_, pnh_.getNamespace());
   updater_->setHardwareID("none");
   updater_->add("particle filter", this, &ParticleFilterRos::diagnose);
   if (!config_.map_file.empty()) {
@@ -146,11 +145,10 @@ void ParticleFilterRos::setMap(const OccupancyGrid& grid) {
   // a Gaussian around it instead of the initial mode.
   const bool carry = filter_ && filter_->initialized();
   const PoseEstimate previous = carry ? filter_->estimate() : PoseEstimate();
-  filter_ = std::make_unique<ParticleFilter>(
-      config_.filter, std::make_shared<StepMotionModel>(config_.motion),
-      std::make_shared<WallConstraint>(walls), RandomEngine(static_cast<uint64_t>(config_.seed)));
+  walls_ = std::move(walls);
+  newFilter();
   ROS_INFO("particle_filter: map %d x %d cells at %.3f m, %zu free", grid.width(), grid.height(),
-           grid.resolution(), walls->freeCells().size());
+           grid.resolution(), walls_->freeCells().size());
   if (carry) {
     const Eigen::Matrix3d cov =
         previous.covariance + Eigen::Vector3d(0.04, 0.04, 0.01).asDiagonal().toDenseMatrix();
@@ -160,11 +158,17 @@ void ParticleFilterRos::setMap(const OccupancyGrid& grid) {
              previous.y);
     publishInitialised(last_stamp_.isZero() ? ros::Time::now() : last_stamp_);
   } else {
-    applyInitialMode();
+    applyInitialMode(last_stamp_.isZero() ? ros::Time::now() : last_stamp_);
   }
 }
 
-void ParticleFilterRos::applyInitialMode() {
+void ParticleFilterRos::newFilter() {
+  filter_ = std::make_unique<ParticleFilter>(
+      config_.filter, std::make_shared<StepMotionModel>(config_.motion),
+      std::make_shared<WallConstraint>(walls_), RandomEngine(static_cast<uint64_t>(config_.seed)));
+}
+
+void ParticleFilterRos::applyInitialMode(const ros::Time& stamp) {
   const double ref = odom_.heading();
   if (config_.initial_mode == "pose") {
     filter_->initGaussian(
@@ -179,8 +183,7 @@ void ParticleFilterRos::applyInitialMode() {
   } else if (config_.initial_mode == "global") {
     filter_->initGlobal(ref);
   }
-  if (filter_->initialized())
-    publishInitialised(last_stamp_.isZero() ? ros::Time::now() : last_stamp_);
+  if (filter_->initialized()) publishInitialised(stamp);
 }
 
 void ParticleFilterRos::mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
@@ -209,15 +212,26 @@ void ParticleFilterRos::floorCallback(const std_msgs::Int32& msg) {
 
 void ParticleFilterRos::stepCallback(const pdr_msgs::Step& msg) {
   const ros::Time stamp = msg.event.header.stamp;
-  if (!last_stamp_.isZero() && stamp < last_stamp_) {
-    ROS_WARN("particle_filter: step stamp went back %.3f s (bag loop?): odometry and path reset",
-             (last_stamp_ - stamp).toSec());
+  const bool time_went_back = !last_stamp_.isZero() && stamp < last_stamp_;
+  if (time_went_back) {
+    ROS_WARN(
+        "particle_filter: step stamp went back %.3f s (bag loop?): odometry, path and filter "
+        "restarted as at the start (~initial_mode %s)",
+        (last_stamp_ - stamp).toSec(), config_.initial_mode.c_str());
     odom_.reset();
     path_.poses.clear();
     have_transform_ = false;
     ++time_resets_;
   }
   last_stamp_ = stamp;
+  if (time_went_back && filter_) {
+    // The walk starts again: a fresh filter (the same seed) from the initial mode, not the old
+    // walk's particles carried on. Its start is dated at the step's beginning, before the step.
+    newFilter();
+    const double period = msg.event.period;
+    applyInitialMode(period > 0.0 && stamp.toSec() > period ? stamp - ros::Duration(period)
+                                                            : stamp);
+  }
   const StepInput step = ros_conv::stepFromMsg(msg);
   odom_.update(step.length, step.length_variance, step.heading, step.heading_variance);
   if (!filter_ || !filter_->initialized()) {

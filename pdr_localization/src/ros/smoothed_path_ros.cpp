@@ -44,9 +44,10 @@ bool SmoothedPathRos::publish() {
   const ParticleFilter* f = filter_();
   if (!f || !f->initialized() || !stamps_.started()) return false;
   const ros::WallTime start = ros::WallTime::now();
-  std::vector<StampedPose2d> track = stamps_.date(f->smoothedTrack());
-  if (track.size() > static_cast<std::size_t>(config_.max_length))
-    track.erase(track.begin(), track.end() - config_.max_length);
+  // The whole walk is smoothed (each point needs today's weights), but only the newest
+  // max_length points are dated and converted: those published.
+  const std::vector<StampedPose2d> track =
+      stamps_.date(f->smoothedTrack(), static_cast<std::size_t>(config_.max_length));
   const auto msg = boost::make_shared<nav_msgs::Path>(ros_conv::toPathMsg(track, config_.frame));
   last_ms_ = (ros::WallTime::now() - start).toSec() * 1e3;
   max_ms_ = std::max(max_ms_, last_ms_);

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "pdr_driver/driver_config.h"
+#include "pdr_driver/ros/diagnostics_updater.h"
 #include "pdr_driver/ros/message_pool.h"
 #include "pdr_driver/time_mapper.h"
 
@@ -49,7 +50,7 @@ class ImuDriver {
 
   DriverConfig config_;
   ros::Publisher imu_pub_, mag_pub_, step_pub_;
-  diagnostic_updater::Updater updater_;
+  DiagnosticsUpdater updater_;
   std::unique_ptr<Transport> transport_;
   std::unique_ptr<StreamParser> parser_;
   DeviceTimeMapper mapper_;

@@ -17,6 +17,7 @@
 
 #include <memory>
 
+#include "pdr_driver/ros/diagnostics_updater.h"
 #include "pdr_driver/ros/message_pool.h"
 #include "pdr_fusion/fusion_pipeline.h"
 #include "pdr_fusion/ros/imu_mag_sync.h"
@@ -27,7 +28,7 @@ namespace ros_layer {
 
 class AttitudeRos {
  public:
-  // Throws ConfigError on an invalid parameter.
+  // Throws ConfigError or pdr_driver::ParamError on an invalid parameter (param_loader.h).
   AttitudeRos(ros::NodeHandle nh, ros::NodeHandle pnh);
 
  private:
@@ -44,7 +45,7 @@ class AttitudeRos {
   std::unique_ptr<FusionPipeline> pipeline_;
   ros::Subscriber imu_sub_, mag_sub_;
   ros::Publisher heading_pub_, calibration_pub_;
-  diagnostic_updater::Updater updater_;
+  pdr_driver::DiagnosticsUpdater updater_;  // also updates after time went back
   double min_freq_ = 50.0, max_freq_ = 1000.0;
   std::unique_ptr<diagnostic_updater::DiagnosedPublisher<sensor_msgs::Imu>> imu_pub_;
   pdr_driver::MessagePool<sensor_msgs::Imu> imu_pool_;

@@ -5,8 +5,10 @@
 // calibration YAML into ~calibration: ~calibration/accel/{scale,bias,nonorthogonality} and
 // ~calibration/gyro/{...} (lists of 3; absent = identity), or ~calibration_file: the YAML that
 // pdr_calibrate writes (accelerometer: / gyroscope: sections, the gyro frame rotation when fitted;
-// giving both forms is an error). Throws ConfigError naming the parameter (with its ~ prefix),
-// its value and the allowed range, or a wrong type, or the file and field.
+// giving both forms is an error). Worded as every node's (pdr_driver/ros/params.h): a wrong type
+// throws pdr_driver::ParamError "parameter /node/attitude/damping has the wrong type" (as do a
+// bad list, calibration file or field of it); a value out of range throws ConfigError
+// "parameter /node/attitude/damping = -1 is outside (0, 5]" (the core's validation).
 #pragma once
 
 #include <ros/node_handle.h>

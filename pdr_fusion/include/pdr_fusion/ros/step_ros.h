@@ -21,6 +21,7 @@
 
 #include <memory>
 
+#include "pdr_driver/ros/diagnostics_updater.h"
 #include "pdr_driver/ros/message_pool.h"
 #include "pdr_fusion/fusion_pipeline.h"
 #include "pdr_fusion/ros/imu_mag_sync.h"
@@ -32,7 +33,7 @@ pdr_msgs::StepEvent toMsg(const StepEvent& e, const std::string& frame_id);
 
 class StepRos {
  public:
-  StepRos(ros::NodeHandle nh, ros::NodeHandle pnh);  // throws ConfigError
+  StepRos(ros::NodeHandle nh, ros::NodeHandle pnh);  // throws ConfigError, ParamError
 
  private:
   // A sample with its field (ImuMagSync pairs them).
@@ -46,7 +47,7 @@ class StepRos {
   ImuMagSync sync_{[this](const sensor_msgs::Imu::ConstPtr& m,
                           const std::optional<Eigen::Vector3d>& mag) { onImu(m, mag); }};
   ros::Publisher moving_pub_, velocity_pub_;
-  diagnostic_updater::Updater updater_;
+  pdr_driver::DiagnosticsUpdater updater_;  // also updates after time went back
   double min_freq_ = 0.0, max_freq_ = 5.0;  // steps per second
   std::unique_ptr<diagnostic_updater::HeaderlessTopicDiagnostic> step_freq_;
   ros::Publisher step_pub_;

@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include "pdr_driver/ros/diagnostics_updater.h"
 #include "pdr_localization/dead_reckoning.h"
 
 namespace pdr_localization {
@@ -26,7 +27,7 @@ class DeadReckoningRos {
   ros::Publisher odom_pub_;
   ros::Timer diag_timer_;
   tf2_ros::TransformBroadcaster tf_;
-  std::unique_ptr<diagnostic_updater::Updater> updater_;
+  std::unique_ptr<pdr_driver::DiagnosticsUpdater> updater_;  // also after time went back
   std::string odom_frame_, base_frame_;
   bool publish_tf_ = true;
   DeadReckoning dr_;

@@ -14,6 +14,7 @@
 #include <memory>
 #include <string>
 
+#include "pdr_driver/ros/diagnostics_updater.h"
 #include "pdr_localization/dead_reckoning.h"
 #include "pdr_localization/particle_filter.h"
 #include "pdr_localization/ros/smoothed_path_ros.h"
@@ -29,7 +30,8 @@ struct ParticleFilterNodeConfig {
   std::vector<double> floor_bounds{0.0, 2.0};
   int floor = 0;
   bool flatten_alpha = false;
-  std::string global_frame = "map", odom_frame = "odom", base_frame = "base_link";
+  // No base frame: map -> odom comes from the steps, not from a tf lookup of odom -> base.
+  std::string global_frame = "map", odom_frame = "odom";
   double transform_tolerance = 0.1;   // [s]
   double tf_rate = 10.0;              // [Hz], 0 = only at steps
   bool unknown_heading = false;       // initialpose: ignore its yaw, spread headings
@@ -57,7 +59,10 @@ class ParticleFilterRos {
   void stepCallback(const pdr_msgs::Step& msg);
   void initialPoseCallback(const geometry_msgs::PoseWithCovarianceStamped& msg);
   bool globalLocalization(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
-  void applyInitialMode();
+  // A fresh filter over walls_ with the configured seed (not initialised).
+  void newFilter();
+  // Initialises the filter as ~initial_mode says (nothing for wait), publishing at `stamp`.
+  void applyInitialMode(const ros::Time& stamp);
   void publishEstimate(const ros::Time& stamp);
   // After a (re)initialisation: the estimate, and the smoothed track restarted.
   void publishInitialised(const ros::Time& stamp);
@@ -71,7 +76,8 @@ class ParticleFilterRos {
   ros::ServiceServer global_srv_;
   ros::Timer tf_timer_, diag_timer_;
   tf2_ros::TransformBroadcaster tf_;
-  std::unique_ptr<diagnostic_updater::Updater> updater_;
+  std::unique_ptr<pdr_driver::DiagnosticsUpdater> updater_;  // also after time went back
+  std::shared_ptr<WallMap> walls_;                           // of the map in use
   std::unique_ptr<ParticleFilter> filter_;
   std::unique_ptr<SmoothedPathRos> smoothed_;  // with ~smooth
   DeadReckoning odom_;  // base_link in odom, as the dead_reckoning node integrates it

@@ -1,0 +1,100 @@
+#!/usr/bin/python3
+"""rostest: a bad parameter (wrong type, out of range, bad ~calibration_file) stops attitude_node
+or step_node at start with a message naming it, worded as every node of the suite words it
+(pdr_driver/ros/params.h): "parameter /node/name has the wrong type", "... = v is outside [lo, hi]".
+"""
+import os
+import subprocess
+import tempfile
+import unittest
+
+import rospy
+import rosunit
+
+RUNS = [0]
+
+
+def run_node(exe_name, *args, params=None):
+    """Runs the node under a fresh name (private parameters of an earlier run stay on the
+    server), `params` (private name -> value) set on the server first (a C++ node reads a list
+    given as _name:=[...] as a string); returns (node name, completed process)."""
+    RUNS[0] += 1
+    name = "bad_param_%s_%d" % (exe_name, RUNS[0])
+    for key, value in (params or {}).items():
+        rospy.set_param("/%s/%s" % (name, key), value)
+    exe = subprocess.check_output(["catkin_find", "pdr_fusion", exe_name], text=True).split()[0]
+    return "/" + name, subprocess.run([exe, "__name:=" + name] + list(args), capture_output=True,
+                                      text=True, timeout=30)
+
+
+class BadParameters(unittest.TestCase):
+    def check(self, exe_name, args, *expected, params=None):
+        """`expected`: texts the output must hold, {node} standing for the node's name."""
+        node, r = run_node(exe_name, *args, params=params)
+        self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
+        for e in expected:
+            self.assertIn(e.format(node=node), r.stdout + r.stderr)
+
+    def test_missing_file(self):
+        self.check("attitude_node", ["_calibration_file:=/nonexistent/calib.yaml"],
+                   "parameter {node}/calibration_file: /nonexistent/calib.yaml: cannot open for "
+                   "reading")
+
+    def test_bad_field(self):
+        with tempfile.NamedTemporaryFile("w", suffix=".yaml", delete=False) as f:
+            f.write("accelerometer:\n  scale: [1.0, 2.0]\n  bias: [0, 0, 0]\n"
+                    "  nonorthogonality: [0, 0, 0]\n")
+        try:
+            self.check("attitude_node", ["_calibration_file:=" + f.name], f.name,
+                       "accelerometer.scale")
+        finally:
+            os.unlink(f.name)
+
+    def test_both_forms(self):
+        self.check("attitude_node",
+                   ["_calibration_file:=/tmp/x.yaml", "_calibration/accel/scale:=[1.0, 1.0, 1.0]"],
+                   "parameter {node}/calibration_file (/tmp/x.yaml) and {node}/calibration/* are "
+                   "both set")
+
+    def test_wrong_type(self):
+        # roscpp's NodeHandle::param would read these as the defaults.
+        self.check("attitude_node", ["_attitude/damping:=soft"],
+                   "parameter {node}/attitude/damping has the wrong type")
+        self.check("attitude_node", ["_heading/use_magnetometer:=maybe"],
+                   "parameter {node}/heading/use_magnetometer has the wrong type")
+        self.check("attitude_node", ["_expected_rate_min:=fast"],
+                   "parameter {node}/expected_rate_min has the wrong type")
+        self.check("step_node", ["_steps/method:=3"],
+                   "parameter {node}/steps/method has the wrong type")
+        self.check("step_node", ["_heading_invalid_variance:=big"],
+                   "parameter {node}/heading_invalid_variance has the wrong type")
+        self.check("step_node", ["_forward_axis:=x"],
+                   "parameter {node}/forward_axis has the wrong type")
+
+    def test_out_of_range(self):
+        self.check("attitude_node", ["_attitude/crossover_hz:=-1"],
+                   "parameter {node}/attitude/crossover_hz = -1 is outside (0, 10]")
+        self.check("step_node", ["_steps/stop_slow_fraction:=0.2"],
+                   "parameter {node}/steps/stop_slow_fraction = 0.2 is outside [0.3, 3] (or 0 = off)")
+        self.check("step_node", ["_max_gap:=0"], "parameter {node}/max_gap = 0 is outside (0, 60]")
+        self.check("attitude_node", ["_expected_rate_min:=0"],
+                   "parameter {node}/expected_rate_min = 0 is outside (0, inf]")
+        self.check("attitude_node", ["_expected_rate_max:=10"],
+                   "parameter {node}/expected_rate_max = 10 is outside [50, inf]")
+        self.check("step_node", ["_heading_invalid_variance:=0"],
+                   "parameter {node}/heading_invalid_variance = 0 is outside (0, inf]")
+
+    def test_bad_list_and_name(self):
+        self.check("step_node", [], "parameter {node}/forward_axis must be a list of 3 numbers",
+                   params={"forward_axis": [1.0, 0.0]})
+        self.check("attitude_node", ["_placement:=pocket"],
+                   "parameter {node}/placement = 'pocket' is not one of: waist, handheld")
+        self.check("step_node", ["_steps/method:=peaks"],
+                   "parameter {node}/steps/method = 'peaks' is not one of")
+        self.check("attitude_node", [],
+                   "parameter {node}/calibration/gyro is not a valid sensor error model",
+                   params={"calibration/gyro/scale": [1.0, 0.0, 1.0]})
+
+
+if __name__ == "__main__":
+    rosunit.unitrun("pdr_fusion", "bad_parameters", BadParameters)
