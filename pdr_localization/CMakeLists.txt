@@ -146,12 +146,7 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_particle_filter_node particle_filter map_loader dead_reckoning
     ${catkin_EXPORTED_TARGETS})
   add_rostest(test/particle_filter_node_unknown_heading.test DEPENDENCIES test_particle_filter_node)
-  add_rostest_gtest(test_particle_filter_time_jump test/particle_filter_time_jump.test
-    test/test_particle_filter_time_jump.cpp)
-  target_link_libraries(test_particle_filter_time_jump ${catkin_LIBRARIES})
-  target_include_directories(test_particle_filter_time_jump PRIVATE ${catkin_INCLUDE_DIRS})
-  add_dependencies(test_particle_filter_time_jump particle_filter map_loader
-    ${catkin_EXPORTED_TARGETS})
+  add_rostest(test/particle_filter_time_jump.test DEPENDENCIES test_particle_filter_node)
 
   # The offline runner: the tool on CSV and bag walks (moved from pdr_fusion).
   catkin_add_gtest(test_pdr_offline test/test_pdr_offline.cpp)
