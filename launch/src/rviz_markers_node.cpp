@@ -1,7 +1,8 @@
 // rviz_markers: what pdr.rviz shows besides the standard displays.
 //   pdr/steps + pdr/pose -> pdr/step_markers (visualization_msgs/MarkerArray): a dot at each step's
 //     estimated position with its length as text ("0.72 m"), in the pose's frame; at most
-//     ~max_markers steps are kept (the oldest are deleted), 0 = all.
+//     ~max_markers steps are kept (the oldest are deleted), 0 = all. A step stamped before the
+//     previous one (a bag that loops) deletes every marker first: the new pass starts afresh.
 //   imu/data -> pdr/imu_tilt (geometry_msgs/PoseStamped in ~base_frame): the IMU's roll and pitch
 //     (yaw removed: the device's own yaw is not the map's), drawn as axes on the walker.
 // Header stamps only; works with use_sim_time over a replayed bag.
@@ -47,8 +48,20 @@ class RvizMarkers {
   }
 
   void onStep(const pdr_msgs::Step::ConstPtr& s) {
+    if (!last_step_.isZero() && s->event.header.stamp < last_step_) restart();
+    last_step_ = s->event.header.stamp;
     pending_.push_back(*s);
     if (pending_.size() > 100) pending_.pop_front();  // no filter running: do not grow
+  }
+
+  // Time went back: the old pass's markers and waiting steps go.
+  void restart() {
+    pending_.clear();
+    next_id_ = 0;
+    visualization_msgs::MarkerArray out;
+    out.markers.resize(1);
+    out.markers[0].action = visualization_msgs::Marker::DELETEALL;
+    markers_pub_.publish(out);
   }
 
   void mark(const pdr_msgs::Step& s, const geometry_msgs::PoseWithCovarianceStamped& pose) {
@@ -112,6 +125,7 @@ class RvizMarkers {
   int max_markers_ = 500;
   std::string base_frame_;
   int next_id_ = 0;
+  ros::Time last_step_;  // stamp of the newest step
   std::deque<pdr_msgs::Step> pending_;
   ros::Publisher markers_pub_, tilt_pub_;
   ros::Subscriber step_sub_, pose_sub_, imu_sub_;

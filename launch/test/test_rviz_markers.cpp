@@ -1,6 +1,7 @@
 // rostest: rviz_markers marks each step at the filter's pose after it with its length, keeps at
-// most ~max_markers (2 here) steps, and publishes the IMU's tilt without its yaw; it and
-// static_transform stop naming a parameter of the wrong type.
+// most ~max_markers (2 here) steps, starts afresh when the steps' time goes back, and publishes
+// the IMU's tilt without its yaw; it and static_transform stop naming a parameter of the wrong
+// type.
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <gtest/gtest.h>
@@ -95,6 +96,27 @@ TEST(RvizMarkers, StepsAtThePoseAndTiltWithoutYaw) {
   EXPECT_NEAR(std::atan2(r(1, 0), r(0, 0)), 0.0, 1e-9);   // yaw removed
   EXPECT_NEAR(std::atan2(r(2, 1), r(2, 2)), roll, 1e-9);  // roll kept
   EXPECT_NEAR(std::asin(-r(2, 0)), pitch, 1e-9);          // pitch kept
+
+  // Time going back (a bag that loops): every marker deleted, then the new pass from id 0.
+  pdr_msgs::Step again;
+  again.event.header.stamp = ros::Time(10.0);
+  again.length = 0.7;
+  steps.publish(again);
+  ros::WallDuration(0.05).sleep();
+  geometry_msgs::PoseWithCovarianceStamped p;
+  p.header.stamp = ros::Time(10.0);
+  p.header.frame_id = "map";
+  p.pose.pose.position.x = 1.0;
+  p.pose.pose.orientation.w = 1.0;
+  poses.publish(p);
+  spinUntil([&] { return arrays.size() >= 5u; }, 5.0);
+  ASSERT_EQ(arrays.size(), 5u);
+  ASSERT_EQ(arrays[3].markers.size(), 1u);
+  EXPECT_EQ(arrays[3].markers[0].action, visualization_msgs::Marker::DELETEALL);
+  const auto& restarted = arrays[4].markers;
+  ASSERT_EQ(restarted.size(), 2u);  // a dot and its length, nothing to delete yet
+  EXPECT_EQ(restarted[0].id, 0);
+  EXPECT_EQ(restarted[1].text, "0.70 m");
 }
 
 // The helper nodes started by themselves with a parameter of the wrong type: each stops with
