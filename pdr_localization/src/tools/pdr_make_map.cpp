@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,7 @@ int main(int argc, char** argv) {
   std::string out;
   MapMetadata meta;
   pdr_driver::CommandLine cli("pdr_make_map", argc, argv, kUsage);
+  cli.repeatable({"--image", "--floor-height"});
   while (cli.next()) {
     if (cli.is("--image")) {
       images.push_back(cli.value());
@@ -79,7 +81,9 @@ int main(int argc, char** argv) {
              std::to_string(heights.size()) + " heights) or none");
   }
   for (double h : heights) {
-    if (!(h > 0.0)) cli.fail("--floor-height must be > 0");
+    std::ostringstream v;
+    v << h;
+    if (!(h > 0.0)) cli.fail("--floor-height must be > 0 m, got " + v.str());
   }
   if (heights.empty()) heights.assign(images.size(), 3.0);
   try {
