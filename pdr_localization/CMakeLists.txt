@@ -146,6 +146,7 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_particle_filter_node particle_filter map_loader dead_reckoning
     ${catkin_EXPORTED_TARGETS})
   add_rostest(test/particle_filter_node_unknown_heading.test DEPENDENCIES test_particle_filter_node)
+  add_rostest(test/particle_filter_time_jump.test DEPENDENCIES test_particle_filter_node)
 
   # The offline runner: the tool on CSV and bag walks (moved from pdr_fusion).
   catkin_add_gtest(test_pdr_offline test/test_pdr_offline.cpp)
