@@ -163,9 +163,16 @@ class FusionPipeline {
   // The start of process() and processOriented(): false (drop the sample) for a non-finite one
   // (counted) or one that advanceTime drops; otherwise the sample is counted and dt set.
   bool admitSample(bool finite, double t, double& dt, std::vector<StepEvent>& bridged);
+  // Moving index and steps. q: the output orientation (body to ENU). The step detector's
+  // accelerations along, across and up the walking direction are taken in a frame that shares
+  // the world's z axis, the world itself or the world turned about z by minus the heading (the
+  // tilt frame, which does not wait for the heading): f_frame is the specific force [m/s^2] in
+  // that frame, forward_frame the walking direction there (horizontal unit vector), yaw_rate
+  // the world-z rate [rad/s].
   void stepStage(double t, double dt, const Eigen::Vector3d& accel, const Eigen::Vector3d& gyro,
-                 bool has_gyro, const Eigen::Quaterniond& q, double yaw_var, bool heading_valid,
-                 bool level_forward, const std::optional<Eigen::Vector3d>& mag,
+                 bool has_gyro, const Eigen::Quaterniond& q, const Eigen::Vector3d& f_frame,
+                 const Eigen::Vector3d& forward_frame, double yaw_rate, double yaw_var,
+                 bool heading_valid, const std::optional<Eigen::Vector3d>& mag,
                  PipelineOutput& out);
   // field_yaw of steps[from...] (StepField over each step's period).
   void labelField(std::vector<StepEvent>& steps, std::size_t from) const;

@@ -37,6 +37,8 @@ class MovingDetector {
   SlidingWindow<Entry> window_;                        // the window's samples, oldest first
   double sa_ = 0, saa_ = 0, sw_ = 0, sww_ = 0;         // running sums (offset by the first sample)
   double a0_ = 0, w0_ = 0;
+  std::size_t inv_n_count_ = 0;  // the window size whose reciprocal inv_n_ holds (0: none)
+  double inv_n_ = 0.0;
   double last_a_ = 0.0;
   bool have_offset_ = false;
   double index_ = -1.0;

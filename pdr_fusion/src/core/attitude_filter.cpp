@@ -206,8 +206,11 @@ bool AttitudeFilter::update(double dt, const Eigen::Vector3d& accel, const Eigen
   pushToWindow(f_q, dt);
   // Still: the sample itself is the reference (gravity alone), with the innovation gate for the
   // start the motion index has not noticed yet; walking: the window's mean.
-  const Eigen::Vector3d ref = still ? f_q : (window_sum_ * (1.0 / window_time_)).eval();
-  const double norm = ref.norm();
+  // The window's mean has the direction of its sum: the sum's norm is taken first, and the
+  // division by the window's time (for the mean's length) runs beside the square root.
+  const Eigen::Vector3d& ref = still ? f_q : window_sum_;
+  const double ref_norm = ref.norm();
+  const double norm = still ? ref_norm : ref_norm * (1.0 / window_time_);
   last_weight_ = 0.0;
   if (norm > 1e-6) {
     // Tilt error f_hat x z, in the frame of Q: world z there is C^-1 z (the third row of R(C)),
@@ -215,7 +218,7 @@ bool AttitudeFilter::update(double dt, const Eigen::Vector3d& accel, const Eigen
     const double cw = q_corr_.w(), cx = q_corr_.x(), cy = q_corr_.y(), cz = q_corr_.z();
     const Eigen::Vector3d z_q(2.0 * (cx * cz - cw * cy), 2.0 * (cy * cz + cw * cx),
                               1.0 - 2.0 * (cx * cx + cy * cy));
-    const Eigen::Vector3d e = (ref * (1.0 / norm)).cross(z_q);
+    const Eigen::Vector3d e = (ref * (1.0 / ref_norm)).cross(z_q);
     last_weight_ = std::max(0.0, 1.0 - std::abs(norm - config_.gravity) * inv_accel_tolerance_);
     if (still) {
       last_weight_ *=

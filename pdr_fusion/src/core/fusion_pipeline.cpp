@@ -276,20 +276,50 @@ std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
     bias_body_ = q_mount_.conjugate() * bias_level_;
   }
   out.gyro = gyro - bias_body_;
-  // q_level = Rz(yaw_level) T with T = Ry(pitch) Rx(roll): the estimated heading replaces
-  // yaw_level, Rz(yaw) T. T from the half angles of the sines and cosines above.
-  // (cos h, 0, 0, sin h) * T written out: the product with a z rotation takes 8 products.
+  // The step detector reads accelerations along, across and up the walking direction, which do
+  // not depend on the yaw: they are taken in the tilt frame (the level frame without its yaw:
+  // T = Ry(pitch) Rx(roll) of the mounting frame), straight from the sines and cosines above,
+  // so the steps do not wait for the heading, its sine and cosine and the output quaternion.
+  // T v = (cp vx + sp (sr vy + cr vz), cr vy - sr vz, -sp vx + cp (sr vy + cr vz)).
+  const auto tilt = [&](const Eigen::Vector3d& v) {
+    const double u = sin_roll * v.y() + cos_roll * v.z();
+    return Eigen::Vector3d(cos_pitch * v.x() + sin_pitch * u, cos_roll * v.y() - sin_roll * v.z(),
+                           cos_pitch * u - sin_pitch * v.x());
+  };
+  const Eigen::Vector3d f_tilt = tilt(mount_matrix_ * accel);
+  // World-z rate: the third row of T times the bias-free rate in the mounting frame.
+  const Eigen::Vector3d rate_level = gyro_level - bias_level_;
+  const double yaw_rate =
+      has_gyro ? cos_pitch * (sin_roll * rate_level.y() + cos_roll * rate_level.z()) -
+                     sin_pitch * rate_level.x()
+               : 0.0;
+  // The walking direction there: the horizontal part of T forward_level_ (forward_level_ is
+  // horizontal), (cp fx + sp sr fy, cr fy); in the world, that turned by the yaw.
+  const double hx = cos_pitch * forward_level_.x() + sin_pitch * sin_roll * forward_level_.y();
+  const double hy = cos_roll * forward_level_.y();
+  const double h_norm = std::sqrt(hx * hx + hy * hy);
+  // The output orientation q = Rz(yaw) T q_mount (the heading replaces the level frame's own
+  // yaw), T from the half angles; Rz(yaw) = (cos h, 0, 0, sin h), h = yaw / 2: 8 products.
+  const Eigen::Quaterniond p_tilt =
+      tiltQuaternion(sin_roll, cos_roll, sin_pitch, cos_pitch) * q_mount_;
   double ch, sh;
   sinCos(0.5 * yaw, sh, ch);  // yaw in [-pi, pi): the polynomial's range
-  const Eigen::Quaterniond t = tiltQuaternion(sin_roll, cos_roll, sin_pitch, cos_pitch);
-  const Eigen::Quaterniond q_level_yawed(ch * t.w() - sh * t.z(), ch * t.x() - sh * t.y(),
-                                         ch * t.y() + sh * t.x(), ch * t.z() + sh * t.w());
-  const Eigen::Quaterniond q = q_level_yawed * q_mount_;
-  Eigen::Vector3d fwd = q_level_yawed * forward_level_;
-  fwd.z() = 0.0;
-  const double fwd_norm = fwd.norm();
-  if (fwd_norm > 0.1) last_forward_ = fwd * (1.0 / fwd_norm);  // one division, not three
-  stepStage(s.t, dt, accel, out.gyro, has_gyro, q, yaw_var, has_gyro, true, s.mag, out);
+  const Eigen::Quaterniond q(ch * p_tilt.w() - sh * p_tilt.z(), ch * p_tilt.x() - sh * p_tilt.y(),
+                             ch * p_tilt.y() + sh * p_tilt.x(), ch * p_tilt.z() + sh * p_tilt.w());
+  const double cy = (ch - sh) * (ch + sh), sy = 2.0 * sh * ch;  // cos(yaw), sin(yaw)
+  Eigen::Vector3d forward_tilt;
+  if (h_norm > 0.1) {
+    const double inv = 1.0 / h_norm;
+    forward_tilt = Eigen::Vector3d(hx * inv, hy * inv, 0.0);
+    last_forward_ = Eigen::Vector3d(cy * forward_tilt.x() - sy * forward_tilt.y(),
+                                    sy * forward_tilt.x() + cy * forward_tilt.y(), 0.0);
+  } else {
+    // The direction kept from before (forward axis near vertical), seen in the tilt frame.
+    forward_tilt = Eigen::Vector3d(cy * last_forward_.x() + sy * last_forward_.y(),
+                                   cy * last_forward_.y() - sy * last_forward_.x(), 0.0);
+  }
+  stepStage(s.t, dt, accel, out.gyro, has_gyro, q, f_tilt, forward_tilt, yaw_rate, yaw_var,
+            has_gyro, s.mag, out);
   return result;
 }
 
@@ -310,8 +340,17 @@ std::optional<PipelineOutput> FusionPipeline::processOriented(const OrientedSamp
   const Eigen::Quaterniond q = s.orientation.normalized();
   out.unwrapped_yaw = std::atan2(2.0 * (q.x() * q.y() + q.w() * q.z()),
                                  1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
-  stepStage(s.t, dt, s.accel, s.gyro, s.has_gyro, q, s.yaw_variance, s.heading_valid, false, s.mag,
-            out);
+  Eigen::Vector3d fwd = q * forward_axis_;
+  fwd.z() = 0.0;
+  if (fwd.norm() > 0.1) last_forward_ = fwd.normalized();
+  // World-z rate: the third row of R(q) times the body rate.
+  const double yaw_rate = s.has_gyro
+                              ? 2.0 * (q.x() * q.z() - q.w() * q.y()) * s.gyro.x() +
+                                    2.0 * (q.y() * q.z() + q.w() * q.x()) * s.gyro.y() +
+                                    (1.0 - 2.0 * (q.x() * q.x() + q.y() * q.y())) * s.gyro.z()
+                              : 0.0;
+  stepStage(s.t, dt, s.accel, s.gyro, s.has_gyro, q, q * s.accel, last_forward_, yaw_rate,
+            s.yaw_variance, s.heading_valid, s.mag, out);
   return result;
 }
 
@@ -340,9 +379,10 @@ double PipelineOutput::walkingHeading() const {
 
 void FusionPipeline::stepStage(double t, double dt, const Eigen::Vector3d& accel,
                                const Eigen::Vector3d& gyro, bool has_gyro,
-                               const Eigen::Quaterniond& q, double yaw_var, bool heading_valid,
-                               bool level_forward, const std::optional<Eigen::Vector3d>& mag,
-                               PipelineOutput& out) {
+                               const Eigen::Quaterniond& q, const Eigen::Vector3d& f_frame,
+                               const Eigen::Vector3d& forward_frame, double yaw_rate,
+                               double yaw_var, bool heading_valid,
+                               const std::optional<Eigen::Vector3d>& mag, PipelineOutput& out) {
   out.orientation = q;
   if (mag && mag->allFinite()) field_.add(t, q, *mag);
   out.heading_valid = heading_valid;
@@ -351,20 +391,15 @@ void FusionPipeline::stepStage(double t, double dt, const Eigen::Vector3d& accel
 
   out.moving_index = moving_.update(t, accel, gyro, has_gyro);
 
-  const Eigen::Vector3d a_world = q * accel - Eigen::Vector3d(0, 0, config_.steps.gravity);
-  if (!level_forward) {
-    Eigen::Vector3d fwd = q * forward_axis_;
-    fwd.z() = 0.0;
-    if (fwd.norm() > 0.1) last_forward_ = fwd.normalized();
-  }
+  const Eigen::Vector3d a = f_frame - Eigen::Vector3d(0, 0, config_.steps.gravity);
   out.walking_direction = last_forward_.head<2>();
 
   StepInput in;
   in.t = t;
   in.dt = dt;
-  in.forward_accel = a_world.dot(last_forward_);
-  in.lateral_accel = a_world.y() * last_forward_.x() - a_world.x() * last_forward_.y();
-  in.vertical_accel = a_world.z();
+  in.forward_accel = a.dot(forward_frame);
+  in.lateral_accel = a.y() * forward_frame.x() - a.x() * forward_frame.y();
+  in.vertical_accel = a.z();
   in.specific_force_norm = moving_.lastAccelNorm();  // |accel|, computed there
   // The heading as its unit vector only (the detector takes (cos, sin) when given; the angle
   // itself is not computed here: NaN).
@@ -374,11 +409,7 @@ void FusionPipeline::stepStage(double t, double dt, const Eigen::Vector3d& accel
   in.heading_variance = yaw_var;
   in.heading_valid = heading_valid;
   in.moving_index = out.moving_index;
-  // World-z rate: the third row of R(q) times the body rate.
-  in.yaw_rate = has_gyro ? 2.0 * (q.x() * q.z() - q.w() * q.y()) * gyro.x() +
-                               2.0 * (q.y() * q.z() + q.w() * q.x()) * gyro.y() +
-                               (1.0 - 2.0 * (q.x() * q.x() + q.y() * q.y())) * gyro.z()
-                         : 0.0;
+  in.yaw_rate = yaw_rate;
   const std::size_t before = out.steps.size();
   steps_.update(in, out.steps);
   labelField(out.steps, before);

@@ -44,8 +44,13 @@ double MovingDetector::update(double t, const Eigen::Vector3d& accel, const Eige
     sww_ -= o.w * o.w;
     window_.popFront();
   }
-  // Means by one reciprocal of the count (multiplications instead of four divisions).
-  const double inv_n = 1.0 / static_cast<double>(window_.size());
+  // Means by one reciprocal of the count (multiplications instead of four divisions), divided
+  // again only when the count changed (a steady rate: one sample in, one out).
+  if (window_.size() != inv_n_count_) {
+    inv_n_count_ = window_.size();
+    inv_n_ = 1.0 / static_cast<double>(inv_n_count_);
+  }
+  const double inv_n = inv_n_;
   const double mean_a = sa_ * inv_n, mean_w = sw_ * inv_n;
   const double var_a = std::max(0.0, saa_ * inv_n - mean_a * mean_a);
   const double var_w = std::max(0.0, sww_ * inv_n - mean_w * mean_w);
