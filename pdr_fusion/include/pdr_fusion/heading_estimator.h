@@ -67,6 +67,11 @@ class HeadingEstimator {
   // division); inv_cos_pitch must be 1.0 / cos_pitch wherever |cos_pitch| > 1e-3.
   double update(double dt, const Eigen::Vector3d& gyro, double sin_roll, double cos_roll,
                 double cos_pitch, double inv_cos_pitch, bool stationary);
+  // The same with the tilt as the level frame's R21 = cos(pitch) sin(roll) and R22 = cos(pitch)
+  // cos(roll) (R = Rz Ry Rx), with cos(pitch) = |(R21, R22)| and 1 / cos(pitch) for the
+  // variance: the rate does not wait for the square root (the pipeline's form).
+  double updateFromLevelRow(double dt, const Eigen::Vector3d& gyro, double r21, double r22,
+                            double cos_pitch, double inv_cos_pitch, bool stationary);
   // Magnetometer sample [any unit, body axes] taken at the same roll and pitch. Returns whether
   // it was accepted (false when aiding is off or the field is disturbed).
   bool updateMagnetometer(double dt, const Eigen::Vector3d& mag, double roll, double pitch);
@@ -92,6 +97,10 @@ class HeadingEstimator {
     double dt;             // [s]
     double held_yaw;       // [rad] yaw increment held
   };
+  // The rest of an update once the rate [rad/s] is known: wc = gyro - bias, gain = 1 /
+  // |cos(pitch)|, level = false at gimbal lock (the rate 0 then).
+  double advance(double dt, const Eigen::Vector3d& gyro, const Eigen::Vector3d& wc, double rate,
+                 double gain, bool level, bool stationary);
   void learnFrom(const Eigen::Vector3d& gyro);  // one Kalman update of the bias
   void dropProvisional(double gain);
   // Propagation of the [yaw, bias] covariance over dt at the rate gain 1 / |cos(pitch)|.

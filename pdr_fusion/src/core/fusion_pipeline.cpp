@@ -257,7 +257,7 @@ std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
     }
     const bool stationary = still_time_ >= config_.heading.stationary_hold &&
                             s.t - steps_.lastStepTime() >= config_.heading.step_quiet_time;
-    yaw = heading_.update(dt, gyro_level, sin_roll, cos_roll, cos_pitch, inv_cp, stationary);
+    yaw = heading_.updateFromLevelRow(dt, gyro_level, r21, r22, cos_pitch, inv_cp, stationary);
     out.stationary = heading_.learning();
     if (s.mag) {
       if (s.mag->allFinite()) {

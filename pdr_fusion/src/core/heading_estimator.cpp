@@ -75,18 +75,30 @@ double HeadingEstimator::update(double dt, const Eigen::Vector3d& gyro, double s
                                 double cos_roll, double cos_pitch, double inv_cos_pitch,
                                 bool stationary) {
   if (!(dt > 0.0)) return yaw();
-  clock_ += dt;
   const Eigen::Vector3d wc = gyro - bias_;
+  const bool level = std::abs(cos_pitch) > 1e-3;
+  const double rate = level ? (sin_roll * wc.y() + cos_roll * wc.z()) * inv_cos_pitch : 0.0;
+  return advance(dt, gyro, wc, rate, level ? std::abs(inv_cos_pitch) : 1.0, level, stationary);
+}
+
+double HeadingEstimator::updateFromLevelRow(double dt, const Eigen::Vector3d& gyro, double r21,
+                                            double r22, double cos_pitch, double inv_cos_pitch,
+                                            bool stationary) {
+  if (!(dt > 0.0)) return yaw();
+  const Eigen::Vector3d wc = gyro - bias_;
+  const bool level = std::abs(cos_pitch) > 1e-3;
+  // (sin(roll) wy + cos(roll) wz) / cos(pitch) = (R21 wy + R22 wz) / cos^2(pitch): one division,
+  // which does not wait for the square root of cos(pitch).
+  const double rate = level ? (r21 * wc.y() + r22 * wc.z()) / (r21 * r21 + r22 * r22) : 0.0;
+  return advance(dt, gyro, wc, rate, level ? std::abs(inv_cos_pitch) : 1.0, level, stationary);
+}
+
+double HeadingEstimator::advance(double dt, const Eigen::Vector3d& gyro, const Eigen::Vector3d& wc,
+                                 double rate, double gain, bool level, bool stationary) {
+  clock_ += dt;
   learning_ =
       stationary && wc.squaredNorm() < config_.bias_rate_threshold * config_.bias_rate_threshold;
-  double rate = 0.0, gain = 1.0;
-  if (std::abs(cos_pitch) > 1e-3) {
-    const double inv_cp = inv_cos_pitch;
-    rate = (sin_roll * wc.y() + cos_roll * wc.z()) * inv_cp;
-    gain = std::abs(inv_cp);
-  } else {
-    ++gimbal_lock_;  // heading undefined at pitch +-90 degrees: hold it
-  }
+  if (!level) ++gimbal_lock_;  // heading undefined at pitch +-90 degrees: hold it
   if (learning_) {
     // Provisional: the yaw is held and the sample waits until it is bias_confirm_time old.
     provisional_.pushBack({gyro, clock_, dt, rate * dt});
