@@ -97,10 +97,11 @@ class HeadingEstimator {
     double dt;             // [s]
     double held_yaw;       // [rad] yaw increment held
   };
-  // The rest of an update once the rate [rad/s] is known: wc = gyro - bias, gain = 1 /
-  // |cos(pitch)|, level = false at gimbal lock (the rate 0 then).
-  double advance(double dt, const Eigen::Vector3d& gyro, const Eigen::Vector3d& wc, double rate,
-                 double gain, bool level, bool stationary);
+  // One update with the yaw rate (a w_y + b w_z) scale of the bias-free rate w [rad/s] (the
+  // two public forms: sin(roll), cos(roll), 1 / cos(pitch) or R21, R22, 1 / cos^2(pitch)); the
+  // yaw is held at gimbal lock, |cos(pitch)| <= 1e-3.
+  double advance(double dt, const Eigen::Vector3d& gyro, double a, double b, double scale,
+                 double cos_pitch, double inv_cos_pitch, bool stationary);
   void learnFrom(const Eigen::Vector3d& gyro);  // one Kalman update of the bias
   void dropProvisional(double gain);
   // Propagation of the [yaw, bias] covariance over dt at the rate gain 1 / |cos(pitch)|.

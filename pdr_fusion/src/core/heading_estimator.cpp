@@ -74,31 +74,33 @@ double HeadingEstimator::update(double dt, const Eigen::Vector3d& gyro, double s
 double HeadingEstimator::update(double dt, const Eigen::Vector3d& gyro, double sin_roll,
                                 double cos_roll, double cos_pitch, double inv_cos_pitch,
                                 bool stationary) {
-  if (!(dt > 0.0)) return yaw();
-  const Eigen::Vector3d wc = gyro - bias_;
-  const bool level = std::abs(cos_pitch) > 1e-3;
-  const double rate = level ? (sin_roll * wc.y() + cos_roll * wc.z()) * inv_cos_pitch : 0.0;
-  return advance(dt, gyro, wc, rate, level ? std::abs(inv_cos_pitch) : 1.0, level, stationary);
+  return advance(dt, gyro, sin_roll, cos_roll, inv_cos_pitch, cos_pitch, inv_cos_pitch, stationary);
 }
 
 double HeadingEstimator::updateFromLevelRow(double dt, const Eigen::Vector3d& gyro, double r21,
                                             double r22, double cos_pitch, double inv_cos_pitch,
                                             bool stationary) {
-  if (!(dt > 0.0)) return yaw();
-  const Eigen::Vector3d wc = gyro - bias_;
-  const bool level = std::abs(cos_pitch) > 1e-3;
-  // (sin(roll) wy + cos(roll) wz) / cos(pitch) = (R21 wy + R22 wz) / cos^2(pitch): one division,
-  // which does not wait for the square root of cos(pitch).
-  const double rate = level ? (r21 * wc.y() + r22 * wc.z()) / (r21 * r21 + r22 * r22) : 0.0;
-  return advance(dt, gyro, wc, rate, level ? std::abs(inv_cos_pitch) : 1.0, level, stationary);
+  // (sin(roll) wy + cos(roll) wz) / cos(pitch) = (R21 wy + R22 wz) / cos^2(pitch): the
+  // reciprocal does not wait for the square root of cos(pitch) (unused at gimbal lock).
+  return advance(dt, gyro, r21, r22, 1.0 / (r21 * r21 + r22 * r22), cos_pitch, inv_cos_pitch,
+                 stationary);
 }
 
-double HeadingEstimator::advance(double dt, const Eigen::Vector3d& gyro, const Eigen::Vector3d& wc,
-                                 double rate, double gain, bool level, bool stationary) {
+double HeadingEstimator::advance(double dt, const Eigen::Vector3d& gyro, double a, double b,
+                                 double scale, double cos_pitch, double inv_cos_pitch,
+                                 bool stationary) {
+  if (!(dt > 0.0)) return yaw();
   clock_ += dt;
+  const Eigen::Vector3d wc = gyro - bias_;
   learning_ =
       stationary && wc.squaredNorm() < config_.bias_rate_threshold * config_.bias_rate_threshold;
-  if (!level) ++gimbal_lock_;  // heading undefined at pitch +-90 degrees: hold it
+  double rate = 0.0, gain = 1.0;
+  if (std::abs(cos_pitch) > 1e-3) {
+    rate = (a * wc.y() + b * wc.z()) * scale;
+    gain = std::abs(inv_cos_pitch);
+  } else {
+    ++gimbal_lock_;  // heading undefined at pitch +-90 degrees: hold it
+  }
   if (learning_) {
     // Provisional: the yaw is held and the sample waits until it is bias_confirm_time old.
     provisional_.pushBack({gyro, clock_, dt, rate * dt});
