@@ -24,6 +24,30 @@ TEST(HeadingEstimator, EulerKinematicsGiveTheTurnOfATiltedSensor) {
   EXPECT_NEAR(h.unwrappedYaw(), 1.0, 1e-9);
 }
 
+TEST(HeadingEstimator, TheLevelRowFormGivesTheSameHeadingAsSinesAndCosines) {
+  // updateFromLevelRow takes the tilt as R21 = cos(pitch) sin(roll), R22 = cos(pitch) cos(roll):
+  // the same yaw and variance as update() with the sines and cosines, through bias learning,
+  // a turn and gimbal lock (held, counted).
+  HeadingEstimator a{HeadingConfig{}}, b{HeadingConfig{}};
+  const Eigen::Vector3d bias(0.004, -0.003, 0.006);
+  for (int i = 0; i < 1200; ++i) {
+    const double roll = 0.4 * std::sin(0.01 * i), pitch = i >= 1100 ? M_PI / 2 : -0.3;
+    const double sr = std::sin(roll), cr = std::cos(roll), cp = std::cos(pitch);
+    const double inv_cp = std::abs(cp) > 1e-3 ? 1.0 / cp : 0.0;
+    const Eigen::Vector3d w =
+        bias + (i >= 500 ? Eigen::Vector3d(0.1, -0.2, 0.5) : Eigen::Vector3d::Zero());
+    const bool stationary = i < 500;
+    a.update(0.01, w, sr, cr, cp, inv_cp, stationary);
+    b.updateFromLevelRow(0.01, w, cp * sr, cp * cr, cp, inv_cp, stationary);
+    ASSERT_NEAR(b.unwrappedYaw(), a.unwrappedYaw(), 1e-12) << i;
+    ASSERT_NEAR(b.yawVariance(), a.yawVariance(), 1e-15) << i;
+  }
+  EXPECT_GT(std::abs(a.unwrappedYaw()), 1.0);  // it turned
+  EXPECT_EQ(a.gimbalLockSamples(), 100u);
+  EXPECT_EQ(b.gimbalLockSamples(), 100u);
+  EXPECT_EQ(b.gyroBias(), a.gyroBias());
+}
+
 TEST(HeadingEstimator, LearnsTheBiasWhileStationaryAndThenHoldsHeading) {
   const Eigen::Vector3d bias(0.004, -0.003, 0.006);
   HeadingEstimator h{HeadingConfig{}};
