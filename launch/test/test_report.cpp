@@ -1,5 +1,6 @@
 // ./pdr report on result bags written here with known content: the summary's figures, the bag
 // reader's angles and namespaces, the figures written, and the errors for bad input.
+#include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/OccupancyGrid.h>
@@ -9,6 +10,7 @@
 #include <std_msgs/Float64.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -33,16 +35,17 @@ struct ToolRun {
   std::string output;
 };
 
-ToolRun runTool(const std::string& args) {
+ToolRun runExe(const std::string& exe, const std::string& args) {
   ToolRun r{-1, ""};
-  std::unique_ptr<FILE, int (*)(FILE*)> p(
-      popen((std::string(PDR_REPORT_EXE) + " " + args + " 2>&1").c_str(), "r"), pclose);
+  std::unique_ptr<FILE, int (*)(FILE*)> p(popen((exe + " " + args + " 2>&1").c_str(), "r"), pclose);
   char buf[512];
   while (fgets(buf, sizeof buf, p.get())) r.output += buf;
   const int raw = pclose(p.release());
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   return r;
 }
+
+ToolRun runTool(const std::string& args) { return runExe(PDR_REPORT_EXE, args); }
 
 fs::path tmpDir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("pdr_report_test_" + name);
@@ -312,6 +315,19 @@ TEST(Report, ReferenceCsvLayoutsAndErrors) {
   EXPECT_EQ(errorOf("t,x,y\n1,2\n"), ":2: expected 3 fields as in the header, got 2");
   EXPECT_EQ(errorOf("t,x,y\n2,0,0\n1,0,0\n"), ":3: t goes backwards");
   EXPECT_EQ(errorOf("t,x,y\n"), ": no rows below the header");
+  // A column named twice is refused (the first one was taken); a byte-order mark (a
+  // spreadsheet's "CSV UTF-8") before the header is not part of the name t.
+  EXPECT_EQ(errorOf("t,x,y,X\n1,2,3,4\n"), ":1: column 'x' appears twice");
+  try {
+    pdr_launch::readReferencePoints(dir.string());
+    ADD_FAILURE() << "no error for a folder";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), dir.string() + ": is a folder, not a file");
+  }
+  pts = pdr_launch::readReferencePoints(write("bom.csv", "\xEF\xBB\xBFt,x,y\r\n1,2,3\r\n"));
+  ASSERT_EQ(pts.size(), 1u);
+  EXPECT_DOUBLE_EQ(pts[0].t, 1.0);
+  EXPECT_DOUBLE_EQ(pts[0].p.y(), 3.0);
 }
 
 TEST(Report, ToolComparesWithReferencePoints) {
@@ -365,6 +381,81 @@ TEST(Report, BadInput) {
   r = runTool(dir.string() + " --out /tmp/x");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("is a folder without result.bag"), std::string::npos) << r.output;
+}
+
+// pdr_demo_summary on bags it cannot read: exit 1 with the option and the file named (rosbag's
+// own messages, "Error reading version line", name neither).
+TEST(DemoSummary, AnUnreadableBagIsNamedWithItsOption) {
+  const fs::path dir = fs::temp_directory_path() / "pdr_demo_summary_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string empty = (dir / "empty.bag").string();
+  const std::string cut = (dir / "cut.bag").string();
+  std::ofstream(empty).close();
+  std::ofstream(cut) << "#ROSBAG V2.0\n";  // the version line, then nothing
+  const std::string out = " --out " + dir.string();
+  ToolRun r = runExe(PDR_DEMO_SUMMARY_EXE, "--result " + empty + " --truth " + cut + out);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("--result " + empty + ": cannot read the bag"), std::string::npos)
+      << r.output;
+  r = runExe(PDR_DEMO_SUMMARY_EXE, "--result " + cut + " --truth " + empty + out);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("--result " + cut + ": cannot read the bag"), std::string::npos)
+      << r.output;
+  // A readable result bag (with no messages): the truth bag is the one named.
+  const std::string valid = (dir / "valid.bag").string();
+  rosbag::Bag(valid, rosbag::bagmode::Write).close();
+  r = runExe(PDR_DEMO_SUMMARY_EXE, "--result " + valid + " --truth " + cut + out);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("--truth " + cut + ": cannot read the bag"), std::string::npos)
+      << r.output;
+  fs::remove_all(dir);
+}
+
+// pdr_demo_summary creates --out (nested) and reports a failed write naming the file: the
+// tables are small, so a full disk shows only when the file is closed (flushed).
+TEST(DemoSummary, CreatesTheOutputFolderAndReportsAFailedWrite) {
+  const fs::path dir = tmpDir("demo_summary_out");
+  const std::string result = (dir / "result.bag").string();
+  const std::string truth = (dir / "truth.bag").string();
+  {
+    rosbag::Bag bag(result, rosbag::bagmode::Write);
+    writeWalk(bag, "", false);
+  }
+  {
+    rosbag::Bag bag(truth, rosbag::bagmode::Write);
+    for (int i = 0; i <= 10; ++i) {
+      geometry_msgs::PoseStamped p;
+      p.header.stamp = ros::Time(100.0 + i);
+      p.pose.position.x = 1.0 + 0.5 * i;
+      p.pose.orientation.w = 1.0;
+      bag.write("truth/pose", p.header.stamp, p);
+    }
+  }
+  const fs::path out = dir / "a" / "b";
+  ToolRun r = runExe(PDR_DEMO_SUMMARY_EXE,
+                     "--result " + result + " --truth " + truth + " --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string poses = slurp(out / "poses.csv");
+  EXPECT_EQ(std::count(poses.begin(), poses.end(), '\n'), kSteps + 1) << poses;  // header + steps
+  EXPECT_TRUE(fs::is_regular_file(out / "steps.csv"));
+
+  const fs::path full = dir / "full";
+  fs::create_directories(full);
+  fs::create_symlink("/dev/full", full / "steps.csv");
+  r = runExe(PDR_DEMO_SUMMARY_EXE,
+             "--result " + result + " --truth " + truth + " --out " + full.string());
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find((full / "steps.csv").string() + ": write failed"), std::string::npos)
+      << r.output;
+
+  const fs::path through_file = dir / "result.bag" / "out";  // a folder under a regular file
+  r = runExe(PDR_DEMO_SUMMARY_EXE,
+             "--result " + result + " --truth " + truth + " --out " + through_file.string());
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find(through_file.string() + ": cannot create the folder"), std::string::npos)
+      << r.output;
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 #include "pdr_fuzzy/mamdani_engine.h"
@@ -129,6 +130,8 @@ TEST(RuleBaseYaml, ErrorsNameFileLineAndField) {
   EXPECT_NE(e.find("x.yaml:11: inputs.strength.range: needs min < max"), std::string::npos) << e;
   e = errorOf(replaced(kSmallYaml, "name: small", "name: small\nmodel_sd: 1"), false);
   EXPECT_NE(e.find("x.yaml:2: root.model_sd: unknown key"), std::string::npos) << e;
+  e = errorOf(replaced(kSmallYaml, "name: small", "name: small\nname: other"), false);
+  EXPECT_NE(e.find("x.yaml:2: root.name: given twice"), std::string::npos) << e;
   e = errorOf(replaced(kSmallYaml, "[0, 0.25, 0.5]", "[0, 0.25, x]"), false);
   EXPECT_NE(e.find("output.length.terms[0].params[2]: expected a number, got 'x'"),
             std::string::npos)
@@ -228,6 +231,19 @@ TEST(RuleBaseFiles, LoadReportsCoverageHolesWithTheFileName) {
   std::remove(path.c_str());
   EXPECT_THROW(loadRuleBase("/nonexistent/base.yaml"), RuleBaseError);
   EXPECT_THROW(loadRuleBase(kConfig + "/default_adult.txt"), RuleBaseError);
+  // A folder named like a base (it opened as an empty stream: "the file is not a YAML mapping",
+  // or for .fll "found 0 input variables").
+  for (const char* name : {"/folder_base.yaml", "/folder_base.fll"}) {
+    const std::string folder = ::testing::TempDir() + name;
+    std::filesystem::create_directories(folder);
+    try {
+      loadRuleBase(folder);
+      ADD_FAILURE() << "no error for " << folder;
+    } catch (const RuleBaseError& err) {
+      EXPECT_EQ(std::string(err.what()), folder + ": is a folder, not a rule-base file");
+    }
+    std::filesystem::remove_all(folder);
+  }
 }
 
 TEST(DefaultAdultBase, YamlAndFllAreTheSameBase) {

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 #include "pdr_sim/scenario_yaml.h"
@@ -55,6 +56,13 @@ TEST(ScenarioYaml, UnknownKeyIsNamedWithItsLine) {
   EXPECT_NE(e.find(":5: stpe_length: unknown key"), std::string::npos) << e;
 }
 
+// yaml-cpp answers a repeated key with its first value: the second would be ignored unseen.
+TEST(ScenarioYaml, RepeatedKeyIsNamedWithItsLine) {
+  const std::string e =
+      errorOf("name: x\nstart: [0, 0]\nroute:\n  - {to: [5, 0]}\nstart: [1, 0]\n");
+  EXPECT_NE(e.find(":5: start: given twice"), std::string::npos) << e;
+}
+
 TEST(ScenarioYaml, WrongTypeNamesTheField) {
   const std::string e =
       errorOf("name: x\nwalker: {height: tall}\nstart: [0, 0]\nroute:\n  - {to: [5, 0]}\n");
@@ -88,6 +96,20 @@ TEST(ScenarioYaml, BadPlacementAndMissingFile) {
   } catch (const ScenarioError& e) {
     EXPECT_NE(std::string(e.what()).find("unknown scenario 'no_such_scenario'"), std::string::npos);
   }
+}
+
+// A folder named like a scenario file: named (yaml-cpp's stream threw std::ios_base::failure,
+// "basic_filebuf::underflow error reading the file", naming no file).
+TEST(ScenarioYaml, AFolderIsNamed) {
+  const std::string folder = ::testing::TempDir() + "pdr_sim_scenario_folder.yaml";
+  std::filesystem::create_directories(folder);
+  try {
+    loadScenario(folder);
+    FAIL() << "no error for a folder";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()), folder + ": is a folder, not a scenario file");
+  }
+  std::filesystem::remove_all(folder);
 }
 
 TEST(ScenarioYaml, InvalidYamlGivesTheLine) {
