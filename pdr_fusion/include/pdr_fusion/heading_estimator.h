@@ -67,6 +67,11 @@ class HeadingEstimator {
   // division); inv_cos_pitch must be 1.0 / cos_pitch wherever |cos_pitch| > 1e-3.
   double update(double dt, const Eigen::Vector3d& gyro, double sin_roll, double cos_roll,
                 double cos_pitch, double inv_cos_pitch, bool stationary);
+  // The same with the tilt as the level frame's R21 = cos(pitch) sin(roll) and R22 = cos(pitch)
+  // cos(roll) (R = Rz Ry Rx), with cos(pitch) = |(R21, R22)| and 1 / cos(pitch) for the
+  // variance: the rate does not wait for the square root (the pipeline's form).
+  double updateFromLevelRow(double dt, const Eigen::Vector3d& gyro, double r21, double r22,
+                            double cos_pitch, double inv_cos_pitch, bool stationary);
   // Magnetometer sample [any unit, body axes] taken at the same roll and pitch. Returns whether
   // it was accepted (false when aiding is off or the field is disturbed).
   bool updateMagnetometer(double dt, const Eigen::Vector3d& mag, double roll, double pitch);
@@ -92,6 +97,11 @@ class HeadingEstimator {
     double dt;             // [s]
     double held_yaw;       // [rad] yaw increment held
   };
+  // One update with the yaw rate (a w_y + b w_z) scale of the bias-free rate w [rad/s] (the
+  // two public forms: sin(roll), cos(roll), 1 / cos(pitch) or R21, R22, 1 / cos^2(pitch)); the
+  // yaw is held at gimbal lock, |cos(pitch)| <= 1e-3.
+  double advance(double dt, const Eigen::Vector3d& gyro, double a, double b, double scale,
+                 double cos_pitch, double inv_cos_pitch, bool stationary);
   void learnFrom(const Eigen::Vector3d& gyro);  // one Kalman update of the bias
   void dropProvisional(double gain);
   // Propagation of the [yaw, bias] covariance over dt at the rate gain 1 / |cos(pitch)|.

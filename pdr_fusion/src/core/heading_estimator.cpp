@@ -74,6 +74,21 @@ double HeadingEstimator::update(double dt, const Eigen::Vector3d& gyro, double s
 double HeadingEstimator::update(double dt, const Eigen::Vector3d& gyro, double sin_roll,
                                 double cos_roll, double cos_pitch, double inv_cos_pitch,
                                 bool stationary) {
+  return advance(dt, gyro, sin_roll, cos_roll, inv_cos_pitch, cos_pitch, inv_cos_pitch, stationary);
+}
+
+double HeadingEstimator::updateFromLevelRow(double dt, const Eigen::Vector3d& gyro, double r21,
+                                            double r22, double cos_pitch, double inv_cos_pitch,
+                                            bool stationary) {
+  // (sin(roll) wy + cos(roll) wz) / cos(pitch) = (R21 wy + R22 wz) / cos^2(pitch): the
+  // reciprocal does not wait for the square root of cos(pitch) (unused at gimbal lock).
+  return advance(dt, gyro, r21, r22, 1.0 / (r21 * r21 + r22 * r22), cos_pitch, inv_cos_pitch,
+                 stationary);
+}
+
+double HeadingEstimator::advance(double dt, const Eigen::Vector3d& gyro, double a, double b,
+                                 double scale, double cos_pitch, double inv_cos_pitch,
+                                 bool stationary) {
   if (!(dt > 0.0)) return yaw();
   clock_ += dt;
   const Eigen::Vector3d wc = gyro - bias_;
@@ -81,9 +96,8 @@ double HeadingEstimator::update(double dt, const Eigen::Vector3d& gyro, double s
       stationary && wc.squaredNorm() < config_.bias_rate_threshold * config_.bias_rate_threshold;
   double rate = 0.0, gain = 1.0;
   if (std::abs(cos_pitch) > 1e-3) {
-    const double inv_cp = inv_cos_pitch;
-    rate = (sin_roll * wc.y() + cos_roll * wc.z()) * inv_cp;
-    gain = std::abs(inv_cp);
+    rate = (a * wc.y() + b * wc.z()) * scale;
+    gain = std::abs(inv_cos_pitch);
   } else {
     ++gimbal_lock_;  // heading undefined at pitch +-90 degrees: hold it
   }
