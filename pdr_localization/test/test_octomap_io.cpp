@@ -113,6 +113,18 @@ TEST(MakeMapTool, ImageBecomesAYamlMapAndStacksIntoAnOctomap) {
   std::string line;
   std::getline(err, line);
   EXPECT_EQ(line, "pdr_make_map: --floor-height must be > 0 m, got -2.5 (see --help)");
+  // The width is named as typed, and a missing width is said to be missing.
+  const auto firstErrorLine = [&](const std::string& args) {
+    EXPECT_EQ(run(args + " 2> " + dir.file("err.txt")), 2) << args;
+    std::ifstream in(dir.file("err.txt"));
+    std::string first;
+    std::getline(in, first);
+    return first;
+  };
+  EXPECT_EQ(firstErrorLine("--image a.png --width-m -0.50 --out x.yaml"),
+            "pdr_make_map: --width-m must be > 0 m, got -0.50 (see --help)");
+  EXPECT_EQ(firstErrorLine("--image a.png --out x.yaml"),
+            "pdr_make_map: --width-m is required (see --help)");
   EXPECT_EQ(run("--image " + dir.file("absent.png") + " --width-m 3 --out " + dir.file("x.yaml") +
                 " 2> /dev/null"),
             1);

@@ -47,7 +47,9 @@ int main(int argc, char** argv) {
     if (cli.is("--image")) {
       images.push_back(cli.value());
     } else if (cli.is("--width-m")) {
-      width_m = cli.number();
+      const std::string text = cli.value();
+      width_m = cli.toNumber(text, "--width-m");
+      if (!(width_m > 0.0)) cli.fail("--width-m must be > 0 m, got " + text);
     } else if (cli.is("--floor-height")) {
       heights.push_back(cli.number());
     } else if (cli.is("--out")) {
@@ -68,7 +70,7 @@ int main(int argc, char** argv) {
   }
   if (images.empty()) cli.fail("--image is required");
   if (out.empty()) cli.fail("--out is required");
-  if (!(width_m > 0.0)) cli.fail("--width-m must be > 0, got " + std::to_string(width_m));
+  if (width_m == 0.0) cli.fail("--width-m is required");
   if (meta.free_thresh > meta.occupied_thresh) {
     cli.fail("--free-thresh must be in [0, occupied-thresh]");
   }
