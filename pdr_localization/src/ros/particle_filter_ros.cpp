@@ -222,16 +222,16 @@ void ParticleFilterRos::stepCallback(const pdr_msgs::Step& msg) {
     path_.poses.clear();
     have_transform_ = false;
     ++time_resets_;
+    if (filter_) {
+      // The walk starts again: a fresh filter (the same seed) from the initial mode, not the old
+      // walk's particles carried on. Its start is dated at the step's beginning, before the step.
+      newFilter();
+      const double period = msg.event.period;
+      applyInitialMode(period > 0.0 && stamp.toSec() > period ? stamp - ros::Duration(period)
+                                                              : stamp);
+    }
   }
   last_stamp_ = stamp;
-  if (time_went_back && filter_) {
-    // The walk starts again: a fresh filter (the same seed) from the initial mode, not the old
-    // walk's particles carried on. Its start is dated at the step's beginning, before the step.
-    newFilter();
-    const double period = msg.event.period;
-    applyInitialMode(period > 0.0 && stamp.toSec() > period ? stamp - ros::Duration(period)
-                                                            : stamp);
-  }
   const StepInput step = ros_conv::stepFromMsg(msg);
   odom_.update(step.length, step.length_variance, step.heading, step.heading_variance);
   if (!filter_ || !filter_->initialized()) {
