@@ -26,6 +26,7 @@ add_library(pdr_fusion_core
   src/core/moving_detector.cpp
   src/core/step_detector.cpp
   src/core/step_field.cpp
+  src/core/forward_axis_estimator.cpp
   src/core/fusion_pipeline.cpp
   src/core/config_validation.cpp
   src/core/calibration/calibration_types.cpp
@@ -45,7 +46,7 @@ target_link_libraries(pdr_fusion_core PUBLIC Eigen3::Eigen)
 set_source_files_properties(
   src/core/sensor_error_model.cpp src/core/attitude_filter.cpp src/core/heading_estimator.cpp
   src/core/moving_detector.cpp src/core/step_detector.cpp src/core/step_field.cpp
-  src/core/fusion_pipeline.cpp PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
+  src/core/forward_axis_estimator.cpp src/core/fusion_pipeline.cpp PROPERTIES COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(pdr_fusion_core PRIVATE -fno-semantic-interposition -fno-math-errno)
 endif()
@@ -93,21 +94,23 @@ if(CATKIN_ENABLE_TESTING)
   # need them skip with a message when the folder is absent.
   get_filename_component(PDR_FUSION_REAL_DIR "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
   set(PDR_DATASETS_DIR "${PDR_FUSION_REAL_DIR}/../../shared/datasets")
-  add_library(pdr_fusion_test_support test/support/xsens_reader.cpp)
+  add_library(pdr_fusion_test_support test/support/xsens_reader.cpp test/support/ipol_trials.cpp)
   target_include_directories(pdr_fusion_test_support PUBLIC test/support)
   target_link_libraries(pdr_fusion_test_support PUBLIC Eigen3::Eigen)
 
   catkin_add_gtest(test_sensor_error_model test/test_sensor_error_model.cpp)
   target_link_libraries(test_sensor_error_model pdr_fusion_core gtest_main)
   foreach(t attitude_filter heading_estimator moving_detector step_detector step_field
-      fusion_pipeline config_validation xsens_reader sliding_window bounded_history sin_cos)
+      forward_axis_estimator fusion_pipeline config_validation xsens_reader sliding_window bounded_history sin_cos)
     catkin_add_gtest(test_${t} test/test_${t}.cpp)
     target_include_directories(test_${t} PRIVATE test)
     target_link_libraries(test_${t} pdr_fusion_core pdr_fusion_test_support gtest_main)
   endforeach()
-  catkin_add_gtest(test_ipol_gait test/test_ipol_gait.cpp)
-  target_link_libraries(test_ipol_gait pdr_fusion_core pdr_fusion_test_support gtest_main)
-  target_compile_definitions(test_ipol_gait PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}")
+  foreach(t ipol_gait forward_axis_ipol)
+    catkin_add_gtest(test_${t} test/test_${t}.cpp)
+    target_link_libraries(test_${t} pdr_fusion_core pdr_fusion_test_support gtest_main)
+    target_compile_definitions(test_${t} PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}")
+  endforeach()
 
   foreach(t static_detector accel gyro real_data)
     catkin_add_gtest(test_calibration_${t} test/test_calibration_${t}.cpp)

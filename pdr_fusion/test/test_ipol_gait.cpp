@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "pdr_fusion/fusion_pipeline.h"
+#include "ipol_trials.h"
 #include "xsens_reader.h"
 
 namespace pdr_fusion {
@@ -105,8 +106,22 @@ void matchSteps(std::vector<double> truth, std::vector<double> det, const Phases
   }
 }
 
-Trial runTrial(const fs::path& dir, const std::string& name, const PipelineConfig& config,
-               bool use_gyro = true) {
+// The forward axis: as configured (-z), estimated from the walk in a first pass over the trial
+// (pdr_offline --forward-axis auto: when the walk does not determine it, the steps come from the
+// vertical acceleration, as the live mode's before its lock), or live (forward_axis_auto).
+enum class AxisMode { kGiven, kTwoPass, kLive };
+
+struct AxisStats {
+  int known = 0;           // trials whose axis was estimated (two-pass) / locked (live)
+  double lock_sum = 0.0;   // [s] live: sum over the locked trials of the lock time since the
+                           // first heel strike
+  long steps_before = 0;   // live: hand-labelled footsteps before the lock, summed
+  std::vector<std::string> known_names;
+};
+
+Trial runTrial(const fs::path& dir, const std::string& name, PipelineConfig config,
+               bool use_gyro = true, AxisMode mode = AxisMode::kGiven,
+               AxisStats* stats = nullptr) {
   Trial r;
   r.name = name;
   const std::string json_path = (dir / (name + ".json")).string();
@@ -124,6 +139,31 @@ Trial runTrial(const fs::path& dir, const std::string& name, const PipelineConfi
   std::vector<double> step_times;
   if (uturn.size() != 2) throw std::runtime_error(json_path + ": UTurnBoundaries is not a pair");
   const auto rec = test::readXsensText((dir / (name + "_lb.txt")).string());
+  if (mode == AxisMode::kTwoPass) {
+    PipelineConfig first = config;
+    first.forward_axis = Eigen::Vector3d::Zero();  // not read by the estimate
+    FusionPipeline p1{first};
+    for (const auto& row : rec.rows) {
+      ImuSample s;
+      s.t = row.t;
+      s.accel = row.acc;
+      if (use_gyro) s.gyro = row.gyr;
+      p1.process(s);
+    }
+    if (const auto axis = p1.forwardAxisEstimator().axis()) {
+      config.forward_axis = *axis;
+      if (stats) {
+        ++stats->known;
+        stats->known_names.push_back(name);
+      }
+    } else {
+      config.steps.method = StepMethod::VerticalAcceleration;
+    }
+  }
+  if (mode == AxisMode::kLive) {
+    config.forward_axis_auto = true;
+    config.forward_axis = Eigen::Vector3d::Zero();
+  }
   FusionPipeline p{config};
   // Mean unwrapped yaw over 1 s before the turn and 1 s after it.
   double before = 0, after = 0;
@@ -194,6 +234,11 @@ Trial runTrial(const fs::path& dir, const std::string& name, const PipelineConfi
     for (double t : step_times) ++r.count_diff[segment(t)];
     for (double h : heel_strikes) --r.count_diff[segment(h)];
   }
+  if (mode == AxisMode::kLive && stats && p.forwardAxisLocked()) {
+    ++stats->known;
+    stats->lock_sum += p.forwardAxisLockTime() - heel_strikes.front();
+    for (double h : heel_strikes) stats->steps_before += h < p.forwardAxisLockTime() ? 1 : 0;
+  }
   if (use_gyro && (nb == 0 || na == 0))
     throw std::runtime_error(name + ": no samples around the U-turn");
   r.uturn_deg = std::abs(after / na - before / nb) * 180.0 / M_PI;
@@ -210,27 +255,16 @@ struct CountFigures {
 
 // Empty when the data set is absent.
 std::vector<std::string> trialNames(fs::path& dir) {
-  // The environment variable PDR_DATASETS_DIR overrides the compiled-in location (worktrees).
-  const char* env = std::getenv("PDR_DATASETS_DIR");
-  dir = fs::path(env && *env ? env : PDR_DATASETS_DIR) / "ipol-gait-dev";
-  std::vector<std::string> names;
-  if (!fs::is_directory(dir)) return names;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    const std::string f = e.path().filename().string();
-    if (f.size() > 5 && f.substr(f.size() - 5) == ".json") {
-      names.push_back(f.substr(0, f.size() - 5));
-    }
-  }
-  std::sort(names.begin(), names.end());
-  return names;
+  return test::ipolTrialNames(PDR_DATASETS_DIR, dir);
 }
 
 CountFigures runAll(const fs::path& dir, const std::vector<std::string>& names,
-                    const PipelineConfig& config, bool use_gyro, bool print) {
+                    const PipelineConfig& config, bool use_gyro, bool print,
+                    AxisMode mode = AxisMode::kGiven, AxisStats* stats = nullptr) {
   std::vector<double> count_err, uturn_err;
   CountFigures f;
   for (const auto& name : names) {
-    const Trial t = runTrial(dir, name, config, use_gyro);
+    const Trial t = runTrial(dir, name, config, use_gyro, mode, stats);
     const double e = 100.0 * std::abs(static_cast<double>(t.detected) - t.truth) / t.truth;
     count_err.push_back(e);
     uturn_err.push_back(std::abs(t.uturn_deg - 180.0));
@@ -347,6 +381,56 @@ TEST(IpolGait, VerticalDetectorAndAccelerometerOnly) {
   EXPECT_LE(std::abs(v.total), 3.0);
   EXPECT_LE(a.median, 5.0);
   EXPECT_LE(std::abs(a.total), 3.0);
+}
+
+// forward_axis auto: the step counts with the axis estimated from the walk beside those with -z
+// given (README "Forward axis from the walk").
+TEST(IpolGait, ForwardAxisEstimatedFromTheWalk) {
+  fs::path dir;
+  const auto names = trialNames(dir);
+  SKIP_WITHOUT_DATA(names, dir);
+  const CountFigures given = runAll(dir, names, lowerBackConfig(), true, false);
+  AxisStats two_stats, live_stats;
+  const CountFigures two =
+      runAll(dir, names, lowerBackConfig(), true, false, AxisMode::kTwoPass, &two_stats);
+  const CountFigures live =
+      runAll(dir, names, lowerBackConfig(), true, false, AxisMode::kLive, &live_stats);
+  auto line = [&](const char* what, const CountFigures& f) {
+    std::printf(
+        "[ FIGURE ] ipol-gait-dev step count, forward axis %s: median %.2f %%, 90th percentile "
+        "%.2f %%, total %ld of %ld (%+.2f %%), %ld missed / %ld extra, U-turn median %.2f deg\n",
+        what, f.median, f.p90, f.detected, f.truth, f.total, f.missed, f.extra, f.uturn_median);
+  };
+  line("-z given", given);
+  line("auto, two passes (offline)", two);
+  line("auto, live (vertical-acceleration steps until the lock)", live);
+  std::printf(
+      "[ FIGURE ] ipol-gait-dev forward axis auto: two passes found it on %d of %zu trials (the "
+      "others: vertical-acceleration steps); live locked on %d trials, on average %.1f s and "
+      "%.1f footsteps after the first heel strike\n",
+      two_stats.known, names.size(), live_stats.known,
+      live_stats.known ? live_stats.lock_sum / live_stats.known : NAN,
+      live_stats.known ? static_cast<double>(live_stats.steps_before) / live_stats.known : NAN);
+  // The trials whose axis the walk determined: the estimate against -z, the same detector.
+  const CountFigures given_known =
+      runAll(dir, two_stats.known_names, lowerBackConfig(), true, false);
+  const CountFigures two_known =
+      runAll(dir, two_stats.known_names, lowerBackConfig(), true, false, AxisMode::kTwoPass);
+  char what[96];
+  std::snprintf(what, sizeof what, "-z given, the %zu trials it was found on",
+                two_stats.known_names.size());
+  line(what, given_known);
+  std::snprintf(what, sizeof what, "auto (two passes), the same %zu trials",
+                two_stats.known_names.size());
+  line(what, two_known);
+  // The goals of the -z run (StepCountAndUTurnHeadingOnAllTrials) hold with the axis estimated;
+  // live, these one-bout walks are counted by the vertical detector until the rest after the
+  // lock: its bounds (VerticalDetectorAndAccelerometerOnly).
+  EXPECT_LE(std::abs(two.total), 1.0);
+  EXPECT_LE(two.median, 2.75);
+  EXPECT_LE(two.p90, 6.0);
+  EXPECT_LE(std::abs(live.total), 3.0);
+  EXPECT_LE(live.median, 5.0);
 }
 
 }  // namespace

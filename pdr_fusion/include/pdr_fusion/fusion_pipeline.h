@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "pdr_fusion/attitude_filter.h"
+#include "pdr_fusion/forward_axis_estimator.h"
 #include "pdr_fusion/heading_estimator.h"
 #include "pdr_fusion/moving_detector.h"
 #include "pdr_fusion/sensor_error_model.h"
@@ -54,6 +55,18 @@ struct PipelineConfig {
   // Body axis whose horizontal projection is the walking direction; zero = the placement's
   // default (waist +x, handheld +y). Must not be vertical while walking.
   Eigen::Vector3d forward_axis = Eigen::Vector3d::Zero();
+  // The forward axis estimated from the walk (ForwardAxisEstimator; its gravity is steps.gravity)
+  // and the guard: once it is known, forwardAxisMismatch() reports the angle between it and the
+  // configured axis, flagged beyond forward_axis_tolerance [rad] (0, pi].
+  ForwardAxisConfig forward_estimate;
+  double forward_axis_tolerance = 0.35;
+  // forward_axis "auto": the forward axis is the estimate, from the sample it is first known on
+  // (then fixed; forward_axis is ignored). Before that the walking direction is not known:
+  // heading_valid = false, and the steps come from the vertical acceleration (which needs no
+  // forward axis). The configured step method takes over at the first rest after the lock (no
+  // step for steps.max_step_interval and the moving index <= 0), so that no walk is cut in two
+  // detectors; step indices go on.
+  bool forward_axis_auto = false;
   SensorErrorModel accel_calibration = SensorErrorModel::identity();  // raw -> m/s^2
   SensorErrorModel gyro_calibration = SensorErrorModel::identity();   // raw -> rad/s
   // Rotation vector [rad] from the accelerometer's frame to the gyro's (pdr_calibrate's
@@ -150,6 +163,17 @@ class FusionPipeline {
   const AttitudeFilter& attitude() const { return attitude_; }
   const HeadingEstimator& heading() const { return heading_; }
   const Eigen::Vector3d& forwardAxis() const { return forward_axis_; }
+  // The forward axis estimated from the walk so far (runs on every sample after the attitude's
+  // initialisation; independent of the configured axis and of the steps).
+  const ForwardAxisEstimator& forwardAxisEstimator() const { return forward_estimator_; }
+  // Once the estimate is known: the angle [rad] between the horizontal projections of the
+  // configured forward axis and the estimate; nullopt before.
+  std::optional<double> forwardAxisMismatch() const;
+  // forwardAxisMismatch() > config().forward_axis_tolerance.
+  bool forwardAxisMismatched() const;
+  // forward_axis_auto: whether the estimate has been taken, and the time of the sample it was.
+  bool forwardAxisLocked() const { return locked_; }
+  double forwardAxisLockTime() const { return lock_time_; }
   // True when the forward axis was (nearly) vertical at initialisation: walking heading unusable.
   bool forwardAxisDegenerate() const { return forward_degenerate_; }
 
@@ -174,6 +198,10 @@ class FusionPipeline {
                  const Eigen::Vector3d& forward_frame, double yaw_rate, double yaw_var,
                  bool heading_valid, const std::optional<Eigen::Vector3d>& mag,
                  PipelineOutput& out);
+  // forward_axis_auto: takes the estimate once known; the steps' detector is switched at the
+  // next rest (switchDetector; its held steps go to `out`).
+  void lockForwardAxis(double t);
+  void switchDetector(std::vector<StepEvent>& out);
   // field_yaw of steps[from...] (StepField over each step's period).
   void labelField(std::vector<StepEvent>& steps, std::size_t from) const;
 
@@ -189,6 +217,11 @@ class FusionPipeline {
   MovingDetector moving_;
   StepDetector steps_;
   StepField field_;
+  ForwardAxisEstimator forward_estimator_;
+  bool locked_ = false;  // forward_axis_auto: the estimate taken
+  double lock_time_ = 0.0;
+  bool switch_pending_ = false;     // locked, the detector to be switched at the next rest
+  std::uint32_t index_offset_ = 0;  // steps of the detector before the switch
   PipelineCounters counters_;
   bool have_t_ = false;
   double last_t_ = 0.0;

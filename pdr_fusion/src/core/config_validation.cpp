@@ -5,6 +5,7 @@
 
 #include "pdr_fusion/attitude_filter.h"
 #include "pdr_fusion/config_error.h"
+#include "pdr_fusion/forward_axis_estimator.h"
 #include "pdr_fusion/fusion_pipeline.h"
 #include "pdr_fusion/heading_estimator.h"
 #include "pdr_fusion/moving_detector.h"
@@ -109,11 +110,23 @@ void validate(const StepDetectorConfig& c, const std::string& p) {
   offOrCheck(p + "rest_activity_fraction", c.rest_activity_fraction, 0.0, 1.0, true, false);
 }
 
+void validate(const ForwardAxisConfig& c, const std::string& p) {
+  openClosed(p + "highpass_hz", c.highpass_hz, 0.0, 5.0);
+  closed(p + "window", c.window, 0.5, 20.0);
+  closed(p + "min_windows", c.min_windows, 2, 1000);
+  openClosed(p + "max_sigma", c.max_sigma, 0.0, 1.0);
+  openClosed(p + "min_sign_score", c.min_sign_score, 0.0, 100.0);
+  openClosed(p + "turn_tolerance", c.turn_tolerance, 0.0, 6.3);
+  closed(p + "gravity", c.gravity, 9.7, 9.9);
+}
+
 void validate(const PipelineConfig& c, const std::string& p, const std::string& separator) {
   validate(c.attitude, p + "attitude" + separator);
   validate(c.heading, p + "heading" + separator);
   validate(c.moving, p + "moving" + separator);
   validate(c.steps, p + "steps" + separator);
+  validate(c.forward_estimate, p + "forward_estimate" + separator);
+  openClosed(p + "forward_axis_tolerance", c.forward_axis_tolerance, 0.0, M_PI);
   openClosed(p + "max_gap", c.max_gap, 0.0, 60.0);
   openClosed(p + "tilt_sigma", c.tilt_sigma, 0.0, 1.0);
   if (!c.forward_axis.allFinite()) throw ConfigError(p + "forward_axis is not finite");

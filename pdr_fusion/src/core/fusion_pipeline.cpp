@@ -72,6 +72,19 @@ const PipelineConfig& validated(const PipelineConfig& c) {
   return c;
 }
 
+// forward_axis_auto: the steps before the lock from the vertical acceleration.
+StepDetectorConfig initialSteps(const PipelineConfig& c) {
+  StepDetectorConfig s = c.steps;
+  if (c.forward_axis_auto) s.method = StepMethod::VerticalAcceleration;
+  return s;
+}
+
+ForwardAxisConfig estimatorConfig(const PipelineConfig& c) {
+  ForwardAxisConfig f = c.forward_estimate;
+  f.gravity = c.steps.gravity;
+  return f;
+}
+
 // The identity model's correct() returns its input unchanged (y - 0, / 1, - 0 * u: exact for
 // finite y): skipped per sample when no calibration is set.
 bool isIdentity(const SensorErrorModel& m) {
@@ -88,7 +101,8 @@ FusionPipeline::FusionPipeline(const PipelineConfig& config)
       attitude_(config.attitude),
       heading_(config.heading),
       moving_(config.moving),
-      steps_(config.steps) {
+      steps_(initialSteps(config)),
+      forward_estimator_(estimatorConfig(config)) {
   tilt_variance_ = config_.tilt_sigma * config_.tilt_sigma;
   accel_identity_ = isIdentity(config_.accel_calibration);
   gyro_identity_ = isIdentity(config_.gyro_calibration);
@@ -100,7 +114,7 @@ FusionPipeline::FusionPipeline(const PipelineConfig& config)
                                .toRotationMatrix()
                                .transpose();
   }
-  if (config_.forward_axis.norm() > 0.0) {
+  if (config_.forward_axis.norm() > 0.0 && !config_.forward_axis_auto) {
     forward_axis_ = config_.forward_axis.normalized();
   } else {
     forward_axis_ =
@@ -390,6 +404,25 @@ void FusionPipeline::stepStage(double t, double dt, const Eigen::Vector3d& accel
   out.orientation_covariance.diagonal() << tilt_variance_, tilt_variance_, yaw_var;
 
   out.moving_index = moving_.update(t, accel, gyro, has_gyro);
+  // The vertical in body axes: the third row of R(q).
+  const Eigen::Vector3d up(2.0 * (q.x() * q.z() - q.w() * q.y()),
+                           2.0 * (q.y() * q.z() + q.w() * q.x()),
+                           1.0 - 2.0 * (q.x() * q.x() + q.y() * q.y()));
+  forward_estimator_.update(dt, accel, up, yaw_rate, out.moving_index > 0.0);
+  if (config_.forward_axis_auto && !locked_) {
+    if (forward_estimator_.estimate().known) {
+      lockForwardAxis(t);
+    } else {
+      heading_valid = false;  // the walking direction is not known yet
+      out.heading_valid = false;
+    }
+  }
+  // The detector is switched at rest (no step for max_step_interval, moving index <= 0), where a
+  // bout starts as the detector expects it (its start rules), not in the middle of a walk.
+  if (switch_pending_ && !(out.moving_index > 0.0) &&
+      t - steps_.lastStepTime() > config_.steps.max_step_interval) {
+    switchDetector(out.steps);
+  }
 
   const Eigen::Vector3d a = f_frame - Eigen::Vector3d(0, 0, config_.steps.gravity);
   out.walking_direction = last_forward_.head<2>();
@@ -412,9 +445,48 @@ void FusionPipeline::stepStage(double t, double dt, const Eigen::Vector3d& accel
   in.yaw_rate = yaw_rate;
   const std::size_t before = out.steps.size();
   steps_.update(in, out.steps);
+  // After the switch of detectors the indices go on from the first one's.
+  for (std::size_t i = before; i < out.steps.size(); ++i) out.steps[i].index += index_offset_;
   labelField(out.steps, before);
   counters_.steps += out.steps.size() - before;
   out.forward_velocity = steps_.signal();
+}
+
+void FusionPipeline::lockForwardAxis(double t) {
+  locked_ = true;
+  lock_time_ = t;
+  forward_axis_ = forward_estimator_.estimate().axis;
+  if (have_mount_) {
+    Eigen::Vector3d f = q_mount_ * forward_axis_;
+    f.z() = 0.0;
+    forward_degenerate_ = f.norm() < 0.1;
+    if (!forward_degenerate_) forward_level_ = f.normalized();
+  }
+  switch_pending_ = config_.steps.method != StepMethod::VerticalAcceleration;
+}
+
+void FusionPipeline::switchDetector(std::vector<StepEvent>& out) {
+  const std::size_t before = out.size();
+  steps_.finish(out);  // held steps (none at rest, normally)
+  for (std::size_t i = before; i < out.size(); ++i) out[i].index += index_offset_;
+  labelField(out, before);
+  counters_.steps += out.size() - before;
+  index_offset_ += steps_.count();
+  steps_ = StepDetector(config_.steps);
+  switch_pending_ = false;
+}
+
+std::optional<double> FusionPipeline::forwardAxisMismatch() const {
+  const auto axis = forward_estimator_.axis();
+  if (!axis) return std::nullopt;
+  const double angle = horizontalAngle(forward_axis_, *axis, forward_estimator_.meanUp());
+  if (!std::isfinite(angle)) return M_PI;  // the configured axis is vertical while walking
+  return angle;
+}
+
+bool FusionPipeline::forwardAxisMismatched() const {
+  const auto angle = forwardAxisMismatch();
+  return angle && *angle > config_.forward_axis_tolerance;
 }
 
 void FusionPipeline::labelField(std::vector<StepEvent>& steps, std::size_t from) const {
