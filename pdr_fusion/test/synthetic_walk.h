@@ -21,6 +21,10 @@ struct WalkSpec {
   double step_frequency = 1.8;  // [Hz]
   double forward_amp = 1.5;     // [m/s^2]
   double vertical_amp = 2.0;    // [m/s^2]
+  // [rad] the forward oscillation's phase lead over the vertical one: 0 (in phase) carries no
+  // inverted-pendulum sign (ForwardAxisEstimator refuses it); pi/2 is the pendulum (fastest
+  // where lowest).
+  double forward_phase = 0.0;
   double turn_start = 1e9;      // [s] since walking began
   double turn_duration = 2.0;   // [s]
   double turn_angle = M_PI;     // [rad], CCW
@@ -51,7 +55,8 @@ inline std::vector<ImuSample> makeWalk(const WalkSpec& s, int* expected_steps = 
     Eigen::Vector3d a_world = Eigen::Vector3d::Zero();
     if (walking) {
       const double ph = 2.0 * M_PI * s.step_frequency * tw;
-      a_world = Eigen::Vector3d(std::cos(psi), std::sin(psi), 0.0) * s.forward_amp * std::sin(ph) +
+      a_world = Eigen::Vector3d(std::cos(psi), std::sin(psi), 0.0) * s.forward_amp *
+                    std::sin(ph + s.forward_phase) +
                 Eigen::Vector3d(0, 0, s.vertical_amp * std::sin(ph));
     }
     const Eigen::Quaterniond q =

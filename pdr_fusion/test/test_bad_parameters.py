@@ -69,7 +69,7 @@ class BadParameters(unittest.TestCase):
         self.check("step_node", ["_heading_invalid_variance:=big"],
                    "parameter {node}/heading_invalid_variance has the wrong type")
         self.check("step_node", ["_forward_axis:=x"],
-                   "parameter {node}/forward_axis has the wrong type")
+                   "parameter {node}/forward_axis = 'x' is neither a list of 3 numbers nor auto")
 
     def test_out_of_range(self):
         self.check("attitude_node", ["_attitude/crossover_hz:=-1"],
@@ -83,6 +83,10 @@ class BadParameters(unittest.TestCase):
                    "parameter {node}/expected_rate_max = 10 is outside [50, inf]")
         self.check("step_node", ["_heading_invalid_variance:=0"],
                    "parameter {node}/heading_invalid_variance = 0 is outside (0, inf]")
+        self.check("step_node", ["_forward_estimate/max_sigma:=0"],
+                   "parameter {node}/forward_estimate/max_sigma = 0 is outside (0, 1]")
+        self.check("attitude_node", ["_forward_axis_tolerance:=4"],
+                   "parameter {node}/forward_axis_tolerance = 4 is outside (0, 3.14159]")
 
     def test_bad_list_and_name(self):
         self.check("step_node", [], "parameter {node}/forward_axis must be a list of 3 numbers",

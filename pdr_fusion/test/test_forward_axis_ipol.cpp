@@ -116,7 +116,7 @@ TEST(ForwardAxisIpol, EstimatedAxisAgainstTheMountingForRotatedMountings) {
   const bool verbose = std::getenv("PDR_IPOL_DEBUG") != nullptr;
   std::vector<double> all_lock_err;
   for (const Mounting& m : mountings()) {
-    std::vector<double> err_end, err_lock, walk_lock, since_start, steps_lock;
+    std::vector<double> err_end, err_lock, walk_lock, since_start, steps_lock, err_any;
     int known_end = 0, ever = 0, sign_wrong = 0;
     for (const auto& name : names) {
       const TrialResult t = runTrial(dir, name, m.r);
@@ -125,6 +125,7 @@ TEST(ForwardAxisIpol, EstimatedAxisAgainstTheMountingForRotatedMountings) {
                     m.name, name.c_str(), t.known_at_end ? "known" : "unknown", t.error_end,
                     t.error_lock, t.walking_lock, t.steps_lock);
       }
+      if (std::isfinite(t.error_end)) err_any.push_back(t.error_end);
       if (t.known_at_end) {
         ++known_end;
         err_end.push_back(t.error_end);
@@ -144,6 +145,12 @@ TEST(ForwardAxisIpol, EstimatedAxisAgainstTheMountingForRotatedMountings) {
         "trials, error there median %.2f / p90 %.2f / max %.2f deg\n",
         m.name, known_end, names.size(), percentile(err_end, 0.5), percentile(err_end, 0.9),
         err_end.empty() ? NAN : *std::max_element(err_end.begin(), err_end.end()));
+    std::printf(
+        "[ FIGURE ] forward axis, ipol-gait-dev, mounting %s: the estimate at the end, known or "
+        "not, on the %zu trials with two windows or more: error median %.2f / p90 %.2f / max "
+        "%.2f deg\n",
+        m.name, err_any.size(), percentile(err_any, 0.5), percentile(err_any, 0.9),
+        err_any.empty() ? NAN : *std::max_element(err_any.begin(), err_any.end()));
     std::printf(
         "[ FIGURE ] forward axis, ipol-gait-dev, mounting %s: first known on %d trials, error "
         "then median %.2f / p90 %.2f / max %.2f deg (%d with the sign wrong), after walking "

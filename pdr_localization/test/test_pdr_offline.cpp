@@ -62,21 +62,23 @@ std::vector<std::vector<double>> table(const std::string& path) {
   return rows;
 }
 
+void writeCsv(const std::vector<pdr_fusion::ImuSample>& samples, const std::string& csv) {
+  std::ofstream out(csv);
+  out.precision(12);
+  out << "t,ax,ay,az,gx,gy,gz\n";
+  for (const auto& x : samples) {
+    out << x.t << ',' << x.accel.x() << ',' << x.accel.y() << ',' << x.accel.z() << ','
+        << x.gyro->x() << ',' << x.gyro->y() << ',' << x.gyro->z() << '\n';
+  }
+}
+
 TEST(PdrOffline, CsvWalkGivesStepsAndDeadReckonedPoses) {
   pdr_fusion::test::WalkSpec s;
   int expected = 0;
   const auto samples = pdr_fusion::test::makeWalk(s, &expected);
   const std::string dir = ::testing::TempDir() + "pdr_offline_test";
   const std::string csv = ::testing::TempDir() + "walk.csv";
-  {
-    std::ofstream out(csv);
-    out.precision(12);
-    out << "t,ax,ay,az,gx,gy,gz\n";
-    for (const auto& x : samples) {
-      out << x.t << ',' << x.accel.x() << ',' << x.accel.y() << ',' << x.accel.z() << ','
-          << x.gyro->x() << ',' << x.gyro->y() << ',' << x.gyro->z() << '\n';
-    }
-  }
+  writeCsv(samples, csv);
   const Eigen::Vector3d fwd = s.mount.conjugate() * Eigen::Vector3d::UnitX();
   std::ostringstream axis;
   axis << fwd.x() << ',' << fwd.y() << ',' << fwd.z();
@@ -101,6 +103,46 @@ TEST(PdrOffline, CsvWalkGivesStepsAndDeadReckonedPoses) {
   EXPECT_NEAR(x, n * step, 0.03 * n * step);
   EXPECT_NEAR(y, 0.0, 0.05 * x);
   EXPECT_GT(vx, 0.0);
+}
+
+// --forward-axis auto: the axis from a first pass over the walk. The synthetic walk with its
+// forward oscillation a quarter period ahead of the vertical one is an inverted pendulum
+// (fastest where lowest): the walk east is found east. In phase (the default walk) the motion
+// has no pendulum sign: exit 1, saying so. A wrong axis given is warned about.
+TEST(PdrOffline, ForwardAxisAutoFromTheWalk) {
+  pdr_fusion::test::WalkSpec s;
+  s.walk = 30.0;
+  s.forward_phase = M_PI / 2.0;
+  const std::string csv = ::testing::TempDir() + "pendulum_walk.csv";
+  writeCsv(pdr_fusion::test::makeWalk(s), csv);
+  const std::string dir = ::testing::TempDir() + "pdr_offline_auto";
+  const std::string common = " --format csv --step-model height --walker-height 1.8 --out ";
+  std::string err;
+  ASSERT_EQ(runCapturingErrors("--input " + csv + common + dir + " --forward-axis auto", &err), 0)
+      << err;
+  EXPECT_NE(err.find("--forward-axis auto: "), std::string::npos) << err;
+  EXPECT_EQ(err.find("warning"), std::string::npos) << err;
+  const auto poses = table(dir + "/poses.csv");
+  ASSERT_GE(poses.size(), 20u);
+  EXPECT_GT(poses.back()[1], 10.0);                       // east
+  EXPECT_LT(std::abs(poses.back()[2]), 0.05 * poses.back()[1]);  // within 3 degrees
+  // The body's lateral axis given instead: a warning naming the angle (90 degrees).
+  const Eigen::Vector3d lateral = s.mount.conjugate() * Eigen::Vector3d::UnitY();
+  std::ostringstream axis;
+  axis << lateral.x() << ',' << lateral.y() << ',' << lateral.z();
+  ASSERT_EQ(runCapturingErrors("--input " + csv + common + dir + " --forward-axis " + axis.str(),
+                               &err),
+            0);
+  EXPECT_NE(err.find("is 90 deg from the axis the walk shows"), std::string::npos) << err;
+  // In phase: refused.
+  const std::string flat = ::testing::TempDir() + "in_phase_walk.csv";
+  pdr_fusion::test::WalkSpec in_phase;
+  in_phase.walk = 30.0;
+  writeCsv(pdr_fusion::test::makeWalk(in_phase), flat);
+  EXPECT_EQ(runCapturingErrors("--input " + flat + common + dir + " --forward-axis auto", &err), 1);
+  EXPECT_NE(err.find("the walk does not determine the forward axis"), std::string::npos) << err;
+  EXPECT_EQ(runCapturingErrors("--input " + flat + common + dir + " --forward-axis up", &err), 2);
+  EXPECT_NE(err.find("--forward-axis"), std::string::npos) << err;
 }
 
 TEST(PdrOffline, BagWalkGivesTheSameSteps) {

@@ -6,6 +6,7 @@
 // printed as [ FIGURE ] lines.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -177,3 +178,67 @@ TEST(FusionOnSimulation, HeadingDriftWithTheDefaultSensorErrors) {
 }
 
 }  // namespace
+
+// pdr_fusion's forward axis from the walk (ForwardAxisEstimator) on the simulated walks, the raw
+// samples also turned by fixed mountings R (the sensor turned on the belt): forward is then
+// R x. NOT an independent test of the estimator's physics: the simulated walker (pdr_sim's
+// walk_trajectory.cpp) is an inverted pendulum by construction: its speed is highest at the step
+// boundary (the speed oscillation c cos(2 pi tau)) where its height is lowest (the pendulum drop
+// (1 + cos(2 pi tau)) / 2), and its lateral sway is at the stride frequency; the estimator's sign
+// rule and its axis rest on exactly these. What it tests is the frames: the mounting, the tilt,
+// the sensor errors, the turns of the loop.
+TEST(FusionOnSimulation, ForwardAxisFromTheWalkForTurnedMountings) {
+  auto aa = [](double deg, const Eigen::Vector3d& axis) {
+    return Eigen::AngleAxisd(deg / kDeg, axis.normalized()).toRotationMatrix();
+  };
+  const std::vector<std::pair<const char*, Eigen::Matrix3d>> turns = {
+      {"as simulated", Eigen::Matrix3d::Identity()},
+      {"90 deg about z", aa(90, Eigen::Vector3d::UnitZ())},
+      {"180 deg about x", aa(180, Eigen::Vector3d::UnitX())},
+      {"73 deg about (1,-2,3)", aa(73, Eigen::Vector3d(1, -2, 3))}};
+  for (const char* name : {"straight_30cm", "straight_60cm", "straight_90cm", "loop"}) {
+    const pdr_sim::Scenario sc = pdr_sim::loadScenario(name);
+    for (const auto& [turn_name, r] : turns) {
+      std::vector<double> err, known_after;
+      int wrong_sign = 0, unknown = 0;
+      for (std::uint64_t seed : {1u, 2u, 3u}) {
+        const pdr_sim::SimulationResult sim = pdr_sim::simulate(sc, seed);
+        pdr_fusion::PipelineConfig config;
+        pdr_fusion::FusionPipeline p(config);
+        const double walk_start = sim.steps.front().t - sim.steps.front().duration;
+        double first_known = NAN;
+        for (const pdr_sim::ImuSample& s : sim.samples) {
+          pdr_fusion::ImuSample in;
+          in.t = s.t;
+          in.accel = r * s.accel;
+          in.gyro = r * s.gyro;
+          p.process(in);
+          if (std::isnan(first_known) && p.forwardAxisEstimator().estimate().known)
+            first_known = s.t - walk_start;
+        }
+        const auto axis = p.forwardAxisEstimator().axis();
+        if (!axis) {
+          ++unknown;
+          continue;
+        }
+        const double e = pdr_fusion::horizontalAngle(*axis, r * Eigen::Vector3d::UnitX(),
+                                                     p.forwardAxisEstimator().meanUp()) *
+                         kDeg;
+        err.push_back(e);
+        known_after.push_back(first_known);
+        if (e > 90.0) ++wrong_sign;
+      }
+      std::sort(err.begin(), err.end());
+      std::sort(known_after.begin(), known_after.end());
+      std::printf(
+          "[ FIGURE ] forward axis from the walk, %s, mounting %s (seeds 1-3): error %.2f - "
+          "%.2f deg, first known %.1f - %.1f s after the walk began; %d unknown\n",
+          name, turn_name, err.empty() ? NAN : err.front(), err.empty() ? NAN : err.back(),
+          known_after.empty() ? NAN : known_after.front(),
+          known_after.empty() ? NAN : known_after.back(), unknown);
+      EXPECT_EQ(unknown, 0) << name << " " << turn_name;
+      EXPECT_EQ(wrong_sign, 0) << name << " " << turn_name;
+      for (double e : err) EXPECT_LT(e, 5.0) << name << " " << turn_name;
+    }
+  }
+}

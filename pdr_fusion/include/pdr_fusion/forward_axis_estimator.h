@@ -10,12 +10,14 @@
 //   motions repeat every step while the lateral one changes sign every step (it repeats every
 //   stride). The part of v_h that correlates with the vertical motion (v_z and z: both step
 //   periodic) is therefore the forward-backward motion alone; the lateral sway averages out.
-//   Per window of `window` seconds of walking: c_z = corr(v_h, z), c_v = corr(v_h, v_z) (vectors
-//   of normalised correlations); the window's axis is the principal axis of c_z c_z' + c_v c_v'.
+//   Per window of `window` seconds of walking: c_v = corr(v_h, v_z), c_z = corr(v_h, z') with z'
+//   the part of z uncorrelated with v_z over the window (vectors of normalised correlations);
+//   the window's axis is the principal axis of c_z c_z' + c_v c_v'.
 // - Sign: the inverted pendulum. The pelvis vaults over the stance foot: it is highest at
 //   mid-stance, where the walker is slowest, and lowest at double support, where it is fastest,
-//   so the forward velocity correlates negatively with the vertical displacement: forward =
-//   -c_z's direction along the axis.
+//   so the forward velocity correlates negatively with the vertical displacement (the part in
+//   phase with it, z'; the part in phase with v_z carries no sign): forward = -c_z along the
+//   axis.
 // - A window whose heading spans more than `turn_tolerance` is dropped: a turn's centripetal
 //   acceleration and its asymmetric steps break the symmetry the axis rests on.
 // - Over the windows: the axis is the principal axis of the windows' axes (unit vectors), its
@@ -86,7 +88,7 @@ class ForwardAxisEstimator {
   double prev_z_ = 0.0, hp_z_ = 0.0, vel_z_ = 0.0, disp_z_ = 0.0;
   bool have_prev_ = false;
   // The open window's sums (dt-weighted).
-  double w_time_ = 0.0, w_zz_ = 0.0, w_vv_ = 0.0, w_hh_ = 0.0;
+  double w_time_ = 0.0, w_zz_ = 0.0, w_vv_ = 0.0, w_hh_ = 0.0, w_zv_ = 0.0;
   Eigen::Vector3d w_hz_ = Eigen::Vector3d::Zero(), w_hv_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d w_up_ = Eigen::Vector3d::Zero();
   double w_yaw_ = 0.0, w_yaw_min_ = 0.0, w_yaw_max_ = 0.0;  // [rad] heading within the window

@@ -171,6 +171,10 @@ class FusionPipeline {
   std::optional<double> forwardAxisMismatch() const;
   // forwardAxisMismatch() > config().forward_axis_tolerance.
   bool forwardAxisMismatched() const;
+  // When mismatched: "forward axis (x, y, z) is A deg from the axis the walk shows (x, y, z)";
+  // empty otherwise. The estimate's state in one line (for diagnostics): forwardAxisState().
+  std::string forwardAxisWarning() const;
+  std::string forwardAxisState() const;
   // forward_axis_auto: whether the estimate has been taken, and the time of the sample it was.
   bool forwardAxisLocked() const { return locked_; }
   double forwardAxisLockTime() const { return lock_time_; }

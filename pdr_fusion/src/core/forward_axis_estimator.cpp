@@ -32,7 +32,7 @@ ForwardAxisEstimator::ForwardAxisEstimator(const ForwardAxisConfig& config) : co
 }
 
 void ForwardAxisEstimator::clearWindow() {
-  w_time_ = w_zz_ = w_vv_ = w_hh_ = 0.0;
+  w_time_ = w_zz_ = w_vv_ = w_hh_ = w_zv_ = 0.0;
   w_hz_.setZero();
   w_hv_.setZero();
   w_up_.setZero();
@@ -93,6 +93,7 @@ void ForwardAxisEstimator::update(double dt, const Eigen::Vector3d& accel,
   w_time_ += dt;
   w_zz_ += dt * disp_z_ * disp_z_;
   w_vv_ += dt * vel_z_ * vel_z_;
+  w_zv_ += dt * disp_z_ * vel_z_;
   w_hh_ += dt * vel_h_.squaredNorm();
   w_hz_ += dt * disp_z_ * vel_h_;
   w_hv_ += dt * vel_z_ * vel_h_;
@@ -101,8 +102,14 @@ void ForwardAxisEstimator::update(double dt, const Eigen::Vector3d& accel,
 }
 
 void ForwardAxisEstimator::closeWindow() {
-  const double zz = w_zz_, vv = w_vv_, hh = w_hh_;
-  const Eigen::Vector3d hz = w_hz_, hv = w_hv_, up = w_up_;
+  const double zv = w_zv_, vv = w_vv_, hh = w_hh_;
+  const Eigen::Vector3d hv = w_hv_, up = w_up_;
+  // The displacement's part orthogonal to the vertical velocity over the window (z - k v_z): the
+  // leaky integrals are not exact quadratures (a phase of 90 - atan(f / corner) degrees), and
+  // the sign rests on the part of the horizontal velocity in phase with the height alone.
+  const double k = vv > 0.0 ? zv / vv : 0.0;
+  const double zz = w_zz_ - k * zv;
+  const Eigen::Vector3d hz = w_hz_ - k * w_hv_;
   const double time = w_time_;
   const bool turn = w_yaw_max_ - w_yaw_min_ > config_.turn_tolerance;
   clearWindow();
@@ -144,9 +151,11 @@ void ForwardAxisEstimator::refresh() {
     const double sign = mean_p >= 0.0 ? 1.0 : -1.0;
     mean_p = std::abs(mean_p);
     const double var_p = std::max(0.0, (u.dot(cz_outer_ * u) - n * mean_p * mean_p) / (n - 1.0));
-    // The spread floored at 1e-3 (a correlation coefficient is not known better than that): a
-    // vanishing mean correlation scores zero even when every window has it alike.
-    e.sign_score = mean_p / (std::max(std::sqrt(var_p), 1e-3) / std::sqrt(n));
+    // The spread floored at 0.05: a window holds three or four step cycles, over which a
+    // correlation coefficient is not resolved better than a few hundredths (the windows' edges
+    // alone leave that much), so a mean correlation of that order is no sign, however alike the
+    // windows are (a noise-free motion without the pendulum's phase has exactly that).
+    e.sign_score = mean_p / (std::max(std::sqrt(var_p), 0.05) / std::sqrt(n));
     e.axis = horizontalUnit(sign * u, up);
     e.known = n_ >= static_cast<std::uint64_t>(config_.min_windows) &&
               e.sigma <= config_.max_sigma && e.sign_score >= config_.min_sign_score &&

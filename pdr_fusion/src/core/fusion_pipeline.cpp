@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <utility>
 
@@ -487,6 +488,37 @@ std::optional<double> FusionPipeline::forwardAxisMismatch() const {
 bool FusionPipeline::forwardAxisMismatched() const {
   const auto angle = forwardAxisMismatch();
   return angle && *angle > config_.forward_axis_tolerance;
+}
+
+std::string FusionPipeline::forwardAxisWarning() const {
+  if (!forwardAxisMismatched()) return {};
+  const Eigen::Vector3d& a = forward_axis_;
+  const Eigen::Vector3d& e = forward_estimator_.estimate().axis;
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "forward axis (%.3f, %.3f, %.3f) is %.0f deg from the axis the walk shows "
+                "(%.3f, %.3f, %.3f)",
+                a.x(), a.y(), a.z(), *forwardAxisMismatch() * 180.0 / M_PI, e.x(), e.y(), e.z());
+  return buf;
+}
+
+std::string FusionPipeline::forwardAxisState() const {
+  const ForwardAxisEstimate& e = forward_estimator_.estimate();
+  char buf[256];
+  if (e.known) {
+    std::snprintf(buf, sizeof buf,
+                  "(%.3f, %.3f, %.3f), standard error %.1f deg, sign score %.1f, %.0f s of "
+                  "walking%s",
+                  e.axis.x(), e.axis.y(), e.axis.z(), e.sigma * 180.0 / M_PI, e.sign_score,
+                  e.walking_time, locked_ ? " (in use: forward_axis auto)" : "");
+  } else {
+    std::snprintf(buf, sizeof buf,
+                  "not yet known (%llu windows, %.0f s of walking, standard error %.1f deg, sign "
+                  "score %.1f)",
+                  static_cast<unsigned long long>(e.windows), e.walking_time,
+                  e.sigma * 180.0 / M_PI, e.sign_score);
+  }
+  return buf;
 }
 
 void FusionPipeline::labelField(std::vector<StepEvent>& steps, std::size_t from) const {

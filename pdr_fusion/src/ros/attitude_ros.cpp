@@ -129,6 +129,10 @@ void AttitudeRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   } else if (pipeline_->forwardAxisDegenerate()) {
     stat.summary(DiagnosticStatus::ERROR,
                  "forward_axis was vertical at start: walking heading unusable");
+  } else if (pipeline_->forwardAxisMismatched()) {
+    stat.summary(DiagnosticStatus::WARN, pipeline_->forwardAxisWarning() +
+                                             ": is the sensor mounted as configured? "
+                                             "(forward_axis: auto uses the estimate)");
   } else if (!any_gyro_) {
     stat.summary(DiagnosticStatus::WARN, "no gyroscope in the input: heading unavailable");
   } else {
@@ -152,6 +156,7 @@ void AttitudeRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   stat.add("magnetometer accepted", pipeline_->heading().magAccepted());
   stat.add("magnetometer rejected (disturbed)", pipeline_->heading().magRejected());
   stat.add("steps (gating bias learning)", c.steps);
+  stat.add("forward axis from the walk", pipeline_->forwardAxisState());
   stat.add("message pool misses", imu_pool_.misses() + heading_pool_.misses());
 }
 

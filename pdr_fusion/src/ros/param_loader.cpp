@@ -140,7 +140,25 @@ PipelineConfig loadPipelineConfig(const ros::NodeHandle& pnh, CalibrationSource*
   read(pnh, "steps/stop_sway_fraction", s.stop_sway_fraction);
   read(pnh, "steps/rest_activity_fraction", s.rest_activity_fraction);
   s.gravity = a.gravity;
-  readVector(pnh, "forward_axis", c.forward_axis);
+  // forward_axis: [x, y, z], or "auto" (the estimate from the walk, PipelineConfig).
+  std::string forward_text;
+  if (pnh.getParam("forward_axis", forward_text)) {
+    if (forward_text != "auto") {
+      throw ParamError(named(pnh, "forward_axis") + " = '" + forward_text +
+                       "' is neither a list of 3 numbers nor auto");
+    }
+    c.forward_axis_auto = true;
+  } else {
+    readVector(pnh, "forward_axis", c.forward_axis);
+  }
+  read(pnh, "forward_axis_tolerance", c.forward_axis_tolerance);
+  ForwardAxisConfig& f = c.forward_estimate;
+  read(pnh, "forward_estimate/highpass_hz", f.highpass_hz);
+  read(pnh, "forward_estimate/window", f.window);
+  read(pnh, "forward_estimate/min_windows", f.min_windows);
+  read(pnh, "forward_estimate/max_sigma", f.max_sigma);
+  read(pnh, "forward_estimate/min_sign_score", f.min_sign_score);
+  read(pnh, "forward_estimate/turn_tolerance", f.turn_tolerance);
   read(pnh, "max_gap", c.max_gap);
   read(pnh, "tilt_sigma", c.tilt_sigma);
   const CalibrationSource calibration_source = loadCalibration(pnh, c);

@@ -108,6 +108,10 @@ void StepRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
     stat.summary(DiagnosticStatus::WARN, "no data on imu/data yet");
   } else if (no_orientation_ == received_) {
     stat.summary(DiagnosticStatus::ERROR, "imu/data carries no orientation (is attitude_node up?)");
+  } else if (pipeline_->forwardAxisMismatched()) {
+    stat.summary(DiagnosticStatus::WARN, pipeline_->forwardAxisWarning() +
+                                             ": is the sensor mounted as configured? "
+                                             "(forward_axis: auto uses the estimate)");
   } else {
     stat.summary(DiagnosticStatus::OK, "detecting");
   }
@@ -122,6 +126,7 @@ void StepRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   stat.add("steps with the field direction (imu/mag)", steps_with_field_);
   stat.add("method", toString(pipeline_->config().steps.method));
   stat.add("placement", toString(pipeline_->config().placement));
+  stat.add("forward axis from the walk", pipeline_->forwardAxisState());
   stat.add("message pool misses", float_pool_.misses());
 }
 

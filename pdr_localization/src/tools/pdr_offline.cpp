@@ -69,7 +69,9 @@ const char* kUsage =
     "                         trajectory.png\n"
     "  --placement waist|handheld   (default waist: forward = body +x, forward-velocity steps;\n"
     "                         handheld: +y, vertical-acceleration steps, 1 s attitude start)\n"
-    "  --forward-axis X,Y,Z   body axis whose horizontal projection is forward (overrides it)\n"
+    "  --forward-axis X,Y,Z|auto   body axis whose horizontal projection is forward (overrides\n"
+    "                         it); auto: estimated from the walk in a first pass over the input\n"
+    "                         (exits 1 when the walk does not determine it)\n"
     "  --method forward_velocity|vertical_acceleration|combined   step detector\n"
     "  --calibration FILE     pdr_calibrate's YAML (accelerometer: / gyroscope: sections)\n"
     "  --magnetometer         magnetometer aiding (off by default, as the attitude node)\n"
@@ -144,6 +146,7 @@ struct Options {
   long floor = 0, particles = -1, seed = 0;
   std::vector<double> floor_bounds{0.0, 2.0}, initial;
   Eigen::Vector3d forward = Eigen::Vector3d::Zero();
+  bool forward_auto = false;
 };
 
 // Reads and checks the arguments; exits 2 with a message on a bad one.
@@ -202,8 +205,22 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
         cli.fail("--mag-observation sigma " + std::to_string(o.mag_observation[1]) +
                  " rad is not positive");
     } else if (cli.is("--forward-axis")) {
-      const std::vector<double> v = cli.numbers(3);
+      const std::string text = cli.value();
+      if (text == "auto") {
+        o.forward_auto = true;
+        continue;
+      }
+      std::vector<double> v;
+      for (std::size_t begin = 0;;) {
+        const std::size_t comma = text.find(',', begin);
+        v.push_back(cli.toNumber(text.substr(begin, comma - begin), "--forward-axis"));
+        if (comma == std::string::npos) break;
+        begin = comma + 1;
+      }
+      if (v.size() != 3)
+        cli.fail("--forward-axis: expected 3 comma-separated numbers or auto, got '" + text + "'");
       o.forward = Eigen::Vector3d(v[0], v[1], v[2]);
+      o.forward_auto = false;
       // A zero axis is the pipeline's "from the placement": given, it would be dropped silently.
       if (o.forward.isZero(0.0)) cli.fail("--forward-axis 0,0,0 has no direction");
     } else if (cli.is("--step-model")) {
@@ -496,6 +513,13 @@ void printSummary(const offline::OfflineRunner& runner, std::size_t n, const std
                    runner.steps().size());
     }
   }
+  const std::string axis_warning = runner.attitudeStage().forwardAxisWarning();
+  if (!axis_warning.empty()) {
+    std::fprintf(stderr,
+                 "pdr_offline: warning: the %s: is the sensor mounted as configured? "
+                 "(--forward-axis auto uses the estimate)\n",
+                 axis_warning.c_str());
+  }
   if (runner.attitudeStage().forwardAxisDegenerate()) {
     std::fprintf(stderr,
                  "pdr_offline: warning: the forward axis was vertical at start; the walking "
@@ -625,6 +649,40 @@ void run(const Options& o, const std::shared_ptr<const OccupancyGrid>& map,
 
 }  // namespace
 
+// --forward-axis auto: a first pass of the input through the fusion pipeline alone; the forward
+// axis it estimated goes into `config`. Exits 1 when the walk does not determine it.
+void estimateForwardAxis(const Options& o, offline::OfflineConfig& config) {
+  pdr_fusion::FusionPipeline pipeline(config.pipeline);
+  try {
+    readInput(
+        o, [](double, double) {},
+        [&](const pdr_fusion::ImuSample& s, const sensor_msgs::Imu*) { pipeline.process(s); },
+        [](double) {});
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "pdr_offline: %s\n", e.what());
+    std::exit(1);
+  }
+  const pdr_fusion::ForwardAxisEstimate& e = pipeline.forwardAxisEstimator().estimate();
+  if (!e.known) {
+    std::fprintf(stderr,
+                 "pdr_offline: --forward-axis auto: the walk does not determine the forward axis "
+                 "(%llu windows of walking, %.1f s; axis standard error %.1f deg, at most %.1f; "
+                 "sign score %.1f, at least %.1f; %llu windows dropped in turns): give "
+                 "--forward-axis X,Y,Z\n",
+                 static_cast<unsigned long long>(e.windows), e.walking_time,
+                 e.sigma * 180.0 / M_PI, config.pipeline.forward_estimate.max_sigma * 180.0 / M_PI,
+                 e.sign_score, config.pipeline.forward_estimate.min_sign_score,
+                 static_cast<unsigned long long>(e.turn_windows));
+    std::exit(1);
+  }
+  config.pipeline.forward_axis = e.axis;
+  std::fprintf(stderr,
+               "pdr_offline: --forward-axis auto: %.4f,%.4f,%.4f (standard error %.1f deg, sign "
+               "score %.1f, from %.1f s of walking)\n",
+               e.axis.x(), e.axis.y(), e.axis.z(), e.sigma * 180.0 / M_PI, e.sign_score,
+               e.walking_time);
+}
+
 int main(int argc, char** argv) {
   std::string usage = kUsage;
   usage.replace(usage.find("%s"), 2, pdr_driver::kCsvOptionsHelp);
@@ -632,7 +690,8 @@ int main(int argc, char** argv) {
   cli.repeatable({"--column"});
   const Options o = parseOptions(cli);
   std::shared_ptr<const OccupancyGrid> map;
-  const offline::OfflineConfig config = configure(o, cli, &map);
+  offline::OfflineConfig config = configure(o, cli, &map);
+  if (o.forward_auto) estimateForwardAxis(o, config);
   std::unique_ptr<offline::OfflineRunner> runner;
   try {
     runner = std::make_unique<offline::OfflineRunner>(config, map);
