@@ -25,9 +25,9 @@ struct WalkSpec {
   // inverted-pendulum sign (ForwardAxisEstimator refuses it); pi/2 is the pendulum (fastest
   // where lowest).
   double forward_phase = 0.0;
-  double turn_start = 1e9;      // [s] since walking began
-  double turn_duration = 2.0;   // [s]
-  double turn_angle = M_PI;     // [rad], CCW
+  double turn_start = 1e9;     // [s] since walking began
+  double turn_duration = 2.0;  // [s]
+  double turn_angle = M_PI;    // [rad], CCW
   double initial_heading = 0.0;
   Eigen::Quaterniond mount = quaternionFromEuler(0.3, -1.0, 0.0);  // body -> walker level frame
   Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero();

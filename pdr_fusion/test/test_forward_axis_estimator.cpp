@@ -24,13 +24,13 @@ constexpr double kDeg = M_PI / 180.0;
 // v + surge_sign * surge cos(w t + surge_phase) (surge_sign +1: fastest where lowest, the
 // inverted pendulum), lateral sway sway sin(w t / 2) (the stride). Heading turns at yaw_rate.
 struct Motion {
-  double f = 1.8;              // [Hz]
-  double bounce = 0.025;       // [m]
-  double surge = 0.15;         // [m/s]
-  double surge_phase = 0.0;    // [rad]
-  double sway = 0.02;          // [m]
-  double noise = 0.3;          // [m/s^2] white, per axis
-  double yaw_rate = 0.0;       // [rad/s]
+  double f = 1.8;            // [Hz]
+  double bounce = 0.025;     // [m]
+  double surge = 0.15;       // [m/s]
+  double surge_phase = 0.0;  // [rad]
+  double sway = 0.02;        // [m]
+  double noise = 0.3;        // [m/s^2] white, per axis
+  double yaw_rate = 0.0;     // [rad/s]
   bool walking = true;
 };
 
@@ -87,7 +87,7 @@ std::vector<Eigen::Matrix3d> mounts() {
   auto aa = [](double deg, const Eigen::Vector3d& axis) {
     return Eigen::AngleAxisd(deg * kDeg, axis.normalized()).toRotationMatrix();
   };
-  return {Eigen::Matrix3d::Identity(), aa(90, Eigen::Vector3d::UnitZ()),
+  return {Eigen::Matrix3d::Identity(),       aa(90, Eigen::Vector3d::UnitZ()),
           aa(180, Eigen::Vector3d::UnitZ()), aa(-100, Eigen::Vector3d::UnitX()),
           aa(73, Eigen::Vector3d(1, -2, 3)), aa(150, Eigen::Vector3d(-0.3, 1, 0.2))};
 }
@@ -98,8 +98,7 @@ TEST(ForwardAxisEstimator, FindsTheForwardAxisOfAnyMounting) {
     const Eigen::Vector3d truth = mount.transpose() * Eigen::Vector3d::UnitX();
     const Eigen::Vector3d up = mount.transpose() * Eigen::Vector3d::UnitZ();
     ASSERT_TRUE(e.axis().has_value()) << "windows " << e.estimate().windows << " sigma "
-                                      << e.estimate().sigma << " sign "
-                                      << e.estimate().sign_score;
+                                      << e.estimate().sigma << " sign " << e.estimate().sign_score;
     EXPECT_LT(horizontalAngle(*e.axis(), truth, up), 2.0 * kDeg);
     EXPECT_NEAR(e.axis()->dot(up), 0.0, 1e-6);  // horizontal
     EXPECT_LE(e.estimate().sigma, e.config().max_sigma);

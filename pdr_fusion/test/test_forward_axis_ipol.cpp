@@ -56,12 +56,12 @@ std::vector<Mounting> mountings() {
 
 struct TrialResult {
   bool known_at_end = false, ever_known = false;
-  double error_end = NAN;      // [deg] with all of the trial
-  double error_lock = NAN;     // [deg] when it first became known
-  double walking_lock = NAN;   // [s] of walking in the windows used at that moment
-  double since_start = NAN;    // [s] from the first hand-labelled heel strike to the lock
-  int steps_lock = -1;         // hand-labelled footsteps ended before the lock
-  int steps_trial = 0;         // footsteps in the trial
+  double error_end = NAN;     // [deg] with all of the trial
+  double error_lock = NAN;    // [deg] when it first became known
+  double walking_lock = NAN;  // [s] of walking in the windows used at that moment
+  double since_start = NAN;   // [s] from the first hand-labelled heel strike to the lock
+  int steps_lock = -1;        // hand-labelled footsteps ended before the lock
+  int steps_trial = 0;        // footsteps in the trial
 };
 
 TrialResult runTrial(const fs::path& dir, const std::string& name, const Eigen::Matrix3d& r) {
@@ -95,8 +95,8 @@ TrialResult runTrial(const fs::path& dir, const std::string& name, const Eigen::
       res.error_lock = horizontalAngle(e.axis, truth, still.normalized()) / kDeg;
       res.walking_lock = e.walking_time;
       res.since_start = row.t - heel_strikes.front();
-      res.steps_lock = static_cast<int>(
-          std::count_if(heel_strikes.begin(), heel_strikes.end(), [&](double h) { return h <= row.t; }));
+      res.steps_lock = static_cast<int>(std::count_if(heel_strikes.begin(), heel_strikes.end(),
+                                                      [&](double h) { return h <= row.t; }));
     }
   }
   const ForwardAxisEstimate& e = p.forwardAxisEstimator().estimate();

@@ -15,8 +15,8 @@
 #include <filesystem>
 #include <vector>
 
-#include "pdr_fusion/fusion_pipeline.h"
 #include "ipol_trials.h"
+#include "pdr_fusion/fusion_pipeline.h"
 #include "xsens_reader.h"
 
 namespace pdr_fusion {
@@ -112,16 +112,15 @@ void matchSteps(std::vector<double> truth, std::vector<double> det, const Phases
 enum class AxisMode { kGiven, kTwoPass, kLive };
 
 struct AxisStats {
-  int known = 0;           // trials whose axis was estimated (two-pass) / locked (live)
-  double lock_sum = 0.0;   // [s] live: sum over the locked trials of the lock time since the
-                           // first heel strike
-  long steps_before = 0;   // live: hand-labelled footsteps before the lock, summed
+  int known = 0;          // trials whose axis was estimated (two-pass) / locked (live)
+  double lock_sum = 0.0;  // [s] live: sum over the locked trials of the lock time since the
+                          // first heel strike
+  long steps_before = 0;  // live: hand-labelled footsteps before the lock, summed
   std::vector<std::string> known_names;
 };
 
 Trial runTrial(const fs::path& dir, const std::string& name, PipelineConfig config,
-               bool use_gyro = true, AxisMode mode = AxisMode::kGiven,
-               AxisStats* stats = nullptr) {
+               bool use_gyro = true, AxisMode mode = AxisMode::kGiven, AxisStats* stats = nullptr) {
   Trial r;
   r.name = name;
   const std::string json_path = (dir / (name + ".json")).string();

@@ -124,15 +124,15 @@ TEST(PdrOffline, ForwardAxisAutoFromTheWalk) {
   EXPECT_EQ(err.find("warning"), std::string::npos) << err;
   const auto poses = table(dir + "/poses.csv");
   ASSERT_GE(poses.size(), 20u);
-  EXPECT_GT(poses.back()[1], 10.0);                       // east
+  EXPECT_GT(poses.back()[1], 10.0);                              // east
   EXPECT_LT(std::abs(poses.back()[2]), 0.05 * poses.back()[1]);  // within 3 degrees
   // The body's lateral axis given instead: a warning naming the angle (90 degrees).
   const Eigen::Vector3d lateral = s.mount.conjugate() * Eigen::Vector3d::UnitY();
   std::ostringstream axis;
   axis << lateral.x() << ',' << lateral.y() << ',' << lateral.z();
-  ASSERT_EQ(runCapturingErrors("--input " + csv + common + dir + " --forward-axis " + axis.str(),
-                               &err),
-            0);
+  ASSERT_EQ(
+      runCapturingErrors("--input " + csv + common + dir + " --forward-axis " + axis.str(), &err),
+      0);
   EXPECT_NE(err.find("is 90 deg from the axis the walk shows"), std::string::npos) << err;
   // In phase: refused.
   const std::string flat = ::testing::TempDir() + "in_phase_walk.csv";

@@ -43,7 +43,7 @@ struct ForwardAxisConfig {
   // [rad] (0, 6.3]: a window whose heading (the integrated world-z rate) spans more is dropped
   // (a turn: its centripetal acceleration and asymmetric steps are no straight walk).
   double turn_tolerance = 0.3;
-  double gravity = 9.80665;     // [m/s^2]
+  double gravity = 9.80665;  // [m/s^2]
 };
 
 struct ForwardAxisEstimate {
@@ -105,6 +105,7 @@ class ForwardAxisEstimator {
 
 // The angle [rad, 0..pi] between the horizontal projections (perpendicular to `up`) of two body
 // axes; NaN when either is (nearly) vertical.
-double horizontalAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& up);
+double horizontalAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                       const Eigen::Vector3d& up);
 
 }  // namespace pdr_fusion

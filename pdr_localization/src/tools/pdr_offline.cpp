@@ -669,9 +669,9 @@ void estimateForwardAxis(const Options& o, offline::OfflineConfig& config) {
                  "(%llu windows of walking, %.1f s; axis standard error %.1f deg, at most %.1f; "
                  "sign score %.1f, at least %.1f; %llu windows dropped in turns): give "
                  "--forward-axis X,Y,Z\n",
-                 static_cast<unsigned long long>(e.windows), e.walking_time,
-                 e.sigma * 180.0 / M_PI, config.pipeline.forward_estimate.max_sigma * 180.0 / M_PI,
-                 e.sign_score, config.pipeline.forward_estimate.min_sign_score,
+                 static_cast<unsigned long long>(e.windows), e.walking_time, e.sigma * 180.0 / M_PI,
+                 config.pipeline.forward_estimate.max_sigma * 180.0 / M_PI, e.sign_score,
+                 config.pipeline.forward_estimate.min_sign_score,
                  static_cast<unsigned long long>(e.turn_windows));
     std::exit(1);
   }
