@@ -72,6 +72,7 @@ struct Trial {
   // Detections minus footsteps per segment of the walk (Segment): what the per-trial count error
   // is made of, independent of the matching (a late closing step is no error here).
   long count_diff[kSegmentCount] = {};
+  std::size_t footsteps_in_trial = 0;  // footsteps up to the stop (not after the trial)
   // The same by where in the walk they fall (Phase).
   std::size_t missed_at[kPhaseCount] = {}, extra_at[kPhaseCount] = {};
 };
@@ -192,7 +193,10 @@ Trial runTrial(const fs::path& dir, const std::string& name, const PipelineConfi
       return kAfterTrial;
     };
     for (double t : step_times) ++r.count_diff[segment(t)];
-    for (double h : heel_strikes) --r.count_diff[segment(h)];
+    for (double h : heel_strikes) {
+      --r.count_diff[segment(h)];
+      if (segment(h) != kAfterTrial) ++r.footsteps_in_trial;
+    }
   }
   if (use_gyro && (nb == 0 || na == 0))
     throw std::runtime_error(name + ": no samples around the U-turn");
@@ -202,6 +206,9 @@ Trial runTrial(const fs::path& dir, const std::string& name, const PipelineConfi
 
 struct CountFigures {
   double median = 0, p90 = 0, total = 0, uturn_median = 0, uturn_p90 = 0;
+  // The same count without the footsteps after the trial (segments out, U-turn and back to the
+  // stop; the data set labels those after it in 19 trials only): median, 90th percentile.
+  double in_trial_median = 0, in_trial_p90 = 0;
   long detected = 0, truth = 0, missed = 0, extra = 0;
   long missed_at[kPhaseCount] = {}, extra_at[kPhaseCount] = {};
   long segment_abs[kSegmentCount] = {}, segment_net[kSegmentCount] = {};
@@ -227,7 +234,7 @@ std::vector<std::string> trialNames(fs::path& dir) {
 
 CountFigures runAll(const fs::path& dir, const std::vector<std::string>& names,
                     const PipelineConfig& config, bool use_gyro, bool print) {
-  std::vector<double> count_err, uturn_err;
+  std::vector<double> count_err, uturn_err, in_trial_err;
   CountFigures f;
   for (const auto& name : names) {
     const Trial t = runTrial(dir, name, config, use_gyro);
@@ -238,11 +245,14 @@ CountFigures runAll(const fs::path& dir, const std::vector<std::string>& names,
     f.detected += t.detected;
     f.missed += t.missed;
     f.extra += t.extra;
+    long in_trial_diff = 0;
     for (int k = 0; k < kSegmentCount; ++k) {
+      if (k != kAfterTrial) in_trial_diff += t.count_diff[k];
       f.segment_abs[k] += std::labs(t.count_diff[k]);
       f.segment_net[k] += t.count_diff[k];
       if (t.count_diff[k] == 0) ++f.segment_exact[k];
     }
+    in_trial_err.push_back(100.0 * std::labs(in_trial_diff) / t.footsteps_in_trial);
     for (int k = 0; k < kPhaseCount; ++k) {
       f.missed_at[k] += static_cast<long>(t.missed_at[k]);
       f.extra_at[k] += static_cast<long>(t.extra_at[k]);
@@ -257,6 +267,8 @@ CountFigures runAll(const fs::path& dir, const std::vector<std::string>& names,
   f.total = 100.0 * (f.detected - f.truth) / f.truth;
   f.uturn_median = percentile(uturn_err, 0.5);
   f.uturn_p90 = percentile(uturn_err, 0.9);
+  f.in_trial_median = percentile(in_trial_err, 0.5);
+  f.in_trial_p90 = percentile(in_trial_err, 0.9);
   return f;
 }
 
@@ -306,6 +318,12 @@ TEST(IpolGait, StepCountAndUTurnHeadingOnAllTrials) {
         "sum of |detected - footsteps| %ld, net %+ld\n",
         kSegmentNames[k], f.segment_exact[k], f.segment_abs[k], f.segment_net[k]);
   }
+  // Not the goal's figure (the truth is every labelled footstep, README of the data set): what
+  // the per-trial error is without the footsteps after the trial, labelled in 19 trials only.
+  std::printf(
+      "[ FIGURE ] ipol-gait-dev step count error per trial up to the stop (footsteps after the "
+      "trial left out): median %.2f %%, 90th percentile %.2f %%\n",
+      f.in_trial_median, f.in_trial_p90);
   std::printf(
       "[ FIGURE ] ipol-gait-dev U-turn heading change error: median %.2f deg, 90th "
       "percentile %.2f deg (goal: median <= 5 deg)\n",
