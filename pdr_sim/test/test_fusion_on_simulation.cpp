@@ -179,8 +179,8 @@ TEST(FusionOnSimulation, HeadingDriftWithTheDefaultSensorErrors) {
 
 }  // namespace
 
-// pdr_fusion's forward axis from the walk (ForwardAxisEstimator) on the simulated walks, the raw
-// samples also turned by fixed mountings R (the sensor turned on the belt): forward is then
+// pdr_fusion's forward axis from the walk (ForwardAxisEstimator) on the simulated walks, the
+// samples (corrected with the simulated error model) also turned by fixed mountings R (the sensor turned on the belt): forward is then
 // R x. NOT an independent test of the estimator's physics: the simulated walker (pdr_sim's
 // walk_trajectory.cpp) is an inverted pendulum by construction: its speed is highest at the step
 // boundary (the speed oscillation c cos(2 pi tau)) where its height is lowest (the pendulum drop
@@ -210,8 +210,10 @@ TEST(FusionOnSimulation, ForwardAxisFromTheWalkForTurnedMountings) {
         for (const pdr_sim::ImuSample& s : sim.samples) {
           pdr_fusion::ImuSample in;
           in.t = s.t;
-          in.accel = r * s.accel;
-          in.gyro = r * s.gyro;
+          // Corrected with the simulated error model (the paper's calibrated module), then
+          // turned.
+          in.accel = r * sc.sensor.accel.model.correct(s.accel);
+          in.gyro = r * sc.sensor.gyro.model.correct(s.gyro);
           p.process(in);
           if (std::isnan(first_known) && p.forwardAxisEstimator().estimate().known)
             first_known = s.t - walk_start;
