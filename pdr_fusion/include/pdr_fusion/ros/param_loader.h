@@ -1,7 +1,8 @@
 // Reads the fusion configuration from the private parameters of a node, once, and validates it
 // (validation in pdr_fusion/config_validation.cpp). Parameter names mirror the Config fields:
 // ~attitude/crossover_hz, ~heading/use_magnetometer, ~moving/window, ~steps/method, ~placement,
-// ~forward_axis ([x, y, z]), ~max_gap, ~tilt_sigma, and the calibration as loaded from a
+// ~forward_axis ([x, y, z] or "auto"), ~forward_axis_tolerance, ~forward_estimate/*, ~max_gap,
+// ~tilt_sigma, and the calibration as loaded from a
 // calibration YAML into ~calibration: ~calibration/accel/{scale,bias,nonorthogonality} and
 // ~calibration/gyro/{...} (lists of 3; absent = identity), or ~calibration_file: the YAML that
 // pdr_calibrate writes (accelerometer: / gyroscope: sections, the gyro frame rotation when fitted;
