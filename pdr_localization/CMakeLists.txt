@@ -30,7 +30,8 @@ add_library(pdr_localization_core
   src/core/particle_filter.cpp
   src/core/dead_reckoning.cpp
   src/core/trace_evaluation.cpp
-  src/core/smoothed_track.cpp)
+  src/core/smoothed_track.cpp
+  src/core/building_constants.cpp)
 # pdr_fusion: its sinCos (sin_cos.h, header only) for every particle's move.
 target_include_directories(pdr_localization_core PUBLIC include ${pdr_fusion_INCLUDE_DIRS})
 target_link_libraries(pdr_localization_core PUBLIC Eigen3::Eigen)
@@ -41,7 +42,8 @@ add_library(pdr_localization_io
   src/io/map_yaml.cpp
   src/io/octomap_io.cpp
   src/io/csv_io.cpp
-  src/io/trajectory_plot.cpp)
+  src/io/trajectory_plot.cpp
+  src/io/building_yaml.cpp)
 target_include_directories(pdr_localization_io PUBLIC include PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(pdr_localization_io PUBLIC pdr_localization_core
   PRIVATE yaml-cpp PNG::PNG ${OCTOMAP_LIBRARIES})
@@ -75,7 +77,8 @@ install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION
 
 # The offline runner's processing: the nodes' cores chained as their topics chain them (ROS-free;
 # the one library of this package that links the other packages' cores).
-add_library(pdr_localization_offline src/offline/offline_runner.cpp)
+add_library(pdr_localization_offline src/offline/offline_runner.cpp
+  src/offline/survey_pipeline.cpp)
 target_include_directories(pdr_localization_offline PUBLIC include ${pdr_fusion_INCLUDE_DIRS}
   ${pdr_fuzzy_INCLUDE_DIRS})
 target_link_libraries(pdr_localization_offline PUBLIC pdr_localization_core ${pdr_fusion_LIBRARIES}
@@ -94,15 +97,17 @@ add_executable(pdr_make_map src/tools/pdr_make_map.cpp)
 target_link_libraries(pdr_make_map pdr_localization_io)
 add_executable(pdr_localize_trace src/tools/pdr_localize_trace.cpp)
 target_link_libraries(pdr_localize_trace pdr_localization_io)
+add_executable(pdr_fit_building src/tools/pdr_fit_building.cpp)
+target_link_libraries(pdr_fit_building pdr_localization_offline pdr_localization_io)
 # The command-line tools read their arguments with pdr_driver::CommandLine.
-foreach(tool pdr_make_map pdr_localize_trace)
+foreach(tool pdr_make_map pdr_localize_trace pdr_fit_building)
   target_include_directories(${tool} PRIVATE ${pdr_driver_INCLUDE_DIRS})
   target_link_libraries(${tool} ${pdr_driver_LIBRARIES})
 endforeach()
 
 install(TARGETS pdr_localization_core pdr_localization_io pdr_localization_ros
   pdr_localization_offline map_loader dead_reckoning particle_filter pdr_make_map pdr_localize_trace
-  pdr_offline
+  pdr_offline pdr_fit_building
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -125,7 +130,8 @@ endforeach()
 
 if(CATKIN_ENABLE_TESTING)
   foreach(t map_loading grid_traversal wall_map particle_filter dead_reckoning octomap_io
-      real_floor_plan trace_evaluation normal_sampler smoothed_track)
+      real_floor_plan trace_evaluation normal_sampler smoothed_track building_constants
+      building_yaml)
     catkin_add_gtest(test_${t} test/test_${t}.cpp)
     target_link_libraries(test_${t} pdr_localization_io pdr_localization_core PNG::PNG gtest_main)
     target_compile_definitions(test_${t} PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}"
@@ -166,6 +172,16 @@ if(CATKIN_ENABLE_TESTING)
     ${pdr_sim_LIBRARIES} gtest_main)
   target_compile_definitions(test_offline_accuracy PRIVATE PDR_MAPS_DIR="${PDR_PKG_REAL}/../maps"
     PDR_FUZZY_DEFAULT_BASE="${PDR_PKG_REAL}/../pdr_fuzzy/config/default_adult.yaml")
+
+  # pdr_fit_building end to end on simulated phone walks, pdr_offline --building (and on site 1
+  # when the dataset is there).
+  catkin_add_gtest(test_fit_building test/test_fit_building.cpp)
+  target_include_directories(test_fit_building PRIVATE ${pdr_sim_INCLUDE_DIRS})
+  target_link_libraries(test_fit_building pdr_localization_io ${pdr_sim_LIBRARIES} gtest_main)
+  target_compile_definitions(test_fit_building PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}"
+    PDR_FIT_BUILDING_EXE="${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}/pdr_fit_building"
+    PDR_OFFLINE_EXE="${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}/pdr_offline")
+  add_dependencies(test_fit_building pdr_fit_building pdr_offline)
 
   # Site-1 with our own steps from the handheld traces (skips without the dataset).
   catkin_add_gtest(test_site1_own_steps test/test_site1_own_steps.cpp)

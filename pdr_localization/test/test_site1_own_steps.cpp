@@ -20,9 +20,10 @@
 #include <fstream>
 
 #include "pdr_driver/recording_readers.h"
+#include "pdr_localization/building_constants.h"
 #include "pdr_localization/io/csv_io.h"
 #include "pdr_localization/io/map_io.h"
-#include "pdr_localization/offline/offline_runner.h"
+#include "pdr_localization/offline/survey_pipeline.h"
 #include "pdr_localization/trace_evaluation.h"
 
 namespace pdr_localization {
@@ -33,8 +34,9 @@ std::string datasetsDir() {
   return env && *env ? env : PDR_DATASETS_DIR;
 }
 
-// Our steps from the recording: OfflineRunner without a map, handheld placement, the heading
-// referenced to the magnetic field at the start (see the test).
+// Our steps from the recording: the survey pipeline (offline/survey_pipeline.h, as
+// ./pdr fit-building runs it: OfflineRunner without a map, handheld placement, the heading
+// referenced to the magnetic field at the start; see the test).
 std::vector<StepInput> ownSteps(const std::string& imu_csv, const std::string& model, double kim_k,
                                 std::string* error) {
   const pdr_driver::ReadResult r = pdr_driver::readImuCsv(imu_csv);
@@ -42,47 +44,32 @@ std::vector<StepInput> ownSteps(const std::string& imu_csv, const std::string& m
     *error = r.error;
     return {};
   }
-  offline::OfflineConfig config;
   // The handheld placement's defaults, as ./pdr offline --placement handheld and the nodes with
   // placement:=handheld use them: vertical-acceleration steps (the phone's forward velocity
   // follows the hand: 1.31 steps/s over the 4018 s between the first and last surveyed points,
   // far below walking's 1.6-2.0 Hz, against 1.63 from the vertical bounce) and a 1 s attitude
   // start (every recording begins walking at the first surveyed point: with the 3 s timeout the
   // first step came 3.3-3.6 s after it). See pdr_fusion::pipelineDefaults.
-  config.pipeline = pdr_fusion::pipelineDefaults(pdr_fusion::Placement::Handheld);
-  EXPECT_EQ(config.pipeline.steps.method, pdr_fusion::StepMethod::VerticalAcceleration);
   // Step length: the fuzzy base reads the step strength of a pelvis sensor, which a hand-held
   // phone does not measure (with it our tracks come out 14 % long against the surveyed points).
   // "height": the cadence-only height model (0.415 h (f / 1.85 Hz)^0.72) at the walker height
   // the baselines are scaled for (1.70 m: the walkers' heights are unknown). "kim": Kim's
   // K cbrt(mean |a|) on the phone's own acceleration, K given (see the test: the handheld
-  // constant from the other walks).
-  config.step_length.model = model;
-  config.step_length.walker_height = pdr_fuzzy::StepLengthConfig::kReferenceHeight;
-  if (kim_k > 0.0) config.step_length.kim_k = kim_k;
-  config.step_length.rule_base = PDR_FUZZY_DEFAULT_BASE;
+  // constant from the other walks; 0: the default).
   // The heading starts at the tilt-compensated magnetic heading of the first sample
   // (mag_initial_yaw) and is carried on by the gyro alone (mag_gain 0): the steps' headings are
   // then magnetic, and the map's rotation from them is the building's (see the test). Relative
   // to the previous start at yaw 0 this rotates each walk's steps by a constant, nothing else.
-  config.pipeline.heading.use_magnetometer = true;
-  config.pipeline.heading.mag_initial_yaw = true;
-  config.pipeline.heading.mag_gain = 0.0;
-  offline::OfflineRunner runner(config, nullptr);
-  for (const auto& x : r.samples) {
-    pdr_fusion::ImuSample s;
-    s.t = x.t;
-    s.accel = x.accel;
-    if (x.has_gyro) s.gyro = x.gyro;
-    if (x.has_mag) s.mag = x.mag;
-    runner.addSample(s);
-  }
-  EXPECT_TRUE(runner.attitudeStage().heading().magAligned()) << imu_csv;
-  runner.finish();
+  const offline::OfflineConfig config =
+      offline::surveyConfig(pdr_fusion::Placement::Handheld, model, kim_k);
+  EXPECT_EQ(config.pipeline.steps.method, pdr_fusion::StepMethod::VerticalAcceleration);
+  std::vector<pdr_fusion::ImuSample> samples;
+  for (const auto& x : r.samples) samples.push_back(offline::pipelineSample(x));
+  bool mag_aligned = false;
   // Each step's mag_yaw (the filter's optional field observation) is the step's field_yaw: the
   // circular mean of the horizontal field's direction over the step, in the heading's frame.
-  std::vector<StepInput> steps;
-  for (const auto& st : runner.steps()) steps.push_back(st.filterInput());
+  std::vector<StepInput> steps = offline::surveySteps(config, samples, &mag_aligned);
+  EXPECT_TRUE(mag_aligned) << imu_csv;
   return steps;
 }
 
@@ -114,8 +101,7 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
     std::string csv;
     std::vector<StepInput> steps;
     std::vector<Waypoint> waypoints;
-    double scale = 1.0;     // least-squares scale of the track with Kim's default K
-    double rotation = 0.0;  // [rad] oracle: map yaw - magnetic heading
+    WalkFit fit;  // its rotation, track scale with Kim's default K, field's map yaw
   };
   std::vector<Walk> walks;
   long traces = 0, failed = 0;
@@ -136,7 +122,7 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
     if (w.steps.size() < 2 || w.waypoints.size() < 2) continue;
     const auto e = oracleDeadReckoningErrors(height_steps, w.waypoints, nullptr);
     dr_height.insert(dr_height.end(), e.begin(), e.end());
-    w.scale = trackScale(w.steps, w.waypoints);
+    w.fit = fitWalk({w.steps, w.waypoints});
     for (const Waypoint& p : w.waypoints) {
       const Eigen::Vector2i c = walkway_grid.cellOf(Eigen::Vector2d(p.x, p.y));
       ++waypoints_total;
@@ -150,18 +136,22 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
     walks.push_back(std::move(w));
   }
   ASSERT_GT(traces, 2);
+  // The building's constants for each walk from the OTHER walks only (leave-one-out, fitBuilding
+  // as ./pdr fit-building computes them from all): never this walk's.
+  std::vector<WalkFit> fits;
+  for (const Walk& w : walks) fits.push_back(w.fit);
+  std::vector<BuildingConstants> loo;
+  for (std::size_t i = 0; i < walks.size(); ++i)
+    loo.push_back(fitBuilding(fits, static_cast<long>(i)));
   // Kim's K for a hand-held phone: the default (0.604, a waist sensor's at 1.70 m) times the
-  // median scale of the OTHER walks (leave-one-out: a placement constant, never this walk's).
+  // median scale of the other walks (a placement constant).
   long steps = 0;
   double walked = 0.0, estimated = 0.0;
   std::vector<double> loo_k;
   {
     std::vector<std::vector<StepInput>> rescaled(walks.size());
     for (std::size_t i = 0; i < walks.size(); ++i) {
-      std::vector<double> others;
-      for (std::size_t j = 0; j < walks.size(); ++j)
-        if (j != i && std::isfinite(walks[j].scale)) others.push_back(walks[j].scale);
-      const double k = pdr_fuzzy::StepLengthConfig().kim_k * percentile(others, 0.5);
+      const double k = pdr_fuzzy::StepLengthConfig().kim_k * loo[i].step_scale;
       loo_k.push_back(k);
       std::string error;
       rescaled[i] = ownSteps(walks[i].csv, "kim", k, &error);
@@ -170,7 +160,6 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
     for (std::size_t i = 0; i < walks.size(); ++i) {
       Walk& w = walks[i];
       w.steps = std::move(rescaled[i]);
-      oracleDeadReckoningErrors(w.steps, w.waypoints, &w.rotation);
       for (std::size_t k = 1; k < w.waypoints.size(); ++k)
         walked += std::hypot(w.waypoints[k].x - w.waypoints[k - 1].x,
                              w.waypoints[k].y - w.waypoints[k - 1].y);
@@ -179,50 +168,27 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
       steps += static_cast<long>(w.steps.size());
     }
   }
-  // The map's rotation from the magnetic heading is the building's (its floor plan's north
-  // arrow and the local declination), so it must cluster across walks; for each walk it is
+  // The map's rotation from the magnetic heading (each walk's oracle rotation, with Kim's default
+  // K: the rotation does not depend on the track's scale) is the building's (its floor plan's
+  // north arrow and the local declination), so it must cluster across walks; for each walk it is
   // estimated leave-one-out, from the other walks' oracle rotations only (circular mean, and
-  // their circular standard deviation as the prior's sigma).
+  // their circular standard deviation as the prior's sigma). So is the map yaw of the horizontal
+  // field through each walk (circular mean over its surveyed span of mag_yaw + its oracle
+  // rotation).
   std::vector<double> all_dev, loo_sigma, loo_error;
   {
-    double cx = 0.0, cy = 0.0;
-    for (const Walk& w : walks) {
-      cx += std::cos(w.rotation);
-      cy += std::sin(w.rotation);
-    }
-    const double mean = std::atan2(cy, cx);
-    for (const Walk& w : walks) all_dev.push_back(std::abs(wrapAngle(w.rotation - mean)));
-  }
-  // The map yaw of the horizontal field through each walk (circular mean over its surveyed span
-  // of mag_yaw + its oracle rotation): a building constant, taken leave-one-out below.
-  std::vector<double> walk_north;
-  for (const Walk& w : walks) {
-    double ax = 0.0, ay = 0.0;
-    for (const auto& st : w.steps)
-      if (std::isfinite(st.mag_yaw) && st.t >= w.waypoints.front().t &&
-          st.t <= w.waypoints.back().t) {
-        ax += std::cos(st.mag_yaw + w.rotation);
-        ay += std::sin(st.mag_yaw + w.rotation);
-      }
-    walk_north.push_back(std::atan2(ay, ax));
+    const double mean = fitBuilding(fits).heading_offset_mean;
+    for (const Walk& w : walks) all_dev.push_back(std::abs(wrapAngle(w.fit.rotation - mean)));
   }
   std::vector<double> pf, pf_prior, pf_drawn, pf_oracle, pf_field, pf_field_uniform, dr;
   std::vector<double> pf_smoothed;  // the field run's smoothed track (whole walk, offline)
   for (std::size_t i = 0; i < walks.size(); ++i) {
-    double cx = 0.0, cy = 0.0;
-    for (std::size_t j = 0; j < walks.size(); ++j) {
-      if (j == i) continue;
-      cx += std::cos(walks[j].rotation);
-      cy += std::sin(walks[j].rotation);
-    }
-    const double n = static_cast<double>(walks.size() - 1);
-    const double r = std::hypot(cx, cy) / n;
     ParticleFilterConfig prior;
     prior.heading_offset_prior = true;
-    prior.heading_offset_mean = std::atan2(cy, cx);
-    prior.heading_offset_sigma = std::min(M_PI, std::sqrt(-2.0 * std::log(r)));
+    prior.heading_offset_mean = loo[i].heading_offset_mean;
+    prior.heading_offset_sigma = loo[i].heading_offset_sigma;
     loo_sigma.push_back(prior.heading_offset_sigma);
-    loo_error.push_back(std::abs(wrapAngle(walks[i].rotation - prior.heading_offset_mean)));
+    loo_error.push_back(std::abs(wrapAngle(walks[i].fit.rotation - prior.heading_offset_mean)));
     const Walk& w = walks[i];
     const auto ev = evaluateTrace(w.steps, w.waypoints, constraint, ParticleFilterConfig(),
                                   StepMotionConfig(), 1);
@@ -233,22 +199,17 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
     double start_yaw = NAN;
     for (const auto& st : w.steps)
       if (st.t >= w.waypoints.front().t) {
-        start_yaw = wrapAngle(w.rotation + st.heading);
+        start_yaw = wrapAngle(w.fit.rotation + st.heading);
         break;
       }
     const auto evo = evaluateTrace(w.steps, w.waypoints, constraint, ParticleFilterConfig(),
                                    StepMotionConfig(), 1, 1.0, start_yaw);
     // The field through the walk observed at each step (per-step sigma 0.5 rad), the map yaw of
     // the field from the other walks.
-    double nx = 0.0, ny = 0.0;
-    for (std::size_t j = 0; j < walks.size(); ++j)
-      if (j != i) {
-        nx += std::cos(walk_north[j]);
-        ny += std::sin(walk_north[j]);
-      }
+    ASSERT_EQ(loo[i].field_walks, walks.size() - 1);  // every walk carried the field
     ParticleFilterConfig field = prior, field_uniform;
     field.mag_observation = field_uniform.mag_observation = true;
-    field.mag_north_yaw = field_uniform.mag_north_yaw = std::atan2(ny, nx);
+    field.mag_north_yaw = field_uniform.mag_north_yaw = loo[i].mag_north_yaw;
     field.mag_sigma = field_uniform.mag_sigma = 0.5;
     // The same run also smooths (keep_lineage: the filter's own draws and estimates unchanged).
     field.keep_lineage = true;

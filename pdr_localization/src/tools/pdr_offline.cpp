@@ -45,9 +45,11 @@
 #include "pdr_fusion/config_error.h"
 #include "pdr_fusion/ros/imu_mag_sync.h"
 #include "pdr_fuzzy/rule_base_io.h"
+#include "pdr_localization/io/building_yaml.h"
 #include "pdr_localization/io/map_io.h"
 #include "pdr_localization/io/trajectory_plot.h"
 #include "pdr_localization/offline/offline_runner.h"
+#include "pdr_localization/offline/survey_pipeline.h"
 #include "pdr_localization/ros/conversions.h"
 #include "result_bag.h"
 #include "run_record.h"
@@ -81,6 +83,13 @@ const char* kUsage =
     "  --step-model fuzzy|weinberg|kim|constant|height   (default fuzzy; handheld: height)\n"
     "  --step-length BASE     fuzzy rule base (.yaml or .fll; default pdr_fuzzy's default_adult)\n"
     "  --walker-height M      walker height [0.5, 2.5] m scaling the model (default: not given)\n"
+    "  --step-constant C      the step model's constant: Kim's or Weinberg's K, the constant\n"
+    "                         length [m] (default the model's; height: give --walker-height)\n"
+    "  --building FILE        pdr_fit_building's building.yaml: its placement, step method,\n"
+    "                         step model and constant, the magnetic start heading\n"
+    "                         (--magnetometer --mag-initial-yaw --mag-gain 0) and, with --map,\n"
+    "                         its --heading-prior and --mag-observation; an explicit option\n"
+    "                         that says otherwise is refused\n"
     "  --map MAP              map_server YAML or OctoMap .bt/.ot: runs the particle filter\n"
     "  --floor N              floor of an OctoMap (default 0)\n"
     "  --floor-bounds Z0,Z1,...   floor heights [m] of an OctoMap (default 0,2)\n"
@@ -135,6 +144,9 @@ struct Options {
   std::string first_csv_option;       // for the error when the input is not a CSV
   std::string step_model, rule_base;  // model: default by placement (below)
   double height = 0.0;
+  double step_constant = 0.0;  // 0: the model's default
+  std::string building;
+  bool placement_given = false;
   bool use_mag = false, write_bag = true, flatten_alpha = false, mag_initial_yaw = false;
   bool smooth = false;
   double mag_gain = -1.0;
@@ -145,6 +157,55 @@ struct Options {
   std::vector<double> floor_bounds{0.0, 2.0}, initial;
   Eigen::Vector3d forward = Eigen::Vector3d::Zero();
 };
+
+// --building FILE onto the options: exits 1 when the file is bad, 2 naming both when an explicit
+// option says otherwise.
+void applyBuilding(Options* o, pdr_driver::CommandLine& cli) {
+  io::BuildingFile b;
+  try {
+    b = io::readBuildingYaml(o->building);
+  } catch (const io::BuildingFileError& e) {
+    std::fprintf(stderr, "pdr_offline: --building: %s\n", e.what());
+    std::exit(1);
+  }
+  try {
+    pdr_fusion::stepMethodFromString(b.step_method, o->building + ": field 'step_method'");
+  } catch (const pdr_fusion::ConfigError& e) {
+    std::fprintf(stderr, "pdr_offline: --building: %s\n", e.what());
+    std::exit(1);
+  }
+  const std::string file = "--building " + o->building;
+  auto conflict = [&](const std::string& option, const std::string& field) {
+    cli.fail(option + " conflicts with " + file + " (its " + field + ")");
+  };
+  if (o->placement_given && o->placement != b.placement)
+    conflict("--placement " + o->placement, "placement: " + b.placement);
+  if (!o->method.empty() && o->method != b.step_method)
+    conflict("--method " + o->method, "step_method: " + b.step_method);
+  if (!o->step_model.empty() && o->step_model != b.step_model)
+    conflict("--step-model " + o->step_model, "step_model: " + b.step_model);
+  if (o->step_constant > 0.0) conflict("--step-constant", "step_constant");
+  if (o->height > 0.0) conflict("--walker-height", "step_constant, fitted for its walkers");
+  if (o->mag_gain > 0.0) conflict("--mag-gain", "constants are fitted with --mag-gain 0");
+  if (!o->heading_prior.empty()) conflict("--heading-prior", "heading_offset_mean and _sigma");
+  if (!o->mag_observation.empty() && b.has_field)
+    conflict("--mag-observation", "mag_north_yaw and mag_sigma");
+  o->placement = b.placement;
+  o->method = b.step_method;
+  o->step_model = b.step_model;
+  (b.step_model == "height" ? o->height : o->step_constant) = b.step_constant;
+  o->use_mag = o->mag_initial_yaw = true;
+  o->mag_gain = 0.0;
+  if (o->map_path.empty()) {
+    std::fprintf(stderr,
+                 "pdr_offline: --building without --map: its step length and magnetic start "
+                 "heading apply, its heading prior and field (the filter's) do not\n");
+    return;
+  }
+  const BuildingConstants& c = b.constants;
+  o->heading_prior = {c.heading_offset_mean, c.heading_offset_sigma};
+  if (b.has_field) o->mag_observation = {c.mag_north_yaw, b.mag_sigma};
+}
 
 // Reads and checks the arguments; exits 2 with a message on a bad one.
 Options parseOptions(pdr_driver::CommandLine& cli) {
@@ -164,6 +225,7 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
       if (o.first_csv_option.empty()) o.first_csv_option = option;
     } else if (cli.is("--placement")) {
       o.placement = cli.value();
+      o.placement_given = true;
     } else if (cli.is("--calibration")) {
       o.calibration = cli.value();
     } else if (cli.is("--walker-height")) {
@@ -208,6 +270,10 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
       if (o.forward.isZero(0.0)) cli.fail("--forward-axis 0,0,0 has no direction");
     } else if (cli.is("--step-model")) {
       o.step_model = cli.value();
+    } else if (cli.is("--step-constant")) {
+      o.step_constant = cli.number(0.01, 10.0);
+    } else if (cli.is("--building")) {
+      o.building = cli.value();
     } else if (cli.is("--step-length")) {
       o.rule_base = cli.value();
     } else if (cli.is("--map")) {
@@ -243,6 +309,7 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
     cli.fail("--format '" + o.format + "' is not bag, csv or indoor-location");
   if (o.format != "csv" && !o.first_csv_option.empty())
     cli.fail(o.first_csv_option + " applies to --format csv");
+  if (!o.building.empty()) applyBuilding(&o, cli);
   // The fuzzy base reads the strength of a sensor on the pelvis, which a phone in the hand does
   // not measure (site-1 phone walks come out 14 % long with it); the cadence is
   // placement-independent, so a phone's steps take the height model.
@@ -258,6 +325,10 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
   }
   if (!o.rule_base.empty() && o.step_model != "fuzzy")
     cli.fail("--step-length applies to --step-model fuzzy");
+  if (o.step_constant > 0.0 && o.step_model != "kim" && o.step_model != "weinberg" &&
+      o.step_model != "constant")
+    cli.fail("--step-constant applies to --step-model kim, weinberg or constant" +
+             std::string(o.step_model == "height" ? " (height: --walker-height)" : ""));
   if (o.map_path.empty() &&
       (o.floor != 0 || o.particles > 0 || !o.heading_prior.empty() || !o.mag_observation.empty()))
     cli.fail("--floor, --particles, --heading-prior and --mag-observation need --map");
@@ -315,6 +386,7 @@ offline::OfflineConfig configure(const Options& o, pdr_driver::CommandLine& cli,
     config.step_length.rule_base =
         o.rule_base.empty() && o.step_model == "fuzzy" ? defaultRuleBase() : o.rule_base;
     config.step_length.walker_height = o.height;
+    if (o.step_constant > 0.0) offline::setStepConstant(&config.step_length, o.step_constant);
     if (!o.initial.empty()) {
       config.initial.has_position = true;
       config.initial.x = o.initial[0];

@@ -1,0 +1,332 @@
+// pdr_fit_building end to end on simulated phone walks written as a site-1 style dataset (the
+// map frame a known rotation and scale of the simulation's), its input errors, pdr_offline
+// --building's conflicts, and on a real site-1 walk (skipped without the dataset) --building
+// against the same constants given as explicit options.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "pdr_localization/io/building_yaml.h"
+#include "pdr_localization/io/csv_io.h"
+#include "pdr_sim/simulation.h"
+
+namespace pdr_localization {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kDeg = M_PI / 180.0;
+
+// Runs `exe args`, stderr into *err; the exit status.
+int run(const std::string& exe, const std::string& args, std::string* err = nullptr) {
+  const std::string path = ::testing::TempDir() + "fit_building_stderr.txt";
+  const int status = std::system((exe + " " + args + " >/dev/null 2>" + path).c_str());
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (err) *err = text.str();
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string readAll(const fs::path& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class FitBuilding : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("fit_building_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+// A simulated handheld phone walk (no sensor errors but the magnetometer's field, the earth's:
+// horizontal towards the simulation's +y), route `route` from the origin.
+pdr_sim::SimulationResult phoneWalk(const std::vector<Eigen::Vector2d>& route, std::uint64_t seed) {
+  pdr_sim::Scenario sc;
+  sc.mounting = pdr_sim::Mounting::handheld();
+  sc.sensor = pdr_sim::SensorParams::ideal();
+  for (const Eigen::Vector2d& p : route) {
+    pdr_sim::Waypoint w;
+    w.to = p;
+    sc.route.push_back(w);
+  }
+  return pdr_sim::simulate(sc, seed);
+}
+
+// Writes the walk as DIR/traces/<id>.imu.csv (site-1 columns, field in uT) and
+// <id>.waypoints.csv: the walk's start and every 8th true step end, in a map frame that is the
+// simulation's turned by `rotation`, scaled by `scale` and shifted by (40, 20) m.
+void writeWalk(const fs::path& dir, const std::string& id, const pdr_sim::SimulationResult& sim,
+               double rotation, double scale) {
+  fs::create_directories(dir / "traces");
+  const double t0 = sim.scenario.start_time;
+  {
+    std::ofstream out(dir / "traces" / (id + ".imu.csv"));
+    out.precision(12);
+    out << "t,ax,ay,az,gx,gy,gz,mx,my,mz\n";
+    for (const auto& s : sim.samples)
+      out << t0 + s.t << ',' << s.accel.x() << ',' << s.accel.y() << ',' << s.accel.z() << ','
+          << s.gyro.x() << ',' << s.gyro.y() << ',' << s.gyro.z() << ',' << s.mag.x() * 1e6 << ','
+          << s.mag.y() * 1e6 << ',' << s.mag.z() * 1e6 << '\n';
+  }
+  std::ofstream out(dir / "traces" / (id + ".waypoints.csv"));
+  out.precision(12);
+  out << "t,x,y\n";
+  const double c = std::cos(rotation), s = std::sin(rotation);
+  auto point = [&](double t, const Eigen::Vector2d& p) {
+    out << t0 + t << ',' << 40.0 + scale * (c * p.x() - s * p.y()) << ','
+        << 20.0 + scale * (s * p.x() + c * p.y()) << '\n';
+  };
+  point(sim.steps.front().t - sim.steps.front().duration, sim.scenario.start);
+  for (std::size_t k = 8; k < sim.steps.size(); k += 8)
+    point(sim.steps[k].t, sim.steps[k].position);
+}
+
+// Three walks of different shapes; the simulations.
+std::vector<pdr_sim::SimulationResult> writeDataset(const fs::path& dir, double rotation,
+                                                    double scale) {
+  const std::vector<std::vector<Eigen::Vector2d>> routes = {
+      {{15, 0}, {15, 10}, {3, 10}}, {{0, 12}, {-10, 12}, {-10, 25}}, {{10, 8}, {20, 0}, {30, 8}}};
+  std::vector<pdr_sim::SimulationResult> sims;
+  for (std::size_t k = 0; k < routes.size(); ++k) {
+    sims.push_back(phoneWalk(routes[k], 11 + k));
+    writeWalk(dir, "walk" + std::to_string(k), sims.back(), rotation, scale);
+  }
+  return sims;
+}
+
+const std::string kFit = PDR_FIT_BUILDING_EXE;
+const std::string kOffline = PDR_OFFLINE_EXE;
+
+TEST_F(FitBuilding, RecoversTheMapRotationFieldAndScale) {
+  const double rotation = 35.0 * kDeg;
+  writeDataset(dir_ / "a", rotation, 1.0);
+  writeDataset(dir_ / "b", rotation, 1.3);  // the same walks on a plan drawn 1.3 x larger
+  std::string err;
+  const std::string a = (dir_ / "a.yaml").string(), b = (dir_ / "b.yaml").string();
+  ASSERT_EQ(run(kFit, "--dataset " + (dir_ / "a").string() + " --out " + a, &err), 0) << err;
+  ASSERT_EQ(run(kFit, "--dataset " + (dir_ / "b").string() + " --out " + b, &err), 0) << err;
+  const io::BuildingFile fa = io::readBuildingYaml(a), fb = io::readBuildingYaml(b);
+  EXPECT_EQ(fa.constants.walks, 3u);
+  EXPECT_EQ(fa.placement, "handheld");
+  EXPECT_EQ(fa.step_method, "vertical_acceleration");
+  EXPECT_EQ(fa.step_model, "kim");
+  // The steps' headings are magnetic (ENU, the field north): the map is turned from them by the
+  // rotation the dataset applied, and the field, the simulation's +y, lies at rotation + 90 deg.
+  EXPECT_NEAR(fa.constants.heading_offset_mean, rotation, 3.0 * kDeg);
+  ASSERT_TRUE(fa.has_field);
+  EXPECT_EQ(fa.constants.field_walks, 3u);
+  EXPECT_NEAR(fa.constants.mag_north_yaw, rotation + 90.0 * kDeg, 3.0 * kDeg);
+  EXPECT_DOUBLE_EQ(fa.mag_sigma, 0.5);
+  // A plan 1.3 x larger: K 1.3 x larger, the rotation the same.
+  EXPECT_NEAR(fb.step_constant / fa.step_constant, 1.3, 1e-6);
+  EXPECT_NEAR(fb.constants.heading_offset_mean, fa.constants.heading_offset_mean, 1e-9);
+}
+
+TEST_F(FitBuilding, LeftOutWalkStepsCoverItsTrueDistance) {
+  const auto sims = writeDataset(dir_ / "a", 0.0, 1.0);
+  const std::string yaml = (dir_ / "b.yaml").string();
+  std::string err;
+  ASSERT_EQ(
+      run(kFit, "--dataset " + (dir_ / "a").string() + " --leave-out walk0 --out " + yaml, &err), 0)
+      << err;
+  EXPECT_EQ(io::readBuildingYaml(yaml).constants.walks, 2u);
+  // --leave-one-out-dir writes the same file for each walk in one pass; --out from all walks.
+  const fs::path loo = dir_ / "loo";
+  ASSERT_EQ(run(kFit,
+                "--dataset " + (dir_ / "a").string() + " --leave-one-out-dir " + loo.string() +
+                    " --out " + (dir_ / "all.yaml").string(),
+                &err),
+            0)
+      << err;
+  EXPECT_EQ(readAll(loo / "walk0.yaml"), readAll(yaml));
+  EXPECT_TRUE(fs::exists(loo / "walk1.yaml") && fs::exists(loo / "walk2.yaml"));
+  EXPECT_EQ(io::readBuildingYaml((dir_ / "all.yaml").string()).constants.walks, 3u);
+  // pdr_offline with the constants of the other two walks on walk0 (no map: dead reckoning).
+  const fs::path out = dir_ / "run";
+  ASSERT_EQ(run(kOffline,
+                "--input " + (dir_ / "a" / "traces" / "walk0.imu.csv").string() + " --building " +
+                    yaml + " --out " + out.string() + " --no-bag",
+                &err),
+            0)
+      << err;
+  const std::vector<Waypoint> wps =
+      io::readWaypointCsv((dir_ / "a" / "traces" / "walk0.waypoints.csv").string());
+  double stepped = 0.0;
+  for (const StepInput& s : io::readStepCsv((out / "steps.csv").string()))
+    if (s.t > wps.front().t && s.t <= wps.back().t) stepped += s.length;
+  double walked = 0.0;  // the true steps' distance between the same points
+  for (const auto& s : sims[0].steps) {
+    const double t = sims[0].scenario.start_time + s.t;
+    if (t > wps.front().t + 1e-6 && t <= wps.back().t + 1e-6) walked += s.length;
+  }
+  // Default Kim K would be a waist sensor's; the fitted one must get a phone's steps within 10 %.
+  EXPECT_NEAR(stepped / walked, 1.0, 0.1) << stepped << " m stepped, " << walked << " m walked";
+}
+
+TEST_F(FitBuilding, BadInputsNameTheFile) {
+  writeDataset(dir_ / "a", 0.0, 1.0);
+  const fs::path traces = dir_ / "a" / "traces";
+  const std::string args =
+      "--dataset " + (dir_ / "a").string() + " --out " + (dir_ / "b.yaml").string();
+  std::string err;
+  // A surveyed point outside the recording (a clock in ms, say).
+  const fs::path wp = traces / "walk1.waypoints.csv";
+  const std::string good = [&] {
+    std::ifstream in(wp);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }();
+  std::ofstream(wp) << "t,x,y\n100,0,0\n5e9,1,1\n";
+  EXPECT_EQ(run(kFit, args, &err), 1);
+  EXPECT_NE(err.find("walk1.imu.csv: surveyed point 2 at t = 5000000000.000 s lies more than 1 s outside"),
+            std::string::npos)
+      << err;
+  std::ofstream(wp) << "t,x,y\n100,0,0\n";
+  EXPECT_EQ(run(kFit, args, &err), 1);
+  EXPECT_NE(err.find("walk1.waypoints.csv: 1 surveyed points, at least 2 needed"),
+            std::string::npos)
+      << err;
+  std::ofstream(wp) << "t,x\n100,0\n";
+  EXPECT_EQ(run(kFit, args, &err), 1);
+  EXPECT_NE(err.find("walk1.waypoints.csv: line 1: missing column 'y'"), std::string::npos) << err;
+  fs::remove(wp);
+  EXPECT_EQ(run(kFit, args, &err), 1);
+  EXPECT_NE(err.find("walk1.waypoints.csv: missing"), std::string::npos) << err;
+  std::ofstream(wp) << good;
+  // A recording without a magnetometer.
+  {
+    std::ifstream in(traces / "walk2.imu.csv");
+    std::ostringstream text;
+    std::string line;
+    while (std::getline(in, line)) {
+      for (int k = 0; k < 3; ++k) line.erase(line.rfind(','));
+      text << line << '\n';
+    }
+    in.close();
+    std::ofstream(traces / "walk2.imu.csv") << text.str();
+  }
+  EXPECT_EQ(run(kFit, args, &err), 1);
+  EXPECT_NE(err.find("walk2.imu.csv: no magnetometer"), std::string::npos) << err;
+  // Argument errors: exit 2.
+  EXPECT_EQ(run(kFit, args + " --leave-out walk9", &err), 2);
+  EXPECT_NE(err.find("--leave-out 'walk9': no such walk"), std::string::npos) << err;
+  EXPECT_EQ(run(kFit, args + " --step-model fuzzy", &err), 2);
+  EXPECT_NE(err.find("'fuzzy' has no single constant"), std::string::npos) << err;
+  EXPECT_EQ(run(kFit, "--dataset " + (dir_ / "a").string(), &err), 2);
+  EXPECT_EQ(run(kFit, "--out x.yaml", &err), 2);
+  fs::create_directories(dir_ / "empty" / "traces");
+  EXPECT_EQ(run(kFit, "--dataset " + (dir_ / "empty").string() + " --out x.yaml", &err), 1);
+  EXPECT_NE(err.find("traces: no <id>.imu.csv walk"), std::string::npos) << err;
+}
+
+TEST_F(FitBuilding, OfflineRefusesConflictsAndBadFiles) {
+  const std::string yaml = (dir_ / "building.yaml").string();
+  std::ofstream(yaml) << "walks: 3\nplacement: handheld\nstep_method: vertical_acceleration\n"
+                         "step_model: kim\nstep_constant: 0.47\nstep_scale: 0.78\n"
+                         "heading_offset_mean: 0.05\nheading_offset_sigma: 0.3\n"
+                         "mag_north_yaw: 1.6\nmag_sigma: 0.5\n";
+  const std::string base = "--input walk.csv --out " + (dir_ / "o").string() + " --building " +
+                           yaml + " --map map.yaml ";
+  const std::string file = "--building " + yaml;
+  const std::pair<std::string, std::string> conflicts[] = {
+      {"--heading-prior 0.1,0.2", "--heading-prior conflicts with " + file},
+      {"--mag-observation 1,0.5", "--mag-observation conflicts with " + file},
+      {"--step-model weinberg",
+       "--step-model weinberg conflicts with " + file + " (its step_model: kim)"},
+      {"--placement waist",
+       "--placement waist conflicts with " + file + " (its placement: handheld)"},
+      {"--method combined", "--method combined conflicts with " + file},
+      {"--step-constant 0.5", "--step-constant conflicts with " + file},
+      {"--walker-height 1.8", "--walker-height conflicts with " + file},
+      {"--magnetometer --mag-gain 0.05", "--mag-gain conflicts with " + file}};
+  std::string err;
+  for (const auto& [option, message] : conflicts) {
+    EXPECT_EQ(run(kOffline, base + option, &err), 2) << option;
+    EXPECT_NE(err.find(message), std::string::npos) << err;
+  }
+  std::ofstream(yaml, std::ios::app) << "mag_sigma: 0.4\n";
+  EXPECT_EQ(run(kOffline, base, &err), 1);
+  EXPECT_NE(err.find(yaml + ": field 'mag_sigma' is given twice"), std::string::npos) << err;
+}
+
+TEST_F(FitBuilding, Site1BuildingEqualsExplicitOptions) {
+  const char* env = std::getenv("PDR_DATASETS_DIR");
+  const std::string site =
+      std::string(env && *env ? env : PDR_DATASETS_DIR) + "/indoor-location-site1-f1";
+  if (!std::ifstream(site + "/map.yaml").good()) GTEST_SKIP() << "dataset absent: " << site;
+  // The constants from four other walks of the floor, the run on a fifth.
+  const std::vector<std::string> ids = io::listTraceIds(site + "/traces", ".waypoints.csv");
+  ASSERT_GE(ids.size(), 5u);
+  fs::create_directories(dir_ / "survey" / "traces");
+  for (std::size_t k = 1; k < 5; ++k)
+    for (const char* suffix : {".imu.csv", ".waypoints.csv"})
+      fs::copy_file(site + "/traces/" + ids[k] + suffix,
+                    dir_ / "survey" / "traces" / (ids[k] + suffix));
+  const std::string yaml = (dir_ / "building.yaml").string();
+  std::string err;
+  ASSERT_EQ(run(kFit, "--dataset " + (dir_ / "survey").string() + " --out " + yaml, &err), 0)
+      << err;
+  const io::BuildingFile b = io::readBuildingYaml(yaml);
+  ASSERT_TRUE(b.has_field);
+  const std::vector<Waypoint> wps =
+      io::readWaypointCsv(site + "/traces/" + ids[0] + ".waypoints.csv");
+  char common[512];
+  std::snprintf(common, sizeof common,
+                "--input %s/traces/%s.imu.csv --map %s/map.yaml --flatten-alpha "
+                "--initial-pose %.17g,%.17g --particles 500 --no-bag",
+                site.c_str(), ids[0].c_str(), site.c_str(), wps.front().x, wps.front().y);
+  ASSERT_EQ(run(kOffline,
+                std::string(common) + " --building " + yaml + " --out " +
+                    (dir_ / "with_building").string(),
+                &err),
+            0)
+      << err;
+  char explicit_options[512];
+  std::snprintf(explicit_options, sizeof explicit_options,
+                " --placement handheld --method vertical_acceleration --step-model kim "
+                "--step-constant %.17g --magnetometer --mag-initial-yaw --mag-gain 0 "
+                "--heading-prior %.17g,%.17g --mag-observation %.17g,%.17g",
+                b.step_constant, b.constants.heading_offset_mean, b.constants.heading_offset_sigma,
+                b.constants.mag_north_yaw, b.mag_sigma);
+  ASSERT_EQ(
+      run(kOffline,
+          std::string(common) + explicit_options + " --out " + (dir_ / "explicit").string(), &err),
+      0)
+      << err;
+  const std::string poses = readAll(dir_ / "with_building" / "poses.csv");
+  EXPECT_GT(std::count(poses.begin(), poses.end(), '\n'), 10);
+  EXPECT_EQ(poses, readAll(dir_ / "explicit" / "poses.csv"));
+  EXPECT_EQ(readAll(dir_ / "with_building" / "steps.csv"),
+            readAll(dir_ / "explicit" / "steps.csv"));
+  // And the constants are not the defaults': the steps differ from Kim's default K.
+  ASSERT_EQ(run(kOffline,
+                std::string(common) +
+                    " --placement handheld --step-model kim "
+                    "--magnetometer --mag-initial-yaw --mag-gain 0 --out " +
+                    (dir_ / "default_k").string(),
+                &err),
+            0)
+      << err;
+  EXPECT_NE(readAll(dir_ / "default_k" / "steps.csv"), readAll(dir_ / "explicit" / "steps.csv"));
+}
+
+}  // namespace
+}  // namespace pdr_localization
