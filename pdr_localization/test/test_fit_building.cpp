@@ -111,6 +111,31 @@ std::vector<pdr_sim::SimulationResult> writeDataset(const fs::path& dir, double 
   return sims;
 }
 
+// The same walk as an Indoor Location Competition trace (Unix ms stamps from `t0_ms`; the
+// surveyed points of writeWalk as TYPE_WAYPOINT lines at their times, in time order with the
+// samples).
+void writeTrace(const fs::path& path, const fs::path& waypoints_csv,
+                const pdr_sim::SimulationResult& sim, long long t0_ms) {
+  const std::vector<Waypoint> wps = io::readWaypointCsv(waypoints_csv.string());
+  std::ofstream out(path);
+  out.precision(9);
+  out << "#\tSiteID:test\n";
+  std::size_t next = 0;
+  for (const auto& s : sim.samples) {
+    const long long ms = t0_ms + std::llround(s.t * 1000.0);
+    const double t = sim.scenario.start_time + s.t;
+    for (; next < wps.size() && wps[next].t <= t + 1e-9; ++next)
+      out << t0_ms + std::llround((wps[next].t - sim.scenario.start_time) * 1000.0)
+          << "\tTYPE_WAYPOINT\t" << wps[next].x << '\t' << wps[next].y << '\n';
+    out << ms << "\tTYPE_ACCELEROMETER\t" << s.accel.x() << '\t' << s.accel.y() << '\t'
+        << s.accel.z() << "\t3\n";
+    out << ms << "\tTYPE_GYROSCOPE\t" << s.gyro.x() << '\t' << s.gyro.y() << '\t' << s.gyro.z()
+        << "\t3\n";
+    out << ms << "\tTYPE_MAGNETIC_FIELD\t" << s.mag.x() * 1e6 << '\t' << s.mag.y() * 1e6 << '\t'
+        << s.mag.z() * 1e6 << "\t3\n";
+  }
+}
+
 const std::string kFit = PDR_FIT_BUILDING_EXE;
 const std::string kOffline = PDR_OFFLINE_EXE;
 
@@ -137,6 +162,35 @@ TEST_F(FitBuilding, RecoversTheMapRotationFieldAndScale) {
   // A plan 1.3 x larger: K 1.3 x larger, the rotation the same.
   EXPECT_NEAR(fb.step_constant / fa.step_constant, 1.3, 1e-6);
   EXPECT_NEAR(fb.constants.heading_offset_mean, fa.constants.heading_offset_mean, 1e-9);
+}
+
+TEST_F(FitBuilding, TracesGiveTheDatasetsConstants) {
+  const double rotation = -60.0 * kDeg;
+  const auto sims = writeDataset(dir_ / "a", rotation, 1.0);
+  std::string traces;
+  for (std::size_t k = 0; k < sims.size(); ++k) {
+    const std::string id = "walk" + std::to_string(k);
+    const fs::path trace = dir_ / (id + ".txt");
+    writeTrace(trace, dir_ / "a" / "traces" / (id + ".waypoints.csv"), sims[k], 1574572522000);
+    traces += " --trace " + trace.string();
+  }
+  std::string err;
+  const std::string a = (dir_ / "a.yaml").string(), b = (dir_ / "b.yaml").string();
+  ASSERT_EQ(run(kFit, "--dataset " + (dir_ / "a").string() + " --out " + a, &err), 0) << err;
+  ASSERT_EQ(run(kFit, traces + " --out " + b, &err), 0) << err;
+  const io::BuildingFile fa = io::readBuildingYaml(a), fb = io::readBuildingYaml(b);
+  EXPECT_EQ(fb.constants.walks, 3u);
+  EXPECT_NEAR(fb.constants.heading_offset_mean, rotation, 3.0 * kDeg);
+  // The same samples and points at another clock, 9 digits: the same constants but for rounding.
+  EXPECT_NEAR(fb.constants.heading_offset_mean, fa.constants.heading_offset_mean, 0.6 * kDeg);
+  EXPECT_NEAR(fb.constants.mag_north_yaw, fa.constants.mag_north_yaw, 0.6 * kDeg);
+  EXPECT_NEAR(fb.step_constant / fa.step_constant, 1.0, 0.01);
+  // A trace with one surveyed point.
+  std::ofstream(dir_ / "one.txt") << "1574572522000\tTYPE_WAYPOINT\t1\t2\n"
+                                     "1574572522010\tTYPE_ACCELEROMETER\t0\t0\t9.8\t3\n";
+  EXPECT_EQ(run(kFit, traces + " --trace " + (dir_ / "one.txt").string() + " --out " + b, &err), 1);
+  EXPECT_NE(err.find("one.txt: 1 TYPE_WAYPOINT lines, at least 2 needed"), std::string::npos)
+      << err;
 }
 
 TEST_F(FitBuilding, LeftOutWalkStepsCoverItsTrueDistance) {
@@ -196,8 +250,10 @@ TEST_F(FitBuilding, BadInputsNameTheFile) {
   }();
   std::ofstream(wp) << "t,x,y\n100,0,0\n5e9,1,1\n";
   EXPECT_EQ(run(kFit, args, &err), 1);
-  EXPECT_NE(err.find("walk1.imu.csv: surveyed point 2 at t = 5000000000.000 s lies more than 1 s outside"),
-            std::string::npos)
+  EXPECT_NE(
+      err.find(
+          "walk1.imu.csv: surveyed point 2 at t = 5000000000.000 s lies more than 1 s outside"),
+      std::string::npos)
       << err;
   std::ofstream(wp) << "t,x,y\n100,0,0\n";
   EXPECT_EQ(run(kFit, args, &err), 1);
