@@ -39,7 +39,8 @@ const char* kUsage =
     "  --leave-one-out-dir D  also write D/<id>.yaml for every walk, fitted without that walk\n"
     "                         (one pass: each walk through the pipeline once)\n"
     "Each walk needs a magnetometer (the steps' headings start at the magnetic heading), at\n"
-    "least 2 surveyed points within the recording, and steps between them.\n"
+    "least 2 surveyed points in time order, none more than 1 s outside the recording, and\n"
+    "steps between the first and the last.\n"
     "Exit status: 0 done, 1 input error, 2 bad arguments.\n";
 
 struct Options {
