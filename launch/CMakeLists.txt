@@ -13,12 +13,6 @@ add_executable(static_transform src/static_transform_node.cpp)
 target_include_directories(static_transform PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(static_transform ${catkin_LIBRARIES})
 
-# rviz_markers: step markers with their lengths and the IMU's tilt for pdr.rviz.
-add_executable(rviz_markers src/rviz_markers_node.cpp)
-target_include_directories(rviz_markers PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(rviz_markers ${catkin_LIBRARIES})
-add_dependencies(rviz_markers ${catkin_EXPORTED_TARGETS})
-
 # pdr_demo_summary: the demo's result bag against the simulator's truth (summary, CSVs, PNG).
 add_executable(pdr_demo_summary src/demo_summary_main.cpp)
 target_include_directories(pdr_demo_summary PRIVATE ${catkin_INCLUDE_DIRS})
@@ -29,13 +23,20 @@ add_dependencies(pdr_demo_summary ${catkin_EXPORTED_TARGETS})
 # figures and the summary); the bag reader is the ROS side.
 find_package(Eigen3 REQUIRED)
 add_library(pdr_launch_core src/core/bitmap_font.cpp src/core/chart.cpp src/core/report.cpp
-  src/core/reference_points.cpp)
+  src/core/reference_points.cpp src/core/step_trail.cpp)
 target_include_directories(pdr_launch_core PUBLIC include ${pdr_localization_INCLUDE_DIRS})
 target_link_libraries(pdr_launch_core PUBLIC Eigen3::Eigen ${pdr_localization_LIBRARIES})
 add_executable(pdr_report src/report_main.cpp src/ros/report_bag_reader.cpp)
 target_include_directories(pdr_report PRIVATE include ${catkin_INCLUDE_DIRS})
 target_link_libraries(pdr_report pdr_launch_core ${catkin_LIBRARIES})
 add_dependencies(pdr_report ${catkin_EXPORTED_TARGETS})
+
+# rviz_markers: step markers with their lengths and the IMU's tilt for pdr.rviz (the kept steps
+# are pdr_launch_core's StepTrail).
+add_executable(rviz_markers src/rviz_markers_node.cpp)
+target_include_directories(rviz_markers PRIVATE include ${catkin_INCLUDE_DIRS})
+target_link_libraries(rviz_markers pdr_launch_core ${catkin_LIBRARIES})
+add_dependencies(rviz_markers ${catkin_EXPORTED_TARGETS})
 
 # nodelet_pipeline: a nodelet manager that loads the pipeline's nodelets itself (one process).
 add_executable(nodelet_pipeline src/nodelet_pipeline_node.cpp)
@@ -101,6 +102,10 @@ if(CATKIN_ENABLE_TESTING)
     PDR_REPORT_EXE="${CATKIN_DEVEL_PREFIX}/lib/pdr_launch/pdr_report"
     PDR_DEMO_SUMMARY_EXE="${CATKIN_DEVEL_PREFIX}/lib/pdr_launch/pdr_demo_summary")
   add_dependencies(test_report pdr_report pdr_demo_summary)
+
+  # The steps rviz_markers keeps (the bounded walk, restarts when time goes back).
+  catkin_add_gtest(test_step_trail test/test_step_trail.cpp)
+  target_link_libraries(test_step_trail pdr_launch_core gtest_main)
 
   # The shipped maps: the two-floor OctoMap's slices are its floor images.
   catkin_add_gtest(test_shipped_maps test/test_shipped_maps.cpp)

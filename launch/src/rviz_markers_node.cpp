@@ -1,8 +1,10 @@
 // rviz_markers: what pdr.rviz shows besides the standard displays.
-//   pdr/steps + pdr/pose -> pdr/step_markers (visualization_msgs/MarkerArray): a dot at each step's
-//     estimated position with its length as text ("0.72 m"), in the pose's frame; at most
-//     ~max_markers steps are kept (the oldest are deleted), 0 = all. A step stamped before the
-//     previous one (a bag that loops) deletes every marker first: the new pass starts afresh.
+//   pdr/steps + pdr/pose -> pdr/step_markers (visualization_msgs/MarkerArray, latched): a dot at
+//     each step's estimated position with its length as text ("0.72 m"), in the pose's frame.
+//     Each publication is the whole walk so far: a DELETEALL, then the newest ~max_markers steps
+//     (int in [1, 2000], default 500), so rviz started late sees every kept step, not only the
+//     last. A step stamped before the previous one (a bag that loops) publishes the DELETEALL
+//     alone: the new pass starts afresh. The bookkeeping is pdr_launch::StepTrail.
 //   imu/data -> pdr/imu_tilt (geometry_msgs/PoseStamped in ~base_frame): the IMU's roll and pitch
 //     (yaw removed: the device's own yaw is not the map's), drawn as axes on the walker.
 // Header stamps only; works with use_sim_time over a replayed bag.
@@ -16,21 +18,20 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
-#include <deque>
+#include <string>
+#include <utility>
 
 #include "pdr_driver/ros/params.h"
+#include "pdr_launch/step_trail.h"
 
 namespace {
 
 class RvizMarkers {
  public:
-  RvizMarkers(ros::NodeHandle nh, ros::NodeHandle pnh) {
-    max_markers_ = pdr_driver::param(pnh, "max_markers", 500);
+  RvizMarkers(ros::NodeHandle nh, ros::NodeHandle pnh)
+      : trail_(pdr_driver::paramInRange<int>(pnh, "max_markers", 500, 1,
+                                             pdr_launch::StepTrail::kMaxCapacity)) {
     base_frame_ = pdr_driver::param<std::string>(pnh, "base_frame", "base_link");
-    if (max_markers_ < 0) {
-      throw std::invalid_argument("parameter ~max_markers = " + std::to_string(max_markers_) +
-                                  ": must be >= 0 (0 = keep all)");
-    }
     markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("pdr/step_markers", 10, true);
     tilt_pub_ = nh.advertise<geometry_msgs::PoseStamped>("pdr/imu_tilt", 10);
     step_sub_ = nh.subscribe("pdr/steps", 100, &RvizMarkers::onStep, this);
@@ -40,65 +41,53 @@ class RvizMarkers {
 
  private:
   void onPose(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& m) {
-    // The filter publishes its pose after the step that moved it: mark the steps waiting for it.
-    while (!pending_.empty() && pending_.front().event.header.stamp <= m->header.stamp) {
-      mark(pending_.front(), *m);
-      pending_.pop_front();
-    }
+    pdr_launch::TrailPose pose;
+    pose.stamp = m->header.stamp.toSec();
+    pose.frame = m->header.frame_id;
+    pose.x = m->pose.pose.position.x;
+    pose.y = m->pose.pose.position.y;
+    pose.z = m->pose.pose.position.z;
+    if (trail_.addPose(pose) > 0) publishTrail();
   }
 
   void onStep(const pdr_msgs::Step::ConstPtr& s) {
-    if (!last_step_.isZero() && s->event.header.stamp < last_step_) restart();
-    last_step_ = s->event.header.stamp;
-    pending_.push_back(*s);
-    if (pending_.size() > 100) pending_.pop_front();  // no filter running: do not grow
+    if (trail_.addStep(s->event.header.stamp.toSec(), s->length)) publishTrail();
   }
 
-  // Time went back: the old pass's markers and waiting steps go.
-  void restart() {
-    pending_.clear();
-    next_id_ = 0;
+  // A DELETEALL, then a dot and a length per kept step: the message is the whole picture, so
+  // the latched copy a late subscriber gets is too (and the dropped oldest steps go).
+  void publishTrail() {
     visualization_msgs::MarkerArray out;
-    out.markers.resize(1);
-    out.markers[0].action = visualization_msgs::Marker::DELETEALL;
-    markers_pub_.publish(out);
-  }
-
-  void mark(const pdr_msgs::Step& s, const geometry_msgs::PoseWithCovarianceStamped& pose) {
-    visualization_msgs::MarkerArray out;
-    const int id = next_id_++;
-    visualization_msgs::Marker dot;
-    dot.header = pose.header;
-    dot.ns = "steps";
-    dot.id = id;
-    dot.type = visualization_msgs::Marker::SPHERE;
-    dot.action = visualization_msgs::Marker::ADD;
-    dot.pose.position = pose.pose.pose.position;
-    dot.pose.orientation.w = 1.0;
-    dot.scale.x = dot.scale.y = dot.scale.z = 0.15;
-    dot.color.r = 1.0f;
-    dot.color.g = 0.55f;
-    dot.color.a = 1.0f;
-    visualization_msgs::Marker text = dot;
-    text.ns = "step_lengths";
-    text.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
-    text.pose.position.z += 0.35;
-    text.scale.z = 0.25;
-    text.color.r = text.color.g = text.color.b = 0.1f;
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.2f m", s.length);
-    text.text = buf;
-    out.markers.push_back(dot);
-    out.markers.push_back(text);
-    if (max_markers_ > 0 && id >= max_markers_) {
-      for (const char* ns : {"steps", "step_lengths"}) {
-        visualization_msgs::Marker del;
-        del.header = pose.header;
-        del.ns = ns;
-        del.id = id - max_markers_;
-        del.action = visualization_msgs::Marker::DELETE;
-        out.markers.push_back(del);
-      }
+    out.markers.reserve(1 + 2 * trail_.marks().size());
+    out.markers.emplace_back();
+    out.markers.back().action = visualization_msgs::Marker::DELETEALL;
+    for (const pdr_launch::StepMark& s : trail_.marks()) {
+      visualization_msgs::Marker dot;
+      dot.header.stamp.fromSec(s.pose.stamp);
+      dot.header.frame_id = s.pose.frame;
+      dot.ns = "steps";
+      dot.id = static_cast<int>(s.id);
+      dot.type = visualization_msgs::Marker::SPHERE;
+      dot.action = visualization_msgs::Marker::ADD;
+      dot.pose.position.x = s.pose.x;
+      dot.pose.position.y = s.pose.y;
+      dot.pose.position.z = s.pose.z;
+      dot.pose.orientation.w = 1.0;
+      dot.scale.x = dot.scale.y = dot.scale.z = 0.15;
+      dot.color.r = 1.0f;
+      dot.color.g = 0.55f;
+      dot.color.a = 1.0f;
+      visualization_msgs::Marker text = dot;
+      text.ns = "step_lengths";
+      text.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+      text.pose.position.z += 0.35;
+      text.scale.z = 0.25;
+      text.color.r = text.color.g = text.color.b = 0.1f;
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.2f m", s.length);
+      text.text = buf;
+      out.markers.push_back(std::move(dot));
+      out.markers.push_back(std::move(text));
     }
     markers_pub_.publish(out);
   }
@@ -122,11 +111,8 @@ class RvizMarkers {
     tilt_pub_.publish(p);
   }
 
-  int max_markers_ = 500;
+  pdr_launch::StepTrail trail_;
   std::string base_frame_;
-  int next_id_ = 0;
-  ros::Time last_step_;  // stamp of the newest step
-  std::deque<pdr_msgs::Step> pending_;
   ros::Publisher markers_pub_, tilt_pub_;
   ros::Subscriber step_sub_, pose_sub_, imu_sub_;
 };

@@ -1,7 +1,8 @@
 // rostest: rviz_markers marks each step at the filter's pose after it with its length, keeps at
-// most ~max_markers (2 here) steps, starts afresh when the steps' time goes back, and publishes
-// the IMU's tilt without its yaw; it and static_transform stop naming a parameter of the wrong
-// type.
+// most ~max_markers (2 here) steps, each publication being the whole kept walk (a second node
+// under late/ shows it to a subscriber that comes after the walk), starts afresh when the steps'
+// time goes back, and publishes the IMU's tilt without its yaw; it and static_transform stop
+// naming a parameter of the wrong type or out of range.
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <gtest/gtest.h>
@@ -64,18 +65,24 @@ TEST(RvizMarkers, StepsAtThePoseAndTiltWithoutYaw) {
     spinUntil([&] { return arrays.size() == static_cast<std::size_t>(k + 1); }, 5.0);
   }
   ASSERT_EQ(arrays.size(), 3u);
+  // Each message: a DELETEALL, then a dot and its length per kept step, the oldest first.
   const auto& first = arrays[0].markers;
-  ASSERT_EQ(first.size(), 2u);
-  EXPECT_EQ(first[0].header.frame_id, "map");
-  EXPECT_DOUBLE_EQ(first[0].pose.position.x, 1.0);
-  EXPECT_EQ(first[1].text, "0.72 m");
-  // The third step deletes the first (max_markers = 2).
+  ASSERT_EQ(first.size(), 3u);
+  EXPECT_EQ(first[0].action, visualization_msgs::Marker::DELETEALL);
+  EXPECT_EQ(first[1].header.frame_id, "map");
+  EXPECT_EQ(first[1].type, visualization_msgs::Marker::SPHERE);
+  EXPECT_DOUBLE_EQ(first[1].pose.position.x, 1.0);
+  EXPECT_EQ(first[2].text, "0.72 m");
+  // By the third step the first is gone (max_markers = 2): the second and the third are left.
   const auto& third = arrays[2].markers;
-  ASSERT_EQ(third.size(), 4u);
-  EXPECT_EQ(third[1].text, "0.81 m");
-  EXPECT_DOUBLE_EQ(third[0].pose.position.x, 3.0);
-  EXPECT_EQ(third[2].action, visualization_msgs::Marker::DELETE);
-  EXPECT_EQ(third[2].id, 0);
+  ASSERT_EQ(third.size(), 5u);
+  EXPECT_EQ(third[0].action, visualization_msgs::Marker::DELETEALL);
+  EXPECT_EQ(third[1].id, 1);
+  EXPECT_DOUBLE_EQ(third[1].pose.position.x, 2.0);
+  EXPECT_EQ(third[2].text, "0.65 m");
+  EXPECT_EQ(third[3].id, 2);
+  EXPECT_DOUBLE_EQ(third[3].pose.position.x, 3.0);
+  EXPECT_EQ(third[4].text, "0.81 m");
 
   const double roll = 0.1, pitch = -0.2, yaw = 1.0;
   const Eigen::Quaterniond q(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
@@ -114,20 +121,82 @@ TEST(RvizMarkers, StepsAtThePoseAndTiltWithoutYaw) {
   ASSERT_EQ(arrays[3].markers.size(), 1u);
   EXPECT_EQ(arrays[3].markers[0].action, visualization_msgs::Marker::DELETEALL);
   const auto& restarted = arrays[4].markers;
-  ASSERT_EQ(restarted.size(), 2u);  // a dot and its length, nothing to delete yet
-  EXPECT_EQ(restarted[0].id, 0);
-  EXPECT_EQ(restarted[1].text, "0.70 m");
+  ASSERT_EQ(restarted.size(), 3u);  // the old pass's steps are gone
+  EXPECT_EQ(restarted[0].action, visualization_msgs::Marker::DELETEALL);
+  EXPECT_EQ(restarted[1].id, 0);
+  EXPECT_EQ(restarted[2].text, "0.70 m");
 }
 
-// The helper nodes started by themselves with a parameter of the wrong type: each stops with
-// status 1 naming it (roscpp's NodeHandle::param would have taken the default).
-TEST(HelperNodes, WrongTypedParametersStopThem) {
+// A subscriber that comes after the walk (rviz started late) gets the latched message: every
+// kept step (the node under late/ keeps 3), not only the last one.
+TEST(RvizMarkers, LateSubscriberSeesTheWholeWalk) {
+  ros::NodeHandle nh("late");
+  std::size_t live = 0;
+  auto early = nh.subscribe<visualization_msgs::MarkerArray>(
+      "pdr/step_markers", 10, [&](const visualization_msgs::MarkerArray::ConstPtr&) { ++live; });
+  auto steps = nh.advertise<pdr_msgs::Step>("pdr/steps", 10);
+  auto poses = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("pdr/pose", 10);
+  spinUntil(
+      [&] {
+        return steps.getNumSubscribers() && poses.getNumSubscribers() && early.getNumPublishers();
+      },
+      20.0);
+  ASSERT_GT(poses.getNumSubscribers(), 0u);
+  const int n = 4;
+  for (int k = 0; k < n; ++k) {
+    pdr_msgs::Step s;
+    s.event.header.stamp = ros::Time(20.0 + k);
+    s.length = 0.60 + 0.05 * k;
+    steps.publish(s);
+    ros::WallDuration(0.05).sleep();
+    geometry_msgs::PoseWithCovarianceStamped p;
+    p.header.stamp = ros::Time(20.0 + k);
+    p.header.frame_id = "map";
+    p.pose.pose.position.x = 10.0 + k;
+    p.pose.pose.orientation.w = 1.0;
+    poses.publish(p);
+    // The next step only after the node has published this one (the early subscriber saw it).
+    spinUntil([&] { return live == static_cast<std::size_t>(k + 1); }, 5.0);
+  }
+  ASSERT_EQ(live, static_cast<std::size_t>(n));
+
+  std::vector<visualization_msgs::MarkerArray> late;
+  auto s = nh.subscribe<visualization_msgs::MarkerArray>(
+      "pdr/step_markers", 10,
+      [&](const visualization_msgs::MarkerArray::ConstPtr& m) { late.push_back(*m); });
+  spinUntil([&] { return !late.empty(); }, 10.0);
+  ASSERT_EQ(late.size(), 1u);
+  const auto& m = late[0].markers;
+  ASSERT_EQ(m.size(), 7u);  // DELETEALL, then steps 2, 3 and 4 (the first is past max_markers)
+  EXPECT_EQ(m[0].action, visualization_msgs::Marker::DELETEALL);
+  for (int j = 0; j < 3; ++j) {
+    const int k = j + 1;  // the walk's step
+    const auto& dot = m[1 + 2 * j];
+    const auto& text = m[2 + 2 * j];
+    EXPECT_EQ(dot.action, visualization_msgs::Marker::ADD);
+    EXPECT_EQ(dot.id, k);
+    EXPECT_EQ(dot.header.frame_id, "map");
+    EXPECT_DOUBLE_EQ(dot.pose.position.x, 10.0 + k);
+    char expect[32];
+    std::snprintf(expect, sizeof expect, "%.2f m", 0.60 + 0.05 * k);
+    EXPECT_EQ(text.text, expect);
+    EXPECT_EQ(text.id, k);
+  }
+}
+
+// The helper nodes started by themselves with a parameter of the wrong type or out of range:
+// each stops with status 1 naming it (roscpp's NodeHandle::param would have taken the default).
+TEST(HelperNodes, BadParametersStopThem) {
   struct Case {
     std::string cmd, expect;
   };
   const Case cases[] = {
       {RVIZ_MARKERS_EXE " __name:=bad_markers _max_markers:=lots",
        "parameter /bad_markers/max_markers has the wrong type"},
+      {RVIZ_MARKERS_EXE " __name:=no_markers _max_markers:=0",
+       "parameter /no_markers/max_markers = 0 is outside [1, 2000]"},
+      {RVIZ_MARKERS_EXE " __name:=many_markers _max_markers:=2001",
+       "parameter /many_markers/max_markers = 2001 is outside [1, 2000]"},
       {STATIC_TRANSFORM_EXE " __name:=bad_tf _parent_frame:=a _child_frame:=b _yaw:=north",
        "parameter /bad_tf/yaw has the wrong type"},
   };
