@@ -112,6 +112,13 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_step_length_node PRIVATE
     STEP_LENGTH_NODE="$<TARGET_FILE:step_length_node>")
   add_rostest(test/step_length_node_weinberg.test DEPENDENCIES test_step_length_node)
+  # With use_sim_time and the test's clock: diagnostics every ~diagnostic_period.
+  add_rostest_gtest(test_step_length_diagnostic_period test/step_length_diagnostic_period.test
+    test/test_step_length_diagnostic_period.cpp)
+  target_include_directories(test_step_length_diagnostic_period PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_step_length_diagnostic_period ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+  add_dependencies(test_step_length_diagnostic_period step_length_node
+    ${catkin_EXPORTED_TARGETS})
   # Runs /usr/bin/fuzzylite (Debian package fuzzylite) as an oracle; skips when it is absent.
   catkin_add_gtest(test_fuzzylite_conformance test/test_fuzzylite_conformance.cpp)
   target_link_libraries(test_fuzzylite_conformance pdr_fuzzy_core gtest_main)

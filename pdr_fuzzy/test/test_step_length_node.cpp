@@ -129,6 +129,10 @@ TEST(StepLengthNodeParameters, InvalidParametersStopTheNode) {
   // A value of the wrong type is an error too, not the default (roscpp's NodeHandle::param).
   EXPECT_EQ(run("_walker_height:=tall", &out), 1);
   EXPECT_NE(out.find("walker_height has the wrong type"), std::string::npos) << out;
+  EXPECT_EQ(run("_diagnostic_period:=0", &out), 1);
+  EXPECT_NE(out.find("diagnostic_period = 0 is outside (0, 60]"), std::string::npos) << out;
+  EXPECT_EQ(run("_diagnostic_period:=often", &out), 1);
+  EXPECT_NE(out.find("diagnostic_period has the wrong type"), std::string::npos) << out;
   EXPECT_EQ(run("_model:=linear", &out), 1);
   EXPECT_NE(out.find("parameter ~model = 'linear' is not one of"), std::string::npos) << out;
   EXPECT_EQ(run("_rule_base:=/nonexistent.yaml", &out), 1);

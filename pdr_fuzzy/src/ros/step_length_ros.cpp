@@ -29,6 +29,10 @@ StepLengthConfig readStepLengthConfig(const ros::NodeHandle& pnh) {
 
 StepLengthRos::StepLengthRos(ros::NodeHandle nh, ros::NodeHandle pnh)
     : config_(readStepLengthConfig(pnh)), updater_(nh, pnh, pnh.getNamespace()) {
+  // Diagnostics go out on their own timer (steps come too seldom to drive Updater::update()),
+  // every ~diagnostic_period as the other nodes' updaters publish theirs.
+  const double diagnostic_period = pdr_driver::paramInRange(pnh, "diagnostic_period", 1.0, 0.0,
+                                                            60.0, pdr_driver::Interval::LowOpen);
   try {
     estimator_ = makeStepLengthEstimator(config_);
   } catch (const RuleBaseError& e) {
@@ -40,7 +44,7 @@ StepLengthRos::StepLengthRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   sub_ = nh.subscribe("pdr/step_events", 50, &StepLengthRos::onStepEvent, this);
   updater_.setHardwareID("none");
   updater_.add("step length", this, &StepLengthRos::diagnose);
-  diag_timer_ = nh.createTimer(ros::Duration(1.0),
+  diag_timer_ = nh.createTimer(ros::Duration(diagnostic_period),
                                [this](const ros::TimerEvent&) { updater_.force_update(); });
   wait_timer_ = nh.createTimer(ros::Duration(10.0), &StepLengthRos::onWaitTimer, this);
   ROS_INFO("step_length: model %s%s%s", config_.model.c_str(),
