@@ -4,20 +4,43 @@
 // plays the clock (and still IMU samples at 100 Hz for the sample-driven nodes) for 4 s from
 // t = 1000 s, then again from t = 100 s, and expects every node's diagnostics stamped in the
 // second pass.
+// The rate tasks (diagnostic_updater's FrequencyStatus, a window over the last 10 publications)
+// of attitude_node (imu/data) and step_node (pdr/step_events) are checked against the messages
+// the test itself received on those topics: each report of the second pass has a window inside
+// the second pass holding as many messages as the test saw in it (a still IMU: imu/data from the
+// new pass's initialisation on, no steps). A window reaching back into the first pass would have
+// a negative duration and a negative rate ("Frequency too low").
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <gtest/gtest.h>
+#include <pdr_msgs/StepEvent.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/Imu.h>
 
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <mutex>
 #include <string>
+#include <vector>
 
 namespace {
 
 const char* const kNodes[] = {"attitude_node", "step_node", "step_length_node", "dead_reckoning",
                               "particle_filter"};
+
+struct RateReport {
+  double stamp = 0.0;   // [s] of the diagnostics
+  int level = 0;        // DiagnosticStatus level
+  double window = 0.0;  // [s] "Duration of window (s)"
+  int events = 0;       // "Events in window"
+};
+
+// The rate tasks: diagnostic status name -> the topic the test counts.
+const std::map<std::string, std::string> kRateTasks = {
+    {"attitude_node: /imu/data topic status", "imu/data"},
+    {"step_node: pdr/step_events topic status", "pdr/step_events"}};
 
 class DiagnosticsTimeJump : public ::testing::Test {
  protected:
@@ -29,7 +52,27 @@ class DiagnosticsTimeJump : public ::testing::Test {
             for (const char* node : kNodes) {
               if (s.name.rfind(std::string(node) + ":", 0) == 0) latest_[node] = m->header.stamp;
             }
+            if (kRateTasks.count(s.name)) {
+              RateReport r;
+              r.stamp = m->header.stamp.toSec();
+              r.level = s.level;
+              for (const auto& kv : s.values) {
+                if (kv.key == "Duration of window (s)") r.window = std::atof(kv.value.c_str());
+                if (kv.key == "Events in window") r.events = std::atoi(kv.value.c_str());
+              }
+              reports_[s.name].push_back(r);
+            }
           }
+        });
+    imu_out_sub_ = nh_.subscribe<sensor_msgs::Imu>(
+        "imu/data", 2000, [this](const sensor_msgs::Imu::ConstPtr& m) {
+          std::lock_guard<std::mutex> l(mutex_);
+          received_["imu/data"].push_back(m->header.stamp.toSec());
+        });
+    step_sub_ = nh_.subscribe<pdr_msgs::StepEvent>(
+        "pdr/step_events", 100, [this](const pdr_msgs::StepEvent::ConstPtr& m) {
+          std::lock_guard<std::mutex> l(mutex_);
+          received_["pdr/step_events"].push_back(m->header.stamp.toSec());
         });
     clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
     imu_pub_ = nh_.advertise<sensor_msgs::Imu>("imu/data_raw", 200);
@@ -62,10 +105,41 @@ class DiagnosticsTimeJump : public ::testing::Test {
 
   ros::NodeHandle nh_;
   ros::AsyncSpinner spinner_{1};
-  ros::Subscriber diag_sub_;
+  // The rate reports of the first pass's end and the second pass, against the messages seen.
+  void checkRateReports(double jump_to) {
+    std::lock_guard<std::mutex> l(mutex_);
+    for (const auto& task : kRateTasks) {
+      const std::vector<double>& got = received_[task.second];
+      std::size_t after = 0;
+      for (const RateReport& r : reports_[task.first]) {
+        if (r.stamp < jump_to || r.stamp > 500.0) continue;  // the first pass
+        ++after;
+        // Messages stamped inside the report's window (the node's clock and the samples' stamps
+        // are the same numbers here, give or take a sample in flight).
+        const auto in_window = std::count_if(got.begin(), got.end(), [&](double t) {
+          return t > r.stamp - r.window && t <= r.stamp;
+        });
+        std::printf(
+            "[ FIGURE ] %s, report at %.2f s: window %.2f s, %d events (%.1f Hz), level %d; "
+            "%s in it: %ld\n",
+            task.first.c_str(), r.stamp, r.window, r.events,
+            r.window != 0.0 ? r.events / r.window : 0.0, r.level, task.second.c_str(),
+            static_cast<long>(in_window));
+        EXPECT_GT(r.window, 0.0) << task.first << ", report at " << r.stamp << " s";
+        EXPECT_GE(r.stamp - r.window, jump_to - 0.05)
+            << task.first << ", report at " << r.stamp << " s: its window reaches before the jump";
+        EXPECT_NEAR(r.events, in_window, 3) << task.first << ", report at " << r.stamp << " s";
+      }
+      EXPECT_GE(after, 4u) << task.first << ": too few rate reports after the jump";
+    }
+  }
+
+  ros::Subscriber diag_sub_, imu_out_sub_, step_sub_;
   ros::Publisher clock_pub_, imu_pub_;
   std::mutex mutex_;
   std::map<std::string, ros::Time> latest_;
+  std::map<std::string, std::vector<RateReport>> reports_;  // by status name
+  std::map<std::string, std::vector<double>> received_;     // [s] stamps by topic
 };
 
 TEST_F(DiagnosticsTimeJump, EveryNodeGoesOnPublishingAfterTheClockWentBack) {
@@ -85,6 +159,7 @@ TEST_F(DiagnosticsTimeJump, EveryNodeGoesOnPublishingAfterTheClockWentBack) {
     EXPECT_TRUE(t >= 100.0 && t < 105.0)
         << node << ": newest diagnostics stamped " << t << " s, none after the clock went back";
   }
+  checkRateReports(100.0);
 }
 
 }  // namespace

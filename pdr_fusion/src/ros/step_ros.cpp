@@ -46,6 +46,8 @@ StepRos::StepRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   step_freq_ = std::make_unique<diagnostic_updater::HeaderlessTopicDiagnostic>(
       "pdr/step_events", updater_,
       diagnostic_updater::FrequencyStatusParam(&min_freq_, &max_freq_, 0.0, 10));
+  // Time went back (a bag that loops): the rate window restarts instead of spanning the jump.
+  updater_.onTimeJump([this] { step_freq_->clear_window(); });
   updater_.add("steps", this, &StepRos::diagnose);
   sub_ = nh_.subscribe("imu/data", 200, &ImuMagSync::addImu, &sync_);
   mag_sub_ = nh_.subscribe("imu/mag", 200, &ImuMagSync::addMag, &sync_);

@@ -3,10 +3,22 @@
 // use_sim_time and a bag that loops (rosbag play --loop) that lies a whole pass ahead, and a
 // node's diagnostics would stop for as long. Used by the nodes that call update() (driver,
 // attitude, steps, dead reckoning, particle filter; step_length publishes with force_update()).
+//
+// A rate task (diagnostic_updater's FrequencyStatus, inside a HeaderlessTopicDiagnostic or a
+// DiagnosedPublisher) measures over its last publications' times: after a jump back its window
+// would reach into the old pass, a negative duration and a negative rate for as many
+// publications as the window holds. A node registers such a task's clear_window() with
+// onTimeJump(): the windows then restart at the jump, and the next publication comes one
+// ~diagnostic_period later, with that much of the new pass in the windows. Without a registered
+// reset the diagnostics go out at once after the jump.
 #pragma once
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <ros/ros.h>
+
+#include <functional>
+#include <utility>
+#include <vector>
 
 namespace pdr_driver {
 
@@ -14,19 +26,32 @@ class DiagnosticsUpdater : public diagnostic_updater::Updater {
  public:
   using diagnostic_updater::Updater::Updater;
 
-  // As Updater::update (at most once per ~diagnostic_period), and at once after time went back.
+  // Called when update() sees ROS time gone back, before anything is published.
+  void onTimeJump(std::function<void()> reset) { resets_.push_back(std::move(reset)); }
+
+  // As Updater::update (at most once per ~diagnostic_period), and after time went back: at once,
+  // or one period later when rate windows were restarted.
   void update() {
     const ros::Time now = ros::Time::now();
     if (now < last_call_) {
-      force_update();
-    } else {
-      diagnostic_updater::Updater::update();
+      for (const auto& reset : resets_) reset();
+      resume_pending_ = true;
+      resume_at_ = resets_.empty() ? now : now + ros::Duration(getPeriod());
     }
     last_call_ = now;
+    if (!resume_pending_) {
+      diagnostic_updater::Updater::update();
+    } else if (now >= resume_at_) {
+      resume_pending_ = false;
+      force_update();
+    }
   }
 
  private:
+  std::vector<std::function<void()>> resets_;
   ros::Time last_call_;
+  bool resume_pending_ = false;  // time went back: publish at resume_at_
+  ros::Time resume_at_;
 };
 
 }  // namespace pdr_driver
