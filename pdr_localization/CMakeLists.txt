@@ -147,6 +147,13 @@ if(CATKIN_ENABLE_TESTING)
     ${catkin_EXPORTED_TARGETS})
   add_rostest(test/particle_filter_node_unknown_heading.test DEPENDENCIES test_particle_filter_node)
   add_rostest(test/particle_filter_time_jump.test DEPENDENCIES test_particle_filter_node)
+  # tf map -> base_link at each pose's stamp is the pose (the timer on, steps stamped in the past).
+  add_rostest_gtest(test_particle_filter_tf test/particle_filter_tf.test
+    test/test_particle_filter_tf.cpp)
+  target_link_libraries(test_particle_filter_tf ${catkin_LIBRARIES})
+  target_include_directories(test_particle_filter_tf PRIVATE ${catkin_INCLUDE_DIRS})
+  add_dependencies(test_particle_filter_tf particle_filter map_loader dead_reckoning
+    ${catkin_EXPORTED_TARGETS})
 
   # The offline runner: the tool on CSV and bag walks (moved from pdr_fusion).
   catkin_add_gtest(test_pdr_offline test/test_pdr_offline.cpp)

@@ -35,6 +35,8 @@
 #include <string>
 #include <vector>
 
+#include "ros_wait.h"
+
 namespace {
 
 std::vector<std::vector<double>> readCsv(const std::string& path) {
@@ -57,15 +59,7 @@ int run(const std::string& cmd) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-bool waitFor(const std::function<bool()>& cond, double seconds) {
-  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds);
-  while (ros::ok() && ros::WallTime::now() < end) {
-    ros::spinOnce();
-    if (cond()) return true;
-    ros::WallDuration(0.01).sleep();
-  }
-  return cond();
-}
+using pdr_localization::testing::waitFor;
 
 // The node names subscribed to `topic` according to the master.
 int subscriberCount(const std::string& topic) {

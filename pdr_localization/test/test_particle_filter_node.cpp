@@ -23,6 +23,8 @@
 #include <string>
 #include <vector>
 
+#include "ros_wait.h"
+
 namespace {
 
 template <typename M>
@@ -35,15 +37,7 @@ struct Latest {
   }
 };
 
-bool waitFor(const std::function<bool()>& cond, double seconds) {
-  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds);
-  while (ros::ok() && ros::WallTime::now() < end) {
-    ros::spinOnce();
-    if (cond()) return true;
-    ros::WallDuration(0.01).sleep();
-  }
-  return cond();
-}
+using pdr_localization::testing::waitFor;
 
 // `count` steps east of `length` [m], 0.5 s apart from t0 + 0.5 s, published 20 ms apart.
 void walkEast(ros::Publisher& pub, const ros::Time& t0, int count, double length) {

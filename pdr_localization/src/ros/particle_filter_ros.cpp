@@ -5,6 +5,7 @@
 
 #include <boost/make_shared.hpp>
 #include <cmath>
+#include <vector>
 
 #include "pdr_driver/ros/params.h"
 #include "pdr_localization/io/map_io.h"
@@ -129,7 +130,7 @@ ParticleFilterRos::ParticleFilterRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   if (config_.tf_rate > 0.0) {
     tf_timer_ =
         nh_.createTimer(ros::Duration(1.0 / config_.tf_rate), [this](const ros::TimerEvent&) {
-          if (have_transform_) publishTransform(ros::Time::now());
+          if (have_transform_) publishTransform(ros::Time::now(), false);
         });
   }
   diag_timer_ =
@@ -343,18 +344,25 @@ void ParticleFilterRos::publishEstimate(const ros::Time& stamp) {
   map_odom_x_ = e.x - (c * odom_.x() - s * odom_.y());
   map_odom_y_ = e.y - (s * odom_.x() + c * odom_.y());
   have_transform_ = true;
-  publishTransform(stamp);
+  publishTransform(stamp, true);
 }
 
-void ParticleFilterRos::publishTransform(const ros::Time& stamp) {
+void ParticleFilterRos::publishTransform(const ros::Time& stamp, bool at_stamp) {
   geometry_msgs::TransformStamped t;
-  t.header.stamp = stamp + ros::Duration(config_.transform_tolerance);
   t.header.frame_id = config_.global_frame;
   t.child_frame_id = config_.odom_frame;
   t.transform.translation.x = map_odom_x_;
   t.transform.translation.y = map_odom_y_;
   t.transform.rotation = ros_conv::yawToQuaternion(map_odom_yaw_);
-  tf_.sendTransform(t);
+  // One message: both dates reach a listener together.
+  std::vector<geometry_msgs::TransformStamped> out;
+  if (at_stamp && config_.transform_tolerance > 0.0) {
+    t.header.stamp = stamp;
+    out.push_back(t);
+  }
+  t.header.stamp = stamp + ros::Duration(config_.transform_tolerance);
+  out.push_back(t);
+  tf_.sendTransform(out);
 }
 
 void ParticleFilterRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {

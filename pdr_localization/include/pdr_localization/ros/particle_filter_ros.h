@@ -66,7 +66,10 @@ class ParticleFilterRos {
   void publishEstimate(const ros::Time& stamp);
   // After a (re)initialisation: the estimate, and the smoothed track restarted.
   void publishInitialised(const ros::Time& stamp);
-  void publishTransform(const ros::Time& stamp);
+  // map -> odom dated stamp + ~transform_tolerance (amcl's date: a lookup at "now" does not
+  // extrapolate); with at_stamp also dated stamp itself, so that a lookup at a pose's stamp gets
+  // this correction exactly instead of interpolating from the previous one.
+  void publishTransform(const ros::Time& stamp, bool at_stamp);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
 
   ros::NodeHandle nh_, pnh_;
