@@ -147,6 +147,12 @@ if(CATKIN_ENABLE_TESTING)
     ${catkin_EXPORTED_TARGETS})
   add_rostest(test/particle_filter_node_unknown_heading.test DEPENDENCIES test_particle_filter_node)
   add_rostest(test/particle_filter_time_jump.test DEPENDENCIES test_particle_filter_node)
+  # map_loader's diagnostics (the map it publishes, a failed floor switch).
+  add_rostest_gtest(test_map_loader_diagnostics test/map_loader_diagnostics.test
+    test/test_map_loader_diagnostics.cpp)
+  target_link_libraries(test_map_loader_diagnostics ${catkin_LIBRARIES})
+  target_include_directories(test_map_loader_diagnostics PRIVATE ${catkin_INCLUDE_DIRS})
+  add_dependencies(test_map_loader_diagnostics map_loader ${catkin_EXPORTED_TARGETS})
   # tf map -> base_link at each pose's stamp is the pose (the timer on, steps stamped in the past).
   add_rostest_gtest(test_particle_filter_tf test/particle_filter_tf.test
     test/test_particle_filter_tf.cpp)

@@ -61,6 +61,11 @@ MapLoaderRos::MapLoaderRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), p
   metadata_pub_ = nh_.advertise<nav_msgs::MapMetaData>("map_metadata", 1, true);
   floor_sub_ = nh_.subscribe("floor", 1, &MapLoaderRos::floorCallback, this);
   publish();
+  updater_ = std::make_unique<pdr_driver::DiagnosticsUpdater>(nh_, pnh_, pnh_.getNamespace());
+  updater_->setHardwareID("none");
+  updater_->add("map", this, &MapLoaderRos::diagnose);
+  diag_timer_ =
+      nh_.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { updater_->update(); });
   ROS_INFO("map_loader: %s floor %d: %d x %d cells at %.3f m", map_file_.c_str(), floor_,
            grid_.width(), grid_.height(), grid_.resolution());
 }
@@ -78,10 +83,33 @@ void MapLoaderRos::floorCallback(const std_msgs::Int32& msg) {
     grid_ = loadMapForRos(map_file_, floor_bounds_, msg.data, flatten_alpha_);
     floor_ = msg.data;
     publish();
+    ++floor_switches_;
     ROS_INFO("map_loader: switched to floor %d", floor_);
   } catch (const std::exception& e) {
+    ++floor_switch_failures_;
+    last_failure_ = "floor " + std::to_string(msg.data) + ": " + e.what();
     ROS_ERROR("map_loader: cannot switch to floor %d: %s", msg.data, e.what());
   }
+}
+
+void MapLoaderRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
+  // The map published is always a whole one (a failed switch keeps the floor before it).
+  if (floor_switch_failures_ > 0) {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::WARN,
+                 "map loaded; the last failed floor switch: " + last_failure_);
+  } else {
+    stat.summary(diagnostic_msgs::DiagnosticStatus::OK, "map loaded");
+  }
+  stat.add("map_file", map_file_);
+  stat.add("floor", floor_);
+  stat.add("frame_id", frame_id_);
+  stat.add("width [cells]", grid_.width());
+  stat.add("height [cells]", grid_.height());
+  stat.add("resolution [m]", grid_.resolution());
+  stat.addf("size [m]", "%.2f x %.2f", grid_.width() * grid_.resolution(),
+            grid_.height() * grid_.resolution());
+  stat.add("floor switches", floor_switches_);
+  stat.add("floor switches failed", floor_switch_failures_);
 }
 
 }  // namespace pdr_localization

@@ -2,7 +2,8 @@
 // update() waits until ros::Time::now() passes the time it planned for its next publication; with
 // use_sim_time and a bag that loops (rosbag play --loop) that lies a whole pass ahead, and a
 // node's diagnostics would stop for as long. Used by the nodes that call update() (driver,
-// attitude, steps, dead reckoning, particle filter; step_length publishes with force_update()).
+// attitude, steps, dead reckoning, particle filter, map loader; step_length publishes with
+// force_update()).
 //
 // A rate task (diagnostic_updater's FrequencyStatus, inside a HeaderlessTopicDiagnostic or a
 // DiagnosedPublisher) measures over its last publications' times: after a jump back its window

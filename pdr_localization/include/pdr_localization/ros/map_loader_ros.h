@@ -1,13 +1,17 @@
-// map_loader node: a map_server YAML or an OctoMap floor, published latched.
+// map_loader node: a map_server YAML or an OctoMap floor, published latched; diagnostics name the
+// file, the floor, the size and the resolution, and warn after a floor switch that failed.
 #pragma once
 
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
 #include <std_msgs/Int32.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "pdr_driver/ros/diagnostics_updater.h"
 #include "pdr_localization/occupancy_grid.h"
 
 namespace pdr_localization {
@@ -27,6 +31,7 @@ class MapLoaderRos {
  private:
   void publish();
   void floorCallback(const std_msgs::Int32& msg);
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
 
   ros::NodeHandle nh_, pnh_;
   ros::Publisher map_pub_, metadata_pub_;
@@ -36,6 +41,10 @@ class MapLoaderRos {
   int floor_ = 0;
   bool flatten_alpha_ = false;
   OccupancyGrid grid_;
+  std::unique_ptr<pdr_driver::DiagnosticsUpdater> updater_;  // also after time went back
+  ros::Timer diag_timer_;
+  long floor_switches_ = 0, floor_switch_failures_ = 0;
+  std::string last_failure_;  // why the last failed floor switch failed
 };
 
 }  // namespace pdr_localization
