@@ -54,8 +54,21 @@ class BadParameters(unittest.TestCase):
                    "parameter ~csv_accel_unit = 'm/s^2': unknown (allowed: g, mps2)")
 
     def test_timeout(self):
+        # params.h's wording, the node's resolved name: "parameter /node/name = v is outside (lo, hi]".
         self.check(["_port:=/dev/null", "_timeout:=-1.0"],
-                   "parameter ~timeout = -1: out of range (allowed: (0, 60] s)")
+                   "parameter /bad_param_driver_%d/timeout = -1 is outside (0, 60]" % (RUNS[0] + 1))
+        self.check(["_port:=/dev/null", "_timeout:=0"],
+                   "parameter /bad_param_driver_%d/timeout = 0 is outside (0, 60]" % (RUNS[0] + 1))
+        self.check(["_port:=/dev/null", "_timeout:=60.5"],
+                   "parameter /bad_param_driver_%d/timeout = 60.5 is outside (0, 60]" % (RUNS[0] + 1))
+
+    def test_range_from_another_parameter(self):
+        self.check(["_port:=/dev/null", "_reconnect_min_delay:=1.0", "_reconnect_max_delay:=0.5"],
+                   "parameter /bad_param_driver_%d/reconnect_max_delay = 0.5 is outside [1, 60]"
+                   % (RUNS[0] + 1))
+        self.check(["_port:=/dev/null", "_linear_acceleration_stddev:=-0.1"],
+                   "parameter /bad_param_driver_%d/linear_acceleration_stddev = -0.1 is outside [0, 100]"
+                   % (RUNS[0] + 1))
 
 
 if __name__ == "__main__":

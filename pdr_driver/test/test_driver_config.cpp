@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "pdr_driver/driver_config.h"
 #include "pdr_driver/pdr_parser.h"
 
@@ -42,17 +45,20 @@ TEST(DriverConfig, ErrorsNameParameterValueAndRange) {
       "parameter ~accel_range_g = 12: not a range the modules offer (allowed: 2, 4, 8, 16 g)");
   c = valid();
   c.timeout = 0;
-  EXPECT_EQ(errorOf(c), "parameter ~timeout = 0: out of range (allowed: (0, 60] s)");
+  EXPECT_EQ(errorOf(c), "parameter ~timeout = 0 is outside (0, 60]");  // params.h's wording
   c = valid();
   c.expected_rate = -5;
   EXPECT_NE(errorOf(c).find("~expected_rate = -5"), std::string::npos);
   c = valid();
   c.reconnect_min_delay = 1.0;
   c.reconnect_max_delay = 0.5;
-  EXPECT_NE(errorOf(c).find("~reconnect_max_delay = 0.5"), std::string::npos);
+  EXPECT_EQ(errorOf(c), "parameter ~reconnect_max_delay = 0.5 is outside [1, 60]");
   c = valid();
   c.linear_acceleration_stddev = std::nan("");
-  EXPECT_NE(errorOf(c).find("~linear_acceleration_stddev = nan"), std::string::npos);
+  EXPECT_EQ(errorOf(c), "parameter ~linear_acceleration_stddev = nan is outside [0, 100]");
+  c = valid();
+  c.mag_tesla_per_lsb = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(errorOf(c), "parameter ~mag_tesla_per_lsb = inf is outside (0, 0.001]");
 }
 
 TEST(DriverConfig, CsvDefaultsKeepTheFixedLayout) {

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <stdexcept>
 #include <vector>
 
 #include "pdr_localization/io/map_io.h"
@@ -61,6 +62,21 @@ double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// A field outside its range is refused, worded as params.h words a core's field.
+TEST(OfflineRunner, HeadingInvalidVarianceOutsideItsRangeIsRefused) {
+  offline::OfflineConfig config;
+  config.step_length.rule_base = PDR_FUZZY_DEFAULT_BASE;
+  config.heading_invalid_variance = 0.0;
+  try {
+    offline::OfflineRunner runner(config, nullptr);
+    ADD_FAILURE() << "heading_invalid_variance 0 was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "heading_invalid_variance = 0 is outside (0, inf)");
+  }
+  config.heading_invalid_variance = -2.5;
+  EXPECT_THROW((offline::OfflineRunner{config, nullptr}), std::invalid_argument);
 }
 
 TEST(OfflineAccuracy, LoopReturnsToStartWithinOneMetre) {

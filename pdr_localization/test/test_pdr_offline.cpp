@@ -476,6 +476,40 @@ TEST(PdrOffline, NewOptionsRejectBadValues) {
 }
 
 // CSV units as ./pdr import reads them: the same walk in g and deg/s gives the same steps.
+// pdr_offline's own range checks word their messages as CommandLine words an option's value
+// ("<option>: '<value>' is outside <range>"), one line each.
+TEST(PdrOffline, RangeMessagesAreWordedAsTheOptionsOthers) {
+  int expected = 0;
+  const std::string csv = corridorWalkCsv(&expected);
+  const std::string args =
+      "--input " + csv + " --out " + ::testing::TempDir() + "pdr_offline_ranges --no-bag ";
+  const std::string map = " --map " + kCorridor;
+  struct Case {
+    std::string args, message;
+  };
+  const Case cases[] = {
+      // CommandLine's own wording, for reference.
+      {"--walker-height 7", "--walker-height: '7' is outside [0.5, 2.5]"},
+      {"--wall-crossing-weight 1" + map,
+       "--wall-crossing-weight: '1' is outside [0, 1) (1 would be no walls)"},
+      {"--wall-crossing-weight -0.5" + map,
+       "--wall-crossing-weight: '-0.5' is outside [0, 1) (1 would be no walls)"},
+      {"--heading-prior 4,0.1" + map, "--heading-prior: mean 4 is outside [-pi, pi] rad"},
+      {"--heading-prior 0,0" + map, "--heading-prior: sigma 0 is outside (0, pi] rad"},
+      {"--mag-observation 5,0.5" + map, "--mag-observation: north yaw 5 is outside [-pi, pi] rad"},
+      {"--mag-observation 1.5,-0.25" + map,
+       "--mag-observation: sigma -0.25 is outside (0, inf) rad"},
+      {"--floor 1" + map, "--floor: '1' is outside [0, 0] (--floor-bounds gives 1 floor)"},
+      {"--floor 3 --floor-bounds 0,4,8" + map,
+       "--floor: '3' is outside [0, 1] (--floor-bounds gives 2 floors)"},
+  };
+  for (const Case& c : cases) {
+    std::string err;
+    EXPECT_EQ(runCapturingErrors(args + c.args, &err), 2) << c.args << ": " << err;
+    EXPECT_EQ(err, "pdr_offline: " + c.message + " (see --help)\n") << c.args;
+  }
+}
+
 TEST(PdrOffline, CsvUnitsAsImport) {
   int expected = 0;
   const std::string csv = corridorWalkCsv(&expected);

@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "pdr_driver/csv_stream_parser.h"
 #include "pdr_driver/stream_parser.h"
@@ -41,7 +42,21 @@ struct DriverConfig {
   CsvLayout csv_layout;                                      // filled by validate()
 };
 
-// Checks every field; false with "parameter ~name = value: reason (allowed: range)".
+// The numeric fields' ranges, one table for the node (which reads them with
+// pdr_driver/ros/params.h's paramInRange) and validateConfig: [lo, hi], or (lo, hi] when lo_open;
+// with lo_field set the lower end is that field's value (reconnect_max_delay from
+// reconnect_min_delay, which comes first).
+struct DriverRange {
+  const char* name;  // the parameter, without "~"
+  double DriverConfig::*field;
+  double lo, hi;
+  bool lo_open;
+  double DriverConfig::*lo_field;
+};
+const std::vector<DriverRange>& driverRanges();
+
+// Checks every field; false with the reason: "parameter ~name = value is outside (lo, hi]" for a
+// range (params.h's wording), "parameter ~name = value: reason (allowed: ...)" for the others.
 bool validateConfig(DriverConfig& config, std::string& error);
 
 // The parser for config.protocol (validated).

@@ -17,13 +17,13 @@ std::string num(double v) {
   return s.str();
 }
 
-bool inRange(const char* name, double v, double lo, double hi, bool lo_open, std::string& error,
-             const char* unit) {
-  const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi;
+bool inRange(const DriverRange& r, const DriverConfig& c, std::string& error) {
+  const double v = c.*r.field;
+  const double lo = r.lo_field ? c.*r.lo_field : r.lo;
+  const bool ok = std::isfinite(v) && (r.lo_open ? v > lo : v >= lo) && v <= r.hi;
   if (!ok) {
-    error = std::string("parameter ~") + name + " = " + num(v) +
-            ": out of range (allowed: " + (lo_open ? "(" : "[") + num(lo) + ", " + num(hi) + "] " +
-            unit + ")";
+    error = std::string("parameter ~") + r.name + " = " + num(v) + " is outside " +
+            (r.lo_open ? "(" : "[") + num(lo) + ", " + num(r.hi) + "]";
   }
   return ok;
 }
@@ -77,6 +77,26 @@ bool validateCsv(DriverConfig& c, std::string& error) {
 
 }  // namespace
 
+const std::vector<DriverRange>& driverRanges() {
+  using C = DriverConfig;
+  static const std::vector<DriverRange> ranges = {
+      {"angle_range_deg", &C::angle_range_deg, 0, 360, true, nullptr},               // deg
+      {"mag_tesla_per_lsb", &C::mag_tesla_per_lsb, 0, 1e-3, true, nullptr},          // T/LSB
+      {"linear_acceleration_stddev", &C::linear_acceleration_stddev, 0, 100, false,  // m/s^2
+       nullptr},
+      {"angular_velocity_stddev", &C::angular_velocity_stddev, 0, 10, false, nullptr},  // rad/s
+      {"magnetic_field_stddev", &C::magnetic_field_stddev, 0, 1e-3, false, nullptr},    // T
+      {"timeout", &C::timeout, 0, 60, true, nullptr},                                   // s
+      {"expected_rate", &C::expected_rate, 0, 2000, true, nullptr},                     // Hz
+      {"rate_tolerance", &C::rate_tolerance, 0, 1, true, nullptr},
+      {"reconnect_min_delay", &C::reconnect_min_delay, 0.01, 10, false, nullptr},  // s
+      {"reconnect_max_delay", &C::reconnect_max_delay, 0, 60, false,               // s
+       &C::reconnect_min_delay},
+      {"diagnostic_period", &C::diagnostic_period, 0, 60, true, nullptr},  // s
+  };
+  return ranges;
+}
+
 bool validateConfig(DriverConfig& c, std::string& error) {
   if (c.port.empty()) {
     error =
@@ -108,20 +128,8 @@ bool validateConfig(DriverConfig& c, std::string& error) {
   }
   return oneOf("accel_range_g", c.accel_range_g, {2, 4, 8, 16}, error, "g") &&
          oneOf("gyro_range_dps", c.gyro_range_dps, {250, 500, 1000, 2000}, error, "deg/s") &&
-         inRange("angle_range_deg", c.angle_range_deg, 0, 360, true, error, "deg") &&
-         inRange("mag_tesla_per_lsb", c.mag_tesla_per_lsb, 0, 1e-3, true, error, "T/LSB") &&
-         inRange("linear_acceleration_stddev", c.linear_acceleration_stddev, 0, 100, false, error,
-                 "m/s^2") &&
-         inRange("angular_velocity_stddev", c.angular_velocity_stddev, 0, 10, false, error,
-                 "rad/s") &&
-         inRange("magnetic_field_stddev", c.magnetic_field_stddev, 0, 1e-3, false, error, "T") &&
-         inRange("timeout", c.timeout, 0, 60, true, error, "s") &&
-         inRange("expected_rate", c.expected_rate, 0, 2000, true, error, "Hz") &&
-         inRange("rate_tolerance", c.rate_tolerance, 0, 1, true, error, "") &&
-         inRange("reconnect_min_delay", c.reconnect_min_delay, 0.01, 10, false, error, "s") &&
-         inRange("reconnect_max_delay", c.reconnect_max_delay, c.reconnect_min_delay, 60, false,
-                 error, "s (from ~reconnect_min_delay)") &&
-         inRange("diagnostic_period", c.diagnostic_period, 0, 60, true, error, "s");
+         std::all_of(driverRanges().begin(), driverRanges().end(),
+                     [&](const DriverRange& r) { return inRange(r, c, error); });
 }
 
 std::unique_ptr<StreamParser> makeParser(const DriverConfig& c) {

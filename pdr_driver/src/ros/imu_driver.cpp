@@ -33,18 +33,12 @@ DriverConfig readDriverConfig(const ros::NodeHandle& pnh) {
   c.witmotion_variant = param(pnh, "witmotion_variant", c.witmotion_variant);
   c.accel_range_g = param(pnh, "accel_range_g", c.accel_range_g);
   c.gyro_range_dps = param(pnh, "gyro_range_dps", c.gyro_range_dps);
-  c.angle_range_deg = param(pnh, "angle_range_deg", c.angle_range_deg);
-  c.mag_tesla_per_lsb = param(pnh, "mag_tesla_per_lsb", c.mag_tesla_per_lsb);
-  c.linear_acceleration_stddev =
-      param(pnh, "linear_acceleration_stddev", c.linear_acceleration_stddev);
-  c.angular_velocity_stddev = param(pnh, "angular_velocity_stddev", c.angular_velocity_stddev);
-  c.magnetic_field_stddev = param(pnh, "magnetic_field_stddev", c.magnetic_field_stddev);
-  c.timeout = param(pnh, "timeout", c.timeout);
-  c.expected_rate = param(pnh, "expected_rate", c.expected_rate);
-  c.rate_tolerance = param(pnh, "rate_tolerance", c.rate_tolerance);
-  c.reconnect_min_delay = param(pnh, "reconnect_min_delay", c.reconnect_min_delay);
-  c.reconnect_max_delay = param(pnh, "reconnect_max_delay", c.reconnect_max_delay);
-  c.diagnostic_period = param(pnh, "diagnostic_period", c.diagnostic_period);
+  // The numeric ranges with params.h's check and wording ("parameter /imu_driver/timeout = -1
+  // is outside (0, 60]"); validateConfig checks the same table again.
+  for (const DriverRange& r : driverRanges()) {
+    c.*r.field = paramInRange(pnh, r.name, c.*r.field, r.lo_field ? c.*r.lo_field : r.lo, r.hi,
+                              r.lo_open ? Interval::LowOpen : Interval::Closed);
+  }
   c.csv_columns = param(pnh, "csv_columns", c.csv_columns);
   c.csv_delimiter = param(pnh, "csv_delimiter", c.csv_delimiter);
   c.csv_time_unit = param(pnh, "csv_time_unit", c.csv_time_unit);

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace pdr_localization {
@@ -32,9 +33,10 @@ OfflineRunner::OfflineRunner(const OfflineConfig& config, std::shared_ptr<const 
       step_stage_(config.pipeline),
       length_(pdr_fuzzy::makeStepLengthEstimator(config.step_length)) {
   if (!(config.heading_invalid_variance > 0.0)) {
-    throw std::invalid_argument(
-        "heading_invalid_variance = " + std::to_string(config.heading_invalid_variance) +
-        " is out of range (0, inf)");
+    std::ostringstream msg;  // params.h's wording for a core's field
+    msg << "heading_invalid_variance = " << config.heading_invalid_variance
+        << " is outside (0, inf)";
+    throw std::invalid_argument(msg.str());
   }
   pose_.x = config.initial.x;
   pose_.y = config.initial.y;

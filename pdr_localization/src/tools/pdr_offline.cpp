@@ -35,6 +35,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -146,6 +147,16 @@ struct Options {
   Eigen::Vector3d forward = Eigen::Vector3d::Zero();
 };
 
+// One number of the current option's comma-separated value outside its range, worded as
+// CommandLine words a whole value ("--walker-height: '7' is outside [0.5, 2.5]"):
+// "--heading-prior: mean 4 is outside [-pi, pi] rad".
+[[noreturn]] void failOutside(const pdr_driver::CommandLine& cli, const std::string& part,
+                              double value, const std::string& range) {
+  std::ostringstream v;
+  v << value;
+  cli.fail(cli.arg() + ": " + part + " " + v.str() + " is outside " + range);
+}
+
 // Reads and checks the arguments; exits 2 with a message on a bad one.
 Options parseOptions(pdr_driver::CommandLine& cli) {
   Options o;
@@ -181,26 +192,24 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
     } else if (cli.is("--mag-gain")) {
       o.mag_gain = cli.number(0.0, 10.0);
     } else if (cli.is("--wall-crossing-weight")) {
-      o.wall_crossing = cli.number(0.0, 1.0);
-      if (o.wall_crossing == 1.0) cli.fail("--wall-crossing-weight must be below 1 (1: no walls)");
+      const std::string text = cli.value();
+      o.wall_crossing = cli.toNumber(text, "--wall-crossing-weight");
+      if (!(o.wall_crossing >= 0.0 && o.wall_crossing < 1.0))
+        cli.fail("--wall-crossing-weight: '" + text + "' is outside [0, 1) (1 would be no walls)");
     } else if (cli.is("--unknown-depth-sigma")) {
       o.unknown_depth_sigma = cli.number(0.0, 1e3);
     } else if (cli.is("--heading-prior")) {
       o.heading_prior = cli.numbers(2);
       if (o.heading_prior[0] < -M_PI || o.heading_prior[0] > M_PI)
-        cli.fail("--heading-prior mean " + std::to_string(o.heading_prior[0]) +
-                 " rad is outside [-pi, pi]");
+        failOutside(cli, "mean", o.heading_prior[0], "[-pi, pi] rad");
       if (!(o.heading_prior[1] > 0.0 && o.heading_prior[1] <= M_PI))
-        cli.fail("--heading-prior sigma " + std::to_string(o.heading_prior[1]) +
-                 " rad is outside (0, pi]");
+        failOutside(cli, "sigma", o.heading_prior[1], "(0, pi] rad");
     } else if (cli.is("--mag-observation")) {
       o.mag_observation = cli.numbers(2);
       if (o.mag_observation[0] < -M_PI || o.mag_observation[0] > M_PI)
-        cli.fail("--mag-observation north yaw " + std::to_string(o.mag_observation[0]) +
-                 " rad is outside [-pi, pi]");
+        failOutside(cli, "north yaw", o.mag_observation[0], "[-pi, pi] rad");
       if (!(o.mag_observation[1] > 0.0))
-        cli.fail("--mag-observation sigma " + std::to_string(o.mag_observation[1]) +
-                 " rad is not positive");
+        failOutside(cli, "sigma", o.mag_observation[1], "(0, inf) rad");
     } else if (cli.is("--forward-axis")) {
       const std::vector<double> v = cli.numbers(3);
       o.forward = Eigen::Vector3d(v[0], v[1], v[2]);
@@ -334,8 +343,10 @@ offline::OfflineConfig configure(const Options& o, pdr_driver::CommandLine& cli,
         if (!(o.floor_bounds[k] > o.floor_bounds[k - 1]))
           cli.fail("--floor-bounds must be ascending");
       if (o.floor + 1 >= static_cast<long>(o.floor_bounds.size()))
-        cli.fail("--floor " + std::to_string(o.floor) + " is outside [0, " +
-                 std::to_string(o.floor_bounds.size() - 2) + "] (--floor-bounds)");
+        cli.fail("--floor: '" + std::to_string(o.floor) + "' is outside [0, " +
+                 std::to_string(o.floor_bounds.size() - 2) + "] (--floor-bounds gives " +
+                 std::to_string(o.floor_bounds.size() - 1) +
+                 (o.floor_bounds.size() == 2 ? " floor)" : " floors)"));
       io::LoadOptions map_options;
       map_options.flatten_alpha = o.flatten_alpha;
       std::vector<std::string> notes;

@@ -22,8 +22,9 @@
 
 namespace pdr_driver {
 
-// Reads the private parameters into a config (not yet validated); throws ParamError
-// (pdr_driver/ros/params.h) naming a parameter of the wrong type.
+// Reads the private parameters into a config (validateConfig still to run); throws ParamError
+// (pdr_driver/ros/params.h) naming a parameter of the wrong type or, for the numeric ranges of
+// driverRanges(), one outside its range.
 DriverConfig readDriverConfig(const ros::NodeHandle& pnh);
 
 class ImuDriver {
