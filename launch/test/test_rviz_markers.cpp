@@ -27,6 +27,23 @@ void spinUntil(F done, double seconds) {
   }
 }
 
+// A step of `length` [m] stamped `t` [s], then the filter's pose after it at (x, y) in map.
+void publishStepAndPose(ros::Publisher& steps, ros::Publisher& poses, double t, double length,
+                        double x, double y) {
+  pdr_msgs::Step s;
+  s.event.header.stamp = ros::Time(t);
+  s.length = length;
+  steps.publish(s);
+  ros::WallDuration(0.05).sleep();
+  geometry_msgs::PoseWithCovarianceStamped p;
+  p.header.stamp = ros::Time(t);
+  p.header.frame_id = "map";
+  p.pose.pose.position.x = x;
+  p.pose.pose.position.y = y;
+  p.pose.pose.orientation.w = 1.0;
+  poses.publish(p);
+}
+
 TEST(RvizMarkers, StepsAtThePoseAndTiltWithoutYaw) {
   ros::NodeHandle nh;
   std::vector<visualization_msgs::MarkerArray> arrays;
@@ -50,18 +67,7 @@ TEST(RvizMarkers, StepsAtThePoseAndTiltWithoutYaw) {
 
   const double lengths[] = {0.72, 0.65, 0.81};
   for (int k = 0; k < 3; ++k) {
-    pdr_msgs::Step s;
-    s.event.header.stamp = ros::Time(10.0 + k);
-    s.length = lengths[k];
-    steps.publish(s);
-    ros::WallDuration(0.05).sleep();
-    geometry_msgs::PoseWithCovarianceStamped p;
-    p.header.stamp = ros::Time(10.0 + k);
-    p.header.frame_id = "map";
-    p.pose.pose.position.x = 1.0 + k;
-    p.pose.pose.position.y = 2.0;
-    p.pose.pose.orientation.w = 1.0;
-    poses.publish(p);
+    publishStepAndPose(steps, poses, 10.0 + k, lengths[k], 1.0 + k, 2.0);
     spinUntil([&] { return arrays.size() == static_cast<std::size_t>(k + 1); }, 5.0);
   }
   ASSERT_EQ(arrays.size(), 3u);
@@ -105,17 +111,7 @@ TEST(RvizMarkers, StepsAtThePoseAndTiltWithoutYaw) {
   EXPECT_NEAR(std::asin(-r(2, 0)), pitch, 1e-9);          // pitch kept
 
   // Time going back (a bag that loops): every marker deleted, then the new pass from id 0.
-  pdr_msgs::Step again;
-  again.event.header.stamp = ros::Time(10.0);
-  again.length = 0.7;
-  steps.publish(again);
-  ros::WallDuration(0.05).sleep();
-  geometry_msgs::PoseWithCovarianceStamped p;
-  p.header.stamp = ros::Time(10.0);
-  p.header.frame_id = "map";
-  p.pose.pose.position.x = 1.0;
-  p.pose.pose.orientation.w = 1.0;
-  poses.publish(p);
+  publishStepAndPose(steps, poses, 10.0, 0.7, 1.0, 0.0);
   spinUntil([&] { return arrays.size() >= 5u; }, 5.0);
   ASSERT_EQ(arrays.size(), 5u);
   ASSERT_EQ(arrays[3].markers.size(), 1u);
@@ -144,17 +140,7 @@ TEST(RvizMarkers, LateSubscriberSeesTheWholeWalk) {
   ASSERT_GT(poses.getNumSubscribers(), 0u);
   const int n = 4;
   for (int k = 0; k < n; ++k) {
-    pdr_msgs::Step s;
-    s.event.header.stamp = ros::Time(20.0 + k);
-    s.length = 0.60 + 0.05 * k;
-    steps.publish(s);
-    ros::WallDuration(0.05).sleep();
-    geometry_msgs::PoseWithCovarianceStamped p;
-    p.header.stamp = ros::Time(20.0 + k);
-    p.header.frame_id = "map";
-    p.pose.pose.position.x = 10.0 + k;
-    p.pose.pose.orientation.w = 1.0;
-    poses.publish(p);
+    publishStepAndPose(steps, poses, 20.0 + k, 0.60 + 0.05 * k, 10.0 + k, 0.0);
     // The next step only after the node has published this one (the early subscriber saw it).
     spinUntil([&] { return live == static_cast<std::size_t>(k + 1); }, 5.0);
   }
