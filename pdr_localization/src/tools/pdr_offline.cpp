@@ -46,9 +46,11 @@
 #include "pdr_fusion/config_error.h"
 #include "pdr_fusion/ros/imu_mag_sync.h"
 #include "pdr_fuzzy/rule_base_io.h"
+#include "pdr_localization/io/building_yaml.h"
 #include "pdr_localization/io/map_io.h"
 #include "pdr_localization/io/trajectory_plot.h"
 #include "pdr_localization/offline/offline_runner.h"
+#include "pdr_localization/offline/survey_pipeline.h"
 #include "pdr_localization/ros/conversions.h"
 #include "result_bag.h"
 #include "run_record.h"
@@ -70,7 +72,9 @@ const char* kUsage =
     "                         trajectory.png\n"
     "  --placement waist|handheld   (default waist: forward = body +x, forward-velocity steps;\n"
     "                         handheld: +y, vertical-acceleration steps, 1 s attitude start)\n"
-    "  --forward-axis X,Y,Z   body axis whose horizontal projection is forward (overrides it)\n"
+    "  --forward-axis X,Y,Z|auto   body axis whose horizontal projection is forward (overrides\n"
+    "                         it); auto: estimated from the walk in a first pass over the input\n"
+    "                         (exits 1 when the walk does not determine it)\n"
     "  --method forward_velocity|vertical_acceleration|combined   step detector\n"
     "  --calibration FILE     pdr_calibrate's YAML (accelerometer: / gyroscope: sections)\n"
     "  --magnetometer         magnetometer aiding (off by default, as the attitude node)\n"
@@ -82,6 +86,13 @@ const char* kUsage =
     "  --step-model fuzzy|weinberg|kim|constant|height   (default fuzzy; handheld: height)\n"
     "  --step-length BASE     fuzzy rule base (.yaml or .fll; default pdr_fuzzy's default_adult)\n"
     "  --walker-height M      walker height [0.5, 2.5] m scaling the model (default: not given)\n"
+    "  --step-constant C      the step model's constant: Kim's or Weinberg's K, the constant\n"
+    "                         length [m] (default the model's; height: give --walker-height)\n"
+    "  --building FILE        pdr_fit_building's building.yaml: its placement, step method,\n"
+    "                         step model and constant, the magnetic start heading\n"
+    "                         (--magnetometer --mag-initial-yaw --mag-gain 0) and, with --map,\n"
+    "                         its --heading-prior and --mag-observation; an explicit option\n"
+    "                         that says otherwise is refused\n"
     "  --map MAP              map_server YAML or OctoMap .bt/.ot: runs the particle filter\n"
     "  --floor N              floor of an OctoMap (default 0)\n"
     "  --floor-bounds Z0,Z1,...   floor heights [m] of an OctoMap (default 0,2)\n"
@@ -136,6 +147,9 @@ struct Options {
   std::string first_csv_option;       // for the error when the input is not a CSV
   std::string step_model, rule_base;  // model: default by placement (below)
   double height = 0.0;
+  double step_constant = 0.0;  // 0: the model's default
+  std::string building;
+  bool placement_given = false;
   bool use_mag = false, write_bag = true, flatten_alpha = false, mag_initial_yaw = false;
   bool smooth = false;
   double mag_gain = -1.0;
@@ -145,6 +159,7 @@ struct Options {
   long floor = 0, particles = -1, seed = 0;
   std::vector<double> floor_bounds{0.0, 2.0}, initial;
   Eigen::Vector3d forward = Eigen::Vector3d::Zero();
+  bool forward_auto = false;
 };
 
 // One number of the current option's comma-separated value outside its range, worded as
@@ -155,6 +170,55 @@ struct Options {
   std::ostringstream v;
   v << value;
   cli.fail(cli.arg() + ": " + part + " " + v.str() + " is outside " + range);
+}
+
+// --building FILE onto the options: exits 1 when the file is bad, 2 naming both when an explicit
+// option says otherwise.
+void applyBuilding(Options* o, pdr_driver::CommandLine& cli) {
+  io::BuildingFile b;
+  try {
+    b = io::readBuildingYaml(o->building);
+  } catch (const io::BuildingFileError& e) {
+    std::fprintf(stderr, "pdr_offline: --building: %s\n", e.what());
+    std::exit(1);
+  }
+  try {
+    pdr_fusion::stepMethodFromString(b.step_method, o->building + ": field 'step_method'");
+  } catch (const pdr_fusion::ConfigError& e) {
+    std::fprintf(stderr, "pdr_offline: --building: %s\n", e.what());
+    std::exit(1);
+  }
+  const std::string file = "--building " + o->building;
+  auto conflict = [&](const std::string& option, const std::string& field) {
+    cli.fail(option + " conflicts with " + file + " (its " + field + ")");
+  };
+  if (o->placement_given && o->placement != b.placement)
+    conflict("--placement " + o->placement, "placement: " + b.placement);
+  if (!o->method.empty() && o->method != b.step_method)
+    conflict("--method " + o->method, "step_method: " + b.step_method);
+  if (!o->step_model.empty() && o->step_model != b.step_model)
+    conflict("--step-model " + o->step_model, "step_model: " + b.step_model);
+  if (o->step_constant > 0.0) conflict("--step-constant", "step_constant");
+  if (o->height > 0.0) conflict("--walker-height", "step_constant, fitted for its walkers");
+  if (o->mag_gain > 0.0) conflict("--mag-gain", "constants are fitted with --mag-gain 0");
+  if (!o->heading_prior.empty()) conflict("--heading-prior", "heading_offset_mean and _sigma");
+  if (!o->mag_observation.empty() && b.has_field)
+    conflict("--mag-observation", "mag_north_yaw and mag_sigma");
+  o->placement = b.placement;
+  o->method = b.step_method;
+  o->step_model = b.step_model;
+  (b.step_model == "height" ? o->height : o->step_constant) = b.step_constant;
+  o->use_mag = o->mag_initial_yaw = true;
+  o->mag_gain = 0.0;
+  if (o->map_path.empty()) {
+    std::fprintf(stderr,
+                 "pdr_offline: --building without --map: its step length and magnetic start "
+                 "heading apply, its heading prior and field (the filter's) do not\n");
+    return;
+  }
+  const BuildingConstants& c = b.constants;
+  o->heading_prior = {c.heading_offset_mean, c.heading_offset_sigma};
+  if (b.has_field) o->mag_observation = {c.mag_north_yaw, b.mag_sigma};
 }
 
 // Reads and checks the arguments; exits 2 with a message on a bad one.
@@ -175,6 +239,7 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
       if (o.first_csv_option.empty()) o.first_csv_option = option;
     } else if (cli.is("--placement")) {
       o.placement = cli.value();
+      o.placement_given = true;
     } else if (cli.is("--calibration")) {
       o.calibration = cli.value();
     } else if (cli.is("--walker-height")) {
@@ -211,12 +276,30 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
       if (!(o.mag_observation[1] > 0.0))
         failOutside(cli, "sigma", o.mag_observation[1], "(0, inf) rad");
     } else if (cli.is("--forward-axis")) {
-      const std::vector<double> v = cli.numbers(3);
+      const std::string text = cli.value();
+      if (text == "auto") {
+        o.forward_auto = true;
+        continue;
+      }
+      std::vector<double> v;
+      for (std::size_t begin = 0;;) {
+        const std::size_t comma = text.find(',', begin);
+        v.push_back(cli.toNumber(text.substr(begin, comma - begin), "--forward-axis"));
+        if (comma == std::string::npos) break;
+        begin = comma + 1;
+      }
+      if (v.size() != 3)
+        cli.fail("--forward-axis: expected 3 comma-separated numbers or auto, got '" + text + "'");
       o.forward = Eigen::Vector3d(v[0], v[1], v[2]);
+      o.forward_auto = false;
       // A zero axis is the pipeline's "from the placement": given, it would be dropped silently.
       if (o.forward.isZero(0.0)) cli.fail("--forward-axis 0,0,0 has no direction");
     } else if (cli.is("--step-model")) {
       o.step_model = cli.value();
+    } else if (cli.is("--step-constant")) {
+      o.step_constant = cli.number(0.01, 10.0);
+    } else if (cli.is("--building")) {
+      o.building = cli.value();
     } else if (cli.is("--step-length")) {
       o.rule_base = cli.value();
     } else if (cli.is("--map")) {
@@ -252,6 +335,7 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
     cli.fail("--format '" + o.format + "' is not bag, csv or indoor-location");
   if (o.format != "csv" && !o.first_csv_option.empty())
     cli.fail(o.first_csv_option + " applies to --format csv");
+  if (!o.building.empty()) applyBuilding(&o, cli);
   // The fuzzy base reads the strength of a sensor on the pelvis, which a phone in the hand does
   // not measure (site-1 phone walks come out 14 % long with it); the cadence is
   // placement-independent, so a phone's steps take the height model.
@@ -267,6 +351,10 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
   }
   if (!o.rule_base.empty() && o.step_model != "fuzzy")
     cli.fail("--step-length applies to --step-model fuzzy");
+  if (o.step_constant > 0.0 && o.step_model != "kim" && o.step_model != "weinberg" &&
+      o.step_model != "constant")
+    cli.fail("--step-constant applies to --step-model kim, weinberg or constant" +
+             std::string(o.step_model == "height" ? " (height: --walker-height)" : ""));
   if (o.map_path.empty() &&
       (o.floor != 0 || o.particles > 0 || !o.heading_prior.empty() || !o.mag_observation.empty()))
     cli.fail("--floor, --particles, --heading-prior and --mag-observation need --map");
@@ -324,6 +412,7 @@ offline::OfflineConfig configure(const Options& o, pdr_driver::CommandLine& cli,
     config.step_length.rule_base =
         o.rule_base.empty() && o.step_model == "fuzzy" ? defaultRuleBase() : o.rule_base;
     config.step_length.walker_height = o.height;
+    if (o.step_constant > 0.0) offline::setStepConstant(&config.step_length, o.step_constant);
     if (!o.initial.empty()) {
       config.initial.has_position = true;
       config.initial.x = o.initial[0];
@@ -507,6 +596,13 @@ void printSummary(const offline::OfflineRunner& runner, std::size_t n, const std
                    runner.steps().size());
     }
   }
+  const std::string axis_warning = runner.attitudeStage().forwardAxisWarning();
+  if (!axis_warning.empty()) {
+    std::fprintf(stderr,
+                 "pdr_offline: warning: the %s: is the sensor mounted as configured? "
+                 "(--forward-axis auto uses the estimate)\n",
+                 axis_warning.c_str());
+  }
   if (runner.attitudeStage().forwardAxisDegenerate()) {
     std::fprintf(stderr,
                  "pdr_offline: warning: the forward axis was vertical at start; the walking "
@@ -636,6 +732,40 @@ void run(const Options& o, const std::shared_ptr<const OccupancyGrid>& map,
 
 }  // namespace
 
+// --forward-axis auto: a first pass of the input through the fusion pipeline alone; the forward
+// axis it estimated goes into `config`. Exits 1 when the walk does not determine it.
+void estimateForwardAxis(const Options& o, offline::OfflineConfig& config) {
+  pdr_fusion::FusionPipeline pipeline(config.pipeline);
+  try {
+    readInput(
+        o, [](double, double) {},
+        [&](const pdr_fusion::ImuSample& s, const sensor_msgs::Imu*) { pipeline.process(s); },
+        [](double) {});
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "pdr_offline: %s\n", e.what());
+    std::exit(1);
+  }
+  const pdr_fusion::ForwardAxisEstimate& e = pipeline.forwardAxisEstimator().estimate();
+  if (!e.known) {
+    std::fprintf(stderr,
+                 "pdr_offline: --forward-axis auto: the walk does not determine the forward axis "
+                 "(%llu windows of walking, %.1f s; axis standard error %.1f deg, at most %.1f; "
+                 "sign score %.1f, at least %.1f; %llu windows dropped in turns): give "
+                 "--forward-axis X,Y,Z\n",
+                 static_cast<unsigned long long>(e.windows), e.walking_time, e.sigma * 180.0 / M_PI,
+                 config.pipeline.forward_estimate.max_sigma * 180.0 / M_PI, e.sign_score,
+                 config.pipeline.forward_estimate.min_sign_score,
+                 static_cast<unsigned long long>(e.turn_windows));
+    std::exit(1);
+  }
+  config.pipeline.forward_axis = e.axis;
+  std::fprintf(stderr,
+               "pdr_offline: --forward-axis auto: %.4f,%.4f,%.4f (standard error %.1f deg, sign "
+               "score %.1f, from %.1f s of walking)\n",
+               e.axis.x(), e.axis.y(), e.axis.z(), e.sigma * 180.0 / M_PI, e.sign_score,
+               e.walking_time);
+}
+
 int main(int argc, char** argv) {
   std::string usage = kUsage;
   usage.replace(usage.find("%s"), 2, pdr_driver::kCsvOptionsHelp);
@@ -643,7 +773,8 @@ int main(int argc, char** argv) {
   cli.repeatable({"--column"});
   const Options o = parseOptions(cli);
   std::shared_ptr<const OccupancyGrid> map;
-  const offline::OfflineConfig config = configure(o, cli, &map);
+  offline::OfflineConfig config = configure(o, cli, &map);
+  if (o.forward_auto) estimateForwardAxis(o, config);
   std::unique_ptr<offline::OfflineRunner> runner;
   try {
     runner = std::make_unique<offline::OfflineRunner>(config, map);
