@@ -97,6 +97,23 @@ TEST(BuildingConstants, LeaveOneOut) {
                    fitBuilding(fourWalks()).heading_offset_mean);
 }
 
+// Walks that agree exactly: the spread is 0. Their mean resultant length can round to just
+// above 1, where sqrt(-2 ln R) is NaN, which must not come out as the cap (pi: "no idea").
+TEST(BuildingConstants, IdenticalWalksHaveNoSpread) {
+  // Three walks at -3.119599324476793 rad give R = 1 + 2.2e-16 (found by a scan of angles).
+  for (double rotation : {-3.119599324476793, -3.0850383787277931, 0.3, 179.0 * kDeg}) {
+    WalkFit w;
+    w.rotation = rotation;
+    w.scale = 1.0;
+    w.field_yaw = rotation;
+    w.field_steps = 10;
+    const BuildingConstants c = fitBuilding({w, w, w});
+    EXPECT_NEAR(c.heading_offset_mean, rotation, 1e-12);
+    EXPECT_NEAR(c.heading_offset_sigma, 0.0, 1e-6) << "rotation " << rotation;
+    EXPECT_NEAR(c.mag_north_spread, 0.0, 1e-6) << "rotation " << rotation;
+  }
+}
+
 TEST(BuildingConstants, RefusesTooLittle) {
   SurveyedWalk one_point = syntheticWalk(0.0, 1.0, 0.0, 0.0);
   one_point.waypoints.resize(1);

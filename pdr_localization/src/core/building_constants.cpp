@@ -18,9 +18,10 @@ struct CircularSum {
     ++n;
   }
   double mean() const { return std::atan2(y, x); }
-  // sqrt(-2 ln R), R the mean resultant length; pi when the angles cancel.
+  // sqrt(-2 ln R), R the mean resultant length; pi when the angles cancel. R is clamped to 1:
+  // equal angles can sum to R = 1 + 2e-16, whose NaN std::min would turn into pi.
   double deviation() const {
-    const double r = std::hypot(x, y) / static_cast<double>(n);
+    const double r = std::min(1.0, std::hypot(x, y) / static_cast<double>(n));
     return std::min(M_PI, std::sqrt(-2.0 * std::log(r)));
   }
 };
