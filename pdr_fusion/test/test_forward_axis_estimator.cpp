@@ -255,5 +255,42 @@ TEST(ForwardAxisEstimator, PipelineAutoTakesTheEstimateOnceKnown) {
   EXPECT_NEAR(steps, 1.8 * 40.0, 4.0);
 }
 
+// Time going back (a bag played in a loop) restarts the pipeline as at start, the forward axis
+// from the walk and, with forward_axis_auto, its lock included: the second pass gives the same
+// steps (times, indices, validity) and the same lock as the first.
+TEST(ForwardAxisEstimator, PipelineAutoRestartsWhenTimeGoesBack) {
+  const Eigen::Matrix3d mount = mounts()[5];
+  PipelineConfig c;
+  c.forward_axis_auto = true;
+  FusionPipeline p{c};
+  struct Pass {
+    std::vector<StepEvent> steps;
+    double lock_time = -1.0;
+    bool locked_at_first_sample = false;
+  };
+  const std::vector<ImuSample> samples = walk(mount, 40.0, 9);
+  std::vector<Pass> passes(2);
+  for (Pass& pass : passes) {
+    bool first = true;
+    for (const ImuSample& s : samples) {
+      const auto o = p.process(s);
+      if (first) pass.locked_at_first_sample = p.forwardAxisLocked();
+      first = false;
+      if (o) pass.steps.insert(pass.steps.end(), o->steps.begin(), o->steps.end());
+    }
+    ASSERT_TRUE(p.forwardAxisLocked());
+    pass.lock_time = p.forwardAxisLockTime();
+  }
+  EXPECT_FALSE(passes[1].locked_at_first_sample);
+  EXPECT_EQ(p.counters().time_backwards, 1u);
+  EXPECT_DOUBLE_EQ(passes[1].lock_time, passes[0].lock_time);
+  ASSERT_EQ(passes[1].steps.size(), passes[0].steps.size());
+  for (std::size_t i = 0; i < passes[0].steps.size(); ++i) {
+    EXPECT_DOUBLE_EQ(passes[1].steps[i].t, passes[0].steps[i].t) << i;
+    EXPECT_EQ(passes[1].steps[i].index, passes[0].steps[i].index) << i;
+    EXPECT_EQ(passes[1].steps[i].heading_valid, passes[0].steps[i].heading_valid) << i;
+  }
+}
+
 }  // namespace
 }  // namespace pdr_fusion

@@ -80,6 +80,13 @@ StepDetectorConfig initialSteps(const PipelineConfig& c) {
   return s;
 }
 
+// The forward axis at start: the configured one, or the placement's default (also under
+// forward_axis_auto until the estimate is taken).
+Eigen::Vector3d startForwardAxis(const PipelineConfig& c) {
+  if (c.forward_axis.norm() > 0.0 && !c.forward_axis_auto) return c.forward_axis.normalized();
+  return c.placement == Placement::Waist ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+}
+
 ForwardAxisConfig estimatorConfig(const PipelineConfig& c) {
   ForwardAxisConfig f = c.forward_estimate;
   f.gravity = c.steps.gravity;
@@ -115,12 +122,7 @@ FusionPipeline::FusionPipeline(const PipelineConfig& config)
                                .toRotationMatrix()
                                .transpose();
   }
-  if (config_.forward_axis.norm() > 0.0 && !config_.forward_axis_auto) {
-    forward_axis_ = config_.forward_axis.normalized();
-  } else {
-    forward_axis_ =
-        config_.placement == Placement::Waist ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-  }
+  forward_axis_ = startForwardAxis(config_);
 }
 
 std::vector<StepEvent> FusionPipeline::finish() {
@@ -138,6 +140,17 @@ void FusionPipeline::reset() {
   moving_.reset();
   steps_.reset();
   field_.reset();
+  // The forward axis from the walk restarts too (time going back: another walk, or the same
+  // bag again), and with forward_axis_auto the lock and the detector before it, as at start.
+  forward_estimator_.reset();
+  if (config_.forward_axis_auto) {
+    steps_ = StepDetector(initialSteps(config_));
+    forward_axis_ = startForwardAxis(config_);
+    locked_ = false;
+    lock_time_ = 0.0;
+    switch_pending_ = false;
+    index_offset_ = 0;
+  }
   have_t_ = false;
   still_time_ = 0.0;
 }
