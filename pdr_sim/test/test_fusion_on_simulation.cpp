@@ -180,13 +180,13 @@ TEST(FusionOnSimulation, HeadingDriftWithTheDefaultSensorErrors) {
 }  // namespace
 
 // pdr_fusion's forward axis from the walk (ForwardAxisEstimator) on the simulated walks, the
-// samples (corrected with the simulated error model) also turned by fixed mountings R (the sensor turned on the belt): forward is then
-// R x. NOT an independent test of the estimator's physics: the simulated walker (pdr_sim's
-// walk_trajectory.cpp) is an inverted pendulum by construction: its speed is highest at the step
-// boundary (the speed oscillation c cos(2 pi tau)) where its height is lowest (the pendulum drop
-// (1 + cos(2 pi tau)) / 2), and its lateral sway is at the stride frequency; the estimator's sign
-// rule and its axis rest on exactly these. What it tests is the frames: the mounting, the tilt,
-// the sensor errors, the turns of the loop.
+// samples (corrected with the simulated error model) also turned by fixed mountings R (the sensor
+// turned on the belt): forward is then R x. NOT an independent test of the estimator's physics: the
+// simulated walker (pdr_sim's walk_trajectory.cpp) is an inverted pendulum by construction: its
+// speed is highest at the step boundary (the speed oscillation c cos(2 pi tau)) where its height is
+// lowest (the pendulum drop (1 + cos(2 pi tau)) / 2), and its lateral sway is at the stride
+// frequency; the estimator's sign rule and its axis rest on exactly these. What it tests is the
+// frames: the mounting, the tilt, the sensor errors, the turns of the loop.
 TEST(FusionOnSimulation, ForwardAxisFromTheWalkForTurnedMountings) {
   auto aa = [](double deg, const Eigen::Vector3d& axis) {
     return Eigen::AngleAxisd(deg / kDeg, axis.normalized()).toRotationMatrix();
