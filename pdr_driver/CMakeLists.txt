@@ -34,6 +34,7 @@ add_library(pdr_driver_core
   src/core/witmotion.cpp
   src/core/pdr_parser.cpp
   src/core/csv_stream_parser.cpp
+  src/core/decimal_number.cpp
   src/core/time_mapper.cpp
   src/core/port_url.cpp
   src/core/transport.cpp

@@ -44,9 +44,11 @@ add_library(pdr_localization_io
   src/io/csv_io.cpp
   src/io/trajectory_plot.cpp
   src/io/building_yaml.cpp)
-target_include_directories(pdr_localization_io PUBLIC include PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+# pdr_driver_core: the number syntax of the text readers (pdr_driver/decimal_number.h).
+target_include_directories(pdr_localization_io PUBLIC include
+  PRIVATE ${OCTOMAP_INCLUDE_DIRS} ${pdr_driver_INCLUDE_DIRS})
 target_link_libraries(pdr_localization_io PUBLIC pdr_localization_core
-  PRIVATE yaml-cpp PNG::PNG ${OCTOMAP_LIBRARIES})
+  PRIVATE yaml-cpp PNG::PNG ${OCTOMAP_LIBRARIES} ${pdr_driver_LIBRARIES})
 
 # Thin ROS layer.
 add_library(pdr_localization_ros

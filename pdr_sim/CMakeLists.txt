@@ -73,6 +73,14 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_bag_playback ${catkin_LIBRARIES})
   target_compile_definitions(test_bag_playback PRIVATE PDR_SIMULATE="$<TARGET_FILE:pdr_simulate>")
   add_dependencies(test_bag_playback pdr_simulate ${catkin_EXPORTED_TARGETS})
+
+  # forward_axis auto through attitude_node + step_node on a walk with a turned sensor (the lock,
+  # the estimate, the switch of detectors at the stop, the steps) and the guard's WARN.
+  add_rostest_gtest(test_forward_axis_auto_nodes test/forward_axis_auto.test
+    test/test_forward_axis_auto_nodes.cpp)
+  target_include_directories(test_forward_axis_auto_nodes PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_forward_axis_auto_nodes pdr_sim_io ${catkin_LIBRARIES})
+  add_dependencies(test_forward_axis_auto_nodes attitude_node step_node ${catkin_EXPORTED_TARGETS})
 endif()
 
 option(PDR_BUILD_BENCH "Build the Google Benchmark programs (make bench)" OFF)

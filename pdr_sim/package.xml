@@ -20,4 +20,6 @@
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rosbag</test_depend>
+  <test_depend>diagnostic_msgs</test_depend>
+  <test_depend>rosgraph_msgs</test_depend>
 </package>

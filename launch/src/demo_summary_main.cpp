@@ -19,6 +19,7 @@
 #include <string>
 
 #include "pdr_driver/command_line.h"
+#include "pdr_driver/ros/bag_input.h"
 #include "pdr_localization/io/map_io.h"
 #include "pdr_localization/io/trajectory_plot.h"
 
@@ -97,7 +98,8 @@ int main(int argc, char** argv) {
     std::vector<Stamped> estimate, odom, truth;
     std::vector<pdr_msgs::Step> steps, true_steps;
     try {
-      rosbag::Bag bag(result_path);
+      rosbag::Bag bag;
+      pdr_driver::openBagForReading(bag, result_path);
       for (const rosbag::MessageInstance& m : rosbag::View(bag)) {
         if (auto p = m.instantiate<geometry_msgs::PoseWithCovarianceStamped>()) {
           if (m.getTopic().find("pdr/pose") == std::string::npos) continue;
@@ -119,7 +121,8 @@ int main(int argc, char** argv) {
       throw bagError("--result", result_path, e);
     }
     try {
-      rosbag::Bag bag(truth_path);
+      rosbag::Bag bag;
+      pdr_driver::openBagForReading(bag, truth_path);
       for (const rosbag::MessageInstance& m : rosbag::View(bag)) {
         if (auto p = m.instantiate<geometry_msgs::PoseStamped>()) {
           truth.push_back({p->header.stamp.toSec(),

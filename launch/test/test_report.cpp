@@ -381,6 +381,14 @@ TEST(Report, BadInput) {
   r = runTool(dir.string() + " --out /tmp/x");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("is a folder without result.bag"), std::string::npos) << r.output;
+  // A run folder whose result.bag is itself a folder.
+  fs::create_directories(dir / "result.bag");
+  r = runTool(dir.string() + " --out /tmp/x");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find((dir / "result.bag").string() +
+                          ": cannot read the bag: is a folder, not a bag file"),
+            std::string::npos)
+      << r.output;
 }
 
 // pdr_demo_summary on bags it cannot read: exit 1 with the option and the file named (rosbag's
@@ -408,6 +416,15 @@ TEST(DemoSummary, AnUnreadableBagIsNamedWithItsOption) {
   r = runExe(PDR_DEMO_SUMMARY_EXE, "--result " + valid + " --truth " + cut + out);
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("--truth " + cut + ": cannot read the bag"), std::string::npos)
+      << r.output;
+  // A folder given as a bag: said so (rosbag's "Error opening file" does not).
+  const std::string folder = (dir / "folder.bag").string();
+  fs::create_directories(folder);
+  r = runExe(PDR_DEMO_SUMMARY_EXE, "--result " + folder + " --truth " + valid + out);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(
+      r.output.find("--result " + folder + ": cannot read the bag: is a folder, not a bag file"),
+      std::string::npos)
       << r.output;
   fs::remove_all(dir);
 }

@@ -42,6 +42,21 @@ TEST(CsvStreamParser, HeadersCommentsAndMalformedLinesCounted) {
   EXPECT_EQ(p.lastError(), "expected 7 or 10 fields, got 8");
 }
 
+// The live stream takes the recordings' number syntax (pdr_driver/decimal_number.h): what
+// std::strtod takes beyond a decimal number ("1.", hexadecimal) is a malformed line.
+TEST(CsvStreamParser, NumbersOnlyInDecimal) {
+  CsvStreamParser p;
+  const auto s = only<ImuSample>(feedAll(p, bytes("0.1,1.,2,3,4,5,6\n"
+                                                  "0.2,1,0x10,3,4,5,6\n"
+                                                  "0.3,1,2,3,4,5,6e\n"
+                                                  "0.4,+1,-.5,3E1,4,5,6\n")));
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_DOUBLE_EQ(s[0].accel.y(), -0.5);
+  EXPECT_DOUBLE_EQ(s[0].accel.z(), 30.0);
+  EXPECT_EQ(p.counters().checksum_errors, 3u);
+  EXPECT_EQ(p.lastError(), "field 7 (gz) '6e' is not a finite number");
+}
+
 TEST(CsvStreamParser, SplitAtEveryByteBoundary) {
   const auto b = bytes("0.1,1,2,3,4,5,6\n0.2,-1,-2,-3,-4,-5,-6,7,8,9\n");
   for (std::size_t k = 0; k <= b.size(); ++k) {

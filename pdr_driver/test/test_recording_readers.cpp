@@ -231,6 +231,41 @@ TEST(ReadImuCsv, MalformedInputNamesLineAndReason) {
   EXPECT_NE(missing.error.find("/nonexistent/x.csv: cannot open"), std::string::npos);
 }
 
+// A recording cut inside its last number: the last line has no line end and its field is what
+// is left of the number. The forms std::strtod takes but no writer prints ("1.", hexadecimal)
+// are refused on any line; a cut the number survives as a number ("0.12" of "0.123456") cannot
+// be told from a complete one, and an unterminated last line that is well formed is read.
+TEST(ReadImuCsv, LastNumberCutShortIsAnErrorNamingFileLineAndColumn) {
+  const std::string head = "t,ax,ay,az\n0,1,2,3\n";
+  for (const char* cut : {"1e", "1e-", "-", "1.", ".", "+"}) {
+    TempFile f(head + "0.01,1,2," + cut);
+    const ReadResult r = readImuCsv(f.path());
+    EXPECT_FALSE(r.ok) << cut;
+    EXPECT_EQ(r.error, f.path() + ":3: column az: '" + cut +
+                           "' is not a finite number (the last line, without a line end: is the "
+                           "file cut short?)");
+  }
+  for (const char* odd : {"1.", "0x1p3", "0x10", "infinity"}) {
+    TempFile f(head + "0.01,1," + odd + ",3\n0.02,1,2,3\n");
+    const ReadResult r = readImuCsv(f.path());
+    EXPECT_FALSE(r.ok) << odd;
+    EXPECT_EQ(r.error, f.path() + ":3: column ay: '" + odd + "' is not a finite number");
+  }
+  TempFile whole(head + "0.01,1,2,0.12");
+  const ReadResult r = readImuCsv(whole.path());
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(r.samples.size(), 2u);
+  EXPECT_DOUBLE_EQ(r.samples[1].accel.z(), 0.12);
+  // Numbers as writers print them are still read.
+  TempFile forms(head + "0.01,+1.5,-.25,1E+2\n0.02,2e-3,-0,10\n");
+  const ReadResult f = readImuCsv(forms.path());
+  ASSERT_TRUE(f.ok) << f.error;
+  EXPECT_DOUBLE_EQ(f.samples[1].accel.x(), 1.5);
+  EXPECT_DOUBLE_EQ(f.samples[1].accel.y(), -0.25);
+  EXPECT_DOUBLE_EQ(f.samples[1].accel.z(), 100.0);
+  EXPECT_DOUBLE_EQ(f.samples[2].accel.x(), 2e-3);
+}
+
 // A spreadsheet's "CSV UTF-8" export starts with a byte-order mark (and has CRLF line ends): the
 // first column is still t. A folder given as the recording is named as one, by every reader
 // (it opens as an empty stream, which read as "empty file" or "no valid frame, 0 bytes").

@@ -9,6 +9,7 @@
 
 #include <Eigen/LU>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 
 #include "calibration_synthetic.h"
@@ -109,3 +110,17 @@ TEST(CalibrateToolBag, TurntableGyroFromABag) {
 }  // namespace
 }  // namespace calibration
 }  // namespace pdr_fusion
+
+// A folder given as the bag: named as one (rosbag's wording, "Error opening file", is not).
+TEST(CalibrateToolBag, AFolderGivenAsTheBagIsNamedAsOne) {
+  const std::string folder = ::testing::TempDir() + "pdr_calibrate_folder.bag";
+  std::filesystem::create_directories(folder);
+  std::string out;
+  EXPECT_EQ(runTool("gyro --input " + folder + " --format bag --output " + ::testing::TempDir() +
+                        "x.yaml --rate 300",
+                    &out),
+            1)
+      << out;
+  EXPECT_NE(out.find(folder + ": is a folder, not a bag file"), std::string::npos) << out;
+  std::filesystem::remove(folder);
+}

@@ -1,5 +1,7 @@
 // OctoMap buildings: floors written, sliced back; pdr_make_map end to end.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <fstream>
@@ -66,6 +68,19 @@ TEST(OctomapIo, ErrorsNameTheFile) {
   testing::writeText(dir.file("junk.bt"), "not an octree");
   EXPECT_THROW(io::sliceOctomap(dir.file("junk.bt"), 0.0, 1.0), io::MapError);
   EXPECT_THROW(io::writeOctomapBuilding(path, {floorPlan(0)}, {2.5, 3.0}), io::MapError);
+  // A folder named like a map: our wording (it opens as a stream; octomap's reader complained
+  // in its own words on stderr and we said "unreadable").
+  for (const char* name : {"folder.bt", "folder.ot"}) {
+    const std::string folder = dir.file(name);
+    ASSERT_EQ(::mkdir(folder.c_str(), 0700), 0) << folder;
+    try {
+      io::sliceOctomap(folder, 0.0, 1.0);
+      ADD_FAILURE() << "no error for the folder " << folder;
+    } catch (const io::MapError& e) {
+      EXPECT_EQ(std::string(e.what()), folder + ": is a folder, not an OctoMap file");
+    }
+    ::rmdir(folder.c_str());
+  }
 }
 
 int run(const std::string& args) {

@@ -627,3 +627,25 @@ TEST(PdrOffline, OutputErrorsNameTheFileAndFail) {
   EXPECT_NE(err.find("writing " + dir + "/steps.csv failed"), std::string::npos) << err;
   std::filesystem::remove(dir + "/steps.csv");
 }
+
+// A folder given as the bag (or as a .bt map): our wording, naming the path, not rosbag's
+// ("Error opening file") or octomap's.
+TEST(PdrOffline, AFolderGivenAsTheBagOrTheMapIsNamedAsOne) {
+  const std::string folder = ::testing::TempDir() + "pdr_offline_folder.bag";
+  const std::string map = ::testing::TempDir() + "pdr_offline_folder.bt";
+  std::filesystem::create_directories(folder);
+  std::filesystem::create_directories(map);
+  std::string err;
+  EXPECT_EQ(runCapturingErrors("--input " + folder + " --out " + ::testing::TempDir() + "x", &err),
+            1);
+  EXPECT_NE(err.find(folder + ": is a folder, not a bag file"), std::string::npos) << err;
+  int expected = 0;
+  const std::string csv = corridorWalkCsv(&expected);
+  EXPECT_EQ(runCapturingErrors("--input " + csv + " --out " + ::testing::TempDir() +
+                                   "pdr_offline_folder_map --map " + map,
+                               &err),
+            1);
+  EXPECT_NE(err.find(map + ": is a folder, not an OctoMap file"), std::string::npos) << err;
+  std::filesystem::remove_all(folder);
+  std::filesystem::remove_all(map);
+}

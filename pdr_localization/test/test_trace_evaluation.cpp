@@ -53,6 +53,33 @@ TEST(TraceEvaluation, StepCsvColumnsByNameAndErrorsWithLineAndColumn) {
             std::string::npos);
 }
 
+// A step or waypoint CSV cut inside its last number (the last line without a line end): a
+// malformed remnant ("1e", "-", "1.") is an error naming the file, line and column and saying
+// the line had no end; a well-formed one is read (a cut cannot be told from a whole number
+// then). "1." and hexadecimal, which std::strtod takes, are refused on any line.
+TEST(TraceEvaluation, CsvCutInsideItsLastNumber) {
+  TempDir dir;
+  for (const char* cut : {"1e", "1e+", "-", "1.", "."}) {
+    writeText(dir.file("cut.csv"), std::string("t,x,y\n1,0.5,0.25\n2,0.75,") + cut);
+    const std::string e = errorOf([&] { io::readWaypointCsv(dir.file("cut.csv")); });
+    EXPECT_EQ(e, dir.file("cut.csv") + ": line 3, column 'y': '" + cut +
+                     "' is not a finite number (the last line, without a line end: is the file "
+                     "cut short?)")
+        << cut;
+  }
+  for (const char* odd : {"1.", "0x1p1"}) {
+    writeText(dir.file("odd.csv"), std::string("t,length,heading\n1,") + odd + ",0\n2,0.7,0\n");
+    const std::string e = errorOf([&] { io::readStepCsv(dir.file("odd.csv")); });
+    EXPECT_EQ(
+        e, dir.file("odd.csv") + ": line 2, column 'length': '" + odd + "' is not a finite number")
+        << odd;
+  }
+  writeText(dir.file("whole.csv"), "t,x,y\n1,0.5,0.25\n2,0.75,0.12");
+  const auto wps = io::readWaypointCsv(dir.file("whole.csv"));
+  ASSERT_EQ(wps.size(), 2u);
+  EXPECT_DOUBLE_EQ(wps[1].y, 0.12);
+}
+
 // A column named twice is refused (which one holds the values?); a byte-order mark before the
 // header (a spreadsheet's "CSV UTF-8") is not part of the first name; a folder is named as one.
 TEST(TraceEvaluation, CsvHeaderWithARepeatedColumnABomOrAFolder) {

@@ -14,6 +14,7 @@
 #include <map>
 #include <set>
 
+#include "pdr_driver/ros/bag_input.h"
 #include "pdr_localization/ros/conversions.h"
 
 namespace pdr_launch {
@@ -48,7 +49,7 @@ bool splitTopic(const std::string& topic, std::string& ns, std::string& suffix) 
 ReportData readReportBag(const std::string& path, const std::string& ns_wanted) {
   rosbag::Bag bag;
   try {
-    bag.open(path, rosbag::bagmode::Read);
+    pdr_driver::openBagForReading(bag, path);
   } catch (const rosbag::BagException& e) {
     throw ReportInputError(path + ": cannot read the bag: " + e.what());
   }

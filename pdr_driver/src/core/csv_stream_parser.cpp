@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "pdr_driver/csv_units.h"
+#include "pdr_driver/decimal_number.h"
 
 namespace pdr_driver {
 
@@ -94,7 +95,7 @@ bool parseCsvSampleLine(const std::string& line, ImuSample& s, std::string& erro
     char* end = nullptr;
     errno = 0;
     v[k] = std::strtod(f.c_str(), &end);
-    if (f.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v[k])) {
+    if (!isDecimalNumber(f) || *end != '\0' || errno == ERANGE || !std::isfinite(v[k])) {
       error = "field " + std::to_string(i + 1) + " (" + kCsvFieldNames[k] + ") '" + f +
               "' is not a finite number";
       return false;

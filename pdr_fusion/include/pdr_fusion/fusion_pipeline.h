@@ -178,6 +178,13 @@ class FusionPipeline {
   // forward_axis_auto: whether the estimate has been taken, and the time of the sample it was.
   bool forwardAxisLocked() const { return locked_; }
   double forwardAxisLockTime() const { return lock_time_; }
+  // The step detector's method in use: config().steps.method, except under forward_axis_auto
+  // until the switch at the first rest after the lock (vertical_acceleration).
+  StepMethod activeStepMethod() const {
+    return config_.forward_axis_auto && (!locked_ || switch_pending_)
+               ? StepMethod::VerticalAcceleration
+               : config_.steps.method;
+  }
   // True when the forward axis was (nearly) vertical at initialisation: walking heading unusable.
   bool forwardAxisDegenerate() const { return forward_degenerate_; }
 

@@ -127,6 +127,7 @@ void StepRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   stat.add("steps", c.steps);
   stat.add("steps with the field direction (imu/mag)", steps_with_field_);
   stat.add("method", toString(pipeline_->config().steps.method));
+  stat.add("method in use", toString(pipeline_->activeStepMethod()));
   stat.add("placement", toString(pipeline_->config().placement));
   stat.add("forward axis from the walk", pipeline_->forwardAxisState());
   stat.add("message pool misses", float_pool_.misses());

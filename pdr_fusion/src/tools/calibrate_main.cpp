@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "pdr_driver/command_line.h"
+#include "pdr_driver/ros/bag_input.h"
 #include "pdr_fusion/calibration/calibration_io.h"
 #include "pdr_fusion/calibration/gyro_calibration.h"
 #include "pdr_fusion/calibration/norm_error_plot.h"
@@ -53,7 +54,8 @@ int fail(const pc::CalibrationError& e) {
 pc::Outcome<pc::ImuRecording> readBag(const std::string& path) {
   pc::ImuRecording rec;
   try {
-    rosbag::Bag bag(path, rosbag::bagmode::Read);
+    rosbag::Bag bag;
+    pdr_driver::openBagForReading(bag, path);
     rosbag::View view(
         bag, rosbag::TopicQuery(std::vector<std::string>{"imu/data_raw", "/imu/data_raw"}));
     for (const rosbag::MessageInstance& m : view) {

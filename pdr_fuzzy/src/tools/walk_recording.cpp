@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "pdr_driver/recording_readers.h"
+#include "pdr_driver/ros/bag_input.h"
 
 namespace pdr_fuzzy {
 namespace tools {
@@ -121,7 +122,7 @@ Recording readCsv(const std::string& path, double distance, const RecordingOptio
 Recording readBag(const std::string& path, double distance, const RecordingOptions& options) {
   rosbag::Bag bag;
   try {
-    bag.open(path, rosbag::bagmode::Read);
+    pdr_driver::openBagForReading(bag, path);
   } catch (const rosbag::BagException& e) {
     throw std::runtime_error(path + ": cannot open as a bag: " + e.what());
   }

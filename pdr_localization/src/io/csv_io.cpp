@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "pdr_driver/decimal_number.h"
 #include "pdr_localization/io/map_io.h"
 
 namespace pdr_localization {
@@ -64,6 +65,9 @@ std::vector<std::vector<double>> readColumns(const std::string& path,
   double last_t = -INFINITY;
   while (std::getline(in, line)) {
     ++line_no;
+    // getline stopped at the end of the file, not at a line end: an error there says so.
+    const std::string cut =
+        in.eof() ? " (the last line, without a line end: is the file cut short?)" : "";
     if (line.empty() || line == "\r") continue;
     const auto cells = splitCsv(line);
     std::vector<double> row;
@@ -74,11 +78,13 @@ std::vector<std::vector<double>> readColumns(const std::string& path,
       }
       const std::string where =
           path + ": line " + std::to_string(line_no) + ", column '" + names[c] + "'";
-      if (cols[c] >= static_cast<int>(cells.size())) throw MapError(where + ": missing value");
-      char* end = nullptr;
-      const double v = std::strtod(cells[cols[c]].c_str(), &end);
-      if (cells[cols[c]].empty() || *end != '\0' || !std::isfinite(v)) {
-        throw MapError(where + ": '" + cells[cols[c]] + "' is not a finite number");
+      if (cols[c] >= static_cast<int>(cells.size()))
+        throw MapError(where + ": missing value" + cut);
+      // The syntax of pdr_driver/decimal_number.h: not "1.", hexadecimal, inf or nan.
+      const std::string& cell = cells[cols[c]];
+      const double v = std::strtod(cell.c_str(), nullptr);
+      if (!pdr_driver::isDecimalNumber(cell) || !std::isfinite(v)) {
+        throw MapError(where + ": '" + cell + "' is not a finite number" + cut);
       }
       row.push_back(v);
     }

@@ -2,6 +2,7 @@
 #include <octomap/OcTree.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 
@@ -21,6 +22,9 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 }
 
 std::unique_ptr<octomap::OcTree> readTree(const std::string& path) {
+  // A folder opens as a stream on Linux; octomap's reader would then print its own complaint.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) fail(path, "is a folder, not an OctoMap file");
   {
     std::ifstream probe(path);
     if (!probe) fail(path, "cannot open OctoMap file");

@@ -42,6 +42,7 @@
 
 #include "pdr_driver/command_line.h"
 #include "pdr_driver/recording_readers.h"
+#include "pdr_driver/ros/bag_input.h"
 #include "pdr_fusion/calibration/calibration_io.h"
 #include "pdr_fusion/config_error.h"
 #include "pdr_fusion/ros/imu_mag_sync.h"
@@ -481,7 +482,7 @@ std::size_t readInput(
   } else {
     rosbag::Bag in;
     try {
-      in.open(o.input, rosbag::bagmode::Read);
+      pdr_driver::openBagForReading(in, o.input);
     } catch (const rosbag::BagException& e) {
       throw std::runtime_error(o.input + ": " + e.what());
     }

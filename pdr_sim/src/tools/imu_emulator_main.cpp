@@ -15,6 +15,7 @@
 #include <string>
 
 #include "pdr_driver/command_line.h"
+#include "pdr_driver/ros/bag_input.h"
 #include "pdr_driver/transport.h"
 #include "pdr_sim/emulator/emulator_link.h"
 #include "pdr_sim/emulator/fault_injector.h"
@@ -44,7 +45,7 @@ void onSignal(int) { g_stop = 1; }
 std::vector<pdr_sim::ImuSample> readBag(const std::string& path) {
   rosbag::Bag bag;
   try {
-    bag.open(path, rosbag::bagmode::Read);
+    pdr_driver::openBagForReading(bag, path);
   } catch (const rosbag::BagException& e) {
     throw std::runtime_error(path + ": cannot read the bag: " + e.what());
   }

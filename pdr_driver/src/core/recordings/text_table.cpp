@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <sstream>
 
+#include "pdr_driver/decimal_number.h"
+
 namespace pdr_driver {
 namespace text {
 namespace {
@@ -71,7 +73,7 @@ std::vector<std::string> split(const std::string& line, bool comma) {
 }
 
 bool toDouble(const std::string& s, double& v) {
-  if (s.empty()) return false;
+  if (!isDecimalNumber(s)) return false;
   char* end = nullptr;
   errno = 0;
   v = std::strtod(s.c_str(), &end);
@@ -97,6 +99,8 @@ bool DataRows::next() {
   std::string line;
   while (std::getline(in_, line)) {
     ++r_.lines;
+    // getline stopped at the end of the file, not at a line end.
+    unterminated_ = in_.eof();
     const std::string t = trim(line);
     if (t.empty()) {
       ++r_.blank_lines;
@@ -117,7 +121,8 @@ bool DataRows::get(const std::string& column, double& v) {
 }
 
 bool DataRows::fail(const std::string& message) {
-  r_.error = where(path_, r_.lines) + message;
+  r_.error = where(path_, r_.lines) + message +
+             (unterminated_ ? " (the last line, without a line end: is the file cut short?)" : "");
   return false;
 }
 

@@ -21,7 +21,8 @@ std::string trim(const std::string& s);
 // separated by white space.
 std::vector<std::string> split(const std::string& line, bool comma);
 
-// A whole field as a finite double.
+// A whole field as a finite double, in the syntax of pdr_driver/decimal_number.h (not "1.",
+// hexadecimal, inf or nan, which std::strtod takes).
 bool toDouble(const std::string& s, double& v);
 
 // "<path>:<line>: ", the prefix of an error about that line.
@@ -38,7 +39,9 @@ std::string withoutBom(const std::string& line);
 
 // The data rows of a table below its header: blank lines are counted and skipped, every row
 // must have the header's width, and fields are read by column name. Every error names the
-// file, the line and the column, and is left in the ReadResult.
+// file, the line and the column, and is left in the ReadResult; an error on a last line without
+// a line end says so (a file cut in its last number: "1e", "-", "1." are refused; a cut that
+// leaves a well-formed number, "0.12" of "0.123456", cannot be seen).
 class DataRows {
  public:
   DataRows(std::istream& in, const std::string& path, const std::vector<std::string>& header,
@@ -68,6 +71,7 @@ class DataRows {
   const bool comma_;
   ReadResult& r_;
   std::vector<std::string> fields_;
+  bool unterminated_ = false;  // the current line ended at the end of the file
 };
 
 }  // namespace text
