@@ -107,10 +107,6 @@ TEST(CalibrateToolBag, TurntableGyroFromABag) {
   std::remove(yaml.c_str());
 }
 
-}  // namespace
-}  // namespace calibration
-}  // namespace pdr_fusion
-
 // A folder given as the bag: named as one (rosbag's wording, "Error opening file", is not).
 TEST(CalibrateToolBag, AFolderGivenAsTheBagIsNamedAsOne) {
   const std::string folder = ::testing::TempDir() + "pdr_calibrate_folder.bag";
@@ -124,3 +120,7 @@ TEST(CalibrateToolBag, AFolderGivenAsTheBagIsNamedAsOne) {
   EXPECT_NE(out.find(folder + ": is a folder, not a bag file"), std::string::npos) << out;
   std::filesystem::remove(folder);
 }
+
+}  // namespace
+}  // namespace calibration
+}  // namespace pdr_fusion

@@ -37,6 +37,7 @@ constexpr double kDeg = 180.0 / M_PI;
 constexpr double kAxisToleranceDeg = 5.0;
 constexpr int kStepTolerancePerLeg = 1;
 constexpr double kMinStepInterval = 0.25;  // steps/min_step_interval, the nodes' default
+constexpr double kMaxStepInterval = 2.0;   // steps/max_step_interval, the nodes' default
 constexpr double kDiagnosticPeriod = 0.5;  // as the launch file sets it
 
 struct Report {
@@ -251,8 +252,16 @@ TEST_F(ForwardAxisAutoNodes, LocksOnTheTurnedAxisSwitchesAtTheStopAndWarnsWhenCo
     ASSERT_FALSE(std::isnan(first_forward)) << "the forward-velocity detector never took over";
     std::printf("[ FIGURE ] detector switched (reported) %.1f s into the %.1f s stop\n",
                 first_forward - stop_begin_, stop_end_ - stop_begin_);
-    // At rest: no step for max_step_interval (2 s) after the last one; reported within a period.
-    EXPECT_GT(first_forward, stop_begin_ + 1.5);
+    // At rest: no step for max_step_interval (2 s) after the detector's last step of the first
+    // leg (a report is stamped at or after the switch), and before the walk goes on (reported
+    // within a diagnostic period).
+    double last_leg1 = NAN;
+    for (const auto& e : steps_["auto"]) {
+      if (e.header.stamp.toSec() < 0.5 * (stop_begin_ + stop_end_))
+        last_leg1 = e.header.stamp.toSec();
+    }
+    ASSERT_FALSE(std::isnan(last_leg1));
+    EXPECT_GE(first_forward, last_leg1 + kMaxStepInterval);
     EXPECT_LT(first_forward, stop_end_ + kDiagnosticPeriod + 0.1);
   }
 
@@ -311,7 +320,9 @@ TEST_F(ForwardAxisAutoNodes, LocksOnTheTurnedAxisSwitchesAtTheStopAndWarnsWhenCo
       const bool warn = x.status.level == DiagnosticStatus::WARN &&
                         contains(x.status.message, "is the sensor mounted as configured?");
       // Never before the estimate is known.
-      if (!now_known) EXPECT_FALSE(warn) << name << " at " << x.stamp << ": " << x.status.message;
+      if (!now_known) {
+        EXPECT_FALSE(warn) << name << " at " << x.stamp << ": " << x.status.message;
+      }
       known = known || now_known;
       if (!warn) continue;
       warned = true;
