@@ -67,6 +67,18 @@ double angleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b)) * kDeg;
 }
 
+void setVector(geometry_msgs::Vector3& out, const Eigen::Vector3d& v) {
+  out.x = v.x();
+  out.y = v.y();
+  out.z = v.z();
+}
+
+rosgraph_msgs::Clock clockAt(const ros::Time& t) {
+  rosgraph_msgs::Clock c;
+  c.clock = t;
+  return c;
+}
+
 pdr_sim::Scenario walkWithAStop() {
   pdr_sim::Scenario sc;  // waist, 10 deg of forward tilt, the paper's sensor errors
   sc.name = "forward_axis_auto";
@@ -145,22 +157,14 @@ class ForwardAxisAutoNodes : public ::testing::Test {
 
     for (const pdr_sim::ImuSample& s : sim_.samples) {
       const ros::Time stamp(sc_.start_time + s.t);
-      rosgraph_msgs::Clock c;
-      c.clock = stamp;
-      clock.publish(c);
+      clock.publish(clockAt(stamp));
       sensor_msgs::Imu m;
       m.header.stamp = stamp;
       m.header.frame_id = "imu_link";
       m.orientation_covariance[0] = -1.0;
       // The calibrated module's output: the simulated errors removed with the true model.
-      const Eigen::Vector3d a = sc_.sensor.accel.model.correct(s.accel);
-      const Eigen::Vector3d g = sc_.sensor.gyro.model.correct(s.gyro);
-      m.linear_acceleration.x = a.x();
-      m.linear_acceleration.y = a.y();
-      m.linear_acceleration.z = a.z();
-      m.angular_velocity.x = g.x();
-      m.angular_velocity.y = g.y();
-      m.angular_velocity.z = g.z();
+      setVector(m.linear_acceleration, sc_.sensor.accel.model.correct(s.accel));
+      setVector(m.angular_velocity, sc_.sensor.gyro.model.correct(s.gyro));
       for (auto& p : pubs) p.publish(m);
       ros::WallDuration(0.0015).sleep();  // ~6x real time
       ros::spinOnce();
