@@ -9,7 +9,8 @@
 // the test itself received on those topics: each report of the second pass has a window inside
 // the second pass holding as many messages as the test saw in it (a still IMU: imu/data from the
 // new pass's initialisation on, no steps). A window reaching back into the first pass would have
-// a negative duration and a negative rate ("Frequency too low").
+// a negative duration and a negative rate ("Frequency too low"). The first pass's reports are
+// checked in the same way: a window from the nodes' construction (sim time 0) would span 1000 s.
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <gtest/gtest.h>
 #include <pdr_msgs/StepEvent.h>
@@ -105,14 +106,16 @@ class DiagnosticsTimeJump : public ::testing::Test {
 
   ros::NodeHandle nh_;
   ros::AsyncSpinner spinner_{1};
-  // The rate reports of the first pass's end and the second pass, against the messages seen.
-  void checkRateReports(double jump_to) {
+  // The rate reports of the pass that began at `pass_start` (stamped up to `pass_end`), against
+  // the messages seen: the windows lie inside the pass. For the first pass, the nodes were
+  // constructed at t = 0 (no /clock yet): a window from construction would span 1000 s.
+  void checkRateReports(double pass_start, double pass_end) {
     std::lock_guard<std::mutex> l(mutex_);
     for (const auto& task : kRateTasks) {
       const std::vector<double>& got = received_[task.second];
       std::size_t after = 0;
       for (const RateReport& r : reports_[task.first]) {
-        if (r.stamp < jump_to || r.stamp > 500.0) continue;  // the first pass
+        if (r.stamp < pass_start || r.stamp > pass_end) continue;  // the other pass
         ++after;
         // Messages stamped inside the report's window (the node's clock and the samples' stamps
         // are the same numbers here, give or take a sample in flight).
@@ -126,11 +129,18 @@ class DiagnosticsTimeJump : public ::testing::Test {
             r.window != 0.0 ? r.events / r.window : 0.0, r.level, task.second.c_str(),
             static_cast<long>(in_window));
         EXPECT_GT(r.window, 0.0) << task.first << ", report at " << r.stamp << " s";
-        EXPECT_GE(r.stamp - r.window, jump_to - 0.05)
-            << task.first << ", report at " << r.stamp << " s: its window reaches before the jump";
+        EXPECT_GE(r.stamp - r.window, pass_start - 0.05)
+            << task.first << ", report at " << r.stamp
+            << " s: its window reaches before the pass began";
         EXPECT_NEAR(r.events, in_window, 3) << task.first << ", report at " << r.stamp << " s";
+        // The IMU lies still: standing is no fault of step_node's (no "No events recorded").
+        if (task.second == "pdr/step_events") {
+          EXPECT_EQ(r.level, diagnostic_msgs::DiagnosticStatus::OK)
+              << task.first << ", report at " << r.stamp << " s";
+        }
       }
-      EXPECT_GE(after, 4u) << task.first << ": too few rate reports after the jump";
+      EXPECT_GE(after, 4u) << task.first << ": too few rate reports in the pass from " << pass_start
+                           << " s";
     }
   }
 
@@ -159,7 +169,8 @@ TEST_F(DiagnosticsTimeJump, EveryNodeGoesOnPublishingAfterTheClockWentBack) {
     EXPECT_TRUE(t >= 100.0 && t < 105.0)
         << node << ": newest diagnostics stamped " << t << " s, none after the clock went back";
   }
-  checkRateReports(100.0);
+  checkRateReports(1000.0, 1005.0);
+  checkRateReports(100.0, 105.0);
 }
 
 }  // namespace

@@ -33,8 +33,9 @@ AttitudeRos::AttitudeRos(ros::NodeHandle nh, ros::NodeHandle pnh)
       nh_.advertise<sensor_msgs::Imu>("imu/data", 50), updater_,
       diagnostic_updater::FrequencyStatusParam(&min_freq_, &max_freq_, 0.1, 10),
       diagnostic_updater::TimeStampStatusParam(-1.0, 1.0));
-  // Time went back (a bag that loops): the rate window restarts instead of spanning the jump.
-  updater_.onTimeJump([this] { imu_pub_->clear_window(); });
+  // The rate window starts with the first data and restarts when time went back (a bag that
+  // loops) instead of spanning the jump.
+  updater_.onWindowRestart([this] { imu_pub_->clear_window(); });
   heading_pub_ = nh_.advertise<std_msgs::Float64>("imu/heading", 50);
   calibration_pub_ = nh_.advertise<pdr_msgs::ImuCalibration>("imu/calibration", 1, true);
   publishCalibration();

@@ -43,11 +43,10 @@ StepRos::StepRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   step_pub_ = nh_.advertise<pdr_msgs::StepEvent>("pdr/step_events", 50);
   moving_pub_ = nh_.advertise<std_msgs::Float64>("pdr/moving_index", 50);
   velocity_pub_ = nh_.advertise<std_msgs::Float64>("pdr/forward_velocity", 50);
-  step_freq_ = std::make_unique<diagnostic_updater::HeaderlessTopicDiagnostic>(
-      "pdr/step_events", updater_,
-      diagnostic_updater::FrequencyStatusParam(&min_freq_, &max_freq_, 0.0, 10));
-  // Time went back (a bag that loops): the rate window restarts instead of spanning the jump.
-  updater_.onTimeJump([this] { step_freq_->clear_window(); });
+  updater_.add(step_rate_);
+  // The rate window starts with the first data and restarts when time went back (a bag that
+  // loops) instead of spanning the jump.
+  updater_.onWindowRestart([this] { step_rate_.clear_window(); });
   updater_.add("steps", this, &StepRos::diagnose);
   sub_ = nh_.subscribe("imu/data", 200, &ImuMagSync::addImu, &sync_);
   mag_sub_ = nh_.subscribe("imu/mag", 200, &ImuMagSync::addMag, &sync_);
@@ -87,7 +86,7 @@ void StepRos::onImu(const sensor_msgs::Imu::ConstPtr& msg,
       if (std::isfinite(e.field_yaw)) ++steps_with_field_;
       // A few per second: a fresh message each, shared with the subscribers.
       step_pub_.publish(boost::make_shared<pdr_msgs::StepEvent>(toMsg(e, msg->header.frame_id)));
-      step_freq_->tick();
+      step_rate_.tick();
     }
     if (moving_pub_.getNumSubscribers() > 0) {
       const std_msgs::Float64::Ptr m = float_pool_.acquire();

@@ -9,9 +9,14 @@
 // DiagnosedPublisher) measures over its last publications' times: after a jump back its window
 // would reach into the old pass, a negative duration and a negative rate for as many
 // publications as the window holds. A node registers such a task's clear_window() with
-// onTimeJump(): the windows then restart at the jump, and the next publication comes one
+// onWindowRestart(): the windows then restart at the jump, and the next publication comes one
 // ~diagnostic_period later, with that much of the new pass in the windows. Without a registered
 // reset the diagnostics go out at once after the jump.
+// The same resets run at the first update() with a non-zero ROS time (a node calls update() from
+// its data callback), and the first publication comes a period later: a window starts when the
+// data does, not when the node was constructed, which with use_sim_time is t = 0 before the
+// first /clock (the first reports of a bag starting at 1000 s measured a rate over 1000 s) and
+// without it any wait for the data.
 #pragma once
 
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -27,18 +32,21 @@ class DiagnosticsUpdater : public diagnostic_updater::Updater {
  public:
   using diagnostic_updater::Updater::Updater;
 
-  // Called when update() sees ROS time gone back, before anything is published.
-  void onTimeJump(std::function<void()> reset) { resets_.push_back(std::move(reset)); }
+  // Called at the first update() with a non-zero time and when update() sees ROS time gone
+  // back, before anything is published.
+  void onWindowRestart(std::function<void()> reset) { resets_.push_back(std::move(reset)); }
 
   // As Updater::update (at most once per ~diagnostic_period), and after time went back: at once,
-  // or one period later when rate windows were restarted.
+  // or one period later when rate windows were restarted (as at the first data).
   void update() {
     const ros::Time now = ros::Time::now();
-    if (now < last_call_) {
+    const bool first_data = !started_ && !now.isZero() && !resets_.empty();
+    if (first_data || now < last_call_) {
       for (const auto& reset : resets_) reset();
       resume_pending_ = true;
       resume_at_ = resets_.empty() ? now : now + ros::Duration(getPeriod());
     }
+    started_ = started_ || !now.isZero();
     last_call_ = now;
     if (!resume_pending_) {
       diagnostic_updater::Updater::update();
@@ -51,7 +59,8 @@ class DiagnosticsUpdater : public diagnostic_updater::Updater {
  private:
   std::vector<std::function<void()>> resets_;
   ros::Time last_call_;
-  bool resume_pending_ = false;  // time went back: publish at resume_at_
+  bool started_ = false;         // update() has seen a non-zero time
+  bool resume_pending_ = false;  // first data or time went back: publish at resume_at_
   ros::Time resume_at_;
 };
 

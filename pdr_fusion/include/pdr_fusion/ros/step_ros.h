@@ -12,7 +12,6 @@
 #pragma once
 
 #include <diagnostic_updater/diagnostic_updater.h>
-#include <diagnostic_updater/publisher.h>
 #include <pdr_msgs/StepEvent.h>
 #include <ros/ros.h>
 #include <sensor_msgs/Imu.h>
@@ -25,6 +24,7 @@
 #include "pdr_driver/ros/message_pool.h"
 #include "pdr_fusion/fusion_pipeline.h"
 #include "pdr_fusion/ros/imu_mag_sync.h"
+#include "pdr_fusion/ros/step_rate_task.h"
 
 namespace pdr_fusion {
 namespace ros_layer {
@@ -47,9 +47,9 @@ class StepRos {
   ImuMagSync sync_{[this](const sensor_msgs::Imu::ConstPtr& m,
                           const std::optional<Eigen::Vector3d>& mag) { onImu(m, mag); }};
   ros::Publisher moving_pub_, velocity_pub_;
+  // Before updater_, which holds it.
+  StepRateTask step_rate_{"pdr/step_events topic status", 5.0};  // at most 5 steps/s
   pdr_driver::DiagnosticsUpdater updater_;  // also updates after time went back
-  double min_freq_ = 0.0, max_freq_ = 5.0;  // steps per second
-  std::unique_ptr<diagnostic_updater::HeaderlessTopicDiagnostic> step_freq_;
   ros::Publisher step_pub_;
   pdr_driver::MessagePool<std_msgs::Float64> float_pool_;
   double heading_invalid_variance_ = 1e5;
