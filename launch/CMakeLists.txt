@@ -56,6 +56,8 @@ if(CATKIN_ENABLE_TESTING)
   roslaunch_add_file_check(record.launch bag:=walk.bag)
   roslaunch_add_file_check(replay.launch bag:=walk.bag)
   roslaunch_add_file_check(replay.launch bag:=walk.bag rerun:=true)
+  roslaunch_add_file_check(pdr.launch building:=building.yaml)
+  roslaunch_add_file_check(replay.launch bag:=walk.bag rerun:=true building:=building.yaml)
   # rviz with launch/pdr.rviz under Xvfb (scripts/test.sh starts it and sets DISPLAY): the map
   # and a path are drawn.
   add_rostest_gtest(test_rviz_screenshot test/rviz_screenshot.test test/test_rviz_screenshot.cpp)
@@ -77,6 +79,10 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/two_walkers.test DEPENDENCIES test_demo_end_to_end)
   # The driver and the pipeline advertising distinct addresses (ROS_IP), as on two machines.
   add_rostest(test/split_machines.test)
+  # pipeline.launch with building:= against pdr_offline with the same constants as options and
+  # with --building (pdr_localization's test_offline_equals_live, ~building).
+  add_rostest(test/offline_equals_live_building.test DEPENDENCIES test_offline_equals_live
+    static_transform)
 
   add_rostest_gtest(test_rviz_markers test/rviz_markers.test test/test_rviz_markers.cpp)
   target_include_directories(test_rviz_markers PRIVATE ${catkin_INCLUDE_DIRS})

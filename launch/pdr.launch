@@ -7,11 +7,14 @@
   <arg name="frame_prefix" default=""/>
   <arg name="port" default="/dev/rfcomm0"/>          <!-- or serial://, rfcomm://MAC/1, tcp://host:port -->
   <arg name="protocol" default="witmotion"/>         <!-- witmotion | pdr | csv -->
-  <arg name="placement" default="waist"/>            <!-- waist | handheld -->
+  <!-- pdr fit-building's building.yaml: placement, step method, step model and constant, the
+       magnetic start heading, start-heading prior and field observation (pipeline.launch) -->
+  <arg name="building" default=""/>
+  <arg name="placement" default="$(eval '' if building else 'waist')"/>  <!-- waist | handheld -->
   <arg name="calibration" default=""/>               <!-- pdr calibrate's YAML (accel + gyro) -->
-  <arg name="walker_height" default="1.75"/>         <!-- [m] -->
+  <arg name="walker_height" default="$(eval '' if building else '1.75')"/>  <!-- [m] -->
   <!-- fuzzy | weinberg | kim | constant | height; handheld: height (the fuzzy base reads a pelvis sensor) -->
-  <arg name="step_model" default="$(eval 'height' if placement == 'handheld' else 'fuzzy')"/>
+  <arg name="step_model" default="$(eval '' if building else 'height' if placement == 'handheld' else 'fuzzy')"/>
   <arg name="rule_base" default=""/>                 <!-- your tuned base (pdr tune-step-length) -->
   <arg name="map" default="$(dirname)/../maps/exhibition_hall.yaml"/>
   <arg name="floor_bounds" default="[0.0, 2.0]"/>       <!-- OctoMap maps: floor heights [m] -->

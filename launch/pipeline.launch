@@ -6,10 +6,16 @@
   <arg name="driver" default="true"/>              <!-- false: imu/data_raw comes from a bag -->
   <arg name="port" default="/dev/rfcomm0"/>
   <arg name="protocol" default="witmotion"/>
-  <arg name="placement" default="waist"/>
+  <!-- pdr fit-building's building.yaml: its placement, step method, step model and constant,
+       magnetic start heading, start-heading prior and field observation, read by the nodes
+       themselves (~building_file). Without it placement, walker_height and step_model default
+       to waist, 1.75 and fuzzy (handheld: height); with it they are left to the file, and one
+       given that says otherwise stops the node naming both. -->
+  <arg name="building" default=""/>
+  <arg name="placement" default="$(eval '' if building else 'waist')"/>
   <arg name="calibration" default=""/>            <!-- pdr_calibrate's YAML; empty: none -->
-  <arg name="walker_height" default="1.75"/>
-  <arg name="step_model" default="$(eval 'height' if placement == 'handheld' else 'fuzzy')"/>
+  <arg name="walker_height" default="$(eval '' if building else '1.75')"/>
+  <arg name="step_model" default="$(eval '' if building else 'height' if placement == 'handheld' else 'fuzzy')"/>
   <arg name="rule_base" default=""/>
   <arg name="map" default="$(dirname)/../maps/exhibition_hall.yaml"/>
   <!-- OctoMap buildings (.bt/.ot): the floors' height bounds [m] and the floor to start on (the
@@ -89,7 +95,13 @@
     <param name="frame_id" value="$(arg frame_prefix)imu_link"/>
     <param name="expected_rate" value="100.0"/>
   </group>
-  <param name="attitude/placement" value="$(arg placement)"/>
+  <group unless="$(eval building == '')">
+    <param name="attitude/building_file" value="$(arg building)"/>
+    <param name="steps/building_file" value="$(arg building)"/>
+    <param name="step_length/building_file" value="$(arg building)"/>
+    <param name="particle_filter/building_file" value="$(arg building)"/>
+  </group>
+  <param name="attitude/placement" value="$(arg placement)" unless="$(eval placement == '')"/>
   <param name="attitude/calibration_file" value="$(arg calibration)"
          unless="$(eval calibration == '')"/>
   <group ns="attitude/heading" if="$(arg magnetic_heading)">
@@ -97,10 +109,10 @@
     <param name="mag_initial_yaw" value="true"/>
     <param name="mag_gain" value="0.0"/>  <!-- the start only: pulling along the walk did not help -->
   </group>
-  <param name="steps/placement" value="$(arg placement)"/>
+  <param name="steps/placement" value="$(arg placement)" unless="$(eval placement == '')"/>
   <group ns="step_length">
-    <param name="model" value="$(arg step_model)"/>
-    <param name="walker_height" value="$(arg walker_height)"/>
+    <param name="model" value="$(arg step_model)" unless="$(eval step_model == '')"/>
+    <param name="walker_height" value="$(arg walker_height)" unless="$(eval walker_height == '')"/>
     <param name="rule_base" value="$(arg rule_base)" unless="$(eval rule_base == '')"/>
   </group>
   <group ns="dead_reckoning">

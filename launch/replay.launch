@@ -7,9 +7,10 @@
   <arg name="rerun" default="false"/>
   <arg name="rate" default="1.0"/>
   <arg name="rviz" default="true"/>
-  <arg name="placement" default="waist"/>
+  <arg name="building" default=""/>  <!-- rerun: pdr fit-building's building.yaml (pipeline.launch) -->
+  <arg name="placement" default="$(eval '' if building else 'waist')"/>
   <arg name="calibration" default=""/>
-  <arg name="walker_height" default="1.75"/>
+  <arg name="walker_height" default="$(eval '' if building else '1.75')"/>
   <arg name="map" default="$(dirname)/../maps/exhibition_hall.yaml"/>
   <arg name="initial_mode" default="wait"/>
   <arg name="initial_x" default="0.0"/>
@@ -28,6 +29,7 @@
           args="--clock -r $(arg rate) --topics imu/data_raw imu/mag --bags $(arg bag)"/>
     <include file="$(dirname)/pipeline.launch">
       <arg name="driver" value="false"/>
+      <arg name="building" value="$(arg building)"/>
       <arg name="placement" value="$(arg placement)"/>
       <arg name="calibration" value="$(arg calibration)"/>
       <arg name="walker_height" value="$(arg walker_height)"/>

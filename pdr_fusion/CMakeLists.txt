@@ -13,7 +13,7 @@ find_package(PNG REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES pdr_fusion_core pdr_fusion_io
+  LIBRARIES pdr_fusion_core pdr_fusion_io pdr_fusion_building pdr_fusion_building_ros
   CATKIN_DEPENDS roscpp sensor_msgs pdr_msgs pdr_driver
   DEPENDS EIGEN3)
 
@@ -59,6 +59,18 @@ add_library(pdr_fusion_io
 target_include_directories(pdr_fusion_io PUBLIC include)
 target_link_libraries(pdr_fusion_io PUBLIC pdr_fusion_core yaml-cpp PRIVATE PNG::PNG)
 
+# building.yaml (pdr_fit_building's constants of a building): read and written, and the node
+# parameters it sets; std + yaml-cpp (+ the core: the step method names), no ROS. Here, in the lowest package that every node reading
+# it depends on: the attitude and step nodes, step_length_node, the particle filter, pdr_offline.
+add_library(pdr_fusion_building src/io/building_yaml.cpp src/io/building_params.cpp)
+target_include_directories(pdr_fusion_building PUBLIC include)
+target_link_libraries(pdr_fusion_building PUBLIC pdr_fusion_core yaml-cpp)
+# ~building_file on a node's parameters (every package's ROS layer links it).
+add_library(pdr_fusion_building_ros src/ros/building_overrides.cpp)
+target_include_directories(pdr_fusion_building_ros PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(pdr_fusion_building_ros PUBLIC pdr_fusion_building ${catkin_LIBRARIES})
+add_dependencies(pdr_fusion_building_ros ${catkin_EXPORTED_TARGETS})
+
 # Thin ROS layer, the nodes, and the same classes as nodelets (pdr_fusion/AttitudeNodelet,
 # pdr_fusion/StepNodelet in nodelet_plugins.xml). The offline runner (pdr_offline) is in
 # pdr_localization, with the particle filter.
@@ -67,7 +79,8 @@ add_library(pdr_fusion_ros
   src/ros/attitude_ros.cpp
   src/ros/step_ros.cpp)
 target_include_directories(pdr_fusion_ros PUBLIC include ${catkin_INCLUDE_DIRS})
-target_link_libraries(pdr_fusion_ros PUBLIC pdr_fusion_core pdr_fusion_io ${catkin_LIBRARIES})
+target_link_libraries(pdr_fusion_ros PUBLIC pdr_fusion_core pdr_fusion_io pdr_fusion_building_ros
+  ${catkin_LIBRARIES})
 add_dependencies(pdr_fusion_ros ${catkin_EXPORTED_TARGETS})
 
 add_executable(attitude_node src/ros/attitude_node.cpp)
@@ -118,6 +131,9 @@ if(CATKIN_ENABLE_TESTING)
     target_include_directories(test_calibration_${t} PRIVATE test)
     target_compile_definitions(test_calibration_${t} PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}")
   endforeach()
+
+  catkin_add_gtest(test_building_params test/test_building_params.cpp)
+  target_link_libraries(test_building_params pdr_fusion_building gtest_main)
 
   # The calibration tool as a user runs it.
   set(PDR_CALIBRATE_EXE "${CATKIN_DEVEL_PREFIX}/lib/pdr_fusion/pdr_calibrate")

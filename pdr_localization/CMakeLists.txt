@@ -42,10 +42,10 @@ add_library(pdr_localization_io
   src/io/map_yaml.cpp
   src/io/octomap_io.cpp
   src/io/csv_io.cpp
-  src/io/trajectory_plot.cpp
-  src/io/building_yaml.cpp)
+  src/io/trajectory_plot.cpp)
 target_include_directories(pdr_localization_io PUBLIC include PRIVATE ${OCTOMAP_INCLUDE_DIRS})
-target_link_libraries(pdr_localization_io PUBLIC pdr_localization_core
+# building.yaml: pdr_fusion's reader (io/building_yaml.h names it here).
+target_link_libraries(pdr_localization_io PUBLIC pdr_localization_core ${pdr_fusion_LIBRARIES}
   PRIVATE yaml-cpp PNG::PNG ${OCTOMAP_LIBRARIES})
 
 # Thin ROS layer.
@@ -223,6 +223,15 @@ if(CATKIN_ENABLE_TESTING)
     PDR_MAPS_DIR="${PDR_PKG_REAL}/../maps")
   add_dependencies(test_offline_equals_live pdr_offline particle_filter pdr_simulate attitude_node
     step_node step_length_node ${catkin_EXPORTED_TARGETS})
+  # ~building_file on the node programs: a contradicting parameter or a bad file stops them.
+  add_rostest_gtest(test_building_file_refused test/building_file_refused.test
+    test/test_building_file_refused.cpp)
+  target_include_directories(test_building_file_refused PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_building_file_refused ${catkin_LIBRARIES})
+  target_compile_definitions(test_building_file_refused PRIVATE
+    PDR_DEVEL_LIB="${CATKIN_DEVEL_PREFIX}/lib" PDR_TEST_DATA_DIR="${PDR_PKG_REAL}/test/data")
+  add_dependencies(test_building_file_refused particle_filter attitude_node step_node
+    step_length_node ${catkin_EXPORTED_TARGETS})
   # The same with the particle filter's ~smooth: pdr/smoothed_path against smoothed.csv.
   add_rostest(test/offline_equals_live_smooth.test DEPENDENCIES test_offline_equals_live)
 endif()

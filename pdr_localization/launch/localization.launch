@@ -10,6 +10,7 @@
   <arg name="seed" default="0"/>
   <arg name="smooth" default="false" doc="also pdr/smoothed_path: the track smoothed over the walk so far"/>
   <arg name="smooth_period" default="5.0" doc="[s] of walk between the smoothed track's recomputations"/>
+  <arg name="building" default="" doc="pdr fit-building's building.yaml: the start-heading prior and field observation"/>
 
   <node pkg="pdr_localization" type="map_loader" name="map_loader">
     <param name="map_file" value="$(arg map)"/>
@@ -24,5 +25,6 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="smooth" value="$(arg smooth)"/>
     <param name="smooth_period" value="$(arg smooth_period)"/>
+    <param name="building_file" value="$(arg building)" unless="$(eval building == '')"/>
   </node>
 </launch>

@@ -137,6 +137,8 @@ TEST_F(BuildingYaml, BadInputsNameFileAndField) {
       {replace("placement: handheld", "placement: pocket"), "placement", "not waist or handheld"},
       {replace("step_model: kim", "step_model: fuzzy"), "step_model", "not kim, weinberg"},
       {replace("step_model: kim", "step_model: [kim]"), "step_model", "is not a word"},
+      {replace("step_method: vertical_acceleration", "step_method: peaks"), "step_method",
+       "= 'peaks' is not one of: forward_velocity, vertical_acceleration, combined"},
   };
   for (const Case& c : cases) {
     const std::string e = error(c.text);

@@ -15,6 +15,10 @@
 // tolerances; its stamps are the steps' through double seconds, to 1 us), the paths published
 // during the walk are the dated track so far and come at most once per ~smooth_period of step
 // time, and the service publish_smoothed_path publishes it again.
+// With the test's ~building (offline_equals_live_building.test: launch/pipeline.launch with
+// building:=, the heading unknown at the start): pdr_offline runs with ~explicit_options (the
+// file's constants written out as options) and the live steps and pose must equal that run's;
+// pdr_offline --building must give the same steps.csv and poses.csv, byte for byte.
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/Path.h>
@@ -76,19 +80,39 @@ int subscriberCount(const std::string& topic) {
 
 TEST(OfflineEqualsLive, SameStepsAndFinalPose) {
   const bool smooth = ros::NodeHandle("~").param("smooth", false);
-  // A folder per variant: the two rostests may run at once, and a run without --smooth removes
-  // the smoothed.csv the other left in a shared folder.
+  const std::string building = ros::NodeHandle("~").param("building", std::string());
+  std::string explicit_options = ros::NodeHandle("~").param("explicit_options", std::string());
+  std::replace(explicit_options.begin(), explicit_options.end(), '\n', ' ');
+  // A folder per variant: the rostests may run at once, and a run without --smooth removes the
+  // smoothed.csv the other left in a shared folder.
   const std::string dir =
-      ::testing::TempDir() + (smooth ? "offline_equals_live_smooth" : "offline_equals_live");
+      ::testing::TempDir() + (smooth             ? "offline_equals_live_smooth"
+                              : building.empty() ? "offline_equals_live"
+                                                 : "offline_equals_live_building");
   ASSERT_EQ(run("mkdir -p " + dir), 0);
   const std::string bag_path = dir + "/loop.bag";
   ASSERT_EQ(run(std::string(PDR_SIMULATE_EXE) + " --scenario loop --seed 3 --out " + bag_path), 0);
-  ASSERT_EQ(run(std::string(PDR_OFFLINE_EXE) + " --input " + bag_path + " --format bag --out " +
-                dir + "/offline --map " + PDR_MAPS_DIR +
-                "/exhibition_hall.yaml --initial-pose 20,3,1.5708 --particles 2000 --seed 7"
-                " --mag-observation 1.5708,0.5" +
-                (smooth ? " --smooth" : "")),
-            0);
+  const std::string common = std::string(PDR_OFFLINE_EXE) + " --input " + bag_path +
+                             " --format bag --map " + PDR_MAPS_DIR +
+                             "/exhibition_hall.yaml --particles 2000 --seed 7";
+  if (building.empty()) {
+    ASSERT_EQ(run(common + " --out " + dir +
+                  "/offline --initial-pose 20,3,1.5708 --mag-observation 1.5708,0.5" +
+                  (smooth ? " --smooth" : "")),
+              0);
+  } else {
+    ASSERT_FALSE(explicit_options.empty()) << "~building needs ~explicit_options";
+    ASSERT_EQ(run(common + " --out " + dir + "/offline --initial-pose 20,3 " + explicit_options),
+              0);
+    ASSERT_EQ(run(common + " --out " + dir + "/offline_building --initial-pose 20,3 --building " +
+                  building),
+              0);
+    for (const char* file : {"/steps.csv", "/poses.csv"}) {
+      EXPECT_EQ(run("cmp " + dir + "/offline" + file + " " + dir + "/offline_building" + file), 0)
+          << "pdr_offline --building " << building << " and " << explicit_options << ": " << file
+          << " differs";
+    }
+  }
   // The field direction of each offline step (steps.csv has no column for it): result.bag.
   std::vector<pdr_msgs::Step> off_bag_steps;
   {
@@ -172,9 +196,11 @@ TEST(OfflineEqualsLive, SameStepsAndFinalPose) {
   for (std::size_t k = 0; k < off_steps.size(); ++k) {
     const auto& l = live_steps[k];
     // The field points north, the walker's start heading (pi/2 in the map): 0 in the heading
-    // frame, which starts at 0, up to the gyro's drift and the field noise.
+    // frame, which starts at 0, up to the gyro's drift and the field noise. (With the building's
+    // magnetic start heading the frame is another; the offline comparison below holds.)
     EXPECT_TRUE(l.event.field_valid) << "step " << k;
-    EXPECT_NEAR(std::remainder(l.event.field_yaw, 2.0 * M_PI), 0.0, 0.2) << "step " << k;
+    if (building.empty())
+      EXPECT_NEAR(std::remainder(l.event.field_yaw, 2.0 * M_PI), 0.0, 0.2) << "step " << k;
     if (k < off_bag_steps.size()) {
       EXPECT_NEAR(l.event.field_yaw, off_bag_steps[k].event.field_yaw, 1e-10) << "step " << k;
     }
@@ -188,10 +214,10 @@ TEST(OfflineEqualsLive, SameStepsAndFinalPose) {
   const auto& fin = off_poses.back();
   const double yaw = tf2::getYaw(last_pose.pose.pose.orientation);
   std::printf(
-      "[ FIGURE ] offline vs live, loop lap seed 3, 2000 particles seed 7: %zu steps "
+      "[ FIGURE ] offline vs live%s, loop lap seed 3, 2000 particles seed 7: %zu steps "
       "each, final pose live (%.6f, %.6f) offline (%.6f, %.6f), difference %.3g m\n",
-      live_steps.size(), last_pose.pose.pose.position.x, last_pose.pose.pose.position.y, fin[1],
-      fin[2],
+      building.empty() ? "" : " (building file)", live_steps.size(), last_pose.pose.pose.position.x,
+      last_pose.pose.pose.position.y, fin[1], fin[2],
       std::hypot(last_pose.pose.pose.position.x - fin[1], last_pose.pose.pose.position.y - fin[2]));
   EXPECT_NEAR(last_pose.pose.pose.position.x, fin[1], 1e-8);
   EXPECT_NEAR(last_pose.pose.pose.position.y, fin[2], 1e-8);

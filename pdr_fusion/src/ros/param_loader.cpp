@@ -5,6 +5,7 @@
 #include "pdr_driver/ros/params.h"
 #include "pdr_fusion/calibration/calibration_io.h"
 #include "pdr_fusion/config_error.h"
+#include "pdr_fusion/ros/building_overrides.h"
 
 namespace pdr_fusion {
 namespace ros_layer {
@@ -77,9 +78,13 @@ CalibrationSource loadCalibration(const ros::NodeHandle& pnh, PipelineConfig& c)
 }  // namespace
 
 PipelineConfig loadPipelineConfig(const ros::NodeHandle& pnh, CalibrationSource* source) {
+  // ~building_file's placement, step method and magnetic start heading replace the parameters
+  // (an explicit one that says otherwise is refused there).
+  BuildingOverrides building(pnh, building::Component::Fusion);
   // The placement first: its defaults are what the other parameters override.
   std::string placement = toString(Placement::Waist);
   read(pnh, "placement", placement);
+  building.apply("placement", placement);
   PipelineConfig c = pipelineDefaults(placementFromString(placement, named(pnh, "placement")));
   AttitudeConfig& a = c.attitude;
   read(pnh, "attitude/crossover_hz", a.crossover_hz);
@@ -106,11 +111,14 @@ PipelineConfig loadPipelineConfig(const ros::NodeHandle& pnh, CalibrationSource*
   read(pnh, "heading/step_quiet_time", h.step_quiet_time);
   read(pnh, "heading/bias_confirm_time", h.bias_confirm_time);
   read(pnh, "heading/use_magnetometer", h.use_magnetometer);
+  building.apply("heading/use_magnetometer", h.use_magnetometer);
   read(pnh, "heading/mag_gain", h.mag_gain);
+  building.apply("heading/mag_gain", h.mag_gain);
   read(pnh, "heading/mag_norm_tolerance", h.mag_norm_tolerance);
   read(pnh, "heading/mag_dip_tolerance", h.mag_dip_tolerance);
   read(pnh, "heading/mag_declination", h.mag_declination);
   read(pnh, "heading/mag_initial_yaw", h.mag_initial_yaw);
+  building.apply("heading/mag_initial_yaw", h.mag_initial_yaw);
   MovingDetectorConfig& m = c.moving;
   read(pnh, "moving/window", m.window);
   read(pnh, "moving/accel_std_threshold", m.accel_std_threshold);
@@ -118,6 +126,7 @@ PipelineConfig loadPipelineConfig(const ros::NodeHandle& pnh, CalibrationSource*
   StepDetectorConfig& s = c.steps;
   std::string method = toString(s.method);
   read(pnh, "steps/method", method);
+  building.apply("steps/method", method);
   s.method = stepMethodFromString(method, named(pnh, "steps/method"));
   read(pnh, "steps/velocity_highpass_hz", s.velocity_highpass_hz);
   read(pnh, "steps/vertical_lowpass_hz", s.vertical_lowpass_hz);
@@ -161,6 +170,7 @@ PipelineConfig loadPipelineConfig(const ros::NodeHandle& pnh, CalibrationSource*
   read(pnh, "forward_estimate/turn_tolerance", f.turn_tolerance);
   read(pnh, "max_gap", c.max_gap);
   read(pnh, "tilt_sigma", c.tilt_sigma);
+  building.checkAllApplied();
   const CalibrationSource calibration_source = loadCalibration(pnh, c);
   if (source) *source = calibration_source;
   validate(c, "parameter " + pnh.getNamespace() + "/", "/");

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "pdr_driver/ros/params.h"
+#include "pdr_fusion/ros/building_overrides.h"
 #include "pdr_fuzzy/ros/conversions.h"
 
 namespace pdr_fuzzy {
@@ -24,6 +25,16 @@ StepLengthConfig readStepLengthConfig(const ros::NodeHandle& pnh) {
   c.kim_k = param(pnh, "kim_k", c.kim_k);
   c.constant_length = param(pnh, "constant_length", c.constant_length);
   c.model_std = param(pnh, "model_std", c.model_std);
+  // ~building_file's step model and constant (an explicit parameter that says otherwise is
+  // refused there).
+  pdr_fusion::ros_layer::BuildingOverrides building(pnh,
+                                                    pdr_fusion::building::Component::StepLength);
+  building.apply("model", c.model);
+  building.apply("walker_height", c.walker_height);
+  building.apply("weinberg_k", c.weinberg_k);
+  building.apply("kim_k", c.kim_k);
+  building.apply("constant_length", c.constant_length);
+  building.checkAllApplied();
   return c;
 }
 

@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "pdr_fusion/building/building_file.h"
 #include "pdr_localization/motion_model.h"
 #include "pdr_localization/trace_evaluation.h"
 
@@ -39,20 +40,8 @@ struct WalkFit {
 // Throws std::invalid_argument with fewer than 2 waypoints.
 WalkFit fitWalk(const SurveyedWalk& walk);
 
-struct BuildingConstants {
-  std::size_t walks = 0;  // walks the constants come from
-  // Start-heading prior: circular mean of the walks' rotations, their circular standard
-  // deviation sqrt(-2 ln R) (at most pi) as sigma.
-  double heading_offset_mean = 0.0, heading_offset_sigma = 0.0;  // [rad]
-  double rotation_deviation_median = 0.0;  // [rad] median |rotation - mean| over the walks
-  // The field: circular mean of the field_yaw of the walks with field steps, and their circular
-  // standard deviation. NaN when no walk carried the field.
-  double mag_north_yaw = 0.0, mag_north_spread = 0.0;  // [rad]
-  std::size_t field_walks = 0;
-  // Step-length scale: median of the walks' finite scales, and their 10th / 90th percentiles.
-  double step_scale = 0.0, step_scale_p10 = 0.0, step_scale_p90 = 0.0;
-  std::size_t scale_walks = 0;
-};
+// The constants as building.yaml holds them (pdr_fusion/building/building_file.h).
+using BuildingConstants = pdr_fusion::building::BuildingConstants;
 
 // The constants from `walks` without walk `leave_out` (-1: all of them). Throws
 // std::invalid_argument when fewer than 2 walks remain, or none with a finite scale.

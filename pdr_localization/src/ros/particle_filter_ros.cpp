@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "pdr_driver/ros/params.h"
+#include "pdr_fusion/ros/building_overrides.h"
 #include "pdr_localization/io/map_io.h"
 #include "pdr_localization/ros/conversions.h"
 #include "pdr_localization/ros/map_loader_ros.h"
@@ -45,6 +46,17 @@ ParticleFilterNodeConfig ParticleFilterNodeConfig::fromParams(const ros::NodeHan
   f.mag_observation = param<bool>(p, "mag_observation", f.mag_observation);
   f.mag_north_yaw = paramInRange(p, "mag_north_yaw", f.mag_north_yaw, -M_PI, M_PI);
   f.mag_sigma = paramInRange(p, "mag_sigma", f.mag_sigma, 1e-9, kInf);
+  // ~building_file's start-heading prior and field observation (an explicit parameter that says
+  // otherwise is refused there; the reader checked the ranges).
+  pdr_fusion::ros_layer::BuildingOverrides building(
+      p, pdr_fusion::building::Component::ParticleFilter);
+  building.apply("heading_offset_prior", f.heading_offset_prior);
+  building.apply("heading_offset_mean", f.heading_offset_mean);
+  building.apply("heading_offset_sigma", f.heading_offset_sigma);
+  building.apply("mag_observation", f.mag_observation);
+  building.apply("mag_north_yaw", f.mag_north_yaw);
+  building.apply("mag_sigma", f.mag_sigma);
+  building.checkAllApplied();
   auto& m = c.motion;
   m.length_sigma_min = paramInRange(p, "length_sigma_min", m.length_sigma_min, 1e-9, kInf);
   m.heading_sigma_min = paramInRange(p, "heading_sigma_min", m.heading_sigma_min, 1e-9, kInf);

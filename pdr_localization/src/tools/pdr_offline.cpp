@@ -42,6 +42,7 @@
 
 #include "pdr_driver/command_line.h"
 #include "pdr_driver/recording_readers.h"
+#include "pdr_fusion/building/building_params.h"
 #include "pdr_fusion/calibration/calibration_io.h"
 #include "pdr_fusion/config_error.h"
 #include "pdr_fusion/ros/imu_mag_sync.h"
@@ -182,12 +183,6 @@ void applyBuilding(Options* o, pdr_driver::CommandLine& cli) {
     std::fprintf(stderr, "pdr_offline: --building: %s\n", e.what());
     std::exit(1);
   }
-  try {
-    pdr_fusion::stepMethodFromString(b.step_method, o->building + ": field 'step_method'");
-  } catch (const pdr_fusion::ConfigError& e) {
-    std::fprintf(stderr, "pdr_offline: --building: %s\n", e.what());
-    std::exit(1);
-  }
   const std::string file = "--building " + o->building;
   auto conflict = [&](const std::string& option, const std::string& field) {
     cli.fail(option + " conflicts with " + file + " (its " + field + ")");
@@ -204,21 +199,41 @@ void applyBuilding(Options* o, pdr_driver::CommandLine& cli) {
   if (!o->heading_prior.empty()) conflict("--heading-prior", "heading_offset_mean and _sigma");
   if (!o->mag_observation.empty() && b.has_field)
     conflict("--mag-observation", "mag_north_yaw and mag_sigma");
-  o->placement = b.placement;
-  o->method = b.step_method;
-  o->step_model = b.step_model;
-  (b.step_model == "height" ? o->height : o->step_constant) = b.step_constant;
-  o->use_mag = o->mag_initial_yaw = true;
-  o->mag_gain = 0.0;
-  if (o->map_path.empty()) {
+  // The file's settings as the nodes take them (pdr_fusion/building/building_params.h), onto the
+  // options that set the same.
+  const bool filter = !o->map_path.empty();
+  for (const pdr_fusion::building::BuildingParam& p : pdr_fusion::building::buildingParams(b)) {
+    const std::string& n = p.name;
+    if (n == "placement") {
+      o->placement = p.text;
+    } else if (n == "steps/method") {
+      o->method = p.text;
+    } else if (n == "heading/use_magnetometer") {
+      o->use_mag = p.flag;
+    } else if (n == "heading/mag_initial_yaw") {
+      o->mag_initial_yaw = p.flag;
+    } else if (n == "heading/mag_gain") {
+      o->mag_gain = p.number;
+    } else if (n == "model") {
+      o->step_model = p.text;
+    } else if (n == "kim_k" || n == "weinberg_k" || n == "constant_length") {
+      o->step_constant = p.number;
+    } else if (n == "walker_height") {
+      o->height = p.number;
+    } else if (n == "heading_offset_prior" || n == "mag_observation") {
+      // the two numbers after each say it
+    } else if (n == "heading_offset_mean" || n == "heading_offset_sigma") {
+      if (filter) o->heading_prior.push_back(p.number);
+    } else if (n == "mag_north_yaw" || n == "mag_sigma") {
+      if (filter) o->mag_observation.push_back(p.number);
+    } else {
+      throw std::logic_error("pdr_offline: building parameter " + n + " has no option");
+    }
+  }
+  if (!filter)
     std::fprintf(stderr,
                  "pdr_offline: --building without --map: its step length and magnetic start "
                  "heading apply, its heading prior and field (the filter's) do not\n");
-    return;
-  }
-  const BuildingConstants& c = b.constants;
-  o->heading_prior = {c.heading_offset_mean, c.heading_offset_sigma};
-  if (b.has_field) o->mag_observation = {c.mag_north_yaw, b.mag_sigma};
 }
 
 // Reads and checks the arguments; exits 2 with a message on a bad one.

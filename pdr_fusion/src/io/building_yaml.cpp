@@ -1,5 +1,3 @@
-#include "pdr_localization/io/building_yaml.h"
-
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -9,8 +7,12 @@
 #include <map>
 #include <set>
 
-namespace pdr_localization {
-namespace io {
+#include "pdr_fusion/building/building_file.h"
+#include "pdr_fusion/config_error.h"
+#include "pdr_fusion/fusion_pipeline.h"
+
+namespace pdr_fusion {
+namespace building {
 namespace {
 
 // The document's fields by name, each checked against the known ones and given once.
@@ -101,6 +103,11 @@ BuildingFile readBuildingYaml(const std::string& path) {
   if (b.placement != "waist" && b.placement != "handheld")
     f.fail("placement", "= '" + b.placement + "' is not waist or handheld");
   b.step_method = f.text("step_method");
+  try {
+    stepMethodFromString(b.step_method, path + ": field 'step_method'");
+  } catch (const ConfigError& e) {
+    throw BuildingFileError(e.what());
+  }
   b.step_model = f.text("step_model");
   if (b.step_model != "kim" && b.step_model != "weinberg" && b.step_model != "constant" &&
       b.step_model != "height")
@@ -166,5 +173,5 @@ void writeBuildingYaml(const std::string& path, const BuildingFile& b) {
   if (!out) throw BuildingFileError(path + ": write failed");
 }
 
-}  // namespace io
-}  // namespace pdr_localization
+}  // namespace building
+}  // namespace pdr_fusion

@@ -1,0 +1,48 @@
+// ~building_file on a node: pdr_fit_building's building.yaml, read by the node itself, its
+// parameters for the node's component (pdr_fusion/building/building_params.h) taking the place of
+// the node's own. Shared by the attitude and step nodes (param_loader), step_length_node and the
+// particle filter. Worded as every node's parameter errors (pdr_driver/ros/params.h):
+//   - a bad file: ParamError "parameter /attitude/building_file: F: field 'step_model' ...";
+//   - a parameter set explicitly that says otherwise: ParamError "parameter
+//     /attitude/placement = handheld conflicts with building file F, whose placement sets it to
+//     waist (...)"; one that agrees is accepted.
+// The node then stops (exits 1; a nodelet's load fails).
+#pragma once
+
+#include <ros/node_handle.h>
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include "pdr_fusion/building/building_params.h"
+
+namespace pdr_fusion {
+namespace ros_layer {
+
+class BuildingOverrides {
+ public:
+  // Without ~building_file: overrides nothing.
+  BuildingOverrides(const ros::NodeHandle& pnh, building::Component component);
+
+  bool active() const { return !path_.empty(); }
+  const std::string& path() const { return path_; }
+
+  // `value` becomes the file's when it sets parameter `name` (throws std::logic_error when the
+  // file's parameter has another type: a loader reading it wrongly).
+  void apply(const std::string& name, bool& value);
+  void apply(const std::string& name, double& value);
+  void apply(const std::string& name, std::string& value);
+  // Throws std::logic_error naming a parameter of the file that no apply() took: the node's
+  // loader does not read it, and the file would be half applied.
+  void checkAllApplied() const;
+
+ private:
+  const building::BuildingParam* find(const std::string& name, building::BuildingParam::Type t);
+  std::string path_;
+  std::vector<building::BuildingParam> params_;
+  std::set<std::string> applied_;
+};
+
+}  // namespace ros_layer
+}  // namespace pdr_fusion
