@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <cctype>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -17,18 +18,18 @@ namespace {
 
 const std::string kFile = PDR_TEST_DATA_DIR "/loop_building.yaml";
 
-struct Run {
+struct NodeRun {
   int status = -1;  // exit status; 124: still running when interrupted
   std::string output;
 };
 
 // The node `exe` as node `name` with `args` (private parameters _p:=v), interrupted after
 // `seconds` if still running; stdout and stderr together.
-Run runNode(const std::string& exe, const std::string& name, const std::string& args,
-            double seconds = 4.0) {
+NodeRun runNode(const std::string& exe, const std::string& name, const std::string& args,
+                double seconds = 4.0) {
   const std::string cmd = "timeout -s INT " + std::to_string(seconds) + " " + exe +
                           " __name:=" + name + " " + args + " 2>&1";
-  Run r;
+  NodeRun r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return r;
   std::array<char, 512> buf;
@@ -43,56 +44,54 @@ const std::string kSteps = PDR_DEVEL_LIB "/pdr_fusion/step_node";
 const std::string kStepLength = PDR_DEVEL_LIB "/pdr_fuzzy/step_length_node";
 const std::string kFilter = PDR_DEVEL_LIB "/pdr_localization/particle_filter";
 
-void expectRefused(const std::string& exe, const std::string& name, const std::string& args,
-                   const std::string& message) {
-  const Run r = runNode(exe, name, "_building_file:=" + kFile + " " + args);
-  EXPECT_EQ(r.status, 1) << name << ": " << r.output;
-  EXPECT_NE(r.output.find(message), std::string::npos)
-      << name << ": expected \"" << message << "\" in:\n"
-      << r.output;
-}
-
 TEST(BuildingFile, ContradictingParameterIsRefusedNamingBoth) {
-  const std::string file = " conflicts with building file " + kFile + ", whose ";
-  expectRefused(
-      kAttitude, "refused_attitude", "_placement:=handheld",
-      "parameter /refused_attitude/placement = 'handheld'" + file + "placement sets it to waist");
-  expectRefused(kAttitude, "refused_attitude_gain", "_heading/mag_gain:=0.05",
-                "parameter /refused_attitude_gain/heading/mag_gain = 0.05" + file +
-                    "magnetic start heading (its constants are fitted with it) sets it to 0");
-  expectRefused(kSteps, "refused_steps", "_steps/method:=combined",
-                "parameter /refused_steps/steps/method = 'combined'" + file +
-                    "step_method sets it to forward_velocity");
-  expectRefused(
-      kStepLength, "refused_step_length", "_kim_k:=0.6",
-      "parameter /refused_step_length/kim_k = 0.6" + file + "step_constant sets it to 0.65");
-  expectRefused(kStepLength, "refused_walker_height", "_walker_height:=1.75",
-                "parameter /refused_walker_height/walker_height = 1.75" + file +
-                    "step_constant (fitted for no walker height) sets it to 0");
-  expectRefused(kStepLength, "refused_model", "_model:=fuzzy",
-                "parameter /refused_model/model = 'fuzzy'" + file + "step_model sets it to kim");
-  expectRefused(kFilter, "refused_filter", "_heading_offset_mean:=0.5",
-                "parameter /refused_filter/heading_offset_mean = 0.5" + file +
-                    "heading_offset_mean sets it to 0.02");
-  expectRefused(kFilter, "refused_filter_field", "_mag_observation:=false",
-                "parameter /refused_filter_field/mag_observation = false" + file +
-                    "mag_north_yaw and mag_sigma sets it to true");
+  struct Case {
+    std::string exe, name, arg, value, what;  // what: the file's part and value
+  };
+  const Case cases[] = {
+      {kAttitude, "refused_attitude", "placement", "handheld", "placement sets it to waist"},
+      {kAttitude, "refused_attitude_gain", "heading/mag_gain", "0.05",
+       "magnetic start heading (its constants are fitted with it) sets it to 0"},
+      {kSteps, "refused_steps", "steps/method", "combined",
+       "step_method sets it to forward_velocity"},
+      {kStepLength, "refused_step_length", "kim_k", "0.6", "step_constant sets it to 0.65"},
+      {kStepLength, "refused_walker_height", "walker_height", "1.75",
+       "step_constant (fitted for no walker height) sets it to 0"},
+      {kStepLength, "refused_model", "model", "fuzzy", "step_model sets it to kim"},
+      {kFilter, "refused_filter", "heading_offset_mean", "0.5",
+       "heading_offset_mean sets it to 0.02"},
+      {kFilter, "refused_filter_field", "mag_observation", "false",
+       "mag_north_yaw and mag_sigma sets it to true"},
+  };
+  for (const Case& c : cases) {
+    const NodeRun r =
+        runNode(c.exe, c.name, "_building_file:=" + kFile + " _" + c.arg + ":=" + c.value);
+    // Words are shown quoted, numbers and flags as they are.
+    const bool word = c.value != "false" && !std::isdigit(static_cast<unsigned char>(c.value[0]));
+    const std::string message = "parameter /" + c.name + "/" + c.arg + " = " +
+                                (word ? "'" + c.value + "'" : c.value) +
+                                " conflicts with building file " + kFile + ", whose " + c.what;
+    EXPECT_EQ(r.status, 1) << c.name << ": " << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos)
+        << c.name << ": expected \"" << message << "\" in:\n"
+        << r.output;
+  }
 }
 
 TEST(BuildingFile, AgreeingParametersAreAccepted) {
   const std::string f = "_building_file:=" + kFile + " ";
   // Interrupted while running (timeout's 124), not stopped by the file (1).
-  const Run a =
+  const NodeRun a =
       runNode(kAttitude, "agreeing_attitude",
               f + "_placement:=waist _heading/mag_gain:=0 _heading/use_magnetometer:=true");
   EXPECT_EQ(a.status, 124) << a.output;
-  const Run s = runNode(kStepLength, "agreeing_step_length",
-                        f + "_model:=kim _kim_k:=0.65 _walker_height:=0.0");
+  const NodeRun s = runNode(kStepLength, "agreeing_step_length",
+                            f + "_model:=kim _kim_k:=0.65 _walker_height:=0.0");
   EXPECT_EQ(s.status, 124) << s.output;
   // 1.5708 as the file gives it; a prior sigma typed as 0.30.
-  const Run p = runNode(kFilter, "agreeing_filter",
-                        f + "_mag_north_yaw:=1.5708 _heading_offset_sigma:=0.30 "
-                            "_heading_offset_prior:=true");
+  const NodeRun p = runNode(kFilter, "agreeing_filter",
+                            f + "_mag_north_yaw:=1.5708 _heading_offset_sigma:=0.30 "
+                                "_heading_offset_prior:=true");
   EXPECT_EQ(p.status, 124) << p.output;
 }
 
@@ -104,7 +103,7 @@ TEST(BuildingFile, BadFileStopsTheNodeNamingFileAndField) {
   for (const auto& [exe, name] : {std::pair{kAttitude, "bad_attitude"},
                                   {kStepLength, "bad_step_length"},
                                   {kFilter, "bad_filter"}}) {
-    const Run r = runNode(exe, name, "_building_file:=" + bad);
+    const NodeRun r = runNode(exe, name, "_building_file:=" + bad);
     EXPECT_EQ(r.status, 1) << name << ": " << r.output;
     EXPECT_NE(r.output.find("parameter /" + std::string(name) + "/building_file: " + bad +
                             ": field 'step_model' = 'fuzzy' is not kim, weinberg, constant or "
@@ -112,7 +111,7 @@ TEST(BuildingFile, BadFileStopsTheNodeNamingFileAndField) {
               std::string::npos)
         << r.output;
   }
-  const Run missing = runNode(kSteps, "missing_steps", "_building_file:=/nonexistent/b.yaml");
+  const NodeRun missing = runNode(kSteps, "missing_steps", "_building_file:=/nonexistent/b.yaml");
   EXPECT_EQ(missing.status, 1) << missing.output;
   EXPECT_NE(missing.output.find("parameter /missing_steps/building_file: /nonexistent/b.yaml: "
                                 "cannot open the building file"),

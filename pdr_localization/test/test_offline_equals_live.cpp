@@ -199,8 +199,9 @@ TEST(OfflineEqualsLive, SameStepsAndFinalPose) {
     // frame, which starts at 0, up to the gyro's drift and the field noise. (With the building's
     // magnetic start heading the frame is another; the offline comparison below holds.)
     EXPECT_TRUE(l.event.field_valid) << "step " << k;
-    if (building.empty())
+    if (building.empty()) {
       EXPECT_NEAR(std::remainder(l.event.field_yaw, 2.0 * M_PI), 0.0, 0.2) << "step " << k;
+    }
     if (k < off_bag_steps.size()) {
       EXPECT_NEAR(l.event.field_yaw, off_bag_steps[k].event.field_yaw, 1e-10) << "step " << k;
     }
