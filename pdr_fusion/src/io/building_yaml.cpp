@@ -143,7 +143,7 @@ void writeBuildingYaml(const std::string& path, const BuildingFile& b) {
   std::snprintf(
       text, sizeof text,
       "# The building's constants from %zu surveyed walks (pdr_fit_building); pdr_offline "
-      "--building reads them.\n"
+      "--building and the nodes' ~building_file (roslaunch building:=) read them.\n"
       "walks: %zu\n"
       "placement: %s\n"
       "step_method: %s\n"
