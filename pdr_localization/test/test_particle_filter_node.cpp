@@ -1,7 +1,8 @@
 // Node interface: map_loader -> map, initialpose and steps in, pdr/pose, particlecloud, pdr/path,
-// pdr/odom and tf map -> odom -> base_link out, global_localization. Without ~smooth (these
-// launch files leave it at its default, false) nothing on pdr/smoothed_path and no
-// publish_smoothed_path service. particle_filter_time_jump.test runs the last test alone
+// pdr/odom and tf map -> odom -> base_link out, global_localization and a floor switch of
+// map_loader (tf following both). Without ~smooth (these launch files leave it at its default,
+// false) nothing on pdr/smoothed_path and no publish_smoothed_path service.
+// particle_filter_time_jump.test runs the last test alone
 // (--gtest_filter): when the input's time goes back (rosbag play --loop, or a bag played again)
 // the steps of the new pass are filtered as at the node's start (~initial_mode, the same seed),
 // so the same steps give the same poses, and neither pdr/pose, pdr/path nor pdr/smoothed_path
@@ -14,6 +15,7 @@
 #include <nav_msgs/Path.h>
 #include <pdr_msgs/Step.h>
 #include <ros/ros.h>
+#include <std_msgs/Int32.h>
 #include <std_srvs/Empty.h>
 #include <tf2_ros/transform_listener.h>
 
@@ -24,6 +26,7 @@
 #include <vector>
 
 #include "ros_wait.h"
+#include "tf2_warnings.h"
 
 namespace {
 
@@ -37,7 +40,12 @@ struct Latest {
   }
 };
 
+using pdr_localization::testing::FilterInputs;
 using pdr_localization::testing::waitFor;
+
+double yawOf(const geometry_msgs::Quaternion& q) {
+  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+}
 
 // `count` steps east of `length` [m], 0.5 s apart from t0 + 0.5 s, published 20 ms apart.
 void walkEast(ros::Publisher& pub, const ros::Time& t0, int count, double length) {
@@ -74,14 +82,12 @@ TEST(ParticleFilterNode, InitialPoseAndStepsGivePoseAndTf) {
   auto s3 = nh.subscribe("pdr/path", 10, &decltype(path)::cb, &path);
   auto s4 = nh.subscribe("pdr/odom", 10, &decltype(odom)::cb, &odom);
   Latest<nav_msgs::Path> smoothed;
+  pdr_localization::testing::ConsoleBridgeRecorder tf2_warnings;  // before the listener
   auto s5 = nh.subscribe("pdr/smoothed_path", 10, &decltype(smoothed)::cb, &smoothed);
   tf2_ros::Buffer buffer;
   tf2_ros::TransformListener listener(buffer);
-  auto init_pub = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("initialpose", 1, true);
-  auto step_pub = nh.advertise<pdr_msgs::Step>("pdr/steps", 100);
-  ASSERT_TRUE(waitFor(
-      [&] { return init_pub.getNumSubscribers() > 0 && step_pub.getNumSubscribers() >= 2; }, 20));
-  ros::WallDuration(1.0).sleep();  // the filter has had time to receive the latched map
+  FilterInputs inputs(nh);  // the steps go to the filter and to dead_reckoning
+  ASSERT_TRUE(inputs.ready(2, 20)) << "the filter has no map or is not subscribed";
 
   geometry_msgs::PoseWithCovarianceStamped init;
   init.header.frame_id = "map";
@@ -94,7 +100,7 @@ TEST(ParticleFilterNode, InitialPoseAndStepsGivePoseAndTf) {
   // With ~unknown_heading the filter ignores the yaw: give a wrong one (west) to show it.
   const bool unknown_heading = ros::NodeHandle("~").param("unknown_heading", false);
   if (unknown_heading) init.pose.pose.orientation.z = 1.0, init.pose.pose.orientation.w = 0.0;
-  init_pub.publish(init);
+  inputs.init_pub.publish(init);
   ASSERT_TRUE(waitFor([&] { return pose.msg != nullptr; }, 10)) << "no pdr/pose after initialpose";
   EXPECT_NEAR(pose.msg->pose.pose.position.x, 2.0, 0.1);
   EXPECT_EQ(pose.msg->header.frame_id, "map");
@@ -118,7 +124,7 @@ TEST(ParticleFilterNode, InitialPoseAndStepsGivePoseAndTf) {
 
   const ros::Time t0 = ros::Time::now();
   const ros::Time last = t0 + ros::Duration(0.5 * 10);
-  walkEast(step_pub, t0, 10, 0.5);
+  walkEast(inputs.step_pub, t0, 10, 0.5);
   ASSERT_TRUE(waitFor([&] { return path.msg && path.msg->poses.size() == 11; }, 10))
       << "pdr/path has " << (path.msg ? path.msg->poses.size() : 0) << " poses";
   ASSERT_TRUE(waitFor([&] { return odom.count == 10; }, 10));
@@ -152,8 +158,7 @@ TEST(ParticleFilterNode, InitialPoseAndStepsGivePoseAndTf) {
   EXPECT_NEAR((map_odom.header.stamp - last).toSec(), 0.25, 1e-6);
   // The latest map -> odom composed with odom -> base_link at the step is the published estimate
   // (a lookup of map -> base_link at the step time would interpolate between two map -> odom).
-  const auto& q = map_odom.transform.rotation;
-  const double yaw = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+  const double yaw = yawOf(map_odom.transform.rotation);
   const double bx = odom_base.transform.translation.x, by = odom_base.transform.translation.y;
   EXPECT_NEAR(map_odom.transform.translation.x + std::cos(yaw) * bx - std::sin(yaw) * by,
               pose.msg->pose.pose.position.x, 1e-6);
@@ -166,6 +171,8 @@ TEST(ParticleFilterNode, InitialPoseAndStepsGivePoseAndTf) {
   std_srvs::Empty srv;
   ASSERT_TRUE(ros::service::waitForService("global_localization", 5000));
   const int clouds = cloud.count;
+  const int poses_before_global = pose.count;
+  const geometry_msgs::PoseWithCovarianceStamped before_global = *pose.msg;
   ASSERT_TRUE(ros::service::call("global_localization", srv));
   ASSERT_TRUE(waitFor([&] { return cloud.count > clouds; }, 10));
   double min_x = 1e9, max_x = -1e9;
@@ -177,6 +184,55 @@ TEST(ParticleFilterNode, InitialPoseAndStepsGivePoseAndTf) {
   }
   EXPECT_LT(min_x, 2.0);
   EXPECT_GT(max_x, 18.0);
+
+  // global_localization, then a new map (map_loader switched floors: the corridor again, with a
+  // new stamp; the filter restarts around its estimate) change the estimate between steps. tf
+  // already holds the last step's map -> odom at its stamp, and a tf2 buffer keeps the first
+  // transform at a stamp: each change is a pdr/pose dated after the last one, and the newest
+  // map -> odom composed with the newest odom -> base_link is that pose.
+  auto floor_pub = nh.advertise<std_msgs::Int32>("floor", 1, true);
+  const auto changedBetweenSteps = [&](const std::string& what, const int poses_before,
+                                       const geometry_msgs::PoseWithCovarianceStamped& before) {
+    ASSERT_TRUE(waitFor([&] { return pose.count > poses_before; }, 10)) << what << ": no pdr/pose";
+    const auto& p = pose.msg->pose.pose;
+    EXPECT_GT(pose.msg->header.stamp, before.header.stamp) << what;
+    const double moved =
+        std::hypot(p.position.x - before.pose.pose.position.x,
+                   p.position.y - before.pose.pose.position.y) +
+        std::abs(
+            std::remainder(yawOf(p.orientation) - yawOf(before.pose.pose.orientation), 2.0 * M_PI));
+    ASSERT_GT(moved, 1e-3) << what << ": the estimate did not change (tf could not show it)";
+    double x = 0.0, y = 0.0;
+    const bool arrived = waitFor(
+        [&] {
+          try {
+            const auto mo = buffer.lookupTransform("map", "odom", ros::Time(0));
+            const auto ob = buffer.lookupTransform("odom", "base_link", ros::Time(0));
+            const double a = yawOf(mo.transform.rotation);
+            const double bx = ob.transform.translation.x, by = ob.transform.translation.y;
+            x = mo.transform.translation.x + std::cos(a) * bx - std::sin(a) * by;
+            y = mo.transform.translation.y + std::sin(a) * bx + std::cos(a) * by;
+            return std::abs(x - p.position.x) < 1e-6 && std::abs(y - p.position.y) < 1e-6;
+          } catch (const tf2::TransformException&) {
+            return false;
+          }
+        },
+        10);
+    EXPECT_TRUE(arrived) << what << ": tf's newest map -> base_link is (" << x << ", " << y
+                         << "), the pose (" << p.position.x << ", " << p.position.y << ")";
+  };
+  changedBetweenSteps("global_localization", poses_before_global, before_global);
+  {
+    const auto before = *pose.msg;
+    const int poses_before = pose.count;
+    ASSERT_TRUE(waitFor([&] { return floor_pub.getNumSubscribers() > 0; }, 10));
+    std_msgs::Int32 floor;
+    floor.data = 1;
+    floor_pub.publish(floor);
+    changedBetweenSteps("a new map", poses_before, before);
+  }
+  EXPECT_TRUE(tf2_warnings.containing("TF_REPEATED_DATA").empty())
+      << tf2_warnings.containing("TF_REPEATED_DATA").front();
 
   // ~smooth off: no smoothed track, neither at the steps nor when they stopped (the idle
   // publication would come within ~smooth_idle = 1 s), and no service to ask for one.
@@ -215,10 +271,11 @@ TEST(ParticleFilterNode, BadSmoothParametersStopTheNodeNamingThem) {
 
 TEST(ParticleFilterNode, TimeGoingBackRestartsTheFilterAsAtTheStart) {
   ros::NodeHandle nh;
-  std::vector<geometry_msgs::PoseWithCovarianceStamped> poses;
+  // The start pose is latched, and this test may connect while it is queued: counted once.
+  pdr_localization::testing::Published<geometry_msgs::PoseWithCovarianceStamped> published;
+  std::vector<geometry_msgs::PoseWithCovarianceStamped>& poses = published.msgs;
   nav_msgs::Path::ConstPtr path, smoothed;
-  auto pose_sub = nh.subscribe<geometry_msgs::PoseWithCovarianceStamped>(
-      "pdr/pose", 100, [&](const auto& m) { poses.push_back(*m); });
+  auto pose_sub = nh.subscribe("pdr/pose", 100, &decltype(published)::cb, &published);
   auto path_sub = nh.subscribe<nav_msgs::Path>("pdr/path", 10, [&](const auto& m) { path = m; });
   auto smoothed_sub =
       nh.subscribe<nav_msgs::Path>("pdr/smoothed_path", 10, [&](const auto& m) { smoothed = m; });
@@ -227,6 +284,7 @@ TEST(ParticleFilterNode, TimeGoingBackRestartsTheFilterAsAtTheStart) {
   ASSERT_TRUE(waitFor([&] { return !poses.empty() && step_pub.getNumSubscribers() > 0; }, 30))
       << "no pdr/pose from the initial mode";
   ASSERT_EQ(poses.size(), 1u);
+  if (published.repeats > 0) std::printf("[ INFO ] the latched start pose arrived twice\n");
   const geometry_msgs::PoseWithCovarianceStamped start = poses.front();
   EXPECT_NEAR(start.pose.pose.position.x, 2.0, 0.1);
 

@@ -21,6 +21,7 @@
 
 namespace {
 
+using pdr_localization::testing::FilterInputs;
 using pdr_localization::testing::waitFor;
 
 double yawOf(const geometry_msgs::Quaternion& q) {
@@ -62,11 +63,8 @@ TEST(ParticleFilterTf, MapToBaseLinkAtThePoseStampIsThePose) {
       });
   tf2_ros::Buffer buffer;
   tf2_ros::TransformListener listener(buffer);
-  auto init_pub = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("initialpose", 1, true);
-  auto step_pub = nh.advertise<pdr_msgs::Step>("pdr/steps", 100);
-  ASSERT_TRUE(waitFor(
-      [&] { return init_pub.getNumSubscribers() > 0 && step_pub.getNumSubscribers() >= 2; }, 20));
-  ros::WallDuration(1.0).sleep();  // the filter has had time to receive the latched map
+  FilterInputs inputs(nh);  // the steps go to the filter and to dead_reckoning
+  ASSERT_TRUE(inputs.ready(2, 20)) << "the filter has no map or is not subscribed";
 
   const double tolerance = 0.25;  // the launch file's transform_tolerance
   const ros::Time t0 = ros::Time::now() - ros::Duration(4.0);  // stamps in the past, as live
@@ -79,7 +77,7 @@ TEST(ParticleFilterTf, MapToBaseLinkAtThePoseStampIsThePose) {
     init.pose.pose.orientation.w = 1.0;
     init.pose.covariance[0] = init.pose.covariance[7] = 0.01;
     init.pose.covariance[35] = 0.001;
-    init_pub.publish(init);
+    inputs.init_pub.publish(init);
     ASSERT_TRUE(waitFor([&] { return poses.count(stamp) > 0; }, 10)) << "no pose after initialpose";
   };
   int checked = 0;
@@ -94,7 +92,7 @@ TEST(ParticleFilterTf, MapToBaseLinkAtThePoseStampIsThePose) {
     s.event.heading_valid = true;
     s.length = 0.5;
     s.length_variance = 0.0025;
-    step_pub.publish(s);
+    inputs.step_pub.publish(s);
     ASSERT_TRUE(waitFor([&] { return poses.count(stamp) > 0; }, 10))
         << "no pose for step " << index;
     const auto& p = poses[stamp].pose.pose;

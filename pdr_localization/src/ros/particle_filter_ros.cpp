@@ -2,7 +2,9 @@
 
 #include <geometry_msgs/PoseArray.h>
 #include <geometry_msgs/TransformStamped.h>
+#include <tf2/buffer_core.h>
 
+#include <algorithm>
 #include <boost/make_shared.hpp>
 #include <cmath>
 #include <vector>
@@ -157,9 +159,9 @@ void ParticleFilterRos::setMap(const OccupancyGrid& grid) {
                           odom_.heading());
     ROS_INFO("particle_filter: new map, estimate (%.2f, %.2f) carried over", previous.x,
              previous.y);
-    publishInitialised(last_stamp_.isZero() ? ros::Time::now() : last_stamp_);
+    publishInitialised(betweenSteps());
   } else {
-    applyInitialMode(last_stamp_.isZero() ? ros::Time::now() : last_stamp_);
+    applyInitialMode(betweenSteps());
   }
 }
 
@@ -222,6 +224,8 @@ void ParticleFilterRos::stepCallback(const pdr_msgs::Step& msg) {
     odom_.reset();
     path_.poses.clear();
     have_transform_ = false;
+    last_published_ = ros::Time();
+    tf_stamps_.clear();  // the new pass dates its own (a listener on sim time clears its buffer)
     ++time_resets_;
     if (filter_) {
       // The walk starts again: a fresh filter (the same seed) from the initial mode, not the old
@@ -294,7 +298,7 @@ bool ParticleFilterRos::globalLocalization(std_srvs::Empty::Request&, std_srvs::
   filter_->initGlobal(odom_.heading());
   path_.poses.clear();
   ROS_INFO("particle_filter: global localization, %zu particles", filter_->particles().size());
-  publishInitialised(last_stamp_.isZero() ? ros::Time::now() : last_stamp_);
+  publishInitialised(betweenSteps());
   return true;
 }
 
@@ -303,7 +307,14 @@ void ParticleFilterRos::publishInitialised(const ros::Time& stamp) {
   if (smoothed_) smoothed_->restart(stamp.toSec());
 }
 
+ros::Time ParticleFilterRos::betweenSteps() const {
+  const ros::Time base = last_stamp_.isZero() ? ros::Time::now() : last_stamp_;
+  if (last_published_.isZero()) return base;
+  return std::max(base, last_published_ + ros::Duration(0, 1));
+}
+
 void ParticleFilterRos::publishEstimate(const ros::Time& stamp) {
+  last_published_ = std::max(last_published_, stamp);
   const PoseEstimate& e = filter_->estimate();
   // Per step (not per sample): fresh messages, shared with the subscribers instead of copied.
   const auto pose_msg = boost::make_shared<geometry_msgs::PoseWithCovarianceStamped>();
@@ -356,13 +367,23 @@ void ParticleFilterRos::publishTransform(const ros::Time& stamp, bool at_stamp) 
   t.transform.rotation = ros_conv::yawToQuaternion(map_odom_yaw_);
   // One message: both dates reach a listener together.
   std::vector<geometry_msgs::TransformStamped> out;
-  if (at_stamp && config_.transform_tolerance > 0.0) {
-    t.header.stamp = stamp;
+  const auto add = [&](const ros::Time& at) {
+    if (!tf_stamps_.insert(at).second) {
+      ++tf_stamps_refused_;
+      ROS_WARN_THROTTLE(10.0,
+                        "particle_filter: %s -> %s at %.9f not sent: that stamp was sent already",
+                        t.header.frame_id.c_str(), t.child_frame_id.c_str(), at.toSec());
+      return;
+    }
+    t.header.stamp = at;
     out.push_back(t);
-  }
-  t.header.stamp = stamp + ros::Duration(config_.transform_tolerance);
-  out.push_back(t);
-  tf_.sendTransform(out);
+  };
+  if (at_stamp && config_.transform_tolerance > 0.0) add(stamp);
+  add(stamp + ros::Duration(config_.transform_tolerance));
+  // Stamps more than a buffer's cache time before the newest: a listener drops them as old anyway.
+  const ros::Duration cache(tf2::BufferCore::DEFAULT_CACHE_TIME);
+  while (*tf_stamps_.begin() + cache < *tf_stamps_.rbegin()) tf_stamps_.erase(tf_stamps_.begin());
+  if (!out.empty()) tf_.sendTransform(out);
 }
 
 void ParticleFilterRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
@@ -393,6 +414,7 @@ void ParticleFilterRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& st
   stat.add("steps ignored", steps_ignored_);
   stat.add("initialpose rejected", initialpose_rejected_);
   stat.add("time resets", time_resets_);
+  stat.add("tf stamps sent already (not sent again)", tf_stamps_refused_);
   stat.add("same map received again (ignored)", duplicate_maps_);
 }
 

@@ -12,6 +12,7 @@
 #include <tf2_ros/transform_broadcaster.h>
 
 #include <memory>
+#include <set>
 #include <string>
 
 #include "pdr_driver/ros/diagnostics_updater.h"
@@ -64,11 +65,17 @@ class ParticleFilterRos {
   // Initialises the filter as ~initial_mode says (nothing for wait), publishing at `stamp`.
   void applyInitialMode(const ros::Time& stamp);
   void publishEstimate(const ros::Time& stamp);
+  // The date of an estimate that changed between steps (global_localization, a new map): just
+  // after the last estimate published, whose stamp tf already holds with the old map -> odom (a
+  // tf2 buffer keeps the first transform at a stamp and drops any other as TF_REPEATED_DATA);
+  // the last step's stamp (or now, before any step) when nothing was published yet.
+  ros::Time betweenSteps() const;
   // After a (re)initialisation: the estimate, and the smoothed track restarted.
   void publishInitialised(const ros::Time& stamp);
   // map -> odom dated stamp + ~transform_tolerance (amcl's date: a lookup at "now" does not
   // extrapolate); with at_stamp also dated stamp itself, so that a lookup at a pose's stamp gets
-  // this correction exactly instead of interpolating from the previous one.
+  // this correction exactly instead of interpolating from the previous one. A stamp already sent
+  // (within a tf2 buffer's cache time) is not sent again, but counted: a listener would drop it.
   void publishTransform(const ros::Time& stamp, bool at_stamp);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
 
@@ -88,7 +95,10 @@ class ParticleFilterRos {
   bool have_transform_ = false;
   double map_odom_x_ = 0.0, map_odom_y_ = 0.0, map_odom_yaw_ = 0.0;
   ros::Time last_stamp_;
-  long steps_ignored_ = 0;  // steps before a map or an initial pose
+  ros::Time last_published_;       // the newest estimate's stamp, this pass (zero: none yet)
+  std::set<ros::Time> tf_stamps_;  // map -> odom stamps sent, this pass, the cache time back
+  long tf_stamps_refused_ = 0;     // transforms not sent: their stamp was already sent
+  long steps_ignored_ = 0;         // steps before a map or an initial pose
   long initialpose_rejected_ = 0;
   long time_resets_ = 0;
   // The map in use as received: the same map delivered again (a latched topic can arrive twice,
