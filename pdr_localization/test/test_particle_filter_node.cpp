@@ -231,6 +231,22 @@ TEST(ParticleFilterNode, InitialPoseAndStepsGivePoseAndTf) {
     floor_pub.publish(floor);
     changedBetweenSteps("a new map", poses_before, before);
   }
+  {
+    // A step stamped one transform_tolerance after the last: its own stamp is the one the last
+    // step's map -> odom was dated ahead to. Not sent again (a listener would drop it).
+    const int poses_before = pose.count;
+    pdr_msgs::Step s;
+    s.event.header.stamp = last + ros::Duration(0.25);
+    s.event.index = 10;
+    s.event.period = 0.25;
+    s.event.heading_valid = true;
+    s.event.heading_variance = 0.001;
+    s.length = 0.3;
+    s.length_variance = 0.0025;
+    inputs.step_pub.publish(s);
+    ASSERT_TRUE(waitFor([&] { return pose.count > poses_before; }, 10)) << "no pose for the step";
+    waitFor([] { return false; }, 0.5);  // its transforms have reached the listener
+  }
   EXPECT_TRUE(tf2_warnings.containing("TF_REPEATED_DATA").empty())
       << tf2_warnings.containing("TF_REPEATED_DATA").front();
 
