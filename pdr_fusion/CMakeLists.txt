@@ -56,8 +56,10 @@ endif()
 add_library(pdr_fusion_io
   src/io/calibration_io.cpp
   src/io/norm_error_plot.cpp)
-target_include_directories(pdr_fusion_io PUBLIC include)
-target_link_libraries(pdr_fusion_io PUBLIC pdr_fusion_core yaml-cpp PRIVATE PNG::PNG)
+# pdr_driver_core: the number syntax of the text readers (pdr_driver/decimal_number.h).
+target_include_directories(pdr_fusion_io PUBLIC include PRIVATE ${pdr_driver_INCLUDE_DIRS})
+target_link_libraries(pdr_fusion_io PUBLIC pdr_fusion_core yaml-cpp
+  PRIVATE PNG::PNG ${pdr_driver_LIBRARIES})
 
 # building.yaml (pdr_fit_building's constants of a building): read and written, and the node
 # parameters it sets; std + yaml-cpp (+ the core: the step method names), no ROS. Here, in the lowest package that every node reading

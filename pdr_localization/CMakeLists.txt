@@ -203,8 +203,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_site1_own_steps pdr_localization_offline pdr_localization_io
     ${pdr_driver_LIBRARIES} gtest_main)
   target_include_directories(test_site1_own_steps PRIVATE ${pdr_driver_INCLUDE_DIRS})
-  target_compile_definitions(test_site1_own_steps PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}"
-    PDR_FUZZY_DEFAULT_BASE="${PDR_PKG_REAL}/../pdr_fuzzy/config/default_adult.yaml")
+  target_compile_definitions(test_site1_own_steps PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}")
 
   # Developer tool: per-walk breakdown of the handheld dead reckoning on a site-1 style dataset.
   add_executable(site1_breakdown test/site1_breakdown.cpp)

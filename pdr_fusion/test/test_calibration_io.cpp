@@ -194,12 +194,13 @@ TEST(CalibrationIo, RecordingReadersReportTheLine) {
 }
 
 // nan, inf or an overflowing number in a recording is refused with its line and column: a sample
-// holding one would enter the static detection and the fit. A byte-order mark before the CSV
-// header (a spreadsheet's "CSV UTF-8") is not part of the first column's name.
+// holding one would enter the static detection and the fit. So are "1." (what a file cut after
+// the point leaves of "1.5") and hexadecimal, which std::stod reads. A byte-order mark before the
+// CSV header (a spreadsheet's "CSV UTF-8") is not part of the first column's name.
 TEST(CalibrationIo, RecordingReadersRefuseNonFiniteValuesAndReadABom) {
   const std::string p = tmpPath("nonfinite.txt");
   const std::string c = tmpPath("nonfinite.csv");
-  for (const std::string bad : {"nan", "inf", "-inf", "1e999"}) {
+  for (const std::string bad : {"nan", "inf", "-inf", "1e999", "1.", "0x10"}) {
     writeText(p, "0.00 1 2 3\n0.01 1 " + bad + " 3\n");
     const auto r = readImuTkFile(p);
     ASSERT_FALSE(r.ok()) << bad;

@@ -10,6 +10,8 @@
 #include <sstream>
 #include <vector>
 
+#include "pdr_driver/decimal_number.h"
+
 namespace pdr_fusion {
 namespace calibration {
 namespace {
@@ -31,11 +33,12 @@ std::string trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
-// Parses a full finite number (no trailing characters; nan, inf and overflow refused: a sample
-// holding one would enter the fit); false otherwise.
+// Parses a full finite number in the text readers' decimal syntax (pdr_driver/decimal_number.h:
+// no "1." left by a cut file, no hexadecimal; nan, inf and overflow refused: a sample holding one
+// would enter the fit); false otherwise.
 bool parseNumber(const std::string& field, double* v) {
   const std::string f = trim(field);
-  if (f.empty()) return false;
+  if (!pdr_driver::isDecimalNumber(f)) return false;
   try {
     std::size_t used = 0;
     *v = std::stod(f, &used);

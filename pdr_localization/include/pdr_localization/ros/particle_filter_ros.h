@@ -101,9 +101,10 @@ class ParticleFilterRos {
   long steps_ignored_ = 0;         // steps before a map or an initial pose
   long initialpose_rejected_ = 0;
   long time_resets_ = 0;
-  // The map in use as received: the same map delivered again (a latched topic can arrive twice,
-  // e.g. locally and through the master's update inside a nodelet manager) is ignored, instead
-  // of restarting the filter around its estimate.
+  // The map in use as received: the same map delivered again (a latched topic can arrive twice:
+  // locally and through the master's update inside a nodelet manager, or as roscpp's latched copy
+  // and then the queued message when the subscriber connects while it is still queued) is
+  // ignored, instead of restarting the filter around its estimate.
   nav_msgs::OccupancyGrid::ConstPtr map_msg_;
   long duplicate_maps_ = 0;
 };
