@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "pdr_driver/pdr_parser.h"
 #include "pdr_driver/pdr_protocol_encode.h"
@@ -454,6 +455,28 @@ TEST(ReadIndoorLocationTrace, SyntheticTraceByHand) {
   EXPECT_NE(notes.find("TYPE_ROTATION_VECTOR: 1 lines not imported"), std::string::npos) << notes;
   EXPECT_NE(notes.find("1 readings at the same millisecond"), std::string::npos) << notes;
   EXPECT_NE(notes.find("2 samples dropped outside its time span"), std::string::npos) << notes;
+}
+
+// A trace cut inside its last line: the error names the line and says the file may be cut short
+// (the same line with its line end is the plain error).
+TEST(ReadIndoorLocationTrace, CutLastLineIsNamedAsPossiblyCutShort) {
+  const std::string head = "1000000000000\tTYPE_ACCELEROMETER\t0\t0\t9.8\t2\n";
+  const std::string note = " (the last line, without a line end: is the file cut short?)";
+  const std::pair<const char*, std::string> cuts[] = {
+      {"1000000000020\tTYPE_ACCELEROMETER\t0\t0\t9.",
+       "TYPE_ACCELEROMETER value 3: '9.' is not a finite number"},
+      {"1000000000020\tTYPE_ACCELEROMETER\t0\t0", "TYPE_ACCELEROMETER: expected 3 values, got 2"},
+      {"10000000", "expected <Unix time ms> TYPE_<KIND> <values>, got '10000000'"}};
+  for (const auto& [cut, message] : cuts) {
+    TempFile f(head + cut);
+    const ReadResult r = readIndoorLocationTrace(f.path(), nullptr);
+    EXPECT_FALSE(r.ok) << cut;
+    EXPECT_EQ(r.error, f.path() + ":2: " + message + note);
+    TempFile ended(head + cut + "\n");
+    const ReadResult e = readIndoorLocationTrace(ended.path(), nullptr);
+    EXPECT_FALSE(e.ok) << cut;
+    EXPECT_EQ(e.error, ended.path() + ":2: " + message);
+  }
 }
 
 TEST(ReadIndoorLocationTrace, UncalibratedStreamsAndAccelerometerOnly) {

@@ -69,6 +69,11 @@ ReadResult readIndoorLocationTrace(const std::string& path, std::vector<Waypoint
   std::size_t run_ons = 0, first_run_on = 0, repeated_stamps = 0;
   std::vector<std::vector<std::string>> records;
   std::string line, error;
+  // An error about the current line (and whether it is a last line without a line end).
+  const auto fail = [&](const std::string& message) {
+    r.error = where(path, r.lines) + message + (in.eof() ? kCutShortNote : "");
+    return r;
+  };
   while (std::getline(in, line)) {
     ++r.lines;
     const std::string t = trim(line);
@@ -87,16 +92,12 @@ ReadResult readIndoorLocationTrace(const std::string& path, std::vector<Waypoint
       }
       continue;
     }
-    if (!splitRecords(fields, records, error)) {
-      r.error = where(path, r.lines) + error;
-      return r;
-    }
+    if (!splitRecords(fields, records, error)) return fail(error);
     if (records.size() > 1 && run_ons++ == 0) first_run_on = r.lines;
     for (const std::vector<std::string>& rec : records) {
       if (rec.size() < 2 || rec[0].empty() || !endsWithDigits(rec[0], rec[0].size())) {
-        r.error = where(path, r.lines) + "expected <Unix time ms> TYPE_<KIND> <values>, got '" +
-                  (rec.empty() ? std::string() : rec[0]) + "'";
-        return r;
+        return fail("expected <Unix time ms> TYPE_<KIND> <values>, got '" +
+                    (rec.empty() ? std::string() : rec[0]) + "'");
       }
       const double time = std::strtod(rec[0].c_str(), nullptr) / 1000.0;
       const std::string& kind = rec[1];
@@ -108,15 +109,13 @@ ReadResult readIndoorLocationTrace(const std::string& path, std::vector<Waypoint
       const std::size_t values = waypoint ? 2 : 3;
       Eigen::Vector3d v = Eigen::Vector3d::Zero();
       if (rec.size() < 2 + values) {
-        r.error = where(path, r.lines) + kind + ": expected " + std::to_string(values) +
-                  " values, got " + std::to_string(rec.size() - 2);
-        return r;
+        return fail(kind + ": expected " + std::to_string(values) + " values, got " +
+                    std::to_string(rec.size() - 2));
       }
       for (std::size_t k = 0; k < values; ++k) {
         if (!toDouble(rec[2 + k], v[static_cast<int>(k)])) {
-          r.error = where(path, r.lines) + kind + " value " + std::to_string(k + 1) + ": '" +
-                    rec[2 + k] + "' is not a finite number";
-          return r;
+          return fail(kind + " value " + std::to_string(k + 1) + ": '" + rec[2 + k] +
+                      "' is not a finite number");
         }
       }
       if (waypoint) {
@@ -129,9 +128,7 @@ ReadResult readIndoorLocationTrace(const std::string& path, std::vector<Waypoint
           ++repeated_stamps;  // a second reading at the same millisecond: the first is kept
           continue;
         }
-        r.error =
-            where(path, r.lines) + kind + " at " + rec[0] + " ms is earlier than the one before it";
-        return r;
+        return fail(kind + " at " + rec[0] + " ms is earlier than the one before it");
       }
       ImuSample s;
       s.t = time;

@@ -121,8 +121,7 @@ bool DataRows::get(const std::string& column, double& v) {
 }
 
 bool DataRows::fail(const std::string& message) {
-  r_.error = where(path_, r_.lines) + message +
-             (unterminated_ ? " (the last line, without a line end: is the file cut short?)" : "");
+  r_.error = where(path_, r_.lines) + message + (unterminated_ ? kCutShortNote : "");
   return false;
 }
 

@@ -28,6 +28,10 @@ bool toDouble(const std::string& s, double& v);
 // "<path>:<line>: ", the prefix of an error about that line.
 std::string where(const std::string& path, std::size_t line);
 
+// Appended to an error on a last line that has no line end.
+constexpr const char* kCutShortNote =
+    " (the last line, without a line end: is the file cut short?)";
+
 // "" when `in` has opened `path` for reading; else "<path>: cannot open (<reason>)", errno's
 // reason, or "<path>: is a folder, not a file" (a folder opens as an empty stream, which would
 // read as an empty file).
