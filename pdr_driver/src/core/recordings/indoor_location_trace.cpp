@@ -5,6 +5,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <utility>
 
 #include "pdr_driver/recording_readers.h"
 #include "recordings/text_table.h"
@@ -69,10 +70,11 @@ ReadResult readIndoorLocationTrace(const std::string& path, std::vector<Waypoint
   std::size_t run_ons = 0, first_run_on = 0, repeated_stamps = 0;
   std::vector<std::vector<std::string>> records;
   std::string line, error;
-  // An error about the current line (and whether it is a last line without a line end).
+  // An error about the current line (and whether it is a last line without a line end). The
+  // result is moved out, not copied with every sample read so far: the reader returns it at once.
   const auto fail = [&](const std::string& message) {
     r.error = where(path, r.lines) + message + (in.eof() ? kCutShortNote : "");
-    return r;
+    return std::move(r);
   };
   while (std::getline(in, line)) {
     ++r.lines;
