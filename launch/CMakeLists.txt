@@ -80,9 +80,16 @@ if(CATKIN_ENABLE_TESTING)
   # The driver and the pipeline advertising distinct addresses (ROS_IP), as on two machines.
   add_rostest(test/split_machines.test)
   # pipeline.launch with building:= against pdr_offline with the same constants as options and
-  # with --building (pdr_localization's test_offline_equals_live, ~building).
+  # with --building (pdr_localization's test_offline_equals_live, ~building); separate processes,
+  # then nodelets in one manager.
   add_rostest(test/offline_equals_live_building.test DEPENDENCIES test_offline_equals_live
     static_transform)
+  add_rostest(test/offline_equals_live_building.test ARGS nodelets:=true
+    DEPENDENCIES test_offline_equals_live static_transform nodelet_pipeline)
+  # pdr_localization's building_file_refused.test loads the nodelets with nodelet_pipeline too.
+  if(TARGET test_building_file_refused)
+    add_dependencies(test_building_file_refused nodelet_pipeline)
+  endif()
 
   add_rostest_gtest(test_rviz_markers test/rviz_markers.test test/test_rviz_markers.cpp)
   target_include_directories(test_rviz_markers PRIVATE ${catkin_INCLUDE_DIRS})

@@ -2,7 +2,11 @@
 // particle_filter), started against the rostest's master: an explicit parameter that contradicts
 // test/data/loop_building.yaml stops the node with exit status 1 and a message naming the
 // parameter, its value, the file and the file's value; one that agrees is accepted (the node runs
-// until the test interrupts it); a bad file stops it naming the file and the field.
+// until the test interrupts it); a bad file stops it naming the file and the field. The same for
+// the nodelets, each loaded by a nodelet_pipeline of its own (the manager exits 1 when a nodelet
+// refuses). A node shows what it took from the file on its private parameters; on a later start
+// those are its own (another file replaces them; with none the node stops naming them), and one
+// set to another value since is refused as any other.
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <sys/wait.h>
@@ -13,6 +17,8 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace {
 
@@ -43,6 +49,40 @@ const std::string kAttitude = PDR_DEVEL_LIB "/pdr_fusion/attitude_node";
 const std::string kSteps = PDR_DEVEL_LIB "/pdr_fusion/step_node";
 const std::string kStepLength = PDR_DEVEL_LIB "/pdr_fuzzy/step_length_node";
 const std::string kFilter = PDR_DEVEL_LIB "/pdr_localization/particle_filter";
+const std::string kManager = PDR_DEVEL_LIB "/pdr_launch/nodelet_pipeline";
+
+using Params = std::vector<std::pair<std::string, XmlRpc::XmlRpcValue>>;
+
+// The nodelet `type` as /`name`, loaded by a nodelet_pipeline of its own; its parameters are set
+// on the server first (a manager's command line sets only the manager's own).
+NodeRun runNodelet(const std::string& type, const std::string& name, const Params& params) {
+  for (const auto& [key, value] : params) ros::param::set("/" + name + "/" + key, value);
+  XmlRpc::XmlRpcValue nodelets;
+  nodelets[name] = type;
+  ros::param::set("/" + name + "_manager/nodelets", nodelets);
+  return runNode(kManager, name + "_manager", "");
+}
+
+// The server's parameter `name` as text ("" when absent): words as they are, flags as true or
+// false, numbers to 15 digits.
+std::string onServer(const std::string& name) {
+  using V = XmlRpc::XmlRpcValue;
+  V v;
+  if (!ros::param::get(name, v)) return "";
+  switch (v.getType()) {
+    case V::TypeString:
+      return static_cast<std::string>(v);
+    case V::TypeBoolean:
+      return static_cast<bool>(v) ? "true" : "false";
+    case V::TypeDouble: {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.15g", static_cast<double>(v));
+      return buf;
+    }
+    default:
+      return v.toXml();
+  }
+}
 
 TEST(BuildingFile, ContradictingParameterIsRefusedNamingBoth) {
   struct Case {
@@ -78,6 +118,41 @@ TEST(BuildingFile, ContradictingParameterIsRefusedNamingBoth) {
   }
 }
 
+TEST(BuildingFile, ContradictingParameterRefusesTheNodelet) {
+  struct Case {
+    std::string type, name, arg;
+    XmlRpc::XmlRpcValue value;
+    std::string shown, what;
+  };
+  const Case cases[] = {
+      {"pdr_fusion/AttitudeNodelet", "refused_attitude_nodelet", "placement", "handheld",
+       "'handheld'", "placement sets it to waist"},
+      {"pdr_fusion/StepNodelet", "refused_steps_nodelet", "steps/method", "combined", "'combined'",
+       "step_method sets it to forward_velocity"},
+      {"pdr_fuzzy/StepLengthNodelet", "refused_step_length_nodelet", "kim_k", 0.6, "0.6",
+       "step_constant sets it to 0.65"},
+      {"pdr_localization/ParticleFilterNodelet", "refused_filter_nodelet", "mag_observation", false,
+       "false", "mag_north_yaw and mag_sigma sets it to true"},
+  };
+  for (const Case& c : cases) {
+    const NodeRun r = runNodelet(c.type, c.name, {{"building_file", kFile}, {c.arg, c.value}});
+    const std::string message = "parameter /" + c.name + "/" + c.arg + " = " + c.shown +
+                                " conflicts with building file " + kFile + ", whose " + c.what;
+    EXPECT_EQ(r.status, 1) << c.name << ": " << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos)
+        << c.name << ": expected \"" << message << "\" in:\n"
+        << r.output;
+  }
+  // A bad file too.
+  const NodeRun missing = runNodelet("pdr_fuzzy/StepLengthNodelet", "missing_step_length_nodelet",
+                                     {{"building_file", "/nonexistent/b.yaml"}});
+  EXPECT_EQ(missing.status, 1) << missing.output;
+  EXPECT_NE(missing.output.find("parameter /missing_step_length_nodelet/building_file: "
+                                "/nonexistent/b.yaml: cannot open the building file"),
+            std::string::npos)
+      << missing.output;
+}
+
 TEST(BuildingFile, AgreeingParametersAreAccepted) {
   const std::string f = "_building_file:=" + kFile + " ";
   // Interrupted while running (timeout's 124), not stopped by the file (1).
@@ -93,6 +168,68 @@ TEST(BuildingFile, AgreeingParametersAreAccepted) {
                             f + "_mag_north_yaw:=1.5708 _heading_offset_sigma:=0.30 "
                                 "_heading_offset_prior:=true");
   EXPECT_EQ(p.status, 124) << p.output;
+  // What each took from the file and was not given is on the server too.
+  EXPECT_EQ(onServer("/agreeing_attitude/steps/method"), "forward_velocity");
+  EXPECT_EQ(onServer("/agreeing_attitude/heading/mag_initial_yaw"), "true");
+  EXPECT_EQ(onServer("/agreeing_filter/heading_offset_mean"), "0.02");
+  EXPECT_EQ(onServer("/agreeing_filter/mag_observation"), "true");
+  // Given explicitly: the node's mirror does not claim them.
+  EXPECT_EQ(onServer("/agreeing_filter/building_applied/mag_north_yaw"), "");
+  EXPECT_EQ(onServer("/agreeing_filter/building_applied/mag_sigma"), "0.5");
+  const NodeRun n = runNodelet("pdr_fusion/StepNodelet", "agreeing_steps_nodelet",
+                               {{"building_file", kFile}, {"placement", "waist"}});
+  EXPECT_EQ(n.status, 124) << n.output;
+  EXPECT_EQ(onServer("/agreeing_steps_nodelet/steps/method"), "forward_velocity");
+  EXPECT_EQ(onServer("/agreeing_steps_nodelet/heading/mag_gain"), "0");
+}
+
+TEST(BuildingFile, TakenValuesAreTheNodesOwnOnTheNextStart) {
+  const std::string other = ::testing::TempDir() + "building_file_refused_other.yaml";
+  std::ofstream(other) << "walks: 3\nplacement: waist\nstep_method: combined\nstep_model: kim\n"
+                          "step_constant: 0.65\nstep_scale: 1.0\nheading_offset_mean: 0.0\n"
+                          "heading_offset_sigma: 0.3\n";
+  const std::string ns = "/restarted_steps/", method = ns + "steps/method";
+  NodeRun r = runNode(kSteps, "restarted_steps", "_building_file:=" + kFile);
+  EXPECT_EQ(r.status, 124) << r.output;
+  EXPECT_EQ(onServer(method), "forward_velocity");
+  // Another file: what the node wrote is its own, replaced by the new file's, not refused.
+  r = runNode(kSteps, "restarted_steps", "_building_file:=" + other);
+  EXPECT_EQ(r.status, 124) << r.output;
+  EXPECT_EQ(onServer(method), "combined");
+  EXPECT_EQ(onServer(ns + "building_applied/steps/method"), "combined");
+  // Set to another value since: explicit, refused as any other.
+  ros::param::set(method, std::string("forward_velocity"));
+  r = runNode(kSteps, "restarted_steps", "_building_file:=" + other);
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("parameter " + method +
+                          " = 'forward_velocity' conflicts with building "
+                          "file " +
+                          other + ", whose step_method sets it to combined"),
+            std::string::npos)
+      << r.output;
+  // No file now: what the node took from one still stands, and it stops naming each.
+  ros::param::del(ns + "building_file");
+  ros::param::del(method);
+  r = runNode(kSteps, "restarted_steps", "");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("parameters " + ns + "heading/mag_gain = 0, " + ns +
+                          "heading/mag_initial_yaw = true, " + ns +
+                          "heading/use_magnetometer = true, " + ns +
+                          "placement = 'waist' are what this node took from a building file on "
+                          "an earlier start (" +
+                          ns +
+                          "building_applied), and no building file "
+                          "sets them now: delete them, or start the master anew"),
+            std::string::npos)
+      << r.output;
+  // Deleted as the message says: the node runs on its defaults and drops its mirror.
+  for (const char* name :
+       {"heading/mag_gain", "heading/mag_initial_yaw", "heading/use_magnetometer", "placement"}) {
+    ros::param::del(ns + name);
+  }
+  r = runNode(kSteps, "restarted_steps", "");
+  EXPECT_EQ(r.status, 124) << r.output;
+  EXPECT_EQ(onServer(ns + "building_applied/steps/method"), "");
 }
 
 TEST(BuildingFile, BadFileStopsTheNodeNamingFileAndField) {

@@ -18,7 +18,11 @@
 // With the test's ~building (offline_equals_live_building.test: launch/pipeline.launch with
 // building:=, the heading unknown at the start): pdr_offline runs with ~explicit_options (the
 // file's constants written out as options) and the live steps and pose must equal that run's;
-// pdr_offline --building must give the same steps.csv and poses.csv, byte for byte.
+// pdr_offline --building must give the same steps.csv and poses.csv, byte for byte. With the
+// test's ~applied (a dict of parameter names, nested as on the server, and the file's values
+// written out by hand): once the nodes are up, the server shows each value (the nodes write what
+// they took from the file onto their private parameters). ~folder names the run's folder (the
+// nodelet variant, offline_equals_live_building_nodelets.test, runs beside the other).
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/Path.h>
@@ -65,6 +69,31 @@ int run(const std::string& cmd) {
 
 using pdr_localization::testing::waitFor;
 
+// Every leaf of `expected` against the server's parameter `name` + its keys: numbers within
+// 1e-12, flags and words equal.
+void expectOnServer(XmlRpc::XmlRpcValue expected, const std::string& name) {
+  using V = XmlRpc::XmlRpcValue;
+  if (expected.getType() == V::TypeStruct) {
+    for (auto& entry : expected) expectOnServer(entry.second, name + "/" + entry.first);
+    return;
+  }
+  V got;
+  if (!ros::param::get(name, got)) {
+    ADD_FAILURE() << "parameter " << name << " is not on the server";
+    return;
+  }
+  const auto number = [](V& v) {
+    return v.getType() == V::TypeInt ? static_cast<double>(static_cast<int>(v))
+                                     : static_cast<double>(v);
+  };
+  if (expected.getType() == V::TypeDouble || expected.getType() == V::TypeInt) {
+    ASSERT_TRUE(got.getType() == V::TypeDouble || got.getType() == V::TypeInt) << name;
+    EXPECT_NEAR(number(got), number(expected), 1e-12) << name;
+  } else {
+    EXPECT_EQ(got.toXml(), expected.toXml()) << name;
+  }
+}
+
 // The node names subscribed to `topic` according to the master.
 int subscriberCount(const std::string& topic) {
   XmlRpc::XmlRpcValue req, res, payload;
@@ -85,8 +114,10 @@ TEST(OfflineEqualsLive, SameStepsAndFinalPose) {
   std::replace(explicit_options.begin(), explicit_options.end(), '\n', ' ');
   // A folder per variant: the rostests may run at once, and a run without --smooth removes the
   // smoothed.csv the other left in a shared folder.
+  const std::string folder = ros::NodeHandle("~").param("folder", std::string());
   const std::string dir =
-      ::testing::TempDir() + (smooth             ? "offline_equals_live_smooth"
+      ::testing::TempDir() + (!folder.empty()    ? folder
+                              : smooth           ? "offline_equals_live_smooth"
                               : building.empty() ? "offline_equals_live"
                                                  : "offline_equals_live_building");
   ASSERT_EQ(run("mkdir -p " + dir), 0);
@@ -156,6 +187,8 @@ TEST(OfflineEqualsLive, SameStepsAndFinalPose) {
       60))
       << "the live nodes did not come up";
   ASSERT_TRUE(waitFor([&] { return poses >= 1; }, 20)) << "no initial pdr/pose (latched)";
+  XmlRpc::XmlRpcValue applied;
+  if (ros::NodeHandle("~").getParam("applied", applied)) expectOnServer(applied, "");
   ros::WallDuration(1.0).sleep();  // the subscriber links of the nodes among themselves
   const int initial_poses = poses;
 
