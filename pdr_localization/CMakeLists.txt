@@ -88,7 +88,8 @@ target_link_libraries(pdr_localization_offline PUBLIC pdr_localization_core ${pd
 
 # Command-line tools.
 get_filename_component(PDR_PKG_REAL "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
-add_executable(pdr_offline src/tools/pdr_offline.cpp)
+add_executable(pdr_offline src/tools/pdr_offline.cpp src/tools/offline_options.cpp
+  src/tools/recording_input.cpp src/tools/run_outputs.cpp)
 target_include_directories(pdr_offline PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(pdr_offline pdr_localization_offline pdr_localization_ros
   ${pdr_driver_LIBRARIES} ${catkin_LIBRARIES})

@@ -1,0 +1,415 @@
+#include "offline_options.h"
+
+#include <ros/package.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+#include "pdr_fusion/building/building_params.h"
+#include "pdr_fusion/calibration/calibration_io.h"
+#include "pdr_fusion/config_error.h"
+#include "pdr_localization/io/building_yaml.h"
+#include "pdr_localization/io/map_io.h"
+#include "pdr_localization/offline/survey_pipeline.h"
+
+namespace pdr_localization {
+namespace offline_tool {
+namespace {
+
+const char* kUsage =
+    "usage: pdr_offline --input REC --format bag|csv|indoor-location --out DIR [options]\n"
+    "  --input REC            a ROS bag (sensor_msgs/Imu on imu/data_raw) or a CSV file with a\n"
+    "                         header naming t, ax ay az, optional gx gy gz, mx my mz\n"
+    "  --format bag|csv|indoor-location  (default: from the file extension, .bag or .csv;\n"
+    "                         indoor-location: a Microsoft Indoor Location Competition trace,\n"
+    "                         as ./pdr import reads it)\n"
+    "  CSV options, as ./pdr import:\n"
+    "%s"
+    "  --out DIR              output folder (created): steps.csv, poses.csv, result.bag,\n"
+    "                         trajectory.png\n"
+    "  --placement waist|handheld   (default waist: forward = body +x, forward-velocity steps;\n"
+    "                         handheld: +y, vertical-acceleration steps, 1 s attitude start)\n"
+    "  --forward-axis X,Y,Z|auto   body axis whose horizontal projection is forward (overrides\n"
+    "                         it); auto: estimated from the walk in a first pass over the input\n"
+    "                         (exits 1 when the walk does not determine it)\n"
+    "  --method forward_velocity|vertical_acceleration|combined   step detector\n"
+    "  --calibration FILE     pdr_calibrate's YAML (accelerometer: / gyroscope: sections)\n"
+    "  --magnetometer         magnetometer aiding (off by default, as the attitude node)\n"
+    "  --mag-initial-yaw      (with --magnetometer) the start heading from the field: the\n"
+    "                         steps' headings are magnetic (attitude ~heading/mag_initial_yaw)\n"
+    "  --mag-gain G           (with --magnetometer) pull towards the magnetic heading [1/s],\n"
+    "                         [0, 10] (default 0.05; 0 = none)\n"
+    "  --imu-topic T, --mag-topic T   bag topics (default imu/data_raw, imu/mag)\n"
+    "  --step-model fuzzy|weinberg|kim|constant|height   (default fuzzy; handheld: height)\n"
+    "  --step-length BASE     fuzzy rule base (.yaml or .fll; default pdr_fuzzy's default_adult)\n"
+    "  --walker-height M      walker height [0.5, 2.5] m scaling the model (default: not given)\n"
+    "  --step-constant C      the step model's constant: Kim's or Weinberg's K, the constant\n"
+    "                         length [m] (default the model's; height: give --walker-height)\n"
+    "  --building FILE        pdr_fit_building's building.yaml: its placement, step method,\n"
+    "                         step model and constant, the magnetic start heading\n"
+    "                         (--magnetometer --mag-initial-yaw --mag-gain 0) and, with --map,\n"
+    "                         its --heading-prior and --mag-observation; an explicit option\n"
+    "                         that says otherwise is refused\n"
+    "  --map MAP              map_server YAML or OctoMap .bt/.ot: runs the particle filter\n"
+    "  --floor N              floor of an OctoMap (default 0)\n"
+    "  --floor-bounds Z0,Z1,...   floor heights [m] of an OctoMap (default 0,2)\n"
+    "  --flatten-alpha        composite the map image's transparent pixels over white first\n"
+    "                         (map_server reads them by their colour, often black: walls)\n"
+    "  --initial-pose X,Y[,YAW]   start [m, m, rad] in the map frame; without YAW the start\n"
+    "                         heading is unknown; without the option the filter starts\n"
+    "                         uniformly over free space (dead reckoning starts at 0,0,0)\n"
+    "  --particles N          maximum particle count (default 5000; minimum min(500, N))\n"
+    "  --seed S               random seed of the filter (default 0)\n"
+    "  --heading-prior MEAN,SIGMA   [rad] offsets drawn N(MEAN, SIGMA^2) where the heading is\n"
+    "                         unknown (particle_filter ~heading_offset_prior, _mean, _sigma):\n"
+    "                         the map's rotation from a magnetic heading (--mag-initial-yaw)\n"
+    "  --mag-observation NORTH,SIGMA   [rad] the field over each step observes the heading\n"
+    "                         offset: NORTH the map yaw of the horizontal field (a building\n"
+    "                         constant), SIGMA per step (particle_filter ~mag_observation,\n"
+    "                         ~mag_north_yaw, ~mag_sigma); needs a magnetometer in the input\n"
+    "  --wall-crossing-weight W   [0, 1) weight factor of a step through a wall (default 0:\n"
+    "                         walls are impassable; particle_filter ~wall_crossing_weight)\n"
+    "  --unknown-depth-sigma S   [m] > 0: the map's unknown cells are soft walls, a step into\n"
+    "                         them weighted exp(-d^2 / 2 S^2) by its depth d (particle_filter\n"
+    "                         ~unknown_depth_sigma; default 0: unknown cells are walls)\n"
+    "  --smooth               (with --map) also the filter's track smoothed over the whole\n"
+    "                         input, from the particles' lines of ancestors (what the walk\n"
+    "                         told later corrects where the walker was earlier; offline only):\n"
+    "                         smoothed.csv (t,x,y,yaw, the rows of poses.csv), the violet line\n"
+    "                         in trajectory.png, pdr/smoothed_path in result.bag. Memory: at\n"
+    "                         most 16 bytes per particle per step (5000 particles over a 1 h\n"
+    "                         walk of 6300 steps: 500 MB); lines that die at resampling are\n"
+    "                         dropped, so far less is held (23 MB at most on that walk);\n"
+    "                         the run's summary prints what it held\n"
+    "  --no-bag               do not write result.bag\n"
+    "Exit status: 0 done, 1 input error, 2 bad arguments.\n";
+
+// The source tree's default base when it is there (a build tree: no ROS environment needed, so
+// no rospack error when the tool runs without one), else the installed package's.
+std::string defaultRuleBase() {
+  if (std::filesystem::exists(PDR_FUZZY_DEFAULT_BASE)) return PDR_FUZZY_DEFAULT_BASE;
+  const std::string pkg = ros::package::getPath("pdr_fuzzy");
+  if (pkg.empty())
+    throw std::runtime_error(std::string("the default rule base is neither at ") +
+                             PDR_FUZZY_DEFAULT_BASE +
+                             " nor in a package pdr_fuzzy on ROS_PACKAGE_PATH: give --step-length");
+  return pkg + "/config/default_adult.yaml";
+}
+
+// One number of the current option's comma-separated value outside its range, worded as
+// CommandLine words a whole value ("--walker-height: '7' is outside [0.5, 2.5]"):
+// "--heading-prior: mean 4 is outside [-pi, pi] rad".
+[[noreturn]] void failOutside(const pdr_driver::CommandLine& cli, const std::string& part,
+                              double value, const std::string& range) {
+  std::ostringstream v;
+  v << value;
+  cli.fail(cli.arg() + ": " + part + " " + v.str() + " is outside " + range);
+}
+
+// --building FILE onto the options: exits 1 when the file is bad, 2 naming both when an explicit
+// option says otherwise.
+void applyBuilding(Options* o, pdr_driver::CommandLine& cli) {
+  io::BuildingFile b;
+  try {
+    b = io::readBuildingYaml(o->building);
+  } catch (const io::BuildingFileError& e) {
+    std::fprintf(stderr, "pdr_offline: --building: %s\n", e.what());
+    std::exit(1);
+  }
+  const std::string file = "--building " + o->building;
+  auto conflict = [&](const std::string& option, const std::string& field) {
+    cli.fail(option + " conflicts with " + file + " (its " + field + ")");
+  };
+  if (o->placement_given && o->placement != b.placement)
+    conflict("--placement " + o->placement, "placement: " + b.placement);
+  if (!o->method.empty() && o->method != b.step_method)
+    conflict("--method " + o->method, "step_method: " + b.step_method);
+  if (!o->step_model.empty() && o->step_model != b.step_model)
+    conflict("--step-model " + o->step_model, "step_model: " + b.step_model);
+  if (o->step_constant > 0.0) conflict("--step-constant", "step_constant");
+  if (o->height > 0.0) conflict("--walker-height", "step_constant, fitted for its walkers");
+  if (o->mag_gain > 0.0) conflict("--mag-gain", "constants are fitted with --mag-gain 0");
+  if (!o->heading_prior.empty()) conflict("--heading-prior", "heading_offset_mean and _sigma");
+  if (!o->mag_observation.empty() && b.has_field)
+    conflict("--mag-observation", "mag_north_yaw and mag_sigma");
+  // The file's settings as the nodes take them (pdr_fusion/building/building_params.h), onto the
+  // options that set the same.
+  const bool filter = !o->map_path.empty();
+  for (const pdr_fusion::building::BuildingParam& p : pdr_fusion::building::buildingParams(b)) {
+    const std::string& n = p.name;
+    if (n == "placement") {
+      o->placement = p.text;
+    } else if (n == "steps/method") {
+      o->method = p.text;
+    } else if (n == "heading/use_magnetometer") {
+      o->use_mag = p.flag;
+    } else if (n == "heading/mag_initial_yaw") {
+      o->mag_initial_yaw = p.flag;
+    } else if (n == "heading/mag_gain") {
+      o->mag_gain = p.number;
+    } else if (n == "model") {
+      o->step_model = p.text;
+    } else if (n == "kim_k" || n == "weinberg_k" || n == "constant_length") {
+      o->step_constant = p.number;
+    } else if (n == "walker_height") {
+      o->height = p.number;
+    } else if (n == "heading_offset_prior" || n == "mag_observation") {
+      // the two numbers after each say it
+    } else if (n == "heading_offset_mean" || n == "heading_offset_sigma") {
+      if (filter) o->heading_prior.push_back(p.number);
+    } else if (n == "mag_north_yaw" || n == "mag_sigma") {
+      if (filter) o->mag_observation.push_back(p.number);
+    } else {
+      throw std::logic_error("pdr_offline: building parameter " + n + " has no option");
+    }
+  }
+  if (!filter)
+    std::fprintf(stderr,
+                 "pdr_offline: --building without --map: its step length and magnetic start "
+                 "heading apply, its heading prior and field (the filter's) do not\n");
+}
+
+}  // namespace
+
+std::string offlineUsage() {
+  std::string usage = kUsage;
+  usage.replace(usage.find("%s"), 2, pdr_driver::kCsvOptionsHelp);
+  return usage;
+}
+
+Options parseOptions(pdr_driver::CommandLine& cli) {
+  Options o;
+  while (cli.next()) {
+    if (cli.is("--input")) {
+      o.input = cli.value();
+    } else if (cli.is("--format")) {
+      o.format = cli.value();
+    } else if (cli.is("--out")) {
+      o.out_dir = cli.value();
+    } else if (pdr_driver::isCsvOption(cli.arg())) {
+      const std::string option = cli.arg();
+      std::string error;
+      pdr_driver::applyCsvOption(option, cli.value(), o.csv_options, &error);
+      if (!error.empty()) cli.fail(error);
+      if (o.first_csv_option.empty()) o.first_csv_option = option;
+    } else if (cli.is("--placement")) {
+      o.placement = cli.value();
+      o.placement_given = true;
+    } else if (cli.is("--calibration")) {
+      o.calibration = cli.value();
+    } else if (cli.is("--walker-height")) {
+      o.height = cli.number(0.5, 2.5);
+    } else if (cli.is("--method")) {
+      o.method = cli.value();
+    } else if (cli.is("--imu-topic")) {
+      o.imu_topic = cli.value();
+    } else if (cli.is("--mag-topic")) {
+      o.mag_topic = cli.value();
+    } else if (cli.is("--magnetometer")) {
+      o.use_mag = true;
+    } else if (cli.is("--mag-initial-yaw")) {
+      o.mag_initial_yaw = true;
+    } else if (cli.is("--mag-gain")) {
+      o.mag_gain = cli.number(0.0, 10.0);
+    } else if (cli.is("--wall-crossing-weight")) {
+      const std::string text = cli.value();
+      o.wall_crossing = cli.toNumber(text, "--wall-crossing-weight");
+      if (!(o.wall_crossing >= 0.0 && o.wall_crossing < 1.0))
+        cli.fail("--wall-crossing-weight: '" + text + "' is outside [0, 1) (1 would be no walls)");
+    } else if (cli.is("--unknown-depth-sigma")) {
+      o.unknown_depth_sigma = cli.number(0.0, 1e3);
+    } else if (cli.is("--heading-prior")) {
+      o.heading_prior = cli.numbers(2);
+      if (o.heading_prior[0] < -M_PI || o.heading_prior[0] > M_PI)
+        failOutside(cli, "mean", o.heading_prior[0], "[-pi, pi] rad");
+      if (!(o.heading_prior[1] > 0.0 && o.heading_prior[1] <= M_PI))
+        failOutside(cli, "sigma", o.heading_prior[1], "(0, pi] rad");
+    } else if (cli.is("--mag-observation")) {
+      o.mag_observation = cli.numbers(2);
+      if (o.mag_observation[0] < -M_PI || o.mag_observation[0] > M_PI)
+        failOutside(cli, "north yaw", o.mag_observation[0], "[-pi, pi] rad");
+      if (!(o.mag_observation[1] > 0.0))
+        failOutside(cli, "sigma", o.mag_observation[1], "(0, inf) rad");
+    } else if (cli.is("--forward-axis")) {
+      const std::string text = cli.value();
+      if (text == "auto") {
+        o.forward_auto = true;
+        continue;
+      }
+      std::vector<double> v;
+      for (std::size_t begin = 0;;) {
+        const std::size_t comma = text.find(',', begin);
+        v.push_back(cli.toNumber(text.substr(begin, comma - begin), "--forward-axis"));
+        if (comma == std::string::npos) break;
+        begin = comma + 1;
+      }
+      if (v.size() != 3)
+        cli.fail("--forward-axis: expected 3 comma-separated numbers or auto, got '" + text + "'");
+      o.forward = Eigen::Vector3d(v[0], v[1], v[2]);
+      o.forward_auto = false;
+      // A zero axis is the pipeline's "from the placement": given, it would be dropped silently.
+      if (o.forward.isZero(0.0)) cli.fail("--forward-axis 0,0,0 has no direction");
+    } else if (cli.is("--step-model")) {
+      o.step_model = cli.value();
+    } else if (cli.is("--step-constant")) {
+      o.step_constant = cli.number(0.01, 10.0);
+    } else if (cli.is("--building")) {
+      o.building = cli.value();
+    } else if (cli.is("--step-length")) {
+      o.rule_base = cli.value();
+    } else if (cli.is("--map")) {
+      o.map_path = cli.value();
+    } else if (cli.is("--floor")) {
+      o.floor = cli.integer(0, 1000);
+    } else if (cli.is("--floor-bounds")) {
+      o.floor_bounds = cli.numbers(2, pdr_driver::CommandLine::kNoLimit);
+    } else if (cli.is("--flatten-alpha")) {
+      o.flatten_alpha = true;
+    } else if (cli.is("--initial-pose")) {
+      o.initial = cli.numbers(2, 3);
+    } else if (cli.is("--particles")) {
+      o.particles = cli.integer(1, 10000000);
+    } else if (cli.is("--seed")) {
+      o.seed = cli.integer(0, 2147483647);
+    } else if (cli.is("--no-bag")) {
+      o.write_bag = false;
+    } else if (cli.is("--smooth")) {
+      o.smooth = true;
+    } else {
+      cli.unknown();
+    }
+  }
+  if (o.input.empty()) cli.fail("--input is required");
+  if (o.out_dir.empty()) cli.fail("--out is required");
+  if (o.format.empty()) {
+    const std::string ext = std::filesystem::path(o.input).extension().string();
+    o.format = ext == ".bag" ? "bag" : ext == ".csv" ? "csv" : "";
+    if (o.format.empty()) cli.fail("--format is required for '" + o.input + "'");
+  }
+  if (o.format != "bag" && o.format != "csv" && o.format != "indoor-location")
+    cli.fail("--format '" + o.format + "' is not bag, csv or indoor-location");
+  if (o.format != "csv" && !o.first_csv_option.empty())
+    cli.fail(o.first_csv_option + " applies to --format csv");
+  if (!o.building.empty()) applyBuilding(&o, cli);
+  // The fuzzy base reads the strength of a sensor on the pelvis, which a phone in the hand does
+  // not measure (site-1 phone walks come out 14 % long with it); the cadence is
+  // placement-independent, so a phone's steps take the height model.
+  if (o.step_model.empty()) {
+    o.step_model = o.placement == "handheld" ? "height" : "fuzzy";
+    if (o.step_model == "height" && o.height == 0.0) {
+      o.height = pdr_fuzzy::StepLengthConfig::kReferenceHeight;
+      std::fprintf(stderr,
+                   "pdr_offline: handheld: step lengths from the height model for a %.2f m walker "
+                   "(give --walker-height, or --step-model)\n",
+                   o.height);
+    }
+  }
+  if (!o.rule_base.empty() && o.step_model != "fuzzy")
+    cli.fail("--step-length applies to --step-model fuzzy");
+  if (o.step_constant > 0.0 && o.step_model != "kim" && o.step_model != "weinberg" &&
+      o.step_model != "constant")
+    cli.fail("--step-constant applies to --step-model kim, weinberg or constant" +
+             std::string(o.step_model == "height" ? " (height: --walker-height)" : ""));
+  if (o.map_path.empty() &&
+      (o.floor != 0 || o.particles > 0 || !o.heading_prior.empty() || !o.mag_observation.empty()))
+    cli.fail("--floor, --particles, --heading-prior and --mag-observation need --map");
+  if (o.map_path.empty() && o.smooth)
+    cli.fail(
+        "--smooth needs --map: it smooths the particle filter's track, and without a map there is "
+        "no filter (poses.csv is dead reckoning)");
+  if (!o.use_mag && (o.mag_initial_yaw || o.mag_gain >= 0.0))
+    cli.fail("--mag-initial-yaw and --mag-gain need --magnetometer");
+
+  return o;
+}
+
+offline::OfflineConfig configure(const Options& o, pdr_driver::CommandLine& cli,
+                                 std::shared_ptr<const OccupancyGrid>* map) {
+  offline::OfflineConfig config;
+  try {
+    auto& pc = config.pipeline;
+    pc = pdr_fusion::pipelineDefaults(pdr_fusion::placementFromString(o.placement, "--placement"));
+    if (!o.method.empty()) pc.steps.method = pdr_fusion::stepMethodFromString(o.method, "--method");
+    pc.forward_axis = o.forward;
+    pc.heading.use_magnetometer = o.use_mag;
+    pc.heading.mag_initial_yaw = o.mag_initial_yaw;
+    if (o.mag_gain >= 0.0) pc.heading.mag_gain = o.mag_gain;
+    config.walls.crossing_weight = o.wall_crossing;
+    config.walls.unknown_depth_sigma = o.unknown_depth_sigma;
+    if (!o.heading_prior.empty()) {
+      config.filter.heading_offset_prior = true;
+      config.filter.heading_offset_mean = o.heading_prior[0];
+      config.filter.heading_offset_sigma = o.heading_prior[1];
+    }
+    if (!o.mag_observation.empty()) {
+      config.filter.mag_observation = true;
+      config.filter.mag_north_yaw = o.mag_observation[0];
+      config.filter.mag_sigma = o.mag_observation[1];
+    }
+    if (!o.calibration.empty()) {
+      // The file is an input: one that cannot be read or is malformed exits 1, as --map does.
+      const auto loaded = pdr_fusion::calibration::loadCalibrationFile(o.calibration);
+      if (!loaded) {
+        std::fprintf(stderr, "pdr_offline: --calibration: %s\n", loaded.error().message.c_str());
+        std::exit(1);
+      }
+      const auto& c = loaded.value();
+      // The attitude node's loader: both models and the fitted gyro frame rotation.
+      for (const std::string& missing : pdr_fusion::calibration::applyCalibration(c, pc)) {
+        std::fprintf(stderr, "pdr_offline: %s has no %s section: that triad is used as it is\n",
+                     o.calibration.c_str(), missing.c_str());
+      }
+    }
+    pdr_fusion::validate(pc);
+    config.step_length.model = o.step_model;
+    config.step_length.rule_base =
+        o.rule_base.empty() && o.step_model == "fuzzy" ? defaultRuleBase() : o.rule_base;
+    config.step_length.walker_height = o.height;
+    if (o.step_constant > 0.0) offline::setStepConstant(&config.step_length, o.step_constant);
+    if (!o.initial.empty()) {
+      config.initial.has_position = true;
+      config.initial.x = o.initial[0];
+      config.initial.y = o.initial[1];
+      config.initial.has_yaw = o.initial.size() == 3;
+      if (config.initial.has_yaw) config.initial.yaw = o.initial[2];
+    }
+    if (o.particles > 0) {
+      config.filter.max_particles = static_cast<int>(o.particles);
+      config.filter.min_particles =
+          std::min(config.filter.min_particles, config.filter.max_particles);
+    }
+    config.seed = static_cast<std::uint64_t>(o.seed);
+    config.filter.keep_lineage = o.smooth;
+    if (!o.map_path.empty()) {
+      for (std::size_t k = 1; k < o.floor_bounds.size(); ++k)
+        if (!(o.floor_bounds[k] > o.floor_bounds[k - 1]))
+          cli.fail("--floor-bounds must be ascending");
+      if (o.floor + 1 >= static_cast<long>(o.floor_bounds.size()))
+        cli.fail("--floor: '" + std::to_string(o.floor) + "' is outside [0, " +
+                 std::to_string(o.floor_bounds.size() - 2) + "] (--floor-bounds gives " +
+                 std::to_string(o.floor_bounds.size() - 1) +
+                 (o.floor_bounds.size() == 2 ? " floor)" : " floors)"));
+      io::LoadOptions map_options;
+      map_options.flatten_alpha = o.flatten_alpha;
+      std::vector<std::string> notes;
+      *map = std::make_shared<OccupancyGrid>(io::loadAnyMap(
+          o.map_path, o.floor_bounds[o.floor], o.floor_bounds[o.floor + 1], map_options, &notes));
+      for (const std::string& n : notes) std::fprintf(stderr, "pdr_offline: note: %s\n", n.c_str());
+    }
+  } catch (const pdr_fusion::ConfigError& e) {
+    cli.fail(e.what());
+  } catch (const io::MapError& e) {
+    std::fprintf(stderr, "pdr_offline: --map: %s\n", e.what());
+    std::exit(1);
+  } catch (const std::runtime_error& e) {
+    cli.fail(e.what());
+  }
+  return config;
+}
+
+}  // namespace offline_tool
+}  // namespace pdr_localization

@@ -1,0 +1,53 @@
+// pdr_offline's command line: the options read and checked (parseOptions), and the runner's
+// configuration and map built from them (configure). The usage text is pdr_offline's --help.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pdr_driver/command_line.h"
+#include "pdr_driver/recording_readers.h"
+#include "pdr_localization/offline/offline_runner.h"
+
+namespace pdr_localization {
+namespace offline_tool {
+
+// pdr_offline's usage, the CSV options included.
+std::string offlineUsage();
+
+// The command line, read and checked.
+struct Options {
+  std::string input, format, out_dir, placement = "waist", calibration, method, map_path;
+  std::string imu_topic = "imu/data_raw", mag_topic = "imu/mag";
+  pdr_driver::CsvImportOptions csv_options;
+  std::string first_csv_option;       // for the error when the input is not a CSV
+  std::string step_model, rule_base;  // model: default by placement (below)
+  double height = 0.0;
+  double step_constant = 0.0;  // 0: the model's default
+  std::string building;
+  bool placement_given = false;
+  bool use_mag = false, write_bag = true, flatten_alpha = false, mag_initial_yaw = false;
+  bool smooth = false;
+  double mag_gain = -1.0;
+  std::vector<double> heading_prior;
+  std::vector<double> mag_observation;  // north yaw, sigma
+  double wall_crossing = 0.0, unknown_depth_sigma = 0.0;
+  long floor = 0, particles = -1, seed = 0;
+  std::vector<double> floor_bounds{0.0, 2.0}, initial;
+  Eigen::Vector3d forward = Eigen::Vector3d::Zero();
+  bool forward_auto = false;
+};
+
+// Reads and checks the arguments; exits 2 with a message on a bad one, 1 when --building's file
+// cannot be read.
+Options parseOptions(pdr_driver::CommandLine& cli);
+
+// The runner's configuration and the map, from the options; exits 2 on a bad option value,
+// 1 when the map or the calibration cannot be loaded.
+offline::OfflineConfig configure(const Options& o, pdr_driver::CommandLine& cli,
+                                 std::shared_ptr<const OccupancyGrid>* map);
+
+}  // namespace offline_tool
+}  // namespace pdr_localization

@@ -1,0 +1,79 @@
+#include "recording_input.h"
+
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <sensor_msgs/MagneticField.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <stdexcept>
+
+#include "pdr_driver/recording_readers.h"
+#include "pdr_driver/ros/bag_input.h"
+#include "pdr_fusion/ros/imu_mag_sync.h"
+#include "pdr_localization/offline/survey_pipeline.h"
+
+namespace pdr_localization {
+namespace offline_tool {
+
+std::size_t readInput(
+    const Options& o, const std::function<void(double, double)>& span,
+    const std::function<void(const pdr_fusion::ImuSample&, const sensor_msgs::Imu*)>& feed,
+    const std::function<void(double)>& progress) {
+  std::size_t n = 0;
+  if (o.format != "bag") {
+    const pdr_driver::ReadResult r = o.format == "csv"
+                                         ? pdr_driver::readImuCsv(o.input, o.csv_options)
+                                         : pdr_driver::readIndoorLocationTrace(o.input, nullptr);
+    if (!r.ok) throw std::runtime_error(r.error);
+    for (const auto& note : r.notes) std::fprintf(stderr, "pdr_offline: %s\n", note.c_str());
+    if (!r.samples.empty()) span(r.samples.front().t, r.samples.back().t);
+    for (const pdr_driver::ImuSample& x : r.samples) {
+      feed(offline::pipelineSample(x), nullptr);  // the field aids only with --magnetometer
+      if (++n % 1000 == 0) progress(static_cast<double>(n) / r.samples.size());
+    }
+  } else {
+    rosbag::Bag in;
+    try {
+      pdr_driver::openBagForReading(in, o.input);
+    } catch (const rosbag::BagException& e) {
+      throw std::runtime_error(o.input + ": " + e.what());
+    }
+    // The field read ahead and paired with the IMU samples by stamp, as the nodes pair them.
+    pdr_fusion::ros_layer::MagBuffer mags(0.1, 0);
+    for (const rosbag::MessageInstance& m : rosbag::View(in, rosbag::TopicQuery(o.mag_topic))) {
+      if (auto mag = m.instantiate<sensor_msgs::MagneticField>()) mags.add(mag);
+    }
+    rosbag::View view(in, rosbag::TopicQuery(o.imu_topic));
+    const double t_begin = view.getBeginTime().toSec(), t_end = view.getEndTime().toSec();
+    span(t_begin, t_end);
+    const double duration = std::max(1e-9, t_end - t_begin);
+    std::size_t not_imu = 0;
+    for (const rosbag::MessageInstance& m : view) {
+      auto imu = m.instantiate<sensor_msgs::Imu>();
+      if (!imu) {
+        ++not_imu;
+        continue;
+      }
+      // attitude_node::onImu
+      pdr_fusion::ImuSample s;
+      s.t = imu->header.stamp.toSec();
+      s.accel = Eigen::Vector3d(imu->linear_acceleration.x, imu->linear_acceleration.y,
+                                imu->linear_acceleration.z);
+      if (imu->angular_velocity_covariance[0] != -1.0)
+        s.gyro = Eigen::Vector3d(imu->angular_velocity.x, imu->angular_velocity.y,
+                                 imu->angular_velocity.z);
+      s.mag = mags.at(imu->header.stamp);  // heading aiding only with --magnetometer
+      feed(s, imu.get());
+      if (++n % 1000 == 0) progress((m.getTime().toSec() - t_begin) / duration);
+    }
+    if (not_imu > 0)
+      std::fprintf(stderr, "pdr_offline: %s: %zu messages on %s are not sensor_msgs/Imu, skipped\n",
+                   o.input.c_str(), not_imu, o.imu_topic.c_str());
+    if (n == 0) throw std::runtime_error(o.input + ": no sensor_msgs/Imu on " + o.imu_topic);
+  }
+  return n;
+}
+
+}  // namespace offline_tool
+}  // namespace pdr_localization

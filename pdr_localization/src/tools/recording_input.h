@@ -1,0 +1,25 @@
+// pdr_offline's input: the recording (CSV, Indoor Location Competition trace or bag) read and
+// fed to the runner sample by sample, as the nodes would receive it.
+#pragma once
+
+#include <sensor_msgs/Imu.h>
+
+#include <cstddef>
+#include <functional>
+
+#include "offline_options.h"
+#include "pdr_fusion/fusion_pipeline.h"
+
+namespace pdr_localization {
+namespace offline_tool {
+
+// Feeds the recording's samples in order to feed(sample, its bag message or null), after one
+// call of span(first, last stamp); progress(fraction done). Returns the samples fed; throws
+// std::runtime_error naming the input.
+std::size_t readInput(
+    const Options& o, const std::function<void(double, double)>& span,
+    const std::function<void(const pdr_fusion::ImuSample&, const sensor_msgs::Imu*)>& feed,
+    const std::function<void(double)>& progress);
+
+}  // namespace offline_tool
+}  // namespace pdr_localization
