@@ -22,7 +22,7 @@
 // test's ~applied (a dict of parameter names, nested as on the server, and the file's values
 // written out by hand): once the nodes are up, the server shows each value (the nodes write what
 // they took from the file onto their private parameters). ~folder names the run's folder (the
-// nodelet variant, offline_equals_live_building_nodelets.test, runs beside the other).
+// same .test with nodelets:=true runs beside the one with separate processes).
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/Path.h>
