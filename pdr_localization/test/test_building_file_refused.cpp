@@ -230,6 +230,22 @@ TEST(BuildingFile, TakenValuesAreTheNodesOwnOnTheNextStart) {
   r = runNode(kSteps, "restarted_steps", "");
   EXPECT_EQ(r.status, 124) << r.output;
   EXPECT_EQ(onServer(ns + "building_applied/steps/method"), "");
+  // A file that does not set what the earlier one did (Weinberg's constant, not Kim's).
+  const std::string weinberg = ::testing::TempDir() + "building_file_refused_weinberg.yaml";
+  std::ofstream(weinberg) << "walks: 3\nplacement: waist\nstep_method: forward_velocity\n"
+                             "step_model: weinberg\nstep_constant: 0.5\nstep_scale: 1.0\n"
+                             "heading_offset_mean: 0.0\nheading_offset_sigma: 0.3\n";
+  r = runNode(kStepLength, "restarted_step_length", "_building_file:=" + kFile);
+  EXPECT_EQ(r.status, 124) << r.output;
+  EXPECT_EQ(onServer("/restarted_step_length/kim_k"), "0.65");
+  r = runNode(kStepLength, "restarted_step_length", "_building_file:=" + weinberg);
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("parameter /restarted_step_length/kim_k = 0.65 is what this node took "
+                          "from a building file on an earlier start "
+                          "(/restarted_step_length/building_applied), and building file " +
+                          weinberg + " does not set it now: delete it, or start the master anew"),
+            std::string::npos)
+      << r.output;
 }
 
 TEST(BuildingFile, BadFileStopsTheNodeNamingFileAndField) {

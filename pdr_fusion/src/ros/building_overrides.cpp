@@ -85,6 +85,27 @@ std::string shown(XmlRpcValue v) {
   }
 }
 
+// Stops the node on what an earlier start took from a file and the file (or none) does not set
+// now: it cannot be told from a value given again by hand or by a launch file.
+void refuseLeftOver(const ros::NodeHandle& pnh, const std::map<std::string, XmlRpcValue>& own,
+                    const std::vector<BuildingParam>& params, const std::string& path) {
+  std::string left;
+  int count = 0;
+  for (const auto& [name, value] : own) {
+    const auto set = [&](const BuildingParam& p) { return p.name == name; };
+    if (std::any_of(params.begin(), params.end(), set)) continue;
+    left += (count++ ? ", " : "") + pnh.resolveName(name) + " = " + shown(value);
+  }
+  if (count == 0) return;
+  const std::string it = count > 1 ? "them" : "it";
+  throw ParamError(
+      (count > 1 ? "parameters " : "parameter ") + left + (count > 1 ? " are" : " is") +
+      " what this node took from a building file on an earlier start (" + pnh.resolveName(kMirror) +
+      "), and " +
+      (path.empty() ? "no building file sets " : "building file " + path + " does not set ") + it +
+      " now: delete " + it + ", or start the master anew");
+}
+
 }  // namespace
 
 BuildingOverrides::BuildingOverrides(const ros::NodeHandle& pnh, building::Component component)
@@ -102,25 +123,9 @@ BuildingOverrides::BuildingOverrides(const ros::NodeHandle& pnh, building::Compo
     }
     params_ = building::buildingParams(file, component);
   }
-  // What an earlier start took from a file: the file's value replaces it where the file sets it;
-  // elsewhere it cannot be told from a value given again, and the node stops.
+  // What an earlier start took from a file: the file's value replaces it where the file sets it.
   const std::map<std::string, XmlRpcValue> own = standing(pnh);
-  std::string left;
-  int count = 0;
-  for (const auto& [name, value] : own) {
-    const auto set = [&](const BuildingParam& p) { return p.name == name; };
-    if (std::any_of(params_.begin(), params_.end(), set)) continue;
-    left += (count++ ? ", " : "") + pnh.resolveName(name) + " = " + shown(value);
-  }
-  if (count > 0) {
-    const std::string it = count > 1 ? "them" : "it";
-    throw ParamError((count > 1 ? "parameters " : "parameter ") + left +
-                     (count > 1 ? " are" : " is") +
-                     " what this node took from a building file on an earlier start (" +
-                     pnh.resolveName(kMirror) + "), and " +
-                     (path.empty() ? "no building file" : "building file " + path) + " sets " + it +
-                     " now: delete " + it + ", or start the master anew");
-  }
+  refuseLeftOver(pnh, own, params_, path);
   for (const BuildingParam& p : params_) {
     if (own.count(p.name) || !pnh.hasParam(p.name)) {
       taken_.insert(p.name);
