@@ -2,9 +2,42 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace pdr_localization {
 namespace io {
+
+OccupancyGrid plotWindow(const OccupancyGrid& map, const std::vector<Eigen::Vector2d>& points,
+                         double margin) {
+  if (!(margin >= 0.0) || !std::isfinite(margin))
+    throw std::invalid_argument("plotWindow: margin " + std::to_string(margin) +
+                                " m is not a finite non-negative number");
+  if (points.empty()) return map;
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(INFINITY), hi = -lo;
+  for (const Eigen::Vector2d& p : points) {
+    if (!p.allFinite()) throw std::invalid_argument("plotWindow: a point is not finite");
+    const Eigen::Vector2d g = map.worldToGrid(p);
+    lo = lo.cwiseMin(g);
+    hi = hi.cwiseMax(g);
+  }
+  const double m = margin / map.resolution();
+  const int i0 = static_cast<int>(std::clamp(std::floor(lo.x() - m), 0.0, double(map.width())));
+  const int j0 = static_cast<int>(std::clamp(std::floor(lo.y() - m), 0.0, double(map.height())));
+  const int i1 = static_cast<int>(std::clamp(std::ceil(hi.x() + m), 0.0, double(map.width())));
+  const int j1 = static_cast<int>(std::clamp(std::ceil(hi.y() + m), 0.0, double(map.height())));
+  if (i1 <= i0 || j1 <= j0) return map;  // every point off the map: nothing of it to show
+  GridInfo info = map.info();
+  info.width = i1 - i0;
+  info.height = j1 - j0;
+  const Eigen::Vector2d origin = map.gridToWorld(Eigen::Vector2d(i0, j0));
+  info.origin_x = origin.x();
+  info.origin_y = origin.y();
+  OccupancyGrid window(info);
+  for (int j = 0; j < info.height; ++j)
+    for (int i = 0; i < info.width; ++i) window.set(i, j, map.at(i0 + i, j0 + j));
+  return window;
+}
 
 TrajectoryPlot::TrajectoryPlot(const OccupancyGrid& map, int scale)
     : map_(map), scale_(std::clamp(scale, 1, 8)) {

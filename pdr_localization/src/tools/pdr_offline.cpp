@@ -9,7 +9,8 @@
 //                   estimate with --map, dead reckoning without; map frame)
 //   result.bag      imu/data_raw, pdr/steps, pdr/pose, particlecloud, pdr/path, /tf (map -> odom
 //                   -> base_link) and the latched map, for rviz (rosbag play --clock)
-//   trajectory.png  the map, the estimate, dead reckoning and the particles at a few moments
+//   trajectory.png  the map around the walk, the estimate, dead reckoning and the particles at a
+//                   few moments
 //   smoothed.csv    t,x,y,yaw  (--smooth: the filter's track smoothed over the whole input, the
 //                   rows of poses.csv; also pdr/smoothed_path in result.bag, violet in the plot)
 #include <cmath>

@@ -12,6 +12,11 @@
 
 namespace pdr_localization {
 namespace offline_tool {
+namespace {
+
+constexpr double kPlotMargin = 5.0;  // [m] of the map shown around the paths and particles
+
+}  // namespace
 
 void writeTrajectoryPng(const std::string& path, const OccupancyGrid* map,
                         const std::vector<Eigen::Vector2d>& estimate_path,
@@ -20,7 +25,13 @@ void writeTrajectoryPng(const std::string& path, const OccupancyGrid* map,
                         const std::vector<Eigen::Vector2d>& smoothed_path) {
   OccupancyGrid grid;
   if (map) {
-    grid = *map;
+    // The map around what is drawn: a walk over a large plan is not a speck in the image.
+    std::vector<Eigen::Vector2d> drawn = estimate_path;
+    for (const auto* part : {&dr_path, &smoothed_path})
+      drawn.insert(drawn.end(), part->begin(), part->end());
+    for (const auto& snapshot : snapshots)
+      drawn.insert(drawn.end(), snapshot.begin(), snapshot.end());
+    grid = io::plotWindow(*map, drawn, kPlotMargin);
   } else {
     Eigen::Vector2d lo = estimate_path.empty() ? Eigen::Vector2d::Zero() : estimate_path[0];
     Eigen::Vector2d hi = lo;

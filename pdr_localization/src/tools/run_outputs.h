@@ -16,9 +16,9 @@
 namespace pdr_localization {
 namespace offline_tool {
 
-// trajectory.png: over the map, or over a blank grid around the paths without one; the
-// particles at the snapshots in darkening shades, dead reckoning (blue), the estimate (red), the
-// smoothed track (violet, --smooth).
+// trajectory.png: over the map (the part of it within 5 m of what is drawn), or over a blank
+// grid around the paths without one; the particles at the snapshots in darkening shades, dead
+// reckoning (blue), the estimate (red), the smoothed track (violet, --smooth).
 void writeTrajectoryPng(const std::string& path, const OccupancyGrid* map,
                         const std::vector<Eigen::Vector2d>& estimate_path,
                         const std::vector<Eigen::Vector2d>& dr_path,

@@ -15,6 +15,14 @@ namespace io {
 
 using Rgb = std::array<uint8_t, 3>;
 
+// The part of `map` that holds `points` (world [m]) with `margin` [m] around them, whole cells,
+// clamped to the map: what a plot of a walk over a large floor plan is drawn over. The cells are
+// the map's, the origin moves to the window's lower-left cell (along the map's own axes, so a
+// rotated map stays rotated). No points, or a window wholly off the map: the whole map. Throws
+// std::invalid_argument on a negative or non-finite margin or a non-finite point.
+OccupancyGrid plotWindow(const OccupancyGrid& map, const std::vector<Eigen::Vector2d>& points,
+                         double margin);
+
 class TrajectoryPlot {
  public:
   // One image pixel per map cell, scaled up by `scale` (1-8) for thin maps.
