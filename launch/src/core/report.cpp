@@ -155,7 +155,10 @@ ReportSummary writeReport(const ReportData& d, const std::string& out_dir) {
     std::vector<Eigen::Vector2d> all = est;
     all.insert(all.end(), dr.begin(), dr.end());
     for (const ReferencePoint& r : d.reference) all.push_back(r.p);
-    const pdr_localization::OccupancyGrid grid = d.map ? *d.map : canvasAround(all);
+    // The map around what is drawn (a walk over a large plan is not a speck in the image).
+    const pdr_localization::OccupancyGrid grid =
+        d.map ? pdr_localization::io::plotWindow(*d.map, all, pdr_localization::io::kPlotMargin)
+              : canvasAround(all);
     const int scale =
         std::clamp(static_cast<int>(1200 / std::max(grid.width(), grid.height())), 1, 8);
     pdr_localization::io::TrajectoryPlot plot(grid, scale);

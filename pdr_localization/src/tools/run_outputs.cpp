@@ -12,11 +12,6 @@
 
 namespace pdr_localization {
 namespace offline_tool {
-namespace {
-
-constexpr double kPlotMargin = 5.0;  // [m] of the map shown around the paths and particles
-
-}  // namespace
 
 void writeTrajectoryPng(const std::string& path, const OccupancyGrid* map,
                         const std::vector<Eigen::Vector2d>& estimate_path,
@@ -31,7 +26,7 @@ void writeTrajectoryPng(const std::string& path, const OccupancyGrid* map,
       drawn.insert(drawn.end(), part->begin(), part->end());
     for (const auto& snapshot : snapshots)
       drawn.insert(drawn.end(), snapshot.begin(), snapshot.end());
-    grid = io::plotWindow(*map, drawn, kPlotMargin);
+    grid = io::plotWindow(*map, drawn, io::kPlotMargin);
   } else {
     Eigen::Vector2d lo = estimate_path.empty() ? Eigen::Vector2d::Zero() : estimate_path[0];
     Eigen::Vector2d hi = lo;

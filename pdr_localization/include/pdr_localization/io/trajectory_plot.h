@@ -15,6 +15,9 @@ namespace io {
 
 using Rgb = std::array<uint8_t, 3>;
 
+// [m] of the map the trajectory plots (pdr_offline, pdr_report) show around what they draw.
+constexpr double kPlotMargin = 5.0;
+
 // The part of `map` that holds `points` (world [m]) with `margin` [m] around them, whole cells,
 // clamped to the map: what a plot of a walk over a large floor plan is drawn over. The cells are
 // the map's, the origin moves to the window's lower-left cell (along the map's own axes, so a
