@@ -66,6 +66,13 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_fusion_on_simulation pdr_sim_io gtest_main)
   catkin_add_gtest(test_emulator test/test_emulator.cpp)
   target_link_libraries(test_emulator pdr_sim_emulator pdr_sim_io gtest_main)
+  # imu_emulator as a process, on bad and accelerometer-only bags.
+  catkin_add_gtest(test_emulator_tool test/test_emulator_tool.cpp)
+  target_include_directories(test_emulator_tool PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_emulator_tool ${catkin_LIBRARIES} gtest_main)
+  target_compile_definitions(test_emulator_tool PRIVATE
+    PDR_IMU_EMULATOR_EXE="$<TARGET_FILE:imu_emulator>")
+  add_dependencies(test_emulator_tool imu_emulator)
 
   # A simulated bag played through a ROS master: topics, types and rates.
   add_rostest_gtest(test_bag_playback test/bag_playback.test test/test_bag_playback.cpp)

@@ -52,6 +52,7 @@ std::vector<pdr_sim::ImuSample> readBag(const std::string& path) {
   std::vector<pdr_sim::ImuSample> out;
   Eigen::Vector3d last_mag = Eigen::Vector3d::Zero();
   double t0 = -1.0;
+  std::size_t without_rate = 0;  // accelerometer-only samples (sensor_msgs/Imu's "no rate" mark)
   for (const rosbag::MessageInstance& m :
        rosbag::View(bag, rosbag::TopicQuery(std::vector<std::string>{"imu/data_raw", "imu/mag"}))) {
     if (auto mag = m.instantiate<sensor_msgs::MagneticField>()) {
@@ -63,12 +64,25 @@ std::vector<pdr_sim::ImuSample> readBag(const std::string& path) {
       s.t = t - t0;
       s.accel = {imu->linear_acceleration.x, imu->linear_acceleration.y,
                  imu->linear_acceleration.z};
-      s.gyro = {imu->angular_velocity.x, imu->angular_velocity.y, imu->angular_velocity.z};
+      if (imu->angular_velocity_covariance[0] == -1.0) {
+        ++without_rate;  // the encoders always send a rate: zero
+      } else {
+        s.gyro = {imu->angular_velocity.x, imu->angular_velocity.y, imu->angular_velocity.z};
+      }
       s.mag = last_mag;
       out.push_back(s);
     }
   }
   if (out.empty()) throw std::runtime_error(path + ": no sensor_msgs/Imu on imu/data_raw");
+  if (without_rate > 0) {
+    // A device sends its rates whatever they are: the driver cannot tell these zeros from a
+    // gyro at rest, so the heading downstream will not turn.
+    std::printf(
+        "imu_emulator: %s: %zu of %zu samples have no rate (angular_velocity_covariance[0] = -1): "
+        "streamed as zero rates\n",
+        path.c_str(), without_rate, out.size());
+    std::fflush(stdout);
+  }
   return out;
 }
 
