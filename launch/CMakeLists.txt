@@ -32,8 +32,8 @@ target_link_libraries(pdr_report pdr_launch_core ${catkin_LIBRARIES})
 add_dependencies(pdr_report ${catkin_EXPORTED_TARGETS})
 
 # rviz_markers: step markers with their lengths and the IMU's tilt for pdr.rviz (the kept steps
-# are pdr_launch_core's StepTrail).
-add_executable(rviz_markers src/rviz_markers_node.cpp)
+# are pdr_launch_core's StepTrail, their messages StepMarkers).
+add_executable(rviz_markers src/rviz_markers_node.cpp src/ros/step_markers.cpp)
 target_include_directories(rviz_markers PRIVATE include ${catkin_INCLUDE_DIRS})
 target_link_libraries(rviz_markers pdr_launch_core ${catkin_LIBRARIES})
 add_dependencies(rviz_markers ${catkin_EXPORTED_TARGETS})
@@ -112,6 +112,12 @@ if(CATKIN_ENABLE_TESTING)
   # The steps rviz_markers keeps (the bounded walk, restarts when time goes back).
   catkin_add_gtest(test_step_trail test/test_step_trail.cpp)
   target_link_libraries(test_step_trail pdr_launch_core gtest_main)
+
+  # The messages rviz_markers builds from the trail: their layout, what a subscriber from the
+  # start and a late one show, the serialized size per step (printed as a figure).
+  catkin_add_gtest(test_step_markers test/test_step_markers.cpp src/ros/step_markers.cpp)
+  target_include_directories(test_step_markers PRIVATE include ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_step_markers pdr_launch_core ${catkin_LIBRARIES} gtest_main)
 
   # The shipped maps: the two-floor OctoMap's slices are its floor images.
   catkin_add_gtest(test_shipped_maps test/test_shipped_maps.cpp)

@@ -155,6 +155,8 @@ if(CATKIN_ENABLE_TESTING)
     ${catkin_EXPORTED_TARGETS})
   add_rostest(test/particle_filter_node_unknown_heading.test DEPENDENCIES test_particle_filter_node)
   add_rostest(test/particle_filter_time_jump.test DEPENDENCIES test_particle_filter_node)
+  # use_sim_time: re-estimates after a 12 s stand reach tf at once; then the clock goes back.
+  add_rostest(test/particle_filter_long_stand.test DEPENDENCIES test_particle_filter_node)
   # map_loader's diagnostics (the map it publishes, a failed floor switch).
   add_rostest_gtest(test_map_loader_diagnostics test/map_loader_diagnostics.test
     test/test_map_loader_diagnostics.cpp)

@@ -1,10 +1,12 @@
 // rviz_markers: what pdr.rviz shows besides the standard displays.
 //   pdr/steps + pdr/pose -> pdr/step_markers (visualization_msgs/MarkerArray, latched): a dot at
-//     each step's estimated position with its length as text ("0.72 m"), in the pose's frame.
-//     Each publication is the whole walk so far: a DELETEALL, then the newest ~max_markers steps
-//     (int in [1, 2000], default 500), so rviz started late sees every kept step, not only the
-//     last. A step stamped before the previous one (a bag that loops) publishes the DELETEALL
-//     alone: the new pass starts afresh. The bookkeeping is pdr_launch::StepTrail.
+//     each step's estimated position with its length as text ("0.72 m"), in the pose's frame, for
+//     the newest ~max_markers steps (int in [1, 2000], default 500). Each message is small and the
+//     latched last one still shows a late subscriber (rviz started after the walk) every kept dot
+//     and the newest ~latched_labels lengths (int in [0, 2000], default 10); an rviz subscribed
+//     from the start shows every kept step's length (pdr_launch::StepMarkers). A step stamped
+//     before the previous one (a bag that loops) publishes a DELETEALL alone: the new pass starts
+//     afresh. The bookkeeping is pdr_launch::StepTrail.
 //   imu/data -> pdr/imu_tilt (geometry_msgs/PoseStamped in ~base_frame): the IMU's roll and pitch
 //     (yaw removed: the device's own yaw is not the map's), drawn as axes on the walker.
 // Header stamps only; works with use_sim_time over a replayed bag.
@@ -17,11 +19,10 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
-#include <cstdio>
 #include <string>
-#include <utility>
 
 #include "pdr_driver/ros/params.h"
+#include "pdr_launch/step_markers.h"
 #include "pdr_launch/step_trail.h"
 
 namespace {
@@ -30,7 +31,9 @@ class RvizMarkers {
  public:
   RvizMarkers(ros::NodeHandle nh, ros::NodeHandle pnh)
       : trail_(pdr_driver::paramInRange<int>(pnh, "max_markers", 500, 1,
-                                             pdr_launch::StepTrail::kMaxCapacity)) {
+                                             pdr_launch::StepTrail::kMaxCapacity)),
+        markers_(pdr_driver::paramInRange<int>(pnh, "latched_labels", 10, 0,
+                                               pdr_launch::StepTrail::kMaxCapacity)) {
     base_frame_ = pdr_driver::param<std::string>(pnh, "base_frame", "base_link");
     markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("pdr/step_markers", 10, true);
     tilt_pub_ = nh.advertise<geometry_msgs::PoseStamped>("pdr/imu_tilt", 10);
@@ -51,46 +54,12 @@ class RvizMarkers {
   }
 
   void onStep(const pdr_msgs::Step::ConstPtr& s) {
-    if (trail_.addStep(s->event.header.stamp.toSec(), s->length)) publishTrail();
+    if (trail_.addStep(s->event.header.stamp.toSec(), s->length)) {
+      markers_pub_.publish(markers_.clear());
+    }
   }
 
-  // A DELETEALL, then a dot and a length per kept step: the message is the whole picture, so
-  // the latched copy a late subscriber gets is too (and the dropped oldest steps go).
-  void publishTrail() {
-    visualization_msgs::MarkerArray out;
-    out.markers.reserve(1 + 2 * trail_.marks().size());
-    out.markers.emplace_back();
-    out.markers.back().action = visualization_msgs::Marker::DELETEALL;
-    for (const pdr_launch::StepMark& s : trail_.marks()) {
-      visualization_msgs::Marker dot;
-      dot.header.stamp.fromSec(s.pose.stamp);
-      dot.header.frame_id = s.pose.frame;
-      dot.ns = "steps";
-      dot.id = static_cast<int>(s.id);
-      dot.type = visualization_msgs::Marker::SPHERE;
-      dot.action = visualization_msgs::Marker::ADD;
-      dot.pose.position.x = s.pose.x;
-      dot.pose.position.y = s.pose.y;
-      dot.pose.position.z = s.pose.z;
-      dot.pose.orientation.w = 1.0;
-      dot.scale.x = dot.scale.y = dot.scale.z = 0.15;
-      dot.color.r = 1.0f;
-      dot.color.g = 0.55f;
-      dot.color.a = 1.0f;
-      visualization_msgs::Marker text = dot;
-      text.ns = "step_lengths";
-      text.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
-      text.pose.position.z += 0.35;
-      text.scale.z = 0.25;
-      text.color.r = text.color.g = text.color.b = 0.1f;
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "%.2f m", s.length);
-      text.text = buf;
-      out.markers.push_back(std::move(dot));
-      out.markers.push_back(std::move(text));
-    }
-    markers_pub_.publish(out);
-  }
+  void publishTrail() { markers_pub_.publish(markers_.update(trail_.marks())); }
 
   void onImu(const sensor_msgs::Imu::ConstPtr& m) {
     const Eigen::Quaterniond q(m->orientation.w, m->orientation.x, m->orientation.y,
@@ -112,6 +81,7 @@ class RvizMarkers {
   }
 
   pdr_launch::StepTrail trail_;
+  pdr_launch::StepMarkers markers_;
   std::string base_frame_;
   ros::Publisher markers_pub_, tilt_pub_;
   ros::Subscriber step_sub_, pose_sub_, imu_sub_;

@@ -1,13 +1,17 @@
 // rostest: rviz_markers marks each step at the filter's pose after it with its length, keeps at
-// most ~max_markers (2 here) steps, each publication being the whole kept walk (a second node
-// under late/ shows it to a subscriber that comes after the walk), starts afresh when the steps'
-// time goes back, and publishes the IMU's tilt without its yaw; it and static_transform stop
-// naming a parameter of the wrong type or out of range.
+// most ~max_markers (2 here) steps, each publication being the kept dots as one SPHERE_LIST and
+// the lengths not sent yet or among the newest ~latched_labels (a second node under late/ shows
+// the latched copy to a subscriber that comes after the walk: every kept dot and length), deletes
+// the length of a step that left, starts afresh when the steps' time goes back, grows by one
+// point per step (a third node under sizes/ with the default parameters), and publishes the
+// IMU's tilt without its yaw; it and static_transform stop naming a parameter of the wrong type
+// or out of range.
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <gtest/gtest.h>
 #include <pdr_msgs/Step.h>
 #include <ros/ros.h>
+#include <ros/serialization.h>
 #include <sensor_msgs/Imu.h>
 #include <visualization_msgs/MarkerArray.h>
 
@@ -71,24 +75,34 @@ TEST(RvizMarkers, StepsAtThePoseAndTiltWithoutYaw) {
     spinUntil([&] { return arrays.size() == static_cast<std::size_t>(k + 1); }, 5.0);
   }
   ASSERT_EQ(arrays.size(), 3u);
-  // Each message: a DELETEALL, then a dot and its length per kept step, the oldest first.
+  // The first message: a DELETEALL (whatever an earlier run left), the dots, the length.
   const auto& first = arrays[0].markers;
   ASSERT_EQ(first.size(), 3u);
   EXPECT_EQ(first[0].action, visualization_msgs::Marker::DELETEALL);
   EXPECT_EQ(first[1].header.frame_id, "map");
-  EXPECT_EQ(first[1].type, visualization_msgs::Marker::SPHERE);
-  EXPECT_DOUBLE_EQ(first[1].pose.position.x, 1.0);
+  EXPECT_EQ(first[1].type, visualization_msgs::Marker::SPHERE_LIST);
+  EXPECT_EQ(first[1].ns, "steps");
+  ASSERT_EQ(first[1].points.size(), 1u);
+  EXPECT_DOUBLE_EQ(first[1].points[0].x, 1.0);
+  EXPECT_EQ(first[2].type, visualization_msgs::Marker::TEXT_VIEW_FACING);
   EXPECT_EQ(first[2].text, "0.72 m");
-  // By the third step the first is gone (max_markers = 2): the second and the third are left.
+  EXPECT_DOUBLE_EQ(first[2].pose.position.x, 1.0);
+  // By the third step the first is gone (max_markers = 2): the dots of the second and the third,
+  // the first's length deleted, the two lengths kept.
   const auto& third = arrays[2].markers;
-  ASSERT_EQ(third.size(), 5u);
-  EXPECT_EQ(third[0].action, visualization_msgs::Marker::DELETEALL);
-  EXPECT_EQ(third[1].id, 1);
-  EXPECT_DOUBLE_EQ(third[1].pose.position.x, 2.0);
+  ASSERT_EQ(third.size(), 4u);
+  EXPECT_EQ(third[0].type, visualization_msgs::Marker::SPHERE_LIST);
+  EXPECT_EQ(third[0].id, first[1].id);  // replaces the list
+  ASSERT_EQ(third[0].points.size(), 2u);
+  EXPECT_DOUBLE_EQ(third[0].points[0].x, 2.0);
+  EXPECT_DOUBLE_EQ(third[0].points[1].x, 3.0);
+  EXPECT_EQ(third[1].action, visualization_msgs::Marker::DELETE);
+  EXPECT_EQ(third[1].ns, "step_lengths");
+  EXPECT_EQ(third[1].id, 0);
+  EXPECT_EQ(third[2].id, 1);
   EXPECT_EQ(third[2].text, "0.65 m");
   EXPECT_EQ(third[3].id, 2);
-  EXPECT_DOUBLE_EQ(third[3].pose.position.x, 3.0);
-  EXPECT_EQ(third[4].text, "0.81 m");
+  EXPECT_EQ(third[3].text, "0.81 m");
 
   const double roll = 0.1, pitch = -0.2, yaw = 1.0;
   const Eigen::Quaterniond q(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
@@ -117,10 +131,11 @@ TEST(RvizMarkers, StepsAtThePoseAndTiltWithoutYaw) {
   ASSERT_EQ(arrays[3].markers.size(), 1u);
   EXPECT_EQ(arrays[3].markers[0].action, visualization_msgs::Marker::DELETEALL);
   const auto& restarted = arrays[4].markers;
-  ASSERT_EQ(restarted.size(), 3u);  // the old pass's steps are gone
-  EXPECT_EQ(restarted[0].action, visualization_msgs::Marker::DELETEALL);
+  ASSERT_EQ(restarted.size(), 2u);  // the old pass's steps are gone
+  ASSERT_EQ(restarted[0].points.size(), 1u);
+  EXPECT_DOUBLE_EQ(restarted[0].points[0].x, 1.0);
   EXPECT_EQ(restarted[1].id, 0);
-  EXPECT_EQ(restarted[2].text, "0.70 m");
+  EXPECT_EQ(restarted[1].text, "0.70 m");
 }
 
 // A subscriber that comes after the walk (rviz started late) gets the latched message: every
@@ -152,22 +167,51 @@ TEST(RvizMarkers, LateSubscriberSeesTheWholeWalk) {
       [&](const visualization_msgs::MarkerArray::ConstPtr& m) { late.push_back(*m); });
   spinUntil([&] { return !late.empty(); }, 10.0);
   ASSERT_EQ(late.size(), 1u);
+  // The list of the kept dots (steps 2, 3 and 4: the first is past max_markers), the first's
+  // length deleted, the kept steps' lengths (fewer than ~latched_labels).
   const auto& m = late[0].markers;
-  ASSERT_EQ(m.size(), 7u);  // DELETEALL, then steps 2, 3 and 4 (the first is past max_markers)
-  EXPECT_EQ(m[0].action, visualization_msgs::Marker::DELETEALL);
+  ASSERT_EQ(m.size(), 5u);
+  EXPECT_EQ(m[0].action, visualization_msgs::Marker::ADD);
+  EXPECT_EQ(m[0].type, visualization_msgs::Marker::SPHERE_LIST);
+  EXPECT_EQ(m[0].header.frame_id, "map");
+  ASSERT_EQ(m[0].points.size(), 3u);
+  EXPECT_EQ(m[1].action, visualization_msgs::Marker::DELETE);
+  EXPECT_EQ(m[1].id, 0);
   for (int j = 0; j < 3; ++j) {
     const int k = j + 1;  // the walk's step
-    const auto& dot = m[1 + 2 * j];
-    const auto& text = m[2 + 2 * j];
-    EXPECT_EQ(dot.action, visualization_msgs::Marker::ADD);
-    EXPECT_EQ(dot.id, k);
-    EXPECT_EQ(dot.header.frame_id, "map");
-    EXPECT_DOUBLE_EQ(dot.pose.position.x, 10.0 + k);
+    EXPECT_DOUBLE_EQ(m[0].points[j].x, 10.0 + k);
+    const auto& text = m[2 + j];
+    EXPECT_EQ(text.action, visualization_msgs::Marker::ADD);
+    EXPECT_EQ(text.id, k);
     char expect[32];
     std::snprintf(expect, sizeof expect, "%.2f m", 0.60 + 0.05 * k);
     EXPECT_EQ(text.text, expect);
-    EXPECT_EQ(text.id, k);
+    EXPECT_DOUBLE_EQ(text.pose.position.x, 10.0 + k);
   }
+}
+
+// With the default parameters (~max_markers 500, ~latched_labels 10) a message grows by one dot
+// per step, a geometry_msgs/Point of 24 bytes, once it repeats 10 lengths: it used to grow by a
+// dot and a label marker (337 bytes) and reach 168658 bytes at 500 steps.
+TEST(RvizMarkers, AStepAddsOnePointToTheMessage) {
+  ros::NodeHandle nh("sizes");
+  std::vector<uint32_t> sizes;
+  auto s = nh.subscribe<visualization_msgs::MarkerArray>(
+      "pdr/step_markers", 100, [&](const visualization_msgs::MarkerArray::ConstPtr& m) {
+        sizes.push_back(ros::serialization::serializationLength(*m));
+      });
+  auto steps = nh.advertise<pdr_msgs::Step>("pdr/steps", 10);
+  auto poses = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("pdr/pose", 10);
+  spinUntil([&] { return steps.getNumSubscribers() && poses.getNumSubscribers(); }, 20.0);
+  ASSERT_GT(poses.getNumSubscribers(), 0u);
+  const int n = 16;
+  for (int k = 0; k < n; ++k) {
+    // The same length at every step: every label has the same width.
+    publishStepAndPose(steps, poses, 30.0 + k, 0.70, 0.5 * k, 1.0);
+    spinUntil([&] { return sizes.size() == static_cast<std::size_t>(k + 1); }, 5.0);
+  }
+  ASSERT_EQ(sizes.size(), static_cast<std::size_t>(n));
+  for (int k = 11; k < n; ++k) EXPECT_EQ(sizes[k] - sizes[k - 1], 24u) << "step " << k;
 }
 
 // The helper nodes started by themselves with a parameter of the wrong type or out of range:

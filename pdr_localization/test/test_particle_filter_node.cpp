@@ -2,7 +2,8 @@
 // pdr/odom and tf map -> odom -> base_link out, global_localization and a floor switch of
 // map_loader (tf following both). Without ~smooth (these launch files leave it at its default,
 // false) nothing on pdr/smoothed_path and no publish_smoothed_path service.
-// particle_filter_time_jump.test runs the last test alone
+// particle_filter_long_stand.test runs the last test alone, with use_sim_time: re-estimates after
+// a long stand in tf at once. particle_filter_time_jump.test runs TimeGoingBack alone
 // (--gtest_filter): when the input's time goes back (rosbag play --loop, or a bag played again)
 // the steps of the new pass are filtered as at the node's start (~initial_mode, the same seed),
 // so the same steps give the same poses, and neither pdr/pose, pdr/path nor pdr/smoothed_path
@@ -26,6 +27,7 @@
 #include <vector>
 
 #include "ros_wait.h"
+#include "sim_clock.h"
 #include "tf2_warnings.h"
 
 namespace {
@@ -45,6 +47,27 @@ using pdr_localization::testing::waitFor;
 
 double yawOf(const geometry_msgs::Quaternion& q) {
   return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+}
+
+// Where a listener puts the walker now: tf's newest map -> odom composed with its newest
+// odom -> base_link (x, y). Waits up to 10 s of wall time until that is p's position within
+// 1e-6 m; false if it never is.
+bool tfReaches(const tf2_ros::Buffer& buffer, const geometry_msgs::Pose& p, double& x, double& y) {
+  return waitFor(
+      [&] {
+        try {
+          const auto mo = buffer.lookupTransform("map", "odom", ros::Time(0));
+          const auto ob = buffer.lookupTransform("odom", "base_link", ros::Time(0));
+          const double a = yawOf(mo.transform.rotation);
+          const double bx = ob.transform.translation.x, by = ob.transform.translation.y;
+          x = mo.transform.translation.x + std::cos(a) * bx - std::sin(a) * by;
+          y = mo.transform.translation.y + std::sin(a) * bx + std::cos(a) * by;
+          return std::abs(x - p.position.x) < 1e-6 && std::abs(y - p.position.y) < 1e-6;
+        } catch (const tf2::TransformException&) {
+          return false;
+        }
+      },
+      10);
 }
 
 // `count` steps east of `length` [m], 0.5 s apart from t0 + 0.5 s, published 20 ms apart.
@@ -203,23 +226,9 @@ TEST(ParticleFilterNode, InitialPoseAndStepsGivePoseAndTf) {
             std::remainder(yawOf(p.orientation) - yawOf(before.pose.pose.orientation), 2.0 * M_PI));
     ASSERT_GT(moved, 1e-3) << what << ": the estimate did not change (tf could not show it)";
     double x = 0.0, y = 0.0;
-    const bool arrived = waitFor(
-        [&] {
-          try {
-            const auto mo = buffer.lookupTransform("map", "odom", ros::Time(0));
-            const auto ob = buffer.lookupTransform("odom", "base_link", ros::Time(0));
-            const double a = yawOf(mo.transform.rotation);
-            const double bx = ob.transform.translation.x, by = ob.transform.translation.y;
-            x = mo.transform.translation.x + std::cos(a) * bx - std::sin(a) * by;
-            y = mo.transform.translation.y + std::sin(a) * bx + std::cos(a) * by;
-            return std::abs(x - p.position.x) < 1e-6 && std::abs(y - p.position.y) < 1e-6;
-          } catch (const tf2::TransformException&) {
-            return false;
-          }
-        },
-        10);
-    EXPECT_TRUE(arrived) << what << ": tf's newest map -> base_link is (" << x << ", " << y
-                         << "), the pose (" << p.position.x << ", " << p.position.y << ")";
+    EXPECT_TRUE(tfReaches(buffer, p, x, y))
+        << what << ": tf's newest map -> base_link is (" << x << ", " << y << "), the pose ("
+        << p.position.x << ", " << p.position.y << ")";
   };
   changedBetweenSteps("global_localization", poses_before_global, before_global);
   {
@@ -351,6 +360,149 @@ TEST(ParticleFilterNode, TimeGoingBackRestartsTheFilterAsAtTheStart) {
     for (std::size_t k = 1; k < p->poses.size(); ++k)
       EXPECT_GT(p->poses[k].header.stamp, p->poses[k - 1].header.stamp) << k;
     EXPECT_NEAR(p->poses.front().pose.position.x, 2.0, 0.3);
+  }
+}
+
+// particle_filter_long_stand.test (use_sim_time, the tf timer at 10 Hz, this test's /clock):
+// after the walker stood still 12 s (longer than a tf2 buffer's 10 s cache), global_localization,
+// a floor switch and an initialpose stamped now (as rviz does) each show at once in the newest
+// map -> odom, before the timer's next tick (the clock frozen); then a step, and a bag that loops
+// (the clock and the steps back 36 s, the same stamps again): the listener logs neither
+// TF_OLD_DATA nor TF_REPEATED_DATA. The estimate used to be dated 1 ns after the last step, 12 s
+// before the map -> odom the timer had sent: dropped as TF_OLD_DATA, the old correction kept.
+TEST(ParticleFilterNode, LongStandThenReestimatesShowAtOnce) {
+  ros::NodeHandle nh;
+  ASSERT_TRUE(ros::Time::isSimTime()) << "run by particle_filter_long_stand.test (use_sim_time)";
+  pdr_localization::testing::SimClock clock(nh, ros::Time(1000.0));
+  Latest<geometry_msgs::PoseWithCovarianceStamped> pose;
+  Latest<nav_msgs::Odometry> odom;
+  auto s1 = nh.subscribe("pdr/pose", 10, &decltype(pose)::cb, &pose);
+  auto s2 = nh.subscribe("pdr/odom", 10, &decltype(odom)::cb, &odom);
+  pdr_localization::testing::ConsoleBridgeRecorder tf2_warnings;  // before the listener
+  tf2_ros::Buffer buffer;
+  tf2_ros::TransformListener listener(buffer);
+  FilterInputs inputs(nh);
+  ASSERT_TRUE(inputs.ready(2, 30)) << "the filter has no map or is not subscribed";
+  auto floor_pub = nh.advertise<std_msgs::Int32>("floor", 1, true);
+  ASSERT_TRUE(waitFor([&] { return floor_pub.getNumSubscribers() > 0; }, 10));
+  ASSERT_TRUE(ros::service::waitForService("global_localization", 5000));
+
+  // The clock frozen from here on, set by the test: this process sees each time it sets.
+  clock.freeze();
+  const auto setClock = [&](const ros::Time& t) {
+    clock.set(t);
+    ASSERT_TRUE(waitFor([&] { return ros::Time::now() == t; }, 10));
+  };
+  const ros::Time t0(std::ceil(clock.now().toSec()) + 1.0);
+  setClock(t0);
+  const auto initialPose = [&](const ros::Time& stamp, double x) {
+    geometry_msgs::PoseWithCovarianceStamped init;
+    init.header.frame_id = "map";
+    init.header.stamp = stamp;
+    init.pose.pose.position.x = x;
+    init.pose.pose.position.y = 2.0;
+    init.pose.pose.orientation.w = 1.0;
+    init.pose.covariance[0] = init.pose.covariance[7] = 0.01;
+    init.pose.covariance[35] = 0.001;
+    inputs.init_pub.publish(init);
+  };
+  initialPose(t0, 2.0);
+  ASSERT_TRUE(waitFor([&] { return pose.msg && pose.msg->header.stamp == t0; }, 10));
+  // Four steps, 2 s, stamped after the clock: the timer does not tick in between.
+  walkEast(inputs.step_pub, t0, 4, 0.5);
+  ASSERT_TRUE(waitFor([&] { return pose.msg->header.stamp == t0 + ros::Duration(2.0); }, 10));
+  ASSERT_TRUE(waitFor([&] { return odom.count == 4; }, 10));
+  double x = 0.0, y = 0.0;
+  ASSERT_TRUE(tfReaches(buffer, pose.msg->pose.pose, x, y)) << x << ", " << y;
+
+  // Standing still 12 s: the tf timer re-sends map -> odom at now + transform_tolerance (0.25 s).
+  const auto stand = [&] {
+    const ros::Time until = clock.now() + ros::Duration(12.0);
+    setClock(until);
+    ASSERT_TRUE(waitFor(
+        [&] {
+          try {
+            return buffer.lookupTransform("map", "odom", ros::Time(0)).header.stamp >=
+                   until + ros::Duration(0.25);
+          } catch (const tf2::TransformException&) {
+            return false;
+          }
+        },
+        10))
+        << "the tf timer did not re-send map -> odom after the clock went to " << until;
+  };
+  // Each re-estimate moves the estimate; tf's newest map -> base_link is the new pose at once.
+  const auto showsAtOnce = [&](const std::string& what, const std::function<void()>& change) {
+    const geometry_msgs::PoseWithCovarianceStamped before = *pose.msg;
+    const int poses_before = pose.count;
+    change();
+    ASSERT_TRUE(waitFor([&] { return pose.count > poses_before; }, 10)) << what << ": no pdr/pose";
+    const auto& p = pose.msg->pose.pose;
+    const double moved =
+        std::hypot(p.position.x - before.pose.pose.position.x,
+                   p.position.y - before.pose.pose.position.y) +
+        std::abs(
+            std::remainder(yawOf(p.orientation) - yawOf(before.pose.pose.orientation), 2.0 * M_PI));
+    ASSERT_GT(moved, 1e-3) << what << ": the estimate did not change (tf could not show it)";
+    double x = 0.0, y = 0.0;
+    EXPECT_TRUE(tfReaches(buffer, p, x, y))
+        << what << ": tf's newest map -> base_link is (" << x << ", " << y << "), the pose ("
+        << p.position.x << ", " << p.position.y << ")";
+  };
+  stand();
+  showsAtOnce("global_localization after 12 s", [] {
+    std_srvs::Empty srv;
+    ASSERT_TRUE(ros::service::call("global_localization", srv));
+  });
+  stand();
+  showsAtOnce("a floor switch after 12 s", [&] {
+    std_msgs::Int32 floor;
+    floor.data = 1;
+    floor_pub.publish(floor);
+  });
+  stand();
+  showsAtOnce("initialpose stamped now after 12 s", [&] { initialPose(ros::Time::now(), 12.0); });
+  {
+    // A step whose message comes after the timer re-sent the old estimate at its stamp +
+    // transform_tolerance (the clock at the step's end): the step's estimate is the newest.
+    const int poses_before = pose.count;
+    const ros::Time last = ros::Time::now();
+    setClock(last + ros::Duration(0.5));
+    walkEast(inputs.step_pub, last, 1, 0.5);
+    ASSERT_TRUE(waitFor([&] { return pose.count > poses_before && odom.count == 5; }, 10));
+    EXPECT_TRUE(tfReaches(buffer, pose.msg->pose.pose, x, y))
+        << "the step after: tf's newest map -> base_link is (" << x << ", " << y << ")";
+  }
+
+  // The bag loops: the clock goes back to the first pass's last step and the same steps come
+  // again, the filter waiting for an initialpose after the first one (~initial_mode wait). The
+  // listener cleared its buffer when its clock went back; the filter forgot the stamps it sent.
+  setClock(t0 + ros::Duration(2.0));
+  walkEast(inputs.step_pub, t0, 1, 0.5);
+  ASSERT_TRUE(waitFor([&] { return odom.count == 6; }, 10));
+  const int poses_before_loop = pose.count;
+  initialPose(t0 + ros::Duration(0.6), 2.5);
+  ASSERT_TRUE(waitFor([&] { return pose.count > poses_before_loop; }, 10));
+  {
+    const int poses_before = pose.count;
+    for (int k = 1; k < 4; ++k) {  // the first pass's steps 2 to 4, their stamps
+      pdr_msgs::Step s;
+      s.event.header.stamp = t0 + ros::Duration(0.5 * (k + 1));
+      s.event.index = k;
+      s.event.period = 0.5;
+      s.event.heading_valid = true;
+      s.event.heading_variance = 0.001;
+      s.length = 0.5;
+      s.length_variance = 0.0025;
+      inputs.step_pub.publish(s);
+      ros::WallDuration(0.02).sleep();
+    }
+    ASSERT_TRUE(waitFor([&] { return pose.count == poses_before + 3 && odom.count == 9; }, 10));
+    EXPECT_EQ(pose.msg->header.stamp, t0 + ros::Duration(2.0));
+    EXPECT_TRUE(tfReaches(buffer, pose.msg->pose.pose, x, y)) << "the loop's last step";
+  }
+  for (const char* w : {"TF_OLD_DATA", "TF_REPEATED_DATA"}) {
+    EXPECT_TRUE(tf2_warnings.containing(w).empty()) << tf2_warnings.containing(w).front();
   }
 }
 

@@ -1,9 +1,10 @@
 // The steps rviz_markers draws, ROS-free. A step waits for the filter's first pose stamped at or
 // after it (the filter publishes its pose after the step that moved it) and is then marked at
-// that pose. The newest `capacity` marks are kept, so every publication can carry the whole
+// that pose. The newest `capacity` marks are kept, so every publication can show the whole
 // (bounded) walk: pdr/step_markers is latched, and a subscriber that comes late (rviz started
-// after the walk) receives the last publication only. A step stamped before the previous one (a
-// bag that loops) clears the marks and the waiting steps: the new pass starts afresh.
+// after the walk) receives the last publication only (StepMarkers builds them). A step stamped
+// before the previous one (a bag that loops) clears the marks and the waiting steps: the new pass
+// starts afresh.
 #pragma once
 
 #include <cstddef>
@@ -26,8 +27,8 @@ struct StepMark {
 
 class StepTrail {
  public:
-  // A publication carries two markers per kept step; 2000 steps (4000 markers, about 1 MB) is
-  // more than a floor's walk and still cheap to send at step rate.
+  // A publication carries a dot (24 bytes) per kept step and a few labels; 2000 steps is more
+  // than a floor's walk.
   static constexpr std::size_t kMaxCapacity = 2000;
   // Steps kept waiting for a pose when none comes (no filter running).
   static constexpr std::size_t kMaxPending = 100;

@@ -237,7 +237,6 @@ void ParticleFilterRos::stepCallback(const pdr_msgs::Step& msg) {
     path_.poses.clear();
     have_transform_ = false;
     last_published_ = ros::Time();
-    tf_stamps_.clear();  // the new pass dates its own (a listener on sim time clears its buffer)
     ++time_resets_;
     if (filter_) {
       // The walk starts again: a fresh filter (the same seed) from the initial mode, not the old
@@ -371,6 +370,18 @@ void ParticleFilterRos::publishEstimate(const ros::Time& stamp) {
 }
 
 void ParticleFilterRos::publishTransform(const ros::Time& stamp, bool at_stamp) {
+  // ROS time going back (a bag looping with use_sim_time): a tf2_ros::TransformListener on this
+  // clock clears its buffer at its first /tf message after the jump, so the stamps sent before
+  // are nobody's any more.
+  const ros::Time now = ros::Time::now();
+  if (now < last_now_) {
+    tf_stamps_.clear();
+    ++tf_clock_resets_;
+  }
+  last_now_ = now;
+  // The timer again at a date it sent (it fires twice after the clock jumped forward): nothing
+  // new, the newest stamp sent carries this estimate already.
+  if (!at_stamp && tf_stamps_.count(stamp + ros::Duration(config_.transform_tolerance)) > 0) return;
   geometry_msgs::TransformStamped t;
   t.header.frame_id = config_.global_frame;
   t.child_frame_id = config_.odom_frame;
@@ -379,7 +390,12 @@ void ParticleFilterRos::publishTransform(const ros::Time& stamp, bool at_stamp) 
   t.transform.rotation = ros_conv::yawToQuaternion(map_odom_yaw_);
   // One message: both dates reach a listener together.
   std::vector<geometry_msgs::TransformStamped> out;
+  const ros::Duration cache(tf2::BufferCore::DEFAULT_CACHE_TIME);
   const auto add = [&](const ros::Time& at) {
+    if (!tf_stamps_.empty() && at + cache < *tf_stamps_.rbegin()) {
+      ++tf_stamps_too_old_;  // a listener would drop it (TF_OLD_DATA): after a long stand
+      return;
+    }
     if (!tf_stamps_.insert(at).second) {
       ++tf_stamps_refused_;
       ROS_WARN_THROTTLE(10.0,
@@ -392,8 +408,13 @@ void ParticleFilterRos::publishTransform(const ros::Time& stamp, bool at_stamp) 
   };
   if (at_stamp && config_.transform_tolerance > 0.0) add(stamp);
   add(stamp + ros::Duration(config_.transform_tolerance));
+  // The newest map -> odom always carries the newest estimate, so that a lookup at ros::Time(0)
+  // gets it: when a later stamp was sent (the tf timer dated the old estimate now +
+  // transform_tolerance, after the last step), this one goes 1 ns after that too.
+  if (out.empty() || out.back().header.stamp != *tf_stamps_.rbegin()) {
+    add(*tf_stamps_.rbegin() + ros::Duration(0, 1));
+  }
   // Stamps more than a buffer's cache time before the newest: a listener drops them as old anyway.
-  const ros::Duration cache(tf2::BufferCore::DEFAULT_CACHE_TIME);
   while (*tf_stamps_.begin() + cache < *tf_stamps_.rbegin()) tf_stamps_.erase(tf_stamps_.begin());
   if (!out.empty()) tf_.sendTransform(out);
 }
@@ -427,6 +448,8 @@ void ParticleFilterRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& st
   stat.add("initialpose rejected", initialpose_rejected_);
   stat.add("time resets", time_resets_);
   stat.add("tf stamps sent already (not sent again)", tf_stamps_refused_);
+  stat.add("tf stamps older than a listener keeps (not sent)", tf_stamps_too_old_);
+  stat.add("tf stamps forgotten: ROS time went back", tf_clock_resets_);
   stat.add("same map received again (ignored)", duplicate_maps_);
 }
 

@@ -73,9 +73,13 @@ class ParticleFilterRos {
   // After a (re)initialisation: the estimate, and the smoothed track restarted.
   void publishInitialised(const ros::Time& stamp);
   // map -> odom dated stamp + ~transform_tolerance (amcl's date: a lookup at "now" does not
-  // extrapolate); with at_stamp also dated stamp itself, so that a lookup at a pose's stamp gets
-  // this correction exactly instead of interpolating from the previous one. A stamp already sent
-  // (within a tf2 buffer's cache time) is not sent again, but counted: a listener would drop it.
+  // extrapolate), and 1 ns after the newest stamp sent when that is later, so the newest
+  // map -> odom is always this estimate (a lookup at ros::Time(0) gets it); with at_stamp also
+  // dated stamp itself, so that a lookup at a pose's stamp gets this correction exactly instead of
+  // interpolating from the previous one. A stamp already sent (within a tf2 buffer's cache time)
+  // is not sent again, and one more than the cache time before the newest sent is not sent at all
+  // (a listener would drop either: TF_REPEATED_DATA, TF_OLD_DATA); both are counted. ROS time
+  // going back forgets the stamps sent (a listener on that clock clears its buffer then).
   void publishTransform(const ros::Time& stamp, bool at_stamp);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
 
@@ -96,8 +100,11 @@ class ParticleFilterRos {
   double map_odom_x_ = 0.0, map_odom_y_ = 0.0, map_odom_yaw_ = 0.0;
   ros::Time last_stamp_;
   ros::Time last_published_;       // the newest estimate's stamp, this pass (zero: none yet)
-  std::set<ros::Time> tf_stamps_;  // map -> odom stamps sent, this pass, the cache time back
+  std::set<ros::Time> tf_stamps_;  // map -> odom stamps sent, the cache time back, this clock
+  ros::Time last_now_;             // ROS time at the last map -> odom sent
   long tf_stamps_refused_ = 0;     // transforms not sent: their stamp was already sent
+  long tf_stamps_too_old_ = 0;     // ... or older than a listener keeps
+  long tf_clock_resets_ = 0;       // ROS time went back: the stamps sent were forgotten
   long steps_ignored_ = 0;         // steps before a map or an initial pose
   long initialpose_rejected_ = 0;
   long time_resets_ = 0;
