@@ -61,6 +61,20 @@ struct FilterInputs {
 
   ros::Publisher init_pub, step_pub;
 
+  // An initialpose at (x, 2 m) heading east, stamped `stamp`, 0.1 m and 0.03 rad standard
+  // deviations (rviz's "2D Pose Estimate" stamps it now).
+  void initialPose(const ros::Time& stamp, double x) {
+    geometry_msgs::PoseWithCovarianceStamped init;
+    init.header.frame_id = "map";
+    init.header.stamp = stamp;
+    init.pose.pose.position.x = x;
+    init.pose.pose.position.y = 2.0;
+    init.pose.pose.orientation.w = 1.0;
+    init.pose.covariance[0] = init.pose.covariance[7] = 0.01;
+    init.pose.covariance[35] = 0.001;
+    init_pub.publish(init);
+  }
+
   // True once the filter subscribes to both (and `step_subscribers` nodes in all to the steps)
   // and holds a map: its diagnostics no longer say it waits for one. An initialpose sent before
   // the map is in would be ignored, a step before the filter subscribes lost.

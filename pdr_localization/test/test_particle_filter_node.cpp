@@ -70,6 +70,27 @@ bool tfReaches(const tf2_ros::Buffer& buffer, const geometry_msgs::Pose& p, doub
       10);
 }
 
+// After an estimate changed between steps: a pdr/pose after the `poses_before` ones, dated after
+// `before` and moved from it, which tf's newest map -> base_link is (tfReaches).
+void expectNewPoseInTf(const std::string& what,
+                       const Latest<geometry_msgs::PoseWithCovarianceStamped>& pose,
+                       const int poses_before,
+                       const geometry_msgs::PoseWithCovarianceStamped& before,
+                       const tf2_ros::Buffer& buffer) {
+  ASSERT_TRUE(waitFor([&] { return pose.count > poses_before; }, 10)) << what << ": no pdr/pose";
+  const auto& p = pose.msg->pose.pose;
+  EXPECT_GT(pose.msg->header.stamp, before.header.stamp) << what;
+  const double moved = std::hypot(p.position.x - before.pose.pose.position.x,
+                                  p.position.y - before.pose.pose.position.y) +
+                       std::abs(std::remainder(
+                           yawOf(p.orientation) - yawOf(before.pose.pose.orientation), 2.0 * M_PI));
+  ASSERT_GT(moved, 1e-3) << what << ": the estimate did not change (tf could not show it)";
+  double x = 0.0, y = 0.0;
+  EXPECT_TRUE(tfReaches(buffer, p, x, y))
+      << what << ": tf's newest map -> base_link is (" << x << ", " << y << "), the pose ("
+      << p.position.x << ", " << p.position.y << ")";
+}
+
 // `count` steps east of `length` [m], 0.5 s apart from t0 + 0.5 s, published 20 ms apart.
 void walkEast(ros::Publisher& pub, const ros::Time& t0, int count, double length) {
   for (int k = 0; k < count; ++k) {
@@ -216,19 +237,7 @@ TEST(ParticleFilterNode, InitialPoseAndStepsGivePoseAndTf) {
   auto floor_pub = nh.advertise<std_msgs::Int32>("floor", 1, true);
   const auto changedBetweenSteps = [&](const std::string& what, const int poses_before,
                                        const geometry_msgs::PoseWithCovarianceStamped& before) {
-    ASSERT_TRUE(waitFor([&] { return pose.count > poses_before; }, 10)) << what << ": no pdr/pose";
-    const auto& p = pose.msg->pose.pose;
-    EXPECT_GT(pose.msg->header.stamp, before.header.stamp) << what;
-    const double moved =
-        std::hypot(p.position.x - before.pose.pose.position.x,
-                   p.position.y - before.pose.pose.position.y) +
-        std::abs(
-            std::remainder(yawOf(p.orientation) - yawOf(before.pose.pose.orientation), 2.0 * M_PI));
-    ASSERT_GT(moved, 1e-3) << what << ": the estimate did not change (tf could not show it)";
-    double x = 0.0, y = 0.0;
-    EXPECT_TRUE(tfReaches(buffer, p, x, y))
-        << what << ": tf's newest map -> base_link is (" << x << ", " << y << "), the pose ("
-        << p.position.x << ", " << p.position.y << ")";
+    expectNewPoseInTf(what, pose, poses_before, before, buffer);
   };
   changedBetweenSteps("global_localization", poses_before_global, before_global);
   {
@@ -395,18 +404,7 @@ TEST(ParticleFilterNode, LongStandThenReestimatesShowAtOnce) {
   };
   const ros::Time t0(std::ceil(clock.now().toSec()) + 1.0);
   setClock(t0);
-  const auto initialPose = [&](const ros::Time& stamp, double x) {
-    geometry_msgs::PoseWithCovarianceStamped init;
-    init.header.frame_id = "map";
-    init.header.stamp = stamp;
-    init.pose.pose.position.x = x;
-    init.pose.pose.position.y = 2.0;
-    init.pose.pose.orientation.w = 1.0;
-    init.pose.covariance[0] = init.pose.covariance[7] = 0.01;
-    init.pose.covariance[35] = 0.001;
-    inputs.init_pub.publish(init);
-  };
-  initialPose(t0, 2.0);
+  inputs.initialPose(t0, 2.0);
   ASSERT_TRUE(waitFor([&] { return pose.msg && pose.msg->header.stamp == t0; }, 10));
   // Four steps, 2 s, stamped after the clock: the timer does not tick in between.
   walkEast(inputs.step_pub, t0, 4, 0.5);
@@ -436,18 +434,7 @@ TEST(ParticleFilterNode, LongStandThenReestimatesShowAtOnce) {
     const geometry_msgs::PoseWithCovarianceStamped before = *pose.msg;
     const int poses_before = pose.count;
     change();
-    ASSERT_TRUE(waitFor([&] { return pose.count > poses_before; }, 10)) << what << ": no pdr/pose";
-    const auto& p = pose.msg->pose.pose;
-    const double moved =
-        std::hypot(p.position.x - before.pose.pose.position.x,
-                   p.position.y - before.pose.pose.position.y) +
-        std::abs(
-            std::remainder(yawOf(p.orientation) - yawOf(before.pose.pose.orientation), 2.0 * M_PI));
-    ASSERT_GT(moved, 1e-3) << what << ": the estimate did not change (tf could not show it)";
-    double x = 0.0, y = 0.0;
-    EXPECT_TRUE(tfReaches(buffer, p, x, y))
-        << what << ": tf's newest map -> base_link is (" << x << ", " << y << "), the pose ("
-        << p.position.x << ", " << p.position.y << ")";
+    expectNewPoseInTf(what, pose, poses_before, before, buffer);
   };
   stand();
   showsAtOnce("global_localization after 12 s", [] {
@@ -461,7 +448,8 @@ TEST(ParticleFilterNode, LongStandThenReestimatesShowAtOnce) {
     floor_pub.publish(floor);
   });
   stand();
-  showsAtOnce("initialpose stamped now after 12 s", [&] { initialPose(ros::Time::now(), 12.0); });
+  showsAtOnce("initialpose stamped now after 12 s",
+              [&] { inputs.initialPose(ros::Time::now(), 12.0); });
   {
     // A step whose message comes after the timer re-sent the old estimate at its stamp +
     // transform_tolerance (the clock at the step's end): the step's estimate is the newest.
@@ -481,22 +469,11 @@ TEST(ParticleFilterNode, LongStandThenReestimatesShowAtOnce) {
   walkEast(inputs.step_pub, t0, 1, 0.5);
   ASSERT_TRUE(waitFor([&] { return odom.count == 6; }, 10));
   const int poses_before_loop = pose.count;
-  initialPose(t0 + ros::Duration(0.6), 2.5);
+  inputs.initialPose(t0 + ros::Duration(0.6), 2.5);
   ASSERT_TRUE(waitFor([&] { return pose.count > poses_before_loop; }, 10));
   {
     const int poses_before = pose.count;
-    for (int k = 1; k < 4; ++k) {  // the first pass's steps 2 to 4, their stamps
-      pdr_msgs::Step s;
-      s.event.header.stamp = t0 + ros::Duration(0.5 * (k + 1));
-      s.event.index = k;
-      s.event.period = 0.5;
-      s.event.heading_valid = true;
-      s.event.heading_variance = 0.001;
-      s.length = 0.5;
-      s.length_variance = 0.0025;
-      inputs.step_pub.publish(s);
-      ros::WallDuration(0.02).sleep();
-    }
+    walkEast(inputs.step_pub, t0 + ros::Duration(0.5), 3, 0.5);  // the first pass's steps 2-4
     ASSERT_TRUE(waitFor([&] { return pose.count == poses_before + 3 && odom.count == 9; }, 10));
     EXPECT_EQ(pose.msg->header.stamp, t0 + ros::Duration(2.0));
     EXPECT_TRUE(tfReaches(buffer, pose.msg->pose.pose, x, y)) << "the loop's last step";

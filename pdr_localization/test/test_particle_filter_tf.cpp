@@ -69,15 +69,7 @@ TEST(ParticleFilterTf, MapToBaseLinkAtThePoseStampIsThePose) {
   const double tolerance = 0.25;  // the launch file's transform_tolerance
   const ros::Time t0 = ros::Time::now() - ros::Duration(4.0);  // stamps in the past, as live
   const auto initialPose = [&](const ros::Time& stamp, double x) {
-    geometry_msgs::PoseWithCovarianceStamped init;
-    init.header.frame_id = "map";
-    init.header.stamp = stamp;
-    init.pose.pose.position.x = x;
-    init.pose.pose.position.y = 2.0;
-    init.pose.pose.orientation.w = 1.0;
-    init.pose.covariance[0] = init.pose.covariance[7] = 0.01;
-    init.pose.covariance[35] = 0.001;
-    inputs.init_pub.publish(init);
+    inputs.initialPose(stamp, x);
     ASSERT_TRUE(waitFor([&] { return poses.count(stamp) > 0; }, 10)) << "no pose after initialpose";
   };
   int checked = 0;
