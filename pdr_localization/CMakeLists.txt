@@ -88,7 +88,8 @@ target_link_libraries(pdr_localization_offline PUBLIC pdr_localization_core ${pd
 
 # Command-line tools.
 get_filename_component(PDR_PKG_REAL "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
-add_executable(pdr_offline src/tools/pdr_offline.cpp)
+add_executable(pdr_offline src/tools/pdr_offline.cpp src/tools/offline_options.cpp
+  src/tools/recording_input.cpp src/tools/run_outputs.cpp)
 target_include_directories(pdr_offline PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(pdr_offline pdr_localization_offline pdr_localization_ros
   ${pdr_driver_LIBRARIES} ${catkin_LIBRARIES})
@@ -133,7 +134,7 @@ endforeach()
 if(CATKIN_ENABLE_TESTING)
   foreach(t map_loading grid_traversal wall_map particle_filter dead_reckoning octomap_io
       real_floor_plan trace_evaluation normal_sampler smoothed_track building_constants
-      building_yaml)
+      building_yaml trajectory_plot)
     catkin_add_gtest(test_${t} test/test_${t}.cpp)
     target_link_libraries(test_${t} pdr_localization_io pdr_localization_core PNG::PNG gtest_main)
     target_compile_definitions(test_${t} PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}"
