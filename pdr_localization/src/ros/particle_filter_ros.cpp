@@ -237,6 +237,8 @@ void ParticleFilterRos::stepCallback(const pdr_msgs::Step& msg) {
     path_.poses.clear();
     have_transform_ = false;
     last_published_ = ros::Time();
+    // The tf stamps sent are kept: a listener forgets them when ROS time goes back, not the steps'
+    // time, and so does publishTransform.
     ++time_resets_;
     if (filter_) {
       // The walk starts again: a fresh filter (the same seed) from the initial mode, not the old
@@ -388,7 +390,7 @@ void ParticleFilterRos::publishTransform(const ros::Time& stamp, bool at_stamp) 
   t.transform.translation.x = map_odom_x_;
   t.transform.translation.y = map_odom_y_;
   t.transform.rotation = ros_conv::yawToQuaternion(map_odom_yaw_);
-  // One message: both dates reach a listener together.
+  // One message: its dates reach a listener together.
   std::vector<geometry_msgs::TransformStamped> out;
   const ros::Duration cache(tf2::BufferCore::DEFAULT_CACHE_TIME);
   const auto add = [&](const ros::Time& at) {
