@@ -31,5 +31,5 @@
     <param name="protocol" value="$(arg protocol)"/>
   </node>
   <node pkg="rosbag" type="record" name="record"
-        args="-O $(arg bag) imu/data_raw imu/mag imu/data imu/heading imu/calibration pdr/step_events pdr/steps pdr/forward_velocity pdr/moving_index pdr/odom pdr/pose pdr/path pdr/smoothed_path particlecloud tf tf_static map diagnostics"/>
+        args="-O $(arg bag) imu/data_raw imu/mag imu/pressure floor imu/data imu/heading imu/calibration pdr/step_events pdr/steps pdr/forward_velocity pdr/moving_index pdr/odom pdr/pose pdr/path pdr/smoothed_path particlecloud tf tf_static map diagnostics"/>
 </launch>

@@ -10,6 +10,7 @@
 #include <netinet/in.h>
 #include <pdr_msgs/StepEvent.h>
 #include <ros/ros.h>
+#include <sensor_msgs/FluidPressure.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/MagneticField.h>
 #include <signal.h>
@@ -160,6 +161,7 @@ struct Received {
   std::vector<sensor_msgs::Imu> imu;
   std::vector<double> imu_wall;  // steady-clock seconds at reception
   std::vector<sensor_msgs::MagneticField> mag;
+  std::vector<sensor_msgs::FluidPressure> pressure;
   std::vector<pdr_msgs::StepEvent> steps;
   std::map<std::string, std::string> diag;
   std::string diag_message;
@@ -184,6 +186,11 @@ class DriverFeedTest : public ::testing::Test {
       std::lock_guard<std::mutex> l(r_.mutex);
       r_.mag.push_back(*m);
     });
+    pressure_sub_ =
+        nh_.subscribe<sensor_msgs::FluidPressure>("imu/pressure", 1000, [this](const auto& m) {
+          std::lock_guard<std::mutex> l(r_.mutex);
+          r_.pressure.push_back(*m);
+        });
     step_sub_ = nh_.subscribe<pdr_msgs::StepEvent>("pdr/step_events", 100, [this](const auto& m) {
       std::lock_guard<std::mutex> l(r_.mutex);
       r_.steps.push_back(*m);
@@ -238,7 +245,7 @@ class DriverFeedTest : public ::testing::Test {
 
   ros::NodeHandle nh_;
   ros::AsyncSpinner spinner_{2};
-  ros::Subscriber imu_sub_, mag_sub_, step_sub_, diag_sub_;
+  ros::Subscriber imu_sub_, mag_sub_, pressure_sub_, step_sub_, diag_sub_;
   void udpCsv();
   std::string link_, scenario_;
   int udp_port_ = 0;
@@ -246,14 +253,19 @@ class DriverFeedTest : public ::testing::Test {
   std::map<int, double> written_at_;  // steady-clock time each period was written
 };
 
+constexpr int32_t kPressureAtZero = 101325;  // [Pa] period 0's pressure in witmotionPeriod
+
 std::vector<uint8_t> witmotionPeriod(int i) {
   std::vector<uint8_t> b;
   const auto a = encodeWitmotionFrame(0x51, static_cast<int16_t>(i % 30000), 0, 2048, 2500);
   const auto w = encodeWitmotionFrame(0x52, static_cast<int16_t>(-(i % 30000)), 100, 0, 0);
   const auto m = encodeWitmotionFrame(0x54, 100, 200, 300, 0);
+  // 0x56 last (ascending type order): the pressure falls by 1 Pa a period, so it names its period.
+  const auto p = encodeWitmotionPressure(kPressureAtZero - i, 1234);
   b.insert(b.end(), a.begin(), a.end());
   b.insert(b.end(), w.begin(), w.end());
   b.insert(b.end(), m.begin(), m.end());
+  b.insert(b.end(), p.begin(), p.end());
   return b;
 }
 
@@ -432,7 +444,23 @@ TEST_F(DriverFeedTest, Scenario) {
     for (std::size_t k = 400; k < offsets.size(); ++k)
       worst = std::max(worst, std::fabs(offsets[k] - sorted[sorted.size() / 2]));
     EXPECT_LT(worst, 0.015);
-    EXPECT_EQ(r_.diag["bytes per period"], "33");
+    EXPECT_EQ(r_.diag["bytes per period"], "44");
+    // imu/pressure: one per period, stamped as the sample of its period (the same mapping).
+    std::map<int, ros::Time> imu_stamp;
+    for (const auto& m : r_.imu) imu_stamp[indexOf(m)] = m.header.stamp;
+    std::size_t matched = 0;
+    for (const auto& p : r_.pressure) {
+      const int i = kPressureAtZero - static_cast<int>(std::lround(p.fluid_pressure));
+      EXPECT_EQ(p.fluid_pressure, static_cast<double>(kPressureAtZero - i));
+      EXPECT_EQ(p.header.frame_id, "test_imu");
+      EXPECT_NEAR(p.variance, 4.0, 1e-12);  // fluid_pressure_stddev 2 Pa in the launch
+      const auto it = imu_stamp.find(i);
+      if (it == imu_stamp.end()) continue;  // its period's sample came before the connection
+      ++matched;
+      EXPECT_EQ(p.header.stamp, it->second) << "pressure of period " << i;
+    }
+    EXPECT_EQ(matched, r_.imu.size()) << "a period's pressure was not published";
+    EXPECT_LE(r_.pressure.size(), r_.imu.size() + 1);
     EXPECT_EQ(r_.diag["clock mapping resets"], "0");
     const double span = (r_.imu.back().header.stamp - r_.imu.front().header.stamp).toSec();
     // Measured, not asserted (tests do not check timing): bytes written -> message received by

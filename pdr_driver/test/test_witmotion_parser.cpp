@@ -182,9 +182,13 @@ TEST(WitmotionParser, EveryStandardFrameType) {
   const auto msgs = feedAll(p, b);
   const auto s = only<ImuSample>(msgs);
   const auto m = only<MagSample>(msgs);
+  const auto pressure = only<PressureSample>(msgs);
   const WitmotionState& st = p.state();
   ASSERT_EQ(s.size(), 1u);
   ASSERT_EQ(m.size(), 1u);
+  ASSERT_EQ(pressure.size(), 1u);
+  EXPECT_EQ(pressure[0].pressure, 101325.0);
+  EXPECT_NEAR(pressure[0].altitude, 123.45, 1e-12);
   for (int i = 0; i < 11; ++i) EXPECT_EQ(st.frames_by_type[i], 1u) << "type 0x5" << i;
   EXPECT_TRUE(s[0].has_device_time);
   EXPECT_NEAR(s[0].t, 2 * 86400.0 + 3 * 3600 + 4 * 60 + 5.678, 1e-9);
@@ -213,6 +217,26 @@ TEST(WitmotionParser, EveryStandardFrameType) {
   EXPECT_NEAR(st.vdop, 2.5, 1e-12);
   EXPECT_EQ(p.counters().checksum_errors, 0u);
   EXPECT_EQ(p.counters().resyncs, 0u);
+}
+
+TEST(WitmotionParser, PressureFrameEncoderRoundTrip) {
+  // 0x00018BCD = 101325 Pa, altitude -12345 cm = 0xFFFFCFC7: the hand-built frame above.
+  const auto f = encodeWitmotionPressure(101325, -12345);
+  const std::vector<uint8_t> expected =
+      frame(0x56, static_cast<int16_t>(0x8BCD), 0x0001, static_cast<int16_t>(0xCFC7), -1);
+  EXPECT_EQ(std::vector<uint8_t>(f.begin(), f.end()), expected);
+  WitmotionParser p;
+  std::vector<uint8_t> b;
+  append(b, std::vector<uint8_t>(f.begin(), f.end()));
+  const auto e = encodeWitmotionPressure(70000, 300000);  // 700 hPa, 3000 m
+  append(b, std::vector<uint8_t>(e.begin(), e.end()));
+  const auto got = only<PressureSample>(feedAll(p, b));
+  ASSERT_EQ(got.size(), 2u);
+  EXPECT_EQ(got[0].pressure, 101325.0);
+  EXPECT_NEAR(got[0].altitude, -123.45, 1e-12);
+  EXPECT_EQ(got[1].pressure, 70000.0);
+  EXPECT_NEAR(got[1].altitude, 3000.0, 1e-12);
+  EXPECT_EQ(p.counters().samples, 0u);  // pressure alone makes no inertial sample
 }
 
 TEST(WitmotionParser, BleFrameHandComputed) {

@@ -25,8 +25,11 @@ struct DriverConfig {
   double linear_acceleration_stddev = 0.05;  // [m/s^2] >= 0, published covariance = stddev^2
   double angular_velocity_stddev = 0.005;    // [rad/s] >= 0
   double magnetic_field_stddev = 1e-6;       // [T] >= 0
-  double timeout = 1.0;                      // [s] silence before reconnecting: (0, 60]
-  double expected_rate = 100.0;              // [Hz] sample rate of the module: (0, 2000]
+  // [Pa] [0, 1000]: imu/pressure's variance = stddev^2; 0 = unknown (FluidPressure's convention;
+  // WitMotion states no barometer noise)
+  double fluid_pressure_stddev = 0.0;
+  double timeout = 1.0;              // [s] silence before reconnecting: (0, 60]
+  double expected_rate = 100.0;      // [Hz] sample rate of the module: (0, 2000]
   double rate_tolerance = 0.1;       // [-] relative deviation before a diagnostics warning: (0, 1]
   double reconnect_min_delay = 0.1;  // [s] first back-off: [0.01, 10]
   double reconnect_max_delay = 2.0;  // [s] back-off cap: [reconnect_min_delay, 60]

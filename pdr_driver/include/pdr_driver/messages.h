@@ -34,6 +34,13 @@ struct MagSample {
   Eigen::Vector3d mag = Eigen::Vector3d::Zero();
 };
 
+// A static pressure reading that arrives in a frame of its own (WitMotion 0x56); the host stamps
+// it with the sample of its period, as it does the magnetometer's.
+struct PressureSample {
+  double pressure = 0.0;  // [Pa]
+  double altitude = 0.0;  // [m] the module's own altitude estimate, as sent (not used here)
+};
+
 // A step the module detected on board (pdr protocol STEP_EVENT).
 struct OnboardStep {
   double t = 0.0;  // [s] device time of the step's end
@@ -59,7 +66,7 @@ struct Attitude {
   Eigen::Vector3d roll_pitch_yaw = Eigen::Vector3d::Zero();
 };
 
-using Message = std::variant<ImuSample, MagSample, OnboardStep, DeviceInfo>;
+using Message = std::variant<ImuSample, MagSample, PressureSample, OnboardStep, DeviceInfo>;
 
 // Counters every parser keeps; the node reports them in diagnostics.
 struct ParserCounters {

@@ -94,6 +94,9 @@ int16_t witmotionRaw(double value, double range);
 std::array<uint8_t, 11> encodeWitmotionFrame(uint8_t type, int16_t d0, int16_t d1, int16_t d2,
                                              int16_t d3);
 
+// A 0x56 frame: static pressure [Pa] and the module's altitude [cm], each int32 little-endian.
+std::array<uint8_t, 11> encodeWitmotionPressure(int32_t pressure_pa, int32_t altitude_cm);
+
 struct WitmotionEncodeOptions {
   bool time_frame = false;  // prepend 0x50 carrying sample.t as chip time (day 1)
   bool angles = false;      // append 0x53 with `roll_pitch_yaw`

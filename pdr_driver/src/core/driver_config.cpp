@@ -86,6 +86,7 @@ const std::vector<DriverRange>& driverRanges() {
        nullptr},
       {"angular_velocity_stddev", &C::angular_velocity_stddev, 0, 10, false, nullptr},  // rad/s
       {"magnetic_field_stddev", &C::magnetic_field_stddev, 0, 1e-3, false, nullptr},    // T
+      {"fluid_pressure_stddev", &C::fluid_pressure_stddev, 0, 1000, false, nullptr},    // Pa
       {"timeout", &C::timeout, 0, 60, true, nullptr},                                   // s
       {"expected_rate", &C::expected_rate, 0, 2000, true, nullptr},                     // Hz
       {"rate_tolerance", &C::rate_tolerance, 0, 1, true, nullptr},

@@ -196,10 +196,15 @@ void WitmotionParser::handleStandard(const uint8_t* f, std::vector<Message>& out
     case 0x55:
       state_.port = {v0, v1, v2, v3};
       break;
-    case 0x56:
+    case 0x56: {
       state_.pressure = le32(d);
       state_.altitude = le32(d + 4) / 100.0;
+      PressureSample ps;
+      ps.pressure = state_.pressure;
+      ps.altitude = state_.altitude;
+      out.emplace_back(ps);
       break;
+    }
     case 0x57:
       state_.longitude_raw = le32(d);
       state_.latitude_raw = le32(d + 4);
@@ -274,6 +279,13 @@ std::array<uint8_t, 11> encodeWitmotionFrame(uint8_t type, int16_t d0, int16_t d
   }
   f[10] = checksum(f.data());
   return f;
+}
+
+std::array<uint8_t, 11> encodeWitmotionPressure(int32_t pressure_pa, int32_t altitude_cm) {
+  auto lo = [](int32_t v) { return static_cast<int16_t>(static_cast<uint32_t>(v) & 0xFFFF); };
+  auto hi = [](int32_t v) { return static_cast<int16_t>(static_cast<uint32_t>(v) >> 16); };
+  return encodeWitmotionFrame(0x56, lo(pressure_pa), hi(pressure_pa), lo(altitude_cm),
+                              hi(altitude_cm));
 }
 
 std::vector<uint8_t> encodeWitmotionSample(const ImuSample& s, const WitmotionRanges& r,

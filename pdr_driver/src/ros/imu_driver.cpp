@@ -59,6 +59,7 @@ ImuDriver::ImuDriver(ros::NodeHandle nh, ros::NodeHandle pnh, const DriverConfig
       backoff_(config.reconnect_min_delay, config.reconnect_max_delay) {
   imu_pub_ = nh.advertise<sensor_msgs::Imu>("imu/data_raw", 200);
   mag_pub_ = nh.advertise<sensor_msgs::MagneticField>("imu/mag", 200);
+  pressure_pub_ = nh.advertise<sensor_msgs::FluidPressure>("imu/pressure", 200);
   step_pub_ = nh.advertise<pdr_msgs::StepEvent>("pdr/step_events", 50);
   updater_.setHardwareID(config_.port_spec.describe());
   updater_.add("connection and stream", this, &ImuDriver::diagnose);
@@ -178,6 +179,9 @@ void ImuDriver::handleBytes(const uint8_t* data, std::size_t size, double host_t
     } else if (const auto* mag = std::get_if<MagSample>(&m)) {
       // WitMotion sends the field after the rate of the same period: it shares that stamp.
       publishMag(mag->mag, have_sample_ ? last_sample_stamp_ : host_time);
+    } else if (const auto* p = std::get_if<PressureSample>(&m)) {
+      // 0x56 follows the rate of its period too (ascending type order): the same stamp.
+      publishPressure(p->pressure, have_sample_ ? last_sample_stamp_ : host_time);
     } else if (const auto* e = std::get_if<OnboardStep>(&m)) {
       publishStep(*e, e->has_device_time ? std::min(mapper_.convert(e->t), host_time) : host_time);
     } else if (const auto* d = std::get_if<DeviceInfo>(&m)) {
@@ -234,6 +238,17 @@ void ImuDriver::publishMag(const Eigen::Vector3d& mag, double stamp) {
   ++mags_;
 }
 
+void ImuDriver::publishPressure(double pressure, double stamp) {
+  const sensor_msgs::FluidPressure::Ptr out = pressure_pool_.acquire();
+  sensor_msgs::FluidPressure& msg = *out;
+  msg.header.stamp = ros::Time(stamp);
+  msg.header.frame_id = config_.frame_id;
+  msg.fluid_pressure = pressure;
+  msg.variance = config_.fluid_pressure_stddev * config_.fluid_pressure_stddev;
+  pressure_pub_.publish(out);
+  ++pressures_;
+}
+
 void ImuDriver::publishStep(const OnboardStep& e, double stamp) {
   const pdr_msgs::StepEvent::Ptr out = boost::make_shared<pdr_msgs::StepEvent>();  // rare
   pdr_msgs::StepEvent& msg = *out;
@@ -276,6 +291,7 @@ void ImuDriver::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   stat.addf("expected rate [Hz]", "%.2f", config_.expected_rate);
   stat.add("samples published", published_);
   stat.add("mag published", mags_);
+  stat.add("pressure published", pressures_);
   stat.add("steps published", steps_);
   stat.add("bytes", c.bytes);
   stat.add("frames", c.frames);
@@ -297,7 +313,8 @@ void ImuDriver::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   stat.add("last error", last_error_);
   if (const auto* csv = dynamic_cast<const CsvStreamParser*>(parser_.get()))
     stat.add("last malformed line", csv->lastError().empty() ? "none" : csv->lastError());
-  stat.add("message pool misses", imu_pool_.misses() + mag_pool_.misses());
+  stat.add("message pool misses",
+           imu_pool_.misses() + mag_pool_.misses() + pressure_pool_.misses());
 }
 
 }  // namespace pdr_driver

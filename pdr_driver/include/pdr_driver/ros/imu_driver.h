@@ -1,12 +1,14 @@
 // The imu_driver node's ROS layer: reads the port, runs the parser, maps device time to ROS
-// time, publishes imu/data_raw, imu/mag, pdr/step_events, reconnects and reports diagnostics.
-// One class for the imu_driver node (spin() on the main thread) and the pdr_driver/ImuDriverNodelet
-// (run() on a thread of its own). Samples are published as shared pointers from a message pool:
-// handed over without serialisation inside a nodelet manager, no allocation per sample.
+// time, publishes imu/data_raw, imu/mag, imu/pressure, pdr/step_events, reconnects and reports
+// diagnostics. One class for the imu_driver node (spin() on the main thread) and the
+// pdr_driver/ImuDriverNodelet (run() on a thread of its own). Samples are published as shared
+// pointers from a message pool: handed over without serialisation inside a nodelet manager, no
+// allocation per sample.
 #pragma once
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <ros/ros.h>
+#include <sensor_msgs/FluidPressure.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/MagneticField.h>
 
@@ -45,12 +47,13 @@ class ImuDriver {
   double stampFor(const ImuSample& s, std::size_t index, std::size_t count, double host_time);
   void publish(const ImuSample& s, double stamp);
   void publishMag(const Eigen::Vector3d& mag, double stamp);
+  void publishPressure(double pressure, double stamp);
   void publishStep(const OnboardStep& e, double stamp);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
   void loop(const std::atomic<bool>* stop, bool spin_global_queue);
 
   DriverConfig config_;
-  ros::Publisher imu_pub_, mag_pub_, step_pub_;
+  ros::Publisher imu_pub_, mag_pub_, pressure_pub_, step_pub_;
   DiagnosticsUpdater updater_;
   std::unique_ptr<Transport> transport_;
   std::unique_ptr<StreamParser> parser_;
@@ -71,7 +74,7 @@ class ImuDriver {
   double last_sample_stamp_ = 0.0;
   bool have_sample_ = false;
   std::string last_error_ = "none";
-  uint64_t connects_ = 0, link_losses_ = 0, published_ = 0, mags_ = 0, steps_ = 0;
+  uint64_t connects_ = 0, link_losses_ = 0, published_ = 0, mags_ = 0, pressures_ = 0, steps_ = 0;
   uint64_t time_gaps_ = 0;
   double longest_gap_ = 0.0;
   uint64_t rate_count_ = 0;
@@ -80,6 +83,7 @@ class ImuDriver {
   std::vector<Message> messages_;  // parser output, reused for every read
   MessagePool<sensor_msgs::Imu> imu_pool_;
   MessagePool<sensor_msgs::MagneticField> mag_pool_;
+  MessagePool<sensor_msgs::FluidPressure> pressure_pool_;
 };
 
 }  // namespace pdr_driver
