@@ -19,6 +19,7 @@
   <arg name="map" default="$(dirname)/../maps/exhibition_hall.yaml"/>
   <arg name="floor_bounds" default="[0.0, 2.0]"/>       <!-- OctoMap maps: floor heights [m] -->
   <arg name="floor" default="0"/>
+  <arg name="barometer" default="false"/>            <!-- true: floor from imu/pressure (floor_tracker) -->
   <arg name="flatten_alpha" default="false"/>        <!-- true: transparent map pixels are white -->
   <arg name="magnetic_heading" default="false"/>     <!-- phones: start heading from the field -->
   <arg name="map_magnetic_offset" default="0.0"/>    <!-- [rad] map yaw of magnetic east -->

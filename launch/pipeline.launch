@@ -22,6 +22,10 @@
        `floor` topic switches); e.g. maps/exhibition_hall_2floors.bt floor_bounds:="[0, 4, 8]". -->
   <arg name="floor_bounds" default="[0.0, 2.0]"/>
   <arg name="floor" default="0"/>
+  <!-- true: floor_tracker follows floor changes from the barometer (imu/pressure: a WitMotion
+       module's 0x56 frames) and publishes `floor` (latched), which map_loader and particle_filter
+       follow; it starts on `floor` and reads the same floor_bounds (pdr_localization/README.md). -->
+  <arg name="barometer" default="false"/>
   <!-- true: composite the map image's transparent pixels over white (plans whose walkways are
        transparent, which map_server's rule reads as walls; map_loader warns when it sees one). -->
   <arg name="flatten_alpha" default="false"/>
@@ -144,6 +148,11 @@
     </group>
     <param name="odom_frame_id" value="$(arg frame_prefix)odom"/>
   </group>
+
+  <node pkg="pdr_localization" type="floor_tracker" name="floor_tracker" if="$(arg barometer)">
+    <rosparam param="floor_bounds" subst_value="true">$(arg floor_bounds)</rosparam>
+    <param name="floor" value="$(arg floor)"/>
+  </node>
 
   <node pkg="pdr_launch" type="static_transform" name="imu_mount">
     <param name="parent_frame" value="$(arg frame_prefix)base_link"/>

@@ -31,7 +31,8 @@ add_library(pdr_localization_core
   src/core/dead_reckoning.cpp
   src/core/trace_evaluation.cpp
   src/core/smoothed_track.cpp
-  src/core/building_constants.cpp)
+  src/core/building_constants.cpp
+  src/core/floor_tracker.cpp)
 # pdr_fusion: its sinCos (sin_cos.h, header only) for every particle's move.
 target_include_directories(pdr_localization_core PUBLIC include ${pdr_fusion_INCLUDE_DIRS})
 target_link_libraries(pdr_localization_core PUBLIC Eigen3::Eigen)
@@ -56,7 +57,8 @@ add_library(pdr_localization_ros
   src/ros/map_loader_ros.cpp
   src/ros/dead_reckoning_ros.cpp
   src/ros/particle_filter_ros.cpp
-  src/ros/smoothed_path_ros.cpp)
+  src/ros/smoothed_path_ros.cpp
+  src/ros/floor_tracker_ros.cpp)
 target_include_directories(pdr_localization_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(pdr_localization_ros PUBLIC pdr_localization_io pdr_localization_core
   ${catkin_LIBRARIES})
@@ -68,6 +70,8 @@ add_executable(dead_reckoning src/dead_reckoning_node.cpp)
 target_link_libraries(dead_reckoning pdr_localization_ros)
 add_executable(particle_filter src/particle_filter_node.cpp)
 target_link_libraries(particle_filter pdr_localization_ros)
+add_executable(floor_tracker src/floor_tracker_node.cpp)
+target_link_libraries(floor_tracker pdr_localization_ros)
 
 # map_loader, dead_reckoning and particle_filter as nodelets (nodelet_plugins.xml).
 add_library(pdr_localization_nodelets src/ros/localization_nodelets.cpp)
@@ -108,7 +112,7 @@ foreach(tool pdr_make_map pdr_localize_trace pdr_fit_building)
 endforeach()
 
 install(TARGETS pdr_localization_core pdr_localization_io pdr_localization_ros
-  pdr_localization_offline map_loader dead_reckoning particle_filter pdr_make_map pdr_localize_trace
+  pdr_localization_offline map_loader dead_reckoning particle_filter floor_tracker pdr_make_map pdr_localize_trace
   pdr_offline pdr_fit_building
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -133,7 +137,7 @@ endforeach()
 if(CATKIN_ENABLE_TESTING)
   foreach(t map_loading grid_traversal wall_map particle_filter dead_reckoning octomap_io
       real_floor_plan trace_evaluation normal_sampler smoothed_track building_constants
-      building_yaml)
+      building_yaml floor_tracker)
     catkin_add_gtest(test_${t} test/test_${t}.cpp)
     target_link_libraries(test_${t} pdr_localization_io pdr_localization_core PNG::PNG gtest_main)
     target_compile_definitions(test_${t} PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}"
@@ -161,6 +165,12 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_map_loader_diagnostics ${catkin_LIBRARIES})
   target_include_directories(test_map_loader_diagnostics PRIVATE ${catkin_INCLUDE_DIRS})
   add_dependencies(test_map_loader_diagnostics map_loader ${catkin_EXPORTED_TARGETS})
+  # floor_tracker: a simulated climb switches `floor` and map_loader's map.
+  add_rostest_gtest(test_floor_tracker_node test/floor_tracker_node.test
+    test/test_floor_tracker_node.cpp)
+  target_link_libraries(test_floor_tracker_node pdr_localization_ros ${catkin_LIBRARIES})
+  target_include_directories(test_floor_tracker_node PRIVATE ${catkin_INCLUDE_DIRS})
+  add_dependencies(test_floor_tracker_node floor_tracker map_loader ${catkin_EXPORTED_TARGETS})
   # tf map -> base_link at each pose's stamp is the pose (the timer on, steps stamped in the past).
   add_rostest_gtest(test_particle_filter_tf test/particle_filter_tf.test
     test/test_particle_filter_tf.cpp)
