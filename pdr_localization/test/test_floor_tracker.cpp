@@ -1,8 +1,9 @@
 // FloorTracker on synthetic barometer data: a truth altitude profile turned into pressure by the
 // isothermal column at 20 degC (scale height written out below, not taken from the code), with
 // the noisiest BMP280 setting's noise and WitMotion's 1 Pa quantisation. Switch times are checked
-// against the truth: a first-order low-pass follows a ramp tau behind, so the switch comes at the
-// truth's crossing of the threshold + smoothing_time + hold_time.
+// against the truth: the median of 5 lags a ramp by 2 samples and a first-order low-pass follows
+// it tau behind, so the switch comes at the truth's crossing of the threshold + 2 samples +
+// smoothing_time + hold_time.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -102,9 +103,11 @@ FloorTrackerConfig building(std::vector<double> bounds = {0.0, 4.0, 8.0, 12.0}) 
   return c;
 }
 
-// The expected switch: the truth crosses `z` (after `from`), then tau of lag and the hold.
+// The expected switch: the truth crosses `z` (after `from`), then the median's lag (half its
+// window less one sample), tau of lag and the hold.
 double expectedSwitch(const Walk& w, double z, const FloorTrackerConfig& c, double from = 0.0) {
-  return w.crossing(z, from) + c.smoothing_time + c.hold_time;
+  const double median_lag = (FloorTracker::kMedianSamples - 1) / 2.0 / kRate;
+  return w.crossing(z, from) + median_lag + c.smoothing_time + c.hold_time;
 }
 
 constexpr double kSwitchTolerance = 0.5;  // [s] noise at the crossing: 2.6 cm / 0.255 m/s = 0.1 s
@@ -267,6 +270,33 @@ TEST(FloorTracker, DoorPressureSpikeDoesNotSwitch) {
   EXPECT_GE(run(c).first, 1u) << "without the hold the spike switches";
   std::printf("[ FIGURE ] 120 Pa door spike for 1 s: low-pass peak %.2f m, no switch\n",
               held.second);
+}
+
+TEST(FloorTracker, WildSamplesDoNotReachTheAltitude) {
+  // Standing on floor 0: one sample 6 kPa low at 20 s (500 m up for that sample alone), two in a
+  // row 6 kPa high at 40 s. Through the 2 s low-pass alone the first would lift the altitude by
+  // 6000 / 101325 * 8581 m * (1 - exp(-0.04 / 2)) = 10 m and hold it past the 3 m line for
+  // 2 ln(10 / 3) = 2.4 s, longer than the hold: a switch. The median of 5 never lets them in.
+  FloorTracker tracker(building());
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, kNoisePa);
+  double peak = 0.0, low = 0.0;
+  for (long i = 0; i <= 60 * 25; ++i) {
+    const double t = i / kRate;
+    double p = std::round(kSeaLevel + noise(rng));
+    if (i == 20 * 25) p -= 6000.0;
+    if (i == 40 * 25 || i == 40 * 25 + 1) p += 6000.0;
+    ASSERT_EQ(tracker.update(t, p), PressureUpdate::kAccepted);
+    if (t > 6.0) {
+      peak = std::max(peak, tracker.altitude());
+      low = std::min(low, tracker.altitude());
+    }
+  }
+  EXPECT_EQ(tracker.counters().changes, 0u);
+  EXPECT_EQ(tracker.counters().spikes, 3u);
+  // Noise alone: 2.6 cm RMS after the low-pass (file header).
+  EXPECT_LT(peak, 0.15);
+  EXPECT_GT(low, -0.15);
 }
 
 TEST(FloorTracker, DriftWithoutReReferenceSwitchesWhenPredicted) {

@@ -2,7 +2,9 @@
 // time [s] as the samples' stamps, temperature [degC].
 //
 // Static pressure -> altitude by the hypsometric equation of an isothermal air column,
-// z = H ln(p_ref / p) with the scale height H = R_d T / g; smoothed by a first-order low-pass
+// z = H ln(p_ref / p) with the scale height H = R_d T / g; the median of the last
+// kMedianSamples pressures (a wild sample or two, still in range, never reach the altitude: one
+// 6 kPa off would lift a 2 s low-pass at 25 Hz by 10 m); smoothed by a first-order low-pass
 // (time constant smoothing_time); referenced to the start floor (the mean over the first
 // reference_time seconds is that floor's level floor_bounds[start_floor]). A floor change is
 // declared when the smoothed altitude has stayed beyond change_fraction of the storey (above
@@ -12,6 +14,7 @@
 // rest_time near the current floor's level re-references it to that level (slow weather drift).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -60,10 +63,16 @@ struct FloorTrackerCounters {
   uint64_t changes = 0;       // floor changes declared
   uint64_t clamped = 0;       // times the altitude said a floor that does not exist
   uint64_t rereferences = 0;  // rest re-references
+  uint64_t spikes = 0;        // accepted samples more than kSpikeHeight from the window's median
 };
 
 class FloorTracker {
  public:
+  // The median window (at 25 Hz 0.16 s: it delays a climb by 2 samples) and what counts as a
+  // spike: 1 m, 4 sigma of the noisiest BMP280 setting, 6 times what a lift climbs in 0.16 s.
+  static constexpr int kMedianSamples = 5;
+  static constexpr double kSpikeHeight = 1.0;  // [m]
+
   // Throws std::invalid_argument naming the field (validate()).
   explicit FloorTracker(const FloorTrackerConfig& config);
 
@@ -90,6 +99,7 @@ class FloorTracker {
   int nearestFloor(double z) const;  // may lie outside [0, floors - 1]
   void decide(double t);
   void rest(double t);
+  double median(double pressure);  // of the window with `pressure` added
 
   FloorTrackerConfig config_;
   double scale_height_;
@@ -97,6 +107,8 @@ class FloorTracker {
   bool have_sample_ = false;
   double last_t_ = 0.0;
   double first_t_ = 0.0;
+  std::array<double, kMedianSamples> window_{};  // [Pa] the last pressures, a ring
+  int window_size_ = 0, window_next_ = 0;
   double p0_ = 0.0;        // [Pa] first sample: u = H ln(p0 / p)
   double u_smooth_ = 0.0;  // [m] smoothed u
   double offset_ = 0.0;    // [m] altitude = u_smooth - offset

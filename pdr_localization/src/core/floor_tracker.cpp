@@ -112,14 +112,16 @@ PressureUpdate FloorTracker::update(double t, double pressure) {
     if (!referenced_) first_t_ = t;
     return PressureUpdate::kTimeNotRising;
   }
+  const double p = median(pressure);
+  if (std::fabs(scale_height_ * std::log(p / pressure)) > kSpikeHeight) ++counters_.spikes;
   double u = 0.0;
   if (!have_sample_) {
     have_sample_ = true;
-    p0_ = pressure;
+    p0_ = p;
     first_t_ = t;
     u_smooth_ = 0.0;
   } else {
-    u = scale_height_ * std::log(p0_ / pressure);
+    u = scale_height_ * std::log(p0_ / p);
     const double a = 1.0 - std::exp(-(t - last_t_) / config_.smoothing_time);
     u_smooth_ += a * (u - u_smooth_);
   }
@@ -136,12 +138,24 @@ PressureUpdate FloorTracker::update(double t, double pressure) {
     }
   }
   altitude_ = u_smooth_ - offset_;
-  raw_altitude_ = u - offset_;
+  raw_altitude_ = scale_height_ * std::log(p0_ / pressure) - offset_;
   if (referenced_) {
     decide(t);
     rest(t);
   }
   return PressureUpdate::kAccepted;
+}
+
+double FloorTracker::median(double pressure) {
+  window_[static_cast<std::size_t>(window_next_)] = pressure;
+  window_next_ = (window_next_ + 1) % kMedianSamples;
+  window_size_ = std::min(window_size_ + 1, kMedianSamples);
+  std::array<double, kMedianSamples> sorted = window_;
+  const auto end = sorted.begin() + window_size_;
+  const auto mid = sorted.begin() + window_size_ / 2;
+  std::nth_element(sorted.begin(), mid, end);
+  if (window_size_ % 2 == 1) return *mid;
+  return 0.5 * (*mid + *std::max_element(sorted.begin(), mid));  // the two middle ones
 }
 
 void FloorTracker::decide(double t) {

@@ -78,6 +78,7 @@ void FloorTrackerRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat
   stat.add("time resets", c.time_resets);
   stat.add("clamped", c.clamped);
   stat.add("re-references", c.rereferences);
+  stat.add("spikes (samples off the median)", c.spikes);
 }
 
 }  // namespace pdr_localization
