@@ -4,6 +4,7 @@
 #include <std_msgs/Float64.h>
 
 #include "pdr_driver/ros/params.h"
+#include "pdr_fusion/ros/imu_sample_msg.h"
 
 namespace pdr_fusion {
 namespace ros_layer {
@@ -77,14 +78,8 @@ void AttitudeRos::waitingCheck(const ros::WallTimerEvent&) {
 void AttitudeRos::onImu(const sensor_msgs::Imu::ConstPtr& msg,
                         const std::optional<Eigen::Vector3d>& mag) {
   ++received_;
-  ImuSample s;
-  s.t = msg->header.stamp.toSec();
-  s.accel = Eigen::Vector3d(msg->linear_acceleration.x, msg->linear_acceleration.y,
-                            msg->linear_acceleration.z);
-  // REP-145 / sensor_msgs: a covariance starting with -1 means "this field is not provided".
-  if (msg->angular_velocity_covariance[0] != -1.0) {
-    s.gyro =
-        Eigen::Vector3d(msg->angular_velocity.x, msg->angular_velocity.y, msg->angular_velocity.z);
+  ImuSample s = ros_layer::toImuSample(*msg);
+  if (s.gyro) {
     any_gyro_ = true;
   } else {
     ++no_gyro_;

@@ -15,6 +15,7 @@
 
 #include "pdr_driver/recording_readers.h"
 #include "pdr_driver/ros/bag_input.h"
+#include "pdr_fusion/ros/imu_sample_msg.h"
 
 namespace pdr_fuzzy {
 namespace tools {
@@ -168,16 +169,7 @@ Recording readBag(const std::string& path, double distance, const RecordingOptio
                                ")");
     }
     ++imu;
-    pdr_fusion::ImuSample s;
-    s.t = msg->header.stamp.toSec();
-    s.accel = Eigen::Vector3d(msg->linear_acceleration.x, msg->linear_acceleration.y,
-                              msg->linear_acceleration.z);
-    // REP-145: a covariance[0] of -1 says the field is not provided.
-    if (msg->angular_velocity_covariance[0] != -1.0) {
-      s.gyro = Eigen::Vector3d(msg->angular_velocity.x, msg->angular_velocity.y,
-                               msg->angular_velocity.z);
-    }
-    collector.add(s);
+    collector.add(pdr_fusion::ros_layer::toImuSample(*msg));
   }
   if (imu == 0) {
     throw std::runtime_error(path + ": no messages on " + options.steps_topic + " nor on " +

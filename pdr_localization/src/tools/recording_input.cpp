@@ -11,6 +11,7 @@
 #include "pdr_driver/recording_readers.h"
 #include "pdr_driver/ros/bag_input.h"
 #include "pdr_fusion/ros/imu_mag_sync.h"
+#include "pdr_fusion/ros/imu_sample_msg.h"
 #include "pdr_localization/offline/survey_pipeline.h"
 
 namespace pdr_localization {
@@ -55,14 +56,8 @@ std::size_t readInput(
         ++not_imu;
         continue;
       }
-      // attitude_node::onImu
-      pdr_fusion::ImuSample s;
-      s.t = imu->header.stamp.toSec();
-      s.accel = Eigen::Vector3d(imu->linear_acceleration.x, imu->linear_acceleration.y,
-                                imu->linear_acceleration.z);
-      if (imu->angular_velocity_covariance[0] != -1.0)
-        s.gyro = Eigen::Vector3d(imu->angular_velocity.x, imu->angular_velocity.y,
-                                 imu->angular_velocity.z);
+      // As attitude_node takes it.
+      pdr_fusion::ImuSample s = pdr_fusion::ros_layer::toImuSample(*imu);
       s.mag = mags.at(imu->header.stamp);  // heading aiding only with --magnetometer
       feed(s, imu.get());
       if (++n % 1000 == 0) progress((m.getTime().toSec() - t_begin) / duration);
