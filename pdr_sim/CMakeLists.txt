@@ -25,6 +25,8 @@ add_library(pdr_sim_core
   src/core/walk_trajectory.cpp
   src/core/pose_sequence.cpp
   src/core/imu_simulator.cpp
+  src/core/barometer.cpp
+  src/core/ground_profile.cpp
   src/core/simulation.cpp)
 target_include_directories(pdr_sim_core PUBLIC include ${pdr_fusion_INCLUDE_DIRS})
 target_link_libraries(pdr_sim_core PUBLIC Eigen3::Eigen ${pdr_fusion_LIBRARIES})
@@ -56,7 +58,8 @@ add_dependencies(pdr_simulate ${catkin_EXPORTED_TARGETS})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
-  foreach(t route walk_trajectory imu_simulator pose_sequence scenario_yaml loop_in_building)
+  foreach(t route walk_trajectory imu_simulator pose_sequence scenario_yaml loop_in_building
+      stairs_barometer)
     catkin_add_gtest(test_${t} test/test_${t}.cpp)
     target_link_libraries(test_${t} pdr_sim_io gtest_main)
   endforeach()

@@ -34,7 +34,7 @@ TEST(BagPlayback, SimulatedWalkPlaysWithAllTopicsAtOneHundredHertz) {
   std::ifstream csv(csv_path);
   std::string line;
   std::getline(csv, line);
-  EXPECT_EQ(line, "t,length,heading,x,y");
+  EXPECT_EQ(line, "t,length,heading,x,y,z");
   int rows = 0;
   while (std::getline(csv, line)) {
     ++rows;

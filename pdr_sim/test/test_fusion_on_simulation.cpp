@@ -244,3 +244,62 @@ TEST(FusionOnSimulation, ForwardAxisFromTheWalkForTurnedMountings) {
     }
   }
 }
+
+namespace {
+
+// Steps detected by the pipeline (corrected with the true error model) at their times.
+std::vector<double> detectedStepTimes(const pdr_sim::SimulationResult& sim) {
+  pdr_fusion::PipelineConfig config;
+  config.accel_calibration = sim.scenario.sensor.accel.model;
+  config.gyro_calibration = sim.scenario.sensor.gyro.model;
+  pdr_fusion::FusionPipeline pipeline(config);
+  std::vector<double> times;
+  for (const pdr_sim::ImuSample& s : sim.samples) {
+    pdr_fusion::ImuSample in;
+    in.t = s.t;
+    in.accel = s.accel;
+    in.gyro = s.gyro;
+    const auto out = pipeline.process(in);
+    if (out)
+      for (const auto& st : out->steps) times.push_back(st.t);
+  }
+  for (const auto& st : pipeline.finish()) times.push_back(st.t);
+  return times;
+}
+
+}  // namespace
+
+// Stairs: 20 steps of 0.28 m tread (horizontally less than half a level step) and 0.2 m rise at
+// 1.6 steps/s, the pelvis rising with them. The detector must still count them: within 2 of the
+// truth over the whole walk and over the stairs (the steps whose end is higher than their start,
+// from the first one's start to the last one's end, half a step's slack either side).
+TEST(FusionOnSimulation, StepsOnTheStairsAreCounted) {
+  const pdr_sim::Scenario sc = pdr_sim::loadScenario("two_floors");
+  for (std::uint64_t seed : {1u, 2u}) {
+    const pdr_sim::SimulationResult sim = pdr_sim::simulate(sc, seed);
+    const std::vector<double> detected = detectedStepTimes(sim);
+    double t0 = INFINITY, t1 = -INFINITY, prev_z = sim.scenario.start_z, tread = 0.0;
+    int true_stairs = 0;
+    for (const pdr_sim::TruthStep& s : sim.steps) {
+      if (s.z > prev_z + 1e-6) {
+        t0 = std::min(t0, s.t - s.duration);
+        t1 = std::max(t1, s.t);
+        ++true_stairs;
+        tread += s.length;
+      }
+      prev_z = s.z;
+    }
+    const double slack = 0.3;
+    const auto on_stairs = std::count_if(detected.begin(), detected.end(), [&](double t) {
+      return t >= t0 - slack && t <= t1 + slack;
+    });
+    std::printf(
+        "[ FIGURE ] two_floors seed %d: %zu steps detected of %zu; on the stairs (%.1f-%.1f s, "
+        "mean tread %.3f m) %ld of %d\n",
+        static_cast<int>(seed), detected.size(), sim.steps.size(), t0, t1, tread / true_stairs,
+        static_cast<long>(on_stairs), true_stairs);
+    EXPECT_LE(std::abs(static_cast<long>(detected.size()) - static_cast<long>(sim.steps.size())),
+              2);
+    EXPECT_LE(std::abs(static_cast<long>(on_stairs) - true_stairs), 2);
+  }
+}

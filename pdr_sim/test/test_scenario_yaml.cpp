@@ -112,6 +112,33 @@ TEST(ScenarioYaml, AFolderIsNamed) {
   std::filesystem::remove_all(folder);
 }
 
+TEST(ScenarioYaml, StairsAndBarometerAreRead) {
+  const Scenario sc = loadScenario("two_floors");
+  ASSERT_EQ(sc.route.size(), 6u);
+  EXPECT_FALSE(sc.route[0].z.has_value());
+  EXPECT_DOUBLE_EQ(sc.route[1].z.value_or(-1.0), 2.0);
+  EXPECT_DOUBLE_EQ(sc.route[3].z.value_or(-1.0), 4.0);
+  EXPECT_TRUE(sc.sensor.barometer.enabled);
+  EXPECT_DOUBLE_EQ(sc.sensor.barometer.noise_sd, 1.0);
+  EXPECT_DOUBLE_EQ(sc.sensor.barometer.drift, 10.0);
+  EXPECT_FALSE(loadScenario("loop").sensor.barometer.enabled);
+}
+
+TEST(ScenarioYaml, AClimbSteeperThanStairsNamesTheFieldAndTheFile) {
+  const std::string e =
+      errorOf("name: x\nstart: [0, 0]\nroute:\n  - {to: [2, 0]}\n  - {to: [4, 0], z: 2.5}\n");
+  EXPECT_NE(e.find(".yaml: route[1].z = 2.5 climbs 2.5 m over 2 m"), std::string::npos) << e;
+  EXPECT_NE(e.find("steeper than stairs"), std::string::npos) << e;
+}
+
+TEST(ScenarioYaml, BarometerKeysAreChecked) {
+  const std::string route = "start: [0, 0]\nroute:\n  - {to: [5, 0]}\n";
+  std::string e = errorOf("name: x\nsensor:\n  barometer: {nosie_sd: 1}\n" + route);
+  EXPECT_NE(e.find(":3: sensor.barometer.nosie_sd: unknown key"), std::string::npos) << e;
+  e = errorOf("name: x\nsensor:\n  barometer: {rate: 0}\n" + route);
+  EXPECT_NE(e.find("sensor.barometer.rate = 0 is out of range"), std::string::npos) << e;
+}
+
 TEST(ScenarioYaml, InvalidYamlGivesTheLine) {
   const std::string e = errorOf("name: x\nroute: [\n");
   EXPECT_NE(e.find("not valid YAML"), std::string::npos) << e;

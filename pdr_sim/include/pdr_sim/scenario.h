@@ -65,6 +65,26 @@ struct TriadErrors {
   double range = 0.0;       // saturation, +-range, 0 = none
 };
 
+// A barometer on the module (WitMotion's 10-axis modules carry one; the driver publishes
+// imu/pressure). Static pressure from the sensor's true altitude z [m] by the hypsometric
+// equation of an isothermal column, p = reference_pressure exp(-g z / (R_d T)), then a
+// constant offset, a linear drift, white noise and quantisation. Defaults: the BMP280's
+// "indoor navigation" setting (datasheet table 7: normal mode, x16 oversampling, IIR 16,
+// 26.3 Hz, 1.6 cm RMS = 0.19 Pa), sampled at 25 Hz (a divisor of the IMU's 100 Hz, and what
+// FloorTracker's median window is sized for), and WitMotion's 0x56 frame, which carries whole
+// pascals (resolution 1 Pa). Offset and drift are 0 by default: the BMP280's absolute accuracy
+// is +-100 Pa and weather moves the pressure by up to ~100 Pa/h; a scenario sets them.
+struct BarometerParams {
+  bool enabled = false;
+  double rate = 25.0;                  // [Hz] (0, 200]
+  double noise_sd = 0.19;              // [Pa] [0, 100] white noise per sample
+  double offset = 0.0;                 // [Pa] [-2000, 2000] constant error
+  double drift = 0.0;                  // [Pa/h] [-1000, 1000] linear in time
+  double resolution = 1.0;             // [Pa] [0, 100] quantisation step; 0 = none
+  double reference_pressure = 101325;  // [Pa] [30000, 110000] at z = 0 (the start floor's level)
+  double air_temperature = 20.0;       // [degC] (-50, 60) of the air column
+};
+
 struct SensorParams {
   double rate = 100.0;  // [Hz]
   TriadErrors accel;    // m/s^2
@@ -73,6 +93,7 @@ struct SensorParams {
   Eigen::Vector3d earth_field = Eigen::Vector3d(0.0, 22e-6, -42e-6);  // [T] ENU, mid-latitude
   double mag_noise_sd = 0.2e-6;                                       // [T]
   double gravity = 9.80665;                                           // [m/s^2]
+  BarometerParams barometer;                                          // off by default
 
   // The paper's Table 1 (accelerometer) and Table 2 (gyroscope) as the model, MPU-6050-like
   // noise, +-4 g / +-500 deg/s ranges, 16-bit. The tables give no units: bias is read as m/s^2
@@ -82,9 +103,12 @@ struct SensorParams {
   static SensorParams ideal();
 };
 
-// A leg of a route: walk to `to`, then stand still for `stop` seconds.
+// A leg of a route: walk to `to`, then stand still for `stop` seconds. With `z`, the leg climbs
+// (or descends) linearly over its horizontal length to a floor `z` metres above the start's
+// level: a staircase; without, the floor stays at the previous waypoint's height.
 struct Waypoint {
   Eigen::Vector2d to = Eigen::Vector2d::Zero();  // [m] map frame
+  std::optional<double> z;   // [m] floor height at `to`; rise over run at most kMaxStairSlope
   double step_length = 0.0;  // [m] for the leg ending here; 0 = scenario default
   double cadence = 0.0;      // [steps/s] for the leg ending here; 0 = scenario default
   double stop = 0.0;         // [s] standing still on arrival
@@ -104,6 +128,7 @@ struct Scenario {
 
   // A walk: start point and heading, then waypoints. Empty for a pose sequence.
   Eigen::Vector2d start = Eigen::Vector2d::Zero();  // [m]
+  double start_z = 0.0;                             // [m] floor height at the start
   std::vector<Waypoint> route;
   double step_length = 0.7;     // [m] default per leg
   double cadence = 1.8;         // [steps/s] default per leg
@@ -121,6 +146,10 @@ struct Scenario {
   double still_after = 3.0;   // [s] standing still at the end
   double start_time = 100.0;  // [s] time stamp of the first sample (ROS time 0 is "unset")
 };
+
+// Steepest leg accepted (rise over horizontal run): real stairs rise 0.5-0.8 (building codes
+// allow risers up to ~0.2 m on treads of at least ~0.25 m); more than 1 is a ladder.
+constexpr double kMaxStairSlope = 1.0;
 
 // Returns an empty string when valid, else a message naming the first bad field and its value.
 std::string validate(const Scenario& scenario);

@@ -22,6 +22,7 @@
 #include <random>
 #include <vector>
 
+#include "pdr_sim/ground_profile.h"
 #include "pdr_sim/route.h"
 #include "pdr_sim/scenario.h"
 #include "pdr_sim/trajectory.h"
@@ -51,6 +52,7 @@ struct Phase {
   double heading0 = 0.0, heading1 = 0.0;               // [rad] still and turn
   int section = -1;                                    // walk
   int first_step = 0, step_count = 0;                  // walk: range into steps
+  double ground = 0.0;                                 // [m] floor height (still and turn)
 };
 
 // A true step: where and when the walker's pelvis was at the end of each step.
@@ -61,6 +63,7 @@ struct TruthStep {
   double length = 0.0;    // [m] straight-line distance from the previous step end
   double heading = 0.0;   // [rad] ENU yaw of that displacement
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // [m] at the step end
+  double z = 0.0;  // [m] height of the floor at the step end (Waypoint::z; stairs)
 };
 
 class WalkTrajectory : public Trajectory {
@@ -73,6 +76,10 @@ class WalkTrajectory : public Trajectory {
   Pose sensorPose(double t) const override;
 
   const std::vector<Route>& sections() const { return sections_; }
+  // The floor's height along each section (same index as sections()).
+  const std::vector<GroundProfile>& grounds() const { return grounds_; }
+  // The floor's height [m] under the walker at time t (no gait motion).
+  double groundHeight(double t) const;
   const std::vector<Phase>& phases() const { return phases_; }
   const std::vector<PlannedStep>& steps() const { return steps_; }
   std::vector<TruthStep> truthSteps() const;
@@ -86,11 +93,14 @@ class WalkTrajectory : public Trajectory {
   struct Section {
     Route route;
     std::vector<GaitZone> zones;
+    GroundProfile ground;
   };
-  // Body state without the mounting: 2D position, height offset, heading, roll, pitch.
+  // Body state without the mounting: 2D position, height offset, heading, roll, pitch, and the
+  // floor's height.
   struct BodyState {
     Eigen::Vector2d xy;
     double dz, yaw, roll, pitch;
+    double ground = 0.0;
   };
 
   // A section of the route walked without stopping, and what follows it.
@@ -113,6 +123,7 @@ class WalkTrajectory : public Trajectory {
   Mounting mounting_;
   double hip_height_ = 0.0;
   std::vector<Route> sections_;
+  std::vector<GroundProfile> grounds_;
   std::vector<Phase> phases_;
   std::vector<PlannedStep> steps_;
   double duration_ = 0.0;

@@ -14,6 +14,25 @@ std::string bad(const std::string& field, double value, const std::string& allow
   return os.str();
 }
 
+std::string validateBarometer(const BarometerParams& b) {
+  if (!(b.rate > 0.0 && b.rate <= 200.0)) return bad("sensor.barometer.rate", b.rate, "0-200 Hz");
+  if (!(b.noise_sd >= 0.0 && b.noise_sd <= 100.0)) {
+    return bad("sensor.barometer.noise_sd", b.noise_sd, "0-100 Pa");
+  }
+  if (!(std::abs(b.offset) <= 2000.0)) return bad("sensor.barometer.offset", b.offset, "+-2000 Pa");
+  if (!(std::abs(b.drift) <= 1000.0)) return bad("sensor.barometer.drift", b.drift, "+-1000 Pa/h");
+  if (!(b.resolution >= 0.0 && b.resolution <= 100.0)) {
+    return bad("sensor.barometer.resolution", b.resolution, "0-100 Pa");
+  }
+  if (!(b.reference_pressure >= 30000.0 && b.reference_pressure <= 110000.0)) {
+    return bad("sensor.barometer.reference_pressure", b.reference_pressure, "30000-110000 Pa");
+  }
+  if (!(b.air_temperature > -50.0 && b.air_temperature < 60.0)) {
+    return bad("sensor.barometer.air_temperature", b.air_temperature, "-50-60 degC");
+  }
+  return "";
+}
+
 }  // namespace
 
 Mounting Mounting::waist(double pitch_tilt) {
@@ -54,6 +73,8 @@ SensorParams SensorParams::paperDefaults() {
 SensorParams SensorParams::ideal() {
   SensorParams p;
   p.mag_noise_sd = 0.0;
+  p.barometer.noise_sd = 0.0;  // (still off; a scenario turns it on)
+  p.barometer.resolution = 0.0;
   return p;
 }
 
@@ -92,6 +113,8 @@ std::string validate(const Scenario& sc) {
   if (!(sc.sensor.rate >= 10.0 && sc.sensor.rate <= 2000.0)) {
     return bad("sensor.rate", sc.sensor.rate, "10-2000 Hz");
   }
+  const std::string baro = validateBarometer(sc.sensor.barometer);
+  if (!baro.empty()) return baro;
   if (!sc.sensor.accel.model.isValid()) return "sensor.accel model has a zero scale or a NaN";
   if (!sc.sensor.gyro.model.isValid()) return "sensor.gyro model has a zero scale or a NaN";
   if (!(sc.still_before >= 0.0)) return bad("still_before", sc.still_before, ">= 0 s");
@@ -108,7 +131,9 @@ std::string validate(const Scenario& sc) {
   }
   if (!(sc.cadence > 0.5 && sc.cadence < 4.0)) return bad("cadence", sc.cadence, "0.5-4 steps/s");
   if (!(sc.fillet_radius >= 0.0)) return bad("fillet_radius", sc.fillet_radius, ">= 0 m");
+  if (!(std::abs(sc.start_z) <= 1000.0)) return bad("start_z", sc.start_z, "+-1000 m");
   Eigen::Vector2d from = sc.start;
+  double from_z = sc.start_z;
   for (size_t i = 0; i < sc.route.size(); ++i) {
     const Waypoint& wp = sc.route[i];
     const std::string where = "route[" + std::to_string(i) + "]";
@@ -121,10 +146,26 @@ std::string validate(const Scenario& sc) {
       return bad(where + ".cadence", wp.cadence, "0.5-4 steps/s");
     }
     if (!(wp.stop >= 0.0)) return bad(where + ".stop", wp.stop, ">= 0 s");
+    if (wp.z) {
+      if (!(std::abs(*wp.z) <= 1000.0)) return bad(where + ".z", *wp.z, "+-1000 m");
+      const double run = (wp.to - from).norm();
+      const double rise = std::abs(*wp.z - from_z);
+      if (rise > kMaxStairSlope * run) {
+        std::ostringstream os;
+        os << where << ".z = " << *wp.z << " climbs " << rise << " m over " << run
+           << " m of the leg: rise/run " << rise / run << " is steeper than stairs (at most "
+           << kMaxStairSlope << ")";
+        return os.str();
+      }
+      from_z = *wp.z;
+    }
     from = wp.to;
   }
   if (sc.repeat && (sc.route.back().to - sc.start).norm() > 1e-6) {
     return "repeat needs a closed route: the last waypoint must equal the start";
+  }
+  if (sc.repeat && std::abs(from_z - sc.start_z) > 1e-9) {
+    return "repeat needs a closed route: the last waypoint's z must equal start_z";
   }
   if (!(sc.duration >= 0.0)) return bad("duration", sc.duration, ">= 0 s");
   return "";

@@ -23,6 +23,12 @@ SimulationResult simulate(const Scenario& scenario, std::uint64_t seed) {
   }
   ImuSimulator imu(scenario.sensor, sensor_rng());
   result.samples = imu.sampleAll(*result.trajectory);
+  if (scenario.sensor.barometer.enabled) {
+    std::seed_seq baro_seed{seed, std::uint64_t{3}};
+    std::mt19937_64 baro_rng(baro_seed);
+    BarometerSimulator barometer(scenario.sensor.barometer, scenario.sensor.gravity, baro_rng());
+    result.pressures = barometer.sampleAll(*result.trajectory);
+  }
   result.body_truth.reserve(result.samples.size());
   result.sensor_truth.reserve(result.samples.size());
   for (const ImuSample& s : result.samples) {

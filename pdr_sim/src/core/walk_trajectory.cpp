@@ -29,7 +29,7 @@ WalkTrajectory::WalkTrajectory(const Scenario& scenario, std::mt19937_64& rng)
 
   double t = 0.0;
   phases_.push_back({Phase::Kind::kStill, 0.0, scenario.still_before, scenario.start, heading0,
-                     heading0, -1, 0, 0});
+                     heading0, -1, 0, 0, scenario.start_z});
   t = scenario.still_before;
   const double walk_until = scenario.duration - scenario.still_after;
   while (true) {
@@ -37,13 +37,15 @@ WalkTrajectory::WalkTrajectory(const Scenario& scenario, std::mt19937_64& rng)
       t = planSection(plan.section, t, rng);
       const Route& route = sections_.back();
       const double h = route.endHeading();
+      const double z = plan.section.ground.endHeight();
       if (plan.stop > 0.0) {
-        phases_.push_back({Phase::Kind::kStill, t, t + plan.stop, route.end(), h, h, -1, 0, 0});
+        phases_.push_back({Phase::Kind::kStill, t, t + plan.stop, route.end(), h, h, -1, 0, 0, z});
         t += plan.stop;
       }
       if (plan.turn != 0.0) {
         const double dt = std::max(1.0, std::abs(plan.turn) / walker_.turn_rate);
-        phases_.push_back({Phase::Kind::kTurn, t, t + dt, route.end(), h, h + plan.turn, -1, 0, 0});
+        phases_.push_back(
+            {Phase::Kind::kTurn, t, t + dt, route.end(), h, h + plan.turn, -1, 0, 0, z});
         t += dt;
       }
     }
@@ -53,8 +55,8 @@ WalkTrajectory::WalkTrajectory(const Scenario& scenario, std::mt19937_64& rng)
     const double turn = angleDiff(heading0, h);
     if (std::abs(turn) > 1e-9) {
       const double dt = std::max(1.0, std::abs(turn) / walker_.turn_rate);
-      phases_.push_back(
-          {Phase::Kind::kTurn, t, t + dt, sections_.back().end(), h, h + turn, -1, 0, 0});
+      phases_.push_back({Phase::Kind::kTurn, t, t + dt, sections_.back().end(), h, h + turn, -1, 0,
+                         0, grounds_.back().endHeight()});
       t += dt;
     }
   }
@@ -65,14 +67,16 @@ WalkTrajectory::WalkTrajectory(const Scenario& scenario, std::mt19937_64& rng)
   const Phase& last = phases_.back();
   Eigen::Vector2d end_position = last.position;
   double end_heading = last.heading1;
+  double end_ground = last.ground;
   if (last.kind == Phase::Kind::kWalk) {
     const PlannedStep& final_step = steps_[last.first_step + last.step_count - 1];
     const double s_end = final_step.s0 + final_step.length;
     end_position = sections_[last.section].position(s_end);
     end_heading = sections_[last.section].heading(s_end);
+    end_ground = grounds_[last.section].height(s_end);
   }
   phases_.push_back({Phase::Kind::kStill, t, t + scenario.still_after, end_position, end_heading,
-                     end_heading, -1, 0, 0});
+                     end_heading, -1, 0, 0, end_ground});
   duration_ = t + scenario.still_after;
 }
 
@@ -86,7 +90,11 @@ std::vector<WalkTrajectory::SectionPlan> WalkTrajectory::buildSections(
   };
   Section current;
   double d_in = 0.0;  // the current leg starts this far past its waypoint (previous fillet)
+  double z = scenario.start_z;  // the floor's height at the previous waypoint
   for (size_t i = 0; i < route.size(); ++i) {
+    // The floor's height: a knot at every waypoint (the middle of its fillet when rounded).
+    if (current.ground.empty()) current.ground.addKnot(0.0, z);
+    z = route[i].z.value_or(z);
     const Eigen::Vector2d a = i == 0 ? scenario.start : route[i - 1].to;
     const Eigen::Vector2d b = route[i].to;
     const Eigen::Vector2d dir = (b - a).normalized();
@@ -99,6 +107,7 @@ std::vector<WalkTrajectory::SectionPlan> WalkTrajectory::buildSections(
     if (!has_next || route[i].stop > 0.0 || std::abs(turn) > scenario.turn_in_place) {
       current.route.addLine(line_start, b);
       current.zones.push_back({current.route.length(), length, cadence});
+      current.ground.addKnot(current.route.length(), z);
       plans.push_back({std::move(current), route[i].stop, turn});
       current = Section{};
       d_in = 0.0;
@@ -107,6 +116,7 @@ std::vector<WalkTrajectory::SectionPlan> WalkTrajectory::buildSections(
     if (std::abs(turn) < 1e-9) {
       current.route.addLine(line_start, b);
       current.zones.push_back({current.route.length(), length, cadence});
+      current.ground.addKnot(current.route.length(), z);
       d_in = 0.0;
       continue;
     }
@@ -117,7 +127,9 @@ std::vector<WalkTrajectory::SectionPlan> WalkTrajectory::buildSections(
         std::min(scenario.fillet_radius * tan_half, 0.45 * std::min((b - a).norm(), next_length));
     current.route.addLine(line_start, b - d * dir);
     current.zones.push_back({current.route.length(), length, cadence});
+    const double arc_start = current.route.length();
     current.route.addArc(d / tan_half, turn);
+    current.ground.addKnot(0.5 * (arc_start + current.route.length()), z);
     const auto [next_len, next_cad] = gaitOf(route[i + 1]);
     current.zones.push_back({current.route.length(), next_len, next_cad});
     d_in = d;
@@ -127,25 +139,31 @@ std::vector<WalkTrajectory::SectionPlan> WalkTrajectory::buildSections(
 
 double WalkTrajectory::planSection(const Section& section, double t_start, std::mt19937_64& rng) {
   const double total = section.route.length();
-  auto zoneAt = [&](double s) -> const GaitZone& {
-    for (const GaitZone& z : section.zones) {
-      if (s < z.s_end) return z;
-    }
-    return section.zones.back();
-  };
+  // Each zone's expected steps (its length over its step length), cumulated: step k belongs to
+  // the zone whose share of the count holds k + 1/2 (scaled to the rounded count), so a zone of
+  // short steps (stairs) gets its many short steps.
+  std::vector<double> cumulative_steps;
   double expected_steps = 0.0;
   double s_prev = 0.0;
   for (const GaitZone& z : section.zones) {
     expected_steps += (z.s_end - s_prev) / z.step_length;
+    cumulative_steps.push_back(expected_steps);
     s_prev = z.s_end;
   }
   const int n = std::max(1, static_cast<int>(std::lround(expected_steps)));
+  auto zoneOfStep = [&](int k) -> const GaitZone& {
+    const double at = (k + 0.5) * expected_steps / n;
+    for (std::size_t i = 0; i < section.zones.size(); ++i) {
+      if (at < cumulative_steps[i]) return section.zones[i];
+    }
+    return section.zones.back();
+  };
 
   std::normal_distribution<double> normal(0.0, 1.0);
   std::vector<double> lengths(n), nominal(n), durations(n);
   double sum = 0.0;
   for (int k = 0; k < n; ++k) {
-    const GaitZone& z = zoneAt((k + 0.5) * total / n);
+    const GaitZone& z = zoneOfStep(k);
     const double dl = normal(rng), dt = normal(rng);  // drawn always: a stable random stream
     lengths[k] = z.step_length * std::max(0.3, 1.0 + walker_.length_sd * dl);
     nominal[k] = std::max(0.3, 1.0 + walker_.cadence_sd * dt) / z.cadence;
@@ -155,6 +173,7 @@ double WalkTrajectory::planSection(const Section& section, double t_start, std::
 
   const int section_index = static_cast<int>(sections_.size());
   sections_.push_back(section.route);
+  grounds_.push_back(section.ground);
   const double c = walker_.speed_oscillation;
   const double leg = hip_height_;
   auto boundarySpeed = [&](int j) {  // speed at the boundary before step j
@@ -267,6 +286,7 @@ WalkTrajectory::BodyState WalkTrajectory::walkState(const PlannedStep& step, dou
       (step.depth0 * (1.0 - w) + step.depth1 * w) * 0.5 * (1.0 + std::cos(2.0 * M_PI * tau));
 
   BodyState b;
+  b.ground = grounds_[step.section].height(s);
   b.xy = route.position(s) + sway * Eigen::Vector2d(-std::sin(h), std::cos(h));
   b.dz = -drop;
   b.yaw = h + walker_.trunk_yaw * std::sin(stride_phase) * envelope;
@@ -295,7 +315,7 @@ WalkTrajectory::BodyState WalkTrajectory::bodyState(double t) const {
   auto it = std::upper_bound(phases_.begin(), phases_.end(), t,
                              [](double v, const Phase& p) { return v < p.t0; });
   const Phase& p = it == phases_.begin() ? phases_.front() : *(it - 1);
-  BodyState b{p.position, 0.0, p.heading0, 0.0, 0.0};
+  BodyState b{p.position, 0.0, p.heading0, 0.0, 0.0, p.ground};
   switch (p.kind) {
     case Phase::Kind::kStill:
       return b;
@@ -317,10 +337,12 @@ Pose WalkTrajectory::bodyPose(double t) const {
   BodyState b = bodyState(t);
   addImpacts(t, b);
   Pose pose;
-  pose.position = Eigen::Vector3d(b.xy.x(), b.xy.y(), hip_height_ + b.dz);
+  pose.position = Eigen::Vector3d(b.xy.x(), b.xy.y(), b.ground + hip_height_ + b.dz);
   pose.orientation = fromYawPitchRoll(b.yaw, b.pitch, b.roll);
   return pose;
 }
+
+double WalkTrajectory::groundHeight(double t) const { return bodyState(t).ground; }
 
 Pose WalkTrajectory::sensorPose(double t) const {
   const Pose body = bodyPose(t);
@@ -345,6 +367,7 @@ std::vector<TruthStep> WalkTrajectory::truthSteps() const {
     truth.length = (b - a).norm();
     truth.heading = headingOf(b - a);
     truth.position = b;
+    truth.z = grounds_[st.section].height(st.s0 + st.length);
     out.push_back(truth);
   }
   return out;

@@ -131,6 +131,21 @@ void readSensor(Fields& f, SensorParams& s) {
   f.read("rate", s.rate);
   f.read("magnetometer", s.magnetometer);
   f.read("gravity", s.gravity);
+  if (f.has("barometer")) {
+    // A barometer mapping turns the barometer on (unless it says enabled: false).
+    Fields b(f.raw("barometer"), f.file(), f.name("barometer"));
+    BarometerParams& p = s.barometer;
+    p.enabled = true;
+    b.read("enabled", p.enabled);
+    b.read("rate", p.rate);
+    b.read("noise_sd", p.noise_sd);
+    b.read("offset", p.offset);
+    b.read("drift", p.drift);
+    b.read("resolution", p.resolution);
+    b.read("reference_pressure", p.reference_pressure);
+    b.read("air_temperature", p.air_temperature);
+    b.rejectUnknown();
+  }
   f.rejectUnknown();
 }
 
@@ -225,6 +240,7 @@ Scenario loadScenarioFile(const std::string& path) {
   f.read("still_after", sc.still_after);
   f.read("start_time", sc.start_time);
   if (f.has("start")) sc.start = f.readPoint(f.raw("start"), "start");
+  f.read("start_z", sc.start_z);
 
   if (f.has("route")) {
     const YAML::Node route = f.raw("route");
@@ -238,6 +254,11 @@ Scenario loadScenarioFile(const std::string& path) {
       w.read("step_length", wp.step_length);
       w.read("cadence", wp.cadence);
       w.read("stop", wp.stop);
+      if (w.has("z")) {
+        double z = 0.0;
+        w.read("z", z);
+        wp.z = z;
+      }
       w.rejectUnknown();
       sc.route.push_back(wp);
     }

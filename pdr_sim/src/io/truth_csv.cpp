@@ -34,11 +34,11 @@ void writeTruthStepsCsv(const std::string& path, const std::vector<TruthStep>& s
                         double start_time) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error(path + ": cannot open for writing");
-  out << "t,length,heading,x,y\n";
+  out << "t,length,heading,x,y,z\n";
   char line[160];
   for (const TruthStep& s : steps) {
-    std::snprintf(line, sizeof line, "%.4f,%.5f,%.6f,%.4f,%.4f\n", start_time + s.t, s.length,
-                  s.heading, s.position.x(), s.position.y());
+    std::snprintf(line, sizeof line, "%.4f,%.5f,%.6f,%.4f,%.4f,%.4f\n", start_time + s.t, s.length,
+                  s.heading, s.position.x(), s.position.y(), s.z);
     out << line;
   }
   out.close();  // flushes: a full disk shows here
@@ -51,6 +51,17 @@ std::string sensorParamsYaml(const SensorParams& sensor) {
      << "rate: " << sensor.rate << "\n"
      << "gravity: " << sensor.gravity << "\n"
      << triad("accelerometer", sensor.accel) << triad("gyroscope", sensor.gyro);
+  const BarometerParams& b = sensor.barometer;
+  if (b.enabled) {
+    os << "barometer:  # Pa, Pa/h, degC\n"
+       << "  rate: " << b.rate << "\n"
+       << "  noise_sd: " << b.noise_sd << "\n"
+       << "  offset: " << b.offset << "\n"
+       << "  drift: " << b.drift << "\n"
+       << "  resolution: " << b.resolution << "\n"
+       << "  reference_pressure: " << b.reference_pressure << "\n"
+       << "  air_temperature: " << b.air_temperature << "\n";
+  }
   return os.str();
 }
 

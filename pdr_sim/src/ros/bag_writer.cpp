@@ -3,6 +3,7 @@
 #include <geometry_msgs/PoseStamped.h>
 #include <pdr_msgs/Step.h>
 #include <rosbag/bag.h>
+#include <sensor_msgs/FluidPressure.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/MagneticField.h>
 #include <std_msgs/String.h>
@@ -56,8 +57,11 @@ void writeSimulationBag(const std::string& path, const SimulationResult& sim,
   setDiagonal(mag.magnetic_field_covariance, mag_sd * mag_sd);
   geometry_msgs::PoseStamped pose;
   pose.header.frame_id = topics.map_frame;
+  sensor_msgs::FluidPressure pressure;
+  pressure.header.frame_id = topics.imu_frame;  // the barometer sits on the module
+  pressure.variance = sc.sensor.barometer.noise_sd * sc.sensor.barometer.noise_sd;
 
-  size_t next_step = 0;
+  size_t next_step = 0, next_pressure = 0;
   for (size_t i = 0; i < sim.samples.size(); ++i) {
     const ImuSample& s = sim.samples[i];
     const ros::Time stamp(sc.start_time + s.t);
@@ -81,6 +85,16 @@ void writeSimulationBag(const std::string& path, const SimulationResult& sim,
     pose.pose.orientation.y = body.orientation.y();
     pose.pose.orientation.z = body.orientation.z();
     bag.write(topics.truth_pose, stamp, pose);
+    // Pressures in time order with the IMU samples: those up to this sample (all after the last).
+    const bool last = i + 1 == sim.samples.size();
+    while (next_pressure < sim.pressures.size() &&
+           (last || sim.pressures[next_pressure].t <= s.t + 1e-9)) {
+      const PressureSample& ps = sim.pressures[next_pressure];
+      pressure.header.stamp = ros::Time(sc.start_time + ps.t);
+      pressure.header.seq = static_cast<uint32_t>(next_pressure++);
+      pressure.fluid_pressure = ps.pressure;
+      bag.write(topics.pressure, pressure.header.stamp, pressure);
+    }
     // A true step goes in at the first sample at or after its end.
     while (next_step < sim.steps.size() && sim.steps[next_step].t <= s.t + 1e-9) {
       const TruthStep& ts = sim.steps[next_step++];

@@ -18,8 +18,9 @@ const char* kUsage =
     "                    [--errors paper|none]\n"
     "       pdr simulate --list\n"
     "Simulates a walk (or the static calibration poses) and writes imu/data_raw\n"
-    "(sensor_msgs/Imu), imu/mag, truth/pose, truth/steps and truth/sensor_model to the bag;\n"
-    "STEPS.csv gets one row per true step: t,length,heading,x,y.\n"
+    "(sensor_msgs/Imu), imu/mag, imu/pressure (a scenario with a barometer), truth/pose,\n"
+    "truth/steps and truth/sensor_model to the bag; STEPS.csv gets one row per true step:\n"
+    "t,length,heading,x,y,z (z: the floor's height at the step's end, stairs).\n"
     "  --duration S   with a repeating route (loop): walk for S seconds in all\n"
     "  --seed N       random seed of gait variability and sensor noise (default 1)\n"
     "  --errors       paper: Table 1/2 errors, noise, quantisation (default); none: ideal sensor\n";
@@ -70,8 +71,20 @@ int main(int argc, char** argv) {
     }
     if (placement == "handheld") sc.mounting = pdr_sim::Mounting::handheld();
     if (placement == "waist") sc.mounting = pdr_sim::Mounting::waist(sc.mounting.pitch);
-    if (errors == "none") sc.sensor = pdr_sim::SensorParams::ideal();
-    if (errors == "paper") sc.sensor = pdr_sim::SensorParams::paperDefaults();
+    // --errors replaces the IMU's errors; the scenario's barometer stays on or off, and with
+    // none it becomes error-free as well.
+    const pdr_sim::BarometerParams barometer = sc.sensor.barometer;
+    if (errors == "none") {
+      sc.sensor = pdr_sim::SensorParams::ideal();
+      sc.sensor.barometer.enabled = barometer.enabled;
+      sc.sensor.barometer.rate = barometer.rate;
+      sc.sensor.barometer.reference_pressure = barometer.reference_pressure;
+      sc.sensor.barometer.air_temperature = barometer.air_temperature;
+    }
+    if (errors == "paper") {
+      sc.sensor = pdr_sim::SensorParams::paperDefaults();
+      sc.sensor.barometer = barometer;
+    }
 
     const pdr_sim::SimulationResult sim = pdr_sim::simulate(sc, seed);
     pdr_sim::writeSimulationBag(out, sim);
@@ -84,6 +97,9 @@ int main(int argc, char** argv) {
                 sim.steps.size(), distance);
     if (!sim.steps.empty()) std::printf(" (mean step %.3f m)", distance / sim.steps.size());
     if (!sim.still_intervals.empty()) std::printf(", %zu still poses", sim.still_intervals.size());
+    if (!sim.pressures.empty()) {
+      std::printf(", %zu pressures at %.0f Hz", sim.pressures.size(), sc.sensor.barometer.rate);
+    }
     std::printf("\nwrote %s%s%s\n", out.c_str(), truth.empty() ? "" : " and ", truth.c_str());
   } catch (const std::exception& e) {
     std::cerr << "pdr simulate: " << e.what() << "\n";
