@@ -32,7 +32,8 @@ add_library(pdr_localization_core
   src/core/trace_evaluation.cpp
   src/core/smoothed_track.cpp
   src/core/building_constants.cpp
-  src/core/floor_tracker.cpp)
+  src/core/floor_tracker.cpp
+  src/core/map_switch.cpp)
 # pdr_fusion: its sinCos (sin_cos.h, header only) for every particle's move.
 target_include_directories(pdr_localization_core PUBLIC include ${pdr_fusion_INCLUDE_DIRS})
 target_link_libraries(pdr_localization_core PUBLIC Eigen3::Eigen)
@@ -138,7 +139,7 @@ endforeach()
 if(CATKIN_ENABLE_TESTING)
   foreach(t map_loading grid_traversal wall_map particle_filter dead_reckoning octomap_io
       real_floor_plan trace_evaluation normal_sampler smoothed_track building_constants
-      building_yaml floor_tracker trajectory_plot)
+      building_yaml floor_tracker trajectory_plot map_switch)
     catkin_add_gtest(test_${t} test/test_${t}.cpp)
     target_link_libraries(test_${t} pdr_localization_io pdr_localization_core PNG::PNG gtest_main)
     target_compile_definitions(test_${t} PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}"
@@ -225,6 +226,16 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(site1_breakdown PRIVATE ${pdr_driver_INCLUDE_DIRS})
   target_compile_definitions(site1_breakdown PRIVATE
     PDR_FUZZY_DEFAULT_BASE="${PDR_PKG_REAL}/../pdr_fuzzy/config/default_adult.yaml")
+
+  # pdr_offline --barometer on the simulated two-floor walk (the tools as processes).
+  catkin_add_gtest(test_offline_floors test/test_offline_floors.cpp)
+  target_include_directories(test_offline_floors PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_offline_floors ${catkin_LIBRARIES} gtest_main)
+  target_compile_definitions(test_offline_floors PRIVATE
+    PDR_OFFLINE_EXE="${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}/pdr_offline"
+    PDR_SIMULATE_EXE="${CATKIN_DEVEL_PREFIX}/lib/pdr_sim/pdr_simulate"
+    PDR_MAPS_DIR="${PDR_PKG_REAL}/../maps")
+  add_dependencies(test_offline_floors pdr_offline pdr_simulate)
 
   # Offline equals live: the live nodes (rostest) and pdr_offline on one simulated lap.
   add_rostest_gtest(test_offline_equals_live test/offline_equals_live.test

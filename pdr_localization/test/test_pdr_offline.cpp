@@ -89,7 +89,7 @@ TEST(PdrOffline, CsvWalkGivesStepsAndDeadReckonedPoses) {
   const auto poses = lines(dir + "/poses.csv");
   ASSERT_FALSE(steps.empty());
   EXPECT_EQ(steps[0], "t,length,frequency,strength,heading,vertical_p2p");
-  EXPECT_EQ(poses[0], "t,x,y,yaw,var_x,var_y,var_yaw");
+  EXPECT_EQ(poses[0], "t,x,y,yaw,var_x,var_y,var_yaw,floor");
   EXPECT_NEAR(static_cast<int>(steps.size()) - 1, expected, 1);
   EXPECT_EQ(poses.size(), steps.size() + 1);  // + the start pose
   // Straight walk along x at 1.8 Hz; pdr_fuzzy's height model (its README): L = 0.415 h

@@ -127,6 +127,9 @@ class ParticleFilter {
   void initGlobal(double reference_heading);
 
   bool initialized() const { return initialized_; }
+  // Another map under the same particles (map_switch.h's kKeepParticles): every particle,
+  // weight, the history for revivals and the lineage stay. Throws std::invalid_argument on null.
+  void replaceConstraint(std::shared_ptr<const MapConstraint> constraint);
   void update(const StepInput& step);  // throws std::logic_error before initialisation
 
   const PoseEstimate& estimate() const { return estimate_; }
@@ -158,6 +161,7 @@ class ParticleFilter {
   // its particles are drawn it is initialised with its estimate and a new lineage (endBelief).
   void beginBelief(double reference_heading);
   void endBelief();
+  void bindFusedLoop();  // step_motion_ / walls_ from motion_ / constraint_
   void drawAround(const PoseEstimate& centre, double position_sigma, double heading_sigma,
                   int count);
   bool applyStep(const StepInput& step);  // false when every particle died

@@ -89,6 +89,18 @@ ParticleFilter::ParticleFilter(const ParticleFilterConfig& config,
   const std::string error = config.validate();
   if (!error.empty()) throw std::invalid_argument("ParticleFilterConfig: " + error);
   if (!motion_ || !constraint_) throw std::invalid_argument("ParticleFilter: null model");
+  bindFusedLoop();
+}
+
+void ParticleFilter::replaceConstraint(std::shared_ptr<const MapConstraint> constraint) {
+  if (!constraint) throw std::invalid_argument("ParticleFilter::replaceConstraint: null map");
+  constraint_ = std::move(constraint);
+  bindFusedLoop();
+}
+
+void ParticleFilter::bindFusedLoop() {
+  step_motion_ = nullptr;
+  walls_ = nullptr;
   // The usual pair (exactly these classes, not subclasses): one fused loop without virtual calls.
   if (typeid(*motion_) == typeid(StepMotionModel) &&
       typeid(*constraint_) == typeid(WallConstraint)) {

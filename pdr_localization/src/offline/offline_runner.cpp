@@ -41,6 +41,14 @@ OfflineRunner::OfflineRunner(const OfflineConfig& config, std::shared_ptr<const 
   pose_.x = config.initial.x;
   pose_.y = config.initial.y;
   pose_.yaw = config.initial.has_yaw ? config.initial.yaw : 0.0;
+  pose_.floor = config.floor;
+  if (config.floor_tracker) {
+    if (!map || !config.floor_map) {
+      throw std::invalid_argument("floors from a barometer need a map of every floor");
+    }
+    floor_tracker_ = std::make_unique<FloorTracker>(*config.floor_tracker);
+    pose_.floor = floor_tracker_->floor();
+  }
   if (!map) return;
   auto walls = std::make_shared<WallMap>(*map, config.walls);
   if (walls->freeCells().empty()) {
@@ -103,6 +111,30 @@ void OfflineRunner::addSample(const pdr_fusion::ImuSample& raw) {
 std::vector<StampedPose2d> OfflineRunner::smoothedPoses() const {
   if (!filter_ || !config_.filter.keep_lineage) return {};
   return stamps_.date(filter_->smoothedTrack());
+}
+
+void OfflineRunner::addPressure(double t, double pressure) {
+  if (!floor_tracker_) throw std::logic_error("OfflineRunner::addPressure: no floor tracker");
+  ++counters_.pressures;
+  floor_tracker_->update(t, pressure);  // bad samples are counted by the tracker, as live
+  const int floor = floor_tracker_->floor();
+  if (floor == pose_.floor) return;
+  // floor_tracker publishes the new floor; particle_filter's floor callback loads its slice and
+  // carries the running estimate over (ParticleFilterRos::setMap).
+  std::shared_ptr<const OccupancyGrid> grid = config_.floor_map(floor);
+  auto walls = std::make_shared<WallMap>(*grid, config_.walls);
+  MapSwitchResult r = switchMap(std::move(filter_), walls, config_.filter,
+                                std::make_shared<StepMotionModel>(config_.motion), config_.seed,
+                                odom_.heading(), config_.map_switch);
+  filter_ = std::move(r.filter);
+  const PoseEstimate& e = filter_->estimate();
+  pose_.x = e.x;
+  pose_.y = e.y;
+  pose_.yaw = e.yaw;
+  pose_.covariance = e.covariance;
+  pose_.floor = floor;
+  ++counters_.floor_changes;
+  if (on_floor) on_floor(t, floor);
 }
 
 void OfflineRunner::finish() {

@@ -80,6 +80,12 @@ ParticleFilterNodeConfig ParticleFilterNodeConfig::fromParams(const ros::NodeHan
   c.floor_bounds = readFloorBounds(p);
   c.floor = paramInRange<int>(p, "floor", 0, 0, static_cast<int>(c.floor_bounds.size()) - 2);
   c.flatten_alpha = param<bool>(p, "flatten_alpha", c.flatten_alpha);
+  const std::string map_switch =
+      param<std::string>(p, "map_switch", mapSwitchModeName(c.map_switch));
+  if (!parseMapSwitchMode(map_switch, &c.map_switch)) {
+    throw ParamError("parameter " + p.resolveName("map_switch") + " = '" + map_switch +
+                     "' is not one of redraw, keep");
+  }
   c.global_frame = param<std::string>(p, "global_frame_id", c.global_frame);
   c.odom_frame = param<std::string>(p, "odom_frame_id", c.odom_frame);
   c.transform_tolerance = paramInRange(p, "transform_tolerance", c.transform_tolerance, 0.0, 10.0);
@@ -156,21 +162,19 @@ void ParticleFilterRos::setMap(const OccupancyGrid& grid) {
   if (walls->freeCells().empty()) {
     throw io::MapError("the map has no free cell (check occupied_threshold / unknown_is_wall)");
   }
-  // A new map (another floor from map_loader) keeps a running estimate: the new filter starts as
-  // a Gaussian around it instead of the initial mode.
-  const bool carry = filter_ && filter_->initialized();
-  const PoseEstimate previous = carry ? filter_->estimate() : PoseEstimate();
+  // A new map (another floor from map_loader) keeps a running estimate (map_switch.h, the one
+  // rule pdr_offline --barometer follows too); otherwise the initial mode.
+  MapSwitchResult r = switchMap(
+      std::move(filter_), walls, config_.filter, std::make_shared<StepMotionModel>(config_.motion),
+      static_cast<uint64_t>(config_.seed), odom_.heading(), config_.map_switch);
+  filter_ = std::move(r.filter);
   walls_ = std::move(walls);
-  newFilter();
   ROS_INFO("particle_filter: map %d x %d cells at %.3f m, %zu free", grid.width(), grid.height(),
            grid.resolution(), walls_->freeCells().size());
-  if (carry) {
-    const Eigen::Matrix3d cov =
-        previous.covariance + Eigen::Vector3d(0.04, 0.04, 0.01).asDiagonal().toDenseMatrix();
-    filter_->initGaussian(Eigen::Vector3d(previous.x, previous.y, previous.yaw), cov,
-                          odom_.heading());
-    ROS_INFO("particle_filter: new map, estimate (%.2f, %.2f) carried over", previous.x,
-             previous.y);
+  if (r.carried) {
+    const PoseEstimate& e = filter_->estimate();
+    ROS_INFO("particle_filter: new map, estimate (%.2f, %.2f) carried over (%s)", e.x, e.y,
+             mapSwitchModeName(config_.map_switch));
     publishInitialised(betweenSteps());
   } else {
     applyInitialMode(betweenSteps());

@@ -57,6 +57,15 @@ const char* kUsage =
     "  --map MAP              map_server YAML or OctoMap .bt/.ot: runs the particle filter\n"
     "  --floor N              floor of an OctoMap (default 0)\n"
     "  --floor-bounds Z0,Z1,...   floor heights [m] of an OctoMap (default 0,2)\n"
+    "  --barometer            (bag input, OctoMap --map) floors from the bag's static pressure\n"
+    "                         (sensor_msgs/FluidPressure on --pressure-topic, default\n"
+    "                         imu/pressure), as launch's barometer:=true: floor_tracker's core\n"
+    "                         with its defaults (start floor --floor), and on a change the\n"
+    "                         filter goes over to the new floor's slice as particle_filter does;\n"
+    "                         poses.csv's floor column and result.bag's floor topic follow\n"
+    "  --map-switch redraw|keep   what a new floor does to the filter (particle_filter\n"
+    "                         ~map_switch; default redraw: a Gaussian around the estimate;\n"
+    "                         keep: the same particles, scales included, on the new walls)\n"
     "  --flatten-alpha        composite the map image's transparent pixels over white first\n"
     "                         (map_server reads them by their colour, often black: walls)\n"
     "  --initial-pose X,Y[,YAW]   start [m, m, rad] in the map frame; without YAW the start\n"
@@ -209,6 +218,15 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
       o.imu_topic = cli.value();
     } else if (cli.is("--mag-topic")) {
       o.mag_topic = cli.value();
+    } else if (cli.is("--pressure-topic")) {
+      o.pressure_topic = cli.value();
+    } else if (cli.is("--barometer")) {
+      o.barometer = true;
+    } else if (cli.is("--map-switch")) {
+      o.map_switch = cli.value();
+      MapSwitchMode mode;
+      if (!parseMapSwitchMode(o.map_switch, &mode))
+        cli.fail("--map-switch '" + o.map_switch + "' is not redraw or keep");
     } else if (cli.is("--magnetometer")) {
       o.use_mag = true;
     } else if (cli.is("--mag-initial-yaw")) {
@@ -323,6 +341,17 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
         "no filter (poses.csv is dead reckoning)");
   if (!o.use_mag && (o.mag_initial_yaw || o.mag_gain >= 0.0))
     cli.fail("--mag-initial-yaw and --mag-gain need --magnetometer");
+  if (o.barometer) {
+    const std::string ext = std::filesystem::path(o.map_path).extension().string();
+    if (ext != ".bt" && ext != ".ot")
+      cli.fail("--barometer needs an OctoMap --map (.bt or .ot) whose --floor-bounds slice it " +
+               std::string("into floors") +
+               (o.map_path.empty() ? "" : ", not '" + o.map_path + "'"));
+    if (o.format != "bag")
+      cli.fail("--barometer reads the pressure of a bag input (" + o.pressure_topic +
+               "); --format " + o.format + " has none");
+    if (o.smooth) cli.fail("--smooth with --barometer is not supported (one filter per floor)");
+  }
 
   return o;
 }
@@ -393,12 +422,32 @@ offline::OfflineConfig configure(const Options& o, pdr_driver::CommandLine& cli,
                  std::to_string(o.floor_bounds.size() - 2) + "] (--floor-bounds gives " +
                  std::to_string(o.floor_bounds.size() - 1) +
                  (o.floor_bounds.size() == 2 ? " floor)" : " floors)"));
+      config.floor = static_cast<int>(o.floor);
       io::LoadOptions map_options;
       map_options.flatten_alpha = o.flatten_alpha;
       std::vector<std::string> notes;
       *map = std::make_shared<OccupancyGrid>(io::loadAnyMap(
           o.map_path, o.floor_bounds[o.floor], o.floor_bounds[o.floor + 1], map_options, &notes));
       for (const std::string& n : notes) std::fprintf(stderr, "pdr_offline: note: %s\n", n.c_str());
+      if (o.barometer) {
+        // floor_tracker's parameters at their defaults, floor_bounds and the start floor as
+        // map_loader's (the node reads the same FloorTrackerConfig defaults).
+        FloorTrackerConfig ft;  // (start_floor: --floor, as config.floor)
+        ft.floor_bounds = o.floor_bounds;
+        ft.start_floor = static_cast<int>(o.floor);
+        config.floor_tracker = ft;
+        parseMapSwitchMode(o.map_switch, &config.map_switch);
+        const std::string path = o.map_path;
+        const std::vector<double> bounds = o.floor_bounds;
+        config.floor_map = [path, bounds, map_options](int floor) {
+          try {
+            return std::make_shared<const OccupancyGrid>(
+                io::loadAnyMap(path, bounds[floor], bounds[floor + 1], map_options, nullptr));
+          } catch (const io::MapError& e) {
+            throw std::runtime_error("--map: floor " + std::to_string(floor) + ": " + e.what());
+          }
+        };
+      }
     }
   } catch (const pdr_fusion::ConfigError& e) {
     cli.fail(e.what());

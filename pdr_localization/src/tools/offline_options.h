@@ -20,7 +20,7 @@ std::string offlineUsage();
 // The command line, read and checked.
 struct Options {
   std::string input, format, out_dir, placement = "waist", calibration, method, map_path;
-  std::string imu_topic = "imu/data_raw", mag_topic = "imu/mag";
+  std::string imu_topic = "imu/data_raw", mag_topic = "imu/mag", pressure_topic = "imu/pressure";
   pdr_driver::CsvImportOptions csv_options;
   std::string first_csv_option;       // for the error when the input is not a CSV
   std::string step_model, rule_base;  // model: default by placement (below)
@@ -30,6 +30,8 @@ struct Options {
   bool placement_given = false;
   bool use_mag = false, write_bag = true, flatten_alpha = false, mag_initial_yaw = false;
   bool smooth = false;
+  bool barometer = false;             // floors from the pressure (launch's barometer:=true)
+  std::string map_switch = "redraw";  // particle_filter ~map_switch
   double mag_gain = -1.0;
   std::vector<double> heading_prior;
   std::vector<double> mag_observation;  // north yaw, sigma

@@ -5,10 +5,12 @@
 //                   input's own time base [s], length [m], frequency [Hz], strength [m/s],
 //                   heading [rad, ENU yaw, the heading source's frame; nan when unavailable],
 //                   vertical_p2p [m/s^2])
-//   poses.csv       t,x,y,yaw,var_x,var_y,var_yaw  (the start, then one row per step: the filter's
-//                   estimate with --map, dead reckoning without; map frame)
+//   poses.csv       t,x,y,yaw,var_x,var_y,var_yaw,floor  (the start, then one row per step: the
+//                   filter's estimate with --map, dead reckoning without; map frame; floor: the
+//                   map's floor, --floor unless --barometer changed it)
 //   result.bag      imu/data_raw, pdr/steps, pdr/pose, particlecloud, pdr/path, /tf (map -> odom
-//                   -> base_link) and the latched map, for rviz (rosbag play --clock)
+//                   -> base_link) and the latched map, for rviz (rosbag play --clock); with
+//                   --barometer also floor (std_msgs/Int32) and the new floor's map at a change
 //   trajectory.png  the map around the walk, the estimate, dead reckoning and the particles at a
 //                   few moments
 //   smoothed.csv    t,x,y,yaw  (--smooth: the filter's track smoothed over the whole input, the
@@ -64,6 +66,12 @@ void run(const Options& o, const std::shared_ptr<const OccupancyGrid>& map,
     record.addPose(p, runner.deadReckoningInMap());
   };
   runner.on_oriented = [&](const pdr_fusion::PipelineOutput& out) { bag->writeOriented(out); };
+  runner.on_floor = [&](double t, int floor) {
+    bag->writeFloor(floor, t);
+    if (const auto& load = runner.config().floor_map) bag->writeMap(*load(floor), t);
+    std::fprintf(stderr, "pdr_offline: t = %.2f s: floor %d (altitude %.2f m)\n", t, floor,
+                 runner.floorTracker()->altitude());
+  };
   runner.on_step = [&](const offline::OfflineStep& s, const offline::OfflinePose& p) {
     tables.writeStep(s);
     writePose(p);
@@ -78,6 +86,7 @@ void run(const Options& o, const std::shared_ptr<const OccupancyGrid>& map,
       writePose(p0);
       bag->setFirstTime(s.t);
       if (map) bag->writeMap(*map, s.t);
+      if (o.barometer) bag->writeFloor(runner.floor(), s.t);
       first = false;
     }
     if (bag->enabled()) bag->writeImu(msg ? *msg : offline_tool::toImuMsg(s, bag->stampOf(s.t)));
@@ -88,7 +97,8 @@ void run(const Options& o, const std::shared_ptr<const OccupancyGrid>& map,
   try {
     n = readInput(
         o, [&](double t0, double t1) { record.setSpan(t0, t1); }, feed,
-        [&](double f) { progress.show(f); });
+        [&](double f) { progress.show(f); },
+        [&](double t, double pressure) { runner.addPressure(t, pressure); });
   } catch (const std::exception&) {
     progress.clear();
     throw;

@@ -2,6 +2,7 @@
 
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
+#include <sensor_msgs/FluidPressure.h>
 #include <sensor_msgs/MagneticField.h>
 
 #include <algorithm>
@@ -20,7 +21,8 @@ namespace offline_tool {
 std::size_t readInput(
     const Options& o, const std::function<void(double, double)>& span,
     const std::function<void(const pdr_fusion::ImuSample&, const sensor_msgs::Imu*)>& feed,
-    const std::function<void(double)>& progress) {
+    const std::function<void(double)>& progress,
+    const std::function<void(double, double)>& pressure) {
   std::size_t n = 0;
   if (o.format != "bag") {
     const pdr_driver::ReadResult r = o.format == "csv"
@@ -45,6 +47,22 @@ std::size_t readInput(
     for (const rosbag::MessageInstance& m : rosbag::View(in, rosbag::TopicQuery(o.mag_topic))) {
       if (auto mag = m.instantiate<sensor_msgs::MagneticField>()) mags.add(mag);
     }
+    // The pressures (--barometer), read ahead and fed in stamp order among the samples.
+    std::vector<std::pair<double, double>> pressures;
+    if (o.barometer && pressure) {
+      for (const rosbag::MessageInstance& m :
+           rosbag::View(in, rosbag::TopicQuery(o.pressure_topic))) {
+        if (auto p = m.instantiate<sensor_msgs::FluidPressure>())
+          pressures.emplace_back(p->header.stamp.toSec(), p->fluid_pressure);
+      }
+      if (pressures.empty()) {
+        throw std::runtime_error(o.input + ": no sensor_msgs/FluidPressure on " + o.pressure_topic +
+                                 " (--barometer needs the static pressure)");
+      }
+      std::stable_sort(pressures.begin(), pressures.end(),
+                       [](const auto& a, const auto& b) { return a.first < b.first; });
+    }
+    std::size_t next_pressure = 0;
     rosbag::View view(in, rosbag::TopicQuery(o.imu_topic));
     const double t_begin = view.getBeginTime().toSec(), t_end = view.getEndTime().toSec();
     span(t_begin, t_end);
@@ -59,6 +77,10 @@ std::size_t readInput(
       // As attitude_node takes it.
       pdr_fusion::ImuSample s = pdr_fusion::ros_layer::toImuSample(*imu);
       s.mag = mags.at(imu->header.stamp);  // heading aiding only with --magnetometer
+      while (next_pressure < pressures.size() && pressures[next_pressure].first <= s.t) {
+        pressure(pressures[next_pressure].first, pressures[next_pressure].second);
+        ++next_pressure;
+      }
       feed(s, imu.get());
       if (++n % 1000 == 0) progress((m.getTime().toSec() - t_begin) / duration);
     }

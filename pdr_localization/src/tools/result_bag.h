@@ -10,6 +10,7 @@
 #include <rosbag/bag.h>
 #include <sensor_msgs/Imu.h>
 #include <std_msgs/Float64.h>
+#include <std_msgs/Int32.h>
 #include <tf2_msgs/TFMessage.h>
 
 #include <algorithm>
@@ -52,6 +53,13 @@ class ResultBag {
     (*header)["latching"] = "1";
     (*header)["callerid"] = "/pdr_offline";
     bag_.write("map", stamp, msg, header);
+  }
+  // floor_tracker's latched `floor` (--barometer): the start floor, then every change.
+  void writeFloor(int floor, double t) {
+    if (!enabled_) return;
+    std_msgs::Int32 msg;
+    msg.data = floor;
+    bag_.write("floor", stampOf(t), msg);
   }
   void writeImu(const sensor_msgs::Imu& m) {
     if (enabled_) bag_.write("imu/data_raw", m.header.stamp, m);

@@ -45,7 +45,7 @@ class RunTables {
   explicit RunTables(const std::string& dir)
       : dir_(dir),
         steps_(dir + "/steps.csv", "t,length,frequency,strength,heading,vertical_p2p"),
-        poses_(dir + "/poses.csv", "t,x,y,yaw,var_x,var_y,var_yaw") {}
+        poses_(dir + "/poses.csv", "t,x,y,yaw,var_x,var_y,var_yaw,floor") {}
 
   void writeStep(const offline::OfflineStep& s) {
     std::ostream& o = steps_.row();
@@ -59,7 +59,8 @@ class RunTables {
   }
   void writePose(const offline::OfflinePose& p) {
     poses_.row() << p.t << ',' << p.x << ',' << p.y << ',' << p.yaw << ',' << p.covariance(0, 0)
-                 << ',' << p.covariance(1, 1) << ',' << p.covariance(2, 2) << '\n';
+                 << ',' << p.covariance(1, 1) << ',' << p.covariance(2, 2) << ',' << p.floor
+                 << '\n';
   }
   void writeSmoothed(const std::vector<StampedPose2d>& track) const {
     CsvTable table(dir_ + "/smoothed.csv", "t,x,y,yaw");

@@ -25,6 +25,8 @@
 #include "pdr_fusion/fusion_pipeline.h"
 #include "pdr_fuzzy/step_length_estimator.h"
 #include "pdr_localization/dead_reckoning.h"
+#include "pdr_localization/floor_tracker.h"
+#include "pdr_localization/map_switch.h"
 #include "pdr_localization/occupancy_grid.h"
 #include "pdr_localization/particle_filter.h"
 #include "pdr_localization/smoothed_track.h"
@@ -52,6 +54,14 @@ struct OfflineConfig {
   WallMapConfig walls;
   InitialPose initial;
   std::uint64_t seed = 0;  // particle_filter ~seed
+  int floor = 0;           // the map's floor (--floor; poses.csv's floor column)
+  // Floors from a barometer (pdr_offline --barometer), as the floor_tracker node and the
+  // particle_filter node's floor callback do it live: pressures (addPressure) go through a
+  // FloorTracker with this configuration (start_floor: the map's floor); a new floor's map comes
+  // from floor_map and replaces the filter's by switchMap(map_switch). No value: one floor.
+  std::optional<FloorTrackerConfig> floor_tracker;
+  std::function<std::shared_ptr<const OccupancyGrid>(int floor)> floor_map;
+  MapSwitchMode map_switch = MapSwitchMode::kRedraw;  // particle_filter ~map_switch
 };
 
 // One step as published on pdr/steps.
@@ -83,6 +93,7 @@ struct OfflinePose {
   double t = 0.0;
   double x = 0.0, y = 0.0, yaw = 0.0;
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // of (x, y, yaw)
+  int floor = 0;  // the floor whose map the filter uses (the start floor without a barometer)
 };
 
 struct OfflineCounters {
@@ -91,6 +102,8 @@ struct OfflineCounters {
   std::uint64_t step_events = 0;
   std::uint64_t steps = 0;                 // with a length
   std::uint64_t steps_without_length = 0;  // invalid features or no rule fired: dropped, as live
+  std::uint64_t pressures = 0;             // fed to the floor tracker
+  std::uint64_t floor_changes = 0;         // maps switched
 };
 
 // ROS time's rounding of a stamp in seconds (ros::Time(t).toSec()), so offline stamps equal the
@@ -105,6 +118,13 @@ class OfflineRunner {
 
   // One raw sample (imu/data_raw). Called for each step published: `on_step`.
   void addSample(const pdr_fusion::ImuSample& sample);
+  // One static pressure [Pa] stamped t (imu/pressure), in time order with the samples. Throws
+  // std::logic_error without config.floor_tracker, std::runtime_error when the new floor's map
+  // cannot be had. Called on a floor change: `on_floor` (the time, the new floor).
+  void addPressure(double t, double pressure);
+  std::function<void(double, int)> on_floor;
+  int floor() const { return pose_.floor; }
+  const FloorTracker* floorTracker() const { return floor_tracker_.get(); }
   // End of the input: the steps the step stage still holds (the first steps of a walking bout
   // that began just before the end) go through as well. A live node has no end of input.
   void finish();
@@ -142,6 +162,7 @@ class OfflineRunner {
   pdr_fusion::FusionPipeline step_stage_;
   std::unique_ptr<pdr_fuzzy::StepLengthEstimator> length_;
   std::unique_ptr<ParticleFilter> filter_;
+  std::unique_ptr<FloorTracker> floor_tracker_;
   DeadReckoning odom_;
   OfflinePose pose_;
   std::vector<OfflineStep> steps_;

@@ -17,6 +17,7 @@
 
 #include "pdr_driver/ros/diagnostics_updater.h"
 #include "pdr_localization/dead_reckoning.h"
+#include "pdr_localization/map_switch.h"
 #include "pdr_localization/particle_filter.h"
 #include "pdr_localization/ros/smoothed_path_ros.h"
 
@@ -37,6 +38,8 @@ struct ParticleFilterNodeConfig {
   double tf_rate = 10.0;              // [Hz], 0 = only at steps
   bool unknown_heading = false;       // initialpose: ignore its yaw, spread headings
   std::string initial_mode = "wait";  // wait | pose | position | global
+  // ~map_switch: what a new map (floor) does to a running filter (map_switch.h)
+  MapSwitchMode map_switch = MapSwitchMode::kRedraw;
   double initial_x = 0.0, initial_y = 0.0, initial_yaw = 0.0;                  // [m], [rad]
   double initial_cov_xx = 0.25, initial_cov_yy = 0.25, initial_cov_aa = 0.07;  // amcl's defaults
   int seed = 0;

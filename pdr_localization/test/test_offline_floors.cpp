@@ -1,0 +1,209 @@
+// pdr_offline --barometer on the simulated two-floor walk (pdr_sim's two_floors: up the stairs
+// of maps/exhibition_hall_2floors.bt and through a door of the upper floor that is a wall on the
+// ground floor). The tools run as a user runs them (pdr_simulate, pdr_offline); the truth comes
+// from the simulation's bag (truth/pose), the estimate from poses.csv and result.bag's floor.
+// Figures: [ FIGURE ] lines.
+#include <geometry_msgs/PoseStamped.h>
+#include <gtest/gtest.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <std_msgs/Int32.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+const std::string kMap = std::string(PDR_MAPS_DIR) + "/exhibition_hall_2floors.bt";
+
+std::string tempDir() {
+  char name[] = "/tmp/pdr_offline_floors_XXXXXX";
+  return mkdtemp(name);
+}
+
+// Exit status of the command; its stderr into *err.
+int run(const std::string& cmd, std::string* err = nullptr) {
+  const std::string log = tempDir() + "/stderr.txt";
+  const int status = std::system((cmd + " > /dev/null 2> " + log).c_str());
+  if (err) {
+    std::ifstream in(log);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    *err = ss.str();
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::vector<std::vector<std::string>> csv(const std::string& path) {
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> row;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) row.push_back(cell);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+struct Truth {
+  std::vector<double> t, z;  // the pelvis's height over time (truth/pose)
+  double end_x = 0.0, end_y = 0.0;
+};
+
+Truth readTruth(const std::string& bag_path) {
+  rosbag::Bag bag(bag_path, rosbag::bagmode::Read);
+  Truth truth;
+  for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery("truth/pose"))) {
+    const auto p = m.instantiate<geometry_msgs::PoseStamped>();
+    truth.t.push_back(p->header.stamp.toSec());
+    truth.z.push_back(p->pose.position.z);
+    truth.end_x = p->pose.position.x;
+    truth.end_y = p->pose.position.y;
+  }
+  return truth;
+}
+
+// The floor_tracker's documented model applied to the truth (FloorTracker's header): the
+// altitude low-passed with a 2 s time constant at the barometer's 25 Hz, referenced to the first
+// 5 s, a change declared once it has stayed above 3/4 of the 4 m storey for 2 s. The median of
+// 5 samples delays a climb by 2 samples (0.08 s) on top.
+double expectedSwitchTime(const Truth& truth) {
+  double ref = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < truth.t.size() && truth.t[i] - truth.t[0] <= 5.0; ++i) {
+    ref += truth.z[i];
+    ++n;
+  }
+  ref /= n;
+  double smooth = 0.0, prev_t = truth.t[0], above_since = -1.0;
+  for (std::size_t i = 0; i < truth.t.size(); i += 4) {  // 100 Hz truth, 25 Hz barometer
+    const double t = truth.t[i];
+    smooth += (1.0 - std::exp(-(t - prev_t) / 2.0)) * (truth.z[i] - ref - smooth);
+    prev_t = t;
+    if (smooth > 3.0) {
+      if (above_since < 0.0) above_since = t;
+      if (t - above_since >= 2.0) return t + 0.08;
+    } else {
+      above_since = -1.0;
+    }
+  }
+  return NAN;
+}
+
+struct OfflineRun {
+  int status = -1;
+  std::string err;
+  double switch_t = NAN;  // first floor 1 in result.bag
+  int last_floor = -1, poses_floor_1 = 0, rows = 0;
+  double end_x = NAN, end_y = NAN;
+};
+
+OfflineRun offline(const std::string& bag, const std::string& out, const std::string& extra) {
+  OfflineRun r;
+  r.status = run(std::string(PDR_OFFLINE_EXE) + " --input " + bag + " --out " + out + " --map " +
+                     kMap + " --floor-bounds 0,4,8 --initial-pose 14,13.7,3.14159 " + extra,
+                 &r.err);
+  if (r.status != 0) return r;
+  const auto rows = csv(out + "/poses.csv");
+  if (rows.size() < 2 || rows[0].back() != "floor") return r;
+  r.rows = static_cast<int>(rows.size()) - 1;
+  for (std::size_t k = 1; k < rows.size(); ++k) r.poses_floor_1 += rows[k].back() == "1";
+  r.last_floor = std::stoi(rows.back().back());
+  r.end_x = std::stod(rows.back()[1]);
+  r.end_y = std::stod(rows.back()[2]);
+  rosbag::Bag result(out + "/result.bag", rosbag::bagmode::Read);
+  for (const rosbag::MessageInstance& m : rosbag::View(result, rosbag::TopicQuery("floor"))) {
+    const auto f = m.instantiate<std_msgs::Int32>();
+    if (f && f->data == 1 && std::isnan(r.switch_t)) r.switch_t = m.getTime().toSec();
+  }
+  return r;
+}
+
+std::string simulate(const std::string& dir, int seed) {
+  const std::string bag = dir + "/walk.bag";
+  EXPECT_EQ(run(std::string(PDR_SIMULATE_EXE) + " --scenario two_floors --seed " +
+                std::to_string(seed) + " --out " + bag),
+            0);
+  return bag;
+}
+
+// Tolerance of the switch time: 0.5 s. The pressure noise (1 Pa = 8.5 cm a sample) low-passed
+// at 2 s leaves ~1.5 cm on the altitude, which at the 3 m crossing (the smoothed altitude rises
+// at ~0.2 m/s there) moves it by < 0.1 s; quantisation, drift (10 Pa/h) and the pressure's
+// reference are of the same order or smaller; the rest is margin.
+// Final error: at most 1.5 m. The walk ends with 8.3 m north through the upper floor's door into
+// a room that bounds the estimate sideways only, and the fuzzy step model makes the simulated
+// level steps 11 % short (0.62 m against 0.70 m on this walk): ~0.9 m along the leg; 1.5 m
+// leaves the filter's spread. Without the barometer the filter stays on the ground floor's map,
+// where the door is a wall: its error is printed beside (and must be larger).
+TEST(OfflineFloors, BarometerSwitchesToTheUpperFloorWhenTheTruthSays) {
+  for (int seed : {1, 2, 3}) {
+    const std::string dir = tempDir();
+    const std::string bag = simulate(dir, seed);
+    const Truth truth = readTruth(bag);
+    const double expected = expectedSwitchTime(truth);
+    ASSERT_FALSE(std::isnan(expected));
+    const OfflineRun with = offline(bag, dir + "/with", "--barometer --seed 1");
+    ASSERT_EQ(with.status, 0) << with.err;
+    const OfflineRun keep = offline(bag, dir + "/keep", "--barometer --map-switch keep --seed 1");
+    ASSERT_EQ(keep.status, 0) << keep.err;
+    const OfflineRun without = offline(bag, dir + "/without", "--seed 1");
+    ASSERT_EQ(without.status, 0) << without.err;
+    auto error = [&](const OfflineRun& r) {
+      return std::hypot(r.end_x - truth.end_x, r.end_y - truth.end_y);
+    };
+    std::printf(
+        "[ FIGURE ] two_floors seed %d: floor switch at %.2f s, expected %.2f s (truth at 3 m "
+        "+ the tracker's lags): %+.2f s; final error on the upper floor %.2f m with "
+        "--barometer (--map-switch keep: %.2f m), %.2f m without (stays on floor 0)\n",
+        seed, with.switch_t, expected, with.switch_t - expected, error(with), error(keep),
+        error(without));
+    EXPECT_NEAR(with.switch_t, expected, 0.5) << "seed " << seed;
+    EXPECT_NEAR(keep.switch_t, with.switch_t, 1e-6) << "the tracker does not depend on the filter";
+    EXPECT_EQ(with.last_floor, 1);
+    EXPECT_EQ(keep.last_floor, 1);
+    EXPECT_EQ(without.last_floor, 0);
+    EXPECT_EQ(without.poses_floor_1, 0);
+    EXPECT_LT(error(with), 1.5) << "seed " << seed;
+    EXPECT_LT(error(with), error(without)) << "seed " << seed;
+    std::filesystem::remove_all(dir);
+  }
+}
+
+TEST(OfflineFloors, BadCombinationsAreRefusedNamingTheOptionOrTopic) {
+  const std::string dir = tempDir();
+  std::string err;
+  const std::string bag = simulate(dir, 1);
+  // A map_server map has no floors.
+  EXPECT_EQ(run(std::string(PDR_OFFLINE_EXE) + " --input " + bag + " --out " + dir +
+                    "/o --barometer --map " + PDR_MAPS_DIR + "/exhibition_hall.yaml",
+                &err),
+            2);
+  EXPECT_NE(err.find("--barometer needs an OctoMap --map"), std::string::npos) << err;
+  EXPECT_EQ(
+      run(std::string(PDR_OFFLINE_EXE) + " --input " + bag + " --out " + dir + "/o --barometer",
+          &err),
+      2);
+  EXPECT_NE(err.find("--barometer needs an OctoMap --map"), std::string::npos) << err;
+  // A bag without the pressure (the loop scenario has no barometer).
+  const std::string flat = dir + "/flat.bag";
+  ASSERT_EQ(run(std::string(PDR_SIMULATE_EXE) + " --scenario straight_60cm --out " + flat), 0);
+  EXPECT_EQ(run(std::string(PDR_OFFLINE_EXE) + " --input " + flat + " --out " + dir +
+                    "/o --barometer --map " + kMap + " --floor-bounds 0,4,8",
+                &err),
+            1);
+  EXPECT_NE(err.find("no sensor_msgs/FluidPressure on imu/pressure"), std::string::npos) << err;
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
