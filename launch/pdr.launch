@@ -5,7 +5,7 @@
        Several walkers on one master: one include each with its own ns and frame_prefix. -->
   <arg name="ns" default="/"/>
   <arg name="frame_prefix" default=""/>
-  <arg name="port" default="/dev/rfcomm0"/>          <!-- or serial://, rfcomm://MAC/1, tcp://host:port -->
+  <arg name="port" default="/dev/rfcomm0"/>          <!-- or serial://, rfcomm://MAC/1, ble://MAC, tcp://host:port, udp://:port -->
   <arg name="protocol" default="witmotion"/>         <!-- witmotion | pdr | csv -->
   <!-- pdr fit-building's building.yaml: placement, step method, step model and constant, the
        magnetic start heading, start-heading prior and field observation (pipeline.launch) -->

@@ -28,7 +28,7 @@ foreach(_up RANGE 3)
   endif()
 endforeach()
 
-# ROS-free core: std + Eigen (+ POSIX and libbluetooth for the transports).
+# ROS-free core: std + Eigen (+ POSIX, libbluetooth and libsystemd's sd-bus for the transports).
 add_library(pdr_driver_core
   src/core/sequence_tracker.cpp
   src/core/witmotion.cpp
@@ -38,6 +38,7 @@ add_library(pdr_driver_core
   src/core/time_mapper.cpp
   src/core/port_url.cpp
   src/core/transport.cpp
+  src/core/ble_transport.cpp
   src/core/udp_transport.cpp
   src/core/driver_config.cpp
   src/core/recordings/text_table.cpp
@@ -49,7 +50,7 @@ add_library(pdr_driver_core
   src/core/device_encoders.cpp
   src/core/command_line.cpp)
 target_include_directories(pdr_driver_core PUBLIC include PRIVATE src/core)
-target_link_libraries(pdr_driver_core PUBLIC Eigen3::Eigen PRIVATE bluetooth)
+target_link_libraries(pdr_driver_core PUBLIC Eigen3::Eigen PRIVATE bluetooth systemd)
 
 # Thin ROS layer.
 add_library(pdr_driver_ros src/ros/imu_driver.cpp)
@@ -110,6 +111,7 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/imu_driver_${scenario}.test DEPENDENCIES imu_driver imu_driver_feed_test)
   endforeach()
   add_rostest(test/imu_driver_bad_parameters.test DEPENDENCIES imu_driver)
+  add_rostest(test/imu_driver_ble.test DEPENDENCIES imu_driver)
   catkin_add_gtest(test_recording_readers test/test_recording_readers.cpp)
   target_link_libraries(test_recording_readers pdr_driver_core gtest_main)
   target_compile_definitions(test_recording_readers PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}")
@@ -123,6 +125,10 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_device_encoders pdr_driver_core gtest_main)
   catkin_add_gtest(test_transport test/test_transport.cpp)
   target_link_libraries(test_transport pdr_driver_core gtest_main)
+  catkin_add_gtest(test_ble_transport test/test_ble_transport.cpp)
+  target_link_libraries(test_ble_transport pdr_driver_core gtest_main)
+  target_compile_definitions(test_ble_transport PRIVATE
+    PDR_FAKE_BLUEZ="${CMAKE_CURRENT_SOURCE_DIR}/test/fake_bluez.py")
   catkin_add_gtest(test_udp_csv test/test_udp_csv.cpp)
   target_link_libraries(test_udp_csv pdr_driver_core gtest_main)
 endif()

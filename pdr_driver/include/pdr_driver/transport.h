@@ -1,5 +1,6 @@
 // Byte transports of the driver (POSIX, no ROS): a tty (serial adapter, /dev/rfcomm*, a
-// pseudo-terminal), a direct Bluetooth RFCOMM socket, a TCP connection, or a UDP port listened on
+// pseudo-terminal), a direct Bluetooth RFCOMM socket, a Bluetooth Low Energy GATT characteristic's
+// notifications (through BlueZ on the system D-Bus), a TCP connection, or a UDP port listened on
 // (phone streaming apps).
 #pragma once
 
@@ -9,15 +10,24 @@
 #include <string>
 #include <vector>
 
+struct sd_bus;  // libsystemd's D-Bus client (BleGattTransport)
+
 namespace pdr_driver {
 
+// The notify characteristic of WitMotion's BLE modules (WT901BLECL, BWT901BLECL5.0, WT9011DCL...;
+// service 0000ffe5-...), which carries their 20-byte 0x55 0x61 frames. Note the vendor's base
+// ...-00805f9a34fb, not Bluetooth's ...-00805f9b34fb.
+extern const char* const kWitmotionBleNotifyUuid;
+
 struct PortSpec {
-  enum class Kind { kTty, kRfcomm, kTcp, kUdp };
+  enum class Kind { kTty, kRfcomm, kBle, kTcp, kUdp };
   Kind kind = Kind::kTty;
-  std::string path;     // tty: device path
-  int baud = 115200;    // tty: line speed [bit/s]
-  std::string address;  // rfcomm: AA:BB:CC:DD:EE:FF
-  int channel = 1;      // rfcomm: 1..30
+  std::string path;                                   // tty: device path
+  int baud = 115200;                                  // tty: line speed [bit/s]
+  std::string address;                                // rfcomm, ble: AA:BB:CC:DD:EE:FF
+  int channel = 1;                                    // rfcomm: 1..30
+  std::string notify_uuid = kWitmotionBleNotifyUuid;  // ble: 128-bit UUID, lower case
+  std::string adapter;  // ble: BlueZ adapter (hci0, ...); empty = whichever knows the device
   std::string host;     // tcp: host to connect to; udp: local address to bind (empty = any)
   int tcp_port = 0;     // tcp, udp: 1..65535
   // udp: a datagram that does not end with a line end gets one (set for text protocols, so a
@@ -27,7 +37,8 @@ struct PortSpec {
 };
 
 // Accepted forms: `/dev/ttyUSB0` (any absolute path), `serial:///dev/rfcomm0?baud=115200`,
-// `rfcomm://AA:BB:CC:DD:EE:FF/1`, `tcp://host:port` (`tcp://[::1]:port` for IPv6),
+// `rfcomm://AA:BB:CC:DD:EE:FF/1`, `ble://AA:BB:CC:DD:EE:FF` (options `?notify=<128-bit UUID>`,
+// `&adapter=hci0`), `tcp://host:port` (`tcp://[::1]:port` for IPv6),
 // `udp://:port` (listen on every local address, IPv4 and IPv6), `udp://0.0.0.0:port`,
 // `udp://[::]:port` or `udp://<local address>:port` (numeric addresses only).
 // Returns false with a message naming the URL and what is wrong.
@@ -84,6 +95,29 @@ class RfcommTransport : public Transport {
   std::string address_;
   int channel_;
   double connect_timeout_;
+};
+
+// A BLE device's GATT characteristic through BlueZ (bluetoothd) on the system D-Bus
+// (DBUS_SYSTEM_BUS_ADDRESS when set): open() finds the device by address among BlueZ's objects
+// (it must be known to BlueZ: paired or seen in a scan, e.g. `bluetoothctl scan le`), connects it
+// if it is not connected, waits until its services are resolved, and acquires the notify
+// characteristic (org.bluez.GattCharacteristic1.AcquireNotify): each read is then one
+// notification's bytes, as a serial link would have delivered them. The link is lost when the
+// device disconnects (the notify socket hangs up). Errors name the address, the characteristic
+// and what BlueZ said.
+class BleGattTransport : public Transport {
+ public:
+  BleGattTransport(std::string address, std::string notify_uuid, std::string adapter,
+                   double connect_timeout = 20.0);
+  ~BleGattTransport() override;
+  bool open(std::string& error) override;
+  void close() override;
+  std::string describe() const override;
+
+ private:
+  std::string address_, notify_uuid_, adapter_;
+  double connect_timeout_;
+  ::sd_bus* bus_ = nullptr;  // kept open while notifying: BlueZ ties the session to this client
 };
 
 class TcpTransport : public Transport {

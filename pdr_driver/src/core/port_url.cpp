@@ -6,6 +6,9 @@
 #include "pdr_driver/transport.h"
 
 namespace pdr_driver {
+
+const char* const kWitmotionBleNotifyUuid = "0000ffe4-0000-1000-8000-00805f9a34fb";
+
 namespace {
 
 bool parseInt(const std::string& s, int& out) {
@@ -14,6 +17,38 @@ bool parseInt(const std::string& s, int& out) {
     if (!std::isdigit(static_cast<unsigned char>(c))) return false;
   out = std::atoi(s.c_str());
   return true;
+}
+
+// The key=value items of a URL's query (after '?', separated by '&'), in order; stops at the
+// first item `fn` refuses.
+template <typename Fn>
+bool forEachOption(std::string query, Fn fn) {
+  while (!query.empty()) {
+    const auto amp = query.find('&');
+    const std::string item = query.substr(0, amp);
+    query = amp == std::string::npos ? "" : query.substr(amp + 1);
+    const auto eq = item.find('=');
+    if (!fn(item.substr(0, eq), eq == std::string::npos ? "" : item.substr(eq + 1))) return false;
+  }
+  return true;
+}
+
+// A 128-bit UUID in its 8-4-4-4-12 hexadecimal form (either case).
+bool isUuid128(const std::string& s) {
+  if (s.size() != 36) return false;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (i == 8 || i == 13 || i == 18 || i == 23) {
+      if (s[i] != '-') return false;
+    } else if (!std::isxdigit(static_cast<unsigned char>(s[i]))) {
+      return false;
+    }
+  }
+  return true;
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
 }
 
 bool isMac(const std::string& s) {
@@ -73,6 +108,9 @@ std::string PortSpec::describe() const {
       return "serial://" + path + "?baud=" + std::to_string(baud);
     case Kind::kRfcomm:
       return "rfcomm://" + address + "/" + std::to_string(channel);
+    case Kind::kBle:
+      return "ble://" + address + "?notify=" + notify_uuid +
+             (adapter.empty() ? "" : "&adapter=" + adapter);
     case Kind::kTcp:
       return "tcp://" + host + ":" + std::to_string(tcp_port);
     case Kind::kUdp:
@@ -86,7 +124,8 @@ bool parsePortUrl(const std::string& url, PortSpec& spec, std::string& error) {
   const std::string where = "port '" + url + "': ";
   spec = PortSpec();
   if (url.empty()) {
-    error = "port is empty (give a device path, serial://, rfcomm://, tcp:// or udp:// URL)";
+    error =
+        "port is empty (give a device path, serial://, rfcomm://, ble://, tcp:// or udp:// URL)";
     return false;
   }
   if (url[0] == '/') {
@@ -97,7 +136,8 @@ bool parsePortUrl(const std::string& url, PortSpec& spec, std::string& error) {
   const auto sep = url.find("://");
   if (sep == std::string::npos) {
     error =
-        where + "neither an absolute device path nor a URL (serial://, rfcomm://, tcp://, udp://)";
+        where +
+        "neither an absolute device path nor a URL (serial://, rfcomm://, ble://, tcp://, udp://)";
     return false;
   }
   const std::string scheme = url.substr(0, sep), rest = url.substr(sep + 3);
@@ -110,24 +150,20 @@ bool parsePortUrl(const std::string& url, PortSpec& spec, std::string& error) {
       return false;
     }
     if (q != std::string::npos) {
-      std::string query = rest.substr(q + 1);
-      while (!query.empty()) {
-        const auto amp = query.find('&');
-        const std::string item = query.substr(0, amp);
-        query = amp == std::string::npos ? "" : query.substr(amp + 1);
-        const auto eq = item.find('=');
-        const std::string key = item.substr(0, eq);
-        const std::string value = eq == std::string::npos ? "" : item.substr(eq + 1);
-        if (key != "baud") {
-          error = where + "unknown option '" + key + "' (only baud=...)";
-          return false;
-        }
-        if (!parseInt(value, spec.baud) || !isSupportedBaud(spec.baud)) {
-          error = where + "baud '" + value +
-                  "' is not a supported rate (1200..2000000, e.g. 9600, 115200, 921600)";
-          return false;
-        }
-      }
+      const bool ok =
+          forEachOption(rest.substr(q + 1), [&](const std::string& key, const std::string& value) {
+            if (key != "baud") {
+              error = where + "unknown option '" + key + "' (only baud=...)";
+              return false;
+            }
+            if (!parseInt(value, spec.baud) || !isSupportedBaud(spec.baud)) {
+              error = where + "baud '" + value +
+                      "' is not a supported rate (1200..2000000, e.g. 9600, 115200, 921600)";
+              return false;
+            }
+            return true;
+          });
+      if (!ok) return false;
     }
     return true;
   }
@@ -149,6 +185,37 @@ bool parsePortUrl(const std::string& url, PortSpec& spec, std::string& error) {
       return false;
     }
     return true;
+  }
+  if (scheme == "ble") {
+    spec.kind = PortSpec::Kind::kBle;
+    const auto q = rest.find('?');
+    spec.address = rest.substr(0, q);
+    if (!isMac(spec.address)) {
+      error = where + "'" + spec.address + "' is not a Bluetooth address AA:BB:CC:DD:EE:FF";
+      return false;
+    }
+    if (q == std::string::npos) return true;
+    return forEachOption(rest.substr(q + 1), [&](const std::string& key, const std::string& value) {
+      if (key == "notify") {
+        if (!isUuid128(value)) {
+          error = where + "notify '" + value +
+                  "' is not a 128-bit UUID (8-4-4-4-12 hex digits, e.g. " +
+                  kWitmotionBleNotifyUuid + ")";
+          return false;
+        }
+        spec.notify_uuid = lower(value);
+      } else if (key == "adapter") {
+        if (value.empty() || value.find('/') != std::string::npos) {
+          error = where + "adapter '" + value + "' is not an adapter name such as hci0";
+          return false;
+        }
+        spec.adapter = value;
+      } else {
+        error = where + "unknown option '" + key + "' (ble:// takes notify=UUID and adapter=hciN)";
+        return false;
+      }
+      return true;
+    });
   }
   if (scheme == "tcp") {
     spec.kind = PortSpec::Kind::kTcp;
@@ -176,7 +243,7 @@ bool parsePortUrl(const std::string& url, PortSpec& spec, std::string& error) {
     return true;
   }
   error = where + "unknown scheme '" + scheme +
-          "' (use a device path, serial://, rfcomm://, tcp:// or udp://)";
+          "' (use a device path, serial://, rfcomm://, ble://, tcp:// or udp://)";
   return false;
 }
 
