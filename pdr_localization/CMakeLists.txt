@@ -259,6 +259,9 @@ if(CATKIN_ENABLE_TESTING)
     step_length_node ${catkin_EXPORTED_TARGETS})
   # The same with the particle filter's ~smooth: pdr/smoothed_path against smoothed.csv.
   add_rostest(test/offline_equals_live_smooth.test DEPENDENCIES test_offline_equals_live)
+  # With floors: floor_tracker and the two-floor OctoMap against pdr_offline --barometer.
+  add_rostest(test/offline_equals_live_barometer.test DEPENDENCIES test_offline_equals_live
+    floor_tracker)
 endif()
 
 option(PDR_BUILD_BENCH "Build the Google Benchmark programs" OFF)

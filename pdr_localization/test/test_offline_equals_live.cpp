@@ -23,6 +23,13 @@
 // written out by hand): once the nodes are up, the server shows each value (the nodes write what
 // they took from the file onto their private parameters). ~folder names the run's folder (the
 // same .test with nodelets:=true runs beside the one with separate processes).
+// With the test's ~barometer (offline_equals_live_barometer.test: floor_tracker beside the chain,
+// particle_filter on maps/exhibition_hall_2floors.bt): pdr_sim's two_floors walk, its
+// imu/pressure published too, and pdr_offline --barometer; the floor switch must come on the same
+// pressure sample and the steps and final pose (on the upper floor's slice) must be the same. The
+// live chain's hops run concurrently, so the test lets it drain (1 s) before and after the
+// pressure sample at which pdr_offline switched: live, the switch then falls between the same two
+// steps as offline (pressures go out before an IMU sample of the same stamp, as offline).
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/Path.h>
@@ -30,8 +37,10 @@
 #include <ros/ros.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
+#include <sensor_msgs/FluidPressure.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/MagneticField.h>
+#include <std_msgs/Int32.h>
 #include <std_srvs/Trigger.h>
 #include <tf2/utils.h>
 
@@ -110,6 +119,7 @@ int subscriberCount(const std::string& topic) {
 TEST(OfflineEqualsLive, SameStepsAndFinalPose) {
   const bool smooth = ros::NodeHandle("~").param("smooth", false);
   const std::string building = ros::NodeHandle("~").param("building", std::string());
+  const bool barometer = ros::NodeHandle("~").param("barometer", false);
   std::string explicit_options = ros::NodeHandle("~").param("explicit_options", std::string());
   std::replace(explicit_options.begin(), explicit_options.end(), '\n', ' ');
   // A folder per variant: the rostests may run at once, and a run without --smooth removes the
@@ -118,15 +128,23 @@ TEST(OfflineEqualsLive, SameStepsAndFinalPose) {
   const std::string dir =
       ::testing::TempDir() + (!folder.empty()    ? folder
                               : smooth           ? "offline_equals_live_smooth"
+                              : barometer        ? "offline_equals_live_barometer"
                               : building.empty() ? "offline_equals_live"
                                                  : "offline_equals_live_building");
   ASSERT_EQ(run("mkdir -p " + dir), 0);
-  const std::string bag_path = dir + "/loop.bag";
-  ASSERT_EQ(run(std::string(PDR_SIMULATE_EXE) + " --scenario loop --seed 3 --out " + bag_path), 0);
-  const std::string common = std::string(PDR_OFFLINE_EXE) + " --input " + bag_path +
-                             " --format bag --map " + PDR_MAPS_DIR +
-                             "/exhibition_hall.yaml --particles 2000 --seed 7";
-  if (building.empty()) {
+  const std::string bag_path = dir + (barometer ? "/two_floors.bag" : "/loop.bag");
+  ASSERT_EQ(run(std::string(PDR_SIMULATE_EXE) + " --scenario " +
+                (barometer ? "two_floors" : "loop") + " --seed 3 --out " + bag_path),
+            0);
+  const std::string common =
+      std::string(PDR_OFFLINE_EXE) + " --input " + bag_path + " --format bag --map " +
+      PDR_MAPS_DIR +
+      (barometer ? "/exhibition_hall_2floors.bt --floor-bounds 0,4,8" : "/exhibition_hall.yaml") +
+      " --particles 2000 --seed 7";
+  if (barometer) {
+    ASSERT_EQ(run(common + " --out " + dir + "/offline --initial-pose 14,13.7,3.14159 --barometer"),
+              0);
+  } else if (building.empty()) {
     ASSERT_EQ(run(common + " --out " + dir +
                   "/offline --initial-pose 20,3,1.5708 --mag-observation 1.5708,0.5" +
                   (smooth ? " --smooth" : "")),
@@ -154,7 +172,19 @@ TEST(OfflineEqualsLive, SameStepsAndFinalPose) {
   }
   const auto off_steps = readCsv(dir + "/offline/steps.csv");
   const auto off_poses = readCsv(dir + "/offline/poses.csv");
-  ASSERT_GT(off_steps.size(), 100u) << "the lap has about 139 steps";
+  ASSERT_GT(off_steps.size(), barometer ? 60u : 100u)
+      << "the lap has about 139 steps, the two-floor walk 70";
+  // The offline floor switch: the stamp of result.bag's floor 1 (the pressure sample's).
+  double off_switch = -1.0;
+  if (barometer) {
+    rosbag::Bag result(dir + "/offline/result.bag", rosbag::bagmode::Read);
+    for (const auto& m : rosbag::View(result, rosbag::TopicQuery("floor"))) {
+      auto f = m.instantiate<std_msgs::Int32>();
+      if (f && f->data == 1 && off_switch < 0.0) off_switch = m.getTime().toSec();
+    }
+    ASSERT_GT(off_switch, 0.0) << "pdr_offline --barometer did not switch to floor 1";
+    ASSERT_EQ(off_poses.back().back(), 1.0) << "poses.csv's floor at the end";
+  }
   ASSERT_EQ(off_poses.size(), off_steps.size() + 1);
 
   ros::NodeHandle nh;
@@ -174,6 +204,14 @@ TEST(OfflineEqualsLive, SameStepsAndFinalPose) {
       });
   auto imu_sub = nh.subscribe<sensor_msgs::Imu>(
       "imu/data", 20000, [&](const sensor_msgs::Imu::ConstPtr&) { ++oriented; });
+  // The floors floor_tracker published, each change once (roscpp may hand the latched start
+  // floor over twice, see ros_wait.h).
+  std::vector<int> live_floors;
+  auto floor_sub =
+      nh.subscribe<std_msgs::Int32>("floor", 10, [&](const std_msgs::Int32::ConstPtr& m) {
+        if (live_floors.empty() || live_floors.back() != m->data) live_floors.push_back(m->data);
+      });
+  auto pressure_pub = nh.advertise<sensor_msgs::FluidPressure>("imu/pressure", 20000);
   auto pub = nh.advertise<sensor_msgs::Imu>("imu/data_raw", 20000);
   auto mag_pub = nh.advertise<sensor_msgs::MagneticField>("imu/mag", 20000);
   // The whole chain connected: attitude_node, step_node (+ us) on imu/data, step_length_node on
@@ -182,7 +220,8 @@ TEST(OfflineEqualsLive, SameStepsAndFinalPose) {
       [&] {
         return pub.getNumSubscribers() >= 1 && mag_pub.getNumSubscribers() >= 1 &&
                subscriberCount("imu/data") >= 2 && subscriberCount("pdr/step_events") >= 1 &&
-               subscriberCount("pdr/steps") >= 2;
+               subscriberCount("pdr/steps") >= 2 &&
+               (!barometer || (pressure_pub.getNumSubscribers() >= 1 && !live_floors.empty()));
       },
       60))
       << "the live nodes did not come up";
@@ -196,6 +235,16 @@ TEST(OfflineEqualsLive, SameStepsAndFinalPose) {
   int published = 0;
   const std::vector<std::string> topics = {"imu/data_raw", "imu/mag"};
   int mags = 0;
+  // The pressures (with ~barometer), each published before the first IMU sample stamped at or
+  // after it, as pdr_offline feeds them; around the one that switched offline the chain drains.
+  std::vector<sensor_msgs::FluidPressure> pressures;
+  if (barometer) {
+    for (const auto& m : rosbag::View(bag, rosbag::TopicQuery("imu/pressure"))) {
+      if (auto p = m.instantiate<sensor_msgs::FluidPressure>()) pressures.push_back(*p);
+    }
+  }
+  std::size_t next_pressure = 0;
+  ros::Time live_switch_stamp;
   for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery(topics))) {
     if (auto field = m.instantiate<sensor_msgs::MagneticField>()) {
       mag_pub.publish(*field);
@@ -204,6 +253,18 @@ TEST(OfflineEqualsLive, SameStepsAndFinalPose) {
     }
     auto imu = m.instantiate<sensor_msgs::Imu>();
     if (!imu) continue;
+    while (next_pressure < pressures.size() &&
+           pressures[next_pressure].header.stamp <= imu->header.stamp) {
+      const sensor_msgs::FluidPressure& p = pressures[next_pressure++];
+      const bool switching = std::abs(p.header.stamp.toSec() - off_switch) < 1e-6;
+      if (switching) waitFor([] { return false; }, 1.0);  // every step so far reaches the filter
+      pressure_pub.publish(p);
+      if (switching) {
+        live_switch_stamp = p.header.stamp;
+        waitFor([&] { return live_floors.size() >= 2; }, 5.0);
+        waitFor([] { return false; }, 1.0);  // the filter's floor callback runs
+      }
+    }
     pub.publish(*imu);
     ++published;
     // About 5x real time: far below what the nodes handle, so no queue ever overflows.
@@ -224,6 +285,12 @@ TEST(OfflineEqualsLive, SameStepsAndFinalPose) {
 
   ASSERT_GT(mags, published - 10) << "the simulated bag has a magnetometer";
 
+  if (barometer) {
+    ASSERT_EQ(live_floors.size(), 2u) << "live floor_tracker: the start floor, then one change";
+    EXPECT_EQ(live_floors.front(), 0);
+    EXPECT_EQ(live_floors.back(), 1);
+    EXPECT_FALSE(live_switch_stamp.isZero()) << "no pressure sample at the offline switch";
+  }
   ASSERT_EQ(live_steps.size(), off_steps.size());
   ASSERT_EQ(off_bag_steps.size(), off_steps.size());
   for (std::size_t k = 0; k < off_steps.size(); ++k) {
@@ -232,7 +299,7 @@ TEST(OfflineEqualsLive, SameStepsAndFinalPose) {
     // frame, which starts at 0, up to the gyro's drift and the field noise. (With the building's
     // magnetic start heading the frame is another; the offline comparison below holds.)
     EXPECT_TRUE(l.event.field_valid) << "step " << k;
-    if (building.empty()) {
+    if (building.empty() && !barometer) {
       EXPECT_NEAR(std::remainder(l.event.field_yaw, 2.0 * M_PI), 0.0, 0.2) << "step " << k;
     }
     if (k < off_bag_steps.size()) {
@@ -248,9 +315,10 @@ TEST(OfflineEqualsLive, SameStepsAndFinalPose) {
   const auto& fin = off_poses.back();
   const double yaw = tf2::getYaw(last_pose.pose.pose.orientation);
   std::printf(
-      "[ FIGURE ] offline vs live%s, loop lap seed 3, 2000 particles seed 7: %zu steps "
+      "[ FIGURE ] offline vs live%s, %s seed 3, 2000 particles seed 7: %zu steps "
       "each, final pose live (%.6f, %.6f) offline (%.6f, %.6f), difference %.3g m\n",
-      building.empty() ? "" : " (building file)", live_steps.size(), last_pose.pose.pose.position.x,
+      building.empty() ? (barometer ? " (barometer)" : "") : " (building file)",
+      barometer ? "two_floors" : "loop lap", live_steps.size(), last_pose.pose.pose.position.x,
       last_pose.pose.pose.position.y, fin[1], fin[2],
       std::hypot(last_pose.pose.pose.position.x - fin[1], last_pose.pose.pose.position.y - fin[2]));
   EXPECT_NEAR(last_pose.pose.pose.position.x, fin[1], 1e-8);

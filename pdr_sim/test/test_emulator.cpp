@@ -38,6 +38,38 @@ std::vector<pdr_driver::ImuSample> decode(pdr_driver::StreamParser& parser, Prot
   return out;
 }
 
+// The barometer of two_floors as WitMotion 0x56 frames: the driver's parser gives back every
+// pressure (whole pascals, as the simulator sends them), after the IMU sample it came with.
+TEST(EmulatorPressure, WitmotionCarriesThePressureToTheDriversParser) {
+  const SimulationResult sim = simulate(loadScenario("two_floors"), 2);
+  ASSERT_FALSE(sim.pressures.empty());
+  SampleEncoder encoder(Protocol::kWitmotion);
+  pdr_driver::WitmotionParser parser;
+  std::vector<pdr_driver::Message> messages;
+  std::size_t k = 0;
+  for (const ImuSample& s : sim.samples) {
+    std::optional<double> p;
+    if (k < sim.pressures.size() && sim.pressures[k].t <= s.t + 1e-9)
+      p = sim.pressures[k++].pressure;
+    const std::vector<uint8_t> bytes = encoder.encode(s, s.t, p);
+    parser.feed(bytes.data(), bytes.size(), messages);
+  }
+  std::vector<double> decoded;
+  for (const auto& m : messages) {
+    if (const auto* ps = std::get_if<pdr_driver::PressureSample>(&m))
+      decoded.push_back(ps->pressure);
+  }
+  ASSERT_EQ(decoded.size(), k);
+  for (std::size_t i = 0; i < decoded.size(); ++i) {
+    EXPECT_EQ(decoded[i], sim.pressures[i].pressure) << "pressure " << i;
+  }
+  EXPECT_EQ(parser.counters().checksum_errors, 0u);
+  // The pdr protocol has no pressure field: counted, not sent.
+  SampleEncoder pdr(Protocol::kPdr);
+  pdr.encode(sim.samples[0], 0.0, 101325.0);
+  EXPECT_EQ(pdr.pressuresNotSent(), 1u);
+}
+
 // Each protocol's quantisation bounds the round trip: half an LSB of its full-scale range.
 struct Case {
   Protocol protocol;

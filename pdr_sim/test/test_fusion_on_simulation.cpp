@@ -28,6 +28,7 @@ struct WalkFigures {
   double roll_rms_deg = 0.0, pitch_rms_deg = 0.0;
   double drift_deg_per_min = 0.0;  // |yaw error change| from the first to the last step
   double walk_minutes = 0.0;
+  std::vector<double> step_times;  // [s] of the detected steps
 };
 
 double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
@@ -59,6 +60,7 @@ WalkFigures runPipeline(const pdr_sim::Scenario& scenario, std::uint64_t seed, b
     const auto out = pipeline.process(in);
     if (!out) continue;
     r.detected += out->steps.size();
+    for (const auto& st : out->steps) r.step_times.push_back(st.t);
     if (!out->initialised || s.t < walk_start || s.t > walk_end) continue;
     const Eigen::Vector3d truth = pdr_fusion::eulerFromQuaternion(sim.sensor_truth[i].orientation);
     sr += std::pow(wrap(out->roll() - truth.x()), 2);
@@ -69,7 +71,10 @@ WalkFigures runPipeline(const pdr_sim::Scenario& scenario, std::uint64_t seed, b
     if (std::isnan(yaw_err_start)) yaw_err_start = yaw_err;
     yaw_err_end = yaw_err;
   }
-  r.detected += pipeline.finish().size();
+  for (const auto& st : pipeline.finish()) {
+    ++r.detected;
+    r.step_times.push_back(st.t);
+  }
   r.roll_rms_deg = std::sqrt(sr / n) * kDeg;
   r.pitch_rms_deg = std::sqrt(sp / n) * kDeg;
   r.tilt_rms_deg = std::sqrt((sr + sp) / (2.0 * n)) * kDeg;
@@ -245,30 +250,6 @@ TEST(FusionOnSimulation, ForwardAxisFromTheWalkForTurnedMountings) {
   }
 }
 
-namespace {
-
-// Steps detected by the pipeline (corrected with the true error model) at their times.
-std::vector<double> detectedStepTimes(const pdr_sim::SimulationResult& sim) {
-  pdr_fusion::PipelineConfig config;
-  config.accel_calibration = sim.scenario.sensor.accel.model;
-  config.gyro_calibration = sim.scenario.sensor.gyro.model;
-  pdr_fusion::FusionPipeline pipeline(config);
-  std::vector<double> times;
-  for (const pdr_sim::ImuSample& s : sim.samples) {
-    pdr_fusion::ImuSample in;
-    in.t = s.t;
-    in.accel = s.accel;
-    in.gyro = s.gyro;
-    const auto out = pipeline.process(in);
-    if (out)
-      for (const auto& st : out->steps) times.push_back(st.t);
-  }
-  for (const auto& st : pipeline.finish()) times.push_back(st.t);
-  return times;
-}
-
-}  // namespace
-
 // Stairs: 20 steps of 0.28 m tread (horizontally less than half a level step) and 0.2 m rise at
 // 1.6 steps/s, the pelvis rising with them. The detector must still count them: within 2 of the
 // truth over the whole walk and over the stairs (the steps whose end is higher than their start,
@@ -276,8 +257,8 @@ std::vector<double> detectedStepTimes(const pdr_sim::SimulationResult& sim) {
 TEST(FusionOnSimulation, StepsOnTheStairsAreCounted) {
   const pdr_sim::Scenario sc = pdr_sim::loadScenario("two_floors");
   for (std::uint64_t seed : {1u, 2u}) {
-    const pdr_sim::SimulationResult sim = pdr_sim::simulate(sc, seed);
-    const std::vector<double> detected = detectedStepTimes(sim);
+    const pdr_sim::SimulationResult sim = pdr_sim::simulate(sc, seed);  // the truth
+    const std::vector<double> detected = runPipeline(sc, seed, true).step_times;
     double t0 = INFINITY, t1 = -INFINITY, prev_z = sim.scenario.start_z, tread = 0.0;
     int true_stairs = 0;
     for (const pdr_sim::TruthStep& s : sim.steps) {

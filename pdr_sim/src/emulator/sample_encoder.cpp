@@ -45,11 +45,20 @@ std::vector<uint8_t> SampleEncoder::greeting() {
   return pdr_driver::encodePdrDeviceInfo(info, sequence_++, 0);
 }
 
-std::vector<uint8_t> SampleEncoder::encode(const ImuSample& s, double device_time) {
+std::vector<uint8_t> SampleEncoder::encode(const ImuSample& s, double device_time,
+                                           std::optional<double> pressure) {
   const pdr_driver::ImuSample d = toDriverSample(s, device_time);
+  if (pressure && protocol_ != Protocol::kWitmotion) ++pressures_not_sent_;
   switch (protocol_) {
-    case Protocol::kWitmotion:
-      return pdr_driver::encodeWitmotionSample(d, witmotion_ranges_);
+    case Protocol::kWitmotion: {
+      std::vector<uint8_t> bytes = pdr_driver::encodeWitmotionSample(d, witmotion_ranges_);
+      if (pressure) {
+        const auto frame =
+            pdr_driver::encodeWitmotionPressure(static_cast<int32_t>(std::lround(*pressure)), 0);
+        bytes.insert(bytes.end(), frame.begin(), frame.end());
+      }
+      return bytes;
+    }
     case Protocol::kPdr: {
       // The device clock in microseconds wraps at 2^32, as on the wire.
       const auto micros = static_cast<uint32_t>(

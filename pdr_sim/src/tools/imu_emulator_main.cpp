@@ -3,15 +3,18 @@
 // the faults of a real link injected on request.
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
+#include <sensor_msgs/FluidPressure.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/MagneticField.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <ctime>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "pdr_driver/command_line.h"
@@ -32,7 +35,9 @@ const char* kUsage =
     "                    [--corrupt F] [--drop F] [--cut-at T --cut-for S] [--jitter S]\n"
     "                    [--fault-seed N]\n"
     "Streams IMU samples as a module would: WitMotion frames, pdr frames or CSV text, at the\n"
-    "samples' own pace (times --speed). --pty creates a pseudo-terminal (its path is printed;\n"
+    "samples' own pace (times --speed); with a barometer (the scenario's, or imu/pressure in the\n"
+    "bag) WitMotion 0x56 pressure frames too. --pty creates a pseudo-terminal (its path is "
+    "printed;\n"
     "--link makes a symbolic link to it); --tcp serves one client at a time.\n"
     "Faults: --corrupt F flips a fraction F of the bytes, --drop F drops a fraction F of the\n"
     "sample periods, --cut-at T --cut-for S takes the link down for S seconds at stream time T\n"
@@ -42,7 +47,22 @@ const char* kUsage =
 volatile std::sig_atomic_t g_stop = 0;
 void onSignal(int) { g_stop = 1; }
 
-std::vector<pdr_sim::ImuSample> readBag(const std::string& path) {
+// Each pressure (t as the samples') goes with the first sample period at or after it, as a
+// module sends its 0x56 frame after that period's IMU frames; none after the last sample.
+std::vector<std::optional<double>> pressurePerSample(
+    const std::vector<pdr_sim::ImuSample>& samples,
+    const std::vector<pdr_sim::PressureSample>& pressures) {
+  std::vector<std::optional<double>> out(samples.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < samples.size() && k < pressures.size(); ++i) {
+    while (k < pressures.size() && pressures[k].t <= samples[i].t + 1e-9)
+      out[i] = pressures[k++].pressure;
+  }
+  return out;
+}
+
+std::vector<pdr_sim::ImuSample> readBag(const std::string& path,
+                                        std::vector<pdr_sim::PressureSample>* pressures) {
   rosbag::Bag bag;
   try {
     pdr_driver::openBagForReading(bag, path);
@@ -54,8 +74,14 @@ std::vector<pdr_sim::ImuSample> readBag(const std::string& path) {
   double t0 = -1.0;
   std::size_t without_rate = 0;  // accelerometer-only samples (sensor_msgs/Imu's "no rate" mark)
   for (const rosbag::MessageInstance& m :
-       rosbag::View(bag, rosbag::TopicQuery(std::vector<std::string>{"imu/data_raw", "imu/mag"}))) {
-    if (auto mag = m.instantiate<sensor_msgs::MagneticField>()) {
+       rosbag::View(bag, rosbag::TopicQuery(std::vector<std::string>{"imu/data_raw", "imu/mag",
+                                                                     "imu/pressure"}))) {
+    if (auto p = m.instantiate<sensor_msgs::FluidPressure>()) {
+      pdr_sim::PressureSample ps;
+      ps.t = p->header.stamp.toSec();  // made relative to the first sample below
+      ps.pressure = p->fluid_pressure;
+      pressures->push_back(ps);
+    } else if (auto mag = m.instantiate<sensor_msgs::MagneticField>()) {
       last_mag = {mag->magnetic_field.x, mag->magnetic_field.y, mag->magnetic_field.z};
     } else if (auto imu = m.instantiate<sensor_msgs::Imu>()) {
       const double t = imu->header.stamp.toSec();
@@ -74,6 +100,9 @@ std::vector<pdr_sim::ImuSample> readBag(const std::string& path) {
     }
   }
   if (out.empty()) throw std::runtime_error(path + ": no sensor_msgs/Imu on imu/data_raw");
+  for (pdr_sim::PressureSample& p : *pressures) p.t -= t0;
+  std::stable_sort(pressures->begin(), pressures->end(),
+                   [](const auto& a, const auto& b) { return a.t < b.t; });
   if (without_rate > 0) {
     // A device sends its rates whatever they are: the driver cannot tell these zeros from a
     // gyro at rest, so the heading downstream will not turn.
@@ -167,15 +196,26 @@ int main(int argc, char** argv) {
   try {
     const pdr_sim::Protocol protocol = pdr_sim::parseProtocol(protocol_name);
     std::vector<pdr_sim::ImuSample> samples;
+    std::vector<pdr_sim::PressureSample> pressures;
     double rate = 100.0;
     if (!scenario.empty()) {
       pdr_sim::Scenario sc = pdr_sim::loadScenario(scenario);
       if (duration > 0.0) sc.duration = duration;
       rate = sc.sensor.rate;
-      samples = pdr_sim::simulate(sc, seed).samples;
+      pdr_sim::SimulationResult sim = pdr_sim::simulate(sc, seed);
+      samples = std::move(sim.samples);
+      pressures = std::move(sim.pressures);
     } else {
-      samples = readBag(bag);
+      samples = readBag(bag, &pressures);
       if (samples.size() > 1) rate = (samples.size() - 1) / (samples.back().t - samples.front().t);
+    }
+    const std::vector<std::optional<double>> pressure_of = pressurePerSample(samples, pressures);
+    if (!pressures.empty()) {
+      std::printf("imu_emulator: %zu pressures%s\n", pressures.size(),
+                  protocol == pdr_sim::Protocol::kWitmotion
+                      ? " as WitMotion 0x56 frames"
+                      : ": not sent (only the witmotion protocol carries a pressure)");
+      std::fflush(stdout);
     }
 
     std::unique_ptr<pdr_sim::EmulatorLink> link;
@@ -203,7 +243,8 @@ int main(int argc, char** argv) {
     double offset = start_delay;  // stream time of the current lap's first sample
     double next_greeting = 5.0;
     do {
-      for (const pdr_sim::ImuSample& s : samples) {
+      for (std::size_t i = 0; i < samples.size(); ++i) {
+        const pdr_sim::ImuSample& s = samples[i];
         if (g_stop) break;
         const double t = offset + s.t - samples.front().t;
         sleepUntil(start, t / speed + injector.nextDelay());
@@ -221,7 +262,7 @@ int main(int argc, char** argv) {
           if (!hello.empty()) link->write(hello.data(), hello.size());
           next_greeting += 5.0;
         }
-        std::vector<uint8_t> bytes = encoder.encode(s, t);
+        std::vector<uint8_t> bytes = encoder.encode(s, t, pressure_of[i]);
         if (injector.apply(bytes)) link->write(bytes.data(), bytes.size());
       }
       offset += lap;
