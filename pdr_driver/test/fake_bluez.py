@@ -6,10 +6,13 @@ This program starts its own dbus-daemon at --bus, owns org.bluez on it and serve
 BlueZ's D-Bus API a GATT client uses (doc/org.bluez.Device.rst, org.bluez.GattCharacteristic.rst):
 ObjectManager.GetManagedObjects on /, Properties.Get/GetAll, Device1.Connect (services resolved
 --resolve-delay seconds later), GattCharacteristic1.AcquireNotify (a SOCK_SEQPACKET socket pair,
-one notification per packet, as bluetoothd does). Over the socket it sends WitMotion BLE data
+one notification per packet, as bluetoothd does; refused as bluetoothd refuses it for a
+characteristic without the notify flag, or always with --refuse-acquire) and StartNotify (each
+notification a PropertiesChanged signal of the characteristic's Value). Over the socket it sends WitMotion BLE data
 frames (20 bytes: 0x55 0x61, then nine int16 little-endian: acceleration, rate, angles), each
 raw value written to --log as it is sent, so the test can check what arrives against it. After
---frames frames it hangs up (the device disconnects); a later AcquireNotify starts again.
+--frames frames it hangs up (the device disconnects: the socket closes and the device's
+Connected turns false, signalled); a later AcquireNotify or StartNotify starts again.
 
 Prints "ready" on stdout once it serves.
 """
@@ -35,6 +38,14 @@ class Obj(dbus.service.Object):
         super().__init__(bus, path)
         self.path = path
         self.interfaces = interfaces  # name -> dict of properties
+
+    @dbus.service.signal(PROPS, signature="sa{sv}as")
+    def PropertiesChanged(self, iface, changed, invalidated):
+        pass
+
+    def set(self, iface, name, value):
+        self.interfaces[iface][name] = value
+        self.PropertiesChanged(iface, {name: value}, dbus.Array([], signature="s"))
 
     @dbus.service.method(PROPS, in_signature="ss", out_signature="v")
     def Get(self, iface, name):
@@ -74,12 +85,16 @@ class Device(Obj):
     def Connect(self):
         self.log.write("connect\n")
         self.log.flush()
-        self.props()["Connected"] = dbus.Boolean(True)
+        self.set("org.bluez.Device1", "Connected", dbus.Boolean(True))
         GLib.timeout_add(int(self.resolve_delay * 1000), self.resolve)
 
     def resolve(self):
-        self.props()["ServicesResolved"] = dbus.Boolean(True)
+        self.set("org.bluez.Device1", "ServicesResolved", dbus.Boolean(True))
         return False
+
+    def disconnect(self):
+        self.set("org.bluez.Device1", "ServicesResolved", dbus.Boolean(False))
+        self.set("org.bluez.Device1", "Connected", dbus.Boolean(False))
 
 
 class Gatt(Obj):
@@ -101,21 +116,42 @@ class Characteristic(Gatt):
         self.args = args
         self.log = log
         self.sent = 0
-        self.peer = None
+        self.peer = None  # AcquireNotify's socket; None: StartNotify's signals
+        self.streaming = False
+
+    def flags(self):
+        return self.interfaces["org.bluez.GattCharacteristic1"]["Flags"]
+
+    def start(self):
+        self.sent = 0
+        self.streaming = True
+        GLib.timeout_add(int(1000 / self.args.rate), self.notify)
 
     @dbus.service.method("org.bluez.GattCharacteristic1", in_signature="a{sv}",
                          out_signature="hq")
     def AcquireNotify(self, options):
-        if "notify" not in self.interfaces["org.bluez.GattCharacteristic1"]["Flags"]:
+        if "notify" not in self.flags():
             raise dbus.exceptions.DBusException("Operation is not supported",
                                                 name="org.bluez.Error.NotSupported")
+        if self.args.refuse_acquire:
+            raise dbus.exceptions.DBusException("Notify acquired",
+                                                name="org.bluez.Error.NotPermitted")
         ours, theirs = socket.socketpair(socket.AF_UNIX, socket.SOCK_SEQPACKET)
         self.peer = ours
-        self.sent = 0
-        GLib.timeout_add(int(1000 / self.args.rate), self.notify)
+        self.log.write("acquire\n")
+        self.start()
         fd = dbus.types.UnixFd(theirs.fileno())  # dbus-python keeps a duplicate
         theirs.close()
         return fd, dbus.UInt16(self.args.mtu)
+
+    @dbus.service.method("org.bluez.GattCharacteristic1")
+    def StartNotify(self):
+        if "notify" not in self.flags() and "indicate" not in self.flags():
+            raise dbus.exceptions.DBusException("Operation is not supported",
+                                                name="org.bluez.Error.NotSupported")
+        self.peer = None
+        self.log.write("startnotify\n")
+        self.start()
 
     def notify(self):
         packet = b""
@@ -127,17 +163,21 @@ class Characteristic(Gatt):
             self.args.sent_total += 1
             self.sent += 1
         self.log.flush()
-        try:
-            self.peer.send(packet)
-        except OSError:
-            return False
+        if self.peer is not None:
+            try:
+                self.peer.send(packet)
+            except OSError:
+                return False
+        else:
+            self.set("org.bluez.GattCharacteristic1", "Value", dbus.Array(packet, signature="y"))
         if self.sent >= self.args.frames:
             self.log.write("hangup\n")
             self.log.flush()
-            self.peer.close()
-            self.peer = None
-            self.device.props()["Connected"] = dbus.Boolean(False)
-            self.device.props()["ServicesResolved"] = dbus.Boolean(False)
+            if self.peer is not None:
+                self.peer.close()
+                self.peer = None
+            self.streaming = False
+            self.device.disconnect()
             return False
         return True
 
@@ -153,7 +193,9 @@ def main():
     p.add_argument("--frames-per-notification", type=int, default=1)
     p.add_argument("--rate", type=float, default=100.0, help="notifications per second")
     p.add_argument("--mtu", type=int, default=247)
-    p.add_argument("--no-notify-flag", action="store_true")
+    p.add_argument("--flags", default="read,notify", help="the notify characteristic's flags")
+    p.add_argument("--refuse-acquire", action="store_true",
+                   help="AcquireNotify refused (as when another client holds it)")
     p.add_argument("--no-bluez", action="store_true", help="the bus only, nobody owns org.bluez")
     p.add_argument("--sequence-start", type=int, default=0)
     args = p.parse_args()
@@ -179,7 +221,7 @@ def main():
                 "Primary": dbus.Boolean(True)}})
             write = Characteristic(bus, svc + "/char000c", dev, svc, WRITE_UUID,
                                    ["write-without-response", "write"], args, log)
-            flags = ["read"] if args.no_notify_flag else ["read", "notify"]
+            flags = args.flags.split(",")
             notify = Characteristic(bus, svc + "/char000e", dev, svc, NOTIFY_UUID, flags, args, log)
             Root(bus, [dev, other, service, write, notify])
         print("ready", flush=True)

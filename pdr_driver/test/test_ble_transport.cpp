@@ -1,7 +1,8 @@
 // BleGattTransport against BlueZ's D-Bus API as fake_bluez.py serves it on a private bus (no
 // Bluetooth controller here, so the real bluetoothd has no device to show): connecting, the
-// WitMotion frames it notifies decoded as sent, a hang-up and the reconnection, and the errors
-// that name what is missing.
+// WitMotion frames it notifies decoded as sent (through the notify socket and through
+// PropertiesChanged signals), a hang-up and the reconnection, and the errors that name what is
+// missing.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -178,6 +179,40 @@ TEST(BleGattTransport, SeveralFramesInOneNotificationAndAnAlreadyConnectedDevice
   for (const auto& line : fake.logLines()) EXPECT_NE(line, "connect") << "connected already";
 }
 
+// Where BlueZ will not hand out the notify socket (an indicating characteristic; one another
+// client holds), the values come as PropertiesChanged signals: the same frames, the same
+// hang-up, the same reconnection.
+void readThroughSignals(const std::string& options, const std::string& refusal) {
+  FakeBluez fake(options + " --frames 40 --rate 200");
+  ASSERT_TRUE(fake.ready()) << fake.stderrText();
+  BleGattTransport t(kAddress, kWitmotionBleNotifyUuid, "");
+  std::string error;
+  ASSERT_TRUE(t.open(error)) << error;
+  EXPECT_TRUE(t.readsSignals());
+  ASSERT_EQ(t.warnings().size(), 1u);
+  EXPECT_NE(t.warnings()[0].find("AcquireNotify refused (" + refusal), std::string::npos)
+      << t.warnings()[0];
+  std::string failed;
+  const auto first = readSamples(t, 40, &failed);
+  ASSERT_EQ(first.size(), 40u) << failed;
+  expectDecodedAsSent(first, sentFrames(fake), 0);
+  readSamples(t, 1, &failed);
+  EXPECT_NE(failed.find("the device disconnected"), std::string::npos) << failed;
+  EXPECT_FALSE(t.isOpen());
+  ASSERT_TRUE(t.open(error)) << error;
+  const auto second = readSamples(t, 40, &failed);
+  ASSERT_EQ(second.size(), 40u) << failed;
+  expectDecodedAsSent(second, sentFrames(fake), 40);
+}
+
+TEST(BleGattTransport, AnIndicatingCharacteristicIsReadFromSignals) {
+  readThroughSignals("--flags read,indicate", "org.bluez.Error.NotSupported");
+}
+
+TEST(BleGattTransport, ANotifySocketHeldElsewhereIsReadFromSignals) {
+  readThroughSignals("--refuse-acquire", "org.bluez.Error.NotPermitted");
+}
+
 TEST(BleGattTransport, ErrorsNameTheDeviceTheCharacteristicAndTheBus) {
   std::string error;
   {
@@ -199,11 +234,11 @@ TEST(BleGattTransport, ErrorsNameTheDeviceTheCharacteristicAndTheBus) {
         << "lists the device's characteristics: " << error;
   }
   {
-    FakeBluez fake("--no-notify-flag");
+    FakeBluez fake("--flags read,write");
     ASSERT_TRUE(fake.ready()) << fake.stderrText();
     BleGattTransport t(kAddress, kWitmotionBleNotifyUuid, "");
     EXPECT_FALSE(t.open(error));
-    EXPECT_NE(error.find("cannot notify"), std::string::npos) << error;
+    EXPECT_NE(error.find("neither notifies nor indicates"), std::string::npos) << error;
   }
   {
     FakeBluez fake("--no-bluez");

@@ -11,6 +11,7 @@
 #include <vector>
 
 struct sd_bus;  // libsystemd's D-Bus client (BleGattTransport)
+struct sd_bus_slot;
 
 namespace pdr_driver {
 
@@ -54,7 +55,7 @@ class Transport {
   // needed to read (an rfcomm tty refusing the line speed) are reported in warnings(), not errors.
   virtual bool open(std::string& error) = 0;
   virtual void close();
-  bool isOpen() const { return fd_ >= 0; }
+  virtual bool isOpen() const { return fd_ >= 0; }
   // Waits up to timeout [s] for bytes. Returns the count read (> 0), 0 on timeout, or -1 when the
   // link failed or closed (the transport is then closed and error says why).
   virtual long read(uint8_t* buffer, std::size_t size, double timeout, std::string& error);
@@ -102,9 +103,12 @@ class RfcommTransport : public Transport {
 // (it must be known to BlueZ: paired or seen in a scan, e.g. `bluetoothctl scan le`), connects it
 // if it is not connected, waits until its services are resolved, and acquires the notify
 // characteristic (org.bluez.GattCharacteristic1.AcquireNotify): each read is then one
-// notification's bytes, as a serial link would have delivered them. The link is lost when the
-// device disconnects (the notify socket hangs up). Errors name the address, the characteristic
-// and what BlueZ said.
+// notification's bytes, as a serial link would have delivered them. Where BlueZ refuses that
+// (a characteristic that indicates instead of notifying, or one another client already holds),
+// it subscribes with StartNotify and reads the values from the bus's PropertiesChanged signals
+// instead. The link is lost when the device disconnects (the notify socket hangs up, or the
+// device's Connected turns false). Errors name the address, the characteristic and what BlueZ
+// said.
 class BleGattTransport : public Transport {
  public:
   BleGattTransport(std::string address, std::string notify_uuid, std::string adapter,
@@ -112,12 +116,27 @@ class BleGattTransport : public Transport {
   ~BleGattTransport() override;
   bool open(std::string& error) override;
   void close() override;
+  bool isOpen() const override { return fd_ >= 0 || subscribed_; }
+  long read(uint8_t* buffer, std::size_t size, double timeout, std::string& error) override;
   std::string describe() const override;
+  // True when open() fell back to StartNotify (values from PropertiesChanged signals).
+  bool readsSignals() const { return subscribed_; }
+
+  // The bus callbacks' hooks (PropertiesChanged of the characteristic / of the device).
+  void valueChanged(const uint8_t* data, std::size_t size);
+  void deviceDisconnected();
 
  private:
+  bool subscribe(const std::string& characteristic, const std::string& device, std::string& error);
   std::string address_, notify_uuid_, adapter_;
   double connect_timeout_;
   ::sd_bus* bus_ = nullptr;  // kept open while notifying: BlueZ ties the session to this client
+  ::sd_bus_slot* value_slot_ = nullptr;
+  ::sd_bus_slot* device_slot_ = nullptr;
+  bool subscribed_ = false;      // StartNotify: the values come as signals
+  bool disconnected_ = false;    // the device's Connected went false while subscribed
+  std::vector<uint8_t> values_;  // signalled bytes not yet read
+  std::size_t values_read_ = 0;  // of values_, handed out already
 };
 
 class TcpTransport : public Transport {

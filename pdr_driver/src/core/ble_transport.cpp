@@ -5,6 +5,7 @@
 #include <systemd/sd-bus.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <chrono>
@@ -173,6 +174,43 @@ bool waitUntil(double seconds, const std::function<bool(std::string&)>& done, st
   }
 }
 
+// PropertiesChanged (s interface, a{sv} changed, as invalidated) of the characteristic: its
+// Value (ay) is the notification.
+int onCharacteristicChanged(sd_bus_message* m, void* self, sd_bus_error*) {
+  const char* iface = nullptr;
+  if (sd_bus_message_read(m, "s", &iface) < 0 ||
+      std::string(iface) != "org.bluez.GattCharacteristic1")
+    return 0;
+  if (sd_bus_message_enter_container(m, 'a', "{sv}") < 0) return 0;
+  while (sd_bus_message_enter_container(m, 'e', "sv") > 0) {
+    const char* name = nullptr;
+    if (sd_bus_message_read(m, "s", &name) < 0) return 0;
+    if (std::string(name) == "Value" && sd_bus_message_enter_container(m, 'v', "ay") >= 0) {
+      const void* data = nullptr;
+      size_t size = 0;
+      if (sd_bus_message_read_array(m, 'y', &data, &size) >= 0)
+        static_cast<BleGattTransport*>(self)->valueChanged(static_cast<const uint8_t*>(data), size);
+      sd_bus_message_exit_container(m);
+    } else if (sd_bus_message_skip(m, "v") < 0) {
+      return 0;
+    }
+    sd_bus_message_exit_container(m);
+  }
+  return 0;
+}
+
+// PropertiesChanged of the device: Connected false is the link lost.
+int onDeviceChanged(sd_bus_message* m, void* self, sd_bus_error*) {
+  const char* iface = nullptr;
+  if (sd_bus_message_read(m, "s", &iface) < 0 || std::string(iface) != "org.bluez.Device1")
+    return 0;
+  Properties p;
+  if (readProperties(m, p) < 0) return 0;
+  const auto c = p.bools.find("Connected");
+  if (c != p.bools.end() && !c->second) static_cast<BleGattTransport*>(self)->deviceDisconnected();
+  return 0;
+}
+
 }  // namespace
 
 BleGattTransport::BleGattTransport(std::string address, std::string notify_uuid,
@@ -190,7 +228,83 @@ std::string BleGattTransport::describe() const {
 
 void BleGattTransport::close() {
   Transport::close();
+  value_slot_ = sd_bus_slot_unref(value_slot_);
+  device_slot_ = sd_bus_slot_unref(device_slot_);
+  // Closing the connection ends a StartNotify session too: BlueZ drops a client's sessions when
+  // it leaves the bus.
   bus_ = sd_bus_flush_close_unref(bus_);
+  subscribed_ = false;
+  disconnected_ = false;
+  values_.clear();
+  values_read_ = 0;
+}
+
+void BleGattTransport::valueChanged(const uint8_t* data, std::size_t size) {
+  values_.insert(values_.end(), data, data + size);
+}
+
+void BleGattTransport::deviceDisconnected() { disconnected_ = true; }
+
+bool BleGattTransport::subscribe(const std::string& characteristic, const std::string& device,
+                                 std::string& error) {
+  int rc = sd_bus_match_signal(bus_, &value_slot_, "org.bluez", characteristic.c_str(),
+                               "org.freedesktop.DBus.Properties", "PropertiesChanged",
+                               onCharacteristicChanged, this);
+  if (rc >= 0)
+    rc = sd_bus_match_signal(bus_, &device_slot_, "org.bluez", device.c_str(),
+                             "org.freedesktop.DBus.Properties", "PropertiesChanged",
+                             onDeviceChanged, this);
+  if (rc < 0) {
+    error = std::string("cannot watch its signals: ") + std::strerror(-rc);
+    return false;
+  }
+  ErrorGuard e;
+  rc = sd_bus_call_method(bus_, "org.bluez", characteristic.c_str(),
+                          "org.bluez.GattCharacteristic1", "StartNotify", &e.error, nullptr, "");
+  if (rc < 0) {
+    error = "StartNotify on " + characteristic + ": " + busError(rc, e.error);
+    return false;
+  }
+  subscribed_ = true;
+  return true;
+}
+
+long BleGattTransport::read(uint8_t* buffer, std::size_t size, double timeout, std::string& error) {
+  if (!subscribed_) return Transport::read(buffer, size, timeout, error);
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::microseconds(static_cast<long>(std::max(0.0, timeout) * 1e6));
+  while (true) {
+    if (values_read_ < values_.size()) {
+      const std::size_t n = std::min(size, values_.size() - values_read_);
+      std::memcpy(buffer, values_.data() + values_read_, n);
+      values_read_ += n;
+      if (values_read_ == values_.size()) {
+        values_.clear();
+        values_read_ = 0;
+      }
+      return static_cast<long>(n);
+    }
+    if (disconnected_) {
+      error = "ble " + address_ + ": the device disconnected";
+      close();
+      return -1;
+    }
+    const int rc = sd_bus_process(bus_, nullptr);
+    if (rc < 0) {
+      error = "ble " + address_ + ": D-Bus: " + std::strerror(-rc);
+      close();
+      return -1;
+    }
+    if (rc > 0) continue;  // a message was handled: there may be more
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= deadline) return 0;
+    const auto left = std::chrono::duration_cast<std::chrono::microseconds>(deadline - now);
+    if (sd_bus_wait(bus_, static_cast<uint64_t>(left.count())) < 0) {
+      error = "ble " + address_ + ": the system D-Bus closed";
+      close();
+      return -1;
+    }
+  }
 }
 
 bool BleGattTransport::open(std::string& error) {
@@ -271,9 +385,10 @@ bool BleGattTransport::open(std::string& error) {
     const auto f = c->second.lists.find("Flags");
     bool notify = false;
     if (f != c->second.lists.end())
-      for (const auto& flag : f->second) notify = notify || flag == "notify";
+      for (const auto& flag : f->second) notify = notify || flag == "notify" || flag == "indicate";
     if (!notify) {
-      error = where + "characteristic " + notify_uuid_ + " (" + path + ") cannot notify";
+      error = where + "characteristic " + notify_uuid_ + " (" + path +
+              ") neither notifies nor indicates";
       close();
       return false;
     }
@@ -296,9 +411,16 @@ bool BleGattTransport::open(std::string& error) {
   uint16_t mtu = 0;
   if (rc >= 0) rc = sd_bus_message_read(reply.m, "hq", &fd, &mtu);
   if (rc < 0) {
-    error = where + "AcquireNotify on " + characteristic + ": " + busError(rc, e.error);
-    close();
-    return false;
+    // BlueZ acquires only plain notifications that nobody else holds: subscribe instead.
+    const std::string refused = busError(rc, e.error);
+    if (!subscribe(characteristic, device, error)) {
+      error = where + "AcquireNotify on " + characteristic + ": " + refused + "; " + error;
+      close();
+      return false;
+    }
+    warnings_.push_back(where + "AcquireNotify refused (" + refused +
+                        "): reading the characteristic's values from D-Bus signals instead");
+    return true;
   }
   // The descriptor belongs to the reply: keep a copy of our own.
   fd_ = ::fcntl(fd, F_DUPFD_CLOEXEC, 3);
