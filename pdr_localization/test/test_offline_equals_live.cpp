@@ -250,8 +250,8 @@ TEST(OfflineEqualsLive, SameStepsAndFinalPose) {
   std::printf(
       "[ FIGURE ] offline vs live%s, loop lap seed 3, 2000 particles seed 7: %zu steps "
       "each, final pose live (%.6f, %.6f) offline (%.6f, %.6f), difference %.3g m\n",
-      building.empty() ? "" : " (building file)", live_steps.size(), last_pose.pose.pose.position.x,
-      last_pose.pose.pose.position.y, fin[1], fin[2],
+      building.empty() ? "" : (" (building file, " + folder + ")").c_str(), live_steps.size(),
+      last_pose.pose.pose.position.x, last_pose.pose.pose.position.y, fin[1], fin[2],
       std::hypot(last_pose.pose.pose.position.x - fin[1], last_pose.pose.pose.position.y - fin[2]));
   EXPECT_NEAR(last_pose.pose.pose.position.x, fin[1], 1e-8);
   EXPECT_NEAR(last_pose.pose.pose.position.y, fin[2], 1e-8);
