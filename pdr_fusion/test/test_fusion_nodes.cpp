@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <pdr_msgs/StepEvent.h>
 #include <ros/ros.h>
+#include <rosgraph_msgs/Log.h>
 #include <sensor_msgs/Imu.h>
 #include <std_msgs/Float64.h>
 
@@ -17,6 +18,7 @@ struct Collector {
   std::vector<pdr_msgs::StepEvent> steps;
   std::vector<double> moving;
   std::vector<diagnostic_msgs::DiagnosticStatus> diag;
+  std::vector<rosgraph_msgs::Log> log;
 };
 
 TEST(FusionNodes, SyntheticWalkGivesOrientationAndSteps) {
@@ -34,6 +36,8 @@ TEST(FusionNodes, SyntheticWalkGivesOrientationAndSteps) {
       "/diagnostics", 100, [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
         for (const auto& st : m->status) c.diag.push_back(st);
       });
+  auto s5 = nh.subscribe<rosgraph_msgs::Log>(
+      "/rosout", 1000, [&](const rosgraph_msgs::Log::ConstPtr& m) { c.log.push_back(*m); });
   ros::Publisher pub = nh.advertise<sensor_msgs::Imu>("imu/data_raw", 5000);
   // Wait for both nodes to connect.
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(30.0);
@@ -101,6 +105,32 @@ TEST(FusionNodes, SyntheticWalkGivesOrientationAndSteps) {
   }
   EXPECT_TRUE(att);
   EXPECT_TRUE(steps);
+  // The stamps (1000 s) are far behind the wall clock this test runs on: the attitude node says
+  // so, and what to do, once (throttled), and counts them in its diagnostics.
+  int clock_warnings = 0;
+  for (const auto& l : c.log) {
+    if (l.name != "/attitude_node" || l.msg.find("imu/data_raw is stamped") == std::string::npos)
+      continue;
+    ++clock_warnings;
+    EXPECT_EQ(l.level, rosgraph_msgs::Log::WARN);
+    EXPECT_NE(l.msg.find("behind ROS time (wall clock)"), std::string::npos) << l.msg;
+    EXPECT_NE(l.msg.find("rosbag play --clock"), std::string::npos) << l.msg;
+  }
+  EXPECT_EQ(clock_warnings, 1);
+  // Every sample is off the clock: in each report the count equals the samples received.
+  int reports = 0;
+  for (const auto& d : c.diag) {
+    if (d.name.find("attitude_node: attitude") == std::string::npos) continue;
+    std::string counted, received;
+    for (const auto& kv : d.values) {
+      if (kv.key == "samples stamped more than 10 s from ROS time") counted = kv.value;
+      if (kv.key == "samples received") received = kv.value;
+    }
+    if (received.empty() || received == "0") continue;
+    ++reports;
+    EXPECT_EQ(counted, received);
+  }
+  EXPECT_GT(reports, 0);
 }
 
 }  // namespace

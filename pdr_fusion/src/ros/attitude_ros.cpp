@@ -3,6 +3,10 @@
 #include <pdr_msgs/ImuCalibration.h>
 #include <std_msgs/Float64.h>
 
+#include <cmath>
+#include <cstdio>
+#include <string>
+
 #include "pdr_driver/ros/params.h"
 #include "pdr_fusion/ros/imu_sample_msg.h"
 
@@ -12,6 +16,25 @@ namespace ros_layer {
 namespace {
 // Yaw variance reported when the yaw is not observable (no gyroscope).
 constexpr double kUnknownYawVariance = 1e6;
+// Stamps further than this from ROS time [s] (a tf buffer's cache): what is dated by them (the
+// steps, tf's map -> odom and odom -> base_link) is of no use to a listener on this clock.
+constexpr double kStampClockLimit = 10.0;
+
+// Why the stamps and ROS time disagree, in the words of the usual causes.
+std::string clockAdvice(double offset) {
+  char head[160];
+  std::snprintf(head, sizeof head, "imu/data_raw is stamped %.0f s %s ROS time", std::abs(offset),
+                offset < 0.0 ? "behind" : "ahead of");
+  if (!ros::Time::isSimTime())
+    return std::string(head) +
+           " (wall clock): a recording played without simulated time? Replay with "
+           "launch/replay.launch, or `rosbag play --clock` with /use_sim_time true set before "
+           "the nodes start";
+  if (ros::Time::now().isZero())
+    return std::string(head) + " (use_sim_time is set, no /clock yet): start `rosbag play --clock`";
+  return std::string(head) +
+         " (simulated time from /clock): is /clock published by the player of this recording?";
+}
 }  // namespace
 
 AttitudeRos::AttitudeRos(ros::NodeHandle nh, ros::NodeHandle pnh)
@@ -78,6 +101,13 @@ void AttitudeRos::waitingCheck(const ros::WallTimerEvent&) {
 void AttitudeRos::onImu(const sensor_msgs::Imu::ConstPtr& msg,
                         const std::optional<Eigen::Vector3d>& mag) {
   ++received_;
+  const double offset = (msg->header.stamp - ros::Time::now()).toSec();
+  if (std::abs(offset) > kStampClockLimit) {
+    ++off_clock_;
+    ROS_WARN_THROTTLE(30.0, "attitude_node: %s (%lu of %lu samples so far)",
+                      clockAdvice(offset).c_str(), static_cast<unsigned long>(off_clock_),
+                      static_cast<unsigned long>(received_));
+  }
   ImuSample s = ros_layer::toImuSample(*msg);
   if (s.gyro) {
     any_gyro_ = true;
@@ -145,6 +175,9 @@ void AttitudeRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   stat.add("gaps (integrators reset)", c.gaps);
   stat.add("time jumps backwards (filters reset)", c.time_backwards);
   stat.add("samples without gyroscope", no_gyro_);
+  stat.add("samples stamped more than " + std::to_string(static_cast<int>(kStampClockLimit)) +
+               " s from ROS time",
+           off_clock_);
   stat.add("initialised while moving", pipeline_->attitude().initialisedWhileMoving());
   stat.add("accelerometer weight", pipeline_->attitude().accelWeight());
   const Eigen::Vector3d b = pipeline_->heading().gyroBias();

@@ -54,6 +54,7 @@ class AttitudeRos {
                           const std::optional<Eigen::Vector3d>& mag) { onImu(m, mag); }};
   bool any_gyro_ = false;
   std::uint64_t received_ = 0, no_gyro_ = 0;
+  std::uint64_t off_clock_ = 0;   // samples stamped more than kStampClockLimit from ROS time
   ros::WallTimer waiting_timer_;  // only for the "still waiting for data" message
 };
 
