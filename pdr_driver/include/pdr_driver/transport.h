@@ -127,6 +127,12 @@ class BleGattTransport : public Transport {
   void deviceDisconnected();
 
  private:
+  // open()'s steps; each says what failed in error, open() adds the address and closes.
+  bool connectDevice(std::string& device, std::string& error);
+  bool findCharacteristic(const std::string& device, std::string& characteristic,
+                          std::string& error);
+  bool startNotifications(const std::string& characteristic, const std::string& device,
+                          std::string& error);
   bool subscribe(const std::string& characteristic, const std::string& device, std::string& error);
   std::string address_, notify_uuid_, adapter_;
   double connect_timeout_;

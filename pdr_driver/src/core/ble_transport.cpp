@@ -310,45 +310,45 @@ long BleGattTransport::read(uint8_t* buffer, std::size_t size, double timeout, s
 bool BleGattTransport::open(std::string& error) {
   close();
   warnings_.clear();
-  const std::string where = "ble " + address_ + ": ";
+  std::string device, characteristic;
+  const bool ok = connectDevice(device, error) &&
+                  findCharacteristic(device, characteristic, error) &&
+                  startNotifications(characteristic, device, error);
+  if (!ok) {
+    error = "ble " + address_ + ": " + error;
+    close();
+  }
+  return ok;
+}
+
+bool BleGattTransport::connectDevice(std::string& device, std::string& error) {
   int rc = sd_bus_open_system(&bus_);
   if (rc < 0) {
-    error = where + "cannot reach the system D-Bus: " + std::strerror(-rc);
+    error = std::string("cannot reach the system D-Bus: ") + std::strerror(-rc);
     bus_ = nullptr;
     return false;
   }
   sd_bus_set_method_call_timeout(bus_, static_cast<uint64_t>(connect_timeout_ * 1e6));
   ManagedObjects objects;
-  if (!managedObjects(bus_, objects, error)) {
-    error = where + error;
-    close();
-    return false;
-  }
+  if (!managedObjects(bus_, objects, error)) return false;
   std::vector<std::string> others;
-  const std::string device = findDevice(objects, address_, adapter_, others);
+  device = findDevice(objects, address_, adapter_, others);
   if (device.empty()) {
     std::string seen;
     for (const auto& o : others) seen += (seen.empty() ? "" : ", ") + o;
-    error = where + "BlueZ knows no such device" +
-            (adapter_.empty() ? std::string() : " on " + adapter_) +
+    error = "BlueZ knows no such device" + (adapter_.empty() ? std::string() : " on " + adapter_) +
             " (pair it or let `bluetoothctl scan le` see it; BlueZ knows " +
             (seen.empty() ? "none" : seen) + ")";
-    close();
     return false;
   }
   bool connected = false;
-  if (!deviceProperty(bus_, device, "Connected", connected, error)) {
-    error = where + error;
-    close();
-    return false;
-  }
+  if (!deviceProperty(bus_, device, "Connected", connected, error)) return false;
   if (!connected) {
     ErrorGuard e;
     rc = sd_bus_call_method(bus_, "org.bluez", device.c_str(), "org.bluez.Device1", "Connect",
                             &e.error, nullptr, "");
     if (rc < 0) {
-      error = where + "connect: " + busError(rc, e.error);
-      close();
+      error = "connect: " + busError(rc, e.error);
       return false;
     }
   }
@@ -359,20 +359,18 @@ bool BleGattTransport::open(std::string& error) {
         return deviceProperty(bus_, device, "ServicesResolved", r, why) && r;
       },
       error);
-  if (!resolved) {
+  if (!resolved && error.empty()) {
     char limit[32];
     std::snprintf(limit, sizeof limit, "%g", connect_timeout_);
-    error = where +
-            (error.empty() ? std::string("services not resolved within ") + limit + " s" : error);
-    close();
-    return false;
+    error = std::string("services not resolved within ") + limit + " s";
   }
-  if (!managedObjects(bus_, objects, error)) {
-    error = where + error;
-    close();
-    return false;
-  }
-  std::string characteristic;
+  return resolved;
+}
+
+bool BleGattTransport::findCharacteristic(const std::string& device, std::string& characteristic,
+                                          std::string& error) {
+  ManagedObjects objects;  // again: the services appear once resolved
+  if (!managedObjects(bus_, objects, error)) return false;
   std::vector<std::string> uuids;
   for (const auto& [path, interfaces] : objects) {
     if (path.compare(0, device.size() + 1, device + "/") != 0) continue;
@@ -381,30 +379,30 @@ bool BleGattTransport::open(std::string& error) {
     const auto u = c->second.strings.find("UUID");
     const std::string uuid = u == c->second.strings.end() ? "" : lower(u->second);
     uuids.push_back(uuid);
-    if (uuid != notify_uuid_ || !characteristic.empty()) continue;
+    if (uuid != notify_uuid_) continue;
     const auto f = c->second.lists.find("Flags");
-    bool notify = false;
+    bool notifies = false;
     if (f != c->second.lists.end())
-      for (const auto& flag : f->second) notify = notify || flag == "notify" || flag == "indicate";
-    if (!notify) {
-      error = where + "characteristic " + notify_uuid_ + " (" + path +
-              ") neither notifies nor indicates";
-      close();
+      for (const auto& flag : f->second) notifies |= flag == "notify" || flag == "indicate";
+    if (!notifies) {
+      error = "characteristic " + notify_uuid_ + " (" + path + ") neither notifies nor indicates";
       return false;
     }
     characteristic = path;
+    return true;
   }
-  if (characteristic.empty()) {
-    std::string list;
-    for (const auto& u : uuids) list += (list.empty() ? "" : ", ") + u;
-    error = where + "no characteristic " + notify_uuid_ + " (the device has " +
-            (list.empty() ? "none" : list) + "; choose one with ?notify=UUID)";
-    close();
-    return false;
-  }
+  std::string list;
+  for (const auto& u : uuids) list += (list.empty() ? "" : ", ") + u;
+  error = "no characteristic " + notify_uuid_ + " (the device has " +
+          (list.empty() ? "none" : list) + "; choose one with ?notify=UUID)";
+  return false;
+}
+
+bool BleGattTransport::startNotifications(const std::string& characteristic,
+                                          const std::string& device, std::string& error) {
   ErrorGuard e;
   MessageGuard reply;
-  rc =
+  int rc =
       sd_bus_call_method(bus_, "org.bluez", characteristic.c_str(), "org.bluez.GattCharacteristic1",
                          "AcquireNotify", &e.error, &reply.m, "a{sv}", 0);
   int fd = -1;
@@ -414,23 +412,22 @@ bool BleGattTransport::open(std::string& error) {
     // BlueZ acquires only plain notifications that nobody else holds: subscribe instead.
     const std::string refused = busError(rc, e.error);
     if (!subscribe(characteristic, device, error)) {
-      error = where + "AcquireNotify on " + characteristic + ": " + refused + "; " + error;
-      close();
+      error = "AcquireNotify on " + characteristic + ": " + refused + "; " + error;
       return false;
     }
-    warnings_.push_back(where + "AcquireNotify refused (" + refused +
+    warnings_.push_back("ble " + address_ + ": AcquireNotify refused (" + refused +
                         "): reading the characteristic's values from D-Bus signals instead");
     return true;
   }
   // The descriptor belongs to the reply: keep a copy of our own.
   fd_ = ::fcntl(fd, F_DUPFD_CLOEXEC, 3);
   if (fd_ < 0) {
-    error = where + "notify socket: " + std::strerror(errno);
-    close();
+    error = std::string("notify socket: ") + std::strerror(errno);
     return false;
   }
   ::fcntl(fd_, F_SETFL, ::fcntl(fd_, F_GETFL) | O_NONBLOCK);
-  if (mtu < 23) warnings_.push_back(where + "BlueZ gave an MTU of " + std::to_string(mtu));
+  if (mtu < 23)
+    warnings_.push_back("ble " + address_ + ": BlueZ gave an MTU of " + std::to_string(mtu));
   return true;
 }
 
