@@ -317,7 +317,8 @@ TEST(OfflineEqualsLive, SameStepsAndFinalPose) {
   std::printf(
       "[ FIGURE ] offline vs live%s, %s seed 3, 2000 particles seed 7: %zu steps "
       "each, final pose live (%.6f, %.6f) offline (%.6f, %.6f), difference %.3g m\n",
-      building.empty() ? (barometer ? " (barometer)" : "") : " (building file)",
+      building.empty() ? (barometer ? " (barometer)" : "")
+                       : (" (building file, " + folder + ")").c_str(),
       barometer ? "two_floors" : "loop lap", live_steps.size(), last_pose.pose.pose.position.x,
       last_pose.pose.pose.position.y, fin[1], fin[2],
       std::hypot(last_pose.pose.pose.position.x - fin[1], last_pose.pose.pose.position.y - fin[2]));

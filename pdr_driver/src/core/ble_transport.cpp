@@ -5,6 +5,7 @@
 #include <systemd/sd-bus.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <chrono>
@@ -173,6 +174,43 @@ bool waitUntil(double seconds, const std::function<bool(std::string&)>& done, st
   }
 }
 
+// PropertiesChanged (s interface, a{sv} changed, as invalidated) of the characteristic: its
+// Value (ay) is the notification.
+int onCharacteristicChanged(sd_bus_message* m, void* self, sd_bus_error*) {
+  const char* iface = nullptr;
+  if (sd_bus_message_read(m, "s", &iface) < 0 ||
+      std::string(iface) != "org.bluez.GattCharacteristic1")
+    return 0;
+  if (sd_bus_message_enter_container(m, 'a', "{sv}") < 0) return 0;
+  while (sd_bus_message_enter_container(m, 'e', "sv") > 0) {
+    const char* name = nullptr;
+    if (sd_bus_message_read(m, "s", &name) < 0) return 0;
+    if (std::string(name) == "Value" && sd_bus_message_enter_container(m, 'v', "ay") >= 0) {
+      const void* data = nullptr;
+      size_t size = 0;
+      if (sd_bus_message_read_array(m, 'y', &data, &size) >= 0)
+        static_cast<BleGattTransport*>(self)->valueChanged(static_cast<const uint8_t*>(data), size);
+      sd_bus_message_exit_container(m);
+    } else if (sd_bus_message_skip(m, "v") < 0) {
+      return 0;
+    }
+    sd_bus_message_exit_container(m);
+  }
+  return 0;
+}
+
+// PropertiesChanged of the device: Connected false is the link lost.
+int onDeviceChanged(sd_bus_message* m, void* self, sd_bus_error*) {
+  const char* iface = nullptr;
+  if (sd_bus_message_read(m, "s", &iface) < 0 || std::string(iface) != "org.bluez.Device1")
+    return 0;
+  Properties p;
+  if (readProperties(m, p) < 0) return 0;
+  const auto c = p.bools.find("Connected");
+  if (c != p.bools.end() && !c->second) static_cast<BleGattTransport*>(self)->deviceDisconnected();
+  return 0;
+}
+
 }  // namespace
 
 BleGattTransport::BleGattTransport(std::string address, std::string notify_uuid,
@@ -190,51 +228,127 @@ std::string BleGattTransport::describe() const {
 
 void BleGattTransport::close() {
   Transport::close();
+  value_slot_ = sd_bus_slot_unref(value_slot_);
+  device_slot_ = sd_bus_slot_unref(device_slot_);
+  // Closing the connection ends a StartNotify session too: BlueZ drops a client's sessions when
+  // it leaves the bus.
   bus_ = sd_bus_flush_close_unref(bus_);
+  subscribed_ = false;
+  disconnected_ = false;
+  values_.clear();
+  values_read_ = 0;
+}
+
+void BleGattTransport::valueChanged(const uint8_t* data, std::size_t size) {
+  values_.insert(values_.end(), data, data + size);
+}
+
+void BleGattTransport::deviceDisconnected() { disconnected_ = true; }
+
+bool BleGattTransport::subscribe(const std::string& characteristic, const std::string& device,
+                                 std::string& error) {
+  int rc = sd_bus_match_signal(bus_, &value_slot_, "org.bluez", characteristic.c_str(),
+                               "org.freedesktop.DBus.Properties", "PropertiesChanged",
+                               onCharacteristicChanged, this);
+  if (rc >= 0)
+    rc = sd_bus_match_signal(bus_, &device_slot_, "org.bluez", device.c_str(),
+                             "org.freedesktop.DBus.Properties", "PropertiesChanged",
+                             onDeviceChanged, this);
+  if (rc < 0) {
+    error = std::string("cannot watch its signals: ") + std::strerror(-rc);
+    return false;
+  }
+  ErrorGuard e;
+  rc = sd_bus_call_method(bus_, "org.bluez", characteristic.c_str(),
+                          "org.bluez.GattCharacteristic1", "StartNotify", &e.error, nullptr, "");
+  if (rc < 0) {
+    error = "StartNotify on " + characteristic + ": " + busError(rc, e.error);
+    return false;
+  }
+  subscribed_ = true;
+  return true;
+}
+
+long BleGattTransport::read(uint8_t* buffer, std::size_t size, double timeout, std::string& error) {
+  if (!subscribed_) return Transport::read(buffer, size, timeout, error);
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::microseconds(static_cast<long>(std::max(0.0, timeout) * 1e6));
+  while (true) {
+    if (values_read_ < values_.size()) {
+      const std::size_t n = std::min(size, values_.size() - values_read_);
+      std::memcpy(buffer, values_.data() + values_read_, n);
+      values_read_ += n;
+      if (values_read_ == values_.size()) {
+        values_.clear();
+        values_read_ = 0;
+      }
+      return static_cast<long>(n);
+    }
+    if (disconnected_) {
+      error = "ble " + address_ + ": the device disconnected";
+      close();
+      return -1;
+    }
+    const int rc = sd_bus_process(bus_, nullptr);
+    if (rc < 0) {
+      error = "ble " + address_ + ": D-Bus: " + std::strerror(-rc);
+      close();
+      return -1;
+    }
+    if (rc > 0) continue;  // a message was handled: there may be more
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= deadline) return 0;
+    const auto left = std::chrono::duration_cast<std::chrono::microseconds>(deadline - now);
+    if (sd_bus_wait(bus_, static_cast<uint64_t>(left.count())) < 0) {
+      error = "ble " + address_ + ": the system D-Bus closed";
+      close();
+      return -1;
+    }
+  }
 }
 
 bool BleGattTransport::open(std::string& error) {
   close();
   warnings_.clear();
-  const std::string where = "ble " + address_ + ": ";
+  std::string device, characteristic;
+  const bool ok = connectDevice(device, error) &&
+                  findCharacteristic(device, characteristic, error) &&
+                  startNotifications(characteristic, device, error);
+  if (!ok) {
+    error = "ble " + address_ + ": " + error;
+    close();
+  }
+  return ok;
+}
+
+bool BleGattTransport::connectDevice(std::string& device, std::string& error) {
   int rc = sd_bus_open_system(&bus_);
   if (rc < 0) {
-    error = where + "cannot reach the system D-Bus: " + std::strerror(-rc);
+    error = std::string("cannot reach the system D-Bus: ") + std::strerror(-rc);
     bus_ = nullptr;
     return false;
   }
   sd_bus_set_method_call_timeout(bus_, static_cast<uint64_t>(connect_timeout_ * 1e6));
   ManagedObjects objects;
-  if (!managedObjects(bus_, objects, error)) {
-    error = where + error;
-    close();
-    return false;
-  }
+  if (!managedObjects(bus_, objects, error)) return false;
   std::vector<std::string> others;
-  const std::string device = findDevice(objects, address_, adapter_, others);
+  device = findDevice(objects, address_, adapter_, others);
   if (device.empty()) {
     std::string seen;
     for (const auto& o : others) seen += (seen.empty() ? "" : ", ") + o;
-    error = where + "BlueZ knows no such device" +
-            (adapter_.empty() ? std::string() : " on " + adapter_) +
+    error = "BlueZ knows no such device" + (adapter_.empty() ? std::string() : " on " + adapter_) +
             " (pair it or let `bluetoothctl scan le` see it; BlueZ knows " +
             (seen.empty() ? "none" : seen) + ")";
-    close();
     return false;
   }
   bool connected = false;
-  if (!deviceProperty(bus_, device, "Connected", connected, error)) {
-    error = where + error;
-    close();
-    return false;
-  }
+  if (!deviceProperty(bus_, device, "Connected", connected, error)) return false;
   if (!connected) {
     ErrorGuard e;
     rc = sd_bus_call_method(bus_, "org.bluez", device.c_str(), "org.bluez.Device1", "Connect",
                             &e.error, nullptr, "");
     if (rc < 0) {
-      error = where + "connect: " + busError(rc, e.error);
-      close();
+      error = "connect: " + busError(rc, e.error);
       return false;
     }
   }
@@ -245,20 +359,18 @@ bool BleGattTransport::open(std::string& error) {
         return deviceProperty(bus_, device, "ServicesResolved", r, why) && r;
       },
       error);
-  if (!resolved) {
+  if (!resolved && error.empty()) {
     char limit[32];
     std::snprintf(limit, sizeof limit, "%g", connect_timeout_);
-    error = where +
-            (error.empty() ? std::string("services not resolved within ") + limit + " s" : error);
-    close();
-    return false;
+    error = std::string("services not resolved within ") + limit + " s";
   }
-  if (!managedObjects(bus_, objects, error)) {
-    error = where + error;
-    close();
-    return false;
-  }
-  std::string characteristic;
+  return resolved;
+}
+
+bool BleGattTransport::findCharacteristic(const std::string& device, std::string& characteristic,
+                                          std::string& error) {
+  ManagedObjects objects;  // again: the services appear once resolved
+  if (!managedObjects(bus_, objects, error)) return false;
   std::vector<std::string> uuids;
   for (const auto& [path, interfaces] : objects) {
     if (path.compare(0, device.size() + 1, device + "/") != 0) continue;
@@ -267,48 +379,55 @@ bool BleGattTransport::open(std::string& error) {
     const auto u = c->second.strings.find("UUID");
     const std::string uuid = u == c->second.strings.end() ? "" : lower(u->second);
     uuids.push_back(uuid);
-    if (uuid != notify_uuid_ || !characteristic.empty()) continue;
+    if (uuid != notify_uuid_) continue;
     const auto f = c->second.lists.find("Flags");
-    bool notify = false;
+    bool notifies = false;
     if (f != c->second.lists.end())
-      for (const auto& flag : f->second) notify = notify || flag == "notify";
-    if (!notify) {
-      error = where + "characteristic " + notify_uuid_ + " (" + path + ") cannot notify";
-      close();
+      for (const auto& flag : f->second) notifies |= flag == "notify" || flag == "indicate";
+    if (!notifies) {
+      error = "characteristic " + notify_uuid_ + " (" + path + ") neither notifies nor indicates";
       return false;
     }
     characteristic = path;
+    return true;
   }
-  if (characteristic.empty()) {
-    std::string list;
-    for (const auto& u : uuids) list += (list.empty() ? "" : ", ") + u;
-    error = where + "no characteristic " + notify_uuid_ + " (the device has " +
-            (list.empty() ? "none" : list) + "; choose one with ?notify=UUID)";
-    close();
-    return false;
-  }
+  std::string list;
+  for (const auto& u : uuids) list += (list.empty() ? "" : ", ") + u;
+  error = "no characteristic " + notify_uuid_ + " (the device has " +
+          (list.empty() ? "none" : list) + "; choose one with ?notify=UUID)";
+  return false;
+}
+
+bool BleGattTransport::startNotifications(const std::string& characteristic,
+                                          const std::string& device, std::string& error) {
   ErrorGuard e;
   MessageGuard reply;
-  rc =
+  int rc =
       sd_bus_call_method(bus_, "org.bluez", characteristic.c_str(), "org.bluez.GattCharacteristic1",
                          "AcquireNotify", &e.error, &reply.m, "a{sv}", 0);
   int fd = -1;
   uint16_t mtu = 0;
   if (rc >= 0) rc = sd_bus_message_read(reply.m, "hq", &fd, &mtu);
   if (rc < 0) {
-    error = where + "AcquireNotify on " + characteristic + ": " + busError(rc, e.error);
-    close();
-    return false;
+    // BlueZ acquires only plain notifications that nobody else holds: subscribe instead.
+    const std::string refused = busError(rc, e.error);
+    if (!subscribe(characteristic, device, error)) {
+      error = "AcquireNotify on " + characteristic + ": " + refused + "; " + error;
+      return false;
+    }
+    warnings_.push_back("ble " + address_ + ": AcquireNotify refused (" + refused +
+                        "): reading the characteristic's values from D-Bus signals instead");
+    return true;
   }
   // The descriptor belongs to the reply: keep a copy of our own.
   fd_ = ::fcntl(fd, F_DUPFD_CLOEXEC, 3);
   if (fd_ < 0) {
-    error = where + "notify socket: " + std::strerror(errno);
-    close();
+    error = std::string("notify socket: ") + std::strerror(errno);
     return false;
   }
   ::fcntl(fd_, F_SETFL, ::fcntl(fd_, F_GETFL) | O_NONBLOCK);
-  if (mtu < 23) warnings_.push_back(where + "BlueZ gave an MTU of " + std::to_string(mtu));
+  if (mtu < 23)
+    warnings_.push_back("ble " + address_ + ": BlueZ gave an MTU of " + std::to_string(mtu));
   return true;
 }
 
