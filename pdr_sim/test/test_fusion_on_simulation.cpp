@@ -28,6 +28,7 @@ struct WalkFigures {
   double roll_rms_deg = 0.0, pitch_rms_deg = 0.0;
   double drift_deg_per_min = 0.0;  // |yaw error change| from the first to the last step
   double walk_minutes = 0.0;
+  std::vector<double> step_times;  // [s] of the detected steps
 };
 
 double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
@@ -59,6 +60,7 @@ WalkFigures runPipeline(const pdr_sim::Scenario& scenario, std::uint64_t seed, b
     const auto out = pipeline.process(in);
     if (!out) continue;
     r.detected += out->steps.size();
+    for (const auto& st : out->steps) r.step_times.push_back(st.t);
     if (!out->initialised || s.t < walk_start || s.t > walk_end) continue;
     const Eigen::Vector3d truth = pdr_fusion::eulerFromQuaternion(sim.sensor_truth[i].orientation);
     sr += std::pow(wrap(out->roll() - truth.x()), 2);
@@ -69,7 +71,10 @@ WalkFigures runPipeline(const pdr_sim::Scenario& scenario, std::uint64_t seed, b
     if (std::isnan(yaw_err_start)) yaw_err_start = yaw_err;
     yaw_err_end = yaw_err;
   }
-  r.detected += pipeline.finish().size();
+  for (const auto& st : pipeline.finish()) {
+    ++r.detected;
+    r.step_times.push_back(st.t);
+  }
   r.roll_rms_deg = std::sqrt(sr / n) * kDeg;
   r.pitch_rms_deg = std::sqrt(sp / n) * kDeg;
   r.tilt_rms_deg = std::sqrt((sr + sp) / (2.0 * n)) * kDeg;
@@ -242,5 +247,40 @@ TEST(FusionOnSimulation, ForwardAxisFromTheWalkForTurnedMountings) {
       EXPECT_EQ(wrong_sign, 0) << name << " " << turn_name;
       for (double e : err) EXPECT_LT(e, 5.0) << name << " " << turn_name;
     }
+  }
+}
+
+// Stairs: 20 steps of 0.28 m tread (horizontally less than half a level step) and 0.2 m rise at
+// 1.6 steps/s, the pelvis rising with them. The detector must still count them: within 2 of the
+// truth over the whole walk and over the stairs (the steps whose end is higher than their start,
+// from the first one's start to the last one's end, half a step's slack either side).
+TEST(FusionOnSimulation, StepsOnTheStairsAreCounted) {
+  const pdr_sim::Scenario sc = pdr_sim::loadScenario("two_floors");
+  for (std::uint64_t seed : {1u, 2u}) {
+    const pdr_sim::SimulationResult sim = pdr_sim::simulate(sc, seed);  // the truth
+    const std::vector<double> detected = runPipeline(sc, seed, true).step_times;
+    double t0 = INFINITY, t1 = -INFINITY, prev_z = sim.scenario.start_z, tread = 0.0;
+    int true_stairs = 0;
+    for (const pdr_sim::TruthStep& s : sim.steps) {
+      if (s.z > prev_z + 1e-6) {
+        t0 = std::min(t0, s.t - s.duration);
+        t1 = std::max(t1, s.t);
+        ++true_stairs;
+        tread += s.length;
+      }
+      prev_z = s.z;
+    }
+    const double slack = 0.3;
+    const auto on_stairs = std::count_if(detected.begin(), detected.end(), [&](double t) {
+      return t >= t0 - slack && t <= t1 + slack;
+    });
+    std::printf(
+        "[ FIGURE ] two_floors seed %d: %zu steps detected of %zu; on the stairs (%.1f-%.1f s, "
+        "mean tread %.3f m) %ld of %d\n",
+        static_cast<int>(seed), detected.size(), sim.steps.size(), t0, t1, tread / true_stairs,
+        static_cast<long>(on_stairs), true_stairs);
+    EXPECT_LE(std::abs(static_cast<long>(detected.size()) - static_cast<long>(sim.steps.size())),
+              2);
+    EXPECT_LE(std::abs(static_cast<long>(on_stairs) - true_stairs), 2);
   }
 }
