@@ -34,6 +34,7 @@ add_library(pdr_driver_core
   src/core/witmotion.cpp
   src/core/pdr_parser.cpp
   src/core/csv_stream_parser.cpp
+  src/core/csv_units.cpp
   src/core/decimal_number.cpp
   src/core/time_mapper.cpp
   src/core/port_url.cpp
@@ -106,7 +107,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(imu_driver_feed_test pdr_driver_core ${catkin_LIBRARIES} gtest)
   add_dependencies(imu_driver_feed_test ${catkin_EXPORTED_TARGETS})
   add_dependencies(tests imu_driver_feed_test)
-  foreach(scenario witmotion pdr link_cut corrupt udp_csv)
+  foreach(scenario witmotion pdr link_cut corrupt udp_csv csv)
     add_rostest(test/imu_driver_${scenario}.test DEPENDENCIES imu_driver imu_driver_feed_test)
   endforeach()
   add_rostest(test/imu_driver_bad_parameters.test DEPENDENCIES imu_driver)
@@ -115,7 +116,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_recording_readers PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}")
   catkin_add_gtest(test_pdr_import test/test_pdr_import.cpp)
   target_include_directories(test_pdr_import PRIVATE ${catkin_INCLUDE_DIRS})
-  target_link_libraries(test_pdr_import ${catkin_LIBRARIES} gtest_main)
+  target_link_libraries(test_pdr_import pdr_driver_core ${catkin_LIBRARIES} gtest_main)
   target_compile_definitions(test_pdr_import PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}"
     PDR_IMPORT_EXE="$<TARGET_FILE:pdr_import>")
   add_dependencies(test_pdr_import pdr_import)

@@ -1,7 +1,7 @@
 // rostest: this program plays a device on a real pseudo-terminal (symlinked at ~port_link), or a
 // phone sending datagrams to the node's UDP port, and checks what the imu_driver node publishes.
-// ~scenario: witmotion | pdr | link_cut | corrupt | udp_csv. For udp_csv the program starts the
-// node itself, on a UDP port the kernel has just handed out as free (no fixed port: two runs at
+// ~scenario: witmotion | pdr | link_cut | corrupt | udp_csv | csv. For udp_csv the program starts
+// the node itself, on a UDP port the kernel has just handed out as free (no fixed port: two runs at
 // once do not collide).
 #include <arpa/inet.h>
 #include <diagnostic_msgs/DiagnosticArray.h>
@@ -292,6 +292,26 @@ std::vector<uint8_t> pdrFrames(int i) {
     n += pdr_encode_step_event(buf + n, sizeof buf - n, static_cast<uint16_t>(seq + 1), ts, &e);
   }
   return std::vector<uint8_t>(buf, buf + n);
+}
+
+// Line i of the csv scenario (launch: t,ax,ay,az,gx,gy,gz,p, p in kPa): t = i / 100 s,
+// ax = i / 1000 m/s^2; every 4th line a barometer reading of 100000 + i Pa, the others an empty
+// p; every 100th line from the 50th a reading that is no barometer's in kPa (1013.25 kPa:
+// the unit of a hPa app), a malformed line.
+constexpr int kCsvPressureEvery = 4;
+bool csvLineMalformed(int i) { return i % 100 == 50; }
+
+std::vector<uint8_t> csvLine(int i) {
+  char b[128];
+  char p[32] = "";
+  if (csvLineMalformed(i)) {
+    std::snprintf(p, sizeof p, "1013.25");
+  } else if (i % kCsvPressureEvery == 0) {
+    std::snprintf(p, sizeof p, "%.3f", (100000 + i) / 1000.0);
+  }
+  const int n =
+      std::snprintf(b, sizeof b, "%.2f,%.3f,0,9.8,0,0,0.1,%s\n", i / 100.0, i / 1000.0, p);
+  return std::vector<uint8_t>(b, b + n);
 }
 
 int indexOf(const sensor_msgs::Imu& m) {
@@ -609,6 +629,51 @@ TEST_F(DriverFeedTest, Scenario) {
         "published (%.2f%%), %zu published in all, checksum errors %lu\n",
         corrupted_bytes, intact_got, intact_count, 100.0 * share, r_.imu.size(),
         static_cast<unsigned long>(errors));
+  } else if (scenario_ == "csv") {
+    const int n = 400;
+    stream(dev, 0, n, 100.0, csvLine);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+    std::lock_guard<std::mutex> l(r_.mutex);
+    ASSERT_GT(r_.imu.size(), 300u);
+    std::map<int, ros::Time> imu_stamp;
+    int last = -1;
+    for (const auto& m : r_.imu) {
+      const int i = static_cast<int>(std::lround(m.linear_acceleration.x * 1000.0));
+      EXPECT_FALSE(csvLineMalformed(i)) << "malformed line " << i << " published";
+      EXPECT_GT(i, last);
+      last = i;
+      EXPECT_EQ(m.header.frame_id, "csv_imu");
+      imu_stamp[i] = m.header.stamp;
+    }
+    const int first = imu_stamp.begin()->first;
+    // imu/pressure: one per line with a reading, in Pa, stamped as its line's sample.
+    std::size_t matched = 0;
+    for (const auto& p : r_.pressure) {
+      const int i = static_cast<int>(std::lround(p.fluid_pressure)) - 100000;
+      EXPECT_NEAR(p.fluid_pressure, 100000.0 + i, 1e-6);
+      EXPECT_EQ(i % kCsvPressureEvery, 0) << "a pressure on a line without one";
+      EXPECT_EQ(p.header.frame_id, "csv_imu");
+      EXPECT_NEAR(p.variance, 9.0, 1e-12);  // fluid_pressure_stddev 3 Pa in the launch
+      const auto it = imu_stamp.find(i);
+      ASSERT_NE(it, imu_stamp.end()) << "pressure of line " << i << " without its sample";
+      EXPECT_EQ(p.header.stamp, it->second) << "pressure of line " << i;
+      ++matched;
+    }
+    std::size_t expected = 0;
+    for (int i = first; i < n; ++i)
+      expected += (i % kCsvPressureEvery == 0 && !csvLineMalformed(i)) ? 1 : 0;
+    EXPECT_EQ(matched, expected) << "a line's pressure was not published";
+    int malformed = 0;
+    for (int i = first; i < n; ++i) malformed += csvLineMalformed(i) ? 1 : 0;
+    EXPECT_EQ(diagCount("checksum errors"), static_cast<uint64_t>(malformed));
+    EXPECT_EQ(r_.diag["last malformed line"],
+              "field 8 (p): p = 1013.25 read as kPa is 10132.5 hPa, not a barometer's reading "
+              "(300-1100 hPa); set ~csv_pressure_unit (kPa now): hPa would read it as 1013.25 hPa");
+    EXPECT_EQ(r_.diag["pressure published"], std::to_string(r_.pressure.size()));
+    std::printf(
+        "[ FIGURE ] csv 100 Hz via pty with a 25 Hz p column: %zu samples, %zu pressures "
+        "(expected %zu from line %d), %d malformed lines counted as such\n",
+        r_.imu.size(), r_.pressure.size(), expected, first, malformed);
   } else {
     FAIL() << "unknown ~scenario '" << scenario_ << "'";
   }

@@ -83,3 +83,50 @@ TEST(CsvStreamParser, ClockRestartAccepted) {
   const auto s = only<ImuSample>(feedAll(p, bytes("100,1,2,3,4,5,6\n0.01,1,2,3,4,5,6\n")));
   EXPECT_EQ(s.size(), 2u);
 }
+
+// A p column: the pressure of a line follows its sample (the driver stamps it as that sample);
+// an empty p is a line without a barometer reading; the unit converts; a value implausible for
+// the unit makes the line malformed, naming ~csv_pressure_unit.
+TEST(CsvStreamParser, PressureColumnAfterItsSampleInTheUnit) {
+  CsvLayout layout;
+  std::string e;
+  ASSERT_TRUE(parseCsvColumns("t,ax,ay,az,p", layout, e)) << e;
+  CsvStreamParser p(layout);  // hPa by default
+  const auto msgs = feedAll(p, bytes("0.01,0,0,9.8,1013.25\n"
+                                     "0.02,0,0,9.8,\n"
+                                     "0.03,0,0,9.8, 1013.5 \n"
+                                     "0.04,0,0,9.8,101325\n"  // Pa as hPa: malformed
+                                     "0.05,0,0,9.8,1013.75\n"));
+  ASSERT_EQ(msgs.size(), 7u);  // 4 samples, 3 pressures
+  const std::vector<std::size_t> sample_at = {0, 2, 3, 5}, pressure_at = {1, 4, 6};
+  for (std::size_t k : sample_at) EXPECT_TRUE(std::holds_alternative<ImuSample>(msgs[k])) << k;
+  for (std::size_t k : pressure_at)
+    EXPECT_TRUE(std::holds_alternative<PressureSample>(msgs[k])) << k;
+  const auto pressures = only<PressureSample>(msgs);
+  ASSERT_EQ(pressures.size(), 3u);
+  EXPECT_DOUBLE_EQ(pressures[0].pressure, 101325.0);
+  EXPECT_DOUBLE_EQ(pressures[1].pressure, 101350.0);
+  EXPECT_DOUBLE_EQ(pressures[2].pressure, 101375.0);
+  EXPECT_DOUBLE_EQ(std::get<ImuSample>(msgs[5]).t, 0.05);
+  EXPECT_EQ(p.counters().checksum_errors, 1u);
+  EXPECT_EQ(p.lastError(),
+            "field 5 (p): p = 101325 read as hPa is 101325 hPa, not a barometer's reading "
+            "(300-1100 hPa); set ~csv_pressure_unit (hPa now): Pa would read it as 1013.25 hPa");
+
+  // The same stream in kPa and Pa.
+  layout.pressure_unit = CsvImportOptions::PressureUnit::kKilopascal;
+  CsvStreamParser pk(layout);
+  const auto kpa = only<PressureSample>(feedAll(pk, bytes("0.01,0,0,9.8,101.325\n")));
+  ASSERT_EQ(kpa.size(), 1u);
+  EXPECT_DOUBLE_EQ(kpa[0].pressure, 101325.0);
+  layout.pressure_unit = CsvImportOptions::PressureUnit::kPascal;
+  CsvStreamParser pp(layout);
+  EXPECT_TRUE(only<PressureSample>(feedAll(pp, bytes("0.01,0,0,9.8,1013.25\n"))).empty());
+  EXPECT_EQ(pp.lastError(),
+            "field 5 (p): p = 1013.25 read as Pa is 10.1325 hPa, not a barometer's reading "
+            "(300-1100 hPa); set ~csv_pressure_unit (Pa now): hPa would read it as 1013.25 hPa");
+  // Not a number at all.
+  CsvStreamParser px(layout);
+  feedAll(px, bytes("0.01,0,0,9.8,high\n"));
+  EXPECT_EQ(px.lastError(), "field 5 (p) 'high' is not a finite number");
+}

@@ -74,6 +74,12 @@ TEST(DriverConfig, CsvDefaultsKeepTheFixedLayout) {
   EXPECT_EQ(c.csv_layout.accel_scale, 1.0);
   EXPECT_EQ(c.csv_layout.gyro_scale, 1.0);
   EXPECT_EQ(c.csv_layout.mag_scale, 1e-6);
+  EXPECT_EQ(c.csv_layout.pressure_unit, CsvImportOptions::PressureUnit::kHectopascal);
+  c.csv_columns = "t,ax,ay,az,p";
+  c.csv_pressure_unit = "kPa";
+  ASSERT_TRUE(validateConfig(c, e)) << e;
+  EXPECT_EQ(c.csv_layout.fields, (std::vector<int>{0, 1, 2, 3, 10}));
+  EXPECT_EQ(c.csv_layout.pressure_unit, CsvImportOptions::PressureUnit::kKilopascal);
   c.protocol = "pdr";  // binary protocols get the datagram bytes unchanged
   ASSERT_TRUE(validateConfig(c, e)) << e;
   EXPECT_FALSE(c.port_spec.datagram_line_end);
@@ -87,7 +93,9 @@ TEST(DriverConfig, CsvErrorsNameParameterValueAndAllowed) {
   } cases[] = {
       {&DriverConfig::csv_columns, "t,acc_x,ay,az",
        "parameter ~csv_columns = 't,acc_x,ay,az': 'acc_x' is not a column name (t, ax ay az, gx "
-       "gy gz, mx my mz, - to skip)"},
+       "gy gz, mx my mz, p, - to skip)"},
+      {&DriverConfig::csv_columns, "t,ax,ay,az,p,p",
+       "parameter ~csv_columns = 't,ax,ay,az,p,p': p is given twice"},
       {&DriverConfig::csv_columns, "t,ax,ay,az,gx,gy",
        "parameter ~csv_columns = 't,ax,ay,az,gx,gy': the triad gx gy gz is incomplete (all three "
        "or none)"},
@@ -105,6 +113,8 @@ TEST(DriverConfig, CsvErrorsNameParameterValueAndAllowed) {
        "parameter ~csv_gyro_unit = 'dps': unknown (allowed: degs, rads)"},
       {&DriverConfig::csv_mag_unit, "mT",
        "parameter ~csv_mag_unit = 'mT': unknown (allowed: T, gauss, uT)"},
+      {&DriverConfig::csv_pressure_unit, "psi",
+       "parameter ~csv_pressure_unit = 'psi': unknown (allowed: Pa, hPa, kPa, mbar)"},
   };
   for (const auto& k : cases) {
     DriverConfig c = valid();

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
+#include <sensor_msgs/FluidPressure.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/MagneticField.h>
 #include <std_msgs/String.h>
@@ -11,7 +12,11 @@
 
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <string>
+#include <vector>
+
+#include "pdr_driver/witmotion.h"
 
 namespace {
 
@@ -190,4 +195,115 @@ TEST(PdrImport, RealIpolTrial) {
   std::printf("[ FIGURE ] pdr_import xsens 2-1_lb: %zu imu messages; %s", n, r.output.c_str());
   bag.close();
   std::remove(out.c_str());
+}
+
+namespace {
+
+// The bag's imu/pressure messages, and the stamps of its imu/data_raw.
+struct PressureBag {
+  std::vector<sensor_msgs::FluidPressure> pressure;
+  std::vector<ros::Time> imu_stamps;
+  std::string info;
+};
+
+PressureBag readPressureBag(const std::string& path) {
+  PressureBag b;
+  rosbag::Bag bag(path, rosbag::bagmode::Read);
+  for (const auto& m : rosbag::View(bag)) {
+    if (auto p = m.instantiate<sensor_msgs::FluidPressure>()) {
+      EXPECT_EQ(m.getTopic(), "imu/pressure");
+      EXPECT_EQ(m.getTime(), p->header.stamp);
+      b.pressure.push_back(*p);
+    } else if (auto imu = m.instantiate<sensor_msgs::Imu>()) {
+      b.imu_stamps.push_back(imu->header.stamp);
+    } else if (auto s = m.instantiate<std_msgs::String>()) {
+      b.info = s->data;
+    }
+  }
+  return b;
+}
+
+}  // namespace
+
+// A phone export with the barometer in a file of its own (hPa): imu/pressure at the barometer's
+// stamps, in Pa, with the IMU's frame_id; the count in import/info and on stdout.
+TEST(PdrImport, CsvPressureFileToImuPressure) {
+  const std::string acc = tempPath(".csv"), baro = tempPath(".csv"), out = tempPath(".bag");
+  {
+    std::ofstream a(acc), p(baro);
+    a << "Time (s),ax,ay,az\n";
+    for (int k = 0; k < 50; ++k) a << 10.0 + 0.02 * k << ",0,0,9.8\n";
+    p << "Time (s),Pressure (hPa)\n10.013,1001.5\n10.513,1001.25\n11.013,1001\n";
+  }
+  const ToolRun r =
+      run("--format csv --frame-id phone --column 't=Time (s)' "
+          "--column 'p=Pressure (hPa)' --pressure-file " +
+          baro + " " + acc + " " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("pressures=3"), std::string::npos) << r.output;
+  const PressureBag b = readPressureBag(out);
+  EXPECT_EQ(b.imu_stamps.size(), 50u);
+  ASSERT_EQ(b.pressure.size(), 3u);
+  const double t[] = {10.013, 10.513, 11.013}, pa[] = {100150.0, 100125.0, 100100.0};
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(b.pressure[k].header.stamp.toSec(), t[k], 1e-6) << k;
+    EXPECT_NEAR(b.pressure[k].fluid_pressure, pa[k], 1e-9) << k;
+    EXPECT_EQ(b.pressure[k].header.frame_id, "phone");
+    EXPECT_EQ(b.pressure[k].variance, 0.0);  // unknown
+  }
+  EXPECT_NE(b.info.find("pressures=3"), std::string::npos) << b.info;
+  EXPECT_NE(b.info.find("3 pressure readings"), std::string::npos) << b.info;
+  // The same barometer read as Pa: an error naming the file, the line and the option; no bag.
+  std::remove(out.c_str());
+  const ToolRun bad =
+      run("--format csv --column 't=Time (s)' --column 'p=Pressure (hPa)' "
+          "--pressure-unit Pa --pressure-file " +
+          baro + " " + acc + " " + out);
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.output.find(baro + ":2: p = 1001.5 read as Pa is 10.015 hPa"), std::string::npos)
+      << bad.output;
+  EXPECT_NE(bad.output.find("--pressure-unit"), std::string::npos) << bad.output;
+  EXPECT_FALSE(std::ifstream(out).good());
+  const ToolRun unit = run("--format csv --pressure-unit atm " + acc + " " + out);
+  EXPECT_EQ(unit.status, 2);
+  EXPECT_NE(unit.output.find("--pressure-unit 'atm' unknown (Pa, hPa, kPa, mbar)"),
+            std::string::npos)
+      << unit.output;
+  const ToolRun wrong_format =
+      run("--format xsens --pressure-file " + baro + " " + acc + " " + out);
+  EXPECT_EQ(wrong_format.status, 2);
+  EXPECT_NE(wrong_format.output.find("--pressure-file applies to --format csv"), std::string::npos)
+      << wrong_format.output;
+  for (const std::string& f : {acc, baro, out}) std::remove(f.c_str());
+}
+
+// A WitMotion log with 0x56 frames: imu/pressure stamped as the imu/data_raw sample of its
+// period (as imu_driver stamps it live).
+TEST(PdrImport, WitmotionLogPressureStampedAsItsPeriod) {
+  const std::string in = tempPath(".bin"), out = tempPath(".bag");
+  {
+    std::ofstream f(in, std::ios::binary);
+    for (int i = 0; i < 20; ++i) {
+      pdr_driver::ImuSample s;
+      s.accel = {0, 0, 9.80665};
+      s.has_gyro = true;
+      const auto b = pdr_driver::encodeWitmotionSample(s, pdr_driver::WitmotionRanges{});
+      f.write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
+      const auto p = pdr_driver::encodeWitmotionPressure(99000 + 10 * i, 0);
+      f.write(reinterpret_cast<const char*>(p.data()), static_cast<std::streamsize>(p.size()));
+    }
+  }
+  const ToolRun r = run("--format witmotion-log --rate 50 " + in + " " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("pressures=20"), std::string::npos) << r.output;
+  const PressureBag b = readPressureBag(out);
+  ASSERT_EQ(b.imu_stamps.size(), 20u);
+  ASSERT_EQ(b.pressure.size(), 20u);
+  for (int i = 0; i < 20; ++i) {
+    EXPECT_EQ(b.pressure[i].header.stamp, b.imu_stamps[i]) << i;
+    EXPECT_NEAR(b.pressure[i].header.stamp.toSec(), 1.0 + i / 50.0, 1e-9) << i;  // offset 1 s
+    EXPECT_EQ(b.pressure[i].fluid_pressure, 99000.0 + 10 * i) << i;
+    EXPECT_EQ(b.pressure[i].header.frame_id, "imu_link");
+  }
+  for (const std::string& f : {in, out}) std::remove(f.c_str());
 }

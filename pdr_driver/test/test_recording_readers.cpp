@@ -670,3 +670,257 @@ TEST(ReadByteLog, WitmotionLogNeedsARateWithoutTimeFrames) {
   EXPECT_TRUE(r.samples[9].has_mag);
   EXPECT_NEAR(r.samples[9].mag.z(), -40e-6, 1e-7);
 }
+
+namespace {
+
+bool hasNote(const ReadResult& r, const std::string& text) {
+  return std::any_of(r.notes.begin(), r.notes.end(),
+                     [&](const std::string& n) { return n.find(text) != std::string::npos; });
+}
+
+}  // namespace
+
+// A p column in the main file: readings at their rows' t, in each unit (the same pressures
+// written in Pa, hPa, kPa and mbar read back as the same pascals); empty p fields are rows
+// without a reading, counted.
+TEST(ReadImuCsv, PressureColumnAtItsRowsInEachUnit) {
+  const double pa[] = {100050.0, 100037.5};  // rows 1 and 4; rows 2 and 3 without a reading
+  for (const auto& [unit, per_unit] : std::vector<std::pair<std::string, double>>{
+           {"Pa", 1.0}, {"hPa", 100.0}, {"kPa", 1000.0}, {"mbar", 100.0}}) {
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "t,ax,ay,az,p\n0.00,0,0,9.8,%.6f\n0.01,0,0,9.8,\n0.02,0,0,9.8,\n"
+                  "0.03,0,0,9.8,%.6f\n",
+                  pa[0] / per_unit, pa[1] / per_unit);
+    TempFile f(text);
+    CsvImportOptions o;
+    std::string error;
+    ASSERT_TRUE(applyCsvOption("--pressure-unit", unit, o, &error));
+    ASSERT_TRUE(error.empty()) << error;
+    const ReadResult r = readImuCsv(f.path(), o);
+    ASSERT_TRUE(r.ok) << unit << ": " << r.error;
+    EXPECT_EQ(r.samples.size(), 4u);
+    ASSERT_EQ(r.pressures.size(), 2u) << unit;
+    EXPECT_DOUBLE_EQ(r.pressures[0].t, 0.0);
+    EXPECT_DOUBLE_EQ(r.pressures[1].t, 0.03);
+    EXPECT_NEAR(r.pressures[0].pressure, pa[0], 1e-6) << unit;
+    EXPECT_NEAR(r.pressures[1].pressure, pa[1], 1e-6) << unit;
+    EXPECT_TRUE(hasNote(r, "2 pressure readings (p, from " + f.path() + ")"));
+    EXPECT_TRUE(hasNote(r, "2 rows with an empty p (no reading)"));
+  }
+  // The default is hPa (Android's unit); a file without p has none.
+  TempFile hpa("t,ax,ay,az,p\n0,0,0,9.8,1013.25\n");
+  const ReadResult d = readImuCsv(hpa.path());
+  ASSERT_TRUE(d.ok) << d.error;
+  ASSERT_EQ(d.pressures.size(), 1u);
+  EXPECT_DOUBLE_EQ(d.pressures[0].pressure, 101325.0);
+  TempFile none("t,ax,ay,az\n0,0,0,9.8\n");
+  const ReadResult n = readImuCsv(none.path());
+  ASSERT_TRUE(n.ok) << n.error;
+  EXPECT_TRUE(n.pressures.empty());
+  EXPECT_FALSE(hasNote(n, "pressure"));
+}
+
+// A reading that is not a barometer's in the unit given (a wrong unit) is an error naming the
+// file, the line, the option and the unit that would fit; a bad unit name lists the known ones.
+TEST(ReadImuCsv, ImplausiblePressureNamesFileLineAndUnitOption) {
+  struct Case {
+    const char* unit;
+    const char* value;
+    std::string expect;
+  } cases[] = {
+      {"hPa", "101325",
+       "p = 101325 read as hPa is 101325 hPa, not a barometer's reading (300-1100 hPa); set "
+       "--pressure-unit (hPa now): Pa would read it as 1013.25 hPa"},
+      {"Pa", "1013.25",
+       "p = 1013.25 read as Pa is 10.1325 hPa, not a barometer's reading (300-1100 hPa); set "
+       "--pressure-unit (Pa now): hPa would read it as 1013.25 hPa"},
+      {"mbar", "101.325",
+       "p = 101.325 read as mbar is 101.325 hPa, not a barometer's reading (300-1100 hPa); set "
+       "--pressure-unit (mbar now): kPa would read it as 1013.25 hPa"},
+      {"hPa", "0",
+       "p = 0 read as hPa is 0 hPa, not a barometer's reading (300-1100 hPa); set "
+       "--pressure-unit (hPa now)"},
+  };
+  for (const Case& c : cases) {
+    TempFile f(std::string("t,ax,ay,az,p\n0,0,0,9.8,\n0.01,0,0,9.8,") + c.value + "\n");
+    CsvImportOptions o;
+    std::string error;
+    applyCsvOption("--pressure-unit", c.unit, o, &error);
+    ASSERT_TRUE(error.empty()) << error;
+    const ReadResult r = readImuCsv(f.path(), o);
+    EXPECT_FALSE(r.ok);
+    EXPECT_EQ(r.error, f.path() + ":3: " + c.expect);
+  }
+  TempFile word("t,ax,ay,az,p\n0,0,0,9.8,n/a\n");
+  EXPECT_EQ(readImuCsv(word.path()).error,
+            word.path() + ":2: column p: 'n/a' is not a finite number");
+  CsvImportOptions o;
+  std::string error;
+  for (const char* flag : {"--pressure-unit", "--pressure-file"})
+    EXPECT_TRUE(isCsvOption(flag)) << flag;
+  EXPECT_TRUE(applyCsvOption("--pressure-unit", "psi", o, &error));
+  EXPECT_EQ(error, "--pressure-unit 'psi' unknown (Pa, hPa, kPa, mbar)");
+  EXPECT_TRUE(applyCsvOption("--pressure-file", "", o, &error));
+  EXPECT_EQ(error, "--pressure-file needs a file name");
+  EXPECT_TRUE(applyCsvOption("--column", "p=Pressure (hPa)", o, &error));
+  EXPECT_TRUE(error.empty()) << error;
+  EXPECT_EQ(o.columns["p"], "Pressure (hPa)");
+}
+
+// phyphox's exports, one file per experiment: "Acceleration with g" (Time (s), Acceleration
+// x/y/z (m/s^2), Absolute acceleration (m/s^2)) and "Pressure" (Time (s), Pressure (hPa), the
+// layout of phyphox's pressure.phyphox export set), written here from that layout. They import
+// with --column and --pressure-file alone; the barometer keeps its own stamps (5 Hz, not on the
+// accelerometer's 100 Hz grid).
+TEST(ReadImuCsv, PhyphoxPressureExportImportsWithColumnOptionsOnly) {
+  std::string acc =
+      "\"Time (s)\",\"Acceleration x (m/s^2)\",\"Acceleration y (m/s^2)\",\"Acceleration z "
+      "(m/s^2)\",\"Absolute acceleration (m/s^2)\"\n";
+  std::string baro = "\"Time (s)\",\"Pressure (hPa)\"\n";
+  char row[160];
+  for (int k = 0; k < 200; ++k) {
+    std::snprintf(row, sizeof row, "%.9E,%.9E,%.9E,%.9E,%.9E\n", 0.004 + 0.01 * k, 0.1, 0.2, 9.8,
+                  9.80255);
+    acc += row;
+  }
+  std::vector<double> t_baro, hpa;
+  for (int k = 0; k < 10; ++k) {
+    t_baro.push_back(0.0173 + 0.2 * k);
+    hpa.push_back(1009.8125 - 0.0125 * k);  // climbing: about 1 dm a reading
+    std::snprintf(row, sizeof row, "%.9E,%.9E\n", t_baro.back(), hpa.back());
+    baro += row;
+  }
+  TempFile fa(acc), fp(baro);
+  CsvImportOptions o;
+  std::string error;
+  for (const std::string& c :
+       {"t=Time (s)", "ax=Acceleration x (m/s^2)", "ay=Acceleration y (m/s^2)",
+        "az=Acceleration z (m/s^2)", "p=Pressure (hPa)"}) {
+    ASSERT_TRUE(applyCsvOption("--column", c, o, &error));
+    ASSERT_TRUE(error.empty()) << error;
+  }
+  ASSERT_TRUE(applyCsvOption("--pressure-file", fp.path(), o, &error));
+  const ReadResult r = readImuCsv(fa.path(), o);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.samples.size(), 200u);
+  ASSERT_EQ(r.pressures.size(), 10u);
+  for (std::size_t k = 0; k < r.pressures.size(); ++k) {
+    EXPECT_NEAR(r.pressures[k].t, t_baro[k], 1e-12) << k;
+    EXPECT_NEAR(r.pressures[k].pressure, hpa[k] * 100.0, 1e-6) << k;
+  }
+  EXPECT_TRUE(hasNote(r, "10 pressure readings (p, from " + fp.path() + ")"));
+  EXPECT_TRUE(hasNote(r, "column 'Absolute acceleration (m/s^2)' ignored"));
+  // The accelerometer's samples are untouched by the barometer.
+  EXPECT_NEAR(r.samples[7].t, 0.074, 1e-12);
+  EXPECT_NEAR(r.samples[7].accel.z(), 9.8, 1e-12);
+}
+
+// Sensor Logger's Barometer.csv (time [ns, Unix], seconds_elapsed, relativeAltitude, pressure
+// [hPa]) beside its Accelerometer.csv (time, seconds_elapsed, z, y, x), written here from that
+// layout.
+TEST(ReadImuCsv, SensorLoggerBarometerFile) {
+  TempFile fa(
+      "time,seconds_elapsed,z,y,x\n"
+      "1732998717100000000,0.27,9.81,0.1,0.2\n"
+      "1732998717110000000,0.28,9.79,0.1,0.2\n"
+      "1732998717120000000,0.29,9.80,0.1,0.2\n");
+  TempFile fp(
+      "time,seconds_elapsed,relativeAltitude,pressure\n"
+      "1732998717131310600,0.302310546875,0,1007.3588256835938\n"
+      "1732998717171307800,0.342307861328125,0.0158538818359375,1007.3571166992188\n");
+  CsvImportOptions o;
+  std::string error;
+  for (const auto& [flag, value] :
+       std::vector<std::pair<std::string, std::string>>{{"--time-unit", "ns"},
+                                                        {"--column", "t=time"},
+                                                        {"--column", "ax=x"},
+                                                        {"--column", "ay=y"},
+                                                        {"--column", "az=z"},
+                                                        {"--column", "p=pressure"},
+                                                        {"--pressure-file", fp.path()}}) {
+    ASSERT_TRUE(applyCsvOption(flag, value, o, &error));
+    ASSERT_TRUE(error.empty()) << error;
+  }
+  const ReadResult r = readImuCsv(fa.path(), o);
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(r.samples.size(), 3u);
+  EXPECT_DOUBLE_EQ(r.samples[0].accel.x(), 0.2);
+  ASSERT_EQ(r.pressures.size(), 2u);
+  EXPECT_NEAR(r.pressures[0].t, 1732998717.1313106, 1e-6);
+  EXPECT_NEAR(r.pressures[1].t, 1732998717.1713078, 1e-6);
+  EXPECT_NEAR(r.pressures[0].pressure, 100735.88256835938, 1e-6);
+  EXPECT_NEAR(r.pressures[1].pressure, 100735.71166992188, 1e-6);
+  EXPECT_TRUE(hasNote(r, fp.path() + ": column 'relativeAltitude' ignored"));
+}
+
+// A pressure file's errors name that file and its line.
+TEST(ReadImuCsv, PressureFileErrorsNameItsFileAndLine) {
+  TempFile fa("t,ax,ay,az\n0,0,0,9.8\n1,0,0,9.8\n");
+  struct Case {
+    std::string content;
+    std::string expect;  // after the pressure file's path
+  } cases[] = {
+      {"t,pressure\n0,1000\n",
+       ":1: header has no column 'p' (a pressure file needs t, p; other header names are given "
+       "as NAME=HEADER)"},
+      {"t,p\n0.5,1000\n0.4,1000\n", ":3: t = 0.4 does not increase (previous row at 0.500000)"},
+      {"t,p\n0.5,1000\n0.6,\n", ":3: column p: '' is not a finite number"},
+      {"t,p\n0.5,1000\n0.6,100000\n",
+       ":3: p = 100000 read as hPa is 100000 hPa, not a barometer's reading (300-1100 hPa); set "
+       "--pressure-unit (hPa now): Pa would read it as 1000 hPa"},
+      {"t,p\n", ": no readings after the header"},
+      {"\n", ": empty file (a header row t,p is needed)"},
+  };
+  for (const Case& c : cases) {
+    TempFile fp(c.content);
+    CsvImportOptions o;
+    o.pressure_file = fp.path();
+    const ReadResult r = readImuCsv(fa.path(), o);
+    EXPECT_FALSE(r.ok);
+    EXPECT_EQ(r.error, fp.path() + c.expect);
+  }
+  CsvImportOptions missing;
+  missing.pressure_file = "/nonexistent/Pressure.csv";
+  EXPECT_EQ(readImuCsv(fa.path(), missing).error.rfind("/nonexistent/Pressure.csv: cannot open", 0),
+            0u);
+}
+
+// WitMotion 0x56 frames in a byte log: stamped as the sample of their period, as imu_driver
+// stamps them live; one before any sample has no period (counted); a second one in a period
+// replaces the first (counted).
+TEST(ReadByteLog, WitmotionPressureFramesStampedAsTheirPeriodsSample) {
+  const auto head = encodeWitmotionPressure(90000, 0);
+  std::string bytes(head.begin(), head.end());
+  WitmotionEncodeOptions time_frames;
+  time_frames.time_frame = true;
+  for (int i = 0; i < 10; ++i) {
+    ImuSample s;
+    s.t = 3600.0 + 0.02 * i;
+    s.accel = {0, 0, g};
+    s.has_gyro = true;
+    const auto b = encodeWitmotionSample(s, WitmotionRanges{}, time_frames);
+    bytes.append(b.begin(), b.end());
+    const auto p = encodeWitmotionPressure(101325 - 3 * i, 1234);
+    bytes.append(p.begin(), p.end());
+  }
+  const auto again = encodeWitmotionPressure(101000, 0);  // a second one in the last period
+  bytes.append(again.begin(), again.end());
+  TempFile f(bytes);
+  WitmotionParser parser;
+  const ReadResult r = readByteLog(f.path(), parser, 0.0);
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(r.samples.size(), 10u);
+  ASSERT_EQ(r.pressures.size(), 10u);
+  for (std::size_t i = 0; i < 10; ++i) {
+    EXPECT_EQ(r.pressures[i].t, r.samples[i].t) << i;
+    EXPECT_NEAR(r.pressures[i].t, 0.02 * i, 1e-9) << i;
+    if (i < 9) {
+      EXPECT_EQ(r.pressures[i].pressure, 101325.0 - 3 * i) << i;
+    }
+  }
+  EXPECT_EQ(r.pressures[9].pressure, 101000.0);
+  EXPECT_TRUE(hasNote(r, "10 pressure readings (stamped as the sample of their period)"));
+  EXPECT_TRUE(hasNote(r, "1 pressure frames before the first sample not imported"));
+  EXPECT_TRUE(hasNote(r, "1 pressure frames replaced by a newer one in the same period"));
+}

@@ -41,6 +41,7 @@ struct DriverConfig {
   std::string csv_accel_unit = "mps2";                       // mps2 g
   std::string csv_gyro_unit = "rads";                        // rads degs
   std::string csv_mag_unit = "uT";                           // uT T gauss
+  std::string csv_pressure_unit = "hPa";                     // Pa hPa kPa mbar (of a p column)
   PortSpec port_spec;                                        // filled by validate()
   CsvLayout csv_layout;                                      // filled by validate()
 };

@@ -34,9 +34,11 @@ struct MagSample {
   Eigen::Vector3d mag = Eigen::Vector3d::Zero();
 };
 
-// A static pressure reading that arrives in a frame of its own (WitMotion 0x56); the host stamps
-// it with the sample of its period, as it does the magnetometer's.
+// A static pressure reading that arrives in a frame of its own (WitMotion 0x56, the p column of
+// a csv stream); the host stamps it with the sample of its period, as it does the magnetometer's.
+// In a ReadResult (a recording) t is the reading's own time, on the samples' clock.
 struct PressureSample {
+  double t = 0.0;         // [s] recordings only; 0 from a parser (the host stamps it)
   double pressure = 0.0;  // [Pa]
   double altitude = 0.0;  // [m] the module's own altitude estimate, as sent (not used here)
 };

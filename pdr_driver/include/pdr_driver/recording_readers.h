@@ -1,6 +1,7 @@
 // Readers of recorded IMU data (CSV with a header, Xsens MT text exports, Indoor Location
-// Competition phone traces, raw byte logs of the device protocols) into ImuSample lists. ROS-free,
-// so other packages' tools reuse them. Output units: accel [m/s^2], gyro [rad/s], mag [T], t [s].
+// Competition phone traces, raw byte logs of the device protocols) into ImuSample lists, and the
+// barometer's readings at their own times. ROS-free, so other packages' tools reuse them. Output
+// units: accel [m/s^2], gyro [rad/s], mag [T], pressure [Pa], t [s].
 #pragma once
 
 #include <map>
@@ -16,6 +17,10 @@ struct ReadResult {
   bool ok = false;
   std::string error;  // "<file>:<line>: <reason>" when !ok
   std::vector<ImuSample> samples;
+  // Barometer readings [Pa] at their own times t (the samples' clock, strictly increasing), not
+  // put onto the samples' stamps: a barometer runs at 1-50 Hz, and the floor tracker takes each
+  // reading at its time. Their count is in notes.
+  std::vector<PressureSample> pressures;
   bool has_gyro = false;  // false: an accelerometer-only recording
   bool has_mag = false;
   std::size_t lines = 0;            // lines read, header included
@@ -32,13 +37,17 @@ struct CsvImportOptions {
   enum class AccelUnit { kMps2, kG };
   enum class GyroUnit { kRadPerSec, kDegPerSec };
   enum class MagUnit { kMicroTesla, kTesla, kGauss };
+  enum class PressureUnit { kPascal, kHectopascal, kKilopascal, kMillibar };
   TimeUnit time = TimeUnit::kSeconds;
   AccelUnit accel = AccelUnit::kMps2;
   GyroUnit gyro = GyroUnit::kRadPerSec;
   MagUnit mag = MagUnit::kMicroTesla;
+  // hPa by default, as the magnetometer's uT: Android's units (SensorEvent TYPE_PRESSURE), which
+  // phone apps export. A reading outside 300-1100 hPa in this unit is an error (a wrong unit).
+  PressureUnit pressure = PressureUnit::kHectopascal;
   // The file's own header name of a column, for files whose header does not say t, ax, ...
   // (a phone app's export: {"ax", "Acceleration x (m/s^2)"}); matched without regard to case.
-  // Keys: t, ax ay az, gx gy gz, mx my mz.
+  // Keys: t, ax ay az, gx gy gz, mx my mz, p.
   std::map<std::string, std::string> columns;
   // Exports with one file per sensor (most phone apps): the gyro and the magnetometer in files of
   // their own (t and gx gy gz / mx my mz, the same names, mapping and units), put onto the
@@ -46,12 +55,15 @@ struct CsvImportOptions {
   // them (outside the gyro file's span, or in one of its gaps) are dropped; without a
   // magnetometer around them they have none. Both are counted in notes.
   std::string gyro_file, mag_file;
+  // The barometer in a file of its own (t and p, the same names, mapping and units), kept at its
+  // own stamps (ReadResult::pressures); the main file's p column is then not read.
+  std::string pressure_file;
 };
 
 // The command-line options of a CSV import, one place for pdr_import and pdr_offline:
-// --time-unit s|ms|us|ns, --accel-unit mps2|g, --gyro-unit rads|degs, --mag-unit uT|T|gauss and
-// --column NAME=HEADER (repeatable; NAME one of t, ax ay az, gx gy gz, mx my mz), --gyro-file F,
-// --mag-file F. False when
+// --time-unit s|ms|us|ns, --accel-unit mps2|g, --gyro-unit rads|degs, --mag-unit uT|T|gauss,
+// --pressure-unit Pa|hPa|kPa|mbar and --column NAME=HEADER (repeatable; NAME one of t, ax ay az,
+// gx gy gz, mx my mz, p), --gyro-file F, --mag-file F, --pressure-file F. False when
 // `flag` is none of them; a bad value sets *error (naming the flag and the value).
 bool applyCsvOption(const std::string& flag, const std::string& value, CsvImportOptions& options,
                     std::string* error);
@@ -64,9 +76,11 @@ extern const char* const kCsvOptionsHelp;
 
 // CSV with a header row naming the columns: t (strictly increasing; seconds unless
 // options.time says otherwise), ax ay az, optional gx gy gz (all three or none), optional
-// mx my mz, under these names or those of options.columns. Separator: comma (fields may be
-// quoted, "" inside quotes is a quote), or tabs/spaces when the header has no comma. Unknown
-// columns are ignored and listed in notes.
+// mx my mz, optional p (pressure, to ReadResult::pressures at the row's t; an empty p field is a
+// row without a reading, counted in notes), under these names or those of options.columns.
+// Separator: comma (fields may be quoted, "" inside quotes is a quote), or tabs/spaces when the
+// header has no comma. Unknown columns are ignored and listed in notes. A pressure outside
+// 300-1100 hPa is an error naming the file, the line and --pressure-unit.
 ReadResult readImuCsv(const std::string& path, const CsvImportOptions& options = {});
 
 struct XsensImportOptions {
@@ -104,12 +118,18 @@ struct IndoorLocationOptions {
 // floor and phone of the header. A line that runs into the next one (a missing newline, a known
 // defect of the competition's training files) is split where the next record's 13-digit time
 // and TYPE_ begin, and counted in notes. A sample earlier than the one before it, or a field
-// that is not a number, is an error naming the line.
+// that is not a number, is an error naming the line. The format has no barometer: the
+// competition's description of the trace files lists ten kinds (accelerometer, gyroscope,
+// magnetic field, rotation vector, their three uncalibrated streams, Wi-Fi, beacon, waypoint)
+// and no TYPE_PRESSURE, so ReadResult::pressures stays empty.
 ReadResult readIndoorLocationTrace(const std::string& path, std::vector<Waypoint>* waypoints,
                                    const IndoorLocationOptions& options = {});
 
 // Raw byte log of a device stream, decoded by `parser`. Samples with a device time keep it
 // (relative to the first sample); others are placed at index / rate (rate > 0 required then).
+// Pressure frames (WitMotion 0x56) go to ReadResult::pressures stamped with the sample of their
+// period (the one before them), as imu_driver stamps them live; those before the first sample
+// have no period and are counted in notes.
 ReadResult readByteLog(const std::string& path, StreamParser& parser, double rate);
 
 }  // namespace pdr_driver

@@ -31,17 +31,18 @@ bool magTrails(const std::vector<int>& f) {
 
 bool parseCsvColumns(const std::string& list, CsvLayout& layout, std::string& error) {
   std::vector<int> fields;
-  int count[10] = {};
+  int count[kCsvFieldCount] = {};
   std::size_t start = 0;
   while (true) {
     const auto comma = list.find(',', start);
     const std::string name = trimmed(list.substr(start, comma - start));
     int index = -1;
     if (name != "-") {
-      for (int k = 0; k < 10; ++k)
+      for (int k = 0; k < kCsvFieldCount; ++k)
         if (name == kCsvFieldNames[k]) index = k;
       if (index < 0) {
-        error = "'" + name + "' is not a column name (t, ax ay az, gx gy gz, mx my mz, - to skip)";
+        error =
+            "'" + name + "' is not a column name (t, ax ay az, gx gy gz, mx my mz, p, - to skip)";
         return false;
       }
       if (++count[index] > 1) {
@@ -69,8 +70,8 @@ bool parseCsvColumns(const std::string& list, CsvLayout& layout, std::string& er
   return true;
 }
 
-bool parseCsvSampleLine(const std::string& line, ImuSample& s, std::string& error,
-                        const CsvLayout& layout) {
+bool parseCsvLine(const std::string& line, CsvLine& values, std::string& error,
+                  const CsvLayout& layout) {
   std::vector<std::string> text;
   std::size_t start = 0;
   while (true) {
@@ -86,12 +87,13 @@ bool parseCsvSampleLine(const std::string& line, ImuSample& s, std::string& erro
             std::to_string(full) + " fields, got " + std::to_string(text.size());
     return false;
   }
-  double v[10] = {};
-  bool has[10] = {};
+  double v[kCsvFieldCount] = {};
+  bool has[kCsvFieldCount] = {};
   for (std::size_t i = 0; i < text.size(); ++i) {
     const int k = layout.fields[i];
     if (k < 0) continue;
     const std::string f = trimmed(text[i]);
+    if (k == kCsvPressureField && f.empty()) continue;  // no barometer reading on this line
     char* end = nullptr;
     errno = 0;
     v[k] = std::strtod(f.c_str(), &end);
@@ -101,8 +103,18 @@ bool parseCsvSampleLine(const std::string& line, ImuSample& s, std::string& erro
       return false;
     }
     has[k] = true;
+    if (k == kCsvPressureField) {
+      const std::string why = implausiblePressure(v[k], layout.pressure_unit, "~csv_pressure_unit");
+      if (!why.empty()) {
+        error = "field " + std::to_string(i + 1) + " (p): " + why;
+        return false;
+      }
+    }
   }
-  s = ImuSample();
+  values = CsvLine();
+  values.has_pressure = has[kCsvPressureField];
+  values.pressure = v[kCsvPressureField] * toPascal(layout.pressure_unit);
+  ImuSample& s = values.sample;
   s.has_device_time = has[0];
   s.t = v[0] / layout.time_units_per_second;
   s.accel = Eigen::Vector3d(v[1], v[2], v[3]) * layout.accel_scale;
@@ -114,6 +126,14 @@ bool parseCsvSampleLine(const std::string& line, ImuSample& s, std::string& erro
     error = "a value overflows in SI units";
     return false;
   }
+  return true;
+}
+
+bool parseCsvSampleLine(const std::string& line, ImuSample& sample, std::string& error,
+                        const CsvLayout& layout) {
+  CsvLine values;
+  if (!parseCsvLine(line, values, error, layout)) return false;
+  sample = values.sample;
   return true;
 }
 
@@ -168,9 +188,10 @@ void CsvStreamParser::finishLine(std::vector<Message>& out) {
     ++counters_.unknown_frames;
     return;
   }
-  ImuSample s;
+  CsvLine values;
+  const ImuSample& s = values.sample;
   std::string error;
-  if (!parseCsvSampleLine(line, s, error, layout_)) {
+  if (!parseCsvLine(line, values, error, layout_)) {
     ++counters_.checksum_errors;
     last_error_ = error;
     return;
@@ -186,6 +207,11 @@ void CsvStreamParser::finishLine(std::vector<Message>& out) {
   ++counters_.frames;
   ++counters_.samples;
   out.emplace_back(s);
+  if (values.has_pressure) {
+    PressureSample p;
+    p.pressure = values.pressure;
+    out.emplace_back(p);
+  }
 }
 
 }  // namespace pdr_driver

@@ -65,12 +65,15 @@ bool validateCsv(DriverConfig& c, std::string& error) {
   if (!unit("csv_time_unit", c.csv_time_unit, parseTimeUnit(c.csv_time_unit, u.time, &why)) ||
       !unit("csv_accel_unit", c.csv_accel_unit, parseAccelUnit(c.csv_accel_unit, u.accel, &why)) ||
       !unit("csv_gyro_unit", c.csv_gyro_unit, parseGyroUnit(c.csv_gyro_unit, u.gyro, &why)) ||
-      !unit("csv_mag_unit", c.csv_mag_unit, parseMagUnit(c.csv_mag_unit, u.mag, &why)))
+      !unit("csv_mag_unit", c.csv_mag_unit, parseMagUnit(c.csv_mag_unit, u.mag, &why)) ||
+      !unit("csv_pressure_unit", c.csv_pressure_unit,
+            parsePressureUnit(c.csv_pressure_unit, u.pressure, &why)))
     return false;
   layout.time_units_per_second = unitsPerSecond(u.time);
   layout.accel_scale = toMetresPerSecond2(u.accel);
   layout.gyro_scale = toRadiansPerSecond(u.gyro);
   layout.mag_scale = toTesla(u.mag);
+  layout.pressure_unit = u.pressure;
   c.csv_layout = layout;
   return true;
 }

@@ -45,6 +45,7 @@ DriverConfig readDriverConfig(const ros::NodeHandle& pnh) {
   c.csv_accel_unit = param(pnh, "csv_accel_unit", c.csv_accel_unit);
   c.csv_gyro_unit = param(pnh, "csv_gyro_unit", c.csv_gyro_unit);
   c.csv_mag_unit = param(pnh, "csv_mag_unit", c.csv_mag_unit);
+  c.csv_pressure_unit = param(pnh, "csv_pressure_unit", c.csv_pressure_unit);
   return c;
 }
 

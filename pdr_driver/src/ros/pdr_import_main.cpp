@@ -1,8 +1,9 @@
 // pdr_import: converts recordings (CSV, Xsens MT text, Indoor Location Competition traces,
 // WitMotion / pdr raw byte logs) to a bag with imu/data_raw (sensor_msgs/Imu), imu/mag
-// (sensor_msgs/MagneticField) and import/info (std_msgs/String describing the import, e.g.
-// accel_only=true).
+// (sensor_msgs/MagneticField), imu/pressure (sensor_msgs/FluidPressure, at the barometer's own
+// stamps) and import/info (std_msgs/String describing the import, e.g. accel_only=true).
 #include <rosbag/bag.h>
+#include <sensor_msgs/FluidPressure.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/MagneticField.h>
 #include <std_msgs/String.h>
@@ -25,8 +26,8 @@ namespace {
 const char* kUsage =
     "usage: pdr_import --format csv|xsens|indoor-location|witmotion-log|pdr-log INPUT OUTPUT.bag\n"
     "       [options]\n"
-    "  csv:            header row naming t, ax ay az, optional gx gy gz, mx my mz (or other\n"
-    "                  names, given with --column); fields may be quoted\n"
+    "  csv:            header row naming t, ax ay az, optional gx gy gz, mx my mz, p (or\n"
+    "                  other names, given with --column); fields may be quoted\n"
     "%s"
     "  xsens:          Xsens MT text export (PacketCounter, Acc_*, Gyr_*, Mag_*)\n"
     "    --xsens-mag-field-ut F     local field strength [uT] to scale the normalised Mag_*;\n"
@@ -35,7 +36,7 @@ const char* kUsage =
     "                  TYPE_ACCELEROMETER, TYPE_GYROSCOPE, TYPE_MAGNETIC_FIELD, TYPE_WAYPOINT)\n"
     "    --uncalibrated             the TYPE_*_UNCALIBRATED streams instead\n"
     "    --waypoints-out FILE.csv   write the surveyed waypoints (t,x,y; map frame, metres)\n"
-    "  witmotion-log:  raw bytes of a WitMotion stream\n"
+    "  witmotion-log:  raw bytes of a WitMotion stream (0x56 frames: imu/pressure)\n"
     "    --rate HZ                  sample rate (needed unless the log has 0x50 time frames)\n"
     "    --accel-range-g G --gyro-range-dps D --mag-tesla-per-lsb S  (defaults 16, 2000, 1e-7)\n"
     "  pdr-log:        raw bytes of a pdr-protocol stream (device timestamps)\n"
@@ -148,8 +149,11 @@ int main(int argc, char** argv) {
     return 1;
   }
   const double first = r.samples.front().t + offset;
-  if (first < 1e-9) {
-    std::cerr << "pdr_import: " << input << ": the first sample's time " << first
+  const bool pressure_first = !r.pressures.empty() && r.pressures.front().t < r.samples.front().t;
+  const double earliest = pressure_first ? r.pressures.front().t + offset : first;
+  if (earliest < 1e-9) {
+    std::cerr << "pdr_import: " << (pressure_first ? csv.pressure_file : input) << ": the first "
+              << (pressure_first ? "pressure reading" : "sample") << "'s time " << earliest
               << " s is not a valid ROS time (must be > 0); pass --time-offset\n";
     return 1;
   }
@@ -157,8 +161,9 @@ int main(int argc, char** argv) {
   std::ostringstream info;
   info << "format=" << format << " source=" << input << " samples=" << r.samples.size()
        << " accel_only=" << (r.has_gyro ? "false" : "true")
-       << " has_mag=" << (r.has_mag ? "true" : "false") << " gaps=" << r.gaps
-       << " missing_samples=" << r.missing_samples << " time_offset=" << offset;
+       << " has_mag=" << (r.has_mag ? "true" : "false") << " pressures=" << r.pressures.size()
+       << " gaps=" << r.gaps << " missing_samples=" << r.missing_samples
+       << " time_offset=" << offset;
   if (r.rate > 0) info << " rate=" << r.rate;
   for (const auto& n : r.notes) info << "; " << n;
 
@@ -192,6 +197,14 @@ int main(int argc, char** argv) {
         f.magnetic_field.z = x.mag.z();
         bag.write("imu/mag", stamp, f);
       }
+    }
+    for (const auto& p : r.pressures) {
+      sensor_msgs::FluidPressure m;
+      m.header.stamp = ros::Time(p.t + offset);
+      m.header.frame_id = frame_id;
+      m.fluid_pressure = p.pressure;
+      m.variance = 0.0;  // unknown (the recording does not say)
+      bag.write("imu/pressure", m.header.stamp, m);
     }
     bag.close();
   } catch (const std::exception& e) {

@@ -26,7 +26,26 @@ ReadResult readByteLog(const std::string& path, StreamParser& parser, double rat
   bool first = true;
   double t0 = 0.0;
   std::size_t index = 0;
+  std::size_t pressures_before_first = 0, pressures_replaced = 0;
   for (const auto& m : msgs) {
+    if (const auto* p = std::get_if<PressureSample>(&m)) {
+      // WitMotion 0x56 follows the rate of its period: the stamp of the sample before it, as
+      // imu_driver gives it live.
+      if (r.samples.empty()) {
+        ++pressures_before_first;
+        continue;
+      }
+      PressureSample x = *p;
+      x.t = r.samples.back().t;
+      if (!r.pressures.empty() && r.pressures.back().t == x.t) {
+        // A second one in a period (the sample between them lost): the newer reading is kept.
+        r.pressures.back() = x;
+        ++pressures_replaced;
+      } else {
+        r.pressures.push_back(x);
+      }
+      continue;
+    }
     if (const auto* mag = std::get_if<MagSample>(&m)) {
       // WitMotion: the field of the period whose sample came last.
       if (!r.samples.empty()) {
@@ -65,6 +84,16 @@ ReadResult readByteLog(const std::string& path, StreamParser& parser, double rat
               std::to_string(r.counters.checksum_errors) + " checksum errors)";
     return r;
   }
+  if (!r.pressures.empty())
+    r.notes.push_back(std::to_string(r.pressures.size()) +
+                      " pressure readings (stamped as the sample of their period)");
+  if (pressures_before_first > 0)
+    r.notes.push_back(std::to_string(pressures_before_first) +
+                      " pressure frames before the first sample not imported (no period to "
+                      "stamp them with)");
+  if (pressures_replaced > 0)
+    r.notes.push_back(std::to_string(pressures_replaced) +
+                      " pressure frames replaced by a newer one in the same period");
   if (r.counters.checksum_errors > 0 || r.counters.bytes_skipped > 0)
     r.notes.push_back(std::to_string(r.counters.checksum_errors) + " checksum errors, " +
                       std::to_string(r.counters.bytes_skipped) + " bytes skipped");

@@ -6,102 +6,32 @@
 
 #include "pdr_driver/csv_units.h"
 #include "pdr_driver/recording_readers.h"
-#include "pdr_driver/witmotion.h"
 #include "recordings/text_table.h"
 #include "recordings/triad_merge.h"
 
 namespace pdr_driver {
 using namespace text;
 
-namespace {
-
-// The columns of readImuCsv.
-
-template <typename Unit>
-bool chooseUnit(const std::map<std::string, Unit>& table, const std::string& name, Unit& unit,
-                std::string* allowed) {
-  const auto it = table.find(name);
-  if (it != table.end()) {
-    unit = it->second;
-    return true;
-  }
-  allowed->clear();
-  for (const auto& kv : table) *allowed += (allowed->empty() ? "" : ", ") + kv.first;
-  return false;
-}
-using O = CsvImportOptions;
-}  // namespace
-
-bool parseTimeUnit(const std::string& name, O::TimeUnit& unit, std::string* allowed) {
-  static const std::map<std::string, O::TimeUnit> t = {{"s", O::TimeUnit::kSeconds},
-                                                       {"ms", O::TimeUnit::kMilliseconds},
-                                                       {"us", O::TimeUnit::kMicroseconds},
-                                                       {"ns", O::TimeUnit::kNanoseconds}};
-  return chooseUnit(t, name, unit, allowed);
-}
-
-bool parseAccelUnit(const std::string& name, O::AccelUnit& unit, std::string* allowed) {
-  static const std::map<std::string, O::AccelUnit> t = {{"mps2", O::AccelUnit::kMps2},
-                                                        {"g", O::AccelUnit::kG}};
-  return chooseUnit(t, name, unit, allowed);
-}
-
-bool parseGyroUnit(const std::string& name, O::GyroUnit& unit, std::string* allowed) {
-  static const std::map<std::string, O::GyroUnit> t = {{"rads", O::GyroUnit::kRadPerSec},
-                                                       {"degs", O::GyroUnit::kDegPerSec}};
-  return chooseUnit(t, name, unit, allowed);
-}
-
-bool parseMagUnit(const std::string& name, O::MagUnit& unit, std::string* allowed) {
-  static const std::map<std::string, O::MagUnit> t = {
-      {"uT", O::MagUnit::kMicroTesla}, {"T", O::MagUnit::kTesla}, {"gauss", O::MagUnit::kGauss}};
-  return chooseUnit(t, name, unit, allowed);
-}
-
-// Time units per second; t is divided by it (a correctly rounded division gives the same double
-// as the decimal seconds would: 1574559495401 ms -> 1574559495.401 s).
-double unitsPerSecond(O::TimeUnit unit) {
-  switch (unit) {
-    case O::TimeUnit::kMilliseconds:
-      return 1e3;
-    case O::TimeUnit::kMicroseconds:
-      return 1e6;
-    case O::TimeUnit::kNanoseconds:
-      return 1e9;
-    case O::TimeUnit::kSeconds:
-      break;
-  }
-  return 1.0;
-}
-
-double toMetresPerSecond2(O::AccelUnit unit) {
-  return unit == O::AccelUnit::kG ? kStandardGravity : 1.0;
-}
-
-double toRadiansPerSecond(O::GyroUnit unit) {
-  return unit == O::GyroUnit::kDegPerSec ? M_PI / 180.0 : 1.0;
-}
-
-double toTesla(O::MagUnit unit) {
-  return unit == O::MagUnit::kMicroTesla ? 1e-6 : unit == O::MagUnit::kGauss ? 1e-4 : 1.0;
-}
-
 const char* const kCsvOptionsHelp =
     "    --time-unit s|ms|us|ns     unit of the t column (default s)\n"
     "    --accel-unit mps2|g        (default mps2)\n"
     "    --gyro-unit rads|degs      (default rads)\n"
     "    --mag-unit uT|T|gauss      (default uT)\n"
-    "    --column NAME=HEADER       read column NAME (t, ax ay az, gx gy gz, mx my mz) from the\n"
-    "                               file's column HEADER, e.g. --column 'ax=Acceleration x\n"
+    "    --pressure-unit Pa|hPa|kPa|mbar  of the p column (default hPa, as Android and phone\n"
+    "                               apps give it); a reading outside 300-1100 hPa is an error\n"
+    "    --column NAME=HEADER       read column NAME (t, ax ay az, gx gy gz, mx my mz, p) from\n"
+    "                               the file's column HEADER, e.g. --column 'ax=Acceleration x\n"
     "                               (m/s^2)'; repeat for each (case does not matter)\n"
     "    --gyro-file F, --mag-file F  the gyro / magnetometer in files of their own (t and\n"
     "                               gx gy gz / mx my mz), interpolated onto the accelerometer's\n"
-    "                               stamps (one file per sensor, as phone apps export)\n";
+    "                               stamps (one file per sensor, as phone apps export)\n"
+    "    --pressure-file F          the barometer in a file of its own (t and p), kept at its\n"
+    "                               own stamps (not interpolated)\n";
 
 bool isCsvOption(const std::string& flag) {
   return flag == "--time-unit" || flag == "--accel-unit" || flag == "--gyro-unit" ||
-         flag == "--mag-unit" || flag == "--column" || flag == "--gyro-file" ||
-         flag == "--mag-file";
+         flag == "--mag-unit" || flag == "--pressure-unit" || flag == "--column" ||
+         flag == "--gyro-file" || flag == "--mag-file" || flag == "--pressure-file";
 }
 
 bool applyCsvOption(const std::string& flag, const std::string& value, CsvImportOptions& options,
@@ -116,8 +46,11 @@ bool applyCsvOption(const std::string& flag, const std::string& value, CsvImport
   if (flag == "--accel-unit") return check(parseAccelUnit(value, options.accel, &allowed));
   if (flag == "--gyro-unit") return check(parseGyroUnit(value, options.gyro, &allowed));
   if (flag == "--mag-unit") return check(parseMagUnit(value, options.mag, &allowed));
-  if (flag == "--gyro-file" || flag == "--mag-file") {
-    std::string& file = flag == "--gyro-file" ? options.gyro_file : options.mag_file;
+  if (flag == "--pressure-unit") return check(parsePressureUnit(value, options.pressure, &allowed));
+  if (flag == "--gyro-file" || flag == "--mag-file" || flag == "--pressure-file") {
+    std::string& file = flag == "--gyro-file"  ? options.gyro_file
+                        : flag == "--mag-file" ? options.mag_file
+                                               : options.pressure_file;
     if (value.empty())
       *error = flag + " needs a file name";
     else if (!file.empty())
@@ -135,7 +68,7 @@ bool applyCsvOption(const std::string& flag, const std::string& value, CsvImport
   else if (std::find(std::begin(kCsvFieldNames), std::end(kCsvFieldNames), name) ==
            std::end(kCsvFieldNames))
     *error = "--column '" + value + "': '" + name +
-             "' is not a column name (t, ax ay az, gx gy gz, mx my mz)";
+             "' is not a column name (t, ax ay az, gx gy gz, mx my mz, p)";
   else if (options.columns.count(name))
     *error = "--column '" + value + "': " + name + " is given twice";
   else
@@ -145,61 +78,106 @@ bool applyCsvOption(const std::string& flag, const std::string& value, CsvImport
 
 namespace {
 
-// One CSV table with the columns `own` (of kCsvFieldNames; the file's names through o.columns), of
-// which t and the first triad are required, the other triads read where the file has them.
-ReadResult readCsvTable(const std::string& path, const CsvImportOptions& o,
-                        const std::vector<std::string>& own) {
-  ReadResult r;
-  std::ifstream in(path);
-  r.error = openError(path, in);
-  if (!r.error.empty()) return r;
+// A CSV file opened and its header read: the header's names, and where the columns we read are.
+struct Table {
+  std::ifstream in;
+  std::vector<std::string> header;
+  std::map<std::string, std::size_t> col;  // our column name -> index
+  bool comma = false;
+};
+
+// Opens `path` and reads its header (the first non-empty line), finding the columns `own` (of
+// kCsvFieldNames) under the file's names given in o.columns (a mapped name must be there) or
+// their own. False with r.error set; `layout` names the header wanted in an empty file's error.
+bool openTable(const std::string& path, const CsvImportOptions& o,
+               const std::vector<std::string>& own, const char* layout, Table& t, ReadResult& r) {
+  t.in.open(path);
+  r.error = openError(path, t.in);
+  if (!r.error.empty()) return false;
   std::string line;
-  // Header: the first non-empty line.
-  while (std::getline(in, line)) {
+  while (std::getline(t.in, line)) {
     ++r.lines;
     if (r.lines == 1) line = withoutBom(line);
     if (!trim(line).empty()) break;
     ++r.blank_lines;
   }
   if (trim(line).empty()) {
-    r.error = path + ": empty file (a header row t,ax,ay,az[,gx,gy,gz][,mx,my,mz] is needed)";
-    return r;
+    r.error = path + ": empty file (a header row " + layout + " is needed)";
+    return false;
   }
-  const bool comma = line.find(',') != std::string::npos;
-  const std::vector<std::string> header = split(trim(line), comma);
+  t.comma = line.find(',') != std::string::npos;
+  t.header = split(trim(line), t.comma);
   std::map<std::string, std::size_t> in_file;  // lower-case header name -> index
-  for (std::size_t i = 0; i < header.size(); ++i) {
-    const std::string name = lower(header[i]);
+  for (std::size_t i = 0; i < t.header.size(); ++i) {
+    const std::string name = lower(t.header[i]);
     if (in_file.count(name)) {
-      r.error = where(path, r.lines) + "column '" + header[i] + "' appears twice";
-      return r;
+      r.error = where(path, r.lines) + "column '" + t.header[i] + "' appears twice";
+      return false;
     }
     in_file[name] = i;
   }
-  // Our column name -> index, through the caller's header names where given (a mapped name
-  // must be there).
-  std::map<std::string, std::size_t> col;
   for (const std::string& name : own) {
     const auto mapped = o.columns.find(name);
     const std::string wanted = mapped == o.columns.end() ? name : lower(mapped->second);
     const auto it = in_file.find(wanted);
     if (it != in_file.end()) {
-      col[name] = it->second;
+      t.col[name] = it->second;
     } else if (mapped != o.columns.end()) {
       r.error = where(path, r.lines) + "header has no column '" + mapped->second + "' (given for " +
                 name + ")";
-      return r;
+      return false;
     }
   }
-  // own = t, then triads: "t, ax ay az" needed, "gx gy gz, mx my mz" optional.
+  for (std::size_t i = 0; i < t.header.size(); ++i) {
+    const bool used =
+        std::any_of(t.col.begin(), t.col.end(), [&](const auto& c) { return c.second == i; });
+    if (!used) r.notes.push_back("column '" + t.header[i] + "' ignored");
+  }
+  return true;
+}
+
+// Reads the row's t into `t` (seconds), which must come after `previous` (when there is one).
+bool readTime(DataRows& rows, double kt, const double* previous, double& t) {
+  if (!rows.get("t", t)) return false;
+  t /= kt;
+  if (previous != nullptr && t <= *previous)
+    return rows.fail("t = " + rows.field("t") + " does not increase (previous row at " +
+                     std::to_string(*previous) + ")");
+  return true;
+}
+
+// The row's p as a barometer reading at t: false (r.error set, naming --pressure-unit) when it
+// is not a number or not plausible in the unit.
+bool readPressure(DataRows& rows, const CsvImportOptions& o, double t, ReadResult& r) {
+  double v = 0.0;
+  if (!rows.get("p", v)) return false;
+  const std::string why = implausiblePressure(v, o.pressure, "--pressure-unit");
+  if (!why.empty()) return rows.fail(why);
+  PressureSample p;
+  p.t = t;
+  p.pressure = v * toPascal(o.pressure);
+  r.pressures.push_back(p);
+  return true;
+}
+
+// One CSV table with the columns `own` (of kCsvFieldNames; the file's names through o.columns), of
+// which t and the first triad are required, the other triads and p read where the file has them.
+ReadResult readCsvTable(const std::string& path, const CsvImportOptions& o,
+                        const std::vector<std::string>& own) {
+  ReadResult r;
+  Table table;
+  if (!openTable(path, o, own, "t,ax,ay,az[,gx,gy,gz][,mx,my,mz][,p]", table, r)) return r;
+  const std::map<std::string, std::size_t>& col = table.col;
+  // own = t, then triads, then perhaps p: "t, ax ay az" needed, the rest optional.
   auto triad = [&](std::size_t k) { return own[k] + " " + own[k + 1] + " " + own[k + 2]; };
   const std::string needs = own[0] + ", " + triad(1);
   std::string optional;
-  for (std::size_t k = 4; k + 2 < own.size(); k += 3)
-    optional += (optional.empty() ? "" : ", ") + triad(k);
-  for (std::size_t k = 0; k < 4; ++k) {
-    if (!col.count(own[k])) {
-      r.error = where(path, r.lines) + "header has no column '" + own[k] + "' (needs " + needs +
+  std::size_t k = 4;
+  for (; k + 2 < own.size(); k += 3) optional += (optional.empty() ? "" : ", ") + triad(k);
+  if (k < own.size()) optional += (optional.empty() ? "" : ", ") + own[k];
+  for (std::size_t i = 0; i < 4; ++i) {
+    if (!col.count(own[i])) {
+      r.error = where(path, r.lines) + "header has no column '" + own[i] + "' (needs " + needs +
                 (optional.empty() ? "" : "; optional " + optional) +
                 "; other header names are given as NAME=HEADER)";
       return r;
@@ -219,26 +197,17 @@ ReadResult readCsvTable(const std::string& path, const CsvImportOptions& o,
   if (!group("ax", "ay", "az", has_accel) || !group("gx", "gy", "gz", r.has_gyro) ||
       !group("mx", "my", "mz", r.has_mag))
     return r;
-  for (std::size_t i = 0; i < header.size(); ++i) {
-    const bool used =
-        std::any_of(col.begin(), col.end(), [&](const auto& c) { return c.second == i; });
-    if (!used) r.notes.push_back("column '" + header[i] + "' ignored");
-  }
+  const bool has_pressure = col.count("p") > 0;
   const double kt = unitsPerSecond(o.time);
   const double ka = toMetresPerSecond2(o.accel);
   const double kg = toRadiansPerSecond(o.gyro);
   const double km = toTesla(o.mag);
-  DataRows rows(in, path, header, col, comma, r);
+  std::size_t without_pressure = 0;
+  DataRows rows(table.in, path, table.header, col, table.comma, r);
   while (rows.next()) {
     ImuSample s;
     s.has_device_time = true;
-    if (!rows.get("t", s.t)) return r;
-    s.t /= kt;
-    if (!r.samples.empty() && s.t <= r.samples.back().t) {
-      rows.fail("t = " + rows.field("t") + " does not increase (previous sample at " +
-                std::to_string(r.samples.back().t) + ")");
-      return r;
-    }
+    if (!readTime(rows, kt, r.samples.empty() ? nullptr : &r.samples.back().t, s.t)) return r;
     if (has_accel) {
       if (!rows.getVector("ax", "ay", "az", s.accel)) return r;
       s.accel *= ka;
@@ -253,11 +222,48 @@ ReadResult readCsvTable(const std::string& path, const CsvImportOptions& o,
       s.has_mag = true;
       s.mag *= km;
     }
+    // An empty p: a row between two barometer readings (one file of sensors at their own rates).
+    if (has_pressure && rows.field("p").empty()) {
+      ++without_pressure;
+    } else if (has_pressure && !readPressure(rows, o, s.t, r)) {
+      return r;
+    }
     r.samples.push_back(s);
   }
   if (!r.error.empty()) return r;
   if (r.samples.empty()) {
     r.error = path + ": no samples after the header";
+    return r;
+  }
+  if (without_pressure > 0)
+    r.notes.push_back(std::to_string(without_pressure) + " rows with an empty p (no reading)");
+  r.ok = true;
+  return r;
+}
+
+// A barometer's own file: t and p, both required.
+ReadResult readPressureTable(const std::string& path, const CsvImportOptions& o) {
+  ReadResult r;
+  Table table;
+  if (!openTable(path, o, {"t", "p"}, "t,p", table, r)) return r;
+  for (const char* name : {"t", "p"}) {
+    if (!table.col.count(name)) {
+      r.error = where(path, r.lines) + "header has no column '" + name +
+                "' (a pressure file needs t, p; other header names are given as NAME=HEADER)";
+      return r;
+    }
+  }
+  const double kt = unitsPerSecond(o.time);
+  DataRows rows(table.in, path, table.header, table.col, table.comma, r);
+  while (rows.next()) {
+    double t = 0.0;
+    if (!readTime(rows, kt, r.pressures.empty() ? nullptr : &r.pressures.back().t, t) ||
+        !readPressure(rows, o, t, r))
+      return r;
+  }
+  if (!r.error.empty()) return r;
+  if (r.pressures.empty()) {
+    r.error = path + ": no readings after the header";
     return r;
   }
   r.ok = true;
@@ -270,17 +276,19 @@ ReadResult readImuCsv(const std::string& path, const CsvImportOptions& o) {
   std::vector<std::string> own = {"t", "ax", "ay", "az"};
   if (o.gyro_file.empty()) own.insert(own.end(), {"gx", "gy", "gz"});
   if (o.mag_file.empty()) own.insert(own.end(), {"mx", "my", "mz"});
+  if (o.pressure_file.empty()) own.push_back("p");
   ReadResult r = readCsvTable(path, o, own);
   if (!r.ok) return r;
+  auto fail = [&](const ReadResult& other) {
+    r.ok = false;
+    r.error = other.error;
+    return false;
+  };
   auto merge = [&](const std::string& file, const std::vector<std::string>& columns, bool& has,
                    Eigen::Vector3d ImuSample::*field, bool ImuSample::*present, bool drop) {
     if (file.empty()) return true;
     const ReadResult other = readCsvTable(file, o, columns);
-    if (!other.ok) {
-      r.ok = false;
-      r.error = other.error;
-      return false;
-    }
+    if (!other.ok) return fail(other);
     for (const std::string& note : other.notes) r.notes.push_back(file + ": " + note);
     mergeTriad(r, other, file, field, present, drop);
     has = true;
@@ -296,6 +304,18 @@ ReadResult readImuCsv(const std::string& path, const CsvImportOptions& o) {
     r.error = path + ": no sample inside the time span of " + o.gyro_file;
     return r;
   }
+  if (!o.pressure_file.empty()) {
+    ReadResult p = readPressureTable(o.pressure_file, o);
+    if (!p.ok) {
+      fail(p);
+      return r;
+    }
+    for (const std::string& note : p.notes) r.notes.push_back(o.pressure_file + ": " + note);
+    r.pressures = std::move(p.pressures);
+  }
+  if (!r.pressures.empty())
+    r.notes.push_back(std::to_string(r.pressures.size()) + " pressure readings (p, from " +
+                      (o.pressure_file.empty() ? path : o.pressure_file) + ")");
   if (!r.has_gyro) r.notes.push_back("no gyro columns: accelerometer-only recording");
   return r;
 }
