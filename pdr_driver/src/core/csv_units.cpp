@@ -25,12 +25,21 @@ bool chooseUnit(const std::map<std::string, Unit>& table, const std::string& nam
 }
 using O = CsvImportOptions;
 
-const std::map<std::string, O::PressureUnit>& pressureUnits() {
-  static const std::map<std::string, O::PressureUnit> t = {{"Pa", O::PressureUnit::kPascal},
-                                                           {"hPa", O::PressureUnit::kHectopascal},
-                                                           {"kPa", O::PressureUnit::kKilopascal},
-                                                           {"mbar", O::PressureUnit::kMillibar}};
-  return t;
+// The pressure units: name, unit, pascals per unit.
+struct PressureUnitRow {
+  const char* name;
+  O::PressureUnit unit;
+  double pascal;
+};
+constexpr PressureUnitRow kPressureUnits[] = {{"Pa", O::PressureUnit::kPascal, 1.0},
+                                              {"hPa", O::PressureUnit::kHectopascal, 100.0},
+                                              {"kPa", O::PressureUnit::kKilopascal, 1000.0},
+                                              {"mbar", O::PressureUnit::kMillibar, 100.0}};
+
+const PressureUnitRow& row(O::PressureUnit unit) {
+  for (const PressureUnitRow& r : kPressureUnits)
+    if (r.unit == unit) return r;
+  return kPressureUnits[0];
 }
 
 std::string number(double v) {
@@ -69,7 +78,12 @@ bool parseMagUnit(const std::string& name, O::MagUnit& unit, std::string* allowe
 }
 
 bool parsePressureUnit(const std::string& name, O::PressureUnit& unit, std::string* allowed) {
-  return chooseUnit(pressureUnits(), name, unit, allowed);
+  static const std::map<std::string, O::PressureUnit> t = [] {
+    std::map<std::string, O::PressureUnit> m;
+    for (const PressureUnitRow& r : kPressureUnits) m[r.name] = r.unit;
+    return m;
+  }();
+  return chooseUnit(t, name, unit, allowed);
 }
 
 // Time units per second; t is divided by it (a correctly rounded division gives the same double
@@ -100,32 +114,9 @@ double toTesla(O::MagUnit unit) {
   return unit == O::MagUnit::kMicroTesla ? 1e-6 : unit == O::MagUnit::kGauss ? 1e-4 : 1.0;
 }
 
-double toPascal(O::PressureUnit unit) {
-  switch (unit) {
-    case O::PressureUnit::kHectopascal:
-    case O::PressureUnit::kMillibar:
-      return 100.0;
-    case O::PressureUnit::kKilopascal:
-      return 1000.0;
-    case O::PressureUnit::kPascal:
-      break;
-  }
-  return 1.0;
-}
+double toPascal(O::PressureUnit unit) { return row(unit).pascal; }
 
-const char* pressureUnitName(O::PressureUnit unit) {
-  switch (unit) {
-    case O::PressureUnit::kHectopascal:
-      return "hPa";
-    case O::PressureUnit::kMillibar:
-      return "mbar";
-    case O::PressureUnit::kKilopascal:
-      return "kPa";
-    case O::PressureUnit::kPascal:
-      break;
-  }
-  return "Pa";
-}
+const char* pressureUnitName(O::PressureUnit unit) { return row(unit).name; }
 
 std::string implausiblePressure(double value, O::PressureUnit unit, const std::string& option) {
   const double pa = value * toPascal(unit);
