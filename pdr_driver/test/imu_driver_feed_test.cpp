@@ -665,7 +665,7 @@ TEST_F(DriverFeedTest, Scenario) {
     EXPECT_EQ(matched, expected) << "a line's pressure was not published";
     int malformed = 0;
     for (int i = first; i < n; ++i) malformed += csvLineMalformed(i) ? 1 : 0;
-    EXPECT_EQ(diagCount("checksum errors"), static_cast<uint64_t>(malformed));
+    EXPECT_EQ(r_.diag["checksum errors"], std::to_string(malformed));  // (diagCount would lock)
     EXPECT_EQ(r_.diag["last malformed line"],
               "field 8 (p): p = 1013.25 read as kPa is 10132.5 hPa, not a barometer's reading "
               "(300-1100 hPa); set ~csv_pressure_unit (kPa now): hPa would read it as 1013.25 hPa");

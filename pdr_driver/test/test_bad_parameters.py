@@ -52,6 +52,8 @@ class BadParameters(unittest.TestCase):
                    "parameter ~csv_columns = 't,ax,ay,az,gx,gy': the triad gx gy gz is incomplete")
         self.check(["_port:=udp://:5555", "_protocol:=csv", "_csv_accel_unit:=m/s^2"],
                    "parameter ~csv_accel_unit = 'm/s^2': unknown (allowed: g, mps2)")
+        self.check(["_port:=udp://:5555", "_protocol:=csv", "_csv_pressure_unit:=atm"],
+                   "parameter ~csv_pressure_unit = 'atm': unknown (allowed: Pa, hPa, kPa, mbar)")
 
     def test_timeout(self):
         # params.h's wording, the node's resolved name: "parameter /node/name = v is outside (lo, hi]".

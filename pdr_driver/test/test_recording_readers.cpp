@@ -794,9 +794,8 @@ TEST(ReadImuCsv, PhyphoxPressureExportImportsWithColumnOptionsOnly) {
   TempFile fa(acc), fp(baro);
   CsvImportOptions o;
   std::string error;
-  for (const std::string& c :
-       {"t=Time (s)", "ax=Acceleration x (m/s^2)", "ay=Acceleration y (m/s^2)",
-        "az=Acceleration z (m/s^2)", "p=Pressure (hPa)"}) {
+  for (const char* c : {"t=Time (s)", "ax=Acceleration x (m/s^2)", "ay=Acceleration y (m/s^2)",
+                        "az=Acceleration z (m/s^2)", "p=Pressure (hPa)"}) {
     ASSERT_TRUE(applyCsvOption("--column", c, o, &error));
     ASSERT_TRUE(error.empty()) << error;
   }
