@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
+#include <sensor_msgs/FluidPressure.h>
+#include <sensor_msgs/Imu.h>
 #include <std_msgs/Int32.h>
 #include <sys/wait.h>
 
@@ -178,6 +180,62 @@ TEST(OfflineFloors, BarometerSwitchesToTheUpperFloorWhenTheTruthSays) {
     EXPECT_LT(error(with), error(without)) << "seed " << seed;
     std::filesystem::remove_all(dir);
   }
+}
+
+// The walk as a user's own CSV files (the IMU in one, the barometer at its own stamps in another,
+// in hPa as phone apps write it; every value printed to the last bit) gives what the bag gives:
+// the same poses.csv, floor column included.
+TEST(OfflineFloors, ACsvWithAPressureFileFollowsFloorsAsTheBagDoes) {
+  const std::string dir = tempDir();
+  const std::string bag = simulate(dir, 1);
+  const std::string imu_csv = dir + "/imu.csv", pressure_csv = dir + "/pressure.csv";
+  {
+    rosbag::Bag in(bag, rosbag::bagmode::Read);
+    std::FILE* imu = std::fopen(imu_csv.c_str(), "w");
+    std::FILE* baro = std::fopen(pressure_csv.c_str(), "w");
+    ASSERT_TRUE(imu && baro);
+    std::fprintf(imu, "t,ax,ay,az,gx,gy,gz\n");
+    std::fprintf(baro, "t,p\n");
+    int pressures = 0;
+    for (const rosbag::MessageInstance& m : rosbag::View(in)) {
+      if (const auto s = m.instantiate<sensor_msgs::Imu>(); s && m.getTopic() == "imu/data_raw") {
+        std::fprintf(imu, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", s->header.stamp.toSec(),
+                     s->linear_acceleration.x, s->linear_acceleration.y, s->linear_acceleration.z,
+                     s->angular_velocity.x, s->angular_velocity.y, s->angular_velocity.z);
+      } else if (const auto p = m.instantiate<sensor_msgs::FluidPressure>()) {
+        std::fprintf(baro, "%.17g,%.17g\n", p->header.stamp.toSec(), p->fluid_pressure / 100.0);
+        ++pressures;
+      }
+    }
+    std::fclose(imu);
+    std::fclose(baro);
+    ASSERT_GT(pressures, 1000);
+  }
+  const OfflineRun from_bag = offline(bag, dir + "/bag", "--barometer --seed 1");
+  ASSERT_EQ(from_bag.status, 0) << from_bag.err;
+  const OfflineRun from_csv =
+      offline(imu_csv, dir + "/csv",
+              "--format csv --pressure-file " + pressure_csv + " --barometer --seed 1");
+  ASSERT_EQ(from_csv.status, 0) << from_csv.err;
+  EXPECT_EQ(from_csv.last_floor, 1);
+  EXPECT_GT(from_csv.poses_floor_1, 0);
+  const auto a = csv(dir + "/bag/poses.csv"), b = csv(dir + "/csv/poses.csv");
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_EQ(a[k], b[k]) << "poses.csv row " << k;
+  std::printf(
+      "[ FIGURE ] two_floors seed 1 from CSV files (--pressure-file, hPa): %d poses, %d on "
+      "floor 1, equal to the bag's\n",
+      from_csv.rows, from_csv.poses_floor_1);
+  // A CSV without any pressure is refused, naming the input.
+  std::string err;
+  EXPECT_EQ(run(std::string(PDR_OFFLINE_EXE) + " --input " + imu_csv + " --format csv --out " +
+                    dir + "/o --barometer --map " + kMap + " --floor-bounds 0,4,8",
+                &err),
+            1);
+  EXPECT_NE(err.find(imu_csv + ": no pressure (--barometer needs a p column or --pressure-file)"),
+            std::string::npos)
+      << err;
+  std::filesystem::remove_all(dir);
 }
 
 TEST(OfflineFloors, BadCombinationsAreRefusedNamingTheOptionOrTopic) {

@@ -57,9 +57,10 @@ const char* kUsage =
     "  --map MAP              map_server YAML or OctoMap .bt/.ot: runs the particle filter\n"
     "  --floor N              floor of an OctoMap (default 0)\n"
     "  --floor-bounds Z0,Z1,...   floor heights [m] of an OctoMap (default 0,2)\n"
-    "  --barometer            (bag input, OctoMap --map) floors from the bag's static pressure\n"
-    "                         (sensor_msgs/FluidPressure on --pressure-topic, default\n"
-    "                         imu/pressure), as launch's barometer:=true: floor_tracker's core\n"
+    "  --barometer            (OctoMap --map) floors from the static pressure (a bag's\n"
+    "                         sensor_msgs/FluidPressure on --pressure-topic, default\n"
+    "                         imu/pressure; a CSV's p column or --pressure-file), as launch's\n"
+    "                         barometer:=true: floor_tracker's core\n"
     "                         with its defaults (start floor --floor), and on a change the\n"
     "                         filter goes over to the new floor's slice as particle_filter does;\n"
     "                         poses.csv's floor column and result.bag's floor topic follow\n"
@@ -347,9 +348,9 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
       cli.fail("--barometer needs an OctoMap --map (.bt or .ot) whose --floor-bounds slice it " +
                std::string("into floors") +
                (o.map_path.empty() ? "" : ", not '" + o.map_path + "'"));
-    if (o.format != "bag")
-      cli.fail("--barometer reads the pressure of a bag input (" + o.pressure_topic +
-               "); --format " + o.format + " has none");
+    if (o.format == "indoor-location")
+      cli.fail("--barometer: --format indoor-location traces have no pressure (a bag's " +
+               o.pressure_topic + ", or a CSV's p column or --pressure-file)");
     if (o.smooth) cli.fail("--smooth with --barometer is not supported (one filter per floor)");
   }
 

@@ -17,6 +17,32 @@
 
 namespace pdr_localization {
 namespace offline_tool {
+namespace {
+
+// The pressures (--barometer) of a whole recording, handed out in stamp order among the
+// samples: every pressure stamped at or before a sample goes before it.
+class PressureFeed {
+ public:
+  PressureFeed(std::vector<std::pair<double, double>> pressures,
+               const std::function<void(double, double)>& pressure)
+      : pressures_(std::move(pressures)), pressure_(pressure) {
+    std::stable_sort(pressures_.begin(), pressures_.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+  }
+  void upTo(double t) {
+    while (next_ < pressures_.size() && pressures_[next_].first <= t) {
+      pressure_(pressures_[next_].first, pressures_[next_].second);
+      ++next_;
+    }
+  }
+
+ private:
+  std::vector<std::pair<double, double>> pressures_;
+  std::function<void(double, double)> pressure_;
+  std::size_t next_ = 0;
+};
+
+}  // namespace
 
 std::size_t readInput(
     const Options& o, const std::function<void(double, double)>& span,
@@ -31,7 +57,19 @@ std::size_t readInput(
     if (!r.ok) throw std::runtime_error(r.error);
     for (const auto& note : r.notes) std::fprintf(stderr, "pdr_offline: %s\n", note.c_str());
     if (!r.samples.empty()) span(r.samples.front().t, r.samples.back().t);
+    std::vector<std::pair<double, double>> pressures;
+    if (o.barometer && pressure) {
+      for (const pdr_driver::PressureSample& p : r.pressures)
+        pressures.emplace_back(p.t, p.pressure);
+      if (pressures.empty()) {
+        throw std::runtime_error(o.input +
+                                 ": no pressure (--barometer needs a p column or "
+                                 "--pressure-file)");
+      }
+    }
+    PressureFeed pressures_in_order(std::move(pressures), pressure);
     for (const pdr_driver::ImuSample& x : r.samples) {
+      pressures_in_order.upTo(x.t);
       feed(offline::pipelineSample(x), nullptr);  // the field aids only with --magnetometer
       if (++n % 1000 == 0) progress(static_cast<double>(n) / r.samples.size());
     }
@@ -59,10 +97,8 @@ std::size_t readInput(
         throw std::runtime_error(o.input + ": no sensor_msgs/FluidPressure on " + o.pressure_topic +
                                  " (--barometer needs the static pressure)");
       }
-      std::stable_sort(pressures.begin(), pressures.end(),
-                       [](const auto& a, const auto& b) { return a.first < b.first; });
     }
-    std::size_t next_pressure = 0;
+    PressureFeed pressures_in_order(std::move(pressures), pressure);
     rosbag::View view(in, rosbag::TopicQuery(o.imu_topic));
     const double t_begin = view.getBeginTime().toSec(), t_end = view.getEndTime().toSec();
     span(t_begin, t_end);
@@ -77,10 +113,7 @@ std::size_t readInput(
       // As attitude_node takes it.
       pdr_fusion::ImuSample s = pdr_fusion::ros_layer::toImuSample(*imu);
       s.mag = mags.at(imu->header.stamp);  // heading aiding only with --magnetometer
-      while (next_pressure < pressures.size() && pressures[next_pressure].first <= s.t) {
-        pressure(pressures[next_pressure].first, pressures[next_pressure].second);
-        ++next_pressure;
-      }
+      pressures_in_order.upTo(s.t);
       feed(s, imu.get());
       if (++n % 1000 == 0) progress((m.getTime().toSec() - t_begin) / duration);
     }

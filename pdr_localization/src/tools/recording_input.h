@@ -14,10 +14,11 @@ namespace pdr_localization {
 namespace offline_tool {
 
 // Feeds the recording's samples in order to feed(sample, its bag message or null), after one
-// call of span(first, last stamp); progress(fraction done). With o.barometer (a bag), the static
-// pressures on o.pressure_topic go to pressure(stamp, Pa) in stamp order among the samples (each
-// before the first sample stamped after it). Returns the samples fed; throws std::runtime_error
-// naming the input (and the topic when it holds no pressure).
+// call of span(first, last stamp); progress(fraction done). With o.barometer the static
+// pressures (a bag's on o.pressure_topic; a CSV's p column or --pressure-file) go to
+// pressure(stamp, Pa) in stamp order among the samples (each before the first sample stamped
+// after it). Returns the samples fed; throws std::runtime_error naming the input (and the topic
+// when it holds no pressure).
 std::size_t readInput(
     const Options& o, const std::function<void(double, double)>& span,
     const std::function<void(const pdr_fusion::ImuSample&, const sensor_msgs::Imu*)>& feed,
