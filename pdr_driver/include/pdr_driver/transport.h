@@ -122,10 +122,6 @@ class BleGattTransport : public Transport {
   // True when open() fell back to StartNotify (values from PropertiesChanged signals).
   bool readsSignals() const { return subscribed_; }
 
-  // The bus callbacks' hooks (PropertiesChanged of the characteristic / of the device).
-  void valueChanged(const uint8_t* data, std::size_t size);
-  void deviceDisconnected();
-
  private:
   // open()'s steps; each says what failed in error, open() adds the address and closes.
   bool connectDevice(std::string& device, std::string& error);

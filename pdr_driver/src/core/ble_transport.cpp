@@ -175,8 +175,8 @@ bool waitUntil(double seconds, const std::function<bool(std::string&)>& done, st
 }
 
 // PropertiesChanged (s interface, a{sv} changed, as invalidated) of the characteristic: its
-// Value (ay) is the notification.
-int onCharacteristicChanged(sd_bus_message* m, void* self, sd_bus_error*) {
+// Value (ay) is the notification, appended to the std::vector<uint8_t> at `values`.
+int onCharacteristicChanged(sd_bus_message* m, void* values, sd_bus_error*) {
   const char* iface = nullptr;
   if (sd_bus_message_read(m, "s", &iface) < 0 ||
       std::string(iface) != "org.bluez.GattCharacteristic1")
@@ -188,8 +188,11 @@ int onCharacteristicChanged(sd_bus_message* m, void* self, sd_bus_error*) {
     if (std::string(name) == "Value" && sd_bus_message_enter_container(m, 'v', "ay") >= 0) {
       const void* data = nullptr;
       size_t size = 0;
-      if (sd_bus_message_read_array(m, 'y', &data, &size) >= 0)
-        static_cast<BleGattTransport*>(self)->valueChanged(static_cast<const uint8_t*>(data), size);
+      if (sd_bus_message_read_array(m, 'y', &data, &size) >= 0) {
+        auto* out = static_cast<std::vector<uint8_t>*>(values);
+        const auto* bytes = static_cast<const uint8_t*>(data);
+        out->insert(out->end(), bytes, bytes + size);
+      }
       sd_bus_message_exit_container(m);
     } else if (sd_bus_message_skip(m, "v") < 0) {
       return 0;
@@ -199,15 +202,16 @@ int onCharacteristicChanged(sd_bus_message* m, void* self, sd_bus_error*) {
   return 0;
 }
 
-// PropertiesChanged of the device: Connected false is the link lost.
-int onDeviceChanged(sd_bus_message* m, void* self, sd_bus_error*) {
+// PropertiesChanged of the device: Connected false is the link lost (sets the bool at
+// `disconnected`).
+int onDeviceChanged(sd_bus_message* m, void* disconnected, sd_bus_error*) {
   const char* iface = nullptr;
   if (sd_bus_message_read(m, "s", &iface) < 0 || std::string(iface) != "org.bluez.Device1")
     return 0;
   Properties p;
   if (readProperties(m, p) < 0) return 0;
   const auto c = p.bools.find("Connected");
-  if (c != p.bools.end() && !c->second) static_cast<BleGattTransport*>(self)->deviceDisconnected();
+  if (c != p.bools.end() && !c->second) *static_cast<bool*>(disconnected) = true;
   return 0;
 }
 
@@ -239,21 +243,15 @@ void BleGattTransport::close() {
   values_read_ = 0;
 }
 
-void BleGattTransport::valueChanged(const uint8_t* data, std::size_t size) {
-  values_.insert(values_.end(), data, data + size);
-}
-
-void BleGattTransport::deviceDisconnected() { disconnected_ = true; }
-
 bool BleGattTransport::subscribe(const std::string& characteristic, const std::string& device,
                                  std::string& error) {
   int rc = sd_bus_match_signal(bus_, &value_slot_, "org.bluez", characteristic.c_str(),
                                "org.freedesktop.DBus.Properties", "PropertiesChanged",
-                               onCharacteristicChanged, this);
+                               onCharacteristicChanged, &values_);
   if (rc >= 0)
     rc = sd_bus_match_signal(bus_, &device_slot_, "org.bluez", device.c_str(),
                              "org.freedesktop.DBus.Properties", "PropertiesChanged",
-                             onDeviceChanged, this);
+                             onDeviceChanged, &disconnected_);
   if (rc < 0) {
     error = std::string("cannot watch its signals: ") + std::strerror(-rc);
     return false;
