@@ -70,11 +70,7 @@ OfflineRunner::OfflineRunner(const OfflineConfig& config, std::shared_ptr<const 
   } else {
     filter_->initGlobal(ref);
   }
-  const PoseEstimate& e = filter_->estimate();
-  pose_.x = e.x;
-  pose_.y = e.y;
-  pose_.yaw = e.yaw;
-  pose_.covariance = e.covariance;
+  takeEstimate();
   stamps_.start(filter_->stats().steps, 0.0);  // dated by the first sample when it comes
 }
 
@@ -127,14 +123,18 @@ void OfflineRunner::addPressure(double t, double pressure) {
                                 std::make_shared<StepMotionModel>(config_.motion), config_.seed,
                                 odom_.heading(), config_.map_switch);
   filter_ = std::move(r.filter);
+  takeEstimate();
+  pose_.floor = floor;
+  ++counters_.floor_changes;
+  if (on_floor) on_floor(t, floor, *grid);
+}
+
+void OfflineRunner::takeEstimate() {
   const PoseEstimate& e = filter_->estimate();
   pose_.x = e.x;
   pose_.y = e.y;
   pose_.yaw = e.yaw;
   pose_.covariance = e.covariance;
-  pose_.floor = floor;
-  ++counters_.floor_changes;
-  if (on_floor) on_floor(t, floor);
 }
 
 void OfflineRunner::finish() {
@@ -179,11 +179,7 @@ void OfflineRunner::onStepEvent(const pdr_fusion::StepEvent& e) {
   if (filter_) {
     filter_->update(in);
     stamps_.add(st.t);
-    const PoseEstimate& pe = filter_->estimate();
-    pose_.x = pe.x;
-    pose_.y = pe.y;
-    pose_.yaw = pe.yaw;
-    pose_.covariance = pe.covariance;
+    takeEstimate();
   } else {
     const double a = config_.initial.has_yaw ? config_.initial.yaw : 0.0;
     const Eigen::Vector2d p = deadReckoningInMap();

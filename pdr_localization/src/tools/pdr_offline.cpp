@@ -66,9 +66,9 @@ void run(const Options& o, const std::shared_ptr<const OccupancyGrid>& map,
     record.addPose(p, runner.deadReckoningInMap());
   };
   runner.on_oriented = [&](const pdr_fusion::PipelineOutput& out) { bag->writeOriented(out); };
-  runner.on_floor = [&](double t, int floor) {
+  runner.on_floor = [&](double t, int floor, const OccupancyGrid& map) {
     bag->writeFloor(floor, t);
-    if (const auto& load = runner.config().floor_map) bag->writeMap(*load(floor), t);
+    bag->writeMap(map, t);
     std::fprintf(stderr, "pdr_offline: t = %.2f s: floor %d (altitude %.2f m)\n", t, floor,
                  runner.floorTracker()->altitude());
   };

@@ -120,9 +120,9 @@ class OfflineRunner {
   void addSample(const pdr_fusion::ImuSample& sample);
   // One static pressure [Pa] stamped t (imu/pressure), in time order with the samples. Throws
   // std::logic_error without config.floor_tracker, std::runtime_error when the new floor's map
-  // cannot be had. Called on a floor change: `on_floor` (the time, the new floor).
+  // cannot be had. Called on a floor change: `on_floor` (the time, the new floor, its map).
   void addPressure(double t, double pressure);
-  std::function<void(double, int)> on_floor;
+  std::function<void(double, int, const OccupancyGrid&)> on_floor;
   int floor() const { return pose_.floor; }
   const FloorTracker* floorTracker() const { return floor_tracker_.get(); }
   // End of the input: the steps the step stage still holds (the first steps of a walking bout
@@ -156,6 +156,8 @@ class OfflineRunner {
 
  private:
   void onStepEvent(const pdr_fusion::StepEvent& e);
+  // pose_'s position, yaw and covariance from the filter's estimate.
+  void takeEstimate();
 
   OfflineConfig config_;
   pdr_fusion::FusionPipeline attitude_;
