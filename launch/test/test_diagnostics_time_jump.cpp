@@ -154,16 +154,27 @@ class DiagnosticsTimeJump : public ::testing::Test {
 
 TEST_F(DiagnosticsTimeJump, EveryNodeGoesOnPublishingAfterTheClockWentBack) {
   const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(30.0);
-  while (ros::WallTime::now() < until &&
-         (clock_pub_.getNumSubscribers() < 5 || imu_pub_.getNumSubscribers() < 1)) {
-    ros::WallDuration(0.1).sleep();
-  }
-  ASSERT_GE(clock_pub_.getNumSubscribers(), 5u) << "the nodes did not come up";
+  // Both directions connected before the clock starts: the nodes hear /clock and the samples,
+  // and the test hears what they publish from the first message on (a subscription connected
+  // late on a loaded machine would miss messages the nodes' rate windows count).
+  const auto connected = [this] {
+    return clock_pub_.getNumSubscribers() >= 5 && imu_pub_.getNumSubscribers() >= 1 &&
+           diag_sub_.getNumPublishers() >= 5 && imu_out_sub_.getNumPublishers() >= 1 &&
+           step_sub_.getNumPublishers() >= 1;
+  };
+  while (ros::WallTime::now() < until && !connected()) ros::WallDuration(0.1).sleep();
+  ASSERT_TRUE(connected()) << "the nodes did not come up: /clock has "
+                           << clock_pub_.getNumSubscribers() << " of 5 subscribers, /diagnostics "
+                           << diag_sub_.getNumPublishers() << " of 5 publishers";
+  // Messages still in flight when a pass ends (the clock stands still meanwhile).
+  const auto settle = [] { ros::WallDuration(1.0).sleep(); };
   play(1000.0, 4.0);
+  settle();
   for (const char* node : kNodes) {
     EXPECT_GE(latest(node).toSec(), 1000.0) << node << ": no diagnostics in the first pass";
   }
   play(100.0, 4.0);
+  settle();
   for (const char* node : kNodes) {
     const double t = latest(node).toSec();
     EXPECT_TRUE(t >= 100.0 && t < 105.0)

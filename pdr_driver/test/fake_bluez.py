@@ -18,6 +18,7 @@ Prints "ready" on stdout once it serves.
 """
 import argparse
 import os
+import signal
 import socket
 import struct
 import subprocess
@@ -224,10 +225,16 @@ def main():
             flags = args.flags.split(",")
             notify = Characteristic(bus, svc + "/char000e", dev, svc, NOTIFY_UUID, flags, args, log)
             Root(bus, [dev, other, service, write, notify])
+        loop = GLib.MainLoop()
+        # SIGTERM (how the tests stop it) ends the loop, so that the bus daemon is stopped and
+        # waited for below: it removes its socket file as it exits, and no test may find that
+        # file half gone, nor a daemon left behind.
+        GLib.unix_signal_add(GLib.PRIORITY_DEFAULT, signal.SIGTERM, loop.quit)
         print("ready", flush=True)
-        GLib.MainLoop().run()
+        loop.run()
     finally:
         daemon.terminate()
+        daemon.wait()
 
 
 if __name__ == "__main__":

@@ -58,7 +58,11 @@ class FakeBluez {
       ::waitpid(pid_, nullptr, 0);
     }
     ::unsetenv("DBUS_SYSTEM_BUS_ADDRESS");
-    std::filesystem::remove_all(dir_);
+    // The fake waits for its bus daemon, which removes its socket file on the way out; should
+    // the fake have died before it could (a signal before its handler was set), that removal
+    // races this one, and a destructor must not throw.
+    std::error_code ignored;
+    std::filesystem::remove_all(dir_, ignored);
   }
   bool ready() const { return ready_; }
   std::string stderrText() const { return slurp((dir_ / "stderr").string()); }
