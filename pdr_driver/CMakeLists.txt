@@ -32,6 +32,7 @@ endforeach()
 add_library(pdr_driver_core
   src/core/sequence_tracker.cpp
   src/core/witmotion.cpp
+  src/core/witmotion_commands.cpp
   src/core/pdr_parser.cpp
   src/core/csv_stream_parser.cpp
   src/core/csv_units.cpp
@@ -87,6 +88,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_command_line pdr_driver_core gtest_main)
   catkin_add_gtest(test_witmotion_parser test/test_witmotion_parser.cpp)
   target_link_libraries(test_witmotion_parser pdr_driver_core gtest_main)
+  catkin_add_gtest(test_witmotion_commands test/test_witmotion_commands.cpp)
+  target_link_libraries(test_witmotion_commands pdr_driver_core gtest_main)
   # The firmware encoder is C99: compile one user of it as strict C99.
   add_library(pdr_protocol_c99_user STATIC test/pdr_protocol_c99_user.c)
   target_include_directories(pdr_protocol_c99_user PRIVATE include)

@@ -41,7 +41,8 @@ target_compile_definitions(pdr_sim_io PRIVATE PDR_SIM_SCENARIO_DIR="${PDR_SIM_DI
 add_library(pdr_sim_emulator
   src/emulator/sample_encoder.cpp
   src/emulator/fault_injector.cpp
-  src/emulator/emulator_link.cpp)
+  src/emulator/emulator_link.cpp
+  src/emulator/witmotion_module.cpp)
 target_include_directories(pdr_sim_emulator PUBLIC include ${pdr_driver_INCLUDE_DIRS})
 target_link_libraries(pdr_sim_emulator PUBLIC pdr_sim_core ${pdr_driver_LIBRARIES})
 
@@ -76,6 +77,8 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_emulator_tool PRIVATE
     PDR_IMU_EMULATOR_EXE="$<TARGET_FILE:imu_emulator>")
   add_dependencies(test_emulator_tool imu_emulator)
+  # imu_driver's ~witmotion_rate against the emulated module (10 Hz -> 100 Hz).
+  add_rostest(test/witmotion_rate.test DEPENDENCIES imu_emulator imu_driver)
 
   # A simulated bag played through a ROS master: topics, types and rates.
   add_rostest_gtest(test_bag_playback test/bag_playback.test test/test_bag_playback.cpp)

@@ -8,7 +8,9 @@ ObjectManager.GetManagedObjects on /, Properties.Get/GetAll, Device1.Connect (se
 --resolve-delay seconds later), GattCharacteristic1.AcquireNotify (a SOCK_SEQPACKET socket pair,
 one notification per packet, as bluetoothd does; refused as bluetoothd refuses it for a
 characteristic without the notify flag, or always with --refuse-acquire) and StartNotify (each
-notification a PropertiesChanged signal of the characteristic's Value). Over the socket it sends WitMotion BLE data
+notification a PropertiesChanged signal of the characteristic's Value) and, on the write
+characteristic (ffe9), WriteValue, each value logged as "write,<hex bytes>,<type option>" (refused
+as bluetoothd refuses it where the flags allow no write). Over the socket it sends WitMotion BLE data
 frames (20 bytes: 0x55 0x61, then nine int16 little-endian: acceleration, rate, angles), each
 raw value written to --log as it is sent, so the test can check what arrives against it. After
 --frames frames it hangs up (the device disconnects: the socket closes and the device's
@@ -154,6 +156,14 @@ class Characteristic(Gatt):
         self.log.write("startnotify\n")
         self.start()
 
+    @dbus.service.method("org.bluez.GattCharacteristic1", in_signature="aya{sv}")
+    def WriteValue(self, value, options):
+        if "write" not in self.flags() and "write-without-response" not in self.flags():
+            raise dbus.exceptions.DBusException("Write not permitted",
+                                                name="org.bluez.Error.NotPermitted")
+        self.log.write("write,%s,%s\n" % (bytes(value).hex(), options.get("type", "")))
+        self.log.flush()
+
     def notify(self):
         packet = b""
         for _ in range(self.args.frames_per_notification):
@@ -195,6 +205,8 @@ def main():
     p.add_argument("--rate", type=float, default=100.0, help="notifications per second")
     p.add_argument("--mtu", type=int, default=247)
     p.add_argument("--flags", default="read,notify", help="the notify characteristic's flags")
+    p.add_argument("--write-flags", default="write-without-response,write",
+                   help="the write characteristic's flags")
     p.add_argument("--refuse-acquire", action="store_true",
                    help="AcquireNotify refused (as when another client holds it)")
     p.add_argument("--no-bluez", action="store_true", help="the bus only, nobody owns org.bluez")
@@ -221,7 +233,7 @@ def main():
                 "UUID": dbus.String("0000ffe5-0000-1000-8000-00805f9a34fb"),
                 "Primary": dbus.Boolean(True)}})
             write = Characteristic(bus, svc + "/char000c", dev, svc, WRITE_UUID,
-                                   ["write-without-response", "write"], args, log)
+                                   args.write_flags.split(","), args, log)
             flags = args.flags.split(",")
             notify = Characteristic(bus, svc + "/char000e", dev, svc, NOTIFY_UUID, flags, args, log)
             Root(bus, [dev, other, service, write, notify])

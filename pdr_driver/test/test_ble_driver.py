@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """rostest: imu_driver on port ble://... reads a WitMotion BLE module's notifications through
 BlueZ's D-Bus API (fake_bluez.py on a private bus: there is no Bluetooth controller here),
-publishes every frame on imu/data_raw as sent, and reconnects after the device hangs up."""
+publishes every frame on imu/data_raw as sent, and reconnects after the device hangs up; with
+~witmotion_rate it writes the module's unlock and output-rate commands to the write characteristic
+after every connection."""
 import math
 import os
 import subprocess
@@ -40,7 +42,7 @@ class BleDriver(unittest.TestCase):
         # The driver first: it starts before BlueZ is there and must retry, naming why.
         driver = subprocess.Popen(
             [driver_exe(), "__name:=ble_driver", "_port:=ble://" + ADDRESS, "_protocol:=witmotion",
-             "_frame_id:=ble_imu", "_timeout:=2.0"],
+             "_frame_id:=ble_imu", "_timeout:=2.0", "_witmotion_rate:=100"],
             env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         time.sleep(1.5)
         fake = subprocess.Popen(
@@ -83,6 +85,17 @@ class BleDriver(unittest.TestCase):
         # The hang-up is reported as a lost link, and the device was connected again.
         self.assertIn("link to ble://" + ADDRESS, output)
         self.assertGreaterEqual(events.count("connect"), 2, events)
+        # Right after each of the first two connections (the notify socket acquired), WitMotion's
+        # unlock FF AA 69 88 B5 and RRATE (0x03) = 0x09 (100 Hz), in that order, acknowledged.
+        acquired = [i for i, e in enumerate(events) if e == "acquire"]
+        self.assertGreaterEqual(len(acquired), 2, events)
+        for i in acquired[:2]:
+            self.assertEqual(events[i + 1:i + 3],
+                             ["write,ffaa6988b5,request", "write,ffaa030900,request"], events)
+        writes = [e for e in events if e.startswith("write,")]
+        self.assertLessEqual(len(writes), 2 * len(acquired), events)
+        self.assertIn("wrote to the module: unlock (FF AA 69 88 B5), "
+                      "output rate 100 Hz (RRATE 0x09) (FF AA 03 09 00)", output)
 
 
 if __name__ == "__main__":

@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -258,6 +259,71 @@ TEST(BleGattTransport, ErrorsNameTheDeviceTheCharacteristicAndTheBus) {
   ::unsetenv("DBUS_SYSTEM_BUS_ADDRESS");
 }
 
+// The fake's log without the frames: connect, acquire, write,<hex>,<type>, hangup...
+std::vector<std::string> events(const FakeBluez& fake) {
+  std::vector<std::string> out;
+  for (const auto& line : fake.logLines())
+    if (line.rfind("frame,", 0) != 0) out.push_back(line);
+  return out;
+}
+
+// A WitMotion module's unlock and output-rate commands (its protocol: FF AA 69 88 B5, then RRATE
+// 0x03 = 0x09, 100 Hz), written out here.
+const std::vector<std::vector<uint8_t>> kCommands = {{0xFF, 0xAA, 0x69, 0x88, 0xB5},
+                                                     {0xFF, 0xAA, 0x03, 0x09, 0x00}};
+
+TEST(BleGattTransport, CommandsReachTheWriteCharacteristicInOrderOnEveryConnection) {
+  FakeBluez fake("--frames 20 --rate 200");
+  ASSERT_TRUE(fake.ready()) << fake.stderrText();
+  BleGattTransport t(kAddress, kWitmotionBleNotifyUuid, "");
+  std::string error, failed;
+  for (int connection = 0; connection < 2; ++connection) {
+    ASSERT_TRUE(t.open(error)) << error;
+    for (const auto& c : kCommands) ASSERT_TRUE(t.write(c.data(), c.size(), error)) << error;
+    ASSERT_EQ(readSamples(t, 20, &failed).size(), 20u) << failed;
+    failed.clear();
+    readSamples(t, 1, &failed);  // the hang-up
+    EXPECT_FALSE(failed.empty());
+  }
+  // The characteristic has the write flag: acknowledged writes ("request").
+  const std::vector<std::string> expected = {
+      "connect", "acquire", "write,ffaa6988b5,request", "write,ffaa030900,request", "hangup",
+      "connect", "acquire", "write,ffaa6988b5,request", "write,ffaa030900,request", "hangup"};
+  EXPECT_EQ(events(fake), expected);
+}
+
+TEST(BleGattTransport, WriteWithoutResponseAndWriteErrorsNameTheCharacteristic) {
+  std::string error;
+  {
+    FakeBluez fake("--write-flags write-without-response");
+    ASSERT_TRUE(fake.ready()) << fake.stderrText();
+    BleGattTransport t(kAddress, kWitmotionBleNotifyUuid, "");
+    ASSERT_TRUE(t.open(error)) << error;
+    ASSERT_TRUE(t.write(kCommands[1].data(), kCommands[1].size(), error)) << error;
+    const auto e = events(fake);
+    EXPECT_NE(std::find(e.begin(), e.end(), "write,ffaa030900,command"), e.end());
+  }
+  {
+    FakeBluez fake("--write-flags read");
+    ASSERT_TRUE(fake.ready()) << fake.stderrText();
+    BleGattTransport t(kAddress, kWitmotionBleNotifyUuid, "");
+    ASSERT_TRUE(t.open(error)) << "reading needs no write characteristic: " << error;
+    EXPECT_FALSE(t.write(kCommands[1].data(), kCommands[1].size(), error));
+    EXPECT_NE(error.find(std::string("characteristic ") + kWitmotionBleWriteUuid),
+              std::string::npos)
+        << error;
+    EXPECT_NE(error.find("is not writable (flags: read)"), std::string::npos) << error;
+    const std::string other = "6e400002-b5a3-f393-e0a9-e50e24dcca9e";
+    BleGattTransport missing(kAddress, kWitmotionBleNotifyUuid, "", other);
+    ASSERT_TRUE(missing.open(error)) << error;
+    EXPECT_FALSE(missing.write(kCommands[1].data(), kCommands[1].size(), error));
+    EXPECT_NE(error.find("no characteristic " + other + " to write to"), std::string::npos)
+        << error;
+    EXPECT_NE(error.find("?write=UUID"), std::string::npos) << error;
+    for (const auto& line : fake.logLines()) EXPECT_EQ(line.rfind("write,", 0), std::string::npos);
+  }
+}
+
 TEST(BleGattTransport, PortUrls) {
   PortSpec s;
   std::string e;
@@ -270,6 +336,15 @@ TEST(BleGattTransport, PortUrls) {
       << e;
   EXPECT_EQ(s.notify_uuid, "6e400003-b5a3-f393-e0a9-e50e24dcca9e");
   EXPECT_EQ(s.adapter, "hci1");
+  EXPECT_EQ(s.write_uuid, kWitmotionBleWriteUuid);
+  ASSERT_TRUE(
+      parsePortUrl("ble://C8:2E:47:10:20:30?write=6E400002-B5A3-F393-E0A9-E50E24DCCA9E", s, e))
+      << e;
+  EXPECT_EQ(s.write_uuid, "6e400002-b5a3-f393-e0a9-e50e24dcca9e");
+  EXPECT_EQ(s.describe(), std::string("ble://C8:2E:47:10:20:30?notify=") + kWitmotionBleNotifyUuid +
+                              "&write=6e400002-b5a3-f393-e0a9-e50e24dcca9e");
+  EXPECT_FALSE(parsePortUrl("ble://C8:2E:47:10:20:30?write=ffe9", s, e));
+  EXPECT_NE(e.find("write 'ffe9' is not a 128-bit UUID"), std::string::npos) << e;
   EXPECT_FALSE(parsePortUrl("ble://C8:2E:47:10:20", s, e));
   EXPECT_NE(e.find("is not a Bluetooth address"), std::string::npos) << e;
   EXPECT_FALSE(parsePortUrl("ble://C8:2E:47:10:20:30?notify=ffe4", s, e));

@@ -141,3 +141,55 @@ TEST(ReconnectBackoff, DoublesUpToTheCap) {
   b.reset();
   EXPECT_DOUBLE_EQ(b.next(), 0.1);
 }
+
+TEST(DriverConfig, WitmotionRateGivesTheCommandsAndTheExpectedRate) {
+  DriverConfig c = valid();
+  std::string e;
+  ASSERT_TRUE(validateConfig(c, e)) << e;
+  EXPECT_TRUE(c.witmotion_commands.empty()) << "0: the module is left as it is";
+  c = valid();
+  c.witmotion_rate = 200;
+  ASSERT_TRUE(validateConfig(c, e)) << e;
+  ASSERT_EQ(c.witmotion_commands.size(), 2u);  // unlock, rate
+  EXPECT_EQ(c.witmotion_commands[1].bytes, (std::array<uint8_t, 5>{0xFF, 0xAA, 0x03, 0x0B, 0x00}));
+  EXPECT_EQ(c.expected_rate, 200.0) << "follows the configured rate";
+  c = valid();
+  c.witmotion_rate = 50;
+  c.witmotion_save = true;
+  c.expected_rate = 48;
+  c.expected_rate_set = true;
+  ASSERT_TRUE(validateConfig(c, e)) << e;
+  EXPECT_EQ(c.witmotion_commands.size(), 3u);  // and save
+  EXPECT_EQ(c.expected_rate, 48.0) << "given explicitly: kept";
+  c = valid();
+  c.port = "tcp://192.168.4.1:8899";
+  c.witmotion_rate = 10;
+  EXPECT_TRUE(validateConfig(c, e)) << e;
+  c.port = "ble://C8:2E:47:10:20:30";
+  EXPECT_TRUE(validateConfig(c, e)) << e;
+}
+
+TEST(DriverConfig, WitmotionRateErrorsNameTheParameter) {
+  DriverConfig c = valid();
+  c.witmotion_rate = 125;
+  EXPECT_EQ(errorOf(c),
+            "parameter ~witmotion_rate = 125: no WitMotion output rate (allowed: 0.2, 0.5, 1, 2, "
+            "5, 10, 20, 50, 100, 200 Hz, or 0 to leave the module as it is)");
+  c.witmotion_rate = -1;
+  EXPECT_NE(errorOf(c).find("~witmotion_rate = -1: no WitMotion output rate"), std::string::npos);
+  c = valid();
+  c.witmotion_rate = 100;
+  c.protocol = "pdr";
+  EXPECT_EQ(errorOf(c),
+            "parameter ~witmotion_rate = 100: configures WitMotion modules only, not the pdr "
+            "protocol (leave it at 0)");
+  c = valid();
+  c.witmotion_rate = 100;
+  c.port = "udp://:5555";
+  EXPECT_NE(errorOf(c).find("parameter ~witmotion_rate = 100: the port udp://:5555 only receives"),
+            std::string::npos);
+  c = valid();
+  c.witmotion_save = true;
+  EXPECT_NE(errorOf(c).find("parameter ~witmotion_save = true: needs a ~witmotion_rate"),
+            std::string::npos);
+}

@@ -13,6 +13,7 @@
 #include "pdr_sim/emulator/emulator_link.h"
 #include "pdr_sim/emulator/fault_injector.h"
 #include "pdr_sim/emulator/sample_encoder.h"
+#include "pdr_sim/emulator/witmotion_module.h"
 #include "pdr_sim/scenario_yaml.h"
 #include "pdr_sim/simulation.h"
 
@@ -196,6 +197,68 @@ TEST(PtyLink, BytesWrittenArriveAtTheLinkedSlave) {
   // Reopening gives a live terminal again and moves the link to it.
   pty.open();
   EXPECT_GT(readlink(link.c_str(), target, sizeof target - 1), 0);
+}
+
+TEST(PtyLink, BytesTheDriverWritesAreRead) {
+  PtyLink pty("");
+  const std::string slave = pty.open();
+  uint8_t buf[16];
+  EXPECT_EQ(pty.read(buf, sizeof buf), 0u) << "nothing written: nothing read, no blocking";
+  const int fd = ::open(slave.c_str(), O_RDWR | O_NOCTTY);
+  ASSERT_GE(fd, 0);
+  const std::vector<uint8_t> command = {0xFF, 0xAA, 0x03, 0x0A, 0x0D};  // LF, CR: raw
+  ASSERT_EQ(::write(fd, command.data(), command.size()), 5);
+  std::vector<uint8_t> got;
+  for (int i = 0; i < 100 && got.size() < command.size(); ++i) {
+    const std::size_t n = pty.read(buf, sizeof buf);
+    got.insert(got.end(), buf, buf + n);
+    if (n == 0) ::usleep(10000);
+  }
+  EXPECT_EQ(got, command);
+  ::close(fd);
+}
+
+// WitMotion's protocol, written out: unlock FF AA 69 88 B5; RRATE (0x03) codes 0x06 10 Hz,
+// 0x09 100 Hz, 0x0B 200 Hz; save FF AA 00 00 00.
+TEST(WitmotionModule, TakesRateWritesOnlyWhenUnlocked) {
+  WitmotionModule m(10.0, 0.01);
+  const std::vector<uint8_t> rate100 = {0xFF, 0xAA, 0x03, 0x09, 0x00};
+  auto r = m.receive(rate100.data(), rate100.size());
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(r[0], "register 0x03 = 0x0009 while locked: ignored");
+  EXPECT_EQ(m.rate(), 10.0);
+  // Unlock and the rate in pieces, after a stray byte.
+  const std::vector<uint8_t> bytes = {0x42, 0xFF, 0xAA, 0x69, 0x88, 0xB5, 0xFF, 0xAA,
+                                      0x03, 0x09, 0x00, 0xFF, 0xAA, 0x00, 0x00, 0x00};
+  r = m.receive(bytes.data(), 4);
+  EXPECT_TRUE(r.empty());
+  r = m.receive(bytes.data() + 4, bytes.size() - 4);
+  ASSERT_EQ(r.size(), 4u);
+  EXPECT_EQ(r[0], "unlock");
+  EXPECT_EQ(r[1], "RRATE 0x09: output rate 100 Hz");
+  EXPECT_EQ(r[2], "save");
+  EXPECT_EQ(r[3], "1 bytes that start no command");
+  EXPECT_EQ(m.rate(), 100.0);
+  const std::vector<uint8_t> wrong_key = {0xFF, 0xAA, 0x69, 0xB5, 0x88},
+                             bad_code = {0xFF, 0xAA, 0x03, 0x0C, 0};
+  EXPECT_EQ(m.receive(wrong_key.data(), 5)[0],
+            "register 0x69 = 0x88B5: not the unlock key, ignored");
+  EXPECT_EQ(m.receive(bad_code.data(), 5)[0], "RRATE 0x0C: no such rate code, ignored");
+  const std::vector<uint8_t> rate200 = {0xFF, 0xAA, 0x03, 0x0B, 0x00};
+  EXPECT_EQ(m.receive(rate200.data(), 5)[0],
+            "RRATE 0x0B: output rate 200 Hz (above the samples' rate: every one sent)");
+}
+
+TEST(WitmotionModule, SendsEveryNthSampleBelowTheSourceRate) {
+  WitmotionModule m(10.0, 0.01);
+  int sent = 0;
+  for (int i = 0; i < 1000; ++i) sent += m.due(i * 0.01) ? 1 : 0;  // 10 s of 100 Hz samples
+  EXPECT_EQ(sent, 100);
+  const std::vector<uint8_t> cmds = {0xFF, 0xAA, 0x69, 0x88, 0xB5, 0xFF, 0xAA, 0x03, 0x08, 0x00};
+  m.receive(cmds.data(), cmds.size());  // 50 Hz
+  sent = 0;
+  for (int i = 1000; i < 2000; ++i) sent += m.due(i * 0.01) ? 1 : 0;
+  EXPECT_EQ(sent, 500);
 }
 
 }  // namespace

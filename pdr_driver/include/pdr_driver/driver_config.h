@@ -10,6 +10,7 @@
 #include "pdr_driver/stream_parser.h"
 #include "pdr_driver/transport.h"
 #include "pdr_driver/witmotion.h"
+#include "pdr_driver/witmotion_commands.h"
 
 namespace pdr_driver {
 
@@ -28,8 +29,13 @@ struct DriverConfig {
   // [Pa] [0, 1000]: imu/pressure's variance = stddev^2; 0 = unknown (FluidPressure's convention;
   // WitMotion states no barometer noise)
   double fluid_pressure_stddev = 0.0;
-  double timeout = 1.0;              // [s] silence before reconnecting: (0, 60]
-  double expected_rate = 100.0;      // [Hz] sample rate of the module: (0, 2000]
+  double timeout = 1.0;            // [s] silence before reconnecting: (0, 60]
+  double expected_rate = 100.0;    // [Hz] sample rate of the module: (0, 2000]
+  bool expected_rate_set = false;  // ~expected_rate was given (else it follows witmotion_rate)
+  // witmotion protocol: the output rate [Hz] written to the module after every (re)connect
+  // (witmotion_commands.h's rates); 0 = leave the module as it is. Not over udp:// (receive-only).
+  double witmotion_rate = 0.0;
+  bool witmotion_save = false;       // also save the settings to the module's flash
   double rate_tolerance = 0.1;       // [-] relative deviation before a diagnostics warning: (0, 1]
   double reconnect_min_delay = 0.1;  // [s] first back-off: [0.01, 10]
   double reconnect_max_delay = 2.0;  // [s] back-off cap: [reconnect_min_delay, 60]
@@ -44,6 +50,7 @@ struct DriverConfig {
   std::string csv_pressure_unit = "hPa";                     // Pa hPa kPa mbar (of a p column)
   PortSpec port_spec;                                        // filled by validate()
   CsvLayout csv_layout;                                      // filled by validate()
+  std::vector<WitmotionCommand> witmotion_commands;          // filled by validate()
 };
 
 // The numeric fields' ranges, one table for the node (which reads them with
@@ -61,6 +68,8 @@ const std::vector<DriverRange>& driverRanges();
 
 // Checks every field; false with the reason: "parameter ~name = value is outside (lo, hi]" for a
 // range (params.h's wording), "parameter ~name = value: reason (allowed: ...)" for the others.
+// With a ~witmotion_rate it fills witmotion_commands and, unless expected_rate_set, sets
+// expected_rate to that rate.
 bool validateConfig(DriverConfig& config, std::string& error);
 
 // The parser for config.protocol (validated).

@@ -19,6 +19,8 @@ namespace pdr_driver {
 // service 0000ffe5-...), which carries their 20-byte 0x55 0x61 frames. Note the vendor's base
 // ...-00805f9a34fb, not Bluetooth's ...-00805f9b34fb.
 extern const char* const kWitmotionBleNotifyUuid;
+// Their write characteristic (same service), which takes the module's 5-byte commands.
+extern const char* const kWitmotionBleWriteUuid;
 
 struct PortSpec {
   enum class Kind { kTty, kRfcomm, kBle, kTcp, kUdp };
@@ -28,6 +30,7 @@ struct PortSpec {
   std::string address;                                // rfcomm, ble: AA:BB:CC:DD:EE:FF
   int channel = 1;                                    // rfcomm: 1..30
   std::string notify_uuid = kWitmotionBleNotifyUuid;  // ble: 128-bit UUID, lower case
+  std::string write_uuid = kWitmotionBleWriteUuid;    // ble: 128-bit UUID, lower case
   std::string adapter;  // ble: BlueZ adapter (hci0, ...); empty = whichever knows the device
   std::string host;     // tcp: host to connect to; udp: local address to bind (empty = any)
   int tcp_port = 0;     // tcp, udp: 1..65535
@@ -39,7 +42,7 @@ struct PortSpec {
 
 // Accepted forms: `/dev/ttyUSB0` (any absolute path), `serial:///dev/rfcomm0?baud=115200`,
 // `rfcomm://AA:BB:CC:DD:EE:FF/1`, `ble://AA:BB:CC:DD:EE:FF` (options `?notify=<128-bit UUID>`,
-// `&adapter=hci0`), `tcp://host:port` (`tcp://[::1]:port` for IPv6),
+// `&write=<128-bit UUID>`, `&adapter=hci0`), `tcp://host:port` (`tcp://[::1]:port` for IPv6),
 // `udp://:port` (listen on every local address, IPv4 and IPv6), `udp://0.0.0.0:port`,
 // `udp://[::]:port` or `udp://<local address>:port` (numeric addresses only).
 // Returns false with a message naming the URL and what is wrong.
@@ -59,8 +62,8 @@ class Transport {
   // Waits up to timeout [s] for bytes. Returns the count read (> 0), 0 on timeout, or -1 when the
   // link failed or closed (the transport is then closed and error says why).
   virtual long read(uint8_t* buffer, std::size_t size, double timeout, std::string& error);
-  // Writes all bytes (used for module commands); false on failure.
-  bool write(const uint8_t* data, std::size_t size, std::string& error);
+  // Writes all bytes (module commands, e.g. witmotion_commands.h); false with the reason.
+  virtual bool write(const uint8_t* data, std::size_t size, std::string& error);
   const std::vector<std::string>& warnings() const { return warnings_; }
   virtual std::string describe() const = 0;
 
@@ -107,17 +110,21 @@ class RfcommTransport : public Transport {
 // (a characteristic that indicates instead of notifying, or one another client already holds),
 // it subscribes with StartNotify and reads the values from the bus's PropertiesChanged signals
 // instead. The link is lost when the device disconnects (the notify socket hangs up, or the
-// device's Connected turns false). Errors name the address, the characteristic and what BlueZ
-// said.
+// device's Connected turns false). write() sends the bytes as one value to the write
+// characteristic (GattCharacteristic1.WriteValue; type "request", acknowledged by the device,
+// where the characteristic has the write flag, else "command" for write-without-response); a
+// device without it, or one not writable, fails write() only, not open(). Errors name the
+// address, the characteristic and what BlueZ said.
 class BleGattTransport : public Transport {
  public:
   BleGattTransport(std::string address, std::string notify_uuid, std::string adapter,
-                   double connect_timeout = 20.0);
+                   std::string write_uuid = kWitmotionBleWriteUuid, double connect_timeout = 20.0);
   ~BleGattTransport() override;
   bool open(std::string& error) override;
   void close() override;
   bool isOpen() const override { return fd_ >= 0 || subscribed_; }
   long read(uint8_t* buffer, std::size_t size, double timeout, std::string& error) override;
+  bool write(const uint8_t* data, std::size_t size, std::string& error) override;
   std::string describe() const override;
   // True when open() fell back to StartNotify (values from PropertiesChanged signals).
   bool readsSignals() const { return subscribed_; }
@@ -130,9 +137,14 @@ class BleGattTransport : public Transport {
   bool startNotifications(const std::string& characteristic, const std::string& device,
                           std::string& error);
   bool subscribe(const std::string& characteristic, const std::string& device, std::string& error);
-  std::string address_, notify_uuid_, adapter_;
+  // Notes the write characteristic among the device's (path and WriteValue type, or why not).
+  void noteWriteCharacteristic(const std::string& path, const std::vector<std::string>& flags);
+  std::string address_, notify_uuid_, adapter_, write_uuid_;
   double connect_timeout_;
-  ::sd_bus* bus_ = nullptr;  // kept open while notifying: BlueZ ties the session to this client
+  std::string write_path_;     // the write characteristic's object ("" when none)
+  std::string write_type_;     // "request" or "command"
+  std::string write_problem_;  // why there is none to write to (set by open())
+  ::sd_bus* bus_ = nullptr;    // kept open while notifying: BlueZ ties the session to this client
   ::sd_bus_slot* value_slot_ = nullptr;
   ::sd_bus_slot* device_slot_ = nullptr;
   bool subscribed_ = false;      // StartNotify: the values come as signals
@@ -167,6 +179,8 @@ class UdpTransport : public Transport {
   bool open(std::string& error) override;
   void close() override;
   long read(uint8_t* buffer, std::size_t size, double timeout, std::string& error) override;
+  // Refused: the port only listens (nothing tells where a sender is).
+  bool write(const uint8_t* data, std::size_t size, std::string& error) override;
   std::string describe() const override;
   // The port actually bound (differs from the requested one only when that was 0).
   int boundPort() const { return bound_port_; }

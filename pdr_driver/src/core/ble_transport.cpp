@@ -218,16 +218,19 @@ int onDeviceChanged(sd_bus_message* m, void* disconnected, sd_bus_error*) {
 }  // namespace
 
 BleGattTransport::BleGattTransport(std::string address, std::string notify_uuid,
-                                   std::string adapter, double connect_timeout)
+                                   std::string adapter, std::string write_uuid,
+                                   double connect_timeout)
     : address_(std::move(address)),
       notify_uuid_(lower(std::move(notify_uuid))),
       adapter_(std::move(adapter)),
+      write_uuid_(lower(std::move(write_uuid))),
       connect_timeout_(connect_timeout) {}
 
 BleGattTransport::~BleGattTransport() { close(); }
 
 std::string BleGattTransport::describe() const {
-  return "ble " + address_ + " notify " + notify_uuid_;
+  return "ble " + address_ + " notify " + notify_uuid_ +
+         (write_uuid_ == kWitmotionBleWriteUuid ? "" : " write " + write_uuid_);
 }
 
 void BleGattTransport::close() {
@@ -239,6 +242,8 @@ void BleGattTransport::close() {
   bus_ = sd_bus_flush_close_unref(bus_);
   subscribed_ = false;
   disconnected_ = false;
+  write_path_.clear();
+  write_problem_ = "not connected";
   values_.clear();
   values_read_ = 0;
 }
@@ -369,6 +374,8 @@ bool BleGattTransport::findCharacteristic(const std::string& device, std::string
                                           std::string& error) {
   ManagedObjects objects;  // again: the services appear once resolved
   if (!managedObjects(bus_, objects, error)) return false;
+  write_path_.clear();
+  write_problem_.clear();
   std::vector<std::string> uuids;
   for (const auto& [path, interfaces] : objects) {
     if (path.compare(0, device.size() + 1, device + "/") != 0) continue;
@@ -377,23 +384,70 @@ bool BleGattTransport::findCharacteristic(const std::string& device, std::string
     const auto u = c->second.strings.find("UUID");
     const std::string uuid = u == c->second.strings.end() ? "" : lower(u->second);
     uuids.push_back(uuid);
-    if (uuid != notify_uuid_) continue;
     const auto f = c->second.lists.find("Flags");
-    bool notifies = false;
-    if (f != c->second.lists.end())
-      for (const auto& flag : f->second) notifies |= flag == "notify" || flag == "indicate";
+    const std::vector<std::string> flags =
+        f == c->second.lists.end() ? std::vector<std::string>() : f->second;
+    if (uuid == write_uuid_) noteWriteCharacteristic(path, flags);
+    if (uuid != notify_uuid_ || !characteristic.empty()) continue;
+    const bool notifies = std::any_of(flags.begin(), flags.end(), [](const std::string& flag) {
+      return flag == "notify" || flag == "indicate";
+    });
     if (!notifies) {
       error = "characteristic " + notify_uuid_ + " (" + path + ") neither notifies nor indicates";
       return false;
     }
     characteristic = path;
-    return true;
   }
   std::string list;
   for (const auto& u : uuids) list += (list.empty() ? "" : ", ") + u;
+  if (write_path_.empty() && write_problem_.empty())
+    write_problem_ = "no characteristic " + write_uuid_ + " to write to (the device has " +
+                     (list.empty() ? "none" : list) + "; choose one with ?write=UUID)";
+  if (!characteristic.empty()) return true;
   error = "no characteristic " + notify_uuid_ + " (the device has " +
           (list.empty() ? "none" : list) + "; choose one with ?notify=UUID)";
   return false;
+}
+
+void BleGattTransport::noteWriteCharacteristic(const std::string& path,
+                                               const std::vector<std::string>& flags) {
+  const auto has = [&](const char* flag) {
+    return std::find(flags.begin(), flags.end(), flag) != flags.end();
+  };
+  if (has("write") || has("write-without-response")) {
+    write_path_ = path;
+    write_type_ = has("write") ? "request" : "command";
+    write_problem_.clear();
+    return;
+  }
+  std::string list;
+  for (const auto& flag : flags) list += (list.empty() ? "" : ",") + flag;
+  write_problem_ = "characteristic " + write_uuid_ + " (" + path +
+                   ") is not writable (flags: " + (list.empty() ? "none" : list) + ")";
+}
+
+bool BleGattTransport::write(const uint8_t* data, std::size_t size, std::string& error) {
+  if (!isOpen() || bus_ == nullptr) {
+    error = "ble " + address_ + ": not open";
+    return false;
+  }
+  if (write_path_.empty()) {
+    error = "ble " + address_ + ": " + write_problem_;
+    return false;
+  }
+  MessageGuard call, reply;
+  ErrorGuard e;
+  int rc = sd_bus_message_new_method_call(bus_, &call.m, "org.bluez", write_path_.c_str(),
+                                          "org.bluez.GattCharacteristic1", "WriteValue");
+  if (rc >= 0) rc = sd_bus_message_append_array(call.m, 'y', data, size);
+  if (rc >= 0) rc = sd_bus_message_append(call.m, "a{sv}", 1, "type", "s", write_type_.c_str());
+  if (rc >= 0) rc = sd_bus_call(bus_, call.m, 0, &e.error, &reply.m);
+  if (rc < 0) {
+    error = "ble " + address_ + ": WriteValue on " + write_uuid_ + " (" + write_path_ +
+            "): " + busError(rc, e.error);
+    return false;
+  }
+  return true;
 }
 
 bool BleGattTransport::startNotifications(const std::string& characteristic,

@@ -78,6 +78,34 @@ bool validateCsv(DriverConfig& c, std::string& error) {
   return true;
 }
 
+// ~witmotion_rate / ~witmotion_save into c.witmotion_commands (and the expected rate).
+bool validateWitmotionRate(DriverConfig& c, std::string& error) {
+  c.witmotion_commands.clear();
+  if (c.witmotion_rate == 0.0 && !c.witmotion_save) return true;
+  const std::string where = "parameter ~witmotion_rate = " + num(c.witmotion_rate) + ": ";
+  if (c.witmotion_rate == 0.0) {
+    error = "parameter ~witmotion_save = true: needs a ~witmotion_rate to save (allowed: " +
+            witmotionRateList() + " Hz)";
+    return false;
+  }
+  if (c.protocol != "witmotion") {
+    error = where + "configures WitMotion modules only, not the " + c.protocol +
+            " protocol (leave it at 0)";
+    return false;
+  }
+  if (c.port_spec.kind == PortSpec::Kind::kUdp) {
+    error = where + "the port " + c.port +
+            " only receives, nothing can be written to the module over UDP (set the rate over "
+            "a serial, Bluetooth or TCP link, or with WitMotion's app, and leave this at 0)";
+    return false;
+  }
+  if (!witmotionRateCommands(c.witmotion_rate, c.witmotion_save, "~witmotion_rate",
+                             c.witmotion_commands, error))
+    return false;
+  if (!c.expected_rate_set) c.expected_rate = c.witmotion_rate;
+  return true;
+}
+
 }  // namespace
 
 const std::vector<DriverRange>& driverRanges() {
@@ -123,7 +151,7 @@ bool validateConfig(DriverConfig& c, std::string& error) {
             "': unknown (allowed: auto, standard, ble)";
     return false;
   }
-  if (!validateCsv(c, error)) return false;
+  if (!validateCsv(c, error) || !validateWitmotionRate(c, error)) return false;
   // A text protocol over UDP: the end of a datagram ends its last line.
   c.port_spec.datagram_line_end = c.protocol == "csv";
   if (c.frame_id.empty()) {

@@ -8,6 +8,7 @@
 namespace pdr_driver {
 
 const char* const kWitmotionBleNotifyUuid = "0000ffe4-0000-1000-8000-00805f9a34fb";
+const char* const kWitmotionBleWriteUuid = "0000ffe9-0000-1000-8000-00805f9a34fb";
 
 namespace {
 
@@ -110,6 +111,7 @@ std::string PortSpec::describe() const {
       return "rfcomm://" + address + "/" + std::to_string(channel);
     case Kind::kBle:
       return "ble://" + address + "?notify=" + notify_uuid +
+             (write_uuid == kWitmotionBleWriteUuid ? "" : "&write=" + write_uuid) +
              (adapter.empty() ? "" : "&adapter=" + adapter);
     case Kind::kTcp:
       return "tcp://" + host + ":" + std::to_string(tcp_port);
@@ -196,14 +198,14 @@ bool parsePortUrl(const std::string& url, PortSpec& spec, std::string& error) {
     }
     if (q == std::string::npos) return true;
     return forEachOption(rest.substr(q + 1), [&](const std::string& key, const std::string& value) {
-      if (key == "notify") {
+      if (key == "notify" || key == "write") {
         if (!isUuid128(value)) {
-          error = where + "notify '" + value +
+          error = where + key + " '" + value +
                   "' is not a 128-bit UUID (8-4-4-4-12 hex digits, e.g. " +
-                  kWitmotionBleNotifyUuid + ")";
+                  (key == "notify" ? kWitmotionBleNotifyUuid : kWitmotionBleWriteUuid) + ")";
           return false;
         }
-        spec.notify_uuid = lower(value);
+        (key == "notify" ? spec.notify_uuid : spec.write_uuid) = lower(value);
       } else if (key == "adapter") {
         if (value.empty() || value.find('/') != std::string::npos) {
           error = where + "adapter '" + value + "' is not an adapter name such as hci0";
@@ -211,7 +213,8 @@ bool parsePortUrl(const std::string& url, PortSpec& spec, std::string& error) {
         }
         spec.adapter = value;
       } else {
-        error = where + "unknown option '" + key + "' (ble:// takes notify=UUID and adapter=hciN)";
+        error = where + "unknown option '" + key +
+                "' (ble:// takes notify=UUID, write=UUID and adapter=hciN)";
         return false;
       }
       return true;

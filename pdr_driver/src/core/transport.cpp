@@ -274,7 +274,8 @@ std::unique_ptr<Transport> makeTransport(const PortSpec& spec) {
     case PortSpec::Kind::kRfcomm:
       return std::make_unique<RfcommTransport>(spec.address, spec.channel);
     case PortSpec::Kind::kBle:
-      return std::make_unique<BleGattTransport>(spec.address, spec.notify_uuid, spec.adapter);
+      return std::make_unique<BleGattTransport>(spec.address, spec.notify_uuid, spec.adapter,
+                                                spec.write_uuid);
     case PortSpec::Kind::kTcp:
       return std::make_unique<TcpTransport>(spec.host, spec.tcp_port);
     case PortSpec::Kind::kUdp:

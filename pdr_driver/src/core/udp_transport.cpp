@@ -45,6 +45,11 @@ std::string UdpTransport::describe() const {
   return "udp " + host + ":" + std::to_string(bound_port_ ? bound_port_ : port_);
 }
 
+bool UdpTransport::write(const uint8_t*, std::size_t, std::string& error) {
+  error = describe() + " only receives: nothing can be written to the module over it";
+  return false;
+}
+
 void UdpTransport::close() {
   Transport::close();
   size_ = 0;

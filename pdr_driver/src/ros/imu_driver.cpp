@@ -39,6 +39,9 @@ DriverConfig readDriverConfig(const ros::NodeHandle& pnh) {
     c.*r.field = paramInRange(pnh, r.name, c.*r.field, r.lo_field ? c.*r.lo_field : r.lo, r.hi,
                               r.lo_open ? Interval::LowOpen : Interval::Closed);
   }
+  c.expected_rate_set = pnh.hasParam("expected_rate");
+  c.witmotion_rate = param(pnh, "witmotion_rate", c.witmotion_rate);
+  c.witmotion_save = param(pnh, "witmotion_save", c.witmotion_save);
   c.csv_columns = param(pnh, "csv_columns", c.csv_columns);
   c.csv_delimiter = param(pnh, "csv_delimiter", c.csv_delimiter);
   c.csv_time_unit = param(pnh, "csv_time_unit", c.csv_time_unit);
@@ -65,6 +68,7 @@ ImuDriver::ImuDriver(ros::NodeHandle nh, ros::NodeHandle pnh, const DriverConfig
   updater_.setHardwareID(config_.port_spec.describe());
   updater_.add("connection and stream", this, &ImuDriver::diagnose);
   pnh.setParam("diagnostic_period", config_.diagnostic_period);
+  if (!config_.witmotion_commands.empty()) module_config_ = "to be sent on connect";
   rate_since_ = nowSec();
 }
 
@@ -79,16 +83,41 @@ void ImuDriver::tryConnect(double now) {
     return;
   }
   for (const auto& w : transport_->warnings()) ROS_WARN("imu_driver: %s", w.c_str());
+  if (!config_.witmotion_commands.empty()) configureModule();
   parser_->reset();
   burst_.reset();
   byte_clock_.reset();  // bytes were lost while the link was down
   byte_mapper_.reset();
   have_byte_t_ = false;
   state_ = LinkState::kConnected;
-  last_data_ = now;
+  last_data_ = nowSec();  // after the module's commands
   ++connects_;
   ROS_INFO("imu_driver: connected to %s (%s protocol)", transport_->describe().c_str(),
            config_.protocol.c_str());
+}
+
+void ImuDriver::configureModule() {
+  std::string sent, error;
+  for (std::size_t i = 0; i < config_.witmotion_commands.size() && error.empty(); ++i) {
+    const WitmotionCommand& c = config_.witmotion_commands[i];
+    if (i > 0) ros::WallDuration(kWitmotionCommandPause).sleep();
+    if (!transport_->write(c.bytes.data(), c.bytes.size(), error)) break;
+    sent +=
+        (sent.empty() ? "" : ", ") + c.what + " (" + hexBytes(c.bytes.data(), c.bytes.size()) + ")";
+  }
+  if (error.empty()) {
+    ros::WallDuration(kWitmotionCommandPause).sleep();  // the new rate takes a moment
+    module_config_ = "sent on connect " + std::to_string(connects_ + 1) + ": " + sent;
+    ROS_INFO("imu_driver: wrote to the module: %s", sent.c_str());
+  } else {
+    module_config_ = "failed on connect " + std::to_string(connects_ + 1) + ": " + error +
+                     (sent.empty() ? "" : " (sent before: " + sent + ")");
+    ROS_WARN("imu_driver: cannot configure the module: %s", error.c_str());
+  }
+  config_failed_ = !error.empty();
+  // The rate window starts with the module's new rate.
+  rate_count_ = 0;
+  rate_since_ = nowSec();
 }
 
 void ImuDriver::linkLost(const std::string& why, double now) {
@@ -278,6 +307,9 @@ void ImuDriver::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   if (!connected) {
     stat.summaryf(diagnostic_msgs::DiagnosticStatus::ERROR, "disconnected: %s",
                   last_error_.c_str());
+  } else if (config_failed_) {
+    stat.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "module configuration %s",
+                  module_config_.c_str());
   } else if (!rate_ok) {
     stat.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "rate %.1f Hz, expected %.1f Hz", rate,
                   config_.expected_rate);
@@ -288,6 +320,7 @@ void ImuDriver::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   stat.add("port", config_.port_spec.describe());
   stat.add("protocol", config_.protocol);
   stat.add("device", device_.empty() ? "unknown" : device_);
+  stat.add("module configuration", module_config_);
   stat.addf("rate [Hz]", "%.2f", rate);
   stat.addf("expected rate [Hz]", "%.2f", config_.expected_rate);
   stat.add("samples published", published_);

@@ -84,6 +84,12 @@ void PtyLink::write(const uint8_t* data, std::size_t size) {
   }
 }
 
+std::size_t PtyLink::read(uint8_t* data, std::size_t size) {
+  if (master_ < 0) return 0;
+  const ssize_t n = ::read(master_, data, size);  // the driver's writes to the slave side
+  return n > 0 ? static_cast<std::size_t>(n) : 0;
+}
+
 TcpLink::~TcpLink() { close(); }
 
 std::string TcpLink::open() {
@@ -135,6 +141,18 @@ void TcpLink::write(const uint8_t* data, std::size_t size) {
   } else if (static_cast<std::size_t>(n) < size) {
     bytes_lost_ += size - static_cast<std::size_t>(n);
   }
+}
+
+std::size_t TcpLink::read(uint8_t* data, std::size_t size) {
+  acceptPending();
+  if (client_ < 0) return 0;
+  const ssize_t n = ::recv(client_, data, size, MSG_DONTWAIT);
+  if (n > 0) return static_cast<std::size_t>(n);
+  if (n == 0 || (errno != EAGAIN && errno != EWOULDBLOCK)) {  // the client went away
+    ::close(client_);
+    client_ = -1;
+  }
+  return 0;
 }
 
 }  // namespace pdr_sim

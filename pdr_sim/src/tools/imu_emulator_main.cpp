@@ -23,6 +23,7 @@
 #include "pdr_sim/emulator/emulator_link.h"
 #include "pdr_sim/emulator/fault_injector.h"
 #include "pdr_sim/emulator/sample_encoder.h"
+#include "pdr_sim/emulator/witmotion_module.h"
 #include "pdr_sim/scenario_yaml.h"
 #include "pdr_sim/simulation.h"
 
@@ -33,7 +34,7 @@ const char* kUsage =
     "                    [--protocol witmotion|pdr|csv] (--pty [--link PATH] | --tcp [HOST:]PORT)\n"
     "                    [--speed X] [--start-delay S] [--repeat]\n"
     "                    [--corrupt F] [--drop F] [--cut-at T --cut-for S] [--jitter S]\n"
-    "                    [--fault-seed N]\n"
+    "                    [--fault-seed N] [--witmotion-rate HZ]\n"
     "Streams IMU samples as a module would: WitMotion frames, pdr frames or CSV text, at the\n"
     "samples' own pace (times --speed); with a barometer (the scenario's, or imu/pressure in the\n"
     "bag) WitMotion 0x56 pressure frames too. --pty creates a pseudo-terminal (its path is "
@@ -42,7 +43,11 @@ const char* kUsage =
     "Faults: --corrupt F flips a fraction F of the bytes, --drop F drops a fraction F of the\n"
     "sample periods, --cut-at T --cut-for S takes the link down for S seconds at stream time T\n"
     "(a pseudo-terminal comes back under a new path, the link follows), --jitter S delays each\n"
-    "write by |N(0, S)|.\n";
+    "write by |N(0, S)|.\n"
+    "WitMotion: the stream goes out at --witmotion-rate HZ (default: the samples' own rate; below\n"
+    "it every n-th sample), and the driver's commands are taken as a module takes them: unlock,\n"
+    "then RRATE changes that rate (each command reported on stderr; writes while locked are\n"
+    "ignored).\n";
 
 volatile std::sig_atomic_t g_stop = 0;
 void onSignal(int) { g_stop = 1; }
@@ -133,7 +138,7 @@ void sleepUntil(const timespec& start, double seconds) {
 int main(int argc, char** argv) {
   std::string scenario, bag, protocol_name = "witmotion", link_path, tcp;
   bool pty = false, repeat = false;
-  double duration = -1.0, speed = 1.0, start_delay = 0.0;
+  double duration = -1.0, speed = 1.0, start_delay = 0.0, witmotion_rate = 0.0;
   unsigned long long seed = 1, fault_seed = 7;
   pdr_sim::FaultConfig faults;
   pdr_driver::CommandLine cli("imu_emulator", argc, argv, kUsage);
@@ -170,6 +175,8 @@ int main(int argc, char** argv) {
       faults.cut_for = cli.number();
     } else if (cli.is("--jitter")) {
       faults.jitter = cli.number();
+    } else if (cli.is("--witmotion-rate")) {
+      witmotion_rate = cli.number(0.1, 1000.0);
     } else if (cli.is("--fault-seed")) {
       fault_seed = static_cast<unsigned long long>(cli.integer(0, 2147483647));
     } else {
@@ -180,6 +187,8 @@ int main(int argc, char** argv) {
   if (pty == !tcp.empty()) cli.fail("give one of --pty or --tcp");
   if (!link_path.empty() && !pty) cli.fail("--link goes with --pty");
   if (const std::string e = faults.validate(); !e.empty()) cli.fail(e);
+  if (witmotion_rate > 0.0 && protocol_name != "witmotion")
+    cli.fail("--witmotion-rate goes with --protocol witmotion");
   // --tcp [HOST:]PORT is the driver's tcp:// URL without the scheme (host 127.0.0.1 by default).
   pdr_driver::PortSpec listen;
   if (!tcp.empty()) {
@@ -239,6 +248,19 @@ int main(int argc, char** argv) {
     timespec start{};
     clock_gettime(CLOCK_MONOTONIC, &start);
     const double period = samples.size() > 1 ? samples[1].t - samples[0].t : 0.01;
+    const bool witmotion = protocol == pdr_sim::Protocol::kWitmotion;
+    pdr_sim::WitmotionModule module(witmotion_rate > 0.0 ? witmotion_rate : 1.0 / period, period);
+    if (witmotion_rate > 0.0) {
+      std::printf("imu_emulator: WitMotion output rate %g Hz (the samples' %g Hz)\n",
+                  witmotion_rate, 1.0 / period);
+      std::fflush(stdout);
+    }
+    auto takeCommands = [&]() {
+      uint8_t in[256];
+      for (std::size_t n; (n = link->read(in, sizeof in)) > 0;)
+        for (const std::string& r : module.receive(in, n))
+          std::fprintf(stderr, "imu_emulator: module command: %s\n", r.c_str());
+    };
     const double lap = samples.back().t - samples.front().t + period;
     double offset = start_delay;  // stream time of the current lap's first sample
     double next_greeting = 5.0;
@@ -257,6 +279,10 @@ int main(int argc, char** argv) {
           continue;  // samples during a cut are lost, as on a real link
         }
         if (!link->isOpen()) bringUp();
+        if (witmotion) {
+          takeCommands();
+          if (!module.due(t)) continue;
+        }
         if (t >= next_greeting) {  // a driver that connects late still learns the device
           const std::vector<uint8_t> hello = encoder.greeting();
           if (!hello.empty()) link->write(hello.data(), hello.size());

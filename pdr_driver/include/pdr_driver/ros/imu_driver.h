@@ -42,6 +42,8 @@ class ImuDriver {
  private:
   enum class LinkState { kWaiting, kConnected };
   void tryConnect(double now);
+  // Writes config_.witmotion_commands to the module just connected (pauses between them).
+  void configureModule();
   void linkLost(const std::string& why, double now);
   void handleBytes(const uint8_t* data, std::size_t size, double host_time);
   double stampFor(const ImuSample& s, std::size_t index, std::size_t count, double host_time);
@@ -80,6 +82,8 @@ class ImuDriver {
   uint64_t rate_count_ = 0;
   double rate_since_ = 0.0;
   std::string device_;
+  std::string module_config_ = "none (~witmotion_rate 0: the module is left as it is)";
+  bool config_failed_ = false;
   std::vector<Message> messages_;  // parser output, reused for every read
   MessagePool<sensor_msgs::Imu> imu_pool_;
   MessagePool<sensor_msgs::MagneticField> mag_pool_;

@@ -18,6 +18,9 @@ class EmulatorLink {
   // Sends what the peer can take; bytes it cannot take now are lost (as a UART overruns) and
   // counted. Never blocks.
   virtual void write(const uint8_t* data, std::size_t size) = 0;
+  // What the peer (the driver) wrote and is waiting, up to `size` bytes; 0 when nothing is.
+  // Never blocks.
+  virtual std::size_t read(uint8_t* data, std::size_t size) = 0;
   virtual bool isOpen() const = 0;
   uint64_t bytesLost() const { return bytes_lost_; }
 
@@ -36,6 +39,7 @@ class PtyLink : public EmulatorLink {
   std::string open() override;
   void close() override;
   void write(const uint8_t* data, std::size_t size) override;
+  std::size_t read(uint8_t* data, std::size_t size) override;
   bool isOpen() const override { return master_ >= 0; }
 
  private:
@@ -52,6 +56,7 @@ class TcpLink : public EmulatorLink {
   std::string open() override;
   void close() override;
   void write(const uint8_t* data, std::size_t size) override;
+  std::size_t read(uint8_t* data, std::size_t size) override;
   bool isOpen() const override { return listener_ >= 0; }
 
  private:

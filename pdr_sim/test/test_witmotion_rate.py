@@ -1,0 +1,127 @@
+#!/usr/bin/python3
+"""rostest: imu_driver sets a WitMotion module's output rate. imu_emulator stands in for a module
+that left the factory at 10 Hz (WitMotion frames on a real pseudo-terminal); it takes the driver's
+commands as a module does (unlock, then RRATE; writes while locked ignored). With
+~witmotion_rate 100 the published stamps step at about 100 Hz and the driver's diagnostics stay
+OK; without it (the control) the module stays at 10 Hz and the diagnostics warn."""
+import os
+import subprocess
+import tempfile
+import time
+import unittest
+
+import rospy
+import rosunit
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+from sensor_msgs.msg import Imu
+
+
+def find(pkg, exe):
+    return subprocess.check_output(["catkin_find", pkg, exe], text=True).split()[0]
+
+
+class Run:
+    """An emulator at 10 Hz and a driver on its link, in namespace `ns`."""
+
+    def __init__(self, ns, driver_args):
+        self.tmp = tempfile.mkdtemp(prefix="pdr_witmotion_rate_")
+        self.link = os.path.join(self.tmp, "imu")
+        self.emulator_log = os.path.join(self.tmp, "emulator.stderr")
+        self.samples, self.statuses = [], []
+        self.sub = rospy.Subscriber("/%s/imu/data_raw" % ns, Imu,
+                                    lambda m: self.samples.append((time.time(), m)),
+                                    queue_size=2000)
+        self.diag = rospy.Subscriber("/diagnostics", DiagnosticArray, self.on_diagnostics,
+                                     queue_size=100)
+        self.ns = ns
+        with open(self.emulator_log, "w") as err:
+            self.emulator = subprocess.Popen(
+                [find("pdr_sim", "imu_emulator"), "--scenario", "straight_60cm", "--repeat",
+                 "--protocol", "witmotion", "--witmotion-rate", "10", "--pty", "--link", self.link],
+                stdout=subprocess.DEVNULL, stderr=err)
+        deadline = time.time() + 20
+        while not os.path.exists(self.link) and time.time() < deadline:
+            time.sleep(0.05)
+        self.driver = subprocess.Popen(
+            [find("pdr_driver", "imu_driver"), "__name:=rate_driver", "__ns:=/" + ns,
+             "_port:=" + self.link, "_diagnostic_period:=0.5"] + driver_args,
+            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+
+    def on_diagnostics(self, msg):
+        for s in msg.status:
+            if s.name.startswith(self.ns + "/rate_driver") and "connection and stream" in s.name:
+                self.statuses.append((time.time(), s))
+
+    def measure(self, settle, span):
+        """Samples and statuses of `span` seconds, from `settle` s after the first sample."""
+        deadline = time.time() + 30
+        while not self.samples and time.time() < deadline:
+            time.sleep(0.05)
+        start = time.time() + settle
+        time.sleep(settle + span)
+        end = time.time()
+        window = [m for t, m in list(self.samples) if start <= t <= end]
+        statuses = [s for t, s in list(self.statuses) if start <= t <= end]
+        return window, statuses, end - start
+
+    def stop(self):
+        self.driver.terminate()
+        out = self.driver.communicate(timeout=20)[0]
+        self.emulator.terminate()
+        self.emulator.wait(timeout=20)
+        self.sub.unregister()
+        self.diag.unregister()
+        with open(self.emulator_log) as f:
+            return out, f.read()
+
+
+def stamp_rate(samples):
+    stamps = [m.header.stamp.to_sec() for m in samples]
+    return (len(stamps) - 1) / (stamps[-1] - stamps[0])
+
+
+def value(status, key):
+    return {kv.key: kv.value for kv in status.values}.get(key)
+
+
+class WitmotionRate(unittest.TestCase):
+    def test_configured_rate_is_published_and_diagnostics_stay_ok(self):
+        run = Run("configured", ["_witmotion_rate:=100"])
+        try:
+            samples, statuses, span = run.measure(settle=3.0, span=5.0)
+        finally:
+            driver_out, emulator_err = run.stop()
+        self.assertAlmostEqual(len(samples) / span, 100.0, delta=10.0, msg=driver_out)
+        self.assertAlmostEqual(stamp_rate(samples), 100.0, delta=5.0)
+        self.assertGreaterEqual(len(statuses), 5)
+        for s in statuses:
+            self.assertEqual(s.level, DiagnosticStatus.OK, s.message)
+            self.assertEqual(value(s, "expected rate [Hz]"), "100.00")  # follows ~witmotion_rate
+            self.assertIn("output rate 100 Hz (RRATE 0x09) (FF AA 03 09 00)",
+                          value(s, "module configuration"))
+        # The emulated module saw the unlock, then the rate (WitMotion's FF AA 69 88 B5,
+        # FF AA 03 09 00), and nothing it had to ignore.
+        lines = [l for l in emulator_err.splitlines() if "module command:" in l]
+        self.assertEqual(lines[:2], ["imu_emulator: module command: unlock",
+                                     "imu_emulator: module command: RRATE 0x09: output rate 100 Hz"],
+                         emulator_err)
+        self.assertNotIn("ignored", emulator_err)
+        self.assertIn("wrote to the module: unlock (FF AA 69 88 B5), output rate 100 Hz", driver_out)
+
+    def test_control_without_the_parameter_the_module_stays_at_10_hz(self):
+        run = Run("unconfigured", [])
+        try:
+            samples, statuses, span = run.measure(settle=3.0, span=4.0)
+        finally:
+            driver_out, emulator_err = run.stop()
+        self.assertAlmostEqual(len(samples) / span, 10.0, delta=2.0, msg=driver_out)
+        self.assertNotIn("module command:", emulator_err)
+        self.assertGreaterEqual(len(statuses), 4)
+        for s in statuses:
+            self.assertEqual(s.level, DiagnosticStatus.WARN, s.message)
+            self.assertIn("expected 100.0 Hz", s.message)
+
+
+if __name__ == "__main__":
+    rospy.init_node("test_witmotion_rate")
+    rosunit.unitrun("pdr_sim", "test_witmotion_rate", WitmotionRate)
