@@ -55,6 +55,15 @@ class BadParameters(unittest.TestCase):
         self.check(["_port:=udp://:5555", "_protocol:=csv", "_csv_pressure_unit:=atm"],
                    "parameter ~csv_pressure_unit = 'atm': unknown (allowed: Pa, hPa, kPa, mbar)")
 
+    def test_witmotion_rate(self):
+        self.check(["_port:=/dev/null", "_witmotion_rate:=125"],
+                   "parameter ~witmotion_rate = 125: no WitMotion output rate (allowed: 0.2, 0.5, 1, 2, 5, "
+                   "10, 20, 50, 100, 200 Hz, or 0 to leave the module as it is)")
+        self.check(["_port:=udp://:5555", "_witmotion_rate:=100"],
+                   "parameter ~witmotion_rate = 100: the port udp://:5555 only receives")
+        self.check(["_port:=/dev/null", "_protocol:=pdr", "_witmotion_rate:=100"],
+                   "parameter ~witmotion_rate = 100: configures WitMotion modules only, not the pdr protocol")
+
     def test_timeout(self):
         # params.h's wording, the node's resolved name: "parameter /node/name = v is outside (lo, hi]".
         self.check(["_port:=/dev/null", "_timeout:=-1.0"],

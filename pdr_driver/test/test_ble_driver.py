@@ -6,6 +6,7 @@ publishes every frame on imu/data_raw as sent, and reconnects after the device h
 after every connection."""
 import math
 import os
+import signal
 import subprocess
 import tempfile
 import time
@@ -55,7 +56,7 @@ class BleDriver(unittest.TestCase):
             while len(received) < 2 * FRAMES and time.time() < deadline and not rospy.is_shutdown():
                 time.sleep(0.1)
         finally:
-            driver.terminate()
+            driver.send_signal(signal.SIGINT)  # roscpp's clean exit: stdout flushed
             output = driver.communicate(timeout=20)[0]
             fake.terminate()
             fake.wait(timeout=20)
@@ -87,10 +88,12 @@ class BleDriver(unittest.TestCase):
         self.assertGreaterEqual(events.count("connect"), 2, events)
         # Right after each of the first two connections (the notify socket acquired), WitMotion's
         # unlock FF AA 69 88 B5 and RRATE (0x03) = 0x09 (100 Hz), in that order, acknowledged.
-        acquired = [i for i, e in enumerate(events) if e == "acquire"]
+        # (The fake's hang-up may fall among them on a loaded machine: left out.)
+        steps = [e for e in events if e != "hangup"]
+        acquired = [i for i, e in enumerate(steps) if e == "acquire"]
         self.assertGreaterEqual(len(acquired), 2, events)
         for i in acquired[:2]:
-            self.assertEqual(events[i + 1:i + 3],
+            self.assertEqual(steps[i + 1:i + 3],
                              ["write,ffaa6988b5,request", "write,ffaa030900,request"], events)
         writes = [e for e in events if e.startswith("write,")]
         self.assertLessEqual(len(writes), 2 * len(acquired), events)

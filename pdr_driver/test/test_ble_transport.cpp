@@ -285,11 +285,16 @@ TEST(BleGattTransport, CommandsReachTheWriteCharacteristicInOrderOnEveryConnecti
     readSamples(t, 1, &failed);  // the hang-up
     EXPECT_FALSE(failed.empty());
   }
-  // The characteristic has the write flag: acknowledged writes ("request").
+  // The characteristic has the write flag: acknowledged writes ("request"). (Where the fake's
+  // hang-up falls among the writes depends on the machine's load: left out of the order.)
+  std::vector<std::string> got = events(fake);
+  const auto hangups = std::count(got.begin(), got.end(), "hangup");
+  got.erase(std::remove(got.begin(), got.end(), "hangup"), got.end());
   const std::vector<std::string> expected = {
-      "connect", "acquire", "write,ffaa6988b5,request", "write,ffaa030900,request", "hangup",
-      "connect", "acquire", "write,ffaa6988b5,request", "write,ffaa030900,request", "hangup"};
-  EXPECT_EQ(events(fake), expected);
+      "connect", "acquire", "write,ffaa6988b5,request", "write,ffaa030900,request",
+      "connect", "acquire", "write,ffaa6988b5,request", "write,ffaa030900,request"};
+  EXPECT_EQ(got, expected);
+  EXPECT_EQ(hangups, 2);
 }
 
 TEST(BleGattTransport, WriteWithoutResponseAndWriteErrorsNameTheCharacteristic) {

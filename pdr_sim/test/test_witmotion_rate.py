@@ -5,6 +5,7 @@ commands as a module does (unlock, then RRATE; writes while locked ignored). Wit
 ~witmotion_rate 100 the published stamps step at about 100 Hz and the driver's diagnostics stay
 OK; without it (the control) the module stays at 10 Hz and the diagnostics warn."""
 import os
+import signal
 import subprocess
 import tempfile
 import time
@@ -65,7 +66,7 @@ class Run:
         return window, statuses, end - start
 
     def stop(self):
-        self.driver.terminate()
+        self.driver.send_signal(signal.SIGINT)  # roscpp's clean exit: stdout flushed
         out = self.driver.communicate(timeout=20)[0]
         self.emulator.terminate()
         self.emulator.wait(timeout=20)
@@ -91,6 +92,9 @@ class WitmotionRate(unittest.TestCase):
             samples, statuses, span = run.measure(settle=3.0, span=5.0)
         finally:
             driver_out, emulator_err = run.stop()
+        print("configured: %d samples in %.2f s, stamps at %.2f Hz, %d statuses: %s" % (
+            len(samples), span, stamp_rate(samples), len(statuses),
+            sorted(set(s.level for s in statuses))))
         self.assertAlmostEqual(len(samples) / span, 100.0, delta=10.0, msg=driver_out)
         self.assertAlmostEqual(stamp_rate(samples), 100.0, delta=5.0)
         self.assertGreaterEqual(len(statuses), 5)
@@ -114,6 +118,8 @@ class WitmotionRate(unittest.TestCase):
             samples, statuses, span = run.measure(settle=3.0, span=4.0)
         finally:
             driver_out, emulator_err = run.stop()
+        print("control: %d samples in %.2f s, %d statuses: %s" % (
+            len(samples), span, len(statuses), sorted(set(s.level for s in statuses))))
         self.assertAlmostEqual(len(samples) / span, 10.0, delta=2.0, msg=driver_out)
         self.assertNotIn("module command:", emulator_err)
         self.assertGreaterEqual(len(statuses), 4)
