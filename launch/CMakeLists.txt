@@ -58,6 +58,9 @@ if(CATKIN_ENABLE_TESTING)
   roslaunch_add_file_check(replay.launch bag:=walk.bag rerun:=true)
   roslaunch_add_file_check(pdr.launch building:=building.yaml)
   roslaunch_add_file_check(pdr.launch barometer:=true)
+  roslaunch_add_file_check(pdr.launch barometer:=true map_switch:=keep air_temperature:=15)
+  roslaunch_add_file_check(replay.launch bag:=walk.bag rerun:=true barometer:=true
+    map_switch:=keep air_temperature:=15)
   roslaunch_add_file_check(replay.launch bag:=walk.bag rerun:=true building:=building.yaml)
   # rviz with launch/pdr.rviz under Xvfb (scripts/test.sh starts it and sets DISPLAY): the map
   # and a path are drawn.

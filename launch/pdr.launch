@@ -20,6 +20,8 @@
   <arg name="floor_bounds" default="[0.0, 2.0]"/>       <!-- OctoMap maps: floor heights [m] -->
   <arg name="floor" default="0"/>
   <arg name="barometer" default="false"/>            <!-- true: floor from imu/pressure (floor_tracker) -->
+  <arg name="map_switch" default="redraw"/>          <!-- a new floor: redraw | keep the particles (pipeline.launch) -->
+  <arg name="air_temperature" default="20.0"/>       <!-- [degC] indoor air, floor_tracker's height scale -->
   <arg name="flatten_alpha" default="false"/>        <!-- true: transparent map pixels are white -->
   <arg name="magnetic_heading" default="false"/>     <!-- phones: start heading from the field -->
   <arg name="map_magnetic_offset" default="0.0"/>    <!-- [rad] map yaw of magnetic east -->

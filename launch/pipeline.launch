@@ -26,6 +26,16 @@
        module's 0x56 frames) and publishes `floor` (latched), which map_loader and particle_filter
        follow; it starts on `floor` and reads the same floor_bounds (pdr_localization/README.md). -->
   <arg name="barometer" default="false"/>
+  <!-- What a new floor's map does to the running particle filter (particle_filter ~map_switch):
+       redraw (the default: a new cloud around the estimate, the step scales learned so far start
+       again) | keep (the same particles, scales and weights on the new floor's walls). Measured
+       on the simulated two-floor walk in pdr_localization/README.md ("Floors offline"). -->
+  <arg name="map_switch" default="redraw"/>
+  <!-- barometer:=true: the building's indoor air temperature [degC], the pressure-to-height
+       scale of floor_tracker (~air_temperature: 0.34 % of a storey per degree). floor_tracker's
+       other parameters (its hold and smoothing times, the rest re-referencing) are the tracker's
+       own, left at their defaults here; the storey heights are floor_bounds. -->
+  <arg name="air_temperature" default="20.0"/>
   <!-- true: composite the map image's transparent pixels over white (plans whose walkways are
        transparent, which map_server's rule reads as walls; map_loader warns when it sees one). -->
   <arg name="flatten_alpha" default="false"/>
@@ -136,6 +146,7 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="smooth" value="$(arg smooth)"/>
     <param name="smooth_period" value="$(arg smooth_period)"/>
+    <param name="map_switch" value="$(arg map_switch)"/>
     <group if="$(arg magnetic_heading)">
       <param name="heading_offset_prior" value="true"/>
       <param name="heading_offset_mean" value="$(arg map_magnetic_offset)"/>
@@ -152,6 +163,7 @@
   <node pkg="pdr_localization" type="floor_tracker" name="floor_tracker" if="$(arg barometer)">
     <rosparam param="floor_bounds" subst_value="true">$(arg floor_bounds)</rosparam>
     <param name="floor" value="$(arg floor)"/>
+    <param name="air_temperature" value="$(arg air_temperature)"/>
   </node>
 
   <node pkg="pdr_launch" type="static_transform" name="imu_mount">

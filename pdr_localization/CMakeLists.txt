@@ -262,6 +262,9 @@ if(CATKIN_ENABLE_TESTING)
   # With floors: floor_tracker and the two-floor OctoMap against pdr_offline --barometer.
   add_rostest(test/offline_equals_live_barometer.test DEPENDENCIES test_offline_equals_live
     floor_tracker)
+  # Both: the smoothed path across the floor change (a redraw) against smoothed.csv.
+  add_rostest(test/offline_equals_live_barometer_smooth.test DEPENDENCIES test_offline_equals_live
+    floor_tracker)
 endif()
 
 option(PDR_BUILD_BENCH "Build the Google Benchmark programs" OFF)

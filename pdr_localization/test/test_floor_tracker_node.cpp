@@ -1,7 +1,10 @@
 // rostest: floor_tracker on a simulated climb of one storey in the two-floor exhibition hall
 // (floor_bounds [0, 4, 8]): FluidPressure messages of the isothermal column at 20 degC with
 // BMP280-class noise, stamped 25 Hz and sent 10 times faster than that. `floor` goes 0 -> 1 and
-// map_loader (subscribed to `floor`) publishes the upper floor's map.
+// map_loader (subscribed to `floor`) publishes the upper floor's map. Then the late comers: a
+// subscriber (rviz, a node restarted) that connects after the change learns the current floor
+// and map (both latched), and a particle_filter started after the change (with ~map_file on
+// the ground floor, as a launch starts it) moves to the upper floor without another message.
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/OccupancyGrid.h>
@@ -18,6 +21,7 @@
 
 #include "pdr_localization/ros/conversions.h"
 #include "pdr_localization/ros/map_loader_ros.h"
+#include "pdr_localization/ros/particle_filter_ros.h"
 #include "ros_wait.h"
 
 namespace {
@@ -86,6 +90,42 @@ TEST(FloorTrackerNode, ClimbSwitchesTheFloorAndTheMap) {
   EXPECT_EQ(diag["samples rejected"], "0");
   EXPECT_EQ(diag["clamped"], "0");
   EXPECT_NEAR(std::atof(diag["altitude [m]"].c_str()), 4.0, 0.3);
+
+  // A subscriber that comes now gets the current floor and map, once each (a copy of a latched
+  // message at connection is roscpp's, see ros_wait.h: equal consecutive ones are one).
+  std::vector<int> late_floors;
+  std::vector<nav_msgs::OccupancyGrid> late_maps;
+  auto late_floor_sub = nh.subscribe<std_msgs::Int32>(
+      "floor", 10, [&](const std_msgs::Int32::ConstPtr& m) { late_floors.push_back(m->data); });
+  auto late_map_sub = nh.subscribe<nav_msgs::OccupancyGrid>(
+      "map", 10, [&](const nav_msgs::OccupancyGrid::ConstPtr& m) { late_maps.push_back(*m); });
+  ASSERT_TRUE(waitFor([&] { return !late_floors.empty() && !late_maps.empty(); }, 20))
+      << "a late subscriber got no floor or map";
+  ros::WallDuration(0.5).sleep();
+  ros::spinOnce();
+  late_floors.erase(std::unique(late_floors.begin(), late_floors.end()), late_floors.end());
+  EXPECT_EQ(late_floors, (std::vector<int>{1}));
+  EXPECT_EQ(late_maps.back().data, upper.data);
+
+  // A particle_filter started now, on the start floor's map (its ~floor 0, as the launch files
+  // give it and floor_tracker the same floor): the latched floor moves it to floor 1.
+  ros::NodeHandle late_pnh("~late_filter");
+  late_pnh.setParam("map_file", map_file);
+  late_pnh.setParam("floor_bounds", std::vector<double>(bounds));
+  late_pnh.setParam("floor", 0);
+  late_pnh.setParam("tf_rate", 0.0);
+  std::string late_floor;
+  auto late_diag_sub = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
+      "/diagnostics", 10, [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
+        for (const auto& s : m->status) {
+          if (s.name.find("late_filter") == std::string::npos) continue;
+          for (const auto& kv : s.values)
+            if (kv.key == "floor") late_floor = kv.value;
+        }
+      });
+  pdr_localization::ParticleFilterRos late_filter(nh, late_pnh);
+  ASSERT_TRUE(waitFor([&] { return late_floor == "1"; }, 20))
+      << "the late particle_filter reports floor '" << late_floor << "'";
 }
 
 }  // namespace

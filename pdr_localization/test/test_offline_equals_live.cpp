@@ -29,7 +29,10 @@
 // pressure sample and the steps and final pose (on the upper floor's slice) must be the same. The
 // live chain's hops run concurrently, so the test lets it drain (1 s) before and after the
 // pressure sample at which pdr_offline switched: live, the switch then falls between the same two
-// steps as offline (pressures go out before an IMU sample of the same stamp, as offline).
+// steps as offline (pressures go out before an IMU sample of the same stamp, as offline). With
+// both (offline_equals_live_barometer_smooth.test): the smoothed path across the floor change
+// (map_switch redraw: the track before it smoothed up to the switch, StepStamps::redrawn) equals
+// pdr_offline --barometer --smooth's smoothed.csv.
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/Path.h>
@@ -142,7 +145,8 @@ TEST(OfflineEqualsLive, SameStepsAndFinalPose) {
       (barometer ? "/exhibition_hall_2floors.bt --floor-bounds 0,4,8" : "/exhibition_hall.yaml") +
       " --particles 2000 --seed 7";
   if (barometer) {
-    ASSERT_EQ(run(common + " --out " + dir + "/offline --initial-pose 14,13.7,3.14159 --barometer"),
+    ASSERT_EQ(run(common + " --out " + dir + "/offline --initial-pose 14,13.7,3.14159 --barometer" +
+                  (smooth ? " --smooth" : "")),
               0);
   } else if (building.empty()) {
     ASSERT_EQ(run(common + " --out " + dir +

@@ -12,6 +12,7 @@
 #include <std_msgs/Int32.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -19,6 +20,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -58,8 +60,14 @@ std::vector<std::vector<std::string>> csv(const std::string& path) {
 }
 
 struct Truth {
-  std::vector<double> t, z;  // the pelvis's height over time (truth/pose)
+  std::vector<double> t, x, y, z;  // the pelvis's position over time (truth/pose)
   double end_x = 0.0, end_y = 0.0;
+  // The position at time `at` (the nearest truth sample, 100 Hz).
+  std::pair<double, double> at(double when) const {
+    const auto it = std::lower_bound(t.begin(), t.end(), when);
+    const std::size_t i = it == t.end() ? t.size() - 1 : static_cast<std::size_t>(it - t.begin());
+    return {x[i], y[i]};
+  }
 };
 
 Truth readTruth(const std::string& bag_path) {
@@ -68,6 +76,8 @@ Truth readTruth(const std::string& bag_path) {
   for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery("truth/pose"))) {
     const auto p = m.instantiate<geometry_msgs::PoseStamped>();
     truth.t.push_back(p->header.stamp.toSec());
+    truth.x.push_back(p->pose.position.x);
+    truth.y.push_back(p->pose.position.y);
     truth.z.push_back(p->pose.position.z);
     truth.end_x = p->pose.position.x;
     truth.end_y = p->pose.position.y;
@@ -131,12 +141,47 @@ OfflineRun offline(const std::string& bag, const std::string& out, const std::st
   return r;
 }
 
+// The walk's bag (and its true steps, t,length,heading,x,y,z, in dir/truth.csv).
 std::string simulate(const std::string& dir, int seed) {
   const std::string bag = dir + "/walk.bag";
   EXPECT_EQ(run(std::string(PDR_SIMULATE_EXE) + " --scenario two_floors --seed " +
-                std::to_string(seed) + " --out " + bag),
+                std::to_string(seed) + " --out " + bag + " --truth " + dir + "/truth.csv"),
             0);
   return bag;
+}
+
+// The step lengths on the stairs: the true steps that climb (end higher than the one before)
+// span [t0, t1]; the estimated steps (steps.csv) stamped within it, half a step's slack either
+// side, against the true treads. Both means [m] and the counts.
+struct StairSteps {
+  double tread = 0.0, estimated = 0.0;
+  int true_steps = 0, estimated_steps = 0;
+};
+StairSteps stairSteps(const std::string& truth_csv, const std::string& steps_csv) {
+  StairSteps r;
+  const auto truth = csv(truth_csv);
+  double t0 = INFINITY, t1 = -INFINITY, prev_z = 0.0, prev_t = 0.0;
+  for (std::size_t k = 1; k < truth.size(); ++k) {
+    const double t = std::stod(truth[k][0]), z = std::stod(truth[k][5]);
+    if (z > prev_z + 1e-6) {
+      t0 = std::min(t0, prev_t);
+      t1 = std::max(t1, t);
+      r.tread += std::stod(truth[k][1]);
+      ++r.true_steps;
+    }
+    prev_z = z;
+    prev_t = t;
+  }
+  const auto steps = csv(steps_csv);
+  for (std::size_t k = 1; k < steps.size(); ++k) {
+    const double t = std::stod(steps[k][0]);
+    if (t < t0 - 0.3 || t > t1 + 0.3) continue;
+    r.estimated += std::stod(steps[k][1]);
+    ++r.estimated_steps;
+  }
+  r.tread /= std::max(1, r.true_steps);
+  r.estimated /= std::max(1, r.estimated_steps);
+  return r;
 }
 
 // Tolerance of the switch time: 0.5 s. The pressure noise (1 Pa = 8.5 cm a sample) low-passed
@@ -170,6 +215,14 @@ TEST(OfflineFloors, BarometerSwitchesToTheUpperFloorWhenTheTruthSays) {
         "--barometer (--map-switch keep: %.2f m), %.2f m without (stays on floor 0)\n",
         seed, with.switch_t, expected, with.switch_t - expected, error(with), error(keep),
         error(without));
+    // What the step model makes of the stairs (a figure: README "Floors offline").
+    const StairSteps stairs = stairSteps(dir + "/truth.csv", dir + "/with/steps.csv");
+    std::printf(
+        "[ FIGURE ] two_floors seed %d stairs: %d steps estimated for %d true ones, mean length "
+        "%.3f m against the mean tread %.3f m (%+.0f %%)\n",
+        seed, stairs.estimated_steps, stairs.true_steps, stairs.estimated, stairs.tread,
+        100.0 * (stairs.estimated / stairs.tread - 1.0));
+    EXPECT_LE(std::abs(stairs.estimated_steps - stairs.true_steps), 2) << "seed " << seed;
     EXPECT_NEAR(with.switch_t, expected, 0.5) << "seed " << seed;
     EXPECT_NEAR(keep.switch_t, with.switch_t, 1e-6) << "the tracker does not depend on the filter";
     EXPECT_EQ(with.last_floor, 1);
@@ -178,6 +231,86 @@ TEST(OfflineFloors, BarometerSwitchesToTheUpperFloorWhenTheTruthSays) {
     EXPECT_EQ(without.poses_floor_1, 0);
     EXPECT_LT(error(with), 1.5) << "seed " << seed;
     EXPECT_LT(error(with), error(without)) << "seed " << seed;
+    std::filesystem::remove_all(dir);
+  }
+}
+
+// Mean distance [m] of a track's rows (t, x, y, ...) on `floor` (the last column) from the truth
+// at their stamps; *n: the rows counted.
+double meanError(const std::vector<std::vector<std::string>>& rows, const Truth& truth, int floor,
+                 int* n) {
+  double sum = 0.0;
+  *n = 0;
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    if (std::stoi(rows[k].back()) != floor) continue;
+    const auto [x, y] = truth.at(std::stod(rows[k][0]));
+    sum += std::hypot(std::stod(rows[k][1]) - x, std::stod(rows[k][2]) - y);
+    ++*n;
+  }
+  return *n > 0 ? sum / *n : NAN;
+}
+
+// --smooth with --barometer: smoothed.csv has poses.csv's rows (the start, then a row per step,
+// the same stamps) and their floors, with either map switch (keep: the lineage goes on through
+// the switch; redraw: the track before is smoothed on its own up to the switch, StepStamps::
+// redrawn), and poses.csv is the run's without --smooth (the lineage changes no draw). Final
+// error with redraw (the default): at most 1.5 m, as the causal one (above): the track's last
+// point is the weighted mean of the same particles that the causal estimate averages (its main
+// cluster), all through the upper floor's door, so the same leg's 11 % short steps and the
+// room's sideways bounds hold it. keep's final error is printed, not bounded (neither is its
+// causal one above: the step scale learned on the stairs is carried onto level walking, README
+// "Floors offline"). Printed beside: both tracks' mean error over the poses on each floor (no
+// bound: the smoother's gain there depends on what the walls tell, and on floor 0 it is a loss
+// on this walk, see README).
+TEST(OfflineFloors, SmoothedTrackFollowsTheFloorChange) {
+  for (int seed : {1, 2, 3}) {
+    const std::string dir = tempDir();
+    const std::string bag = simulate(dir, seed);
+    const Truth truth = readTruth(bag);
+    for (const char* mode : {"redraw", "keep"}) {
+      const std::string out = dir + "/" + mode;
+      const OfflineRun r =
+          offline(bag, out, std::string("--barometer --smooth --seed 1 --map-switch ") + mode);
+      ASSERT_EQ(r.status, 0) << r.err;
+      ASSERT_EQ(r.last_floor, 1) << mode;
+      const auto poses = csv(out + "/poses.csv"), smoothed = csv(out + "/smoothed.csv");
+      ASSERT_EQ(smoothed.front(), (std::vector<std::string>{"t", "x", "y", "yaw", "floor"}));
+      ASSERT_EQ(smoothed.size(), poses.size()) << mode << ": a row per pose";
+      for (std::size_t k = 1; k < poses.size(); ++k) {
+        ASSERT_EQ(smoothed[k].size(), 5u);
+        EXPECT_EQ(smoothed[k][0], poses[k][0]) << mode << " row " << k << ": the same stamps";
+        EXPECT_EQ(smoothed[k][4], poses[k][7]) << mode << " row " << k << ": the same floor";
+      }
+      // The lineage changes no draw: poses.csv is that of the run without --smooth.
+      const OfflineRun plain =
+          offline(bag, out + "_plain", std::string("--barometer --seed 1 --map-switch ") + mode);
+      ASSERT_EQ(plain.status, 0) << plain.err;
+      EXPECT_EQ(csv(out + "_plain/poses.csv"), poses) << mode;
+      const double causal = std::hypot(r.end_x - truth.end_x, r.end_y - truth.end_y);
+      const double smooth = std::hypot(std::stod(smoothed.back()[1]) - truth.end_x,
+                                       std::stod(smoothed.back()[2]) - truth.end_y);
+      int n0 = 0, n1 = 0;
+      const double causal0 = meanError(poses, truth, 0, &n0),
+                   causal1 = meanError(poses, truth, 1, &n1);
+      const double smooth0 = meanError(smoothed, truth, 0, &n0),
+                   smooth1 = meanError(smoothed, truth, 1, &n1);
+      // The largest jump between consecutive smoothed poses (the stitch of a redraw among them).
+      double jump = 0.0;
+      for (std::size_t k = 2; k < smoothed.size(); ++k) {
+        jump =
+            std::max(jump, std::hypot(std::stod(smoothed[k][1]) - std::stod(smoothed[k - 1][1]),
+                                      std::stod(smoothed[k][2]) - std::stod(smoothed[k - 1][2])));
+      }
+      std::printf(
+          "[ FIGURE ] two_floors seed %d --barometer --map-switch %s --smooth: final error on the "
+          "upper floor %.2f m smoothed, %.2f m causal; mean error floor 0 (%d poses) %.2f m "
+          "smoothed, %.2f m causal; floor 1 (%d poses) %.2f m smoothed, %.2f m causal; largest "
+          "step of the smoothed track %.2f m\n",
+          seed, mode, smooth, causal, n0, smooth0, causal0, n1, smooth1, causal1, jump);
+      if (std::string(mode) == "redraw") {
+        EXPECT_LT(smooth, 1.5) << mode << " seed " << seed;
+      }
+    }
     std::filesystem::remove_all(dir);
   }
 }

@@ -417,13 +417,13 @@ TEST(PdrOffline, SmoothedTrackCorrectsAWrongStartHeading) {
               0)
         << err;
     EXPECT_NE(err.find("--smooth: "), std::string::npos) << err;  // the lineage's memory
-    EXPECT_EQ(lines(dir + "/smoothed.csv").front(), "t,x,y,yaw");
+    EXPECT_EQ(lines(dir + "/smoothed.csv").front(), "t,x,y,yaw,floor");
     const auto poses = table(dir + "/poses.csv"), smoothed = table(dir + "/smoothed.csv");
     ASSERT_EQ(smoothed.size(), poses.size());  // the start, then one row per step
     ASSERT_GE(poses.size(), 8u);
     double causal_cross = 0.0, smooth_cross = 0.0, causal_yaw = 0.0, smooth_yaw = 0.0;
     for (std::size_t k = 0; k < poses.size(); ++k) {
-      ASSERT_EQ(smoothed[k].size(), 4u);
+      ASSERT_EQ(smoothed[k].size(), 5u);
       EXPECT_EQ(smoothed[k][0], poses[k][0]) << "row " << k;  // the same stamps
       if (k < 1 || k > 6) continue;
       causal_cross += std::fabs(poses[k][2] - 2.0);

@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
+#include "pdr_localization/map_switch.h"
 #include "pdr_localization/smoothed_track.h"
 #include "synthetic_maps.h"
 
@@ -98,6 +100,64 @@ TEST(StepStamps, DatesEachSmoothedPointByItsStepAcrossAReinitialisation) {
   EXPECT_THROW(stamps.date({early}), std::logic_error);
   StepStamps none;
   EXPECT_THROW(none.add(1.0), std::logic_error);
+}
+
+// A floor change with map_switch redraw (switchMap: a new filter, its steps counted from 0): the
+// walk's dated track is the old filter's smoothed up to the switch, then the new filter's, one
+// point per step with its stamp and floor; the new initialisation stands for the last step's pose.
+TEST(StepStamps, ARedrawKeepsTheTrackBeforeItOnePointPerStep) {
+  const OccupancyGrid g = testing::rectangles(40.0, 4.0, 0.1, {{0.0, 0.0, 40.0, 2.0}});
+  const auto walls = testing::wallMap(g);
+  ParticleFilterConfig c;
+  c.keep_lineage = true;
+  c.max_particles = 500;
+  c.min_particles = 100;
+  const auto motion = std::make_shared<StepMotionModel>(StepMotionConfig());
+  auto pf = std::make_unique<ParticleFilter>(c, motion, std::make_shared<WallConstraint>(walls),
+                                             RandomEngine(2));
+  StepStamps stamps;
+  pf->initGaussian({2.0, 1.0, 0.0}, Eigen::Vector3d(0.01, 0.01, 0.001).asDiagonal(), 0.0);
+  stamps.start(pf->stats().steps, 100.0, 0);
+  for (int k = 1; k <= 4; ++k) {
+    pf->update(step(100.0 + 0.5 * k, 0.0));
+    stamps.add(100.0 + 0.5 * k, 0);
+  }
+  const std::vector<SmoothedPoint> old_track = pf->smoothedTrack();
+  ASSERT_EQ(old_track.size(), 5u);
+  // The old track must end at the last stamp (the switch comes between steps).
+  EXPECT_THROW(stamps.redrawn({old_track.begin(), old_track.end() - 1}, 0), std::logic_error);
+  MapSwitchResult r = switchMap(std::move(pf), walls, c, motion, 9, 0.0, MapSwitchMode::kRedraw);
+  ASSERT_TRUE(r.carried);
+  ASSERT_EQ(r.filter->stats().steps, 0);  // a new filter
+  stamps.redrawn(old_track, r.filter->stats().steps);
+  EXPECT_EQ(stamps.frozenPoints(), 4u);
+  for (int k = 1; k <= 3; ++k) {
+    r.filter->update(step(102.0 + 0.5 * k, 0.0));
+    stamps.add(102.0 + 0.5 * k, 1);
+  }
+  const std::vector<SmoothedPoint> new_track = r.filter->smoothedTrack();
+  ASSERT_EQ(new_track.size(), 4u);
+  const std::vector<StampedPose2d> dated = stamps.date(new_track);
+  ASSERT_EQ(dated.size(), 8u);  // the start and 7 steps
+  for (int k = 0; k < 8; ++k) {
+    EXPECT_DOUBLE_EQ(dated[k].t, 100.0 + 0.5 * k) << k;
+    EXPECT_EQ(dated[k].floor, k <= 4 ? 0 : 1) << k;  // step 4's pose was walked on floor 0
+    const SmoothedPoint& from = k < 4 ? old_track[k] : new_track[k - 4];
+    EXPECT_EQ(dated[k].x, from.x) << k;
+    EXPECT_EQ(dated[k].yaw, from.yaw) << k;
+  }
+  // Walking east from (2, 1) in 0.7 m steps: 7 steps on, about 4.9 m further.
+  EXPECT_NEAR(dated[7].x, 2.0 + 7 * 0.7, 0.5);
+  // The newest points reach into the frozen part.
+  const std::vector<StampedPose2d> newest = stamps.date(new_track, 6);
+  ASSERT_EQ(newest.size(), 6u);
+  for (int k = 0; k < 6; ++k) EXPECT_EQ(newest[k].t, dated[k + 2].t) << k;
+  // A new belief (start) forgets the frozen part.
+  stamps.start(r.filter->stats().steps, 110.0, 1);
+  EXPECT_EQ(stamps.frozenPoints(), 0u);
+  EXPECT_EQ(stamps.date({new_track.back()}).size(), 1u);
+  StepStamps none;
+  EXPECT_THROW(none.redrawn({}, 0), std::logic_error);
 }
 
 TEST(SmoothingSchedule, AtMostOncePerPeriodOfStepTime) {

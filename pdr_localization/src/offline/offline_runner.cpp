@@ -71,7 +71,8 @@ OfflineRunner::OfflineRunner(const OfflineConfig& config, std::shared_ptr<const 
     filter_->initGlobal(ref);
   }
   takeEstimate();
-  stamps_.start(filter_->stats().steps, 0.0);  // dated by the first sample when it comes
+  stamps_.start(filter_->stats().steps, 0.0,
+                pose_.floor);  // dated by the first sample when it comes
 }
 
 Eigen::Vector2d OfflineRunner::deadReckoningInMap() const {
@@ -82,7 +83,7 @@ Eigen::Vector2d OfflineRunner::deadReckoningInMap() const {
 }
 
 void OfflineRunner::addSample(const pdr_fusion::ImuSample& raw) {
-  if (counters_.samples == 0 && filter_) stamps_.start(filter_->stats().steps, raw.t);
+  if (counters_.samples == 0 && filter_) stamps_.start(filter_->stats().steps, raw.t, pose_.floor);
   ++counters_.samples;
   // attitude_node::onImu
   const auto out = attitude_.process(raw);
@@ -119,10 +120,15 @@ void OfflineRunner::addPressure(double t, double pressure) {
   // carries the running estimate over (ParticleFilterRos::setMap).
   std::shared_ptr<const OccupancyGrid> grid = config_.floor_map(floor);
   auto walls = std::make_shared<WallMap>(*grid, config_.walls);
+  // --smooth: a redraw cuts the lineage (StepStamps::redrawn); keep lets it go on.
+  const bool cut = config_.filter.keep_lineage && config_.map_switch == MapSwitchMode::kRedraw;
+  const std::vector<SmoothedPoint> before =
+      cut ? filter_->smoothedTrack() : std::vector<SmoothedPoint>();
   MapSwitchResult r = switchMap(std::move(filter_), walls, config_.filter,
                                 std::make_shared<StepMotionModel>(config_.motion), config_.seed,
                                 odom_.heading(), config_.map_switch);
   filter_ = std::move(r.filter);
+  if (cut) stamps_.redrawn(before, filter_->stats().steps);
   takeEstimate();
   pose_.floor = floor;
   ++counters_.floor_changes;
@@ -178,7 +184,7 @@ void OfflineRunner::onStepEvent(const pdr_fusion::StepEvent& e) {
   pose_.t = st.t;
   if (filter_) {
     filter_->update(in);
-    stamps_.add(st.t);
+    stamps_.add(st.t, pose_.floor);
     takeEstimate();
   } else {
     const double a = config_.initial.has_yaw ? config_.initial.yaw : 0.0;

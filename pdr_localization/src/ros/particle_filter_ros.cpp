@@ -163,7 +163,12 @@ void ParticleFilterRos::setMap(const OccupancyGrid& grid) {
     throw io::MapError("the map has no free cell (check occupied_threshold / unknown_is_wall)");
   }
   // A new map (another floor from map_loader) keeps a running estimate (map_switch.h, the one
-  // rule pdr_offline --barometer follows too); otherwise the initial mode.
+  // rule pdr_offline --barometer follows too); otherwise the initial mode. ~smooth: a redraw cuts
+  // the lineage (the track before is kept, smoothed up to the switch), keep lets it go on.
+  const bool cut = smoothed_ && filter_ && filter_->initialized() &&
+                   config_.map_switch == MapSwitchMode::kRedraw;
+  const std::vector<SmoothedPoint> before =
+      cut ? filter_->smoothedTrack() : std::vector<SmoothedPoint>();
   MapSwitchResult r = switchMap(
       std::move(filter_), walls, config_.filter, std::make_shared<StepMotionModel>(config_.motion),
       static_cast<uint64_t>(config_.seed), odom_.heading(), config_.map_switch);
@@ -175,7 +180,8 @@ void ParticleFilterRos::setMap(const OccupancyGrid& grid) {
     const PoseEstimate& e = filter_->estimate();
     ROS_INFO("particle_filter: new map, estimate (%.2f, %.2f) carried over (%s)", e.x, e.y,
              mapSwitchModeName(config_.map_switch));
-    publishInitialised(betweenSteps());
+    publishEstimate(betweenSteps());
+    if (cut) smoothed_->redrawn(before);
   } else {
     applyInitialMode(betweenSteps());
   }
@@ -450,6 +456,7 @@ void ParticleFilterRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& st
     stat.add("main cluster weight", filter_->estimate().cluster_weight);
   }
   if (smoothed_) smoothed_->diagnose(stat);
+  if (!config_.map_file.empty()) stat.add("floor", config_.floor);  // following `floor`
   stat.add("steps ignored", steps_ignored_);
   stat.add("initialpose rejected", initialpose_rejected_);
   stat.add("time resets", time_resets_);

@@ -29,6 +29,14 @@ void SmoothedPathRos::restart(double t) {
   publish();
 }
 
+void SmoothedPathRos::redrawn(const std::vector<SmoothedPoint>& before) {
+  const ParticleFilter* f = filter_();
+  if (!f || !stamps_.started()) return;
+  stamps_.redrawn(before, f->stats().steps);
+  schedule_.restart();
+  publish();
+}
+
 void SmoothedPathRos::step(double t) {
   stamps_.add(t);
   last_step_wall_ = ros::WallTime::now();

@@ -89,8 +89,11 @@ const char* kUsage =
     "  --smooth               (with --map) also the filter's track smoothed over the whole\n"
     "                         input, from the particles' lines of ancestors (what the walk\n"
     "                         told later corrects where the walker was earlier; offline only):\n"
-    "                         smoothed.csv (t,x,y,yaw, the rows of poses.csv), the violet line\n"
-    "                         in trajectory.png, pdr/smoothed_path in result.bag. Memory: at\n"
+    "                         smoothed.csv (t,x,y,yaw,floor, the rows of poses.csv), the violet\n"
+    "                         line in trajectory.png, pdr/smoothed_path in result.bag. With\n"
+    "                         --barometer the track goes on through a floor change\n"
+    "                         (--map-switch keep) or, after a redraw, the part before is\n"
+    "                         smoothed on its own up to the switch. Memory: at\n"
     "                         most 16 bytes per particle per step (5000 particles over a 1 h\n"
     "                         walk of 6300 steps: 500 MB); lines that die at resampling are\n"
     "                         dropped, so far less is held (23 MB at most on that walk);\n"
@@ -351,7 +354,6 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
     if (o.format == "indoor-location")
       cli.fail("--barometer: --format indoor-location traces have no pressure (a bag's " +
                o.pressure_topic + ", or a CSV's p column or --pressure-file)");
-    if (o.smooth) cli.fail("--smooth with --barometer is not supported (one filter per floor)");
   }
 
   return o;

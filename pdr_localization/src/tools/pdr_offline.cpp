@@ -13,8 +13,9 @@
 //                   --barometer also floor (std_msgs/Int32) and the new floor's map at a change
 //   trajectory.png  the map around the walk, the estimate, dead reckoning and the particles at a
 //                   few moments
-//   smoothed.csv    t,x,y,yaw  (--smooth: the filter's track smoothed over the whole input, the
-//                   rows of poses.csv; also pdr/smoothed_path in result.bag, violet in the plot)
+//   smoothed.csv    t,x,y,yaw,floor  (--smooth: the filter's track smoothed over the whole input,
+//                   the rows of poses.csv with their floors; also pdr/smoothed_path in
+//                   result.bag, violet in the plot)
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>

@@ -63,9 +63,9 @@ class RunTables {
                  << '\n';
   }
   void writeSmoothed(const std::vector<StampedPose2d>& track) const {
-    CsvTable table(dir_ + "/smoothed.csv", "t,x,y,yaw");
+    CsvTable table(dir_ + "/smoothed.csv", "t,x,y,yaw,floor");
     for (const StampedPose2d& p : track)
-      table.row() << p.t << ',' << p.x << ',' << p.y << ',' << p.yaw << '\n';
+      table.row() << p.t << ',' << p.x << ',' << p.y << ',' << p.yaw << ',' << p.floor << '\n';
     table.close();
   }
   void close() {

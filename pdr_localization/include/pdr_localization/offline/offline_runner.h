@@ -149,9 +149,11 @@ class OfflineRunner {
   const OfflineConfig& config() const { return config_; }
   // With a filter and config.filter.keep_lineage: the filter's track smoothed over the input so
   // far (ParticleFilter::smoothedTrack), as poses.csv's rows: the start (t of the first sample),
-  // then one pose per step at its stamp; x, y, yaw only (no covariance: the ancestors' spread
-  // collapses far back, where every particle shares one ancestor, so it is no uncertainty).
-  // Empty otherwise.
+  // then one pose per step at its stamp, with its floor; x, y, yaw only (no covariance: the
+  // ancestors' spread collapses far back, where every particle shares one ancestor, so it is no
+  // uncertainty). Across a floor change the track goes on (map_switch keep) or, after a redraw,
+  // the part before is smoothed on its own up to the switch (StepStamps::redrawn). Empty
+  // otherwise.
   std::vector<StampedPose2d> smoothedPoses() const;
 
  private:

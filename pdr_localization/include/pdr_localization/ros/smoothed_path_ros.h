@@ -11,6 +11,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "pdr_localization/particle_filter.h"
 #include "pdr_localization/smoothed_track.h"
@@ -32,6 +33,11 @@ class SmoothedPathRos {
   // The filter was (re)initialised at time t [s]: the track restarts (published at once: one
   // pose, replacing the old walk's).
   void restart(double t);
+  // A new floor's map replaced the filter by a redrawn one (map_switch.h's kRedraw); before: the
+  // old filter's smoothedTrack() just before the switch (StepStamps::redrawn: the walk so far
+  // stays, smoothed up to the switch). With kKeepParticles nothing is to be called: the track
+  // goes on.
+  void redrawn(const std::vector<SmoothedPoint>& before);
   // The filter took a step stamped t [s].
   void step(double t);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) const;
