@@ -265,6 +265,8 @@ if(CATKIN_ENABLE_TESTING)
   # Both: the smoothed path across the floor change (a redraw) against smoothed.csv.
   add_rostest(test/offline_equals_live_barometer_smooth.test DEPENDENCIES test_offline_equals_live
     floor_tracker)
+  add_rostest(test/offline_equals_live_barometer_smooth.test ARGS map_switch:=keep
+    DEPENDENCIES test_offline_equals_live floor_tracker)
 endif()
 
 option(PDR_BUILD_BENCH "Build the Google Benchmark programs" OFF)

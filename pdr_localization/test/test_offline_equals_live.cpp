@@ -32,7 +32,8 @@
 // steps as offline (pressures go out before an IMU sample of the same stamp, as offline). With
 // both (offline_equals_live_barometer_smooth.test): the smoothed path across the floor change
 // (map_switch redraw: the track before it smoothed up to the switch, StepStamps::redrawn) equals
-// pdr_offline --barometer --smooth's smoothed.csv.
+// pdr_offline --barometer --smooth's smoothed.csv; the test's ~map_switch (keep there: the
+// lineage goes on through the switch) is given to pdr_offline as the launch gives it to the node.
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/Path.h>
@@ -145,8 +146,9 @@ TEST(OfflineEqualsLive, SameStepsAndFinalPose) {
       (barometer ? "/exhibition_hall_2floors.bt --floor-bounds 0,4,8" : "/exhibition_hall.yaml") +
       " --particles 2000 --seed 7";
   if (barometer) {
+    const std::string map_switch = ros::NodeHandle("~").param("map_switch", std::string("redraw"));
     ASSERT_EQ(run(common + " --out " + dir + "/offline --initial-pose 14,13.7,3.14159 --barometer" +
-                  (smooth ? " --smooth" : "")),
+                  " --map-switch " + map_switch + (smooth ? " --smooth" : "")),
               0);
   } else if (building.empty()) {
     ASSERT_EQ(run(common + " --out " + dir +
