@@ -83,6 +83,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/two_walkers.test DEPENDENCIES test_demo_end_to_end)
   # The driver and the pipeline advertising distinct addresses (ROS_IP), as on two machines.
   add_rostest(test/split_machines.test)
+  add_rostest(test/launch_params.test)
   # pipeline.launch with building:= against pdr_offline with the same constants as options and
   # with --building (pdr_localization's test_offline_equals_live, ~building); separate processes,
   # then nodelets in one manager.

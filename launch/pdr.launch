@@ -7,6 +7,9 @@
   <arg name="frame_prefix" default=""/>
   <arg name="port" default="/dev/rfcomm0"/>          <!-- or serial://, rfcomm://MAC/1, ble://MAC, tcp://host:port, udp://:port -->
   <arg name="protocol" default="witmotion"/>         <!-- witmotion | pdr | csv -->
+  <arg name="witmotion_rate" default="0"/>           <!-- [Hz] written to a WitMotion module; 0: as it is -->
+  <arg name="witmotion_save" default="false"/>       <!-- true: also saved in the module's flash -->
+  <arg name="expected_rate" default=""/>             <!-- [Hz] for diagnostics; empty: witmotion_rate or 100 -->
   <!-- pdr fit-building's building.yaml: placement, step method, step model and constant, the
        magnetic start heading, start-heading prior and field observation (pipeline.launch) -->
   <arg name="building" default=""/>

@@ -6,6 +6,13 @@
   <arg name="driver" default="true"/>              <!-- false: imu/data_raw comes from a bag -->
   <arg name="port" default="/dev/rfcomm0"/>
   <arg name="protocol" default="witmotion"/>
+  <!-- WitMotion modules: the output rate [Hz] the driver writes to the module after every
+       connect (imu_driver ~witmotion_rate: 0.2-200 Hz as WitMotion's codes go; 0 leaves the
+       module as it is), and whether it saves it in the module's flash. expected_rate: the rate
+       the driver's diagnostics check against; empty: witmotion_rate when set, else 100 Hz. -->
+  <arg name="witmotion_rate" default="0"/>
+  <arg name="witmotion_save" default="false"/>
+  <arg name="expected_rate" default=""/>
   <!-- pdr fit-building's building.yaml: its placement, step method, step model and constant,
        magnetic start heading, start-heading prior and field observation, read by the nodes
        themselves (~building_file). Without it placement, walker_height and step_model default
@@ -103,11 +110,15 @@
   </group>
 
   <!-- The components' parameters. -->
-  <group ns="imu_driver">
+  <!-- Only with the driver: a launch that starts its own (split.launch, on the walker's
+       machine) sets these itself, and a second set here would override its port. -->
+  <group ns="imu_driver" if="$(arg driver)">
     <param name="port" value="$(arg port)"/>
     <param name="protocol" value="$(arg protocol)"/>
     <param name="frame_id" value="$(arg frame_prefix)imu_link"/>
-    <param name="expected_rate" value="100.0"/>
+    <param name="expected_rate" value="$(arg expected_rate)" unless="$(eval expected_rate == '')"/>
+    <param name="witmotion_rate" value="$(arg witmotion_rate)"/>
+    <param name="witmotion_save" value="$(arg witmotion_save)"/>
   </group>
   <group unless="$(eval building == '')">
     <param name="attitude/building_file" value="$(arg building)"/>

@@ -5,6 +5,9 @@
   <arg name="bag"/>
   <arg name="port" default="/dev/rfcomm0"/>
   <arg name="protocol" default="witmotion"/>
+  <arg name="witmotion_rate" default="0"/>   <!-- [Hz] written to a WitMotion module (pipeline.launch) -->
+  <arg name="witmotion_save" default="false"/>
+  <arg name="expected_rate" default=""/>     <!-- [Hz] for diagnostics; empty: witmotion_rate or 100 -->
   <arg name="placement" default="waist"/>
   <arg name="walker_height" default="1.75"/>
   <arg name="pipeline" default="true"/>
@@ -17,6 +20,9 @@
   <include file="$(dirname)/pipeline.launch" if="$(arg pipeline)">
     <arg name="port" value="$(arg port)"/>
     <arg name="protocol" value="$(arg protocol)"/>
+    <arg name="witmotion_rate" value="$(arg witmotion_rate)"/>
+    <arg name="witmotion_save" value="$(arg witmotion_save)"/>
+    <arg name="expected_rate" value="$(arg expected_rate)"/>
     <arg name="placement" value="$(arg placement)"/>
     <arg name="walker_height" value="$(arg walker_height)"/>
     <arg name="map" value="$(arg map)"/>
@@ -29,6 +35,9 @@
         unless="$(arg pipeline)">
     <param name="port" value="$(arg port)"/>
     <param name="protocol" value="$(arg protocol)"/>
+    <param name="witmotion_rate" value="$(arg witmotion_rate)"/>
+    <param name="witmotion_save" value="$(arg witmotion_save)"/>
+    <param name="expected_rate" value="$(arg expected_rate)" unless="$(eval expected_rate == '')"/>
   </node>
   <node pkg="rosbag" type="record" name="record"
         args="-O $(arg bag) imu/data_raw imu/mag imu/pressure floor imu/data imu/heading imu/calibration pdr/step_events pdr/steps pdr/forward_velocity pdr/moving_index pdr/odom pdr/pose pdr/path pdr/smoothed_path particlecloud tf tf_static map diagnostics"/>

@@ -12,6 +12,9 @@
   <arg name="env_loader" default="$(dirname)/../scripts/env_loader.sh"/>
   <arg name="port" default="/dev/rfcomm0"/>
   <arg name="protocol" default="witmotion"/>
+  <arg name="witmotion_rate" default="0"/>            <!-- [Hz] as in pipeline.launch -->
+  <arg name="witmotion_save" default="false"/>
+  <arg name="expected_rate" default=""/>
   <arg name="placement" default="waist"/>
   <arg name="calibration" default=""/>
   <arg name="walker_height" default="1.75"/>
@@ -25,7 +28,9 @@
     <param name="port" value="$(arg port)"/>
     <param name="protocol" value="$(arg protocol)"/>
     <param name="frame_id" value="imu_link"/>
-    <param name="expected_rate" value="100.0"/>
+    <param name="expected_rate" value="$(arg expected_rate)" unless="$(eval expected_rate == '')"/>
+    <param name="witmotion_rate" value="$(arg witmotion_rate)"/>
+    <param name="witmotion_save" value="$(arg witmotion_save)"/>
   </node>
   <include file="$(dirname)/pipeline.launch">
     <arg name="driver" value="false"/>
