@@ -15,4 +15,8 @@ namespace pdr_driver {
 // finiteness are the caller's (std::strtod's) to check.
 bool isDecimalNumber(const std::string& text);
 
+// `v` as std::ostream prints it by default (6 significant digits: 100, 0.2, 1e-07): how the
+// suite's messages quote a parameter or option value.
+std::string formatNumber(double v);
+
 }  // namespace pdr_driver

@@ -5,8 +5,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
-#include <sstream>
 #include <utility>
+
+#include "pdr_driver/decimal_number.h"
 
 namespace pdr_driver {
 
@@ -30,12 +31,6 @@ std::string quoted(const std::string& v) {
     }
   }
   return out + "'";
-}
-
-std::string formatNumber(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
 }
 
 }  // namespace

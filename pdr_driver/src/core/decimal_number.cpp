@@ -1,5 +1,7 @@
 #include "pdr_driver/decimal_number.h"
 
+#include <sstream>
+
 namespace pdr_driver {
 
 namespace {
@@ -31,6 +33,12 @@ bool isDecimalNumber(const std::string& s) {
     if (digits(s, i) == 0) return false;  // "1e", "1e-"
   }
   return i == s.size();
+}
+
+std::string formatNumber(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
 }
 
 }  // namespace pdr_driver

@@ -2,28 +2,22 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "pdr_driver/csv_stream_parser.h"
 #include "pdr_driver/csv_units.h"
+#include "pdr_driver/decimal_number.h"
 #include "pdr_driver/pdr_parser.h"
 
 namespace pdr_driver {
 namespace {
-
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 bool inRange(const DriverRange& r, const DriverConfig& c, std::string& error) {
   const double v = c.*r.field;
   const double lo = r.lo_field ? c.*r.lo_field : r.lo;
   const bool ok = std::isfinite(v) && (r.lo_open ? v > lo : v >= lo) && v <= r.hi;
   if (!ok) {
-    error = std::string("parameter ~") + r.name + " = " + num(v) + " is outside " +
-            (r.lo_open ? "(" : "[") + num(lo) + ", " + num(r.hi) + "]";
+    error = std::string("parameter ~") + r.name + " = " + formatNumber(v) + " is outside " +
+            (r.lo_open ? "(" : "[") + formatNumber(lo) + ", " + formatNumber(r.hi) + "]";
   }
   return ok;
 }
@@ -33,9 +27,9 @@ bool oneOf(const char* name, double v, std::initializer_list<double> allowed, st
   for (double a : allowed)
     if (v == a) return true;
   std::string list;
-  for (double a : allowed) list += (list.empty() ? "" : ", ") + num(a);
-  error = std::string("parameter ~") + name + " = " + num(v) + ": not a range the modules offer " +
-          "(allowed: " + list + " " + unit + ")";
+  for (double a : allowed) list += (list.empty() ? "" : ", ") + formatNumber(a);
+  error = std::string("parameter ~") + name + " = " + formatNumber(v) +
+          ": not a range the modules offer " + "(allowed: " + list + " " + unit + ")";
   return false;
 }
 
@@ -82,7 +76,7 @@ bool validateCsv(DriverConfig& c, std::string& error) {
 bool validateWitmotionRate(DriverConfig& c, std::string& error) {
   c.witmotion_commands.clear();
   if (c.witmotion_rate == 0.0 && !c.witmotion_save) return true;
-  const std::string where = "parameter ~witmotion_rate = " + num(c.witmotion_rate) + ": ";
+  const std::string where = "parameter ~witmotion_rate = " + formatNumber(c.witmotion_rate) + ": ";
   if (c.witmotion_rate == 0.0) {
     error = "parameter ~witmotion_save = true: needs a ~witmotion_rate to save (allowed: " +
             witmotionRateList() + " Hz)";

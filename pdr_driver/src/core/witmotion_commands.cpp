@@ -2,7 +2,8 @@
 
 #include <cmath>
 #include <cstdio>
-#include <sstream>
+
+#include "pdr_driver/decimal_number.h"
 
 namespace pdr_driver {
 namespace {
@@ -15,12 +16,6 @@ struct RateCode {
 // RRATE's codes (WitMotion's protocol); 0x0A, 125 Hz, exists on the WT931 only and is left out.
 constexpr RateCode kRateCodes[] = {{0.2, 0x01}, {0.5, 0x02}, {1, 0x03},  {2, 0x04},   {5, 0x05},
                                    {10, 0x06},  {20, 0x07},  {50, 0x08}, {100, 0x09}, {200, 0x0B}};
-
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 }  // namespace
 
@@ -40,7 +35,7 @@ bool witmotionRateCode(double rate_hz, uint8_t& code) {
 
 std::string witmotionRateList() {
   std::string list;
-  for (const RateCode& r : kRateCodes) list += (list.empty() ? "" : ", ") + num(r.hz);
+  for (const RateCode& r : kRateCodes) list += (list.empty() ? "" : ", ") + formatNumber(r.hz);
   return list;
 }
 
@@ -48,14 +43,14 @@ bool witmotionRateCommands(double rate_hz, bool save, const std::string& paramet
                            std::vector<WitmotionCommand>& out, std::string& error) {
   uint8_t code = 0;
   if (!witmotionRateCode(rate_hz, code)) {
-    error = "parameter " + parameter + " = " + num(rate_hz) +
+    error = "parameter " + parameter + " = " + formatNumber(rate_hz) +
             ": no WitMotion output rate (allowed: " + witmotionRateList() +
             " Hz, or 0 to leave the module as it is)";
     return false;
   }
   char rrate[48];
-  std::snprintf(rrate, sizeof rrate, "output rate %s Hz (RRATE 0x%02X)", num(rate_hz).c_str(),
-                code);
+  std::snprintf(rrate, sizeof rrate, "output rate %s Hz (RRATE 0x%02X)",
+                formatNumber(rate_hz).c_str(), code);
   out.clear();
   out.push_back({witmotionRegisterWrite(kWitmotionRegUnlock, kWitmotionUnlockKey), "unlock"});
   out.push_back({witmotionRegisterWrite(kWitmotionRegRate, code), rrate});
