@@ -38,6 +38,7 @@ add_library(pdr_driver_core
   src/core/csv_units.cpp
   src/core/decimal_number.cpp
   src/core/time_mapper.cpp
+  src/core/byte_clock.cpp
   src/core/port_url.cpp
   src/core/transport.cpp
   src/core/ble_transport.cpp
@@ -101,6 +102,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_csv_stream_parser pdr_driver_core gtest_main)
   catkin_add_gtest(test_time_mapper test/test_time_mapper.cpp)
   target_link_libraries(test_time_mapper pdr_driver_core gtest_main)
+  catkin_add_gtest(test_byte_clock test/test_byte_clock.cpp)
+  target_link_libraries(test_byte_clock pdr_driver_core gtest_main)
   catkin_add_gtest(test_driver_config test/test_driver_config.cpp)
   target_link_libraries(test_driver_config pdr_driver_core gtest_main)
   find_package(rostest REQUIRED)

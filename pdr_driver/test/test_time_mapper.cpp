@@ -1,13 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <random>
-#include <variant>
 
 #include "pdr_driver/sequence_tracker.h"
 #include "pdr_driver/time_mapper.h"
-#include "pdr_driver/witmotion.h"
 
 using namespace pdr_driver;
 
@@ -93,81 +90,6 @@ TEST(DeviceTimeMapper, BacklogAfterAStallKeepsDeviceSpacing) {
     prev = out;
   }
   EXPECT_EQ(m.resets(), 0u);
-}
-
-TEST(ByteClock, LearnsBytesPerPeriodAndCountsThroughDrops) {
-  ByteClock c(0.005);
-  double t = -1;
-  uint64_t off = 1000;
-  int learned_at = -1;
-  for (int i = 0; i < 20; ++i, off += 33) {
-    if (i == 3) continue;  // a dropped sample before learning: weakens, does not confuse
-    if (c.deviceTime(off, t) && learned_at < 0) learned_at = i;
-  }
-  EXPECT_EQ(c.bytesPerPeriod(), 33u);
-  ASSERT_GE(learned_at, 0);
-  ASSERT_TRUE(c.deviceTime(off + 5 * 33, t));  // 5 periods dropped
-  double t0;
-  ASSERT_TRUE(c.deviceTime(1000 + learned_at * 33, t0));
-  EXPECT_NEAR(t - t0, (20 + 5 - learned_at) * 0.005, 1e-12);
-}
-
-// WitMotion has no counter: at 200 Hz with 1% corrupted bytes (a fifth of the samples lost) and
-// 0-40 ms Bluetooth jitter, the byte clock plus mapping stamps every published sample within
-// a few ms of its true sampling instant, although the nominal rate is 0.3% off.
-TEST(ByteClock, WitmotionStampsThroughCorruptionAndJitter) {
-  std::mt19937 rng(3);
-  std::bernoulli_distribution corrupt(0.01);
-  std::uniform_int_distribution<int> delta(1, 255);
-  std::uniform_real_distribution<double> jitter(0.0, 0.040);
-  const double true_period = 1.0 / 199.4;  // the module's real rate
-  WitmotionParser parser;
-  ByteClock clock(1.0 / 200.0);  // the nominal rate
-  TimeMapperConfig mc;           // as the node configures it for the byte clock
-  mc.max_drift = 0.05;
-  mc.min_drift_span = 10.0;
-  DeviceTimeMapper mapper(mc);
-  double worst = 0.0, last = -1.0;
-  int stamped = 0;
-  for (int i = 0; i < 200 * 60; ++i) {
-    std::vector<uint8_t> b;
-    const auto a = encodeWitmotionFrame(0x51, static_cast<int16_t>(i % 30000), 0, 2048, 0);
-    const auto w = encodeWitmotionFrame(0x52, 0, 0, 0, 0);
-    const auto m = encodeWitmotionFrame(0x54, 1, 2, 3, 0);
-    b.insert(b.end(), a.begin(), a.end());
-    b.insert(b.end(), w.begin(), w.end());
-    b.insert(b.end(), m.begin(), m.end());
-    for (auto& x : b)
-      if (corrupt(rng)) x = static_cast<uint8_t>(x + delta(rng));
-    const double sampled = 100.0 + i * true_period;
-    std::vector<Message> out;
-    parser.feed(b.data(), b.size(), out);
-    const double received = sampled + 0.002 + jitter(rng);
-    for (const auto& msg : out) {
-      const auto* s = std::get_if<ImuSample>(&msg);
-      if (s == nullptr) continue;
-      double d;
-      if (!clock.deviceTime(s->stream_offset, d)) continue;
-      const double stamp = mapper.map(d, received);
-      ASSERT_GT(stamp, last);
-      last = stamp;
-      const int index = static_cast<int>(std::lround(s->accel.x() / (16 * 9.80665 / 32768)));
-      // index counts modulo 30000 (60 s at 200 Hz): i - index is a multiple of 30000
-      const int k = i - ((i - index) / 30000) * 30000;
-      if (i > 200 * 25) {
-        worst = std::max(worst, std::fabs(stamp - (100.0 + k * true_period)));
-        ++stamped;
-      }
-    }
-  }
-  EXPECT_GT(stamped, 200 * 35 * 7 / 10);  // 35 s checked, about 80% of the samples intact
-  EXPECT_LT(worst, 0.008);
-  EXPECT_NEAR(mapper.skew(), 200.0 / 199.4, 2e-4);
-  EXPECT_EQ(mapper.resets(), 0u);
-  std::printf(
-      "[ FIGURE ] witmotion byte clock, 1%% corrupt bytes, 0-40 ms jitter: worst stamp "
-      "error %.2f ms over %d samples, rate estimated %.2f Hz (true 199.40)\n",
-      worst * 1e3, stamped, 200.0 / mapper.skew());
 }
 
 TEST(BurstStamper, SpreadsABurstBackAtThePeriod) {

@@ -3,7 +3,8 @@
 that left the factory at 10 Hz (WitMotion frames on a real pseudo-terminal); it takes the driver's
 commands as a module does (unlock, then RRATE; writes while locked ignored). With
 ~witmotion_rate 100 the published stamps step at about 100 Hz and the driver's diagnostics stay
-OK; without it (the control) the module stays at 10 Hz and the diagnostics warn."""
+OK; without it (the control) the module stays at 10 Hz, the diagnostics warn, and the driver,
+which expects 100 Hz, learns the module's 10 Hz from the arrivals and stamps at it."""
 import os
 import signal
 import subprocess
@@ -54,14 +55,16 @@ class Run:
                 self.statuses.append((time.time(), s))
 
     def measure(self, settle, span):
-        """Samples and statuses of `span` seconds, from `settle` s after the first sample."""
+        """Samples and statuses of `span` seconds, from `settle` s after the first sample
+        (self.window: the samples with their receive times)."""
         deadline = time.time() + 30
         while not self.samples and time.time() < deadline:
             time.sleep(0.05)
         start = time.time() + settle
         time.sleep(settle + span)
         end = time.time()
-        window = [m for t, m in list(self.samples) if start <= t <= end]
+        self.window = [(t, m) for t, m in list(self.samples) if start <= t <= end]
+        window = [m for t, m in self.window]
         statuses = [s for t, s in list(self.statuses) if start <= t <= end]
         return window, statuses, end - start
 
@@ -115,17 +118,28 @@ class WitmotionRate(unittest.TestCase):
     def test_control_without_the_parameter_the_module_stays_at_10_hz(self):
         run = Run("unconfigured", [])
         try:
-            samples, statuses, span = run.measure(settle=3.0, span=4.0)
+            # The byte clock learns within about 3 s: 8 samples, then 2 s of arrivals.
+            samples, statuses, span = run.measure(settle=4.0, span=4.0)
+            lags = [t - m.header.stamp.to_sec() for t, m in run.window]
         finally:
             driver_out, emulator_err = run.stop()
-        print("control: %d samples in %.2f s, %d statuses: %s" % (
-            len(samples), span, len(statuses), sorted(set(s.level for s in statuses))))
+        print("control: %d samples in %.2f s, stamps at %.2f Hz, receive - stamp %.3f..%.3f s, "
+              "%d statuses: %s" % (len(samples), span, stamp_rate(samples), min(lags), max(lags),
+                                   len(statuses), sorted(set(s.level for s in statuses))))
         self.assertAlmostEqual(len(samples) / span, 10.0, delta=2.0, msg=driver_out)
         self.assertNotIn("module command:", emulator_err)
+        # Stamped at the module's rate, not at the expected 100 Hz, and close to the arrivals
+        # (with 0.01 s apart stamps they fall behind by 0.09 s per sample).
+        self.assertAlmostEqual(stamp_rate(samples), 10.0, delta=0.5)
+        self.assertGreaterEqual(min(lags), 0.0)
+        self.assertLess(max(lags), 0.2)
+        self.assertIn("the module streams at", driver_out)
+        self.assertIn("not at ~expected_rate 100 Hz: its samples are stamped at 10 Hz", driver_out)
         self.assertGreaterEqual(len(statuses), 4)
         for s in statuses:
             self.assertEqual(s.level, DiagnosticStatus.WARN, s.message)
             self.assertIn("expected 100.0 Hz", s.message)
+            self.assertEqual(value(s, "byte clock: stamped at [Hz]"), "10.00")
 
 
 if __name__ == "__main__":

@@ -11,6 +11,8 @@
 #include <deque>
 #include <vector>
 
+#include "pdr_driver/lower_hull.h"
+
 namespace pdr_driver {
 
 struct TimeMapperConfig {
@@ -45,10 +47,7 @@ class DeviceTimeMapper {
   };
   TimeMapperConfig config_;
   std::deque<Pair> pairs_;
-  struct Point {
-    double x, y;
-  };
-  std::vector<Point> hull_;  // scratch for refit()
+  LowerHull hull_;  // scratch for refit()
   double skew_ = 1.0;
   double offset_ = 0.0;
   bool started_ = false;
@@ -57,30 +56,6 @@ class DeviceTimeMapper {
   bool have_out_ = false;
   uint64_t resets_ = 0;
   unsigned since_fit_ = 0;
-};
-
-// A device clock for streams that carry none (WitMotion without its time frame): the module sends
-// the same bytes every period, so a sample's position in the byte stream, divided by the bytes
-// per period, counts periods, and keeps counting through corrupt or dropped frames (their bytes
-// still arrive). The bytes per period are learned as the distance between consecutive samples
-// seen kVotes times. Restart it when the link is reopened (bytes are lost in between).
-class ByteClock {
- public:
-  static constexpr int kVotes = 8;
-  explicit ByteClock(double period) : period_(period) {}
-  // Device time [s] of the sample at stream offset `offset`; false while still learning.
-  bool deviceTime(uint64_t offset, double& t);
-  uint64_t bytesPerPeriod() const { return bytes_per_period_; }
-  void reset();
-
- private:
-  double period_;
-  bool have_last_ = false;
-  uint64_t last_ = 0;
-  uint64_t candidate_ = 0;
-  int votes_ = 0;
-  uint64_t bytes_per_period_ = 0;
-  uint64_t origin_ = 0;
 };
 
 // Stamps for samples that carry no device time (WitMotion without its time frame): a burst of

@@ -36,6 +36,10 @@ bool witmotionRateCode(double rate_hz, uint8_t& code);
 // "0.2, 0.5, 1, 2, 5, 10, 20, 50, 100, 200".
 std::string witmotionRateList();
 
+// Every output rate a WitMotion module streams at [Hz]: the rates above and the WT931's 125 Hz
+// (for recognising a module's rate from its arrivals).
+std::vector<double> witmotionStreamRates();
+
 // Unlock, the output rate, and with `save` the save to flash. A rate without a code: false, with
 // an error naming `parameter` (e.g. "~witmotion_rate"), the value and the valid rates.
 bool witmotionRateCommands(double rate_hz, bool save, const std::string& parameter,

@@ -32,28 +32,14 @@ void DeviceTimeMapper::refit() {
     const double d0 = pairs_.front().device;
     hull_.clear();
     double mean = 0.0;
-    for (std::size_t i = 0; i < pairs_.size(); ++i) {
-      const double x = pairs_[i].device - d0, y = pairs_[i].host - pairs_[i].device;
-      mean += x;
-      while (hull_.size() >= 2) {
-        const Point& o = hull_[hull_.size() - 2];
-        const Point& a = hull_.back();
-        if ((a.x - o.x) * (y - o.y) - (a.y - o.y) * (x - o.x) > 0) break;
-        hull_.pop_back();
-      }
-      hull_.push_back({x, y});
+    for (const Pair& p : pairs_) {
+      hull_.add(p.device - d0, p.host - p.device);
+      mean += p.device - d0;
     }
     mean /= static_cast<double>(pairs_.size());
-    for (std::size_t k = 0; k + 1 < hull_.size(); ++k) {
-      if (hull_[k + 1].x >= mean) {
-        const double dx = hull_[k + 1].x - hull_[k].x;
-        if (dx > 0) {
-          const double slope = (hull_[k + 1].y - hull_[k].y) / dx;
-          skew = 1.0 + std::clamp(slope, -config_.max_drift, config_.max_drift);
-        }
-        break;
-      }
-    }
+    double slope = 0.0;
+    if (hull_.slopeAt(mean, slope))
+      skew = 1.0 + std::clamp(slope, -config_.max_drift, config_.max_drift);
   }
   skew_ = skew;
   double best = std::numeric_limits<double>::infinity();
@@ -84,40 +70,6 @@ double DeviceTimeMapper::map(double device_t, double host_t) {
   have_out_ = true;
   last_out_ = out;
   return out;
-}
-
-void ByteClock::reset() {
-  have_last_ = false;
-  votes_ = 0;
-  bytes_per_period_ = 0;
-}
-
-bool ByteClock::deviceTime(uint64_t offset, double& t) {
-  if (bytes_per_period_ == 0) {
-    if (have_last_ && offset > last_) {
-      const uint64_t d = offset - last_;
-      if (d == candidate_) {
-        if (++votes_ >= kVotes) {
-          bytes_per_period_ = d;
-          origin_ = offset;
-        }
-      } else if (votes_ <= 1) {
-        candidate_ = d;
-        votes_ = 1;
-      } else {
-        --votes_;  // a distance across a dropped sample: the candidate stays, weakened
-      }
-    }
-    have_last_ = true;
-    last_ = offset;
-    if (bytes_per_period_ == 0) return false;
-  }
-  // Offsets before the origin cannot come (the stream only advances), but be safe.
-  const double periods = offset >= origin_
-                             ? static_cast<double>(offset - origin_) / bytes_per_period_
-                             : -static_cast<double>(origin_ - offset) / bytes_per_period_;
-  t = std::round(periods) * period_;
-  return true;
 }
 
 double BurstStamper::stamp(double host_t, std::size_t index, std::size_t count) {

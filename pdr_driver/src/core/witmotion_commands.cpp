@@ -16,6 +16,7 @@ struct RateCode {
 // RRATE's codes (WitMotion's protocol); 0x0A, 125 Hz, exists on the WT931 only and is left out.
 constexpr RateCode kRateCodes[] = {{0.2, 0x01}, {0.5, 0x02}, {1, 0x03},  {2, 0x04},   {5, 0x05},
                                    {10, 0x06},  {20, 0x07},  {50, 0x08}, {100, 0x09}, {200, 0x0B}};
+constexpr double kWt931OnlyRate = 125.0;  // [Hz]
 
 }  // namespace
 
@@ -37,6 +38,13 @@ std::string witmotionRateList() {
   std::string list;
   for (const RateCode& r : kRateCodes) list += (list.empty() ? "" : ", ") + formatNumber(r.hz);
   return list;
+}
+
+std::vector<double> witmotionStreamRates() {
+  std::vector<double> rates;
+  for (const RateCode& r : kRateCodes) rates.push_back(r.hz);
+  rates.push_back(kWt931OnlyRate);
+  return rates;
 }
 
 bool witmotionRateCommands(double rate_hz, bool save, const std::string& parameter,

@@ -6,7 +6,9 @@
 #include <boost/make_shared.hpp>
 #include <variant>
 
+#include "pdr_driver/decimal_number.h"
 #include "pdr_driver/ros/params.h"
+#include "pdr_driver/witmotion_commands.h"
 
 namespace pdr_driver {
 namespace {
@@ -57,7 +59,7 @@ ImuDriver::ImuDriver(ros::NodeHandle nh, ros::NodeHandle pnh, const DriverConfig
       updater_(nh, pnh, pnh.getNamespace()),
       transport_(makeTransport(config.port_spec)),
       parser_(makeParser(config)),
-      byte_clock_(1.0 / config.expected_rate),
+      byte_clock_(1.0 / config.expected_rate, witmotionStreamRates()),
       byte_mapper_(byteClockMapping()),
       burst_(1.0 / config.expected_rate),
       backoff_(config.reconnect_min_delay, config.reconnect_max_delay) {
@@ -89,6 +91,7 @@ void ImuDriver::tryConnect(double now) {
   byte_clock_.reset();  // bytes were lost while the link was down
   byte_mapper_.reset();
   have_byte_t_ = false;
+  byte_rate_reported_ = false;
   state_ = LinkState::kConnected;
   last_data_ = nowSec();  // after the module's commands
   ++connects_;
@@ -173,8 +176,9 @@ double ImuDriver::stampFor(const ImuSample& s, std::size_t index, std::size_t co
   double byte_t = 0.0;
   if (s.has_device_time) {
     t = mapper_.map(s.t, host_time);
-  } else if (s.has_stream_offset && byte_clock_.deviceTime(s.stream_offset, byte_t) &&
+  } else if (s.has_stream_offset && byte_clock_.deviceTime(s.stream_offset, host_time, byte_t) &&
              (!have_byte_t_ || byte_t > last_byte_t_)) {
+    if (!byte_rate_reported_) reportByteClockRate();
     have_byte_t_ = true;
     last_byte_t_ = byte_t;
     t = byte_mapper_.map(byte_t, host_time);
@@ -184,6 +188,28 @@ double ImuDriver::stampFor(const ImuSample& s, std::size_t index, std::size_t co
   if (t <= last_stamp_) t = last_stamp_ + kMinStampStep;  // never backwards, across sources too
   last_stamp_ = t;
   return t;
+}
+
+void ImuDriver::reportByteClockRate() {
+  byte_rate_reported_ = true;
+  const double stamped = 1.0 / byte_clock_.period();
+  if (byte_clock_.period() == byte_clock_.nominalPeriod()) {
+    ROS_INFO(
+        "imu_driver: byte clock: the module streams at %.2f Hz; stamped at ~expected_rate "
+        "%s Hz (the mapping follows the module's clock)",
+        byte_clock_.measuredRate(), formatNumber(config_.expected_rate).c_str());
+  } else {
+    ROS_WARN(
+        "imu_driver: the module streams at %.2f Hz, not at ~expected_rate %s Hz: its "
+        "samples are stamped at %s Hz; set ~expected_rate to the module's rate, or "
+        "~witmotion_rate to set the module's",
+        byte_clock_.measuredRate(), formatNumber(config_.expected_rate).c_str(),
+        formatNumber(stamped).c_str());
+  }
+}
+
+double ImuDriver::streamRate() const {
+  return byte_clock_.learned() ? 1.0 / byte_clock_.period() : config_.expected_rate;
 }
 
 void ImuDriver::handleBytes(const uint8_t* data, std::size_t size, double host_time) {
@@ -198,7 +224,7 @@ void ImuDriver::handleBytes(const uint8_t* data, std::size_t size, double host_t
       const double stamp = stampFor(*s, index++, count, host_time);
       if (have_sample_) {
         const double gap = stamp - last_sample_stamp_;
-        if (gap > kGapPeriods / config_.expected_rate) {
+        if (gap > kGapPeriods / streamRate()) {
           ++time_gaps_;
           longest_gap_ = std::max(longest_gap_, gap);
         }
@@ -343,6 +369,13 @@ void ImuDriver::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   stat.add("clock mapping resets", mapper_.resets() + byte_mapper_.resets());
   stat.addf("clock skew [ppm]", "%.1f", (mapper_.skew() - 1.0) * 1e6);
   stat.add("bytes per period", byte_clock_.bytesPerPeriod());
+  if (byte_clock_.learned()) {
+    stat.addf("byte clock: measured rate [Hz]", "%.2f", byte_clock_.measuredRate());
+    stat.addf("byte clock: stamped at [Hz]", "%.2f", 1.0 / byte_clock_.period());
+  } else {
+    stat.add("byte clock: measured rate [Hz]", "not learned");
+    stat.add("byte clock: stamped at [Hz]", "not learned");
+  }
   stat.addf("byte clock skew [ppm]", "%.1f", (byte_mapper_.skew() - 1.0) * 1e6);
   stat.add("last error", last_error_);
   if (const auto* csv = dynamic_cast<const CsvStreamParser*>(parser_.get()))

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "pdr_driver/byte_clock.h"
 #include "pdr_driver/driver_config.h"
 #include "pdr_driver/ros/diagnostics_updater.h"
 #include "pdr_driver/ros/message_pool.h"
@@ -47,6 +48,11 @@ class ImuDriver {
   void linkLost(const std::string& why, double now);
   void handleBytes(const uint8_t* data, std::size_t size, double host_time);
   double stampFor(const ImuSample& s, std::size_t index, std::size_t count, double host_time);
+  // Says once per connection at which rate the byte clock stamps, warning when that is not
+  // ~expected_rate.
+  void reportByteClockRate();
+  // [Hz] the rate the stream runs at: the byte clock's once learned, else ~expected_rate.
+  double streamRate() const;
   void publish(const ImuSample& s, double stamp);
   void publishMag(const Eigen::Vector3d& mag, double stamp);
   void publishPressure(double pressure, double stamp);
@@ -61,10 +67,12 @@ class ImuDriver {
   std::unique_ptr<StreamParser> parser_;
   DeviceTimeMapper mapper_;
   // WitMotion without time frames: the byte stream position as device clock, with its own
-  // mapping (the nominal rate may be off by more than a crystal's drift).
+  // mapping (the nominal rate may be off by more than a crystal's drift; the byte clock learns
+  // the module's rate when it is far from ~expected_rate).
   ByteClock byte_clock_;
   DeviceTimeMapper byte_mapper_;
   bool have_byte_t_ = false;
+  bool byte_rate_reported_ = false;
   double last_byte_t_ = 0.0;
   BurstStamper burst_;
   ReconnectBackoff backoff_;

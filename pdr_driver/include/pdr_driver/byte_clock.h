@@ -1,0 +1,63 @@
+// A device clock for streams that carry none (WitMotion without its time frame), ROS-free.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace pdr_driver {
+
+// The module sends the same bytes every period, so a sample's position in the byte stream,
+// divided by the bytes per period, counts periods, and keeps counting through corrupt or dropped
+// frames (their bytes still arrive). Two things are learned after every reset():
+//  1. the bytes per period, as the distance between consecutive samples seen kVotes times;
+//  2. the period itself, from the arrival times over learn_span seconds: the slope of the lower
+//     convex hull of (periods counted, host receive time), the least-delayed arrivals. A
+//     measured rate within kNominalTolerance of the nominal one keeps the nominal period (the
+//     mapping behind it estimates the few percent a module's clock is off); otherwise the
+//     nearest of the device's rates (within kSnapTolerance), else the measured rate. So a module
+//     streaming at 10 Hz read with a nominal 100 Hz is stamped at 10 Hz, not ten times too fast.
+// Restart it when the link is reopened (bytes are lost in between) or the module's rate changed.
+class ByteClock {
+ public:
+  static constexpr int kVotes = 8;
+  static constexpr int kMinPeriods = 8;  // periods counted before the rate is measured
+  static constexpr double kNominalTolerance = 0.2;
+  static constexpr double kSnapTolerance = 0.2;
+
+  // nominal_period [s]; device_rates [Hz]: the rates the device can stream at (may be empty);
+  // learn_span [s]: host time over which the period is measured.
+  ByteClock(double nominal_period, std::vector<double> device_rates, double learn_span = 2.0);
+
+  // Device time [s] of the sample at stream offset `offset` received at host time `host` [s];
+  // false while still learning.
+  bool deviceTime(uint64_t offset, double host, double& t);
+  void reset();
+
+  uint64_t bytesPerPeriod() const { return bytes_per_period_; }
+  bool learned() const { return period_ > 0.0; }
+  double period() const { return period_; }               // [s] the period used; 0 while learning
+  double measuredRate() const { return measured_rate_; }  // [Hz] from the arrivals; 0 before
+  double nominalPeriod() const { return nominal_period_; }
+
+ private:
+  double choosePeriod(double measured_rate) const;
+  struct Arrival {
+    double periods, host;
+  };
+
+  double nominal_period_;
+  std::vector<double> device_rates_;
+  double learn_span_;
+
+  bool have_last_ = false;
+  uint64_t last_ = 0;
+  uint64_t candidate_ = 0;
+  int votes_ = 0;
+  uint64_t bytes_per_period_ = 0;
+  uint64_t origin_ = 0;
+  std::vector<Arrival> arrivals_;  // while the period is learned
+  double period_ = 0.0;
+  double measured_rate_ = 0.0;
+};
+
+}  // namespace pdr_driver

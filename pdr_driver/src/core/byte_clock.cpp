@@ -1,0 +1,91 @@
+#include "pdr_driver/byte_clock.h"
+
+#include <cmath>
+#include <utility>
+
+#include "pdr_driver/lower_hull.h"
+
+namespace pdr_driver {
+
+ByteClock::ByteClock(double nominal_period, std::vector<double> device_rates, double learn_span)
+    : nominal_period_(nominal_period),
+      device_rates_(std::move(device_rates)),
+      learn_span_(learn_span) {}
+
+void ByteClock::reset() {
+  have_last_ = false;
+  votes_ = 0;
+  bytes_per_period_ = 0;
+  arrivals_.clear();
+  period_ = 0.0;
+  measured_rate_ = 0.0;
+}
+
+double ByteClock::choosePeriod(double measured_rate) const {
+  if (std::abs(measured_rate * nominal_period_ - 1.0) <= kNominalTolerance) return nominal_period_;
+  double best = 0.0;
+  for (double r : device_rates_) {
+    if (best == 0.0 ||
+        std::abs(std::log(r / measured_rate)) < std::abs(std::log(best / measured_rate)))
+      best = r;
+  }
+  if (best > 0.0 && std::abs(best / measured_rate - 1.0) <= kSnapTolerance) return 1.0 / best;
+  return 1.0 / measured_rate;
+}
+
+bool ByteClock::deviceTime(uint64_t offset, double host, double& t) {
+  if (bytes_per_period_ == 0) {
+    if (have_last_ && offset > last_) {
+      const uint64_t d = offset - last_;
+      if (d == candidate_) {
+        if (++votes_ >= kVotes) {
+          bytes_per_period_ = d;
+          origin_ = offset;
+        }
+      } else if (votes_ <= 1) {
+        candidate_ = d;
+        votes_ = 1;
+      } else {
+        --votes_;  // a distance across a dropped sample: the candidate stays, weakened
+      }
+    }
+    have_last_ = true;
+    last_ = offset;
+    if (bytes_per_period_ == 0) return false;
+  }
+  // Offsets before the origin cannot come (the stream only advances), but be safe.
+  const double periods =
+      std::round(offset >= origin_ ? static_cast<double>(offset - origin_) / bytes_per_period_
+                                   : -static_cast<double>(origin_ - offset) / bytes_per_period_);
+  if (period_ == 0.0) {
+    arrivals_.push_back({periods, host});
+    const Arrival& first = arrivals_.front();
+    const double span = host - first.host;
+    if (span < learn_span_ || periods - first.periods < kMinPeriods) return false;
+    // The hull of (periods x nominal period, host - that): its slope s says the period is
+    // nominal x (1 + s). The edge is taken where the host time is half way through, so that a
+    // backlog delivered at the connection (many periods at one host time) does not decide it.
+    LowerHull hull;
+    const double mid_host = first.host + 0.5 * span;
+    double x_mid = 0.0;
+    bool have_mid = false;
+    for (const Arrival& a : arrivals_) {
+      const double x = (a.periods - first.periods) * nominal_period_;
+      hull.add(x, a.host - x);
+      if (!have_mid && a.host >= mid_host) {
+        x_mid = x;
+        have_mid = true;
+      }
+    }
+    double slope = 0.0;
+    const bool ok = hull.slopeAt(x_mid, slope) && slope > -1.0;
+    arrivals_.clear();
+    if (!ok) return false;  // measure again
+    measured_rate_ = 1.0 / (nominal_period_ * (1.0 + slope));
+    period_ = choosePeriod(measured_rate_);
+  }
+  t = periods * period_;
+  return true;
+}
+
+}  // namespace pdr_driver
