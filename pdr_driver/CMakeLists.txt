@@ -49,6 +49,8 @@ add_library(pdr_driver_core
   src/core/recordings/xsens_recording.cpp
   src/core/recordings/indoor_location_trace.cpp
   src/core/recordings/byte_log.cpp
+  src/core/recordings/phone_app_presets.cpp
+  src/core/recordings/phone_app_exports.cpp
   src/core/device_encoders.cpp
   src/core/command_line.cpp)
 target_include_directories(pdr_driver_core PUBLIC include PRIVATE src/core)
@@ -125,6 +127,12 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_pdr_import PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}"
     PDR_IMPORT_EXE="$<TARGET_FILE:pdr_import>")
   add_dependencies(test_pdr_import pdr_import)
+  catkin_add_gtest(test_pdr_import_phone_apps test/test_pdr_import_phone_apps.cpp)
+  target_include_directories(test_pdr_import_phone_apps PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_pdr_import_phone_apps ${catkin_LIBRARIES} gtest_main)
+  target_compile_definitions(test_pdr_import_phone_apps PRIVATE
+    PDR_IMPORT_EXE="$<TARGET_FILE:pdr_import>")
+  add_dependencies(test_pdr_import_phone_apps pdr_import)
   catkin_add_gtest(test_device_encoders test/test_device_encoders.cpp)
   target_link_libraries(test_device_encoders pdr_driver_core gtest_main)
   catkin_add_gtest(test_transport test/test_transport.cpp)

@@ -6,9 +6,6 @@
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/MagneticField.h>
 #include <std_msgs/String.h>
-#include <stdlib.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
@@ -17,35 +14,11 @@
 #include <vector>
 
 #include "pdr_driver/witmotion.h"
+#include "pdr_import_test_util.h"
 
-namespace {
-
-struct ToolRun {
-  int status;
-  std::string output;
-};
-
-ToolRun run(const std::string& args) {
-  const std::string cmd = std::string(PDR_IMPORT_EXE) + " " + args + " 2>&1";
-  ToolRun r{-1, ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  char buf[512];
-  while (fgets(buf, sizeof buf, p)) r.output += buf;
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
-
-std::string tempPath(const char* suffix) {
-  char name[] = "/tmp/pdr_importXXXXXX";
-  const int fd = mkstemp(name);
-  ::close(fd);
-  std::remove(name);
-  return std::string(name) + suffix;
-}
-
-}  // namespace
+using pdr_import_test::run;
+using pdr_import_test::tempPath;
+using pdr_import_test::ToolRun;
 
 TEST(PdrImport, CsvStampsEqualTAndAccelOnlyFlagged) {
   const std::string in = tempPath(".csv"), out = tempPath(".bag");

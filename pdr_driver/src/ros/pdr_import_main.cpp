@@ -1,7 +1,8 @@
-// pdr_import: converts recordings (CSV, Xsens MT text, Indoor Location Competition traces,
-// WitMotion / pdr raw byte logs) to a bag with imu/data_raw (sensor_msgs/Imu), imu/mag
-// (sensor_msgs/MagneticField), imu/pressure (sensor_msgs/FluidPressure, at the barometer's own
-// stamps) and import/info (std_msgs/String describing the import, e.g. accel_only=true).
+// pdr_import: converts recordings (CSV, Sensor Logger and phyphox exports, Xsens MT text, Indoor
+// Location Competition traces, WitMotion / pdr raw byte logs) to a bag with imu/data_raw
+// (sensor_msgs/Imu), imu/mag (sensor_msgs/MagneticField), imu/pressure (sensor_msgs/FluidPressure,
+// at the barometer's own stamps) and import/info (std_msgs/String describing the import, e.g.
+// accel_only=true).
 #include <rosbag/bag.h>
 #include <sensor_msgs/FluidPressure.h>
 #include <sensor_msgs/Imu.h>
@@ -18,17 +19,28 @@
 
 #include "pdr_driver/command_line.h"
 #include "pdr_driver/pdr_parser.h"
+#include "pdr_driver/phone_app_exports.h"
 #include "pdr_driver/recording_readers.h"
 #include "pdr_driver/witmotion.h"
 
 namespace {
 
 const char* kUsage =
-    "usage: pdr_import --format csv|xsens|indoor-location|witmotion-log|pdr-log INPUT OUTPUT.bag\n"
-    "       [options]\n"
+    "usage: pdr_import [--format csv|sensor-logger|phyphox|xsens|indoor-location|witmotion-log|\n"
+    "       pdr-log] INPUT OUTPUT.bag [options]\n"
+    "  --format may be left out for a Sensor Logger or phyphox export, whose header says so\n"
+    "  (the import notes name what recognised it)\n"
     "  csv:            header row naming t, ax ay az, optional gx gy gz, mx my mz, p (or\n"
     "                  other names, given with --column); fields may be quoted\n"
     "%s"
+    "  sensor-logger:  the folder of a Sensor Logger (Kelvin Choi) zipped-CSV export, unzipped:\n"
+    "                  TotalAcceleration.csv or Accelerometer.csv + Gravity.csv, Gyroscope.csv,\n"
+    "                  Magnetometer.csv, Barometer.csv, Metadata.csv; stamps = its Unix time\n"
+    "  phyphox:        a phyphox 'CSV (Comma, decimal point)' export: one file (Raw Data.csv of\n"
+    "                  Acceleration with g) or the unzipped folder of a multi-sensor experiment\n"
+    "                  (Accelerometer.csv, Gyroscope.csv, Magnetometer.csv, Pressure.csv);\n"
+    "                  stamps = Time (s) since the experiment's start + --time-offset\n"
+    "                  (neither reads a .zip: unzip it first)\n"
     "  xsens:          Xsens MT text export (PacketCounter, Acc_*, Gyr_*, Mag_*)\n"
     "    --xsens-mag-field-ut F     local field strength [uT] to scale the normalised Mag_*;\n"
     "                               without it the magnetometer is not imported\n"
@@ -42,9 +54,9 @@ const char* kUsage =
     "  pdr-log:        raw bytes of a pdr-protocol stream (device timestamps)\n"
     "  common:\n"
     "    --frame-id ID              header frame_id (default imu_link)\n"
-    "    --time-offset S            added to every stamp [s] (default 0 for csv and\n"
-    "                               indoor-location: stamps equal t; 1 for the others, whose\n"
-    "                               time starts at 0)\n"
+    "    --time-offset S            added to every stamp [s] (default 0 for csv,\n"
+    "                               sensor-logger and indoor-location: stamps equal t; 1 for\n"
+    "                               the others, whose time starts at 0)\n"
     "Exit status: 0 done, 1 input error (file:line: reason), 2 bad arguments.\n";
 
 }  // namespace
@@ -95,24 +107,37 @@ int main(int argc, char** argv) {
       cli.unknown();
     }
   }
-  if (format.empty()) cli.fail("--format is required");
   if (pos.size() != 2) cli.fail("expected INPUT and OUTPUT.bag");
   const std::string input = pos[0], output = pos[1];
-  if (format != "csv" && format != "xsens" && format != "indoor-location" &&
-      format != "witmotion-log" && format != "pdr-log")
+  std::string recognised;  // what identified the format when --format was left out
+  if (format.empty()) format = pdr_driver::recognisePhoneAppExport(input, &recognised);
+  if (format.empty())
+    cli.fail("--format is required (" + input +
+             " is not recognised as a Sensor Logger or phyphox export; a .zip must be unzipped "
+             "first)");
+  if (format != "csv" && !pdr_driver::isPhoneAppFormat(format) && format != "xsens" &&
+      format != "indoor-location" && format != "witmotion-log" && format != "pdr-log")
     cli.fail("--format '" + format +
-             "' unknown (csv, xsens, indoor-location, witmotion-log, pdr-log)");
+             "' unknown (csv, sensor-logger, phyphox, xsens, indoor-location, witmotion-log, "
+             "pdr-log)");
   if (format != "indoor-location" && (indoor.uncalibrated || !waypoints_out.empty()))
     cli.fail(std::string(indoor.uncalibrated ? "--uncalibrated" : "--waypoints-out") +
              " applies to --format indoor-location");
-  if (offset < 0.0) offset = format == "csv" || format == "indoor-location" ? 0.0 : 1.0;
+  if (offset < 0.0)
+    offset =
+        format == "csv" || format == "indoor-location" || format == pdr_driver::kSensorLoggerFormat
+            ? 0.0
+            : 1.0;
 
   pdr_driver::ReadResult r;
   if (format == "csv") {
     r = pdr_driver::readImuCsv(input, csv);
   } else {
     if (!first_csv_option.empty()) cli.fail(first_csv_option + " applies to --format csv");
-    if (format == "indoor-location") {
+    if (pdr_driver::isPhoneAppFormat(format)) {
+      r = pdr_driver::readPhoneAppExport(input, format);
+      if (!recognised.empty()) r.notes.insert(r.notes.begin(), recognised);
+    } else if (format == "indoor-location") {
       std::vector<pdr_driver::Waypoint> waypoints;
       r = pdr_driver::readIndoorLocationTrace(input, &waypoints, indoor);
       if (r.ok && !waypoints_out.empty()) {
@@ -152,9 +177,10 @@ int main(int argc, char** argv) {
   const bool pressure_first = !r.pressures.empty() && r.pressures.front().t < r.samples.front().t;
   const double earliest = pressure_first ? r.pressures.front().t + offset : first;
   if (earliest < 1e-9) {
-    std::cerr << "pdr_import: " << (pressure_first ? csv.pressure_file : input) << ": the first "
-              << (pressure_first ? "pressure reading" : "sample") << "'s time " << earliest
-              << " s is not a valid ROS time (must be > 0); pass --time-offset\n";
+    std::cerr << "pdr_import: "
+              << (pressure_first && !csv.pressure_file.empty() ? csv.pressure_file : input)
+              << ": the first " << (pressure_first ? "pressure reading" : "sample") << "'s time "
+              << earliest << " s is not a valid ROS time (must be > 0); pass --time-offset\n";
     return 1;
   }
 

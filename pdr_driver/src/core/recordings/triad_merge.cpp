@@ -3,9 +3,14 @@
 #include <algorithm>
 
 namespace pdr_driver {
+namespace {
 
-void mergeTriad(ReadResult& main, const ReadResult& other, const std::string& other_path,
-                Eigen::Vector3d ImuSample::*field, bool ImuSample::*present, bool drop) {
+// The interpolation of mergeTriad and addTriad: `put` takes the other file's triad at each main
+// stamp; `present` (may be null) is set to whether there was one.
+template <typename Put>
+void interpolateOnto(ReadResult& main, const ReadResult& other, const std::string& other_path,
+                     Eigen::Vector3d ImuSample::*field, Put put, bool ImuSample::*present,
+                     bool drop) {
   const std::vector<ImuSample>& o = other.samples;
   std::vector<double> dts;
   for (std::size_t k = 1; k < o.size(); ++k) dts.push_back(o[k].t - o[k - 1].t);
@@ -24,16 +29,16 @@ void mergeTriad(ReadResult& main, const ReadResult& other, const std::string& ot
     if (s.t < o.front().t || s.t > o.back().t) {
       ++outside;
     } else if (o[j].t == s.t) {
-      s.*field = o[j].*field;
+      put(s, o[j].*field);
       ok = true;
     } else if (o[j + 1].t - o[j].t <= max_gap) {
       const double w = (s.t - o[j].t) / (o[j + 1].t - o[j].t);
-      s.*field = (1.0 - w) * (o[j].*field) + w * (o[j + 1].*field);
+      put(s, (1.0 - w) * (o[j].*field) + w * (o[j + 1].*field));
       ok = true;
     } else {
       ++in_gaps;
     }
-    s.*present = ok;
+    if (present != nullptr) s.*present = ok;
     if (ok || !drop) kept.push_back(s);
   }
   const std::string what = drop ? " samples dropped" : " samples without it";
@@ -44,6 +49,22 @@ void mergeTriad(ReadResult& main, const ReadResult& other, const std::string& ot
     main.notes.push_back(other_path + ": " + std::to_string(in_gaps) + what +
                          " in its gaps (longer than 5 median intervals)");
   main.samples.swap(kept);
+}
+
+}  // namespace
+
+void mergeTriad(ReadResult& main, const ReadResult& other, const std::string& other_path,
+                Eigen::Vector3d ImuSample::*field, bool ImuSample::*present, bool drop) {
+  interpolateOnto(
+      main, other, other_path, field,
+      [field](ImuSample& s, const Eigen::Vector3d& v) { s.*field = v; }, present, drop);
+}
+
+void addTriad(ReadResult& main, const ReadResult& other, const std::string& other_path,
+              Eigen::Vector3d ImuSample::*field) {
+  interpolateOnto(
+      main, other, other_path, field,
+      [field](ImuSample& s, const Eigen::Vector3d& v) { s.*field += v; }, nullptr, true);
 }
 
 }  // namespace pdr_driver

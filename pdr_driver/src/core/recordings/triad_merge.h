@@ -16,4 +16,10 @@ namespace pdr_driver {
 void mergeTriad(ReadResult& main, const ReadResult& other, const std::string& other_path,
                 Eigen::Vector3d ImuSample::*field, bool ImuSample::*present, bool drop);
 
+// Adds the triad `field` of a separately sampled file, interpolated as mergeTriad does, to the
+// main samples' `field` (gravity onto a linear acceleration); main samples with none around them
+// are dropped (counted in notes).
+void addTriad(ReadResult& main, const ReadResult& other, const std::string& other_path,
+              Eigen::Vector3d ImuSample::*field);
+
 }  // namespace pdr_driver

@@ -1,0 +1,401 @@
+// pdr_import --format sensor-logger / phyphox (and recognised without --format): exports written
+// here in each app's layout (file names, header names, column order, units, time base as
+// pdr_driver's README lists them, with their sources) from a known signal, imported, and the
+// bag's messages checked against the values put in.
+#include <gtest/gtest.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <sensor_msgs/FluidPressure.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/MagneticField.h>
+#include <std_msgs/String.h>
+
+#include <cinttypes>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "pdr_import_test_util.h"
+
+namespace fs = std::filesystem;
+using pdr_import_test::run;
+using pdr_import_test::tempPath;
+using pdr_import_test::ToolRun;
+
+namespace {
+
+constexpr double kG = 9.80665;
+constexpr int kSamples = 300;  // 3 s at 100 Hz
+
+struct Vec {
+  double x, y, z;
+};
+
+// What a bag holds.
+struct Bag {
+  std::vector<sensor_msgs::Imu> imu;
+  std::vector<sensor_msgs::MagneticField> mag;
+  std::vector<sensor_msgs::FluidPressure> pressure;
+  std::string info;
+};
+
+Bag readBag(const std::string& path) {
+  Bag b;
+  rosbag::Bag bag(path, rosbag::bagmode::Read);
+  for (const auto& m : rosbag::View(bag)) {
+    if (auto imu = m.instantiate<sensor_msgs::Imu>()) b.imu.push_back(*imu);
+    if (auto f = m.instantiate<sensor_msgs::MagneticField>()) b.mag.push_back(*f);
+    if (auto p = m.instantiate<sensor_msgs::FluidPressure>()) b.pressure.push_back(*p);
+    if (auto s = m.instantiate<std_msgs::String>()) b.info = s->data;
+  }
+  return b;
+}
+
+void expectVec(const geometry_msgs::Vector3& v, const Vec& e, double tol, const std::string& what) {
+  EXPECT_NEAR(v.x, e.x, tol) << what;
+  EXPECT_NEAR(v.y, e.y, tol) << what;
+  EXPECT_NEAR(v.z, e.z, tol) << what;
+}
+
+// A folder in /tmp, removed with its files at the end of the test.
+struct Folder {
+  std::string path = tempPath("");
+  Folder() { fs::create_directory(path); }
+  ~Folder() { fs::remove_all(path); }
+  std::string file(const std::string& name) const { return path + "/" + name; }
+  void write(const std::string& name, const std::string& text) const {
+    std::ofstream(file(name)) << text;
+  }
+};
+
+// ---- Sensor Logger: time [Unix ns], seconds_elapsed [s], then z, y, x (the app's order).
+
+constexpr std::uint64_t kT0 = 1700000000123456789ull;  // [ns]
+
+// A Sensor Logger sensor file: n rows from t0_ns every dt_ns with the value v.
+std::string sensorLoggerTriad(std::uint64_t t0_ns, std::uint64_t dt_ns, int n, const Vec& v) {
+  std::string s = "time,seconds_elapsed,z,y,x\n";
+  char line[160];
+  for (int k = 0; k < n; ++k) {
+    const std::uint64_t t = t0_ns + k * dt_ns;
+    std::snprintf(line, sizeof line, "%" PRIu64 ",%.9f,%.9g,%.9g,%.9g\n", t,
+                  (static_cast<double>(t - kT0) + 2e8) * 1e-9, v.z, v.y, v.x);
+    s += line;
+  }
+  return s;
+}
+
+std::string sensorLoggerMetadata(const std::string& platform, const std::string& standardised) {
+  return "version,device name,recording epoch time,recording time,recording timezone,platform,"
+         "appVersion,device id,sensors,sampleRateMs,standardisation,platform version\n"
+         "3,Test Phone,1700000000000,2023-11-14_22-13-20,Europe/Zurich," +
+         platform + ",1.40,abc,Accelerometer|Gyroscope,10|10," + standardised + ",17\n";
+}
+
+const Vec kGyro{0.1, -0.2, 0.5};  // [rad/s], constant: any interpolation gives it back
+const Vec kMagUt{20.0, -5.0, -40.0};
+
+// An Android export: TotalAcceleration.csv (the phone upright: gravity's reaction along +y, and
+// small x and z to tell the axes apart), an Accelerometer.csv without gravity that must not be
+// read, the gyro 6 ms ahead, the magnetometer at 50 Hz, the barometer at 10 Hz [mbar].
+void writeAndroidExport(const Folder& f) {
+  f.write("TotalAcceleration.csv", sensorLoggerTriad(kT0, 10000000, kSamples, {0.3, kG, -0.4}));
+  f.write("Accelerometer.csv", sensorLoggerTriad(kT0, 10000000, kSamples, {0.3, 0.0, -0.4}));
+  f.write("Gyroscope.csv", sensorLoggerTriad(kT0 - 6000000, 10000000, kSamples + 1, kGyro));
+  f.write("Magnetometer.csv",
+          sensorLoggerTriad(kT0 - 10000000, 20000000, kSamples / 2 + 2, kMagUt));
+  std::string baro = "time,seconds_elapsed,relativeAltitude,pressure\n";
+  for (int k = 0; k < 30; ++k)
+    baro += std::to_string(kT0 + k * 100000000ull) + "," + std::to_string(0.1 * k) + ",0.0," +
+            std::to_string(1013.25 - 0.01 * k) + "\n";
+  f.write("Barometer.csv", baro);
+  f.write("Metadata.csv", sensorLoggerMetadata("android", "false"));
+}
+
+}  // namespace
+
+// An Android export, recognised without --format: TotalAcceleration.csv read (specific force as
+// the phone measured it, axes by name though written z, y, x), stamps = time / 1e9, the gyro and
+// magnetometer interpolated onto them, mag uT -> T, the barometer mbar -> Pa at its own stamps.
+TEST(PdrImportPhoneApps, SensorLoggerAndroidExport) {
+  Folder f;
+  writeAndroidExport(f);
+  const std::string out = tempPath(".bag");
+  const ToolRun r = run(f.path + " " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("recognised as Sensor Logger (--format sensor-logger)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("TotalAcceleration.csv (Sensor Logger's acceleration with gravity"),
+            std::string::npos)
+      << r.output;
+  const Bag b = readBag(out);
+  ASSERT_EQ(b.imu.size(), static_cast<std::size_t>(kSamples));
+  ASSERT_EQ(b.mag.size(), static_cast<std::size_t>(kSamples));
+  for (int k = 0; k < kSamples; k += 37) {
+    const std::string at = "sample " + std::to_string(k);
+    EXPECT_NEAR(b.imu[k].header.stamp.toSec(), static_cast<double>(kT0) * 1e-9 + 0.01 * k, 2e-6)
+        << at;
+    expectVec(b.imu[k].linear_acceleration, {0.3, kG, -0.4}, 1e-9, at);
+    expectVec(b.imu[k].angular_velocity, kGyro, 1e-9, at);
+    expectVec(b.mag[k].magnetic_field, {20e-6, -5e-6, -40e-6}, 1e-15, at);
+  }
+  ASSERT_EQ(b.pressure.size(), 30u);
+  for (int k = 0; k < 30; k += 7) {
+    EXPECT_NEAR(b.pressure[k].header.stamp.toSec(), static_cast<double>(kT0) * 1e-9 + 0.1 * k,
+                2e-6);
+    EXPECT_NEAR(b.pressure[k].fluid_pressure, (1013.25 - 0.01 * k) * 100.0, 1e-6) << k;
+  }
+  EXPECT_NE(b.info.find("format=sensor-logger"), std::string::npos) << b.info;
+  EXPECT_NE(b.info.find("accel_only=false"), std::string::npos) << b.info;
+  std::remove(out.c_str());
+}
+
+// iOS logs Accelerometer.csv without gravity and Gravity.csv; unstandardised, both have the
+// opposite sign of Android's (gravity -z with the phone flat). Their sum, turned to the Android
+// convention, is the specific force: +g along z for a phone lying flat. Standardised exports are
+// summed as they are. The gravity file is at stamps of its own (3 ms later), interpolated.
+TEST(PdrImportPhoneApps, SensorLoggerIosAddsGravityInTheAndroidConvention) {
+  const Vec user{0.05, -0.02, 0.1};
+  struct Case {
+    const char* standardised;
+    double sign;  // of the exported values relative to the specific force
+  };
+  for (const Case& c : {Case{"false", -1.0}, Case{"true", 1.0}}) {
+    Folder f;
+    f.write("Accelerometer.csv",
+            sensorLoggerTriad(kT0, 10000000, kSamples,
+                              {c.sign * user.x, c.sign * user.y, c.sign * user.z}));
+    f.write("Gravity.csv",
+            sensorLoggerTriad(kT0 - 7000000, 10000000, kSamples + 1, {0.0, 0.0, c.sign * kG}));
+    f.write("Gyroscope.csv", sensorLoggerTriad(kT0 - 6000000, 10000000, kSamples + 1, kGyro));
+    f.write("Metadata.csv", sensorLoggerMetadata("ios", c.standardised));
+    const std::string out = tempPath(".bag");
+    const ToolRun r = run("--format sensor-logger " + f.path + " " + out);
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("Accelerometer.csv (gravity removed by the phone) + " +
+                            f.file("Gravity.csv")),
+              std::string::npos)
+        << r.output;
+    EXPECT_EQ(r.output.find("signs inverted") != std::string::npos, c.sign < 0) << r.output;
+    const Bag b = readBag(out);
+    ASSERT_EQ(b.imu.size(), static_cast<std::size_t>(kSamples)) << c.standardised;
+    for (int k = 0; k < kSamples; k += 41)
+      expectVec(b.imu[k].linear_acceleration, {user.x, user.y, kG + user.z}, 1e-9,
+                std::string("standardisation ") + c.standardised + ", sample " + std::to_string(k));
+    std::remove(out.c_str());
+    // Without Metadata.csv the sign cannot be told: refused.
+    fs::remove(f.file("Metadata.csv"));
+    const ToolRun no_meta = run("--format sensor-logger " + f.path + " " + out);
+    EXPECT_EQ(no_meta.status, 1) << no_meta.output;
+    EXPECT_NE(no_meta.output.find("no Metadata.csv"), std::string::npos) << no_meta.output;
+    std::remove(out.c_str());
+  }
+}
+
+// Bad Sensor Logger input: errors naming the file, the line and the column; a .zip refused with
+// what to do; no bag written.
+TEST(PdrImportPhoneApps, SensorLoggerErrorsNameFileLineColumn) {
+  const std::string out = tempPath(".bag");
+  {
+    Folder f;
+    writeAndroidExport(f);
+    std::string gyro = sensorLoggerTriad(kT0 - 6000000, 10000000, kSamples + 1, kGyro);
+    std::size_t at = 0;
+    for (int line = 1; line < 6; ++line) at = gyro.find('\n', at) + 1;  // the start of line 6
+    const std::size_t x = gyro.rfind(',', gyro.find('\n', at)) + 1;     // its last field: x
+    gyro.replace(x, gyro.find('\n', at) - x, "abc");
+    f.write("Gyroscope.csv", gyro);
+    const ToolRun r = run("--format sensor-logger " + f.path + " " + out);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.output.find(f.file("Gyroscope.csv") + ":6: column x: 'abc' is not a finite number"),
+              std::string::npos)
+        << r.output;
+    EXPECT_FALSE(std::ifstream(out).good());
+  }
+  {
+    Folder f;
+    writeAndroidExport(f);
+    f.write("TotalAcceleration.csv",
+            "time,seconds_elapsed,z,x\n" + std::to_string(kT0) + ",0.2,9.8,0.1\n");
+    const ToolRun r = run("--format sensor-logger " + f.path + " " + out);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.output.find(f.file("TotalAcceleration.csv") +
+                            ":1: header has no column 'y' (given for ay)"),
+              std::string::npos)
+        << r.output;
+  }
+  {
+    const std::string zip = tempPath(".zip");
+    std::ofstream(zip) << "PK\x03\x04 not read further";
+    const ToolRun r = run("--format sensor-logger " + zip + " " + out);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.output.find(zip + ": a .zip archive"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("unzip it"), std::string::npos) << r.output;
+    const ToolRun unnamed = run(zip + " " + out);  // not recognised: --format asked for
+    EXPECT_EQ(unnamed.status, 2);
+    EXPECT_NE(unnamed.output.find("--format is required"), std::string::npos) << unnamed.output;
+    std::remove(zip.c_str());
+  }
+  EXPECT_FALSE(std::ifstream(out).good());
+}
+
+// ---- phyphox: quoted header names, numbers as its exporter prints them (0.000000000E0).
+
+namespace {
+
+// A number as phyphox's CSV exporter writes it: nine decimals and a bare exponent ("9.81E0").
+std::string phyphoxNumber(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.9E", v);
+  std::string s = buf;
+  const std::size_t e = s.find('E');
+  std::string exponent = s.substr(e + 1);
+  const bool negative = exponent[0] == '-';
+  exponent = exponent.substr(1);
+  while (exponent.size() > 1 && exponent[0] == '0') exponent.erase(0, 1);
+  return s.substr(0, e + 1) + (negative ? "-" : "") + exponent;
+}
+
+// A phyphox export set: "Time (s)" then `names`, n rows from t0 every dt with the values v.
+std::string phyphoxSet(const std::vector<std::string>& names, double t0, double dt, int n,
+                       const std::vector<double>& v) {
+  std::string s = "\"Time (s)\"";
+  for (const std::string& name : names) s += ",\"" + name + "\"";
+  s += "\n";
+  for (int k = 0; k < n; ++k) {
+    s += phyphoxNumber(t0 + dt * k);
+    for (double x : v) s += "," + phyphoxNumber(x);
+    s += "\n";
+  }
+  return s;
+}
+
+const std::vector<std::string> kPhyphoxAccel = {"Acceleration x (m/s^2)", "Acceleration y (m/s^2)",
+                                                "Acceleration z (m/s^2)"};
+const std::vector<std::string> kPhyphoxGyro = {"Gyroscope x (rad/s)", "Gyroscope y (rad/s)",
+                                               "Gyroscope z (rad/s)"};
+
+// A multi-sensor experiment's export, unzipped: gravity's reaction along +x (the phone on its
+// side), the gyro 4 ms ahead, the magnetometer at 50 Hz, the barometer at 5 Hz [hPa].
+void writePhyphoxFolder(const Folder& f) {
+  f.write("Accelerometer.csv", phyphoxSet(kPhyphoxAccel, 0.0123, 0.01, kSamples, {kG, -0.2, 0.3}));
+  f.write("Gyroscope.csv",
+          phyphoxSet(kPhyphoxGyro, 0.0083, 0.01, kSamples + 1, {kGyro.x, kGyro.y, kGyro.z}));
+  f.write("Magnetometer.csv",
+          phyphoxSet({"Magnetic field x (\xC2\xB5T)", "Magnetic field y (\xC2\xB5T)",
+                      "Magnetic field z (\xC2\xB5T)"},
+                     0.0, 0.02, kSamples / 2 + 2, {kMagUt.x, kMagUt.y, kMagUt.z}));
+  std::string p = "\"Time (s)\",\"Pressure (hPa)\"\n";
+  for (int k = 0; k < 15; ++k)
+    p += phyphoxNumber(0.05 + 0.2 * k) + "," + phyphoxNumber(965.5 + 0.02 * k) + "\n";
+  f.write("Pressure.csv", p);
+}
+
+}  // namespace
+
+// A multi-sensor export, recognised without --format: stamps = Time (s) + the default 1 s
+// offset, accel (gravity included) and gyro as written, mag uT -> T, pressure hPa -> Pa.
+TEST(PdrImportPhoneApps, PhyphoxMultiSensorFolder) {
+  Folder f;
+  writePhyphoxFolder(f);
+  const std::string out = tempPath(".bag");
+  const ToolRun r = run(f.path + " " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("recognised as phyphox (--format phyphox)"), std::string::npos)
+      << r.output;
+  const Bag b = readBag(out);
+  ASSERT_EQ(b.imu.size(), static_cast<std::size_t>(kSamples));
+  ASSERT_EQ(b.mag.size(), static_cast<std::size_t>(kSamples));
+  for (int k = 0; k < kSamples; k += 37) {
+    const std::string at = "sample " + std::to_string(k);
+    EXPECT_NEAR(b.imu[k].header.stamp.toSec(), 1.0 + 0.0123 + 0.01 * k, 1e-8) << at;
+    expectVec(b.imu[k].linear_acceleration, {kG, -0.2, 0.3}, 1e-8, at);
+    expectVec(b.imu[k].angular_velocity, kGyro, 1e-9, at);
+    expectVec(b.mag[k].magnetic_field, {20e-6, -5e-6, -40e-6}, 1e-14, at);
+  }
+  ASSERT_EQ(b.pressure.size(), 15u);
+  for (int k = 0; k < 15; k += 4) {
+    EXPECT_NEAR(b.pressure[k].header.stamp.toSec(), 1.05 + 0.2 * k, 1e-8) << k;
+    EXPECT_NEAR(b.pressure[k].fluid_pressure, (965.5 + 0.02 * k) * 100.0, 1e-5) << k;
+  }
+  std::remove(out.c_str());
+}
+
+// "Raw Data.csv" of Acceleration (with g), with its absolute acceleration column: an
+// accelerometer-only recording, the extra column noted as ignored.
+TEST(PdrImportPhoneApps, PhyphoxRawDataFile) {
+  Folder f;
+  std::vector<std::string> names = kPhyphoxAccel;
+  names.push_back("Absolute acceleration (m/s^2)");
+  f.write("Raw Data.csv", phyphoxSet(names, 0.005, 0.002, kSamples, {0.0, kG, 0.0, kG}));
+  const std::string out = tempPath(".bag");
+  const ToolRun r = run("'" + f.file("Raw Data.csv") + "' " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("recognised as phyphox"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("column 'Absolute acceleration (m/s^2)' ignored"), std::string::npos)
+      << r.output;
+  const Bag b = readBag(out);
+  ASSERT_EQ(b.imu.size(), static_cast<std::size_t>(kSamples));
+  EXPECT_NEAR(b.imu[10].header.stamp.toSec(), 1.025, 1e-9);
+  expectVec(b.imu[10].linear_acceleration, {0.0, kG, 0.0}, 1e-8, "sample 10");
+  EXPECT_EQ(b.imu[10].angular_velocity_covariance[0], -1.0);  // no gyro
+  EXPECT_NE(b.info.find("accel_only=true"), std::string::npos) << b.info;
+  std::remove(out.c_str());
+}
+
+// Bad phyphox input: errors naming the file, the line and the column (a NaN of a padded set, a
+// missing column), a tab-separated export and an acceleration without g refused with what to do.
+TEST(PdrImportPhoneApps, PhyphoxErrorsNameFileLineColumn) {
+  const std::string out = tempPath(".bag");
+  {
+    Folder f;
+    writePhyphoxFolder(f);
+    std::string gyro = phyphoxSet(kPhyphoxGyro, 0.0083, 0.01, kSamples + 1, {0.1, -0.2, 0.5});
+    gyro.replace(gyro.find("-2.000000000E-1", gyro.find('\n', gyro.find('\n') + 1)),
+                 std::string("-2.000000000E-1").size(), "NaN");
+    f.write("Gyroscope.csv", gyro);
+    const ToolRun r = run("--format phyphox " + f.path + " " + out);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.output.find(f.file("Gyroscope.csv") +
+                            ":3: column Gyroscope y (rad/s): 'NaN' is not a finite number"),
+              std::string::npos)
+        << r.output;
+  }
+  {
+    Folder f;
+    writePhyphoxFolder(f);
+    f.write("Accelerometer.csv", phyphoxSet({"Acceleration x (m/s^2)", "Acceleration y (m/s^2)"},
+                                            0.0, 0.01, 10, {0.0, kG}));
+    const ToolRun r = run("--format phyphox " + f.path + " " + out);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.output.find(f.file("Accelerometer.csv") +
+                            ":1: header has no column 'Acceleration z (m/s^2)' (given for az)"),
+              std::string::npos)
+        << r.output;
+  }
+  {
+    Folder f;
+    f.write("Raw Data.csv",
+            "\"Time (s)\"\t\"Acceleration x (m/s^2)\"\t\"Acceleration y "
+            "(m/s^2)\"\t\"Acceleration z (m/s^2)\"\n0.0\t0.0\t0.0\t9.8\n");
+    const ToolRun r = run("--format phyphox '" + f.file("Raw Data.csv") + "' " + out);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.output.find(":1: the header has no comma"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("CSV (Comma, decimal point)"), std::string::npos) << r.output;
+  }
+  {
+    Folder f;
+    f.write("Raw Data.csv",
+            phyphoxSet({"Linear Acceleration x (m/s^2)", "Linear Acceleration y (m/s^2)",
+                        "Linear Acceleration z (m/s^2)"},
+                       0.0, 0.01, 10, {0.0, 0.0, 0.1}));
+    const ToolRun r = run("--format phyphox '" + f.file("Raw Data.csv") + "' " + out);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.output.find("the acceleration without gravity"), std::string::npos) << r.output;
+  }
+  EXPECT_FALSE(std::ifstream(out).good());
+}
