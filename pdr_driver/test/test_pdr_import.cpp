@@ -16,6 +16,7 @@
 #include "pdr_driver/witmotion.h"
 #include "pdr_import_test_util.h"
 
+using pdr_import_test::readBag;
 using pdr_import_test::run;
 using pdr_import_test::tempPath;
 using pdr_import_test::ToolRun;
@@ -170,34 +171,6 @@ TEST(PdrImport, RealIpolTrial) {
   std::remove(out.c_str());
 }
 
-namespace {
-
-// The bag's imu/pressure messages, and the stamps of its imu/data_raw.
-struct PressureBag {
-  std::vector<sensor_msgs::FluidPressure> pressure;
-  std::vector<ros::Time> imu_stamps;
-  std::string info;
-};
-
-PressureBag readPressureBag(const std::string& path) {
-  PressureBag b;
-  rosbag::Bag bag(path, rosbag::bagmode::Read);
-  for (const auto& m : rosbag::View(bag)) {
-    if (auto p = m.instantiate<sensor_msgs::FluidPressure>()) {
-      EXPECT_EQ(m.getTopic(), "imu/pressure");
-      EXPECT_EQ(m.getTime(), p->header.stamp);
-      b.pressure.push_back(*p);
-    } else if (auto imu = m.instantiate<sensor_msgs::Imu>()) {
-      b.imu_stamps.push_back(imu->header.stamp);
-    } else if (auto s = m.instantiate<std_msgs::String>()) {
-      b.info = s->data;
-    }
-  }
-  return b;
-}
-
-}  // namespace
-
 // A phone export with the barometer in a file of its own (hPa): imu/pressure at the barometer's
 // stamps, in Pa, with the IMU's frame_id; the count in import/info and on stdout.
 TEST(PdrImport, CsvPressureFileToImuPressure) {
@@ -214,9 +187,11 @@ TEST(PdrImport, CsvPressureFileToImuPressure) {
           baro + " " + acc + " " + out);
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("pressures=3"), std::string::npos) << r.output;
-  const PressureBag b = readPressureBag(out);
-  EXPECT_EQ(b.imu_stamps.size(), 50u);
+  const pdr_import_test::Bag b = readBag(out);
+  EXPECT_EQ(b.imu.size(), 50u);
   ASSERT_EQ(b.pressure.size(), 3u);
+  EXPECT_EQ(b.topics.at("imu/pressure"), 3u);
+  EXPECT_TRUE(b.stamps_are_bag_times);
   const double t[] = {10.013, 10.513, 11.013}, pa[] = {100150.0, 100125.0, 100100.0};
   for (int k = 0; k < 3; ++k) {
     EXPECT_NEAR(b.pressure[k].header.stamp.toSec(), t[k], 1e-6) << k;
@@ -269,11 +244,13 @@ TEST(PdrImport, WitmotionLogPressureStampedAsItsPeriod) {
   const ToolRun r = run("--format witmotion-log --rate 50 " + in + " " + out);
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("pressures=20"), std::string::npos) << r.output;
-  const PressureBag b = readPressureBag(out);
-  ASSERT_EQ(b.imu_stamps.size(), 20u);
+  const pdr_import_test::Bag b = readBag(out);
+  ASSERT_EQ(b.imu.size(), 20u);
   ASSERT_EQ(b.pressure.size(), 20u);
+  EXPECT_EQ(b.topics.at("imu/pressure"), 20u);
+  EXPECT_TRUE(b.stamps_are_bag_times);
   for (int i = 0; i < 20; ++i) {
-    EXPECT_EQ(b.pressure[i].header.stamp, b.imu_stamps[i]) << i;
+    EXPECT_EQ(b.pressure[i].header.stamp, b.imu[i].header.stamp) << i;
     EXPECT_NEAR(b.pressure[i].header.stamp.toSec(), 1.0 + i / 50.0, 1e-9) << i;  // offset 1 s
     EXPECT_EQ(b.pressure[i].fluid_pressure, 99000.0 + 10 * i) << i;
     EXPECT_EQ(b.pressure[i].header.frame_id, "imu_link");

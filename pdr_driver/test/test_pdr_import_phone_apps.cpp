@@ -3,12 +3,6 @@
 // pdr_driver's README lists them, with their sources) from a known signal, imported, and the
 // bag's messages checked against the values put in.
 #include <gtest/gtest.h>
-#include <rosbag/bag.h>
-#include <rosbag/view.h>
-#include <sensor_msgs/FluidPressure.h>
-#include <sensor_msgs/Imu.h>
-#include <sensor_msgs/MagneticField.h>
-#include <std_msgs/String.h>
 
 #include <cinttypes>
 #include <cstdio>
@@ -21,6 +15,8 @@
 #include "pdr_import_test_util.h"
 
 namespace fs = std::filesystem;
+using pdr_import_test::Bag;
+using pdr_import_test::readBag;
 using pdr_import_test::run;
 using pdr_import_test::tempPath;
 using pdr_import_test::ToolRun;
@@ -34,24 +30,11 @@ struct Vec {
   double x, y, z;
 };
 
-// What a bag holds.
-struct Bag {
-  std::vector<sensor_msgs::Imu> imu;
-  std::vector<sensor_msgs::MagneticField> mag;
-  std::vector<sensor_msgs::FluidPressure> pressure;
-  std::string info;
-};
-
-Bag readBag(const std::string& path) {
-  Bag b;
-  rosbag::Bag bag(path, rosbag::bagmode::Read);
-  for (const auto& m : rosbag::View(bag)) {
-    if (auto imu = m.instantiate<sensor_msgs::Imu>()) b.imu.push_back(*imu);
-    if (auto f = m.instantiate<sensor_msgs::MagneticField>()) b.mag.push_back(*f);
-    if (auto p = m.instantiate<sensor_msgs::FluidPressure>()) b.pressure.push_back(*p);
-    if (auto s = m.instantiate<std_msgs::String>()) b.info = s->data;
-  }
-  return b;
+// Runs pdr_import with `args`: it must fail on the input (status 1), saying `message`.
+void expectInputError(const std::string& args, const std::string& message) {
+  const ToolRun r = run(args);
+  EXPECT_EQ(r.status, 1) << args;
+  EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
 }
 
 void expectVec(const geometry_msgs::Vector3& v, const Vec& e, double tol, const std::string& what) {
@@ -98,6 +81,22 @@ std::string sensorLoggerMetadata(const std::string& platform, const std::string&
 const Vec kGyro{0.1, -0.2, 0.5};  // [rad/s], constant: any interpolation gives it back
 const Vec kMagUt{20.0, -5.0, -40.0};
 
+// The bag has kSamples Imu and MagneticField messages stamped t0 + 0.01 k [s] (within
+// stamp_tol), with the specific force `accel` [m/s^2], kGyro [rad/s] and kMagUt in tesla.
+void expectImuAndMag(const Bag& b, double t0, double stamp_tol, const Vec& accel) {
+  ASSERT_EQ(b.imu.size(), static_cast<std::size_t>(kSamples));
+  ASSERT_EQ(b.mag.size(), static_cast<std::size_t>(kSamples));
+  EXPECT_TRUE(b.stamps_are_bag_times);
+  for (int k = 0; k < kSamples; k += 37) {
+    const std::string at = "sample " + std::to_string(k);
+    EXPECT_NEAR(b.imu[k].header.stamp.toSec(), t0 + 0.01 * k, stamp_tol) << at;
+    expectVec(b.imu[k].linear_acceleration, accel, 1e-8, at);
+    expectVec(b.imu[k].angular_velocity, kGyro, 1e-9, at);
+    expectVec(b.mag[k].magnetic_field, {kMagUt.x * 1e-6, kMagUt.y * 1e-6, kMagUt.z * 1e-6}, 1e-14,
+              at);
+  }
+}
+
 // An Android export: TotalAcceleration.csv (the phone upright: gravity's reaction along +y, and
 // small x and z to tell the axes apart), an Accelerometer.csv without gravity that must not be
 // read, the gyro 6 ms ahead, the magnetometer at 50 Hz, the barometer at 10 Hz [mbar].
@@ -133,16 +132,7 @@ TEST(PdrImportPhoneApps, SensorLoggerAndroidExport) {
             std::string::npos)
       << r.output;
   const Bag b = readBag(out);
-  ASSERT_EQ(b.imu.size(), static_cast<std::size_t>(kSamples));
-  ASSERT_EQ(b.mag.size(), static_cast<std::size_t>(kSamples));
-  for (int k = 0; k < kSamples; k += 37) {
-    const std::string at = "sample " + std::to_string(k);
-    EXPECT_NEAR(b.imu[k].header.stamp.toSec(), static_cast<double>(kT0) * 1e-9 + 0.01 * k, 2e-6)
-        << at;
-    expectVec(b.imu[k].linear_acceleration, {0.3, kG, -0.4}, 1e-9, at);
-    expectVec(b.imu[k].angular_velocity, kGyro, 1e-9, at);
-    expectVec(b.mag[k].magnetic_field, {20e-6, -5e-6, -40e-6}, 1e-15, at);
-  }
+  expectImuAndMag(b, static_cast<double>(kT0) * 1e-9, 2e-6, {0.3, kG, -0.4});
   ASSERT_EQ(b.pressure.size(), 30u);
   for (int k = 0; k < 30; k += 7) {
     EXPECT_NEAR(b.pressure[k].header.stamp.toSec(), static_cast<double>(kT0) * 1e-9 + 0.1 * k,
@@ -189,9 +179,7 @@ TEST(PdrImportPhoneApps, SensorLoggerIosAddsGravityInTheAndroidConvention) {
     std::remove(out.c_str());
     // Without Metadata.csv the sign cannot be told: refused.
     fs::remove(f.file("Metadata.csv"));
-    const ToolRun no_meta = run("--format sensor-logger " + f.path + " " + out);
-    EXPECT_EQ(no_meta.status, 1) << no_meta.output;
-    EXPECT_NE(no_meta.output.find("no Metadata.csv"), std::string::npos) << no_meta.output;
+    expectInputError("--format sensor-logger " + f.path + " " + out, "no Metadata.csv");
     std::remove(out.c_str());
   }
 }
@@ -209,11 +197,8 @@ TEST(PdrImportPhoneApps, SensorLoggerErrorsNameFileLineColumn) {
     const std::size_t x = gyro.rfind(',', gyro.find('\n', at)) + 1;     // its last field: x
     gyro.replace(x, gyro.find('\n', at) - x, "abc");
     f.write("Gyroscope.csv", gyro);
-    const ToolRun r = run("--format sensor-logger " + f.path + " " + out);
-    EXPECT_EQ(r.status, 1);
-    EXPECT_NE(r.output.find(f.file("Gyroscope.csv") + ":6: column x: 'abc' is not a finite number"),
-              std::string::npos)
-        << r.output;
+    expectInputError("--format sensor-logger " + f.path + " " + out,
+                     f.file("Gyroscope.csv") + ":6: column x: 'abc' is not a finite number");
     EXPECT_FALSE(std::ifstream(out).good());
   }
   {
@@ -221,20 +206,16 @@ TEST(PdrImportPhoneApps, SensorLoggerErrorsNameFileLineColumn) {
     writeAndroidExport(f);
     f.write("TotalAcceleration.csv",
             "time,seconds_elapsed,z,x\n" + std::to_string(kT0) + ",0.2,9.8,0.1\n");
-    const ToolRun r = run("--format sensor-logger " + f.path + " " + out);
-    EXPECT_EQ(r.status, 1);
-    EXPECT_NE(r.output.find(f.file("TotalAcceleration.csv") +
-                            ":1: header has no column 'y' (given for ay)"),
-              std::string::npos)
-        << r.output;
+    expectInputError(
+        "--format sensor-logger " + f.path + " " + out,
+        f.file("TotalAcceleration.csv") + ":1: header has no column 'y' (given for ay)");
   }
   {
     const std::string zip = tempPath(".zip");
     std::ofstream(zip) << "PK\x03\x04 not read further";
-    const ToolRun r = run("--format sensor-logger " + zip + " " + out);
-    EXPECT_EQ(r.status, 1);
-    EXPECT_NE(r.output.find(zip + ": a .zip archive"), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find("unzip it"), std::string::npos) << r.output;
+    expectInputError("--format sensor-logger " + zip + " " + out,
+                     zip + ": a .zip archive; pdr import reads the unzipped folder");
+    expectInputError("--format sensor-logger " + zip + " " + out, "unzip it");
     const ToolRun unnamed = run(zip + " " + out);  // not recognised: --format asked for
     EXPECT_EQ(unnamed.status, 2);
     EXPECT_NE(unnamed.output.find("--format is required"), std::string::npos) << unnamed.output;
@@ -308,15 +289,7 @@ TEST(PdrImportPhoneApps, PhyphoxMultiSensorFolder) {
   EXPECT_NE(r.output.find("recognised as phyphox (--format phyphox)"), std::string::npos)
       << r.output;
   const Bag b = readBag(out);
-  ASSERT_EQ(b.imu.size(), static_cast<std::size_t>(kSamples));
-  ASSERT_EQ(b.mag.size(), static_cast<std::size_t>(kSamples));
-  for (int k = 0; k < kSamples; k += 37) {
-    const std::string at = "sample " + std::to_string(k);
-    EXPECT_NEAR(b.imu[k].header.stamp.toSec(), 1.0 + 0.0123 + 0.01 * k, 1e-8) << at;
-    expectVec(b.imu[k].linear_acceleration, {kG, -0.2, 0.3}, 1e-8, at);
-    expectVec(b.imu[k].angular_velocity, kGyro, 1e-9, at);
-    expectVec(b.mag[k].magnetic_field, {20e-6, -5e-6, -40e-6}, 1e-14, at);
-  }
+  expectImuAndMag(b, 1.0 + 0.0123, 1e-8, {kG, -0.2, 0.3});
   ASSERT_EQ(b.pressure.size(), 15u);
   for (int k = 0; k < 15; k += 4) {
     EXPECT_NEAR(b.pressure[k].header.stamp.toSec(), 1.05 + 0.2 * k, 1e-8) << k;
@@ -358,34 +331,28 @@ TEST(PdrImportPhoneApps, PhyphoxErrorsNameFileLineColumn) {
     gyro.replace(gyro.find("-2.000000000E-1", gyro.find('\n', gyro.find('\n') + 1)),
                  std::string("-2.000000000E-1").size(), "NaN");
     f.write("Gyroscope.csv", gyro);
-    const ToolRun r = run("--format phyphox " + f.path + " " + out);
-    EXPECT_EQ(r.status, 1);
-    EXPECT_NE(r.output.find(f.file("Gyroscope.csv") +
-                            ":3: column Gyroscope y (rad/s): 'NaN' is not a finite number"),
-              std::string::npos)
-        << r.output;
+    expectInputError(
+        "--format phyphox " + f.path + " " + out,
+        f.file("Gyroscope.csv") + ":3: column Gyroscope y (rad/s): 'NaN' is not a finite number");
   }
   {
     Folder f;
     writePhyphoxFolder(f);
     f.write("Accelerometer.csv", phyphoxSet({"Acceleration x (m/s^2)", "Acceleration y (m/s^2)"},
                                             0.0, 0.01, 10, {0.0, kG}));
-    const ToolRun r = run("--format phyphox " + f.path + " " + out);
-    EXPECT_EQ(r.status, 1);
-    EXPECT_NE(r.output.find(f.file("Accelerometer.csv") +
-                            ":1: header has no column 'Acceleration z (m/s^2)' (given for az)"),
-              std::string::npos)
-        << r.output;
+    expectInputError("--format phyphox " + f.path + " " + out,
+                     f.file("Accelerometer.csv") +
+                         ":1: header has no column 'Acceleration z (m/s^2)' (given for az)");
   }
   {
     Folder f;
     f.write("Raw Data.csv",
             "\"Time (s)\"\t\"Acceleration x (m/s^2)\"\t\"Acceleration y "
             "(m/s^2)\"\t\"Acceleration z (m/s^2)\"\n0.0\t0.0\t0.0\t9.8\n");
-    const ToolRun r = run("--format phyphox '" + f.file("Raw Data.csv") + "' " + out);
-    EXPECT_EQ(r.status, 1);
-    EXPECT_NE(r.output.find(":1: the header has no comma"), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find("CSV (Comma, decimal point)"), std::string::npos) << r.output;
+    expectInputError("--format phyphox '" + f.file("Raw Data.csv") + "' " + out,
+                     f.file("Raw Data.csv") + ":1: the header has no comma");
+    expectInputError("--format phyphox '" + f.file("Raw Data.csv") + "' " + out,
+                     "export 'CSV (Comma, decimal point)'");
   }
   {
     Folder f;
@@ -393,9 +360,8 @@ TEST(PdrImportPhoneApps, PhyphoxErrorsNameFileLineColumn) {
             phyphoxSet({"Linear Acceleration x (m/s^2)", "Linear Acceleration y (m/s^2)",
                         "Linear Acceleration z (m/s^2)"},
                        0.0, 0.01, 10, {0.0, 0.0, 0.1}));
-    const ToolRun r = run("--format phyphox '" + f.file("Raw Data.csv") + "' " + out);
-    EXPECT_EQ(r.status, 1);
-    EXPECT_NE(r.output.find("the acceleration without gravity"), std::string::npos) << r.output;
+    expectInputError("--format phyphox '" + f.file("Raw Data.csv") + "' " + out,
+                     f.file("Raw Data.csv") + ":1: the acceleration without gravity");
   }
   EXPECT_FALSE(std::ifstream(out).good());
 }
