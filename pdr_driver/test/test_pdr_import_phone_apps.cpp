@@ -365,3 +365,60 @@ TEST(PdrImportPhoneApps, PhyphoxErrorsNameFileLineColumn) {
   }
   EXPECT_FALSE(std::ifstream(out).good());
 }
+
+namespace {
+
+// `text` with its line `line` (1-based) written twice, or with `edit` applied to the copy.
+std::string repeatLine(const std::string& text, int line,
+                       const std::function<void(std::string&)>& edit = nullptr) {
+  std::size_t begin = 0;
+  for (int k = 1; k < line; ++k) begin = text.find('\n', begin) + 1;
+  std::string copy = text.substr(begin, text.find('\n', begin) + 1 - begin);
+  if (edit) edit(copy);
+  return text.substr(0, begin) + copy + text.substr(begin);
+}
+
+}  // namespace
+
+// Sensor Logger's README says sensors may report a row twice with the same timestamp: such a
+// row (same time, same values) is left out and counted; the same time with other values is an
+// error naming the line. phyphox, which documents no such rows, refuses a repeated time.
+TEST(PdrImportPhoneApps, RepeatedRowsLeftOutAndCountedForSensorLoggerOnly) {
+  const std::string out = tempPath(".bag");
+  {
+    Folder f;
+    writeAndroidExport(f);
+    f.write("TotalAcceleration.csv",
+            repeatLine(sensorLoggerTriad(kT0, 10000000, kSamples, {0.3, kG, -0.4}), 50));
+    f.write("Gyroscope.csv",
+            repeatLine(sensorLoggerTriad(kT0 - 6000000, 10000000, kSamples + 1, kGyro), 7));
+    const ToolRun r = run("--format sensor-logger " + f.path + " " + out);
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("; 1 rows repeating the previous row (same t and values) left out"),
+              std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find(f.file("Gyroscope.csv") +
+                            ": 1 rows repeating the previous row (same t and values) left out"),
+              std::string::npos)
+        << r.output;
+    expectImuAndMag(readBag(out), static_cast<double>(kT0) * 1e-9, 2e-6, {0.3, kG, -0.4});
+    std::remove(out.c_str());
+    f.write("TotalAcceleration.csv",
+            repeatLine(sensorLoggerTriad(kT0, 10000000, kSamples, {0.3, kG, -0.4}), 50,
+                       [](std::string& row) { row.replace(row.rfind(',') + 1, 3, "0.5"); }));
+    expectInputError("--format sensor-logger " + f.path + " " + out,
+                     f.file("TotalAcceleration.csv") + ":51: t = " +
+                         std::to_string(kT0 + 48 * 10000000ull) + " repeats the previous row's");
+  }
+  {
+    Folder f;
+    writePhyphoxFolder(f);
+    f.write("Gyroscope.csv", repeatLine(phyphoxSet(kPhyphoxGyro, 0.0083, 0.01, kSamples + 1,
+                                                   {kGyro.x, kGyro.y, kGyro.z}),
+                                        4));
+    expectInputError("--format phyphox " + f.path + " " + out,
+                     f.file("Gyroscope.csv") + ":5: t = ");
+    expectInputError("--format phyphox " + f.path + " " + out, " does not increase");
+  }
+  EXPECT_FALSE(std::ifstream(out).good());
+}

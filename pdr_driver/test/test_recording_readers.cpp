@@ -923,3 +923,41 @@ TEST(ReadByteLog, WitmotionPressureFramesStampedAsTheirPeriodsSample) {
   EXPECT_TRUE(hasNote(r, "1 pressure frames before the first sample not imported"));
   EXPECT_TRUE(hasNote(r, "1 pressure frames replaced by a newer one in the same period"));
 }
+
+// CsvImportOptions::drop_repeated_rows (Sensor Logger's preset): a row repeating the one before
+// it (same t, same values) is left out and counted, in the samples' file and in a pressure file;
+// the same t with other values is an error naming the line; off, a repeated t is an error.
+TEST(ReadImuCsv, RepeatedRowsDroppedOnlyWhenAskedAndOnlyWhenIdentical) {
+  const TempFile acc("t,ax,ay,az\n1.00,0,0,9.8\n1.01,0,0,9.7\n1.01,0,0,9.7\n1.02,0,0,9.6\n");
+  const TempFile baro("t,p\n1.0,1001.5\n1.0,1001.5\n1.5,1001.25\n");
+  CsvImportOptions o;
+  o.pressure_file = baro.path();
+  ReadResult r = readImuCsv(acc.path(), o);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.error.find(acc.path() + ":4: t = 1.01 does not increase"), std::string::npos)
+      << r.error;
+  o.drop_repeated_rows = true;
+  r = readImuCsv(acc.path(), o);
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(r.samples.size(), 3u);
+  EXPECT_DOUBLE_EQ(r.samples[2].t, 1.02);
+  EXPECT_DOUBLE_EQ(r.samples[2].accel.z(), 9.6);
+  ASSERT_EQ(r.pressures.size(), 2u);
+  EXPECT_DOUBLE_EQ(r.pressures[1].pressure, 100125.0);
+  const std::string note = "1 rows repeating the previous row (same t and values) left out";
+  EXPECT_NE(std::find(r.notes.begin(), r.notes.end(), note), r.notes.end());
+  EXPECT_NE(std::find(r.notes.begin(), r.notes.end(), baro.path() + ": " + note), r.notes.end());
+  const TempFile other("t,ax,ay,az\n1.00,0,0,9.8\n1.00,0,0,9.7\n");
+  r = readImuCsv(other.path(), o);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.error.find(other.path() + ":3: t = 1.00 repeats the previous row's time"),
+            std::string::npos)
+      << r.error;
+  const TempFile other_baro("t,p\n1.0,1001.5\n1.0,1001.0\n");
+  o.pressure_file = other_baro.path();
+  r = readImuCsv(acc.path(), o);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.error.find(other_baro.path() + ":3: t = 1.0 repeats the previous row's time"),
+            std::string::npos)
+      << r.error;
+}

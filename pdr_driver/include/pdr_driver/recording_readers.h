@@ -58,6 +58,11 @@ struct CsvImportOptions {
   // The barometer in a file of its own (t and p, the same names, mapping and units), kept at its
   // own stamps (ReadResult::pressures); the main file's p column is then not read.
   std::string pressure_file;
+  // A row at the same t as the row before it, with the same values, is left out and counted in
+  // notes (Sensor Logger's documentation: "erroneous sensors may report the same value twice
+  // with identical timestamps"); at the same t with other values it is an error naming the line.
+  // Off (every repeated t an error) unless a preset turns it on; not for a file with a p column.
+  bool drop_repeated_rows = false;
 };
 
 // The command-line options of a CSV import, one place for pdr_import and pdr_offline:

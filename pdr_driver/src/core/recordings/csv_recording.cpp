@@ -136,14 +136,29 @@ bool openTable(const std::string& path, const CsvImportOptions& o,
   return true;
 }
 
-// Reads the row's t into `t` (seconds), which must come after `previous` (when there is one).
-bool readTime(DataRows& rows, double kt, const double* previous, double& t) {
+// Reads the row's t into `t` (seconds), which must come after `previous` (when there is one),
+// or equal it when `equal_allowed` (a repeated row, which the caller checks).
+bool readTime(DataRows& rows, double kt, const double* previous, double& t,
+              bool equal_allowed = false) {
   if (!rows.get("t", t)) return false;
   t /= kt;
-  if (previous != nullptr && t <= *previous)
+  if (previous != nullptr && (t < *previous || (t == *previous && !equal_allowed)))
     return rows.fail("t = " + rows.field("t") + " does not increase (previous row at " +
                      std::to_string(*previous) + ")");
   return true;
+}
+
+// A row at the previous row's t (o.drop_repeated_rows): true when it repeats that row's values
+// (to be left out and counted), false with r.error set when its values differ.
+bool repeatsPrevious(DataRows& rows, bool same, double t) {
+  if (same) return true;
+  rows.fail("t = " + rows.field("t") + " repeats the previous row's time (" + std::to_string(t) +
+            ") with other values");
+  return false;
+}
+
+std::string repeatedNote(std::size_t n) {
+  return std::to_string(n) + " rows repeating the previous row (same t and values) left out";
 }
 
 // The row's p as a barometer reading at t: false (r.error set, naming --pressure-unit) when it
@@ -202,12 +217,15 @@ ReadResult readCsvTable(const std::string& path, const CsvImportOptions& o,
   const double ka = toMetresPerSecond2(o.accel);
   const double kg = toRadiansPerSecond(o.gyro);
   const double km = toTesla(o.mag);
-  std::size_t without_pressure = 0;
+  std::size_t without_pressure = 0, repeated = 0;
+  // Repeated rows are recognised where a row is samples only (a p would need its own check).
+  const bool repeats = o.drop_repeated_rows && !has_pressure;
   DataRows rows(table.in, path, table.header, col, table.comma, r);
   while (rows.next()) {
     ImuSample s;
     s.has_device_time = true;
-    if (!readTime(rows, kt, r.samples.empty() ? nullptr : &r.samples.back().t, s.t)) return r;
+    if (!readTime(rows, kt, r.samples.empty() ? nullptr : &r.samples.back().t, s.t, repeats))
+      return r;
     if (has_accel) {
       if (!rows.getVector("ax", "ay", "az", s.accel)) return r;
       s.accel *= ka;
@@ -221,6 +239,13 @@ ReadResult readCsvTable(const std::string& path, const CsvImportOptions& o,
       if (!rows.getVector("mx", "my", "mz", s.mag)) return r;
       s.has_mag = true;
       s.mag *= km;
+    }
+    if (repeats && !r.samples.empty() && s.t == r.samples.back().t) {
+      const ImuSample& b = r.samples.back();
+      if (!repeatsPrevious(rows, s.accel == b.accel && s.gyro == b.gyro && s.mag == b.mag, s.t))
+        return r;
+      ++repeated;
+      continue;
     }
     // An empty p: a row between two barometer readings (one file of sensors at their own rates).
     if (has_pressure && rows.field("p").empty()) {
@@ -237,6 +262,7 @@ ReadResult readCsvTable(const std::string& path, const CsvImportOptions& o,
   }
   if (without_pressure > 0)
     r.notes.push_back(std::to_string(without_pressure) + " rows with an empty p (no reading)");
+  if (repeated > 0) r.notes.push_back(repeatedNote(repeated));
   r.ok = true;
   return r;
 }
@@ -254,14 +280,25 @@ ReadResult readPressureTable(const std::string& path, const CsvImportOptions& o)
     }
   }
   const double kt = unitsPerSecond(o.time);
+  std::size_t repeated = 0;
   DataRows rows(table.in, path, table.header, table.col, table.comma, r);
   while (rows.next()) {
     double t = 0.0;
-    if (!readTime(rows, kt, r.pressures.empty() ? nullptr : &r.pressures.back().t, t) ||
+    const std::size_t before = r.pressures.size();
+    if (!readTime(rows, kt, r.pressures.empty() ? nullptr : &r.pressures.back().t, t,
+                  o.drop_repeated_rows) ||
         !readPressure(rows, o, t, r))
       return r;
+    if (before > 0 && t == r.pressures[before - 1].t) {
+      if (!repeatsPrevious(rows, r.pressures.back().pressure == r.pressures[before - 1].pressure,
+                           t))
+        return r;
+      r.pressures.pop_back();
+      ++repeated;
+    }
   }
   if (!r.error.empty()) return r;
+  if (repeated > 0) r.notes.push_back(repeatedNote(repeated));
   if (r.pressures.empty()) {
     r.error = path + ": no readings after the header";
     return r;

@@ -196,6 +196,7 @@ ReadResult readPhoneAppExport(const std::string& path, const std::string& format
   o.mag = p.mag_unit;
   o.pressure = p.pressure_unit;
   o.columns["t"] = p.time_column;
+  o.drop_repeated_rows = p.drop_repeated_rows;
   mapTriad(o, "ax", "ay", "az", *accel);
   if (folder) {
     o.gyro_file = findFile(path, p.gyro);
@@ -230,6 +231,7 @@ ReadResult readPhoneAppExport(const std::string& path, const std::string& format
     og.time = p.time_unit;
     og.accel = p.accel_unit;
     og.columns["t"] = p.time_column;
+    og.drop_repeated_rows = p.drop_repeated_rows;
     mapTriad(og, "ax", "ay", "az", p.gravity);
     const ReadResult g = readImuCsv(gravity, og);
     if (!g.ok) return failed(g.error);

@@ -24,6 +24,7 @@ const std::vector<PhoneAppPreset>& phoneAppPresets() {
           O::PressureUnit::kMillibar,
           {{"Metadata.csv", "metadata.csv"}, "platform", "standardisation", ""},
           {"time", "seconds_elapsed"},
+          true,  // its README, "Removing Duplicated Entries"
       },
       {
           "phyphox",
@@ -54,6 +55,7 @@ const std::vector<PhoneAppPreset>& phoneAppPresets() {
           O::PressureUnit::kHectopascal,
           {{}, "", "", ""},
           {"Time (s)"},
+          false,  // not documented for phyphox: a repeated time stays an error
       },
   };
   return presets;

@@ -37,6 +37,9 @@ struct PhoneAppPreset {
   // Header columns that only this app writes, all of which the accelerometer file's header has:
   // how an export recognises itself.
   std::vector<std::string> signature;
+  // Rows repeating the one before them (same time, same values) left out, counted
+  // (CsvImportOptions::drop_repeated_rows).
+  bool drop_repeated_rows;
 };
 
 // The presets, one per --format name.
