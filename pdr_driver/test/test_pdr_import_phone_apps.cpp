@@ -211,6 +211,18 @@ TEST(PdrImportPhoneApps, SensorLoggerErrorsNameFileLineColumn) {
         f.file("TotalAcceleration.csv") + ":1: header has no column 'y' (given for ay)");
   }
   {
+    Folder f;
+    writeAndroidExport(f);
+    f.write("Metadata.csv", sensorLoggerMetadata("windows", "false"));
+    expectInputError("--format sensor-logger " + f.path + " " + out,
+                     f.file("Metadata.csv") +
+                         ":2: column platform: 'windows' is neither ios nor "
+                         "android");
+    f.write("Metadata.csv", "version,device name\n3,Test Phone\n");
+    expectInputError("--format sensor-logger " + f.path + " " + out,
+                     f.file("Metadata.csv") + ":1: header has no column 'platform'");
+  }
+  {
     const std::string zip = tempPath(".zip");
     std::ofstream(zip) << "PK\x03\x04 not read further";
     expectInputError("--format sensor-logger " + zip + " " + out,

@@ -79,6 +79,7 @@ bool readMetadata(const std::string& path, const PhoneAppPreset& p, bool& invert
     if (++line == 1) header_line = withoutBom(header_line);
     header_line = trim(header_line);
   }
+  const std::size_t header_at = line;
   std::size_t row_at = line;
   while (row_line.empty() && std::getline(in, row_line)) {
     row_at = ++line;
@@ -95,7 +96,7 @@ bool readMetadata(const std::string& path, const PhoneAppPreset& p, bool& invert
   const std::string purpose =
       " (" + p.app + "'s metadata, needed to tell an iPhone's export from an Android one)";
   if (platform < 0) {
-    r.error = where(path, 1) + "header has no column '" + p.metadata.x + "'" + purpose;
+    r.error = where(path, header_at) + "header has no column '" + p.metadata.x + "'" + purpose;
     return false;
   }
   if (row_line.empty()) {
@@ -113,7 +114,7 @@ bool readMetadata(const std::string& path, const PhoneAppPreset& p, bool& invert
               "' is neither ios nor android";
     return false;
   }
-  std::string standard = standardised < 0 ? "false" : lower(row[standardised]);
+  const std::string standard = standardised < 0 ? "false" : lower(row[standardised]);
   if (standard != "true" && standard != "false") {
     r.error = where(path, row_at) + "column " + header[standardised] + ": '" + row[standardised] +
               "' is neither true nor false";
