@@ -649,3 +649,81 @@ TEST(PdrOffline, AFolderGivenAsTheBagOrTheMapIsNamedAsOne) {
   std::filesystem::remove_all(folder);
   std::filesystem::remove_all(map);
 }
+
+// A phone app's export read directly, as ./pdr import reads it: the same walk as a phyphox
+// multi-sensor folder and as a CSV with the same numbers gives the same steps and poses, with
+// --format phyphox and recognised without it; as a Sensor Logger folder (Unix ns, the app's z, y,
+// x column order) the walk's steps.
+TEST(PdrOffline, PhoneAppExportsAreReadAsImportReadsThem) {
+  pdr_fusion::test::WalkSpec s;
+  s.mount = Eigen::Quaterniond::Identity();
+  int expected = 0;
+  const auto samples = pdr_fusion::test::makeWalk(s, &expected);
+  const std::string tmp = ::testing::TempDir();
+  const std::string phyphox = tmp + "pdr_offline_phyphox", logger = tmp + "pdr_offline_logger";
+  std::filesystem::remove_all(phyphox);
+  std::filesystem::remove_all(logger);
+  std::filesystem::create_directories(phyphox);
+  std::filesystem::create_directories(logger);
+  const std::string csv = tmp + "pdr_offline_phyphox_numbers.csv";
+  {
+    std::ofstream c(csv), pa(phyphox + "/Accelerometer.csv"), pg(phyphox + "/Gyroscope.csv");
+    std::ofstream la(logger + "/TotalAcceleration.csv"), lg(logger + "/Gyroscope.csv");
+    c << "t,ax,ay,az,gx,gy,gz\n";
+    pa << "\"Time (s)\",\"Acceleration x (m/s^2)\",\"Acceleration y (m/s^2)\","
+          "\"Acceleration z (m/s^2)\"\n";
+    pg << "\"Time (s)\",\"Gyroscope x (rad/s)\",\"Gyroscope y (rad/s)\",\"Gyroscope z (rad/s)\"\n";
+    la << "time,seconds_elapsed,z,y,x\n";
+    lg << "time,seconds_elapsed,z,y,x\n";
+    auto num = [](double v) {
+      char b[40];
+      std::snprintf(b, sizeof b, "%.9E", v);
+      return std::string(b);
+    };
+    for (const auto& x : samples) {
+      const std::string t = num(x.t);
+      const std::string a = num(x.accel.x()) + ',' + num(x.accel.y()) + ',' + num(x.accel.z());
+      const std::string g = num(x.gyro->x()) + ',' + num(x.gyro->y()) + ',' + num(x.gyro->z());
+      c << t << ',' << a << ',' << g << '\n';
+      pa << t << ',' << a << '\n';
+      pg << t << ',' << g << '\n';
+      const long long ns = 1700000000000000000LL + std::llround(x.t * 1e9);
+      const std::string l = std::to_string(ns) + ',' + num(x.t) + ',';
+      la << l << num(x.accel.z()) << ',' << num(x.accel.y()) << ',' << num(x.accel.x()) << '\n';
+      lg << l << num(x.gyro->z()) << ',' << num(x.gyro->y()) << ',' << num(x.gyro->x()) << '\n';
+    }
+    std::ofstream(logger + "/Metadata.csv")
+        << "version,device name,platform,standardisation\n3,Test Phone,android,false\n";
+  }
+  const std::string a = tmp + "pdr_offline_phone_csv", b = tmp + "pdr_offline_phone_phyphox",
+                    c = tmp + "pdr_offline_phone_recognised", d = tmp + "pdr_offline_phone_logger";
+  ASSERT_EQ(run("--input " + csv + " --out " + a + " --no-bag"), 0);
+  ASSERT_EQ(run("--input " + phyphox + " --format phyphox --out " + b + " --no-bag"), 0);
+  std::string err;
+  ASSERT_EQ(runCapturingErrors("--input " + phyphox + " --out " + c + " --no-bag", &err), 0);
+  EXPECT_NE(err.find("phyphox"), std::string::npos) << err;  // the note of what recognised it
+  const auto steps = lines(a + "/steps.csv");
+  EXPECT_NEAR(static_cast<int>(steps.size()) - 1, expected, 1);
+  EXPECT_EQ(lines(b + "/steps.csv"), steps);
+  EXPECT_EQ(lines(b + "/poses.csv"), lines(a + "/poses.csv"));
+  EXPECT_EQ(lines(c + "/poses.csv"), lines(a + "/poses.csv"));
+
+  ASSERT_EQ(runCapturingErrors("--input " + logger + " --out " + d + " --no-bag", &err), 0);
+  EXPECT_NE(err.find("Sensor Logger"), std::string::npos) << err;
+  const auto logger_steps = table(d + "/steps.csv");
+  const auto csv_steps = table(a + "/steps.csv");
+  ASSERT_EQ(logger_steps.size(), csv_steps.size());
+  for (std::size_t k = 0; k < csv_steps.size(); ++k)
+    EXPECT_NEAR(logger_steps[k][0] - 1.7e9, csv_steps[k][0], 1e-5) << "step " << k;
+
+  // Bad input names the file, the line and the column; a pressure asked of an export without.
+  {
+    std::ofstream(phyphox + "/Gyroscope.csv", std::ios::app) << "9.0E0,abc,0,0\n";
+  }
+  EXPECT_EQ(runCapturingErrors("--input " + phyphox + " --out " + b + " --no-bag", &err), 1);
+  EXPECT_NE(err.find(phyphox + "/Gyroscope.csv:" + std::to_string(samples.size() + 2)),
+            std::string::npos)
+      << err;
+  std::filesystem::remove_all(phyphox);
+  std::filesystem::remove_all(logger);
+}

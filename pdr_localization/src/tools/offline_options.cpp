@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "pdr_driver/phone_app_exports.h"
 #include "pdr_fusion/building/building_params.h"
 #include "pdr_fusion/calibration/calibration_io.h"
 #include "pdr_fusion/config_error.h"
@@ -21,12 +22,14 @@ namespace offline_tool {
 namespace {
 
 const char* kUsage =
-    "usage: pdr_offline --input REC --format bag|csv|indoor-location --out DIR [options]\n"
-    "  --input REC            a ROS bag (sensor_msgs/Imu on imu/data_raw) or a CSV file with a\n"
-    "                         header naming t, ax ay az, optional gx gy gz, mx my mz\n"
-    "  --format bag|csv|indoor-location  (default: from the file extension, .bag or .csv;\n"
-    "                         indoor-location: a Microsoft Indoor Location Competition trace,\n"
-    "                         as ./pdr import reads it)\n"
+    "usage: pdr_offline --input REC --format FORMAT --out DIR [options]\n"
+    "  --input REC            a ROS bag (sensor_msgs/Imu on imu/data_raw), a CSV file with a\n"
+    "                         header naming t, ax ay az, optional gx gy gz, mx my mz, or a\n"
+    "                         phone app's export (the unzipped folder)\n"
+    "  --format bag|csv|indoor-location|sensor-logger|phyphox   (default: a Sensor Logger or\n"
+    "                         phyphox export recognised from its header, else from the file\n"
+    "                         extension, .bag or .csv; indoor-location: a Microsoft Indoor\n"
+    "                         Location Competition trace; all as ./pdr import reads them)\n"
     "  CSV options, as ./pdr import:\n"
     "%s"
     "  --out DIR              output folder (created): steps.csv, poses.csv, result.bag,\n"
@@ -308,12 +311,19 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
   if (o.input.empty()) cli.fail("--input is required");
   if (o.out_dir.empty()) cli.fail("--out is required");
   if (o.format.empty()) {
+    // A phone app's export says so in its header (a folder, or phyphox's one .csv file); other
+    // inputs by their extension.
     const std::string ext = std::filesystem::path(o.input).extension().string();
-    o.format = ext == ".bag" ? "bag" : ext == ".csv" ? "csv" : "";
-    if (o.format.empty()) cli.fail("--format is required for '" + o.input + "'");
+    if (ext != ".bag") o.format = pdr_driver::recognisePhoneAppExport(o.input, &o.recognised);
+    if (o.format.empty()) o.format = ext == ".bag" ? "bag" : ext == ".csv" ? "csv" : "";
+    if (o.format.empty())
+      cli.fail("--format is required for '" + o.input +
+               "' (not a .bag or .csv, nor recognised as a Sensor Logger or phyphox export)");
   }
-  if (o.format != "bag" && o.format != "csv" && o.format != "indoor-location")
-    cli.fail("--format '" + o.format + "' is not bag, csv or indoor-location");
+  if (o.format != "bag" && o.format != "csv" && o.format != "indoor-location" &&
+      !pdr_driver::isPhoneAppFormat(o.format))
+    cli.fail("--format '" + o.format +
+             "' is not bag, csv, indoor-location, sensor-logger or phyphox");
   if (o.format != "csv" && !o.first_csv_option.empty())
     cli.fail(o.first_csv_option + " applies to --format csv");
   if (!o.building.empty()) applyBuilding(&o, cli);
@@ -353,7 +363,8 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
                (o.map_path.empty() ? "" : ", not '" + o.map_path + "'"));
     if (o.format == "indoor-location")
       cli.fail("--barometer: --format indoor-location traces have no pressure (a bag's " +
-               o.pressure_topic + ", or a CSV's p column or --pressure-file)");
+               o.pressure_topic + ", a CSV's p column or --pressure-file, or a phone app's " +
+               "barometer file)");
   }
 
   return o;

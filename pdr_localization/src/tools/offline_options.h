@@ -20,6 +20,7 @@ std::string offlineUsage();
 // The command line, read and checked.
 struct Options {
   std::string input, format, out_dir, placement = "waist", calibration, method, map_path;
+  std::string recognised;  // what identified a phone app's export when --format was left out
   std::string imu_topic = "imu/data_raw", mag_topic = "imu/mag", pressure_topic = "imu/pressure";
   pdr_driver::CsvImportOptions csv_options;
   std::string first_csv_option;       // for the error when the input is not a CSV

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "pdr_driver/phone_app_exports.h"
 #include "pdr_driver/recording_readers.h"
 #include "pdr_driver/ros/bag_input.h"
 #include "pdr_fusion/ros/imu_mag_sync.h"
@@ -53,8 +54,11 @@ std::size_t readInput(
   if (o.format != "bag") {
     const pdr_driver::ReadResult r = o.format == "csv"
                                          ? pdr_driver::readImuCsv(o.input, o.csv_options)
+                                     : pdr_driver::isPhoneAppFormat(o.format)
+                                         ? pdr_driver::readPhoneAppExport(o.input, o.format)
                                          : pdr_driver::readIndoorLocationTrace(o.input, nullptr);
     if (!r.ok) throw std::runtime_error(r.error);
+    if (!o.recognised.empty()) std::fprintf(stderr, "pdr_offline: %s\n", o.recognised.c_str());
     for (const auto& note : r.notes) std::fprintf(stderr, "pdr_offline: %s\n", note.c_str());
     if (!r.samples.empty()) span(r.samples.front().t, r.samples.back().t);
     std::vector<std::pair<double, double>> pressures;
@@ -62,9 +66,10 @@ std::size_t readInput(
       for (const pdr_driver::PressureSample& p : r.pressures)
         pressures.emplace_back(p.t, p.pressure);
       if (pressures.empty()) {
-        throw std::runtime_error(o.input +
-                                 ": no pressure (--barometer needs a p column or "
-                                 "--pressure-file)");
+        throw std::runtime_error(
+            o.input + (pdr_driver::isPhoneAppFormat(o.format)
+                           ? ": no pressure (--barometer needs the export's barometer file)"
+                           : ": no pressure (--barometer needs a p column or --pressure-file)"));
       }
     }
     PressureFeed pressures_in_order(std::move(pressures), pressure);
