@@ -98,20 +98,35 @@ TEST(BuildingConstants, LeaveOneOut) {
 }
 
 // Walks that agree exactly: the spread is 0. Their mean resultant length can round to just
-// above 1, where sqrt(-2 ln R) is NaN, which must not come out as the cap (pi: "no idea").
+// above 1, where sqrt(-2 ln R) is NaN, which must not come out as the cap (pi: "no idea"). The
+// prior's sigma is floored at the oracle grid's rounding, 0.5 deg / sqrt(12) = 0.00252 rad: a
+// sigma of 0 is refused by the building file's readers and the particle filter (two real walks
+// of site 1 can agree to the 0.5 degree grid); the field's spread (information only) stays +0,
+// not the -0 sqrt(-0) gave, which the file showed as "-0".
 TEST(BuildingConstants, IdenticalWalksHaveNoSpread) {
+  const double grid_rounding_sd = 0.5 * kDeg / std::sqrt(12.0);
   // Three walks at -3.119599324476793 rad give R = 1 + 2.2e-16 (found by a scan of angles).
-  for (double rotation : {-3.119599324476793, -3.0850383787277931, 0.3, 179.0 * kDeg}) {
+  for (double rotation :
+       {-3.119599324476793, -3.0850383787277931, 0.3, 179.0 * kDeg, 15.0 * kDeg}) {
     WalkFit w;
     w.rotation = rotation;
     w.scale = 1.0;
     w.field_yaw = rotation;
     w.field_steps = 10;
-    const BuildingConstants c = fitBuilding({w, w, w});
-    EXPECT_NEAR(c.heading_offset_mean, rotation, 1e-12);
-    EXPECT_NEAR(c.heading_offset_sigma, 0.0, 1e-6) << "rotation " << rotation;
-    EXPECT_NEAR(c.mag_north_spread, 0.0, 1e-6) << "rotation " << rotation;
+    for (const BuildingConstants& c : {fitBuilding({w, w, w}), fitBuilding({w, w})}) {
+      EXPECT_NEAR(c.heading_offset_mean, rotation, 1e-12);
+      EXPECT_NEAR(c.heading_offset_sigma, grid_rounding_sd, 1e-12) << "rotation " << rotation;
+      EXPECT_NEAR(c.mag_north_spread, 0.0, 1e-6) << "rotation " << rotation;
+      EXPECT_FALSE(std::signbit(c.mag_north_spread)) << "rotation " << rotation;
+    }
   }
+  // Above the floor the spread is the walks' own (AllWalks checks it at 4 deg).
+  WalkFit a, b;
+  a.rotation = 0.0;
+  b.rotation = 1.0 * kDeg;
+  a.scale = b.scale = 1.0;
+  EXPECT_NEAR(fitBuilding({a, b}).heading_offset_sigma,
+              std::sqrt(-2.0 * std::log(std::cos(0.5 * kDeg))), 1e-9);
 }
 
 TEST(BuildingConstants, RefusesTooLittle) {

@@ -154,7 +154,8 @@ void writeBuildingYaml(const std::string& path, const BuildingFile& b) {
       "step_scale_p90: %.17g\n"
       "scale_walks: %zu\n"
       "heading_offset_mean: %.17g  # [rad] map yaw - magnetic start heading, circular mean\n"
-      "heading_offset_sigma: %.17g  # [rad] circular standard deviation over the walks\n"
+      "heading_offset_sigma: %.17g  # [rad] circular standard deviation over the walks (at least "
+      "0.5 deg / sqrt(12))\n"
       "rotation_deviation_median: %.17g  # [rad] median |rotation - mean|\n",
       c.walks, c.walks, b.placement.c_str(), b.step_method.c_str(), b.step_model.c_str(),
       b.step_constant, c.step_scale, c.scale_walks, c.step_scale_p10, c.step_scale_p90,

@@ -42,8 +42,11 @@ struct TraceEvaluation {
 // Position at time t on a track sorted by time (clamped to its ends).
 Eigen::Vector2d interpolateTrack(const std::vector<TrackPoint>& track, double t);
 
-// The rotation (about the first waypoint, 0.5 degree grid) of the dead-reckoning track that
-// minimises the summed squared error at the waypoints, and the errors it gives.
+// The grid oracleDeadReckoningErrors searches the rotation on [rad]: 0.5 degree.
+constexpr double kOracleRotationStep = M_PI / 360.0;
+
+// The rotation (about the first waypoint, on the kOracleRotationStep grid) of the dead-reckoning
+// track that minimises the summed squared error at the waypoints, and the errors it gives.
 std::vector<double> oracleDeadReckoningErrors(const std::vector<StepInput>& steps,
                                               const std::vector<Waypoint>& waypoints,
                                               double* best_rotation);

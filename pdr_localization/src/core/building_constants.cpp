@@ -22,7 +22,8 @@ struct CircularSum {
   // equal angles can sum to R = 1 + 2e-16, whose NaN std::min would turn into pi.
   double deviation() const {
     const double r = std::min(1.0, std::hypot(x, y) / static_cast<double>(n));
-    return std::min(M_PI, std::sqrt(-2.0 * std::log(r)));
+    // max: -2 ln 1 is -0, whose root -0 a file would show as "-0".
+    return std::min(M_PI, std::sqrt(std::max(0.0, -2.0 * std::log(r))));
   }
 };
 
@@ -61,7 +62,11 @@ BuildingConstants fitBuilding(const std::vector<WalkFit>& walks, long leave_out)
   BuildingConstants c;
   c.walks = rotation.n;
   c.heading_offset_mean = rotation.mean();
-  c.heading_offset_sigma = rotation.deviation();
+  // The rotations lie on the oracle's grid, so a spread below its rounding (step / sqrt(12), a
+  // uniform rounding error's standard deviation) is not resolved; walks that agree to the grid
+  // would give sigma 0, a prior the particle filter and the building file's readers refuse
+  // (heading_offset_sigma in (0, pi]).
+  c.heading_offset_sigma = std::max(rotation.deviation(), kOracleRotationStep / std::sqrt(12.0));
   std::vector<double> deviation;
   for (std::size_t j = 0; j < walks.size(); ++j)
     if (static_cast<long>(j) != leave_out)
