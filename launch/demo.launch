@@ -13,6 +13,9 @@
   <arg name="start_delay" default="4.0"/>            <!-- [s] before the emulator streams -->
   <arg name="nodelets" default="true"/>              <!-- false: one process per component -->
 
+  <!-- Live, on wall time: also on a master where replay.launch left /use_sim_time true
+       (the nodes would wait for a /clock that never comes). -->
+  <param name="/use_sim_time" value="false"/>
   <node pkg="pdr_sim" type="imu_emulator" name="imu_emulator" required="true" output="screen"
         args="--bag $(arg bag) --pty --link $(arg link) --protocol $(arg protocol) --start-delay $(arg start_delay)"/>
 

@@ -47,6 +47,9 @@
   <arg name="rviz" default="false"/>
   <arg name="nodelets" default="true"/>              <!-- false: one process per component -->
 
+  <!-- Live, on wall time: also on a master where replay.launch left /use_sim_time true
+       (the nodes would wait for a /clock that never comes). -->
+  <param name="/use_sim_time" value="false"/>
   <group ns="$(arg ns)">
     <include file="$(dirname)/pipeline.launch" pass_all_args="true"/>
     <!-- Step markers with their lengths and the IMU's tilt, for pdr.rviz. -->

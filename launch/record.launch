@@ -17,6 +17,9 @@
   <arg name="initial_y" default="0.0"/>
   <arg name="initial_yaw" default="0.0"/>
 
+  <!-- Live, on wall time: also on a master where replay.launch left /use_sim_time true
+       (the nodes would wait for a /clock that never comes). -->
+  <param name="/use_sim_time" value="false"/>
   <include file="$(dirname)/pipeline.launch" if="$(arg pipeline)">
     <arg name="port" value="$(arg port)"/>
     <arg name="protocol" value="$(arg protocol)"/>

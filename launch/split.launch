@@ -21,6 +21,9 @@
   <arg name="map" default="$(dirname)/../maps/exhibition_hall.yaml"/>
   <arg name="initial_mode" default="wait"/>
 
+  <!-- Live, on wall time: also on a master where replay.launch left /use_sim_time true
+       (the nodes would wait for a /clock that never comes). -->
+  <param name="/use_sim_time" value="false"/>
   <machine name="walker" address="$(arg walker)" user="$(arg walker_user)"
            env-loader="$(arg env_loader)" timeout="20"/>
   <node machine="walker" pkg="pdr_driver" type="imu_driver" name="imu_driver" respawn="true">

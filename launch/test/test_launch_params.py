@@ -4,15 +4,20 @@
 given to pdr.launch, record.launch and split.launch, and the expected rate left to the driver
 (it follows witmotion_rate) unless given. split.launch starts its own driver on the walker's
 machine and includes pipeline.launch with driver:=false: the include must not set the driver's
-parameters a second time (it did, and its default port replaced the one given)."""
+parameters a second time (it did, and its default port replaced the one given).
+The live launch files run on wall time even on a master where replay.launch left /use_sim_time
+true, and ./pdr launch makes file arguments given relative to the caller's folder absolute
+(roslaunch starts the nodes in ROS_HOME, where map:=maps/... or bag:=walk.bag named nothing)."""
 import os
 import subprocess
+import tempfile
 import unittest
 
 import rosunit
 import yaml
 
 LAUNCH = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
+ROOT = os.path.dirname(os.path.realpath(LAUNCH))
 
 
 def dump(launch_file, *args):
@@ -48,6 +53,36 @@ class LaunchParams(unittest.TestCase):
 
     def test_split_launch(self):
         self.check("split.launch", "walker:=127.0.0.1")
+
+    def test_live_launch_files_run_on_wall_time(self):
+        for launch_file, extra in (("pdr.launch", []), ("record.launch", ["bag:=/tmp/w.bag"]),
+                                   ("split.launch", ["walker:=127.0.0.1"]),
+                                   ("demo.launch", ["bag:=/tmp/w.bag"])):
+            self.assertIs(dump(launch_file, *extra).get("/use_sim_time"), False, launch_file)
+        self.assertIs(dump("replay.launch", "bag:=/tmp/w.bag").get("/use_sim_time"), True)
+
+    def pdr_launch(self, cwd, *args):
+        out = subprocess.run([os.path.join(ROOT, "pdr"), "launch"] + list(args), cwd=cwd,
+                             capture_output=True, text=True)
+        self.assertEqual(out.returncode, 0, out.stderr)
+        return out.stdout
+
+    def test_pdr_launch_makes_relative_file_arguments_absolute(self):
+        params = yaml.safe_load(self.pdr_launch(
+            ROOT, "pdr.launch", "map:=maps/exhibition_hall_2floors.bt", "floor_bounds:=[0, 4, 8]",
+            "calibration:=calib.yaml", "rule_base:=/abs/me.yaml", "building:=b.yaml",
+            "--dump-params"))
+        self.assertEqual(params["/map_loader/map_file"],
+                         os.path.join(ROOT, "maps/exhibition_hall_2floors.bt"))
+        self.assertEqual(params["/attitude/calibration_file"], os.path.join(ROOT, "calib.yaml"))
+        self.assertEqual(params["/step_length/rule_base"], "/abs/me.yaml")
+        self.assertEqual(params["/particle_filter/building_file"], os.path.join(ROOT, "b.yaml"))
+        with tempfile.TemporaryDirectory() as here:
+            here = os.path.realpath(here)
+            record = self.pdr_launch(here, "record.launch", "bag:=walk.bag", "--args", "/record")
+            self.assertIn("-O " + os.path.join(here, "walk.bag") + " ", record)
+            play = self.pdr_launch(here, "replay.launch", "bag:=walk.bag", "--args", "/play")
+            self.assertIn(" " + os.path.join(here, "walk.bag"), play)
 
 
 if __name__ == "__main__":
