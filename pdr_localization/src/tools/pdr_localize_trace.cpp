@@ -28,7 +28,12 @@ const char* kUsage =
     "unknown heading, and prints the position error at the later waypoints (CSV t,x,y) beside "
     "dead\n"
     "reckoning given the best start heading (oracle). With --dataset, every trace\n"
-    "DIR/traces/<id>.waypoints.csv that has STEPS_DIR/<id>.steps.csv is run.\n";
+    "DIR/traces/<id>.waypoints.csv that has STEPS_DIR/<id>.steps.csv is run.\n"
+    "  --floor-z ZMIN,ZMAX  an OctoMap's floor: the heights [m] it spans (default 0,2)\n"
+    "  --particles N        maximum particle count (default 5000)\n"
+    "  --seed S             random seed of the filter (default 1)\n"
+    "  --inflation R        [m] cells within R of a wall are walls too (default 0)\n"
+    "  --unknown-free       the map's unknown cells are free (default: walls)\n";
 
 bool exists(const std::string& p) { return std::ifstream(p).good(); }
 
