@@ -3,6 +3,8 @@
 # - core sources (src/core, include/<pkg>/ except ros/) include no ROS header. Debian installs
 #   the ROS headers under /usr/include, so the include path alone cannot keep them out.
 # - every package.xml is format 3.
+# - each package's libFuzzer harnesses build (<pkg>/fuzz/run_fuzz.sh 0: its hand-kept list of core
+#   sources links; make fuzz is not part of make test). Needs clang++ (scripts/deps.txt).
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out="${1:?usage: check_repo.sh OUTDIR}"
@@ -30,6 +32,19 @@ for pkg in "$root"/pdr_*/ "$root"/launch/; do
   [ -z "$core_files" ] && continue
   hits=$(grep -n -E "$ros_pattern" $core_files 2>/dev/null | sed "s|$root/||")
   add_case "${name}_core_is_ros_free" "${hits:+ROS include in core: $hits}"
+done
+
+for script in "$root"/pdr_*/fuzz/run_fuzz.sh; do
+  [ -f "$script" ] || continue
+  name=$(basename "$(dirname "$(dirname "$script")")")
+  if ! command -v clang++ >/dev/null; then
+    add_case "${name}_fuzz_harnesses_build" "clang++ not found (make setup installs it)"
+  elif log=$("$script" 0 2>&1); then
+    add_case "${name}_fuzz_harnesses_build" ""
+  else
+    add_case "${name}_fuzz_harnesses_build" \
+      "${script#"$root"/} 0 failed: $(printf '%s' "$log" | grep -m3 -E 'error|undefined')"
+  fi
 done
 
 n=$(printf '%s' "$cases" | grep -c '<testcase' || true)
