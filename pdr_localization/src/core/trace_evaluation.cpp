@@ -56,9 +56,9 @@ std::vector<double> oracleDeadReckoningErrors(const std::vector<StepInput>& step
   std::vector<Eigen::Vector2d> local;
   for (std::size_t k = 1; k < wps.size(); ++k) local.push_back(interpolateTrack(track, wps[k].t));
   double best_cost = INFINITY, best = 0.0;
-  const int grid = static_cast<int>(std::lround(2.0 * M_PI / kOracleRotationStep));
-  for (int d = 0; d < grid; ++d) {
-    const double r = d * kOracleRotationStep;
+  // The kOracleRotationStep (pi / 360) grid, computed as d pi / 360 as it always was.
+  for (int d = 0; d < 720; ++d) {
+    const double r = d * M_PI / 360.0;
     const double c = std::cos(r), s = std::sin(r);
     double cost = 0.0;
     for (std::size_t k = 1; k < wps.size(); ++k) {
