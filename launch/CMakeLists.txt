@@ -84,6 +84,7 @@ if(CATKIN_ENABLE_TESTING)
   # The driver and the pipeline advertising distinct addresses (ROS_IP), as on two machines.
   add_rostest(test/split_machines.test)
   add_rostest(test/launch_params.test)
+  add_rostest(test/static_transform_params.test DEPENDENCIES static_transform)
   # pipeline.launch with building:= against pdr_offline with the same constants as options and
   # with --building (pdr_localization's test_offline_equals_live, ~building); separate processes,
   # then nodelets in one manager.

@@ -27,5 +27,6 @@
   <depend>pdr_fuzzy</depend>
   <exec_depend>rviz</exec_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>tf2_msgs</test_depend>
   <build_depend>roslaunch</build_depend>
 </package>

@@ -15,8 +15,14 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "static_transform");
   ros::NodeHandle pnh("~");
   geometry_msgs::TransformStamped t;
-  if (!pnh.getParam("parent_frame", t.header.frame_id) || t.header.frame_id.empty() ||
-      !pnh.getParam("child_frame", t.child_frame_id) || t.child_frame_id.empty()) {
+  try {  // a frame given as a number ('_parent_frame:=5') is a wrong type, not a missing one
+    t.header.frame_id = pdr_driver::param(pnh, "parent_frame", std::string());
+    t.child_frame_id = pdr_driver::param(pnh, "child_frame", std::string());
+  } catch (const pdr_driver::ParamError& e) {
+    ROS_FATAL("static_transform: %s (a frame name)", e.what());
+    return 1;
+  }
+  if (t.header.frame_id.empty() || t.child_frame_id.empty()) {
     ROS_FATAL("static_transform: parameters %s and %s are required (non-empty frame names)",
               pnh.resolveName("parent_frame").c_str(), pnh.resolveName("child_frame").c_str());
     return 1;

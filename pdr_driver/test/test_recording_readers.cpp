@@ -661,7 +661,12 @@ TEST(ReadByteLog, WitmotionLogNeedsARateWithoutTimeFrames) {
   }
   TempFile f(bytes);
   WitmotionParser p0;
-  EXPECT_FALSE(readByteLog(f.path(), p0, 0.0).ok);
+  const ReadResult no_rate = readByteLog(f.path(), p0, 0.0);
+  EXPECT_FALSE(no_rate.ok);
+  // The error says which option gives the rate.
+  EXPECT_NE(no_rate.error.find(f.path() + ": the samples carry no device time"), std::string::npos)
+      << no_rate.error;
+  EXPECT_NE(no_rate.error.find("--rate HZ"), std::string::npos) << no_rate.error;
   WitmotionParser p;
   const ReadResult r = readByteLog(f.path(), p, 50.0);
   ASSERT_TRUE(r.ok) << r.error;

@@ -63,7 +63,9 @@ ReadResult readByteLog(const std::string& path, StreamParser& parser, double rat
       x.t -= t0;
     } else {
       if (!(rate > 0.0)) {
-        r.error = path + ": the samples carry no device time; a rate is needed to place them";
+        r.error = path +
+                  ": the samples carry no device time (no 0x50 time frames); give the module's "
+                  "output rate to place them (pdr import --rate HZ)";
         return r;
       }
       x.t = static_cast<double>(index) / rate;
