@@ -137,17 +137,3 @@ if(PDR_BUILD_BENCH)
   set_target_properties(bench_step_length PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
-
-# libFuzzer target of the rule-base readers (clang, -DPDR_BUILD_FUZZ=ON); seed corpus in fuzz/corpus.
-option(PDR_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
-if(PDR_BUILD_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  add_executable(fuzz_rule_base fuzz/fuzz_rule_base.cpp src/core/membership_function.cpp
-    src/core/rule_base.cpp src/core/mamdani_engine.cpp src/core/rule_base_io.cpp
-    src/core/rule_base_yaml.cpp src/core/rule_base_fll.cpp)
-  target_include_directories(fuzz_rule_base PRIVATE include src/core)
-  target_compile_options(fuzz_rule_base PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_options(fuzz_rule_base PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(fuzz_rule_base yaml-cpp)
-  set_target_properties(fuzz_rule_base PROPERTIES
-    RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
-endif()

@@ -7,6 +7,7 @@ set -euo pipefail
 seconds="${1:-60}"
 here=$(cd "$(dirname "$0")" && pwd)
 pkg=$(dirname "$here")
+source "$pkg/../scripts/fuzz_lib.sh"
 out="${PDR_FUZZ_DIR:-$pkg/../.ws/fuzz/pdr_driver}"
 mkdir -p "$out/obj"
 # The core sources the harnesses need (what they call and what that calls in turn).
@@ -26,16 +27,6 @@ for target in witmotion pdr csv; do
   clang++ "${common[@]}" -fsanitize=fuzzer,address,undefined "$pkg/fuzz/fuzz_$target.cpp" \
     "${objs[@]}" -o "$exe"
   [ "$seconds" = 0 ] && continue
-  corpus="$out/corpus_$target"
-  mkdir -p "$corpus"
-  log="$out/fuzz_$target.log"
-  if (cd "$out" && "$exe" -max_total_time="$seconds" -max_len=4096 -print_final_stats=1 \
-        "$corpus" >"$log" 2>&1); then
-    runs=$(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -oE '[0-9]+$' || echo '?')
-    echo "[ FIGURE ] fuzz_$target: ${seconds} s, ${runs} inputs, no crash"
-  else
-    echo "[ FIGURE ] fuzz_$target: CRASH after less than ${seconds} s, see $log" >&2
-    status=1
-  fi
+  run_fuzz_target "$exe" "$out" "$seconds" || status=1
 done
 exit $status
