@@ -149,9 +149,9 @@ TEST(ByteClock, ResetLearnsAgain) {
 }
 
 // WitMotion has no counter: at 200 Hz with 1% corrupted bytes (a fifth of the samples lost) and
-// 0-40 ms Bluetooth jitter, the byte clock plus mapping stamps every published sample within
-// a few ms of its true sampling instant, although the nominal rate is 0.3% off; and a 10 Hz
-// module read at a nominal 100 Hz, the same way.
+// 0-40 ms Bluetooth jitter, the byte clock plus mapping (ByteClockStamper, as imu_driver) stamps
+// every published sample within a few ms of its true sampling instant, although the nominal rate is
+// 0.3% off; and a 10 Hz module read at a nominal 100 Hz, the same way.
 TEST(ByteClock, WitmotionStampsThroughCorruptionAndJitter) {
   struct Case {
     double true_rate, nominal_rate, seconds;
@@ -163,11 +163,7 @@ TEST(ByteClock, WitmotionStampsThroughCorruptionAndJitter) {
     std::uniform_real_distribution<double> jitter(0.0, 0.040);
     const double true_period = 1.0 / k.true_rate;
     WitmotionParser parser;
-    ByteClock clock(1.0 / k.nominal_rate, witmotionStreamRates());
-    TimeMapperConfig mc;  // as the node configures it for the byte clock
-    mc.max_drift = 0.05;
-    mc.min_drift_span = 10.0;
-    DeviceTimeMapper mapper(mc);
+    ByteClockStamper stamper(1.0 / k.nominal_rate, witmotionStreamRates());  // as imu_driver
     double worst = 0.0, last = -1.0;
     int stamped = 0;
     const int n = static_cast<int>(k.true_rate * k.seconds);
@@ -182,9 +178,8 @@ TEST(ByteClock, WitmotionStampsThroughCorruptionAndJitter) {
       for (const auto& msg : out) {
         const auto* s = std::get_if<ImuSample>(&msg);
         if (s == nullptr) continue;
-        double d;
-        if (!clock.deviceTime(s->stream_offset, received, d)) continue;
-        const double stamp = mapper.map(d, received);
+        double stamp;
+        if (!stamper.stamp(s->stream_offset, received, stamp)) continue;
         ASSERT_GT(stamp, last);
         last = stamp;
         const int index = sampleIndex(*s);
@@ -199,6 +194,8 @@ TEST(ByteClock, WitmotionStampsThroughCorruptionAndJitter) {
     EXPECT_GT(stamped, n * 35 / 60 * 7 / 10) << k.true_rate;  // about 80% of the samples intact
     EXPECT_LT(worst, 0.008) << k.true_rate;
     // The mapping's skew: the true period over the clock's (1 when the clock learnt it).
+    const ByteClock& clock = stamper.clock();
+    const DeviceTimeMapper& mapper = stamper.mapper();
     EXPECT_NEAR(mapper.skew(), 1.0 / (clock.period() * k.true_rate), 2e-4) << k.true_rate;
     EXPECT_EQ(mapper.resets(), 0u) << k.true_rate;
     std::printf(

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "pdr_driver/time_mapper.h"
+
 namespace pdr_driver {
 
 // The module sends the same bytes every period, so a sample's position in the byte stream,
@@ -58,6 +60,28 @@ class ByteClock {
   std::vector<Arrival> arrivals_;  // while the period is learned
   double period_ = 0.0;
   double measured_rate_ = 0.0;
+};
+
+// The byte clock and its own mapping to host time: how imu_driver stamps WitMotion samples
+// without time frames. The counted periods go through a DeviceTimeMapper whose skew may be up to
+// 5 % (a module's clock a little off the period used), estimated only over a long span (a short
+// one would tilt with the jitter).
+class ByteClockStamper {
+ public:
+  static TimeMapperConfig mapping();  // max_drift 0.05, min_drift_span 10 s
+  ByteClockStamper(double nominal_period, std::vector<double> device_rates);
+  // The host time at which the sample at stream offset `offset`, received at `host` [s], was
+  // taken; false while the clock learns, or when the sample is not after the previous one.
+  bool stamp(uint64_t offset, double host, double& t);
+  void reset();
+  const ByteClock& clock() const { return clock_; }
+  const DeviceTimeMapper& mapper() const { return mapper_; }
+
+ private:
+  ByteClock clock_;
+  DeviceTimeMapper mapper_;
+  bool have_last_ = false;
+  double last_ = 0.0;  // device time of the previous sample stamped
 };
 
 }  // namespace pdr_driver

@@ -88,4 +88,29 @@ bool ByteClock::deviceTime(uint64_t offset, double host, double& t) {
   return true;
 }
 
+TimeMapperConfig ByteClockStamper::mapping() {
+  TimeMapperConfig c;
+  c.max_drift = 0.05;
+  c.min_drift_span = 10.0;
+  return c;
+}
+
+ByteClockStamper::ByteClockStamper(double nominal_period, std::vector<double> device_rates)
+    : clock_(nominal_period, std::move(device_rates)), mapper_(mapping()) {}
+
+void ByteClockStamper::reset() {
+  clock_.reset();
+  mapper_.reset();
+  have_last_ = false;
+}
+
+bool ByteClockStamper::stamp(uint64_t offset, double host, double& t) {
+  double device = 0.0;
+  if (!clock_.deviceTime(offset, host, device) || (have_last_ && device <= last_)) return false;
+  have_last_ = true;
+  last_ = device;
+  t = mapper_.map(device, host);
+  return true;
+}
+
 }  // namespace pdr_driver

@@ -17,14 +17,6 @@ constexpr double kGapPeriods = 3.0;     // a time gap is more than this many exp
 
 double nowSec() { return ros::Time::now().toSec(); }
 
-// The byte clock ticks at the nominal ~expected_rate, which may be off by a few percent: a wide
-// skew range, estimated only over a long span (a short one would tilt with the jitter).
-TimeMapperConfig byteClockMapping() {
-  TimeMapperConfig c;
-  c.max_drift = 0.05;
-  c.min_drift_span = 10.0;
-  return c;
-}
 }  // namespace
 
 DriverConfig readDriverConfig(const ros::NodeHandle& pnh) {
@@ -59,8 +51,7 @@ ImuDriver::ImuDriver(ros::NodeHandle nh, ros::NodeHandle pnh, const DriverConfig
       updater_(nh, pnh, pnh.getNamespace()),
       transport_(makeTransport(config.port_spec)),
       parser_(makeParser(config)),
-      byte_clock_(1.0 / config.expected_rate, witmotionStreamRates()),
-      byte_mapper_(byteClockMapping()),
+      byte_stamper_(1.0 / config.expected_rate, witmotionStreamRates()),
       burst_(1.0 / config.expected_rate),
       backoff_(config.reconnect_min_delay, config.reconnect_max_delay) {
   imu_pub_ = nh.advertise<sensor_msgs::Imu>("imu/data_raw", 200);
@@ -88,9 +79,7 @@ void ImuDriver::tryConnect(double now) {
   if (!config_.witmotion_commands.empty()) configureModule();
   parser_->reset();
   burst_.reset();
-  byte_clock_.reset();  // bytes were lost while the link was down
-  byte_mapper_.reset();
-  have_byte_t_ = false;
+  byte_stamper_.reset();  // bytes were lost while the link was down
   byte_rate_reported_ = false;
   state_ = LinkState::kConnected;
   last_data_ = nowSec();  // after the module's commands
@@ -173,15 +162,10 @@ void ImuDriver::loop(const std::atomic<bool>* stop, bool spin_global_queue) {
 double ImuDriver::stampFor(const ImuSample& s, std::size_t index, std::size_t count,
                            double host_time) {
   double t;
-  double byte_t = 0.0;
   if (s.has_device_time) {
     t = mapper_.map(s.t, host_time);
-  } else if (s.has_stream_offset && byte_clock_.deviceTime(s.stream_offset, host_time, byte_t) &&
-             (!have_byte_t_ || byte_t > last_byte_t_)) {
+  } else if (s.has_stream_offset && byte_stamper_.stamp(s.stream_offset, host_time, t)) {
     if (!byte_rate_reported_) reportByteClockRate();
-    have_byte_t_ = true;
-    last_byte_t_ = byte_t;
-    t = byte_mapper_.map(byte_t, host_time);
   } else {
     t = burst_.stamp(host_time, index, count);
   }
@@ -192,24 +176,26 @@ double ImuDriver::stampFor(const ImuSample& s, std::size_t index, std::size_t co
 
 void ImuDriver::reportByteClockRate() {
   byte_rate_reported_ = true;
-  const double stamped = 1.0 / byte_clock_.period();
-  if (byte_clock_.period() == byte_clock_.nominalPeriod()) {
+  const ByteClock& clock = byte_stamper_.clock();
+  const double stamped = 1.0 / clock.period();
+  if (clock.period() == clock.nominalPeriod()) {
     ROS_INFO(
         "imu_driver: byte clock: the module streams at %.2f Hz; stamped at ~expected_rate "
         "%s Hz (the mapping follows the module's clock)",
-        byte_clock_.measuredRate(), formatNumber(config_.expected_rate).c_str());
+        clock.measuredRate(), formatNumber(config_.expected_rate).c_str());
   } else {
     ROS_WARN(
         "imu_driver: the module streams at %.2f Hz, not at ~expected_rate %s Hz: its "
         "samples are stamped at %s Hz; set ~expected_rate to the module's rate, or "
         "~witmotion_rate to set the module's",
-        byte_clock_.measuredRate(), formatNumber(config_.expected_rate).c_str(),
+        clock.measuredRate(), formatNumber(config_.expected_rate).c_str(),
         formatNumber(stamped).c_str());
   }
 }
 
 double ImuDriver::streamRate() const {
-  return byte_clock_.learned() ? 1.0 / byte_clock_.period() : config_.expected_rate;
+  const ByteClock& clock = byte_stamper_.clock();
+  return clock.learned() ? 1.0 / clock.period() : config_.expected_rate;
 }
 
 void ImuDriver::handleBytes(const uint8_t* data, std::size_t size, double host_time) {
@@ -366,17 +352,18 @@ void ImuDriver::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   stat.addf("longest gap [s]", "%.3f", longest_gap_);
   stat.add("connects", connects_);
   stat.add("link losses", link_losses_);
-  stat.add("clock mapping resets", mapper_.resets() + byte_mapper_.resets());
+  const ByteClock& byte_clock = byte_stamper_.clock();
+  stat.add("clock mapping resets", mapper_.resets() + byte_stamper_.mapper().resets());
   stat.addf("clock skew [ppm]", "%.1f", (mapper_.skew() - 1.0) * 1e6);
-  stat.add("bytes per period", byte_clock_.bytesPerPeriod());
-  if (byte_clock_.learned()) {
-    stat.addf("byte clock: measured rate [Hz]", "%.2f", byte_clock_.measuredRate());
-    stat.addf("byte clock: stamped at [Hz]", "%.2f", 1.0 / byte_clock_.period());
+  stat.add("bytes per period", byte_clock.bytesPerPeriod());
+  if (byte_clock.learned()) {
+    stat.addf("byte clock: measured rate [Hz]", "%.2f", byte_clock.measuredRate());
+    stat.addf("byte clock: stamped at [Hz]", "%.2f", 1.0 / byte_clock.period());
   } else {
     stat.add("byte clock: measured rate [Hz]", "not learned");
     stat.add("byte clock: stamped at [Hz]", "not learned");
   }
-  stat.addf("byte clock skew [ppm]", "%.1f", (byte_mapper_.skew() - 1.0) * 1e6);
+  stat.addf("byte clock skew [ppm]", "%.1f", (byte_stamper_.mapper().skew() - 1.0) * 1e6);
   stat.add("last error", last_error_);
   if (const auto* csv = dynamic_cast<const CsvStreamParser*>(parser_.get()))
     stat.add("last malformed line", csv->lastError().empty() ? "none" : csv->lastError());

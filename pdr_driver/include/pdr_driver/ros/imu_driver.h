@@ -67,13 +67,9 @@ class ImuDriver {
   std::unique_ptr<StreamParser> parser_;
   DeviceTimeMapper mapper_;
   // WitMotion without time frames: the byte stream position as device clock, with its own
-  // mapping (the nominal rate may be off by more than a crystal's drift; the byte clock learns
-  // the module's rate when it is far from ~expected_rate).
-  ByteClock byte_clock_;
-  DeviceTimeMapper byte_mapper_;
-  bool have_byte_t_ = false;
+  // mapping (the byte clock learns the module's rate when it is far from ~expected_rate).
+  ByteClockStamper byte_stamper_;
   bool byte_rate_reported_ = false;
-  double last_byte_t_ = 0.0;
   BurstStamper burst_;
   ReconnectBackoff backoff_;
 
