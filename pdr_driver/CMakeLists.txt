@@ -52,6 +52,7 @@ add_library(pdr_driver_core
   src/core/recordings/byte_log.cpp
   src/core/recordings/phone_app_presets.cpp
   src/core/recordings/phone_app_exports.cpp
+  src/core/recordings/oxiod_sequence.cpp
   src/core/device_encoders.cpp
   src/core/command_line.cpp)
 target_include_directories(pdr_driver_core PUBLIC include PRIVATE src/core)

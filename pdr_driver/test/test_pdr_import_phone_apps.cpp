@@ -434,3 +434,147 @@ TEST(PdrImportPhoneApps, RepeatedRowsLeftOutAndCountedForSensorLoggerOnly) {
   }
   EXPECT_FALSE(std::ifstream(out).good());
 }
+
+// ---- OxIOD: syn/imuN.csv (no header; Time [s], attitude, rotation rate [rad/s], gravity [g],
+// user acceleration [g], magnetic field [uT]) and syn/viN.csv (no header; Time, Header,
+// translation x y z [m], rotation x y z w), row i of one beside row i of the other.
+
+namespace {
+
+constexpr double kOxT0 = 1000.5;       // [s]
+const Vec kOxGyro{0.11, -0.22, 0.33};  // [rad/s]
+const Vec kOxGravity{0.0, -1.0, 0.0};  // [g] CoreMotion: the phone upright
+const Vec kOxUser{0.05, 0.01, -0.02};  // [g]
+const Vec kOxMag{21.0, -5.0, -41.0};   // [uT]
+// The specific force, Android/ROS convention: -(gravity + user) * 9.81 (CoreMotion's g).
+const Vec kOxAccel{-0.05 * 9.81, (1.0 - 0.01) * 9.81, 0.02 * 9.81};
+
+std::string oxNumber(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6f", v);
+  return b;
+}
+
+// `n` rows at 100 Hz from kOxT0 (`dt` [s] apart).
+std::string oxiodImu(int n, double dt = 0.01) {
+  std::string s;
+  for (int i = 0; i < n; ++i) {
+    const double t = kOxT0 + dt * i;
+    s += oxNumber(t) + ",0.1,0.2,0.3," + oxNumber(kOxGyro.x) + "," + oxNumber(kOxGyro.y) + "," +
+         oxNumber(kOxGyro.z) + "," + oxNumber(kOxGravity.x) + "," + oxNumber(kOxGravity.y) + "," +
+         oxNumber(kOxGravity.z) + "," + oxNumber(kOxUser.x) + "," + oxNumber(kOxUser.y) + "," +
+         oxNumber(kOxUser.z) + "," + oxNumber(kOxMag.x) + "," + oxNumber(kOxMag.y) + "," +
+         oxNumber(kOxMag.z) + "\n";
+  }
+  return s;
+}
+
+// A straight walk in the Vicon frame: x = 1 + 0.8 t, y = -2 + 0.3 t [m] (t from the start).
+double oxX(int i) { return 1.0 + 0.8 * 0.01 * i; }
+double oxY(int i) { return -2.0 + 0.3 * 0.01 * i; }
+
+std::string oxiodVicon(int n) {
+  std::string s;
+  for (int i = 0; i < n; ++i)
+    s += oxNumber(kOxT0 + 0.01 * i) + "," + std::to_string(i + 1) + "," + oxNumber(oxX(i)) + "," +
+         oxNumber(oxY(i)) + ",1.2,0,0,0.7071068,0.7071068\n";
+  return s;
+}
+
+std::string replaceField(const std::string& text, int line, int field, const std::string& v) {
+  std::string out;
+  std::size_t at = 0;
+  for (int l = 1; at < text.size(); ++l) {
+    const std::size_t end = text.find('\n', at);
+    std::string row = text.substr(at, end - at);
+    if (l == line) {
+      std::size_t b = 0;
+      for (int k = 0; k < field; ++k) b = row.find(',', b) + 1;
+      const std::size_t e = row.find(',', b);
+      row.replace(b, (e == std::string::npos ? row.size() : e) - b, v);
+    }
+    out += row + "\n";
+    at = end + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(PdrImportOxiod, SequenceImportedInTheRosConventionWithTheViconTrack) {
+  Folder f;
+  fs::create_directory(f.file("syn"));
+  f.write("syn/imu1.csv", oxiodImu(kSamples));
+  f.write("syn/vi1.csv", oxiodVicon(kSamples));
+  const std::string out = tempPath(".bag"), wp = tempPath(".csv");
+  const ToolRun r =
+      run("--format oxiod " + f.file("syn/imu1.csv") + " " + out + " --waypoints-out " + wp);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const Bag b = readBag(out);
+  ASSERT_EQ(b.imu.size(), static_cast<std::size_t>(kSamples));
+  ASSERT_EQ(b.mag.size(), static_cast<std::size_t>(kSamples));
+  EXPECT_TRUE(b.stamps_are_bag_times);
+  for (int k = 0; k < kSamples; k += 37) {
+    const std::string at = "sample " + std::to_string(k);
+    EXPECT_NEAR(b.imu[k].header.stamp.toSec(), kOxT0 + 0.01 * k, 2e-6) << at;
+    expectVec(b.imu[k].linear_acceleration, kOxAccel, 1e-9, at);
+    expectVec(b.imu[k].angular_velocity, kOxGyro, 1e-9, at);
+    expectVec(b.mag[k].magnetic_field, {kOxMag.x * 1e-6, kOxMag.y * 1e-6, kOxMag.z * 1e-6}, 1e-14,
+              at);
+  }
+  EXPECT_NE(b.info.find("format=oxiod"), std::string::npos) << b.info;
+  // One waypoint a second: rows 0, 100, 200, at their IMU time, Vicon x y.
+  std::ifstream in(wp);
+  std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  EXPECT_EQ(line, "t,x,y");
+  for (int i : {0, 100, 200}) {
+    ASSERT_TRUE(std::getline(in, line)) << "row " << i;
+    double t = 0, x = 0, y = 0;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf", &t, &x, &y), 3) << line;
+    EXPECT_NEAR(t, kOxT0 + 0.01 * i, 1e-9) << line;
+    EXPECT_NEAR(x, oxX(i), 1e-9) << line;
+    EXPECT_NEAR(y, oxY(i), 1e-9) << line;
+  }
+  EXPECT_FALSE(std::getline(in, line)) << line;
+  std::remove(out.c_str());
+  std::remove(wp.c_str());
+  // --time-offset moves the track with the stamps.
+  ASSERT_EQ(run("--format oxiod " + f.file("syn/imu1.csv") + " " + out + " --waypoints-out " + wp +
+                " --time-offset 5")
+                .status,
+            0);
+  EXPECT_NEAR(readBag(out).imu.front().header.stamp.toSec(), kOxT0 + 5.0, 2e-6);
+  std::ifstream in2(wp);
+  std::getline(in2, line);
+  std::getline(in2, line);
+  EXPECT_NEAR(std::stod(line.substr(0, line.find(','))), kOxT0 + 5.0, 1e-9) << line;
+  std::remove(out.c_str());
+  std::remove(wp.c_str());
+}
+
+TEST(PdrImportOxiod, ErrorsNameFileLineColumn) {
+  Folder f;
+  const std::string imu = f.file("imu2.csv"), vi = f.file("vi2.csv");
+  const std::string out = tempPath(".bag"), wp = tempPath(".csv");
+  const std::string args = "--format oxiod " + imu + " " + out;
+  f.write("imu2.csv", replaceField(oxiodImu(kSamples), 5, 5, "abc"));
+  expectInputError(args, imu + ":5: column rotation_rate_y(radians/s): 'abc' is not a finite");
+  f.write("imu2.csv", replaceField(oxiodImu(kSamples), 3, 15, "1,2"));
+  expectInputError(args, imu + ":3: expected 16 fields");
+  f.write("imu2.csv", oxiodImu(kSamples, 10.0));  // Time in ms, not s
+  expectInputError(args, imu + ": the median spacing of column Time is 10.0");
+  f.write("imu2.csv", oxiodImu(kSamples));
+  f.write("vi2.csv", replaceField(oxiodVicon(kSamples), 7, 3, "x"));
+  expectInputError(args + " --waypoints-out " + wp,
+                   vi + ":7: column translation.y: 'x' is not a finite number");
+  f.write("vi2.csv", oxiodVicon(kSamples - 1));
+  expectInputError(args + " --waypoints-out " + wp, vi + ": 299 rows, " + imu + " has 300 samples");
+  f.write("vi2.csv", oxiodVicon(kSamples + 1));
+  expectInputError(args + " --waypoints-out " + wp, vi + ":301: more rows than");
+  f.write("walk.csv", oxiodImu(kSamples));
+  expectInputError("--format oxiod " + f.file("walk.csv") + " " + out + " --waypoints-out " + wp,
+                   "not named imuN.csv");
+  EXPECT_FALSE(std::ifstream(out).good());
+  EXPECT_FALSE(std::ifstream(wp).good());
+}

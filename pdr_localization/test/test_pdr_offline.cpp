@@ -717,13 +717,65 @@ TEST(PdrOffline, PhoneAppExportsAreReadAsImportReadsThem) {
     EXPECT_NEAR(logger_steps[k][0] - 1.7e9, csv_steps[k][0], 1e-5) << "step " << k;
 
   // Bad input names the file, the line and the column; a pressure asked of an export without.
-  {
-    std::ofstream(phyphox + "/Gyroscope.csv", std::ios::app) << "9.0E0,abc,0,0\n";
-  }
+  { std::ofstream(phyphox + "/Gyroscope.csv", std::ios::app) << "9.0E0,abc,0,0\n"; }
   EXPECT_EQ(runCapturingErrors("--input " + phyphox + " --out " + b + " --no-bag", &err), 1);
   EXPECT_NE(err.find(phyphox + "/Gyroscope.csv:" + std::to_string(samples.size() + 2)),
             std::string::npos)
       << err;
   std::filesystem::remove_all(phyphox);
   std::filesystem::remove_all(logger);
+}
+
+// An OxIOD sequence's imuN.csv (no header; CoreMotion's gravity and user acceleration in g, of
+// the opposite sign) holding the walk gives the steps of the same walk as a CSV.
+TEST(PdrOffline, OxiodSequenceIsReadAsImportReadsIt) {
+  pdr_fusion::test::WalkSpec s;
+  s.mount = Eigen::Quaterniond::Identity();
+  int expected = 0;
+  const auto samples = pdr_fusion::test::makeWalk(s, &expected);
+  const std::string tmp = ::testing::TempDir();
+  const std::string csv = tmp + "pdr_offline_oxiod_numbers.csv", imu = tmp + "imu1.csv";
+  {
+    std::ofstream c(csv), o(imu);
+    c << "t,ax,ay,az,gx,gy,gz\n";
+    auto num = [](double v) {
+      char b[40];
+      std::snprintf(b, sizeof b, "%.12E", v);
+      return std::string(b);
+    };
+    const Eigen::Vector3d user(0.01, -0.02, 0.03);  // [g], any split of the sum will do
+    for (const auto& x : samples) {
+      const std::string t = num(10.0 + x.t);
+      const std::string g = num(x.gyro->x()) + ',' + num(x.gyro->y()) + ',' + num(x.gyro->z());
+      c << t << ',' << num(x.accel.x()) << ',' << num(x.accel.y()) << ',' << num(x.accel.z()) << ','
+        << g << '\n';
+      const Eigen::Vector3d gravity = -x.accel / 9.81 - user;  // CoreMotion's, in g
+      o << t << ",0,0,0," << g << ',' << num(gravity.x()) << ',' << num(gravity.y()) << ','
+        << num(gravity.z()) << ',' << num(user.x()) << ',' << num(user.y()) << ',' << num(user.z())
+        << ",20,0,-40\n";
+    }
+  }
+  const std::string a = tmp + "pdr_offline_oxiod_csv", b = tmp + "pdr_offline_oxiod";
+  ASSERT_EQ(run("--input " + csv + " --out " + a + " --no-bag"), 0);
+  std::string err;
+  ASSERT_EQ(runCapturingErrors("--input " + imu + " --format oxiod --out " + b + " --no-bag", &err),
+            0);
+  EXPECT_NE(err.find("OxIOD imu file"), std::string::npos) << err;
+  const auto csv_steps = table(a + "/steps.csv");
+  const auto oxiod_steps = table(b + "/steps.csv");
+  EXPECT_NEAR(static_cast<int>(csv_steps.size()) - 1, expected, 1);
+  ASSERT_EQ(oxiod_steps.size(), csv_steps.size());
+  for (std::size_t k = 0; k < csv_steps.size(); ++k)
+    for (std::size_t j = 0; j < csv_steps[k].size(); ++j)
+      EXPECT_NEAR(oxiod_steps[k][j], csv_steps[k][j], 1e-6) << "step " << k << " column " << j;
+  // A bad number names the file, the line and the column.
+  { std::ofstream(imu, std::ios::app) << "1000000,0,0,0,abc,0,0,0,-1,0,0,0,0,20,0,-40\n"; }
+  EXPECT_EQ(runCapturingErrors("--input " + imu + " --format oxiod --out " + b + " --no-bag", &err),
+            1);
+  EXPECT_NE(err.find(imu + ":" + std::to_string(samples.size() + 1) +
+                     ": column rotation_rate_x(radians/s): 'abc'"),
+            std::string::npos)
+      << err;
+  std::remove(imu.c_str());
+  std::remove(csv.c_str());
 }

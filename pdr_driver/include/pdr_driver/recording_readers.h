@@ -49,6 +49,10 @@ struct CsvImportOptions {
   // (a phone app's export: {"ax", "Acceleration x (m/s^2)"}); matched without regard to case.
   // Keys: t, ax ay az, gx gy gz, mx my mz, p.
   std::map<std::string, std::string> columns;
+  // A file without a header row (a dataset's CSV): its columns by position, named here, then
+  // mapped through `columns` as a header's names would be. Comma-separated; every row must have
+  // this many fields. Empty: the first non-empty line is the header.
+  std::vector<std::string> column_names;
   // Exports with one file per sensor (most phone apps): the gyro and the magnetometer in files of
   // their own (t and gx gy gz / mx my mz, the same names, mapping and units), put onto the
   // accelerometer's stamps by linear interpolation. Accelerometer samples with no gyro around

@@ -1,8 +1,8 @@
 // pdr_import: converts recordings (CSV, Sensor Logger and phyphox exports, Xsens MT text, Indoor
-// Location Competition traces, WitMotion / pdr raw byte logs) to a bag with imu/data_raw
-// (sensor_msgs/Imu), imu/mag (sensor_msgs/MagneticField), imu/pressure (sensor_msgs/FluidPressure,
-// at the barometer's own stamps) and import/info (std_msgs/String describing the import, e.g.
-// accel_only=true).
+// Location Competition traces, OxIOD sequences, WitMotion / pdr raw byte logs) to a bag with
+// imu/data_raw (sensor_msgs/Imu), imu/mag (sensor_msgs/MagneticField), imu/pressure
+// (sensor_msgs/FluidPressure, at the barometer's own stamps) and import/info (std_msgs/String
+// describing the import, e.g. accel_only=true).
 #include <rosbag/bag.h>
 #include <sensor_msgs/FluidPressure.h>
 #include <sensor_msgs/Imu.h>
@@ -18,6 +18,7 @@
 #include <string>
 
 #include "pdr_driver/command_line.h"
+#include "pdr_driver/oxiod.h"
 #include "pdr_driver/pdr_parser.h"
 #include "pdr_driver/phone_app_exports.h"
 #include "pdr_driver/recording_readers.h"
@@ -26,8 +27,8 @@
 namespace {
 
 const char* kUsage =
-    "usage: pdr_import [--format csv|sensor-logger|phyphox|xsens|indoor-location|witmotion-log|\n"
-    "       pdr-log] INPUT OUTPUT.bag [options]\n"
+    "usage: pdr_import [--format csv|sensor-logger|phyphox|xsens|indoor-location|oxiod|\n"
+    "       witmotion-log|pdr-log] INPUT OUTPUT.bag [options]\n"
     "  --format may be left out for a Sensor Logger or phyphox export, whose header says so\n"
     "  (the import notes name what recognised it)\n"
     "  csv:            header row naming t, ax ay az, optional gx gy gz, mx my mz, p (or\n"
@@ -48,6 +49,10 @@ const char* kUsage =
     "                  TYPE_ACCELEROMETER, TYPE_GYROSCOPE, TYPE_MAGNETIC_FIELD, TYPE_WAYPOINT)\n"
     "    --uncalibrated             the TYPE_*_UNCALIBRATED streams instead\n"
     "    --waypoints-out FILE.csv   write the surveyed waypoints (t,x,y; map frame, metres)\n"
+    "  oxiod:          an Oxford Inertial Odometry Dataset sequence's syn/imuN.csv (iPhone\n"
+    "                  CoreMotion, no header); stamps = its Time [s]\n"
+    "    --waypoints-out FILE.csv   write the Vicon track of viN.csv beside it as waypoints\n"
+    "                               (t,x,y; Vicon frame, metres; one a second)\n"
     "  witmotion-log:  raw bytes of a WitMotion stream (0x56 frames: imu/pressure)\n"
     "    --rate HZ                  sample rate (needed unless the log has 0x50 time frames)\n"
     "    --accel-range-g G --gyro-range-dps D --mag-tesla-per-lsb S  (defaults 16, 2000, 1e-7)\n"
@@ -55,8 +60,9 @@ const char* kUsage =
     "  common:\n"
     "    --frame-id ID              header frame_id (default imu_link)\n"
     "    --time-offset S            added to every stamp [s] (default 0 for csv,\n"
-    "                               sensor-logger and indoor-location: stamps equal t; 1 for\n"
-    "                               the others, whose time starts at 0)\n"
+    "                               sensor-logger, indoor-location and oxiod: stamps equal t;\n"
+    "                               1 for the others, whose time starts at 0; oxiod's\n"
+    "                               waypoints get it too)\n"
     "Exit status: 0 done, 1 input error (file:line: reason), 2 bad arguments.\n";
 
 }  // namespace
@@ -116,18 +122,20 @@ int main(int argc, char** argv) {
              " is not recognised as a Sensor Logger or phyphox export; a .zip must be unzipped "
              "first)");
   if (format != "csv" && !pdr_driver::isPhoneAppFormat(format) && format != "xsens" &&
-      format != "indoor-location" && format != "witmotion-log" && format != "pdr-log")
+      format != "indoor-location" && format != pdr_driver::kOxiodFormat &&
+      format != "witmotion-log" && format != "pdr-log")
     cli.fail("--format '" + format +
-             "' unknown (csv, sensor-logger, phyphox, xsens, indoor-location, witmotion-log, "
-             "pdr-log)");
-  if (format != "indoor-location" && (indoor.uncalibrated || !waypoints_out.empty()))
-    cli.fail(std::string(indoor.uncalibrated ? "--uncalibrated" : "--waypoints-out") +
-             " applies to --format indoor-location");
+             "' unknown (csv, sensor-logger, phyphox, xsens, indoor-location, oxiod, "
+             "witmotion-log, pdr-log)");
+  if (format != "indoor-location" && indoor.uncalibrated)
+    cli.fail("--uncalibrated applies to --format indoor-location");
+  if (format != "indoor-location" && format != pdr_driver::kOxiodFormat && !waypoints_out.empty())
+    cli.fail("--waypoints-out applies to --format indoor-location and oxiod");
   if (offset < 0.0)
-    offset =
-        format == "csv" || format == "indoor-location" || format == pdr_driver::kSensorLoggerFormat
-            ? 0.0
-            : 1.0;
+    offset = format == "csv" || format == "indoor-location" ||
+                     format == pdr_driver::kSensorLoggerFormat || format == pdr_driver::kOxiodFormat
+                 ? 0.0
+                 : 1.0;
 
   pdr_driver::ReadResult r;
   if (format == "csv") {
@@ -137,14 +145,35 @@ int main(int argc, char** argv) {
     if (pdr_driver::isPhoneAppFormat(format)) {
       r = pdr_driver::readPhoneAppExport(input, format);
       if (!recognised.empty()) r.notes.insert(r.notes.begin(), recognised);
-    } else if (format == "indoor-location") {
+    } else if (format == "indoor-location" || format == pdr_driver::kOxiodFormat) {
       std::vector<pdr_driver::Waypoint> waypoints;
-      r = pdr_driver::readIndoorLocationTrace(input, &waypoints, indoor);
+      if (format == "indoor-location") {
+        r = pdr_driver::readIndoorLocationTrace(input, &waypoints, indoor);
+      } else {
+        r = pdr_driver::readOxiodImu(input);
+        if (r.ok && !waypoints_out.empty()) {
+          const std::string vi = pdr_driver::oxiodViconPath(input);
+          std::string error;
+          if (vi.empty()) {
+            std::cerr << "pdr_import: " << input
+                      << ": not named imuN.csv, so its Vicon file viN.csv cannot be found "
+                         "(--waypoints-out)\n";
+            return 1;
+          }
+          if (!pdr_driver::readOxiodVicon(vi, input, r, 1.0, waypoints, &error)) {
+            std::cerr << "pdr_import: " << error << "\n";
+            return 1;
+          }
+          r.notes.push_back("Vicon track " + vi + ": translation x, y [m, Vicon frame] every 1 s");
+        }
+      }
       if (r.ok && !waypoints_out.empty()) {
         std::ofstream w(waypoints_out);
         w.precision(15);
         w << "t,x,y\n";
-        for (const auto& p : waypoints) w << p.t << "," << p.x << "," << p.y << "\n";
+        // OxIOD's track is on the samples' clock, so it moves with their stamps.
+        const double shift = format == pdr_driver::kOxiodFormat ? offset : 0.0;
+        for (const auto& p : waypoints) w << p.t + shift << "," << p.x << "," << p.y << "\n";
         w.close();  // flushes: a full disk shows here
         if (!w) {
           std::cerr << "pdr_import: " << waypoints_out << ": cannot write\n";

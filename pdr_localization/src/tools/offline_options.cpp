@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "pdr_driver/oxiod.h"
 #include "pdr_driver/phone_app_exports.h"
 #include "pdr_fusion/building/building_params.h"
 #include "pdr_fusion/calibration/calibration_io.h"
@@ -26,10 +27,11 @@ const char* kUsage =
     "  --input REC            a ROS bag (sensor_msgs/Imu on imu/data_raw), a CSV file with a\n"
     "                         header naming t, ax ay az, optional gx gy gz, mx my mz, or a\n"
     "                         phone app's export (the unzipped folder)\n"
-    "  --format bag|csv|indoor-location|sensor-logger|phyphox   (default: a Sensor Logger or\n"
-    "                         phyphox export recognised from its header, else from the file\n"
-    "                         extension, .bag or .csv; indoor-location: a Microsoft Indoor\n"
-    "                         Location Competition trace; all as ./pdr import reads them)\n"
+    "  --format bag|csv|indoor-location|sensor-logger|phyphox|oxiod   (default: a Sensor\n"
+    "                         Logger or phyphox export recognised from its header, else from\n"
+    "                         the file extension, .bag or .csv; indoor-location: a Microsoft\n"
+    "                         Indoor Location Competition trace; oxiod: an OxIOD sequence's\n"
+    "                         imuN.csv; all as ./pdr import reads them)\n"
     "  CSV options, as ./pdr import:\n"
     "%s"
     "  --out DIR              output folder (created): steps.csv, poses.csv, result.bag,\n"
@@ -321,9 +323,9 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
                "' (not a .bag or .csv, nor recognised as a Sensor Logger or phyphox export)");
   }
   if (o.format != "bag" && o.format != "csv" && o.format != "indoor-location" &&
-      !pdr_driver::isPhoneAppFormat(o.format))
+      o.format != pdr_driver::kOxiodFormat && !pdr_driver::isPhoneAppFormat(o.format))
     cli.fail("--format '" + o.format +
-             "' is not bag, csv, indoor-location, sensor-logger or phyphox");
+             "' is not bag, csv, indoor-location, sensor-logger, phyphox or oxiod");
   if (o.format != "csv" && !o.first_csv_option.empty())
     cli.fail(o.first_csv_option + " applies to --format csv");
   if (!o.building.empty()) applyBuilding(&o, cli);
@@ -361,8 +363,8 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
       cli.fail("--barometer needs an OctoMap --map (.bt or .ot) whose --floor-bounds slice it " +
                std::string("into floors") +
                (o.map_path.empty() ? "" : ", not '" + o.map_path + "'"));
-    if (o.format == "indoor-location")
-      cli.fail("--barometer: --format indoor-location traces have no pressure (a bag's " +
+    if (o.format == "indoor-location" || o.format == pdr_driver::kOxiodFormat)
+      cli.fail("--barometer: --format " + o.format + " recordings have no pressure (a bag's " +
                o.pressure_topic + ", a CSV's p column or --pressure-file, or a phone app's " +
                "barometer file)");
   }

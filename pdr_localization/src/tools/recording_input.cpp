@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "pdr_driver/oxiod.h"
 #include "pdr_driver/phone_app_exports.h"
 #include "pdr_driver/recording_readers.h"
 #include "pdr_driver/ros/bag_input.h"
@@ -52,11 +53,12 @@ std::size_t readInput(
     const std::function<void(double, double)>& pressure) {
   std::size_t n = 0;
   if (o.format != "bag") {
-    const pdr_driver::ReadResult r = o.format == "csv"
-                                         ? pdr_driver::readImuCsv(o.input, o.csv_options)
-                                     : pdr_driver::isPhoneAppFormat(o.format)
-                                         ? pdr_driver::readPhoneAppExport(o.input, o.format)
-                                         : pdr_driver::readIndoorLocationTrace(o.input, nullptr);
+    const pdr_driver::ReadResult r =
+        o.format == "csv"                        ? pdr_driver::readImuCsv(o.input, o.csv_options)
+        : pdr_driver::isPhoneAppFormat(o.format) ? pdr_driver::readPhoneAppExport(o.input, o.format)
+        : o.format == pdr_driver::kOxiodFormat
+            ? pdr_driver::readOxiodImu(o.input)
+            : pdr_driver::readIndoorLocationTrace(o.input, nullptr);
     if (!r.ok) throw std::runtime_error(r.error);
     if (!o.recognised.empty()) std::fprintf(stderr, "pdr_offline: %s\n", o.recognised.c_str());
     for (const auto& note : r.notes) std::fprintf(stderr, "pdr_offline: %s\n", note.c_str());

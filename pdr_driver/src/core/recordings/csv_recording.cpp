@@ -95,18 +95,23 @@ bool openTable(const std::string& path, const CsvImportOptions& o,
   r.error = openError(path, t.in);
   if (!r.error.empty()) return false;
   std::string line;
-  while (std::getline(t.in, line)) {
-    ++r.lines;
-    if (r.lines == 1) line = withoutBom(line);
-    if (!trim(line).empty()) break;
-    ++r.blank_lines;
+  if (!o.column_names.empty()) {  // no header row: the columns by position
+    t.comma = true;
+    t.header = o.column_names;
+  } else {
+    while (std::getline(t.in, line)) {
+      ++r.lines;
+      if (r.lines == 1) line = withoutBom(line);
+      if (!trim(line).empty()) break;
+      ++r.blank_lines;
+    }
+    if (trim(line).empty()) {
+      r.error = path + ": empty file (a header row " + layout + " is needed)";
+      return false;
+    }
+    t.comma = line.find(',') != std::string::npos;
+    t.header = split(trim(line), t.comma);
   }
-  if (trim(line).empty()) {
-    r.error = path + ": empty file (a header row " + layout + " is needed)";
-    return false;
-  }
-  t.comma = line.find(',') != std::string::npos;
-  t.header = split(trim(line), t.comma);
   std::map<std::string, std::size_t> in_file;  // lower-case header name -> index
   for (std::size_t i = 0; i < t.header.size(); ++i) {
     const std::string name = lower(t.header[i]);

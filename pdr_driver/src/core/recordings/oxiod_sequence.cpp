@@ -1,0 +1,161 @@
+// OxIOD sequences (readOxiodImu, readOxiodVicon): the dataset's headerless CSVs read by position
+// with readImuCsv / DataRows; CoreMotion's gravity and user acceleration [g, inertial force]
+// turned into the specific force [m/s^2].
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "pdr_driver/oxiod.h"
+#include "recordings/text_table.h"
+
+namespace pdr_driver {
+using namespace text;
+namespace fs = std::filesystem;
+
+namespace {
+
+// The columns of imuN.csv, by position, under the names the dataset's description gives them.
+const std::vector<std::string>& imuColumns() {
+  static const std::vector<std::string> names = {"Time",
+                                                 "attitude_roll(radians)",
+                                                 "attitude_pitch(radians)",
+                                                 "attitude_yaw(radians)",
+                                                 "rotation_rate_x(radians/s)",
+                                                 "rotation_rate_y(radians/s)",
+                                                 "rotation_rate_z(radians/s)",
+                                                 "gravity_x(G)",
+                                                 "gravity_y(G)",
+                                                 "gravity_z(G)",
+                                                 "user_acc_x(G)",
+                                                 "user_acc_y(G)",
+                                                 "user_acc_z(G)",
+                                                 "magnetic_field_x(microteslas)",
+                                                 "magnetic_field_y(microteslas)",
+                                                 "magnetic_field_z(microteslas)"};
+  return names;
+}
+
+// The columns of viN.csv, by position.
+const std::vector<std::string>& viconColumns() {
+  static const std::vector<std::string> names = {"Time",          "Header",        "translation.x",
+                                                 "translation.y", "translation.z", "rotation.x",
+                                                 "rotation.y",    "rotation.z",    "rotation.w"};
+  return names;
+}
+
+// imuN.csv read with `accel` (the three column names) as its accelerometer, the rotation rate
+// and the magnetic field.
+ReadResult readWithAccel(const std::string& path, const char* x, const char* y, const char* z) {
+  CsvImportOptions o;
+  o.column_names = imuColumns();
+  o.time = CsvImportOptions::TimeUnit::kSeconds;
+  o.accel = CsvImportOptions::AccelUnit::kMps2;  // [g] kept as read, scaled below
+  o.gyro = CsvImportOptions::GyroUnit::kRadPerSec;
+  o.mag = CsvImportOptions::MagUnit::kMicroTesla;
+  o.columns = {{"t", "Time"},
+               {"ax", x},
+               {"ay", y},
+               {"az", z},
+               {"gx", "rotation_rate_x(radians/s)"},
+               {"gy", "rotation_rate_y(radians/s)"},
+               {"gz", "rotation_rate_z(radians/s)"},
+               {"mx", "magnetic_field_x(microteslas)"},
+               {"my", "magnetic_field_y(microteslas)"},
+               {"mz", "magnetic_field_z(microteslas)"}};
+  return readImuCsv(path, o);
+}
+
+double medianSpacing(const std::vector<ImuSample>& s) {
+  std::vector<double> dt;
+  for (std::size_t i = 1; i < s.size(); ++i) dt.push_back(s[i].t - s[i - 1].t);
+  if (dt.empty()) return 0.0;
+  std::nth_element(dt.begin(), dt.begin() + dt.size() / 2, dt.end());
+  return dt[dt.size() / 2];
+}
+
+}  // namespace
+
+ReadResult readOxiodImu(const std::string& path) {
+  ReadResult r = readWithAccel(path, "user_acc_x(G)", "user_acc_y(G)", "user_acc_z(G)");
+  if (!r.ok) return r;
+  const ReadResult g = readWithAccel(path, "gravity_x(G)", "gravity_y(G)", "gravity_z(G)");
+  if (!g.ok) {
+    r.ok = false;
+    r.error = g.error;
+    return r;
+  }
+  if (g.samples.size() != r.samples.size()) {  // one file read twice: cannot differ
+    r.ok = false;
+    r.error = path + ": read twice with different row counts";
+    return r;
+  }
+  if (r.samples.size() < 2) {
+    r.ok = false;
+    r.error = path + ": " + std::to_string(r.samples.size()) + " sample(s), at least 2 needed";
+    return r;
+  }
+  const double dt = medianSpacing(r.samples);
+  if (dt < 0.005 || dt > 0.02) {
+    r.ok = false;
+    r.error = path + ": the median spacing of column Time is " + std::to_string(dt) +
+              " (read as seconds); OxIOD is recorded at 100 Hz (0.01 s): is this an imuN.csv of "
+              "the dataset? (its time column would not be in seconds)";
+    return r;
+  }
+  for (std::size_t i = 0; i < r.samples.size(); ++i)
+    r.samples[i].accel = -(r.samples[i].accel + g.samples[i].accel) * kCoreMotionG;
+  r.rate = 100.0;
+  r.notes.push_back(path + ": OxIOD imu file (no header, 16 columns by position): accel = -(" +
+                    "gravity + user_acc) * 9.81 m/s^2 (CoreMotion's inertial force in g turned to "
+                    "the specific force, Android/ROS convention); rotation_rate [rad/s]; "
+                    "magnetic_field [uT] axes as written; attitude not read; stamps = Time [s]");
+  return r;
+}
+
+std::string oxiodViconPath(const std::string& imu_path) {
+  const fs::path p(imu_path);
+  static const std::regex name("imu([0-9]+)\\.csv");
+  std::smatch m;
+  const std::string file = p.filename().string();
+  if (!std::regex_match(file, m, name)) return "";
+  return (p.parent_path() / ("vi" + m[1].str() + ".csv")).string();
+}
+
+bool readOxiodVicon(const std::string& vi_path, const std::string& imu_path, const ReadResult& imu,
+                    double spacing, std::vector<Waypoint>& waypoints, std::string* error) {
+  ReadResult r;
+  std::ifstream in(vi_path);
+  const std::string open_error = openError(vi_path, in);
+  if (!open_error.empty()) {
+    *error = open_error;
+    return false;
+  }
+  const std::map<std::string, std::size_t> col = {{"x", 2}, {"y", 3}};
+  DataRows rows(in, vi_path, viconColumns(), col, true, r);
+  std::size_t n = 0;
+  waypoints.clear();
+  while (rows.next()) {
+    double x = 0.0, y = 0.0;
+    if (!rows.get("x", x) || !rows.get("y", y)) break;
+    if (n >= imu.samples.size()) {
+      rows.fail("more rows than " + imu_path + " has samples (" +
+                std::to_string(imu.samples.size()) +
+                "): the syn files are synchronised row by row");
+      break;
+    }
+    const double t = imu.samples[n++].t;
+    if (waypoints.empty() || t >= waypoints.back().t + spacing) waypoints.push_back({t, x, y});
+  }
+  if (r.error.empty() && n != imu.samples.size())
+    r.error = vi_path + ": " + std::to_string(n) + " rows, " + imu_path + " has " +
+              std::to_string(imu.samples.size()) +
+              " samples: the syn files are synchronised row by row (is this a raw/ file?)";
+  if (!r.error.empty()) {
+    *error = r.error;
+    return false;
+  }
+  return true;
+}
+
+}  // namespace pdr_driver
