@@ -435,13 +435,14 @@ TEST(PdrImportPhoneApps, RepeatedRowsLeftOutAndCountedForSensorLoggerOnly) {
   EXPECT_FALSE(std::ifstream(out).good());
 }
 
-// ---- OxIOD: syn/imuN.csv (no header; Time [s], attitude, rotation rate [rad/s], gravity [g],
-// user acceleration [g], magnetic field [uT]) and syn/viN.csv (no header; Time, Header,
-// translation x y z [m], rotation x y z w), row i of one beside row i of the other.
+// ---- OxIOD: syn/imuN.csv (no header; Time, attitude, rotation rate [rad/s], gravity [g], user
+// acceleration [g], magnetic field [uT]) and syn/viN.csv (no header; Time, Header, translation
+// x y z [m], rotation x y z w), row i of one beside row i of the other, at 100 Hz. Time is
+// written as the dataset writes it: 1.4955e+11 on every row (5 significant digits).
 
 namespace {
 
-constexpr double kOxT0 = 1000.5;       // [s]
+constexpr const char* kOxTime = "1.4955e+11";
 const Vec kOxGyro{0.11, -0.22, 0.33};  // [rad/s]
 const Vec kOxGravity{0.0, -1.0, 0.0};  // [g] CoreMotion: the phone upright
 const Vec kOxUser{0.05, 0.01, -0.02};  // [g]
@@ -455,15 +456,14 @@ std::string oxNumber(double v) {
   return b;
 }
 
-// `n` rows at 100 Hz from kOxT0 (`dt` [s] apart).
-std::string oxiodImu(int n, double dt = 0.01) {
+// `n` rows.
+std::string oxiodImu(int n) {
   std::string s;
   for (int i = 0; i < n; ++i) {
-    const double t = kOxT0 + dt * i;
-    s += oxNumber(t) + ",0.1,0.2,0.3," + oxNumber(kOxGyro.x) + "," + oxNumber(kOxGyro.y) + "," +
-         oxNumber(kOxGyro.z) + "," + oxNumber(kOxGravity.x) + "," + oxNumber(kOxGravity.y) + "," +
-         oxNumber(kOxGravity.z) + "," + oxNumber(kOxUser.x) + "," + oxNumber(kOxUser.y) + "," +
-         oxNumber(kOxUser.z) + "," + oxNumber(kOxMag.x) + "," + oxNumber(kOxMag.y) + "," +
+    s += std::string(kOxTime) + ",0.1,0.2,0.3," + oxNumber(kOxGyro.x) + "," + oxNumber(kOxGyro.y) +
+         "," + oxNumber(kOxGyro.z) + "," + oxNumber(kOxGravity.x) + "," + oxNumber(kOxGravity.y) +
+         "," + oxNumber(kOxGravity.z) + "," + oxNumber(kOxUser.x) + "," + oxNumber(kOxUser.y) +
+         "," + oxNumber(kOxUser.z) + "," + oxNumber(kOxMag.x) + "," + oxNumber(kOxMag.y) + "," +
          oxNumber(kOxMag.z) + "\n";
   }
   return s;
@@ -476,7 +476,7 @@ double oxY(int i) { return -2.0 + 0.3 * 0.01 * i; }
 std::string oxiodVicon(int n) {
   std::string s;
   for (int i = 0; i < n; ++i)
-    s += oxNumber(kOxT0 + 0.01 * i) + "," + std::to_string(i + 1) + "," + oxNumber(oxX(i)) + "," +
+    s += std::string(kOxTime) + "," + std::to_string(55308 + i) + "," + oxNumber(oxX(i)) + "," +
          oxNumber(oxY(i)) + ",1.2,0,0,0.7071068,0.7071068\n";
   return s;
 }
@@ -516,13 +516,14 @@ TEST(PdrImportOxiod, SequenceImportedInTheRosConventionWithTheViconTrack) {
   EXPECT_TRUE(b.stamps_are_bag_times);
   for (int k = 0; k < kSamples; k += 37) {
     const std::string at = "sample " + std::to_string(k);
-    EXPECT_NEAR(b.imu[k].header.stamp.toSec(), kOxT0 + 0.01 * k, 2e-6) << at;
+    EXPECT_NEAR(b.imu[k].header.stamp.toSec(), 1.0 + 0.01 * k, 2e-6) << at;  // offset 1 s
     expectVec(b.imu[k].linear_acceleration, kOxAccel, 1e-9, at);
     expectVec(b.imu[k].angular_velocity, kOxGyro, 1e-9, at);
     expectVec(b.mag[k].magnetic_field, {kOxMag.x * 1e-6, kOxMag.y * 1e-6, kOxMag.z * 1e-6}, 1e-14,
               at);
   }
   EXPECT_NE(b.info.find("format=oxiod"), std::string::npos) << b.info;
+  EXPECT_NE(b.info.find("column 'Time' ignored"), std::string::npos) << b.info;
   // One waypoint a second: rows 0, 100, 200, at their IMU time, Vicon x y.
   std::ifstream in(wp);
   std::string line;
@@ -532,7 +533,7 @@ TEST(PdrImportOxiod, SequenceImportedInTheRosConventionWithTheViconTrack) {
     ASSERT_TRUE(std::getline(in, line)) << "row " << i;
     double t = 0, x = 0, y = 0;
     ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf", &t, &x, &y), 3) << line;
-    EXPECT_NEAR(t, kOxT0 + 0.01 * i, 1e-9) << line;
+    EXPECT_NEAR(t, 1.0 + 0.01 * i, 1e-9) << line;
     EXPECT_NEAR(x, oxX(i), 1e-9) << line;
     EXPECT_NEAR(y, oxY(i), 1e-9) << line;
   }
@@ -544,11 +545,11 @@ TEST(PdrImportOxiod, SequenceImportedInTheRosConventionWithTheViconTrack) {
                 " --time-offset 5")
                 .status,
             0);
-  EXPECT_NEAR(readBag(out).imu.front().header.stamp.toSec(), kOxT0 + 5.0, 2e-6);
+  EXPECT_NEAR(readBag(out).imu.front().header.stamp.toSec(), 5.0, 2e-6);
   std::ifstream in2(wp);
   std::getline(in2, line);
   std::getline(in2, line);
-  EXPECT_NEAR(std::stod(line.substr(0, line.find(','))), kOxT0 + 5.0, 1e-9) << line;
+  EXPECT_NEAR(std::stod(line.substr(0, line.find(','))), 5.0, 1e-9) << line;
   std::remove(out.c_str());
   std::remove(wp.c_str());
 }
@@ -562,8 +563,8 @@ TEST(PdrImportOxiod, ErrorsNameFileLineColumn) {
   expectInputError(args, imu + ":5: column rotation_rate_y(radians/s): 'abc' is not a finite");
   f.write("imu2.csv", replaceField(oxiodImu(kSamples), 3, 15, "1,2"));
   expectInputError(args, imu + ":3: expected 16 fields");
-  f.write("imu2.csv", oxiodImu(kSamples, 10.0));  // Time in ms, not s
-  expectInputError(args, imu + ": the median spacing of column Time is 10.0");
+  f.write("imu2.csv", replaceField(oxiodImu(kSamples), 2, 9, "-0.9x"));  // gravity, read apart
+  expectInputError(args, imu + ":2: column gravity_z(G): '-0.9x' is not a finite number");
   f.write("imu2.csv", oxiodImu(kSamples));
   f.write("vi2.csv", replaceField(oxiodVicon(kSamples), 7, 3, "x"));
   expectInputError(args + " --waypoints-out " + wp,

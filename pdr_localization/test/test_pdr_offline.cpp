@@ -726,8 +726,9 @@ TEST(PdrOffline, PhoneAppExportsAreReadAsImportReadsThem) {
   std::filesystem::remove_all(logger);
 }
 
-// An OxIOD sequence's imuN.csv (no header; CoreMotion's gravity and user acceleration in g, of
-// the opposite sign) holding the walk gives the steps of the same walk as a CSV.
+// An OxIOD sequence's imuN.csv (no header; its Time one rounded value; CoreMotion's gravity and
+// user acceleration in g, of the opposite sign) holding the walk gives the steps of the same walk
+// as a CSV (stamped at its rows at 100 Hz, as the importer stamps the OxIOD file).
 TEST(PdrOffline, OxiodSequenceIsReadAsImportReadsIt) {
   pdr_fusion::test::WalkSpec s;
   s.mount = Eigen::Quaterniond::Identity();
@@ -744,13 +745,14 @@ TEST(PdrOffline, OxiodSequenceIsReadAsImportReadsIt) {
       return std::string(b);
     };
     const Eigen::Vector3d user(0.01, -0.02, 0.03);  // [g], any split of the sum will do
+    int row = 0;
     for (const auto& x : samples) {
-      const std::string t = num(10.0 + x.t);
+      const std::string t = num(row++ / 100.0);  // OxIOD's stamps: the row at 100 Hz
       const std::string g = num(x.gyro->x()) + ',' + num(x.gyro->y()) + ',' + num(x.gyro->z());
       c << t << ',' << num(x.accel.x()) << ',' << num(x.accel.y()) << ',' << num(x.accel.z()) << ','
         << g << '\n';
       const Eigen::Vector3d gravity = -x.accel / 9.81 - user;  // CoreMotion's, in g
-      o << t << ",0,0,0," << g << ',' << num(gravity.x()) << ',' << num(gravity.y()) << ','
+      o << "1.4955e+11,0,0,0," << g << ',' << num(gravity.x()) << ',' << num(gravity.y()) << ','
         << num(gravity.z()) << ',' << num(user.x()) << ',' << num(user.y()) << ',' << num(user.z())
         << ",20,0,-40\n";
     }

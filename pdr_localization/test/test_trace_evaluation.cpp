@@ -230,6 +230,30 @@ TEST(TraceEvaluation, LocalizeTraceToolRunsOnACorridor) {
   const std::string err_text((std::istreambuf_iterator<char>(err)),
                              std::istreambuf_iterator<char>());
   EXPECT_NE(err_text.find("w1.csv: fewer than 2 waypoints"), std::string::npos) << err_text;
+  // Without a map (a Vicon track, no floor plan): dead reckoning alone, rotated about the first
+  // waypoint by the oracle's best rotation: -1 rad (the steps' frame is turned by +1 rad).
+  const std::string nomap = exe + " --steps " + dir.file("s.csv") + " --waypoints " +
+                            dir.file("w.csv") + " > " + dir.file("nomap.txt");
+  ASSERT_EQ(std::system(nomap.c_str()), 0);
+  std::ifstream nm(dir.file("nomap.txt"));
+  const std::string nomap_text((std::istreambuf_iterator<char>(nm)),
+                               std::istreambuf_iterator<char>());
+  double rotation_deg = 0.0, median = -1.0;
+  const std::size_t at = nomap_text.find("dead reckoning (oracle rotation ");
+  ASSERT_NE(at, std::string::npos) << nomap_text;
+  ASSERT_EQ(
+      std::sscanf(nomap_text.c_str() + at, "dead reckoning (oracle rotation %lf deg) median %lf",
+                  &rotation_deg, &median),
+      2)
+      << nomap_text;
+  EXPECT_NEAR(rotation_deg, 360.0 - 180.0 / M_PI, 0.5) << nomap_text;
+  EXPECT_LT(median, 0.1) << nomap_text;  // 21 m at 0.25 deg off at most: 0.09 m
+  EXPECT_NE(nomap_text.find("all: 2 waypoints, dead reckoning (oracle heading)"), std::string::npos)
+      << nomap_text;
+  const int out_without_map = std::system((exe + " --steps " + dir.file("s.csv") + " --waypoints " +
+                                           dir.file("w.csv") + " --out x.csv 2> /dev/null")
+                                              .c_str());
+  EXPECT_EQ(WEXITSTATUS(out_without_map), 2);
   EXPECT_NE(std::system((exe + " --map x.yaml 2> /dev/null").c_str()), 0);
   const int status = std::system((exe + " --bogus 2> /dev/null").c_str());
   EXPECT_EQ(WEXITSTATUS(status), 2);

@@ -18,13 +18,16 @@ constexpr const char* kOxiodFormat = "oxiod";
 // that exerted by the earth's gravitational field (9.81 m s-2)").
 constexpr double kCoreMotionG = 9.81;
 
+// The dataset's sample rate [Hz] (IMU and Vicon rows alike).
+constexpr double kOxiodRate = 100.0;
+
 // Reads `imuN.csv`: no header, 16 comma-separated columns (time; attitude roll, pitch, yaw
 // [rad]; rotation rate x y z [rad/s]; gravity x y z [g]; user acceleration x y z [g]; magnetic
-// field x y z [uT]). Samples: t = time [s], accel = -(gravity + user acceleration) * 9.81 (the
-// specific force in the Android/ROS convention: +9.81 m/s^2 on +z for a phone lying flat), gyro
-// = rotation rate, mag = magnetic field (in T, axes as written). The attitude is not read
-// (noted). A median sample spacing outside 5-20 ms (the dataset is recorded at 100 Hz) is an
-// error: the time column would not be in seconds. Errors name the file, the line and the column.
+// field x y z [uT]). Samples: t = row number / 100 Hz from 0 (the files' time column is written
+// with 5 significant digits, 1.4955e+11 on every row, and is not read), accel = -(gravity + user
+// acceleration) * 9.81 (the specific force in the Android/ROS convention: +9.81 m/s^2 on +z for a
+// phone lying flat), gyro = rotation rate, mag = magnetic field (in T, axes as written). The
+// attitude is not read (noted). Errors name the file, the line and the column.
 ReadResult readOxiodImu(const std::string& path);
 
 // `viN.csv` beside `imu_path` (same folder, `imuN.csv` -> `viN.csv`); "" when the name is not

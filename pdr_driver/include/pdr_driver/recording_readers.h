@@ -53,6 +53,11 @@ struct CsvImportOptions {
   // mapped through `columns` as a header's names would be. Comma-separated; every row must have
   // this many fields. Empty: the first non-empty line is the header.
   std::vector<std::string> column_names;
+  // > 0 [Hz]: the file's rows are samples at this rate, the k-th (from 0) at t = k / row_rate,
+  // for a file whose time column cannot order them (a dataset that wrote it rounded to a few
+  // digits); t need not be a column then (one that is, is not read). Not for gyro_file,
+  // mag_file, pressure_file.
+  double row_rate = 0.0;
   // Exports with one file per sensor (most phone apps): the gyro and the magnetometer in files of
   // their own (t and gx gy gz / mx my mz, the same names, mapping and units), put onto the
   // accelerometer's stamps by linear interpolation. Accelerometer samples with no gyro around

@@ -50,7 +50,7 @@ const char* kUsage =
     "    --uncalibrated             the TYPE_*_UNCALIBRATED streams instead\n"
     "    --waypoints-out FILE.csv   write the surveyed waypoints (t,x,y; map frame, metres)\n"
     "  oxiod:          an Oxford Inertial Odometry Dataset sequence's syn/imuN.csv (iPhone\n"
-    "                  CoreMotion, no header); stamps = its Time [s]\n"
+    "                  CoreMotion, no header); stamps = row / 100 Hz + --time-offset\n"
     "    --waypoints-out FILE.csv   write the Vicon track of viN.csv beside it as waypoints\n"
     "                               (t,x,y; Vicon frame, metres; one a second)\n"
     "  witmotion-log:  raw bytes of a WitMotion stream (0x56 frames: imu/pressure)\n"
@@ -60,9 +60,9 @@ const char* kUsage =
     "  common:\n"
     "    --frame-id ID              header frame_id (default imu_link)\n"
     "    --time-offset S            added to every stamp [s] (default 0 for csv,\n"
-    "                               sensor-logger, indoor-location and oxiod: stamps equal t;\n"
-    "                               1 for the others, whose time starts at 0; oxiod's\n"
-    "                               waypoints get it too)\n"
+    "                               sensor-logger and indoor-location: stamps equal t; 1 for\n"
+    "                               the others, whose time starts at 0; oxiod's waypoints get\n"
+    "                               it too)\n"
     "Exit status: 0 done, 1 input error (file:line: reason), 2 bad arguments.\n";
 
 }  // namespace
@@ -132,10 +132,10 @@ int main(int argc, char** argv) {
   if (format != "indoor-location" && format != pdr_driver::kOxiodFormat && !waypoints_out.empty())
     cli.fail("--waypoints-out applies to --format indoor-location and oxiod");
   if (offset < 0.0)
-    offset = format == "csv" || format == "indoor-location" ||
-                     format == pdr_driver::kSensorLoggerFormat || format == pdr_driver::kOxiodFormat
-                 ? 0.0
-                 : 1.0;
+    offset =
+        format == "csv" || format == "indoor-location" || format == pdr_driver::kSensorLoggerFormat
+            ? 0.0
+            : 1.0;
 
   pdr_driver::ReadResult r;
   if (format == "csv") {

@@ -17,7 +17,7 @@
 namespace {
 
 const char* kUsage =
-    "usage: pdr_localize_trace --map MAP.yaml|.bt [--floor-z ZMIN,ZMAX]\n"
+    "usage: pdr_localize_trace [--map MAP.yaml|.bt] [--floor-z ZMIN,ZMAX]\n"
     "         (--steps STEPS.csv --waypoints WAYPOINTS.csv [--out POSES.csv]\n"
     "          | --dataset DIR --steps-dir DIR)\n"
     "         [--particles N] [--seed S] [--inflation R] [--unknown-free]\n"
@@ -29,6 +29,8 @@ const char* kUsage =
     "dead\n"
     "reckoning given the best start heading (oracle). With --dataset, every trace\n"
     "DIR/traces/<id>.waypoints.csv that has STEPS_DIR/<id>.steps.csv is run.\n"
+    "Without --map only dead reckoning is scored (a track with no floor plan, e.g. an OxIOD\n"
+    "sequence's Vicon waypoints from ./pdr import --format oxiod --waypoints-out).\n"
     "  --floor-z ZMIN,ZMAX  an OctoMap's floor: the heights [m] it spans (default 0,2)\n"
     "  --particles N        maximum particle count (default 5000)\n"
     "  --seed S             random seed of the filter (default 1)\n"
@@ -75,18 +77,20 @@ int main(int argc, char** argv) {
       cli.unknown();
     }
   }
-  if (map.empty()) cli.fail("--map is required");
   const bool single = !steps.empty() || !waypoints.empty();
   if (single == !dataset.empty()) cli.fail("give either --steps and --waypoints, or --dataset");
   if (single && (steps.empty() || waypoints.empty()))
     cli.fail("--steps and --waypoints go together");
   if (!single && steps_dir.empty()) cli.fail("--dataset needs --steps-dir");
+  if (map.empty() && !out.empty()) cli.fail("--out needs --map (it writes the filter's track)");
   try {
     WallMapConfig walls;
     walls.inflation_radius = inflation;
     walls.unknown_is_wall = !unknown_free;
-    auto constraint = std::make_shared<WallConstraint>(
-        std::make_shared<WallMap>(io::loadAnyMap(map, z_min, z_max), walls));
+    std::shared_ptr<WallConstraint> constraint;
+    if (!map.empty())
+      constraint = std::make_shared<WallConstraint>(
+          std::make_shared<WallMap>(io::loadAnyMap(map, z_min, z_max), walls));
     ParticleFilterConfig fc;
     fc.max_particles = static_cast<int>(particles);
     fc.min_particles = std::min<int>(fc.min_particles, fc.max_particles);
@@ -118,6 +122,17 @@ int main(int argc, char** argv) {
         std::cout << r.second << ": fewer than 2 waypoints, skipped\n";
         continue;
       }
+      if (!constraint) {  // no floor plan: dead reckoning alone, rotated as the oracle rotates it
+        double rotation = 0.0;
+        const std::vector<double> dr = oracleDeadReckoningErrors(st, wp, &rotation);
+        all_dr.insert(all_dr.end(), dr.begin(), dr.end());
+        std::printf(
+            "%s: %zu steps, dead reckoning (oracle rotation %.1f deg) median %.2f m p90 %.2f m "
+            "max %.2f m over %zu waypoints\n",
+            r.first.c_str(), st.size(), rotation * 180.0 / M_PI, percentile(dr, 0.5),
+            percentile(dr, 0.9), *std::max_element(dr.begin(), dr.end()), dr.size());
+        continue;
+      }
       const TraceEvaluation ev =
           evaluateTrace(st, wp, constraint, fc, StepMotionConfig(), static_cast<uint64_t>(seed));
       all_pf.insert(all_pf.end(), ev.filter_errors.begin(), ev.filter_errors.end());
@@ -137,6 +152,10 @@ int main(int argc, char** argv) {
         f.close();  // flushes: a full disk shows here
         if (!f) throw io::MapError(out + ": write failed");
       }
+    }
+    if (!constraint && !all_dr.empty()) {
+      std::printf("all: %zu waypoints, dead reckoning (oracle heading) median %.2f m p90 %.2f m\n",
+                  all_dr.size(), percentile(all_dr, 0.5), percentile(all_dr, 0.9));
     }
     if (!all_pf.empty()) {
       std::printf(

@@ -196,7 +196,7 @@ ReadResult readCsvTable(const std::string& path, const CsvImportOptions& o,
   for (; k + 2 < own.size(); k += 3) optional += (optional.empty() ? "" : ", ") + triad(k);
   if (k < own.size()) optional += (optional.empty() ? "" : ", ") + own[k];
   for (std::size_t i = 0; i < 4; ++i) {
-    if (!col.count(own[i])) {
+    if (!col.count(own[i]) && !(i == 0 && o.row_rate > 0.0)) {
       r.error = where(path, r.lines) + "header has no column '" + own[i] + "' (needs " + needs +
                 (optional.empty() ? "" : "; optional " + optional) +
                 "; other header names are given as NAME=HEADER)";
@@ -229,8 +229,12 @@ ReadResult readCsvTable(const std::string& path, const CsvImportOptions& o,
   while (rows.next()) {
     ImuSample s;
     s.has_device_time = true;
-    if (!readTime(rows, kt, r.samples.empty() ? nullptr : &r.samples.back().t, s.t, repeats))
+    if (o.row_rate > 0.0) {  // no usable time column: the row's number at the nominal rate
+      s.t = static_cast<double>(r.samples.size()) / o.row_rate;
+    } else if (!readTime(rows, kt, r.samples.empty() ? nullptr : &r.samples.back().t, s.t,
+                         repeats)) {
       return r;
+    }
     if (has_accel) {
       if (!rows.getVector("ax", "ay", "az", s.accel)) return r;
       s.accel *= ka;

@@ -1,7 +1,6 @@
 // OxIOD sequences (readOxiodImu, readOxiodVicon): the dataset's headerless CSVs read by position
 // with readImuCsv / DataRows; CoreMotion's gravity and user acceleration [g, inertial force]
 // turned into the specific force [m/s^2].
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -49,12 +48,11 @@ const std::vector<std::string>& viconColumns() {
 ReadResult readWithAccel(const std::string& path, const char* x, const char* y, const char* z) {
   CsvImportOptions o;
   o.column_names = imuColumns();
-  o.time = CsvImportOptions::TimeUnit::kSeconds;
+  o.row_rate = kOxiodRate;  // Time is written to 5 digits, one value for a whole file
   o.accel = CsvImportOptions::AccelUnit::kMps2;  // [g] kept as read, scaled below
   o.gyro = CsvImportOptions::GyroUnit::kRadPerSec;
   o.mag = CsvImportOptions::MagUnit::kMicroTesla;
-  o.columns = {{"t", "Time"},
-               {"ax", x},
+  o.columns = {{"ax", x},
                {"ay", y},
                {"az", z},
                {"gx", "rotation_rate_x(radians/s)"},
@@ -64,14 +62,6 @@ ReadResult readWithAccel(const std::string& path, const char* x, const char* y, 
                {"my", "magnetic_field_y(microteslas)"},
                {"mz", "magnetic_field_z(microteslas)"}};
   return readImuCsv(path, o);
-}
-
-double medianSpacing(const std::vector<ImuSample>& s) {
-  std::vector<double> dt;
-  for (std::size_t i = 1; i < s.size(); ++i) dt.push_back(s[i].t - s[i - 1].t);
-  if (dt.empty()) return 0.0;
-  std::nth_element(dt.begin(), dt.begin() + dt.size() / 2, dt.end());
-  return dt[dt.size() / 2];
 }
 
 }  // namespace
@@ -90,26 +80,14 @@ ReadResult readOxiodImu(const std::string& path) {
     r.error = path + ": read twice with different row counts";
     return r;
   }
-  if (r.samples.size() < 2) {
-    r.ok = false;
-    r.error = path + ": " + std::to_string(r.samples.size()) + " sample(s), at least 2 needed";
-    return r;
-  }
-  const double dt = medianSpacing(r.samples);
-  if (dt < 0.005 || dt > 0.02) {
-    r.ok = false;
-    r.error = path + ": the median spacing of column Time is " + std::to_string(dt) +
-              " (read as seconds); OxIOD is recorded at 100 Hz (0.01 s): is this an imuN.csv of "
-              "the dataset? (its time column would not be in seconds)";
-    return r;
-  }
   for (std::size_t i = 0; i < r.samples.size(); ++i)
     r.samples[i].accel = -(r.samples[i].accel + g.samples[i].accel) * kCoreMotionG;
-  r.rate = 100.0;
+  r.rate = kOxiodRate;
   r.notes.push_back(path + ": OxIOD imu file (no header, 16 columns by position): accel = -(" +
                     "gravity + user_acc) * 9.81 m/s^2 (CoreMotion's inertial force in g turned to "
                     "the specific force, Android/ROS convention); rotation_rate [rad/s]; "
-                    "magnetic_field [uT] axes as written; attitude not read; stamps = Time [s]");
+                    "magnetic_field [uT] axes as written; attitude not read; stamps = row / 100 "
+                    "Hz (the Time column, 5 significant digits, cannot order the rows)");
   return r;
 }
 
