@@ -524,6 +524,7 @@ TEST(PdrImportOxiod, SequenceImportedInTheRosConventionWithTheViconTrack) {
   }
   EXPECT_NE(b.info.find("format=oxiod"), std::string::npos) << b.info;
   EXPECT_NE(b.info.find("column 'Time' ignored"), std::string::npos) << b.info;
+  EXPECT_EQ(b.info.find("column 'gravity_"), std::string::npos) << b.info;  // read, not ignored
   // One waypoint a second: rows 0, 100, 200, at their IMU time, Vicon x y.
   std::ifstream in(wp);
   std::string line;

@@ -1,6 +1,7 @@
 // OxIOD sequences (readOxiodImu, readOxiodVicon): the dataset's headerless CSVs read by position
 // with readImuCsv / DataRows; CoreMotion's gravity and user acceleration [g, inertial force]
 // turned into the specific force [m/s^2].
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -82,6 +83,11 @@ ReadResult readOxiodImu(const std::string& path) {
   }
   for (std::size_t i = 0; i < r.samples.size(); ++i)
     r.samples[i].accel = -(r.samples[i].accel + g.samples[i].accel) * kCoreMotionG;
+  // The first pass left the gravity columns out as unread; the second read them.
+  r.notes.erase(
+      std::remove_if(r.notes.begin(), r.notes.end(),
+                     [](const std::string& n) { return n.rfind("column 'gravity_", 0) == 0; }),
+      r.notes.end());
   r.rate = kOxiodRate;
   r.notes.push_back(path + ": OxIOD imu file (no header, 16 columns by position): accel = -(" +
                     "gravity + user_acc) * 9.81 m/s^2 (CoreMotion's inertial force in g turned to "
