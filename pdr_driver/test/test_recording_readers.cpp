@@ -64,6 +64,35 @@ TEST(ReadImuCsv, UnitsConvertedByHand) {
   EXPECT_NEAR(s.mag.z(), -100e-6, 1e-18);
 }
 
+// A file without a header (a dataset's CSV): columns by position under given names, and the
+// rows stamped at a nominal rate where the time column cannot order them.
+TEST(ReadImuCsv, HeaderlessColumnsByPositionAndRowRate) {
+  TempFile f("7,1,2,3\n7,4,5,6\n\n7,7,8,9\n");
+  CsvImportOptions o;
+  o.column_names = {"clock", "u", "v", "w"};
+  o.columns = {{"t", "clock"}, {"ax", "v"}, {"ay", "w"}, {"az", "u"}};
+  ReadResult r = readImuCsv(f.path(), o);  // the clock does not increase: an error on line 2
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.error.find(f.path() + ":2: t = 7 does not increase"), std::string::npos) << r.error;
+  o.columns.erase("t");
+  o.row_rate = 50.0;
+  r = readImuCsv(f.path(), o);
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(r.samples.size(), 3u);  // the first line is a row, not a header
+  EXPECT_DOUBLE_EQ(r.samples[2].t, 2.0 / 50.0);
+  EXPECT_DOUBLE_EQ(r.samples[0].accel.x(), 2.0);
+  EXPECT_DOUBLE_EQ(r.samples[0].accel.y(), 3.0);
+  EXPECT_DOUBLE_EQ(r.samples[0].accel.z(), 1.0);
+  EXPECT_DOUBLE_EQ(r.samples[2].accel.z(), 7.0);
+  EXPECT_NE(std::find(r.notes.begin(), r.notes.end(), "column 'clock' ignored"), r.notes.end());
+  TempFile short_row("7,1,2,3\n7,4,5\n");
+  r = readImuCsv(short_row.path(), o);
+  EXPECT_NE(r.error.find(short_row.path() + ":2: expected 4 fields"), std::string::npos) << r.error;
+  o.columns["ax"] = "s";  // not one of the given names
+  r = readImuCsv(f.path(), o);
+  EXPECT_NE(r.error.find("header has no column 's' (given for ax)"), std::string::npos) << r.error;
+}
+
 TEST(ReadImuCsv, AccelerometerOnlyAnyColumnOrderAndNotes) {
   TempFile f("az, t, ax, ay, pressure\n9.8,1.0,0.1,0.2,1013\n\n9.7,1.01,0.1,0.2,1013\n");
   const ReadResult r = readImuCsv(f.path());
