@@ -574,6 +574,10 @@ TEST(PdrImportOxiod, ErrorsNameFileLineColumn) {
   expectInputError(args + " --waypoints-out " + wp, vi + ": 299 rows, " + imu + " has 300 samples");
   f.write("vi2.csv", oxiodVicon(kSamples + 1));
   expectInputError(args + " --waypoints-out " + wp, vi + ":301: more rows than");
+  fs::create_directory(f.file("raw"));
+  f.write("raw/imu1.csv", oxiodImu(kSamples));
+  expectInputError("--format oxiod " + f.file("raw/imu1.csv") + " " + out,
+                   f.file("raw/imu1.csv") + ": a raw/ file: only the syn/ files' layout is known");
   f.write("walk.csv", oxiodImu(kSamples));
   expectInputError("--format oxiod " + f.file("walk.csv") + " " + out + " --waypoints-out " + wp,
                    "not named imuN.csv");

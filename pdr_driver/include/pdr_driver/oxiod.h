@@ -27,7 +27,8 @@ constexpr double kOxiodRate = 100.0;
 // with 5 significant digits, 1.4955e+11 on every row, and is not read), accel = -(gravity + user
 // acceleration) * 9.81 (the specific force in the Android/ROS convention: +9.81 m/s^2 on +z for a
 // phone lying flat), gyro = rotation rate, mag = magnetic field (in T, axes as written). The
-// attitude is not read (noted). Errors name the file, the line and the column.
+// attitude is not read (noted). Errors name the file, the line and the column. A file in a
+// folder named raw/ is refused (that layout was not verified).
 ReadResult readOxiodImu(const std::string& path);
 
 // `viN.csv` beside `imu_path` (same folder, `imuN.csv` -> `viN.csv`); "" when the name is not

@@ -68,6 +68,13 @@ ReadResult readWithAccel(const std::string& path, const char* x, const char* y, 
 }  // namespace
 
 ReadResult readOxiodImu(const std::string& path) {
+  if (fs::path(path).parent_path().filename() == "raw") {
+    ReadResult refused;
+    refused.error = path +
+                    ": a raw/ file: only the syn/ files' layout is known (pdr_driver README, "
+                    "\"OxIOD\"); pass the syn/ file of the same name";
+    return refused;
+  }
   ReadResult r = readWithAccel(path, "user_acc_x(G)", "user_acc_y(G)", "user_acc_z(G)");
   if (!r.ok) return r;
   const ReadResult g = readWithAccel(path, "gravity_x(G)", "gravity_y(G)", "gravity_z(G)");
