@@ -62,6 +62,14 @@ std::vector<std::vector<double>> table(const std::string& path) {
   return rows;
 }
 
+// v in scientific notation with `digits` decimals ("9.810000000E+00"): one text for the files
+// that must read back as the same numbers.
+std::string scientific(double v, int digits) {
+  char b[48];
+  std::snprintf(b, sizeof b, "%.*E", digits, v);
+  return b;
+}
+
 void writeCsv(const std::vector<pdr_fusion::ImuSample>& samples, const std::string& csv) {
   std::ofstream out(csv);
   out.precision(12);
@@ -675,11 +683,7 @@ TEST(PdrOffline, PhoneAppExportsAreReadAsImportReadsThem) {
     pg << "\"Time (s)\",\"Gyroscope x (rad/s)\",\"Gyroscope y (rad/s)\",\"Gyroscope z (rad/s)\"\n";
     la << "time,seconds_elapsed,z,y,x\n";
     lg << "time,seconds_elapsed,z,y,x\n";
-    auto num = [](double v) {
-      char b[40];
-      std::snprintf(b, sizeof b, "%.9E", v);
-      return std::string(b);
-    };
+    auto num = [](double v) { return scientific(v, 9); };  // as phyphox writes numbers
     for (const auto& x : samples) {
       const std::string t = num(x.t);
       const std::string a = num(x.accel.x()) + ',' + num(x.accel.y()) + ',' + num(x.accel.z());
@@ -739,11 +743,7 @@ TEST(PdrOffline, OxiodSequenceIsReadAsImportReadsIt) {
   {
     std::ofstream c(csv), o(imu);
     c << "t,ax,ay,az,gx,gy,gz\n";
-    auto num = [](double v) {
-      char b[40];
-      std::snprintf(b, sizeof b, "%.12E", v);
-      return std::string(b);
-    };
+    auto num = [](double v) { return scientific(v, 12); };
     const Eigen::Vector3d user(0.01, -0.02, 0.03);  // [g], any split of the sum will do
     int row = 0;
     for (const auto& x : samples) {
