@@ -158,6 +158,10 @@
     <param name="smooth" value="$(arg smooth)"/>
     <param name="smooth_period" value="$(arg smooth_period)"/>
     <param name="map_switch" value="$(arg map_switch)"/>
+    <!-- barometer:=true: the steps on stairs (climbing or falling faster than 0.1 m/s) get a
+         wider length sigma, as in pdr_offline with its barometer option (climb_detector.h). -->
+    <param name="barometer" value="$(arg barometer)"/>
+    <param name="air_temperature" value="$(arg air_temperature)"/>
     <group if="$(arg magnetic_heading)">
       <param name="heading_offset_prior" value="true"/>
       <param name="heading_offset_mean" value="$(arg map_magnetic_offset)"/>

@@ -32,6 +32,7 @@ add_library(pdr_localization_core
   src/core/trace_evaluation.cpp
   src/core/smoothed_track.cpp
   src/core/building_constants.cpp
+  src/core/climb_detector.cpp
   src/core/floor_tracker.cpp
   src/core/map_switch.cpp)
 # pdr_fusion: its sinCos (sin_cos.h, header only) for every particle's move.
@@ -139,7 +140,7 @@ endforeach()
 if(CATKIN_ENABLE_TESTING)
   foreach(t map_loading grid_traversal wall_map particle_filter dead_reckoning octomap_io
       real_floor_plan trace_evaluation normal_sampler smoothed_track building_constants
-      building_yaml floor_tracker trajectory_plot map_switch)
+      building_yaml floor_tracker climb_detector trajectory_plot map_switch)
     catkin_add_gtest(test_${t} test/test_${t}.cpp)
     target_link_libraries(test_${t} pdr_localization_io pdr_localization_core PNG::PNG gtest_main)
     target_compile_definitions(test_${t} PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}"

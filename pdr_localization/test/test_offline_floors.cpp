@@ -184,6 +184,15 @@ StairSteps stairSteps(const std::string& truth_csv, const std::string& steps_csv
   return r;
 }
 
+// pdr_offline's summary: "N steps climbing".
+int climbingSteps(const std::string& err) {
+  const std::size_t at = err.find(" steps climbing");
+  if (at == std::string::npos) return -1;
+  std::size_t begin = at;
+  while (begin > 0 && std::isdigit(static_cast<unsigned char>(err[begin - 1]))) --begin;
+  return begin < at ? std::stoi(err.substr(begin, at - begin)) : -1;
+}
+
 // Tolerance of the switch time: 0.5 s. The pressure noise (1 Pa = 8.5 cm a sample) low-passed
 // at 2 s leaves ~1.5 cm on the altitude, which at the 3 m crossing (the smoothed altitude rises
 // at ~0.2 m/s there) moves it by < 0.1 s; quantisation, drift (10 Pa/h) and the pressure's
@@ -206,6 +215,10 @@ TEST(OfflineFloors, BarometerSwitchesToTheUpperFloorWhenTheTruthSays) {
     ASSERT_EQ(keep.status, 0) << keep.err;
     const OfflineRun without = offline(bag, dir + "/without", "--seed 1");
     ASSERT_EQ(without.status, 0) << without.err;
+    // The steps on the stairs taken at the level-walking model's word (climb_detector.h off).
+    const OfflineRun narrow =
+        offline(bag, dir + "/narrow", "--barometer --climb-length-sigma 0 --seed 1");
+    ASSERT_EQ(narrow.status, 0) << narrow.err;
     auto error = [&](const OfflineRun& r) {
       return std::hypot(r.end_x - truth.end_x, r.end_y - truth.end_y);
     };
@@ -222,7 +235,19 @@ TEST(OfflineFloors, BarometerSwitchesToTheUpperFloorWhenTheTruthSays) {
         "%.3f m against the mean tread %.3f m (%+.0f %%)\n",
         seed, stairs.estimated_steps, stairs.true_steps, stairs.estimated, stairs.tread,
         100.0 * (stairs.estimated / stairs.tread - 1.0));
+    const int climbing = climbingSteps(with.err), climbing_off = climbingSteps(narrow.err);
+    std::printf(
+        "[ FIGURE ] two_floors seed %d stairs: %d steps climbing by the barometer (length sigma "
+        "widened), %d true steps climb; final error %.2f m, %.2f m with --climb-length-sigma 0 "
+        "(keep: %.2f m)\n",
+        seed, climbing, stairs.true_steps, error(with), error(narrow), error(keep));
     EXPECT_LE(std::abs(stairs.estimated_steps - stairs.true_steps), 2) << "seed " << seed;
+    // The 2 s slope lags the climb by about a second: a step or two at either end of each flight
+    // falls on the other side; no level step counts (the level's slopes stay under 0.05 m/s).
+    EXPECT_LE(std::abs(climbing - stairs.true_steps), 4) << "seed " << seed;
+    EXPECT_EQ(climbing_off, 0);
+    // The stairwell's walls, not the model's overlong stairs steps, place the walker upstairs.
+    EXPECT_LT(error(with), error(narrow)) << "seed " << seed;
     EXPECT_NEAR(with.switch_t, expected, 0.5) << "seed " << seed;
     EXPECT_NEAR(keep.switch_t, with.switch_t, 1e-6) << "the tracker does not depend on the filter";
     EXPECT_EQ(with.last_floor, 1);
@@ -386,6 +411,17 @@ TEST(OfflineFloors, BadCombinationsAreRefusedNamingTheOptionOrTopic) {
           &err),
       2);
   EXPECT_NE(err.find("--barometer needs an OctoMap --map"), std::string::npos) << err;
+  // The stairs' widening reads the climb from the pressure.
+  EXPECT_EQ(run(std::string(PDR_OFFLINE_EXE) + " --input " + bag + " --out " + dir + "/o --map " +
+                    kMap + " --floor-bounds 0,4,8 --climb-length-sigma 0.5",
+                &err),
+            2);
+  EXPECT_NE(err.find("--climb-length-sigma needs --barometer"), std::string::npos) << err;
+  EXPECT_EQ(run(std::string(PDR_OFFLINE_EXE) + " --input " + bag + " --out " + dir + "/o --map " +
+                    kMap + " --floor-bounds 0,4,8 --barometer --climb-length-sigma 11",
+                &err),
+            2);
+  EXPECT_NE(err.find("--climb-length-sigma"), std::string::npos) << err;
   // A bag without the pressure (the loop scenario has no barometer).
   const std::string flat = dir + "/flat.bag";
   ASSERT_EQ(run(std::string(PDR_SIMULATE_EXE) + " --scenario straight_60cm --out " + flat), 0);

@@ -359,7 +359,7 @@ int runToExit(const std::string& command, std::string* out) {
 }
 
 // The node started by itself (its own name, so its private parameters are its own) with a bad
-// ~smooth parameter: it exits 1 naming the parameter, its value and the range.
+// ~smooth or stairs parameter: it exits 1 naming the parameter, its value and the range.
 TEST(ParticleFilterNode, BadSmoothParametersStopTheNodeNamingThem) {
   struct Case {
     std::string args, expect;
@@ -371,6 +371,15 @@ TEST(ParticleFilterNode, BadSmoothParametersStopTheNodeNamingThem) {
       {"__name:=bad_pf3 _smooth:=true _smooth_idle:=4000",
        "parameter /bad_pf3/smooth_idle = 4000 is outside [0, 3600]"},
       {"__name:=bad_pf4 _smooth_idle:=soon", "parameter /bad_pf4/smooth_idle has the wrong type"},
+      // The steps on stairs (~barometer, climb_detector.h).
+      {"__name:=bad_pf5 _barometer:=true _climb_window:=0",
+       "parameter /bad_pf5/climb_window = 0 is outside (0, 60]"},
+      {"__name:=bad_pf6 _climb_rate_threshold:=-0.1",
+       "parameter /bad_pf6/climb_rate_threshold = -0.1 is outside (0, 10)"},
+      {"__name:=bad_pf7 _climb_length_sigma:=20",
+       "parameter /bad_pf7/climb_length_sigma = 20 is outside [0, 10]"},
+      {"__name:=bad_pf8 _air_temperature:=60",
+       "parameter /bad_pf8/air_temperature = 60 is outside (-50, 60)"},
   };
   for (const Case& c : cases) {
     std::string out;

@@ -49,6 +49,9 @@ const std::vector<FloorTrackerRange>& floorTrackerRanges();
 // Scale height [m] of dry air at the temperature [degC]: dz = H dp / p.
 double scaleHeight(double air_temperature);
 
+// A pressure [Pa] a barometer can read in a building (finite, 300..1100 hPa).
+bool isBarometerPressure(double pressure);
+
 // What one sample did.
 enum class PressureUpdate {
   kAccepted,       // filtered

@@ -62,6 +62,10 @@ std::string FloorTrackerConfig::validate() const {
   return e.str();
 }
 
+bool isBarometerPressure(double pressure) {
+  return std::isfinite(pressure) && pressure >= kMinPressure && pressure <= kMaxPressure;
+}
+
 double scaleHeight(double air_temperature) {
   return kDryAirGasConstant * (air_temperature + kZeroCelsius) / kStandardGravity;
 }
@@ -96,8 +100,7 @@ int FloorTracker::nearestFloor(double z) const {
 }
 
 PressureUpdate FloorTracker::update(double t, double pressure) {
-  if (!std::isfinite(t) || !std::isfinite(pressure) || pressure < kMinPressure ||
-      pressure > kMaxPressure) {
+  if (!std::isfinite(t) || !isBarometerPressure(pressure)) {
     ++counters_.rejected;
     return PressureUpdate::kRejected;
   }

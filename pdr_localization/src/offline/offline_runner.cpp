@@ -47,6 +47,7 @@ OfflineRunner::OfflineRunner(const OfflineConfig& config, std::shared_ptr<const 
       throw std::invalid_argument("floors from a barometer need a map of every floor");
     }
     floor_tracker_ = std::make_unique<FloorTracker>(*config.floor_tracker);
+    climb_ = std::make_unique<ClimbDetector>(config.climb);
     pose_.floor = floor_tracker_->floor();
   }
   if (!map) return;
@@ -114,6 +115,7 @@ void OfflineRunner::addPressure(double t, double pressure) {
   if (!floor_tracker_) throw std::logic_error("OfflineRunner::addPressure: no floor tracker");
   ++counters_.pressures;
   floor_tracker_->update(t, pressure);  // bad samples are counted by the tracker, as live
+  climb_->addPressure(t, pressure);
   const int floor = floor_tracker_->floor();
   if (floor == pose_.floor) return;
   // floor_tracker publishes the new floor; particle_filter's floor callback loads its slice and
@@ -183,7 +185,7 @@ void OfflineRunner::onStepEvent(const pdr_fusion::StepEvent& e) {
   odom_.update(in.length, in.length_variance, in.heading, in.heading_variance);
   pose_.t = st.t;
   if (filter_) {
-    filter_->update(in);
+    filter_->update(climb_ ? climb_->apply(in) : in);
     stamps_.add(st.t, pose_.floor);
     takeEstimate();
   } else {

@@ -109,8 +109,17 @@ ParticleFilterNodeConfig ParticleFilterNodeConfig::fromParams(const ros::NodeHan
   f.keep_lineage = c.smooth;
   c.smooth_period = paramInRange(p, "smooth_period", c.smooth_period, 0.0, 86400.0);
   c.smooth_idle = paramInRange(p, "smooth_idle", c.smooth_idle, 0.0, 3600.0);
+  c.barometer = param<bool>(p, "barometer", c.barometer);
+  auto& cl = c.climb;
+  using pdr_driver::Interval;
+  cl.window = paramInRange(p, "climb_window", cl.window, 0.0, 60.0, Interval::LowOpen);
+  cl.rate_threshold =
+      paramInRange(p, "climb_rate_threshold", cl.rate_threshold, 0.0, 10.0, Interval::Open);
+  cl.length_sigma_ratio = paramInRange(p, "climb_length_sigma", cl.length_sigma_ratio, 0.0, 10.0);
+  cl.air_temperature =
+      paramInRange(p, "air_temperature", cl.air_temperature, -50.0, 60.0, Interval::Open);
   // The cores' own checks (cross-field rules) as a last word.
-  for (const std::string& e : {f.validate(), m.validate(), w.validate()}) {
+  for (const std::string& e : {f.validate(), m.validate(), w.validate(), cl.validate()}) {
     if (!e.empty()) throw ParamError("parameter ~" + e);
   }
   return c;
@@ -144,6 +153,11 @@ ParticleFilterRos::ParticleFilterRos(ros::NodeHandle nh, ros::NodeHandle pnh)
     map_sub_ = nh_.subscribe("map", 1, &ParticleFilterRos::mapCallback, this);
   }
   step_sub_ = nh_.subscribe("pdr/steps", 100, &ParticleFilterRos::stepCallback, this);
+  if (config_.barometer) {
+    climb_ = std::make_unique<ClimbDetector>(config_.climb);
+    // floor_tracker's queue: a burst of a second of pressures at 200 Hz.
+    pressure_sub_ = nh_.subscribe("imu/pressure", 200, &ParticleFilterRos::pressureCallback, this);
+  }
   initialpose_sub_ = nh_.subscribe("initialpose", 2, &ParticleFilterRos::initialPoseCallback, this);
   global_srv_ =
       nh_.advertiseService("global_localization", &ParticleFilterRos::globalLocalization, this);
@@ -235,6 +249,10 @@ void ParticleFilterRos::floorCallback(const std_msgs::Int32& msg) {
   }
 }
 
+void ParticleFilterRos::pressureCallback(const sensor_msgs::FluidPressure& msg) {
+  climb_->addPressure(msg.header.stamp.toSec(), msg.fluid_pressure);
+}
+
 void ParticleFilterRos::stepCallback(const pdr_msgs::Step& msg) {
   const std::string invalid = invalidStepInput(ros_conv::stepFromMsg(msg));
   if (!invalid.empty()) {
@@ -278,7 +296,7 @@ void ParticleFilterRos::stepCallback(const pdr_msgs::Step& msg) {
     return;
   }
   const long deaths = filter_->stats().deaths;
-  filter_->update(step);
+  filter_->update(climb_ ? climb_->apply(step) : step);
   if (filter_->stats().deaths != deaths) {
     ROS_WARN(
         "particle_filter: every particle died at step %ld (revivals %ld, global injections %ld)",
@@ -464,6 +482,13 @@ void ParticleFilterRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& st
   }
   if (smoothed_) smoothed_->diagnose(stat);
   if (!config_.map_file.empty()) stat.add("floor", config_.floor);  // following `floor`
+  if (climb_) {
+    const ClimbCounters& c = climb_->counters();
+    stat.add("pressures", c.pressures);
+    stat.add("pressures rejected", c.rejected);
+    stat.add("steps climbing (length sigma widened)", c.climbing_steps);
+    stat.add("steps without pressures to tell", c.steps_no_rate);
+  }
   stat.add("steps ignored", steps_ignored_);
   stat.add("steps refused (not finite, negative length)", steps_refused_);
   stat.add("initialpose rejected", initialpose_rejected_);

@@ -72,6 +72,10 @@ const char* kUsage =
     "  --map-switch redraw|keep   what a new floor does to the filter (particle_filter\n"
     "                         ~map_switch; default redraw: a Gaussian around the estimate;\n"
     "                         keep: the same particles, scales included, on the new walls)\n"
+    "  --climb-length-sigma R   (--barometer) a step taken while the altitude climbs or falls\n"
+    "                         faster than 0.1 m/s (stairs) gets R times its length added to\n"
+    "                         its length's sigma (particle_filter ~climb_length_sigma; default\n"
+    "                         1: the level-walking length model says little on stairs; 0: off)\n"
     "  --flatten-alpha        composite the map image's transparent pixels over white first\n"
     "                         (map_server reads them by their colour, often black: walls)\n"
     "  --initial-pose X,Y[,YAW]   start [m, m, rad] in the map frame; without YAW the start\n"
@@ -237,6 +241,8 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
       o.pressure_topic = cli.value();
     } else if (cli.is("--barometer")) {
       o.barometer = true;
+    } else if (cli.is("--climb-length-sigma")) {
+      o.climb_length_sigma = cli.number(0.0, 10.0);
     } else if (cli.is("--map-switch")) {
       o.map_switch = cli.value();
       MapSwitchMode mode;
@@ -367,6 +373,8 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
         "no filter (poses.csv is dead reckoning)");
   if (!o.use_mag && (o.mag_initial_yaw || o.mag_gain >= 0.0))
     cli.fail("--mag-initial-yaw and --mag-gain need --magnetometer");
+  if (o.climb_length_sigma >= 0.0 && !o.barometer)
+    cli.fail("--climb-length-sigma needs --barometer (the climb is read from the pressure)");
   if (o.barometer) {
     const std::string ext = std::filesystem::path(o.map_path).extension().string();
     if (ext != ".bt" && ext != ".ot")
@@ -467,6 +475,7 @@ offline::OfflineConfig configure(const Options& o, pdr_driver::CommandLine& cli,
         ft.start_floor = static_cast<int>(o.floor);
         config.floor_tracker = ft;
         parseMapSwitchMode(o.map_switch, &config.map_switch);
+        if (o.climb_length_sigma >= 0.0) config.climb.length_sigma_ratio = o.climb_length_sigma;
         const std::string path = o.map_path;
         const std::vector<double> bounds = o.floor_bounds;
         config.floor_map = [path, bounds, map_options](int floor) {

@@ -32,6 +32,7 @@ struct Options {
   bool smooth = false;
   bool barometer = false;             // floors from the pressure (launch's barometer:=true)
   std::string map_switch = "redraw";  // particle_filter ~map_switch
+  double climb_length_sigma = -1.0;   // particle_filter ~climb_length_sigma; < 0: its default
   double mag_gain = -1.0;
   std::vector<double> heading_prior;
   std::vector<double> mag_observation;  // north yaw, sigma

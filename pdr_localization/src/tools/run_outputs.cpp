@@ -90,6 +90,19 @@ void printSummary(const offline::OfflineRunner& runner, std::size_t n, const std
                    runner.steps().size());
     }
   }
+  if (const FloorTracker* ft = runner.floorTracker()) {
+    const FloorTrackerCounters& f = ft->counters();
+    const ClimbCounters& cl = runner.climbDetector()->counters();
+    std::fprintf(
+        stderr,
+        "pdr_offline: --barometer: %llu pressures (%llu rejected, %llu times stamped "
+        "back), %llu floor changes; %llu steps climbing (their length's sigma widened), "
+        "%llu without pressures enough to tell\n",
+        static_cast<unsigned long long>(f.samples), static_cast<unsigned long long>(f.rejected),
+        static_cast<unsigned long long>(f.time_resets), static_cast<unsigned long long>(f.changes),
+        static_cast<unsigned long long>(cl.climbing_steps),
+        static_cast<unsigned long long>(cl.steps_no_rate));
+  }
   const std::string axis_warning = runner.attitudeStage().forwardAxisWarning();
   if (!axis_warning.empty()) {
     std::fprintf(stderr,

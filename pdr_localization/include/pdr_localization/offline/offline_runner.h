@@ -24,6 +24,7 @@
 
 #include "pdr_fusion/fusion_pipeline.h"
 #include "pdr_fuzzy/step_length_estimator.h"
+#include "pdr_localization/climb_detector.h"
 #include "pdr_localization/dead_reckoning.h"
 #include "pdr_localization/floor_tracker.h"
 #include "pdr_localization/map_switch.h"
@@ -60,6 +61,10 @@ struct OfflineConfig {
   // FloorTracker with this configuration (start_floor: the map's floor); a new floor's map comes
   // from floor_map and replaces the filter's by switchMap(map_switch). No value: one floor.
   std::optional<FloorTrackerConfig> floor_tracker;
+  // With floor_tracker: the steps on stairs (climb_detector.h), as the particle_filter node with
+  // ~barometer: the pressures also go through a ClimbDetector, and the filter takes each step as
+  // ClimbDetector::apply gives it.
+  ClimbConfig climb;
   std::function<std::shared_ptr<const OccupancyGrid>(int floor)> floor_map;
   MapSwitchMode map_switch = MapSwitchMode::kRedraw;  // particle_filter ~map_switch
 };
@@ -125,6 +130,7 @@ class OfflineRunner {
   std::function<void(double, int, const OccupancyGrid&)> on_floor;
   int floor() const { return pose_.floor; }
   const FloorTracker* floorTracker() const { return floor_tracker_.get(); }
+  const ClimbDetector* climbDetector() const { return climb_.get(); }  // with floor_tracker
   // End of the input: the steps the step stage still holds (the first steps of a walking bout
   // that began just before the end) go through as well. A live node has no end of input.
   void finish();
@@ -167,6 +173,7 @@ class OfflineRunner {
   std::unique_ptr<pdr_fuzzy::StepLengthEstimator> length_;
   std::unique_ptr<ParticleFilter> filter_;
   std::unique_ptr<FloorTracker> floor_tracker_;
+  std::unique_ptr<ClimbDetector> climb_;  // with floor_tracker_
   DeadReckoning odom_;
   OfflinePose pose_;
   std::vector<OfflineStep> steps_;

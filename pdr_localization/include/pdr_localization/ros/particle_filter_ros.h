@@ -7,6 +7,7 @@
 #include <nav_msgs/Path.h>
 #include <pdr_msgs/Step.h>
 #include <ros/ros.h>
+#include <sensor_msgs/FluidPressure.h>
 #include <std_msgs/Int32.h>
 #include <std_srvs/Empty.h>
 #include <tf2_ros/transform_broadcaster.h>
@@ -16,6 +17,7 @@
 #include <string>
 
 #include "pdr_driver/ros/diagnostics_updater.h"
+#include "pdr_localization/climb_detector.h"
 #include "pdr_localization/dead_reckoning.h"
 #include "pdr_localization/map_switch.h"
 #include "pdr_localization/particle_filter.h"
@@ -48,6 +50,10 @@ struct ParticleFilterNodeConfig {
   bool smooth = false;
   double smooth_period = 5.0;  // [s] of step time, [0, 86400]
   double smooth_idle = 1.0;    // [s] wall time, [0, 3600]
+  // ~barometer: imu/pressure read for the steps on stairs (climb_detector.h; ~climb_window,
+  // ~climb_rate_threshold, ~climb_length_sigma, ~air_temperature), as pdr_offline --barometer.
+  bool barometer = false;
+  ClimbConfig climb;
   static ParticleFilterNodeConfig fromParams(
       const ros::NodeHandle& pnh);  // throws pdr_driver::ParamError
 };
@@ -61,6 +67,7 @@ class ParticleFilterRos {
   void mapCallback(const nav_msgs::OccupancyGrid::ConstPtr& msg);
   void floorCallback(const std_msgs::Int32& msg);
   void stepCallback(const pdr_msgs::Step& msg);
+  void pressureCallback(const sensor_msgs::FluidPressure& msg);
   void initialPoseCallback(const geometry_msgs::PoseWithCovarianceStamped& msg);
   bool globalLocalization(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
   // A fresh filter over walls_ with the configured seed (not initialised).
@@ -88,7 +95,7 @@ class ParticleFilterRos {
 
   ros::NodeHandle nh_, pnh_;
   ParticleFilterNodeConfig config_;
-  ros::Subscriber step_sub_, map_sub_, initialpose_sub_, floor_sub_;
+  ros::Subscriber step_sub_, map_sub_, initialpose_sub_, floor_sub_, pressure_sub_;
   ros::Publisher pose_pub_, cloud_pub_, path_pub_;
   ros::ServiceServer global_srv_;
   ros::Timer tf_timer_, diag_timer_;
@@ -98,6 +105,7 @@ class ParticleFilterRos {
   std::unique_ptr<ParticleFilter> filter_;
   std::unique_ptr<SmoothedPathRos> smoothed_;  // with ~smooth
   DeadReckoning odom_;  // base_link in odom, as the dead_reckoning node integrates it
+  std::unique_ptr<ClimbDetector> climb_;  // with ~barometer
   nav_msgs::Path path_;
   bool have_transform_ = false;
   double map_odom_x_ = 0.0, map_odom_y_ = 0.0, map_odom_yaw_ = 0.0;
