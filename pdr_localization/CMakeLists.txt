@@ -30,6 +30,7 @@ add_library(pdr_localization_core
   src/core/particle_filter.cpp
   src/core/dead_reckoning.cpp
   src/core/trace_evaluation.cpp
+  src/core/waypoint_scoring.cpp
   src/core/smoothed_track.cpp
   src/core/building_constants.cpp
   src/core/floor_tracker.cpp
@@ -94,7 +95,7 @@ target_link_libraries(pdr_localization_offline PUBLIC pdr_localization_core ${pd
 # Command-line tools.
 get_filename_component(PDR_PKG_REAL "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
 add_executable(pdr_offline src/tools/pdr_offline.cpp src/tools/offline_options.cpp
-  src/tools/recording_input.cpp src/tools/run_outputs.cpp)
+  src/tools/recording_input.cpp src/tools/run_outputs.cpp src/tools/run_scores.cpp)
 target_include_directories(pdr_offline PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(pdr_offline pdr_localization_offline pdr_localization_ros
   ${pdr_driver_LIBRARIES} ${catkin_LIBRARIES})
@@ -139,7 +140,7 @@ endforeach()
 if(CATKIN_ENABLE_TESTING)
   foreach(t map_loading grid_traversal wall_map particle_filter dead_reckoning octomap_io
       real_floor_plan trace_evaluation normal_sampler smoothed_track building_constants
-      building_yaml floor_tracker trajectory_plot map_switch)
+      building_yaml floor_tracker trajectory_plot map_switch waypoint_scoring)
     catkin_add_gtest(test_${t} test/test_${t}.cpp)
     target_link_libraries(test_${t} pdr_localization_io pdr_localization_core PNG::PNG gtest_main)
     target_compile_definitions(test_${t} PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}"
@@ -199,6 +200,20 @@ if(CATKIN_ENABLE_TESTING)
     PDR_OFFLINE_EXE="${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}/pdr_offline"
     PDR_LOCALIZATION_TEST_DIR="${PDR_PKG_REAL}/test" PDR_MAPS_DIR="${PDR_PKG_REAL}/../maps")
   add_dependencies(test_pdr_offline pdr_offline)
+
+  # pdr_offline scored at surveyed waypoints, beside pdr_localize_trace and pdr_import's
+  # --waypoints-out (the tools as processes; a site-1 trace when the dataset is there).
+  catkin_add_gtest(test_offline_scoring test/test_offline_scoring.cpp)
+  target_include_directories(test_offline_scoring PRIVATE ${pdr_fusion_INCLUDE_DIRS})
+  target_link_libraries(test_offline_scoring ${pdr_fusion_LIBRARIES} Eigen3::Eigen gtest_main)
+  target_compile_definitions(test_offline_scoring PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}"
+    PDR_OFFLINE_EXE="${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}/pdr_offline"
+    PDR_LOCALIZE_TRACE_EXE="${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}/pdr_localize_trace"
+    PDR_IMPORT_EXE="${CATKIN_DEVEL_PREFIX}/lib/pdr_driver/pdr_import")
+  add_dependencies(test_offline_scoring pdr_offline pdr_localize_trace)
+  if(TARGET pdr_import)
+    add_dependencies(test_offline_scoring pdr_import)
+  endif()
 
   # Accuracy of the offline runner's code on the simulated loop (10 seeds).
   find_package(pdr_sim REQUIRED)  # test only; not through catkin's components (keeps catkin_*)

@@ -246,6 +246,26 @@ TEST(RecordingFormats, EachFormatReadsAsItsOwnReader) {
                                     "1.4955e+11,0,0,0,0.1,0,0,0,0,-1,0.01,0,0,20,0,-40\n"
                                     "1.4955e+11,0,0,0,0.2,0,0,0,0,-1,0.02,0,0,20,0,-40\n");
     expectSameRead(readRecording(kOxiodFormat, p, o), readOxiodImu(p), "oxiod");
+    // Its Vicon track asked for: read from vi1.csv beside it, as readOxiodVicon reads it; without
+    // the file, an error with setting kWaypoints.
+    std::vector<Waypoint> via_waypoints, direct_waypoints;
+    o.waypoints = &via_waypoints;
+    ReadResult missing = readRecording(kOxiodFormat, p, o);
+    EXPECT_FALSE(missing.ok);
+    EXPECT_EQ(missing.setting, ReadResult::Setting::kWaypoints);
+    EXPECT_NE(missing.error.find(dir.path + "/vi1.csv"), std::string::npos) << missing.error;
+    const std::string vi = dir.write("vi1.csv",
+                                     "1.4955e+11,1,0.5,-2.0,1.2,0,0,0,1\n"
+                                     "1.4955e+11,2,0.6,-2.1,1.2,0,0,0,1\n");
+    const ReadResult via = readRecording(kOxiodFormat, p, o);
+    ASSERT_TRUE(via.ok) << via.error;
+    std::string error;
+    ASSERT_TRUE(readOxiodVicon(vi, p, readOxiodImu(p), 1.0, direct_waypoints, &error)) << error;
+    ASSERT_EQ(via_waypoints.size(), 1u);  // rows 0.01 s apart: the first of each second
+    ASSERT_EQ(direct_waypoints.size(), 1u);
+    EXPECT_EQ(via_waypoints[0].x, 0.5);
+    EXPECT_EQ(via_waypoints[0].y, -2.0);
+    o.waypoints = nullptr;
   }
   {  // a GetSensorData logfile with its POSI positions out
     const std::string p = dir.write("logfile.txt",
@@ -264,7 +284,15 @@ TEST(RecordingFormats, EachFormatReadsAsItsOwnReader) {
     ASSERT_EQ(direct_waypoints.size(), 2u);
     EXPECT_EQ(via_waypoints[1].y, direct_waypoints[1].y);
     EXPECT_GT(via_waypoints[1].y, 11.0);  // 0.0001 deg north: 11.1 m
+    // The app's placeholder position: an error of the waypoints asked for, not of the samples.
+    const std::string placeholder =
+        dir.write("placeholder.txt",
+                  "ACCE;0.100;50.000;0.5;-0.25;9.75;3\nPOSI;0.110;1;0.00000000;0.00000000;0;0\n");
+    const ReadResult refused = readRecording("ipin-log", placeholder, o);
+    EXPECT_FALSE(refused.ok);
+    EXPECT_EQ(refused.setting, ReadResult::Setting::kWaypoints);
     o.waypoints = nullptr;
+    EXPECT_TRUE(readRecording("ipin-log", placeholder, o).ok);
   }
   {  // WitMotion at 8 g / 500 deg/s, placed at 50 Hz
     o.witmotion.accel_g = 8.0;

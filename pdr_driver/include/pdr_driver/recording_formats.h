@@ -58,13 +58,17 @@ struct RecordingReadOptions {
   WitmotionRanges witmotion;              // witmotion-log
   XsensImportOptions xsens;               // xsens
   IndoorLocationOptions indoor_location;  // indoor-location
-  // indoor-location: its TYPE_WAYPOINT; ipin-log: its POSI lines (may be null)
+  // Where the surveyed positions of the formats taking kWaypointsOption go (null: not read):
+  // indoor-location its TYPE_WAYPOINT, ipin-log its POSI lines, oxiod the Vicon track of the
+  // viN.csv beside imuN.csv (readOxiodVicon, one a second). On the samples' clock (their t).
   std::vector<Waypoint>* waypoints = nullptr;
 };
 
 // Reads the recording at `path` in `format` with the format's reader (readImuCsv,
 // readPhoneAppExport, readXsensText, readIndoorLocationTrace, readOxiodImu, readIpinLog,
-// readByteLog with the WitMotion or the pdr parser). An unknown format is an error listing the
+// readByteLog with the WitMotion or the pdr parser), and with options.waypoints the surveyed
+// positions (an OxIOD sequence's viN.csv that cannot be read, or an IPIN logfile's placeholder
+// POSI, is then an error with setting kWaypoints). An unknown format is an error listing the
 // known ones.
 ReadResult readRecording(const std::string& format, const std::string& path,
                          const RecordingReadOptions& options = {});

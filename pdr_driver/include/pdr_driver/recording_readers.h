@@ -19,8 +19,10 @@ struct ReadResult {
   // !ok because a setting of the read is missing or wrong, which the caller names by its own
   // option (the readers name none): kRate, the samples carry no time and no rate was given to
   // place them (readByteLog); kPressureUnit, a pressure is not a barometer's reading in the unit
-  // it was read in (readImuCsv: CsvImportOptions::pressure).
-  enum class Setting { kNone, kRate, kPressureUnit };
+  // it was read in (readImuCsv: CsvImportOptions::pressure); kWaypoints, the surveyed positions
+  // asked for cannot be had (readIpinLog's placeholder POSI, readRecording's OxIOD Vicon file),
+  // while the samples could be read without them.
+  enum class Setting { kNone, kRate, kPressureUnit, kWaypoints };
   Setting setting = Setting::kNone;
   std::vector<ImuSample> samples;
   // Barometer readings [Pa] at their own times t (the samples' clock, strictly increasing), not

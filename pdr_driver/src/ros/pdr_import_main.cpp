@@ -132,25 +132,9 @@ int main(int argc, char** argv) {
 
   std::vector<pdr_driver::Waypoint> waypoints;
   pdr_driver::RecordingReadOptions read_options = reading.options();
-  if (format == "indoor-location" || format == pdr_driver::kIpinLogFormat)
-    read_options.waypoints = &waypoints;
+  if (!waypoints_out.empty()) read_options.waypoints = &waypoints;
   pdr_driver::ReadResult r = pdr_driver::readRecording(format, input, read_options);
   if (r.ok && !recognised.empty()) r.notes.insert(r.notes.begin(), recognised);
-  if (r.ok && format == pdr_driver::kOxiodFormat && !waypoints_out.empty()) {
-    const std::string vi = pdr_driver::oxiodViconPath(input);
-    std::string error;
-    if (vi.empty()) {
-      std::cerr << "pdr_import: " << input
-                << ": not named imuN.csv, so its Vicon file viN.csv cannot be found "
-                   "(--waypoints-out)\n";
-      return 1;
-    }
-    if (!pdr_driver::readOxiodVicon(vi, input, r, 1.0, waypoints, &error)) {
-      std::cerr << "pdr_import: " << error << "\n";
-      return 1;
-    }
-    r.notes.push_back("Vicon track " + vi + ": translation x, y [m, Vicon frame] every 1 s");
-  }
   if (r.ok && !waypoints_out.empty()) {
     std::ofstream w(waypoints_out);
     w.precision(15);

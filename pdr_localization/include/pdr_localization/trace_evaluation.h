@@ -42,6 +42,19 @@ struct TraceEvaluation {
 // Position at time t on a track sorted by time (clamped to its ends).
 Eigen::Vector2d interpolateTrack(const std::vector<TrackPoint>& track, double t);
 
+// The error [m] at each waypoint after the first (the start) of `track`'s position at the
+// waypoint's time (interpolateTrack), in waypoint order: how evaluateTrace scores a track.
+std::vector<double> waypointErrors(const std::vector<TrackPoint>& track,
+                                   const std::vector<Waypoint>& waypoints);
+
+// The figures of a list of errors printed beside each other: their count, median, 90th
+// percentile (percentile) and maximum; NaN for an empty list.
+struct ErrorFigures {
+  std::size_t n = 0;
+  double median = NAN, p90 = NAN, max = NAN;
+};
+ErrorFigures errorFigures(const std::vector<double>& errors);
+
 // The grid oracleDeadReckoningErrors searches the rotation on [rad]: 0.5 degree.
 constexpr double kOracleRotationStep = M_PI / 360.0;
 

@@ -18,6 +18,26 @@ Eigen::Vector2d interpolateTrack(const std::vector<TrackPoint>& track, double t)
   return Eigen::Vector2d(a.x + f * (b.x - a.x), a.y + f * (b.y - a.y));
 }
 
+std::vector<double> waypointErrors(const std::vector<TrackPoint>& track,
+                                   const std::vector<Waypoint>& wps) {
+  std::vector<double> errors;
+  for (std::size_t k = 1; k < wps.size(); ++k) {
+    const Eigen::Vector2d p = interpolateTrack(track, wps[k].t);
+    errors.push_back(std::hypot(p.x() - wps[k].x, p.y() - wps[k].y));
+  }
+  return errors;
+}
+
+ErrorFigures errorFigures(const std::vector<double>& errors) {
+  ErrorFigures f;
+  f.n = errors.size();
+  if (errors.empty()) return f;
+  f.median = percentile(errors, 0.5);
+  f.p90 = percentile(errors, 0.9);
+  f.max = *std::max_element(errors.begin(), errors.end());
+  return f;
+}
+
 namespace {
 
 // The steps from t0 on dead-reckoned from the origin at t0 (headings as they are).
@@ -115,20 +135,14 @@ TraceEvaluation evaluateTrace(const std::vector<StepInput>& steps, const std::ve
     out.filter_track.push_back({s.t, pf.estimate().x, pf.estimate().y});
     step_times.push_back(s.t);
   }
-  for (std::size_t k = 1; k < wps.size(); ++k) {
-    const Eigen::Vector2d p = interpolateTrack(out.filter_track, wps[k].t);
-    out.filter_errors.push_back(std::hypot(p.x() - wps[k].x, p.y() - wps[k].y));
-  }
+  out.filter_errors = waypointErrors(out.filter_track, wps);
   if (filter_config.keep_lineage) {
     for (const SmoothedPoint& q : pf.smoothedTrack()) {
       if (q.step < 0 || q.step >= static_cast<long>(step_times.size()))
         throw std::logic_error("evaluateTrace: smoothed step out of range");
       out.smoothed_track.push_back({step_times[static_cast<std::size_t>(q.step)], q.x, q.y});
     }
-    for (std::size_t k = 1; k < wps.size(); ++k) {
-      const Eigen::Vector2d p = interpolateTrack(out.smoothed_track, wps[k].t);
-      out.smoothed_errors.push_back(std::hypot(p.x() - wps[k].x, p.y() - wps[k].y));
-    }
+    out.smoothed_errors = waypointErrors(out.smoothed_track, wps);
   }
   out.stats = pf.stats();
   return out;

@@ -35,7 +35,20 @@ const char* kUsage =
     "  format options, as ./pdr import:\n"
     "%FORMAT_OPTIONS%"
     "  --out DIR              output folder (created): steps.csv, poses.csv, result.bag,\n"
-    "                         trajectory.png\n"
+    "                         trajectory.png; with surveyed waypoints also waypoints.csv\n"
+    "                         (t,x,y) and errors.csv (the estimate's error at each one)\n"
+    "  --waypoints FILE       surveyed positions to score the run at (CSV t,x,y: t in the\n"
+    "                         input's time base, as steps.csv's; x y [m] in the map frame),\n"
+    "                         e.g. ./pdr import's --waypoints-out beside the bag it wrote.\n"
+    "                         Without it the recording's own are read: indoor-location's\n"
+    "                         TYPE_WAYPOINT, ipin-log's POSI (east, north of the first),\n"
+    "                         oxiod's Vicon track (viN.csv beside imuN.csv, one a second),\n"
+    "                         and <id>.waypoints.csv beside a csv input <id>.imu.csv. The\n"
+    "                         first is the start; the later ones in the recording's time span\n"
+    "                         are scored: median, p90, max of the estimate's error at their\n"
+    "                         times, beside dead reckoning with the oracle rotation (the best\n"
+    "                         constant rotation about the first, which knows the waypoints)\n"
+    "  --no-waypoints         do not read the recording's waypoints (nor score the run)\n"
     "  --placement waist|handheld   (default waist: forward = body +x, forward-velocity steps;\n"
     "                         handheld: +y, vertical-acceleration steps, 1 s attitude start)\n"
     "  --forward-axis X,Y,Z|auto   body axis whose horizontal projection is forward (overrides\n"
@@ -312,6 +325,10 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
       o.write_bag = false;
     } else if (cli.is("--smooth")) {
       o.smooth = true;
+    } else if (cli.is("--waypoints")) {
+      o.waypoints_path = cli.value();
+    } else if (cli.is("--no-waypoints")) {
+      o.no_waypoints = true;
     } else {
       cli.unknown();
     }
@@ -332,11 +349,13 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
   // The files the run writes in --out (or removes, an earlier run's): none may be one it reads
   // (--input DIR/result.bag --out DIR truncated the bag before reading it).
   const pdr_driver::CsvImportOptions& csv = o.reading.options().csv;
+  if (!o.waypoints_path.empty() && o.no_waypoints)
+    cli.fail("--waypoints and --no-waypoints contradict each other");
   const std::vector<std::string> inputs = {o.input,           csv.gyro_file, csv.mag_file,
                                            csv.pressure_file, o.map_path,    o.calibration,
-                                           o.building,        o.rule_base};
-  for (const char* file :
-       {"steps.csv", "poses.csv", "result.bag", "smoothed.csv", "trajectory.png"})
+                                           o.building,        o.rule_base,   o.waypoints_path};
+  for (const char* file : {"steps.csv", "poses.csv", "result.bag", "smoothed.csv", "trajectory.png",
+                           "waypoints.csv", "errors.csv"})
     cli.refuseOverwriting("--out " + o.out_dir + "'s", o.out_dir + "/" + file, inputs);
   if (!o.building.empty()) applyBuilding(&o, cli);
   // The fuzzy base reads the strength of a sensor on the pelvis, which a phone in the hand does

@@ -30,7 +30,9 @@ struct Options {
   bool placement_given = false;
   bool use_mag = false, write_bag = true, flatten_alpha = false, mag_initial_yaw = false;
   bool smooth = false;
-  bool barometer = false;             // floors from the pressure (launch's barometer:=true)
+  std::string waypoints_path;  // --waypoints FILE (t,x,y); empty: the recording's own, if any
+  bool no_waypoints = false;   // --no-waypoints: neither read nor scored
+  bool barometer = false;      // floors from the pressure (launch's barometer:=true)
   std::string map_switch = "redraw";  // particle_filter ~map_switch
   double mag_gain = -1.0;
   std::vector<double> heading_prior;

@@ -127,11 +127,11 @@ int main(int argc, char** argv) {
         double rotation = 0.0;
         const std::vector<double> dr = oracleDeadReckoningErrors(st, wp, &rotation);
         all_dr.insert(all_dr.end(), dr.begin(), dr.end());
+        const ErrorFigures f = errorFigures(dr);
         std::printf(
             "%s: %zu steps, dead reckoning (oracle rotation %.1f deg) median %.2f m p90 %.2f m "
             "max %.2f m over %zu waypoints\n",
-            r.first.c_str(), st.size(), rotation * 180.0 / M_PI, percentile(dr, 0.5),
-            percentile(dr, 0.9), *std::max_element(dr.begin(), dr.end()), dr.size());
+            r.first.c_str(), st.size(), rotation * 180.0 / M_PI, f.median, f.p90, f.max, f.n);
         continue;
       }
       const TraceEvaluation ev =

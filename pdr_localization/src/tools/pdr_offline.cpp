@@ -16,12 +16,20 @@
 //   smoothed.csv    t,x,y,yaw,floor  (--smooth: the filter's track smoothed over the whole input,
 //                   the rows of poses.csv with their floors; also pdr/smoothed_path in
 //                   result.bag, violet in the plot)
+//   waypoints.csv   t,x,y  (the surveyed waypoints: --waypoints, or the recording's own; same
+//                   time base and frame as poses.csv), drawn in the plot
+//   errors.csv      t,x,y,in_span,estimate_x,estimate_y,error,oracle_error[,smoothed_x,
+//                   smoothed_y,smoothed_error]  (one row per waypoint after the first, the start:
+//                   the estimate at its time and its distance [m]; oracle_error: dead reckoning
+//                   with the oracle rotation; NaN outside the recording's span), and the
+//                   summary line (median, p90, max)
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -35,6 +43,7 @@
 #include "result_bag.h"
 #include "run_outputs.h"
 #include "run_record.h"
+#include "run_scores.h"
 
 namespace {
 
@@ -45,6 +54,7 @@ using namespace offline_tool;
 // std::runtime_error naming the input or the output file at fault.
 void run(const Options& o, const std::shared_ptr<const OccupancyGrid>& map,
          offline::OfflineRunner& runner) {
+  RunWaypoints waypoints(o);  // a --waypoints file with a bad row fails before the run
   std::error_code ec;
   std::filesystem::create_directories(o.out_dir, ec);
   removeStaleOutputs(o);
@@ -62,9 +72,11 @@ void run(const Options& o, const std::shared_ptr<const OccupancyGrid>& map,
 
   offline_tool::TrajectoryRecord record;
   record.snapshot(runner.filter());
+  std::vector<TrackPoint> estimate;  // poses.csv's positions, to score at the waypoints
   auto writePose = [&](const offline::OfflinePose& p) {
     tables.writePose(p);
     record.addPose(p, runner.deadReckoningInMap());
+    estimate.push_back({p.t, p.x, p.y});
   };
   runner.on_oriented = [&](const pdr_fusion::PipelineOutput& out) { bag->writeOriented(out); };
   runner.on_floor = [&](double t, int floor, const OccupancyGrid& map) {
@@ -95,11 +107,18 @@ void run(const Options& o, const std::shared_ptr<const OccupancyGrid>& map,
   };
   ProgressBar progress;
   std::size_t n = 0;
+  double t_begin = 0.0, t_end = 0.0;
   try {
     n = readInput(
-        o, [&](double t0, double t1) { record.setSpan(t0, t1); }, feed,
-        [&](double f) { progress.show(f); },
-        [&](double t, double pressure) { runner.addPressure(t, pressure); });
+        o,
+        [&](double t0, double t1) {
+          record.setSpan(t0, t1);
+          t_begin = t0;
+          t_end = t1;
+        },
+        feed, [&](double f) { progress.show(f); },
+        [&](double t, double pressure) { runner.addPressure(t, pressure); },
+        waypoints.recordingWanted());
   } catch (const std::exception&) {
     progress.clear();
     throw;
@@ -121,14 +140,32 @@ void run(const Options& o, const std::shared_ptr<const OccupancyGrid>& map,
   } catch (const std::exception& e) {
     throw bagError(e);
   }
+  std::optional<RunScore> score;
+  if (!waypoints.waypoints().empty()) {
+    score =
+        scoreAndWrite(o, waypoints, runTracks(estimate, smoothed, runner.steps(), t_begin, t_end),
+                      runner.hasFilter() ? "filter" : "dead reckoning");
+  } else {
+    if (!waypoints.source().empty())
+      std::fprintf(stderr, "pdr_offline: no waypoints in %s: the run is not scored\n",
+                   waypoints.source().c_str());
+    for (const char* file : {"waypoints.csv", "errors.csv"}) removeStaleOutput(o.out_dir, file);
+  }
   const std::string png = o.out_dir + "/trajectory.png";
   try {
     writeTrajectoryPng(png, map.get(), record.estimate, record.dead_reckoning, record.snapshots,
-                       record.smoothed);
+                       record.smoothed, score ? &*score : nullptr);
   } catch (const std::exception& e) {
     throw std::runtime_error(png + ": " + e.what());
   }
   printSummary(runner, n, o.out_dir);
+  // Waypoints given for the run none of which it can be scored at: on another clock, or another
+  // recording's (an error, after the outputs, which are the run's).
+  if (waypoints.given() && (!score || score->errors.empty()))
+    throw std::runtime_error("--waypoints " + o.waypoints_path + ": no waypoint after the first " +
+                             "lies in the recording's time span [" + std::to_string(t_begin) +
+                             ", " + std::to_string(t_end) +
+                             "] s (another recording's, or on another clock than its stamps?)");
 }
 
 // --forward-axis auto: a first pass of the input through the fusion pipeline alone; the forward

@@ -66,12 +66,19 @@ std::size_t readInput(
     const Options& o, const std::function<void(double, double)>& span,
     const std::function<void(const pdr_fusion::ImuSample&, const sensor_msgs::Imu*)>& feed,
     const std::function<void(double)>& progress,
-    const std::function<void(double, double)>& pressure) {
+    const std::function<void(double, double)>& pressure,
+    std::vector<pdr_driver::Waypoint>* waypoints) {
   std::size_t n = 0;
   if (o.format != "bag") {
-    const pdr_driver::ReadResult r =
-        pdr_driver::readRecording(o.format, o.input, o.reading.options());
-    if (!r.ok) throw std::runtime_error(pdr_driver::RecordingCommandLine::errorOf(r, o.format));
+    pdr_driver::RecordingReadOptions read = o.reading.options();
+    read.waypoints = waypoints;
+    const pdr_driver::ReadResult r = pdr_driver::readRecording(o.format, o.input, read);
+    if (!r.ok)
+      throw std::runtime_error(
+          pdr_driver::RecordingCommandLine::errorOf(r, o.format) +
+          (r.setting == pdr_driver::ReadResult::Setting::kWaypoints
+               ? " (the run scores the recording's waypoints: --no-waypoints runs without them)"
+               : ""));
     if (needsField(o) && !r.has_mag)
       throw std::runtime_error(o.input + ": no magnetometer (" + fieldUsers(o) +
                                " needs the field)");

@@ -6,8 +6,10 @@
 
 #include <cstddef>
 #include <functional>
+#include <vector>
 
 #include "offline_options.h"
+#include "pdr_driver/recording_readers.h"
 #include "pdr_fusion/fusion_pipeline.h"
 
 namespace pdr_localization {
@@ -17,13 +19,15 @@ namespace offline_tool {
 // call of span(first, last stamp); progress(fraction done). With o.barometer the static
 // pressures (a bag's on o.pressure_topic; a recording's ReadResult::pressures) go to
 // pressure(stamp, Pa) in stamp order among the samples (each before the first sample stamped
-// after it). Returns the samples fed; throws std::runtime_error naming the input (and the topic
-// when it holds no pressure).
+// after it). A recording (not a bag) read with `waypoints` gives its surveyed positions there
+// (RecordingReadOptions::waypoints). Returns the samples fed; throws std::runtime_error naming
+// the input (and the topic when it holds no pressure).
 std::size_t readInput(
     const Options& o, const std::function<void(double, double)>& span,
     const std::function<void(const pdr_fusion::ImuSample&, const sensor_msgs::Imu*)>& feed,
     const std::function<void(double)>& progress,
-    const std::function<void(double, double)>& pressure = nullptr);
+    const std::function<void(double, double)>& pressure = nullptr,
+    std::vector<pdr_driver::Waypoint>* waypoints = nullptr);
 
 }  // namespace offline_tool
 }  // namespace pdr_localization

@@ -17,12 +17,23 @@ void writeTrajectoryPng(const std::string& path, const OccupancyGrid* map,
                         const std::vector<Eigen::Vector2d>& estimate_path,
                         const std::vector<Eigen::Vector2d>& dr_path,
                         const std::vector<std::vector<Eigen::Vector2d>>& snapshots,
-                        const std::vector<Eigen::Vector2d>& smoothed_path) {
+                        const std::vector<Eigen::Vector2d>& smoothed_path, const RunScore* score) {
+  std::vector<Eigen::Vector2d> waypoints;
+  std::vector<std::vector<Eigen::Vector2d>> misses;  // waypoint -> estimate at its time
+  if (score) {
+    waypoints.emplace_back(score->start.x, score->start.y);
+    for (const ScoredWaypoint& w : score->later) {
+      const Eigen::Vector2d p(w.waypoint.x, w.waypoint.y);
+      waypoints.push_back(p);
+      if (w.in_span) misses.push_back({p, w.estimate});
+    }
+  }
+  const std::vector<Eigen::Vector2d>& surveyed = waypoints;
   OccupancyGrid grid;
   if (map) {
     // The map around what is drawn: a walk over a large plan is not a speck in the image.
     std::vector<Eigen::Vector2d> drawn = estimate_path;
-    for (const auto* part : {&dr_path, &smoothed_path})
+    for (const auto* part : {&dr_path, &smoothed_path, &surveyed})
       drawn.insert(drawn.end(), part->begin(), part->end());
     for (const auto& snapshot : snapshots)
       drawn.insert(drawn.end(), snapshot.begin(), snapshot.end());
@@ -30,9 +41,11 @@ void writeTrajectoryPng(const std::string& path, const OccupancyGrid* map,
   } else {
     Eigen::Vector2d lo = estimate_path.empty() ? Eigen::Vector2d::Zero() : estimate_path[0];
     Eigen::Vector2d hi = lo;
-    for (const auto& p : estimate_path) {
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
+    for (const auto* part : {&estimate_path, &surveyed}) {
+      for (const auto& p : *part) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
     }
     GridInfo info;
     info.resolution = std::max(0.05, (hi - lo).maxCoeff() / 1500.0);
@@ -50,6 +63,9 @@ void writeTrajectoryPng(const std::string& path, const OccupancyGrid* map,
   plot.drawPath(dr_path, {120, 120, 255}, 2);
   plot.drawPath(estimate_path, {220, 20, 60}, 3);
   plot.drawPath(smoothed_path, {150, 0, 210}, 2);
+  for (const auto& miss : misses) plot.drawPath(miss, {40, 40, 40}, 1);
+  plot.drawPoints(waypoints, {0, 150, 150}, 4);
+  if (!waypoints.empty()) plot.drawMarker(waypoints.front(), {0, 150, 150}, 9);
   if (!estimate_path.empty()) {
     plot.drawMarker(estimate_path.front(), {0, 120, 0}, 8);
     plot.drawMarker(estimate_path.back(), {220, 20, 60}, 8);
@@ -104,18 +120,19 @@ void printSummary(const offline::OfflineRunner& runner, std::size_t n, const std
   }
 }
 
-void removeStaleOutputs(const Options& o) {
+void removeStaleOutput(const std::string& dir, const char* file) {
   std::error_code ec;
-  for (const auto& [file, written] : {std::pair<const char*, bool>{"result.bag", o.write_bag},
-                                      std::pair<const char*, bool>{"smoothed.csv", o.smooth}}) {
-    const std::string path = o.out_dir + "/" + file;
-    if (written || !std::filesystem::exists(path, ec)) continue;
-    if (!std::filesystem::remove(path, ec))
-      throw std::runtime_error(path + " of an earlier run cannot be removed (" + ec.message() +
-                               ")");
-    std::fprintf(stderr, "pdr_offline: removed %s of an earlier run (this run writes none)\n",
-                 path.c_str());
-  }
+  const std::string path = dir + "/" + file;
+  if (!std::filesystem::exists(path, ec)) return;
+  if (!std::filesystem::remove(path, ec))
+    throw std::runtime_error(path + " of an earlier run cannot be removed (" + ec.message() + ")");
+  std::fprintf(stderr, "pdr_offline: removed %s of an earlier run (this run writes none)\n",
+               path.c_str());
+}
+
+void removeStaleOutputs(const Options& o) {
+  if (!o.write_bag) removeStaleOutput(o.out_dir, "result.bag");
+  if (!o.smooth) removeStaleOutput(o.out_dir, "smoothed.csv");
 }
 
 }  // namespace offline_tool

@@ -12,18 +12,22 @@
 
 #include "offline_options.h"
 #include "pdr_localization/offline/offline_runner.h"
+#include "pdr_localization/waypoint_scoring.h"
 
 namespace pdr_localization {
 namespace offline_tool {
 
 // trajectory.png: over the map (the part of it within 5 m of what is drawn), or over a blank
 // grid around the paths without one; the particles at the snapshots in darkening shades, dead
-// reckoning (blue), the estimate (red), the smoothed track (violet, --smooth).
+// reckoning (blue), the estimate (red), the smoothed track (violet, --smooth), and with `score`
+// the surveyed waypoints (teal dots, the start ringed), each scored one joined to the estimate
+// at its time by a thin dark line (its error).
 void writeTrajectoryPng(const std::string& path, const OccupancyGrid* map,
                         const std::vector<Eigen::Vector2d>& estimate_path,
                         const std::vector<Eigen::Vector2d>& dr_path,
                         const std::vector<std::vector<Eigen::Vector2d>>& snapshots,
-                        const std::vector<Eigen::Vector2d>& smoothed_path);
+                        const std::vector<Eigen::Vector2d>& smoothed_path,
+                        const RunScore* score = nullptr);
 
 // The run's counters on stderr.
 void printSummary(const offline::OfflineRunner& runner, std::size_t n, const std::string& out_dir);
@@ -31,6 +35,8 @@ void printSummary(const offline::OfflineRunner& runner, std::size_t n, const std
 // Removes the outputs of an earlier run into the same folder that this run does not write (they
 // would be taken for this run's), and says so; throws when one cannot be removed.
 void removeStaleOutputs(const Options& o);
+// One of them, DIR/FILE, when it is there.
+void removeStaleOutput(const std::string& dir, const char* file);
 
 // The progress bar on a terminal (nothing otherwise).
 class ProgressBar {

@@ -19,13 +19,15 @@
 namespace pdr_localization {
 namespace offline_tool {
 
-// One CSV table: its header at open, 12 significant digits (1e-10 m on a 100 m floor, 1e-9 s on
-// stamps of 10^3 s), and a write error (a full disk) reported at close, not lost.
+// One CSV table: its header at open, 12 significant digits unless told (1e-10 m on a 100 m
+// floor, 1e-9 s on stamps of 10^3 s, but 1e-2 s on Unix stamps), and a write error (a full
+// disk) reported at close, not lost.
 class CsvTable {
  public:
-  CsvTable(std::string path, const char* header) : path_(std::move(path)), out_(path_) {
+  CsvTable(std::string path, const char* header, int digits = 12)
+      : path_(std::move(path)), out_(path_) {
     if (!out_) throw std::runtime_error("cannot write " + path_);
-    out_.precision(12);
+    out_.precision(digits);
     out_ << header << '\n';
   }
   std::ostream& row() { return out_; }

@@ -138,10 +138,12 @@ ReadResult readIpinLog(const std::string& path, std::vector<Waypoint>* waypoints
       if (std::abs(lat) > 90.0 || std::abs(lon) > 180.0)
         return fail("POSI: latitude " + f[3] + ", longitude " + f[4] +
                     " are not degrees (|latitude| <= 90, |longitude| <= 180)");
-      if (waypoints != nullptr && lat == 0.0 && lon == 0.0)
+      if (waypoints != nullptr && lat == 0.0 && lon == 0.0) {
+        r.setting = ReadResult::Setting::kWaypoints;
         return fail(
             "POSI at latitude 0, longitude 0: the app's placeholder when a position is marked "
             "(its coordinates were never filled in), not a surveyed position");
+      }
       floors.insert(static_cast<long>(v[4]));
       buildings.insert(static_cast<long>(v[5]));
       if (positions++ == 0) {

@@ -52,6 +52,23 @@ std::string listed(const std::vector<std::string>& names, const std::string& sep
   return out;
 }
 
+// The Vicon track of viN.csv beside the sequence's imuN.csv as waypoints, one a second, onto
+// the read r of it; a failure makes r an error (setting kWaypoints).
+void readOxiodWaypoints(const std::string& imu_path, ReadResult& r,
+                        std::vector<Waypoint>& waypoints) {
+  const std::string vi = oxiodViconPath(imu_path);
+  std::string error = imu_path +
+                      ": not named imuN.csv, so its Vicon file viN.csv (the waypoints) cannot be "
+                      "found";
+  if (!vi.empty() && readOxiodVicon(vi, imu_path, r, 1.0, waypoints, &error)) {
+    r.notes.push_back("Vicon track " + vi + ": translation x, y [m, Vicon frame] every 1 s");
+    return;
+  }
+  r = ReadResult();
+  r.error = error;
+  r.setting = ReadResult::Setting::kWaypoints;
+}
+
 }  // namespace
 
 std::string recordingFormatNames(const std::string& separator) {
@@ -81,7 +98,11 @@ ReadResult readRecording(const std::string& format, const std::string& path,
   if (format == "xsens") return readXsensText(path, options.xsens);
   if (format == "indoor-location")
     return readIndoorLocationTrace(path, options.waypoints, options.indoor_location);
-  if (format == kOxiodFormat) return readOxiodImu(path);
+  if (format == kOxiodFormat) {
+    ReadResult r = readOxiodImu(path);
+    if (r.ok && options.waypoints != nullptr) readOxiodWaypoints(path, r, *options.waypoints);
+    return r;
+  }
   if (format == kIpinLogFormat) return readIpinLog(path, options.waypoints);
   if (format == "witmotion-log") {
     WitmotionParser parser(options.witmotion);

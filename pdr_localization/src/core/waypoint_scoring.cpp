@@ -1,0 +1,53 @@
+#include "pdr_localization/waypoint_scoring.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace pdr_localization {
+
+RunScore scoreRun(const RunTracks& tracks, const std::vector<Waypoint>& waypoints) {
+  if (waypoints.empty()) throw std::invalid_argument("scoreRun: no waypoints");
+  if (tracks.estimate.empty()) throw std::invalid_argument("scoreRun: no estimate");
+  for (std::size_t k = 1; k < waypoints.size(); ++k)
+    if (waypoints[k].t < waypoints[k - 1].t)
+      throw std::invalid_argument("scoreRun: waypoint " + std::to_string(k + 1) +
+                                  " is earlier than the one before it");
+  auto inSpan = [&](double t) { return t >= tracks.t_begin && t <= tracks.t_end; };
+  RunScore score;
+  score.start = waypoints.front();
+  score.start_in_span = inSpan(score.start.t);
+  // The start and the scored waypoints: what trace_evaluation's functions score.
+  std::vector<Waypoint> scored{score.start};
+  for (std::size_t k = 1; k < waypoints.size(); ++k) {
+    ScoredWaypoint w;
+    w.waypoint = waypoints[k];
+    w.in_span = inSpan(w.waypoint.t);
+    if (w.in_span) {
+      scored.push_back(w.waypoint);
+    } else if (w.waypoint.t < tracks.t_begin) {
+      ++score.before_span;
+    } else {
+      ++score.after_span;
+    }
+    score.later.push_back(w);
+  }
+  score.errors = waypointErrors(tracks.estimate, scored);
+  if (!tracks.smoothed.empty()) score.smoothed_errors = waypointErrors(tracks.smoothed, scored);
+  if (tracks.oracle && scored.size() >= 2)
+    score.oracle_errors = oracleDeadReckoningErrors(tracks.steps, scored, &score.oracle_rotation);
+  std::size_t j = 0;  // the scored waypoint's index in the error lists
+  for (ScoredWaypoint& w : score.later) {
+    if (!w.in_span) continue;
+    w.estimate = interpolateTrack(tracks.estimate, w.waypoint.t);
+    w.error = score.errors[j];
+    if (!tracks.smoothed.empty()) {
+      w.smoothed = interpolateTrack(tracks.smoothed, w.waypoint.t);
+      w.smoothed_error = score.smoothed_errors[j];
+    }
+    if (!score.oracle_errors.empty()) w.oracle_error = score.oracle_errors[j];
+    ++j;
+  }
+  return score;
+}
+
+}  // namespace pdr_localization
