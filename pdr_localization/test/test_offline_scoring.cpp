@@ -18,8 +18,12 @@
 #include <vector>
 
 #include "../../pdr_fusion/test/synthetic_walk.h"
+#include "csv_outputs.h"
 
 namespace {
+
+using pdr_localization::testing::lines;
+using pdr_localization::testing::table;
 
 namespace fs = std::filesystem;
 
@@ -39,28 +43,6 @@ ToolRun runTool(const std::string& exe, const std::string& args) {
 }
 
 ToolRun offline(const std::string& args) { return runTool(PDR_OFFLINE_EXE, args); }
-
-std::vector<std::string> lines(const std::string& path) {
-  std::ifstream in(path);
-  std::vector<std::string> out;
-  std::string l;
-  while (std::getline(in, l)) out.push_back(l);
-  return out;
-}
-
-// The rows of a CSV with a header, as numbers ("nan" read as NaN).
-std::vector<std::vector<double>> table(const std::string& path) {
-  std::vector<std::vector<double>> rows;
-  const auto l = lines(path);
-  for (std::size_t k = 1; k < l.size(); ++k) {
-    std::vector<double> v;
-    std::istringstream in(l[k]);
-    std::string f;
-    while (std::getline(in, f, ',')) v.push_back(f == "nan" ? NAN : std::stod(f));
-    rows.push_back(v);
-  }
-  return rows;
-}
 
 struct Point {
   double t, x, y;

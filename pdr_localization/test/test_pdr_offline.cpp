@@ -22,16 +22,12 @@
 #include "pdr_fusion/sensor_error_model.h"
 // The synthetic walks of pdr_fusion's tests (the runner's tests came from there).
 #include "../../pdr_fusion/test/synthetic_walk.h"
+#include "csv_outputs.h"
 
 namespace {
 
-std::vector<std::string> lines(const std::string& path) {
-  std::ifstream in(path);
-  std::vector<std::string> out;
-  std::string l;
-  while (std::getline(in, l)) out.push_back(l);
-  return out;
-}
+using pdr_localization::testing::lines;
+using pdr_localization::testing::table;
 
 int run(const std::string& args) {
   const std::string cmd = std::string(PDR_OFFLINE_EXE) + " " + args + " 2>/dev/null";
@@ -49,20 +45,6 @@ int runCapturingErrors(const std::string& args, std::string* err) {
   text << in.rdbuf();
   *err = text.str();
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-// The rows of a CSV with a header, as numbers.
-std::vector<std::vector<double>> table(const std::string& path) {
-  std::vector<std::vector<double>> rows;
-  const auto l = lines(path);
-  for (std::size_t k = 1; k < l.size(); ++k) {
-    std::vector<double> v;
-    std::istringstream in(l[k]);
-    std::string f;
-    while (std::getline(in, f, ',')) v.push_back(std::stod(f));
-    rows.push_back(v);
-  }
-  return rows;
 }
 
 // v in scientific notation with `digits` decimals ("9.810000000E+00"): one text for the files
