@@ -145,6 +145,12 @@ void run(const Options& o, const std::shared_ptr<const OccupancyGrid>& map,
     score =
         scoreAndWrite(o, waypoints, runTracks(estimate, smoothed, runner.steps(), t_begin, t_end),
                       runner.hasFilter() ? "filter" : "dead reckoning");
+    if (!runner.hasFilter() && o.initial.size() < 3)
+      std::fprintf(stderr,
+                   "pdr_offline: note: without --map, dead reckoning starts at %s heading 0, "
+                   "not told the waypoints' frame (--initial-pose X,Y,YAW): the oracle's "
+                   "errors are the ones that do not depend on it\n",
+                   o.initial.empty() ? "(0, 0)" : "--initial-pose's position with");
   } else {
     if (!waypoints.source().empty())
       std::fprintf(stderr, "pdr_offline: no waypoints in %s: the run is not scored\n",
