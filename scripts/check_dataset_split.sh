@@ -91,6 +91,7 @@ binaries=(
   'pdr_localization/test_site1_own_steps:indoor-location-site1-f1:*'
   'pdr_localization/test_real_floor_plan:indoor-location-site1-f1:-*FilterOnRecordedStepsWhenAvailable'
   'pdr_localization/test_fit_building:indoor-location-site1-f1:*Site1*'
+  'pdr_localization/test_offline_scoring:indoor-location-site1-f1:*Site1*'
   'pdr_driver/test_pdr_import:ipol-gait-dev:PdrImport.RealIpolTrial'
   'pdr_driver/test_recording_readers:ipol-gait-dev:*RealIpolTrial:*RealIndoorLocationTrace:*RealWalk*'
 )

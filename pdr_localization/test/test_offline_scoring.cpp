@@ -8,6 +8,7 @@
 // printed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -486,14 +487,32 @@ TEST(OfflineScoring, AnOxiodSequenceIsScoredAtItsViconTrack) {
 // oracle dead reckoning; the errors are the test's own interpolation of poses.csv and
 // smoothed.csv at the waypoints' times.
 TEST(OfflineScoring, Site1TraceWithItsWaypoints) {
-  const std::string site = std::string(PDR_DATASETS_DIR) + "/indoor-location-site1-f1";
-  const std::string id = "5dd9e7aac5b77e0006b1732b";
-  const std::string imu = site + "/traces/" + id + ".imu.csv";
-  if (!fs::exists(imu) || !fs::exists(site + "/map.yaml")) {
-    std::printf("[ SKIP ] offline scoring on site 1: %s or %s/map.yaml is absent\n", imu.c_str(),
-                site.c_str());
-    GTEST_SKIP() << site << " (trace " << id << ") is absent: site-1 scoring not run";
+  // The datasets folder: $PDR_DATASETS_DIR when set (scripts/check_dataset_split.sh's stand-in
+  // split), else the one fixed at compile time.
+  const char* env = std::getenv("PDR_DATASETS_DIR");
+  const std::string site =
+      std::string(env && *env ? env : PDR_DATASETS_DIR) + "/indoor-location-site1-f1";
+  // The first trace of the folder (sorted ids) with its waypoints beside it: on the dataset as
+  // shipped 5dd9e7aac5b77e0006b1732b, the root README's example.
+  std::vector<std::string> ids;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(site + "/traces", ec)) {
+    const std::string name = e.path().filename().string();
+    const std::size_t suffix = name.rfind(".imu.csv");
+    if (suffix != std::string::npos && suffix + 8 == name.size() &&
+        fs::exists(site + "/traces/" + name.substr(0, suffix) + ".waypoints.csv"))
+      ids.push_back(name.substr(0, suffix));
   }
+  if (ids.empty() || !fs::exists(site + "/map.yaml")) {
+    std::printf(
+        "[ SKIP ] offline scoring on site 1: no <id>.imu.csv with its waypoints in %s/traces, or "
+        "no map.yaml\n",
+        site.c_str());
+    GTEST_SKIP() << site << " is absent: site-1 scoring not run";
+  }
+  std::sort(ids.begin(), ids.end());
+  const std::string id = ids.front();
+  const std::string imu = site + "/traces/" + id + ".imu.csv";
   const auto wps = table(site + "/traces/" + id + ".waypoints.csv");
   ASSERT_GE(wps.size(), 2u);
   char start[64];
@@ -524,9 +543,15 @@ TEST(OfflineScoring, Site1TraceWithItsWaypoints) {
     EXPECT_LT((poseAt(poses, errors[k][0]) - e).norm(), 0.025) << k;
     EXPECT_LT((poseAt(smoothed, errors[k][0]) - m).norm(), 0.025) << k;
   }
-  const ToolRun trace =
-      runTool(PDR_LOCALIZE_TRACE_EXE,
-              "--steps " + dir + "/steps.csv --waypoints " + dir + "/waypoints.csv");
+  // pdr_localize_trace scores a waypoint after the recording's end at the track's end, offline
+  // leaves it out: it is given the start and the waypoints offline scored.
+  const auto all = table(dir + "/waypoints.csv");
+  std::vector<Point> scored{{all[0][0], all[0][1], all[0][2]}};
+  for (const auto& e : errors)
+    if (e[3] == 1.0) scored.push_back({e[0], e[1], e[2]});
+  writeWaypoints(dir + "/scored.csv", scored);
+  const ToolRun trace = runTool(PDR_LOCALIZE_TRACE_EXE,
+                                "--steps " + dir + "/steps.csv --waypoints " + dir + "/scored.csv");
   ASSERT_EQ(trace.status, 0) << trace.out;
   const OracleLine ours = offlineOracle(r.out), theirs = localizeTraceOracle(trace.out);
   std::printf("[ FIGURE ] pdr_localize_trace on that run's steps.csv: %s",
