@@ -106,6 +106,49 @@ TEST(PdrOffline, CsvWalkGivesStepsAndDeadReckonedPoses) {
   EXPECT_GT(vx, 0.0);
 }
 
+// A recording stamped in Unix time (phone exports, the site-1 traces: 1.6e9 s) keeps its stamps to
+// the microsecond in steps.csv and poses.csv: the same walk stamped from 0 and from 1.6e9 s + 1 ms
+// gives the same step times less the offset (12 significant digits wrote them to 10 ms).
+TEST(PdrOffline, UnixStampsKeepTheirMicroseconds) {
+  pdr_fusion::test::WalkSpec s;
+  int expected = 0;
+  auto samples = pdr_fusion::test::makeWalk(s, &expected);
+  const Eigen::Vector3d fwd = s.mount.conjugate() * Eigen::Vector3d::UnitX();
+  std::ostringstream axis;
+  axis << fwd.x() << ',' << fwd.y() << ',' << fwd.z();
+  const double offset = 1.6e9 + 0.001;
+  std::vector<std::vector<double>> t_steps;
+  for (double shift : {0.0, offset}) {
+    auto shifted = samples;
+    for (auto& x : shifted) x.t += shift;
+    const std::string csv = ::testing::TempDir() + "unix_walk.csv";
+    {
+      std::ofstream out(csv);
+      out.precision(17);
+      out << "t,ax,ay,az,gx,gy,gz\n";
+      for (const auto& x : shifted) {
+        out << x.t << ',' << x.accel.x() << ',' << x.accel.y() << ',' << x.accel.z() << ','
+            << x.gyro->x() << ',' << x.gyro->y() << ',' << x.gyro->z() << '\n';
+      }
+    }
+    const std::string dir = ::testing::TempDir() + "pdr_offline_unix";
+    ASSERT_EQ(run("--input " + csv + " --format csv --out " + dir + " --forward-axis " +
+                  axis.str() + " --no-bag"),
+              0);
+    const auto steps = table(dir + "/steps.csv");
+    std::vector<double> t;
+    for (const auto& row : steps) t.push_back(row[0] - shift);
+    t_steps.push_back(t);
+    const auto poses = table(dir + "/poses.csv");
+    ASSERT_GE(poses.size(), 1u);
+    EXPECT_NEAR(poses[0][0] - shift, samples.front().t, 2e-6) << "the start's stamp";
+  }
+  ASSERT_EQ(t_steps[0].size(), t_steps[1].size());
+  ASSERT_FALSE(t_steps[0].empty());
+  for (std::size_t k = 0; k < t_steps[0].size(); ++k)
+    EXPECT_NEAR(t_steps[1][k], t_steps[0][k], 2e-6) << "step " << k;
+}
+
 // --forward-axis auto: the axis from a first pass over the walk. The synthetic walk with its
 // forward oscillation a quarter period ahead of the vertical one is an inverted pendulum
 // (fastest where lowest): the walk east is found east. In phase (the default walk) the motion

@@ -148,7 +148,7 @@ int main(int argc, char** argv) {
         std::ofstream f(out);
         if (!f) throw io::MapError(out + ": cannot create file");
         f << "t,x,y\n";
-        f.precision(12);
+        f.precision(16);  // 1 us on Unix stamps
         for (const auto& p : ev.filter_track) f << p.t << "," << p.x << "," << p.y << "\n";
         f.close();  // flushes: a full disk shows here
         if (!f) throw io::MapError(out + ": write failed");

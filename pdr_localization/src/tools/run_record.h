@@ -19,15 +19,14 @@
 namespace pdr_localization {
 namespace offline_tool {
 
-// One CSV table: its header at open, 12 significant digits unless told (1e-10 m on a 100 m
-// floor, 1e-9 s on stamps of 10^3 s, but 1e-2 s on Unix stamps), and a write error (a full
-// disk) reported at close, not lost.
+// One CSV table: its header at open, 16 significant digits (1 us on Unix stamps of 10^9 s, which
+// 12 digits cut to 10 ms; 0.7 still written as 0.7), and a write error (a full disk) reported at
+// close, not lost.
 class CsvTable {
  public:
-  CsvTable(std::string path, const char* header, int digits = 12)
-      : path_(std::move(path)), out_(path_) {
+  CsvTable(std::string path, const char* header) : path_(std::move(path)), out_(path_) {
     if (!out_) throw std::runtime_error("cannot write " + path_);
-    out_.precision(digits);
+    out_.precision(16);
     out_ << header << '\n';
   }
   std::ostream& row() { return out_; }

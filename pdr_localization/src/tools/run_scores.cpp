@@ -15,10 +15,6 @@ namespace pdr_localization {
 namespace offline_tool {
 namespace {
 
-// waypoints.csv's and errors.csv's digits: 1e-6 s on Unix stamps (a surveyor's click is
-// written in ms), 1e-13 m on a 100 m floor.
-constexpr int kDigits = 16;
-
 constexpr const char* kImuCsv = ".imu.csv";
 constexpr const char* kWaypointsCsv = ".waypoints.csv";
 
@@ -110,15 +106,14 @@ RunScore scoreAndWrite(const Options& o, const RunWaypoints& w, const RunTracks&
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(w.source() + ": " + e.what());
   }
-  CsvTable all(o.out_dir + "/waypoints.csv", "t,x,y", kDigits);
+  CsvTable all(o.out_dir + "/waypoints.csv", "t,x,y");
   for (const Waypoint& p : waypoints) all.row() << p.t << ',' << p.x << ',' << p.y << '\n';
   all.close();
   const bool smoothed = !tracks.smoothed.empty();
   CsvTable errors(o.out_dir + "/errors.csv",
                   smoothed ? "t,x,y,in_span,estimate_x,estimate_y,error,oracle_error,smoothed_x,"
                              "smoothed_y,smoothed_error"
-                           : "t,x,y,in_span,estimate_x,estimate_y,error,oracle_error",
-                  kDigits);
+                           : "t,x,y,in_span,estimate_x,estimate_y,error,oracle_error");
   for (const ScoredWaypoint& p : s.later) {
     std::ostream& r = errors.row();
     r << p.waypoint.t << ',' << p.waypoint.x << ',' << p.waypoint.y << ',' << (p.in_span ? 1 : 0)
