@@ -58,6 +58,7 @@ add_library(pdr_localization_ros
   src/ros/map_loader_ros.cpp
   src/ros/dead_reckoning_ros.cpp
   src/ros/particle_filter_ros.cpp
+  src/ros/step_refusals.cpp
   src/ros/smoothed_path_ros.cpp
   src/ros/floor_tracker_ros.cpp)
 target_include_directories(pdr_localization_ros PUBLIC include ${catkin_INCLUDE_DIRS})

@@ -26,13 +26,7 @@ DeadReckoningRos::DeadReckoningRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh
 }
 
 void DeadReckoningRos::stepCallback(const pdr_msgs::Step& msg) {
-  const std::string invalid = invalidStepInput(ros_conv::stepFromMsg(msg));
-  if (!invalid.empty()) {
-    ++refused_;
-    ROS_WARN_THROTTLE(5.0, "dead_reckoning: step %u refused: %s (%ld so far; in diagnostics)",
-                      msg.event.index, invalid.c_str(), refused_);
-    return;
-  }
+  if (!refused_.accept(msg)) return;
   const ros::Time stamp = msg.event.header.stamp;
   if (!last_stamp_.isZero() && stamp < last_stamp_) {
     ROS_WARN("dead_reckoning: step stamp went back %.3f s (bag loop?): position reset",
@@ -74,7 +68,7 @@ void DeadReckoningRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& sta
   stat.add("steps", dr_.steps());
   stat.add("distance [m]", dr_.distance());
   stat.add("time resets", resets_);
-  stat.add("steps refused (not finite, negative length)", refused_);
+  stat.add("steps refused (not finite, negative length)", refused_.count());
 }
 
 }  // namespace pdr_localization

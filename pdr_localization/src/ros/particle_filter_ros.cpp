@@ -236,13 +236,7 @@ void ParticleFilterRos::floorCallback(const std_msgs::Int32& msg) {
 }
 
 void ParticleFilterRos::stepCallback(const pdr_msgs::Step& msg) {
-  const std::string invalid = invalidStepInput(ros_conv::stepFromMsg(msg));
-  if (!invalid.empty()) {
-    ++steps_refused_;
-    ROS_WARN_THROTTLE(5.0, "particle_filter: step %u refused: %s (%ld so far; in diagnostics)",
-                      msg.event.index, invalid.c_str(), steps_refused_);
-    return;
-  }
+  if (!steps_refused_.accept(msg)) return;
   const ros::Time stamp = msg.event.header.stamp;
   const bool time_went_back = !last_stamp_.isZero() && stamp < last_stamp_;
   if (time_went_back) {
@@ -465,7 +459,7 @@ void ParticleFilterRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& st
   if (smoothed_) smoothed_->diagnose(stat);
   if (!config_.map_file.empty()) stat.add("floor", config_.floor);  // following `floor`
   stat.add("steps ignored", steps_ignored_);
-  stat.add("steps refused (not finite, negative length)", steps_refused_);
+  stat.add("steps refused (not finite, negative length)", steps_refused_.count());
   stat.add("initialpose rejected", initialpose_rejected_);
   stat.add("time resets", time_resets_);
   stat.add("tf stamps sent already (not sent again)", tf_stamps_refused_);

@@ -11,6 +11,7 @@
 
 #include "pdr_driver/ros/diagnostics_updater.h"
 #include "pdr_localization/dead_reckoning.h"
+#include "pdr_localization/ros/step_refusals.h"
 
 namespace pdr_localization {
 
@@ -33,7 +34,7 @@ class DeadReckoningRos {
   DeadReckoning dr_;
   ros::Time last_stamp_;
   long resets_ = 0;
-  long refused_ = 0;  // steps that cannot be integrated (invalidStepInput)
+  StepRefusals refused_{"dead_reckoning"};  // steps that cannot be integrated
 };
 
 }  // namespace pdr_localization

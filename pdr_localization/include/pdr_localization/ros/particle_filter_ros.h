@@ -20,6 +20,7 @@
 #include "pdr_localization/map_switch.h"
 #include "pdr_localization/particle_filter.h"
 #include "pdr_localization/ros/smoothed_path_ros.h"
+#include "pdr_localization/ros/step_refusals.h"
 
 namespace pdr_localization {
 
@@ -109,7 +110,7 @@ class ParticleFilterRos {
   long tf_stamps_too_old_ = 0;     // ... or older than a listener keeps
   long tf_clock_resets_ = 0;       // ROS time went back: the stamps sent were forgotten
   long steps_ignored_ = 0;         // steps before a map or an initial pose
-  long steps_refused_ = 0;         // steps that cannot be integrated (invalidStepInput)
+  StepRefusals steps_refused_{"particle_filter"};  // steps that cannot be integrated
   long initialpose_rejected_ = 0;
   long time_resets_ = 0;
   // The map in use as received: the same map delivered again (a latched topic can arrive twice:
