@@ -37,6 +37,7 @@ add_library(pdr_driver_core
   src/core/csv_stream_parser.cpp
   src/core/csv_units.cpp
   src/core/decimal_number.cpp
+  src/core/printable_text.cpp
   src/core/time_mapper.cpp
   src/core/byte_clock.cpp
   src/core/port_url.cpp

@@ -1,7 +1,11 @@
 // The shared command-line reader: values, numbers within ranges, positionals, and the exit status
 // and one-line message of every kind of bad argument.
 #include <gtest/gtest.h>
+#include <stdlib.h>
+#include <unistd.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -125,6 +129,30 @@ TEST(CommandLineDeathTest, AnOptionGivenTwiceExitsTwoNamingBothValues) {
   // A repeatable option, and two different options, are fine.
   EXPECT_EXIT(readAll({"--image", "a.png", "--image", "b.png", "--out", "x", "--rate", "1"}),
               ExitedWithCode(0), "");
+}
+
+// Two outputs naming one file (by another path, before either exists, or a link to one that does)
+// exit 2 naming both; distinct ones and outputs not given ("") pass.
+TEST(CommandLineDeathTest, TwoOutputsNamingOneFileExitTwoNamingBoth) {
+  using testing::ExitedWithCode;
+  char folder[] = "/tmp/pdr_command_lineXXXXXX";
+  const std::string dir = mkdtemp(folder);
+  const auto refuse = [](std::vector<CommandLine::Output> outputs) {
+    readFirst({}, [&](CommandLine& c) { c.refuseSameFile(outputs); });
+  };
+  const std::string bag = dir + "/a.bag";
+  EXPECT_EXIT(refuse({{"--out", bag}, {"--truth", dir + "/./a.bag"}}), ExitedWithCode(2),
+              "^pdr_test: --out '" + bag + "' and --truth '" + dir +
+                  "/./a.bag' are one file \\(see --help\\)\n$");
+  EXPECT_EXIT(refuse({{"OUTPUT.bag", bag}, {"--plot", dir + "/b.png"}, {"--waypoints-out", bag}}),
+              ExitedWithCode(2), "OUTPUT.bag '" + bag + "' and --waypoints-out '" + bag + "'");
+  std::ofstream(bag) << "x";
+  ASSERT_EQ(symlink(bag.c_str(), (dir + "/link.bag").c_str()), 0);
+  EXPECT_EXIT(refuse({{"--out", dir + "/link.bag"}, {"--truth", bag}}), ExitedWithCode(2),
+              "are one file");
+  EXPECT_EXIT(refuse({{"--out", bag}, {"--truth", dir + "/b.csv"}, {"--plot", ""}, {"--x", ""}}),
+              ExitedWithCode(0), "");
+  std::filesystem::remove_all(dir);
 }
 
 TEST(CommandLineDeathTest, HelpPrintsTheUsageAndExitsZero) {

@@ -235,6 +235,27 @@ TEST(PdrImport, AnOutputOverAnInputIsRefused) {
   for (const std::string& p : {in, gyro, out}) std::remove(p.c_str());
 }
 
+// --waypoints-out naming OUTPUT.bag (by another path) wrote the waypoints CSV over the bag, or the
+// bag over them, with status 0: refused, naming both, before anything is written.
+TEST(PdrImport, WaypointsOutOverTheBagIsRefused) {
+  const std::string in = tempPath(".txt"), out = tempPath(".bag");
+  std::ofstream(in) << "1574000000000\tTYPE_ACCELEROMETER\t0\t0\t9.8\t3\n"
+                       "1574000000010\tTYPE_ACCELEROMETER\t0\t0\t9.8\t3\n"
+                       "1574000000005\tTYPE_WAYPOINT\t1.5\t2.5\n";
+  const std::string dotted = "/tmp/./" + out.substr(5);
+  ToolRun r = run("--format indoor-location --waypoints-out " + dotted + " " + in + " " + out);
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(
+      r.output.find("OUTPUT.bag '" + out + "' and --waypoints-out '" + dotted + "' are one file"),
+      std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::ifstream(out).good());
+  const std::string wp = tempPath(".csv");
+  r = run("--format indoor-location --waypoints-out " + wp + " " + in + " " + out);
+  EXPECT_EQ(r.status, 0) << r.output;
+  for (const std::string& p : {in, out, wp}) std::remove(p.c_str());
+}
+
 // The first trial of the folder (sorted names): any trial of the format must import.
 TEST(PdrImport, RealIpolTrial) {
   const std::string dir = pdr_driver_test::datasetsDir() + "/ipol-gait-dev";

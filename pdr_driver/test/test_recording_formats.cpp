@@ -17,6 +17,7 @@
 #include "pdr_driver/oxiod.h"
 #include "pdr_driver/pdr_parser.h"
 #include "pdr_driver/phone_app_exports.h"
+#include "pdr_driver/printable_text.h"
 #include "pdr_driver/recording_formats.h"
 #include "pdr_driver/recording_options.h"
 #include "pdr_driver/witmotion.h"
@@ -120,6 +121,41 @@ TEST(RecordingFormats, TableNamesAreUniqueAndEachIsRead) {
   EXPECT_EQ(recordingFormatNames(),
             "csv, sensor-logger, phyphox, xsens, indoor-location, oxiod, ipin-log, witmotion-log, "
             "pdr-log");
+}
+
+// A binary file given as a text recording (a gzip's header, a PNG's, NULs, bytes >= 0x80 on the
+// first line): each text format's error names the file and the line and quotes what it read in
+// printable form, not raw (control bytes and NULs put on the terminal, a whole binary "line").
+TEST(RecordingFormats, BinaryInputIsQuotedPrintably) {
+  Folder dir;
+  std::string first_line = std::string("\x1f\x8b\x08\x00\x00\x00\x00\x00", 8) + "\x03\xed\x9d" +
+                           "\x89PNG\r\x1a\x7f\x01\x1b[2J" + std::string(200, '\xff');
+  const std::string path =
+      dir.write("binary.txt", first_line + "\n" + std::string("\x00\x01\x02\n", 4));
+  for (const RecordingFormat& f : recordingFormats()) {
+    const std::string name = f.name;
+    if (name == "witmotion-log" || name == "pdr-log" || name == kSensorLoggerFormat)
+      continue;  // byte logs are binary; a Sensor Logger export is a folder
+    const ReadResult r = readRecording(name, path);
+    EXPECT_FALSE(r.ok) << name;
+    EXPECT_NE(r.error.find(path + ":1: "), std::string::npos) << name << ": " << r.error;
+    for (const char c : r.error) {
+      const auto b = static_cast<unsigned char>(c);
+      EXPECT_TRUE(b >= 0x20 && b < 0x7f)
+          << name << ": byte 0x" << std::hex << static_cast<int>(b) << " in " << printable(r.error);
+      if (!(b >= 0x20 && b < 0x7f)) break;
+    }
+    EXPECT_LT(r.error.size(), path.size() + 400) << name << ": " << printable(r.error);
+  }
+}
+
+TEST(PrintableText, EscapesWhatIsNotPrintableAsciiAndCutsLongText) {
+  EXPECT_EQ(printable("Time (s)"), "Time (s)");
+  EXPECT_EQ(printable(std::string("1.5\r\t\n\x00\x1f\x7f\x80\xff", 11)),
+            "1.5\\r\\t\\n\\x00\\x1f\\x7f\\x80\\xff");
+  EXPECT_EQ(printable("abcdef", 3), "abc...");
+  EXPECT_EQ(printable("abc", 3), "abc");
+  EXPECT_EQ(printable("\x01\x02", 1), "\\x01...");
 }
 
 TEST(RecordingFormats, UnknownFormatListsTheKnownOnes) {

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <utility>
 
 #include "calibration_synthetic.h"
 #include "pdr_fusion/calibration/calibration_io.h"
@@ -410,6 +411,31 @@ TEST(CalibrateTool, ArgumentAndDataErrors) {
   EXPECT_NE(out.find("1 usable static intervals; need 9"), std::string::npos) << out;
   EXPECT_EQ(runTool("accel --input /nonexistent.csv --format csv --output " + yaml, &out), 1);
   EXPECT_NE(out.find("/nonexistent.csv: cannot open"), std::string::npos) << out;
+  std::remove(csv.c_str());
+}
+
+// --output or --plot naming the recording wrote over it; --plot naming --output left the PNG
+// where the calibration was said to be written. All exit 2 before anything is read or written.
+TEST(CalibrateTool, AnOutputOverAnInputOrTheOtherOutputIsRefused) {
+  const std::string csv = tmpPath("refused.csv"), yaml = tmpPath("refused.yaml");
+  const std::string text = "t,ax,ay,az,gx,gy,gz\n0,0,0,9.81,0,0,0\n0.01,0,0,9.81,0,0,0\n";
+  std::ofstream(csv) << text;
+  const std::string args = "accel --input " + csv + " --format csv ";
+  const std::pair<std::string, std::string> refused[] = {
+      {"--output " + csv, "--output '" + csv + "' would overwrite the input '" + csv + "'"},
+      {"--output " + yaml + " --plot " + csv,
+       "--plot '" + csv + "' would overwrite the input '" + csv + "'"},
+      {"--output " + yaml + " --plot " + yaml,
+       "--output '" + yaml + "' and --plot '" + yaml + "' are one file"},
+  };
+  for (const auto& [outputs, message] : refused) {
+    std::string out;
+    EXPECT_EQ(runTool(args + outputs, &out), 2) << outputs;
+    EXPECT_NE(out.find(message), std::string::npos) << out;
+  }
+  std::ifstream in(csv);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), text);  // untouched
+  EXPECT_FALSE(std::ifstream(yaml).good());
   std::remove(csv.c_str());
 }
 

@@ -282,6 +282,18 @@ TEST_F(FitBuilding, BadInputsNameTheFile) {
   EXPECT_EQ(run(kFit, args, &err), 1);
   EXPECT_NE(err.find("walk2.imu.csv: no magnetometer"), std::string::npos) << err;
   // Argument errors: exit 2.
+  // --out naming one of the --leave-one-out-dir files (written after it, over it).
+  const std::string loo_out = (dir_ / "walk1.yaml").string();
+  EXPECT_EQ(run(kFit,
+                "--dataset " + (dir_ / "a").string() + " --leave-one-out-dir " + dir_.string() +
+                    "/. --out " + loo_out,
+                &err),
+            2);
+  EXPECT_NE(err.find("--out '" + loo_out + "' and --leave-one-out-dir's file for " +
+                     (traces / "walk1.imu.csv").string() + " '" + dir_.string() +
+                     "/./walk1.yaml' are one file"),
+            std::string::npos)
+      << err;
   EXPECT_EQ(run(kFit, args + " --leave-out walk9", &err), 2);
   EXPECT_NE(err.find("--leave-out 'walk9': no such walk"), std::string::npos) << err;
   EXPECT_EQ(run(kFit, args + " --step-model fuzzy", &err), 2);

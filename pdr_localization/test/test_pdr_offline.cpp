@@ -6,6 +6,7 @@
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sensor_msgs/Imu.h>
+#include <std_msgs/String.h>
 
 #include <cmath>
 #include <cstdio>
@@ -164,6 +165,34 @@ TEST(PdrOffline, ForwardAxisAutoFromTheWalk) {
   EXPECT_NE(err.find("--forward-axis"), std::string::npos) << err;
 }
 
+// --forward-axis auto reads the input twice (the axis, then the run): what the reader says about
+// it (a column ignored, no gyro) came out twice. Said once, by the first pass (where a walk that
+// does not determine the axis stops).
+TEST(PdrOffline, ForwardAxisAutoSaysWhatTheInputHoldsOnce) {
+  pdr_fusion::test::WalkSpec s;
+  s.walk = 30.0;
+  s.forward_phase = M_PI / 2.0;
+  const std::string tmp = ::testing::TempDir();
+  const std::string plain = tmp + "pendulum_walk_plain.csv", csv = tmp + "pendulum_walk_zz.csv";
+  writeCsv(pdr_fusion::test::makeWalk(s), plain);
+  {
+    std::ofstream out(csv);
+    const auto rows = lines(plain);
+    for (std::size_t k = 0; k < rows.size(); ++k) out << rows[k] << (k == 0 ? ",zz\n" : ",1\n");
+  }
+  const std::string args = " --format csv --step-model height --walker-height 1.8 --out " + tmp +
+                           "pdr_offline_auto_once --forward-axis auto";
+  std::string err;
+  ASSERT_EQ(runCapturingErrors("--input " + csv + args, &err), 0) << err;
+  const std::string note = "column 'zz' ignored";
+  const std::size_t first = err.find(note);
+  ASSERT_NE(first, std::string::npos) << err;
+  EXPECT_EQ(err.find(note, first + 1), std::string::npos) << "said twice:\n" << err;
+  EXPECT_LT(first, err.find("--forward-axis auto: ")) << err;  // by the first pass
+  std::remove(plain.c_str());
+  std::remove(csv.c_str());
+}
+
 TEST(PdrOffline, BagWalkGivesTheSameSteps) {
   pdr_fusion::test::WalkSpec s;
   s.mount = Eigen::Quaterniond::Identity();  // level, x forward: the waist default
@@ -193,6 +222,37 @@ TEST(PdrOffline, BagWalkGivesTheSameSteps) {
   ASSERT_GE(steps.size(), 2u);
   EXPECT_GT(std::stod(steps[1]), 500.0 + s.stand);
   EXPECT_LT(std::stod(steps.back()), 500.0 + s.stand + s.walk + 0.5);
+}
+
+// A damaged bag: a message whose bytes do not read as the type its connection names (here a
+// std_msgs/String written under sensor_msgs/Imu's connection header) stopped the run with
+// roscpp's bare "Buffer Overrun". The error names the bag, the topic and the message's time.
+TEST(PdrOffline, AMessageThatDoesNotReadAsItsTypeNamesTheBag) {
+  const std::string bag_path = ::testing::TempDir() + "damaged.bag";
+  {
+    rosbag::Bag bag(bag_path, rosbag::bagmode::Write);
+    sensor_msgs::Imu m;
+    m.header.stamp = ros::Time(10.0);
+    bag.write("imu/data_raw", m.header.stamp, m);
+    auto header = boost::make_shared<ros::M_string>();
+    (*header)["type"] = ros::message_traits::datatype<sensor_msgs::Imu>();
+    (*header)["md5sum"] = ros::message_traits::md5sum<sensor_msgs::Imu>();
+    (*header)["message_definition"] = ros::message_traits::definition<sensor_msgs::Imu>();
+    (*header)["callerid"] = "/damage";
+    std_msgs::String text;
+    text.data = "x";
+    bag.write("imu/data_raw", ros::Time(10.5), text, header);
+  }
+  std::string err;
+  EXPECT_EQ(runCapturingErrors("--input " + bag_path + " --out " + ::testing::TempDir() +
+                                   "pdr_offline_damaged --no-bag",
+                               &err),
+            1);
+  EXPECT_NE(err.find(bag_path + ": the message on imu/data_raw at 10.500000000 s does not read "
+                                "as its type sensor_msgs/Imu"),
+            std::string::npos)
+      << err;
+  std::remove(bag_path.c_str());
 }
 
 // The same walk as a CSV and as an Indoor Location Competition trace (Unix milliseconds, one
@@ -697,7 +757,7 @@ TEST(PdrOffline, AnOutputOverTheInputIsRefused) {
   const std::string bag = dir + "/result.bag";
   const auto size = std::filesystem::file_size(bag);
   std::string err;
-  for (const std::string& extra : {"", " --no-bag"}) {
+  for (const char* extra : {"", " --no-bag"}) {
     EXPECT_EQ(runCapturingErrors("--input " + bag + " --out " + dir + extra, &err), 2) << extra;
     EXPECT_NE(err.find("pdr_offline: --out " + dir + "'s '" + bag +
                        "' would overwrite the input '" + bag + "'"),
@@ -849,6 +909,42 @@ TEST(PdrOffline, OxiodSequenceIsReadAsImportReadsIt) {
             std::string::npos)
       << err;
   std::remove(imu.c_str());
+  std::remove(csv.c_str());
+}
+
+// --time-offset S moves a recording's clock as ./pdr import moves its stamps: steps.csv and
+// poses.csv are the run without it, S later (import's default for OxIOD, phyphox, ... is 1 s, so
+// steps meet the waypoints import wrote). A bag's stamps are its own: refused there.
+TEST(PdrOffline, TimeOffsetMovesTheOutputsAsImportMovesTheStamps) {
+  int expected = 0;
+  const auto samples = levelWalk(&expected);
+  const std::string tmp = ::testing::TempDir();
+  const std::string csv = tmp + "pdr_offline_offset.csv";
+  writeCsv(samples, csv);
+  const std::string a = tmp + "pdr_offline_no_offset", b = tmp + "pdr_offline_offset";
+  ASSERT_EQ(run("--input " + csv + " --out " + a + " --no-bag"), 0);
+  ASSERT_EQ(run("--input " + csv + " --out " + b + " --no-bag --time-offset 1000"), 0);
+  for (const char* file : {"/steps.csv", "/poses.csv"}) {
+    const auto own = table(a + file), moved = table(b + file);
+    ASSERT_GE(own.size(), 10u) << file;
+    ASSERT_EQ(moved.size(), own.size()) << file;
+    for (std::size_t k = 0; k < own.size(); ++k) {
+      EXPECT_NEAR(moved[k][0], own[k][0] + 1000.0, 1e-6) << file << " row " << k;
+      // steps.csv's vertical_p2p [m/s^2] (column 5) moves by up to 4e-5 (seen: the pipeline's
+      // arithmetic on t + 1000 rounds otherwise than on t); every other column within 1e-6.
+      for (std::size_t j = 1; j < own[k].size(); ++j) {
+        const double tolerance = std::string(file) == "/steps.csv" && j == 5 ? 1e-4 : 1e-6;
+        EXPECT_NEAR(moved[k][j], own[k][j], tolerance) << file << " row " << k << " column " << j;
+      }
+    }
+  }
+  std::string err;
+  EXPECT_EQ(runCapturingErrors("--input " + csv + " --out " + b + " --time-offset -1", &err), 2);
+  EXPECT_NE(err.find("--time-offset: '-1' is outside [0, 4e+09]"), std::string::npos) << err;
+  EXPECT_EQ(runCapturingErrors("--input " + tmp + "walk.bag --out " + b + " --time-offset 1", &err),
+            2);
+  EXPECT_NE(err.find("--time-offset applies to a recording file, not a bag"), std::string::npos)
+      << err;
   std::remove(csv.c_str());
 }
 

@@ -34,7 +34,7 @@ TEST(SimulateTool, AnOutputOverAnInputOrTheOtherOutputIsRefused) {
   std::string out;
   EXPECT_EQ(run("--scenario straight_60cm --out " + bag + " --truth " + dir + "/./walk.bag", &out),
             2);
-  EXPECT_NE(out.find("--truth '" + dir + "/./walk.bag' is the --out bag '" + bag + "'"),
+  EXPECT_NE(out.find("--out '" + bag + "' and --truth '" + dir + "/./walk.bag' are one file"),
             std::string::npos)
       << out;
   EXPECT_FALSE(std::filesystem::exists(bag));

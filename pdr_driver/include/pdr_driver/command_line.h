@@ -63,6 +63,16 @@ class CommandLine {
   void refuseOverwriting(const std::string& what, const std::string& output,
                          const std::vector<std::string>& inputs) const;
 
+  // An output a tool writes: what its messages call it ("--truth", "OUTPUT.bag") and the path
+  // ("" when not given).
+  struct Output {
+    std::string what, path;
+  };
+  // fail() when two of `outputs` name one file (by any path, whether it exists yet or not): the
+  // one written last would replace the other ("--out 'a.bag' and --truth './a.bag' are one
+  // file").
+  void refuseSameFile(const std::vector<Output>& outputs) const;
+
   const std::string& tool() const { return tool_; }
   // "<tool>: <message> (see --help)" on stderr, exit status 2.
   [[noreturn]] void fail(const std::string& message) const;

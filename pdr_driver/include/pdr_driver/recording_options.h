@@ -2,7 +2,8 @@
 // the CSV options (applyCsvOption), --rate HZ, --accel-range-g G, --gyro-range-dps D,
 // --mag-tesla-per-lsb S (witmotion-log), --xsens-mag-field-ut F (xsens) and --uncalibrated
 // (indoor-location), read into RecordingReadOptions; whether each applies to the --format given
-// comes from the format table (recording_formats.h). ROS-free.
+// comes from the format table (recording_formats.h). Also --time-offset S, which every format
+// takes (what it is added to, and its default, are the tool's). ROS-free.
 #pragma once
 
 #include <string>
@@ -30,6 +31,12 @@ class RecordingCommandLine {
   // Whether an option that `option` stands for was given.
   bool given(RecordingOption option) const;
 
+  // --time-offset S [s] (0 to 4e9) when it was given, else `otherwise`.
+  double timeOffset(double otherwise) const {
+    return time_offset_ < 0.0 ? otherwise : time_offset_;
+  }
+  bool timeOffsetGiven() const { return time_offset_ >= 0.0; }
+
   RecordingReadOptions& options() { return options_; }
   const RecordingReadOptions& options() const { return options_; }
 
@@ -41,6 +48,7 @@ class RecordingCommandLine {
  private:
   RecordingReadOptions options_;
   std::vector<std::pair<RecordingOption, std::string>> given_;  // each option's flag, in order
+  double time_offset_ = -1.0;                                   // not given
 };
 
 }  // namespace pdr_driver

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "pdr_driver/decimal_number.h"
+#include "pdr_driver/printable_text.h"
 
 namespace pdr_driver {
 
@@ -16,22 +17,17 @@ namespace {
 
 // A value as typed between quotes, with invisible characters shown (the '\r' of a value cut
 // from a CRLF file, a tab).
-std::string quotedValue(const std::string& v) {
-  std::string out = "'";
-  for (const char c : v) {
-    if (c == '\r') {
-      out += "\\r";
-    } else if (c == '\t') {
-      out += "\\t";
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char hex[5];
-      std::snprintf(hex, sizeof hex, "\\x%02x", static_cast<unsigned>(c));
-      out += hex;
-    } else {
-      out += c;
-    }
-  }
-  return out + "'";
+std::string quotedValue(const std::string& v) { return "'" + printable(v) + "'"; }
+
+// Whether paths `a` and `b` name one file: the same file when both exist (a hard link, a
+// symlink), else the same path once made absolute with ".", ".." and symlinks resolved.
+bool sameFile(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  if (std::filesystem::equivalent(a, b, ec)) return true;
+  std::error_code ea, eb;
+  const std::filesystem::path ca = std::filesystem::weakly_canonical(a, ea);
+  const std::filesystem::path cb = std::filesystem::weakly_canonical(b, eb);
+  return !ea && !eb && ca == cb;
 }
 
 }  // namespace
@@ -141,6 +137,18 @@ void CommandLine::refuseOverwriting(const std::string& what, const std::string& 
     std::error_code ec;  // an output not there yet, or an input not given: not the same file
     if (!input.empty() && std::filesystem::equivalent(output, input, ec)) {
       fail(what + " " + quotedValue(output) + " would overwrite the input " + quotedValue(input));
+    }
+  }
+}
+
+void CommandLine::refuseSameFile(const std::vector<Output>& outputs) const {
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    for (std::size_t k = i + 1; k < outputs.size(); ++k) {
+      const Output &a = outputs[i], &b = outputs[k];
+      if (!a.path.empty() && !b.path.empty() && sameFile(a.path, b.path)) {
+        fail(a.what + " " + quotedValue(a.path) + " and " + b.what + " " + quotedValue(b.path) +
+             " are one file");
+      }
     }
   }
 }

@@ -7,6 +7,7 @@
 
 #include "pdr_driver/csv_units.h"
 #include "pdr_driver/decimal_number.h"
+#include "pdr_driver/printable_text.h"
 
 namespace pdr_driver {
 
@@ -98,8 +99,8 @@ bool parseCsvLine(const std::string& line, CsvLine& values, std::string& error,
     errno = 0;
     v[k] = std::strtod(f.c_str(), &end);
     if (!isDecimalNumber(f) || *end != '\0' || errno == ERANGE || !std::isfinite(v[k])) {
-      error = "field " + std::to_string(i + 1) + " (" + kCsvFieldNames[k] + ") '" + f +
-              "' is not a finite number";
+      error = "field " + std::to_string(i + 1) + " (" + kCsvFieldNames[k] + ") '" +
+              printable(f, kQuotedBytes) + "' is not a finite number";
       return false;
     }
     has[k] = true;

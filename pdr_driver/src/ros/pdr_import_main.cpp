@@ -85,14 +85,11 @@ int main(int argc, char** argv) {
   cli.repeatable({"--column"});
   std::string format, frame_id = "imu_link";
   std::vector<std::string> pos;
-  double offset = -1.0;  // -1: the format's default
   pdr_driver::RecordingCommandLine reading;
   std::string waypoints_out;
   while (cli.next()) {
     if (cli.is("--format")) {
       format = cli.value();
-    } else if (cli.is("--time-offset")) {
-      offset = cli.number(0.0, 4e9);
     } else if (cli.is("--waypoints-out")) {
       waypoints_out = cli.value();
     } else if (cli.is("--frame-id")) {
@@ -122,13 +119,14 @@ int main(int argc, char** argv) {
         pdr_driver::optionMismatch(format, pdr_driver::kWaypointsOption, "--waypoints-out");
     if (!mismatch.empty()) cli.fail(mismatch);
   }
-  if (offset < 0.0) offset = known->own_clock ? 0.0 : 1.0;
+  const double offset = reading.timeOffset(known->own_clock ? 0.0 : 1.0);
   // The files read; an output written over one would destroy the recording.
   const pdr_driver::CsvImportOptions& csv = reading.options().csv;
   std::vector<std::string> inputs = {input, csv.gyro_file, csv.mag_file, csv.pressure_file};
   if (format == pdr_driver::kOxiodFormat) inputs.push_back(pdr_driver::oxiodViconPath(input));
   cli.refuseOverwriting("OUTPUT.bag", output, inputs);
   if (!waypoints_out.empty()) cli.refuseOverwriting("--waypoints-out", waypoints_out, inputs);
+  cli.refuseSameFile({{"OUTPUT.bag", output}, {"--waypoints-out", waypoints_out}});
 
   std::vector<pdr_driver::Waypoint> waypoints;
   pdr_driver::RecordingReadOptions read_options = reading.options();

@@ -190,6 +190,10 @@ int main(int argc, char** argv) {
   if (output.empty()) cli.fail("missing --output");
   if (format != "csv" && format != "imu_tk" && format != "bag")
     cli.fail("--format must be csv, imu_tk or bag, got '" + format + "'");
+  // The calibration file and the plot: neither over a recording read, nor over each other.
+  cli.refuseOverwriting("--output", output, {input, accel_input});
+  if (!plot.empty()) cli.refuseOverwriting("--plot", plot, {input, accel_input});
+  cli.refuseSameFile({{"--output", output}, {"--plot", plot}});
   if (sensor == "accel" && !method.empty()) cli.fail("--method is for gyro only");
   if (method.empty()) method = "turntable";
   // An option the chosen fit does not read would be ignored without a word.

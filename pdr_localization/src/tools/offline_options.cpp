@@ -34,6 +34,9 @@ const char* kUsage =
     "%CSV%"
     "  format options, as ./pdr import:\n"
     "%FORMAT_OPTIONS%"
+    "  --time-offset S        [s] added to every stamp of a recording file (not a bag), as\n"
+    "                         ./pdr import adds it (default 0: the outputs keep the file's own\n"
+    "                         time; import's default for formats whose time starts at 0 is 1)\n"
     "  --out DIR              output folder (created): steps.csv, poses.csv, result.bag,\n"
     "                         trajectory.png\n"
     "  --placement waist|handheld   (default waist: forward = body +x, forward-velocity steps;\n"
@@ -329,6 +332,8 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
   if (o.format != "bag" && pdr_driver::findRecordingFormat(o.format) == nullptr)
     cli.fail("--format '" + o.format + "' is not bag, " + pdr_driver::recordingFormatNames());
   o.reading.check(o.format, cli);
+  if (o.format == "bag" && o.reading.timeOffsetGiven())
+    cli.fail("--time-offset applies to a recording file, not a bag (its stamps are its own)");
   // The files the run writes in --out (or removes, an earlier run's): none may be one it reads
   // (--input DIR/result.bag --out DIR truncated the bag before reading it).
   const pdr_driver::CsvImportOptions& csv = o.reading.options().csv;

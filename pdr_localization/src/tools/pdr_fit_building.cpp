@@ -126,6 +126,11 @@ std::vector<WalkInput> readWalks(const Options& o) {
   return walks;
 }
 
+// The building file fitted without walk `w` (--leave-one-out-dir).
+std::string looFile(const Options& o, const WalkInput& w) {
+  return o.loo_dir + "/" + w.id + ".yaml";
+}
+
 // The walk through the pipeline and its own values; throws std::runtime_error naming the file and
 // what the walk lacks.
 WalkFit surveyWalk(const WalkInput& w, const offline::OfflineConfig& config) {
@@ -205,6 +210,12 @@ int main(int argc, char** argv) {
       if (walks[i].id == o.leave_out) leave_out = static_cast<long>(i);
     if (!o.leave_out.empty() && leave_out < 0)
       cli.fail("--leave-out '" + o.leave_out + "': no such walk");
+    if (!o.loo_dir.empty()) {  // D/<id>.yaml per walk: none may be --out or another walk's
+      std::vector<pdr_driver::CommandLine::Output> outputs = {{"--out", o.out}};
+      for (const WalkInput& w : walks)
+        outputs.push_back({"--leave-one-out-dir's file for " + w.file, looFile(o, w)});
+      cli.refuseSameFile(outputs);
+    }
     const std::size_t used = walks.size() - (leave_out >= 0 || !o.loo_dir.empty() ? 1 : 0);
     if (used < 2)
       throw std::runtime_error("the building's constants need at least 2 walks, got " +
@@ -224,7 +235,7 @@ int main(int argc, char** argv) {
       std::error_code ec;
       std::filesystem::create_directories(o.loo_dir, ec);
       for (std::size_t i = 0; i < walks.size(); ++i)
-        io::writeBuildingYaml(o.loo_dir + "/" + walks[i].id + ".yaml",
+        io::writeBuildingYaml(looFile(o, walks[i]),
                               buildingFile(o, config, fitBuilding(fits, static_cast<long>(i))));
     }
   } catch (const std::exception& e) {

@@ -2,9 +2,9 @@
 // on a recording, without a ROS master (OfflineRunner, the nodes' cores chained as their topics
 // chain them). Writes into --out DIR:
 //   steps.csv       t,length,frequency,strength,heading,vertical_p2p   (one row per step; t in the
-//                   input's own time base [s], length [m], frequency [Hz], strength [m/s],
-//                   heading [rad, ENU yaw, the heading source's frame; nan when unavailable],
-//                   vertical_p2p [m/s^2])
+//                   input's own time base + --time-offset [s], length [m], frequency [Hz], strength
+//                   [m/s], heading [rad, ENU yaw, the heading source's frame; nan when
+//                   unavailable], vertical_p2p [m/s^2])
 //   poses.csv       t,x,y,yaw,var_x,var_y,var_yaw,floor  (the start, then one row per step: the
 //                   filter's estimate with --map, dead reckoning without; map frame; floor: the
 //                   map's floor, --floor unless --barometer changed it)
@@ -99,7 +99,8 @@ void run(const Options& o, const std::shared_ptr<const OccupancyGrid>& map,
     n = readInput(
         o, [&](double t0, double t1) { record.setSpan(t0, t1); }, feed,
         [&](double f) { progress.show(f); },
-        [&](double t, double pressure) { runner.addPressure(t, pressure); });
+        [&](double t, double pressure) { runner.addPressure(t, pressure); },
+        !o.forward_auto);  // --forward-axis auto's pass said what the input holds
   } catch (const std::exception&) {
     progress.clear();
     throw;

@@ -53,11 +53,27 @@ std::string fieldUsers(const Options& o) {
 }
 
 // Messages of another type on a topic the run reads are skipped and counted, not lost silently.
-void reportSkipped(const Options& o, std::size_t count, const std::string& topic,
-                   const char* type) {
-  if (count > 0)
+void reportSkipped(const Options& o, std::size_t count, const std::string& topic, const char* type,
+                   bool report) {
+  if (report && count > 0)
     std::fprintf(stderr, "pdr_offline: %s: %zu messages on %s are not %s, skipped\n",
                  o.input.c_str(), count, topic.c_str(), type);
+}
+
+// The message as an M, null when it is of another type; a message that claims M's type but does
+// not read as one (a damaged bag: roscpp's "Buffer Overrun") throws naming the bag, the topic
+// and the time.
+template <typename M>
+boost::shared_ptr<M> messageAs(const Options& o, const rosbag::MessageInstance& m) {
+  try {
+    return m.instantiate<M>();
+  } catch (const ros::Exception& e) {
+    char at[32];
+    std::snprintf(at, sizeof at, "%.9f", m.getTime().toSec());
+    throw std::runtime_error(o.input + ": the message on " + m.getTopic() + " at " + at +
+                             " s does not read as its type " + m.getDataType() + " (" + e.what() +
+                             "): is the bag damaged?");
+  }
 }
 
 }  // namespace
@@ -66,7 +82,7 @@ std::size_t readInput(
     const Options& o, const std::function<void(double, double)>& span,
     const std::function<void(const pdr_fusion::ImuSample&, const sensor_msgs::Imu*)>& feed,
     const std::function<void(double)>& progress,
-    const std::function<void(double, double)>& pressure) {
+    const std::function<void(double, double)>& pressure, bool report) {
   std::size_t n = 0;
   if (o.format != "bag") {
     const pdr_driver::ReadResult r =
@@ -75,13 +91,17 @@ std::size_t readInput(
     if (needsField(o) && !r.has_mag)
       throw std::runtime_error(o.input + ": no magnetometer (" + fieldUsers(o) +
                                " needs the field)");
-    if (!o.recognised.empty()) std::fprintf(stderr, "pdr_offline: %s\n", o.recognised.c_str());
-    for (const auto& note : r.notes) std::fprintf(stderr, "pdr_offline: %s\n", note.c_str());
-    if (!r.samples.empty()) span(r.samples.front().t, r.samples.back().t);
+    if (report && !o.recognised.empty())
+      std::fprintf(stderr, "pdr_offline: %s\n", o.recognised.c_str());
+    for (const auto& note : r.notes)
+      if (report) std::fprintf(stderr, "pdr_offline: %s\n", note.c_str());
+    // --time-offset: the recording's clock moved as ./pdr import moves its stamps (0: its own).
+    const double offset = o.reading.timeOffset(0.0);
+    if (!r.samples.empty()) span(r.samples.front().t + offset, r.samples.back().t + offset);
     std::vector<std::pair<double, double>> pressures;
     if (o.barometer && pressure) {
       for (const pdr_driver::PressureSample& p : r.pressures)
-        pressures.emplace_back(p.t, p.pressure);
+        pressures.emplace_back(p.t + offset, p.pressure);
       if (pressures.empty()) {
         const pdr_driver::RecordingFormat* f = pdr_driver::findRecordingFormat(o.format);
         throw std::runtime_error(
@@ -91,8 +111,11 @@ std::size_t readInput(
     }
     PressureFeed pressures_in_order(std::move(pressures), pressure);
     for (const pdr_driver::ImuSample& x : r.samples) {
-      pressures_in_order.upTo(x.t);
-      feed(offline::pipelineSample(x), nullptr);  // the field aids only with --magnetometer
+      // The field aids only with --magnetometer.
+      pdr_fusion::ImuSample s = offline::pipelineSample(x);
+      s.t += offset;
+      pressures_in_order.upTo(s.t);
+      feed(s, nullptr);
       if (++n % 1000 == 0) progress(static_cast<double>(n) / r.samples.size());
     }
   } else {
@@ -106,14 +129,14 @@ std::size_t readInput(
     pdr_fusion::ros_layer::MagBuffer mags(0.1, 0);
     std::size_t fields = 0, not_field = 0;
     for (const rosbag::MessageInstance& m : rosbag::View(in, rosbag::TopicQuery(o.mag_topic))) {
-      if (auto mag = m.instantiate<sensor_msgs::MagneticField>()) {
+      if (auto mag = messageAs<sensor_msgs::MagneticField>(o, m)) {
         mags.add(mag);
         ++fields;
       } else {
         ++not_field;
       }
     }
-    reportSkipped(o, not_field, o.mag_topic, "sensor_msgs/MagneticField");
+    reportSkipped(o, not_field, o.mag_topic, "sensor_msgs/MagneticField", report);
     if (needsField(o) && fields == 0)
       throw std::runtime_error(o.input + ": no sensor_msgs/MagneticField on " + o.mag_topic + " (" +
                                fieldUsers(o) + " needs the field)");
@@ -123,13 +146,13 @@ std::size_t readInput(
       std::size_t not_pressure = 0;
       for (const rosbag::MessageInstance& m :
            rosbag::View(in, rosbag::TopicQuery(o.pressure_topic))) {
-        if (auto p = m.instantiate<sensor_msgs::FluidPressure>()) {
+        if (auto p = messageAs<sensor_msgs::FluidPressure>(o, m)) {
           pressures.emplace_back(p->header.stamp.toSec(), p->fluid_pressure);
         } else {
           ++not_pressure;
         }
       }
-      reportSkipped(o, not_pressure, o.pressure_topic, "sensor_msgs/FluidPressure");
+      reportSkipped(o, not_pressure, o.pressure_topic, "sensor_msgs/FluidPressure", report);
       if (pressures.empty()) {
         throw std::runtime_error(o.input + ": no sensor_msgs/FluidPressure on " + o.pressure_topic +
                                  " (--barometer needs the static pressure)");
@@ -142,7 +165,7 @@ std::size_t readInput(
     const double duration = std::max(1e-9, t_end - t_begin);
     std::size_t not_imu = 0;
     for (const rosbag::MessageInstance& m : view) {
-      auto imu = m.instantiate<sensor_msgs::Imu>();
+      auto imu = messageAs<sensor_msgs::Imu>(o, m);
       if (!imu) {
         ++not_imu;
         continue;
@@ -154,7 +177,7 @@ std::size_t readInput(
       feed(s, imu.get());
       if (++n % 1000 == 0) progress((m.getTime().toSec() - t_begin) / duration);
     }
-    reportSkipped(o, not_imu, o.imu_topic, "sensor_msgs/Imu");
+    reportSkipped(o, not_imu, o.imu_topic, "sensor_msgs/Imu", report);
     if (n == 0) throw std::runtime_error(o.input + ": no sensor_msgs/Imu on " + o.imu_topic);
   }
   return n;

@@ -17,13 +17,15 @@ namespace offline_tool {
 // call of span(first, last stamp); progress(fraction done). With o.barometer the static
 // pressures (a bag's on o.pressure_topic; a recording's ReadResult::pressures) go to
 // pressure(stamp, Pa) in stamp order among the samples (each before the first sample stamped
-// after it). Returns the samples fed; throws std::runtime_error naming the input (and the topic
-// when it holds no pressure).
+// after it). With `report` the reader's notes, what recognised the format and the messages
+// skipped go to stderr; a second pass over the input (after --forward-axis auto's) passes false,
+// so that each is said once. Returns the samples fed; throws std::runtime_error naming the input
+// (and the topic when it holds no pressure).
 std::size_t readInput(
     const Options& o, const std::function<void(double, double)>& span,
     const std::function<void(const pdr_fusion::ImuSample&, const sensor_msgs::Imu*)>& feed,
     const std::function<void(double)>& progress,
-    const std::function<void(double, double)>& pressure = nullptr);
+    const std::function<void(double, double)>& pressure = nullptr, bool report = true);
 
 }  // namespace offline_tool
 }  // namespace pdr_localization

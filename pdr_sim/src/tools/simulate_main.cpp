@@ -1,7 +1,6 @@
 // pdr_simulate: a scenario becomes a bag (imu/data_raw, imu/mag, truth topics) and a truth CSV.
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -64,13 +63,9 @@ int main(int argc, char** argv) {
   if (scenario_name.empty()) cli.fail("--scenario is required");
   if (out.empty()) cli.fail("--out is required");
   cli.refuseOverwriting("--out", out, {scenario_name});
-  if (!truth.empty()) {
-    cli.refuseOverwriting("--truth", truth, {scenario_name});
-    // Both written: the truth CSV over the bag left no bag ("wrote walk.bag and walk.bag").
-    std::error_code ec;
-    if (std::filesystem::weakly_canonical(truth, ec) == std::filesystem::weakly_canonical(out, ec))
-      cli.fail("--truth '" + truth + "' is the --out bag '" + out + "'");
-  }
+  if (!truth.empty()) cli.refuseOverwriting("--truth", truth, {scenario_name});
+  // Both written: the truth CSV over the bag left no bag ("wrote walk.bag and walk.bag").
+  cli.refuseSameFile({{"--out", out}, {"--truth", truth}});
 
   try {
     pdr_sim::Scenario sc = pdr_sim::loadScenario(scenario_name);

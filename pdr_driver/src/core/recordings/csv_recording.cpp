@@ -5,6 +5,7 @@
 #include <map>
 
 #include "pdr_driver/csv_units.h"
+#include "pdr_driver/printable_text.h"
 #include "pdr_driver/recording_readers.h"
 #include "recordings/text_table.h"
 #include "recordings/triad_merge.h"
@@ -116,7 +117,8 @@ bool openTable(const std::string& path, const CsvImportOptions& o,
   for (std::size_t i = 0; i < t.header.size(); ++i) {
     const std::string name = lower(t.header[i]);
     if (in_file.count(name)) {
-      r.error = where(path, r.lines) + "column '" + t.header[i] + "' appears twice";
+      r.error = where(path, r.lines) + "column '" + printable(t.header[i], kQuotedBytes) +
+                "' appears twice";
       return false;
     }
     in_file[name] = i;
@@ -136,7 +138,7 @@ bool openTable(const std::string& path, const CsvImportOptions& o,
   for (std::size_t i = 0; i < t.header.size(); ++i) {
     const bool used =
         std::any_of(t.col.begin(), t.col.end(), [&](const auto& c) { return c.second == i; });
-    if (!used) r.notes.push_back("column '" + t.header[i] + "' ignored");
+    if (!used) r.notes.push_back("column '" + printable(t.header[i], kQuotedBytes) + "' ignored");
   }
   return true;
 }

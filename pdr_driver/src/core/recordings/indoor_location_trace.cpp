@@ -7,6 +7,7 @@
 #include <sstream>
 #include <utility>
 
+#include "pdr_driver/printable_text.h"
 #include "pdr_driver/recording_readers.h"
 #include "recordings/text_table.h"
 #include "recordings/triad_merge.h"
@@ -37,7 +38,8 @@ bool splitRecords(const std::vector<std::string>& fields,
     if (cur.size() >= 3 && startsWithType(f)) {
       std::string joined = cur.back();
       if (!endsWithDigits(joined, kUnixMsDigits)) {
-        error = "'" + f + "' in the middle of the line, without a record time before it";
+        error = "'" + printable(f, kQuotedBytes) +
+                "' in the middle of the line, without a record time before it";
         return false;
       }
       cur.pop_back();
@@ -99,7 +101,7 @@ ReadResult readIndoorLocationTrace(const std::string& path, std::vector<Waypoint
     for (const std::vector<std::string>& rec : records) {
       if (rec.size() < 2 || rec[0].empty() || !endsWithDigits(rec[0], rec[0].size())) {
         return fail("expected <Unix time ms> TYPE_<KIND> <values>, got '" +
-                    (rec.empty() ? std::string() : rec[0]) + "'");
+                    printable(rec.empty() ? std::string() : rec[0], kQuotedBytes) + "'");
       }
       const double time = std::strtod(rec[0].c_str(), nullptr) / 1000.0;
       const std::string& kind = rec[1];
@@ -116,8 +118,8 @@ ReadResult readIndoorLocationTrace(const std::string& path, std::vector<Waypoint
       }
       for (std::size_t k = 0; k < values; ++k) {
         if (!toDouble(rec[2 + k], v[static_cast<int>(k)])) {
-          return fail(kind + " value " + std::to_string(k + 1) + ": '" + rec[2 + k] +
-                      "' is not a finite number");
+          return fail(kind + " value " + std::to_string(k + 1) + ": '" +
+                      printable(rec[2 + k], kQuotedBytes) + "' is not a finite number");
         }
       }
       if (waypoint) {
@@ -164,7 +166,8 @@ ReadResult readIndoorLocationTrace(const std::string& path, std::vector<Waypoint
     r.notes.push_back(std::to_string(repeated_stamps) +
                       " readings at the same millisecond as the one before them left out");
   for (const auto& [kind, count] : other_kinds)
-    r.notes.push_back(kind + ": " + std::to_string(count) + " lines not imported");
+    r.notes.push_back(printable(kind, kQuotedBytes) + ": " + std::to_string(count) +
+                      " lines not imported");
   if (!gyro.samples.empty()) {
     mergeTriad(r, gyro, path + " (" + gyro_kind + ")", &ImuSample::gyro, &ImuSample::has_gyro,
                true);

@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "pdr_driver/csv_units.h"
+#include "pdr_driver/printable_text.h"
 #include "recordings/text_table.h"
 #include "recordings/triad_merge.h"
 
@@ -109,7 +110,8 @@ ReadResult readIpinLog(const std::string& path, std::vector<Waypoint>* waypoints
     }
     if (t[0] == '%') continue;  // the app's header
     const std::vector<std::string> f = splitSemicolons(t);
-    if (f.size() < 2) return fail("expected TAG;fields separated by ';', got '" + t + "'");
+    if (f.size() < 2)
+      return fail("expected TAG;fields separated by ';', got '" + printable(t, kQuotedBytes) + "'");
     const std::string& tag = f[0];
     const auto sensor = sensors.find(tag);
     if (sensor == sensors.end() && tag != "POSI") {
@@ -125,14 +127,14 @@ ReadResult readIpinLog(const std::string& path, std::vector<Waypoint>* waypoints
                     "): " + std::to_string(f.size()) + " fields, expected " +
                     std::to_string(names.size() + 1) + " or more");
       if (!toDouble(f[k + 1], v[k]))
-        return fail(tag + " field " + std::to_string(k + 2) + " (" + names[k] + "): '" + f[k + 1] +
-                    "' is not a finite number");
+        return fail(tag + " field " + std::to_string(k + 2) + " (" + names[k] + "): '" +
+                    printable(f[k + 1], kQuotedBytes) + "' is not a finite number");
     }
     if (tag == "POSI") {
       for (std::size_t k : {1, 4, 5}) {  // Counter, FloorID, BuildingID: whole numbers
         if (v[k] != std::floor(v[k]))
-          return fail("POSI field " + std::to_string(k + 2) + " (" + names[k] + "): '" + f[k + 1] +
-                      "' is not a whole number");
+          return fail("POSI field " + std::to_string(k + 2) + " (" + names[k] + "): '" +
+                      printable(f[k + 1], kQuotedBytes) + "' is not a whole number");
       }
       const double lat = v[2], lon = v[3];
       if (std::abs(lat) > 90.0 || std::abs(lon) > 180.0)
@@ -234,7 +236,8 @@ ReadResult readIpinLog(const std::string& path, std::vector<Waypoint>* waypoints
                       "; floors " + listed(floors) + ", buildings " + listed(buildings) +
                       " (a waypoint carries no floor)");
   for (const auto& [tag, count] : other_tags)
-    r.notes.push_back(tag + ": " + std::to_string(count) + " lines not imported" +
+    r.notes.push_back(printable(tag, kQuotedBytes) + ": " + std::to_string(count) +
+                      " lines not imported" +
                       (isAppTag(tag) ? "" : " (not a tag of the app's header)"));
   if (!gyro.samples.empty()) {
     mergeTriad(r, gyro, path + " (GYRO)", &ImuSample::gyro, &ImuSample::has_gyro, true);

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "pdr_driver/printable_text.h"
 #include "recordings/phone_app_presets.h"
 #include "recordings/text_table.h"
 #include "recordings/triad_merge.h"
@@ -110,14 +111,14 @@ bool readMetadata(const std::string& path, const PhoneAppPreset& p, bool& invert
   }
   const std::string value = lower(row[platform]);
   if (value != "ios" && value != "android") {
-    r.error = where(path, row_at) + "column " + header[platform] + ": '" + row[platform] +
-              "' is neither ios nor android";
+    r.error = where(path, row_at) + "column " + header[platform] + ": '" +
+              printable(row[platform], kQuotedBytes) + "' is neither ios nor android";
     return false;
   }
   const std::string standard = standardised < 0 ? "false" : lower(row[standardised]);
   if (standard != "true" && standard != "false") {
-    r.error = where(path, row_at) + "column " + header[standardised] + ": '" + row[standardised] +
-              "' is neither true nor false";
+    r.error = where(path, row_at) + "column " + header[standardised] + ": '" +
+              printable(row[standardised], kQuotedBytes) + "' is neither true nor false";
     return false;
   }
   if (standardised < 0)

@@ -15,7 +15,10 @@ const char* const kRecordingOptionsHelp =
 bool RecordingCommandLine::take(CommandLine& cli) {
   const std::string flag = cli.arg();
   RecordingOption option;
-  if (cli.is("--rate")) {
+  if (cli.is("--time-offset")) {  // every format's
+    time_offset_ = cli.number(0.0, 4e9);
+    return true;
+  } else if (cli.is("--rate")) {
     option = kRateOption;
     options_.rate = cli.number(0.0, 10000.0);
   } else if (cli.is("--accel-range-g")) {

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "pdr_driver/decimal_number.h"
+#include "pdr_driver/printable_text.h"
 
 namespace pdr_driver {
 namespace text {
@@ -117,7 +118,8 @@ bool DataRows::next() {
 bool DataRows::get(const std::string& column, double& v) {
   const std::size_t i = columns_.at(column);
   if (toDouble(fields_[i], v)) return true;
-  return fail("column " + header_[i] + ": '" + fields_[i] + "' is not a finite number");
+  return fail("column " + printable(header_[i], kQuotedBytes) + ": '" +
+              printable(fields_[i], kQuotedBytes) + "' is not a finite number");
 }
 
 bool DataRows::fail(const std::string& message) {

@@ -5,6 +5,7 @@
 #include <map>
 #include <sstream>
 
+#include "pdr_driver/printable_text.h"
 #include "pdr_driver/recording_readers.h"
 #include "recordings/text_table.h"
 
@@ -30,7 +31,8 @@ ReadResult readXsensText(const std::string& path, const XsensImportOptions& o) {
     std::string unit;
     if (l.compare(0, key.size(), key) != 0 || !(s >> f) || !(s >> unit) || unit != "Hz" ||
         !(f > 0.0) || f > 10000.0) {
-      r.error = where(path, 1) + "expected 'Acquisition frequency: <f> Hz', got '" + l + "'";
+      r.error = where(path, 1) + "expected 'Acquisition frequency: <f> Hz', got '" +
+                printable(l, kQuotedBytes) + "'";
       return r;
     }
     r.rate = f;
@@ -64,7 +66,7 @@ ReadResult readXsensText(const std::string& path, const XsensImportOptions& o) {
     double counter;
     if (!rows.get("PacketCounter", counter)) return r;
     if (counter < 0 || counter > 65535 || counter != std::floor(counter)) {
-      rows.fail("PacketCounter '" + rows.field("PacketCounter") +
+      rows.fail("PacketCounter '" + printable(rows.field("PacketCounter"), kQuotedBytes) +
                 "' is not an integer in 0..65535");
       return r;
     }
