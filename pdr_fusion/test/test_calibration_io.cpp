@@ -186,6 +186,14 @@ TEST(CalibrationIo, RecordingReadersReportTheLine) {
   ASSERT_FALSE(rc.ok());
   EXPECT_NE(rc.error().message.find("line 3: expected 7 columns"), std::string::npos)
       << rc.error().message;
+  // A binary first line (a gzip given as the CSV) is quoted with its bytes escaped.
+  writeText(c, std::string("\x1f\x8b\x08\x00\xff\n", 6));
+  rc = readImuCsvFile(c);
+  ASSERT_FALSE(rc.ok());
+  EXPECT_NE(rc.error().message.find(
+                "line 1: header must be t,ax,ay,az,gx,gy,gz, got '\\x1f\\x8b\\x08\\x00\\xff'"),
+            std::string::npos)
+      << rc.error().message;
   writeText(c, "t,ax,ay,az,gx,gy,gz\n0,1,2,3,4,5,6\n0.01,1,2,3,4,5,7\n");
   rc = readImuCsvFile(c);
   ASSERT_TRUE(rc.ok());

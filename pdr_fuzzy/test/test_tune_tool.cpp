@@ -137,6 +137,14 @@ TEST(TuneTool, HelpAndBadArguments) {
   EXPECT_EQ(run("--walk a.csv:10 --out x.yaml --calibration " + folder, &out), 1);
   EXPECT_NE(out.find(folder + ": is a folder, not a file"), std::string::npos) << out;
   std::filesystem::remove_all(folder);
+  // A binary first line (a gzip given as the walk) is quoted with its bytes escaped.
+  const std::string binary = ::testing::TempDir() + "tune_tool_binary.csv";
+  std::ofstream(binary) << std::string("\x1f\x8b\x08\x00\xff\n", 6);
+  EXPECT_EQ(run("--walk " + binary + ":10 --out x.yaml", &out), 1);
+  EXPECT_NE(out.find(binary + ":1: header '\\x1f\\x8b\\x08\\x00\\xff' names neither"),
+            std::string::npos)
+      << out;
+  std::remove(binary.c_str());
   // --out naming a walk wrote the tuned base over the recording it was fitted to: refused.
   const std::string walk = ::testing::TempDir() + "tune_tool_walk.csv";
   std::ofstream(walk) << "t,frequency,strength\n1,1.8,1.0\n";

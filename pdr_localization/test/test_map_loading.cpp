@@ -287,6 +287,12 @@ TEST(MapLoading, ErrorsNameTheFileAndTheField) {
   EXPECT_NE(e.find("junk.png"), std::string::npos) << e;
   EXPECT_NE(e.find("unreadable PNG"), std::string::npos) << e;
 
+  // A binary header token is quoted with its bytes escaped, not put raw on the terminal.
+  writeText(dir.file("bin.pgm"), std::string("P5 \x01\xff\x1b[2J 1 255\n\x00", 17));
+  e = errorOf([&] { io::readImage(dir.file("bin.pgm")); });
+  EXPECT_EQ(e, dir.file("bin.pgm") +
+                   ": PGM header: width '\\x01\\xff\\x1b[2J' is not an integer in [1, 1048576]");
+
   writeText(dir.file("txt.pgm"), "hello");
   writeText(dir.file("txt.yaml"), mapYaml("txt.pgm", 0.1, "[0, 0, 0]", 0, 0.65, 0.196));
   EXPECT_NE(load("txt.yaml").find("unsupported image format"), std::string::npos);

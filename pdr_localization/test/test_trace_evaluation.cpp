@@ -91,6 +91,16 @@ TEST(TraceEvaluation, CsvCutInsideItsLastNumber) {
   EXPECT_DOUBLE_EQ(wps[1].y, 0.12);
 }
 
+// A binary value (a gzip's bytes where a number belongs) is quoted with its bytes escaped, not
+// put raw on the terminal.
+TEST(TraceEvaluation, BinaryCellIsQuotedPrintably) {
+  TempDir dir;
+  writeText(dir.file("bin.csv"), std::string("t,length,heading\n1,\x1f\x8b\x08\x00\xff,0\n", 27));
+  const std::string e = errorOf([&] { io::readStepCsv(dir.file("bin.csv")); });
+  EXPECT_EQ(e, dir.file("bin.csv") +
+                   ": line 2, column 'length': '\\x1f\\x8b\\x08\\x00\\xff' is not a finite number");
+}
+
 // A column named twice is refused (which one holds the values?); a byte-order mark before the
 // header (a spreadsheet's "CSV UTF-8") is not part of the first name; a folder is named as one.
 TEST(TraceEvaluation, CsvHeaderWithARepeatedColumnABomOrAFolder) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "pdr_driver/decimal_number.h"
+#include "pdr_driver/printable_text.h"
 
 namespace pdr_fusion {
 namespace calibration {
@@ -94,7 +95,9 @@ Outcome<TriadSeries> readImuTkFile(const std::string& path) {
     for (int k = 0; k < 4; ++k) {
       if (!parseNumber(fields[k], &vals[k])) {
         return fileError(path, "line " + std::to_string(lineno) + ": field " + kNames[k] +
-                                   " is not a finite number: '" + fields[k] + "'");
+                                   " is not a finite number: '" +
+                                   pdr_driver::printable(fields[k], pdr_driver::kQuotedBytes) +
+                                   "'");
       }
     }
     const std::string back = timeGoesBack(lineno, vals[0], previous);
@@ -136,7 +139,8 @@ Outcome<ImuRecording> readImuCsvFile(const std::string& path) {
         for (std::size_t k = 0; k < 7; ++k) {
           if (fields.size() != 7 || fields[k] != kNames[k]) {
             return fileError(path, "line " + std::to_string(lineno) +
-                                       ": header must be t,ax,ay,az,gx,gy,gz, got '" + t + "'");
+                                       ": header must be t,ax,ay,az,gx,gy,gz, got '" +
+                                       pdr_driver::printable(t, pdr_driver::kQuotedBytes) + "'");
           }
         }
         continue;
@@ -150,7 +154,9 @@ Outcome<ImuRecording> readImuCsvFile(const std::string& path) {
     for (int k = 0; k < 7; ++k) {
       if (!parseNumber(fields[k], &v[k])) {
         return fileError(path, "line " + std::to_string(lineno) + ": column " + kNames[k] +
-                                   " is not a finite number: '" + fields[k] + "'");
+                                   " is not a finite number: '" +
+                                   pdr_driver::printable(fields[k], pdr_driver::kQuotedBytes) +
+                                   "'");
       }
     }
     const std::string back = timeGoesBack(lineno, v[0], previous);

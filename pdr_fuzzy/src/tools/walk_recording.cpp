@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "pdr_driver/printable_text.h"
 #include "pdr_driver/recording_readers.h"
 #include "pdr_driver/ros/bag_input.h"
 #include "pdr_fusion/ros/imu_sample_msg.h"
@@ -115,7 +116,8 @@ Recording readCsv(const std::string& path, double distance, const RecordingOptio
   if (column.count("t") && column.count("ax") && column.count("ay") && column.count("az")) {
     return readImuCsv(path, distance, options);
   }
-  throw std::runtime_error(path + ":1: header '" + header +
+  throw std::runtime_error(path + ":1: header '" +
+                           pdr_driver::printable(header, pdr_driver::kQuotedBytes) +
                            "' names neither steps (t,frequency,strength) nor IMU samples "
                            "(t,ax,ay,az[,gx,gy,gz])");
 }

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "pdr_driver/decimal_number.h"
+#include "pdr_driver/printable_text.h"
 #include "pdr_localization/io/map_io.h"
 
 namespace pdr_localization {
@@ -45,7 +46,9 @@ std::vector<std::vector<double>> readColumns(const std::string& path,
   std::map<std::string, int> index;
   for (std::size_t k = 0; k < header.size(); ++k) {
     if (!index.emplace(header[k], static_cast<int>(k)).second) {
-      throw MapError(path + ": line 1: column '" + header[k] + "' appears twice");
+      throw MapError(path + ": line 1: column '" +
+                     pdr_driver::printable(header[k], pdr_driver::kQuotedBytes) +
+                     "' appears twice");
     }
   }
   std::vector<int> cols;
@@ -91,7 +94,8 @@ std::vector<std::vector<double>> readColumns(const std::string& path,
       const std::string& cell = cells[cols[c]];
       const double v = std::strtod(cell.c_str(), nullptr);
       if (!pdr_driver::isDecimalNumber(cell) || !std::isfinite(v)) {
-        throw MapError(where + ": '" + cell + "' is not a finite number" + cut);
+        throw MapError(where + ": '" + pdr_driver::printable(cell, pdr_driver::kQuotedBytes) +
+                       "' is not a finite number" + cut);
       }
       row.push_back(v);
     }

@@ -9,6 +9,7 @@
 #include <memory>
 #include <sstream>
 
+#include "pdr_driver/printable_text.h"
 #include "pdr_localization/io/map_io.h"
 
 namespace pdr_localization {
@@ -44,7 +45,8 @@ int pnmInt(std::istream& in, const std::string& path, const char* field, int lo,
   char* end = nullptr;
   const long v = std::strtol(t.c_str(), &end, 10);
   if (*end != '\0' || v < lo || v > hi) {
-    fail(path, std::string("PGM header: ") + field + " '" + t + "' is not an integer in [" +
+    fail(path, std::string("PGM header: ") + field + " '" +
+                   pdr_driver::printable(t, pdr_driver::kQuotedBytes) + "' is not an integer in [" +
                    std::to_string(lo) + ", " + std::to_string(hi) + "]");
   }
   return static_cast<int>(v);
@@ -56,7 +58,9 @@ RasterImage readPgm(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, "cannot open image file");
   const std::string magic = pnmToken(in, path, "magic number");
-  if (magic != "P5" && magic != "P2") fail(path, "not a PGM file (magic '" + magic + "')");
+  if (magic != "P5" && magic != "P2")
+    fail(path,
+         "not a PGM file (magic '" + pdr_driver::printable(magic, pdr_driver::kQuotedBytes) + "')");
   RasterImage img;
   img.width = pnmInt(in, path, "width", 1, 1 << 20);
   img.height = pnmInt(in, path, "height", 1, 1 << 20);
@@ -102,7 +106,9 @@ RasterImage readPgm(const std::string& path) {
       char* end = nullptr;
       const long v = std::strtol(t.c_str(), &end, 10);
       if (*end != '\0' || v < 0 || v > maxval) {
-        fail(path, "PGM pixel " + std::to_string(k) + " '" + t + "' is outside [0, maxval]");
+        fail(path, "PGM pixel " + std::to_string(k) + " '" +
+                       pdr_driver::printable(t, pdr_driver::kQuotedBytes) +
+                       "' is outside [0, maxval]");
       }
       img.pixels[k] = scale(static_cast<int>(v));
     }
