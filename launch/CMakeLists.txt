@@ -24,8 +24,11 @@ add_dependencies(pdr_demo_summary ${catkin_EXPORTED_TARGETS})
 find_package(Eigen3 REQUIRED)
 add_library(pdr_launch_core src/core/bitmap_font.cpp src/core/chart.cpp src/core/report.cpp
   src/core/reference_points.cpp src/core/step_trail.cpp)
-target_include_directories(pdr_launch_core PUBLIC include ${pdr_localization_INCLUDE_DIRS})
-target_link_libraries(pdr_launch_core PUBLIC Eigen3::Eigen ${pdr_localization_LIBRARIES})
+# pdr_driver_core: how the readers quote a file's text (pdr_driver/printable_text.h).
+target_include_directories(pdr_launch_core PUBLIC include ${pdr_localization_INCLUDE_DIRS}
+  PRIVATE ${pdr_driver_INCLUDE_DIRS})
+target_link_libraries(pdr_launch_core PUBLIC Eigen3::Eigen ${pdr_localization_LIBRARIES}
+  PRIVATE ${pdr_driver_LIBRARIES})
 add_executable(pdr_report src/report_main.cpp src/ros/report_bag_reader.cpp)
 target_include_directories(pdr_report PRIVATE include ${catkin_INCLUDE_DIRS})
 target_link_libraries(pdr_report pdr_launch_core ${catkin_LIBRARIES})

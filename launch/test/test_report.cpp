@@ -312,6 +312,9 @@ TEST(Report, ReferenceCsvLayoutsAndErrors) {
   };
   EXPECT_EQ(errorOf("t,x\n1,2\n"), ":1: the header has no column 'y' (needs t, x, y)");
   EXPECT_EQ(errorOf("t,x,y\n1,2,abc\n"), ":2: column y: 'abc' is not a finite number");
+  // A binary value is quoted with its bytes escaped, not put raw on the terminal.
+  EXPECT_EQ(errorOf(std::string("t,x,y\n1,2,\x1f\x8b\x00\xff\n", 15)),
+            ":2: column y: '\\x1f\\x8b\\x00\\xff' is not a finite number");
   EXPECT_EQ(errorOf("t,x,y\n1,2\n"), ":2: expected 3 fields as in the header, got 2");
   EXPECT_EQ(errorOf("t,x,y\n2,0,0\n1,0,0\n"), ":3: t goes backwards");
   EXPECT_EQ(errorOf("t,x,y\n"), ": no rows below the header");

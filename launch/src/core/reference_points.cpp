@@ -10,6 +10,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "pdr_driver/printable_text.h"
+
 namespace pdr_launch {
 namespace {
 
@@ -42,7 +44,9 @@ std::vector<ReferencePoint> readReferencePoints(const std::string& path) {
   const std::vector<std::string> header = fields(line);
   for (std::size_t k = 0; k < header.size(); ++k) {
     if (std::find(header.begin(), header.begin() + k, header[k]) != header.begin() + k)
-      throw std::runtime_error(path + ":1: column '" + header[k] + "' appears twice");
+      throw std::runtime_error(path + ":1: column '" +
+                               pdr_driver::printable(header[k], pdr_driver::kQuotedBytes) +
+                               "' appears twice");
   }
   std::size_t col[3];
   const char* names[3] = {"t", "x", "y"};
@@ -69,7 +73,8 @@ std::vector<ReferencePoint> readReferencePoints(const std::string& path) {
       v[k] = std::strtod(s.c_str(), &end);
       if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v[k]))
         throw std::runtime_error(path + ":" + std::to_string(n) + ": column " + names[k] + ": '" +
-                                 s + "' is not a finite number");
+                                 pdr_driver::printable(s, pdr_driver::kQuotedBytes) +
+                                 "' is not a finite number");
     }
     if (!out.empty() && v[0] < out.back().t)
       throw std::runtime_error(path + ":" + std::to_string(n) + ": t goes backwards");
