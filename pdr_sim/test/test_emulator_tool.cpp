@@ -83,6 +83,24 @@ TEST(EmulatorTool, BadBagsAreNamed) {
       << r.output;
 }
 
+// --link naming the bag played: the symbolic link to the pseudo-terminal replaced the bag and was
+// removed at the end, so the recording was gone. Refused before anything is opened.
+TEST(EmulatorTool, TheLinkOverTheBagIsRefused) {
+  const fs::path dir = tmpDir("link_over_bag");
+  const fs::path bag = dir / "walk.bag";
+  writeImuBag(bag, 50, 0);
+  const auto size = fs::file_size(bag);
+  const ToolRun r = runEmulator("--bag " + bag.string() + " --pty --speed 100 --link " +
+                                (dir / "." / "walk.bag").string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--link '" + (dir / "." / "walk.bag").string() +
+                          "' would overwrite the input '" + bag.string() + "'"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::is_symlink(bag));
+  EXPECT_EQ(fs::file_size(bag), size);
+}
+
 TEST(EmulatorTool, AnAccelerometerOnlyBagIsStreamedWithZeroRatesAndSaysSo) {
   const fs::path dir = tmpDir("accel_only");
   const fs::path bag = dir / "accel_only.bag";

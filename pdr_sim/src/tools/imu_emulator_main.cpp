@@ -186,6 +186,8 @@ int main(int argc, char** argv) {
   if (scenario.empty() == bag.empty()) cli.fail("give one of --scenario or --bag");
   if (pty == !tcp.empty()) cli.fail("give one of --pty or --tcp");
   if (!link_path.empty() && !pty) cli.fail("--link goes with --pty");
+  // The link replaces the file it names and is removed at the end: not the recording played.
+  cli.refuseOverwriting("--link", link_path, {bag, scenario});
   if (const std::string e = faults.validate(); !e.empty()) cli.fail(e);
   if (witmotion_rate > 0.0 && protocol_name != "witmotion")
     cli.fail("--witmotion-rate goes with --protocol witmotion");
