@@ -11,8 +11,8 @@ source "$pkg/../scripts/fuzz_lib.sh"
 out="${PDR_FUZZ_DIR:-$pkg/../.ws/fuzz/pdr_driver}"
 mkdir -p "$out/obj"
 # The core sources the harnesses need (what they call and what that calls in turn).
-core=(sequence_tracker witmotion pdr_parser csv_stream_parser csv_units decimal_number time_mapper
-      port_url)
+core=(sequence_tracker witmotion pdr_parser csv_stream_parser csv_units decimal_number printable_text
+      time_mapper port_url)
 common=(-std=c++17 -O1 -g -fno-sanitize-recover=undefined -I"$pkg/include" -I/usr/include/eigen3)
 # Each core source compiled once, instrumented as the harnesses are, and linked into all three.
 objs=()
