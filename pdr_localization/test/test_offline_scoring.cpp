@@ -427,7 +427,20 @@ TEST(OfflineScoring, AGetSensorDataLogfileIsScoredAtItsPositions) {
     EXPECT_NEAR(ours[k][2], theirs[k][2], 1e-6) << k;
   }
   EXPECT_GT(ours.back()[1], 10.0);  // east: 2e-5 deg a sample
-  EXPECT_EQ(table(dir + "/errors.csv").size(), ours.size() - 1);
+  const auto errors = table(dir + "/errors.csv");
+  EXPECT_EQ(errors.size(), ours.size() - 1);
+  // With import's clock (--time-offset 1) the waypoints move with the samples: import's file
+  // exactly, and the same errors (columns 3-7: in_span, the estimate, its error, the oracle's).
+  r = offline("--input " + log + " --out " + dir + "_shifted --no-bag --time-offset 1");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto shifted = table(dir + "_shifted/waypoints.csv");
+  ASSERT_EQ(shifted.size(), theirs.size());
+  for (std::size_t k = 0; k < shifted.size(); ++k) EXPECT_NEAR(shifted[k][0], theirs[k][0], 1e-9);
+  const auto shifted_errors = table(dir + "_shifted/errors.csv");
+  ASSERT_EQ(shifted_errors.size(), errors.size());
+  for (std::size_t k = 0; k < errors.size(); ++k)
+    for (std::size_t c = 3; c < 8; ++c)
+      EXPECT_NEAR(shifted_errors[k][c], errors[k][c], 1e-4) << "row " << k << " column " << c;
   write(true);
   r = offline("--input " + log + " --out " + dir + " --no-bag");
   EXPECT_EQ(r.status, 1);

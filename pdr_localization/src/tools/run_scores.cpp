@@ -49,6 +49,7 @@ RunWaypoints::RunWaypoints(const Options& o) {
     return;
   }
   if (o.no_waypoints) return;
+  shift_ = o.reading.timeOffset(0.0);
   if (!sibling.empty() && std::filesystem::is_regular_file(sibling)) {
     file_ = io::readWaypointCsv(sibling);
     source_ = sibling + " (beside " + o.input + ")";
@@ -75,9 +76,10 @@ RunWaypoints::RunWaypoints(const Options& o) {
 }
 
 std::vector<Waypoint> RunWaypoints::waypoints() const {
-  if (!wanted_) return file_;
-  std::vector<Waypoint> out;
-  for (const pdr_driver::Waypoint& w : read_) out.push_back({w.t, w.x, w.y});
+  std::vector<Waypoint> out = file_;
+  if (wanted_)
+    for (const pdr_driver::Waypoint& w : read_) out.push_back({w.t, w.x, w.y});
+  for (Waypoint& w : out) w.t += shift_;
   return out;
 }
 

@@ -27,7 +27,8 @@ class RunWaypoints {
   // without its viN.csv has none (said on stderr).
   std::vector<pdr_driver::Waypoint>* recordingWanted() { return wanted_ ? &read_ : nullptr; }
 
-  // The waypoints (after the read), in the run's time base; empty: none. What they are and
+  // The waypoints (after the read), in the run's time base (the recording's own moved by
+  // --time-offset as its samples are); empty: none. What they are and
   // where they came from: source().
   std::vector<Waypoint> waypoints() const;
   const std::string& source() const { return source_; }
@@ -37,6 +38,9 @@ class RunWaypoints {
  private:
   std::vector<Waypoint> file_;
   std::vector<pdr_driver::Waypoint> read_;
+  // [s] what the recording's own waypoints (read with it, or beside it) are moved by: the
+  // samples' --time-offset; --waypoints is in the run's time base already.
+  double shift_ = 0.0;
   bool wanted_ = false, given_ = false;
   std::string source_;
 };
