@@ -87,9 +87,9 @@ Truth readTruth(const std::string& bag_path) {
 
 // The floor_tracker's documented model applied to the truth (FloorTracker's header): the
 // altitude low-passed with a 2 s time constant at the barometer's 25 Hz, referenced to the first
-// 5 s, a change declared once it has stayed above 3/4 of the 4 m storey for 2 s. The median of
-// 5 samples delays a climb by 2 samples (0.08 s) on top.
-double expectedSwitchTime(const Truth& truth) {
+// 5 s, a change declared once it has stayed above (direction +1) or below (-1) 3/4 of the 4 m
+// storey for 2 s. The median of 5 samples delays a climb by 2 samples (0.08 s) on top.
+double expectedSwitchTime(const Truth& truth, double direction = 1.0) {
   double ref = 0.0;
   int n = 0;
   for (std::size_t i = 0; i < truth.t.size() && truth.t[i] - truth.t[0] <= 5.0; ++i) {
@@ -102,7 +102,7 @@ double expectedSwitchTime(const Truth& truth) {
     const double t = truth.t[i];
     smooth += (1.0 - std::exp(-(t - prev_t) / 2.0)) * (truth.z[i] - ref - smooth);
     prev_t = t;
-    if (smooth > 3.0) {
+    if (direction * smooth > 3.0) {
       if (above_since < 0.0) above_since = t;
       if (t - above_since >= 2.0) return t + 0.08;
     } else {
@@ -115,15 +115,19 @@ double expectedSwitchTime(const Truth& truth) {
 struct OfflineRun {
   int status = -1;
   std::string err;
-  double switch_t = NAN;  // first floor 1 in result.bag
+  double switch_t = NAN;  // the first floor change in result.bag (its floor topic)
   int last_floor = -1, poses_floor_1 = 0, rows = 0;
   double end_x = NAN, end_y = NAN;
 };
 
-OfflineRun offline(const std::string& bag, const std::string& out, const std::string& extra) {
+// two_floors' start: the ground floor's corridor, facing west.
+constexpr const char* kStartUp = "14,13.7,3.14159";
+
+OfflineRun offline(const std::string& bag, const std::string& out, const std::string& extra,
+                   const std::string& start = kStartUp) {
   OfflineRun r;
   r.status = run(std::string(PDR_OFFLINE_EXE) + " --input " + bag + " --out " + out + " --map " +
-                     kMap + " --floor-bounds 0,4,8 --initial-pose 14,13.7,3.14159 " + extra,
+                     kMap + " --floor-bounds 0,4,8 --initial-pose " + start + " " + extra,
                  &r.err);
   if (r.status != 0) return r;
   const auto rows = csv(out + "/poses.csv");
@@ -134,36 +138,40 @@ OfflineRun offline(const std::string& bag, const std::string& out, const std::st
   r.end_x = std::stod(rows.back()[1]);
   r.end_y = std::stod(rows.back()[2]);
   rosbag::Bag result(out + "/result.bag", rosbag::bagmode::Read);
+  int first_floor = -1;
   for (const rosbag::MessageInstance& m : rosbag::View(result, rosbag::TopicQuery("floor"))) {
     const auto f = m.instantiate<std_msgs::Int32>();
-    if (f && f->data == 1 && std::isnan(r.switch_t)) r.switch_t = m.getTime().toSec();
+    if (!f) continue;
+    if (first_floor < 0) first_floor = f->data;
+    if (f->data != first_floor && std::isnan(r.switch_t)) r.switch_t = m.getTime().toSec();
   }
   return r;
 }
 
 // The walk's bag (and its true steps, t,length,heading,x,y,z, in dir/truth.csv).
-std::string simulate(const std::string& dir, int seed) {
+std::string simulate(const std::string& dir, int seed, const std::string& scenario = "two_floors") {
   const std::string bag = dir + "/walk.bag";
-  EXPECT_EQ(run(std::string(PDR_SIMULATE_EXE) + " --scenario two_floors --seed " +
+  EXPECT_EQ(run(std::string(PDR_SIMULATE_EXE) + " --scenario " + scenario + " --seed " +
                 std::to_string(seed) + " --out " + bag + " --truth " + dir + "/truth.csv"),
             0);
   return bag;
 }
 
-// The step lengths on the stairs: the true steps that climb (end higher than the one before)
-// span [t0, t1]; the estimated steps (steps.csv) stamped within it, half a step's slack either
-// side, against the true treads. Both means [m] and the counts.
+// The step lengths on the stairs: the true steps that climb (end higher than the one before;
+// with direction -1 lower) span [t0, t1]; the estimated steps (steps.csv) stamped within it,
+// half a step's slack either side, against the true treads. Both means [m] and the counts.
 struct StairSteps {
   double tread = 0.0, estimated = 0.0;
   int true_steps = 0, estimated_steps = 0;
 };
-StairSteps stairSteps(const std::string& truth_csv, const std::string& steps_csv) {
+StairSteps stairSteps(const std::string& truth_csv, const std::string& steps_csv,
+                      double direction = 1.0) {
   StairSteps r;
   const auto truth = csv(truth_csv);
-  double t0 = INFINITY, t1 = -INFINITY, prev_z = 0.0, prev_t = 0.0;
+  double t0 = INFINITY, t1 = -INFINITY, prev_z = NAN, prev_t = 0.0;
   for (std::size_t k = 1; k < truth.size(); ++k) {
     const double t = std::stod(truth[k][0]), z = std::stod(truth[k][5]);
-    if (z > prev_z + 1e-6) {
+    if (direction * (z - prev_z) > 1e-6) {  // (false for the first step: NaN)
       t0 = std::min(t0, prev_t);
       t1 = std::max(t1, t);
       r.tread += std::stod(truth[k][1]);
@@ -256,6 +264,53 @@ TEST(OfflineFloors, BarometerSwitchesToTheUpperFloorWhenTheTruthSays) {
     EXPECT_EQ(without.poses_floor_1, 0);
     EXPECT_LT(error(with), 1.5) << "seed " << seed;
     EXPECT_LT(error(with), error(without)) << "seed " << seed;
+    std::filesystem::remove_all(dir);
+  }
+}
+
+// two_floors walked back (pdr_sim's two_floors_down): from the upper floor's room down the same
+// stairs and east along the ground floor's corridor, started on floor 1. The tracker goes down
+// at its model's time (the smoothed altitude 3 m below the start level for 2 s), the steps that
+// descend are widened as those that climb (within 4: the slope's lag), and the filter ends on
+// the ground floor. Final error: at most 3 m. The last 13 m go east along the corridor, bounded
+// sideways only, with the fuzzy model's level steps 11 % short (~1.4 m) and the scale learned
+// on the upper floor carried (with redraw a new cloud from the estimate); measured 1.96-2.01 m.
+// Without the barometer the filter stays on floor 1, whose gallery lies over the corridor: its
+// error is printed, not compared (the plan does not tell the floors apart there).
+TEST(OfflineFloors, BarometerFollowsTheStairsDown) {
+  for (int seed : {1, 2, 3}) {
+    const std::string dir = tempDir();
+    const std::string bag = simulate(dir, seed, "two_floors_down");
+    const Truth truth = readTruth(bag);
+    const double expected = expectedSwitchTime(truth, -1.0);
+    ASSERT_FALSE(std::isnan(expected));
+    const std::string start = "15,21,-1.5708";
+    const OfflineRun with = offline(bag, dir + "/with", "--floor 1 --barometer --seed 1", start);
+    ASSERT_EQ(with.status, 0) << with.err;
+    const OfflineRun narrow = offline(
+        bag, dir + "/narrow", "--floor 1 --barometer --climb-length-sigma 0 --seed 1", start);
+    ASSERT_EQ(narrow.status, 0) << narrow.err;
+    const OfflineRun without = offline(bag, dir + "/without", "--floor 1 --seed 1", start);
+    ASSERT_EQ(without.status, 0) << without.err;
+    auto error = [&](const OfflineRun& r) {
+      return std::hypot(r.end_x - truth.end_x, r.end_y - truth.end_y);
+    };
+    const StairSteps stairs = stairSteps(dir + "/truth.csv", dir + "/with/steps.csv", -1.0);
+    const int widened = climbingSteps(with.err);
+    std::printf(
+        "[ FIGURE ] two_floors_down seed %d: floor switch at %.2f s, expected %.2f s: %+.2f s; "
+        "%d steps widened, %d true steps descend (estimated %.3f m against %.3f m, %+.0f %%); "
+        "final error on the ground floor %.2f m (%.2f m with --climb-length-sigma 0), %.2f m "
+        "without --barometer (stays on floor 1)\n",
+        seed, with.switch_t, expected, with.switch_t - expected, widened, stairs.true_steps,
+        stairs.estimated, stairs.tread, 100.0 * (stairs.estimated / stairs.tread - 1.0),
+        error(with), error(narrow), error(without));
+    EXPECT_NEAR(with.switch_t, expected, 0.5) << "seed " << seed;
+    EXPECT_EQ(with.last_floor, 0);
+    EXPECT_EQ(without.last_floor, 1);
+    EXPECT_LE(std::abs(widened - stairs.true_steps), 4) << "seed " << seed;
+    EXPECT_EQ(climbingSteps(narrow.err), 0);
+    EXPECT_LT(error(with), 3.0) << "seed " << seed;
     std::filesystem::remove_all(dir);
   }
 }
