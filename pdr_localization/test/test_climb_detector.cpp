@@ -72,6 +72,8 @@ TEST(ClimbDetector, StepsWhileClimbingOrFallingGetAWiderLength) {
   EXPECT_EQ(level.length_variance, 0.01);
   const StepInput stairs = up.apply(step(15.0, 0.4));
   EXPECT_EQ(stairs.length, 0.4);  // the length is not corrected
+  EXPECT_TRUE(level.scaled);
+  EXPECT_FALSE(stairs.scaled);  // nor scaled by a particle's level-walking scale
   EXPECT_NEAR(stairs.length_variance, 0.01 + 0.4 * 0.4, 1e-12);
   EXPECT_EQ(up.counters().climbing_steps, 1u);
   // Down the same stairs.

@@ -613,6 +613,30 @@ TEST(ParticleFilter, SmoothedTrackSpansARevival) {
   EXPECT_NEAR(track.back().x, pf.estimate().x, 1.0);
 }
 
+// A step that is not `scaled` (on stairs, climb_detector.h) moves a particle by its length
+// whatever the particle's step-length scale; a scaled one by scale x length. Noise made
+// negligible, so the moves are the expectation.
+TEST(StepMotionModel, AnUnscaledStepIgnoresTheParticlesScale) {
+  StepMotionConfig c;
+  c.length_sigma_min = 1e-12;
+  c.heading_sigma_min = 1e-12;
+  c.scale_walk_sigma = 0.0;
+  c.offset_walk_sigma = 0.0;
+  const StepMotionModel model(c);
+  RandomEngine rng(1);
+  StepInput s;
+  s.length = 0.6;
+  Particle p;
+  p.scale = 0.5;
+  model.propagate(s, p, rng);
+  EXPECT_NEAR(p.x, 0.3, 1e-9);
+  s.scaled = false;
+  model.propagate(s, p, rng);
+  EXPECT_NEAR(p.x, 0.9, 1e-9);
+  EXPECT_NEAR(p.y, 0.0, 1e-9);
+  EXPECT_EQ(p.scale, 0.5);
+}
+
 TEST(ParticleFilter, UpdateBeforeInitialisationThrows) {
   ParticleFilter pf = makeFilter(corridor(), 1, 100);
   EXPECT_THROW(pf.update(step(0, 1, 0)), std::logic_error);

@@ -8,7 +8,8 @@
 // building's stairs (rise over run from about 0.5 to 0.8 in building codes) and is not known here,
 // so nothing corrects the length; instead a step taken while the altitude climbs or falls faster
 // than `rate_threshold` gets its length's uncertainty widened by `length_sigma_ratio` times the
-// length (added in quadrature), so that the particle filter lets the stairwell's walls, not the
+// length (added in quadrature) and is taken without the particles' step-length scale
+// (StepInput::scaled false), so that the particle filter lets the stairwell's walls, not the
 // level-walking model, decide how far the walker went, and does not select step-length scales on
 // such steps.
 //
@@ -75,8 +76,8 @@ class ClimbDetector {
   double rateAt(double t, double* standard_error = nullptr) const;
 
   // The step as the particle filter should take it: the same, or with its length variance widened
-  // when rateAt(step.t) is a climb (beyond rate_threshold and kSignificance standard errors);
-  // counts.
+  // and `scaled` false when rateAt(step.t) is a climb (beyond rate_threshold and kSignificance
+  // standard errors); counts.
   StepInput apply(const StepInput& step);
 
   const ClimbCounters& counters() const { return counters_; }

@@ -30,6 +30,10 @@ struct StepInput {
   // [rad] yaw of the horizontal magnetic field in the heading source's frame over the step (NaN =
   // none): with ParticleFilterConfig::mag_observation, an observation of the heading offset.
   double mag_yaw = NAN;
+  // False: the length is not the level-walking model's (a step on stairs, climb_detector.h), so a
+  // particle's step-length scale, which stands for the walker's level stride against the model,
+  // neither applies to it nor is selected by it.
+  bool scaled = true;
 };
 
 // "" when the step can be integrated; else what is wrong with it ("length = nan is not a finite
@@ -74,8 +78,8 @@ struct StepMotionConfig {
   std::string validate() const;      // empty when valid, else field, value and range
 };
 
-// x += s L' cos(h + b + e_h), y += s L' sin(h + b + e_h) with L' = L + e_L. Normal draws by the
-// ziggurat (NormalSampler).
+// x += s L' cos(h + b + e_h), y += s L' sin(h + b + e_h) with L' = L + e_L (s = 1 for a step
+// that is not `scaled`). Normal draws by the ziggurat (NormalSampler).
 class StepMotionModel : public MotionModel {
  public:
   explicit StepMotionModel(const StepMotionConfig& config);  // throws std::invalid_argument

@@ -84,6 +84,7 @@ StepInput ClimbDetector::apply(const StepInput& step) {
   StepInput out = step;
   const double sigma = config_.length_sigma_ratio * step.length;
   out.length_variance += sigma * sigma;
+  out.scaled = false;
   return out;
 }
 

@@ -78,7 +78,8 @@ inline StepSigmas stepSigmas(const StepMotionConfig& config, const StepInput& st
   // std::min / max inline (fmin / fmax are libm calls); same results, NaN included.
   p.scale = std::min(config.scale_max, std::max(config.scale_min, p.scale));
   p.heading_offset = wrapAngle(p.heading_offset + config.offset_walk_sigma * n01(rng));
-  const double length = std::max(0.0, p.scale * (step.length + sigma.length * n01(rng)));
+  const double scale = step.scaled ? p.scale : 1.0;
+  const double length = std::max(0.0, scale * (step.length + sigma.length * n01(rng)));
   const double heading = step.heading + p.heading_offset + sigma.heading * n01(rng);
   double sn, cs;
   pdr_fusion::sinCos(heading, sn, cs);
