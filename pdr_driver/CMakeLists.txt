@@ -139,6 +139,10 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_pdr_import PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}"
     PDR_IMPORT_EXE="$<TARGET_FILE:pdr_import>")
   add_dependencies(test_pdr_import pdr_import)
+  # pdr_driver/ros/bag_input.h (header-only) on bags written and damaged by the test.
+  catkin_add_gtest(test_bag_input test/test_bag_input.cpp)
+  target_include_directories(test_bag_input PRIVATE include ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_bag_input ${catkin_LIBRARIES} gtest_main)
   catkin_add_gtest(test_pdr_import_phone_apps test/test_pdr_import_phone_apps.cpp)
   target_include_directories(test_pdr_import_phone_apps PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_pdr_import_phone_apps ${catkin_LIBRARIES} gtest_main)

@@ -53,11 +53,9 @@ Eigen::Vector2d truthAt(const std::vector<Stamped>& truth, double t) {
   return a.p + u * (b.p - a.p);
 }
 
-// rosbag's messages name no file ("Error reading version line"): which of the two bags it is.
-std::runtime_error bagError(const char* option, const std::string& path,
-                            const rosbag::BagException& e) {
-  return std::runtime_error(std::string(option) + " " + path +
-                            ": cannot read the bag: " + e.what());
+// Which of the two bags it is (the error names the file, not the option).
+std::runtime_error bagError(const char* option, const pdr_driver::BagReadError& e) {
+  return std::runtime_error(std::string(option) + " " + e.what());
 }
 
 // One CSV table: the header line, then what `rows` prints. A write error (a full disk) shows at
@@ -100,41 +98,43 @@ int main(int argc, char** argv) {
     try {
       rosbag::Bag bag;
       pdr_driver::openBagForReading(bag, result_path);
+      pdr_driver::BagMessageReader reader(result_path);
       for (const rosbag::MessageInstance& m : rosbag::View(bag)) {
-        if (auto p = m.instantiate<geometry_msgs::PoseWithCovarianceStamped>()) {
+        if (auto p = reader.as<geometry_msgs::PoseWithCovarianceStamped>(m)) {
           if (m.getTopic().find("pdr/pose") == std::string::npos) continue;
           const auto& c = p->pose.covariance;
           estimate.push_back({p->header.stamp.toSec(),
                               {p->pose.pose.position.x, p->pose.pose.position.y},
                               yawOf(p->pose.pose.orientation),
                               {c[0], c[7], c[35]}});
-        } else if (auto o = m.instantiate<nav_msgs::Odometry>()) {
+        } else if (auto o = reader.as<nav_msgs::Odometry>(m)) {
           odom.push_back({o->header.stamp.toSec(),
                           {o->pose.pose.position.x, o->pose.pose.position.y},
                           yawOf(o->pose.pose.orientation),
                           Eigen::Vector3d::Zero()});
-        } else if (auto s = m.instantiate<pdr_msgs::Step>()) {
+        } else if (auto s = reader.as<pdr_msgs::Step>(m)) {
           if (m.getTopic().find("pdr/steps") != std::string::npos) steps.push_back(*s);
         }
       }
-    } catch (const rosbag::BagException& e) {
-      throw bagError("--result", result_path, e);
+    } catch (const pdr_driver::BagReadError& e) {
+      throw bagError("--result", e);
     }
     try {
       rosbag::Bag bag;
       pdr_driver::openBagForReading(bag, truth_path);
+      pdr_driver::BagMessageReader reader(truth_path);
       for (const rosbag::MessageInstance& m : rosbag::View(bag)) {
-        if (auto p = m.instantiate<geometry_msgs::PoseStamped>()) {
+        if (auto p = reader.as<geometry_msgs::PoseStamped>(m)) {
           truth.push_back({p->header.stamp.toSec(),
                            {p->pose.position.x, p->pose.position.y},
                            yawOf(p->pose.orientation),
                            Eigen::Vector3d::Zero()});
-        } else if (auto s = m.instantiate<pdr_msgs::Step>()) {
+        } else if (auto s = reader.as<pdr_msgs::Step>(m)) {
           true_steps.push_back(*s);
         }
       }
-    } catch (const rosbag::BagException& e) {
-      throw bagError("--truth", truth_path, e);
+    } catch (const pdr_driver::BagReadError& e) {
+      throw bagError("--truth", e);
     }
     if (truth.empty()) throw std::runtime_error(truth_path + ": no truth/pose messages");
     if (estimate.empty()) throw std::runtime_error(result_path + ": no pdr/pose messages");

@@ -13,14 +13,15 @@ namespace {
 const char* kUsage =
     "usage: pdr_report RESULT.bag|DIR --out REPORT_DIR [--ns WALKER_NS] [--reference REF.csv]\n"
     "Reads a result bag (demo.launch record:=..., record.launch, or DIR/result.bag of\n"
-    "./pdr offline) and writes REPORT_DIR/report.md with trajectory.png (over the map when the "
-    "bag\n"
-    "has one), attitude.png (roll, pitch), steps.png (forward velocity with the detected steps),\n"
-    "step_length.png (length, frequency, strength per step) and heading.png.\n"
+    "./pdr offline) and writes REPORT_DIR/report.md with report_trajectory.png (over the map\n"
+    "when the bag has one), report_attitude.png (roll, pitch), report_steps.png (forward\n"
+    "velocity with the detected steps), report_step_length.png (length, frequency, strength per\n"
+    "step) and report_heading.png: names no other tool writes, so REPORT_DIR may be the run's\n"
+    "own folder (./pdr report DIR --out DIR keeps offline's trajectory.png).\n"
     "  --ns         the walker's namespace when the bag holds several (e.g. --ns alice)\n"
     "  --reference  known positions (CSV with t, x, y in the map frame: ./pdr import\n"
     "               --waypoints-out, ./pdr simulate --truth): the estimate's error at their\n"
-    "               times, in report.md and on trajectory.png\n";
+    "               times, in report.md and on report_trajectory.png\n";
 
 }  // namespace
 

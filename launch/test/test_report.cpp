@@ -19,6 +19,7 @@
 #include <sstream>
 #include <string>
 
+#include "pdr_driver/testing/damaged_bag.h"
 #include "pdr_launch/report.h"
 #include "pdr_launch/ros/report_bag_reader.h"
 #include "pdr_localization/io/map_io.h"
@@ -183,13 +184,13 @@ TEST(Report, ToolWritesTheFiguresAndTheSummary) {
   EXPECT_NE(md.find("| distance (sum of step lengths) | 7.86 m |"), std::string::npos) << md;
   EXPECT_NE(md.find("120.0 steps/min"), std::string::npos) << md;
   EXPECT_EQ(md.find("Not shown"), std::string::npos) << md;
-  for (const char* f :
-       {"trajectory.png", "attitude.png", "steps.png", "step_length.png", "heading.png"}) {
+  for (const char* f : {"report_trajectory.png", "report_attitude.png", "report_steps.png",
+                        "report_step_length.png", "report_heading.png"}) {
     EXPECT_NE(md.find(std::string("](") + f + ")"), std::string::npos) << f;
     EXPECT_TRUE(fs::exists(dir / "report" / f)) << f;
   }
   // Roll (red, +5 deg) is drawn above pitch (blue, -3 deg) in the attitude figure.
-  const auto att = pdr_localization::io::readPng((dir / "report" / "attitude.png").string());
+  const auto att = pdr_localization::io::readPng((dir / "report" / "report_attitude.png").string());
   long red_y = 0, blue_y = 0;
   int red = 0, blue = 0;
   for (int y = 0; y < att.height; ++y) {
@@ -204,7 +205,8 @@ TEST(Report, ToolWritesTheFiguresAndTheSummary) {
   ASSERT_GT(blue, 500);
   EXPECT_LT(red_y / red, blue_y / blue);
   // The trajectory is drawn over the map: occupied (black) wall cells and the path colour.
-  const auto traj = pdr_localization::io::readPng((dir / "report" / "trajectory.png").string());
+  const auto traj =
+      pdr_localization::io::readPng((dir / "report" / "report_trajectory.png").string());
   EXPECT_GT(countColour(traj, 220, 20, 60), 100);
   EXPECT_GT(countColour(traj, 0, 0, 0), 100);
   std::printf("[ FIGURE ] pdr_report on a 12-step bag: %s", r.output.c_str());
@@ -240,9 +242,9 @@ TEST(Report, SaysWhatIsMissing) {
   const ToolRun r = runTool(path + " --out " + (dir / "report").string());
   ASSERT_EQ(r.status, 0) << r.output;
   const std::string md = slurp(dir / "report" / "report.md");
-  EXPECT_NE(md.find("attitude.png: no imu/data in the recording"), std::string::npos) << md;
+  EXPECT_NE(md.find("report_attitude.png: no imu/data in the recording"), std::string::npos) << md;
   EXPECT_NE(md.find("no pdr/forward_velocity"), std::string::npos) << md;
-  EXPECT_FALSE(fs::exists(dir / "report" / "attitude.png"));
+  EXPECT_FALSE(fs::exists(dir / "report" / "report_attitude.png"));
 }
 
 TEST(Report, SeveralWalkersNeedANamespace) {
@@ -262,7 +264,7 @@ TEST(Report, SeveralWalkersNeedANamespace) {
   r = runTool(path + " --ns bob --out " + (dir / "bob").string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("steps: 12"), std::string::npos);
-  EXPECT_FALSE(fs::exists(dir / "bob" / "attitude.png"));  // bob has no imu/data
+  EXPECT_FALSE(fs::exists(dir / "bob" / "report_attitude.png"));  // bob has no imu/data
   r = runTool(path + " --ns carol --out " + (dir / "c").string());
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("no walker under the namespace 'carol'"), std::string::npos) << r.output;
@@ -310,17 +312,26 @@ TEST(Report, ReferenceCsvLayoutsAndErrors) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(errorOf("t,x\n1,2\n"), ":1: the header has no column 'y' (needs t, x, y)");
-  EXPECT_EQ(errorOf("t,x,y\n1,2,abc\n"), ":2: column y: 'abc' is not a finite number");
+  EXPECT_EQ(errorOf("t,x\n1,2\n"), ": line 1: missing column 'y'");
+  EXPECT_EQ(errorOf("t,x,y\n1,2,abc\n"), ": line 2, column 'y': 'abc' is not a finite number");
+  // The number syntax of the suite's other readers (pdr_driver/decimal_number.h): strtod's "1."
+  // (what a file cut after the point leaves), hexadecimal and inf are not numbers of a CSV.
+  EXPECT_EQ(errorOf("t,x,y\n1,1.,3\n"), ": line 2, column 'x': '1.' is not a finite number");
+  EXPECT_EQ(errorOf("t,x,y\n0x10,2,3\n"), ": line 2, column 't': '0x10' is not a finite number");
+  EXPECT_EQ(errorOf("t,x,y\n1,2,3\n2,inf,3\n"),
+            ": line 3, column 'x': 'inf' is not a finite number");
+  EXPECT_EQ(errorOf("t,x,y\n1,2,3\n2,2,3."),
+            ": line 3, column 'y': '3.' is not a finite number (the last line, without a line "
+            "end: is the file cut short?)");
   // A binary value is quoted with its bytes escaped, not put raw on the terminal.
   EXPECT_EQ(errorOf(std::string("t,x,y\n1,2,\x1f\x8b\x00\xff\n", 15)),
-            ":2: column y: '\\x1f\\x8b\\x00\\xff' is not a finite number");
-  EXPECT_EQ(errorOf("t,x,y\n1,2\n"), ":2: expected 3 fields as in the header, got 2");
-  EXPECT_EQ(errorOf("t,x,y\n2,0,0\n1,0,0\n"), ":3: t goes backwards");
+            ": line 2, column 'y': '\\x1f\\x8b\\x00\\xff' is not a finite number");
+  EXPECT_EQ(errorOf("t,x,y\n1,2\n"), ": line 2: 2 values, the header has 3 columns");
+  EXPECT_EQ(errorOf("t,x,y\n2,0,0\n1,0,0\n"), ": line 3: t goes backwards");
   EXPECT_EQ(errorOf("t,x,y\n"), ": no rows below the header");
   // A column named twice is refused (the first one was taken); a byte-order mark (a
   // spreadsheet's "CSV UTF-8") before the header is not part of the name t.
-  EXPECT_EQ(errorOf("t,x,y,X\n1,2,3,4\n"), ":1: column 'x' appears twice");
+  EXPECT_EQ(errorOf("t,x,y,x\n1,2,3,4\n"), ": line 1: column 'x' appears twice");
   try {
     pdr_launch::readReferencePoints(dir.string());
     ADD_FAILURE() << "no error for a folder";
@@ -364,7 +375,8 @@ TEST(Report, ToolComparesWithReferencePoints) {
       << late.output;
   const std::string md = slurp(dir / "report" / "report.md");
   EXPECT_NE(md.find("| 101.000 | 1.60, 1.30 | 1.60, 1.00 | 0.30 |"), std::string::npos) << md;
-  const auto traj = pdr_localization::io::readPng((dir / "report" / "trajectory.png").string());
+  const auto traj =
+      pdr_localization::io::readPng((dir / "report" / "report_trajectory.png").string());
   EXPECT_GT(countColour(traj, 230, 130, 0), 20);  // the reference marker
   const ToolRun bad = runTool(dir.string() + " --out " + (dir / "r2").string() + " --reference " +
                               (dir / "missing.csv").string());
@@ -392,6 +404,67 @@ TEST(Report, BadInput) {
                           ": cannot read the bag: is a folder, not a bag file"),
             std::string::npos)
       << r.output;
+}
+
+// A damaged result bag: a step whose bytes no longer read as pdr_msgs/Step stopped the report
+// with roscpp's bare "Buffer Overrun"; the error names the bag, the topic and where. A bag cut
+// short (its index is at the end) is refused before the first message.
+TEST(Report, ADamagedBagIsNamedWithTheTopicAndTheLastGoodMessage) {
+  const fs::path dir = tmpDir("damaged");
+  const std::string path = (dir / "result.bag").string();
+  {
+    rosbag::Bag bag(path, rosbag::bagmode::Write);
+    for (int i = 0; i < 5; ++i) {
+      pdr_msgs::Step s;
+      s.event.header.stamp = ros::Time(100.0 + i);
+      s.event.header.frame_id = i == 3 ? pdr_driver::testing::kDamageMarker : "base_link";
+      s.length = 0.7;
+      bag.write("pdr/steps", s.event.header.stamp, s);
+    }
+  }
+  const std::uintmax_t size = fs::file_size(path);
+  pdr_driver::testing::damageMessageWithText(path);
+  const std::string damaged = path +
+                              ": the message on pdr/steps at 103.000000000 s does not read as its "
+                              "type pdr_msgs/Step (Buffer Overrun): is the bag damaged? (the last "
+                              "good message: pdr/steps at 102.000000000 s)";
+  ToolRun r = runTool(path + " --out " + (dir / "report").string());
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find(damaged), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "report" / "report.md"));
+  // pdr_demo_summary reads the same bag as its --result.
+  r = runExe(PDR_DEMO_SUMMARY_EXE,
+             "--result " + path + " --truth " + path + " --out " + (dir / "demo").string());
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("--result " + damaged), std::string::npos) << r.output;
+  fs::resize_file(path, size / 2);
+  r = runTool(dir.string() + " --out " + (dir / "report").string());
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find(path + ": cannot read the bag (before the first message): "),
+            std::string::npos)
+      << r.output;
+}
+
+// ./pdr report RUN --out RUN (the report beside the run it reports): the files ./pdr offline
+// writes there (trajectory.png with its waypoints, steps.csv, ...) and those of
+// ./pdr demo-summary are not overwritten: the report's figures are named report_*.png.
+TEST(Report, AReportInARunsFolderKeepsTheRunsFiles) {
+  const fs::path dir = tmpDir("beside_the_run");
+  {
+    rosbag::Bag bag((dir / "result.bag").string(), rosbag::bagmode::Write);
+    writeWalk(bag, "", true);
+    writeMap(bag);
+  }
+  const char* const theirs[] = {"trajectory.png", "steps.csv",     "poses.csv",
+                                "smoothed.csv",   "waypoints.csv", "errors.csv"};
+  for (const char* f : theirs) std::ofstream((dir / f).string()) << "the run's own " << f;
+  const ToolRun r = runTool(dir.string() + " --out " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* f : theirs) EXPECT_EQ(slurp(dir / f), std::string("the run's own ") + f) << f;
+  for (const char* f : {"report.md", "report_trajectory.png", "report_attitude.png",
+                        "report_steps.png", "report_step_length.png", "report_heading.png"})
+    EXPECT_TRUE(fs::is_regular_file(dir / f)) << f;
+  EXPECT_NE(slurp(dir / "report.md").find("](report_trajectory.png)"), std::string::npos);
 }
 
 // pdr_demo_summary on bags it cannot read: exit 1 with the option and the file named (rosbag's

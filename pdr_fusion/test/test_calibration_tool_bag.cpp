@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "calibration_synthetic.h"
+#include "pdr_driver/testing/damaged_bag.h"
 
 namespace pdr_fusion {
 namespace calibration {
@@ -117,8 +118,37 @@ TEST(CalibrateToolBag, AFolderGivenAsTheBagIsNamedAsOne) {
                     &out),
             1)
       << out;
-  EXPECT_NE(out.find(folder + ": is a folder, not a bag file"), std::string::npos) << out;
+  EXPECT_NE(out.find(folder + ": cannot read the bag: is a folder, not a bag file"),
+            std::string::npos)
+      << out;
   std::filesystem::remove(folder);
+}
+
+// A damaged bag: one message whose bytes no longer read as sensor_msgs/Imu stopped the tool with
+// "BAG: Buffer Overrun", naming neither the topic nor where; a bag cut short (its index is at the
+// end) is refused before the first message.
+TEST(CalibrateToolBag, ADamagedBagIsNamedWithTheTopicAndTheLastGoodMessage) {
+  const std::string bag_path = ::testing::TempDir() + "pdr_calibrate_damaged.bag";
+  const std::string yaml = ::testing::TempDir() + "pdr_calibrate_damaged.yaml";
+  pdr_driver::testing::writeImuBag(bag_path, 100, 1000.0, 0.01, 60);
+  const std::uintmax_t size = std::filesystem::file_size(bag_path);
+  pdr_driver::testing::damageMessageWithText(bag_path);
+  std::string out;
+  EXPECT_EQ(runTool("accel --input " + bag_path + " --format bag --output " + yaml, &out), 1)
+      << out;
+  EXPECT_NE(out.find(bag_path + ": the message on imu/data_raw at 1000.600000000 s does not read "
+                                "as its type sensor_msgs/Imu (Buffer Overrun): is the bag damaged? "
+                                "(the last good message: imu/data_raw at 1000.590000000 s)"),
+            std::string::npos)
+      << out;
+  std::filesystem::resize_file(bag_path, size / 2);
+  EXPECT_EQ(runTool("accel --input " + bag_path + " --format bag --output " + yaml, &out), 1)
+      << out;
+  EXPECT_NE(out.find(bag_path + ": cannot read the bag (before the first message): "),
+            std::string::npos)
+      << out;
+  EXPECT_FALSE(std::filesystem::exists(yaml));
+  std::remove(bag_path.c_str());
 }
 
 }  // namespace

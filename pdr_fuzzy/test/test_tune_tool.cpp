@@ -16,6 +16,7 @@
 #include <random>
 #include <sstream>
 
+#include "pdr_driver/testing/damaged_bag.h"
 #include "pdr_fuzzy/rule_base_io.h"
 #include "pdr_fuzzy/step_length_tuning.h"
 
@@ -119,7 +120,7 @@ TEST(TuneTool, HelpAndBadArguments) {
   EXPECT_NE(out.find("is not FILE:DISTANCE"), std::string::npos) << out;
   EXPECT_EQ(run("--walk a.csv:-3 --out x.yaml", &out), 2);
   EXPECT_EQ(run("--walk /nonexistent.bag:15 --out x.yaml", &out), 1);
-  EXPECT_NE(out.find("/nonexistent.bag: cannot open as a bag"), std::string::npos) << out;
+  EXPECT_NE(out.find("/nonexistent.bag: cannot read the bag"), std::string::npos) << out;
   EXPECT_EQ(run("--walk a.csv:10 --out x.yaml --placement belt", &out), 2);
   EXPECT_NE(out.find("--placement 'belt' is not waist or handheld"), std::string::npos) << out;
   EXPECT_EQ(run("--walk a.csv:10 --out x.yaml --frobnicate", &out), 2);
@@ -156,6 +157,34 @@ TEST(TuneTool, HelpAndBadArguments) {
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(back), {}),
             "t,frequency,strength\n1,1.8,1.0\n");
   std::remove(walk.c_str());
+}
+
+// A damaged bag: a step event whose bytes no longer read as pdr_msgs/StepEvent stopped the tool
+// with roscpp's bare "Buffer Overrun"; the error names the bag, the topic and where.
+TEST(TuneTool, ADamagedBagIsNamedWithTheTopicAndTheLastGoodMessage) {
+  const std::string bag_path = ::testing::TempDir() + "pdr_tune_damaged.bag";
+  {
+    rosbag::Bag bag(bag_path, rosbag::bagmode::Write);
+    for (int i = 0; i < 20; ++i) {
+      pdr_msgs::StepEvent e;
+      e.header.stamp = ros::Time(50.0 + 0.5 * i);
+      e.header.frame_id = i == 0 ? pdr_driver::testing::kDamageMarker : "base_link";
+      e.frequency = 1.8;
+      e.strength = 1.1;
+      bag.write("pdr/step_events", e.header.stamp, e);
+    }
+  }
+  pdr_driver::testing::damageMessageWithText(bag_path);
+  std::string out;
+  EXPECT_EQ(run("--walk " + bag_path + ":10 --out " + ::testing::TempDir() + "damaged.yaml", &out),
+            1)
+      << out;
+  EXPECT_NE(out.find(bag_path + ": the message on pdr/step_events at 50.000000000 s does not read "
+                                "as its type pdr_msgs/StepEvent (Buffer Overrun): is the bag "
+                                "damaged? (before the first message)"),
+            std::string::npos)
+      << out;
+  std::remove(bag_path.c_str());
 }
 
 TEST(TuneTool, TunesAndWritesALoadableBase) {

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "pdr_driver/recording_formats.h"
+#include "pdr_driver/testing/damaged_bag.h"
 #include "pdr_driver/witmotion.h"
 #include "pdr_fusion/sensor_error_model.h"
 // The synthetic walks of pdr_fusion's tests (the runner's tests came from there).
@@ -274,7 +275,31 @@ TEST(PdrOffline, AMessageThatDoesNotReadAsItsTypeNamesTheBag) {
                                &err),
             1);
   EXPECT_NE(err.find(bag_path + ": the message on imu/data_raw at 10.500000000 s does not read "
-                                "as its type sensor_msgs/Imu"),
+                                "as its type sensor_msgs/Imu (Buffer Overrun): is the bag "
+                                "damaged? (the last good message: imu/data_raw at 10.000000000 s)"),
+            std::string::npos)
+      << err;
+  std::remove(bag_path.c_str());
+}
+
+// A bag damaged on disk: one message's bytes overwritten (a string length that runs past the
+// message), then the bag cut short. Each is named: the bag, the topic, the last good message.
+TEST(PdrOffline, ADamagedOrCutBagNamesTheBagTheTopicAndTheLastGoodMessage) {
+  const std::string bag_path = ::testing::TempDir() + "damaged_on_disk.bag";
+  pdr_driver::testing::writeImuBag(bag_path, 300, 20.0, 0.01, 200);
+  const std::uintmax_t size = std::filesystem::file_size(bag_path);
+  pdr_driver::testing::damageMessageWithText(bag_path);
+  const std::string out = " --out " + ::testing::TempDir() + "pdr_offline_damaged_on_disk --no-bag";
+  std::string err;
+  EXPECT_EQ(runCapturingErrors("--input " + bag_path + out, &err), 1);
+  EXPECT_NE(err.find(bag_path + ": the message on imu/data_raw at 22.000000000 s does not read "
+                                "as its type sensor_msgs/Imu (Buffer Overrun): is the bag "
+                                "damaged? (the last good message: imu/data_raw at 21.990000000 s)"),
+            std::string::npos)
+      << err;
+  std::filesystem::resize_file(bag_path, size - 100);
+  EXPECT_EQ(runCapturingErrors("--input " + bag_path + out, &err), 1);
+  EXPECT_NE(err.find(bag_path + ": cannot read the bag (before the first message): "),
             std::string::npos)
       << err;
   std::remove(bag_path.c_str());
@@ -805,7 +830,9 @@ TEST(PdrOffline, AFolderGivenAsTheBagOrTheMapIsNamedAsOne) {
   std::string err;
   EXPECT_EQ(runCapturingErrors("--input " + folder + " --out " + ::testing::TempDir() + "x", &err),
             1);
-  EXPECT_NE(err.find(folder + ": is a folder, not a bag file"), std::string::npos) << err;
+  EXPECT_NE(err.find(folder + ": cannot read the bag: is a folder, not a bag file"),
+            std::string::npos)
+      << err;
   int expected = 0;
   const std::string csv = corridorWalkCsv(&expected);
   EXPECT_EQ(runCapturingErrors("--input " + csv + " --out " + ::testing::TempDir() +

@@ -13,6 +13,8 @@
 #include <memory>
 #include <string>
 
+#include "pdr_driver/testing/damaged_bag.h"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -51,6 +53,30 @@ void writeImuBag(const fs::path& path, int n, int without_rate) {
     if (i < without_rate) m.angular_velocity_covariance[0] = -1.0;
     bag.write("imu/data_raw", m.header.stamp, m);
   }
+}
+
+// A damaged bag (one message's bytes overwritten, then the bag cut short) stops the emulator
+// before it streams, naming the bag, the topic and the last good message (roscpp alone said
+// "Buffer Overrun").
+TEST(EmulatorTool, ADamagedBagIsNamedWithTheTopicAndTheLastGoodMessage) {
+  const fs::path path = tmpDir("damaged") / "damaged.bag";
+  pdr_driver::testing::writeImuBag(path.string(), 50, 100.0, 0.01, 30);
+  const std::uintmax_t size = fs::file_size(path);
+  pdr_driver::testing::damageMessageWithText(path.string());
+  ToolRun r = runEmulator("--bag " + path.string() + " --pty");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find(path.string() +
+                          ": the message on imu/data_raw at 100.300000000 s does not read as its "
+                          "type sensor_msgs/Imu (Buffer Overrun): is the bag damaged? (the last "
+                          "good message: imu/data_raw at 100.290000000 s)"),
+            std::string::npos)
+      << r.output;
+  fs::resize_file(path, size / 2);
+  r = runEmulator("--bag " + path.string() + " --pty");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find(path.string() + ": cannot read the bag (before the first message): "),
+            std::string::npos)
+      << r.output;
 }
 
 TEST(EmulatorTool, BadBagsAreNamed) {

@@ -15,9 +15,11 @@ struct ReferencePoint {
   Eigen::Vector2d p = Eigen::Vector2d::Zero();  // [m] map frame
 };
 
-// A CSV whose header names t, x and y (any order, any case; other columns ignored): the layout
-// of `./pdr import --waypoints-out`, of the site-1 data set's waypoints.csv and of
-// `./pdr simulate --truth`. Throws std::runtime_error naming the file and line.
+// A CSV whose header names t, x and y (any order; other columns ignored): the layout of
+// `./pdr import --waypoints-out`, of the site-1 data set's waypoints.csv and of
+// `./pdr simulate --truth`, read as ./pdr offline --waypoints reads it
+// (pdr_localization::io::readWaypointCsv: decimal numbers only, pdr_driver/decimal_number.h).
+// Throws std::runtime_error naming the file, line and column.
 std::vector<ReferencePoint> readReferencePoints(const std::string& path);
 
 struct ReferenceError {

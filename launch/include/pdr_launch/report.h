@@ -65,10 +65,12 @@ struct ReportSummary {
 
 ReportSummary summarize(const ReportData& data);
 
-// Writes into out_dir (created if needed): trajectory.png (with the reference points),
-// attitude.png, steps.png,
-// step_length.png, heading.png (each only when its data is there; report.md says which were left
-// out and why) and report.md. Throws std::runtime_error naming the file it cannot write.
+// Writes into out_dir (created if needed): report_trajectory.png (with the reference points),
+// report_attitude.png, report_steps.png, report_step_length.png, report_heading.png (each only
+// when its data is there; report.md says which were left out and why) and report.md. The
+// report_ prefix keeps them apart from what the other tools write (pdr_offline's and
+// pdr_demo_summary's trajectory.png, steps.csv, ...), so a report can go into a run's own folder.
+// Throws std::runtime_error naming the file it cannot write.
 ReportSummary writeReport(const ReportData& data, const std::string& out_dir);
 
 }  // namespace pdr_launch

@@ -174,10 +174,10 @@ ReportSummary writeReport(const ReportData& d, const std::string& out_dir) {
         plot.drawMarker(e.reference.p, kOrange, 6);
       }
     }
-    pdr_localization::io::writePng(out_dir + "/trajectory.png", plot.image());
-    s.figures.push_back("trajectory.png");
+    pdr_localization::io::writePng(out_dir + "/report_trajectory.png", plot.image());
+    s.figures.push_back("report_trajectory.png");
   } else {
-    left_out.push_back("trajectory.png: no pdr/pose and no pdr/odom in the recording");
+    left_out.push_back("report_trajectory.png: no pdr/pose and no pdr/odom in the recording");
   }
 
   // Roll and pitch (Figure 9).
@@ -191,10 +191,10 @@ ReportSummary writeReport(const ReportData& d, const std::string& out_dir) {
     }
     Chart c("TIME [S]");
     c.addPanel({"ROLL AND PITCH [DEG]", {roll, pitch}, {}, {}});
-    writeChart(c, out_dir + "/attitude.png");
-    s.figures.push_back("attitude.png");
+    writeChart(c, out_dir + "/report_attitude.png");
+    s.figures.push_back("report_attitude.png");
   } else {
-    left_out.push_back("attitude.png: no imu/data in the recording");
+    left_out.push_back("report_attitude.png: no imu/data in the recording");
   }
 
   // Forward velocity with the detected steps (Figures 10-11).
@@ -219,12 +219,13 @@ ReportSummary writeReport(const ReportData& d, const std::string& out_dir) {
     if (d.forward_velocity.empty()) {
       Series marks{"", kRed, step_times, std::vector<double>(step_times.size(), 1.0), true};
       c.addPanel({"DETECTED STEPS", {marks}, step_times, {235, 120, 120}});
-      left_out.push_back("steps.png: no pdr/forward_velocity in the recording (steps only)");
+      left_out.push_back("report_steps.png: no pdr/forward_velocity in the recording (steps only)");
     }
-    writeChart(c, out_dir + "/steps.png");
-    s.figures.push_back("steps.png");
+    writeChart(c, out_dir + "/report_steps.png");
+    s.figures.push_back("report_steps.png");
   } else {
-    left_out.push_back("steps.png: no pdr/forward_velocity and no pdr/steps in the recording");
+    left_out.push_back(
+        "report_steps.png: no pdr/forward_velocity and no pdr/steps in the recording");
   }
 
   // Length, frequency and strength per step (Figure 12's inputs and output), and heading.
@@ -248,8 +249,8 @@ ReportSummary writeReport(const ReportData& d, const std::string& out_dir) {
     c.addPanel({"STEP LENGTH [CM]", {len}, {}, {}});
     c.addPanel({"STEP FREQUENCY [HZ]", {freq}, {}, {}});
     c.addPanel({"ACCELERATION STRENGTH [M/S]", {str}, {}, {}});
-    writeChart(c, out_dir + "/step_length.png");
-    s.figures.push_back("step_length.png");
+    writeChart(c, out_dir + "/report_step_length.png");
+    s.figures.push_back("report_step_length.png");
 
     head.y = unwrapDegrees(h_rad);
     Chart hc("TIME [S]");
@@ -265,10 +266,10 @@ ReportSummary writeReport(const ReportData& d, const std::string& out_dir) {
       hp.series.insert(hp.series.begin(), pose_yaw);
     }
     hc.addPanel(hp);
-    writeChart(hc, out_dir + "/heading.png");
-    s.figures.push_back("heading.png");
+    writeChart(hc, out_dir + "/report_heading.png");
+    s.figures.push_back("report_heading.png");
   } else {
-    left_out.push_back("step_length.png, heading.png: no pdr/steps in the recording");
+    left_out.push_back("report_step_length.png, report_heading.png: no pdr/steps in the recording");
   }
 
   const std::string md = out_dir + "/report.md";
@@ -321,17 +322,17 @@ ReportSummary writeReport(const ReportData& d, const std::string& out_dir) {
     f << "\n";
   }
   const std::pair<const char*, const char*> captions[] = {
-      {"trajectory.png",
+      {"report_trajectory.png",
        "Trajectory over the map: filter estimate (red, start green), dead "
        "reckoning from the same start (light blue), reference points (orange, each joined to "
        "the estimate at its time)"},
-      {"attitude.png", "Roll and pitch from the complementary filter (paper Figure 9)"},
-      {"steps.png",
+      {"report_attitude.png", "Roll and pitch from the complementary filter (paper Figure 9)"},
+      {"report_steps.png",
        "Forward velocity in the heading frame with the detected steps (Figures 10-11)"},
-      {"step_length.png",
+      {"report_step_length.png",
        "Per step: fuzzy step length, and its inputs frequency and strength "
        "(Figure 12)"},
-      {"heading.png",
+      {"report_heading.png",
        "Heading at each step (the fusion stage's own frame, which starts at the "
        "device's first heading) and the filter's yaw in the map frame"},
   };

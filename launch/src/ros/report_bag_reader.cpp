@@ -50,8 +50,8 @@ ReportData readReportBag(const std::string& path, const std::string& ns_wanted) 
   rosbag::Bag bag;
   try {
     pdr_driver::openBagForReading(bag, path);
-  } catch (const rosbag::BagException& e) {
-    throw ReportInputError(path + ": cannot read the bag: " + e.what());
+  } catch (const pdr_driver::BagReadError& e) {
+    throw ReportInputError(e.what());
   }
   std::string ns = ns_wanted;
   if (!ns.empty() && ns.front() != '/') ns = "/" + ns;
@@ -84,11 +84,12 @@ ReportData readReportBag(const std::string& path, const std::string& ns_wanted) 
   ReportData d;
   d.source = path;
   std::map<std::string, std::size_t> skipped;  // topic -> messages of an unexpected type
+  pdr_driver::BagMessageReader reader(path);   // a damaged message: BagReadError naming it
   for (const rosbag::MessageInstance& m : all) {
     std::string n, suffix;
     if (!splitTopic(m.getTopic(), n, suffix)) continue;
     if (suffix == "map") {
-      if (auto g = m.instantiate<nav_msgs::OccupancyGrid>()) {
+      if (auto g = reader.as<nav_msgs::OccupancyGrid>(m)) {
         d.map = pdr_localization::ros_conv::fromMsg(*g);
       }
       continue;
@@ -96,7 +97,7 @@ ReportData readReportBag(const std::string& path, const std::string& ns_wanted) 
     if (n != ns) continue;
     bool used = false;
     if (suffix == "imu/data") {
-      if (auto imu = m.instantiate<sensor_msgs::Imu>()) {
+      if (auto imu = reader.as<sensor_msgs::Imu>(m)) {
         const auto& o = imu->orientation;
         const Eigen::Quaterniond q(o.w, o.x, o.y, o.z);
         const Eigen::Matrix3d r = q.normalized().toRotationMatrix();
@@ -106,13 +107,13 @@ ReportData readReportBag(const std::string& path, const std::string& ns_wanted) 
         used = true;
       }
     } else if (suffix == "pdr/steps") {
-      if (auto s = m.instantiate<pdr_msgs::Step>()) {
+      if (auto s = reader.as<pdr_msgs::Step>(m)) {
         d.steps.push_back({s->event.header.stamp.toSec(), s->length, s->event.frequency,
                            s->event.strength, s->event.heading, s->event.heading_valid != 0});
         used = true;
       }
     } else if (suffix == "pdr/pose") {
-      if (auto p = m.instantiate<geometry_msgs::PoseWithCovarianceStamped>()) {
+      if (auto p = reader.as<geometry_msgs::PoseWithCovarianceStamped>(m)) {
         d.poses.push_back({p->header.stamp.toSec(),
                            {p->pose.pose.position.x, p->pose.pose.position.y},
                            yawOf(p->pose.pose.orientation),
@@ -121,13 +122,13 @@ ReportData readReportBag(const std::string& path, const std::string& ns_wanted) 
         used = true;
       }
     } else if (suffix == "pdr/odom") {
-      if (auto o = m.instantiate<nav_msgs::Odometry>()) {
+      if (auto o = reader.as<nav_msgs::Odometry>(m)) {
         d.odometry.push_back({o->header.stamp.toSec(),
                               {o->pose.pose.position.x, o->pose.pose.position.y},
                               yawOf(o->pose.pose.orientation)});
         used = true;
       }
-    } else if (auto v = m.instantiate<std_msgs::Float64>()) {
+    } else if (auto v = reader.as<std_msgs::Float64>(m)) {
       (suffix == "pdr/forward_velocity" ? d.forward_velocity : d.moving_index)
           .push_back({m.getTime().toSec(), v->data});
       used = true;

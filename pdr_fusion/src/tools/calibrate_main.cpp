@@ -58,8 +58,9 @@ pc::Outcome<pc::ImuRecording> readBag(const std::string& path) {
     pdr_driver::openBagForReading(bag, path);
     rosbag::View view(
         bag, rosbag::TopicQuery(std::vector<std::string>{"imu/data_raw", "/imu/data_raw"}));
+    pdr_driver::BagMessageReader reader(path);
     for (const rosbag::MessageInstance& m : view) {
-      const sensor_msgs::Imu::ConstPtr imu = m.instantiate<sensor_msgs::Imu>();
+      const sensor_msgs::Imu::ConstPtr imu = reader.as<sensor_msgs::Imu>(m);
       if (!imu) {
         return pc::makeError(pc::CalibrationErrorCode::kBadFile,
                              path + ": topic " + m.getTopic() + " is not sensor_msgs/Imu");
@@ -71,6 +72,8 @@ pc::Outcome<pc::ImuRecording> readBag(const std::string& path) {
       rec.gyro.push_back({t, Eigen::Vector3d(imu->angular_velocity.x, imu->angular_velocity.y,
                                              imu->angular_velocity.z)});
     }
+  } catch (const pdr_driver::BagReadError& e) {  // names the bag, and where it is damaged
+    return pc::makeError(pc::CalibrationErrorCode::kBadFile, e.what());
   } catch (const std::exception& e) {
     return pc::makeError(pc::CalibrationErrorCode::kBadFile, path + ": " + e.what());
   }

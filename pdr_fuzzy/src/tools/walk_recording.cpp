@@ -123,20 +123,17 @@ Recording readCsv(const std::string& path, double distance, const RecordingOptio
 }
 
 Recording readBag(const std::string& path, double distance, const RecordingOptions& options) {
-  rosbag::Bag bag;
-  try {
-    pdr_driver::openBagForReading(bag, path);
-  } catch (const rosbag::BagException& e) {
-    throw std::runtime_error(path + ": cannot open as a bag: " + e.what());
-  }
+  rosbag::Bag bag;  // a bag that cannot be read, or a damaged message: BagReadError naming it
+  pdr_driver::openBagForReading(bag, path);
   Recording r;
   r.walk.name = path;
   r.walk.distance = distance;
   size_t events = 0, other = 0;
   {
     rosbag::View view(bag, rosbag::TopicQuery(options.steps_topic));
+    pdr_driver::BagMessageReader reader(path);
     for (const rosbag::MessageInstance& m : view) {
-      const pdr_msgs::StepEvent::ConstPtr e = m.instantiate<pdr_msgs::StepEvent>();
+      const pdr_msgs::StepEvent::ConstPtr e = reader.as<pdr_msgs::StepEvent>(m);
       if (!e) {
         ++other;
         continue;
@@ -163,8 +160,9 @@ Recording readBag(const std::string& path, double distance, const RecordingOptio
   StepCollector collector(options.pipeline);
   size_t imu = 0;
   rosbag::View view(bag, rosbag::TopicQuery(options.imu_topic));
+  pdr_driver::BagMessageReader reader(path);
   for (const rosbag::MessageInstance& m : view) {
-    const sensor_msgs::Imu::ConstPtr msg = m.instantiate<sensor_msgs::Imu>();
+    const sensor_msgs::Imu::ConstPtr msg = reader.as<sensor_msgs::Imu>(m);
     if (!msg) {
       throw std::runtime_error(path + ": topic " + options.imu_topic +
                                " has a message that is not sensor_msgs/Imu (" + m.getDataType() +

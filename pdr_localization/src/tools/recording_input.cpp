@@ -60,22 +60,6 @@ void reportSkipped(const Options& o, std::size_t count, const std::string& topic
                  o.input.c_str(), count, topic.c_str(), type);
 }
 
-// The message as an M, null when it is of another type; a message that claims M's type but does
-// not read as one (a damaged bag: roscpp's "Buffer Overrun") throws naming the bag, the topic
-// and the time.
-template <typename M>
-boost::shared_ptr<M> messageAs(const Options& o, const rosbag::MessageInstance& m) {
-  try {
-    return m.instantiate<M>();
-  } catch (const ros::Exception& e) {
-    char at[32];
-    std::snprintf(at, sizeof at, "%.9f", m.getTime().toSec());
-    throw std::runtime_error(o.input + ": the message on " + m.getTopic() + " at " + at +
-                             " s does not read as its type " + m.getDataType() + " (" + e.what() +
-                             "): is the bag damaged?");
-  }
-}
-
 }  // namespace
 
 std::size_t readInput(
@@ -126,17 +110,15 @@ std::size_t readInput(
       if (++n % 1000 == 0) progress(static_cast<double>(n) / r.samples.size());
     }
   } else {
+    // A damaged bag throws naming the bag, the topic and the last good message's time.
     rosbag::Bag in;
-    try {
-      pdr_driver::openBagForReading(in, o.input);
-    } catch (const rosbag::BagException& e) {
-      throw std::runtime_error(o.input + ": " + e.what());
-    }
+    pdr_driver::openBagForReading(in, o.input);
     // The field read ahead and paired with the IMU samples by stamp, as the nodes pair them.
     pdr_fusion::ros_layer::MagBuffer mags(0.1, 0);
     std::size_t fields = 0, not_field = 0;
+    pdr_driver::BagMessageReader field_reader(o.input);
     for (const rosbag::MessageInstance& m : rosbag::View(in, rosbag::TopicQuery(o.mag_topic))) {
-      if (auto mag = messageAs<sensor_msgs::MagneticField>(o, m)) {
+      if (auto mag = field_reader.as<sensor_msgs::MagneticField>(m)) {
         mags.add(mag);
         ++fields;
       } else {
@@ -151,9 +133,10 @@ std::size_t readInput(
     std::vector<std::pair<double, double>> pressures;
     if (o.barometer && pressure) {
       std::size_t not_pressure = 0;
+      pdr_driver::BagMessageReader pressure_reader(o.input);
       for (const rosbag::MessageInstance& m :
            rosbag::View(in, rosbag::TopicQuery(o.pressure_topic))) {
-        if (auto p = messageAs<sensor_msgs::FluidPressure>(o, m)) {
+        if (auto p = pressure_reader.as<sensor_msgs::FluidPressure>(m)) {
           pressures.emplace_back(p->header.stamp.toSec(), p->fluid_pressure);
         } else {
           ++not_pressure;
@@ -171,8 +154,9 @@ std::size_t readInput(
     span(t_begin, t_end);
     const double duration = std::max(1e-9, t_end - t_begin);
     std::size_t not_imu = 0;
+    pdr_driver::BagMessageReader imu_reader(o.input);
     for (const rosbag::MessageInstance& m : view) {
-      auto imu = messageAs<sensor_msgs::Imu>(o, m);
+      auto imu = imu_reader.as<sensor_msgs::Imu>(m);
       if (!imu) {
         ++not_imu;
         continue;

@@ -68,12 +68,9 @@ std::vector<std::optional<double>> pressurePerSample(
 
 std::vector<pdr_sim::ImuSample> readBag(const std::string& path,
                                         std::vector<pdr_sim::PressureSample>* pressures) {
-  rosbag::Bag bag;
-  try {
-    pdr_driver::openBagForReading(bag, path);
-  } catch (const rosbag::BagException& e) {
-    throw std::runtime_error(path + ": cannot read the bag: " + e.what());
-  }
+  rosbag::Bag bag;  // a bag that cannot be read, or a damaged message: BagReadError naming it
+  pdr_driver::openBagForReading(bag, path);
+  pdr_driver::BagMessageReader reader(path);
   std::vector<pdr_sim::ImuSample> out;
   Eigen::Vector3d last_mag = Eigen::Vector3d::Zero();
   double t0 = -1.0;
@@ -81,14 +78,14 @@ std::vector<pdr_sim::ImuSample> readBag(const std::string& path,
   for (const rosbag::MessageInstance& m :
        rosbag::View(bag, rosbag::TopicQuery(std::vector<std::string>{"imu/data_raw", "imu/mag",
                                                                      "imu/pressure"}))) {
-    if (auto p = m.instantiate<sensor_msgs::FluidPressure>()) {
+    if (auto p = reader.as<sensor_msgs::FluidPressure>(m)) {
       pdr_sim::PressureSample ps;
       ps.t = p->header.stamp.toSec();  // made relative to the first sample below
       ps.pressure = p->fluid_pressure;
       pressures->push_back(ps);
-    } else if (auto mag = m.instantiate<sensor_msgs::MagneticField>()) {
+    } else if (auto mag = reader.as<sensor_msgs::MagneticField>(m)) {
       last_mag = {mag->magnetic_field.x, mag->magnetic_field.y, mag->magnetic_field.z};
-    } else if (auto imu = m.instantiate<sensor_msgs::Imu>()) {
+    } else if (auto imu = reader.as<sensor_msgs::Imu>(m)) {
       const double t = imu->header.stamp.toSec();
       if (t0 < 0.0) t0 = t;
       pdr_sim::ImuSample s;
