@@ -73,6 +73,9 @@ int main(int argc, char** argv) {
     std::printf("wrote %s/report.md", out.c_str());
     for (const std::string& f : s.figures) std::printf(", %s", f.c_str());
     std::printf("\n");
+    for (const std::string& f : s.removed)
+      std::printf("removed %s/%s of an earlier report (not drawn from this bag)\n", out.c_str(),
+                  f.c_str());
     for (const std::string& n : data.notes) std::printf("note: %s\n", n.c_str());
   } catch (const std::exception& e) {
     std::cerr << "pdr_report: " << e.what() << "\n";

@@ -19,7 +19,7 @@
 #include <sstream>
 #include <string>
 
-#include "pdr_driver/testing/damaged_bag.h"
+#include "pdr_driver/ros/testing/damaged_bag.h"
 #include "pdr_launch/report.h"
 #include "pdr_launch/ros/report_bag_reader.h"
 #include "pdr_localization/io/map_io.h"
@@ -245,6 +245,24 @@ TEST(Report, SaysWhatIsMissing) {
   EXPECT_NE(md.find("report_attitude.png: no imu/data in the recording"), std::string::npos) << md;
   EXPECT_NE(md.find("no pdr/forward_velocity"), std::string::npos) << md;
   EXPECT_FALSE(fs::exists(dir / "report" / "report_attitude.png"));
+  // A full report, then this one into the same folder: the attitude figure of the first (another
+  // bag) is removed, said so, not left beside a report.md that does not link it.
+  const std::string full = (dir / "full.bag").string();
+  {
+    rosbag::Bag bag(full, rosbag::bagmode::Write);
+    writeWalk(bag, "", true);
+  }
+  ASSERT_EQ(runTool(full + " --out " + (dir / "again").string()).status, 0);
+  ASSERT_TRUE(fs::exists(dir / "again" / "report_attitude.png"));
+  const ToolRun again = runTool(path + " --out " + (dir / "again").string());
+  ASSERT_EQ(again.status, 0) << again.output;
+  EXPECT_FALSE(fs::exists(dir / "again" / "report_attitude.png"));
+  EXPECT_NE(again.output.find("removed " + (dir / "again").string() +
+                              "/report_attitude.png of an earlier report (not drawn from this "
+                              "bag)"),
+            std::string::npos)
+      << again.output;
+  EXPECT_TRUE(fs::exists(dir / "again" / "report_steps.png"));  // drawn again, kept
 }
 
 TEST(Report, SeveralWalkersNeedANamespace) {

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "pdr_driver/ros/bag_input.h"
-#include "pdr_driver/testing/damaged_bag.h"
+#include "pdr_driver/ros/testing/damaged_bag.h"
 
 namespace {
 

@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "calibration_synthetic.h"
-#include "pdr_driver/testing/damaged_bag.h"
+#include "pdr_driver/ros/testing/damaged_bag.h"
 
 namespace pdr_fusion {
 namespace calibration {

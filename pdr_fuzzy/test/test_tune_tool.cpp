@@ -16,7 +16,7 @@
 #include <random>
 #include <sstream>
 
-#include "pdr_driver/testing/damaged_bag.h"
+#include "pdr_driver/ros/testing/damaged_bag.h"
 #include "pdr_fuzzy/rule_base_io.h"
 #include "pdr_fuzzy/step_length_tuning.h"
 

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "pdr_driver/recording_formats.h"
-#include "pdr_driver/testing/damaged_bag.h"
+#include "pdr_driver/ros/testing/damaged_bag.h"
 #include "pdr_driver/witmotion.h"
 #include "pdr_fusion/sensor_error_model.h"
 // The synthetic walks of pdr_fusion's tests (the runner's tests came from there).

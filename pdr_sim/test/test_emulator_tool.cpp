@@ -13,7 +13,7 @@
 #include <memory>
 #include <string>
 
-#include "pdr_driver/testing/damaged_bag.h"
+#include "pdr_driver/ros/testing/damaged_bag.h"
 
 namespace fs = std::filesystem;
 

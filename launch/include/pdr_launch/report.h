@@ -61,6 +61,7 @@ struct ReportSummary {
   std::optional<PoseSample> first_pose, last_pose;
   std::optional<ReferenceComparison> reference;  // the poses against data.reference, if given
   std::vector<std::string> figures;              // file names written, in order
+  std::vector<std::string> removed;  // an earlier report's figures this one does not draw
 };
 
 ReportSummary summarize(const ReportData& data);
@@ -70,6 +71,7 @@ ReportSummary summarize(const ReportData& data);
 // when its data is there; report.md says which were left out and why) and report.md. The
 // report_ prefix keeps them apart from what the other tools write (pdr_offline's and
 // pdr_demo_summary's trajectory.png, steps.csv, ...), so a report can go into a run's own folder.
+// An earlier report's figure that this one does not draw is removed (ReportSummary::removed).
 // Throws std::runtime_error naming the file it cannot write.
 ReportSummary writeReport(const ReportData& data, const std::string& out_dir);
 

@@ -337,7 +337,18 @@ ReportSummary writeReport(const ReportData& d, const std::string& out_dir) {
        "device's first heading) and the filter's yaw in the map frame"},
   };
   for (const auto& [file, caption] : captions) {
-    if (std::find(s.figures.begin(), s.figures.end(), file) == s.figures.end()) continue;
+    if (std::find(s.figures.begin(), s.figures.end(), file) == s.figures.end()) {
+      // An earlier report's figure this one does not draw: removed, so that the folder holds
+      // one report (report.md would not link it, and it would show another bag).
+      const std::string stale = out_dir + "/" + file;
+      if (std::filesystem::exists(stale, ec)) {
+        if (!std::filesystem::remove(stale, ec))
+          throw std::runtime_error(stale + " of an earlier report cannot be removed (" +
+                                   ec.message() + ")");
+        s.removed.push_back(file);
+      }
+      continue;
+    }
     f << "## " << caption << "\n\n![" << file << "](" << file << ")\n\n";
   }
   if (!left_out.empty() || !d.notes.empty()) {
