@@ -65,9 +65,10 @@ std::vector<pdr_fusion::ImuSample> levelWalk(int* expected) {
   return pdr_fusion::test::makeWalk(s, expected);
 }
 
-void writeCsv(const std::vector<pdr_fusion::ImuSample>& samples, const std::string& csv) {
+void writeCsv(const std::vector<pdr_fusion::ImuSample>& samples, const std::string& csv,
+              int digits = 12) {
   std::ofstream out(csv);
-  out.precision(12);
+  out.precision(digits);
   out << "t,ax,ay,az,gx,gy,gz\n";
   for (const auto& x : samples) {
     out << x.t << ',' << x.accel.x() << ',' << x.accel.y() << ',' << x.accel.z() << ','
@@ -124,15 +125,7 @@ TEST(PdrOffline, UnixStampsKeepTheirMicroseconds) {
     auto shifted = samples;
     for (auto& x : shifted) x.t += shift;
     const std::string csv = ::testing::TempDir() + "unix_walk.csv";
-    {
-      std::ofstream out(csv);
-      out.precision(17);
-      out << "t,ax,ay,az,gx,gy,gz\n";
-      for (const auto& x : shifted) {
-        out << x.t << ',' << x.accel.x() << ',' << x.accel.y() << ',' << x.accel.z() << ','
-            << x.gyro->x() << ',' << x.gyro->y() << ',' << x.gyro->z() << '\n';
-      }
-    }
+    writeCsv(shifted, csv, 17);
     const std::string dir = ::testing::TempDir() + "pdr_offline_unix";
     ASSERT_EQ(run("--input " + csv + " --format csv --out " + dir + " --forward-axis " +
                   axis.str() + " --no-bag"),
