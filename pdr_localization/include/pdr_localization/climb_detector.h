@@ -25,7 +25,9 @@
 #include <deque>
 #include <string>
 #include <utility>
+#include <vector>
 
+#include "pdr_localization/field_ranges.h"
 #include "pdr_localization/motion_model.h"
 
 namespace pdr_localization {
@@ -43,6 +45,10 @@ struct ClimbConfig {
   double air_temperature = 20.0;  // [degC] (-50, 60): for the scale height
   std::string validate() const;   // empty when valid, else field, value and range
 };
+
+// The fields' ranges, one table for ClimbConfig::validate and the particle_filter node (its
+// parameters ~climb_window, ~climb_rate_threshold, ~climb_length_sigma, ~air_temperature).
+const std::vector<FieldRange<ClimbConfig>>& climbRanges();
 
 struct ClimbCounters {
   std::uint64_t pressures = 0;       // accepted samples

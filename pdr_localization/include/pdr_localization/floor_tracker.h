@@ -19,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "pdr_localization/field_ranges.h"
+
 namespace pdr_localization {
 
 struct FloorTrackerConfig {
@@ -36,14 +38,9 @@ struct FloorTrackerConfig {
   std::string validate() const;   // empty when valid, else field, value and range
 };
 
-// The numeric fields' ranges, one table for FloorTrackerConfig::validate and the node (which reads
-// them with pdr_driver/ros/params.h's paramInRange).
-struct FloorTrackerRange {
-  const char* name;  // the field and the node's parameter
-  double FloorTrackerConfig::*field;
-  double lo, hi;
-  bool lo_open, hi_open;
-};
+// The numeric fields' ranges, one table for FloorTrackerConfig::validate and the node (each
+// field's parameter has its name).
+using FloorTrackerRange = FieldRange<FloorTrackerConfig>;
 const std::vector<FloorTrackerRange>& floorTrackerRanges();
 
 // Scale height [m] of dry air at the temperature [degC]: dz = H dp / p.

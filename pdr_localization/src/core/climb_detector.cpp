@@ -2,26 +2,24 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 #include "pdr_localization/floor_tracker.h"
 
 namespace pdr_localization {
 
-std::string ClimbConfig::validate() const {
-  std::ostringstream e;
-  if (!(window > 0.0 && window <= 60.0)) {
-    e << "window = " << window << " is outside (0, 60]";
-  } else if (!(rate_threshold > 0.0 && rate_threshold < 10.0)) {
-    e << "rate_threshold = " << rate_threshold << " is outside (0, 10)";
-  } else if (!(length_sigma_ratio >= 0.0 && length_sigma_ratio <= 10.0)) {
-    e << "length_sigma_ratio = " << length_sigma_ratio << " is outside [0, 10]";
-  } else if (!(air_temperature > -50.0 && air_temperature < 60.0)) {
-    e << "air_temperature = " << air_temperature << " is outside (-50, 60)";
-  }
-  return e.str();
+const std::vector<FieldRange<ClimbConfig>>& climbRanges() {
+  using C = ClimbConfig;
+  static const std::vector<FieldRange<C>> ranges = {
+      {"window", "climb_window", &C::window, 0, 60, true, false},                         // s
+      {"rate_threshold", "climb_rate_threshold", &C::rate_threshold, 0, 10, true, true},  // m/s
+      {"length_sigma_ratio", "climb_length_sigma", &C::length_sigma_ratio, 0, 10, false, false},
+      {"air_temperature", "air_temperature", &C::air_temperature, -50, 60, true, true},  // degC
+  };
+  return ranges;
 }
+
+std::string ClimbConfig::validate() const { return firstFieldOutOfRange(*this, climbRanges()); }
 
 ClimbDetector::ClimbDetector(const ClimbConfig& config)
     : config_(config), scale_height_(scaleHeight(config.air_temperature)) {

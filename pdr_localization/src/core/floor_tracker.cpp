@@ -21,29 +21,21 @@ constexpr double kMaxPressure = 110000.0;  // [Pa]
 const std::vector<FloorTrackerRange>& floorTrackerRanges() {
   using C = FloorTrackerConfig;
   static const std::vector<FloorTrackerRange> ranges = {
-      {"air_temperature", &C::air_temperature, -50, 60, true, true},  // degC
-      {"smoothing_time", &C::smoothing_time, 0, 60, true, false},     // s
-      {"reference_time", &C::reference_time, 0, 120, false, false},   // s
-      {"change_fraction", &C::change_fraction, 0.5, 1, true, true},
-      {"hold_time", &C::hold_time, 0, 60, false, false},    // s
-      {"rest_time", &C::rest_time, 0, 3600, false, false},  // s
-      {"rest_band", &C::rest_band, 0, 10, true, false},     // m
+      {"air_temperature", "air_temperature", &C::air_temperature, -50, 60, true, true},  // degC
+      {"smoothing_time", "smoothing_time", &C::smoothing_time, 0, 60, true, false},      // s
+      {"reference_time", "reference_time", &C::reference_time, 0, 120, false, false},    // s
+      {"change_fraction", "change_fraction", &C::change_fraction, 0.5, 1, true, true},
+      {"hold_time", "hold_time", &C::hold_time, 0, 60, false, false},    // s
+      {"rest_time", "rest_time", &C::rest_time, 0, 3600, false, false},  // s
+      {"rest_band", "rest_band", &C::rest_band, 0, 10, true, false},     // m
   };
   return ranges;
 }
 
 std::string FloorTrackerConfig::validate() const {
+  const std::string out_of_range = firstFieldOutOfRange(*this, floorTrackerRanges());
+  if (!out_of_range.empty()) return out_of_range;
   std::ostringstream e;
-  for (const FloorTrackerRange& r : floorTrackerRanges()) {
-    const double v = this->*r.field;
-    const bool ok = std::isfinite(v) && (r.lo_open ? v > r.lo : v >= r.lo) &&
-                    (r.hi_open ? v < r.hi : v <= r.hi);
-    if (!ok) {
-      e << r.name << " = " << v << " is outside " << (r.lo_open ? '(' : '[') << r.lo << ", " << r.hi
-        << (r.hi_open ? ')' : ']');
-      return e.str();
-    }
-  }
   if (floor_bounds.size() < 2) {
     e << "floor_bounds has " << floor_bounds.size() << " heights: at least 2 (one floor)";
     return e.str();

@@ -1,5 +1,6 @@
 #include "pdr_localization/waypoint_scoring.h"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -31,18 +32,22 @@ RunScore scoreRun(const RunTracks& tracks, const std::vector<Waypoint>& waypoint
     }
     score.later.push_back(w);
   }
-  score.errors = waypointErrors(tracks.estimate, scored);
-  if (!tracks.smoothed.empty()) score.smoothed_errors = waypointErrors(tracks.smoothed, scored);
   if (tracks.oracle && scored.size() >= 2)
     score.oracle_errors = oracleDeadReckoningErrors(tracks.steps, scored, &score.oracle_rotation);
-  std::size_t j = 0;  // the scored waypoint's index in the error lists
+  // Each scored waypoint's positions on the tracks and their errors (as waypointErrors has them).
+  auto errorAt = [](const Waypoint& w, const Eigen::Vector2d& p) {
+    return std::hypot(p.x() - w.x, p.y() - w.y);
+  };
+  std::size_t j = 0;  // the scored waypoint's index in the oracle's errors
   for (ScoredWaypoint& w : score.later) {
     if (!w.in_span) continue;
     w.estimate = interpolateTrack(tracks.estimate, w.waypoint.t);
-    w.error = score.errors[j];
+    w.error = errorAt(w.waypoint, w.estimate);
+    score.errors.push_back(w.error);
     if (!tracks.smoothed.empty()) {
       w.smoothed = interpolateTrack(tracks.smoothed, w.waypoint.t);
-      w.smoothed_error = score.smoothed_errors[j];
+      w.smoothed_error = errorAt(w.waypoint, w.smoothed);
+      score.smoothed_errors.push_back(w.smoothed_error);
     }
     if (!score.oracle_errors.empty()) w.oracle_error = score.oracle_errors[j];
     ++j;

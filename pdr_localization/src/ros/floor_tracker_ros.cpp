@@ -3,11 +3,11 @@
 #include <std_msgs/Int32.h>
 
 #include "pdr_driver/ros/params.h"
+#include "pdr_localization/ros/field_range_params.h"
 #include "pdr_localization/ros/map_loader_ros.h"
 
 namespace pdr_localization {
 
-using pdr_driver::Interval;
 using pdr_driver::paramInRange;
 
 FloorTrackerConfig readFloorTrackerConfig(const ros::NodeHandle& pnh) {
@@ -15,11 +15,7 @@ FloorTrackerConfig readFloorTrackerConfig(const ros::NodeHandle& pnh) {
   c.floor_bounds = readFloorBounds(pnh);
   c.start_floor = paramInRange<int>(pnh, "floor", c.start_floor, 0,
                                     static_cast<int>(c.floor_bounds.size()) - 2);
-  for (const FloorTrackerRange& r : floorTrackerRanges()) {
-    const Interval interval = r.lo_open ? (r.hi_open ? Interval::Open : Interval::LowOpen)
-                                        : (r.hi_open ? Interval::HighOpen : Interval::Closed);
-    c.*r.field = paramInRange(pnh, r.name, c.*r.field, r.lo, r.hi, interval);
-  }
+  readFieldRanges(pnh, floorTrackerRanges(), c);
   return c;
 }
 

@@ -13,6 +13,7 @@
 #include "pdr_fusion/ros/building_overrides.h"
 #include "pdr_localization/io/map_io.h"
 #include "pdr_localization/ros/conversions.h"
+#include "pdr_localization/ros/field_range_params.h"
 #include "pdr_localization/ros/map_loader_ros.h"
 
 namespace pdr_localization {
@@ -111,13 +112,7 @@ ParticleFilterNodeConfig ParticleFilterNodeConfig::fromParams(const ros::NodeHan
   c.smooth_idle = paramInRange(p, "smooth_idle", c.smooth_idle, 0.0, 3600.0);
   c.barometer = param<bool>(p, "barometer", c.barometer);
   auto& cl = c.climb;
-  using pdr_driver::Interval;
-  cl.window = paramInRange(p, "climb_window", cl.window, 0.0, 60.0, Interval::LowOpen);
-  cl.rate_threshold =
-      paramInRange(p, "climb_rate_threshold", cl.rate_threshold, 0.0, 10.0, Interval::Open);
-  cl.length_sigma_ratio = paramInRange(p, "climb_length_sigma", cl.length_sigma_ratio, 0.0, 10.0);
-  cl.air_temperature =
-      paramInRange(p, "air_temperature", cl.air_temperature, -50.0, 60.0, Interval::Open);
+  readFieldRanges(p, climbRanges(), cl);
   // The cores' own checks (cross-field rules) as a last word.
   for (const std::string& e : {f.validate(), m.validate(), w.validate(), cl.validate()}) {
     if (!e.empty()) throw ParamError("parameter ~" + e);
