@@ -21,6 +21,7 @@
 #include "pdr_localization/io/map_io.h"
 #include "pdr_localization/offline/offline_runner.h"
 #include "pdr_localization/trace_evaluation.h"
+#include "site1_field_maps.h"
 
 using namespace pdr_localization;
 
@@ -274,20 +275,7 @@ int breakdown(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--prior-sigma-scale") && i + 1 < argc)
       prior_sigma_scale = std::atof(argv[i + 1]);
   }
-  struct Job {
-    std::string id;
-    std::vector<StepInput> steps;
-    std::vector<Waypoint> wps;
-    double rotation;
-    double scale;                   // least-squares scale of the track onto the waypoints
-    std::vector<double> norm, dip;  // field per step
-    // --walk-dir: the walking direction relative to the device's forward axis [rad] over the
-    // whole walk, its first 10 steps, and by the window-demeaned covariance (walkDirection).
-    double delta = NAN, delta10 = NAN, delta_pca = NAN, delta_quad = NAN, linearity = NAN;
-    double delta_half1 = NAN, delta_half2 = NAN;
-    // The steps with each heading + delta over the 21 steps around it.
-    std::vector<StepInput> local_steps{};
-  };
+  using Job = Site1Walk;
   bool walk_dir = false;
   for (int i = 2; i < argc; ++i)
     if (!std::strcmp(argv[i], "--walk-dir")) walk_dir = true;
@@ -759,70 +747,11 @@ int breakdown(int argc, char** argv) {
       std::printf("loo-scale: oracle dead reckoning median %.2f p90 %.2f\n",
                   percentile(scaled_dr, 0.5), percentile(scaled_dr, 0.9));
     }
-    double field_cell = 0.0;  // --field-map CELL: feasibility of a field direction map (LOO)
-    for (int i = 2; i + 1 < argc; ++i)
-      if (!std::strcmp(argv[i], "--field-map")) field_cell = std::atof(argv[i + 1]);
-    if (field_cell > 0.0) {
-      // Each walk's steps at their surveyed positions (waypoints interpolated in time), the map
-      // yaw of the field there (mag_yaw + the walk's oracle rotation).
-      struct Obs {
-        std::size_t walk;
-        double x, y, yaw, mag_yaw;
-      };
-      std::vector<Obs> obs;
-      std::vector<double> rots(jobs.size());
-      for (std::size_t j = 0; j < jobs.size(); ++j) {
-        double rot = 0.0;
-        oracleDeadReckoningErrors(jobs[j].steps, jobs[j].wps, &rot);
-        rots[j] = rot;
-        std::vector<TrackPoint> wt;
-        for (const auto& w : jobs[j].wps) wt.push_back({w.t, w.x, w.y});
-        for (const auto& st : jobs[j].steps) {
-          if (!std::isfinite(st.mag_yaw) || st.t < wt.front().t || st.t > wt.back().t) continue;
-          const Eigen::Vector2d p = interpolateTrack(wt, st.t);
-          obs.push_back({j, p.x(), p.y(), st.mag_yaw + rot, st.mag_yaw});
-        }
-      }
-      std::vector<double> err_const, err_map;
-      long covered = 0, total = 0;
-      for (std::size_t i = 0; i < jobs.size(); ++i) {
-        std::map<std::pair<long, long>, Eigen::Vector2d> cells;
-        double nx = 0, ny = 0;
-        for (const Obs& o : obs) {
-          if (o.walk == i) continue;
-          const auto key = std::make_pair(std::lround(std::floor(o.x / field_cell)),
-                                          std::lround(std::floor(o.y / field_cell)));
-          auto it = cells.emplace(key, Eigen::Vector2d::Zero()).first;
-          it->second += Eigen::Vector2d(std::cos(o.yaw), std::sin(o.yaw));
-          nx += std::cos(o.yaw);
-          ny += std::sin(o.yaw);
-        }
-        const double north = std::atan2(ny, nx);
-        double cx = 0, cy = 0, mx = 0, my = 0;
-        for (const Obs& o : obs) {
-          if (o.walk != i) continue;
-          ++total;
-          cx += std::cos(north - o.mag_yaw);
-          cy += std::sin(north - o.mag_yaw);
-          const auto it = cells.find({std::lround(std::floor(o.x / field_cell)),
-                                      std::lround(std::floor(o.y / field_cell))});
-          double local = north;
-          if (it != cells.end() && it->second.norm() > 2.0) {
-            local = std::atan2(it->second.y(), it->second.x());
-            ++covered;
-          }
-          mx += std::cos(local - o.mag_yaw);
-          my += std::sin(local - o.mag_yaw);
-        }
-        err_const.push_back(std::abs(wrapAngle(std::atan2(cy, cx) - rots[i])) * 180 / M_PI);
-        err_map.push_back(std::abs(wrapAngle(std::atan2(my, mx) - rots[i])) * 180 / M_PI);
-      }
-      std::printf(
-          "field map %.1f m: offset error from the walk's field, constant north median %.1f p90 "
-          "%.1f deg; "
-          "field map median %.1f p90 %.1f deg; %ld of %ld steps in covered cells\n",
-          field_cell, percentile(err_const, 0.5), percentile(err_const, 0.9),
-          percentile(err_map, 0.5), percentile(err_map, 0.9), covered, total);
+    for (int i = 2; i + 1 < argc; ++i) {
+      if (!std::strcmp(argv[i], "--field-map"))
+        printFieldDirectionMap(jobs, std::atof(argv[i + 1]));
+      if (!std::strcmp(argv[i], "--norm-map"))
+        printFieldNormMap(jobs, std::atof(argv[i + 1]), seed);
     }
     for (std::size_t ji = 0; ji < jobs.size(); ++ji) {
       const std::string& id = jobs[ji].id;
