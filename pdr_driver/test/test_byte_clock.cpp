@@ -198,10 +198,109 @@ TEST(ByteClock, WitmotionStampsThroughCorruptionAndJitter) {
     const DeviceTimeMapper& mapper = stamper.mapper();
     EXPECT_NEAR(mapper.skew(), 1.0 / (clock.period() * k.true_rate), 2e-4) << k.true_rate;
     EXPECT_EQ(mapper.resets(), 0u) << k.true_rate;
+    EXPECT_EQ(clock.rateChanges(), 0u) << k.true_rate;  // jitter and corruption are no change
     std::printf(
         "[ FIGURE ] witmotion byte clock, %.1f Hz module read at a nominal %.0f Hz, 1%% corrupt "
         "bytes, 0-40 ms jitter: worst stamp error %.2f ms over %d samples, rate estimated %.2f "
         "Hz\n",
         k.true_rate, k.nominal_rate, worst * 1e3, stamped, 1.0 / (clock.period() * mapper.skew()));
+  }
+}
+
+namespace {
+
+// A module streaming at rate_a Hz for `seconds_a`, then set to rate_b Hz (by another program:
+// the same 33 bytes per period, no gap in the stream) for `seconds_b`; delivered 2 ms + 0-40 ms
+// late. The sampling instant of each arrival in `sampled`.
+std::vector<Arrival> arrivalsWithRateChange(double rate_a, double seconds_a, double rate_b,
+                                            double seconds_b, unsigned seed,
+                                            std::vector<double>* sampled) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(0.0, 0.040);
+  std::vector<Arrival> out;
+  sampled->clear();
+  double last = 0.0;
+  const int n_a = static_cast<int>(rate_a * seconds_a), n_b = static_cast<int>(rate_b * seconds_b);
+  for (int i = 0; i < n_a + n_b; ++i) {
+    const double at = i < n_a ? 50.0 + i / rate_a : 50.0 + seconds_a + (i - n_a) / rate_b;
+    const double host = std::max(at + 0.002 + jitter(rng), last);
+    last = host;
+    out.push_back({1000 + 33ull * i, host});
+    sampled->push_back(at);
+  }
+  return out;
+}
+
+}  // namespace
+
+// The module set to another rate while connected (its vendor's app, not the driver): the clock
+// measures the arrivals again every 2 s, chooses the new period within three checks of the
+// change (one sees it, the next, wholly after it, measures it) and counts on from the last
+// sample's device time (no jump, no going back); at the old period
+// the samples would be counted half (or twice) as far apart as they are.
+TEST(ByteClock, FollowsARateChangeWhileConnected) {
+  struct Case {
+    double a, b;
+  };
+  for (const Case& k : {Case{100.0, 50.0}, Case{100.0, 200.0}, Case{10.0, 100.0}}) {
+    for (unsigned seed = 1; seed <= 3; ++seed) {
+      std::vector<double> at;
+      const auto in = arrivalsWithRateChange(k.a, 10.0, k.b, 12.0, seed, &at);
+      ByteClock c(1.0 / 100.0, witmotionStreamRates());
+      std::vector<double> t(in.size(), std::nan(""));
+      std::size_t changed_at = in.size();
+      for (std::size_t i = 0; i < in.size(); ++i) {
+        double d;
+        if (c.deviceTime(in[i].offset, in[i].host, d)) t[i] = d;
+        if (c.rateChanges() > 0 && changed_at == in.size()) changed_at = i;
+      }
+      EXPECT_EQ(c.rateChanges(), 1u) << k.a << " -> " << k.b << " seed " << seed;
+      EXPECT_DOUBLE_EQ(c.period(), 1.0 / k.b) << k.a << " -> " << k.b;
+      ASSERT_LT(changed_at, in.size());
+      // Chosen within three checks (6 s, plus the 8 periods a check needs) of the change.
+      EXPECT_LT(at[changed_at] - (50.0 + 10.0), 6.0 + 8.0 / k.b) << k.a << " -> " << k.b;
+      EXPECT_GT(at[changed_at], 50.0 + 10.0) << k.a << " -> " << k.b;  // never before it
+      for (std::size_t i = 1; i < in.size(); ++i) {
+        if (std::isnan(t[i - 1])) continue;
+        ASSERT_GT(t[i], t[i - 1]) << i;
+        // Device time spacing: the true one outside the span where the change was being
+        // measured (from the change to its detection).
+        if (at[i - 1] >= 60.0 && i <= changed_at) continue;
+        EXPECT_NEAR(t[i] - t[i - 1], at[i] - at[i - 1], 1e-9) << k.a << " -> " << k.b << " " << i;
+      }
+    }
+  }
+}
+
+// Through the stamper (as imu_driver): a 200 Hz module set to 50 Hz while connected, 0-40 ms
+// jitter. Two seconds after the clock chose the new period the stamps are within 10 ms of the
+// sampling instants again (the mapping restarts at the change); they never go back.
+TEST(ByteClock, StamperFollowsARateChangeWhileConnected) {
+  for (const double b : {50.0, 100.0}) {
+    std::vector<double> at;
+    const auto in = arrivalsWithRateChange(200.0, 15.0, b, 20.0, 4, &at);
+    ByteClockStamper stamper(1.0 / 200.0, witmotionStreamRates());
+    double last = -1.0, worst_before = 0.0, worst_after = 0.0, settled = 0.0;
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      double stamp;
+      if (!stamper.stamp(in[i].offset, in[i].host, stamp)) continue;
+      ASSERT_GT(stamp, last);
+      // Never after the receive time but for the mapping's 1 us steps (arrivals at one host time).
+      ASSERT_LE(stamp, in[i].host + 1e-4);
+      last = stamp;
+      if (stamper.clock().rateChanges() > 0 && settled == 0.0) settled = at[i] + 2.0;
+      const double err = std::fabs(stamp - at[i]);
+      if (at[i] > 60.0 && at[i] < 65.0) worst_before = std::max(worst_before, err);
+      if (settled > 0.0 && at[i] > settled) worst_after = std::max(worst_after, err);
+    }
+    ASSERT_GT(settled, 0.0) << b;
+    EXPECT_LT(worst_before, 0.010) << b;
+    EXPECT_LT(worst_after, 0.010) << b;
+    EXPECT_DOUBLE_EQ(stamper.clock().period(), 1.0 / b);
+    std::printf(
+        "[ FIGURE ] witmotion byte clock, 200 Hz module set to %.0f Hz while connected: the new "
+        "period chosen %.2f s after the change; stamps 2 s later within %.1f ms (before it %.1f "
+        "ms)\n",
+        b, settled - 2.0 - 65.0, worst_after * 1e3, worst_before * 1e3);
   }
 }

@@ -4,7 +4,8 @@ that left the factory at 10 Hz (WitMotion frames on a real pseudo-terminal); it 
 commands as a module does (unlock, then RRATE; writes while locked ignored). With
 ~witmotion_rate 100 the published stamps step at about 100 Hz and the driver's diagnostics stay
 OK; without it (the control) the module stays at 10 Hz, the diagnostics warn, and the driver,
-which expects 100 Hz, learns the module's 10 Hz from the arrivals and stamps at it."""
+which expects 100 Hz, learns the module's 10 Hz from the arrivals and stamps at it. A rate set
+by another program while the driver is connected is measured and followed."""
 import os
 import signal
 import subprocess
@@ -140,6 +141,39 @@ class WitmotionRate(unittest.TestCase):
             self.assertEqual(s.level, DiagnosticStatus.WARN, s.message)
             self.assertIn("expected 100.0 Hz", s.message)
             self.assertEqual(value(s, "byte clock: stamped at [Hz]"), "10.00")
+
+    def test_a_rate_set_by_another_program_while_connected_is_followed(self):
+        # The driver sets 100 Hz at the connection; 4 s later another program (the vendor's app
+        # on the same link: here this test, writing to the pseudo-terminal the driver has open)
+        # sets 50 Hz. The byte clock sees the arrivals' rate change and stamps at 50 Hz again;
+        # at the old period the stamps would step 0.01 s for samples 0.02 s apart and fall behind
+        # the arrivals by 0.01 s per sample.
+        run = Run("changed", ["_witmotion_rate:=100"])
+        try:
+            run.measure(settle=4.0, span=0.0)
+            fd = os.open(run.link, os.O_WRONLY | os.O_NOCTTY)
+            os.write(fd, bytes([0xFF, 0xAA, 0x69, 0x88, 0xB5]))  # unlock
+            time.sleep(0.1)
+            os.write(fd, bytes([0xFF, 0xAA, 0x03, 0x08, 0x00]))  # RRATE 0x08: 50 Hz
+            os.close(fd)
+            # Seen by one check of 2 s and taken by the next: within about 6 s.
+            samples, statuses, span = run.measure(settle=8.0, span=4.0)
+            lags = [t - m.header.stamp.to_sec() for t, m in run.window]
+        finally:
+            driver_out, emulator_err = run.stop()
+        print("changed: %d samples in %.2f s, stamps at %.2f Hz, receive - stamp %.3f..%.3f s, "
+              "%d statuses" % (len(samples), span, stamp_rate(samples), min(lags), max(lags),
+                               len(statuses)))
+        self.assertIn("imu_emulator: module command: RRATE 0x08: output rate 50 Hz", emulator_err)
+        self.assertAlmostEqual(len(samples) / span, 50.0, delta=5.0, msg=driver_out)
+        self.assertAlmostEqual(stamp_rate(samples), 50.0, delta=2.5)
+        self.assertGreaterEqual(min(lags), 0.0)
+        self.assertLess(max(lags), 0.2)
+        self.assertIn("the module's rate changed while connected", driver_out)
+        self.assertGreaterEqual(len(statuses), 4)
+        for s in statuses:
+            self.assertEqual(value(s, "byte clock: rate changes"), "1")
+            self.assertEqual(value(s, "byte clock: stamped at [Hz]"), "50.00")
 
 
 if __name__ == "__main__":

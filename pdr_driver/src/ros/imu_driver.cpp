@@ -166,6 +166,7 @@ double ImuDriver::stampFor(const ImuSample& s, std::size_t index, std::size_t co
     t = mapper_.map(s.t, host_time);
   } else if (s.has_stream_offset && byte_stamper_.stamp(s.stream_offset, host_time, t)) {
     if (!byte_rate_reported_) reportByteClockRate();
+    if (byte_stamper_.clock().rateChanges() != byte_rate_changes_reported_) reportByteRateChange();
   } else {
     t = burst_.stamp(host_time, index, count);
   }
@@ -191,6 +192,16 @@ void ImuDriver::reportByteClockRate() {
         clock.measuredRate(), formatNumber(config_.expected_rate).c_str(),
         formatNumber(stamped).c_str());
   }
+}
+
+void ImuDriver::reportByteRateChange() {
+  const ByteClock& clock = byte_stamper_.clock();
+  byte_rate_changes_reported_ = clock.rateChanges();
+  ROS_WARN(
+      "imu_driver: byte clock: the module's rate changed while connected: it streams at %.2f Hz "
+      "now; its samples are stamped at %s Hz from here (those of the last 2 s, while the "
+      "change was measured, kept the old spacing)",
+      clock.measuredRate(), formatNumber(1.0 / clock.period()).c_str());
 }
 
 double ImuDriver::streamRate() const {
@@ -356,6 +367,7 @@ void ImuDriver::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
   stat.add("clock mapping resets", mapper_.resets() + byte_stamper_.mapper().resets());
   stat.addf("clock skew [ppm]", "%.1f", (mapper_.skew() - 1.0) * 1e6);
   stat.add("bytes per period", byte_clock.bytesPerPeriod());
+  stat.add("byte clock: rate changes", byte_clock.rateChanges());
   if (byte_clock.learned()) {
     stat.addf("byte clock: measured rate [Hz]", "%.2f", byte_clock.measuredRate());
     stat.addf("byte clock: stamped at [Hz]", "%.2f", 1.0 / byte_clock.period());

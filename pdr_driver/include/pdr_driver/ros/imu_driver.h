@@ -51,6 +51,7 @@ class ImuDriver {
   // Says once per connection at which rate the byte clock stamps, warning when that is not
   // ~expected_rate.
   void reportByteClockRate();
+  void reportByteRateChange();  // the byte clock chose another period while connected
   // [Hz] the rate the stream runs at: the byte clock's once learned, else ~expected_rate.
   double streamRate() const;
   void publish(const ImuSample& s, double stamp);
@@ -70,6 +71,7 @@ class ImuDriver {
   // mapping (the byte clock learns the module's rate when it is far from ~expected_rate).
   ByteClockStamper byte_stamper_;
   bool byte_rate_reported_ = false;
+  uint64_t byte_rate_changes_reported_ = 0;  // the byte clock's rateChanges() last logged
   BurstStamper burst_;
   ReconnectBackoff backoff_;
 
