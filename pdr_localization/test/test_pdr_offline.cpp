@@ -520,6 +520,30 @@ TEST(PdrOffline, UnknownStartHeadingResolvedByTheWalls) {
   EXPECT_FALSE(std::ifstream(dir + "/result.bag").good());
 }
 
+// --initial-cov sets the start cloud's spread as the node's ~initial_cov_xx, _yy, _aa do: the
+// start row of poses.csv (the estimate of the cloud drawn before the first step) has the given
+// variances, to the sampling error of 4000 draws (a variance's relative standard error
+// sqrt(2 / 4000) = 2.2 %); without it amcl's 0.25 m^2. The cloud lies 5 sigma or more inside the
+// corridor (x 10 m from its ends, y 1 m from its walls), so no wall truncates it.
+TEST(PdrOffline, InitialCovSetsTheStartSpread) {
+  int expected = 0;
+  const std::string csv = corridorWalkCsv(&expected);
+  const std::string dir = ::testing::TempDir() + "pdr_offline_initial_cov";
+  const std::string args = "--input " + csv + " --out " + dir + " --map " + kCorridor +
+                           " --particles 4000 --seed 2 --step-model height --walker-height 1.8"
+                           " --no-bag --initial-pose 10,2,0";
+  ASSERT_EQ(run(args + " --initial-cov 1,0.04,0.01"), 0);
+  const auto start = table(dir + "/poses.csv").front();
+  EXPECT_NEAR(start[4], 1.0, 0.1);
+  EXPECT_NEAR(start[5], 0.04, 0.004);
+  EXPECT_NEAR(start[6], 0.01, 0.001);
+  // Two values: the position's, the yaw's variance stays the default 0.07 rad^2.
+  ASSERT_EQ(run(args + " --initial-cov 1,0.04"), 0);
+  EXPECT_NEAR(table(dir + "/poses.csv").front()[6], 0.07, 0.007);
+  ASSERT_EQ(run(args), 0);
+  EXPECT_NEAR(table(dir + "/poses.csv").front()[4], 0.25, 0.025);
+}
+
 // --smooth on the corridor walk (due east along y = 2 from x = 2) started with a wrong heading:
 // the start pose says 0.5 rad (north-east; the prior's sigma is sqrt(0.07) = 0.26 rad), so the
 // causal estimate first drifts north until the wall at y = 3 ends those particles; the smoothed
@@ -666,6 +690,18 @@ TEST(PdrOffline, RangeMessagesAreWordedAsTheOptionsOthers) {
       {"--floor 1" + map, "--floor: '1' is outside [0, 0] (--floor-bounds gives 1 floor)"},
       {"--floor 3 --floor-bounds 0,4,8" + map,
        "--floor: '3' is outside [0, 1] (--floor-bounds gives 2 floors)"},
+      {"--initial-pose 1,2 --initial-cov -1,1" + map,
+       "--initial-cov: XX -1 is outside [0, inf) m^2"},
+      {"--initial-pose 1,2,0 --initial-cov 1,1,-0.5" + map,
+       "--initial-cov: AA -0.5 is outside [0, inf) rad^2"},
+      {"--initial-cov 1,1" + map,
+       "--initial-cov needs --initial-pose (without it the filter starts uniformly over free "
+       "space)"},
+      {"--initial-pose 1,2 --initial-cov 1,1,0.1" + map,
+       "--initial-cov's third value (the yaw variance) needs --initial-pose X,Y,YAW (without YAW "
+       "the start heading is unknown)"},
+      {"--initial-pose 1,2 --initial-cov 1,1",
+       "--floor, --particles, --initial-cov, --heading-prior and --mag-observation need --map"},
   };
   for (const Case& c : cases) {
     std::string err;

@@ -97,6 +97,11 @@ const char* kUsage =
     "  --initial-pose X,Y[,YAW]   start [m, m, rad] in the map frame; without YAW the start\n"
     "                         heading is unknown; without the option the filter starts\n"
     "                         uniformly over free space (dead reckoning starts at 0,0,0)\n"
+    "  --initial-cov XX,YY[,AA]   (with --map and --initial-pose) the start's variances [m^2,\n"
+    "                         m^2, rad^2; AA needs a YAW] (particle_filter ~initial_cov_xx,\n"
+    "                         _yy, _aa; default amcl's 0.25,0.25,0.07). The start stands for\n"
+    "                         where the walker is at the filter's first step: walking before\n"
+    "                         it that the pipeline does not see (its attitude start) widens it\n"
     "  --particles N          maximum particle count (default 5000; minimum min(500, N))\n"
     "  --seed S               random seed of the filter (default 0)\n"
     "  --heading-prior MEAN,SIGMA   [rad] offsets drawn N(MEAN, SIGMA^2) where the heading is\n"
@@ -326,6 +331,12 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
       o.flatten_alpha = true;
     } else if (cli.is("--initial-pose")) {
       o.initial = cli.numbers(2, 3);
+    } else if (cli.is("--initial-cov")) {
+      o.initial_cov = cli.numbers(2, 3);
+      for (std::size_t k = 0; k < o.initial_cov.size(); ++k)
+        if (!(o.initial_cov[k] >= 0.0 && std::isfinite(o.initial_cov[k])))
+          failOutside(cli, k < 2 ? (k == 0 ? "XX" : "YY") : "AA", o.initial_cov[k],
+                      k < 2 ? "[0, inf) m^2" : "[0, inf) rad^2");
     } else if (cli.is("--particles")) {
       o.particles = cli.integer(1, 10000000);
     } else if (cli.is("--seed")) {
@@ -388,9 +399,18 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
       o.step_model != "constant")
     cli.fail("--step-constant applies to --step-model kim, weinberg or constant" +
              std::string(o.step_model == "height" ? " (height: --walker-height)" : ""));
-  if (o.map_path.empty() &&
-      (o.floor != 0 || o.particles > 0 || !o.heading_prior.empty() || !o.mag_observation.empty()))
-    cli.fail("--floor, --particles, --heading-prior and --mag-observation need --map");
+  if (o.map_path.empty() && (o.floor != 0 || o.particles > 0 || !o.initial_cov.empty() ||
+                             !o.heading_prior.empty() || !o.mag_observation.empty()))
+    cli.fail(
+        "--floor, --particles, --initial-cov, --heading-prior and --mag-observation need --map");
+  if (!o.initial_cov.empty() && o.initial.empty())
+    cli.fail(
+        "--initial-cov needs --initial-pose (without it the filter starts uniformly over "
+        "free space)");
+  if (o.initial_cov.size() == 3 && o.initial.size() < 3)
+    cli.fail(
+        "--initial-cov's third value (the yaw variance) needs --initial-pose X,Y,YAW "
+        "(without YAW the start heading is unknown)");
   if (o.map_path.empty() && o.smooth)
     cli.fail(
         "--smooth needs --map: it smooths the particle filter's track, and without a map there is "
@@ -467,6 +487,11 @@ offline::OfflineConfig configure(const Options& o, pdr_driver::CommandLine& cli,
       config.initial.y = o.initial[1];
       config.initial.has_yaw = o.initial.size() == 3;
       if (config.initial.has_yaw) config.initial.yaw = o.initial[2];
+      if (!o.initial_cov.empty()) {
+        config.initial.cov_xx = o.initial_cov[0];
+        config.initial.cov_yy = o.initial_cov[1];
+        if (o.initial_cov.size() == 3) config.initial.cov_aa = o.initial_cov[2];
+      }
     }
     if (o.particles > 0) {
       config.filter.max_particles = static_cast<int>(o.particles);

@@ -41,6 +41,7 @@ struct Options {
   double wall_crossing = 0.0, unknown_depth_sigma = 0.0;
   long floor = 0, particles = -1, seed = 0;
   std::vector<double> floor_bounds{0.0, 2.0}, initial;
+  std::vector<double> initial_cov;  // --initial-cov XX,YY[,AA]; empty: InitialPose's defaults
   Eigen::Vector3d forward = Eigen::Vector3d::Zero();
   bool forward_auto = false;
 };
