@@ -20,28 +20,16 @@
 
 #include "../../pdr_fusion/test/synthetic_walk.h"
 #include "csv_outputs.h"
+#include "tool_run.h"
 
 namespace {
 
 using pdr_localization::testing::lines;
+using pdr_localization::testing::runTool;
 using pdr_localization::testing::table;
+using pdr_localization::testing::ToolRun;
 
 namespace fs = std::filesystem;
-
-struct ToolRun {
-  int status = -1;
-  std::string out;  // stdout and stderr
-};
-
-ToolRun runTool(const std::string& exe, const std::string& args) {
-  const std::string path = ::testing::TempDir() + "offline_scoring_output.txt";
-  const std::string cmd = exe + " " + args + " >" + path + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str()};
-}
 
 ToolRun offline(const std::string& args) { return runTool(PDR_OFFLINE_EXE, args); }
 
@@ -172,8 +160,7 @@ TEST(OfflineScoring, WaypointsOnTheTrackOffsetOrTurnedGiveThatError) {
     EXPECT_NEAR(written[k][0], shifted[k].t, 1e-9);
     EXPECT_NEAR(written[k][1], shifted[k].x, 1e-9);
   }
-  EXPECT_EQ(lines(dir + "/errors.csv")[0],
-            "t,x,y,in_span,estimate_x,estimate_y,error,oracle_error");
+  EXPECT_EQ(lines(dir + "/errors.csv")[0], "t,x,y,scored,estimate_x,estimate_y,error,oracle_error");
   const auto errors = table(dir + "/errors.csv");
   ASSERT_EQ(errors.size(), shifted.size() - 1);  // the first is the start
   for (const auto& e : errors) {
@@ -188,7 +175,6 @@ TEST(OfflineScoring, WaypointsOnTheTrackOffsetOrTurnedGiveThatError) {
                        "waypoints) median 0.00 m, p90 0.00 m, max 0.00 m"),
             std::string::npos)
       << r.out;
-
   // Turned by 30 degrees about the start and moved to (40, 12).
   const double a = 30.0 * M_PI / 180.0;
   const Eigen::Vector2d p0(poses[0][1], poses[0][2]), c(40.0, 12.0);
@@ -230,8 +216,10 @@ TEST(OfflineScoring, WaypointsOnTheTrackOffsetOrTurnedGiveThatError) {
 }
 
 // A waypoint file's bad row names the file, the line and the column; waypoints on another clock
-// (none after the first in the recording's span) are an error after the run; a waypoint after
-// the recording's end is counted and not scored; the file may not be an output.
+// (none after the first within 1 s of the recording's span) are an error after the run; a
+// waypoint within 1 s after the recording's end is scored with the track held at its end, one
+// further after counted and not scored, by pdr_offline and pdr_localize_trace alike; the file
+// may not be an output.
 TEST(OfflineScoring, BadWaypointFilesAndWaypointsOutsideTheRecording) {
   const std::string tmp = ::testing::TempDir();
   const std::string csv = writeWalkCsv(tmp + "scoring_walk2.csv", 100.0);
@@ -249,33 +237,89 @@ TEST(OfflineScoring, BadWaypointFilesAndWaypointsOutsideTheRecording) {
   std::ofstream(w) << "t,x,y\n0,0,0\n5,1,1\n10,2,2\n";
   r = offline("--input " + csv + " --out " + dir + " --no-bag --waypoints " + w);
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.out.find("2 waypoints outside the recording's time span [100.000, 124.990] s not "
-                       "scored (2 before it, 0 after it"),
+  EXPECT_NE(r.out.find("2 waypoints more than 1 s outside the recording's time span [100.000, "
+                       "124.990] s not scored (2 before it, 0 after it): t = 5.000 t = 10.000\n"),
             std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("--waypoints " + w +
-                       ": no waypoint after the first lies in the recording's time span"),
+                       ": no waypoint after the first lies within 1 s of the recording's time "
+                       "span"),
             std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("the first waypoint (the start) is 100.000 s before the first sample"),
             std::string::npos)
       << r.out;
-  // One after the end: counted, its row in_span 0 with no error; the other scored.
-  std::ofstream(w) << "t,x,y\n100,0,0\n110,1,1\n126.5,2,2\n";
+  // 0.51 s after the last sample (124.99 s): scored, with the track held at its end; 1.51 s
+  // after: counted, its row scored 0 with no error.
+  std::ofstream(w) << "t,x,y\n100,0,0\n110,1,1\n125.5,2,2\n126.5,3,3\n";
   r = offline("--input " + csv + " --out " + dir + " --no-bag --waypoints " + w);
   ASSERT_EQ(r.status, 0) << r.out;
-  EXPECT_NE(r.out.find("1 waypoint outside the recording's time span [100.000, 124.990] s not "
-                       "scored (0 before it, 1 after it; errors.csv's in_span 0): t = 126.500"),
+  EXPECT_NE(r.out.find("1 waypoint more than 1 s outside the recording's time span [100.000, "
+                       "124.990] s not scored (0 before it, 1 after it): t = 126.500; 1 within "
+                       "1 s outside it scored with the track held at its ends\n"),
             std::string::npos)
       << r.out;
-  EXPECT_NE(r.out.find("errors at 1 waypoint: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("errors at 2 waypoints: "), std::string::npos) << r.out;
   const auto errors = table(dir + "/errors.csv");
-  ASSERT_EQ(errors.size(), 2u);
+  ASSERT_EQ(errors.size(), 3u);
   EXPECT_EQ(errors[0][3], 1.0);
-  EXPECT_EQ(errors[1][3], 0.0);
-  EXPECT_TRUE(std::isnan(errors[1][6]));
+  EXPECT_EQ(errors[1][3], 1.0);
+  EXPECT_EQ(errors[2][3], 0.0);
+  EXPECT_TRUE(std::isnan(errors[2][6]));
+  EXPECT_TRUE(std::isfinite(errors[1][7]));  // the oracle's too
   const auto poses = table(dir + "/poses.csv");
   EXPECT_NEAR(errors[0][6], (poseAt(poses, 110.0) - Eigen::Vector2d(1, 1)).norm(), 1e-9);
+  // The track's end: poses.csv's last row (its last step).
+  const Eigen::Vector2d end(poses.back()[1], poses.back()[2]);
+  EXPECT_NEAR(errors[1][4], end.x(), 1e-9);
+  EXPECT_NEAR(errors[1][6], (end - Eigen::Vector2d(2, 2)).norm(), 1e-9);
+  // pdr_localize_trace takes the same rule: told the recording's span (--span), or reading it
+  // from a dataset's <id>.imu.csv, it scores the same 2 and prints the same oracle figures.
+  const OracleLine ours = offlineOracle(r.out);
+  ASSERT_EQ(ours.n, 2) << r.out;
+  ToolRun trace = runTool(PDR_LOCALIZE_TRACE_EXE,
+                          "--steps " + dir + "/steps.csv --waypoints " + w + " --span 100,124.99");
+  ASSERT_EQ(trace.status, 0) << trace.out;
+  EXPECT_NE(trace.out.find(w + ": 1 waypoint more than 1 s outside the recording's time span "
+                               "[100.000, 124.990] s not scored (0 before it, 1 after it): t = "
+                               "126.500; 1 within 1 s outside it scored with the track held at "
+                               "its ends (the span from --span)"),
+            std::string::npos)
+      << trace.out;
+  OracleLine theirs = localizeTraceOracle(trace.out);
+  EXPECT_EQ(theirs.n, 2) << trace.out;
+  EXPECT_EQ(theirs.rotation, ours.rotation) << trace.out << r.out;
+  EXPECT_EQ(theirs.figures, ours.figures) << trace.out << r.out;
+  EXPECT_NE(trace.out.find("(1 more than 1 s outside their recording's span not scored, 1 within "
+                           "it held at its end)"),
+            std::string::npos)
+      << trace.out;
+  const std::string set = tmp + "scoring_set";
+  fs::create_directories(set + "/traces");
+  fs::create_directories(set + "/steps");
+  fs::copy_file(csv, set + "/traces/walk.imu.csv", fs::copy_options::overwrite_existing);
+  fs::copy_file(w, set + "/traces/walk.waypoints.csv", fs::copy_options::overwrite_existing);
+  fs::copy_file(dir + "/steps.csv", set + "/steps/walk.steps.csv",
+                fs::copy_options::overwrite_existing);
+  trace = runTool(PDR_LOCALIZE_TRACE_EXE, "--dataset " + set + " --steps-dir " + set + "/steps");
+  ASSERT_EQ(trace.status, 0) << trace.out;
+  EXPECT_NE(trace.out.find("not scored (0 before it, 1 after it): t = 126.500; 1 within 1 s "
+                           "outside it scored with the track held at its ends (the span from " +
+                           set + "/traces/walk.imu.csv)"),
+            std::string::npos)
+      << trace.out;
+  theirs = localizeTraceOracle(trace.out);
+  EXPECT_EQ(theirs.n, 2) << trace.out;
+  EXPECT_EQ(theirs.figures, ours.figures) << trace.out << r.out;
+  // --span with --dataset, or backwards: bad arguments.
+  EXPECT_EQ(runTool(PDR_LOCALIZE_TRACE_EXE,
+                    "--dataset " + set + " --steps-dir " + set + "/steps --span 1,2")
+                .status,
+            2);
+  EXPECT_EQ(runTool(PDR_LOCALIZE_TRACE_EXE,
+                    "--steps " + dir + "/steps.csv --waypoints " + w + " --span 2,1")
+                .status,
+            2);
   // The earlier run's waypoints.csv given as the input of a run into the same folder.
   r = offline("--input " + csv + " --out " + dir + " --waypoints " + dir + "/waypoints.csv");
   EXPECT_EQ(r.status, 2);
@@ -351,7 +395,9 @@ TEST(OfflineScoring, AnIndoorLocationTraceIsScoredAtItsOwnWaypoints) {
         << k;
   }
   EXPECT_EQ(errors[3][3], 0.0);  // after the last sample
-  EXPECT_NE(r.out.find("1 waypoint outside the recording's time span"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1 waypoint more than 1 s outside the recording's time span"),
+            std::string::npos)
+      << r.out;
   EXPECT_NE(r.out.find("errors at 3 waypoints: dead reckoning median "), std::string::npos)
       << r.out;
 
@@ -430,7 +476,7 @@ TEST(OfflineScoring, AGetSensorDataLogfileIsScoredAtItsPositions) {
   const auto errors = table(dir + "/errors.csv");
   EXPECT_EQ(errors.size(), ours.size() - 1);
   // With import's clock (--time-offset 1) the waypoints move with the samples: import's file
-  // exactly, and the same errors (columns 3-7: in_span, the estimate, its error, the oracle's).
+  // exactly, and the same errors (columns 3-7: scored, the estimate, its error, the oracle's).
   r = offline("--input " + log + " --out " + dir + "_shifted --no-bag --time-offset 1");
   ASSERT_EQ(r.status, 0) << r.out;
   const auto shifted = table(dir + "_shifted/waypoints.csv");
@@ -548,7 +594,7 @@ TEST(OfflineScoring, Site1TraceWithItsWaypoints) {
   // poses.csv's and smoothed.csv's stamps are written to 12 significant digits, 10 ms on Unix
   // time: the test's interpolation of them is within 10 ms of walking (< 2.5 cm) of the run's.
   for (std::size_t k = 0; k < errors.size(); ++k) {
-    if (errors[k][3] == 0.0) continue;  // outside the recording
+    if (errors[k][3] == 0.0) continue;  // not scored: more than 1 s outside the recording
     const Eigen::Vector2d w(errors[k][1], errors[k][2]);
     const Eigen::Vector2d e(errors[k][4], errors[k][5]), m(errors[k][8], errors[k][9]);
     EXPECT_NEAR(errors[k][6], (e - w).norm(), 1e-9) << k;
@@ -556,15 +602,14 @@ TEST(OfflineScoring, Site1TraceWithItsWaypoints) {
     EXPECT_LT((poseAt(poses, errors[k][0]) - e).norm(), 0.025) << k;
     EXPECT_LT((poseAt(smoothed, errors[k][0]) - m).norm(), 0.025) << k;
   }
-  // pdr_localize_trace scores a waypoint after the recording's end at the track's end, offline
-  // leaves it out: it is given the start and the waypoints offline scored.
-  const auto all = table(dir + "/waypoints.csv");
-  std::vector<Point> scored{{all[0][0], all[0][1], all[0][2]}};
-  for (const auto& e : errors)
-    if (e[3] == 1.0) scored.push_back({e[0], e[1], e[2]});
-  writeWaypoints(dir + "/scored.csv", scored);
-  const ToolRun trace = runTool(PDR_LOCALIZE_TRACE_EXE,
-                                "--steps " + dir + "/steps.csv --waypoints " + dir + "/scored.csv");
+  // pdr_localize_trace given the same waypoints and the recording's span (its first and last
+  // sample) scores the same ones by the same rule.
+  const auto samples = table(imu);
+  char span[96];
+  std::snprintf(span, sizeof span, "%.17g,%.17g", samples.front()[0], samples.back()[0]);
+  const ToolRun trace =
+      runTool(PDR_LOCALIZE_TRACE_EXE,
+              "--steps " + dir + "/steps.csv --waypoints " + dir + "/waypoints.csv --span " + span);
   ASSERT_EQ(trace.status, 0) << trace.out;
   const OracleLine ours = offlineOracle(r.out), theirs = localizeTraceOracle(trace.out);
   std::printf("[ FIGURE ] pdr_localize_trace on that run's steps.csv: %s",

@@ -1,7 +1,8 @@
 // scoreRun (waypoint_scoring.h): a run's estimate scored at surveyed waypoints, on tracks whose
 // errors are known by construction: waypoints on the track offset by a constant vector are that
 // vector's length away, dead reckoning rotated by a grid angle is undone by the oracle, and
-// waypoints outside the recording's span are counted, not scored.
+// waypoints outside the recording's span are scored at the track's ends within kSpanTolerance
+// (1 s) of it and counted, not scored, beyond.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -67,8 +68,8 @@ TEST(WaypointScoring, AnOffsetTrackGivesExactlyTheOffset) {
   const RunScore s = scoreRun(tracksOf(w), wps);
   ASSERT_EQ(s.later.size(), 6u);
   ASSERT_EQ(s.errors.size(), 6u);
-  EXPECT_TRUE(s.start_in_span);
-  EXPECT_EQ(s.before_span + s.after_span, 0u);
+  EXPECT_EQ(s.start_outside, 0.0);
+  EXPECT_EQ(s.split.before.size() + s.split.after.size() + s.split.held, 0u);
   for (std::size_t k = 0; k < s.later.size(); ++k) {
     EXPECT_NEAR(s.errors[k], 0.5, 1e-12) << k;
     EXPECT_NEAR(s.later[k].error, 0.5, 1e-12) << k;
@@ -117,34 +118,85 @@ TEST(WaypointScoring, TheOracleUndoesAGridRotation) {
   }
 }
 
-// Waypoints outside [t_begin, t_end] are counted on their side and carry NaN; the scores and the
-// oracle's fit take the others only. The start outside the span is flagged, and still the start.
-TEST(WaypointScoring, WaypointsOutsideTheSpanAreCountedNotScored) {
+// The rule on its own: how far a time lies outside [10, 21] s, and whether it is scored (at most
+// 1 s outside, the bound itself included).
+TEST(WaypointScoring, TheSpanRuleScoresWithinOneSecondOutside) {
+  EXPECT_EQ(kSpanTolerance, 1.0);
+  const TimeSpan span{10.0, 21.0};
+  EXPECT_EQ(span.outside(15.0), 0.0);
+  EXPECT_EQ(span.outside(10.0), 0.0);
+  EXPECT_EQ(span.outside(21.0), 0.0);
+  EXPECT_DOUBLE_EQ(span.outside(9.75), -0.25);
+  EXPECT_DOUBLE_EQ(span.outside(21.5), 0.5);
+  EXPECT_TRUE(span.scores(9.0));
+  EXPECT_TRUE(span.scores(22.0));
+  EXPECT_FALSE(span.scores(8.99));
+  EXPECT_FALSE(span.scores(22.01));
+  // The first waypoint is the start whatever its time; of the later ones, 9.5 and 21.5 are held,
+  // 8.5 and 30 are left out, each on its side.
+  const SpanSplit split = splitBySpan({{5.0, 0.0, 0.0},
+                                       {8.5, 1.0, 0.0},
+                                       {9.5, 2.0, 0.0},
+                                       {15.0, 3.0, 0.0},
+                                       {21.5, 4.0, 0.0},
+                                       {30.0, 5.0, 0.0}},
+                                      span);
+  ASSERT_EQ(split.scored.size(), 4u);
+  EXPECT_EQ(split.scored[0].t, 5.0);
+  EXPECT_EQ(split.scored[1].t, 9.5);
+  EXPECT_EQ(split.scored[3].t, 21.5);
+  EXPECT_EQ(split.held, 2u);
+  ASSERT_EQ(split.before.size(), 1u);
+  EXPECT_EQ(split.before[0].t, 8.5);
+  ASSERT_EQ(split.after.size(), 1u);
+  EXPECT_EQ(split.after[0].t, 30.0);
+  EXPECT_EQ(spanText(split, span),
+            "2 waypoints more than 1 s outside the recording's time span [10.000, 21.000] s not "
+            "scored (1 before it, 1 after it): t = 8.500 t = 30.000; 2 within 1 s outside it "
+            "scored with the track held at its ends");
+  EXPECT_EQ(spanText(splitBySpan({{10.0, 0, 0}, {21.2, 0, 0}}, span), span),
+            "1 within 1 s outside the recording's time span scored with the track held at its "
+            "ends");
+  EXPECT_EQ(spanText(splitBySpan({{10.0, 0, 0}, {20.0, 0, 0}}, span), span), "");
+}
+
+// Waypoints within 1 s outside [t_begin, t_end] are scored with the tracks held at their ends;
+// further outside they are counted on their side and carry NaN; the scores and the oracle's fit
+// take the scored ones only. The start outside the span is said (how far), and still the start.
+TEST(WaypointScoring, WaypointsOutsideTheSpanAreHeldWithinOneSecondElseCounted) {
   const Walk w = lWalk();
-  std::vector<Waypoint> wps{{9.5, 0.0, 0.0},  {9.8, 5.0, 5.0},  {12.0, 1.4, 0.0},
-                            {18.0, 3.5, 2.8}, {21.5, 9.0, 9.0}, {30.0, 9.0, 9.0}};
+  // The track starts at (0, 0) at 10 s and ends at (3.5, 3.5) at 20 s; the span is [10, 21].
+  std::vector<Waypoint> wps{{8.0, 0.0, 0.0},  {8.5, 5.0, 5.0},  {9.8, 0.3, 0.4},  {12.0, 1.4, 0.0},
+                            {18.0, 3.5, 2.8}, {21.5, 3.5, 4.5}, {22.0, 4.1, 3.5}, {30.0, 9.0, 9.0}};
   RunTracks tracks = tracksOf(w);
   tracks.smoothed = w.track;
-  tracks.smoothed.back().y += 1.0;  // the smoothed track's last point 1 m further north
+  tracks.smoothed.back().y += 1.0;  // the smoothed track ends 1 m further north: (3.5, 4.5)
   const RunScore s = scoreRun(tracks, wps);
-  EXPECT_FALSE(s.start_in_span);
-  EXPECT_EQ(s.before_span, 1u);
-  EXPECT_EQ(s.after_span, 2u);
-  ASSERT_EQ(s.later.size(), 5u);
-  EXPECT_FALSE(s.later[0].in_span);
+  EXPECT_DOUBLE_EQ(s.start_outside, -2.0);
+  EXPECT_EQ(s.split.before.size(), 1u);
+  EXPECT_EQ(s.split.after.size(), 1u);
+  EXPECT_EQ(s.split.held, 3u);  // 9.8, 21.5, 22.0
+  ASSERT_EQ(s.later.size(), 7u);
+  const bool scored[] = {false, true, true, true, true, true, false};
+  for (std::size_t k = 0; k < 7; ++k) EXPECT_EQ(s.later[k].scored, scored[k]) << k;
   EXPECT_TRUE(std::isnan(s.later[0].error));
   EXPECT_TRUE(std::isnan(s.later[0].oracle_error));
-  EXPECT_TRUE(s.later[1].in_span && s.later[2].in_span);
-  EXPECT_FALSE(s.later[3].in_span || s.later[4].in_span);
-  ASSERT_EQ(s.errors.size(), 2u);
-  ASSERT_EQ(s.oracle_errors.size(), 2u);
-  ASSERT_EQ(s.smoothed_errors.size(), 2u);
-  // (1.4, 0) at 12 s is on the track; at 18 s the track is at (3.5, 2.1), 0.7 m south.
-  EXPECT_NEAR(s.errors[0], 0.0, 1e-12);
-  EXPECT_NEAR(s.errors[1], 0.7, 1e-12);
-  EXPECT_NEAR(s.smoothed_errors[0], 0.0, 1e-12);
-  EXPECT_NEAR(s.smoothed_errors[1], 0.7, 1e-12);  // the smoothed track differs after 20 s only
-  EXPECT_NEAR(s.later[2].smoothed.y(), 2.1, 1e-12);
+  EXPECT_TRUE(std::isnan(s.later[6].smoothed_error));
+  EXPECT_DOUBLE_EQ(s.later[5].outside, 1.0);
+  ASSERT_EQ(s.errors.size(), 5u);
+  ASSERT_EQ(s.oracle_errors.size(), 5u);
+  ASSERT_EQ(s.smoothed_errors.size(), 5u);
+  // 9.8 s: held at the start (0, 0), (0.3, 0.4) is 0.5 m off; (1.4, 0) at 12 s is on the track;
+  // at 18 s the track is at (3.5, 2.1), 0.7 m south; 21.5 s and 22 s: held at the end (3.5, 3.5),
+  // 1 m and 0.6 m off.
+  const double expected[] = {0.5, 0.0, 0.7, 1.0, 0.6};
+  for (std::size_t k = 0; k < 5; ++k) EXPECT_NEAR(s.errors[k], expected[k], 1e-12) << k;
+  EXPECT_NEAR(s.later[4].estimate.x(), 3.5, 1e-12);
+  EXPECT_NEAR(s.later[4].estimate.y(), 3.5, 1e-12);
+  // The smoothed track differs after 20 s only: held at (3.5, 4.5).
+  const double smoothed[] = {0.5, 0.0, 0.7, 0.0, std::hypot(0.6, 1.0)};
+  for (std::size_t k = 0; k < 5; ++k) EXPECT_NEAR(s.smoothed_errors[k], smoothed[k], 1e-12) << k;
+  EXPECT_NEAR(s.later[3].smoothed.y(), 2.1, 1e-12);
 }
 
 TEST(WaypointScoring, NoOracleWithoutHeadingsAndBadInputRefused) {

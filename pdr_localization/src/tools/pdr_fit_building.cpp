@@ -16,6 +16,7 @@
 #include "pdr_localization/io/csv_io.h"
 #include "pdr_localization/io/map_io.h"
 #include "pdr_localization/offline/survey_pipeline.h"
+#include "pdr_localization/waypoint_scoring.h"
 
 namespace {
 
@@ -141,18 +142,20 @@ WalkFit surveyWalk(const WalkInput& w, const offline::OfflineConfig& config) {
     throw std::runtime_error(w.file +
                              ": no magnetometer (mx my mz / TYPE_MAGNETIC_FIELD): the steps' "
                              "headings must start at the magnetic heading");
-  // A point a little before the first sample (site 1: up to a fraction of a second) sees the
-  // track at its start; one far outside is a clock or unit mismatch.
-  constexpr double kSlack = 1.0;  // [s]
-  const double t0 = r.samples.front().t, t1 = r.samples.back().t;
+  // The tools' rule (waypoint_scoring.h): a point within kSpanTolerance outside the recording
+  // (site 1: up to a third of a second) sees the track held at that end. One further outside
+  // is refused here, where the other tools leave it out unscored: a walk's points are few and
+  // its constants go into every later run, and a point that far outside says that the walk's
+  // points are on another clock or in other units than its samples, the others too.
+  const TimeSpan span{r.samples.front().t, r.samples.back().t};
   for (std::size_t k = 0; k < w.waypoints.size(); ++k) {
     const Waypoint& p = w.waypoints[k];
-    if (p.t < t0 - kSlack || p.t > t1 + kSlack) {
-      char text[200];
+    if (!span.scores(p.t)) {
+      char text[240];
       std::snprintf(text, sizeof text,
                     ": surveyed point %zu at t = %.3f s lies more than %.0f s outside the "
-                    "recording (%.3f to %.3f s)",
-                    k + 1, p.t, kSlack, t0, t1);
+                    "recording (%.3f to %.3f s): another clock or unit than the samples'?",
+                    k + 1, p.t, kSpanTolerance, span.begin, span.end);
       throw std::runtime_error(w.file + text);
     }
     if (k > 0 && p.t < w.waypoints[k - 1].t)

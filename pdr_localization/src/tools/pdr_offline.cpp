@@ -18,10 +18,11 @@
 //                   result.bag, violet in the plot)
 //   waypoints.csv   t,x,y  (the surveyed waypoints: --waypoints, or the recording's own; same
 //                   time base and frame as poses.csv), drawn in the plot
-//   errors.csv      t,x,y,in_span,estimate_x,estimate_y,error,oracle_error[,smoothed_x,
+//   errors.csv      t,x,y,scored,estimate_x,estimate_y,error,oracle_error[,smoothed_x,
 //                   smoothed_y,smoothed_error]  (one row per waypoint after the first, the start:
 //                   the estimate at its time and its distance [m]; oracle_error: dead reckoning
-//                   with the oracle rotation; NaN outside the recording's span), and the
+//                   with the oracle rotation; scored 0 and NaN more than kSpanTolerance, 1 s,
+//                   outside the recording's span), and the
 //                   summary line (median, p90, max)
 #include <cmath>
 #include <cstdio>
@@ -168,11 +169,13 @@ void run(const Options& o, const std::shared_ptr<const OccupancyGrid>& map,
   printSummary(runner, n, o.out_dir);
   // Waypoints given for the run none of which it can be scored at: on another clock, or another
   // recording's (an error, after the outputs, which are the run's).
-  if (waypoints.given() && (!score || score->errors.empty()))
+  if (waypoints.given() && (!score || score->errors.empty())) {
+    char span[160];
+    std::snprintf(span, sizeof span, "lies within %.0f s of the recording's time span [%f, %f] s",
+                  kSpanTolerance, t_begin, t_end);
     throw std::runtime_error("--waypoints " + o.waypoints_path + ": no waypoint after the first " +
-                             "lies in the recording's time span [" + std::to_string(t_begin) +
-                             ", " + std::to_string(t_end) +
-                             "] s (another recording's, or on another clock than its stamps?)");
+                             span + " (another recording's, or on another clock than its stamps?)");
+  }
 }
 
 // --forward-axis auto: a first pass of the input through the fusion pipeline alone; the forward

@@ -25,7 +25,7 @@ void writeTrajectoryPng(const std::string& path, const OccupancyGrid* map,
     for (const ScoredWaypoint& w : score->later) {
       const Eigen::Vector2d p(w.waypoint.x, w.waypoint.y);
       waypoints.push_back(p);
-      if (w.in_span) misses.push_back({p, w.estimate});
+      if (w.scored) misses.push_back({p, w.estimate});
     }
   }
   const std::vector<Eigen::Vector2d>& surveyed = waypoints;

@@ -113,12 +113,12 @@ RunScore scoreAndWrite(const Options& o, const RunWaypoints& w, const RunTracks&
   all.close();
   const bool smoothed = !tracks.smoothed.empty();
   CsvTable errors(o.out_dir + "/errors.csv",
-                  smoothed ? "t,x,y,in_span,estimate_x,estimate_y,error,oracle_error,smoothed_x,"
+                  smoothed ? "t,x,y,scored,estimate_x,estimate_y,error,oracle_error,smoothed_x,"
                              "smoothed_y,smoothed_error"
-                           : "t,x,y,in_span,estimate_x,estimate_y,error,oracle_error");
+                           : "t,x,y,scored,estimate_x,estimate_y,error,oracle_error");
   for (const ScoredWaypoint& p : s.later) {
     std::ostream& r = errors.row();
-    r << p.waypoint.t << ',' << p.waypoint.x << ',' << p.waypoint.y << ',' << (p.in_span ? 1 : 0)
+    r << p.waypoint.t << ',' << p.waypoint.x << ',' << p.waypoint.y << ',' << (p.scored ? 1 : 0)
       << ',' << p.estimate.x() << ',' << p.estimate.y() << ',' << p.error << ',' << p.oracle_error;
     if (smoothed) r << ',' << p.smoothed.x() << ',' << p.smoothed.y() << ',' << p.smoothed_error;
     r << '\n';
@@ -127,26 +127,17 @@ RunScore scoreAndWrite(const Options& o, const RunWaypoints& w, const RunTracks&
 
   std::fprintf(stderr, "pdr_offline: %s from %s; the first (t = %.3f s) is the start\n",
                waypointCount(waypoints.size()).c_str(), w.source().c_str(), s.start.t);
-  if (!s.start_in_span)
+  if (s.start_outside != 0.0)
     std::fprintf(stderr, "pdr_offline: the first waypoint (the start) is %.3f s %s the %s sample\n",
-                 std::abs(s.start.t < tracks.t_begin ? tracks.t_begin - s.start.t
-                                                     : s.start.t - tracks.t_end),
-                 s.start.t < tracks.t_begin ? "before" : "after",
-                 s.start.t < tracks.t_begin ? "first" : "last");
-  if (s.before_span + s.after_span > 0) {
-    std::fprintf(stderr,
-                 "pdr_offline: %s outside the recording's time span [%.3f, %.3f] s not scored "
-                 "(%zu before it, %zu after it; errors.csv's in_span 0):",
-                 waypointCount(s.before_span + s.after_span).c_str(), tracks.t_begin, tracks.t_end,
-                 s.before_span, s.after_span);
-    for (const ScoredWaypoint& p : s.later)
-      if (!p.in_span) std::fprintf(stderr, " t = %.3f", p.waypoint.t);
-    std::fprintf(stderr, "\n");
-  }
+                 std::abs(s.start_outside), s.start_outside < 0.0 ? "before" : "after",
+                 s.start_outside < 0.0 ? "first" : "last");
+  const std::string span = spanText(s.split, {tracks.t_begin, tracks.t_end});
+  if (!span.empty()) std::fprintf(stderr, "pdr_offline: %s\n", span.c_str());
   if (s.errors.empty()) {
     std::fprintf(stderr,
-                 "pdr_offline: nothing scored: no waypoint after the first lies in the "
-                 "recording's time span\n");
+                 "pdr_offline: nothing scored: no waypoint after the first lies within %.0f s "
+                 "of the recording's time span\n",
+                 kSpanTolerance);
     return s;
   }
   std::string line =
