@@ -31,6 +31,7 @@ add_library(pdr_localization_core
   src/core/dead_reckoning.cpp
   src/core/trace_evaluation.cpp
   src/core/waypoint_scoring.cpp
+  src/core/run_pooling.cpp
   src/core/smoothed_track.cpp
   src/core/building_constants.cpp
   src/core/climb_detector.cpp
@@ -110,15 +111,17 @@ add_executable(pdr_localize_trace src/tools/pdr_localize_trace.cpp)
 target_link_libraries(pdr_localize_trace pdr_localization_io)
 add_executable(pdr_fit_building src/tools/pdr_fit_building.cpp)
 target_link_libraries(pdr_fit_building pdr_localization_offline pdr_localization_io)
+add_executable(pdr_score_runs src/tools/pdr_score_runs.cpp)
+target_link_libraries(pdr_score_runs pdr_localization_io)
 # The command-line tools read their arguments with pdr_driver::CommandLine.
-foreach(tool pdr_make_map pdr_localize_trace pdr_fit_building)
+foreach(tool pdr_make_map pdr_localize_trace pdr_fit_building pdr_score_runs)
   target_include_directories(${tool} PRIVATE ${pdr_driver_INCLUDE_DIRS})
   target_link_libraries(${tool} ${pdr_driver_LIBRARIES})
 endforeach()
 
 install(TARGETS pdr_localization_core pdr_localization_io pdr_localization_ros
   pdr_localization_offline map_loader dead_reckoning particle_filter floor_tracker pdr_make_map pdr_localize_trace
-  pdr_offline pdr_fit_building
+  pdr_offline pdr_fit_building pdr_score_runs
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -211,11 +214,18 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_offline_scoring PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}"
     PDR_OFFLINE_EXE="${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}/pdr_offline"
     PDR_LOCALIZE_TRACE_EXE="${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}/pdr_localize_trace"
+    PDR_SCORE_RUNS_EXE="${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}/pdr_score_runs"
     PDR_IMPORT_EXE="${CATKIN_DEVEL_PREFIX}/lib/pdr_driver/pdr_import")
-  add_dependencies(test_offline_scoring pdr_offline pdr_localize_trace)
+  add_dependencies(test_offline_scoring pdr_offline pdr_localize_trace pdr_score_runs)
   if(TARGET pdr_import)
     add_dependencies(test_offline_scoring pdr_import)
   endif()
+  # ./pdr score-runs on hand-written errors.csv files (the tool as a process).
+  catkin_add_gtest(test_score_runs test/test_score_runs.cpp)
+  target_link_libraries(test_score_runs gtest_main)
+  target_compile_definitions(test_score_runs PRIVATE
+    PDR_SCORE_RUNS_EXE="${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}/pdr_score_runs")
+  add_dependencies(test_score_runs pdr_score_runs)
 
   # Accuracy of the offline runner's code on the simulated loop (10 seeds).
   find_package(pdr_sim REQUIRED)  # test only; not through catkin's components (keeps catkin_*)

@@ -175,6 +175,18 @@ TEST(OfflineScoring, WaypointsOnTheTrackOffsetOrTurnedGiveThatError) {
                        "waypoints) median 0.00 m, p90 0.00 m, max 0.00 m"),
             std::string::npos)
       << r.out;
+  // ./pdr score-runs on the run's folder (its errors.csv): the run's own figures.
+  const ToolRun pooled = runTool(PDR_SCORE_RUNS_EXE, dir);
+  ASSERT_EQ(pooled.status, 0) << pooled.out;
+  EXPECT_NE(pooled.out.find("estimate (poses.csv): 1 walk, " + n +
+                            " points: median 1.00 m, p90 1.00 m, max 1.00 m;"),
+            std::string::npos)
+      << pooled.out;
+  EXPECT_NE(pooled.out.find("oracle dead reckoning: 1 walk, " + n +
+                            " points: median 0.00 m, p90 0.00 m, max 0.00 m;"),
+            std::string::npos)
+      << pooled.out;
+
   // Turned by 30 degrees about the start and moved to (40, 12).
   const double a = 30.0 * M_PI / 180.0;
   const Eigen::Vector2d p0(poses[0][1], poses[0][2]), c(40.0, 12.0);
@@ -198,6 +210,15 @@ TEST(OfflineScoring, WaypointsOnTheTrackOffsetOrTurnedGiveThatError) {
   }
   const OracleLine ours = offlineOracle(r.out);
   EXPECT_EQ(ours.rotation, "30.0 deg") << r.out;
+  const ToolRun pooled_turned = runTool(PDR_SCORE_RUNS_EXE, dir);
+  EXPECT_NE(pooled_turned.out.find("estimate (poses.csv): 1 walk, " + n + " points: " +
+                                   figuresAfter(r.out, "waypoints: dead reckoning") + ";"),
+            std::string::npos)
+      << pooled_turned.out << r.out;
+  EXPECT_NE(pooled_turned.out.find("oracle dead reckoning: 1 walk, " + n +
+                                   " points: " + ours.figures + ";"),
+            std::string::npos)
+      << pooled_turned.out << r.out;
   const ToolRun trace =
       runTool(PDR_LOCALIZE_TRACE_EXE,
               "--steps " + dir + "/steps.csv --waypoints " + dir + "/waypoints.csv");
