@@ -28,6 +28,12 @@ add_library(pdr_fuzzy_core
 target_include_directories(pdr_fuzzy_core PUBLIC include PRIVATE src/core)
 target_link_libraries(pdr_fuzzy_core PUBLIC Eigen3::Eigen yaml-cpp)
 
+# pdr_fuzzy_io: the steps CSV the tuning tool reads; no ROS. pdr_driver_core: how the suite's
+# readers quote a file's text and read its numbers (printable_text.h, decimal_number.h).
+add_library(pdr_fuzzy_io src/io/steps_csv.cpp)
+target_include_directories(pdr_fuzzy_io PUBLIC include PRIVATE ${pdr_driver_INCLUDE_DIRS})
+target_link_libraries(pdr_fuzzy_io PUBLIC pdr_fuzzy_core PRIVATE ${pdr_driver_LIBRARIES})
+
 get_filename_component(PDR_FUZZY_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
 
 # Thin ROS layer and the node.
@@ -50,7 +56,7 @@ install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION
 # Reads steps.csv, raw IMU CSV and bags (step events, or imu/data_raw through pdr_fusion's pipeline).
 add_executable(pdr_tune_step_length src/tools/tune_step_length.cpp src/tools/walk_recording.cpp)
 target_include_directories(pdr_tune_step_length PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(pdr_tune_step_length pdr_fuzzy_core ${catkin_LIBRARIES})
+target_link_libraries(pdr_tune_step_length pdr_fuzzy_io ${catkin_LIBRARIES})
 add_dependencies(pdr_tune_step_length ${catkin_EXPORTED_TARGETS})
 target_compile_definitions(pdr_tune_step_length PRIVATE
   PDR_FUZZY_DEFAULT_BASE="${PDR_FUZZY_SOURCE_DIR}/config/default_adult.yaml")
@@ -78,9 +84,11 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_step_length_tuning pdr_fuzzy_core gtest_main)
   target_compile_definitions(test_step_length_tuning PRIVATE
     PDR_FUZZY_CONFIG_DIR="${PDR_FUZZY_SOURCE_DIR}/config")
+  catkin_add_gtest(test_steps_csv test/test_steps_csv.cpp)
+  target_link_libraries(test_steps_csv pdr_fuzzy_io gtest_main)
   catkin_add_gtest(test_tune_tool test/test_tune_tool.cpp)
   target_include_directories(test_tune_tool PRIVATE ${catkin_INCLUDE_DIRS})
-  target_link_libraries(test_tune_tool pdr_fuzzy_core ${catkin_LIBRARIES} gtest_main)
+  target_link_libraries(test_tune_tool pdr_fuzzy_io ${catkin_LIBRARIES} gtest_main)
   add_dependencies(test_tune_tool pdr_tune_step_length ${catkin_EXPORTED_TARGETS})
   # The simulator's tool makes the bags the test tunes from (run, not linked: pdr_sim is only
   # needed at test time).

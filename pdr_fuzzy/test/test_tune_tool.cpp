@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "pdr_driver/ros/testing/damaged_bag.h"
+#include "pdr_fuzzy/io/steps_csv.h"
 #include "pdr_fuzzy/rule_base_io.h"
 #include "pdr_fuzzy/step_length_tuning.h"
 

@@ -332,6 +332,16 @@ TEST(OfflineScoring, BadWaypointFilesAndWaypointsOutsideTheRecording) {
   theirs = localizeTraceOracle(trace.out);
   EXPECT_EQ(theirs.n, 2) << trace.out;
   EXPECT_EQ(theirs.figures, ours.figures) << trace.out << r.out;
+  // With neither (the steps alone say nothing of when the recording ended) every later
+  // waypoint is scored, the track held after its last step: the third one too.
+  trace = runTool(PDR_LOCALIZE_TRACE_EXE, "--steps " + dir + "/steps.csv --waypoints " + w);
+  ASSERT_EQ(trace.status, 0) << trace.out;
+  EXPECT_EQ(trace.out.find("more than 1 s outside the recording's time span"), std::string::npos)
+      << trace.out;
+  EXPECT_NE(trace.out.find("(0 more than 1 s outside their recording's span not scored"),
+            std::string::npos)
+      << trace.out;
+  EXPECT_EQ(localizeTraceOracle(trace.out).n, 3) << trace.out;
   // --span with --dataset, or backwards: bad arguments.
   EXPECT_EQ(runTool(PDR_LOCALIZE_TRACE_EXE,
                     "--dataset " + set + " --steps-dir " + set + "/steps --span 1,2")

@@ -84,9 +84,4 @@ struct BaselineFit {
 // Throws std::invalid_argument for the fuzzy model (use tuneRuleBase) or bad walks/config.
 BaselineFit fitBaseline(const StepLengthConfig& start, const std::vector<Walk>& walks);
 
-// Reads one walk's step features from a CSV file with a header line naming the columns
-// t,frequency,strength and optionally vertical_p2p (any order, extra columns ignored).
-// Throws RuleBaseError naming the file, line and column.
-Walk readStepsCsv(const std::string& path, double distance);
-
 }  // namespace pdr_fuzzy

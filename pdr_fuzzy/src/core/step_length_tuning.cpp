@@ -2,8 +2,6 @@
 
 #include <Eigen/Dense>
 #include <cmath>
-#include <fstream>
-#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -282,81 +280,6 @@ BaselineFit fitBaseline(const StepLengthConfig& start, const std::vector<Walk>& 
   fit.rms_before = rms(fit.before);
   fit.rms_after = rms(fit.after);
   return fit;
-}
-
-Walk readStepsCsv(const std::string& path, double distance) {
-  std::ifstream in(path);
-  if (!in) throw RuleBaseError(path + ": cannot open the steps file");
-  Walk walk;
-  walk.name = path;
-  walk.distance = distance;
-  std::string line;
-  int line_no = 0;
-  std::map<std::string, int> col;
-  auto split = [](const std::string& s) {
-    std::vector<std::string> out;
-    std::string cell;
-    std::istringstream ss(s);
-    while (std::getline(ss, cell, ',')) {
-      cell.erase(0, cell.find_first_not_of(" \t\r"));
-      cell.erase(cell.find_last_not_of(" \t\r") + 1);
-      out.push_back(cell);
-    }
-    return out;
-  };
-  while (std::getline(in, line)) {
-    ++line_no;
-    // A spreadsheet's "CSV UTF-8" starts with a byte-order mark: not part of the first name.
-    if (line_no == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
-    if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
-    const std::vector<std::string> cells = split(line);
-    if (col.empty()) {
-      for (size_t i = 0; i < cells.size(); ++i) {
-        if (!col.emplace(cells[i], static_cast<int>(i)).second) {
-          throw RuleBaseError(path + ":" + std::to_string(line_no) + ": header: column '" +
-                              cells[i] + "' appears twice");
-        }
-      }
-      for (const char* need : {"t", "frequency", "strength"}) {
-        if (!col.count(need)) {
-          throw RuleBaseError(path + ":" + std::to_string(line_no) + ": header: column '" + need +
-                              "' missing (need t,frequency,strength[,vertical_p2p])");
-        }
-      }
-      continue;
-    }
-    auto value = [&](const std::string& name) {
-      const int i = col.at(name);
-      const std::string where = path + ":" + std::to_string(line_no) + ": column '" + name + "'";
-      if (i >= static_cast<int>(cells.size())) throw RuleBaseError(where + ": missing value");
-      try {
-        size_t used = 0;
-        const double v = std::stod(cells[i], &used);
-        if (used != cells[i].size() || !std::isfinite(v)) throw std::invalid_argument(cells[i]);
-        return v;
-      } catch (const std::logic_error&) {
-        throw RuleBaseError(where + ": expected a finite number, got '" + cells[i] + "'");
-      }
-    };
-    StepFeatures s;
-    value("t");
-    s.frequency = value("frequency");
-    s.strength = value("strength");
-    if (col.count("vertical_p2p")) s.vertical_p2p = value("vertical_p2p");
-    if (!(s.frequency > 0.0)) {
-      throw RuleBaseError(path + ":" + std::to_string(line_no) +
-                          ": column 'frequency': must be > 0 Hz");
-    }
-    if (s.strength < 0.0) {
-      throw RuleBaseError(path + ":" + std::to_string(line_no) +
-                          ": column 'strength': must be >= 0 m/s");
-    }
-    s.period = 1.0 / s.frequency;
-    walk.steps.push_back(s);
-  }
-  if (col.empty()) throw RuleBaseError(path + ": empty file (expected a header line)");
-  if (walk.steps.empty()) throw RuleBaseError(path + ": no steps after the header");
-  return walk;
 }
 
 }  // namespace pdr_fuzzy

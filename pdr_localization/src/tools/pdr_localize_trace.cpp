@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -36,7 +37,8 @@ const char* kUsage =
     "A waypoint more than 1 s outside the recording's time span is not scored (counted and\n"
     "named), one within 1 s of it is scored with the track held at its end (waypoint_scoring.h).\n"
     "The span: --span, with --dataset the samples of DIR/traces/<id>.imu.csv when it is there,\n"
-    "else the steps' (the first waypoint to the last step: said so).\n"
+    "else open-ended from the first waypoint (the steps say nothing of when the recording\n"
+    "ended: every later waypoint is scored, the track held after its last step).\n"
     "  --span T0,T1         the recording's first and last sample [s] (one trace)\n"
     "  --floor-z ZMIN,ZMAX  an OctoMap's floor: the heights [m] it spans (default 0,2)\n"
     "  --particles N        maximum particle count (default 5000)\n"
@@ -52,8 +54,10 @@ struct Run {
 };
 
 // The span a trace's waypoints are scored against (waypoint_scoring.h's rule): `given`
-// (--span), the recording's samples, or the steps' own: from the first waypoint (where the
-// filter's track starts) to the last step. `from` says which. Throws naming the recording.
+// (--span), the recording's samples, or, with neither, from the first waypoint (where the
+// filter's track starts) on without an end: a walker who stands after the last step is still
+// where the track ends, and the steps do not say when the recording stopped. `from` says which.
+// Throws naming the recording.
 pdr_localization::TimeSpan traceSpan(const Run& r, const std::vector<double>& given,
                                      const std::vector<pdr_localization::StepInput>& steps,
                                      const std::vector<pdr_localization::Waypoint>& wps,
@@ -69,9 +73,9 @@ pdr_localization::TimeSpan traceSpan(const Run& r, const std::vector<double>& gi
     *from = r.recording;
     return {rec.samples.front().t, rec.samples.back().t};
   }
-  *from = "the steps (no recording)";
-  const double end = steps.empty() ? wps.front().t : std::max(wps.front().t, steps.back().t);
-  return {wps.front().t, end};
+  (void)steps;
+  *from = "the first waypoint on (no recording, no --span)";
+  return {wps.front().t, std::numeric_limits<double>::infinity()};
 }
 
 }  // namespace
