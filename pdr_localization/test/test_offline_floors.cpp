@@ -273,8 +273,9 @@ TEST(OfflineFloors, BarometerSwitchesToTheUpperFloorWhenTheTruthSays) {
 // at its model's time (the smoothed altitude 3 m below the start level for 2 s), the steps that
 // descend are widened as those that climb (within 4: the slope's lag), and the filter ends on
 // the ground floor. Final error: at most 3 m. The last 13 m go east along the corridor, bounded
-// sideways only, with the fuzzy model's level steps 11 % short (~1.4 m) and the scale learned
-// on the upper floor carried (with redraw a new cloud from the estimate); measured 1.96-2.01 m.
+// sideways only, starting about 2.5 m ahead of the walker (the level steps 11 % short, a scale
+// the corridors never taught the cloud; keep carries the scale the stairs biased short, which
+// here lets the walker catch up: doc/map_switch.md); measured 1.96-2.01 m.
 // Without the barometer the filter stays on floor 1, whose gallery lies over the corridor: its
 // error is printed, not compared (the plan does not tell the floors apart there).
 TEST(OfflineFloors, BarometerFollowsTheStairsDown) {
