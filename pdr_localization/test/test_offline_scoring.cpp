@@ -458,6 +458,28 @@ TEST(OfflineScoring, AnIndoorLocationTraceIsScoredAtItsOwnWaypoints) {
               " --no-waypoints");
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_FALSE(fs::exists(dir + "/waypoints.csv"));
+
+  // --start-at-waypoint: the trace's first TYPE_WAYPOINT (10, 20), read in a first pass, is
+  // --initial-pose 10,20: the same run. The bag's --waypoints file's first, the same; the bag
+  // without one: exit 1, named.
+  const std::string given = tmp + "scoring_trace_given", at = tmp + "scoring_trace_at";
+  r = offline("--input " + txt + " --format indoor-location --no-bag --out " + given +
+              " --initial-pose 10,20");
+  ASSERT_EQ(r.status, 0) << r.out;
+  r = offline("--input " + txt + " --format indoor-location --no-bag --out " + at +
+              " --start-at-waypoint");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("--start-at-waypoint: 10.000,20.000 (t = "), std::string::npos) << r.out;
+  EXPECT_EQ(table(at + "/poses.csv"), table(given + "/poses.csv"));
+  EXPECT_EQ(table(at + "/steps.csv"), table(given + "/steps.csv"));
+  r = offline("--input " + bag + " --no-bag --out " + at + " --start-at-waypoint --waypoints " + w);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("--start-at-waypoint: 10.000,20.000 (t = "), std::string::npos) << r.out;
+  r = offline("--input " + bag + " --no-bag --out " + at + " --start-at-waypoint");
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("--start-at-waypoint: " + bag + " has no surveyed points"),
+            std::string::npos)
+      << r.out;
 }
 
 // A GetSensorData logfile's POSI lines are its waypoints, east/north of the first [m], the

@@ -695,8 +695,12 @@ TEST(PdrOffline, RangeMessagesAreWordedAsTheOptionsOthers) {
       {"--initial-pose 1,2,0 --initial-cov 1,1,-0.5" + map,
        "--initial-cov: AA -0.5 is outside [0, inf) rad^2"},
       {"--initial-cov 1,1" + map,
-       "--initial-cov needs --initial-pose (without it the filter starts uniformly over free "
-       "space)"},
+       "--initial-cov needs --initial-pose or --start-at-waypoint (without them the filter "
+       "starts uniformly over free space)"},
+      {"--initial-pose 1,2 --start-at-waypoint" + map,
+       "--start-at-waypoint and --initial-pose both set the start: give one"},
+      {"--start-at-waypoint --no-waypoints" + map,
+       "--start-at-waypoint needs the surveyed points --no-waypoints turns off"},
       {"--initial-pose 1,2 --initial-cov 1,1,0.1" + map,
        "--initial-cov's third value (the yaw variance) needs --initial-pose X,Y,YAW (without YAW "
        "the start heading is unknown)"},

@@ -98,7 +98,10 @@ const char* kUsage =
     "  --initial-pose X,Y[,YAW]   start [m, m, rad] in the map frame; without YAW the start\n"
     "                         heading is unknown; without the option the filter starts\n"
     "                         uniformly over free space (dead reckoning starts at 0,0,0)\n"
-    "  --initial-cov XX,YY[,AA]   (with --map and --initial-pose) the start's variances [m^2,\n"
+    "  --start-at-waypoint    --initial-pose X,Y from the run's first surveyed point (its\n"
+    "                         --waypoints, the recording's own or <id>.waypoints.csv beside\n"
+    "                         it; the start heading unknown); exit 1 when it has none\n"
+    "  --initial-cov XX,YY[,AA]   (with --map and a start position) the start's variances [m^2,\n"
     "                         m^2, rad^2; AA needs a YAW] (particle_filter ~initial_cov_xx,\n"
     "                         _yy, _aa; default amcl's 0.25,0.25,0.07). The start stands for\n"
     "                         where the walker is at the filter's first step: walking before\n"
@@ -332,6 +335,8 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
       o.flatten_alpha = true;
     } else if (cli.is("--initial-pose")) {
       o.initial = cli.numbers(2, 3);
+    } else if (cli.is("--start-at-waypoint")) {
+      o.start_at_waypoint = true;
     } else if (cli.is("--initial-cov")) {
       o.initial_cov = cli.numbers(2, 3);
       for (std::size_t k = 0; k < o.initial_cov.size(); ++k)
@@ -404,10 +409,14 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
                              !o.heading_prior.empty() || !o.mag_observation.empty()))
     cli.fail(
         "--floor, --particles, --initial-cov, --heading-prior and --mag-observation need --map");
-  if (!o.initial_cov.empty() && o.initial.empty())
+  if (o.start_at_waypoint && !o.initial.empty())
+    cli.fail("--start-at-waypoint and --initial-pose both set the start: give one");
+  if (o.start_at_waypoint && o.no_waypoints)
+    cli.fail("--start-at-waypoint needs the surveyed points --no-waypoints turns off");
+  if (!o.initial_cov.empty() && o.initial.empty() && !o.start_at_waypoint)
     cli.fail(
-        "--initial-cov needs --initial-pose (without it the filter starts uniformly over "
-        "free space)");
+        "--initial-cov needs --initial-pose or --start-at-waypoint (without them the filter "
+        "starts uniformly over free space)");
   if (o.initial_cov.size() == 3 && o.initial.size() < 3)
     cli.fail(
         "--initial-cov's third value (the yaw variance) needs --initial-pose X,Y,YAW "

@@ -42,6 +42,7 @@ struct Options {
   long floor = 0, particles = -1, seed = 0;
   std::vector<double> floor_bounds{0.0, 2.0}, initial;
   std::vector<double> initial_cov;  // --initial-cov XX,YY[,AA]; empty: InitialPose's defaults
+  bool start_at_waypoint = false;   // --start-at-waypoint: `initial` from the first surveyed point
   Eigen::Vector3d forward = Eigen::Vector3d::Zero();
   bool forward_auto = false;
 };

@@ -59,7 +59,6 @@ struct Run {
 // where the track ends, and the steps do not say when the recording stopped. `from` says which.
 // Throws naming the recording.
 pdr_localization::TimeSpan traceSpan(const Run& r, const std::vector<double>& given,
-                                     const std::vector<pdr_localization::StepInput>& steps,
                                      const std::vector<pdr_localization::Waypoint>& wps,
                                      std::string* from) {
   if (!given.empty()) {
@@ -73,7 +72,6 @@ pdr_localization::TimeSpan traceSpan(const Run& r, const std::vector<double>& gi
     *from = r.recording;
     return {rec.samples.front().t, rec.samples.back().t};
   }
-  (void)steps;
   *from = "the first waypoint on (no recording, no --span)";
   return {wps.front().t, std::numeric_limits<double>::infinity()};
 }
@@ -171,7 +169,7 @@ int main(int argc, char** argv) {
         continue;
       }
       std::string from;
-      const TimeSpan ts = traceSpan(r, span, st, all, &from);
+      const TimeSpan ts = traceSpan(r, span, all, &from);
       const SpanSplit split = splitBySpan(all, ts);
       const std::vector<Waypoint>& wp = split.scored;
       left_out += split.before.size() + split.after.size();

@@ -212,12 +212,41 @@ void estimateForwardAxis(const Options& o, offline::OfflineConfig& config) {
                e.walking_time);
 }
 
+// --start-at-waypoint: the first surveyed point of the run (--waypoints, <id>.waypoints.csv
+// beside the recording, or the recording's own, read in a first pass) as --initial-pose X,Y.
+// Exits 1 naming the input when there is none.
+std::vector<double> firstWaypoint(const Options& o) {
+  std::vector<Waypoint> wps;
+  try {
+    RunWaypoints waypoints(o);
+    if (waypoints.recordingWanted() != nullptr)
+      readInput(
+          o, [](double, double) {}, [](const pdr_fusion::ImuSample&, const sensor_msgs::Imu*) {},
+          [](double) {}, nullptr, waypoints.recordingWanted(), false);
+    wps = waypoints.waypoints();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "pdr_offline: %s\n", e.what());
+    std::exit(1);
+  }
+  if (wps.empty()) {
+    std::fprintf(stderr,
+                 "pdr_offline: --start-at-waypoint: %s has no surveyed points (give --waypoints "
+                 "W.csv or --initial-pose X,Y)\n",
+                 o.input.c_str());
+    std::exit(1);
+  }
+  std::fprintf(stderr, "pdr_offline: --start-at-waypoint: %.3f,%.3f (t = %.3f s)\n", wps[0].x,
+               wps[0].y, wps[0].t);
+  return {wps[0].x, wps[0].y};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   pdr_driver::CommandLine cli("pdr_offline", argc, argv, offline_tool::offlineUsage());
   cli.repeatable({"--column"});
-  const Options o = parseOptions(cli);
+  Options o = parseOptions(cli);
+  if (o.start_at_waypoint) o.initial = firstWaypoint(o);
   std::shared_ptr<const OccupancyGrid> map;
   offline::OfflineConfig config = configure(o, cli, &map);
   if (o.forward_auto) estimateForwardAxis(o, config);
