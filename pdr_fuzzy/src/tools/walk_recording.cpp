@@ -14,10 +14,10 @@
 #include <vector>
 
 #include "pdr_driver/printable_text.h"
-#include "pdr_fuzzy/io/steps_csv.h"
 #include "pdr_driver/recording_readers.h"
 #include "pdr_driver/ros/bag_input.h"
 #include "pdr_fusion/ros/imu_sample_msg.h"
+#include "pdr_fuzzy/io/steps_csv.h"
 
 namespace pdr_fuzzy {
 namespace tools {
