@@ -45,7 +45,7 @@ add_library(pdr_driver_core
   src/core/ble_transport.cpp
   src/core/udp_transport.cpp
   src/core/driver_config.cpp
-  src/core/recordings/text_table.cpp
+  src/core/text_table.cpp
   src/core/recordings/triad_merge.cpp
   src/core/recordings/csv_recording.cpp
   src/core/recordings/xsens_recording.cpp
@@ -129,6 +129,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_recording_readers test/test_recording_readers.cpp)
   target_link_libraries(test_recording_readers pdr_driver_core gtest_main)
   target_compile_definitions(test_recording_readers PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}")
+  catkin_add_gtest(test_text_table test/test_text_table.cpp)
+  target_link_libraries(test_text_table pdr_driver_core gtest_main)
   catkin_add_gtest(test_ipin_log test/test_ipin_log.cpp)
   target_link_libraries(test_ipin_log pdr_driver_core gtest_main)
   catkin_add_gtest(test_recording_formats test/test_recording_formats.cpp)

@@ -356,6 +356,17 @@ TEST(ReadXsensText, MalformedInput) {
   }
 }
 
+// A column named twice (which one holds the values?) is refused, as in a CSV recording; the
+// reader took the last one.
+TEST(ReadXsensText, ColumnNamedTwiceIsRefused) {
+  TempFile f(
+      "Acquisition frequency: 100 Hz\nPacketCounter\tAcc_X\tAcc_Y\tAcc_Z\tGyr_X\tGyr_Y\tGyr_Z"
+      "\tAcc_X\n5\t1\t0\t0\t0\t0\t0\t2\n");
+  const ReadResult r = readXsensText(f.path());
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.error, f.path() + ":2: column 'Acc_X' appears twice");
+}
+
 // The first trial of the folder (sorted names), read against physics while the walker stands
 // before the walk (up to 3 s before the trial's TrialBoundaries start in its JSON).
 TEST(ReadXsensText, RealIpolTrial) {

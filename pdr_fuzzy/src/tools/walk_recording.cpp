@@ -16,6 +16,7 @@
 #include "pdr_driver/printable_text.h"
 #include "pdr_driver/recording_readers.h"
 #include "pdr_driver/ros/bag_input.h"
+#include "pdr_driver/text_table.h"
 #include "pdr_fusion/ros/imu_sample_msg.h"
 #include "pdr_fuzzy/io/steps_csv.h"
 
@@ -26,17 +27,6 @@ namespace {
 bool endsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() &&
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) {
-    const size_t a = cell.find_first_not_of(" \t\r"), b = cell.find_last_not_of(" \t\r");
-    cells.push_back(a == std::string::npos ? "" : cell.substr(a, b - a + 1));
-  }
-  return cells;
 }
 
 StepFeatures featuresOf(const pdr_fusion::StepEvent& e) {
@@ -106,7 +96,8 @@ Recording readCsv(const std::string& path, double distance, const RecordingOptio
   if (!std::getline(in, header)) throw std::runtime_error(path + ":1: empty file (no header)");
   if (header.rfind("\xEF\xBB\xBF", 0) == 0) header.erase(0, 3);  // a "CSV UTF-8" export's mark
   std::map<std::string, size_t> column;
-  const std::vector<std::string> names = splitCsv(header);
+  const std::vector<std::string> names = pdr_driver::splitCells(
+      header, pdr_driver::TableFormat::plainCsv(pdr_driver::TableFormat::Wording::kSteps));
   for (size_t i = 0; i < names.size(); ++i) column[names[i]] = i;
   if (column.count("frequency") && column.count("strength")) {
     Recording r;

@@ -1,41 +1,23 @@
 #include "pdr_localization/io/csv_io.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <map>
-#include <sstream>
 #include <stdexcept>
 
-#include "pdr_driver/decimal_number.h"
-#include "pdr_driver/printable_text.h"
+#include "pdr_driver/text_table.h"
 #include "pdr_localization/io/map_io.h"
 
 namespace pdr_localization {
 namespace io {
 namespace {
 
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cell;
-  std::stringstream ss(line);
-  while (std::getline(ss, cell, ',')) {
-    while (!cell.empty() && (cell.back() == '\r' || cell.back() == ' ')) cell.pop_back();
-    while (!cell.empty() && cell.front() == ' ') cell.erase(cell.begin());
-    out.push_back(cell);
-  }
-  return out;
-}
-
 // "nan" / "-nan" (any case): how a stream writes NaN, which errors.csv holds.
 bool isNan(const std::string& cell) {
-  std::string v = cell.size() > 0 && cell[0] == '-' ? cell.substr(1) : cell;
-  for (char& c : v) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return v == "nan";
+  const std::string v = pdr_driver::text::lower(cell);
+  return v == "nan" || v == "-nan";
 }
 
 // The named columns' rows as numbers, each row's line number, and which optional columns the
@@ -52,82 +34,35 @@ Columns readColumns(const std::string& path, const std::vector<std::string>& req
                     const std::vector<std::string>& nan_ok = {}) {
   std::ifstream in(path);
   if (!in) throw MapError(path + ": cannot open file");
-  std::string line;
-  if (!std::getline(in, line)) {
-    if (std::filesystem::is_directory(path)) throw MapError(path + ": is a folder, not a file");
-    throw MapError(path + ": empty file (no header)");
-  }
-  // A spreadsheet's "CSV UTF-8" starts with a byte-order mark: not part of the first name.
-  if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
-  const auto header = splitCsv(line);
-  std::map<std::string, int> index;
-  for (std::size_t k = 0; k < header.size(); ++k) {
-    if (!index.emplace(header[k], static_cast<int>(k)).second) {
-      throw MapError(path + ": line 1: column '" +
-                     pdr_driver::printable(header[k], pdr_driver::kQuotedBytes) +
-                     "' appears twice");
-    }
-  }
-  std::vector<int> cols;
-  for (const auto& name : required) {
-    const auto it = index.find(name);
-    if (it == index.end()) throw MapError(path + ": line 1: missing column '" + name + "'");
-    cols.push_back(it->second);
-  }
+  if (std::filesystem::is_directory(path)) throw MapError(path + ": is a folder, not a file");
+  // The header on line 1, whatever it holds (a blank line is a header without the columns).
+  auto format = pdr_driver::TableFormat::plainCsv(pdr_driver::TableFormat::Wording::kHarness);
+  format.header_on_first_line = true;
+  pdr_driver::TextTable table(in, path, format);
+  if (!table.readHeader(path + ": empty file (no header)") || !table.require(required))
+    throw MapError(table.error());
   Columns out;
-  for (const auto& name : optional) {
-    const auto it = index.find(name);
-    cols.push_back(it == index.end() ? -1 : it->second);
-    out.present.push_back(it != index.end());
-  }
+  for (const auto& name : optional) out.present.push_back(table.has(name));
   std::vector<std::string> names = required;
   names.insert(names.end(), optional.begin(), optional.end());
-  int line_no = 1;
   double last_t = -INFINITY;
-  while (std::getline(in, line)) {
-    ++line_no;
-    // getline stopped at the end of the file, not at a line end: an error there says so.
-    const std::string cut =
-        in.eof() ? " (the last line, without a line end: is the file cut short?)" : "";
-    if (line.empty() || line == "\r") continue;
-    const auto cells = splitCsv(line);
-    // Every row has the header's width, as the recording readers require (pdr_driver's
-    // text_table.h): a row with a value more (a decimal comma, "0,72") read shifted values.
-    if (cells.size() != header.size()) {
-      throw MapError(path + ": line " + std::to_string(line_no) + ": " +
-                     std::to_string(cells.size()) + " values, the header has " +
-                     std::to_string(header.size()) + " columns" + cut);
-    }
-    std::vector<double> row;
-    for (std::size_t c = 0; c < cols.size(); ++c) {
-      if (cols[c] < 0) {
-        row.push_back(0.0);
-        continue;
+  while (table.next()) {
+    std::vector<double> row(names.size(), 0.0);  // an absent optional column: 0
+    for (std::size_t c = 0; c < names.size(); ++c) {
+      if (c >= required.size() && !out.present[c - required.size()]) continue;
+      if (isNan(table.cell(names[c])) &&
+          std::find(nan_ok.begin(), nan_ok.end(), names[c]) != nan_ok.end()) {
+        row[c] = NAN;
+      } else if (!table.number(names[c], row[c])) {
+        throw MapError(table.error());
       }
-      const std::string where =
-          path + ": line " + std::to_string(line_no) + ", column '" + names[c] + "'";
-      if (cols[c] >= static_cast<int>(cells.size()))
-        throw MapError(where + ": missing value" + cut);
-      // The syntax of pdr_driver/decimal_number.h: not "1.", hexadecimal, inf or nan.
-      const std::string& cell = cells[cols[c]];
-      if (isNan(cell) && std::find(nan_ok.begin(), nan_ok.end(), names[c]) != nan_ok.end()) {
-        row.push_back(NAN);
-        continue;
-      }
-      const double v = std::strtod(cell.c_str(), nullptr);
-      if (!pdr_driver::isDecimalNumber(cell) || !std::isfinite(v)) {
-        throw MapError(where + ": '" + pdr_driver::printable(cell, pdr_driver::kQuotedBytes) +
-                       "' is not a finite number" + cut);
-      }
-      row.push_back(v);
     }
-    if (row[0] < last_t) {
-      throw MapError(path + ": line " + std::to_string(line_no) + ": t goes backwards");
-    }
+    if (row[0] < last_t) throw MapError(table.at() + "t goes backwards");
     last_t = row[0];
     out.rows.push_back(row);
-    out.lines.push_back(line_no);
+    out.lines.push_back(static_cast<int>(table.lines()));
   }
+  if (!table.error().empty()) throw MapError(table.error());
   return out;
 }
 

@@ -3,7 +3,7 @@
 #include <variant>
 
 #include "pdr_driver/recording_readers.h"
-#include "recordings/text_table.h"
+#include "pdr_driver/text_table.h"
 
 namespace pdr_driver {
 

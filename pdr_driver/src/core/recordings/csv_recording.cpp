@@ -3,11 +3,12 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <memory>
 
 #include "pdr_driver/csv_units.h"
 #include "pdr_driver/printable_text.h"
 #include "pdr_driver/recording_readers.h"
-#include "recordings/text_table.h"
+#include "pdr_driver/text_table.h"
 #include "recordings/triad_merge.h"
 
 namespace pdr_driver {
@@ -79,87 +80,71 @@ bool applyCsvOption(const std::string& flag, const std::string& value, CsvImport
 
 namespace {
 
-// A CSV file opened and its header read: the header's names, and where the columns we read are.
-struct Table {
-  std::ifstream in;
-  std::vector<std::string> header;
-  std::map<std::string, std::size_t> col;  // our column name -> index
-  bool comma = false;
-};
+// The table's rows all read: the lines counted into r, false with r.error set when a row failed.
+bool rowsRead(const TextTable& rows, ReadResult& r) {
+  r.lines = rows.lines();
+  r.blank_lines = rows.blankLines();
+  r.error = rows.error();
+  return r.error.empty();
+}
 
-// Opens `path` and reads its header (the first non-empty line), finding the columns `own` (of
-// kCsvFieldNames) under the file's names given in o.columns (a mapped name must be there) or
-// their own. False with r.error set; `layout` names the header wanted in an empty file's error.
-bool openTable(const std::string& path, const CsvImportOptions& o,
-               const std::vector<std::string>& own, const char* layout, Table& t, ReadResult& r) {
-  t.in.open(path);
-  r.error = openError(path, t.in);
-  if (!r.error.empty()) return false;
-  std::string line;
-  if (!o.column_names.empty()) {  // no header row: the columns by position
-    t.comma = true;
-    t.header = o.column_names;
-  } else {
-    while (std::getline(t.in, line)) {
-      ++r.lines;
-      if (r.lines == 1) line = withoutBom(line);
-      if (!trim(line).empty()) break;
-      ++r.blank_lines;
-    }
-    if (trim(line).empty()) {
-      r.error = path + ": empty file (a header row " + layout + " is needed)";
-      return false;
-    }
-    t.comma = line.find(',') != std::string::npos;
-    t.header = split(trim(line), t.comma);
-  }
-  std::map<std::string, std::size_t> in_file;  // lower-case header name -> index
-  for (std::size_t i = 0; i < t.header.size(); ++i) {
-    const std::string name = lower(t.header[i]);
-    if (in_file.count(name)) {
-      r.error = where(path, r.lines) + "column '" + printable(t.header[i], kQuotedBytes) +
-                "' appears twice";
-      return false;
-    }
-    in_file[name] = i;
-  }
+// Opens `path` into `in` and reads its header (the first non-empty line), finding the columns
+// `own` (of kCsvFieldNames) under the file's names given in o.columns (a mapped name must be
+// there) or their own: the table, its columns under our names (setKeys). Null with r.error set;
+// `layout` names the header wanted in an empty file's error.
+std::unique_ptr<TextTable> openTable(const std::string& path, const CsvImportOptions& o,
+                                     const std::vector<std::string>& own, const char* layout,
+                                     std::ifstream& in, ReadResult& r) {
+  in.open(path);
+  r.error = openError(path, in);
+  if (!r.error.empty()) return nullptr;
+  auto t = std::make_unique<TextTable>(in, path, TableFormat());
+  TextTable& table = *t;
+  if (!o.column_names.empty())  // no header row: the columns by position
+    table.setHeader(o.column_names);
+  else
+    table.readHeader(path + ": empty file (a header row " + layout + " is needed)");
+  if (!rowsRead(table, r)) return nullptr;
+  std::map<std::string, std::size_t> col;  // our column name -> index
   for (const std::string& name : own) {
     const auto mapped = o.columns.find(name);
-    const std::string wanted = mapped == o.columns.end() ? name : lower(mapped->second);
-    const auto it = in_file.find(wanted);
-    if (it != in_file.end()) {
-      t.col[name] = it->second;
+    const std::string wanted = mapped == o.columns.end() ? name : mapped->second;
+    const std::size_t i = table.find(wanted);
+    if (i != std::string::npos) {
+      col[name] = i;
     } else if (mapped != o.columns.end()) {
-      r.error = where(path, r.lines) + "header has no column '" + mapped->second + "' (given for " +
-                name + ")";
-      return false;
+      table.require({wanted}, "given for " + name);
+      r.error = table.error();
+      return nullptr;
     }
   }
-  for (std::size_t i = 0; i < t.header.size(); ++i) {
+  table.setKeys(col);
+  for (std::size_t i = 0; i < table.header().size(); ++i) {
     const bool used =
-        std::any_of(t.col.begin(), t.col.end(), [&](const auto& c) { return c.second == i; });
-    if (!used) r.notes.push_back("column '" + printable(t.header[i], kQuotedBytes) + "' ignored");
+        std::any_of(col.begin(), col.end(), [&](const auto& c) { return c.second == i; });
+    if (!used)
+      r.notes.push_back("column '" + printable(table.header()[i], kQuotedBytes) + "' ignored");
   }
-  return true;
+  return t;
 }
 
 // Reads the row's t into `t` (seconds), which must come after `previous` (when there is one),
 // or equal it when `equal_allowed` (a repeated row, which the caller checks).
-bool readTime(DataRows& rows, double kt, const double* previous, double& t,
+bool readTime(TextTable& rows, double kt, const double* previous, double& t,
               bool equal_allowed = false) {
-  if (!rows.get("t", t)) return false;
+  if (!rows.number("t", t)) return false;
   t /= kt;
   if (previous != nullptr && (t < *previous || (t == *previous && !equal_allowed)))
-    return rows.fail("t = " + rows.field("t") + " does not increase (previous row at " +
+    return rows.fail("t = " + rows.cell("t") + " does not increase (previous row at " +
                      std::to_string(*previous) + ")");
   return true;
 }
 
 // A row at the previous row's t (o.drop_repeated_rows): true when it repeats that row's values
 // (to be left out and counted), false with r.error set when its values differ.
-bool repeatsPrevious(DataRows& rows, bool same, double t) {
+bool repeatsPrevious(TextTable& rows, bool same, double t) {
   if (same) return true;
-  rows.fail("t = " + rows.field("t") + " repeats the previous row's time (" + std::to_string(t) +
+  rows.fail("t = " + rows.cell("t") + " repeats the previous row's time (" + std::to_string(t) +
             ") with other values");
   return false;
 }
@@ -170,9 +155,9 @@ std::string repeatedNote(std::size_t n) {
 
 // The row's p as a barometer reading at t: false (r.error set; r.setting kPressureUnit when the
 // unit is the likely cause) when it is not a number or not plausible in the unit.
-bool readPressure(DataRows& rows, const CsvImportOptions& o, double t, ReadResult& r) {
+bool readPressure(TextTable& rows, const CsvImportOptions& o, double t, ReadResult& r) {
   double v = 0.0;
-  if (!rows.get("p", v)) return false;
+  if (!rows.number("p", v)) return false;
   const std::string why = implausiblePressure(v, o.pressure, "");
   if (!why.empty()) {
     r.setting = ReadResult::Setting::kPressureUnit;
@@ -190,9 +175,10 @@ bool readPressure(DataRows& rows, const CsvImportOptions& o, double t, ReadResul
 ReadResult readCsvTable(const std::string& path, const CsvImportOptions& o,
                         const std::vector<std::string>& own) {
   ReadResult r;
-  Table table;
-  if (!openTable(path, o, own, "t,ax,ay,az[,gx,gy,gz][,mx,my,mz][,p]", table, r)) return r;
-  const std::map<std::string, std::size_t>& col = table.col;
+  std::ifstream in;
+  const auto table = openTable(path, o, own, "t,ax,ay,az[,gx,gy,gz][,mx,my,mz][,p]", in, r);
+  if (!table) return r;
+  TextTable& rows = *table;
   // own = t, then triads, then perhaps p: "t, ax ay az" needed, the rest optional.
   auto triad = [&](std::size_t k) { return own[k] + " " + own[k + 1] + " " + own[k + 2]; };
   const std::string needs = own[0] + ", " + triad(1);
@@ -201,20 +187,21 @@ ReadResult readCsvTable(const std::string& path, const CsvImportOptions& o,
   for (; k + 2 < own.size(); k += 3) optional += (optional.empty() ? "" : ", ") + triad(k);
   if (k < own.size()) optional += (optional.empty() ? "" : ", ") + own[k];
   for (std::size_t i = 0; i < 4; ++i) {
-    if (!col.count(own[i]) && !(i == 0 && o.row_rate > 0.0)) {
-      r.error = where(path, r.lines) + "header has no column '" + own[i] + "' (needs " + needs +
-                (optional.empty() ? "" : "; optional " + optional) +
-                "; other header names are given as NAME=HEADER)";
+    if (!(i == 0 && o.row_rate > 0.0) &&
+        !rows.require({own[i]}, "needs " + needs +
+                                    (optional.empty() ? "" : "; optional " + optional) +
+                                    "; other header names are given as NAME=HEADER")) {
+      r.error = rows.error();
       return r;
     }
   }
   bool has_accel = false;
   auto group = [&](const char* a, const char* b, const char* c, bool& present) {
-    const int n = static_cast<int>(col.count(a) + col.count(b) + col.count(c));
+    const int n = rows.has(a) + rows.has(b) + rows.has(c);
     present = n == 3;
     if (n != 0 && n != 3) {
-      r.error = where(path, r.lines) + "columns " + a + " " + b + " " + c +
-                " must all be present or all absent";
+      r.error =
+          rows.at() + "columns " + a + " " + b + " " + c + " must all be present or all absent";
       return false;
     }
     return true;
@@ -222,7 +209,7 @@ ReadResult readCsvTable(const std::string& path, const CsvImportOptions& o,
   if (!group("ax", "ay", "az", has_accel) || !group("gx", "gy", "gz", r.has_gyro) ||
       !group("mx", "my", "mz", r.has_mag))
     return r;
-  const bool has_pressure = col.count("p") > 0;
+  const bool has_pressure = rows.has("p");
   const double kt = unitsPerSecond(o.time);
   const double ka = toMetresPerSecond2(o.accel);
   const double kg = toRadiansPerSecond(o.gyro);
@@ -230,7 +217,6 @@ ReadResult readCsvTable(const std::string& path, const CsvImportOptions& o,
   std::size_t without_pressure = 0, repeated = 0;
   // Repeated rows are recognised where a row is samples only (a p would need its own check).
   const bool repeats = o.drop_repeated_rows && !has_pressure;
-  DataRows rows(table.in, path, table.header, col, table.comma, r);
   while (rows.next()) {
     ImuSample s;
     s.has_device_time = true;
@@ -238,38 +224,38 @@ ReadResult readCsvTable(const std::string& path, const CsvImportOptions& o,
       s.t = static_cast<double>(r.samples.size()) / o.row_rate;
     } else if (!readTime(rows, kt, r.samples.empty() ? nullptr : &r.samples.back().t, s.t,
                          repeats)) {
-      return r;
+      break;
     }
     if (has_accel) {
-      if (!rows.getVector("ax", "ay", "az", s.accel)) return r;
+      if (!rows.numbers("ax", "ay", "az", s.accel.data())) break;
       s.accel *= ka;
     }
     if (r.has_gyro) {
-      if (!rows.getVector("gx", "gy", "gz", s.gyro)) return r;
+      if (!rows.numbers("gx", "gy", "gz", s.gyro.data())) break;
       s.has_gyro = true;
       s.gyro *= kg;
     }
     if (r.has_mag) {
-      if (!rows.getVector("mx", "my", "mz", s.mag)) return r;
+      if (!rows.numbers("mx", "my", "mz", s.mag.data())) break;
       s.has_mag = true;
       s.mag *= km;
     }
     if (repeats && !r.samples.empty() && s.t == r.samples.back().t) {
       const ImuSample& b = r.samples.back();
       if (!repeatsPrevious(rows, s.accel == b.accel && s.gyro == b.gyro && s.mag == b.mag, s.t))
-        return r;
+        break;
       ++repeated;
       continue;
     }
     // An empty p: a row between two barometer readings (one file of sensors at their own rates).
-    if (has_pressure && rows.field("p").empty()) {
+    if (has_pressure && rows.cell("p").empty()) {
       ++without_pressure;
     } else if (has_pressure && !readPressure(rows, o, s.t, r)) {
-      return r;
+      break;
     }
     r.samples.push_back(s);
   }
-  if (!r.error.empty()) return r;
+  if (!rowsRead(rows, r)) return r;
   if (r.samples.empty()) {
     r.error = path + ": no samples after the header";
     return r;
@@ -284,34 +270,33 @@ ReadResult readCsvTable(const std::string& path, const CsvImportOptions& o,
 // A barometer's own file: t and p, both required.
 ReadResult readPressureTable(const std::string& path, const CsvImportOptions& o) {
   ReadResult r;
-  Table table;
-  if (!openTable(path, o, {"t", "p"}, "t,p", table, r)) return r;
-  for (const char* name : {"t", "p"}) {
-    if (!table.col.count(name)) {
-      r.error = where(path, r.lines) + "header has no column '" + name +
-                "' (a pressure file needs t, p; other header names are given as NAME=HEADER)";
-      return r;
-    }
+  std::ifstream in;
+  const auto table = openTable(path, o, {"t", "p"}, "t,p", in, r);
+  if (!table) return r;
+  TextTable& rows = *table;
+  if (!rows.require({"t", "p"},
+                    "a pressure file needs t, p; other header names are given as NAME=HEADER")) {
+    r.error = rows.error();
+    return r;
   }
   const double kt = unitsPerSecond(o.time);
   std::size_t repeated = 0;
-  DataRows rows(table.in, path, table.header, table.col, table.comma, r);
   while (rows.next()) {
     double t = 0.0;
     const std::size_t before = r.pressures.size();
     if (!readTime(rows, kt, r.pressures.empty() ? nullptr : &r.pressures.back().t, t,
                   o.drop_repeated_rows) ||
         !readPressure(rows, o, t, r))
-      return r;
+      break;
     if (before > 0 && t == r.pressures[before - 1].t) {
       if (!repeatsPrevious(rows, r.pressures.back().pressure == r.pressures[before - 1].pressure,
                            t))
-        return r;
+        break;
       r.pressures.pop_back();
       ++repeated;
     }
   }
-  if (!r.error.empty()) return r;
+  if (!rowsRead(rows, r)) return r;
   if (repeated > 0) r.notes.push_back(repeatedNote(repeated));
   if (r.pressures.empty()) {
     r.error = path + ": no readings after the header";

@@ -9,7 +9,7 @@
 
 #include "pdr_driver/printable_text.h"
 #include "pdr_driver/recording_readers.h"
-#include "recordings/text_table.h"
+#include "pdr_driver/text_table.h"
 #include "recordings/triad_merge.h"
 
 namespace pdr_driver {

@@ -13,7 +13,7 @@
 
 #include "pdr_driver/csv_units.h"
 #include "pdr_driver/printable_text.h"
-#include "recordings/text_table.h"
+#include "pdr_driver/text_table.h"
 #include "recordings/triad_merge.h"
 
 namespace pdr_driver {

@@ -7,7 +7,7 @@
 #include <regex>
 
 #include "pdr_driver/oxiod.h"
-#include "recordings/text_table.h"
+#include "pdr_driver/text_table.h"
 
 namespace pdr_driver {
 using namespace text;
@@ -115,20 +115,16 @@ std::string oxiodViconPath(const std::string& imu_path) {
 
 bool readOxiodVicon(const std::string& vi_path, const std::string& imu_path, const ReadResult& imu,
                     double spacing, std::vector<Waypoint>& waypoints, std::string* error) {
-  ReadResult r;
   std::ifstream in(vi_path);
-  const std::string open_error = openError(vi_path, in);
-  if (!open_error.empty()) {
-    *error = open_error;
-    return false;
-  }
-  const std::map<std::string, std::size_t> col = {{"x", 2}, {"y", 3}};
-  DataRows rows(in, vi_path, viconColumns(), col, true, r);
+  *error = openError(vi_path, in);
+  if (!error->empty()) return false;
+  TextTable rows(in, vi_path, TableFormat());
+  rows.setHeader(viconColumns());
   std::size_t n = 0;
   waypoints.clear();
   while (rows.next()) {
     double x = 0.0, y = 0.0;
-    if (!rows.get("x", x) || !rows.get("y", y)) break;
+    if (!rows.number("translation.x", x) || !rows.number("translation.y", y)) break;
     if (n >= imu.samples.size()) {
       rows.fail("more rows than " + imu_path + " has samples (" +
                 std::to_string(imu.samples.size()) +
@@ -138,15 +134,12 @@ bool readOxiodVicon(const std::string& vi_path, const std::string& imu_path, con
     const double t = imu.samples[n++].t;
     if (waypoints.empty() || t >= waypoints.back().t + spacing) waypoints.push_back({t, x, y});
   }
-  if (r.error.empty() && n != imu.samples.size())
-    r.error = vi_path + ": " + std::to_string(n) + " rows, " + imu_path + " has " +
-              std::to_string(imu.samples.size()) +
-              " samples: the syn files are synchronised row by row (is this a raw/ file?)";
-  if (!r.error.empty()) {
-    *error = r.error;
-    return false;
-  }
-  return true;
+  *error = rows.error();
+  if (error->empty() && n != imu.samples.size())
+    *error = vi_path + ": " + std::to_string(n) + " rows, " + imu_path + " has " +
+             std::to_string(imu.samples.size()) +
+             " samples: the syn files are synchronised row by row (is this a raw/ file?)";
+  return error->empty();
 }
 
 }  // namespace pdr_driver

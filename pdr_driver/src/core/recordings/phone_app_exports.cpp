@@ -8,8 +8,8 @@
 #include <fstream>
 
 #include "pdr_driver/printable_text.h"
+#include "pdr_driver/text_table.h"
 #include "recordings/phone_app_presets.h"
-#include "recordings/text_table.h"
 #include "recordings/triad_merge.h"
 
 namespace pdr_driver {
@@ -48,7 +48,7 @@ std::string firstLine(const std::string& path) {
 
 // Whether the header line has all of `names` (case does not matter).
 bool hasColumns(const std::string& header_line, const std::vector<std::string>& names) {
-  std::vector<std::string> header = split(header_line, true);
+  std::vector<std::string> header = splitCells(header_line, TableFormat());
   for (std::string& h : header) h = lower(h);
   return std::all_of(names.begin(), names.end(), [&](const std::string& n) {
     return n.empty() || std::find(header.begin(), header.end(), lower(n)) != header.end();
@@ -74,54 +74,31 @@ void mapTriad(CsvImportOptions& o, const char* x, const char* y, const char* z,
 // and gravity of the opposite sign to Android's).
 bool readMetadata(const std::string& path, const PhoneAppPreset& p, bool& inverted, ReadResult& r) {
   std::ifstream in(path);
-  std::string header_line, row_line;
-  std::size_t line = 0;
-  while (header_line.empty() && std::getline(in, header_line)) {
-    if (++line == 1) header_line = withoutBom(header_line);
-    header_line = trim(header_line);
-  }
-  const std::size_t header_at = line;
-  std::size_t row_at = line;
-  while (row_line.empty() && std::getline(in, row_line)) {
-    row_at = ++line;
-    row_line = trim(row_line);
-  }
-  const std::vector<std::string> header = split(header_line, true);
-  const std::vector<std::string> row = split(row_line, true);
-  auto column = [&](const std::string& name) -> int {
-    for (std::size_t i = 0; i < header.size(); ++i)
-      if (lower(header[i]) == lower(name)) return static_cast<int>(i);
-    return -1;
-  };
-  const int platform = column(p.metadata.x), standardised = column(p.metadata.y);
+  TableFormat format;
+  format.separator = TableFormat::Separator::kComma;
+  TextTable table(in, path, format);
   const std::string purpose =
-      " (" + p.app + "'s metadata, needed to tell an iPhone's export from an Android one)";
-  if (platform < 0) {
-    r.error = where(path, header_at) + "header has no column '" + p.metadata.x + "'" + purpose;
+      p.app + "'s metadata, needed to tell an iPhone's export from an Android one";
+  if (!table.readHeader(path + ": empty file (" + purpose + ")") ||
+      !table.require({p.metadata.x}, purpose) || !table.next()) {
+    r.error = !table.error().empty() ? table.error()
+                                     : table.at() + "no row below the header (" + purpose + ")";
     return false;
   }
-  if (row_line.empty()) {
-    r.error = where(path, line) + "no row below the header" + purpose;
+  const bool standardised = table.has(p.metadata.y);
+  const std::string value = lower(table.cell(p.metadata.x));
+  const std::string standard = standardised ? lower(table.cell(p.metadata.y)) : "false";
+  // The first value that is neither of its two words, named with its column's header name.
+  const std::string bad = value != "ios" && value != "android"        ? p.metadata.x
+                          : standard != "true" && standard != "false" ? p.metadata.y
+                                                                      : "";
+  if (!bad.empty()) {
+    r.error = table.at() + "column " + table.header()[table.find(bad)] + ": '" +
+              printable(table.cell(bad), kQuotedBytes) + "' is neither " +
+              (bad == p.metadata.x ? "ios nor android" : "true nor false");
     return false;
   }
-  if (row.size() != header.size()) {
-    r.error = where(path, row_at) + "expected " + std::to_string(header.size()) +
-              " fields as in the header, got " + std::to_string(row.size()) + purpose;
-    return false;
-  }
-  const std::string value = lower(row[platform]);
-  if (value != "ios" && value != "android") {
-    r.error = where(path, row_at) + "column " + header[platform] + ": '" +
-              printable(row[platform], kQuotedBytes) + "' is neither ios nor android";
-    return false;
-  }
-  const std::string standard = standardised < 0 ? "false" : lower(row[standardised]);
-  if (standard != "true" && standard != "false") {
-    r.error = where(path, row_at) + "column " + header[standardised] + ": '" +
-              printable(row[standardised], kQuotedBytes) + "' is neither true nor false";
-    return false;
-  }
-  if (standardised < 0)
+  if (!standardised)
     r.notes.push_back(path + ": no column '" + p.metadata.y +
                       "' (an export from before the setting existed): read as false");
   inverted = value == "ios" && standard == "false";

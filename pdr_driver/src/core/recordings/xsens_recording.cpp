@@ -2,12 +2,11 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
-#include <map>
 #include <sstream>
 
 #include "pdr_driver/printable_text.h"
 #include "pdr_driver/recording_readers.h"
-#include "recordings/text_table.h"
+#include "pdr_driver/text_table.h"
 
 namespace pdr_driver {
 using namespace text;
@@ -37,22 +36,19 @@ ReadResult readXsensText(const std::string& path, const XsensImportOptions& o) {
     }
     r.rate = f;
   }
-  if (!std::getline(in, line)) {
-    r.error = where(path, 2) + "missing the column header";
+  TableFormat format;
+  format.separator = TableFormat::Separator::kWhiteSpace;
+  format.header_on_first_line = true;  // line 2, under the rate
+  format.case_sensitive = true;
+  TextTable rows(in, path, format, r.lines);
+  if (!rows.readHeader(where(path, 2) + "missing the column header") ||
+      !rows.require({"PacketCounter", "Acc_X", "Acc_Y", "Acc_Z", "Gyr_X", "Gyr_Y", "Gyr_Z"})) {
+    r.lines = rows.lines();
+    r.error = rows.error();
     return r;
   }
-  ++r.lines;
-  const std::vector<std::string> header = split(trim(line), false);
-  std::map<std::string, std::size_t> col;
-  for (std::size_t i = 0; i < header.size(); ++i) col[header[i]] = i;
-  for (const char* need : {"PacketCounter", "Acc_X", "Acc_Y", "Acc_Z", "Gyr_X", "Gyr_Y", "Gyr_Z"}) {
-    if (!col.count(need)) {
-      r.error = where(path, 2) + "header has no column '" + need + "'";
-      return r;
-    }
-  }
   r.has_gyro = true;
-  const bool mag_cols = col.count("Mag_X") && col.count("Mag_Y") && col.count("Mag_Z");
+  const bool mag_cols = rows.has("Mag_X") && rows.has("Mag_Y") && rows.has("Mag_Z");
   r.has_mag = mag_cols && o.mag_field_tesla > 0.0;
   if (mag_cols && !r.has_mag)
     r.notes.push_back(
@@ -61,14 +57,13 @@ ReadResult readXsensText(const std::string& path, const XsensImportOptions& o) {
   bool started = false;
   uint64_t last_unwrapped = 0;
   uint32_t last_raw = 0;
-  DataRows rows(in, path, header, col, false, r);
   while (rows.next()) {
     double counter;
-    if (!rows.get("PacketCounter", counter)) return r;
+    if (!rows.number("PacketCounter", counter)) break;
     if (counter < 0 || counter > 65535 || counter != std::floor(counter)) {
-      rows.fail("PacketCounter '" + printable(rows.field("PacketCounter"), kQuotedBytes) +
+      rows.fail("PacketCounter '" + printable(rows.cell("PacketCounter"), kQuotedBytes) +
                 "' is not an integer in 0..65535");
-      return r;
+      break;
     }
     const auto raw = static_cast<uint32_t>(counter);
     uint64_t unwrapped = raw;
@@ -77,7 +72,7 @@ ReadResult readXsensText(const std::string& path, const XsensImportOptions& o) {
       if (step == 0 || step > 0x8000u) {
         rows.fail("PacketCounter " + std::to_string(raw) + " does not advance (previous " +
                   std::to_string(last_raw) + ")");
-        return r;
+        break;
       }
       unwrapped = last_unwrapped + step;
       if (step > 1) {
@@ -93,16 +88,19 @@ ReadResult readXsensText(const std::string& path, const XsensImportOptions& o) {
     s.has_sequence = true;
     s.sequence = raw;
     s.t = static_cast<double>(unwrapped) / r.rate;
-    if (!rows.getVector("Acc_X", "Acc_Y", "Acc_Z", s.accel)) return r;
-    if (!rows.getVector("Gyr_X", "Gyr_Y", "Gyr_Z", s.gyro)) return r;
+    if (!rows.numbers("Acc_X", "Acc_Y", "Acc_Z", s.accel.data())) break;
+    if (!rows.numbers("Gyr_X", "Gyr_Y", "Gyr_Z", s.gyro.data())) break;
     s.has_gyro = true;
     if (r.has_mag) {
-      if (!rows.getVector("Mag_X", "Mag_Y", "Mag_Z", s.mag)) return r;
+      if (!rows.numbers("Mag_X", "Mag_Y", "Mag_Z", s.mag.data())) break;
       s.has_mag = true;
       s.mag *= o.mag_field_tesla;
     }
     r.samples.push_back(s);
   }
+  r.lines = rows.lines();
+  r.blank_lines = rows.blankLines();
+  r.error = rows.error();
   if (!r.error.empty()) return r;
   if (r.samples.empty()) {
     r.error = path + ": no samples after the header";
