@@ -144,8 +144,14 @@ TEST(TextTable, HeaderOnTheFirstLineCommentsAndCase) {
   std::istringstream in("T,t\n1,2\n");
   TextTable sensitive(in, "t.csv", plainCsv(Wording::kHarness));
   ASSERT_TRUE(sensitive.readHeader("none"));
+  EXPECT_EQ(sensitive.find("T"), 0u);
   EXPECT_EQ(sensitive.find("t"), 1u);
   EXPECT_EQ(sensitive.find("x"), std::string::npos);
+  std::istringstream upper("T,X\n1,2\n");
+  TextTable only_upper(upper, "t.csv", plainCsv(Wording::kHarness));
+  ASSERT_TRUE(only_upper.readHeader("none"));
+  EXPECT_FALSE(only_upper.has("x"));
+  EXPECT_TRUE(only_upper.has("X"));
 }
 
 TEST(TextTable, RowWidth) {
