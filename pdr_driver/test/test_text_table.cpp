@@ -99,6 +99,7 @@ TEST(TextTable, SeparatorsQuotesAndTrailingSeparators) {
   EXPECT_EQ(splitCells("a,,", f), (Strings{"a", ""}));
   EXPECT_EQ(splitCells("a, ", f), (Strings{"a", ""}));
   EXPECT_EQ(splitCells("", f), Strings{});
+  EXPECT_EQ(splitCells("\ta ,\t b\t\r", f), (Strings{"a", "b"}));  // spaces, tabs, CR trimmed
   f.separator = Separator::kWhiteSpace;
   EXPECT_EQ(splitCells(" a \t b,c ", f), (Strings{"a", "b,c"}));
   // A trailing comma on every line: the same width either way, one column more without the
@@ -208,7 +209,8 @@ TEST(TextTable, ErrorsNameTheFileTheLineAndTheColumn) {
 
 // Numbers in the syntax of decimal_number.h: what std::strtod takes besides is refused.
 TEST(TextTable, NumbersAreDecimalAndFinite) {
-  std::istringstream in("v\n-.5e-3\n+2\n1.\n0x1p1\ninf\nnan\n1e400\n 7 \n");
+  // 1e-400 underflows (strtod's ERANGE): refused as the recording readers always did.
+  std::istringstream in("v\n-.5e-3\n+2\n1.\n0x1p1\ninf\nnan\n1e400\n1e-400\n 7 \n");
   TextTable table(in, "t.csv", TableFormat());
   ASSERT_TRUE(table.readHeader("none"));
   std::vector<double> read;
@@ -221,7 +223,7 @@ TEST(TextTable, NumbersAreDecimalAndFinite) {
       refused.push_back(table.cell("v"));
   }
   EXPECT_EQ(read, (std::vector<double>{-0.5e-3, 2.0, 7.0}));
-  EXPECT_EQ(refused, (Strings{"1.", "0x1p1", "inf", "nan", "1e400"}));
+  EXPECT_EQ(refused, (Strings{"1.", "0x1p1", "inf", "nan", "1e400", "1e-400"}));
 }
 
 // A table without a header line, its columns by position; the caller's names for the columns
