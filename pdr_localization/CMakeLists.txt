@@ -254,7 +254,8 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_site1_own_steps PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}")
 
   # Developer tool: per-walk breakdown of the handheld dead reckoning on a site-1 style dataset.
-  add_executable(site1_breakdown test/site1_breakdown.cpp test/site1_field_maps.cpp)
+  add_executable(site1_breakdown test/site1_breakdown.cpp test/site1_field_maps.cpp
+    test/site1_smoothers.cpp)
   target_link_libraries(site1_breakdown pdr_localization_offline pdr_localization_io
     ${pdr_driver_LIBRARIES})
   target_include_directories(site1_breakdown PRIVATE ${pdr_driver_INCLUDE_DIRS})

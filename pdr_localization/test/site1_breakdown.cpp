@@ -13,6 +13,7 @@
 #include <cstring>
 #include <functional>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,7 @@
 #include "pdr_localization/offline/offline_runner.h"
 #include "pdr_localization/trace_evaluation.h"
 #include "site1_field_maps.h"
+#include "site1_smoothers.h"
 
 using namespace pdr_localization;
 
@@ -285,6 +287,9 @@ int breakdown(int argc, char** argv) {
   std::vector<std::string> mag_ids;
   std::vector<double> own_err, naive_err, own_scales, naive_scales, pf_err;
   std::shared_ptr<WallConstraint> constraint;
+  for (int i = 2; i < argc; ++i)
+    if (!filter && !std::strcmp(argv[i], "--smoothers"))
+      throw std::invalid_argument("--smoothers needs --filter");
   if (filter) {
     WallMapConfig wc;
     for (int i = 2; i < argc; ++i) {
@@ -311,7 +316,8 @@ int breakdown(int argc, char** argv) {
   fc.max_particles = particles;
   fc.keep_lineage = smooth;
   std::vector<double> sm_err, dr_scaled_err;
-  std::vector<std::vector<double>> scale_logs;  // per walk, per kScaleFactors (--why)
+  std::map<std::string, std::vector<double>> smoother_err;  // --smoothers, by candidate
+  std::vector<std::vector<double>> scale_logs;              // per walk, per kScaleFactors (--why)
   for (int i = 2; i < argc; ++i)
     if (!std::strcmp(argv[i], "--absolute-variance")) fc.heading_variance_increments = false;
   std::printf(
@@ -747,6 +753,35 @@ int breakdown(int argc, char** argv) {
       std::printf("loo-scale: oracle dead reckoning median %.2f p90 %.2f\n",
                   percentile(scaled_dr, 0.5), percentile(scaled_dr, 0.9));
     }
+    // --smoothers: the candidate offline smoothers (site1_smoothers.h) beside the causal filter
+    // and the genealogy smoother of the same run; --lags L1,L2,.. (steps; default 10,20,40),
+    // --ffbsi M (backward-simulated trajectories; default 0: none), --no-two-pass.
+    bool smoothers = false;
+    SmootherCandidates candidates;
+    for (int i = 2; i < argc; ++i) {
+      if (!std::strcmp(argv[i], "--smoothers")) smoothers = true;
+      if (!std::strcmp(argv[i], "--no-two-pass")) candidates.two_pass = false;
+      if (!std::strcmp(argv[i], "--ffbsi") && i + 1 < argc) {
+        char* end = nullptr;
+        const long m = std::strtol(argv[i + 1], &end, 10);
+        if (end == argv[i + 1] || *end || m < 0 || m > 100000)
+          throw std::invalid_argument(std::string("--ffbsi ") + argv[i + 1] +
+                                      ": not a count of trajectories in [0, 100000]");
+        candidates.ffbsi_trajectories = static_cast<int>(m);
+      }
+      if (!std::strcmp(argv[i], "--lags") && i + 1 < argc) {
+        candidates.lags.clear();
+        for (const char* c = argv[i + 1]; *c;) {
+          char* end = nullptr;
+          const long v = std::strtol(c, &end, 10);
+          if (end == c || v <= 0 || (*end && *end != ','))
+            throw std::invalid_argument(std::string("--lags ") + argv[i + 1] +
+                                        ": not a comma-separated list of steps > 0");
+          candidates.lags.push_back(static_cast<int>(v));
+          c = *end == ',' ? end + 1 : end;
+        }
+      }
+    }
     for (int i = 2; i + 1 < argc; ++i) {
       if (!std::strcmp(argv[i], "--field-map"))
         printFieldDirectionMap(jobs, std::atof(argv[i + 1]));
@@ -827,6 +862,13 @@ int breakdown(int argc, char** argv) {
         used =
             std::make_shared<NoConstraint>(Eigen::Vector2d(-1e4, -1e4), Eigen::Vector2d(1e4, 1e4));
       const auto ev = evaluateTrace(gated_steps, wps, used, fc, mc, seed, start_sigma, start_yaw);
+      if (smoothers) {
+        if (!std::isnan(start_yaw))
+          throw std::invalid_argument("--smoothers: not with --oracle-start");
+        for (auto& [name, e] :
+             candidateSmootherErrors(gated_steps, wps, used, fc, mc, seed, start_sigma, candidates))
+          smoother_err[name].insert(smoother_err[name].end(), e.begin(), e.end());
+      }
       if (!quiet) {
         // Truth support: share of weight within 3 m of the waypoint, nearest particle.
         ParticleFilter pf(fc, std::make_shared<StepMotionModel>(mc), constraint,
@@ -1030,6 +1072,9 @@ int breakdown(int argc, char** argv) {
     }
     std::printf("\n");
   }
+  for (const auto& [name, e] : smoother_err)
+    std::printf("SMOOTHER %-12s median %.2f p90 %.2f (%zu points)\n", name.c_str(),
+                percentile(e, 0.5), percentile(e, 0.9), e.size());
   if (filter && smooth)
     std::printf("smoothed: median %.2f p90 %.2f; oracle dead reckoning median %.2f p90 %.2f\n",
                 percentile(sm_err, 0.5), percentile(sm_err, 0.9), percentile(dr_scaled_err, 0.5),
