@@ -1,5 +1,5 @@
 # The suite's commands. Each one does its own set-up on a fresh Debian 12 machine.
-.PHONY: setup build test demo bench fuzz clean format
+.PHONY: setup build test demo bench fuzz lint clean format
 
 # Build parallelism: make JOBS=1, or PDR_JOBS=1 in the environment (default 2).
 JOBS ?= $(or $(PDR_JOBS),2)
@@ -23,8 +23,11 @@ bench: build
 fuzz: setup
 	@scripts/fuzz.sh
 
+lint: build
+	@scripts/lint.sh
+
 format:
-	@find pdr_* -name '*.cpp' -o -name '*.h' | xargs clang-format -i
+	@git ls-files -- '*.c' '*.cpp' '*.h' '*.hpp' | xargs clang-format -i
 
 clean:
 	rm -rf .ws

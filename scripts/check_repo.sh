@@ -3,6 +3,8 @@
 # - core sources (src/core, include/<pkg>/ except ros/) include no ROS header. Debian installs
 #   the ROS headers under /usr/include, so the include path alone cannot keep them out.
 # - every package.xml is format 3.
+# - every tracked C/C++ source is formatted as .clang-format says (clang-format --dry-run;
+#   `make format` rewrites them).
 # - each package's libFuzzer harnesses build (<pkg>/fuzz/run_fuzz.sh 0: its hand-kept list of core
 #   sources links; make fuzz is not part of make test). Needs clang++ (scripts/deps.txt).
 set -uo pipefail
@@ -33,6 +35,21 @@ for pkg in "$root"/pdr_*/ "$root"/launch/; do
   hits=$(grep -n -E "$ros_pattern" $core_files 2>/dev/null | sed "s|$root/||")
   add_case "${name}_core_is_ros_free" "${hits:+ROS include in core: $hits}"
 done
+
+# Formatting: the tracked sources (git ls-files; every file in a checkout without git) that
+# clang-format would change, with its first complaint.
+if ! command -v clang-format >/dev/null; then
+  add_case "sources_clang_formatted" "clang-format not found (make setup installs it)"
+else
+  mapfile -t sources < <(cd "$root" && { git ls-files -- '*.c' '*.cpp' '*.h' '*.hpp' 2>/dev/null ||
+    find pdr_* launch -name '*.c' -o -name '*.cpp' -o -name '*.h' -o -name '*.hpp'; })
+  # One run over all (a process per file costs minutes on a loaded machine): the first
+  # complaint of each file that would change.
+  unformatted=$(cd "$root" && [ ${#sources[@]} -gt 0 ] &&
+    clang-format --dry-run "${sources[@]}" 2>&1 | grep 'warning:' |
+    awk -F: '!seen[$1]++' | paste -sd ';' -)
+  add_case "sources_clang_formatted" "${unformatted:+not formatted (make format): $unformatted}"
+fi
 
 for script in "$root"/pdr_*/fuzz/run_fuzz.sh; do
   [ -f "$script" ] || continue

@@ -36,7 +36,12 @@ TEST(StepsCsv, ReadsColumnsByNameAndNamesBadCells) {
   EXPECT_NE(errorOf("t,frequency,strength\n0,1.8,0.5\n0.5,fast,0.5\n")
                 .find(":3: column 'frequency': expected a finite number, got 'fast'"),
             std::string::npos);
-  EXPECT_NE(errorOf("t,frequency,strength\n0,1.8\n").find(":2: column 'strength': missing value"),
+  EXPECT_NE(errorOf("t,frequency,strength\n0,1.8\n")
+                .find(":2: expected 3 fields as in the header, got 2"),
+            std::string::npos);
+  // A decimal comma makes the row wider than the header: refused, not read as other columns.
+  EXPECT_NE(errorOf("t,frequency,strength,vertical_p2p\n0,1,8,0.5,3.1\n")
+                .find(":2: expected 4 fields as in the header, got 5"),
             std::string::npos);
   EXPECT_NE(errorOf("t,frequency,strength\n").find("no steps"), std::string::npos);
   // A column named twice: which one holds the values? Refused, not the last one taken.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <vector>
 
 #include "pdr_launch/bitmap_font.h"
 
@@ -65,6 +66,16 @@ struct Range {
     hi += pad;
   }
 };
+
+// The multiples of step in [lo, hi], each computed from its index (a sum of steps drifts and can
+// drop the last tick).
+std::vector<double> ticks(double lo, double hi, double step) {
+  std::vector<double> out;
+  const long first = static_cast<long>(std::ceil(lo / step - 1e-9));
+  const long last = static_cast<long>(std::floor(hi / step + 1e-9));
+  for (long k = first; k <= last; ++k) out.push_back(static_cast<double>(k) * step);
+  return out;
+}
 
 std::string tickLabel(double v, double step) {
   const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
@@ -141,12 +152,12 @@ RasterImage Chart::render() const {
       return bottom - static_cast<int>(std::lround((y - yr.lo) / (yr.hi - yr.lo) * (bottom - top)));
     };
     // Grid and tick labels.
-    for (double y = std::ceil(yr.lo / ystep) * ystep; y <= yr.hi; y += ystep) {
+    for (double y : ticks(yr.lo, yr.hi, ystep)) {
       line(im, kLeft, py(y), kLeft + plot_w, py(y), kGrid, 1);
       const std::string label = tickLabel(y, ystep);
       drawText(im, kLeft - 8 - textWidth(label), py(y) - kGlyphHeight, label, kText);
     }
-    for (double x = std::ceil(xr.lo / xstep) * xstep; x <= xr.hi; x += xstep) {
+    for (double x : ticks(xr.lo, xr.hi, xstep)) {
       line(im, px(x), top, px(x), bottom, kGrid, 1);
     }
     for (double e : p.events) line(im, px(e), top, px(e), bottom, p.event_colour, 1);
@@ -186,7 +197,7 @@ RasterImage Chart::render() const {
   }
   // Shared x axis under the last panel.
   const int axis_y = static_cast<int>(panels_.size()) * panel_height_ - kBottom;
-  for (double x = std::ceil(xr.lo / xstep) * xstep; x <= xr.hi; x += xstep) {
+  for (double x : ticks(xr.lo, xr.hi, xstep)) {
     const std::string label = tickLabel(x, xstep);
     line(im, px(x), axis_y, px(x), axis_y + 5, kFrame, 1);
     drawText(im, px(x) - textWidth(label) / 2, axis_y + 8, label, kText);

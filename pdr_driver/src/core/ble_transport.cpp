@@ -226,7 +226,7 @@ BleGattTransport::BleGattTransport(std::string address, std::string notify_uuid,
       write_uuid_(lower(std::move(write_uuid))),
       connect_timeout_(connect_timeout) {}
 
-BleGattTransport::~BleGattTransport() { close(); }
+BleGattTransport::~BleGattTransport() { BleGattTransport::close(); }  // no virtual dispatch here
 
 std::string BleGattTransport::describe() const {
   return "ble " + address_ + " notify " + notify_uuid_ +

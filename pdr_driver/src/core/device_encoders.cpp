@@ -66,11 +66,12 @@ std::vector<uint8_t> encodePdrDeviceInfo(const DeviceInfo& d, uint16_t seq, uint
 
 std::string encodeCsvSampleLine(const ImuSample& s) {
   char line[256];
-  int n = std::snprintf(line, sizeof line, "%.6f,%.6f,%.6f,%.6f,%.7f,%.7f,%.7f", s.t, s.accel.x(),
-                        s.accel.y(), s.accel.z(), s.gyro.x(), s.gyro.y(), s.gyro.z());
+  const int n =
+      std::snprintf(line, sizeof line, "%.6f,%.6f,%.6f,%.6f,%.7f,%.7f,%.7f", s.t, s.accel.x(),
+                    s.accel.y(), s.accel.z(), s.gyro.x(), s.gyro.y(), s.gyro.z());
   if (s.has_mag && n > 0 && n < static_cast<int>(sizeof line))
-    n += std::snprintf(line + n, sizeof line - n, ",%.4f,%.4f,%.4f", s.mag.x() * 1e6,
-                       s.mag.y() * 1e6, s.mag.z() * 1e6);
+    std::snprintf(line + n, sizeof line - n, ",%.4f,%.4f,%.4f", s.mag.x() * 1e6, s.mag.y() * 1e6,
+                  s.mag.z() * 1e6);
   return std::string(line) + "\n";
 }
 

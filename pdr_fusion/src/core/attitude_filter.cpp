@@ -252,7 +252,7 @@ Eigen::Vector3d AttitudeFilter::correction(const Eigen::Vector3d& f_hat, double 
   const double qw = q_.w(), qx = q_.x(), qy = q_.y(), qz = q_.z();
   const Eigen::Vector3d v_hat(2.0 * (qx * qz - qw * qy), 2.0 * (qy * qz + qw * qx),
                               1.0 - 2.0 * (qx * qx + qy * qy));
-  const Eigen::Vector3d e = f_hat.cross(v_hat);
+  Eigen::Vector3d e = f_hat.cross(v_hat);
   // Innovation gate (see the header); not without a gyro (nothing carries gravity between
   // samples but the accelerometer itself).
   if (has_gyro) {

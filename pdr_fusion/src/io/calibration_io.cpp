@@ -269,7 +269,7 @@ std::string repeatedKey(const YAML::Node& node, const std::string& prefix) {
     const std::string key = prefix + kv.first.Scalar();
     if (!seen.insert(key).second)
       return key + ": given twice (again at line " + std::to_string(kv.first.Mark().line + 1) + ")";
-    const std::string inner = repeatedKey(kv.second, key + ".");
+    std::string inner = repeatedKey(kv.second, key + ".");
     if (!inner.empty()) return inner;
   }
   return "";
@@ -292,7 +292,7 @@ Outcome<YAML::Node> loadYamlFile(const std::string& path) {
 }
 
 Outcome<YAML::Node> loadSectionNode(const std::string& path, const std::string& section) {
-  const Outcome<YAML::Node> loaded = loadYamlFile(path);
+  Outcome<YAML::Node> loaded = loadYamlFile(path);
   if (!loaded) return loaded;
   const YAML::Node& root = loaded.value();
   if (!root.IsMap()) return fileError(path, "expected a map with an '" + section + "' section");

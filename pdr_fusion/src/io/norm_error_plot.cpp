@@ -95,7 +95,8 @@ void panel(Canvas& c, int top, int height, int left, int width, const std::vecto
   if (!(m > 0.0)) m = 1.0;
   m *= 1.1;
   const int mid = top + height / 2;
-  auto ypix = [&](double e) { return mid - static_cast<int>(std::lround(e / m * (height / 2))); };
+  const int half = height / 2;  // whole pixels above and below the axis
+  auto ypix = [&](double e) { return mid - static_cast<int>(std::lround(e / m * half)); };
   const Rgb grid{210, 210, 210}, axis{0, 0, 0};
   for (int k = -2; k <= 2; ++k) {
     const double val = k * m / 2.2;

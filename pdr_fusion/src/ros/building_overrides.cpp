@@ -92,7 +92,8 @@ void refuseLeftOver(const ros::NodeHandle& pnh, const std::map<std::string, XmlR
   std::string left;
   int count = 0;
   for (const auto& [name, value] : own) {
-    const auto set = [&](const BuildingParam& p) { return p.name == name; };
+    // A structured binding cannot be captured before C++20: the name through a reference.
+    const auto set = [&key = name](const BuildingParam& p) { return p.name == key; };
     if (std::any_of(params.begin(), params.end(), set)) continue;
     left += (count++ ? ", " : "") + pnh.resolveName(name) + " = " + shown(value);
   }

@@ -13,10 +13,10 @@ Walk readStepsCsv(const std::string& path, double distance) {
     throw RuleBaseError(path + ": is a folder, not a steps file");
   std::ifstream in(path);
   if (!in) throw RuleBaseError(path + ": cannot open the steps file");
-  // '#' comments; a row as wide as the columns it needs.
+  // '#' comments; every row as wide as the header (a decimal comma, "0,72", makes a row wider:
+  // refused, not read shifted).
   auto format = pdr_driver::TableFormat::plainCsv(pdr_driver::TableFormat::Wording::kSteps);
   format.comment_lines = true;
-  format.same_width = false;
   pdr_driver::TextTable table(in, path, format);
   if (!table.readHeader(path + ": empty file (expected a header line)") ||
       !table.require({"t", "frequency", "strength"}, "need t,frequency,strength[,vertical_p2p]"))
@@ -38,6 +38,7 @@ Walk readStepsCsv(const std::string& path, double distance) {
     s.period = 1.0 / s.frequency;
     walk.steps.push_back(s);
   }
+  if (!table.error().empty()) throw RuleBaseError(table.error());  // a row of the wrong width
   if (walk.steps.empty()) throw RuleBaseError(path + ": no steps after the header");
   return walk;
 }

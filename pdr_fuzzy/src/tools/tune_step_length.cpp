@@ -180,25 +180,25 @@ int main(int argc, char** argv) {
     cli.fail("--rule-base, --fit-inputs, --per-cell and --prior-weight apply to --model fuzzy");
   }
   if (model == "height" && height <= 0.0) cli.fail("--model height needs --walker-height");
-  if (!calibration.empty()) {
-    const auto loaded = pdr_fusion::calibration::loadCalibrationFile(calibration);
-    if (!loaded) {
-      std::fprintf(stderr, "pdr_tune_step_length: %s\n", loaded.error().message.c_str());
-      return 1;
-    }
-    const pdr_fusion::calibration::ImuCalibration& c = loaded.value();
-    if (!c.accelerometer && !c.gyroscope) {
-      std::fprintf(stderr,
-                   "pdr_tune_step_length: %s has neither an accelerometer nor a gyroscope "
-                   "section\n",
-                   calibration.c_str());
-      return 1;
-    }
-    if (c.accelerometer) recording.pipeline.accel_calibration = *c.accelerometer;
-    if (c.gyroscope) recording.pipeline.gyro_calibration = *c.gyroscope;
-  }
-  if (model != "fuzzy") return fitBaselineMain(model, height, walk_args, recording, out);
   try {
+    if (!calibration.empty()) {
+      const auto loaded = pdr_fusion::calibration::loadCalibrationFile(calibration);
+      if (!loaded) {
+        std::fprintf(stderr, "pdr_tune_step_length: %s\n", loaded.error().message.c_str());
+        return 1;
+      }
+      const pdr_fusion::calibration::ImuCalibration& c = loaded.value();
+      if (!c.accelerometer && !c.gyroscope) {
+        std::fprintf(stderr,
+                     "pdr_tune_step_length: %s has neither an accelerometer nor a gyroscope "
+                     "section\n",
+                     calibration.c_str());
+        return 1;
+      }
+      if (c.accelerometer) recording.pipeline.accel_calibration = *c.accelerometer;
+      if (c.gyroscope) recording.pipeline.gyro_calibration = *c.gyroscope;
+    }
+    if (model != "fuzzy") return fitBaselineMain(model, height, walk_args, recording, out);
     RuleBase base = loadRuleBase(start);
     if (height > 0.0) {
       if (base.reference_height <= 0.0) {

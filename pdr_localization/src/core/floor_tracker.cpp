@@ -33,7 +33,7 @@ const std::vector<FloorTrackerRange>& floorTrackerRanges() {
 }
 
 std::string FloorTrackerConfig::validate() const {
-  const std::string out_of_range = firstFieldOutOfRange(*this, floorTrackerRanges());
+  std::string out_of_range = firstFieldOutOfRange(*this, floorTrackerRanges());
   if (!out_of_range.empty()) return out_of_range;
   std::ostringstream e;
   if (floor_bounds.size() < 2) {

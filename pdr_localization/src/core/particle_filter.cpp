@@ -85,7 +85,7 @@ ParticleFilter::ParticleFilter(const ParticleFilterConfig& config,
     : config_(config),
       motion_(std::move(motion)),
       constraint_(std::move(constraint)),
-      rng_(std::move(engine)) {
+      rng_(engine) {
   const std::string error = config.validate();
   if (!error.empty()) throw std::invalid_argument("ParticleFilterConfig: " + error);
   if (!motion_ || !constraint_) throw std::invalid_argument("ParticleFilter: null model");

@@ -40,7 +40,7 @@ std::unique_ptr<octomap::OcTree> readTree(const std::string& path) {
     if (!abstract) fail(path, "unreadable OctoMap (.ot) file");
     auto* tree = dynamic_cast<octomap::OcTree*>(abstract.get());
     if (!tree) fail(path, "OctoMap tree type '" + abstract->getTreeType() + "' is not OcTree");
-    abstract.release();
+    abstract.release();  // NOLINT(bugprone-unused-return-value): `tree` is the same object
     return std::unique_ptr<octomap::OcTree>(tree);
   }
   fail(path, "unknown OctoMap extension (expected .bt or .ot)");

@@ -113,7 +113,7 @@ std::string validate(const Scenario& sc) {
   if (!(sc.sensor.rate >= 10.0 && sc.sensor.rate <= 2000.0)) {
     return bad("sensor.rate", sc.sensor.rate, "10-2000 Hz");
   }
-  const std::string baro = validateBarometer(sc.sensor.barometer);
+  std::string baro = validateBarometer(sc.sensor.barometer);
   if (!baro.empty()) return baro;
   if (!sc.sensor.accel.model.isValid()) return "sensor.accel model has a zero scale or a NaN";
   if (!sc.sensor.gyro.model.isValid()) return "sensor.gyro model has a zero scale or a NaN";

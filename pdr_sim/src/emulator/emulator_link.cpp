@@ -20,7 +20,7 @@ std::string errnoText(const std::string& what) { return what + ": " + std::strer
 }  // namespace
 
 PtyLink::~PtyLink() {
-  close();
+  PtyLink::close();  // no virtual dispatch in a destructor: this class's
   if (!link_path_.empty()) ::unlink(link_path_.c_str());
 }
 
@@ -38,7 +38,7 @@ std::string PtyLink::open() {
     close();
     throw std::runtime_error(errnoText("ptsname"));
   }
-  const std::string slave_name = name;
+  std::string slave_name = name;
   // Raw from the start: bytes written before the driver configures the port must not pass
   // through a cooked line discipline (CR/LF translation, echo).
   slave_ = ::open(slave_name.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK);
@@ -90,7 +90,7 @@ std::size_t PtyLink::read(uint8_t* data, std::size_t size) {
   return n > 0 ? static_cast<std::size_t>(n) : 0;
 }
 
-TcpLink::~TcpLink() { close(); }
+TcpLink::~TcpLink() { TcpLink::close(); }  // no virtual dispatch in a destructor
 
 std::string TcpLink::open() {
   close();

@@ -53,7 +53,7 @@ T paramInRange(const ros::NodeHandle& nh, const std::string& name, T fallback, T
 // message after message, naming no parameter).
 inline std::string frameParam(const ros::NodeHandle& nh, const std::string& name,
                               const std::string& fallback) {
-  const std::string v = param<std::string>(nh, name, fallback);
+  std::string v = param<std::string>(nh, name, fallback);
   if (v.empty()) {
     throw ParamError("parameter " + nh.resolveName(name) +
                      " is empty (allowed: a non-empty tf frame name)");

@@ -121,7 +121,7 @@ std::string recogniseRecordingFormat(const std::string& path, std::string* how) 
   if (how != nullptr) how->clear();
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".bag") return "bag";
-  const std::string app = recognisePhoneAppExport(path, how);
+  std::string app = recognisePhoneAppExport(path, how);
   if (!app.empty()) return app;
   if (how != nullptr) how->clear();  // (two apps' files: ambiguous)
   if (recogniseIpinLog(path, how)) return kIpinLogFormat;

@@ -358,7 +358,8 @@ Outcome<TriadCalibration> calibrateGyroFromPoses(const TriadSeries& gyro, const 
     // The raw units are unknown (counts per rad/s can be anything): coarse log grid, then golden
     // section around the best grid point.
     double best = -4.0, best_cost = INFINITY;
-    for (double lk = -4.0; lk <= 6.0; lk += 0.05) {
+    for (int k = 0; k <= 200; ++k) {  // log10 of the scale from -4 to 6 in steps of 0.05
+      const double lk = -4.0 + 0.05 * k;
       const double v = cost(lk);
       if (v < best_cost) best_cost = v, best = lk;
     }
