@@ -97,8 +97,13 @@ TEST(TextTable, SeparatorsQuotesAndTrailingSeparators) {
   f.trailing_separator_ends_row = true;                          // std::getline's split
   EXPECT_EQ(splitCells("a,,b,", f), (Strings{"a", "", "b"}));
   EXPECT_EQ(splitCells("a,,", f), (Strings{"a", ""}));
-  EXPECT_EQ(splitCells("a, ", f), (Strings{"a", ""}));
+  // White space after the separator that ends the line changes nothing: a CRLF line end reads
+  // as an LF one ("a,\r" was {"a", ""}, one cell more than "a,").
+  EXPECT_EQ(splitCells("a, ", f), (Strings{"a"}));
+  EXPECT_EQ(splitCells("a,\r", f), splitCells("a,", f));
+  EXPECT_EQ(splitCells("a,,\t\r", f), (Strings{"a", ""}));
   EXPECT_EQ(splitCells("", f), Strings{});
+  EXPECT_EQ(splitCells(" \r", f), Strings{});
   EXPECT_EQ(splitCells("\ta ,\t b\t\r", f), (Strings{"a", "b"}));  // spaces, tabs, CR trimmed
   f.separator = Separator::kWhiteSpace;
   EXPECT_EQ(splitCells(" a \t b,c ", f), (Strings{"a", "b,c"}));
@@ -107,10 +112,13 @@ TEST(TextTable, SeparatorsQuotesAndTrailingSeparators) {
   EXPECT_EQ(readAll("t,x,\n1,2,\n").header, (Strings{"t", "x", ""}));
   f = plainCsv(Wording::kHarness);
   f.trailing_separator_ends_row = true;
-  const Read r = readAll("t,x,\n1,2,\n", f);
-  EXPECT_EQ(r.header, (Strings{"t", "x"}));
-  ASSERT_EQ(r.rows.size(), 1u);
-  EXPECT_EQ(r.rows[0], (Strings{"1", "2"}));
+  for (const std::string text : {"t,x,\n1,2,\n", "t,x,\r\n1,2,\r\n"}) {
+    const Read r = readAll(text, f);
+    EXPECT_EQ(r.error, "") << text;
+    EXPECT_EQ(r.header, (Strings{"t", "x"})) << text;
+    ASSERT_EQ(r.rows.size(), 1u) << text;
+    EXPECT_EQ(r.rows[0], (Strings{"1", "2"})) << text;
+  }
   // A quoted number is a number with quotes, not without.
   EXPECT_EQ(numberError("t,x\n1,\"2\"\n", TableFormat(), "x"), "");
   EXPECT_EQ(numberError("t,x\n1,\"2\"\n", f, "x"),
@@ -135,11 +143,14 @@ TEST(TextTable, HeaderOnTheFirstLineCommentsAndCase) {
   // '#' lines are comments with the option (before the header too), a header without it.
   f = plainCsv(Wording::kSteps);
   f.comment_lines = true;
-  const Read c = readAll("# steps\nt,x\n#1,2\n3,4\n", f);
+  // An indented '#' starts a comment too (the calibration recordings' rule).
+  const Read c = readAll("# steps\nt,x\n#1,2\n \t# 5,6\n3,4\n", f);
   EXPECT_EQ(c.error, "");
   EXPECT_EQ(c.header, (Strings{"t", "x"}));
   ASSERT_EQ(c.rows.size(), 1u);
   EXPECT_EQ(c.rows[0], (Strings{"3", "4"}));
+  EXPECT_EQ(c.lines, 5u);
+  EXPECT_EQ(c.blank, 0u);
   EXPECT_EQ(readAll("# steps\nt,x\n", plainCsv(Wording::kSteps)).header, Strings{"# steps"});
   // Names as written: T is not t, and t and T are two columns.
   std::istringstream in("T,t\n1,2\n");
@@ -205,6 +216,41 @@ TEST(TextTable, ErrorsNameTheFileTheLineAndTheColumn) {
     EXPECT_FALSE(table.fail("t too late"));
     EXPECT_EQ(table.error(), table.at() + "t too late" + text::kCutShortNote);
   }
+}
+
+// header_optional: the first line is the header when its first cell is not a number, else the
+// first row, read by next() under the names setHeader gives (the calibration CSV).
+TEST(TextTable, AnOptionalHeader) {
+  TableFormat f = plainCsv(Wording::kHarness);
+  f.comment_lines = true;
+  f.header_optional = true;
+  EXPECT_EQ(readAll("t,x\n1,2\n", f).header, (Strings{"t", "x"}));
+  EXPECT_EQ(readAll("nan,x\n1,2\n", f).header, (Strings{"nan", "x"}));  // not a number
+  std::istringstream in("\n# c\n1,2\n3,y\n");
+  TextTable table(in, "t.csv", f);
+  ASSERT_TRUE(table.readHeader("t.csv: empty"));
+  EXPECT_EQ(table.header(), Strings{});
+  EXPECT_EQ(table.lines(), 3u);
+  ASSERT_TRUE(table.setHeader({"t", "x"}));
+  double v = 0.0;
+  ASSERT_TRUE(table.next());
+  EXPECT_EQ(table.lines(), 3u);
+  ASSERT_TRUE(table.number("x", v));
+  EXPECT_EQ(v, 2.0);
+  ASSERT_TRUE(table.next());
+  EXPECT_FALSE(table.number("x", v));
+  EXPECT_EQ(table.error(), "t.csv: line 4, column 'x': 'y' is not a finite number");
+  EXPECT_FALSE(table.next());
+  // The first row is held to the width of the names as any other.
+  std::istringstream narrow("1\n");
+  TextTable short_row(narrow, "t.csv", f);
+  ASSERT_TRUE(short_row.readHeader("none"));
+  ASSERT_TRUE(short_row.setHeader({"t", "x"}));
+  EXPECT_FALSE(short_row.next());
+  EXPECT_EQ(short_row.error(), "t.csv: line 1: 1 values, the header has 2 columns");
+  // Without the option a line of numbers is a header.
+  EXPECT_EQ(readAll("1,2\n3,4\n", plainCsv(Wording::kHarness)).header, (Strings{"1", "2"}));
+  EXPECT_EQ(readAll("\n", f).error, "t.csv: no header");
 }
 
 // Numbers in the syntax of decimal_number.h: what std::strtod takes besides is refused.

@@ -258,6 +258,43 @@ TEST(CalibrationIo, RecordingReadersRefuseNonFiniteValuesAndReadABom) {
   std::remove(c.c_str());
 }
 
+// The recordings as pdr_driver's table reader reads them (text_table.h): the CSV's header line is
+// optional (the columns by position then), '#' comments may be indented, a trailing comma before a
+// CRLF line end ends the row, a name given twice is not the header asked for; IMU-TK text after a
+// byte-order mark is read (was: "field time is not a finite number"), and an error on a last line
+// without a line end says the file may be cut short (was not said).
+TEST(CalibrationIo, RecordingReadersReadAsTheSuitesTables) {
+  const std::string kCutShort = " (the last line, without a line end: is the file cut short?)";
+  const std::string c = tmpPath("table.csv");
+  writeText(c, "\n  # no header\r\n0,1,2,3,4,5,6,\r\n\t# pose 2\n0.01,1,2,3,4,5,7,\r\n");
+  const auto rc = readImuCsvFile(c);
+  ASSERT_TRUE(rc.ok()) << rc.error().message;
+  ASSERT_EQ(rc.value().gyro.size(), 2u);
+  EXPECT_EQ(rc.value().accel[1].t, 0.01);
+  EXPECT_EQ(rc.value().gyro[1].y.z(), 7.0);
+  writeText(c, "t,ax,ay,az,gx,gy,gx\n0,1,2,3,4,5,6\n");
+  EXPECT_EQ(readImuCsvFile(c).error().message,
+            c + ": line 1: header must be t,ax,ay,az,gx,gy,gz, got 't,ax,ay,az,gx,gy,gx'");
+  writeText(c, "t,ax,ay,az,gx,gy,gz\n0,1,2,3,4,5,6\n0.01,1,2,3,4,5,1.");
+  EXPECT_EQ(readImuCsvFile(c).error().message,
+            c + ": line 3: column gz is not a finite number: '1.'" + kCutShort);
+  const std::string p = tmpPath("table.txt");
+  writeText(p,
+            "\xEF\xBB\xBF"
+            "0.00 1 2 3\n # still\n0.01 1 2 3\n");
+  const auto r = readImuTkFile(p);
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  ASSERT_EQ(r.value().size(), 2u);
+  EXPECT_EQ(r.value()[0].t, 0.0);
+  writeText(p, "0.00 1 2 3\n0.01 1 2");
+  EXPECT_EQ(readImuTkFile(p).error().message,
+            p + ": line 2: expected 4 fields (time x y z), got 3" + kCutShort);
+  writeText(p, "# nothing\n\n");
+  EXPECT_EQ(readImuTkFile(p).error().message, p + ": no samples");
+  std::remove(c.c_str());
+  std::remove(p.c_str());
+}
+
 // Runs the tool, returns its exit code and stdout.
 int runTool(const std::string& args, std::string* out) {
   FILE* p = ::popen((std::string(PDR_CALIBRATE_EXE) + " " + args + " 2>&1").c_str(), "r");

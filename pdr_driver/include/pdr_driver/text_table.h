@@ -56,14 +56,20 @@ struct TableFormat {
   // A cell may be quoted, "Time (s)", with "" for a quote inside (spreadsheet and phone-app
   // exports); else a quote is part of the cell.
   bool quotes = true;
-  // A separator at the end of the line ends the row: "1,2," is two cells, as std::getline
-  // splits; else it is followed by an empty cell (three).
+  // A separator at the end of the line (white space after it aside, the CR of a CRLF line end)
+  // ends the row: "1,2," is two cells, as std::getline splits; else it is followed by an empty
+  // cell (three).
   bool trailing_separator_ends_row = false;
   // The header is the first line (the first after the caller's preamble), whatever it holds;
   // else the first that is not blank (nor a comment).
   bool header_on_first_line = false;
-  // Lines starting with '#' are skipped (before the header too).
+  // Lines whose first character other than white space is '#' are skipped (before the header
+  // too).
   bool comment_lines = false;
+  // The first line (as header_on_first_line says) is the header only when its first cell is not
+  // a number: a recording whose header line may be left out. Else that line is the first row,
+  // which next() returns first, and header() is empty until setHeader names the columns.
+  bool header_optional = false;
   // Column names compared as written; else without regard to case ("AX" is ax), duplicates
   // too.
   bool case_sensitive = false;
@@ -100,8 +106,9 @@ class TextTable {
             std::size_t lines_read = 0)
       : in_(in), path_(path), format_(format), lines_(lines_read) {}
 
-  // Reads the header line. False with error() set: `no_header` (the caller's wording of a file
-  // without one) or a column name that appears twice.
+  // Reads the header line (with format.header_optional, maybe the first row instead). False with
+  // error() set: `no_header` (the caller's wording of a file without one; header() empty) or a
+  // column name that appears twice (header() holds the line's names).
   bool readHeader(const std::string& no_header);
   // A table without a header line: its columns by position under `names`. False with error()
   // set when a name appears twice (as readHeader).
@@ -125,6 +132,8 @@ class TextTable {
 
   // The next row: false at the end of the table, or on a row of the wrong width (error() set).
   bool next();
+  // The current row's number of cells (another than the header's only when !format.same_width).
+  std::size_t width() const { return cells_.size(); }
   // The current row's cell of column `key` (a header name, or one given to setKeys); "" for a
   // narrower row's absent cell when !format.same_width.
   const std::string& cell(const std::string& key) const;
@@ -166,6 +175,7 @@ class TextTable {
   std::vector<std::string> cells_;
   std::size_t lines_ = 0, blank_lines_ = 0;
   bool unterminated_ = false;  // the current line ended at the end of the file
+  bool row_pending_ = false;   // readHeader's line was the first row (header_optional)
   std::string error_;
 };
 

@@ -96,8 +96,10 @@ std::vector<std::string> splitCells(const std::string& line, const TableFormat& 
       cur += c;
     }
   }
-  // std::getline's split has no cell after a separator that ends the line (nor in an empty one).
-  if (!f.trailing_separator_ends_row || quoted || !(line.empty() || line.back() == ','))
+  // std::getline's split has no cell after a separator that ends the line (nor in an empty one),
+  // white space after it aside: "1,2,\r" is "1,2," with a CRLF line end.
+  const std::size_t last = line.find_last_not_of(" \t\r");
+  if (!f.trailing_separator_ends_row || quoted || !(last == std::string::npos || line[last] == ','))
     out.push_back(was_quoted ? cur : trim(cur));
   return out;
 }
@@ -108,8 +110,9 @@ bool TextTable::nextLine(std::string& line, bool any) {
     unterminated_ = in_.eof();
     if (++lines_ == 1) line = text::withoutBom(line);
     if (any) return true;
-    if (format_.comment_lines && line.rfind('#', 0) == 0) continue;
-    if (!trim(line).empty()) return true;
+    const std::string text = trim(line);
+    if (format_.comment_lines && text.rfind('#', 0) == 0) continue;
+    if (!text.empty()) return true;
     ++blank_lines_;
   }
   return false;
@@ -124,7 +127,14 @@ bool TextTable::readHeader(const std::string& no_header) {
   if (format_.separator == TableFormat::Separator::kDetect)
     format_.separator = line.find(',') != std::string::npos ? TableFormat::Separator::kComma
                                                             : TableFormat::Separator::kWhiteSpace;
-  return setHeader(splitCells(line, format_));
+  std::vector<std::string> cells = splitCells(line, format_);
+  double first = 0.0;
+  if (format_.header_optional && !cells.empty() && text::toDouble(cells[0], first)) {
+    cells_ = std::move(cells);
+    row_pending_ = true;
+    return true;
+  }
+  return setHeader(std::move(cells));
 }
 
 bool TextTable::setHeader(std::vector<std::string> names) {
@@ -170,8 +180,12 @@ bool TextTable::require(const std::vector<std::string>& keys, const std::string&
 
 bool TextTable::next() {
   std::string line;
-  if (!nextLine(line, false)) return false;
-  cells_ = splitCells(line, format_);
+  if (row_pending_)
+    row_pending_ = false;
+  else if (nextLine(line, false))
+    cells_ = splitCells(line, format_);
+  else
+    return false;
   if (!format_.same_width || cells_.size() == header_.size()) return true;
   const std::string width = std::to_string(header_.size()), got = std::to_string(cells_.size());
   return fail(format_.wording == Wording::kHarness

@@ -6,59 +6,82 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <set>
 #include <sstream>
 #include <vector>
 
-#include "pdr_driver/decimal_number.h"
 #include "pdr_driver/printable_text.h"
+#include "pdr_driver/text_table.h"
 
 namespace pdr_fusion {
 namespace calibration {
 namespace {
 
-CalibrationError fileError(const std::string& path, const std::string& what) {
-  return makeError(CalibrationErrorCode::kBadFile, path + ": " + what);
+using pdr_driver::TableFormat;
+using pdr_driver::TextTable;
+
+CalibrationError badFile(const std::string& message) {
+  return makeError(CalibrationErrorCode::kBadFile, message);
 }
 
-// A folder opens as an empty stream, which would read as a file without samples.
+CalibrationError fileError(const std::string& path, const std::string& what) {
+  return badFile(path + ": " + what);
+}
+
+// A folder would read as an empty YAML file (the recordings: pdr_driver::text::openError).
 bool isFolder(const std::string& path) {
   std::error_code ec;
   return std::filesystem::is_directory(path, ec);
 }
 
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r\n");
-  return s.substr(b, e - b + 1);
+// A recording's table: cells split by commas as std::getline splits them (no quotes, names as
+// written) or by runs of white space (IMU-TK), '#' comments, errors "<path>: line <n>: ...".
+TableFormat recordingFormat(TableFormat::Separator separator) {
+  TableFormat f = TableFormat::plainCsv(TableFormat::Wording::kHarness);
+  f.separator = separator;
+  f.comment_lines = true;
+  f.same_width = false;  // the width error is worded below
+  return f;
 }
 
-// Parses a full finite number in the text readers' decimal syntax (pdr_driver/decimal_number.h:
-// no "1." left by a cut file, no hexadecimal; nan, inf and overflow refused: a sample holding one
-// would enter the fit); false otherwise.
-bool parseNumber(const std::string& field, double* v) {
-  const std::string f = trim(field);
-  if (!pdr_driver::isDecimalNumber(f)) return false;
-  try {
-    std::size_t used = 0;
-    *v = std::stod(f, &used);
-    return used == f.size() && std::isfinite(*v);
-  } catch (...) {
-    return false;
+// The rows of `table`, its columns named (the time first), each passed to `sample` as numbers in
+// file order; "" or the error: a row not as wide as the columns ("expected 4 fields (time x y
+// z), got 3", `noun` and `listing`), a cell not a finite number in the text readers' syntax
+// (pdr_driver/decimal_number.h: nan, inf, overflow, "1." left by a cut file and hexadecimal
+// refused: a sample holding one would enter the fit), a time going back (a spliced or reordered
+// file: the detectors and the gyro's integration take the samples in file order), no row.
+std::string readSamples(const std::string& path, TextTable& table, const std::string& noun,
+                        const std::string& listing,
+                        const std::function<void(const std::vector<double>&)>& sample) {
+  const std::vector<std::string> names = table.header();
+  std::vector<double> v(names.size());
+  double previous = -INFINITY;
+  std::size_t samples = 0;
+  for (; table.next(); ++samples) {
+    if (table.width() != names.size()) {
+      table.fail("expected " + std::to_string(names.size()) + " " + noun + "s (" + listing +
+                 "), got " + std::to_string(table.width()));
+      return table.error();
+    }
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      if (!pdr_driver::text::toDouble(table.cell(names[k]), v[k])) {
+        table.fail(noun + " " + names[k] + " is not a finite number: '" +
+                   pdr_driver::printable(table.cell(names[k]), pdr_driver::kQuotedBytes) + "'");
+        return table.error();
+      }
+    }
+    if (v[0] < previous) {
+      std::ostringstream m;
+      m.precision(12);
+      m << "time " << v[0] << " s goes back (the sample before it is at " << previous << " s)";
+      table.fail(m.str());
+      return table.error();
+    }
+    previous = v[0];
+    sample(v);
   }
-}
-
-// A sample's time must not go back (a spliced or reordered file): the detectors and the gyro's
-// integration take the samples in file order. "" when `t` is not before `previous` (-inf before
-// the first sample).
-std::string timeGoesBack(std::size_t lineno, double t, double previous) {
-  if (t >= previous) return "";
-  std::ostringstream m;
-  m.precision(12);
-  m << "line " << lineno << ": time " << t << " s goes back (the sample before it is at "
-    << previous << " s)";
-  return m.str();
+  return samples == 0 ? path + ": no samples" : "";
 }
 
 void emitVector(YAML::Emitter& out, const char* key, const Eigen::Vector3d& v) {
@@ -70,102 +93,47 @@ void emitVector(YAML::Emitter& out, const char* key, const Eigen::Vector3d& v) {
 
 Outcome<TriadSeries> readImuTkFile(const std::string& path) {
   std::ifstream in(path);
-  if (!in) return fileError(path, "cannot open for reading");
-  if (isFolder(path)) return fileError(path, "is a folder, not a file");
+  const std::string open = pdr_driver::text::openError(path, in);
+  if (!open.empty()) return badFile(open);
+  TextTable table(in, path, recordingFormat(TableFormat::Separator::kWhiteSpace));
+  table.setHeader({"time", "x", "y", "z"});
   TriadSeries out;
-  double previous = -INFINITY;
-  std::string line;
-  std::size_t lineno = 0;
-  while (std::getline(in, line)) {
-    ++lineno;
-    const std::string t = trim(line);
-    if (t.empty() || t[0] == '#') continue;
-    std::istringstream s(t);
-    std::vector<std::string> fields;
-    std::string f;
-    while (s >> f) fields.push_back(f);
-    if (fields.size() != 4) {
-      return fileError(path, "line " + std::to_string(lineno) +
-                                 ": expected 4 fields (time x y z), got " +
-                                 std::to_string(fields.size()));
-    }
-    TriadSample v;
-    double vals[4];
-    static const char* kNames[] = {"time", "x", "y", "z"};
-    for (int k = 0; k < 4; ++k) {
-      if (!parseNumber(fields[k], &vals[k])) {
-        return fileError(path, "line " + std::to_string(lineno) + ": field " + kNames[k] +
-                                   " is not a finite number: '" +
-                                   pdr_driver::printable(fields[k], pdr_driver::kQuotedBytes) +
-                                   "'");
-      }
-    }
-    const std::string back = timeGoesBack(lineno, vals[0], previous);
-    if (!back.empty()) return fileError(path, back);
-    previous = vals[0];
-    v.t = vals[0];
-    v.y = Eigen::Vector3d(vals[1], vals[2], vals[3]);
-    out.push_back(v);
-  }
-  if (out.empty()) return fileError(path, "no samples");
+  const std::string error =
+      readSamples(path, table, "field", "time x y z", [&out](const std::vector<double>& v) {
+        out.push_back({v[0], Eigen::Vector3d(v[1], v[2], v[3])});
+      });
+  if (!error.empty()) return badFile(error);
   return out;
 }
 
 Outcome<ImuRecording> readImuCsvFile(const std::string& path) {
+  static const std::vector<std::string> kColumns = {"t", "ax", "ay", "az", "gx", "gy", "gz"};
   std::ifstream in(path);
-  if (!in) return fileError(path, "cannot open for reading");
-  if (isFolder(path)) return fileError(path, "is a folder, not a file");
-  static const char* kNames[] = {"t", "ax", "ay", "az", "gx", "gy", "gz"};
-  ImuRecording rec;
-  double previous = -INFINITY;
-  std::string line;
-  std::size_t lineno = 0;
-  bool first = true;
-  while (std::getline(in, line)) {
-    ++lineno;
-    // A spreadsheet's "CSV UTF-8" starts with a byte-order mark: not part of the first name.
-    if (lineno == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
-    const std::string t = trim(line);
-    if (t.empty() || t[0] == '#') continue;
-    std::vector<std::string> fields;
-    std::stringstream s(t);
-    std::string f;
-    while (std::getline(s, f, ',')) fields.push_back(trim(f));
-    if (first) {
-      first = false;
-      double dummy;
-      if (!fields.empty() && !parseNumber(fields[0], &dummy)) {
-        // Header: the columns must be the expected ones, in order.
-        for (std::size_t k = 0; k < 7; ++k) {
-          if (fields.size() != 7 || fields[k] != kNames[k]) {
-            return fileError(path, "line " + std::to_string(lineno) +
-                                       ": header must be t,ax,ay,az,gx,gy,gz, got '" +
-                                       pdr_driver::printable(t, pdr_driver::kQuotedBytes) + "'");
-          }
-        }
-        continue;
-      }
-    }
-    if (fields.size() != 7) {
-      return fileError(path, "line " + std::to_string(lineno) + ": expected 7 columns " +
-                                 "(t,ax,ay,az,gx,gy,gz), got " + std::to_string(fields.size()));
-    }
-    double v[7];
-    for (int k = 0; k < 7; ++k) {
-      if (!parseNumber(fields[k], &v[k])) {
-        return fileError(path, "line " + std::to_string(lineno) + ": column " + kNames[k] +
-                                   " is not a finite number: '" +
-                                   pdr_driver::printable(fields[k], pdr_driver::kQuotedBytes) +
-                                   "'");
-      }
-    }
-    const std::string back = timeGoesBack(lineno, v[0], previous);
-    if (!back.empty()) return fileError(path, back);
-    previous = v[0];
-    rec.accel.push_back({v[0], Eigen::Vector3d(v[1], v[2], v[3])});
-    rec.gyro.push_back({v[0], Eigen::Vector3d(v[4], v[5], v[6])});
+  const std::string open = pdr_driver::text::openError(path, in);
+  if (!open.empty()) return badFile(open);
+  TableFormat format = recordingFormat(TableFormat::Separator::kComma);
+  format.header_optional = true;
+  TextTable table(in, path, format);
+  // An empty file, or a header with a name twice: not the columns below.
+  if (!table.readHeader(path + ": no samples") && table.header().empty())
+    return badFile(table.error());
+  // The columns are read by position: a header names them in their order.
+  if (!table.header().empty() && table.header() != kColumns) {
+    std::string line;
+    for (std::size_t k = 0; k < table.header().size(); ++k)
+      line += (k ? "," : "") + table.header()[k];
+    table.fail("header must be t,ax,ay,az,gx,gy,gz, got '" +
+               pdr_driver::printable(line, pdr_driver::kQuotedBytes) + "'");
+    return badFile(table.error());
   }
-  if (rec.accel.empty()) return fileError(path, "no samples");
+  table.setHeader(kColumns);
+  ImuRecording rec;
+  const std::string error = readSamples(
+      path, table, "column", "t,ax,ay,az,gx,gy,gz", [&rec](const std::vector<double>& v) {
+        rec.accel.push_back({v[0], Eigen::Vector3d(v[1], v[2], v[3])});
+        rec.gyro.push_back({v[0], Eigen::Vector3d(v[4], v[5], v[6])});
+      });
+  if (!error.empty()) return badFile(error);
   return rec;
 }
 

@@ -26,15 +26,22 @@
 namespace pdr_fusion {
 namespace calibration {
 
-// IMU-TK text: "time x y z" per line, whitespace separated. Blank lines and lines starting with
-// '#' are skipped; any other unparsable line is an error naming the file and line.
+// The recordings are read by pdr_driver's table reader (pdr_driver/text_table.h): blank lines and
+// lines whose first character other than white space is '#' skipped, a UTF-8 byte-order mark and
+// CRLF line ends read past, numbers in the syntax of pdr_driver/decimal_number.h, the time never
+// going back; any other line is an error naming the file, the line and the field, and saying so
+// on a last line without a line end.
+//
+// IMU-TK text: "time x y z" per line, white space separated, no header.
 Outcome<TriadSeries> readImuTkFile(const std::string& path);
 
 struct ImuRecording {
   TriadSeries accel;  // raw, sensor units
   TriadSeries gyro;
 };
-// CSV with columns t,ax,ay,az,gx,gy,gz (an optional header line with these names).
+// CSV with columns t,ax,ay,az,gx,gy,gz in this order, comma-separated without quotes (a comma
+// ending the line ends the row). The first line is a header when its first cell is not a number,
+// and must then name these columns in this order (as written: T is not t).
 Outcome<ImuRecording> readImuCsvFile(const std::string& path);
 
 // What the YAML section says besides the model.
