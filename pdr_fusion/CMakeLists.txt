@@ -56,7 +56,7 @@ endif()
 add_library(pdr_fusion_io
   src/io/calibration_io.cpp
   src/io/norm_error_plot.cpp)
-# pdr_driver_core: the number syntax of the text readers (pdr_driver/decimal_number.h).
+# pdr_driver_core: the recordings are read by its table reader (pdr_driver/text_table.h).
 target_include_directories(pdr_fusion_io PUBLIC include PRIVATE ${pdr_driver_INCLUDE_DIRS})
 target_link_libraries(pdr_fusion_io PUBLIC pdr_fusion_core yaml-cpp
   PRIVATE PNG::PNG ${pdr_driver_LIBRARIES})
