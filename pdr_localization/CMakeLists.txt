@@ -247,15 +247,18 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_fit_building pdr_fit_building pdr_offline)
 
   # Site-1 with our own steps from the handheld traces (skips without the dataset).
-  catkin_add_gtest(test_site1_own_steps test/test_site1_own_steps.cpp)
+  catkin_add_gtest(test_site1_own_steps test/test_site1_own_steps.cpp
+    test/site1_configuration.cpp)
   target_link_libraries(test_site1_own_steps pdr_localization_offline pdr_localization_io
     ${pdr_driver_LIBRARIES} gtest_main)
   target_include_directories(test_site1_own_steps PRIVATE ${pdr_driver_INCLUDE_DIRS})
-  target_compile_definitions(test_site1_own_steps PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}")
+  target_compile_definitions(test_site1_own_steps PRIVATE PDR_DATASETS_DIR="${PDR_DATASETS_DIR}"
+    PDR_SITE1_BREAKDOWN_EXE="${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}/site1_breakdown")
+  add_dependencies(test_site1_own_steps site1_breakdown)
 
   # Developer tool: per-walk breakdown of the handheld dead reckoning on a site-1 style dataset.
   add_executable(site1_breakdown test/site1_breakdown.cpp test/site1_field_maps.cpp
-    test/site1_smoothers.cpp)
+    test/site1_smoothers.cpp test/site1_configuration.cpp)
   target_link_libraries(site1_breakdown pdr_localization_offline pdr_localization_io
     ${pdr_driver_LIBRARIES})
   target_include_directories(site1_breakdown PRIVATE ${pdr_driver_INCLUDE_DIRS})

@@ -18,10 +18,14 @@
 #include <vector>
 
 #include "pdr_driver/recording_readers.h"
+#include "pdr_fusion/step_field.h"
+#include "pdr_localization/building_constants.h"
 #include "pdr_localization/io/csv_io.h"
 #include "pdr_localization/io/map_io.h"
 #include "pdr_localization/offline/offline_runner.h"
+#include "pdr_localization/offline/survey_pipeline.h"
 #include "pdr_localization/trace_evaluation.h"
+#include "site1_configuration.h"
 #include "site1_field_maps.h"
 #include "site1_smoothers.h"
 
@@ -282,6 +286,12 @@ int breakdown(int argc, char** argv) {
   for (int i = 2; i < argc; ++i)
     if (!std::strcmp(argv[i], "--walk-dir")) walk_dir = true;
   std::vector<Job> jobs;
+  // Per job: its walk fit (fitWalk: rotation, track scale, field's map yaw, as the test's), the
+  // pipeline's configuration and samples (--loo-scale runs the steps again with the other walks'
+  // step constant).
+  std::vector<WalkFit> job_fits;
+  std::vector<offline::OfflineConfig> job_configs;
+  std::vector<std::vector<pdr_fusion::ImuSample>> job_samples;
   long gated_total = 0, steps_total = 0;  // steps whose field the gate refused
   std::vector<double> all_mean_err;       // the weighted mean of all particles as the estimate
   std::vector<std::string> mag_ids;
@@ -303,12 +313,11 @@ int breakdown(int argc, char** argv) {
     }
     // --free-thresh P: the map's free_thresh as a user's own YAML would set it (the pale shop
     // interiors, p = 0.12, become unknown below 0.12).
-    MapMetadata meta = io::readMapYaml(site + "/map.yaml");
+    double free_thresh = io::readMapYaml(site + "/map.yaml").free_thresh;
     for (int i = 2; i < argc; ++i)
       if (!std::strcmp(argv[i], "--free-thresh") && i + 1 < argc)
-        meta.free_thresh = std::atof(argv[i + 1]);
-    const OccupancyGrid grid =
-        occupancyFromImage(flattenAlpha(io::readImage(meta.image_path)), meta);
+        free_thresh = std::atof(argv[i + 1]);
+    const OccupancyGrid grid = site1::walkwayGrid(site + "/map.yaml", free_thresh);
     auto walls = std::make_shared<WallMap>(grid, wc);
     constraint = std::make_shared<WallConstraint>(walls);
   }
@@ -366,15 +375,14 @@ int breakdown(int argc, char** argv) {
         field_body.push_back(cur_mag);
       }
     };
+    std::vector<pdr_fusion::ImuSample> pipeline_samples;
     for (const auto& x : r.samples) {
       cur_mag = x.mag;
       cur_has_mag = x.has_mag;
-      pdr_fusion::ImuSample s;
-      s.t = x.t;
-      s.accel = x.accel;
-      if (x.has_gyro) s.gyro = x.gyro;
-      if (magnetic && x.has_mag) s.mag = x.mag;
+      pdr_fusion::ImuSample s = offline::pipelineSample(x);
+      if (!magnetic) s.mag.reset();
       runner.addSample(s);
+      if (filter) pipeline_samples.push_back(s);
     }
     runner.finish();
     bool hard_iron = false;
@@ -403,22 +411,19 @@ int breakdown(int argc, char** argv) {
     std::vector<StepInput> own;
     std::vector<double> step_norm, step_dip;
     for (const auto& st : runner.steps()) own.push_back(st.filterInput());
+    if (hard_iron && field.size() > 100) {
+      // Each step's mag_yaw from the corrected field, over the step's own samples as the
+      // pipeline's field_yaw (pdr_fusion::StepField: t in (t - period, t]).
+      pdr_fusion::StepField corrected(INFINITY);
+      for (const auto& f : field) corrected.add(f.first, Eigen::Quaterniond::Identity(), f.second);
+      for (std::size_t k = 0; k < own.size(); ++k)
+        own[k].mag_yaw = corrected.yawBetween(own[k].t - runner.steps()[k].period, own[k].t);
+    }
     {
-      // Per step: the circular mean yaw of the horizontal field (heading source's frame) over the
-      // samples since the previous step.
+      // Otherwise each step's mag_yaw is the pipeline's field_yaw (filterInput), as the test's.
       std::size_t k = 0;
       for (auto& st : own) {
-        double sx = 0, sy = 0;
-        while (k < field.size() && field[k].first <= st.t) {
-          const Eigen::Vector3d& m = field[k].second;
-          const double h = std::hypot(m.x(), m.y());
-          if (h > 0) {
-            sx += m.x() / h;
-            sy += m.y() / h;
-          }
-          ++k;
-        }
-        st.mag_yaw = sx != 0 || sy != 0 ? std::atan2(sy, sx) : NAN;
+        while (k < field.size() && field[k].first <= st.t) ++k;
         // norm and dip of the field at the step's end (for gating)
         if (k > 0) {
           const Eigen::Vector3d& m = field[k - 1].second;
@@ -519,7 +524,12 @@ int breakdown(int argc, char** argv) {
     naive_err.insert(naive_err.end(), en.begin(), en.end());
     own_scales.push_back(so);
     naive_scales.push_back(sn);
-    if (filter || walk_dir) jobs.push_back({id, own, wps, rot_o, so, step_norm, step_dip});
+    if (filter || walk_dir) {
+      jobs.push_back({id, own, wps, rot_o, so, step_norm, step_dip});
+      job_fits.push_back(fitWalk({own, wps}));
+      job_configs.push_back(config);
+      job_samples.push_back(std::move(pipeline_samples));
+    }
     if (walk_dir) {
       std::vector<double> step_t;
       for (const auto& st : runner.steps()) step_t.push_back(st.t);
@@ -730,22 +740,41 @@ int breakdown(int argc, char** argv) {
     for (int i = 2; i < argc; ++i)
       if (!std::strcmp(argv[i], "--loo-scale")) loo_scale = true;
     std::vector<double> scaled_dr;
+    // Each walk's building constants from the OTHER walks (fitBuilding leave-one-out, as the
+    // test's): start-heading prior, field's map yaw, step scale.
+    const std::vector<BuildingConstants> loo = site1::leaveOneOut(job_fits);
     if (loo_scale) {
-      // Each walk's lengths times the median scale of the OTHER walks (a placement constant).
-      std::vector<std::vector<StepInput>> scaled(jobs.size());
+      // Each walk's steps run again with the step model's constant times the median scale of the
+      // OTHER walks (a placement constant), as the test's; their lengths and length variances
+      // replace the first run's (the same steps: the constant changes nothing else). The fuzzy
+      // model has no one constant: its lengths are multiplied by the scale, variances by its
+      // square.
       for (std::size_t ji = 0; ji < jobs.size(); ++ji) {
-        std::vector<double> others;
-        for (std::size_t j = 0; j < jobs.size(); ++j)
-          if (j != ji) others.push_back(jobs[j].scale);
-        const double k = percentile(others, 0.5);
-        scaled[ji] = jobs[ji].steps;
-        for (auto& st : scaled[ji]) {
-          st.length *= k;
-          st.length_variance *= k * k;
+        std::vector<StepInput>& steps = jobs[ji].steps;
+        if (job_configs[ji].step_length.model == "fuzzy") {
+          for (auto& st : steps) {
+            st.length *= loo[ji].step_scale;
+            st.length_variance *= loo[ji].step_scale * loo[ji].step_scale;
+          }
+        } else {
+          const offline::OfflineConfig again = site1::withStepConstant(
+              job_configs[ji], site1::leaveOneOutStepConstant(job_configs[ji], loo[ji]));
+          const std::vector<StepInput> rerun =
+              offline::surveySteps(again, job_samples[ji], nullptr);
+          if (rerun.size() != steps.size())
+            throw std::logic_error(jobs[ji].id + ": the steps run again with the step constant " +
+                                   "are " + std::to_string(rerun.size()) + ", not " +
+                                   std::to_string(steps.size()));
+          for (std::size_t k = 0; k < steps.size(); ++k) {
+            if (rerun[k].t != steps[k].t)
+              throw std::logic_error(jobs[ji].id + ": step " + std::to_string(k) +
+                                     " run again with the step constant moved in time");
+            steps[k].length = rerun[k].length;
+            steps[k].length_variance = rerun[k].length_variance;
+          }
         }
       }
       for (std::size_t ji = 0; ji < jobs.size(); ++ji) {
-        jobs[ji].steps = scaled[ji];
         double rot = 0;
         const auto e = oracleDeadReckoningErrors(jobs[ji].steps, jobs[ji].wps, &rot);
         scaled_dr.insert(scaled_dr.end(), e.begin(), e.end());
@@ -793,36 +822,16 @@ int breakdown(int argc, char** argv) {
       const std::vector<StepInput>& own = jobs[ji].steps;
       const std::vector<Waypoint>& wps = jobs[ji].wps;
       if (loo_prior) {
-        // The other walks' oracle rotations (magnetic steps: the map's rotation from the field).
-        double cx = 0, cy = 0;
-        for (std::size_t j = 0; j < jobs.size(); ++j) {
-          if (j == ji) continue;
-          cx += std::cos(jobs[j].rotation);
-          cy += std::sin(jobs[j].rotation);
-        }
-        const double r = std::hypot(cx, cy) / (jobs.size() - 1);
-        fc.heading_offset_prior = true;
-        fc.heading_offset_mean = std::atan2(cy, cx);
-        fc.heading_offset_sigma = std::min(M_PI, prior_sigma_scale * std::sqrt(-2.0 * std::log(r)));
+        // The other walks' oracle rotations (magnetic steps: the map's rotation from the field):
+        // their circular mean and standard deviation (the test's prior), the sigma times
+        // --prior-sigma-scale.
+        fc = site1::withStartHeadingPrior(fc, loo[ji]);
+        fc.heading_offset_sigma = std::min(M_PI, prior_sigma_scale * fc.heading_offset_sigma);
       }
       std::vector<StepInput> gated_steps = jobs[ji].steps;
       if (mag_obs_sigma > 0.0) {
         // The map yaw of the field from the OTHER walks: each walk's circular mean of
-        // mag_yaw + its oracle rotation, averaged on the circle.
-        double cx = 0, cy = 0;
-        for (std::size_t j = 0; j < jobs.size(); ++j) {
-          if (j == ji) continue;
-          double ax = 0, ay = 0;
-          for (const auto& st : jobs[j].steps)
-            if (std::isfinite(st.mag_yaw) && st.t >= jobs[j].wps.front().t &&
-                st.t <= jobs[j].wps.back().t) {
-              ax += std::cos(st.mag_yaw + jobs[j].rotation);
-              ay += std::sin(st.mag_yaw + jobs[j].rotation);
-            }
-          const double a = std::atan2(ay, ax);
-          cx += std::cos(a);
-          cy += std::sin(a);
-        }
+        // mag_yaw + its oracle rotation (fitWalk), averaged on the circle.
         if (gate_norm > 0.0 || gate_dip > 0.0) {
           std::vector<double> ns, ds;
           for (std::size_t j = 0; j < jobs.size(); ++j) {
@@ -845,9 +854,7 @@ int breakdown(int argc, char** argv) {
           gated_total += gated;
           steps_total += static_cast<long>(gated_steps.size());
         }
-        fc.mag_observation = true;
-        fc.mag_north_yaw = std::atan2(cy, cx);
-        fc.mag_sigma = mag_obs_sigma;
+        fc = site1::withFieldObservation(fc, loo[ji], mag_obs_sigma);
       }
       double start_yaw = NAN;
       if (oracle_start) {

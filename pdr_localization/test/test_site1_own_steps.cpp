@@ -26,6 +26,8 @@
 #include "pdr_localization/io/map_io.h"
 #include "pdr_localization/offline/survey_pipeline.h"
 #include "pdr_localization/trace_evaluation.h"
+#include "site1_configuration.h"
+#include "tool_run.h"
 
 namespace pdr_localization {
 namespace {
@@ -92,10 +94,7 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
   // (unknown_depth_sigma 1 m: crossing a drawn line or the edge of a shop costs little, walking
   // deep into one much; the black outer walls stay walls). 95 % of the surveyed points lie on
   // the walkways, 1.1 % in shop interiors (printed below).
-  MapMetadata walkway_meta = io::readMapYaml(site + "/map.yaml");
-  walkway_meta.free_thresh = 0.05;
-  const OccupancyGrid walkway_grid =
-      occupancyFromImage(flattenAlpha(io::readImage(walkway_meta.image_path)), walkway_meta);
+  const OccupancyGrid walkway_grid = site1::walkwayGrid(site + "/map.yaml", 0.05);
   WallMapConfig soft;
   soft.unknown_depth_sigma = 1.0;
   auto walkways = std::make_shared<WallMap>(walkway_grid, soft);
@@ -148,9 +147,7 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
   // as ./pdr fit-building computes them from all): never this walk's.
   std::vector<WalkFit> fits;
   for (const Walk& w : walks) fits.push_back(w.fit);
-  std::vector<BuildingConstants> loo;
-  for (std::size_t i = 0; i < walks.size(); ++i)
-    loo.push_back(fitBuilding(fits, static_cast<long>(i)));
+  const std::vector<BuildingConstants> loo = site1::leaveOneOut(fits);
   // Kim's K for a hand-held phone: the default (0.604, a waist sensor's at 1.70 m) times the
   // median scale of the other walks (a placement constant).
   long steps = 0;
@@ -159,7 +156,8 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
   {
     std::vector<std::vector<StepInput>> rescaled(walks.size());
     for (std::size_t i = 0; i < walks.size(); ++i) {
-      const double k = pdr_fuzzy::StepLengthConfig().kim_k * loo[i].step_scale;
+      const double k = site1::leaveOneOutStepConstant(
+          offline::surveyConfig(pdr_fusion::Placement::Handheld, "kim", 0.0), loo[i]);
       loo_k.push_back(k);
       std::string error;
       rescaled[i] = ownSteps(walks[i].csv, "kim", k, &error);
@@ -191,10 +189,7 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
   std::vector<double> pf, pf_prior, pf_drawn, pf_oracle, pf_field, pf_field_uniform, dr;
   std::vector<double> pf_smoothed;  // the field run's smoothed track (whole walk, offline)
   for (std::size_t i = 0; i < walks.size(); ++i) {
-    ParticleFilterConfig prior;
-    prior.heading_offset_prior = true;
-    prior.heading_offset_mean = loo[i].heading_offset_mean;
-    prior.heading_offset_sigma = loo[i].heading_offset_sigma;
+    const ParticleFilterConfig prior = site1::withStartHeadingPrior(ParticleFilterConfig(), loo[i]);
     loo_sigma.push_back(prior.heading_offset_sigma);
     loo_error.push_back(std::abs(wrapAngle(walks[i].fit.rotation - prior.heading_offset_mean)));
     const Walk& w = walks[i];
@@ -215,10 +210,9 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
     // The field through the walk observed at each step (per-step sigma 0.5 rad), the map yaw of
     // the field from the other walks.
     EXPECT_EQ(loo[i].field_walks, walks.size() - 1);  // every walk carried the field
-    ParticleFilterConfig field = prior, field_uniform;
-    field.mag_observation = field_uniform.mag_observation = true;
-    field.mag_north_yaw = field_uniform.mag_north_yaw = loo[i].mag_north_yaw;
-    field.mag_sigma = field_uniform.mag_sigma = 0.5;
+    ParticleFilterConfig field = site1::withFieldObservation(prior, loo[i], 0.5);
+    const ParticleFilterConfig field_uniform =
+        site1::withFieldObservation(ParticleFilterConfig(), loo[i], 0.5);
     // The same run also smooths (keep_lineage: the filter's own draws and estimates unchanged).
     field.keep_lineage = true;
     const auto evf = evaluateTrace(w.steps, w.waypoints, constraint, field, StepMotionConfig(), 1);
@@ -287,6 +281,26 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
   // (the surveyed walks cross drawn lines: particles die there).
   EXPECT_LT(percentile(pf_prior, 0.9), percentile(pf_drawn, 0.9));
   EXPECT_EQ(failed, 0);
+  // site1_breakdown with the command doc/site1.md gives for this configuration must print these
+  // figures (its steps, field per step, leave-one-out constants, map and filter are this test's;
+  // site1_configuration.h holds what both call).
+  {
+    const std::string args = site +
+                             " --model kim --magnetic --filter --quiet --loo-scale --free-thresh "
+                             "0.05 --depth-sigma 1 --loo-prior --mag-obs 0.5 --smooth --seed 1";
+    const testing::ToolRun run = testing::runTool(PDR_SITE1_BREAKDOWN_EXE, args);
+    EXPECT_EQ(run.status, 0) << run.out;
+    char causal[128], smoothed[128];
+    std::snprintf(causal, sizeof causal, "\nfilter: median %.2f p90 %.2f ",
+                  percentile(pf_field, 0.5), percentile(pf_field, 0.9));
+    std::snprintf(smoothed, sizeof smoothed, "\nsmoothed: median %.2f p90 %.2f;",
+                  percentile(pf_smoothed, 0.5), percentile(pf_smoothed, 0.9));
+    EXPECT_NE(run.out.find(causal), std::string::npos)
+        << "site1_breakdown " << args << " does not print the test's" << causal << ":\n"
+        << run.out.substr(run.out.size() > 400 ? run.out.size() - 400 : 0);
+    EXPECT_NE(run.out.find(smoothed), std::string::npos)
+        << "site1_breakdown " << args << " does not print the test's" << smoothed;
+  }
   // The straight legs between surveyed points are a lower bound of the distance walked; our
   // steps must cover at least most of it (a detector that misses the walking fails here).
   EXPECT_GT(estimated, 0.8 * walked);
