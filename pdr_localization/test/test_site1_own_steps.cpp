@@ -11,7 +11,10 @@
 // building constant) and sigma come from the OTHER walks only (leave-one-out); our dead reckoning
 // gets the best constant start rotation (an oracle). Errors at the later surveyed points. Goal
 // (issue 7): filter median <= 2 m and below the oracle dead reckoning; for scale, a naive step
-// counter with Weinberg lengths and the oracle scores 2.1 m median, 5.2 m p90.
+// counter with Weinberg lengths and the oracle scores 2.1 m median, 5.2 m p90. The map, the
+// leave-one-out constants and the filter's configuration come from site1_configuration.h, which
+// site1_breakdown calls too; the test runs the breakdown with doc/site1.md's command for this
+// configuration and requires the same figures.
 #include <gtest/gtest.h>
 
 #include <algorithm>
