@@ -246,6 +246,12 @@ if(CATKIN_ENABLE_TESTING)
     PDR_OFFLINE_EXE="${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME}/pdr_offline")
   add_dependencies(test_fit_building pdr_fit_building pdr_offline)
 
+  # offline::fitHardIron on a simulated phone walk with a known magnetometer offset.
+  catkin_add_gtest(test_survey_hard_iron test/test_survey_hard_iron.cpp)
+  target_include_directories(test_survey_hard_iron PRIVATE ${pdr_sim_INCLUDE_DIRS})
+  target_link_libraries(test_survey_hard_iron pdr_localization_offline ${pdr_sim_LIBRARIES}
+    gtest_main)
+
   # Site-1 with our own steps from the handheld traces (skips without the dataset).
   catkin_add_gtest(test_site1_own_steps test/test_site1_own_steps.cpp
     test/site1_configuration.cpp)

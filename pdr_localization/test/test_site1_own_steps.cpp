@@ -9,10 +9,11 @@
 // the first surveyed point, not told the heading: once with the offsets uniform over the circle,
 // once with the magnetic heading prior, whose mean (the map's rotation from magnetic north, a
 // building constant) and sigma come from the OTHER walks only (leave-one-out); our dead reckoning
-// gets the best constant start rotation (an oracle). Errors at the later surveyed points. Goal
-// (issue 7): filter median <= 2 m and below the oracle dead reckoning; for scale, a naive step
-// counter with Weinberg lengths and the oracle scores 2.1 m median, 5.2 m p90. The map, the
-// leave-one-out constants and the filter's configuration come from site1_configuration.h, which
+// gets the best constant start rotation (an oracle). Also with each walk's magnetometer hard-iron
+// offset fitted from its own recording and removed first (offline). Errors at the later surveyed
+// points. Goal (issue 7): filter median <= 2 m and below the oracle dead reckoning; for scale, a
+// naive step counter with Weinberg lengths and the oracle scores 2.1 m median, 5.2 m p90. The map,
+// the leave-one-out constants and the filter's configuration come from site1_configuration.h, which
 // site1_breakdown calls too; the test runs the breakdown with doc/site1.md's command for this
 // configuration and requires the same figures.
 #include <gtest/gtest.h>
@@ -43,8 +44,12 @@ std::string datasetsDir() {
 // Our steps from the recording: the survey pipeline (offline/survey_pipeline.h, as
 // ./pdr fit-building runs it: OfflineRunner without a map, handheld placement, the heading
 // referenced to the magnetic field at the start; see the test).
+// hard_iron: each walk's magnetometer offset fitted from its own recording first and taken off
+// every field reading (offline::fitHardIron: needs the whole walk); *fitted (may be null) false
+// where the walk is too short for a fit (fewer than 100 oriented samples): its field as read.
 std::vector<StepInput> ownSteps(const std::string& imu_csv, const std::string& model, double kim_k,
-                                std::string* error) {
+                                std::string* error, bool hard_iron = false,
+                                bool* fitted = nullptr) {
   const pdr_driver::ReadResult r = pdr_driver::readImuCsv(imu_csv);
   if (!r.ok) {
     *error = r.error;
@@ -71,6 +76,12 @@ std::vector<StepInput> ownSteps(const std::string& imu_csv, const std::string& m
   EXPECT_EQ(config.pipeline.steps.method, pdr_fusion::StepMethod::VerticalAcceleration);
   std::vector<pdr_fusion::ImuSample> samples;
   for (const auto& x : r.samples) samples.push_back(offline::pipelineSample(x));
+  if (hard_iron) {
+    Eigen::Vector3d offset;
+    const bool fit = offline::fitHardIron(config, samples, &offset);
+    if (fit) samples = offline::removeHardIron(std::move(samples), offset);
+    if (fitted) *fitted = fit;
+  }
   bool mag_aligned = false;
   // Each step's mag_yaw (the filter's optional field observation) is the step's field_yaw: the
   // circular mean of the horizontal field's direction over the step, in the heading's frame.
@@ -108,11 +119,14 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
     std::vector<StepInput> steps;
     std::vector<Waypoint> waypoints;
     WalkFit fit;  // its rotation, track scale with Kim's default K, field's map yaw
+    std::vector<StepInput> hi_steps;  // the same with the walk's hard-iron offset removed
+    WalkFit hi_fit;
   };
   std::vector<Walk> walks;
   long traces = 0, failed = 0, too_short = 0;  // too short: < 2 steps found or < 2 surveyed
   std::vector<double> dr_height;  // the height model's oracle dead reckoning (the former bar)
   long waypoints_total = 0, on_walkways = 0, in_shops = 0;
+  long hi_unfitted = 0;  // walks too short for a hard-iron fit
   for (const std::string& id : io::listTraceIds(site + "/traces", ".imu.csv")) {
     std::string error;
     Walk w;
@@ -120,6 +134,8 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
     w.waypoints = io::readWaypointCsv(site + "/traces/" + id + ".waypoints.csv");
     const auto height_steps = ownSteps(w.csv, "height", 0.0, &error);
     if (error.empty()) w.steps = ownSteps(w.csv, "kim", 0.0, &error);
+    bool hi_fitted = false;
+    if (error.empty()) w.hi_steps = ownSteps(w.csv, "kim", 0.0, &error, true, &hi_fitted);
     if (!error.empty()) {
       ADD_FAILURE() << error;
       ++failed;
@@ -132,6 +148,7 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
     const auto e = oracleDeadReckoningErrors(height_steps, w.waypoints, nullptr);
     dr_height.insert(dr_height.end(), e.begin(), e.end());
     w.fit = fitWalk({w.steps, w.waypoints});
+    w.hi_fit = fitWalk({w.hi_steps, w.waypoints});
     for (const Waypoint& p : w.waypoints) {
       const Eigen::Vector2i c = walkway_grid.cellOf(Eigen::Vector2d(p.x, p.y));
       ++waypoints_total;
@@ -142,6 +159,7 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
                   walkway_grid.at(c.x(), c.y()) != OccupancyGrid::kFree;
     }
     ++traces;
+    hi_unfitted += !hi_fitted;
     walks.push_back(std::move(w));
   }
   // Leave-one-out constants need two other walks at least (a circular spread).
@@ -151,6 +169,9 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
   std::vector<WalkFit> fits;
   for (const Walk& w : walks) fits.push_back(w.fit);
   const std::vector<BuildingConstants> loo = site1::leaveOneOut(fits);
+  std::vector<WalkFit> hi_fits;
+  for (const Walk& w : walks) hi_fits.push_back(w.hi_fit);
+  const std::vector<BuildingConstants> hi_loo = site1::leaveOneOut(hi_fits);
   // Kim's K for a hand-held phone: the default (0.604, a waist sensor's at 1.70 m) times the
   // median scale of the other walks (a placement constant).
   long steps = 0;
@@ -164,6 +185,10 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
       loo_k.push_back(k);
       std::string error;
       rescaled[i] = ownSteps(walks[i].csv, "kim", k, &error);
+      EXPECT_TRUE(error.empty()) << error;
+      const double hi_k = site1::leaveOneOutStepConstant(
+          offline::surveyConfig(pdr_fusion::Placement::Handheld, "kim", 0.0), hi_loo[i]);
+      walks[i].hi_steps = ownSteps(walks[i].csv, "kim", hi_k, &error, true);
       EXPECT_TRUE(error.empty()) << error;
     }
     for (std::size_t i = 0; i < walks.size(); ++i) {
@@ -191,6 +216,7 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
   }
   std::vector<double> pf, pf_prior, pf_drawn, pf_oracle, pf_field, pf_field_uniform, dr;
   std::vector<double> pf_smoothed;  // the field run's smoothed track (whole walk, offline)
+  std::vector<double> pf_hi, pf_hi_smoothed, dr_hi;  // each walk's hard-iron offset removed
   for (std::size_t i = 0; i < walks.size(); ++i) {
     const ParticleFilterConfig prior = site1::withStartHeadingPrior(ParticleFilterConfig(), loo[i]);
     loo_sigma.push_back(prior.heading_offset_sigma);
@@ -222,6 +248,16 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
     const auto evfu =
         evaluateTrace(w.steps, w.waypoints, constraint, field_uniform, StepMotionConfig(), 1);
     pf_field.insert(pf_field.end(), evf.filter_errors.begin(), evf.filter_errors.end());
+    // The same filter on the steps with the walk's own hard-iron offset removed, the building's
+    // constants from the other walks' corrected steps.
+    ParticleFilterConfig hi = site1::withFieldObservation(
+        site1::withStartHeadingPrior(ParticleFilterConfig(), hi_loo[i]), hi_loo[i], 0.5);
+    hi.keep_lineage = true;
+    const auto evh = evaluateTrace(w.hi_steps, w.waypoints, constraint, hi, StepMotionConfig(), 1);
+    pf_hi.insert(pf_hi.end(), evh.filter_errors.begin(), evh.filter_errors.end());
+    pf_hi_smoothed.insert(pf_hi_smoothed.end(), evh.smoothed_errors.begin(),
+                          evh.smoothed_errors.end());
+    dr_hi.insert(dr_hi.end(), evh.dead_reckoning_errors.begin(), evh.dead_reckoning_errors.end());
     pf_smoothed.insert(pf_smoothed.end(), evf.smoothed_errors.begin(), evf.smoothed_errors.end());
     pf_field_uniform.insert(pf_field_uniform.end(), evfu.filter_errors.begin(),
                             evfu.filter_errors.end());
@@ -270,6 +306,15 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
       "reckoning with the oracle start heading median %.2f m p90 %.2f m\n",
       percentile(pf_smoothed, 0.5), percentile(pf_smoothed, 0.9), percentile(pf_field, 0.5),
       percentile(pf_field, 0.9), percentile(dr, 0.5), percentile(dr, 0.9));
+  std::printf(
+      "[ FIGURE ] site1 F1 hard iron (each walk's magnetometer offset fitted from its own "
+      "recording, offline, before the run; %ld walks too short for a fit, read as they are; "
+      "constants leave-one-out from the other walks' corrected steps): filter with the magnetic "
+      "prior and the field observed median %.2f m "
+      "p90 %.2f m, smoothed median %.2f m p90 %.2f m; our dead reckoning (oracle start heading) "
+      "median %.2f m p90 %.2f m\n",
+      hi_unfitted, percentile(pf_hi, 0.5), percentile(pf_hi, 0.9), percentile(pf_hi_smoothed, 0.5),
+      percentile(pf_hi_smoothed, 0.9), percentile(dr_hi, 0.5), percentile(dr_hi, 0.9));
   // What the walk tells later about where the walker was earlier (the start heading settled by
   // the field and the walkways after the start) must improve the estimate at the surveyed points.
   EXPECT_EQ(pf_smoothed.size(), pf_field.size());

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "pdr_fusion/hard_iron.h"
+
 namespace pdr_localization {
 namespace offline {
 namespace {
@@ -61,6 +63,31 @@ std::vector<StepInput> surveySteps(const OfflineConfig& config,
   std::vector<StepInput> steps;
   for (const OfflineStep& st : runner.steps()) steps.push_back(st.filterInput());
   return steps;
+}
+
+bool fitHardIron(const OfflineConfig& config, const std::vector<pdr_fusion::ImuSample>& samples,
+                 Eigen::Vector3d* offset) {
+  OfflineRunner runner(config, nullptr);
+  pdr_fusion::HardIronFit fit;
+  const pdr_fusion::ImuSample* current = nullptr;
+  // Called from addSample with the sample it was given, once the attitude is initialised.
+  runner.on_oriented = [&](const pdr_fusion::PipelineOutput& o) {
+    if (current && current->mag) fit.add(o.orientation, *current->mag);
+  };
+  for (const pdr_fusion::ImuSample& s : samples) {
+    current = &s;
+    runner.addSample(s);
+  }
+  current = nullptr;
+  runner.finish();
+  return fit.solve(offset, nullptr);
+}
+
+std::vector<pdr_fusion::ImuSample> removeHardIron(std::vector<pdr_fusion::ImuSample> samples,
+                                                  const Eigen::Vector3d& offset) {
+  for (pdr_fusion::ImuSample& s : samples)
+    if (s.mag) *s.mag -= offset;
+  return samples;
 }
 
 }  // namespace offline

@@ -49,5 +49,15 @@ std::vector<StepInput> surveySteps(const OfflineConfig& config,
                                    const std::vector<pdr_fusion::ImuSample>& samples,
                                    bool* mag_aligned);
 
+// The recording's own hard-iron offset (pdr_fusion::HardIronFit over every sample with a field,
+// at the orientation `config`'s attitude stage gives it): an offline calibration of a phone's
+// magnetometer from the walk itself (needs the whole walk). False with fewer than
+// HardIronFit::kMinSamples samples with a field. *offset in the samples' field unit.
+bool fitHardIron(const OfflineConfig& config, const std::vector<pdr_fusion::ImuSample>& samples,
+                 Eigen::Vector3d* offset);
+// The samples with `offset` taken from every field reading.
+std::vector<pdr_fusion::ImuSample> removeHardIron(std::vector<pdr_fusion::ImuSample> samples,
+                                                  const Eigen::Vector3d& offset);
+
 }  // namespace offline
 }  // namespace pdr_localization
