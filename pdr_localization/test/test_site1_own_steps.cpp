@@ -315,6 +315,10 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
       "median %.2f m p90 %.2f m\n",
       hi_unfitted, percentile(pf_hi, 0.5), percentile(pf_hi, 0.9), percentile(pf_hi_smoothed, 0.5),
       percentile(pf_hi_smoothed, 0.9), percentile(dr_hi, 0.5), percentile(dr_hi, 0.9));
+  // The phone's own constant field taken off its readings must not make the worst errors worse
+  // (measured: p90 5.53 -> 4.78 m here, 4.84 -> 4.58 m on a 30-trace subset; the median's gain
+  // is not seen on that subset, so it is not asserted).
+  EXPECT_LT(percentile(pf_hi, 0.9), percentile(pf_field, 0.9));
   // What the walk tells later about where the walker was earlier (the start heading settled by
   // the field and the walkways after the start) must improve the estimate at the surveyed points.
   EXPECT_EQ(pf_smoothed.size(), pf_field.size());
