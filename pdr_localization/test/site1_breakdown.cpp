@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "pdr_driver/recording_readers.h"
+#include "pdr_fusion/hard_iron.h"
 #include "pdr_fusion/step_field.h"
 #include "pdr_localization/building_constants.h"
 #include "pdr_localization/io/csv_io.h"
@@ -391,20 +392,14 @@ int breakdown(int argc, char** argv) {
     if (hard_iron && field.size() > 100) {
       // The walk's own hard-iron offset h (body frame) and world field B: R m = B + R h in least
       // squares over the whole recording; the field then corrected to R (m - h).
-      Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
-      Eigen::Matrix<double, 6, 1> b = Eigen::Matrix<double, 6, 1>::Zero();
-      for (std::size_t k = 0; k < field.size(); ++k) {
-        Eigen::Matrix<double, 3, 6> J;
-        const Eigen::Matrix3d R = field_q[k].toRotationMatrix();
-        J << Eigen::Matrix3d::Identity(), R;
-        A += J.transpose() * J;
-        b += J.transpose() * (R * field_body[k]);
-      }
-      const Eigen::Matrix<double, 6, 1> x = A.ldlt().solve(b);
-      const Eigen::Vector3d h = x.tail<3>();
+      // pdr_fusion::HardIronFit without its ridge (as this option was first measured).
+      pdr_fusion::HardIronFit fit(0.0);
+      for (std::size_t k = 0; k < field.size(); ++k) fit.add(field_q[k], field_body[k]);
+      Eigen::Vector3d h, world;
+      fit.solve(&h, &world);  // field.size() > 100 >= kMinSamples
       if (!quiet_hi)
         std::printf("HI %s |h| %.1f uT |B| %.1f uT\n", id.c_str(), 1e6 * h.norm(),
-                    1e6 * x.head<3>().norm());
+                    1e6 * world.norm());
       for (std::size_t k = 0; k < field.size(); ++k)
         field[k].second = field_q[k] * (field_body[k] - h);
     }

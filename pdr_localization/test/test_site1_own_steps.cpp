@@ -41,15 +41,20 @@ std::string datasetsDir() {
   return env && *env ? env : PDR_DATASETS_DIR;
 }
 
+// A walk's magnetometer offset, fitted once from its own recording (offline::fitHardIron: needs the
+// whole walk; the step model does not change it) and taken off every field reading; not fitted
+// where the walk is too short (fewer than 100 oriented samples): its field as read.
+struct HardIron {
+  bool tried = false, fitted = false;
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+};
+
 // Our steps from the recording: the survey pipeline (offline/survey_pipeline.h, as
 // ./pdr fit-building runs it: OfflineRunner without a map, handheld placement, the heading
 // referenced to the magnetic field at the start; see the test).
-// hard_iron: each walk's magnetometer offset fitted from its own recording first and taken off
-// every field reading (offline::fitHardIron: needs the whole walk); *fitted (may be null) false
-// where the walk is too short for a fit (fewer than 100 oriented samples): its field as read.
+// hard_iron (may be null): the walk's offset, fitted on the first call that passes it.
 std::vector<StepInput> ownSteps(const std::string& imu_csv, const std::string& model, double kim_k,
-                                std::string* error, bool hard_iron = false,
-                                bool* fitted = nullptr) {
+                                std::string* error, HardIron* hard_iron = nullptr) {
   const pdr_driver::ReadResult r = pdr_driver::readImuCsv(imu_csv);
   if (!r.ok) {
     *error = r.error;
@@ -76,12 +81,12 @@ std::vector<StepInput> ownSteps(const std::string& imu_csv, const std::string& m
   EXPECT_EQ(config.pipeline.steps.method, pdr_fusion::StepMethod::VerticalAcceleration);
   std::vector<pdr_fusion::ImuSample> samples;
   for (const auto& x : r.samples) samples.push_back(offline::pipelineSample(x));
-  if (hard_iron) {
-    Eigen::Vector3d offset;
-    const bool fit = offline::fitHardIron(config, samples, &offset);
-    if (fit) samples = offline::removeHardIron(std::move(samples), offset);
-    if (fitted) *fitted = fit;
+  if (hard_iron && !hard_iron->tried) {
+    hard_iron->fitted = offline::fitHardIron(config, samples, &hard_iron->offset);
+    hard_iron->tried = true;
   }
+  if (hard_iron && hard_iron->fitted)
+    samples = offline::removeHardIron(std::move(samples), hard_iron->offset);
   bool mag_aligned = false;
   // Each step's mag_yaw (the filter's optional field observation) is the step's field_yaw: the
   // circular mean of the horizontal field's direction over the step, in the heading's frame.
@@ -119,6 +124,7 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
     std::vector<StepInput> steps;
     std::vector<Waypoint> waypoints;
     WalkFit fit;  // its rotation, track scale with Kim's default K, field's map yaw
+    HardIron hard_iron;
     std::vector<StepInput> hi_steps;  // the same with the walk's hard-iron offset removed
     WalkFit hi_fit;
   };
@@ -134,8 +140,7 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
     w.waypoints = io::readWaypointCsv(site + "/traces/" + id + ".waypoints.csv");
     const auto height_steps = ownSteps(w.csv, "height", 0.0, &error);
     if (error.empty()) w.steps = ownSteps(w.csv, "kim", 0.0, &error);
-    bool hi_fitted = false;
-    if (error.empty()) w.hi_steps = ownSteps(w.csv, "kim", 0.0, &error, true, &hi_fitted);
+    if (error.empty()) w.hi_steps = ownSteps(w.csv, "kim", 0.0, &error, &w.hard_iron);
     if (!error.empty()) {
       ADD_FAILURE() << error;
       ++failed;
@@ -159,7 +164,7 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
                   walkway_grid.at(c.x(), c.y()) != OccupancyGrid::kFree;
     }
     ++traces;
-    hi_unfitted += !hi_fitted;
+    hi_unfitted += !w.hard_iron.fitted;
     walks.push_back(std::move(w));
   }
   // Leave-one-out constants need two other walks at least (a circular spread).
@@ -188,7 +193,7 @@ TEST(Site1OwnSteps, FilterWithUnknownHeadingVsOracleDeadReckoning) {
       EXPECT_TRUE(error.empty()) << error;
       const double hi_k = site1::leaveOneOutStepConstant(
           offline::surveyConfig(pdr_fusion::Placement::Handheld, "kim", 0.0), hi_loo[i]);
-      walks[i].hi_steps = ownSteps(walks[i].csv, "kim", hi_k, &error, true);
+      walks[i].hi_steps = ownSteps(walks[i].csv, "kim", hi_k, &error, &walks[i].hard_iron);
       EXPECT_TRUE(error.empty()) << error;
     }
     for (std::size_t i = 0; i < walks.size(); ++i) {
