@@ -88,6 +88,17 @@ class BadParameters(unittest.TestCase):
         self.check("attitude_node", ["_forward_axis_tolerance:=4"],
                    "parameter {node}/forward_axis_tolerance = 4 is outside (0, 3.14159]")
 
+    def test_hard_iron(self):
+        # A whole recording's offset (pdr_offline --mag-hard-iron walk) is not a node's to fit.
+        self.check("attitude_node", ["_heading/mag_hard_iron:=walk"],
+                   "parameter {node}/heading/mag_hard_iron = 'walk': each walk's own hard-iron "
+                   "offset is fitted over the whole recording (pdr_offline --mag-hard-iron walk); "
+                   "a node cannot see the walk ahead")
+        self.check("step_node", ["_heading/mag_hard_iron:=sometimes"],
+                   "parameter {node}/heading/mag_hard_iron = 'sometimes' is not none")
+        self.check("step_node", ["_heading/mag_hard_iron:=1"],
+                   "parameter {node}/heading/mag_hard_iron has the wrong type")
+
     def test_bad_list_and_name(self):
         self.check("step_node", [], "parameter {node}/forward_axis must be a list of 3 numbers",
                    params={"forward_axis": [1.0, 0.0]})

@@ -37,13 +37,16 @@ std::map<std::string, std::string> byName(const BuildingFile& b, Component c) {
 }
 
 TEST(BuildingParams, EachComponentGetsItsOwn) {
-  const BuildingFile b = kimFile();
+  BuildingFile b = kimFile();
   const std::map<std::string, std::string> fusion = {{"placement", "handheld"},
                                                      {"steps/method", "vertical_acceleration"},
                                                      {"heading/use_magnetometer", "true"},
                                                      {"heading/mag_initial_yaw", "true"},
-                                                     {"heading/mag_gain", "0"}};
+                                                     {"heading/mag_gain", "0"},
+                                                     {"heading/mag_hard_iron", "none"}};
   EXPECT_EQ(byName(b, Component::Fusion), fusion);
+  b.mag_hard_iron = "walk";  // the walks' own offset removed: the nodes must read it so too
+  EXPECT_EQ(byName(b, Component::Fusion).at("heading/mag_hard_iron"), "walk");
   const std::map<std::string, std::string> steps = {
       {"model", "kim"}, {"kim_k", "0.4725"}, {"walker_height", "0"}};
   EXPECT_EQ(byName(b, Component::StepLength), steps);

@@ -212,19 +212,20 @@ TEST(BuildingFile, TakenValuesAreTheNodesOwnOnTheNextStart) {
   ros::param::del(method);
   r = runNode(kSteps, "restarted_steps", "");
   EXPECT_EQ(r.status, 1) << r.output;
-  EXPECT_NE(r.output.find("parameters " + ns + "heading/mag_gain = 0, " + ns +
-                          "heading/mag_initial_yaw = true, " + ns +
-                          "heading/use_magnetometer = true, " + ns +
-                          "placement = 'waist' are what this node took from a building file on "
-                          "an earlier start (" +
-                          ns +
-                          "building_applied), and no building file "
-                          "sets them now: delete them, or start the master anew"),
-            std::string::npos)
+  EXPECT_NE(
+      r.output.find("parameters " + ns + "heading/mag_gain = 0, " + ns +
+                    "heading/mag_hard_iron = 'none', " + ns + "heading/mag_initial_yaw = true, " +
+                    ns + "heading/use_magnetometer = true, " + ns +
+                    "placement = 'waist' are what this node took from a building file on "
+                    "an earlier start (" +
+                    ns +
+                    "building_applied), and no building file "
+                    "sets them now: delete them, or start the master anew"),
+      std::string::npos)
       << r.output;
   // Deleted as the message says: the node runs on its defaults and drops its mirror.
-  for (const char* name :
-       {"heading/mag_gain", "heading/mag_initial_yaw", "heading/use_magnetometer", "placement"}) {
+  for (const char* name : {"heading/mag_gain", "heading/mag_hard_iron", "heading/mag_initial_yaw",
+                           "heading/use_magnetometer", "placement"}) {
     ros::param::del(ns + name);
   }
   r = runNode(kSteps, "restarted_steps", "");
@@ -270,6 +271,31 @@ TEST(BuildingFile, BadFileStopsTheNodeNamingFileAndField) {
                                 "cannot open the building file"),
             std::string::npos)
       << missing.output;
+}
+
+// A file whose walks were read with their own hard-iron offset removed over the whole recording
+// (pdr_fit_building --mag-hard-iron walk): its field constants suit no live reading of the field.
+TEST(BuildingFile, HardIronWalkFileStopsTheFusionNodes) {
+  const std::string walk = ::testing::TempDir() + "building_file_refused_hard_iron.yaml";
+  {
+    std::ifstream in(kFile);
+    std::ofstream(walk) << in.rdbuf() << "mag_hard_iron: walk\n";
+  }
+  for (const auto& [exe, name] :
+       {std::pair{kAttitude, "hard_iron_attitude"}, {kSteps, "hard_iron_steps"}}) {
+    const NodeRun r = runNode(exe, name, "_building_file:=" + walk);
+    EXPECT_EQ(r.status, 1) << name << ": " << r.output;
+    EXPECT_NE(r.output.find("parameter /" + std::string(name) +
+                            "/heading/mag_hard_iron = 'walk': each walk's own hard-iron offset is "
+                            "fitted over the whole recording (pdr_offline --mag-hard-iron walk); "
+                            "a node cannot see the walk ahead (building file " +
+                            walk + " says its walks were read so"),
+              std::string::npos)
+        << r.output;
+  }
+  // The file's other components read the field in no way of their own: they start.
+  const NodeRun r = runNode(kStepLength, "hard_iron_step_length", "_building_file:=" + walk, 2.0);
+  EXPECT_EQ(r.status, 124) << r.output;
 }
 
 }  // namespace

@@ -60,6 +60,7 @@ TEST_F(BuildingYaml, WrittenFileReadsBackExactly) {
   b.step_constant = 0.604 * 0.78123456789012345;
   b.has_field = true;
   b.mag_sigma = 0.5;
+  b.mag_hard_iron = "walk";
   BuildingConstants& c = b.constants;
   c.walks = 105;
   c.heading_offset_mean = 0.0512345678901234567;
@@ -81,6 +82,7 @@ TEST_F(BuildingYaml, WrittenFileReadsBackExactly) {
   EXPECT_EQ(r.step_constant, b.step_constant);
   EXPECT_TRUE(r.has_field);
   EXPECT_EQ(r.mag_sigma, b.mag_sigma);
+  EXPECT_EQ(r.mag_hard_iron, "walk");
   EXPECT_EQ(r.constants.walks, c.walks);
   EXPECT_EQ(r.constants.heading_offset_mean, c.heading_offset_mean);
   EXPECT_EQ(r.constants.heading_offset_sigma, c.heading_offset_sigma);
@@ -105,6 +107,10 @@ TEST_F(BuildingYaml, ValidFileReads) {
   EXPECT_EQ(b.constants.walks, 12u);
   EXPECT_DOUBLE_EQ(b.step_constant, 0.4725);
   EXPECT_DOUBLE_EQ(b.constants.mag_north_yaw, 1.62);
+  // A file from before mag_hard_iron: its walks' field was read as recorded.
+  EXPECT_EQ(b.mag_hard_iron, "none");
+  EXPECT_EQ(readBuildingYaml(write(std::string(kValid) + "mag_hard_iron: walk\n")).mag_hard_iron,
+            "walk");
 }
 
 TEST_F(BuildingYaml, BadInputsNameFileAndField) {
@@ -139,6 +145,8 @@ TEST_F(BuildingYaml, BadInputsNameFileAndField) {
       {replace("step_model: kim", "step_model: [kim]"), "step_model", "is not a word"},
       {replace("step_method: vertical_acceleration", "step_method: peaks"), "step_method",
        "= 'peaks' is not one of: forward_velocity, vertical_acceleration, combined"},
+      {v + "mag_hard_iron: running\n", "mag_hard_iron", "= 'running' is not none or walk"},
+      {v + "mag_hard_iron: 1\nmag_hard_iron: walk\n", "mag_hard_iron", "given twice"},
   };
   for (const Case& c : cases) {
     const std::string e = error(c.text);

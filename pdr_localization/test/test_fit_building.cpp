@@ -17,7 +17,9 @@
 
 #include "pdr_localization/io/building_yaml.h"
 #include "pdr_localization/io/csv_io.h"
+#include "pdr_localization/motion_model.h"
 #include "pdr_sim/simulation.h"
+#include "tool_run.h"
 
 namespace pdr_localization {
 namespace {
@@ -69,21 +71,25 @@ pdr_sim::SimulationResult phoneWalk(const std::vector<Eigen::Vector2d>& route, s
   return pdr_sim::simulate(sc, seed);
 }
 
-// Writes the walk as DIR/traces/<id>.imu.csv (site-1 columns, field in uT) and
-// <id>.waypoints.csv: the walk's start and every 8th true step end, in a map frame that is the
-// simulation's turned by `rotation`, scaled by `scale` and shifted by (40, 20) m.
+// Writes the walk as DIR/traces/<id>.imu.csv (site-1 columns, field in uT, `hard_iron` [uT] the
+// phone's own field added to it) and <id>.waypoints.csv: the walk's start and every 8th true step
+// end, in a map frame that is the simulation's turned by `rotation`, scaled by `scale` and shifted
+// by (40, 20) m.
 void writeWalk(const fs::path& dir, const std::string& id, const pdr_sim::SimulationResult& sim,
-               double rotation, double scale) {
+               double rotation, double scale,
+               const Eigen::Vector3d& hard_iron = Eigen::Vector3d::Zero()) {
   fs::create_directories(dir / "traces");
   const double t0 = sim.scenario.start_time;
   {
     std::ofstream out(dir / "traces" / (id + ".imu.csv"));
     out.precision(12);
     out << "t,ax,ay,az,gx,gy,gz,mx,my,mz\n";
-    for (const auto& s : sim.samples)
+    for (const auto& s : sim.samples) {
+      const Eigen::Vector3d m = s.mag * 1e6 + hard_iron;
       out << t0 + s.t << ',' << s.accel.x() << ',' << s.accel.y() << ',' << s.accel.z() << ','
-          << s.gyro.x() << ',' << s.gyro.y() << ',' << s.gyro.z() << ',' << s.mag.x() * 1e6 << ','
-          << s.mag.y() * 1e6 << ',' << s.mag.z() * 1e6 << '\n';
+          << s.gyro.x() << ',' << s.gyro.y() << ',' << s.gyro.z() << ',' << m.x() << ',' << m.y()
+          << ',' << m.z() << '\n';
+    }
   }
   std::ofstream out(dir / "traces" / (id + ".waypoints.csv"));
   out.precision(12);
@@ -98,15 +104,18 @@ void writeWalk(const fs::path& dir, const std::string& id, const pdr_sim::Simula
     point(sim.steps[k].t, sim.steps[k].position);
 }
 
-// Three walks of different shapes; the simulations.
-std::vector<pdr_sim::SimulationResult> writeDataset(const fs::path& dir, double rotation,
-                                                    double scale) {
+// Three walks of different shapes; the simulations. With `hard_iron`, walk k's phone adds
+// (k + 1) * hard_iron [uT] to its field (three phones).
+std::vector<pdr_sim::SimulationResult> writeDataset(
+    const fs::path& dir, double rotation, double scale,
+    const Eigen::Vector3d& hard_iron = Eigen::Vector3d::Zero()) {
   const std::vector<std::vector<Eigen::Vector2d>> routes = {
       {{15, 0}, {15, 10}, {3, 10}}, {{0, 12}, {-10, 12}, {-10, 25}}, {{10, 8}, {20, 0}, {30, 8}}};
   std::vector<pdr_sim::SimulationResult> sims;
   for (std::size_t k = 0; k < routes.size(); ++k) {
     sims.push_back(phoneWalk(routes[k], 11 + k));
-    writeWalk(dir, "walk" + std::to_string(k), sims.back(), rotation, scale);
+    writeWalk(dir, "walk" + std::to_string(k), sims.back(), rotation, scale,
+              static_cast<double>(k + 1) * hard_iron);
   }
   return sims;
 }
@@ -333,6 +342,89 @@ TEST_F(FitBuilding, OfflineRefusesConflictsAndBadFiles) {
   std::ofstream(yaml, std::ios::app) << "mag_sigma: 0.4\n";
   EXPECT_EQ(run(kOffline, base, &err), 1);
   EXPECT_NE(err.find(yaml + ": field 'mag_sigma' is given twice"), std::string::npos) << err;
+}
+
+// --mag-hard-iron walk: three phones each with its own field offset. Fitted as recorded, the
+// field constant is off and differs from the clean phones'; with each walk's offset removed it is
+// the clean one's, the file says how its walks were read, and pdr_offline --building reads its
+// run the same way (the offset removed: the run's start heading is the clean walk's).
+TEST_F(FitBuilding, HardIronWalkRemovesEachWalksOwnOffset) {
+  const double rotation = 20.0 * kDeg;
+  const Eigen::Vector3d hard_iron(6.0, -9.0, 3.0);  // [uT] walk k: (k + 1) times this
+  writeDataset(dir_ / "clean", rotation, 1.0);
+  writeDataset(dir_ / "phones", rotation, 1.0, hard_iron);
+  const std::string clean = (dir_ / "clean.yaml").string(), raw = (dir_ / "raw.yaml").string(),
+                    fixed = (dir_ / "fixed.yaml").string();
+  std::string err;
+  ASSERT_EQ(run(kFit, "--dataset " + (dir_ / "clean").string() + " --out " + clean, &err), 0)
+      << err;
+  ASSERT_EQ(run(kFit, "--dataset " + (dir_ / "phones").string() + " --out " + raw, &err), 0) << err;
+  const testing::ToolRun r = testing::runTool(
+      kFit, "--dataset " + (dir_ / "phones").string() + " --mag-hard-iron walk --out " + fixed);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const io::BuildingFile fc = io::readBuildingYaml(clean), fr = io::readBuildingYaml(raw),
+                         ff = io::readBuildingYaml(fixed);
+  EXPECT_EQ(fc.mag_hard_iron, "none");
+  EXPECT_EQ(ff.mag_hard_iron, "walk");
+  ASSERT_TRUE(fc.has_field && fr.has_field && ff.has_field);
+  auto deg = [](double a) { return std::abs(wrapAngle(a)) / kDeg; };
+  // The offsets (6-27 uT against the earth's field) bend the field constants.
+  EXPECT_GT(std::max(deg(fr.constants.mag_north_yaw - fc.constants.mag_north_yaw),
+                     deg(fr.constants.heading_offset_mean - fc.constants.heading_offset_mean)),
+            5.0);
+  EXPECT_LT(deg(ff.constants.mag_north_yaw - fc.constants.mag_north_yaw), 1.0);
+  EXPECT_LT(deg(ff.constants.heading_offset_mean - fc.constants.heading_offset_mean), 1.0);
+  // Each walk's line names its offset: held flat, the phone's x and y are seen.
+  for (int k = 0; k < 3; ++k) {
+    const std::string line = r.out.substr(r.out.find("walk" + std::to_string(k) + ":"));
+    double x = NAN, y = NAN, z = NAN;
+    ASSERT_EQ(
+        std::sscanf(line.c_str() + line.find("hard iron "), "hard iron %lf,%lf,%lf", &x, &y, &z), 3)
+        << line;
+    EXPECT_NEAR(x, (k + 1) * hard_iron.x(), 0.5) << line;
+    EXPECT_NEAR(y, (k + 1) * hard_iron.y(), 0.5) << line;
+  }
+  // The run with the fitted file on the third phone's walk: its own offset fitted and removed
+  // (the start heading the clean walk's), where the raw file's run keeps the bent one.
+  const std::string walk = " --input " + (dir_ / "phones" / "traces" / "walk2.imu.csv").string();
+  const std::string clean_walk =
+      " --input " + (dir_ / "clean" / "traces" / "walk2.imu.csv").string();
+  auto firstHeading = [&](const std::string& args, const std::string& out) {
+    const testing::ToolRun o =
+        testing::runTool(kOffline, args + " --no-bag --out " + (dir_ / out).string());
+    EXPECT_EQ(o.status, 0) << o.out;
+    const std::vector<StepInput> steps = io::readStepCsv((dir_ / out / "steps.csv").string());
+    EXPECT_FALSE(steps.empty()) << o.out;
+    return std::make_pair(steps.empty() ? NAN : steps.front().heading, o.out);
+  };
+  const auto [h_clean, out_clean] = firstHeading(clean_walk + " --building " + clean, "c");
+  const auto [h_fixed, out_fixed] = firstHeading(walk + " --building " + fixed, "f");
+  const auto [h_raw, out_raw] = firstHeading(walk + " --building " + raw, "r");
+  const std::size_t said = out_fixed.find("--mag-hard-iron walk: offset ");
+  ASSERT_NE(said, std::string::npos) << out_fixed;
+  double x = NAN, y = NAN;
+  ASSERT_EQ(std::sscanf(out_fixed.c_str() + said, "--mag-hard-iron walk: offset %lf,%lf", &x, &y),
+            2);
+  EXPECT_NEAR(x, 3 * hard_iron.x(), 0.5) << out_fixed;
+  EXPECT_NEAR(y, 3 * hard_iron.y(), 0.5) << out_fixed;
+  EXPECT_EQ(out_raw.find("--mag-hard-iron"), std::string::npos) << out_raw;
+  EXPECT_LT(deg(h_fixed - h_clean), 1.0) << h_fixed << " " << h_clean;
+  EXPECT_GT(deg(h_raw - h_clean), 5.0) << h_raw << " " << h_clean;
+  // An explicit option that reads the field otherwise than the file's walks were read.
+  EXPECT_EQ(run(kOffline, walk + " --building " + fixed + " --mag-hard-iron none --out x", &err),
+            2);
+  EXPECT_NE(err.find("--mag-hard-iron none conflicts with --building " + fixed +
+                     " (its mag_hard_iron: walk, how its walks' field was read)"),
+            std::string::npos)
+      << err;
+  EXPECT_EQ(run(kOffline, walk + " --building " + raw + " --mag-hard-iron walk --out x", &err), 2);
+  EXPECT_NE(err.find("--mag-hard-iron walk conflicts with --building " + raw), std::string::npos)
+      << err;
+  EXPECT_EQ(
+      run(kFit, "--dataset " + (dir_ / "phones").string() + " --mag-hard-iron on --out " + fixed,
+          &err),
+      2);
+  EXPECT_NE(err.find("--mag-hard-iron 'on' is not none or walk"), std::string::npos) << err;
 }
 
 TEST_F(FitBuilding, Site1BuildingEqualsExplicitOptions) {

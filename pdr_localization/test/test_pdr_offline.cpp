@@ -829,6 +829,59 @@ TEST(PdrOffline, MagnetometerWithoutAFieldIsAnError) {
   EXPECT_EQ(run("--input " + bag_path + " --out " + dir), 0);  // without it the field is not read
 }
 
+// --mag-hard-iron walk's first pass: a field nothing reads, an input without one, and one too
+// short to fit (120 still samples, of which the attitude's start takes the first).
+TEST(PdrOffline, HardIronWalkNeedsAFieldToFitAndToUse) {
+  int expected = 0;
+  const std::string csv = corridorWalkCsv(&expected);  // t, accel, gyro: no mx my mz
+  const std::string dir = ::testing::TempDir() + "pdr_offline_hard_iron";
+  std::string err;
+  EXPECT_EQ(runCapturingErrors("--input " + csv + " --out " + dir + " --mag-hard-iron walk", &err),
+            2);
+  EXPECT_NE(err.find("--mag-hard-iron walk: nothing in the run reads the field (give "
+                     "--magnetometer or --mag-observation)"),
+            std::string::npos)
+      << err;
+  EXPECT_EQ(runCapturingErrors("--input " + csv + " --out " + dir + " --mag-hard-iron yes", &err),
+            2);
+  EXPECT_NE(err.find("--mag-hard-iron 'yes' is not none or walk"), std::string::npos) << err;
+  EXPECT_EQ(runCapturingErrors(
+                "--input " + csv + " --out " + dir + " --magnetometer --mag-hard-iron walk", &err),
+            1);
+  EXPECT_NE(err.find(csv + ": no magnetometer (--magnetometer needs the field)"), std::string::npos)
+      << err;
+  const std::string still = ::testing::TempDir() + "pdr_offline_still_field.csv";
+  {
+    std::ofstream out(still);
+    out << "t,ax,ay,az,gx,gy,gz,mx,my,mz\n";
+    for (int k = 0; k < 120; ++k) out << 0.01 * k << ",0,0,9.80665,0,0,0,20e-6,0,-40e-6\n";
+  }
+  // Too short to fit: the field read as recorded, and said (pdr_fit_building reads such a walk
+  // so too). The poses those of the run without the option.
+  EXPECT_EQ(
+      runCapturingErrors(
+          "--input " + still + " --out " + dir + " --magnetometer --mag-hard-iron walk", &err),
+      0)
+      << err;
+  EXPECT_NE(err.find("--mag-hard-iron walk: " + still +
+                     ": 71 of its 120 samples are oriented with a field reading, at least 100 "
+                     "needed for the fit: the field is read as recorded"),
+            std::string::npos)
+      << err;
+  const std::vector<std::string> poses = lines(dir + "/poses.csv");
+  EXPECT_EQ(runCapturingErrors("--input " + still + " --out " + dir + " --magnetometer", &err), 0)
+      << err;
+  EXPECT_EQ(lines(dir + "/poses.csv"), poses);
+  // No field at all where --mag-observation wants one: exit 1 by the first pass.
+  EXPECT_EQ(runCapturingErrors("--input " + csv + " --out " + dir + " --map " + kCorridor +
+                                   " --mag-observation 1,0.5 --mag-hard-iron walk",
+                               &err),
+            1);
+  EXPECT_NE(err.find(csv + ": no magnetometer (--mag-observation needs the field)"),
+            std::string::npos)
+      << err;
+}
+
 // A run on an earlier run's result.bag into the same folder truncated the bag before reading it
 // (rosbag: "Bag unindexed"), and with --no-bag removed it as a stale output: the recording was
 // lost. Refused naming both, the bag left as it was.

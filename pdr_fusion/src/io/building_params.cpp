@@ -65,6 +65,7 @@ std::vector<BuildingParam> buildingParams(const BuildingFile& b) {
       flag(F, "heading/use_magnetometer", start, true),
       flag(F, "heading/mag_initial_yaw", start, true),
       number(F, "heading/mag_gain", start, 0.0),
+      text(F, "heading/mag_hard_iron", "mag_hard_iron", b.mag_hard_iron),
       text(S, "model", "step_model", b.step_model),
       number(S, constantParam(b.step_model), "step_constant", b.step_constant)};
   if (b.step_model != "height")

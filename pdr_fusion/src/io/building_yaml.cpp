@@ -23,7 +23,8 @@ class Fields {
         "walks",         "placement",           "step_method",          "step_model",
         "step_constant", "step_scale",          "step_scale_p10",       "step_scale_p90",
         "scale_walks",   "heading_offset_mean", "heading_offset_sigma", "rotation_deviation_median",
-        "mag_north_yaw", "mag_north_spread",    "field_walks",          "mag_sigma"};
+        "mag_north_yaw", "mag_north_spread",    "field_walks",          "mag_sigma",
+        "mag_hard_iron"};
     for (const auto& kv : doc) {
       const std::string key = kv.first.Scalar();
       const std::string line = std::to_string(kv.first.Mark().line + 1);
@@ -125,6 +126,11 @@ BuildingFile readBuildingYaml(const std::string& path) {
   } else {
     c.mag_north_yaw = c.mag_north_spread = NAN;
   }
+  if (f.has("mag_hard_iron")) {
+    b.mag_hard_iron = f.text("mag_hard_iron");
+    if (b.mag_hard_iron != "none" && b.mag_hard_iron != "walk")
+      f.fail("mag_hard_iron", "= '" + b.mag_hard_iron + "' is not none or walk");
+  }
   if (f.has("step_scale_p10")) c.step_scale_p10 = f.number("step_scale_p10", 0.0, 100.0);
   if (f.has("step_scale_p90")) c.step_scale_p90 = f.number("step_scale_p90", 0.0, 100.0);
   if (f.has("scale_walks")) c.scale_walks = f.count("scale_walks", 1);
@@ -156,10 +162,12 @@ void writeBuildingYaml(const std::string& path, const BuildingFile& b) {
       "heading_offset_mean: %.17g  # [rad] map yaw - magnetic start heading, circular mean\n"
       "heading_offset_sigma: %.17g  # [rad] circular standard deviation over the walks (at least "
       "0.5 deg / sqrt(12))\n"
-      "rotation_deviation_median: %.17g  # [rad] median |rotation - mean|\n",
+      "rotation_deviation_median: %.17g  # [rad] median |rotation - mean|\n"
+      "mag_hard_iron: %s  # none: the field as recorded; walk: each walk's own offset removed\n",
       c.walks, c.walks, b.placement.c_str(), b.step_method.c_str(), b.step_model.c_str(),
       b.step_constant, c.step_scale, c.scale_walks, c.step_scale_p10, c.step_scale_p90,
-      c.scale_walks, c.heading_offset_mean, c.heading_offset_sigma, c.rotation_deviation_median);
+      c.scale_walks, c.heading_offset_mean, c.heading_offset_sigma, c.rotation_deviation_median,
+      b.mag_hard_iron.c_str());
   out << text;
   if (b.has_field) {
     std::snprintf(text, sizeof text,

@@ -75,6 +75,25 @@ CalibrationSource loadCalibration(const ros::NodeHandle& pnh, PipelineConfig& c)
   return src;
 }
 
+// heading/mag_hard_iron: none, the field as read, is what a node does. "walk" (each walk's own
+// offset, fitted over the whole recording: pdr_offline --mag-hard-iron walk) needs the walk ahead;
+// a building file fitted so says it, and its field constants suit no other reading of the field.
+void readHardIron(const ros::NodeHandle& pnh, BuildingOverrides& building) {
+  std::string mode = "none";
+  read(pnh, "heading/mag_hard_iron", mode);
+  building.apply("heading/mag_hard_iron", mode);
+  if (mode == "none") return;
+  std::string what = named(pnh, "heading/mag_hard_iron") + " = '" + mode + "'";
+  if (mode != "walk") throw ParamError(what + " is not none (walk is pdr_offline's alone)");
+  what +=
+      ": each walk's own hard-iron offset is fitted over the whole recording (pdr_offline "
+      "--mag-hard-iron walk); a node cannot see the walk ahead";
+  if (building.active())
+    what += " (building file " + building.path() +
+            " says its walks were read so: fit one without --mag-hard-iron for the nodes)";
+  throw ParamError(what);
+}
+
 }  // namespace
 
 PipelineConfig loadPipelineConfig(const ros::NodeHandle& pnh, CalibrationSource* source) {
@@ -119,6 +138,7 @@ PipelineConfig loadPipelineConfig(const ros::NodeHandle& pnh, CalibrationSource*
   read(pnh, "heading/mag_declination", h.mag_declination);
   read(pnh, "heading/mag_initial_yaw", h.mag_initial_yaw);
   building.apply("heading/mag_initial_yaw", h.mag_initial_yaw);
+  readHardIron(pnh, building);
   MovingDetectorConfig& m = c.moving;
   read(pnh, "moving/window", m.window);
   read(pnh, "moving/accel_std_threshold", m.accel_std_threshold);

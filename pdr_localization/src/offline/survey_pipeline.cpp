@@ -2,8 +2,6 @@
 
 #include <stdexcept>
 
-#include "pdr_fusion/hard_iron.h"
-
 namespace pdr_localization {
 namespace offline {
 namespace {
@@ -65,22 +63,24 @@ std::vector<StepInput> surveySteps(const OfflineConfig& config,
   return steps;
 }
 
+HardIronPass::HardIronPass(const OfflineConfig& config) : runner_(config, nullptr) {
+  // Called from addSample with the sample it was given, once the attitude is initialised.
+  runner_.on_oriented = [this](const pdr_fusion::PipelineOutput& o) {
+    if (current_ && current_->mag) fit_.add(o.orientation, *current_->mag);
+  };
+}
+
+void HardIronPass::add(const pdr_fusion::ImuSample& sample) {
+  current_ = &sample;
+  runner_.addSample(sample);
+  current_ = nullptr;
+}
+
 bool fitHardIron(const OfflineConfig& config, const std::vector<pdr_fusion::ImuSample>& samples,
                  Eigen::Vector3d* offset) {
-  OfflineRunner runner(config, nullptr);
-  pdr_fusion::HardIronFit fit;
-  const pdr_fusion::ImuSample* current = nullptr;
-  // Called from addSample with the sample it was given, once the attitude is initialised.
-  runner.on_oriented = [&](const pdr_fusion::PipelineOutput& o) {
-    if (current && current->mag) fit.add(o.orientation, *current->mag);
-  };
-  for (const pdr_fusion::ImuSample& s : samples) {
-    current = &s;
-    runner.addSample(s);
-  }
-  current = nullptr;
-  runner.finish();
-  return fit.solve(offset, nullptr);
+  HardIronPass pass(config);
+  for (const pdr_fusion::ImuSample& s : samples) pass.add(s);
+  return pass.solve(offset);
 }
 
 std::vector<pdr_fusion::ImuSample> removeHardIron(std::vector<pdr_fusion::ImuSample> samples,

@@ -64,6 +64,13 @@ const char* kUsage =
     "                         steps' headings are magnetic (attitude ~heading/mag_initial_yaw)\n"
     "  --mag-gain G           (with --magnetometer) pull towards the magnetic heading [1/s],\n"
     "                         [0, 10] (default 0.05; 0 = none)\n"
+    "  --mag-hard-iron none|walk   walk: the magnetometer's hard-iron offset (a phone's own\n"
+    "                         field) fitted over the whole recording in a first pass, at the\n"
+    "                         attitude's orientations, and taken from every field reading of\n"
+    "                         the run (offline only; fewer than 100 oriented samples with a\n"
+    "                         field: read as recorded, and said; none: exit 1); needs the\n"
+    "                         field used (--magnetometer or --mag-observation). Default none:\n"
+    "                         the readings as recorded\n"
     "  --imu-topic T, --mag-topic T   bag topics (default imu/data_raw, imu/mag)\n"
     "  --step-model fuzzy|weinberg|kim|constant|height   (default fuzzy; handheld: height)\n"
     "  --step-length BASE     fuzzy rule base (.yaml or .fll; default pdr_fuzzy's default_adult)\n"
@@ -183,6 +190,9 @@ void applyBuilding(Options* o, pdr_driver::CommandLine& cli) {
   if (!o->heading_prior.empty()) conflict("--heading-prior", "heading_offset_mean and _sigma");
   if (!o->mag_observation.empty() && b.has_field)
     conflict("--mag-observation", "mag_north_yaw and mag_sigma");
+  if (!o->mag_hard_iron.empty() && o->mag_hard_iron != b.mag_hard_iron)
+    conflict("--mag-hard-iron " + o->mag_hard_iron,
+             "mag_hard_iron: " + b.mag_hard_iron + ", how its walks' field was read");
   // The file's settings as the nodes take them (pdr_fusion/building/building_params.h), onto the
   // options that set the same.
   const bool filter = !o->map_path.empty();
@@ -198,6 +208,8 @@ void applyBuilding(Options* o, pdr_driver::CommandLine& cli) {
       o->mag_initial_yaw = p.flag;
     } else if (n == "heading/mag_gain") {
       o->mag_gain = p.number;
+    } else if (n == "heading/mag_hard_iron") {
+      o->mag_hard_iron = p.text;
     } else if (n == "model") {
       o->step_model = p.text;
     } else if (n == "kim_k" || n == "weinberg_k" || n == "constant_length") {
@@ -292,6 +304,10 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
         failOutside(cli, "mean", o.heading_prior[0], "[-pi, pi] rad");
       if (!(o.heading_prior[1] > 0.0 && o.heading_prior[1] <= M_PI))
         failOutside(cli, "sigma", o.heading_prior[1], "(0, pi] rad");
+    } else if (cli.is("--mag-hard-iron")) {
+      o.mag_hard_iron = cli.value();
+      if (o.mag_hard_iron != "none" && o.mag_hard_iron != "walk")
+        cli.fail("--mag-hard-iron '" + o.mag_hard_iron + "' is not none or walk");
     } else if (cli.is("--mag-observation")) {
       o.mag_observation = cli.numbers(2);
       if (o.mag_observation[0] < -M_PI || o.mag_observation[0] > M_PI)
@@ -399,6 +415,11 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
                    o.height);
     }
   }
+  if (o.mag_hard_iron.empty()) o.mag_hard_iron = "none";
+  if (o.mag_hard_iron == "walk" && !o.use_mag && o.mag_observation.empty())
+    cli.fail(
+        "--mag-hard-iron walk: nothing in the run reads the field (give --magnetometer or "
+        "--mag-observation)");
   if (!o.rule_base.empty() && o.step_model != "fuzzy")
     cli.fail("--step-length applies to --step-model fuzzy");
   if (o.step_constant > 0.0 && o.step_model != "kim" && o.step_model != "weinberg" &&

@@ -36,6 +36,9 @@ struct Options {
   std::string map_switch = "redraw";  // particle_filter ~map_switch
   double climb_length_sigma = -1.0;   // particle_filter ~climb_length_sigma; < 0: its default
   double mag_gain = -1.0;
+  // --mag-hard-iron none|walk (empty: not given, none): walk fits the recording's own hard-iron
+  // offset in a pass over it first and takes it from every field reading of the run.
+  std::string mag_hard_iron;
   std::vector<double> heading_prior;
   std::vector<double> mag_observation;  // north yaw, sigma
   double wall_crossing = 0.0, unknown_depth_sigma = 0.0;

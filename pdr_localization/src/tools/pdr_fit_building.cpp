@@ -35,6 +35,12 @@ const char* kUsage =
     "                         (default kim: Kim's K; height: the walker height)\n"
     "  --mag-sigma S          [rad] per-step sigma of the field observation written into the\n"
     "                         file (default 0.5; not fitted)\n"
+    "  --mag-hard-iron none|walk   walk: each walk's own magnetometer hard-iron offset (a\n"
+    "                         phone's own field) fitted over its recording and removed before\n"
+    "                         its steps are taken; the file says so (mag_hard_iron), and\n"
+    "                         pdr_offline --building reads its runs' field the same way. A walk\n"
+    "                         with fewer than 100 oriented field samples is read as recorded,\n"
+    "                         named and counted (default none)\n"
     "  --leave-out ID         fit without walk ID (a trace id or trace file name without its\n"
     "                         extension), to evaluate on that walk honestly\n"
     "  --leave-one-out-dir D  also write D/<id>.yaml for every walk, fitted without that walk\n"
@@ -46,6 +52,7 @@ const char* kUsage =
 
 struct Options {
   std::string dataset, out, placement = "handheld", step_model = "kim", leave_out, loo_dir;
+  std::string mag_hard_iron = "none";
   std::vector<std::string> traces;
   double mag_sigma = 0.5;
 };
@@ -67,6 +74,10 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
       o.step_model = cli.value();
     } else if (cli.is("--mag-sigma")) {
       o.mag_sigma = cli.number(1e-3, 10.0);
+    } else if (cli.is("--mag-hard-iron")) {
+      o.mag_hard_iron = cli.value();
+      if (o.mag_hard_iron != "none" && o.mag_hard_iron != "walk")
+        cli.fail("--mag-hard-iron '" + o.mag_hard_iron + "' is not none or walk");
     } else if (cli.is("--leave-out")) {
       o.leave_out = cli.value();
     } else if (cli.is("--leave-one-out-dir")) {
@@ -132,9 +143,18 @@ std::string looFile(const Options& o, const WalkInput& w) {
   return o.loo_dir + "/" + w.id + ".yaml";
 }
 
+// What --mag-hard-iron walk did to one walk: its offset removed, or too few samples to fit one.
+struct HardIronResult {
+  bool fitted = false;
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // [T, as the readers give the field]
+  std::size_t samples = 0;                           // oriented samples with a field
+};
+
 // The walk through the pipeline and its own values; throws std::runtime_error naming the file and
-// what the walk lacks.
-WalkFit surveyWalk(const WalkInput& w, const offline::OfflineConfig& config) {
+// what the walk lacks. With *hard_iron (--mag-hard-iron walk) the walk's own offset is fitted and
+// removed first.
+WalkFit surveyWalk(const WalkInput& w, const offline::OfflineConfig& config,
+                   HardIronResult* hard_iron) {
   const pdr_driver::ReadResult& r = w.recording;
   if (!r.ok) throw std::runtime_error(r.error);
   if (r.samples.empty()) throw std::runtime_error(w.file + ": no samples");
@@ -165,6 +185,13 @@ WalkFit surveyWalk(const WalkInput& w, const offline::OfflineConfig& config) {
   std::vector<pdr_fusion::ImuSample> samples;
   samples.reserve(r.samples.size());
   for (const auto& x : r.samples) samples.push_back(offline::pipelineSample(x));
+  if (hard_iron) {
+    offline::HardIronPass pass(config);
+    for (const pdr_fusion::ImuSample& s : samples) pass.add(s);
+    hard_iron->samples = pass.fitted();
+    hard_iron->fitted = pass.solve(&hard_iron->offset);
+    if (hard_iron->fitted) samples = offline::removeHardIron(std::move(samples), hard_iron->offset);
+  }
   bool mag_aligned = false;
   SurveyedWalk walk{offline::surveySteps(config, samples, &mag_aligned), w.waypoints};
   if (!mag_aligned)
@@ -189,6 +216,7 @@ io::BuildingFile buildingFile(const Options& o, const offline::OfflineConfig& co
   b.step_constant = offline::stepConstant(config.step_length) * constants.step_scale;
   b.has_field = constants.field_walks > 0;
   b.mag_sigma = o.mag_sigma;
+  b.mag_hard_iron = o.mag_hard_iron;
   return b;
 }
 
@@ -206,6 +234,7 @@ int main(int argc, char** argv) {
     cli.fail(std::string("--step-model: ") + e.what());
   }
   io::BuildingFile building;
+  std::size_t unfitted = 0;  // --mag-hard-iron walk: walks too short for a fit
   try {
     const std::vector<WalkInput> walks = readWalks(o);
     long leave_out = -1;
@@ -224,13 +253,27 @@ int main(int argc, char** argv) {
       throw std::runtime_error("the building's constants need at least 2 walks, got " +
                                std::to_string(used));
     std::vector<WalkFit> fits;
+    const bool fit_hard_iron = o.mag_hard_iron == "walk";
     for (std::size_t i = 0; i < walks.size(); ++i) {
-      fits.push_back(surveyWalk(walks[i], config));
+      HardIronResult hard_iron;
+      fits.push_back(surveyWalk(walks[i], config, fit_hard_iron ? &hard_iron : nullptr));
       const WalkFit& f = fits.back();
-      std::printf("%s: rotation %.1f deg, track scale %.3f, field map yaw %.1f deg (%zu steps)%s\n",
-                  walks[i].id.c_str(), f.rotation * 180.0 / M_PI, f.scale,
-                  f.field_yaw * 180.0 / M_PI, f.field_steps,
-                  static_cast<long>(i) == leave_out ? " (left out)" : "");
+      char field[160] = "";
+      if (fit_hard_iron && hard_iron.fitted) {
+        std::snprintf(field, sizeof field, ", hard iron %.1f,%.1f,%.1f uT removed",
+                      1e6 * hard_iron.offset.x(), 1e6 * hard_iron.offset.y(),
+                      1e6 * hard_iron.offset.z());
+      } else if (fit_hard_iron) {
+        std::snprintf(field, sizeof field,
+                      ", hard iron NOT removed (%zu oriented field samples, %zu needed): the "
+                      "field as recorded",
+                      hard_iron.samples, pdr_fusion::HardIronFit::kMinSamples);
+        ++unfitted;
+      }
+      std::printf(
+          "%s: rotation %.1f deg, track scale %.3f, field map yaw %.1f deg (%zu steps)%s%s\n",
+          walks[i].id.c_str(), f.rotation * 180.0 / M_PI, f.scale, f.field_yaw * 180.0 / M_PI,
+          f.field_steps, field, static_cast<long>(i) == leave_out ? " (left out)" : "");
     }
     building = buildingFile(o, config, fitBuilding(fits, leave_out));
     io::writeBuildingYaml(o.out, building);
@@ -252,5 +295,10 @@ int main(int argc, char** argv) {
                c.walks, c.heading_offset_mean * 180.0 / M_PI, c.heading_offset_sigma * 180.0 / M_PI,
                c.mag_north_yaw * 180.0 / M_PI, c.field_walks, c.step_scale, c.step_scale_p10,
                c.step_scale_p90, o.step_model.c_str(), building.step_constant, o.out.c_str());
+  if (unfitted > 0)
+    std::fprintf(stderr,
+                 "pdr_fit_building: --mag-hard-iron walk: %zu walk(s) too short for a hard-iron "
+                 "fit read as recorded (named above)\n",
+                 unfitted);
   return 0;
 }

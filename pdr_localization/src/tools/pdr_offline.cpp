@@ -40,6 +40,7 @@
 #include "pdr_driver/command_line.h"
 #include "pdr_fuzzy/rule_base_io.h"
 #include "pdr_localization/offline/offline_runner.h"
+#include "pdr_localization/offline/survey_pipeline.h"
 #include "recording_input.h"
 #include "result_bag.h"
 #include "run_outputs.h"
@@ -53,8 +54,9 @@ using namespace offline_tool;
 
 // The run: the input through the runner into the outputs, then the summary. Throws
 // std::runtime_error naming the input or the output file at fault.
+// `hard_iron` (--mag-hard-iron walk): the offset taken from every field reading.
 void run(const Options& o, const std::shared_ptr<const OccupancyGrid>& map,
-         offline::OfflineRunner& runner) {
+         offline::OfflineRunner& runner, const std::optional<Eigen::Vector3d>& hard_iron) {
   RunWaypoints waypoints(o);  // a --waypoints file with a bad row fails before the run
   std::error_code ec;
   std::filesystem::create_directories(o.out_dir, ec);
@@ -93,7 +95,9 @@ void run(const Options& o, const std::shared_ptr<const OccupancyGrid>& map,
     record.stepAt(s.t, runner.filter());
   };
   bool first = true;
-  auto feed = [&](const pdr_fusion::ImuSample& s, const sensor_msgs::Imu* msg) {
+  auto feed = [&](const pdr_fusion::ImuSample& recorded, const sensor_msgs::Imu* msg) {
+    pdr_fusion::ImuSample s = recorded;
+    if (hard_iron && s.mag) *s.mag -= *hard_iron;
     if (first) {
       offline::OfflinePose p0 = runner.pose();
       p0.t = s.t;
@@ -120,7 +124,8 @@ void run(const Options& o, const std::shared_ptr<const OccupancyGrid>& map,
         feed, [&](double f) { progress.show(f); },
         [&](double t, double pressure) { runner.addPressure(t, pressure); },
         waypoints.recordingWanted(),
-        !o.forward_auto);  // --forward-axis auto's pass said what the input holds
+        // a first pass (--forward-axis auto's, --mag-hard-iron's) said what the input holds
+        !o.forward_auto && o.mag_hard_iron != "walk");
   } catch (const std::exception&) {
     progress.clear();
     throw;
@@ -212,6 +217,43 @@ void estimateForwardAxis(const Options& o, offline::OfflineConfig& config) {
                e.walking_time);
 }
 
+// --mag-hard-iron walk: a pass of the input through the runner's attitude stage
+// (offline::HardIronPass), after --forward-axis auto's when both are given. Exits 1 when no
+// oriented sample carries a field; with fewer than HardIronFit::kMinSamples (a walk of a second
+// or two) the run reads the field as recorded, and says so (pdr_fit_building reads such a walk
+// so too: the building's constants and the run agree).
+std::optional<Eigen::Vector3d> estimateHardIron(const Options& o,
+                                                const offline::OfflineConfig& config) {
+  offline::HardIronPass pass(config);
+  std::size_t n = 0;
+  try {
+    n = readInput(
+        o, [](double, double) {},
+        [&](const pdr_fusion::ImuSample& s, const sensor_msgs::Imu*) { pass.add(s); },
+        [](double) {}, nullptr, nullptr, !o.forward_auto);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "pdr_offline: %s\n", e.what());
+    std::exit(1);
+  }
+  Eigen::Vector3d offset;
+  if (!pass.solve(&offset)) {
+    std::fprintf(stderr,
+                 "pdr_offline: --mag-hard-iron walk: %s: %zu of its %zu samples are oriented "
+                 "with a field reading, at least %zu needed for the fit: %s\n",
+                 o.input.c_str(), pass.fitted(), n, pdr_fusion::HardIronFit::kMinSamples,
+                 pass.fitted() == 0 ? "no magnetometer in the input (--mag-topic for a bag?)"
+                                    : "the field is read as recorded");
+    if (pass.fitted() == 0) std::exit(1);
+    return std::nullopt;
+  }
+  const Eigen::Vector3d ut = offset * 1e6;  // the readers' field is in tesla
+  std::fprintf(stderr,
+               "pdr_offline: --mag-hard-iron walk: offset %.2f,%.2f,%.2f uT (device frame; %.2f "
+               "uT in all) from %zu oriented samples, taken from every reading\n",
+               ut.x(), ut.y(), ut.z(), ut.norm(), pass.fitted());
+  return offset;
+}
+
 // --start-at-waypoint: the first surveyed point of the run (--waypoints, <id>.waypoints.csv
 // beside the recording, or the recording's own, read in a first pass) as --initial-pose X,Y.
 // Exits 1 naming the input when there is none.
@@ -250,6 +292,8 @@ int main(int argc, char** argv) {
   std::shared_ptr<const OccupancyGrid> map;
   offline::OfflineConfig config = configure(o, cli, &map);
   if (o.forward_auto) estimateForwardAxis(o, config);
+  std::optional<Eigen::Vector3d> hard_iron;
+  if (o.mag_hard_iron == "walk") hard_iron = estimateHardIron(o, config);
   std::unique_ptr<offline::OfflineRunner> runner;
   try {
     runner = std::make_unique<offline::OfflineRunner>(config, map);
@@ -260,7 +304,7 @@ int main(int argc, char** argv) {
     cli.fail(e.what());
   }
   try {
-    run(o, map, *runner);
+    run(o, map, *runner, hard_iron);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "pdr_offline: %s\n", e.what());
     return 1;

@@ -14,6 +14,8 @@
 //   heading_offset_sigma: 0.30      # [rad] their circular standard deviation, (0, pi]
 //   mag_north_yaw: 1.62             # [rad] map yaw of the horizontal field (absent: no walk
 //   mag_sigma: 0.5                  # [rad]  carried the field; then no mag_sigma either)
+//   mag_hard_iron: walk             # none: the walks' field as recorded; walk: each walk's own
+//                                   # hard-iron offset removed first (absent: none)
 // and, for the reader only checked to be numbers: step_scale_p10, step_scale_p90,
 // rotation_deviation_median, mag_north_spread, field_walks, scale_walks.
 #pragma once
@@ -55,6 +57,10 @@ struct BuildingFile {
   double step_constant = 0.0;
   bool has_field = false;  // mag_north_yaw and mag_sigma given
   double mag_sigma = 0.5;  // [rad] per-step sigma of the field observation
+  // How the walks' magnetometer readings were taken: "none" as recorded, "walk" with each walk's
+  // own hard-iron offset (fitted over the whole walk) removed. The field's constants suit only
+  // runs that read the field the same way.
+  std::string mag_hard_iron = "none";
 };
 
 // Refuses a repeated or unknown field, a missing one, a value that is not a number or outside its

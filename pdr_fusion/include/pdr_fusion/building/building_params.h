@@ -3,7 +3,8 @@
 // pdr_offline --building to its options. ROS-free.
 //   fusion (attitude and step nodes): placement, steps/method, and the magnetic start heading:
 //     heading/use_magnetometer true, heading/mag_initial_yaw true, heading/mag_gain 0 (the
-//     constants are fitted with the steps' headings magnetic and no pull along the walk);
+//     constants are fitted with the steps' headings magnetic and no pull along the walk),
+//     heading/mag_hard_iron (mag_hard_iron: how the walks' field was read);
 //   step_length: model, and its constant in the model's parameter (kim_k, weinberg_k,
 //     constant_length; height: walker_height); for the other models walker_height 0 (the
 //     constant is fitted at the reference height, a walker height would scale it again);

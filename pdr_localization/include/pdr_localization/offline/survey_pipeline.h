@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "pdr_fusion/hard_iron.h"
 #include "pdr_localization/motion_model.h"
 #include "pdr_localization/offline/offline_runner.h"
 
@@ -51,8 +52,27 @@ std::vector<StepInput> surveySteps(const OfflineConfig& config,
 
 // The recording's own hard-iron offset (pdr_fusion::HardIronFit over every sample with a field,
 // at the orientation `config`'s attitude stage gives it): an offline calibration of a phone's
-// magnetometer from the walk itself (needs the whole walk). False with fewer than
-// HardIronFit::kMinSamples samples with a field. *offset in the samples' field unit.
+// magnetometer from the walk itself, in one pass over the samples (pdr_offline --mag-hard-iron
+// walk streams them; it needs the whole walk before the run that uses it).
+class HardIronPass {
+ public:
+  explicit HardIronPass(const OfflineConfig& config);
+  HardIronPass(const HardIronPass&) = delete;
+  HardIronPass& operator=(const HardIronPass&) = delete;
+  void add(const pdr_fusion::ImuSample& sample);
+  // The samples with a field fitted so far (those after the attitude's initialisation).
+  std::size_t fitted() const { return fit_.samples(); }
+  // False with fewer than HardIronFit::kMinSamples fitted samples. *offset in the samples' field
+  // unit, device frame.
+  bool solve(Eigen::Vector3d* offset) const { return fit_.solve(offset, nullptr); }
+
+ private:
+  OfflineRunner runner_;  // no map: the attitude stage's orientation
+  pdr_fusion::HardIronFit fit_;
+  const pdr_fusion::ImuSample* current_ = nullptr;  // the sample being added
+};
+
+// HardIronPass over `samples`.
 bool fitHardIron(const OfflineConfig& config, const std::vector<pdr_fusion::ImuSample>& samples,
                  Eigen::Vector3d* offset);
 // The samples with `offset` taken from every field reading.
