@@ -152,6 +152,17 @@ TEST(CommandLineDeathTest, TwoOutputsNamingOneFileExitTwoNamingBoth) {
               "are one file");
   EXPECT_EXIT(refuse({{"--out", bag}, {"--truth", dir + "/b.csv"}, {"--plot", ""}, {"--x", ""}}),
               ExitedWithCode(0), "");
+  // Relative to the working folder, neither there yet: `./pdr import trace.txt a.bag
+  // --waypoints-out ./a.bag` (the waypoints were written, then the bag over them).
+  const std::filesystem::path before = std::filesystem::current_path();
+  std::filesystem::current_path(dir);
+  EXPECT_EXIT(refuse({{"OUTPUT.bag", "new.bag"}, {"--waypoints-out", "./new.bag"}}),
+              ExitedWithCode(2),
+              "OUTPUT.bag 'new.bag' and --waypoints-out './new.bag' are one file");
+  EXPECT_EXIT(refuse({{"--out", "sub/../new.bag"}, {"--truth", "new.bag"}}), ExitedWithCode(2),
+              "are one file");
+  EXPECT_EXIT(refuse({{"--out", "new.bag"}, {"--truth", "./new.csv"}}), ExitedWithCode(0), "");
+  std::filesystem::current_path(before);
   std::filesystem::remove_all(dir);
 }
 

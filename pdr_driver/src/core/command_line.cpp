@@ -24,9 +24,13 @@ std::string quotedValue(const std::string& v) { return "'" + printable(v) + "'";
 bool sameFile(const std::string& a, const std::string& b) {
   std::error_code ec;
   if (std::filesystem::equivalent(a, b, ec)) return true;
+  // Absolute first: weakly_canonical leaves a relative path whose first part is not there yet
+  // relative ("a.bag"), while "./a.bag" resolves through "." to an absolute one.
   std::error_code ea, eb;
-  const std::filesystem::path ca = std::filesystem::weakly_canonical(a, ea);
-  const std::filesystem::path cb = std::filesystem::weakly_canonical(b, eb);
+  const std::filesystem::path ca =
+      std::filesystem::weakly_canonical(std::filesystem::absolute(a, ea), ea);
+  const std::filesystem::path cb =
+      std::filesystem::weakly_canonical(std::filesystem::absolute(b, eb), eb);
   return !ea && !eb && ca == cb;
 }
 
