@@ -19,6 +19,7 @@
   <arg name="initial_y" default="0.0"/>
   <arg name="initial_yaw" default="0.0"/>
   <arg name="smooth" default="false"/>  <!-- rerun: also pdr/smoothed_path (complete once the bag ends) -->
+  <arg name="smooth_period" default="5.0"/>  <!-- [s] of walk between its recomputations -->
   <!-- rerun on a building of several floors (pipeline.launch): an OctoMap map's floor heights
        [m], the start floor, barometer:=true the floors from the bag's imu/pressure
        (floor_tracker), what a new floor does to the filter (redraw | keep) and the indoor air
@@ -50,6 +51,7 @@
       <arg name="initial_y" value="$(arg initial_y)"/>
       <arg name="initial_yaw" value="$(arg initial_yaw)"/>
       <arg name="smooth" value="$(arg smooth)"/>
+      <arg name="smooth_period" value="$(arg smooth_period)"/>
       <arg name="floor_bounds" value="$(arg floor_bounds)"/>
       <arg name="floor" value="$(arg floor)"/>
       <arg name="barometer" value="$(arg barometer)"/>

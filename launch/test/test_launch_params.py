@@ -61,6 +61,15 @@ class LaunchParams(unittest.TestCase):
             self.assertIs(dump(launch_file, *extra).get("/use_sim_time"), False, launch_file)
         self.assertIs(dump("replay.launch", "bag:=/tmp/w.bag").get("/use_sim_time"), True)
 
+    def test_smooth_period_reaches_the_particle_filter(self):
+        # replay.launch rerun:=true took smooth:= but not smooth_period:=, and roslaunch ignores
+        # an argument a file does not declare: the filter kept its 5 s.
+        for launch_file, extra in (("pdr.launch", []), ("pipeline.launch", []),
+                                   ("replay.launch", ["bag:=/tmp/w.bag", "rerun:=true"])):
+            params = dump(launch_file, "smooth:=true", "smooth_period:=2.5", *extra)
+            self.assertIs(params.get("/particle_filter/smooth"), True, launch_file)
+            self.assertEqual(float(params.get("/particle_filter/smooth_period")), 2.5, launch_file)
+
     def pdr_launch(self, cwd, *args):
         out = subprocess.run([os.path.join(ROOT, "pdr"), "launch"] + list(args), cwd=cwd,
                              capture_output=True, text=True)
