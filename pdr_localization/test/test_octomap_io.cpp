@@ -185,6 +185,50 @@ TEST(MakeMapTool, ImageBecomesAYamlMapAndStacksIntoAnOctomap) {
   EXPECT_EQ(run("--help > /dev/null"), 0);
 }
 
+// A plan whose walkways are transparent black (0,0,0,0), as site 1's floor image: map_server's
+// rule reads them as walls, and the PGM written keeps no alpha for a loader's flatten_alpha to
+// undo. make-map said nothing (the walls in the map and not a word); now it notes it, naming
+// --flatten-alpha, which composites them over white first.
+TEST(MakeMapTool, TransparentWalkwaysAreNotedOrFlattened) {
+  TempDir dir;
+  RasterImage plan;  // 10 x 10: an opaque black border, the inside transparent black
+  plan.width = plan.height = 10;
+  plan.channels = 4;
+  plan.has_alpha = true;
+  plan.pixels.assign(10 * 10 * 4, 0);
+  for (int r = 0; r < 10; ++r) {
+    for (int c = 0; c < 10; ++c) {
+      if (r == 0 || r == 9 || c == 0 || c == 9) plan.pixels[(r * 10 + c) * 4 + 3] = 255;
+    }
+  }
+  io::writePng(dir.file("plan.png"), plan);
+  const auto stderrOf = [&](const std::string& extra, const std::string& out) {
+    EXPECT_EQ(run("--image " + dir.file("plan.png") + " --width-m 5 " + extra + " --out " +
+                  dir.file(out) + " > /dev/null 2> " + dir.file("err.txt")),
+              0);
+    std::ifstream in(dir.file("err.txt"));
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string plain = stderrOf("", "plain.yaml");
+  EXPECT_NE(plain.find("pdr_make_map: " + dir.file("plan.png") +
+                       ": 64.0 % of the image's pixels are fully transparent"),
+            std::string::npos)
+      << plain;
+  EXPECT_NE(plain.find("(the grid is 100.0 % occupied)"), std::string::npos) << plain;
+  EXPECT_NE(plain.find("composite them over white (--flatten-alpha)"), std::string::npos) << plain;
+  EXPECT_EQ(io::loadMap(dir.file("plain.yaml")).grid.at(5, 5), OccupancyGrid::kOccupied);
+  EXPECT_EQ(stderrOf("--flatten-alpha", "flat.yaml"), "");
+  const io::LoadedMap flat = io::loadMap(dir.file("flat.yaml"));
+  EXPECT_EQ(flat.grid.at(5, 5), OccupancyGrid::kFree);
+  EXPECT_EQ(flat.grid.at(0, 0), OccupancyGrid::kOccupied);
+  EXPECT_TRUE(flat.notes.empty());
+  // The same for an OctoMap's floors.
+  EXPECT_NE(stderrOf("", "b.bt").find("fully transparent"), std::string::npos);
+  // (octomap's writer prints " done." on stderr of its own)
+  EXPECT_EQ(stderrOf("--flatten-alpha", "flat.bt").find("transparent"), std::string::npos);
+  EXPECT_EQ(io::sliceOctomap(dir.file("flat.bt"), 0.0, 2.0).at(5, 5), OccupancyGrid::kFree);
+}
+
 // --image plan.pgm --out plan.yaml wrote plan.pgm, the map's image, over the plan it was made
 // from (its grey levels lost). Refused, the plan untouched.
 TEST(MakeMapTool, AnOutputOverAnImageIsRefused) {

@@ -146,23 +146,29 @@ LoadedMap loadMap(const std::string& yaml_path, const LoadOptions& options) {
   } catch (const MapError& e) {
     fail(yaml_path, std::string("field 'image': ") + e.what());
   }
-  const std::size_t transparent = countTransparent(image);
   if (options.flatten_alpha) image = flattenAlpha(image);
   LoadedMap loaded{meta, occupancyFromImage(image, meta), {}};
-  const double share = static_cast<double>(transparent) /
+  if (!options.flatten_alpha) {
+    const std::string note = transparencyNote(image, loaded.grid, "flatten_alpha");
+    if (!note.empty()) loaded.notes.push_back(meta.image_path + ": " + note);
+  }
+  return loaded;
+}
+
+std::string transparencyNote(const RasterImage& image, const OccupancyGrid& grid,
+                             const std::string& option) {
+  const double share = static_cast<double>(countTransparent(image)) /
                        (static_cast<double>(image.width) * static_cast<double>(image.height));
   // map_server reads a transparent pixel by its colour, which is often black ("nothing drawn"
   // stored as 0,0,0,0): the walkways of such a plan become walls without a word.
-  if (!options.flatten_alpha && share >= 0.01) {
-    char text[256];
-    std::snprintf(text, sizeof text,
-                  "%.1f %% of the image's pixels are fully transparent and were read by their "
-                  "colour alone, as map_server does (the grid is %.1f %% occupied); if they mean "
-                  "\"nothing drawn\", composite them over white (flatten_alpha)",
-                  100.0 * share, 100.0 * occupiedShare(loaded.grid));
-    loaded.notes.push_back(meta.image_path + ": " + text);
-  }
-  return loaded;
+  if (!(share >= 0.01)) return "";
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "%.1f %% of the image's pixels are fully transparent and were read by their "
+                "colour alone, as map_server does (the grid is %.1f %% occupied); if they mean "
+                "\"nothing drawn\", composite them over white (",
+                100.0 * share, 100.0 * occupiedShare(grid));
+  return text + option + ")";
 }
 
 RasterImage gridToImage(const OccupancyGrid& grid) {

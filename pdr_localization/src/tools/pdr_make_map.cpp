@@ -14,7 +14,8 @@ namespace {
 const char* kUsage =
     "usage: pdr_make_map --image PLAN.png|.pgm [--image PLAN2 ...] --width-m W\n"
     "                    [--floor-height H ...] [--negate] [--occupied-thresh P]\n"
-    "                    [--free-thresh P] [--origin X,Y] --out BUILDING.yaml|.bt|.ot\n"
+    "                    [--free-thresh P] [--origin X,Y] [--flatten-alpha]\n"
+    "                    --out BUILDING.yaml|.bt|.ot\n"
     "\n"
     "A floor plan image (white = free, black = walls, map_server trinary rule) whose width spans "
     "W\n"
@@ -26,7 +27,10 @@ const char* kUsage =
     "  --negate             black = free (map_server negate: 1)\n"
     "  --occupied-thresh P  default 0.65, in [0, 1]\n"
     "  --free-thresh P      default 0.196, in [0, occupied-thresh]\n"
-    "  --origin X,Y         world position of the lower-left corner [m], default 0,0\n";
+    "  --origin X,Y         world position of the lower-left corner [m], default 0,0\n"
+    "  --flatten-alpha      composite transparent pixels over white first (a plan whose\n"
+    "                       walkways are transparent black; without it they are read by their\n"
+    "                       colour, as map_server does, and a note says so)\n";
 
 bool endsWith(const std::string& s, const std::string& e) {
   return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
@@ -41,6 +45,7 @@ int main(int argc, char** argv) {
   double width_m = 0.0;
   std::string out;
   MapMetadata meta;
+  bool flatten_alpha = false;
   pdr_driver::CommandLine cli("pdr_make_map", argc, argv, kUsage);
   cli.repeatable({"--image", "--floor-height"});
   while (cli.next()) {
@@ -54,6 +59,8 @@ int main(int argc, char** argv) {
       heights.push_back(cli.number());
     } else if (cli.is("--out")) {
       out = cli.value();
+    } else if (cli.is("--flatten-alpha")) {
+      flatten_alpha = true;
     } else if (cli.is("--negate")) {
       meta.negate = true;
     } else if (cli.is("--occupied-thresh")) {
@@ -96,7 +103,8 @@ int main(int argc, char** argv) {
   try {
     std::vector<OccupancyGrid> floors;
     for (const auto& path : images) {
-      const RasterImage img = io::readImage(path);
+      RasterImage img = io::readImage(path);
+      if (flatten_alpha) img = flattenAlpha(img);
       if (!floors.empty() &&
           (img.width != floors.front().width() || img.height != floors.front().height())) {
         throw io::MapError(path + ": size " + std::to_string(img.width) + " x " +
@@ -104,6 +112,11 @@ int main(int argc, char** argv) {
       }
       meta.resolution = width_m / img.width;
       floors.push_back(occupancyFromImage(img, meta));
+      // The PGM or octree written keeps no alpha, so a map loader's flatten_alpha cannot help
+      // later: say it here.
+      const std::string note =
+          flatten_alpha ? "" : io::transparencyNote(img, floors.back(), "--flatten-alpha");
+      if (!note.empty()) std::cerr << "pdr_make_map: " << path << ": " << note << "\n";
     }
     if (yaml) {
       io::writePgm(pgm, io::gridToImage(floors.front()));

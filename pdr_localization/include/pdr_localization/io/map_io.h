@@ -45,6 +45,12 @@ struct LoadOptions {
 };
 LoadedMap loadMap(const std::string& yaml_path, const LoadOptions& options = LoadOptions());
 
+// What loadMap notes about an image of which 1 % or more is fully transparent and was read by
+// colour alone (`grid` made from it without flattening), naming `option` as the remedy; empty
+// otherwise. pdr_make_map says the same of its --image (its PGM keeps no alpha to flatten later).
+std::string transparencyNote(const RasterImage& image, const OccupancyGrid& grid,
+                             const std::string& option);
+
 // A grid as map_saver writes it: free 254, occupied 0, unknown 205 (grey, one channel).
 RasterImage gridToImage(const OccupancyGrid& grid);
 
