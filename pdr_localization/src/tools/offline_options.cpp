@@ -22,13 +22,14 @@ namespace offline_tool {
 namespace {
 
 const char* kUsage =
-    "usage: pdr_offline --input REC --format FORMAT --out DIR [options]\n"
+    "usage: pdr_offline --input REC [--format FORMAT] --out DIR [options]\n"
     "  --input REC            the recording: a ROS bag (sensor_msgs/Imu on imu/data_raw) or a\n"
     "                         file (or phone app's unzipped folder) in one of the formats\n"
     "                         below, all as ./pdr import reads them\n"
     "  --format bag|%FORMATS%\n"
-    "                         (default: a Sensor Logger or phyphox export recognised from its\n"
-    "                         header, else from the file extension, .bag or .csv); besides bag:\n"
+    "                         (default: a Sensor Logger or phyphox export or a GetSensorData\n"
+    "                         logfile recognised from its header, else from the file\n"
+    "                         extension, .bag or .csv); besides bag:\n"
     "%FORMAT_LIST%"
     "  CSV options (csv), as ./pdr import:\n"
     "%CSV%"
@@ -72,6 +73,8 @@ const char* kUsage =
     "                         field used (--magnetometer or --mag-observation). Default none:\n"
     "                         the readings as recorded\n"
     "  --imu-topic T, --mag-topic T   bag topics (default imu/data_raw, imu/mag)\n"
+    "  --pressure-topic T     (--barometer) the bag's sensor_msgs/FluidPressure topic (default\n"
+    "                         imu/pressure)\n"
     "  --step-model fuzzy|weinberg|kim|constant|height   (default fuzzy; handheld: height)\n"
     "  --step-length BASE     fuzzy rule base (.yaml or .fll; default pdr_fuzzy's default_adult)\n"
     "  --walker-height M      walker height [0.5, 2.5] m scaling the model (default: not given)\n"
@@ -383,7 +386,8 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
     o.format = pdr_driver::recogniseRecordingFormat(o.input, &o.recognised);
     if (o.format.empty())
       cli.fail("--format is required for '" + o.input +
-               "' (not a .bag or .csv, nor recognised as a Sensor Logger or phyphox export)");
+               "' (not a .bag or .csv, nor recognised as a Sensor Logger or phyphox export or a "
+               "GetSensorData logfile; a .zip must be unzipped first)");
   }
   if (o.format != "bag" && pdr_driver::findRecordingFormat(o.format) == nullptr)
     cli.fail("--format '" + o.format + "' is not bag, " + pdr_driver::recordingFormatNames());
