@@ -30,6 +30,7 @@ add_library(pdr_fusion_core
   src/core/fusion_pipeline.cpp
   src/core/config_validation.cpp
   src/core/hard_iron.cpp
+  src/core/running_hard_iron.cpp
   src/core/calibration/calibration_types.cpp
   src/core/calibration/robust_least_squares.cpp
   src/core/calibration/static_detector.cpp
@@ -118,7 +119,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_sensor_error_model pdr_fusion_core gtest_main)
   foreach(t attitude_filter heading_estimator moving_detector step_detector step_field
       forward_axis_estimator fusion_pipeline config_validation xsens_reader sliding_window bounded_history sin_cos
-      hard_iron)
+      hard_iron running_hard_iron)
     catkin_add_gtest(test_${t} test/test_${t}.cpp)
     target_include_directories(test_${t} PRIVATE test)
     target_link_libraries(test_${t} pdr_fusion_core pdr_fusion_test_support gtest_main)

@@ -252,6 +252,12 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_survey_hard_iron pdr_localization_offline ${pdr_sim_LIBRARIES}
     gtest_main)
 
+  # The pipeline's running hard-iron estimate on a simulated phone walk with a known offset.
+  catkin_add_gtest(test_running_hard_iron_walk test/test_running_hard_iron_walk.cpp)
+  target_include_directories(test_running_hard_iron_walk PRIVATE ${pdr_sim_INCLUDE_DIRS})
+  target_link_libraries(test_running_hard_iron_walk pdr_localization_offline ${pdr_sim_LIBRARIES}
+    gtest_main)
+
   # Site-1 with our own steps from the handheld traces (skips without the dataset).
   catkin_add_gtest(test_site1_own_steps test/test_site1_own_steps.cpp
     test/site1_configuration.cpp)

@@ -87,6 +87,11 @@ class BadParameters(unittest.TestCase):
                    "parameter {node}/forward_estimate/max_sigma = 0 is outside (0, 1]")
         self.check("attitude_node", ["_forward_axis_tolerance:=4"],
                    "parameter {node}/forward_axis_tolerance = 4 is outside (0, 3.14159]")
+        self.check("attitude_node", ["_heading/mag_hard_iron_forgetting_time:=0"],
+                   "parameter {node}/heading/mag_hard_iron_forgetting_time = 0 is outside "
+                   "(0, 1e+06]")
+        self.check("step_node", ["_heading/mag_hard_iron_min_excitation:=1.5"],
+                   "parameter {node}/heading/mag_hard_iron_min_excitation = 1.5 is outside (0, 1)")
 
     def test_bad_list_and_name(self):
         self.check("step_node", [], "parameter {node}/forward_axis must be a list of 3 numbers",
@@ -95,6 +100,11 @@ class BadParameters(unittest.TestCase):
                    "parameter {node}/placement = 'pocket' is not one of: waist, handheld")
         self.check("step_node", ["_steps/method:=peaks"],
                    "parameter {node}/steps/method = 'peaks' is not one of")
+        self.check("attitude_node", ["_heading/mag_hard_iron:=fitted"],
+                   "parameter {node}/heading/mag_hard_iron = 'fitted' is not one of: none, running")
+        self.check("step_node", ["_heading/mag_hard_iron_before:=later"],
+                   "parameter {node}/heading/mag_hard_iron_before = 'later' is not one of: "
+                   "uncorrected, wait")
         self.check("attitude_node", [],
                    "parameter {node}/calibration/gyro is not a valid sensor error model",
                    params={"calibration/gyro/scale": [1.0, 0.0, 1.0]})

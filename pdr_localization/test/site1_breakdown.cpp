@@ -352,6 +352,28 @@ int breakdown(int argc, char** argv) {
       config.pipeline.heading.mag_gain = mag_gain;
     }
     if (!method.empty()) config.pipeline.steps.method = pdr_fusion::stepMethodFromString(method);
+    // --running-hard-iron: the pipeline's causal running estimate of the offset
+    // (heading.mag_hard_iron running) on the readings as recorded; the steps' field_yaw and the
+    // magnetic start heading read the field corrected once it is known. --running-hard-iron-wait:
+    // the field is not read before (mag_hard_iron_before wait). --hi-forgetting S,
+    // --hi-excitation E: its forgetting_time and min_excitation.
+    for (int i = 2; i < argc; ++i) {
+      pdr_fusion::HeadingConfig& h = config.pipeline.heading;
+      if (!std::strcmp(argv[i], "--running-hard-iron") ||
+          !std::strcmp(argv[i], "--running-hard-iron-wait")) {
+        h.mag_hard_iron = pdr_fusion::MagHardIron::Running;
+        if (!std::strcmp(argv[i], "--running-hard-iron-wait"))
+          h.mag_hard_iron_before = pdr_fusion::MagHardIronBefore::Wait;
+      }
+      if (!std::strcmp(argv[i], "--hi-forgetting") && i + 1 < argc)
+        h.mag_hard_iron_running.forgetting_time = std::atof(argv[i + 1]);
+      if (!std::strcmp(argv[i], "--hi-excitation") && i + 1 < argc)
+        h.mag_hard_iron_running.min_excitation = std::atof(argv[i + 1]);
+    }
+    for (int i = 2; i < argc; ++i)
+      if (!std::strcmp(argv[i], "--hard-iron") &&
+          config.pipeline.heading.mag_hard_iron != pdr_fusion::MagHardIron::None)
+        throw std::invalid_argument("--hard-iron and --running-hard-iron: give one");
     offline::OfflineRunner runner(config, nullptr);
     double init_t = NAN;
     // Magnetic field in the heading source's frame (orientation * body field), per sample.

@@ -18,6 +18,7 @@ struct HeadingConfig;
 struct MovingDetectorConfig;
 struct StepDetectorConfig;
 struct ForwardAxisConfig;
+struct RunningHardIronConfig;
 struct PipelineConfig;
 
 // Each throws ConfigError on the first invalid field; `prefix` is prepended to the field names
@@ -27,6 +28,7 @@ void validate(const HeadingConfig& c, const std::string& prefix = "heading.");
 void validate(const MovingDetectorConfig& c, const std::string& prefix = "moving.");
 void validate(const StepDetectorConfig& c, const std::string& prefix = "steps.");
 void validate(const ForwardAxisConfig& c, const std::string& prefix = "forward_estimate.");
+void validate(const RunningHardIronConfig& c, const std::string& prefix = "hard_iron.");
 // The whole pipeline: the components' fields as prefix + "attitude" + separator + field (and
 // heading, moving, steps), the pipeline's own as prefix + field; the nodes pass
 // ("parameter /node/", "/"), giving "parameter /node/attitude/gravity = 3 is outside [9.7, 9.9]".

@@ -19,6 +19,16 @@
 // or dt > max_gap resets the integrators (step velocity, moving window) instead of producing a jump
 // (steps inside a gap while walking are inferred from the cadence, see StepDetector::bridgeGap);
 // time going backwards resets all filters. ROS-free.
+// The magnetometer's hard-iron offset (heading.mag_hard_iron running): a RunningHardIron per
+// pipeline, fed every sample with a field and a gyro (its orientation, the field as measured),
+// and its estimate removed from the field that the heading (aiding, start heading) and the
+// steps' field_yaw read; until it is known the field is read as measured or not at all
+// (heading.mag_hard_iron_before). Each solve that knows it sets the heading's field reference
+// (norm, dip) to the fitted world field's. process() turns the fit's world frame with every yaw
+// change the magnetometer makes to the heading; processOriented() cannot see those in the given
+// orientation but as a one-sample turn about the vertical beyond what the gyro gives (a late
+// magnetic start heading; the slow pull of aiding is left to the forgetting). Reset with the
+// rest.
 #pragma once
 
 #include <Eigen/Core>
@@ -32,6 +42,7 @@
 #include "pdr_fusion/forward_axis_estimator.h"
 #include "pdr_fusion/heading_estimator.h"
 #include "pdr_fusion/moving_detector.h"
+#include "pdr_fusion/running_hard_iron.h"
 #include "pdr_fusion/sensor_error_model.h"
 #include "pdr_fusion/step_detector.h"
 #include "pdr_fusion/step_field.h"
@@ -162,6 +173,8 @@ class FusionPipeline {
   const PipelineConfig& config() const { return config_; }
   const AttitudeFilter& attitude() const { return attitude_; }
   const HeadingEstimator& heading() const { return heading_; }
+  // The running hard-iron estimate (heading.mag_hard_iron running; unused otherwise).
+  const RunningHardIron& hardIron() const { return hard_iron_; }
   const Eigen::Vector3d& forwardAxis() const { return forward_axis_; }
   // The forward axis estimated from the walk so far (runs on every sample after the attitude's
   // initialisation; independent of the configured axis and of the steps).
@@ -213,6 +226,13 @@ class FusionPipeline {
   // next rest (switchDetector; its held steps go to `out`).
   void lockForwardAxis(double t);
   void switchDetector(std::vector<StepEvent>& out);
+  // The field its consumers read (heading.mag_hard_iron): `raw` itself, or the offset removed
+  // (held in `corrected`), or empty while waiting for the estimate.
+  const std::optional<Eigen::Vector3d>& consumedField(
+      const std::optional<Eigen::Vector3d>& raw, std::optional<Eigen::Vector3d>& corrected) const;
+  // A sample (orientation q, raw field) into the running estimate; a solve that knows the
+  // offset sets the heading's field reference.
+  void addToHardIron(double t, const Eigen::Quaterniond& q, const Eigen::Vector3d& mag);
   // field_yaw of steps[from...] (StepField over each step's period).
   void labelField(std::vector<StepEvent>& steps, std::size_t from) const;
 
@@ -225,6 +245,13 @@ class FusionPipeline {
   Eigen::Vector3d forward_axis_;
   AttitudeFilter attitude_;
   HeadingEstimator heading_;
+  RunningHardIron hard_iron_;
+  bool running_hard_iron_ = false;
+  // processOriented: the last orientation, for turns of the heading source's yaw frame; a
+  // one-sample turn beyond kFrameTurn [rad] is one.
+  static constexpr double kFrameTurn = 0.1;
+  bool have_oriented_q_ = false;
+  Eigen::Quaterniond oriented_q_ = Eigen::Quaterniond::Identity();
   MovingDetector moving_;
   StepDetector steps_;
   StepField field_;

@@ -24,10 +24,27 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
+#include <string>
 
+#include "pdr_fusion/running_hard_iron.h"
 #include "pdr_fusion/sliding_window.h"
 
 namespace pdr_fusion {
+
+// The magnetometer's hard-iron offset removed from the field before it is read (by
+// FusionPipeline, for the heading's aiding and start heading and the steps' field_yaw): none,
+// or the running estimate (RunningHardIron, running_hard_iron.h).
+enum class MagHardIron { None, Running };
+// Until the running estimate is known: the field read as measured, or not read at all (the
+// magnetic start heading and aiding wait, the steps' field_yaw is NaN).
+enum class MagHardIronBefore { Uncorrected, Wait };
+// "none" / "running", "uncorrected" / "wait"; throw ConfigError naming `parameter` otherwise.
+MagHardIron magHardIronFromString(const std::string& s,
+                                  const std::string& parameter = "heading.mag_hard_iron");
+MagHardIronBefore magHardIronBeforeFromString(
+    const std::string& s, const std::string& parameter = "heading.mag_hard_iron_before");
+const char* toString(MagHardIron m);
+const char* toString(MagHardIronBefore m);
 
 struct HeadingConfig {
   double initial_yaw = 0.0;              // [rad] [-pi, pi]: heading at start (no absolute ref.)
@@ -51,6 +68,11 @@ struct HeadingConfig {
   // after reset()): the heading is then absolute (ENU yaw from magnetic north plus declination)
   // from the first sample on, rather than relative to the start. Needs use_magnetometer.
   bool mag_initial_yaw = false;
+  // The hard-iron offset (see MagHardIron; used by FusionPipeline, not by this estimator). Its
+  // parameters: mag_hard_iron_forgetting_time, _min_excitation, _solve_interval.
+  MagHardIron mag_hard_iron = MagHardIron::None;
+  MagHardIronBefore mag_hard_iron_before = MagHardIronBefore::Uncorrected;
+  RunningHardIronConfig mag_hard_iron_running;
 };
 
 class HeadingEstimator {
@@ -75,6 +97,10 @@ class HeadingEstimator {
   // Magnetometer sample [any unit, body axes] taken at the same roll and pitch. Returns whether
   // it was accepted (false when aiding is off or the field is disturbed).
   bool updateMagnetometer(double dt, const Eigen::Vector3d& mag, double roll, double pitch);
+  // The field's reference norm and dip [rad] (otherwise learned at the first accepted sample):
+  // set when the field's hard-iron offset is removed from then on (the world field's norm and
+  // dip from the fit).
+  void setMagReference(double norm, double dip);
   // Restart the yaw integral (keeps the learned bias).
   void reset();
 

@@ -9,6 +9,7 @@
 #include "pdr_fusion/fusion_pipeline.h"
 #include "pdr_fusion/heading_estimator.h"
 #include "pdr_fusion/moving_detector.h"
+#include "pdr_fusion/running_hard_iron.h"
 #include "pdr_fusion/step_detector.h"
 
 namespace pdr_fusion {
@@ -77,6 +78,7 @@ void validate(const HeadingConfig& c, const std::string& p) {
   openClosed(p + "mag_norm_tolerance", c.mag_norm_tolerance, 0.0, 1.0);
   openClosed(p + "mag_dip_tolerance", c.mag_dip_tolerance, 0.0, 1.0);
   closed(p + "mag_declination", c.mag_declination, -M_PI, M_PI);
+  validate(c.mag_hard_iron_running, p + "mag_hard_iron_");
 }
 
 void validate(const MovingDetectorConfig& c, const std::string& p) {
@@ -118,6 +120,12 @@ void validate(const ForwardAxisConfig& c, const std::string& p) {
   openClosed(p + "min_sign_score", c.min_sign_score, 0.0, 100.0);
   openClosed(p + "turn_tolerance", c.turn_tolerance, 0.0, 6.3);
   closed(p + "gravity", c.gravity, 9.7, 9.9);
+}
+
+void validate(const RunningHardIronConfig& c, const std::string& p) {
+  openClosed(p + "forgetting_time", c.forgetting_time, 0.0, 1e6);
+  check(p + "min_excitation", c.min_excitation, 0.0, 1.0, true, true);
+  closed(p + "solve_interval", c.solve_interval, 0.0, 3600.0);
 }
 
 void validate(const PipelineConfig& c, const std::string& p, const std::string& separator) {

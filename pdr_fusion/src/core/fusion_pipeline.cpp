@@ -108,6 +108,7 @@ FusionPipeline::FusionPipeline(const PipelineConfig& config)
     : config_(validated(config)),
       attitude_(config.attitude),
       heading_(config.heading),
+      hard_iron_(config.heading.mag_hard_iron_running),
       moving_(config.moving),
       steps_(initialSteps(config)),
       forward_estimator_(estimatorConfig(config)) {
@@ -123,6 +124,7 @@ FusionPipeline::FusionPipeline(const PipelineConfig& config)
                                .transpose();
   }
   forward_axis_ = startForwardAxis(config_);
+  running_hard_iron_ = config_.heading.mag_hard_iron == MagHardIron::Running;
 }
 
 std::vector<StepEvent> FusionPipeline::finish() {
@@ -140,6 +142,8 @@ void FusionPipeline::reset() {
   moving_.reset();
   steps_.reset();
   field_.reset();
+  hard_iron_.reset();
+  have_oriented_q_ = false;
   // The forward axis from the walk restarts too (time going back: another walk, or the same
   // bag again), and with forward_axis_auto the lock and the detector before it, as at start.
   forward_estimator_.reset();
@@ -233,6 +237,8 @@ std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
 
   const Eigen::Vector3d accel =
       accel_identity_ ? s.accel : config_.accel_calibration.correct(s.accel);
+  std::optional<Eigen::Vector3d> corrected;
+  const std::optional<Eigen::Vector3d>& field = consumedField(s.mag, corrected);
   Eigen::Vector3d gyro = Eigen::Vector3d::Zero();
   if (has_gyro) {
     gyro = gyro_identity_ ? *s.gyro : config_.gyro_calibration.correct(*s.gyro);
@@ -289,9 +295,16 @@ std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
     out.stationary = heading_.learning();
     if (s.mag) {
       if (s.mag->allFinite()) {
-        const double roll = std::atan2(r21, r22);
-        const double pitch = std::asin(std::clamp(-r20, -1.0, 1.0));
-        if (heading_.updateMagnetometer(dt, q_mount_ * *s.mag, roll, pitch)) yaw = heading_.yaw();
+        if (field) {
+          const double roll = std::atan2(r21, r22);
+          const double pitch = std::asin(std::clamp(-r20, -1.0, 1.0));
+          const double before = heading_.unwrappedYaw();
+          if (heading_.updateMagnetometer(dt, q_mount_ * *field, roll, pitch)) {
+            yaw = heading_.yaw();
+            // The orientations' yaw frame moved with the heading: the fit's B with it.
+            if (running_hard_iron_) hard_iron_.turnWorld(heading_.unwrappedYaw() - before);
+          }
+        }
       } else {
         ++counters_.non_finite_mag;
       }
@@ -346,8 +359,11 @@ std::optional<PipelineOutput> FusionPipeline::process(const ImuSample& s) {
     forward_tilt = Eigen::Vector3d(cy * last_forward_.x() + sy * last_forward_.y(),
                                    cy * last_forward_.y() - sy * last_forward_.x(), 0.0);
   }
+  // This sample's field was corrected with the estimate from the samples before it; it joins
+  // the estimate now (without a gyroscope the orientation has no yaw: nothing to fit).
+  if (running_hard_iron_ && has_gyro && s.mag && s.mag->allFinite()) addToHardIron(s.t, q, *s.mag);
   stepStage(s.t, dt, accel, out.gyro, has_gyro, q, f_tilt, forward_tilt, yaw_rate, yaw_var,
-            has_gyro, s.mag, out);
+            has_gyro, field, out);
   return result;
 }
 
@@ -377,8 +393,26 @@ std::optional<PipelineOutput> FusionPipeline::processOriented(const OrientedSamp
                                     2.0 * (q.y() * q.z() + q.w() * q.x()) * s.gyro.y() +
                                     (1.0 - 2.0 * (q.x() * q.x() + q.y() * q.y())) * s.gyro.z()
                               : 0.0;
+  std::optional<Eigen::Vector3d> corrected;
+  const std::optional<Eigen::Vector3d>& field = consumedField(s.mag, corrected);
+  if (running_hard_iron_) {
+    // The heading source may move its yaw frame (a magnetic start heading after a while): a
+    // turn about the world's z between this orientation and the last one carried on by the
+    // gyro, beyond what integration and tilt corrections give in one sample, is taken as one.
+    if (have_oriented_q_ && dt > 0.0 && s.has_gyro) {
+      const double rate = s.gyro.norm();
+      Eigen::Quaterniond predicted = oriented_q_;
+      if (rate > 0.0) predicted = predicted * Eigen::AngleAxisd(rate * dt, s.gyro / rate);
+      const Eigen::Quaterniond r = q * predicted.conjugate();
+      const double turn = wrapAngle(2.0 * std::atan2(r.z(), r.w()));
+      if (std::abs(turn) > kFrameTurn) hard_iron_.turnWorld(turn);
+    }
+    oriented_q_ = q;
+    have_oriented_q_ = true;
+    if (s.has_gyro && s.mag && s.mag->allFinite()) addToHardIron(s.t, q, *s.mag);
+  }
   stepStage(s.t, dt, s.accel, s.gyro, s.has_gyro, q, q * s.accel, last_forward_, yaw_rate,
-            s.yaw_variance, s.heading_valid, s.mag, out);
+            s.yaw_variance, s.heading_valid, field, out);
   return result;
 }
 
@@ -532,6 +566,25 @@ std::string FusionPipeline::forwardAxisState() const {
                   e.sigma * 180.0 / M_PI, e.sign_score);
   }
   return buf;
+}
+
+const std::optional<Eigen::Vector3d>& FusionPipeline::consumedField(
+    const std::optional<Eigen::Vector3d>& raw, std::optional<Eigen::Vector3d>& corrected) const {
+  if (!running_hard_iron_ || !raw) return raw;
+  if (hard_iron_.known()) {
+    corrected = *raw - hard_iron_.offset();
+  } else if (config_.heading.mag_hard_iron_before == MagHardIronBefore::Uncorrected) {
+    return raw;
+  }
+  return corrected;  // empty while waiting
+}
+
+void FusionPipeline::addToHardIron(double t, const Eigen::Quaterniond& q,
+                                   const Eigen::Vector3d& mag) {
+  if (!hard_iron_.add(t, q, mag) || !hard_iron_.known()) return;
+  // The gates' reference from now on: the fitted world field's norm and dip.
+  const Eigen::Vector3d& b = hard_iron_.worldField();
+  heading_.setMagReference(b.norm(), std::atan2(-b.z(), std::hypot(b.x(), b.y())));
 }
 
 void FusionPipeline::labelField(std::vector<StepEvent>& steps, std::size_t from) const {

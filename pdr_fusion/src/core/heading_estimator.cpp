@@ -7,6 +7,23 @@
 
 namespace pdr_fusion {
 
+MagHardIron magHardIronFromString(const std::string& s, const std::string& parameter) {
+  if (s == "none") return MagHardIron::None;
+  if (s == "running") return MagHardIron::Running;
+  throw ConfigError(parameter + " = '" + s + "' is not one of: none, running");
+}
+
+MagHardIronBefore magHardIronBeforeFromString(const std::string& s, const std::string& parameter) {
+  if (s == "uncorrected") return MagHardIronBefore::Uncorrected;
+  if (s == "wait") return MagHardIronBefore::Wait;
+  throw ConfigError(parameter + " = '" + s + "' is not one of: uncorrected, wait");
+}
+
+const char* toString(MagHardIron m) { return m == MagHardIron::None ? "none" : "running"; }
+const char* toString(MagHardIronBefore m) {
+  return m == MagHardIronBefore::Uncorrected ? "uncorrected" : "wait";
+}
+
 double wrapAngleSlow(double a) {
   // [-pi, pi): subtract whole turns (floor instead of fmod: the unwrapped yaw of a long walk
   // with many turns is wrapped at every sample).
@@ -115,6 +132,12 @@ double HeadingEstimator::advance(double dt, const Eigen::Vector3d& gyro, double 
   }
   p_bb_ += bias_random_walk2_ * dt;
   return yaw();
+}
+
+void HeadingEstimator::setMagReference(double norm, double dip) {
+  mag_ref_norm_ = norm;
+  mag_ref_dip_ = dip;
+  have_mag_ref_ = true;
 }
 
 bool HeadingEstimator::updateMagnetometer(double dt, const Eigen::Vector3d& mag, double roll,

@@ -119,6 +119,16 @@ PipelineConfig loadPipelineConfig(const ros::NodeHandle& pnh, CalibrationSource*
   read(pnh, "heading/mag_declination", h.mag_declination);
   read(pnh, "heading/mag_initial_yaw", h.mag_initial_yaw);
   building.apply("heading/mag_initial_yaw", h.mag_initial_yaw);
+  std::string hard_iron = toString(h.mag_hard_iron);
+  read(pnh, "heading/mag_hard_iron", hard_iron);
+  h.mag_hard_iron = magHardIronFromString(hard_iron, named(pnh, "heading/mag_hard_iron"));
+  std::string hard_iron_before = toString(h.mag_hard_iron_before);
+  read(pnh, "heading/mag_hard_iron_before", hard_iron_before);
+  h.mag_hard_iron_before =
+      magHardIronBeforeFromString(hard_iron_before, named(pnh, "heading/mag_hard_iron_before"));
+  read(pnh, "heading/mag_hard_iron_forgetting_time", h.mag_hard_iron_running.forgetting_time);
+  read(pnh, "heading/mag_hard_iron_min_excitation", h.mag_hard_iron_running.min_excitation);
+  read(pnh, "heading/mag_hard_iron_solve_interval", h.mag_hard_iron_running.solve_interval);
   MovingDetectorConfig& m = c.moving;
   read(pnh, "moving/window", m.window);
   read(pnh, "moving/accel_std_threshold", m.accel_std_threshold);

@@ -1,0 +1,170 @@
+// The pipeline's running hard-iron estimate (heading.mag_hard_iron running) on a simulated phone
+// walk (pdr_sim, handheld, ideal sensors but the earth's field) whose magnetometer carries a
+// known offset, through the offline runner (the attitude node's and the step node's
+// FusionPipeline, as live): the steps' field direction against the walking direction must be the
+// clean walk's once the estimate is known, the estimate the offset (x and y: a flat phone does
+// not excite z), and the magnetic start heading read uncorrected (default) or after the estimate
+// (wait). Without the option the field direction is tens of degrees off.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "pdr_localization/offline/offline_runner.h"
+#include "pdr_localization/offline/survey_pipeline.h"
+#include "pdr_sim/simulation.h"
+
+namespace pdr_localization {
+namespace {
+
+const Eigen::Vector3d kOffset(13e-6, -27e-6, 8e-6);  // [T] the phone's own field
+
+std::vector<pdr_fusion::ImuSample> walkSamples(const Eigen::Vector3d& offset) {
+  pdr_sim::Scenario sc;
+  sc.mounting = pdr_sim::Mounting::handheld();
+  sc.sensor = pdr_sim::SensorParams::ideal();
+  // Twice round a 12 x 8 m loop: four turns a lap.
+  for (int lap = 0; lap < 2; ++lap) {
+    for (const Eigen::Vector2d& p : {Eigen::Vector2d(12, 0), Eigen::Vector2d(12, 8),
+                                    Eigen::Vector2d(0, 8), Eigen::Vector2d(0, 0)}) {
+      pdr_sim::Waypoint w;
+      w.to = p;
+      sc.route.push_back(w);
+    }
+  }
+  const pdr_sim::SimulationResult sim = pdr_sim::simulate(sc, 5);
+  std::vector<pdr_fusion::ImuSample> out;
+  for (const auto& s : sim.samples) {
+    pdr_fusion::ImuSample x;
+    x.t = s.t;
+    x.accel = s.accel;
+    x.gyro = s.gyro;
+    x.mag = s.mag + offset;
+    out.push_back(x);
+  }
+  return out;
+}
+
+struct WalkRun {
+  std::vector<StepInput> steps;
+  std::vector<double> begins;  // [s] each step's start, t - period
+  double known_at = NAN;  // [s] the first sample the step stage's estimate was known at
+  double aligned_at = NAN;  // [s] the first sample the attitude stage's heading was aligned at
+  Eigen::Vector3d attitude_offset, step_offset;
+  int attitude_directions = 0;
+};
+
+WalkRun run(const offline::OfflineConfig& config, const std::vector<pdr_fusion::ImuSample>& samples) {
+  offline::OfflineRunner runner(config, nullptr);
+  WalkRun r;
+  runner.on_oriented = [&](const pdr_fusion::PipelineOutput& o) {
+    if (std::isnan(r.known_at) && runner.stepStage().hardIron().known()) r.known_at = o.t;
+    if (std::isnan(r.aligned_at) && runner.attitudeStage().heading().magAligned())
+      r.aligned_at = o.t;
+  };
+  for (const pdr_fusion::ImuSample& s : samples) runner.addSample(s);
+  runner.finish();
+  for (const offline::OfflineStep& st : runner.steps()) {
+    r.steps.push_back(st.filterInput());
+    r.begins.push_back(st.t - st.period);
+  }
+  r.attitude_offset = runner.attitudeStage().hardIron().offset();
+  r.step_offset = runner.stepStage().hardIron().offset();
+  r.attitude_directions = runner.attitudeStage().hardIron().estimatedDirections();
+  return r;
+}
+
+// The worst difference of the field's direction relative to the walking direction (frame free:
+// the runs' start headings may differ) over the steps that began after `from` (a step across it
+// has samples from before: uncorrected, or in the frame before the start heading).
+double worstRelativeField(const WalkRun& a, const WalkRun& b, double from) {
+  EXPECT_EQ(a.steps.size(), b.steps.size());
+  double worst = 0.0;
+  for (std::size_t k = 0; k < std::min(a.steps.size(), b.steps.size()); ++k) {
+    if (a.begins[k] <= from) continue;
+    const double d = wrapAngle((a.steps[k].mag_yaw - a.steps[k].heading) -
+                               (b.steps[k].mag_yaw - b.steps[k].heading));
+    EXPECT_TRUE(std::isfinite(d)) << "step " << k;
+    worst = std::max(worst, std::abs(d));
+  }
+  return worst;
+}
+
+offline::OfflineConfig config(pdr_fusion::MagHardIron mode, pdr_fusion::MagHardIronBefore before) {
+  offline::OfflineConfig c = offline::surveyConfig(pdr_fusion::Placement::Handheld, "kim", 0.0);
+  c.pipeline.heading.mag_hard_iron = mode;
+  c.pipeline.heading.mag_hard_iron_before = before;
+  return c;
+}
+
+const auto kNone = pdr_fusion::MagHardIron::None;
+const auto kRunning = pdr_fusion::MagHardIron::Running;
+const auto kUncorrected = pdr_fusion::MagHardIronBefore::Uncorrected;
+const auto kWait = pdr_fusion::MagHardIronBefore::Wait;
+
+TEST(RunningHardIronWalk, TheStepsFieldIsTheCleanWalksOnceTheOffsetIsKnown) {
+  const WalkRun clean = run(config(kNone, kUncorrected), walkSamples(Eigen::Vector3d::Zero()));
+  const auto samples = walkSamples(kOffset);
+  const WalkRun plain = run(config(kNone, kUncorrected), samples);
+  const WalkRun running = run(config(kRunning, kUncorrected), samples);
+  ASSERT_GT(clean.steps.size(), 40u);
+  ASSERT_TRUE(std::isfinite(running.known_at));
+  const double t0 = clean.steps.front().t, t1 = clean.steps.back().t;
+  const double before = worstRelativeField(plain, clean, running.known_at);
+  const double after = worstRelativeField(running, clean, running.known_at);
+  std::printf(
+      "[ FIGURE ] simulated phone, two laps (%.0f s of steps), hard iron (%.0f, %.0f, %.0f) uT: "
+      "running estimate known %.1f s after the first step, attitude stage (%.2f, %.2f, %.2f) "
+      "uT, step stage (%.2f, %.2f, %.2f) uT; field against the walking direction after that, "
+      "worst %.2f deg with the offset, %.2f deg with the running estimate\n",
+      t1 - t0, kOffset.x() * 1e6, kOffset.y() * 1e6, kOffset.z() * 1e6, running.known_at - t0,
+      running.attitude_offset.x() * 1e6, running.attitude_offset.y() * 1e6,
+      running.attitude_offset.z() * 1e6, running.step_offset.x() * 1e6,
+      running.step_offset.y() * 1e6, running.step_offset.z() * 1e6, before * 180 / M_PI,
+      after * 180 / M_PI);
+  // Known after the first lap's turns, well before the end.
+  EXPECT_LT(running.known_at, t0 + 0.5 * (t1 - t0));
+  EXPECT_GT(before, 10.0 * M_PI / 180.0);
+  EXPECT_LT(after, 1.0 * M_PI / 180.0);
+  for (const Eigen::Vector3d& h : {running.attitude_offset, running.step_offset}) {
+    EXPECT_NEAR(h.x(), kOffset.x(), 0.5e-6);
+    EXPECT_NEAR(h.y(), kOffset.y(), 0.5e-6);
+  }
+  // Held flat: z not excited, kept at 0 (but for what the sway tilts its direction by).
+  EXPECT_EQ(running.attitude_directions, 2);
+  EXPECT_LT(std::abs(running.attitude_offset.z()), 0.1e-6);
+}
+
+TEST(RunningHardIronWalk, TheStartHeadingIsReadUncorrectedOrWaitsForTheEstimate) {
+  // Uncorrected (the default): the start heading is the plain run's, off by what the offset
+  // turns the field (the steps' headings with it); wait: no field is read until the estimate is
+  // known (no field on the steps before), then the heading is the clean walk's.
+  const WalkRun clean = run(config(kNone, kUncorrected), walkSamples(Eigen::Vector3d::Zero()));
+  const auto samples = walkSamples(kOffset);
+  const WalkRun plain = run(config(kNone, kUncorrected), samples);
+  const WalkRun uncorrected = run(config(kRunning, kUncorrected), samples);
+  const WalkRun wait = run(config(kRunning, kWait), samples);
+  ASSERT_EQ(wait.steps.size(), clean.steps.size());
+  const double last = clean.steps.size() - 1;
+  const auto headingError = [&](const WalkRun& r) {
+    return std::abs(wrapAngle(r.steps[last].heading - clean.steps[last].heading));
+  };
+  std::printf(
+      "[ FIGURE ] last step's heading against the clean walk's: offset uncorrected %.1f deg, "
+      "running estimate with the start uncorrected %.1f deg, waiting %.2f deg (aligned %.1f s "
+      "after the first step)\n",
+      headingError(plain) * 180 / M_PI, headingError(uncorrected) * 180 / M_PI,
+      headingError(wait) * 180 / M_PI, wait.aligned_at - clean.steps.front().t);
+  EXPECT_EQ(headingError(uncorrected), headingError(plain));
+  EXPECT_GT(headingError(plain), 10.0 * M_PI / 180.0);
+  EXPECT_LT(headingError(wait), 1.0 * M_PI / 180.0);
+  ASSERT_TRUE(std::isfinite(wait.aligned_at));
+  EXPECT_GT(wait.aligned_at, clean.steps.front().t);
+  for (const StepInput& st : wait.steps)
+    if (st.t < wait.known_at) {
+      EXPECT_TRUE(std::isnan(st.mag_yaw)) << st.t;
+    }
+  EXPECT_LT(worstRelativeField(wait, clean, wait.known_at), 1.0 * M_PI / 180.0);
+}
+
+}  // namespace
+}  // namespace pdr_localization
