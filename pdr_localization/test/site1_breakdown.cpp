@@ -19,6 +19,7 @@
 
 #include "pdr_driver/recording_readers.h"
 #include "pdr_fusion/hard_iron.h"
+#include "pdr_fusion/running_hard_iron.h"
 #include "pdr_fusion/step_field.h"
 #include "pdr_localization/building_constants.h"
 #include "pdr_localization/io/csv_io.h"
@@ -282,6 +283,13 @@ int breakdown(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--prior-sigma-scale") && i + 1 < argc)
       prior_sigma_scale = std::atof(argv[i + 1]);
   }
+  // --hi-report (with --running-hard-iron): per walk, when the running estimate was known and
+  // how far it ends from the whole-walk fit.
+  bool hi_report = false;
+  for (int i = 2; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--hi-report")) hi_report = true;
+  std::vector<double> hi_known, hi_fraction, hi_diff;
+  std::size_t hi_walks = 0;
   using Job = Site1Walk;
   bool walk_dir = false;
   for (int i = 2; i < argc; ++i)
@@ -399,15 +407,44 @@ int breakdown(int argc, char** argv) {
       }
     };
     std::vector<pdr_fusion::ImuSample> pipeline_samples;
+    double hi_known_t = NAN;  // --hi-report: the first sample the step stage's estimate was known
     for (const auto& x : r.samples) {
       cur_mag = x.mag;
       cur_has_mag = x.has_mag;
       pdr_fusion::ImuSample s = offline::pipelineSample(x);
       if (!magnetic) s.mag.reset();
       runner.addSample(s);
+      if (std::isnan(hi_known_t) && runner.stepStage().hardIron().known()) hi_known_t = x.t;
       if (filter) pipeline_samples.push_back(s);
     }
     runner.finish();
+    if (hi_report && config.pipeline.heading.mag_hard_iron != pdr_fusion::MagHardIron::None) {
+      // The running estimate against the whole-walk fit (--hard-iron's), and how much of the
+      // walk it corrected: per walk, and the medians at the end.
+      pdr_fusion::HardIronFit fit(0.0);
+      for (std::size_t k = 0; k < field.size(); ++k) fit.add(field_q[k], field_body[k]);
+      Eigen::Vector3d h_fit = Eigen::Vector3d::Constant(NAN);
+      fit.solve(&h_fit, nullptr);
+      const pdr_fusion::RunningHardIron& est = runner.stepStage().hardIron();
+      long corrected = 0;
+      for (const auto& st : runner.steps()) corrected += st.t - st.period > hi_known_t;
+      const double span = r.samples.back().t - r.samples.front().t;
+      const double known_after = hi_known_t - r.samples.front().t;
+      if (std::isfinite(known_after)) hi_known.push_back(known_after);
+      ++hi_walks;
+      hi_fraction.push_back(runner.steps().empty()
+                                ? 0.0
+                                : static_cast<double>(corrected) / runner.steps().size());
+      const Eigen::Vector2d d = (est.offset() - h_fit).head<2>();
+      if (est.known()) hi_diff.push_back(d.norm());
+      std::printf(
+          "RHI %s %.1f s: known after %.1f s, %ld of %zu steps corrected, running (%.1f, %.1f, "
+          "%.1f) uT (%d directions), whole walk (%.1f, %.1f, %.1f) uT, horizontal difference "
+          "%.1f uT\n",
+          id.c_str(), span, known_after, corrected, runner.steps().size(), 1e6 * est.offset().x(),
+          1e6 * est.offset().y(), 1e6 * est.offset().z(), est.estimatedDirections(),
+          1e6 * h_fit.x(), 1e6 * h_fit.y(), 1e6 * h_fit.z(), 1e6 * d.norm());
+    }
     bool hard_iron = false;
     for (int i = 2; i < argc; ++i)
       if (!std::strcmp(argv[i], "--hard-iron")) hard_iron = true;
@@ -570,6 +607,15 @@ int breakdown(int argc, char** argv) {
       std::printf("%s %ld %ld %.2f %.2f %.3f %.1f %.3f %.2f %.2f %.2f %.2f\n", id.c_str(), n_own,
                   n_naive, first, init_t, so, 0.0, sn, percentile(eo, 0.5), percentile(en, 0.5),
                   percentile(simErr(po, so, ro), 0.5), percentile(simErr(pn, sn, rn), 0.5));
+  }
+  if (hi_report && !hi_known.empty()) {
+    std::printf(
+        "running hard iron: known in %zu of %zu walks, after median %.1f s (p90 %.1f s), steps "
+        "corrected median %.0f%%, horizontal difference to the whole-walk fit median %.1f uT "
+        "(p90 %.1f uT)\n",
+        hi_known.size(), hi_walks, percentile(hi_known, 0.5), percentile(hi_known, 0.9),
+        100.0 * percentile(hi_fraction, 0.5), 1e6 * percentile(hi_diff, 0.5),
+        1e6 * percentile(hi_diff, 0.9));
   }
   if (walk_dir) {
     // The walking direction's angle delta from the device's forward axis per walk, and what
