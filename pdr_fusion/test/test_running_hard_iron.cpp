@@ -26,11 +26,10 @@ Eigen::Vector3d measured(const Eigen::Quaterniond& q, const Eigen::Vector3d& off
 // A flat phone's orientation: yaw `yaw`, small sway (roll and pitch of `sway` rad at 1.7 and
 // 2.3 Hz, as a hand's).
 Eigen::Quaterniond flat(double t, double yaw, double sway) {
-  return Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-                            Eigen::AngleAxisd(sway * std::sin(2 * M_PI * 1.7 * t),
-                                              Eigen::Vector3d::UnitX()) *
-                            Eigen::AngleAxisd(sway * std::sin(2 * M_PI * 2.3 * t),
-                                              Eigen::Vector3d::UnitY()));
+  return Eigen::Quaterniond(
+      Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+      Eigen::AngleAxisd(sway * std::sin(2 * M_PI * 1.7 * t), Eigen::Vector3d::UnitX()) *
+      Eigen::AngleAxisd(sway * std::sin(2 * M_PI * 2.3 * t), Eigen::Vector3d::UnitY()));
 }
 
 // Runs `seconds` of samples from t0 at kRate: orientation(t), offset(t), optional noise.
@@ -72,7 +71,8 @@ void expectFlatEstimate(const RunningHardIron& est) {
 
 TEST(RunningHardIron, ADeviceTurnedAboutEveryAxisConvergesToItsOffset) {
   RunningHardIron est({});
-  feed(est, 0.0, 120.0, tumbling, [](double) { return kOffset; }, 1.0);
+  feed(
+      est, 0.0, 120.0, tumbling, [](double) { return kOffset; }, 1.0);
   ASSERT_TRUE(est.known());
   EXPECT_EQ(est.estimatedDirections(), 3);
   // 1 uT noise over 6000 samples (weights forgotten over 300 s): a few hundredths of a uT.

@@ -432,9 +432,8 @@ int breakdown(int argc, char** argv) {
       const double known_after = hi_known_t - r.samples.front().t;
       if (std::isfinite(known_after)) hi_known.push_back(known_after);
       ++hi_walks;
-      hi_fraction.push_back(runner.steps().empty()
-                                ? 0.0
-                                : static_cast<double>(corrected) / runner.steps().size());
+      hi_fraction.push_back(
+          runner.steps().empty() ? 0.0 : static_cast<double>(corrected) / runner.steps().size());
       const Eigen::Vector2d d = (est.offset() - h_fit).head<2>();
       if (est.known()) hi_diff.push_back(d.norm());
       std::printf(

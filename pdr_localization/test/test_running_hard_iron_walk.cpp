@@ -11,7 +11,7 @@
 
 #include "pdr_localization/offline/offline_runner.h"
 #include "pdr_localization/offline/survey_pipeline.h"
-#include "pdr_sim/simulation.h"
+#include "simulated_phone_walk.h"
 
 namespace pdr_localization {
 namespace {
@@ -19,41 +19,20 @@ namespace {
 const Eigen::Vector3d kOffset(13e-6, -27e-6, 8e-6);  // [T] the phone's own field
 
 std::vector<pdr_fusion::ImuSample> walkSamples(const Eigen::Vector3d& offset) {
-  pdr_sim::Scenario sc;
-  sc.mounting = pdr_sim::Mounting::handheld();
-  sc.sensor = pdr_sim::SensorParams::ideal();
-  // Twice round a 12 x 8 m loop: four turns a lap.
-  for (int lap = 0; lap < 2; ++lap) {
-    for (const Eigen::Vector2d& p : {Eigen::Vector2d(12, 0), Eigen::Vector2d(12, 8),
-                                    Eigen::Vector2d(0, 8), Eigen::Vector2d(0, 0)}) {
-      pdr_sim::Waypoint w;
-      w.to = p;
-      sc.route.push_back(w);
-    }
-  }
-  const pdr_sim::SimulationResult sim = pdr_sim::simulate(sc, 5);
-  std::vector<pdr_fusion::ImuSample> out;
-  for (const auto& s : sim.samples) {
-    pdr_fusion::ImuSample x;
-    x.t = s.t;
-    x.accel = s.accel;
-    x.gyro = s.gyro;
-    x.mag = s.mag + offset;
-    out.push_back(x);
-  }
-  return out;
+  return simulatedPhoneWalk(offset, 2);  // twice round: four turns a lap
 }
 
 struct WalkRun {
   std::vector<StepInput> steps;
   std::vector<double> begins;  // [s] each step's start, t - period
-  double known_at = NAN;  // [s] the first sample the step stage's estimate was known at
-  double aligned_at = NAN;  // [s] the first sample the attitude stage's heading was aligned at
+  double known_at = NAN;       // [s] the first sample the step stage's estimate was known at
+  double aligned_at = NAN;     // [s] the first sample the attitude stage's heading was aligned at
   Eigen::Vector3d attitude_offset, step_offset;
   int attitude_directions = 0;
 };
 
-WalkRun run(const offline::OfflineConfig& config, const std::vector<pdr_fusion::ImuSample>& samples) {
+WalkRun run(const offline::OfflineConfig& config,
+            const std::vector<pdr_fusion::ImuSample>& samples) {
   offline::OfflineRunner runner(config, nullptr);
   WalkRun r;
   runner.on_oriented = [&](const pdr_fusion::PipelineOutput& o) {

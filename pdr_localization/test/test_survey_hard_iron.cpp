@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "pdr_localization/offline/survey_pipeline.h"
-#include "pdr_sim/simulation.h"
+#include "simulated_phone_walk.h"
 
 namespace pdr_localization {
 namespace {
@@ -16,27 +16,7 @@ namespace {
 const Eigen::Vector3d kOffset(13e-6, -27e-6, 8e-6);  // [T] the phone's own field
 
 std::vector<pdr_fusion::ImuSample> walkSamples(const Eigen::Vector3d& offset) {
-  pdr_sim::Scenario sc;
-  sc.mounting = pdr_sim::Mounting::handheld();
-  sc.sensor = pdr_sim::SensorParams::ideal();
-  // A loop with four turns: the heading covers the circle, as a walk through a building does.
-  for (const Eigen::Vector2d p : {Eigen::Vector2d(12, 0), Eigen::Vector2d(12, 8),
-                                  Eigen::Vector2d(0, 8), Eigen::Vector2d(0, 0)}) {
-    pdr_sim::Waypoint w;
-    w.to = p;
-    sc.route.push_back(w);
-  }
-  const pdr_sim::SimulationResult sim = pdr_sim::simulate(sc, 5);
-  std::vector<pdr_fusion::ImuSample> out;
-  for (const auto& s : sim.samples) {
-    pdr_fusion::ImuSample x;
-    x.t = s.t;
-    x.accel = s.accel;
-    x.gyro = s.gyro;
-    x.mag = s.mag + offset;
-    out.push_back(x);
-  }
-  return out;
+  return simulatedPhoneWalk(offset);
 }
 
 double maxFieldYawDifference(const std::vector<StepInput>& a, const std::vector<StepInput>& b) {

@@ -35,7 +35,7 @@ class HardIronEquations {
   void turnWorld(double yaw);
   void clear();
 
-  std::size_t samples() const { return n_; }  // added since clear(), whatever their weight
+  std::size_t samples() const { return n_; }       // added since clear(), whatever their weight
   double weight() const { return normal_(0, 0); }  // W
 
   // The full system with a ridge of ridge_fraction * W on h's diagonal (ridge_fraction times the

@@ -22,6 +22,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+
 #include "pdr_fusion/config_error.h"
 #include "pdr_fusion/hard_iron.h"
 
