@@ -469,8 +469,16 @@ int breakdown(int argc, char** argv) {
       // pipeline's field_yaw (pdr_fusion::StepField: t in (t - period, t]).
       pdr_fusion::StepField corrected(INFINITY);
       for (const auto& f : field) corrected.add(f.first, Eigen::Quaterniond::Identity(), f.second);
-      for (std::size_t k = 0; k < own.size(); ++k)
-        own[k].mag_yaw = corrected.yawBetween(own[k].t - runner.steps()[k].period, own[k].t);
+      // --hard-iron-after S: only the steps that begin S s after the walk's first sample (the
+      // whole-walk offset with a running estimate's delay: what the delay alone costs).
+      double after = -INFINITY;
+      for (int i = 2; i + 1 < argc; ++i)
+        if (!std::strcmp(argv[i], "--hard-iron-after")) after = std::atof(argv[i + 1]);
+      for (std::size_t k = 0; k < own.size(); ++k) {
+        const double begin = own[k].t - runner.steps()[k].period;
+        if (begin - r.samples.front().t > after)
+          own[k].mag_yaw = corrected.yawBetween(begin, own[k].t);
+      }
     }
     {
       // Otherwise each step's mag_yaw is the pipeline's field_yaw (filterInput), as the test's.
