@@ -145,5 +145,37 @@ TEST(RunningHardIronWalk, TheStartHeadingIsReadUncorrectedOrWaitsForTheEstimate)
   EXPECT_LT(worstRelativeField(wait, clean, wait.known_at), 1.0 * M_PI / 180.0);
 }
 
+TEST(RunningHardIronWalk, MagneticAidingAcceptsTheCorrectedField) {
+  // With aiding (mag_gain 0.05), the heading's gates compare the field's norm and dip with a
+  // reference: once the estimate is known it is the fitted world field's, so the corrected field
+  // passes them (the uncorrected one's norm swings with the heading by the offset's share).
+  auto c = config(kRunning, kUncorrected);
+  c.pipeline.heading.mag_gain = 0.05;
+  const auto samples = walkSamples(kOffset);
+  offline::OfflineRunner runner(c, nullptr);
+  double known_at = NAN;
+  std::uint64_t accepted = 0, rejected = 0;  // at known_at
+  runner.on_oriented = [&](const pdr_fusion::PipelineOutput& o) {
+    const pdr_fusion::FusionPipeline& a = runner.attitudeStage();
+    if (std::isnan(known_at) && a.hardIron().known()) {
+      known_at = o.t;
+      accepted = a.heading().magAccepted();
+      rejected = a.heading().magRejected();
+    }
+  };
+  for (const pdr_fusion::ImuSample& s : samples) runner.addSample(s);
+  ASSERT_TRUE(std::isfinite(known_at));
+  const pdr_fusion::HeadingEstimator& h = runner.attitudeStage().heading();
+  const double before = static_cast<double>(rejected) / (accepted + rejected);
+  const double after = static_cast<double>(h.magRejected() - rejected) /
+                       (h.magAccepted() - accepted + h.magRejected() - rejected);
+  std::printf(
+      "[ FIGURE ] aiding's gates: %.0f %% of the field samples rejected before the estimate "
+      "was known, %.1f %% after\n",
+      100 * before, 100 * after);
+  EXPECT_GT(before, 0.2);
+  EXPECT_LT(after, 0.01);
+}
+
 }  // namespace
 }  // namespace pdr_localization
