@@ -57,6 +57,10 @@
   <!-- The field through the walk as a weak observation of the filter's heading offset (each
        step's field direction, step_node from imu/mag): the field's map yaw is north,
        pi/2 + map_magnetic_offset; field_sigma per step [rad]. -->
+  <!-- The magnetometer's hard-iron offset (a phone's own field) taken from the field both nodes
+       read: running (their causal running estimate, pdr_fusion's README), none; empty: the
+       nodes' default (none) or the building file's mag_hard_iron. -->
+  <arg name="mag_hard_iron" default=""/>
   <arg name="field_observation" default="false"/>
   <arg name="field_sigma" default="0.5"/>
   <arg name="initial_mode" default="wait"/>   <!-- wait (rviz 2D Pose Estimate) | pose | position | global -->
@@ -133,6 +137,10 @@
     <param name="use_magnetometer" value="true"/>
     <param name="mag_initial_yaw" value="true"/>
     <param name="mag_gain" value="0.0"/>  <!-- the start only: pulling along the walk did not help -->
+  </group>
+  <group unless="$(eval mag_hard_iron == '')">
+    <param name="attitude/heading/mag_hard_iron" value="$(arg mag_hard_iron)"/>
+    <param name="steps/heading/mag_hard_iron" value="$(arg mag_hard_iron)"/>
   </group>
   <param name="steps/placement" value="$(arg placement)" unless="$(eval placement == '')"/>
   <group ns="step_length">

@@ -70,6 +70,14 @@ class LaunchParams(unittest.TestCase):
             self.assertIs(params.get("/particle_filter/smooth"), True, launch_file)
             self.assertEqual(float(params.get("/particle_filter/smooth_period")), 2.5, launch_file)
 
+    def test_mag_hard_iron_reaches_both_fusion_nodes(self):
+        for launch_file in ("pdr.launch", "pipeline.launch"):
+            params = dump(launch_file, "mag_hard_iron:=running")
+            for node in ("attitude", "steps"):
+                self.assertEqual(params.get("/%s/heading/mag_hard_iron" % node), "running",
+                                 launch_file)
+            self.assertNotIn("/attitude/heading/mag_hard_iron", dump(launch_file), launch_file)
+
     def pdr_launch(self, cwd, *args):
         out = subprocess.run([os.path.join(ROOT, "pdr"), "launch"] + list(args), cwd=cwd,
                              capture_output=True, text=True)

@@ -145,7 +145,7 @@ TEST_F(BuildingYaml, BadInputsNameFileAndField) {
       {replace("step_model: kim", "step_model: [kim]"), "step_model", "is not a word"},
       {replace("step_method: vertical_acceleration", "step_method: peaks"), "step_method",
        "= 'peaks' is not one of: forward_velocity, vertical_acceleration, combined"},
-      {v + "mag_hard_iron: running\n", "mag_hard_iron", "= 'running' is not none or walk"},
+      {v + "mag_hard_iron: fitted\n", "mag_hard_iron", "= 'fitted' is not none, walk or running"},
       {v + "mag_hard_iron: 1\nmag_hard_iron: walk\n", "mag_hard_iron", "given twice"},
   };
   for (const Case& c : cases) {

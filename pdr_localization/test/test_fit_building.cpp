@@ -420,11 +420,41 @@ TEST_F(FitBuilding, HardIronWalkRemovesEachWalksOwnOffset) {
   EXPECT_EQ(run(kOffline, walk + " --building " + raw + " --mag-hard-iron walk --out x", &err), 2);
   EXPECT_NE(err.find("--mag-hard-iron walk conflicts with --building " + raw), std::string::npos)
       << err;
+  // running: the pipeline's causal estimate, known once a walk has turned; the file says so and
+  // pdr_offline --building takes it (a different explicit mode is refused).
+  const std::string running = (dir_ / "running.yaml").string();
+  ASSERT_EQ(
+      run(kFit,
+          "--dataset " + (dir_ / "phones").string() + " --mag-hard-iron running --out " + running,
+          &err),
+      0)
+      << err;
+  const io::BuildingFile fn = io::readBuildingYaml(running);
+  EXPECT_EQ(fn.mag_hard_iron, "running");
+  std::printf(
+      "[ FIGURE ] three simulated phones with their own offsets: field map yaw %.2f deg "
+      "as recorded, %.2f deg running estimate, %.2f deg each walk's own fit, %.2f deg "
+      "clean\n",
+      fr.constants.mag_north_yaw / kDeg, fn.constants.mag_north_yaw / kDeg,
+      ff.constants.mag_north_yaw / kDeg, fc.constants.mag_north_yaw / kDeg);
+  // Not asserted closer to the clean one: the start heading is read before the estimate is known
+  // (uncorrected) and the later steps' field after it, so the two disagree by the offset's bend.
+  EXPECT_EQ(run(kOffline, walk + " --building " + running + " --mag-hard-iron walk --out x", &err),
+            2);
+  EXPECT_NE(err.find("--mag-hard-iron walk conflicts with --building " + running +
+                     " (its mag_hard_iron: running"),
+            std::string::npos)
+      << err;
+  EXPECT_EQ(run(kOffline,
+                walk + " --building " + running + " --no-bag --out " + (dir_ / "n").string(), &err),
+            0)
+      << err;
   EXPECT_EQ(
       run(kFit, "--dataset " + (dir_ / "phones").string() + " --mag-hard-iron on --out " + fixed,
           &err),
       2);
-  EXPECT_NE(err.find("--mag-hard-iron 'on' is not none or walk"), std::string::npos) << err;
+  EXPECT_NE(err.find("--mag-hard-iron 'on' is not none, walk or running"), std::string::npos)
+      << err;
 }
 
 TEST_F(FitBuilding, Site1BuildingEqualsExplicitOptions) {

@@ -844,7 +844,8 @@ TEST(PdrOffline, HardIronWalkNeedsAFieldToFitAndToUse) {
       << err;
   EXPECT_EQ(runCapturingErrors("--input " + csv + " --out " + dir + " --mag-hard-iron yes", &err),
             2);
-  EXPECT_NE(err.find("--mag-hard-iron 'yes' is not none or walk"), std::string::npos) << err;
+  EXPECT_NE(err.find("--mag-hard-iron 'yes' is not none, walk or running"), std::string::npos)
+      << err;
   EXPECT_EQ(runCapturingErrors(
                 "--input " + csv + " --out " + dir + " --magnetometer --mag-hard-iron walk", &err),
             1);

@@ -128,8 +128,8 @@ BuildingFile readBuildingYaml(const std::string& path) {
   }
   if (f.has("mag_hard_iron")) {
     b.mag_hard_iron = f.text("mag_hard_iron");
-    if (b.mag_hard_iron != "none" && b.mag_hard_iron != "walk")
-      f.fail("mag_hard_iron", "= '" + b.mag_hard_iron + "' is not none or walk");
+    if (b.mag_hard_iron != "none" && b.mag_hard_iron != "walk" && b.mag_hard_iron != "running")
+      f.fail("mag_hard_iron", "= '" + b.mag_hard_iron + "' is not none, walk or running");
   }
   if (f.has("step_scale_p10")) c.step_scale_p10 = f.number("step_scale_p10", 0.0, 100.0);
   if (f.has("step_scale_p90")) c.step_scale_p90 = f.number("step_scale_p90", 0.0, 100.0);
@@ -163,7 +163,8 @@ void writeBuildingYaml(const std::string& path, const BuildingFile& b) {
       "heading_offset_sigma: %.17g  # [rad] circular standard deviation over the walks (at least "
       "0.5 deg / sqrt(12))\n"
       "rotation_deviation_median: %.17g  # [rad] median |rotation - mean|\n"
-      "mag_hard_iron: %s  # none: the field as recorded; walk: each walk's own offset removed\n",
+      "mag_hard_iron: %s  # none: the field as recorded; walk: each walk's own offset removed; "
+      "running: the pipeline's running estimate\n",
       c.walks, c.walks, b.placement.c_str(), b.step_method.c_str(), b.step_model.c_str(),
       b.step_constant, c.step_scale, c.scale_walks, c.step_scale_p10, c.step_scale_p90,
       c.scale_walks, c.heading_offset_mean, c.heading_offset_sigma, c.rotation_deviation_median,

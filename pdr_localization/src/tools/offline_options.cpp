@@ -65,13 +65,14 @@ const char* kUsage =
     "                         steps' headings are magnetic (attitude ~heading/mag_initial_yaw)\n"
     "  --mag-gain G           (with --magnetometer) pull towards the magnetic heading [1/s],\n"
     "                         [0, 10] (default 0.05; 0 = none)\n"
-    "  --mag-hard-iron none|walk   walk: the magnetometer's hard-iron offset (a phone's own\n"
-    "                         field) fitted over the whole recording in a first pass, at the\n"
-    "                         attitude's orientations, and taken from every field reading of\n"
-    "                         the run (offline only; fewer than 100 oriented samples with a\n"
-    "                         field: read as recorded, and said; none: exit 1); needs the\n"
-    "                         field used (--magnetometer or --mag-observation). Default none:\n"
-    "                         the readings as recorded\n"
+    "  --mag-hard-iron none|walk|running   the magnetometer's hard-iron offset (a phone's own\n"
+    "                         field) taken from the field readings. walk: fitted over the whole\n"
+    "                         recording in a first pass, at the attitude's orientations (offline\n"
+    "                         only; fewer than 100 oriented samples with a field: read as\n"
+    "                         recorded, and said; none: exit 1); running: the pipeline's causal\n"
+    "                         running estimate (attitude ~heading/mag_hard_iron running, as the\n"
+    "                         nodes). Needs the field used (--magnetometer or --mag-observation).\n"
+    "                         Default none: the readings as recorded\n"
     "  --imu-topic T, --mag-topic T   bag topics (default imu/data_raw, imu/mag)\n"
     "  --pressure-topic T     (--barometer) the bag's sensor_msgs/FluidPressure topic (default\n"
     "                         imu/pressure)\n"
@@ -309,8 +310,8 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
         failOutside(cli, "sigma", o.heading_prior[1], "(0, pi] rad");
     } else if (cli.is("--mag-hard-iron")) {
       o.mag_hard_iron = cli.value();
-      if (o.mag_hard_iron != "none" && o.mag_hard_iron != "walk")
-        cli.fail("--mag-hard-iron '" + o.mag_hard_iron + "' is not none or walk");
+      if (o.mag_hard_iron != "none" && o.mag_hard_iron != "walk" && o.mag_hard_iron != "running")
+        cli.fail("--mag-hard-iron '" + o.mag_hard_iron + "' is not none, walk or running");
     } else if (cli.is("--mag-observation")) {
       o.mag_observation = cli.numbers(2);
       if (o.mag_observation[0] < -M_PI || o.mag_observation[0] > M_PI)
@@ -420,10 +421,9 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
     }
   }
   if (o.mag_hard_iron.empty()) o.mag_hard_iron = "none";
-  if (o.mag_hard_iron == "walk" && !o.use_mag && o.mag_observation.empty())
-    cli.fail(
-        "--mag-hard-iron walk: nothing in the run reads the field (give --magnetometer or "
-        "--mag-observation)");
+  if (o.mag_hard_iron != "none" && !o.use_mag && o.mag_observation.empty())
+    cli.fail("--mag-hard-iron " + o.mag_hard_iron +
+             ": nothing in the run reads the field (give --magnetometer or --mag-observation)");
   if (!o.rule_base.empty() && o.step_model != "fuzzy")
     cli.fail("--step-length applies to --step-model fuzzy");
   if (o.step_constant > 0.0 && o.step_model != "kim" && o.step_model != "weinberg" &&
@@ -484,6 +484,7 @@ offline::OfflineConfig configure(const Options& o, pdr_driver::CommandLine& cli,
     pc.heading.use_magnetometer = o.use_mag;
     pc.heading.mag_initial_yaw = o.mag_initial_yaw;
     if (o.mag_gain >= 0.0) pc.heading.mag_gain = o.mag_gain;
+    if (o.mag_hard_iron == "running") pc.heading.mag_hard_iron = pdr_fusion::MagHardIron::Running;
     config.walls.crossing_weight = o.wall_crossing;
     config.walls.unknown_depth_sigma = o.unknown_depth_sigma;
     if (!o.heading_prior.empty()) {

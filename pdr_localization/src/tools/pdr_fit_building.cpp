@@ -35,12 +35,13 @@ const char* kUsage =
     "                         (default kim: Kim's K; height: the walker height)\n"
     "  --mag-sigma S          [rad] per-step sigma of the field observation written into the\n"
     "                         file (default 0.5; not fitted)\n"
-    "  --mag-hard-iron none|walk   walk: each walk's own magnetometer hard-iron offset (a\n"
-    "                         phone's own field) fitted over its recording and removed before\n"
-    "                         its steps are taken; the file says so (mag_hard_iron), and\n"
-    "                         pdr_offline --building reads its runs' field the same way. A walk\n"
-    "                         with fewer than 100 oriented field samples is read as recorded,\n"
-    "                         named and counted (default none)\n"
+    "  --mag-hard-iron none|walk|running   walk: each walk's own magnetometer hard-iron offset\n"
+    "                         (a phone's own field) fitted over its recording and removed\n"
+    "                         before its steps are taken (a walk with fewer than 100 oriented\n"
+    "                         field samples is read as recorded, named and counted); running:\n"
+    "                         the pipeline's causal running estimate. The file says which\n"
+    "                         (mag_hard_iron), and pdr_offline --building and the nodes read\n"
+    "                         their field the same way (default none)\n"
     "  --leave-out ID         fit without walk ID (a trace id or trace file name without its\n"
     "                         extension), to evaluate on that walk honestly\n"
     "  --leave-one-out-dir D  also write D/<id>.yaml for every walk, fitted without that walk\n"
@@ -76,8 +77,8 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
       o.mag_sigma = cli.number(1e-3, 10.0);
     } else if (cli.is("--mag-hard-iron")) {
       o.mag_hard_iron = cli.value();
-      if (o.mag_hard_iron != "none" && o.mag_hard_iron != "walk")
-        cli.fail("--mag-hard-iron '" + o.mag_hard_iron + "' is not none or walk");
+      if (o.mag_hard_iron != "none" && o.mag_hard_iron != "walk" && o.mag_hard_iron != "running")
+        cli.fail("--mag-hard-iron '" + o.mag_hard_iron + "' is not none, walk or running");
     } else if (cli.is("--leave-out")) {
       o.leave_out = cli.value();
     } else if (cli.is("--leave-one-out-dir")) {
@@ -230,6 +231,8 @@ int main(int argc, char** argv) {
   try {
     config = offline::surveyConfig(pdr_fusion::placementFromString(o.placement, "--placement"),
                                    o.step_model, 0.0);
+    if (o.mag_hard_iron == "running")
+      config.pipeline.heading.mag_hard_iron = pdr_fusion::MagHardIron::Running;
   } catch (const std::exception& e) {
     cli.fail(std::string("--step-model: ") + e.what());
   }
