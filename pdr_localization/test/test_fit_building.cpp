@@ -409,6 +409,18 @@ TEST_F(FitBuilding, HardIronWalkRemovesEachWalksOwnOffset) {
   EXPECT_NEAR(y, 3 * hard_iron.y(), 0.5) << out_fixed;
   EXPECT_EQ(out_raw.find("--mag-hard-iron"), std::string::npos) << out_raw;
   EXPECT_LT(deg(h_fixed - h_clean), 1.0) << h_fixed << " " << h_clean;
+  // The same offset known beforehand (--mag-offset, as the run printed it): no first pass, the
+  // same start heading; against a file whose walks were read as recorded it is refused.
+  char known[96];
+  std::snprintf(known, sizeof known, " --mag-offset %.2f,%.2f,%.2f", 3 * hard_iron.x(),
+                3 * hard_iron.y(), 3 * hard_iron.z());
+  const auto [h_known, out_known] = firstHeading(walk + " --building " + fixed + known, "k");
+  EXPECT_EQ(out_known.find("--mag-hard-iron walk: offset"), std::string::npos) << out_known;
+  EXPECT_LT(deg(h_known - h_clean), 1.0) << h_known << " " << h_clean;
+  EXPECT_EQ(run(kOffline, walk + " --building " + raw + known + " --out x", &err), 2);
+  EXPECT_NE(err.find("--mag-offset conflicts with --building " + raw + " (its mag_hard_iron: none"),
+            std::string::npos)
+      << err;
   EXPECT_GT(deg(h_raw - h_clean), 5.0) << h_raw << " " << h_clean;
   // An explicit option that reads the field otherwise than the file's walks were read.
   EXPECT_EQ(run(kOffline, walk + " --building " + fixed + " --mag-hard-iron none --out x", &err),

@@ -842,6 +842,17 @@ TEST(PdrOffline, HardIronWalkNeedsAFieldToFitAndToUse) {
                      "--magnetometer or --mag-observation)"),
             std::string::npos)
       << err;
+  // --mag-offset: three numbers, the field read, not with another word on the offset.
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {" --mag-offset 1,2", "--mag-offset"},
+           {" --mag-offset 1,2,3", "--mag-offset: nothing in the run reads the field"},
+           {" --magnetometer --mag-offset 1,2,3 --mag-hard-iron running",
+            "--mag-offset and --mag-hard-iron running both say what to take from the field"},
+           {" --magnetometer --mag-offset 1,2,3 --mag-hard-iron none",
+            "--mag-offset and --mag-hard-iron none contradict each other"}}) {
+    EXPECT_EQ(runCapturingErrors("--input " + csv + " --out " + dir + args, &err), 2) << args;
+    EXPECT_NE(err.find(message), std::string::npos) << args << ": " << err;
+  }
   EXPECT_EQ(runCapturingErrors("--input " + csv + " --out " + dir + " --mag-hard-iron yes", &err),
             2);
   EXPECT_NE(err.find("--mag-hard-iron 'yes' is not none, walk or running"), std::string::npos)

@@ -73,6 +73,11 @@ const char* kUsage =
     "                         running estimate (attitude ~heading/mag_hard_iron running, as the\n"
     "                         nodes). Needs the field used (--magnetometer or --mag-observation).\n"
     "                         Default none: the readings as recorded\n"
+    "  --mag-offset X,Y,Z     [uT] a hard-iron offset known beforehand (device frame: the\n"
+    "                         phone's, as --mag-hard-iron walk printed it for an earlier walk)\n"
+    "                         taken from every reading, in place of the walk's own fit (no\n"
+    "                         first pass; with a --building fitted with --mag-hard-iron walk);\n"
+    "                         not with --mag-hard-iron running\n"
     "  --imu-topic T, --mag-topic T   bag topics (default imu/data_raw, imu/mag)\n"
     "  --pressure-topic T     (--barometer) the bag's sensor_msgs/FluidPressure topic (default\n"
     "                         imu/pressure)\n"
@@ -312,6 +317,8 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
       o.mag_hard_iron = cli.value();
       if (o.mag_hard_iron != "none" && o.mag_hard_iron != "walk" && o.mag_hard_iron != "running")
         cli.fail("--mag-hard-iron '" + o.mag_hard_iron + "' is not none, walk or running");
+    } else if (cli.is("--mag-offset")) {
+      o.mag_offset = cli.numbers(3);
     } else if (cli.is("--mag-observation")) {
       o.mag_observation = cli.numbers(2);
       if (o.mag_observation[0] < -M_PI || o.mag_observation[0] > M_PI)
@@ -420,9 +427,19 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
                    o.height);
     }
   }
+  if (!o.mag_offset.empty()) {
+    if (o.mag_hard_iron == "running")
+      cli.fail("--mag-offset and --mag-hard-iron running both say what to take from the field");
+    if (!o.building.empty() && o.mag_hard_iron != "walk")
+      cli.fail("--mag-offset conflicts with --building " + o.building + " (its mag_hard_iron: " +
+               o.mag_hard_iron + ": its field constants are of readings with no offset taken)");
+    if (o.mag_hard_iron == "none")
+      cli.fail("--mag-offset and --mag-hard-iron none contradict each other");
+    o.mag_hard_iron = "walk";  // the walk's offset, known beforehand
+  }
   if (o.mag_hard_iron.empty()) o.mag_hard_iron = "none";
   if (o.mag_hard_iron != "none" && !o.use_mag && o.mag_observation.empty())
-    cli.fail("--mag-hard-iron " + o.mag_hard_iron +
+    cli.fail((o.mag_offset.empty() ? "--mag-hard-iron " + o.mag_hard_iron : "--mag-offset") +
              ": nothing in the run reads the field (give --magnetometer or --mag-observation)");
   if (!o.rule_base.empty() && o.step_model != "fuzzy")
     cli.fail("--step-length applies to --step-model fuzzy");

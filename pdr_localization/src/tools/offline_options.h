@@ -39,6 +39,9 @@ struct Options {
   // --mag-hard-iron none|walk (empty: not given, none): walk fits the recording's own hard-iron
   // offset in a pass over it first and takes it from every field reading of the run.
   std::string mag_hard_iron;
+  // --mag-offset X,Y,Z [uT]: a hard-iron offset known beforehand (the phone's, from an earlier
+  // walk's --mag-hard-iron walk) taken from every reading instead of the walk's own fit.
+  std::vector<double> mag_offset;
   std::vector<double> heading_prior;
   std::vector<double> mag_observation;  // north yaw, sigma
   double wall_crossing = 0.0, unknown_depth_sigma = 0.0;

@@ -293,7 +293,15 @@ int main(int argc, char** argv) {
   offline::OfflineConfig config = configure(o, cli, &map);
   if (o.forward_auto) estimateForwardAxis(o, config);
   std::optional<Eigen::Vector3d> hard_iron;
-  if (o.mag_hard_iron == "walk") hard_iron = estimateHardIron(o, config);
+  if (!o.mag_offset.empty()) {
+    hard_iron = Eigen::Vector3d(o.mag_offset[0], o.mag_offset[1], o.mag_offset[2]) * 1e-6;
+    std::fprintf(stderr,
+                 "pdr_offline: --mag-offset %.2f,%.2f,%.2f uT taken from every reading (known "
+                 "beforehand, in place of the walk's own fit)\n",
+                 o.mag_offset[0], o.mag_offset[1], o.mag_offset[2]);
+  } else if (o.mag_hard_iron == "walk") {
+    hard_iron = estimateHardIron(o, config);
+  }
   std::unique_ptr<offline::OfflineRunner> runner;
   try {
     runner = std::make_unique<offline::OfflineRunner>(config, map);
