@@ -212,6 +212,36 @@ TEST(PdrOffline, ForwardAxisAutoSaysWhatTheInputHoldsOnce) {
   std::remove(csv.c_str());
 }
 
+// --mag-hard-iron walk's first pass says what the input holds, and the run does not say it
+// again; with --mag-offset there is no first pass, and the run says it.
+TEST(PdrOffline, HardIronSaysWhatTheInputHoldsOnce) {
+  int expected = 0;
+  const std::vector<pdr_fusion::ImuSample> walk = levelWalk(&expected);
+  const std::string tmp = ::testing::TempDir();
+  const std::string csv = tmp + "hard_iron_walk_zz.csv";
+  {
+    std::ofstream out(csv);
+    out.precision(12);
+    out << "t,ax,ay,az,gx,gy,gz,mx,my,mz,zz\n";
+    for (const auto& x : walk)
+      out << x.t << ',' << x.accel.x() << ',' << x.accel.y() << ',' << x.accel.z() << ','
+          << x.gyro->x() << ',' << x.gyro->y() << ',' << x.gyro->z() << ",20,0,-40,1\n";
+  }
+  const std::string note = "column 'zz' ignored";
+  for (const std::string option : {" --mag-hard-iron walk", " --mag-offset 1,2,3"}) {
+    std::string err;
+    ASSERT_EQ(runCapturingErrors("--input " + csv + " --magnetometer --out " + tmp +
+                                     "pdr_offline_hard_iron_once" + option,
+                                 &err),
+              0)
+        << err;
+    const std::size_t first = err.find(note);
+    ASSERT_NE(first, std::string::npos) << option << ":\n" << err;
+    EXPECT_EQ(err.find(note, first + 1), std::string::npos) << option << " said twice:\n" << err;
+  }
+  std::remove(csv.c_str());
+}
+
 TEST(PdrOffline, BagWalkGivesTheSameSteps) {
   pdr_fusion::test::WalkSpec s;
   s.mount = Eigen::Quaterniond::Identity();  // level, x forward: the waist default

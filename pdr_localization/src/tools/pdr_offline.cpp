@@ -52,9 +52,12 @@ namespace {
 using namespace pdr_localization;
 using namespace offline_tool;
 
+// Whether --mag-hard-iron walk fits the offset in a first pass (not when --mag-offset gives it).
+bool hardIronPass(const Options& o) { return o.mag_hard_iron == "walk" && o.mag_offset.empty(); }
+
 // The run: the input through the runner into the outputs, then the summary. Throws
-// std::runtime_error naming the input or the output file at fault.
-// `hard_iron` (--mag-hard-iron walk): the offset taken from every field reading.
+// std::runtime_error naming the input or the output file at fault. `hard_iron` (--mag-hard-iron
+// walk, --mag-offset): the offset taken from every field reading.
 void run(const Options& o, const std::shared_ptr<const OccupancyGrid>& map,
          offline::OfflineRunner& runner, const std::optional<Eigen::Vector3d>& hard_iron) {
   RunWaypoints waypoints(o);  // a --waypoints file with a bad row fails before the run
@@ -124,8 +127,8 @@ void run(const Options& o, const std::shared_ptr<const OccupancyGrid>& map,
         feed, [&](double f) { progress.show(f); },
         [&](double t, double pressure) { runner.addPressure(t, pressure); },
         waypoints.recordingWanted(),
-        // a first pass (--forward-axis auto's, --mag-hard-iron's) said what the input holds
-        !o.forward_auto && o.mag_hard_iron != "walk");
+        // a first pass (--forward-axis auto's, --mag-hard-iron walk's) said what the input holds
+        !o.forward_auto && !hardIronPass(o));
   } catch (const std::exception&) {
     progress.clear();
     throw;
@@ -299,7 +302,7 @@ int main(int argc, char** argv) {
                  "pdr_offline: --mag-offset %.2f,%.2f,%.2f uT taken from every reading (known "
                  "beforehand, in place of the walk's own fit)\n",
                  o.mag_offset[0], o.mag_offset[1], o.mag_offset[2]);
-  } else if (o.mag_hard_iron == "walk") {
+  } else if (hardIronPass(o)) {
     hard_iron = estimateHardIron(o, config);
   }
   std::unique_ptr<offline::OfflineRunner> runner;
