@@ -82,6 +82,10 @@ class Fields {
 
 }  // namespace
 
+bool isMagHardIronMode(const std::string& mode) {
+  return mode == "none" || mode == "walk" || mode == "running";
+}
+
 BuildingFile readBuildingYaml(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
@@ -128,8 +132,8 @@ BuildingFile readBuildingYaml(const std::string& path) {
   }
   if (f.has("mag_hard_iron")) {
     b.mag_hard_iron = f.text("mag_hard_iron");
-    if (b.mag_hard_iron != "none" && b.mag_hard_iron != "walk" && b.mag_hard_iron != "running")
-      f.fail("mag_hard_iron", "= '" + b.mag_hard_iron + "' is not none, walk or running");
+    if (!isMagHardIronMode(b.mag_hard_iron))
+      f.fail("mag_hard_iron", "= '" + b.mag_hard_iron + "' is not " + kMagHardIronModes);
   }
   if (f.has("step_scale_p10")) c.step_scale_p10 = f.number("step_scale_p10", 0.0, 100.0);
   if (f.has("step_scale_p90")) c.step_scale_p90 = f.number("step_scale_p90", 0.0, 100.0);

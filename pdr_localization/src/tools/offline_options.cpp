@@ -315,8 +315,9 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
         failOutside(cli, "sigma", o.heading_prior[1], "(0, pi] rad");
     } else if (cli.is("--mag-hard-iron")) {
       o.mag_hard_iron = cli.value();
-      if (o.mag_hard_iron != "none" && o.mag_hard_iron != "walk" && o.mag_hard_iron != "running")
-        cli.fail("--mag-hard-iron '" + o.mag_hard_iron + "' is not none, walk or running");
+      if (!pdr_fusion::building::isMagHardIronMode(o.mag_hard_iron))
+        cli.fail("--mag-hard-iron '" + o.mag_hard_iron + "' is not " +
+                 pdr_fusion::building::kMagHardIronModes);
     } else if (cli.is("--mag-offset")) {
       o.mag_offset = cli.numbers(3);
     } else if (cli.is("--mag-observation")) {

@@ -77,8 +77,9 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
       o.mag_sigma = cli.number(1e-3, 10.0);
     } else if (cli.is("--mag-hard-iron")) {
       o.mag_hard_iron = cli.value();
-      if (o.mag_hard_iron != "none" && o.mag_hard_iron != "walk" && o.mag_hard_iron != "running")
-        cli.fail("--mag-hard-iron '" + o.mag_hard_iron + "' is not none, walk or running");
+      if (!pdr_fusion::building::isMagHardIronMode(o.mag_hard_iron))
+        cli.fail("--mag-hard-iron '" + o.mag_hard_iron + "' is not " +
+                 pdr_fusion::building::kMagHardIronModes);
     } else if (cli.is("--leave-out")) {
       o.leave_out = cli.value();
     } else if (cli.is("--leave-one-out-dir")) {

@@ -29,6 +29,7 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -186,19 +187,28 @@ void run(const Options& o, const std::shared_ptr<const OccupancyGrid>& map,
   }
 }
 
-// --forward-axis auto: a first pass of the input through the fusion pipeline alone; the forward
-// axis it estimated goes into `config`. Exits 1 when the walk does not determine it.
-void estimateForwardAxis(const Options& o, offline::OfflineConfig& config) {
-  pdr_fusion::FusionPipeline pipeline(config.pipeline);
+// A pass over the input before the run, each sample to `feed` (with `report`, what the reader
+// says about the input goes to stderr: the first pass says it). Exits 1 naming the input when it
+// cannot be read. Returns the samples read.
+std::size_t firstPass(const Options& o,
+                      const std::function<void(const pdr_fusion::ImuSample&)>& feed, bool report) {
   try {
-    readInput(
+    return readInput(
         o, [](double, double) {},
-        [&](const pdr_fusion::ImuSample& s, const sensor_msgs::Imu*) { pipeline.process(s); },
-        [](double) {});
+        [&](const pdr_fusion::ImuSample& s, const sensor_msgs::Imu*) { feed(s); }, [](double) {},
+        nullptr, nullptr, report);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "pdr_offline: %s\n", e.what());
     std::exit(1);
   }
+}
+
+// --forward-axis auto: a first pass of the input through the fusion pipeline alone; the forward
+// axis it estimated goes into `config`. Exits 1 when the walk does not determine it.
+void estimateForwardAxis(const Options& o, offline::OfflineConfig& config) {
+  pdr_fusion::FusionPipeline pipeline(config.pipeline);
+  firstPass(
+      o, [&](const pdr_fusion::ImuSample& s) { pipeline.process(s); }, true);
   const pdr_fusion::ForwardAxisEstimate& e = pipeline.forwardAxisEstimator().estimate();
   if (!e.known) {
     std::fprintf(stderr,
@@ -228,16 +238,8 @@ void estimateForwardAxis(const Options& o, offline::OfflineConfig& config) {
 std::optional<Eigen::Vector3d> estimateHardIron(const Options& o,
                                                 const offline::OfflineConfig& config) {
   offline::HardIronPass pass(config);
-  std::size_t n = 0;
-  try {
-    n = readInput(
-        o, [](double, double) {},
-        [&](const pdr_fusion::ImuSample& s, const sensor_msgs::Imu*) { pass.add(s); },
-        [](double) {}, nullptr, nullptr, !o.forward_auto);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "pdr_offline: %s\n", e.what());
-    std::exit(1);
-  }
+  const std::size_t n = firstPass(
+      o, [&](const pdr_fusion::ImuSample& s) { pass.add(s); }, !o.forward_auto);
   Eigen::Vector3d offset;
   if (!pass.solve(&offset)) {
     std::fprintf(stderr,

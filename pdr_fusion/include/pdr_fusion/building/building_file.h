@@ -45,6 +45,12 @@ struct BuildingConstants {
   std::size_t scale_walks = 0;
 };
 
+// How a walk's magnetometer readings are taken (building.yaml's mag_hard_iron, pdr_offline's and
+// pdr_fit_building's --mag-hard-iron): none, walk (each walk's own offset, fitted offline over
+// the whole recording), running (the pipeline's running estimate, heading/mag_hard_iron).
+bool isMagHardIronMode(const std::string& mode);
+inline constexpr const char* kMagHardIronModes = "none, walk or running";
+
 class BuildingFileError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
