@@ -61,6 +61,12 @@
        read: running (their causal running estimate, pdr_fusion's README), none; empty: the
        nodes' default (none) or the building file's mag_hard_iron. -->
   <arg name="mag_hard_iron" default=""/>
+  <!-- A hard-iron offset known beforehand, "[x, y, z]" in tesla (the phone's, from an earlier
+       walk: pdr_offline prints it, or writes it as a file: mag_offset_file): taken from every reading, or with
+       mag_hard_iron:=running the running estimate's start; empty: none. -->
+  <arg name="mag_offset" default=""/>
+  <!-- The same from a file as pdr_offline writes it (its mag-offset-out option): heading: {mag_offset: [...]}. -->
+  <arg name="mag_offset_file" default=""/>
   <arg name="field_observation" default="false"/>
   <arg name="field_sigma" default="0.5"/>
   <arg name="initial_mode" default="wait"/>   <!-- wait (rviz 2D Pose Estimate) | pose | position | global -->
@@ -141,6 +147,14 @@
   <group unless="$(eval mag_hard_iron == '')">
     <param name="attitude/heading/mag_hard_iron" value="$(arg mag_hard_iron)"/>
     <param name="steps/heading/mag_hard_iron" value="$(arg mag_hard_iron)"/>
+  </group>
+  <group unless="$(eval mag_offset == '')">
+    <rosparam param="attitude/heading/mag_offset" subst_value="true">$(arg mag_offset)</rosparam>
+    <rosparam param="steps/heading/mag_offset" subst_value="true">$(arg mag_offset)</rosparam>
+  </group>
+  <group unless="$(eval mag_offset_file == '')">
+    <rosparam command="load" file="$(arg mag_offset_file)" ns="attitude"/>
+    <rosparam command="load" file="$(arg mag_offset_file)" ns="steps"/>
   </group>
   <param name="steps/placement" value="$(arg placement)" unless="$(eval placement == '')"/>
   <group ns="step_length">

@@ -78,6 +78,28 @@ class LaunchParams(unittest.TestCase):
                                  launch_file)
             self.assertNotIn("/attitude/heading/mag_hard_iron", dump(launch_file), launch_file)
 
+    def test_mag_offset_reaches_both_fusion_nodes(self):
+        for launch_file in ("pdr.launch", "pipeline.launch"):
+            params = dump(launch_file, "mag_offset:=[1.2e-05, -3.0e-06, 0.0]")
+            for node in ("attitude", "steps"):
+                self.assertEqual(params.get("/%s/heading/mag_offset" % node),
+                                 [1.2e-05, -3.0e-06, 0.0], launch_file)
+            self.assertNotIn("/steps/heading/mag_offset", dump(launch_file), launch_file)
+
+    def test_mag_offset_file_reaches_both_fusion_nodes(self):
+        # The file as pdr_offline --mag-offset-out writes it.
+        with tempfile.NamedTemporaryFile("w", suffix=".yaml", delete=False) as f:
+            f.write("# comment\nheading:\n  mag_offset: [1.200000e-05, -3.000000e-06, "
+                    "0.000000e+00]\n")
+        try:
+            for launch_file in ("pdr.launch", "pipeline.launch"):
+                params = dump(launch_file, "mag_offset_file:=" + f.name)
+                for node in ("attitude", "steps"):
+                    self.assertEqual(params.get("/%s/heading/mag_offset" % node),
+                                     [1.2e-05, -3.0e-06, 0.0], launch_file)
+        finally:
+            os.unlink(f.name)
+
     def pdr_launch(self, cwd, *args):
         out = subprocess.run([os.path.join(ROOT, "pdr"), "launch"] + list(args), cwd=cwd,
                              capture_output=True, text=True)
@@ -100,6 +122,13 @@ class LaunchParams(unittest.TestCase):
             self.assertIn("-O " + os.path.join(here, "walk.bag") + " ", record)
             play = self.pdr_launch(here, "replay.launch", "bag:=walk.bag", "--args", "/play")
             self.assertIn(" " + os.path.join(here, "walk.bag"), play)
+            # rosparam load reads the file itself, so a relative one must be found from here too.
+            with open(os.path.join(here, "phone.yaml"), "w") as f:
+                f.write("heading:\n  mag_offset: [1.0e-05, 2.0e-06, 0.0]\n")
+            params = yaml.safe_load(self.pdr_launch(here, "pdr.launch",
+                                                    "mag_offset_file:=phone.yaml",
+                                                    "--dump-params"))
+            self.assertEqual(params["/attitude/heading/mag_offset"], [1.0e-05, 2.0e-06, 0.0])
 
 
 if __name__ == "__main__":

@@ -101,6 +101,13 @@ class BadParameters(unittest.TestCase):
                    "a node cannot see the walk ahead")
         self.check("step_node", ["_heading/mag_hard_iron:=1"],
                    "parameter {node}/heading/mag_hard_iron has the wrong type")
+        # A known offset: three numbers, finite; its weight as the running estimate's start.
+        self.check("attitude_node", [], "parameter {node}/heading/mag_offset must be a list of 3 "
+                   "numbers", params={"heading/mag_offset": [1e-5, -2e-5]})
+        self.check("step_node", [], "parameter {node}/heading/mag_offset must be 3 finite numbers",
+                   params={"heading/mag_offset": [1e-5, float("nan"), 0.0]})
+        self.check("attitude_node", ["_heading/mag_hard_iron_prior_time:=-1"],
+                   "parameter {node}/heading/mag_hard_iron_prior_time = -1 is outside [0, 1e+06]")
 
     def test_bad_list_and_name(self):
         self.check("step_node", [], "parameter {node}/forward_axis must be a list of 3 numbers",

@@ -164,6 +164,63 @@ TEST(RunningHardIron, SolvesAtTheConfiguredInterval) {
   EXPECT_EQ(sparse.solves(), 3u);  // at 2.5, 5, 7.5 s
 }
 
+TEST(RunningHardIron, AKnownStartIsTheOffsetFromTheFirstSampleAndThroughAReset) {
+  const Eigen::Vector3d prior(10.0, -20.0, 5.0);
+  RunningHardIron est({}, prior);
+  EXPECT_TRUE(est.known());
+  EXPECT_EQ(est.offset(), prior);
+  feed(est, 0.0, 5.0, tumbling, [](double) { return kOffset; });
+  EXPECT_NE(est.offset(), prior);
+  est.reset();
+  EXPECT_TRUE(est.known());
+  EXPECT_EQ(est.offset(), prior);
+  EXPECT_THROW(RunningHardIron({}, Eigen::Vector3d(0.0, NAN, 0.0)), ConfigError);
+}
+
+TEST(RunningHardIron, AKnownStartWeighsAsPriorTimeSecondsOfSamples) {
+  // Tumbling (every direction turned round: excitation near 1), no forgetting: after T seconds
+  // a start worth prior_time = T seconds of such samples leaves the estimate half way between
+  // it and the offset the samples show; prior_time T / 4 a fifth of the way from the offset.
+  const Eigen::Vector3d prior = kOffset + Eigen::Vector3d(8.0, -6.0, 4.0);
+  const auto offset = [](double) { return kOffset; };
+  for (const double share : {1.0, 0.25}) {
+    RunningHardIronConfig c;
+    c.forgetting_time = 1e6;
+    c.prior_time = 60.0 * share;
+    RunningHardIron est(c, prior);
+    feed(est, 0.0, 60.0, tumbling, offset);
+    ASSERT_GT(est.excitation().minCoeff(), 0.9);
+    const Eigen::Vector3d expected = kOffset + (prior - kOffset) * share / (1.0 + share);
+    EXPECT_LT((est.offset() - expected).norm(), 0.1 * (prior - kOffset).norm())
+        << "prior_time " << c.prior_time << ": " << est.offset().transpose();
+  }
+}
+
+TEST(RunningHardIron, AFlatPhoneKeepsTheKnownStartWhereItsTurnsSeeNothing) {
+  // The square walk of APhoneHeldFlatLeavesTheVerticalOffsetUnestimated, started from the true
+  // offset but for z: h_x, h_y stay at the offset (the samples agree with the start), h_z keeps
+  // the start's (not 0 as without one); with prior_time 0 h_x, h_y are the estimate's without
+  // a start, h_z the start's.
+  const Eigen::Vector3d prior(kOffset.x(), kOffset.y(), 3.0);
+  const auto square = [](double t) { return flat(t, M_PI / 2 * std::floor(t / 10.0), 0.05); };
+  const auto offset = [](double) { return kOffset; };
+  RunningHardIron with_start({}, prior);
+  feed(with_start, 0.0, 80.0, square, offset);
+  EXPECT_NEAR(with_start.offset().x(), kOffset.x(), 0.01);
+  EXPECT_NEAR(with_start.offset().y(), kOffset.y(), 0.01);
+  EXPECT_NEAR(with_start.offset().z(), 3.0, 0.1);
+  const Eigen::Vector3d wrong = prior + Eigen::Vector3d(5.0, 5.0, 0.0);
+  RunningHardIronConfig c;
+  c.prior_time = 0.0;
+  RunningHardIron unweighted(c, wrong), none({});
+  feed(unweighted, 0.0, 80.0, square, offset);
+  feed(none, 0.0, 80.0, square, offset);
+  // (The unexcited direction is z tilted by the sway: its kept 3 uT leaks ~1e-4 uT into x, y.)
+  EXPECT_NEAR(unweighted.offset().x(), none.offset().x(), 0.01);
+  EXPECT_NEAR(unweighted.offset().y(), none.offset().y(), 0.01);
+  EXPECT_NEAR(unweighted.offset().z(), 3.0, 0.1);
+}
+
 TEST(RunningHardIron, InvalidParametersNameThemselves) {
   const auto message = [](RunningHardIronConfig c) {
     try {
@@ -182,6 +239,9 @@ TEST(RunningHardIron, InvalidParametersNameThemselves) {
   c = {};
   c.solve_interval = -1.0;
   EXPECT_EQ(message(c), "hard_iron.solve_interval = -1 is outside [0, 3600]");
+  c = {};
+  c.prior_time = -1.0;
+  EXPECT_EQ(message(c), "hard_iron.prior_time = -1 is outside [0, 1e+06]");
   c = {};
   c.min_excitation = NAN;
   EXPECT_NE(message(c).find("hard_iron.min_excitation"), std::string::npos);

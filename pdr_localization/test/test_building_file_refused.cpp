@@ -296,6 +296,28 @@ TEST(BuildingFile, HardIronWalkFileStopsTheFusionNodes) {
   // The file's other components read the field in no way of their own: they start.
   const NodeRun r = runNode(kStepLength, "hard_iron_step_length", "_building_file:=" + walk, 2.0);
   EXPECT_EQ(r.status, 124) << r.output;
+  // Given the phone's offset (known beforehand, heading/mag_offset) the fusion nodes start on
+  // the same file; on the loop's own file (mag_hard_iron absent: none, the raw readings) the
+  // offset is refused.
+  XmlRpc::XmlRpcValue offset;
+  offset.setSize(3);
+  offset[0] = 1e-5;
+  offset[1] = -2e-5;
+  offset[2] = 0.0;
+  for (const auto& [exe, name] :
+       {std::pair{kAttitude, "known_offset_attitude"}, {kSteps, "known_offset_steps"}}) {
+    ros::param::set("/" + std::string(name) + "/heading/mag_offset", offset);
+    const NodeRun known = runNode(exe, name, "_building_file:=" + walk, 3.0);
+    EXPECT_EQ(known.status, 124) << name << ": " << known.output;
+    const NodeRun raw = runNode(exe, name, "_building_file:=" + kFile);
+    EXPECT_EQ(raw.status, 1) << name << ": " << raw.output;
+    EXPECT_NE(raw.output.find("parameter /" + std::string(name) +
+                              "/heading/mag_offset conflicts with building file " + kFile +
+                              " (its mag_hard_iron: none"),
+              std::string::npos)
+        << raw.output;
+    ros::param::del("/" + std::string(name));
+  }
 }
 
 }  // namespace

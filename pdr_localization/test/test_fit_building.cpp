@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "pdr_fusion/calibration/mag_offset_file.h"
 #include "pdr_localization/io/building_yaml.h"
 #include "pdr_localization/io/csv_io.h"
 #include "pdr_localization/motion_model.h"
@@ -417,6 +418,25 @@ TEST_F(FitBuilding, HardIronWalkRemovesEachWalksOwnOffset) {
   const auto [h_known, out_known] = firstHeading(walk + " --building " + fixed + known, "k");
   EXPECT_EQ(out_known.find("--mag-hard-iron walk: offset"), std::string::npos) << out_known;
   EXPECT_LT(deg(h_known - h_clean), 1.0) << h_known << " " << h_clean;
+  // The fit kept in a file for the next run (--mag-offset-out, the nodes' parameter) and read
+  // back (--mag-offset-file): the same start heading as the fit's own run.
+  const std::string store = (dir_ / "phone.yaml").string();
+  const auto [h_stored, out_stored] =
+      firstHeading(walk + " --building " + fixed + " --mag-offset-out " + store, "o");
+  EXPECT_NE(out_stored.find("--mag-offset-out " + store + ": "), std::string::npos) << out_stored;
+  const Eigen::Vector3d stored = pdr_fusion::calibration::readMagOffsetFile(store) * 1e6;
+  EXPECT_NEAR(stored.x(), x, 0.01) << out_stored;
+  EXPECT_NEAR(stored.y(), y, 0.01) << out_stored;
+  const auto [h_read, out_read] =
+      firstHeading(walk + " --building " + fixed + " --mag-offset-file " + store, "i");
+  EXPECT_EQ(out_read.find("--mag-hard-iron walk: offset"), std::string::npos) << out_read;
+  EXPECT_NEAR(h_read, h_fixed, 1e-6);
+  EXPECT_EQ(
+      run(kOffline, walk + " --building " + raw + " --mag-offset-out " + store + " --out x", &err),
+      2);
+  EXPECT_NE(err.find("--mag-offset-out writes the offset of --mag-hard-iron walk or running"),
+            std::string::npos)
+      << err;
   EXPECT_EQ(run(kOffline, walk + " --building " + raw + known + " --out x", &err), 2);
   EXPECT_NE(err.find("--mag-offset conflicts with --building " + raw + " (its mag_hard_iron: none"),
             std::string::npos)
@@ -461,6 +481,21 @@ TEST_F(FitBuilding, HardIronWalkRemovesEachWalksOwnOffset) {
                 walk + " --building " + running + " --no-bag --out " + (dir_ / "n").string(), &err),
             0)
       << err;
+  // The running estimate started from the offset known beforehand: known from the first
+  // sample, so the start heading is the clean walk's (read uncorrected without the start).
+  const auto [h_started, out_started] = firstHeading(walk + " --building " + running + known, "s");
+  const auto [h_unstarted, out_unstarted] = firstHeading(walk + " --building " + running, "u");
+  EXPECT_NE(out_started.find("(known beforehand): the running estimate's start"), std::string::npos)
+      << out_started;
+  EXPECT_LT(deg(h_started - h_clean), 1.0) << h_started << " " << h_clean;
+  EXPECT_GT(deg(h_unstarted - h_clean), 5.0) << h_unstarted << " " << h_clean;
+  // The running estimate at the end of the walk, kept (unstarted: its own, from the walk).
+  const auto [h_end, out_end] =
+      firstHeading(walk + " --building " + running + " --mag-offset-out " + store, "e");
+  EXPECT_NE(out_end.find("the estimate at the end of"), std::string::npos) << out_end;
+  const Eigen::Vector3d end = pdr_fusion::calibration::readMagOffsetFile(store);
+  EXPECT_NEAR(end.x(), 3 * hard_iron.x() * 1e-6, 0.5e-6) << out_end;
+  EXPECT_NEAR(end.y(), 3 * hard_iron.y() * 1e-6, 0.5e-6) << out_end;
   EXPECT_EQ(
       run(kFit, "--dataset " + (dir_ / "phones").string() + " --mag-hard-iron on --out " + fixed,
           &err),

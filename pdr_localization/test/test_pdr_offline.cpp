@@ -872,12 +872,27 @@ TEST(PdrOffline, HardIronWalkNeedsAFieldToFitAndToUse) {
                      "--magnetometer or --mag-observation)"),
             std::string::npos)
       << err;
-  // --mag-offset: three numbers, the field read, not with another word on the offset.
+  // --mag-offset: three numbers, the field read, not with none; --mag-prior-time only to weigh
+  // it as the running estimate's start; --mag-offset-file: a good file (in tesla), not with
+  // --mag-offset.
+  const std::string in_ut = ::testing::TempDir() + "pdr_offline_mag_offset_ut.yaml";
+  std::ofstream(in_ut) << "heading:\n  mag_offset: [12.0, -3.0, 0.0]\n";
   for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {" --mag-offset-file " + in_ut,
+            "--mag-offset-file: " + in_ut +
+                ": field 'heading.mag_offset' (line 2): 12.0 T is beyond any magnetometer's "
+                "range"},
+           {" --mag-offset 1,2,3 --mag-offset-file " + in_ut,
+            "--mag-offset and --mag-offset-file: give one"},
            {" --mag-offset 1,2", "--mag-offset"},
            {" --mag-offset 1,2,3", "--mag-offset: nothing in the run reads the field"},
-           {" --magnetometer --mag-offset 1,2,3 --mag-hard-iron running",
-            "--mag-offset and --mag-hard-iron running both say what to take from the field"},
+           {" --magnetometer --mag-prior-time 30",
+            "--mag-prior-time weighs --mag-offset as the start of --mag-hard-iron running: give "
+            "both"},
+           {" --magnetometer --mag-offset 1,2,3 --mag-prior-time 30",
+            "--mag-prior-time weighs --mag-offset as the start of --mag-hard-iron running"},
+           {" --magnetometer --mag-offset 1,2,3 --mag-hard-iron running --mag-prior-time -1",
+            "--mag-prior-time"},
            {" --magnetometer --mag-offset 1,2,3 --mag-hard-iron none",
             "--mag-offset and --mag-hard-iron none contradict each other"}}) {
     EXPECT_EQ(runCapturingErrors("--input " + csv + " --out " + dir + args, &err), 2) << args;

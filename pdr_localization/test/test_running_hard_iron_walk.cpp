@@ -145,6 +145,47 @@ TEST(RunningHardIronWalk, TheStartHeadingIsReadUncorrectedOrWaitsForTheEstimate)
   EXPECT_LT(worstRelativeField(wait, clean, wait.known_at), 1.0 * M_PI / 180.0);
 }
 
+TEST(RunningHardIronWalk, AKnownOffsetGivesTheCleanWalkFromTheStart) {
+  // heading.mag_offset = the phone's offset: taken from every reading (mag_hard_iron none), the
+  // steps' field and headings are the clean walk's from the first step, the start heading
+  // included; as the running estimate's start, the same from the first step (no wait for the
+  // turns), and the estimate stays at it (z too: the flat phone's turns do not see z, the
+  // start's is kept). A start 4 uT off in x and y is pulled back towards the offset by the
+  // turns: nearer it at the end than at the start.
+  const WalkRun clean = run(config(kNone, kUncorrected), walkSamples(Eigen::Vector3d::Zero()));
+  const auto samples = walkSamples(kOffset);
+  auto known = config(kNone, kUncorrected);
+  known.pipeline.heading.mag_offset = kOffset;
+  auto started = config(kRunning, kUncorrected);
+  started.pipeline.heading.mag_offset = kOffset;
+  const WalkRun fixed = run(known, samples), running = run(started, samples);
+  ASSERT_GT(clean.steps.size(), 40u);
+  ASSERT_EQ(fixed.steps.size(), clean.steps.size());
+  const double last = clean.steps.size() - 1;
+  const double start = clean.steps.front().t - 1.0;
+  const auto headingError = [&](const WalkRun& r) {
+    return std::abs(wrapAngle(r.steps[last].heading - clean.steps[last].heading));
+  };
+  EXPECT_LT(worstRelativeField(fixed, clean, start), 1e-9);
+  EXPECT_LT(headingError(fixed), 1e-9);
+  EXPECT_LT(worstRelativeField(running, clean, start), 1.0 * M_PI / 180.0);
+  EXPECT_LT(headingError(running), 1.0 * M_PI / 180.0);
+  EXPECT_LE(running.known_at, clean.steps.front().t);
+  EXPECT_LT((running.step_offset - kOffset).norm(), 0.5e-6);
+  const Eigen::Vector3d off(4e-6, -4e-6, 0.0);
+  started.pipeline.heading.mag_offset = kOffset + off;
+  const WalkRun pulled = run(started, samples);
+  const double end_error = (pulled.step_offset - kOffset).head<2>().norm();
+  std::printf(
+      "[ FIGURE ] simulated phone, known offset: field against the walking direction worst "
+      "%.2g deg taken from every reading, %.2f deg as the running estimate's start; a start "
+      "%.1f uT off ends %.2f uT off (prior_time %.0f s)\n",
+      worstRelativeField(fixed, clean, start) * 180 / M_PI,
+      worstRelativeField(running, clean, start) * 180 / M_PI, off.norm() * 1e6, end_error * 1e6,
+      started.pipeline.heading.mag_hard_iron_running.prior_time);
+  EXPECT_LT(end_error, 0.75 * off.norm());
+}
+
 TEST(RunningHardIronWalk, MagneticAidingAcceptsTheCorrectedField) {
   // With aiding (mag_gain 0.05), the heading's gates compare the field's norm and dip with a
   // reference: once the estimate is known it is the fitted world field's, so the corrected field

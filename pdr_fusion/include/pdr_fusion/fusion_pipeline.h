@@ -19,10 +19,11 @@
 // or dt > max_gap resets the integrators (step velocity, moving window) instead of producing a jump
 // (steps inside a gap while walking are inferred from the cadence, see StepDetector::bridgeGap);
 // time going backwards resets all filters. ROS-free.
-// The magnetometer's hard-iron offset (heading.mag_hard_iron running): a RunningHardIron per
-// pipeline, fed every sample with a field and a gyro (its orientation, the field as measured),
-// and its estimate removed from the field that the heading (aiding, start heading) and the
-// steps' field_yaw read; until it is known the field is read as measured or not at all
+// The magnetometer's hard-iron offset, removed from the field that the heading (aiding, start
+// heading) and the steps' field_yaw read: one known beforehand (heading.mag_offset), or with
+// heading.mag_hard_iron running the estimate of a RunningHardIron per pipeline (started from
+// heading.mag_offset when given), fed every sample with a field and a gyro (its orientation, the
+// field as measured); until that is known the field is read as measured or not at all
 // (heading.mag_hard_iron_before). Each solve that knows it sets the heading's field reference
 // (norm, dip) to the fitted world field's. process() turns the fit's world frame with every yaw
 // change the magnetometer makes to the heading; processOriented() cannot see those in the given
@@ -226,8 +227,8 @@ class FusionPipeline {
   // next rest (switchDetector; its held steps go to `out`).
   void lockForwardAxis(double t);
   void switchDetector(std::vector<StepEvent>& out);
-  // The field its consumers read (heading.mag_hard_iron): `raw` itself, or the offset removed
-  // (held in `corrected`), or empty while waiting for the estimate.
+  // The field its consumers read (heading.mag_offset, mag_hard_iron): `raw` itself, or the offset
+  // removed (held in `corrected`), or empty while waiting for the estimate.
   const std::optional<Eigen::Vector3d>& consumedField(
       const std::optional<Eigen::Vector3d>& raw, std::optional<Eigen::Vector3d>& corrected) const;
   // A sample (orientation q, raw field) into the running estimate; a solve that knows the

@@ -24,6 +24,7 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "pdr_fusion/running_hard_iron.h"
@@ -69,7 +70,11 @@ struct HeadingConfig {
   // from the first sample on, rather than relative to the start. Needs use_magnetometer.
   bool mag_initial_yaw = false;
   // The hard-iron offset (see MagHardIron; used by FusionPipeline, not by this estimator). Its
-  // parameters: mag_hard_iron_forgetting_time, _min_excitation, _solve_interval.
+  // parameters: mag_hard_iron_forgetting_time, _min_excitation, _solve_interval, _prior_time.
+  // mag_offset: an offset known beforehand (device frame, the field's unit: a phone's, fitted on
+  // an earlier walk): with mag_hard_iron none it is taken from every reading, with running it is
+  // the estimate's start (RunningHardIron's prior). Absent: none known.
+  std::optional<Eigen::Vector3d> mag_offset;
   MagHardIron mag_hard_iron = MagHardIron::None;
   MagHardIronBefore mag_hard_iron_before = MagHardIronBefore::Uncorrected;
   RunningHardIronConfig mag_hard_iron_running;

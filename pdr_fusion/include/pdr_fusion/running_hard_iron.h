@@ -17,11 +17,18 @@
 //   least HardIronFit::kMinSamples samples) is estimated; the others keep the component they had
 //   (0 until estimated, as HardIronFit's ridge keeps them at 0). The estimate is known() from the
 //   first solve that estimated a direction on; offset() is 0 before.
+// - A known start (a prior: the phone's offset from an earlier walk, HeadingConfig::mag_offset):
+//   known() and offset() = the prior from the first sample on. A solve then weighs it as
+//   prior_time seconds of samples (at the rate seen so far) that excited every direction fully:
+//   along an excited direction v the component is (v^T g + P v^T h0) / (lambda + P), P that
+//   weight; an unexcited one keeps the prior's. prior_time 0 is the estimate without the prior
+//   once a direction is excited; the prior is not forgotten (an offset is the phone's).
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <optional>
 
 #include "pdr_fusion/config_error.h"
 #include "pdr_fusion/hard_iron.h"
@@ -32,11 +39,15 @@ struct RunningHardIronConfig {
   double forgetting_time = 300.0;  // [s] (0, 1e6]: a sample's weight falls by e in this time
   double min_excitation = 0.3;     // [-] (0, 1): e a direction needs to be estimated
   double solve_interval = 1.0;     // [s] [0, 3600]: between solves (0 = every sample)
+  double prior_time = 60.0;        // [s] [0, 1e6]: a known start's weight (see above)
 };
 
 class RunningHardIron {
  public:
-  explicit RunningHardIron(const RunningHardIronConfig& config);  // throws ConfigError
+  // prior: the offset known at the start (device frame, the field's unit), or none. Throws
+  // ConfigError for a bad config or a non-finite prior.
+  explicit RunningHardIron(const RunningHardIronConfig& config,
+                           const std::optional<Eigen::Vector3d>& prior = std::nullopt);
 
   // One sample at time t [s] (non-decreasing; an earlier t is taken as no time passed): the
   // device's orientation (device to world) and the field it measured, the offset not removed.
@@ -56,14 +67,16 @@ class RunningHardIron {
   int estimatedDirections() const { return estimated_; }
   std::uint64_t solves() const { return solves_; }
   const RunningHardIronConfig& config() const { return config_; }
+  const std::optional<Eigen::Vector3d>& prior() const { return prior_; }
 
  private:
   void solve();
 
   RunningHardIronConfig config_;
+  std::optional<Eigen::Vector3d> prior_;
   HardIronEquations equations_;
   bool have_t_ = false;
-  double last_t_ = 0.0, last_solve_t_ = 0.0;
+  double first_t_ = 0.0, last_t_ = 0.0, last_solve_t_ = 0.0;
   bool known_ = false;
   int estimated_ = 0;
   std::uint64_t solves_ = 0;

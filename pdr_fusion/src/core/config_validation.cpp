@@ -78,6 +78,8 @@ void validate(const HeadingConfig& c, const std::string& p) {
   openClosed(p + "mag_norm_tolerance", c.mag_norm_tolerance, 0.0, 1.0);
   openClosed(p + "mag_dip_tolerance", c.mag_dip_tolerance, 0.0, 1.0);
   closed(p + "mag_declination", c.mag_declination, -M_PI, M_PI);
+  if (c.mag_offset && !c.mag_offset->allFinite())
+    throw ConfigError(p + "mag_offset must be 3 finite numbers");
   validate(c.mag_hard_iron_running, p + "mag_hard_iron_");
 }
 
@@ -126,6 +128,7 @@ void validate(const RunningHardIronConfig& c, const std::string& p) {
   openClosed(p + "forgetting_time", c.forgetting_time, 0.0, 1e6);
   check(p + "min_excitation", c.min_excitation, 0.0, 1.0, true, true);
   closed(p + "solve_interval", c.solve_interval, 0.0, 3600.0);
+  closed(p + "prior_time", c.prior_time, 0.0, 1e6);
 }
 
 void validate(const PipelineConfig& c, const std::string& p, const std::string& separator) {

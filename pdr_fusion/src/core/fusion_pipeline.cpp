@@ -108,7 +108,7 @@ FusionPipeline::FusionPipeline(const PipelineConfig& config)
     : config_(validated(config)),
       attitude_(config.attitude),
       heading_(config.heading),
-      hard_iron_(config.heading.mag_hard_iron_running),
+      hard_iron_(config.heading.mag_hard_iron_running, config.heading.mag_offset),
       moving_(config.moving),
       steps_(initialSteps(config)),
       forward_estimator_(estimatorConfig(config)) {
@@ -570,8 +570,11 @@ std::string FusionPipeline::forwardAxisState() const {
 
 const std::optional<Eigen::Vector3d>& FusionPipeline::consumedField(
     const std::optional<Eigen::Vector3d>& raw, std::optional<Eigen::Vector3d>& corrected) const {
-  if (!running_hard_iron_ || !raw) return raw;
-  if (hard_iron_.known()) {
+  if (!raw) return raw;
+  if (!running_hard_iron_) {
+    if (!config_.heading.mag_offset) return raw;
+    corrected = *raw - *config_.heading.mag_offset;
+  } else if (hard_iron_.known()) {
     corrected = *raw - hard_iron_.offset();
   } else if (config_.heading.mag_hard_iron_before == MagHardIronBefore::Uncorrected) {
     return raw;

@@ -75,24 +75,40 @@ CalibrationSource loadCalibration(const ros::NodeHandle& pnh, PipelineConfig& c)
   return src;
 }
 
-// heading/mag_hard_iron: none (the field as read) or running (the node's own running estimate,
+// heading/mag_offset [T]: an offset known beforehand (a phone's, from an earlier walk), taken
+// from every reading or, with running, the estimate's start. heading/mag_hard_iron: none (the
+// field as read, less mag_offset) or running (the node's own running estimate,
 // running_hard_iron.h). "walk" (each walk's own offset, fitted over the whole recording:
-// pdr_offline --mag-hard-iron walk) needs the walk ahead; a building file fitted so says it, and
-// its field constants suit no other reading of the field.
+// pdr_offline --mag-hard-iron walk) needs the walk ahead, unless heading/mag_offset gives it; a
+// building file fitted so says it, and its field constants suit no other reading of the field.
 void readHardIron(const ros::NodeHandle& pnh, BuildingOverrides& building, HeadingConfig& h) {
+  if (pnh.hasParam("heading/mag_offset")) {
+    Eigen::Vector3d offset;
+    readVector(pnh, "heading/mag_offset", offset);
+    h.mag_offset = offset;
+  }
   const std::string name = named(pnh, "heading/mag_hard_iron");
   std::string mode = toString(h.mag_hard_iron);
   read(pnh, "heading/mag_hard_iron", mode);
   building.apply("heading/mag_hard_iron", mode);
-  if (mode == "walk") {
+  const std::string offset_name = pnh.resolveName("heading/mag_offset");
+  if (mode == "walk" && h.mag_offset) {
+    mode = "none";  // the walk's offset, known beforehand: taken from every reading
+  } else if (mode == "walk") {
     std::string what = name +
                        " = 'walk': each walk's own hard-iron offset is fitted over the whole "
                        "recording (pdr_offline --mag-hard-iron walk); a node cannot see the walk "
                        "ahead";
     if (building.active())
-      what += " (building file " + building.path() +
-              " says its walks were read so: fit one without --mag-hard-iron walk for the nodes)";
+      what += " (building file " + building.path() + " says its walks were read so)";
+    what += ": give the phone's offset, known beforehand, as " + offset_name + " [T]";
+    if (building.active()) what += ", or fit the building without --mag-hard-iron walk";
     throw ParamError(what);
+  } else if (mode == "none" && h.mag_offset && building.active()) {
+    throw ParamError("parameter " + offset_name + " conflicts with building file " +
+                     building.path() +
+                     " (its mag_hard_iron: none: its field constants are of readings with no "
+                     "offset taken)");
   }
   h.mag_hard_iron = magHardIronFromString(mode, name);
 }
@@ -149,6 +165,7 @@ PipelineConfig loadPipelineConfig(const ros::NodeHandle& pnh, CalibrationSource*
   read(pnh, "heading/mag_hard_iron_forgetting_time", h.mag_hard_iron_running.forgetting_time);
   read(pnh, "heading/mag_hard_iron_min_excitation", h.mag_hard_iron_running.min_excitation);
   read(pnh, "heading/mag_hard_iron_solve_interval", h.mag_hard_iron_running.solve_interval);
+  read(pnh, "heading/mag_hard_iron_prior_time", h.mag_hard_iron_running.prior_time);
   MovingDetectorConfig& m = c.moving;
   read(pnh, "moving/window", m.window);
   read(pnh, "moving/accel_std_threshold", m.accel_std_threshold);

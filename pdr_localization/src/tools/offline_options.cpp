@@ -12,6 +12,7 @@
 #include "pdr_driver/recording_formats.h"
 #include "pdr_fusion/building/building_params.h"
 #include "pdr_fusion/calibration/calibration_io.h"
+#include "pdr_fusion/calibration/mag_offset_file.h"
 #include "pdr_fusion/config_error.h"
 #include "pdr_localization/io/building_yaml.h"
 #include "pdr_localization/io/map_io.h"
@@ -77,7 +78,15 @@ const char* kUsage =
     "                         phone's, as --mag-hard-iron walk printed it for an earlier walk)\n"
     "                         taken from every reading, in place of the walk's own fit (no\n"
     "                         first pass; with a --building fitted with --mag-hard-iron walk);\n"
-    "                         not with --mag-hard-iron running\n"
+    "                         with --mag-hard-iron running the running estimate's start\n"
+    "                         (attitude ~heading/mag_offset, in tesla)\n"
+    "  --mag-offset-file F    the same from a file (tesla; as --mag-offset-out writes it)\n"
+    "  --mag-offset-out F     write the offset the run ended with (the walk's own fit, or the\n"
+    "                         running estimate at the end) as the fusion nodes' parameter\n"
+    "                         heading/mag_offset (launch mag_offset_file:=F), for the next run\n"
+    "  --mag-prior-time S     [s] with --mag-hard-iron running and --mag-offset: the offset's\n"
+    "                         weight, as S seconds of samples (default 60; attitude\n"
+    "                         ~heading/mag_hard_iron_prior_time)\n"
     "  --imu-topic T, --mag-topic T   bag topics (default imu/data_raw, imu/mag)\n"
     "  --pressure-topic T     (--barometer) the bag's sensor_msgs/FluidPressure topic (default\n"
     "                         imu/pressure)\n"
@@ -319,7 +328,21 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
         cli.fail("--mag-hard-iron '" + o.mag_hard_iron + "' is not " +
                  pdr_fusion::building::kMagHardIronModes);
     } else if (cli.is("--mag-offset")) {
+      if (!o.mag_offset_file.empty()) cli.fail("--mag-offset and --mag-offset-file: give one");
       o.mag_offset = cli.numbers(3);
+    } else if (cli.is("--mag-offset-file")) {
+      if (!o.mag_offset.empty()) cli.fail("--mag-offset and --mag-offset-file: give one");
+      o.mag_offset_file = cli.value();
+      try {
+        const Eigen::Vector3d t = pdr_fusion::calibration::readMagOffsetFile(o.mag_offset_file);
+        o.mag_offset = {t.x() * 1e6, t.y() * 1e6, t.z() * 1e6};  // as --mag-offset, in uT
+      } catch (const std::runtime_error& e) {
+        cli.fail(std::string("--mag-offset-file: ") + e.what());
+      }
+    } else if (cli.is("--mag-offset-out")) {
+      o.mag_offset_out = cli.value();
+    } else if (cli.is("--mag-prior-time")) {
+      o.mag_prior_time = cli.number(0.0, 1e6);
     } else if (cli.is("--mag-observation")) {
       o.mag_observation = cli.numbers(2);
       if (o.mag_observation[0] < -M_PI || o.mag_observation[0] > M_PI)
@@ -414,6 +437,12 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
   for (const char* file : {"steps.csv", "poses.csv", "result.bag", "smoothed.csv", "trajectory.png",
                            "waypoints.csv", "errors.csv"})
     cli.refuseOverwriting("--out " + o.out_dir + "'s", o.out_dir + "/" + file, inputs);
+  if (!o.mag_offset_out.empty()) {
+    cli.refuseOverwriting("--mag-offset-out", o.mag_offset_out, inputs);
+    for (const char* file : {"steps.csv", "poses.csv", "result.bag", "smoothed.csv",
+                             "trajectory.png", "waypoints.csv", "errors.csv"})
+      cli.refuseOverwriting("--mag-offset-out", o.mag_offset_out, {o.out_dir + "/" + file});
+  }
   if (!o.building.empty()) applyBuilding(&o, cli);
   // The fuzzy base reads the strength of a sensor on the pelvis, which a phone in the hand does
   // not measure (site-1 phone walks come out 14 % long with it); the cadence is
@@ -429,16 +458,24 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
     }
   }
   if (!o.mag_offset.empty()) {
-    if (o.mag_hard_iron == "running")
-      cli.fail("--mag-offset and --mag-hard-iron running both say what to take from the field");
-    if (!o.building.empty() && o.mag_hard_iron != "walk")
-      cli.fail("--mag-offset conflicts with --building " + o.building + " (its mag_hard_iron: " +
-               o.mag_hard_iron + ": its field constants are of readings with no offset taken)");
+    if (!o.building.empty() && o.mag_hard_iron == "none")
+      cli.fail("--mag-offset conflicts with --building " + o.building +
+               " (its mag_hard_iron: none: its field constants are of readings with no offset "
+               "taken)");
     if (o.mag_hard_iron == "none")
       cli.fail("--mag-offset and --mag-hard-iron none contradict each other");
-    o.mag_hard_iron = "walk";  // the walk's offset, known beforehand
+    // The walk's offset known beforehand, or the running estimate's start.
+    if (o.mag_hard_iron.empty()) o.mag_hard_iron = "walk";
   }
   if (o.mag_hard_iron.empty()) o.mag_hard_iron = "none";
+  if (!o.mag_offset_out.empty() && o.mag_hard_iron == "none")
+    cli.fail(
+        "--mag-offset-out writes the offset of --mag-hard-iron walk or running: none has "
+        "none");
+  if (o.mag_prior_time >= 0.0 && (o.mag_hard_iron != "running" || o.mag_offset.empty()))
+    cli.fail(
+        "--mag-prior-time weighs --mag-offset as the start of --mag-hard-iron running: give "
+        "both");
   if (o.mag_hard_iron != "none" && !o.use_mag && o.mag_observation.empty())
     cli.fail((o.mag_offset.empty() ? "--mag-hard-iron " + o.mag_hard_iron : "--mag-offset") +
              ": nothing in the run reads the field (give --magnetometer or --mag-observation)");
@@ -503,6 +540,7 @@ offline::OfflineConfig configure(const Options& o, pdr_driver::CommandLine& cli,
     pc.heading.mag_initial_yaw = o.mag_initial_yaw;
     if (o.mag_gain >= 0.0) pc.heading.mag_gain = o.mag_gain;
     if (o.mag_hard_iron == "running") pc.heading.mag_hard_iron = pdr_fusion::MagHardIron::Running;
+    if (o.mag_prior_time >= 0.0) pc.heading.mag_hard_iron_running.prior_time = o.mag_prior_time;
     config.walls.crossing_weight = o.wall_crossing;
     config.walls.unknown_depth_sigma = o.unknown_depth_sigma;
     if (!o.heading_prior.empty()) {

@@ -41,7 +41,9 @@ struct Options {
   std::string mag_hard_iron;
   // --mag-offset X,Y,Z [uT]: a hard-iron offset known beforehand (the phone's, from an earlier
   // walk's --mag-hard-iron walk) taken from every reading instead of the walk's own fit.
-  std::vector<double> mag_offset;
+  std::vector<double> mag_offset;  // [uT] --mag-offset, or --mag-offset-file's
+  std::string mag_offset_file, mag_offset_out;
+  double mag_prior_time = -1.0;  // --mag-prior-time; < 0: the pipeline's default
   std::vector<double> heading_prior;
   std::vector<double> mag_observation;  // north yaw, sigma
   double wall_crossing = 0.0, unknown_depth_sigma = 0.0;

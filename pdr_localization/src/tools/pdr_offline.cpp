@@ -39,6 +39,7 @@
 
 #include "offline_options.h"
 #include "pdr_driver/command_line.h"
+#include "pdr_fusion/calibration/mag_offset_file.h"
 #include "pdr_fuzzy/rule_base_io.h"
 #include "pdr_localization/offline/offline_runner.h"
 #include "pdr_localization/offline/survey_pipeline.h"
@@ -57,10 +58,9 @@ using namespace offline_tool;
 bool hardIronPass(const Options& o) { return o.mag_hard_iron == "walk" && o.mag_offset.empty(); }
 
 // The run: the input through the runner into the outputs, then the summary. Throws
-// std::runtime_error naming the input or the output file at fault. `hard_iron` (--mag-hard-iron
-// walk, --mag-offset): the offset taken from every field reading.
+// std::runtime_error naming the input or the output file at fault.
 void run(const Options& o, const std::shared_ptr<const OccupancyGrid>& map,
-         offline::OfflineRunner& runner, const std::optional<Eigen::Vector3d>& hard_iron) {
+         offline::OfflineRunner& runner) {
   RunWaypoints waypoints(o);  // a --waypoints file with a bad row fails before the run
   std::error_code ec;
   std::filesystem::create_directories(o.out_dir, ec);
@@ -100,8 +100,7 @@ void run(const Options& o, const std::shared_ptr<const OccupancyGrid>& map,
   };
   bool first = true;
   auto feed = [&](const pdr_fusion::ImuSample& recorded, const sensor_msgs::Imu* msg) {
-    pdr_fusion::ImuSample s = recorded;
-    if (hard_iron && s.mag) *s.mag -= *hard_iron;
+    const pdr_fusion::ImuSample& s = recorded;
     if (first) {
       offline::OfflinePose p0 = runner.pose();
       p0.t = s.t;
@@ -259,6 +258,36 @@ std::optional<Eigen::Vector3d> estimateHardIron(const Options& o,
   return offset;
 }
 
+// --mag-offset-out: the offset the run ended with, as the nodes' heading/mag_offset. False (and
+// said) when there is none: a walk too short to fit, a running estimate never known.
+bool writeMagOffset(const Options& o, const offline::OfflineRunner& runner) {
+  const pdr_fusion::FusionPipeline& stage = runner.attitudeStage();
+  const pdr_fusion::RunningHardIron& running = stage.hardIron();
+  std::optional<Eigen::Vector3d> offset = stage.config().heading.mag_offset;
+  std::string source = o.mag_offset_file.empty() ? "given to pdr_offline (--mag-offset)"
+                                                 : "read from " + o.mag_offset_file;
+  if (o.mag_hard_iron == "running") {
+    offset.reset();
+    if (running.known()) offset = running.offset();
+    source = "pdr_offline --mag-hard-iron running, the estimate at the end of " + o.input;
+  } else if (hardIronPass(o)) {
+    source = "pdr_offline --mag-hard-iron walk, fitted over " + o.input;
+  }
+  if (!offset) {
+    std::fprintf(stderr, "pdr_offline: --mag-offset-out %s: no offset to write (%s)\n",
+                 o.mag_offset_out.c_str(),
+                 o.mag_hard_iron == "running" ? "the running estimate was never known: the walk "
+                                                "did not turn enough"
+                                              : "the walk was too short to fit one");
+    return false;
+  }
+  pdr_fusion::calibration::writeMagOffsetFile(o.mag_offset_out, *offset, source);
+  std::fprintf(stderr, "pdr_offline: --mag-offset-out %s: %.2f,%.2f,%.2f uT (%s)\n",
+               o.mag_offset_out.c_str(), offset->x() * 1e6, offset->y() * 1e6, offset->z() * 1e6,
+               source.c_str());
+  return true;
+}
+
 // --start-at-waypoint: the first surveyed point of the run (--waypoints, <id>.waypoints.csv
 // beside the recording, or the recording's own, read in a first pass) as --initial-pose X,Y.
 // Exits 1 naming the input when there is none.
@@ -297,15 +326,19 @@ int main(int argc, char** argv) {
   std::shared_ptr<const OccupancyGrid> map;
   offline::OfflineConfig config = configure(o, cli, &map);
   if (o.forward_auto) estimateForwardAxis(o, config);
-  std::optional<Eigen::Vector3d> hard_iron;
+  // The offset known beforehand, or the walk's own: the pipeline's heading.mag_offset (taken
+  // from every reading; with --mag-hard-iron running the running estimate's start).
+  auto& mag_offset = config.pipeline.heading.mag_offset;
   if (!o.mag_offset.empty()) {
-    hard_iron = Eigen::Vector3d(o.mag_offset[0], o.mag_offset[1], o.mag_offset[2]) * 1e-6;
-    std::fprintf(stderr,
-                 "pdr_offline: --mag-offset %.2f,%.2f,%.2f uT taken from every reading (known "
-                 "beforehand, in place of the walk's own fit)\n",
-                 o.mag_offset[0], o.mag_offset[1], o.mag_offset[2]);
+    mag_offset = Eigen::Vector3d(o.mag_offset[0], o.mag_offset[1], o.mag_offset[2]) * 1e-6;
+    std::fprintf(stderr, "pdr_offline: --mag-offset %.2f,%.2f,%.2f uT %s\n", o.mag_offset[0],
+                 o.mag_offset[1], o.mag_offset[2],
+                 o.mag_hard_iron == "running"
+                     ? "(known beforehand): the running estimate's start"
+                     : "taken from every reading (known beforehand, in place of the walk's own "
+                       "fit)");
   } else if (hardIronPass(o)) {
-    hard_iron = estimateHardIron(o, config);
+    mag_offset = estimateHardIron(o, config);
   }
   std::unique_ptr<offline::OfflineRunner> runner;
   try {
@@ -317,7 +350,8 @@ int main(int argc, char** argv) {
     cli.fail(e.what());
   }
   try {
-    run(o, map, *runner, hard_iron);
+    run(o, map, *runner);
+    if (!o.mag_offset_out.empty()) return writeMagOffset(o, *runner) ? 0 : 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "pdr_offline: %s\n", e.what());
     return 1;

@@ -1,0 +1,81 @@
+// The hard-iron offset file (calibration/mag_offset_file.h): what is written reads back to the
+// digits written, the file parses as the nodes' parameter (heading.mag_offset, a list of three
+// numbers that YAML reads as numbers), and every bad file names itself and the field at fault.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <string>
+
+#include "pdr_fusion/calibration/mag_offset_file.h"
+
+namespace pdr_fusion {
+namespace calibration {
+namespace {
+
+std::string tempFile(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string errorOf(const std::string& path) {
+  try {
+    readMagOffsetFile(path);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(MagOffsetFile, WrittenReadsBackAndIsTheNodesParameter) {
+  const Eigen::Vector3d offset(-11.234567e-6, 9.5e-6, 0.0);
+  const std::string path = ::testing::TempDir() + "mag_offset_written.yaml";
+  writeMagOffsetFile(path, offset, "a test");
+  const Eigen::Vector3d back = readMagOffsetFile(path);
+  // Seven significant digits written: 1e-5 uT.
+  EXPECT_LT((back - offset).cwiseAbs().maxCoeff(), 1e-11) << back.transpose();
+  // As roslaunch's rosparam load reads it: numbers (YAML 1.1 reads 1e-5 without a dot as text).
+  const YAML::Node doc = YAML::LoadFile(path);
+  const YAML::Node v = doc["heading"]["mag_offset"];
+  ASSERT_TRUE(v.IsSequence());
+  for (int i = 0; i < 3; ++i) EXPECT_NE(v[i].Scalar().find('.'), std::string::npos) << v[i];
+  std::ifstream in(path);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("-11.23, 9.50, 0.00 uT"), std::string::npos) << text;
+  EXPECT_NE(text.find("a test"), std::string::npos) << text;
+  EXPECT_THROW(writeMagOffsetFile("/nonexistent/dir/x.yaml", offset, "x"), std::runtime_error);
+}
+
+TEST(MagOffsetFile, BadFilesNameTheFileAndTheField) {
+  const std::string missing = ::testing::TempDir() + "mag_offset_missing.yaml";
+  std::remove(missing.c_str());
+  EXPECT_EQ(errorOf(missing), missing + ": cannot open the hard-iron offset file");
+  for (const auto& [name, text, message] :
+       std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"ut.yaml", "heading:\n  mag_offset: [-11.2, 9.5, 0.0]\n",
+            "field 'heading.mag_offset' (line 2): -11.2 T is beyond any magnetometer's range "
+            "(the file is in tesla, not uT)"},
+           {"two.yaml", "heading:\n  mag_offset: [1.0e-5, 2.0e-5]\n",
+            "field 'heading.mag_offset' (line 2) is not a list of 3 numbers"},
+           {"text.yaml", "heading:\n  mag_offset: [1.0e-5, x, 0.0]\n",
+            "field 'heading.mag_offset' (line 2): 'x' is not a number"},
+           {"nan.yaml", "heading:\n  mag_offset: [1.0e-5, .nan, 0.0]\n",
+            "field 'heading.mag_offset' (line 2) is not finite"},
+           {"absent.yaml", "heading:\n  mag_gain: 0.0\n",
+            "field 'heading.mag_gain' (line 2) is not one this file holds"},
+           {"other.yaml", "heading:\n  mag_offset: [0.0, 0.0, 0.0]\nplacement: handheld\n",
+            "field 'placement' (line 3) is not one this file holds (heading.mag_offset only)"},
+           {"flat.yaml", "mag_offset: [0.0, 0.0, 0.0]\n", "field 'mag_offset' (line 1)"},
+           {"broken.yaml", "heading: [\n", "not YAML"},
+           {"empty.yaml", "", "expected 'heading: {mag_offset: [x, y, z]}' [T]"}}) {
+    const std::string path = tempFile("mag_offset_" + name, text);
+    const std::string e = errorOf(path);
+    EXPECT_EQ(e.rfind(path + ": ", 0), 0u) << name << ": " << e;
+    EXPECT_NE(e.find(message), std::string::npos) << name << ": " << e;
+  }
+}
+
+}  // namespace
+}  // namespace calibration
+}  // namespace pdr_fusion
