@@ -269,13 +269,20 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_site1_own_steps site1_breakdown)
 
   # Developer tool: per-walk breakdown of the handheld dead reckoning on a site-1 style dataset.
-  add_executable(site1_breakdown test/site1_breakdown.cpp test/site1_field_maps.cpp
-    test/site1_smoothers.cpp test/site1_configuration.cpp)
+  add_executable(site1_breakdown test/site1_breakdown.cpp test/site1_breakdown_options.cpp
+    test/site1_field_maps.cpp test/site1_smoothers.cpp test/site1_configuration.cpp)
   target_link_libraries(site1_breakdown pdr_localization_offline pdr_localization_io
     ${pdr_driver_LIBRARIES})
   target_include_directories(site1_breakdown PRIVATE ${pdr_driver_INCLUDE_DIRS})
   target_compile_definitions(site1_breakdown PRIVATE
     PDR_FUZZY_DEFAULT_BASE="${PDR_PKG_REAL}/../pdr_fuzzy/config/default_adult.yaml")
+  # Its command line (--help, unknown options) as a process; no dataset needed.
+  catkin_add_gtest(test_site1_breakdown_usage test/test_site1_breakdown_usage.cpp)
+  target_compile_definitions(test_site1_breakdown_usage PRIVATE
+    PDR_SITE1_BREAKDOWN_EXE="$<TARGET_FILE:site1_breakdown>"
+    PDR_SITE1_BREAKDOWN_SOURCE="${PDR_PKG_REAL}/test/site1_breakdown.cpp")
+  target_link_libraries(test_site1_breakdown_usage gtest_main)
+  add_dependencies(test_site1_breakdown_usage site1_breakdown)
 
   # pdr_offline --barometer on the simulated two-floor walk (the tools as processes).
   catkin_add_gtest(test_offline_floors test/test_offline_floors.cpp)

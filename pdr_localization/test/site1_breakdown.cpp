@@ -3,7 +3,7 @@
 // a naive step counter (acceleration-norm peaks, Weinberg lengths on the norm, yaw rate about the
 // low-passed gravity direction). For each walk: steps, the time of the first step after the first
 // waypoint, the least-squares scale and rotation of the track onto the waypoints, and the oracle
-// (rotation only) errors. Usage: site1_breakdown DATASET_DIR [--model weinberg|fuzzy|...]
+// (rotation only) errors. Usage: site1_breakdown --help (site1_breakdown_options.cpp).
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -27,6 +27,7 @@
 #include "pdr_localization/offline/offline_runner.h"
 #include "pdr_localization/offline/survey_pipeline.h"
 #include "pdr_localization/trace_evaluation.h"
+#include "site1_breakdown_options.h"
 #include "site1_configuration.h"
 #include "site1_field_maps.h"
 #include "site1_smoothers.h"
@@ -217,11 +218,7 @@ const std::vector<double> kScaleFactors{0.8, 0.85, 0.9, 0.95, 1.0, 1.05, 1.1, 1.
 
 // The breakdown itself; main() reports what it throws (an unreadable trace or map names itself).
 int breakdown(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: site1_breakdown DATASET_DIR [--model M] [--k K] [--quiet]\n");
-    return 2;
-  }
-  const std::string site = argv[1];
+  const std::string site = site1::checkBreakdownArguments(argc, argv);
   std::string model = "fuzzy";
   double naive_k = 0.45;
   bool quiet = false;
