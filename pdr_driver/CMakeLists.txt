@@ -58,7 +58,8 @@ add_library(pdr_driver_core
   src/core/recordings/recording_formats.cpp
   src/core/recordings/recording_options.cpp
   src/core/device_encoders.cpp
-  src/core/command_line.cpp)
+  src/core/command_line.cpp
+  src/core/output_folder.cpp)
 target_include_directories(pdr_driver_core PUBLIC include PRIVATE src/core)
 target_link_libraries(pdr_driver_core PUBLIC Eigen3::Eigen PRIVATE bluetooth systemd)
 

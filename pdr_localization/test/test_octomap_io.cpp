@@ -229,6 +229,37 @@ TEST(MakeMapTool, TransparentWalkwaysAreNotedOrFlattened) {
   EXPECT_EQ(io::sliceOctomap(dir.file("flat.bt"), 0.0, 2.0).at(5, 5), OccupancyGrid::kFree);
 }
 
+// --out in a folder that is not there: make-map said "BUILDING.pgm: cannot create file" (exit
+// 1); it creates the folder with its parents, as ./pdr offline --out DIR does, and names a
+// folder it cannot create.
+TEST(MakeMapTool, TheOutputsFolderIsCreated) {
+  TempDir dir;
+  testing::writeTestPgm(dir.file("plan.pgm"), 2, 1, {0, 255});
+  for (const char* out : {"new/dir/building.yaml", "other/new/building.bt"}) {
+    EXPECT_EQ(run("--image " + dir.file("plan.pgm") + " --width-m 2 --out " + dir.file(out) +
+                  " > /dev/null 2>&1"),
+              0)
+        << out;
+  }
+  const io::LoadedMap m = io::loadMap(dir.file("new/dir/building.yaml"));
+  EXPECT_EQ(m.grid.at(0, 0), OccupancyGrid::kOccupied);
+  EXPECT_EQ(m.grid.at(1, 0), OccupancyGrid::kFree);
+  std::ifstream pgm(dir.file("new/dir/building.pgm"));
+  EXPECT_TRUE(pgm.good());
+  EXPECT_EQ(io::sliceOctomap(dir.file("other/new/building.bt"), 0.0, 3.0).at(1, 0),
+            OccupancyGrid::kFree);
+  // A part of the folder is a file: the folder named, exit 1.
+  std::ofstream(dir.file("file")) << "x";
+  EXPECT_EQ(run("--image " + dir.file("plan.pgm") + " --width-m 2 --out " +
+                dir.file("file/sub/building.yaml") + " 2> " + dir.file("err.txt")),
+            1);
+  std::ifstream err(dir.file("err.txt"));
+  std::string line;
+  std::getline(err, line);
+  EXPECT_EQ(line, "pdr_make_map: " + dir.file("file/sub") + ": cannot create the folder (Not a " +
+                      "directory)");
+}
+
 // --image plan.pgm --out plan.yaml wrote plan.pgm, the map's image, over the plan it was made
 // from (its grey levels lost). Refused, the plan untouched.
 TEST(MakeMapTool, AnOutputOverAnImageIsRefused) {

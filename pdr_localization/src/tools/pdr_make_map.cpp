@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "pdr_driver/command_line.h"
+#include "pdr_driver/output_folder.h"
 #include "pdr_localization/io/map_io.h"
 
 namespace {
@@ -22,6 +23,7 @@ const char* kUsage =
     "metres becomes a map. One image with a .yaml output writes BUILDING.yaml and BUILDING.pgm;\n"
     "with a .bt/.ot output the images are stacked bottom-up into an OctoMap, floor k being\n"
     "--floor-height H_k metres high (default 3.0 for every floor; give one per image or none).\n"
+    "The folder of --out is created when it is not there (with its parents).\n"
     "Options:\n"
     "  --width-m W          width of the images in metres (> 0)\n"
     "  --negate             black = free (map_server negate: 1)\n"
@@ -118,6 +120,7 @@ int main(int argc, char** argv) {
           flatten_alpha ? "" : io::transparencyNote(img, floors.back(), "--flatten-alpha");
       if (!note.empty()) std::cerr << "pdr_make_map: " << path << ": " << note << "\n";
     }
+    pdr_driver::createParentFolder(out);  // BUILDING.pgm goes beside it
     if (yaml) {
       io::writePgm(pgm, io::gridToImage(floors.front()));
       const std::size_t slash = pgm.find_last_of('/');
