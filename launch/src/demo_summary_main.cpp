@@ -12,13 +12,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 #include <functional>
 #include <iostream>
 #include <stdexcept>
 #include <string>
 
 #include "pdr_driver/command_line.h"
+#include "pdr_driver/output_folder.h"
 #include "pdr_driver/ros/bag_input.h"
 #include "pdr_localization/io/map_io.h"
 #include "pdr_localization/io/trajectory_plot.h"
@@ -152,9 +152,7 @@ int main(int argc, char** argv) {
       dr_error = (end - truth.back().p).norm();
     }
 
-    std::error_code made;
-    std::filesystem::create_directories(out, made);
-    if (made) throw std::runtime_error(out + ": cannot create the folder (" + made.message() + ")");
+    pdr_driver::createFolder(out);
     writeTable(out + "/poses.csv", "t,x,y,yaw,var_x,var_y,var_yaw,truth_x,truth_y", [&](FILE* f) {
       for (const Stamped& e : estimate) {
         const Eigen::Vector2d tr = truthAt(truth, e.t);

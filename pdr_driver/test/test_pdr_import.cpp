@@ -8,6 +8,7 @@
 #include <std_msgs/String.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -139,6 +140,30 @@ TEST(PdrImport, IndoorLocationTraceWithWaypoints) {
   EXPECT_EQ(row, "1574572532.291,208.5,216.25");
   EXPECT_EQ(run("--format csv --waypoints-out " + wp + " " + in + " " + out).status, 2);
   for (const std::string& p : {in, out, wp}) std::remove(p.c_str());
+}
+
+// OUTPUT.bag and --waypoints-out in folders that are not there: "Error opening file" and
+// "cannot write" (exit 1); the folders are created, as ./pdr offline --out DIR creates its own,
+// and one that cannot be (under a file) is named.
+TEST(PdrImport, TheOutputsFoldersAreCreated) {
+  const std::string dir = tempPath("_folders"), in = dir + "/trace.txt";
+  std::filesystem::create_directories(dir);
+  std::ofstream(in) << "1574572522291\tTYPE_WAYPOINT\t208.5\t216.25\n"
+                       "1574572522400\tTYPE_ACCELEROMETER\t0.5\t-0.25\t9.75\t2\n"
+                       "1574572522420\tTYPE_ACCELEROMETER\t1.5\t0.75\t8.75\t2\n";
+  const std::string bag = dir + "/new/bag/walk.bag", wp = dir + "/other/wp/waypoints.csv";
+  const ToolRun r = run("--format indoor-location --waypoints-out " + wp + " " + in + " " + bag);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(readBag(bag).imu.size(), 2u);
+  std::ifstream w(wp);
+  const std::string text((std::istreambuf_iterator<char>(w)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text, "t,x,y\n1574572522.291,208.5,216.25\n");
+  std::ofstream(dir + "/file") << "x";
+  const ToolRun refused = run("--format indoor-location " + in + " " + dir + "/file/walk.bag");
+  EXPECT_EQ(refused.status, 1);
+  EXPECT_EQ(refused.output,
+            "pdr_import: " + dir + "/file: cannot create the folder (Not a directory)\n");
+  std::filesystem::remove_all(dir);
 }
 
 // A GetSensorData logfile, recognised without --format: imu/data_raw, imu/mag, imu/pressure at

@@ -104,6 +104,21 @@ TEST(CalibrateToolBag, TurntableGyroFromABag) {
       "[ FIGURE ] pdr_calibrate gyro (bag, turntable 300 deg/s): worst rate error "
       "%.4f%% of the rate with the written YAML\n",
       100 * worst / rate);
+  // --output and --plot in folders that are not there: "cannot write ....tmp" / "cannot write
+  // the PNG" (exit 1) after the fit; created, the same calibration written.
+  const std::string folders = dir + "pdr_calib_folders";
+  std::filesystem::remove_all(folders);
+  const std::string yaml2 = folders + "/new/calib.yaml", png = folders + "/other/plot.png";
+  ASSERT_EQ(runTool("gyro --input " + bag_path + " --format bag --output " + yaml2 +
+                        " --rate 300 --plot " + png,
+                    &out),
+            0)
+      << out;
+  const YAML::Node g2 = YAML::LoadFile(yaml2)["gyroscope"];
+  ASSERT_TRUE(g2);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(g2["scale"][i].as<double>(), k(i, i)) << i;
+  EXPECT_GT(std::filesystem::file_size(png), 0u);
+  std::filesystem::remove_all(folders);
   std::remove(bag_path.c_str());
   std::remove(yaml.c_str());
 }

@@ -228,6 +228,28 @@ TEST(TuneTool, TunesAndWritesALoadableBase) {
   EXPECT_NO_THROW(loadRuleBase(dir + "/me.fll"));
 }
 
+// --out in a folder that is not there: "cannot write the rule-base file" / "cannot write" (exit
+// 1) after the whole fit; the folder is created, for a rule base and a baseline's parameters.
+TEST(TuneTool, TheOutputsFolderIsCreated) {
+  std::mt19937 rng(5);
+  const std::string dir = ::testing::TempDir() + "pdr_tune_folders";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::string args;
+  for (int k = 0; k < 2; ++k) {
+    const std::string path = dir + "/walk" + std::to_string(k) + ".csv";
+    args += " --walk " + path + ":" + std::to_string(writeWalk(path, 1.6 + 0.4 * k, 0.8, 30, &rng));
+  }
+  std::string out;
+  ASSERT_EQ(run(args + " --out " + dir + "/new/base/me.yaml", &out), 0) << out;
+  EXPECT_EQ(loadRuleBase(dir + "/new/base/me.yaml").name, "default_adult_tuned");
+  ASSERT_EQ(run(args + " --model kim --out " + dir + "/other/kim.yaml", &out), 0) << out;
+  std::ifstream params(dir + "/other/kim.yaml");
+  std::string text((std::istreambuf_iterator<char>(params)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("model: kim\nkim_k: "), std::string::npos) << text;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(TuneTool, ReadsStepEventsFromABag) {
   // A bag as record.launch writes it: pdr/step_events of a walker with true length
   // 0.28 + 0.1 f + 0.12 s; the tool must see the same steps as from the CSV of the same walk.

@@ -803,11 +803,15 @@ TEST(PdrOffline, OutputErrorsNameTheFileAndFail) {
   int expected = 0;
   const std::string csv = corridorWalkCsv(&expected);
   std::string err;
-  // An output folder that cannot be made (under a regular file).
+  // An output folder that cannot be made (under a regular file): the folder named (it was its
+  // first file, "cannot write .../out/steps.csv").
   const std::string blocker = ::testing::TempDir() + "pdr_offline_blocker";
   std::ofstream(blocker) << "not a folder\n";
   EXPECT_EQ(runCapturingErrors("--input " + csv + " --out " + blocker + "/out --no-bag", &err), 1);
-  EXPECT_NE(err.find("cannot write " + blocker + "/out/steps.csv"), std::string::npos) << err;
+  EXPECT_NE(
+      err.find("pdr_offline: " + blocker + "/out: cannot create the folder (Not a directory)"),
+      std::string::npos)
+      << err;
   // A full disk: steps.csv is /dev/full, so the rows are lost when the table is flushed; the run
   // must say so and fail instead of leaving a truncated table behind as its result.
   if (!std::filesystem::exists("/dev/full")) GTEST_SKIP() << "no /dev/full on this machine";

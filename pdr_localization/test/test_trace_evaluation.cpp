@@ -239,6 +239,18 @@ TEST(TraceEvaluation, LocalizeTraceToolRunsOnACorridor) {
   EXPECT_EQ(rows, 31);
   EXPECT_NEAR(x, 23.0, 1.5);  // the heading was learnt: east along the corridor
   EXPECT_NEAR(y, 2.0, 1.0);
+  // --out in a folder that is not there ("poses.csv: cannot create file", exit 1, after the
+  // run): the folder is created, the track the same (same seed).
+  ASSERT_EQ(std::system((exe + " --map " + dir.file("c.yaml") + " --steps " + dir.file("s.csv") +
+                         " --waypoints " + dir.file("w.csv") + " --particles 2000 --out " +
+                         dir.file("new/track/poses.csv") + " > /dev/null")
+                            .c_str()),
+            0);
+  const auto textOf = [](const std::string& path) {
+    std::ifstream in(path);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  EXPECT_EQ(textOf(dir.file("new/track/poses.csv")), textOf(dir.file("poses.csv")));
   // One trace with a single waypoint has nothing to score: an input error, not a run that
   // skips it and exits 0.
   writeText(dir.file("w1.csv"), "t,x,y\n0,2,2\n");

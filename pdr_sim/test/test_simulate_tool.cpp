@@ -1,7 +1,9 @@
-// pdr_simulate as a process: outputs that would overwrite an input or each other are refused.
+// pdr_simulate as a process: outputs that would overwrite an input or each other are refused;
+// their folders are created.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -49,6 +51,25 @@ TEST(SimulateTool, AnOutputOverAnInputOrTheOtherOutputIsRefused) {
   EXPECT_EQ(
       run("--scenario " + scenario + " --out " + bag + " --truth " + dir + "/truth.csv", &out), 0)
       << out;
+  std::filesystem::remove_all(dir);
+}
+
+// --out and --truth in folders that are not there: "cannot write the bag: Error opening file"
+// and "cannot open for writing" (exit 1); they are created, as ./pdr offline --out DIR is.
+TEST(SimulateTool, TheOutputsFoldersAreCreated) {
+  const std::string dir = ::testing::TempDir() + "pdr_simulate_folders";
+  std::filesystem::remove_all(dir);
+  const std::string bag = dir + "/new/bag/walk.bag", truth = dir + "/other/truth/steps.csv";
+  std::string out;
+  ASSERT_EQ(run("--scenario straight_60cm --out " + bag + " --truth " + truth, &out), 0) << out;
+  EXPECT_EQ(text(bag).rfind("#ROSBAG V2.0\n", 0), 0u);
+  const std::string csv = text(truth);
+  EXPECT_EQ(csv.rfind("t,length,heading,x,y,z\n", 0), 0u) << csv;
+  EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 10) << csv;  // the walk's steps
+  // A folder that cannot be made (under a file) is named.
+  std::ofstream(dir + "/file") << "x";
+  EXPECT_EQ(run("--scenario straight_60cm --out " + dir + "/file/walk.bag", &out), 1);
+  EXPECT_EQ(out, "pdr simulate: " + dir + "/file: cannot create the folder (Not a directory)\n");
   std::filesystem::remove_all(dir);
 }
 

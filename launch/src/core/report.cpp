@@ -8,6 +8,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "pdr_driver/output_folder.h"
 #include "pdr_launch/chart.h"
 #include "pdr_localization/io/map_io.h"
 #include "pdr_localization/io/trajectory_plot.h"
@@ -131,9 +132,7 @@ ReportSummary summarize(const ReportData& d) {
 }
 
 ReportSummary writeReport(const ReportData& d, const std::string& out_dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  if (ec) throw std::runtime_error(out_dir + ": cannot create the folder: " + ec.message());
+  pdr_driver::createFolder(out_dir);
   ReportSummary s = summarize(d);
   std::vector<std::string> left_out;
   const double t0 = [&] {
@@ -341,6 +340,7 @@ ReportSummary writeReport(const ReportData& d, const std::string& out_dir) {
       // An earlier report's figure this one does not draw: removed, so that the folder holds
       // one report (report.md would not link it, and it would show another bag).
       const std::string stale = out_dir + "/" + file;
+      std::error_code ec;
       if (std::filesystem::exists(stale, ec)) {
         if (!std::filesystem::remove(stale, ec))
           throw std::runtime_error(stale + " of an earlier report cannot be removed (" +

@@ -14,5 +14,7 @@ void createFolder(const std::string& folder);
 
 // createFolder() of the folder `file` is written into (nothing for a bare file name).
 void createParentFolder(const std::string& file);
+// The same, the error returned instead: false with *error set to the message.
+bool createParentFolder(const std::string& file, std::string* error);
 
 }  // namespace pdr_driver

@@ -19,4 +19,14 @@ void createParentFolder(const std::string& file) {
   if (!parent.empty()) createFolder(parent.string());
 }
 
+bool createParentFolder(const std::string& file, std::string* error) {
+  try {
+    createParentFolder(file);
+    return true;
+  } catch (const std::runtime_error& e) {
+    *error = e.what();
+    return false;
+  }
+}
+
 }  // namespace pdr_driver

@@ -20,6 +20,7 @@
 
 #include "pdr_driver/command_line.h"
 #include "pdr_driver/ipin_log.h"
+#include "pdr_driver/output_folder.h"
 #include "pdr_driver/oxiod.h"
 #include "pdr_driver/recording_formats.h"
 #include "pdr_driver/recording_options.h"
@@ -68,6 +69,7 @@ const char* kUsage =
     "                               sensor-logger and indoor-location: stamps equal t; 1 for\n"
     "                               the others, whose time starts at 0; oxiod's waypoints get\n"
     "                               it too)\n"
+    "The folders of OUTPUT.bag and --waypoints-out are created when they are not there.\n"
     "Exit status: 0 done, 1 input error (file:line: reason), 2 bad arguments.\n";
 
 void fill(std::string& text, const std::string& key, const std::string& value) {
@@ -133,6 +135,14 @@ int main(int argc, char** argv) {
   if (!waypoints_out.empty()) read_options.waypoints = &waypoints;
   pdr_driver::ReadResult r = pdr_driver::readRecording(format, input, read_options);
   if (r.ok && !recognised.empty()) r.notes.insert(r.notes.begin(), recognised);
+  // The folders of the outputs, created when they are not there.
+  std::string folder_error;
+  for (const std::string& file : {output, waypoints_out}) {
+    if (r.ok && !pdr_driver::createParentFolder(file, &folder_error)) {
+      std::cerr << "pdr_import: " << folder_error << "\n";
+      return 1;
+    }
+  }
   if (r.ok && !waypoints_out.empty()) {
     std::ofstream w(waypoints_out);
     w.precision(15);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "pdr_driver/command_line.h"
+#include "pdr_driver/output_folder.h"
 #include "pdr_driver/ros/bag_input.h"
 #include "pdr_fusion/calibration/calibration_io.h"
 #include "pdr_fusion/calibration/gyro_calibration.h"
@@ -44,11 +45,21 @@ const char* kUsage =
     "  --range        raw saturation limits; default 0,65535 for imu_tk, none otherwise\n"
     "  --fit-frame-rotation  poses: also fit the gyro frame's rotation against the accelerometer\n"
     "  --plot         PNG of the norm error per interval before and after (paper Fig. 4 / 6)\n"
+    "The folders of --output and --plot are created when they are not there.\n"
     "Exit: 0 done, 1 the data do not allow a calibration (message says why), 2 bad arguments.\n";
 
 int fail(const pc::CalibrationError& e) {
   std::cerr << "pdr_calibrate: " << e.message << "\n";
   return 1;
+}
+
+// The folder `file` is written into, created when it is not there; false (the folder named on
+// stderr) when it cannot be.
+bool outputFolder(const std::string& file) {
+  std::string error;
+  if (pdr_driver::createParentFolder(file, &error)) return true;
+  std::cerr << "pdr_calibrate: " << error << "\n";
+  return false;
 }
 
 pc::Outcome<pc::ImuRecording> readBag(const std::string& path) {
@@ -289,10 +300,12 @@ int main(int argc, char** argv) {
     percent_of = tc.rate;
     printResult("gyroscope (turntable)", result, "rad/s", percent_of);
   }
+  if (!outputFolder(output)) return 1;
   const auto w = pc::writeCalibrationSection(output, section, result, info);
   if (!w.ok()) return fail(w.error());
   std::printf("wrote %s: section %s\n", output.c_str(), section.c_str());
   if (!plot.empty()) {
+    if (!outputFolder(plot)) return 1;
     const auto p = pc::writeNormErrorPlot(plot, result, percent_of > 0 ? percent_of : 0.0);
     if (!p.ok()) return fail(p.error());
     std::printf("wrote %s\n", plot.c_str());

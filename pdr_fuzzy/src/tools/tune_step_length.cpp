@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "pdr_driver/command_line.h"
+#include "pdr_driver/output_folder.h"
 #include "pdr_fusion/calibration/calibration_io.h"
 #include "pdr_fuzzy/rule_base_io.h"
 #include "pdr_fuzzy/step_length_tuning.h"
@@ -33,7 +34,8 @@ const char* kUsage =
     "                        * a .bag: the pdr_msgs/StepEvent on the steps topic, or when there\n"
     "                          are none the sensor_msgs/Imu on the IMU topic, through the\n"
     "                          pipeline\n"
-    "  --out BASE            tuned base to write (.yaml, or .fll for fuzzylite)\n"
+    "  --out BASE            tuned base to write (.yaml, or .fll for fuzzylite; its folder is\n"
+    "                        created when it is not there)\n"
     "  --rule-base START     base to start from (.yaml or .fll); default: the package's\n"
     "                        config/default_adult.yaml\n"
     "  --walker-height M     rescale the start base to a walker of M metres first (dynamic\n"
@@ -92,6 +94,7 @@ int fitBaselineMain(const std::string& model, double height,
                       : model == "constant" ? "constant_length"
                                             : "walker_height";
     std::printf("fitted %s = %.6g\n", key, fit.value);
+    pdr_driver::createParentFolder(out);
     FILE* f = std::fopen(out.c_str(), "w");
     if (!f) throw std::runtime_error(out + ": cannot write");
     std::fprintf(f,
@@ -215,6 +218,7 @@ int main(int argc, char** argv) {
     printWalks(r.before, r.after);
     std::printf("RMS distance error: before %.3f m, after %.3f m; per-step model_std %.3f m\n",
                 r.rms_before, r.rms_after, r.model_std);
+    pdr_driver::createParentFolder(out);
     saveRuleBase(tuned, out);
     // Read back what was written, so a base that would not load is never left unnoticed.
     loadRuleBase(out);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "pdr_driver/command_line.h"
+#include "pdr_driver/output_folder.h"
 #include "pdr_driver/recording_readers.h"
 #include "pdr_localization/building_constants.h"
 #include "pdr_localization/io/building_yaml.h"
@@ -29,7 +30,8 @@ const char* kUsage =
     "                         DIR/traces/<id>.waypoints.csv (t [s], x y [m, map frame])\n"
     "  --trace FILE           (repeatable) a Microsoft Indoor Location Competition trace with\n"
     "                         its TYPE_WAYPOINT lines (as ./pdr import --format indoor-location)\n"
-    "  --out FILE             the building file to write (building.yaml)\n"
+    "  --out FILE             the building file to write (building.yaml; its folder, and\n"
+    "                         --leave-one-out-dir's, created when not there)\n"
     "  --placement waist|handheld   the pipeline's placement (default handheld)\n"
     "  --step-model kim|weinberg|constant|height   the step model whose constant is fitted\n"
     "                         (default kim: Kim's K; height: the walker height)\n"
@@ -280,10 +282,10 @@ int main(int argc, char** argv) {
           f.field_steps, field, static_cast<long>(i) == leave_out ? " (left out)" : "");
     }
     building = buildingFile(o, config, fitBuilding(fits, leave_out));
+    pdr_driver::createParentFolder(o.out);
     io::writeBuildingYaml(o.out, building);
     if (!o.loo_dir.empty()) {
-      std::error_code ec;
-      std::filesystem::create_directories(o.loo_dir, ec);
+      pdr_driver::createFolder(o.loo_dir);
       for (std::size_t i = 0; i < walks.size(); ++i)
         io::writeBuildingYaml(looFile(o, walks[i]),
                               buildingFile(o, config, fitBuilding(fits, static_cast<long>(i))));

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "pdr_driver/command_line.h"
+#include "pdr_driver/output_folder.h"
 #include "pdr_driver/recording_readers.h"
 #include "pdr_localization/io/csv_io.h"
 #include "pdr_localization/io/map_io.h"
@@ -44,7 +45,9 @@ const char* kUsage =
     "  --particles N        maximum particle count (default 5000)\n"
     "  --seed S             random seed of the filter (default 1)\n"
     "  --inflation R        [m] cells within R of a wall are walls too (default 0)\n"
-    "  --unknown-free       the map's unknown cells are free (default: walls)\n";
+    "  --unknown-free       the map's unknown cells are free (default: walls)\n"
+    "  --out POSES.csv      the filter's track t,x,y (with --map; its folder is created when it\n"
+    "                       is not there)\n";
 
 bool exists(const std::string& p) { return std::ifstream(p).good(); }
 
@@ -211,6 +214,7 @@ int main(int argc, char** argv) {
           percentile(ev.dead_reckoning_errors, 0.5), ev.stats.deaths, ev.stats.revivals,
           ev.stats.global_injections);
       if (single && !out.empty()) {
+        pdr_driver::createParentFolder(out);
         std::ofstream f(out);
         if (!f) throw io::MapError(out + ": cannot create file");
         f << "t,x,y\n";

@@ -28,7 +28,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
-#include <filesystem>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -39,6 +38,7 @@
 
 #include "offline_options.h"
 #include "pdr_driver/command_line.h"
+#include "pdr_driver/output_folder.h"
 #include "pdr_fuzzy/rule_base_io.h"
 #include "pdr_localization/offline/offline_runner.h"
 #include "pdr_localization/offline/survey_pipeline.h"
@@ -62,8 +62,7 @@ bool hardIronPass(const Options& o) { return o.mag_hard_iron == "walk" && o.mag_
 void run(const Options& o, const std::shared_ptr<const OccupancyGrid>& map,
          offline::OfflineRunner& runner, const std::optional<Eigen::Vector3d>& hard_iron) {
   RunWaypoints waypoints(o);  // a --waypoints file with a bad row fails before the run
-  std::error_code ec;
-  std::filesystem::create_directories(o.out_dir, ec);
+  pdr_driver::createFolder(o.out_dir);
   removeStaleOutputs(o);
   offline_tool::RunTables tables(o.out_dir);
   const std::string bag_path = o.out_dir + "/result.bag";

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "pdr_driver/command_line.h"
+#include "pdr_driver/output_folder.h"
 #include "pdr_sim/ros/bag_writer.h"
 #include "pdr_sim/scenario_yaml.h"
 #include "pdr_sim/simulation.h"
@@ -21,6 +22,7 @@ const char* kUsage =
     "(sensor_msgs/Imu), imu/mag, imu/pressure (a scenario with a barometer), truth/pose,\n"
     "truth/steps and truth/sensor_model to the bag; STEPS.csv gets one row per true step:\n"
     "t,length,heading,x,y,z (z: the floor's height at the step's end, stairs).\n"
+    "The folders of WALK.bag and STEPS.csv are created when they are not there.\n"
     "  --duration S   with a repeating route (loop): walk for S seconds in all\n"
     "  --seed N       random seed of gait variability and sensor noise (default 1)\n"
     "  --errors       paper: Table 1/2 errors, noise, quantisation (default); none: ideal sensor\n";
@@ -91,8 +93,12 @@ int main(int argc, char** argv) {
     }
 
     const pdr_sim::SimulationResult sim = pdr_sim::simulate(sc, seed);
+    pdr_driver::createParentFolder(out);
     pdr_sim::writeSimulationBag(out, sim);
-    if (!truth.empty()) pdr_sim::writeTruthStepsCsv(truth, sim.steps, sc.start_time);
+    if (!truth.empty()) {
+      pdr_driver::createParentFolder(truth);
+      pdr_sim::writeTruthStepsCsv(truth, sim.steps, sc.start_time);
+    }
 
     double distance = 0.0;
     for (const auto& s : sim.steps) distance += s.length;
