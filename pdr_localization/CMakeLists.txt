@@ -280,7 +280,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_site1_breakdown_usage test/test_site1_breakdown_usage.cpp)
   target_compile_definitions(test_site1_breakdown_usage PRIVATE
     PDR_SITE1_BREAKDOWN_EXE="$<TARGET_FILE:site1_breakdown>"
-    PDR_SITE1_BREAKDOWN_SOURCE="${PDR_PKG_REAL}/test/site1_breakdown.cpp")
+    PDR_SITE1_BREAKDOWN_SOURCE="${PDR_PKG_REAL}/test/site1_breakdown.cpp"
+    PDR_DATASETS_DIR="${PDR_DATASETS_DIR}")
   target_link_libraries(test_site1_breakdown_usage gtest_main)
   add_dependencies(test_site1_breakdown_usage site1_breakdown)
 

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "pdr_driver/output_folder.h"
 #include "pdr_driver/recording_readers.h"
 #include "pdr_fusion/hard_iron.h"
 #include "pdr_fusion/running_hard_iron.h"
@@ -1083,11 +1084,12 @@ int breakdown(int argc, char** argv) {
             percentile(ev.smoothed_errors, 0.5));
       }
       if (!track_dir.empty()) {
-        FILE* f = std::fopen((track_dir + "/" + id + ".track.csv").c_str(), "w");
-        if (f) {
-          for (const auto& p : ev.filter_track) std::fprintf(f, "%.3f,%.3f,%.3f\n", p.t, p.x, p.y);
-          std::fclose(f);
-        }
+        pdr_driver::createFolder(track_dir);
+        const std::string path = track_dir + "/" + id + ".track.csv";
+        FILE* f = std::fopen(path.c_str(), "w");
+        if (!f) throw std::runtime_error(path + ": cannot write");
+        for (const auto& p : ev.filter_track) std::fprintf(f, "%.3f,%.3f,%.3f\n", p.t, p.x, p.y);
+        if (std::fclose(f) != 0) throw std::runtime_error(path + ": write failed");
       }
       pf_err.insert(pf_err.end(), ev.filter_errors.begin(), ev.filter_errors.end());
       sm_err.insert(sm_err.end(), ev.smoothed_errors.begin(), ev.smoothed_errors.end());

@@ -78,7 +78,8 @@ const Option kOptions[] = {
     {"--why", Value::None, "", "per walk where the filter's error comes from (WHY lines)"},
     {"--field-map", Value::Number, "CELL", "the field direction map in CELL m cells"},
     {"--norm-map", Value::Number, "CELL", "the field norm map in CELL m cells"},
-    {"--track-dir", Value::Text, "DIR", "the filter's track per walk as DIR/<id>.track.csv"},
+    {"--track-dir", Value::Text, "DIR",
+     "the filter's track per walk as DIR/<id>.track.csv (created)"},
 };
 
 const Option* find(const std::string& name) {

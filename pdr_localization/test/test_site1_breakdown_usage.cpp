@@ -1,8 +1,10 @@
 // site1_breakdown's command line (the tool as a process): --help / -h print the usage, one line
 // per option, and exit 0; every option its source reads is in the usage and taken; an unknown
-// option or a bad value exits 2 naming it.
+// option or a bad value exits 2 naming it. --track-dir's folder is created.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <regex>
@@ -68,6 +70,35 @@ TEST(Site1BreakdownUsage, EveryOptionTheSourceReadsIsListedAndTaken) {
     EXPECT_EQ(run.status, 1) << o << ":\n" << run.out;
     EXPECT_EQ(run.out.find("(see --help)"), std::string::npos) << o << ":\n" << run.out;
   }
+}
+
+// --track-dir in a folder that was not there wrote nothing and said nothing (exit 0): the folder
+// is created, one track per walk the filter ran. Skips without the dataset.
+TEST(Site1BreakdownUsage, TrackDirIsCreated) {
+  const std::string site = std::string(PDR_DATASETS_DIR) + "/indoor-location-site1-f1";
+  std::ifstream map(site + "/map.yaml");
+  if (!map) GTEST_SKIP() << site << " is absent";
+  const std::string dir = ::testing::TempDir() + "site1_breakdown_tracks";
+  std::filesystem::remove_all(dir);
+  const ToolRun run =
+      runTool(kExe, site + " --filter --quiet --particles 500 --track-dir " + dir + "/new/tracks");
+  ASSERT_EQ(run.status, 0) << run.out;
+  std::size_t tracks = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir + "/new/tracks")) {
+    ++tracks;
+    std::ifstream in(e.path());
+    std::string first;
+    std::getline(in, first);
+    double t, x, y;
+    EXPECT_EQ(std::sscanf(first.c_str(), "%lf,%lf,%lf", &t, &x, &y), 3) << e.path();
+  }
+  // At most one per surveyed walk (a walk with fewer than 2 steps is not run).
+  std::size_t walks = 0;
+  for (const auto& e : std::filesystem::directory_iterator(site + "/traces"))
+    walks += e.path().string().find(".waypoints.csv") != std::string::npos;
+  EXPECT_GT(tracks, 0u);
+  EXPECT_LE(tracks, walks);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Site1BreakdownUsage, BadArgumentsExitTwoNamingThem) {
