@@ -420,7 +420,7 @@ TEST_F(FitBuilding, HardIronWalkRemovesEachWalksOwnOffset) {
   EXPECT_LT(deg(h_known - h_clean), 1.0) << h_known << " " << h_clean;
   // The fit kept in a file for the next run (--mag-offset-out, the nodes' parameter) and read
   // back (--mag-offset-file): the same start heading as the fit's own run.
-  const std::string store = (dir_ / "phone.yaml").string();
+  const std::string store = (dir_ / "store" / "phone.yaml").string();  // a new folder: made
   const auto [h_stored, out_stored] =
       firstHeading(walk + " --building " + fixed + " --mag-offset-out " + store, "o");
   EXPECT_NE(out_stored.find("--mag-offset-out " + store + ": "), std::string::npos) << out_stored;
