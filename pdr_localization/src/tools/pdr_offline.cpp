@@ -98,8 +98,7 @@ void run(const Options& o, const std::shared_ptr<const OccupancyGrid>& map,
     record.stepAt(s.t, runner.filter());
   };
   bool first = true;
-  auto feed = [&](const pdr_fusion::ImuSample& recorded, const sensor_msgs::Imu* msg) {
-    const pdr_fusion::ImuSample& s = recorded;
+  auto feed = [&](const pdr_fusion::ImuSample& s, const sensor_msgs::Imu* msg) {
     if (first) {
       offline::OfflinePose p0 = runner.pose();
       p0.t = s.t;
