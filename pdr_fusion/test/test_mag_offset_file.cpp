@@ -29,12 +29,17 @@ std::string errorOf(const std::string& path) {
 }
 
 TEST(MagOffsetFile, WrittenReadsBackAndIsTheNodesParameter) {
-  const Eigen::Vector3d offset(-11.234567e-6, 9.5e-6, 0.0);
+  MagOffsetFile file;
+  file.offset = Eigen::Vector3d(-11.234567e-6, 9.5e-6, 0.0);
+  file.runs = {Eigen::Vector3d(-12e-6, 9e-6, 1e-6), file.offset};
   const std::string path = ::testing::TempDir() + "mag_offset_written.yaml";
-  writeMagOffsetFile(path, offset, "a test");
-  const Eigen::Vector3d back = readMagOffsetFile(path);
+  writeMagOffsetFile(path, file, "a test");
+  const MagOffsetFile back = readMagOffsetFile(path);
   // Seven significant digits written: 1e-5 uT.
-  EXPECT_LT((back - offset).cwiseAbs().maxCoeff(), 1e-11) << back.transpose();
+  EXPECT_LT((back.offset - file.offset).cwiseAbs().maxCoeff(), 1e-11) << back.offset.transpose();
+  ASSERT_EQ(back.runs.size(), 2u);
+  for (int k = 0; k < 2; ++k)
+    EXPECT_LT((back.runs[k] - file.runs[k]).cwiseAbs().maxCoeff(), 1e-11) << k;
   // As roslaunch's rosparam load reads it: numbers (YAML 1.1 reads 1e-5 without a dot as text).
   const YAML::Node doc = YAML::LoadFile(path);
   const YAML::Node v = doc["heading"]["mag_offset"];
@@ -44,7 +49,31 @@ TEST(MagOffsetFile, WrittenReadsBackAndIsTheNodesParameter) {
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("-11.23, 9.50, 0.00 uT"), std::string::npos) << text;
   EXPECT_NE(text.find("a test"), std::string::npos) << text;
-  EXPECT_THROW(writeMagOffsetFile("/nonexistent/dir/x.yaml", offset, "x"), std::runtime_error);
+  // A file with the offset alone (written by hand, or by an earlier version) reads too.
+  const std::string alone =
+      tempFile("mag_offset_alone.yaml", "heading:\n  mag_offset: [1.0e-5, -2.0e-5, 0.0]\n");
+  const MagOffsetFile a = readMagOffsetFile(alone);
+  EXPECT_EQ(a.offset, Eigen::Vector3d(1e-5, -2e-5, 0.0));
+  EXPECT_TRUE(a.runs.empty());
+  EXPECT_THROW(writeMagOffsetFile("/nonexistent/dir/x.yaml", file, "x"), std::runtime_error);
+}
+
+TEST(MagOffsetFile, AStoreKeepsTheLastRunsAndTheirMedian) {
+  // Runs 1, 2, 3 then an outlier 40 uT in x: the median of the last three stays with the phone
+  // (2 uT), where the last run alone would be 40.
+  MagOffsetFile store{Eigen::Vector3d(1e-6, 10e-6, -5e-6), {}};  // one earlier offset, no runs
+  store = addRun(store, Eigen::Vector3d(2e-6, 12e-6, -4e-6), 3);
+  ASSERT_EQ(store.runs.size(), 2u);
+  EXPECT_LT((store.offset - Eigen::Vector3d(1.5e-6, 11e-6, -4.5e-6)).norm(), 1e-15);  // the mean
+  store = addRun(store, Eigen::Vector3d(3e-6, 11e-6, -6e-6), 3);
+  EXPECT_LT((store.offset - Eigen::Vector3d(2e-6, 11e-6, -5e-6)).norm(), 1e-15);
+  store = addRun(store, Eigen::Vector3d(40e-6, 11.5e-6, -5.5e-6), 3);
+  ASSERT_EQ(store.runs.size(), 3u);  // the first one dropped
+  EXPECT_EQ(store.runs.front(), Eigen::Vector3d(2e-6, 12e-6, -4e-6));
+  EXPECT_LT((store.offset - Eigen::Vector3d(3e-6, 11.5e-6, -5.5e-6)).norm(), 1e-15);
+  store = addRun(store, Eigen::Vector3d(7e-6, 0.0, 0.0), 1);  // keep 1: the run itself
+  ASSERT_EQ(store.runs.size(), 1u);
+  EXPECT_EQ(store.offset, Eigen::Vector3d(7e-6, 0.0, 0.0));
 }
 
 TEST(MagOffsetFile, BadFilesNameTheFileAndTheField) {
@@ -65,7 +94,14 @@ TEST(MagOffsetFile, BadFilesNameTheFileAndTheField) {
            {"absent.yaml", "heading:\n  mag_gain: 0.0\n",
             "field 'heading.mag_gain' (line 2) is not one this file holds"},
            {"other.yaml", "heading:\n  mag_offset: [0.0, 0.0, 0.0]\nplacement: handheld\n",
-            "field 'placement' (line 3) is not one this file holds (heading.mag_offset only)"},
+            "field 'placement' (line 3) is not one this file holds (heading.mag_offset, "
+            "mag_offset_runs)"},
+           {"runs.yaml",
+            "heading:\n  mag_offset: [0.0, 0.0, 0.0]\nmag_offset_runs:\n  - [0.0, 0.0, 0.0]\n"
+            "  - [0.0, 5.0, 0.0]\n",
+            "field 'mag_offset_runs[1]' (line 5): 5.0 T is beyond"},
+           {"runs_empty.yaml", "heading:\n  mag_offset: [0.0, 0.0, 0.0]\nmag_offset_runs: []\n",
+            "field 'mag_offset_runs' (line 3) is not a list of offsets"},
            {"flat.yaml", "mag_offset: [0.0, 0.0, 0.0]\n", "field 'mag_offset' (line 1)"},
            {"broken.yaml", "heading: [\n", "not YAML"},
            {"empty.yaml", "", "expected 'heading: {mag_offset: [x, y, z]}' [T]"}}) {

@@ -424,7 +424,7 @@ TEST_F(FitBuilding, HardIronWalkRemovesEachWalksOwnOffset) {
   const auto [h_stored, out_stored] =
       firstHeading(walk + " --building " + fixed + " --mag-offset-out " + store, "o");
   EXPECT_NE(out_stored.find("--mag-offset-out " + store + ": "), std::string::npos) << out_stored;
-  const Eigen::Vector3d stored = pdr_fusion::calibration::readMagOffsetFile(store) * 1e6;
+  const Eigen::Vector3d stored = pdr_fusion::calibration::readMagOffsetFile(store).offset * 1e6;
   EXPECT_NEAR(stored.x(), x, 0.01) << out_stored;
   EXPECT_NEAR(stored.y(), y, 0.01) << out_stored;
   const auto [h_read, out_read] =
@@ -489,13 +489,28 @@ TEST_F(FitBuilding, HardIronWalkRemovesEachWalksOwnOffset) {
       << out_started;
   EXPECT_LT(deg(h_started - h_clean), 1.0) << h_started << " " << h_clean;
   EXPECT_GT(deg(h_unstarted - h_clean), 5.0) << h_unstarted << " " << h_clean;
-  // The running estimate at the end of the walk, kept (unstarted: its own, from the walk).
+  // The running estimate at the end of the walk (unstarted: its own, from the walk) added to
+  // the store, which now holds two runs, the fit's and this one, and their median (the mean).
   const auto [h_end, out_end] =
       firstHeading(walk + " --building " + running + " --mag-offset-out " + store, "e");
   EXPECT_NE(out_end.find("the estimate at the end of"), std::string::npos) << out_end;
-  const Eigen::Vector3d end = pdr_fusion::calibration::readMagOffsetFile(store);
+  const pdr_fusion::calibration::MagOffsetFile two =
+      pdr_fusion::calibration::readMagOffsetFile(store);
+  ASSERT_EQ(two.runs.size(), 2u) << out_end;
+  EXPECT_NEAR(two.runs[0].x() * 1e6, stored.x(), 1e-4);
+  const Eigen::Vector3d end = two.runs[1];
   EXPECT_NEAR(end.x(), 3 * hard_iron.x() * 1e-6, 0.5e-6) << out_end;
   EXPECT_NEAR(end.y(), 3 * hard_iron.y() * 1e-6, 0.5e-6) << out_end;
+  EXPECT_LT((two.offset - 0.5 * (two.runs[0] + two.runs[1])).norm(), 1e-11);
+  // A file there that is not a store is not overwritten.
+  const std::string not_store = (dir_ / "not_store.yaml").string();
+  std::ofstream(not_store) << "placement: handheld\n";
+  EXPECT_EQ(
+      run(kOffline, walk + " --building " + running + " --mag-offset-out " + not_store + " --out x",
+          &err),
+      2);
+  EXPECT_NE(err.find("--mag-offset-out: " + not_store + ": field 'placement'"), std::string::npos)
+      << err;
   EXPECT_EQ(
       run(kFit, "--dataset " + (dir_ / "phones").string() + " --mag-hard-iron on --out " + fixed,
           &err),

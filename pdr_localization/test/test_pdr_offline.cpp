@@ -888,6 +888,8 @@ TEST(PdrOffline, HardIronWalkNeedsAFieldToFitAndToUse) {
                 "range"},
            {" --mag-offset 1,2,3 --mag-offset-file " + in_ut,
             "--mag-offset and --mag-offset-file: give one"},
+           {" --magnetometer --mag-hard-iron running --mag-offset-keep 2",
+            "--mag-offset-keep applies to --mag-offset-out"},
            {" --mag-offset 1,2", "--mag-offset"},
            {" --mag-offset 1,2,3", "--mag-offset: nothing in the run reads the field"},
            {" --magnetometer --mag-prior-time 30",

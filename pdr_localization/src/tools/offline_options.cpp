@@ -81,9 +81,11 @@ const char* kUsage =
     "                         with --mag-hard-iron running the running estimate's start\n"
     "                         (attitude ~heading/mag_offset, in tesla)\n"
     "  --mag-offset-file F    the same from a file (tesla; as --mag-offset-out writes it)\n"
-    "  --mag-offset-out F     write the offset the run ended with (the walk's own fit, or the\n"
-    "                         running estimate at the end) as the fusion nodes' parameter\n"
-    "                         heading/mag_offset (launch mag_offset_file:=F), for the next run\n"
+    "  --mag-offset-out F     a store of the phone's offset for the next run: the offset this\n"
+    "                         run ended with (the walk's own fit, or the running estimate at\n"
+    "                         the end) added to F's runs, their median written as the fusion\n"
+    "                         nodes' parameter heading/mag_offset (launch mag_offset_file:=F)\n"
+    "  --mag-offset-keep K    the runs F keeps, the last K (default 3, 1-100)\n"
     "  --mag-prior-time S     [s] with --mag-hard-iron running and --mag-offset: the offset's\n"
     "                         weight, as S seconds of samples (default 60; attitude\n"
     "                         ~heading/mag_hard_iron_prior_time)\n"
@@ -334,13 +336,16 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
       if (!o.mag_offset.empty()) cli.fail("--mag-offset and --mag-offset-file: give one");
       o.mag_offset_file = cli.value();
       try {
-        const Eigen::Vector3d t = pdr_fusion::calibration::readMagOffsetFile(o.mag_offset_file);
+        const Eigen::Vector3d t =
+            pdr_fusion::calibration::readMagOffsetFile(o.mag_offset_file).offset;
         o.mag_offset = {t.x() * 1e6, t.y() * 1e6, t.z() * 1e6};  // as --mag-offset, in uT
       } catch (const std::runtime_error& e) {
         cli.fail(std::string("--mag-offset-file: ") + e.what());
       }
     } else if (cli.is("--mag-offset-out")) {
       o.mag_offset_out = cli.value();
+    } else if (cli.is("--mag-offset-keep")) {
+      o.mag_offset_keep = static_cast<std::size_t>(cli.integer(1, 100));
     } else if (cli.is("--mag-prior-time")) {
       o.mag_prior_time = cli.number(0.0, 1e6);
     } else if (cli.is("--mag-observation")) {
@@ -468,6 +473,8 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
     if (o.mag_hard_iron.empty()) o.mag_hard_iron = "walk";
   }
   if (o.mag_hard_iron.empty()) o.mag_hard_iron = "none";
+  if (o.mag_offset_keep > 0 && o.mag_offset_out.empty())
+    cli.fail("--mag-offset-keep applies to --mag-offset-out");
   if (!o.mag_offset_out.empty() && o.mag_hard_iron == "none")
     cli.fail(
         "--mag-offset-out writes the offset of --mag-hard-iron walk or running: none has "

@@ -43,7 +43,8 @@ struct Options {
   // walk's --mag-hard-iron walk) taken from every reading instead of the walk's own fit.
   std::vector<double> mag_offset;  // [uT] --mag-offset, or --mag-offset-file's
   std::string mag_offset_file, mag_offset_out;
-  double mag_prior_time = -1.0;  // --mag-prior-time; < 0: the pipeline's default
+  std::size_t mag_offset_keep = 0;  // --mag-offset-keep; 0: the default (3)
+  double mag_prior_time = -1.0;     // --mag-prior-time; < 0: the pipeline's default
   std::vector<double> heading_prior;
   std::vector<double> mag_observation;  // north yaw, sigma
   double wall_crossing = 0.0, unknown_depth_sigma = 0.0;

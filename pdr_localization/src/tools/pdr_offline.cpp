@@ -28,6 +28,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -256,9 +257,26 @@ std::optional<Eigen::Vector3d> estimateHardIron(const Options& o,
   return offset;
 }
 
-// --mag-offset-out: the offset the run ended with, as the nodes' heading/mag_offset. False (and
-// said) when there is none: a walk too short to fit, a running estimate never known.
-bool writeMagOffset(const Options& o, const offline::OfflineRunner& runner) {
+// --mag-offset-out's store as it was before the run (none when the file is not there yet).
+// Exits 2 naming the file when it is there but not a store.
+std::optional<pdr_fusion::calibration::MagOffsetFile> previousStore(const Options& o) {
+  if (o.mag_offset_out.empty() || !std::filesystem::exists(o.mag_offset_out)) return std::nullopt;
+  try {
+    return pdr_fusion::calibration::readMagOffsetFile(o.mag_offset_out);
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr,
+                 "pdr_offline: --mag-offset-out: %s (not a store to add this run to: move it "
+                 "away to start one)\n",
+                 e.what());
+    std::exit(2);
+  }
+}
+
+// --mag-offset-out: the offset the run ended with added to the store, the median of its last
+// runs written as the nodes' heading/mag_offset. False (and said) when the run has none: a walk
+// too short to fit, a running estimate never known.
+bool writeMagOffset(const Options& o, const offline::OfflineRunner& runner,
+                    const std::optional<pdr_fusion::calibration::MagOffsetFile>& previous) {
   const pdr_fusion::FusionPipeline& stage = runner.attitudeStage();
   const pdr_fusion::RunningHardIron& running = stage.hardIron();
   std::optional<Eigen::Vector3d> offset = stage.config().heading.mag_offset;
@@ -279,11 +297,21 @@ bool writeMagOffset(const Options& o, const offline::OfflineRunner& runner) {
                                               : "the walk was too short to fit one");
     return false;
   }
+  const std::size_t keep = o.mag_offset_keep > 0 ? o.mag_offset_keep : 3;
+  const pdr_fusion::calibration::MagOffsetFile store =
+      previous ? pdr_fusion::calibration::addRun(*previous, *offset, keep)
+               : pdr_fusion::calibration::MagOffsetFile{*offset, {*offset}};
   pdr_driver::createParentFolder(o.mag_offset_out);
-  pdr_fusion::calibration::writeMagOffsetFile(o.mag_offset_out, *offset, source);
-  std::fprintf(stderr, "pdr_offline: --mag-offset-out %s: %.2f,%.2f,%.2f uT (%s)\n",
-               o.mag_offset_out.c_str(), offset->x() * 1e6, offset->y() * 1e6, offset->z() * 1e6,
-               source.c_str());
+  pdr_fusion::calibration::writeMagOffsetFile(o.mag_offset_out, store,
+                                              "the median of the last " +
+                                                  std::to_string(store.runs.size()) +
+                                                  " runs (the last: " + source + ")");
+  const Eigen::Vector3d ut = *offset * 1e6, median = store.offset * 1e6;
+  std::fprintf(stderr,
+               "pdr_offline: --mag-offset-out %s: this run %.2f,%.2f,%.2f uT (%s); the store's "
+               "median of %zu runs %.2f,%.2f,%.2f uT\n",
+               o.mag_offset_out.c_str(), ut.x(), ut.y(), ut.z(), source.c_str(), store.runs.size(),
+               median.x(), median.y(), median.z());
   return true;
 }
 
@@ -339,6 +367,7 @@ int main(int argc, char** argv) {
   } else if (hardIronPass(o)) {
     mag_offset = estimateHardIron(o, config);
   }
+  const std::optional<pdr_fusion::calibration::MagOffsetFile> store = previousStore(o);
   std::unique_ptr<offline::OfflineRunner> runner;
   try {
     runner = std::make_unique<offline::OfflineRunner>(config, map);
@@ -350,7 +379,7 @@ int main(int argc, char** argv) {
   }
   try {
     run(o, map, *runner);
-    if (!o.mag_offset_out.empty()) return writeMagOffset(o, *runner) ? 0 : 1;
+    if (!o.mag_offset_out.empty()) return writeMagOffset(o, *runner, store) ? 0 : 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "pdr_offline: %s\n", e.what());
     return 1;
