@@ -431,6 +431,23 @@ TEST_F(FitBuilding, HardIronWalkRemovesEachWalksOwnOffset) {
       firstHeading(walk + " --building " + fixed + " --mag-offset-file " + store, "i");
   EXPECT_EQ(out_read.find("--mag-hard-iron walk: offset"), std::string::npos) << out_read;
   EXPECT_NEAR(h_read, h_fixed, 1e-6);
+  // The causal use: the run takes the store's offset, and the walk's own fit (a first pass for
+  // the store alone) is added to the store after it.
+  const auto [h_causal, out_causal] = firstHeading(
+      walk + " --building " + fixed + " --mag-offset-file " + store + " --mag-offset-out " + store,
+      "c2");
+  EXPECT_NE(out_causal.find("for --mag-offset-out's store (the run takes --mag-offset's)"),
+            std::string::npos)
+      << out_causal;
+  EXPECT_NEAR(h_causal, h_read, 1e-9);
+  ASSERT_EQ(pdr_fusion::calibration::readMagOffsetFile(store).runs.size(), 2u) << out_causal;
+  const auto [h_again, out_again] =
+      firstHeading(walk + " --building " + fixed + " --mag-offset-out " + store, "o2");
+  const pdr_fusion::calibration::MagOffsetFile three =
+      pdr_fusion::calibration::readMagOffsetFile(store);
+  ASSERT_EQ(three.runs.size(), 3u) << out_again;
+  std::ofstream(store) << "heading:\n  mag_offset: [" << stored.x() * 1e-6 << ", "
+                       << stored.y() * 1e-6 << ", " << stored.z() * 1e-6 << "]\n";
   EXPECT_EQ(
       run(kOffline, walk + " --building " + raw + " --mag-offset-out " + store + " --out x", &err),
       2);

@@ -55,8 +55,11 @@ namespace {
 using namespace pdr_localization;
 using namespace offline_tool;
 
-// Whether --mag-hard-iron walk fits the offset in a first pass (not when --mag-offset gives it).
-bool hardIronPass(const Options& o) { return o.mag_hard_iron == "walk" && o.mag_offset.empty(); }
+// Whether --mag-hard-iron walk fits the walk's own offset in a first pass: for the run, or, when
+// --mag-offset gives the run's, for --mag-offset-out's store alone.
+bool hardIronPass(const Options& o) {
+  return o.mag_hard_iron == "walk" && (o.mag_offset.empty() || !o.mag_offset_out.empty());
+}
 
 // The run: the input through the runner into the outputs, then the summary. Throws
 // std::runtime_error naming the input or the output file at fault.
@@ -244,16 +247,20 @@ std::optional<Eigen::Vector3d> estimateHardIron(const Options& o,
                  "pdr_offline: --mag-hard-iron walk: %s: %zu of its %zu samples are oriented "
                  "with a field reading, at least %zu needed for the fit: %s\n",
                  o.input.c_str(), pass.fitted(), n, pdr_fusion::HardIronFit::kMinSamples,
-                 pass.fitted() == 0 ? "no magnetometer in the input (--mag-topic for a bag?)"
-                                    : "the field is read as recorded");
+                 pass.fitted() == 0      ? "no magnetometer in the input (--mag-topic for a bag?)"
+                 : !o.mag_offset.empty() ? "nothing to add to --mag-offset-out's store"
+                                         : "the field is read as recorded");
     if (pass.fitted() == 0) std::exit(1);
     return std::nullopt;
   }
   const Eigen::Vector3d ut = offset * 1e6;  // the readers' field is in tesla
   std::fprintf(stderr,
                "pdr_offline: --mag-hard-iron walk: offset %.2f,%.2f,%.2f uT (device frame; %.2f "
-               "uT in all) from %zu oriented samples, taken from every reading\n",
-               ut.x(), ut.y(), ut.z(), ut.norm(), pass.fitted());
+               "uT in all) from %zu oriented samples, %s\n",
+               ut.x(), ut.y(), ut.z(), ut.norm(), pass.fitted(),
+               o.mag_offset.empty()
+                   ? "taken from every reading"
+                   : "for --mag-offset-out's store (the run takes --mag-offset's)");
   return offset;
 }
 
@@ -276,18 +283,15 @@ std::optional<pdr_fusion::calibration::MagOffsetFile> previousStore(const Option
 // runs written as the nodes' heading/mag_offset. False (and said) when the run has none: a walk
 // too short to fit, a running estimate never known.
 bool writeMagOffset(const Options& o, const offline::OfflineRunner& runner,
-                    const std::optional<pdr_fusion::calibration::MagOffsetFile>& previous) {
-  const pdr_fusion::FusionPipeline& stage = runner.attitudeStage();
-  const pdr_fusion::RunningHardIron& running = stage.hardIron();
-  std::optional<Eigen::Vector3d> offset = stage.config().heading.mag_offset;
-  std::string source = o.mag_offset_file.empty() ? "given to pdr_offline (--mag-offset)"
-                                                 : "read from " + o.mag_offset_file;
+                    const std::optional<pdr_fusion::calibration::MagOffsetFile>& previous,
+                    const std::optional<Eigen::Vector3d>& own_fit) {
+  const pdr_fusion::RunningHardIron& running = runner.attitudeStage().hardIron();
+  std::optional<Eigen::Vector3d> offset = own_fit;
+  std::string source = "pdr_offline --mag-hard-iron walk, fitted over " + o.input;
   if (o.mag_hard_iron == "running") {
     offset.reset();
     if (running.known()) offset = running.offset();
     source = "pdr_offline --mag-hard-iron running, the estimate at the end of " + o.input;
-  } else if (hardIronPass(o)) {
-    source = "pdr_offline --mag-hard-iron walk, fitted over " + o.input;
   }
   if (!offset) {
     std::fprintf(stderr, "pdr_offline: --mag-offset-out %s: no offset to write (%s)\n",
@@ -356,6 +360,8 @@ int main(int argc, char** argv) {
   // The offset known beforehand, or the walk's own: the pipeline's heading.mag_offset (taken
   // from every reading; with --mag-hard-iron running the running estimate's start).
   auto& mag_offset = config.pipeline.heading.mag_offset;
+  std::optional<Eigen::Vector3d> own_fit;  // the walk's own (first pass), for the run or the store
+  if (hardIronPass(o)) own_fit = estimateHardIron(o, config);
   if (!o.mag_offset.empty()) {
     mag_offset = Eigen::Vector3d(o.mag_offset[0], o.mag_offset[1], o.mag_offset[2]) * 1e-6;
     std::fprintf(stderr, "pdr_offline: --mag-offset %.2f,%.2f,%.2f uT %s\n", o.mag_offset[0],
@@ -364,8 +370,8 @@ int main(int argc, char** argv) {
                      ? "(known beforehand): the running estimate's start"
                      : "taken from every reading (known beforehand, in place of the walk's own "
                        "fit)");
-  } else if (hardIronPass(o)) {
-    mag_offset = estimateHardIron(o, config);
+  } else {
+    mag_offset = own_fit;
   }
   const std::optional<pdr_fusion::calibration::MagOffsetFile> store = previousStore(o);
   std::unique_ptr<offline::OfflineRunner> runner;
@@ -379,7 +385,7 @@ int main(int argc, char** argv) {
   }
   try {
     run(o, map, *runner);
-    if (!o.mag_offset_out.empty()) return writeMagOffset(o, *runner, store) ? 0 : 1;
+    if (!o.mag_offset_out.empty()) return writeMagOffset(o, *runner, store, own_fit) ? 0 : 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "pdr_offline: %s\n", e.what());
     return 1;
