@@ -32,6 +32,8 @@
   <arg name="mag_hard_iron" default=""/>             <!-- running: the nodes' hard-iron estimate -->
   <arg name="mag_offset" default=""/>                <!-- "[x, y, z]" [T]: a known hard-iron offset -->
   <arg name="mag_offset_file" default=""/>           <!-- the same from pdr_offline's mag_offset.yaml -->
+  <arg name="mag_offset_store" default=""/>          <!-- phone.yaml: read at start, running's estimate kept in it -->
+  <arg name="mag_offset_store_interval" default=""/> <!-- [s] between its writes (default 30) -->
   <arg name="field_observation" default="false"/>    <!-- the field through the walk observed -->
   <arg name="field_sigma" default="0.5"/>            <!-- [rad] per step -->
   <arg name="initial_mode" default="wait"/>          <!-- wait: set it with rviz's 2D Pose Estimate -->

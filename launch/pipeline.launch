@@ -67,6 +67,12 @@
   <arg name="mag_offset" default=""/>
   <!-- The same from a file as pdr_offline writes it (its mag-offset-out option): heading: {mag_offset: [...]}. -->
   <arg name="mag_offset_file" default=""/>
+  <!-- A phone's offset kept across sessions, a file as mag_offset_file's (heading/mag_offset_store
+       on both fusion nodes): read at the start when it is there; with mag_hard_iron:=running
+       attitude_node writes its running estimate into it (every mag_offset_store_interval seconds
+       of data, and at shutdown); empty: none. -->
+  <arg name="mag_offset_store" default=""/>
+  <arg name="mag_offset_store_interval" default=""/>   <!-- [s] empty: the node's default (30) -->
   <arg name="field_observation" default="false"/>
   <arg name="field_sigma" default="0.5"/>
   <arg name="initial_mode" default="wait"/>   <!-- wait (rviz 2D Pose Estimate) | pose | position | global -->
@@ -156,6 +162,12 @@
     <rosparam command="load" file="$(arg mag_offset_file)" ns="attitude"/>
     <rosparam command="load" file="$(arg mag_offset_file)" ns="steps"/>
   </group>
+  <group unless="$(eval mag_offset_store == '')">
+    <param name="attitude/heading/mag_offset_store" type="str" value="$(arg mag_offset_store)"/>
+    <param name="steps/heading/mag_offset_store" type="str" value="$(arg mag_offset_store)"/>
+  </group>
+  <param name="attitude/heading/mag_offset_store_interval" value="$(arg mag_offset_store_interval)"
+         unless="$(eval mag_offset_store_interval == '')"/>
   <param name="steps/placement" value="$(arg placement)" unless="$(eval placement == '')"/>
   <group ns="step_length">
     <param name="model" value="$(arg step_model)" unless="$(eval step_model == '')"/>

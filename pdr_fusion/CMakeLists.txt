@@ -54,11 +54,12 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 
 # pdr_fusion_io: calibration files (recordings in, YAML out and back, PNG plot) and the hard-iron
-# offset file; std + yaml-cpp +
+# offset file and store; std + yaml-cpp +
 # libpng, no ROS. Linked by pdr_calibrate, the attitude node and the offline runner.
 add_library(pdr_fusion_io
   src/io/calibration_io.cpp
   src/io/mag_offset_file.cpp
+  src/io/mag_offset_store.cpp
   src/io/norm_error_plot.cpp)
 # pdr_driver_core: the recordings are read by its table reader (pdr_driver/text_table.h).
 target_include_directories(pdr_fusion_io PUBLIC include PRIVATE ${pdr_driver_INCLUDE_DIRS})
@@ -150,8 +151,10 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_calibration_io PRIVATE PDR_CALIBRATE_EXE="${PDR_CALIBRATE_EXE}"
     PDR_DATASETS_DIR="${PDR_DATASETS_DIR}")
   add_dependencies(test_calibration_io pdr_calibrate)
-  catkin_add_gtest(test_mag_offset_file test/test_mag_offset_file.cpp)
-  target_link_libraries(test_mag_offset_file pdr_fusion_io gtest_main)
+  foreach(t mag_offset_file mag_offset_store)
+    catkin_add_gtest(test_${t} test/test_${t}.cpp)
+    target_link_libraries(test_${t} pdr_fusion_io gtest_main)
+  endforeach()
   catkin_add_gtest(test_calibration_independent test/test_calibration_independent.cpp)
   target_link_libraries(test_calibration_independent yaml-cpp gtest_main)
   target_compile_definitions(test_calibration_independent PRIVATE

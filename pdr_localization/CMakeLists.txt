@@ -315,6 +315,15 @@ if(CATKIN_ENABLE_TESTING)
     PDR_DEVEL_LIB="${CATKIN_DEVEL_PREFIX}/lib" PDR_TEST_DATA_DIR="${PDR_PKG_REAL}/test/data")
   add_dependencies(test_building_file_refused particle_filter attitude_node step_node
     step_length_node ${catkin_EXPORTED_TARGETS})
+  # ~heading/mag_offset_store on the real attitude_node, fed the simulated phone walk.
+  add_rostest_gtest(test_mag_offset_store_node test/mag_offset_store_node.test
+    test/test_mag_offset_store_node.cpp)
+  target_include_directories(test_mag_offset_store_node PRIVATE ${catkin_INCLUDE_DIRS}
+    ${pdr_sim_INCLUDE_DIRS})
+  target_link_libraries(test_mag_offset_store_node ${pdr_sim_LIBRARIES} ${catkin_LIBRARIES})
+  target_compile_definitions(test_mag_offset_store_node PRIVATE
+    PDR_DEVEL_LIB="${CATKIN_DEVEL_PREFIX}/lib")
+  add_dependencies(test_mag_offset_store_node attitude_node ${catkin_EXPORTED_TARGETS})
   # The same with the particle filter's ~smooth: pdr/smoothed_path against smoothed.csv.
   add_rostest(test/offline_equals_live_smooth.test DEPENDENCIES test_offline_equals_live)
   # With floors: floor_tracker and the two-floor OctoMap against pdr_offline --barometer.

@@ -100,6 +100,22 @@ class LaunchParams(unittest.TestCase):
         finally:
             os.unlink(f.name)
 
+    def test_mag_offset_store_reaches_both_fusion_nodes(self):
+        for launch_file in ("pdr.launch", "pipeline.launch"):
+            params = dump(launch_file, "mag_offset_store:=/phones/a.yaml",
+                          "mag_offset_store_interval:=10")
+            for node in ("attitude", "steps"):
+                self.assertEqual(params.get("/%s/heading/mag_offset_store" % node),
+                                 "/phones/a.yaml", launch_file)
+            # Only attitude_node writes the store.
+            self.assertEqual(params.get("/attitude/heading/mag_offset_store_interval"), 10,
+                             launch_file)
+            self.assertNotIn("/steps/heading/mag_offset_store_interval", params, launch_file)
+            params = dump(launch_file)
+            for node in ("attitude", "steps"):
+                self.assertNotIn("/%s/heading/mag_offset_store" % node, params, launch_file)
+            self.assertNotIn("/attitude/heading/mag_offset_store_interval", params, launch_file)
+
     def pdr_launch(self, cwd, *args):
         out = subprocess.run([os.path.join(ROOT, "pdr"), "launch"] + list(args), cwd=cwd,
                              capture_output=True, text=True)
@@ -129,6 +145,13 @@ class LaunchParams(unittest.TestCase):
                                                     "mag_offset_file:=phone.yaml",
                                                     "--dump-params"))
             self.assertEqual(params["/attitude/heading/mag_offset"], [1.0e-05, 2.0e-06, 0.0])
+            # The store the node itself reads and writes: from here too (not there yet is fine).
+            params = yaml.safe_load(self.pdr_launch(here, "pdr.launch",
+                                                    "mag_offset_store:=phones/phone.yaml",
+                                                    "--dump-params"))
+            for node in ("attitude", "steps"):
+                self.assertEqual(params["/%s/heading/mag_offset_store" % node],
+                                 os.path.join(here, "phones/phone.yaml"))
 
 
 if __name__ == "__main__":

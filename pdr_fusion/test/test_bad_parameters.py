@@ -109,6 +109,33 @@ class BadParameters(unittest.TestCase):
         self.check("attitude_node", ["_heading/mag_hard_iron_prior_time:=-1"],
                    "parameter {node}/heading/mag_hard_iron_prior_time = -1 is outside [0, 1e+06]")
 
+    def test_mag_offset_store(self):
+        # A phone's offset kept across sessions: both nodes read it at the start.
+        with tempfile.TemporaryDirectory() as d:
+            store = os.path.join(d, "phone.yaml")
+            with open(store, "w") as f:
+                f.write("heading:\n  mag_offset: [1.0e-05, 2.0e-05]\n")
+            for exe in ("attitude_node", "step_node"):
+                self.check(exe, ["_heading/mag_offset_store:=" + store],
+                           "parameter {node}/heading/mag_offset_store: " + store +
+                           ": field 'heading.mag_offset' (line 2) is not a list of 3 numbers")
+            with open(store, "w") as f:
+                f.write("heading:\n  mag_offset: [1.0e-05, 2.0e-05, 0.0]\n")
+            for exe in ("attitude_node", "step_node"):
+                self.check(exe, ["_heading/mag_offset_store:=" + store],
+                           "parameter {node}/heading/mag_offset_store (" + store + ", which holds "
+                           "an offset) and {node}/heading/mag_offset are both set: give the offset "
+                           "one way", params={"heading/mag_offset": [1e-5, 0.0, 0.0]})
+        self.check("step_node", [], "parameter {node}/heading/mag_offset_store is empty (omit it "
+                   "for no store)", params={"heading/mag_offset_store": ""})
+        self.check("attitude_node", ["_heading/mag_offset_store:=/tmp/x.yaml",
+                                     "_heading/mag_offset_store_interval:=0"],
+                   "parameter {node}/heading/mag_offset_store_interval = 0 is outside (0, inf]")
+        self.check("step_node", ["_heading/mag_offset_store_interval:=-5"],
+                   "parameter {node}/heading/mag_offset_store_interval = -5 is outside (0, inf]")
+        self.check("attitude_node", ["_heading/mag_offset_store:=3"],
+                   "parameter {node}/heading/mag_offset_store has the wrong type")
+
     def test_bad_list_and_name(self):
         self.check("step_node", [], "parameter {node}/forward_axis must be a list of 3 numbers",
                    params={"forward_axis": [1.0, 0.0]})

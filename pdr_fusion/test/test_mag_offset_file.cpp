@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -45,6 +46,40 @@ TEST(MagOffsetFile, WrittenReadsBackAndIsTheNodesParameter) {
   EXPECT_NE(text.find("-11.23, 9.50, 0.00 uT"), std::string::npos) << text;
   EXPECT_NE(text.find("a test"), std::string::npos) << text;
   EXPECT_THROW(writeMagOffsetFile("/nonexistent/dir/x.yaml", offset, "x"), std::runtime_error);
+}
+
+TEST(MagOffsetFile, AWriteReplacesTheFileWholeOrLeavesItAsItWas) {
+  namespace fs = std::filesystem;
+  const std::string dir = ::testing::TempDir() + "mag_offset_atomic";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string path = dir + "/phone.yaml";
+  writeMagOffsetFile(path, Eigen::Vector3d(1e-5, 0.0, 0.0), "first");
+  writeMagOffsetFile(path, Eigen::Vector3d(2e-5, 0.0, 0.0), "second");
+  EXPECT_NEAR(readMagOffsetFile(path).x(), 2e-5, 1e-12);
+  // Written through a temporary file beside it, renamed over it: none is left.
+  int entries = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    ++entries;
+    EXPECT_EQ(e.path().filename(), "phone.yaml");
+  }
+  EXPECT_EQ(entries, 1);
+  // What cannot be replaced (a folder of that name) stays, named in the error, no temporary
+  // file left.
+  const std::string folder = dir + "/taken.yaml";
+  fs::create_directories(folder + "/inside");
+  try {
+    writeMagOffsetFile(folder, Eigen::Vector3d::Zero(), "x");
+    FAIL() << "a folder was replaced";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(
+        std::string(e.what()).rfind(folder + ": cannot replace it with " + folder + ".tmp", 0), 0u)
+        << e.what();
+  }
+  EXPECT_TRUE(fs::is_directory(folder + "/inside"));
+  entries = 0;
+  for (auto it = fs::directory_iterator(dir); it != fs::directory_iterator(); ++it) ++entries;
+  EXPECT_EQ(entries, 2);  // phone.yaml and taken.yaml
 }
 
 TEST(MagOffsetFile, BadFilesNameTheFileAndTheField) {

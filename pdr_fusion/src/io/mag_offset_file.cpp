@@ -1,9 +1,12 @@
 #include "pdr_fusion/calibration/mag_offset_file.h"
 
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 
 namespace pdr_fusion {
@@ -32,8 +35,11 @@ void onlyKey(const std::string& path, const YAML::Node& map, const std::string& 
 
 void writeMagOffsetFile(const std::string& path, const Eigen::Vector3d& offset,
                         const std::string& source) {
-  std::ofstream out(path);
-  if (!out) fail(path, "cannot open for writing");
+  // Written beside the file, then renamed over it: a reader (a node starting, rosparam load)
+  // sees the old file or the new one, never part of one.
+  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
+  std::ofstream out(tmp);
+  if (!out) fail(path, "cannot open " + tmp + " for writing (" + std::strerror(errno) + ")");
   char line[160];
   std::snprintf(line, sizeof line, "  mag_offset: [%.6e, %.6e, %.6e]\n", offset.x(), offset.y(),
                 offset.z());
@@ -46,7 +52,15 @@ void writeMagOffsetFile(const std::string& path, const Eigen::Vector3d& offset,
       << "heading:\n"
       << line;
   out.close();
-  if (!out) fail(path, "write failed");
+  if (!out) {
+    std::remove(tmp.c_str());
+    fail(path, "write failed");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    std::remove(tmp.c_str());
+    fail(path, "cannot replace it with " + tmp + " (" + why + ")");
+  }
 }
 
 Eigen::Vector3d readMagOffsetFile(const std::string& path) {

@@ -35,13 +35,34 @@ std::string clockAdvice(double offset) {
   return std::string(head) +
          " (simulated time from /clock): is /clock published by the player of this recording?";
 }
+
+// The node's last words. A node stopped by SIGINT is destroyed after ros::spin() returned, when
+// roscpp and rosconsole are shut down already and ROS_INFO / ROS_ERROR print nothing: the
+// message then goes to stdout / stderr directly.
+void logAtEnd(bool error, const std::string& message) {
+  if (ros::ok()) {
+    if (error) {
+      ROS_ERROR("attitude_node: %s", message.c_str());
+    } else {
+      ROS_INFO("attitude_node: %s", message.c_str());
+    }
+    return;
+  }
+  std::fprintf(error ? stderr : stdout, "[%s] attitude_node: %s\n", error ? "ERROR" : " INFO",
+               message.c_str());
+}
 }  // namespace
 
 AttitudeRos::AttitudeRos(ros::NodeHandle nh, ros::NodeHandle pnh)
     : nh_(nh),
       pnh_(pnh),
-      config_(loadPipelineConfig(pnh, &calibration_source_)),
+      config_(loadPipelineConfig(pnh, &calibration_source_, &mag_offset_source_)),
       updater_(nh, pnh, pnh.getNamespace()) {
+  if (!mag_offset_source_.store.empty() && config_.heading.mag_hard_iron == MagHardIron::Running) {
+    store_ = std::make_unique<calibration::MagOffsetStore>(mag_offset_source_.store,
+                                                           mag_offset_source_.store_interval,
+                                                           "attitude_node " + pnh.getNamespace());
+  }
   for (const std::string& section : calibration_source_.missing_sections) {
     ROS_WARN("attitude_node: %s has no %s section: that triad is used uncalibrated",
              calibration_source_.source.c_str(), section.c_str());
@@ -69,6 +90,45 @@ AttitudeRos::AttitudeRos(ros::NodeHandle nh, ros::NodeHandle pnh)
     mag_sub_ = nh_.subscribe("imu/mag", 200, &ImuMagSync::addMag, &sync_);
   }
   waiting_timer_ = nh_.createWallTimer(ros::WallDuration(5.0), &AttitudeRos::waitingCheck, this);
+}
+
+AttitudeRos::~AttitudeRos() {
+  if (!store_) return;
+  const auto estimate = runningEstimate();
+  std::string error;
+  if (!estimate) {
+    logAtEnd(false, store_->path() + " not written: the running hard-iron estimate is not known");
+  } else if (store_->write(*estimate, &error)) {
+    char what[96];
+    std::snprintf(what, sizeof what, "the running hard-iron estimate (%.2f, %.2f, %.2f) uT",
+                  estimate->x() * 1e6, estimate->y() * 1e6, estimate->z() * 1e6);
+    logAtEnd(false, std::string(what) + " written to " + store_->path());
+  } else {
+    logAtEnd(true, "the hard-iron offset store: " + error);
+  }
+}
+
+std::optional<Eigen::Vector3d> AttitudeRos::runningEstimate() const {
+  if (config_.heading.mag_hard_iron != MagHardIron::Running || !pipeline_->hardIron().known())
+    return std::nullopt;
+  return pipeline_->hardIron().offset();
+}
+
+std::string AttitudeRos::offsetInUse() const {
+  const auto show = [](const Eigen::Vector3d& h, const std::string& from) {
+    char v[96];
+    std::snprintf(v, sizeof v, "%.2f %.2f %.2f", h.x() * 1e6, h.y() * 1e6, h.z() * 1e6);
+    return std::string(v) + " (" + from + ")";
+  };
+  const MagOffsetSource& src = mag_offset_source_;
+  if (config_.heading.mag_hard_iron == MagHardIron::Running) {
+    const std::string started = src.from == "none" ? "" : ", started from " + src.from;
+    if (const auto estimate = runningEstimate())
+      return show(*estimate, "running estimate" + started);
+    return "not known yet (running estimate" + started + ")";
+  }
+  if (config_.heading.mag_offset) return show(*config_.heading.mag_offset, src.from);
+  return "none";
 }
 
 void AttitudeRos::publishCalibration() {
@@ -116,6 +176,9 @@ void AttitudeRos::onImu(const sensor_msgs::Imu::ConstPtr& msg,
   }
   s.mag = mag;
   const auto out = pipeline_->process(s);
+  std::string error;
+  if (store_ && out && !store_->update(out->t, runningEstimate(), &error))
+    ROS_ERROR("attitude_node: the hard-iron offset store: %s", error.c_str());
   updater_.update();
   if (!out || !out->initialised) return;
 
@@ -167,6 +230,13 @@ void AttitudeRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
     stat.summary(DiagnosticStatus::OK, "tracking");
   }
   stat.add("calibration", calibration_source_.source);
+  stat.add("magnetometer hard-iron offset [uT]", offsetInUse());
+  if (!mag_offset_source_.store.empty()) {
+    stat.add("magnetometer offset store",
+             mag_offset_source_.store +
+                 (store_ ? " (written " + std::to_string(store_->writes()) + " times)"
+                         : " (read only: heading/mag_hard_iron is not running)"));
+  }
   stat.add("samples received", received_);
   stat.add("samples used", c.samples);
   stat.add("non-finite samples skipped", c.non_finite);

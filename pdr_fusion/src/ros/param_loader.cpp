@@ -4,6 +4,7 @@
 
 #include "pdr_driver/ros/params.h"
 #include "pdr_fusion/calibration/calibration_io.h"
+#include "pdr_fusion/calibration/mag_offset_store.h"
 #include "pdr_fusion/config_error.h"
 #include "pdr_fusion/ros/building_overrides.h"
 
@@ -75,18 +76,54 @@ CalibrationSource loadCalibration(const ros::NodeHandle& pnh, PipelineConfig& c)
   return src;
 }
 
+// heading/mag_offset_store: the offset kept across sessions (mag_offset_store.h), the offset
+// when its file is there; one not there yet is the store's first use.
+MagOffsetSource readMagOffset(const ros::NodeHandle& pnh, HeadingConfig& h) {
+  MagOffsetSource src;
+  if (pnh.hasParam("heading/mag_offset")) {
+    Eigen::Vector3d offset;
+    readVector(pnh, "heading/mag_offset", offset);
+    h.mag_offset = offset;
+    src.from = named(pnh, "heading/mag_offset");
+  }
+  src.store_interval =
+      pdr_driver::paramInRange(pnh, "heading/mag_offset_store_interval", src.store_interval, 0.0,
+                               pdr_driver::kInf, pdr_driver::Interval::LowOpen);
+  if (!pnh.hasParam("heading/mag_offset_store")) return src;
+  const std::string store_name = named(pnh, "heading/mag_offset_store");
+  read(pnh, "heading/mag_offset_store", src.store);
+  if (src.store.empty()) throw ParamError(store_name + " is empty (omit it for no store)");
+  std::optional<Eigen::Vector3d> stored;
+  try {
+    stored = calibration::readMagOffsetStore(src.store);
+  } catch (const std::runtime_error& e) {
+    throw ParamError(store_name + ": " + e.what());
+  }
+  if (!stored) {
+    ROS_INFO("%s: %s is not there yet (the store's first use): starting %s", store_name.c_str(),
+             src.store.c_str(),
+             h.mag_offset ? "from heading/mag_offset" : "without a known offset");
+    return src;
+  }
+  if (h.mag_offset) {
+    throw ParamError(store_name + " (" + src.store + ", which holds an offset) and " +
+                     pnh.resolveName("heading/mag_offset") +
+                     " are both set: give the offset one way");
+  }
+  h.mag_offset = stored;
+  src.from = "store file " + src.store;
+  src.from_store = true;
+  return src;
+}
+
 // heading/mag_offset [T]: an offset known beforehand (a phone's, from an earlier walk), taken
 // from every reading or, with running, the estimate's start. heading/mag_hard_iron: none (the
 // field as read, less mag_offset) or running (the node's own running estimate,
 // running_hard_iron.h). "walk" (each walk's own offset, fitted over the whole recording:
 // pdr_offline --mag-hard-iron walk) needs the walk ahead, unless heading/mag_offset gives it; a
 // building file fitted so says it, and its field constants suit no other reading of the field.
-void readHardIron(const ros::NodeHandle& pnh, BuildingOverrides& building, HeadingConfig& h) {
-  if (pnh.hasParam("heading/mag_offset")) {
-    Eigen::Vector3d offset;
-    readVector(pnh, "heading/mag_offset", offset);
-    h.mag_offset = offset;
-  }
+void readHardIron(const ros::NodeHandle& pnh, BuildingOverrides& building, HeadingConfig& h,
+                  const MagOffsetSource& offset_source) {
   const std::string name = named(pnh, "heading/mag_hard_iron");
   std::string mode = toString(h.mag_hard_iron);
   read(pnh, "heading/mag_hard_iron", mode);
@@ -105,8 +142,10 @@ void readHardIron(const ros::NodeHandle& pnh, BuildingOverrides& building, Headi
     if (building.active()) what += ", or fit the building without --mag-hard-iron walk";
     throw ParamError(what);
   } else if (mode == "none" && h.mag_offset && building.active()) {
-    throw ParamError("parameter " + offset_name + " conflicts with building file " +
-                     building.path() +
+    const std::string given = offset_source.from_store ? named(pnh, "heading/mag_offset_store") +
+                                                             " (" + offset_source.store + ")"
+                                                       : "parameter " + offset_name;
+    throw ParamError(given + " conflicts with building file " + building.path() +
                      " (its mag_hard_iron: none: its field constants are of readings with no "
                      "offset taken)");
   }
@@ -115,7 +154,8 @@ void readHardIron(const ros::NodeHandle& pnh, BuildingOverrides& building, Headi
 
 }  // namespace
 
-PipelineConfig loadPipelineConfig(const ros::NodeHandle& pnh, CalibrationSource* source) {
+PipelineConfig loadPipelineConfig(const ros::NodeHandle& pnh, CalibrationSource* source,
+                                  MagOffsetSource* mag_offset_source) {
   // ~building_file's placement, step method and magnetic start heading replace the parameters
   // (an explicit one that says otherwise is refused there).
   BuildingOverrides building(pnh, building::Component::Fusion);
@@ -157,7 +197,9 @@ PipelineConfig loadPipelineConfig(const ros::NodeHandle& pnh, CalibrationSource*
   read(pnh, "heading/mag_declination", h.mag_declination);
   read(pnh, "heading/mag_initial_yaw", h.mag_initial_yaw);
   building.apply("heading/mag_initial_yaw", h.mag_initial_yaw);
-  readHardIron(pnh, building, h);
+  const MagOffsetSource offset_source = readMagOffset(pnh, h);
+  if (mag_offset_source) *mag_offset_source = offset_source;
+  readHardIron(pnh, building, h, offset_source);
   std::string hard_iron_before = toString(h.mag_hard_iron_before);
   read(pnh, "heading/mag_hard_iron_before", hard_iron_before);
   h.mag_hard_iron_before =

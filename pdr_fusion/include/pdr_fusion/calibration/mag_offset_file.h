@@ -20,8 +20,10 @@ namespace calibration {
 // file written in uT, most likely.
 constexpr double kMaxMagOffset = 1e-2;
 
-// Throws std::runtime_error naming the file when it cannot be written. `source` goes into the
-// file's comment (how the offset was found).
+// Throws std::runtime_error naming the file when it cannot be written (its folder must exist).
+// `source` goes into the file's comment (how the offset was found). Atomic: written to a
+// temporary file beside it (PATH.tmpPID) and renamed over it, so a reader never sees half a
+// file; on an error the file is as it was.
 void writeMagOffsetFile(const std::string& path, const Eigen::Vector3d& offset,
                         const std::string& source);
 // Throws std::runtime_error naming the file, and the field and line at fault.

@@ -6,6 +6,10 @@
 // time. The same class runs in attitude_node and in the nodelet pdr_fusion/AttitudeNodelet: outputs
 // are published as shared pointers from a message pool (no copy inside a nodelet manager, no
 // allocation per sample); imu/heading is only filled while someone subscribes.
+// ~heading/mag_offset_store with ~heading/mag_hard_iron running: the running estimate is written
+// into the store every ~heading/mag_offset_store_interval seconds of data while it is known, and
+// when the node (or nodelet) is destroyed at shutdown; a write that fails is logged (ROS_ERROR,
+// the path named) and the node goes on. Only this node writes it: it sees the raw stream.
 #pragma once
 
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -19,6 +23,7 @@
 
 #include "pdr_driver/ros/diagnostics_updater.h"
 #include "pdr_driver/ros/message_pool.h"
+#include "pdr_fusion/calibration/mag_offset_store.h"
 #include "pdr_fusion/fusion_pipeline.h"
 #include "pdr_fusion/ros/imu_mag_sync.h"
 #include "pdr_fusion/ros/param_loader.h"
@@ -30,6 +35,7 @@ class AttitudeRos {
  public:
   // Throws ConfigError or pdr_driver::ParamError on an invalid parameter (param_loader.h).
   AttitudeRos(ros::NodeHandle nh, ros::NodeHandle pnh);
+  ~AttitudeRos();  // the running estimate into the store
 
  private:
   // A sample with its field (ImuMagSync pairs them).
@@ -38,10 +44,16 @@ class AttitudeRos {
   void waitingCheck(const ros::WallTimerEvent&);
 
   void publishCalibration();
+  // The offset in use [uT] and where it came from, for the diagnostics.
+  std::string offsetInUse() const;
+  // The running estimate, or nullopt while it is not known (or not running).
+  std::optional<Eigen::Vector3d> runningEstimate() const;
 
   ros::NodeHandle nh_, pnh_;
-  CalibrationSource calibration_source_;  // before config_: filled while config_ is loaded
+  CalibrationSource calibration_source_;  // before config_: these two filled while it is loaded
+  MagOffsetSource mag_offset_source_;
   PipelineConfig config_;
+  std::unique_ptr<calibration::MagOffsetStore> store_;  // with a store and running only
   std::unique_ptr<FusionPipeline> pipeline_;
   ros::Subscriber imu_sub_, mag_sub_;
   ros::Publisher heading_pub_, calibration_pub_;

@@ -29,8 +29,20 @@ struct CalibrationSource {
   std::vector<std::string> missing_sections;
 };
 
+// Where heading.mag_offset came from ("parameter /node/heading/mag_offset", "store file F" or
+// "none") and the store: ~heading/mag_offset_store (a phone's offset kept across sessions,
+// calibration/mag_offset_store.h; empty: none; a file that is there is the offset, and then
+// ~heading/mag_offset may not be given too) and ~heading/mag_offset_store_interval [s] (> 0).
+struct MagOffsetSource {
+  std::string from = "none";
+  bool from_store = false;
+  std::string store;
+  double store_interval = 30.0;
+};
+
 PipelineConfig loadPipelineConfig(const ros::NodeHandle& pnh,
-                                  CalibrationSource* calibration_source = nullptr);
+                                  CalibrationSource* calibration_source = nullptr,
+                                  MagOffsetSource* mag_offset_source = nullptr);
 SensorErrorModel loadSensorErrorModel(const ros::NodeHandle& pnh, const std::string& ns);
 
 }  // namespace ros_layer
