@@ -1,10 +1,13 @@
 #include "pdr_fusion/calibration/mag_offset_file.h"
 
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <set>
 
@@ -84,8 +87,11 @@ MagOffsetFile addRun(const MagOffsetFile& store, const Eigen::Vector3d& run, std
 
 void writeMagOffsetFile(const std::string& path, const MagOffsetFile& file,
                         const std::string& source) {
-  std::ofstream out(path);
-  if (!out) fail(path, "cannot open for writing");
+  // Written beside the file, then renamed over it: a reader (a node starting, rosparam load)
+  // sees the old file or the new one, never part of one.
+  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
+  std::ofstream out(tmp);
+  if (!out) fail(path, "cannot open " + tmp + " for writing (" + std::strerror(errno) + ")");
   char ut[96];
   std::snprintf(ut, sizeof ut, "%.2f, %.2f, %.2f uT", file.offset.x() * 1e6, file.offset.y() * 1e6,
                 file.offset.z() * 1e6);
@@ -99,7 +105,15 @@ void writeMagOffsetFile(const std::string& path, const MagOffsetFile& file,
     for (const Eigen::Vector3d& r : file.runs) out << "  - " << listOf(r) << "\n";
   }
   out.close();
-  if (!out) fail(path, "write failed");
+  if (!out) {
+    std::remove(tmp.c_str());
+    fail(path, "write failed");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    std::remove(tmp.c_str());
+    fail(path, "cannot replace it with " + tmp + " (" + why + ")");
+  }
 }
 
 MagOffsetFile readMagOffsetFile(const std::string& path) {

@@ -38,8 +38,10 @@ Eigen::Vector3d medianOffset(const std::vector<Eigen::Vector3d>& runs);
 // last `keep` (>= 1) of them kept, and their median as the offset.
 MagOffsetFile addRun(const MagOffsetFile& store, const Eigen::Vector3d& run, std::size_t keep);
 
-// Throws std::runtime_error naming the file when it cannot be written. `source` goes into the
-// file's comment (how the offset was found).
+// Throws std::runtime_error naming the file when it cannot be written (its folder must exist).
+// `source` goes into the file's comment (how the offset was found). Atomic: written to a
+// temporary file beside it (PATH.tmpPID) and renamed over it, so a reader never sees half a
+// file; on an error the file is as it was.
 void writeMagOffsetFile(const std::string& path, const MagOffsetFile& file,
                         const std::string& source);
 // Throws std::runtime_error naming the file, and the field and line at fault.
