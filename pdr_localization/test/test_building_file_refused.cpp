@@ -309,6 +309,11 @@ TEST(BuildingFile, HardIronWalkFileStopsTheFusionNodes) {
     ros::param::set("/" + std::string(name) + "/heading/mag_offset", offset);
     const NodeRun known = runNode(exe, name, "_building_file:=" + walk, 3.0);
     EXPECT_EQ(known.status, 124) << name << ": " << known.output;
+    // The running estimate started from it reads the field as the file's walks were read.
+    const NodeRun started =
+        runNode(exe, name, "_building_file:=" + walk + " _heading/mag_hard_iron:=running", 3.0);
+    EXPECT_EQ(started.status, 124) << name << ": " << started.output;
+    ros::param::del("/" + std::string(name) + "/heading/mag_hard_iron");  // _p:= stays set
     const NodeRun raw = runNode(exe, name, "_building_file:=" + kFile);
     EXPECT_EQ(raw.status, 1) << name << ": " << raw.output;
     EXPECT_NE(raw.output.find("parameter /" + std::string(name) +
@@ -316,6 +321,16 @@ TEST(BuildingFile, HardIronWalkFileStopsTheFusionNodes) {
                               " (its mag_hard_iron: none"),
               std::string::npos)
         << raw.output;
+    ros::param::del("/" + std::string(name));
+    // Without the offset, running against the walk file is a contradiction as any other.
+    const NodeRun unstarted =
+        runNode(exe, name, "_building_file:=" + walk + " _heading/mag_hard_iron:=running");
+    EXPECT_EQ(unstarted.status, 1) << name << ": " << unstarted.output;
+    EXPECT_NE(unstarted.output.find("/heading/mag_hard_iron = 'running' conflicts with building "
+                                    "file " +
+                                    walk),
+              std::string::npos)
+        << unstarted.output;
     ros::param::del("/" + std::string(name));
   }
 }

@@ -466,6 +466,19 @@ TEST_F(FitBuilding, HardIronWalkRemovesEachWalksOwnOffset) {
                      " (its mag_hard_iron: walk, how its walks' field was read)"),
             std::string::npos)
       << err;
+  // The running estimate started from the known offset reads the field as the file's walks were
+  // read (their offsets removed): accepted, the start heading the clean walk's; without a start
+  // it is refused, saying what would make it consistent.
+  const auto [h_walk_running, out_walk_running] =
+      firstHeading(walk + " --building " + fixed + " --mag-hard-iron running" + known, "wr");
+  EXPECT_LT(deg(h_walk_running - h_clean), 1.0) << out_walk_running;
+  EXPECT_EQ(run(kOffline, walk + " --building " + fixed + " --mag-hard-iron running --out x", &err),
+            2);
+  EXPECT_NE(err.find("--mag-hard-iron running conflicts with --building " + fixed +
+                     " (its mag_hard_iron: walk, how its walks' field was read; with a known "
+                     "start, --mag-offset or --mag-offset-file, it is taken)"),
+            std::string::npos)
+      << err;
   EXPECT_EQ(run(kOffline, walk + " --building " + raw + " --mag-hard-iron walk --out x", &err), 2);
   EXPECT_NE(err.find("--mag-hard-iron walk conflicts with --building " + raw), std::string::npos)
       << err;

@@ -109,7 +109,8 @@ void refuseLeftOver(const ros::NodeHandle& pnh, const std::map<std::string, XmlR
 
 }  // namespace
 
-BuildingOverrides::BuildingOverrides(const ros::NodeHandle& pnh, building::Component component)
+BuildingOverrides::BuildingOverrides(const ros::NodeHandle& pnh, building::Component component,
+                                     const std::vector<Reconciled>& reconciled)
     : pnh_(pnh) {
   std::string path;
   if (pnh.hasParam("building_file")) {
@@ -133,6 +134,14 @@ BuildingOverrides::BuildingOverrides(const ros::NodeHandle& pnh, building::Compo
       continue;
     }
     const std::string value = contradiction(pnh, p);
+    const bool kept = std::any_of(reconciled.begin(), reconciled.end(), [&](const Reconciled& r) {
+      return r.name == p.name && p.type == BuildingParam::Type::Text && r.file == p.text &&
+             "'" + r.given + "'" == value;
+    });
+    if (kept) {
+      kept_.insert(p.name);
+      continue;
+    }
     if (!value.empty()) throw ParamError(conflictMessage(p, pnh.resolveName(p.name), value, path));
   }
   if (pnh.hasParam(kMirror)) pnh.deleteParam(kMirror);  // rewritten by what apply() takes
@@ -171,6 +180,7 @@ void BuildingOverrides::apply(const std::string& name, double& value) {
 
 void BuildingOverrides::apply(const std::string& name, std::string& value) {
   if (const BuildingParam* p = find(name, BuildingParam::Type::Text)) {
+    if (kept_.count(name)) return;  // the explicit value, reconciled with the file's
     value = p->text;
     show(name, XmlRpcValue(value));
   }

@@ -1,5 +1,6 @@
 #include "pdr_fusion/ros/param_loader.h"
 
+#include <filesystem>
 #include <vector>
 
 #include "pdr_driver/ros/params.h"
@@ -157,8 +158,15 @@ void readHardIron(const ros::NodeHandle& pnh, BuildingOverrides& building, Headi
 PipelineConfig loadPipelineConfig(const ros::NodeHandle& pnh, CalibrationSource* source,
                                   MagOffsetSource* mag_offset_source) {
   // ~building_file's placement, step method and magnetic start heading replace the parameters
-  // (an explicit one that says otherwise is refused there).
-  BuildingOverrides building(pnh, building::Component::Fusion);
+  // (an explicit one that says otherwise is refused there). A file fitted walk (its walks' field
+  // read with their own offsets removed) and the running estimate started from an offset known
+  // beforehand (heading/mag_offset, or a store that is there) read the field alike: accepted.
+  std::vector<Reconciled> reconciled;
+  std::string store;
+  if (pnh.hasParam("heading/mag_offset") || (pnh.getParam("heading/mag_offset_store", store) &&
+                                             !store.empty() && std::filesystem::exists(store)))
+    reconciled.push_back({"heading/mag_hard_iron", "running", "walk"});
+  BuildingOverrides building(pnh, building::Component::Fusion, reconciled);
   // The placement first: its defaults are what the other parameters override.
   std::string placement = toString(Placement::Waist);
   read(pnh, "placement", placement);

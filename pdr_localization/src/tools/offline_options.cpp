@@ -214,9 +214,17 @@ void applyBuilding(Options* o, pdr_driver::CommandLine& cli) {
   if (!o->heading_prior.empty()) conflict("--heading-prior", "heading_offset_mean and _sigma");
   if (!o->mag_observation.empty() && b.has_field)
     conflict("--mag-observation", "mag_north_yaw and mag_sigma");
-  if (!o->mag_hard_iron.empty() && o->mag_hard_iron != b.mag_hard_iron)
+  // A file fitted walk (its walks' field read with their own offsets removed) and the running
+  // estimate started from an offset known beforehand read the field alike: accepted (the nodes
+  // do the same, pdr_fusion's param_loader).
+  const bool reconciled =
+      o->mag_hard_iron == "running" && b.mag_hard_iron == "walk" && !o->mag_offset.empty();
+  if (!o->mag_hard_iron.empty() && o->mag_hard_iron != b.mag_hard_iron && !reconciled)
     conflict("--mag-hard-iron " + o->mag_hard_iron,
-             "mag_hard_iron: " + b.mag_hard_iron + ", how its walks' field was read");
+             "mag_hard_iron: " + b.mag_hard_iron + ", how its walks' field was read" +
+                 (o->mag_hard_iron == "running" && b.mag_hard_iron == "walk"
+                      ? "; with a known start, --mag-offset or --mag-offset-file, it is taken"
+                      : ""));
   // The file's settings as the nodes take them (pdr_fusion/building/building_params.h), onto the
   // options that set the same.
   const bool filter = !o->map_path.empty();
@@ -233,7 +241,7 @@ void applyBuilding(Options* o, pdr_driver::CommandLine& cli) {
     } else if (n == "heading/mag_gain") {
       o->mag_gain = p.number;
     } else if (n == "heading/mag_hard_iron") {
-      o->mag_hard_iron = p.text;
+      if (!reconciled) o->mag_hard_iron = p.text;
     } else if (n == "model") {
       o->step_model = p.text;
     } else if (n == "kim_k" || n == "weinberg_k" || n == "constant_length") {

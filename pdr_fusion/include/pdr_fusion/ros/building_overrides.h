@@ -30,10 +30,18 @@
 namespace pdr_fusion {
 namespace ros_layer {
 
+// An explicit value the file's does not replace: `given` where the file says `file`, taken as
+// consistent with it (the fusion nodes: mag_hard_iron running against a file fitted walk when
+// the offset is known beforehand, param_loader).
+struct Reconciled {
+  std::string name, given, file;
+};
+
 class BuildingOverrides {
  public:
   // Without ~building_file: overrides nothing.
-  BuildingOverrides(const ros::NodeHandle& pnh, building::Component component);
+  BuildingOverrides(const ros::NodeHandle& pnh, building::Component component,
+                    const std::vector<Reconciled>& reconciled = {});
 
   bool active() const { return !path_.empty(); }
   const std::string& path() const { return path_; }
@@ -56,6 +64,7 @@ class BuildingOverrides {
   std::vector<building::BuildingParam> params_;
   std::set<std::string> applied_;
   std::set<std::string> taken_;  // the file's parameters not given explicitly
+  std::set<std::string> kept_;   // given explicitly, another value reconciled with the file's
 };
 
 }  // namespace ros_layer
