@@ -75,10 +75,12 @@ Eigen::Vector3d medianOffset(const std::vector<Eigen::Vector3d>& runs) {
   return m;
 }
 
-MagOffsetFile addRun(const MagOffsetFile& store, const Eigen::Vector3d& run, std::size_t keep) {
+MagOffsetFile addRun(const std::optional<MagOffsetFile>& store, const Eigen::Vector3d& run,
+                     std::size_t keep) {
   if (keep < 1) throw std::logic_error("addRun: keep < 1");
   MagOffsetFile out;
-  out.runs = store.runs.empty() ? std::vector<Eigen::Vector3d>{store.offset} : store.runs;
+  if (store)
+    out.runs = store->runs.empty() ? std::vector<Eigen::Vector3d>{store->offset} : store->runs;
   out.runs.push_back(run);
   if (out.runs.size() > keep) out.runs.erase(out.runs.begin(), out.runs.end() - keep);
   out.offset = medianOffset(out.runs);

@@ -58,8 +58,7 @@ bool MagOffsetStore::write(const Eigen::Vector3d& offset, std::string* error) {
   }
   try {
     pdr_driver::createParentFolder(path_);
-    const MagOffsetFile file =
-        before_ ? addRun(*before_, offset, keep_) : MagOffsetFile{offset, {offset}};
+    const MagOffsetFile file = addRun(before_, offset, keep_);
     writeMagOffsetFile(path_, file,
                        "the median of the store's last " + std::to_string(file.runs.size()) +
                            " runs (the last: " + source + ")");

@@ -451,14 +451,15 @@ Options parseOptions(pdr_driver::CommandLine& cli) {
   const std::vector<std::string> inputs = {o.input,           csv.gyro_file, csv.mag_file,
                                            csv.pressure_file, o.map_path,    o.calibration,
                                            o.building,        o.rule_base,   o.waypoints_path};
+  std::vector<std::string> outputs;  // what the run writes in --out
   for (const char* file : {"steps.csv", "poses.csv", "result.bag", "smoothed.csv", "trajectory.png",
-                           "waypoints.csv", "errors.csv"})
-    cli.refuseOverwriting("--out " + o.out_dir + "'s", o.out_dir + "/" + file, inputs);
+                           "waypoints.csv", "errors.csv"}) {
+    outputs.push_back(o.out_dir + "/" + file);
+    cli.refuseOverwriting("--out " + o.out_dir + "'s", outputs.back(), inputs);
+  }
   if (!o.mag_offset_out.empty()) {
     cli.refuseOverwriting("--mag-offset-out", o.mag_offset_out, inputs);
-    for (const char* file : {"steps.csv", "poses.csv", "result.bag", "smoothed.csv",
-                             "trajectory.png", "waypoints.csv", "errors.csv"})
-      cli.refuseOverwriting("--mag-offset-out", o.mag_offset_out, {o.out_dir + "/" + file});
+    cli.refuseOverwriting("--mag-offset-out", o.mag_offset_out, outputs);
   }
   if (!o.building.empty()) applyBuilding(&o, cli);
   // The fuzzy base reads the strength of a sensor on the pelvis, which a phone in the hand does

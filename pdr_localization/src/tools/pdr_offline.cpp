@@ -28,7 +28,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
-#include <filesystem>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -40,7 +39,7 @@
 #include "offline_options.h"
 #include "pdr_driver/command_line.h"
 #include "pdr_driver/output_folder.h"
-#include "pdr_fusion/calibration/mag_offset_file.h"
+#include "pdr_fusion/calibration/mag_offset_store.h"
 #include "pdr_fuzzy/rule_base_io.h"
 #include "pdr_localization/offline/offline_runner.h"
 #include "pdr_localization/offline/survey_pipeline.h"
@@ -267,9 +266,9 @@ std::optional<Eigen::Vector3d> estimateHardIron(const Options& o,
 // --mag-offset-out's store as it was before the run (none when the file is not there yet).
 // Exits 2 naming the file when it is there but not a store.
 std::optional<pdr_fusion::calibration::MagOffsetFile> previousStore(const Options& o) {
-  if (o.mag_offset_out.empty() || !std::filesystem::exists(o.mag_offset_out)) return std::nullopt;
+  if (o.mag_offset_out.empty()) return std::nullopt;
   try {
-    return pdr_fusion::calibration::readMagOffsetFile(o.mag_offset_out);
+    return pdr_fusion::calibration::readMagOffsetStore(o.mag_offset_out);
   } catch (const std::runtime_error& e) {
     std::fprintf(stderr,
                  "pdr_offline: --mag-offset-out: %s (not a store to add this run to: move it "
@@ -303,8 +302,7 @@ bool writeMagOffset(const Options& o, const offline::OfflineRunner& runner,
   }
   const std::size_t keep = o.mag_offset_keep > 0 ? o.mag_offset_keep : 3;
   const pdr_fusion::calibration::MagOffsetFile store =
-      previous ? pdr_fusion::calibration::addRun(*previous, *offset, keep)
-               : pdr_fusion::calibration::MagOffsetFile{*offset, {*offset}};
+      pdr_fusion::calibration::addRun(previous, *offset, keep);
   pdr_driver::createParentFolder(o.mag_offset_out);
   pdr_fusion::calibration::writeMagOffsetFile(o.mag_offset_out, store,
                                               "the median of the last " +

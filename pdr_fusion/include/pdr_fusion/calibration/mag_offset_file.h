@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -34,9 +35,10 @@ struct MagOffsetFile {
 // least one.
 Eigen::Vector3d medianOffset(const std::vector<Eigen::Vector3d>& runs);
 
-// `store`'s runs (or, without any, its offset as the one earlier run) with `run` added, the
-// last `keep` (>= 1) of them kept, and their median as the offset.
-MagOffsetFile addRun(const MagOffsetFile& store, const Eigen::Vector3d& run, std::size_t keep);
+// `store`'s runs (or, without any, its offset as the one earlier run; no store: none) with `run`
+// added, the last `keep` (>= 1) of them kept, and their median as the offset.
+MagOffsetFile addRun(const std::optional<MagOffsetFile>& store, const Eigen::Vector3d& run,
+                     std::size_t keep);
 
 // Throws std::runtime_error naming the file when it cannot be written (its folder must exist).
 // `source` goes into the file's comment (how the offset was found). Atomic: written to a
